@@ -1,1 +1,65 @@
-//! triwheel
+//! # triwheel
+//!
+//! Walking-mode dynamics of a three-point wheel-legged robot (Antonov & Vorotnikov, "Solving
+//! kinematic and dynamic problems for a three-point wheel-legged robot", Izv. VUZov
+//! Mashinostroenie 2017 No. 3; equation numbers in the code are the paper's).
+//!
+//! The pipeline, one module each:
+//!
+//! [`params`] (validated, serde) -> [`model`] (DH table as joint placements, inertias) ->
+//! [`input_stage`] ([`gait`] plan or host targets, through the closed-form [`ik`]) -> prescribed
+//! q, qd, qdd -> [`dynamics`] (floating-base recursive Newton–Euler with [`contact`] forces) ->
+//! platform acceleration and joint load torques -> [`integrator`] (Rosenbrock-W by default) ->
+//! [`outputs`]. [`simulation::Simulation`] ties them together; `src/fmi2/` exports it as an
+//! FMI 2.0 Co-Simulation FMU.
+
+pub mod contact;
+pub mod dh;
+pub mod dynamics;
+pub mod error;
+pub mod gait;
+pub mod ik;
+pub mod input_stage;
+pub mod integrator;
+pub mod model;
+pub mod orientation;
+pub mod outputs;
+pub mod params;
+pub mod simulation;
+pub mod spatial;
+pub mod state;
+
+pub use error::{Error, Result};
+pub use params::Params;
+pub use simulation::Simulation;
+
+/// Writes a CSV with one row per output time t0 + k dt up to `stop` (the names of
+/// [`outputs::output_table`] as header, shortest round-trip number formatting).
+pub fn simulate_to_csv(params: &Params, stop: f64, dt: f64, out: &mut impl std::io::Write) -> Result<()> {
+    let mut sim = Simulation::new(params)?;
+    let table = outputs::output_table();
+    let io = |e: std::io::Error| Error::ParamFile(format!("writing results: {e}"));
+    let mut header = String::from("time");
+    for o in &table {
+        header.push(',');
+        header.push_str(&o.name);
+    }
+    writeln!(out, "{header}").map_err(io)?;
+    let t0 = sim.time();
+    let n = ((stop - t0) / dt + 1e-9).floor() as u64;
+    let mut values = Vec::with_capacity(table.len());
+    let mut line = String::with_capacity(32 * table.len());
+    for k in 0..=n {
+        let t = if k == n && ((stop - t0) / dt - n as f64).abs() < 1e-9 { stop } else { t0 + k as f64 * dt };
+        sim.advance_to(t)?;
+        sim.outputs(&mut values)?;
+        line.clear();
+        use std::fmt::Write;
+        let _ = write!(line, "{:?}", sim.time());
+        for v in &values {
+            let _ = write!(line, ",{v:?}");
+        }
+        writeln!(out, "{line}").map_err(io)?;
+    }
+    Ok(())
+}

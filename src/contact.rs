@@ -1,0 +1,46 @@
+//! Ground contact: the paper's viscoelastic law (after Villumsen 2010) at the lowest point of
+//! each wheel rim.
+//!
+//!   z > 0:  F = 0
+//!   else:   Fx = -c1 xdot,  Fy = -c2 ydot,  Fz = -c1 zdot - k z
+//!
+//! in world axes, with (xdot, ydot, zdot) the velocity of the material point of the (braked)
+//! wheel at the contact point and z its height above the ground. The no-adhesion switch (on
+//! by default) clamps Fz >= 0 and leaves the tangential terms as the paper has them.
+
+use crate::params::ContactParams;
+use nalgebra::Vector3;
+
+/// Lowest point of a wheel of radius r with centre `c` and unit axis `axis` (world): the rim
+/// point whose in-plane direction points most downward. For a vertical axis every rim point is
+/// equally low and the centre's projection is returned.
+pub fn lowest_rim_point(c: &Vector3<f64>, axis: &Vector3<f64>, r: f64) -> Vector3<f64> {
+    let down_in_plane = Vector3::z() - axis * axis.z;
+    let n = down_in_plane.norm();
+    if r == 0.0 || n < 1e-12 { *c } else { c - down_in_plane * (r / n) }
+}
+
+/// Result of the law at one foot.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct ContactForce {
+    pub force: Vector3<f64>,
+    /// Height above the ground (negative = penetration), m.
+    pub height: f64,
+    pub active: bool,
+    /// The no-adhesion clamp removed a pulling normal force.
+    pub clamped: bool,
+}
+
+pub fn ground_force(c: &ContactParams, point: &Vector3<f64>, vel: &Vector3<f64>) -> ContactForce {
+    let z = point.z - c.ground_height;
+    if z > 0.0 {
+        return ContactForce { height: z, ..Default::default() };
+    }
+    let mut fz = -c.c1 * vel.z - c.k * z;
+    let mut clamped = false;
+    if c.no_adhesion && fz < 0.0 {
+        fz = 0.0;
+        clamped = true;
+    }
+    ContactForce { force: Vector3::new(-c.c1 * vel.x, -c.c2 * vel.y, fz), height: z, active: true, clamped }
+}

@@ -1,0 +1,183 @@
+//! Floating-base hybrid dynamics: the paper's recursive Newton–Euler (eqs. 2–6, a_{-1} = -g)
+//! with a free platform and nine motion-driven joints, in one O(n) sweep (Featherstone,
+//! RBDA Table 9.6; see `notes/dynamics.md` §1.2).
+//!
+//! 1. Forward pass: link velocities and accelerations from the prescribed (q, qd, qdd) with the
+//!    platform's acceleration provisionally set to the gravity trick a_0 = -g (eq. 2), link
+//!    forces f = I a + v x* I v (eq. 3), minus the ground forces on the wheels.
+//! 2. Backward pass: joint forces (eqs. 4–5) and composite inertias, accumulated on the
+//!    platform; the platform rows give its true acceleration a_b = -Ic_0^{-1} f_0.
+//! 3. Correction: each joint torque tau = M . z (eq. 6) gains the share of Ic_j X_j a_b.
+
+use crate::contact::{ContactForce, ground_force, lowest_rim_point};
+use crate::ik::JointMotion;
+use crate::model::Model;
+use crate::orientation::rot_z;
+use crate::spatial::{Force, Motion, Placement, RigidInertia};
+use nalgebra::{UnitQuaternion, Vector3};
+
+/// The platform's state: pose in the world and body-frame twist.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BaseState {
+    pub pos: Vector3<f64>,
+    pub rot: UnitQuaternion<f64>,
+    /// Body-frame twist (angular w, linear v of the platform origin).
+    pub twist: Motion,
+}
+
+/// Per-foot kinematics and contact.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct FootResult {
+    /// Lowest rim point, world.
+    pub point: Vector3<f64>,
+    /// Velocity of the wheel's material point there, world.
+    pub vel: Vector3<f64>,
+    /// Contact point relative to the platform origin, platform axes (for contact Jacobians).
+    pub point_in_base: Vector3<f64>,
+    pub contact: ContactForce,
+}
+
+/// Everything one evaluation yields.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DynamicsResult {
+    /// True platform spatial acceleration in body coordinates: (w', v' of body components).
+    pub base_acc: Motion,
+    /// Joint load torques tau[leg][joint], N m (eq. 6).
+    pub tau: [[f64; 3]; 3],
+    pub feet: [FootResult; 3],
+    /// Composite rigid-body inertia of the whole robot at the platform frame.
+    pub composite: RigidInertia,
+    pub kinetic_energy: f64,
+    pub potential_energy: f64,
+    pub contact_energy: f64,
+    pub power_actuators: f64,
+    pub power_contact: f64,
+    pub com: Vector3<f64>,
+    /// Linear momentum and angular momentum about the world origin, world axes.
+    pub momentum_linear: Vector3<f64>,
+    pub momentum_angular: Vector3<f64>,
+}
+
+struct LinkData {
+    x: Placement,
+    world: Placement,
+    v: Motion,
+    f: Force,
+    ic: RigidInertia,
+}
+
+/// One evaluation of the hybrid dynamics at the given state and prescribed joint motion.
+pub fn evaluate(model: &Model, base: &BaseState, joints: &[JointMotion; 3]) -> DynamicsResult {
+    let rb = base.rot.to_rotation_matrix().into_inner();
+    let base_world = Placement { rot: rb, pos: base.pos };
+    let v0 = base.twist;
+    // Gravity trick: a_{-1} = -g, expressed in platform axes.
+    let a0 = Motion { w: Vector3::zeros(), v: rb.transpose() * (-model.gravity) };
+    let i0 = &model.platform_inertia;
+    let mut f0 = i0.apply(&a0) + v0.cross_force(&i0.apply(&v0));
+    let mut ic0 = *i0;
+    let mut tau = [[0.0; 3]; 3];
+    let mut feet = [FootResult::default(); 3];
+    let mut links: [[LinkData; 3]; 3] = std::array::from_fn(|_| {
+        std::array::from_fn(|_| LinkData { x: Placement::identity(), world: Placement::identity(), v: Motion::default(), f: Force::default(), ic: RigidInertia::zero() })
+    });
+    let mut kinetic = 0.5 * v0.dot(&i0.apply(&v0));
+    let g = model.gravity;
+    let mut potential = -i0.mass * g.dot(&base_world.point_to_parent(&i0.com()));
+    let mut mass_com = i0.mass * base_world.point_to_parent(&i0.com());
+    let mut contact_energy = 0.0;
+    let mut power_act = 0.0;
+    let mut power_contact = 0.0;
+    let mut accs = [[Motion::default(); 3]; 3];
+    let mut lin_mom = Vector3::zeros();
+    let mut ang_mom = Vector3::zeros();
+    {
+        let h0 = i0.apply(&v0);
+        let hw = base_world.force_to_parent(&h0);
+        lin_mom += hw.f;
+        ang_mom += hw.n;
+    }
+
+    for (i, leg) in model.legs.iter().enumerate() {
+        let jm = &joints[i];
+        let (mut v_p, mut a_p, mut w_p) = (v0, a0, base_world);
+        for j in 0..3 {
+            let lm = &leg.links[j];
+            let x = Placement { rot: lm.placement.rot * rot_z(jm.q[j] + lm.theta_offset), pos: lm.placement.pos };
+            let s_qd = Motion { w: Vector3::new(0.0, 0.0, jm.qd[j]), v: Vector3::zeros() };
+            let v = x.motion_to_child(&v_p) + s_qd;
+            // eq. (2): a_i = X a_{i-1} + s qdd + v_i x s qd.
+            let a = x.motion_to_child(&a_p) + Motion { w: Vector3::new(0.0, 0.0, jm.qdd[j]), v: Vector3::zeros() } + v.cross_motion(&s_qd);
+            let world = w_p.then(&x);
+            let iv = lm.inertia.apply(&v);
+            // eq. (3) in spatial form.
+            let f = lm.inertia.apply(&a) + v.cross_force(&iv);
+            kinetic += 0.5 * v.dot(&iv);
+            let com_w = world.point_to_parent(&lm.inertia.com());
+            potential -= lm.inertia.mass * g.dot(&com_w);
+            mass_com += lm.inertia.mass * com_w;
+            let hw = world.force_to_parent(&iv);
+            lin_mom += hw.f;
+            ang_mom += hw.n;
+            links[i][j] = LinkData { x, world, v, f, ic: lm.inertia };
+            accs[i][j] = a;
+            v_p = v;
+            a_p = a;
+            w_p = world;
+        }
+        // Ground force on the wheel (rigid with link 3 while braked).
+        let l3 = &links[i][2];
+        let centre = l3.world.point_to_parent(&leg.wheel_centre);
+        let axis = l3.world.rot * leg.wheel_axis;
+        let point = lowest_rim_point(&centre, &axis, model.params.wheel_radius);
+        let r_local = l3.world.rot.transpose() * (point - l3.world.pos);
+        let vel = l3.world.rot * (l3.v.v + l3.v.w.cross(&r_local));
+        let contact = ground_force(&model.params.contact, &point, &vel);
+        if contact.active {
+            let f_local = l3.world.rot.transpose() * contact.force;
+            links[i][2].f = links[i][2].f - Force { n: r_local.cross(&f_local), f: f_local };
+            contact_energy += 0.5 * model.params.contact.k * contact.height * contact.height;
+            power_contact += contact.force.dot(&vel);
+        }
+        feet[i] = FootResult { point, vel, point_in_base: rb.transpose() * (point - base.pos), contact };
+
+        // Backward pass, eqs. (4)–(6).
+        for j in (0..3).rev() {
+            tau[i][j] = links[i][j].f.n.z;
+            let (fp, icp) = (links[i][j].x.force_to_parent(&links[i][j].f), links[i][j].ic.to_parent(&links[i][j].x));
+            if j > 0 {
+                links[i][j - 1].f += fp;
+                links[i][j - 1].ic += icp;
+            } else {
+                f0 += fp;
+                ic0 += icp;
+            }
+        }
+    }
+
+    // Platform rows: the base has no actuator, so its total spatial force must vanish.
+    let base_acc = ic0.solve(&Force { n: -f0.n, f: -f0.f });
+    for i in 0..3 {
+        let mut da = base_acc;
+        for j in 0..3 {
+            da = links[i][j].x.motion_to_child(&da);
+            tau[i][j] += links[i][j].ic.apply(&da).n.z;
+            power_act += tau[i][j] * joints[i].qd[j];
+        }
+    }
+    let _ = accs;
+    DynamicsResult {
+        base_acc,
+        tau,
+        feet,
+        composite: ic0,
+        kinetic_energy: kinetic,
+        potential_energy: potential,
+        contact_energy,
+        power_actuators: power_act,
+        power_contact,
+        com: mass_com / model.total_mass,
+        momentum_linear: lin_mom,
+        momentum_angular: ang_mom,
+    }
+}

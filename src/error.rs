@@ -1,0 +1,53 @@
+//! Typed errors. Every message names the culprit (parameter, leg, target, time) so that a
+//! user who sees it in a host's log can fix the input without reading our code.
+
+use thiserror::Error;
+
+/// Everything the library can refuse or fail at.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum Error {
+    /// A parameter value breaks a rule; `name` is the structured name (`contact.k`, ...).
+    #[error("parameter `{name}` = {value}: {rule}")]
+    InvalidParameter { name: String, value: String, rule: String },
+
+    /// A structured name that no parameter has.
+    #[error("unknown parameter `{0}`")]
+    UnknownParameter(String),
+
+    /// A foot target the leg cannot reach. Distances in metres, in the leg's mount frame.
+    #[error(
+        "leg {leg} cannot reach target ({x:.6}, {y:.6}, {z:.6}) m in the platform frame at t = {time:.6} s: \
+         {reason} (planar distance {distance:.6} m, reach {reach_min:.6}..{reach_max:.6} m)"
+    )]
+    Unreachable {
+        leg: usize,
+        time: f64,
+        x: f64,
+        y: f64,
+        z: f64,
+        distance: f64,
+        reach_min: f64,
+        reach_max: f64,
+        reason: &'static str,
+    },
+
+    /// The integrator could not continue (step below its minimum, non-finite state, ...).
+    #[error("integration failed at t = {time:.9} s: {cause}")]
+    Integration { time: f64, cause: String },
+
+    /// An input value that is not finite or not allowed.
+    #[error("input `{name}` = {value}: {rule}")]
+    InvalidInput { name: String, value: f64, rule: String },
+
+    /// Reading or writing a parameter file.
+    #[error("parameter file: {0}")]
+    ParamFile(String),
+}
+
+pub type Result<T> = std::result::Result<T, Error>;
+
+impl Error {
+    pub(crate) fn param(name: impl Into<String>, value: impl std::fmt::Display, rule: impl Into<String>) -> Self {
+        Error::InvalidParameter { name: name.into(), value: value.to_string(), rule: rule.into() }
+    }
+}

@@ -1,0 +1,212 @@
+//! The paper's walking algorithm as a time-parameterised plan: wheels braked; two feet stay
+//! on the ground while the third lifts, is carried forward and lands; the body shifts
+//! between swings so that its centre is over the line of the two feet that will carry it.
+//!
+//! Every profile is C2 (quintic blends with zero velocity and acceleration at both ends,
+//! a 64 s^3 (1-s)^3 height bump), because the torques depend on joint accelerations and a
+//! jump in q'' would show up as a torque step that the paper attributes to contact events only.
+
+use crate::dh;
+use crate::error::Result;
+use crate::ik;
+use crate::model::Model;
+use crate::orientation::EulerZyx;
+use crate::params::MOUNT_AZIMUTH;
+use nalgebra::{Vector3, Vector4};
+
+/// Position, velocity and acceleration of a point (world axes).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct PointMotion {
+    pub pos: Vector3<f64>,
+    pub vel: Vector3<f64>,
+    pub acc: Vector3<f64>,
+}
+
+/// Planned platform pose and its first two derivatives.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct BodyMotion {
+    pub origin: PointMotion,
+    pub angles: EulerZyx,
+    /// Euler-angle rates (yaw, pitch, roll) and their derivatives.
+    pub rates: Vector3<f64>,
+    pub accels: Vector3<f64>,
+}
+
+/// Everything the IK stage needs at one instant.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct GaitSample {
+    pub body: BodyMotion,
+    /// Planned contact points (lowest rim points) of legs 1..3.
+    pub feet: [PointMotion; 3],
+    /// Fraction of the current cycle, 0..1.
+    pub phase: f64,
+    /// Leg in swing (1..3), 0 when all three stand.
+    pub swing_leg: usize,
+}
+
+/// Quintic blend s(t) with s, s', s'' = 0 at 0 and s = 1, s', s'' = 0 at 1.
+fn blend(t: f64) -> (f64, f64, f64) {
+    let t = t.clamp(0.0, 1.0);
+    let t2 = t * t;
+    let t3 = t2 * t;
+    (t3 * (10.0 - 15.0 * t + 6.0 * t2), 30.0 * t2 * (1.0 - t) * (1.0 - t), 60.0 * t * (1.0 - t) * (1.0 - 2.0 * t))
+}
+
+/// Height bump b(t) = 64 t^3 (1-t)^3: b(1/2) = 1, b, b', b'' = 0 at both ends.
+fn bump(t: f64) -> (f64, f64, f64) {
+    let t = t.clamp(0.0, 1.0);
+    let u = 1.0 - t;
+    (64.0 * t.powi(3) * u.powi(3), 192.0 * t * t * u * u * (1.0 - 2.0 * t), 384.0 * t * u * (1.0 - 5.0 * t + 5.0 * t * t))
+}
+
+fn lerp_motion(from: &Vector3<f64>, to: &Vector3<f64>, t0: f64, t1: f64, t: f64) -> PointMotion {
+    let dur = t1 - t0;
+    let (s, sd, sdd) = blend((t - t0) / dur);
+    let d = to - from;
+    PointMotion { pos: from + d * s, vel: d * (sd / dur), acc: d * (sdd / (dur * dur)) }
+}
+
+/// One swing of the plan, with the body shift that precedes it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Step {
+    shift_start: f64,
+    swing_start: f64,
+    swing_end: f64,
+    body_from: Vector3<f64>,
+    body_to: Vector3<f64>,
+    /// 0-based leg index.
+    leg: usize,
+    foot_from: Vector3<f64>,
+    foot_to: Vector3<f64>,
+    /// All feet during this step's shift (before the swing).
+    feet_before: [Vector3<f64>; 3],
+}
+
+/// The precomputed plan of all cycles.
+#[derive(Debug, Clone)]
+pub struct Gait {
+    steps: Vec<Step>,
+    /// Final return of the body over the feet's centroid after the last swing.
+    final_shift: (f64, f64, Vector3<f64>, Vector3<f64>),
+    final_feet: [Vector3<f64>; 3],
+    cycle_period: f64,
+    cycles: u32,
+    step_height: f64,
+}
+
+fn centroid(f: &[Vector3<f64>; 3]) -> Vector3<f64> {
+    (f[0] + f[1] + f[2]) / 3.0
+}
+
+/// Centre of mass of the whole robot with a level platform at `body` and the wheel centres
+/// over the planned contact points `feet` (closed-form IK, then the paper's DH chain).
+fn planned_com(model: &Model, body: &Vector3<f64>, feet: &[Vector3<f64>; 3]) -> Result<Vector3<f64>> {
+    let p = &model.params;
+    let a_pl = dh::platform_matrix(body, &EulerZyx::default());
+    let mut sum = p.platform.mass * (body + Vector3::from(p.platform.com));
+    for i in 0..3 {
+        let leg = &model.legs[i];
+        let target = feet[i] + Vector3::new(0.0, 0.0, p.wheel_radius) - body - leg.mount;
+        let q = ik::solve_position(leg, i + 1, &target, p.gait.knee, 0.0)?;
+        let mut frame = a_pl * dh::mount_matrix(&p.leg[i]);
+        for j in 0..3 {
+            let link = &p.leg[i].link[j];
+            frame *= dh::row_matrix(&link.dh, q[j]);
+            let c = frame * Vector4::new(link.body.com[0], link.body.com[1], link.body.com[2], 1.0);
+            sum += link.body.mass * c.xyz();
+        }
+    }
+    Ok(sum / model.total_mass)
+}
+
+impl Gait {
+    /// Builds the plan. The body shift is placed so that the robot's planned centre of mass
+    /// (legs included) reaches the requested point over the support, by a fixed-point
+    /// iteration on the platform position.
+    pub fn new(model: &Model) -> Result<Gait> {
+        let p = &model.params;
+        let g = &p.gait;
+        let ground = p.contact.ground_height;
+        let body_z = ground + g.body_height;
+        let mut feet: [Vector3<f64>; 3] =
+            std::array::from_fn(|i| Vector3::new(g.stance_radius * MOUNT_AZIMUTH[i].cos(), g.stance_radius * MOUNT_AZIMUTH[i].sin(), ground));
+        let mut body = Vector3::new(0.0, 0.0, body_z);
+        let mut steps = Vec::with_capacity(3 * g.cycles as usize);
+        let mut last_end = 0.0;
+        for c in 0..g.cycles {
+            for k in 0..3 {
+                let leg = g.leg_order[k] - 1;
+                let swing_start = c as f64 * g.cycle_period + g.swing_start[k];
+                let cen = centroid(&feet);
+                let stance: Vec<usize> = (0..3).filter(|&i| i != leg).collect();
+                let mid = (feet[stance[0]] + feet[stance[1]]) / 2.0;
+                let mut com_goal = cen + (mid - cen) * g.body_shift;
+                com_goal.z = body_z;
+                let mut target = com_goal;
+                for _ in 0..8 {
+                    let com = planned_com(model, &target, &feet)?;
+                    if std::env::var("TW_DEBUG").is_ok() { eprintln!("goal {:?} target {:?} com {:?}", com_goal, target, com); }
+                    target.x += com_goal.x - com.x;
+                    target.y += com_goal.y - com.y;
+                }
+                let foot_to = feet[leg] + Vector3::new(g.step_length, 0.0, 0.0);
+                steps.push(Step {
+                    shift_start: last_end,
+                    swing_start,
+                    swing_end: swing_start + g.swing_duration,
+                    body_from: body,
+                    body_to: target,
+                    leg,
+                    foot_from: feet[leg],
+                    foot_to,
+                    feet_before: feet,
+                });
+                feet[leg] = foot_to;
+                body = target;
+                last_end = swing_start + g.swing_duration;
+            }
+        }
+        let mut home = centroid(&feet);
+        home.z = body_z;
+        let final_duration = g.swing_start[0].max(0.1 * g.cycle_period);
+        Ok(Gait { steps, final_shift: (last_end, last_end + final_duration, body, home), final_feet: feet, cycle_period: g.cycle_period, cycles: g.cycles, step_height: g.step_height })
+    }
+
+    /// Time after which the plan is at rest.
+    pub fn end_time(&self) -> f64 {
+        self.final_shift.1
+    }
+
+    pub fn sample(&self, t: f64) -> GaitSample {
+        let still = |p: Vector3<f64>| PointMotion { pos: p, ..Default::default() };
+        let phase = if (t / self.cycle_period) < self.cycles as f64 { (t / self.cycle_period).fract() } else { 0.0 };
+        let idx = self.steps.partition_point(|s| s.swing_end <= t);
+        let (body, feet, swing_leg) = if let Some(s) = self.steps.get(idx) {
+            if t < s.swing_start {
+                let body = if t <= s.shift_start { still(s.body_from) } else { lerp_motion(&s.body_from, &s.body_to, s.shift_start, s.swing_start, t) };
+                (body, s.feet_before.map(still), 0)
+            } else {
+                let mut feet = s.feet_before.map(still);
+                let dur = s.swing_end - s.swing_start;
+                let mut f = lerp_motion(&s.foot_from, &s.foot_to, s.swing_start, s.swing_end, t);
+                let (b, bd, bdd) = bump((t - s.swing_start) / dur);
+                f.pos.z += self.step_height * b;
+                f.vel.z += self.step_height * bd / dur;
+                f.acc.z += self.step_height * bdd / (dur * dur);
+                feet[s.leg] = f;
+                (still(s.body_to), feet, s.leg + 1)
+            }
+        } else {
+            let (t0, t1, from, to) = self.final_shift;
+            let body = if self.steps.is_empty() || t >= t1 { still(to) } else { lerp_motion(&from, &to, t0, t1, t) };
+            (body, self.final_feet.map(still), 0)
+        };
+        GaitSample { body: BodyMotion { origin: body, ..Default::default() }, feet, phase, swing_leg }
+    }
+
+    /// Times at which the plan changes character (swing starts and ends), for tests and for
+    /// reachability checks.
+    pub fn swing_times(&self) -> Vec<(usize, f64, f64)> {
+        self.steps.iter().map(|s| (s.leg + 1, s.swing_start, s.swing_end)).collect()
+    }
+}

@@ -1,0 +1,352 @@
+//! Time integration of the platform's six degrees of freedom. Three methods behind one trait:
+//!
+//! - [`Rosenbrock`] (default): the 2-stage Rosenbrock-W method ROS2 (Verwer et al., 1999,
+//!   gamma = 1 + 1/sqrt(2)), adaptive, on the Lie group of platform poses. Its matrix
+//!   W = I - gamma h J uses the contact Jacobian of the 6 platform DOF (stiffness k and damping
+//!   c1, c2 of every active foot seen through the composite inertia), so penalty contact stays
+//!   stable for any k in 1e3..1e8 N/m without tuning. A W-method keeps order 2 for any
+//!   approximation of J, so the joint-coupling terms we leave out cost accuracy control, not order.
+//! - [`Dopri5`]: adaptive Dormand–Prince 5(4), FSAL, the accuracy reference.
+//! - [`Rk4`]: classical fixed-step Runge–Kutta 4 (stable only below the limits in
+//!   `notes/dynamics.md` §2.1).
+//!
+//! All are deterministic (no clocks, no randomness): the same inputs give bit-identical
+//! results. A failure is an [`Error::Integration`] with the time and the cause.
+
+use crate::dynamics::{self, DynamicsResult};
+use crate::error::{Error, Result};
+use crate::input_stage::InputStage;
+use crate::model::Model;
+use crate::orientation::skew;
+use crate::params::{Method, SolverParams};
+use crate::state::{State, StateRate, flat_rate};
+use nalgebra::{Matrix3, SMatrix, SVector};
+
+/// The right-hand side: state -> rate, with the full dynamics result for outputs and Jacobians.
+pub struct System<'a> {
+    pub model: &'a Model,
+    pub input: &'a InputStage,
+}
+
+impl System<'_> {
+    pub fn rate(&self, s: &State) -> Result<(StateRate, DynamicsResult)> {
+        let pres = self.input.evaluate(self.model, s.time)?;
+        let d = dynamics::evaluate(self.model, &s.base, &pres.legs);
+        let rot = s.base.rot.to_rotation_matrix().into_inner();
+        let r = StateRate {
+            pos: rot * s.base.twist.v,
+            ang: s.base.twist.w,
+            twist: d.base_acc,
+            power_actuators: d.power_actuators,
+            power_contact: d.power_contact,
+        };
+        if !(r.to_vec12().iter().all(|v| v.is_finite()) && r.power_actuators.is_finite() && r.power_contact.is_finite()) {
+            return Err(Error::Integration { time: s.time, cause: "non-finite platform acceleration".into() });
+        }
+        Ok((r, d))
+    }
+}
+
+/// One integration method. `advance` integrates exactly to `t_end`, sub-stepping as needed.
+pub trait Integrator {
+    fn advance(&mut self, sys: &System, state: &mut State, t_end: f64) -> Result<()>;
+    /// The step the method will try next (its only memory besides the state).
+    fn next_step(&self) -> f64;
+    fn set_next_step(&mut self, h: f64);
+}
+
+/// Chooses the next step from a scaled error (order p of the lower method + 1 = k).
+fn step_factor(err: f64, k: f64) -> f64 {
+    if err == 0.0 { 4.0 } else { (0.9 * err.powf(-1.0 / k)).clamp(0.2, 4.0) }
+}
+
+/// Time tolerance for landing on t_end: steps that would leave less than this are stretched.
+fn time_eps(t: f64) -> f64 {
+    1e-12 * t.abs().max(1.0)
+}
+
+fn check_state(s: &State) -> Result<()> {
+    if s.is_finite() { Ok(()) } else { Err(Error::Integration { time: s.time, cause: "non-finite state".into() }) }
+}
+
+/// The adaptive steps shared by ROS2 and DoPri5: cut to land on t_end, reject on error > 1.
+/// `k` is the order of the embedded (lower) method plus one, for the step-size exponent.
+fn adaptive_loop(
+    sp: &SolverParams,
+    k: f64,
+    h_next: &mut f64,
+    state: &mut State,
+    t_end: f64,
+    mut step: impl FnMut(&State, f64) -> Result<(State, f64)>,
+) -> Result<()> {
+    while t_end - state.time > time_eps(t_end) {
+        let remaining = t_end - state.time;
+        let h_try = h_next.min(sp.max_step);
+        let mut h = h_try.min(remaining);
+        if remaining - h < 4.0 * time_eps(t_end) {
+            h = remaining;
+        }
+        let mut rejected = false;
+        loop {
+            if h < sp.min_step && h < remaining {
+                return Err(Error::Integration {
+                    time: state.time,
+                    cause: format!("step size {h:e} s fell below solver.min_step = {:e} s", sp.min_step),
+                });
+            }
+            let outcome = step(state, h);
+            if std::env::var("TW_DEBUG").is_ok() { eprintln!("t={:.9} h={:e} outcome={:?}", state.time, h, outcome.as_ref().map(|o| o.1)); }
+            let (new, err) = match outcome {
+                Ok((new, err)) if err.is_finite() && new.is_finite() => (new, err),
+                // A failed stage (non-finite acceleration, say) counts as a rejected step.
+                Ok(_) => (*state, f64::INFINITY),
+                Err(e) if h <= sp.min_step * 4.0 => return Err(e),
+                Err(_) => (*state, f64::INFINITY),
+            };
+            if err <= 1.0 {
+                let landed = h == remaining;
+                *state = new;
+                if landed {
+                    state.time = t_end;
+                }
+                let proposal = h * step_factor(err, k);
+                // A step shortened only to land on t_end says nothing against the longer one.
+                *h_next = if landed && !rejected { proposal.max(h_try) } else { proposal }.min(sp.max_step);
+                break;
+            }
+            rejected = true;
+            h *= if err.is_finite() { step_factor(err, k).min(0.5) } else { 0.25 };
+        }
+    }
+    state.time = t_end;
+    check_state(state)
+}
+
+/// RMS norm of a 12-component tangent error against atol + rtol |y|.
+fn error_norm12(sp: &SolverParams, e: &SVector<f64, 12>, a: &State, b: &State) -> f64 {
+    let ya = StateRate { pos: a.base.pos, ang: nalgebra::Vector3::repeat(1.0), twist: a.base.twist, ..Default::default() }.to_vec12();
+    let yb = StateRate { pos: b.base.pos, ang: nalgebra::Vector3::repeat(1.0), twist: b.base.twist, ..Default::default() }.to_vec12();
+    let mut sum = 0.0;
+    for k in 0..12 {
+        let sc = sp.atol + sp.rtol * ya[k].abs().max(yb[k].abs());
+        sum += (e[k] / sc).powi(2);
+    }
+    (sum / 12.0).sqrt()
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Rosenbrock {
+    pub params: SolverParams,
+    pub h_next: f64,
+}
+
+const ROS2_GAMMA: f64 = 1.0 + std::f64::consts::FRAC_1_SQRT_2;
+
+/// Approximate Jacobian of the 12 tangent rates (d pos, d ang, d w, d v) w.r.t. the tangent
+/// state: platform kinematics plus the active feet's stiffness and damping through the
+/// composite inertia (`notes/dynamics.md` §2.3).
+pub fn contact_jacobian(model: &Model, s: &State, d: &DynamicsResult) -> SMatrix<f64, 12, 12> {
+    let rot = s.base.rot.to_rotation_matrix().into_inner();
+    let mut j = SMatrix::<f64, 12, 12>::zeros();
+    j.fixed_view_mut::<3, 3>(0, 3).copy_from(&(-rot * skew(&s.base.twist.v)));
+    j.fixed_view_mut::<3, 3>(0, 9).copy_from(&rot);
+    j.fixed_view_mut::<3, 3>(3, 6).copy_from(&Matrix3::identity());
+    let c = &model.params.contact;
+    let mut s_nu = SMatrix::<f64, 6, 6>::zeros();
+    let mut s_x = SMatrix::<f64, 6, 6>::zeros();
+    let mut any = false;
+    for foot in &d.feet {
+        if !foot.contact.active {
+            continue;
+        }
+        any = true;
+        let rr = rot * skew(&foot.point_in_base);
+        let mut jv = SMatrix::<f64, 3, 6>::zeros();
+        jv.fixed_view_mut::<3, 3>(0, 0).copy_from(&(-rr));
+        jv.fixed_view_mut::<3, 3>(0, 3).copy_from(&rot);
+        let mut jp = SMatrix::<f64, 3, 6>::zeros();
+        jp.fixed_view_mut::<3, 3>(0, 0).copy_from(&Matrix3::identity());
+        jp.fixed_view_mut::<3, 3>(0, 3).copy_from(&(-rr));
+        let zscale = if foot.contact.clamped { 0.0 } else { 1.0 };
+        let cm = Matrix3::from_diagonal(&nalgebra::Vector3::new(c.c1, c.c2, c.c1 * zscale));
+        let km = Matrix3::from_diagonal(&nalgebra::Vector3::new(0.0, 0.0, c.k * zscale));
+        s_nu += jv.transpose() * cm * jv;
+        s_x += jv.transpose() * km * jp;
+    }
+    if any {
+        let mc = d.composite.matrix6();
+        if let Some(ch) = mc.cholesky() {
+            j.fixed_view_mut::<6, 6>(6, 6).copy_from(&(-ch.solve(&s_nu)));
+            j.fixed_view_mut::<6, 6>(6, 0).copy_from(&(-ch.solve(&s_x)));
+        }
+    }
+    j
+}
+
+impl Integrator for Rosenbrock {
+    fn advance(&mut self, sys: &System, state: &mut State, t_end: f64) -> Result<()> {
+        let sp = self.params;
+        adaptive_loop(&sp, 2.0, &mut self.h_next, state, t_end, |s, h| {
+            let (f0, d0) = sys.rate(s)?;
+            let jac = contact_jacobian(sys.model, s, &d0);
+            let w = SMatrix::<f64, 12, 12>::identity() - jac * (ROS2_GAMMA * h);
+            let lu = w.lu();
+            let singular = || Error::Integration { time: s.time, cause: "singular Rosenbrock matrix".into() };
+            let k1v = lu.solve(&f0.to_vec12()).ok_or_else(singular)?;
+            let k1 = StateRate::from_vec12(&k1v, f0.power_actuators, f0.power_contact);
+            let stage = s.retract(&k1.scaled(h), h);
+            let (f1, _) = sys.rate(&stage)?;
+            let k2v = lu.solve(&(f1.to_vec12() - 2.0 * k1v)).ok_or_else(singular)?;
+            let k2 = StateRate::from_vec12(&k2v, f1.power_actuators - 2.0 * f0.power_actuators, f1.power_contact - 2.0 * f0.power_contact);
+            let incr = k1.scaled(1.5 * h).add_scaled(&k2, 0.5 * h);
+            let new = s.retract(&incr, h);
+            let err = (k1v + k2v) * (0.5 * h);
+            Ok((new, error_norm12(&sp, &err, s, &new)))
+        })
+    }
+    fn next_step(&self) -> f64 {
+        self.h_next
+    }
+    fn set_next_step(&mut self, h: f64) {
+        self.h_next = h;
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Dopri5 {
+    pub params: SolverParams,
+    pub h_next: f64,
+}
+
+// Dormand–Prince 5(4) tableau.
+const DP_C: [f64; 7] = [0.0, 1.0 / 5.0, 3.0 / 10.0, 4.0 / 5.0, 8.0 / 9.0, 1.0, 1.0];
+const DP_A: [[f64; 6]; 7] = [
+    [0.0; 6],
+    [1.0 / 5.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+    [3.0 / 40.0, 9.0 / 40.0, 0.0, 0.0, 0.0, 0.0],
+    [44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0, 0.0, 0.0, 0.0],
+    [19372.0 / 6561.0, -25360.0 / 2187.0, 64448.0 / 6561.0, -212.0 / 729.0, 0.0, 0.0],
+    [9017.0 / 3168.0, -355.0 / 33.0, 46732.0 / 5247.0, 49.0 / 176.0, -5103.0 / 18656.0, 0.0],
+    [35.0 / 384.0, 0.0, 500.0 / 1113.0, 125.0 / 192.0, -2187.0 / 6784.0, 11.0 / 84.0],
+];
+/// b (5th order) minus b-hat (4th order).
+const DP_E: [f64; 7] = [71.0 / 57600.0, 0.0, -71.0 / 16695.0, 71.0 / 1920.0, -17253.0 / 339200.0, 22.0 / 525.0, -1.0 / 40.0];
+
+fn flat_rate_of(sys: &System, t: f64, y: &[f64; 15]) -> Result<[f64; 15]> {
+    let s = State::from_flat(t, y);
+    let (r, _) = sys.rate(&s)?;
+    Ok(flat_rate(y, &r))
+}
+
+impl Integrator for Dopri5 {
+    fn advance(&mut self, sys: &System, state: &mut State, t_end: f64) -> Result<()> {
+        let sp = self.params;
+        adaptive_loop(&sp, 5.0, &mut self.h_next, state, t_end, |s, h| {
+            let y0 = s.to_flat();
+            let mut k = [[0.0; 15]; 7];
+            k[0] = flat_rate_of(sys, s.time, &y0)?;
+            let mut y = y0;
+            for st in 1..7 {
+                y = y0;
+                for (m, km) in k.iter().enumerate().take(st) {
+                    let a = DP_A[st][m];
+                    if a != 0.0 {
+                        for n in 0..15 {
+                            y[n] += h * a * km[n];
+                        }
+                    }
+                }
+                k[st] = flat_rate_of(sys, s.time + DP_C[st] * h, &y)?;
+            }
+            // Stage 7 is evaluated at y_{n+1} (FSAL); its error over the 13 physical components:
+            let mut sum = 0.0;
+            for n in 0..13 {
+                let e: f64 = (0..7).map(|m| DP_E[m] * k[m][n]).sum::<f64>() * h;
+                let sc = sp.atol + sp.rtol * y0[n].abs().max(y[n].abs());
+                sum += (e / sc).powi(2);
+            }
+            let err = (sum / 13.0).sqrt();
+            Ok((State::from_flat(s.time + h, &y), err))
+        })
+    }
+    fn next_step(&self) -> f64 {
+        self.h_next
+    }
+    fn set_next_step(&mut self, h: f64) {
+        self.h_next = h;
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Rk4 {
+    pub params: SolverParams,
+}
+
+impl Integrator for Rk4 {
+    fn advance(&mut self, sys: &System, state: &mut State, t_end: f64) -> Result<()> {
+        let span = t_end - state.time;
+        if span <= time_eps(t_end) {
+            state.time = t_end.max(state.time);
+            return Ok(());
+        }
+        let n = (span / self.params.fixed_step - 1e-9).ceil().max(1.0) as u64;
+        let t0 = state.time;
+        let h = span / n as f64;
+        let mut y = state.to_flat();
+        for i in 0..n {
+            let t = t0 + i as f64 * h;
+            let k1 = flat_rate_of(sys, t, &y)?;
+            let y2: [f64; 15] = std::array::from_fn(|m| y[m] + 0.5 * h * k1[m]);
+            let k2 = flat_rate_of(sys, t + 0.5 * h, &y2)?;
+            let y3: [f64; 15] = std::array::from_fn(|m| y[m] + 0.5 * h * k2[m]);
+            let k3 = flat_rate_of(sys, t + 0.5 * h, &y3)?;
+            let y4: [f64; 15] = std::array::from_fn(|m| y[m] + h * k3[m]);
+            let k4 = flat_rate_of(sys, t + h, &y4)?;
+            for m in 0..15 {
+                y[m] += h / 6.0 * (k1[m] + 2.0 * k2[m] + 2.0 * k3[m] + k4[m]);
+            }
+            let s = State::from_flat(t + h, &y);
+            check_state(&s)?;
+            y = s.to_flat();
+        }
+        *state = State::from_flat(t_end, &y);
+        Ok(())
+    }
+    fn next_step(&self) -> f64 {
+        self.params.fixed_step
+    }
+    fn set_next_step(&mut self, _h: f64) {}
+}
+
+/// The configured integrator (enum dispatch keeps it `Clone` for FMU state snapshots).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum AnyIntegrator {
+    Rosenbrock(Rosenbrock),
+    Dopri5(Dopri5),
+    Rk4(Rk4),
+}
+
+impl AnyIntegrator {
+    pub fn new(sp: &SolverParams) -> Self {
+        let h0 = (sp.max_step * 0.1).max(sp.min_step * 10.0).min(1e-4);
+        match sp.method {
+            Method::Rosenbrock => AnyIntegrator::Rosenbrock(Rosenbrock { params: *sp, h_next: h0 }),
+            Method::Dopri5 => AnyIntegrator::Dopri5(Dopri5 { params: *sp, h_next: h0 }),
+            Method::Rk4 => AnyIntegrator::Rk4(Rk4 { params: *sp }),
+        }
+    }
+    pub fn as_dyn(&mut self) -> &mut dyn Integrator {
+        match self {
+            AnyIntegrator::Rosenbrock(i) => i,
+            AnyIntegrator::Dopri5(i) => i,
+            AnyIntegrator::Rk4(i) => i,
+        }
+    }
+    pub fn next_step(&self) -> f64 {
+        match self {
+            AnyIntegrator::Rosenbrock(i) => i.next_step(),
+            AnyIntegrator::Dopri5(i) => i.next_step(),
+            AnyIntegrator::Rk4(i) => i.next_step(),
+        }
+    }
+}

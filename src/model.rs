@@ -1,0 +1,91 @@
+//! The immutable model built once from validated [`Params`]: the DH table turned into joint
+//! placements and the link inertias re-expressed in the frames that turn with each joint.
+//!
+//! Standard DH puts link j's frame at its distal end, rotated by theta_j about z_{j-1}. The
+//! dynamics wants each body's frame to contain its own joint axis as local z, so we use the
+//! "joint frame" J_j = frame_{j-1} * Rz(theta_j). Then frame_j = J_j * Tz(d_j) Tx(a_j) Rx(alpha_j),
+//! the placement of J_{j+1} in J_j is that fixed transform, and a link's COM and inertia
+//! given in frame_j (eq. (2)'s p_Ci, J_Ci) map into J_j once, here. Getting this frame wrong is
+//! the classic DH-dynamics bug; the Pinocchio cross-check in `validation/` is built from
+//! the raw DH table to catch it.
+
+use crate::error::Result;
+use crate::orientation::rot_x;
+use crate::params::Params;
+use crate::spatial::{Placement, RigidInertia};
+use nalgebra::{Matrix3, Vector3};
+
+#[derive(Debug, Clone)]
+pub struct LinkModel {
+    /// Placement of this joint frame J_j in the parent body frame (platform or J_{j-1}),
+    /// before the joint rotation Rz(theta_j).
+    pub placement: Placement,
+    pub theta_offset: f64,
+    /// Inertia in J_j coordinates.
+    pub inertia: RigidInertia,
+}
+
+#[derive(Debug, Clone)]
+pub struct LegModel {
+    pub links: [LinkModel; 3],
+    /// Wheel centre (distal frame of link 3) in J_3 coordinates.
+    pub wheel_centre: Vector3<f64>,
+    /// Wheel axis (z of the distal frame of link 3) in J_3 coordinates.
+    pub wheel_axis: Vector3<f64>,
+    pub mount: Vector3<f64>,
+    /// Link lengths (a_1, a_2, a_3), offsets d and theta offsets, for the closed-form IK.
+    pub a: [f64; 3],
+    pub d: [f64; 3],
+}
+
+#[derive(Debug, Clone)]
+pub struct Model {
+    pub params: Params,
+    pub platform_inertia: RigidInertia,
+    pub legs: [LegModel; 3],
+    pub gravity: Vector3<f64>,
+    pub total_mass: f64,
+}
+
+fn distal_offset(d: f64, a: f64, alpha: f64) -> Placement {
+    Placement { rot: rot_x(alpha), pos: Vector3::new(a, 0.0, d) }
+}
+
+impl Model {
+    pub fn new(params: &Params) -> Result<Self> {
+        params.validate()?;
+        let p = params;
+        let body_inertia = |b: &crate::params::MassProps, frame: &Placement| -> RigidInertia {
+            RigidInertia::from_com(b.mass, Vector3::from(b.com), b.inertia.matrix()).to_parent(frame)
+        };
+        let legs = std::array::from_fn(|i| {
+            let leg = &p.leg[i];
+            let links: [LinkModel; 3] = std::array::from_fn(|j| {
+                let dh = &leg.link[j].dh;
+                let placement = if j == 0 {
+                    Placement { rot: Matrix3::identity(), pos: Vector3::from(leg.mount) }
+                } else {
+                    let prev = &leg.link[j - 1].dh;
+                    distal_offset(prev.d, prev.a, prev.alpha)
+                };
+                LinkModel { placement, theta_offset: dh.theta_offset, inertia: body_inertia(&leg.link[j].body, &distal_offset(dh.d, dh.a, dh.alpha)) }
+            });
+            let last = distal_offset(leg.link[2].dh.d, leg.link[2].dh.a, leg.link[2].dh.alpha);
+            LegModel {
+                links,
+                wheel_centre: last.pos,
+                wheel_axis: last.rot * Vector3::z(),
+                mount: Vector3::from(leg.mount),
+                a: std::array::from_fn(|j| leg.link[j].dh.a),
+                d: std::array::from_fn(|j| leg.link[j].dh.d),
+            }
+        });
+        Ok(Model {
+            params: *p,
+            platform_inertia: RigidInertia::from_com(p.platform.mass, Vector3::from(p.platform.com), p.platform.inertia.matrix()),
+            legs,
+            gravity: Vector3::new(0.0, 0.0, -p.gravity),
+            total_mass: p.total_mass(),
+        })
+    }
+}

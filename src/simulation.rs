@@ -1,0 +1,162 @@
+//! The library facade: build from parameters, advance to a time, read the outputs.
+//!
+//! `Simulation` owns everything the next step depends on (model, input stage with its filter
+//! state, state, integrator memory), so cloning it is a complete snapshot; the FMU's
+//! get/set/serialize FMU state relies on that.
+
+use crate::dynamics::{self, BaseState, DynamicsResult};
+use crate::error::{Error, Result};
+use crate::input_stage::{InputStage, Prescribed};
+use crate::integrator::{AnyIntegrator, System};
+use crate::model::Model;
+use crate::outputs;
+use crate::params::Params;
+use crate::spatial::Motion;
+use crate::state::State;
+use nalgebra::{Matrix3, Vector3};
+
+#[derive(Debug, Clone)]
+pub struct Simulation {
+    pub model: Model,
+    pub input: InputStage,
+    pub state: State,
+    pub integrator: AnyIntegrator,
+}
+
+impl Simulation {
+    /// Validates, builds the model and the input stage, checks that the whole gait plan is
+    /// reachable, and puts the platform at its planned initial pose (settled on the ground when
+    /// `solver.settle`).
+    pub fn new(params: &Params) -> Result<Self> {
+        Self::with_start_time(params, 0.0)
+    }
+
+    pub fn with_start_time(params: &Params, t0: f64) -> Result<Self> {
+        let model = Model::new(params)?;
+        let input = InputStage::new(&model, t0)?;
+        if let InputStage::Gait(g) = &input {
+            // Reachability of the whole plan, on a grid fine enough to see every swing.
+            let end = g.end_time().max(t0);
+            let n = ((end - t0) / 2e-3).ceil() as usize + 1;
+            for k in 0..=n {
+                let t = t0 + (end - t0) * k as f64 / n as f64;
+                input.evaluate(&model, t)?;
+            }
+        }
+        let pres = input.evaluate(&model, t0)?;
+        let body = &pres.plan.body;
+        let rot = body.angles.to_quaternion();
+        let (w, _) = body.angles.body_rates(&body.rates, &body.accels);
+        let v = rot.inverse() * body.origin.vel;
+        let base = BaseState { pos: body.origin.pos, rot, twist: Motion { w, v } };
+        let mut state = State { time: t0, base, work_actuators: 0.0, work_contact: 0.0 };
+        if params.solver.settle {
+            state.base = settle(&model, &pres, &state.base)?;
+        }
+        Ok(Simulation { integrator: AnyIntegrator::new(&params.solver), model, input, state })
+    }
+
+    pub fn time(&self) -> f64 {
+        self.state.time
+    }
+
+    pub fn params(&self) -> &Params {
+        &self.model.params
+    }
+
+    /// Integrates to `t_end` (>= current time) with the configured method.
+    pub fn advance_to(&mut self, t_end: f64) -> Result<()> {
+        if !t_end.is_finite() || t_end < self.state.time {
+            return Err(Error::Integration { time: self.state.time, cause: format!("cannot advance to t = {t_end}") });
+        }
+        let sys = System { model: &self.model, input: &self.input };
+        let mut s = self.state;
+        self.integrator.as_dyn().advance(&sys, &mut s, t_end)?;
+        self.state = s;
+        Ok(())
+    }
+
+    /// Prescribed motion and dynamics at the current state.
+    pub fn evaluate(&self) -> Result<(Prescribed, DynamicsResult)> {
+        let pres = self.input.evaluate(&self.model, self.state.time)?;
+        let d = dynamics::evaluate(&self.model, &self.state.base, &pres.legs);
+        Ok((pres, d))
+    }
+
+    /// Output values in the order of [`outputs::output_table`].
+    pub fn outputs(&self, out: &mut Vec<f64>) -> Result<()> {
+        let (pres, d) = self.evaluate()?;
+        outputs::compute(&self.state, &pres, &d, out);
+        if let Some(k) = out.iter().position(|v| !v.is_finite()) {
+            return Err(Error::Integration { time: self.state.time, cause: format!("output `{}` is not finite", outputs::output_table()[k].name) });
+        }
+        Ok(())
+    }
+
+    /// Replaces parameters that may change during a run (contact law, gravity). The caller
+    /// guarantees that only such parameters differ; everything is validated again.
+    pub fn retune(&mut self, params: &Params) -> Result<()> {
+        let model = Model::new(params)?;
+        self.model = model;
+        Ok(())
+    }
+}
+
+/// Static equilibrium on the ground: keeps the planned x, y and yaw, and solves the platform
+/// height, roll and pitch so that the ground forces carry the weight with no net moment about
+/// the centre of mass (zero velocities, the prescribed joint pose at rest). Damped Newton on
+/// three unknowns with a finite-difference Jacobian.
+pub fn settle(model: &Model, pres: &Prescribed, planned: &BaseState) -> Result<BaseState> {
+    let k = model.params.contact.k;
+    if k <= 0.0 || model.params.gravity == 0.0 {
+        return Ok(*planned);
+    }
+    let e0 = crate::orientation::EulerZyx::from_quaternion(&planned.rot);
+    let rest: [crate::ik::JointMotion; 3] = std::array::from_fn(|i| crate::ik::JointMotion { q: pres.legs[i].q, ..Default::default() });
+    let pose = |x: &Vector3<f64>| BaseState {
+        pos: Vector3::new(planned.pos.x, planned.pos.y, x[0]),
+        rot: crate::orientation::EulerZyx::new(e0.yaw, x[2], x[1]).to_quaternion(),
+        twist: Motion::default(),
+    };
+    let residual = |x: &Vector3<f64>| -> Vector3<f64> {
+        let d = dynamics::evaluate(model, &pose(x), &rest);
+        let mut fz = 0.0;
+        let mut moment = Vector3::zeros();
+        for f in &d.feet {
+            fz += f.contact.force.z;
+            moment += (f.point - d.com).cross(&f.contact.force);
+        }
+        let w = model.total_mass * model.params.gravity;
+        Vector3::new((fz - w) / w, moment.x / w, moment.y / w)
+    };
+    let mut x = Vector3::new(planned.pos.z - model.total_mass * model.params.gravity / (3.0 * k), 0.0, 0.0);
+    let mut r = residual(&x);
+    for _ in 0..50 {
+        if r.norm() < 1e-14 {
+            break;
+        }
+        let mut jac = Matrix3::zeros();
+        let steps = [1e-9, 1e-9, 1e-9];
+        for c in 0..3 {
+            let mut xp = x;
+            xp[c] += steps[c];
+            jac.set_column(c, &((residual(&xp) - r) / steps[c]));
+        }
+        let Some(dx) = jac.lu().solve(&(-r)) else { break };
+        let mut lambda = 1.0;
+        loop {
+            let xn = x + dx * lambda;
+            let rn = residual(&xn);
+            if rn.norm() < r.norm() || lambda < 1e-4 {
+                x = xn;
+                r = rn;
+                break;
+            }
+            lambda *= 0.5;
+        }
+    }
+    if r.norm() > 1e-9 {
+        return Err(Error::Integration { time: 0.0, cause: format!("could not settle the robot on the ground (residual {:e}); check gait.body_height and the leg geometry", r.norm()) });
+    }
+    Ok(pose(&x))
+}

@@ -1,0 +1,168 @@
+//! Minimal spatial algebra in body coordinates (Featherstone's convention, Pinocchio's
+//! ordering): motion = (angular w, linear v at the frame origin), force = (moment n about the
+//! origin, force f). Written out with 3-vectors because the robot has only 10 bodies and
+//! the 3x3 blocks are cheaper than 6x6 products.
+
+use nalgebra::{Matrix3, Vector3};
+
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Motion {
+    pub w: Vector3<f64>,
+    pub v: Vector3<f64>,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Force {
+    pub n: Vector3<f64>,
+    pub f: Vector3<f64>,
+}
+
+/// Pose of a child frame in its parent: `rot` maps child coordinates to parent coordinates,
+/// `pos` is the child origin in parent coordinates.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Placement {
+    pub rot: Matrix3<f64>,
+    pub pos: Vector3<f64>,
+}
+
+impl Placement {
+    pub fn identity() -> Self {
+        Self { rot: Matrix3::identity(), pos: Vector3::zeros() }
+    }
+    /// Parent motion expressed in the child frame.
+    #[inline]
+    pub fn motion_to_child(&self, m: &Motion) -> Motion {
+        let rt = self.rot.transpose();
+        Motion { w: rt * m.w, v: rt * (m.v + m.w.cross(&self.pos)) }
+    }
+    /// Child force expressed in the parent frame (moment about the parent origin).
+    #[inline]
+    pub fn force_to_parent(&self, f: &Force) -> Force {
+        let ff = self.rot * f.f;
+        Force { n: self.rot * f.n + self.pos.cross(&ff), f: ff }
+    }
+    /// Composition: self then child (child placement given in self's frame).
+    #[inline]
+    pub fn then(&self, child: &Placement) -> Placement {
+        Placement { rot: self.rot * child.rot, pos: self.pos + self.rot * child.pos }
+    }
+    #[inline]
+    pub fn point_to_parent(&self, p: &Vector3<f64>) -> Vector3<f64> {
+        self.pos + self.rot * p
+    }
+}
+
+impl Motion {
+    pub fn new(w: Vector3<f64>, v: Vector3<f64>) -> Self {
+        Self { w, v }
+    }
+    /// Motion cross product m x other.
+    #[inline]
+    pub fn cross_motion(&self, o: &Motion) -> Motion {
+        Motion { w: self.w.cross(&o.w), v: self.w.cross(&o.v) + self.v.cross(&o.w) }
+    }
+    /// Force cross product m x* f.
+    #[inline]
+    pub fn cross_force(&self, f: &Force) -> Force {
+        Force { n: self.w.cross(&f.n) + self.v.cross(&f.f), f: self.w.cross(&f.f) }
+    }
+    #[inline]
+    pub fn dot(&self, f: &Force) -> f64 {
+        self.w.dot(&f.n) + self.v.dot(&f.f)
+    }
+}
+
+impl std::ops::Add for Motion {
+    type Output = Motion;
+    fn add(self, o: Motion) -> Motion {
+        Motion { w: self.w + o.w, v: self.v + o.v }
+    }
+}
+
+impl std::ops::Add for Force {
+    type Output = Force;
+    fn add(self, o: Force) -> Force {
+        Force { n: self.n + o.n, f: self.f + o.f }
+    }
+}
+
+impl std::ops::Sub for Force {
+    type Output = Force;
+    fn sub(self, o: Force) -> Force {
+        Force { n: self.n - o.n, f: self.f - o.f }
+    }
+}
+
+impl std::ops::AddAssign for Force {
+    fn add_assign(&mut self, o: Force) {
+        self.n += o.n;
+        self.f += o.f;
+    }
+}
+
+/// Rigid-body inertia about a frame origin: mass, first moment h = m c, rotational inertia
+/// about the origin. Sums of these are again rigid-body inertias, which is what the
+/// composite-rigid-body pass needs.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RigidInertia {
+    pub mass: f64,
+    pub h: Vector3<f64>,
+    pub i_origin: Matrix3<f64>,
+}
+
+fn parallel_axis(m: f64, c: &Vector3<f64>) -> Matrix3<f64> {
+    m * (Matrix3::identity() * c.norm_squared() - c * c.transpose())
+}
+
+impl RigidInertia {
+    pub fn zero() -> Self {
+        Self { mass: 0.0, h: Vector3::zeros(), i_origin: Matrix3::zeros() }
+    }
+    /// From mass, COM and inertia about the COM, all in this frame.
+    pub fn from_com(mass: f64, com: Vector3<f64>, i_com: Matrix3<f64>) -> Self {
+        Self { mass, h: mass * com, i_origin: i_com + parallel_axis(mass, &com) }
+    }
+    pub fn com(&self) -> Vector3<f64> {
+        self.h / self.mass
+    }
+    pub fn i_com(&self) -> Matrix3<f64> {
+        self.i_origin - parallel_axis(self.mass, &self.com())
+    }
+    #[inline]
+    pub fn apply(&self, m: &Motion) -> Force {
+        Force { n: self.i_origin * m.w + self.h.cross(&m.v), f: self.mass * m.v - self.h.cross(&m.w) }
+    }
+    /// The same inertia seen from the parent of `x`.
+    pub fn to_parent(&self, x: &Placement) -> RigidInertia {
+        let c = self.com();
+        let i_com = self.i_com();
+        let c_p = x.point_to_parent(&c);
+        RigidInertia { mass: self.mass, h: self.mass * c_p, i_origin: x.rot * i_com * x.rot.transpose() + parallel_axis(self.mass, &c_p) }
+    }
+    /// Solves I a = f for the acceleration (the inertia must have positive mass).
+    pub fn solve(&self, f: &Force) -> Motion {
+        // m v - h x w = f  ->  v = (f + h x w)/m;  Io w + h x v = n  ->  I_com w = n - h x f / m.
+        let i_com = self.i_com();
+        let rhs = f.n - self.h.cross(&f.f) / self.mass;
+        let w = i_com.cholesky().map(|c| c.solve(&rhs)).unwrap_or_else(|| i_com.lu().solve(&rhs).unwrap_or_default());
+        Motion { w, v: (f.f + self.h.cross(&w)) / self.mass }
+    }
+    /// The 6x6 matrix in (w, v) ordering.
+    pub fn matrix6(&self) -> nalgebra::Matrix6<f64> {
+        let mut m = nalgebra::Matrix6::zeros();
+        let hx = crate::orientation::skew(&self.h);
+        m.fixed_view_mut::<3, 3>(0, 0).copy_from(&self.i_origin);
+        m.fixed_view_mut::<3, 3>(0, 3).copy_from(&hx);
+        m.fixed_view_mut::<3, 3>(3, 0).copy_from(&(-hx));
+        m.fixed_view_mut::<3, 3>(3, 3).copy_from(&(Matrix3::identity() * self.mass));
+        m
+    }
+}
+
+impl std::ops::AddAssign for RigidInertia {
+    fn add_assign(&mut self, o: RigidInertia) {
+        self.mass += o.mass;
+        self.h += o.h;
+        self.i_origin += o.i_origin;
+    }
+}
