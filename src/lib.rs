@@ -17,6 +17,7 @@ pub mod contact;
 pub mod dh;
 pub mod dynamics;
 pub mod error;
+pub mod fmi2;
 pub mod gait;
 pub mod ik;
 pub mod input_stage;
