@@ -1,1 +1,18 @@
 //! FMI 2.0 Co-Simulation export (the only `unsafe` code of the crate lives in `ffi.rs`).
+//!
+//! - [`variables`]: the one table of variables everything else is derived from.
+//! - [`state_machine`]: which call is legal in which state.
+//! - [`logger`]: messages to the host, by category.
+//! - [`instance`]: the behaviour of one instance, safe Rust.
+//! - [`description`]: modelDescription.xml from the table.
+//! - [`abi`]: the C types, checked against the standard headers; [`ffi`]: the exported C functions.
+
+pub mod abi;
+pub mod description;
+pub mod ffi;
+pub mod instance;
+pub mod logger;
+pub mod state_machine;
+pub mod variables;
+
+pub use description::{MODEL_IDENTIFIER, model_description_xml};

@@ -1,0 +1,377 @@
+//! The one variable table of the FMU.
+//!
+//! Everything a host can see or touch is derived from [`Table::new`]: value references, the
+//! get/set dispatch, the start values, which state allows which set, the
+//! `modelDescription.xml` and the GUID. Keeping them in one place is what makes a stale
+//! XML/binary pair detectable (the GUID is a hash of this table) instead of silently wrong.
+
+use crate::input_stage::{InputStage, JOINT_CHANNELS, POSE_CHANNELS, default_pose_targets};
+use crate::model::Model;
+use crate::params::{self, Field, FieldKind, InputSource, Params, Value};
+use model_description::{Causality, Initial, Variability};
+
+/// Number of external input channels: every source's channels are always present so that the
+/// variable table (and the GUID) does not depend on a parameter value.
+pub const N_INPUTS: usize = POSE_CHANNELS + JOINT_CHANNELS;
+
+/// FMI base type; value references are unique per base type.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Base {
+    Real,
+    Integer,
+    Boolean,
+    String,
+}
+
+/// What a variable is bound to in the model.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Role {
+    Time,
+    /// Index into [`Table::fields`].
+    Param(usize),
+    /// Index into the instance's input array (pose channels first, then joint channels).
+    Input(usize),
+    /// Index into the output vector of [`crate::Simulation::outputs`].
+    Output(usize),
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Start {
+    Real(f64),
+    Integer(i32),
+    Boolean(bool),
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Variable {
+    pub name: String,
+    pub vr: u32,
+    pub base: Base,
+    pub causality: Causality,
+    pub variability: Variability,
+    /// `None` where the standard forbids the attribute (inputs, independent) or its default
+    /// is what we mean.
+    pub initial: Option<Initial>,
+    pub start: Option<Start>,
+    /// `None` for dimensionless values (the model's "" and "1").
+    pub unit: Option<&'static str>,
+    pub min: Option<i32>,
+    pub max: Option<i32>,
+    pub description: String,
+    pub role: Role,
+    /// Output dependencies at communication points as 0-based indices into
+    /// [`Table::vars`]; `Some(vec![])` = depends on no input (only on states and time).
+    pub dependencies: Option<Vec<usize>>,
+}
+
+impl Variable {
+    pub fn tunable(&self) -> bool {
+        self.variability == Variability::Tunable
+    }
+}
+
+pub struct Table {
+    pub vars: Vec<Variable>,
+    /// The model's parameter accessors, in the order of [`Role::Param`] indices.
+    pub fields: Vec<Field>,
+    /// Start values of the inputs (what the model itself would use with default parameters).
+    pub input_start: [f64; N_INPUTS],
+    by_vr: [Vec<usize>; 4],
+    pub guid: String,
+}
+
+fn base_index(b: Base) -> usize {
+    match b {
+        Base::Real => 0,
+        Base::Integer => 1,
+        Base::Boolean => 2,
+        Base::String => 3,
+    }
+}
+
+const LEG: [&str; 3] = ["rear", "left", "right"];
+
+/// Names and units of the input channels, in the instance's input order.
+fn input_channels() -> Vec<(String, &'static str, String)> {
+    let pose_note = "; used only when input.source = 1 (pose_targets), through the target filter and the IK";
+    let joint_note = "; used only when input.source = 2 (joint_angles), through the target filter";
+    let mut v = Vec::with_capacity(N_INPUTS);
+    for (n, u, d) in [
+        ("x", "m", "Target platform origin x, world"),
+        ("y", "m", "Target platform origin y, world"),
+        ("z", "m", "Target platform origin z, world"),
+        ("roll", "rad", "Target platform roll (Z-Y'-X'' Euler angles)"),
+        ("pitch", "rad", "Target platform pitch (Z-Y'-X'' Euler angles)"),
+        ("yaw", "rad", "Target platform yaw (Z-Y'-X'' Euler angles)"),
+    ] {
+        v.push((format!("input.body.{n}"), u, format!("{d}{pose_note}")));
+    }
+    for i in 0..3 {
+        for a in ["x", "y", "z"] {
+            v.push((format!("input.foot[{}].{a}", i + 1), "m", format!("Target contact point of the {} foot, {a}, world{pose_note}", LEG[i])));
+        }
+    }
+    for i in 0..3 {
+        for j in 0..3 {
+            v.push((format!("input.leg[{}].q[{}]", i + 1, j + 1), "rad", format!("Target angle of joint {} of the {} leg{joint_note}", j + 1, LEG[i])));
+        }
+    }
+    v
+}
+
+/// The model's own start targets for default parameters, so that an FMU run whose inputs
+/// were never set is the same run as the library's.
+fn default_input_start() -> [f64; N_INPUTS] {
+    let mut out = [0.0; N_INPUTS];
+    let mut p = Params::default();
+    if let Ok(model) = Model::new(&p)
+        && let Ok(gait) = crate::gait::Gait::new(&model)
+    {
+        out[..POSE_CHANNELS].copy_from_slice(&default_pose_targets(&gait));
+    }
+    p.input.source = InputSource::JointAngles;
+    if let Ok(model) = Model::new(&p)
+        && let Ok(stage) = InputStage::new(&model, 0.0)
+        && let Some(f) = stage.filter()
+        && f.u.len() == JOINT_CHANNELS
+    {
+        out[POSE_CHANNELS..].copy_from_slice(&f.u);
+    }
+    out
+}
+
+fn unit(u: &'static str) -> Option<&'static str> {
+    match u {
+        "" | "1" => None,
+        u => Some(u),
+    }
+}
+
+/// Which inputs act on an output without passing through an integrated state. The target
+/// filter is second order, so a new target changes joint accelerations at once (and through
+/// the floating-base dynamics every joint torque and the actuator power), while angles,
+/// rates, the platform and the contacts only change after time passes.
+fn input_dependencies(name: &str, input_vars: &[usize]) -> Vec<usize> {
+    let pose = &input_vars[..POSE_CHANNELS];
+    let joints = &input_vars[POSE_CHANNELS..];
+    if name.ends_with(".tau") || name == "power.actuators" {
+        return input_vars.to_vec();
+    }
+    if let Some(rest) = name.strip_prefix("leg[")
+        && name.ends_with(".qdd")
+    {
+        let i = rest.as_bytes()[0].wrapping_sub(b'1') as usize;
+        let j = rest.split("joint[").nth(1).map(|s| s.as_bytes()[0].wrapping_sub(b'1') as usize).unwrap_or(99);
+        if i < 3 && j < 3 {
+            let mut d: Vec<usize> = pose[..6].to_vec();
+            d.extend_from_slice(&pose[6 + 3 * i..9 + 3 * i]);
+            d.push(joints[3 * i + j]);
+            d.sort_unstable();
+            return d;
+        }
+    }
+    Vec::new()
+}
+
+impl Table {
+    pub fn new() -> Table {
+        let fields = params::fields();
+        let defaults = Params::default();
+        let input_start = default_input_start();
+        let mut vars = Vec::with_capacity(300);
+        let mut next_vr = [0u32; 4];
+        let mut push = |vars: &mut Vec<Variable>, mut v: Variable| {
+            let b = base_index(v.base);
+            v.vr = next_vr[b];
+            next_vr[b] += 1;
+            vars.push(v);
+        };
+        push(
+            &mut vars,
+            Variable {
+                name: "time".into(),
+                vr: 0,
+                base: Base::Real,
+                causality: Causality::Independent,
+                variability: Variability::Continuous,
+                initial: None,
+                start: None,
+                unit: Some("s"),
+                min: None,
+                max: None,
+                description: "Simulation time".into(),
+                role: Role::Time,
+                dependencies: None,
+            },
+        );
+        for (k, f) in fields.iter().enumerate() {
+            let (base, start, min, max) = match (f.kind, f.get(&defaults)) {
+                (FieldKind::Real, Value::Real(x)) => (Base::Real, Start::Real(x), None, None),
+                (FieldKind::Int { min, max }, Value::Int(x)) => (Base::Integer, Start::Integer(x as i32), Some(min.clamp(i32::MIN as i64, i32::MAX as i64) as i32), Some(max.clamp(i32::MIN as i64, i32::MAX as i64) as i32)),
+                (FieldKind::Choice(c), Value::Int(x)) => (Base::Integer, Start::Integer(x as i32), Some(0), Some(c.len() as i32 - 1)),
+                (FieldKind::Bool, Value::Bool(b)) => (Base::Boolean, Start::Boolean(b), None, None),
+                // A field whose getter disagrees with its kind is a model bug; expose it as
+                // Real so the table stays complete and the test on start values catches it.
+                (_, v) => (Base::Real, Start::Real(match v { Value::Real(x) => x, Value::Int(i) => i as f64, Value::Bool(b) => b as u8 as f64 }), None, None),
+            };
+            push(
+                &mut vars,
+                Variable {
+                    name: f.name.clone(),
+                    vr: 0,
+                    base,
+                    causality: Causality::Parameter,
+                    variability: if f.tunable { Variability::Tunable } else { Variability::Fixed },
+                    initial: Some(Initial::Exact),
+                    start: Some(start),
+                    unit: unit(f.unit),
+                    min,
+                    max,
+                    description: f.description.clone(),
+                    role: Role::Param(k),
+                    dependencies: None,
+                },
+            );
+        }
+        let mut input_vars = Vec::with_capacity(N_INPUTS);
+        for (k, (name, u, description)) in input_channels().into_iter().enumerate() {
+            input_vars.push(vars.len());
+            push(
+                &mut vars,
+                Variable {
+                    name,
+                    vr: 0,
+                    base: Base::Real,
+                    causality: Causality::Input,
+                    variability: Variability::Continuous,
+                    initial: None,
+                    start: Some(Start::Real(input_start[k])),
+                    unit: unit(u),
+                    min: None,
+                    max: None,
+                    description,
+                    role: Role::Input(k),
+                    dependencies: None,
+                },
+            );
+        }
+        for (k, o) in crate::outputs::output_table().into_iter().enumerate() {
+            let deps = input_dependencies(&o.name, &input_vars);
+            push(
+                &mut vars,
+                Variable {
+                    name: o.name,
+                    vr: 0,
+                    base: if o.boolean { Base::Boolean } else { Base::Real },
+                    causality: Causality::Output,
+                    variability: if o.boolean { Variability::Discrete } else { Variability::Continuous },
+                    initial: Some(Initial::Calculated),
+                    start: None,
+                    unit: unit(o.unit),
+                    min: None,
+                    max: None,
+                    description: o.description,
+                    role: Role::Output(k),
+                    dependencies: Some(deps),
+                },
+            );
+        }
+        let mut by_vr: [Vec<usize>; 4] = Default::default();
+        for (i, v) in vars.iter().enumerate() {
+            by_vr[base_index(v.base)].push(i);
+        }
+        let guid = guid_of(&vars);
+        Table { vars, fields, input_start, by_vr, guid }
+    }
+
+    /// The variable of base type `base` with value reference `vr`.
+    pub fn lookup(&self, base: Base, vr: u32) -> Option<&Variable> {
+        self.by_vr[base_index(base)].get(vr as usize).map(|&i| &self.vars[i])
+    }
+
+    pub fn outputs(&self) -> impl Iterator<Item = &Variable> {
+        self.vars.iter().filter(|v| v.causality == Causality::Output)
+    }
+}
+
+impl Default for Table {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+/// 128-bit FNV-1a: deterministic across builds and platforms (unlike std's SipHash keys) and
+/// small enough to write here rather than pull a crypto crate in for a non-secret tag.
+pub fn fnv1a_128(data: &[u8]) -> u128 {
+    const OFFSET: u128 = 0x6c62272e07bb014262b821756295c58d;
+    const PRIME: u128 = 0x0000000001000000000000000000013B;
+    let mut h = OFFSET;
+    for &b in data {
+        h ^= b as u128;
+        h = h.wrapping_mul(PRIME);
+    }
+    h
+}
+
+/// 64-bit FNV-1a, the checksum of serialized FMU states.
+pub fn fnv1a_64(data: &[u8]) -> u64 {
+    let mut h: u64 = 0xcbf29ce484222325;
+    for &b in data {
+        h ^= b as u64;
+        h = h.wrapping_mul(0x100000001b3);
+    }
+    h
+}
+
+fn guid_of(vars: &[Variable]) -> String {
+    let mut text = format!("triwheel {}\n", env!("CARGO_PKG_VERSION"));
+    for v in vars {
+        text.push_str(&format!(
+            "{}|{}|{:?}|{:?}|{:?}|{:?}|{:?}|{:?}|{:?}|{:?}|{}|{:?}\n",
+            v.name, v.vr, v.base, v.causality, v.variability, v.initial, v.start, v.unit, v.min, v.max, v.description, v.dependencies
+        ));
+    }
+    let h = fnv1a_128(text.as_bytes());
+    let hex = format!("{h:032x}");
+    format!("{{{}-{}-{}-{}-{}}}", &hex[0..8], &hex[8..12], &hex[12..16], &hex[16..20], &hex[20..32])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn value_references_are_dense_and_unique_per_type() {
+        let t = Table::new();
+        for b in [Base::Real, Base::Integer, Base::Boolean] {
+            let mut n = 0;
+            while let Some(v) = t.lookup(b, n) {
+                assert_eq!(v.vr, n);
+                assert_eq!(v.base, b);
+                n += 1;
+            }
+            assert!(n > 0);
+        }
+        assert!(t.lookup(Base::String, 0).is_none());
+    }
+
+    #[test]
+    fn guid_is_stable() {
+        assert_eq!(Table::new().guid, Table::new().guid);
+    }
+
+    #[test]
+    fn every_input_and_output_is_there() {
+        let t = Table::new();
+        assert_eq!(t.vars.iter().filter(|v| v.causality == Causality::Input).count(), N_INPUTS);
+        assert_eq!(t.outputs().count(), crate::outputs::output_table().len());
+        let tau = t.vars.iter().find(|v| v.name == "leg[2].joint[3].tau").unwrap();
+        assert_eq!(tau.dependencies.as_ref().unwrap().len(), N_INPUTS);
+        let qdd = t.vars.iter().find(|v| v.name == "leg[2].joint[3].qdd").unwrap();
+        let names: Vec<&str> = qdd.dependencies.as_ref().unwrap().iter().map(|&i| t.vars[i].name.as_str()).collect();
+        assert!(names.contains(&"input.leg[2].q[3]") && names.contains(&"input.foot[2].z") && names.contains(&"input.body.yaw"), "{names:?}");
+        assert!(!names.contains(&"input.foot[1].z"));
+        let roll = t.vars.iter().find(|v| v.name == "body.roll").unwrap();
+        assert_eq!(roll.dependencies, Some(vec![]));
+    }
+}
