@@ -1,0 +1,800 @@
+//! A Rust FMI 2.0 host (libloading + the fmi-sys bindings of the standard headers) that loads
+//! the built shared library as `binaries/linux64/TriWheel.so` of an unpacked FMU and drives
+//! it through the C ABI, comparing against the library called directly.
+//!
+//! Run with `cargo test --release --test fmi2_host`: building this test also builds the
+//! cdylib (`target/release/libtriwheel.so`), which is what gets loaded.
+
+use fmi_sys::fmi2::*;
+use std::ffi::{CStr, CString};
+use std::path::{Path, PathBuf};
+use std::ptr::{null, null_mut};
+use std::sync::Mutex;
+use triwheel::fmi2::variables::{Base, Table};
+use triwheel::{Params, Simulation};
+
+const OK: fmi2Status = fmi2Status_fmi2OK;
+const DISCARD: fmi2Status = fmi2Status_fmi2Discard;
+const ERROR: fmi2Status = fmi2Status_fmi2Error;
+
+// ---- log capture: fmi-sys's C logger formats the message and hands it to the `log` crate
+// with the instance name as target; every test uses its own instance names. ----
+
+static LOG: Mutex<Vec<(String, String)>> = Mutex::new(Vec::new());
+
+struct Capture;
+impl log::Log for Capture {
+    fn enabled(&self, _: &log::Metadata) -> bool {
+        true
+    }
+    fn log(&self, r: &log::Record) {
+        LOG.lock().unwrap().push((r.target().to_string(), r.args().to_string()));
+    }
+    fn flush(&self) {}
+}
+static CAPTURE: Capture = Capture;
+
+fn init_log() {
+    let _ = log::set_logger(&CAPTURE);
+    log::set_max_level(log::LevelFilter::Trace);
+}
+
+fn messages(instance: &str) -> Vec<String> {
+    LOG.lock().unwrap().iter().filter(|(t, _)| t == instance).map(|(_, m)| m.clone()).collect()
+}
+
+fn logged(instance: &str, needle: &str) -> bool {
+    messages(instance).iter().any(|m| m.contains(needle))
+}
+
+// ---- the FMU on disk ----
+
+fn built_library() -> PathBuf {
+    // target/<profile>/deps/fmi2_host-<hash> -> target/<profile>/libtriwheel.so
+    let exe = std::env::current_exe().unwrap();
+    let dir = exe.parent().and_then(Path::parent).unwrap();
+    let so = dir.join("libtriwheel.so");
+    assert!(so.is_file(), "{} missing: run `cargo test --release --test fmi2_host` (it builds the cdylib)", so.display());
+    so
+}
+
+/// A fresh unpacked-FMU directory with the binary and an empty resources folder.
+fn unpacked_fmu(tag: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("triwheel fmu {tag} {}", std::process::id()));
+    let bin = dir.join("binaries").join("linux64");
+    std::fs::create_dir_all(&bin).unwrap();
+    std::fs::create_dir_all(dir.join("resources")).unwrap();
+    let so = bin.join("TriWheel.so");
+    if !so.exists() {
+        std::fs::copy(built_library(), &so).unwrap();
+    }
+    dir
+}
+
+fn load(tag: &str) -> (Fmi2Binding, PathBuf) {
+    init_log();
+    let dir = unpacked_fmu(tag);
+    let b = unsafe { Fmi2Binding::new(dir.join("binaries/linux64/TriWheel.so")) }.expect("load TriWheel.so");
+    (b, dir)
+}
+
+fn guid() -> CString {
+    CString::new(Table::new().guid).unwrap()
+}
+
+fn callbacks() -> fmi2CallbackFunctions {
+    fmi2CallbackFunctions {
+        logger: Some(logger::callback_logger_handler),
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: null_mut(),
+    }
+}
+
+fn resource_uri(dir: &Path) -> CString {
+    let p = dir.join("resources");
+    CString::new(format!("file://{}", p.display().to_string().replace(' ', "%20"))).unwrap()
+}
+
+struct Inst<'a> {
+    b: &'a Fmi2Binding,
+    c: fmi2Component,
+    name: String,
+}
+
+impl<'a> Inst<'a> {
+    fn new(b: &'a Fmi2Binding, dir: &Path, name: &str) -> Inst<'a> {
+        let cb = callbacks();
+        let n = CString::new(name).unwrap();
+        let c = unsafe { b.fmi2Instantiate(n.as_ptr(), fmi2Type_fmi2CoSimulation, guid().as_ptr(), resource_uri(dir).as_ptr(), &cb, 0, 0) };
+        assert!(!c.is_null(), "instantiate {name}: {:?}", messages(name));
+        Inst { b, c, name: name.into() }
+    }
+    fn setup(&self, stop: Option<f64>) -> fmi2Status {
+        unsafe { self.b.fmi2SetupExperiment(self.c, 0, 0.0, 0.0, stop.is_some() as i32, stop.unwrap_or(0.0)) }
+    }
+    fn enter(&self) -> fmi2Status {
+        unsafe { self.b.fmi2EnterInitializationMode(self.c) }
+    }
+    fn exit(&self) -> fmi2Status {
+        unsafe { self.b.fmi2ExitInitializationMode(self.c) }
+    }
+    fn init(&self) {
+        assert_eq!(self.setup(None), OK);
+        assert_eq!(self.enter(), OK);
+        assert_eq!(self.exit(), OK, "{:?}", messages(&self.name));
+    }
+    fn step(&self, t: f64, h: f64) -> fmi2Status {
+        unsafe { self.b.fmi2DoStep(self.c, t, h, 1) }
+    }
+    fn set_real(&self, name: &str, v: f64) -> fmi2Status {
+        let vr = vr_of(name, Base::Real);
+        unsafe { self.b.fmi2SetReal(self.c, &vr, 1, &v) }
+    }
+    fn get_real(&self, name: &str) -> f64 {
+        let vr = vr_of(name, Base::Real);
+        let mut v = f64::NAN;
+        assert_eq!(unsafe { self.b.fmi2GetReal(self.c, &vr, 1, &mut v) }, OK, "{:?}", messages(&self.name));
+        v
+    }
+    fn set_int(&self, name: &str, v: i32) -> fmi2Status {
+        let vr = vr_of(name, Base::Integer);
+        unsafe { self.b.fmi2SetInteger(self.c, &vr, 1, &v) }
+    }
+    /// All outputs in output_table order (booleans as 0/1).
+    fn outputs(&self) -> Vec<f64> {
+        let t = Table::new();
+        let (mut rv, mut bv) = (Vec::new(), Vec::new());
+        for v in t.outputs() {
+            match v.base {
+                Base::Real => rv.push(v.vr),
+                _ => bv.push(v.vr),
+            }
+        }
+        let mut r = vec![0.0; rv.len()];
+        let mut b = vec![0; bv.len()];
+        assert_eq!(unsafe { self.b.fmi2GetReal(self.c, rv.as_ptr(), rv.len(), r.as_mut_ptr()) }, OK, "{:?}", messages(&self.name));
+        assert_eq!(unsafe { self.b.fmi2GetBoolean(self.c, bv.as_ptr(), bv.len(), b.as_mut_ptr()) }, OK);
+        let (mut ri, mut bi) = (r.into_iter(), b.into_iter());
+        t.outputs().map(|v| if v.base == Base::Real { ri.next().unwrap() } else { bi.next().unwrap() as f64 }).collect()
+    }
+    /// Steps of `dt` from `t0` for `n` steps, recording the outputs after each.
+    fn run(&self, t0: f64, dt: f64, n: usize) -> Vec<Vec<f64>> {
+        let mut t = t0;
+        let mut rec = Vec::with_capacity(n);
+        for _ in 0..n {
+            assert_eq!(self.step(t, dt), OK, "{:?}", messages(&self.name));
+            t += dt;
+            rec.push(self.outputs());
+        }
+        rec
+    }
+}
+
+impl Drop for Inst<'_> {
+    fn drop(&mut self) {
+        unsafe { self.b.fmi2FreeInstance(self.c) };
+    }
+}
+
+fn vr_of(name: &str, base: Base) -> fmi2ValueReference {
+    let t = Table::new();
+    let v = t.vars.iter().find(|v| v.name == name).unwrap_or_else(|| panic!("no variable {name}"));
+    assert_eq!(v.base, base, "{name}");
+    v.vr
+}
+
+/// The same run with the library called directly (the independent path).
+fn direct_run(params: &Params, dt: f64, n: usize) -> Vec<Vec<f64>> {
+    let mut sim = Simulation::new(params).unwrap();
+    let mut t = 0.0;
+    let mut out = Vec::new();
+    let mut rec = Vec::new();
+    for _ in 0..n {
+        t += dt;
+        sim.advance_to(t).unwrap();
+        sim.outputs(&mut out).unwrap();
+        rec.push(out.clone());
+    }
+    rec
+}
+
+fn assert_bitwise(a: &[Vec<f64>], b: &[Vec<f64>]) {
+    assert_eq!(a.len(), b.len());
+    for (k, (x, y)) in a.iter().zip(b).enumerate() {
+        for (j, (p, q)) in x.iter().zip(y).enumerate() {
+            assert!(p.to_bits() == q.to_bits(), "step {k}, output {j}: {p:e} vs {q:e}");
+        }
+    }
+}
+
+// ---- tests ----
+
+#[test]
+fn exports_exactly_the_fmi2_functions() {
+    let out = std::process::Command::new("nm").args(["-D", "--defined-only"]).arg(built_library()).output().expect("nm (binutils) is needed");
+    assert!(out.status.success());
+    let mut names: Vec<String> = String::from_utf8_lossy(&out.stdout).lines().filter_map(|l| l.split_whitespace().nth(2).map(String::from)).collect();
+    names.sort();
+    let mut want = vec![
+        "fmi2GetTypesPlatform", "fmi2GetVersion", "fmi2SetDebugLogging", "fmi2Instantiate", "fmi2FreeInstance", "fmi2SetupExperiment",
+        "fmi2EnterInitializationMode", "fmi2ExitInitializationMode", "fmi2Terminate", "fmi2Reset", "fmi2GetReal", "fmi2GetInteger",
+        "fmi2GetBoolean", "fmi2GetString", "fmi2SetReal", "fmi2SetInteger", "fmi2SetBoolean", "fmi2SetString", "fmi2GetFMUstate",
+        "fmi2SetFMUstate", "fmi2FreeFMUstate", "fmi2SerializedFMUstateSize", "fmi2SerializeFMUstate", "fmi2DeSerializeFMUstate",
+        "fmi2GetDirectionalDerivative", "fmi2SetRealInputDerivatives", "fmi2GetRealOutputDerivatives", "fmi2DoStep", "fmi2CancelStep",
+        "fmi2GetStatus", "fmi2GetRealStatus", "fmi2GetIntegerStatus", "fmi2GetBooleanStatus", "fmi2GetStringStatus",
+    ];
+    want.sort();
+    assert_eq!(names, want);
+}
+
+#[test]
+fn platform_and_version() {
+    let (b, _) = load("version");
+    unsafe {
+        assert_eq!(CStr::from_ptr(b.fmi2GetTypesPlatform()).to_str().unwrap(), "default");
+        assert_eq!(CStr::from_ptr(b.fmi2GetVersion()).to_str().unwrap(), "2.0");
+    }
+}
+
+#[test]
+fn model_description_is_valid_and_matches_the_binary() {
+    let xml = triwheel::fmi2::model_description_xml().unwrap();
+    let md = model_description::ModelDescription::from_xml(&xml).unwrap();
+    assert_eq!(md.check(), Ok(()));
+    assert_eq!(md.guid, Table::new().guid);
+    // Every start value in the XML is what a fresh instance reports in initialisation mode.
+    let (b, dir) = load("starts");
+    let inst = Inst::new(&b, &dir, "starts");
+    assert_eq!(inst.enter(), OK);
+    for v in &md.model_variables {
+        unsafe {
+            match &v.kind {
+                model_description::VariableType::Real { start: Some(s), .. } => {
+                    let mut x = 0.0;
+                    assert_eq!(b.fmi2GetReal(inst.c, &v.value_reference, 1, &mut x), OK);
+                    assert_eq!(x.to_bits(), s.to_bits(), "{}", v.name);
+                }
+                model_description::VariableType::Integer { start: Some(s), .. } => {
+                    let mut x = 0;
+                    assert_eq!(b.fmi2GetInteger(inst.c, &v.value_reference, 1, &mut x), OK);
+                    assert_eq!(x, *s, "{}", v.name);
+                }
+                model_description::VariableType::Boolean { start: Some(s) } => {
+                    let mut x = 0;
+                    assert_eq!(b.fmi2GetBoolean(inst.c, &v.value_reference, 1, &mut x), OK);
+                    assert_eq!(x != 0, *s, "{}", v.name);
+                }
+                _ => {}
+            }
+        }
+    }
+}
+
+#[test]
+fn lifecycle_matches_the_library_bit_for_bit() {
+    let (b, dir) = load("lifecycle");
+    let inst = Inst::new(&b, &dir, "lifecycle");
+    inst.init();
+    let dt = 1e-3;
+    let n = 600;
+    let fmu = inst.run(0.0, dt, n);
+    let lib = direct_run(&Params::default(), dt, n);
+    assert_bitwise(&fmu, &lib);
+    let mut t = f64::NAN;
+    assert_eq!(unsafe { b.fmi2GetRealStatus(inst.c, fmi2StatusKind_fmi2LastSuccessfulTime, &mut t) }, OK);
+    assert_eq!(t, (0..n).fold(0.0, |t, _| t + dt));
+    assert_eq!(inst.get_real("time"), t);
+    assert_eq!(unsafe { b.fmi2Terminate(inst.c) }, OK);
+    assert_eq!(inst.outputs(), *fmu.last().unwrap(), "final values readable after fmi2Terminate");
+    // Reset brings back the start: the same run again.
+    assert_eq!(unsafe { b.fmi2Reset(inst.c) }, OK);
+    inst.init();
+    assert_bitwise(&inst.run(0.0, dt, 50), &lib[..50]);
+}
+
+#[test]
+fn wrong_states_are_refused_per_the_standard_table() {
+    // Independent copy of the standard's table for the calls a host can make with valid
+    // arguments: (call, states where allowed). I = instantiated, N = initialization mode,
+    // C = step complete, F = step failed, T = terminated, E = error.
+    type Call = fn(&Inst) -> fmi2Status;
+    let calls: Vec<(&str, Call, &str)> = vec![
+        ("SetDebugLogging", |i| unsafe { i.b.fmi2SetDebugLogging(i.c, 0, 0, null()) }, "INCFTE"),
+        ("SetupExperiment", |i| i.setup(None), "I"),
+        ("EnterInitializationMode", |i| i.enter(), "I"),
+        ("ExitInitializationMode", |i| i.exit(), "N"),
+        ("Terminate", |i| unsafe { i.b.fmi2Terminate(i.c) }, "CF"),
+        ("Reset", |i| unsafe { i.b.fmi2Reset(i.c) }, "INCFTE"),
+        ("GetReal(param)", |i| { let vr = vr_of("contact.k", Base::Real); let mut x = 0.0; unsafe { i.b.fmi2GetReal(i.c, &vr, 1, &mut x) } }, "NCFTE"),
+        ("SetReal(input)", |i| i.set_real("input.body.x", 0.0), "INC"),
+        ("GetFMUstate", |i| { let mut s = null_mut(); let r = unsafe { i.b.fmi2GetFMUstate(i.c, &mut s) }; unsafe { i.b.fmi2FreeFMUstate(i.c, &mut s) }; r }, "INCFTE"),
+        ("DoStep", |i| { let t = i.get_real_or("time", 0.0); i.step(t, 1e-3) }, "C"),
+        ("CancelStep", |i| unsafe { i.b.fmi2CancelStep(i.c) }, ""),
+        ("GetBooleanStatus", |i| { let mut x = 0; unsafe { i.b.fmi2GetBooleanStatus(i.c, fmi2StatusKind_fmi2Terminated, &mut x) } }, "CFT"),
+        ("GetRealStatus", |i| { let mut x = 0.0; unsafe { i.b.fmi2GetRealStatus(i.c, fmi2StatusKind_fmi2LastSuccessfulTime, &mut x) } }, "CFT"),
+        ("GetDirectionalDerivative", |i| unsafe { i.b.fmi2GetDirectionalDerivative(i.c, null(), 0, null(), 0, null(), null_mut()) }, ""),
+        ("SetRealInputDerivatives", |i| unsafe { i.b.fmi2SetRealInputDerivatives(i.c, null(), 0, null(), null()) }, ""),
+        ("GetRealOutputDerivatives", |i| unsafe { i.b.fmi2GetRealOutputDerivatives(i.c, null(), 0, null(), null_mut()) }, ""),
+    ];
+    let (b, dir) = load("states");
+    let mut n = 0;
+    for state in ['I', 'N', 'C', 'F', 'T', 'E'] {
+        for (name, call, allowed) in &calls {
+            n += 1;
+            let iname = format!("states-{n}");
+            let inst = Inst::new(&b, &dir, &iname);
+            drive_to(&inst, state);
+            let s = call(&inst);
+            if allowed.contains(state) {
+                assert_ne!(s, ERROR, "{name} in state {state} must be allowed: {:?}", messages(&iname));
+            } else {
+                assert_eq!(s, ERROR, "{name} in state {state} must be refused");
+                assert!(messages(&iname).iter().any(|m| m.contains(&format!("fmi2{}", name.split('(').next().unwrap()))), "{name}: message names the function: {:?}", messages(&iname));
+            }
+        }
+    }
+}
+
+impl Inst<'_> {
+    fn get_real_or(&self, name: &str, default: f64) -> f64 {
+        let vr = vr_of(name, Base::Real);
+        let mut v = default;
+        unsafe { self.b.fmi2GetReal(self.c, &vr, 1, &mut v) };
+        v
+    }
+}
+
+/// Parameters with which the first step fails in the integrator: the adaptive method's
+/// first trial step is already below its allowed minimum.
+fn make_step_fail(inst: &Inst) {
+    assert_eq!(inst.set_int("solver.method", 1), OK);
+    assert_eq!(inst.set_real("solver.max_step", 1e-3), OK);
+    assert_eq!(inst.set_real("solver.min_step", 9e-4), OK);
+}
+
+fn drive_to(inst: &Inst, state: char) {
+    match state {
+        'I' => {}
+        'N' => {
+            assert_eq!(inst.setup(None), OK);
+            assert_eq!(inst.enter(), OK);
+        }
+        'C' => inst.init(),
+        'F' => {
+            make_step_fail(inst);
+            inst.init();
+            let mut t = 0.0;
+            loop {
+                match inst.step(t, 0.05) {
+                    OK => t += 0.05,
+                    DISCARD => break,
+                    s => panic!("expected fmi2Discard, got {s}: {:?}", messages(&inst.name)),
+                }
+                assert!(t < 10.0, "the run did not fail");
+            }
+        }
+        'T' => {
+            inst.init();
+            assert_eq!(inst.step(0.0, 1e-3), OK);
+            assert_eq!(unsafe { inst.b.fmi2Terminate(inst.c) }, OK);
+        }
+        'E' => {
+            assert_eq!(inst.set_real("contact.k", -1.0), OK);
+            assert_eq!(inst.setup(None), OK);
+            assert_eq!(inst.enter(), OK);
+            assert_eq!(inst.exit(), ERROR);
+        }
+        _ => unreachable!(),
+    }
+}
+
+#[test]
+fn integration_failure_is_a_clean_discard() {
+    let (b, dir) = load("discard");
+    let inst = Inst::new(&b, &dir, "discard");
+    drive_to(&inst, 'F');
+    let mut term = 0;
+    let mut last = f64::NAN;
+    unsafe {
+        assert_eq!(b.fmi2GetBooleanStatus(inst.c, fmi2StatusKind_fmi2Terminated, &mut term), OK);
+        assert_eq!(b.fmi2GetRealStatus(inst.c, fmi2StatusKind_fmi2LastSuccessfulTime, &mut last), OK);
+    }
+    assert_eq!(term, 1);
+    assert!(last.is_finite() && last >= 0.0);
+    assert!(inst.outputs().iter().all(|v| v.is_finite()), "no NaN outputs after a failure");
+    assert!(messages("discard").iter().any(|m| m.contains("fmi2DoStep") && m.contains("integration")), "{:?}", messages("discard"));
+    assert_eq!(inst.step(last, 1e-3), ERROR, "no retry after the run ended");
+    assert_eq!(unsafe { b.fmi2Reset(inst.c) }, OK);
+    inst.init();
+    assert_eq!(inst.step(0.0, 1e-3), OK);
+}
+
+#[test]
+fn null_pointers_and_empty_calls() {
+    let (b, dir) = load("null");
+    unsafe {
+        b.fmi2FreeInstance(null_mut());
+        assert_eq!(b.fmi2DoStep(null_mut(), 0.0, 1e-3, 0), ERROR);
+        assert_eq!(b.fmi2GetReal(null_mut(), null(), 0, null_mut()), ERROR);
+        let cb = callbacks();
+        let name = CString::new("null").unwrap();
+        assert!(b.fmi2Instantiate(name.as_ptr(), fmi2Type_fmi2CoSimulation, guid().as_ptr(), null(), null(), 0, 0).is_null());
+        assert!(b.fmi2Instantiate(null(), fmi2Type_fmi2CoSimulation, guid().as_ptr(), null(), &cb, 0, 0).is_null());
+        assert!(b.fmi2Instantiate(name.as_ptr(), fmi2Type_fmi2CoSimulation, null(), null(), &cb, 0, 0).is_null());
+        let empty = CString::new("  ").unwrap();
+        assert!(b.fmi2Instantiate(empty.as_ptr(), fmi2Type_fmi2CoSimulation, guid().as_ptr(), null(), &cb, 0, 0).is_null());
+        let me = CString::new("null-me").unwrap();
+        assert!(b.fmi2Instantiate(me.as_ptr(), fmi2Type_fmi2ModelExchange, guid().as_ptr(), null(), &cb, 0, 0).is_null());
+        assert!(logged("null-me", "CoSimulation"));
+        // NULL resource location is accepted.
+        let c = b.fmi2Instantiate(name.as_ptr(), fmi2Type_fmi2CoSimulation, guid().as_ptr(), null(), &cb, 0, 0);
+        assert!(!c.is_null());
+        b.fmi2FreeInstance(c);
+    }
+    let inst = Inst::new(&b, &dir, "null-inst");
+    inst.init();
+    unsafe {
+        let vr = 1;
+        let mut x = 0.0;
+        assert_eq!(b.fmi2GetReal(inst.c, null(), 0, null_mut()), OK);
+        assert_eq!(b.fmi2SetReal(inst.c, null(), 0, null()), OK);
+        assert_eq!(b.fmi2GetInteger(inst.c, null(), 0, null_mut()), OK);
+        assert_eq!(b.fmi2GetBoolean(inst.c, null(), 0, null_mut()), OK);
+        assert_eq!(b.fmi2GetString(inst.c, null(), 0, null_mut()), OK);
+        assert_eq!(b.fmi2SetString(inst.c, null(), 0, null()), OK);
+        assert_eq!(b.fmi2GetReal(inst.c, null(), 1, &mut x), ERROR);
+        assert_eq!(b.fmi2GetReal(inst.c, &vr, 1, null_mut()), ERROR);
+        assert_eq!(b.fmi2SetReal(inst.c, &vr, 1, null()), ERROR);
+        assert_eq!(b.fmi2GetFMUstate(inst.c, null_mut()), ERROR);
+        assert_eq!(b.fmi2SetFMUstate(inst.c, null_mut()), ERROR);
+        let mut s: fmi2FMUstate = null_mut();
+        assert_eq!(b.fmi2FreeFMUstate(inst.c, &mut s), OK);
+        assert_eq!(b.fmi2SerializedFMUstateSize(inst.c, null_mut(), null_mut()), ERROR);
+        assert_eq!(b.fmi2DeSerializeFMUstate(inst.c, null(), 10, &mut s), ERROR);
+        assert_eq!(b.fmi2GetRealStatus(inst.c, fmi2StatusKind_fmi2LastSuccessfulTime, null_mut()), ERROR);
+        assert_eq!(b.fmi2SetDebugLogging(inst.c, 1, 1, null()), ERROR);
+    }
+    assert!(logged("null-inst", "is NULL"));
+    assert_eq!(inst.step(0.0, 1e-3), OK, "refused calls leave the instance usable");
+}
+
+#[test]
+fn bad_value_references_nan_and_wrong_kinds_are_refused_and_not_taken() {
+    let (b, dir) = load("badvr");
+    let inst = Inst::new(&b, &dir, "badvr");
+    inst.init();
+    let k = inst.get_real("contact.k");
+    unsafe {
+        let bad = 100_000;
+        let mut x = 0.0;
+        assert_eq!(b.fmi2GetReal(inst.c, &bad, 1, &mut x), ERROR);
+        assert_eq!(b.fmi2SetReal(inst.c, &bad, 1, &1.0), ERROR);
+        let mut s = null();
+        let vr0 = 0;
+        assert_eq!(b.fmi2GetString(inst.c, &vr0, 1, &mut s), ERROR);
+        // A batch with one bad entry takes nothing.
+        let vrs = [vr_of("contact.k", Base::Real), bad];
+        assert_eq!(b.fmi2SetReal(inst.c, vrs.as_ptr(), 2, [2e5, 1.0].as_ptr()), ERROR);
+    }
+    assert_eq!(inst.get_real("contact.k"), k);
+    for v in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+        assert_eq!(inst.set_real("contact.k", v), ERROR);
+        assert_eq!(inst.set_real("input.body.x", v), ERROR);
+    }
+    assert_eq!(inst.get_real("contact.k"), k);
+    assert_eq!(inst.set_real("time", 1.0), ERROR);
+    assert_eq!(inst.set_real("body.x", 1.0), ERROR);
+    assert!(logged("badvr", "value reference 100000"));
+    assert!(logged("badvr", "must be finite"));
+    assert_eq!(inst.step(0.0, 1e-3), OK);
+}
+
+#[test]
+fn parameter_rules() {
+    let (b, dir) = load("params");
+    // Invalid value: accepted as a value, refused at fmi2ExitInitializationMode by name.
+    let inst = Inst::new(&b, &dir, "params-invalid");
+    assert_eq!(inst.set_real("leg[2].link[3].mass", -1.0), OK);
+    assert_eq!(inst.setup(None), OK);
+    assert_eq!(inst.enter(), OK);
+    assert_eq!(inst.exit(), ERROR);
+    assert!(logged("params-invalid", "leg[2].link[3].mass"), "{:?}", messages("params-invalid"));
+    assert_eq!(unsafe { b.fmi2Reset(inst.c) }, OK);
+    inst.init();
+    // Out-of-range integers are refused at the set.
+    assert_eq!(inst.set_int("gait.leg_order[1]", 7), ERROR);
+    drop(inst);
+
+    let inst = Inst::new(&b, &dir, "params-run");
+    inst.init();
+    // Fixed after init: refused. Tunable: taken, and invalid tunable values refused.
+    assert_eq!(inst.set_real("leg[1].link[1].mass", 1.0), ERROR);
+    assert_eq!(inst.set_int("input.source", 1), ERROR);
+    assert!(logged("params-run", "fixed parameter"));
+    assert_eq!(inst.set_real("contact.k", -5.0), ERROR);
+    assert!(logged("params-run", "contact.k"));
+    let base = inst.run(0.0, 1e-3, 100);
+    assert_eq!(inst.set_real("contact.k", 2e5), OK);
+    assert_eq!(inst.get_real("contact.k"), 2e5);
+    let after = inst.run(0.1, 1e-3, 100);
+    let fmu: Vec<Vec<f64>> = base.into_iter().chain(after).collect();
+    let mut out = Vec::new();
+    // The direct library run with the same retune at the same time (the FMU's times are
+    // 0.1 + k dt after the first 100 steps).
+    let mut sim2 = Simulation::new(&Params::default()).unwrap();
+    let mut lib2 = Vec::new();
+    let mut t: f64 = 0.0;
+    for k in 0..200 {
+        if k == 100 {
+            let mut p = *sim2.params();
+            p.contact.k = 2e5;
+            sim2.retune(&p).unwrap();
+            t = 0.1;
+        }
+        t += 1e-3;
+        sim2.advance_to(t.max(sim2.time())).unwrap();
+        sim2.outputs(&mut out).unwrap();
+        lib2.push(out.clone());
+    }
+    assert_bitwise(&fmu, &lib2);
+}
+
+#[test]
+fn wrong_guid_is_refused_with_a_reason() {
+    let (b, dir) = load("guid");
+    let cb = callbacks();
+    let name = CString::new("guid-wrong").unwrap();
+    let g = CString::new("{00000000-0000-0000-0000-000000000000}").unwrap();
+    let c = unsafe { b.fmi2Instantiate(name.as_ptr(), fmi2Type_fmi2CoSimulation, g.as_ptr(), resource_uri(&dir).as_ptr(), &cb, 0, 0) };
+    assert!(c.is_null());
+    assert!(logged("guid-wrong", "GUID"), "{:?}", messages("guid-wrong"));
+}
+
+#[test]
+fn resource_location_forms() {
+    let (b, dir) = load("resources");
+    let res = dir.join("resources");
+    let p = res.display().to_string();
+    let enc = p.replace('%', "%25").replace(' ', "%20");
+    let forms = [
+        format!("file://{enc}"),
+        format!("file://{enc}/"),
+        format!("file:{enc}"),
+        format!("file://localhost{enc}"),
+        format!("file:///{}", enc.trim_start_matches('/')),
+    ];
+    let cb = callbacks();
+    for (k, f) in forms.iter().enumerate() {
+        let name = CString::new(format!("res-{k}")).unwrap();
+        let uri = CString::new(f.as_str()).unwrap();
+        let c = unsafe { b.fmi2Instantiate(name.as_ptr(), fmi2Type_fmi2CoSimulation, guid().as_ptr(), uri.as_ptr(), &cb, 0, 1) };
+        assert!(!c.is_null(), "{f}");
+        assert!(logged(&format!("res-{k}"), &format!("{p:?}")), "{f}: {:?}", messages(&format!("res-{k}")));
+        unsafe { b.fmi2FreeInstance(c) };
+    }
+}
+
+#[test]
+fn fmu_state_round_trips_are_bit_identical() {
+    let (b, dir) = load("state");
+    let inst = Inst::new(&b, &dir, "state");
+    inst.init();
+    let dt = 1e-3;
+    inst.run(0.0, dt, 300);
+    let t1 = inst.get_real("time");
+    let mut s: fmi2FMUstate = null_mut();
+    assert_eq!(unsafe { b.fmi2GetFMUstate(inst.c, &mut s) }, OK);
+    let first = inst.run(t1, dt, 200);
+    // In memory, same instance.
+    assert_eq!(unsafe { b.fmi2SetFMUstate(inst.c, s) }, OK);
+    assert_bitwise(&inst.run(t1, dt, 200), &first);
+    // Serialized, into a fresh instance that never initialised, and after Terminate.
+    let mut size = 0;
+    assert_eq!(unsafe { b.fmi2SerializedFMUstateSize(inst.c, s, &mut size) }, OK);
+    let mut bytes = vec![0 as fmi2Byte; size];
+    assert_eq!(unsafe { b.fmi2SerializeFMUstate(inst.c, s, bytes.as_mut_ptr(), size) }, OK);
+    let fresh = Inst::new(&b, &dir, "state-fresh");
+    let mut s2: fmi2FMUstate = null_mut();
+    assert_eq!(unsafe { b.fmi2DeSerializeFMUstate(fresh.c, bytes.as_ptr(), size, &mut s2) }, OK, "{:?}", messages("state-fresh"));
+    assert_eq!(unsafe { b.fmi2SetFMUstate(fresh.c, s2) }, OK);
+    assert_eq!(unsafe { b.fmi2FreeFMUstate(fresh.c, &mut s2) }, OK);
+    assert!(s2.is_null());
+    assert_bitwise(&fresh.run(t1, dt, 200), &first);
+    assert_eq!(unsafe { b.fmi2Terminate(inst.c) }, OK);
+    assert_eq!(unsafe { b.fmi2SetFMUstate(inst.c, s) }, OK);
+    assert_bitwise(&inst.run(t1, dt, 50), &first[..50]);
+    // GetFMUstate with a non-NULL state overwrites it.
+    let keep = s;
+    assert_eq!(unsafe { b.fmi2GetFMUstate(inst.c, &mut s) }, OK);
+    assert_eq!(s, keep);
+
+    // Damaged bytes: refused, and the instance carries on unchanged.
+    let t2 = inst.get_real("time");
+    let mut damaged = Vec::new();
+    damaged.push(bytes[..bytes.len() / 2].to_vec());
+    damaged.push(bytes[..bytes.len() - 1].to_vec());
+    damaged.push(Vec::new());
+    for pos in [0, 9, 20, bytes.len() / 2, bytes.len() - 1] {
+        let mut d = bytes.clone();
+        d[pos] ^= 0x10;
+        damaged.push(d);
+    }
+    let mut longer = bytes.clone();
+    longer.push(0);
+    damaged.push(longer);
+    for d in &damaged {
+        let mut s3: fmi2FMUstate = null_mut();
+        assert_eq!(unsafe { b.fmi2DeSerializeFMUstate(inst.c, d.as_ptr(), d.len(), &mut s3) }, ERROR, "{} bytes", d.len());
+        assert!(s3.is_null());
+    }
+    assert!(inst.get_real("time") == t2);
+    let again = inst.run(t2, dt, 10);
+    assert_eq!(unsafe { b.fmi2SetFMUstate(inst.c, s) }, OK);
+    assert_bitwise(&inst.run(t2, dt, 10), &again);
+    // A pointer that is not one of ours is refused, not dereferenced.
+    let mut bogus = 0x1234usize as fmi2FMUstate;
+    assert_eq!(unsafe { b.fmi2SetFMUstate(inst.c, bogus) }, ERROR);
+    assert_eq!(unsafe { b.fmi2FreeFMUstate(inst.c, &mut bogus) }, ERROR);
+    assert_eq!(unsafe { b.fmi2FreeFMUstate(inst.c, &mut s) }, OK);
+}
+
+#[test]
+fn pose_target_inputs_match_the_library() {
+    let (b, dir) = load("pose");
+    let inst = Inst::new(&b, &dir, "pose");
+    assert_eq!(inst.set_int("input.source", 1), OK);
+    inst.init();
+    let dt = 2e-3;
+    let mut p = Params::default();
+    p.input.source = triwheel::params::InputSource::PoseTargets;
+    let mut sim = Simulation::new(&p).unwrap();
+    let z0 = sim.input.filter().unwrap().u[2];
+    assert_eq!(inst.get_real("input.body.z"), z0);
+    let (mut t, mut out) = (0.0, Vec::new());
+    for k in 0..150 {
+        if k == 20 {
+            assert_eq!(inst.set_real("input.body.z", z0 + 0.01), OK);
+            assert_eq!(inst.set_real("input.body.roll", 0.05), OK);
+            sim.input.set_target(2, z0 + 0.01, t).unwrap();
+            sim.input.set_target(3, 0.05, t).unwrap();
+        }
+        assert_eq!(inst.step(t, dt), OK, "{:?}", messages("pose"));
+        t += dt;
+        sim.advance_to(t).unwrap();
+        sim.outputs(&mut out).unwrap();
+        assert_bitwise(&[inst.outputs()], &[out.clone()]);
+    }
+    // Joint-angle inputs have no effect in this source (and are still settable).
+    assert_eq!(inst.set_real("input.leg[1].q[2]", 0.3), OK);
+    assert_eq!(inst.step(t, dt), OK);
+    t += dt;
+    sim.advance_to(t).unwrap();
+    sim.outputs(&mut out).unwrap();
+    assert_bitwise(&[inst.outputs()], &[out]);
+}
+
+#[test]
+fn stop_time_and_drifting_communication_points() {
+    let (b, dir) = load("stop");
+    let inst = Inst::new(&b, &dir, "stop");
+    assert_eq!(inst.setup(Some(0.05)), OK);
+    assert_eq!(inst.enter(), OK);
+    assert_eq!(inst.exit(), OK);
+    // 1/60-style drift: the host's idea of t is a few ulps off ours.
+    let h = 1.0 / 60.0 / 10.0;
+    let mut t_host = 0.0;
+    for k in 0..3 {
+        let tc = if k == 0 { 0.0 } else { t_host * (1.0 + 4.0 * f64::EPSILON) };
+        assert_eq!(inst.step(tc, h), OK, "{:?}", messages("stop"));
+        t_host += h;
+    }
+    let t = inst.get_real("time");
+    assert_eq!(inst.step(t + 1e-3, 1e-3), ERROR, "a skipped interval is refused");
+    assert!(logged("stop", "expected currentCommunicationPoint"));
+    assert_eq!(inst.step(t, 0.0), ERROR);
+    assert_eq!(inst.step(t, -1e-3), ERROR);
+    assert_eq!(inst.step(t, 1.0), ERROR, "past the stop time");
+    assert!(logged("stop", "stop time"));
+    assert_eq!(inst.step(t, 0.05 - t + 1e-13), OK, "within tolerance of the stop time");
+    assert_eq!(inst.get_real("time"), 0.05);
+}
+
+#[test]
+fn logging_categories_and_escaping() {
+    let (b, dir) = load("logging");
+    let inst = Inst::new(&b, &dir, "logging");
+    // Errors are reported with logging off; fmi2SetDebugLogging(false) silences them.
+    assert_eq!(inst.set_real("contact.k", f64::NAN), ERROR);
+    let n = messages("logging").len();
+    assert!(n > 0);
+    assert_eq!(unsafe { b.fmi2SetDebugLogging(inst.c, 0, 0, null()) }, OK);
+    assert_eq!(inst.set_real("contact.k", f64::NAN), ERROR);
+    assert_eq!(messages("logging").len(), n);
+    let cat = CString::new("logEvents").unwrap();
+    let cats = [cat.as_ptr()];
+    assert_eq!(unsafe { b.fmi2SetDebugLogging(inst.c, 1, 1, cats.as_ptr()) }, OK);
+    assert_eq!(inst.setup(None), OK);
+    assert_eq!(inst.enter(), OK);
+    assert!(logged("logging", "fmi2EnterInitializationMode"));
+    let bad = CString::new("noSuchCategory").unwrap();
+    let cats = [bad.as_ptr()];
+    assert_eq!(unsafe { b.fmi2SetDebugLogging(inst.c, 1, 1, cats.as_ptr()) }, ERROR);
+    // A message with % and # reaches the host intact (the C logger ran printf on it).
+    let name = CString::new("log 100% #1").unwrap();
+    let cb = callbacks();
+    let g = CString::new("{wrong}").unwrap();
+    let c = unsafe { b.fmi2Instantiate(name.as_ptr(), fmi2Type_fmi2CoSimulation, g.as_ptr(), null(), &cb, 0, 0) };
+    assert!(c.is_null());
+    assert!(messages("log 100% #1").iter().any(|m| m.contains("\"{wrong}\"")), "{:?}", messages("log 100% #1"));
+    let _ = dir;
+}
+
+#[test]
+fn two_instances_in_two_threads_equal_one() {
+    let (b, dir) = load("threads");
+    let dt = 1e-3;
+    let n = 300;
+    let single = {
+        let inst = Inst::new(&b, &dir, "threads-single");
+        inst.init();
+        inst.run(0.0, dt, n)
+    };
+    let b = std::sync::Arc::new(b);
+    let handles: Vec<_> = (0..2)
+        .map(|k| {
+            let b = b.clone();
+            let dir = dir.clone();
+            std::thread::spawn(move || {
+                let inst = Inst::new(&b, &dir, &format!("threads-{k}"));
+                inst.init();
+                inst.run(0.0, dt, n)
+            })
+        })
+        .collect();
+    for h in handles {
+        assert_bitwise(&h.join().unwrap(), &single);
+    }
+}
+
+/// The child side of `load_unload_cycles`: only does work when spawned by it.
+#[test]
+#[ignore = "spawned by load_unload_cycles"]
+fn load_unload_child() {
+    let Ok(n) = std::env::var("TRIWHEEL_FMI2_CYCLES") else { return };
+    let n: usize = n.parse().unwrap();
+    let dir = unpacked_fmu("cycles");
+    let so = dir.join("binaries/linux64/TriWheel.so");
+    let g = guid();
+    let cb = callbacks();
+    let name = CString::new("cycle").unwrap();
+    for k in 0..n {
+        let b = unsafe { Fmi2Binding::new(&so) }.unwrap_or_else(|e| panic!("cycle {k}: {e}"));
+        unsafe {
+            let c = b.fmi2Instantiate(name.as_ptr(), fmi2Type_fmi2CoSimulation, g.as_ptr(), null(), &cb, 0, 0);
+            assert!(!c.is_null());
+            if k % 100 == 0 {
+                assert_eq!(b.fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), OK);
+                assert_eq!(b.fmi2EnterInitializationMode(c), OK);
+                assert_eq!(b.fmi2ExitInitializationMode(c), OK);
+                assert_eq!(b.fmi2DoStep(c, 0.0, 1e-3, 1), OK);
+            }
+            b.fmi2FreeInstance(c);
+        }
+        drop(b);
+    }
+    println!("CYCLES DONE {n}");
+}
+
+#[test]
+fn load_unload_cycles() {
+    let n = 2000;
+    let out = std::process::Command::new(std::env::current_exe().unwrap())
+        .args(["--exact", "load_unload_child", "--ignored", "--nocapture", "--test-threads=1"])
+        .env("TRIWHEEL_FMI2_CYCLES", n.to_string())
+        .output()
+        .unwrap();
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(out.status.success() && stdout.contains(&format!("CYCLES DONE {n}")), "child failed: {:?}\n{stdout}\n{}", out.status, String::from_utf8_lossy(&out.stderr));
+}
