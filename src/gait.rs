@@ -66,18 +66,74 @@ fn lerp_motion(from: &Vector3<f64>, to: &Vector3<f64>, t0: f64, t1: f64, t: f64)
     PointMotion { pos: from + d * s, vel: d * (sd / dur), acc: d * (sdd / (dur * dur)) }
 }
 
-/// One swing of the plan, with the body shift that precedes it.
+/// Quintic Hermite segment: matches position, velocity and acceleration at both ends.
 #[derive(Debug, Clone, Copy, PartialEq)]
-struct Step {
-    shift_start: f64,
-    swing_start: f64,
-    swing_end: f64,
-    body_from: Vector3<f64>,
-    body_to: Vector3<f64>,
-    /// 0-based leg index.
+struct Hermite {
+    t0: f64,
+    t1: f64,
+    c: [Vector3<f64>; 6],
+}
+
+impl Hermite {
+    fn new(t0: f64, t1: f64, a: &PointMotion, b: &PointMotion) -> Self {
+        let dt = t1 - t0;
+        let c0 = a.pos;
+        let c1 = a.vel * dt;
+        let c2 = a.acc * (0.5 * dt * dt);
+        let p = b.pos - (c0 + c1 + c2);
+        let v = b.vel * dt - (c1 + 2.0 * c2);
+        let acc = b.acc * (dt * dt) - 2.0 * c2;
+        Hermite {
+            t0,
+            t1,
+            c: [c0, c1, c2, 10.0 * p - 4.0 * v + 0.5 * acc, -15.0 * p + 7.0 * v - acc, 6.0 * p - 3.0 * v + 0.5 * acc],
+        }
+    }
+    fn eval(&self, t: f64) -> PointMotion {
+        let dt = self.t1 - self.t0;
+        let s = ((t - self.t0) / dt).clamp(0.0, 1.0);
+        let c = &self.c;
+        let pos = c[0] + s * (c[1] + s * (c[2] + s * (c[3] + s * (c[4] + s * c[5]))));
+        let vel = c[1] + s * (2.0 * c[2] + s * (3.0 * c[3] + s * (4.0 * c[4] + s * 5.0 * c[5])));
+        let acc = 2.0 * c[2] + s * (6.0 * c[3] + s * (12.0 * c[4] + s * 20.0 * c[5]));
+        PointMotion { pos, vel: vel / dt, acc: acc / (dt * dt) }
+    }
+}
+
+/// The platform during a swing follows the linear-inverted-pendulum "capture" path across
+/// the stance line: its distance from the line is d_m cosh(w (t - t_mid)), w = sqrt(g / z_com).
+/// On two point feet the robot can only pivot about that line; moving the body along the
+/// pendulum's own solution keeps the pivot angle at zero, so the swing foot lands where and
+/// when planned instead of being slammed down by the robot tipping over.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Swing {
+    start: f64,
+    end: f64,
+    /// Body position at mid-swing (closest to the line).
+    body_mid: Vector3<f64>,
+    /// Horizontal unit normal of the stance line, pointing inside the support triangle.
+    normal: Vector3<f64>,
+    d_min: f64,
+    omega: f64,
     leg: usize,
     foot_from: Vector3<f64>,
     foot_to: Vector3<f64>,
+}
+
+impl Swing {
+    fn body(&self, t: f64) -> PointMotion {
+        let tau = t - 0.5 * (self.start + self.end);
+        let (w, d) = (self.omega, self.d_min);
+        let (sh, ch) = ((w * tau).sinh(), (w * tau).cosh());
+        PointMotion { pos: self.body_mid + self.normal * (d * (ch - 1.0)), vel: self.normal * (d * w * sh), acc: self.normal * (d * w * w * ch) }
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Step {
+    /// Body shift from the end of the previous swing to this swing's start.
+    shift: Hermite,
+    swing: Swing,
     /// All feet during this step's shift (before the swing).
     feet_before: [Vector3<f64>; 3],
 }
@@ -87,7 +143,7 @@ struct Step {
 pub struct Gait {
     steps: Vec<Step>,
     /// Final return of the body over the feet's centroid after the last swing.
-    final_shift: (f64, f64, Vector3<f64>, Vector3<f64>),
+    final_shift: Hermite,
     final_feet: [Vector3<f64>; 3],
     cycle_period: f64,
     cycles: u32,
@@ -121,8 +177,8 @@ fn planned_com(model: &Model, body: &Vector3<f64>, feet: &[Vector3<f64>; 3]) -> 
 
 impl Gait {
     /// Builds the plan. The body shift is placed so that the robot's planned centre of mass
-    /// (legs included) reaches the requested point over the support, by a fixed-point
-    /// iteration on the platform position.
+    /// (legs included, swing leg at mid-swing) reaches the requested point over the support,
+    /// by a fixed-point iteration on the platform position.
     pub fn new(model: &Model) -> Result<Gait> {
         let p = &model.params;
         let g = &p.gait;
@@ -130,76 +186,95 @@ impl Gait {
         let body_z = ground + g.body_height;
         let mut feet: [Vector3<f64>; 3] =
             std::array::from_fn(|i| Vector3::new(g.stance_radius * MOUNT_AZIMUTH[i].cos(), g.stance_radius * MOUNT_AZIMUTH[i].sin(), ground));
-        let mut body = Vector3::new(0.0, 0.0, body_z);
+        let rest = |pos: Vector3<f64>| PointMotion { pos, ..Default::default() };
+        let mut body = rest(Vector3::new(0.0, 0.0, body_z));
         let mut steps = Vec::with_capacity(3 * g.cycles as usize);
         let mut last_end = 0.0;
         for c in 0..g.cycles {
             for k in 0..3 {
                 let leg = g.leg_order[k] - 1;
-                let swing_start = c as f64 * g.cycle_period + g.swing_start[k];
+                let start = c as f64 * g.cycle_period + g.swing_start[k];
+                let end = start + g.swing_duration;
                 let cen = centroid(&feet);
                 let stance: Vec<usize> = (0..3).filter(|&i| i != leg).collect();
-                let mid = (feet[stance[0]] + feet[stance[1]]) / 2.0;
+                let (pa, pb) = (feet[stance[0]], feet[stance[1]]);
+                let mid = (pa + pb) / 2.0;
+                let along = (pb - pa).normalize();
+                let mut normal = Vector3::new(-along.y, along.x, 0.0);
+                if normal.dot(&(cen - mid)) < 0.0 {
+                    normal = -normal;
+                }
+                let d_full = normal.dot(&(cen - mid));
                 let mut com_goal = cen + (mid - cen) * g.body_shift;
                 com_goal.z = body_z;
+                let mut mid_swing = feet;
+                mid_swing[leg] += Vector3::new(0.5 * g.step_length, 0.0, g.step_height);
                 let mut target = com_goal;
+                let mut com_z = body_z;
                 for _ in 0..8 {
-                    let com = planned_com(model, &target, &feet)?;
-                    if std::env::var("TW_DEBUG").is_ok() { eprintln!("goal {:?} target {:?} com {:?}", com_goal, target, com); }
+                    let com = planned_com(model, &target, &mid_swing)?;
                     target.x += com_goal.x - com.x;
                     target.y += com_goal.y - com.y;
+                    com_z = com.z - ground;
                 }
+                let omega = (p.gravity.max(1e-9) / com_z.max(1e-3)).sqrt();
                 let foot_to = feet[leg] + Vector3::new(g.step_length, 0.0, 0.0);
-                steps.push(Step {
-                    shift_start: last_end,
-                    swing_start,
-                    swing_end: swing_start + g.swing_duration,
-                    body_from: body,
-                    body_to: target,
+                let swing = Swing {
+                    start,
+                    end,
+                    body_mid: target,
+                    normal,
+                    d_min: (1.0 - g.body_shift) * d_full,
+                    omega,
                     leg,
                     foot_from: feet[leg],
                     foot_to,
-                    feet_before: feet,
-                });
+                };
+                steps.push(Step { shift: Hermite::new(last_end, start, &body, &swing.body(start)), swing, feet_before: feet });
                 feet[leg] = foot_to;
-                body = target;
-                last_end = swing_start + g.swing_duration;
+                body = swing.body(end);
+                last_end = end;
             }
         }
         let mut home = centroid(&feet);
         home.z = body_z;
         let final_duration = g.swing_start[0].max(0.1 * g.cycle_period);
-        Ok(Gait { steps, final_shift: (last_end, last_end + final_duration, body, home), final_feet: feet, cycle_period: g.cycle_period, cycles: g.cycles, step_height: g.step_height })
+        Ok(Gait {
+            steps,
+            final_shift: Hermite::new(last_end, last_end + final_duration, &body, &rest(home)),
+            final_feet: feet,
+            cycle_period: g.cycle_period,
+            cycles: g.cycles,
+            step_height: g.step_height,
+        })
     }
 
     /// Time after which the plan is at rest.
     pub fn end_time(&self) -> f64 {
-        self.final_shift.1
+        self.final_shift.t1
     }
 
     pub fn sample(&self, t: f64) -> GaitSample {
         let still = |p: Vector3<f64>| PointMotion { pos: p, ..Default::default() };
         let phase = if (t / self.cycle_period) < self.cycles as f64 { (t / self.cycle_period).fract() } else { 0.0 };
-        let idx = self.steps.partition_point(|s| s.swing_end <= t);
+        let idx = self.steps.partition_point(|s| s.swing.end <= t);
         let (body, feet, swing_leg) = if let Some(s) = self.steps.get(idx) {
-            if t < s.swing_start {
-                let body = if t <= s.shift_start { still(s.body_from) } else { lerp_motion(&s.body_from, &s.body_to, s.shift_start, s.swing_start, t) };
-                (body, s.feet_before.map(still), 0)
+            if t < s.swing.start {
+                (s.shift.eval(t), s.feet_before.map(still), 0)
             } else {
+                let sw = &s.swing;
                 let mut feet = s.feet_before.map(still);
-                let dur = s.swing_end - s.swing_start;
-                let mut f = lerp_motion(&s.foot_from, &s.foot_to, s.swing_start, s.swing_end, t);
-                let (b, bd, bdd) = bump((t - s.swing_start) / dur);
+                let dur = sw.end - sw.start;
+                let mut f = lerp_motion(&sw.foot_from, &sw.foot_to, sw.start, sw.end, t);
+                let (b, bd, bdd) = bump((t - sw.start) / dur);
                 f.pos.z += self.step_height * b;
                 f.vel.z += self.step_height * bd / dur;
                 f.acc.z += self.step_height * bdd / (dur * dur);
-                feet[s.leg] = f;
-                (still(s.body_to), feet, s.leg + 1)
+                feet[sw.leg] = f;
+                (sw.body(t), feet, sw.leg + 1)
             }
         } else {
-            let (t0, t1, from, to) = self.final_shift;
-            let body = if self.steps.is_empty() || t >= t1 { still(to) } else { lerp_motion(&from, &to, t0, t1, t) };
-            (body, self.final_feet.map(still), 0)
+            (self.final_shift.eval(t), self.final_feet.map(still), 0)
         };
         GaitSample { body: BodyMotion { origin: body, ..Default::default() }, feet, phase, swing_leg }
     }
@@ -207,6 +282,6 @@ impl Gait {
     /// Times at which the plan changes character (swing starts and ends), for tests and for
     /// reachability checks.
     pub fn swing_times(&self) -> Vec<(usize, f64, f64)> {
-        self.steps.iter().map(|s| (s.leg + 1, s.swing_start, s.swing_end)).collect()
+        self.steps.iter().map(|s| (s.swing.leg + 1, s.swing.start, s.swing.end)).collect()
     }
 }

@@ -95,7 +95,6 @@ fn adaptive_loop(
                 });
             }
             let outcome = step(state, h);
-            if std::env::var("TW_DEBUG").is_ok() { eprintln!("t={:.9} h={:e} outcome={:?}", state.time, h, outcome.as_ref().map(|o| o.1)); }
             let (new, err) = match outcome {
                 Ok((new, err)) if err.is_finite() && new.is_finite() => (new, err),
                 // A failed stage (non-finite acceleration, say) counts as a rejected step.

@@ -275,7 +275,7 @@ impl Default for Params {
                 body_height: 0.10,
                 stance_radius: 0.22,
                 leg_order: [2, 3, 1],
-                body_shift: 0.9,
+                body_shift: 0.95,
                 cycles: 1,
                 knee: KneeBranch::Up,
             },
@@ -700,8 +700,8 @@ impl Params {
         check_nonneg("gait.step_height", g.step_height)?;
         check_positive("gait.body_height", g.body_height)?;
         check_positive("gait.stance_radius", g.stance_radius)?;
-        if !g.body_shift.is_finite() || !(0.0..=1.5).contains(&g.body_shift) {
-            return Err(Error::param("gait.body_shift", g.body_shift, "must be in 0..=1.5"));
+        if !g.body_shift.is_finite() || !(0.0..=1.0).contains(&g.body_shift) {
+            return Err(Error::param("gait.body_shift", g.body_shift, "must be in 0..=1 (1 = centre of mass over the stance line)"));
         }
         check_positive("input.filter_frequency", self.input.filter_frequency)?;
         let s = &self.solver;
