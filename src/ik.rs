@@ -72,7 +72,8 @@ pub fn jacobian(leg: &LegModel, q: &[f64; 3], qd: &[f64; 3]) -> (Matrix3<f64>, V
     (j, jdot_qd)
 }
 
-/// Joint angles for a wheel-centre target relative to the mount (platform axes). q1 is
+/// Joint angles for a wheel-centre target relative to the mount (platform axes), for the
+/// foot in front of the joint-1 axis (u > 0; behind it is the same foot with q1 + pi). q1 is
 /// returned in (-pi, pi] (continuous for any motion that keeps the leg within +-180 deg of its
 /// mount azimuth, which walking always does); the error names the leg, the target and the reach.
 pub fn solve_position(leg: &LegModel, leg_number: usize, target: &Vector3<f64>, knee: KneeBranch, time: f64) -> Result<[f64; 3]> {

@@ -1,0 +1,147 @@
+//! Kinematics against independent references: the paper's DH matrix product (FK) for the
+//! closed-form IK, finite differences for the joint rates, and exact rotation identities.
+
+use nalgebra::{Matrix3, Vector3};
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use triwheel::dh;
+use triwheel::ik;
+use triwheel::model::Model;
+use triwheel::orientation::EulerZyx;
+use triwheel::params::{KneeBranch, Params};
+use triwheel::{Error, Simulation};
+
+#[test]
+fn ik_round_trip_on_random_reachable_targets_all_legs_both_branches() {
+    let p = Params::default();
+    let model = Model::new(&p).unwrap();
+    let mut rng = ChaCha8Rng::seed_from_u64(7);
+    let mut worst = 0.0f64;
+    let mut n = 0;
+    for leg in 0..3 {
+        for knee in [KneeBranch::Up, KneeBranch::Down] {
+            while n < 2000 * (2 * leg + if knee == KneeBranch::Up { 1 } else { 2 }) {
+                // Random joint angles away from the stretched/folded singularities; the FK of
+                // the paper's DH product gives a reachable target.
+                let q: [f64; 3] = [rng.random_range(-2.5..2.5), rng.random_range(-2.0..2.0), rng.random_range(0.05..3.0) * if knee == KneeBranch::Up { -1.0 } else { 1.0 }];
+                // The closed form covers feet in front of the joint-1 axis (u > 0), which is
+                // where a walking leg's foot is; behind it the same foot is reached with q1 + pi.
+                let l = &p.leg[leg].link;
+                let u = l[0].dh.a + l[1].dh.a * q[1].cos() + l[2].dh.a * (q[1] + q[2]).cos();
+                if u < 1e-3 {
+                    continue;
+                }
+                let a_pl = dh::platform_matrix(&Vector3::zeros(), &EulerZyx::default());
+                let t = dh::foot_matrix(&a_pl, &p.leg[leg], &q);
+                let target = Vector3::new(t[(0, 3)], t[(1, 3)], t[(2, 3)]) - model.legs[leg].mount;
+                let sol = ik::solve_position(&model.legs[leg], leg + 1, &target, knee, 0.0).unwrap();
+                let back = dh::foot_matrix(&a_pl, &p.leg[leg], &sol);
+                let err = (Vector3::new(back[(0, 3)], back[(1, 3)], back[(2, 3)]) - model.legs[leg].mount - target).norm();
+                worst = worst.max(err);
+                n += 1;
+            }
+        }
+    }
+    assert!(n >= 10_000, "{n} targets");
+    assert!(worst < 1e-12, "worst FK/IK round-trip error {worst:e} m");
+}
+
+#[test]
+fn unreachable_target_is_a_typed_error_naming_the_leg() {
+    let model = Model::new(&Params::default()).unwrap();
+    let far = Vector3::new(1.0, 0.0, -0.1);
+    match ik::solve_position(&model.legs[1], 2, &far, KneeBranch::Up, 1.5) {
+        Err(Error::Unreachable { leg, reach_max, distance, .. }) => {
+            assert_eq!(leg, 2);
+            assert!(distance > reach_max);
+        }
+        other => panic!("expected Unreachable, got {other:?}"),
+    }
+    let msg = ik::solve_position(&model.legs[0], 1, &far, KneeBranch::Up, 0.0).unwrap_err().to_string();
+    assert!(msg.contains("leg 1") && msg.contains("reach"), "{msg}");
+}
+
+#[test]
+fn joint_rates_match_finite_differences_of_the_prescribed_angles() {
+    // qd and qdd come from the Jacobian and its derivative; an independent check is the
+    // central difference of q(t) (and of qd(t)) along the built-in gait.
+    let sim = Simulation::new(&Params::default()).unwrap();
+    let h = 1e-5;
+    let mut worst_v = 0.0f64;
+    let mut worst_a = 0.0f64;
+    for k in 1..460 {
+        let t = k as f64 * 0.01 + 0.0033;
+        let m = sim.input.evaluate(&sim.model, t).unwrap();
+        let mp = sim.input.evaluate(&sim.model, t + h).unwrap();
+        let mm = sim.input.evaluate(&sim.model, t - h).unwrap();
+        for i in 0..3 {
+            for j in 0..3 {
+                let fd_v = (mp.legs[i].q[j] - mm.legs[i].q[j]) / (2.0 * h);
+                let fd_a = (mp.legs[i].qd[j] - mm.legs[i].qd[j]) / (2.0 * h);
+                worst_v = worst_v.max((fd_v - m.legs[i].qd[j]).abs());
+                worst_a = worst_a.max((fd_a - m.legs[i].qdd[j]).abs());
+            }
+        }
+    }
+    assert!(worst_v < 1e-6, "qd vs finite difference: {worst_v:e} rad/s");
+    assert!(worst_a < 1e-4, "qdd vs finite difference: {worst_a:e} rad/s^2");
+}
+
+#[test]
+fn joint_angles_are_continuous_over_the_cycle() {
+    let sim = Simulation::new(&Params::default()).unwrap();
+    let mut prev = sim.input.evaluate(&sim.model, 0.0).unwrap();
+    for k in 1..=4600 {
+        let t = k as f64 * 1e-3;
+        let m = sim.input.evaluate(&sim.model, t).unwrap();
+        for i in 0..3 {
+            for j in 0..3 {
+                let jump = (m.legs[i].q[j] - prev.legs[i].q[j]).abs();
+                assert!(jump < 0.05, "leg {} joint {} jumps by {jump} rad at t = {t}", i + 1, j + 1);
+            }
+        }
+        prev = m;
+    }
+}
+
+#[test]
+fn euler_quaternion_matrix_round_trips_including_near_gimbal_lock() {
+    let mut rng = ChaCha8Rng::seed_from_u64(3);
+    let half_pi = std::f64::consts::FRAC_PI_2;
+    for k in 0..20000 {
+        let pitch = match k % 4 {
+            0 => half_pi - rng.random_range(0.0..1e-6),
+            1 => -half_pi + rng.random_range(0.0..1e-6),
+            _ => rng.random_range(-half_pi..half_pi),
+        };
+        let e = EulerZyx::new(rng.random_range(-3.1..3.1), pitch, rng.random_range(-3.1..3.1));
+        let m = e.to_matrix();
+        // Matrix from the quaternion equals the paper's product Rz Ry Rx.
+        let mq = e.to_quaternion().to_rotation_matrix().into_inner();
+        assert!((m - mq).norm() < 1e-14, "quaternion vs matrix at {e:?}");
+        // Back to angles and forward again reproduces the rotation (angles themselves are not
+        // unique at gimbal lock, the rotation is).
+        let back = EulerZyx::from_matrix(&m);
+        assert!((back.to_matrix() - m).norm() < 1e-9 * (1.0 + (1.0 / (half_pi - pitch.abs()).max(1e-9)).min(1.0)), "round trip at {e:?}");
+        if (half_pi - pitch.abs()) > 1e-3 {
+            assert!((back.yaw - e.yaw).abs() < 1e-12 && (back.pitch - e.pitch).abs() < 1e-12 && (back.roll - e.roll).abs() < 1e-12, "{e:?} -> {back:?}");
+        }
+        let orth: Matrix3<f64> = m * m.transpose();
+        assert!((orth - Matrix3::identity()).norm() < 1e-14);
+    }
+}
+
+#[test]
+fn body_rates_match_finite_differences_of_the_rotation() {
+    // omega_body from Euler rates must satisfy R' = R [omega]x.
+    let e = EulerZyx::new(0.3, -0.4, 0.7);
+    let rates = Vector3::new(0.2, -0.5, 0.9);
+    let (w, _) = e.body_rates(&rates, &Vector3::zeros());
+    let h = 1e-6;
+    let ep = EulerZyx::new(e.yaw + h * rates.x, e.pitch + h * rates.y, e.roll + h * rates.z);
+    let em = EulerZyx::new(e.yaw - h * rates.x, e.pitch - h * rates.y, e.roll - h * rates.z);
+    let rdot = (ep.to_matrix() - em.to_matrix()) / (2.0 * h);
+    let wx = e.to_matrix().transpose() * rdot;
+    let w_fd = Vector3::new(wx[(2, 1)], wx[(0, 2)], wx[(1, 0)]);
+    assert!((w - w_fd).norm() < 1e-8, "{w} vs {w_fd}");
+}
