@@ -1,0 +1,290 @@
+//! Dynamics against independent values: statics by hand (J^T F plus link weights through the
+//! paper's DH chain), momentum conservation in free floating, the power balance over the
+//! walking cycle, convergence against a tight Dormand–Prince reference, the paper's event
+//! times, and parameter validation.
+
+use nalgebra::{Vector3, Vector4};
+use triwheel::dh;
+use triwheel::orientation::EulerZyx;
+use triwheel::params::{Method, Params};
+use triwheel::Simulation;
+
+/// Static joint torques computed independently of the RNEA: for joint j of leg i, the subtree
+/// distal of the joint is in equilibrium under the actuator torque, the link weights and the
+/// ground force, so tau_j = -z_{j-1} . sum (r - o_{j-1}) x F.
+fn static_torques(p: &Params, sim: &Simulation) -> [[f64; 3]; 3] {
+    let (pres, d) = sim.evaluate().unwrap();
+    let b = &sim.state.base;
+    let a_pl = dh::platform_matrix(&b.pos, &EulerZyx::from_quaternion(&b.rot));
+    let g = Vector3::new(0.0, 0.0, -p.gravity);
+    let mut out = [[0.0; 3]; 3];
+    for i in 0..3 {
+        let q = pres.legs[i].q;
+        // Frames 0..3 of the leg (frame 0 = mount).
+        let mut frames = vec![a_pl * dh::mount_matrix(&p.leg[i])];
+        for j in 0..3 {
+            let next = frames[j] * dh::row_matrix(&p.leg[i].link[j].dh, q[j]);
+            frames.push(next);
+        }
+        for j in 0..3 {
+            let o = frames[j].fixed_view::<3, 1>(0, 3).into_owned();
+            let z = frames[j].fixed_view::<3, 1>(0, 2).into_owned();
+            let mut moment = Vector3::zeros();
+            for k in j..3 {
+                let link = &p.leg[i].link[k];
+                let c = (frames[k + 1] * Vector4::new(link.body.com[0], link.body.com[1], link.body.com[2], 1.0)).xyz();
+                moment += (c - o).cross(&(g * link.body.mass));
+            }
+            moment += (d.feet[i].point - o).cross(&d.feet[i].contact.force);
+            out[i][j] = -z.dot(&moment);
+        }
+    }
+    out
+}
+
+#[test]
+fn settled_statics_match_a_hand_computation() {
+    let p = Params::default();
+    let sim = Simulation::new(&p).unwrap();
+    let (_, d) = sim.evaluate().unwrap();
+    let weight = p.total_mass() * p.gravity;
+    let fz: f64 = d.feet.iter().map(|f| f.contact.force.z).sum();
+    assert!(((fz - weight) / weight).abs() < 1e-6, "sum Fz = {fz}, m g = {weight}");
+    let mut moment = Vector3::zeros();
+    for f in &d.feet {
+        moment += (f.point - d.com).cross(&f.contact.force);
+    }
+    assert!(moment.xy().norm() < 1e-6 * weight * 0.2, "contact moment about the COM {moment}");
+    let expect = static_torques(&p, &sim);
+    for i in 0..3 {
+        for j in 0..3 {
+            assert!(
+                (d.tau[i][j] - expect[i][j]).abs() < 1e-6,
+                "leg {} joint {}: RNEA {} N m, statics {} N m",
+                i + 1,
+                j + 1,
+                d.tau[i][j],
+                expect[i][j]
+            );
+        }
+    }
+    // The joints must actually carry load, or the comparison says nothing.
+    assert!(expect.iter().flatten().any(|t| t.abs() > 0.5));
+}
+
+#[test]
+fn free_floating_robot_conserves_momentum_while_the_legs_walk() {
+    let mut p = Params::default();
+    p.gravity = 0.0;
+    p.contact.k = 0.0;
+    p.contact.c1 = 0.0;
+    p.contact.c2 = 0.0;
+    p.solver.settle = false;
+    p.solver.method = Method::Dopri5;
+    p.solver.rtol = 1e-11;
+    p.solver.atol = 1e-13;
+    let mut sim = Simulation::new(&p).unwrap();
+    // Give the platform an initial twist so that the momenta are not zero.
+    sim.state.base.twist.w = Vector3::new(0.3, -0.2, 0.5);
+    sim.state.base.twist.v = Vector3::new(0.1, 0.05, -0.02);
+    let (_, d0) = sim.evaluate().unwrap();
+    let (l0, h0) = (d0.momentum_linear, d0.momentum_angular);
+    for k in 1..=46 {
+        sim.advance_to(0.1 * k as f64).unwrap();
+        let (_, d) = sim.evaluate().unwrap();
+        // Angular momentum about the world origin: with L constant it is conserved too.
+        assert!((d.momentum_linear - l0).norm() < 1e-9 * l0.norm(), "t = {}: linear momentum drift {:e}", sim.time(), (d.momentum_linear - l0).norm());
+        assert!((d.momentum_angular - h0).norm() < 1e-9 * h0.norm(), "t = {}: angular momentum drift {:e}", sim.time(), (d.momentum_angular - h0).norm());
+    }
+}
+
+#[test]
+fn power_balance_over_the_default_cycle() {
+    let mut p = Params::default();
+    p.solver.method = Method::Dopri5;
+    p.solver.rtol = 1e-10;
+    p.solver.atol = 1e-12;
+    let mut sim = Simulation::new(&p).unwrap();
+    let (_, d0) = sim.evaluate().unwrap();
+    let e0 = d0.kinetic_energy + d0.potential_energy;
+    let mut abs_work = 0.0;
+    let mut prev = d0.power_actuators.abs() + d0.power_contact.abs();
+    let dt = 1e-3;
+    for k in 1..=4600 {
+        sim.advance_to(k as f64 * dt).unwrap();
+        let (_, d) = sim.evaluate().unwrap();
+        let now = d.power_actuators.abs() + d.power_contact.abs();
+        abs_work += 0.5 * (prev + now) * dt;
+        prev = now;
+    }
+    let (_, d) = sim.evaluate().unwrap();
+    let de = d.kinetic_energy + d.potential_energy - e0;
+    let w = sim.state.work_actuators + sim.state.work_contact;
+    assert!(abs_work > 1.0, "the cycle must do work: {abs_work} J");
+    assert!((de - w).abs() < 1e-6 * abs_work, "dE = {de} J, work = {w} J, integral |P| = {abs_work} J");
+}
+
+/// Liftoff and landing times of a leg from its contact force: the first loss of contact after
+/// `after`, then the first touchdown at least 20 ms later (a wheel chatters for a few ms when
+/// it leaves the damped ground, which is not a landing).
+fn events(rows: &[(f64, [f64; 3])], leg: usize, after: f64) -> (f64, f64) {
+    let mut lift = None;
+    for k in 1..rows.len() {
+        let (t, was, is) = (rows[k].0, rows[k - 1].1[leg] > 0.0, rows[k].1[leg] > 0.0);
+        if t < after {
+            continue;
+        }
+        match lift {
+            None if was && !is => lift = Some(t),
+            Some(l) if !was && is && t >= l + 0.02 => return (l, t),
+            _ => {}
+        }
+    }
+    panic!("no liftoff/landing of leg {} after {after} s", leg + 1)
+}
+
+fn run(p: &Params) -> (Vec<(f64, [f64; 3])>, Vec<[[f64; 3]; 3]>) {
+    let mut sim = Simulation::new(p).unwrap();
+    let mut fz = Vec::new();
+    let mut tau = Vec::new();
+    for k in 0..=4600 {
+        sim.advance_to(k as f64 * 1e-3).unwrap();
+        let (_, d) = sim.evaluate().unwrap();
+        fz.push((sim.time(), [d.feet[0].contact.force.z, d.feet[1].contact.force.z, d.feet[2].contact.force.z]));
+        tau.push(d.tau);
+    }
+    (fz, tau)
+}
+
+#[test]
+fn gait_events_fall_within_0_1_s_of_the_papers_times() {
+    let (fz, _) = run(&Params::default());
+    // Paper (Fig. 6): left leg lifts near 0.8 s and lands near 1.1 s; right leg near 2.3 s;
+    // rear leg near 4.5 s.
+    let (l_up, l_down) = events(&fz, 1, 0.5);
+    assert!((l_up - 0.8).abs() <= 0.1 && (l_down - 1.1).abs() <= 0.1, "left leg: liftoff {l_up}, landing {l_down}");
+    let (r_up, r_down) = events(&fz, 2, 1.8);
+    assert!((r_up - 2.3).abs() <= 0.1 && (r_down - 2.3).abs() <= 0.1, "right leg: liftoff {r_up}, landing {r_down}");
+    let (b_up, b_down) = events(&fz, 0, 3.9);
+    assert!((b_up - 4.5).abs() <= 0.1 && (b_down - 4.5).abs() <= 0.1, "rear leg: liftoff {b_up}, landing {b_down}");
+}
+
+#[test]
+fn default_integrator_converges_to_the_dopri5_reference() {
+    let p = Params::default();
+    let mut reference = p;
+    reference.solver.method = Method::Dopri5;
+    reference.solver.rtol = 1e-10;
+    reference.solver.atol = 1e-12;
+    let (fz_ref, tau_ref) = run(&reference);
+    let (fz, tau) = run(&p);
+    // Contact switching times from the reference; torques jump there.
+    let mut switches = Vec::new();
+    for w in fz_ref.windows(2) {
+        for leg in 0..3 {
+            if (w[0].1[leg] > 0.0) != (w[1].1[leg] > 0.0) {
+                switches.push(w[1].0);
+            }
+        }
+    }
+    let mut sw = Vec::new();
+    for w in fz.windows(2) {
+        for leg in 0..3 {
+            if (w[0].1[leg] > 0.0) != (w[1].1[leg] > 0.0) {
+                sw.push(w[1].0);
+            }
+        }
+    }
+    // Main events (first liftoff/landing of each swing) within 1 ms.
+    for (leg, after) in [(1, 0.5), (2, 1.8), (0, 3.9)] {
+        let a = events(&fz_ref, leg, after);
+        let b = events(&fz, leg, after);
+        assert!((a.0 - b.0).abs() <= 1.0001e-3 && (a.1 - b.1).abs() <= 1.0001e-3, "leg {}: reference events {a:?}, default {b:?}", leg + 1);
+    }
+    let mut worst = (0.0, 0.0, 0, 0);
+    for k in 0..fz.len() {
+        let t = fz[k].0;
+        if switches.iter().chain(sw.iter()).any(|s| (t - s).abs() <= 5e-3) {
+            continue;
+        }
+        for i in 0..3 {
+            for j in 0..3 {
+                let e = (tau[k][i][j] - tau_ref[k][i][j]).abs();
+                if e > worst.0 {
+                    worst = (e, t, i + 1, j + 1);
+                }
+            }
+        }
+    }
+    assert!(worst.0 < 1e-3, "torque of leg {} joint {} off by {:e} N m at t = {} s", worst.2, worst.3, worst.0, worst.1);
+
+    // Halving the tolerance moves the peak torques by < 1e-4 relative.
+    let mut half = p;
+    half.solver.rtol *= 0.5;
+    half.solver.atol *= 0.5;
+    let (_, tau_half) = run(&half);
+    for i in 0..3 {
+        for j in 0..3 {
+            let peak = |t: &Vec<[[f64; 3]; 3]>| t.iter().map(|x| x[i][j].abs()).fold(0.0, f64::max);
+            let (a, b) = (peak(&tau), peak(&tau_half));
+            assert!((a - b).abs() < 1e-4 * a, "leg {} joint {}: peak {a} vs {b} at half tolerance", i + 1, j + 1);
+        }
+    }
+}
+
+#[test]
+fn bad_parameters_each_name_their_culprit() {
+    let cases: Vec<(&str, &str, &str)> = vec![
+        ("platform.mass", "0", "must be positive"),
+        ("leg[2].link[3].mass", "-1", "must be positive"),
+        ("leg[1].link[2].dh.a", "0", "must be positive"),
+        ("contact.k", "-5", "must not be negative"),
+        ("contact.c1", "-1", "must not be negative"),
+        ("gait.swing_duration", "5", "longer than the cycle"),
+        ("gait.swing_start[2]", "0.9", "must not overlap"),
+        ("leg[3].link[1].inertia.xx", "-1e-3", "positive definite"),
+        ("platform.inertia.zz", "1", "triangle inequality"),
+        ("gait.leg_order[2]", "2", "permutation"),
+        ("solver.rtol", "0", "must be positive"),
+    ];
+    for (name, value, rule) in cases {
+        let mut p = Params::default();
+        p.set_by_name(name, value).unwrap();
+        let msg = p.validate().unwrap_err().to_string();
+        assert!(msg.contains(name.split('.').next().unwrap()) && msg.contains(rule), "{name} = {value}: {msg}");
+    }
+    // A stance the legs cannot reach.
+    let mut p = Params::default();
+    p.gait.stance_radius = 0.6;
+    let msg = Simulation::new(&p).unwrap_err().to_string();
+    assert!(msg.contains("cannot reach"), "{msg}");
+    // Unknown names and malformed values.
+    assert!(Params::default().set_by_name("contact.kk", "1").unwrap_err().to_string().contains("contact.kk"));
+    assert!(Params::default().set_by_name("contact.k", "abc").unwrap_err().to_string().contains("contact.k"));
+    assert!(Params::default().set_by_name("contact.k", "NaN").unwrap_err().to_string().contains("finite"));
+}
+
+#[test]
+fn parameter_file_round_trips_and_names_cover_every_field() {
+    let mut p = Params::default();
+    p.contact.k = 2.5e5;
+    p.leg[1].link[2].body.mass = 0.33;
+    let text = p.to_toml();
+    let dir = std::env::temp_dir().join(format!("triwheel-params-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("p.toml");
+    std::fs::write(&file, &text).unwrap();
+    assert_eq!(Params::load(&file).unwrap(), p);
+    let json = dir.join("p.json");
+    std::fs::write(&json, serde_json::to_string(&p).unwrap()).unwrap();
+    assert_eq!(Params::load(&json).unwrap(), p);
+    // Every structured name reads back what set wrote.
+    for f in triwheel::params::fields() {
+        let mut q = Params::default();
+        let v = f.get(&q);
+        f.set(&mut q, v).unwrap();
+        assert_eq!(q, Params::default(), "{}", f.name);
+    }
+    assert_eq!(p.get_by_name("leg[2].link[3].mass").unwrap(), triwheel::params::Value::Real(0.33));
+}
+
