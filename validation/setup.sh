@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Installs what the build and the Python suite need on a fresh Debian machine, idempotently:
+# libclang (bindgen, for the fmi-sys FMI 2.0 types), a Python venv in .venv with the pinned
+# packages of validation/requirements.txt. Sourced by main_job.sh and test_all.sh.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$root"
+
+need_apt=()
+dpkg -s libclang-dev >/dev/null 2>&1 || need_apt+=(libclang-dev)
+python3 -c 'import venv, ensurepip' >/dev/null 2>&1 || need_apt+=(python3-venv)
+if [ ${#need_apt[@]} -gt 0 ]; then
+  sudo_cmd=""
+  [ "$(id -u)" -ne 0 ] && sudo_cmd="sudo"
+  echo "setup: installing ${need_apt[*]} with apt"
+  $sudo_cmd apt-get update -q >/dev/null
+  DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -q "${need_apt[@]}" >/dev/null
+fi
+
+if [ ! -x .venv/bin/python ]; then
+  echo "setup: creating .venv"
+  python3 -m venv .venv
+fi
+stamp=.venv/.requirements.sha
+want="$(sha256sum validation/requirements.txt | cut -d' ' -f1)"
+if [ ! -f "$stamp" ] || [ "$(cat "$stamp")" != "$want" ]; then
+  echo "setup: installing validation/requirements.txt into .venv"
+  .venv/bin/pip install -q --disable-pip-version-check -r validation/requirements.txt
+  echo "$want" > "$stamp"
+fi

@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# The whole test suite: Rust unit and integration tests (model core, C-ABI host), then the
+# Python suite that runs the packaged TriWheel.fmu under fmpy (and a second host).
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$root"
+bash validation/setup.sh
+# The C-ABI host test loads target/release/libtriwheel.so: build it (and the CLI) first.
+cargo build --release --workspace
+cargo test --release --workspace
+cargo run --release -q -p fmu-build
+.venv/bin/python -m pytest -q validation
