@@ -1,0 +1,45 @@
+"""Builds the FMU and the CLI once per session, and runs the CLI's reference simulations.
+
+The FMU is compared against the library's own command-line run (an independent path through
+the same model), so both are built here from the same sources, never taken from a stale
+`target/`.
+"""
+
+import csv
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def run(cmd):
+    subprocess.run(cmd, cwd=ROOT, check=True)
+
+
+@pytest.fixture(scope="session")
+def fmu_path():
+    run(["cargo", "build", "--release", "--bin", "triwheel"])
+    run(["cargo", "run", "--quiet", "-p", "fmu-build", "--release"])
+    path = ROOT / "target" / "fmu" / "TriWheel.fmu"
+    assert path.is_file()
+    return str(path)
+
+
+def read_csv(path):
+    """CSV with a header row -> dict of column name -> float array (names kept verbatim;
+    numpy's own readers would mangle `leg[1].joint[1].q`)."""
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    header, data = rows[0], np.array(rows[1:], dtype=float)
+    return {name: data[:, k] for k, name in enumerate(header)}
+
+
+@pytest.fixture(scope="session")
+def cli_reference(fmu_path, tmp_path_factory):
+    """The CLI's default run, 0 to 4.6 s every 1 ms (fmu_path makes sure it is built)."""
+    out = tmp_path_factory.mktemp("cli") / "reference.csv"
+    run([str(ROOT / "target" / "release" / "triwheel"), "simulate", "--stop", "4.6", "--dt", "1e-3", "--out", str(out)])
+    return read_csv(out)
