@@ -1,0 +1,138 @@
+"""Main job: run the default walking cycle through TriWheel.fmu under fmpy, write the
+results CSV, the paper-style figures and a short summary.
+
+    python validation/main_job.py [--fmu target/fmu/TriWheel.fmu] [--out results]
+
+Figures: joint angles q1..q3 of the rear, left and right legs (the paper's Fig. 5, continuous
+instead of wrapped) and the load torques in the left leg's joints (Fig. 6), with the liftoff
+and landing events of every leg marked.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import math
+import pathlib
+import sys
+
+import numpy as np
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+LEGS = {1: "rear", 2: "left", 3: "right"}
+
+
+def contact_events(t: np.ndarray, fz: np.ndarray, min_air: float = 0.02) -> list[tuple[float, float]]:
+    """(liftoff, landing) pairs from a contact-force trace: a liftoff is the first loss of
+    contact, its landing the first touchdown at least `min_air` later (the damped wheel chatters
+    for a few ms when it leaves the ground)."""
+    on = fz > 0.0
+    pairs, lift = [], None
+    for k in range(1, len(t)):
+        if lift is None and on[k - 1] and not on[k]:
+            lift = t[k]
+        elif lift is not None and not on[k - 1] and on[k] and t[k] >= lift + min_air:
+            pairs.append((float(lift), float(t[k])))
+            lift = None
+    return pairs
+
+
+def simulate(fmu: pathlib.Path, stop: float, dt: float):
+    from fmpy import read_model_description, simulate_fmu
+
+    md = read_model_description(str(fmu))
+    outputs = [v.name for v in md.modelVariables if v.causality == "output"]
+    res = simulate_fmu(str(fmu), stop_time=stop, output_interval=dt, output=outputs)
+    return res, outputs
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--fmu", default=str(ROOT / "target/fmu/TriWheel.fmu"))
+    ap.add_argument("--out", default=str(ROOT / "results"))
+    ap.add_argument("--stop", type=float, default=4.6)
+    ap.add_argument("--dt", type=float, default=1e-3)
+    a = ap.parse_args(argv)
+    out = pathlib.Path(a.out)
+    out.mkdir(parents=True, exist_ok=True)
+
+    res, names = simulate(pathlib.Path(a.fmu), a.stop, a.dt)
+    cols = ["time"] + names
+    csv_path = out / "triwheel_default.csv"
+    with open(csv_path, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(cols)
+        for row in res:
+            w.writerow([repr(float(row[c])) for c in cols])
+
+    t = res["time"]
+    events = {i: contact_events(t, res[f"leg[{i}].contact.fz"]) for i in LEGS}
+
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    def mark(ax):
+        for i, ev in events.items():
+            for up, down in ev:
+                ax.axvline(up, color="0.6", ls="--", lw=0.8)
+                ax.axvline(down, color="0.6", ls=":", lw=0.8)
+
+    fig5, axes = plt.subplots(3, 1, figsize=(8, 8), sharex=True)
+    for ax, i in zip(axes, LEGS):
+        for j in (1, 2, 3):
+            ax.plot(t, np.degrees(res[f"leg[{i}].joint[{j}].q"]), label=f"q{j}")
+        mark(ax)
+        ax.set_ylabel(f"{LEGS[i]} leg angle [deg]")
+        ax.grid(alpha=0.3)
+        ax.legend(loc="upper right", fontsize=8)
+    axes[-1].set_xlabel("time t [s]")
+    fig5.suptitle("Joint angles (paper Fig. 5); dashed: liftoff, dotted: landing")
+    fig5.tight_layout()
+    fig5.savefig(out / "fig5_joint_angles.png", dpi=120)
+
+    ref_path = ROOT / "validation/reference/default.csv"
+    ref = None
+    if ref_path.exists():
+        ref = np.genfromtxt(ref_path, delimiter=",", names=True, deletechars="")
+    fig6, axes = plt.subplots(3, 1, figsize=(8, 8), sharex=True)
+    for ax, j in zip(axes, (1, 2, 3)):
+        name = f"leg[2].joint[{j}].tau"
+        ax.plot(t, res[name], label="TriWheel.fmu")
+        if ref is not None and name in ref.dtype.names:
+            ax.plot(ref["time"], ref[name], "k--", lw=0.8, label="frozen reference")
+        mark(ax)
+        ax.set_ylabel(f"M{j} (q{j}) [N m]")
+        ax.grid(alpha=0.3)
+        ax.legend(loc="upper right", fontsize=8)
+    axes[-1].set_xlabel("time t [s]")
+    fig6.suptitle("Load torques in the left leg's joints (paper Fig. 6)")
+    fig6.tight_layout()
+    fig6.savefig(out / "fig6_left_leg_torques.png", dpi=120)
+
+    print(f"results: {csv_path}")
+    print(f"figures: {out / 'fig5_joint_angles.png'}, {out / 'fig6_left_leg_torques.png'}")
+    print(f"cycle time: {t[-1] - t[0]:.3f} s")
+    for i, ev in events.items():
+        txt = ", ".join(f"liftoff {u:.3f} s / landing {d:.3f} s" for u, d in ev) or "none"
+        print(f"{LEGS[i]:>5} leg events: {txt}")
+    print("joint          peak |tau| [N m]   RMS tau [N m]   peak |power| [W]")
+    for i in LEGS:
+        for j in (1, 2, 3):
+            tau = res[f"leg[{i}].joint[{j}].tau"]
+            qd = res[f"leg[{i}].joint[{j}].qd"]
+            print(f"leg[{i}].joint[{j}]   {np.max(np.abs(tau)):12.4f}   {math.sqrt(np.mean(tau**2)):13.4f}   {np.max(np.abs(tau * qd)):14.4f}")
+    pen = max(float(np.max(res[f"leg[{i}].contact.penetration"])) for i in LEGS)
+    slip = {}
+    for i in LEGS:
+        # Distance slid while in contact: integral of the contact point's horizontal speed.
+        v = res[f"leg[{i}].contact.slip"] * (res[f"leg[{i}].contact.fz"] > 0)
+        slip[i] = float(np.trapezoid(v, t))
+    print(f"max penetration: {pen * 1e3:.4f} mm")
+    print("max slip distance per foot: " + ", ".join(f"{LEGS[i]} {slip[i] * 1e3:.3f} mm" for i in LEGS))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
