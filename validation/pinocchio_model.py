@@ -1,0 +1,221 @@
+"""Independent reference for TriWheel.fmu: the robot rebuilt in Pinocchio from the FMU's own
+parameter start values (modelDescription.xml), with its own contact law and the floating-base
+inverse dynamics of /work/shared/notes/dynamics.md §1.3:
+
+    tau0  = rnea(q, v, [0_6, qdd_j], f_ext)
+    M     = crba(q)
+    a_b   = -M_bb^-1 tau0[:6]
+    tau_j = tau0[6:] + M_jb a_b
+
+Nothing here comes from the Rust sources; only the documented conventions are used:
+
+* platform frame origin O_pl, free-flyer base; gravity -z (world), magnitude `gravity`;
+* leg i mounted at `leg[i].mount.*` (translation only, platform axes) = DH frame 0 of the leg;
+* standard DH per link j, A_j = Rz(theta_j) Tz(d_j) Tx(a_j) Rx(alpha_j), theta_j = q_j + offset_j,
+  joint j turns about z_{j-1}; link j's frame is its distal frame (frame_j = frame_{j-1} A_j) and
+  link j's COM and COM inertia are given in that distal frame;
+* wheel centre = origin of link 3's distal frame, wheel axis = its z axis; contact at the lowest
+  rim point; ground law in world axes on the material velocity of link 3 at that point.
+
+Pinocchio joint frames: joint j of a leg is placed at frame_{j-1} * Rz(offset_j), so its joint
+frame after the motion is J_j = frame_{j-1} Rz(theta_j) and frame_j = J_j D_j with
+D_j = Tz(d_j) Tx(a_j) Rx(alpha_j). The link inertia is moved from frame_j into J_j by D_j.
+Velocity index of leg i joint j: 6 + 3 (i - 1) + (j - 1).
+
+Usage: `model = TriWheelPinocchio.from_fmu(path)`, then `model.evaluate(state)` with a `State`.
+"""
+
+from dataclasses import dataclass
+
+import numpy as np
+import pinocchio as pin
+from fmpy import read_model_description
+
+LEGS = (1, 2, 3)
+LINKS = (1, 2, 3)
+
+
+def read_parameters(fmu_path):
+    """All parameter start values of the FMU, by name (Real -> float, Boolean -> bool,
+    Integer/Enumeration -> int)."""
+    md = read_model_description(fmu_path)
+    params = {}
+    for v in md.modelVariables:
+        if v.causality != "parameter" or v.start is None:
+            continue
+        if v.type == "Real":
+            params[v.name] = float(v.start)
+        elif v.type == "Boolean":
+            params[v.name] = v.start.strip().lower() in ("true", "1")
+        elif v.type in ("Integer", "Enumeration"):
+            params[v.name] = int(v.start)
+        else:
+            params[v.name] = v.start
+    return params
+
+
+def rot_x(a):
+    c, s = np.cos(a), np.sin(a)
+    return np.array([[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]])
+
+
+def rot_y(a):
+    c, s = np.cos(a), np.sin(a)
+    return np.array([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]])
+
+
+def rot_z(a):
+    c, s = np.cos(a), np.sin(a)
+    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+
+
+def euler_zyx_to_matrix(roll, pitch, yaw):
+    """Z-Y'-X'' intrinsic: R = Rz(yaw) Ry(pitch) Rx(roll)."""
+    return rot_z(yaw) @ rot_y(pitch) @ rot_x(roll)
+
+
+def inertia_tensor(p, prefix):
+    g = lambda k: p[f"{prefix}.inertia.{k}"]
+    return np.array(
+        [
+            [g("xx"), g("xy"), g("xz")],
+            [g("xy"), g("yy"), g("yz")],
+            [g("xz"), g("yz"), g("zz")],
+        ]
+    )
+
+
+def vec3(p, prefix):
+    return np.array([p[f"{prefix}.x"], p[f"{prefix}.y"], p[f"{prefix}.z"]])
+
+
+def dh_fixed_part(d, a, alpha):
+    """D = Tz(d) Tx(a) Rx(alpha) as an SE3 (the q-independent part of A = Rz(theta) D)."""
+    return pin.SE3(rot_x(alpha), np.array([a, 0.0, 0.0]) + np.array([0.0, 0.0, d]))
+
+
+@dataclass
+class State:
+    """One state of the robot in the FMU's output conventions."""
+
+    position: np.ndarray  # platform origin, world (body.x|y|z)
+    euler: np.ndarray  # roll, pitch, yaw (Z-Y'-X'')
+    velocity: np.ndarray  # world linear velocity of the platform origin (body.vx|vy|vz)
+    omega: np.ndarray  # world angular velocity (body.wx|wy|wz)
+    q: np.ndarray  # (3 legs, 3 joints)
+    qd: np.ndarray
+    qdd: np.ndarray
+
+
+@dataclass
+class Result:
+    foot: np.ndarray  # (3, 3) contact points, world
+    force: np.ndarray  # (3, 3) ground force on each wheel, world
+    tau: np.ndarray  # (3, 3) joint load torques
+    base_acceleration: np.ndarray  # a_b, Pinocchio free-flyer (local) coordinates
+
+
+class TriWheelPinocchio:
+    def __init__(self, params):
+        self.p = params
+        p = params
+        self.gravity = p["gravity"]
+        self.radius = p["wheel.radius"]
+        self.k = p["contact.k"]
+        self.c1 = p["contact.c1"]
+        self.c2 = p["contact.c2"]
+        self.no_adhesion = bool(p["contact.no_adhesion"])
+        self.ground = p["contact.ground_height"]
+
+        model = pin.Model()
+        model.gravity = pin.Motion(np.array([0.0, 0.0, -self.gravity]), np.zeros(3))
+        base = model.addJoint(0, pin.JointModelFreeFlyer(), pin.SE3.Identity(), "platform")
+        model.appendBodyToJoint(
+            base,
+            pin.Inertia(p["platform.mass"], vec3(p, "platform.com"), inertia_tensor(p, "platform")),
+            pin.SE3.Identity(),
+        )
+        self.joint_ids = {}
+        self.wheel_offset = {}  # D_3 of each leg: joint-3 frame -> distal frame of link 3
+        for i in LEGS:
+            parent = base
+            # Placement of joint 1 in the platform frame: mount (translation only) then offset.
+            placement = pin.SE3(np.eye(3), vec3(p, f"leg[{i}].mount"))
+            for j in LINKS:
+                pre = f"leg[{i}].link[{j}]"
+                offset = p[f"{pre}.dh.theta_offset"]
+                placement = placement * pin.SE3(rot_z(offset), np.zeros(3))
+                jid = model.addJoint(parent, pin.JointModelRZ(), placement, f"leg{i}_joint{j}")
+                dj = dh_fixed_part(p[f"{pre}.dh.d"], p[f"{pre}.dh.a"], p[f"{pre}.dh.alpha"])
+                inertia_distal = pin.Inertia(p[f"{pre}.mass"], vec3(p, f"{pre}.com"), inertia_tensor(p, pre))
+                model.appendBodyToJoint(jid, dj.act(inertia_distal), pin.SE3.Identity())
+                self.joint_ids[(i, j)] = jid
+                parent = jid
+                placement = dj  # frame_j relative to J_j; next joint's offset is appended above
+            self.wheel_offset[i] = placement
+        self.model = model
+        self.data = model.createData()
+        assert model.nq == 7 + 9 and model.nv == 6 + 9
+
+    @classmethod
+    def from_fmu(cls, fmu_path):
+        return cls(read_parameters(fmu_path))
+
+    def total_mass(self):
+        return sum(inertia.mass for inertia in self.model.inertias)
+
+    def configuration(self, s: State):
+        """(q, v) of Pinocchio from a state in FMU conventions."""
+        R = euler_zyx_to_matrix(*s.euler)
+        quat = pin.Quaternion(R)
+        q = np.concatenate([s.position, quat.coeffs(), np.asarray(s.q, float).reshape(9)])
+        # Free-flyer velocity is the body twist in the platform (local) frame at its origin.
+        v = np.concatenate([R.T @ s.velocity, R.T @ s.omega, np.asarray(s.qd, float).reshape(9)])
+        return q, v
+
+    def ground_force(self, point, velocity):
+        z = point[2]
+        if z > self.ground:
+            return np.zeros(3)
+        f = np.array(
+            [
+                -self.c1 * velocity[0],
+                -self.c2 * velocity[1],
+                -self.c1 * velocity[2] - self.k * (z - self.ground),
+            ]
+        )
+        if self.no_adhesion:
+            f[2] = max(f[2], 0.0)
+        return f
+
+    def evaluate(self, s: State) -> Result:
+        model, data = self.model, self.data
+        q, v = self.configuration(s)
+        pin.forwardKinematics(model, data, q, v)
+        ez = np.array([0.0, 0.0, 1.0])
+        fext = [pin.Force.Zero() for _ in range(model.njoints)]
+        feet = np.zeros((3, 3))
+        forces = np.zeros((3, 3))
+        for n, i in enumerate(LEGS):
+            jid = self.joint_ids[(i, 3)]
+            oMi = data.oMi[jid]
+            distal = oMi * self.wheel_offset[i]
+            centre = distal.translation
+            w = distal.rotation[:, 2]
+            nvec = ez - np.dot(ez, w) * w
+            point = centre - self.radius * nvec / np.linalg.norm(nvec)
+            # Material velocity of link 3 at `point`: the joint's spatial velocity in world axes
+            # (linear part = velocity of the body point at the world origin) shifted to `point`.
+            vw = oMi.act(data.v[jid])
+            vel = vw.linear + np.cross(vw.angular, point)
+            f = self.ground_force(point, vel)
+            # World force at `point` as a spatial force at the world origin, then in joint axes.
+            fext[jid] = oMi.actInv(pin.Force(f, np.cross(point, f)))
+            feet[n], forces[n] = point, f
+        a = np.concatenate([np.zeros(6), np.asarray(s.qdd, float).reshape(9)])
+        tau0 = pin.rnea(model, data, q, v, a, fext).copy()
+        M = pin.crba(model, data, q).copy()
+        M = np.triu(M) + np.triu(M, 1).T  # symmetric whatever the binding returns
+        a_b = -np.linalg.solve(M[:6, :6], tau0[:6])
+        tau = tau0[6:] + M[6:, :6] @ a_b
+        return Result(feet, forces, tau.reshape(3, 3), a_b)

@@ -1,0 +1,143 @@
+"""Pointwise check of TriWheel.fmu against an independent Pinocchio reference
+(validation/pinocchio_model.py, built from the FMU's own parameter start values).
+
+The default experiment (0..4.6 s, 1 ms outputs) runs once under fmpy. At every output time the
+state (platform pose and twist, joint q/qd/qdd) is read back from the outputs, the contact
+points and forces are recomputed with the reference ground law, and the joint load torques with
+rnea + crba (dynamics.md §1.3). Outputs are doubles, so the state is reconstructed exactly and
+the tolerances are at round-off level.
+"""
+
+import numpy as np
+import pinocchio as pin
+import pytest
+from fmpy import read_model_description, simulate_fmu
+
+from pinocchio_model import LEGS, LINKS, State, TriWheelPinocchio
+
+STOP_TIME = 4.6
+OUTPUT_INTERVAL = 1e-3
+TOL_FOOT = 1e-9  # m
+TOL_FORCE = 1e-8  # N
+TOL_TAU = 1e-8  # N.m
+AXES = ("x", "y", "z")
+
+
+@pytest.fixture(scope="session")
+def default_run(fmu_path):
+    """All outputs of the default experiment under fmpy, as a dict name -> array."""
+    md = read_model_description(fmu_path)
+    outputs = [v.name for v in md.modelVariables if v.causality == "output"]
+    res = simulate_fmu(fmu_path, stop_time=STOP_TIME, output_interval=OUTPUT_INTERVAL, output=outputs)
+    return {name: np.asarray(res[name], dtype=float) for name in res.dtype.names}
+
+
+@pytest.fixture(scope="session")
+def reference_model(fmu_path):
+    return TriWheelPinocchio.from_fmu(fmu_path)
+
+
+def state_at(run, k):
+    g = lambda name: run[name][k]
+    per_joint = lambda what: np.array([[g(f"leg[{i}].joint[{j}].{what}") for j in LINKS] for i in LEGS])
+    return State(
+        position=np.array([g("body.x"), g("body.y"), g("body.z")]),
+        euler=np.array([g("body.roll"), g("body.pitch"), g("body.yaw")]),
+        velocity=np.array([g("body.vx"), g("body.vy"), g("body.vz")]),
+        omega=np.array([g("body.wx"), g("body.wy"), g("body.wz")]),
+        q=per_joint("q"),
+        qd=per_joint("qd"),
+        qdd=per_joint("qdd"),
+    )
+
+
+@pytest.fixture(scope="session")
+def reference_values(default_run, reference_model):
+    """Reference value of every compared signal at every output time (name -> array)."""
+    n = len(default_run["time"])
+    ref = {}
+    for k in range(n):
+        r = reference_model.evaluate(state_at(default_run, k))
+        for a, i in enumerate(LEGS):
+            for c, ax in enumerate(AXES):
+                ref.setdefault(f"leg[{i}].foot.{ax}", np.empty(n))[k] = r.foot[a, c]
+                ref.setdefault(f"leg[{i}].contact.f{ax}", np.empty(n))[k] = r.force[a, c]
+            for b, j in enumerate(LINKS):
+                ref.setdefault(f"leg[{i}].joint[{j}].tau", np.empty(n))[k] = r.tau[a, b]
+    return ref
+
+
+def compare(run, ref, names, tol, unit):
+    """Max error per signal; fails naming, for each bad signal, the worst time, the FMU value,
+    the reference and the tolerance."""
+    t = run["time"]
+    failures, report = [], []
+    for name in names:
+        err = np.abs(run[name] - ref[name])
+        k = int(np.argmax(err))
+        report.append(f"{name}: max |err| = {err[k]:.3e} {unit} at t = {t[k]:.3f} s")
+        if not err[k] <= tol:  # also catches NaN
+            failures.append(
+                f"{name} at t = {t[k]:.6f} s: FMU {run[name][k]!r} {unit}, Pinocchio reference "
+                f"{ref[name][k]!r} {unit}, |err| = {err[k]:.3e} > tolerance {tol:g} {unit} "
+                f"({int(np.sum(~(err <= tol)))} of {len(t)} samples out of tolerance)"
+            )
+    print("\n" + "\n".join(report))
+    assert not failures, "\n".join(failures)
+
+
+def test_enough_states_with_and_without_contact(default_run, reference_values):
+    n = len(default_run["time"])
+    assert n >= 1000, f"only {n} states from the default experiment"
+    assert default_run["time"][-1] == pytest.approx(STOP_TIME)
+    for i in LEGS:
+        fz = reference_values[f"leg[{i}].contact.fz"]
+        assert np.any(fz > 0) and np.any(fz == 0), f"leg {i}: the cycle must contain stance and swing"
+
+
+def test_static_start_weight_carried_by_feet(default_run, reference_model):
+    """t = 0 is the settled static equilibrium: the feet carry the whole weight."""
+    weight = reference_model.total_mass() * reference_model.gravity
+    total = sum(default_run[f"leg[{i}].contact.fz"][0] for i in LEGS)
+    assert total == pytest.approx(weight, rel=1e-6), (
+        f"sum of leg[i].contact.fz at t = 0: FMU {total!r} N, reference m g = {weight!r} N, "
+        f"tolerance 1e-6 relative"
+    )
+
+
+def test_contact_points(default_run, reference_values):
+    names = [f"leg[{i}].foot.{ax}" for i in LEGS for ax in AXES]
+    compare(default_run, reference_values, names, TOL_FOOT, "m")
+
+
+def test_contact_forces(default_run, reference_values):
+    names = [f"leg[{i}].contact.f{ax}" for i in LEGS for ax in AXES]
+    compare(default_run, reference_values, names, TOL_FORCE, "N")
+
+
+def test_joint_torques(default_run, reference_values):
+    names = [f"leg[{i}].joint[{j}].tau" for i in LEGS for j in LINKS]
+    compare(default_run, reference_values, names, TOL_TAU, "N.m")
+
+
+def test_reference_round_trip_with_aba(default_run, reference_model):
+    """Self-check of the reference: forward dynamics with the computed torques gives back the
+    prescribed joint accelerations and zero generalized force on the free platform."""
+    m, data = reference_model.model, reference_model.data
+    t = default_run["time"]
+    for k in range(0, len(t), 97):
+        s = state_at(default_run, k)
+        r = reference_model.evaluate(s)
+        q, v = reference_model.configuration(s)
+        pin.forwardKinematics(m, data, q, v)
+        fext = [pin.Force.Zero() for _ in range(m.njoints)]
+        for a, i in enumerate(LEGS):
+            jid = reference_model.joint_ids[(i, 3)]
+            f = r.force[a]
+            fext[jid] = data.oMi[jid].actInv(pin.Force(f, np.cross(r.foot[a], f)))
+        acc = pin.aba(m, data, q, v, np.concatenate([np.zeros(6), r.tau.reshape(9)]), fext)
+        expected = np.concatenate([r.base_acceleration, s.qdd.reshape(9)])
+        err = np.max(np.abs(acc - expected))
+        assert err <= 1e-9 * max(1.0, np.max(np.abs(expected))), (
+            f"aba round trip at t = {t[k]:.3f} s: max |err| = {err:.3e}, tolerance 1e-9 (relative)"
+        )
