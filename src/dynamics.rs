@@ -88,7 +88,6 @@ pub fn evaluate(model: &Model, base: &BaseState, joints: &[JointMotion; 3]) -> D
     let mut contact_energy = 0.0;
     let mut power_act = 0.0;
     let mut power_contact = 0.0;
-    let mut accs = [[Motion::default(); 3]; 3];
     let mut lin_mom = Vector3::zeros();
     let mut ang_mom = Vector3::zeros();
     {
@@ -120,7 +119,6 @@ pub fn evaluate(model: &Model, base: &BaseState, joints: &[JointMotion; 3]) -> D
             lin_mom += hw.f;
             ang_mom += hw.n;
             links[i][j] = LinkData { x, world, v, f, ic: lm.inertia };
-            accs[i][j] = a;
             v_p = v;
             a_p = a;
             w_p = world;
@@ -165,7 +163,6 @@ pub fn evaluate(model: &Model, base: &BaseState, joints: &[JointMotion; 3]) -> D
             power_act += tau[i][j] * joints[i].qd[j];
         }
     }
-    let _ = accs;
     DynamicsResult {
         base_acc,
         tau,
