@@ -8,12 +8,17 @@ rnea + crba (dynamics.md §1.3). Outputs are doubles, so the state is reconstruc
 the tolerances are at round-off level.
 """
 
+import csv
+import hashlib
+import json
+from pathlib import Path
+
 import numpy as np
 import pinocchio as pin
 import pytest
 from fmpy import read_model_description, simulate_fmu
 
-from pinocchio_model import LEGS, LINKS, State, TriWheelPinocchio
+from pinocchio_model import LEGS, LINKS, State, TriWheelPinocchio, read_parameters
 
 STOP_TIME = 4.6
 OUTPUT_INTERVAL = 1e-3
@@ -67,7 +72,7 @@ def reference_values(default_run, reference_model):
     return ref
 
 
-def compare(run, ref, names, tol, unit):
+def compare(run, ref, names, tol, unit, what="Pinocchio reference"):
     """Max error per signal; fails naming, for each bad signal, the worst time, the FMU value,
     the reference and the tolerance."""
     t = run["time"]
@@ -78,8 +83,8 @@ def compare(run, ref, names, tol, unit):
         report.append(f"{name}: max |err| = {err[k]:.3e} {unit} at t = {t[k]:.3f} s")
         if not err[k] <= tol:  # also catches NaN
             failures.append(
-                f"{name} at t = {t[k]:.6f} s: FMU {run[name][k]!r} {unit}, Pinocchio reference "
-                f"{ref[name][k]!r} {unit}, |err| = {err[k]:.3e} > tolerance {tol:g} {unit} "
+                f"{name} at t = {t[k]:.6f} s: FMU {float(run[name][k])!r} {unit}, {what} "
+                f"{float(ref[name][k])!r} {unit}, |err| = {err[k]:.3e} > tolerance {tol:g} {unit} "
                 f"({int(np.sum(~(err <= tol)))} of {len(t)} samples out of tolerance)"
             )
     print("\n" + "\n".join(report))
@@ -141,3 +146,47 @@ def test_reference_round_trip_with_aba(default_run, reference_model):
         assert err <= 1e-9 * max(1.0, np.max(np.abs(expected))), (
             f"aba round trip at t = {t[k]:.3f} s: max |err| = {err:.3e}, tolerance 1e-9 (relative)"
         )
+
+
+# Frozen reference profile (validation/reference/, written by validation/make_reference.py).
+REFERENCE_DIR = Path(__file__).resolve().parent / "reference"
+
+
+@pytest.fixture(scope="session")
+def frozen_profile():
+    sidecar = json.loads((REFERENCE_DIR / "default_experiment.json").read_text())
+    csv_path = REFERENCE_DIR / sidecar["csv"]
+    digest = hashlib.sha256(csv_path.read_bytes()).hexdigest()
+    assert digest == sidecar["csv_sha256"], (
+        f"{csv_path.name}: sha256 {digest} differs from the sidecar's {sidecar['csv_sha256']} "
+        f"(regenerate with: {sidecar['generator']})"
+    )
+    with open(csv_path, newline="") as f:
+        rows = list(csv.reader(f))
+    data = np.array(rows[1:], dtype=float)
+    return sidecar, {name: data[:, k] for k, name in enumerate(rows[0])}
+
+
+def test_frozen_profile_parameters_are_the_fmu_defaults(fmu_path, frozen_profile):
+    sidecar, _ = frozen_profile
+    current = read_parameters(fmu_path)
+    frozen = sidecar["parameters"]
+    diffs = [
+        f"{name}: FMU start value {current.get(name)!r}, frozen profile {frozen.get(name)!r}"
+        for name in sorted(set(current) | set(frozen))
+        if current.get(name) != frozen.get(name)
+    ]
+    assert not diffs, "the frozen profile was made with other parameters:\n" + "\n".join(diffs)
+
+
+def test_default_run_matches_frozen_profile(default_run, frozen_profile):
+    sidecar, ref = frozen_profile
+    assert len(ref["time"]) == len(default_run["time"]), (
+        f"frozen profile has {len(ref['time'])} rows, the run {len(default_run['time'])}"
+    )
+    assert np.array_equal(ref["time"], default_run["time"]), "output times differ from the frozen profile"
+    tol = sidecar["tolerances"]
+    torques = [c for c in ref if c.endswith(".tau")]
+    forces = [c for c in ref if ".contact.f" in c]
+    compare(default_run, ref, torques, tol["tau_abs_Nm"], "N.m", what="frozen profile")
+    compare(default_run, ref, forces, tol["force_abs_N"], "N", what="frozen profile")
