@@ -92,7 +92,7 @@ def main(argv: list[str] | None = None) -> int:
     fig5.tight_layout()
     fig5.savefig(out / "fig5_joint_angles.png", dpi=120)
 
-    ref_path = ROOT / "validation/reference/default.csv"
+    ref_path = ROOT / "validation/reference/default_experiment.csv"
     ref = None
     if ref_path.exists():
         ref = np.genfromtxt(ref_path, delimiter=",", names=True, deletechars="")
