@@ -69,7 +69,7 @@ fn check_state(s: &State) -> Result<()> {
     if s.is_finite() { Ok(()) } else { Err(Error::Integration { time: s.time, cause: "non-finite state".into() }) }
 }
 
-/// The adaptive steps shared by ROS2 and DoPri5: cut to land on t_end, reject on error > 1.
+/// The adaptive steps shared by the Rosenbrock triple and DoPri5: cut to land on t_end, reject on error > 1.
 /// `k` is the order of the embedded (lower) method plus one, for the step-size exponent.
 fn adaptive_loop(
     sp: &SolverParams,

@@ -158,7 +158,8 @@ pub struct InputParams {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Method {
-    /// Adaptive 2-stage Rosenbrock-W (ROS2) with the contact Jacobian on the 6 platform DOF.
+    /// Adaptive modified Rosenbrock triple (ode23s formula) with the contact Jacobian on the
+    /// 6 platform DOF.
     Rosenbrock,
     /// Adaptive Dormand–Prince 5(4), the accuracy reference.
     Dopri5,
