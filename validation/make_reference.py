@@ -1,19 +1,27 @@
-"""Generate the frozen reference profile of the default experiment (not run by the tests).
+"""Generate the frozen reference profiles (not run by the tests).
 
-    .venv/bin/python validation/make_reference.py [--fmu target/fmu/TriWheel.fmu]
+    .venv/bin/python validation/make_reference.py [--fmu target/fmu/TriWheel.fmu] [--only NAME ...]
 
-Runs the FMU under fmpy (0..4.6 s, output interval 1 ms, the FMU's default start values) and
-writes
+regenerates every profile of SETTINGS below (or only the named ones):
 
-* validation/reference/default_experiment.csv: time, the nine joint torques
+* default_experiment: the FMU's default start values (this is also the "default" contact
+  setting, contact.k = 1e5 N/m, contact.c1 = contact.c2 = 800 N.s/m);
+* contact_soft: contact.k = 1e4 N/m, contact.c1 = contact.c2 = 261 N.s/m;
+* contact_stiff: contact.k = 1e7 N/m, contact.c1 = contact.c2 = 8246 N.s/m (about 12 s).
+
+Each runs the FMU under fmpy (0..4.6 s, output interval 1 ms, the FMU's default start values
+plus the setting's) and writes, for NAME in SETTINGS,
+
+* validation/reference/NAME.csv: time, the nine joint torques
   `leg[i].joint[j].tau` (N.m) and the nine contact forces `leg[i].contact.f{x,y,z}` (N), every
   number in Python's shortest round-trip form (the doubles are stored exactly);
-* validation/reference/default_experiment.json: the experiment, every parameter start value,
+* validation/reference/NAME.json: the experiment, every parameter start value (setting applied),
   the generator command, tool versions, the FMU's GUID and sha256, the git commit it was built
   from, the comparison tolerances and the sha256 of the CSV.
 
 Before freezing, every row is checked against the independent Pinocchio reference
-(validation/pinocchio_model.py) to 1e-8 N.m / 1e-8 N, so a profile that disagrees with it is
+(validation/pinocchio_model.py, built with the same parameters) to 1e-8 N.m / 1e-8 N (contact
+points 1e-12 m; on the stiff ground 1e-6 N.m / 1e-5 N, see GATE), so a profile that disagrees with it is
 never written. Regenerate only on a deliberate model change, and say why in the commit.
 """
 
@@ -41,8 +49,20 @@ STOP_TIME = 4.6
 OUTPUT_INTERVAL = 1e-3
 TOL_TAU = 1e-9  # N.m, frozen profile vs current run
 TOL_FORCE = 1e-9  # N
-CSV_NAME = "default_experiment.csv"
-JSON_NAME = "default_experiment.json"
+# name -> (start values on top of the FMU's defaults, description); tests import this table.
+SETTINGS = {
+    "default_experiment": ({}, "default experiment"),
+    "contact_soft": ({"contact.k": 1e4, "contact.c1": 261.0, "contact.c2": 261.0}, "soft ground"),
+    "contact_stiff": ({"contact.k": 1e7, "contact.c1": 8246.0, "contact.c2": 8246.0}, "stiff ground"),
+}
+# Pinocchio gate (max abs FMU - reference over every output time). The reference rebuilds the
+# state from the outputs, and the contact points it recomputes agree with the FMU's to about
+# 1e-13 m; the ground law multiplies that by k, so on the stiff ground (k = 1e7 N/m) the forces
+# can only agree to ~1e-6 N (measured 1.14e-6 N, torques 1.03e-7 N.m). Its gate is therefore
+# stated as a contact-point error: 1e-12 m * k = 1e-5 N, and 1e-6 N.m for the torques (force
+# times a lever of at most 0.1 m). Every other setting keeps the 1e-8 gate.
+GATE_DEFAULT = {"foot_m": 1e-12, "force_N": 1e-8, "tau_Nm": 1e-8}
+GATE = {"contact_stiff": {"foot_m": 1e-12, "force_N": 1e-5, "tau_Nm": 1e-6}}
 TORQUES = [f"leg[{i}].joint[{j}].tau" for i in LEGS for j in LINKS]
 FORCES = [f"leg[{i}].contact.f{ax}" for i in LEGS for ax in "xyz"]
 COLUMNS = ["time"] + TORQUES + FORCES
@@ -59,43 +79,53 @@ def git(*args):
         return None
 
 
-def run_default(fmu):
+def run_setting(fmu, start_values):
     md = read_model_description(fmu)
     outputs = [v.name for v in md.modelVariables if v.causality == "output"]
-    return md, simulate_fmu(fmu, stop_time=STOP_TIME, output_interval=OUTPUT_INTERVAL, output=outputs)
+    return md, simulate_fmu(fmu, stop_time=STOP_TIME, output_interval=OUTPUT_INTERVAL, output=outputs,
+                            start_values=dict(start_values))
 
 
-def check_against_pinocchio(fmu, res):
+def parameters_of(fmu, start_values):
+    """The FMU's parameter start values with the setting's applied (unknown names rejected)."""
+    params = read_parameters(fmu)
+    unknown = sorted(set(start_values) - set(params))
+    if unknown:
+        sys.exit(f"setting names unknown parameters: {unknown}")
+    params.update(start_values)
+    return params
+
+
+def check_against_pinocchio(params, res, gate):
     from test_pinocchio_pointwise import state_at  # same state reconstruction as the test
 
-    model = TriWheelPinocchio.from_fmu(fmu)
+    model = TriWheelPinocchio(params)
     run = {n: np.asarray(res[n], dtype=float) for n in res.dtype.names}
-    worst = 0.0
+    worst = {"foot_m": 0.0, "force_N": 0.0, "tau_Nm": 0.0}
     for k in range(len(run["time"])):
         r = model.evaluate(state_at(run, k))
         for a, i in enumerate(LEGS):
             for b, j in enumerate(LINKS):
-                worst = max(worst, abs(r.tau[a, b] - run[f"leg[{i}].joint[{j}].tau"][k]))
+                worst["tau_Nm"] = max(worst["tau_Nm"], abs(r.tau[a, b] - run[f"leg[{i}].joint[{j}].tau"][k]))
             for c, ax in enumerate("xyz"):
-                worst = max(worst, abs(r.force[a, c] - run[f"leg[{i}].contact.f{ax}"][k]))
-    if not worst <= 1e-8:
-        sys.exit(f"refusing to freeze: FMU differs from the Pinocchio reference by {worst:.3e} (> 1e-8)")
+                worst["force_N"] = max(worst["force_N"], abs(r.force[a, c] - run[f"leg[{i}].contact.f{ax}"][k]))
+                worst["foot_m"] = max(worst["foot_m"], abs(r.foot[a, c] - run[f"leg[{i}].foot.{ax}"][k]))
+    bad = [f"{q} {worst[q]:.3e} > {gate[q]:g}" for q in gate if not worst[q] <= gate[q]]
+    if bad:
+        sys.exit("refusing to freeze: FMU differs from the Pinocchio reference: " + ", ".join(bad))
     return worst
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--fmu", default=str(ROOT / "target" / "fmu" / "TriWheel.fmu"))
-    ap.add_argument("--out", default=str(HERE / "reference"))
-    ap.add_argument("--built-from", metavar="COMMIT",
-                    help="the FMU was built from a clean export (git archive) of COMMIT, not this tree")
-    args = ap.parse_args()
-
-    md, res = run_default(args.fmu)
-    worst = check_against_pinocchio(args.fmu, res)
+def freeze(name, args):
+    start_values, what = SETTINGS[name]
+    csv_name, json_name = f"{name}.csv", f"{name}.json"
+    md, res = run_setting(args.fmu, start_values)
+    params = parameters_of(args.fmu, start_values)
+    gate = GATE.get(name, GATE_DEFAULT)
+    worst = check_against_pinocchio(params, res, gate)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
-    csv_path = out / CSV_NAME
+    csv_path = out / csv_name
     with open(csv_path, "w", newline="") as f:
         w = csv.writer(f, lineterminator="\n")
         w.writerow(COLUMNS)
@@ -104,28 +134,43 @@ def main():
 
     status = git("status", "--porcelain", "--", "src", "fmu-build", "Cargo.toml", "Cargo.lock")
     sidecar = {
-        "description": "TriWheel.fmu default experiment under fmpy: joint load torques and contact forces",
-        "csv": CSV_NAME,
+        "description": f"TriWheel.fmu {what} under fmpy: joint load torques and contact forces",
+        "csv": csv_name,
         "csv_sha256": sha256(csv_path),
         "rows": int(len(res)),
         "columns": {c: ("s" if c == "time" else "N.m" if c.endswith(".tau") else "N") for c in COLUMNS},
         "experiment": {"start_time": 0.0, "stop_time": STOP_TIME, "output_interval": OUTPUT_INTERVAL,
-                       "start_values": "FMU defaults (none set)"},
+                       "start_values": dict(start_values) if start_values else "FMU defaults (none set)"},
         "tolerances": {"tau_abs_Nm": TOL_TAU, "force_abs_N": TOL_FORCE},
         "generator": " ".join(["python", "validation/make_reference.py"] + sys.argv[1:]),
-        "checked_against_pinocchio_max_abs_err": worst,
+        "checked_against_pinocchio_max_abs_err": max(worst["force_N"], worst["tau_Nm"]),
+        "pinocchio_check": {"max_abs_err": worst, "gate": gate},
         "fmu": {"guid": md.guid, "sha256": sha256(args.fmu), "fmi_version": md.fmiVersion,
                 "generation_tool": md.generationTool},
         "source": ({"git_commit": args.built_from, "clean_export": True} if args.built_from else
                    {"git_commit": git("rev-parse", "HEAD"), "rust_sources_dirty": bool(status)}),
         "tools": {"python": platform.python_version(), "fmpy": fmpy.__version__, "numpy": np.__version__,
                   "pinocchio": pin.__version__, "platform": platform.platform()},
-        "parameters": read_parameters(args.fmu),
+        "parameters": params,
     }
-    with open(out / JSON_NAME, "w") as f:
+    with open(out / json_name, "w") as f:
         json.dump(sidecar, f, indent=2)
         f.write("\n")
-    print(f"wrote {csv_path} ({len(res)} rows) and {out / JSON_NAME}; Pinocchio check {worst:.3e}")
+    print(f"wrote {csv_path} ({len(res)} rows) and {out / json_name}; Pinocchio check "
+          + ", ".join(f"{q} {worst[q]:.3e} (gate {gate[q]:g})" for q in gate))
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--fmu", default=str(ROOT / "target" / "fmu" / "TriWheel.fmu"))
+    ap.add_argument("--out", default=str(HERE / "reference"))
+    ap.add_argument("--only", nargs="+", choices=list(SETTINGS), metavar="NAME",
+                    help=f"regenerate only these profiles (of: {', '.join(SETTINGS)}); default all")
+    ap.add_argument("--built-from", metavar="COMMIT",
+                    help="the FMU was built from a clean export (git archive) of COMMIT, not this tree")
+    args = ap.parse_args()
+    for name in args.only or SETTINGS:
+        freeze(name, args)
 
 
 if __name__ == "__main__":

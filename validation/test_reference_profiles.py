@@ -1,0 +1,99 @@
+"""Frozen reference profiles of the contact settings (validation/reference/contact_*.csv, made by
+validation/make_reference.py) and the default profile shipped inside the FMU.
+
+The default experiment (which is also the default contact setting, k = 1e5 N/m, c = 800 N.s/m)
+is compared with its frozen profile in test_pinocchio_pointwise.py; here the soft
+(k = 1e4 N/m, c1 = c2 = 261 N.s/m) and the stiff (k = 1e7 N/m, c1 = c2 = 8246 N.s/m) settings
+are run under fmpy with those start values and every frozen signal is compared, at every
+output time, with the tolerances recorded in the profile's sidecar.
+"""
+
+import csv
+import hashlib
+import json
+import zipfile
+from pathlib import Path
+
+import numpy as np
+import pytest
+from fmpy import read_model_description, simulate_fmu
+
+from make_reference import OUTPUT_INTERVAL, SETTINGS, STOP_TIME
+from pinocchio_model import read_parameters
+from test_pinocchio_pointwise import compare
+
+REFERENCE_DIR = Path(__file__).resolve().parent / "reference"
+CONTACT_SETTINGS = ["contact_soft", "contact_stiff"]
+SHIPPED_REFERENCE = "extra/org.fmi-standard.fmi-ls-ref/TriWheel_ref.csv"
+
+
+def load_profile(name):
+    sidecar = json.loads((REFERENCE_DIR / f"{name}.json").read_text())
+    csv_path = REFERENCE_DIR / sidecar["csv"]
+    digest = hashlib.sha256(csv_path.read_bytes()).hexdigest()
+    assert digest == sidecar["csv_sha256"], (
+        f"{csv_path.name}: sha256 {digest} differs from the sidecar's {sidecar['csv_sha256']} "
+        f"(regenerate with: {sidecar['generator']})"
+    )
+    with open(csv_path, newline="") as f:
+        rows = list(csv.reader(f))
+    data = np.array(rows[1:], dtype=float)
+    return sidecar, {col: data[:, k] for k, col in enumerate(rows[0])}
+
+
+@pytest.fixture(scope="module", params=CONTACT_SETTINGS)
+def setting(request, fmu_path):
+    """(name, start values, sidecar, frozen columns, fmpy run of the setting)."""
+    name = request.param
+    start_values, _ = SETTINGS[name]
+    sidecar, ref = load_profile(name)
+    md = read_model_description(fmu_path)
+    outputs = [v.name for v in md.modelVariables if v.causality == "output"]
+    res = simulate_fmu(fmu_path, stop_time=STOP_TIME, output_interval=OUTPUT_INTERVAL, output=outputs,
+                       start_values=dict(start_values))
+    run = {n: np.asarray(res[n], dtype=float) for n in res.dtype.names}
+    return name, start_values, sidecar, ref, run
+
+
+def test_profile_parameters_are_the_fmu_defaults_plus_the_setting(fmu_path, setting):
+    name, start_values, sidecar, _, _ = setting
+    assert sidecar["experiment"]["start_values"] == start_values, (
+        f"{name}: sidecar start values {sidecar['experiment']['start_values']!r}, setting {start_values!r}"
+    )
+    current = read_parameters(fmu_path)
+    current.update(start_values)
+    frozen = sidecar["parameters"]
+    diffs = [
+        f"{p}: FMU start value (setting applied) {current.get(p)!r}, frozen profile {frozen.get(p)!r}"
+        for p in sorted(set(current) | set(frozen))
+        if current.get(p) != frozen.get(p)
+    ]
+    assert not diffs, f"{name} was frozen with other parameters:\n" + "\n".join(diffs)
+
+
+def test_run_matches_frozen_profile(setting):
+    name, _, sidecar, ref, run = setting
+    assert len(ref["time"]) == len(run["time"]), (
+        f"{name}: frozen profile has {len(ref['time'])} rows, the run {len(run['time'])}"
+    )
+    assert np.array_equal(ref["time"], run["time"]), f"{name}: output times differ from the frozen profile"
+    tol = sidecar["tolerances"]
+    torques = [c for c in ref if c.endswith(".tau")]
+    forces = [c for c in ref if ".contact.f" in c]
+    assert len(torques) == 9 and len(forces) == 9 and len(ref) == 19
+    compare(run, ref, torques, tol["tau_abs_Nm"], "N.m", what=f"frozen profile {name}")
+    compare(run, ref, forces, tol["force_abs_N"], "N", what=f"frozen profile {name}")
+
+
+def test_fmu_ships_the_default_profile(fmu_path):
+    """The FMU carries the default experiment's frozen profile where the Reference FMUs keep
+    theirs (extra/org.fmi-standard.fmi-ls-ref/<modelIdentifier>_ref.csv), byte for byte."""
+    with zipfile.ZipFile(fmu_path) as z:
+        names = z.namelist()
+        assert SHIPPED_REFERENCE in names, f"{SHIPPED_REFERENCE} missing from the FMU: {names}"
+        shipped = z.read(SHIPPED_REFERENCE)
+    repo = (REFERENCE_DIR / "default_experiment.csv").read_bytes()
+    assert shipped == repo, (
+        f"{SHIPPED_REFERENCE} ({len(shipped)} bytes, sha256 {hashlib.sha256(shipped).hexdigest()}) differs from "
+        f"validation/reference/default_experiment.csv ({len(repo)} bytes, sha256 {hashlib.sha256(repo).hexdigest()})"
+    )
