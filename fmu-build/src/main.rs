@@ -1,6 +1,8 @@
 //! `cargo run -p fmu-build --release`: builds the triwheel cdylib in release mode and packs
 //! `target/fmu/TriWheel.fmu` (modelDescription.xml, binaries/linux64/TriWheel.so,
-//! documentation/index.html, resources/).
+//! documentation/index.html, resources/, and the frozen default-experiment profile
+//! validation/reference/default_experiment.csv as extra/org.fmi-standard.fmi-ls-ref/TriWheel_ref.csv,
+//! the Reference FMUs' `<modelIdentifier>_ref.csv`, with its layered-standard manifest).
 //!
 //! The XML and the documentation come from the same variable table the binary is compiled
 //! from (this packager links the triwheel library), so they cannot disagree with it. The zip
@@ -89,6 +91,14 @@ fn documentation(table: &Table) -> String {
     h
 }
 
+/// Layered-standard folder of the shipped reference result.
+const REF_DIR: &str = "extra/org.fmi-standard.fmi-ls-ref";
+const REF_MANIFEST: &str = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n\
+<fmiLayeredStandardManifest xmlns:fmi-ls=\"http://fmi-standard.org/fmi-ls-manifest\" \
+fmi-ls:fmi-ls-name=\"org.fmi-standard.fmi-ls-ref\" fmi-ls:fmi-ls-version=\"1.0.0\" \
+fmi-ls:fmi-ls-description=\"Reference result of the default experiment (0 to 4.6 s, 1 ms outputs) under fmpy: \
+joint load torques and contact forces, frozen in validation/reference/default_experiment.csv\"/>\n";
+
 fn run() -> Result<PathBuf, String> {
     let root = root();
     let platform = platform_dir()?;
@@ -97,6 +107,8 @@ fn run() -> Result<PathBuf, String> {
     let table = Table::new();
     let binary = std::fs::read(&so).map_err(|e| format!("{}: {e}", so.display()))?;
     let id = triwheel::fmi2::MODEL_IDENTIFIER;
+    let ref_csv = root.join("validation/reference/default_experiment.csv");
+    let reference_csv = std::fs::read(&ref_csv).map_err(|e| format!("{}: {e}", ref_csv.display()))?;
     let entries: Vec<(String, Option<Vec<u8>>)> = vec![
         ("modelDescription.xml".into(), Some(xml.into_bytes())),
         ("binaries/".into(), None),
@@ -105,6 +117,10 @@ fn run() -> Result<PathBuf, String> {
         ("documentation/".into(), None),
         ("documentation/index.html".into(), Some(documentation(&table).into_bytes())),
         ("resources/".into(), None),
+        ("extra/".into(), None),
+        (format!("{REF_DIR}/"), None),
+        (format!("{REF_DIR}/fmi-ls-manifest.xml"), Some(REF_MANIFEST.as_bytes().to_vec())),
+        (format!("{REF_DIR}/{id}_ref.csv"), Some(reference_csv)),
     ];
     let bytes = zip::stored(&entries);
     let out_dir = std::env::var_os("CARGO_TARGET_DIR").map(PathBuf::from).unwrap_or_else(|| root.join("target")).join("fmu");
