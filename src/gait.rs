@@ -278,10 +278,4 @@ impl Gait {
         };
         GaitSample { body: BodyMotion { origin: body, ..Default::default() }, feet, phase, swing_leg }
     }
-
-    /// Times at which the plan changes character (swing starts and ends), for tests and for
-    /// reachability checks.
-    pub fn swing_times(&self) -> Vec<(usize, f64, f64)> {
-        self.steps.iter().map(|s| (s.swing.leg + 1, s.swing.start, s.swing.end)).collect()
-    }
 }

@@ -72,6 +72,22 @@ def sha256(path):
     return hashlib.sha256(Path(path).read_bytes()).hexdigest()
 
 
+def load_profile(name, directory=HERE / "reference"):
+    """A frozen profile as (sidecar, {column: values}), after checking the CSV against the
+    checksum its sidecar records."""
+    sidecar = json.loads((Path(directory) / f"{name}.json").read_text())
+    csv_path = Path(directory) / sidecar["csv"]
+    digest = sha256(csv_path)
+    assert digest == sidecar["csv_sha256"], (
+        f"{csv_path.name}: sha256 {digest} differs from the sidecar's {sidecar['csv_sha256']} "
+        f"(regenerate with: {sidecar['generator']})"
+    )
+    with open(csv_path, newline="") as f:
+        rows = list(csv.reader(f))
+    data = np.array(rows[1:], dtype=float)
+    return sidecar, {col: data[:, k] for k, col in enumerate(rows[0])}
+
+
 def git(*args):
     try:
         return subprocess.run(["git", *args], cwd=ROOT, capture_output=True, text=True, check=True).stdout.strip()

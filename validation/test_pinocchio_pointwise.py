@@ -8,9 +8,6 @@ rnea + crba (dynamics.md §1.3). Outputs are doubles, so the state is reconstruc
 the tolerances are at round-off level.
 """
 
-import csv
-import hashlib
-import json
 from pathlib import Path
 
 import numpy as np
@@ -18,6 +15,7 @@ import pinocchio as pin
 import pytest
 from fmpy import read_model_description, simulate_fmu
 
+from make_reference import load_profile
 from pinocchio_model import LEGS, LINKS, State, TriWheelPinocchio, read_parameters
 
 STOP_TIME = 4.6
@@ -154,17 +152,7 @@ REFERENCE_DIR = Path(__file__).resolve().parent / "reference"
 
 @pytest.fixture(scope="session")
 def frozen_profile():
-    sidecar = json.loads((REFERENCE_DIR / "default_experiment.json").read_text())
-    csv_path = REFERENCE_DIR / sidecar["csv"]
-    digest = hashlib.sha256(csv_path.read_bytes()).hexdigest()
-    assert digest == sidecar["csv_sha256"], (
-        f"{csv_path.name}: sha256 {digest} differs from the sidecar's {sidecar['csv_sha256']} "
-        f"(regenerate with: {sidecar['generator']})"
-    )
-    with open(csv_path, newline="") as f:
-        rows = list(csv.reader(f))
-    data = np.array(rows[1:], dtype=float)
-    return sidecar, {name: data[:, k] for k, name in enumerate(rows[0])}
+    return load_profile("default_experiment", REFERENCE_DIR)
 
 
 def test_frozen_profile_parameters_are_the_fmu_defaults(fmu_path, frozen_profile):

@@ -8,9 +8,7 @@ are run under fmpy with those start values and every frozen signal is compared, 
 output time, with the tolerances recorded in the profile's sidecar.
 """
 
-import csv
 import hashlib
-import json
 import zipfile
 from pathlib import Path
 
@@ -18,27 +16,13 @@ import numpy as np
 import pytest
 from fmpy import read_model_description, simulate_fmu
 
-from make_reference import OUTPUT_INTERVAL, SETTINGS, STOP_TIME
+from make_reference import OUTPUT_INTERVAL, SETTINGS, STOP_TIME, load_profile
 from pinocchio_model import read_parameters
 from test_pinocchio_pointwise import compare
 
 REFERENCE_DIR = Path(__file__).resolve().parent / "reference"
 CONTACT_SETTINGS = ["contact_soft", "contact_stiff"]
 SHIPPED_REFERENCE = "extra/org.fmi-standard.fmi-ls-ref/TriWheel_ref.csv"
-
-
-def load_profile(name):
-    sidecar = json.loads((REFERENCE_DIR / f"{name}.json").read_text())
-    csv_path = REFERENCE_DIR / sidecar["csv"]
-    digest = hashlib.sha256(csv_path.read_bytes()).hexdigest()
-    assert digest == sidecar["csv_sha256"], (
-        f"{csv_path.name}: sha256 {digest} differs from the sidecar's {sidecar['csv_sha256']} "
-        f"(regenerate with: {sidecar['generator']})"
-    )
-    with open(csv_path, newline="") as f:
-        rows = list(csv.reader(f))
-    data = np.array(rows[1:], dtype=float)
-    return sidecar, {col: data[:, k] for k, col in enumerate(rows[0])}
 
 
 @pytest.fixture(scope="module", params=CONTACT_SETTINGS)
