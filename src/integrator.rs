@@ -194,12 +194,14 @@ impl Integrator for Rosenbrock {
     /// The second-order solution comes with a third-order error estimate, so the step grows
     /// like tol^(1/3) (the first-order estimate of ROS2 forced tol^(1/2) and 5 us steps).
     /// T = df/dt (the prescribed joint motion makes f strongly time dependent) is a forward
-    /// difference in time.
+    /// difference in time with delta = sqrt(eps) max(|t|, 1): a delta tied to h (it was 1e-7 h)
+    /// made T mostly rounding noise, which set a floor under the error estimate and pinned stiff
+    /// grounds at 50 us steps (k = 1e7: 9 s per cycle, now 2.6 s).
     fn advance(&mut self, sys: &System, state: &mut State, t_end: f64) -> Result<()> {
         let sp = self.params;
         adaptive_loop(&sp, 3.0, &mut self.h_next, state, t_end, |s, h| {
             let (f0, d0) = sys.rate(s)?;
-            let dt = 1e-7 * h.max(1e-6);
+            let dt = 1.5e-8 * s.time.abs().max(1.0);
             let mut st = *s;
             st.time += dt;
             let (ft, _) = sys.rate(&st)?;
