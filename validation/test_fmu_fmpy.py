@@ -153,10 +153,38 @@ def test_fmu_state_serialization_under_fmpy(fmu_path):
         assert_close(second[name], whole[name][k:], 1e-6, name, 1.0 + float(np.max(np.abs(whole[name]))))
 
 
-LIBCOSIM_RTOL = 1e-6
+def fmpy_on_nanosecond_grid(fmu_path, names, every):
+    """The FMU driven by fmpy's low-level API on libcosim's time grid: communication points
+    are integer nanoseconds converted as ns / 1e9 and each step is the difference of two such
+    points, which is how libcosim computes them (it reproduces libcosim bit for bit)."""
+    import shutil
+
+    from fmpy import extract
+    from fmpy.fmi2 import FMU2Slave
+
+    md = read_model_description(fmu_path)
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    unzipdir = extract(fmu_path)
+    fmu = FMU2Slave(guid=md.guid, unzipDirectory=unzipdir, modelIdentifier=md.coSimulation.modelIdentifier, instanceName="grid")
+    try:
+        fmu.instantiate()
+        fmu.setupExperiment(startTime=0.0)
+        fmu.enterInitializationMode()
+        fmu.exitInitializationMode()
+        out = {}
+        for k in range(4600):
+            t = (k * 1_000_000) / 1e9
+            fmu.doStep(currentCommunicationPoint=t, communicationStepSize=((k + 1) * 1_000_000) / 1e9 - t)
+            if (k + 1) % every == 0 or k + 1 == 4600:
+                out[k + 1] = dict(zip(names, fmu.getReal([vr[n] for n in names])))
+        fmu.terminate()
+    finally:
+        fmu.freeInstance()
+        shutil.rmtree(unzipdir, ignore_errors=True)
+    return out
 
 
-def test_libcosimpy_gives_the_same_outputs(fmu_path, cli_reference):
+def test_libcosimpy_gives_the_same_outputs(fmu_path):
     cosim = pytest.importorskip("libcosimpy.CosimExecution")
     from libcosimpy.CosimEnums import CosimVariableType
     from libcosimpy.CosimObserver import CosimObserver
@@ -170,20 +198,17 @@ def test_libcosimpy_gives_the_same_outputs(fmu_path, cli_reference):
     variables = {v.name.decode(): v for v in execution.slave_variables(slave)}
     reals = [n for n in output_names(fmu_path) if variables[n].type == CosimVariableType.REAL.value]
     vrs = [variables[n].reference for n in reals]
-    # libcosim's times are integer nanoseconds, so its communication points k / 1000 differ
-    # from the CLI's k * 1e-3 by an ulp now and then. The adaptive integrator lands on each
-    # point, so its accept/reject decisions can differ and the runs agree to the solver's
-    # accuracy only; fmpy, whose points are bitwise the CLI's, agrees exactly
-    # (test_default_experiment_equals_cli).
-    scale = {n: 1.0 + float(np.max(np.abs(cli_reference[n]))) for n in reals}
-    compared, worst = 0, 0.0
+    # libcosim's communication points are integer nanoseconds, which differ from the CLI's
+    # k * 1e-3 by an ulp now and then, and the adaptive integrator lands on each point. The
+    # host-independent claim is: the same FMU on the same time grid gives the same outputs,
+    # so the reference is fmpy driving the FMU on libcosim's grid.
+    reference = fmpy_on_nanosecond_grid(fmu_path, reals, 250)
+    compared = 0
     for k in range(1, 4601):
         assert execution.step(), f"libcosim step {k} failed"
-        if k % 250 == 0 or k == 4600:
+        if k in reference:
             values = observer.last_real_values(slave, vrs)
             for name, v in zip(reals, values):
-                assert_close(v, cli_reference[name][k], LIBCOSIM_RTOL, f"libcosim t = {k} ms: {name}", scale[name])
-                worst = max(worst, abs(v - cli_reference[name][k]) / scale[name])
+                assert_close(v, reference[k][name], 1e-12, f"libcosim t = {k} ms: {name}")
             compared += 1
     assert compared == 19
-    print(f"largest libcosim-CLI difference relative to each output's range: {worst:.3e}")
