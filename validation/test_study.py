@@ -123,3 +123,40 @@ def test_lhs_design_is_seeded_and_stratified():
     assert a.points == b.points and len(a.points) == 8
     u = np.log10([p["contact.k"] for p in a.points])
     assert sorted(np.floor((u - 4) / 2 * 8).astype(int)) == list(range(8))
+
+
+def test_resume_after_sigkill_of_the_study(fmu_path, client, tmp_path):
+    """Kill -9 the whole study (driver and its LocalCluster) mid-run: the results directory
+    stays readable, and a rerun completes every point exactly once."""
+    import os
+    import signal
+    import subprocess
+    import sys
+    import time
+    from pathlib import Path
+
+    toml = tmp_path / "kill.toml"
+    toml.write_text(f'name = "kill"\nfmu = "{fmu_path}"\n[scenario]\nstop_time = 1.2\n'
+                    '[parameters."contact.k"]\nlogspace = [1e4, 1e6, 3]\n'
+                    '[parameters."contact.c1"]\nlinspace = [300.0, 1500.0, 3]\n')
+    out = tmp_path / "kill-out"
+    here = Path(__file__).resolve().parent
+    proc = subprocess.Popen([sys.executable, "-m", "study", "run", str(toml), "--out", str(out),
+                             "--workers", "1", "--no-progress"], cwd=here, start_new_session=True,
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    try:
+        deadline = time.monotonic() + 40
+        while time.monotonic() < deadline and proc.poll() is None:
+            if len(list((out / "parts").glob("part-*.parquet"))) >= 2:
+                break
+            time.sleep(0.02)
+    finally:
+        if proc.poll() is None:
+            os.killpg(proc.pid, signal.SIGKILL)
+        proc.wait()
+    partial = load_results(out)
+    assert 2 <= len(partial) <= 9 and partial["key"].is_unique
+    rerun = []
+    df = run_study(toml, scheduler=client, out=out, progress=False, on_result=lambda r: rerun.append(r["key"]))
+    assert len(df) == 9 and df["key"].is_unique and (df["status"] == "ok").all()
+    assert len(rerun) + len(partial) == 9 and not set(rerun) & set(partial["key"])
