@@ -9,6 +9,7 @@ re-created instead of reset, since its state after an error is not worth trustin
 
 from __future__ import annotations
 
+import atexit
 import math
 import shutil
 import tempfile
@@ -57,6 +58,14 @@ class _Slot:
     def close(self):
         self.discard()
         shutil.rmtree(self.dir, ignore_errors=True)
+
+
+@atexit.register
+def _cleanup():
+    # a worker that exits normally leaves no extracted FMU behind in /tmp
+    for s in _CACHE.values():
+        s.close()
+    _CACHE.clear()
 
 
 def slot(fmu_path, sha):
