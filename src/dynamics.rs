@@ -66,8 +66,20 @@ struct LinkData {
     ic: RigidInertia,
 }
 
-/// One evaluation of the hybrid dynamics at the given state and prescribed joint motion.
+/// One evaluation of the hybrid dynamics at the given state and prescribed joint motion, with
+/// the energy, momentum and centre-of-mass bookkeeping that outputs and tests read.
 pub fn evaluate(model: &Model, base: &BaseState, joints: &[JointMotion; 3]) -> DynamicsResult {
+    evaluate_with(model, base, joints, true)
+}
+
+/// What the integrators need (platform acceleration, torques, feet, composite inertia, powers)
+/// without the bookkeeping, which is a fifth of the sweep and is read only at output times.
+/// The bookkeeping fields are NaN, so a reader that should have asked for them notices.
+pub fn evaluate_rates(model: &Model, base: &BaseState, joints: &[JointMotion; 3]) -> DynamicsResult {
+    evaluate_with(model, base, joints, false)
+}
+
+fn evaluate_with(model: &Model, base: &BaseState, joints: &[JointMotion; 3], bookkeeping: bool) -> DynamicsResult {
     let rb = base.rot.to_rotation_matrix().into_inner();
     let base_world = Placement { rot: rb, pos: base.pos };
     let v0 = base.twist;
@@ -81,17 +93,18 @@ pub fn evaluate(model: &Model, base: &BaseState, joints: &[JointMotion; 3]) -> D
     let mut links: [[LinkData; 3]; 3] = std::array::from_fn(|_| {
         std::array::from_fn(|_| LinkData { x: Placement::identity(), world: Placement::identity(), v: Motion::default(), f: Force::default(), ic: RigidInertia::zero() })
     });
-    let mut kinetic = 0.5 * v0.dot(&i0.apply(&v0));
     let g = model.gravity;
-    let mut potential = -i0.mass * g.dot(&base_world.point_to_parent(&i0.com()));
-    let mut mass_com = i0.mass * base_world.point_to_parent(&i0.com());
+    let (mut kinetic, mut potential, mut mass_com) = (0.0, 0.0, Vector3::zeros());
+    let (mut lin_mom, mut ang_mom) = (Vector3::zeros(), Vector3::zeros());
     let mut contact_energy = 0.0;
     let mut power_act = 0.0;
     let mut power_contact = 0.0;
-    let mut lin_mom = Vector3::zeros();
-    let mut ang_mom = Vector3::zeros();
-    {
+    if bookkeeping {
         let h0 = i0.apply(&v0);
+        kinetic = 0.5 * v0.dot(&h0);
+        let com0 = base_world.point_to_parent(&i0.com());
+        potential = -i0.mass * g.dot(&com0);
+        mass_com = i0.mass * com0;
         let hw = base_world.force_to_parent(&h0);
         lin_mom += hw.f;
         ang_mom += hw.n;
@@ -111,13 +124,15 @@ pub fn evaluate(model: &Model, base: &BaseState, joints: &[JointMotion; 3]) -> D
             let iv = lm.inertia.apply(&v);
             // eq. (3) in spatial form.
             let f = lm.inertia.apply(&a) + v.cross_force(&iv);
-            kinetic += 0.5 * v.dot(&iv);
-            let com_w = world.point_to_parent(&lm.inertia.com());
-            potential -= lm.inertia.mass * g.dot(&com_w);
-            mass_com += lm.inertia.mass * com_w;
-            let hw = world.force_to_parent(&iv);
-            lin_mom += hw.f;
-            ang_mom += hw.n;
+            if bookkeeping {
+                kinetic += 0.5 * v.dot(&iv);
+                let com_w = world.point_to_parent(&lm.inertia.com());
+                potential -= lm.inertia.mass * g.dot(&com_w);
+                mass_com += lm.inertia.mass * com_w;
+                let hw = world.force_to_parent(&iv);
+                lin_mom += hw.f;
+                ang_mom += hw.n;
+            }
             links[i][j] = LinkData { x, world, v, f, ic: lm.inertia };
             v_p = v;
             a_p = a;
@@ -168,13 +183,13 @@ pub fn evaluate(model: &Model, base: &BaseState, joints: &[JointMotion; 3]) -> D
         tau,
         feet,
         composite: ic0,
-        kinetic_energy: kinetic,
-        potential_energy: potential,
+        kinetic_energy: if bookkeeping { kinetic } else { f64::NAN },
+        potential_energy: if bookkeeping { potential } else { f64::NAN },
         contact_energy,
         power_actuators: power_act,
         power_contact,
-        com: mass_com / model.total_mass,
-        momentum_linear: lin_mom,
-        momentum_angular: ang_mom,
+        com: if bookkeeping { mass_com / model.total_mass } else { Vector3::repeat(f64::NAN) },
+        momentum_linear: if bookkeeping { lin_mom } else { Vector3::repeat(f64::NAN) },
+        momentum_angular: if bookkeeping { ang_mom } else { Vector3::repeat(f64::NAN) },
     }
 }

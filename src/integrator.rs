@@ -31,7 +31,7 @@ pub struct System<'a> {
 impl System<'_> {
     pub fn rate(&self, s: &State) -> Result<(StateRate, DynamicsResult)> {
         let pres = self.input.evaluate(self.model, s.time)?;
-        let d = dynamics::evaluate(self.model, &s.base, &pres.legs);
+        let d = dynamics::evaluate_rates(self.model, &s.base, &pres.legs);
         let rot = s.base.rot.to_rotation_matrix().into_inner();
         let r = StateRate {
             pos: rot * s.base.twist.v,
