@@ -199,8 +199,15 @@ impl Integrator for Rosenbrock {
     /// grounds at 50 us steps (k = 1e7: 9 s per cycle, now 2.6 s).
     fn advance(&mut self, sys: &System, state: &mut State, t_end: f64) -> Result<()> {
         let sp = self.params;
+        // F2 of an accepted step is F0 of the next one (first same as last); reuse it when the
+        // next step starts from exactly that state. Landing on t_end rewrites the time, so the
+        // step after an output recomputes.
+        let mut fsal: Option<(State, StateRate, DynamicsResult)> = None;
         adaptive_loop(&sp, 3.0, &mut self.h_next, state, t_end, |s, h| {
-            let (f0, d0) = sys.rate(s)?;
+            let (f0, d0) = match &fsal {
+                Some((at, f, d)) if at == s => (*f, *d),
+                _ => sys.rate(s)?,
+            };
             let dt = 1.5e-8 * s.time.abs().max(1.0);
             let mut st = *s;
             st.time += dt;
@@ -219,7 +226,8 @@ impl Integrator for Rosenbrock {
             let k2v = lu.solve(&(f1v - k1v)).ok_or_else(singular)? + k1v;
             let k2 = StateRate::from_vec12(&k2v, f1.power_actuators, f1.power_contact);
             let new = s.retract(&k2.scaled(h), h);
-            let (f2, _) = sys.rate(&new)?;
+            let (f2, d2) = sys.rate(&new)?;
+            fsal = Some((new, f2, d2));
             let k3v = lu.solve(&(f2.to_vec12() - (k2v - f1v) * ROS23_E32 - (k1v - f0v) * 2.0 + hd_t)).ok_or_else(singular)?;
             let err = (k1v - 2.0 * k2v + k3v) * (h / 6.0);
             Ok((new, error_norm12(&sp, &err, s, &new)))
