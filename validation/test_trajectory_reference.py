@@ -3,8 +3,9 @@ Pinocchio floating-base dynamics integrated by scipy DOP853, rtol 1e-9, atol 1e-
 switches located by events), driven by the FMU's own joint motion (quintic Hermite between the
 1 ms samples), compared with the FMU's joint load torques and gait events.
 
-Only the first COMPARE_STOP = 2.5 s are integrated (the left and right legs' swings) to keep the
-test near 30 s on a 2-core machine; the rear leg's swing (4.4 s) is not covered.
+The whole cycle is integrated, COMPARE_STOP = STOP_TIME = 4.6 s, so the left (0.83 s), right
+(2.2 s) and rear (4.4-4.54 s) legs' swings are all covered (about 50 s on a 2-core machine); the
+torque errors of the rear swing part (t >= REAR_SWING_FROM) are reported separately.
 
 Tolerances: TOL_TAU = 1e-3 N m outside +-WINDOW = 5 ms of every contact switch (the FMU's
 default Rosenbrock at rtol 1e-6 agrees with its own DoPri5 at rtol 1e-10 to 4e-4 N m, so 1e-3
@@ -21,12 +22,13 @@ from trajectory_reference import (
 from pinocchio_model import LEGS, LINKS
 
 STOP_TIME = 4.6
-COMPARE_STOP = 2.5
+COMPARE_STOP = 4.6
 DT = 1e-3
 TOL_TAU = 1e-3  # N m
 WINDOW = 0.005  # s either side of a switch
 EVENT_TOL = 1e-3  # s
 TOL_INTERP_Q = 1e-9  # rad, quintic Hermite vs the FMU at 0.25 ms
+REAR_SWING_FROM = 4.3  # s: start of the reported rear-swing part
 
 
 @pytest.fixture(scope="session")
@@ -80,7 +82,10 @@ def test_torques_match_fmu(trajectory):
             err = np.where(far, np.abs(run[name] - ref[name]), 0.0)
             k = int(np.argmax(err))
             near = float(np.max(np.abs(run[name] - ref[name])[~far])) if (~far).any() else 0.0
-            report.append(f"{name}: max |err| {err[k]:.3e} N.m at {t[k]:.3f} s outside windows, {near:.3e} inside")
+            rear = t >= REAR_SWING_FROM - 1e-9
+            kr = int(np.flatnonzero(rear)[np.argmax(err[rear])]) if rear.any() else k
+            report.append(f"{name}: max |err| {err[k]:.3e} N.m at {t[k]:.3f} s outside windows, {near:.3e} inside; "
+                          f"rear swing part (t >= {REAR_SWING_FROM} s): {err[kr]:.3e} N.m at {t[kr]:.3f} s")
             if not err[k] <= TOL_TAU or np.isnan(ref[name][far]).any():
                 failures.append(f"{name} at t = {t[k]:.3f} s: FMU {run[name][k]!r} N.m, trajectory reference "
                                 f"{ref[name][k]!r} N.m, |err| {err[k]:.3e} > tolerance {TOL_TAU} N.m")
