@@ -28,10 +28,29 @@ def spec(fmu_path, name="grid"):
 
 
 @pytest.fixture(scope="module")
+def fmu_path(tmp_path_factory):
+    """A private copy of the already built target/fmu/TriWheel.fmu (overrides conftest's
+    fixture, which rebuilds it): the model is being changed in parallel, so these tests
+    neither build it nor assume its numbers - they compare runs of one copy with each other,
+    and the copy cannot change under them when the FMU is rebuilt meanwhile."""
+    import shutil
+    from pathlib import Path
+    src = Path(__file__).resolve().parent.parent / "target" / "fmu" / "TriWheel.fmu"
+    if not src.is_file():
+        pytest.skip(f"{src} not built")
+    dst = tmp_path_factory.mktemp("fmu") / "TriWheel.fmu"
+    shutil.copyfile(src, dst)
+    return str(dst)
+
+
+@pytest.fixture(scope="module")
 def client():
+    import dask
     from distributed import Client, LocalCluster
-    cluster = LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
-                           dashboard_address=None)
+    # as run_study's own LocalCluster: a worker death surfaces at once, the driver retries
+    with dask.config.set({"distributed.scheduler.allowed-failures": 0}):
+        cluster = LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
+                               dashboard_address=None)
     c = Client(cluster)
     yield c
     c.close()
@@ -160,3 +179,47 @@ def test_resume_after_sigkill_of_the_study(fmu_path, client, tmp_path):
     df = run_study(toml, scheduler=client, out=out, progress=False, on_result=lambda r: rerun.append(r["key"]))
     assert len(df) == 9 and df["key"].is_unique and (df["status"] == "ok").all()
     assert len(rerun) + len(partial) == 9 and not set(rerun) & set(partial["key"])
+
+
+@pytest.fixture(scope="module")
+def lean_slot(fmu_path):
+    """The worker's cached slot, in this process (no Dask), for the lean loop's own tests."""
+    from study import worker
+    from study.ship import sha_file
+    sha = sha_file(fmu_path)
+    worker.register_fmu(sha, fmu_path)
+    return sha
+
+
+@pytest.mark.parametrize("start_values, stop", [
+    ({"contact.k": 1e4, "contact.c1": 1500.0, "contact.no_adhesion": False}, 1.2),
+    ({"contact.k": 1e6, "contact.c2": 300.0}, 0.5005),  # stop off the 1 ms grid: last step shorter
+])
+def test_lean_loop_bit_identical_to_simulate_fmu(lean_slot, fmu_path, start_values, stop):
+    """Every recorded row (times included) equals fmpy's simulate_fmu on a fresh instance,
+    on a reused, reset instance, after another run on that instance."""
+    from study import worker
+    names = metrics.outputs(GROUPS)
+    worker.simulate(lean_slot, {"contact.k": 3e5}, 0.2, 1e-3, names)  # dirty the instance first
+    res = worker.simulate(lean_slot, start_values, stop, 1e-3, names)
+    got = {n: np.array(res[n]) for n in ["time"] + names}
+    ref = simulate_fmu(fmu_path, stop_time=stop, output_interval=1e-3, start_values=start_values,
+                       output=names)
+    assert len(got["time"]) == len(ref) and got["time"][-1] == ref["time"][-1]
+    bad = [n for n in ["time"] + names if not np.array_equal(got[n], ref[n])]
+    assert not bad
+
+
+def test_lean_loop_raises_like_simulate_fmu(lean_slot, fmu_path):
+    from study import worker
+    names = metrics.outputs(GROUPS)
+    with pytest.raises(Exception) as ref:
+        simulate_fmu(fmu_path, stop_time=0.1, output_interval=1e-3, start_values={"contact.k": -1.0},
+                     output=names)
+    with pytest.raises(Exception) as got:
+        worker.simulate(lean_slot, {"contact.k": -1.0}, 0.1, 1e-3, names)
+    assert type(got.value) is type(ref.value) and str(got.value) == str(ref.value)
+    worker.slot(lean_slot).discard()
+    with pytest.raises(Exception, match="could not be set: no.such.variable"):
+        worker.simulate(lean_slot, {"no.such.variable": 1.0}, 0.1, 1e-3, names)
+    worker.slot(lean_slot).discard()

@@ -16,6 +16,10 @@ def main(argv=None):
     r.add_argument("--out", help="results directory (default results/studies/NAME)")
     r.add_argument("--scheduler", help="address of a running Dask scheduler, e.g. tcp://host:8786")
     r.add_argument("--workers", type=int, help="LocalCluster workers (default: one per core)")
+    r.add_argument("--chunk", type=int, help="points per Dask task (default: adaptive, ~--task-seconds each)")
+    r.add_argument("--task-seconds", type=float, default=1.0, help="target work per task when adaptive (s)")
+    r.add_argument("--retries", type=int, default=2, help="extra attempts for a point whose worker died")
+    r.add_argument("--timeout", type=float, help="wall-time limit per run, s (default: scenario.timeout, 60)")
     r.add_argument("--no-progress", action="store_true")
     p = sub.add_parser("plot", help="PNG plots of a results directory")
     p.add_argument("results")
@@ -27,7 +31,8 @@ def main(argv=None):
     if a.cmd == "run":
         study = spec_mod.load(a.spec)
         run_study(study, scheduler=a.scheduler, out=a.out or default_out(study),
-                  n_workers=a.workers, progress=not a.no_progress)
+                  n_workers=a.workers, progress=not a.no_progress, chunk=a.chunk,
+                  task_seconds=a.task_seconds, retries=a.retries, timeout=a.timeout)
         return 0
     df = store.load(a.results)
     base = Path(a.results)

@@ -1,47 +1,65 @@
-"""Drives a study: skip done points, fan the rest out to Dask, store rows as they finish.
+"""Drives a study: skip done points, fan the rest out to Dask in chunks, store rows as they finish.
 
-The driver is the only writer of the results directory, so workers need no shared
-filesystem for results (only the FMU path must be readable on them). Dask reschedules a
-task whose worker dies, so a lost worker costs only its run in flight; a killed driver
-costs the runs in flight, since every finished batch is already on disk.
+The driver is the only writer of the results directory, so workers need no shared file
+system for results; the FMU and this package are shipped to them (ship.py).
+
+Chunks. One Dask task runs a chunk of points (worker.run_chunk), so Dask's per-task cost
+(scheduling, messages, result transfer, a Parquet part per finished task) is paid per
+chunk, not per run. By default the size adapts: the first tasks are single points (their
+wall time is the first estimate of a run's cost), later ones hold about `task_seconds` of
+work, and near the end chunks shrink so that no worker is left with a long tail. Only
+about two chunks per worker thread are in flight at any time, so a study of any size
+keeps its memory flat and the driver can react to results (chunk size, retries).
+
+What a kill loses. Rows are stored when their chunk finishes; killing the study loses the
+chunks in flight (at most ~2 per worker thread, each ~task_seconds of work), killing a
+worker loses its chunk in flight, which is then re-run.
+
+Retries. A worker that dies (segfault, os._exit, OOM kill) surfaces as KilledWorker. A
+chunk that killed its worker is split into single points, so the innocent points of the
+chunk finish and only the culprit keeps dying; a point is tried at most 1 + `retries`
+times and then recorded as failed ("worker died ..."). On our own LocalCluster the
+scheduler's `allowed-failures` is 0 so that this bookkeeping is ours alone; an external
+scheduler re-runs a task up to its own allowed-failures (default 3) before we hear of it.
+`retries` is also given to Dask for exceptions a task raises (run_one never raises for a
+point's own failure, so those are infrastructure errors: an FMU not shipped, a broken
+worker); if they persist, the study stops with that error instead of recording every
+point as failed.
+
+Timeouts. A run longer than the study's `timeout` (wall clock, checked between steps) is
+recorded with status "timeout"; a rerun of the study runs such points again (unlike
+failed points, which are deterministic), e.g. after raising the timeout.
 """
 
 from __future__ import annotations
 
-import hashlib
+import math
 import os
 import time
+import uuid
+from collections import deque
 from pathlib import Path
 
 import pandas as pd
 from tqdm.auto import tqdm
 
-from . import metrics, spec as spec_mod, store as store_mod
-from .worker import run_point
+from . import spec as spec_mod, store as store_mod
+from .ship import ship as ship_files
+from .worker import _nan_metrics, run_chunk
 
-
-def _sha(path) -> str:
-    h = hashlib.sha256()
-    with open(path, "rb") as f:
-        for chunk in iter(lambda: f.read(1 << 20), b""):
-            h.update(chunk)
-    return h.hexdigest()[:16]
-
-
-def tasks(study) -> list:
-    sha = _sha(study.fmu)
-    groups = list(study.metrics)
-    return [{"key": study.key(p), "params": p, "fixed": dict(study.fixed),
-             "stop_time": study.stop_time, "output_interval": study.output_interval,
-             "groups": groups, "fmu": study.fmu, "sha": sha} for p in study.points]
+RERUN_STATUSES = ("timeout",)
+IN_FLIGHT_PER_THREAD = 2
 
 
 def _client(scheduler, n_workers):
     """-> (client, cluster or None). `scheduler` may be None, an address or a Client."""
+    import dask
     from distributed import Client, LocalCluster
     if scheduler is None:
-        cluster = LocalCluster(n_workers=n_workers or os.cpu_count() or 1, threads_per_worker=1,
-                               processes=True, host="127.0.0.1", dashboard_address=None)
+        # retries after a worker death are counted by the driver (see module docstring)
+        with dask.config.set({"distributed.scheduler.allowed-failures": 0}):
+            cluster = LocalCluster(n_workers=n_workers or os.cpu_count() or 1, threads_per_worker=1,
+                                   processes=True, host="127.0.0.1", dashboard_address=None)
         return Client(cluster), cluster
     if isinstance(scheduler, str):
         return Client(scheduler), None
@@ -52,34 +70,117 @@ def default_out(study) -> Path:
     return Path("results") / "studies" / study.name
 
 
+class _Chunker:
+    """Chooses chunk sizes: fixed `chunk`, or adaptive from the measured cost of a run."""
+
+    def __init__(self, chunk, task_seconds):
+        self.chunk, self.task_seconds = chunk, task_seconds
+        self.est = None  # s per run, smoothed
+
+    def observe(self, rows):
+        w = [r["wall_time"] for r in rows if r["status"] == "ok"]
+        if w:
+            m = sum(w) / len(w)
+            self.est = m if self.est is None else 0.7 * self.est + 0.3 * m
+
+    def size(self, n_pending, slots):
+        if self.chunk:
+            return int(self.chunk)
+        if self.est is None:
+            return 1
+        by_time = max(1, round(self.task_seconds / max(self.est, 1e-6)))
+        tail = max(1, math.ceil(n_pending / slots))  # leave work for every slot to the end
+        return min(by_time, tail)
+
+
 def run_study(spec_or_path, scheduler=None, out=None, n_workers=None, progress=True,
-              on_result=None, summary=True) -> pd.DataFrame:
+              on_result=None, summary=True, chunk=None, task_seconds=1.0, retries=2,
+              timeout=None, ship=None) -> pd.DataFrame:
     """Runs every point not yet in `out` and returns all rows of the study's points.
 
     scheduler: None starts a LocalCluster on 127.0.0.1 (one single-threaded worker process
     per core, or `n_workers`); a "tcp://host:port" string connects to a running scheduler;
     a distributed.Client is used as is and left open. on_result(row) is called after each
     finished row is on disk (tests use it to interrupt a study).
+    chunk: points per Dask task (None: adaptive, ~task_seconds of work per task).
+    retries: extra attempts for a point whose worker died (and for task exceptions).
+    timeout: wall-time limit per run in s (None: the study's scenario.timeout, 60 s).
+    ship: send this package to the workers (None: unless we started the LocalCluster,
+    whose workers import it from here); the FMU is always shipped (once per worker).
     """
     study = spec_mod.load(spec_or_path)
     out = Path(out) if out is not None else default_out(study)
     st = store_mod.Store(out)
     done = st.load()
-    done_keys = set(done["key"]) if len(done) else set()
-    todo = [t for t in tasks(study) if t["key"] not in done_keys]
+    done_keys = set(done.loc[~done["status"].isin(RERUN_STATUSES), "key"]) if len(done) else set()
+    todo = [(study.key(p), p) for p in study.points if study.key(p) not in done_keys]
     t0 = time.perf_counter()
     n_ok = n_failed = 0
     if todo:
         client, cluster = _client(scheduler, n_workers)
         from distributed import as_completed
+        from distributed.scheduler import KilledWorker
         bar = tqdm(total=len(todo), desc=study.name, unit="run", disable=not progress,
                    initial=0, smoothing=0.1)
-        futures = []
+        live = {}  # future -> [(key, params)]
         try:
-            futures = client.map(run_point, todo, key=[f"triwheel-{t['key']}" for t in todo],
-                                 pure=False)
-            for batch in as_completed(futures, with_results=True).batches():
-                rows = [r for _, r in batch]
+            sha = ship_files(client, study.fmu, package=(cluster is None) if ship is None else ship)
+            base = {"sha": sha, "stop_time": study.stop_time, "output_interval": study.output_interval,
+                    "groups": list(study.metrics), "fixed": dict(study.fixed),
+                    "timeout": study.timeout if timeout is None else timeout}
+            pending, singles = deque(todo), deque()
+            deaths = {}  # key -> times a worker died running it
+            chunker = _Chunker(chunk, task_seconds)
+            ac = as_completed()
+
+            def submit(points):
+                name = f"triwheel-{points[0][0]}-n{len(points)}-{uuid.uuid4().hex[:8]}"
+                fut = client.submit(run_chunk, {**base, "points": points}, key=name, pure=False,
+                                    retries=retries)
+                live[fut] = points
+                ac.add(fut)
+
+            def fill():
+                slots = IN_FLIGHT_PER_THREAD * max(1, sum(client.nthreads().values()))
+                while singles and len(live) < slots:
+                    submit([singles.popleft()])
+                while pending and len(live) < slots:
+                    n = min(chunker.size(len(pending), slots), len(pending))
+                    submit([pending.popleft() for _ in range(n)])
+
+            def died(points, exc):
+                rows = []
+                for key, params in points:
+                    deaths[key] = deaths.get(key, 0) + 1
+                    if len(points) == 1 and deaths[key] > retries:
+                        rows.append({"key": key, **params, "status": "failed",
+                                     "message": f"worker died while running this point, "
+                                                f"{deaths[key]} times: {type(exc).__name__}: {exc}",
+                                     "t_end": math.nan, "wall_time": math.nan,
+                                     **_nan_metrics(base["groups"])})
+                    else:
+                        singles.append((key, params))
+                return rows
+
+            fill()
+            for batch in ac.batches():
+                rows = []
+                for fut in batch:
+                    points = live.pop(fut)
+                    if fut.status == "finished":
+                        got = fut.result()
+                        chunker.observe(got)
+                        rows += got
+                    else:
+                        exc = fut.exception()
+                        if not isinstance(exc, KilledWorker):
+                            raise RuntimeError(f"study task {fut.key} ({len(points)} points) failed "
+                                               f"after {retries} retries: {type(exc).__name__}: {exc}") from exc
+                        rows += died(points, exc)
+                    fut.release()
+                fill()
+                if not rows:
+                    continue
                 st.append(rows)
                 for r in rows:
                     if r["status"] == "ok":
@@ -93,7 +194,9 @@ def run_study(spec_or_path, scheduler=None, out=None, n_workers=None, progress=T
                         on_result(r)
         finally:
             bar.close()
-            for f in futures:
+            if live:
+                client.cancel(list(live))
+            for f in live:
                 f.release()
             if cluster is not None:
                 client.close()
@@ -114,11 +217,11 @@ def summarize(df, study, ran, skipped, elapsed, out) -> str:
     n_f = int((df["status"] != "ok").sum()) if len(df) else 0
     lines = [f"study {study.name!r}: {len(study.points)} points, {ran} run now "
              f"({ran / elapsed if elapsed > 0 and ran else 0:.2f} runs/s, {elapsed:.1f} s), "
-             f"{skipped} already done; {len(df) - n_f} ok, {n_f} failed -> {out}"]
+             f"{skipped} already done; {len(df) - n_f} ok, {n_f} failed or timed out -> {out}"]
     if n_f:
         for _, r in df[df["status"] != "ok"].head(5).iterrows():
             params = ", ".join(f"{k}={r[k]}" for k in study.points[0] if k in r) if study.points else ""
-            lines.append(f"  failed {r['key']} ({params}): {r['message'][:200]}")
+            lines.append(f"  {r['status']} {r['key']} ({params}): {r['message'][:200]}")
     ok = df[df["status"] == "ok"] if len(df) else df
     for col in ("leg[2].joint[3].tau.peak", "penetration.max", "tilt.max"):
         if len(ok) and col in ok:

@@ -13,6 +13,7 @@ parameter files are TOML too, so a researcher can copy `[contact]` values across
     [scenario]
     stop_time = 1.2          # default: the FMU's default experiment (4.6 s)
     output_interval = 1e-3   # communication step, s
+    timeout = 60.0           # wall-time limit per run, s (status "timeout"); not in the key
     [scenario.fixed]         # start values applied to every point
     "contact.c2" = 800.0
 
@@ -57,6 +58,9 @@ class Study:
     fixed: dict = field(default_factory=dict)
     metrics: tuple = METRIC_GROUPS
     swept: tuple = ()  # names of the varied parameters, in TOML order
+    # Wall-time limit per run. Not part of the key: it does not change a finished run's
+    # results, and timed-out points are re-run by the next run of the study anyway.
+    timeout: float | None = 60.0
 
     def scenario(self) -> dict:
         return {"stop_time": self.stop_time, "output_interval": self.output_interval,
@@ -132,7 +136,8 @@ def from_dict(d: dict, base: Path | None = None) -> Study:
     seen, uniq = set(), []
     study = Study(name=d.get("name", "study"), fmu=str(fmu.resolve()), points=[],
                   stop_time=sc.get("stop_time"), output_interval=float(sc.get("output_interval", 1e-3)),
-                  fixed=dict(sc.get("fixed", {})), metrics=metrics, swept=tuple(params))
+                  fixed=dict(sc.get("fixed", {})), metrics=metrics, swept=tuple(params),
+                  timeout=float(sc["timeout"]) if sc.get("timeout") is not None else 60.0)
     for p in points:
         k = study.key(p)
         if k not in seen:

@@ -9,12 +9,16 @@ A single growing Parquet file is unreadable until its footer is written, so each
 complete small file, written to a temporary name and renamed (atomic on POSIX): a part is
 either whole or absent. Compaction writes results.parquet the same way and only then
 removes the parts it absorbed; a kill in between leaves duplicate rows, which `load`
-drops by key (rows of one key are identical, the simulations being deterministic).
+drops by key (rows of one key are identical, the simulations being deterministic). The one
+exception is a point that timed out and was run again by a later run of the study: its
+newer row wins, and a row of any other status wins over a "timeout" row whatever the
+order of the files (part names start with a nanosecond clock, so they also sort by age).
 """
 
 from __future__ import annotations
 
 import os
+import time
 import uuid
 from pathlib import Path
 
@@ -55,7 +59,7 @@ class Store:
         if not rows:
             return
         self._n += 1
-        name = f"part-{os.getpid()}-{uuid.uuid4().hex[:8]}-{self._n:06d}.parquet"
+        name = f"part-{time.time_ns():020d}-{os.getpid()}-{uuid.uuid4().hex[:8]}-{self._n:06d}.parquet"
         _write_atomic(_table(rows), self.out / PARTS / name)
 
     def _files(self):
@@ -87,4 +91,7 @@ def load(out) -> pd.DataFrame:
     if not frames:
         return pd.DataFrame()
     df = _fix(pd.concat(frames, ignore_index=True))
-    return df.drop_duplicates("key", keep="last").reset_index(drop=True)
+    if "status" in df:
+        final = (df["status"] != "timeout").astype(int)
+        df = df.iloc[final.argsort(kind="stable")]  # timeout rows first, else file order
+    return df.drop_duplicates("key", keep="last").sort_index().reset_index(drop=True)

@@ -1,39 +1,72 @@
-"""What runs on a Dask worker: one simulation of one point, never raising.
+"""What runs on a Dask worker: chunks of points, each simulated by the lean loop, never raising.
 
 Each worker process keeps one extracted FMU and one instance per FMU content hash: the
 extraction (2.6 MB zip) and the dlopen/instantiate cost more than a short run, and
 `fmi2Reset` brings the instance back to its just-instantiated state (checked bit-for-bit by
-the tests against a fresh `simulate_fmu`). After a failed run the instance is freed and
-re-created instead of reset, since its state after an error is not worth trusting.
+the tests against a fresh `simulate_fmu`). After a failed or timed-out run the instance is
+freed and re-created instead of reset, since its state after an error (or in the middle of
+a run) is not worth trusting.
+
+Where the FMU comes from: the driver ships its bytes once per worker (ship.py) into the
+worker's local directory as `<sha>.fmu`, so workers need no shared file system; a task only
+names the sha. `register_fmu` maps a sha to a local path for in-process use (bench, tests).
+
+This module imports only numpy/fmpy (and distributed when on a worker), so remote workers
+do not need pandas, pyarrow or tqdm.
 """
 
 from __future__ import annotations
 
 import atexit
 import math
+import os
 import shutil
 import tempfile
 import time
 
-from fmpy import extract, instantiate_fmu, read_model_description, simulate_fmu
+from fmpy import extract, instantiate_fmu, read_model_description
 
 from . import metrics
+from .lean import Runner, Timeout
 
 _CACHE = {}  # fmu sha -> _Slot
+_LOCAL = {}  # fmu sha -> path, for runs outside a Dask worker
+TEST_PREFIX = "__test__."  # point parameters that drive test-only hooks, never sent to the FMU
+
+
+def register_fmu(sha, path):
+    """Lets `run_chunk` find the FMU `sha` at `path` in this process (no Dask worker)."""
+    _LOCAL[sha] = str(path)
+
+
+def fmu_file(sha) -> str:
+    """The local FMU file of `sha`: shipped into this Dask worker's directory, or registered."""
+    if sha in _LOCAL:
+        return _LOCAL[sha]
+    try:
+        from distributed import get_worker
+        w = get_worker()
+    except (ImportError, ValueError):
+        w = None
+    if w is not None:
+        path = os.path.join(w.local_directory, f"{sha}.fmu")
+        if os.path.isfile(path):
+            return path
+        raise FileNotFoundError(f"FMU {sha} was not shipped to worker {w.address} ({path} missing)")
+    raise FileNotFoundError(f"FMU {sha} unknown in this process (call register_fmu)")
 
 
 class _Slot:
     def __init__(self, fmu_path):
         self.dir = extract(fmu_path, unzipdir=tempfile.mkdtemp(prefix="triwheel-study-"))
         self.md = read_model_description(self.dir)
+        self.runner = Runner(self.md)
         self.log = []
         self.inst = None
         self.dirty = False
         # fmpy passes bytes through its varargs-formatting proxy; keep the reference alive
         # for as long as the instance (ctypes would otherwise free the callback).
         self._logger = self._on_log
-        self.default_stop = (self.md.defaultExperiment.stopTime
-                             if self.md.defaultExperiment and self.md.defaultExperiment.stopTime else None)
 
     def _on_log(self, env, instance, status, category, message):
         self.log.append(message.decode("utf-8", "replace") if isinstance(message, bytes) else str(message))
@@ -41,6 +74,7 @@ class _Slot:
     def instance(self):
         if self.inst is None:
             self.inst = instantiate_fmu(self.dir, self.md, "CoSimulation", logger=self._logger)
+            self.runner.bind(self.inst)
             self.dirty = False
         elif self.dirty:
             self.inst.reset()
@@ -68,46 +102,76 @@ def _cleanup():
     _CACHE.clear()
 
 
-def slot(fmu_path, sha):
+def slot(sha) -> _Slot:
     s = _CACHE.get(sha)
     if s is None:
-        s = _CACHE[sha] = _Slot(fmu_path)
+        s = _CACHE[sha] = _Slot(fmu_file(sha))
     return s
 
 
-def simulate(fmu_path, sha, start_values, stop_time, output_interval, outputs):
-    """One run on the cached instance; raises like simulate_fmu does."""
-    s = slot(fmu_path, sha)
-    inst = s.instance()
+def simulate(sha, start_values, stop_time, output_interval, outputs, timeout=None):
+    """One lean run on the cached (reset) instance; raises like simulate_fmu, or Timeout.
+
+    The returned columns are views into a buffer reused by the next run.
+    """
+    s = slot(sha)
+    s.instance()
     s.dirty = True
-    return simulate_fmu(s.dir, stop_time=stop_time if stop_time is not None else s.default_stop,
-                        output_interval=output_interval, start_values=start_values, output=outputs,
-                        model_description=s.md, fmu_instance=inst)
+    return s.runner.run(start_values, stop_time, output_interval, outputs, timeout)
 
 
-def run_point(task: dict) -> dict:
-    """task: key, params, fixed, stop_time, output_interval, groups, fmu, sha -> one result row."""
-    groups = task["groups"]
-    start_values = {**task["fixed"], **task["params"]}
-    row = {"key": task["key"], **task["params"]}
-    s = slot(task["fmu"], task["sha"])
-    s.log.clear()
+def _test_hooks(params):
+    """Test-only: make this worker process die, to exercise the retry path."""
+    if params.get(TEST_PREFIX + "exit_worker"):
+        os._exit(70)
+    flag = params.get(TEST_PREFIX + "exit_once")
+    if flag and not os.path.exists(flag):
+        open(flag, "w").close()
+        os._exit(70)
+
+
+def _nan_metrics(groups):
+    m = {n: math.nan for n in metrics.names(groups)}
+    if "fell" in m:
+        m["fell"] = None
+    return m
+
+
+def run_one(sha, key, params, fixed, stop_time, output_interval, groups, timeout=None) -> dict:
+    """One point -> one result row (status ok / failed / timeout), never raising."""
+    start_values = {**fixed, **{k: v for k, v in params.items() if not k.startswith(TEST_PREFIX)}}
+    row = {"key": key, **params}
     t0 = time.perf_counter()
+    s = slot(sha)
+    s.log.clear()
+    _test_hooks(params)
     try:
-        res = simulate(task["fmu"], task["sha"], start_values, task["stop_time"],
-                       task["output_interval"], metrics.outputs(groups))
+        res = simulate(sha, start_values, stop_time, output_interval, metrics.outputs(groups), timeout)
         m = metrics.compute(res, groups)
         row.update(status="ok", message="", t_end=float(res["time"][-1]))
+    except Timeout as e:
+        s.discard()
+        m = _nan_metrics(groups)
+        row.update(status="timeout", message=str(e), t_end=e.t)
     except Exception as e:
         s.discard()
         errors = [line for line in s.log if line.strip()]
         msg = f"{type(e).__name__}: {e}"
         if errors:
             msg += " | " + " | ".join(errors[-5:])
-        m = {n: math.nan for n in metrics.names(groups)}
-        if "fell" in m:
-            m["fell"] = None
+        m = _nan_metrics(groups)
         row.update(status="failed", message=msg, t_end=math.nan)
     row["wall_time"] = time.perf_counter() - t0
     row.update(m)
     return row
+
+
+def run_chunk(chunk: dict) -> list:
+    """chunk: sha, stop_time, output_interval, groups, fixed, timeout, points=[(key, params)].
+
+    One Dask task runs several points so the per-task overhead (scheduling, transfer,
+    result handling) is paid once per chunk; rows come back together when the chunk ends.
+    """
+    return [run_one(chunk["sha"], key, params, chunk["fixed"], chunk["stop_time"],
+                    chunk["output_interval"], chunk["groups"], chunk.get("timeout"))
+            for key, params in chunk["points"]]
