@@ -1,76 +1,119 @@
 """Throughput of the study runner on the default cycle (4.6 s at 1 ms), 1 and 2 workers.
 
-Not a test: prints runs/s, the per-run overhead of the Dask path against a single
-in-process simulate_fmu (fresh, i.e. extract + instantiate + run, and with the cached
-instance the workers use), and the projected time of a 1,000-point study.
-Run from validation/:  ../.venv/bin/python bench_study.py [N_POINTS]
+Not a test (no timing assertions anywhere): prints
+- the in-process cost of one run with the lean loop the workers use (cached instance, reset),
+- the same run through fmpy's simulate_fmu (fresh: extract + instantiate + run; and on a
+  cached instance), i.e. what the lean loop saves,
+- runs/s of whole studies on a LocalCluster of 1 and 2 workers, the per-run overhead of that
+  Dask path over the in-process lean run, and the projected time of a 1,000-point study.
+
+The FMU is copied first, so a rebuild of target/fmu while this runs cannot mix two models.
+Run from validation/:  ../.venv/bin/python bench_study.py [N_POINTS] [--chunk N]
 """
 
+import argparse
+import shutil
 import statistics
-import sys
 import tempfile
 import time
+from pathlib import Path
 
 from fmpy import simulate_fmu
 
-from study import metrics, run_study, spec as spec_mod
-from study.runner import _sha
-from study.worker import simulate
+from study import metrics, run_study, spec as spec_mod, worker
+from study.ship import sha_file
 
 GROUPS = list(spec_mod.METRIC_GROUPS)
 
 
-def bench_spec(n):
+def bench_spec(n, fmu):
     # default k (1e5) with damping varied: the FMU's typical cost per default cycle
-    return {"name": "bench", "design": "lhs", "samples": n, "seed": 7,
+    return {"name": "bench", "design": "lhs", "samples": n, "seed": 7, "fmu": fmu,
             "scenario": {"output_interval": 1e-3},
             "parameters": {"contact.c1": {"min": 400.0, "max": 1200.0},
                            "contact.c2": {"min": 400.0, "max": 1200.0}}}
 
 
-def main(n=40):
-    study = spec_mod.from_dict(bench_spec(n))
-    out = metrics.outputs(GROUPS)
-    sv = dict(study.points[0])
-    fresh = []
-    for _ in range(3):
+def timed(f, n):
+    out = []
+    for _ in range(n):
         t = time.perf_counter()
-        res = simulate_fmu(study.fmu, stop_time=4.6, output_interval=1e-3, start_values=sv, output=out)
-        metrics.compute(res, GROUPS)
-        fresh.append(time.perf_counter() - t)
-    sha = _sha(study.fmu)
-    cached = []
-    for _ in range(4):
-        t = time.perf_counter()
-        res = simulate(study.fmu, sha, sv, 4.6, 1e-3, out)
-        metrics.compute(res, GROUPS)
-        cached.append(time.perf_counter() - t)
-    f, c = statistics.median(fresh), statistics.median(cached[1:])
-    print(f"in-process, one run of the default cycle: fresh simulate_fmu {f * 1e3:.0f} ms, "
-          f"cached instance + reset {c * 1e3:.0f} ms")
-    from distributed import Client, LocalCluster
-    for workers in (1, 2):
-        t = time.perf_counter()
-        cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                               host="127.0.0.1", dashboard_address=None)
-        client = Client(cluster)
-        start = time.perf_counter() - t
-        try:
-            with tempfile.TemporaryDirectory() as d:
-                t = time.perf_counter()
-                df = run_study(study, scheduler=client, out=d, progress=False, summary=False)
-                total = time.perf_counter() - t
-        finally:
-            client.close()
-            cluster.close()
-        ok = int((df["status"] == "ok").sum())
-        rate = len(df) / total
-        per_run = total * workers / len(df)
-        print(f"{workers} worker(s): {len(df)} runs ({ok} ok) in {total:.1f} s = {rate:.2f} runs/s "
-              f"(cluster start {start:.1f} s, once per study); per run per worker {per_run * 1e3:.0f} ms, "
-              f"worker-side simulation {df['wall_time'].mean() * 1e3:.0f} ms; overhead vs fresh "
-              f"in-process {(per_run - f) * 1e3:+.0f} ms, vs cached {(per_run - c) * 1e3:+.0f} ms; "
-              f"1000 points -> {start + 1000 / rate:.0f} s")
+        f()
+        out.append(time.perf_counter() - t)
+    return statistics.median(out)
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("n", nargs="?", type=int, default=60)
+    ap.add_argument("--chunk", type=int, help="fixed chunk size (default adaptive)")
+    a = ap.parse_args()
+    tmp = Path(tempfile.mkdtemp(prefix="triwheel-bench-"))
+    try:
+        fmu = tmp / "TriWheel.fmu"
+        shutil.copyfile(spec_mod.DEFAULT_FMU, fmu)
+        study = spec_mod.from_dict(bench_spec(a.n, str(fmu)))
+        out = metrics.outputs(GROUPS)
+        pts = study.points[:5]
+        sha = sha_file(fmu)
+        worker.register_fmu(sha, fmu)
+
+        it = iter(range(10 ** 9))
+
+        def lean():
+            sv = pts[next(it) % len(pts)]
+            metrics.compute(worker.simulate(sha, sv, None, 1e-3, out), GROUPS)
+
+        lean()  # extract + instantiate once, as a worker does
+        lean_s = timed(lean, 7)
+        s = worker.slot(sha)
+
+        def cached():
+            inst = s.instance()
+            s.dirty = True
+            res = simulate_fmu(s.dir, stop_time=4.6, output_interval=1e-3, start_values=pts[0], output=out,
+                               model_description=s.md, fmu_instance=inst)
+            metrics.compute(res, GROUPS)
+
+        def fresh():
+            res = simulate_fmu(str(fmu), stop_time=4.6, output_interval=1e-3, start_values=pts[0], output=out)
+            metrics.compute(res, GROUPS)
+
+        cached_s = timed(cached, 5)
+        s.discard()  # the lean loop's instance state is unknown after simulate_fmu used it
+        fresh_s = timed(fresh, 3)
+        print(f"in-process, one default cycle (4.6 s at 1 ms) incl. metrics: lean loop {lean_s * 1e3:.0f} ms/run; "
+              f"simulate_fmu on the cached instance {cached_s * 1e3:.0f} ms/run, fresh {fresh_s * 1e3:.0f} ms/run")
+
+        from distributed import Client, LocalCluster
+        import dask
+        for workers in (1, 2):
+            t = time.perf_counter()
+            with dask.config.set({"distributed.scheduler.allowed-failures": 0}):
+                cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
+                                       host="127.0.0.1", dashboard_address=None)
+            client = Client(cluster)
+            start = time.perf_counter() - t
+            try:
+                with tempfile.TemporaryDirectory() as d:
+                    t = time.perf_counter()
+                    df = run_study(study, scheduler=client, out=d, progress=False, summary=False,
+                                   chunk=a.chunk)
+                    total = time.perf_counter() - t
+            finally:
+                client.close()
+                cluster.close()
+            ok = int((df["status"] == "ok").sum())
+            rate = len(df) / total
+            per_run = total * workers / len(df)
+            print(f"{workers} worker(s): {len(df)} runs ({ok} ok) in {total:.1f} s = {rate:.2f} runs/s "
+                  f"(cluster start {start:.1f} s, once per study); per run per worker {per_run * 1e3:.0f} ms, "
+                  f"worker-side run {df['wall_time'].mean() * 1e3:.0f} ms; overhead of the Dask path vs "
+                  f"in-process lean run {(per_run - lean_s) * 1e3:+.0f} ms/run; "
+                  f"1000 points -> {start + 1000 / rate:.0f} s")
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+
 
 if __name__ == "__main__":
-    main(int(sys.argv[1]) if len(sys.argv) > 1 else 40)
+    main()

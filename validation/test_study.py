@@ -223,3 +223,115 @@ def test_lean_loop_raises_like_simulate_fmu(lean_slot, fmu_path):
     with pytest.raises(Exception, match="could not be set: no.such.variable"):
         worker.simulate(lean_slot, {"no.such.variable": 1.0}, 0.1, 1e-3, names)
     worker.slot(lean_slot).discard()
+
+
+def small(fmu_path, name, points, stop=0.5):
+    return {"name": name, "fmu": fmu_path, "scenario": {"stop_time": stop, "output_interval": 1e-3},
+            "points": points}
+
+
+def fresh_metrics(fmu_path, params, stop):
+    res = simulate_fmu(fmu_path, stop_time=stop, output_interval=1e-3, start_values=params,
+                       output=metrics.outputs(GROUPS))
+    return metrics.compute(res, GROUPS)
+
+
+def assert_same_metrics(row, expected):
+    diffs = {n: (row[n], v) for n, v in expected.items() if not same(type(v)(row[n]), v)}
+    assert not diffs
+
+
+def test_timeout_recorded_then_rerun(fmu_path, client, tmp_path):
+    """A run over its wall-time limit is recorded as "timeout" with where it stopped; the
+    instance is re-created (the next run is bit-identical to a fresh simulate_fmu), and a
+    rerun of the study with a sane limit runs the timed-out points again."""
+    pts = [{"contact.k": 1e5, "contact.c1": 700.0}, {"contact.k": 2e5, "contact.c1": 900.0}]
+    s = small(fmu_path, "timeout", pts, stop=1.2)
+    out = tmp_path / "timeout"
+    df = run_study(s, scheduler=client, out=out, progress=False, summary=False, timeout=0.01, chunk=2)
+    assert (df["status"] == "timeout").all()
+    assert df["message"].str.match(r"timeout after 0\.01 s at t = [0-9.e-]+ s$").all()
+    assert (df["t_end"] < 1.2).all() and df["leg[2].joint[3].tau.peak"].isna().all()
+    df = run_study(s, scheduler=client, out=out, progress=False, summary=False, chunk=2)
+    assert len(df) == 2 and (df["status"] == "ok").all()
+    row = df[df["contact.k"] == 2e5].iloc[0]
+    assert_same_metrics(row, fresh_metrics(fmu_path, pts[1], 1.2))
+
+
+def test_worker_death_retried_then_recorded(fmu_path, client, tmp_path):
+    """One chunk holds a point that kills its worker once and one that always does: the
+    chunk is split, the innocent points and the once-killer finish (bit-identical), the
+    always-killer is recorded as failed after 1 + retries attempts; the study goes on."""
+    flag = tmp_path / "died-once"
+    pts = [{"contact.k": 2e5, "__test__.exit_once": str(flag)},
+           {"contact.k": 3e5, "__test__.exit_worker": True},
+           {"contact.k": 4e5}, {"contact.k": 5e5}]
+    df = run_study(small(fmu_path, "deaths", pts), scheduler=client, out=tmp_path / "deaths",
+                   progress=False, summary=False, chunk=4, retries=1)
+    assert len(df) == 4 and df["key"].is_unique and flag.exists()
+    killer = df[df["contact.k"] == 3e5].iloc[0]
+    assert killer["status"] == "failed"
+    assert killer["message"].startswith("worker died while running this point, 2 times: KilledWorker")
+    ok = df[df["contact.k"] != 3e5]
+    assert (ok["status"] == "ok").all()
+    assert_same_metrics(ok[ok["contact.k"] == 2e5].iloc[0], fresh_metrics(fmu_path, {"contact.k": 2e5}, 0.5))
+
+
+@pytest.fixture
+def remote_cluster(tmp_path):
+    """A scheduler and a worker as separate processes, the worker started in another
+    directory with no PYTHONPATH: it cannot import `study` nor find the FMU by itself."""
+    import os
+    import subprocess
+    import sys
+    import time
+    dask_bin = os.path.join(os.path.dirname(sys.executable), "dask")
+    env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
+    wd = tmp_path / "worker-cwd"
+    wd.mkdir()
+    sched_file = tmp_path / "scheduler.json"
+    procs = [subprocess.Popen([dask_bin, "scheduler", "--host", "127.0.0.1", "--port", "0",
+                               "--no-dashboard", "--scheduler-file", str(sched_file)],
+                              cwd=wd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)]
+    try:
+        deadline = time.monotonic() + 30
+        while not sched_file.exists() and time.monotonic() < deadline:
+            time.sleep(0.05)
+        procs.append(subprocess.Popen([dask_bin, "worker", "--scheduler-file", str(sched_file),
+                                       "--nthreads", "1", "--nworkers", "1", "--no-dashboard",
+                                       "--local-directory", str(tmp_path / "worker-local")],
+                                      cwd=wd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL))
+        import json
+        from distributed import Client
+        address = json.loads(sched_file.read_text())["address"]
+        with Client(address) as c:
+            c.wait_for_workers(1, timeout=30)
+        yield address
+        with Client(address) as c:
+            c.shutdown()  # scheduler and worker close at once (SIGTERM waits for timeouts)
+    finally:
+        for p in procs:
+            try:
+                p.wait(timeout=5)
+            except subprocess.TimeoutExpired:
+                p.kill()
+                p.wait()
+
+
+def test_remote_worker_gets_package_and_fmu_shipped(fmu_path, remote_cluster, tmp_path):
+    import importlib.util
+    import os
+    from distributed import Client
+    with Client(remote_cluster) as c:
+        assert all(v is None for v in c.run(lambda: importlib.util.find_spec("study")).values())
+    pts = [{"contact.k": 1e4, "contact.c1": 1500.0}, {"contact.k": 1e6, "contact.c1": 300.0}]
+    df = run_study(small(fmu_path, "remote", pts), scheduler=remote_cluster, out=tmp_path / "remote",
+                   progress=False, summary=False)
+    assert len(df) == 2 and (df["status"] == "ok").all()
+    for p in pts:
+        row = df[df["contact.k"] == p["contact.k"]].iloc[0]
+        assert_same_metrics(row, fresh_metrics(fmu_path, p, 0.5))
+    with Client(remote_cluster) as c:
+        files = list(c.run(lambda dask_worker: sorted(os.listdir(dask_worker.local_directory))).values())[0]
+    from study.ship import sha_file
+    assert f"{sha_file(fmu_path)}.fmu" in files and any(f.startswith("triwheel_study_") for f in files)

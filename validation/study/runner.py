@@ -8,8 +8,9 @@ Chunks. One Dask task runs a chunk of points (worker.run_chunk), so Dask's per-t
 chunk, not per run. By default the size adapts: the first tasks are single points (their
 wall time is the first estimate of a run's cost), later ones hold about `task_seconds` of
 work, and near the end chunks shrink so that no worker is left with a long tail. Only
-about two chunks per worker thread are in flight at any time, so a study of any size
-keeps its memory flat and the driver can react to results (chunk size, retries).
+about two chunks per worker thread are in flight at any time (one running, one queued so
+a thread never waits for the driver), so a study of any size keeps its memory flat and
+the driver can react to results (chunk size, retries).
 
 What a kill loses. Rows are stored when their chunk finishes; killing the study loses the
 chunks in flight (at most ~2 per worker thread, each ~task_seconds of work), killing a
@@ -18,7 +19,10 @@ worker loses its chunk in flight, which is then re-run.
 Retries. A worker that dies (segfault, os._exit, OOM kill) surfaces as KilledWorker. A
 chunk that killed its worker is split into single points, so the innocent points of the
 chunk finish and only the culprit keeps dying; a point is tried at most 1 + `retries`
-times and then recorded as failed ("worker died ..."). On our own LocalCluster the
+times and then recorded as failed ("worker died ..."). Dask blames a worker's death on
+every task assigned to it, queued ones included, so once a worker has died only one task
+per thread is kept in flight, and an innocent point is not blamed twice. On our own
+LocalCluster the
 scheduler's `allowed-failures` is 0 so that this bookkeeping is ours alone; an external
 scheduler re-runs a task up to its own allowed-failures (default 3) before we hear of it.
 `retries` is also given to Dask for exceptions a task raises (run_one never raises for a
@@ -45,14 +49,16 @@ from tqdm.auto import tqdm
 
 from . import spec as spec_mod, store as store_mod
 from .ship import ship as ship_files
-from .worker import _nan_metrics, run_chunk
+from .task import run_chunk
+from .worker import _nan_metrics
 
 RERUN_STATUSES = ("timeout",)
 IN_FLIGHT_PER_THREAD = 2
 
 
 def _client(scheduler, n_workers):
-    """-> (client, cluster or None). `scheduler` may be None, an address or a Client."""
+    """-> (client, cluster or None, whether we own the client). `scheduler` may be None,
+    an address or a Client (used as is and left open)."""
     import dask
     from distributed import Client, LocalCluster
     if scheduler is None:
@@ -60,10 +66,10 @@ def _client(scheduler, n_workers):
         with dask.config.set({"distributed.scheduler.allowed-failures": 0}):
             cluster = LocalCluster(n_workers=n_workers or os.cpu_count() or 1, threads_per_worker=1,
                                    processes=True, host="127.0.0.1", dashboard_address=None)
-        return Client(cluster), cluster
+        return Client(cluster), cluster, True
     if isinstance(scheduler, str):
-        return Client(scheduler), None
-    return scheduler, None  # a Client the caller owns
+        return Client(scheduler), None, True
+    return scheduler, None, False
 
 
 def default_out(study) -> Path:
@@ -105,8 +111,8 @@ def run_study(spec_or_path, scheduler=None, out=None, n_workers=None, progress=T
     chunk: points per Dask task (None: adaptive, ~task_seconds of work per task).
     retries: extra attempts for a point whose worker died (and for task exceptions).
     timeout: wall-time limit per run in s (None: the study's scenario.timeout, 60 s).
-    ship: send this package to the workers (None: unless we started the LocalCluster,
-    whose workers import it from here); the FMU is always shipped (once per worker).
+    ship: send this package to the scheduler and workers (None: to those not running in
+    this process, see ship.py; False: never); the FMU is always shipped, once per worker.
     """
     study = spec_mod.load(spec_or_path)
     out = Path(out) if out is not None else default_out(study)
@@ -117,14 +123,14 @@ def run_study(spec_or_path, scheduler=None, out=None, n_workers=None, progress=T
     t0 = time.perf_counter()
     n_ok = n_failed = 0
     if todo:
-        client, cluster = _client(scheduler, n_workers)
+        client, cluster, own = _client(scheduler, n_workers)
         from distributed import as_completed
         from distributed.scheduler import KilledWorker
         bar = tqdm(total=len(todo), desc=study.name, unit="run", disable=not progress,
                    initial=0, smoothing=0.1)
         live = {}  # future -> [(key, params)]
         try:
-            sha = ship_files(client, study.fmu, package=(cluster is None) if ship is None else ship)
+            sha = ship_files(client, study.fmu, package=ship)
             base = {"sha": sha, "stop_time": study.stop_time, "output_interval": study.output_interval,
                     "groups": list(study.metrics), "fixed": dict(study.fixed),
                     "timeout": study.timeout if timeout is None else timeout}
@@ -141,7 +147,10 @@ def run_study(spec_or_path, scheduler=None, out=None, n_workers=None, progress=T
                 ac.add(fut)
 
             def fill():
-                slots = IN_FLIGHT_PER_THREAD * max(1, sum(client.nthreads().values()))
+                # After a worker death, no task waits queued behind another on a worker:
+                # Dask blames every task assigned to a dying worker, running or not.
+                per = 1 if deaths else IN_FLIGHT_PER_THREAD
+                slots = per * max(1, sum(client.nthreads().values()))
                 while singles and len(live) < slots:
                     submit([singles.popleft()])
                 while pending and len(live) < slots:
@@ -198,8 +207,9 @@ def run_study(spec_or_path, scheduler=None, out=None, n_workers=None, progress=T
                 client.cancel(list(live))
             for f in live:
                 f.release()
-            if cluster is not None:
+            if own:
                 client.close()
+            if cluster is not None:
                 cluster.close()
     st.compact()
     df = st.load()
