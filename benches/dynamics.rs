@@ -15,7 +15,7 @@ fn bench(c: &mut Criterion) {
     c.bench_function("dynamics_evaluation", |b| b.iter(|| dynamics::evaluate(black_box(&sim.model), black_box(&sim.state.base), black_box(&pres.legs))));
     c.bench_function("dynamics_evaluation_rates_only", |b| b.iter(|| dynamics::evaluate_rates(black_box(&sim.model), black_box(&sim.state.base), black_box(&pres.legs))));
     c.bench_function("prescribed_motion_gait_ik", |b| b.iter(|| sim.input.evaluate(black_box(&sim.model), black_box(0.5)).unwrap()));
-    let sys = System { model: &sim.model, input: &sim.input };
+    let sys = System::new(&sim.model, &sim.input);
     c.bench_function("rhs_full", |b| b.iter(|| sys.rate(black_box(&sim.state)).unwrap()));
     let mut g = c.benchmark_group("cycle");
     g.sample_size(10);

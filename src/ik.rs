@@ -42,34 +42,66 @@ pub fn forward(leg: &LegModel, q: &[f64; 3]) -> Vector3<f64> {
     Vector3::new(u * c1 + e * s1, u * s1 - e * c1, leg.d[0] + rho_y)
 }
 
+/// Sines and cosines of one leg's joint angles and the arm length u: computed once per
+/// evaluation and shared by the Jacobian and its derivative (`solve_rates` needs both, and the
+/// trigonometry was a tenth of every right-hand side).
+struct LegTrig {
+    s1: f64,
+    c1: f64,
+    s2: f64,
+    c2: f64,
+    s23: f64,
+    c23: f64,
+}
+
+impl LegTrig {
+    fn new(leg: &LegModel, q: &[f64; 3]) -> Self {
+        let th: [f64; 3] = std::array::from_fn(|j| q[j] + leg.links[j].theta_offset);
+        let (s1, c1) = th[0].sin_cos();
+        let (s2, c2) = th[1].sin_cos();
+        let (s23, c23) = (th[1] + th[2]).sin_cos();
+        LegTrig { s1, c1, s2, c2, s23, c23 }
+    }
+}
+
 /// Jacobian dp/dq and the velocity-product term (dJ/dt) qd, from the closed form above.
 pub fn jacobian(leg: &LegModel, q: &[f64; 3], qd: &[f64; 3]) -> (Matrix3<f64>, Vector3<f64>) {
-    let th: [f64; 3] = std::array::from_fn(|j| q[j] + leg.links[j].theta_offset);
+    let tr = LegTrig::new(leg, q);
+    (jacobian_of(leg, &tr), jdot_qd_of(leg, &tr, qd))
+}
+
+fn jacobian_of(leg: &LegModel, tr: &LegTrig) -> Matrix3<f64> {
     let [a1, a2, a3] = leg.a;
     let e = leg.d[1] + leg.d[2];
-    let (s1, c1) = th[0].sin_cos();
-    let (s2, c2) = th[1].sin_cos();
-    let (s23, c23) = (th[1] + th[2]).sin_cos();
+    let LegTrig { s1, c1, s2, c2, s23, c23 } = *tr;
     let u = a1 + a2 * c2 + a3 * c23;
     let du2 = -(a2 * s2 + a3 * s23);
     let du3 = -a3 * s23;
     let dr2 = a2 * c2 + a3 * c23;
     let dr3 = a3 * c23;
-    let j = Matrix3::new(
+    Matrix3::new(
         -u * s1 + e * c1, c1 * du2, c1 * du3, //
         u * c1 + e * s1, s1 * du2, s1 * du3, //
         0.0, dr2, dr3,
-    );
+    )
+}
+
+fn jdot_qd_of(leg: &LegModel, tr: &LegTrig, qd: &[f64; 3]) -> Vector3<f64> {
+    let [a1, a2, a3] = leg.a;
+    let e = leg.d[1] + leg.d[2];
+    let LegTrig { s1, c1, s2, c2, s23, c23 } = *tr;
+    let u = a1 + a2 * c2 + a3 * c23;
+    let du2 = -(a2 * s2 + a3 * s23);
+    let du3 = -a3 * s23;
     let (w1, w2, w23) = (qd[0], qd[1], qd[1] + qd[2]);
     let udot = du2 * qd[1] + du3 * qd[2];
     let u_dd0 = -(a2 * c2 * w2 * w2 + a3 * c23 * w23 * w23);
     let r_dd0 = -(a2 * s2 * w2 * w2 + a3 * s23 * w23 * w23);
-    let jdot_qd = Vector3::new(
+    Vector3::new(
         u_dd0 * c1 - 2.0 * udot * s1 * w1 - u * c1 * w1 * w1 - e * s1 * w1 * w1,
         u_dd0 * s1 + 2.0 * udot * c1 * w1 - u * s1 * w1 * w1 + e * c1 * w1 * w1,
         r_dd0,
-    );
-    (j, jdot_qd)
+    )
 }
 
 /// Joint angles for a wheel-centre target relative to the mount (platform axes), for the
@@ -125,12 +157,12 @@ pub fn solve_position(leg: &LegModel, leg_number: usize, target: &Vector3<f64>, 
 /// Joint rates and accelerations from the wheel centre's velocity and acceleration relative
 /// to the mount (platform axes): qd = J^-1 v, qdd = J^-1 (a - Jdot qd).
 pub fn solve_rates(leg: &LegModel, leg_number: usize, q: &[f64; 3], vel: &Vector3<f64>, acc: &Vector3<f64>, time: f64) -> Result<JointMotion> {
-    let (j0, _) = jacobian(leg, q, &[0.0; 3]);
-    let lu = j0.lu();
+    let tr = LegTrig::new(leg, q);
+    let lu = jacobian_of(leg, &tr).lu();
     let singular = || Error::Integration { time, cause: format!("leg {leg_number}: singular leg Jacobian at q = {q:?}") };
     let qd_v = lu.solve(vel).ok_or_else(singular)?;
     let qd = [qd_v.x, qd_v.y, qd_v.z];
-    let (_, jdot_qd) = jacobian(leg, q, &qd);
+    let jdot_qd = jdot_qd_of(leg, &tr, &qd);
     let qdd_v = lu.solve(&(acc - jdot_qd)).ok_or_else(singular)?;
     Ok(JointMotion { q: *q, qd, qdd: [qdd_v.x, qdd_v.y, qdd_v.z] })
 }

@@ -82,10 +82,29 @@ pub enum InputStage {
 /// Joint motion of leg `i` that puts its wheel centre on `foot` (a planned contact point) while
 /// the platform follows `body`.
 pub fn leg_motion(model: &Model, i: usize, body: &BodyMotion, foot: &PointMotion, knee: KneeBranch, t: f64) -> Result<JointMotion> {
+    legs_motion_one(model, i, &BodyFrame::new(body), foot, knee, t)
+}
+
+/// The platform's orientation and body rates of one plan sample: shared by the three legs'
+/// inverse kinematics (each leg recomputing them was a third of the input stage).
+struct BodyFrame<'a> {
+    body: &'a BodyMotion,
+    rt: nalgebra::Matrix3<f64>,
+    w: Vector3<f64>,
+    wd: Vector3<f64>,
+}
+
+impl<'a> BodyFrame<'a> {
+    fn new(body: &'a BodyMotion) -> Self {
+        let rot = body.angles.to_matrix();
+        let (w, wd) = body.angles.body_rates(&body.rates, &body.accels);
+        BodyFrame { body, rt: rot.transpose(), w, wd }
+    }
+}
+
+fn legs_motion_one(model: &Model, i: usize, bf: &BodyFrame, foot: &PointMotion, knee: KneeBranch, t: f64) -> Result<JointMotion> {
     let leg = &model.legs[i];
-    let rot = body.angles.to_matrix();
-    let rt = rot.transpose();
-    let (w, wd) = body.angles.body_rates(&body.rates, &body.accels);
+    let (body, rt, w, wd) = (bf.body, &bf.rt, &bf.w, &bf.wd);
     let centre = foot.pos + Vector3::new(0.0, 0.0, model.params.wheel_radius);
     let d = centre - body.origin.pos;
     let dd = foot.vel - body.origin.vel;
@@ -96,6 +115,16 @@ pub fn leg_motion(model: &Model, i: usize, body: &BodyMotion, foot: &PointMotion
     let rdd = rt * ddd - 2.0 * w.cross(&rd) - w.cross(&w.cross(&r)) - wd.cross(&r);
     let q = ik::solve_position(leg, i + 1, &(r - leg.mount), knee, t)?;
     ik::solve_rates(leg, i + 1, &q, &rd, &rdd, t)
+}
+
+/// All three legs for one body motion.
+fn legs_motion(model: &Model, body: &BodyMotion, feet: &[PointMotion; 3], knee: KneeBranch, t: f64) -> Result<[JointMotion; 3]> {
+    let bf = BodyFrame::new(body);
+    let mut legs = [JointMotion::default(); 3];
+    for (i, leg) in legs.iter_mut().enumerate() {
+        *leg = legs_motion_one(model, i, &bf, &feet[i], knee, t)?;
+    }
+    Ok(legs)
 }
 
 impl InputStage {
@@ -123,10 +152,7 @@ impl InputStage {
         match self {
             InputStage::Gait(g) => {
                 let plan = g.sample(t);
-                let mut legs = [JointMotion::default(); 3];
-                for (i, leg) in legs.iter_mut().enumerate() {
-                    *leg = leg_motion(model, i, &plan.body, &plan.feet[i], knee, t)?;
-                }
+                let legs = legs_motion(model, &plan.body, &plan.feet, knee, t)?;
                 Ok(Prescribed { legs, plan })
             }
             InputStage::PoseTargets(f) => {
@@ -144,10 +170,7 @@ impl InputStage {
                     accels: Vector3::new(yaw.2, pitch.2, roll.2),
                 };
                 let feet = [v3(6), v3(9), v3(12)];
-                let mut legs = [JointMotion::default(); 3];
-                for (i, leg) in legs.iter_mut().enumerate() {
-                    *leg = leg_motion(model, i, &body, &feet[i], knee, t)?;
-                }
+                let legs = legs_motion(model, &body, &feet, knee, t)?;
                 Ok(Prescribed { legs, plan: GaitSample { body, feet, phase: 0.0, swing_leg: 0 } })
             }
             InputStage::JointAngles(f) => {

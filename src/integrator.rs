@@ -26,10 +26,17 @@ use nalgebra::{Matrix3, SMatrix, SVector};
 pub struct System<'a> {
     pub model: &'a Model,
     pub input: &'a InputStage,
+    /// Right-hand sides evaluated so far (for [`StepStats`]).
+    pub evaluations: std::cell::Cell<u64>,
 }
 
-impl System<'_> {
+impl<'a> System<'a> {
+    pub fn new(model: &'a Model, input: &'a InputStage) -> Self {
+        System { model, input, evaluations: std::cell::Cell::new(0) }
+    }
+
     pub fn rate(&self, s: &State) -> Result<(StateRate, DynamicsResult)> {
+        self.evaluations.set(self.evaluations.get() + 1);
         let pres = self.input.evaluate(self.model, s.time)?;
         let d = dynamics::evaluate_rates(self.model, &s.base, &pres.legs);
         let rot = s.base.rot.to_rotation_matrix().into_inner();
@@ -45,6 +52,16 @@ impl System<'_> {
         }
         Ok((r, d))
     }
+}
+
+/// What an integrator has done since it was created: the cost figures of a run (steps,
+/// rejections, right-hand sides), for benchmarks and for users tuning tolerances. Not part of
+/// the trajectory: two runs with different statistics but the same state continue identically.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct StepStats {
+    pub accepted: u64,
+    pub rejected: u64,
+    pub evaluations: u64,
 }
 
 /// One integration method. `advance` integrates exactly to `t_end`, sub-stepping as needed.
@@ -71,13 +88,17 @@ fn check_state(s: &State) -> Result<()> {
 
 /// The adaptive steps shared by the Rosenbrock triple and DoPri5: cut to land on t_end, reject on error > 1.
 /// `k` is the order of the embedded (lower) method plus one, for the step-size exponent.
+/// The step closure gets (state, h, t1) and must return the new state at time exactly t1
+/// (t1 = t_end when the step lands there, so that a stage evaluated at the new state is valid
+/// for the next step: first-same-as-last survives output points).
 fn adaptive_loop(
     sp: &SolverParams,
     k: f64,
     h_next: &mut f64,
+    stats: &mut StepStats,
     state: &mut State,
     t_end: f64,
-    mut step: impl FnMut(&State, f64) -> Result<(State, f64)>,
+    mut step: impl FnMut(&State, f64, f64) -> Result<(State, f64)>,
 ) -> Result<()> {
     while t_end - state.time > time_eps(t_end) {
         let remaining = t_end - state.time;
@@ -94,7 +115,8 @@ fn adaptive_loop(
                     cause: format!("step size {h:e} s fell below solver.min_step = {:e} s", sp.min_step),
                 });
             }
-            let outcome = step(state, h);
+            let t1 = if h == remaining { t_end } else { state.time + h };
+            let outcome = step(state, h, t1);
             let (new, err) = match outcome {
                 Ok((new, err)) if err.is_finite() && new.is_finite() => (new, err),
                 // A failed stage (non-finite acceleration, say) counts as a rejected step.
@@ -103,17 +125,16 @@ fn adaptive_loop(
                 Err(_) => (*state, f64::INFINITY),
             };
             if err <= 1.0 {
+                stats.accepted += 1;
                 let landed = h == remaining;
                 *state = new;
-                if landed {
-                    state.time = t_end;
-                }
                 let proposal = h * step_factor(err, k);
                 // A step shortened only to land on t_end says nothing against the longer one.
                 *h_next = if landed && !rejected { proposal.max(h_try) } else { proposal }.min(sp.max_step);
                 break;
             }
             rejected = true;
+            stats.rejected += 1;
             h *= if err.is_finite() { step_factor(err, k).min(0.5) } else { 0.25 };
         }
     }
@@ -137,6 +158,7 @@ fn error_norm12(sp: &SolverParams, e: &SVector<f64, 12>, a: &State, b: &State) -
 pub struct Rosenbrock {
     pub params: SolverParams,
     pub h_next: f64,
+    pub stats: StepStats,
 }
 
 
@@ -181,6 +203,48 @@ pub fn contact_jacobian(model: &Model, s: &State, d: &DynamicsResult) -> SMatrix
     j
 }
 
+/// W = I - a J for the 12 tangent components, factored through its 6x6 Schur complement.
+///
+/// With x = (pos, ang) and nu = (w, v), the Jacobian of [`contact_jacobian`] has the blocks
+/// Jxx = [[0, -R [v]x], [0, 0]] (nilpotent: Jxx^2 = 0), Jxnu = [[0, R], [I, 0]] (kinematics),
+/// Jnux and Jnunu (contact stiffness and damping through the composite inertia). Eliminating
+/// dx = (I + a Jxx)(bx + a Jxnu dnu) leaves
+///   S dnu = bnu + a P bx,  S = I - a Jnunu - a^2 P Jxnu,  P = Jnux (I + a Jxx),
+/// a 6x6 LU instead of a 12x12 one (the 12x12 factorisation and its three solves were a sixth
+/// of the integrator's time).
+struct RosenbrockMatrix {
+    a: f64,
+    jxx: SMatrix<f64, 6, 6>,
+    jxn: SMatrix<f64, 6, 6>,
+    p: SMatrix<f64, 6, 6>,
+    lu: nalgebra::LU<f64, nalgebra::U6, nalgebra::U6>,
+}
+
+impl RosenbrockMatrix {
+    fn new(jac: &SMatrix<f64, 12, 12>, a: f64) -> Self {
+        let jxx: SMatrix<f64, 6, 6> = jac.fixed_view::<6, 6>(0, 0).into();
+        let jxn: SMatrix<f64, 6, 6> = jac.fixed_view::<6, 6>(0, 6).into();
+        let jnx: SMatrix<f64, 6, 6> = jac.fixed_view::<6, 6>(6, 0).into();
+        let jnn: SMatrix<f64, 6, 6> = jac.fixed_view::<6, 6>(6, 6).into();
+        let i6 = SMatrix::<f64, 6, 6>::identity();
+        let p = jnx * (i6 + jxx * a);
+        let schur = i6 - jnn * a - p * jxn * (a * a);
+        RosenbrockMatrix { a, jxx, jxn, p, lu: schur.lu() }
+    }
+
+    fn solve(&self, b: &SVector<f64, 12>) -> Option<SVector<f64, 12>> {
+        let bx: SVector<f64, 6> = b.fixed_rows::<6>(0).into();
+        let bn: SVector<f64, 6> = b.fixed_rows::<6>(6).into();
+        let dn = self.lu.solve(&(bn + self.p * bx * self.a))?;
+        let y = bx + self.jxn * dn * self.a;
+        let dx = y + self.jxx * y * self.a;
+        let mut out = SVector::<f64, 12>::zeros();
+        out.fixed_rows_mut::<6>(0).copy_from(&dx);
+        out.fixed_rows_mut::<6>(6).copy_from(&dn);
+        Some(out)
+    }
+}
+
 /// d = 1/(2 + sqrt 2) and e32 = 6 + sqrt 2 of the modified Rosenbrock triple.
 const ROS23_D: f64 = 1.0 / (2.0 + std::f64::consts::SQRT_2);
 const ROS23_E32: f64 = 6.0 + std::f64::consts::SQRT_2;
@@ -199,22 +263,32 @@ impl Integrator for Rosenbrock {
     /// grounds at 50 us steps (k = 1e7: 9 s per cycle, now 2.6 s).
     fn advance(&mut self, sys: &System, state: &mut State, t_end: f64) -> Result<()> {
         let sp = self.params;
-        // F2 of an accepted step is F0 of the next one (first same as last); reuse it when the
-        // next step starts from exactly that state. Landing on t_end rewrites the time, so the
-        // step after an output recomputes.
-        let mut fsal: Option<(State, StateRate, DynamicsResult)> = None;
-        adaptive_loop(&sp, 3.0, &mut self.h_next, state, t_end, |s, h| {
-            let (f0, d0) = match &fsal {
-                Some((at, f, d)) if at == s => (*f, *d),
-                _ => sys.rate(s)?,
-            };
-            let dt = 1.5e-8 * s.time.abs().max(1.0);
-            let mut st = *s;
-            st.time += dt;
-            let (ft, _) = sys.rate(&st)?;
-            let f0v = f0.to_vec12();
-            let tv = (ft.to_vec12() - f0v) / dt;
-            let jac = contact_jacobian(sys.model, s, &d0);
+        // Everything that depends on the step's start state only (F0, T, J) is kept for the
+        // retries after a rejection, which then cost two right-hand sides instead of three.
+        // F2 of an accepted step is F0 of the next one (first same as last).
+        struct AtState {
+            at: State,
+            f0: StateRate,
+            d0: DynamicsResult,
+            tv: Option<(SVector<f64, 12>, SMatrix<f64, 12, 12>)>,
+        }
+        let mut cache: Option<AtState> = None;
+        let e0 = sys.evaluations.get();
+        let out = adaptive_loop(&sp, 3.0, &mut self.h_next, &mut self.stats, state, t_end, |s, h, t1| {
+            if !matches!(&cache, Some(c) if c.at == *s) {
+                let (f0, d0) = sys.rate(s)?;
+                cache = Some(AtState { at: *s, f0, d0, tv: None });
+            }
+            let c = cache.as_mut().expect("set above");
+            let (f0, f0v) = (c.f0, c.f0.to_vec12());
+            if c.tv.is_none() {
+                let dt = 1.5e-8 * s.time.abs().max(1.0);
+                let mut st = *s;
+                st.time += dt;
+                let (ft, _) = sys.rate(&st)?;
+                c.tv = Some(((ft.to_vec12() - f0v) / dt, contact_jacobian(sys.model, s, &c.d0)));
+            }
+            let (tv, jac) = c.tv.expect("set above");
             let w = SMatrix::<f64, 12, 12>::identity() - jac * (ROS23_D * h);
             let lu = w.lu();
             let singular = || Error::Integration { time: s.time, cause: "singular Rosenbrock matrix".into() };
@@ -225,13 +299,19 @@ impl Integrator for Rosenbrock {
             let f1v = f1.to_vec12();
             let k2v = lu.solve(&(f1v - k1v)).ok_or_else(singular)? + k1v;
             let k2 = StateRate::from_vec12(&k2v, f1.power_actuators, f1.power_contact);
-            let new = s.retract(&k2.scaled(h), h);
+            let mut new = s.retract(&k2.scaled(h), h);
+            new.time = t1;
             let (f2, d2) = sys.rate(&new)?;
-            fsal = Some((new, f2, d2));
             let k3v = lu.solve(&(f2.to_vec12() - (k2v - f1v) * ROS23_E32 - (k1v - f0v) * 2.0 + hd_t)).ok_or_else(singular)?;
             let err = (k1v - 2.0 * k2v + k3v) * (h / 6.0);
-            Ok((new, error_norm12(&sp, &err, s, &new)))
-        })
+            let e = error_norm12(&sp, &err, s, &new);
+            if e <= 1.0 {
+                cache = Some(AtState { at: new, f0: f2, d0: d2, tv: None });
+            }
+            Ok((new, e))
+        });
+        self.stats.evaluations += sys.evaluations.get() - e0;
+        out
     }
     fn next_step(&self) -> f64 {
         self.h_next
@@ -245,6 +325,7 @@ impl Integrator for Rosenbrock {
 pub struct Dopri5 {
     pub params: SolverParams,
     pub h_next: f64,
+    pub stats: StepStats,
 }
 
 // Dormand–Prince 5(4) tableau.
@@ -270,7 +351,8 @@ fn flat_rate_of(sys: &System, t: f64, y: &[f64; 15]) -> Result<[f64; 15]> {
 impl Integrator for Dopri5 {
     fn advance(&mut self, sys: &System, state: &mut State, t_end: f64) -> Result<()> {
         let sp = self.params;
-        adaptive_loop(&sp, 5.0, &mut self.h_next, state, t_end, |s, h| {
+        let e0 = sys.evaluations.get();
+        let out = adaptive_loop(&sp, 5.0, &mut self.h_next, &mut self.stats, state, t_end, |s, h, t1| {
             let y0 = s.to_flat();
             let mut k = [[0.0; 15]; 7];
             k[0] = flat_rate_of(sys, s.time, &y0)?;
@@ -295,8 +377,10 @@ impl Integrator for Dopri5 {
                 sum += (e / sc).powi(2);
             }
             let err = (sum / 13.0).sqrt();
-            Ok((State::from_flat(s.time + h, &y), err))
-        })
+            Ok((State::from_flat(t1, &y), err))
+        });
+        self.stats.evaluations += sys.evaluations.get() - e0;
+        out
     }
     fn next_step(&self) -> f64 {
         self.h_next
@@ -309,6 +393,7 @@ impl Integrator for Dopri5 {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Rk4 {
     pub params: SolverParams,
+    pub stats: StepStats,
 }
 
 impl Integrator for Rk4 {
@@ -339,6 +424,8 @@ impl Integrator for Rk4 {
             y = s.to_flat();
         }
         *state = State::from_flat(t_end, &y);
+        self.stats.accepted += n;
+        self.stats.evaluations += 4 * n;
         Ok(())
     }
     fn next_step(&self) -> f64 {
@@ -359,9 +446,9 @@ impl AnyIntegrator {
     pub fn new(sp: &SolverParams) -> Self {
         let h0 = (sp.max_step * 0.1).max(sp.min_step * 10.0).min(1e-4);
         match sp.method {
-            Method::Rosenbrock => AnyIntegrator::Rosenbrock(Rosenbrock { params: *sp, h_next: h0 }),
-            Method::Dopri5 => AnyIntegrator::Dopri5(Dopri5 { params: *sp, h_next: h0 }),
-            Method::Rk4 => AnyIntegrator::Rk4(Rk4 { params: *sp }),
+            Method::Rosenbrock => AnyIntegrator::Rosenbrock(Rosenbrock { params: *sp, h_next: h0, stats: StepStats::default() }),
+            Method::Dopri5 => AnyIntegrator::Dopri5(Dopri5 { params: *sp, h_next: h0, stats: StepStats::default() }),
+            Method::Rk4 => AnyIntegrator::Rk4(Rk4 { params: *sp, stats: StepStats::default() }),
         }
     }
     pub fn as_dyn(&mut self) -> &mut dyn Integrator {
@@ -369,6 +456,13 @@ impl AnyIntegrator {
             AnyIntegrator::Rosenbrock(i) => i,
             AnyIntegrator::Dopri5(i) => i,
             AnyIntegrator::Rk4(i) => i,
+        }
+    }
+    pub fn stats(&self) -> StepStats {
+        match self {
+            AnyIntegrator::Rosenbrock(i) => i.stats,
+            AnyIntegrator::Dopri5(i) => i.stats,
+            AnyIntegrator::Rk4(i) => i.stats,
         }
     }
     pub fn next_step(&self) -> f64 {

@@ -69,7 +69,7 @@ impl Simulation {
         if !t_end.is_finite() || t_end < self.state.time {
             return Err(Error::Integration { time: self.state.time, cause: format!("cannot advance to t = {t_end}") });
         }
-        let sys = System { model: &self.model, input: &self.input };
+        let sys = System::new(&self.model, &self.input);
         let mut s = self.state;
         self.integrator.as_dyn().advance(&sys, &mut s, t_end)?;
         self.state = s;
