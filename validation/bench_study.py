@@ -48,6 +48,8 @@ def main():
     ap.add_argument("n", nargs="?", type=int, default=60)
     ap.add_argument("--chunk", type=int, help="fixed chunk size (default adaptive)")
     a = ap.parse_args()
+    import os
+    print("load average before (1, 5, 15 min): %.2f %.2f %.2f on %d cores" % (*os.getloadavg(), os.cpu_count()))
     tmp = Path(tempfile.mkdtemp(prefix="triwheel-bench-"))
     try:
         fmu = tmp / "TriWheel.fmu"
@@ -64,8 +66,6 @@ def main():
             sv = pts[next(it) % len(pts)]
             metrics.compute(worker.simulate(sha, sv, None, 1e-3, out), GROUPS)
 
-        lean()  # extract + instantiate once, as a worker does
-        lean_s = timed(lean, 7)
         s = worker.slot(sha)
 
         def cached():
@@ -79,11 +79,26 @@ def main():
             res = simulate_fmu(str(fmu), stop_time=4.6, output_interval=1e-3, start_values=pts[0], output=out)
             metrics.compute(res, GROUPS)
 
-        cached_s = timed(cached, 5)
-        s.discard()  # the lean loop's instance state is unknown after simulate_fmu used it
+        lean()  # extract + instantiate once, as a worker does
+        # Interleaved rounds, so that a change in machine load hits both loops alike; the
+        # minimum is the least disturbed run, CPU time is the thread's own (the FMU is
+        # single-threaded), less sensitive to other processes than wall time.
+        walls, cpus = {"lean": [], "cached": []}, {"lean": [], "cached": []}
+        for _ in range(6):
+            for name, f in (("lean", lean), ("cached", cached)):
+                w, c = time.perf_counter(), time.thread_time()
+                f()
+                walls[name].append(time.perf_counter() - w)
+                cpus[name].append(time.thread_time() - c)
+        lean_s = statistics.median(walls["lean"])
         fresh_s = timed(fresh, 3)
-        print(f"in-process, one default cycle (4.6 s at 1 ms) incl. metrics: lean loop {lean_s * 1e3:.0f} ms/run; "
-              f"simulate_fmu on the cached instance {cached_s * 1e3:.0f} ms/run, fresh {fresh_s * 1e3:.0f} ms/run")
+        ms = lambda xs: f"{statistics.median(xs) * 1e3:.0f} (min {min(xs) * 1e3:.0f})"
+        print(f"in-process, one default cycle (4.6 s at 1 ms) incl. metrics, median (min) of 6 interleaved:")
+        print(f"  lean loop     {ms(walls['lean'])} ms/run wall, {ms(cpus['lean'])} ms/run CPU")
+        print(f"  simulate_fmu  {ms(walls['cached'])} ms/run wall, {ms(cpus['cached'])} ms/run CPU "
+              f"(cached instance); fresh (extract + instantiate) {fresh_s * 1e3:.0f} ms/run wall")
+        saved = statistics.median(cpus["cached"]) - statistics.median(cpus["lean"])
+        print(f"  lean loop saves {saved * 1e3:.0f} ms CPU per run over simulate_fmu on a cached instance")
 
         from distributed import Client, LocalCluster
         import dask
@@ -108,9 +123,11 @@ def main():
             per_run = total * workers / len(df)
             print(f"{workers} worker(s): {len(df)} runs ({ok} ok) in {total:.1f} s = {rate:.2f} runs/s "
                   f"(cluster start {start:.1f} s, once per study); per run per worker {per_run * 1e3:.0f} ms, "
-                  f"worker-side run {df['wall_time'].mean() * 1e3:.0f} ms; overhead of the Dask path vs "
-                  f"in-process lean run {(per_run - lean_s) * 1e3:+.0f} ms/run; "
+                  f"worker-side run {df['wall_time'].mean() * 1e3:.0f} ms wall, {df['cpu_time'].mean() * 1e3:.0f} ms CPU; overhead of the Dask path vs "
+                  f"in-process lean run {(per_run - lean_s) * 1e3:+.0f} ms/run, of which Dask + driver "
+                  f"beyond the worker-side run {(per_run - df['wall_time'].mean()) * 1e3:+.0f} ms/run; "
                   f"1000 points -> {start + 1000 / rate:.0f} s")
+        print("load average after: %.2f %.2f %.2f" % os.getloadavg())
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
 

@@ -165,7 +165,7 @@ def run_study(spec_or_path, scheduler=None, out=None, n_workers=None, progress=T
                         rows.append({"key": key, **params, "status": "failed",
                                      "message": f"worker died while running this point, "
                                                 f"{deaths[key]} times: {type(exc).__name__}: {exc}",
-                                     "t_end": math.nan, "wall_time": math.nan,
+                                     "t_end": math.nan, "wall_time": math.nan, "cpu_time": math.nan,
                                      **_nan_metrics(base["groups"])})
                     else:
                         singles.append((key, params))

@@ -141,7 +141,7 @@ def run_one(sha, key, params, fixed, stop_time, output_interval, groups, timeout
     """One point -> one result row (status ok / failed / timeout), never raising."""
     start_values = {**fixed, **{k: v for k, v in params.items() if not k.startswith(TEST_PREFIX)}}
     row = {"key": key, **params}
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.thread_time()
     s = slot(sha)
     s.log.clear()
     _test_hooks(params)
@@ -162,6 +162,9 @@ def run_one(sha, key, params, fixed, stop_time, output_interval, groups, timeout
         m = _nan_metrics(groups)
         row.update(status="failed", message=msg, t_end=math.nan)
     row["wall_time"] = time.perf_counter() - t0
+    # CPU time of this thread (the FMU is single-threaded): wall_time well above it means
+    # the worker was starved by other processes on its host, not that the run was slow.
+    row["cpu_time"] = time.thread_time() - c0
     row.update(m)
     return row
 
