@@ -335,3 +335,95 @@ def test_remote_worker_gets_package_and_fmu_shipped(fmu_path, remote_cluster, tm
         files = list(c.run(lambda dask_worker: sorted(os.listdir(dask_worker.local_directory))).values())[0]
     from study.ship import sha_file
     assert f"{sha_file(fmu_path)}.fmu" in files and any(f.startswith("triwheel_study_") for f in files)
+
+
+class _FakeSlave:
+    """A scripted stand-in for fmpy's FMU2Slave, to drive fmpy's own co-simulation loop and
+    the lean loop through fmi2Discard (retried, then terminating), which the real FMU does
+    not produce on demand. Outputs are a function of the model time and the call count."""
+
+    def __init__(self, script):
+        import ctypes
+        self.script = dict(script)  # doStep call number -> status (default fmi2OK)
+        self.component = None
+        self.t = 0.0
+        self.calls = 0
+        self.last_ok = 0.0
+        self.terminated = False
+
+        def do_step(comp, t, h, flag):
+            self.calls += 1
+            st = self.script.get(self.calls, 0)
+            if st == 0:
+                self.t = self.last_ok = t + h
+            elif st == 2 and self.calls in self.terminating:
+                self.terminated = True
+            return st
+
+        def get_real(comp, vr, n, value):
+            for i in range(n):
+                value[i] = self.t * (vr[i] + 1) + 1e-3 * self.calls
+            return 0
+
+        self.terminating = set()
+        cd = ctypes.c_double
+        self._do = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.c_void_p, cd, cd, ctypes.c_int)(do_step)
+        self._get = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.c_void_p, ctypes.POINTER(ctypes.c_uint),
+                                     ctypes.c_size_t, ctypes.POINTER(cd))(get_real)
+        self.dll = type("Dll", (), {"fmi2DoStep": self._do, "fmi2GetReal": self._get})()
+
+    # what fmpy's simulateCS calls (its wrappers raise on status > fmi2Warning)
+    def setupExperiment(self, tolerance=None, startTime=0.0, stopTime=None):
+        self.t = startTime
+
+    def enterInitializationMode(self):
+        pass
+
+    def exitInitializationMode(self):
+        pass
+
+    def doStep(self, currentCommunicationPoint, communicationStepSize, noSetFMUStatePriorToCurrentPoint=1):
+        from fmpy.fmi1 import FMICallException
+        st = self._do(None, currentCommunicationPoint, communicationStepSize, 1)
+        if st > 1:
+            raise FMICallException(function="fmi2DoStep", status=st)
+
+    def getReal(self, vr):
+        import ctypes
+        out = (ctypes.c_double * len(vr))()
+        self._get(None, (ctypes.c_uint * len(vr))(*vr), len(vr), out)
+        return list(out)
+
+    def getBooleanStatus(self, kind):
+        return self.terminated
+
+    def getRealStatus(self, kind):
+        return self.last_ok
+
+    def terminate(self):
+        pass
+
+
+def test_lean_loop_follows_fmpy_through_discards(fmu_path):
+    """fmi2Discard without fmi2Terminated: fmpy records the unchanged time and retries the
+    step; with it: one last row at fmi2LastSuccessfulTime. Same rows from both loops."""
+    from fmpy import read_model_description
+    from fmpy.simulation import simulateCS
+    from study.lean import Runner
+    md = read_model_description(fmu_path)
+    names = ["body.z", "leg[2].joint[3].tau"]
+
+    def scripted():
+        f = _FakeSlave({5: 2, 6: 2, 40: 2})
+        f.terminating = {40}
+        return f
+
+    ref = simulateCS(md, scripted(), 0.0, 0.1, None, {}, False, None, names, 1e-3, None, None,
+                     False, False, False, True, True, True, True)
+    r = Runner(md)
+    r.bind(scripted())
+    got = r.run({}, 0.1, 1e-3, names)
+    # initial row, 4 good steps, 2 discarded retries (time repeated), 33 good steps, last good time
+    assert len(ref) == len(got["time"]) == 41 and got["time"][-1] == got["time"][-2]
+    for n in ["time"] + names:
+        assert np.array_equal(ref[n], got[n]), n
