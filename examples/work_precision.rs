@@ -6,7 +6,7 @@ use triwheel::{Params, Simulation};
 
 type Rows = (Vec<[f64; 3]>, Vec<[[f64; 3]; 3]>);
 
-fn run(p: &Params) -> (Rows, f64) {
+fn run(p: &Params) -> (Rows, f64, u64) {
     let t = std::time::Instant::now();
     let mut sim = Simulation::new(p).unwrap();
     let mut fz = Vec::new();
@@ -17,7 +17,7 @@ fn run(p: &Params) -> (Rows, f64) {
         fz.push([d.feet[0].contact.force.z, d.feet[1].contact.force.z, d.feet[2].contact.force.z]);
         tau.push(d.tau);
     }
-    ((fz, tau), t.elapsed().as_secs_f64())
+    ((fz, tau), t.elapsed().as_secs_f64(), sim.integrator.stats().evaluations)
 }
 
 fn switches(fz: &[[f64; 3]]) -> Vec<usize> {
@@ -38,18 +38,18 @@ fn main() {
     r.solver.method = Method::Dopri5;
     r.solver.rtol = 1e-10;
     r.solver.atol = 1e-12;
-    let ((fz_ref, tau_ref), _) = run(&r);
+    let ((fz_ref, tau_ref), _, _) = run(&r);
     let sw_ref = switches(&fz_ref);
     let args: Vec<String> = std::env::args().skip(1).collect();
     let methods: Vec<Method> = if args.is_empty() { vec![Method::Rosenbrock, Method::Dopri5] } else { args.iter().map(|a| if a == "dopri5" { Method::Dopri5 } else { Method::Rosenbrock }).collect() };
-    println!("{:<11} {:>8} {:>8} {:>9} {:>12} {:>10}", "method", "rtol", "atol", "wall s", "max err N m", "at t s");
+    println!("{:<11} {:>8} {:>8} {:>9} {:>9} {:>12} {:>10}", "method", "rtol", "atol", "wall s", "rhs", "max err N m", "at t s");
     for m in methods {
-        for (rtol, atol) in [(1e-3, 1e-5), (1e-4, 1e-6), (1e-5, 1e-7), (1e-6, 1e-8), (1e-7, 1e-9)] {
+        for (rtol, atol) in [(1e-4, 1e-6), (1e-5, 1e-7), (1e-6, 1e-8), (1e-7, 1e-9)] {
             let mut p = base;
             p.solver.method = m;
             p.solver.rtol = rtol;
             p.solver.atol = atol;
-            let ((fz, tau), wall) = run(&p);
+            let ((fz, tau), wall, rhs) = run(&p);
             let mut sw = switches(&fz);
             sw.extend(&sw_ref);
             let mut worst = (0.0, 0.0);
@@ -66,7 +66,7 @@ fn main() {
                     }
                 }
             }
-            println!("{:<11} {:>8.0e} {:>8.0e} {:>9.4} {:>12.3e} {:>10.3}", format!("{m:?}"), rtol, atol, wall, worst.0, worst.1);
+            println!("{:<11} {:>8.0e} {:>8.0e} {:>9.4} {:>9} {:>12.3e} {:>10.3}", format!("{m:?}"), rtol, atol, wall, rhs, worst.0, worst.1);
         }
     }
 }

@@ -12,9 +12,8 @@
 use crate::contact::{ContactForce, ground_force, lowest_rim_point};
 use crate::ik::JointMotion;
 use crate::model::Model;
-use crate::orientation::rot_z;
 use crate::spatial::{Force, Motion, Placement, RigidInertia};
-use nalgebra::{UnitQuaternion, Vector3};
+use nalgebra::{Matrix3, UnitQuaternion, Vector3};
 
 /// The platform's state: pose in the world and body-frame twist.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -115,7 +114,15 @@ fn evaluate_with(model: &Model, base: &BaseState, joints: &[JointMotion; 3], boo
         let (mut v_p, mut a_p, mut w_p) = (v0, a0, base_world);
         for j in 0..3 {
             let lm = &leg.links[j];
-            let x = Placement { rot: lm.placement.rot * rot_z(jm.q[j] + lm.theta_offset), pos: lm.placement.pos };
+            let (sn, cs) = match jm.sin_cos {
+                Some(sc) => sc[j],
+                None => (jm.q[j] + lm.theta_offset).sin_cos(),
+            };
+            // P Rz(th) by columns: (c P0 + s P1, -s P0 + c P1, P2).
+            let pr = &lm.placement.rot;
+            let (c0, c1) = (pr.column(0), pr.column(1));
+            let rot = Matrix3::from_columns(&[c0 * cs + c1 * sn, c1 * cs - c0 * sn, pr.column(2).into()]);
+            let x = Placement { rot, pos: lm.placement.pos };
             let s_qd = Motion { w: Vector3::new(0.0, 0.0, jm.qd[j]), v: Vector3::zeros() };
             let v = x.motion_to_child(&v_p) + s_qd;
             // eq. (2): a_i = X a_{i-1} + s qdd + v_i x s qd.
@@ -174,7 +181,9 @@ fn evaluate_with(model: &Model, base: &BaseState, joints: &[JointMotion; 3], boo
         let mut da = base_acc;
         for j in 0..3 {
             da = links[i][j].x.motion_to_child(&da);
-            tau[i][j] += links[i][j].ic.apply(&da).n.z;
+            // (Ic da).n.z = (I_o w + h x v).z: only the joint axis row is needed.
+            let ic = &links[i][j].ic;
+            tau[i][j] += ic.i_origin.row(2).transpose().dot(&da.w) + ic.h.x * da.v.y - ic.h.y * da.v.x;
             power_act += tau[i][j] * joints[i].qd[j];
         }
     }

@@ -21,9 +21,24 @@ pub struct JointMotion {
     pub q: [f64; 3],
     pub qd: [f64; 3],
     pub qdd: [f64; 3],
+    /// (sin, cos) of q[j] + theta_offset[j] when the IK has them already (the dynamics would
+    /// otherwise compute the same nine sines and cosines again); None: computed from q.
+    /// Whoever changes q must clear it.
+    pub sin_cos: Option<[(f64, f64); 3]>,
 }
 
 fn wrap_pi(a: f64) -> f64 {
+    // The IK's angles are within a turn or two of (-pi, pi]: a subtraction is exact enough and
+    // a tenth of the cost of the floating-point remainder.
+    if a > -PI && a <= PI {
+        return a;
+    }
+    if a > PI && a <= 3.0 * PI {
+        return a - 2.0 * PI;
+    }
+    if a > -3.0 * PI && a <= -PI {
+        return a + 2.0 * PI;
+    }
     let mut x = (a + PI).rem_euclid(2.0 * PI) - PI;
     if x <= -PI {
         x += 2.0 * PI;
@@ -52,15 +67,15 @@ struct LegTrig {
     c2: f64,
     s23: f64,
     c23: f64,
+    /// (sin, cos) of each th_j, handed on to the dynamics.
+    each: [(f64, f64); 3],
 }
 
 impl LegTrig {
     fn new(leg: &LegModel, q: &[f64; 3]) -> Self {
-        let th: [f64; 3] = std::array::from_fn(|j| q[j] + leg.links[j].theta_offset);
-        let (s1, c1) = th[0].sin_cos();
-        let (s2, c2) = th[1].sin_cos();
-        let (s23, c23) = (th[1] + th[2]).sin_cos();
-        LegTrig { s1, c1, s2, c2, s23, c23 }
+        let each: [(f64, f64); 3] = std::array::from_fn(|j| (q[j] + leg.links[j].theta_offset).sin_cos());
+        let [(s1, c1), (s2, c2), (s3, c3)] = each;
+        LegTrig { s1, c1, s2, c2, s23: s2 * c3 + c2 * s3, c23: c2 * c3 - s2 * s3, each }
     }
 }
 
@@ -73,7 +88,7 @@ pub fn jacobian(leg: &LegModel, q: &[f64; 3], qd: &[f64; 3]) -> (Matrix3<f64>, V
 fn jacobian_of(leg: &LegModel, tr: &LegTrig) -> Matrix3<f64> {
     let [a1, a2, a3] = leg.a;
     let e = leg.d[1] + leg.d[2];
-    let LegTrig { s1, c1, s2, c2, s23, c23 } = *tr;
+    let LegTrig { s1, c1, s2, c2, s23, c23, .. } = *tr;
     let u = a1 + a2 * c2 + a3 * c23;
     let du2 = -(a2 * s2 + a3 * s23);
     let du3 = -a3 * s23;
@@ -89,7 +104,7 @@ fn jacobian_of(leg: &LegModel, tr: &LegTrig) -> Matrix3<f64> {
 fn jdot_qd_of(leg: &LegModel, tr: &LegTrig, qd: &[f64; 3]) -> Vector3<f64> {
     let [a1, a2, a3] = leg.a;
     let e = leg.d[1] + leg.d[2];
-    let LegTrig { s1, c1, s2, c2, s23, c23 } = *tr;
+    let LegTrig { s1, c1, s2, c2, s23, c23, .. } = *tr;
     let u = a1 + a2 * c2 + a3 * c23;
     let du2 = -(a2 * s2 + a3 * s23);
     let du3 = -a3 * s23;
@@ -131,7 +146,9 @@ pub fn solve_position(leg: &LegModel, leg_number: usize, target: &Vector3<f64>, 
         return Err(unreachable(ph2.sqrt(), "target lies inside the lateral offset d2 + d3"));
     }
     let u = (ph2 - e * e).sqrt();
-    let th1 = target.y.atan2(target.x) - (-e).atan2(u);
+    // th1 = atan2(y, x) - atan2(-e, u) as one angle difference (both vectors have positive
+    // length: |target| >= e and u >= 0).
+    let th1 = (target.y * u + target.x * e).atan2(target.x * u - target.y * e);
     let x = u - a1;
     let y = target.z - leg.d[0];
     let dist2 = x * x + y * y;
@@ -149,7 +166,9 @@ pub fn solve_position(leg: &LegModel, leg_number: usize, target: &Vector3<f64>, 
         KneeBranch::Up => -th3_mag,
         KneeBranch::Down => th3_mag,
     };
-    let th2 = y.atan2(x) - (a3 * th3.sin()).atan2(a2 + a3 * th3.cos());
+    // th2 = atan2(y, x) - atan2(a3 sin th3, a2 + a3 cos th3), again as one difference.
+    let (bs, bc) = (a3 * th3.sin(), a2 + a3 * cos3);
+    let th2 = (y * bc - x * bs).atan2(x * bc + y * bs);
     let th = [th1, th2, th3];
     Ok(std::array::from_fn(|j| wrap_pi(th[j] - leg.links[j].theta_offset)))
 }
@@ -158,11 +177,13 @@ pub fn solve_position(leg: &LegModel, leg_number: usize, target: &Vector3<f64>, 
 /// to the mount (platform axes): qd = J^-1 v, qdd = J^-1 (a - Jdot qd).
 pub fn solve_rates(leg: &LegModel, leg_number: usize, q: &[f64; 3], vel: &Vector3<f64>, acc: &Vector3<f64>, time: f64) -> Result<JointMotion> {
     let tr = LegTrig::new(leg, q);
-    let lu = jacobian_of(leg, &tr).lu();
+    // The closed-form 3x3 inverse (cofactors) is a third of an LU with two solves; the IK
+    // keeps away from the singular stretched and folded poses, so J is well conditioned.
     let singular = || Error::Integration { time, cause: format!("leg {leg_number}: singular leg Jacobian at q = {q:?}") };
-    let qd_v = lu.solve(vel).ok_or_else(singular)?;
+    let j_inv = jacobian_of(leg, &tr).try_inverse().ok_or_else(singular)?;
+    let qd_v = j_inv * vel;
     let qd = [qd_v.x, qd_v.y, qd_v.z];
     let jdot_qd = jdot_qd_of(leg, &tr, &qd);
-    let qdd_v = lu.solve(&(acc - jdot_qd)).ok_or_else(singular)?;
-    Ok(JointMotion { q: *q, qd, qdd: [qdd_v.x, qdd_v.y, qdd_v.z] })
+    let qdd_v = j_inv * (acc - jdot_qd);
+    Ok(JointMotion { q: *q, qd, qdd: [qdd_v.x, qdd_v.y, qdd_v.z], sin_cos: Some(tr.each) })
 }

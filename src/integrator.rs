@@ -245,6 +245,12 @@ impl RosenbrockMatrix {
     }
 }
 
+/// Whether a foot's contact changed between two evaluations (touchdown, liftoff, the
+/// no-adhesion clamp engaging or releasing).
+fn switched(a: &crate::contact::ContactForce, b: &crate::contact::ContactForce) -> bool {
+    a.active != b.active || a.clamped != b.clamped
+}
+
 /// d = 1/(2 + sqrt 2) and e32 = 6 + sqrt 2 of the modified Rosenbrock triple.
 const ROS23_D: f64 = 1.0 / (2.0 + std::f64::consts::SQRT_2);
 const ROS23_E32: f64 = 6.0 + std::f64::consts::SQRT_2;
@@ -289,8 +295,7 @@ impl Integrator for Rosenbrock {
                 c.tv = Some(((ft.to_vec12() - f0v) / dt, contact_jacobian(sys.model, s, &c.d0)));
             }
             let (tv, jac) = c.tv.expect("set above");
-            let w = SMatrix::<f64, 12, 12>::identity() - jac * (ROS23_D * h);
-            let lu = w.lu();
+            let lu = RosenbrockMatrix::new(&jac, ROS23_D * h);
             let singular = || Error::Integration { time: s.time, cause: "singular Rosenbrock matrix".into() };
             let hd_t = tv * (h * ROS23_D);
             let k1v = lu.solve(&(f0v + hd_t)).ok_or_else(singular)?;
@@ -304,7 +309,14 @@ impl Integrator for Rosenbrock {
             let (f2, d2) = sys.rate(&new)?;
             let k3v = lu.solve(&(f2.to_vec12() - (k2v - f1v) * ROS23_E32 - (k1v - f0v) * 2.0 + hd_t)).ok_or_else(singular)?;
             let err = (k1v - 2.0 * k2v + k3v) * (h / 6.0);
-            let e = error_norm12(&sp, &err, s, &new);
+            let mut e = error_norm12(&sp, &err, s, &new);
+            // Across a contact switch the contact law jumps (Fz = -c1 zdot at z = 0-, the
+            // tangential damping on or off), so the error estimate measures the jump rather than
+            // integration error and no step short enough to pass it exists: the step halves down
+            // to picometre motions of the wheel. A step of at most switch_step is accepted there.
+            if e.is_finite() && h <= sp.switch_step && (0..3).any(|i| switched(&c.d0.feet[i].contact, &d2.feet[i].contact)) {
+                e = e.min(1.0);
+            }
             if e <= 1.0 {
                 cache = Some(AtState { at: new, f0: f2, d0: d2, tv: None });
             }

@@ -179,6 +179,10 @@ pub struct SolverParams {
     pub max_step: f64,
     /// Smallest step before the adaptive methods give up, s.
     pub min_step: f64,
+    /// Longest step that is accepted across a contact switch whatever its error estimate, s
+    /// (0: never). See `integrator::Rosenbrock`.
+    #[serde(default = "default_switch_step")]
+    pub switch_step: f64,
     /// Step of RK4, s.
     pub fixed_step: f64,
     /// Start from the static equilibrium on the ground (platform height, roll and pitch solved).
@@ -287,6 +291,7 @@ impl Default for Params {
                 atol: 1e-8,
                 max_step: 5e-3,
                 min_step: 1e-13,
+                switch_step: default_switch_step(),
                 fixed_step: 1e-4,
                 settle: true,
             },
@@ -590,9 +595,14 @@ pub fn fields() -> Vec<Field> {
     f.push(s("atol", "1", "Absolute tolerance of the adaptive integrators (m, rad, m/s, rad/s)", |s| s.atol, |s, v| s.atol = v));
     f.push(s("max_step", "s", "Largest internal step of the adaptive integrators", |s| s.max_step, |s, v| s.max_step = v));
     f.push(s("min_step", "s", "Smallest internal step before the adaptive integrators fail", |s| s.min_step, |s, v| s.min_step = v));
+    f.push(s("switch_step", "s", "Longest step the Rosenbrock integrator accepts across a contact switch whatever its error estimate (0: never)", |s| s.switch_step, |s, v| s.switch_step = v));
     f.push(s("fixed_step", "s", "Step of the fixed-step RK4 integrator", |s| s.fixed_step, |s, v| s.fixed_step = v));
     f.push(boolean("solver.settle", "Start from the static equilibrium on the ground", false, |p| p.solver.settle, |p, v| p.solver.settle = v));
     f
+}
+
+fn default_switch_step() -> f64 {
+    0.0
 }
 
 fn check_positive(name: &str, v: f64) -> Result<()> {
@@ -711,6 +721,10 @@ impl Params {
         check_positive("solver.max_step", s.max_step)?;
         check_positive("solver.min_step", s.min_step)?;
         check_positive("solver.fixed_step", s.fixed_step)?;
+        check_nonneg("solver.switch_step", s.switch_step)?;
+        if s.switch_step > s.max_step {
+            return Err(Error::param("solver.switch_step", s.switch_step, format!("must not exceed solver.max_step = {}", s.max_step)));
+        }
         if s.min_step >= s.max_step {
             return Err(Error::param("solver.min_step", s.min_step, format!("must be below solver.max_step = {}", s.max_step)));
         }

@@ -132,12 +132,23 @@ impl RigidInertia {
     pub fn apply(&self, m: &Motion) -> Force {
         Force { n: self.i_origin * m.w + self.h.cross(&m.v), f: self.mass * m.v - self.h.cross(&m.w) }
     }
-    /// The same inertia seen from the parent of `x`.
+    /// The same inertia seen from the parent of `x`. With h' = R h and p = x.pos:
+    ///   h_p = m p + h',  I_p = R I_o R^T - [p]x [h']x - [h_p]x [p]x
+    /// (Featherstone, RBDA eq. 2.66, written for the moment about the origin), which needs no
+    /// division and one rotation where going through the COM needed two parallel-axis terms.
     pub fn to_parent(&self, x: &Placement) -> RigidInertia {
-        let c = self.com();
-        let i_com = self.i_com();
-        let c_p = x.point_to_parent(&c);
-        RigidInertia { mass: self.mass, h: self.mass * c_p, i_origin: x.rot * i_com * x.rot.transpose() + parallel_axis(self.mass, &c_p) }
+        let hr = x.rot * self.h;
+        let hp = x.pos * self.mass + hr;
+        // -[p]x[h']x - [h_p]x[p]x = (p.h' + p.h_p) I - h' p^T - p h_p^T  ([a]x[b]x = b a^T - (a.b) I)
+        let p = &x.pos;
+        // R I R^T of a symmetric I: the upper triangle, mirrored.
+        let ri = x.rot * self.i_origin;
+        let r = &x.rot;
+        let e = |a: usize, b: usize| ri[(a, 0)] * r[(b, 0)] + ri[(a, 1)] * r[(b, 1)] + ri[(a, 2)] * r[(b, 2)];
+        let (e00, e01, e02, e11, e12, e22) = (e(0, 0), e(0, 1), e(0, 2), e(1, 1), e(1, 2), e(2, 2));
+        let rot_i = Matrix3::new(e00, e01, e02, e01, e11, e12, e02, e12, e22);
+        let i = rot_i + Matrix3::identity() * (p.dot(&hr) + p.dot(&hp)) - hr * p.transpose() - p * hp.transpose();
+        RigidInertia { mass: self.mass, h: hp, i_origin: i }
     }
     /// Solves I a = f for the acceleration (the inertia must have positive mass).
     pub fn solve(&self, f: &Force) -> Motion {
@@ -164,5 +175,24 @@ impl std::ops::AddAssign for RigidInertia {
         self.mass += o.mass;
         self.h += o.h;
         self.i_origin += o.i_origin;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The division-free transform against the textbook route through the centre of mass.
+    #[test]
+    fn to_parent_matches_the_parallel_axis_route() {
+        let i_com = Matrix3::new(0.02, 0.001, -0.002, 0.001, 0.03, 0.0015, -0.002, 0.0015, 0.025);
+        let body = RigidInertia::from_com(1.7, Vector3::new(0.03, -0.05, 0.11), i_com);
+        let rot = nalgebra::Rotation3::from_euler_angles(0.3, -1.1, 2.0).into_inner();
+        let x = Placement { rot, pos: Vector3::new(-0.2, 0.15, 0.07) };
+        let fast = body.to_parent(&x);
+        let c_p = x.point_to_parent(&body.com());
+        let slow = RigidInertia::from_com(body.mass, c_p, rot * i_com * rot.transpose());
+        assert!((fast.h - slow.h).norm() < 1e-15, "{} vs {}", fast.h, slow.h);
+        assert!((fast.i_origin - slow.i_origin).norm() < 1e-15, "{} vs {}", fast.i_origin, slow.i_origin);
     }
 }
