@@ -88,6 +88,17 @@ fn check_state(s: &State) -> Result<()> {
 
 /// The adaptive steps shared by the Rosenbrock triple and DoPri5: cut to land on t_end, reject on error > 1.
 /// `k` is the order of the embedded (lower) method plus one, for the step-size exponent.
+/// An attempt's outcome as (new state, scaled error): a failed stage (non-finite acceleration,
+/// say) counts as a rejected step, unless the step is already near its minimum.
+fn judge(outcome: Result<(State, f64)>, state: &State, h: f64, sp: &SolverParams) -> Result<(State, f64)> {
+    match outcome {
+        Ok((new, err)) if err.is_finite() && new.is_finite() => Ok((new, err)),
+        Ok(_) => Ok((*state, f64::INFINITY)),
+        Err(e) if h <= sp.min_step * 4.0 => Err(e),
+        Err(_) => Ok((*state, f64::INFINITY)),
+    }
+}
+
 /// The step closure gets (state, h, t1) and must return the new state at time exactly t1
 /// (t1 = t_end when the step lands there, so that a stage evaluated at the new state is valid
 /// for the next step: first-same-as-last survives output points).
@@ -116,14 +127,7 @@ fn adaptive_loop(
                 });
             }
             let t1 = if h == remaining { t_end } else { state.time + h };
-            let outcome = step(state, h, t1);
-            let (new, err) = match outcome {
-                Ok((new, err)) if err.is_finite() && new.is_finite() => (new, err),
-                // A failed stage (non-finite acceleration, say) counts as a rejected step.
-                Ok(_) => (*state, f64::INFINITY),
-                Err(e) if h <= sp.min_step * 4.0 => return Err(e),
-                Err(_) => (*state, f64::INFINITY),
-            };
+            let (new, err) = judge(step(state, h, t1), state, h, sp)?;
             if err <= 1.0 {
                 stats.accepted += 1;
                 let landed = h == remaining;
@@ -255,6 +259,152 @@ fn switched(a: &crate::contact::ContactForce, b: &crate::contact::ContactForce) 
 const ROS23_D: f64 = 1.0 / (2.0 + std::f64::consts::SQRT_2);
 const ROS23_E32: f64 = 6.0 + std::f64::consts::SQRT_2;
 
+/// What a Rosenbrock step can reuse at its start state: F0 and its dynamics, then df/dt and the
+/// contact Jacobian. Kept for the retries after a rejection (which then cost two right-hand
+/// sides instead of three), and F2 of an accepted step is F0 of the next (first same as last).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StartCache {
+    at: State,
+    f0: StateRate,
+    d0: DynamicsResult,
+    tv: Option<(SVector<f64, 12>, SMatrix<f64, 12, 12>)>,
+}
+
+struct RosenbrockStepper<'s, 'a> {
+    sys: &'s System<'a>,
+    sp: SolverParams,
+    cache: Option<StartCache>,
+    /// k1, k2 of the last attempt (the continuous extension of an accepted step needs them).
+    last: Option<(StateRate, StateRate)>,
+}
+
+impl RosenbrockStepper<'_, '_> {
+    /// One attempt of the modified Rosenbrock triple from s with step h, ending at time t1.
+    fn attempt(&mut self, s: &State, h: f64, t1: f64) -> Result<(State, f64)> {
+        let (sys, sp) = (self.sys, &self.sp);
+        if !matches!(&self.cache, Some(c) if c.at == *s) {
+            let (f0, d0) = sys.rate(s)?;
+            self.cache = Some(StartCache { at: *s, f0, d0, tv: None });
+        }
+        let c = self.cache.as_mut().expect("set above");
+        let (f0, f0v) = (c.f0, c.f0.to_vec12());
+        if c.tv.is_none() {
+            let dt = 1.5e-8 * s.time.abs().max(1.0);
+            let mut st = *s;
+            st.time += dt;
+            let (ft, _) = sys.rate(&st)?;
+            c.tv = Some(((ft.to_vec12() - f0v) / dt, contact_jacobian(sys.model, s, &c.d0)));
+        }
+        let (tv, jac) = c.tv.expect("set above");
+        let d0_feet = c.d0.feet;
+        let lu = RosenbrockMatrix::new(&jac, ROS23_D * h);
+        let singular = || Error::Integration { time: s.time, cause: "singular Rosenbrock matrix".into() };
+        let hd_t = tv * (h * ROS23_D);
+        let k1v = lu.solve(&(f0v + hd_t)).ok_or_else(singular)?;
+        let k1 = StateRate::from_vec12(&k1v, f0.power_actuators, f0.power_contact);
+        let (f1, _) = sys.rate(&s.retract(&k1.scaled(0.5 * h), 0.5 * h))?;
+        let f1v = f1.to_vec12();
+        let k2v = lu.solve(&(f1v - k1v)).ok_or_else(singular)? + k1v;
+        let k2 = StateRate::from_vec12(&k2v, f1.power_actuators, f1.power_contact);
+        let mut new = s.retract(&k2.scaled(h), h);
+        new.time = t1;
+        let (f2, d2) = sys.rate(&new)?;
+        let k3v = lu.solve(&(f2.to_vec12() - (k2v - f1v) * ROS23_E32 - (k1v - f0v) * 2.0 + hd_t)).ok_or_else(singular)?;
+        let err = (k1v - 2.0 * k2v + k3v) * (h / 6.0);
+        let mut e = error_norm12(sp, &err, s, &new);
+        // Across a contact switch the contact law jumps (Fz = -c1 zdot at z = 0-, the
+        // tangential damping on or off), so the error estimate measures the jump rather than
+        // integration error and no step short enough to pass it exists: the step halves down
+        // to picometre motions of the wheel. A step of at most switch_step is accepted there.
+        if e.is_finite() && h <= sp.switch_step && (0..3).any(|i| switched(&d0_feet[i].contact, &d2.feet[i].contact)) {
+            e = e.min(1.0);
+        }
+        self.last = Some((k1, k2));
+        if e <= 1.0 {
+            self.cache = Some(StartCache { at: new, f0: f2, d0: d2, tv: None });
+        }
+        Ok((new, e))
+    }
+}
+
+/// One accepted step of the Rosenbrock triple with its continuous extension, for dense output:
+/// the integrator steps past a communication point and the outputs there are interpolated, so
+/// the steps no longer depend on the communication grid (landing on every 1 ms point cost a
+/// sixth of the right-hand sides of the default cycle).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DenseStep {
+    pub y0: State,
+    pub y1: State,
+    pub k1: StateRate,
+    pub k2: StateRate,
+    pub h: f64,
+}
+
+impl DenseStep {
+    /// Shampine & Reichelt's continuous extension of the triple (second order, equal to y0 and
+    /// y1 at the ends): y(t0 + s h) = y0 + h [s (1 - s) k1 + s (s - 2 d) k2] / (1 - 2 d).
+    pub fn at(&self, t: f64) -> State {
+        if t >= self.y1.time {
+            return self.y1;
+        }
+        if t <= self.y0.time {
+            return self.y0;
+        }
+        let s = (t - self.y0.time) / self.h;
+        let den = 1.0 - 2.0 * ROS23_D;
+        let (a, b) = (s * (1.0 - s) / den, s * (s - 2.0 * ROS23_D) / den);
+        let mut y = self.y0.retract(&self.k1.scaled(self.h * a).add_scaled(&self.k2, self.h * b), 0.0);
+        y.time = t;
+        y
+    }
+}
+
+/// One adaptive step from `state` with no end time (dense output): the step the error control
+/// chooses, rejected and retried as in [`adaptive_loop`].
+fn adaptive_single(
+    sp: &SolverParams,
+    k: f64,
+    h_next: &mut f64,
+    stats: &mut StepStats,
+    state: &mut State,
+    mut step: impl FnMut(&State, f64, f64) -> Result<(State, f64)>,
+) -> Result<f64> {
+    let mut h = h_next.min(sp.max_step);
+    loop {
+        if h < sp.min_step {
+            return Err(Error::Integration { time: state.time, cause: format!("step size {h:e} s fell below solver.min_step = {:e} s", sp.min_step) });
+        }
+        let (new, err) = judge(step(state, h, state.time + h), state, h, sp)?;
+        if err <= 1.0 {
+            stats.accepted += 1;
+            *state = new;
+            *h_next = (h * step_factor(err, k)).min(sp.max_step);
+            check_state(state)?;
+            return Ok(h);
+        }
+        stats.rejected += 1;
+        h *= if err.is_finite() { step_factor(err, k).min(0.5) } else { 0.25 };
+    }
+}
+
+impl Rosenbrock {
+    /// One accepted step from `from` for dense output. `cache` carries F0 (and df/dt, J) from
+    /// one call to the next; it is a pure function of the state, so dropping it (an FMU state
+    /// restored from bytes) changes no bit of the result.
+    pub fn step_dense(&mut self, sys: &System, from: &State, cache: &mut Option<StartCache>) -> Result<DenseStep> {
+        let sp = self.params;
+        let mut stepper = RosenbrockStepper { sys, sp, cache: cache.take(), last: None };
+        let e0 = sys.evaluations.get();
+        let mut y = *from;
+        let out = adaptive_single(&sp, 3.0, &mut self.h_next, &mut self.stats, &mut y, |s, h, t1| stepper.attempt(s, h, t1));
+        self.stats.evaluations += sys.evaluations.get() - e0;
+        let h = out?;
+        *cache = stepper.cache;
+        let (k1, k2) = stepper.last.expect("an accepted step made an attempt");
+        Ok(DenseStep { y0: *from, y1: y, k1, k2, h })
+    }
+}
+
 impl Integrator for Rosenbrock {
     /// One step of the modified Rosenbrock triple of Shampine & Reichelt (SIAM J. Sci. Comput.
     /// 18, 1997, §4.1; MATLAB's ode23s), on the Lie group of platform poses:
@@ -269,59 +419,9 @@ impl Integrator for Rosenbrock {
     /// grounds at 50 us steps (k = 1e7: 9 s per cycle, now 2.6 s).
     fn advance(&mut self, sys: &System, state: &mut State, t_end: f64) -> Result<()> {
         let sp = self.params;
-        // Everything that depends on the step's start state only (F0, T, J) is kept for the
-        // retries after a rejection, which then cost two right-hand sides instead of three.
-        // F2 of an accepted step is F0 of the next one (first same as last).
-        struct AtState {
-            at: State,
-            f0: StateRate,
-            d0: DynamicsResult,
-            tv: Option<(SVector<f64, 12>, SMatrix<f64, 12, 12>)>,
-        }
-        let mut cache: Option<AtState> = None;
+        let mut stepper = RosenbrockStepper { sys, sp, cache: None, last: None };
         let e0 = sys.evaluations.get();
-        let out = adaptive_loop(&sp, 3.0, &mut self.h_next, &mut self.stats, state, t_end, |s, h, t1| {
-            if !matches!(&cache, Some(c) if c.at == *s) {
-                let (f0, d0) = sys.rate(s)?;
-                cache = Some(AtState { at: *s, f0, d0, tv: None });
-            }
-            let c = cache.as_mut().expect("set above");
-            let (f0, f0v) = (c.f0, c.f0.to_vec12());
-            if c.tv.is_none() {
-                let dt = 1.5e-8 * s.time.abs().max(1.0);
-                let mut st = *s;
-                st.time += dt;
-                let (ft, _) = sys.rate(&st)?;
-                c.tv = Some(((ft.to_vec12() - f0v) / dt, contact_jacobian(sys.model, s, &c.d0)));
-            }
-            let (tv, jac) = c.tv.expect("set above");
-            let lu = RosenbrockMatrix::new(&jac, ROS23_D * h);
-            let singular = || Error::Integration { time: s.time, cause: "singular Rosenbrock matrix".into() };
-            let hd_t = tv * (h * ROS23_D);
-            let k1v = lu.solve(&(f0v + hd_t)).ok_or_else(singular)?;
-            let k1 = StateRate::from_vec12(&k1v, f0.power_actuators, f0.power_contact);
-            let (f1, _) = sys.rate(&s.retract(&k1.scaled(0.5 * h), 0.5 * h))?;
-            let f1v = f1.to_vec12();
-            let k2v = lu.solve(&(f1v - k1v)).ok_or_else(singular)? + k1v;
-            let k2 = StateRate::from_vec12(&k2v, f1.power_actuators, f1.power_contact);
-            let mut new = s.retract(&k2.scaled(h), h);
-            new.time = t1;
-            let (f2, d2) = sys.rate(&new)?;
-            let k3v = lu.solve(&(f2.to_vec12() - (k2v - f1v) * ROS23_E32 - (k1v - f0v) * 2.0 + hd_t)).ok_or_else(singular)?;
-            let err = (k1v - 2.0 * k2v + k3v) * (h / 6.0);
-            let mut e = error_norm12(&sp, &err, s, &new);
-            // Across a contact switch the contact law jumps (Fz = -c1 zdot at z = 0-, the
-            // tangential damping on or off), so the error estimate measures the jump rather than
-            // integration error and no step short enough to pass it exists: the step halves down
-            // to picometre motions of the wheel. A step of at most switch_step is accepted there.
-            if e.is_finite() && h <= sp.switch_step && (0..3).any(|i| switched(&c.d0.feet[i].contact, &d2.feet[i].contact)) {
-                e = e.min(1.0);
-            }
-            if e <= 1.0 {
-                cache = Some(AtState { at: new, f0: f2, d0: d2, tv: None });
-            }
-            Ok((new, e))
-        });
+        let out = adaptive_loop(&sp, 3.0, &mut self.h_next, &mut self.stats, state, t_end, |s, h, t1| stepper.attempt(s, h, t1));
         self.stats.evaluations += sys.evaluations.get() - e0;
         out
     }

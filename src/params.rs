@@ -183,6 +183,10 @@ pub struct SolverParams {
     /// (0: never). See `integrator::Rosenbrock`.
     #[serde(default = "default_switch_step")]
     pub switch_step: f64,
+    /// Step past output times and interpolate there (Rosenbrock with the built-in gait only;
+    /// external inputs may change at every communication point, so those land on it).
+    #[serde(default = "default_dense_output")]
+    pub dense_output: bool,
     /// Step of RK4, s.
     pub fixed_step: f64,
     /// Start from the static equilibrium on the ground (platform height, roll and pitch solved).
@@ -292,6 +296,7 @@ impl Default for Params {
                 max_step: 5e-3,
                 min_step: 1e-13,
                 switch_step: default_switch_step(),
+                dense_output: default_dense_output(),
                 fixed_step: 1e-4,
                 settle: true,
             },
@@ -597,8 +602,19 @@ pub fn fields() -> Vec<Field> {
     f.push(s("min_step", "s", "Smallest internal step before the adaptive integrators fail", |s| s.min_step, |s, v| s.min_step = v));
     f.push(s("switch_step", "s", "Longest step the Rosenbrock integrator accepts across a contact switch whatever its error estimate (0: never)", |s| s.switch_step, |s, v| s.switch_step = v));
     f.push(s("fixed_step", "s", "Step of the fixed-step RK4 integrator", |s| s.fixed_step, |s, v| s.fixed_step = v));
+    f.push(boolean(
+        "solver.dense_output",
+        "Step past output times and interpolate the outputs there (Rosenbrock with the built-in gait; false: land on every output time)",
+        false,
+        |p| p.solver.dense_output,
+        |p, v| p.solver.dense_output = v,
+    ));
     f.push(boolean("solver.settle", "Start from the static equilibrium on the ground", false, |p| p.solver.settle, |p, v| p.solver.settle = v));
     f
+}
+
+fn default_dense_output() -> bool {
+    true
 }
 
 fn default_switch_step() -> f64 {

@@ -7,7 +7,7 @@
 use crate::dynamics::{self, BaseState, DynamicsResult};
 use crate::error::{Error, Result};
 use crate::input_stage::{InputStage, Prescribed};
-use crate::integrator::{AnyIntegrator, System};
+use crate::integrator::{AnyIntegrator, DenseStep, StartCache, System};
 use crate::model::Model;
 use crate::outputs;
 use crate::params::Params;
@@ -19,8 +19,20 @@ use nalgebra::{Matrix3, Vector3};
 pub struct Simulation {
     pub model: Model,
     pub input: InputStage,
+    /// The state at the current time (interpolated when the integrator has stepped past it).
     pub state: State,
     pub integrator: AnyIntegrator,
+    /// With dense output: the integrator's last step, which ends at or after `state.time`;
+    /// the next step starts from its end, not from `state`.
+    pub dense: Option<DenseAhead>,
+}
+
+/// The integrator's own position when it has stepped past the current time.
+#[derive(Debug, Clone)]
+pub struct DenseAhead {
+    pub step: DenseStep,
+    /// F0, df/dt and J at `step.y1` (a pure function of it; not part of the FMU state).
+    pub cache: Option<StartCache>,
 }
 
 impl Simulation {
@@ -53,7 +65,7 @@ impl Simulation {
         if params.solver.settle {
             state.base = settle(&model, &pres, &state.base)?;
         }
-        Ok(Simulation { integrator: AnyIntegrator::new(&params.solver), model, input, state })
+        Ok(Simulation { integrator: AnyIntegrator::new(&params.solver), model, input, state, dense: None })
     }
 
     pub fn time(&self) -> f64 {
@@ -70,6 +82,37 @@ impl Simulation {
             return Err(Error::Integration { time: self.state.time, cause: format!("cannot advance to t = {t_end}") });
         }
         let sys = System::new(&self.model, &self.input);
+        if self.model.params.solver.dense_output && matches!(self.input, InputStage::Gait(_)) {
+            if let AnyIntegrator::Rosenbrock(ros) = &mut self.integrator {
+                if t_end == self.state.time {
+                    return Ok(());
+                }
+                loop {
+                    if let Some(d) = &self.dense
+                        && d.step.y1.time >= t_end
+                    {
+                        break;
+                    }
+                    let (from, mut cache) = match self.dense.take() {
+                        Some(d) => (d.step.y1, d.cache),
+                        None => (self.state, None),
+                    };
+                    match ros.step_dense(&sys, &from, &mut cache) {
+                        Ok(step) => self.dense = Some(DenseAhead { step, cache }),
+                        Err(e) => {
+                            // The state at the current time stays valid; a retry starts afresh from it.
+                            self.dense = None;
+                            return Err(e);
+                        }
+                    }
+                }
+                let d = self.dense.as_ref().expect("stepped to t_end");
+                let mut s = d.step.at(t_end);
+                s.time = t_end;
+                self.state = s;
+                return Ok(());
+            }
+        }
         let mut s = self.state;
         self.integrator.as_dyn().advance(&sys, &mut s, t_end)?;
         self.state = s;
@@ -98,6 +141,8 @@ impl Simulation {
     pub fn retune(&mut self, params: &Params) -> Result<()> {
         let model = Model::new(params)?;
         self.model = model;
+        // A step taken beyond the current time used the old parameters: continue from now.
+        self.dense = None;
         Ok(())
     }
 }

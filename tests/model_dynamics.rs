@@ -288,3 +288,56 @@ fn parameter_file_round_trips_and_names_cover_every_field() {
     assert_eq!(p.get_by_name("leg[2].link[3].mass").unwrap(), triwheel::params::Value::Real(0.33));
 }
 
+
+/// Dense output: the integrator's own steps do not depend on the communication grid, and the
+/// interpolated outputs on two grids agree where the grids meet.
+#[test]
+fn dense_output_makes_the_steps_independent_of_the_output_grid() {
+    let p = Params::default();
+    assert!(p.solver.dense_output);
+    let run = |dt: f64, n: usize| {
+        let mut sim = Simulation::new(&p).unwrap();
+        let mut at = Vec::new();
+        for k in 1..=n {
+            sim.advance_to(k as f64 * dt).unwrap();
+            let (_, d) = sim.evaluate().unwrap();
+            at.push((sim.time(), d.tau, sim.state));
+        }
+        (sim, at)
+    };
+    let (a, ra) = run(1e-3, 1200);
+    let (b, rb) = run(7e-4, 1714);
+    let (c, _) = run(1.2, 1);
+    // The same internal step sequence: the integrator stands at the same state, bit for bit.
+    let (ya, yb) = (a.dense.as_ref().unwrap().step.y1, b.dense.as_ref().unwrap().step.y1);
+    let yc = c.dense.as_ref().unwrap().step.y1;
+    assert!(ya.time >= 1.2 && ya == yc, "1 ms grid {:?} vs one step to 1.2 s {:?}", ya.time, yc.time);
+    assert_eq!(a.integrator.stats(), c.integrator.stats());
+    assert!(yb.time >= 1.1998 && (yb.time <= ya.time), "7e-4 grid ends at {}", yb.time);
+    // Where the grids meet (every 7 ms) the interpolated states and torques agree to round-off.
+    let mut compared = 0;
+    for (k, (t, tau, s)) in ra.iter().enumerate() {
+        if (k + 1) % 7 != 0 {
+            continue;
+        }
+        let j = (k + 1) / 7 * 10 - 1;
+        let (t2, tau2, s2) = &rb[j];
+        assert!((t - t2).abs() < 1e-12);
+        assert!((s.base.pos - s2.base.pos).norm() < 1e-12, "t = {t}: {:e}", (s.base.pos - s2.base.pos).norm());
+        for i in 0..3 {
+            for jj in 0..3 {
+                assert!((tau[i][jj] - tau2[i][jj]).abs() < 1e-6, "t = {t}: tau[{i}][{jj}] {} vs {}", tau[i][jj], tau2[i][jj]);
+            }
+        }
+        compared += 1;
+    }
+    assert!(compared > 150);
+    // Landing on every output time instead (dense_output = false) takes more steps.
+    let mut q = p;
+    q.solver.dense_output = false;
+    let mut sim = Simulation::new(&q).unwrap();
+    for k in 1..=1200 {
+        sim.advance_to(k as f64 * 1e-3).unwrap();
+    }
+    assert!(sim.integrator.stats().evaluations > a.integrator.stats().evaluations, "{:?} vs {:?}", sim.integrator.stats(), a.integrator.stats());
+}

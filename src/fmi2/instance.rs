@@ -58,7 +58,7 @@ pub struct Instance {
 
 /// Serialized FMU state layout: magic, version, GUID, payload length, payload, FNV-1a 64.
 const STATE_MAGIC: &[u8; 8] = b"TWFMUST\0";
-const STATE_VERSION: u32 = 1;
+const STATE_VERSION: u32 = 2;
 
 fn percent_decode(s: &str) -> Result<String, String> {
     let b = s.as_bytes();
@@ -747,14 +747,7 @@ impl Instance {
             None => p.push(0),
             Some(sim) => {
                 p.push(1);
-                let st = &sim.state;
-                let q = st.base.rot.quaternion();
-                for x in [
-                    st.time, st.base.pos.x, st.base.pos.y, st.base.pos.z, q.w, q.i, q.j, q.k, st.base.twist.w.x, st.base.twist.w.y, st.base.twist.w.z,
-                    st.base.twist.v.x, st.base.twist.v.y, st.base.twist.v.z, st.work_actuators, st.work_contact,
-                ] {
-                    put_f64(&mut p, x);
-                }
+                put_state(&mut p, &sim.state);
                 put_f64(&mut p, sim.integrator.next_step());
                 match sim.input.filter() {
                     None => p.push(0),
@@ -766,6 +759,18 @@ impl Instance {
                         for v in f.x.iter().chain(&f.xd).chain(&f.u) {
                             put_f64(&mut p, *v);
                         }
+                    }
+                }
+                // Dense output: the integrator's last step (its cache is recomputed on demand).
+                match &sim.dense {
+                    None => p.push(0),
+                    Some(d) => {
+                        p.push(1);
+                        put_state(&mut p, &d.step.y0);
+                        put_state(&mut p, &d.step.y1);
+                        put_rate(&mut p, &d.step.k1);
+                        put_rate(&mut p, &d.step.k2);
+                        put_f64(&mut p, d.step.h);
                     }
                 }
             }
@@ -834,19 +839,10 @@ impl Instance {
             f.set(&mut params, v).map_err(|e| e.to_string())?;
         }
         let sim = if r.u8()? != 0 {
-            let mut v = [0.0; 16];
-            for x in &mut v {
-                *x = r.f64()?;
-            }
+            let state = read_state(&mut r)?;
             let h_next = r.f64()?;
             let mut sim = Simulation::with_start_time(&params, start_time).map_err(|e| format!("rebuilding the simulation: {e}"))?;
-            sim.state.time = v[0];
-            sim.state.base.pos = nalgebra::Vector3::new(v[1], v[2], v[3]);
-            sim.state.base.rot = nalgebra::UnitQuaternion::new_unchecked(nalgebra::Quaternion::new(v[4], v[5], v[6], v[7]));
-            sim.state.base.twist.w = nalgebra::Vector3::new(v[8], v[9], v[10]);
-            sim.state.base.twist.v = nalgebra::Vector3::new(v[11], v[12], v[13]);
-            sim.state.work_actuators = v[14];
-            sim.state.work_contact = v[15];
+            sim.state = state;
             sim.integrator.as_dyn().set_next_step(h_next);
             let has_filter = r.u8()? != 0;
             match (has_filter, sim.input.filter_mut()) {
@@ -870,6 +866,12 @@ impl Instance {
                 }
                 _ => return Err("FMU state's input filter does not match input.source".into()),
             }
+            if r.u8()? != 0 {
+                let (y0, y1) = (read_state(&mut r)?, read_state(&mut r)?);
+                let (k1, k2) = (read_rate(&mut r)?, read_rate(&mut r)?);
+                let h = r.f64()?;
+                sim.dense = Some(crate::simulation::DenseAhead { step: crate::integrator::DenseStep { y0, y1, k1, k2, h }, cache: None });
+            }
             Some(sim)
         } else {
             None
@@ -883,6 +885,49 @@ impl Instance {
 
 fn put_f64(p: &mut Vec<u8>, x: f64) {
     p.extend_from_slice(&x.to_bits().to_le_bytes());
+}
+
+/// time, position, quaternion (w x y z), twist (w, v), the two work integrals: 16 doubles.
+fn put_state(p: &mut Vec<u8>, st: &crate::state::State) {
+    let q = st.base.rot.quaternion();
+    let (w, v) = (&st.base.twist.w, &st.base.twist.v);
+    for x in [st.time, st.base.pos.x, st.base.pos.y, st.base.pos.z, q.w, q.i, q.j, q.k, w.x, w.y, w.z, v.x, v.y, v.z, st.work_actuators, st.work_contact] {
+        put_f64(p, x);
+    }
+}
+
+fn read_state(r: &mut Reader) -> Result<crate::state::State, String> {
+    let mut v = [0.0; 16];
+    for x in &mut v {
+        *x = r.f64()?;
+    }
+    let st = crate::state::State {
+        time: v[0],
+        base: crate::dynamics::BaseState {
+            pos: nalgebra::Vector3::new(v[1], v[2], v[3]),
+            rot: nalgebra::UnitQuaternion::new_unchecked(nalgebra::Quaternion::new(v[4], v[5], v[6], v[7])),
+            twist: crate::spatial::Motion { w: nalgebra::Vector3::new(v[8], v[9], v[10]), v: nalgebra::Vector3::new(v[11], v[12], v[13]) },
+        },
+        work_actuators: v[14],
+        work_contact: v[15],
+    };
+    Ok(st)
+}
+
+/// The 12 tangent components and the two powers of a state rate: 14 doubles.
+fn put_rate(p: &mut Vec<u8>, k: &crate::state::StateRate) {
+    for x in k.to_vec12().iter().chain([k.power_actuators, k.power_contact].iter()) {
+        put_f64(p, *x);
+    }
+}
+
+fn read_rate(r: &mut Reader) -> Result<crate::state::StateRate, String> {
+    let mut v = nalgebra::SVector::<f64, 12>::zeros();
+    for k in 0..12 {
+        v[k] = r.f64()?;
+    }
+    let (pa, pc) = (r.f64()?, r.f64()?);
+    Ok(crate::state::StateRate::from_vec12(&v, pa, pc))
 }
 
 struct Reader<'a> {
