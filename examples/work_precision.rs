@@ -1,6 +1,8 @@
 //! Work-precision of the integrators on the default walking cycle: wall time and steps against
 //! the worst joint-torque error (outside 5 ms windows around contact switches) relative to
 //! Dormand–Prince at rtol 1e-10. `cargo run --release --example work_precision`.
+#![allow(clippy::needless_range_loop)]
+
 use triwheel::params::Method;
 use triwheel::{Params, Simulation};
 

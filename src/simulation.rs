@@ -82,36 +82,37 @@ impl Simulation {
             return Err(Error::Integration { time: self.state.time, cause: format!("cannot advance to t = {t_end}") });
         }
         let sys = System::new(&self.model, &self.input);
-        if self.model.params.solver.dense_output && matches!(self.input, InputStage::Gait(_)) {
-            if let AnyIntegrator::Rosenbrock(ros) = &mut self.integrator {
-                if t_end == self.state.time {
-                    return Ok(());
-                }
-                loop {
-                    if let Some(d) = &self.dense
-                        && d.step.y1.time >= t_end
-                    {
-                        break;
-                    }
-                    let (from, mut cache) = match self.dense.take() {
-                        Some(d) => (d.step.y1, d.cache),
-                        None => (self.state, None),
-                    };
-                    match ros.step_dense(&sys, &from, &mut cache) {
-                        Ok(step) => self.dense = Some(DenseAhead { step, cache }),
-                        Err(e) => {
-                            // The state at the current time stays valid; a retry starts afresh from it.
-                            self.dense = None;
-                            return Err(e);
-                        }
-                    }
-                }
-                let d = self.dense.as_ref().expect("stepped to t_end");
-                let mut s = d.step.at(t_end);
-                s.time = t_end;
-                self.state = s;
+        if self.model.params.solver.dense_output
+            && matches!(self.input, InputStage::Gait(_))
+            && let AnyIntegrator::Rosenbrock(ros) = &mut self.integrator
+        {
+            if t_end == self.state.time {
                 return Ok(());
             }
+            loop {
+                if let Some(d) = &self.dense
+                    && d.step.y1.time >= t_end
+                {
+                    break;
+                }
+                let (from, mut cache) = match self.dense.take() {
+                    Some(d) => (d.step.y1, d.cache),
+                    None => (self.state, None),
+                };
+                match ros.step_dense(&sys, &from, &mut cache) {
+                    Ok(step) => self.dense = Some(DenseAhead { step, cache }),
+                    Err(e) => {
+                        // The state at the current time stays valid; a retry starts afresh from it.
+                        self.dense = None;
+                        return Err(e);
+                    }
+                }
+            }
+            let d = self.dense.as_ref().expect("stepped to t_end");
+            let mut s = d.step.at(t_end);
+            s.time = t_end;
+            self.state = s;
+            return Ok(());
         }
         let mut s = self.state;
         self.integrator.as_dyn().advance(&sys, &mut s, t_end)?;

@@ -3,6 +3,9 @@
 //! walking cycle, convergence against a tight Dormand–Prince reference, the paper's event
 //! times, and parameter validation.
 
+// Index loops over legs and joints mirror the equations (and index several arrays at once).
+#![allow(clippy::needless_range_loop)]
+
 use nalgebra::{Vector3, Vector4};
 use triwheel::dh;
 use triwheel::orientation::EulerZyx;
@@ -74,8 +77,7 @@ fn settled_statics_match_a_hand_computation() {
 
 #[test]
 fn free_floating_robot_conserves_momentum_while_the_legs_walk() {
-    let mut p = Params::default();
-    p.gravity = 0.0;
+    let mut p = Params { gravity: 0.0, ..Default::default() };
     p.contact.k = 0.0;
     p.contact.c1 = 0.0;
     p.contact.c2 = 0.0;
@@ -143,7 +145,10 @@ fn events(rows: &[(f64, [f64; 3])], leg: usize, after: f64) -> (f64, f64) {
     panic!("no liftoff/landing of leg {} after {after} s", leg + 1)
 }
 
-fn run(p: &Params) -> (Vec<(f64, [f64; 3])>, Vec<[[f64; 3]; 3]>) {
+/// (time, Fz per foot) and the nine torques, every 1 ms of the cycle.
+type Trace = (Vec<(f64, [f64; 3])>, Vec<[[f64; 3]; 3]>);
+
+fn run(p: &Params) -> Trace {
     let mut sim = Simulation::new(p).unwrap();
     let mut fz = Vec::new();
     let mut tau = Vec::new();

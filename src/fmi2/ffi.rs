@@ -5,8 +5,17 @@
 //! it is fmi2Error; `nvr = 0` with NULL arrays is legal) and calls the safe [`Instance`]
 //! inside `catch_unwind`, because a panic unwinding out of `extern "C"` aborts the host.
 //! `abi.rs` has the compile-time checks of every signature against the standard's headers.
+//!
+//! # Safety
+//!
+//! Every export has the same contract, the FMI 2.0 standard's: a non-NULL `fmi2Component` is
+//! one this library returned from `fmi2Instantiate` and has not freed; array arguments hold at
+//! least `nvr` elements; strings are NUL-terminated; an `fmi2FMUstate` is one this instance
+//! returned. Nothing else can be checked from here, so the per-function `# Safety` sections
+//! clippy asks for would repeat this paragraph 34 times.
 
 #![allow(non_snake_case)]
+#![allow(clippy::missing_safety_doc)]
 
 use super::instance::{Instance, Snapshot};
 use super::logger::{Logger, Sink, Status};

@@ -521,10 +521,10 @@ impl Instance {
                 Some(s) => s.clone(),
                 None => return self.refuse(format!("{fname}: no simulation")),
             };
-            if params_changed {
-                if let Err(e) = params.validate().and_then(|_| sim.retune(&params)) {
-                    return self.refuse(format!("{fname}: {e}"));
-                }
+            if params_changed
+                && let Err(e) = params.validate().and_then(|_| sim.retune(&params))
+            {
+                return self.refuse(format!("{fname}: {e}"));
             }
             let offset = match params.input.source {
                 InputSource::Gait => None,
