@@ -82,7 +82,7 @@ pub enum InputStage {
 /// Joint motion of leg `i` that puts its wheel centre on `foot` (a planned contact point) while
 /// the platform follows `body`.
 pub fn leg_motion(model: &Model, i: usize, body: &BodyMotion, foot: &PointMotion, knee: KneeBranch, t: f64) -> Result<JointMotion> {
-    legs_motion_one(model, i, &BodyFrame::new(body), foot, knee, t)
+    leg_motion_in(model, i, &BodyFrame::new(body), foot, knee, t)
 }
 
 /// The platform's orientation and body rates of one plan sample: shared by the three legs'
@@ -102,7 +102,7 @@ impl<'a> BodyFrame<'a> {
     }
 }
 
-fn legs_motion_one(model: &Model, i: usize, bf: &BodyFrame, foot: &PointMotion, knee: KneeBranch, t: f64) -> Result<JointMotion> {
+fn leg_motion_in(model: &Model, i: usize, bf: &BodyFrame, foot: &PointMotion, knee: KneeBranch, t: f64) -> Result<JointMotion> {
     let leg = &model.legs[i];
     let (body, rt, w, wd) = (bf.body, &bf.rt, &bf.w, &bf.wd);
     let centre = foot.pos + Vector3::new(0.0, 0.0, model.params.wheel_radius);
@@ -122,7 +122,7 @@ fn legs_motion(model: &Model, body: &BodyMotion, feet: &[PointMotion; 3], knee: 
     let bf = BodyFrame::new(body);
     let mut legs = [JointMotion::default(); 3];
     for (i, leg) in legs.iter_mut().enumerate() {
-        *leg = legs_motion_one(model, i, &bf, &feet[i], knee, t)?;
+        *leg = leg_motion_in(model, i, &bf, &feet[i], knee, t)?;
     }
     Ok(legs)
 }
