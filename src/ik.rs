@@ -67,6 +67,10 @@ struct LegTrig {
     c2: f64,
     s23: f64,
     c23: f64,
+    /// Arm length u and its partials du/dth2, du/dth3 (J and Jdot both need them).
+    u: f64,
+    du2: f64,
+    du3: f64,
     /// (sin, cos) of each th_j, handed on to the dynamics.
     each: [(f64, f64); 3],
 }
@@ -75,7 +79,10 @@ impl LegTrig {
     fn new(leg: &LegModel, q: &[f64; 3]) -> Self {
         let each: [(f64, f64); 3] = std::array::from_fn(|j| (q[j] + leg.links[j].theta_offset).sin_cos());
         let [(s1, c1), (s2, c2), (s3, c3)] = each;
-        LegTrig { s1, c1, s2, c2, s23: s2 * c3 + c2 * s3, c23: c2 * c3 - s2 * s3, each }
+        let (s23, c23) = (s2 * c3 + c2 * s3, c2 * c3 - s2 * s3);
+        let [a1, a2, a3] = leg.a;
+        let (u, du2, du3) = (a1 + a2 * c2 + a3 * c23, -(a2 * s2 + a3 * s23), -a3 * s23);
+        LegTrig { s1, c1, s2, c2, s23, c23, u, du2, du3, each }
     }
 }
 
@@ -86,12 +93,9 @@ pub fn jacobian(leg: &LegModel, q: &[f64; 3], qd: &[f64; 3]) -> (Matrix3<f64>, V
 }
 
 fn jacobian_of(leg: &LegModel, tr: &LegTrig) -> Matrix3<f64> {
-    let [a1, a2, a3] = leg.a;
+    let [_, a2, a3] = leg.a;
     let e = leg.d[1] + leg.d[2];
-    let LegTrig { s1, c1, s2, c2, s23, c23, .. } = *tr;
-    let u = a1 + a2 * c2 + a3 * c23;
-    let du2 = -(a2 * s2 + a3 * s23);
-    let du3 = -a3 * s23;
+    let LegTrig { s1, c1, c2, c23, u, du2, du3, .. } = *tr;
     let dr2 = a2 * c2 + a3 * c23;
     let dr3 = a3 * c23;
     Matrix3::new(
@@ -102,12 +106,9 @@ fn jacobian_of(leg: &LegModel, tr: &LegTrig) -> Matrix3<f64> {
 }
 
 fn jdot_qd_of(leg: &LegModel, tr: &LegTrig, qd: &[f64; 3]) -> Vector3<f64> {
-    let [a1, a2, a3] = leg.a;
+    let [_, a2, a3] = leg.a;
     let e = leg.d[1] + leg.d[2];
-    let LegTrig { s1, c1, s2, c2, s23, c23, .. } = *tr;
-    let u = a1 + a2 * c2 + a3 * c23;
-    let du2 = -(a2 * s2 + a3 * s23);
-    let du3 = -a3 * s23;
+    let LegTrig { s1, c1, s2, c2, s23, c23, u, du2, du3, .. } = *tr;
     let (w1, w2, w23) = (qd[0], qd[1], qd[1] + qd[2]);
     let udot = du2 * qd[1] + du3 * qd[2];
     let u_dd0 = -(a2 * c2 * w2 * w2 + a3 * c23 * w23 * w23);

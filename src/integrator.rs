@@ -118,32 +118,46 @@ fn adaptive_loop(
         if remaining - h < 4.0 * time_eps(t_end) {
             h = remaining;
         }
-        let mut rejected = false;
-        loop {
-            if h < sp.min_step && h < remaining {
-                return Err(Error::Integration {
-                    time: state.time,
-                    cause: format!("step size {h:e} s fell below solver.min_step = {:e} s", sp.min_step),
-                });
-            }
-            let t1 = if h == remaining { t_end } else { state.time + h };
-            let (new, err) = judge(step(state, h, t1), state, h, sp)?;
-            if err <= 1.0 {
-                stats.accepted += 1;
-                let landed = h == remaining;
-                *state = new;
-                let proposal = h * step_factor(err, k);
-                // A step shortened only to land on t_end says nothing against the longer one.
-                *h_next = if landed && !rejected { proposal.max(h_try) } else { proposal }.min(sp.max_step);
-                break;
-            }
-            rejected = true;
-            stats.rejected += 1;
-            h *= if err.is_finite() { step_factor(err, k).min(0.5) } else { 0.25 };
-        }
+        let (h, err, rejected) = accept_one(sp, k, stats, state, h, remaining, t_end, &mut step)?;
+        let landed = h == remaining;
+        let proposal = h * step_factor(err, k);
+        // A step shortened only to land on t_end says nothing against the longer one.
+        *h_next = if landed && !rejected { proposal.max(h_try) } else { proposal }.min(sp.max_step);
     }
     state.time = t_end;
     check_state(state)
+}
+
+/// Tries steps from h down until one is accepted; `state` becomes its end. Returns the accepted
+/// step, its scaled error and whether a rejection came first. A step of exactly `remaining`
+/// ends at `t_end` (pass infinity for an open end).
+#[allow(clippy::too_many_arguments)]
+fn accept_one(
+    sp: &SolverParams,
+    k: f64,
+    stats: &mut StepStats,
+    state: &mut State,
+    mut h: f64,
+    remaining: f64,
+    t_end: f64,
+    step: &mut impl FnMut(&State, f64, f64) -> Result<(State, f64)>,
+) -> Result<(f64, f64, bool)> {
+    let mut rejected = false;
+    loop {
+        if h < sp.min_step && h < remaining {
+            return Err(Error::Integration { time: state.time, cause: format!("step size {h:e} s fell below solver.min_step = {:e} s", sp.min_step) });
+        }
+        let t1 = if h == remaining { t_end } else { state.time + h };
+        let (new, err) = judge(step(state, h, t1), state, h, sp)?;
+        if err <= 1.0 {
+            stats.accepted += 1;
+            *state = new;
+            return Ok((h, err, rejected));
+        }
+        rejected = true;
+        stats.rejected += 1;
+        h *= if err.is_finite() { step_factor(err, k).min(0.5) } else { 0.25 };
+    }
 }
 
 /// RMS norm of a 12-component tangent error against atol + rtol |y|.
@@ -369,22 +383,10 @@ fn adaptive_single(
     state: &mut State,
     mut step: impl FnMut(&State, f64, f64) -> Result<(State, f64)>,
 ) -> Result<f64> {
-    let mut h = h_next.min(sp.max_step);
-    loop {
-        if h < sp.min_step {
-            return Err(Error::Integration { time: state.time, cause: format!("step size {h:e} s fell below solver.min_step = {:e} s", sp.min_step) });
-        }
-        let (new, err) = judge(step(state, h, state.time + h), state, h, sp)?;
-        if err <= 1.0 {
-            stats.accepted += 1;
-            *state = new;
-            *h_next = (h * step_factor(err, k)).min(sp.max_step);
-            check_state(state)?;
-            return Ok(h);
-        }
-        stats.rejected += 1;
-        h *= if err.is_finite() { step_factor(err, k).min(0.5) } else { 0.25 };
-    }
+    let (h, err, _) = accept_one(sp, k, stats, state, h_next.min(sp.max_step), f64::INFINITY, f64::INFINITY, &mut step)?;
+    *h_next = (h * step_factor(err, k)).min(sp.max_step);
+    check_state(state)?;
+    Ok(h)
 }
 
 impl Rosenbrock {
