@@ -77,7 +77,10 @@ struct LegTrig {
 
 impl LegTrig {
     fn new(leg: &LegModel, q: &[f64; 3]) -> Self {
-        let each: [(f64, f64); 3] = std::array::from_fn(|j| (q[j] + leg.links[j].theta_offset).sin_cos());
+        Self::from_sin_cos(leg, std::array::from_fn(|j| (q[j] + leg.links[j].theta_offset).sin_cos()))
+    }
+
+    fn from_sin_cos(leg: &LegModel, each: [(f64, f64); 3]) -> Self {
         let [(s1, c1), (s2, c2), (s3, c3)] = each;
         let (s23, c23) = (s2 * c3 + c2 * s3, c2 * c3 - s2 * s3);
         let [a1, a2, a3] = leg.a;
@@ -125,6 +128,21 @@ fn jdot_qd_of(leg: &LegModel, tr: &LegTrig, qd: &[f64; 3]) -> Vector3<f64> {
 /// returned in (-pi, pi] (continuous for any motion that keeps the leg within +-180 deg of its
 /// mount azimuth, which walking always does); the error names the leg, the target and the reach.
 pub fn solve_position(leg: &LegModel, leg_number: usize, target: &Vector3<f64>, knee: KneeBranch, time: f64) -> Result<[f64; 3]> {
+    solve_pose(leg, leg_number, target, knee, time).map(|p| p.q)
+}
+
+/// A leg's joint angles with the sines and cosines of th_j = q_j + theta_offset_j, which the
+/// closed form yields without trigonometry: each angle is the atan2 of a vector whose length
+/// is known (|(X1, Y1)| = |p_xy|^2 and |(X2, Y2)| = dist^2 by the law of cosines), and
+/// sin th3 = +-sqrt(1 - cos^2 th3). The nine sin_cos calls per right-hand side were a twelfth
+/// of its time.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LegPose {
+    pub q: [f64; 3],
+    pub sin_cos: [(f64, f64); 3],
+}
+
+pub fn solve_pose(leg: &LegModel, leg_number: usize, target: &Vector3<f64>, knee: KneeBranch, time: f64) -> Result<LegPose> {
     let [a1, a2, a3] = leg.a;
     let e = leg.d[1] + leg.d[2];
     let (reach_min, reach_max) = ((a2 - a3).abs(), a2 + a3);
@@ -149,7 +167,8 @@ pub fn solve_position(leg: &LegModel, leg_number: usize, target: &Vector3<f64>, 
     let u = (ph2 - e * e).sqrt();
     // th1 = atan2(y, x) - atan2(-e, u) as one angle difference (both vectors have positive
     // length: |target| >= e and u >= 0).
-    let th1 = (target.y * u + target.x * e).atan2(target.x * u - target.y * e);
+    let (y1, x1) = (target.y * u + target.x * e, target.x * u - target.y * e);
+    let th1 = y1.atan2(x1);
     let x = u - a1;
     let y = target.z - leg.d[0];
     let dist2 = x * x + y * y;
@@ -163,21 +182,27 @@ pub fn solve_position(leg: &LegModel, leg_number: usize, target: &Vector3<f64>, 
         return Err(unreachable(dist, "inside the folded leg"));
     }
     let th3_mag = cos3.acos();
-    let th3 = match knee {
-        KneeBranch::Up => -th3_mag,
-        KneeBranch::Down => th3_mag,
+    let sin3_mag = (1.0 - cos3 * cos3).sqrt();
+    let (th3, sin3) = match knee {
+        KneeBranch::Up => (-th3_mag, -sin3_mag),
+        KneeBranch::Down => (th3_mag, sin3_mag),
     };
     // th2 = atan2(y, x) - atan2(a3 sin th3, a2 + a3 cos th3), again as one difference.
-    let (bs, bc) = (a3 * th3.sin(), a2 + a3 * cos3);
-    let th2 = (y * bc - x * bs).atan2(x * bc + y * bs);
+    let (bs, bc) = (a3 * sin3, a2 + a3 * cos3);
+    let (y2, x2) = (y * bc - x * bs, x * bc + y * bs);
+    let th2 = y2.atan2(x2);
     let th = [th1, th2, th3];
-    Ok(std::array::from_fn(|j| wrap_pi(th[j] - leg.links[j].theta_offset)))
+    Ok(LegPose {
+        q: std::array::from_fn(|j| wrap_pi(th[j] - leg.links[j].theta_offset)),
+        sin_cos: [(y1 / ph2, x1 / ph2), (y2 / dist2, x2 / dist2), (sin3, cos3)],
+    })
 }
 
 /// Joint rates and accelerations from the wheel centre's velocity and acceleration relative
 /// to the mount (platform axes): qd = J^-1 v, qdd = J^-1 (a - Jdot qd).
-pub fn solve_rates(leg: &LegModel, leg_number: usize, q: &[f64; 3], vel: &Vector3<f64>, acc: &Vector3<f64>, time: f64) -> Result<JointMotion> {
-    let tr = LegTrig::new(leg, q);
+pub fn solve_rates(leg: &LegModel, leg_number: usize, pose: &LegPose, vel: &Vector3<f64>, acc: &Vector3<f64>, time: f64) -> Result<JointMotion> {
+    let q = &pose.q;
+    let tr = LegTrig::from_sin_cos(leg, pose.sin_cos);
     // The closed-form 3x3 inverse (cofactors) is a third of an LU with two solves; the IK
     // keeps away from the singular stretched and folded poses, so J is well conditioned.
     let singular = || Error::Integration { time, cause: format!("leg {leg_number}: singular leg Jacobian at q = {q:?}") };

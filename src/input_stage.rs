@@ -113,8 +113,8 @@ fn leg_motion_in(model: &Model, i: usize, bf: &BodyFrame, foot: &PointMotion, kn
     let r = rt * d;
     let rd = rt * dd - w.cross(&r);
     let rdd = rt * ddd - 2.0 * w.cross(&rd) - w.cross(&w.cross(&r)) - wd.cross(&r);
-    let q = ik::solve_position(leg, i + 1, &(r - leg.mount), knee, t)?;
-    ik::solve_rates(leg, i + 1, &q, &rd, &rdd, t)
+    let pose = ik::solve_pose(leg, i + 1, &(r - leg.mount), knee, t)?;
+    ik::solve_rates(leg, i + 1, &pose, &rd, &rdd, t)
 }
 
 /// All three legs for one body motion.

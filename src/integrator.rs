@@ -20,7 +20,7 @@ use crate::model::Model;
 use crate::orientation::skew;
 use crate::params::{Method, SolverParams};
 use crate::state::{State, StateRate, flat_rate};
-use nalgebra::{Matrix3, SMatrix, SVector};
+use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
 
 /// The right-hand side: state -> rate, with the full dynamics result for outputs and Jacobians.
 pub struct System<'a> {
@@ -181,83 +181,120 @@ pub struct Rosenbrock {
 
 
 /// Approximate Jacobian of the 12 tangent rates (d pos, d ang, d w, d v) w.r.t. the tangent
-/// state: platform kinematics plus the active feet's stiffness and damping through the
-/// composite inertia (`notes/dynamics.md` §2.3).
-pub fn contact_jacobian(model: &Model, s: &State, d: &DynamicsResult) -> SMatrix<f64, 12, 12> {
-    let rot = s.base.rot.to_rotation_matrix().into_inner();
-    let mut j = SMatrix::<f64, 12, 12>::zeros();
-    j.fixed_view_mut::<3, 3>(0, 3).copy_from(&(-rot * skew(&s.base.twist.v)));
-    j.fixed_view_mut::<3, 3>(0, 9).copy_from(&rot);
-    j.fixed_view_mut::<3, 3>(3, 6).copy_from(&Matrix3::identity());
-    let c = &model.params.contact;
-    let mut s_nu = SMatrix::<f64, 6, 6>::zeros();
-    let mut s_x = SMatrix::<f64, 6, 6>::zeros();
-    let mut any = false;
-    for foot in &d.feet {
-        if !foot.contact.active {
-            continue;
+/// state (x = (pos, ang), nu = (w, v)): platform kinematics plus the active feet's stiffness and
+/// damping through the composite inertia (`notes/dynamics.md` §2.3), kept in its blocks:
+///   Jxx = [[0, -R [v]x], [0, 0]],  Jxnu = [[0, R], [I, 0]],
+///   Jnux = -M^-1 S_x,  Jnunu = -M^-1 S_nu.
+/// With C = diag(c1, c2, c1) and K = diag(0, 0, k) per foot (the z terms off while the
+/// no-adhesion clamp holds), S_nu = sum Jv^T C Jv and S_x = sum Jv^T K Jp are sums of rank-one
+/// terms g g^T: for the world axis e_r, f = R^T e_r and g = (r x f, f) (the generalized force of
+/// a unit world force at the contact point r). So M^-1 S needs M^-1 of nine 6-vectors, which the
+/// rigid-body inertia gives in closed form, instead of a 6x6 Cholesky with twelve right-hand
+/// sides and the 12x12 matrix it was copied into (a tenth of the integrator's time).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ContactJacobian {
+    /// R: world from platform axes (d pos / d v).
+    rot: Matrix3<f64>,
+    /// -R [v]x (d pos / d ang).
+    rot_skew_v: Matrix3<f64>,
+    jnx: SMatrix<f64, 6, 6>,
+    jnn: SMatrix<f64, 6, 6>,
+}
+
+impl ContactJacobian {
+    pub fn new(model: &Model, s: &State, feet: &[dynamics::FootResult; 3], composite: &crate::spatial::RigidInertia) -> Self {
+        let rot = s.base.rot.to_rotation_matrix().into_inner();
+        let mut jac = ContactJacobian { rot, rot_skew_v: -rot * skew(&s.base.twist.v), jnx: SMatrix::zeros(), jnn: SMatrix::zeros() };
+        if !feet.iter().any(|f| f.contact.active) || composite.mass <= 0.0 {
+            return jac;
         }
-        any = true;
-        let rr = rot * skew(&foot.point_in_base);
-        let mut jv = SMatrix::<f64, 3, 6>::zeros();
-        jv.fixed_view_mut::<3, 3>(0, 0).copy_from(&(-rr));
-        jv.fixed_view_mut::<3, 3>(0, 3).copy_from(&rot);
-        let mut jp = SMatrix::<f64, 3, 6>::zeros();
-        jp.fixed_view_mut::<3, 3>(0, 0).copy_from(&Matrix3::identity());
-        jp.fixed_view_mut::<3, 3>(0, 3).copy_from(&(-rr));
-        let zscale = if foot.contact.clamped { 0.0 } else { 1.0 };
-        let cm = Matrix3::from_diagonal(&nalgebra::Vector3::new(c.c1, c.c2, c.c1 * zscale));
-        let km = Matrix3::from_diagonal(&nalgebra::Vector3::new(0.0, 0.0, c.k * zscale));
-        s_nu += jv.transpose() * cm * jv;
-        s_x += jv.transpose() * km * jp;
-    }
-    if any {
-        let mc = d.composite.matrix6();
-        if let Some(ch) = mc.cholesky() {
-            j.fixed_view_mut::<6, 6>(6, 6).copy_from(&(-ch.solve(&s_nu)));
-            j.fixed_view_mut::<6, 6>(6, 0).copy_from(&(-ch.solve(&s_x)));
+        // M^-1 (n, f): w = Ic^-1 (n - h x f / m), v = (f + h x w) / m (see RigidInertia::solve).
+        let (m, h) = (composite.mass, composite.h);
+        let Some(ic_inv) = composite.i_com().try_inverse() else { return jac };
+        let m_inv = |n: &Vector3<f64>, f: &Vector3<f64>| -> SVector<f64, 6> {
+            let w = ic_inv * (n - h.cross(f) / m);
+            let v = (f + h.cross(&w)) / m;
+            SVector::<f64, 6>::new(w.x, w.y, w.z, v.x, v.y, v.z)
+        };
+        let c = &model.params.contact;
+        for foot in feet.iter().filter(|f| f.contact.active) {
+            let r = &foot.point_in_base;
+            let zscale = if foot.contact.clamped { 0.0 } else { 1.0 };
+            let damping = [c.c1, c.c2, c.c1 * zscale];
+            for (axis, &cr) in damping.iter().enumerate() {
+                let f: Vector3<f64> = rot.row(axis).transpose();
+                let n = r.cross(&f);
+                let u = m_inv(&n, &f);
+                let g = SVector::<f64, 6>::new(n.x, n.y, n.z, f.x, f.y, f.z);
+                if cr != 0.0 {
+                    jac.jnn -= u * (g.transpose() * cr);
+                }
+                if axis == 2 && zscale != 0.0 && c.k != 0.0 {
+                    // Jp row z = (e_z for pos, r x f_z for ang).
+                    let gp = SVector::<f64, 6>::new(0.0, 0.0, 1.0, n.x, n.y, n.z);
+                    jac.jnx -= u * (gp.transpose() * c.k);
+                }
+            }
         }
+        jac
     }
-    j
+
+    /// The full 12x12 matrix (for tests and diagnostics).
+    pub fn matrix12(&self) -> SMatrix<f64, 12, 12> {
+        let mut j = SMatrix::<f64, 12, 12>::zeros();
+        j.fixed_view_mut::<3, 3>(0, 3).copy_from(&self.rot_skew_v);
+        j.fixed_view_mut::<3, 3>(0, 9).copy_from(&self.rot);
+        j.fixed_view_mut::<3, 3>(3, 6).copy_from(&Matrix3::identity());
+        j.fixed_view_mut::<6, 6>(6, 0).copy_from(&self.jnx);
+        j.fixed_view_mut::<6, 6>(6, 6).copy_from(&self.jnn);
+        j
+    }
 }
 
 /// W = I - a J for the 12 tangent components, factored through its 6x6 Schur complement.
 ///
-/// With x = (pos, ang) and nu = (w, v), the Jacobian of [`contact_jacobian`] has the blocks
-/// Jxx = [[0, -R [v]x], [0, 0]] (nilpotent: Jxx^2 = 0), Jxnu = [[0, R], [I, 0]] (kinematics),
-/// Jnux and Jnunu (contact stiffness and damping through the composite inertia). Eliminating
+/// With the blocks of [`ContactJacobian`] (Jxx nilpotent: Jxx^2 = 0), eliminating
 /// dx = (I + a Jxx)(bx + a Jxnu dnu) leaves
 ///   S dnu = bnu + a P bx,  S = I - a Jnunu - a^2 P Jxnu,  P = Jnux (I + a Jxx),
 /// a 6x6 LU instead of a 12x12 one (the 12x12 factorisation and its three solves were a sixth
-/// of the integrator's time).
+/// of the integrator's time). The products with Jxx and Jxnu are written out by blocks, as
+/// they are rotations, identities and zeros.
 struct RosenbrockMatrix {
     a: f64,
-    jxx: SMatrix<f64, 6, 6>,
-    jxn: SMatrix<f64, 6, 6>,
+    rot: Matrix3<f64>,
+    rot_skew_v: Matrix3<f64>,
     p: SMatrix<f64, 6, 6>,
     lu: nalgebra::LU<f64, nalgebra::U6, nalgebra::U6>,
 }
 
 impl RosenbrockMatrix {
-    fn new(jac: &SMatrix<f64, 12, 12>, a: f64) -> Self {
-        let jxx: SMatrix<f64, 6, 6> = jac.fixed_view::<6, 6>(0, 0).into();
-        let jxn: SMatrix<f64, 6, 6> = jac.fixed_view::<6, 6>(0, 6).into();
-        let jnx: SMatrix<f64, 6, 6> = jac.fixed_view::<6, 6>(6, 0).into();
-        let jnn: SMatrix<f64, 6, 6> = jac.fixed_view::<6, 6>(6, 6).into();
-        let i6 = SMatrix::<f64, 6, 6>::identity();
-        let p = jnx * (i6 + jxx * a);
-        let schur = i6 - jnn * a - p * jxn * (a * a);
-        RosenbrockMatrix { a, jxx, jxn, p, lu: schur.lu() }
+    fn new(jac: &ContactJacobian, a: f64) -> Self {
+        // P = Jnux + a Jnux Jxx: Jxx only has the (pos, ang) block -R [v]x.
+        let mut p = jac.jnx;
+        let jnx_pos: SMatrix<f64, 6, 3> = jac.jnx.fixed_view::<6, 3>(0, 0).into();
+        let ang_cols: SMatrix<f64, 6, 3> = jac.jnx.fixed_view::<6, 3>(0, 3) + jnx_pos * jac.rot_skew_v * a;
+        p.fixed_view_mut::<6, 3>(0, 3).copy_from(&ang_cols);
+        // P Jxnu = [P_ang | P_pos R] (Jxnu: d ang / d w = I, d pos / d v = R).
+        let mut pj = SMatrix::<f64, 6, 6>::zeros();
+        pj.fixed_view_mut::<6, 3>(0, 0).copy_from(&ang_cols);
+        pj.fixed_view_mut::<6, 3>(0, 3).copy_from(&(jnx_pos * jac.rot));
+        let schur = SMatrix::<f64, 6, 6>::identity() - jac.jnn * a - pj * (a * a);
+        RosenbrockMatrix { a, rot: jac.rot, rot_skew_v: jac.rot_skew_v, p, lu: schur.lu() }
     }
 
     fn solve(&self, b: &SVector<f64, 12>) -> Option<SVector<f64, 12>> {
         let bx: SVector<f64, 6> = b.fixed_rows::<6>(0).into();
         let bn: SVector<f64, 6> = b.fixed_rows::<6>(6).into();
         let dn = self.lu.solve(&(bn + self.p * bx * self.a))?;
-        let y = bx + self.jxn * dn * self.a;
-        let dx = y + self.jxx * y * self.a;
+        // y = bx + a Jxnu dn,  dx = y + a Jxx y.
+        let dn_w: Vector3<f64> = dn.fixed_rows::<3>(0).into();
+        let dn_v: Vector3<f64> = dn.fixed_rows::<3>(3).into();
+        let y_ang = Vector3::new(bx[3], bx[4], bx[5]) + dn_w * self.a;
+        let y_pos = Vector3::new(bx[0], bx[1], bx[2]) + self.rot * dn_v * self.a;
+        let dx_pos = y_pos + self.rot_skew_v * y_ang * self.a;
         let mut out = SVector::<f64, 12>::zeros();
-        out.fixed_rows_mut::<6>(0).copy_from(&dx);
+        out.fixed_rows_mut::<3>(0).copy_from(&dx_pos);
+        out.fixed_rows_mut::<3>(3).copy_from(&y_ang);
         out.fixed_rows_mut::<6>(6).copy_from(&dn);
         Some(out)
     }
@@ -280,8 +317,11 @@ const ROS23_E32: f64 = 6.0 + std::f64::consts::SQRT_2;
 pub struct StartCache {
     at: State,
     f0: StateRate,
-    d0: DynamicsResult,
-    tv: Option<(SVector<f64, 12>, SMatrix<f64, 12, 12>)>,
+    /// The feet and the composite inertia of F0's evaluation (the Jacobian and the switch
+    /// check need only these; the whole result was most of what a step copied).
+    feet0: [dynamics::FootResult; 3],
+    composite0: crate::spatial::RigidInertia,
+    tv: Option<(SVector<f64, 12>, ContactJacobian)>,
 }
 
 struct RosenbrockStepper<'s, 'a> {
@@ -298,7 +338,7 @@ impl RosenbrockStepper<'_, '_> {
         let (sys, sp) = (self.sys, &self.sp);
         if !matches!(&self.cache, Some(c) if c.at == *s) {
             let (f0, d0) = sys.rate(s)?;
-            self.cache = Some(StartCache { at: *s, f0, d0, tv: None });
+            self.cache = Some(StartCache { at: *s, f0, feet0: d0.feet, composite0: d0.composite, tv: None });
         }
         let c = self.cache.as_mut().expect("set above");
         let (f0, f0v) = (c.f0, c.f0.to_vec12());
@@ -307,10 +347,10 @@ impl RosenbrockStepper<'_, '_> {
             let mut st = *s;
             st.time += dt;
             let (ft, _) = sys.rate(&st)?;
-            c.tv = Some(((ft.to_vec12() - f0v) / dt, contact_jacobian(sys.model, s, &c.d0)));
+            c.tv = Some(((ft.to_vec12() - f0v) / dt, ContactJacobian::new(sys.model, s, &c.feet0, &c.composite0)));
         }
         let (tv, jac) = c.tv.expect("set above");
-        let d0_feet = c.d0.feet;
+        let d0_feet = c.feet0;
         let lu = RosenbrockMatrix::new(&jac, ROS23_D * h);
         let singular = || Error::Integration { time: s.time, cause: "singular Rosenbrock matrix".into() };
         let hd_t = tv * (h * ROS23_D);
@@ -335,7 +375,7 @@ impl RosenbrockStepper<'_, '_> {
         }
         self.last = Some((k1, k2));
         if e <= 1.0 {
-            self.cache = Some(StartCache { at: new, f0: f2, d0: d2, tv: None });
+            self.cache = Some(StartCache { at: new, f0: f2, feet0: d2.feet, composite0: d2.composite, tv: None });
         }
         Ok((new, e))
     }
