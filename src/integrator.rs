@@ -322,6 +322,19 @@ pub struct StartCache {
     feet0: [dynamics::FootResult; 3],
     composite0: crate::spatial::RigidInertia,
     tv: Option<(SVector<f64, 12>, ContactJacobian)>,
+    prev: Option<PreviousStep>,
+}
+
+/// The accepted step that ended at a cache's state: F at its start, its slope k2 and length,
+/// and whether it may seed the secant df/dt of the next step (no contact switch within it, and
+/// accepted at the first try: across a switch or after a rejection the secant was measured
+/// poorly, and the difference quotient costs fewer steps than it saves right-hand sides).
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct PreviousStep {
+    f0: SVector<f64, 12>,
+    k2: SVector<f64, 12>,
+    h: f64,
+    seeds_secant: bool,
 }
 
 struct RosenbrockStepper<'s, 'a> {
@@ -336,12 +349,21 @@ impl RosenbrockStepper<'_, '_> {
     /// One attempt of the modified Rosenbrock triple from s with step h, ending at time t1.
     fn attempt(&mut self, s: &State, h: f64, t1: f64) -> Result<(State, f64)> {
         let (sys, sp) = (self.sys, &self.sp);
+        // A retry from the same start (after a rejection) does not seed the next step's secant.
+        let retry = matches!(&self.cache, Some(c) if c.at == *s && c.tv.is_some());
         if !matches!(&self.cache, Some(c) if c.at == *s) {
             let (f0, d0) = sys.rate(s)?;
-            self.cache = Some(StartCache { at: *s, f0, feet0: d0.feet, composite0: d0.composite, tv: None });
+            self.cache = Some(StartCache { at: *s, f0, feet0: d0.feet, composite0: d0.composite, tv: None, prev: None });
         }
         let c = self.cache.as_mut().expect("set above");
         let (f0, f0v) = (c.f0, c.f0.to_vec12());
+        if c.tv.is_none()
+            && let Some(prev) = &c.prev
+            && prev.seeds_secant
+        {
+            let jac = ContactJacobian::new(sys.model, s, &c.feet0, &c.composite0);
+            c.tv = Some(((f0v - prev.f0) / prev.h - jac.matrix12() * prev.k2, jac));
+        }
         if c.tv.is_none() {
             let dt = 1.5e-8 * s.time.abs().max(1.0);
             let mut st = *s;
@@ -375,7 +397,9 @@ impl RosenbrockStepper<'_, '_> {
         }
         self.last = Some((k1, k2));
         if e <= 1.0 {
-            self.cache = Some(StartCache { at: new, f0: f2, feet0: d2.feet, composite0: d2.composite, tv: None });
+            let switched = (0..3).any(|i| switched(&d0_feet[i].contact, &d2.feet[i].contact));
+            let prev = Some(PreviousStep { f0: f0v, k2: k2v, h, seeds_secant: !switched && !retry });
+            self.cache = Some(StartCache { at: new, f0: f2, feet0: d2.feet, composite0: d2.composite, tv: None, prev });
         }
         Ok((new, e))
     }
@@ -392,6 +416,8 @@ pub struct DenseStep {
     pub k1: StateRate,
     pub k2: StateRate,
     pub h: f64,
+    /// The next step may take its df/dt from this one (see [`PreviousStep`]).
+    pub seeds_secant: bool,
 }
 
 impl DenseStep {
@@ -431,19 +457,31 @@ fn adaptive_single(
 
 impl Rosenbrock {
     /// One accepted step from `from` for dense output. `cache` carries F0 (and df/dt, J) from
-    /// one call to the next; it is a pure function of the state, so dropping it (an FMU state
-    /// restored from bytes) changes no bit of the result.
-    pub fn step_dense(&mut self, sys: &System, from: &State, cache: &mut Option<StartCache>) -> Result<DenseStep> {
+    /// one call to the next; `before` is the step that ended at `from`, if any. The cache is a
+    /// function of `from` and `before`, rebuilt when missing (an FMU state restored from
+    /// bytes), so dropping it changes no bit of the result.
+    pub fn step_dense(&mut self, sys: &System, from: &State, before: Option<&DenseStep>, cache: &mut Option<StartCache>) -> Result<DenseStep> {
         let sp = self.params;
-        let mut stepper = RosenbrockStepper { sys, sp, cache: cache.take(), last: None };
         let e0 = sys.evaluations.get();
+        let mut start = cache.take();
+        if start.is_none()
+            && let Some(b) = before
+            && b.seeds_secant
+            && b.y1 == *from
+        {
+            let (f0, d0) = sys.rate(from)?;
+            let prev = PreviousStep { f0: sys.rate(&b.y0)?.0.to_vec12(), k2: b.k2.to_vec12(), h: b.h, seeds_secant: true };
+            start = Some(StartCache { at: *from, f0, feet0: d0.feet, composite0: d0.composite, tv: None, prev: Some(prev) });
+        }
+        let mut stepper = RosenbrockStepper { sys, sp, cache: start, last: None };
         let mut y = *from;
         let out = adaptive_single(&sp, 3.0, &mut self.h_next, &mut self.stats, &mut y, |s, h, t1| stepper.attempt(s, h, t1));
         self.stats.evaluations += sys.evaluations.get() - e0;
         let h = out?;
         *cache = stepper.cache;
         let (k1, k2) = stepper.last.expect("an accepted step made an attempt");
-        Ok(DenseStep { y0: *from, y1: y, k1, k2, h })
+        let seeds_secant = stepper.cache.as_ref().and_then(|c| c.prev).is_some_and(|p| p.seeds_secant);
+        Ok(DenseStep { y0: *from, y1: y, k1, k2, h, seeds_secant })
     }
 }
 
@@ -455,9 +493,14 @@ impl Integrator for Rosenbrock {
     ///   k3 = W^-1 (F2 - e32 (k2 - F1) - 2 (k1 - F0) + h d T),  err = h/6 (k1 - 2 k2 + k3).
     /// The second-order solution comes with a third-order error estimate, so the step grows
     /// like tol^(1/3) (the first-order estimate of ROS2 forced tol^(1/2) and 5 us steps).
-    /// T = df/dt (the prescribed joint motion makes f strongly time dependent) is a forward
-    /// difference in time with delta = sqrt(eps) max(|t|, 1): a delta tied to h (it was 1e-7 h)
-    /// made T mostly rounding noise, which set a floor under the error estimate and pinned stiff
+    /// T = df/dt (the prescribed joint motion makes f strongly time dependent) comes from the
+    /// step before when it can: along that step dF/dt = T + J y', so
+    ///   T(t1) ~ (F(t1, y1) - F(t0, y0)) / h - J(y1) k2,
+    /// an O(h) estimate that keeps the method second order and saves the right-hand side a
+    /// difference quotient costs (54.5k -> 44.6k per default cycle, for 6 % more steps).
+    /// Otherwise (first step, after a rejection or a contact switch) it is a forward difference
+    /// in time with delta = sqrt(eps) max(|t|, 1): a delta tied to h (it was 1e-7 h) made T
+    /// mostly rounding noise, which set a floor under the error estimate and pinned stiff
     /// grounds at 50 us steps (k = 1e7: 9 s per cycle, now 2.6 s).
     fn advance(&mut self, sys: &System, state: &mut State, t_end: f64) -> Result<()> {
         let sp = self.params;

@@ -95,11 +95,11 @@ impl Simulation {
                 {
                     break;
                 }
-                let (from, mut cache) = match self.dense.take() {
-                    Some(d) => (d.step.y1, d.cache),
-                    None => (self.state, None),
+                let (from, before, mut cache) = match self.dense.take() {
+                    Some(d) => (d.step.y1, Some(d.step), d.cache),
+                    None => (self.state, None, None),
                 };
-                match ros.step_dense(&sys, &from, &mut cache) {
+                match ros.step_dense(&sys, &from, before.as_ref(), &mut cache) {
                     Ok(step) => self.dense = Some(DenseAhead { step, cache }),
                     Err(e) => {
                         // The state at the current time stays valid; a retry starts afresh from it.

@@ -58,7 +58,7 @@ pub struct Instance {
 
 /// Serialized FMU state layout: magic, version, GUID, payload length, payload, FNV-1a 64.
 const STATE_MAGIC: &[u8; 8] = b"TWFMUST\0";
-const STATE_VERSION: u32 = 2;
+const STATE_VERSION: u32 = 3;
 
 fn percent_decode(s: &str) -> Result<String, String> {
     let b = s.as_bytes();
@@ -771,6 +771,7 @@ impl Instance {
                         put_rate(&mut p, &d.step.k1);
                         put_rate(&mut p, &d.step.k2);
                         put_f64(&mut p, d.step.h);
+                        p.push(d.step.seeds_secant as u8);
                     }
                 }
             }
@@ -870,7 +871,8 @@ impl Instance {
                 let (y0, y1) = (read_state(&mut r)?, read_state(&mut r)?);
                 let (k1, k2) = (read_rate(&mut r)?, read_rate(&mut r)?);
                 let h = r.f64()?;
-                sim.dense = Some(crate::simulation::DenseAhead { step: crate::integrator::DenseStep { y0, y1, k1, k2, h }, cache: None });
+                let seeds_secant = r.u8()? != 0;
+                sim.dense = Some(crate::simulation::DenseAhead { step: crate::integrator::DenseStep { y0, y1, k1, k2, h, seeds_secant }, cache: None });
             }
             Some(sim)
         } else {
