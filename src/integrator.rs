@@ -323,12 +323,34 @@ pub struct StartCache {
     composite0: crate::spatial::RigidInertia,
     tv: Option<(SVector<f64, 12>, ContactJacobian)>,
     prev: Option<PreviousStep>,
+    /// Attempts made from this start so far.
+    attempts: u32,
 }
 
+/// Whether every foot is clear of the contact law's switching surfaces: not held by the
+/// no-adhesion clamp and more than [`SECANT_SURFACE_MARGIN`] from the ground plane.
+fn clear_of_switches(feet: &[dynamics::FootResult; 3]) -> bool {
+    feet.iter().all(|f| !f.contact.clamped && f.contact.height.abs() >= SECANT_SURFACE_MARGIN)
+}
+
+/// Near the switching surfaces (a wheel sliding along z = 0 after a landing, the clamp
+/// engaging) F is one-sided along a step even when no switch is seen at its ends, and a secant
+/// there made the torque error after the rear leg's chatter 1.4e-3..2.0e-3 N m (with the
+/// difference quotient, or with this margin, 2.5e-4..5.7e-4 over rtol 0.98e-6..1.02e-6).
+const SECANT_SURFACE_MARGIN: f64 = 1e-6;
+
+/// Shortest step whose secant seeds the next step's df/dt. Steps below ~10 us are the contact
+/// transients and the chatter, where F changes too fast along the step: there the secant cost
+/// more rejected steps than it saved right-hand sides (k = 1e8: 1.04M -> 1.5M right-hand sides
+/// without this floor; with it 1.05M, and the default cycle gains 20 % either way).
+const SECANT_MIN_STEP: f64 = 1e-5;
+
 /// The accepted step that ended at a cache's state: F at its start, its slope k2 and length,
-/// and whether it may seed the secant df/dt of the next step (no contact switch within it, and
-/// accepted at the first try: across a switch or after a rejection the secant was measured
-/// poorly, and the difference quotient costs fewer steps than it saves right-hand sides).
+/// and whether it may seed the secant df/dt of the next step: no contact switch within it, at
+/// least [`SECANT_MIN_STEP`] long, ending [`clear_of_switches`], and accepted at the first try
+/// (across a switch or after a
+/// rejection the secant is measured poorly, and the difference quotient costs fewer steps than
+/// it saves right-hand sides).
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct PreviousStep {
     f0: SVector<f64, 12>,
@@ -349,13 +371,14 @@ impl RosenbrockStepper<'_, '_> {
     /// One attempt of the modified Rosenbrock triple from s with step h, ending at time t1.
     fn attempt(&mut self, s: &State, h: f64, t1: f64) -> Result<(State, f64)> {
         let (sys, sp) = (self.sys, &self.sp);
-        // A retry from the same start (after a rejection) does not seed the next step's secant.
-        let retry = matches!(&self.cache, Some(c) if c.at == *s && c.tv.is_some());
         if !matches!(&self.cache, Some(c) if c.at == *s) {
             let (f0, d0) = sys.rate(s)?;
-            self.cache = Some(StartCache { at: *s, f0, feet0: d0.feet, composite0: d0.composite, tv: None, prev: None });
+            self.cache = Some(StartCache { at: *s, f0, feet0: d0.feet, composite0: d0.composite, tv: None, prev: None, attempts: 0 });
         }
         let c = self.cache.as_mut().expect("set above");
+        // A retry from the same start (after a rejection) does not seed the next step's secant.
+        let retry = c.attempts > 0;
+        c.attempts += 1;
         let (f0, f0v) = (c.f0, c.f0.to_vec12());
         if c.tv.is_none()
             && let Some(prev) = &c.prev
@@ -398,8 +421,8 @@ impl RosenbrockStepper<'_, '_> {
         self.last = Some((k1, k2));
         if e <= 1.0 {
             let switched = (0..3).any(|i| switched(&d0_feet[i].contact, &d2.feet[i].contact));
-            let prev = Some(PreviousStep { f0: f0v, k2: k2v, h, seeds_secant: !switched && !retry });
-            self.cache = Some(StartCache { at: new, f0: f2, feet0: d2.feet, composite0: d2.composite, tv: None, prev });
+            let prev = Some(PreviousStep { f0: f0v, k2: k2v, h, seeds_secant: !switched && !retry && h >= SECANT_MIN_STEP && clear_of_switches(&d2.feet) });
+            self.cache = Some(StartCache { at: new, f0: f2, feet0: d2.feet, composite0: d2.composite, tv: None, prev, attempts: 0 });
         }
         Ok((new, e))
     }
@@ -471,7 +494,7 @@ impl Rosenbrock {
         {
             let (f0, d0) = sys.rate(from)?;
             let prev = PreviousStep { f0: sys.rate(&b.y0)?.0.to_vec12(), k2: b.k2.to_vec12(), h: b.h, seeds_secant: true };
-            start = Some(StartCache { at: *from, f0, feet0: d0.feet, composite0: d0.composite, tv: None, prev: Some(prev) });
+            start = Some(StartCache { at: *from, f0, feet0: d0.feet, composite0: d0.composite, tv: None, prev: Some(prev), attempts: 0 });
         }
         let mut stepper = RosenbrockStepper { sys, sp, cache: start, last: None };
         let mut y = *from;
@@ -497,8 +520,9 @@ impl Integrator for Rosenbrock {
     /// step before when it can: along that step dF/dt = T + J y', so
     ///   T(t1) ~ (F(t1, y1) - F(t0, y0)) / h - J(y1) k2,
     /// an O(h) estimate that keeps the method second order and saves the right-hand side a
-    /// difference quotient costs (54.5k -> 44.6k per default cycle, for 6 % more steps).
-    /// Otherwise (first step, after a rejection or a contact switch) it is a forward difference
+    /// difference quotient costs (54.5k -> 43.4k per default cycle, for 4 % more steps).
+    /// Otherwise (first step, after a rejection, a contact switch or a very short step) it is a
+    /// forward difference
     /// in time with delta = sqrt(eps) max(|t|, 1): a delta tied to h (it was 1e-7 h) made T
     /// mostly rounding noise, which set a floor under the error estimate and pinned stiff
     /// grounds at 50 us steps (k = 1e7: 9 s per cycle, now 2.6 s).
