@@ -57,10 +57,12 @@ pub struct DynamicsResult {
     pub momentum_angular: Vector3<f64>,
 }
 
+/// Per link, what the backward pass and the torque correction read: the placement in the
+/// parent, the link force and the composite inertia (world poses and velocities are used only
+/// on the way out and are not stored: copying them was a twentieth of an evaluation).
+#[derive(Clone, Copy)]
 struct LinkData {
     x: Placement,
-    world: Placement,
-    v: Motion,
     f: Force,
     ic: RigidInertia,
 }
@@ -89,9 +91,8 @@ fn evaluate_with(model: &Model, base: &BaseState, joints: &[JointMotion; 3], boo
     let mut ic0 = *i0;
     let mut tau = [[0.0; 3]; 3];
     let mut feet = [FootResult::default(); 3];
-    let mut links: [[LinkData; 3]; 3] = std::array::from_fn(|_| {
-        std::array::from_fn(|_| LinkData { x: Placement::identity(), world: Placement::identity(), v: Motion::default(), f: Force::default(), ic: RigidInertia::zero() })
-    });
+    let blank = LinkData { x: Placement::identity(), f: Force::default(), ic: RigidInertia::zero() };
+    let mut links = [[blank; 3]; 3];
     let g = model.gravity;
     let (mut kinetic, mut potential, mut mass_com) = (0.0, 0.0, Vector3::zeros());
     let (mut lin_mom, mut ang_mom) = (Vector3::zeros(), Vector3::zeros());
@@ -123,10 +124,16 @@ fn evaluate_with(model: &Model, base: &BaseState, joints: &[JointMotion; 3], boo
             let (c0, c1) = (pr.column(0), pr.column(1));
             let rot = Matrix3::from_columns(&[c0 * cs + c1 * sn, c1 * cs - c0 * sn, pr.column(2).into()]);
             let x = Placement { rot, pos: lm.placement.pos };
-            let s_qd = Motion { w: Vector3::new(0.0, 0.0, jm.qd[j]), v: Vector3::zeros() };
-            let v = x.motion_to_child(&v_p) + s_qd;
-            // eq. (2): a_i = X a_{i-1} + s qdd + v_i x s qd.
-            let a = x.motion_to_child(&a_p) + Motion { w: Vector3::new(0.0, 0.0, jm.qdd[j]), v: Vector3::zeros() } + v.cross_motion(&s_qd);
+            // The joint axis is local z: s qd = (0, 0, qd; 0, 0, 0), so adding it and v x s qd
+            // touch only a few components (the generic 6-vector forms were 40 flops per link).
+            let (qd, qdd) = (jm.qd[j], jm.qdd[j]);
+            let mut v = x.motion_to_child(&v_p);
+            v.w.z += qd;
+            // eq. (2): a_i = X a_{i-1} + s qdd + v_i x s qd, with
+            // v x (0, 0, qd; 0) = (w.y qd, -w.x qd, 0; v.y qd, -v.x qd, 0).
+            let mut a = x.motion_to_child(&a_p);
+            a.w += Vector3::new(v.w.y * qd, -v.w.x * qd, qdd);
+            a.v += Vector3::new(v.v.y * qd, -v.v.x * qd, 0.0);
             let world = w_p.then(&x);
             let iv = lm.inertia.apply(&v);
             // eq. (3) in spatial form.
@@ -140,21 +147,21 @@ fn evaluate_with(model: &Model, base: &BaseState, joints: &[JointMotion; 3], boo
                 lin_mom += hw.f;
                 ang_mom += hw.n;
             }
-            links[i][j] = LinkData { x, world, v, f, ic: lm.inertia };
+            links[i][j] = LinkData { x, f, ic: lm.inertia };
             v_p = v;
             a_p = a;
             w_p = world;
         }
-        // Ground force on the wheel (rigid with link 3 while braked).
-        let l3 = &links[i][2];
-        let centre = l3.world.point_to_parent(&leg.wheel_centre);
-        let axis = l3.world.rot * leg.wheel_axis;
+        // Ground force on the wheel (rigid with link 3 while braked); w_p and v_p are link 3's
+        // world pose and velocity now.
+        let centre = w_p.point_to_parent(&leg.wheel_centre);
+        let axis = w_p.rot * leg.wheel_axis;
         let point = lowest_rim_point(&centre, &axis, model.params.wheel_radius);
-        let r_local = l3.world.rot.transpose() * (point - l3.world.pos);
-        let vel = l3.world.rot * (l3.v.v + l3.v.w.cross(&r_local));
+        let r_local = w_p.rot.transpose() * (point - w_p.pos);
+        let vel = w_p.rot * (v_p.v + v_p.w.cross(&r_local));
         let contact = ground_force(&model.params.contact, &point, &vel);
         if contact.active {
-            let f_local = l3.world.rot.transpose() * contact.force;
+            let f_local = w_p.rot.transpose() * contact.force;
             links[i][2].f = links[i][2].f - Force { n: r_local.cross(&f_local), f: f_local };
             contact_energy += 0.5 * model.params.contact.k * contact.height * contact.height;
             power_contact += contact.force.dot(&vel);

@@ -212,6 +212,22 @@ pub struct Params {
 /// Mount azimuths of legs 1 rear, 2 left, 3 right (rad).
 pub const MOUNT_AZIMUTH: [f64; 3] = [std::f64::consts::PI, std::f64::consts::PI / 3.0, -std::f64::consts::PI / 3.0];
 
+impl Params {
+    /// Whether two parameter sets give the same gait plan and inverse kinematics: they may
+    /// differ only in the ground contact law (k, c1, c2, no-adhesion) and the solver, which
+    /// the plan does not read. (The plan does read gravity and the masses, through the body
+    /// shift, and the ground height.) Conservative: a NaN anywhere makes it false.
+    pub fn same_gait_plan(&self, other: &Params) -> bool {
+        let plan_part = |p: &Params| {
+            let mut q = *p;
+            q.contact = ContactParams { ground_height: p.contact.ground_height, ..Params::default().contact };
+            q.solver = Params::default().solver;
+            q
+        };
+        plan_part(self) == plan_part(other)
+    }
+}
+
 impl Default for Params {
     fn default() -> Self {
         let mount_radius = 0.15;

@@ -44,9 +44,17 @@ impl Simulation {
     }
 
     pub fn with_start_time(params: &Params, t0: f64) -> Result<Self> {
+        Self::with_plan_check(params, t0, true)
+    }
+
+    /// As [`with_start_time`](Self::with_start_time); `check_plan = false` skips the
+    /// reachability check of the whole gait plan, for a caller that has already checked the
+    /// same plan ([`Params::same_gait_plan`]). A target out of reach is then found when the
+    /// run gets there, as a typed error, instead of up front.
+    pub fn with_plan_check(params: &Params, t0: f64, check_plan: bool) -> Result<Self> {
         let model = Model::new(params)?;
         let input = InputStage::new(&model, t0)?;
-        if let InputStage::Gait(g) = &input {
+        if check_plan && let InputStage::Gait(g) = &input {
             // Reachability of the whole plan, on a grid fine enough to see every swing.
             let end = g.end_time().max(t0);
             let n = ((end - t0) / 2e-3).ceil() as usize + 1;

@@ -381,3 +381,32 @@ fn contact_jacobian_matches_finite_differences_in_stance() {
     let rel = (jac.fixed_view::<6, 12>(0, 0) - fd.fixed_view::<6, 12>(0, 0)).norm() / fd.fixed_view::<6, 12>(0, 0).norm();
     assert!(rel < 1e-6, "kinematic rows: relative difference {rel:.2e}");
 }
+
+/// The plan-check cache of the FMU relies on this: only the contact law and the solver may
+/// differ between two parameter sets that share a gait plan.
+#[test]
+fn same_gait_plan_ignores_only_contact_law_and_solver() {
+    let p = Params::default();
+    let mut q = p;
+    q.contact.k = 3e6;
+    q.contact.c1 = 10.0;
+    q.contact.c2 = 20.0;
+    q.contact.no_adhesion = false;
+    q.solver.rtol = 1e-8;
+    assert!(p.same_gait_plan(&q));
+    for change in [
+        (|r: &mut Params| r.contact.ground_height = 0.01) as fn(&mut Params),
+        |r| r.gait.step_length *= 1.1,
+        |r| r.leg[1].link[2].body.mass *= 1.1,
+        |r| r.gravity = 9.0,
+        |r| r.wheel_radius = 0.02,
+    ] {
+        let mut r = p;
+        change(&mut r);
+        assert!(!p.same_gait_plan(&r), "{r:?}");
+    }
+    // With a NaN the plans are never taken as equal.
+    let mut n = p;
+    n.gait.body_shift = f64::NAN;
+    assert!(!n.same_gait_plan(&n));
+}

@@ -54,6 +54,10 @@ pub struct Instance {
     /// Addresses of the FMU states this instance handed out, so a foreign or freed pointer
     /// is refused instead of dereferenced.
     states: Vec<usize>,
+    /// Parameters and start time of the last gait plan found reachable: a study that resets
+    /// the instance and changes only the contact law or the solver skips the plan check (a
+    /// fiftieth of a default run). A cache, not FMU state: it survives fmi2Reset.
+    plan_checked: std::cell::Cell<Option<(Params, f64)>>,
 }
 
 /// Serialized FMU state layout: magic, version, GUID, payload length, payload, FNV-1a 64.
@@ -172,6 +176,7 @@ impl Instance {
             outputs_valid: false,
             resources,
             states: Vec::new(),
+            plan_checked: std::cell::Cell::new(None),
         };
         inst.logger.log(Status::Ok, &format!("fmi2Instantiate: instance \"{}\" ready, resources {:?}", name.unwrap_or(""), inst.resources));
         Some(inst)
@@ -263,7 +268,9 @@ impl Instance {
     /// The simulation the current parameters and inputs describe, at the start time.
     fn build_sim(&self) -> Result<Simulation, ModelError> {
         self.params.validate()?;
-        let mut sim = Simulation::with_start_time(&self.params, self.start_time)?;
+        let known = matches!(self.plan_checked.get(), Some((p, t)) if t == self.start_time && p.same_gait_plan(&self.params));
+        let mut sim = Simulation::with_plan_check(&self.params, self.start_time, !known)?;
+        self.plan_checked.set(Some((self.params, self.start_time)));
         let offset = match self.params.input.source {
             InputSource::Gait => None,
             InputSource::PoseTargets => Some(0),
