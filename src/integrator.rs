@@ -239,6 +239,33 @@ impl ContactJacobian {
         jac
     }
 
+    /// J v by blocks, each row summed in column order as the 12x12 product does (so that the
+    /// result is the same to the bit), without building the matrix on every step.
+    pub fn apply(&self, v: &SVector<f64, 12>) -> SVector<f64, 12> {
+        let mut out = SVector::<f64, 12>::zeros();
+        for i in 0..3 {
+            let mut acc = self.rot_skew_v[(i, 0)] * v[3];
+            acc += self.rot_skew_v[(i, 1)] * v[4];
+            acc += self.rot_skew_v[(i, 2)] * v[5];
+            for j in 0..3 {
+                acc += self.rot[(i, j)] * v[9 + j];
+            }
+            out[i] = acc;
+            out[3 + i] = v[6 + i];
+        }
+        for i in 0..6 {
+            let mut acc = self.jnx[(i, 0)] * v[0];
+            for j in 1..6 {
+                acc += self.jnx[(i, j)] * v[j];
+            }
+            for j in 0..6 {
+                acc += self.jnn[(i, j)] * v[6 + j];
+            }
+            out[6 + i] = acc;
+        }
+        out
+    }
+
     /// The full 12x12 matrix (for tests and diagnostics).
     pub fn matrix12(&self) -> SMatrix<f64, 12, 12> {
         let mut j = SMatrix::<f64, 12, 12>::zeros();
@@ -348,9 +375,8 @@ const SECANT_MIN_STEP: f64 = 1e-5;
 /// The accepted step that ended at a cache's state: F at its start, its slope k2 and length,
 /// and whether it may seed the secant df/dt of the next step: no contact switch within it, at
 /// least [`SECANT_MIN_STEP`] long, ending [`clear_of_switches`], and accepted at the first try
-/// (across a switch or after a
-/// rejection the secant is measured poorly, and the difference quotient costs fewer steps than
-/// it saves right-hand sides).
+/// (across a switch or after a rejection the secant is measured poorly, and the difference
+/// quotient costs fewer steps than it saves right-hand sides).
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct PreviousStep {
     f0: SVector<f64, 12>,
@@ -385,7 +411,7 @@ impl RosenbrockStepper<'_, '_> {
             && prev.seeds_secant
         {
             let jac = ContactJacobian::new(sys.model, s, &c.feet0, &c.composite0);
-            c.tv = Some(((f0v - prev.f0) / prev.h - jac.matrix12() * prev.k2, jac));
+            c.tv = Some(((f0v - prev.f0) / prev.h - jac.apply(&prev.k2), jac));
         }
         if c.tv.is_none() {
             let dt = 1.5e-8 * s.time.abs().max(1.0);
@@ -520,12 +546,11 @@ impl Integrator for Rosenbrock {
     /// step before when it can: along that step dF/dt = T + J y', so
     ///   T(t1) ~ (F(t1, y1) - F(t0, y0)) / h - J(y1) k2,
     /// an O(h) estimate that keeps the method second order and saves the right-hand side a
-    /// difference quotient costs (54.5k -> 43.4k per default cycle, for 4 % more steps).
-    /// Otherwise (first step, after a rejection, a contact switch or a very short step) it is a
-    /// forward difference
-    /// in time with delta = sqrt(eps) max(|t|, 1): a delta tied to h (it was 1e-7 h) made T
-    /// mostly rounding noise, which set a floor under the error estimate and pinned stiff
-    /// grounds at 50 us steps (k = 1e7: 9 s per cycle, now 2.6 s).
+    /// difference quotient costs (54.5k -> 44.4k per default cycle, for 5 % more steps).
+    /// Otherwise (see [`PreviousStep`]) it is a forward difference in time with
+    /// delta = sqrt(eps) max(|t|, 1): a delta tied to h (it was 1e-7 h) made T mostly rounding
+    /// noise, which set a floor under the error estimate and pinned stiff
+    /// grounds at 50 us steps (k = 1e7: 9 s per cycle; 2.6 s after that fix).
     fn advance(&mut self, sys: &System, state: &mut State, t_end: f64) -> Result<()> {
         let sp = self.params;
         let mut stepper = RosenbrockStepper { sys, sp, cache: None, last: None };

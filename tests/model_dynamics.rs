@@ -410,3 +410,20 @@ fn same_gait_plan_ignores_only_contact_law_and_solver() {
     n.gait.body_shift = f64::NAN;
     assert!(!n.same_gait_plan(&n));
 }
+
+/// The blockwise product the secant df/dt uses equals the full matrix's, bit for bit.
+#[test]
+fn contact_jacobian_apply_equals_the_matrix_product() {
+    use triwheel::integrator::{ContactJacobian, System};
+    let p = Params::default();
+    let mut sim = Simulation::new(&p).unwrap();
+    sim.advance_to(0.5).unwrap();
+    let sys = System::new(&sim.model, &sim.input);
+    let (_, d0) = sys.rate(&sim.state).unwrap();
+    let jac = ContactJacobian::new(&sim.model, &sim.state, &d0.feet, &d0.composite);
+    let v = nalgebra::SVector::<f64, 12>::from_fn(|i, _| (i as f64 * 0.37).sin() * 10f64.powi(i as i32 % 4 - 2));
+    let (a, b) = (jac.apply(&v), jac.matrix12() * v);
+    for i in 0..12 {
+        assert_eq!(a[i].to_bits(), b[i].to_bits(), "row {i}: {} vs {}", a[i], b[i]);
+    }
+}
