@@ -385,21 +385,23 @@ struct PreviousStep {
     seeds_secant: bool,
 }
 
-struct RosenbrockStepper<'s, 'a> {
+struct RosenbrockStepper<'s, 'a, 'c> {
     sys: &'s System<'a>,
     sp: SolverParams,
-    cache: Option<StartCache>,
+    /// Borrowed, not owned: the cache is a couple of kB, and moving it in and out of every
+    /// dense step was a twentieth of the cycle's time.
+    cache: &'c mut Option<StartCache>,
     /// k1, k2 of the last attempt (the continuous extension of an accepted step needs them).
     last: Option<(StateRate, StateRate)>,
 }
 
-impl RosenbrockStepper<'_, '_> {
+impl RosenbrockStepper<'_, '_, '_> {
     /// One attempt of the modified Rosenbrock triple from s with step h, ending at time t1.
     fn attempt(&mut self, s: &State, h: f64, t1: f64) -> Result<(State, f64)> {
         let (sys, sp) = (self.sys, &self.sp);
-        if !matches!(&self.cache, Some(c) if c.at == *s) {
+        if !matches!(&*self.cache, Some(c) if c.at == *s) {
             let (f0, d0) = sys.rate(s)?;
-            self.cache = Some(StartCache { at: *s, f0, feet0: d0.feet, composite0: d0.composite, tv: None, prev: None, attempts: 0 });
+            *self.cache = Some(StartCache { at: *s, f0, feet0: d0.feet, composite0: d0.composite, tv: None, prev: None, attempts: 0 });
         }
         let c = self.cache.as_mut().expect("set above");
         // A retry from the same start (after a rejection) does not seed the next step's secant.
@@ -448,7 +450,7 @@ impl RosenbrockStepper<'_, '_> {
         if e <= 1.0 {
             let switched = (0..3).any(|i| switched(&d0_feet[i].contact, &d2.feet[i].contact));
             let prev = Some(PreviousStep { f0: f0v, k2: k2v, h, seeds_secant: !switched && !retry && h >= SECANT_MIN_STEP && clear_of_switches(&d2.feet) });
-            self.cache = Some(StartCache { at: new, f0: f2, feet0: d2.feet, composite0: d2.composite, tv: None, prev, attempts: 0 });
+            *self.cache = Some(StartCache { at: new, f0: f2, feet0: d2.feet, composite0: d2.composite, tv: None, prev, attempts: 0 });
         }
         Ok((new, e))
     }
@@ -512,24 +514,22 @@ impl Rosenbrock {
     pub fn step_dense(&mut self, sys: &System, from: &State, before: Option<&DenseStep>, cache: &mut Option<StartCache>) -> Result<DenseStep> {
         let sp = self.params;
         let e0 = sys.evaluations.get();
-        let mut start = cache.take();
-        if start.is_none()
+        if cache.is_none()
             && let Some(b) = before
             && b.seeds_secant
             && b.y1 == *from
         {
             let (f0, d0) = sys.rate(from)?;
             let prev = PreviousStep { f0: sys.rate(&b.y0)?.0.to_vec12(), k2: b.k2.to_vec12(), h: b.h, seeds_secant: true };
-            start = Some(StartCache { at: *from, f0, feet0: d0.feet, composite0: d0.composite, tv: None, prev: Some(prev), attempts: 0 });
+            *cache = Some(StartCache { at: *from, f0, feet0: d0.feet, composite0: d0.composite, tv: None, prev: Some(prev), attempts: 0 });
         }
-        let mut stepper = RosenbrockStepper { sys, sp, cache: start, last: None };
+        let mut stepper = RosenbrockStepper { sys, sp, cache, last: None };
         let mut y = *from;
         let out = adaptive_single(&sp, 3.0, &mut self.h_next, &mut self.stats, &mut y, |s, h, t1| stepper.attempt(s, h, t1));
         self.stats.evaluations += sys.evaluations.get() - e0;
         let h = out?;
-        *cache = stepper.cache;
         let (k1, k2) = stepper.last.expect("an accepted step made an attempt");
-        let seeds_secant = stepper.cache.as_ref().and_then(|c| c.prev).is_some_and(|p| p.seeds_secant);
+        let seeds_secant = stepper.cache.as_ref().and_then(|c| c.prev.as_ref()).is_some_and(|p| p.seeds_secant);
         Ok(DenseStep { y0: *from, y1: y, k1, k2, h, seeds_secant })
     }
 }
@@ -553,7 +553,8 @@ impl Integrator for Rosenbrock {
     /// grounds at 50 us steps (k = 1e7: 9 s per cycle; 2.6 s after that fix).
     fn advance(&mut self, sys: &System, state: &mut State, t_end: f64) -> Result<()> {
         let sp = self.params;
-        let mut stepper = RosenbrockStepper { sys, sp, cache: None, last: None };
+        let mut cache = None;
+        let mut stepper = RosenbrockStepper { sys, sp, cache: &mut cache, last: None };
         let e0 = sys.evaluations.get();
         let out = adaptive_loop(&sp, 3.0, &mut self.h_next, &mut self.stats, state, t_end, |s, h, t1| stepper.attempt(s, h, t1));
         self.stats.evaluations += sys.evaluations.get() - e0;

@@ -98,22 +98,23 @@ impl Simulation {
                 return Ok(());
             }
             loop {
-                if let Some(d) = &self.dense
-                    && d.step.y1.time >= t_end
-                {
-                    break;
-                }
-                let (from, before, mut cache) = match self.dense.take() {
-                    Some(d) => (d.step.y1, Some(d.step), d.cache),
-                    None => (self.state, None, None),
-                };
-                match ros.step_dense(&sys, &from, before.as_ref(), &mut cache) {
-                    Ok(step) => self.dense = Some(DenseAhead { step, cache }),
-                    Err(e) => {
-                        // The state at the current time stays valid; a retry starts afresh from it.
-                        self.dense = None;
-                        return Err(e);
+                // Stepped in place: the step and its cache are updated where they live.
+                let outcome = match &mut self.dense {
+                    Some(d) if d.step.y1.time >= t_end => break,
+                    Some(d) => {
+                        let from = d.step.y1;
+                        ros.step_dense(&sys, &from, Some(&d.step), &mut d.cache).map(|step| d.step = step)
                     }
+                    None => {
+                        let mut cache = None;
+                        let from = self.state;
+                        ros.step_dense(&sys, &from, None, &mut cache).map(|step| self.dense = Some(DenseAhead { step, cache }))
+                    }
+                };
+                if let Err(e) = outcome {
+                    // The state at the current time stays valid; a retry starts afresh from it.
+                    self.dense = None;
+                    return Err(e);
                 }
             }
             let d = self.dense.as_ref().expect("stepped to t_end");
