@@ -350,7 +350,8 @@ fn dense_output_makes_the_steps_independent_of_the_output_grid() {
 /// The Rosenbrock matrix's Jacobian against central differences of the right-hand side, with
 /// the robot on three pressing feet: the contact blocks (twist rate against twist and against
 /// pose) carry k/m ~ 1e4 and c/m ~ 1e2 and must match; what the Jacobian leaves out (gravity's
-/// moment, gyroscopic and leg-motion terms) is small next to them.
+/// moment, gyroscopic and leg-motion terms) is small next to them. Also: its blockwise product
+/// equals the matrix product bit for bit.
 #[test]
 fn contact_jacobian_matches_finite_differences_in_stance() {
     use triwheel::integrator::{ContactJacobian, System};
@@ -380,6 +381,14 @@ fn contact_jacobian_matches_finite_differences_in_stance() {
     // The kinematic rows are exact.
     let rel = (jac.fixed_view::<6, 12>(0, 0) - fd.fixed_view::<6, 12>(0, 0)).norm() / fd.fixed_view::<6, 12>(0, 0).norm();
     assert!(rel < 1e-6, "kinematic rows: relative difference {rel:.2e}");
+
+    // The blockwise product the secant df/dt uses equals the full matrix's, bit for bit.
+    let blocks = ContactJacobian::new(&sim.model, &sim.state, &d0.feet, &d0.composite);
+    let v = nalgebra::SVector::<f64, 12>::from_fn(|i, _| (i as f64 * 0.37).sin() * 10f64.powi(i as i32 % 4 - 2));
+    let (a, b) = (blocks.apply(&v), jac * v);
+    for i in 0..12 {
+        assert_eq!(a[i].to_bits(), b[i].to_bits(), "J v row {i}: {} by blocks vs {} by the matrix", a[i], b[i]);
+    }
 }
 
 /// The plan-check cache of the FMU relies on this: only the contact law and the solver may
@@ -409,21 +418,4 @@ fn same_gait_plan_ignores_only_contact_law_and_solver() {
     let mut n = p;
     n.gait.body_shift = f64::NAN;
     assert!(!n.same_gait_plan(&n));
-}
-
-/// The blockwise product the secant df/dt uses equals the full matrix's, bit for bit.
-#[test]
-fn contact_jacobian_apply_equals_the_matrix_product() {
-    use triwheel::integrator::{ContactJacobian, System};
-    let p = Params::default();
-    let mut sim = Simulation::new(&p).unwrap();
-    sim.advance_to(0.5).unwrap();
-    let sys = System::new(&sim.model, &sim.input);
-    let (_, d0) = sys.rate(&sim.state).unwrap();
-    let jac = ContactJacobian::new(&sim.model, &sim.state, &d0.feet, &d0.composite);
-    let v = nalgebra::SVector::<f64, 12>::from_fn(|i, _| (i as f64 * 0.37).sin() * 10f64.powi(i as i32 % 4 - 2));
-    let (a, b) = (jac.apply(&v), jac.matrix12() * v);
-    for i in 0..12 {
-        assert_eq!(a[i].to_bits(), b[i].to_bits(), "row {i}: {} vs {}", a[i], b[i]);
-    }
 }
