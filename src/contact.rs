@@ -31,14 +31,43 @@ pub struct ContactForce {
     pub clamped: bool,
 }
 
+/// The branch of the law a foot is on. The integrator may hold a foot on the branch it started
+/// a step on (the law's smooth extension past its switching surface) and locate the switch
+/// instead of stepping across the jump.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum ContactMode {
+    /// Above the ground: no force.
+    #[default]
+    Free,
+    /// The full law.
+    Pressing,
+    /// Below the ground with the normal force clamped to zero (no adhesion).
+    Clamped,
+}
+
+impl ContactForce {
+    pub fn mode(&self) -> ContactMode {
+        match (self.active, self.clamped) {
+            (false, _) => ContactMode::Free,
+            (true, false) => ContactMode::Pressing,
+            (true, true) => ContactMode::Clamped,
+        }
+    }
+}
+
 pub fn ground_force(c: &ContactParams, point: &Vector3<f64>, vel: &Vector3<f64>) -> ContactForce {
+    ground_force_in(c, point, vel, None)
+}
+
+/// The law on its own branch (`mode = None`) or held on a given one.
+pub fn ground_force_in(c: &ContactParams, point: &Vector3<f64>, vel: &Vector3<f64>, mode: Option<ContactMode>) -> ContactForce {
     let z = point.z - c.ground_height;
-    if z > 0.0 {
+    if mode == Some(ContactMode::Free) || (mode.is_none() && z > 0.0) {
         return ContactForce { height: z, ..Default::default() };
     }
     let mut fz = -c.c1 * vel.z - c.k * z;
     let mut clamped = false;
-    if c.no_adhesion && fz < 0.0 {
+    if mode == Some(ContactMode::Clamped) || (mode.is_none() && c.no_adhesion && fz < 0.0) {
         fz = 0.0;
         clamped = true;
     }

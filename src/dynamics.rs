@@ -9,7 +9,7 @@
 //!    platform; the platform rows give its true acceleration a_b = -Ic_0^{-1} f_0.
 //! 3. Correction: each joint torque tau = M . z (eq. 6) gains the share of Ic_j X_j a_b.
 
-use crate::contact::{ContactForce, ground_force, lowest_rim_point};
+use crate::contact::{ContactForce, ContactMode, ground_force_in, lowest_rim_point};
 use crate::ik::JointMotion;
 use crate::model::Model;
 use crate::spatial::{Force, Motion, Placement, RigidInertia};
@@ -70,17 +70,22 @@ struct LinkData {
 /// One evaluation of the hybrid dynamics at the given state and prescribed joint motion, with
 /// the energy, momentum and centre-of-mass bookkeeping that outputs and tests read.
 pub fn evaluate(model: &Model, base: &BaseState, joints: &[JointMotion; 3]) -> DynamicsResult {
-    evaluate_with(model, base, joints, true)
+    evaluate_with(model, base, joints, true, None)
 }
 
 /// What the integrators need (platform acceleration, torques, feet, composite inertia, powers)
 /// without the bookkeeping, which is a fifth of the sweep and is read only at output times.
 /// The bookkeeping fields are NaN, so a reader that should have asked for them notices.
 pub fn evaluate_rates(model: &Model, base: &BaseState, joints: &[JointMotion; 3]) -> DynamicsResult {
-    evaluate_with(model, base, joints, false)
+    evaluate_with(model, base, joints, false, None)
 }
 
-fn evaluate_with(model: &Model, base: &BaseState, joints: &[JointMotion; 3], bookkeeping: bool) -> DynamicsResult {
+/// As [`evaluate_rates`], with the feet that have a branch held on it.
+pub fn evaluate_rates_in(model: &Model, base: &BaseState, joints: &[JointMotion; 3], modes: &[Option<ContactMode>; 3]) -> DynamicsResult {
+    evaluate_with(model, base, joints, false, Some(modes))
+}
+
+fn evaluate_with(model: &Model, base: &BaseState, joints: &[JointMotion; 3], bookkeeping: bool, modes: Option<&[Option<ContactMode>; 3]>) -> DynamicsResult {
     let rb = base.rot.to_rotation_matrix().into_inner();
     let base_world = Placement { rot: rb, pos: base.pos };
     let v0 = base.twist;
@@ -159,7 +164,7 @@ fn evaluate_with(model: &Model, base: &BaseState, joints: &[JointMotion; 3], boo
         let point = lowest_rim_point(&centre, &axis, model.params.wheel_radius);
         let r_local = w_p.rot.transpose() * (point - w_p.pos);
         let vel = w_p.rot * (v_p.v + v_p.w.cross(&r_local));
-        let contact = ground_force(&model.params.contact, &point, &vel);
+        let contact = ground_force_in(&model.params.contact, &point, &vel, modes.and_then(|m| m[i]));
         if contact.active {
             let f_local = w_p.rot.transpose() * contact.force;
             links[i][2].f = links[i][2].f - Force { n: r_local.cross(&f_local), f: f_local };

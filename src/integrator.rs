@@ -13,6 +13,7 @@
 //! All are deterministic (no clocks, no randomness): the same inputs give bit-identical
 //! results. A failure is an [`Error::Integration`] with the time and the cause.
 
+use crate::contact::ContactMode;
 use crate::dynamics::{self, DynamicsResult};
 use crate::error::{Error, Result};
 use crate::input_stage::InputStage;
@@ -21,6 +22,7 @@ use crate::orientation::skew;
 use crate::params::{Method, SolverParams};
 use crate::state::{State, StateRate, flat_rate};
 use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
+use std::cell::Cell;
 
 /// The right-hand side: state -> rate, with the full dynamics result for outputs and Jacobians.
 pub struct System<'a> {
@@ -36,9 +38,18 @@ impl<'a> System<'a> {
     }
 
     pub fn rate(&self, s: &State) -> Result<(StateRate, DynamicsResult)> {
+        self.rate_in(s, None)
+    }
+
+    /// As [`rate`](Self::rate), with the feet that have a branch held on it (`None`: every
+    /// foot on its own).
+    pub fn rate_in(&self, s: &State, modes: Option<&[Option<ContactMode>; 3]>) -> Result<(StateRate, DynamicsResult)> {
         self.evaluations.set(self.evaluations.get() + 1);
         let pres = self.input.evaluate(self.model, s.time)?;
-        let d = dynamics::evaluate_rates(self.model, &s.base, &pres.legs);
+        let d = match modes {
+            None => dynamics::evaluate_rates(self.model, &s.base, &pres.legs),
+            Some(m) => dynamics::evaluate_rates_in(self.model, &s.base, &pres.legs, m),
+        };
         let rot = s.base.rot.to_rotation_matrix().into_inner();
         let r = StateRate {
             pos: rot * s.base.twist.v,
@@ -109,6 +120,7 @@ fn adaptive_loop(
     stats: &mut StepStats,
     state: &mut State,
     t_end: f64,
+    hint: Option<&Cell<Option<f64>>>,
     mut step: impl FnMut(&State, f64, f64) -> Result<(State, f64)>,
 ) -> Result<()> {
     while t_end - state.time > time_eps(t_end) {
@@ -118,7 +130,7 @@ fn adaptive_loop(
         if remaining - h < 4.0 * time_eps(t_end) {
             h = remaining;
         }
-        let (h, err, rejected) = accept_one(sp, k, stats, state, h, remaining, t_end, &mut step)?;
+        let (h, err, rejected) = accept_one(sp, k, stats, state, h, remaining, t_end, hint, &mut step)?;
         let landed = h == remaining;
         let proposal = h * step_factor(err, k);
         // A step shortened only to land on t_end says nothing against the longer one.
@@ -140,6 +152,7 @@ fn accept_one(
     mut h: f64,
     remaining: f64,
     t_end: f64,
+    hint: Option<&Cell<Option<f64>>>,
     step: &mut impl FnMut(&State, f64, f64) -> Result<(State, f64)>,
 ) -> Result<(f64, f64, bool)> {
     let mut rejected = false;
@@ -156,7 +169,12 @@ fn accept_one(
         }
         rejected = true;
         stats.rejected += 1;
-        h *= if err.is_finite() { step_factor(err, k).min(0.5) } else { 0.25 };
+        let controlled = h * if err.is_finite() { step_factor(err, k).min(0.5) } else { 0.25 };
+        // An attempt that ended past a contact switch says where the switch is (ROS34PW2).
+        h = match hint.and_then(Cell::take) {
+            Some(x) if x > 0.0 && err.is_finite() => x.min(0.99 * h),
+            _ => controlled,
+        };
     }
 }
 
@@ -385,20 +403,33 @@ struct PreviousStep {
     seeds_secant: bool,
 }
 
-struct RosenbrockStepper<'s, 'a, 'c> {
+struct RosenbrockStepper<'s, 'a, 'c, 'h> {
     sys: &'s System<'a>,
     sp: SolverParams,
     /// Borrowed, not owned: the cache is a couple of kB, and moving it in and out of every
     /// dense step was a twentieth of the cycle's time.
     cache: &'c mut Option<StartCache>,
-    /// k1, k2 of the last attempt (the continuous extension of an accepted step needs them).
-    last: Option<(StateRate, StateRate)>,
+    /// The slopes of the last attempt that the continuous extension of an accepted step
+    /// needs (see [`DenseStep`]).
+    last: Option<(StateRate, StateRate, StateRate)>,
+    /// The step to retry with after a rejection, when the attempt knows better than the error
+    /// controller (ROS34PW2 across a contact switch).
+    hint: &'h Cell<Option<f64>>,
 }
 
-impl RosenbrockStepper<'_, '_, '_> {
-    /// One attempt of the modified Rosenbrock triple from s with step h, ending at time t1.
+impl RosenbrockStepper<'_, '_, '_, '_> {
+    /// One attempt of the configured Rosenbrock scheme from s with step h, ending at time t1.
     fn attempt(&mut self, s: &State, h: f64, t1: f64) -> Result<(State, f64)> {
-        let (sys, sp) = (self.sys, &self.sp);
+        match self.sp.method {
+            Method::Ros34pw2 => self.attempt_ros34pw2(s, h, t1),
+            _ => self.attempt_ros23(s, h, t1),
+        }
+    }
+
+    /// F0, df/dt and the contact Jacobian at the start s (from the cache when it holds them),
+    /// the start's feet, and whether this is a retry after a rejection.
+    fn start(&mut self, s: &State) -> Result<(StateRate, SVector<f64, 12>, ContactJacobian, [dynamics::FootResult; 3], bool)> {
+        let sys = self.sys;
         if !matches!(&*self.cache, Some(c) if c.at == *s) {
             let (f0, d0) = sys.rate(s)?;
             *self.cache = Some(StartCache { at: *s, f0, feet0: d0.feet, composite0: d0.composite, tv: None, prev: None, attempts: 0 });
@@ -423,7 +454,14 @@ impl RosenbrockStepper<'_, '_, '_> {
             c.tv = Some(((ft.to_vec12() - f0v) / dt, ContactJacobian::new(sys.model, s, &c.feet0, &c.composite0)));
         }
         let (tv, jac) = c.tv.expect("set above");
-        let d0_feet = c.feet0;
+        Ok((f0, tv, jac, c.feet0, retry))
+    }
+
+    /// One attempt of the modified Rosenbrock triple from s with step h, ending at time t1.
+    fn attempt_ros23(&mut self, s: &State, h: f64, t1: f64) -> Result<(State, f64)> {
+        let (sys, sp) = (self.sys, self.sp);
+        let (f0, tv, jac, d0_feet, retry) = self.start(s)?;
+        let f0v = f0.to_vec12();
         let lu = RosenbrockMatrix::new(&jac, ROS23_D * h);
         let singular = || Error::Integration { time: s.time, cause: "singular Rosenbrock matrix".into() };
         let hd_t = tv * (h * ROS23_D);
@@ -438,7 +476,7 @@ impl RosenbrockStepper<'_, '_, '_> {
         let (f2, d2) = sys.rate(&new)?;
         let k3v = lu.solve(&(f2.to_vec12() - (k2v - f1v) * ROS23_E32 - (k1v - f0v) * 2.0 + hd_t)).ok_or_else(singular)?;
         let err = (k1v - 2.0 * k2v + k3v) * (h / 6.0);
-        let mut e = error_norm12(sp, &err, s, &new);
+        let mut e = error_norm12(&sp, &err, s, &new);
         // Across a contact switch the contact law jumps (Fz = -c1 zdot at z = 0-, the
         // tangential damping on or off), so the error estimate measures the jump rather than
         // integration error and no step short enough to pass it exists: the step halves down
@@ -446,7 +484,7 @@ impl RosenbrockStepper<'_, '_, '_> {
         if e.is_finite() && h <= sp.switch_step && (0..3).any(|i| switched(&d0_feet[i].contact, &d2.feet[i].contact)) {
             e = e.min(1.0);
         }
-        self.last = Some((k1, k2));
+        self.last = Some((k1, k2, StateRate::default()));
         if e <= 1.0 {
             let switched = (0..3).any(|i| switched(&d0_feet[i].contact, &d2.feet[i].contact));
             let prev = Some(PreviousStep { f0: f0v, k2: k2v, h, seeds_secant: !switched && !retry && h >= SECANT_MIN_STEP && clear_of_switches(&d2.feet) });
@@ -454,6 +492,201 @@ impl RosenbrockStepper<'_, '_, '_> {
         }
         Ok((new, e))
     }
+
+    /// One attempt of ROS34PW2 (see [`ros34pw2`]) from s with step h, ending at time t1.
+    ///
+    /// Every foot is held on the branch of the contact law it starts on, so the stages see a
+    /// smooth right-hand side and the error estimate measures integration error, not the jump
+    /// of the law. A step whose end lies past a switching surface is accepted only when the
+    /// part beyond the switch (estimated from the switching function, see [`switch_fraction`])
+    /// costs less than a tenth of the tolerance on the held branch; otherwise it is retried to
+    /// end just past the estimated switch. The next step then starts on the new branch.
+    fn attempt_ros34pw2(&mut self, s: &State, h: f64, t1: f64) -> Result<(State, f64)> {
+        use ros34pw2::{ALPHA, B, B_EMBEDDED, GAMMA, GAMMA_DIAG, GAMMA_SUM};
+        let (sys, sp) = (self.sys, self.sp);
+        let (f0, tv, jac, d0_feet, retry) = self.start(s)?;
+        let k_contact = sys.model.params.contact.k;
+        let modes = d0_feet.map(|f| held_mode(&f, k_contact, sys.model.params.contact.c1));
+        let lu = RosenbrockMatrix::new(&jac, GAMMA_DIAG * h);
+        let singular = || Error::Integration { time: s.time, cause: "singular Rosenbrock matrix".into() };
+        let mut k = [SVector::<f64, 12>::zeros(); 4];
+        let mut powers = [(f0.power_actuators, f0.power_contact); 4];
+        for i in 0..4 {
+            let fi = if i == 0 {
+                f0.to_vec12()
+            } else {
+                let mut xi = k[0] * (h * ALPHA[i][0]);
+                for j in 1..i {
+                    xi += k[j] * (h * ALPHA[i][j]);
+                }
+                let alpha: f64 = ALPHA[i].iter().sum();
+                let (fi, _) = sys.rate_in(&s.retract(&StateRate::from_vec12(&xi, 0.0, 0.0), alpha * h), Some(&modes))?;
+                powers[i] = (fi.power_actuators, fi.power_contact);
+                local_rate(&fi, &xi)
+            };
+            // (I - h g J) k_i = F_i + h J sum_j g_ij k_j + g_i h T.
+            let mut rhs = fi + tv * (GAMMA_SUM[i] * h);
+            if i > 0 {
+                let mut acc = k[0] * GAMMA[i][0];
+                for j in 1..i {
+                    acc += k[j] * GAMMA[i][j];
+                }
+                rhs += jac.apply(&acc) * h;
+            }
+            k[i] = lu.solve(&rhs).ok_or_else(singular)?;
+        }
+        let (mut mean, mut err) = (SVector::<f64, 12>::zeros(), SVector::<f64, 12>::zeros());
+        let (mut pa, mut pc) = (0.0, 0.0);
+        for i in 0..4 {
+            mean += k[i] * B[i];
+            err += k[i] * (h * (B[i] - B_EMBEDDED[i]));
+            pa += powers[i].0 * B[i];
+            pc += powers[i].1 * B[i];
+        }
+        let mean = StateRate::from_vec12(&mean, pa, pc);
+        let mut new = s.retract(&mean.scaled(h), h);
+        new.time = t1;
+        let (f_end, d_end) = sys.rate(&new)?;
+        let mut e = error_norm12(&sp, &err, s, &new);
+        let held_switched = (0..3).any(|i| modes[i].is_some() && switched(&d0_feet[i].contact, &d_end.feet[i].contact));
+        let switched = (0..3).any(|i| switched(&d0_feet[i].contact, &d_end.feet[i].contact));
+        if e.is_finite() && h <= sp.switch_step && switched {
+            e = e.min(1.0);
+        }
+        // The held branch's rate at the end: the continuous extension ends on it.
+        let mut f_held = f_end;
+        if held_switched && e <= 1.0 {
+            f_held = sys.rate_in(&new, Some(&modes))?.0;
+            let theta = switch_fraction(&sys.model.params.contact, &d0_feet, &d_end.feet, &modes, h);
+            let beyond = (f_end.to_vec12() - f_held.to_vec12()) * ((1.0 - theta) * h);
+            if error_norm12(&sp, &beyond, s, &new) > 0.1 {
+                // Just past the switch: the overshoot of a retry is a thousandth of its length.
+                self.hint.set(Some(theta * h * (1.0 + 1e-6) + 1e-13));
+                e = e.max(1.0 + 1e-9);
+            }
+        }
+        let end_slope = StateRate::from_vec12(&local_rate(&f_held, &(mean.to_vec12() * h)), f_held.power_actuators, f_held.power_contact);
+        self.last = Some((f0, mean, end_slope));
+        if e <= 1.0 {
+            let prev = Some(PreviousStep { f0: f0.to_vec12(), k2: mean.to_vec12(), h, seeds_secant: !switched && !retry && h >= SECANT_MIN_STEP && clear_of_switches(&d_end.feet) });
+            *self.cache = Some(StartCache { at: new, f0: f_end, feet0: d_end.feet, composite0: d_end.composite, tv: None, prev, attempts: 0 });
+        }
+        Ok((new, e))
+    }
+}
+
+/// The branch a foot is held on along a step: its own at the start, unless it starts within
+/// [`HOLD_MARGIN`] of a switching surface, where it is left on its own branch at every stage
+/// and the error control deals with its jumps.
+fn held_mode(f: &dynamics::FootResult, k: f64, c1: f64) -> Option<ContactMode> {
+    let z = f.contact.height;
+    if z.abs() < HOLD_MARGIN {
+        return None;
+    }
+    if f.contact.active && (c1 * f.vel.z + k * z).abs() < k * HOLD_MARGIN {
+        return None;
+    }
+    Some(f.contact.mode())
+}
+
+/// Distance from a switching surface (height, or the unclamped normal force over k) inside
+/// which a foot is not held on its branch (see [`held_mode`]). Zero: every foot is held.
+///
+/// A grazing foot (a wheel lifting off with micrometres per second, a sliding wheel skimming
+/// the ground) switches by the hundred at femtometre heights, and on stiff ground locating
+/// each switch is ruinous: 3.7M right-hand sides per cycle at k = 1e6, 15M at 1e7, 37M at 1e8
+/// (the triple: 0.14M, 0.43M, 1.04M). A margin of 1 nm cut that to 0.95M, 1.7M and 6.0M, but
+/// the default ground then cost 40k instead of 29k with a 1e-3 N m error after the left
+/// landing, as a third-order error control copes worse with jumps than the triple's. So no
+/// margin, and ROS34PW2 is for soft and medium ground (k <= 1e5) until grazing contacts get a
+/// treatment of their own (a sliding mode on z = 0 in Filippov's sense).
+const HOLD_MARGIN: f64 = 0.0;
+
+/// Where in a step (0..1) the first foot that changed branch crossed its switching surface:
+/// the root of its switching function interpolated linearly between the step's ends (the
+/// height for touchdown and liftoff, the unclamped normal force -c1 zdot - k z for the
+/// no-adhesion clamp). Both are functions of the state alone, and along a step held on one
+/// branch they are smooth, so the estimate improves quadratically as the retries close in.
+fn switch_fraction(c: &crate::params::ContactParams, before: &[dynamics::FootResult; 3], after: &[dynamics::FootResult; 3], held: &[Option<ContactMode>; 3], h: f64) -> f64 {
+    let g = |f: &dynamics::FootResult, by_height: bool| if by_height { f.contact.height } else { -c.c1 * f.vel.z - c.k * f.contact.height };
+    let mut theta = 1.0f64;
+    for ((a, b), m) in before.iter().zip(after).zip(held) {
+        if m.is_none() || !switched(&a.contact, &b.contact) {
+            continue;
+        }
+        let by_height = a.contact.active != b.contact.active;
+        let (g0, g1) = (g(a, by_height), g(b, by_height));
+        if !(g0 != g1 && g0 * g1 <= 0.0) {
+            continue;
+        }
+        let mut s = g0 / (g0 - g1);
+        if by_height {
+            // The height's rate is the rim point's vertical velocity: Newton on the cubic
+            // Hermite interpolant of the height, from the chord's root.
+            let (d0, d1) = (a.vel.z * h, b.vel.z * h);
+            for _ in 0..8 {
+                let (s2, s3) = (s * s, s * s * s);
+                let p = g0 * (2.0 * s3 - 3.0 * s2 + 1.0) + d0 * (s3 - 2.0 * s2 + s) + g1 * (3.0 * s2 - 2.0 * s3) + d1 * (s3 - s2);
+                let dp = g0 * (6.0 * s2 - 6.0 * s) + d0 * (3.0 * s2 - 4.0 * s + 1.0) + g1 * (6.0 * s - 6.0 * s2) + d1 * (3.0 * s2 - 2.0 * s);
+                if dp == 0.0 {
+                    break;
+                }
+                let next = (s - p / dp).clamp(0.0, 1.0);
+                if (next - s).abs() < 1e-15 {
+                    s = next;
+                    break;
+                }
+                s = next;
+            }
+        }
+        theta = theta.min(s);
+    }
+    theta.clamp(0.0, 1.0)
+}
+
+/// The rate of a state y0 ⊕ xi expressed in the tangent coordinates xi at y0: the orientation
+/// is y0's times exp(xi_ang), so d xi_ang / dt = dexp^-1(w) = w + 1/2 xi_ang x w + O(|xi|^2 w).
+/// The triple's order 2 does not see the correction; a third-order scheme loses its order on
+/// a turning platform without it. (The 1/12 xi x (xi x w) term is fourth order here.)
+fn local_rate(f: &StateRate, xi: &SVector<f64, 12>) -> SVector<f64, 12> {
+    let mut v = f.to_vec12();
+    let xi_ang = Vector3::new(xi[3], xi[4], xi[5]);
+    let corr = xi_ang.cross(&f.ang) * 0.5;
+    v[3] += corr.x;
+    v[4] += corr.y;
+    v[5] += corr.z;
+    v
+}
+
+/// ROS34PW2 of Rang & Angermann (BIT 45, 2005): four stages, order 3 with an embedded order 2,
+/// L-stable and stiffly accurate, and a W-method: the order holds for any matrix in place of
+/// the Jacobian and any df/dt, which matters here because [`ContactJacobian`] sees only the
+/// contact terms. In slope form, with Y_i = y0 ⊕ h sum_j alpha_ij k_j at t0 + alpha_i h:
+///   (I - h g J) k_i = F(Y_i) + h J sum_j g_ij k_j + g_i h T,  y1 = y0 ⊕ h sum b_i k_i,
+/// error h sum (b_i - b^_i) k_i. Rows and columns by stage; strictly lower triangular.
+mod ros34pw2 {
+    pub const GAMMA_DIAG: f64 = 0.435_866_521_508_459;
+    pub const ALPHA: [[f64; 3]; 4] = [
+        [0.0, 0.0, 0.0],
+        [0.871_733_043_016_918_01, 0.0, 0.0],
+        [0.844_570_600_153_694_23, -0.112_990_642_364_841_85, 0.0],
+        [0.0, 0.0, 1.0],
+    ];
+    pub const GAMMA: [[f64; 3]; 4] = [
+        [0.0, 0.0, 0.0],
+        [-0.871_733_043_016_918_01, 0.0, 0.0],
+        [-0.903_380_570_130_440_82, 0.054_180_672_388_095_326, 0.0],
+        [0.242_123_807_060_953_46, -1.223_250_583_904_514_7, 0.545_260_255_335_102_14],
+    ];
+    /// g_i = g + sum_j g_ij.
+    pub const GAMMA_SUM: [f64; 4] = [
+        GAMMA_DIAG,
+        GAMMA_DIAG + GAMMA[1][0],
+        GAMMA_DIAG + GAMMA[2][0] + GAMMA[2][1],
+        GAMMA_DIAG + GAMMA[3][0] + GAMMA[3][1] + GAMMA[3][2],
+    ];
+    pub const B: [f64; 4] = [0.242_123_807_060_953_46, -1.223_250_583_904_514_7, 1.545_260_255_335_102_0, GAMMA_DIAG];
+    pub const B_EMBEDDED: [f64; 4] = [0.378_109_031_458_193_69, -0.096_042_292_212_423_178, 0.5, 0.217_933_260_754_229_5];
 }
 
 /// One accepted step of the Rosenbrock triple with its continuous extension, for dense output:
@@ -464,16 +697,23 @@ impl RosenbrockStepper<'_, '_, '_> {
 pub struct DenseStep {
     pub y0: State,
     pub y1: State,
+    /// The triple: its k1 and k2 (y1 = y0 ⊕ h k2). ROS34PW2: F0, the mean slope
+    /// (y1 = y0 ⊕ h k2) and, in `k3`, the slope at y1 in y0's tangent coordinates.
     pub k1: StateRate,
     pub k2: StateRate,
+    pub k3: StateRate,
     pub h: f64,
+    /// Cubic Hermite extension from k1, k2, k3 (ROS34PW2) instead of the triple's own.
+    pub hermite: bool,
     /// The next step may take its df/dt from this one (see [`PreviousStep`]).
     pub seeds_secant: bool,
 }
 
 impl DenseStep {
-    /// Shampine & Reichelt's continuous extension of the triple (second order, equal to y0 and
+    /// The triple: Shampine & Reichelt's continuous extension (second order, equal to y0 and
     /// y1 at the ends): y(t0 + s h) = y0 + h [s (1 - s) k1 + s (s - 2 d) k2] / (1 - 2 d).
+    /// ROS34PW2: the cubic Hermite interpolant in y0's tangent coordinates (third order, as
+    /// the scheme): xi(s) = h [s k1 + s^2 (3 k2 - 2 k1 - k3) + s^3 (k1 + k3 - 2 k2)].
     pub fn at(&self, t: f64) -> State {
         if t >= self.y1.time {
             return self.y1;
@@ -482,9 +722,16 @@ impl DenseStep {
             return self.y0;
         }
         let s = (t - self.y0.time) / self.h;
-        let den = 1.0 - 2.0 * ROS23_D;
-        let (a, b) = (s * (1.0 - s) / den, s * (s - 2.0 * ROS23_D) / den);
-        let mut y = self.y0.retract(&self.k1.scaled(self.h * a).add_scaled(&self.k2, self.h * b), 0.0);
+        let mut y = if self.hermite {
+            let (s2, s3) = (s * s, s * s * s);
+            let (c1, c2, c3) = (s - 2.0 * s2 + s3, 3.0 * s2 - 2.0 * s3, s3 - s2);
+            let d = self.k1.scaled(self.h * c1).add_scaled(&self.k2, self.h * c2).add_scaled(&self.k3, self.h * c3);
+            self.y0.retract(&d, 0.0)
+        } else {
+            let den = 1.0 - 2.0 * ROS23_D;
+            let (a, b) = (s * (1.0 - s) / den, s * (s - 2.0 * ROS23_D) / den);
+            self.y0.retract(&self.k1.scaled(self.h * a).add_scaled(&self.k2, self.h * b), 0.0)
+        };
         y.time = t;
         y
     }
@@ -498,9 +745,10 @@ fn adaptive_single(
     h_next: &mut f64,
     stats: &mut StepStats,
     state: &mut State,
+    hint: Option<&Cell<Option<f64>>>,
     mut step: impl FnMut(&State, f64, f64) -> Result<(State, f64)>,
 ) -> Result<f64> {
-    let (h, err, _) = accept_one(sp, k, stats, state, h_next.min(sp.max_step), f64::INFINITY, f64::INFINITY, &mut step)?;
+    let (h, err, _) = accept_one(sp, k, stats, state, h_next.min(sp.max_step), f64::INFINITY, f64::INFINITY, hint, &mut step)?;
     *h_next = (h * step_factor(err, k)).min(sp.max_step);
     check_state(state)?;
     Ok(h)
@@ -523,14 +771,15 @@ impl Rosenbrock {
             let prev = PreviousStep { f0: sys.rate(&b.y0)?.0.to_vec12(), k2: b.k2.to_vec12(), h: b.h, seeds_secant: true };
             *cache = Some(StartCache { at: *from, f0, feet0: d0.feet, composite0: d0.composite, tv: None, prev: Some(prev), attempts: 0 });
         }
-        let mut stepper = RosenbrockStepper { sys, sp, cache, last: None };
+        let hint = Cell::new(None);
+        let mut stepper = RosenbrockStepper { sys, sp, cache, last: None, hint: &hint };
         let mut y = *from;
-        let out = adaptive_single(&sp, 3.0, &mut self.h_next, &mut self.stats, &mut y, |s, h, t1| stepper.attempt(s, h, t1));
+        let out = adaptive_single(&sp, 3.0, &mut self.h_next, &mut self.stats, &mut y, Some(&hint), |s, h, t1| stepper.attempt(s, h, t1));
         self.stats.evaluations += sys.evaluations.get() - e0;
         let h = out?;
-        let (k1, k2) = stepper.last.expect("an accepted step made an attempt");
+        let (k1, k2, k3) = stepper.last.expect("an accepted step made an attempt");
         let seeds_secant = stepper.cache.as_ref().and_then(|c| c.prev.as_ref()).is_some_and(|p| p.seeds_secant);
-        Ok(DenseStep { y0: *from, y1: y, k1, k2, h, seeds_secant })
+        Ok(DenseStep { y0: *from, y1: y, k1, k2, k3, h, hermite: sp.method == Method::Ros34pw2, seeds_secant })
     }
 }
 
@@ -554,9 +803,10 @@ impl Integrator for Rosenbrock {
     fn advance(&mut self, sys: &System, state: &mut State, t_end: f64) -> Result<()> {
         let sp = self.params;
         let mut cache = None;
-        let mut stepper = RosenbrockStepper { sys, sp, cache: &mut cache, last: None };
+        let hint = Cell::new(None);
+        let mut stepper = RosenbrockStepper { sys, sp, cache: &mut cache, last: None, hint: &hint };
         let e0 = sys.evaluations.get();
-        let out = adaptive_loop(&sp, 3.0, &mut self.h_next, &mut self.stats, state, t_end, |s, h, t1| stepper.attempt(s, h, t1));
+        let out = adaptive_loop(&sp, 3.0, &mut self.h_next, &mut self.stats, state, t_end, Some(&hint), |s, h, t1| stepper.attempt(s, h, t1));
         self.stats.evaluations += sys.evaluations.get() - e0;
         out
     }
@@ -599,7 +849,7 @@ impl Integrator for Dopri5 {
     fn advance(&mut self, sys: &System, state: &mut State, t_end: f64) -> Result<()> {
         let sp = self.params;
         let e0 = sys.evaluations.get();
-        let out = adaptive_loop(&sp, 5.0, &mut self.h_next, &mut self.stats, state, t_end, |s, h, t1| {
+        let out = adaptive_loop(&sp, 5.0, &mut self.h_next, &mut self.stats, state, t_end, None, |s, h, t1| {
             let y0 = s.to_flat();
             let mut k = [[0.0; 15]; 7];
             k[0] = flat_rate_of(sys, s.time, &y0)?;
@@ -693,7 +943,7 @@ impl AnyIntegrator {
     pub fn new(sp: &SolverParams) -> Self {
         let h0 = (sp.max_step * 0.1).max(sp.min_step * 10.0).min(1e-4);
         match sp.method {
-            Method::Rosenbrock => AnyIntegrator::Rosenbrock(Rosenbrock { params: *sp, h_next: h0, stats: StepStats::default() }),
+            Method::Rosenbrock | Method::Ros34pw2 => AnyIntegrator::Rosenbrock(Rosenbrock { params: *sp, h_next: h0, stats: StepStats::default() }),
             Method::Dopri5 => AnyIntegrator::Dopri5(Dopri5 { params: *sp, h_next: h0, stats: StepStats::default() }),
             Method::Rk4 => AnyIntegrator::Rk4(Rk4 { params: *sp, stats: StepStats::default() }),
         }

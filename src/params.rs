@@ -165,6 +165,9 @@ pub enum Method {
     Dopri5,
     /// Classical Runge–Kutta 4 with fixed step `solver.fixed_step`.
     Rk4,
+    /// Adaptive ROS34PW2 (Rang & Angermann: order 3, L-stable, a W-method) with the same
+    /// contact Jacobian, df/dt and dense output machinery as `Rosenbrock`.
+    Ros34pw2,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -411,7 +414,7 @@ impl Field {
 }
 
 pub const SOURCE_CHOICES: &[&str] = &["gait", "pose_targets", "joint_angles"];
-pub const METHOD_CHOICES: &[&str] = &["rosenbrock", "dopri5", "rk4"];
+pub const METHOD_CHOICES: &[&str] = &["rosenbrock", "dopri5", "rk4", "ros34pw2"];
 pub const KNEE_CHOICES: &[&str] = &["up", "down"];
 
 fn real(name: String, unit: &'static str, desc: String, tunable: bool, get: impl Fn(&Params) -> f64 + Send + Sync + 'static, set: impl Fn(&mut Params, f64) + Send + Sync + 'static) -> Field {
@@ -607,7 +610,7 @@ pub fn fields() -> Vec<Field> {
         "Integrator",
         METHOD_CHOICES,
         |p| p.solver.method as usize,
-        |p, v| p.solver.method = [Method::Rosenbrock, Method::Dopri5, Method::Rk4][v.min(2)],
+        |p, v| p.solver.method = [Method::Rosenbrock, Method::Dopri5, Method::Rk4, Method::Ros34pw2][v.min(3)],
     ));
     let s = |name: &str, unit: &'static str, desc: &str, get: fn(&SolverParams) -> f64, set: fn(&mut SolverParams, f64)| {
         real(format!("solver.{name}"), unit, desc.into(), false, move |p| get(&p.solver), move |p, v| set(&mut p.solver, v))

@@ -640,6 +640,37 @@ fn fmu_state_round_trips_are_bit_identical() {
     assert_eq!(unsafe { b.fmi2FreeFMUstate(inst.c, &mut s) }, OK);
 }
 
+/// ROS34PW2's dense step (its Hermite slopes) and its located contact switches survive a
+/// serialized round trip: from 0.83 s, across the left leg's liftoff, the restored instance
+/// continues bit for bit, and the run equals the library's.
+#[test]
+fn fmu_state_round_trip_with_ros34pw2() {
+    let (b, dir) = load("state34");
+    let inst = Inst::new(&b, &dir, "state34");
+    assert_eq!(inst.set_int("solver.method", 3), OK);
+    inst.init();
+    let dt = 1e-3;
+    let before = inst.run(0.0, dt, 830);
+    let mut p = Params::default();
+    p.solver.method = triwheel::params::Method::Ros34pw2;
+    assert_bitwise(&before, &direct_run(&p, dt, 830));
+    let t1 = inst.get_real("time");
+    let mut s: fmi2FMUstate = null_mut();
+    assert_eq!(unsafe { b.fmi2GetFMUstate(inst.c, &mut s) }, OK);
+    let mut size = 0;
+    assert_eq!(unsafe { b.fmi2SerializedFMUstateSize(inst.c, s, &mut size) }, OK);
+    let mut bytes = vec![0 as fmi2Byte; size];
+    assert_eq!(unsafe { b.fmi2SerializeFMUstate(inst.c, s, bytes.as_mut_ptr(), size) }, OK);
+    let first = inst.run(t1, dt, 40);
+    let fresh = Inst::new(&b, &dir, "state34-fresh");
+    let mut s2: fmi2FMUstate = null_mut();
+    assert_eq!(unsafe { b.fmi2DeSerializeFMUstate(fresh.c, bytes.as_ptr(), size, &mut s2) }, OK, "{:?}", messages("state34-fresh"));
+    assert_eq!(unsafe { b.fmi2SetFMUstate(fresh.c, s2) }, OK);
+    assert_bitwise(&fresh.run(t1, dt, 40), &first);
+    assert_eq!(unsafe { b.fmi2FreeFMUstate(fresh.c, &mut s2) }, OK);
+    assert_eq!(unsafe { b.fmi2FreeFMUstate(inst.c, &mut s) }, OK);
+}
+
 #[test]
 fn pose_target_inputs_match_the_library() {
     let (b, dir) = load("pose");

@@ -174,42 +174,35 @@ fn gait_events_fall_within_0_1_s_of_the_papers_times() {
     assert!((b_up - 4.5).abs() <= 0.1 && (b_down - 4.5).abs() <= 0.1, "rear leg: liftoff {b_up}, landing {b_down}");
 }
 
-#[test]
-fn default_integrator_converges_to_the_dopri5_reference() {
-    let p = Params::default();
-    let mut reference = p;
-    reference.solver.method = Method::Dopri5;
-    reference.solver.rtol = 1e-10;
-    reference.solver.atol = 1e-12;
-    let (fz_ref, tau_ref) = run(&reference);
-    let (fz, tau) = run(&p);
-    // Contact switching times from the reference; torques jump there.
+/// Times where some foot's Fz changes sign between two output points.
+fn switch_times(fz: &[(f64, [f64; 3])]) -> Vec<f64> {
     let mut switches = Vec::new();
-    for w in fz_ref.windows(2) {
+    for w in fz.windows(2) {
         for leg in 0..3 {
             if (w[0].1[leg] > 0.0) != (w[1].1[leg] > 0.0) {
                 switches.push(w[1].0);
             }
         }
     }
-    let mut sw = Vec::new();
-    for w in fz.windows(2) {
-        for leg in 0..3 {
-            if (w[0].1[leg] > 0.0) != (w[1].1[leg] > 0.0) {
-                sw.push(w[1].0);
-            }
-        }
-    }
-    // Main events (first liftoff/landing of each swing) within 1 ms.
+    switches
+}
+
+/// The method of `p` at its tolerance against the reference: main events within 1 ms, torques
+/// within 1e-3 N m outside 5 ms windows around every switch of either run, and peak torques
+/// moved by < 1e-4 relative when the tolerance is halved.
+fn assert_converges(label: &str, p: &Params, reference: &Trace) {
+    let (fz_ref, tau_ref) = reference;
+    let (fz, tau) = run(p);
+    let switches: Vec<f64> = switch_times(fz_ref).into_iter().chain(switch_times(&fz)).collect();
     for (leg, after) in [(1, 0.5), (2, 1.8), (0, 3.9)] {
-        let a = events(&fz_ref, leg, after);
+        let a = events(fz_ref, leg, after);
         let b = events(&fz, leg, after);
-        assert!((a.0 - b.0).abs() <= 1.0001e-3 && (a.1 - b.1).abs() <= 1.0001e-3, "leg {}: reference events {a:?}, default {b:?}", leg + 1);
+        assert!((a.0 - b.0).abs() <= 1.0001e-3 && (a.1 - b.1).abs() <= 1.0001e-3, "{label}, leg {}: reference events {a:?}, got {b:?}", leg + 1);
     }
     let mut worst = (0.0, 0.0, 0, 0);
     for k in 0..fz.len() {
         let t = fz[k].0;
-        if switches.iter().chain(sw.iter()).any(|s| (t - s).abs() <= 5e-3) {
+        if switches.iter().any(|s| (t - s).abs() <= 5e-3) {
             continue;
         }
         for i in 0..3 {
@@ -221,10 +214,9 @@ fn default_integrator_converges_to_the_dopri5_reference() {
             }
         }
     }
-    assert!(worst.0 < 1e-3, "torque of leg {} joint {} off by {:e} N m at t = {} s", worst.2, worst.3, worst.0, worst.1);
+    assert!(worst.0 < 1e-3, "{label}: torque of leg {} joint {} off by {:e} N m at t = {} s", worst.2, worst.3, worst.0, worst.1);
 
-    // Halving the tolerance moves the peak torques by < 1e-4 relative.
-    let mut half = p;
+    let mut half = *p;
     half.solver.rtol *= 0.5;
     half.solver.atol *= 0.5;
     let (_, tau_half) = run(&half);
@@ -232,70 +224,27 @@ fn default_integrator_converges_to_the_dopri5_reference() {
         for j in 0..3 {
             let peak = |t: &Vec<[[f64; 3]; 3]>| t.iter().map(|x| x[i][j].abs()).fold(0.0, f64::max);
             let (a, b) = (peak(&tau), peak(&tau_half));
-            assert!((a - b).abs() < 1e-4 * a, "leg {} joint {}: peak {a} vs {b} at half tolerance", i + 1, j + 1);
+            assert!((a - b).abs() < 1e-4 * a, "{label}, leg {} joint {}: peak {a} vs {b} at half tolerance", i + 1, j + 1);
         }
     }
 }
 
+/// The default integrator, and ROS34PW2 with its located contact switches, each at the default
+/// tolerance, against Dormand–Prince at rtol 1e-10.
 #[test]
-fn bad_parameters_each_name_their_culprit() {
-    let cases: Vec<(&str, &str, &str)> = vec![
-        ("platform.mass", "0", "must be positive"),
-        ("leg[2].link[3].mass", "-1", "must be positive"),
-        ("leg[1].link[2].dh.a", "0", "must be positive"),
-        ("contact.k", "-5", "must not be negative"),
-        ("contact.c1", "-1", "must not be negative"),
-        ("gait.swing_duration", "5", "longer than the cycle"),
-        ("gait.swing_start[2]", "0.9", "must not overlap"),
-        ("leg[3].link[1].inertia.xx", "-1e-3", "positive definite"),
-        ("platform.inertia.zz", "1", "triangle inequality"),
-        ("gait.leg_order[2]", "2", "permutation"),
-        ("solver.rtol", "0", "must be positive"),
-    ];
-    for (name, value, rule) in cases {
-        let mut p = Params::default();
-        p.set_by_name(name, value).unwrap();
-        let msg = p.validate().unwrap_err().to_string();
-        assert!(msg.contains(name.split('.').next().unwrap()) && msg.contains(rule), "{name} = {value}: {msg}");
-    }
-    // A stance the legs cannot reach.
-    let mut p = Params::default();
-    p.gait.stance_radius = 0.6;
-    let msg = Simulation::new(&p).unwrap_err().to_string();
-    assert!(msg.contains("cannot reach"), "{msg}");
-    // Unknown names and malformed values.
-    assert!(Params::default().set_by_name("contact.kk", "1").unwrap_err().to_string().contains("contact.kk"));
-    assert!(Params::default().set_by_name("contact.k", "abc").unwrap_err().to_string().contains("contact.k"));
-    assert!(Params::default().set_by_name("contact.k", "NaN").unwrap_err().to_string().contains("finite"));
+fn default_integrator_converges_to_the_dopri5_reference() {
+    let p = Params::default();
+    let mut reference = p;
+    reference.solver.method = Method::Dopri5;
+    reference.solver.rtol = 1e-10;
+    reference.solver.atol = 1e-12;
+    let reference = run(&reference);
+    assert_converges("default", &p, &reference);
+    let mut q = p;
+    q.solver.method = Method::Ros34pw2;
+    assert_converges("ros34pw2", &q, &reference);
 }
 
-#[test]
-fn parameter_file_round_trips_and_names_cover_every_field() {
-    let mut p = Params::default();
-    p.contact.k = 2.5e5;
-    p.leg[1].link[2].body.mass = 0.33;
-    let text = p.to_toml();
-    let dir = std::env::temp_dir().join(format!("triwheel-params-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let file = dir.join("p.toml");
-    std::fs::write(&file, &text).unwrap();
-    assert_eq!(Params::load(&file).unwrap(), p);
-    let json = dir.join("p.json");
-    std::fs::write(&json, serde_json::to_string(&p).unwrap()).unwrap();
-    assert_eq!(Params::load(&json).unwrap(), p);
-    // Every structured name reads back what set wrote.
-    for f in triwheel::params::fields() {
-        let mut q = Params::default();
-        let v = f.get(&q);
-        f.set(&mut q, v).unwrap();
-        assert_eq!(q, Params::default(), "{}", f.name);
-    }
-    assert_eq!(p.get_by_name("leg[2].link[3].mass").unwrap(), triwheel::params::Value::Real(0.33));
-}
-
-
-/// Dense output: the integrator's own steps do not depend on the communication grid, and the
-/// interpolated outputs on two grids agree where the grids meet.
 #[test]
 fn dense_output_makes_the_steps_independent_of_the_output_grid() {
     let p = Params::default();

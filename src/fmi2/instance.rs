@@ -62,7 +62,7 @@ pub struct Instance {
 
 /// Serialized FMU state layout: magic, version, GUID, payload length, payload, FNV-1a 64.
 const STATE_MAGIC: &[u8; 8] = b"TWFMUST\0";
-const STATE_VERSION: u32 = 3;
+const STATE_VERSION: u32 = 4;
 
 fn percent_decode(s: &str) -> Result<String, String> {
     let b = s.as_bytes();
@@ -777,6 +777,8 @@ impl Instance {
                         put_state(&mut p, &d.step.y1);
                         put_rate(&mut p, &d.step.k1);
                         put_rate(&mut p, &d.step.k2);
+                        put_rate(&mut p, &d.step.k3);
+                        p.push(d.step.hermite as u8);
                         put_f64(&mut p, d.step.h);
                         p.push(d.step.seeds_secant as u8);
                     }
@@ -876,10 +878,11 @@ impl Instance {
             }
             if r.u8()? != 0 {
                 let (y0, y1) = (read_state(&mut r)?, read_state(&mut r)?);
-                let (k1, k2) = (read_rate(&mut r)?, read_rate(&mut r)?);
+                let (k1, k2, k3) = (read_rate(&mut r)?, read_rate(&mut r)?, read_rate(&mut r)?);
+                let hermite = r.u8()? != 0;
                 let h = r.f64()?;
                 let seeds_secant = r.u8()? != 0;
-                sim.dense = Some(crate::simulation::DenseAhead { step: crate::integrator::DenseStep { y0, y1, k1, k2, h, seeds_secant }, cache: None });
+                sim.dense = Some(crate::simulation::DenseAhead { step: crate::integrator::DenseStep { y0, y1, k1, k2, k3, h, hermite, seeds_secant }, cache: None });
             }
             Some(sim)
         } else {
