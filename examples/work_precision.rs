@@ -43,7 +43,12 @@ fn main() {
     let ((fz_ref, tau_ref), _, _) = run(&r);
     let sw_ref = switches(&fz_ref);
     let args: Vec<String> = std::env::args().skip(1).collect();
-    let methods: Vec<Method> = if args.is_empty() { vec![Method::Rosenbrock, Method::Dopri5] } else { args.iter().map(|a| if a == "dopri5" { Method::Dopri5 } else { Method::Rosenbrock }).collect() };
+    let method = |a: &str| match a {
+        "dopri5" => Method::Dopri5,
+        "rosenbrock" => Method::Rosenbrock,
+        _ => Method::Ros34pw2,
+    };
+    let methods: Vec<Method> = if args.is_empty() { vec![Method::Ros34pw2, Method::Rosenbrock, Method::Dopri5] } else { args.iter().map(|a| method(a)).collect() };
     println!("{:<11} {:>8} {:>8} {:>9} {:>9} {:>12} {:>10}", "method", "rtol", "atol", "wall s", "rhs", "max err N m", "at t s");
     for m in methods {
         for (rtol, atol) in [(1e-4, 1e-6), (1e-5, 1e-7), (1e-6, 1e-8), (1e-7, 1e-9)] {

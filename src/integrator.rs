@@ -411,7 +411,7 @@ struct RosenbrockStepper<'s, 'a, 'c, 'h> {
     cache: &'c mut Option<StartCache>,
     /// The slopes of the last attempt that the continuous extension of an accepted step
     /// needs (see [`DenseStep`]).
-    last: Option<(StateRate, StateRate, StateRate)>,
+    last: Option<(StateRate, StateRate, StateRate, bool)>,
     /// The step to retry with after a rejection, when the attempt knows better than the error
     /// controller (ROS34PW2 across a contact switch).
     hint: &'h Cell<Option<f64>>,
@@ -420,20 +420,31 @@ struct RosenbrockStepper<'s, 'a, 'c, 'h> {
 impl RosenbrockStepper<'_, '_, '_, '_> {
     /// One attempt of the configured Rosenbrock scheme from s with step h, ending at time t1.
     fn attempt(&mut self, s: &State, h: f64, t1: f64) -> Result<(State, f64)> {
-        match self.sp.method {
-            Method::Ros34pw2 => self.attempt_ros34pw2(s, h, t1),
-            _ => self.attempt_ros23(s, h, t1),
+        if self.sp.method == Method::Ros34pw2 {
+            self.prime(s)?;
+            let c = &self.sys.model.params.contact;
+            let feet = &self.cache.as_ref().expect("primed").feet0;
+            if !feet.iter().any(|f| grazing(f, c.k, c.c1)) {
+                return self.attempt_ros34pw2(s, h, t1);
+            }
         }
+        self.attempt_ros23(s, h, t1)
+    }
+
+    /// Makes the cache hold F0 at s.
+    fn prime(&mut self, s: &State) -> Result<()> {
+        if !matches!(&*self.cache, Some(c) if c.at == *s) {
+            let (f0, d0) = self.sys.rate(s)?;
+            *self.cache = Some(StartCache { at: *s, f0, feet0: d0.feet, composite0: d0.composite, tv: None, prev: None, attempts: 0 });
+        }
+        Ok(())
     }
 
     /// F0, df/dt and the contact Jacobian at the start s (from the cache when it holds them),
     /// the start's feet, and whether this is a retry after a rejection.
     fn start(&mut self, s: &State) -> Result<(StateRate, SVector<f64, 12>, ContactJacobian, [dynamics::FootResult; 3], bool)> {
         let sys = self.sys;
-        if !matches!(&*self.cache, Some(c) if c.at == *s) {
-            let (f0, d0) = sys.rate(s)?;
-            *self.cache = Some(StartCache { at: *s, f0, feet0: d0.feet, composite0: d0.composite, tv: None, prev: None, attempts: 0 });
-        }
+        self.prime(s)?;
         let c = self.cache.as_mut().expect("set above");
         // A retry from the same start (after a rejection) does not seed the next step's secant.
         let retry = c.attempts > 0;
@@ -484,7 +495,7 @@ impl RosenbrockStepper<'_, '_, '_, '_> {
         if e.is_finite() && h <= sp.switch_step && (0..3).any(|i| switched(&d0_feet[i].contact, &d2.feet[i].contact)) {
             e = e.min(1.0);
         }
-        self.last = Some((k1, k2, StateRate::default()));
+        self.last = Some((k1, k2, StateRate::default(), false));
         if e <= 1.0 {
             let switched = (0..3).any(|i| switched(&d0_feet[i].contact, &d2.feet[i].contact));
             let prev = Some(PreviousStep { f0: f0v, k2: k2v, h, seeds_secant: !switched && !retry && h >= SECANT_MIN_STEP && clear_of_switches(&d2.feet) });
@@ -505,8 +516,7 @@ impl RosenbrockStepper<'_, '_, '_, '_> {
         use ros34pw2::{ALPHA, B, B_EMBEDDED, GAMMA, GAMMA_DIAG, GAMMA_SUM};
         let (sys, sp) = (self.sys, self.sp);
         let (f0, tv, jac, d0_feet, retry) = self.start(s)?;
-        let k_contact = sys.model.params.contact.k;
-        let modes = d0_feet.map(|f| held_mode(&f, k_contact, sys.model.params.contact.c1));
+        let modes = d0_feet.map(|f| Some(f.contact.mode()));
         let lu = RosenbrockMatrix::new(&jac, GAMMA_DIAG * h);
         let singular = || Error::Integration { time: s.time, cause: "singular Rosenbrock matrix".into() };
         let mut k = [SVector::<f64, 12>::zeros(); 4];
@@ -566,7 +576,7 @@ impl RosenbrockStepper<'_, '_, '_, '_> {
             }
         }
         let end_slope = StateRate::from_vec12(&local_rate(&f_held, &(mean.to_vec12() * h)), f_held.power_actuators, f_held.power_contact);
-        self.last = Some((f0, mean, end_slope));
+        self.last = Some((f0, mean, end_slope, true));
         if e <= 1.0 {
             let prev = Some(PreviousStep { f0: f0.to_vec12(), k2: mean.to_vec12(), h, seeds_secant: !switched && !retry && h >= SECANT_MIN_STEP && clear_of_switches(&d_end.feet) });
             *self.cache = Some(StartCache { at: new, f0: f_end, feet0: d_end.feet, composite0: d_end.composite, tv: None, prev, attempts: 0 });
@@ -575,32 +585,23 @@ impl RosenbrockStepper<'_, '_, '_, '_> {
     }
 }
 
-/// The branch a foot is held on along a step: its own at the start, unless it starts within
-/// [`HOLD_MARGIN`] of a switching surface, where it is left on its own branch at every stage
-/// and the error control deals with its jumps.
-fn held_mode(f: &dynamics::FootResult, k: f64, c1: f64) -> Option<ContactMode> {
+/// Whether a foot starts a step within [`GRAZING_MARGIN`] of a switching surface (its height,
+/// or its unclamped normal force over k).
+fn grazing(f: &dynamics::FootResult, k: f64, c1: f64) -> bool {
     let z = f.contact.height;
-    if z.abs() < HOLD_MARGIN {
-        return None;
-    }
-    if f.contact.active && (c1 * f.vel.z + k * z).abs() < k * HOLD_MARGIN {
-        return None;
-    }
-    Some(f.contact.mode())
+    z.abs() < GRAZING_MARGIN || (f.contact.active && (c1 * f.vel.z + k * z).abs() < k * GRAZING_MARGIN)
 }
 
-/// Distance from a switching surface (height, or the unclamped normal force over k) inside
-/// which a foot is not held on its branch (see [`held_mode`]). Zero: every foot is held.
+/// Within this distance of a switching surface ROS34PW2 hands the step to the triple.
 ///
 /// A grazing foot (a wheel lifting off with micrometres per second, a sliding wheel skimming
-/// the ground) switches by the hundred at femtometre heights, and on stiff ground locating
-/// each switch is ruinous: 3.7M right-hand sides per cycle at k = 1e6, 15M at 1e7, 37M at 1e8
-/// (the triple: 0.14M, 0.43M, 1.04M). A margin of 1 nm cut that to 0.95M, 1.7M and 6.0M, but
-/// the default ground then cost 40k instead of 29k with a 1e-3 N m error after the left
-/// landing, as a third-order error control copes worse with jumps than the triple's. So no
-/// margin, and ROS34PW2 is for soft and medium ground (k <= 1e5) until grazing contacts get a
-/// treatment of their own (a sliding mode on z = 0 in Filippov's sense).
-const HOLD_MARGIN: f64 = 0.0;
+/// the ground) switches by the hundred at femtometre heights. On stiff ground, locating each
+/// switch was ruinous (3.7M right-hand sides per cycle at k = 1e6, 15M at 1e7, 37M at 1e8,
+/// where the triple takes 0.14M, 0.43M, 1.04M), and letting ROS34PW2's third-order error
+/// control step across the jumps instead was little better (0.95M, 1.7M, 6.0M). The triple
+/// copes with jumps best, so it takes the steps that start there; the two share the start
+/// cache, df/dt and the step-size controller (both control a second-order error).
+const GRAZING_MARGIN: f64 = 1e-9;
 
 /// Where in a step (0..1) the first foot that changed branch crossed its switching surface:
 /// the root of its switching function interpolated linearly between the step's ends (the
@@ -777,9 +778,9 @@ impl Rosenbrock {
         let out = adaptive_single(&sp, 3.0, &mut self.h_next, &mut self.stats, &mut y, Some(&hint), |s, h, t1| stepper.attempt(s, h, t1));
         self.stats.evaluations += sys.evaluations.get() - e0;
         let h = out?;
-        let (k1, k2, k3) = stepper.last.expect("an accepted step made an attempt");
+        let (k1, k2, k3, hermite) = stepper.last.expect("an accepted step made an attempt");
         let seeds_secant = stepper.cache.as_ref().and_then(|c| c.prev.as_ref()).is_some_and(|p| p.seeds_secant);
-        Ok(DenseStep { y0: *from, y1: y, k1, k2, k3, h, hermite: sp.method == Method::Ros34pw2, seeds_secant })
+        Ok(DenseStep { y0: *from, y1: y, k1, k2, k3, h, hermite, seeds_secant })
     }
 }
 

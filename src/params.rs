@@ -159,14 +159,15 @@ pub struct InputParams {
 #[serde(rename_all = "snake_case")]
 pub enum Method {
     /// Adaptive modified Rosenbrock triple (ode23s formula) with the contact Jacobian on the
-    /// 6 platform DOF.
+    /// 6 platform DOF (the default until ROS34PW2 took over).
     Rosenbrock,
     /// Adaptive Dormand–Prince 5(4), the accuracy reference.
     Dopri5,
     /// Classical Runge–Kutta 4 with fixed step `solver.fixed_step`.
     Rk4,
-    /// Adaptive ROS34PW2 (Rang & Angermann: order 3, L-stable, a W-method) with the same
-    /// contact Jacobian, df/dt and dense output machinery as `Rosenbrock`.
+    /// Default. Adaptive ROS34PW2 (Rang & Angermann: order 3, L-stable, a W-method) with the
+    /// same contact Jacobian and df/dt, located contact switches, and the triple's steps while
+    /// a foot grazes a switching surface.
     Ros34pw2,
 }
 
@@ -309,7 +310,7 @@ impl Default for Params {
             },
             input: InputParams { source: InputSource::Gait, filter_frequency: 10.0 },
             solver: SolverParams {
-                method: Method::Rosenbrock,
+                method: Method::Ros34pw2,
                 rtol: 1e-6,
                 atol: 1e-8,
                 max_step: 5e-3,

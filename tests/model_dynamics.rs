@@ -229,8 +229,8 @@ fn assert_converges(label: &str, p: &Params, reference: &Trace) {
     }
 }
 
-/// The default integrator, and ROS34PW2 with its located contact switches, each at the default
-/// tolerance, against Dormand–Prince at rtol 1e-10.
+/// The default integrator (ROS34PW2 with its located contact switches), and the triple, each at
+/// the default tolerance, against Dormand–Prince at rtol 1e-10.
 #[test]
 fn default_integrator_converges_to_the_dopri5_reference() {
     let p = Params::default();
@@ -240,9 +240,10 @@ fn default_integrator_converges_to_the_dopri5_reference() {
     reference.solver.atol = 1e-12;
     let reference = run(&reference);
     assert_converges("default", &p, &reference);
+    assert_eq!(p.solver.method, Method::Ros34pw2);
     let mut q = p;
-    q.solver.method = Method::Ros34pw2;
-    assert_converges("ros34pw2", &q, &reference);
+    q.solver.method = Method::Rosenbrock;
+    assert_converges("triple", &q, &reference);
 }
 
 #[test]
