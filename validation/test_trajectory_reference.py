@@ -8,8 +8,8 @@ The whole cycle is integrated, COMPARE_STOP = STOP_TIME = 4.6 s, so the left (0.
 torque errors of the rear swing part (t >= REAR_SWING_FROM) are reported separately.
 
 Tolerances: TOL_TAU = 1e-3 N m outside +-WINDOW = 5 ms of every contact switch (the FMU's
-default Rosenbrock at rtol 1e-6 agrees with its own DoPri5 at rtol 1e-10 to 4e-4 N m, so 1e-3
-is the natural bound for its solver error); events on the 1 ms grid within EVENT_TOL = 1 ms.
+default integrator (ROS34PW2) at rtol 1e-6 agrees with its own DoPri5 at rtol 1e-10 to 2.4e-4 N m,
+so 1e-3 is the natural bound for its solver error); events on the 1 ms grid within EVENT_TOL = 1 ms.
 """
 
 import numpy as np
