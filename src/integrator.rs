@@ -30,11 +30,16 @@ pub struct System<'a> {
     pub input: &'a InputStage,
     /// Right-hand sides evaluated so far (for [`StepStats`]).
     pub evaluations: std::cell::Cell<u64>,
+    /// The last prescribed motion and its time: ROS34PW2's last stage and the end of its step
+    /// are at the same time (alpha_4 = 1), and so are the retries of a located switch, so one
+    /// in four right-hand sides of a step need not redo the gait plan and the IK (a function of
+    /// the time alone while a step is taken).
+    last_input: Cell<Option<(f64, crate::input_stage::Prescribed)>>,
 }
 
 impl<'a> System<'a> {
     pub fn new(model: &'a Model, input: &'a InputStage) -> Self {
-        System { model, input, evaluations: std::cell::Cell::new(0) }
+        System { model, input, evaluations: std::cell::Cell::new(0), last_input: Cell::new(None) }
     }
 
     pub fn rate(&self, s: &State) -> Result<(StateRate, DynamicsResult)> {
@@ -45,7 +50,14 @@ impl<'a> System<'a> {
     /// foot on its own).
     pub fn rate_in(&self, s: &State, modes: Option<&[Option<ContactMode>; 3]>) -> Result<(StateRate, DynamicsResult)> {
         self.evaluations.set(self.evaluations.get() + 1);
-        let pres = self.input.evaluate(self.model, s.time)?;
+        let pres = match self.last_input.get() {
+            Some((t, p)) if t == s.time => p,
+            _ => {
+                let p = self.input.evaluate(self.model, s.time)?;
+                self.last_input.set(Some((s.time, p)));
+                p
+            }
+        };
         let d = match modes {
             None => dynamics::evaluate_rates(self.model, &s.base, &pres.legs),
             Some(m) => dynamics::evaluate_rates_in(self.model, &s.base, &pres.legs, m),
