@@ -983,3 +983,47 @@ impl AnyIntegrator {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::params::Params;
+
+    /// The local error of one ROS34PW2 step against Dormand–Prince at rtol 1e-11 on a smooth
+    /// flight phase (no gravity, the robot 1 m above the ground, the legs walking, the platform spinning at
+    /// about 1 rad/s): a third-order method's local error is O(h^4), so halving h divides it by
+    /// ~16. Without the rotation correction of the stages (`local_rate`) it is O(h^3) on a
+    /// turning platform, and the ratios drop to 10.8 and 8.5 (the triple's are ~8).
+    #[test]
+    fn ros34pw2_local_error_is_fourth_order_on_a_spinning_platform() {
+        let mut p = Params::default();
+        p.gravity = 0.0;
+        p.solver.method = Method::Ros34pw2;
+        let model = Model::new(&p).unwrap();
+        let input = InputStage::new(&model, 0.0).unwrap();
+        let sys = System::new(&model, &input);
+        let mut s0 = crate::Simulation::new(&p).unwrap().state;
+        s0.time = 0.9;
+        s0.base.twist.w = Vector3::new(0.6, -0.4, 0.9);
+        s0.base.twist.v = Vector3::new(0.05, 0.02, -0.03);
+        // The plan stands the robot on the ground wherever it is; lift it clear.
+        s0.base.pos.z += 1.0;
+        assert!(sys.rate(&s0).unwrap().1.feet.iter().all(|f| !f.contact.active));
+        let local_error = |h: f64| {
+            let mut cache = None;
+            let hint = Cell::new(None);
+            let mut stepper = RosenbrockStepper { sys: &sys, sp: p.solver, cache: &mut cache, last: None, hint: &hint };
+            let (y, _) = stepper.attempt_ros34pw2(&s0, h, s0.time + h).unwrap();
+            let mut reference = Dopri5 { params: SolverParams { rtol: 1e-11, atol: 1e-13, ..p.solver }, h_next: 1e-5, stats: StepStats::default() };
+            let mut r = s0;
+            reference.advance(&sys, &mut r, s0.time + h).unwrap();
+            let dq = (r.base.rot.inverse() * y.base.rot).angle();
+            (y.base.pos - r.base.pos).norm() + dq + (y.base.twist.w - r.base.twist.w).norm() * h + (y.base.twist.v - r.base.twist.v).norm() * h
+        };
+        let e: Vec<f64> = [4e-3, 2e-3, 1e-3].iter().map(|&h| local_error(h)).collect();
+        for w in e.windows(2) {
+            let ratio = w[0] / w[1];
+            assert!((12.0..21.0).contains(&ratio), "local errors {e:?}: ratio {ratio}, want ~16");
+        }
+    }
+}
