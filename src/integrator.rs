@@ -125,6 +125,7 @@ fn judge(outcome: Result<(State, f64)>, state: &State, h: f64, sp: &SolverParams
 /// The step closure gets (state, h, t1) and must return the new state at time exactly t1
 /// (t1 = t_end when the step lands there, so that a stage evaluated at the new state is valid
 /// for the next step: first-same-as-last survives output points).
+#[allow(clippy::too_many_arguments)]
 fn adaptive_loop(
     sp: &SolverParams,
     k: f64,
@@ -415,6 +416,16 @@ struct PreviousStep {
     seeds_secant: bool,
 }
 
+/// What an attempt needs from its start: F0, df/dt, the contact Jacobian, the feet of F0's
+/// evaluation, and whether it retries a rejected attempt.
+struct StepStart {
+    f0: StateRate,
+    tv: SVector<f64, 12>,
+    jac: ContactJacobian,
+    feet0: [dynamics::FootResult; 3],
+    retry: bool,
+}
+
 struct RosenbrockStepper<'s, 'a, 'c, 'h> {
     sys: &'s System<'a>,
     sp: SolverParams,
@@ -454,7 +465,7 @@ impl RosenbrockStepper<'_, '_, '_, '_> {
 
     /// F0, df/dt and the contact Jacobian at the start s (from the cache when it holds them),
     /// the start's feet, and whether this is a retry after a rejection.
-    fn start(&mut self, s: &State) -> Result<(StateRate, SVector<f64, 12>, ContactJacobian, [dynamics::FootResult; 3], bool)> {
+    fn start(&mut self, s: &State) -> Result<StepStart> {
         let sys = self.sys;
         self.prime(s)?;
         let c = self.cache.as_mut().expect("set above");
@@ -477,13 +488,13 @@ impl RosenbrockStepper<'_, '_, '_, '_> {
             c.tv = Some(((ft.to_vec12() - f0v) / dt, ContactJacobian::new(sys.model, s, &c.feet0, &c.composite0)));
         }
         let (tv, jac) = c.tv.expect("set above");
-        Ok((f0, tv, jac, c.feet0, retry))
+        Ok(StepStart { f0, tv, jac, feet0: c.feet0, retry })
     }
 
     /// One attempt of the modified Rosenbrock triple from s with step h, ending at time t1.
     fn attempt_ros23(&mut self, s: &State, h: f64, t1: f64) -> Result<(State, f64)> {
         let (sys, sp) = (self.sys, self.sp);
-        let (f0, tv, jac, d0_feet, retry) = self.start(s)?;
+        let StepStart { f0, tv, jac, feet0: d0_feet, retry } = self.start(s)?;
         let f0v = f0.to_vec12();
         let lu = RosenbrockMatrix::new(&jac, ROS23_D * h);
         let singular = || Error::Integration { time: s.time, cause: "singular Rosenbrock matrix".into() };
@@ -527,7 +538,7 @@ impl RosenbrockStepper<'_, '_, '_, '_> {
     fn attempt_ros34pw2(&mut self, s: &State, h: f64, t1: f64) -> Result<(State, f64)> {
         use ros34pw2::{ALPHA, B, B_EMBEDDED, GAMMA, GAMMA_DIAG, GAMMA_SUM};
         let (sys, sp) = (self.sys, self.sp);
-        let (f0, tv, jac, d0_feet, retry) = self.start(s)?;
+        let StepStart { f0, tv, jac, feet0: d0_feet, retry } = self.start(s)?;
         let modes = d0_feet.map(|f| Some(f.contact.mode()));
         let lu = RosenbrockMatrix::new(&jac, GAMMA_DIAG * h);
         let singular = || Error::Integration { time: s.time, cause: "singular Rosenbrock matrix".into() };
@@ -677,6 +688,7 @@ fn local_rate(f: &StateRate, xi: &SVector<f64, 12>) -> SVector<f64, 12> {
 /// contact terms. In slope form, with Y_i = y0 ⊕ h sum_j alpha_ij k_j at t0 + alpha_i h:
 ///   (I - h g J) k_i = F(Y_i) + h J sum_j g_ij k_j + g_i h T,  y1 = y0 ⊕ h sum b_i k_i,
 /// error h sum (b_i - b^_i) k_i. Rows and columns by stage; strictly lower triangular.
+#[allow(clippy::excessive_precision)] // the digits as published
 mod ros34pw2 {
     pub const GAMMA_DIAG: f64 = 0.435_866_521_508_459;
     pub const ALPHA: [[f64; 3]; 4] = [
@@ -995,6 +1007,7 @@ mod tests {
     /// ~16. Without the rotation correction of the stages (`local_rate`) it is O(h^3) on a
     /// turning platform, and the ratios drop to 10.8 and 8.5 (the triple's are ~8).
     #[test]
+    #[allow(clippy::field_reassign_with_default)]
     fn ros34pw2_local_error_is_fourth_order_on_a_spinning_platform() {
         let mut p = Params::default();
         p.gravity = 0.0;
