@@ -1,9 +1,13 @@
-//! Time integration of the platform's six degrees of freedom. Three methods behind one trait:
+//! Time integration of the platform's six degrees of freedom. Four methods behind one trait:
 //!
-//! - [`Rosenbrock`] (default): the modified Rosenbrock triple of Shampine & Reichelt (the
-//!   ode23s formula: order 2, L-stable, third-order error estimate), adaptive, on the Lie
-//!   group of platform poses. Its matrix W = I - h d J uses the contact Jacobian of the 6
-//!   platform DOF (stiffness k and damping c1, c2 of every active foot seen through the
+//! - ROS34PW2 (default, `Method::Ros34pw2`, run by [`Rosenbrock`]): the Rosenbrock-W method
+//!   of Rang & Angermann (order 3, L-stable, W-method), with located contact switches (each
+//!   foot held on its branch of the law along a step, see `attempt_ros34pw2`), handing the
+//!   steps that start with a foot grazing a switching surface to the triple.
+//! - The modified Rosenbrock triple of Shampine & Reichelt (`Method::Rosenbrock`, the ode23s
+//!   formula: order 2, L-stable, third-order error estimate), adaptive, on the Lie group of
+//!   platform poses. Both Rosenbrock methods use W = I - h g J with the contact Jacobian of
+//!   the 6 platform DOF (stiffness k and damping c1, c2 of every active foot seen through the
 //!   composite inertia; it matches a finite-difference Jacobian to ~1e-3 relative), so penalty
 //!   contact stays stable for any k in 1e3..1e8 N/m without tuning.
 //! - [`Dopri5`]: adaptive Dormand–Prince 5(4), FSAL, the accuracy reference.
