@@ -596,9 +596,11 @@ impl RosenbrockStepper<'_, '_, '_, '_> {
             f_held = sys.rate_in(&new, Some(&modes))?.0;
             let theta = switch_fraction(&sys.model.params.contact, &d0_feet, &d_end.feet, &modes, h);
             let beyond = (f_end.to_vec12() - f_held.to_vec12()) * ((1.0 - theta) * h);
-            if error_norm12(&sp, &beyond, s, &new) > 0.1 {
-                // Just past the switch: the overshoot of a retry is a thousandth of its length.
-                self.hint.set(Some(theta * h * (1.0 + 1e-6) + 1e-13));
+            // Just past the switch: a millionth of the retry's length plus 0.1 ps. A switch
+            // closer than solver.min_step is stepped over as it is, rather than failing the run.
+            let retry = theta * h * (1.0 + 1e-6) + 1e-13;
+            if error_norm12(&sp, &beyond, s, &new) > 0.1 && retry >= sp.min_step {
+                self.hint.set(Some(retry));
                 e = e.max(1.0 + 1e-9);
             }
         }
