@@ -1,5 +1,6 @@
 //! Integrator statistics of one default walking cycle: wall time, accepted and rejected steps,
-//! right-hand sides. `cargo run --release --example step_profile -- [OUT_DT] [K] [RTOL] [dopri5]`
+//! right-hand sides. `cargo run --release --example step_profile -- [OUT_DT] [K] [RTOL] [METHOD]`
+//! (METHOD: ros34pw2, the default; rosenbrock, the triple; dopri5)
 //! (K with critical damping c1 = c2 = 2 sqrt(1.7 K); RTOL with atol = rtol / 100).
 use triwheel::{Params, Simulation};
 
@@ -12,8 +13,13 @@ fn main() {
         p.solver.rtol = r.parse().expect("a number");
         p.solver.atol = p.solver.rtol * 1e-2;
     }
-    if args.get(4).is_some_and(|s| s == "dopri5") {
-        p.solver.method = triwheel::params::Method::Dopri5;
+    if let Some(m) = args.get(4) {
+        p.solver.method = match m.as_str() {
+            "dopri5" => triwheel::params::Method::Dopri5,
+            "rosenbrock" => triwheel::params::Method::Rosenbrock,
+            "ros34pw2" => triwheel::params::Method::Ros34pw2,
+            other => panic!("unknown method {other}: ros34pw2, rosenbrock or dopri5"),
+        };
     }
     if k != 1e5 {
         p.contact.k = k;
