@@ -80,12 +80,12 @@ pub fn evaluate_rates(model: &Model, base: &BaseState, joints: &[JointMotion; 3]
     evaluate_with(model, base, joints, false, None)
 }
 
-/// As [`evaluate_rates`], with the feet that have a branch held on it.
-pub fn evaluate_rates_in(model: &Model, base: &BaseState, joints: &[JointMotion; 3], modes: &[Option<ContactMode>; 3]) -> DynamicsResult {
+/// As [`evaluate_rates`], with every foot held on the given branch of the contact law.
+pub fn evaluate_rates_in(model: &Model, base: &BaseState, joints: &[JointMotion; 3], modes: &[ContactMode; 3]) -> DynamicsResult {
     evaluate_with(model, base, joints, false, Some(modes))
 }
 
-fn evaluate_with(model: &Model, base: &BaseState, joints: &[JointMotion; 3], bookkeeping: bool, modes: Option<&[Option<ContactMode>; 3]>) -> DynamicsResult {
+fn evaluate_with(model: &Model, base: &BaseState, joints: &[JointMotion; 3], bookkeeping: bool, modes: Option<&[ContactMode; 3]>) -> DynamicsResult {
     let rb = base.rot.to_rotation_matrix().into_inner();
     let base_world = Placement { rot: rb, pos: base.pos };
     let v0 = base.twist;
@@ -164,7 +164,7 @@ fn evaluate_with(model: &Model, base: &BaseState, joints: &[JointMotion; 3], boo
         let point = lowest_rim_point(&centre, &axis, model.params.wheel_radius);
         let r_local = w_p.rot.transpose() * (point - w_p.pos);
         let vel = w_p.rot * (v_p.v + v_p.w.cross(&r_local));
-        let contact = ground_force_in(&model.params.contact, &point, &vel, modes.and_then(|m| m[i]));
+        let contact = ground_force_in(&model.params.contact, &point, &vel, modes.map(|m| m[i]));
         if contact.active {
             let f_local = w_p.rot.transpose() * contact.force;
             links[i][2].f = links[i][2].f - Force { n: r_local.cross(&f_local), f: f_local };

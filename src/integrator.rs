@@ -50,9 +50,9 @@ impl<'a> System<'a> {
         self.rate_in(s, None)
     }
 
-    /// As [`rate`](Self::rate), with the feet that have a branch held on it (`None`: every
-    /// foot on its own).
-    pub fn rate_in(&self, s: &State, modes: Option<&[Option<ContactMode>; 3]>) -> Result<(StateRate, DynamicsResult)> {
+    /// As [`rate`](Self::rate), with every foot held on the given branch of the contact law
+    /// (`None`: each on its own).
+    pub fn rate_in(&self, s: &State, modes: Option<&[ContactMode; 3]>) -> Result<(StateRate, DynamicsResult)> {
         self.evaluations.set(self.evaluations.get() + 1);
         let pres = match self.last_input.get() {
             Some((t, p)) if t == s.time => p,
@@ -543,7 +543,7 @@ impl RosenbrockStepper<'_, '_, '_, '_> {
         use ros34pw2::{ALPHA, B, B_EMBEDDED, GAMMA, GAMMA_DIAG, GAMMA_SUM};
         let (sys, sp) = (self.sys, self.sp);
         let StepStart { f0, tv, jac, feet0: d0_feet, retry } = self.start(s)?;
-        let modes = d0_feet.map(|f| Some(f.contact.mode()));
+        let modes = d0_feet.map(|f| f.contact.mode());
         let lu = RosenbrockMatrix::new(&jac, GAMMA_DIAG * h);
         let singular = || Error::Integration { time: s.time, cause: "singular Rosenbrock matrix".into() };
         let mut k = [SVector::<f64, 12>::zeros(); 4];
@@ -585,16 +585,12 @@ impl RosenbrockStepper<'_, '_, '_, '_> {
         new.time = t1;
         let (f_end, d_end) = sys.rate(&new)?;
         let mut e = error_norm12(&sp, &err, s, &new);
-        let held_switched = (0..3).any(|i| modes[i].is_some() && switched(&d0_feet[i].contact, &d_end.feet[i].contact));
         let switched = (0..3).any(|i| switched(&d0_feet[i].contact, &d_end.feet[i].contact));
-        if e.is_finite() && h <= sp.switch_step && switched {
-            e = e.min(1.0);
-        }
         // The held branch's rate at the end: the continuous extension ends on it.
         let mut f_held = f_end;
-        if held_switched && e <= 1.0 {
+        if switched && e <= 1.0 {
             f_held = sys.rate_in(&new, Some(&modes))?.0;
-            let theta = switch_fraction(&sys.model.params.contact, &d0_feet, &d_end.feet, &modes, h);
+            let theta = switch_fraction(&sys.model.params.contact, &d0_feet, &d_end.feet, h);
             let beyond = (f_end.to_vec12() - f_held.to_vec12()) * ((1.0 - theta) * h);
             // Just past the switch: a millionth of the retry's length plus 0.1 ps. A switch
             // closer than solver.min_step is stepped over as it is, rather than failing the run.
@@ -637,11 +633,11 @@ const GRAZING_MARGIN: f64 = 1e-9;
 /// height for touchdown and liftoff, the unclamped normal force -c1 zdot - k z for the
 /// no-adhesion clamp). Both are functions of the state alone, and along a step held on one
 /// branch they are smooth, so the estimate improves quadratically as the retries close in.
-fn switch_fraction(c: &crate::params::ContactParams, before: &[dynamics::FootResult; 3], after: &[dynamics::FootResult; 3], held: &[Option<ContactMode>; 3], h: f64) -> f64 {
+fn switch_fraction(c: &crate::params::ContactParams, before: &[dynamics::FootResult; 3], after: &[dynamics::FootResult; 3], h: f64) -> f64 {
     let g = |f: &dynamics::FootResult, by_height: bool| if by_height { f.contact.height } else { -c.c1 * f.vel.z - c.k * f.contact.height };
     let mut theta = 1.0f64;
-    for ((a, b), m) in before.iter().zip(after).zip(held) {
-        if m.is_none() || !switched(&a.contact, &b.contact) {
+    for (a, b) in before.iter().zip(after) {
+        if !switched(&a.contact, &b.contact) {
             continue;
         }
         let by_height = a.contact.active != b.contact.active;

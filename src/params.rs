@@ -183,8 +183,9 @@ pub struct SolverParams {
     pub max_step: f64,
     /// Smallest step before the adaptive methods give up, s.
     pub min_step: f64,
-    /// Longest step that is accepted across a contact switch whatever its error estimate, s
-    /// (0: never). See `integrator::Rosenbrock`.
+    /// Longest step of the triple that is accepted across a contact switch whatever its error
+    /// estimate, s (0: never); ROS34PW2 locates switches instead, but hands grazing feet to the
+    /// triple, whose steps this applies to. See `integrator::Rosenbrock`.
     #[serde(default = "default_switch_step")]
     pub switch_step: f64,
     /// Step past output times and interpolate there (Rosenbrock with the built-in gait only;
@@ -620,7 +621,7 @@ pub fn fields() -> Vec<Field> {
     f.push(s("atol", "1", "Absolute tolerance of the adaptive integrators (m, rad, m/s, rad/s)", |s| s.atol, |s, v| s.atol = v));
     f.push(s("max_step", "s", "Largest internal step of the adaptive integrators", |s| s.max_step, |s, v| s.max_step = v));
     f.push(s("min_step", "s", "Smallest internal step before the adaptive integrators fail", |s| s.min_step, |s, v| s.min_step = v));
-    f.push(s("switch_step", "s", "Longest step the Rosenbrock integrator accepts across a contact switch whatever its error estimate (0: never)", |s| s.switch_step, |s, v| s.switch_step = v));
+    f.push(s("switch_step", "s", "Longest step the Rosenbrock triple (also ROS34PW2's steps at grazing feet) accepts across a contact switch whatever its error estimate (0: never)", |s| s.switch_step, |s, v| s.switch_step = v));
     f.push(s("fixed_step", "s", "Step of the fixed-step RK4 integrator", |s| s.fixed_step, |s, v| s.fixed_step = v));
     f.push(boolean(
         "solver.dense_output",
