@@ -519,12 +519,12 @@ impl RosenbrockStepper<'_, '_, '_, '_> {
         // tangential damping on or off), so the error estimate measures the jump rather than
         // integration error and no step short enough to pass it exists: the step halves down
         // to picometre motions of the wheel. A step of at most switch_step is accepted there.
-        if e.is_finite() && h <= sp.switch_step && (0..3).any(|i| switched(&d0_feet[i].contact, &d2.feet[i].contact)) {
+        let switched = (0..3).any(|i| switched(&d0_feet[i].contact, &d2.feet[i].contact));
+        if e.is_finite() && h <= sp.switch_step && switched {
             e = e.min(1.0);
         }
         self.last = Some((k1, k2, StateRate::default(), false));
         if e <= 1.0 {
-            let switched = (0..3).any(|i| switched(&d0_feet[i].contact, &d2.feet[i].contact));
             let prev = Some(PreviousStep { f0: f0v, k2: k2v, h, seeds_secant: !switched && !retry && h >= SECANT_MIN_STEP && clear_of_switches(&d2.feet) });
             *self.cache = Some(StartCache { at: new, f0: f2, feet0: d2.feet, composite0: d2.composite, tv: None, prev, attempts: 0 });
         }
@@ -629,10 +629,12 @@ fn grazing(f: &dynamics::FootResult, k: f64, c1: f64) -> bool {
 const GRAZING_MARGIN: f64 = 1e-9;
 
 /// Where in a step (0..1) the first foot that changed branch crossed its switching surface:
-/// the root of its switching function interpolated linearly between the step's ends (the
-/// height for touchdown and liftoff, the unclamped normal force -c1 zdot - k z for the
-/// no-adhesion clamp). Both are functions of the state alone, and along a step held on one
-/// branch they are smooth, so the estimate improves quadratically as the retries close in.
+/// the root of its switching function between the step's ends, the height for touchdown and
+/// liftoff (cubic Hermite with the rim point's vertical velocity, Newton from the chord's
+/// root), the unclamped normal force -c1 zdot - k z for the no-adhesion clamp (the chord).
+/// Both are functions of the state alone and smooth along a step held on one branch, so the
+/// estimate improves as the retries close in. (The chord alone landed 0.2-1 % short of the
+/// root when the foot accelerated, and the retries then crept up on it geometrically.)
 fn switch_fraction(c: &crate::params::ContactParams, before: &[dynamics::FootResult; 3], after: &[dynamics::FootResult; 3], h: f64) -> f64 {
     let g = |f: &dynamics::FootResult, by_height: bool| if by_height { f.contact.height } else { -c.c1 * f.vel.z - c.k * f.contact.height };
     let mut theta = 1.0f64;

@@ -170,6 +170,21 @@ impl<'a> Inst<'a> {
         }
         rec
     }
+    /// The bytes of FMU state `s` (fmi2SerializedFMUstateSize + fmi2SerializeFMUstate).
+    fn serialize(&self, s: fmi2FMUstate) -> Vec<fmi2Byte> {
+        let mut size = 0;
+        assert_eq!(unsafe { self.b.fmi2SerializedFMUstateSize(self.c, s, &mut size) }, OK);
+        let mut bytes = vec![0 as fmi2Byte; size];
+        assert_eq!(unsafe { self.b.fmi2SerializeFMUstate(self.c, s, bytes.as_mut_ptr(), size) }, OK);
+        bytes
+    }
+    /// Deserializes `bytes` into a new FMU state of this instance and sets it; returns the state.
+    fn restore(&self, bytes: &[fmi2Byte]) -> fmi2FMUstate {
+        let mut s: fmi2FMUstate = null_mut();
+        assert_eq!(unsafe { self.b.fmi2DeSerializeFMUstate(self.c, bytes.as_ptr(), bytes.len(), &mut s) }, OK, "{:?}", messages(&self.name));
+        assert_eq!(unsafe { self.b.fmi2SetFMUstate(self.c, s) }, OK);
+        s
+    }
 }
 
 impl Drop for Inst<'_> {
@@ -591,14 +606,9 @@ fn fmu_state_round_trips_are_bit_identical() {
     assert_eq!(unsafe { b.fmi2SetFMUstate(inst.c, s) }, OK);
     assert_bitwise(&inst.run(t1, dt, 200), &first);
     // Serialized, into a fresh instance that never initialised, and after Terminate.
-    let mut size = 0;
-    assert_eq!(unsafe { b.fmi2SerializedFMUstateSize(inst.c, s, &mut size) }, OK);
-    let mut bytes = vec![0 as fmi2Byte; size];
-    assert_eq!(unsafe { b.fmi2SerializeFMUstate(inst.c, s, bytes.as_mut_ptr(), size) }, OK);
+    let bytes = inst.serialize(s);
     let fresh = Inst::new(&b, &dir, "state-fresh");
-    let mut s2: fmi2FMUstate = null_mut();
-    assert_eq!(unsafe { b.fmi2DeSerializeFMUstate(fresh.c, bytes.as_ptr(), size, &mut s2) }, OK, "{:?}", messages("state-fresh"));
-    assert_eq!(unsafe { b.fmi2SetFMUstate(fresh.c, s2) }, OK);
+    let mut s2 = fresh.restore(&bytes);
     assert_eq!(unsafe { b.fmi2FreeFMUstate(fresh.c, &mut s2) }, OK);
     assert!(s2.is_null());
     assert_bitwise(&fresh.run(t1, dt, 200), &first);
@@ -657,15 +667,10 @@ fn fmu_state_round_trip_with_ros34pw2() {
     let t1 = inst.get_real("time");
     let mut s: fmi2FMUstate = null_mut();
     assert_eq!(unsafe { b.fmi2GetFMUstate(inst.c, &mut s) }, OK);
-    let mut size = 0;
-    assert_eq!(unsafe { b.fmi2SerializedFMUstateSize(inst.c, s, &mut size) }, OK);
-    let mut bytes = vec![0 as fmi2Byte; size];
-    assert_eq!(unsafe { b.fmi2SerializeFMUstate(inst.c, s, bytes.as_mut_ptr(), size) }, OK);
+    let bytes = inst.serialize(s);
     let first = inst.run(t1, dt, 40);
     let fresh = Inst::new(&b, &dir, "state34-fresh");
-    let mut s2: fmi2FMUstate = null_mut();
-    assert_eq!(unsafe { b.fmi2DeSerializeFMUstate(fresh.c, bytes.as_ptr(), size, &mut s2) }, OK, "{:?}", messages("state34-fresh"));
-    assert_eq!(unsafe { b.fmi2SetFMUstate(fresh.c, s2) }, OK);
+    let mut s2 = fresh.restore(&bytes);
     assert_bitwise(&fresh.run(t1, dt, 40), &first);
     assert_eq!(unsafe { b.fmi2FreeFMUstate(fresh.c, &mut s2) }, OK);
     assert_eq!(unsafe { b.fmi2FreeFMUstate(inst.c, &mut s) }, OK);
