@@ -1,6 +1,6 @@
 //! Integrator statistics of one default walking cycle: wall time, accepted and rejected steps,
-//! right-hand sides. `cargo run --release --example step_profile -- [OUT_DT] [K] [RTOL] [METHOD]`
-//! (METHOD: ros34pw2, the default; rosenbrock, the triple; dopri5)
+//! right-hand sides. `cargo run --release --example step_profile -- [OUT_DT] [K] [RTOL] [METHOD] [sliding]`
+//! (METHOD: ros34pw2, the default; rosenbrock, the triple; dopri5; `sliding` sets solver.sliding)
 //! (K with critical damping c1 = c2 = 2 sqrt(1.7 K); RTOL with atol = rtol / 100).
 use triwheel::{Params, Simulation};
 
@@ -21,6 +21,7 @@ fn main() {
             other => panic!("unknown method {other}: ros34pw2, rosenbrock or dopri5"),
         };
     }
+    p.solver.sliding = args.get(5).map(|s| s == "sliding").unwrap_or(false);
     if k != 1e5 {
         p.contact.k = k;
         let c = 2.0 * (k * 1.7f64).sqrt();

@@ -29,6 +29,9 @@ pub struct ContactForce {
     pub active: bool,
     /// The no-adhesion clamp removed a pulling normal force.
     pub clamped: bool,
+    /// On the sliding branch: the share lambda of the tangential law that holds the rim point
+    /// on the ground (see [`ContactMode::Sliding`]).
+    pub sliding: Option<f64>,
 }
 
 /// The branch of the law a foot is on. The integrator may hold a foot on the branch it started
@@ -43,10 +46,22 @@ pub enum ContactMode {
     Pressing,
     /// Below the ground with the normal force clamped to zero (no adhesion).
     Clamped,
+    /// Resting on the ground (height and its rate zero): Filippov's solution of the law on its
+    /// switching surface z = 0. Above it the wheel feels nothing, below it the full tangential
+    /// damping; where the first lets the rim point fall and the second lifts it, the motion
+    /// stays on z = 0 under the convex combination lambda F_t, lambda in [0, 1] chosen so that
+    /// the point's vertical acceleration vanishes. The normal force is zero there (the law's
+    /// -c1 zdot - k z at z = zdot = 0). Integrating either side instead chatters: the wheel
+    /// bounces at femtometre heights, thousands of steps per landing or liftoff.
+    /// [`ground_force_in`] gives the full tangential force (lambda = 1); the dynamics scales it.
+    Sliding,
 }
 
 impl ContactForce {
     pub fn mode(&self) -> ContactMode {
+        if self.sliding.is_some() {
+            return ContactMode::Sliding;
+        }
         match (self.active, self.clamped) {
             (false, _) => ContactMode::Free,
             (true, false) => ContactMode::Pressing,
@@ -67,9 +82,9 @@ pub fn ground_force_in(c: &ContactParams, point: &Vector3<f64>, vel: &Vector3<f6
     }
     let mut fz = -c.c1 * vel.z - c.k * z;
     let mut clamped = false;
-    if mode == Some(ContactMode::Clamped) || (mode.is_none() && c.no_adhesion && fz < 0.0) {
+    if matches!(mode, Some(ContactMode::Clamped | ContactMode::Sliding)) || (mode.is_none() && c.no_adhesion && fz < 0.0) {
         fz = 0.0;
         clamped = true;
     }
-    ContactForce { force: Vector3::new(-c.c1 * vel.x, -c.c2 * vel.y, fz), height: z, active: true, clamped }
+    ContactForce { force: Vector3::new(-c.c1 * vel.x, -c.c2 * vel.y, fz), height: z, active: true, clamped, sliding: None }
 }

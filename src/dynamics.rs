@@ -34,6 +34,9 @@ pub struct FootResult {
     /// Contact point relative to the platform origin, platform axes (for contact Jacobians).
     pub point_in_base: Vector3<f64>,
     pub contact: ContactForce,
+    /// Second time derivative of the rim point's height, m/s^2: computed where the sliding
+    /// branch needs it (feet resting on the ground), NaN elsewhere.
+    pub height_acc: f64,
 }
 
 /// Everything one evaluation yields.
@@ -70,22 +73,174 @@ struct LinkData {
 /// One evaluation of the hybrid dynamics at the given state and prescribed joint motion, with
 /// the energy, momentum and centre-of-mass bookkeeping that outputs and tests read.
 pub fn evaluate(model: &Model, base: &BaseState, joints: &[JointMotion; 3]) -> DynamicsResult {
-    evaluate_with(model, base, joints, true, None)
+    evaluate_with(model, base, joints, true, None, false)
 }
 
 /// What the integrators need (platform acceleration, torques, feet, composite inertia, powers)
 /// without the bookkeeping, which is a fifth of the sweep and is read only at output times.
 /// The bookkeeping fields are NaN, so a reader that should have asked for them notices.
 pub fn evaluate_rates(model: &Model, base: &BaseState, joints: &[JointMotion; 3]) -> DynamicsResult {
-    evaluate_with(model, base, joints, false, None)
+    evaluate_with(model, base, joints, false, None, false)
 }
 
 /// As [`evaluate_rates`], with every foot held on the given branch of the contact law.
 pub fn evaluate_rates_in(model: &Model, base: &BaseState, joints: &[JointMotion; 3], modes: &[ContactMode; 3]) -> DynamicsResult {
-    evaluate_with(model, base, joints, false, Some(modes))
+    evaluate_in(model, base, joints, false, modes)
 }
 
-fn evaluate_with(model: &Model, base: &BaseState, joints: &[JointMotion; 3], bookkeeping: bool, modes: Option<&[ContactMode; 3]>) -> DynamicsResult {
+/// As [`evaluate`] or [`evaluate_rates`] (by `bookkeeping`), with every foot held on the given
+/// branch; feet on [`ContactMode::Sliding`] get the share lambda that keeps them on the ground.
+pub fn evaluate_in(model: &Model, base: &BaseState, joints: &[JointMotion; 3], bookkeeping: bool, modes: &[ContactMode; 3]) -> DynamicsResult {
+    if modes.contains(&ContactMode::Sliding) {
+        evaluate_sliding(model, base, joints, bookkeeping, modes).0
+    } else {
+        evaluate_with(model, base, joints, bookkeeping, Some(modes), false)
+    }
+}
+
+/// Time constant with which a sliding wheel's rim point is held on the ground: its target
+/// vertical acceleration is -(2 zdot / T + z / T^2) (critically damped), so the height and rate
+/// it enters with (at most [`crate::integrator`]'s resting band) die out instead of drifting.
+/// Long against the steps so the correction stays a small part of lambda; short against the
+/// sliding phases (tens of milliseconds).
+pub const SLIDING_HOLD_TIME: f64 = 2e-3;
+
+/// The sliding branch. Everything is linear in the tangential forces of the sliding feet
+/// (joint motion is prescribed, the platform's acceleration solves a linear system), so the
+/// dynamics with a share lambda_j of foot j's force is the mixture r0 + sum_j lambda_j (r_j - r0)
+/// of the evaluation r0 without those forces and the evaluations r_j with foot j's full force,
+/// and so is each sliding rim point's height acceleration. The shares solve the (at most 3x3)
+/// system that puts those accelerations on their targets. Only resting feet pay for this.
+/// Also returns each sliding foot's authority: how much its full force changes its own height
+/// acceleration, m/s^2.
+fn evaluate_sliding(model: &Model, base: &BaseState, joints: &[JointMotion; 3], bookkeeping: bool, modes: &[ContactMode; 3]) -> (DynamicsResult, [f64; 3]) {
+    let sliding: Vec<usize> = (0..3).filter(|&i| modes[i] == ContactMode::Sliding).collect();
+    let mut free = *modes;
+    for &j in &sliding {
+        free[j] = ContactMode::Free;
+    }
+    let r0 = evaluate_with(model, base, joints, bookkeeping, Some(&free), true);
+    let full: Vec<DynamicsResult> = sliding
+        .iter()
+        .map(|&j| {
+            let mut m = free;
+            m[j] = ContactMode::Sliding;
+            evaluate_with(model, base, joints, false, Some(&m), true)
+        })
+        .collect();
+    let mut a = nalgebra::Matrix3::<f64>::identity();
+    let mut b = Vector3::zeros();
+    for (r, &i) in sliding.iter().enumerate() {
+        let f = &r0.feet[i];
+        let t = SLIDING_HOLD_TIME;
+        b[r] = -(2.0 * f.vel.z / t + f.contact.height / (t * t)) - f.height_acc;
+        for (c, rc) in full.iter().enumerate() {
+            a[(r, c)] = rc.feet[i].height_acc - f.height_acc;
+        }
+    }
+    // A foot whose force cannot move it (a singular system) takes no share.
+    let lambda = a.lu().solve(&b).unwrap_or_default();
+    let mut out = r0;
+    for (c, rc) in full.iter().enumerate() {
+        let l = lambda[c];
+        out.base_acc.w += (rc.base_acc.w - r0.base_acc.w) * l;
+        out.base_acc.v += (rc.base_acc.v - r0.base_acc.v) * l;
+        for leg in 0..3 {
+            for joint in 0..3 {
+                out.tau[leg][joint] += l * (rc.tau[leg][joint] - r0.tau[leg][joint]);
+            }
+        }
+        out.power_actuators += l * (rc.power_actuators - r0.power_actuators);
+        out.power_contact += l * (rc.power_contact - r0.power_contact);
+        let j = sliding[c];
+        let mut contact = rc.feet[j].contact;
+        contact.force *= l;
+        contact.sliding = Some(l);
+        out.feet[j].contact = contact;
+    }
+    for &i in &sliding {
+        let mut acc = r0.feet[i].height_acc;
+        for (c, rc) in full.iter().enumerate() {
+            acc += lambda[c] * (rc.feet[i].height_acc - r0.feet[i].height_acc);
+        }
+        out.feet[i].height_acc = acc;
+    }
+    let mut authority = [0.0; 3];
+    for (c, &j) in sliding.iter().enumerate() {
+        authority[j] = a[(c, c)];
+    }
+    (out, authority)
+}
+
+/// Feet within this distance of the ground may be resting on it.
+pub const RESTING_BAND: f64 = 1e-8;
+
+/// The law as a trajectory meets it: every foot on its own branch, except feet resting on the
+/// ground, which are on the sliding branch ([`ContactMode::Sliding`]). A foot rests when it is
+/// within [`RESTING_BAND`] of the ground, too slow to leave the band (zdot^2 <= 2 band A, with A
+/// its authority, the largest acceleration the law can give it there), and its share lambda
+/// lies in [0, 1]; where the share leaves [0, 1] the foot leaves the ground (lambda < 0: the
+/// wheel lifts off even without any force) or presses into it (lambda > 1).
+pub fn evaluate_resting(model: &Model, base: &BaseState, joints: &[JointMotion; 3], bookkeeping: bool) -> DynamicsResult {
+    let natural = evaluate_with(model, base, joints, bookkeeping, None, false);
+    resting_from(model, base, joints, bookkeeping, natural)
+}
+
+/// [`evaluate_resting`] from the natural evaluation at the same state (which is returned as it
+/// is unless a foot rests).
+pub fn resting_from(model: &Model, base: &BaseState, joints: &[JointMotion; 3], bookkeeping: bool, natural: DynamicsResult) -> DynamicsResult {
+    let mut modes = natural.feet.map(|f| f.contact.mode());
+    for (m, f) in modes.iter_mut().zip(&natural.feet) {
+        // A cheap sieve before the sliding evaluation: a foot faster than this leaves the band
+        // under any acceleration the law gives at contact speeds.
+        if f.contact.height.abs() <= RESTING_BAND && f.vel.z.abs() <= 1e-3 {
+            *m = ContactMode::Sliding;
+        }
+    }
+    for _ in 0..3 {
+        if !modes.contains(&ContactMode::Sliding) {
+            break;
+        }
+        let (d, authority) = evaluate_sliding(model, base, joints, bookkeeping, &modes);
+        let mut all = true;
+        for i in 0..3 {
+            let f = &d.feet[i];
+            if modes[i] == ContactMode::Sliding {
+                let lambda = f.contact.sliding.unwrap_or(f64::NAN);
+                if !((0.0..=1.0).contains(&lambda) && f.vel.z * f.vel.z <= 2.0 * RESTING_BAND * authority[i].abs()) {
+                    modes[i] = natural.feet[i].contact.mode();
+                    all = false;
+                }
+            }
+        }
+        if all {
+            return d;
+        }
+    }
+    natural
+}
+
+/// Second derivative of the height of the lowest rim point h = c_z - r sqrt(1 - a_z^2) (c the
+/// wheel centre, a its unit axis, world z), from link 3's twist (w, v) and true spatial
+/// acceleration `acc` in its own axes, and the world vertical `up` in those axes:
+///   h'' = c''_z + r ((a_z'^2 + a_z a_z'') / s + a_z^2 a_z'^2 / s^3),  s = sqrt(1 - a_z^2),
+/// with a' = w x a and a'' = w' x a + w x (w x a) (the axis is fixed in the link).
+fn rim_height_acc(leg: &crate::model::LegModel, radius: f64, twist: &Motion, acc: &Motion, up: &Vector3<f64>) -> f64 {
+    let (w, v, rc, ax) = (&twist.w, &twist.v, &leg.wheel_centre, &leg.wheel_axis);
+    let centre_acc = acc.v + acc.w.cross(rc) + w.cross(&(v + w.cross(rc)));
+    let cz = up.dot(&centre_acc);
+    let wa = w.cross(ax);
+    let (az, azd, azdd) = (up.dot(ax), up.dot(&wa), up.dot(&(acc.w.cross(ax) + w.cross(&wa))));
+    let s2 = 1.0 - az * az;
+    // The same threshold as `lowest_rim_point`: a level wheel rests on its centre's projection.
+    if radius == 0.0 || s2 < 1e-24 {
+        return cz;
+    }
+    let s = s2.sqrt();
+    cz + radius * ((azd * azd + az * azdd) / s + az * az * azd * azd / (s * s2))
+}
+
+fn evaluate_with(model: &Model, base: &BaseState, joints: &[JointMotion; 3], bookkeeping: bool, modes: Option<&[ContactMode; 3]>, height_acc: bool) -> DynamicsResult {
     let rb = base.rot.to_rotation_matrix().into_inner();
     let base_world = Placement { rot: rb, pos: base.pos };
     let v0 = base.twist;
@@ -98,6 +253,9 @@ fn evaluate_with(model: &Model, base: &BaseState, joints: &[JointMotion; 3], boo
     let mut feet = [FootResult::default(); 3];
     let blank = LinkData { x: Placement::identity(), f: Force::default(), ic: RigidInertia::zero() };
     let mut links = [[blank; 3]; 3];
+    // Link 3's twist, forward-pass acceleration and world rotation, for the rim height's
+    // acceleration (only when asked).
+    let mut ends = [(Motion::default(), Motion::default(), Matrix3::zeros()); 3];
     let g = model.gravity;
     let (mut kinetic, mut potential, mut mass_com) = (0.0, 0.0, Vector3::zeros());
     let (mut lin_mom, mut ang_mom) = (Vector3::zeros(), Vector3::zeros());
@@ -157,6 +315,9 @@ fn evaluate_with(model: &Model, base: &BaseState, joints: &[JointMotion; 3], boo
             a_p = a;
             w_p = world;
         }
+        if height_acc {
+            ends[i] = (v_p, a_p, w_p.rot);
+        }
         // Ground force on the wheel (rigid with link 3 while braked); w_p and v_p are link 3's
         // world pose and velocity now.
         let centre = w_p.point_to_parent(&leg.wheel_centre);
@@ -171,7 +332,7 @@ fn evaluate_with(model: &Model, base: &BaseState, joints: &[JointMotion; 3], boo
             contact_energy += 0.5 * model.params.contact.k * contact.height * contact.height;
             power_contact += contact.force.dot(&vel);
         }
-        feet[i] = FootResult { point, vel, point_in_base: rb.transpose() * (point - base.pos), contact };
+        feet[i] = FootResult { point, vel, point_in_base: rb.transpose() * (point - base.pos), contact, height_acc: f64::NAN };
 
         // Backward pass, eqs. (4)–(6).
         for j in (0..3).rev() {
@@ -198,6 +359,14 @@ fn evaluate_with(model: &Model, base: &BaseState, joints: &[JointMotion; 3], boo
             tau[i][j] += ic.i_origin.row(2).transpose().dot(&da.w) + ic.h.x * da.v.y - ic.h.y * da.v.x;
             power_act += tau[i][j] * joints[i].qd[j];
         }
+        if height_acc {
+            // The true acceleration: the forward pass's (with a_0 = -g) plus the platform's,
+            // less the gravity trick's uniform -g.
+            let (twist, a_fwd, rot) = &ends[i];
+            let up = rot.row(2).transpose();
+            let acc = Motion { w: a_fwd.w + da.w, v: a_fwd.v + da.v + rot.transpose() * g };
+            feet[i].height_acc = rim_height_acc(&model.legs[i], model.params.wheel_radius, twist, &acc, &up);
+        }
     }
     DynamicsResult {
         base_acc,
@@ -212,5 +381,43 @@ fn evaluate_with(model: &Model, base: &BaseState, joints: &[JointMotion; 3], boo
         com: if bookkeeping { mass_com / model.total_mass } else { Vector3::repeat(f64::NAN) },
         momentum_linear: if bookkeeping { lin_mom } else { Vector3::repeat(f64::NAN) },
         momentum_angular: if bookkeeping { ang_mom } else { Vector3::repeat(f64::NAN) },
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::params::Method;
+    use crate::{Params, Simulation};
+
+    /// The rim height's acceleration against the central difference of the rim point's vertical
+    /// velocity along an accurate trajectory (DoPri5 at rtol 1e-11), for a wheel in the air and
+    /// wheels on the ground. The rate of the height itself is the material point's vertical
+    /// velocity (the lowest point is an extremum along the rim), checked the same way.
+    #[test]
+    fn rim_height_acceleration_is_the_rate_of_the_rim_points_vertical_velocity() {
+        let mut p = Params::default();
+        p.solver.method = Method::Dopri5;
+        p.solver.rtol = 1e-11;
+        p.solver.atol = 1e-13;
+        let dt = 2e-5;
+        for t in [0.5, 0.95, 2.1] {
+            let mut sim = Simulation::new(&p).unwrap();
+            let at = |sim: &mut Simulation, t: f64| {
+                sim.advance_to(t).unwrap();
+                let pres = sim.input.evaluate(&sim.model, t).unwrap();
+                evaluate_with(&sim.model, &sim.state.base, &pres.legs, false, None, true).feet
+            };
+            let before = at(&mut sim, t - dt);
+            let mid = at(&mut sim, t);
+            let after = at(&mut sim, t + dt);
+            for i in 0..3 {
+                let fd_acc = (after[i].vel.z - before[i].vel.z) / (2.0 * dt);
+                let fd_vel = (after[i].point.z - before[i].point.z) / (2.0 * dt);
+                let scale = 1.0 + mid[i].height_acc.abs();
+                assert!((fd_acc - mid[i].height_acc).abs() < 1e-5 * scale, "t {t} foot {}: h'' {} vs difference {fd_acc}", i + 1, mid[i].height_acc);
+                assert!((fd_vel - mid[i].vel.z).abs() < 1e-8, "t {t} foot {}: h' {} vs difference {fd_vel}", i + 1, mid[i].vel.z);
+            }
+        }
     }
 }

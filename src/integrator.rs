@@ -54,18 +54,38 @@ impl<'a> System<'a> {
     /// (`None`: each on its own).
     pub fn rate_in(&self, s: &State, modes: Option<&[ContactMode; 3]>) -> Result<(StateRate, DynamicsResult)> {
         self.evaluations.set(self.evaluations.get() + 1);
-        let pres = match self.last_input.get() {
-            Some((t, p)) if t == s.time => p,
-            _ => {
-                let p = self.input.evaluate(self.model, s.time)?;
-                self.last_input.set(Some((s.time, p)));
-                p
-            }
-        };
+        let pres = self.prescribed(s.time)?;
         let d = match modes {
             None => dynamics::evaluate_rates(self.model, &s.base, &pres.legs),
             Some(m) => dynamics::evaluate_rates_in(self.model, &s.base, &pres.legs, m),
         };
+        Self::state_rate(s, d)
+    }
+
+    /// F at s as ROS34PW2's steps start from it: feet resting on the ground on the sliding
+    /// branch (see [`dynamics::evaluate_resting`]), from the natural `f` at s.
+    pub fn resting_from(&self, s: &State, natural: (StateRate, DynamicsResult)) -> Result<(StateRate, DynamicsResult)> {
+        let candidate = |f: &dynamics::FootResult| f.contact.height.abs() <= dynamics::RESTING_BAND;
+        if !natural.1.feet.iter().any(candidate) {
+            return Ok(natural);
+        }
+        self.evaluations.set(self.evaluations.get() + 1);
+        let pres = self.prescribed(s.time)?;
+        Self::state_rate(s, dynamics::resting_from(self.model, &s.base, &pres.legs, false, natural.1))
+    }
+
+    fn prescribed(&self, t: f64) -> Result<crate::input_stage::Prescribed> {
+        Ok(match self.last_input.get() {
+            Some((at, p)) if at == t => p,
+            _ => {
+                let p = self.input.evaluate(self.model, t)?;
+                self.last_input.set(Some((t, p)));
+                p
+            }
+        })
+    }
+
+    fn state_rate(s: &State, d: DynamicsResult) -> Result<(StateRate, DynamicsResult)> {
         let rot = s.base.rot.to_rotation_matrix().into_inner();
         let r = StateRate {
             pos: rot * s.base.twist.v,
@@ -255,7 +275,10 @@ impl ContactJacobian {
         for foot in feet.iter().filter(|f| f.contact.active) {
             let r = &foot.point_in_base;
             let zscale = if foot.contact.clamped { 0.0 } else { 1.0 };
-            let damping = [c.c1, c.c2, c.c1 * zscale];
+            // A sliding foot feels its share of the tangential damping (lambda's own response
+            // to the state is left out: ROS34PW2 keeps its order with any matrix here).
+            let share = foot.contact.sliding.map_or(1.0, |l| l.clamp(0.0, 1.0));
+            let damping = [c.c1 * share, c.c2 * share, c.c1 * zscale];
             for (axis, &cr) in damping.iter().enumerate() {
                 let f: Vector3<f64> = rot.row(axis).transpose();
                 let n = r.cross(&f);
@@ -368,6 +391,14 @@ fn switched(a: &crate::contact::ContactForce, b: &crate::contact::ContactForce) 
     a.active != b.active || a.clamped != b.clamped
 }
 
+/// Whether a foot that started a step on branch `a` ends it elsewhere: a sliding foot when it
+/// no longer rests (`resting`: the end as the next step starts from it), any other when the
+/// law's own branch at the end (`natural`) differs. Coming to rest is not located: it is a
+/// band around the surface, not a surface, and the next step starts on the sliding branch.
+fn left_branch(a: &crate::contact::ContactForce, natural: &crate::contact::ContactForce, resting: &crate::contact::ContactForce) -> bool {
+    if a.sliding.is_some() { resting.sliding.is_none() } else { switched(a, natural) }
+}
+
 /// d = 1/(2 + sqrt 2) and e32 = 6 + sqrt 2 of the modified Rosenbrock triple.
 const ROS23_D: f64 = 1.0 / (2.0 + std::f64::consts::SQRT_2);
 const ROS23_E32: f64 = 6.0 + std::f64::consts::SQRT_2;
@@ -387,6 +418,13 @@ pub struct StartCache {
     prev: Option<PreviousStep>,
     /// Attempts made from this start so far.
     attempts: u32,
+}
+
+impl StartCache {
+    /// The feet as the step from this state starts (diagnostics: which branch each is on).
+    pub fn feet(&self) -> &[dynamics::FootResult; 3] {
+        &self.feet0
+    }
 }
 
 /// Whether every foot is clear of the contact law's switching surfaces: not held by the
@@ -451,17 +489,25 @@ impl RosenbrockStepper<'_, '_, '_, '_> {
             self.prime(s)?;
             let c = &self.sys.model.params.contact;
             let feet = &self.cache.as_ref().expect("primed").feet0;
-            if !feet.iter().any(|f| grazing(f, c.k, c.c1)) {
+            // A sliding foot is on its surface by design; ROS34PW2 holds it there.
+            let sliding = feet.iter().any(|f| f.contact.sliding.is_some());
+            if sliding || !feet.iter().any(|f| grazing(f, c.k, c.c1)) {
                 return self.attempt_ros34pw2(s, h, t1);
             }
         }
         self.attempt_ros23(s, h, t1)
     }
 
+    /// F at a step's start from the natural F there: with `solver.sliding`, ROS34PW2 starts
+    /// resting feet on the sliding branch; otherwise every method integrates the law as it is.
+    fn start_rate(&self, s: &State, natural: (StateRate, DynamicsResult)) -> Result<(StateRate, DynamicsResult)> {
+        if self.sp.slides() { self.sys.resting_from(s, natural) } else { Ok(natural) }
+    }
+
     /// Makes the cache hold F0 at s.
     fn prime(&mut self, s: &State) -> Result<()> {
         if !matches!(&*self.cache, Some(c) if c.at == *s) {
-            let (f0, d0) = self.sys.rate(s)?;
+            let (f0, d0) = self.start_rate(s, self.sys.rate(s)?)?;
             *self.cache = Some(StartCache { at: *s, f0, feet0: d0.feet, composite0: d0.composite, tv: None, prev: None, attempts: 0 });
         }
         Ok(())
@@ -488,7 +534,13 @@ impl RosenbrockStepper<'_, '_, '_, '_> {
             let dt = 1.5e-8 * s.time.abs().max(1.0);
             let mut st = *s;
             st.time += dt;
-            let (ft, _) = sys.rate(&st)?;
+            // On the start's branches when a foot slides (the natural law a moment later is
+            // the other side of the surface, and its jump over dt would be taken for df/dt).
+            let (ft, _) = if c.feet0.iter().any(|f| f.contact.sliding.is_some()) {
+                sys.rate_in(&st, Some(&c.feet0.map(|f| f.contact.mode())))?
+            } else {
+                sys.rate(&st)?
+            };
             c.tv = Some(((ft.to_vec12() - f0v) / dt, ContactJacobian::new(sys.model, s, &c.feet0, &c.composite0)));
         }
         let (tv, jac) = c.tv.expect("set above");
@@ -526,6 +578,7 @@ impl RosenbrockStepper<'_, '_, '_, '_> {
         self.last = Some((k1, k2, StateRate::default(), false));
         if e <= 1.0 {
             let prev = Some(PreviousStep { f0: f0v, k2: k2v, h, seeds_secant: !switched && !retry && h >= SECANT_MIN_STEP && clear_of_switches(&d2.feet) });
+            let (f2, d2) = self.start_rate(&new, (f2, d2))?;
             *self.cache = Some(StartCache { at: new, f0: f2, feet0: d2.feet, composite0: d2.composite, tv: None, prev, attempts: 0 });
         }
         Ok((new, e))
@@ -583,14 +636,17 @@ impl RosenbrockStepper<'_, '_, '_, '_> {
         let mean = StateRate::from_vec12(&mean, pa, pc);
         let mut new = s.retract(&mean.scaled(h), h);
         new.time = t1;
-        let (f_end, d_end) = sys.rate(&new)?;
+        let natural_end = sys.rate(&new)?;
+        let natural_feet = natural_end.1.feet;
+        let (f_end, d_end) = self.start_rate(&new, natural_end)?;
         let mut e = error_norm12(&sp, &err, s, &new);
-        let switched = (0..3).any(|i| switched(&d0_feet[i].contact, &d_end.feet[i].contact));
+        let switched = (0..3).any(|i| left_branch(&d0_feet[i].contact, &natural_feet[i].contact, &d_end.feet[i].contact));
         // The held branch's rate at the end: the continuous extension ends on it.
         let mut f_held = f_end;
         if switched && e <= 1.0 {
-            f_held = sys.rate_in(&new, Some(&modes))?.0;
-            let theta = switch_fraction(&sys.model.params.contact, &d0_feet, &d_end.feet, h);
+            let (fh, dh) = sys.rate_in(&new, Some(&modes))?;
+            f_held = fh;
+            let theta = switch_fraction(&sys.model.params.contact, &d0_feet, &natural_feet, &dh.feet, h);
             let beyond = (f_end.to_vec12() - f_held.to_vec12()) * ((1.0 - theta) * h);
             // Just past the switch: a millionth of the retry's length plus 0.1 ps. A switch
             // closer than solver.min_step is stepped over as it is, rather than failing the run.
@@ -635,10 +691,19 @@ const GRAZING_MARGIN: f64 = 1e-9;
 /// Both are functions of the state alone and smooth along a step held on one branch, so the
 /// estimate improves as the retries close in. (The chord alone landed 0.2-1 % short of the
 /// root when the foot accelerated, and the retries then crept up on it geometrically.)
-fn switch_fraction(c: &crate::params::ContactParams, before: &[dynamics::FootResult; 3], after: &[dynamics::FootResult; 3], h: f64) -> f64 {
+/// A sliding foot leaves its branch when its share lambda (`held`: the end evaluated on the
+/// step's branches) leaves [0, 1]; the chord of lambda - bound locates that.
+fn switch_fraction(c: &crate::params::ContactParams, before: &[dynamics::FootResult; 3], after: &[dynamics::FootResult; 3], held: &[dynamics::FootResult; 3], h: f64) -> f64 {
     let g = |f: &dynamics::FootResult, by_height: bool| if by_height { f.contact.height } else { -c.c1 * f.vel.z - c.k * f.contact.height };
     let mut theta = 1.0f64;
-    for (a, b) in before.iter().zip(after) {
+    for ((a, b), held) in before.iter().zip(after).zip(held) {
+        if let (Some(l0), Some(l1)) = (a.contact.sliding, held.contact.sliding) {
+            let bound = if l1 > 1.0 { 1.0 } else { 0.0 };
+            if !(0.0..=1.0).contains(&l1) {
+                theta = theta.min(((l0 - bound) / (l0 - l1)).clamp(0.0, 1.0));
+            }
+            continue;
+        }
         if !switched(&a.contact, &b.contact) {
             continue;
         }

@@ -192,6 +192,12 @@ pub struct SolverParams {
     /// external inputs may change at every communication point, so those land on it).
     #[serde(default = "default_dense_output")]
     pub dense_output: bool,
+    /// ROS34PW2 only: a wheel resting on the ground (within 10 nm, too slow to leave that band)
+    /// slides on it with Filippov's share of the tangential law instead of chattering across
+    /// z = 0 (see `contact::ContactMode::Sliding`). Off by default: far cheaper on stiff ground,
+    /// but it smooths out the chatter's micro-bounces, which the raw law's solution keeps.
+    #[serde(default)]
+    pub sliding: bool,
     /// Step of RK4, s.
     pub fixed_step: f64,
     /// Start from the static equilibrium on the ground (platform height, roll and pitch solved).
@@ -318,6 +324,7 @@ impl Default for Params {
                 min_step: 1e-13,
                 switch_step: default_switch_step(),
                 dense_output: default_dense_output(),
+                sliding: false,
                 fixed_step: 1e-4,
                 settle: true,
             },
@@ -630,6 +637,13 @@ pub fn fields() -> Vec<Field> {
         |p| p.solver.dense_output,
         |p, v| p.solver.dense_output = v,
     ));
+    f.push(boolean(
+        "solver.sliding",
+        "ROS34PW2: wheels resting on the ground slide on it (Filippov) instead of chattering across it; far cheaper on stiff ground",
+        false,
+        |p| p.solver.sliding,
+        |p, v| p.solver.sliding = v,
+    ));
     f.push(boolean("solver.settle", "Start from the static equilibrium on the ground", false, |p| p.solver.settle, |p, v| p.solver.settle = v));
     f
 }
@@ -798,5 +812,12 @@ impl Params {
 
     pub fn total_mass(&self) -> f64 {
         self.platform.mass + self.leg.iter().flat_map(|l| l.link.iter()).map(|l| l.body.mass).sum::<f64>()
+    }
+}
+
+impl SolverParams {
+    /// Whether resting wheels slide (Filippov) rather than chatter: `sliding` with ROS34PW2.
+    pub fn slides(&self) -> bool {
+        self.sliding && self.method == Method::Ros34pw2
     }
 }

@@ -132,7 +132,12 @@ impl Simulation {
     /// Prescribed motion and dynamics at the current state.
     pub fn evaluate(&self) -> Result<(Prescribed, DynamicsResult)> {
         let pres = self.input.evaluate(&self.model, self.state.time)?;
-        let d = dynamics::evaluate(&self.model, &self.state.base, &pres.legs);
+        // The outputs see the law as the integrator does (resting feet on the sliding branch).
+        let d = if self.model.params.solver.slides() {
+            dynamics::evaluate_resting(&self.model, &self.state.base, &pres.legs, true)
+        } else {
+            dynamics::evaluate(&self.model, &self.state.base, &pres.legs)
+        };
         Ok((pres, d))
     }
 
