@@ -92,7 +92,7 @@ pub fn evaluate_rates_in(model: &Model, base: &BaseState, joints: &[JointMotion;
 /// branch; feet on [`ContactMode::Sliding`] get the share lambda that keeps them on the ground.
 pub fn evaluate_in(model: &Model, base: &BaseState, joints: &[JointMotion; 3], bookkeeping: bool, modes: &[ContactMode; 3]) -> DynamicsResult {
     if modes.contains(&ContactMode::Sliding) {
-        evaluate_sliding(model, base, joints, bookkeeping, modes).0
+        evaluate_sliding(model, base, joints, bookkeeping, modes)
     } else {
         evaluate_with(model, base, joints, bookkeeping, Some(modes), false)
     }
@@ -111,9 +111,7 @@ pub const SLIDING_HOLD_TIME: f64 = 2e-3;
 /// of the evaluation r0 without those forces and the evaluations r_j with foot j's full force,
 /// and so is each sliding rim point's height acceleration. The shares solve the (at most 3x3)
 /// system that puts those accelerations on their targets. Only resting feet pay for this.
-/// Also returns each sliding foot's authority: how much its full force changes its own height
-/// acceleration, m/s^2.
-fn evaluate_sliding(model: &Model, base: &BaseState, joints: &[JointMotion; 3], bookkeeping: bool, modes: &[ContactMode; 3]) -> (DynamicsResult, [f64; 3]) {
+fn evaluate_sliding(model: &Model, base: &BaseState, joints: &[JointMotion; 3], bookkeeping: bool, modes: &[ContactMode; 3]) -> DynamicsResult {
     let sliding: Vec<usize> = (0..3).filter(|&i| modes[i] == ContactMode::Sliding).collect();
     let mut free = *modes;
     for &j in &sliding {
@@ -165,22 +163,25 @@ fn evaluate_sliding(model: &Model, base: &BaseState, joints: &[JointMotion; 3], 
         }
         out.feet[i].height_acc = acc;
     }
-    let mut authority = [0.0; 3];
-    for (c, &j) in sliding.iter().enumerate() {
-        authority[j] = a[(c, c)];
-    }
-    (out, authority)
+    out
 }
 
 /// Feet within this distance of the ground may be resting on it.
 pub const RESTING_BAND: f64 = 1e-8;
 
+/// Whether the hold keeps a foot within [`RESTING_BAND`]: under the critically damped target
+/// the height's excursion from (z, zdot) is at most |z| + T |zdot| / e. A foot that the hold
+/// cannot keep there is bouncing, not resting: captured anyway, it leaves the band, drops out of
+/// the sliding branch at the next step and bounces on (and the hold's pull pumps the bounce).
+fn holds_within_band(f: &FootResult) -> bool {
+    f.contact.height.abs() + SLIDING_HOLD_TIME * f.vel.z.abs() / std::f64::consts::E <= RESTING_BAND
+}
+
 /// The law as a trajectory meets it: every foot on its own branch, except feet resting on the
-/// ground, which are on the sliding branch ([`ContactMode::Sliding`]). A foot rests when it is
-/// within [`RESTING_BAND`] of the ground, too slow to leave the band (zdot^2 <= 2 band A, with A
-/// its authority, the largest acceleration the law can give it there), and its share lambda
-/// lies in [0, 1]; where the share leaves [0, 1] the foot leaves the ground (lambda < 0: the
-/// wheel lifts off even without any force) or presses into it (lambda > 1).
+/// ground, which are on the sliding branch ([`ContactMode::Sliding`]). A foot rests when the
+/// hold keeps it within [`RESTING_BAND`] of the ground (see [`holds_within_band`]) and its share
+/// lambda lies in [0, 1]; where the share leaves [0, 1] the foot leaves the ground (lambda < 0:
+/// the wheel lifts off even without any force) or presses into it (lambda > 1).
 pub fn evaluate_resting(model: &Model, base: &BaseState, joints: &[JointMotion; 3], bookkeeping: bool) -> DynamicsResult {
     let natural = evaluate_with(model, base, joints, bookkeeping, None, false);
     resting_from(model, base, joints, bookkeeping, natural)
@@ -201,13 +202,13 @@ pub fn resting_from(model: &Model, base: &BaseState, joints: &[JointMotion; 3], 
         if !modes.contains(&ContactMode::Sliding) {
             break;
         }
-        let (d, authority) = evaluate_sliding(model, base, joints, bookkeeping, &modes);
+        let d = evaluate_sliding(model, base, joints, bookkeeping, &modes);
         let mut all = true;
         for i in 0..3 {
             let f = &d.feet[i];
             if modes[i] == ContactMode::Sliding {
                 let lambda = f.contact.sliding.unwrap_or(f64::NAN);
-                if !((0.0..=1.0).contains(&lambda) && f.vel.z * f.vel.z <= 2.0 * RESTING_BAND * authority[i].abs()) {
+                if !((0.0..=1.0).contains(&lambda) && holds_within_band(f)) {
                     modes[i] = natural.feet[i].contact.mode();
                     all = false;
                 }

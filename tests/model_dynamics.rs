@@ -188,9 +188,9 @@ fn switch_times(fz: &[(f64, [f64; 3])]) -> Vec<f64> {
 }
 
 /// The method of `p` at its tolerance against the reference: main events within 1 ms, torques
-/// within 1e-3 N m outside 5 ms windows around every switch of either run, and peak torques
+/// within `gate` N m outside 5 ms windows around every switch of either run, and peak torques
 /// moved by < 1e-4 relative when the tolerance is halved.
-fn assert_converges(label: &str, p: &Params, reference: &Trace) {
+fn assert_converges(label: &str, p: &Params, reference: &Trace, gate: f64) {
     let (fz_ref, tau_ref) = reference;
     let (fz, tau) = run(p);
     let switches: Vec<f64> = switch_times(fz_ref).into_iter().chain(switch_times(&fz)).collect();
@@ -214,7 +214,7 @@ fn assert_converges(label: &str, p: &Params, reference: &Trace) {
             }
         }
     }
-    assert!(worst.0 < 1e-3, "{label}: torque of leg {} joint {} off by {:e} N m at t = {} s", worst.2, worst.3, worst.0, worst.1);
+    assert!(worst.0 < gate, "{label}: torque of leg {} joint {} off by {:e} N m at t = {} s", worst.2, worst.3, worst.0, worst.1);
 
     let mut half = *p;
     half.solver.rtol *= 0.5;
@@ -230,7 +230,10 @@ fn assert_converges(label: &str, p: &Params, reference: &Trace) {
 }
 
 /// The default integrator (ROS34PW2 with its located contact switches), and the triple, each at
-/// the default tolerance, against Dormand–Prince at rtol 1e-10.
+/// the default tolerance, against Dormand–Prince at rtol 1e-10; and ROS34PW2 with sliding wheels,
+/// held to 1e-2 N m: its Filippov solution smooths out the raw law's micro-bounces after the
+/// left liftoff, which moves the platform by ~0.1 um, and the swing carries that to the landing
+/// (worst 7.2e-4 N m at the default tolerance, 4.7e-3 and 7.7e-3 at rtol 3e-7 and 2e-6).
 #[test]
 fn default_integrator_converges_to_the_dopri5_reference() {
     let p = Params::default();
@@ -239,11 +242,14 @@ fn default_integrator_converges_to_the_dopri5_reference() {
     reference.solver.rtol = 1e-10;
     reference.solver.atol = 1e-12;
     let reference = run(&reference);
-    assert_converges("default", &p, &reference);
+    assert_converges("default", &p, &reference, 1e-3);
     assert_eq!(p.solver.method, Method::Ros34pw2);
     let mut q = p;
     q.solver.method = Method::Rosenbrock;
-    assert_converges("triple", &q, &reference);
+    assert_converges("triple", &q, &reference, 1e-3);
+    let mut q = p;
+    q.solver.sliding = true;
+    assert_converges("sliding", &q, &reference, 1e-2);
 }
 
 #[test]
@@ -368,4 +374,66 @@ fn same_gait_plan_ignores_only_contact_law_and_solver() {
     let mut n = p;
     n.gait.body_shift = f64::NAN;
     assert!(!n.same_gait_plan(&n));
+}
+
+/// A wheel on the sliding branch gets the platform acceleration that gives its rim point the
+/// hold's target vertical acceleration -(2 zdot / T + z / T^2): checked by the central
+/// difference of the rim point's vertical velocity (the natural kinematics, not the mixture the
+/// share is solved from) between states a moment before and after, moved along that rate.
+#[test]
+fn a_sliding_wheel_gets_the_vertical_acceleration_of_its_hold() {
+    use triwheel::contact::ContactMode;
+    use triwheel::dynamics::{self, SLIDING_HOLD_TIME};
+    use triwheel::state::StateRate;
+    let mut p = Params::default();
+    p.solver.sliding = true;
+    let mut sim = Simulation::new(&p).unwrap();
+    let mut checked = 0;
+    for k in 0..40 {
+        let t = 0.838 + k as f64 * 2.5e-4;
+        sim.advance_to(t).unwrap();
+        let (_, d) = sim.evaluate().unwrap();
+        let modes = d.feet.map(|f| f.contact.mode());
+        let Some(i) = modes.iter().position(|m| *m == ContactMode::Sliding) else { continue };
+        let f = &d.feet[i];
+        let lambda = f.contact.sliding.unwrap();
+        assert!((0.0..=1.0).contains(&lambda) && f.contact.height.abs() <= dynamics::RESTING_BAND, "t {t}: lambda {lambda}, height {}", f.contact.height);
+        let target = -(2.0 * f.vel.z / SLIDING_HOLD_TIME + f.contact.height / (SLIDING_HOLD_TIME * SLIDING_HOLD_TIME));
+        let s = sim.state;
+        let rot = s.base.rot.to_rotation_matrix().into_inner();
+        let rate = StateRate { pos: rot * s.base.twist.v, ang: s.base.twist.w, twist: d.base_acc, power_actuators: 0.0, power_contact: 0.0 };
+        let dt = 1e-6;
+        let vz = |sign: f64| {
+            let y = s.retract(&rate.scaled(sign * dt), sign * dt);
+            let pr = sim.input.evaluate(&sim.model, y.time).unwrap();
+            dynamics::evaluate_in(&sim.model, &y.base, &pr.legs, false, &modes).feet[i].vel.z
+        };
+        let fd = (vz(1.0) - vz(-1.0)) / (2.0 * dt);
+        assert!((fd - target).abs() < 1e-6 + 1e-4 * target.abs(), "t {t} foot {}: vertical acceleration {fd} vs the hold's {target} (lambda {lambda})", i + 1);
+        checked += 1;
+    }
+    assert!(checked >= 10, "only {checked} sliding states in the left liftoff's chatter window");
+}
+
+/// Sliding takes the chatter out: fewer right-hand sides per default cycle (measured 20.8k
+/// against 30.9k), and the resting wheels are on the sliding branch at some outputs.
+#[test]
+fn sliding_wheels_take_the_chatter_out_of_the_default_cycle() {
+    let cost = |sliding: bool| {
+        let mut p = Params::default();
+        p.solver.sliding = sliding;
+        let mut sim = Simulation::new(&p).unwrap();
+        let mut resting = 0;
+        for k in 1..=4600 {
+            sim.advance_to(k as f64 * 1e-3).unwrap();
+            let (_, d) = sim.evaluate().unwrap();
+            resting += d.feet.iter().filter(|f| f.contact.sliding.is_some()).count();
+        }
+        (sim.integrator.stats().evaluations, resting)
+    };
+    let (raw, none) = cost(false);
+    let (smooth, resting) = cost(true);
+    assert_eq!(none, 0, "no sliding without solver.sliding");
+    assert!(resting >= 10, "only {resting} outputs with a sliding wheel");
+    assert!((smooth as f64) < 0.75 * raw as f64, "{smooth} right-hand sides with sliding, {raw} without");
 }
