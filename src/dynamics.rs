@@ -12,7 +12,7 @@
 use crate::contact::{ContactForce, ContactMode, ground_force_in, lowest_rim_point};
 use crate::ik::JointMotion;
 use crate::model::Model;
-use crate::spatial::{Force, Motion, Placement, RigidInertia};
+use crate::spatial::{Force, JointTransform, Motion, Placement, RigidInertia};
 use nalgebra::{Matrix3, UnitQuaternion, Vector3};
 
 /// The platform's state: pose in the world and body-frame twist.
@@ -65,7 +65,7 @@ pub struct DynamicsResult {
 /// on the way out and are not stored: copying them was a twentieth of an evaluation).
 #[derive(Clone, Copy)]
 struct LinkData {
-    x: Placement,
+    x: JointTransform,
     f: Force,
     ic: RigidInertia,
 }
@@ -252,11 +252,11 @@ fn evaluate_with(model: &Model, base: &BaseState, joints: &[JointMotion; 3], boo
     let mut ic0 = *i0;
     let mut tau = [[0.0; 3]; 3];
     let mut feet = [FootResult::default(); 3];
-    let blank = LinkData { x: Placement::identity(), f: Force::default(), ic: RigidInertia::zero() };
+    let blank = LinkData { x: JointTransform { ca: 1.0, sa: 0.0, c: 1.0, s: 0.0, pos: Vector3::zeros() }, f: Force::default(), ic: RigidInertia::zero() };
     let mut links = [[blank; 3]; 3];
     // Link 3's twist, forward-pass acceleration and world rotation, for the rim height's
     // acceleration (only when asked).
-    let mut ends = [(Motion::default(), Motion::default(), Matrix3::zeros()); 3];
+    let mut ends: [Option<(Motion, Motion, Matrix3<f64>)>; 3] = [None; 3];
     let g = model.gravity;
     let (mut kinetic, mut potential, mut mass_com) = (0.0, 0.0, Vector3::zeros());
     let (mut lin_mom, mut ang_mom) = (Vector3::zeros(), Vector3::zeros());
@@ -283,11 +283,7 @@ fn evaluate_with(model: &Model, base: &BaseState, joints: &[JointMotion; 3], boo
                 Some(sc) => sc[j],
                 None => (jm.q[j] + lm.theta_offset).sin_cos(),
             };
-            // P Rz(th) by columns: (c P0 + s P1, -s P0 + c P1, P2).
-            let pr = &lm.placement.rot;
-            let (c0, c1) = (pr.column(0), pr.column(1));
-            let rot = Matrix3::from_columns(&[c0 * cs + c1 * sn, c1 * cs - c0 * sn, pr.column(2).into()]);
-            let x = Placement { rot, pos: lm.placement.pos };
+            let x = JointTransform { ca: lm.twist_cos, sa: lm.twist_sin, c: cs, s: sn, pos: lm.placement.pos };
             // The joint axis is local z: s qd = (0, 0, qd; 0, 0, 0), so adding it and v x s qd
             // touch only a few components (the generic 6-vector forms were 40 flops per link).
             let (qd, qdd) = (jm.qd[j], jm.qdd[j]);
@@ -298,7 +294,7 @@ fn evaluate_with(model: &Model, base: &BaseState, joints: &[JointMotion; 3], boo
             let mut a = x.motion_to_child(&a_p);
             a.w += Vector3::new(v.w.y * qd, -v.w.x * qd, qdd);
             a.v += Vector3::new(v.v.y * qd, -v.v.x * qd, 0.0);
-            let world = w_p.then(&x);
+            let world = Placement { rot: x.right_of(&w_p.rot), pos: w_p.point_to_parent(&x.pos) };
             let iv = lm.inertia.apply(&v);
             // eq. (3) in spatial form.
             let f = lm.inertia.apply(&a) + v.cross_force(&iv);
@@ -317,7 +313,7 @@ fn evaluate_with(model: &Model, base: &BaseState, joints: &[JointMotion; 3], boo
             w_p = world;
         }
         if height_acc {
-            ends[i] = (v_p, a_p, w_p.rot);
+            ends[i] = Some((v_p, a_p, w_p.rot));
         }
         // Ground force on the wheel (rigid with link 3 while braked); w_p and v_p are link 3's
         // world pose and velocity now.
@@ -338,7 +334,7 @@ fn evaluate_with(model: &Model, base: &BaseState, joints: &[JointMotion; 3], boo
         // Backward pass, eqs. (4)–(6).
         for j in (0..3).rev() {
             tau[i][j] = links[i][j].f.n.z;
-            let (fp, icp) = (links[i][j].x.force_to_parent(&links[i][j].f), links[i][j].ic.to_parent(&links[i][j].x));
+            let (fp, icp) = (links[i][j].x.force_to_parent(&links[i][j].f), links[i][j].x.inertia_to_parent(&links[i][j].ic));
             if j > 0 {
                 links[i][j - 1].f += fp;
                 links[i][j - 1].ic += icp;
@@ -360,10 +356,9 @@ fn evaluate_with(model: &Model, base: &BaseState, joints: &[JointMotion; 3], boo
             tau[i][j] += ic.i_origin.row(2).transpose().dot(&da.w) + ic.h.x * da.v.y - ic.h.y * da.v.x;
             power_act += tau[i][j] * joints[i].qd[j];
         }
-        if height_acc {
+        if let Some((twist, a_fwd, rot)) = &ends[i] {
             // The true acceleration: the forward pass's (with a_0 = -g) plus the platform's,
             // less the gravity trick's uniform -g.
-            let (twist, a_fwd, rot) = &ends[i];
             let up = rot.row(2).transpose();
             let acc = Motion { w: a_fwd.w + da.w, v: a_fwd.v + da.v + rot.transpose() * g };
             feet[i].height_acc = rim_height_acc(&model.legs[i], model.params.wheel_radius, twist, &acc, &up);

@@ -20,6 +20,10 @@ pub struct LinkModel {
     /// Placement of this joint frame J_j in the parent body frame (platform or J_{j-1}),
     /// before the joint rotation Rz(theta_j).
     pub placement: Placement,
+    /// The same rotation, Rx(alpha_{j-1}), by its cosine and sine (1, 0 at the mount), for
+    /// [`crate::spatial::JointTransform`].
+    pub twist_cos: f64,
+    pub twist_sin: f64,
     pub theta_offset: f64,
     /// Inertia in J_j coordinates.
     pub inertia: RigidInertia,
@@ -62,13 +66,13 @@ impl Model {
             let leg = &p.leg[i];
             let links: [LinkModel; 3] = std::array::from_fn(|j| {
                 let dh = &leg.link[j].dh;
-                let placement = if j == 0 {
-                    Placement { rot: Matrix3::identity(), pos: Vector3::from(leg.mount) }
+                let (placement, (twist_sin, twist_cos)) = if j == 0 {
+                    (Placement { rot: Matrix3::identity(), pos: Vector3::from(leg.mount) }, (0.0, 1.0))
                 } else {
                     let prev = &leg.link[j - 1].dh;
-                    distal_offset(prev.d, prev.a, prev.alpha)
+                    (distal_offset(prev.d, prev.a, prev.alpha), prev.alpha.sin_cos())
                 };
-                LinkModel { placement, theta_offset: dh.theta_offset, inertia: body_inertia(&leg.link[j].body, &distal_offset(dh.d, dh.a, dh.alpha)) }
+                LinkModel { placement, twist_cos, twist_sin, theta_offset: dh.theta_offset, inertia: body_inertia(&leg.link[j].body, &distal_offset(dh.d, dh.a, dh.alpha)) }
             });
             let last = distal_offset(leg.link[2].dh.d, leg.link[2].dh.a, leg.link[2].dh.alpha);
             LegModel {
