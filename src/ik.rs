@@ -128,7 +128,7 @@ fn jdot_qd_of(leg: &LegModel, tr: &LegTrig, qd: &[f64; 3]) -> Vector3<f64> {
 /// returned in (-pi, pi] (continuous for any motion that keeps the leg within +-180 deg of its
 /// mount azimuth, which walking always does); the error names the leg, the target and the reach.
 pub fn solve_position(leg: &LegModel, leg_number: usize, target: &Vector3<f64>, knee: KneeBranch, time: f64) -> Result<[f64; 3]> {
-    solve_pose(leg, leg_number, target, knee, time).map(|p| p.q)
+    solve_pose(leg, leg_number, target, knee, time, true).map(|p| p.q)
 }
 
 /// A leg's joint angles with the sines and cosines of th_j = q_j + theta_offset_j, which the
@@ -142,7 +142,11 @@ pub struct LegPose {
     pub sin_cos: [(f64, f64); 3],
 }
 
-pub fn solve_pose(leg: &LegModel, leg_number: usize, target: &Vector3<f64>, knee: KneeBranch, time: f64) -> Result<LegPose> {
+///
+/// With `angles` false only the sines and cosines are computed and q is NaN: the right-hand
+/// sides need no angle (the dynamics reads the sines and cosines), and the two atan2 and the
+/// acos per leg were a tenth of the cycle's time.
+pub fn solve_pose(leg: &LegModel, leg_number: usize, target: &Vector3<f64>, knee: KneeBranch, time: f64, angles: bool) -> Result<LegPose> {
     let [a1, a2, a3] = leg.a;
     let e = leg.d[1] + leg.d[2];
     let (reach_min, reach_max) = ((a2 - a3).abs(), a2 + a3);
@@ -168,7 +172,7 @@ pub fn solve_pose(leg: &LegModel, leg_number: usize, target: &Vector3<f64>, knee
     // th1 = atan2(y, x) - atan2(-e, u) as one angle difference (both vectors have positive
     // length: |target| >= e and u >= 0).
     let (y1, x1) = (target.y * u + target.x * e, target.x * u - target.y * e);
-    let th1 = y1.atan2(x1);
+    let th1 = if angles { y1.atan2(x1) } else { f64::NAN };
     let x = u - a1;
     let y = target.z - leg.d[0];
     let dist2 = x * x + y * y;
@@ -181,7 +185,7 @@ pub fn solve_pose(leg: &LegModel, leg_number: usize, target: &Vector3<f64>, knee
     if cos3 < -1.0 + 1e-12 {
         return Err(unreachable(dist, "inside the folded leg"));
     }
-    let th3_mag = cos3.acos();
+    let th3_mag = if angles { cos3.acos() } else { f64::NAN };
     let sin3_mag = (1.0 - cos3 * cos3).sqrt();
     let (th3, sin3) = match knee {
         KneeBranch::Up => (-th3_mag, -sin3_mag),
@@ -190,10 +194,10 @@ pub fn solve_pose(leg: &LegModel, leg_number: usize, target: &Vector3<f64>, knee
     // th2 = atan2(y, x) - atan2(a3 sin th3, a2 + a3 cos th3), again as one difference.
     let (bs, bc) = (a3 * sin3, a2 + a3 * cos3);
     let (y2, x2) = (y * bc - x * bs, x * bc + y * bs);
-    let th2 = y2.atan2(x2);
+    let th2 = if angles { y2.atan2(x2) } else { f64::NAN };
     let th = [th1, th2, th3];
     Ok(LegPose {
-        q: std::array::from_fn(|j| wrap_pi(th[j] - leg.links[j].theta_offset)),
+        q: if angles { std::array::from_fn(|j| wrap_pi(th[j] - leg.links[j].theta_offset)) } else { [f64::NAN; 3] },
         sin_cos: [(y1 / ph2, x1 / ph2), (y2 / dist2, x2 / dist2), (sin3, cos3)],
     })
 }

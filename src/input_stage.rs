@@ -82,7 +82,7 @@ pub enum InputStage {
 /// Joint motion of leg `i` that puts its wheel centre on `foot` (a planned contact point) while
 /// the platform follows `body`.
 pub fn leg_motion(model: &Model, i: usize, body: &BodyMotion, foot: &PointMotion, knee: KneeBranch, t: f64) -> Result<JointMotion> {
-    leg_motion_in(model, i, &BodyFrame::new(body), foot, knee, t)
+    leg_motion_in(model, i, &BodyFrame::new(body), foot, knee, t, true)
 }
 
 /// The platform's orientation and body rates of one plan sample: shared by the three legs'
@@ -96,13 +96,19 @@ struct BodyFrame<'a> {
 
 impl<'a> BodyFrame<'a> {
     fn new(body: &'a BodyMotion) -> Self {
+        // The built-in gait keeps the platform level: skip the five sines and cosines and the
+        // rotation products, whose results would be the identity and zeros.
+        let a = &body.angles;
+        if a.yaw == 0.0 && a.pitch == 0.0 && a.roll == 0.0 && body.rates == Vector3::zeros() && body.accels == Vector3::zeros() {
+            return BodyFrame { body, rt: nalgebra::Matrix3::identity(), w: Vector3::zeros(), wd: Vector3::zeros() };
+        }
         let rot = body.angles.to_matrix();
         let (w, wd) = body.angles.body_rates(&body.rates, &body.accels);
         BodyFrame { body, rt: rot.transpose(), w, wd }
     }
 }
 
-fn leg_motion_in(model: &Model, i: usize, bf: &BodyFrame, foot: &PointMotion, knee: KneeBranch, t: f64) -> Result<JointMotion> {
+fn leg_motion_in(model: &Model, i: usize, bf: &BodyFrame, foot: &PointMotion, knee: KneeBranch, t: f64, angles: bool) -> Result<JointMotion> {
     let leg = &model.legs[i];
     let (body, rt, w, wd) = (bf.body, &bf.rt, &bf.w, &bf.wd);
     let centre = foot.pos + Vector3::new(0.0, 0.0, model.params.wheel_radius);
@@ -113,16 +119,16 @@ fn leg_motion_in(model: &Model, i: usize, bf: &BodyFrame, foot: &PointMotion, kn
     let r = rt * d;
     let rd = rt * dd - w.cross(&r);
     let rdd = rt * ddd - 2.0 * w.cross(&rd) - w.cross(&w.cross(&r)) - wd.cross(&r);
-    let pose = ik::solve_pose(leg, i + 1, &(r - leg.mount), knee, t)?;
+    let pose = ik::solve_pose(leg, i + 1, &(r - leg.mount), knee, t, angles)?;
     ik::solve_rates(leg, i + 1, &pose, &rd, &rdd, t)
 }
 
 /// All three legs for one body motion.
-fn legs_motion(model: &Model, body: &BodyMotion, feet: &[PointMotion; 3], knee: KneeBranch, t: f64) -> Result<[JointMotion; 3]> {
+fn legs_motion(model: &Model, body: &BodyMotion, feet: &[PointMotion; 3], knee: KneeBranch, t: f64, angles: bool) -> Result<[JointMotion; 3]> {
     let bf = BodyFrame::new(body);
     let mut legs = [JointMotion::default(); 3];
     for (i, leg) in legs.iter_mut().enumerate() {
-        *leg = leg_motion_in(model, i, &bf, &feet[i], knee, t)?;
+        *leg = leg_motion_in(model, i, &bf, &feet[i], knee, t, angles)?;
     }
     Ok(legs)
 }
@@ -148,11 +154,22 @@ impl InputStage {
     }
 
     pub fn evaluate(&self, model: &Model, t: f64) -> Result<Prescribed> {
+        self.evaluate_with(model, t, true)
+    }
+
+    /// As [`evaluate`](Self::evaluate) for a right-hand side: from the inverse kinematics only
+    /// the joint angles' sines and cosines, rates and accelerations (`q` is NaN), which is all
+    /// the dynamics reads.
+    pub fn evaluate_rates(&self, model: &Model, t: f64) -> Result<Prescribed> {
+        self.evaluate_with(model, t, false)
+    }
+
+    fn evaluate_with(&self, model: &Model, t: f64, angles: bool) -> Result<Prescribed> {
         let knee = model.params.gait.knee;
         match self {
             InputStage::Gait(g) => {
                 let plan = g.sample(t);
-                let legs = legs_motion(model, &plan.body, &plan.feet, knee, t)?;
+                let legs = legs_motion(model, &plan.body, &plan.feet, knee, t, angles)?;
                 Ok(Prescribed { legs, plan })
             }
             InputStage::PoseTargets(f) => {
@@ -170,7 +187,7 @@ impl InputStage {
                     accels: Vector3::new(yaw.2, pitch.2, roll.2),
                 };
                 let feet = [v3(6), v3(9), v3(12)];
-                let legs = legs_motion(model, &body, &feet, knee, t)?;
+                let legs = legs_motion(model, &body, &feet, knee, t, angles)?;
                 Ok(Prescribed { legs, plan: GaitSample { body, feet, phase: 0.0, swing_leg: 0 } })
             }
             InputStage::JointAngles(f) => {

@@ -38,7 +38,7 @@ pub struct System<'a> {
     /// are at the same time (alpha_4 = 1), and so are the retries of a located switch, so one
     /// in four right-hand sides of a step need not redo the gait plan and the IK (a function of
     /// the time alone while a step is taken).
-    last_input: Cell<Option<(f64, crate::input_stage::Prescribed)>>,
+    last_input: Cell<Option<(f64, [crate::ik::JointMotion; 3])>>,
 }
 
 impl<'a> System<'a> {
@@ -56,8 +56,8 @@ impl<'a> System<'a> {
         self.evaluations.set(self.evaluations.get() + 1);
         let pres = self.prescribed(s.time)?;
         let d = match modes {
-            None => dynamics::evaluate_rates(self.model, &s.base, &pres.legs),
-            Some(m) => dynamics::evaluate_rates_in(self.model, &s.base, &pres.legs, m),
+            None => dynamics::evaluate_rates(self.model, &s.base, &pres),
+            Some(m) => dynamics::evaluate_rates_in(self.model, &s.base, &pres, m),
         };
         Self::state_rate(s, d)
     }
@@ -71,14 +71,16 @@ impl<'a> System<'a> {
         }
         self.evaluations.set(self.evaluations.get() + 1);
         let pres = self.prescribed(s.time)?;
-        Self::state_rate(s, dynamics::resting_from(self.model, &s.base, &pres.legs, false, natural.1))
+        Self::state_rate(s, dynamics::resting_from(self.model, &s.base, &pres, false, natural.1))
     }
 
-    fn prescribed(&self, t: f64) -> Result<crate::input_stage::Prescribed> {
+    /// The prescribed joint motion at t, remembered for the next call at the same time (only the
+    /// legs: copying the whole plan sample in and out of the cell was a twentieth of a cycle).
+    fn prescribed(&self, t: f64) -> Result<[crate::ik::JointMotion; 3]> {
         Ok(match self.last_input.get() {
             Some((at, p)) if at == t => p,
             _ => {
-                let p = self.input.evaluate(self.model, t)?;
+                let p = self.input.evaluate_rates(self.model, t)?.legs;
                 self.last_input.set(Some((t, p)));
                 p
             }

@@ -251,7 +251,7 @@ impl RigidInertia {
         // m v - h x w = f  ->  v = (f + h x w)/m;  Io w + h x v = n  ->  I_com w = n - h x f / m.
         let i_com = self.i_com();
         let rhs = f.n - self.h.cross(&f.f) / self.mass;
-        let w = i_com.cholesky().map(|c| c.solve(&rhs)).unwrap_or_else(|| i_com.lu().solve(&rhs).unwrap_or_default());
+        let w = cholesky3_solve(&i_com, &rhs).unwrap_or_else(|| i_com.lu().solve(&rhs).unwrap_or_default());
         Motion { w, v: (f.f + self.h.cross(&w)) / self.mass }
     }
     /// The 6x6 matrix in (w, v) ordering.
@@ -266,6 +266,37 @@ impl RigidInertia {
     }
 }
 
+/// Solves A x = b for a symmetric positive definite 3x3 A by its Cholesky factor, written out
+/// (the generic factorisation was a sixteenth of a right-hand side); None if A is not positive
+/// definite.
+fn cholesky3_solve(a: &Matrix3<f64>, b: &Vector3<f64>) -> Option<Vector3<f64>> {
+    let d0 = a[(0, 0)];
+    if d0.is_nan() || d0 <= 0.0 {
+        return None;
+    }
+    let l00 = d0.sqrt();
+    let (l10, l20) = (a[(1, 0)] / l00, a[(2, 0)] / l00);
+    let d1 = a[(1, 1)] - l10 * l10;
+    if d1.is_nan() || d1 <= 0.0 {
+        return None;
+    }
+    let l11 = d1.sqrt();
+    let l21 = (a[(2, 1)] - l20 * l10) / l11;
+    let d2 = a[(2, 2)] - l20 * l20 - l21 * l21;
+    if d2.is_nan() || d2 <= 0.0 {
+        return None;
+    }
+    let l22 = d2.sqrt();
+    // L y = b, then L^T x = y.
+    let y0 = b.x / l00;
+    let y1 = (b.y - l10 * y0) / l11;
+    let y2 = (b.z - l20 * y0 - l21 * y1) / l22;
+    let x2 = y2 / l22;
+    let x1 = (y1 - l21 * x2) / l11;
+    let x0 = (y0 - l10 * x1 - l20 * x2) / l00;
+    Some(Vector3::new(x0, x1, x2))
+}
+
 impl std::ops::AddAssign for RigidInertia {
     fn add_assign(&mut self, o: RigidInertia) {
         self.mass += o.mass;
@@ -277,6 +308,17 @@ impl std::ops::AddAssign for RigidInertia {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The written-out Cholesky solve against nalgebra's, and its refusal of an indefinite matrix.
+    #[test]
+    fn cholesky3_matches_the_generic_solve() {
+        let a = Matrix3::new(0.02, 0.001, -0.002, 0.001, 0.03, 0.0015, -0.002, 0.0015, 0.025);
+        let b = Vector3::new(0.3, -1.2, 0.7);
+        let x = cholesky3_solve(&a, &b).unwrap();
+        let y = a.cholesky().unwrap().solve(&b);
+        assert!((x - y).norm() < 1e-12 * y.norm(), "{x} vs {y}");
+        assert!(cholesky3_solve(&Matrix3::new(1.0, 2.0, 0.0, 2.0, 1.0, 0.0, 0.0, 0.0, 1.0), &b).is_none());
+    }
 
     /// The factored joint transform against the general placement it stands for.
     #[test]
