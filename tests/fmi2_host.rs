@@ -142,6 +142,11 @@ impl<'a> Inst<'a> {
         let vr = vr_of(name, Base::Integer);
         unsafe { self.b.fmi2SetInteger(self.c, &vr, 1, &v) }
     }
+    fn set_bool(&self, name: &str, v: bool) -> fmi2Status {
+        let vr = vr_of(name, Base::Boolean);
+        let v: fmi2Boolean = v as fmi2Boolean;
+        unsafe { self.b.fmi2SetBoolean(self.c, &vr, 1, &v) }
+    }
     /// All outputs in output_table order (booleans as 0/1).
     fn outputs(&self) -> Vec<f64> {
         let t = Table::new();
@@ -672,6 +677,32 @@ fn fmu_state_round_trip_with_ros34pw2() {
     let fresh = Inst::new(&b, &dir, "state34-fresh");
     let mut s2 = fresh.restore(&bytes);
     assert_bitwise(&fresh.run(t1, dt, 40), &first);
+    assert_eq!(unsafe { b.fmi2FreeFMUstate(fresh.c, &mut s2) }, OK);
+    assert_eq!(unsafe { b.fmi2FreeFMUstate(inst.c, &mut s) }, OK);
+}
+
+/// The same with sliding wheels, serialized inside the left liftoff's sliding phase: the
+/// sliding branch is a function of the state, so the restored instance rebuilds it and goes on
+/// bit for bit.
+#[test]
+fn fmu_state_round_trip_while_a_wheel_slides() {
+    let (b, dir) = load("state-slide");
+    let inst = Inst::new(&b, &dir, "state-slide");
+    assert_eq!(inst.set_bool("solver.sliding", true), OK);
+    inst.init();
+    let dt = 1e-3;
+    let before = inst.run(0.0, dt, 842);
+    let mut p = Params::default();
+    p.solver.sliding = true;
+    assert_bitwise(&before, &direct_run(&p, dt, 842));
+    let t1 = inst.get_real("time");
+    let mut s: fmi2FMUstate = null_mut();
+    assert_eq!(unsafe { b.fmi2GetFMUstate(inst.c, &mut s) }, OK);
+    let bytes = inst.serialize(s);
+    let first = inst.run(t1, dt, 20);
+    let fresh = Inst::new(&b, &dir, "state-slide-fresh");
+    let mut s2 = fresh.restore(&bytes);
+    assert_bitwise(&fresh.run(t1, dt, 20), &first);
     assert_eq!(unsafe { b.fmi2FreeFMUstate(fresh.c, &mut s2) }, OK);
     assert_eq!(unsafe { b.fmi2FreeFMUstate(inst.c, &mut s) }, OK);
 }
