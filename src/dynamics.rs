@@ -248,7 +248,8 @@ fn evaluate_with(model: &Model, base: &BaseState, joints: &[JointMotion; 3], boo
     // Gravity trick: a_{-1} = -g, expressed in platform axes.
     let a0 = Motion { w: Vector3::zeros(), v: rb.transpose() * (-model.gravity) };
     let i0 = &model.platform_inertia;
-    let mut f0 = i0.apply(&a0) + v0.cross_force(&i0.apply(&v0));
+    // I0 a0 with a0 = (0, v): (h x v, m v).
+    let mut f0 = Force { n: i0.h.cross(&a0.v), f: a0.v * i0.mass } + v0.cross_force(&i0.apply(&v0));
     let mut ic0 = *i0;
     let mut tau = [[0.0; 3]; 3];
     let mut feet = [FootResult::default(); 3];
@@ -291,7 +292,8 @@ fn evaluate_with(model: &Model, base: &BaseState, joints: &[JointMotion; 3], boo
             v.w.z += qd;
             // eq. (2): a_i = X a_{i-1} + s qdd + v_i x s qd, with
             // v x (0, 0, qd; 0) = (w.y qd, -w.x qd, 0; v.y qd, -v.x qd, 0).
-            let mut a = x.motion_to_child(&a_p);
+            // At the mount the parent's acceleration is the gravity trick's pure translation.
+            let mut a = if j == 0 { Motion { w: Vector3::zeros(), v: x.rot_t(&a_p.v) } } else { x.motion_to_child(&a_p) };
             a.w += Vector3::new(v.w.y * qd, -v.w.x * qd, qdd);
             a.v += Vector3::new(v.v.y * qd, -v.v.x * qd, 0.0);
             let world = Placement { rot: x.right_of(&w_p.rot), pos: w_p.point_to_parent(&x.pos) };
