@@ -242,6 +242,15 @@ fn rim_height_acc(leg: &crate::model::LegModel, radius: f64, twist: &Motion, acc
 }
 
 fn evaluate_with(model: &Model, base: &BaseState, joints: &[JointMotion; 3], bookkeeping: bool, modes: Option<&[ContactMode; 3]>, height_acc: bool) -> DynamicsResult {
+    if !bookkeeping && !height_acc {
+        return crate::sweep_lanes::evaluate_rates(model, base, joints, modes);
+    }
+    evaluate_reference(model, base, joints, bookkeeping, modes, height_acc)
+}
+
+/// The sweep leg by leg: the reference that [`crate::sweep_lanes`] reproduces to the bit, and
+/// the one that does the bookkeeping and the rim points' height accelerations.
+fn evaluate_reference(model: &Model, base: &BaseState, joints: &[JointMotion; 3], bookkeeping: bool, modes: Option<&[ContactMode; 3]>, height_acc: bool) -> DynamicsResult {
     let rb = base.rot.to_rotation_matrix().into_inner();
     let base_world = Placement { rot: rb, pos: base.pos };
     let v0 = base.twist;
@@ -415,6 +424,96 @@ mod tests {
                 let scale = 1.0 + mid[i].height_acc.abs();
                 assert!((fd_acc - mid[i].height_acc).abs() < 1e-5 * scale, "t {t} foot {}: h'' {} vs difference {fd_acc}", i + 1, mid[i].height_acc);
                 assert!((fd_vel - mid[i].vel.z).abs() < 1e-8, "t {t} foot {}: h' {} vs difference {fd_vel}", i + 1, mid[i].vel.z);
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod lanes_tests {
+    use super::*;
+    use crate::{Params, Simulation};
+
+    /// Uniform numbers in [-0.5, 0.5) from a xorshift generator (reproducible, no dependency).
+    fn uniform(mut seed: u64) -> impl FnMut() -> f64 {
+        move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        }
+    }
+
+    /// The legs-side-by-side sweep reproduces the leg-by-leg reference to the bit: on the states
+    /// of a default cycle every 20 ms (stance, swings, touchdowns), with each foot's natural
+    /// branch and with every foot held pressing, and with random platform twists on top.
+    #[test]
+    fn the_lanes_sweep_is_the_reference_sweep_to_the_bit() {
+        let p = Params::default();
+        let mut sim = Simulation::new(&p).unwrap();
+        let mut rnd = uniform(0x2545_f491_4f6c_dd1d);
+        let mut checked = 0;
+        for k in 1..=230 {
+            let t = k as f64 * 0.02;
+            sim.advance_to(t).unwrap();
+            let pres = sim.input.evaluate(&sim.model, t).unwrap();
+            let mut base = sim.state.base;
+            if k % 2 == 0 {
+                base.twist.w += Vector3::new(rnd(), rnd(), rnd());
+                base.twist.v += Vector3::new(rnd(), rnd(), rnd()) * 0.1;
+            }
+            let pressing = [ContactMode::Pressing; 3];
+            for modes in [None, Some(&pressing)] {
+                let a = crate::sweep_lanes::evaluate_rates(&sim.model, &base, &pres.legs, modes);
+                let b = evaluate_reference(&sim.model, &base, &pres.legs, false, modes, false);
+                assert_eq!(a.base_acc, b.base_acc, "t {t}");
+                assert_eq!(a.tau, b.tau, "t {t}");
+                assert_eq!(a.composite, b.composite, "t {t}");
+                assert_eq!((a.power_actuators, a.power_contact, a.contact_energy), (b.power_actuators, b.power_contact, b.contact_energy), "t {t}");
+                for i in 0..3 {
+                    let (fa, fb) = (&a.feet[i], &b.feet[i]);
+                    assert_eq!((fa.point, fa.vel, fa.point_in_base, fa.contact), (fb.point, fb.vel, fb.point_in_base, fb.contact), "t {t} foot {}", i + 1);
+                }
+                checked += 1;
+            }
+        }
+        assert_eq!(checked, 460);
+    }
+
+    /// The same on random states and joint motions of a robot whose legs differ at a joint (one
+    /// leg's middle link twisted, so that joint's lanes take both branches of the inertia
+    /// transform), each foot on a random branch of the law.
+    #[test]
+    fn the_lanes_sweep_is_the_reference_sweep_with_legs_that_differ() {
+        // The IK's structure makes every leg's twists alike, so Params cannot say this: the
+        // model's constants are changed under it (both sweeps read the same ones).
+        let mut model = Model::new(&Params::default()).unwrap();
+        let twist = |l: &mut crate::model::LinkModel, a: f64| (l.twist_sin, l.twist_cos) = a.sin_cos();
+        twist(&mut model.legs[1].links[2], 0.3);
+        twist(&mut model.legs[2].links[1], 1.2);
+        model.lanes = crate::sweep_lanes::LegLanes::new(&model.legs);
+        assert!(!model.lanes.plain(2) && !model.lanes.plain(1) && model.lanes.plain(0));
+        let mut rnd = uniform(0x9e37_79b9_7f4a_7c15);
+        let all = [ContactMode::Free, ContactMode::Pressing, ContactMode::Clamped];
+        for _ in 0..200 {
+            let joints: [JointMotion; 3] = std::array::from_fn(|_| JointMotion {
+                q: [rnd() * 2.0, rnd() * 2.0, rnd() * 2.0],
+                qd: [rnd() * 4.0, rnd() * 4.0, rnd() * 4.0],
+                qdd: [rnd() * 40.0, rnd() * 40.0, rnd() * 40.0],
+                sin_cos: None,
+            });
+            let base = BaseState {
+                pos: Vector3::new(rnd() * 0.1, rnd() * 0.1, 0.1 + rnd() * 0.1),
+                rot: nalgebra::UnitQuaternion::from_euler_angles(rnd(), rnd(), rnd() * 6.0),
+                twist: Motion { w: Vector3::new(rnd(), rnd(), rnd()), v: Vector3::new(rnd(), rnd(), rnd()) },
+            };
+            let modes: [ContactMode; 3] = std::array::from_fn(|_| all[((rnd() + 0.5) * 2.999) as usize]);
+            for m in [None, Some(&modes)] {
+                let a = crate::sweep_lanes::evaluate_rates(&model, &base, &joints, m);
+                let b = evaluate_reference(&model, &base, &joints, false, m, false);
+                assert_eq!((a.base_acc, a.tau, a.composite), (b.base_acc, b.tau, b.composite));
+                assert_eq!((a.power_actuators, a.power_contact, a.contact_energy), (b.power_actuators, b.power_contact, b.contact_energy));
+                assert_eq!(a.feet.map(|f| (f.point, f.vel, f.contact)), b.feet.map(|f| (f.point, f.vel, f.contact)));
             }
         }
     }

@@ -33,6 +33,7 @@ pub mod params;
 pub mod simulation;
 pub mod spatial;
 pub mod state;
+pub mod sweep_lanes;
 
 pub use error::{Error, Result};
 pub use params::Params;

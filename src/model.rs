@@ -49,6 +49,8 @@ pub struct Model {
     pub legs: [LegModel; 3],
     pub gravity: Vector3<f64>,
     pub total_mass: f64,
+    /// The legs' constants side by side, for the integrators' sweep.
+    pub lanes: crate::sweep_lanes::LegLanes,
 }
 
 fn distal_offset(d: f64, a: f64, alpha: f64) -> Placement {
@@ -84,7 +86,9 @@ impl Model {
                 d: std::array::from_fn(|j| leg.link[j].dh.d),
             }
         });
+        let lanes = crate::sweep_lanes::LegLanes::new(&legs);
         Ok(Model {
+            lanes,
             params: *p,
             platform_inertia: RigidInertia::from_com(p.platform.mass, Vector3::from(p.platform.com), p.platform.inertia.matrix()),
             legs,

@@ -1,0 +1,417 @@
+//! The integrators' evaluation with the three legs side by side: every per-link quantity is a
+//! lane vector `L` (legs 1, 2, 3 and an idle fourth lane), so the legs' identical arithmetic
+//! runs as one stream that the compiler issues as 2-wide SIMD. It is the same sweep as
+//! [`crate::dynamics`]'s, operation for operation and in the same order (so the results are
+//! the same to the bit, which a test checks); that one stays the readable reference and does
+//! the energy, momentum and rim-acceleration bookkeeping this one leaves out.
+
+use crate::contact::{ContactMode, ground_force_in, lowest_rim_point};
+use crate::dynamics::{BaseState, DynamicsResult, FootResult};
+use crate::ik::JointMotion;
+use crate::model::Model;
+use crate::spatial::{Force, RigidInertia};
+use nalgebra::{Matrix3, Vector3};
+use std::ops::{Add, Mul, Neg, Sub};
+use wide::f64x4;
+
+/// One number per leg (lane 3 idle): `wide`'s f64x4, two SSE2 registers on the baseline x86-64
+/// target (plain 4-element arrays stayed scalar code: 10.6k instructions per evaluation against
+/// the leg-by-leg sweep's 10.1k).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct L(f64x4);
+
+impl L {
+    #[inline(always)]
+    pub fn splat(x: f64) -> L {
+        L(f64x4::splat(x))
+    }
+    #[inline(always)]
+    fn from_legs(f: impl Fn(usize) -> f64) -> L {
+        L(f64x4::new([f(0), f(1), f(2), 0.0]))
+    }
+}
+
+macro_rules! lane_op {
+    ($tr:ident, $f:ident, $op:tt) => {
+        impl $tr for L {
+            type Output = L;
+            #[inline(always)]
+            fn $f(self, o: L) -> L {
+                L(self.0 $op o.0)
+            }
+        }
+    };
+}
+lane_op!(Add, add, +);
+lane_op!(Sub, sub, -);
+lane_op!(Mul, mul, *);
+
+impl Neg for L {
+    type Output = L;
+    #[inline(always)]
+    fn neg(self) -> L {
+        L(-self.0)
+    }
+}
+
+/// A 3-vector per leg.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct V3 {
+    pub x: L,
+    pub y: L,
+    pub z: L,
+}
+
+impl V3 {
+    #[inline(always)]
+    fn splat(v: &Vector3<f64>) -> V3 {
+        V3 { x: L::splat(v.x), y: L::splat(v.y), z: L::splat(v.z) }
+    }
+    #[inline(always)]
+    fn from_legs(f: impl Fn(usize) -> Vector3<f64>) -> V3 {
+        let (a, b, c) = (f(0), f(1), f(2));
+        V3 { x: L::from_legs(|i| [a.x, b.x, c.x][i]), y: L::from_legs(|i| [a.y, b.y, c.y][i]), z: L::from_legs(|i| [a.z, b.z, c.z][i]) }
+    }
+    /// The three legs' vectors (one unpacking per component).
+    #[inline(always)]
+    fn legs(&self) -> [Vector3<f64>; 3] {
+        let (x, y, z) = (self.x.0.to_array(), self.y.0.to_array(), self.z.0.to_array());
+        std::array::from_fn(|i| Vector3::new(x[i], y[i], z[i]))
+    }
+    #[inline(always)]
+    fn cross(&self, b: &V3) -> V3 {
+        V3 { x: self.y * b.z - self.z * b.y, y: self.z * b.x - self.x * b.z, z: self.x * b.y - self.y * b.x }
+    }
+    #[inline(always)]
+    fn scale(&self, s: L) -> V3 {
+        V3 { x: self.x * s, y: self.y * s, z: self.z * s }
+    }
+}
+
+impl Add for V3 {
+    type Output = V3;
+    #[inline(always)]
+    fn add(self, o: V3) -> V3 {
+        V3 { x: self.x + o.x, y: self.y + o.y, z: self.z + o.z }
+    }
+}
+
+impl Sub for V3 {
+    type Output = V3;
+    #[inline(always)]
+    fn sub(self, o: V3) -> V3 {
+        V3 { x: self.x - o.x, y: self.y - o.y, z: self.z - o.z }
+    }
+}
+
+/// A 3x3 matrix per leg, by columns.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+struct M3 {
+    c: [V3; 3],
+}
+
+impl M3 {
+    /// M u, summed ((m0 u0 + m1 u1) + m2 u2) per row like nalgebra's product.
+    #[inline(always)]
+    fn mul(&self, u: &V3) -> V3 {
+        let [c0, c1, c2] = &self.c;
+        V3 { x: c0.x * u.x + c1.x * u.y + c2.x * u.z, y: c0.y * u.x + c1.y * u.y + c2.y * u.z, z: c0.z * u.x + c1.z * u.y + c2.z * u.z }
+    }
+}
+
+#[derive(Debug, Clone, Copy, Default)]
+struct LMotion {
+    w: V3,
+    v: V3,
+}
+
+#[derive(Debug, Clone, Copy, Default)]
+struct LForce {
+    n: V3,
+    f: V3,
+}
+
+impl LMotion {
+    #[inline(always)]
+    fn cross_force(&self, f: &LForce) -> LForce {
+        LForce { n: self.w.cross(&f.n) + self.v.cross(&f.f), f: self.w.cross(&f.f) }
+    }
+}
+
+/// A rigid-body inertia per leg (mass, first moment, the full 3x3 about the origin: composites
+/// are symmetric only to round-off, and the reference sweep uses all nine entries).
+#[derive(Debug, Clone, Copy, Default)]
+pub struct LInertia {
+    mass: L,
+    h: V3,
+    i: M3,
+}
+
+impl LInertia {
+    fn from_legs(f: impl Fn(usize) -> RigidInertia) -> LInertia {
+        let r = [f(0), f(1), f(2)];
+        let col = |k: usize| V3::from_legs(|leg| r[leg].i_origin.column(k).into());
+        LInertia { mass: L::from_legs(|leg| r[leg].mass), h: V3::from_legs(|leg| r[leg].h), i: M3 { c: [col(0), col(1), col(2)] } }
+    }
+    #[inline(always)]
+    fn apply(&self, m: &LMotion) -> LForce {
+        LForce { n: self.i.mul(&m.w) + self.h.cross(&m.v), f: m.v.scale(self.mass) - self.h.cross(&m.w) }
+    }
+    #[inline(always)]
+    fn add(&self, o: &LInertia) -> LInertia {
+        let c = |k: usize| self.i.c[k] + o.i.c[k];
+        LInertia { mass: self.mass + o.mass, h: self.h + o.h, i: M3 { c: [c(0), c(1), c(2)] } }
+    }
+    fn legs(&self) -> [RigidInertia; 3] {
+        let (m, h) = (self.mass.0.to_array(), self.h.legs());
+        let c = [self.i.c[0].legs(), self.i.c[1].legs(), self.i.c[2].legs()];
+        std::array::from_fn(|i| RigidInertia { mass: m[i], h: h[i], i_origin: Matrix3::from_columns(&[c[0][i], c[1][i], c[2][i]]) })
+    }
+}
+
+/// Joint j of every leg: the constant part (twist, offset, link inertia) from the model.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct LinkLanes {
+    ca: L,
+    sa: L,
+    /// No leg has a twist at this joint (the mount, and the DH rows with alpha = 0): the x
+    /// rotation is skipped (its products with 1 and 0 are exact, so nothing changes).
+    plain: bool,
+    pos: V3,
+    inertia: LInertia,
+}
+
+/// The model's legs as lanes, built once with the model.
+#[derive(Debug, Clone, Default)]
+pub struct LegLanes {
+    links: [LinkLanes; 3],
+}
+
+impl LegLanes {
+    /// Whether no leg has a twist at joint j.
+    pub fn plain(&self, j: usize) -> bool {
+        self.links[j].plain
+    }
+    pub fn new(legs: &[crate::model::LegModel; 3]) -> LegLanes {
+        LegLanes {
+            links: std::array::from_fn(|j| LinkLanes {
+                ca: L::from_legs(|i| legs[i].links[j].twist_cos),
+                sa: L::from_legs(|i| legs[i].links[j].twist_sin),
+                plain: legs.iter().all(|l| l.links[j].twist_sin == 0.0 && l.links[j].twist_cos == 1.0),
+                pos: V3::from_legs(|i| legs[i].links[j].placement.pos),
+                inertia: LInertia::from_legs(|i| legs[i].links[j].inertia),
+            }),
+        }
+    }
+}
+
+/// A joint transform per leg (see [`crate::spatial::JointTransform`], same formulas).
+#[derive(Debug, Clone, Copy, Default)]
+struct LJoint {
+    ca: L,
+    sa: L,
+    plain: bool,
+    c: L,
+    s: L,
+    pos: V3,
+}
+
+impl LJoint {
+    #[inline(always)]
+    fn rot_t(&self, u: &V3) -> V3 {
+        let (y, z) = if self.plain { (u.y, u.z) } else { (self.ca * u.y + self.sa * u.z, self.ca * u.z - self.sa * u.y) };
+        V3 { x: self.c * u.x + self.s * y, y: self.c * y - self.s * u.x, z }
+    }
+    #[inline(always)]
+    fn rot(&self, u: &V3) -> V3 {
+        let x = self.c * u.x - self.s * u.y;
+        let y = self.s * u.x + self.c * u.y;
+        if self.plain {
+            return V3 { x, y, z: u.z };
+        }
+        V3 { x, y: self.ca * y - self.sa * u.z, z: self.sa * y + self.ca * u.z }
+    }
+    #[inline(always)]
+    fn motion_to_child(&self, m: &LMotion) -> LMotion {
+        LMotion { w: self.rot_t(&m.w), v: self.rot_t(&(m.v + m.w.cross(&self.pos))) }
+    }
+    #[inline(always)]
+    fn force_to_parent(&self, f: &LForce) -> LForce {
+        let ff = self.rot(&f.f);
+        LForce { n: self.rot(&f.n) + self.pos.cross(&ff), f: ff }
+    }
+    #[inline(always)]
+    fn right_of(&self, m: &M3) -> M3 {
+        let [c0, c1, c2] = m.c;
+        let (d1, d2) = if self.plain { (c1, c2) } else { (c1.scale(self.ca) + c2.scale(self.sa), c2.scale(self.ca) - c1.scale(self.sa)) };
+        M3 { c: [c0.scale(self.c) + d1.scale(self.s), d1.scale(self.c) - c0.scale(self.s), d2] }
+    }
+    /// As `JointTransform::inertia_to_parent` (which skips an untwisted x rotation: its
+    /// formulas with cos = 1, sin = 0 give back their inputs exactly, so a lane without twist
+    /// among twisted ones comes out the same).
+    #[inline(always)]
+    fn inertia_to_parent(&self, ri: &LInertia) -> LInertia {
+        let i = &ri.i;
+        let (xx, xy, xz, yy, yz, zz) = (i.c[0].x, i.c[1].x, i.c[2].x, i.c[1].y, i.c[2].y, i.c[2].z);
+        let planar = |c: L, s: L, aa: L, ab: L, bb: L| {
+            let (cc, ss, cs) = (c * c, s * s, c * s);
+            let t = L::splat(2.0) * cs * ab;
+            (cc * aa + ss * bb - t, cs * (aa - bb) + (cc - ss) * ab, ss * aa + cc * bb + t)
+        };
+        let (xx, xy, yy) = planar(self.c, self.s, xx, xy, yy);
+        let (xz, yz) = (self.c * xz - self.s * yz, self.s * xz + self.c * yz);
+        let (yy, yz, zz, xy, xz) = if self.plain {
+            (yy, yz, zz, xy, xz)
+        } else {
+            let (yy, yz, zz) = planar(self.ca, self.sa, yy, yz, zz);
+            (yy, yz, zz, self.ca * xy - self.sa * xz, self.sa * xy + self.ca * xz)
+        };
+        let hr = self.rot(&ri.h);
+        let p = &self.pos;
+        let hp = p.scale(ri.mass) + hr;
+        let d = (p.x * hr.x + p.y * hr.y + p.z * hr.z) + (p.x * hp.x + p.y * hp.y + p.z * hp.z);
+        let (hr, hp) = ([hr.x, hr.y, hr.z], [hp.x, hp.y, hp.z]);
+        let pp = [p.x, p.y, p.z];
+        let e = |a: usize, b: usize| hr[a] * pp[b] + pp[a] * hp[b];
+        let col = |x: L, y: L, z: L| V3 { x, y, z };
+        let m = M3 {
+            c: [
+                col(xx + d - e(0, 0), xy - e(1, 0), xz - e(2, 0)),
+                col(xy - e(0, 1), yy + d - e(1, 1), yz - e(2, 1)),
+                col(xz - e(0, 2), yz - e(1, 2), zz + d - e(2, 2)),
+            ],
+        };
+        LInertia { mass: ri.mass, h: V3 { x: hp[0], y: hp[1], z: hp[2] }, i: m }
+    }
+}
+
+/// The integrators' evaluation (as `dynamics::evaluate_rates`/`evaluate_rates_in`): the
+/// bookkeeping fields are NaN, as there.
+pub fn evaluate_rates(model: &Model, base: &BaseState, joints: &[JointMotion; 3], modes: Option<&[ContactMode; 3]>) -> DynamicsResult {
+    let rb = base.rot.to_rotation_matrix().into_inner();
+    let v0 = base.twist;
+    let a0v = rb.transpose() * (-model.gravity);
+    let i0 = &model.platform_inertia;
+    let mut f0 = Force { n: i0.h.cross(&a0v), f: a0v * i0.mass } + v0.cross_force(&i0.apply(&v0));
+    let mut ic0 = *i0;
+    let lanes = &model.lanes;
+
+    // Forward pass, all legs at once.
+    let sc = |j: usize| {
+        let pair = |i: usize| match joints[i].sin_cos {
+            Some(sc) => sc[j],
+            None => (joints[i].q[j] + model.legs[i].links[j].theta_offset).sin_cos(),
+        };
+        let p = [pair(0), pair(1), pair(2)];
+        (L::from_legs(|i| p[i].0), L::from_legs(|i| p[i].1))
+    };
+    let mut x = [LJoint::default(); 3];
+    let mut f = [LForce::default(); 3];
+    let mut v_p = LMotion { w: V3::splat(&v0.w), v: V3::splat(&v0.v) };
+    let mut a_p = LMotion { w: V3::default(), v: V3::splat(&a0v) };
+    let mut w_rot = M3 { c: [V3::splat(&rb.column(0).into()), V3::splat(&rb.column(1).into()), V3::splat(&rb.column(2).into())] };
+    let mut w_pos = V3::splat(&base.pos);
+    for j in 0..3 {
+        let lk = &lanes.links[j];
+        let (sn, cs) = sc(j);
+        let xj = LJoint { ca: lk.ca, sa: lk.sa, plain: lk.plain, c: cs, s: sn, pos: lk.pos };
+        let qd = L::from_legs(|i| joints[i].qd[j]);
+        let qdd = L::from_legs(|i| joints[i].qdd[j]);
+        let mut v = xj.motion_to_child(&v_p);
+        v.w.z = v.w.z + qd;
+        let mut a = if j == 0 { LMotion { w: V3::default(), v: xj.rot_t(&a_p.v) } } else { xj.motion_to_child(&a_p) };
+        a.w = a.w + V3 { x: v.w.y * qd, y: -v.w.x * qd, z: qdd };
+        a.v = a.v + V3 { x: v.v.y * qd, y: -v.v.x * qd, z: L::splat(0.0) };
+        let pos = w_pos + w_rot.mul(&xj.pos);
+        w_rot = xj.right_of(&w_rot);
+        w_pos = pos;
+        let iv = lk.inertia.apply(&v);
+        let fa = lk.inertia.apply(&a);
+        let cf = v.cross_force(&iv);
+        f[j] = LForce { n: fa.n + cf.n, f: fa.f + cf.f };
+        x[j] = xj;
+        v_p = v;
+        a_p = a;
+    }
+
+    // Ground forces, leg by leg as in the reference.
+    let mut feet = [FootResult::default(); 3];
+    let (mut contact_energy, mut power_contact) = (0.0, 0.0);
+    let cols = [w_rot.c[0].legs(), w_rot.c[1].legs(), w_rot.c[2].legs()];
+    let (positions, tw_w, tw_v) = (w_pos.legs(), v_p.w.legs(), v_p.v.legs());
+    let mut wrench = [(Vector3::zeros(), Vector3::zeros()); 3];
+    for (i, leg) in model.legs.iter().enumerate() {
+        let rot = Matrix3::from_columns(&[cols[0][i], cols[1][i], cols[2][i]]);
+        let pos = positions[i];
+        let centre = pos + rot * leg.wheel_centre;
+        let axis = rot * leg.wheel_axis;
+        let point = lowest_rim_point(&centre, &axis, model.params.wheel_radius);
+        let r_local = rot.transpose() * (point - pos);
+        let vel = rot * (tw_v[i] + tw_w[i].cross(&r_local));
+        let contact = ground_force_in(&model.params.contact, &point, &vel, modes.map(|m| m[i]));
+        if contact.active {
+            let f_local = rot.transpose() * contact.force;
+            wrench[i] = (r_local.cross(&f_local), f_local);
+            contact_energy += 0.5 * model.params.contact.k * contact.height * contact.height;
+            power_contact += contact.force.dot(&vel);
+        }
+        feet[i] = FootResult { point, vel, point_in_base: rb.transpose() * (point - base.pos), contact, height_acc: f64::NAN };
+    }
+    // Subtracting a zero wrench leaves a lane as it is, bit for bit.
+    f[2] = LForce { n: f[2].n - V3::from_legs(|i| wrench[i].0), f: f[2].f - V3::from_legs(|i| wrench[i].1) };
+
+    // Backward pass with the composite inertias, all legs at once.
+    let mut tau = [[0.0; 3]; 3];
+    let mut ic = [lanes.links[0].inertia, lanes.links[1].inertia, lanes.links[2].inertia];
+    for j in (0..3).rev() {
+        let nz = f[j].n.z.0.to_array();
+        for (i, t) in tau.iter_mut().enumerate() {
+            t[j] = nz[i];
+        }
+        let fp = x[j].force_to_parent(&f[j]);
+        let icp = x[j].inertia_to_parent(&ic[j]);
+        if j > 0 {
+            f[j - 1] = LForce { n: f[j - 1].n + fp.n, f: f[j - 1].f + fp.f };
+            ic[j - 1] = ic[j - 1].add(&icp);
+        } else {
+            let (n, ff, ics) = (fp.n.legs(), fp.f.legs(), icp.legs());
+            for i in 0..3 {
+                f0 += Force { n: n[i], f: ff[i] };
+                ic0 += ics[i];
+            }
+        }
+    }
+
+    // Platform rows, then each torque's share of the platform's acceleration.
+    let base_acc = ic0.solve(&Force { n: -f0.n, f: -f0.f });
+    let mut da = LMotion { w: V3::splat(&base_acc.w), v: V3::splat(&base_acc.v) };
+    let mut corr = [L::default(); 3];
+    for j in 0..3 {
+        da = x[j].motion_to_child(&da);
+        let c = &ic[j].i.c;
+        // Row 2 of the composite (the joint axis): (c0.z, c1.z, c2.z).
+        corr[j] = (c[0].z * da.w.x + c[1].z * da.w.y + c[2].z * da.w.z) + ic[j].h.x * da.v.y - ic[j].h.y * da.v.x;
+    }
+    let mut power_act = 0.0;
+    let corr = corr.map(|c| c.0.to_array());
+    for i in 0..3 {
+        for j in 0..3 {
+            tau[i][j] += corr[j][i];
+            power_act += tau[i][j] * joints[i].qd[j];
+        }
+    }
+    DynamicsResult {
+        base_acc,
+        tau,
+        feet,
+        composite: ic0,
+        kinetic_energy: f64::NAN,
+        potential_energy: f64::NAN,
+        contact_energy,
+        power_actuators: power_act,
+        power_contact,
+        com: Vector3::repeat(f64::NAN),
+        momentum_linear: Vector3::repeat(f64::NAN),
+        momentum_angular: Vector3::repeat(f64::NAN),
+    }
+}
