@@ -192,9 +192,9 @@ pub fn evaluate_resting(model: &Model, base: &BaseState, joints: &[JointMotion; 
 pub fn resting_from(model: &Model, base: &BaseState, joints: &[JointMotion; 3], bookkeeping: bool, natural: DynamicsResult) -> DynamicsResult {
     let mut modes = natural.feet.map(|f| f.contact.mode());
     for (m, f) in modes.iter_mut().zip(&natural.feet) {
-        // A cheap sieve before the sliding evaluation: a foot faster than this leaves the band
-        // under any acceleration the law gives at contact speeds.
-        if f.contact.height.abs() <= RESTING_BAND && f.vel.z.abs() <= 1e-3 {
+        // The band is a matter of kinematics, the same on every branch: only the share needs
+        // the sliding evaluation.
+        if holds_within_band(f) {
             *m = ContactMode::Sliding;
         }
     }
