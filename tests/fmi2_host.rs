@@ -660,25 +660,9 @@ fn fmu_state_round_trips_are_bit_identical() {
 /// continues bit for bit, and the run equals the library's.
 #[test]
 fn fmu_state_round_trip_with_ros34pw2() {
-    let (b, dir) = load("state34");
-    let inst = Inst::new(&b, &dir, "state34");
-    assert_eq!(inst.set_int("solver.method", 3), OK);
-    inst.init();
-    let dt = 1e-3;
-    let before = inst.run(0.0, dt, 830);
     let mut p = Params::default();
     p.solver.method = triwheel::params::Method::Ros34pw2;
-    assert_bitwise(&before, &direct_run(&p, dt, 830));
-    let t1 = inst.get_real("time");
-    let mut s: fmi2FMUstate = null_mut();
-    assert_eq!(unsafe { b.fmi2GetFMUstate(inst.c, &mut s) }, OK);
-    let bytes = inst.serialize(s);
-    let first = inst.run(t1, dt, 40);
-    let fresh = Inst::new(&b, &dir, "state34-fresh");
-    let mut s2 = fresh.restore(&bytes);
-    assert_bitwise(&fresh.run(t1, dt, 40), &first);
-    assert_eq!(unsafe { b.fmi2FreeFMUstate(fresh.c, &mut s2) }, OK);
-    assert_eq!(unsafe { b.fmi2FreeFMUstate(inst.c, &mut s) }, OK);
+    round_trip_after("state34", &p, |inst| assert_eq!(inst.set_int("solver.method", 3), OK), 830, 40);
 }
 
 /// The same with sliding wheels, serialized inside the left liftoff's sliding phase: the
@@ -686,23 +670,30 @@ fn fmu_state_round_trip_with_ros34pw2() {
 /// bit for bit.
 #[test]
 fn fmu_state_round_trip_while_a_wheel_slides() {
-    let (b, dir) = load("state-slide");
-    let inst = Inst::new(&b, &dir, "state-slide");
-    assert_eq!(inst.set_bool("solver.sliding", true), OK);
-    inst.init();
-    let dt = 1e-3;
-    let before = inst.run(0.0, dt, 842);
     let mut p = Params::default();
     p.solver.sliding = true;
-    assert_bitwise(&before, &direct_run(&p, dt, 842));
+    round_trip_after("state-slide", &p, |inst| assert_eq!(inst.set_bool("solver.sliding", true), OK), 842, 20);
+}
+
+/// Runs an instance set up by `setup` for `before` 1 ms steps (equal to the library with
+/// `params`), serializes its state, runs `after` steps more, and checks that a fresh instance
+/// restored from the bytes runs those steps bit for bit.
+fn round_trip_after(name: &str, params: &Params, setup: impl Fn(&Inst), before: usize, after: usize) {
+    let (b, dir) = load(name);
+    let inst = Inst::new(&b, &dir, name);
+    setup(&inst);
+    inst.init();
+    let dt = 1e-3;
+    assert_bitwise(&inst.run(0.0, dt, before), &direct_run(params, dt, before));
     let t1 = inst.get_real("time");
     let mut s: fmi2FMUstate = null_mut();
     assert_eq!(unsafe { b.fmi2GetFMUstate(inst.c, &mut s) }, OK);
     let bytes = inst.serialize(s);
-    let first = inst.run(t1, dt, 20);
-    let fresh = Inst::new(&b, &dir, "state-slide-fresh");
+    let first = inst.run(t1, dt, after);
+    let fresh_name = format!("{name}-fresh");
+    let fresh = Inst::new(&b, &dir, &fresh_name);
     let mut s2 = fresh.restore(&bytes);
-    assert_bitwise(&fresh.run(t1, dt, 20), &first);
+    assert_bitwise(&fresh.run(t1, dt, after), &first);
     assert_eq!(unsafe { b.fmi2FreeFMUstate(fresh.c, &mut s2) }, OK);
     assert_eq!(unsafe { b.fmi2FreeFMUstate(inst.c, &mut s) }, OK);
 }
