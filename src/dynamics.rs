@@ -173,7 +173,7 @@ pub const RESTING_BAND: f64 = 1e-8;
 /// the height's excursion from (z, zdot) is at most |z| + T |zdot| / e. A foot that the hold
 /// cannot keep there is bouncing, not resting: captured anyway, it leaves the band, drops out of
 /// the sliding branch at the next step and bounces on (and the hold's pull pumps the bounce).
-fn holds_within_band(f: &FootResult) -> bool {
+pub fn holds_within_band(f: &FootResult) -> bool {
     f.contact.height.abs() + SLIDING_HOLD_TIME * f.vel.z.abs() / std::f64::consts::E <= RESTING_BAND
 }
 

@@ -65,8 +65,7 @@ impl<'a> System<'a> {
     /// F at s as ROS34PW2's steps start from it: feet resting on the ground on the sliding
     /// branch (see [`dynamics::evaluate_resting`]), from the natural `f` at s.
     pub fn resting_from(&self, s: &State, natural: (StateRate, DynamicsResult)) -> Result<(StateRate, DynamicsResult)> {
-        let candidate = |f: &dynamics::FootResult| f.contact.height.abs() <= dynamics::RESTING_BAND;
-        if !natural.1.feet.iter().any(candidate) {
+        if !natural.1.feet.iter().any(dynamics::holds_within_band) {
             return Ok(natural);
         }
         self.evaluations.set(self.evaluations.get() + 1);

@@ -415,7 +415,7 @@ fn a_sliding_wheel_gets_the_vertical_acceleration_of_its_hold() {
     assert!(checked >= 10, "only {checked} sliding states in the left liftoff's chatter window");
 }
 
-/// Sliding takes the chatter out: fewer right-hand sides per default cycle (measured 20.8k
+/// Sliding takes the chatter out: fewer right-hand sides per default cycle (measured 20.2k
 /// against 30.9k), and the resting wheels are on the sliding branch at some outputs.
 #[test]
 fn sliding_wheels_take_the_chatter_out_of_the_default_cycle() {
