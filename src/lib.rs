@@ -8,8 +8,9 @@
 //!
 //! [`params`] (validated, serde) -> [`model`] (DH table as joint placements, inertias) ->
 //! [`input_stage`] ([`gait`] plan or host targets, through the closed-form [`ik`]) -> prescribed
-//! q, qd, qdd -> [`dynamics`] (floating-base recursive Newton–Euler with [`contact`] forces) ->
-//! platform acceleration and joint load torques -> [`integrator`] (a Rosenbrock method by default) ->
+//! q, qd, qdd -> [`dynamics`] (floating-base recursive Newton–Euler with [`contact`] forces;
+//! the integrators' variant runs the legs in SIMD lanes, [`sweep_lanes`]) -> platform
+//! acceleration and joint load torques -> [`integrator`] (a Rosenbrock method by default) ->
 //! [`outputs`]. [`simulation::Simulation`] ties them together; `src/fmi2/` exports it as an
 //! FMI 2.0 Co-Simulation FMU.
 
