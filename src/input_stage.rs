@@ -92,6 +92,8 @@ struct BodyFrame<'a> {
     rt: nalgebra::Matrix3<f64>,
     w: Vector3<f64>,
     wd: Vector3<f64>,
+    /// Level and not turning: platform axes are world axes, and the frame's rates vanish.
+    level: bool,
 }
 
 impl<'a> BodyFrame<'a> {
@@ -100,11 +102,11 @@ impl<'a> BodyFrame<'a> {
         // rotation products, whose results would be the identity and zeros.
         let a = &body.angles;
         if a.yaw == 0.0 && a.pitch == 0.0 && a.roll == 0.0 && body.rates == Vector3::zeros() && body.accels == Vector3::zeros() {
-            return BodyFrame { body, rt: nalgebra::Matrix3::identity(), w: Vector3::zeros(), wd: Vector3::zeros() };
+            return BodyFrame { body, rt: nalgebra::Matrix3::identity(), w: Vector3::zeros(), wd: Vector3::zeros(), level: true };
         }
         let rot = body.angles.to_matrix();
         let (w, wd) = body.angles.body_rates(&body.rates, &body.accels);
-        BodyFrame { body, rt: rot.transpose(), w, wd }
+        BodyFrame { body, rt: rot.transpose(), w, wd, level: false }
     }
 }
 
@@ -115,10 +117,15 @@ fn leg_motion_in(model: &Model, i: usize, bf: &BodyFrame, foot: &PointMotion, kn
     let d = centre - body.origin.pos;
     let dd = foot.vel - body.origin.vel;
     let ddd = foot.acc - body.origin.acc;
-    // r = R^T d in platform axes; rdot and rddot follow from R' = R [w]x.
-    let r = rt * d;
-    let rd = rt * dd - w.cross(&r);
-    let rdd = rt * ddd - 2.0 * w.cross(&rd) - w.cross(&w.cross(&r)) - wd.cross(&r);
+    // r = R^T d in platform axes; rdot and rddot follow from R' = R [w]x (for a level frame the
+    // products with the identity and the zero rates give d and its derivatives back exactly).
+    let (r, rd, rdd) = if bf.level {
+        (d, dd, ddd)
+    } else {
+        let r = rt * d;
+        let rd = rt * dd - w.cross(&r);
+        (r, rd, rt * ddd - 2.0 * w.cross(&rd) - w.cross(&w.cross(&r)) - wd.cross(&r))
+    };
     let pose = ik::solve_pose(leg, i + 1, &(r - leg.mount), knee, t, angles)?;
     ik::solve_rates(leg, i + 1, &pose, &rd, &rdd, t)
 }
@@ -160,8 +167,14 @@ impl InputStage {
     /// As [`evaluate`](Self::evaluate) for a right-hand side: from the inverse kinematics only
     /// the joint angles' sines and cosines, rates and accelerations (`q` is NaN), which is all
     /// the dynamics reads.
-    pub fn evaluate_rates(&self, model: &Model, t: f64) -> Result<Prescribed> {
-        self.evaluate_with(model, t, false)
+    /// Only the legs are returned (the plan sample is for the outputs; copying it out was a
+    /// tenth of this call).
+    pub fn evaluate_rates(&self, model: &Model, t: f64) -> Result<[JointMotion; 3]> {
+        if let InputStage::Gait(g) = self {
+            let plan = g.sample(t);
+            return legs_motion(model, &plan.body, &plan.feet, model.params.gait.knee, t, false);
+        }
+        self.evaluate_with(model, t, false).map(|p| p.legs)
     }
 
     fn evaluate_with(&self, model: &Model, t: f64, angles: bool) -> Result<Prescribed> {

@@ -79,7 +79,7 @@ impl<'a> System<'a> {
         Ok(match self.last_input.get() {
             Some((at, p)) if at == t => p,
             _ => {
-                let p = self.input.evaluate_rates(self.model, t)?.legs;
+                let p = self.input.evaluate_rates(self.model, t)?;
                 self.last_input.set(Some((t, p)));
                 p
             }
