@@ -421,13 +421,6 @@ pub struct StartCache {
     attempts: u32,
 }
 
-impl StartCache {
-    /// The feet as the step from this state starts (diagnostics: which branch each is on).
-    pub fn feet(&self) -> &[dynamics::FootResult; 3] {
-        &self.feet0
-    }
-}
-
 /// Whether every foot is clear of the contact law's switching surfaces: not held by the
 /// no-adhesion clamp and more than [`SECANT_SURFACE_MARGIN`] from the ground plane.
 fn clear_of_switches(feet: &[dynamics::FootResult; 3]) -> bool {

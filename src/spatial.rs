@@ -103,7 +103,7 @@ impl JointTransform {
         // then Rz(theta): columns (c m0 + s d1, c d1 - s m0, d2).
         Matrix3::from_columns(&[c0 * self.c + d1 * self.s, d1 * self.c - c0 * self.s, d2])
     }
-    /// The general placement (for tests and the bookkeeping).
+    /// The general placement it stands for (the tests compare the two).
     pub fn placement(&self) -> Placement {
         Placement { rot: self.right_of(&Matrix3::identity()), pos: self.pos }
     }
