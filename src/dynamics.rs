@@ -434,15 +434,7 @@ mod lanes_tests {
     use super::*;
     use crate::{Params, Simulation};
 
-    /// Uniform numbers in [-0.5, 0.5) from a xorshift generator (reproducible, no dependency).
-    fn uniform(mut seed: u64) -> impl FnMut() -> f64 {
-        move || {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
-        }
-    }
+    use crate::test_support::uniform;
 
     /// The legs-side-by-side sweep reproduces the leg-by-leg reference to the bit: on the states
     /// of a default cycle every 20 ms (stance, swings, touchdowns), with each foot's natural

@@ -12,7 +12,8 @@
 use crate::error::{Error, Result};
 use crate::model::LegModel;
 use crate::params::KneeBranch;
-use nalgebra::{Matrix3, Vector3};
+use nalgebra::Vector3;
+use std::ops::{Add, Div, Mul, Neg, Sub};
 use std::f64::consts::PI;
 
 /// Joint angles, rates and accelerations of one leg.
@@ -57,70 +58,129 @@ pub fn forward(leg: &LegModel, q: &[f64; 3]) -> Vector3<f64> {
     Vector3::new(u * c1 + e * s1, u * s1 - e * c1, leg.d[0] + rho_y)
 }
 
-/// Sines and cosines of one leg's joint angles and the arm length u: computed once per
-/// evaluation and shared by the Jacobian and its derivative (`solve_rates` needs both, and the
-/// trigonometry was a tenth of every right-hand side).
-struct LegTrig {
-    s1: f64,
-    c1: f64,
-    s2: f64,
-    c2: f64,
-    s23: f64,
-    c23: f64,
-    /// Arm length u and its partials du/dth2, du/dth3 (J and Jdot both need them).
-    u: f64,
-    du2: f64,
-    du3: f64,
-    /// (sin, cos) of each th_j, handed on to the dynamics.
-    each: [(f64, f64); 3],
+/// The closed form's arithmetic is written once, over this number type: `f64` for one leg, and
+/// [`crate::sweep_lanes::L`] for the three legs side by side (the right-hand sides' input
+/// stage). Both do the same IEEE operations in the same order, so the two agree to the bit.
+pub trait Arith: Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Div<Output = Self> + Neg<Output = Self> {
+    fn splat(x: f64) -> Self;
+    fn sqrt(self) -> Self;
 }
 
-impl LegTrig {
-    fn new(leg: &LegModel, q: &[f64; 3]) -> Self {
-        Self::from_sin_cos(leg, std::array::from_fn(|j| (q[j] + leg.links[j].theta_offset).sin_cos()))
+impl Arith for f64 {
+    #[inline(always)]
+    fn splat(x: f64) -> f64 {
+        x
     }
-
-    fn from_sin_cos(leg: &LegModel, each: [(f64, f64); 3]) -> Self {
-        let [(s1, c1), (s2, c2), (s3, c3)] = each;
-        let (s23, c23) = (s2 * c3 + c2 * s3, c2 * c3 - s2 * s3);
-        let [a1, a2, a3] = leg.a;
-        let (u, du2, du3) = (a1 + a2 * c2 + a3 * c23, -(a2 * s2 + a3 * s23), -a3 * s23);
-        LegTrig { s1, c1, s2, c2, s23, c23, u, du2, du3, each }
+    #[inline(always)]
+    fn sqrt(self) -> f64 {
+        f64::sqrt(self)
     }
 }
 
-/// Jacobian dp/dq and the velocity-product term (dJ/dt) qd, from the closed form above.
-pub fn jacobian(leg: &LegModel, q: &[f64; 3], qd: &[f64; 3]) -> (Matrix3<f64>, Vector3<f64>) {
-    let tr = LegTrig::new(leg, q);
-    (jacobian_of(leg, &tr), jdot_qd_of(leg, &tr, qd))
+/// What the closed form reads of a leg: a_1..a_3, d_1 and the lateral offset e = d_2 + d_3.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct LegConsts<T> {
+    pub a: [T; 3],
+    pub d1: T,
+    pub e: T,
 }
 
-fn jacobian_of(leg: &LegModel, tr: &LegTrig) -> Matrix3<f64> {
-    let [_, a2, a3] = leg.a;
-    let e = leg.d[1] + leg.d[2];
-    let LegTrig { s1, c1, c2, c23, u, du2, du3, .. } = *tr;
-    let dr2 = a2 * c2 + a3 * c23;
-    let dr3 = a3 * c23;
-    Matrix3::new(
-        -u * s1 + e * c1, c1 * du2, c1 * du3, //
-        u * c1 + e * s1, s1 * du2, s1 * du3, //
-        0.0, dr2, dr3,
-    )
+impl LegConsts<f64> {
+    pub fn of(leg: &LegModel) -> Self {
+        LegConsts { a: leg.a, d1: leg.d[0], e: leg.d[1] + leg.d[2] }
+    }
 }
 
-fn jdot_qd_of(leg: &LegModel, tr: &LegTrig, qd: &[f64; 3]) -> Vector3<f64> {
-    let [_, a2, a3] = leg.a;
-    let e = leg.d[1] + leg.d[2];
-    let LegTrig { s1, c1, s2, c2, s23, c23, u, du2, du3, .. } = *tr;
+/// The closed form's values for one wheel-centre target t (relative to the mount, platform
+/// axes), before any check: the checks read `ph2` and `cos3` (with NaN where a square root
+/// had a negative argument, which the checks then reject).
+#[derive(Debug, Clone, Copy)]
+pub struct PoseCore<T> {
+    /// |t_xy|^2.
+    pub ph2: T,
+    /// (x1, y1) = |t_xy|^2 (cos th1, sin th1).
+    pub y1: T,
+    pub x1: T,
+    /// The planar two-link problem: target (x, y), squared distance, cos th3, sin th3, and
+    /// (x2, y2) = dist2 (cos th2, sin th2).
+    pub x: T,
+    pub y: T,
+    pub dist2: T,
+    pub cos3: T,
+    pub sin3: T,
+    pub y2: T,
+    pub x2: T,
+}
+
+impl<T: Arith> PoseCore<T> {
+    /// th1 = atan2(y, x) - atan2(-e, u) and th2 = atan2(y, x) - atan2(a3 sin th3, a2 + a3 cos th3),
+    /// each as one angle difference; sin th3 = +-sqrt(1 - cos^2 th3) by the knee branch.
+    #[inline(always)]
+    pub fn new(c: &LegConsts<T>, t: [T; 3], knee_up: bool) -> Self {
+        let [a1, a2, a3] = c.a;
+        let e = c.e;
+        let ph2 = t[0] * t[0] + t[1] * t[1];
+        let u = (ph2 - e * e).sqrt();
+        let (y1, x1) = (t[1] * u + t[0] * e, t[0] * u - t[1] * e);
+        let x = u - a1;
+        let y = t[2] - c.d1;
+        let dist2 = x * x + y * y;
+        let cos3 = (dist2 - a2 * a2 - a3 * a3) / (T::splat(2.0) * a2 * a3);
+        let mag = (T::splat(1.0) - cos3 * cos3).sqrt();
+        let sin3 = if knee_up { -mag } else { mag };
+        let (bs, bc) = (a3 * sin3, a2 + a3 * cos3);
+        let (y2, x2) = (y * bc - x * bs, x * bc + y * bs);
+        PoseCore { ph2, y1, x1, x, y, dist2, cos3, sin3, y2, x2 }
+    }
+
+    /// (sin, cos) of th1, th2, th3.
+    #[inline(always)]
+    pub fn sin_cos(&self) -> [(T, T); 3] {
+        [(self.y1 / self.ph2, self.x1 / self.ph2), (self.y2 / self.dist2, self.x2 / self.dist2), (self.sin3, self.cos3)]
+    }
+}
+
+/// Joint rates and accelerations from the joint angles' sines and cosines and the wheel
+/// centre's velocity and acceleration relative to the mount (platform axes):
+/// qd = J^-1 v, qdd = J^-1 (a - Jdot qd), with J^-1 = adj(J) / det J written out (J's row 3
+/// starts with 0: joint 1 turns about the platform vertical). Returns (qd, qdd, det J).
+#[inline(always)]
+pub fn rates_core<T: Arith>(c: &LegConsts<T>, sc: [(T, T); 3], vel: [T; 3], acc: [T; 3]) -> ([T; 3], [T; 3], T) {
+    let [a1, a2, a3] = c.a;
+    let e = c.e;
+    let [(s1, c1), (s2, c2), (s3, c3)] = sc;
+    let (s23, c23) = (s2 * c3 + c2 * s3, c2 * c3 - s2 * s3);
+    // Arm length u and its partials du/dth2, du/dth3.
+    let (u, du2, du3) = (a1 + a2 * c2 + a3 * c23, -(a2 * s2 + a3 * s23), -(a3 * s23));
+    let (m11, m12, m13) = (-(u * s1) + e * c1, c1 * du2, c1 * du3);
+    let (m21, m22, m23) = (u * c1 + e * s1, s1 * du2, s1 * du3);
+    let (m32, m33) = (a2 * c2 + a3 * c23, a3 * c23);
+    let (k11, k12, k13) = (m22 * m33 - m23 * m32, -(m21 * m33), m21 * m32);
+    let (k21, k22, k23) = (-(m12 * m33 - m13 * m32), m11 * m33, -(m11 * m32));
+    let (k31, k32, k33) = (m12 * m23 - m13 * m22, -(m11 * m23 - m13 * m21), m11 * m22 - m12 * m21);
+    let det = m11 * k11 + m12 * k12 + m13 * k13;
+    let inv = T::splat(1.0) / det;
+    let solve = |b: [T; 3]| {
+        [
+            (k11 * b[0] + k21 * b[1] + k31 * b[2]) * inv,
+            (k12 * b[0] + k22 * b[1] + k32 * b[2]) * inv,
+            (k13 * b[0] + k23 * b[1] + k33 * b[2]) * inv,
+        ]
+    };
+    let qd = solve(vel);
+    // (dJ/dt) qd: the second derivative of the closed form at zero joint acceleration.
     let (w1, w2, w23) = (qd[0], qd[1], qd[1] + qd[2]);
     let udot = du2 * qd[1] + du3 * qd[2];
     let u_dd0 = -(a2 * c2 * w2 * w2 + a3 * c23 * w23 * w23);
     let r_dd0 = -(a2 * s2 * w2 * w2 + a3 * s23 * w23 * w23);
-    Vector3::new(
-        u_dd0 * c1 - 2.0 * udot * s1 * w1 - u * c1 * w1 * w1 - e * s1 * w1 * w1,
-        u_dd0 * s1 + 2.0 * udot * c1 * w1 - u * s1 * w1 * w1 + e * c1 * w1 * w1,
+    let two = T::splat(2.0);
+    let jdot_qd = [
+        u_dd0 * c1 - two * udot * s1 * w1 - u * c1 * w1 * w1 - e * s1 * w1 * w1,
+        u_dd0 * s1 + two * udot * c1 * w1 - u * s1 * w1 * w1 + e * c1 * w1 * w1,
         r_dd0,
-    )
+    ];
+    let qdd = solve([acc[0] - jdot_qd[0], acc[1] - jdot_qd[1], acc[2] - jdot_qd[2]]);
+    (qd, qdd, det)
 }
 
 /// Joint angles for a wheel-centre target relative to the mount (platform axes), for the
@@ -147,8 +207,29 @@ pub struct LegPose {
 /// sides need no angle (the dynamics reads the sines and cosines), and the two atan2 and the
 /// acos per leg were a tenth of the cycle's time.
 pub fn solve_pose(leg: &LegModel, leg_number: usize, target: &Vector3<f64>, knee: KneeBranch, time: f64, angles: bool) -> Result<LegPose> {
-    let [a1, a2, a3] = leg.a;
-    let e = leg.d[1] + leg.d[2];
+    let c = LegConsts::of(leg);
+    let core = PoseCore::new(&c, [target.x, target.y, target.z], knee == KneeBranch::Up);
+    check_pose(leg, leg_number, target, time, &c, &core)?;
+    let th = if angles {
+        let th3 = match knee {
+            KneeBranch::Up => -core.cos3.acos(),
+            KneeBranch::Down => core.cos3.acos(),
+        };
+        [core.y1.atan2(core.x1), core.y2.atan2(core.x2), th3]
+    } else {
+        [f64::NAN; 3]
+    };
+    Ok(LegPose {
+        q: if angles { std::array::from_fn(|j| wrap_pi(th[j] - leg.links[j].theta_offset)) } else { [f64::NAN; 3] },
+        sin_cos: core.sin_cos(),
+    })
+}
+
+/// The reach checks of [`solve_pose`] on the closed form's values: a target that is not
+/// finite, inside the lateral offset, beyond the stretched or inside the folded leg (a hair
+/// away from those two singularities, where qd would blow up) is the typed error naming the leg.
+pub fn check_pose(leg: &LegModel, leg_number: usize, target: &Vector3<f64>, time: f64, c: &LegConsts<f64>, core: &PoseCore<f64>) -> Result<()> {
+    let [_, a2, a3] = leg.a;
     let (reach_min, reach_max) = ((a2 - a3).abs(), a2 + a3);
     let unreachable = |distance: f64, reason: &'static str| Error::Unreachable {
         leg: leg_number,
@@ -164,56 +245,26 @@ pub fn solve_pose(leg: &LegModel, leg_number: usize, target: &Vector3<f64>, knee
     if !target.iter().all(|v| v.is_finite()) {
         return Err(unreachable(f64::NAN, "target is not finite"));
     }
-    let ph2 = target.x * target.x + target.y * target.y;
-    if ph2 < e * e {
-        return Err(unreachable(ph2.sqrt(), "target lies inside the lateral offset d2 + d3"));
+    if core.ph2 < c.e * c.e {
+        return Err(unreachable(core.ph2.sqrt(), "target lies inside the lateral offset d2 + d3"));
     }
-    let u = (ph2 - e * e).sqrt();
-    // th1 = atan2(y, x) - atan2(-e, u) as one angle difference (both vectors have positive
-    // length: |target| >= e and u >= 0).
-    let (y1, x1) = (target.y * u + target.x * e, target.x * u - target.y * e);
-    let th1 = if angles { y1.atan2(x1) } else { f64::NAN };
-    let x = u - a1;
-    let y = target.z - leg.d[0];
-    let dist2 = x * x + y * y;
-    let dist = dist2.sqrt();
-    // Keep a hair away from the stretched and folded singularities, where qd would blow up.
-    let cos3 = (dist2 - a2 * a2 - a3 * a3) / (2.0 * a2 * a3);
-    if cos3 > 1.0 - 1e-12 {
-        return Err(unreachable(dist, "beyond the stretched leg"));
+    if core.cos3 > 1.0 - 1e-12 {
+        return Err(unreachable(core.dist2.sqrt(), "beyond the stretched leg"));
     }
-    if cos3 < -1.0 + 1e-12 {
-        return Err(unreachable(dist, "inside the folded leg"));
+    if core.cos3 < -1.0 + 1e-12 {
+        return Err(unreachable(core.dist2.sqrt(), "inside the folded leg"));
     }
-    let th3_mag = if angles { cos3.acos() } else { f64::NAN };
-    let sin3_mag = (1.0 - cos3 * cos3).sqrt();
-    let (th3, sin3) = match knee {
-        KneeBranch::Up => (-th3_mag, -sin3_mag),
-        KneeBranch::Down => (th3_mag, sin3_mag),
-    };
-    // th2 = atan2(y, x) - atan2(a3 sin th3, a2 + a3 cos th3), again as one difference.
-    let (bs, bc) = (a3 * sin3, a2 + a3 * cos3);
-    let (y2, x2) = (y * bc - x * bs, x * bc + y * bs);
-    let th2 = if angles { y2.atan2(x2) } else { f64::NAN };
-    let th = [th1, th2, th3];
-    Ok(LegPose {
-        q: if angles { std::array::from_fn(|j| wrap_pi(th[j] - leg.links[j].theta_offset)) } else { [f64::NAN; 3] },
-        sin_cos: [(y1 / ph2, x1 / ph2), (y2 / dist2, x2 / dist2), (sin3, cos3)],
-    })
+    Ok(())
 }
 
 /// Joint rates and accelerations from the wheel centre's velocity and acceleration relative
 /// to the mount (platform axes): qd = J^-1 v, qdd = J^-1 (a - Jdot qd).
 pub fn solve_rates(leg: &LegModel, leg_number: usize, pose: &LegPose, vel: &Vector3<f64>, acc: &Vector3<f64>, time: f64) -> Result<JointMotion> {
     let q = &pose.q;
-    let tr = LegTrig::from_sin_cos(leg, pose.sin_cos);
-    // The closed-form 3x3 inverse (cofactors) is a third of an LU with two solves; the IK
-    // keeps away from the singular stretched and folded poses, so J is well conditioned.
-    let singular = || Error::Integration { time, cause: format!("leg {leg_number}: singular leg Jacobian at q = {q:?}") };
-    let j_inv = jacobian_of(leg, &tr).try_inverse().ok_or_else(singular)?;
-    let qd_v = j_inv * vel;
-    let qd = [qd_v.x, qd_v.y, qd_v.z];
-    let jdot_qd = jdot_qd_of(leg, &tr, &qd);
-    let qdd_v = j_inv * (acc - jdot_qd);
-    Ok(JointMotion { q: *q, qd, qdd: [qdd_v.x, qdd_v.y, qdd_v.z], sin_cos: Some(tr.each) })
+    let (qd, qdd, det) = rates_core(&LegConsts::of(leg), pose.sin_cos, [vel.x, vel.y, vel.z], [acc.x, acc.y, acc.z]);
+    // The IK keeps away from the singular stretched and folded poses, so J is well conditioned.
+    if det == 0.0 {
+        return Err(Error::Integration { time, cause: format!("leg {leg_number}: singular leg Jacobian at q = {q:?}") });
+    }
+    Ok(JointMotion { q: *q, qd, qdd, sin_cos: Some(pose.sin_cos) })
 }

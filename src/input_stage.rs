@@ -16,6 +16,7 @@ use crate::ik::{self, JointMotion};
 use crate::model::Model;
 use crate::orientation::EulerZyx;
 use crate::params::{InputSource, KneeBranch};
+use crate::sweep_lanes::L;
 use nalgebra::Vector3;
 
 /// The prescribed motion at one instant, with the planned body pose it was computed for.
@@ -110,7 +111,9 @@ impl<'a> BodyFrame<'a> {
     }
 }
 
-fn leg_motion_in(model: &Model, i: usize, bf: &BodyFrame, foot: &PointMotion, knee: KneeBranch, t: f64, angles: bool) -> Result<JointMotion> {
+/// Leg i's wheel-centre target relative to its mount, with its velocity and acceleration, in
+/// platform axes: the closed form's input.
+fn leg_target(model: &Model, i: usize, bf: &BodyFrame, foot: &PointMotion) -> (Vector3<f64>, Vector3<f64>, Vector3<f64>) {
     let leg = &model.legs[i];
     let (body, rt, w, wd) = (bf.body, &bf.rt, &bf.w, &bf.wd);
     let centre = foot.pos + Vector3::new(0.0, 0.0, model.params.wheel_radius);
@@ -126,18 +129,69 @@ fn leg_motion_in(model: &Model, i: usize, bf: &BodyFrame, foot: &PointMotion, kn
         let rd = rt * dd - w.cross(&r);
         (r, rd, rt * ddd - 2.0 * w.cross(&rd) - w.cross(&w.cross(&r)) - wd.cross(&r))
     };
-    let pose = ik::solve_pose(leg, i + 1, &(r - leg.mount), knee, t, angles)?;
-    ik::solve_rates(leg, i + 1, &pose, &rd, &rdd, t)
+    (r - leg.mount, rd, rdd)
+}
+
+fn leg_motion_in(model: &Model, i: usize, bf: &BodyFrame, foot: &PointMotion, knee: KneeBranch, t: f64, angles: bool) -> Result<JointMotion> {
+    let (target, rd, rdd) = leg_target(model, i, bf, foot);
+    let pose = ik::solve_pose(&model.legs[i], i + 1, &target, knee, t, angles)?;
+    ik::solve_rates(&model.legs[i], i + 1, &pose, &rd, &rdd, t)
 }
 
 /// All three legs for one body motion.
 fn legs_motion(model: &Model, body: &BodyMotion, feet: &[PointMotion; 3], knee: KneeBranch, t: f64, angles: bool) -> Result<[JointMotion; 3]> {
+    if !angles {
+        return legs_rates(model, body, feet, knee, t);
+    }
+    legs_one_by_one(model, body, feet, knee, t, angles)
+}
+
+fn legs_one_by_one(model: &Model, body: &BodyMotion, feet: &[PointMotion; 3], knee: KneeBranch, t: f64, angles: bool) -> Result<[JointMotion; 3]> {
     let bf = BodyFrame::new(body);
     let mut legs = [JointMotion::default(); 3];
     for (i, leg) in legs.iter_mut().enumerate() {
         *leg = leg_motion_in(model, i, &bf, &feet[i], knee, t, angles)?;
     }
     Ok(legs)
+}
+
+/// The right-hand sides' IK (no angles, only their sines and cosines): the three legs' closed
+/// forms side by side in SIMD lanes, the same operations as leg by leg (so the same bits; a
+/// test checks it). A leg that fails a reach check, or has a singular Jacobian, sends the
+/// call to the leg-by-leg path, whose error names it.
+fn legs_rates(model: &Model, body: &BodyMotion, feet: &[PointMotion; 3], knee: KneeBranch, t: f64) -> Result<[JointMotion; 3]> {
+    let bf = BodyFrame::new(body);
+    // By quantity (target, velocity, acceleration), component and leg.
+    let mut by = [[[0.0; 3]; 3]; 3];
+    let mut finite = true;
+    for (i, foot) in feet.iter().enumerate() {
+        let (r, rd, rdd) = leg_target(model, i, &bf, foot);
+        finite &= r.iter().all(|v| v.is_finite());
+        for c in 0..3 {
+            (by[0][c][i], by[1][c][i], by[2][c][i]) = (r[c], rd[c], rdd[c]);
+        }
+    }
+    let v3 = |k: usize| {
+        let q = &by[k];
+        [L::from_legs(|i| q[0][i]), L::from_legs(|i| q[1][i]), L::from_legs(|i| q[2][i])]
+    };
+    let c = &model.lanes.ik;
+    let core = ik::PoseCore::new(c, v3(0), knee == KneeBranch::Up);
+    let sc = core.sin_cos();
+    let (qd, qdd, det) = ik::rates_core(c, sc, v3(1), v3(2));
+    let (ph2, cos3, det, e) = (core.ph2.legs(), core.cos3.legs(), det.legs(), c.e.legs());
+    let fails = |i: usize| ph2[i] < e[i] * e[i] || cos3[i] > 1.0 - 1e-12 || cos3[i] < -1.0 + 1e-12 || det[i] == 0.0;
+    if !finite || (0..3).any(fails) {
+        return legs_one_by_one(model, body, feet, knee, t, false);
+    }
+    let (qd, qdd) = (qd.map(L::legs), qdd.map(L::legs));
+    let sc = sc.map(|(s, c)| (s.legs(), c.legs()));
+    Ok(std::array::from_fn(|i| JointMotion {
+        q: [f64::NAN; 3],
+        qd: qd.map(|x| x[i]),
+        qdd: qdd.map(|x| x[i]),
+        sin_cos: Some(sc.map(|(s, c)| (s[i], c[i]))),
+    }))
 }
 
 impl InputStage {
@@ -260,4 +314,69 @@ pub fn default_pose_targets(gait: &Gait) -> [f64; POSE_CHANNELS] {
         v[6 + 3 * i..9 + 3 * i].copy_from_slice(s.feet[i].pos.as_slice());
     }
     v
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::Params;
+
+    use crate::test_support::uniform;
+
+    fn bits(m: &JointMotion) -> Vec<u64> {
+        let sc = m.sin_cos.expect("the IK hands on the sines and cosines");
+        m.qd.iter().chain(&m.qdd).chain(sc.iter().flat_map(|(s, c)| [s, c])).map(|x| x.to_bits()).collect()
+    }
+
+    /// The three legs' IK in lanes reproduces the leg-by-leg IK to the bit: along the default
+    /// gait every 5 ms (stance, swings, body shifts), and for random tilted, turning platforms
+    /// with moving feet, on both knee branches. A leg out of reach gives the leg-by-leg error.
+    #[test]
+    fn the_lanes_ik_is_the_leg_by_leg_ik_to_the_bit() {
+        let mut rnd = uniform(0x9e37_79b9_7f4a_7c15);
+        let mut checked = 0;
+        for knee in [KneeBranch::Up, KneeBranch::Down] {
+            let mut p = Params::default();
+            p.gait.knee = knee;
+            let model = Model::new(&p).unwrap();
+            let gait = Gait::new(&model).unwrap();
+            for k in 0..=920 {
+                let t = k as f64 * 5e-3;
+                let mut s = gait.sample(t);
+                if k % 2 == 1 {
+                    let b = &mut s.body;
+                    b.angles = EulerZyx::new(rnd() * 0.6, rnd() * 0.3, rnd() * 0.3);
+                    b.rates = Vector3::new(rnd(), rnd(), rnd());
+                    b.accels = Vector3::new(rnd(), rnd(), rnd()) * 10.0;
+                    b.origin.vel += Vector3::new(rnd(), rnd(), rnd()) * 0.2;
+                    for f in &mut s.feet {
+                        f.pos += Vector3::new(rnd(), rnd(), rnd()) * 0.02;
+                        f.vel = Vector3::new(rnd(), rnd(), rnd()) * 0.3;
+                        f.acc = Vector3::new(rnd(), rnd(), rnd()) * 5.0;
+                    }
+                }
+                let lanes = legs_rates(&model, &s.body, &s.feet, knee, t);
+                let one_by_one = legs_one_by_one(&model, &s.body, &s.feet, knee, t, false);
+                match (lanes, one_by_one) {
+                    (Ok(a), Ok(b)) => {
+                        for i in 0..3 {
+                            assert_eq!(bits(&a[i]), bits(&b[i]), "t {t} leg {} knee {knee:?}", i + 1);
+                            assert!(a[i].q.iter().all(|q| q.is_nan()));
+                        }
+                        checked += 1;
+                    }
+                    (Err(a), Err(b)) => assert_eq!(a.to_string(), b.to_string()),
+                    (a, b) => panic!("t {t}: lanes {a:?}, leg by leg {b:?}"),
+                }
+            }
+            // Out of reach: the same error, naming the leg.
+            let mut s = gait.sample(1.0);
+            s.feet[1].pos.z -= 1.0;
+            let (a, b) = (legs_rates(&model, &s.body, &s.feet, knee, 1.0), legs_one_by_one(&model, &s.body, &s.feet, knee, 1.0, false));
+            let (a, b) = (a.unwrap_err().to_string(), b.unwrap_err().to_string());
+            assert_eq!(a, b);
+            assert!(a.contains("leg 2"), "{a}");
+        }
+        assert!(checked > 2 * 900, "{checked} of {} samples in reach", 2 * 921);
+    }
 }

@@ -11,7 +11,7 @@ use crate::ik::JointMotion;
 use crate::model::Model;
 use crate::spatial::{Force, RigidInertia};
 use nalgebra::{Matrix3, Vector3};
-use std::ops::{Add, Mul, Neg, Sub};
+use std::ops::{Add, Div, Mul, Neg, Sub};
 use wide::f64x4;
 
 /// One number per leg (lane 3 idle): `wide`'s f64x4, two SSE2 registers on the baseline x86-64
@@ -26,8 +26,14 @@ impl L {
         L(f64x4::splat(x))
     }
     #[inline(always)]
-    fn from_legs(f: impl Fn(usize) -> f64) -> L {
+    pub fn from_legs(f: impl Fn(usize) -> f64) -> L {
         L(f64x4::new([f(0), f(1), f(2), 0.0]))
+    }
+    /// The legs' values (lane 3 dropped).
+    #[inline(always)]
+    pub fn legs(self) -> [f64; 3] {
+        let a = self.0.to_array();
+        [a[0], a[1], a[2]]
     }
 }
 
@@ -45,6 +51,18 @@ macro_rules! lane_op {
 lane_op!(Add, add, +);
 lane_op!(Sub, sub, -);
 lane_op!(Mul, mul, *);
+lane_op!(Div, div, /);
+
+impl crate::ik::Arith for L {
+    #[inline(always)]
+    fn splat(x: f64) -> L {
+        L::splat(x)
+    }
+    #[inline(always)]
+    fn sqrt(self) -> L {
+        L(self.0.sqrt())
+    }
+}
 
 impl Neg for L {
     type Output = L;
@@ -185,6 +203,8 @@ pub struct LinkLanes {
 #[derive(Debug, Clone, Default)]
 pub struct LegLanes {
     links: [LinkLanes; 3],
+    /// The closed-form IK's leg constants (see [`crate::ik::rates_core`]).
+    pub ik: crate::ik::LegConsts<L>,
 }
 
 impl LegLanes {
@@ -201,6 +221,11 @@ impl LegLanes {
                 pos: V3::from_legs(|i| legs[i].links[j].placement.pos),
                 inertia: LInertia::from_legs(|i| legs[i].links[j].inertia),
             }),
+            ik: crate::ik::LegConsts {
+                a: std::array::from_fn(|k| L::from_legs(|i| legs[i].a[k])),
+                d1: L::from_legs(|i| legs[i].d[0]),
+                e: L::from_legs(|i| legs[i].d[1] + legs[i].d[2]),
+            },
         }
     }
 }
