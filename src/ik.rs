@@ -210,19 +210,20 @@ pub fn solve_pose(leg: &LegModel, leg_number: usize, target: &Vector3<f64>, knee
     let c = LegConsts::of(leg);
     let core = PoseCore::new(&c, [target.x, target.y, target.z], knee == KneeBranch::Up);
     check_pose(leg, leg_number, target, time, &c, &core)?;
-    let th = if angles {
-        let th3 = match knee {
-            KneeBranch::Up => -core.cos3.acos(),
-            KneeBranch::Down => core.cos3.acos(),
-        };
-        [core.y1.atan2(core.x1), core.y2.atan2(core.x2), th3]
-    } else {
-        [f64::NAN; 3]
-    };
     Ok(LegPose {
-        q: if angles { std::array::from_fn(|j| wrap_pi(th[j] - leg.links[j].theta_offset)) } else { [f64::NAN; 3] },
+        q: if angles { joint_angles(leg, core.y1, core.x1, core.y2, core.x2, core.cos3, knee) } else { [f64::NAN; 3] },
         sin_cos: core.sin_cos(),
     })
+}
+
+/// q_j = th_j - theta_offset_j from the closed form's vectors (x1, y1), (x2, y2) and cos th3.
+pub fn joint_angles(leg: &LegModel, y1: f64, x1: f64, y2: f64, x2: f64, cos3: f64, knee: KneeBranch) -> [f64; 3] {
+    let th3 = match knee {
+        KneeBranch::Up => -cos3.acos(),
+        KneeBranch::Down => cos3.acos(),
+    };
+    let th = [y1.atan2(x1), y2.atan2(x2), th3];
+    std::array::from_fn(|j| wrap_pi(th[j] - leg.links[j].theta_offset))
 }
 
 /// The reach checks of [`solve_pose`] on the closed form's values: a target that is not

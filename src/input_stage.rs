@@ -140,10 +140,7 @@ fn leg_motion_in(model: &Model, i: usize, bf: &BodyFrame, foot: &PointMotion, kn
 
 /// All three legs for one body motion.
 fn legs_motion(model: &Model, body: &BodyMotion, feet: &[PointMotion; 3], knee: KneeBranch, t: f64, angles: bool) -> Result<[JointMotion; 3]> {
-    if !angles {
-        return legs_rates(model, body, feet, knee, t);
-    }
-    legs_one_by_one(model, body, feet, knee, t, angles)
+    legs_in_lanes(model, body, feet, knee, t, angles)
 }
 
 fn legs_one_by_one(model: &Model, body: &BodyMotion, feet: &[PointMotion; 3], knee: KneeBranch, t: f64, angles: bool) -> Result<[JointMotion; 3]> {
@@ -155,11 +152,11 @@ fn legs_one_by_one(model: &Model, body: &BodyMotion, feet: &[PointMotion; 3], kn
     Ok(legs)
 }
 
-/// The right-hand sides' IK (no angles, only their sines and cosines): the three legs' closed
-/// forms side by side in SIMD lanes, the same operations as leg by leg (so the same bits; a
-/// test checks it). A leg that fails a reach check, or has a singular Jacobian, sends the
-/// call to the leg-by-leg path, whose error names it.
-fn legs_rates(model: &Model, body: &BodyMotion, feet: &[PointMotion; 3], knee: KneeBranch, t: f64) -> Result<[JointMotion; 3]> {
+/// The three legs' closed forms side by side in SIMD lanes, the same operations as leg by leg
+/// (so the same bits; a test checks it), then the angles leg by leg when asked (a right-hand
+/// side needs only their sines and cosines). A leg that fails a reach check, or has a singular
+/// Jacobian, sends the call to the leg-by-leg path, whose error names it.
+fn legs_in_lanes(model: &Model, body: &BodyMotion, feet: &[PointMotion; 3], knee: KneeBranch, t: f64, angles: bool) -> Result<[JointMotion; 3]> {
     let bf = BodyFrame::new(body);
     // By quantity (target, velocity, acceleration), component and leg.
     let mut by = [[[0.0; 3]; 3]; 3];
@@ -182,12 +179,18 @@ fn legs_rates(model: &Model, body: &BodyMotion, feet: &[PointMotion; 3], knee: K
     let (ph2, cos3, det, e) = (core.ph2.legs(), core.cos3.legs(), det.legs(), c.e.legs());
     let fails = |i: usize| ph2[i] < e[i] * e[i] || cos3[i] > 1.0 - 1e-12 || cos3[i] < -1.0 + 1e-12 || det[i] == 0.0;
     if !finite || (0..3).any(fails) {
-        return legs_one_by_one(model, body, feet, knee, t, false);
+        return legs_one_by_one(model, body, feet, knee, t, angles);
     }
     let (qd, qdd) = (qd.map(L::legs), qdd.map(L::legs));
     let sc = sc.map(|(s, c)| (s.legs(), c.legs()));
+    let q: [[f64; 3]; 3] = if angles {
+        let [y1, x1, y2, x2] = [core.y1, core.x1, core.y2, core.x2].map(L::legs);
+        std::array::from_fn(|i| ik::joint_angles(&model.legs[i], y1[i], x1[i], y2[i], x2[i], cos3[i], knee))
+    } else {
+        [[f64::NAN; 3]; 3]
+    };
     Ok(std::array::from_fn(|i| JointMotion {
-        q: [f64::NAN; 3],
+        q: q[i],
         qd: qd.map(|x| x[i]),
         qdd: qdd.map(|x| x[i]),
         sin_cos: Some(sc.map(|(s, c)| (s[i], c[i]))),
@@ -328,7 +331,7 @@ mod tests {
         m.qd.iter().chain(&m.qdd).chain(sc.iter().flat_map(|(s, c)| [s, c])).map(|x| x.to_bits()).collect()
     }
 
-    /// The three legs' IK in lanes reproduces the leg-by-leg IK to the bit: along the default
+    /// The three legs' IK in lanes reproduces the leg-by-leg IK to the bit, with and without angles: along the default
     /// gait every 5 ms (stance, swings, body shifts), and for random tilted, turning platforms
     /// with moving feet, on both knee branches. A leg out of reach gives the leg-by-leg error.
     #[test]
@@ -342,6 +345,7 @@ mod tests {
             let gait = Gait::new(&model).unwrap();
             for k in 0..=920 {
                 let t = k as f64 * 5e-3;
+                let angles = k % 4 < 2;
                 let mut s = gait.sample(t);
                 if k % 2 == 1 {
                     let b = &mut s.body;
@@ -355,13 +359,17 @@ mod tests {
                         f.acc = Vector3::new(rnd(), rnd(), rnd()) * 5.0;
                     }
                 }
-                let lanes = legs_rates(&model, &s.body, &s.feet, knee, t);
-                let one_by_one = legs_one_by_one(&model, &s.body, &s.feet, knee, t, false);
+                let lanes = legs_in_lanes(&model, &s.body, &s.feet, knee, t, angles);
+                let one_by_one = legs_one_by_one(&model, &s.body, &s.feet, knee, t, angles);
                 match (lanes, one_by_one) {
                     (Ok(a), Ok(b)) => {
                         for i in 0..3 {
                             assert_eq!(bits(&a[i]), bits(&b[i]), "t {t} leg {} knee {knee:?}", i + 1);
-                            assert!(a[i].q.iter().all(|q| q.is_nan()));
+                            if angles {
+                                assert_eq!(a[i].q.map(f64::to_bits), b[i].q.map(f64::to_bits), "t {t} leg {} angles", i + 1);
+                            } else {
+                                assert!(a[i].q.iter().all(|q| q.is_nan()));
+                            }
                         }
                         checked += 1;
                     }
@@ -372,7 +380,7 @@ mod tests {
             // Out of reach: the same error, naming the leg.
             let mut s = gait.sample(1.0);
             s.feet[1].pos.z -= 1.0;
-            let (a, b) = (legs_rates(&model, &s.body, &s.feet, knee, 1.0), legs_one_by_one(&model, &s.body, &s.feet, knee, 1.0, false));
+            let (a, b) = (legs_in_lanes(&model, &s.body, &s.feet, knee, 1.0, false), legs_one_by_one(&model, &s.body, &s.feet, knee, 1.0, false));
             let (a, b) = (a.unwrap_err().to_string(), b.unwrap_err().to_string());
             assert_eq!(a, b);
             assert!(a.contains("leg 2"), "{a}");
