@@ -242,8 +242,8 @@ fn rim_height_acc(leg: &crate::model::LegModel, radius: f64, twist: &Motion, acc
 }
 
 fn evaluate_with(model: &Model, base: &BaseState, joints: &[JointMotion; 3], bookkeeping: bool, modes: Option<&[ContactMode; 3]>, height_acc: bool) -> DynamicsResult {
-    if !bookkeeping && !height_acc {
-        return crate::sweep_lanes::evaluate_rates(model, base, joints, modes);
+    if !height_acc {
+        return if bookkeeping { crate::sweep_lanes::evaluate_with_bookkeeping(model, base, joints, modes) } else { crate::sweep_lanes::evaluate_rates(model, base, joints, modes) };
     }
     evaluate_reference(model, base, joints, bookkeeping, modes, height_acc)
 }
@@ -436,9 +436,26 @@ mod lanes_tests {
 
     use crate::test_support::uniform;
 
-    /// The legs-side-by-side sweep reproduces the leg-by-leg reference to the bit: on the states
-    /// of a default cycle every 20 ms (stance, swings, touchdowns), with each foot's natural
-    /// branch and with every foot held pressing, and with random platform twists on top.
+    fn lanes(model: &Model, base: &BaseState, joints: &[JointMotion; 3], modes: Option<&[ContactMode; 3]>, bookkeeping: bool) -> DynamicsResult {
+        if bookkeeping { crate::sweep_lanes::evaluate_with_bookkeeping(model, base, joints, modes) } else { crate::sweep_lanes::evaluate_rates(model, base, joints, modes) }
+    }
+
+    /// The energies, the centre of mass and the momenta agree to the bit (both NaN without
+    /// bookkeeping).
+    fn assert_same_bookkeeping(a: &DynamicsResult, b: &DynamicsResult, bookkeeping: bool, label: &str) {
+        let bits = |d: &DynamicsResult| {
+            let mut v = vec![d.kinetic_energy, d.potential_energy];
+            v.extend(d.com.iter().chain(&d.momentum_linear).chain(&d.momentum_angular));
+            v.iter().map(|x| if x.is_nan() { u64::MAX } else { x.to_bits() }).collect::<Vec<_>>()
+        };
+        assert_eq!(bits(a), bits(b), "{label}");
+        assert_eq!(a.kinetic_energy.is_finite(), bookkeeping, "{label}");
+    }
+
+    /// The legs-side-by-side sweep reproduces the leg-by-leg reference to the bit, for the
+    /// integrators and with the outputs' bookkeeping: on the states of a default cycle every
+    /// 20 ms (stance, swings, touchdowns), with each foot's natural branch and with every foot
+    /// held pressing, and with random platform twists on top.
     #[test]
     fn the_lanes_sweep_is_the_reference_sweep_to_the_bit() {
         let p = Params::default();
@@ -455,9 +472,10 @@ mod lanes_tests {
                 base.twist.v += Vector3::new(rnd(), rnd(), rnd()) * 0.1;
             }
             let pressing = [ContactMode::Pressing; 3];
-            for modes in [None, Some(&pressing)] {
-                let a = crate::sweep_lanes::evaluate_rates(&sim.model, &base, &pres.legs, modes);
-                let b = evaluate_reference(&sim.model, &base, &pres.legs, false, modes, false);
+            for (modes, book) in [(None, false), (Some(&pressing), false), (None, true), (Some(&pressing), true)] {
+                let a = lanes(&sim.model, &base, &pres.legs, modes, book);
+                let b = evaluate_reference(&sim.model, &base, &pres.legs, book, modes, false);
+                assert_same_bookkeeping(&a, &b, book, &format!("t {t}"));
                 assert_eq!(a.base_acc, b.base_acc, "t {t}");
                 assert_eq!(a.tau, b.tau, "t {t}");
                 assert_eq!(a.composite, b.composite, "t {t}");
@@ -469,7 +487,7 @@ mod lanes_tests {
                 checked += 1;
             }
         }
-        assert_eq!(checked, 460);
+        assert_eq!(checked, 920);
     }
 
     /// The same on random states and joint motions of a robot whose legs differ at a joint (one
@@ -500,9 +518,10 @@ mod lanes_tests {
                 twist: Motion { w: Vector3::new(rnd(), rnd(), rnd()), v: Vector3::new(rnd(), rnd(), rnd()) },
             };
             let modes: [ContactMode; 3] = std::array::from_fn(|_| all[((rnd() + 0.5) * 2.999) as usize]);
-            for m in [None, Some(&modes)] {
-                let a = crate::sweep_lanes::evaluate_rates(&model, &base, &joints, m);
-                let b = evaluate_reference(&model, &base, &joints, false, m, false);
+            for (m, book) in [(None, false), (Some(&modes), false), (None, true), (Some(&modes), true)] {
+                let a = lanes(&model, &base, &joints, m, book);
+                let b = evaluate_reference(&model, &base, &joints, book, m, false);
+                assert_same_bookkeeping(&a, &b, book, "random state");
                 assert_eq!((a.base_acc, a.tau, a.composite), (b.base_acc, b.tau, b.composite));
                 assert_eq!((a.power_actuators, a.power_contact, a.contact_energy), (b.power_actuators, b.power_contact, b.contact_energy));
                 assert_eq!(a.feet.map(|f| (f.point, f.vel, f.contact)), b.feet.map(|f| (f.point, f.vel, f.contact)));

@@ -36,20 +36,6 @@ pub mod spatial;
 pub mod state;
 pub mod sweep_lanes;
 
-/// Shared by the unit tests.
-#[cfg(test)]
-mod test_support {
-    /// Uniform numbers in [-0.5, 0.5) from a xorshift generator (reproducible, no dependency).
-    pub fn uniform(mut seed: u64) -> impl FnMut() -> f64 {
-        move || {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
-        }
-    }
-}
-
 pub use error::{Error, Result};
 pub use params::Params;
 pub use simulation::Simulation;
@@ -83,4 +69,18 @@ pub fn simulate_to_csv(params: &Params, stop: f64, dt: f64, out: &mut impl std::
         writeln!(out, "{line}").map_err(io)?;
     }
     Ok(())
+}
+
+/// Shared by the unit tests.
+#[cfg(test)]
+mod test_support {
+    /// Uniform numbers in [-0.5, 0.5) from a xorshift generator (reproducible, no dependency).
+    pub fn uniform(mut seed: u64) -> impl FnMut() -> f64 {
+        move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        }
+    }
 }

@@ -313,6 +313,38 @@ impl LJoint {
 /// The integrators' evaluation (as `dynamics::evaluate_rates`/`evaluate_rates_in`): the
 /// bookkeeping fields are NaN, as there.
 pub fn evaluate_rates(model: &Model, base: &BaseState, joints: &[JointMotion; 3], modes: Option<&[ContactMode; 3]>) -> DynamicsResult {
+    sweep::<false>(model, base, joints, modes)
+}
+
+/// The outputs' evaluation (as `dynamics::evaluate`/`evaluate_in`): with the energies, the
+/// centre of mass and the momenta, summed in the reference's order (platform, then leg by leg
+/// and link by link).
+pub fn evaluate_with_bookkeeping(model: &Model, base: &BaseState, joints: &[JointMotion; 3], modes: Option<&[ContactMode; 3]>) -> DynamicsResult {
+    sweep::<true>(model, base, joints, modes)
+}
+
+/// Kinetic and potential energy, mass-weighted centre and world momenta.
+#[derive(Debug, Clone, Copy, Default)]
+struct Bookkeeping {
+    kinetic: f64,
+    potential: f64,
+    mass_com: Vector3<f64>,
+    lin_mom: Vector3<f64>,
+    ang_mom: Vector3<f64>,
+}
+
+/// One link's terms of [`Bookkeeping`] per leg.
+#[derive(Debug, Clone, Copy, Default)]
+struct LinkTerms {
+    kinetic: L,
+    potential: L,
+    mass_com: V3,
+    lin_mom: V3,
+    ang_mom: V3,
+}
+
+#[inline(always)]
+fn sweep<const BOOKKEEPING: bool>(model: &Model, base: &BaseState, joints: &[JointMotion; 3], modes: Option<&[ContactMode; 3]>) -> DynamicsResult {
     let rb = base.rot.to_rotation_matrix().into_inner();
     let v0 = base.twist;
     let a0v = rb.transpose() * (-model.gravity);
@@ -320,6 +352,20 @@ pub fn evaluate_rates(model: &Model, base: &BaseState, joints: &[JointMotion; 3]
     let mut f0 = Force { n: i0.h.cross(&a0v), f: a0v * i0.mass } + v0.cross_force(&i0.apply(&v0));
     let mut ic0 = *i0;
     let lanes = &model.lanes;
+    let g = model.gravity;
+    let mut book = Bookkeeping::default();
+    let mut terms = [LinkTerms::default(); 3];
+    if BOOKKEEPING {
+        let base_world = crate::spatial::Placement { rot: rb, pos: base.pos };
+        let h0 = i0.apply(&v0);
+        book.kinetic = 0.5 * v0.dot(&h0);
+        let com0 = base_world.point_to_parent(&i0.com());
+        book.potential = -i0.mass * g.dot(&com0);
+        book.mass_com = i0.mass * com0;
+        let hw = base_world.force_to_parent(&h0);
+        book.lin_mom += hw.f;
+        book.ang_mom += hw.n;
+    }
 
     // Forward pass, all legs at once.
     let sc = |j: usize| {
@@ -351,6 +397,20 @@ pub fn evaluate_rates(model: &Model, base: &BaseState, joints: &[JointMotion; 3]
         w_rot = xj.right_of(&w_rot);
         w_pos = pos;
         let iv = lk.inertia.apply(&v);
+        if BOOKKEEPING {
+            // As the reference: 0.5 v.(I v), the centre h / m in world axes, I v in world axes.
+            let dot = |a: &V3, b: &V3| a.x * b.x + a.y * b.y + a.z * b.z;
+            let com = V3 { x: lk.inertia.h.x / lk.inertia.mass, y: lk.inertia.h.y / lk.inertia.mass, z: lk.inertia.h.z / lk.inertia.mass };
+            let com_w = w_pos + w_rot.mul(&com);
+            let ff = w_rot.mul(&iv.f);
+            terms[j] = LinkTerms {
+                kinetic: L::splat(0.5) * (dot(&v.w, &iv.n) + dot(&v.v, &iv.f)),
+                potential: lk.inertia.mass * dot(&V3::splat(&g), &com_w),
+                mass_com: com_w.scale(lk.inertia.mass),
+                lin_mom: ff,
+                ang_mom: w_rot.mul(&iv.n) + w_pos.cross(&ff),
+            };
+        }
         let fa = lk.inertia.apply(&a);
         let cf = v.cross_force(&iv);
         f[j] = LForce { n: fa.n + cf.n, f: fa.f + cf.f };
@@ -425,18 +485,34 @@ pub fn evaluate_rates(model: &Model, base: &BaseState, joints: &[JointMotion; 3]
             power_act += tau[i][j] * joints[i].qd[j];
         }
     }
+    let nan = Vector3::repeat(f64::NAN);
+    if BOOKKEEPING {
+        let kinetic = terms.map(|t| t.kinetic.legs());
+        let potential = terms.map(|t| t.potential.legs());
+        let (mass_com, lin_mom, ang_mom) = (terms.map(|t| t.mass_com.legs()), terms.map(|t| t.lin_mom.legs()), terms.map(|t| t.ang_mom.legs()));
+        for i in 0..3 {
+            for j in 0..3 {
+                book.kinetic += kinetic[j][i];
+                book.potential -= potential[j][i];
+                book.mass_com += mass_com[j][i];
+                book.lin_mom += lin_mom[j][i];
+                book.ang_mom += ang_mom[j][i];
+            }
+        }
+    }
+    let (known, known3) = (|x: f64| if BOOKKEEPING { x } else { f64::NAN }, |x: Vector3<f64>| if BOOKKEEPING { x } else { nan });
     DynamicsResult {
         base_acc,
         tau,
         feet,
         composite: ic0,
-        kinetic_energy: f64::NAN,
-        potential_energy: f64::NAN,
+        kinetic_energy: known(book.kinetic),
+        potential_energy: known(book.potential),
         contact_energy,
         power_actuators: power_act,
         power_contact,
-        com: Vector3::repeat(f64::NAN),
-        momentum_linear: Vector3::repeat(f64::NAN),
-        momentum_angular: Vector3::repeat(f64::NAN),
+        com: known3(book.mass_com / model.total_mass),
+        momentum_linear: known3(book.lin_mom),
+        momentum_angular: known3(book.ang_mom),
     }
 }
