@@ -44,7 +44,7 @@ pub struct FootResult {
 pub struct DynamicsResult {
     /// True platform spatial acceleration in body coordinates: (w', v' of body components).
     pub base_acc: Motion,
-    /// Joint load torques tau[leg][joint], N m (eq. 6).
+    /// Joint load torques `tau[leg][joint]`, N m (eq. 6).
     pub tau: [[f64; 3]; 3],
     pub feet: [FootResult; 3],
     /// Composite rigid-body inertia of the whole robot at the platform frame.

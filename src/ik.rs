@@ -22,7 +22,7 @@ pub struct JointMotion {
     pub q: [f64; 3],
     pub qd: [f64; 3],
     pub qdd: [f64; 3],
-    /// (sin, cos) of q[j] + theta_offset[j] when the IK has them already (the dynamics would
+    /// (sin, cos) of `q[j] + theta_offset[j]` when the IK has them already (the dynamics would
     /// otherwise compute the same nine sines and cosines again); None: computed from q.
     /// Whoever changes q must clear it.
     pub sin_cos: Option<[(f64, f64); 3]>,

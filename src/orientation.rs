@@ -89,7 +89,7 @@ impl EulerZyx {
     }
 }
 
-/// Skew-symmetric matrix [v]x with [v]x u = v x u.
+/// Skew-symmetric matrix `[v]x` with `[v]x u = v x u`.
 pub fn skew(v: &Vector3<f64>) -> Matrix3<f64> {
     Matrix3::new(0.0, -v.z, v.y, v.z, 0.0, -v.x, -v.y, v.x, 0.0)
 }

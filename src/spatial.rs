@@ -229,7 +229,7 @@ impl RigidInertia {
         Force { n: self.i_origin * m.w + self.h.cross(&m.v), f: self.mass * m.v - self.h.cross(&m.w) }
     }
     /// The same inertia seen from the parent of `x`. With h' = R h and p = x.pos:
-    ///   h_p = m p + h',  I_p = R I_o R^T - [p]x [h']x - [h_p]x [p]x
+    ///   `h_p = m p + h'`,  `I_p = R I_o R^T - [p]x [h']x - [h_p]x [p]x`
     /// (Featherstone, RBDA eq. 2.66, written for the moment about the origin), which needs no
     /// division and one rotation where going through the COM needed two parallel-axis terms.
     pub fn to_parent(&self, x: &Placement) -> RigidInertia {

@@ -50,7 +50,7 @@ fn units(table: &Table) -> Vec<Unit> {
         .collect()
 }
 
-/// Names of units a variable uses but [`UNITS`] does not define (must stay empty; a test
+/// Names of units a variable uses but `UNITS` does not define (must stay empty; a test
 /// checks it so that a new model unit cannot reach the XML undefined).
 pub fn undefined_units(table: &Table) -> Vec<String> {
     let mut v: Vec<String> = table.vars.iter().filter_map(|v| v.unit).filter(|u| !UNITS.iter().any(|(n, ..)| n == u)).map(String::from).collect();

@@ -1,389 +1,20 @@
-//! Time integration of the platform's six degrees of freedom. Four methods behind one trait:
-//!
-//! - ROS34PW2 (default, `Method::Ros34pw2`, run by [`Rosenbrock`]): the Rosenbrock-W method
-//!   of Rang & Angermann (order 3, L-stable, W-method), with located contact switches (each
-//!   foot held on its branch of the law along a step, see `attempt_ros34pw2`), handing the
-//!   steps that start with a foot grazing a switching surface to the triple.
-//! - The modified Rosenbrock triple of Shampine & Reichelt (`Method::Rosenbrock`, the ode23s
-//!   formula: order 2, L-stable, third-order error estimate), adaptive, on the Lie group of
-//!   platform poses. Both Rosenbrock methods use W = I - h g J with the contact Jacobian of
-//!   the 6 platform DOF (stiffness k and damping c1, c2 of every active foot seen through the
-//!   composite inertia; it matches a finite-difference Jacobian to ~1e-3 relative), so penalty
-//!   contact stays stable for any k in 1e3..1e8 N/m without tuning.
-//! - [`Dopri5`]: adaptive Dormand–Prince 5(4), FSAL, the accuracy reference.
-//! - [`Rk4`]: classical fixed-step Runge–Kutta 4 (stable only below the limits in
-//!   `notes/dynamics.md` §2.1).
-//!
-//! All are deterministic (no clocks, no randomness): the same inputs give bit-identical
-//! results. A failure is an [`Error::Integration`] with the time and the cause.
+//! The two Rosenbrock methods (ROS34PW2, the default, and the modified triple), the location
+//! of contact switches along a step, and the steps' continuous extension for dense output.
 
-use crate::contact::ContactMode;
+use super::contact_jacobian::{ContactJacobian, RosenbrockMatrix};
+use super::{Integrator, StepStats, System, adaptive_loop, adaptive_single, error_norm12};
 use crate::dynamics::{self, DynamicsResult};
 use crate::error::{Error, Result};
-use crate::input_stage::InputStage;
-use crate::model::Model;
-use crate::orientation::skew;
 use crate::params::{Method, SolverParams};
-use crate::state::{State, StateRate, flat_rate};
-use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
+use crate::state::{State, StateRate};
+use nalgebra::{SVector, Vector3};
 use std::cell::Cell;
-
-/// The right-hand side: state -> rate, with the full dynamics result for outputs and Jacobians.
-pub struct System<'a> {
-    pub model: &'a Model,
-    pub input: &'a InputStage,
-    /// Right-hand sides evaluated so far (for [`StepStats`]).
-    pub evaluations: std::cell::Cell<u64>,
-    /// The last prescribed motion and its time: ROS34PW2's last stage and the end of its step
-    /// are at the same time (alpha_4 = 1), and so are the retries of a located switch, so one
-    /// in four right-hand sides of a step need not redo the gait plan and the IK (a function of
-    /// the time alone while a step is taken).
-    last_input: Cell<Option<(f64, [crate::ik::JointMotion; 3])>>,
-}
-
-impl<'a> System<'a> {
-    pub fn new(model: &'a Model, input: &'a InputStage) -> Self {
-        System { model, input, evaluations: std::cell::Cell::new(0), last_input: Cell::new(None) }
-    }
-
-    pub fn rate(&self, s: &State) -> Result<(StateRate, DynamicsResult)> {
-        self.rate_in(s, None)
-    }
-
-    /// As [`rate`](Self::rate), with every foot held on the given branch of the contact law
-    /// (`None`: each on its own).
-    pub fn rate_in(&self, s: &State, modes: Option<&[ContactMode; 3]>) -> Result<(StateRate, DynamicsResult)> {
-        self.evaluations.set(self.evaluations.get() + 1);
-        let pres = self.prescribed(s.time)?;
-        let d = match modes {
-            None => dynamics::evaluate_rates(self.model, &s.base, &pres),
-            Some(m) => dynamics::evaluate_rates_in(self.model, &s.base, &pres, m),
-        };
-        Self::state_rate(s, d)
-    }
-
-    /// F at s as ROS34PW2's steps start from it: feet resting on the ground on the sliding
-    /// branch (see [`dynamics::evaluate_resting`]), from the natural `f` at s.
-    pub fn resting_from(&self, s: &State, natural: (StateRate, DynamicsResult)) -> Result<(StateRate, DynamicsResult)> {
-        if !natural.1.feet.iter().any(dynamics::holds_within_band) {
-            return Ok(natural);
-        }
-        self.evaluations.set(self.evaluations.get() + 1);
-        let pres = self.prescribed(s.time)?;
-        Self::state_rate(s, dynamics::resting_from(self.model, &s.base, &pres, false, natural.1))
-    }
-
-    /// The prescribed joint motion at t, remembered for the next call at the same time (only the
-    /// legs: copying the whole plan sample in and out of the cell was a twentieth of a cycle).
-    fn prescribed(&self, t: f64) -> Result<[crate::ik::JointMotion; 3]> {
-        Ok(match self.last_input.get() {
-            Some((at, p)) if at == t => p,
-            _ => {
-                let p = self.input.evaluate_rates(self.model, t)?;
-                self.last_input.set(Some((t, p)));
-                p
-            }
-        })
-    }
-
-    fn state_rate(s: &State, d: DynamicsResult) -> Result<(StateRate, DynamicsResult)> {
-        let rot = s.base.rot.to_rotation_matrix().into_inner();
-        let r = StateRate {
-            pos: rot * s.base.twist.v,
-            ang: s.base.twist.w,
-            twist: d.base_acc,
-            power_actuators: d.power_actuators,
-            power_contact: d.power_contact,
-        };
-        if !(r.to_vec12().iter().all(|v| v.is_finite()) && r.power_actuators.is_finite() && r.power_contact.is_finite()) {
-            return Err(Error::Integration { time: s.time, cause: "non-finite platform acceleration".into() });
-        }
-        Ok((r, d))
-    }
-}
-
-/// What an integrator has done since it was created: the cost figures of a run (steps,
-/// rejections, right-hand sides), for benchmarks and for users tuning tolerances. Not part of
-/// the trajectory: two runs with different statistics but the same state continue identically.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub struct StepStats {
-    pub accepted: u64,
-    pub rejected: u64,
-    pub evaluations: u64,
-}
-
-/// One integration method. `advance` integrates exactly to `t_end`, sub-stepping as needed.
-pub trait Integrator {
-    fn advance(&mut self, sys: &System, state: &mut State, t_end: f64) -> Result<()>;
-    /// The step the method will try next (its only memory besides the state).
-    fn next_step(&self) -> f64;
-    fn set_next_step(&mut self, h: f64);
-}
-
-/// Chooses the next step from a scaled error (order p of the lower method + 1 = k).
-fn step_factor(err: f64, k: f64) -> f64 {
-    if err == 0.0 { 4.0 } else { (0.9 * err.powf(-1.0 / k)).clamp(0.2, 4.0) }
-}
-
-/// Time tolerance for landing on t_end: steps that would leave less than this are stretched.
-fn time_eps(t: f64) -> f64 {
-    1e-12 * t.abs().max(1.0)
-}
-
-fn check_state(s: &State) -> Result<()> {
-    if s.is_finite() { Ok(()) } else { Err(Error::Integration { time: s.time, cause: "non-finite state".into() }) }
-}
-
-/// The adaptive steps shared by the Rosenbrock triple and DoPri5: cut to land on t_end, reject on error > 1.
-/// `k` is the order of the embedded (lower) method plus one, for the step-size exponent.
-/// An attempt's outcome as (new state, scaled error): a failed stage (non-finite acceleration,
-/// say) counts as a rejected step, unless the step is already near its minimum.
-fn judge(outcome: Result<(State, f64)>, state: &State, h: f64, sp: &SolverParams) -> Result<(State, f64)> {
-    match outcome {
-        Ok((new, err)) if err.is_finite() && new.is_finite() => Ok((new, err)),
-        Ok(_) => Ok((*state, f64::INFINITY)),
-        Err(e) if h <= sp.min_step * 4.0 => Err(e),
-        Err(_) => Ok((*state, f64::INFINITY)),
-    }
-}
-
-/// The step closure gets (state, h, t1) and must return the new state at time exactly t1
-/// (t1 = t_end when the step lands there, so that a stage evaluated at the new state is valid
-/// for the next step: first-same-as-last survives output points).
-#[allow(clippy::too_many_arguments)]
-fn adaptive_loop(
-    sp: &SolverParams,
-    k: f64,
-    h_next: &mut f64,
-    stats: &mut StepStats,
-    state: &mut State,
-    t_end: f64,
-    hint: Option<&Cell<Option<f64>>>,
-    mut step: impl FnMut(&State, f64, f64) -> Result<(State, f64)>,
-) -> Result<()> {
-    while t_end - state.time > time_eps(t_end) {
-        let remaining = t_end - state.time;
-        let h_try = h_next.min(sp.max_step);
-        let mut h = h_try.min(remaining);
-        if remaining - h < 4.0 * time_eps(t_end) {
-            h = remaining;
-        }
-        let (h, err, rejected) = accept_one(sp, k, stats, state, h, remaining, t_end, hint, &mut step)?;
-        let landed = h == remaining;
-        let proposal = h * step_factor(err, k);
-        // A step shortened only to land on t_end says nothing against the longer one.
-        *h_next = if landed && !rejected { proposal.max(h_try) } else { proposal }.min(sp.max_step);
-    }
-    state.time = t_end;
-    check_state(state)
-}
-
-/// Tries steps from h down until one is accepted; `state` becomes its end. Returns the accepted
-/// step, its scaled error and whether a rejection came first. A step of exactly `remaining`
-/// ends at `t_end` (pass infinity for an open end).
-#[allow(clippy::too_many_arguments)]
-fn accept_one(
-    sp: &SolverParams,
-    k: f64,
-    stats: &mut StepStats,
-    state: &mut State,
-    mut h: f64,
-    remaining: f64,
-    t_end: f64,
-    hint: Option<&Cell<Option<f64>>>,
-    step: &mut impl FnMut(&State, f64, f64) -> Result<(State, f64)>,
-) -> Result<(f64, f64, bool)> {
-    let mut rejected = false;
-    loop {
-        if h < sp.min_step && h < remaining {
-            return Err(Error::Integration { time: state.time, cause: format!("step size {h:e} s fell below solver.min_step = {:e} s", sp.min_step) });
-        }
-        let t1 = if h == remaining { t_end } else { state.time + h };
-        let (new, err) = judge(step(state, h, t1), state, h, sp)?;
-        if err <= 1.0 {
-            stats.accepted += 1;
-            *state = new;
-            return Ok((h, err, rejected));
-        }
-        rejected = true;
-        stats.rejected += 1;
-        let controlled = h * if err.is_finite() { step_factor(err, k).min(0.5) } else { 0.25 };
-        // An attempt that ended past a contact switch says where the switch is (ROS34PW2).
-        h = match hint.and_then(Cell::take) {
-            Some(x) if x > 0.0 && err.is_finite() => x.min(0.99 * h),
-            _ => controlled,
-        };
-    }
-}
-
-/// RMS norm of a 12-component tangent error against atol + rtol |y|.
-fn error_norm12(sp: &SolverParams, e: &SVector<f64, 12>, a: &State, b: &State) -> f64 {
-    let ya = StateRate { pos: a.base.pos, ang: nalgebra::Vector3::repeat(1.0), twist: a.base.twist, ..Default::default() }.to_vec12();
-    let yb = StateRate { pos: b.base.pos, ang: nalgebra::Vector3::repeat(1.0), twist: b.base.twist, ..Default::default() }.to_vec12();
-    let mut sum = 0.0;
-    for k in 0..12 {
-        let sc = sp.atol + sp.rtol * ya[k].abs().max(yb[k].abs());
-        sum += (e[k] / sc).powi(2);
-    }
-    (sum / 12.0).sqrt()
-}
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Rosenbrock {
     pub params: SolverParams,
     pub h_next: f64,
     pub stats: StepStats,
-}
-
-
-/// Approximate Jacobian of the 12 tangent rates (d pos, d ang, d w, d v) w.r.t. the tangent
-/// state (x = (pos, ang), nu = (w, v)): platform kinematics plus the active feet's stiffness and
-/// damping through the composite inertia (`notes/dynamics.md` §2.3), kept in its blocks:
-///   Jxx = [[0, -R [v]x], [0, 0]],  Jxnu = [[0, R], [I, 0]],
-///   Jnux = -M^-1 S_x,  Jnunu = -M^-1 S_nu.
-/// With C = diag(c1, c2, c1) and K = diag(0, 0, k) per foot (the z terms off while the
-/// no-adhesion clamp holds), S_nu = sum Jv^T C Jv and S_x = sum Jv^T K Jp are sums of rank-one
-/// terms g g^T: for the world axis e_r, f = R^T e_r and g = (r x f, f) (the generalized force of
-/// a unit world force at the contact point r). So M^-1 S needs M^-1 of nine 6-vectors, which the
-/// rigid-body inertia gives in closed form, instead of a 6x6 Cholesky with twelve right-hand
-/// sides and the 12x12 matrix it was copied into (a tenth of the integrator's time).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct ContactJacobian {
-    /// R: world from platform axes (d pos / d v).
-    rot: Matrix3<f64>,
-    /// -R [v]x (d pos / d ang).
-    rot_skew_v: Matrix3<f64>,
-    jnx: SMatrix<f64, 6, 6>,
-    jnn: SMatrix<f64, 6, 6>,
-}
-
-impl ContactJacobian {
-    pub fn new(model: &Model, s: &State, feet: &[dynamics::FootResult; 3], composite: &crate::spatial::RigidInertia) -> Self {
-        let rot = s.base.rot.to_rotation_matrix().into_inner();
-        let mut jac = ContactJacobian { rot, rot_skew_v: -rot * skew(&s.base.twist.v), jnx: SMatrix::zeros(), jnn: SMatrix::zeros() };
-        if !feet.iter().any(|f| f.contact.active) || composite.mass <= 0.0 {
-            return jac;
-        }
-        // M^-1 (n, f): w = Ic^-1 (n - h x f / m), v = (f + h x w) / m (see RigidInertia::solve).
-        let (m, h) = (composite.mass, composite.h);
-        let Some(ic_inv) = composite.i_com().try_inverse() else { return jac };
-        let m_inv = |n: &Vector3<f64>, f: &Vector3<f64>| -> SVector<f64, 6> {
-            let w = ic_inv * (n - h.cross(f) / m);
-            let v = (f + h.cross(&w)) / m;
-            SVector::<f64, 6>::new(w.x, w.y, w.z, v.x, v.y, v.z)
-        };
-        let c = &model.params.contact;
-        for foot in feet.iter().filter(|f| f.contact.active) {
-            let r = &foot.point_in_base;
-            let zscale = if foot.contact.clamped { 0.0 } else { 1.0 };
-            // A sliding foot feels its share of the tangential damping (lambda's own response
-            // to the state is left out: ROS34PW2 keeps its order with any matrix here).
-            let share = foot.contact.sliding.map_or(1.0, |l| l.clamp(0.0, 1.0));
-            let damping = [c.c1 * share, c.c2 * share, c.c1 * zscale];
-            for (axis, &cr) in damping.iter().enumerate() {
-                let f: Vector3<f64> = rot.row(axis).transpose();
-                let n = r.cross(&f);
-                let u = m_inv(&n, &f);
-                let g = SVector::<f64, 6>::new(n.x, n.y, n.z, f.x, f.y, f.z);
-                if cr != 0.0 {
-                    jac.jnn -= u * (g.transpose() * cr);
-                }
-                if axis == 2 && zscale != 0.0 && c.k != 0.0 {
-                    // Jp row z = (e_z for pos, r x f_z for ang).
-                    let gp = SVector::<f64, 6>::new(0.0, 0.0, 1.0, n.x, n.y, n.z);
-                    jac.jnx -= u * (gp.transpose() * c.k);
-                }
-            }
-        }
-        jac
-    }
-
-    /// J v by blocks, each row summed in column order as the 12x12 product does (so that the
-    /// result is the same to the bit), without building the matrix on every step.
-    pub fn apply(&self, v: &SVector<f64, 12>) -> SVector<f64, 12> {
-        let mut out = SVector::<f64, 12>::zeros();
-        for i in 0..3 {
-            let mut acc = self.rot_skew_v[(i, 0)] * v[3];
-            acc += self.rot_skew_v[(i, 1)] * v[4];
-            acc += self.rot_skew_v[(i, 2)] * v[5];
-            for j in 0..3 {
-                acc += self.rot[(i, j)] * v[9 + j];
-            }
-            out[i] = acc;
-            out[3 + i] = v[6 + i];
-        }
-        for i in 0..6 {
-            let mut acc = self.jnx[(i, 0)] * v[0];
-            for j in 1..6 {
-                acc += self.jnx[(i, j)] * v[j];
-            }
-            for j in 0..6 {
-                acc += self.jnn[(i, j)] * v[6 + j];
-            }
-            out[6 + i] = acc;
-        }
-        out
-    }
-
-    /// The full 12x12 matrix (for tests and diagnostics).
-    pub fn matrix12(&self) -> SMatrix<f64, 12, 12> {
-        let mut j = SMatrix::<f64, 12, 12>::zeros();
-        j.fixed_view_mut::<3, 3>(0, 3).copy_from(&self.rot_skew_v);
-        j.fixed_view_mut::<3, 3>(0, 9).copy_from(&self.rot);
-        j.fixed_view_mut::<3, 3>(3, 6).copy_from(&Matrix3::identity());
-        j.fixed_view_mut::<6, 6>(6, 0).copy_from(&self.jnx);
-        j.fixed_view_mut::<6, 6>(6, 6).copy_from(&self.jnn);
-        j
-    }
-}
-
-/// W = I - a J for the 12 tangent components, factored through its 6x6 Schur complement.
-///
-/// With the blocks of [`ContactJacobian`] (Jxx nilpotent: Jxx^2 = 0), eliminating
-/// dx = (I + a Jxx)(bx + a Jxnu dnu) leaves
-///   S dnu = bnu + a P bx,  S = I - a Jnunu - a^2 P Jxnu,  P = Jnux (I + a Jxx),
-/// a 6x6 LU instead of a 12x12 one (the 12x12 factorisation and its three solves were a sixth
-/// of the integrator's time). The products with Jxx and Jxnu are written out by blocks, as
-/// they are rotations, identities and zeros.
-struct RosenbrockMatrix {
-    a: f64,
-    rot: Matrix3<f64>,
-    rot_skew_v: Matrix3<f64>,
-    p: SMatrix<f64, 6, 6>,
-    lu: nalgebra::LU<f64, nalgebra::U6, nalgebra::U6>,
-}
-
-impl RosenbrockMatrix {
-    fn new(jac: &ContactJacobian, a: f64) -> Self {
-        // P = Jnux + a Jnux Jxx: Jxx only has the (pos, ang) block -R [v]x.
-        let mut p = jac.jnx;
-        let jnx_pos: SMatrix<f64, 6, 3> = jac.jnx.fixed_view::<6, 3>(0, 0).into();
-        let ang_cols: SMatrix<f64, 6, 3> = jac.jnx.fixed_view::<6, 3>(0, 3) + jnx_pos * jac.rot_skew_v * a;
-        p.fixed_view_mut::<6, 3>(0, 3).copy_from(&ang_cols);
-        // P Jxnu = [P_ang | P_pos R] (Jxnu: d ang / d w = I, d pos / d v = R).
-        let mut pj = SMatrix::<f64, 6, 6>::zeros();
-        pj.fixed_view_mut::<6, 3>(0, 0).copy_from(&ang_cols);
-        pj.fixed_view_mut::<6, 3>(0, 3).copy_from(&(jnx_pos * jac.rot));
-        let schur = SMatrix::<f64, 6, 6>::identity() - jac.jnn * a - pj * (a * a);
-        RosenbrockMatrix { a, rot: jac.rot, rot_skew_v: jac.rot_skew_v, p, lu: schur.lu() }
-    }
-
-    fn solve(&self, b: &SVector<f64, 12>) -> Option<SVector<f64, 12>> {
-        let bx: SVector<f64, 6> = b.fixed_rows::<6>(0).into();
-        let bn: SVector<f64, 6> = b.fixed_rows::<6>(6).into();
-        let dn = self.lu.solve(&(bn + self.p * bx * self.a))?;
-        // y = bx + a Jxnu dn,  dx = y + a Jxx y.
-        let dn_w: Vector3<f64> = dn.fixed_rows::<3>(0).into();
-        let dn_v: Vector3<f64> = dn.fixed_rows::<3>(3).into();
-        let y_ang = Vector3::new(bx[3], bx[4], bx[5]) + dn_w * self.a;
-        let y_pos = Vector3::new(bx[0], bx[1], bx[2]) + self.rot * dn_v * self.a;
-        let dx_pos = y_pos + self.rot_skew_v * y_ang * self.a;
-        let mut out = SVector::<f64, 12>::zeros();
-        out.fixed_rows_mut::<3>(0).copy_from(&dx_pos);
-        out.fixed_rows_mut::<3>(3).copy_from(&y_ang);
-        out.fixed_rows_mut::<6>(6).copy_from(&dn);
-        Some(out)
-    }
 }
 
 /// Whether a foot's contact changed between two evaluations (touchdown, liftoff, the
@@ -793,7 +424,7 @@ pub struct DenseStep {
     pub h: f64,
     /// Cubic Hermite extension from k1, k2, k3 (ROS34PW2) instead of the triple's own.
     pub hermite: bool,
-    /// The next step may take its df/dt from this one (see [`PreviousStep`]).
+    /// The next step may take its df/dt from this one (see `PreviousStep`).
     pub seeds_secant: bool,
 }
 
@@ -823,23 +454,6 @@ impl DenseStep {
         y.time = t;
         y
     }
-}
-
-/// One adaptive step from `state` with no end time (dense output): the step the error control
-/// chooses, rejected and retried as in [`adaptive_loop`].
-fn adaptive_single(
-    sp: &SolverParams,
-    k: f64,
-    h_next: &mut f64,
-    stats: &mut StepStats,
-    state: &mut State,
-    hint: Option<&Cell<Option<f64>>>,
-    mut step: impl FnMut(&State, f64, f64) -> Result<(State, f64)>,
-) -> Result<f64> {
-    let (h, err, _) = accept_one(sp, k, stats, state, h_next.min(sp.max_step), f64::INFINITY, f64::INFINITY, hint, &mut step)?;
-    *h_next = (h * step_factor(err, k)).min(sp.max_step);
-    check_state(state)?;
-    Ok(h)
 }
 
 impl Rosenbrock {
@@ -884,7 +498,7 @@ impl Integrator for Rosenbrock {
     ///   T(t1) ~ (F(t1, y1) - F(t0, y0)) / h - J(y1) k2,
     /// an O(h) estimate that keeps the method second order and saves the right-hand side a
     /// difference quotient costs (54.5k -> 44.4k per default cycle, for 5 % more steps).
-    /// Otherwise (see [`PreviousStep`]) it is a forward difference in time with
+    /// Otherwise (see `PreviousStep`) it is a forward difference in time with
     /// delta = sqrt(eps) max(|t|, 1): a delta tied to h (it was 1e-7 h) made T mostly rounding
     /// noise, which set a floor under the error estimate and pinned stiff
     /// grounds at 50 us steps (k = 1e7: 9 s per cycle; 2.6 s after that fix).
@@ -906,162 +520,12 @@ impl Integrator for Rosenbrock {
     }
 }
 
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Dopri5 {
-    pub params: SolverParams,
-    pub h_next: f64,
-    pub stats: StepStats,
-}
-
-// Dormand–Prince 5(4) tableau.
-const DP_C: [f64; 7] = [0.0, 1.0 / 5.0, 3.0 / 10.0, 4.0 / 5.0, 8.0 / 9.0, 1.0, 1.0];
-const DP_A: [[f64; 6]; 7] = [
-    [0.0; 6],
-    [1.0 / 5.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-    [3.0 / 40.0, 9.0 / 40.0, 0.0, 0.0, 0.0, 0.0],
-    [44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0, 0.0, 0.0, 0.0],
-    [19372.0 / 6561.0, -25360.0 / 2187.0, 64448.0 / 6561.0, -212.0 / 729.0, 0.0, 0.0],
-    [9017.0 / 3168.0, -355.0 / 33.0, 46732.0 / 5247.0, 49.0 / 176.0, -5103.0 / 18656.0, 0.0],
-    [35.0 / 384.0, 0.0, 500.0 / 1113.0, 125.0 / 192.0, -2187.0 / 6784.0, 11.0 / 84.0],
-];
-/// b (5th order) minus b-hat (4th order).
-const DP_E: [f64; 7] = [71.0 / 57600.0, 0.0, -71.0 / 16695.0, 71.0 / 1920.0, -17253.0 / 339200.0, 22.0 / 525.0, -1.0 / 40.0];
-
-fn flat_rate_of(sys: &System, t: f64, y: &[f64; 15]) -> Result<[f64; 15]> {
-    let s = State::from_flat(t, y);
-    let (r, _) = sys.rate(&s)?;
-    Ok(flat_rate(y, &r))
-}
-
-impl Integrator for Dopri5 {
-    fn advance(&mut self, sys: &System, state: &mut State, t_end: f64) -> Result<()> {
-        let sp = self.params;
-        let e0 = sys.evaluations.get();
-        let out = adaptive_loop(&sp, 5.0, &mut self.h_next, &mut self.stats, state, t_end, None, |s, h, t1| {
-            let y0 = s.to_flat();
-            let mut k = [[0.0; 15]; 7];
-            k[0] = flat_rate_of(sys, s.time, &y0)?;
-            let mut y = y0;
-            for st in 1..7 {
-                y = y0;
-                for (m, km) in k.iter().enumerate().take(st) {
-                    let a = DP_A[st][m];
-                    if a != 0.0 {
-                        for n in 0..15 {
-                            y[n] += h * a * km[n];
-                        }
-                    }
-                }
-                k[st] = flat_rate_of(sys, s.time + DP_C[st] * h, &y)?;
-            }
-            // Stage 7 is evaluated at y_{n+1} (FSAL); its error over the 13 physical components:
-            let mut sum = 0.0;
-            for n in 0..13 {
-                let e: f64 = (0..7).map(|m| DP_E[m] * k[m][n]).sum::<f64>() * h;
-                let sc = sp.atol + sp.rtol * y0[n].abs().max(y[n].abs());
-                sum += (e / sc).powi(2);
-            }
-            let err = (sum / 13.0).sqrt();
-            Ok((State::from_flat(t1, &y), err))
-        });
-        self.stats.evaluations += sys.evaluations.get() - e0;
-        out
-    }
-    fn next_step(&self) -> f64 {
-        self.h_next
-    }
-    fn set_next_step(&mut self, h: f64) {
-        self.h_next = h;
-    }
-}
-
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Rk4 {
-    pub params: SolverParams,
-    pub stats: StepStats,
-}
-
-impl Integrator for Rk4 {
-    fn advance(&mut self, sys: &System, state: &mut State, t_end: f64) -> Result<()> {
-        let span = t_end - state.time;
-        if span <= time_eps(t_end) {
-            state.time = t_end.max(state.time);
-            return Ok(());
-        }
-        let n = (span / self.params.fixed_step - 1e-9).ceil().max(1.0) as u64;
-        let t0 = state.time;
-        let h = span / n as f64;
-        let mut y = state.to_flat();
-        for i in 0..n {
-            let t = t0 + i as f64 * h;
-            let k1 = flat_rate_of(sys, t, &y)?;
-            let y2: [f64; 15] = std::array::from_fn(|m| y[m] + 0.5 * h * k1[m]);
-            let k2 = flat_rate_of(sys, t + 0.5 * h, &y2)?;
-            let y3: [f64; 15] = std::array::from_fn(|m| y[m] + 0.5 * h * k2[m]);
-            let k3 = flat_rate_of(sys, t + 0.5 * h, &y3)?;
-            let y4: [f64; 15] = std::array::from_fn(|m| y[m] + h * k3[m]);
-            let k4 = flat_rate_of(sys, t + h, &y4)?;
-            for m in 0..15 {
-                y[m] += h / 6.0 * (k1[m] + 2.0 * k2[m] + 2.0 * k3[m] + k4[m]);
-            }
-            let s = State::from_flat(t + h, &y);
-            check_state(&s)?;
-            y = s.to_flat();
-        }
-        *state = State::from_flat(t_end, &y);
-        self.stats.accepted += n;
-        self.stats.evaluations += 4 * n;
-        Ok(())
-    }
-    fn next_step(&self) -> f64 {
-        self.params.fixed_step
-    }
-    fn set_next_step(&mut self, _h: f64) {}
-}
-
-/// The configured integrator (enum dispatch keeps it `Clone` for FMU state snapshots).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum AnyIntegrator {
-    Rosenbrock(Rosenbrock),
-    Dopri5(Dopri5),
-    Rk4(Rk4),
-}
-
-impl AnyIntegrator {
-    pub fn new(sp: &SolverParams) -> Self {
-        let h0 = (sp.max_step * 0.1).max(sp.min_step * 10.0).min(1e-4);
-        match sp.method {
-            Method::Rosenbrock | Method::Ros34pw2 => AnyIntegrator::Rosenbrock(Rosenbrock { params: *sp, h_next: h0, stats: StepStats::default() }),
-            Method::Dopri5 => AnyIntegrator::Dopri5(Dopri5 { params: *sp, h_next: h0, stats: StepStats::default() }),
-            Method::Rk4 => AnyIntegrator::Rk4(Rk4 { params: *sp, stats: StepStats::default() }),
-        }
-    }
-    pub fn as_dyn(&mut self) -> &mut dyn Integrator {
-        match self {
-            AnyIntegrator::Rosenbrock(i) => i,
-            AnyIntegrator::Dopri5(i) => i,
-            AnyIntegrator::Rk4(i) => i,
-        }
-    }
-    pub fn stats(&self) -> StepStats {
-        match self {
-            AnyIntegrator::Rosenbrock(i) => i.stats,
-            AnyIntegrator::Dopri5(i) => i.stats,
-            AnyIntegrator::Rk4(i) => i.stats,
-        }
-    }
-    pub fn next_step(&self) -> f64 {
-        match self {
-            AnyIntegrator::Rosenbrock(i) => i.next_step(),
-            AnyIntegrator::Dopri5(i) => i.next_step(),
-            AnyIntegrator::Rk4(i) => i.next_step(),
-        }
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::input_stage::InputStage;
+    use crate::integrator::Dopri5;
+    use crate::model::Model;
     use crate::params::Params;
 
     /// The local error of one ROS34PW2 step against Dormand–Prince at rtol 1e-11 on a smooth
@@ -1103,3 +567,4 @@ mod tests {
         }
     }
 }
+

@@ -1,0 +1,300 @@
+//! Time integration of the platform's six degrees of freedom. Four methods behind one trait:
+//!
+//! - ROS34PW2 (default, `Method::Ros34pw2`, run by [`Rosenbrock`]): the Rosenbrock-W method
+//!   of Rang & Angermann (order 3, L-stable, W-method), with located contact switches (each
+//!   foot held on its branch of the law along a step, see `attempt_ros34pw2`), handing the
+//!   steps that start with a foot grazing a switching surface to the triple.
+//! - The modified Rosenbrock triple of Shampine & Reichelt (`Method::Rosenbrock`, the ode23s
+//!   formula: order 2, L-stable, third-order error estimate), adaptive, on the Lie group of
+//!   platform poses. Both Rosenbrock methods use W = I - h g J with the contact Jacobian of
+//!   the 6 platform DOF (stiffness k and damping c1, c2 of every active foot seen through the
+//!   composite inertia; it matches a finite-difference Jacobian to ~1e-3 relative), so penalty
+//!   contact stays stable for any k in 1e3..1e8 N/m without tuning.
+//! - [`Dopri5`]: adaptive Dormand–Prince 5(4), FSAL, the accuracy reference.
+//! - [`Rk4`]: classical fixed-step Runge–Kutta 4 (stable only below the limits in
+//!   `notes/dynamics.md` §2.1).
+//!
+//! All are deterministic (no clocks, no randomness): the same inputs give bit-identical
+//! results. A failure is an [`Error::Integration`] with the time and the cause.
+
+//!
+//! Files: this one holds the right-hand side ([`System`]), the step-size control the adaptive
+//! methods share and the configured integrator ([`AnyIntegrator`]); `rosenbrock.rs` the two
+//! Rosenbrock methods with their switch location and dense output; `contact_jacobian.rs` the
+//! approximate Jacobian and the Rosenbrock matrix built from it; `explicit.rs` Dormand–Prince
+//! and RK4.
+
+mod contact_jacobian;
+mod explicit;
+mod rosenbrock;
+
+pub use contact_jacobian::ContactJacobian;
+pub use explicit::{Dopri5, Rk4};
+pub use rosenbrock::{DenseStep, Rosenbrock, StartCache};
+
+use crate::contact::ContactMode;
+use crate::dynamics::{self, DynamicsResult};
+use crate::error::{Error, Result};
+use crate::input_stage::InputStage;
+use crate::model::Model;
+use crate::params::{Method, SolverParams};
+use crate::state::{State, StateRate};
+use nalgebra::SVector;
+use std::cell::Cell;
+
+/// The right-hand side: state -> rate, with the full dynamics result for outputs and Jacobians.
+pub struct System<'a> {
+    pub model: &'a Model,
+    pub input: &'a InputStage,
+    /// Right-hand sides evaluated so far (for [`StepStats`]).
+    pub evaluations: std::cell::Cell<u64>,
+    /// The last prescribed motion and its time: ROS34PW2's last stage and the end of its step
+    /// are at the same time (alpha_4 = 1), and so are the retries of a located switch, so one
+    /// in four right-hand sides of a step need not redo the gait plan and the IK (a function of
+    /// the time alone while a step is taken).
+    last_input: Cell<Option<(f64, [crate::ik::JointMotion; 3])>>,
+}
+
+impl<'a> System<'a> {
+    pub fn new(model: &'a Model, input: &'a InputStage) -> Self {
+        System { model, input, evaluations: std::cell::Cell::new(0), last_input: Cell::new(None) }
+    }
+
+    pub fn rate(&self, s: &State) -> Result<(StateRate, DynamicsResult)> {
+        self.rate_in(s, None)
+    }
+
+    /// As [`rate`](Self::rate), with every foot held on the given branch of the contact law
+    /// (`None`: each on its own).
+    pub fn rate_in(&self, s: &State, modes: Option<&[ContactMode; 3]>) -> Result<(StateRate, DynamicsResult)> {
+        self.evaluations.set(self.evaluations.get() + 1);
+        let pres = self.prescribed(s.time)?;
+        let d = match modes {
+            None => dynamics::evaluate_rates(self.model, &s.base, &pres),
+            Some(m) => dynamics::evaluate_rates_in(self.model, &s.base, &pres, m),
+        };
+        Self::state_rate(s, d)
+    }
+
+    /// F at s as ROS34PW2's steps start from it: feet resting on the ground on the sliding
+    /// branch (see [`dynamics::evaluate_resting`]), from the natural `f` at s.
+    pub fn resting_from(&self, s: &State, natural: (StateRate, DynamicsResult)) -> Result<(StateRate, DynamicsResult)> {
+        if !natural.1.feet.iter().any(dynamics::holds_within_band) {
+            return Ok(natural);
+        }
+        self.evaluations.set(self.evaluations.get() + 1);
+        let pres = self.prescribed(s.time)?;
+        Self::state_rate(s, dynamics::resting_from(self.model, &s.base, &pres, false, natural.1))
+    }
+
+    /// The prescribed joint motion at t, remembered for the next call at the same time (only the
+    /// legs: copying the whole plan sample in and out of the cell was a twentieth of a cycle).
+    fn prescribed(&self, t: f64) -> Result<[crate::ik::JointMotion; 3]> {
+        Ok(match self.last_input.get() {
+            Some((at, p)) if at == t => p,
+            _ => {
+                let p = self.input.evaluate_rates(self.model, t)?;
+                self.last_input.set(Some((t, p)));
+                p
+            }
+        })
+    }
+
+    fn state_rate(s: &State, d: DynamicsResult) -> Result<(StateRate, DynamicsResult)> {
+        let rot = s.base.rot.to_rotation_matrix().into_inner();
+        let r = StateRate {
+            pos: rot * s.base.twist.v,
+            ang: s.base.twist.w,
+            twist: d.base_acc,
+            power_actuators: d.power_actuators,
+            power_contact: d.power_contact,
+        };
+        if !(r.to_vec12().iter().all(|v| v.is_finite()) && r.power_actuators.is_finite() && r.power_contact.is_finite()) {
+            return Err(Error::Integration { time: s.time, cause: "non-finite platform acceleration".into() });
+        }
+        Ok((r, d))
+    }
+}
+
+/// What an integrator has done since it was created: the cost figures of a run (steps,
+/// rejections, right-hand sides), for benchmarks and for users tuning tolerances. Not part of
+/// the trajectory: two runs with different statistics but the same state continue identically.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct StepStats {
+    pub accepted: u64,
+    pub rejected: u64,
+    pub evaluations: u64,
+}
+
+/// One integration method. `advance` integrates exactly to `t_end`, sub-stepping as needed.
+pub trait Integrator {
+    fn advance(&mut self, sys: &System, state: &mut State, t_end: f64) -> Result<()>;
+    /// The step the method will try next (its only memory besides the state).
+    fn next_step(&self) -> f64;
+    fn set_next_step(&mut self, h: f64);
+}
+
+/// Chooses the next step from a scaled error (order p of the lower method + 1 = k).
+fn step_factor(err: f64, k: f64) -> f64 {
+    if err == 0.0 { 4.0 } else { (0.9 * err.powf(-1.0 / k)).clamp(0.2, 4.0) }
+}
+
+/// Time tolerance for landing on t_end: steps that would leave less than this are stretched.
+fn time_eps(t: f64) -> f64 {
+    1e-12 * t.abs().max(1.0)
+}
+
+fn check_state(s: &State) -> Result<()> {
+    if s.is_finite() { Ok(()) } else { Err(Error::Integration { time: s.time, cause: "non-finite state".into() }) }
+}
+
+/// The adaptive steps shared by the Rosenbrock triple and DoPri5: cut to land on t_end, reject on error > 1.
+/// `k` is the order of the embedded (lower) method plus one, for the step-size exponent.
+/// An attempt's outcome as (new state, scaled error): a failed stage (non-finite acceleration,
+/// say) counts as a rejected step, unless the step is already near its minimum.
+fn judge(outcome: Result<(State, f64)>, state: &State, h: f64, sp: &SolverParams) -> Result<(State, f64)> {
+    match outcome {
+        Ok((new, err)) if err.is_finite() && new.is_finite() => Ok((new, err)),
+        Ok(_) => Ok((*state, f64::INFINITY)),
+        Err(e) if h <= sp.min_step * 4.0 => Err(e),
+        Err(_) => Ok((*state, f64::INFINITY)),
+    }
+}
+
+/// The step closure gets (state, h, t1) and must return the new state at time exactly t1
+/// (t1 = t_end when the step lands there, so that a stage evaluated at the new state is valid
+/// for the next step: first-same-as-last survives output points).
+#[allow(clippy::too_many_arguments)]
+fn adaptive_loop(
+    sp: &SolverParams,
+    k: f64,
+    h_next: &mut f64,
+    stats: &mut StepStats,
+    state: &mut State,
+    t_end: f64,
+    hint: Option<&Cell<Option<f64>>>,
+    mut step: impl FnMut(&State, f64, f64) -> Result<(State, f64)>,
+) -> Result<()> {
+    while t_end - state.time > time_eps(t_end) {
+        let remaining = t_end - state.time;
+        let h_try = h_next.min(sp.max_step);
+        let mut h = h_try.min(remaining);
+        if remaining - h < 4.0 * time_eps(t_end) {
+            h = remaining;
+        }
+        let (h, err, rejected) = accept_one(sp, k, stats, state, h, remaining, t_end, hint, &mut step)?;
+        let landed = h == remaining;
+        let proposal = h * step_factor(err, k);
+        // A step shortened only to land on t_end says nothing against the longer one.
+        *h_next = if landed && !rejected { proposal.max(h_try) } else { proposal }.min(sp.max_step);
+    }
+    state.time = t_end;
+    check_state(state)
+}
+
+/// Tries steps from h down until one is accepted; `state` becomes its end. Returns the accepted
+/// step, its scaled error and whether a rejection came first. A step of exactly `remaining`
+/// ends at `t_end` (pass infinity for an open end).
+#[allow(clippy::too_many_arguments)]
+fn accept_one(
+    sp: &SolverParams,
+    k: f64,
+    stats: &mut StepStats,
+    state: &mut State,
+    mut h: f64,
+    remaining: f64,
+    t_end: f64,
+    hint: Option<&Cell<Option<f64>>>,
+    step: &mut impl FnMut(&State, f64, f64) -> Result<(State, f64)>,
+) -> Result<(f64, f64, bool)> {
+    let mut rejected = false;
+    loop {
+        if h < sp.min_step && h < remaining {
+            return Err(Error::Integration { time: state.time, cause: format!("step size {h:e} s fell below solver.min_step = {:e} s", sp.min_step) });
+        }
+        let t1 = if h == remaining { t_end } else { state.time + h };
+        let (new, err) = judge(step(state, h, t1), state, h, sp)?;
+        if err <= 1.0 {
+            stats.accepted += 1;
+            *state = new;
+            return Ok((h, err, rejected));
+        }
+        rejected = true;
+        stats.rejected += 1;
+        let controlled = h * if err.is_finite() { step_factor(err, k).min(0.5) } else { 0.25 };
+        // An attempt that ended past a contact switch says where the switch is (ROS34PW2).
+        h = match hint.and_then(Cell::take) {
+            Some(x) if x > 0.0 && err.is_finite() => x.min(0.99 * h),
+            _ => controlled,
+        };
+    }
+}
+
+/// RMS norm of a 12-component tangent error against atol + rtol |y|.
+fn error_norm12(sp: &SolverParams, e: &SVector<f64, 12>, a: &State, b: &State) -> f64 {
+    let ya = StateRate { pos: a.base.pos, ang: nalgebra::Vector3::repeat(1.0), twist: a.base.twist, ..Default::default() }.to_vec12();
+    let yb = StateRate { pos: b.base.pos, ang: nalgebra::Vector3::repeat(1.0), twist: b.base.twist, ..Default::default() }.to_vec12();
+    let mut sum = 0.0;
+    for k in 0..12 {
+        let sc = sp.atol + sp.rtol * ya[k].abs().max(yb[k].abs());
+        sum += (e[k] / sc).powi(2);
+    }
+    (sum / 12.0).sqrt()
+}
+
+/// One adaptive step from `state` with no end time (dense output): the step the error control
+/// chooses, rejected and retried as in [`adaptive_loop`].
+fn adaptive_single(
+    sp: &SolverParams,
+    k: f64,
+    h_next: &mut f64,
+    stats: &mut StepStats,
+    state: &mut State,
+    hint: Option<&Cell<Option<f64>>>,
+    mut step: impl FnMut(&State, f64, f64) -> Result<(State, f64)>,
+) -> Result<f64> {
+    let (h, err, _) = accept_one(sp, k, stats, state, h_next.min(sp.max_step), f64::INFINITY, f64::INFINITY, hint, &mut step)?;
+    *h_next = (h * step_factor(err, k)).min(sp.max_step);
+    check_state(state)?;
+    Ok(h)
+}
+
+/// The configured integrator (enum dispatch keeps it `Clone` for FMU state snapshots).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum AnyIntegrator {
+    Rosenbrock(Rosenbrock),
+    Dopri5(Dopri5),
+    Rk4(Rk4),
+}
+
+impl AnyIntegrator {
+    pub fn new(sp: &SolverParams) -> Self {
+        let h0 = (sp.max_step * 0.1).max(sp.min_step * 10.0).min(1e-4);
+        match sp.method {
+            Method::Rosenbrock | Method::Ros34pw2 => AnyIntegrator::Rosenbrock(Rosenbrock { params: *sp, h_next: h0, stats: StepStats::default() }),
+            Method::Dopri5 => AnyIntegrator::Dopri5(Dopri5 { params: *sp, h_next: h0, stats: StepStats::default() }),
+            Method::Rk4 => AnyIntegrator::Rk4(Rk4 { params: *sp, stats: StepStats::default() }),
+        }
+    }
+    pub fn as_dyn(&mut self) -> &mut dyn Integrator {
+        match self {
+            AnyIntegrator::Rosenbrock(i) => i,
+            AnyIntegrator::Dopri5(i) => i,
+            AnyIntegrator::Rk4(i) => i,
+        }
+    }
+    pub fn stats(&self) -> StepStats {
+        match self {
+            AnyIntegrator::Rosenbrock(i) => i.stats,
+            AnyIntegrator::Dopri5(i) => i.stats,
+            AnyIntegrator::Rk4(i) => i.stats,
+        }
+    }
+    pub fn next_step(&self) -> f64 {
+        match self {
+            AnyIntegrator::Rosenbrock(i) => i.next_step(),
+            AnyIntegrator::Dopri5(i) => i.next_step(),
+            AnyIntegrator::Rk4(i) => i.next_step(),
+        }
+    }
+}
