@@ -377,13 +377,33 @@ mod tests {
                     (a, b) => panic!("t {t}: lanes {a:?}, leg by leg {b:?}"),
                 }
             }
-            // Out of reach: the same error, naming the leg.
-            let mut s = gait.sample(1.0);
-            s.feet[1].pos.z -= 1.0;
-            let (a, b) = (legs_in_lanes(&model, &s.body, &s.feet, knee, 1.0, false), legs_one_by_one(&model, &s.body, &s.feet, knee, 1.0, false));
-            let (a, b) = (a.unwrap_err().to_string(), b.unwrap_err().to_string());
-            assert_eq!(a, b);
-            assert!(a.contains("leg 2"), "{a}");
+            // Out of reach (beyond the stretched leg, inside the folded one) or not finite: the
+            // same error, naming the leg.
+            let cases: [(usize, Vector3<f64>, &str); 3] = [
+                (1, Vector3::new(0.0, 0.0, -1.0), "beyond the stretched leg"),
+                (2, Vector3::zeros(), "inside the folded leg"),
+                (0, Vector3::new(f64::NAN, 0.0, 0.0), "not finite"),
+            ];
+            for (leg, shift, reason) in cases {
+                let mut s = gait.sample(1.0);
+                if reason == "inside the folded leg" {
+                    // The wheel centre on joint 2's axis (u = a1, height d1), the leg's
+                    // azimuth kept: distance 0 from joint 2, inside the folded leg's reach.
+                    let lm = &model.legs[leg];
+                    let (t0, _, _) = leg_target(&model, leg, &BodyFrame::new(&s.body), &s.feet[leg]);
+                    let e = lm.d[1] + lm.d[2];
+                    let r = (lm.a[0] * lm.a[0] + e * e).sqrt();
+                    let xy = Vector3::new(t0.x, t0.y, 0.0).normalize() * r;
+                    let t = Vector3::new(xy.x, xy.y, lm.d[0]);
+                    s.feet[leg].pos = s.body.origin.pos + lm.mount + t - Vector3::new(0.0, 0.0, p.wheel_radius);
+                } else {
+                    s.feet[leg].pos += shift;
+                }
+                let (a, b) = (legs_in_lanes(&model, &s.body, &s.feet, knee, 1.0, false), legs_one_by_one(&model, &s.body, &s.feet, knee, 1.0, false));
+                let (a, b) = (a.expect_err(reason).to_string(), b.expect_err(reason).to_string());
+                assert_eq!(a, b);
+                assert!(a.contains(&format!("leg {}", leg + 1)) && a.contains(reason), "{reason}: {a}");
+            }
         }
         assert!(checked > 2 * 900, "{checked} of {} samples in reach", 2 * 921);
     }
