@@ -98,6 +98,8 @@ impl LegConsts<f64> {
 pub struct PoseCore<T> {
     /// |t_xy|^2.
     pub ph2: T,
+    /// The arm's length in the joint-2 plane, sqrt(|t_xy|^2 - e^2).
+    pub u: T,
     /// (x1, y1) = |t_xy|^2 (cos th1, sin th1).
     pub y1: T,
     pub x1: T,
@@ -130,7 +132,7 @@ impl<T: Arith> PoseCore<T> {
         let sin3 = if knee_up { -mag } else { mag };
         let (bs, bc) = (a3 * sin3, a2 + a3 * cos3);
         let (y2, x2) = (y * bc - x * bs, x * bc + y * bs);
-        PoseCore { ph2, y1, x1, x, y, dist2, cos3, sin3, y2, x2 }
+        PoseCore { ph2, u, y1, x1, x, y, dist2, cos3, sin3, y2, x2 }
     }
 
     /// (sin, cos) of th1, th2, th3.
@@ -226,9 +228,15 @@ pub fn joint_angles(leg: &LegModel, y1: f64, x1: f64, y2: f64, x2: f64, cos3: f6
     std::array::from_fn(|j| wrap_pi(th[j] - leg.links[j].theta_offset))
 }
 
+/// Closest distance of the wheel centre's projection to the joint-1 axis (beyond the lateral
+/// offset): on the axis q1 is undefined and qd1 = v / u grows without bound, so a pose target
+/// there would end in a failed step that names no leg.
+pub const AXIS_MARGIN: f64 = 1e-6;
+
 /// The reach checks of [`solve_pose`] on the closed form's values: a target that is not
-/// finite, inside the lateral offset, beyond the stretched or inside the folded leg (a hair
-/// away from those two singularities, where qd would blow up) is the typed error naming the leg.
+/// finite, inside the lateral offset, on the joint-1 axis, beyond the stretched or inside the
+/// folded leg (a hair away from those two singularities, where qd would blow up) is the typed
+/// error naming the leg.
 pub fn check_pose(leg: &LegModel, leg_number: usize, target: &Vector3<f64>, time: f64, c: &LegConsts<f64>, core: &PoseCore<f64>) -> Result<()> {
     let [_, a2, a3] = leg.a;
     let (reach_min, reach_max) = ((a2 - a3).abs(), a2 + a3);
@@ -248,6 +256,9 @@ pub fn check_pose(leg: &LegModel, leg_number: usize, target: &Vector3<f64>, time
     }
     if core.ph2 < c.e * c.e {
         return Err(unreachable(core.ph2.sqrt(), "target lies inside the lateral offset d2 + d3"));
+    }
+    if core.u < AXIS_MARGIN {
+        return Err(unreachable(core.ph2.sqrt(), "target lies on the joint-1 axis, where q1 is undefined"));
     }
     if core.cos3 > 1.0 - 1e-12 {
         return Err(unreachable(core.dist2.sqrt(), "beyond the stretched leg"));

@@ -177,7 +177,8 @@ fn legs_in_lanes(model: &Model, body: &BodyMotion, feet: &[PointMotion; 3], knee
     let sc = core.sin_cos();
     let (qd, qdd, det) = ik::rates_core(c, sc, v3(1), v3(2));
     let (ph2, cos3, det, e) = (core.ph2.legs(), core.cos3.legs(), det.legs(), c.e.legs());
-    let fails = |i: usize| ph2[i] < e[i] * e[i] || cos3[i] > 1.0 - 1e-12 || cos3[i] < -1.0 + 1e-12 || det[i] == 0.0;
+    let u = core.u.legs();
+    let fails = |i: usize| ph2[i] < e[i] * e[i] || u[i] < ik::AXIS_MARGIN || cos3[i] > 1.0 - 1e-12 || cos3[i] < -1.0 + 1e-12 || det[i] == 0.0;
     if !finite || (0..3).any(fails) {
         return legs_one_by_one(model, body, feet, knee, t, angles);
     }
@@ -377,16 +378,21 @@ mod tests {
                     (a, b) => panic!("t {t}: lanes {a:?}, leg by leg {b:?}"),
                 }
             }
-            // Out of reach (beyond the stretched leg, inside the folded one) or not finite: the
-            // same error, naming the leg.
-            let cases: [(usize, Vector3<f64>, &str); 3] = [
+            // Out of reach (on the joint-1 axis, beyond the stretched leg, inside the folded one)
+            // or not finite: the same error, naming the leg.
+            let cases: [(usize, Vector3<f64>, &str); 4] = [
+                (0, Vector3::zeros(), "joint-1 axis"),
                 (1, Vector3::new(0.0, 0.0, -1.0), "beyond the stretched leg"),
                 (2, Vector3::zeros(), "inside the folded leg"),
                 (0, Vector3::new(f64::NAN, 0.0, 0.0), "not finite"),
             ];
             for (leg, shift, reason) in cases {
                 let mut s = gait.sample(1.0);
-                if reason == "inside the folded leg" {
+                if reason == "joint-1 axis" {
+                    // The wheel centre straight below the mount (within the margin of its axis).
+                    let lm = &model.legs[leg];
+                    s.feet[leg].pos = s.body.origin.pos + lm.mount + Vector3::new(3e-7, 0.0, -0.15);
+                } else if reason == "inside the folded leg" {
                     // The wheel centre on joint 2's axis (u = a1, height d1), the leg's
                     // azimuth kept: distance 0 from joint 2, inside the folded leg's reach.
                     let lm = &model.legs[leg];
