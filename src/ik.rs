@@ -254,19 +254,48 @@ pub fn check_pose(leg: &LegModel, leg_number: usize, target: &Vector3<f64>, time
     if !target.iter().all(|v| v.is_finite()) {
         return Err(unreachable(f64::NAN, "target is not finite"));
     }
-    if core.ph2 < c.e * c.e {
-        return Err(unreachable(core.ph2.sqrt(), "target lies inside the lateral offset d2 + d3"));
+    match reach_fault(core.ph2, c.e, core.u, core.cos3) {
+        Some(reason @ (Reach::InsideOffset | Reach::OnAxis)) => Err(unreachable(core.ph2.sqrt(), reason.text())),
+        Some(reason) => Err(unreachable(core.dist2.sqrt(), reason.text())),
+        None => Ok(()),
     }
-    if core.u < AXIS_MARGIN {
-        return Err(unreachable(core.ph2.sqrt(), "target lies on the joint-1 axis, where q1 is undefined"));
+}
+
+/// Why a wheel-centre target is out of the closed form's reach.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Reach {
+    InsideOffset,
+    OnAxis,
+    Stretched,
+    Folded,
+}
+
+impl Reach {
+    fn text(self) -> &'static str {
+        match self {
+            Reach::InsideOffset => "target lies inside the lateral offset d2 + d3",
+            Reach::OnAxis => "target lies on the joint-1 axis, where q1 is undefined",
+            Reach::Stretched => "beyond the stretched leg",
+            Reach::Folded => "inside the folded leg",
+        }
     }
-    if core.cos3 > 1.0 - 1e-12 {
-        return Err(unreachable(core.dist2.sqrt(), "beyond the stretched leg"));
+}
+
+/// The reach checks on one leg's closed-form values (|t_xy|^2, the lateral offset e, the arm
+/// length u and cos th3), in the order [`check_pose`] reports them; the lanes path of the
+/// input stage asks the same question of each leg.
+pub fn reach_fault(ph2: f64, e: f64, u: f64, cos3: f64) -> Option<Reach> {
+    if ph2 < e * e {
+        Some(Reach::InsideOffset)
+    } else if u < AXIS_MARGIN {
+        Some(Reach::OnAxis)
+    } else if cos3 > 1.0 - 1e-12 {
+        Some(Reach::Stretched)
+    } else if cos3 < -1.0 + 1e-12 {
+        Some(Reach::Folded)
+    } else {
+        None
     }
-    if core.cos3 < -1.0 + 1e-12 {
-        return Err(unreachable(core.dist2.sqrt(), "inside the folded leg"));
-    }
-    Ok(())
 }
 
 /// Joint rates and accelerations from the wheel centre's velocity and acceleration relative

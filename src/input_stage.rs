@@ -178,7 +178,7 @@ fn legs_in_lanes(model: &Model, body: &BodyMotion, feet: &[PointMotion; 3], knee
     let (qd, qdd, det) = ik::rates_core(c, sc, v3(1), v3(2));
     let (ph2, cos3, det, e) = (core.ph2.legs(), core.cos3.legs(), det.legs(), c.e.legs());
     let u = core.u.legs();
-    let fails = |i: usize| ph2[i] < e[i] * e[i] || u[i] < ik::AXIS_MARGIN || cos3[i] > 1.0 - 1e-12 || cos3[i] < -1.0 + 1e-12 || det[i] == 0.0;
+    let fails = |i: usize| ik::reach_fault(ph2[i], e[i], u[i], cos3[i]).is_some() || det[i] == 0.0;
     if !finite || (0..3).any(fails) {
         return legs_one_by_one(model, body, feet, knee, t, angles);
     }
