@@ -204,7 +204,8 @@ pub struct LegPose {
     pub sin_cos: [(f64, f64); 3],
 }
 
-///
+/// A leg's [`LegPose`] for a wheel-centre target relative to the mount (platform axes), after
+/// the reach checks of [`check_pose`].
 /// With `angles` false only the sines and cosines are computed and q is NaN: the right-hand
 /// sides need no angle (the dynamics reads the sines and cosines), and the two atan2 and the
 /// acos per leg were a tenth of the cycle's time.
