@@ -1,7 +1,8 @@
 //! Criterion benchmarks: one dynamics evaluation (the RNEA sweep, the platform solve and three
 //! contacts), the input stage (gait plan + closed-form IK, with angles for the outputs and
-//! without for a right-hand side), one right-hand side (the input memoized at a repeated time), and the default
-//! 4.6 s walking cycle at several contact stiffnesses. Figures go to README ("Performance").
+//! without for a right-hand side), one output evaluation, one right-hand side (the input
+//! memoized at a repeated time), and the default 4.6 s walking cycle at several contact
+//! stiffnesses. Figures go to README ("Performance").
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
@@ -18,6 +19,10 @@ fn bench(c: &mut Criterion) {
     c.bench_function("prescribed_motion_gait_ik", |b| b.iter(|| sim.input.evaluate(black_box(&sim.model), black_box(0.5)).unwrap()));
     // What a right-hand side asks of the input stage: no angles, the three legs' IK in lanes.
     c.bench_function("prescribed_motion_for_rhs", |b| b.iter(|| sim.input.evaluate_rates(black_box(&sim.model), black_box(0.5)).unwrap()));
+    // What a host reading the outputs after a step pays: prescribed motion with angles,
+    // dynamics with the bookkeeping, the output vector and its finiteness check.
+    let mut out = Vec::new();
+    c.bench_function("outputs_evaluation", |b| b.iter(|| black_box(&sim).outputs(&mut out).unwrap()));
     let sys = System::new(&sim.model, &sim.input);
     c.bench_function("rhs_full", |b| b.iter(|| sys.rate(black_box(&sim.state)).unwrap()));
     let mut g = c.benchmark_group("cycle");
