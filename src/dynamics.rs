@@ -112,20 +112,25 @@ pub const SLIDING_HOLD_TIME: f64 = 2e-3;
 /// and so is each sliding rim point's height acceleration. The shares solve the (at most 3x3)
 /// system that puts those accelerations on their targets. Only resting feet pay for this.
 fn evaluate_sliding(model: &Model, base: &BaseState, joints: &[JointMotion; 3], bookkeeping: bool, modes: &[ContactMode; 3]) -> DynamicsResult {
-    let sliding: Vec<usize> = (0..3).filter(|&i| modes[i] == ContactMode::Sliding).collect();
+    // The sliding feet (the first n entries), without a heap allocation per evaluation.
+    let (mut slots, mut n) = ([0usize; 3], 0);
+    for i in (0..3).filter(|&i| modes[i] == ContactMode::Sliding) {
+        slots[n] = i;
+        n += 1;
+    }
+    let sliding = &slots[..n];
     let mut free = *modes;
-    for &j in &sliding {
+    for &j in sliding {
         free[j] = ContactMode::Free;
     }
     let r0 = evaluate_with(model, base, joints, bookkeeping, Some(&free), true);
-    let full: Vec<DynamicsResult> = sliding
-        .iter()
-        .map(|&j| {
-            let mut m = free;
-            m[j] = ContactMode::Sliding;
-            evaluate_with(model, base, joints, false, Some(&m), true)
-        })
-        .collect();
+    let mut evaluations = [r0; 3];
+    for (e, &j) in evaluations.iter_mut().zip(sliding) {
+        let mut m = free;
+        m[j] = ContactMode::Sliding;
+        *e = evaluate_with(model, base, joints, false, Some(&m), true);
+    }
+    let full = &evaluations[..n];
     let mut a = nalgebra::Matrix3::<f64>::identity();
     let mut b = Vector3::zeros();
     for (r, &i) in sliding.iter().enumerate() {
@@ -156,7 +161,7 @@ fn evaluate_sliding(model: &Model, base: &BaseState, joints: &[JointMotion; 3], 
         contact.sliding = Some(l);
         out.feet[j].contact = contact;
     }
-    for &i in &sliding {
+    for &i in sliding {
         let mut acc = r0.feet[i].height_acc;
         for (c, rc) in full.iter().enumerate() {
             acc += lambda[c] * (rc.feet[i].height_acc - r0.feet[i].height_acc);
