@@ -60,6 +60,62 @@ pub struct DynamicsResult {
     pub momentum_angular: Vector3<f64>,
 }
 
+impl DynamicsResult {
+    /// A result whose energy, centre-of-mass and momentum fields are NaN (the integrators'
+    /// evaluations skip that bookkeeping; [`Bookkeeping::report`] fills them in).
+    pub(crate) fn without_bookkeeping(base_acc: Motion, tau: [[f64; 3]; 3], feet: [FootResult; 3], composite: RigidInertia, contact_energy: f64, power_actuators: f64, power_contact: f64) -> Self {
+        let nan = Vector3::repeat(f64::NAN);
+        DynamicsResult {
+            base_acc,
+            tau,
+            feet,
+            composite,
+            kinetic_energy: f64::NAN,
+            potential_energy: f64::NAN,
+            contact_energy,
+            power_actuators,
+            power_contact,
+            com: nan,
+            momentum_linear: nan,
+            momentum_angular: nan,
+        }
+    }
+}
+
+/// The outputs' bookkeeping as both sweeps sum it: kinetic and potential energy, the
+/// mass-weighted centre and the world momenta, the platform's share first, then leg by leg and
+/// link by link.
+#[derive(Debug, Clone, Copy, Default)]
+pub(crate) struct Bookkeeping {
+    pub kinetic: f64,
+    pub potential: f64,
+    pub mass_com: Vector3<f64>,
+    pub lin_mom: Vector3<f64>,
+    pub ang_mom: Vector3<f64>,
+}
+
+impl Bookkeeping {
+    /// The platform's share, at its world placement and body twist.
+    pub(crate) fn platform(model: &Model, base_world: &Placement, v0: &Motion) -> Self {
+        let i0 = &model.platform_inertia;
+        let h0 = i0.apply(v0);
+        let com0 = base_world.point_to_parent(&i0.com());
+        let hw = base_world.force_to_parent(&h0);
+        let mut b = Bookkeeping { kinetic: 0.5 * v0.dot(&h0), potential: -i0.mass * model.gravity.dot(&com0), mass_com: i0.mass * com0, ..Default::default() };
+        b.lin_mom += hw.f;
+        b.ang_mom += hw.n;
+        b
+    }
+
+    pub(crate) fn report(&self, d: &mut DynamicsResult, total_mass: f64) {
+        d.kinetic_energy = self.kinetic;
+        d.potential_energy = self.potential;
+        d.com = self.mass_com / total_mass;
+        d.momentum_linear = self.lin_mom;
+        d.momentum_angular = self.ang_mom;
+    }
+}
+
 /// Per link, what the backward pass and the torque correction read: the placement in the
 /// parent, the link force and the composite inertia (world poses and velocities are used only
 /// on the way out and are not stored: copying them was a twentieth of an evaluation).
@@ -273,21 +329,10 @@ fn evaluate_reference(model: &Model, base: &BaseState, joints: &[JointMotion; 3]
     // acceleration (only when asked).
     let mut ends: [Option<(Motion, Motion, Matrix3<f64>)>; 3] = [None; 3];
     let g = model.gravity;
-    let (mut kinetic, mut potential, mut mass_com) = (0.0, 0.0, Vector3::zeros());
-    let (mut lin_mom, mut ang_mom) = (Vector3::zeros(), Vector3::zeros());
+    let mut book = if bookkeeping { Bookkeeping::platform(model, &base_world, &v0) } else { Bookkeeping::default() };
     let mut contact_energy = 0.0;
     let mut power_act = 0.0;
     let mut power_contact = 0.0;
-    if bookkeeping {
-        let h0 = i0.apply(&v0);
-        kinetic = 0.5 * v0.dot(&h0);
-        let com0 = base_world.point_to_parent(&i0.com());
-        potential = -i0.mass * g.dot(&com0);
-        mass_com = i0.mass * com0;
-        let hw = base_world.force_to_parent(&h0);
-        lin_mom += hw.f;
-        ang_mom += hw.n;
-    }
 
     for (i, leg) in model.legs.iter().enumerate() {
         let jm = &joints[i];
@@ -315,13 +360,13 @@ fn evaluate_reference(model: &Model, base: &BaseState, joints: &[JointMotion; 3]
             // eq. (3) in spatial form.
             let f = lm.inertia.apply(&a) + v.cross_force(&iv);
             if bookkeeping {
-                kinetic += 0.5 * v.dot(&iv);
+                book.kinetic += 0.5 * v.dot(&iv);
                 let com_w = world.point_to_parent(&lm.inertia.com());
-                potential -= lm.inertia.mass * g.dot(&com_w);
-                mass_com += lm.inertia.mass * com_w;
+                book.potential -= lm.inertia.mass * g.dot(&com_w);
+                book.mass_com += lm.inertia.mass * com_w;
                 let hw = world.force_to_parent(&iv);
-                lin_mom += hw.f;
-                ang_mom += hw.n;
+                book.lin_mom += hw.f;
+                book.ang_mom += hw.n;
             }
             links[i][j] = LinkData { x, f, ic: lm.inertia };
             v_p = v;
@@ -380,20 +425,11 @@ fn evaluate_reference(model: &Model, base: &BaseState, joints: &[JointMotion; 3]
             feet[i].height_acc = rim_height_acc(&model.legs[i], model.params.wheel_radius, twist, &acc, &up);
         }
     }
-    DynamicsResult {
-        base_acc,
-        tau,
-        feet,
-        composite: ic0,
-        kinetic_energy: if bookkeeping { kinetic } else { f64::NAN },
-        potential_energy: if bookkeeping { potential } else { f64::NAN },
-        contact_energy,
-        power_actuators: power_act,
-        power_contact,
-        com: if bookkeeping { mass_com / model.total_mass } else { Vector3::repeat(f64::NAN) },
-        momentum_linear: if bookkeeping { lin_mom } else { Vector3::repeat(f64::NAN) },
-        momentum_angular: if bookkeeping { ang_mom } else { Vector3::repeat(f64::NAN) },
+    let mut result = DynamicsResult::without_bookkeeping(base_acc, tau, feet, ic0, contact_energy, power_act, power_contact);
+    if bookkeeping {
+        book.report(&mut result, model.total_mass);
     }
+    result
 }
 
 #[cfg(test)]

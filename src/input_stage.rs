@@ -138,11 +138,8 @@ fn leg_motion_in(model: &Model, i: usize, bf: &BodyFrame, foot: &PointMotion, kn
     ik::solve_rates(&model.legs[i], i + 1, &pose, &rd, &rdd, t)
 }
 
-/// All three legs for one body motion.
-fn legs_motion(model: &Model, body: &BodyMotion, feet: &[PointMotion; 3], knee: KneeBranch, t: f64, angles: bool) -> Result<[JointMotion; 3]> {
-    legs_in_lanes(model, body, feet, knee, t, angles)
-}
-
+/// All three legs leg by leg: the reference of [`legs_motion`], and the path whose errors name
+/// the leg that failed.
 fn legs_one_by_one(model: &Model, body: &BodyMotion, feet: &[PointMotion; 3], knee: KneeBranch, t: f64, angles: bool) -> Result<[JointMotion; 3]> {
     let bf = BodyFrame::new(body);
     let mut legs = [JointMotion::default(); 3];
@@ -152,11 +149,11 @@ fn legs_one_by_one(model: &Model, body: &BodyMotion, feet: &[PointMotion; 3], kn
     Ok(legs)
 }
 
-/// The three legs' closed forms side by side in SIMD lanes, the same operations as leg by leg
-/// (so the same bits; a test checks it), then the angles leg by leg when asked (a right-hand
-/// side needs only their sines and cosines). A leg that fails a reach check, or has a singular
+/// All three legs for one body motion: their closed forms side by side in SIMD lanes, the
+/// same operations as leg by leg (so the same bits; a test checks it), then the angles leg by
+/// leg when asked (a right-hand side needs only their sines and cosines). A leg that fails a reach check, or has a singular
 /// Jacobian, sends the call to the leg-by-leg path, whose error names it.
-fn legs_in_lanes(model: &Model, body: &BodyMotion, feet: &[PointMotion; 3], knee: KneeBranch, t: f64, angles: bool) -> Result<[JointMotion; 3]> {
+fn legs_motion(model: &Model, body: &BodyMotion, feet: &[PointMotion; 3], knee: KneeBranch, t: f64, angles: bool) -> Result<[JointMotion; 3]> {
     let bf = BodyFrame::new(body);
     // By quantity (target, velocity, acceleration), component and leg.
     let mut by = [[[0.0; 3]; 3]; 3];
@@ -360,7 +357,7 @@ mod tests {
                         f.acc = Vector3::new(rnd(), rnd(), rnd()) * 5.0;
                     }
                 }
-                let lanes = legs_in_lanes(&model, &s.body, &s.feet, knee, t, angles);
+                let lanes = legs_motion(&model, &s.body, &s.feet, knee, t, angles);
                 let one_by_one = legs_one_by_one(&model, &s.body, &s.feet, knee, t, angles);
                 match (lanes, one_by_one) {
                     (Ok(a), Ok(b)) => {
@@ -405,7 +402,7 @@ mod tests {
                 } else {
                     s.feet[leg].pos += shift;
                 }
-                let (a, b) = (legs_in_lanes(&model, &s.body, &s.feet, knee, 1.0, false), legs_one_by_one(&model, &s.body, &s.feet, knee, 1.0, false));
+                let (a, b) = (legs_motion(&model, &s.body, &s.feet, knee, 1.0, false), legs_one_by_one(&model, &s.body, &s.feet, knee, 1.0, false));
                 let (a, b) = (a.expect_err(reason).to_string(), b.expect_err(reason).to_string());
                 assert_eq!(a, b);
                 assert!(a.contains(&format!("leg {}", leg + 1)) && a.contains(reason), "{reason}: {a}");

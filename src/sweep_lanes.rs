@@ -6,7 +6,7 @@
 //! the energy, momentum and rim-acceleration bookkeeping this one leaves out.
 
 use crate::contact::{ContactMode, ground_force_in, lowest_rim_point};
-use crate::dynamics::{BaseState, DynamicsResult, FootResult};
+use crate::dynamics::{BaseState, Bookkeeping, DynamicsResult, FootResult};
 use crate::ik::JointMotion;
 use crate::model::Model;
 use crate::spatial::{Force, RigidInertia};
@@ -323,17 +323,7 @@ pub fn evaluate_with_bookkeeping(model: &Model, base: &BaseState, joints: &[Join
     sweep::<true>(model, base, joints, modes)
 }
 
-/// Kinetic and potential energy, mass-weighted centre and world momenta.
-#[derive(Debug, Clone, Copy, Default)]
-struct Bookkeeping {
-    kinetic: f64,
-    potential: f64,
-    mass_com: Vector3<f64>,
-    lin_mom: Vector3<f64>,
-    ang_mom: Vector3<f64>,
-}
-
-/// One link's terms of [`Bookkeeping`] per leg.
+/// One link's terms of the outputs' [`Bookkeeping`] per leg.
 #[derive(Debug, Clone, Copy, Default)]
 struct LinkTerms {
     kinetic: L,
@@ -353,19 +343,8 @@ fn sweep<const BOOKKEEPING: bool>(model: &Model, base: &BaseState, joints: &[Joi
     let mut ic0 = *i0;
     let lanes = &model.lanes;
     let g = model.gravity;
-    let mut book = Bookkeeping::default();
+    let mut book = if BOOKKEEPING { Bookkeeping::platform(model, &crate::spatial::Placement { rot: rb, pos: base.pos }, &v0) } else { Bookkeeping::default() };
     let mut terms = [LinkTerms::default(); 3];
-    if BOOKKEEPING {
-        let base_world = crate::spatial::Placement { rot: rb, pos: base.pos };
-        let h0 = i0.apply(&v0);
-        book.kinetic = 0.5 * v0.dot(&h0);
-        let com0 = base_world.point_to_parent(&i0.com());
-        book.potential = -i0.mass * g.dot(&com0);
-        book.mass_com = i0.mass * com0;
-        let hw = base_world.force_to_parent(&h0);
-        book.lin_mom += hw.f;
-        book.ang_mom += hw.n;
-    }
 
     // Forward pass, all legs at once.
     let sc = |j: usize| {
@@ -485,7 +464,7 @@ fn sweep<const BOOKKEEPING: bool>(model: &Model, base: &BaseState, joints: &[Joi
             power_act += tau[i][j] * joints[i].qd[j];
         }
     }
-    let nan = Vector3::repeat(f64::NAN);
+    let mut result = DynamicsResult::without_bookkeeping(base_acc, tau, feet, ic0, contact_energy, power_act, power_contact);
     if BOOKKEEPING {
         let kinetic = terms.map(|t| t.kinetic.legs());
         let potential = terms.map(|t| t.potential.legs());
@@ -499,20 +478,7 @@ fn sweep<const BOOKKEEPING: bool>(model: &Model, base: &BaseState, joints: &[Joi
                 book.ang_mom += ang_mom[j][i];
             }
         }
+        book.report(&mut result, model.total_mass);
     }
-    let (known, known3) = (|x: f64| if BOOKKEEPING { x } else { f64::NAN }, |x: Vector3<f64>| if BOOKKEEPING { x } else { nan });
-    DynamicsResult {
-        base_acc,
-        tau,
-        feet,
-        composite: ic0,
-        kinetic_energy: known(book.kinetic),
-        potential_energy: known(book.potential),
-        contact_energy,
-        power_actuators: power_act,
-        power_contact,
-        com: known3(book.mass_com / model.total_mass),
-        momentum_linear: known3(book.lin_mom),
-        momentum_angular: known3(book.ang_mom),
-    }
+    result
 }
