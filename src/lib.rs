@@ -35,6 +35,7 @@ pub mod simulation;
 pub mod spatial;
 pub mod state;
 pub mod sweep_lanes;
+pub mod walk_metrics;
 
 pub use error::{Error, Result};
 pub use params::Params;

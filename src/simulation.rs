@@ -25,6 +25,30 @@ pub struct Simulation {
     /// With dense output: the integrator's last step, which ends at or after `state.time`;
     /// the next step starts from its end, not from `state`.
     pub dense: Option<DenseAhead>,
+    /// Diagnostics, off unless asked for ([`Simulation::trace_contacts`]): every change of a
+    /// foot's contact branch between accepted integrator steps (dense output). Not part of the
+    /// trajectory nor of the FMU state, and its evaluations are not counted as right-hand sides.
+    pub contact_trace: Option<ContactTrace>,
+}
+
+/// One change of a foot's branch of the contact law, seen at the end of an accepted step.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ContactSwitch {
+    pub time: f64,
+    /// Leg 1..3.
+    pub leg: usize,
+    pub from: crate::contact::ContactMode,
+    pub to: crate::contact::ContactMode,
+    /// Rim point and its (material) velocity, world, at the step's end.
+    pub point: Vector3<f64>,
+    pub vel: Vector3<f64>,
+}
+
+/// The switch log: each foot's branch after the last accepted step and every change so far.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct ContactTrace {
+    pub modes: Option<[crate::contact::ContactMode; 3]>,
+    pub switches: Vec<ContactSwitch>,
 }
 
 /// The integrator's own position when it has stepped past the current time.
@@ -73,7 +97,29 @@ impl Simulation {
         if params.solver.settle {
             state.base = settle(&model, &pres, &state.base)?;
         }
-        Ok(Simulation { integrator: AnyIntegrator::new(&params.solver), model, input, state, dense: None })
+        Ok(Simulation { integrator: AnyIntegrator::new(&params.solver), model, input, state, dense: None, contact_trace: None })
+    }
+
+    /// Starts the contact-switch log (diagnostics for tests and tools; see [`ContactTrace`]).
+    pub fn trace_contacts(&mut self) {
+        self.contact_trace = Some(ContactTrace::default());
+    }
+
+    /// Records the feet's branches at `s` (the end of an accepted step) into the trace.
+    fn record_contacts(model: &Model, input: &InputStage, trace: &mut ContactTrace, s: &State) -> Result<()> {
+        let legs = input.evaluate_rates(model, s.time)?;
+        let d = dynamics::evaluate(model, &s.base, &legs);
+        let modes = d.feet.map(|f| f.contact.mode());
+        if let Some(prev) = trace.modes {
+            for i in 0..3 {
+                if prev[i] != modes[i] {
+                    let f = &d.feet[i];
+                    trace.switches.push(ContactSwitch { time: s.time, leg: i + 1, from: prev[i], to: modes[i], point: f.point, vel: f.vel });
+                }
+            }
+        }
+        trace.modes = Some(modes);
+        Ok(())
     }
 
     pub fn time(&self) -> f64 {
@@ -103,12 +149,18 @@ impl Simulation {
                     Some(d) if d.step.y1.time >= t_end => break,
                     Some(d) => {
                         let from = d.step.y1;
-                        ros.step_dense(&sys, &from, Some(&d.step), &mut d.cache).map(|step| d.step = step)
+                        ros.step_dense(&sys, &from, Some(&d.step), &mut d.cache).map(|step| d.step = step).and_then(|_| match &mut self.contact_trace {
+                            Some(tr) => Self::record_contacts(&self.model, &self.input, tr, &d.step.y1),
+                            None => Ok(()),
+                        })
                     }
                     None => {
                         let mut cache = None;
                         let from = self.state;
-                        ros.step_dense(&sys, &from, None, &mut cache).map(|step| self.dense = Some(DenseAhead { step, cache }))
+                        ros.step_dense(&sys, &from, None, &mut cache).map(|step| self.dense = Some(DenseAhead { step, cache })).and_then(|_| match &mut self.contact_trace {
+                            Some(tr) => Self::record_contacts(&self.model, &self.input, tr, &self.dense.as_ref().expect("just set").step.y1),
+                            None => Ok(()),
+                        })
                     }
                 };
                 if let Err(e) = outcome {

@@ -1,0 +1,67 @@
+//! The walk diagnostics against the outputs they are read beside, and the walking targets of
+//! issue 13 (ignored until the gait meets them; `cargo test --release --test walk_metrics --
+//! --ignored` shows how far it is).
+
+use triwheel::contact::ContactMode;
+use triwheel::{Params, outputs, walk_metrics};
+
+/// The switch log and the outputs are computed apart (step ends against interpolated output
+/// states): wherever no switch is within 2 ms, each foot's `contact.active` output must agree
+/// with the branch the log says it is on, and the log must chain (each switch leaves the
+/// branch the one before entered).
+#[test]
+fn the_contact_log_agrees_with_the_contact_outputs() {
+    let p = Params::default();
+    let mut sim = triwheel::Simulation::new(&p).unwrap();
+    sim.trace_contacts();
+    let table = outputs::output_table();
+    let col = |i: usize| table.iter().position(|o| o.name == format!("leg[{i}].contact.active")).unwrap();
+    let mut rows = Vec::new();
+    let mut v = Vec::new();
+    for k in 0..=4600 {
+        sim.advance_to(k as f64 * 1e-3).unwrap();
+        sim.outputs(&mut v).unwrap();
+        rows.push((sim.time(), [v[col(1)], v[col(2)], v[col(3)]]));
+    }
+    let log = sim.contact_trace.take().unwrap().switches;
+    assert!(log.len() > 10, "the default cycle has liftoffs and touchdowns: {} switches", log.len());
+    let mut checked = 0;
+    for leg in 1..=3 {
+        let mine: Vec<_> = log.iter().filter(|s| s.leg == leg).collect();
+        for w in mine.windows(2) {
+            assert_eq!(w[0].to, w[1].from, "leg {leg}: switch at {} leaves {:?}, the one before entered {:?}", w[1].time, w[1].from, w[0].to);
+        }
+        for (t, active) in &rows {
+            if mine.iter().any(|s| (s.time - t).abs() < 2e-3) {
+                continue;
+            }
+            let mode = mine.iter().rev().find(|s| s.time <= *t).map_or(ContactMode::Pressing, |s| s.to);
+            assert_eq!(active[leg - 1] > 0.5, mode != ContactMode::Free, "leg {leg} at t = {t}: output active = {}, log {:?}", active[leg - 1], mode);
+            checked += 1;
+        }
+    }
+    assert!(checked > 3 * 4000, "{checked} samples compared");
+}
+
+/// Issue 13's acceptance figures on the default cycle: exactly one liftoff and one touchdown per
+/// swing with at most two located switches each, within 10 ms of the plan, a soft touchdown,
+/// tilt within 1.5 deg, slip per foot within 15 mm.
+#[test]
+#[ignore = "issue 13: the built-in gait does not walk yet (hovering liftoff, late and crashing landings, hops); run with --ignored to see the figures"]
+fn the_default_cycle_walks() {
+    let p = Params::default();
+    let r = walk_metrics::run(&p, p.gait.cycle_period, 1e-3).unwrap();
+    let report = r.describe(&p);
+    assert!(r.bounces.is_empty(), "hops or micro-bounces:\n{report}");
+    for (leg, lift, land) in walk_metrics::planned_swings(&p) {
+        let mine: Vec<_> = r.events.iter().filter(|e| e.leg == leg).collect();
+        assert_eq!(mine.len(), 2, "leg {leg}: one liftoff and one touchdown\n{report}");
+        let (off, on) = (mine[0], mine[1]);
+        assert!(!off.touchdown && on.touchdown, "leg {leg}\n{report}");
+        assert!(off.switches <= 2 && on.switches <= 2, "leg {leg}: switches per event\n{report}");
+        assert!((off.time - lift).abs() <= 0.01 && (on.time - land).abs() <= 0.01, "leg {leg}: timing\n{report}");
+        assert!(-on.vel[2] <= 0.05 && on.vel[0].hypot(on.vel[1]) <= 0.01, "leg {leg}: touchdown speed\n{report}");
+    }
+    assert!(r.max_tilt.to_degrees() <= 1.5, "tilt\n{report}");
+    assert!(r.slip.iter().flatten().all(|s| *s <= 0.015), "slip\n{report}");
+}
