@@ -1,21 +1,27 @@
-"""Parameter studies of TriWheel.fmu on Dask (issue 5).
+"""Parameter studies of TriWheel.fmu on Dask (issues 5 and 14).
 
-Run from validation/ (the package is `study`, importable from there)::
+Installed into the project's venv by `bash validation/setup.sh` (an editable install of
+validation/pyproject.toml, distribution `triwheel-study`), so it imports from any
+directory::
 
-    cd validation
-    python -m study run studies/k_c1_grid.toml [--out DIR] [--workers N] [--scheduler ADDRESS]
-    python -m study plot DIR --heatmap METRIC X Y --png FILE
-    python -m study plot DIR --line METRIC X [--png FILE]
+    python -m study run validation/studies/k_c1_grid.toml [--out DIR] [--workers N] [--dry-run]
+    python -m study plot DIR --heatmap METRIC X Y [--png FILE]
+    python -m study sensitivity DIR --metric METRIC
+    python -m study report DIR
 
-or from Python (a notebook with validation/ on sys.path)::
+or from Python (a LocalCluster spawns worker processes that import the main module again,
+so a script needs the guard)::
 
     from study import run_study
-    df = run_study("studies/k_c1_grid.toml", out="results/studies/k_c1")
+
+    if __name__ == "__main__":
+        df = run_study("validation/studies/k_c1_grid.toml", out="results/studies/k_c1", workers=2)
 
 `--scheduler` workers need only numpy, fmpy and distributed: the driver ships this package
-and the FMU to them (ship.py). See spec.py for the TOML format, metrics.py for the metric
-definitions and the fall criterion, store.py for the results layout, lean.py for the
-simulation loop, runner.py for chunking, retries and timeouts.
+and the FMU to them (ship.py). See spec.py for the TOML format and the checks, metrics.py
+for the metrics, verdicts and custom metrics, store.py for the results layout and its
+metadata, sensitivity.py for Sobol'/Morris, report.py for the report, lean.py for the
+simulation loop, runner.py for chunking, retries, timeouts and Ctrl-C.
 
 The public names are imported lazily so that a Dask worker importing `study.worker` does
 not pay for (or need) pandas, pyarrow and tqdm.
@@ -23,7 +29,7 @@ not pay for (or need) pandas, pyarrow and tqdm.
 
 import sys as _sys
 
-__all__ = ["run_study", "Study", "load_spec", "load_results"]
+__all__ = ["run_study", "Study", "SpecError", "load_spec", "load_results", "metric", "analyze", "write_report"]
 
 
 def _drop_stale_submodules():
@@ -57,4 +63,16 @@ def __getattr__(name):
     if name == "load_results":
         from .store import load
         return load
+    if name == "SpecError":
+        from .spec import SpecError
+        return SpecError
+    if name == "metric":
+        from .metrics import metric
+        return metric
+    if name == "analyze":
+        from .sensitivity import analyze
+        return analyze
+    if name == "write_report":
+        from .report import write
+        return write
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

@@ -1,16 +1,27 @@
-"""`python -m study` (cwd validation/): run a study or plot its results; see __init__.py."""
+"""`python -m study` (or `triwheel-study`): run a study, check it, plot, analyse, report.
+
+Exit status: 0 done, 2 a bad spec, option or results path (one line per problem, no
+traceback), 130 interrupted (Ctrl-C; the finished points are kept, a rerun resumes),
+1 anything else.
+"""
 
 import argparse
 import sys
 from pathlib import Path
 
-from . import plot, spec as spec_mod, store
-from .runner import default_out, run_study
+from . import spec as spec_mod
 
 
-def main(argv=None):
-    ap = argparse.ArgumentParser(prog="python -m study", description=__doc__)
-    sub = ap.add_subparsers(dest="cmd", required=True)
+class _Parser(argparse.ArgumentParser):
+    def error(self, message):  # argparse's own exit status is 2 as well; one line, no usage dump
+        print(f"{self.prog}: error: {message}", file=sys.stderr)
+        sys.exit(2)
+
+
+def _parser():
+    ap = _Parser(prog="python -m study", description=__doc__,
+                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = ap.add_subparsers(dest="cmd", required=True, parser_class=_Parser)
     r = sub.add_parser("run", help="run (or resume) a study described by a TOML file")
     r.add_argument("spec")
     r.add_argument("--out", help="results directory (default results/studies/NAME)")
@@ -20,6 +31,9 @@ def main(argv=None):
     r.add_argument("--task-seconds", type=float, default=1.0, help="target work per task when adaptive (s)")
     r.add_argument("--retries", type=int, default=2, help="extra attempts for a point whose worker died")
     r.add_argument("--timeout", type=float, help="wall-time limit per run, s (default: scenario.timeout, 60)")
+    r.add_argument("--dry-run", action="store_true",
+                   help="check the spec and every point with the FMU, print the design and the number of runs")
+    r.add_argument("--no-check", action="store_true", help="skip the FMU's check of every point")
     r.add_argument("--no-progress", action="store_true")
     p = sub.add_parser("plot", help="PNG plots of a results directory")
     p.add_argument("results")
@@ -27,29 +41,137 @@ def main(argv=None):
     p.add_argument("--line", nargs=2, metavar=("METRIC", "X"))
     p.add_argument("--by", help="line plot: one line per value of this parameter")
     p.add_argument("--png", help="output file (default next to the results)")
-    a = ap.parse_args(argv)
-    if a.cmd == "run":
-        study = spec_mod.load(a.spec)
-        run_study(study, scheduler=a.scheduler, out=a.out or default_out(study),
-                  n_workers=a.workers, progress=not a.no_progress, chunk=a.chunk,
-                  task_seconds=a.task_seconds, retries=a.retries, timeout=a.timeout)
-        return 0
-    df = store.load(a.results)
-    base = Path(a.results)
-    base = base if base.is_dir() else base.parent
+    s = sub.add_parser("sensitivity", help="Sobol' or Morris indices of a metric (sobol/morris studies)")
+    s.add_argument("results")
+    s.add_argument("--metric", required=True)
+    s.add_argument("--png", help="bar plot of the indices (default next to the results)")
+    rep = sub.add_parser("report", help="one HTML page: design, verdicts, metrics vs parameters, "
+                                        "sensitivity, worst and best runs")
+    rep.add_argument("results")
+    rep.add_argument("--metric", action="append",
+                     help="metric(s) to show (default: a few torque, penetration and tilt columns)")
+    rep.add_argument("--out", help="report directory (default RESULTS/report)")
+    return ap
+
+
+def _results(path):
+    from . import store
+    p = Path(path)
+    if not p.exists():
+        raise spec_mod.SpecError([f"{p}: no such results directory or file"])
+    df = store.load(p)
+    if not len(df):
+        raise spec_mod.SpecError([f"{p}: no results in it"])
+    return df, (p if p.is_dir() else p.parent)
+
+
+def _columns(df, *names):
+    bad = [n for n in names if n is not None and n not in df]
+    if bad:
+        import difflib
+        msgs = []
+        for n in bad:
+            close = difflib.get_close_matches(n, list(df.columns), n=1, cutoff=0.6)
+            msgs.append(f"no column {n!r} in the results" + (f" (did you mean {close[0]!r}?)" if close else ""))
+        raise spec_mod.SpecError(msgs)
+
+
+def _run(a):
+    from .runner import StudyInterrupted, default_out, run_study
+    study = spec_mod.load(a.spec)
+    out = Path(a.out) if a.out else default_out(study)
+    if a.dry_run:
+        return _dry_run(study, out, check=not a.no_check)
+    try:
+        run_study(study, scheduler=a.scheduler, out=out, workers=a.workers, progress=not a.no_progress,
+                  chunk=a.chunk, task_seconds=a.task_seconds, retries=a.retries, timeout=a.timeout,
+                  check=not a.no_check)
+    except StudyInterrupted as e:
+        print(str(e), file=sys.stderr)
+        return 130
+    return 0
+
+
+def _dry_run(study, out, check):
+    from . import store
+    from .meta import label, study_metadata
+    if check and study.on_invalid == "error":
+        problems = spec_mod.preflight(study)
+        if problems:
+            raise spec_mod.SpecError(problems)
+    meta = study_metadata(study)
+    names = sorted({n for p in study.points for n in p}, key=lambda n: (n not in study.swept, n))
+    print("#\t" + "\t".join(label(n, meta) for n in names))
+    for k, p in enumerate(study.points):
+        print(f"{k + 1}\t" + "\t".join(f"{p[n]!r}" if n in p else "-" for n in names))
+    done = store.load(out) if out.exists() else None
+    keys = {study.key(p) for p in study.points}
+    n_done = len(keys & set(done.loc[done["status"] != "timeout", "key"])) if done is not None and len(done) else 0
+    extra = f" (design {study.design}: {len(study.samples)} samples)" if len(study.samples) != len(study.points) else ""
+    print(f"{len(study.points)} points{extra}; {len(study.points) - n_done} runs to do, {n_done} already in {out}")
+    return 0
+
+
+def _plot(a):
+    from . import plot
+    df, base = _results(a.results)
+    if not (a.heatmap or a.line):
+        raise spec_mod.SpecError(["plot: give --heatmap and/or --line"])
     if a.heatmap:
         m, x, y = a.heatmap
+        _columns(df, m, x, y)
         png = a.png or base / f"heatmap_{m}_{x}_{y}.png"
         plot.heatmap(df, m, x, y, png)
         print(png)
     if a.line:
         m, x = a.line
+        _columns(df, m, x, a.by)
         png = a.png or base / f"line_{m}_{x}.png"
         plot.line(df, m, x, png, by=a.by)
         print(png)
-    if not (a.heatmap or a.line):
-        ap.error("plot: give --heatmap and/or --line")
     return 0
+
+
+def _sensitivity(a):
+    from . import plot, sensitivity
+    from .meta import label
+    df, base = _results(a.results)
+    _columns(df, a.metric)
+    study = spec_mod.from_metadata(df.attrs.get("study"))
+    try:
+        table = sensitivity.analyze(study, df, a.metric)
+    except ValueError as e:
+        raise spec_mod.SpecError([str(e)]) from None
+    print(f"{study.design} indices of {label(a.metric, df.attrs.get('study'))} "
+          f"({len(study.samples)} samples, {len(df)} runs):")
+    print(table.to_string(index=False, float_format=lambda v: f"{v:.4f}"))
+    png = a.png or base / f"sensitivity_{a.metric}.png"
+    plot.indices(table, a.metric, df.attrs.get("study"), png)
+    print(png)
+    return 0
+
+
+def _report(a):
+    from . import report
+    df, base = _results(a.results)
+    if a.metric:
+        _columns(df, *a.metric)
+    path = report.write(df, Path(a.out) if a.out else base / "report", metrics=a.metric)
+    print(path)
+    return 0
+
+
+def main(argv=None):
+    a = _parser().parse_args(argv)
+    try:
+        return {"run": _run, "plot": _plot, "sensitivity": _sensitivity, "report": _report}[a.cmd](a)
+    except spec_mod.SpecError as e:
+        for line in e.problems:
+            print(f"error: {line}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("interrupted", file=sys.stderr)
+        return 130
 
 
 if __name__ == "__main__":

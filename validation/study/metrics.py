@@ -1,9 +1,9 @@
-"""Summary metrics of one run, computed from fmpy's result array.
+"""Summary metrics and the verdict of one run, computed from the run's time series.
 
 The same function serves the workers and the tests, so "bit-identical to a single fmpy run"
 means the simulation itself is reproduced, not that two metric codes happen to agree.
 
-Conventions (documented here because the Parquet columns carry no units):
+Conventions (units of every column: `units`; they are stored in the Parquet metadata too):
 - contact of leg i means `leg[i].contact.fz > 0` at an output sample;
 - slip distance integrates `leg[i].contact.slip` (m/s) by the trapezoid rule over output
   intervals whose both ends are in contact; `max_distance` is the largest single stance
@@ -11,9 +11,35 @@ Conventions (documented here because the Parquet columns carry no units):
 - liftoff is the first sample out of contact after one in contact; landing the first sample
   back in contact at least 20 ms after that liftoff (so contact chatter at liftoff is not a
   landing); NaN when it does not happen within the run;
-- tilt is hypot(roll, pitch) in rad; the robot *fell* if tilt ever exceeds 30 deg or body.z
-  drops below half its initial value (the platform cannot get that low while walking:
-  the gait holds it at 0.10 m); `fell_time` is the first such sample.
+- tilt is hypot(roll, pitch) in rad;
+- `tau.ref_deviation` (group "reference") is the largest |tau - tau_ref| over the nine joints
+  and the samples of the run within the FMU's shipped reference profile
+  (`extra/org.fmi-standard.fmi-ls-ref/`, the default experiment at 1 ms), the reference
+  interpolated linearly where the run's time grid differs; `tau.ref_deviation_time` is when.
+
+Verdict (every run, not a metric group): `fell` when the tilt first exceeds the study's
+`verdict.tilt_deg` (default 30 deg), `sank` when a contact point is first deeper than
+`verdict.penetration` (default 1 cm); the earlier of the two wins (`sank` on a tie, since a
+platform that sinks also tilts), `verdict_time` is that first output sample, `fell_time`
+and `sank_time` are kept apart (NaN when it never happens). The FMU starts from the static
+equilibrium of its ground law, so on soft ground a run can be `sank` at t = 0: at
+k = 1 N/m each foot starts m g / (3 k) deep. `failed` and `timeout` come from the run
+itself (worker.py).
+
+Custom metrics: a function of the run's time series, e.g.::
+
+    from study import metric
+
+    @metric("body.x.final", unit="m", outputs=["body.x"])
+    def final_x(res):
+        return res["body.x"][-1]     # res["time"], res[NAME] for the outputs asked for;
+                                     # res.params: the point's start values
+
+given to `run_study(..., custom_metrics=[final_x])` or named in the TOML as
+`custom_metrics = ["my_metrics.py:final_x"]`. It returns one number (a float column); an
+exception makes the run `failed` with the metric's name in the message. The functions are
+sent to the workers by value (cloudpickle), so remote workers need not see the file.
+`record = ["body.x"]` in the spec records NAME.min, NAME.max and NAME.final of extra outputs.
 """
 
 from __future__ import annotations
@@ -25,32 +51,57 @@ import numpy as np
 LEGS = (1, 2, 3)
 JOINTS = (1, 2, 3)
 LANDING_GAP = 0.02
-FALL_TILT = math.radians(30.0)
-FALL_Z_FRACTION = 0.5
+FALL_TILT_DEG = 30.0
+SINK_PENETRATION = 0.01
+GROUPS = ("torque", "power", "penetration", "slip", "tilt", "events", "reference")
+DEFAULT_GROUPS = GROUPS
+VERDICTS = ("ok", "fell", "sank", "failed", "timeout")
+VERDICT_COLUMNS = ("verdict", "verdict_time", "fell_time", "sank_time")
 
 
-def outputs(groups) -> list:
-    names = set()
+def metric(name=None, unit="", outputs=()):
+    """Decorator: a custom metric's column name, unit and the FMU outputs it reads."""
+    def deco(f):
+        f.metric_name = name or f.__name__
+        f.metric_unit = unit
+        f.metric_outputs = tuple(outputs)
+        return f
+    return deco
+
+
+def as_metric(f):
+    if not hasattr(f, "metric_name"):
+        metric()(f)
+    return f
+
+
+def _taus():
+    return [f"leg[{i}].joint[{j}].tau" for i in LEGS for j in JOINTS]
+
+
+def _pens():
+    return [f"leg[{i}].contact.penetration" for i in LEGS]
+
+
+def outputs(groups, record=(), custom=()) -> list:
+    names = {"body.roll", "body.pitch", *_pens()}  # the verdict's
     for i in LEGS:
         for j in JOINTS:
-            if "torque" in groups or "power" in groups:
+            if {"torque", "power", "reference"} & set(groups):
                 names.add(f"leg[{i}].joint[{j}].tau")
             if "power" in groups:
                 names.add(f"leg[{i}].joint[{j}].qd")
-        if {"penetration"} & set(groups):
-            names.add(f"leg[{i}].contact.penetration")
         if {"slip", "events"} & set(groups):
             names.add(f"leg[{i}].contact.fz")
         if "slip" in groups:
             names.add(f"leg[{i}].contact.slip")
-    if {"tilt", "fell"} & set(groups):
-        names |= {"body.roll", "body.pitch"}
-    if "fell" in groups:
-        names.add("body.z")
+    names |= set(record)
+    for f in custom:
+        names |= set(f.metric_outputs)
     return sorted(names)
 
 
-def names(groups) -> list:
+def names(groups, record=(), custom=()) -> list:
     """Metric column names in a fixed order, so failed rows get the same (NaN) columns."""
     cols = []
     for i in LEGS:
@@ -69,9 +120,39 @@ def names(groups) -> list:
     if "events" in groups:
         for i in LEGS:
             cols += [f"leg[{i}].liftoff", f"leg[{i}].landing"]
-    if "fell" in groups:
-        cols += ["fell", "fell_time"]
+    if "reference" in groups:
+        cols += ["tau.ref_deviation", "tau.ref_deviation_time"]
+    for n in record:
+        cols += [f"{n}.min", f"{n}.max", f"{n}.final"]
+    cols += [f.metric_name for f in custom]
     return cols
+
+
+def units(groups, record=(), custom=(), unit_of=lambda name: "") -> dict:
+    """Column -> unit; `unit_of(variable)` gives the FMU's unit of an output variable."""
+    tau, pen = unit_of("leg[1].joint[1].tau") or "N.m", unit_of("leg[1].contact.penetration") or "m"
+    ang = unit_of("body.roll") or "rad"
+    u = {"verdict_time": "s", "fell_time": "s", "sank_time": "s", "t_end": "s", "wall_time": "s",
+         "cpu_time": "s"}
+    for c in names(groups, record, ()):
+        if c.endswith((".tau.peak", ".tau.rms", "tau.ref_deviation")):
+            u[c] = tau
+        elif c.endswith(".power.peak"):
+            u[c] = "W"
+        elif "penetration" in c:
+            u[c] = pen
+        elif ".slip." in c:
+            u[c] = "m"
+        elif c == "tilt.max":
+            u[c] = ang
+        elif c.endswith((".liftoff", ".landing", "_time")):
+            u[c] = "s"
+    for n in record:
+        for s in (".min", ".max", ".final"):
+            u[n + s] = unit_of(n)
+    for f in custom:
+        u[f.metric_name] = f.metric_unit
+    return u
 
 
 def _events(t, c):
@@ -96,7 +177,46 @@ def _slip(t, s, c):
     return float(per.max()), float(seg.sum())
 
 
-def compute(res, groups) -> dict:
+def _first(t, bad):
+    return float(t[np.argmax(bad)]) if bad.any() else math.nan
+
+
+def verdict(res, tilt_max=math.radians(FALL_TILT_DEG), penetration_max=SINK_PENETRATION) -> dict:
+    t = res["time"]
+    tilt = np.hypot(res["body.roll"], res["body.pitch"])
+    pen = np.max([res[n] for n in _pens()], axis=0)
+    fell, sank = _first(t, tilt > tilt_max), _first(t, pen > penetration_max)
+    v, when = "ok", math.nan
+    if not math.isnan(sank) and not (fell < sank):
+        v, when = "sank", sank
+    elif not math.isnan(fell):
+        v, when = "fell", fell
+    return {"verdict": v, "verdict_time": when, "fell_time": fell, "sank_time": sank}
+
+
+def reference_deviation(res, ref) -> tuple:
+    """(largest |tau - tau_ref| over the joints and the run's samples within the
+    reference, time of it); NaNs without a reference or without overlap."""
+    if not ref or "time" not in ref:
+        return math.nan, math.nan
+    t, tr = res["time"], np.asarray(ref["time"])
+    inside = (t >= tr[0] - 1e-12) & (t <= tr[-1] + 1e-12)
+    if not inside.any():
+        return math.nan, math.nan
+    ti = t[inside]
+    same = len(ti) <= len(tr) and np.allclose(ti, tr[:len(ti)], rtol=0, atol=1e-9)
+    worst = np.zeros(len(ti))
+    for n in _taus():
+        if n not in ref:
+            continue
+        r = np.asarray(ref[n])
+        r = r[:len(ti)] if same else np.interp(ti, tr, r)
+        worst = np.maximum(worst, np.abs(res[n][inside] - r))
+    k = int(np.argmax(worst))
+    return float(worst[k]), float(ti[k])
+
+
+def compute(res, groups, verdict_limits=None, record=(), custom=(), ref=None) -> dict:
     t = res["time"]
     m = {}
     for i in LEGS:
@@ -119,16 +239,26 @@ def compute(res, groups) -> dict:
             c = res[f"leg[{i}].contact.fz"] > 0
             m[f"leg[{i}].slip.max_distance"], m[f"leg[{i}].slip.total"] = _slip(
                 t, res[f"leg[{i}].contact.slip"], c)
-    if {"tilt", "fell"} & set(groups):
-        tilt = np.hypot(res["body.roll"], res["body.pitch"])
     if "tilt" in groups:
-        m["tilt.max"] = float(np.max(tilt))
+        m["tilt.max"] = float(np.max(np.hypot(res["body.roll"], res["body.pitch"])))
     if "events" in groups:
         for i in LEGS:
             m[f"leg[{i}].liftoff"], m[f"leg[{i}].landing"] = _events(t, res[f"leg[{i}].contact.fz"] > 0)
-    if "fell" in groups:
-        z = res["body.z"]
-        bad = (tilt > FALL_TILT) | (z < FALL_Z_FRACTION * z[0])
-        m["fell"] = bool(bad.any())
-        m["fell_time"] = float(t[np.argmax(bad)]) if bad.any() else math.nan
+    if "reference" in groups:
+        m["tau.ref_deviation"], m["tau.ref_deviation_time"] = reference_deviation(res, ref)
+    for n in record:
+        x = res[n]
+        m[f"{n}.min"], m[f"{n}.max"], m[f"{n}.final"] = float(x.min()), float(x.max()), float(x[-1])
+    for f in custom:
+        try:
+            m[f.metric_name] = float(f(res))
+        except Exception as e:
+            raise MetricError(f"custom metric {f.metric_name!r}: {type(e).__name__}: {e}") from e
+    lim = verdict_limits or {}
+    m.update(verdict(res, lim.get("tilt", math.radians(FALL_TILT_DEG)),
+                     lim.get("penetration", SINK_PENETRATION)))
     return m
+
+
+class MetricError(Exception):
+    """A custom metric raised; the run is recorded as failed with this message."""

@@ -1,5 +1,11 @@
-"""PNG plots of a study: a metric over two swept parameters (heatmap) or over one (lines).
+"""PNG plots of a study, every axis, colour bar and title with names and units.
 
+- heatmap: a metric over two swept parameters; line: over one (one line per value of a
+  third); small_multiples: one metric against every parameter (the report's); indices: a
+  bar plot of sensitivity indices with their confidence intervals.
+
+Units come from the results' metadata (`df.attrs["study"]`, from the modelDescription);
+titles carry the parameter's description from the modelDescription where there is one.
 Log axes are chosen when a parameter's values are positive and span more than a decade,
 since stiffness sweeps are log-spaced and a linear axis would crowd all but the last column.
 """
@@ -12,26 +18,39 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
+from .meta import label, unit
+
+VERDICT_COLOURS = {"ok": "tab:blue", "fell": "tab:orange", "sank": "tab:red"}
+
 
 def _logish(v):
     v = np.asarray(v, dtype=float)
-    return bool(np.all(v > 0) and v.max() / v.min() > 10)
+    v = v[np.isfinite(v)]
+    return bool(v.size and np.all(v > 0) and v.max() / v.min() > 10)
+
+
+def _meta(df):
+    return df.attrs.get("study") or {}
+
+
+def _ran(df):
+    return df[df["status"] == "ok"]
 
 
 def heatmap(df, metric, x, y, png):
-    ok = df[df["status"] == "ok"]
-    table = ok.pivot_table(index=y, columns=x, values=metric, aggfunc="mean")
-    fig, ax = plt.subplots(figsize=(6, 4.5))
+    meta = _meta(df)
+    table = _ran(df).pivot_table(index=y, columns=x, values=metric, aggfunc="mean")
+    fig, ax = plt.subplots(figsize=(6.4, 4.8))
     im = ax.imshow(table.values.astype(float), origin="lower", aspect="auto", cmap="viridis")
     ax.set_xticks(range(len(table.columns)), [f"{v:.3g}" for v in table.columns])
     ax.set_yticks(range(len(table.index)), [f"{v:.3g}" for v in table.index])
     for (r, c), val in np.ndenumerate(table.values.astype(float)):
         if np.isfinite(val):
             ax.text(c, r, f"{val:.3g}", ha="center", va="center", color="w", fontsize=8)
-    ax.set_xlabel(x)
-    ax.set_ylabel(y)
-    fig.colorbar(im, ax=ax, label=metric)
-    ax.set_title(metric)
+    ax.set_xlabel(label(x, meta))
+    ax.set_ylabel(label(y, meta))
+    fig.colorbar(im, ax=ax, label=label(metric, meta))
+    ax.set_title(f"{label(metric, meta)}\nover {x} and {y}", fontsize=10)
     fig.tight_layout()
     fig.savefig(png, dpi=120)
     plt.close(fig)
@@ -39,18 +58,72 @@ def heatmap(df, metric, x, y, png):
 
 def line(df, metric, x, png, by=None):
     """One line per value of `by` (another swept parameter), if given."""
-    ok = df[df["status"] == "ok"].sort_values(x)
-    fig, ax = plt.subplots(figsize=(6, 4))
+    meta = _meta(df)
+    ok = _ran(df).sort_values(x)
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
     groups = ok.groupby(by) if by else [(None, ok)]
     for val, g in groups:
-        ax.plot(g[x], g[metric], "o-", label=None if by is None else f"{by} = {val:.4g}")
+        ax.plot(g[x], g[metric], "o-",
+                label=None if by is None else f"{by} = {val:.4g} {unit(by, meta)}".rstrip())
     if _logish(ok[x]):
         ax.set_xscale("log")
-    ax.set_xlabel(x)
-    ax.set_ylabel(metric)
+    ax.set_xlabel(label(x, meta))
+    ax.set_ylabel(label(metric, meta))
+    ax.set_title(f"{label(metric, meta)} over {x}", fontsize=10)
     if by:
         ax.legend(fontsize=8)
     ax.grid(True, alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(png, dpi=120)
+    plt.close(fig)
+
+
+def small_multiples(df, metric, params, png):
+    """The metric against each parameter, one panel each, points coloured by verdict."""
+    meta = _meta(df)
+    ok = df[df["status"] == "ok"]
+    n = max(1, len(params))
+    cols = min(3, n)
+    rows = -(-n // cols)
+    fig, axes = plt.subplots(rows, cols, figsize=(4.2 * cols, 3.4 * rows), squeeze=False)
+    for ax, p in zip(axes.flat, params):
+        for v, g in ok.groupby("verdict"):
+            ax.plot(g[p], g[metric], "o", ms=3.5, alpha=0.7, color=VERDICT_COLOURS.get(v, "k"), label=v)
+        if _logish(ok[p]):
+            ax.set_xscale("log")
+        ax.set_xlabel(label(p, meta))
+        ax.set_ylabel(label(metric, meta))
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize=7, title="verdict", title_fontsize=7)
+    for ax in list(axes.flat)[n:]:
+        ax.axis("off")
+    fig.suptitle(label(metric, meta), fontsize=11)
+    fig.tight_layout()
+    fig.savefig(png, dpi=110)
+    plt.close(fig)
+
+
+def indices(table, metric, meta, png):
+    """Bar plot of sensitivity indices (sensitivity.analyze's table) with conf. intervals."""
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    x = np.arange(len(table))
+    names = [f"{p}\n[{unit(p, meta)}{', log10' if s == 'log' else ''}]"
+             for p, s in zip(table["parameter"], table["scale"])]
+    if "ST" in table:
+        w = 0.38
+        ax.bar(x - w / 2, table["S1"], w, yerr=table["S1_conf"], capsize=3, label="first order S1")
+        ax.bar(x + w / 2, table["ST"], w, yerr=table["ST_conf"], capsize=3, label="total order ST")
+        ax.set_ylabel("Sobol' index [-] (share of the variance)")
+        kind = "Sobol'"
+    else:
+        ax.bar(x, table["mu_star"], 0.6, yerr=table["mu_star_conf"], capsize=3, label="mu*")
+        ax.set_ylabel(f"Morris mu* [{unit(metric, meta) or '-'} per unit of the sampled range]")
+        kind = "Morris"
+    ax.set_xticks(x, names, fontsize=8)
+    ax.axhline(0, color="k", lw=0.6)
+    ax.legend(fontsize=8)
+    ax.set_title(f"{kind} sensitivity of {label(metric, meta)}", fontsize=10)
+    ax.grid(True, axis="y", alpha=0.3)
     fig.tight_layout()
     fig.savefig(png, dpi=120)
     plt.close(fig)

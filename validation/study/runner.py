@@ -37,8 +37,10 @@ failed points, which are deterministic), e.g. after raising the timeout.
 
 from __future__ import annotations
 
+import logging
 import math
 import os
+import signal
 import time
 import uuid
 from collections import deque
@@ -47,10 +49,12 @@ from pathlib import Path
 import pandas as pd
 from tqdm.auto import tqdm
 
-from . import spec as spec_mod, store as store_mod
+from . import metrics, spec as spec_mod, store as store_mod
 from .ship import ship as ship_files
 from .task import run_chunk
 from .worker import _nan_metrics
+
+
 
 RERUN_STATUSES = ("timeout",)
 IN_FLIGHT_PER_THREAD = 2
@@ -62,14 +66,58 @@ def _client(scheduler, n_workers):
     import dask
     from distributed import Client, LocalCluster
     if scheduler is None:
-        # retries after a worker death are counted by the driver (see module docstring)
-        with dask.config.set({"distributed.scheduler.allowed-failures": 0}):
-            cluster = LocalCluster(n_workers=n_workers or os.cpu_count() or 1, threads_per_worker=1,
-                                   processes=True, host="127.0.0.1", dashboard_address=None)
+        # Retries after a worker death are counted by the driver (see module docstring).
+        # The worker processes start with SIGINT ignored (inherited through fork/exec), so
+        # Ctrl-C reaches the driver alone, which then shuts the cluster down in order.
+        old = signal.signal(signal.SIGINT, signal.SIG_IGN) if _main_thread() else None
+        try:
+            with dask.config.set({"distributed.scheduler.allowed-failures": 0}):
+                cluster = LocalCluster(n_workers=n_workers or os.cpu_count() or 1, threads_per_worker=1,
+                                       processes=True, host="127.0.0.1", dashboard_address=None)
+        finally:
+            if old is not None:
+                signal.signal(signal.SIGINT, old)
         return Client(cluster), cluster, True
     if isinstance(scheduler, str):
         return Client(scheduler), None, True
     return scheduler, None, False
+
+
+def _main_thread():
+    import threading
+    return threading.current_thread() is threading.main_thread()
+
+
+class StudyInterrupted(KeyboardInterrupt):
+    """Ctrl-C during a study: `done` of `total` points are on disk; a rerun resumes."""
+
+    def __init__(self, done, total, out):
+        super().__init__(f"interrupted: {done} of {total} done; rerun to resume ({out})")
+        self.done, self.total, self.out = done, total, out
+
+
+def _quiet_shutdown():
+    # After Ctrl-C the cancelled tasks and closing comms make distributed log
+    # CancelledError / CommClosedError tracebacks that say nothing about the study.
+    for name in ("distributed", "tornado", "asyncio"):
+        logging.getLogger(name).setLevel(logging.CRITICAL)
+
+
+def _pickled_metrics(funcs) -> bytes | None:
+    """Custom metric functions by value (cloudpickle), so workers need not import their module."""
+    if not funcs:
+        return None
+    import sys
+    import cloudpickle
+    mods = {f.__module__ for f in funcs} - {"__main__"}
+    mods = {m for m in mods if m in sys.modules and not m.split(".")[0] == __name__.split(".")[0]}
+    for m in mods:
+        cloudpickle.register_pickle_by_value(sys.modules[m])
+    try:
+        return cloudpickle.dumps(list(funcs))
+    finally:
+        for m in mods:
+            cloudpickle.unregister_pickle_by_value(sys.modules[m])
 
 
 def default_out(study) -> Path:
@@ -99,13 +147,17 @@ class _Chunker:
         return min(by_time, tail)
 
 
-def run_study(spec_or_path, scheduler=None, out=None, n_workers=None, progress=True,
+def run_study(spec_or_path, scheduler=None, out=None, workers=None, progress=True,
               on_result=None, summary=True, chunk=None, task_seconds=1.0, retries=2,
-              timeout=None, ship=None) -> pd.DataFrame:
+              timeout=None, ship=None, custom_metrics=(), check=True) -> pd.DataFrame:
     """Runs every point not yet in `out` and returns all rows of the study's points.
 
+    spec_or_path: a TOML path, a dict as parsed TOML, or a spec.Study. The spec is checked
+    first (spec.SpecError, one line per problem), then every point by the FMU itself
+    (`check=False` skips that pre-flight; spec `on_invalid = "record"` records rejected
+    points as failed runs instead).
     scheduler: None starts a LocalCluster on 127.0.0.1 (one single-threaded worker process
-    per core, or `n_workers`); a "tcp://host:port" string connects to a running scheduler;
+    per core, or `workers`, the CLI's --workers); a "tcp://host:port" string connects to a running scheduler;
     a distributed.Client is used as is and left open. on_result(row) is called after each
     finished row is on disk (tests use it to interrupt a study).
     chunk: points per Dask task (None: adaptive, ~task_seconds of work per task).
@@ -113,27 +165,41 @@ def run_study(spec_or_path, scheduler=None, out=None, n_workers=None, progress=T
     timeout: wall-time limit per run in s (None: the study's scenario.timeout, 60 s).
     ship: send this package to the scheduler and workers (None: to those not running in
     this process, see ship.py; False: never); the FMU is always shipped, once per worker.
+    custom_metrics: functions (metrics.metric) added to the spec's own.
+    Ctrl-C raises StudyInterrupted (a KeyboardInterrupt) after a clean shutdown.
+
+    On a LocalCluster, call it under `if __name__ == "__main__":` in a script: the worker
+    processes are spawned and import the script's main module again.
     """
-    study = spec_mod.load(spec_or_path)
+    study = spec_mod.load(spec_or_path, custom_metrics=custom_metrics)
+    if check and study.on_invalid == "error":
+        problems = spec_mod.preflight(study)
+        if problems:
+            raise spec_mod.SpecError(problems, getattr(spec_or_path, "source", None))
     out = Path(out) if out is not None else default_out(study)
-    st = store_mod.Store(out)
+    from .meta import study_metadata
+    st = store_mod.Store(out, meta=study_metadata(study))
     done = st.load()
     done_keys = set(done.loc[~done["status"].isin(RERUN_STATUSES), "key"]) if len(done) else set()
     todo = [(study.key(p), p) for p in study.points if study.key(p) not in done_keys]
     t0 = time.perf_counter()
     n_ok = n_failed = 0
     if todo:
-        client, cluster, own = _client(scheduler, n_workers)
+        client, cluster, own = _client(scheduler, workers)
         from distributed import as_completed
         from distributed.scheduler import KilledWorker
         bar = tqdm(total=len(todo), desc=study.name, unit="run", disable=not progress,
                    initial=0, smoothing=0.1)
         live = {}  # future -> [(key, params)]
+        interrupted = False
         try:
             sha = ship_files(client, study.fmu, package=ship)
             base = {"sha": sha, "stop_time": study.stop_time, "output_interval": study.output_interval,
                     "groups": list(study.metrics), "fixed": dict(study.fixed),
+                    "record": list(study.record), "custom": _pickled_metrics(study.custom),
+                    "verdict": study.verdict(),
                     "timeout": study.timeout if timeout is None else timeout}
+            names = study.metric_names()
             pending, singles = deque(todo), deque()
             deaths = {}  # key -> times a worker died running it
             chunker = _Chunker(chunk, task_seconds)
@@ -166,7 +232,7 @@ def run_study(spec_or_path, scheduler=None, out=None, n_workers=None, progress=T
                                      "message": f"worker died while running this point, "
                                                 f"{deaths[key]} times: {type(exc).__name__}: {exc}",
                                      "t_end": math.nan, "wall_time": math.nan, "cpu_time": math.nan,
-                                     **_nan_metrics(base["groups"])})
+                                     **_nan_metrics(names), "verdict": "failed"})
                     else:
                         singles.append((key, params))
                 return rows
@@ -201,16 +267,27 @@ def run_study(spec_or_path, scheduler=None, out=None, n_workers=None, progress=T
                 if on_result is not None:
                     for r in rows:
                         on_result(r)
+        except KeyboardInterrupt:
+            interrupted = True
+            _quiet_shutdown()
+            raise
         finally:
             bar.close()
-            if live:
-                client.cancel(list(live))
-            for f in live:
-                f.release()
-            if own:
-                client.close()
-            if cluster is not None:
-                cluster.close()
+            try:
+                if live:
+                    client.cancel(list(live))
+                for f in live:
+                    f.release()
+                if own:
+                    client.close()
+                if cluster is not None:
+                    cluster.close()
+            except (KeyboardInterrupt, Exception):
+                if not interrupted:
+                    raise
+            if interrupted:
+                n_done = len(done_keys & {study.key(p) for p in study.points}) + n_ok + n_failed
+                raise StudyInterrupted(n_done, len(study.points), out) from None
     st.compact()
     df = st.load()
     keys = {study.key(p) for p in study.points}
@@ -223,19 +300,30 @@ def run_study(spec_or_path, scheduler=None, out=None, n_workers=None, progress=T
     return df
 
 
-def summarize(df, study, ran, skipped, elapsed, out) -> str:
-    n_f = int((df["status"] != "ok").sum()) if len(df) else 0
+def summarize(df, study, ran, skipped, elapsed, out, meta=None) -> str:
+    """The end-of-study text: counts, verdicts, then a table of the main columns with units."""
+    from .meta import label, study_metadata
+    meta = meta or study_metadata(study)
+    n_bad = int((df["status"] != "ok").sum()) if len(df) else 0
     lines = [f"study {study.name!r}: {len(study.points)} points, {ran} run now "
              f"({ran / elapsed if elapsed > 0 and ran else 0:.2f} runs/s, {elapsed:.1f} s), "
-             f"{skipped} already done; {len(df) - n_f} ok, {n_f} failed or timed out -> {out}"]
-    if n_f:
+             f"{skipped} already done; {len(df) - n_bad} ran to the end, {n_bad} failed or timed out -> {out}"]
+    if len(df) and "verdict" in df:
+        counts = df["verdict"].value_counts()
+        lines.append("  verdicts: " + ", ".join(f"{v} {int(counts.get(v, 0))}" for v in metrics.VERDICTS)
+                     + f"  (fell: tilt > {study.tilt_deg:g} deg, sank: penetration > {study.penetration:g} m)")
+    if n_bad:
         for _, r in df[df["status"] != "ok"].head(5).iterrows():
-            params = ", ".join(f"{k}={r[k]}" for k in study.points[0] if k in r) if study.points else ""
+            params = ", ".join(f"{k}={r[k]}" for k in study.swept if k in r)
             lines.append(f"  {r['status']} {r['key']} ({params}): {r['message'][:200]}")
+    cols = [c for c in list(study.swept) + ["leg[2].joint[3].tau.peak", "penetration.max", "tilt.max",
+                                             "tau.ref_deviation", "verdict_time"]
+            + [f.metric_name for f in study.custom] if c in df]
     ok = df[df["status"] == "ok"] if len(df) else df
-    for col in ("leg[2].joint[3].tau.peak", "penetration.max", "tilt.max"):
-        if len(ok) and col in ok:
-            lines.append(f"  {col}: {ok[col].min():.6g} .. {ok[col].max():.6g}")
-    if len(ok) and "fell" in ok:
-        lines.append(f"  fell: {int(ok['fell'].sum())} of {len(ok)}")
+    if len(ok) and cols:
+        w = max(len(label(c, meta)) for c in cols)
+        lines.append(f"  {'column [unit]':<{w}}  {'min':>12} {'median':>12} {'max':>12}")
+        for c in cols:
+            x = pd.to_numeric(ok[c], errors="coerce")
+            lines.append(f"  {label(c, meta):<{w}}  {x.min():>12.6g} {x.median():>12.6g} {x.max():>12.6g}")
     return "\n".join(lines)

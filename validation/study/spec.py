@@ -1,19 +1,29 @@
-"""Study descriptions: a TOML file becomes a list of parameter points plus a scenario.
+"""Study descriptions: a TOML file becomes a checked list of parameter points plus a scenario.
 
 TOML is the format because Python 3.11 reads it without a dependency and the CLI's own
 parameter files are TOML too, so a researcher can copy `[contact]` values across. Example::
 
     name = "k_c1"
     fmu = "../../target/fmu/TriWheel.fmu"   # optional; relative to this file
-    design = "grid"                        # "grid" (cartesian product) or "lhs"
-    samples = 100                          # lhs only
-    seed = 1                               # lhs only
-    metrics = ["torque", "power", "penetration", "slip", "tilt", "events", "fell"]
+    design = "grid"          # "grid" (cartesian product), "lhs", "sobol" or "morris"
+    samples = 100            # lhs: points; sobol: base samples N (a power of 2, N*(d+2) runs);
+                             # morris: trajectories r (r*(d+1) runs)
+    seed = 1                 # lhs, sobol, morris
+    levels = 4               # morris only: grid levels (even)
+    second_order = false     # sobol only: also second-order indices (N*(2d+2) runs)
+    metrics = ["torque", "power", "penetration", "slip", "tilt", "events", "reference"]
+    record = ["body.x"]      # extra FMU outputs: columns NAME.min, NAME.max, NAME.final
+    custom_metrics = ["my_metrics.py:final_x"]   # FILE:FUNCTION, relative to this file
+    on_invalid = "error"     # a point the FMU rejects: "error" (exit 2) or "record" (a failed row)
+
+    [verdict]                # thresholds of a run's verdict (metrics.py)
+    tilt_deg = 30.0          # fell: hypot(roll, pitch) above this
+    penetration = 0.01       # sank: a contact point deeper than this, m
 
     [scenario]
     stop_time = 1.2          # default: the FMU's default experiment (4.6 s)
     output_interval = 1e-3   # communication step, s
-    timeout = 60.0           # wall-time limit per run, s (status "timeout"); not in the key
+    timeout = 60.0           # wall-time limit per run, s (verdict "timeout"); not in the key
     [scenario.fixed]         # start values applied to every point
     "contact.c2" = 800.0
 
@@ -23,10 +33,19 @@ parameter files are TOML too, so a researcher can copy `[contact]` values across
     linspace = [300.0, 1500.0, 3]
     [parameters."contact.no_adhesion"]
     values = [true, false]
-    # lhs: [parameters."contact.k"] min = 1e4, max = 1e6, scale = "log"
+    # lhs, sobol, morris: [parameters."contact.k"] min = 1e4, max = 1e6, scale = "log"
 
     [[points]]                    # explicit extra points, appended to the design
-    "contact.k" = -1.0
+    "contact.k" = 2e5
+
+Everything is checked before anything runs (`load` raises SpecError with one line per
+problem): unknown keys at every level (with "did you mean"; a top-level key written after
+a [table] header belongs to that table in TOML, and is reported so), parameter names
+against the FMU's modelDescription (settable variables only), the type of every value
+(Real, Integer, Boolean: one type per column), the FMU's declared min/max, empty designs,
+duplicate points (grid, lhs and explicit points; sobol and morris samples repeat by
+construction and are run once). `preflight` then asks the FMU itself about every point
+(model.Preflight: its own parameter rules, at initialization, no step taken).
 
 A point's key hashes its parameters *and* the scenario, so changing the stop time of a
 study never silently reuses results of the old one, while reordering the TOML does.
@@ -34,33 +53,70 @@ study never silently reuses results of the old one, while reordering the TOML do
 
 from __future__ import annotations
 
+import difflib
 import hashlib
+import importlib.util
 import itertools
 import json
+import math
+import sys
 import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 
+from . import metrics as metrics_mod
+
 REPO = Path(__file__).resolve().parents[2]
 DEFAULT_FMU = REPO / "target" / "fmu" / "TriWheel.fmu"
-METRIC_GROUPS = ("torque", "power", "penetration", "slip", "tilt", "events", "fell")
+METRIC_GROUPS = metrics_mod.GROUPS
+DEFAULT_GROUPS = metrics_mod.DEFAULT_GROUPS
+DESIGNS = ("grid", "lhs", "sobol", "morris")
+SAMPLED = ("lhs", "sobol", "morris")
+TOP_KEYS = ("name", "fmu", "design", "samples", "seed", "levels", "second_order", "metrics",
+            "record", "custom_metrics", "on_invalid", "verdict", "scenario", "parameters", "points")
+SCENARIO_KEYS = ("stop_time", "output_interval", "timeout", "fixed")
+VERDICT_KEYS = ("tilt_deg", "penetration")
+GRID_KEYS = ("values", "linspace", "logspace")
+RANGE_KEYS = ("min", "max", "scale")
+TEST_PREFIX = "__test__."  # test-only hooks (worker.py), never sent to the FMU
+
+
+class SpecError(ValueError):
+    """A study description with problems; `problems` holds one line each."""
+
+    def __init__(self, problems, source=None):
+        self.problems = list(problems)
+        self.source = source
+        super().__init__("\n".join(self.problems))
 
 
 @dataclass
 class Study:
     name: str
     fmu: str
-    points: list  # list of dict name -> value
+    points: list  # unique points, dict name -> value, in design order
     stop_time: float | None = None
     output_interval: float = 1e-3
     fixed: dict = field(default_factory=dict)
-    metrics: tuple = METRIC_GROUPS
+    metrics: tuple = DEFAULT_GROUPS
     swept: tuple = ()  # names of the varied parameters, in TOML order
     # Wall-time limit per run. Not part of the key: it does not change a finished run's
     # results, and timed-out points are re-run by the next run of the study anyway.
     timeout: float | None = 60.0
+    design: str = "grid"
+    tilt_deg: float = metrics_mod.FALL_TILT_DEG
+    penetration: float = metrics_mod.SINK_PENETRATION
+    record: tuple = ()
+    custom: tuple = ()  # metric functions (metrics.metric)
+    on_invalid: str = "error"
+    samples: list = field(default_factory=list)  # every design sample in order, repeats kept
+    n_design: int = 0  # samples[:n_design] are the design's, the rest explicit [[points]]
+    problem: dict | None = None  # sobol/morris: names, bounds (in sampling space), scales
+    seed: int = 0
+    second_order: bool = False
+    raw: dict = field(default_factory=dict)  # the spec as given (stored with the results)
 
     def scenario(self) -> dict:
         return {"stop_time": self.stop_time, "output_interval": self.output_interval,
@@ -72,6 +128,12 @@ class Study:
         text = json.dumps(payload, sort_keys=True, allow_nan=True)
         return hashlib.sha256(text.encode()).hexdigest()[:16]
 
+    def verdict(self) -> dict:
+        return {"tilt": math.radians(self.tilt_deg), "penetration": self.penetration}
+
+    def metric_names(self) -> list:
+        return metrics_mod.names(self.metrics, self.record, self.custom)
+
 
 def _norm(v):
     # 1e4 and 10000 must hash alike; bools stay bools (the FMU's Boolean variables).
@@ -82,77 +144,525 @@ def _norm(v):
     return v
 
 
-def _axis(name: str, d: dict) -> list:
-    if "values" in d:
-        return [_norm(v) for v in d["values"]]
-    if "linspace" in d:
-        a, b, n = d["linspace"]
-        return [float(x) for x in np.linspace(a, b, int(n))]
-    if "logspace" in d:
-        a, b, n = d["logspace"]
-        if a <= 0 or b <= 0:
-            raise ValueError(f"parameter {name!r}: logspace bounds must be positive")
-        return [float(x) for x in np.geomspace(a, b, int(n))]
-    raise ValueError(f"parameter {name!r}: give values, linspace or logspace (grid design)")
+def _mean(k, choices):
+    close = difflib.get_close_matches(k, choices, n=1, cutoff=0.6)
+    return f" (did you mean {close[0]!r}?)" if close else ""
 
 
-def _lhs(params: dict, samples: int, seed: int) -> list:
+def _keys(table, allowed, where, problems, hint=None):
+    for k in table:
+        if k not in allowed:
+            msg = f"{where}: unknown key {k!r}{_mean(k, allowed)}"
+            if hint and k in hint[0]:
+                msg += hint[1]
+            problems.append(msg)
+
+
+def _is_num(x):
+    return isinstance(x, (int, float, np.integer, np.floating)) and not isinstance(x, (bool, np.bool_))
+
+
+def _is_int(x):
+    return (isinstance(x, (int, np.integer)) and not isinstance(x, (bool, np.bool_))) or (
+        _is_num(x) and math.isfinite(x) and float(x).is_integer())
+
+
+def coerce(var, value, where):
+    """-> (value in the variable's type, None) or (None, problem)."""
+    t = var.type
+    if t == "Real":
+        if _is_num(value):
+            return float(value), None
+        return None, f"{where} = {value!r}: {var.name!r} is a Real, give a number"
+    if t in ("Integer", "Enumeration"):
+        if _is_int(value):
+            v = int(value)
+            lo, hi = var.min, var.max
+            if (lo is not None and v < lo) or (hi is not None and v > hi):
+                return None, f"{where} = {v}: {var.name!r} must be in {lo:g}..{hi:g} (modelDescription)"
+            return v, None
+        return None, f"{where} = {value!r}: {var.name!r} is an Integer, give a whole number"
+    if t == "Boolean":
+        if isinstance(value, (bool, np.bool_)):
+            return bool(value), None
+        return None, f"{where} = {value!r}: {var.name!r} is a Boolean, give true or false"
+    if isinstance(value, str):
+        return value, None
+    return None, f"{where} = {value!r}: {var.name!r} is a String, give text"
+
+
+def _range_problem(var, v, where):
+    if var.type == "Real" and isinstance(v, float):
+        if var.min is not None and v < var.min:
+            return f"{where} = {v:g}: below the modelDescription's min {var.min:g} of {var.name!r}"
+        if var.max is not None and v > var.max:
+            return f"{where} = {v:g}: above the modelDescription's max {var.max:g} of {var.name!r}"
+    return None
+
+
+def _var(model, name, where, problems):
+    v = model.vars.get(name)
+    if v is None:
+        problems.append(f"{where}: unknown parameter {name!r}{model.suggest(name)}")
+        return None
+    if not v.settable:
+        problems.append(f"{where}: {name!r} is {'an' if v.causality[0] in 'aeiou' else 'a'} "
+                        f"{v.causality} of the FMU, not a parameter or input")
+        return None
+    return v
+
+
+def _triple(spec, key, where, problems):
+    """[start, stop, num] of linspace/logspace."""
+    if (not isinstance(spec, list) or len(spec) != 3 or not all(_is_num(x) for x in spec)):
+        problems.append(f"{where}.{key} = {spec!r}: give [start, stop, num]")
+        return None
+    a, b, n = spec
+    if not _is_int(n) or n < 1:
+        problems.append(f"{where}.{key}: num = {n!r} must be a whole number >= 1")
+        return None
+    if key == "logspace" and (a <= 0 or b <= 0):
+        problems.append(f"{where}.logspace = {spec!r}: bounds must be positive (values, not exponents)")
+        return None
+    return float(a), float(b), int(n)
+
+
+def _axis(var, d, where, problems):
+    given = [k for k in GRID_KEYS if k in d]
+    if len(given) != 1:
+        problems.append(f"{where}: give exactly one of values, linspace, logspace (grid design)"
+                        + (f", not {given}" if given else ""))
+        return None
+    kind = given[0]
+    if kind == "values":
+        vals = d["values"]
+        if not isinstance(vals, list) or not vals:
+            problems.append(f"{where}.values: give a non-empty list")
+            return None
+        raw = vals
+    else:
+        t = _triple(d[kind], kind, where, problems)
+        if t is None:
+            return None
+        a, b, n = t
+        raw = list(np.linspace(a, b, n) if kind == "linspace" else np.geomspace(a, b, n))
+        raw = [float(x) for x in raw]
+    out, bad = [], False
+    for k, x in enumerate(raw):
+        v, p = coerce(var, x, f"{where}.{kind}[{k}]")
+        p = p or _range_problem(var, v, f"{where}.{kind}[{k}]")
+        if p:
+            problems.append(p)
+            bad = True
+        out.append(v)
+    return None if bad else out
+
+
+def _bounds(var, d, where, problems):
+    """min, max, scale of a sampled parameter -> (lo, hi, scale) or None."""
+    miss = [k for k in ("min", "max") if k not in d]
+    if miss:
+        extra = " (values/linspace/logspace are for the grid design)" if any(k in d for k in GRID_KEYS) else ""
+        problems.append(f"{where}: give min and max{extra}")
+        return None
+    if var.type != "Real":
+        problems.append(f"{where}: {var.name!r} is {var.type}; sampled designs vary Real parameters only")
+        return None
+    lo, hi = d["min"], d["max"]
+    if not (_is_num(lo) and _is_num(hi)) or not (math.isfinite(lo) and math.isfinite(hi)):
+        problems.append(f"{where}: min and max must be finite numbers, not {lo!r}, {hi!r}")
+        return None
+    if not lo < hi:
+        problems.append(f"{where}: min = {lo:g} must be below max = {hi:g}")
+        return None
+    scale = d.get("scale", "linear")
+    if scale not in ("linear", "log"):
+        problems.append(f"{where}.scale = {scale!r}: 'linear' or 'log'{_mean(str(scale), ['linear', 'log'])}")
+        return None
+    if scale == "log" and lo <= 0:
+        problems.append(f"{where}: log scale needs positive bounds, not min = {lo:g}")
+        return None
+    for x, k in ((float(lo), "min"), (float(hi), "max")):
+        p = _range_problem(var, x, f"{where}.{k}")
+        if p:
+            problems.append(p)
+            return None
+    return float(lo), float(hi), scale
+
+
+def _lhs(bounds: dict, samples: int, seed: int) -> list:
     """Latin hypercube: one sample per stratum per axis, strata paired by random permutation."""
     rng = np.random.default_rng(seed)
     cols = {}
-    for name, d in params.items():
-        lo, hi = float(d["min"]), float(d["max"])
+    for name, (lo, hi, scale) in bounds.items():
         u = (rng.permutation(samples) + rng.random(samples)) / samples
-        if d.get("scale", "linear") == "log":
-            if lo <= 0 or hi <= 0:
-                raise ValueError(f"parameter {name!r}: log scale needs positive bounds")
+        if scale == "log":
             cols[name] = np.exp(np.log(lo) + u * (np.log(hi) - np.log(lo)))
         else:
             cols[name] = lo + u * (hi - lo)
-    return [{n: float(cols[n][i]) for n in params} for i in range(samples)]
+    return [{n: float(cols[n][i]) for n in bounds} for i in range(samples)]
 
 
-def from_dict(d: dict, base: Path | None = None) -> Study:
-    params = d.get("parameters", {})
-    design = d.get("design", "grid")
-    if design == "grid":
-        names = list(params)
-        axes = [_axis(n, params[n]) for n in names]
-        points = [dict(zip(names, combo)) for combo in itertools.product(*axes)] if names else []
-    elif design == "lhs":
-        points = _lhs(params, int(d["samples"]), int(d.get("seed", 0)))
-    else:
-        raise ValueError(f"design must be 'grid' or 'lhs', not {design!r}")
-    points += [{k: _norm(v) for k, v in p.items()} for p in d.get("points", [])]
+def _whole(d, key, where, lo, problems, default=None):
+    v = d.get(key, default)
+    if v is None:
+        problems.append(f"{where}: give {key} (a whole number >= {lo})")
+        return None
+    if not (_is_int(v) and not isinstance(v, float)) or v < lo:
+        problems.append(f"{where}: {key} = {v!r} must be a whole number >= {lo}")
+        return None
+    return int(v)
+
+
+def _load_custom(entries, base, problems):
+    """custom_metrics = ["file.py:function", ...] -> functions (relative to the spec file)."""
+    funcs = []
+    if not isinstance(entries, list):
+        problems.append(f"custom_metrics = {entries!r}: give a list of 'FILE.py:FUNCTION'")
+        return funcs
+    for e in entries:
+        if not isinstance(e, str) or ":" not in e:
+            problems.append(f"custom_metrics: {e!r} is not 'FILE.py:FUNCTION'")
+            continue
+        file, fn = e.rsplit(":", 1)
+        path = Path(file)
+        if not path.is_absolute():
+            path = (base or Path.cwd()) / path
+        if not path.is_file():
+            problems.append(f"custom_metrics: {e!r}: no file {path}")
+            continue
+        modname = "triwheel_custom_" + hashlib.sha256(str(path.resolve()).encode()).hexdigest()[:8]
+        try:
+            s = importlib.util.spec_from_file_location(modname, path)
+            mod = importlib.util.module_from_spec(s)
+            sys.modules[modname] = mod
+            s.loader.exec_module(mod)
+        except Exception as ex:  # the user's file: report, do not crash
+            problems.append(f"custom_metrics: {e!r}: importing {path} failed: {type(ex).__name__}: {ex}")
+            continue
+        f = getattr(mod, fn, None)
+        if not callable(f):
+            names = [n for n in dir(mod) if callable(getattr(mod, n)) and not n.startswith("_")]
+            problems.append(f"custom_metrics: {e!r}: {path.name} has no function {fn!r}{_mean(fn, names)}")
+            continue
+        funcs.append(f)
+    return funcs
+
+
+def _outputs_problems(model, names, where, problems):
+    for n in names:
+        v = model.vars.get(n)
+        if v is None:
+            problems.append(f"{where}: the FMU has no variable {n!r}{model.suggest(n, settable_only=False)}")
+        elif v.type != "Real":
+            problems.append(f"{where}: {n!r} is {v.type}; only Real variables can be recorded")
+
+
+def from_dict(d: dict, base: Path | None = None, custom_metrics=(), source=None) -> Study:
+    """Checks a parsed spec against the FMU and expands its design; raises SpecError."""
+    from .model import model as load_model
+    problems = []
+    if not isinstance(d, dict):
+        raise SpecError([f"a study spec is a table (dict), not {type(d).__name__}"], source)
+    _keys(d, TOP_KEYS, "spec", problems)
+    sc = d.get("scenario", {})
+    if not isinstance(sc, dict):
+        problems.append("scenario: give a table [scenario]")
+        sc = {}
+    _keys(sc, SCENARIO_KEYS, "[scenario]", problems,
+          hint=(TOP_KEYS, " (a top-level key written after [scenario] belongs to [scenario] in "
+                          "TOML: move it above the first [table])"))
+    vd = d.get("verdict", {})
+    if not isinstance(vd, dict):
+        problems.append("verdict: give a table [verdict]")
+        vd = {}
+    _keys(vd, VERDICT_KEYS, "[verdict]", problems,
+          hint=(TOP_KEYS, " (a top-level key written after [verdict] belongs to [verdict] in "
+                          "TOML: move it above the first [table])"))
+
     fmu = Path(d["fmu"]) if "fmu" in d else DEFAULT_FMU
     if not fmu.is_absolute():
         fmu = (base or Path.cwd()) / fmu
-    sc = d.get("scenario", {})
-    metrics = tuple(d.get("metrics", METRIC_GROUPS))
-    unknown = set(metrics) - set(METRIC_GROUPS)
-    if unknown:
-        raise ValueError(f"unknown metric groups {sorted(unknown)}; known: {METRIC_GROUPS}")
-    # Keys must be unique, otherwise "every point exactly once" is ambiguous.
-    seen, uniq = set(), []
-    study = Study(name=d.get("name", "study"), fmu=str(fmu.resolve()), points=[],
-                  stop_time=sc.get("stop_time"), output_interval=float(sc.get("output_interval", 1e-3)),
-                  fixed=dict(sc.get("fixed", {})), metrics=metrics, swept=tuple(params),
-                  timeout=float(sc["timeout"]) if sc.get("timeout") is not None else 60.0)
-    for p in points:
-        k = study.key(p)
-        if k not in seen:
-            seen.add(k)
-            uniq.append(p)
+    model = None
+    if not fmu.is_file():
+        problems.append(f"fmu: no such file {fmu}" + (
+            " (build it: cargo build --release --workspace && cargo run --release -q -p fmu-build)"
+            if "fmu" not in d else ""))
+    else:
+        try:
+            model = load_model(fmu)
+        except Exception as e:
+            problems.append(f"fmu: {fmu} is not a readable FMU: {type(e).__name__}: {e}")
+
+    design = d.get("design", "grid")
+    if design not in DESIGNS:
+        problems.append(f"design = {design!r}: must be one of {', '.join(DESIGNS)}{_mean(str(design), DESIGNS)}")
+        design = None
+    if design == "grid":
+        for k in ("samples", "seed", "levels", "second_order"):
+            if k in d:
+                problems.append(f"{k}: not used by the grid design (lhs, sobol, morris)")
+    if design in ("lhs", "grid") and "levels" in d:
+        problems.append("levels: for the morris design only")
+    if design != "sobol" and "second_order" in d and design != "grid":
+        problems.append("second_order: for the sobol design only")
+    if design == "sobol" and "levels" in d:
+        problems.append("levels: for the morris design only")
+
+    groups = d.get("metrics", list(DEFAULT_GROUPS))
+    if not isinstance(groups, list) or not all(isinstance(g, str) for g in groups):
+        problems.append(f"metrics = {groups!r}: give a list of metric groups ({', '.join(METRIC_GROUPS)})")
+        groups = []
+    for g in groups:
+        if g not in METRIC_GROUPS:
+            hint = (" (a run's fall and sinking are its verdict now, always recorded)"
+                    if g == "fell" else _mean(g, METRIC_GROUPS))
+            problems.append(f"metrics: unknown metric group {g!r}{hint}; known: {', '.join(METRIC_GROUPS)}")
+    record = d.get("record", [])
+    if not isinstance(record, list) or not all(isinstance(x, str) for x in record):
+        problems.append(f"record = {record!r}: give a list of FMU output names")
+        record = []
+    custom = list(custom_metrics) + _load_custom(d.get("custom_metrics", []), base, problems)
+    for f in custom:
+        if not callable(f):
+            problems.append(f"custom metric {f!r} is not a function")
+    custom = [metrics_mod.as_metric(f) for f in custom if callable(f)]
+    seen_m = {}
+    for f in custom:
+        if f.metric_name in seen_m:
+            problems.append(f"custom metric name {f.metric_name!r} is used twice")
+        seen_m[f.metric_name] = f
+    builtin = set(metrics_mod.names(groups, record, ()))
+    for f in custom:
+        if f.metric_name in builtin:
+            problems.append(f"custom metric name {f.metric_name!r} is a built-in column")
+    if model is not None:
+        _outputs_problems(model, record, "record", problems)
+        for f in custom:
+            _outputs_problems(model, f.metric_outputs, f"custom metric {f.metric_name!r} outputs", problems)
+
+    on_invalid = d.get("on_invalid", "error")
+    if on_invalid not in ("error", "record"):
+        problems.append(f"on_invalid = {on_invalid!r}: 'error' or 'record'")
+
+    tilt_deg = vd.get("tilt_deg", metrics_mod.FALL_TILT_DEG)
+    if not _is_num(tilt_deg) or not 0 < tilt_deg <= 180:
+        problems.append(f"verdict.tilt_deg = {tilt_deg!r}: give degrees in (0, 180]")
+    pen = vd.get("penetration", metrics_mod.SINK_PENETRATION)
+    if not _is_num(pen) or not pen > 0:
+        problems.append(f"verdict.penetration = {pen!r}: give a depth > 0 in m")
+
+    stop_time = sc.get("stop_time")
+    if stop_time is not None and (not _is_num(stop_time) or not math.isfinite(stop_time)
+                                  or (model is not None and stop_time <= model.start_time)):
+        problems.append(f"scenario.stop_time = {stop_time!r}: give a time in s after the start "
+                        f"({model.start_time if model else 0:g} s)")
+        stop_time = None
+    interval = sc.get("output_interval", 1e-3)
+    if not _is_num(interval) or not interval > 0 or not math.isfinite(interval):
+        problems.append(f"scenario.output_interval = {interval!r}: give a step > 0 in s")
+        interval = 1e-3
+    timeout = sc.get("timeout", 60.0)
+    if timeout is not None and (not _is_num(timeout) or not timeout > 0):
+        problems.append(f"scenario.timeout = {timeout!r}: give a wall-time limit > 0 in s")
+        timeout = 60.0
+
+    def check_name(name, where):
+        if name.startswith(TEST_PREFIX):
+            return None
+        return _var(model, name, where, problems) if model is not None else None
+
+    fixed = {}
+    fx = sc.get("fixed", {})
+    if not isinstance(fx, dict):
+        problems.append("scenario.fixed: give a table [scenario.fixed]")
+        fx = {}
+    for name, value in fx.items():
+        v = check_name(name, f"scenario.fixed.{name!r}")
+        if v is not None:
+            val, p = coerce(v, value, f"scenario.fixed.{name!r}")
+            p = p or _range_problem(v, val, f"scenario.fixed.{name!r}")
+            if p:
+                problems.append(p)
+            fixed[name] = val
+
+    params = d.get("parameters", {})
+    if not isinstance(params, dict):
+        problems.append("parameters: give tables [parameters.\"NAME\"]")
+        params = {}
+    axes, bounds = {}, {}
+    for name, entry in params.items():
+        where = f"[parameters.{json.dumps(name)}]"
+        v = check_name(name, where)
+        if name in fx:
+            problems.append(f"{where}: {name!r} is also in [scenario.fixed]; give it one place")
+        if not isinstance(entry, dict):
+            problems.append(f"{where}: give a table (values/linspace/logspace or min/max), not {entry!r}")
+            continue
+        allowed = GRID_KEYS if design == "grid" else RANGE_KEYS if design in SAMPLED else GRID_KEYS + RANGE_KEYS
+        _keys(entry, allowed, where, problems,
+              hint=(TOP_KEYS, f" (a top-level key written after {where} belongs to that table in "
+                              "TOML: move it above the first [table])"))
+        if v is None or design is None or any(k not in allowed for k in entry):
+            continue
+        if design == "grid":
+            ax = _axis(v, entry, where, problems)
+            if ax is not None:
+                axes[name] = ax
+        else:
+            b = _bounds(v, entry, where, problems)
+            if b is not None:
+                bounds[name] = b
+
+    extra = d.get("points", [])
+    if not isinstance(extra, list) or not all(isinstance(p, dict) for p in extra):
+        problems.append("points: give [[points]] tables of NAME = value")
+        extra = []
+    explicit = []
+    for k, p in enumerate(extra):
+        pt = {}
+        for name, value in p.items():
+            where = f"[[points]] #{k + 1} {name!r}"
+            if name.startswith(TEST_PREFIX):
+                pt[name] = value
+                continue
+            v = check_name(name, where)
+            if v is not None:
+                val, prob = coerce(v, value, where)
+                prob = prob or _range_problem(v, val, where)
+                if prob:
+                    problems.append(prob)
+                pt[name] = val
+        explicit.append(pt)
+
+    seed = samples = None
+    problem = None
+    second_order = False
+    if design in SAMPLED:
+        where = f"design {design!r}"
+        seed = d.get("seed", 0)
+        if not _is_int(seed) or isinstance(seed, float) or seed < 0:
+            problems.append(f"seed = {seed!r}: a whole number >= 0")
+            seed = 0
+        samples = _whole(d, "samples", where, {"lhs": 1, "sobol": 2, "morris": 2}[design], problems)
+        if design == "sobol" and samples is not None and samples & (samples - 1):
+            problems.append(f"samples = {samples}: the sobol design wants a power of 2 (Sobol' sequence "
+                            f"balance), e.g. {1 << (samples.bit_length() - 1)} or {1 << samples.bit_length()}")
+        if design in ("sobol", "morris") and len(params) < 2 and model is not None:
+            problems.append(f"{where}: a sensitivity design needs at least 2 parameters, not {len(params)}")
+        if design == "sobol":
+            second_order = d.get("second_order", False)
+            if not isinstance(second_order, bool):
+                problems.append(f"second_order = {second_order!r}: true or false")
+                second_order = False
+    levels = None
+    if design == "morris":
+        levels = _whole(d, "levels", "design 'morris'", 2, problems, default=4)
+        if levels is not None and levels % 2:
+            problems.append(f"levels = {levels}: the morris design wants an even number of levels")
+
+    if problems:
+        raise SpecError(problems, source)
+
+    if design == "grid":
+        names = list(axes)
+        design_pts = [dict(zip(names, combo)) for combo in itertools.product(*axes.values())] if names else []
+    elif design == "lhs":
+        design_pts = _lhs(bounds, samples, int(seed))
+    else:
+        from . import sensitivity
+        design_pts, problem = sensitivity.design(design, bounds, samples, int(seed),
+                                                 second_order=second_order, levels=levels)
+    all_pts = design_pts + explicit
+    if not all_pts:
+        raise SpecError(["the design has no points: give [parameters.\"NAME\"] tables or [[points]]"], source)
+    study = Study(name=str(d.get("name", "study")), fmu=str(fmu.resolve()), points=[],
+                  stop_time=None if stop_time is None else float(stop_time),
+                  output_interval=float(interval), fixed=fixed, metrics=tuple(groups),
+                  swept=tuple(params), timeout=None if timeout is None else float(timeout),
+                  design=design, tilt_deg=float(tilt_deg), penetration=float(pen),
+                  record=tuple(record), custom=tuple(custom), on_invalid=on_invalid,
+                  problem=problem, seed=int(seed or 0), second_order=second_order,
+                  raw=_jsonable(d))
+    seen, uniq = {}, []
+    for k, p in enumerate(all_pts):
+        key = study.key(p)
+        if key in seen:
+            # sobol/morris samples repeat by construction; elsewhere a repeat is a mistake
+            if design in ("sobol", "morris") and k < len(design_pts):
+                continue
+            problems.append(f"point {k + 1} {_show(p)} is the same as point {seen[key] + 1}")
+            continue
+        seen[key] = k
+        uniq.append(p)
+    if problems:
+        more = len(problems) - 20
+        raise SpecError(problems[:20] + ([f"... and {more} more repeated points"] if more > 0 else []), source)
     study.points = uniq
+    study.samples = all_pts
+    study.n_design = len(design_pts)
     return study
 
 
-def load(spec) -> Study:
-    """Accepts a Study, a dict (as parsed TOML) or a path to a TOML file."""
+def _show(p):
+    return "{" + ", ".join(f"{k} = {v!r}" for k, v in p.items()) + "}"
+
+
+def _jsonable(x):
+    if isinstance(x, dict):
+        return {str(k): _jsonable(v) for k, v in x.items()}
+    if isinstance(x, (list, tuple)):
+        return [_jsonable(v) for v in x]
+    if isinstance(x, (str, bool, int, float)) or x is None:
+        return x
+    return str(x)
+
+
+def preflight(study: Study, limit=20) -> list:
+    """Asks the FMU about every point (model.Preflight) -> one line per rejected point."""
+    from .model import Preflight
+    pf = Preflight(study.fmu)
+    problems, n_bad = [], 0
+    try:
+        for k, p in enumerate(study.points):
+            sv = {**study.fixed, **{n: v for n, v in p.items() if not n.startswith(TEST_PREFIX)}}
+            msg = pf.check(sv, study.stop_time)
+            if msg is not None:
+                n_bad += 1
+                if len(problems) < limit:
+                    problems.append(f"point {k + 1} {_show(p)}: the FMU rejects it: {msg}")
+    finally:
+        pf.close()
+    if n_bad > len(problems):
+        problems.append(f"... and {n_bad - len(problems)} more points the FMU rejects "
+                        f"({n_bad} of {len(study.points)})")
+    return problems
+
+
+def load(spec, custom_metrics=()) -> Study:
+    """Accepts a Study, a dict (as parsed TOML) or a path to a TOML file; raises SpecError."""
     if isinstance(spec, Study):
         return spec
     if isinstance(spec, dict):
-        return from_dict(spec)
+        return from_dict(spec, custom_metrics=custom_metrics)
     path = Path(spec)
-    with open(path, "rb") as f:
-        return from_dict(tomllib.load(f), base=path.resolve().parent)
+    try:
+        with open(path, "rb") as f:
+            d = tomllib.load(f)
+    except FileNotFoundError:
+        raise SpecError([f"{path}: no such study file"], str(path)) from None
+    except tomllib.TOMLDecodeError as e:
+        raise SpecError([f"{path}: not valid TOML: {e}"], str(path)) from None
+    return from_dict(d, base=path.resolve().parent, custom_metrics=custom_metrics, source=str(path))
+
+
+def from_metadata(meta) -> Study:
+    """The Study of stored results (store.metadata / df.attrs["study"]): the same points,
+    samples and keys; custom metric files are not loaded again (they do not enter keys)."""
+    if not meta or "spec" not in meta:
+        raise SpecError(["these results carry no study metadata (written before issue 14?)"])
+    d = dict(meta["spec"])
+    d.pop("custom_metrics", None)
+    fmu = Path(meta.get("fmu", {}).get("path", ""))
+    d["fmu"] = str(fmu if fmu.is_file() else DEFAULT_FMU)
+    return from_dict(d, base=Path(d["fmu"]).parent)

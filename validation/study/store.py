@@ -13,10 +13,21 @@ drops by key (rows of one key are identical, the simulations being deterministic
 exception is a point that timed out and was run again by a later run of the study: its
 newer row wins, and a row of any other status wins over a "timeout" row whatever the
 order of the files (part names start with a nanosecond clock, so they also sort by age).
+
+Types. Every column has one Arrow type in every file: parameter columns the FMU
+variable's type (float64, int64, bool; spec.py refuses other values up front), text
+columns (key, status, verdict, message) strings, every other column float64. So parts of
+one study always merge; if a merge fails anyway (a full disk), the parts stay as they
+are, `load` reads them, and the next run of the study merges again.
+
+Metadata. Every file's schema carries `triwheel.study` (JSON: the spec as given, the
+scenario, the FMU's path, GUID and sha256, units and descriptions of the columns, tool
+versions) and each field its `unit`; `load` returns it as `df.attrs["study"]`.
 """
 
 from __future__ import annotations
 
+import json
 import os
 import time
 import uuid
@@ -28,30 +39,51 @@ import pyarrow.parquet as pq
 
 RESULTS = "results.parquet"
 PARTS = "parts"
+META_KEY = b"triwheel.study"
+TEXT = ("key", "status", "verdict", "message")
+_ARROW = {"float": pa.float64(), "int": pa.int64(), "bool": pa.bool_(), "str": pa.string()}
+
+
+class MergeError(RuntimeError):
+    pass
 
 
 def _write_atomic(table: pa.Table, path: Path):
     tmp = path.with_name(f".{path.name}.{uuid.uuid4().hex}.tmp")
-    pq.write_table(table, tmp)
-    with open(tmp, "rb") as f:
-        os.fsync(f.fileno())
-    os.replace(tmp, path)
+    try:
+        pq.write_table(table, tmp)
+        with open(tmp, "rb") as f:
+            os.fsync(f.fileno())
+        os.replace(tmp, path)
+    finally:
+        tmp.unlink(missing_ok=True)
 
 
-def _fix(df: pd.DataFrame) -> pd.DataFrame:
-    # `fell` is null for failed runs; a nullable boolean keeps one Arrow type across parts.
-    if "fell" in df:
-        df["fell"] = df["fell"].astype("boolean")
-    return df
+def _arrow_type(col, dtypes):
+    if col in TEXT:
+        return pa.string()
+    return _ARROW[dtypes.get(col, "float")]
 
 
-def _table(rows: list) -> pa.Table:
-    return pa.Table.from_pandas(_fix(pd.DataFrame(rows)), preserve_index=False)
+def _table(df: pd.DataFrame, meta: dict | None) -> pa.Table:
+    dtypes = (meta or {}).get("dtypes", {})
+    units = (meta or {}).get("units", {})
+    arrays, fields = [], []
+    for col in df.columns:
+        t = _arrow_type(col, dtypes)
+        vals = df[col].tolist()
+        if t == pa.float64():
+            vals = [float("nan") if v is None else v for v in vals]
+        arrays.append(pa.array(vals, type=t, from_pandas=True))
+        fields.append(pa.field(col, t, metadata={"unit": units[col]} if units.get(col) else None))
+    schema = pa.schema(fields, metadata={META_KEY: json.dumps(meta, allow_nan=True)} if meta else None)
+    return pa.Table.from_arrays(arrays, schema=schema)
 
 
 class Store:
-    def __init__(self, out):
+    def __init__(self, out, meta=None):
         self.out = Path(out)
+        self.meta = meta
         (self.out / PARTS).mkdir(parents=True, exist_ok=True)
         self._n = 0
 
@@ -60,38 +92,62 @@ class Store:
             return
         self._n += 1
         name = f"part-{time.time_ns():020d}-{os.getpid()}-{uuid.uuid4().hex[:8]}-{self._n:06d}.parquet"
-        _write_atomic(_table(rows), self.out / PARTS / name)
-
-    def _files(self):
-        files = sorted((self.out / PARTS).glob("part-*.parquet"))
-        main = self.out / RESULTS
-        return ([main] if main.exists() else []) + files
+        _write_atomic(_table(pd.DataFrame(rows), self.meta), self.out / PARTS / name)
 
     def load(self) -> pd.DataFrame:
         return load(self.out)
 
     def compact(self):
+        """Parts -> results.parquet; on failure the parts are kept (MergeError)."""
         parts = sorted((self.out / PARTS).glob("part-*.parquet"))
         if not parts:
             return
-        df = self.load()
-        _write_atomic(pa.Table.from_pandas(df, preserve_index=False), self.out / RESULTS)
+        try:
+            df = self.load()
+            meta = self.meta or df.attrs.get("study")
+            _write_atomic(_table(df, meta), self.out / RESULTS)
+        except Exception as e:
+            raise MergeError(f"merging {len(parts)} part files into {self.out / RESULTS} failed "
+                             f"({type(e).__name__}: {e}); the parts are kept and readable, a rerun of "
+                             f"the study merges again") from e
         for p in parts:
             p.unlink(missing_ok=True)
 
 
+def metadata(path) -> dict | None:
+    """The `triwheel.study` metadata of a results file or directory (newest file's)."""
+    path = Path(path)
+    files = [path] if path.is_file() else _files_of(path)
+    for f in reversed(files):
+        md = pq.read_schema(f).metadata or {}
+        if META_KEY in md:
+            return json.loads(md[META_KEY])
+    return None
+
+
+def _files_of(out):
+    files = sorted((out / PARTS).glob("part-*.parquet")) if (out / PARTS).is_dir() else []
+    main = out / RESULTS
+    return ([main] if main.exists() else []) + files
+
+
 def load(out) -> pd.DataFrame:
-    """All rows of a study directory (or a single Parquet file), one per key."""
+    """All rows of a study directory (or a single Parquet file), one per key;
+    df.attrs["study"] is the stored metadata (see the module docstring)."""
     out = Path(out)
     if out.is_file():
-        return pd.read_parquet(out)
-    files = Store(out)._files()
+        df = pd.read_parquet(out)
+        df.attrs["study"] = metadata(out)
+        return df
+    files = _files_of(out)
     frames = [pd.read_parquet(f) for f in files]
     frames = [f for f in frames if len(f)]
     if not frames:
         return pd.DataFrame()
-    df = _fix(pd.concat(frames, ignore_index=True))
+    df = pd.concat(frames, ignore_index=True)
     if "status" in df:
         final = (df["status"] != "timeout").astype(int)
         df = df.iloc[final.argsort(kind="stable")]  # timeout rows first, else file order
-    return df.drop_duplicates("key", keep="last").sort_index().reset_index(drop=True)
+    df = df.drop_duplicates("key", keep="last").sort_index().reset_index(drop=True)
+    df.attrs["study"] = metadata(out)
+    return df

@@ -24,6 +24,7 @@ import shutil
 import tempfile
 import time
 
+import numpy as np
 from fmpy import extract, instantiate_fmu, read_model_description
 
 from . import metrics
@@ -31,7 +32,7 @@ from .lean import Runner, Timeout
 
 _CACHE = {}  # fmu sha -> _Slot
 _LOCAL = {}  # fmu sha -> path, for runs outside a Dask worker
-TEST_PREFIX = "__test__."  # point parameters that drive test-only hooks, never sent to the FMU
+TEST_PREFIX = "__test__."  # point parameters that drive test-only hooks, never sent to the FMU (spec.TEST_PREFIX)
 
 
 def register_fmu(sha, path):
@@ -93,6 +94,20 @@ class _Slot:
         self.discard()
         shutil.rmtree(self.dir, ignore_errors=True)
 
+    def reference(self):
+        """The FMU's shipped reference profile {column: array} (metrics.reference_deviation)."""
+        if not hasattr(self, "_ref"):
+            self._ref = None
+            d = os.path.join(self.dir, "extra", "org.fmi-standard.fmi-ls-ref")
+            files = sorted(f for f in os.listdir(d) if f.endswith(".csv")) if os.path.isdir(d) else []
+            if files:
+                import csv
+                with open(os.path.join(d, files[0]), newline="") as f:
+                    rows = list(csv.reader(f))
+                data = np.array(rows[1:], dtype=float)
+                self._ref = {h: data[:, k] for k, h in enumerate(rows[0])}
+        return self._ref
+
 
 @atexit.register
 def _cleanup():
@@ -130,36 +145,62 @@ def _test_hooks(params):
         os._exit(70)
 
 
-def _nan_metrics(groups):
-    m = {n: math.nan for n in metrics.names(groups)}
-    if "fell" in m:
-        m["fell"] = None
+def _nan_metrics(names):
+    m = {n: math.nan for n in names}
+    m.update(verdict=None, verdict_time=math.nan, fell_time=math.nan, sank_time=math.nan)
     return m
 
 
-def run_one(sha, key, params, fixed, stop_time, output_interval, groups, timeout=None) -> dict:
-    """One point -> one result row (status ok / failed / timeout), never raising."""
-    start_values = {**fixed, **{k: v for k, v in params.items() if not k.startswith(TEST_PREFIX)}}
+_CUSTOM = {}  # sha of the pickled custom metrics -> functions
+
+
+def custom_metrics(blob):
+    """The chunk's custom metric functions, unpickled once per worker (cloudpickle bytes)."""
+    if not blob:
+        return ()
+    import hashlib
+    import pickle
+    h = hashlib.sha256(blob).hexdigest()
+    f = _CUSTOM.get(h)
+    if f is None:
+        f = _CUSTOM[h] = tuple(pickle.loads(blob))
+    return f
+
+
+def run_one(sha, key, params, chunk) -> dict:
+    """One point -> one result row (status and verdict ok / ... / failed / timeout), never raising.
+
+    chunk: fixed, stop_time, output_interval, groups, record, custom (pickled functions),
+    verdict ({tilt: rad, penetration: m}), timeout.
+    """
+    groups, record = chunk["groups"], chunk.get("record", ())
+    custom = custom_metrics(chunk.get("custom"))
+    start_values = {**chunk["fixed"], **{k: v for k, v in params.items() if not k.startswith(TEST_PREFIX)}}
     row = {"key": key, **params}
     t0, c0 = time.perf_counter(), time.thread_time()
     s = slot(sha)
     s.log.clear()
     _test_hooks(params)
     try:
-        res = simulate(sha, start_values, stop_time, output_interval, metrics.outputs(groups), timeout)
-        m = metrics.compute(res, groups)
+        res = simulate(sha, start_values, chunk["stop_time"], chunk["output_interval"],
+                       metrics.outputs(groups, record, custom), chunk.get("timeout"))
+        res.params = start_values
+        m = metrics.compute(res, groups, chunk.get("verdict"), record, custom,
+                            s.reference() if "reference" in groups else None)
         row.update(status="ok", message="", t_end=float(res["time"][-1]))
     except Timeout as e:
         s.discard()
-        m = _nan_metrics(groups)
+        m = _nan_metrics(metrics.names(groups, record, custom))
+        m["verdict"] = "timeout"
         row.update(status="timeout", message=str(e), t_end=e.t)
     except Exception as e:
         s.discard()
         errors = [line for line in s.log if line.strip()]
-        msg = f"{type(e).__name__}: {e}"
+        msg = str(e) if isinstance(e, metrics.MetricError) else f"{type(e).__name__}: {e}"
         if errors:
             msg += " | " + " | ".join(errors[-5:])
-        m = _nan_metrics(groups)
+        m = _nan_metrics(metrics.names(groups, record, custom))
+        m["verdict"] = "failed"
         row.update(status="failed", message=msg, t_end=math.nan)
     row["wall_time"] = time.perf_counter() - t0
     # CPU time of this thread (the FMU is single-threaded): wall_time well above it means
@@ -170,11 +211,9 @@ def run_one(sha, key, params, fixed, stop_time, output_interval, groups, timeout
 
 
 def run_chunk(chunk: dict) -> list:
-    """chunk: sha, stop_time, output_interval, groups, fixed, timeout, points=[(key, params)].
+    """chunk: sha, points=[(key, params)] and run_one's settings.
 
     One Dask task runs several points so the per-task overhead (scheduling, transfer,
     result handling) is paid once per chunk; rows come back together when the chunk ends.
     """
-    return [run_one(chunk["sha"], key, params, chunk["fixed"], chunk["stop_time"],
-                    chunk["output_interval"], chunk["groups"], chunk.get("timeout"))
-            for key, params in chunk["points"]]
+    return [run_one(chunk["sha"], key, params, chunk) for key, params in chunk["points"]]

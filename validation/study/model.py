@@ -1,0 +1,151 @@
+"""What the driver knows about the FMU before anything runs: its modelDescription and files.
+
+Used by spec checking (names, types, causality, min/max), by the FMU pre-flight check of
+every point (`preflight`: the FMU's own Params::validate through fmi2ExitInitializationMode,
+so the Python side never re-implements the model's rules), and by units in plots,
+reports and the Parquet metadata.
+
+Only the driver imports this module.
+"""
+
+from __future__ import annotations
+
+import difflib
+import hashlib
+import shutil
+import tempfile
+from dataclasses import dataclass
+from pathlib import Path
+
+
+@dataclass(frozen=True)
+class Var:
+    name: str
+    type: str          # Real, Integer, Boolean, String, Enumeration
+    causality: str
+    variability: str
+    unit: str          # "" when the variable has none
+    min: float | None
+    max: float | None
+    start: object
+    description: str
+
+    @property
+    def settable(self) -> bool:
+        """Can be given as a start value of a run (parameter or input, not a constant)."""
+        return self.causality in ("parameter", "input") and self.variability != "constant"
+
+
+class Model:
+    """The FMU file's modelDescription (variables by name, units), GUID and sha256."""
+
+    def __init__(self, fmu_path):
+        from fmpy import read_model_description
+        self.path = str(fmu_path)
+        md = read_model_description(self.path)
+        self.md = md
+        self.guid = md.guid
+        self.generation_tool = md.generationTool or ""
+        self.vars = {}
+        for v in md.modelVariables:
+            unit = v.unit or (v.declaredType.unit if v.declaredType is not None else None) or ""
+            self.vars[v.name] = Var(v.name, v.type, v.causality, v.variability, unit,
+                                    _num(v.min), _num(v.max), v.start, v.description or "")
+        h = hashlib.sha256()
+        with open(self.path, "rb") as f:
+            for chunk in iter(lambda: f.read(1 << 20), b""):
+                h.update(chunk)
+        self.sha256 = h.hexdigest()
+        self.start_time = float(md.defaultExperiment.startTime) if (
+            md.defaultExperiment is not None and md.defaultExperiment.startTime is not None) else 0.0
+
+    def unit(self, name) -> str:
+        v = self.vars.get(name)
+        return v.unit if v is not None else ""
+
+    def suggest(self, name, settable_only=True) -> str:
+        """' (did you mean 'x'?)' for the closest variable name, or ''."""
+        pool = [n for n, v in self.vars.items() if v.settable or not settable_only]
+        close = difflib.get_close_matches(name, pool, n=1, cutoff=0.6)
+        return f" (did you mean {close[0]!r}?)" if close else ""
+
+
+def _num(x):
+    try:
+        return None if x is None else float(x)
+    except (TypeError, ValueError):
+        return None
+
+
+_MODELS = {}
+
+
+def model(fmu_path) -> Model:
+    """Cached per (path, size, mtime), so a rebuilt FMU is read again."""
+    p = Path(fmu_path)
+    st = p.stat()
+    key = (str(p.resolve()), st.st_size, st.st_mtime_ns)
+    m = _MODELS.get(key)
+    if m is None:
+        m = _MODELS[key] = Model(p)
+    return m
+
+
+class Preflight:
+    """Instantiates the FMU once in the driver and, per point, sets its start values and runs
+    fmi2EnterInitializationMode / fmi2ExitInitializationMode, where the FMU applies its own
+    parameter rules (Params::validate, the gait plan, the initial IK). No step is taken.
+
+    -> None when the point is accepted, else the FMU's own one-line message.
+    About 1.5-2.5 ms per point on the default FMU.
+    """
+
+    def __init__(self, fmu_path):
+        from fmpy import extract, instantiate_fmu, read_model_description
+        self._instantiate = instantiate_fmu
+        self.dir = extract(str(fmu_path), unzipdir=tempfile.mkdtemp(prefix="triwheel-preflight-"))
+        self.md = read_model_description(self.dir)
+        self.log = []
+        self._logger = self._on_log  # kept alive as long as the instance
+        self.inst = None
+
+    def _on_log(self, env, instance, status, category, message):
+        self.log.append(message.decode("utf-8", "replace") if isinstance(message, bytes) else str(message))
+
+    def check(self, start_values, stop_time=None) -> str | None:
+        from fmpy.simulation import (apply_start_values, settable_in_initialization_mode,
+                                     settable_in_instantiated)
+        from .lean import times
+        self.log.clear()
+        try:
+            if self.inst is None:
+                self.inst = self._instantiate(self.dir, self.md, "CoSimulation", logger=self._logger)
+            else:
+                self.inst.reset()
+            start, stop, tol = times(self.md, stop_time)
+            self.inst.setupExperiment(tolerance=tol, startTime=start, stopTime=stop)
+            rest = apply_start_values(self.inst, self.md, dict(start_values), settable=settable_in_instantiated)
+            self.inst.enterInitializationMode()
+            rest = apply_start_values(self.inst, self.md, rest, settable=settable_in_initialization_mode)
+            self.inst.exitInitializationMode()
+            if rest:
+                return "could not be set: " + ", ".join(rest)
+            self.inst.terminate()
+            return None
+        except Exception as e:
+            self.discard()
+            msgs = [m for m in self.log if m.strip()]
+            # the FMU's log line is "fmi2Function: the rule"; it is the clearest part
+            return msgs[-1].split(": ", 1)[-1] if msgs else f"{type(e).__name__}: {e}"
+
+    def discard(self):
+        if self.inst is not None:
+            try:
+                self.inst.freeInstance()
+            except Exception:
+                pass
+        self.inst = None
+
+    def close(self):
+        self.discard()
+        shutil.rmtree(self.dir, ignore_errors=True)
