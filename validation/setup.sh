@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Installs what the build and the Python suite need on a fresh Debian machine, idempotently:
 # libclang (bindgen, for the fmi-sys FMI 2.0 types), a Python venv in .venv with the pinned
-# packages of validation/requirements.txt. Sourced by main_job.sh and test_all.sh.
+# packages of validation/requirements.txt, and the study package (validation/pyproject.toml)
+# installed editable, so `import study` works from any directory. Sourced by main_job.sh
+# and test_all.sh.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
@@ -27,4 +29,12 @@ if [ ! -f "$stamp" ] || [ "$(cat "$stamp")" != "$want" ]; then
   echo "setup: installing validation/requirements.txt into .venv"
   .venv/bin/pip install -q --disable-pip-version-check -r validation/requirements.txt
   echo "$want" > "$stamp"
+fi
+# The study package, editable (pip builds it with setuptools from PyPI, as for the pins above;
+# one wheel of metadata). Re-installed only when the venv does not import it from this checkout.
+if ! .venv/bin/python -c 'import study, sys; sys.exit(0 if study.__file__.startswith(sys.argv[1]) else 1)' \
+    "$root/validation/study/" >/dev/null 2>&1 </dev/null; then
+  echo "setup: installing the study package (validation/pyproject.toml) into .venv, editable"
+  (cd / && "$root/.venv/bin/pip" install -q --disable-pip-version-check --no-deps \
+    -e "$root/validation")
 fi

@@ -14,12 +14,28 @@ from fmpy import simulate_fmu
 from study import load_results, run_study
 from study import metrics, spec as spec_mod
 
-GROUPS = list(spec_mod.METRIC_GROUPS)
+GROUPS = list(spec_mod.DEFAULT_GROUPS)
+
+
+def reference_profile(fmu_path):
+    """The FMU's shipped reference profile, read straight from the zip (not by study code)."""
+    import csv
+    import io
+    import zipfile
+    with zipfile.ZipFile(fmu_path) as z:
+        name = [n for n in z.namelist() if n.startswith("extra/org.fmi-standard.fmi-ls-ref/") and n.endswith(".csv")][0]
+        rows = list(csv.reader(io.StringIO(z.read(name).decode())))
+    data = np.array(rows[1:], dtype=float)
+    return {h: data[:, k] for k, h in enumerate(rows[0])}
+
+
+def compute(res, fmu_path, groups=GROUPS):
+    return metrics.compute(res, groups, None, (), (), reference_profile(fmu_path))
 
 
 def spec(fmu_path, name="grid"):
     return {
-        "name": name, "fmu": fmu_path, "design": "grid",
+        "name": name, "fmu": fmu_path, "design": "grid", "on_invalid": "record",
         "scenario": {"stop_time": 1.2, "output_interval": 1e-3},
         "parameters": {"contact.k": {"logspace": [1e4, 1e6, 3]},
                        "contact.c1": {"linspace": [300.0, 1500.0, 3]}},
@@ -74,12 +90,12 @@ def test_every_point_once_with_metrics(grid):
     assert len(ok) == 9
     assert sorted(set(ok["contact.k"])) == [1e4, 1e5, 1e6]
     assert sorted(set(ok["contact.c1"])) == [300.0, 900.0, 1500.0]
-    for col in metrics.names(GROUPS):
+    for col in metrics.names(GROUPS) + list(metrics.VERDICT_COLUMNS):
         assert col in df
     # the left leg lifts off and lands within this scenario (paper: ~0.8 s / ~1.1 s)
     assert ok["leg[2].liftoff"].between(0.7, 0.95).all()
     assert ok["leg[2].landing"].between(1.0, 1.2).all()
-    assert not ok["fell"].any()
+    assert (ok["verdict"] == "ok").all() and ok["verdict_time"].isna().all()
     assert (ok["wall_time"] > 0).all()
     assert load_results(out / "results.parquet")["key"].is_unique
 
@@ -91,7 +107,7 @@ def test_metrics_bit_identical_to_fresh_fmpy_run(grid, fmu_path, k, c1):
     row = df[(df["contact.k"] == k) & (df["contact.c1"] == c1)].iloc[0]
     res = simulate_fmu(fmu_path, stop_time=1.2, output_interval=1e-3,
                        start_values={"contact.k": k, "contact.c1": c1}, output=metrics.outputs(GROUPS))
-    expected = metrics.compute(res, GROUPS)
+    expected = compute(res, fmu_path)
     diffs = {n: (row[n], v) for n, v in expected.items() if not same(type(v)(row[n]), v)}
     assert not diffs
 
@@ -103,7 +119,7 @@ def test_failing_point_recorded_with_fmu_message(grid):
     r = bad.iloc[0]
     assert r["status"] == "failed"
     assert "contact.k" in r["message"] and "must not be negative" in r["message"]
-    assert np.isnan(r["leg[2].joint[3].tau.peak"])
+    assert np.isnan(r["leg[2].joint[3].tau.peak"]) and r["verdict"] == "failed"
 
 
 class Stop(Exception):
@@ -134,8 +150,8 @@ def test_resume_after_interruption(fmu_path, client, tmp_path):
     assert again == []
 
 
-def test_lhs_design_is_seeded_and_stratified():
-    d = {"design": "lhs", "samples": 8, "seed": 3,
+def test_lhs_design_is_seeded_and_stratified(fmu_path):
+    d = {"design": "lhs", "samples": 8, "seed": 3, "fmu": fmu_path,
          "parameters": {"contact.k": {"min": 1e4, "max": 1e6, "scale": "log"},
                         "contact.c1": {"min": 300.0, "max": 1500.0}}}
     a, b = spec_mod.from_dict(d), spec_mod.from_dict(d)
@@ -233,7 +249,7 @@ def small(fmu_path, name, points, stop=0.5):
 def fresh_metrics(fmu_path, params, stop):
     res = simulate_fmu(fmu_path, stop_time=stop, output_interval=1e-3, start_values=params,
                        output=metrics.outputs(GROUPS))
-    return metrics.compute(res, GROUPS)
+    return compute(res, fmu_path)
 
 
 def assert_same_metrics(row, expected):
@@ -280,13 +296,20 @@ def test_worker_death_retried_then_recorded(fmu_path, client, tmp_path):
 @pytest.fixture
 def remote_cluster(tmp_path):
     """A scheduler and a worker as separate processes, the worker started in another
-    directory with no PYTHONPATH: it cannot import `study` nor find the FMU by itself."""
+    directory: it cannot import `study` nor find the FMU by itself. The venv has the package
+    installed (editable), so the only PYTHONPATH entry is a sitecustomize that takes the
+    editable install's finder out again, as on a machine without the package."""
     import os
     import subprocess
     import sys
     import time
     dask_bin = os.path.join(os.path.dirname(sys.executable), "dask")
-    env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
+    hide = tmp_path / "hide-study"
+    hide.mkdir()
+    (hide / "sitecustomize.py").write_text(
+        "import sys\nsys.meta_path[:] = [f for f in sys.meta_path\n"
+        "                 if 'triwheel_study' not in getattr(f, '__module__', '')]\n")
+    env = {**{k: v for k, v in os.environ.items() if k != "PYTHONPATH"}, "PYTHONPATH": str(hide)}
     wd = tmp_path / "worker-cwd"
     wd.mkdir()
     sched_file = tmp_path / "scheduler.json"
