@@ -100,7 +100,7 @@ def _dry_run(study, out, check):
         if problems:
             raise spec_mod.SpecError(problems)
     meta = study_metadata(study)
-    names = sorted({n for p in study.points for n in p}, key=lambda n: (n not in study.swept, n))
+    names = list(study.swept) + sorted({n for p in study.points for n in p} - set(study.swept))
     print("#\t" + "\t".join(label(n, meta) for n in names))
     for k, p in enumerate(study.points):
         print(f"{k + 1}\t" + "\t".join(f"{p[n]!r}" if n in p else "-" for n in names))
