@@ -37,6 +37,23 @@ def _ran(df):
     return df[df["status"] == "ok"]
 
 
+def _texts(fig):
+    """Every label, title and colour-bar label of a figure (returned by each plot, so a test
+    can check the names and units that are drawn)."""
+    out = [fig._suptitle.get_text()] if fig._suptitle is not None else []
+    for ax in fig.axes:
+        out += [ax.get_title(), ax.get_xlabel(), ax.get_ylabel()]
+    return [t for t in out if t]
+
+
+def _save(fig, png, dpi=120):
+    texts = _texts(fig)
+    fig.tight_layout()
+    fig.savefig(png, dpi=dpi)
+    plt.close(fig)
+    return texts
+
+
 def heatmap(df, metric, x, y, png):
     meta = _meta(df)
     table = _ran(df).pivot_table(index=y, columns=x, values=metric, aggfunc="mean")
@@ -51,9 +68,7 @@ def heatmap(df, metric, x, y, png):
     ax.set_ylabel(label(y, meta))
     fig.colorbar(im, ax=ax, label=label(metric, meta))
     ax.set_title(f"{label(metric, meta)}\nover {x} and {y}", fontsize=10)
-    fig.tight_layout()
-    fig.savefig(png, dpi=120)
-    plt.close(fig)
+    return _save(fig, png)
 
 
 def line(df, metric, x, png, by=None):
@@ -73,9 +88,7 @@ def line(df, metric, x, png, by=None):
     if by:
         ax.legend(fontsize=8)
     ax.grid(True, alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(png, dpi=120)
-    plt.close(fig)
+    return _save(fig, png)
 
 
 def small_multiples(df, metric, params, png):
@@ -98,9 +111,7 @@ def small_multiples(df, metric, params, png):
     for ax in list(axes.flat)[n:]:
         ax.axis("off")
     fig.suptitle(label(metric, meta), fontsize=11)
-    fig.tight_layout()
-    fig.savefig(png, dpi=110)
-    plt.close(fig)
+    return _save(fig, png, dpi=110)
 
 
 def indices(table, metric, meta, png):
@@ -117,13 +128,11 @@ def indices(table, metric, meta, png):
         kind = "Sobol'"
     else:
         ax.bar(x, table["mu_star"], 0.6, yerr=table["mu_star_conf"], capsize=3, label="mu*")
-        ax.set_ylabel(f"Morris mu* [{unit(metric, meta) or '-'} per unit of the sampled range]")
+        ax.set_ylabel(f"Morris mu* [{unit(metric, meta) or '-'}] (effect over the whole range)")
         kind = "Morris"
     ax.set_xticks(x, names, fontsize=8)
     ax.axhline(0, color="k", lw=0.6)
     ax.legend(fontsize=8)
     ax.set_title(f"{kind} sensitivity of {label(metric, meta)}", fontsize=10)
     ax.grid(True, axis="y", alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(png, dpi=120)
-    plt.close(fig)
+    return _save(fig, png)

@@ -43,6 +43,7 @@ import os
 import signal
 import time
 import uuid
+import warnings
 from collections import deque
 from pathlib import Path
 
@@ -71,7 +72,9 @@ def _client(scheduler, n_workers):
         # Ctrl-C reaches the driver alone, which then shuts the cluster down in order.
         old = signal.signal(signal.SIGINT, signal.SIG_IGN) if _main_thread() else None
         try:
-            with dask.config.set({"distributed.scheduler.allowed-failures": 0}):
+            with dask.config.set({"distributed.scheduler.allowed-failures": 0}), warnings.catch_warnings():
+                # the scheduler's HTTP server (health routes) moves on if 8787 is taken
+                warnings.filterwarnings("ignore", message="Port .* is already in use")
                 cluster = LocalCluster(n_workers=n_workers or os.cpu_count() or 1, threads_per_worker=1,
                                        processes=True, host="127.0.0.1", dashboard_address=None)
         finally:
@@ -96,11 +99,21 @@ class StudyInterrupted(KeyboardInterrupt):
         self.done, self.total, self.out = done, total, out
 
 
-def _quiet_shutdown():
-    # After Ctrl-C the cancelled tasks and closing comms make distributed log
-    # CancelledError / CommClosedError tracebacks that say nothing about the study.
+def _quiet_logs():
     for name in ("distributed", "tornado", "asyncio"):
         logging.getLogger(name).setLevel(logging.CRITICAL)
+
+
+def _quiet_shutdown(client, own_cluster):
+    # After Ctrl-C the closing cluster cancels the tasks in flight and its comms, and
+    # distributed logs CancelledError / CommClosedError lines that say nothing about the
+    # study: silence them here and, on our own LocalCluster, on its workers.
+    _quiet_logs()
+    if own_cluster:
+        try:
+            client.run(_quiet_logs, wait=True)
+        except Exception:
+            pass
 
 
 def _pickled_metrics(funcs) -> bytes | None:
@@ -269,12 +282,12 @@ def run_study(spec_or_path, scheduler=None, out=None, workers=None, progress=Tru
                         on_result(r)
         except KeyboardInterrupt:
             interrupted = True
-            _quiet_shutdown()
+            _quiet_shutdown(client, cluster is not None)
             raise
         finally:
             bar.close()
             try:
-                if live:
+                if live and not interrupted:  # after Ctrl-C the workers just go (no cancel noise)
                     client.cancel(list(live))
                 for f in live:
                     f.release()
@@ -320,6 +333,7 @@ def summarize(df, study, ran, skipped, elapsed, out, meta=None) -> str:
                                              "tau.ref_deviation", "verdict_time"]
             + [f.metric_name for f in study.custom] if c in df]
     ok = df[df["status"] == "ok"] if len(df) else df
+    cols = [c for c in cols if len(ok) and pd.to_numeric(ok[c], errors="coerce").notna().any()]
     if len(ok) and cols:
         w = max(len(label(c, meta)) for c in cols)
         lines.append(f"  {'column [unit]':<{w}}  {'min':>12} {'median':>12} {'max':>12}")

@@ -76,8 +76,9 @@ def analyze(study, df, metric, conf_level=0.95, num_resamples=200) -> pd.DataFra
     """Indices of `metric` for each parameter of a sobol or morris study.
 
     sobol -> columns S1, S1_conf, ST, ST_conf (conf: half-width of the `conf_level`
-    bootstrap interval); morris -> mu_star, mu_star_conf, mu, sigma (in the metric's unit
-    per unit of the sampling space: per decade for log-scale parameters).
+    bootstrap interval); morris -> mu_star, mu_star_conf, mu, sigma, in the metric's unit:
+    SALib's elementary effects are per unit of the normalised range, i.e. the change of the
+    metric over the parameter's whole range (min..max, or its decades for log scale).
     """
     p = study.problem
     if p is None:
