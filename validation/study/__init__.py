@@ -50,29 +50,15 @@ def _drop_stale_submodules():
 _drop_stale_submodules()
 
 
+# public name -> (submodule, attribute), imported on first use
+_LAZY = {"run_study": ("runner", "run_study"), "Study": ("spec", "Study"), "SpecError": ("spec", "SpecError"),
+         "load_spec": ("spec", "load"), "load_results": ("store", "load"), "metric": ("metrics", "metric"),
+         "analyze": ("sensitivity", "analyze"), "write_report": ("report", "write")}
+
+
 def __getattr__(name):
-    if name == "run_study":
-        from .runner import run_study
-        return run_study
-    if name == "Study":
-        from .spec import Study
-        return Study
-    if name == "load_spec":
-        from .spec import load
-        return load
-    if name == "load_results":
-        from .store import load
-        return load
-    if name == "SpecError":
-        from .spec import SpecError
-        return SpecError
-    if name == "metric":
-        from .metrics import metric
-        return metric
-    if name == "analyze":
-        from .sensitivity import analyze
-        return analyze
-    if name == "write_report":
-        from .report import write
-        return write
+    if name in _LAZY:
+        import importlib
+        mod, attr = _LAZY[name]
+        return getattr(importlib.import_module(f"{__name__}.{mod}"), attr)
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

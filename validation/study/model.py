@@ -12,8 +12,6 @@ from __future__ import annotations
 
 import difflib
 import hashlib
-import shutil
-import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -101,51 +99,33 @@ class Preflight:
     """
 
     def __init__(self, fmu_path):
-        from fmpy import extract, instantiate_fmu, read_model_description
-        self._instantiate = instantiate_fmu
-        self.dir = extract(str(fmu_path), unzipdir=tempfile.mkdtemp(prefix="triwheel-preflight-"))
-        self.md = read_model_description(self.dir)
-        self.log = []
-        self._logger = self._on_log  # kept alive as long as the instance
-        self.inst = None
-
-    def _on_log(self, env, instance, status, category, message):
-        self.log.append(message.decode("utf-8", "replace") if isinstance(message, bytes) else str(message))
+        from .worker import _Slot
+        self.slot = _Slot(str(fmu_path))  # the workers' own extract/instantiate/reset/log
 
     def check(self, start_values, stop_time=None) -> str | None:
         from fmpy.simulation import (apply_start_values, settable_in_initialization_mode,
                                      settable_in_instantiated)
         from .lean import times
-        self.log.clear()
+        s = self.slot
+        s.log.clear()
         try:
-            if self.inst is None:
-                self.inst = self._instantiate(self.dir, self.md, "CoSimulation", logger=self._logger)
-            else:
-                self.inst.reset()
-            start, stop, tol = times(self.md, stop_time)
-            self.inst.setupExperiment(tolerance=tol, startTime=start, stopTime=stop)
-            rest = apply_start_values(self.inst, self.md, dict(start_values), settable=settable_in_instantiated)
-            self.inst.enterInitializationMode()
-            rest = apply_start_values(self.inst, self.md, rest, settable=settable_in_initialization_mode)
-            self.inst.exitInitializationMode()
+            inst = s.instance()
+            s.dirty = True
+            start, stop, tol = times(s.md, stop_time)
+            inst.setupExperiment(tolerance=tol, startTime=start, stopTime=stop)
+            rest = apply_start_values(inst, s.md, dict(start_values), settable=settable_in_instantiated)
+            inst.enterInitializationMode()
+            rest = apply_start_values(inst, s.md, rest, settable=settable_in_initialization_mode)
+            inst.exitInitializationMode()
             if rest:
                 return "could not be set: " + ", ".join(rest)
-            self.inst.terminate()
+            inst.terminate()
             return None
         except Exception as e:
-            self.discard()
-            msgs = [m for m in self.log if m.strip()]
+            s.discard()
+            msgs = [m for m in s.log if m.strip()]
             # the FMU's log line is "fmi2Function: the rule"; it is the clearest part
             return msgs[-1].split(": ", 1)[-1] if msgs else f"{type(e).__name__}: {e}"
 
-    def discard(self):
-        if self.inst is not None:
-            try:
-                self.inst.freeInstance()
-            except Exception:
-                pass
-        self.inst = None
-
     def close(self):
-        self.discard()
-        shutil.rmtree(self.dir, ignore_errors=True)
+        self.slot.close()

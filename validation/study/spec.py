@@ -158,6 +158,17 @@ def _keys(table, allowed, where, problems, hint=None):
             problems.append(msg)
 
 
+def _subtable(d, name, allowed, problems):
+    t = d.get(name, {})
+    if not isinstance(t, dict):
+        problems.append(f"{name}: give a table [{name}]")
+        return {}
+    _keys(t, allowed, f"[{name}]", problems,
+          hint=(TOP_KEYS, f" (a top-level key written after [{name}] belongs to [{name}] in "
+                          "TOML: move it above the first [table])"))
+    return t
+
+
 def _is_num(x):
     return isinstance(x, (int, float, np.integer, np.floating)) and not isinstance(x, (bool, np.bool_))
 
@@ -365,20 +376,8 @@ def from_dict(d: dict, base: Path | None = None, custom_metrics=(), source=None)
     if not isinstance(d, dict):
         raise SpecError([f"a study spec is a table (dict), not {type(d).__name__}"], source)
     _keys(d, TOP_KEYS, "spec", problems)
-    sc = d.get("scenario", {})
-    if not isinstance(sc, dict):
-        problems.append("scenario: give a table [scenario]")
-        sc = {}
-    _keys(sc, SCENARIO_KEYS, "[scenario]", problems,
-          hint=(TOP_KEYS, " (a top-level key written after [scenario] belongs to [scenario] in "
-                          "TOML: move it above the first [table])"))
-    vd = d.get("verdict", {})
-    if not isinstance(vd, dict):
-        problems.append("verdict: give a table [verdict]")
-        vd = {}
-    _keys(vd, VERDICT_KEYS, "[verdict]", problems,
-          hint=(TOP_KEYS, " (a top-level key written after [verdict] belongs to [verdict] in "
-                          "TOML: move it above the first [table])"))
+    sc = _subtable(d, "scenario", SCENARIO_KEYS, problems)
+    vd = _subtable(d, "verdict", VERDICT_KEYS, problems)
 
     fmu = Path(d["fmu"]) if "fmu" in d else DEFAULT_FMU
     if not fmu.is_absolute():
