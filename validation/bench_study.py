@@ -1,4 +1,5 @@
-"""Throughput of the study runner on the default cycle (4.6 s at 1 ms), 1 and 2 workers.
+"""Throughput of the study runner on the default cycle (4.6 s at 1 ms), 1 and 2 workers,
+and of a Sobol' study (--sobol N: N base samples of contact.k, c1, c2 -> 5 N runs).
 
 Not a test (no timing assertions anywhere): prints
 - the in-process cost of one run with the lean loop the workers use (cached instance, reset),
@@ -8,7 +9,8 @@ Not a test (no timing assertions anywhere): prints
   Dask path over the in-process lean run, and the projected time of a 1,000-point study.
 
 The FMU is copied first, so a rebuild of target/fmu while this runs cannot mix two models.
-Run from validation/:  ../.venv/bin/python bench_study.py [N_POINTS] [--chunk N]
+Run:  .venv/bin/python validation/bench_study.py [N_POINTS] [--chunk N] [--workers 1 2] [--sobol 1024]
+The time of a study includes the FMU's pre-flight check of every point (printed apart).
 """
 
 import argparse
@@ -23,7 +25,7 @@ from fmpy import simulate_fmu
 from study import metrics, run_study, spec as spec_mod, worker
 from study.ship import sha_file
 
-GROUPS = list(spec_mod.METRIC_GROUPS)
+GROUPS = list(spec_mod.DEFAULT_GROUPS)
 
 
 def bench_spec(n, fmu):
@@ -31,6 +33,14 @@ def bench_spec(n, fmu):
     return {"name": "bench", "design": "lhs", "samples": n, "seed": 7, "fmu": fmu,
             "scenario": {"output_interval": 1e-3},
             "parameters": {"contact.c1": {"min": 400.0, "max": 1200.0},
+                           "contact.c2": {"min": 400.0, "max": 1200.0}}}
+
+
+def sobol_spec(n, fmu):
+    return {"name": "bench-sobol", "design": "sobol", "samples": n, "seed": 7, "fmu": fmu,
+            "scenario": {"output_interval": 1e-3},
+            "parameters": {"contact.k": {"min": 3e4, "max": 3e5, "scale": "log"},
+                           "contact.c1": {"min": 400.0, "max": 1200.0},
                            "contact.c2": {"min": 400.0, "max": 1200.0}}}
 
 
@@ -47,6 +57,9 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("n", nargs="?", type=int, default=60)
     ap.add_argument("--chunk", type=int, help="fixed chunk size (default adaptive)")
+    ap.add_argument("--workers", type=int, nargs="+", default=[1, 2])
+    ap.add_argument("--sobol", type=int, help="also a Sobol' study of N base samples on 2 workers")
+    ap.add_argument("--skip-inprocess", action="store_true")
     a = ap.parse_args()
     import os
     print("load average before (1, 5, 15 min): %.2f %.2f %.2f on %d cores" % (*os.getloadavg(), os.cpu_count()))
@@ -62,9 +75,11 @@ def main():
 
         it = iter(range(10 ** 9))
 
+        ref = worker.slot(sha).reference()
+
         def lean():
             sv = pts[next(it) % len(pts)]
-            metrics.compute(worker.simulate(sha, sv, None, 1e-3, out), GROUPS)
+            metrics.compute(worker.simulate(sha, sv, None, 1e-3, out), GROUPS, None, (), (), ref)
 
         s = worker.slot(sha)
 
@@ -73,12 +88,19 @@ def main():
             s.dirty = True
             res = simulate_fmu(s.dir, stop_time=4.6, output_interval=1e-3, start_values=pts[0], output=out,
                                model_description=s.md, fmu_instance=inst)
-            metrics.compute(res, GROUPS)
+            metrics.compute(res, GROUPS, None, (), (), ref)
 
         def fresh():
             res = simulate_fmu(str(fmu), stop_time=4.6, output_interval=1e-3, start_values=pts[0], output=out)
-            metrics.compute(res, GROUPS)
+            metrics.compute(res, GROUPS, None, (), (), ref)
 
+        t = time.perf_counter()
+        n_bad = len(spec_mod.preflight(study))
+        pre = time.perf_counter() - t
+        print(f"pre-flight (the FMU's check of every point, in the driver): {len(study.points)} points in "
+              f"{pre:.2f} s = {pre / len(study.points) * 1e3:.2f} ms/point ({n_bad} rejected)")
+        if a.skip_inprocess:
+            return studies(a, study, fmu)
         lean()  # extract + instantiate once, as a worker does
         # Interleaved rounds, so that a change in machine load hits both loops alike; the
         # minimum is the least disturbed run, CPU time is the thread's own (the FMU is
@@ -100,36 +122,43 @@ def main():
         saved = statistics.median(cpus["cached"]) - statistics.median(cpus["lean"])
         print(f"  lean loop saves {saved * 1e3:.0f} ms CPU per run over simulate_fmu on a cached instance")
 
-        from distributed import Client, LocalCluster
-        import dask
-        for workers in (1, 2):
-            t = time.perf_counter()
-            with dask.config.set({"distributed.scheduler.allowed-failures": 0}):
-                cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                                       host="127.0.0.1", dashboard_address=None)
-            client = Client(cluster)
-            start = time.perf_counter() - t
-            try:
-                with tempfile.TemporaryDirectory() as d:
-                    t = time.perf_counter()
-                    df = run_study(study, scheduler=client, out=d, progress=False, summary=False,
-                                   chunk=a.chunk)
-                    total = time.perf_counter() - t
-            finally:
-                client.close()
-                cluster.close()
-            ok = int((df["status"] == "ok").sum())
-            rate = len(df) / total
-            per_run = total * workers / len(df)
-            print(f"{workers} worker(s): {len(df)} runs ({ok} ok) in {total:.1f} s = {rate:.2f} runs/s "
-                  f"(cluster start {start:.1f} s, once per study); per run per worker {per_run * 1e3:.0f} ms, "
-                  f"worker-side run {df['wall_time'].mean() * 1e3:.0f} ms wall, {df['cpu_time'].mean() * 1e3:.0f} ms CPU; overhead of the Dask path vs "
-                  f"in-process lean run {(per_run - lean_s) * 1e3:+.0f} ms/run, of which Dask + driver "
-                  f"beyond the worker-side run {(per_run - df['wall_time'].mean()) * 1e3:+.0f} ms/run; "
-                  f"1000 points -> {start + 1000 / rate:.0f} s")
-        print("load average after: %.2f %.2f %.2f" % os.getloadavg())
+        studies(a, study, fmu)
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
+
+
+def studies(a, study, fmu):
+    import os
+    from distributed import Client, LocalCluster
+    import dask
+    runs = [(w, study) for w in a.workers]
+    if a.sobol:
+        runs.append((2, spec_mod.from_dict(sobol_spec(a.sobol, str(fmu)))))
+    for workers, study in runs:
+        t = time.perf_counter()
+        with dask.config.set({"distributed.scheduler.allowed-failures": 0}):
+            cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
+                                   host="127.0.0.1", dashboard_address=None)
+        client = Client(cluster)
+        start = time.perf_counter() - t
+        try:
+            with tempfile.TemporaryDirectory() as d:
+                t = time.perf_counter()
+                df = run_study(study, scheduler=client, out=d, progress=False, summary=False,
+                               chunk=a.chunk)
+                total = time.perf_counter() - t
+        finally:
+            client.close()
+            cluster.close()
+        ok = int((df["status"] == "ok").sum())
+        rate = len(df) / total
+        per_run = total * workers / len(df)
+        print(f"{study.name}, {workers} worker(s): {len(df)} runs ({ok} ok) in {total:.1f} s = {rate:.2f} runs/s "
+              f"(cluster start {start:.1f} s, once per study); per run per worker {per_run * 1e3:.0f} ms, "
+              f"worker-side run {df['wall_time'].mean() * 1e3:.0f} ms wall, {df['cpu_time'].mean() * 1e3:.0f} ms CPU; "
+              f"Dask + driver beyond the worker-side run {(per_run - df['wall_time'].mean()) * 1e3:+.0f} ms/run; "
+              f"1000 points -> {start + 1000 / rate:.0f} s")
+    print("load average after: %.2f %.2f %.2f" % os.getloadavg())
 
 
 if __name__ == "__main__":

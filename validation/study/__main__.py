@@ -114,19 +114,20 @@ def _dry_run(study, out, check):
 
 def _plot(a):
     from . import plot
+    from .meta import slug
     df, base = _results(a.results)
     if not (a.heatmap or a.line):
         raise spec_mod.SpecError(["plot: give --heatmap and/or --line"])
     if a.heatmap:
         m, x, y = a.heatmap
         _columns(df, m, x, y)
-        png = a.png or base / f"heatmap_{m}_{x}_{y}.png"
+        png = a.png or base / f"heatmap_{slug(m)}_{slug(x)}_{slug(y)}.png"
         plot.heatmap(df, m, x, y, png)
         print(png)
     if a.line:
         m, x = a.line
         _columns(df, m, x, a.by)
-        png = a.png or base / f"line_{m}_{x}.png"
+        png = a.png or base / f"line_{slug(m)}_{slug(x)}.png"
         plot.line(df, m, x, png, by=a.by)
         print(png)
     return 0
@@ -134,7 +135,7 @@ def _plot(a):
 
 def _sensitivity(a):
     from . import plot, sensitivity
-    from .meta import label
+    from .meta import label, slug
     df, base = _results(a.results)
     _columns(df, a.metric)
     study = spec_mod.from_metadata(df.attrs.get("study"))
@@ -145,7 +146,7 @@ def _sensitivity(a):
     print(f"{study.design} indices of {label(a.metric, df.attrs.get('study'))} "
           f"({len(study.samples)} samples, {len(df)} runs):")
     print(table.to_string(index=False, float_format=lambda v: f"{v:.4f}"))
-    png = a.png or base / f"sensitivity_{a.metric}.png"
+    png = a.png or base / f"sensitivity_{slug(a.metric)}.png"
     plot.indices(table, a.metric, df.attrs.get("study"), png)
     print(png)
     return 0

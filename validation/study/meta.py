@@ -70,6 +70,12 @@ def study_metadata(study) -> dict:
     }
 
 
+def slug(name) -> str:
+    """A file-name-safe form of a column name (plots of `leg[2].joint[3].tau.peak`)."""
+    import re
+    return re.sub(r"[^A-Za-z0-9_.-]+", "_", name)
+
+
 def unit(name, meta) -> str:
     return ((meta or {}).get("units") or {}).get(name, "") or ""
 

@@ -11,20 +11,15 @@ Everything is read from the results directory and its stored metadata.
 from __future__ import annotations
 
 import html
-import re
 from pathlib import Path
 
 import pandas as pd
 
 from . import plot
-from .meta import label, unit
+from .meta import label, slug as _slug, unit
 
 DEFAULT_METRICS = ("leg[2].joint[3].tau.peak", "penetration.max", "tilt.max", "tau.ref_deviation")
 N_EXTREME = 5
-
-
-def _slug(name):
-    return re.sub(r"[^A-Za-z0-9_.-]+", "_", name)
 
 
 def _table(df: pd.DataFrame, meta, header_units=True) -> str:
