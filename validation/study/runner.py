@@ -133,6 +133,23 @@ def _pickled_metrics(funcs) -> bytes | None:
             cloudpickle.unregister_pickle_by_value(sys.modules[m])
 
 
+class _Preflight:
+    """spec.preflight in a thread (the FMU's calls release the GIL); result() raises SpecError."""
+
+    def __init__(self, study, keys):
+        from concurrent.futures import ThreadPoolExecutor
+        self._ex = ThreadPoolExecutor(1, thread_name_prefix="triwheel-preflight")
+        self._fut = self._ex.submit(spec_mod.preflight, study, keys=keys)
+
+    def result(self):
+        problems = self._fut.result()
+        if problems:
+            raise spec_mod.SpecError(problems)
+
+    def close(self):
+        self._ex.shutdown(wait=True)
+
+
 def default_out(study) -> Path:
     return Path("results") / "studies" / study.name
 
@@ -185,20 +202,36 @@ def run_study(spec_or_path, scheduler=None, out=None, workers=None, progress=Tru
     processes are spawned and import the script's main module again.
     """
     study = spec_mod.load(spec_or_path, custom_metrics=custom_metrics)
-    if check and study.on_invalid == "error":
-        problems = spec_mod.preflight(study)
-        if problems:
-            raise spec_mod.SpecError(problems, getattr(spec_or_path, "source", None))
     out = Path(out) if out is not None else default_out(study)
-    from .meta import study_metadata
-    st = store_mod.Store(out, meta=study_metadata(study))
-    done = st.load()
+    done = store_mod.load(out) if out.exists() else pd.DataFrame()
     done_keys = set(done.loc[~done["status"].isin(RERUN_STATUSES), "key"]) if len(done) else set()
     todo = [(study.key(p), p) for p in study.points if study.key(p) not in done_keys]
     t0 = time.perf_counter()
     n_ok = n_failed = 0
     if todo:
-        client, cluster, own = _client(scheduler, workers)
+        # The FMU checks the points still to run before any of them runs. On our own
+        # LocalCluster that check (2.5 ms a point) overlaps with the cluster's start.
+        checking = check and study.on_invalid == "error"
+        pre = _Preflight(study, {k for k, _ in todo}) if checking else None
+        try:
+            if pre is not None and scheduler is not None:
+                pre.result()
+            client, cluster, own = _client(scheduler, workers)
+            if pre is not None:
+                try:
+                    pre.result()
+                except spec_mod.SpecError:
+                    if own:
+                        client.close()
+                    if cluster is not None:
+                        cluster.close()
+                    raise
+        finally:
+            if pre is not None:
+                pre.close()
+    from .meta import study_metadata
+    st = store_mod.Store(out, meta=study_metadata(study))
+    if todo:
         from distributed import as_completed
         from distributed.scheduler import KilledWorker
         bar = tqdm(total=len(todo), desc=study.name, unit="run", disable=not progress,

@@ -617,13 +617,16 @@ def _jsonable(x):
     return str(x)
 
 
-def preflight(study: Study, limit=20) -> list:
-    """Asks the FMU about every point (model.Preflight) -> one line per rejected point."""
+def preflight(study: Study, limit=20, keys=None) -> list:
+    """Asks the FMU about every point (model.Preflight), or those whose key is in `keys`
+    -> one line per rejected point (numbered as in the design)."""
     from .model import Preflight
     pf = Preflight(study.fmu)
     problems, n_bad = [], 0
     try:
         for k, p in enumerate(study.points):
+            if keys is not None and study.key(p) not in keys:
+                continue
             sv = {**study.fixed, **{n: v for n, v in p.items() if not n.startswith(TEST_PREFIX)}}
             msg = pf.check(sv, study.stop_time)
             if msg is not None:
