@@ -265,7 +265,7 @@ def test_timeout_recorded_then_rerun(fmu_path, client, tmp_path):
     s = small(fmu_path, "timeout", pts, stop=1.2)
     out = tmp_path / "timeout"
     df = run_study(s, scheduler=client, out=out, progress=False, summary=False, timeout=0.01, chunk=2)
-    assert (df["status"] == "timeout").all()
+    assert (df["status"] == "timeout").all() and (df["verdict"] == "timeout").all()
     assert df["message"].str.match(r"timeout after 0\.01 s at t = [0-9.e-]+ s$").all()
     assert (df["t_end"] < 1.2).all() and df["leg[2].joint[3].tau.peak"].isna().all()
     df = run_study(s, scheduler=client, out=out, progress=False, summary=False, chunk=2)
@@ -286,7 +286,7 @@ def test_worker_death_retried_then_recorded(fmu_path, client, tmp_path):
                    progress=False, summary=False, chunk=4, retries=1)
     assert len(df) == 4 and df["key"].is_unique and flag.exists()
     killer = df[df["contact.k"] == 3e5].iloc[0]
-    assert killer["status"] == "failed"
+    assert killer["status"] == "failed" and killer["verdict"] == "failed"
     assert killer["message"].startswith("worker died while running this point, 2 times: KilledWorker")
     ok = df[df["contact.k"] != 3e5]
     assert (ok["status"] == "ok").all()
