@@ -332,7 +332,10 @@ def run_study(spec_or_path, scheduler=None, out=None, workers=None, progress=Tru
                 if not interrupted:
                     raise
             if interrupted:
-                n_done = len(done_keys & {study.key(p) for p in study.points}) + n_ok + n_failed
+                # counted on disk: a Ctrl-C may land between a part's rename and our counters
+                on_disk = store_mod.load(out)
+                keys = {study.key(p) for p in study.points}
+                n_done = len(keys & set(on_disk.loc[~on_disk["status"].isin(RERUN_STATUSES), "key"])) if len(on_disk) else 0
                 raise StudyInterrupted(n_done, len(study.points), out) from None
     st.compact()
     df = st.load()
