@@ -211,3 +211,16 @@ def test_sobol_indices_of_ishigami_match_closed_form(fmu_path):
     # a value missing (a failed run) is refused, not estimated around
     with pytest.raises(ValueError, match="1 of 5120 samples have no value"):
         sensitivity.analyze(s, df.iloc[1:], "y")
+
+
+def test_shipped_study_files_pass_the_checks(fmu_path):
+    """validation/studies/*.toml are what a new user copies: each must pass every check."""
+    files = sorted((HERE / "studies").glob("*.toml"))
+    assert len(files) >= 3
+    for f in files:
+        with open(f, "rb") as fh:
+            d = tomllib.load(fh)
+        s = spec_mod.from_dict({**d, "fmu": fmu_path}, base=f.parent)
+        assert s.points, f
+        if d.get("on_invalid") != "record":
+            assert spec_mod.preflight(s, keys={s.key(p) for p in s.points[:20]}) == [], f
