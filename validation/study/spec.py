@@ -401,12 +401,10 @@ def from_dict(d: dict, base: Path | None = None, custom_metrics=(), source=None)
         for k in ("samples", "seed", "levels", "second_order"):
             if k in d:
                 problems.append(f"{k}: not used by the grid design (lhs, sobol, morris)")
-    if design in ("lhs", "grid") and "levels" in d:
+    if design in ("lhs", "sobol") and "levels" in d:
         problems.append("levels: for the morris design only")
-    if design != "sobol" and "second_order" in d and design != "grid":
+    if design in ("lhs", "morris") and "second_order" in d:
         problems.append("second_order: for the sobol design only")
-    if design == "sobol" and "levels" in d:
-        problems.append("levels: for the morris design only")
 
     groups = d.get("metrics", list(DEFAULT_GROUPS))
     if not isinstance(groups, list) or not all(isinstance(g, str) for g in groups):
