@@ -112,10 +112,9 @@ def main():
                 f()
                 walls[name].append(time.perf_counter() - w)
                 cpus[name].append(time.thread_time() - c)
-        lean_s = statistics.median(walls["lean"])
         fresh_s = timed(fresh, 3)
         ms = lambda xs: f"{statistics.median(xs) * 1e3:.0f} (min {min(xs) * 1e3:.0f})"
-        print(f"in-process, one default cycle (4.6 s at 1 ms) incl. metrics, median (min) of 6 interleaved:")
+        print("in-process, one default cycle (4.6 s at 1 ms) incl. metrics, median (min) of 6 interleaved:")
         print(f"  lean loop     {ms(walls['lean'])} ms/run wall, {ms(cpus['lean'])} ms/run CPU")
         print(f"  simulate_fmu  {ms(walls['cached'])} ms/run wall, {ms(cpus['cached'])} ms/run CPU "
               f"(cached instance); fresh (extract + instantiate) {fresh_s * 1e3:.0f} ms/run wall")

@@ -160,6 +160,16 @@ def test_lhs_design_is_seeded_and_stratified(fmu_path):
     assert sorted(np.floor((u - 4) / 2 * 8).astype(int)) == list(range(8))
 
 
+def wait_for_parts(proc, out, n, seconds):
+    """Until the study process `proc` has written n part files to `out` (or ended)."""
+    import time
+    deadline = time.monotonic() + seconds
+    while time.monotonic() < deadline and proc.poll() is None:
+        if len(list((out / "parts").glob("part-*.parquet"))) >= n:
+            return
+        time.sleep(0.02)
+
+
 def test_resume_after_sigkill_of_the_study(fmu_path, client, tmp_path):
     """Kill -9 the whole study (driver and its LocalCluster) mid-run: the results directory
     stays readable, and a rerun completes every point exactly once."""
@@ -167,7 +177,6 @@ def test_resume_after_sigkill_of_the_study(fmu_path, client, tmp_path):
     import signal
     import subprocess
     import sys
-    import time
     from pathlib import Path
 
     toml = tmp_path / "kill.toml"
@@ -180,11 +189,7 @@ def test_resume_after_sigkill_of_the_study(fmu_path, client, tmp_path):
                              "--workers", "1", "--no-progress"], cwd=here, start_new_session=True,
                             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     try:
-        deadline = time.monotonic() + 40
-        while time.monotonic() < deadline and proc.poll() is None:
-            if len(list((out / "parts").glob("part-*.parquet"))) >= 2:
-                break
-            time.sleep(0.02)
+        wait_for_parts(proc, out, 2, 40)
     finally:
         if proc.poll() is None:
             os.killpg(proc.pid, signal.SIGKILL)
@@ -630,7 +635,6 @@ def test_ctrl_c_to_the_process_group_then_resume(fmu_path, client, tmp_path):
     import signal
     import subprocess
     import sys
-    import time
     toml = tmp_path / "int.toml"
     toml.write_text(f'name = "int"\nfmu = "{fmu_path}"\n[scenario]\nstop_time = 1.2\n'
                     '[parameters."contact.k"]\nlogspace = [1e4, 1e6, 3]\n'
@@ -640,11 +644,7 @@ def test_ctrl_c_to_the_process_group_then_resume(fmu_path, client, tmp_path):
                              "--workers", "1", "--no-progress", "--chunk", "1"], cwd=tmp_path,
                             start_new_session=True, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     try:
-        deadline = time.monotonic() + 60
-        while time.monotonic() < deadline and proc.poll() is None:
-            if len(list((out / "parts").glob("part-*.parquet"))) >= 2:
-                break
-            time.sleep(0.02)
+        wait_for_parts(proc, out, 2, 60)
         os.killpg(proc.pid, signal.SIGINT)
         stdout, stderr = proc.communicate(timeout=60)
     finally:
