@@ -57,7 +57,7 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("n", nargs="?", type=int, default=60)
     ap.add_argument("--chunk", type=int, help="fixed chunk size (default adaptive)")
-    ap.add_argument("--workers", type=int, nargs="+", default=[1, 2])
+    ap.add_argument("--workers", type=int, nargs="*", default=[1, 2], help="worker counts of the N-point study (none: skip it)")
     ap.add_argument("--sobol", type=int, help="also a Sobol' study of N base samples on 2 workers")
     ap.add_argument("--skip-inprocess", action="store_true")
     a = ap.parse_args()

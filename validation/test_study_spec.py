@@ -224,3 +224,10 @@ def test_shipped_study_files_pass_the_checks(fmu_path):
         assert s.points, f
         if d.get("on_invalid") != "record":
             assert spec_mod.preflight(s, keys={s.key(p) for p in s.points[:20]}) == [], f
+
+
+def test_unreachable_scheduler_is_one_line():
+    from study.runner import _client
+    with pytest.raises(SpecError) as e:
+        _client("tcp://127.0.0.1:1", None, connect_timeout="1s")
+    assert e.value.problems[0].startswith("scheduler tcp://127.0.0.1:1: cannot connect (OSError: Timed out")

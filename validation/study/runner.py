@@ -61,7 +61,7 @@ RERUN_STATUSES = ("timeout",)
 IN_FLIGHT_PER_THREAD = 2
 
 
-def _client(scheduler, n_workers):
+def _client(scheduler, n_workers, connect_timeout="30s"):
     """-> (client, cluster or None, whether we own the client). `scheduler` may be None,
     an address or a Client (used as is and left open)."""
     import dask
@@ -82,7 +82,10 @@ def _client(scheduler, n_workers):
                 signal.signal(signal.SIGINT, old)
         return Client(cluster), cluster, True
     if isinstance(scheduler, str):
-        return Client(scheduler), None, True
+        try:
+            return Client(scheduler, timeout=connect_timeout), None, True
+        except (OSError, TimeoutError) as e:
+            raise spec_mod.SpecError([f"scheduler {scheduler}: cannot connect ({type(e).__name__}: {e})"]) from None
     return scheduler, None, False
 
 
@@ -208,6 +211,8 @@ def run_study(spec_or_path, scheduler=None, out=None, workers=None, progress=Tru
     todo = [(study.key(p), p) for p in study.points if study.key(p) not in done_keys]
     t0 = time.perf_counter()
     n_ok = n_failed = 0
+    from .meta import study_metadata
+    meta = study_metadata(study)
     if todo:
         # The FMU checks the points still to run before any of them runs. On our own
         # LocalCluster that check (2.5 ms a point) overlaps with the cluster's start.
@@ -229,8 +234,7 @@ def run_study(spec_or_path, scheduler=None, out=None, workers=None, progress=Tru
         finally:
             if pre is not None:
                 pre.close()
-    from .meta import study_metadata
-    st = store_mod.Store(out, meta=study_metadata(study))
+    st = store_mod.Store(out, meta=meta)
     if todo:
         from distributed import as_completed
         from distributed.scheduler import KilledWorker
