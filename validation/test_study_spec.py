@@ -136,7 +136,7 @@ def test_cli_dry_run_prints_design_and_checks_with_the_fmu(fmu_path, tmp_path):
 def test_rejected_point_stops_the_study_before_it_runs(fmu_path, tmp_path):
     d = {"fmu": fmu_path, "parameters": {"contact.k": {"values": [1e5, -1.0]}}}
     with pytest.raises(SpecError) as e:
-        run_study(d, out=tmp_path / "out", progress=False)  # would start a LocalCluster if it got that far
+        run_study(d, out=tmp_path / "out", progress=False, workers=1)  # its own LocalCluster starts meanwhile
     assert e.value.problems == ["point 2 {contact.k = -1.0}: the FMU rejects it: parameter `contact.k` = -1: "
                                 "must not be negative"]
     assert not (tmp_path / "out").exists()
