@@ -642,6 +642,9 @@ def preflight(study: Study, limit=20, keys=None) -> list:
 def load(spec, custom_metrics=()) -> Study:
     """Accepts a Study, a dict (as parsed TOML) or a path to a TOML file; raises SpecError."""
     if isinstance(spec, Study):
+        if custom_metrics:
+            raise SpecError(["custom_metrics: give them where the Study is made "
+                             "(load_spec(path, custom_metrics=...)), not with a ready Study"])
         return spec
     if isinstance(spec, dict):
         return from_dict(spec, custom_metrics=custom_metrics)
