@@ -369,34 +369,29 @@ def _outputs_problems(model, names, where, problems):
             problems.append(f"{where}: {n!r} is {v.type}; only Real variables can be recorded")
 
 
-def from_dict(d: dict, base: Path | None = None, custom_metrics=(), source=None) -> Study:
-    """Checks a parsed spec against the FMU and expands its design; raises SpecError."""
+def _fmu(d, base, problems):
+    """-> (resolved path, model.Model or None)."""
     from .model import model as load_model
-    problems = []
-    if not isinstance(d, dict):
-        raise SpecError([f"a study spec is a table (dict), not {type(d).__name__}"], source)
-    _keys(d, TOP_KEYS, "spec", problems)
-    sc = _subtable(d, "scenario", SCENARIO_KEYS, problems)
-    vd = _subtable(d, "verdict", VERDICT_KEYS, problems)
-
     fmu = Path(d["fmu"]) if "fmu" in d else DEFAULT_FMU
     if not fmu.is_absolute():
         fmu = (base or Path.cwd()) / fmu
-    model = None
     if not fmu.is_file():
         problems.append(f"fmu: no such file {fmu}" + (
             " (build it: cargo build --release --workspace && cargo run --release -q -p fmu-build)"
             if "fmu" not in d else ""))
-    else:
-        try:
-            model = load_model(fmu)
-        except Exception as e:
-            problems.append(f"fmu: {fmu} is not a readable FMU: {type(e).__name__}: {e}")
+        return fmu, None
+    try:
+        return fmu, load_model(fmu)
+    except Exception as e:
+        problems.append(f"fmu: {fmu} is not a readable FMU: {type(e).__name__}: {e}")
+        return fmu, None
 
+
+def _design(d, problems):
     design = d.get("design", "grid")
     if design not in DESIGNS:
         problems.append(f"design = {design!r}: must be one of {', '.join(DESIGNS)}{_mean(str(design), DESIGNS)}")
-        design = None
+        return None
     if design == "grid":
         for k in ("samples", "seed", "levels", "second_order"):
             if k in d:
@@ -405,7 +400,11 @@ def from_dict(d: dict, base: Path | None = None, custom_metrics=(), source=None)
         problems.append("levels: for the morris design only")
     if design in ("lhs", "morris") and "second_order" in d:
         problems.append("second_order: for the sobol design only")
+    return design
 
+
+def _metric_settings(d, base, custom_metrics, model, problems):
+    """-> (metric groups, recorded outputs, custom metric functions)."""
     groups = d.get("metrics", list(DEFAULT_GROUPS))
     if not isinstance(groups, list) or not all(isinstance(g, str) for g in groups):
         problems.append(f"metrics = {groups!r}: give a list of metric groups ({', '.join(METRIC_GROUPS)})")
@@ -424,36 +423,38 @@ def from_dict(d: dict, base: Path | None = None, custom_metrics=(), source=None)
         if not callable(f):
             problems.append(f"custom metric {f!r} is not a function")
     custom = [metrics_mod.as_metric(f) for f in custom if callable(f)]
-    seen_m = {}
+    builtin, seen = set(metrics_mod.names(groups, record, ())), set()
     for f in custom:
-        if f.metric_name in seen_m:
+        if f.metric_name in seen:
             problems.append(f"custom metric name {f.metric_name!r} is used twice")
-        seen_m[f.metric_name] = f
-    builtin = set(metrics_mod.names(groups, record, ()))
-    for f in custom:
         if f.metric_name in builtin:
             problems.append(f"custom metric name {f.metric_name!r} is a built-in column")
+        seen.add(f.metric_name)
     if model is not None:
         _outputs_problems(model, record, "record", problems)
         for f in custom:
             _outputs_problems(model, f.metric_outputs, f"custom metric {f.metric_name!r} outputs", problems)
+    return groups, record, custom
 
-    on_invalid = d.get("on_invalid", "error")
-    if on_invalid not in ("error", "record"):
-        problems.append(f"on_invalid = {on_invalid!r}: 'error' or 'record'")
 
+def _verdict_limits(vd, problems):
     tilt_deg = vd.get("tilt_deg", metrics_mod.FALL_TILT_DEG)
     if not _is_num(tilt_deg) or not 0 < tilt_deg <= 180:
         problems.append(f"verdict.tilt_deg = {tilt_deg!r}: give degrees in (0, 180]")
+        tilt_deg = metrics_mod.FALL_TILT_DEG
     pen = vd.get("penetration", metrics_mod.SINK_PENETRATION)
     if not _is_num(pen) or not pen > 0:
         problems.append(f"verdict.penetration = {pen!r}: give a depth > 0 in m")
+        pen = metrics_mod.SINK_PENETRATION
+    return float(tilt_deg), float(pen)
 
+
+def _times(sc, model, problems):
+    """-> (stop_time or None, output interval, timeout or None) of [scenario]."""
     stop_time = sc.get("stop_time")
-    if stop_time is not None and (not _is_num(stop_time) or not math.isfinite(stop_time)
-                                  or (model is not None and stop_time <= model.start_time)):
-        problems.append(f"scenario.stop_time = {stop_time!r}: give a time in s after the start "
-                        f"({model.start_time if model else 0:g} s)")
+    start = model.start_time if model is not None else 0.0
+    if stop_time is not None and (not _is_num(stop_time) or not math.isfinite(stop_time) or stop_time <= start):
+        problems.append(f"scenario.stop_time = {stop_time!r}: give a time in s after the start ({start:g} s)")
         stop_time = None
     interval = sc.get("output_interval", 1e-3)
     if not _is_num(interval) or not interval > 0 or not math.isfinite(interval):
@@ -463,40 +464,51 @@ def from_dict(d: dict, base: Path | None = None, custom_metrics=(), source=None)
     if timeout is not None and (not _is_num(timeout) or not timeout > 0):
         problems.append(f"scenario.timeout = {timeout!r}: give a wall-time limit > 0 in s")
         timeout = 60.0
+    return (None if stop_time is None else float(stop_time), float(interval),
+            None if timeout is None else float(timeout))
 
-    def check_name(name, where):
-        if name.startswith(TEST_PREFIX):
+
+class _Names:
+    """Checks variable names and values against the model, collecting problems."""
+
+    def __init__(self, model, problems):
+        self.model, self.problems = model, problems
+
+    def var(self, name, where):
+        if name.startswith(TEST_PREFIX) or self.model is None:
             return None
-        return _var(model, name, where, problems) if model is not None else None
+        return _var(self.model, name, where, self.problems)
 
-    fixed = {}
-    fx = sc.get("fixed", {})
-    if not isinstance(fx, dict):
-        problems.append("scenario.fixed: give a table [scenario.fixed]")
-        fx = {}
-    for name, value in fx.items():
-        v = check_name(name, f"scenario.fixed.{name!r}")
-        if v is not None:
-            val, p = coerce(v, value, f"scenario.fixed.{name!r}")
-            p = p or _range_problem(v, val, f"scenario.fixed.{name!r}")
-            if p:
-                problems.append(p)
-            fixed[name] = val
+    def values(self, table, where_of) -> dict:
+        """{name: value} -> the same with values in their variables' types (test hooks kept)."""
+        out = {}
+        for name, value in table.items():
+            if name.startswith(TEST_PREFIX):
+                out[name] = value
+                continue
+            where = where_of(name)
+            v = self.var(name, where)
+            if v is not None:
+                val, p = coerce(v, value, where)
+                p = p or _range_problem(v, val, where)
+                if p:
+                    self.problems.append(p)
+                out[name] = val
+        return out
 
-    params = d.get("parameters", {})
-    if not isinstance(params, dict):
-        problems.append("parameters: give tables [parameters.\"NAME\"]")
-        params = {}
+
+def _parameters(params, fixed_names, design, names, problems):
+    """[parameters."NAME"] tables -> (grid axes, sampling bounds)."""
     axes, bounds = {}, {}
+    allowed = GRID_KEYS if design == "grid" else RANGE_KEYS if design in SAMPLED else GRID_KEYS + RANGE_KEYS
     for name, entry in params.items():
         where = f"[parameters.{json.dumps(name)}]"
-        v = check_name(name, where)
-        if name in fx:
+        v = names.var(name, where)
+        if name in fixed_names:
             problems.append(f"{where}: {name!r} is also in [scenario.fixed]; give it one place")
         if not isinstance(entry, dict):
             problems.append(f"{where}: give a table (values/linspace/logspace or min/max), not {entry!r}")
             continue
-        allowed = GRID_KEYS if design == "grid" else RANGE_KEYS if design in SAMPLED else GRID_KEYS + RANGE_KEYS
         _keys(entry, allowed, where, problems,
               hint=(TOP_KEYS, f" (a top-level key written after {where} belongs to that table in "
                               "TOML: move it above the first [table])"))
@@ -510,77 +522,92 @@ def from_dict(d: dict, base: Path | None = None, custom_metrics=(), source=None)
             b = _bounds(v, entry, where, problems)
             if b is not None:
                 bounds[name] = b
+    return axes, bounds
 
+
+def _sampling(d, design, n_params, have_model, problems) -> dict:
+    """seed, samples, second_order, levels of a sampled design."""
+    out = {"seed": 0, "samples": None, "second_order": False, "levels": None}
+    if design not in SAMPLED:
+        return out
+    where = f"design {design!r}"
+    seed = d.get("seed", 0)
+    if not _is_int(seed) or isinstance(seed, float) or seed < 0:
+        problems.append(f"seed = {seed!r}: a whole number >= 0")
+    else:
+        out["seed"] = int(seed)
+    samples = out["samples"] = _whole(d, "samples", where, {"lhs": 1, "sobol": 2, "morris": 2}[design], problems)
+    if design == "sobol" and samples is not None and samples & (samples - 1):
+        problems.append(f"samples = {samples}: the sobol design wants a power of 2 (Sobol' sequence "
+                        f"balance), e.g. {1 << (samples.bit_length() - 1)} or {1 << samples.bit_length()}")
+    if design in ("sobol", "morris") and n_params < 2 and have_model:
+        problems.append(f"{where}: a sensitivity design needs at least 2 parameters, not {n_params}")
+    if design == "sobol":
+        so = d.get("second_order", False)
+        if not isinstance(so, bool):
+            problems.append(f"second_order = {so!r}: true or false")
+        else:
+            out["second_order"] = so
+    if design == "morris":
+        levels = out["levels"] = _whole(d, "levels", where, 2, problems, default=4)
+        if levels is not None and levels % 2:
+            problems.append(f"levels = {levels}: the morris design wants an even number of levels")
+    return out
+
+
+def from_dict(d: dict, base: Path | None = None, custom_metrics=(), source=None) -> Study:
+    """Checks a parsed spec against the FMU and expands its design; raises SpecError."""
+    problems = []
+    if not isinstance(d, dict):
+        raise SpecError([f"a study spec is a table (dict), not {type(d).__name__}"], source)
+    _keys(d, TOP_KEYS, "spec", problems)
+    sc = _subtable(d, "scenario", SCENARIO_KEYS, problems)
+    vd = _subtable(d, "verdict", VERDICT_KEYS, problems)
+    fmu, model = _fmu(d, base, problems)
+    design = _design(d, problems)
+    groups, record, custom = _metric_settings(d, base, custom_metrics, model, problems)
+    on_invalid = d.get("on_invalid", "error")
+    if on_invalid not in ("error", "record"):
+        problems.append(f"on_invalid = {on_invalid!r}: 'error' or 'record'")
+    tilt_deg, pen = _verdict_limits(vd, problems)
+    stop_time, interval, timeout = _times(sc, model, problems)
+    names = _Names(model, problems)
+    fx = sc.get("fixed", {})
+    if not isinstance(fx, dict):
+        problems.append("scenario.fixed: give a table [scenario.fixed]")
+        fx = {}
+    fixed = names.values(fx, lambda n: f"scenario.fixed.{n!r}")
+    params = d.get("parameters", {})
+    if not isinstance(params, dict):
+        problems.append("parameters: give tables [parameters.\"NAME\"]")
+        params = {}
+    axes, bounds = _parameters(params, fx, design, names, problems)
     extra = d.get("points", [])
     if not isinstance(extra, list) or not all(isinstance(p, dict) for p in extra):
         problems.append("points: give [[points]] tables of NAME = value")
         extra = []
-    explicit = []
-    for k, p in enumerate(extra):
-        pt = {}
-        for name, value in p.items():
-            where = f"[[points]] #{k + 1} {name!r}"
-            if name.startswith(TEST_PREFIX):
-                pt[name] = value
-                continue
-            v = check_name(name, where)
-            if v is not None:
-                val, prob = coerce(v, value, where)
-                prob = prob or _range_problem(v, val, where)
-                if prob:
-                    problems.append(prob)
-                pt[name] = val
-        explicit.append(pt)
-
-    seed = samples = None
-    problem = None
-    second_order = False
-    if design in SAMPLED:
-        where = f"design {design!r}"
-        seed = d.get("seed", 0)
-        if not _is_int(seed) or isinstance(seed, float) or seed < 0:
-            problems.append(f"seed = {seed!r}: a whole number >= 0")
-            seed = 0
-        samples = _whole(d, "samples", where, {"lhs": 1, "sobol": 2, "morris": 2}[design], problems)
-        if design == "sobol" and samples is not None and samples & (samples - 1):
-            problems.append(f"samples = {samples}: the sobol design wants a power of 2 (Sobol' sequence "
-                            f"balance), e.g. {1 << (samples.bit_length() - 1)} or {1 << samples.bit_length()}")
-        if design in ("sobol", "morris") and len(params) < 2 and model is not None:
-            problems.append(f"{where}: a sensitivity design needs at least 2 parameters, not {len(params)}")
-        if design == "sobol":
-            second_order = d.get("second_order", False)
-            if not isinstance(second_order, bool):
-                problems.append(f"second_order = {second_order!r}: true or false")
-                second_order = False
-    levels = None
-    if design == "morris":
-        levels = _whole(d, "levels", "design 'morris'", 2, problems, default=4)
-        if levels is not None and levels % 2:
-            problems.append(f"levels = {levels}: the morris design wants an even number of levels")
-
+    explicit = [names.values(p, lambda n, k=k: f"[[points]] #{k + 1} {n!r}") for k, p in enumerate(extra)]
+    sm = _sampling(d, design, len(params), model is not None, problems)
     if problems:
         raise SpecError(problems, source)
 
+    problem = None
     if design == "grid":
-        names = list(axes)
-        design_pts = [dict(zip(names, combo)) for combo in itertools.product(*axes.values())] if names else []
+        design_pts = [dict(zip(axes, combo)) for combo in itertools.product(*axes.values())] if axes else []
     elif design == "lhs":
-        design_pts = _lhs(bounds, samples, int(seed))
+        design_pts = _lhs(bounds, sm["samples"], sm["seed"])
     else:
         from . import sensitivity
-        design_pts, problem = sensitivity.design(design, bounds, samples, int(seed),
-                                                 second_order=second_order, levels=levels)
+        design_pts, problem = sensitivity.design(design, bounds, sm["samples"], sm["seed"],
+                                                 second_order=sm["second_order"], levels=sm["levels"])
     all_pts = design_pts + explicit
     if not all_pts:
         raise SpecError(["the design has no points: give [parameters.\"NAME\"] tables or [[points]]"], source)
     study = Study(name=str(d.get("name", "study")), fmu=str(fmu.resolve()), points=[],
-                  stop_time=None if stop_time is None else float(stop_time),
-                  output_interval=float(interval), fixed=fixed, metrics=tuple(groups),
-                  swept=tuple(params), timeout=None if timeout is None else float(timeout),
-                  design=design, tilt_deg=float(tilt_deg), penetration=float(pen),
-                  record=tuple(record), custom=tuple(custom), on_invalid=on_invalid,
-                  problem=problem, seed=int(seed or 0), second_order=second_order,
-                  raw=_jsonable(d))
+                  stop_time=stop_time, output_interval=interval, fixed=fixed, metrics=tuple(groups),
+                  swept=tuple(params), timeout=timeout, design=design, tilt_deg=tilt_deg,
+                  penetration=pen, record=tuple(record), custom=tuple(custom), on_invalid=on_invalid,
+                  problem=problem, seed=sm["seed"], second_order=sm["second_order"], raw=_jsonable(d))
     seen, uniq = {}, []
     for k, p in enumerate(all_pts):
         key = study.key(p)
@@ -595,9 +622,7 @@ def from_dict(d: dict, base: Path | None = None, custom_metrics=(), source=None)
     if problems:
         more = len(problems) - 20
         raise SpecError(problems[:20] + ([f"... and {more} more repeated points"] if more > 0 else []), source)
-    study.points = uniq
-    study.samples = all_pts
-    study.n_design = len(design_pts)
+    study.points, study.samples, study.n_design = uniq, all_pts, len(design_pts)
     return study
 
 
