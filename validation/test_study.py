@@ -559,8 +559,19 @@ def test_custom_metrics_and_recorded_outputs(fmu_path, client, tmp_path):
         assert row["body.x.min"] == res["body.x"].min() and row["body.x.max"] == res["body.x"].max()
         assert row["body.z.min_file"] == res["body.z"].min()
         assert row["k_pen"] == row["contact.k"] * row["penetration.max"]
-    units = load_results(tmp_path / "custom").attrs["study"]["units"]
+    meta = load_results(tmp_path / "custom").attrs["study"]
+    units = meta["units"]
     assert units["body.x.final_api"] == "m" and units["k_pen"] == "N" and units["body.x.final"] == "m"
+    # the spec, scenario, FMU identity and tool versions travel with the results
+    import hashlib
+    from importlib.metadata import version
+    from fmpy import read_model_description
+    with open(fmu_path, "rb") as f:
+        assert meta["fmu"]["sha256"] == hashlib.sha256(f.read()).hexdigest()
+    assert meta["fmu"]["guid"] == read_model_description(fmu_path).guid
+    assert meta["spec"]["record"] == ["body.x"] and meta["spec"]["custom_metrics"] == ["my_metrics.py:lowest"]
+    assert meta["scenario"] == {"stop_time": 0.3, "output_interval": 1e-3, "fixed": {}}
+    assert meta["tools"]["fmpy"] == version("fmpy") and meta["tools"]["SALib"] == version("SALib")
     toml.write_text(toml.read_text().replace('"my_metrics.py:lowest"', '"my_metrics.py:broken"'))
     bad = run_study(toml, scheduler=client, out=tmp_path / "broken", progress=False, summary=False)
     assert (bad["status"] == "failed").all() and (bad["verdict"] == "failed").all()
