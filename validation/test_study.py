@@ -83,9 +83,11 @@ def same(a, b):
     return a == b or (isinstance(a, float) and isinstance(b, float) and math.isnan(a) and math.isnan(b))
 
 
-def test_every_point_once_with_metrics(grid):
+def test_every_point_once_with_metrics(grid, fmu_path):
     df, out = grid
     assert len(df) == 10 and df["key"].is_unique
+    s = spec_mod.from_dict(spec(fmu_path))
+    assert list(df["key"]) == [s.key(p) for p in s.points]  # in the design's order
     ok = df[df["status"] == "ok"]
     assert len(ok) == 9
     assert sorted(set(ok["contact.k"])) == [1e4, 1e5, 1e6]

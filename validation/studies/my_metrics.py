@@ -10,6 +10,6 @@ from study import metric
 
 @metric("body.x.progress", unit="m", outputs=["body.x"])
 def forward_progress(res):
-    """How far the platform moved forward over the run."""
+    """How far the platform moved along the world x axis over the run (m, signed)."""
     x = res["body.x"]
     return x[-1] - x[0]

@@ -343,9 +343,11 @@ def run_study(spec_or_path, scheduler=None, out=None, workers=None, progress=Tru
                 raise StudyInterrupted(n_done, len(study.points), out) from None
     st.compact()
     df = st.load()
-    keys = {study.key(p) for p in study.points}
+    order = {study.key(p): k for k, p in enumerate(study.points)}
     if len(df):
-        df = df[df["key"].isin(keys)].reset_index(drop=True)
+        # this study's rows, in the design's order (they finish in any order)
+        df = df[df["key"].isin(order)]
+        df = df.iloc[df["key"].map(order).argsort(kind="stable")].reset_index(drop=True)
     elapsed = time.perf_counter() - t0
     if summary:
         print(summarize(df, study, ran=len(todo), skipped=len(study.points) - len(todo),
