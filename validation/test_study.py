@@ -633,7 +633,10 @@ def test_report_renders_with_units(sensitivity_runs, tmp_path):
     assert pngs == ["multiples_leg_2_.joint_3_.tau.peak.png", "multiples_z0.png",
                     "sensitivity_leg_2_.joint_3_.tau.peak.png", "sensitivity_z0.png"]
     labels = plot.small_multiples(df, "z0", ["gait.body_height", "contact.c1"], tmp_path / "m.png")
-    assert labels == ["z0 [m]", "gait.body_height [m]", "z0 [m]", "contact.c1 [N.s/m]", "z0 [m]"]
+    from fmpy import read_model_description
+    desc = {v.name: v.description for v in read_model_description(df.attrs["study"]["fmu"]["path"]).modelVariables}
+    assert labels == ["z0 [m]", desc["gait.body_height"], "gait.body_height [m]", "z0 [m]",
+                      desc["contact.c1"], "contact.c1 [N.s/m]", "z0 [m]"]
     labels = plot.indices(sens.analyze(s, df, "z0"), "z0", df.attrs["study"], tmp_path / "i.png")
     assert labels == ["Sobol' sensitivity of z0 [m]", "Sobol' index [-] (share of the variance)"]
     labels = plot.heatmap(sensitivity_runs["sobol"][1], "z0", "gait.body_height", "contact.c1", tmp_path / "h.png")

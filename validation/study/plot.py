@@ -6,8 +6,9 @@
 
 Units come from the results' metadata (`df.attrs["study"]`, from the modelDescription);
 titles carry the parameter's description from the modelDescription where there is one.
-Log axes are chosen when a parameter's values are positive and span more than a decade,
-since stiffness sweeps are log-spaced and a linear axis would crowd all but the last column.
+Log axes for parameters the spec spaces or samples on a log scale; for others (explicit
+values) when their values are positive and span more than a decade, since a linear axis
+would crowd all but the last of a log-spaced sweep.
 """
 
 from __future__ import annotations
@@ -27,6 +28,18 @@ def _logish(v):
     v = np.asarray(v, dtype=float)
     v = v[np.isfinite(v)]
     return bool(v.size and np.all(v > 0) and v.max() / v.min() > 10)
+
+
+def _log_axis(values, name, meta):
+    """Log axis for a parameter sampled or spaced on a log scale (from the stored spec);
+    for other parameters, when positive values span more than a decade."""
+    entry = ((meta or {}).get("spec") or {}).get("parameters", {}).get(name)
+    if isinstance(entry, dict):
+        if "logspace" in entry or entry.get("scale") == "log":
+            return True
+        if "linspace" in entry or "min" in entry:
+            return False
+    return _logish(values)
 
 
 def _meta(df):
@@ -80,7 +93,7 @@ def line(df, metric, x, png, by=None):
     for val, g in groups:
         ax.plot(g[x], g[metric], "o-",
                 label=None if by is None else f"{by} = {val:.4g} {unit(by, meta)}".rstrip())
-    if _logish(ok[x]):
+    if _log_axis(ok[x], x, meta):
         ax.set_xscale("log")
     ax.set_xlabel(label(x, meta))
     ax.set_ylabel(label(metric, meta))
@@ -102,10 +115,13 @@ def small_multiples(df, metric, params, png):
     for ax, p in zip(axes.flat, params):
         for v, g in ok.groupby("verdict"):
             ax.plot(g[p], g[metric], "o", ms=3.5, alpha=0.7, color=VERDICT_COLOURS.get(v, "k"), label=v)
-        if _logish(ok[p]):
+        if _log_axis(ok[p], p, meta):
             ax.set_xscale("log")
         ax.set_xlabel(label(p, meta))
         ax.set_ylabel(label(metric, meta))
+        desc = (meta.get("descriptions") or {}).get(p, "")
+        if desc:  # the modelDescription's words for the parameter
+            ax.set_title(desc if len(desc) <= 48 else desc[:47] + "…", fontsize=8)
         ax.grid(True, alpha=0.3)
         ax.legend(fontsize=7, title="verdict", title_fontsize=7)
     for ax in list(axes.flat)[n:]:
