@@ -194,7 +194,8 @@ def run_one(sha, key, params, chunk) -> dict:
         m["verdict"] = "timeout"
         row.update(status="timeout", message=str(e), t_end=e.t)
     except Exception as e:
-        s.discard()
+        if not isinstance(e, metrics.MetricError):  # after a metric's error the run itself was fine
+            s.discard()
         errors = [line for line in s.log if line.strip()]
         msg = str(e) if isinstance(e, metrics.MetricError) else f"{type(e).__name__}: {e}"
         if errors:
