@@ -231,3 +231,18 @@ def test_unreachable_scheduler_is_one_line():
     with pytest.raises(SpecError) as e:
         _client("tcp://127.0.0.1:1", None, connect_timeout="1s")
     assert e.value.problems[0].startswith("scheduler tcp://127.0.0.1:1: cannot connect (OSError: Timed out")
+
+
+def test_results_written_before_issue_14_still_merge(tmp_path):
+    """A part of the old layout (a nullable boolean `fell`, no verdict) next to new rows:
+    the merge keeps every row and each column's kind."""
+    old = pd.DataFrame([{"key": "a", "contact.k": 1e5, "status": "ok", "message": "", "fell": False},
+                        {"key": "b", "contact.k": -1.0, "status": "failed", "message": "bad", "fell": None}])
+    (tmp_path / "parts").mkdir()
+    old.to_parquet(tmp_path / "parts" / "part-00000000000000000001-1-old-000001.parquet")
+    st = store.Store(tmp_path, meta={"dtypes": {"contact.k": "float"}, "units": {"contact.k": "N/m"}})
+    st.append([{"key": "c", "contact.k": 2e5, "status": "ok", "message": "", "verdict": "ok"}])
+    st.compact()
+    df = load_results(tmp_path)
+    assert list(df["key"]) == ["a", "b", "c"] and list(df["verdict"].fillna("-")) == ["-", "-", "ok"]
+    assert df["fell"].tolist()[:2] == [False, None]

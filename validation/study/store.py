@@ -33,6 +33,7 @@ import time
 import uuid
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 import pyarrow as pa
 import pyarrow.parquet as pq
@@ -59,10 +60,19 @@ def _write_atomic(table: pa.Table, path: Path):
         tmp.unlink(missing_ok=True)
 
 
-def _arrow_type(col, dtypes):
+def _arrow_type(col, vals, dtypes):
     if col in TEXT:
         return pa.string()
-    return _ARROW[dtypes.get(col, "float")]
+    if col in dtypes:
+        return _ARROW[dtypes[col]]
+    # metrics are numbers (None/NaN for runs without them); a column of another kind, e.g.
+    # the boolean `fell` of results written before issue 14, keeps its own kind
+    present = [v for v in vals if v is not None and not (isinstance(v, float) and v != v)]
+    if present and all(isinstance(v, (bool, np.bool_)) for v in present):
+        return pa.bool_()
+    if present and any(isinstance(v, str) for v in present):
+        return pa.string()
+    return pa.float64()
 
 
 def _table(df: pd.DataFrame, meta: dict | None) -> pa.Table:
@@ -70,10 +80,14 @@ def _table(df: pd.DataFrame, meta: dict | None) -> pa.Table:
     units = (meta or {}).get("units", {})
     arrays, fields = [], []
     for col in df.columns:
-        t = _arrow_type(col, dtypes)
         vals = df[col].tolist()
+        t = _arrow_type(col, vals, dtypes)
         if t == pa.float64():
             vals = [float("nan") if v is None else v for v in vals]
+        elif t == pa.string():
+            vals = [None if v is None or (isinstance(v, float) and v != v) else str(v) for v in vals]
+        elif t == pa.bool_():
+            vals = [None if v is None or (isinstance(v, float) and v != v) else bool(v) for v in vals]
         arrays.append(pa.array(vals, type=t, from_pandas=True))
         fields.append(pa.field(col, t, metadata={"unit": units[col]} if units.get(col) else None))
     schema = pa.schema(fields, metadata={META_KEY: json.dumps(meta, allow_nan=True)} if meta else None)
