@@ -16,9 +16,10 @@ order of the files (part names start with a nanosecond clock, so they also sort 
 
 Types. Every column has one Arrow type in every file: parameter columns the FMU
 variable's type (float64, int64, bool; spec.py refuses other values up front), text
-columns (key, status, verdict, message) strings, every other column float64. So parts of
-one study always merge; if a merge fails anyway (a full disk), the parts stay as they
-are, `load` reads them, and the next run of the study merges again.
+columns (key, status, verdict, message) strings, metrics float64 (NaN for runs without
+them); a column of another kind (the boolean `fell` of results written before issue 14)
+keeps its kind. So parts of one study always merge; if a merge fails anyway (a full
+disk), the parts stay as they are, `load` reads them, and the next run merges again.
 
 Metadata. Every file's schema carries `triwheel.study` (JSON: the spec as given, the
 scenario, the FMU's path, GUID and sha256, units and descriptions of the columns, tool
