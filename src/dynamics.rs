@@ -136,12 +136,21 @@ pub fn evaluate(model: &Model, base: &BaseState, joints: &[JointMotion; 3]) -> D
 /// without the bookkeeping, which is a fifth of the sweep and is read only at output times.
 /// The bookkeeping fields are NaN, so a reader that should have asked for them notices.
 pub fn evaluate_rates(model: &Model, base: &BaseState, joints: &[JointMotion; 3]) -> DynamicsResult {
-    evaluate_with(model, base, joints, false, None, false)
+    within_budget(model, evaluate_with(model, base, joints, false, None, false))
 }
 
 /// As [`evaluate_rates`], with every foot held on the given branch of the contact law.
 pub fn evaluate_rates_in(model: &Model, base: &BaseState, joints: &[JointMotion; 3], modes: &[ContactMode; 3]) -> DynamicsResult {
-    evaluate_in(model, base, joints, false, modes)
+    within_budget(model, evaluate_in(model, base, joints, false, modes))
+}
+
+/// The integrators' evaluations count against the model's [`crate::model::EvaluationBudget`]:
+/// past it the platform acceleration is NaN, a failed evaluation.
+fn within_budget(model: &Model, mut d: DynamicsResult) -> DynamicsResult {
+    if !model.budget.spend() {
+        d.base_acc = Motion { w: Vector3::repeat(f64::NAN), v: Vector3::repeat(f64::NAN) };
+    }
+    d
 }
 
 /// As [`evaluate`] or [`evaluate_rates`] (by `bookkeeping`), with every foot held on the given

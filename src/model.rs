@@ -51,6 +51,46 @@ pub struct Model {
     pub total_mass: f64,
     /// The legs' constants side by side, for the integrators' sweep.
     pub lanes: crate::sweep_lanes::LegLanes,
+    /// A cap on the integrators' evaluations of the dynamics, armed by the FMU for one
+    /// fmi2DoStep; unlimited otherwise. Not a parameter and not part of the FMU state.
+    pub budget: EvaluationBudget,
+}
+
+/// How many more right-hand sides the integrators may evaluate. When it runs out, every further
+/// evaluation has a NaN platform acceleration, which the integrators already treat as a
+/// failed step: they shrink the step to `solver.min_step` within a few dozen attempts and
+/// return an error, leaving the state at the start of the step. The caller then asks
+/// [`EvaluationBudget::disarm`] whether the budget was the cause.
+#[derive(Debug, Clone, Default)]
+pub struct EvaluationBudget {
+    left: std::cell::Cell<Option<u64>>,
+    exhausted: std::cell::Cell<bool>,
+}
+
+impl EvaluationBudget {
+    pub fn arm(&self, evaluations: u64) {
+        self.left.set(Some(evaluations));
+        self.exhausted.set(false);
+    }
+    /// Back to unlimited; true if the budget ran out since [`arm`](Self::arm).
+    pub fn disarm(&self) -> bool {
+        self.left.set(None);
+        self.exhausted.replace(false)
+    }
+    /// Counts one evaluation; false once the budget is spent.
+    pub fn spend(&self) -> bool {
+        match self.left.get() {
+            None => true,
+            Some(0) => {
+                self.exhausted.set(true);
+                false
+            }
+            Some(n) => {
+                self.left.set(Some(n - 1));
+                true
+            }
+        }
+    }
 }
 
 fn distal_offset(d: f64, a: f64, alpha: f64) -> Placement {
@@ -94,6 +134,7 @@ impl Model {
             legs,
             gravity: Vector3::new(0.0, 0.0, -p.gravity),
             total_mass: p.total_mass(),
+            budget: EvaluationBudget::default(),
         })
     }
 }

@@ -6,13 +6,24 @@ use crate::input_stage::Prescribed;
 use crate::orientation::EulerZyx;
 use crate::state::State;
 
-/// Name, unit, description, and whether the value is a 0/1 flag.
+/// What values an output takes (its FMI type and variability).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum OutputKind {
+    /// A continuous Real.
+    Real,
+    /// A small whole number that changes only at events (a discrete Integer).
+    Integer,
+    /// A 0/1 flag (a discrete Boolean).
+    Boolean,
+}
+
+/// Name, unit, description, and the kind of value.
 #[derive(Debug, Clone, PartialEq)]
 pub struct OutputInfo {
     pub name: String,
     pub unit: &'static str,
     pub description: String,
-    pub boolean: bool,
+    pub kind: OutputKind,
 }
 
 const LEG: [&str; 3] = ["rear", "left", "right"];
@@ -20,7 +31,7 @@ const JOINT: [&str; 3] = ["upper (joint 1, about the platform vertical)", "middl
 
 pub fn output_table() -> Vec<OutputInfo> {
     let mut t = Vec::with_capacity(80);
-    let mut push = |name: String, unit: &'static str, description: String| t.push(OutputInfo { name, unit, description, boolean: false });
+    let mut push = |name: String, unit: &'static str, description: String| t.push(OutputInfo { name, unit, description, kind: OutputKind::Real });
     for i in 0..3 {
         for j in 0..3 {
             let p = format!("leg[{}].joint[{}]", i + 1, j + 1);
@@ -72,13 +83,18 @@ pub fn output_table() -> Vec<OutputInfo> {
     push("work.actuators".into(), "J", "Time integral of power.actuators since the start".into());
     push("work.contact".into(), "J", "Time integral of power.contact since the start".into());
     push("gait.phase".into(), "1", "Fraction of the current walking cycle (0 after the last cycle)".into());
-    push("gait.swing_leg".into(), "1", "Leg in swing in the plan (1 rear, 2 left, 3 right; 0 when all stand)".into());
+    t.push(OutputInfo {
+        name: "gait.swing_leg".into(),
+        unit: "",
+        description: "Leg in swing in the plan (1 rear, 2 left, 3 right; 0 when all stand)".into(),
+        kind: OutputKind::Integer,
+    });
     for i in 0..3 {
         t.push(OutputInfo {
             name: format!("leg[{}].contact.active", i + 1),
             unit: "",
             description: format!("The {} wheel touches the ground", LEG[i]),
-            boolean: true,
+            kind: OutputKind::Boolean,
         });
     }
     t

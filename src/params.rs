@@ -371,6 +371,8 @@ pub struct Field {
     pub kind: FieldKind,
     /// A change between communication points makes physical sense (contact law, gravity).
     pub tunable: bool,
+    /// The fixed range of a Real parameter ([`range_of`]), checked when it is set.
+    pub range: Option<Range>,
     get: Getter,
     set: Setter,
 }
@@ -383,8 +385,14 @@ impl Field {
     /// [`Params::validate`].
     pub fn set(&self, p: &mut Params, v: Value) -> Result<()> {
         let v = match (self.kind, v) {
-            (FieldKind::Real, Value::Real(x)) if x.is_finite() => Value::Real(x),
-            (FieldKind::Real, Value::Int(x)) => Value::Real(x as f64),
+            (FieldKind::Real, Value::Real(x)) if x.is_finite() => {
+                self.check_range(x)?;
+                Value::Real(x)
+            }
+            (FieldKind::Real, Value::Int(x)) => {
+                self.check_range(x as f64)?;
+                Value::Real(x as f64)
+            }
             (FieldKind::Real, Value::Real(x)) => return Err(Error::param(&self.name, x, "must be finite")),
             (FieldKind::Int { min, max }, Value::Int(x)) if (min..=max).contains(&x) => v,
             (FieldKind::Int { min, max }, Value::Int(x)) => {
@@ -399,6 +407,13 @@ impl Field {
         };
         (self.set)(p, v);
         Ok(())
+    }
+    /// The fixed range rule of a Real parameter, if it has one.
+    pub fn check_range(&self, x: f64) -> Result<()> {
+        match self.range {
+            Some(r) => r.check(&self.name, x),
+            None => Ok(()),
+        }
     }
     /// Parses text as given on the command line (`--set contact.k=1e6`, `solver.method=dopri5`).
     pub fn parse(&self, text: &str) -> Result<Value> {
@@ -428,6 +443,7 @@ pub const KNEE_CHOICES: &[&str] = &["up", "down"];
 
 fn real(name: String, unit: &'static str, desc: String, tunable: bool, get: impl Fn(&Params) -> f64 + Send + Sync + 'static, set: impl Fn(&mut Params, f64) + Send + Sync + 'static) -> Field {
     Field {
+        range: range_of(&name),
         name,
         unit,
         description: desc,
@@ -449,6 +465,7 @@ fn choice(name: &str, desc: &str, choices: &'static [&'static str], get: impl Fn
         description: format!("{desc} ({})", choices.iter().enumerate().map(|(i, c)| format!("{i} = {c}")).collect::<Vec<_>>().join(", ")),
         kind: FieldKind::Choice(choices),
         tunable: false,
+        range: None,
         get: Box::new(move |p| Value::Int(get(p) as i64)),
         set: Box::new(move |p, v| {
             if let Value::Int(x) = v {
@@ -465,6 +482,7 @@ fn boolean(name: &str, desc: &str, tunable: bool, get: impl Fn(&Params) -> bool 
         description: desc.into(),
         kind: FieldKind::Bool,
         tunable,
+        range: None,
         get: Box::new(move |p| Value::Bool(get(p))),
         set: Box::new(move |p, v| {
             if let Value::Bool(x) = v {
@@ -481,6 +499,7 @@ fn int(name: &str, desc: &str, min: i64, max: i64, get: impl Fn(&Params) -> i64 
         description: desc.into(),
         kind: FieldKind::Int { min, max },
         tunable: false,
+        range: None,
         get: Box::new(move |p| Value::Int(get(p))),
         set: Box::new(move |p, v| {
             if let Value::Int(x) = v {
@@ -524,6 +543,97 @@ fn mass_fields(out: &mut Vec<Field>, prefix: &str, what: &str, body: fn(&mut Par
         ));
     }
 }
+
+/// A closed interval a Real parameter must lie in, with the reason in words.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Range {
+    pub lo: f64,
+    pub hi: f64,
+    pub why: &'static str,
+}
+
+impl Range {
+    pub fn contains(&self, x: f64) -> bool {
+        x >= self.lo && x <= self.hi
+    }
+    fn check(&self, name: &str, x: f64) -> Result<()> {
+        if self.contains(x) { Ok(()) } else { Err(Error::param(name, x, format!("must be in [{:e}, {:e}] ({})", self.lo, self.hi, self.why))) }
+    }
+}
+
+const TWO_PI: f64 = 2.0 * std::f64::consts::PI;
+
+/// The fixed ranges of the Real parameters, in one place: they go into the modelDescription as
+/// `min`/`max` and are checked when a value is set. A pattern is matched against the name with
+/// its indices removed (`leg[2].link[3].mass` -> `leg.link.mass`), as the whole name or as its
+/// last dot-separated parts. Rules that relate two parameters (a link's centre of mass near the
+/// link, the wheel smaller than the lower link) are in [`Params::validate`]. The ranges are wide
+/// (a robot of grams to a tonne) and exclude only values no robot of this kind has.
+const RANGES: &[(&str, f64, f64, &str)] = &[
+    ("gravity", 0.0, 100.0, "0 (no gravity) to ten times the Earth's"),
+    ("mass", 1e-3, 1e3, "a body of 1 g to 1 t"),
+    ("com.x", -1.0, 1.0, "within 1 m of the body's frame"),
+    ("com.y", -1.0, 1.0, "within 1 m of the body's frame"),
+    ("com.z", -1.0, 1.0, "within 1 m of the body's frame"),
+    ("inertia.xx", 0.0, 1e3, "a moment of inertia of a body of at most 1 t and 1 m"),
+    ("inertia.yy", 0.0, 1e3, "a moment of inertia of a body of at most 1 t and 1 m"),
+    ("inertia.zz", 0.0, 1e3, "a moment of inertia of a body of at most 1 t and 1 m"),
+    ("inertia.xy", -1e3, 1e3, "a product of inertia of a body of at most 1 t and 1 m"),
+    ("inertia.xz", -1e3, 1e3, "a product of inertia of a body of at most 1 t and 1 m"),
+    ("inertia.yz", -1e3, 1e3, "a product of inertia of a body of at most 1 t and 1 m"),
+    ("mount.x", -1.0, 1.0, "a mount within 1 m of the platform origin"),
+    ("mount.y", -1.0, 1.0, "a mount within 1 m of the platform origin"),
+    ("mount.z", -1.0, 1.0, "a mount within 1 m of the platform origin"),
+    ("dh.theta_offset", -TWO_PI, TWO_PI, "an angle of at most one turn"),
+    ("dh.d", -1.0, 1.0, "a link offset of at most 1 m"),
+    ("dh.a", 0.0, 1.0, "a link length of at most 1 m"),
+    ("dh.alpha", -TWO_PI, TWO_PI, "an angle of at most one turn"),
+    ("wheel.radius", 0.0, 0.5, "0 (point foot) to 0.5 m, and below the lower links' length"),
+    ("contact.k", 0.0, 1e8, "0 (no ground: warned at initialisation) up to 1e8 N/m, the stiffest ground the integrators are built for"),
+    ("contact.c1", 0.0, 1e5, "0 to 1e5 N.s/m, several times the critical damping of the stiffest ground"),
+    ("contact.c2", 0.0, 1e5, "0 to 1e5 N.s/m, several times the critical damping of the stiffest ground"),
+    ("contact.ground_height", -100.0, 100.0, "within 100 m of the world origin"),
+    ("gait.cycle_period", 0.1, 1e3, "0.1 s to 1000 s"),
+    ("gait.swing_duration", 0.01, 1e3, "0.01 s to 1000 s, and at most gait.cycle_period"),
+    ("gait.swing_start", 0.0, 1e3, "a time in the cycle, 0 to 1000 s"),
+    ("gait.step_length", -0.5, 0.5, "at most 0.5 m per swing"),
+    ("gait.step_height", 0.0, 0.5, "0 to 0.5 m"),
+    ("gait.body_height", 1e-3, 1.0, "1 mm to 1 m"),
+    ("gait.stance_radius", 1e-3, 1.0, "1 mm to 1 m"),
+    ("gait.body_shift", 0.0, 1.0, "a fraction, 0 to 1 (1 = centre of mass over the stance line)"),
+    ("input.filter_frequency", 1e-3, 1e3, "1 mHz to 1 kHz"),
+    ("solver.rtol", 1e-14, 0.1, "above the rounding of doubles and at most 10 %"),
+    ("solver.atol", 1e-15, 0.1, "above the rounding of doubles and at most 0.1 (m, rad, m/s, rad/s)"),
+    ("solver.max_step", 1e-7, 1.0, "0.1 us to 1 s"),
+    ("solver.min_step", 1e-16, 1e-3, "1e-16 s to 1 ms, and below solver.max_step"),
+    ("solver.switch_step", 0.0, 1.0, "0 (never) to 1 s, and at most solver.max_step"),
+    ("solver.fixed_step", FIXED_STEP_MIN, 1e-2, "0.1 us (a 1 ms communication step is then 10^4 steps) to 10 ms (far beyond RK4's stability on the default ground)"),
+];
+
+/// The fixed range of the Real parameter `name` ([`RANGES`]).
+pub fn range_of(name: &str) -> Option<Range> {
+    let mut plain = String::with_capacity(name.len());
+    let mut depth = 0;
+    for c in name.chars() {
+        match c {
+            '[' => depth += 1,
+            ']' => depth -= 1,
+            c if depth == 0 => plain.push(c),
+            _ => {}
+        }
+    }
+    RANGES
+        .iter()
+        .find(|(pat, ..)| plain == *pat || plain.strip_suffix(pat).is_some_and(|head| head.ends_with('.')))
+        .map(|&(_, lo, hi, why)| Range { lo, hi, why })
+}
+
+/// Smallest step of RK4, s: below it a 1 ms communication step would be over 10^4 steps.
+pub const FIXED_STEP_MIN: f64 = 1e-7;
+
+/// Largest distance of a link's centre of mass from the link (the segment from its proximal
+/// joint to its distal frame), m: a rod, a motor or a wheel hangs on the link, not beside it.
+pub const COM_DISTANCE_MAX: f64 = 0.1;
 
 const LEG_NAMES: [&str; 3] = ["rear", "left", "right"];
 const LINK_NAMES: [&str; 3] = ["upper", "middle", "lower"];
@@ -664,6 +774,17 @@ fn check_nonneg(name: &str, v: f64) -> Result<()> {
     if v.is_finite() && v >= 0.0 { Ok(()) } else { Err(Error::param(name, v, "must not be negative")) }
 }
 
+/// Distance of a link's centre of mass (in its distal DH frame) from the link: the segment
+/// from the distal frame's origin to the proximal joint, at Rx(-alpha) (-a, 0, -d).
+fn com_distance_from_link(dh: &DhRow, com: &[f64; 3]) -> f64 {
+    let (s, c) = dh.alpha.sin_cos();
+    let p = nalgebra::Vector3::new(-dh.a, -dh.d * s, -dh.d * c);
+    let x = nalgebra::Vector3::from(*com);
+    let len2 = p.norm_squared();
+    let u = if len2 > 0.0 { (x.dot(&p) / len2).clamp(0.0, 1.0) } else { 0.0 };
+    (x - p * u).norm()
+}
+
 fn check_body(prefix: &str, b: &MassProps) -> Result<()> {
     check_positive(&format!("{prefix}.mass"), b.mass)?;
     for (k, axis) in ["x", "y", "z"].iter().enumerate() {
@@ -694,9 +815,30 @@ fn check_body(prefix: &str, b: &MassProps) -> Result<()> {
 }
 
 impl Params {
+    /// What is legal but probably not meant, for the host's log at initialisation.
+    pub fn warnings(&self) -> Vec<String> {
+        let mut w = Vec::new();
+        if self.contact.k == 0.0 {
+            w.push("parameter `contact.k` = 0: there is no ground force, the robot falls freely".to_string());
+        } else if self.contact.k < 1e3 {
+            w.push(format!("parameter `contact.k` = {:?}: below 1e3 N/m the feet sink by centimetres", self.contact.k));
+        }
+        w
+    }
+
     /// Checks every rule the model relies on. The message names the parameter, the value and
     /// the rule. Reachability of the whole gait is checked when the gait is built.
     pub fn validate(&self) -> Result<()> {
+        // The fixed ranges first (a parameter file or an FMU state does not pass Field::set's
+        // check), then the rules between parameters.
+        for f in fields() {
+            if let (Some(r), Value::Real(x)) = (f.range, f.get(self)) {
+                if !x.is_finite() {
+                    return Err(Error::param(&f.name, x, "must be finite"));
+                }
+                r.check(&f.name, x)?;
+            }
+        }
         check_positive("gravity", self.gravity).or_else(|e| if self.gravity == 0.0 { Ok(()) } else { Err(e) })?;
         check_body("platform", &self.platform)?;
         for (i, leg) in self.leg.iter().enumerate() {
@@ -724,6 +866,18 @@ impl Params {
                     return Err(Error::param(format!("{p}.dh.alpha"), link.dh.alpha, format!("the closed-form leg IK needs alpha = {want} rad for this link")));
                 }
                 check_body(&p, &link.body)?;
+                let dist = com_distance_from_link(&link.dh, &link.body.com);
+                if dist > COM_DISTANCE_MAX {
+                    return Err(Error::param(
+                        format!("{p}.com"),
+                        format!("{:?}", link.body.com),
+                        format!("is {dist:.3} m from the link (the segment from its proximal joint to its distal frame); at most {COM_DISTANCE_MAX} m"),
+                    ));
+                }
+            }
+            let a3 = leg.link[2].dh.a;
+            if self.wheel_radius >= a3 {
+                return Err(Error::param("wheel.radius", self.wheel_radius, format!("must be below the lower link's length leg[{}].link[3].dh.a = {a3} m", i + 1)));
             }
         }
         check_nonneg("wheel.radius", self.wheel_radius)?;
@@ -772,6 +926,9 @@ impl Params {
         check_positive("solver.max_step", s.max_step)?;
         check_positive("solver.min_step", s.min_step)?;
         check_positive("solver.fixed_step", s.fixed_step)?;
+        if s.fixed_step < FIXED_STEP_MIN {
+            return Err(Error::param("solver.fixed_step", s.fixed_step, format!("must be at least {FIXED_STEP_MIN:e} s")));
+        }
         check_nonneg("solver.switch_step", s.switch_step)?;
         if s.switch_step > s.max_step {
             return Err(Error::param("solver.switch_step", s.switch_step, format!("must not exceed solver.max_step = {}", s.max_step)));
@@ -819,5 +976,65 @@ impl SolverParams {
     /// Whether resting wheels slide (Filippov) rather than chatter: `sliding` with ROS34PW2.
     pub fn slides(&self) -> bool {
         self.sliding && self.method == Method::Ros34pw2
+    }
+}
+
+#[cfg(test)]
+mod range_tests {
+    use super::*;
+
+    #[test]
+    fn every_real_parameter_has_a_range_that_holds_its_default() {
+        let d = Params::default();
+        for f in fields() {
+            if let Value::Real(x) = f.get(&d) {
+                let r = f.range.unwrap_or_else(|| panic!("{} has no range in RANGES", f.name));
+                assert!(r.contains(x), "{} = {x} outside [{}, {}]", f.name, r.lo, r.hi);
+            } else {
+                assert!(f.range.is_none(), "{}", f.name);
+            }
+        }
+        assert!(d.validate().is_ok());
+    }
+
+    #[test]
+    fn range_patterns_match_whole_name_parts_only() {
+        assert_eq!(range_of("leg[2].link[3].mass").map(|r| r.lo), Some(1e-3));
+        assert_eq!(range_of("gait.swing_start[2]").map(|r| r.hi), Some(1e3));
+        assert!(range_of("leg[1].link[1].dh.a").is_some());
+        assert!(range_of("nomass").is_none());
+        assert!(range_of("solver.atol").is_some_and(|r| r.hi == 0.1));
+    }
+
+    fn refusal(p: &Params) -> String {
+        match p.validate() {
+            Err(Error::InvalidParameter { name, .. }) => name,
+            other => panic!("expected a refusal naming a parameter, got {other:?}"),
+        }
+    }
+
+    #[test]
+    fn absurd_values_are_refused_naming_the_parameter() {
+        let mut p = Params::default();
+        for (name, v) in [("platform.mass", 1e-30), ("leg[2].link[1].mass", 1e30), ("contact.k", 1e12), ("platform.com.z", 1e30), ("leg[1].link[1].dh.theta_offset", 1e30), ("solver.rtol", 1.0), ("solver.max_step", 1e30), ("input.filter_frequency", 1e30), ("solver.fixed_step", 1e-9)] {
+            let f = fields().into_iter().find(|f| f.name == name).unwrap();
+            let e = f.set(&mut p, Value::Real(v)).unwrap_err();
+            assert!(matches!(&e, Error::InvalidParameter { name: n, .. } if n == name), "{e}");
+        }
+        // Rules between parameters: at validation.
+        let mut q = Params::default();
+        q.wheel_radius = 0.2;
+        assert_eq!(refusal(&q), "wheel.radius");
+        let mut q = Params::default();
+        q.leg[1].link[0].body.com = [0.0, 0.5, 0.0];
+        assert_eq!(refusal(&q), "leg[2].link[1].com");
+        // The distance rule by an independent value: 0.05 m beyond the middle link's proximal
+        // end (x = -a) is 0.05 m off, accepted; 0.15 m beyond is refused.
+        let mut q = Params::default();
+        let a = q.leg[0].link[1].dh.a;
+        q.leg[0].link[1].body.com = [-a - 0.05, 0.0, 0.0];
+        assert!(q.validate().is_ok());
+        q.leg[0].link[1].body.com = [-a - 0.15, 0.0, 0.0];
+        assert_eq!(refusal(&q), "leg[1].link[2].com");
     }
 }

@@ -147,22 +147,31 @@ impl<'a> Inst<'a> {
         let v: fmi2Boolean = v as fmi2Boolean;
         unsafe { self.b.fmi2SetBoolean(self.c, &vr, 1, &v) }
     }
-    /// All outputs in output_table order (booleans as 0/1).
+    /// All outputs in output_table order (integers and booleans as whole numbers).
     fn outputs(&self) -> Vec<f64> {
         let t = Table::new();
-        let (mut rv, mut bv) = (Vec::new(), Vec::new());
+        let (mut rv, mut iv, mut bv) = (Vec::new(), Vec::new(), Vec::new());
         for v in t.outputs() {
             match v.base {
                 Base::Real => rv.push(v.vr),
+                Base::Integer => iv.push(v.vr),
                 _ => bv.push(v.vr),
             }
         }
         let mut r = vec![0.0; rv.len()];
+        let mut i = vec![0; iv.len()];
         let mut b = vec![0; bv.len()];
         assert_eq!(unsafe { self.b.fmi2GetReal(self.c, rv.as_ptr(), rv.len(), r.as_mut_ptr()) }, OK, "{:?}", messages(&self.name));
+        assert_eq!(unsafe { self.b.fmi2GetInteger(self.c, iv.as_ptr(), iv.len(), i.as_mut_ptr()) }, OK, "{:?}", messages(&self.name));
         assert_eq!(unsafe { self.b.fmi2GetBoolean(self.c, bv.as_ptr(), bv.len(), b.as_mut_ptr()) }, OK);
-        let (mut ri, mut bi) = (r.into_iter(), b.into_iter());
-        t.outputs().map(|v| if v.base == Base::Real { ri.next().unwrap() } else { bi.next().unwrap() as f64 }).collect()
+        let (mut ri, mut ii, mut bi) = (r.into_iter(), i.into_iter(), b.into_iter());
+        t.outputs()
+            .map(|v| match v.base {
+                Base::Real => ri.next().unwrap(),
+                Base::Integer => ii.next().unwrap() as f64,
+                _ => bi.next().unwrap() as f64,
+            })
+            .collect()
     }
     /// Steps of `dt` from `t0` for `n` steps, recording the outputs after each.
     fn run(&self, t0: f64, dt: f64, n: usize) -> Vec<Vec<f64>> {
@@ -401,7 +410,8 @@ fn drive_to(inst: &Inst, state: char) {
             assert_eq!(unsafe { inst.b.fmi2Terminate(inst.c) }, OK);
         }
         'E' => {
-            assert_eq!(inst.set_real("contact.k", -1.0), OK);
+            // In its range, but not below the lower links' length: refused at initialisation.
+            assert_eq!(inst.set_real("wheel.radius", 0.2), OK);
             assert_eq!(inst.setup(None), OK);
             assert_eq!(inst.enter(), OK);
             assert_eq!(inst.exit(), ERROR);
@@ -514,13 +524,17 @@ fn bad_value_references_nan_and_wrong_kinds_are_refused_and_not_taken() {
 #[test]
 fn parameter_rules() {
     let (b, dir) = load("params");
-    // Invalid value: accepted as a value, refused at fmi2ExitInitializationMode by name.
+    // Out of its fixed range: refused at the set, naming the variable, the value and the range.
     let inst = Inst::new(&b, &dir, "params-invalid");
-    assert_eq!(inst.set_real("leg[2].link[3].mass", -1.0), OK);
+    assert_eq!(inst.set_real("leg[2].link[3].mass", -1.0), ERROR);
+    assert!(logged("params-invalid", "leg[2].link[3].mass = -1.0: must be in [1e-3, 1e3]"), "{:?}", messages("params-invalid"));
+    // In range, but breaking a rule between parameters: refused at fmi2ExitInitializationMode
+    // by name.
+    assert_eq!(inst.set_real("leg[2].link[3].dh.a", 0.02), OK);
     assert_eq!(inst.setup(None), OK);
     assert_eq!(inst.enter(), OK);
     assert_eq!(inst.exit(), ERROR);
-    assert!(logged("params-invalid", "leg[2].link[3].mass"), "{:?}", messages("params-invalid"));
+    assert!(logged("params-invalid", "wheel.radius` = 0.03: must be below the lower link's length leg[2].link[3].dh.a = 0.02 m"), "{:?}", messages("params-invalid"));
     assert_eq!(unsafe { b.fmi2Reset(inst.c) }, OK);
     inst.init();
     // Out-of-range integers are refused at the set.
@@ -591,7 +605,7 @@ fn resource_location_forms() {
         let uri = CString::new(f.as_str()).unwrap();
         let c = unsafe { b.fmi2Instantiate(name.as_ptr(), fmi2Type_fmi2CoSimulation, guid().as_ptr(), uri.as_ptr(), &cb, 0, 1) };
         assert!(!c.is_null(), "{f}");
-        assert!(logged(&format!("res-{k}"), &format!("{p:?}")), "{f}: {:?}", messages(&format!("res-{k}")));
+        assert!(logged(&format!("res-{k}"), &format!("resource directory {p}")), "{f}: {:?}", messages(&format!("res-{k}")));
         unsafe { b.fmi2FreeInstance(c) };
     }
 }

@@ -79,8 +79,8 @@ pub fn model_description(table: &Table) -> ModelDescription {
                         Some(Start::Real(x)) => Some(x),
                         _ => None,
                     },
-                    min: None,
-                    max: None,
+                    min: v.range.map(|r| r.lo),
+                    max: v.range.map(|r| r.hi),
                     nominal: None,
                 },
                 Base::Integer => VariableType::Integer {

@@ -34,10 +34,49 @@ fn status(s: Status) -> fmi2Status {
     }
 }
 
-/// The instance behind `c`, or None for NULL. Anything else non-NULL must be a pointer we
-/// returned from fmi2Instantiate (the standard gives us no way to check more).
+/// Addresses of the instances alive in this library: a call on a freed or foreign
+/// `fmi2Component` is refused with fmi2Error instead of dereferenced, and a second
+/// fmi2FreeInstance of the same pointer does nothing. A `Vec` (not a set) because it is empty
+/// when no instance is alive, and then holds no allocation, so unloading the library leaks
+/// nothing.
+static LIVE: std::sync::Mutex<Vec<usize>> = std::sync::Mutex::new(Vec::new());
+
+fn live() -> std::sync::MutexGuard<'static, Vec<usize>> {
+    // A panic never happens while the lock is held (push, position, swap_remove), but a
+    // poisoned lock must not make every later call fail.
+    LIVE.lock().unwrap_or_else(|e| e.into_inner())
+}
+
+fn is_live(c: fmi2Component) -> bool {
+    live().contains(&(c as usize))
+}
+
+fn register_instance(c: fmi2Component) {
+    live().push(c as usize);
+}
+
+/// Removes `c` from the live instances; false if it was not there.
+fn unregister_instance(c: fmi2Component) -> bool {
+    let mut l = live();
+    match l.iter().position(|&a| a == c as usize) {
+        Some(i) => {
+            l.swap_remove(i);
+            if l.is_empty() {
+                l.shrink_to_fit();
+            }
+            true
+        }
+        None => false,
+    }
+}
+
+/// The instance behind `c`, or None for NULL and for any pointer that is not a live instance
+/// of this library.
 unsafe fn instance<'a>(c: fmi2Component) -> Option<&'a mut Instance> {
-    if c.is_null() { None } else { Some(unsafe { &mut *(c as *mut Instance) }) }
+    // SAFETY: `c` is in LIVE, so it came from Box::into_raw in fmi2Instantiate and has not
+    // been freed; the standard forbids concurrent calls on one instance, so the reference is
+    // unique for the duration of the call.
+    if c.is_null() || !is_live(c) { None } else { Some(unsafe { &mut *(c as *mut Instance) }) }
 }
 
 /// Runs `f` on the instance with panics caught; a panic poisons the instance (fmi2Fatal).
@@ -140,7 +179,11 @@ pub unsafe extern "C" fn fmi2Instantiate(
         let guid = unsafe { string(fmuGUID) };
         let location = unsafe { string(fmuResourceLocation) };
         match Instance::instantiate(name, fmuType == fmi2CoSimulation, guid, location, logger) {
-            Some(inst) => Box::into_raw(Box::new(inst)) as fmi2Component,
+            Some(inst) => {
+                let c = Box::into_raw(Box::new(inst)) as fmi2Component;
+                register_instance(c);
+                c
+            }
             None => std::ptr::null_mut(),
         }
     }));
@@ -149,10 +192,13 @@ pub unsafe extern "C" fn fmi2Instantiate(
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
-    if c.is_null() {
+    // A freed, foreign or NULL pointer: nothing to free (and no logger to tell).
+    if c.is_null() || !unregister_instance(c) {
         return;
     }
     let _ = catch_unwind(AssertUnwindSafe(|| {
+        // SAFETY: `c` was live (just removed from LIVE), so it is the Box from
+        // fmi2Instantiate, freed exactly once here.
         let mut inst = unsafe { Box::from_raw(c as *mut Instance) };
         let _ = catch_unwind(AssertUnwindSafe(|| inst.free_instance()));
         for addr in inst.take_states() {

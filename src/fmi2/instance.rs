@@ -17,7 +17,7 @@ use std::path::PathBuf;
 /// Relative tolerance for comparing times given by the host with ours: masters accumulate
 /// step sizes and drift by a few ulps (fmpy at 60 Hz), which must not fail a step, while a
 /// real mismatch (a skipped or repeated step) is many orders larger.
-fn time_tol(t: f64) -> f64 {
+pub(super) fn time_tol(t: f64) -> f64 {
     1e-9 * t.abs().max(1.0)
 }
 
@@ -25,14 +25,14 @@ fn time_tol(t: f64) -> f64 {
 /// results (the simulation itself is a complete snapshot by construction).
 #[derive(Clone)]
 pub struct Snapshot {
-    mode: Mode,
-    params: Params,
-    inputs: [f64; N_INPUTS],
-    start_time: f64,
-    stop_time: Option<f64>,
-    sim: Option<Simulation>,
-    last_successful_time: f64,
-    terminated: bool,
+    pub(super) mode: Mode,
+    pub(super) params: Params,
+    pub(super) inputs: [f64; N_INPUTS],
+    pub(super) start_time: f64,
+    pub(super) stop_time: Option<f64>,
+    pub(super) sim: Option<Simulation>,
+    pub(super) last_successful_time: f64,
+    pub(super) terminated: bool,
 }
 
 pub struct Instance {
@@ -59,6 +59,11 @@ pub struct Instance {
     /// fiftieth of a default run). A cache, not FMU state: it survives fmi2Reset.
     plan_checked: std::cell::Cell<Option<(Params, f64)>>,
 }
+
+/// The most evaluations of the dynamics one fmi2DoStep may take (a few seconds of work): a
+/// step that needs more ends in fmi2Discard naming the cause, instead of not returning. The
+/// default walking cycle takes 31,000 of them (a sixtieth) in one step.
+pub const STEP_EVALUATIONS_MAX: u64 = 2_000_000;
 
 /// Serialized FMU state layout: magic, version, GUID, payload length, payload, FNV-1a 64.
 const STATE_MAGIC: &[u8; 8] = b"TWFMUST\0";
@@ -178,7 +183,8 @@ impl Instance {
             states: Vec::new(),
             plan_checked: std::cell::Cell::new(None),
         };
-        inst.logger.log(Status::Ok, &format!("fmi2Instantiate: instance \"{}\" ready, resources {:?}", name.unwrap_or(""), inst.resources));
+        let res = inst.resources.as_ref().map_or_else(|| "no resource directory".to_string(), |p| format!("resource directory {}", p.display()));
+        inst.logger.log(Status::Ok, &format!("fmi2Instantiate: instance \"{}\" ready, {res}", name.unwrap_or("")));
         Some(inst)
     }
 
@@ -301,13 +307,40 @@ impl Instance {
                 self.outputs_valid = false;
                 self.mode = Mode::StepComplete;
                 self.logger.log(Status::Ok, &format!("fmi2ExitInitializationMode: start time {}", self.start_time));
-                Status::Ok
+                let warnings = self.params.warnings();
+                for w in &warnings {
+                    self.logger.log(Status::Warning, &format!("fmi2ExitInitializationMode: {w}"));
+                }
+                if warnings.is_empty() { Status::Ok } else { Status::Warning }
             }
             Err(e) => {
                 self.mode = Mode::Error;
-                self.logger.log(Status::Error, &format!("fmi2ExitInitializationMode: {e}"));
+                self.logger.log(Status::Error, &format!("fmi2ExitInitializationMode: {e}{}", self.culprits(&e)));
                 Status::Error
             }
+        }
+    }
+
+    /// For a failure that names no parameter or input: the ones that can cause it, so that the
+    /// message a host logs says what to change.
+    fn culprits(&self, e: &ModelError) -> String {
+        match e {
+            ModelError::Unreachable { leg, .. } => match self.params.input.source {
+                InputSource::PoseTargets => format!(
+                    "; the target comes from the inputs input.body.{{x,y,z,roll,pitch,yaw}} and input.foot[{leg}].{{x,y,z}} (after the filter, input.filter_frequency); check them against leg {leg}'s reach"
+                ),
+                _ => format!(
+                    "; the target comes from the gait plan: check gait.body_height, gait.stance_radius, gait.step_length, gait.step_height, gait.body_shift, wheel.radius and leg[{leg}].mount.*, leg[{leg}].link[*].dh.*"
+                ),
+            },
+            ModelError::Integration { .. } => {
+                let s = &self.params.solver;
+                format!(
+                    "; the integrator's settings: solver.method = {}, solver.rtol = {:e}, solver.atol = {:e}, solver.min_step = {:e}, solver.max_step = {:e}, solver.fixed_step = {:e}; the ground: contact.k = {:e}, contact.c1 = {:e}, contact.c2 = {:e}",
+                    crate::params::METHOD_CHOICES[s.method as usize], s.rtol, s.atol, s.min_step, s.max_step, s.fixed_step, self.params.contact.k, self.params.contact.c1, self.params.contact.c2
+                )
+            }
+            _ => String::new(),
         }
     }
 
@@ -338,11 +371,10 @@ impl Instance {
         Status::Ok
     }
 
+    /// Accepted in every state, Fatal and StepInProgress included (the standard's table has
+    /// no FreeInstance there, but refusing leaks the instance: the host has no other way out).
     pub fn free_instance(&self) {
-        if self.mode != Mode::Fatal {
-            let _ = self.check(Call::FreeInstance, "fmi2FreeInstance");
-        }
-        self.logger.log(Status::Ok, "fmi2FreeInstance");
+        self.logger.log(Status::Ok, &format!("fmi2FreeInstance (state {})", self.mode.name()));
     }
 
     // ---- variables ----
@@ -427,6 +459,11 @@ impl Instance {
         self.get_values(Base::Integer, "fmi2GetInteger", vrs, |i, v| match v {
             Value::Int(n) => {
                 out[i] = n as i32;
+                true
+            }
+            // Integer outputs come from the model's output vector as whole numbers.
+            Value::Real(x) if x.fract() == 0.0 && x.abs() <= i32::MAX as f64 => {
+                out[i] = x as i32;
                 true
             }
             _ => false,
@@ -560,9 +597,13 @@ impl Instance {
     }
 
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Status {
-        self.set_values(Base::Real, "fmi2SetReal", vrs, |i, _| {
+        self.set_values(Base::Real, "fmi2SetReal", vrs, |i, var| {
             let x = values[i];
-            if x.is_finite() { Ok(Value::Real(x)) } else { Err(format!("{x}: must be finite")) }
+            match var.range {
+                _ if !x.is_finite() => Err(format!("{x}: must be finite")),
+                Some(r) if !r.contains(x) => Err(format!("{x:?}: must be in [{:e}, {:e}] ({})", r.lo, r.hi, r.why)),
+                _ => Ok(Value::Real(x)),
+            }
         })
     }
 
@@ -577,7 +618,10 @@ impl Instance {
     }
 
     pub fn set_boolean(&mut self, vrs: &[u32], values: &[i32]) -> Status {
-        self.set_values(Base::Boolean, "fmi2SetBoolean", vrs, |i, _| Ok(Value::Bool(values[i] != 0)))
+        self.set_values(Base::Boolean, "fmi2SetBoolean", vrs, |i, _| match values[i] {
+            0 | 1 => Ok(Value::Bool(values[i] == 1)),
+            x => Err(format!("{x}: an fmi2Boolean must be 0 (fmi2False) or 1 (fmi2True)")),
+        })
     }
 
     // ---- stepping ----
@@ -602,30 +646,57 @@ impl Instance {
             }
             t_end = t_end.min(stop);
         }
+        let solver = self.params.solver;
+        if solver.method == crate::params::Method::Rk4 {
+            // RK4's work is known before any of it is done.
+            let steps = ((t_end - t) / solver.fixed_step).ceil();
+            if 4.0 * steps > STEP_EVALUATIONS_MAX as f64 {
+                let cause = format!(
+                    "the step from t = {t} s to {t_end} s needs {steps:e} RK4 steps of solver.fixed_step = {:e} s, over the cap of {STEP_EVALUATIONS_MAX} evaluations of the dynamics per fmi2DoStep; take shorter communication steps or a longer solver.fixed_step",
+                    solver.fixed_step
+                );
+                return self.discard(t, &cause);
+            }
+        }
         let Some(sim) = self.sim.as_mut() else { return Status::Error };
+        sim.model.budget.arm(STEP_EVALUATIONS_MAX);
         let r = sim.advance_to(t_end);
+        let capped = sim.model.budget.disarm();
         self.outputs_valid = false;
         match r {
             Ok(()) => {
                 self.last_successful_time = t_end;
                 Status::Ok
             }
+            Err(e) if capped => {
+                let cause = format!(
+                    "the step from t = {t} s to {t_end} s took over the cap of {STEP_EVALUATIONS_MAX} evaluations of the dynamics per fmi2DoStep ({e}){}; take shorter communication steps or loosen the integrator",
+                    self.culprits(&ModelError::Integration { time: t, cause: String::new() })
+                );
+                self.discard(t, &cause)
+            }
             Err(e @ (ModelError::Unreachable { .. } | ModelError::InvalidInput { .. } | ModelError::InvalidParameter { .. })) => {
                 self.last_successful_time = t;
                 self.mode = Mode::Error;
-                self.logger.log(Status::Error, &format!("fmi2DoStep: {e}"));
+                self.logger.log(Status::Error, &format!("fmi2DoStep: {e}{}", self.culprits(&e)));
                 Status::Error
             }
             Err(e) => {
-                // The state is still the one at the start of the step; the run cannot go on
-                // (no rollback), so say so and let the master stop at the last good time.
-                self.last_successful_time = t;
-                self.terminated = true;
-                self.mode = Mode::StepFailed;
-                self.logger.log(Status::Discard, &format!("fmi2DoStep: {e}; the simulation ends at t = {t}"));
-                Status::Discard
+                let cause = format!("{e}{}", self.culprits(&e));
+                self.discard(t, &cause)
             }
         }
+    }
+
+    /// A step that cannot be taken: the state is still the one at the start of the step; the
+    /// run cannot go on (no rollback), so say so and let the master stop at the last good time.
+    fn discard(&mut self, t: f64, cause: &str) -> Status {
+        self.last_successful_time = t;
+        self.terminated = true;
+        self.mode = Mode::StepFailed;
+        self.outputs_valid = false;
+        self.logger.log(Status::Discard, &format!("fmi2DoStep: {cause}; the simulation ends at t = {t}"));
+        Status::Discard
     }
 
     pub fn cancel_step(&mut self) -> Status {
@@ -827,10 +898,10 @@ impl Instance {
         }
         let mode = Mode::from_u8(r.u8()?).ok_or("bad state-machine state")?;
         let start_time = r.f64()?;
-        let has_stop = r.u8()? != 0;
+        let has_stop = r.flag("the stop-time flag")?;
         let stop = r.f64()?;
         let last_successful_time = r.f64()?;
-        let terminated = r.u8()? != 0;
+        let terminated = r.flag("the terminated flag")?;
         let mut inputs = [0.0; N_INPUTS];
         for x in &mut inputs {
             *x = r.f64()?;
@@ -843,22 +914,31 @@ impl Instance {
             let v = match (tag, f.kind) {
                 (0, FieldKind::Real) => Value::Real(f64::from_le_bytes(raw)),
                 (1, FieldKind::Int { .. } | FieldKind::Choice(_)) => Value::Int(i64::from_le_bytes(raw)),
-                (2, FieldKind::Bool) => Value::Bool(u64::from_le_bytes(raw) != 0),
+                (2, FieldKind::Bool) => match u64::from_le_bytes(raw) {
+                    b @ (0 | 1) => Value::Bool(b == 1),
+                    b => return Err(format!("parameter {} is the Boolean {b} in the FMU state", f.name)),
+                },
                 _ => return Err(format!("parameter {} has the wrong kind in the FMU state", f.name)),
             };
             f.set(&mut params, v).map_err(|e| e.to_string())?;
         }
-        let sim = if r.u8()? != 0 {
+        let sim = if r.flag("the simulation flag")? {
             let state = read_state(&mut r)?;
             let h_next = r.f64()?;
-            let mut sim = Simulation::with_start_time(&params, start_time).map_err(|e| format!("rebuilding the simulation: {e}"))?;
+            // The plan was checked when the state's instance was initialised; a target out of
+            // reach is found as a typed error when the run gets there.
+            params.validate().map_err(|e| format!("refused: {e}"))?;
+            let mut sim = Simulation::with_plan_check(&params, start_time, false).map_err(|e| format!("rebuilding the simulation: {e}"))?;
             sim.state = state;
             sim.integrator.as_dyn().set_next_step(h_next);
-            let has_filter = r.u8()? != 0;
+            let has_filter = r.flag("the filter flag")?;
             match (has_filter, sim.input.filter_mut()) {
                 (false, None) => {}
                 (true, Some(f)) => {
-                    f.omega = r.f64()?;
+                    let omega = r.f64()?;
+                    if omega.to_bits() != f.omega.to_bits() {
+                        return Err(format!("refused: the target filter's frequency {omega} rad/s is not input.filter_frequency's {} rad/s", f.omega));
+                    }
                     f.t0 = r.f64()?;
                     let n = r.u32()? as usize;
                     if n != f.x.len() {
@@ -876,12 +956,12 @@ impl Instance {
                 }
                 _ => return Err("FMU state's input filter does not match input.source".into()),
             }
-            if r.u8()? != 0 {
+            if r.flag("the dense-output flag")? {
                 let (y0, y1) = (read_state(&mut r)?, read_state(&mut r)?);
                 let (k1, k2, k3) = (read_rate(&mut r)?, read_rate(&mut r)?, read_rate(&mut r)?);
-                let hermite = r.u8()? != 0;
+                let hermite = r.flag("the Hermite flag")?;
                 let h = r.f64()?;
-                let seeds_secant = r.u8()? != 0;
+                let seeds_secant = r.flag("the secant flag")?;
                 sim.dense = Some(crate::simulation::DenseAhead { step: crate::integrator::DenseStep { y0, y1, k1, k2, k3, h, hermite, seeds_secant }, cache: None });
             }
             Some(sim)
@@ -891,7 +971,12 @@ impl Instance {
         if r.at != body.len() {
             return Err(format!("{} unexpected bytes at the end of the FMU state", body.len() - r.at));
         }
-        Ok(Snapshot { mode, params, inputs, start_time, stop_time: has_stop.then_some(stop), sim, last_successful_time, terminated })
+        if !has_stop && stop.to_bits() != 0 {
+            return Err("refused: a stop time is stored but not flagged".into());
+        }
+        let snap = Snapshot { mode, params, inputs, start_time, stop_time: has_stop.then_some(stop), sim, last_successful_time, terminated };
+        super::state_checks::check_snapshot(&snap, &self.table)?;
+        Ok(snap)
     }
 }
 
@@ -956,6 +1041,13 @@ impl<'a> Reader<'a> {
     }
     fn u8(&mut self) -> Result<u8, String> {
         Ok(self.take(1)?[0])
+    }
+    /// A Boolean byte: 0 or 1, anything else is damage.
+    fn flag(&mut self, what: &str) -> Result<bool, String> {
+        match self.u8()? {
+            b @ (0 | 1) => Ok(b == 1),
+            b => Err(format!("refused: {what} is {b} in the FMU state, not 0 or 1")),
+        }
     }
     fn u32(&mut self) -> Result<u32, String> {
         Ok(u32::from_le_bytes(self.take(4)?.try_into().map_err(|_| "short")?))

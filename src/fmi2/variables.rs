@@ -8,6 +8,7 @@
 use crate::input_stage::{InputStage, JOINT_CHANNELS, POSE_CHANNELS, default_pose_targets};
 use crate::model::Model;
 use crate::params::{self, Field, FieldKind, InputSource, Params, Value};
+use crate::outputs::OutputKind;
 use model_description::{Causality, Initial, Variability};
 
 /// Number of external input channels: every source's channels are always present so that the
@@ -55,8 +56,11 @@ pub struct Variable {
     pub start: Option<Start>,
     /// `None` for dimensionless values (the model's "" and "1").
     pub unit: Option<&'static str>,
+    /// Integer bounds (`min`/`max` of an Integer).
     pub min: Option<i32>,
     pub max: Option<i32>,
+    /// The fixed range of a Real (its `min`/`max`), refused outside at set time.
+    pub range: Option<params::Range>,
     pub description: String,
     pub role: Role,
     /// Output dependencies at communication points as 0-based indices into
@@ -90,6 +94,16 @@ fn base_index(b: Base) -> usize {
 }
 
 const LEG: [&str; 3] = ["rear", "left", "right"];
+
+/// Ranges of the input channels: targets within 10 km of the world origin and angles of at
+/// most two turns, so that a wild value is refused at fmi2SetReal, naming the input, rather
+/// than failing the next step.
+const INPUT_POSITION: params::Range = params::Range { lo: -1e4, hi: 1e4, why: "a target within 10 km of the world origin" };
+const INPUT_ANGLE: params::Range = params::Range { lo: -4.0 * std::f64::consts::PI, hi: 4.0 * std::f64::consts::PI, why: "an angle of at most two turns" };
+
+fn input_range(unit: &str) -> params::Range {
+    if unit == "rad" { INPUT_ANGLE } else { INPUT_POSITION }
+}
 
 /// Names and units of the input channels, in the instance's input order.
 fn input_channels() -> Vec<(String, &'static str, String)> {
@@ -199,6 +213,7 @@ impl Table {
                 unit: Some("s"),
                 min: None,
                 max: None,
+                range: None,
                 description: "Simulation time".into(),
                 role: Role::Time,
                 dependencies: None,
@@ -227,6 +242,7 @@ impl Table {
                     unit: unit(f.unit),
                     min,
                     max,
+                    range: f.range,
                     description: f.description.clone(),
                     role: Role::Param(k),
                     dependencies: None,
@@ -249,6 +265,7 @@ impl Table {
                     unit: unit(u),
                     min: None,
                     max: None,
+                    range: Some(input_range(u)),
                     description,
                     role: Role::Input(k),
                     dependencies: None,
@@ -262,14 +279,19 @@ impl Table {
                 Variable {
                     name: o.name,
                     vr: 0,
-                    base: if o.boolean { Base::Boolean } else { Base::Real },
+                    base: match o.kind {
+                        OutputKind::Real => Base::Real,
+                        OutputKind::Integer => Base::Integer,
+                        OutputKind::Boolean => Base::Boolean,
+                    },
                     causality: Causality::Output,
-                    variability: if o.boolean { Variability::Discrete } else { Variability::Continuous },
+                    variability: if o.kind == OutputKind::Real { Variability::Continuous } else { Variability::Discrete },
                     initial: Some(Initial::Calculated),
                     start: None,
                     unit: unit(o.unit),
                     min: None,
                     max: None,
+                    range: None,
                     description: o.description,
                     role: Role::Output(k),
                     dependencies: Some(deps),
@@ -327,8 +349,8 @@ fn guid_of(vars: &[Variable]) -> String {
     let mut text = format!("triwheel {}\n", env!("CARGO_PKG_VERSION"));
     for v in vars {
         text.push_str(&format!(
-            "{}|{}|{:?}|{:?}|{:?}|{:?}|{:?}|{:?}|{:?}|{:?}|{}|{:?}\n",
-            v.name, v.vr, v.base, v.causality, v.variability, v.initial, v.start, v.unit, v.min, v.max, v.description, v.dependencies
+            "{}|{}|{:?}|{:?}|{:?}|{:?}|{:?}|{:?}|{:?}|{:?}|{:?}|{}|{:?}\n",
+            v.name, v.vr, v.base, v.causality, v.variability, v.initial, v.start, v.unit, v.min, v.max, v.range.map(|r| (r.lo, r.hi)), v.description, v.dependencies
         ));
     }
     let h = fnv1a_128(text.as_bytes());
