@@ -870,3 +870,246 @@ fn load_unload_cycles() {
     let stdout = String::from_utf8_lossy(&out.stdout);
     assert!(out.status.success() && stdout.contains(&format!("CYCLES DONE {n}")), "child failed: {:?}\n{stdout}\n{}", out.status, String::from_utf8_lossy(&out.stderr));
 }
+
+// ---- a hostile host (issue 17): crafted states, bounded work, calls on freed instances ----
+
+/// Where the pieces of a serialized FMU state are, from its documented layout (magic 8,
+/// version 4, GUID length 4, GUID, payload length 8, payload, FNV-1a 64 of everything before),
+/// found here independently of the FMU's reader.
+struct Layout {
+    payload: usize,
+    n_fields: usize,
+}
+
+impl Layout {
+    fn of(bytes: &[u8]) -> Layout {
+        let glen = u32::from_le_bytes(bytes[12..16].try_into().unwrap()) as usize;
+        Layout { payload: 16 + glen + 8, n_fields: Table::new().fields.len() }
+    }
+    fn mode(&self) -> usize {
+        self.payload
+    }
+    fn terminated(&self) -> usize {
+        self.payload + 1 + 8 + 1 + 8 + 8
+    }
+    /// The 9-byte (tag, value) entry of parameter `k` of the table's fields.
+    fn param(&self, k: usize) -> usize {
+        self.terminated() + 1 + 8 * triwheel::fmi2::variables::N_INPUTS + 9 * k
+    }
+    /// The simulation's 16 doubles (time first), after its presence flag.
+    fn sim_state(&self) -> usize {
+        self.param(self.n_fields) + 1
+    }
+    /// With the built-in gait: no filter, then the dense step's flag, y0 and y1.
+    fn dense_y1(&self) -> usize {
+        self.sim_state() + 16 * 8 + 8 + 1 + 1 + 16 * 8
+    }
+}
+
+/// FNV-1a 64 written out from its definition (offset basis 0xcbf29ce484222325, prime
+/// 0x100000001b3), to recompute a crafted state's checksum as an attacker would.
+fn fnv1a_64(data: &[u8]) -> u64 {
+    data.iter().fold(0xcbf29ce484222325u64, |h, &b| (h ^ b as u64).wrapping_mul(0x100000001b3))
+}
+
+fn reseal(bytes: &mut [u8]) {
+    let n = bytes.len() - 8;
+    let sum = fnv1a_64(&bytes[..n]);
+    bytes[n..].copy_from_slice(&sum.to_le_bytes());
+}
+
+fn put_f64(bytes: &mut [u8], at: usize, x: f64) {
+    bytes[at..at + 8].copy_from_slice(&x.to_le_bytes());
+}
+
+fn get_f64(bytes: &[u8], at: usize) -> f64 {
+    f64::from_le_bytes(bytes[at..at + 8].try_into().unwrap())
+}
+
+fn field_index(name: &str) -> usize {
+    Table::new().fields.iter().position(|f| f.name == name).unwrap()
+}
+
+impl Inst<'_> {
+    fn state_bytes(&self) -> Vec<u8> {
+        let mut s: fmi2FMUstate = null_mut();
+        assert_eq!(unsafe { self.b.fmi2GetFMUstate(self.c, &mut s) }, OK);
+        let bytes = self.serialize(s).iter().map(|&b| b as u8).collect();
+        assert_eq!(unsafe { self.b.fmi2FreeFMUstate(self.c, &mut s) }, OK);
+        bytes
+    }
+    /// fmi2DeSerializeFMUstate + fmi2SetFMUstate; the status of the first that is not OK.
+    fn try_restore(&self, bytes: &[u8]) -> fmi2Status {
+        let mut s: fmi2FMUstate = null_mut();
+        let r = unsafe { self.b.fmi2DeSerializeFMUstate(self.c, bytes.as_ptr() as *const fmi2Byte, bytes.len(), &mut s) };
+        if r != OK {
+            assert!(s.is_null());
+            return r;
+        }
+        let r = unsafe { self.b.fmi2SetFMUstate(self.c, s) };
+        assert_eq!(unsafe { self.b.fmi2FreeFMUstate(self.c, &mut s) }, OK);
+        r
+    }
+}
+
+/// Defects 1 and 2: states with a recomputed checksum that no real instance can be in (mode
+/// StepInProgress or Fatal, the integrator's time far behind, a Boolean 2, ...) are refused
+/// with a reason, and the instance goes on exactly as before; the untouched state, resealed,
+/// and a crafted but possible one are accepted (so the offsets here are right).
+#[test]
+fn crafted_states_with_a_recomputed_checksum_are_refused() {
+    let (b, dir) = load("crafted");
+    let inst = Inst::new(&b, &dir, "crafted");
+    inst.init();
+    inst.run(0.0, 1e-3, 1);
+    let good = inst.state_bytes();
+    let l = Layout::of(&good);
+    assert_eq!(good[l.mode()], 2, "StepComplete");
+    let t = inst.get_real("time");
+    assert_eq!(get_f64(&good, l.sim_state()), t);
+    let k_at = l.param(field_index("contact.k")) + 1;
+    assert_eq!(get_f64(&good, k_at), 1e5);
+    let y1 = get_f64(&good, l.dense_y1());
+    assert!(y1 >= t && y1 < t + 5e-3, "dense step end {y1} at t = {t}");
+
+    let craft = |f: &dyn Fn(&mut Vec<u8>)| {
+        let mut c = good.clone();
+        f(&mut c);
+        reseal(&mut c);
+        c
+    };
+    let refused: Vec<(&str, Vec<u8>, &str)> = vec![
+        ("mode StepInProgress", craft(&|c| c[l.mode()] = 3), "StepInProgress"),
+        ("mode StepCanceled", craft(&|c| c[l.mode()] = 5), "StepCanceled"),
+        ("mode Fatal", craft(&|c| c[l.mode()] = 8), "Fatal"),
+        ("mode 200", craft(&|c| c[l.mode()] = 200), "state-machine"),
+        ("terminated = 2", craft(&|c| c[l.terminated()] = 2), "terminated flag"),
+        ("terminated in StepComplete", craft(&|c| c[l.terminated()] = 1), "terminated flag"),
+        ("time -65627 s", craft(&|c| put_f64(c, l.sim_state(), -65627.0)), "simulation time"),
+        ("dense step ending at -65627 s", craft(&|c| put_f64(c, l.dense_y1(), -65627.0)), "last step's end"),
+        ("dense step ending 1000 s ahead", craft(&|c| put_f64(c, l.dense_y1(), t + 1000.0)), "last step's end"),
+        ("position 1e300 m", craft(&|c| put_f64(c, l.sim_state() + 8, 1e300)), "platform position"),
+        ("speed 1e6 m/s", craft(&|c| put_f64(c, l.sim_state() + 8 * 11, 1e6)), "speed"),
+        ("quaternion of norm 2", craft(&|c| put_f64(c, l.sim_state() + 8 * 4, 2.0)), "quaternion"),
+        ("NaN work", craft(&|c| put_f64(c, l.sim_state() + 8 * 15, f64::NAN)), "not finite"),
+        ("contact.k = 1e12", craft(&|c| put_f64(c, k_at, 1e12)), "contact.k"),
+        ("Boolean parameter 2", craft(&|c| c[l.param(field_index("contact.no_adhesion")) + 1] = 2), "contact.no_adhesion"),
+    ];
+    let reference = {
+        let s = inst.state_bytes();
+        let r = inst.run(t, 1e-3, 5);
+        assert_eq!(inst.try_restore(&s), OK);
+        r
+    };
+    for (what, bytes, needle) in &refused {
+        let before = messages("crafted").len();
+        assert_eq!(inst.try_restore(bytes), ERROR, "{what} accepted: {:?}", &messages("crafted")[before..]);
+        let new = &messages("crafted")[before..];
+        assert!(new.iter().any(|m| m.contains(needle)), "{what}: {new:?}");
+        assert_eq!(inst.get_real("time"), t, "{what}");
+    }
+    // The instance is unchanged: it steps as it did, Reset and FreeInstance work.
+    assert_bitwise(&inst.run(t, 1e-3, 5), &reference);
+    // Accepted: the same bytes resealed, and a different but possible ground stiffness.
+    let mut same = good.clone();
+    reseal(&mut same);
+    assert_eq!(same, good);
+    assert_eq!(inst.try_restore(&same), OK);
+    assert_eq!(inst.try_restore(&craft(&|c| put_f64(c, k_at, 2e5))), OK, "{:?}", messages("crafted"));
+    assert_eq!(inst.get_real("contact.k"), 2e5);
+    assert_eq!(inst.step(t, 1e-3), OK);
+    assert_eq!(unsafe { b.fmi2Reset(inst.c) }, OK);
+}
+
+/// Defect 1's other half and defect 9's freed instance: fmi2FreeInstance is accepted in every
+/// state without complaint, and a call on a freed instance is refused instead of running.
+#[test]
+fn free_instance_in_every_state_and_nothing_after_it() {
+    let (b, dir) = load("free");
+    for (k, state) in ['I', 'N', 'C', 'F', 'T', 'E'].into_iter().enumerate() {
+        let name = format!("free-{k}");
+        let inst = Inst::new(&b, &dir, &name);
+        drive_to(&inst, state);
+        assert_eq!(unsafe { b.fmi2SetDebugLogging(inst.c, 1, 0, null()) }, OK);
+        let c = inst.c;
+        std::mem::forget(inst);
+        unsafe { b.fmi2FreeInstance(c) };
+        assert!(!messages(&name).iter().any(|m| m.contains("not allowed")), "{state}: {:?}", messages(&name));
+        assert!(logged(&name, "fmi2FreeInstance (state"), "{state}: {:?}", messages(&name));
+        // Freed: refused (fmi2Error, nothing logged: there is no logger any more), and a second
+        // free is harmless.
+        let before = messages(&name).len();
+        assert_eq!(unsafe { b.fmi2DoStep(c, 0.0, 1e-3, 1) }, ERROR);
+        assert_eq!(unsafe { b.fmi2Reset(c) }, ERROR);
+        unsafe { b.fmi2FreeInstance(c) };
+        assert_eq!(messages(&name).len(), before);
+    }
+}
+
+/// Defect 4 and the cap on work per fmi2DoStep: a fixed step below 1e-7 s is refused when set;
+/// RK4 steps that would exceed the cap end in fmi2Discard before any work, naming
+/// solver.fixed_step; an adaptive method that would take more than the cap stops there with
+/// fmi2Discard naming the cap; both leave an instance that can be reset and run again.
+#[test]
+fn fixed_step_bound_and_the_cap_on_work_per_step() {
+    let (b, dir) = load("cap");
+    let inst = Inst::new(&b, &dir, "cap-rk4");
+    assert_eq!(inst.set_real("solver.fixed_step", 1e-9), ERROR);
+    assert!(logged("cap-rk4", "solver.fixed_step = 1e-9: must be in [1e-7"), "{:?}", messages("cap-rk4"));
+    assert_eq!(inst.set_int("solver.method", 2), OK);
+    assert_eq!(inst.set_real("solver.fixed_step", 1e-7), OK);
+    inst.init();
+    // 1 s of 1e-7 s steps is 1e7 RK4 steps, 4e7 evaluations: over the cap of 2e6.
+    assert_eq!(inst.step(0.0, 1.0), DISCARD);
+    assert!(logged("cap-rk4", "needs 1e7 RK4 steps of solver.fixed_step = 1e-7 s, over the cap of 2000000"), "{:?}", messages("cap-rk4"));
+    let mut terminated = 0;
+    assert_eq!(unsafe { b.fmi2GetBooleanStatus(inst.c, fmi2StatusKind_fmi2Terminated, &mut terminated) }, OK);
+    assert_eq!(terminated, 1);
+    assert_eq!(inst.get_real("time"), 0.0);
+    assert_eq!(unsafe { b.fmi2Reset(inst.c) }, OK);
+    inst.init();
+    assert_eq!(inst.step(0.0, 1e-3), OK);
+
+    // Dormand-Prince held to 1e-7 s steps: 1 s would be 1e7 steps of 6 evaluations.
+    let inst = Inst::new(&b, &dir, "cap-dopri");
+    assert_eq!(inst.set_int("solver.method", 1), OK);
+    assert_eq!(inst.set_real("solver.max_step", 1e-7), OK);
+    inst.init();
+    assert_eq!(inst.step(0.0, 1.0), DISCARD, "{:?}", messages("cap-dopri"));
+    assert!(logged("cap-dopri", "over the cap of 2000000 evaluations of the dynamics per fmi2DoStep"), "{:?}", messages("cap-dopri"));
+    assert!(logged("cap-dopri", "solver.max_step = 1e-7"), "{:?}", messages("cap-dopri"));
+    let t = inst.get_real("time");
+    assert_eq!(t, 0.0, "the state stays at the start of the refused step");
+    let outs = inst.outputs();
+    assert!(outs.iter().all(|v| v.is_finite()));
+    assert_eq!(unsafe { b.fmi2Reset(inst.c) }, OK);
+}
+
+/// Defect 6's Booleans and inputs: an fmi2Boolean other than 0 or 1, and inputs far out of
+/// range, are refused at the set, naming the variable and the rule; a cross-parameter rule
+/// fails fmi2ExitInitializationMode naming the parameter.
+#[test]
+fn booleans_inputs_and_init_failures_name_the_culprit() {
+    let (b, dir) = load("culprit");
+    let inst = Inst::new(&b, &dir, "culprit");
+    let vr = vr_of("solver.settle", Base::Boolean);
+    for v in [2, -1] {
+        assert_eq!(unsafe { b.fmi2SetBoolean(inst.c, &vr, 1, &v) }, ERROR);
+    }
+    assert!(logged("culprit", "solver.settle = 2: an fmi2Boolean must be 0"), "{:?}", messages("culprit"));
+    assert_eq!(inst.set_real("input.body.x", 1e5), ERROR);
+    assert_eq!(inst.set_real("input.leg[1].q[2]", 1e30), ERROR);
+    assert!(logged("culprit", "input.leg[1].q[2] = 1e30: must be in"), "{:?}", messages("culprit"));
+    assert_eq!(inst.set_real("contact.k", 0.0), OK);
+    assert_eq!(inst.setup(None), OK);
+    assert_eq!(inst.enter(), OK);
+    assert_eq!(inst.exit(), fmi2Status_fmi2Warning);
+    assert!(logged("culprit", "contact.k` = 0: there is no ground force"), "{:?}", messages("culprit"));
+    // A gait the legs cannot reach: the failure names the parameters it comes from.
+    let inst = Inst::new(&b, &dir, "culprit-reach");
+    assert_eq!(inst.set_real("gait.stance_radius", 0.9), OK);
+    assert_eq!(inst.setup(None), OK);
+    assert_eq!(inst.enter(), OK);
+    assert_eq!(inst.exit(), ERROR);
+    assert!(logged("culprit-reach", "gait.stance_radius"), "{:?}", messages("culprit-reach"));
+}

@@ -26,6 +26,11 @@ const MODES: [Mode; 6] = [Mode::Instantiated, Mode::InitializationMode, Mode::St
 /// resolution.
 const POSITION_MAX: f64 = 1e7;
 
+/// Largest platform speed, m/s, and angular speed, rad/s, in a state: a hundred times what
+/// the fastest gait and the hardest landing give, far below what makes the dynamics overflow.
+const SPEED_MAX: f64 = 1e3;
+const ANGULAR_SPEED_MAX: f64 = 1e4;
+
 /// How far a stored unit quaternion may be from norm 1 (the integrators renormalise).
 const QUATERNION_TOL: f64 = 1e-9;
 
@@ -97,6 +102,10 @@ fn check_state(what: &str, st: &State) -> Result<(), String> {
     let p = st.base.pos;
     if p.amax() > POSITION_MAX {
         return err(format!("{what}: platform position {p:?} m is over {POSITION_MAX:e} m from the origin"));
+    }
+    let (w, v) = (st.base.twist.w.norm(), st.base.twist.v.norm());
+    if v > SPEED_MAX || w > ANGULAR_SPEED_MAX {
+        return err(format!("{what}: platform speed {v:e} m/s or angular speed {w:e} rad/s is over {SPEED_MAX:e} m/s or {ANGULAR_SPEED_MAX:e} rad/s"));
     }
     let n = st.base.rot.quaternion().norm();
     if (n - 1.0).abs() > QUATERNION_TOL {
