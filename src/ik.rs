@@ -234,6 +234,13 @@ pub fn joint_angles(leg: &LegModel, y1: f64, x1: f64, y2: f64, x2: f64, cos3: f6
 /// there would end in a failed step that names no leg.
 pub const AXIS_MARGIN: f64 = 1e-6;
 
+/// Smallest |sin q3| (the knee's distance from the stretched or folded leg) the IK accepts:
+/// det J is a2 a3 sin(q3) times the arm's distance from the joint-1 axis, so the Jacobian's
+/// conditioning degrades as 1 / |sin q3|; below 1e-4 (0.006 degrees) the joint rates are 10^4
+/// times the wheel's speed over the link length, and the pose is refused as a typed error
+/// naming the leg instead of passing to the dynamics (the exact `det == 0` test let those by).
+pub const KNEE_SIN_MIN: f64 = 1e-4;
+
 /// The reach checks of [`solve_pose`] on the closed form's values: a target that is not
 /// finite, inside the lateral offset, on the joint-1 axis, beyond the stretched or inside the
 /// folded leg (a hair away from those two singularities, where qd would blow up) is the typed
@@ -290,9 +297,9 @@ pub fn reach_fault(ph2: f64, e: f64, u: f64, cos3: f64) -> Option<Reach> {
         Some(Reach::InsideOffset)
     } else if u < AXIS_MARGIN {
         Some(Reach::OnAxis)
-    } else if cos3 > 1.0 - 1e-12 {
+    } else if cos3 > 1.0 - 0.5 * KNEE_SIN_MIN * KNEE_SIN_MIN {
         Some(Reach::Stretched)
-    } else if cos3 < -1.0 + 1e-12 {
+    } else if cos3 < -1.0 + 0.5 * KNEE_SIN_MIN * KNEE_SIN_MIN {
         Some(Reach::Folded)
     } else {
         None

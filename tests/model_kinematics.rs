@@ -145,3 +145,25 @@ fn body_rates_match_finite_differences_of_the_rotation() {
     let w_fd = Vector3::new(wx[(2, 1)], wx[(0, 2)], wx[(1, 0)]);
     assert!((w - w_fd).norm() < 1e-8, "{w} vs {w_fd}");
 }
+
+/// Issue 17: a knee within 0.006 degrees of the stretched leg (|sin q3| < 1e-4, where the
+/// Jacobian's conditioning is 10^4 worse than at a right angle) is refused as the typed error
+/// naming the leg; it passed the old exact `det == 0` test. One a hundred times further away
+/// is solved, and the FK of the paper's DH product is the independent source of both targets.
+#[test]
+fn near_stretched_knee_is_refused_naming_the_leg() {
+    let p = Params::default();
+    let model = Model::new(&p).unwrap();
+    let leg = 1;
+    let a_pl = dh::platform_matrix(&Vector3::zeros(), &EulerZyx::default());
+    let target_of = |q3: f64| {
+        let t = dh::foot_matrix(&a_pl, &p.leg[leg], &[0.3, -0.4, q3]);
+        Vector3::new(t[(0, 3)], t[(1, 3)], t[(2, 3)]) - model.legs[leg].mount
+    };
+    match ik::solve_position(&model.legs[leg], leg + 1, &target_of(-2e-5), KneeBranch::Up, 0.0) {
+        Err(Error::Unreachable { leg: 2, .. }) => {}
+        other => panic!("expected leg 2 unreachable, got {other:?}"),
+    }
+    let q = ik::solve_position(&model.legs[leg], leg + 1, &target_of(-2e-3), KneeBranch::Up, 0.0).unwrap();
+    assert!((q[2] + 2e-3).abs() < 1e-6, "{q:?}");
+}

@@ -77,6 +77,9 @@ fn percent_decode(s: &str) -> Result<String, String> {
         if b[i] == b'%' {
             let hex = s.get(i + 1..i + 3).ok_or_else(|| format!("truncated percent escape in \"{s}\""))?;
             let v = u8::from_str_radix(hex, 16).map_err(|_| format!("bad percent escape %{hex} in \"{s}\""))?;
+            if v == 0 {
+                return Err(format!("percent escape %00 (a NUL byte) in \"{s}\": no file name holds one"));
+            }
             out.push(v);
             i += 3;
         } else {
@@ -1086,7 +1089,7 @@ mod tests {
         ] {
             assert_eq!(parse_resource_location(uri).unwrap(), PathBuf::from(want), "{uri}");
         }
-        for bad in ["http://x/y", "file://server/share", "file:relative", "file:///a%zz", "/tmp/x"] {
+        for bad in ["http://x/y", "file://server/share", "file:relative", "file:///a%zz", "/tmp/x", "file:///tmp/a%00b/resources"] {
             assert!(parse_resource_location(bad).is_err(), "{bad}");
         }
     }
