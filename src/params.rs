@@ -48,6 +48,10 @@ impl Inertia {
     pub fn from_matrix(m: &Matrix3<f64>) -> Self {
         Self { xx: m[(0, 0)], yy: m[(1, 1)], zz: m[(2, 2)], xy: m[(0, 1)], xz: m[(0, 2)], yz: m[(1, 2)] }
     }
+    /// The six components as the parameters' values, for messages: `(xx, yy, zz, xy, xz, yz)`.
+    pub fn listed(&self) -> String {
+        format!("({:?}, {:?}, {:?}, {:?}, {:?}, {:?})", self.xx, self.yy, self.zz, self.xy, self.xz, self.yz)
+    }
     /// Solid cylinder along x (a link), about its centre.
     fn rod_x(m: f64, length: f64, radius: f64) -> Matrix3<f64> {
         let t = m * (3.0 * radius * radius + length * length) / 12.0;
@@ -557,7 +561,18 @@ impl Range {
         x >= self.lo && x <= self.hi
     }
     fn check(&self, name: &str, x: f64) -> Result<()> {
-        if self.contains(x) { Ok(()) } else { Err(Error::param(name, x, format!("must be in [{:e}, {:e}] ({})", self.lo, self.hi, self.why))) }
+        if self.contains(x) { Ok(()) } else { Err(Error::param(name, x, format!("must be in {self} ({})", self.why))) }
+    }
+}
+
+/// `[lo, hi]`, each bound in the shorter of its plain and exponent forms (0, 0.1, 1e8).
+impl std::fmt::Display for Range {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let short = |x: f64| {
+            let (plain, exp) = (format!("{x}"), format!("{x:e}"));
+            if exp.len() < plain.len() { exp } else { plain }
+        };
+        write!(f, "[{}, {}]", short(self.lo), short(self.hi))
     }
 }
 
@@ -794,7 +809,7 @@ fn check_body(prefix: &str, b: &MassProps) -> Result<()> {
     }
     let m = b.inertia.matrix();
     if m.iter().any(|v| !v.is_finite()) {
-        return Err(Error::param(format!("{prefix}.inertia"), format!("{:?}", b.inertia), "must be finite"));
+        return Err(Error::param(format!("{prefix}.inertia.{{xx,yy,zz,xy,xz,yz}}"), b.inertia.listed(), "must be finite"));
     }
     let eig = SymmetricEigen::new(m).eigenvalues;
     let (mut e0, mut e1, mut e2) = (eig[0], eig[1], eig[2]);
@@ -802,12 +817,12 @@ fn check_body(prefix: &str, b: &MassProps) -> Result<()> {
     if e1 > e2 { std::mem::swap(&mut e1, &mut e2) }
     if e0 > e1 { std::mem::swap(&mut e0, &mut e1) }
     if e0 <= 0.0 {
-        return Err(Error::param(format!("{prefix}.inertia"), format!("{:?}", b.inertia), format!("must be positive definite (smallest principal moment {e0:e})")));
+        return Err(Error::param(format!("{prefix}.inertia.{{xx,yy,zz,xy,xz,yz}}"), b.inertia.listed(), format!("must be positive definite (smallest principal moment {e0:e})")));
     }
     if e0 + e1 < e2 * (1.0 - 1e-9) {
         return Err(Error::param(
-            format!("{prefix}.inertia"),
-            format!("{:?}", b.inertia),
+            format!("{prefix}.inertia.{{xx,yy,zz,xy,xz,yz}}"),
+            b.inertia.listed(),
             format!("principal moments {e0:e}, {e1:e}, {e2:e} break the triangle inequality I1 + I2 >= I3"),
         ));
     }
@@ -1022,8 +1037,7 @@ mod range_tests {
             assert!(matches!(&e, Error::InvalidParameter { name: n, .. } if n == name), "{e}");
         }
         // Rules between parameters: at validation.
-        let mut q = Params::default();
-        q.wheel_radius = 0.2;
+        let q = Params { wheel_radius: 0.2, ..Params::default() };
         assert_eq!(refusal(&q), "wheel.radius");
         let mut q = Params::default();
         q.leg[1].link[0].body.com = [0.0, 0.5, 0.0];

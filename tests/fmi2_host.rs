@@ -1244,7 +1244,7 @@ fn hostile_random_sequences_child() {
                         e.mode = if e.bad { 'E' } else { 'C' };
                     }
                 }
-                3 | 4 | 5 => {
+                3..=5 => {
                     let h = if e.rk4 { 1.0 } else { 1e-3 };
                     let want = if e.rk4 { DISCARD } else { OK };
                     if call("DoStep", inst.step(e.time, h), want, &e) {
@@ -1377,7 +1377,8 @@ fn hostile_states_child() {
     let (b, dir) = load("hostile-states");
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(1017);
     // Sources: (set-up, steps of 1 ms to take).
-    let sources: Vec<(char, usize, fn(&Inst))> = vec![
+    type Source = (char, usize, fn(&Inst));
+    let sources: Vec<Source> = vec![
         ('I', 0, |_| {}),
         ('N', 0, |_| {}),
         ('C', 1, |_| {}),
@@ -1447,7 +1448,7 @@ fn hostile_states_child() {
             assert_eq!(st, ERROR);
             refused_sealed += 1;
             // Unchanged: the same outputs as before.
-            assert_bitwise(&[probe(&target)], &[reference.clone()]);
+            assert_bitwise(&[probe(&target)], std::slice::from_ref(&reference));
         }
     }
     println!("HOSTILE STATES {n} ACCEPTED {accepted} REFUSED {refused_sealed} UNSEALED {refused_unsealed}");

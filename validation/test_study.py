@@ -102,7 +102,7 @@ def test_failing_point_recorded_with_fmu_message(grid):
     assert len(bad) == 1
     r = bad.iloc[0]
     assert r["status"] == "failed"
-    assert "contact.k" in r["message"] and "must not be negative" in r["message"]
+    assert "contact.k = -1.0" in r["message"] and "must be in [0, 1e8]" in r["message"]
     assert np.isnan(r["leg[2].joint[3].tau.peak"])
 
 

@@ -339,8 +339,18 @@ impl Instance {
             ModelError::Integration { .. } => {
                 let s = &self.params.solver;
                 format!(
-                    "; the integrator's settings: solver.method = {}, solver.rtol = {:e}, solver.atol = {:e}, solver.min_step = {:e}, solver.max_step = {:e}, solver.fixed_step = {:e}; the ground: contact.k = {:e}, contact.c1 = {:e}, contact.c2 = {:e}",
-                    crate::params::METHOD_CHOICES[s.method as usize], s.rtol, s.atol, s.min_step, s.max_step, s.fixed_step, self.params.contact.k, self.params.contact.c1, self.params.contact.c2
+                    "; the integrator's settings: solver.method = {}, solver.rtol = {:e}, solver.atol = {:e}, solver.min_step = {:e}, solver.max_step = {:e}, solver.fixed_step = {:e}, solver.sliding = {}, solver.settle = {}; the ground: contact.k = {:e}, contact.c1 = {:e}, contact.c2 = {:e}",
+                    crate::params::METHOD_CHOICES[s.method as usize],
+                    s.rtol,
+                    s.atol,
+                    s.min_step,
+                    s.max_step,
+                    s.fixed_step,
+                    s.sliding,
+                    s.settle,
+                    self.params.contact.k,
+                    self.params.contact.c1,
+                    self.params.contact.c2
                 )
             }
             _ => String::new(),
@@ -604,7 +614,7 @@ impl Instance {
             let x = values[i];
             match var.range {
                 _ if !x.is_finite() => Err(format!("{x}: must be finite")),
-                Some(r) if !r.contains(x) => Err(format!("{x:?}: must be in [{:e}, {:e}] ({})", r.lo, r.hi, r.why)),
+                Some(r) if !r.contains(x) => Err(format!("{x:?}: must be in {r} ({})", r.why)),
                 _ => Ok(Value::Real(x)),
             }
         })

@@ -71,7 +71,7 @@ pub fn check_snapshot(s: &Snapshot, table: &Table) -> Result<(), String> {
         if let (Role::Input(k), Some(r)) = (v.role, v.range)
             && !(s.inputs[k].is_finite() && r.contains(s.inputs[k]))
         {
-            return err(format!("input {} = {} is outside [{:e}, {:e}]", v.name, s.inputs[k], r.lo, r.hi));
+            return err(format!("input {} = {} is outside {r}", v.name, s.inputs[k]));
         }
     }
     let needs_sim = matches!(s.mode, Mode::StepComplete | Mode::StepFailed | Mode::Terminated);
