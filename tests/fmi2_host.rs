@@ -1127,6 +1127,21 @@ fn booleans_inputs_and_init_failures_name_the_culprit() {
     assert_eq!(inst.enter(), OK);
     assert_eq!(inst.exit(), ERROR);
     assert!(logged("culprit-reach", "gait.stance_radius"), "{:?}", messages("culprit-reach"));
+    // A pose target in range but out of the legs' reach: the step that fails names the inputs.
+    let inst = Inst::new(&b, &dir, "culprit-input");
+    assert_eq!(inst.set_int("input.source", 1), OK);
+    assert_eq!(inst.set_real("input.body.z", 50.0), OK);
+    inst.init();
+    let mut t = 0.0;
+    let status = loop {
+        let s = inst.step(t, 1e-2);
+        if s != OK || t > 5.0 {
+            break s;
+        }
+        t += 1e-2;
+    };
+    assert_eq!(status, ERROR, "{:?}", messages("culprit-input"));
+    assert!(logged("culprit-input", "cannot reach target") && logged("culprit-input", "input.body.{x,y,z,roll,pitch,yaw}"), "{:?}", messages("culprit-input"));
 }
 
 /// Runs the ignored test `child` of this binary in a child process (with `env` set), so that a
@@ -1463,4 +1478,40 @@ fn hostile_host_corrupted_and_crafted_states() {
     // Both outcomes of a sealed change occur (else the damage missed what matters), and every
     // unsealed one was counted.
     assert!(nums[0] == 10_000 && nums[1] > 0 && nums[2] > 0 && nums[3] == 5000, "{line}");
+}
+
+/// Defects 6 and 8 in the modelDescription: every Real parameter and input declares its fixed
+/// range as min/max, each start value lies in it, the binary refuses a value just outside and
+/// takes the bound itself; gait.swing_leg is a discrete Integer read with fmi2GetInteger.
+#[test]
+fn ranges_in_the_model_description_are_the_ones_enforced() {
+    use model_description::{Causality, Variability, VariableType};
+    let xml = triwheel::fmi2::model_description_xml().unwrap();
+    let md = model_description::ModelDescription::from_xml(&xml).unwrap();
+    let (b, dir) = load("ranges");
+    let inst = Inst::new(&b, &dir, "ranges");
+    let mut checked = 0;
+    for v in &md.model_variables {
+        let VariableType::Real { start, min, max, .. } = &v.kind else { continue };
+        if !matches!(v.causality, Some(Causality::Parameter) | Some(Causality::Input)) {
+            continue;
+        }
+        let (Some(lo), Some(hi), Some(s)) = (*min, *max, *start) else { panic!("{} has no min/max", v.name) };
+        assert!(lo <= s && s <= hi, "{}: start {s} outside [{lo}, {hi}]", v.name);
+        let vr = v.value_reference;
+        for (x, want) in [(hi, OK), (lo, OK), (hi + hi.abs().max(1e-300) * 1e-6 + f64::MIN_POSITIVE, ERROR), (lo - lo.abs().max(1e-300) * 1e-6 - f64::MIN_POSITIVE, ERROR)] {
+            assert_eq!(unsafe { b.fmi2SetReal(inst.c, &vr, 1, &x) }, want, "{} = {x:e}", v.name);
+        }
+        assert_eq!(unsafe { b.fmi2SetReal(inst.c, &vr, 1, &s) }, OK);
+        checked += 1;
+    }
+    assert!(checked > 150, "{checked}");
+    let sl = md.model_variables.iter().find(|v| v.name == "gait.swing_leg").unwrap();
+    assert!(matches!(sl.kind, VariableType::Integer { .. }) && sl.variability == Some(Variability::Discrete), "{sl:?}");
+    inst.init();
+    assert_eq!(inst.step(0.0, 1.0), OK);
+    let mut leg = -1;
+    assert_eq!(unsafe { b.fmi2GetInteger(inst.c, &vr_of("gait.swing_leg", Base::Integer), 1, &mut leg) }, OK);
+    // At t = 1 s the first swing of the default plan (leg 2, 0.85..1.05 s) is under way.
+    assert_eq!(leg, 2);
 }
