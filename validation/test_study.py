@@ -39,7 +39,9 @@ def spec(fmu_path, name="grid"):
         "scenario": {"stop_time": 1.2, "output_interval": 1e-3},
         "parameters": {"contact.k": {"logspace": [1e4, 1e6, 3]},
                        "contact.c1": {"linspace": [300.0, 1500.0, 3]}},
-        "points": [{"contact.k": -1.0}],
+        # Within the modelDescription's ranges, refused by the FMU's own rule between
+        # parameters (a wheel larger than the lower link), so it runs and fails.
+        "points": [{"wheel.radius": 0.2}],
     }
 
 
@@ -116,11 +118,11 @@ def test_metrics_bit_identical_to_fresh_fmpy_run(grid, fmu_path, k, c1):
 
 def test_failing_point_recorded_with_fmu_message(grid):
     df, _ = grid
-    bad = df[df["contact.k"] == -1.0]
+    bad = df[df["wheel.radius"] == 0.2]
     assert len(bad) == 1
     r = bad.iloc[0]
     assert r["status"] == "failed"
-    assert "contact.k = -1.0" in r["message"] and "must be in [0, 1e8]" in r["message"]
+    assert "wheel.radius" in r["message"] and "must be below the lower link's length" in r["message"]
     assert np.isnan(r["leg[2].joint[3].tau.peak"]) and r["verdict"] == "failed"
 
 

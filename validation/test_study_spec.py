@@ -134,11 +134,15 @@ def test_cli_dry_run_prints_design_and_checks_with_the_fmu(fmu_path, tmp_path):
 
 
 def test_rejected_point_stops_the_study_before_it_runs(fmu_path, tmp_path):
-    d = {"fmu": fmu_path, "parameters": {"contact.k": {"values": [1e5, -1.0]}}}
+    # Within the modelDescription's range of wheel.radius; refused by the FMU's rule between
+    # parameters (the wheel must be smaller than the lower link).
+    d = {"fmu": fmu_path, "parameters": {"wheel.radius": {"values": [0.03, 0.2]}}}
     with pytest.raises(SpecError) as e:
         run_study(d, out=tmp_path / "out", progress=False, workers=1)  # its own LocalCluster starts meanwhile
-    assert e.value.problems == ["point 2 {contact.k = -1.0}: the FMU rejects it: parameter `contact.k` = -1: "
-                                "must not be negative"]
+    assert len(e.value.problems) == 1
+    msg = e.value.problems[0]
+    assert msg.startswith("point 2 {wheel.radius = 0.2}: the FMU rejects it: parameter `wheel.radius` = 0.2: ")
+    assert "must be below the lower link's length" in msg
     assert not (tmp_path / "out").exists()
 
 
