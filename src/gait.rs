@@ -276,6 +276,31 @@ impl Gait {
         } else {
             (self.final_shift.eval(t), self.final_feet.map(still), 0)
         };
-        GaitSample { body: BodyMotion { origin: body, ..Default::default() }, feet, phase, swing_leg }
+        // The walk is over at cycles x period, where the phase drops to 0; the last swing's end,
+        // computed as start + duration, can fall a rounding unit later (4.4 + 0.2 =
+        // 4.6000000000000005), so the output must not report that leg at the walk's end.
+        let walking = (t / self.cycle_period) < self.cycles as f64;
+        GaitSample { body: BodyMotion { origin: body, ..Default::default() }, feet, phase, swing_leg: if walking { swing_leg } else { 0 } }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::Params;
+
+    /// At the walk's end (t = cycles x period) the phase is 0 and no leg is reported in swing,
+    /// though the last swing's end, 4.4 + 0.2, is a rounding unit past 4.6 (issue 17, defect 8).
+    #[test]
+    fn no_leg_in_swing_when_the_walk_is_over() {
+        let p = Params::default();
+        let model = Model::new(&p).unwrap();
+        let gait = Gait::new(&model).unwrap();
+        let end = p.gait.cycles as f64 * p.gait.cycle_period;
+        assert!(p.gait.swing_start[2] + p.gait.swing_duration > end, "the case this test is about");
+        let at_end = gait.sample(end);
+        assert_eq!((at_end.phase, at_end.swing_leg), (0.0, 0));
+        let before = gait.sample(end - 1e-9);
+        assert_eq!(before.swing_leg, p.gait.leg_order[2], "just before, the rear leg is in its swing");
     }
 }
