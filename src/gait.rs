@@ -138,16 +138,104 @@ struct Step {
     feet_before: [Vector3<f64>; 3],
 }
 
-/// The precomputed plan of all cycles.
+impl Step {
+    /// The same step `dt` later and `dx` further along x.
+    fn moved(&self, dt: f64, dx: f64) -> Step {
+        let d = Vector3::new(dx, 0.0, 0.0);
+        let mut s = *self;
+        s.shift.t0 += dt;
+        s.shift.t1 += dt;
+        s.shift.c[0] += d;
+        s.swing.start += dt;
+        s.swing.end += dt;
+        s.swing.body_mid += d;
+        s.swing.foot_from += d;
+        s.swing.foot_to += d;
+        s.feet_before = s.feet_before.map(|f| f + d);
+        s
+    }
+}
+
+/// Where the construction of the plan stands between two steps.
+struct Builder {
+    feet: [Vector3<f64>; 3],
+    body: PointMotion,
+    last_end: f64,
+}
+
+impl Builder {
+    fn start(model: &Model) -> Builder {
+        let p = &model.params;
+        let g = &p.gait;
+        let ground = p.contact.ground_height;
+        let feet = std::array::from_fn(|i| Vector3::new(g.stance_radius * MOUNT_AZIMUTH[i].cos(), g.stance_radius * MOUNT_AZIMUTH[i].sin(), ground));
+        Builder { feet, body: PointMotion { pos: Vector3::new(0.0, 0.0, ground + g.body_height), ..Default::default() }, last_end: 0.0 }
+    }
+
+    /// Swing k of cycle c, from where the plan stands; moves the plan on past it.
+    fn step(&mut self, model: &Model, c: u32, k: usize) -> Result<Step> {
+        let p = &model.params;
+        let g = &p.gait;
+        let ground = p.contact.ground_height;
+        let body_z = ground + g.body_height;
+        let feet = self.feet;
+        let leg = g.leg_order[k] - 1;
+        let start = c as f64 * g.cycle_period + g.swing_start[k];
+        let end = start + g.swing_duration;
+        let cen = centroid(&feet);
+        let stance: Vec<usize> = (0..3).filter(|&i| i != leg).collect();
+        let (pa, pb) = (feet[stance[0]], feet[stance[1]]);
+        let mid = (pa + pb) / 2.0;
+        let along = (pb - pa).normalize();
+        let mut normal = Vector3::new(-along.y, along.x, 0.0);
+        if normal.dot(&(cen - mid)) < 0.0 {
+            normal = -normal;
+        }
+        let d_full = normal.dot(&(cen - mid));
+        let mut com_goal = cen + (mid - cen) * g.body_shift;
+        com_goal.z = body_z;
+        let mut mid_swing = feet;
+        mid_swing[leg] += Vector3::new(0.5 * g.step_length, 0.0, g.step_height);
+        let mut target = com_goal;
+        let mut com_z = body_z;
+        for _ in 0..8 {
+            let com = planned_com(model, &target, &mid_swing)?;
+            target.x += com_goal.x - com.x;
+            target.y += com_goal.y - com.y;
+            com_z = com.z - ground;
+        }
+        let omega = (p.gravity.max(1e-9) / com_z.max(1e-3)).sqrt();
+        let foot_to = feet[leg] + Vector3::new(g.step_length, 0.0, 0.0);
+        let swing = Swing { start, end, body_mid: target, normal, d_min: (1.0 - g.body_shift) * d_full, omega, leg, foot_from: feet[leg], foot_to };
+        let step = Step { shift: Hermite::new(self.last_end, start, &self.body, &swing.body(start)), swing, feet_before: feet };
+        self.after(&step);
+        Ok(step)
+    }
+
+    /// Moves the plan on past `step`.
+    fn after(&mut self, step: &Step) {
+        self.feet = step.feet_before;
+        self.feet[step.swing.leg] = step.swing.foot_to;
+        self.body = step.swing.body(step.swing.end);
+        self.last_end = step.swing.end;
+    }
+}
+
+/// The plan of all cycles, stored as its first two: the first cycle starts from rest, and every
+/// later one is the second moved on by a cycle period and a step length (all three feet have
+/// advanced by one step), so the plan's size and cost do not grow with `gait.cycles`.
 #[derive(Debug, Clone)]
 pub struct Gait {
-    steps: Vec<Step>,
+    first: Vec<Step>,
+    /// The second cycle's steps (empty for a walk of one cycle).
+    repeat: Vec<Step>,
     /// Final return of the body over the feet's centroid after the last swing.
     final_shift: Hermite,
     final_feet: [Vector3<f64>; 3],
     cycle_period: f64,
     cycles: u32,
     step_height: f64,
+    step_length: f64,
 }
 
 fn centroid(f: &[Vector3<f64>; 3]) -> Vector3<f64> {
@@ -182,71 +270,63 @@ impl Gait {
     pub fn new(model: &Model) -> Result<Gait> {
         let p = &model.params;
         let g = &p.gait;
-        let ground = p.contact.ground_height;
-        let body_z = ground + g.body_height;
-        let mut feet: [Vector3<f64>; 3] =
-            std::array::from_fn(|i| Vector3::new(g.stance_radius * MOUNT_AZIMUTH[i].cos(), g.stance_radius * MOUNT_AZIMUTH[i].sin(), ground));
-        let rest = |pos: Vector3<f64>| PointMotion { pos, ..Default::default() };
-        let mut body = rest(Vector3::new(0.0, 0.0, body_z));
-        let mut steps = Vec::with_capacity(3 * g.cycles as usize);
-        let mut last_end = 0.0;
-        for c in 0..g.cycles {
-            for k in 0..3 {
-                let leg = g.leg_order[k] - 1;
-                let start = c as f64 * g.cycle_period + g.swing_start[k];
-                let end = start + g.swing_duration;
-                let cen = centroid(&feet);
-                let stance: Vec<usize> = (0..3).filter(|&i| i != leg).collect();
-                let (pa, pb) = (feet[stance[0]], feet[stance[1]]);
-                let mid = (pa + pb) / 2.0;
-                let along = (pb - pa).normalize();
-                let mut normal = Vector3::new(-along.y, along.x, 0.0);
-                if normal.dot(&(cen - mid)) < 0.0 {
-                    normal = -normal;
-                }
-                let d_full = normal.dot(&(cen - mid));
-                let mut com_goal = cen + (mid - cen) * g.body_shift;
-                com_goal.z = body_z;
-                let mut mid_swing = feet;
-                mid_swing[leg] += Vector3::new(0.5 * g.step_length, 0.0, g.step_height);
-                let mut target = com_goal;
-                let mut com_z = body_z;
-                for _ in 0..8 {
-                    let com = planned_com(model, &target, &mid_swing)?;
-                    target.x += com_goal.x - com.x;
-                    target.y += com_goal.y - com.y;
-                    com_z = com.z - ground;
-                }
-                let omega = (p.gravity.max(1e-9) / com_z.max(1e-3)).sqrt();
-                let foot_to = feet[leg] + Vector3::new(g.step_length, 0.0, 0.0);
-                let swing = Swing {
-                    start,
-                    end,
-                    body_mid: target,
-                    normal,
-                    d_min: (1.0 - g.body_shift) * d_full,
-                    omega,
-                    leg,
-                    foot_from: feet[leg],
-                    foot_to,
-                };
-                steps.push(Step { shift: Hermite::new(last_end, start, &body, &swing.body(start)), swing, feet_before: feet });
-                feet[leg] = foot_to;
-                body = swing.body(end);
-                last_end = end;
-            }
-        }
-        let mut home = centroid(&feet);
-        home.z = body_z;
-        let final_duration = g.swing_start[0].max(0.1 * g.cycle_period);
-        Ok(Gait {
-            steps,
-            final_shift: Hermite::new(last_end, last_end + final_duration, &body, &rest(home)),
-            final_feet: feet,
+        let mut b = Builder::start(model);
+        let mut cycle = |c: u32| (0..3).map(|k| b.step(model, c, k)).collect::<Result<Vec<Step>>>();
+        let first = if g.cycles >= 1 { cycle(0)? } else { Vec::new() };
+        let repeat = if g.cycles >= 2 { cycle(1)? } else { Vec::new() };
+        let mut gait = Gait {
+            first,
+            repeat,
+            final_shift: Hermite::new(0.0, 1.0, &PointMotion::default(), &PointMotion::default()),
+            final_feet: [Vector3::zeros(); 3],
             cycle_period: g.cycle_period,
             cycles: g.cycles,
             step_height: g.step_height,
+            step_length: g.step_length,
+        };
+        // The plan after the last swing, from that swing (moved into the last cycle).
+        let mut end = Builder::start(model);
+        if let Some(last) = gait.step(3 * g.cycles as usize - (g.cycles > 0) as usize) {
+            end.after(&last);
+        }
+        let mut home = centroid(&end.feet);
+        home.z = p.contact.ground_height + g.body_height;
+        let final_duration = g.swing_start[0].max(0.1 * g.cycle_period);
+        gait.final_shift = Hermite::new(end.last_end, end.last_end + final_duration, &end.body, &PointMotion { pos: home, ..Default::default() });
+        gait.final_feet = end.feet;
+        Ok(gait)
+    }
+
+    /// Swing i of the whole walk (3 per cycle), None past the last.
+    fn step(&self, i: usize) -> Option<Step> {
+        if self.cycles == 0 || i >= 3 * self.cycles as usize {
+            return None;
+        }
+        let (c, k) = (i / 3, i % 3);
+        Some(if c == 0 {
+            self.first[k]
+        } else {
+            let later = (c - 1) as f64;
+            let s = self.repeat[k];
+            if c == 1 { s } else { s.moved(later * self.cycle_period, later * self.step_length) }
         })
+    }
+
+    /// The steps the plan keeps (at most six, whatever `gait.cycles`).
+    pub fn stored_steps(&self) -> usize {
+        self.first.len() + self.repeat.len()
+    }
+
+    /// Time windows that hold every distinct shape of the plan (the first two cycles, the last
+    /// one and the return after it): checking them checks the whole walk, the other cycles
+    /// being the second one moved on.
+    pub fn distinct_windows(&self) -> Vec<(f64, f64)> {
+        let p = self.cycle_period;
+        let n = self.cycles as f64;
+        if self.cycles <= 3 {
+            return vec![(0.0, self.end_time())];
+        }
+        vec![(0.0, 2.0 * p), ((n - 1.0) * p, self.end_time())]
     }
 
     /// Time after which the plan is at rest.
@@ -257,8 +337,13 @@ impl Gait {
     pub fn sample(&self, t: f64) -> GaitSample {
         let still = |p: Vector3<f64>| PointMotion { pos: p, ..Default::default() };
         let phase = if (t / self.cycle_period) < self.cycles as f64 { (t / self.cycle_period).fract() } else { 0.0 };
-        let idx = self.steps.partition_point(|s| s.swing.end <= t);
-        let (body, feet, swing_leg) = if let Some(s) = self.steps.get(idx) {
+        // The first swing that ends after t (the swings' ends increase; a cycle's last swing may
+        // end a rounding unit into the next cycle, so the search starts a cycle earlier).
+        let n = 3 * self.cycles as usize;
+        let c0 = if t.is_finite() && t > 0.0 { ((t / self.cycle_period).floor() as usize).min(self.cycles as usize) } else { 0 };
+        let from = 3 * c0.saturating_sub(1);
+        let step = (from..n.min(from + 9)).filter_map(|i| self.step(i)).find(|s| s.swing.end > t);
+        let (body, feet, swing_leg) = if let Some(s) = step.as_ref() {
             if t < s.swing.start {
                 (s.shift.eval(t), s.feet_before.map(still), 0)
             } else {
@@ -302,5 +387,62 @@ mod tests {
         assert_eq!((at_end.phase, at_end.swing_leg), (0.0, 0));
         let before = gait.sample(end - 1e-9);
         assert_eq!(before.swing_leg, p.gait.leg_order[2], "just before, the rear leg is in its swing");
+    }
+}
+
+#[cfg(test)]
+mod lazy_plan_tests {
+    use super::*;
+    use crate::Params;
+
+    /// The stored plan (first cycle, second cycle moved on) against the plan built swing by
+    /// swing for all cycles, as the plan was built before it was stored by its first two
+    /// cycles: the same body and feet to 10 nm over a 7-cycle walk (the centre-of-mass
+    /// fixed point each swing solves is converged to about 1e-9 m, so the two constructions
+    /// agree to that, not to rounding).
+    #[test]
+    fn later_cycles_are_the_second_moved_on() {
+        let mut p = Params::default();
+        p.gait.cycles = 7;
+        let model = Model::new(&p).unwrap();
+        let gait = Gait::new(&model).unwrap();
+        assert_eq!(gait.stored_steps(), 6);
+        let mut b = Builder::start(&model);
+        let full: Vec<Step> = (0..7).flat_map(|c| (0..3).map(move |k| (c, k))).map(|(c, k)| b.step(&model, c, k).unwrap()).collect();
+        let mut worst: f64 = 0.0;
+        for (i, s) in full.iter().enumerate() {
+            let lazy = gait.step(i).unwrap();
+            assert_eq!(lazy.swing.leg, s.swing.leg);
+            for k in 0..=200 {
+                let t = s.shift.t0 + (s.swing.end - s.shift.t0) * k as f64 / 200.0;
+                let (a, b) = (lazy.shift.eval(t.min(lazy.swing.start)), s.shift.eval(t.min(s.swing.start)));
+                worst = worst.max((a.pos - b.pos).norm()).max((a.vel - b.vel).norm() * 1e-1).max((a.acc - b.acc).norm() * 1e-2);
+                let (a, b) = (lazy.swing.body(t), s.swing.body(t));
+                worst = worst.max((a.pos - b.pos).norm()).max((lazy.swing.foot_to - s.swing.foot_to).norm());
+            }
+            assert!((lazy.swing.start - s.swing.start).abs() < 1e-12 && (lazy.swing.end - s.swing.end).abs() < 1e-12);
+        }
+        assert!(worst < 1e-8, "largest difference {worst:e}");
+        // The return after the last swing starts where the last swing ends.
+        let last = full.last().unwrap();
+        let e = last.swing.body(last.swing.end);
+        let f = gait.final_shift.eval(gait.final_shift.t0);
+        assert!((e.pos - f.pos).norm() < 1e-12 && (e.vel - f.vel).norm() < 1e-12);
+    }
+
+    /// A walk of a million cycles keeps six steps and samples anywhere at once.
+    #[test]
+    fn a_million_cycles_cost_what_two_do() {
+        let mut p = Params::default();
+        p.gait.cycles = 1_000_000;
+        let model = Model::new(&p).unwrap();
+        let gait = Gait::new(&model).unwrap();
+        assert_eq!(gait.stored_steps(), 6);
+        let t = 999_998.0 * p.gait.cycle_period + p.gait.swing_start[1] + 0.5 * p.gait.swing_duration;
+        let s = gait.sample(t);
+        assert_eq!(s.swing_leg, p.gait.leg_order[1]);
+        // By then the rear foot, last in each cycle, has advanced 999,998 steps.
+        let x1 = gait.sample(0.0).feet[0].pos.x + 999_998.0 * p.gait.step_length;
+        assert!((s.feet[0].pos.x - x1).abs() < 1e-6, "{} vs {x1}", s.feet[0].pos.x);
     }
 }

@@ -79,12 +79,16 @@ impl Simulation {
         let model = Model::new(params)?;
         let input = InputStage::new(&model, t0)?;
         if check_plan && let InputStage::Gait(g) = &input {
-            // Reachability of the whole plan, on a grid fine enough to see every swing.
-            let end = g.end_time().max(t0);
-            let n = ((end - t0) / 2e-3).ceil() as usize + 1;
-            for k in 0..=n {
-                let t = t0 + (end - t0) * k as f64 / n as f64;
-                input.evaluate(&model, t)?;
+            // Reachability of the whole plan, on a grid fine enough to see every swing: the
+            // windows that hold its distinct shapes (the other cycles are the second one moved
+            // on), so the check costs the same for any gait.cycles.
+            for (a, b) in g.distinct_windows() {
+                let (a, end) = (a.max(t0), b.max(t0));
+                let n = ((end - a) / 2e-3).ceil() as usize + 1;
+                for k in 0..=n {
+                    let t = a + (end - a) * k as f64 / n as f64;
+                    input.evaluate(&model, t)?;
+                }
             }
         }
         let pres = input.evaluate(&model, t0)?;
