@@ -71,6 +71,9 @@ impl TargetFilter {
 pub const POSE_CHANNELS: usize = 15;
 pub const JOINT_CHANNELS: usize = 9;
 
+// One per simulation, read on every right-hand side: the plan's few hundred bytes inline are
+// cheaper than an indirection.
+#[allow(clippy::large_enum_variant)]
 #[derive(Debug, Clone)]
 pub enum InputStage {
     Gait(Gait),
