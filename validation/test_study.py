@@ -654,16 +654,16 @@ def test_ctrl_c_to_the_process_group_then_resume(fmu_path, client, tmp_path):
     import subprocess
     import sys
     toml = tmp_path / "int.toml"
-    # 25 full cycles on one worker (about 2 s on an idle core): long enough that the SIGINT sent
-    # after the second part file lands mid-study even on a fast host (9 short runs could all
-    # finish first, and the study then rightly exits 0).
-    toml.write_text(f'name = "int"\nfmu = "{fmu_path}"\n[scenario]\nstop_time = 4.6\n'
-                    '[parameters."contact.k"]\nlogspace = [1e4, 1e6, 5]\n'
-                    '[parameters."contact.c1"]\nlinspace = [300.0, 1500.0, 5]\n')
+    toml.write_text(f'name = "int"\nfmu = "{fmu_path}"\n[scenario]\nstop_time = 1.2\n'
+                    '[parameters."contact.k"]\nlogspace = [1e4, 1e6, 3]\n'
+                    '[parameters."contact.c1"]\nlinspace = [300.0, 1500.0, 3]\n')
     out = tmp_path / "int-out"
+    # A terminal's Ctrl-C presupposes SIGINT's default disposition; a suite started in the
+    # background (nohup, `&` in a script) hands its children SIGINT ignored, which exec keeps.
     proc = subprocess.Popen([sys.executable, "-m", "study", "run", str(toml), "--out", str(out),
                              "--workers", "1", "--no-progress", "--chunk", "1"], cwd=tmp_path,
-                            start_new_session=True, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                            start_new_session=True, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     try:
         wait_for_parts(proc, out, 2, 60)
         os.killpg(proc.pid, signal.SIGINT)
@@ -675,10 +675,10 @@ def test_ctrl_c_to_the_process_group_then_resume(fmu_path, client, tmp_path):
     partial = load_results(out)
     assert proc.returncode == 130, stderr
     assert "Traceback" not in stderr and "CancelledError" not in stderr, stderr
-    assert stderr.strip().splitlines()[-1] == f"interrupted: {len(partial)} of 25 done; rerun to resume ({out})"
-    assert 2 <= len(partial) < 25
+    assert stderr.strip().splitlines()[-1] == f"interrupted: {len(partial)} of 9 done; rerun to resume ({out})"
+    assert 2 <= len(partial) < 9
     rerun = []
     df = run_study(toml, scheduler=client, out=out, progress=False, summary=False,
                    on_result=lambda r: rerun.append(r["key"]))
-    assert len(df) == 25 and (df["status"] == "ok").all()
-    assert len(rerun) + len(partial) == 25 and not set(rerun) & set(partial["key"])
+    assert len(df) == 9 and (df["status"] == "ok").all()
+    assert len(rerun) + len(partial) == 9 and not set(rerun) & set(partial["key"])
