@@ -312,6 +312,18 @@ impl Gait {
         })
     }
 
+    /// End of swing i, as [`step`](Self::step) would give it, without building the step.
+    fn swing_end(&self, i: usize) -> f64 {
+        let (c, k) = (i / 3, i % 3);
+        if c == 0 {
+            self.first[k].swing.end
+        } else if c == 1 {
+            self.repeat[k].swing.end
+        } else {
+            self.repeat[k].swing.end + (c - 1) as f64 * self.cycle_period
+        }
+    }
+
     /// The steps the plan keeps (at most six, whatever `gait.cycles`).
     pub fn stored_steps(&self) -> usize {
         self.first.len() + self.repeat.len()
@@ -342,7 +354,7 @@ impl Gait {
         let n = 3 * self.cycles as usize;
         let c0 = if t.is_finite() && t > 0.0 { ((t / self.cycle_period).floor() as usize).min(self.cycles as usize) } else { 0 };
         let from = 3 * c0.saturating_sub(1);
-        let step = (from..n.min(from + 9)).filter_map(|i| self.step(i)).find(|s| s.swing.end > t);
+        let step = (from..n.min(from + 9)).find(|&i| self.swing_end(i) > t).and_then(|i| self.step(i));
         let (body, feet, swing_leg) = if let Some(s) = step.as_ref() {
             if t < s.swing.start {
                 (s.shift.eval(t), s.feet_before.map(still), 0)
