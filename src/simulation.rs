@@ -153,19 +153,17 @@ impl Simulation {
                     Some(d) if d.step.y1.time >= t_end => break,
                     Some(d) => {
                         let from = d.step.y1;
-                        ros.step_dense(&sys, &from, Some(&d.step), &mut d.cache).map(|step| d.step = step).and_then(|_| match &mut self.contact_trace {
-                            Some(tr) => Self::record_contacts(&self.model, &self.input, tr, &d.step.y1),
-                            None => Ok(()),
-                        })
+                        ros.step_dense(&sys, &from, Some(&d.step), &mut d.cache).map(|step| d.step = step)
                     }
                     None => {
                         let mut cache = None;
                         let from = self.state;
-                        ros.step_dense(&sys, &from, None, &mut cache).map(|step| self.dense = Some(DenseAhead { step, cache })).and_then(|_| match &mut self.contact_trace {
-                            Some(tr) => Self::record_contacts(&self.model, &self.input, tr, &self.dense.as_ref().expect("just set").step.y1),
-                            None => Ok(()),
-                        })
+                        ros.step_dense(&sys, &from, None, &mut cache).map(|step| self.dense = Some(DenseAhead { step, cache }))
                     }
+                };
+                let outcome = match (outcome, &mut self.contact_trace, &self.dense) {
+                    (Ok(()), Some(tr), Some(d)) => Self::record_contacts(&self.model, &self.input, tr, &d.step.y1),
+                    (outcome, _, _) => outcome,
                 };
                 if let Err(e) = outcome {
                     // The state at the current time stays valid; a retry starts afresh from it.
