@@ -1,7 +1,8 @@
 //! The power balance from the outputs over a run at the configured solver: kinetic + potential
-//! change minus the integrated work of actuators and ground, against the integral of |P|.
+//! change minus the integrated work of actuators and ground, where it moves by more than 1 uJ
+//! in one output step, against the integral of |P|.
 //! `cargo run --release --example energy_balance -- [NAME=VALUE ...]`
-use triwheel::{Params, Simulation};
+use triwheel::{Params, walk_metrics};
 
 fn main() {
     let mut p = Params::default();
@@ -9,23 +10,13 @@ fn main() {
         let (n, v) = a.split_once('=').expect("NAME=VALUE");
         p.set_by_name(n, v).expect("parameter");
     }
-    let mut sim = Simulation::new(&p).unwrap();
-    let (_, d0) = sim.evaluate().unwrap();
-    let e0 = d0.kinetic_energy + d0.potential_energy;
-    let (mut abs_work, mut prev) = (0.0, d0.power_actuators.abs() + d0.power_contact.abs());
-    let dt = 1e-3;
-    let mut last_err = 0.0;
-    for k in 1..=4600 {
-        sim.advance_to(k as f64 * dt).unwrap();
-        let (_, d) = sim.evaluate().unwrap();
-        let now = d.power_actuators.abs() + d.power_contact.abs();
-        abs_work += 0.5 * (prev + now) * dt;
-        prev = now;
-        let err = d.kinetic_energy + d.potential_energy - e0 - sim.state.work_actuators - sim.state.work_contact;
-        if (err - last_err).abs() > 1e-6 {
-            println!("t {:.3}: balance error {err:+.3e} J (step {:+.2e})", sim.time(), err - last_err);
+    let b = walk_metrics::energy_balance(&p, p.gait.cycle_period, 1e-3).expect("run");
+    let mut last = 0.0;
+    for (t, err) in b.times.iter().zip(&b.errors) {
+        if (err - last).abs() > 1e-6 {
+            println!("t {t:.3}: balance error {err:+.3e} J (step {:+.2e})", err - last);
         }
-        last_err = err;
+        last = *err;
     }
-    println!("end: balance error {last_err:+.3e} J, integral |P| {abs_work:.4} J, ratio {:.2e}", last_err.abs() / abs_work);
+    println!("end: balance error {last:+.3e} J, integral |P| {:.4} J, ratio {:.2e}", b.abs_work, last.abs() / b.abs_work);
 }

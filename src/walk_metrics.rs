@@ -90,15 +90,16 @@ pub fn run(params: &Params, stop: f64, dt: f64) -> Result<WalkReport> {
     let mut slip = vec![[0.0; 3]; cycles];
     let mut progress = Vec::with_capacity(cycles);
     let (x, z, roll, pitch, yaw) = (col("body.x"), col("body.z"), col("body.roll"), col("body.pitch"), col("body.yaw"));
+    // (contact.active, foot.x, foot.y) of each leg.
+    let feet: [(usize, usize, usize); 3] =
+        std::array::from_fn(|i| (col(&format!("leg[{}].contact.active", i + 1)), col(&format!("leg[{}].foot.x", i + 1)), col(&format!("leg[{}].foot.y", i + 1))));
     let mut max_tilt: f64 = 0.0;
     let mut min_body_z = f64::INFINITY;
     for w in samples.windows(2) {
         let (a, b) = (&w[0], &w[1]);
         let c = ((a[0] / period) as usize).min(cycles - 1);
-        for i in 0..3 {
-            let active = |r: &Vec<f64>| r[col(&format!("leg[{}].contact.active", i + 1))] > 0.5;
-            if active(a) && active(b) {
-                let (fx, fy) = (col(&format!("leg[{}].foot.x", i + 1)), col(&format!("leg[{}].foot.y", i + 1)));
+        for (i, &(active, fx, fy)) in feet.iter().enumerate() {
+            if a[active] > 0.5 && b[active] > 0.5 {
                 slip[c][i] += (b[fx] - a[fx]).hypot(b[fy] - a[fy]);
             }
         }
@@ -107,8 +108,9 @@ pub fn run(params: &Params, stop: f64, dt: f64) -> Result<WalkReport> {
         max_tilt = max_tilt.max(r[roll].abs()).max(r[pitch].abs());
         min_body_z = min_body_z.min(r[z]);
     }
+    // The samples are k dt: the one nearest t is its index rounded.
+    let at = |t: f64| samples[((t / dt).round() as usize).min(n)][x];
     for c in 0..cycles {
-        let at = |t: f64| samples.iter().min_by(|a, b| (a[0] - t).abs().total_cmp(&(b[0] - t).abs())).expect("samples")[x];
         progress.push(at(((c + 1) as f64 * period).min(stop)) - at(c as f64 * period));
     }
     let mut torque = [[TorqueStats::default(); 3]; 3];
@@ -142,6 +144,38 @@ pub fn run(params: &Params, stop: f64, dt: f64) -> Result<WalkReport> {
         min_body_z,
         samples,
     })
+}
+
+/// The power balance from the outputs: kinetic + potential energy change minus the integrated
+/// work of actuators and ground, at every output time, with the integral of |P| it is judged
+/// against (trapezoids on the output grid).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct EnergyBalance {
+    pub times: Vec<f64>,
+    /// ΔE − W at each time, J.
+    pub errors: Vec<f64>,
+    /// ∫ (|P_actuators| + |P_contact|) dt to the end, J.
+    pub abs_work: f64,
+}
+
+/// Runs `params` from t = 0 to `stop` with outputs every `dt` and tracks the power balance.
+pub fn energy_balance(params: &Params, stop: f64, dt: f64) -> Result<EnergyBalance> {
+    let mut sim = Simulation::new(params)?;
+    let (_, d0) = sim.evaluate()?;
+    let e0 = d0.kinetic_energy + d0.potential_energy;
+    let mut prev = d0.power_actuators.abs() + d0.power_contact.abs();
+    let mut b = EnergyBalance::default();
+    let n = (stop / dt).round() as usize;
+    for k in 1..=n {
+        sim.advance_to(if k == n { stop } else { k as f64 * dt })?;
+        let (_, d) = sim.evaluate()?;
+        let now = d.power_actuators.abs() + d.power_contact.abs();
+        b.abs_work += 0.5 * (prev + now) * dt;
+        prev = now;
+        b.times.push(sim.time());
+        b.errors.push(d.kinetic_energy + d.potential_energy - e0 - sim.state.work_actuators - sim.state.work_contact);
+    }
+    Ok(b)
 }
 
 fn on_ground(m: ContactMode) -> bool {

@@ -106,24 +106,10 @@ fn power_balance_over_the_default_cycle() {
     p.solver.method = Method::Dopri5;
     p.solver.rtol = 1e-10;
     p.solver.atol = 1e-12;
-    let mut sim = Simulation::new(&p).unwrap();
-    let (_, d0) = sim.evaluate().unwrap();
-    let e0 = d0.kinetic_energy + d0.potential_energy;
-    let mut abs_work = 0.0;
-    let mut prev = d0.power_actuators.abs() + d0.power_contact.abs();
-    let dt = 1e-3;
-    for k in 1..=4600 {
-        sim.advance_to(k as f64 * dt).unwrap();
-        let (_, d) = sim.evaluate().unwrap();
-        let now = d.power_actuators.abs() + d.power_contact.abs();
-        abs_work += 0.5 * (prev + now) * dt;
-        prev = now;
-    }
-    let (_, d) = sim.evaluate().unwrap();
-    let de = d.kinetic_energy + d.potential_energy - e0;
-    let w = sim.state.work_actuators + sim.state.work_contact;
-    assert!(abs_work > 1.0, "the cycle must do work: {abs_work} J");
-    assert!((de - w).abs() < 1e-6 * abs_work, "dE = {de} J, work = {w} J, integral |P| = {abs_work} J");
+    let b = triwheel::walk_metrics::energy_balance(&p, 4.6, 1e-3).unwrap();
+    let err = *b.errors.last().unwrap();
+    assert!(b.abs_work > 1.0, "the cycle must do work: {} J", b.abs_work);
+    assert!(err.abs() < 1e-6 * b.abs_work, "dE - work = {err} J, integral |P| = {} J", b.abs_work);
 }
 
 /// Liftoff and landing times of a leg from its contact force: the first loss of contact after
