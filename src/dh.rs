@@ -3,14 +3,15 @@
 //! paper. The dynamics uses the equivalent joint-frame placements of [`crate::model`]; this
 //! module is the plain reference they are tested against.
 
+use crate::math;
 use crate::orientation::EulerZyx;
 use crate::params::{DhRow, LegParams};
 use nalgebra::{Matrix4, Vector3};
 
 /// A_ij(theta) = Rz(theta) Tz(d) Tx(a) Rx(alpha).
 pub fn dh_matrix(theta: f64, d: f64, a: f64, alpha: f64) -> Matrix4<f64> {
-    let (st, ct) = theta.sin_cos();
-    let (sa, ca) = alpha.sin_cos();
+    let (st, ct) = math::sin_cos(theta);
+    let (sa, ca) = math::sin_cos(alpha);
     Matrix4::new(
         ct, -st * ca, st * sa, a * ct, //
         st, ct * ca, -ct * sa, a * st, //

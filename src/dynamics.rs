@@ -350,7 +350,7 @@ fn evaluate_reference(model: &Model, base: &BaseState, joints: &[JointMotion; 3]
             let lm = &leg.links[j];
             let (sn, cs) = match jm.sin_cos {
                 Some(sc) => sc[j],
-                None => (jm.q[j] + lm.theta_offset).sin_cos(),
+                None => crate::math::sin_cos(jm.q[j] + lm.theta_offset),
             };
             let x = JointTransform { ca: lm.twist_cos, sa: lm.twist_sin, c: cs, s: sn, pos: lm.placement.pos };
             // The joint axis is local z: s qd = (0, 0, qd; 0, 0, 0), so adding it and v x s qd

@@ -124,7 +124,7 @@ impl Swing {
     fn body(&self, t: f64) -> PointMotion {
         let tau = t - 0.5 * (self.start + self.end);
         let (w, d) = (self.omega, self.d_min);
-        let (sh, ch) = ((w * tau).sinh(), (w * tau).cosh());
+        let (sh, ch) = (crate::math::sinh(w * tau), crate::math::cosh(w * tau));
         PointMotion { pos: self.body_mid + self.normal * (d * (ch - 1.0)), vel: self.normal * (d * w * sh), acc: self.normal * (d * w * w * ch) }
     }
 }
@@ -168,7 +168,7 @@ impl Builder {
         let p = &model.params;
         let g = &p.gait;
         let ground = p.contact.ground_height;
-        let feet = std::array::from_fn(|i| Vector3::new(g.stance_radius * MOUNT_AZIMUTH[i].cos(), g.stance_radius * MOUNT_AZIMUTH[i].sin(), ground));
+        let feet = std::array::from_fn(|i| Vector3::new(g.stance_radius * crate::math::cos(MOUNT_AZIMUTH[i]), g.stance_radius * crate::math::sin(MOUNT_AZIMUTH[i]), ground));
         Builder { feet, body: PointMotion { pos: Vector3::new(0.0, 0.0, ground + g.body_height), ..Default::default() }, last_end: 0.0 }
     }
 

@@ -9,6 +9,7 @@
 //! the planar two-link problem. This is the paper's closed chain solved per leg: given the
 //! platform pose and each foot's world position, every joint is determined.
 
+use crate::math;
 use crate::error::{Error, Result};
 use crate::model::LegModel;
 use crate::params::KneeBranch;
@@ -52,9 +53,9 @@ pub fn forward(leg: &LegModel, q: &[f64; 3]) -> Vector3<f64> {
     let th: [f64; 3] = std::array::from_fn(|j| q[j] + leg.links[j].theta_offset);
     let [a1, a2, a3] = leg.a;
     let e = leg.d[1] + leg.d[2];
-    let u = a1 + a2 * th[1].cos() + a3 * (th[1] + th[2]).cos();
-    let rho_y = a2 * th[1].sin() + a3 * (th[1] + th[2]).sin();
-    let (s1, c1) = th[0].sin_cos();
+    let u = a1 + a2 * math::cos(th[1]) + a3 * math::cos(th[1] + th[2]);
+    let rho_y = a2 * math::sin(th[1]) + a3 * math::sin(th[1] + th[2]);
+    let (s1, c1) = math::sin_cos(th[0]);
     Vector3::new(u * c1 + e * s1, u * s1 - e * c1, leg.d[0] + rho_y)
 }
 
@@ -222,10 +223,10 @@ pub fn solve_pose(leg: &LegModel, leg_number: usize, target: &Vector3<f64>, knee
 /// q_j = th_j - theta_offset_j from the closed form's vectors (x1, y1), (x2, y2) and cos th3.
 pub fn joint_angles(leg: &LegModel, y1: f64, x1: f64, y2: f64, x2: f64, cos3: f64, knee: KneeBranch) -> [f64; 3] {
     let th3 = match knee {
-        KneeBranch::Up => -cos3.acos(),
-        KneeBranch::Down => cos3.acos(),
+        KneeBranch::Up => -math::acos(cos3),
+        KneeBranch::Down => math::acos(cos3),
     };
-    let th = [y1.atan2(x1), y2.atan2(x2), th3];
+    let th = [math::atan2(y1, x1), math::atan2(y2, x2), th3];
     std::array::from_fn(|j| wrap_pi(th[j] - leg.links[j].theta_offset))
 }
 

@@ -49,7 +49,7 @@ impl TargetFilter {
         let w = self.omega;
         let e0 = self.x[k] - self.u[k];
         let b = self.xd[k] + w * e0;
-        let ex = (-w * s).exp();
+        let ex = crate::math::exp(-w * s);
         let a = e0 + b * s;
         (self.u[k] + a * ex, (b - w * a) * ex, (-2.0 * w * b + w * w * a) * ex)
     }

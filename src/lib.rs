@@ -27,6 +27,7 @@ pub mod gait;
 pub mod ik;
 pub mod input_stage;
 pub mod integrator;
+pub mod math;
 pub mod model;
 pub mod orientation;
 pub mod outputs;

@@ -9,6 +9,7 @@
 //! the classic DH-dynamics bug; the Pinocchio cross-check in `validation/` is built from
 //! the raw DH table to catch it.
 
+use crate::math;
 use crate::error::Result;
 use crate::orientation::rot_x;
 use crate::params::Params;
@@ -112,7 +113,7 @@ impl Model {
                     (Placement { rot: Matrix3::identity(), pos: Vector3::from(leg.mount) }, (0.0, 1.0))
                 } else {
                     let prev = &leg.link[j - 1].dh;
-                    (distal_offset(prev.d, prev.a, prev.alpha), prev.alpha.sin_cos())
+                    (distal_offset(prev.d, prev.a, prev.alpha), math::sin_cos(prev.alpha))
                 };
                 LinkModel { placement, twist_cos, twist_sin, theta_offset: dh.theta_offset, inertia: body_inertia(&leg.link[j].body, &distal_offset(dh.d, dh.a, dh.alpha)) }
             });

@@ -2,6 +2,7 @@
 //! unit quaternions. The simulation keeps a quaternion (no gimbal lock); Euler angles are only
 //! an output and an input convenience.
 
+use crate::math;
 use nalgebra::{Matrix3, Quaternion, UnitQuaternion, Vector3};
 
 /// Yaw (phi, about z), pitch (theta, about y'), roll (psi, about x''), radians.
@@ -13,17 +14,17 @@ pub struct EulerZyx {
 }
 
 pub fn rot_x(a: f64) -> Matrix3<f64> {
-    let (s, c) = a.sin_cos();
+    let (s, c) = math::sin_cos(a);
     Matrix3::new(1.0, 0.0, 0.0, 0.0, c, -s, 0.0, s, c)
 }
 
 pub fn rot_y(a: f64) -> Matrix3<f64> {
-    let (s, c) = a.sin_cos();
+    let (s, c) = math::sin_cos(a);
     Matrix3::new(c, 0.0, s, 0.0, 1.0, 0.0, -s, 0.0, c)
 }
 
 pub fn rot_z(a: f64) -> Matrix3<f64> {
-    let (s, c) = a.sin_cos();
+    let (s, c) = math::sin_cos(a);
     Matrix3::new(c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0)
 }
 
@@ -38,9 +39,9 @@ impl EulerZyx {
     }
 
     pub fn to_quaternion(&self) -> UnitQuaternion<f64> {
-        let (sy, cy) = (0.5 * self.yaw).sin_cos();
-        let (sp, cp) = (0.5 * self.pitch).sin_cos();
-        let (sr, cr) = (0.5 * self.roll).sin_cos();
+        let (sy, cy) = math::sin_cos(0.5 * self.yaw);
+        let (sp, cp) = math::sin_cos(0.5 * self.pitch);
+        let (sr, cr) = math::sin_cos(0.5 * self.roll);
         UnitQuaternion::new_unchecked(Quaternion::new(
             cy * cp * cr + sy * sp * sr,
             cy * cp * sr - sy * sp * cr,
@@ -54,17 +55,17 @@ impl EulerZyx {
     /// reproduces the matrix exactly.
     pub fn from_matrix(r: &Matrix3<f64>) -> Self {
         let sp = (-r[(2, 0)]).clamp(-1.0, 1.0);
-        let cp = r[(2, 1)].hypot(r[(2, 2)]);
+        let cp = math::hypot(r[(2, 1)], r[(2, 2)]);
         if cp > 1e-9 {
             Self {
-                yaw: r[(1, 0)].atan2(r[(0, 0)]),
-                pitch: sp.atan2(cp),
-                roll: r[(2, 1)].atan2(r[(2, 2)]),
+                yaw: math::atan2(r[(1, 0)], r[(0, 0)]),
+                pitch: math::atan2(sp, cp),
+                roll: math::atan2(r[(2, 1)], r[(2, 2)]),
             }
         } else {
             // Gimbal lock: R = Rz(yaw -+ roll) Ry(+-90).
             let pitch = if sp > 0.0 { std::f64::consts::FRAC_PI_2 } else { -std::f64::consts::FRAC_PI_2 };
-            Self { yaw: (-r[(0, 1)]).atan2(r[(1, 1)]), pitch, roll: 0.0 }
+            Self { yaw: math::atan2(-r[(0, 1)], r[(1, 1)]), pitch, roll: 0.0 }
         }
     }
 
@@ -77,8 +78,8 @@ impl EulerZyx {
     pub fn body_rates(&self, rates: &Vector3<f64>, accels: &Vector3<f64>) -> (Vector3<f64>, Vector3<f64>) {
         let (yd, pd, rd) = (rates.x, rates.y, rates.z);
         let (ydd, pdd, rdd) = (accels.x, accels.y, accels.z);
-        let (sp, cp) = self.pitch.sin_cos();
-        let (sr, cr) = self.roll.sin_cos();
+        let (sp, cp) = math::sin_cos(self.pitch);
+        let (sr, cr) = math::sin_cos(self.roll);
         let w = Vector3::new(rd - yd * sp, pd * cr + yd * cp * sr, -pd * sr + yd * cp * cr);
         let wd = Vector3::new(
             rdd - ydd * sp - yd * cp * pd,

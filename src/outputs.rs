@@ -120,7 +120,7 @@ pub fn compute(state: &State, pres: &Prescribed, d: &DynamicsResult, out: &mut V
     }
     for f in &d.feet {
         let pen = if f.contact.active { -f.contact.height } else { 0.0 };
-        out.extend_from_slice(&[pen, f.vel.x.hypot(f.vel.y)]);
+        out.extend_from_slice(&[pen, crate::math::hypot(f.vel.x, f.vel.y)]);
     }
     out.push((d.feet[0].point - d.feet[1].point).norm());
     out.push((d.feet[0].point - d.feet[2].point).norm());

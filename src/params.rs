@@ -283,7 +283,7 @@ impl Default for Params {
                     body: MassProps { mass: m, com, inertia: Inertia::from_matrix(&inertia) },
                 }
             };
-            LegParams { mount: [mount_radius * az.cos(), mount_radius * az.sin(), 0.0], link: [link(0), link(1), link(2)] }
+            LegParams { mount: [mount_radius * crate::math::cos(az), mount_radius * crate::math::sin(az), 0.0], link: [link(0), link(1), link(2)] }
         };
         // Equilateral triangular plate with its vertices at the mounts: side s = r sqrt(3),
         // Izz = m s^2 / 12, Ixx = Iyy = m s^2 / 24 (+ thickness 20 mm).
@@ -792,7 +792,7 @@ fn check_nonneg(name: &str, v: f64) -> Result<()> {
 /// Distance of a link's centre of mass (in its distal DH frame) from the link: the segment
 /// from the distal frame's origin to the proximal joint, at Rx(-alpha) (-a, 0, -d).
 fn com_distance_from_link(dh: &DhRow, com: &[f64; 3]) -> f64 {
-    let (s, c) = dh.alpha.sin_cos();
+    let (s, c) = crate::math::sin_cos(dh.alpha);
     let p = nalgebra::Vector3::new(-dh.a, -dh.d * s, -dh.d * c);
     let x = nalgebra::Vector3::from(*com);
     let len2 = p.norm_squared();

@@ -74,7 +74,7 @@ impl State {
             time: self.time + dt,
             base: BaseState {
                 pos: self.base.pos + d.pos,
-                rot: self.base.rot * UnitQuaternion::from_scaled_axis(d.ang),
+                rot: self.base.rot * crate::math::quat_from_scaled_axis(d.ang),
                 twist: Motion { w: self.base.twist.w + d.twist.w, v: self.base.twist.v + d.twist.v },
             },
             work_actuators: self.work_actuators + d.power_actuators,

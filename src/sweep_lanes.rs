@@ -5,6 +5,7 @@
 //! the same to the bit, which a test checks); that one stays the readable reference and does
 //! the energy, momentum and rim-acceleration bookkeeping this one leaves out.
 
+use crate::math;
 use crate::contact::{ContactMode, ground_force_in, lowest_rim_point};
 use crate::dynamics::{BaseState, Bookkeeping, DynamicsResult, FootResult};
 use crate::ik::JointMotion;
@@ -350,7 +351,7 @@ fn sweep<const BOOKKEEPING: bool>(model: &Model, base: &BaseState, joints: &[Joi
     let sc = |j: usize| {
         let pair = |i: usize| match joints[i].sin_cos {
             Some(sc) => sc[j],
-            None => (joints[i].q[j] + model.legs[i].links[j].theta_offset).sin_cos(),
+            None => math::sin_cos(joints[i].q[j] + model.legs[i].links[j].theta_offset),
         };
         let p = [pair(0), pair(1), pair(2)];
         (L::from_legs(|i| p[i].0), L::from_legs(|i| p[i].1))

@@ -136,7 +136,7 @@ pub trait Integrator {
 
 /// Chooses the next step from a scaled error (order p of the lower method + 1 = k).
 fn step_factor(err: f64, k: f64) -> f64 {
-    if err == 0.0 { 4.0 } else { (0.9 * err.powf(-1.0 / k)).clamp(0.2, 4.0) }
+    if err == 0.0 { 4.0 } else { (0.9 * crate::math::pow(err, -1.0 / k)).clamp(0.2, 4.0) }
 }
 
 /// Time tolerance for landing on t_end: steps that would leave less than this are stretched.
