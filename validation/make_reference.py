@@ -158,7 +158,8 @@ def freeze(name, args):
         "experiment": {"start_time": 0.0, "stop_time": STOP_TIME, "output_interval": OUTPUT_INTERVAL,
                        "start_values": dict(start_values) if start_values else "FMU defaults (none set)"},
         "tolerances": {"tau_abs_Nm": TOL_TAU, "force_abs_N": TOL_FORCE},
-        "generator": " ".join(["python", "validation/make_reference.py"] + sys.argv[1:]),
+        "generator": "python validation/make_reference.py" + (" --only " + " ".join(args.only) if args.only else ""),
+        **({"reason": args.reason} if args.reason else {}),
         "checked_against_pinocchio_max_abs_err": max(worst["force_N"], worst["tau_Nm"]),
         "pinocchio_check": {"max_abs_err": worst, "gate": gate},
         "fmu": {"guid": md.guid, "sha256": sha256(args.fmu), "fmi_version": md.fmiVersion,
@@ -182,6 +183,8 @@ def main():
     ap.add_argument("--out", default=str(HERE / "reference"))
     ap.add_argument("--only", nargs="+", choices=list(SETTINGS), metavar="NAME",
                     help=f"regenerate only these profiles (of: {', '.join(SETTINGS)}); default all")
+    ap.add_argument("--reason", metavar="TEXT",
+                    help="why the profiles are regenerated (written into each sidecar as \"reason\")")
     ap.add_argument("--built-from", metavar="COMMIT",
                     help="the FMU was built from a clean export (git archive) of COMMIT, not this tree")
     args = ap.parse_args()

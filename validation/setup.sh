@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Installs what the build and the Python suite need on a fresh Debian machine, idempotently:
-# libclang (bindgen, for the fmi-sys FMI 2.0 types), a Python venv in .venv with the pinned
+# libclang (bindgen, for the fmi-sys FMI 2.0 types), the cross toolchains fmu-build uses for the
+# win64 and aarch64-linux binaries (mingw-w64, Debian's aarch64 gcc and libc, the Rust targets),
+# wine and qemu-user to run those binaries in the tests, a Python venv in .venv with the pinned
 # packages of validation/requirements.txt, and the study package (validation/pyproject.toml)
 # installed editable, so `import study` works from any directory. Sourced by main_job.sh
 # and test_all.sh.
@@ -11,13 +13,30 @@ cd "$root"
 need_apt=()
 dpkg -s libclang-dev >/dev/null 2>&1 || need_apt+=(libclang-dev)
 python3 -c 'import venv, ensurepip' >/dev/null 2>&1 || need_apt+=(python3-venv)
-if [ ${#need_apt[@]} -gt 0 ]; then
+# Cross builds and their test runners (no recommends: wine's would pull in fonts and more).
+cross_apt=()
+for pkg in gcc-mingw-w64-x86-64 binutils-mingw-w64-x86-64 gcc-aarch64-linux-gnu libc6-dev-arm64-cross qemu-user wine wine64; do
+  dpkg -s "$pkg" >/dev/null 2>&1 || cross_apt+=("$pkg")
+done
+if [ ${#need_apt[@]} -gt 0 ] || [ ${#cross_apt[@]} -gt 0 ]; then
   sudo_cmd=""
   [ "$(id -u)" -ne 0 ] && sudo_cmd="sudo"
-  echo "setup: installing ${need_apt[*]} with apt"
+  echo "setup: installing ${need_apt[*]} ${cross_apt[*]} with apt"
   $sudo_cmd apt-get update -q >/dev/null
-  DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -q "${need_apt[@]}" >/dev/null
+  if [ ${#need_apt[@]} -gt 0 ]; then
+    DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -q "${need_apt[@]}" >/dev/null
+  fi
+  if [ ${#cross_apt[@]} -gt 0 ]; then
+    DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -q --no-install-recommends "${cross_apt[@]}" >/dev/null
+  fi
 fi
+# The Rust standard libraries of the cross targets (rustup downloads them once).
+for t in x86_64-pc-windows-gnu aarch64-unknown-linux-gnu; do
+  if [ ! -d "$(rustc --print sysroot)/lib/rustlib/$t/lib" ]; then
+    echo "setup: rustup target add $t"
+    rustup target add "$t" >/dev/null
+  fi
+done
 
 if [ ! -x .venv/bin/python ]; then
   echo "setup: creating .venv"

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The whole test suite: Rust unit and integration tests (model core, C-ABI host), then the
-# Python suite that runs the packaged TriWheel.fmu under fmpy (and a second host).
+# Python suite that runs the packaged TriWheel.fmu under fmpy (and a second host), and each of
+# its binaries where it runs (win64 under wine, aarch64-linux under qemu; test_cross_platform.py).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
@@ -8,5 +9,6 @@ bash validation/setup.sh
 # The C-ABI host test loads target/release/libtriwheel.so: build it (and the CLI) first.
 cargo build --release --workspace
 cargo test --release --workspace
-cargo run --release -q -p fmu-build
+# All three platforms, and the cross-built test hosts for them.
+cargo run --release -q -p fmu-build -- --test-hosts
 .venv/bin/python -m pytest -q validation

@@ -42,6 +42,7 @@ fn messages(instance: &str) -> Vec<String> {
 const OK: fmi2Status = fmi2Status_fmi2OK;
 const STEP: f64 = 1e-3;
 const STEPS: usize = 4600;
+const STOP: f64 = 4.6;
 const STATE_AT: usize = 2300;
 const RESET_STEPS: usize = 100;
 
@@ -96,7 +97,7 @@ impl Host {
     fn initialise(&self, c: fmi2Component) -> Result<(), String> {
         // SAFETY: c is a live instance of this library.
         unsafe {
-            check("fmi2SetupExperiment", self.b.fmi2SetupExperiment(c, 0, 0.0, 0.0, 1, STEPS as f64 * STEP))?;
+            check("fmi2SetupExperiment", self.b.fmi2SetupExperiment(c, 0, 0.0, 0.0, 1, STOP))?;
             check("fmi2EnterInitializationMode", self.b.fmi2EnterInitializationMode(c))?;
             check("fmi2ExitInitializationMode", self.b.fmi2ExitInitializationMode(c))
         }
@@ -110,7 +111,9 @@ impl Host {
         for n in from..to {
             // SAFETY: c is a live instance; the buffers have the lengths passed.
             unsafe {
-                check(&format!("fmi2DoStep at step {n}"), self.b.fmi2DoStep(c, n as f64 * STEP, STEP, 1))?;
+                // fmpy's grid: t_n = n * interval, h = t_(n+1) - t_n.
+                let (t, next) = (n as f64 * STEP, (n + 1) as f64 * STEP);
+                check(&format!("fmi2DoStep at step {n}"), self.b.fmi2DoStep(c, t, next - t, 1))?;
                 check("fmi2GetReal", self.b.fmi2GetReal(c, self.real.as_ptr(), r.len(), r.as_mut_ptr()))?;
                 if !i.is_empty() {
                     check("fmi2GetInteger", self.b.fmi2GetInteger(c, self.int.as_ptr(), i.len(), i.as_mut_ptr()))?;
