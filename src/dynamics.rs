@@ -486,8 +486,18 @@ mod lanes_tests {
 
     use crate::test_support::uniform;
 
+    /// The lanes sweep as this CPU runs it (the AVX2 clone where the CPU has AVX2), after
+    /// checking that both backends outside the clone (`wide`'s f64x4, the baseline; [`A4`]
+    /// compiled for the baseline) give its bits too.
+    ///
+    /// [`A4`]: crate::sweep_lanes::A4
     fn lanes(model: &Model, base: &BaseState, joints: &[JointMotion; 3], modes: Option<&[ContactMode; 3]>, bookkeeping: bool) -> DynamicsResult {
-        if bookkeeping { crate::sweep_lanes::evaluate_with_bookkeeping(model, base, joints, modes) } else { crate::sweep_lanes::evaluate_rates(model, base, joints, modes) }
+        let d = if bookkeeping { crate::sweep_lanes::evaluate_with_bookkeeping(model, base, joints, modes) } else { crate::sweep_lanes::evaluate_rates(model, base, joints, modes) };
+        // Debug prints each f64 exactly (shortest round trip, signed zeros and NaN included).
+        for (k, e) in crate::sweep_lanes::evaluate_both_backends(model, base, joints, modes, bookkeeping).iter().enumerate() {
+            assert_eq!(format!("{d:?}"), format!("{e:?}"), "backend {k} differs from the dispatched sweep");
+        }
+        d
     }
 
     /// The energies, the centre of mass and the momenta agree to the bit (both NaN without

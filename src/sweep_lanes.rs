@@ -15,20 +15,105 @@ use nalgebra::{Matrix3, Vector3};
 use std::ops::{Add, Div, Mul, Neg, Sub};
 use wide::f64x4;
 
-/// One number per leg (lane 3 idle): `wide`'s f64x4, two SSE2 registers on the baseline x86-64
-/// target (plain 4-element arrays stayed scalar code: 10.6k instructions per evaluation against
-/// the leg-by-leg sweep's 10.1k).
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
-pub struct L(f64x4);
+/// What a lane vector of the four legs' numbers (lane 3 idle) must do: IEEE 754 arithmetic lane
+/// by lane, nothing fused, so every backend gives the same bits.
+pub trait Lane: Copy + Default + PartialEq + std::fmt::Debug + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Div<Output = Self> + Neg<Output = Self> {
+    fn splat(x: f64) -> Self;
+    fn from_array(a: [f64; 4]) -> Self;
+    fn to_array(self) -> [f64; 4];
+    fn sqrt(self) -> Self;
+}
 
-impl L {
+/// `wide`'s f64x4: two SSE2 registers on the baseline x86-64 target (plain 4-element arrays
+/// stay scalar code there: 10.6k instructions per evaluation against the leg-by-leg sweep's
+/// 10.1k), NEON pairs on aarch64.
+impl Lane for f64x4 {
     #[inline(always)]
-    pub fn splat(x: f64) -> L {
-        L(f64x4::splat(x))
+    fn splat(x: f64) -> Self {
+        f64x4::splat(x)
     }
     #[inline(always)]
-    pub fn from_legs(f: impl Fn(usize) -> f64) -> L {
-        L(f64x4::new([f(0), f(1), f(2), 0.0]))
+    fn from_array(a: [f64; 4]) -> Self {
+        f64x4::new(a)
+    }
+    #[inline(always)]
+    fn to_array(self) -> [f64; 4] {
+        f64x4::to_array(self)
+    }
+    #[inline(always)]
+    fn sqrt(self) -> Self {
+        f64x4::sqrt(self)
+    }
+}
+
+/// Four numbers as a plain aligned array, operated on element by element: what the AVX2 clone
+/// of the sweep uses (see [`evaluate_rates`]). Compiled with AVX2 enabled, LLVM keeps each
+/// in one 256-bit register (`wide` picks its representation when the crate is compiled, so
+/// its f64x4 stays two 128-bit halves there); the operations are the same IEEE ones, so the
+/// results are `f64x4`'s to the bit (a test compares the two).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+#[repr(C, align(32))]
+pub struct A4([f64; 4]);
+
+macro_rules! a4_op {
+    ($tr:ident, $f:ident, $op:tt) => {
+        impl $tr for A4 {
+            type Output = A4;
+            #[inline(always)]
+            fn $f(self, o: A4) -> A4 {
+                let (a, b) = (self.0, o.0);
+                A4([a[0] $op b[0], a[1] $op b[1], a[2] $op b[2], a[3] $op b[3]])
+            }
+        }
+    };
+}
+a4_op!(Add, add, +);
+a4_op!(Sub, sub, -);
+a4_op!(Mul, mul, *);
+a4_op!(Div, div, /);
+
+impl Neg for A4 {
+    type Output = A4;
+    #[inline(always)]
+    fn neg(self) -> A4 {
+        A4(self.0.map(|x| -x))
+    }
+}
+
+impl Lane for A4 {
+    #[inline(always)]
+    fn splat(x: f64) -> Self {
+        A4([x; 4])
+    }
+    #[inline(always)]
+    fn from_array(a: [f64; 4]) -> Self {
+        A4(a)
+    }
+    #[inline(always)]
+    fn to_array(self) -> [f64; 4] {
+        self.0
+    }
+    #[inline(always)]
+    fn sqrt(self) -> Self {
+        A4(self.0.map(f64::sqrt))
+    }
+}
+
+/// One number per leg (lane 3 idle) in the lane backend `R`.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Ln<R>(R);
+
+/// The lanes as the model stores them and the input stage computes with.
+pub type L = Ln<f64x4>;
+
+impl<R: Lane> Ln<R> {
+    #[inline(always)]
+    pub fn splat(x: f64) -> Self {
+        Ln(R::splat(x))
+    }
+    #[inline(always)]
+    pub fn from_legs(f: impl Fn(usize) -> f64) -> Self {
+        Ln(R::from_array([f(0), f(1), f(2), 0.0]))
     }
     /// The legs' values (lane 3 dropped).
     #[inline(always)]
@@ -36,15 +121,20 @@ impl L {
         let a = self.0.to_array();
         [a[0], a[1], a[2]]
     }
+    /// The same numbers in another backend.
+    #[inline(always)]
+    fn cast<S: Lane>(self) -> Ln<S> {
+        Ln(S::from_array(self.0.to_array()))
+    }
 }
 
 macro_rules! lane_op {
     ($tr:ident, $f:ident, $op:tt) => {
-        impl $tr for L {
-            type Output = L;
+        impl<R: Lane> $tr for Ln<R> {
+            type Output = Ln<R>;
             #[inline(always)]
-            fn $f(self, o: L) -> L {
-                L(self.0 $op o.0)
+            fn $f(self, o: Ln<R>) -> Ln<R> {
+                Ln(self.0 $op o.0)
             }
         }
     };
@@ -54,42 +144,42 @@ lane_op!(Sub, sub, -);
 lane_op!(Mul, mul, *);
 lane_op!(Div, div, /);
 
-impl crate::ik::Arith for L {
+impl<R: Lane> crate::ik::Arith for Ln<R> {
     #[inline(always)]
-    fn splat(x: f64) -> L {
-        L::splat(x)
+    fn splat(x: f64) -> Ln<R> {
+        Ln::splat(x)
     }
     #[inline(always)]
-    fn sqrt(self) -> L {
-        L(self.0.sqrt())
+    fn sqrt(self) -> Ln<R> {
+        Ln(self.0.sqrt())
     }
 }
 
-impl Neg for L {
-    type Output = L;
+impl<R: Lane> Neg for Ln<R> {
+    type Output = Ln<R>;
     #[inline(always)]
-    fn neg(self) -> L {
-        L(-self.0)
+    fn neg(self) -> Ln<R> {
+        Ln(-self.0)
     }
 }
 
 /// A 3-vector per leg.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
-pub struct V3 {
-    pub x: L,
-    pub y: L,
-    pub z: L,
+pub struct V3<R = f64x4> {
+    pub x: Ln<R>,
+    pub y: Ln<R>,
+    pub z: Ln<R>,
 }
 
-impl V3 {
+impl<R: Lane> V3<R> {
     #[inline(always)]
-    fn splat(v: &Vector3<f64>) -> V3 {
-        V3 { x: L::splat(v.x), y: L::splat(v.y), z: L::splat(v.z) }
+    fn splat(v: &Vector3<f64>) -> Self {
+        V3 { x: Ln::splat(v.x), y: Ln::splat(v.y), z: Ln::splat(v.z) }
     }
     #[inline(always)]
-    fn from_legs(f: impl Fn(usize) -> Vector3<f64>) -> V3 {
+    fn from_legs(f: impl Fn(usize) -> Vector3<f64>) -> Self {
         let (a, b, c) = (f(0), f(1), f(2));
-        V3 { x: L::from_legs(|i| [a.x, b.x, c.x][i]), y: L::from_legs(|i| [a.y, b.y, c.y][i]), z: L::from_legs(|i| [a.z, b.z, c.z][i]) }
+        V3 { x: Ln::from_legs(|i| [a.x, b.x, c.x][i]), y: Ln::from_legs(|i| [a.y, b.y, c.y][i]), z: Ln::from_legs(|i| [a.z, b.z, c.z][i]) }
     }
     /// The three legs' vectors (one unpacking per component).
     #[inline(always)]
@@ -98,61 +188,69 @@ impl V3 {
         std::array::from_fn(|i| Vector3::new(x[i], y[i], z[i]))
     }
     #[inline(always)]
-    fn cross(&self, b: &V3) -> V3 {
+    fn cross(&self, b: &Self) -> Self {
         V3 { x: self.y * b.z - self.z * b.y, y: self.z * b.x - self.x * b.z, z: self.x * b.y - self.y * b.x }
     }
     #[inline(always)]
-    fn scale(&self, s: L) -> V3 {
+    fn scale(&self, s: Ln<R>) -> Self {
         V3 { x: self.x * s, y: self.y * s, z: self.z * s }
+    }
+    #[inline(always)]
+    fn cast<S: Lane>(&self) -> V3<S> {
+        V3 { x: self.x.cast(), y: self.y.cast(), z: self.z.cast() }
     }
 }
 
-impl Add for V3 {
-    type Output = V3;
+impl<R: Lane> Add for V3<R> {
+    type Output = V3<R>;
     #[inline(always)]
-    fn add(self, o: V3) -> V3 {
+    fn add(self, o: V3<R>) -> V3<R> {
         V3 { x: self.x + o.x, y: self.y + o.y, z: self.z + o.z }
     }
 }
 
-impl Sub for V3 {
-    type Output = V3;
+impl<R: Lane> Sub for V3<R> {
+    type Output = V3<R>;
     #[inline(always)]
-    fn sub(self, o: V3) -> V3 {
+    fn sub(self, o: V3<R>) -> V3<R> {
         V3 { x: self.x - o.x, y: self.y - o.y, z: self.z - o.z }
     }
 }
 
 /// A 3x3 matrix per leg, by columns.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
-struct M3 {
-    c: [V3; 3],
+struct M3<R> {
+    c: [V3<R>; 3],
 }
 
-impl M3 {
+impl<R: Lane> M3<R> {
     /// M u, summed ((m0 u0 + m1 u1) + m2 u2) per row like nalgebra's product.
     #[inline(always)]
-    fn mul(&self, u: &V3) -> V3 {
+    fn mul(&self, u: &V3<R>) -> V3<R> {
         let [c0, c1, c2] = &self.c;
         V3 { x: c0.x * u.x + c1.x * u.y + c2.x * u.z, y: c0.y * u.x + c1.y * u.y + c2.y * u.z, z: c0.z * u.x + c1.z * u.y + c2.z * u.z }
+    }
+    #[inline(always)]
+    fn cast<S: Lane>(&self) -> M3<S> {
+        M3 { c: [self.c[0].cast(), self.c[1].cast(), self.c[2].cast()] }
     }
 }
 
 #[derive(Debug, Clone, Copy, Default)]
-struct LMotion {
-    w: V3,
-    v: V3,
+struct LMotion<R> {
+    w: V3<R>,
+    v: V3<R>,
 }
 
 #[derive(Debug, Clone, Copy, Default)]
-struct LForce {
-    n: V3,
-    f: V3,
+struct LForce<R> {
+    n: V3<R>,
+    f: V3<R>,
 }
 
-impl LMotion {
+impl<R: Lane> LMotion<R> {
     #[inline(always)]
-    fn cross_force(&self, f: &LForce) -> LForce {
+    fn cross_force(&self, f: &LForce<R>) -> LForce<R> {
         LForce { n: self.w.cross(&f.n) + self.v.cross(&f.f), f: self.w.cross(&f.f) }
     }
 }
@@ -160,26 +258,30 @@ impl LMotion {
 /// A rigid-body inertia per leg (mass, first moment, the full 3x3 about the origin: composites
 /// are symmetric only to round-off, and the reference sweep uses all nine entries).
 #[derive(Debug, Clone, Copy, Default)]
-pub struct LInertia {
-    mass: L,
-    h: V3,
-    i: M3,
+pub struct LInertia<R = f64x4> {
+    mass: Ln<R>,
+    h: V3<R>,
+    i: M3<R>,
 }
 
-impl LInertia {
-    fn from_legs(f: impl Fn(usize) -> RigidInertia) -> LInertia {
+impl<R: Lane> LInertia<R> {
+    fn from_legs(f: impl Fn(usize) -> RigidInertia) -> Self {
         let r = [f(0), f(1), f(2)];
         let col = |k: usize| V3::from_legs(|leg| r[leg].i_origin.column(k).into());
-        LInertia { mass: L::from_legs(|leg| r[leg].mass), h: V3::from_legs(|leg| r[leg].h), i: M3 { c: [col(0), col(1), col(2)] } }
+        LInertia { mass: Ln::from_legs(|leg| r[leg].mass), h: V3::from_legs(|leg| r[leg].h), i: M3 { c: [col(0), col(1), col(2)] } }
     }
     #[inline(always)]
-    fn apply(&self, m: &LMotion) -> LForce {
+    fn apply(&self, m: &LMotion<R>) -> LForce<R> {
         LForce { n: self.i.mul(&m.w) + self.h.cross(&m.v), f: m.v.scale(self.mass) - self.h.cross(&m.w) }
     }
     #[inline(always)]
-    fn add(&self, o: &LInertia) -> LInertia {
+    fn add(&self, o: &Self) -> Self {
         let c = |k: usize| self.i.c[k] + o.i.c[k];
         LInertia { mass: self.mass + o.mass, h: self.h + o.h, i: M3 { c: [c(0), c(1), c(2)] } }
+    }
+    #[inline(always)]
+    fn cast<S: Lane>(&self) -> LInertia<S> {
+        LInertia { mass: self.mass.cast(), h: self.h.cast(), i: self.i.cast() }
     }
     fn legs(&self) -> [RigidInertia; 3] {
         let (m, h) = (self.mass.0.to_array(), self.h.legs());
@@ -233,23 +335,23 @@ impl LegLanes {
 
 /// A joint transform per leg (see [`crate::spatial::JointTransform`], same formulas).
 #[derive(Debug, Clone, Copy, Default)]
-struct LJoint {
-    ca: L,
-    sa: L,
+struct LJoint<R> {
+    ca: Ln<R>,
+    sa: Ln<R>,
     plain: bool,
-    c: L,
-    s: L,
-    pos: V3,
+    c: Ln<R>,
+    s: Ln<R>,
+    pos: V3<R>,
 }
 
-impl LJoint {
+impl<R: Lane> LJoint<R> {
     #[inline(always)]
-    fn rot_t(&self, u: &V3) -> V3 {
+    fn rot_t(&self, u: &V3<R>) -> V3<R> {
         let (y, z) = if self.plain { (u.y, u.z) } else { (self.ca * u.y + self.sa * u.z, self.ca * u.z - self.sa * u.y) };
         V3 { x: self.c * u.x + self.s * y, y: self.c * y - self.s * u.x, z }
     }
     #[inline(always)]
-    fn rot(&self, u: &V3) -> V3 {
+    fn rot(&self, u: &V3<R>) -> V3<R> {
         let x = self.c * u.x - self.s * u.y;
         let y = self.s * u.x + self.c * u.y;
         if self.plain {
@@ -258,16 +360,16 @@ impl LJoint {
         V3 { x, y: self.ca * y - self.sa * u.z, z: self.sa * y + self.ca * u.z }
     }
     #[inline(always)]
-    fn motion_to_child(&self, m: &LMotion) -> LMotion {
+    fn motion_to_child(&self, m: &LMotion<R>) -> LMotion<R> {
         LMotion { w: self.rot_t(&m.w), v: self.rot_t(&(m.v + m.w.cross(&self.pos))) }
     }
     #[inline(always)]
-    fn force_to_parent(&self, f: &LForce) -> LForce {
+    fn force_to_parent(&self, f: &LForce<R>) -> LForce<R> {
         let ff = self.rot(&f.f);
         LForce { n: self.rot(&f.n) + self.pos.cross(&ff), f: ff }
     }
     #[inline(always)]
-    fn right_of(&self, m: &M3) -> M3 {
+    fn right_of(&self, m: &M3<R>) -> M3<R> {
         let [c0, c1, c2] = m.c;
         let (d1, d2) = if self.plain { (c1, c2) } else { (c1.scale(self.ca) + c2.scale(self.sa), c2.scale(self.ca) - c1.scale(self.sa)) };
         M3 { c: [c0.scale(self.c) + d1.scale(self.s), d1.scale(self.c) - c0.scale(self.s), d2] }
@@ -276,12 +378,12 @@ impl LJoint {
     /// formulas with cos = 1, sin = 0 give back their inputs exactly, so a lane without twist
     /// among twisted ones comes out the same).
     #[inline(always)]
-    fn inertia_to_parent(&self, ri: &LInertia) -> LInertia {
+    fn inertia_to_parent(&self, ri: &LInertia<R>) -> LInertia<R> {
         let i = &ri.i;
         let (xx, xy, xz, yy, yz, zz) = (i.c[0].x, i.c[1].x, i.c[2].x, i.c[1].y, i.c[2].y, i.c[2].z);
-        let planar = |c: L, s: L, aa: L, ab: L, bb: L| {
+        let planar = |c: Ln<R>, s: Ln<R>, aa: Ln<R>, ab: Ln<R>, bb: Ln<R>| {
             let (cc, ss, cs) = (c * c, s * s, c * s);
-            let t = L::splat(2.0) * cs * ab;
+            let t = Ln::splat(2.0) * cs * ab;
             (cc * aa + ss * bb - t, cs * (aa - bb) + (cc - ss) * ab, ss * aa + cc * bb + t)
         };
         let (xx, xy, yy) = planar(self.c, self.s, xx, xy, yy);
@@ -299,7 +401,7 @@ impl LJoint {
         let (hr, hp) = ([hr.x, hr.y, hr.z], [hp.x, hp.y, hp.z]);
         let pp = [p.x, p.y, p.z];
         let e = |a: usize, b: usize| hr[a] * pp[b] + pp[a] * hp[b];
-        let col = |x: L, y: L, z: L| V3 { x, y, z };
+        let col = |x: Ln<R>, y: Ln<R>, z: Ln<R>| V3 { x, y, z };
         let m = M3 {
             c: [
                 col(xx + d - e(0, 0), xy - e(1, 0), xz - e(2, 0)),
@@ -313,29 +415,55 @@ impl LJoint {
 
 /// The integrators' evaluation (as `dynamics::evaluate_rates`/`evaluate_rates_in`): the
 /// bookkeeping fields are NaN, as there.
+///
+/// On x86-64 CPUs with AVX2 (detected at run time, once) this runs a clone of the sweep
+/// compiled for AVX2 with the [`A4`] lanes, one 256-bit register each: the baseline build's
+/// two-register f64x4 runs out of the 16 SSE registers and spills (1,374 of the 4,091
+/// instructions of the baseline sweep move lanes to and from the stack). FMA is not enabled
+/// in the clone, and Rust never contracts a * b + c, so both give the same bits (tested).
 pub fn evaluate_rates(model: &Model, base: &BaseState, joints: &[JointMotion; 3], modes: Option<&[ContactMode; 3]>) -> DynamicsResult {
-    sweep::<false>(model, base, joints, modes)
+    dispatch::<false>(model, base, joints, modes)
 }
 
 /// The outputs' evaluation (as `dynamics::evaluate`/`evaluate_in`): with the energies, the
 /// centre of mass and the momenta, summed in the reference's order (platform, then leg by leg
 /// and link by link).
 pub fn evaluate_with_bookkeeping(model: &Model, base: &BaseState, joints: &[JointMotion; 3], modes: Option<&[ContactMode; 3]>) -> DynamicsResult {
-    sweep::<true>(model, base, joints, modes)
+    dispatch::<true>(model, base, joints, modes)
+}
+
+/// The sweep for this CPU: the AVX2 clone with [`A4`] lanes, or the baseline with `wide`'s.
+#[multiversion::multiversion(targets("x86_64+avx2"))]
+fn dispatch<const BOOKKEEPING: bool>(model: &Model, base: &BaseState, joints: &[JointMotion; 3], modes: Option<&[ContactMode; 3]>) -> DynamicsResult {
+    if multiversion::target::target_cfg_f!(target_feature = "avx2") {
+        sweep::<A4, BOOKKEEPING>(model, base, joints, modes)
+    } else {
+        sweep::<f64x4, BOOKKEEPING>(model, base, joints, modes)
+    }
+}
+
+/// Both backends, whatever the CPU (for the test that they agree to the bit).
+#[doc(hidden)]
+pub fn evaluate_both_backends(model: &Model, base: &BaseState, joints: &[JointMotion; 3], modes: Option<&[ContactMode; 3]>, bookkeeping: bool) -> [DynamicsResult; 2] {
+    if bookkeeping {
+        [sweep::<f64x4, true>(model, base, joints, modes), sweep::<A4, true>(model, base, joints, modes)]
+    } else {
+        [sweep::<f64x4, false>(model, base, joints, modes), sweep::<A4, false>(model, base, joints, modes)]
+    }
 }
 
 /// One link's terms of the outputs' [`Bookkeeping`] per leg.
 #[derive(Debug, Clone, Copy, Default)]
-struct LinkTerms {
-    kinetic: L,
-    potential: L,
-    mass_com: V3,
-    lin_mom: V3,
-    ang_mom: V3,
+struct LinkTerms<R> {
+    kinetic: Ln<R>,
+    potential: Ln<R>,
+    mass_com: V3<R>,
+    lin_mom: V3<R>,
+    ang_mom: V3<R>,
 }
 
 #[inline(always)]
-fn sweep<const BOOKKEEPING: bool>(model: &Model, base: &BaseState, joints: &[JointMotion; 3], modes: Option<&[ContactMode; 3]>) -> DynamicsResult {
+fn sweep<R: Lane, const BOOKKEEPING: bool>(model: &Model, base: &BaseState, joints: &[JointMotion; 3], modes: Option<&[ContactMode; 3]>) -> DynamicsResult {
     let rb = base.rot.to_rotation_matrix().into_inner();
     let v0 = base.twist;
     let a0v = rb.transpose() * (-model.gravity);
@@ -345,7 +473,7 @@ fn sweep<const BOOKKEEPING: bool>(model: &Model, base: &BaseState, joints: &[Joi
     let lanes = &model.lanes;
     let g = model.gravity;
     let mut book = if BOOKKEEPING { Bookkeeping::platform(model, &crate::spatial::Placement { rot: rb, pos: base.pos }, &v0) } else { Bookkeeping::default() };
-    let mut terms = [LinkTerms::default(); 3];
+    let mut terms = [LinkTerms::<R>::default(); 3];
 
     // Forward pass, all legs at once.
     let sc = |j: usize| {
@@ -354,44 +482,45 @@ fn sweep<const BOOKKEEPING: bool>(model: &Model, base: &BaseState, joints: &[Joi
             None => math::sin_cos(joints[i].q[j] + model.legs[i].links[j].theta_offset),
         };
         let p = [pair(0), pair(1), pair(2)];
-        (L::from_legs(|i| p[i].0), L::from_legs(|i| p[i].1))
+        (Ln::<R>::from_legs(|i| p[i].0), Ln::<R>::from_legs(|i| p[i].1))
     };
-    let mut x = [LJoint::default(); 3];
-    let mut f = [LForce::default(); 3];
+    let mut x = [LJoint::<R>::default(); 3];
+    let mut f = [LForce::<R>::default(); 3];
     let mut v_p = LMotion { w: V3::splat(&v0.w), v: V3::splat(&v0.v) };
     let mut a_p = LMotion { w: V3::default(), v: V3::splat(&a0v) };
     let mut w_rot = M3 { c: [V3::splat(&rb.column(0).into()), V3::splat(&rb.column(1).into()), V3::splat(&rb.column(2).into())] };
     let mut w_pos = V3::splat(&base.pos);
     for j in 0..3 {
         let lk = &lanes.links[j];
+        let inertia: LInertia<R> = lk.inertia.cast();
         let (sn, cs) = sc(j);
-        let xj = LJoint { ca: lk.ca, sa: lk.sa, plain: lk.plain, c: cs, s: sn, pos: lk.pos };
-        let qd = L::from_legs(|i| joints[i].qd[j]);
-        let qdd = L::from_legs(|i| joints[i].qdd[j]);
+        let xj = LJoint { ca: lk.ca.cast(), sa: lk.sa.cast(), plain: lk.plain, c: cs, s: sn, pos: lk.pos.cast() };
+        let qd = Ln::<R>::from_legs(|i| joints[i].qd[j]);
+        let qdd = Ln::<R>::from_legs(|i| joints[i].qdd[j]);
         let mut v = xj.motion_to_child(&v_p);
         v.w.z = v.w.z + qd;
         let mut a = if j == 0 { LMotion { w: V3::default(), v: xj.rot_t(&a_p.v) } } else { xj.motion_to_child(&a_p) };
         a.w = a.w + V3 { x: v.w.y * qd, y: -v.w.x * qd, z: qdd };
-        a.v = a.v + V3 { x: v.v.y * qd, y: -v.v.x * qd, z: L::splat(0.0) };
+        a.v = a.v + V3 { x: v.v.y * qd, y: -v.v.x * qd, z: Ln::splat(0.0) };
         let pos = w_pos + w_rot.mul(&xj.pos);
         w_rot = xj.right_of(&w_rot);
         w_pos = pos;
-        let iv = lk.inertia.apply(&v);
+        let iv = inertia.apply(&v);
         if BOOKKEEPING {
             // As the reference: 0.5 v.(I v), the centre h / m in world axes, I v in world axes.
-            let dot = |a: &V3, b: &V3| a.x * b.x + a.y * b.y + a.z * b.z;
-            let com = V3 { x: lk.inertia.h.x / lk.inertia.mass, y: lk.inertia.h.y / lk.inertia.mass, z: lk.inertia.h.z / lk.inertia.mass };
+            let dot = |a: &V3<R>, b: &V3<R>| a.x * b.x + a.y * b.y + a.z * b.z;
+            let com = V3 { x: inertia.h.x / inertia.mass, y: inertia.h.y / inertia.mass, z: inertia.h.z / inertia.mass };
             let com_w = w_pos + w_rot.mul(&com);
             let ff = w_rot.mul(&iv.f);
             terms[j] = LinkTerms {
-                kinetic: L::splat(0.5) * (dot(&v.w, &iv.n) + dot(&v.v, &iv.f)),
-                potential: lk.inertia.mass * dot(&V3::splat(&g), &com_w),
-                mass_com: com_w.scale(lk.inertia.mass),
+                kinetic: Ln::splat(0.5) * (dot(&v.w, &iv.n) + dot(&v.v, &iv.f)),
+                potential: inertia.mass * dot(&V3::splat(&g), &com_w),
+                mass_com: com_w.scale(inertia.mass),
                 lin_mom: ff,
                 ang_mom: w_rot.mul(&iv.n) + w_pos.cross(&ff),
             };
         }
-        let fa = lk.inertia.apply(&a);
+        let fa = inertia.apply(&a);
         let cf = v.cross_force(&iv);
         f[j] = LForce { n: fa.n + cf.n, f: fa.f + cf.f };
         x[j] = xj;
@@ -427,7 +556,7 @@ fn sweep<const BOOKKEEPING: bool>(model: &Model, base: &BaseState, joints: &[Joi
 
     // Backward pass with the composite inertias, all legs at once.
     let mut tau = [[0.0; 3]; 3];
-    let mut ic = [lanes.links[0].inertia, lanes.links[1].inertia, lanes.links[2].inertia];
+    let mut ic: [LInertia<R>; 3] = [lanes.links[0].inertia.cast(), lanes.links[1].inertia.cast(), lanes.links[2].inertia.cast()];
     for j in (0..3).rev() {
         let nz = f[j].n.z.0.to_array();
         for (i, t) in tau.iter_mut().enumerate() {
@@ -450,7 +579,7 @@ fn sweep<const BOOKKEEPING: bool>(model: &Model, base: &BaseState, joints: &[Joi
     // Platform rows, then each torque's share of the platform's acceleration.
     let base_acc = ic0.solve(&Force { n: -f0.n, f: -f0.f });
     let mut da = LMotion { w: V3::splat(&base_acc.w), v: V3::splat(&base_acc.v) };
-    let mut corr = [L::default(); 3];
+    let mut corr = [Ln::<R>::default(); 3];
     for j in 0..3 {
         da = x[j].motion_to_child(&da);
         let c = &ic[j].i.c;
