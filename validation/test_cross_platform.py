@@ -17,7 +17,9 @@ binary from Linux through its wine remoting (remote_platform='win64').
 
 import os
 import shutil
+import signal
 import subprocess
+import sys
 import zipfile
 from pathlib import Path
 
@@ -128,6 +130,8 @@ def wine_env(hosts):
     if not (WINEPREFIX / "system.reg").is_file():
         WINEPREFIX.mkdir(parents=True, exist_ok=True)
         subprocess.run(["wineboot", "-i"], env=env, check=True, capture_output=True, timeout=300)
+        # wineboot returns before the new prefix is written out; wait for its session to end.
+        subprocess.run(["wineserver", "-w"], env=env, check=False, timeout=120)
     return env
 
 
@@ -186,6 +190,17 @@ def test_win64_dll_imports_only_system_dlls_and_exports_fmi2(unpacked):
     assert exports == FMI2_CS, f"DLL exports: extra {sorted(exports - FMI2_CS)}, missing {sorted(FMI2_CS - exports)}"
 
 
+# fmpy's remoting run, in a child process (argv: FMU, output .npy, output names).
+REMOTE_RUN = """
+import sys
+import numpy as np
+from fmpy import simulate_fmu
+names = sys.argv[3:]
+res = simulate_fmu(sys.argv[1], stop_time=0.2, output_interval=1e-3, remote_platform="win64", output=names)
+np.save(sys.argv[2], np.column_stack([np.asarray(res[n], dtype=float) for n in names]))
+"""
+
+
 def test_fmpy_drives_win64_through_wine_remoting(fmu_path, linux64, variables, wine_env, hosts, tmp_path):
     """fmpy's remoting (remote_platform='win64': its linux64 client library talks over TCP to
     its server_tcp.exe under wine64, which loads TriWheel.dll). fmpy refuses remoting for an
@@ -199,13 +214,28 @@ def test_fmpy_drives_win64_through_wine_remoting(fmu_path, linux64, variables, w
                 dst.writestr(info, src.read(info))
         dst.write(hosts / "win64" / "bcryptprimitives.dll", "binaries/win64/bcryptprimitives.dll")
     names = variables[1]
-    saved = dict(os.environ)
-    os.environ.update(wine_env)
-    try:
-        res = simulate_fmu(str(fmu), stop_time=0.2, output_interval=1e-3, remote_platform="win64", output=names)
-    finally:
-        os.environ.clear()
-        os.environ.update(saved)
-    assert len(res) == 201
-    got = np.column_stack([np.asarray(res[n], dtype=float)[1:] for n in names])
+    out = tmp_path / "remote.npy"
+    # In a child process with a time limit: when fmpy's server does not come up (seen once
+    # under heavy load), its client waits for it for ever. Up to three tries, each after
+    # wine's previous session has ended.
+    errors = []
+    for attempt in range(3):
+        subprocess.run(["wineserver", "-w"], env=wine_env, timeout=120, check=False)
+        p = subprocess.Popen([sys.executable, "-c", REMOTE_RUN, str(fmu), str(out), *names], env=wine_env,
+                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, start_new_session=True)
+        try:
+            log, _ = p.communicate(timeout=180)
+        except subprocess.TimeoutExpired:
+            os.killpg(p.pid, signal.SIGKILL)
+            log, _ = p.communicate()
+            errors.append(f"try {attempt + 1}: no result in 180 s\n{log[-2000:]}")
+            continue
+        if p.returncode == 0:
+            break
+        errors.append(f"try {attempt + 1}: exit {p.returncode}\n{log[-2000:]}")
+    else:
+        pytest.fail("fmpy remoting failed:\n" + "\n".join(errors))
+    res = np.load(out)
+    assert res.shape == (201, len(names))
+    got = np.ascontiguousarray(res[1:])
     assert_same_bits(got, linux64[1][:200], names, "fmpy remoting win64")
