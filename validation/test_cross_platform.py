@@ -221,15 +221,20 @@ def test_fmpy_drives_win64_through_wine_remoting(fmu_path, linux64, variables, w
     errors = []
     for attempt in range(3):
         subprocess.run(["wineserver", "-w"], env=wine_env, timeout=120, check=False)
-        p = subprocess.Popen([sys.executable, "-c", REMOTE_RUN, str(fmu), str(out), *names], env=wine_env,
-                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, start_new_session=True)
-        try:
-            log, _ = p.communicate(timeout=180)
-        except subprocess.TimeoutExpired:
-            os.killpg(p.pid, signal.SIGKILL)
-            log, _ = p.communicate()
-            errors.append(f"try {attempt + 1}: no result in 180 s\n{log[-2000:]}")
-            continue
+        # stdin an open pipe: with stdin at end of file (CI has none, nor a background job)
+        # fmpy's server_tcp.exe under wine comes up but the client then waits for ever.
+        log_path = tmp_path / f"remote{attempt}.log"
+        with open(log_path, "w") as log_file:
+            p = subprocess.Popen([sys.executable, "-c", REMOTE_RUN, str(fmu), str(out), *names], env=wine_env,
+                                 stdin=subprocess.PIPE, stdout=log_file, stderr=subprocess.STDOUT, start_new_session=True)
+            try:
+                p.wait(timeout=180)
+            except subprocess.TimeoutExpired:
+                os.killpg(p.pid, signal.SIGKILL)
+                p.wait()
+            finally:
+                p.stdin.close()
+        log = log_path.read_text()
         if p.returncode == 0:
             break
         errors.append(f"try {attempt + 1}: exit {p.returncode}\n{log[-2000:]}")
