@@ -1,18 +1,42 @@
-//! The paper's walking algorithm as a time-parameterised plan: wheels braked; two feet stay
-//! on the ground while the third lifts, is carried forward and lands; the body shifts
-//! between swings so that its centre is over the line of the two feet that will carry it.
+//! The paper's walking algorithm as a plan that is rebuilt from the measured state: wheels
+//! braked; two feet stay on the ground while the third pushes off, is carried forward and
+//! lands; the body shifts between swings so that the robot stays balanced on the two feet that
+//! will carry it.
 //!
-//! Every profile is C2 (quintic blends with zero velocity and acceleration at both ends,
-//! a 64 s^3 (1-s)^3 height bump), because the torques depend on joint accelerations and a
-//! jump in q'' would show up as a torque step that the paper attributes to contact events only.
+//! The plan is a platform path and three contact-point paths in world axes (platform level,
+//! heading +x), each a chain of quintic Hermite pieces, so that the prescribed joint motion is
+//! C2 (the torques depend on joint accelerations, and a jump in q'' would show up as a torque
+//! step that the paper attributes to contact events only).
+//!
+//! It is replanned at fixed times of the schedule, where the integrator stops
+//! ([`Gait::next_replan`]), from what the robot really does ([`Measured`]):
+//! - at the start of each body shift (after a landed leg has taken up its load) the plan
+//!   re-anchors every foot at its measured contact point, places the next swing's foot on its
+//!   foothold (a lattice along +x, so creep of loaded feet does not accumulate into the step),
+//!   and plans the shift and the next swing's body path;
+//! - at the start of each swing it re-anchors the stance feet again (their creep during the
+//!   shift);
+//! - twice during each swing it corrects the swing foot's remaining path from the measured rim
+//!   point, so that the rim arrives at the foothold at the planned time with the planned small
+//!   vertical speed and no horizontal speed, whatever the platform's sag and tilt.
+//!
+//! A replan keeps the joint motion C2: the differences between the old and the new plan at the
+//! replan time (position, velocity and acceleration of each foot relative to the platform) are
+//! carried by offsets that fade out along quintic blends.
+//!
+//! The swing's body path balances the robot on its two stance feet including the legs' own
+//! dynamics: the moment about the stance line that the planned motion asks of the ground
+//! (from the model's inverse dynamics) is driven to zero by moving the body along the line's
+//! normal, a linear-inverted-pendulum boundary-value problem solved on a grid.
 
-use crate::dh;
-use crate::error::Result;
-use crate::ik;
+use crate::dynamics::{self, BaseState};
+use crate::error::{Error, Result};
+use crate::ik::JointMotion;
 use crate::model::Model;
 use crate::orientation::EulerZyx;
-use crate::params::MOUNT_AZIMUTH;
-use nalgebra::{Vector3, Vector4};
+use crate::params::{MOUNT_AZIMUTH, Params};
+use crate::spatial::Motion;
+use nalgebra::{UnitQuaternion, Vector3};
 
 /// Position, velocity and acceleration of a point (world axes).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -20,6 +44,25 @@ pub struct PointMotion {
     pub pos: Vector3<f64>,
     pub vel: Vector3<f64>,
     pub acc: Vector3<f64>,
+}
+
+impl std::ops::Add for PointMotion {
+    type Output = PointMotion;
+    fn add(self, o: PointMotion) -> PointMotion {
+        PointMotion { pos: self.pos + o.pos, vel: self.vel + o.vel, acc: self.acc + o.acc }
+    }
+}
+impl std::ops::Sub for PointMotion {
+    type Output = PointMotion;
+    fn sub(self, o: PointMotion) -> PointMotion {
+        PointMotion { pos: self.pos - o.pos, vel: self.vel - o.vel, acc: self.acc - o.acc }
+    }
+}
+
+impl PointMotion {
+    fn rest(pos: Vector3<f64>) -> Self {
+        PointMotion { pos, ..Default::default() }
+    }
 }
 
 /// Planned platform pose and its first two derivatives.
@@ -44,31 +87,10 @@ pub struct GaitSample {
     pub swing_leg: usize,
 }
 
-/// Quintic blend s(t) with s, s', s'' = 0 at 0 and s = 1, s', s'' = 0 at 1.
-fn blend(t: f64) -> (f64, f64, f64) {
-    let t = t.clamp(0.0, 1.0);
-    let t2 = t * t;
-    let t3 = t2 * t;
-    (t3 * (10.0 - 15.0 * t + 6.0 * t2), 30.0 * t2 * (1.0 - t) * (1.0 - t), 60.0 * t * (1.0 - t) * (1.0 - 2.0 * t))
-}
-
-/// Height bump b(t) = 64 t^3 (1-t)^3: b(1/2) = 1, b, b', b'' = 0 at both ends.
-fn bump(t: f64) -> (f64, f64, f64) {
-    let t = t.clamp(0.0, 1.0);
-    let u = 1.0 - t;
-    (64.0 * t.powi(3) * u.powi(3), 192.0 * t * t * u * u * (1.0 - 2.0 * t), 384.0 * t * u * (1.0 - 5.0 * t + 5.0 * t * t))
-}
-
-fn lerp_motion(from: &Vector3<f64>, to: &Vector3<f64>, t0: f64, t1: f64, t: f64) -> PointMotion {
-    let dur = t1 - t0;
-    let (s, sd, sdd) = blend((t - t0) / dur);
-    let d = to - from;
-    PointMotion { pos: from + d * s, vel: d * (sd / dur), acc: d * (sdd / (dur * dur)) }
-}
-
-/// Quintic Hermite segment: matches position, velocity and acceleration at both ends.
+/// Quintic Hermite segment: matches position, velocity and acceleration at both ends; outside
+/// its interval it continues as the quintic's Taylor polynomial of degree 2 at the nearer end.
 #[derive(Debug, Clone, Copy, PartialEq)]
-struct Hermite {
+pub struct Hermite {
     t0: f64,
     t1: f64,
     c: [Vector3<f64>; 6],
@@ -83,199 +105,812 @@ impl Hermite {
         let p = b.pos - (c0 + c1 + c2);
         let v = b.vel * dt - (c1 + 2.0 * c2);
         let acc = b.acc * (dt * dt) - 2.0 * c2;
-        Hermite {
-            t0,
-            t1,
-            c: [c0, c1, c2, 10.0 * p - 4.0 * v + 0.5 * acc, -15.0 * p + 7.0 * v - acc, 6.0 * p - 3.0 * v + 0.5 * acc],
-        }
+        Hermite { t0, t1, c: [c0, c1, c2, 10.0 * p - 4.0 * v + 0.5 * acc, -15.0 * p + 7.0 * v - acc, 6.0 * p - 3.0 * v + 0.5 * acc] }
     }
-    fn eval(&self, t: f64) -> PointMotion {
+    fn at_unit(&self, s: f64) -> PointMotion {
         let dt = self.t1 - self.t0;
-        let s = ((t - self.t0) / dt).clamp(0.0, 1.0);
         let c = &self.c;
         let pos = c[0] + s * (c[1] + s * (c[2] + s * (c[3] + s * (c[4] + s * c[5]))));
         let vel = c[1] + s * (2.0 * c[2] + s * (3.0 * c[3] + s * (4.0 * c[4] + s * 5.0 * c[5])));
         let acc = 2.0 * c[2] + s * (6.0 * c[3] + s * (12.0 * c[4] + s * 20.0 * c[5]));
         PointMotion { pos, vel: vel / dt, acc: acc / (dt * dt) }
     }
-}
-
-/// The platform during a swing follows the linear-inverted-pendulum "capture" path across
-/// the stance line: its distance from the line is d_m cosh(w (t - t_mid)), w = sqrt(g / z_com).
-/// On two point feet the robot can only pivot about that line; moving the body along the
-/// pendulum's own solution keeps the pivot angle at zero, so the swing foot lands where and
-/// when planned instead of being slammed down by the robot tipping over.
-#[derive(Debug, Clone, Copy, PartialEq)]
-struct Swing {
-    start: f64,
-    end: f64,
-    /// Body position at mid-swing (closest to the line).
-    body_mid: Vector3<f64>,
-    /// Horizontal unit normal of the stance line, pointing inside the support triangle.
-    normal: Vector3<f64>,
-    d_min: f64,
-    omega: f64,
-    leg: usize,
-    foot_from: Vector3<f64>,
-    foot_to: Vector3<f64>,
-}
-
-impl Swing {
-    fn body(&self, t: f64) -> PointMotion {
-        let tau = t - 0.5 * (self.start + self.end);
-        let (w, d) = (self.omega, self.d_min);
-        let (sh, ch) = ((w * tau).sinh(), (w * tau).cosh());
-        PointMotion { pos: self.body_mid + self.normal * (d * (ch - 1.0)), vel: self.normal * (d * w * sh), acc: self.normal * (d * w * w * ch) }
+    fn eval(&self, t: f64) -> PointMotion {
+        let dt = self.t1 - self.t0;
+        let s = (t - self.t0) / dt;
+        if (0.0..=1.0).contains(&s) {
+            return self.at_unit(s);
+        }
+        let (end, te) = if s < 0.0 { (self.at_unit(0.0), self.t0) } else { (self.at_unit(1.0), self.t1) };
+        let d = t - te;
+        PointMotion { pos: end.pos + end.vel * d + end.acc * (0.5 * d * d), vel: end.vel + end.acc * d, acc: end.acc }
+    }
+    fn push_f64s(&self, out: &mut Vec<f64>) {
+        out.push(self.t0);
+        out.push(self.t1);
+        for c in &self.c {
+            out.extend_from_slice(c.as_slice());
+        }
+    }
+    fn from_f64s(v: &[f64]) -> Option<Self> {
+        if v.len() != HERMITE_F64S || !v.iter().all(|x| x.is_finite()) || !(v[1] > v[0]) {
+            return None;
+        }
+        Some(Hermite { t0: v[0], t1: v[1], c: std::array::from_fn(|k| Vector3::new(v[2 + 3 * k], v[3 + 3 * k], v[4 + 3 * k])) })
     }
 }
 
-#[derive(Debug, Clone, Copy, PartialEq)]
-struct Step {
-    /// Body shift from the end of the previous swing to this swing's start.
-    shift: Hermite,
-    swing: Swing,
-    /// All feet during this step's shift (before the swing).
-    feet_before: [Vector3<f64>; 3],
+const HERMITE_F64S: usize = 20;
+
+/// A chain of Hermite pieces, each starting where the one before ends; before the first and
+/// after the last it continues the nearer piece (see [`Hermite`]).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Path {
+    pieces: Vec<Hermite>,
 }
 
-/// The precomputed plan of all cycles.
-#[derive(Debug, Clone)]
+impl Path {
+    fn hold(t0: f64, t1: f64, pos: Vector3<f64>) -> Path {
+        let r = PointMotion::rest(pos);
+        Path { pieces: vec![Hermite::new(t0, t1, &r, &r)] }
+    }
+    /// Pieces through the given knots (time, motion).
+    fn through(knots: &[(f64, PointMotion)]) -> Path {
+        Path { pieces: knots.windows(2).map(|w| Hermite::new(w[0].0, w[1].0, &w[0].1, &w[1].1)).collect() }
+    }
+    fn eval(&self, t: f64) -> PointMotion {
+        let k = self.pieces.partition_point(|p| p.t1 <= t).min(self.pieces.len() - 1);
+        self.pieces[k].eval(t)
+    }
+    /// The same path moved by `d`.
+    fn shifted(&self, d: Vector3<f64>) -> Path {
+        Path {
+            pieces: self
+                .pieces
+                .iter()
+                .map(|h| {
+                    let mut h = *h;
+                    h.c[0] += d;
+                    h
+                })
+                .collect(),
+        }
+    }
+    /// This path up to `t`, then `rest` (which must start at `t`).
+    fn then(&self, t: f64, rest: Path) -> Path {
+        let mut pieces: Vec<Hermite> = self.pieces.iter().copied().filter(|p| p.t1 <= t).collect();
+        if let Some(p) = self.pieces.iter().find(|p| p.t0 < t && p.t1 > t) {
+            let (a, b) = (p.eval(p.t0), p.eval(t));
+            pieces.push(Hermite::new(p.t0, t, &a, &b));
+        }
+        pieces.extend(rest.pieces);
+        Path { pieces }
+    }
+}
+
+/// What the plan is rebuilt from: each foot's rim point and its velocity, world axes.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Measured {
+    pub feet: [Vector3<f64>; 3],
+    pub feet_vel: [Vector3<f64>; 3],
+    /// Platform origin, its velocity and the platform's angular velocity, world axes.
+    pub body: Vector3<f64>,
+    pub body_vel: Vector3<f64>,
+    pub body_omega: Vector3<f64>,
+}
+
+impl Measured {
+    /// Rate at which a point fixed to the platform at `at` moves away from where the plan
+    /// (`planned` body motion, level and not turning) would carry it.
+    fn drift_rate(&self, planned: &PointMotion, at: &Vector3<f64>) -> Vector3<f64> {
+        self.body_vel - planned.vel + self.body_omega.cross(&(at - self.body))
+    }
+}
+
+/// One swing of the schedule.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SwingWindow {
+    /// Leg 1..3.
+    pub leg: usize,
+    /// Planned liftoff and touchdown.
+    pub start: f64,
+    pub end: f64,
+    /// Swings of this leg before this one.
+    pub count: u32,
+}
+
+/// Kinds of replans, in schedule order: before swing n, `Shift(n)` (its body shift; n = the
+/// number of swings: the final return over the feet), `Liftoff(n)`, then `Landing(n, 0)` and
+/// `Landing(n, 1)` during it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Replan {
+    Shift(usize),
+    Liftoff(usize),
+    Landing(usize, usize),
+}
+
+/// Fractions of the swing at which its landing is corrected.
+const LANDING_CHECKS: [f64; 2] = [0.45, 0.8];
+/// The push-off ramp at the start of a swing, s.
+const PUSH_OFF: f64 = 0.01;
+/// The stance feet are re-anchored this long before liftoff, s.
+const LIFTOFF_LEAD: f64 = 0.1;
+/// Grid of the balance problem over a swing.
+const BALANCE_NODES: usize = 40;
+/// Corrections of the balanced path (each leaves about a fifth of the moment before it: the
+/// stance legs fold as the body moves, so the whole mass does not move with it).
+const BALANCE_ITERATIONS: usize = 6;
+/// Replans per swing in the schedule (shift, liftoff, two landings).
+const REPLANS_PER_SWING: u64 = 4;
+
+/// The plan in force from `t0` on.
+#[derive(Debug, Clone, PartialEq)]
+struct Plan {
+    t0: f64,
+    body: Path,
+    feet: [Path; 3],
+    /// Offsets added to the feet that carry the old plan's relative foot motion at `t0` over
+    /// to the new one and fade to zero.
+    offsets: [Hermite; 3],
+}
+
+impl Plan {
+    fn sample(&self, t: f64) -> (PointMotion, [PointMotion; 3]) {
+        let body = self.body.eval(t);
+        let feet = std::array::from_fn(|i| {
+            let mut f = self.feet[i].eval(t);
+            if t < self.offsets[i].t1 {
+                f = f + self.offsets[i].eval(t);
+            }
+            f
+        });
+        (body, feet)
+    }
+
+    fn push_f64s(&self, out: &mut Vec<f64>) {
+        out.push(self.t0);
+        let paths = std::iter::once(&self.body).chain(self.feet.iter());
+        for p in paths {
+            out.push(p.pieces.len() as f64);
+            for h in &p.pieces {
+                h.push_f64s(out);
+            }
+        }
+        for h in &self.offsets {
+            h.push_f64s(out);
+        }
+    }
+
+    fn from_f64s(v: &[f64], at: &mut usize) -> Option<Plan> {
+        let mut take = |n: usize| -> Option<&[f64]> {
+            let s = v.get(*at..*at + n)?;
+            *at += n;
+            Some(s)
+        };
+        let t0 = take(1)?[0];
+        let mut paths = Vec::with_capacity(4);
+        for _ in 0..4 {
+            let n = take(1)?[0];
+            if !(n >= 1.0 && n <= 1e4 && n.fract() == 0.0) {
+                return None;
+            }
+            let mut pieces = Vec::with_capacity(n as usize);
+            for _ in 0..n as usize {
+                pieces.push(Hermite::from_f64s(take(HERMITE_F64S)?)?);
+            }
+            paths.push(Path { pieces });
+        }
+        let mut offsets = [Hermite::new(0.0, 1.0, &PointMotion::default(), &PointMotion::default()); 3];
+        for o in &mut offsets {
+            *o = Hermite::from_f64s(take(HERMITE_F64S)?)?;
+        }
+        let feet = [paths[1].clone(), paths[2].clone(), paths[3].clone()];
+        t0.is_finite().then(|| Plan { t0, body: paths.swap_remove(0), feet, offsets })
+    }
+}
+
+/// The plan and where the schedule stands.
+#[derive(Debug, Clone, PartialEq)]
 pub struct Gait {
-    steps: Vec<Step>,
-    /// Final return of the body over the feet's centroid after the last swing.
-    final_shift: Hermite,
-    final_feet: [Vector3<f64>; 3],
-    cycle_period: f64,
-    cycles: u32,
-    step_height: f64,
+    plan: Plan,
+    /// The plan before the last replan: the integrator may have stepped to a replan time
+    /// ahead of the host, whose outputs still sample the time before it.
+    prev: Option<Plan>,
+    /// Index of the next replan in the schedule.
+    next: u64,
+    /// Footholds of the initial stance (contact points).
+    home: [Vector3<f64>; 3],
+    /// The parameters the schedule follows (their gait part).
+    schedule: Params,
+}
+
+/// The nominal plan over a whole run: the plans the replans would make if the robot followed
+/// the plan exactly. For checks of the plan on its own (reach, IK); its size grows with the
+/// number of cycles, so the simulation does not build it.
+#[derive(Debug, Clone)]
+pub struct OpenLoop {
+    snapshots: Vec<Gait>,
+}
+
+impl OpenLoop {
+    pub fn new(model: &Model) -> Result<Self> {
+        Self::until(model, f64::INFINITY)
+    }
+    /// The plans made up to time `horizon`.
+    pub fn until(model: &Model, horizon: f64) -> Result<Self> {
+        let mut g = Gait::new(model)?;
+        let mut snapshots = vec![g.clone()];
+        while let Some(t) = g.next_replan(&model.params).filter(|&t| t <= horizon) {
+            let s = g.sample(t);
+            let b = s.body.origin;
+            g.replan(model, t, &Measured { feet: s.feet.map(|f| f.pos), feet_vel: s.feet.map(|f| f.vel), body: b.pos, body_vel: b.vel, body_omega: Vector3::zeros() })?;
+            snapshots.push(g.clone());
+        }
+        Ok(OpenLoop { snapshots })
+    }
+    pub fn sample(&self, t: f64) -> GaitSample {
+        let k = self.snapshots.partition_point(|g| g.plan.t0 <= t);
+        self.snapshots[k.saturating_sub(1)].sample(t)
+    }
+    pub fn end_time(&self) -> f64 {
+        self.snapshots.last().map_or(0.0, Gait::end_time)
+    }
 }
 
 fn centroid(f: &[Vector3<f64>; 3]) -> Vector3<f64> {
     (f[0] + f[1] + f[2]) / 3.0
 }
 
-/// Centre of mass of the whole robot with a level platform at `body` and the wheel centres
-/// over the planned contact points `feet` (closed-form IK, then the paper's DH chain).
-fn planned_com(model: &Model, body: &Vector3<f64>, feet: &[Vector3<f64>; 3]) -> Result<Vector3<f64>> {
-    let p = &model.params;
-    let a_pl = dh::platform_matrix(body, &EulerZyx::default());
-    let mut sum = p.platform.mass * (body + Vector3::from(p.platform.com));
-    for i in 0..3 {
-        let leg = &model.legs[i];
-        let target = feet[i] + Vector3::new(0.0, 0.0, p.wheel_radius) - body - leg.mount;
-        let q = ik::solve_position(leg, i + 1, &target, p.gait.knee, 0.0)?;
-        let mut frame = a_pl * dh::mount_matrix(&p.leg[i]);
-        for j in 0..3 {
-            let link = &p.leg[i].link[j];
-            frame *= dh::row_matrix(&link.dh, q[j]);
-            let c = frame * Vector4::new(link.body.com[0], link.body.com[1], link.body.com[2], 1.0);
-            sum += link.body.mass * c.xyz();
+/// The schedule's n-th swing.
+pub fn swing_window(p: &Params, n: usize) -> SwingWindow {
+    let g = &p.gait;
+    let (c, k) = (n / 3, n % 3);
+    let start = c as f64 * g.cycle_period + g.swing_start[k];
+    let leg = g.leg_order[k];
+    SwingWindow { leg, start, end: start + g.swing_duration, count: c as u32 }
+}
+
+fn swings(p: &Params) -> usize {
+    3 * p.gait.cycles as usize
+}
+
+/// Replan number k of the schedule (k = 0 is the initial plan).
+fn replan_kind(k: u64) -> Replan {
+    let n = (k / REPLANS_PER_SWING) as usize;
+    match k % REPLANS_PER_SWING {
+        0 => Replan::Shift(n),
+        1 => Replan::Liftoff(n),
+        r => Replan::Landing(n, (r - 2) as usize),
+    }
+}
+
+fn replan_time(p: &Params, k: u64) -> Option<f64> {
+    let n_swings = swings(p);
+    Some(match replan_kind(k) {
+        Replan::Shift(0) => 0.0,
+        Replan::Shift(n) if n <= n_swings => swing_window(p, n - 1).end + p.gait.load_time,
+        Replan::Liftoff(n) if n < n_swings => swing_window(p, n).start - LIFTOFF_LEAD,
+        Replan::Landing(n, j) if n < n_swings => {
+            let w = swing_window(p, n);
+            w.start + LANDING_CHECKS[j] * (w.end - w.start)
+        }
+        _ => return None,
+    })
+}
+
+/// The platform origin and contact points at rest in the initial stance.
+fn initial_stance(p: &Params) -> (Vector3<f64>, [Vector3<f64>; 3]) {
+    let g = &p.gait;
+    let ground = p.contact.ground_height;
+    let feet = std::array::from_fn(|i| Vector3::new(g.stance_radius * MOUNT_AZIMUTH[i].cos(), g.stance_radius * MOUNT_AZIMUTH[i].sin(), ground));
+    (Vector3::new(0.0, 0.0, ground + g.body_height), feet)
+}
+
+/// The schedule's checks that need no model: every shift leaves room for the replans in it
+/// (the landed leg's load take-up, then the re-anchoring before the next liftoff).
+pub fn check_schedule(p: &Params) -> Result<()> {
+    let g = &p.gait;
+    if g.swing_duration < 2.0 * PUSH_OFF {
+        return Err(Error::param("gait.swing_duration", g.swing_duration, format!("must be at least {} s (the push-off ramp is {PUSH_OFF} s)", 2.0 * PUSH_OFF)));
+    }
+    let room = LIFTOFF_LEAD + 0.05;
+    if g.swing_start[0] < room {
+        return Err(Error::param("gait.swing_start[1]", g.swing_start[0], format!("the first swing must start at least {room} s into the cycle")));
+    }
+    for k in 0..3 {
+        let prev_end = if k == 0 { g.swing_start[2] + g.swing_duration - g.cycle_period } else { g.swing_start[k - 1] + g.swing_duration };
+        if (k > 0 || g.cycles > 1) && g.swing_start[k] - (prev_end + g.load_time) < room {
+            return Err(Error::param(
+                format!("gait.swing_start[{}]", k + 1),
+                g.swing_start[k],
+                format!("must leave gait.load_time + {room} s after the swing before it ends (at {prev_end} s in the cycle)"),
+            ));
         }
     }
-    Ok(sum / model.total_mass)
+    Ok(())
+}
+
+/// The swing foot's path from `from` (contact point at rest) to the foothold `to`: a
+/// push-off ramp to `liftoff_speed` upward, the apex at mid-swing `step_height` up, the
+/// touchdown at `landing_speed` downward with no horizontal speed, then the load take-up
+/// (decelerating to rest) over `load_time`.
+fn swing_foot_path(p: &Params, w: &SwingWindow, start: &PointMotion, to: Vector3<f64>) -> Path {
+    let g = &p.gait;
+    let from = start.pos;
+    let dur = w.end - w.start;
+    let horizontal = |t: f64| -> PointMotion {
+        let s = ((t - w.start) / dur).clamp(0.0, 1.0);
+        let (b, bd, bdd) = (s * s * s * (10.0 - 15.0 * s + 6.0 * s * s), 30.0 * s * s * (1.0 - s) * (1.0 - s), 60.0 * s * (1.0 - s) * (1.0 - 2.0 * s));
+        let d = Vector3::new(to.x - from.x, to.y - from.y, 0.0);
+        PointMotion { pos: Vector3::new(from.x, from.y, from.z) + d * b, vel: d * (bd / dur), acc: d * (bdd / (dur * dur)) }
+    };
+    let up = |z: f64, vz: f64| PointMotion { pos: Vector3::new(0.0, 0.0, z), vel: Vector3::new(0.0, 0.0, vz), acc: Vector3::zeros() };
+    let ramp_end = w.start + PUSH_OFF;
+    let apex = w.start + 0.5 * dur;
+    let vertical_knots = [
+        (w.start, up(0.0, 0.0)),
+        (ramp_end, up(0.5 * g.liftoff_speed * PUSH_OFF, g.liftoff_speed)),
+        (apex, up(g.step_height, 0.0)),
+        (w.end, up(to.z - from.z, -g.landing_speed)),
+    ];
+    let vertical = Path::through(&vertical_knots);
+    let at = |t: f64| {
+        let mut m = horizontal(t) + vertical.eval(t);
+        m.pos.z = from.z + vertical.eval(t).pos.z;
+        m
+    };
+    // The foot leaves with the rolling motion it had on the ground (its horizontal part).
+    let mut lift = at(w.start);
+    lift.vel += Vector3::new(start.vel.x, start.vel.y, 0.0);
+    lift.acc += Vector3::new(start.acc.x, start.acc.y, 0.0);
+    let mut knots: Vec<(f64, PointMotion)> = vec![(w.start, lift), (ramp_end, at(ramp_end)), (apex, at(apex)), (w.end, at(w.end))];
+    let td = knots[3].1;
+    knots.push((w.end + g.load_time, load_take_up(&td, g.load_time)));
+    Path::through(&knots)
+}
+
+/// The state a landing foot decelerates to over `load_time` from its touchdown motion.
+fn load_take_up(td: &PointMotion, load_time: f64) -> PointMotion {
+    PointMotion::rest(td.pos + td.vel * (0.5 * load_time))
+}
+
+/// Body path of a swing: the linear-inverted-pendulum "capture" path across the stance line
+/// (distance d_min cosh(w (t - t_mid)) from it, w = sqrt(g / z_com)), corrected along the
+/// line's normal so that the moment about the stance line that the planned motion, legs
+/// included, asks of the ground vanishes at every grid node.
+struct SwingBody<'a> {
+    model: &'a Model,
+    free: &'a Model,
+    w: SwingWindow,
+    feet: [Vector3<f64>; 3],
+    swing_foot: &'a Path,
+    body_mid: Vector3<f64>,
+    normal: Vector3<f64>,
+    along: Vector3<f64>,
+    on_line: Vector3<f64>,
+    d_min: f64,
+    omega: f64,
+}
+
+impl SwingBody<'_> {
+    fn pendulum(&self, t: f64) -> PointMotion {
+        let tau = t - 0.5 * (self.w.start + self.w.end);
+        let (w, d) = (self.omega, self.d_min);
+        let (sh, ch) = ((w * tau).sinh(), (w * tau).cosh());
+        PointMotion { pos: self.body_mid + self.normal * (d * (ch - 1.0)), vel: self.normal * (d * w * sh), acc: self.normal * (d * w * w * ch) }
+    }
+
+    fn feet_at(&self, t: f64) -> [PointMotion; 3] {
+        let leg = self.w.leg - 1;
+        std::array::from_fn(|i| if i == leg { self.swing_foot.eval(t) } else { PointMotion::rest(self.feet[i]) })
+    }
+
+    /// The moment about the stance line (along `along`) of the ground wrench the planned motion
+    /// needs, the centre-of-mass height above the ground and the total mass.
+    fn line_moment(&self, t: f64, body: &PointMotion) -> Result<(f64, f64)> {
+        let feet = self.feet_at(t);
+        let bm = BodyMotion { origin: *body, ..Default::default() };
+        let knee = self.model.params.gait.knee;
+        let mut legs = [JointMotion::default(); 3];
+        for i in 0..3 {
+            legs[i] = crate::input_stage::leg_motion(self.model, i, &bm, &feet[i], knee, t)?;
+        }
+        let base = BaseState { pos: body.pos, rot: UnitQuaternion::identity(), twist: Motion { w: Vector3::zeros(), v: body.vel } };
+        // With the feet far above the ground the platform's acceleration is the free one; the
+        // ground must supply I_c (a_planned - a_free) (level platform: body axes are world axes).
+        let d = dynamics::evaluate(self.free, &base, &legs);
+        let wrench = d.composite.apply(&Motion { w: -d.base_acc.w, v: body.acc - d.base_acc.v });
+        let about_line = wrench.n + (body.pos - self.on_line).cross(&wrench.f);
+        let ground = self.model.params.contact.ground_height;
+        Ok((self.along.dot(&about_line), d.com.z - ground))
+    }
+
+    /// Grid nodes (time, motion) of the balanced path.
+    fn nodes(&self) -> Result<Vec<(f64, PointMotion)>> {
+        let n = BALANCE_NODES;
+        let (t0, t1) = (self.w.start, self.w.end);
+        let dt = (t1 - t0) / n as f64;
+        let times: Vec<f64> = (0..=n).map(|k| t0 + dt * k as f64).collect();
+        let mass = self.model.total_mass;
+        let g = self.model.params.gravity;
+        // sigma = along . (z x normal): the sign of the moment of a push along the normal.
+        let sigma = self.along.dot(&Vector3::z().cross(&self.normal));
+        let mut ds = vec![0.0; n + 1];
+        let mut dsa = vec![0.0; n + 1];
+        let motion = |k: usize, ds: &[f64], dsa: &[f64]| -> PointMotion {
+            let v = if k == 0 {
+                (-3.0 * ds[0] + 4.0 * ds[1] - ds[2]) / (2.0 * dt)
+            } else if k == n {
+                (3.0 * ds[n] - 4.0 * ds[n - 1] + ds[n - 2]) / (2.0 * dt)
+            } else {
+                (ds[k + 1] - ds[k - 1]) / (2.0 * dt)
+            };
+            let p = self.pendulum(times[k]);
+            PointMotion { pos: p.pos + self.normal * ds[k], vel: p.vel + self.normal * v, acc: p.acc + self.normal * dsa[k] }
+        };
+        for _ in 0..BALANCE_ITERATIONS {
+            let mut m = vec![0.0; n + 1];
+            let mut h = 0.0;
+            for k in 0..=n {
+                let (mk, hk) = self.line_moment(times[k], &motion(k, &ds, &dsa))?;
+                m[k] = mk;
+                h += hk / (n + 1) as f64;
+            }
+            if std::env::var_os("TRIWHEEL_DEBUG_BALANCE").is_some() {
+                eprintln!("balance leg {} iter: max |M| {:.4} N m, M {:?}", self.w.leg, m.iter().fold(0.0f64, |a, b| a.max(b.abs())), m.iter().step_by(5).map(|x| (x * 1e3).round() / 1e3).collect::<Vec<_>>());
+            }
+            // sigma m (h s'' - g s) = -M on the inner nodes, s = 0 at both ends (tridiagonal).
+            let w2 = g / h.max(1e-3);
+            let q: Vec<f64> = m.iter().map(|mk| -mk / (sigma * mass * h.max(1e-3))).collect();
+            let (a, b) = (1.0 / (dt * dt), -2.0 / (dt * dt) - w2);
+            let mut c_prime = vec![0.0; n + 1];
+            let mut d_prime = vec![0.0; n + 1];
+            for k in 1..n {
+                let denom = b - a * c_prime[k - 1];
+                c_prime[k] = a / denom;
+                d_prime[k] = (q[k] - a * d_prime[k - 1]) / denom;
+            }
+            let mut corr = vec![0.0; n + 1];
+            for k in (1..n).rev() {
+                corr[k] = d_prime[k] - c_prime[k] * corr[k + 1];
+            }
+            for k in 0..=n {
+                ds[k] += corr[k];
+                dsa[k] += w2 * corr[k] + q[k];
+            }
+        }
+        Ok((0..=n).map(|k| (times[k], motion(k, &ds, &dsa))).collect())
+    }
+}
+
+/// Spacing of the nodes of a rolling foot's path, s.
+const ROLLING_STEP: f64 = 0.01;
+
+/// Velocity of the contact point of a braked wheel that rolls without slipping: the rim point
+/// in contact is at rest, so the contact point moves with v = r (w x z), w the wheel's (link
+/// 3's) angular velocity. A plan that kept the contact point fixed while the leg's lower link
+/// turns would make the rim slide at that speed (tens of mm per cycle under the viscous law).
+fn rolling_velocity(model: &Model, i: usize, body: &PointMotion, foot: &PointMotion, t: f64) -> Result<Vector3<f64>> {
+    let p = &model.params;
+    let bm = BodyMotion { origin: *body, ..Default::default() };
+    let jm = crate::input_stage::leg_motion(model, i, &bm, foot, p.gait.knee, t)?;
+    let mut frame = crate::dh::platform_matrix(&body.pos, &EulerZyx::default()) * crate::dh::mount_matrix(&p.leg[i]);
+    let mut w = Vector3::zeros();
+    for j in 0..3 {
+        w += frame.fixed_view::<3, 1>(0, 2).into_owned() * jm.qd[j];
+        frame *= crate::dh::row_matrix(&p.leg[i].link[j].dh, jm.q[j]);
+    }
+    Ok(w.cross(&Vector3::z()) * p.wheel_radius)
+}
+
+/// Knots of a stance foot that rolls from `start` (at t0) while the body follows `body`, up
+/// to t1.
+fn rolling_knots(model: &Model, i: usize, body: &Path, start: Vector3<f64>, t0: f64, t1: f64) -> Result<Vec<(f64, PointMotion)>> {
+    let n = ((t1 - t0) / ROLLING_STEP).ceil().max(2.0) as usize;
+    let dt = (t1 - t0) / n as f64;
+    let vel_at = |t: f64, pos: Vector3<f64>, guess: Vector3<f64>| -> Result<Vector3<f64>> {
+        let mut v = guess;
+        for _ in 0..2 {
+            v = rolling_velocity(model, i, &body.eval(t), &PointMotion { pos, vel: v, acc: Vector3::zeros() }, t)?;
+        }
+        Ok(v)
+    };
+    let mut pos = vec![start];
+    let mut vel = vec![vel_at(t0, start, Vector3::zeros())?];
+    for k in 0..n {
+        let t = t0 + dt * (k + 1) as f64;
+        let predicted = pos[k] + vel[k] * dt;
+        let v = vel_at(t, predicted, vel[k])?;
+        pos.push(pos[k] + (vel[k] + v) * (0.5 * dt));
+        vel.push(v);
+    }
+    Ok((0..=n)
+        .map(|k| {
+            let acc = if k == 0 {
+                (vel[1] - vel[0]) / dt
+            } else if k == n {
+                (vel[n] - vel[n - 1]) / dt
+            } else {
+                (vel[k + 1] - vel[k - 1]) / (2.0 * dt)
+            };
+            (t0 + dt * k as f64, PointMotion { pos: pos[k], vel: vel[k], acc })
+        })
+        .collect())
 }
 
 impl Gait {
-    /// Builds the plan. The body shift is placed so that the robot's planned centre of mass
-    /// (legs included, swing leg at mid-swing) reaches the requested point over the support,
-    /// by a fixed-point iteration on the platform position.
+    /// The initial plan (robot at rest in its initial stance), replanned from then on by
+    /// [`replan`](Self::replan). Cost and size do not grow with `gait.cycles`.
     pub fn new(model: &Model) -> Result<Gait> {
-        let p = &model.params;
-        let g = &p.gait;
-        let ground = p.contact.ground_height;
-        let body_z = ground + g.body_height;
-        let mut feet: [Vector3<f64>; 3] =
-            std::array::from_fn(|i| Vector3::new(g.stance_radius * MOUNT_AZIMUTH[i].cos(), g.stance_radius * MOUNT_AZIMUTH[i].sin(), ground));
-        let rest = |pos: Vector3<f64>| PointMotion { pos, ..Default::default() };
-        let mut body = rest(Vector3::new(0.0, 0.0, body_z));
-        let mut steps = Vec::with_capacity(3 * g.cycles as usize);
-        let mut last_end = 0.0;
-        for c in 0..g.cycles {
-            for k in 0..3 {
-                let leg = g.leg_order[k] - 1;
-                let start = c as f64 * g.cycle_period + g.swing_start[k];
-                let end = start + g.swing_duration;
-                let cen = centroid(&feet);
-                let stance: Vec<usize> = (0..3).filter(|&i| i != leg).collect();
-                let (pa, pb) = (feet[stance[0]], feet[stance[1]]);
-                let mid = (pa + pb) / 2.0;
-                let along = (pb - pa).normalize();
-                let mut normal = Vector3::new(-along.y, along.x, 0.0);
-                if normal.dot(&(cen - mid)) < 0.0 {
-                    normal = -normal;
-                }
-                let d_full = normal.dot(&(cen - mid));
-                let mut com_goal = cen + (mid - cen) * g.body_shift;
-                com_goal.z = body_z;
-                let mut mid_swing = feet;
-                mid_swing[leg] += Vector3::new(0.5 * g.step_length, 0.0, g.step_height);
-                let mut target = com_goal;
-                let mut com_z = body_z;
-                for _ in 0..8 {
-                    let com = planned_com(model, &target, &mid_swing)?;
-                    target.x += com_goal.x - com.x;
-                    target.y += com_goal.y - com.y;
-                    com_z = com.z - ground;
-                }
-                let omega = (p.gravity.max(1e-9) / com_z.max(1e-3)).sqrt();
-                let foot_to = feet[leg] + Vector3::new(g.step_length, 0.0, 0.0);
-                let swing = Swing {
-                    start,
-                    end,
-                    body_mid: target,
-                    normal,
-                    d_min: (1.0 - g.body_shift) * d_full,
-                    omega,
-                    leg,
-                    foot_from: feet[leg],
-                    foot_to,
-                };
-                steps.push(Step { shift: Hermite::new(last_end, start, &body, &swing.body(start)), swing, feet_before: feet });
-                feet[leg] = foot_to;
-                body = swing.body(end);
-                last_end = end;
-            }
-        }
-        let mut home = centroid(&feet);
-        home.z = body_z;
-        let final_duration = g.swing_start[0].max(0.1 * g.cycle_period);
-        Ok(Gait {
-            steps,
-            final_shift: Hermite::new(last_end, last_end + final_duration, &body, &rest(home)),
-            final_feet: feet,
-            cycle_period: g.cycle_period,
-            cycles: g.cycles,
-            step_height: g.step_height,
-        })
+        check_schedule(&model.params)?;
+        let (body, feet) = initial_stance(&model.params);
+        let rest = PointMotion::rest(body);
+        let t_end = 1.0;
+        let idle = Plan {
+            t0: 0.0,
+            body: Path::hold(0.0, t_end, body),
+            feet: feet.map(|f| Path::hold(0.0, t_end, f)),
+            offsets: [Hermite::new(0.0, 1.0, &PointMotion::default(), &PointMotion::default()); 3],
+        };
+        let mut gait = Gait { plan: idle, prev: None, next: 0, home: feet, schedule: model.params };
+        let measured = Measured { feet, feet_vel: [Vector3::zeros(); 3], body, body_vel: Vector3::zeros(), body_omega: Vector3::zeros() };
+        gait.plan = gait.shift_plan(model, 0, 0.0, rest, feet.map(PointMotion::rest), &measured)?;
+        gait.prev = None;
+        gait.next = 1;
+        Ok(gait)
+    }
+
+    /// Time of the next replan, where the integrator must stop; None when the walk is over.
+    pub fn next_replan(&self, p: &Params) -> Option<f64> {
+        replan_time(p, self.next)
     }
 
     /// Time after which the plan is at rest.
     pub fn end_time(&self) -> f64 {
-        self.final_shift.t1
+        self.plan.body.pieces.last().map(|p| p.t1).unwrap_or(0.0)
+    }
+
+    /// Rebuilds the plan at the scheduled replan time `t` from the measured feet.
+    pub fn replan(&mut self, model: &Model, t: f64, measured: &Measured) -> Result<()> {
+        let p = &model.params;
+        let kind = replan_kind(self.next);
+        let (body, feet) = self.plan.sample(t);
+        if std::env::var_os("TRIWHEEL_DEBUG_BALANCE").is_some() {
+            eprintln!("replan {kind:?} at {t:.4}: body {:.5?}", body.pos.as_slice());
+            for i in 0..3 {
+                eprintln!("   foot {}: plan {:.6?} measured {:.6?} vel {:.5?}", i + 1, feet[i].pos.as_slice(), measured.feet[i].as_slice(), measured.feet_vel[i].as_slice());
+            }
+        }
+        let new = match kind {
+            Replan::Shift(n) => self.shift_plan(model, n, t, body, feet, measured)?,
+            Replan::Liftoff(n) => self.liftoff_plan(model, n, t, body, feet, measured)?,
+            Replan::Landing(n, _) => {
+                let w = swing_window(p, n);
+                let leg = w.leg - 1;
+                // The rim's offset from its plan and the offset's rate, assumed to go on at
+                // that rate until touchdown: aim the plan so that the rim lands on the foothold.
+                let planned = feet[leg];
+                let e = measured.feet[leg] - planned.pos;
+                // (The rim's material velocity would include the wheel's own rotation.)
+                let ed = measured.drift_rate(&body, &measured.feet[leg]);
+                let to = self.foothold(p, &w);
+                // On two feet the robot is an inverted pendulum about the stance line: the offset
+                // grows as e cosh(w s) + e' sinh(w s) / w, w = sqrt(g / h).
+                let lead = w.end - t;
+                let om = (p.gravity.max(1e-9) / p.gait.body_height.max(1e-3)).sqrt();
+                let (ch, sh) = ((om * lead).cosh(), (om * lead).sinh());
+                let e_td = e * ch + ed * (sh / om);
+                let ed_td = e * (om * sh) + ed * ch;
+                let td = PointMotion { pos: to - e_td, vel: Vector3::new(0.0, 0.0, -p.gait.landing_speed) - ed_td, acc: Vector3::zeros() };
+                if std::env::var_os("TRIWHEEL_DEBUG_BALANCE").is_some() {
+                    eprintln!("   landing: e {:.6?} ed {:.5?} planned {:?} td {:?}", e.as_slice(), ed.as_slice(), planned, td);
+                }
+                let rest = Path::through(&[(t, planned), (w.end, td), (w.end + p.gait.load_time, load_take_up(&td, p.gait.load_time))]);
+                let mut plan = self.plan.clone();
+                plan.feet[leg] = plan.feet[leg].then(t, rest);
+                plan.t0 = t;
+                plan
+            }
+        };
+        self.prev = Some(std::mem::replace(&mut self.plan, new));
+        self.next += 1;
+        Ok(())
+    }
+
+    fn foothold(&self, p: &Params, w: &SwingWindow) -> Vector3<f64> {
+        self.home[w.leg - 1] + Vector3::new(p.gait.step_length * (w.count + 1) as f64, 0.0, 0.0)
+    }
+
+    /// Offsets that carry the old relative foot motion at t into the new plan and fade out
+    /// over `blend`.
+    fn offsets(t: f64, blend: f64, old_body: &PointMotion, old_feet: &[PointMotion; 3], new_body: &PointMotion, new_feet: &[PointMotion; 3]) -> [Hermite; 3] {
+        std::array::from_fn(|i| {
+            let d = (old_feet[i] - *old_body) - (new_feet[i] - *new_body);
+            Hermite::new(t, t + blend, &d, &PointMotion::default())
+        })
+    }
+
+    /// Re-anchors the stance feet at their measured contact points before swing n.
+    fn liftoff_plan(&self, model: &Model, n: usize, t: f64, body: PointMotion, feet: [PointMotion; 3], measured: &Measured) -> Result<Plan> {
+        let p = &model.params;
+        let w = swing_window(p, n);
+        let mut plan = self.plan.clone();
+        for i in 0..3 {
+            if i != w.leg - 1 {
+                let d = measured.feet[i] - plan.feet[i].eval(t).pos;
+                plan.feet[i] = plan.feet[i].shifted(Vector3::new(d.x, d.y, 0.0));
+            }
+        }
+        let (nb, nf) = plan.sample_paths(t);
+        let blend = 0.8 * LIFTOFF_LEAD;
+        plan.offsets = Self::offsets(t, blend, &body, &feet, &nb, &nf);
+        // The swing foot keeps its own path (its offset is zero: the same path).
+        plan.offsets[w.leg - 1] = Hermite::new(t, t + blend, &PointMotion::default(), &PointMotion::default());
+        plan.t0 = t;
+        Ok(plan)
+    }
+
+    /// The plan from the start of a body shift: all feet re-anchored at their measured contact
+    /// points, then the shift to swing n's start and swing n (or, after the last swing, the
+    /// return over the feet's centroid).
+    fn shift_plan(&self, model: &Model, n: usize, t: f64, body: PointMotion, feet: [PointMotion; 3], measured: &Measured) -> Result<Plan> {
+        let p = &model.params;
+        let g = &p.gait;
+        let ground = p.contact.ground_height;
+        let anchored: [Vector3<f64>; 3] = measured.feet.map(|m| Vector3::new(m.x, m.y, ground));
+        let body_z = ground + g.body_height;
+        if n >= swings(p) {
+            let mut home = centroid(&anchored);
+            home.z = body_z;
+            let end = t + g.swing_start[0].max(0.1 * g.cycle_period);
+            let plan_body = Path::through(&[(t, body), (end, PointMotion::rest(home))]);
+            let mut plan_feet: [Path; 3] = Default::default();
+            for i in 0..3 {
+                let mut knots = rolling_knots(model, i, &plan_body, anchored[i], t, end)?;
+                let last = knots.last().expect("knots").1.pos;
+                knots.push((end + 1.0, PointMotion::rest(last)));
+                plan_feet[i] = Path::through(&knots);
+            }
+            let nb = plan_body.eval(t);
+            let nf = std::array::from_fn(|i| plan_feet[i].eval(t));
+            return Ok(Plan { t0: t, offsets: Self::offsets(t, 0.5 * (end - t), &body, &feet, &nb, &nf), body: plan_body, feet: plan_feet });
+        }
+        let w = swing_window(p, n);
+        let leg = w.leg - 1;
+        let to = self.foothold(p, &w);
+        // The balance is solved with the feet where they stand; the rolling of the stance feet
+        // (a few mm) is added once the body path is known.
+        let swing_foot = swing_foot_path(p, &w, &PointMotion::rest(anchored[leg]), to);
+        // The stance line and the point the centre of mass is aimed at, as before the swing.
+        let stance: Vec<usize> = (0..3).filter(|&i| i != leg).collect();
+        let (pa, pb) = (anchored[stance[0]], anchored[stance[1]]);
+        let cen = centroid(&anchored);
+        let mid = (pa + pb) / 2.0;
+        let along = (pb - pa).normalize();
+        let mut normal = Vector3::new(-along.y, along.x, 0.0);
+        if normal.dot(&(cen - mid)) < 0.0 {
+            normal = -normal;
+        }
+        let d_full = normal.dot(&(cen - mid));
+        let mut target = cen + (mid - cen) * g.body_shift;
+        target.z = body_z;
+        let mut free_params = *p;
+        free_params.contact.ground_height = ground - 1e3;
+        let free = Model::new(&free_params)?;
+        let omega = (p.gravity.max(1e-9) / g.body_height.max(1e-3)).sqrt();
+        let mut sb = SwingBody { model, free: &free, w, feet: anchored, swing_foot: &swing_foot, body_mid: target, normal, along, on_line: pa, d_min: (1.0 - g.body_shift) * d_full, omega };
+        // Aim the platform so that the centre of mass at mid-swing is over the target.
+        let t_mid = 0.5 * (w.start + w.end);
+        for _ in 0..4 {
+            let feet_mid = sb.feet_at(t_mid).map(|f| f.pos);
+            let com = planned_com(model, &sb.body_mid, &feet_mid)?;
+            sb.body_mid.x += target.x - com.x;
+            sb.body_mid.y += target.y - com.y;
+            sb.omega = (p.gravity.max(1e-9) / (com.z - ground).max(1e-3)).sqrt();
+        }
+        let mut knots = vec![(t, body)];
+        knots.extend(sb.nodes()?);
+        let last = knots.last().expect("nodes").1;
+        // After touchdown the body coasts on (constant acceleration) until the next replan.
+        let coast = g.load_time + 0.05;
+        knots.push((w.end + coast, PointMotion { pos: last.pos + last.vel * coast + last.acc * (0.5 * coast * coast), vel: last.vel + last.acc * coast, acc: last.acc }));
+        let plan_body = Path::through(&knots);
+        let mut plan_feet: [Path; 3] = Default::default();
+        for i in 0..3 {
+            plan_feet[i] = if i == leg {
+                let knots = rolling_knots(model, i, &plan_body, anchored[i], t, w.start)?;
+                let lift = knots.last().expect("knots").1;
+                let mut path = Path::through(&knots);
+                path.pieces.extend(swing_foot_path(p, &w, &lift, to).pieces);
+                path
+            } else {
+                let mut knots = rolling_knots(model, i, &plan_body, anchored[i], t, w.end + coast)?;
+                let last = knots.last().expect("knots").1;
+                knots.push((w.end + coast + 1.0, PointMotion { pos: last.pos + last.vel * 1.0, vel: last.vel, acc: Vector3::zeros() }));
+                Path::through(&knots)
+            };
+        }
+        let nb = plan_body.eval(t);
+        let nf: [PointMotion; 3] = std::array::from_fn(|i| plan_feet[i].eval(t));
+        let blend = (0.5 * (w.start - LIFTOFF_LEAD - t)).clamp(1e-3, 0.3);
+        Ok(Plan { t0: t, offsets: Self::offsets(t, blend, &body, &feet, &nb, &nf), body: plan_body, feet: plan_feet })
     }
 
     pub fn sample(&self, t: f64) -> GaitSample {
-        let still = |p: Vector3<f64>| PointMotion { pos: p, ..Default::default() };
-        let phase = if (t / self.cycle_period) < self.cycles as f64 { (t / self.cycle_period).fract() } else { 0.0 };
-        let idx = self.steps.partition_point(|s| s.swing.end <= t);
-        let (body, feet, swing_leg) = if let Some(s) = self.steps.get(idx) {
-            if t < s.swing.start {
-                (s.shift.eval(t), s.feet_before.map(still), 0)
-            } else {
-                let sw = &s.swing;
-                let mut feet = s.feet_before.map(still);
-                let dur = sw.end - sw.start;
-                let mut f = lerp_motion(&sw.foot_from, &sw.foot_to, sw.start, sw.end, t);
-                let (b, bd, bdd) = bump((t - sw.start) / dur);
-                f.pos.z += self.step_height * b;
-                f.vel.z += self.step_height * bd / dur;
-                f.acc.z += self.step_height * bdd / (dur * dur);
-                feet[sw.leg] = f;
-                (sw.body(t), feet, sw.leg + 1)
-            }
-        } else {
-            (self.final_shift.eval(t), self.final_feet.map(still), 0)
+        let plan = match &self.prev {
+            Some(prev) if t < self.plan.t0 => prev,
+            _ => &self.plan,
         };
-        GaitSample { body: BodyMotion { origin: body, ..Default::default() }, feet, phase, swing_leg }
+        let (body, feet) = plan.sample(t);
+        let g = &self.schedule.gait;
+        let phase = if (t / g.cycle_period) < g.cycles as f64 { (t / g.cycle_period).fract() } else { 0.0 };
+        GaitSample { body: BodyMotion { origin: body, ..Default::default() }, feet, phase, swing_leg: Self::swing_leg(&self.schedule, t) }
     }
+
+    /// The leg in swing at t (1..3, 0 when all stand): the schedule's windows, half-open.
+    pub fn swing_leg(p: &Params, t: f64) -> usize {
+        let g = &p.gait;
+        if t < 0.0 || g.cycles == 0 || t >= g.cycles as f64 * g.cycle_period {
+            return 0;
+        }
+        let c = (t / g.cycle_period).floor() as usize;
+        (0..3).map(|k| swing_window(p, 3 * c + k)).find(|w| t >= w.start && t < w.end).map_or(0, |w| w.leg)
+    }
+
+    /// The plans as numbers, for the FMU state.
+    pub fn to_f64s(&self) -> Vec<f64> {
+        let mut out = vec![self.next as f64, self.prev.is_some() as u8 as f64];
+        self.plan.push_f64s(&mut out);
+        if let Some(p) = &self.prev {
+            p.push_f64s(&mut out);
+        }
+        out
+    }
+
+    /// Inverse of [`to_f64s`](Self::to_f64s) over a gait built from the same parameters;
+    /// None when the numbers cannot be a plan of this schedule.
+    pub fn restore_f64s(&mut self, p: &Params, v: &[f64]) -> Option<()> {
+        let next = *v.first()?;
+        let max = (swings(p) as u64 + 1) * REPLANS_PER_SWING;
+        if !(next >= 1.0 && next <= max as f64 && next.fract() == 0.0) {
+            return None;
+        }
+        let has_prev = *v.get(1)?;
+        let mut at = 2;
+        let plan = Plan::from_f64s(v, &mut at)?;
+        let prev = if has_prev == 1.0 { Some(Plan::from_f64s(v, &mut at)?) } else if has_prev == 0.0 { None } else { return None };
+        if at != v.len() {
+            return None;
+        }
+        (self.next, self.plan, self.prev) = (next as u64, plan, prev);
+        Some(())
+    }
+}
+
+impl Plan {
+    /// Body and feet of the paths without the offsets.
+    fn sample_paths(&self, t: f64) -> (PointMotion, [PointMotion; 3]) {
+        (self.body.eval(t), std::array::from_fn(|i| self.feet[i].eval(t)))
+    }
+}
+
+/// Centre of mass of the whole robot with a level platform at `body` and the wheel centres
+/// over the planned contact points `feet` (closed-form IK, then the paper's DH chain).
+fn planned_com(model: &Model, body: &Vector3<f64>, feet: &[Vector3<f64>; 3]) -> Result<Vector3<f64>> {
+    let p = &model.params;
+    let a_pl = crate::dh::platform_matrix(body, &EulerZyx::default());
+    let mut sum = p.platform.mass * (body + Vector3::from(p.platform.com));
+    for i in 0..3 {
+        let leg = &model.legs[i];
+        let target = feet[i] + Vector3::new(0.0, 0.0, p.wheel_radius) - body - leg.mount;
+        let q = crate::ik::solve_position(leg, i + 1, &target, p.gait.knee, 0.0)?;
+        let mut frame = a_pl * crate::dh::mount_matrix(&p.leg[i]);
+        for j in 0..3 {
+            let link = &p.leg[i].link[j];
+            frame *= crate::dh::row_matrix(&link.dh, q[j]);
+            let c = frame * nalgebra::Vector4::new(link.body.com[0], link.body.com[1], link.body.com[2], 1.0);
+            sum += link.body.mass * c.xyz();
+        }
+    }
+    Ok(sum / model.total_mass)
 }

@@ -149,6 +149,12 @@ fn legs_one_by_one(model: &Model, body: &BodyMotion, feet: &[PointMotion; 3], kn
     Ok(legs)
 }
 
+/// All three legs' joint motion (angles included) for a plan sample, on the configured knee
+/// branch; a leg out of reach is a typed error naming it.
+pub fn legs_for_plan(model: &Model, body: &BodyMotion, feet: &[PointMotion; 3], t: f64) -> Result<[JointMotion; 3]> {
+    legs_motion(model, body, feet, model.params.gait.knee, t, true)
+}
+
 /// All three legs for one body motion: their closed forms side by side in SIMD lanes, the
 /// same operations as leg by leg (so the same bits; a test checks it), then the angles leg by
 /// leg when asked (a right-hand side needs only their sines and cosines). A leg that fails a reach check, or has a singular
@@ -290,6 +296,14 @@ impl InputStage {
         Ok(())
     }
 
+    /// The built-in gait's next replan time (where the integrator must stop), if any.
+    pub fn next_replan(&self, model: &Model) -> Option<f64> {
+        match self {
+            InputStage::Gait(g) => g.next_replan(&model.params),
+            _ => None,
+        }
+    }
+
     pub fn filter(&self) -> Option<&TargetFilter> {
         match self {
             InputStage::Gait(_) => None,
@@ -340,7 +354,7 @@ mod tests {
             let mut p = Params::default();
             p.gait.knee = knee;
             let model = Model::new(&p).unwrap();
-            let gait = Gait::new(&model).unwrap();
+            let gait = crate::gait::OpenLoop::new(&model).unwrap();
             for k in 0..=920 {
                 let t = k as f64 * 5e-3;
                 let angles = k % 4 < 2;

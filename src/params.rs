@@ -145,6 +145,29 @@ pub struct GaitParams {
     /// Number of walking cycles; afterwards the robot stands still.
     pub cycles: u32,
     pub knee: KneeBranch,
+    /// Upward speed of the swing foot, relative to the platform, at the end of its push-off
+    /// ramp (the first 10 ms of the swing): the rim leaves the ground with about this speed
+    /// and crosses z = 0 once, m/s.
+    #[serde(default = "default_liftoff_speed")]
+    pub liftoff_speed: f64,
+    /// Downward speed of the swing foot's rim point over the ground at the planned touchdown,
+    /// m/s (its horizontal speed there is zero); the leg then takes up the load by
+    /// decelerating to rest over `gait.load_time`.
+    #[serde(default = "default_landing_speed")]
+    pub landing_speed: f64,
+    /// Time over which a landed leg takes up its load, s.
+    #[serde(default = "default_load_time")]
+    pub load_time: f64,
+}
+
+fn default_liftoff_speed() -> f64 {
+    0.008
+}
+fn default_landing_speed() -> f64 {
+    0.02
+}
+fn default_load_time() -> f64 {
+    0.05
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -314,6 +337,9 @@ impl Default for Params {
                 body_shift: 0.95,
                 cycles: 1,
                 knee: KneeBranch::Up,
+                liftoff_speed: default_liftoff_speed(),
+                landing_speed: default_landing_speed(),
+                load_time: default_load_time(),
             },
             input: InputParams { source: InputSource::Gait, filter_frequency: 10.0 },
             solver: SolverParams {
@@ -579,6 +605,9 @@ pub fn fields() -> Vec<Field> {
     };
     f.push(g("cycle_period", "s", "Period of one walking cycle", |g| g.cycle_period, |g, v| g.cycle_period = v));
     f.push(g("swing_duration", "s", "Duration of one swing, liftoff to landing", |g| g.swing_duration, |g, v| g.swing_duration = v));
+    f.push(g("liftoff_speed", "m/s", "Upward speed of the swing foot at the end of its 10 ms push-off ramp (the rim leaves the ground with about this speed)", |g| g.liftoff_speed, |g, v| g.liftoff_speed = v));
+    f.push(g("landing_speed", "m/s", "Downward speed of the swing foot's rim over the ground at the planned touchdown (horizontal speed zero)", |g| g.landing_speed, |g, v| g.landing_speed = v));
+    f.push(g("load_time", "s", "Time over which a landed leg takes up its load (decelerates from gait.landing_speed to rest)", |g| g.load_time, |g, v| g.load_time = v));
     for k in 0..3 {
         f.push(real(
             format!("gait.swing_start[{}]", k + 1),
@@ -761,6 +790,15 @@ impl Params {
         check_nonneg("gait.step_length", g.step_length.abs())?;
         check_nonneg("gait.step_height", g.step_height)?;
         check_positive("gait.body_height", g.body_height)?;
+        if !(g.liftoff_speed >= 0.0 && g.liftoff_speed <= 0.5) {
+            return Err(Error::param("gait.liftoff_speed", g.liftoff_speed, "must be in 0..=0.5 m/s"));
+        }
+        if !(g.landing_speed >= 0.0 && g.landing_speed <= 0.5) {
+            return Err(Error::param("gait.landing_speed", g.landing_speed, "must be in 0..=0.5 m/s"));
+        }
+        if !(g.load_time >= 0.005 && g.load_time <= 0.5) {
+            return Err(Error::param("gait.load_time", g.load_time, "must be in 0.005..=0.5 s"));
+        }
         check_positive("gait.stance_radius", g.stance_radius)?;
         if !g.body_shift.is_finite() || !(0.0..=1.0).contains(&g.body_shift) {
             return Err(Error::param("gait.body_shift", g.body_shift, "must be in 0..=1 (1 = centre of mass over the stance line)"));

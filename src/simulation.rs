@@ -26,8 +26,8 @@ pub struct Simulation {
     /// the next step starts from its end, not from `state`.
     pub dense: Option<DenseAhead>,
     /// Diagnostics, off unless asked for ([`Simulation::trace_contacts`]): every change of a
-    /// foot's contact branch between accepted integrator steps (dense output). Not part of the
-    /// trajectory nor of the FMU state, and its evaluations are not counted as right-hand sides.
+    /// foot's contact branch between accepted integrator steps. Not part of the trajectory nor
+    /// of the FMU state, and its evaluations are not counted as right-hand sides.
     pub contact_trace: Option<ContactTrace>,
 }
 
@@ -39,7 +39,7 @@ pub struct ContactSwitch {
     pub leg: usize,
     pub from: crate::contact::ContactMode,
     pub to: crate::contact::ContactMode,
-    /// Rim point and its (material) velocity, world, at the step's end.
+    /// Rim point and its velocity (world) at the step's end.
     pub point: Vector3<f64>,
     pub vel: Vector3<f64>,
 }
@@ -78,13 +78,17 @@ impl Simulation {
     pub fn with_plan_check(params: &Params, t0: f64, check_plan: bool) -> Result<Self> {
         let model = Model::new(params)?;
         let input = InputStage::new(&model, t0)?;
-        if check_plan && let InputStage::Gait(g) = &input {
-            // Reachability of the whole plan, on a grid fine enough to see every swing.
-            let end = g.end_time().max(t0);
+        if check_plan && let InputStage::Gait(_) = &input {
+            // Reachability of the nominal plan over the first cycle, on a grid fine enough to
+            // see every swing (later plans are checked as the replans make them).
+            let horizon = t0 + params.gait.cycle_period + 1.0;
+            let nominal = crate::gait::OpenLoop::until(&model, horizon)?;
+            let end = nominal.end_time().min(horizon).max(t0);
             let n = ((end - t0) / 2e-3).ceil() as usize + 1;
             for k in 0..=n {
                 let t = t0 + (end - t0) * k as f64 / n as f64;
-                input.evaluate(&model, t)?;
+                let s = nominal.sample(t);
+                crate::input_stage::legs_for_plan(&model, &s.body, &s.feet, t)?;
             }
         }
         let pres = input.evaluate(&model, t0)?;
@@ -130,37 +134,69 @@ impl Simulation {
         &self.model.params
     }
 
-    /// Integrates to `t_end` (>= current time) with the configured method.
+    /// Integrates to `t_end` (>= current time) with the configured method, stopping at the
+    /// gait's replan times to rebuild the plan from the state there.
     pub fn advance_to(&mut self, t_end: f64) -> Result<()> {
         if !t_end.is_finite() || t_end < self.state.time {
             return Err(Error::Integration { time: self.state.time, cause: format!("cannot advance to t = {t_end}") });
         }
-        let sys = System::new(&self.model, &self.input);
         if self.model.params.solver.dense_output
             && matches!(self.input, InputStage::Gait(_))
-            && let AnyIntegrator::Rosenbrock(ros) = &mut self.integrator
+            && matches!(self.integrator, AnyIntegrator::Rosenbrock(_))
         {
-            if t_end == self.state.time {
-                return Ok(());
+            return self.advance_dense(t_end);
+        }
+        loop {
+            let stop = self.input.next_replan(&self.model).filter(|&t| t <= t_end);
+            let to = stop.unwrap_or(t_end);
+            let sys = System::new(&self.model, &self.input);
+            let mut s = self.state;
+            self.integrator.as_dyn().advance(&sys, &mut s, to)?;
+            self.state = s;
+            match stop {
+                Some(t) => self.replan_at(t)?,
+                None => return Ok(()),
             }
+        }
+    }
+
+    /// Dense output: the integrator steps on its own rhythm (so the trajectory does not depend
+    /// on the host's communication points), never across a replan time, and the state at
+    /// `t_end` is interpolated in the step that covers it.
+    fn advance_dense(&mut self, t_end: f64) -> Result<()> {
+        if t_end == self.state.time {
+            return Ok(());
+        }
+        loop {
+            let stop = self.input.next_replan(&self.model);
+            let AnyIntegrator::Rosenbrock(ros) = &mut self.integrator else { unreachable!("checked by advance_to") };
+            let sys = System::new(&self.model, &self.input);
+            let limit = stop.unwrap_or(f64::INFINITY);
+            let mut replan_due = false;
             loop {
                 // Stepped in place: the step and its cache are updated where they live.
                 let outcome = match &mut self.dense {
                     Some(d) if d.step.y1.time >= t_end => break,
+                    Some(d) if d.step.y1.time >= limit => {
+                        replan_due = true;
+                        break;
+                    }
                     Some(d) => {
                         let from = d.step.y1;
-                        ros.step_dense(&sys, &from, Some(&d.step), &mut d.cache).map(|step| d.step = step).and_then(|_| match &mut self.contact_trace {
-                            Some(tr) => Self::record_contacts(&self.model, &self.input, tr, &d.step.y1),
-                            None => Ok(()),
-                        })
+                        ros.step_dense(&sys, &from, Some(&d.step), &mut d.cache, limit).map(|step| d.step = step)
+                            .and_then(|_| match &mut self.contact_trace {
+                                Some(tr) => Self::record_contacts(&self.model, &self.input, tr, &d.step.y1),
+                                None => Ok(()),
+                            })
                     }
                     None => {
                         let mut cache = None;
                         let from = self.state;
-                        ros.step_dense(&sys, &from, None, &mut cache).map(|step| self.dense = Some(DenseAhead { step, cache })).and_then(|_| match &mut self.contact_trace {
-                            Some(tr) => Self::record_contacts(&self.model, &self.input, tr, &self.dense.as_ref().expect("just set").step.y1),
-                            None => Ok(()),
-                        })
+                        ros.step_dense(&sys, &from, None, &mut cache, limit).map(|step| self.dense = Some(DenseAhead { step, cache }))
+                            .and_then(|_| match &mut self.contact_trace {
+                                Some(tr) => Self::record_contacts(&self.model, &self.input, tr, &self.dense.as_ref().expect("just set").step.y1),
+                                None => Ok(()),
+                            })
                     }
                 };
                 if let Err(e) = outcome {
@@ -169,15 +205,58 @@ impl Simulation {
                     return Err(e);
                 }
             }
-            let d = self.dense.as_ref().expect("stepped to t_end");
-            let mut s = d.step.at(t_end);
-            s.time = t_end;
-            self.state = s;
-            return Ok(());
+            if !replan_due {
+                break;
+            }
+            let d = self.dense.as_mut().expect("stepped to the replan time");
+            let at = d.step.y1;
+            self.replan_from(&at)?;
+            // The prescribed motion is C2 across the replan but its third derivative is not:
+            // the next step measures df/dt afresh instead of from the step before.
+            let d = self.dense.as_mut().expect("stepped to the replan time");
+            d.cache = None;
+            d.step.seeds_secant = false;
         }
-        let mut s = self.state;
-        self.integrator.as_dyn().advance(&sys, &mut s, t_end)?;
+        let d = self.dense.as_ref().expect("stepped to t_end");
+        let mut s = d.step.at(t_end);
+        s.time = t_end;
         self.state = s;
+        Ok(())
+    }
+
+    /// Replans at the current state's time (the non-dense path stops there exactly).
+    fn replan_at(&mut self, t: f64) -> Result<()> {
+        let mut s = self.state;
+        s.time = t;
+        self.replan_from(&s)
+    }
+
+    /// Rebuilds the gait's plan from the state `s` at a replan time, then checks that the new
+    /// plan is reachable up to the replan after next.
+    fn replan_from(&mut self, s: &State) -> Result<()> {
+        let InputStage::Gait(g) = &mut self.input else { return Ok(()) };
+        let model = &self.model;
+        let legs = {
+            let plan = g.sample(s.time);
+            crate::input_stage::legs_for_plan(model, &plan.body, &plan.feet, s.time)?
+        };
+        let d = dynamics::evaluate(model, &s.base, &legs);
+        let rot = s.base.rot;
+        let measured = crate::gait::Measured {
+            feet: d.feet.map(|f| f.point),
+            feet_vel: d.feet.map(|f| f.vel),
+            body: s.base.pos,
+            body_vel: rot * s.base.twist.v,
+            body_omega: rot * s.base.twist.w,
+        };
+        g.replan(model, s.time, &measured)?;
+        let until = g.next_replan(&model.params).map_or(g.end_time(), |t| t + 0.05).max(s.time);
+        let n = ((until - s.time) / 5e-3).ceil().max(1.0) as usize;
+        for k in 0..=n {
+            let t = s.time + (until - s.time) * k as f64 / n as f64;
+            let plan = g.sample(t);
+            crate::input_stage::legs_for_plan(model, &plan.body, &plan.feet, t)?;
+        }
         Ok(())
     }
 

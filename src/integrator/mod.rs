@@ -242,19 +242,35 @@ fn error_norm12(sp: &SolverParams, e: &SVector<f64, 12>, a: &State, b: &State) -
     (sum / 12.0).sqrt()
 }
 
-/// One adaptive step from `state` with no end time (dense output): the step the error control
-/// chooses, rejected and retried as in [`adaptive_loop`].
+/// One adaptive step from `state` with no end time but a time it must not pass (`limit`,
+/// infinity for none; dense output, which stops at the gait's replan times): the step the
+/// error control chooses, rejected and retried as in [`adaptive_loop`].
+#[allow(clippy::too_many_arguments)]
 fn adaptive_single(
     sp: &SolverParams,
     k: f64,
     h_next: &mut f64,
     stats: &mut StepStats,
     state: &mut State,
+    limit: f64,
     hint: Option<&Cell<Option<f64>>>,
     mut step: impl FnMut(&State, f64, f64) -> Result<(State, f64)>,
 ) -> Result<f64> {
-    let (h, err, _) = accept_one(sp, k, stats, state, h_next.min(sp.max_step), f64::INFINITY, f64::INFINITY, hint, &mut step)?;
-    *h_next = (h * step_factor(err, k)).min(sp.max_step);
+    let h_try = h_next.min(sp.max_step);
+    let (mut h, remaining, t_end) = if limit.is_finite() {
+        let remaining = limit - state.time;
+        let h = h_try.min(remaining);
+        (if remaining - h < 4.0 * time_eps(limit) { remaining } else { h }, remaining, limit)
+    } else {
+        (h_try, f64::INFINITY, f64::INFINITY)
+    };
+    if h <= 0.0 {
+        h = remaining;
+    }
+    let (h, err, rejected) = accept_one(sp, k, stats, state, h, remaining, t_end, hint, &mut step)?;
+    let proposal = h * step_factor(err, k);
+    // A step shortened only to land on the limit says nothing against the longer one.
+    *h_next = if h == remaining && !rejected { proposal.max(h_try) } else { proposal }.min(sp.max_step);
     check_state(state)?;
     Ok(h)
 }

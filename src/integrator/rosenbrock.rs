@@ -461,7 +461,7 @@ impl Rosenbrock {
     /// one call to the next; `before` is the step that ended at `from`, if any. The cache is a
     /// function of `from` and `before`, rebuilt when missing (an FMU state restored from
     /// bytes), so dropping it changes no bit of the result.
-    pub fn step_dense(&mut self, sys: &System, from: &State, before: Option<&DenseStep>, cache: &mut Option<StartCache>) -> Result<DenseStep> {
+    pub fn step_dense(&mut self, sys: &System, from: &State, before: Option<&DenseStep>, cache: &mut Option<StartCache>, limit: f64) -> Result<DenseStep> {
         let sp = self.params;
         let e0 = sys.evaluations.get();
         if cache.is_none()
@@ -476,7 +476,7 @@ impl Rosenbrock {
         let hint = Cell::new(None);
         let mut stepper = RosenbrockStepper { sys, sp, cache, last: None, hint: &hint };
         let mut y = *from;
-        let out = adaptive_single(&sp, 3.0, &mut self.h_next, &mut self.stats, &mut y, Some(&hint), |s, h, t1| stepper.attempt(s, h, t1));
+        let out = adaptive_single(&sp, 3.0, &mut self.h_next, &mut self.stats, &mut y, limit, Some(&hint), |s, h, t1| stepper.attempt(s, h, t1));
         self.stats.evaluations += sys.evaluations.get() - e0;
         let h = out?;
         let (k1, k2, k3, hermite) = stepper.last.expect("an accepted step made an attempt");
