@@ -17,7 +17,7 @@ fn main() {
         let (n, v) = a.split_once('=').expect("NAME=VALUE");
         p.set_by_name(n, v).expect("parameter");
     }
-    let stop = cycles as f64 * p.gait.cycle_period;
+    let stop = std::env::var("STOP").ok().map(|s| s.parse().expect("STOP")).unwrap_or(cycles as f64 * p.gait.cycle_period);
     let t0 = std::time::Instant::now();
     let r = walk_metrics::run(&p, stop, 1e-3).expect("run");
     print!("{}", r.describe(&p));

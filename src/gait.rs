@@ -230,18 +230,18 @@ pub enum Replan {
 }
 
 /// Fractions of the swing at which its landing is corrected.
-const LANDING_CHECKS: [f64; 2] = [0.45, 0.8];
+const LANDING_CHECKS: [f64; 3] = [0.6, 0.8, 0.92];
 /// The push-off ramp at the start of a swing, s.
 const PUSH_OFF: f64 = 0.01;
 /// The stance feet are re-anchored this long before liftoff, s.
 const LIFTOFF_LEAD: f64 = 0.1;
 /// Grid of the balance problem over a swing.
-const BALANCE_NODES: usize = 40;
+const BALANCE_NODES: usize = 200;
 /// Corrections of the balanced path (each leaves about a fifth of the moment before it: the
 /// stance legs fold as the body moves, so the whole mass does not move with it).
 const BALANCE_ITERATIONS: usize = 6;
 /// Replans per swing in the schedule (shift, liftoff, two landings).
-const REPLANS_PER_SWING: u64 = 4;
+const REPLANS_PER_SWING: u64 = 2 + LANDING_CHECKS.len() as u64;
 
 /// The plan in force from `t0` on.
 #[derive(Debug, Clone, PartialEq)]
@@ -482,12 +482,10 @@ struct SwingBody<'a> {
     model: &'a Model,
     free: &'a Model,
     w: SwingWindow,
-    feet: [Vector3<f64>; 3],
-    swing_foot: &'a Path,
+    /// The feet's planned paths (the stance feet roll, the swing foot swings).
+    feet: [Path; 3],
     body_mid: Vector3<f64>,
     normal: Vector3<f64>,
-    along: Vector3<f64>,
-    on_line: Vector3<f64>,
     d_min: f64,
     omega: f64,
 }
@@ -501,8 +499,7 @@ impl SwingBody<'_> {
     }
 
     fn feet_at(&self, t: f64) -> [PointMotion; 3] {
-        let leg = self.w.leg - 1;
-        std::array::from_fn(|i| if i == leg { self.swing_foot.eval(t) } else { PointMotion::rest(self.feet[i]) })
+        std::array::from_fn(|i| self.feet[i].eval(t))
     }
 
     /// The moment about the stance line (along `along`) of the ground wrench the planned motion
@@ -520,9 +517,12 @@ impl SwingBody<'_> {
         // ground must supply I_c (a_planned - a_free) (level platform: body axes are world axes).
         let d = dynamics::evaluate(self.free, &base, &legs);
         let wrench = d.composite.apply(&Motion { w: -d.base_acc.w, v: body.acc - d.base_acc.v });
-        let about_line = wrench.n + (body.pos - self.on_line).cross(&wrench.f);
+        let leg = self.w.leg - 1;
+        let stance: Vec<Vector3<f64>> = (0..3).filter(|&i| i != leg).map(|i| feet[i].pos).collect();
+        let along = (stance[1] - stance[0]).normalize();
+        let about_line = wrench.n + (body.pos - stance[0]).cross(&wrench.f);
         let ground = self.model.params.contact.ground_height;
-        Ok((self.along.dot(&about_line), d.com.z - ground))
+        Ok((along.dot(&about_line), d.com.z - ground))
     }
 
     /// Grid nodes (time, motion) of the balanced path.
@@ -534,7 +534,9 @@ impl SwingBody<'_> {
         let mass = self.model.total_mass;
         let g = self.model.params.gravity;
         // sigma = along . (z x normal): the sign of the moment of a push along the normal.
-        let sigma = self.along.dot(&Vector3::z().cross(&self.normal));
+        let leg = self.w.leg - 1;
+        let stance: Vec<Vector3<f64>> = (0..3).filter(|&i| i != leg).map(|i| self.feet[i].eval(t0).pos).collect();
+        let sigma = (stance[1] - stance[0]).normalize().dot(&Vector3::z().cross(&self.normal));
         let mut ds = vec![0.0; n + 1];
         let mut dsa = vec![0.0; n + 1];
         let motion = |k: usize, ds: &[f64], dsa: &[f64]| -> PointMotion {
@@ -784,6 +786,7 @@ impl Gait {
         // The stance line and the point the centre of mass is aimed at, as before the swing.
         let stance: Vec<usize> = (0..3).filter(|&i| i != leg).collect();
         let (pa, pb) = (anchored[stance[0]], anchored[stance[1]]);
+        let _ = &stance;
         let cen = centroid(&anchored);
         let mid = (pa + pb) / 2.0;
         let along = (pb - pa).normalize();
@@ -798,38 +801,51 @@ impl Gait {
         free_params.contact.ground_height = ground - 1e3;
         let free = Model::new(&free_params)?;
         let omega = (p.gravity.max(1e-9) / g.body_height.max(1e-3)).sqrt();
-        let mut sb = SwingBody { model, free: &free, w, feet: anchored, swing_foot: &swing_foot, body_mid: target, normal, along, on_line: pa, d_min: (1.0 - g.body_shift) * d_full, omega };
-        // Aim the platform so that the centre of mass at mid-swing is over the target.
-        let t_mid = 0.5 * (w.start + w.end);
-        for _ in 0..4 {
-            let feet_mid = sb.feet_at(t_mid).map(|f| f.pos);
-            let com = planned_com(model, &sb.body_mid, &feet_mid)?;
-            sb.body_mid.x += target.x - com.x;
-            sb.body_mid.y += target.y - com.y;
-            sb.omega = (p.gravity.max(1e-9) / (com.z - ground).max(1e-3)).sqrt();
-        }
-        let mut knots = vec![(t, body)];
-        knots.extend(sb.nodes()?);
-        let last = knots.last().expect("nodes").1;
-        // After touchdown the body coasts on (constant acceleration) until the next replan.
         let coast = g.load_time + 0.05;
-        knots.push((w.end + coast, PointMotion { pos: last.pos + last.vel * coast + last.acc * (0.5 * coast * coast), vel: last.vel + last.acc * coast, acc: last.acc }));
-        let plan_body = Path::through(&knots);
-        let mut plan_feet: [Path; 3] = Default::default();
-        for i in 0..3 {
-            plan_feet[i] = if i == leg {
-                let knots = rolling_knots(model, i, &plan_body, anchored[i], t, w.start)?;
-                let lift = knots.last().expect("knots").1;
-                let mut path = Path::through(&knots);
-                path.pieces.extend(swing_foot_path(p, &w, &lift, to).pieces);
-                path
-            } else {
-                let mut knots = rolling_knots(model, i, &plan_body, anchored[i], t, w.end + coast)?;
-                let last = knots.last().expect("knots").1;
-                knots.push((w.end + coast + 1.0, PointMotion { pos: last.pos + last.vel * 1.0, vel: last.vel, acc: Vector3::zeros() }));
-                Path::through(&knots)
-            };
+        let end = w.end + coast;
+        let first_feet: [Path; 3] = std::array::from_fn(|i| if i == leg { swing_foot.clone() } else { Path::hold(t, end, anchored[i]) });
+        let mut sb = SwingBody { model, free: &free, w, feet: first_feet, body_mid: target, normal, d_min: (1.0 - g.body_shift) * d_full, omega };
+        // Balance and rolling depend on each other (the rolled feet move the support by a few
+        // mm; the body path turns the wheels): twice round.
+        let mut plan_body = Path::default();
+        for _ in 0..2 {
+            // Aim the platform so that the centre of mass at mid-swing is over the target.
+            let t_mid = 0.5 * (w.start + w.end);
+            for _ in 0..4 {
+                let feet_mid = sb.feet_at(t_mid).map(|f| f.pos);
+                let com = planned_com(model, &sb.body_mid, &feet_mid)?;
+                sb.body_mid.x += target.x - com.x;
+                sb.body_mid.y += target.y - com.y;
+                sb.omega = (p.gravity.max(1e-9) / (com.z - ground).max(1e-3)).sqrt();
+            }
+            let mut knots = vec![(t, body)];
+            knots.extend(sb.nodes()?);
+            let last = knots.last().expect("nodes").1;
+            // After touchdown the body coasts on (constant acceleration) until the next replan.
+            knots.push((end, PointMotion { pos: last.pos + last.vel * coast + last.acc * (0.5 * coast * coast), vel: last.vel + last.acc * coast, acc: last.acc }));
+            plan_body = Path::through(&knots);
+            for i in 0..3 {
+                sb.feet[i] = if i == leg {
+                    let knots = rolling_knots(model, i, &plan_body, anchored[i], t, w.start)?;
+                    let lift = knots.last().expect("knots").1;
+                    let mut path = Path::through(&knots);
+                    path.pieces.extend(swing_foot_path(p, &w, &lift, to).pieces);
+                    path
+                } else {
+                    let mut knots = rolling_knots(model, i, &plan_body, anchored[i], t, end)?;
+                    let last = knots.last().expect("knots").1;
+                    knots.push((end + 1.0, PointMotion { pos: last.pos + last.vel * 1.0, vel: last.vel, acc: Vector3::zeros() }));
+                    Path::through(&knots)
+                };
+            }
         }
+        if std::env::var_os("TRIWHEEL_DEBUG_BALANCE").is_some() {
+            let ms: Vec<f64> = (0..40).map(|k| w.start + (k as f64 + 0.5) * (w.end - w.start) / 40.0).map(|tt| sb.line_moment(tt, &plan_body.eval(tt)).map(|m| (m.0 * 1e3).round() / 1e3).unwrap_or(f64::NAN)).collect();
+            eprintln!("path moment leg {}: {:?}", w.leg, ms.iter().step_by(2).collect::<Vec<_>>());
+            let pre: Vec<f64> = (0..16).map(|k| w.start - 0.15 + 0.01 * k as f64).map(|tt| sb.line_moment(tt, &plan_body.eval(tt)).map(|m| (m.0 * 1e3).round() / 1e3).unwrap_or(f64::NAN)).collect();
+            eprintln!("shift moment before swing of leg {} (t_s-0.15 .. t_s): {:?}", w.leg, pre);
+        }
+        let plan_feet = sb.feet.clone();
         let nb = plan_body.eval(t);
         let nf: [PointMotion; 3] = std::array::from_fn(|i| plan_feet[i].eval(t));
         let blend = (0.5 * (w.start - LIFTOFF_LEAD - t)).clamp(1e-3, 0.3);
