@@ -197,6 +197,8 @@ pub struct Measured {
     pub body: Vector3<f64>,
     pub body_vel: Vector3<f64>,
     pub body_omega: Vector3<f64>,
+    /// The platform's rotation vector from level and heading +x (small angles), world axes.
+    pub body_tilt: Vector3<f64>,
 }
 
 impl Measured {
@@ -230,7 +232,7 @@ pub enum Replan {
 }
 
 /// Fractions of the swing at which its landing is corrected.
-const LANDING_CHECKS: [f64; 3] = [0.6, 0.8, 0.92];
+const LANDING_CHECKS: [f64; 3] = [0.2, 0.6, 0.85];
 /// The push-off ramp at the start of a swing, s.
 const PUSH_OFF: f64 = 0.01;
 /// The stance feet are re-anchored this long before liftoff, s.
@@ -343,7 +345,7 @@ impl OpenLoop {
         while let Some(t) = g.next_replan(&model.params).filter(|&t| t <= horizon) {
             let s = g.sample(t);
             let b = s.body.origin;
-            g.replan(model, t, &Measured { feet: s.feet.map(|f| f.pos), feet_vel: s.feet.map(|f| f.vel), body: b.pos, body_vel: b.vel, body_omega: Vector3::zeros() })?;
+            g.replan(model, t, &Measured { feet: s.feet.map(|f| f.pos), feet_vel: s.feet.map(|f| f.vel), body: b.pos, body_vel: b.vel, body_omega: Vector3::zeros(), body_tilt: Vector3::zeros() })?;
             snapshots.push(g.clone());
         }
         Ok(OpenLoop { snapshots })
@@ -655,7 +657,7 @@ impl Gait {
             offsets: [Hermite::new(0.0, 1.0, &PointMotion::default(), &PointMotion::default()); 3],
         };
         let mut gait = Gait { plan: idle, prev: None, next: 0, home: feet, schedule: model.params };
-        let measured = Measured { feet, feet_vel: [Vector3::zeros(); 3], body, body_vel: Vector3::zeros(), body_omega: Vector3::zeros() };
+        let measured = Measured { feet, feet_vel: [Vector3::zeros(); 3], body, body_vel: Vector3::zeros(), body_omega: Vector3::zeros(), body_tilt: Vector3::zeros() };
         gait.plan = gait.shift_plan(model, 0, 0.0, rest, feet.map(PointMotion::rest), &measured)?;
         gait.prev = None;
         gait.next = 1;
@@ -686,6 +688,7 @@ impl Gait {
         let new = match kind {
             Replan::Shift(n) => self.shift_plan(model, n, t, body, feet, measured)?,
             Replan::Liftoff(n) => self.liftoff_plan(model, n, t, body, feet, measured)?,
+            Replan::Landing(n, 0) => self.recapture_plan(model, n, t, measured),
             Replan::Landing(n, _) => {
                 let w = swing_window(p, n);
                 let leg = w.leg - 1;
@@ -730,6 +733,60 @@ impl Gait {
             let d = (old_feet[i] - *old_body) - (new_feet[i] - *new_body);
             Hermite::new(t, t + blend, &d, &PointMotion::default())
         })
+    }
+
+    /// Early in a swing: the robot on its two stance feet is an inverted pendulum about the
+    /// stance line, and its centre of mass follows that pendulum whatever the legs do; the
+    /// legs only decide how the centre's offset from the plan splits into a tilt of the
+    /// platform and a shift of the body. The measured offset (tilt and body error along the
+    /// line's normal) is carried forward as the pendulum's own motion,
+    /// e cosh(w s) + e' sinh(w s) / w, and the body is moved with it (faded in over the rest of
+    /// the swing), so that the tilt goes back to zero and the swing foot lands where and when
+    /// planned.
+    fn recapture_plan(&self, model: &Model, n: usize, t: f64, measured: &Measured) -> Plan {
+        let p = &model.params;
+        let w = swing_window(p, n);
+        let leg = w.leg - 1;
+        let (body, feet) = self.plan.sample(t);
+        let stance: Vec<Vector3<f64>> = (0..3).filter(|&i| i != leg).map(|i| feet[i].pos).collect();
+        let along = (stance[1] - stance[0]).normalize();
+        let mut normal = Vector3::new(-along.y, along.x, 0.0);
+        if normal.dot(&(feet[leg].pos - stance[0])) < 0.0 {
+            normal = -normal;
+        }
+        // The platform origin is near the centre of mass: its error along the normal is the
+        // centre's (the tilt about the line moves it by the tilt times its height).
+        let e = normal.dot(&(measured.body - body.pos));
+        let ed = normal.dot(&(measured.body_vel - body.vel));
+        let om = (p.gravity.max(1e-9) / p.gait.body_height.max(1e-3)).sqrt();
+        let fade = w.end - t;
+        let coast = p.gait.load_time + 0.05;
+        let end = w.end + coast;
+        let k_n = ((end - t) / 2e-3).ceil() as usize;
+        let knots: Vec<(f64, PointMotion)> = (0..=k_n)
+            .map(|k| {
+                let tt = t + (end - t) * k as f64 / k_n as f64;
+                let tau = (tt - t).min(fade);
+                let (ch, sh) = ((om * tau).cosh(), (om * tau).sinh());
+                let (x, xd, xdd) = (e * ch + ed * sh / om, e * om * sh + ed * ch, om * om * (e * ch + ed * sh / om));
+                // Fade-in b(s) = 10 s^3 - 15 s^4 + 6 s^5 over the rest of the swing, then held.
+                let s = tau / fade;
+                let (b, bd, bdd) = (s * s * s * (10.0 - 15.0 * s + 6.0 * s * s), 30.0 * s * s * (1.0 - s) * (1.0 - s) / fade, 60.0 * s * (1.0 - s) * (1.0 - 2.0 * s) / (fade * fade));
+                let (ds, dsd, dsdd) = if tt - t <= fade { (x * b, xd * b + x * bd, xdd * b + 2.0 * xd * bd + x * bdd) } else {
+                    let d = tt - t - fade;
+                    (x + xd * d, xd, 0.0)
+                };
+                let old = self.plan.body.eval(tt);
+                (tt, PointMotion { pos: old.pos - normal * ds, vel: old.vel - normal * dsd, acc: old.acc - normal * dsdd })
+            })
+            .collect();
+        if std::env::var_os("TRIWHEEL_DEBUG_BALANCE").is_some() {
+            eprintln!("   recapture: e {:.3} mm e' {:.2} mm/s", e * 1e3, ed * 1e3);
+        }
+        let mut plan = self.plan.clone();
+        plan.body = plan.body.then(t, Path::through(&knots));
+        plan.t0 = t;
+        plan
     }
 
     /// Re-anchors the stance feet at their measured contact points before swing n.

@@ -248,6 +248,7 @@ impl Simulation {
             body: s.base.pos,
             body_vel: rot * s.base.twist.v,
             body_omega: rot * s.base.twist.w,
+            body_tilt: rot.scaled_axis(),
         };
         g.replan(model, s.time, &measured)?;
         let until = g.next_replan(&model.params).map_or(g.end_time(), |t| t + 0.05).max(s.time);
