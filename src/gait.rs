@@ -199,6 +199,8 @@ pub struct Measured {
     pub body_omega: Vector3<f64>,
     /// The platform's rotation vector from level and heading +x (small angles), world axes.
     pub body_tilt: Vector3<f64>,
+    /// The platform's angular acceleration, world axes.
+    pub body_alpha: Vector3<f64>,
 }
 
 impl Measured {
@@ -232,7 +234,7 @@ pub enum Replan {
 }
 
 /// Fractions of the swing at which its landing is corrected.
-const LANDING_CHECKS: [f64; 3] = [0.2, 0.6, 0.85];
+const LANDING_CHECKS: [f64; 3] = [0.15, 0.5, 0.85];
 /// The push-off ramp at the start of a swing, s.
 const PUSH_OFF: f64 = 0.01;
 /// The stance feet are re-anchored this long before liftoff, s.
@@ -345,7 +347,7 @@ impl OpenLoop {
         while let Some(t) = g.next_replan(&model.params).filter(|&t| t <= horizon) {
             let s = g.sample(t);
             let b = s.body.origin;
-            g.replan(model, t, &Measured { feet: s.feet.map(|f| f.pos), feet_vel: s.feet.map(|f| f.vel), body: b.pos, body_vel: b.vel, body_omega: Vector3::zeros(), body_tilt: Vector3::zeros() })?;
+            g.replan(model, t, &Measured { feet: s.feet.map(|f| f.pos), feet_vel: s.feet.map(|f| f.vel), body: b.pos, body_vel: b.vel, body_omega: Vector3::zeros(), body_tilt: Vector3::zeros(), body_alpha: Vector3::zeros() })?;
             snapshots.push(g.clone());
         }
         Ok(OpenLoop { snapshots })
@@ -657,7 +659,7 @@ impl Gait {
             offsets: [Hermite::new(0.0, 1.0, &PointMotion::default(), &PointMotion::default()); 3],
         };
         let mut gait = Gait { plan: idle, prev: None, next: 0, home: feet, schedule: model.params };
-        let measured = Measured { feet, feet_vel: [Vector3::zeros(); 3], body, body_vel: Vector3::zeros(), body_omega: Vector3::zeros(), body_tilt: Vector3::zeros() };
+        let measured = Measured { feet, feet_vel: [Vector3::zeros(); 3], body, body_vel: Vector3::zeros(), body_omega: Vector3::zeros(), body_tilt: Vector3::zeros(), body_alpha: Vector3::zeros() };
         gait.plan = gait.shift_plan(model, 0, 0.0, rest, feet.map(PointMotion::rest), &measured)?;
         gait.prev = None;
         gait.next = 1;
@@ -688,7 +690,7 @@ impl Gait {
         let new = match kind {
             Replan::Shift(n) => self.shift_plan(model, n, t, body, feet, measured)?,
             Replan::Liftoff(n) => self.liftoff_plan(model, n, t, body, feet, measured)?,
-            Replan::Landing(n, 0) => self.recapture_plan(model, n, t, measured),
+            Replan::Landing(n, j) if j + 1 < LANDING_CHECKS.len() => self.recapture_plan(model, n, t, measured),
             Replan::Landing(n, _) => {
                 let w = swing_window(p, n);
                 let leg = w.leg - 1;
@@ -735,53 +737,78 @@ impl Gait {
         })
     }
 
-    /// Early in a swing: the robot on its two stance feet is an inverted pendulum about the
-    /// stance line, and its centre of mass follows that pendulum whatever the legs do; the
-    /// legs only decide how the centre's offset from the plan splits into a tilt of the
-    /// platform and a shift of the body. The measured offset (tilt and body error along the
-    /// line's normal) is carried forward as the pendulum's own motion,
-    /// e cosh(w s) + e' sinh(w s) / w, and the body is moved with it (faded in over the rest of
-    /// the swing), so that the tilt goes back to zero and the swing foot lands where and when
-    /// planned.
+    /// During a swing the robot on its two stance feet is an inverted pendulum about the
+    /// stance line, unstable with a time constant of about 0.1 s, so a plan balanced to the
+    /// last 0.01 N m still tips. Feedback through the body ("hip strategy"): with phi the
+    /// platform's tilt toward the swing side (its top's displacement per unit height) and s a
+    /// body shift toward the swing side relative to the feet,
+    ///   J phi'' = m g h phi + m g s - m h s'',   J = m h^2 + the platform's own inertia,
+    /// and s(tau) = a tau^3 + b tau^4 (C2 from the old plan) is chosen so that phi and phi'
+    /// vanish at touchdown, from the measured phi and phi'.
     fn recapture_plan(&self, model: &Model, n: usize, t: f64, measured: &Measured) -> Plan {
         let p = &model.params;
         let w = swing_window(p, n);
         let leg = w.leg - 1;
-        let (body, feet) = self.plan.sample(t);
+        let (_, feet) = self.plan.sample(t);
         let stance: Vec<Vector3<f64>> = (0..3).filter(|&i| i != leg).map(|i| feet[i].pos).collect();
         let along = (stance[1] - stance[0]).normalize();
         let mut normal = Vector3::new(-along.y, along.x, 0.0);
         if normal.dot(&(feet[leg].pos - stance[0])) < 0.0 {
             normal = -normal;
         }
-        // The platform origin is near the centre of mass: its error along the normal is the
-        // centre's (the tilt about the line moves it by the tilt times its height).
-        let e = normal.dot(&(measured.body - body.pos));
-        let ed = normal.dot(&(measured.body_vel - body.vel));
-        let om = (p.gravity.max(1e-9) / p.gait.body_height.max(1e-3)).sqrt();
-        let fade = w.end - t;
+        let phi = normal.dot(&measured.body_tilt.cross(&Vector3::z()));
+        let phid = normal.dot(&measured.body_omega.cross(&Vector3::z()));
+        let (m, g, h) = (model.total_mass, p.gravity, p.gait.body_height);
+        let j = m * h * h + p.platform.inertia.xx.max(p.platform.inertia.yy);
+        // What tips the robot besides gravity (the part of the swing the plan did not foresee),
+        // from the measured angular acceleration, assumed to persist.
+        let phidd = normal.dot(&measured.body_alpha.cross(&Vector3::z()));
+        let m_err = j * phidd - m * g * h * phi;
+        let horizon = w.end - t;
+        // phi(horizon), phi'(horizon) for initial (phi, phi') and shift s(tau), by RK4.
+        let respond = |phi0: f64, phid0: f64, m_err_in: f64, s: &dyn Fn(f64) -> (f64, f64)| -> (f64, f64) {
+            let steps = 200;
+            let dt = horizon / steps as f64;
+            let f = |tau: f64, y: (f64, f64)| -> (f64, f64) {
+                let (sv, sa) = s(tau);
+                (y.1, (m * g * h * y.0 + m * g * sv - m * h * sa + m_err_in) / j)
+            };
+            let mut y = (phi0, phid0);
+            for k in 0..steps {
+                let tau = k as f64 * dt;
+                let k1 = f(tau, y);
+                let k2 = f(tau + 0.5 * dt, (y.0 + 0.5 * dt * k1.0, y.1 + 0.5 * dt * k1.1));
+                let k3 = f(tau + 0.5 * dt, (y.0 + 0.5 * dt * k2.0, y.1 + 0.5 * dt * k2.1));
+                let k4 = f(tau + dt, (y.0 + dt * k3.0, y.1 + dt * k3.1));
+                y = (y.0 + dt / 6.0 * (k1.0 + 2.0 * k2.0 + 2.0 * k3.0 + k4.0), y.1 + dt / 6.0 * (k1.1 + 2.0 * k2.1 + 2.0 * k3.1 + k4.1));
+            }
+            y
+        };
+        let free = respond(phi, phid, m_err, &|_| (0.0, 0.0));
+        let ra = respond(0.0, 0.0, 0.0, &|tau| (tau.powi(3), 6.0 * tau));
+        let rb = respond(0.0, 0.0, 0.0, &|tau| (tau.powi(4), 12.0 * tau * tau));
+        let det = ra.0 * rb.1 - rb.0 * ra.1;
+        let (ca, cb) = if det.abs() > 1e-300 { ((-free.0 * rb.1 + rb.0 * free.1) / det, (-ra.0 * free.1 + free.0 * ra.1) / det) } else { (0.0, 0.0) };
         let coast = p.gait.load_time + 0.05;
         let end = w.end + coast;
         let k_n = ((end - t) / 2e-3).ceil() as usize;
         let knots: Vec<(f64, PointMotion)> = (0..=k_n)
             .map(|k| {
                 let tt = t + (end - t) * k as f64 / k_n as f64;
-                let tau = (tt - t).min(fade);
-                let (ch, sh) = ((om * tau).cosh(), (om * tau).sinh());
-                let (x, xd, xdd) = (e * ch + ed * sh / om, e * om * sh + ed * ch, om * om * (e * ch + ed * sh / om));
-                // Fade-in b(s) = 10 s^3 - 15 s^4 + 6 s^5 over the rest of the swing, then held.
-                let s = tau / fade;
-                let (b, bd, bdd) = (s * s * s * (10.0 - 15.0 * s + 6.0 * s * s), 30.0 * s * s * (1.0 - s) * (1.0 - s) / fade, 60.0 * s * (1.0 - s) * (1.0 - 2.0 * s) / (fade * fade));
-                let (ds, dsd, dsdd) = if tt - t <= fade { (x * b, xd * b + x * bd, xdd * b + 2.0 * xd * bd + x * bdd) } else {
-                    let d = tt - t - fade;
-                    (x + xd * d, xd, 0.0)
-                };
+                let tau = (tt - t).min(horizon);
+                let (mut ds, mut dsd, dsdd) = (ca * tau.powi(3) + cb * tau.powi(4), 3.0 * ca * tau * tau + 4.0 * cb * tau.powi(3), 6.0 * ca * tau + 12.0 * cb * tau * tau);
+                if tt - t > horizon {
+                    // After touchdown: the shift's rate and acceleration go on (the next shift replans).
+                    let d = tt - t - horizon;
+                    ds += dsd * d + 0.5 * dsdd * d * d;
+                    dsd += dsdd * d;
+                }
                 let old = self.plan.body.eval(tt);
-                (tt, PointMotion { pos: old.pos - normal * ds, vel: old.vel - normal * dsd, acc: old.acc - normal * dsdd })
+                (tt, PointMotion { pos: old.pos + normal * ds, vel: old.vel + normal * dsd, acc: old.acc + normal * dsdd })
             })
             .collect();
         if std::env::var_os("TRIWHEEL_DEBUG_BALANCE").is_some() {
-            eprintln!("   recapture: e {:.3} mm e' {:.2} mm/s", e * 1e3, ed * 1e3);
+            eprintln!("   recapture at {t:.3}: M_err {m_err:.4} N m phi {:.5} rad phi' {:.4} rad/s -> s = {ca:.3} tau^3 + {cb:.3} tau^4 (free end {free:?})", phi, phid);
         }
         let mut plan = self.plan.clone();
         plan.body = plan.body.then(t, Path::through(&knots));

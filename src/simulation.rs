@@ -249,6 +249,7 @@ impl Simulation {
             body_vel: rot * s.base.twist.v,
             body_omega: rot * s.base.twist.w,
             body_tilt: rot.scaled_axis(),
+            body_alpha: rot * d.base_acc.w,
         };
         g.replan(model, s.time, &measured)?;
         let until = g.next_replan(&model.params).map_or(g.end_time(), |t| t + 0.05).max(s.time);
