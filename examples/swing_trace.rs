@@ -1,9 +1,13 @@
 //! Actual against planned swing: `swing_trace T0 T1 LEG`.
 use triwheel::{Params, Simulation};
 fn main() {
-    let a: Vec<f64> = std::env::args().skip(1).map(|s| s.parse().unwrap()).collect();
+    let a: Vec<f64> = std::env::args().skip(1).take(3).map(|s| s.parse().unwrap()).collect();
     let (t0, t1, leg) = (a[0], a[1], a[2] as usize - 1);
-    let p = Params::default();
+    let mut p = Params::default();
+    for a in std::env::args().skip(4) {
+        let (n, v) = a.split_once('=').expect("NAME=VALUE");
+        p.set_by_name(n, v).expect("parameter");
+    }
     let mut sim = Simulation::new(&p).unwrap();
     let mut t = 0.0;
     while t < t1 {

@@ -234,7 +234,7 @@ pub enum Replan {
 }
 
 /// Fractions of the swing at which its landing is corrected.
-const LANDING_CHECKS: [f64; 8] = [0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.85];
+const LANDING_CHECKS: [f64; 5] = [0.15, 0.3, 0.45, 0.6, 0.85];
 /// The push-off ramp at the start of a swing, s.
 const PUSH_OFF: f64 = 0.01;
 /// The stance feet are re-anchored this long before liftoff, s.
@@ -687,6 +687,13 @@ impl Gait {
                 eprintln!("   foot {}: plan {:.6?} measured {:.6?} vel {:.5?}", i + 1, feet[i].pos.as_slice(), measured.feet[i].as_slice(), measured.feet_vel[i].as_slice());
             }
         }
+        let kind = match kind {
+            Replan::Landing(..) if std::env::var_os("TRIWHEEL_NO_SWING_REPLAN").is_some() => {
+                self.next += 1;
+                return Ok(());
+            }
+            k => k,
+        };
         let new = match kind {
             Replan::Shift(n) => self.shift_plan(model, n, t, body, feet, measured)?,
             Replan::Liftoff(n) => self.liftoff_plan(model, n, t, body, feet, measured)?,
@@ -763,7 +770,7 @@ impl Gait {
         // What tips the robot besides gravity (the part of the swing the plan did not foresee),
         // from the measured angular acceleration, assumed to persist.
         let phidd = normal.dot(&measured.body_alpha.cross(&Vector3::z()));
-        let m_err = j * phidd - m * g * h * phi;
+        let m_err = if std::env::var_os("TRIWHEEL_MERR").is_some() { j * phidd - m * g * h * phi } else { 0.0 };
         let horizon = w.end - t;
         // phi(horizon), phi'(horizon) for initial (phi, phi') and shift s(tau), by RK4.
         let respond = |phi0: f64, phid0: f64, m_err_in: f64, s: &dyn Fn(f64) -> (f64, f64)| -> (f64, f64) {
@@ -796,13 +803,18 @@ impl Gait {
             .map(|k| {
                 let tt = t + (end - t) * k as f64 / k_n as f64;
                 let tau = (tt - t).min(horizon);
-                let (mut ds, mut dsd, dsdd) = (ca * tau.powi(3) + cb * tau.powi(4), 3.0 * ca * tau * tau + 4.0 * cb * tau.powi(3), 6.0 * ca * tau + 12.0 * cb * tau * tau);
-                if tt - t > horizon {
-                    // After touchdown: the shift's rate and acceleration go on (the next shift replans).
-                    let d = tt - t - horizon;
-                    ds += dsd * d + 0.5 * dsdd * d * d;
-                    dsd += dsdd * d;
-                }
+                let shift = |tau: f64| (ca * tau.powi(3) + cb * tau.powi(4), 3.0 * ca * tau * tau + 4.0 * cb * tau.powi(3), 6.0 * ca * tau + 12.0 * cb * tau * tau);
+                let (ds, dsd, dsdd) = if tt - t <= horizon {
+                    shift(tau)
+                } else {
+                    // After touchdown the shift comes to rest over the coast (C2).
+                    let (s0, v0, a0) = shift(horizon);
+                    let d1 = |v: f64| Vector3::new(v, 0.0, 0.0);
+                    let a = PointMotion { pos: d1(s0), vel: d1(v0), acc: d1(a0) };
+                    let b = PointMotion::rest(d1(s0 + 0.5 * v0 * coast));
+                    let m = Hermite::new(w.end, end, &a, &b).eval(tt);
+                    (m.pos.x, m.vel.x, m.acc.x)
+                };
                 let old = self.plan.body.eval(tt);
                 (tt, PointMotion { pos: old.pos + normal * ds, vel: old.vel + normal * dsd, acc: old.acc + normal * dsdd })
             })
