@@ -20,8 +20,8 @@ fn main() {
             let b = sim.state.base.pos;
             let f = d.feet[leg].point;
             let pf = pres.plan.feet[leg].pos;
-            println!("{t:.3} foot err ({:+.2},{:+.2},{:+.2}) mm body err ({:+.2},{:+.2},{:+.2}) mm roll {:+.3} pitch {:+.3} deg fz {:.1} {:.1} {:.1}",
-                (f.x-pf.x)*1e3, (f.y-pf.y)*1e3, (f.z-pf.z)*1e3, (b.x-pb.x)*1e3, (b.y-pb.y)*1e3, (b.z-pb.z)*1e3, e.roll.to_degrees(), e.pitch.to_degrees(),
+            println!("{t:.3} z {:+.3} mm foot err ({:+.2},{:+.2},{:+.2}) mm body err ({:+.2},{:+.2},{:+.2}) mm roll {:+.3} pitch {:+.3} deg fz {:.1} {:.1} {:.1}",
+                f.z*1e3, (f.x-pf.x)*1e3, (f.y-pf.y)*1e3, (f.z-pf.z)*1e3, (b.x-pb.x)*1e3, (b.y-pb.y)*1e3, (b.z-pb.z)*1e3, e.roll.to_degrees(), e.pitch.to_degrees(),
                 d.feet[0].contact.force.z, d.feet[1].contact.force.z, d.feet[2].contact.force.z);
         }
     }

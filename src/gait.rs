@@ -234,7 +234,7 @@ pub enum Replan {
 }
 
 /// Fractions of the swing at which its landing is corrected.
-const LANDING_CHECKS: [f64; 5] = [0.15, 0.3, 0.45, 0.6, 0.85];
+const LANDING_CHECKS: [f64; 4] = [0.15, 0.3, 0.45, 0.85];
 /// The push-off ramp at the start of a swing, s.
 const PUSH_OFF: f64 = 0.01;
 /// The stance feet are re-anchored this long before liftoff, s.
@@ -713,8 +713,8 @@ impl Gait {
                 let lead = w.end - t;
                 let om = (p.gravity.max(1e-9) / p.gait.body_height.max(1e-3)).sqrt();
                 let (ch, sh) = ((om * lead).cosh(), (om * lead).sinh());
-                let e_td = e * ch + ed * (sh / om);
-                let ed_td = e * (om * sh) + ed * ch;
+                let e_td = if std::env::var_os("TRIWHEEL_LIPM_LANDING").is_some() { e * ch + ed * (sh / om) } else { e };
+                let ed_td = if std::env::var_os("TRIWHEEL_LIPM_LANDING").is_some() { e * (om * sh) + ed * ch } else { Vector3::zeros() };
                 let td = PointMotion { pos: to - e_td, vel: Vector3::new(0.0, 0.0, -p.gait.landing_speed) - ed_td, acc: Vector3::zeros() };
                 if std::env::var_os("TRIWHEEL_DEBUG_BALANCE").is_some() {
                     eprintln!("   landing: e {:.6?} ed {:.5?} planned {:?} td {:?}", e.as_slice(), ed.as_slice(), planned, td);
