@@ -606,7 +606,7 @@ fn rolling_velocity(model: &Model, i: usize, body: &PointMotion, foot: &PointMot
         w += frame.fixed_view::<3, 1>(0, 2).into_owned() * jm.qd[j];
         frame *= crate::dh::row_matrix(&p.leg[i].link[j].dh, jm.q[j]);
     }
-    Ok(w.cross(&Vector3::z()) * p.wheel_radius)
+    Ok(w.cross(&Vector3::z()) * (p.wheel_radius * if std::env::var_os("TRIWHEEL_ROLL_FLIP").is_some() { -1.0 } else { 1.0 }))
 }
 
 /// Knots of a stance foot that rolls from `start` (at t0) while the body follows `body`, up
