@@ -8,7 +8,7 @@ fn main() {
         let (n, v) = a.split_once('=').expect("NAME=VALUE");
         p.set_by_name(n, v).expect("parameter");
     }
-    let mut sim = Simulation::new(&p).unwrap();
+    let mut sim = Simulation::with_plan_check(&p, 0.0, false).unwrap();
     let mut t = 0.0;
     while t < t1 {
         t += 2e-3;

@@ -234,7 +234,7 @@ pub enum Replan {
 }
 
 /// Fractions of the swing at which its landing is corrected.
-const LANDING_CHECKS: [f64; 4] = [0.15, 0.3, 0.45, 0.85];
+const LANDING_CHECKS: [f64; 3] = [0.15, 0.3, 0.45];
 /// The push-off ramp at the start of a swing, s.
 const PUSH_OFF: f64 = 0.01;
 /// The stance feet are re-anchored this long before liftoff, s.
@@ -697,7 +697,7 @@ impl Gait {
         let new = match kind {
             Replan::Shift(n) => self.shift_plan(model, n, t, body, feet, measured)?,
             Replan::Liftoff(n) => self.liftoff_plan(model, n, t, body, feet, measured)?,
-            Replan::Landing(n, j) if j + 1 < LANDING_CHECKS.len() => self.recapture_plan(model, n, t, measured),
+            Replan::Landing(n, j) if j + 1 < LANDING_CHECKS.len() || std::env::var_os("TRIWHEEL_NO_FOOT_AIM").is_some() => self.recapture_plan(model, n, t, measured),
             Replan::Landing(n, _) => {
                 let w = swing_window(p, n);
                 let leg = w.leg - 1;
