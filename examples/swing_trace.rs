@@ -11,7 +11,7 @@ fn main() {
     let mut sim = Simulation::with_plan_check(&p, 0.0, false).unwrap();
     let mut t = 0.0;
     while t < t1 {
-        t += 2e-3;
+        t += std::env::var("DT").ok().map(|s| s.parse().unwrap()).unwrap_or(2e-3);
         sim.advance_to(t).unwrap();
         if t >= t0 {
             let (pres, d) = sim.evaluate().unwrap();

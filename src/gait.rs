@@ -234,7 +234,7 @@ pub enum Replan {
 }
 
 /// Fractions of the swing at which its landing is corrected.
-const LANDING_CHECKS: [f64; 3] = [0.15, 0.3, 0.45];
+const LANDING_CHECKS: [f64; 4] = [0.15, 0.3, 0.45, 0.85];
 /// The push-off ramp at the start of a swing, s.
 const PUSH_OFF: f64 = 0.01;
 /// The stance feet are re-anchored this long before liftoff, s.
