@@ -234,7 +234,7 @@ pub enum Replan {
 }
 
 /// Fractions of the swing at which its landing is corrected.
-const LANDING_CHECKS: [f64; 4] = [0.15, 0.3, 0.45, 0.85];
+const LANDING_CHECKS: [f64; 6] = [0.15, 0.3, 0.45, 0.6, 0.75, 0.85];
 /// The push-off ramp at the start of a swing, s.
 const PUSH_OFF: f64 = 0.01;
 /// The stance feet are re-anchored this long before liftoff, s.
@@ -771,7 +771,9 @@ impl Gait {
         // from the measured angular acceleration, assumed to persist.
         let phidd = normal.dot(&measured.body_alpha.cross(&Vector3::z()));
         let m_err = if std::env::var_os("TRIWHEEL_MERR").is_some() { j * phidd - m * g * h * phi } else { 0.0 };
-        let horizon = w.end - t;
+        // Aimed a little past touchdown, so that late checks do not ask for violent shifts.
+        let aim = std::env::var("TRIWHEEL_AIM").ok().map(|v| v.parse::<f64>().unwrap()).unwrap_or(0.0);
+        let horizon = w.end - t + aim;
         // phi(horizon), phi'(horizon) for initial (phi, phi') and shift s(tau), by RK4.
         let respond = |phi0: f64, phid0: f64, m_err_in: f64, s: &dyn Fn(f64) -> (f64, f64)| -> (f64, f64) {
             let steps = 200;
@@ -802,13 +804,13 @@ impl Gait {
         let knots: Vec<(f64, PointMotion)> = (0..=k_n)
             .map(|k| {
                 let tt = t + (end - t) * k as f64 / k_n as f64;
-                let tau = (tt - t).min(horizon);
+                let tau = (tt - t).min(w.end - t);
                 let shift = |tau: f64| (ca * tau.powi(3) + cb * tau.powi(4), 3.0 * ca * tau * tau + 4.0 * cb * tau.powi(3), 6.0 * ca * tau + 12.0 * cb * tau * tau);
-                let (ds, dsd, dsdd) = if tt - t <= horizon {
+                let (ds, dsd, dsdd) = if tt <= w.end {
                     shift(tau)
                 } else {
                     // After touchdown the shift comes to rest over the coast (C2).
-                    let (s0, v0, a0) = shift(horizon);
+                    let (s0, v0, a0) = shift(w.end - t);
                     let d1 = |v: f64| Vector3::new(v, 0.0, 0.0);
                     let a = PointMotion { pos: d1(s0), vel: d1(v0), acc: d1(a0) };
                     let b = PointMotion::rest(d1(s0 + 0.5 * v0 * coast));
