@@ -920,7 +920,12 @@ impl Gait {
             knots.extend(sb.nodes()?);
             let last = knots.last().expect("nodes").1;
             // After touchdown the body coasts on (constant acceleration) until the next replan.
-            knots.push((end, PointMotion { pos: last.pos + last.vel * coast + last.acc * (0.5 * coast * coast), vel: last.vel + last.acc * coast, acc: last.acc }));
+            if std::env::var_os("TRIWHEEL_COAST_FLAT").is_some() {
+                // After touchdown the body's acceleration fades out (three feet carry it).
+                knots.push((end, PointMotion { pos: last.pos + last.vel * coast + last.acc * (coast * coast / 6.0), vel: last.vel + last.acc * (0.5 * coast), acc: Vector3::zeros() }));
+            } else {
+                knots.push((end, PointMotion { pos: last.pos + last.vel * coast + last.acc * (0.5 * coast * coast), vel: last.vel + last.acc * coast, acc: last.acc }));
+            }
             plan_body = Path::through(&knots);
             for i in 0..3 {
                 sb.feet[i] = if i == leg {
