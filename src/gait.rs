@@ -237,6 +237,12 @@ pub enum Replan {
 const LANDING_CHECKS: [f64; 6] = [0.15, 0.3, 0.45, 0.6, 0.75, 0.85];
 /// The push-off ramp at the start of a swing, s.
 const PUSH_OFF: f64 = 0.01;
+/// Fraction of the swing at which the foot is highest.
+const APEX: f64 = 0.45;
+/// Fraction of the swing (at its end) descending at the constant landing speed.
+const LANDING_GLIDE: f64 = 0.15;
+/// Time in which a landed foot's planned descent comes to rest, s.
+const LANDING_STOP: f64 = 0.02;
 /// The stance feet are re-anchored this long before liftoff, s.
 const LIFTOFF_LEAD: f64 = 0.1;
 /// Grid of the balance problem over a swing.
@@ -450,11 +456,15 @@ fn swing_foot_path(p: &Params, w: &SwingWindow, start: &PointMotion, to: Vector3
     };
     let up = |z: f64, vz: f64| PointMotion { pos: Vector3::new(0.0, 0.0, z), vel: Vector3::new(0.0, 0.0, vz), acc: Vector3::zeros() };
     let ramp_end = w.start + PUSH_OFF;
-    let apex = w.start + 0.5 * dur;
+    let apex = w.start + APEX * dur;
+    // The last LANDING_GLIDE of the swing descends at the landing speed exactly (no speed
+    // left from the fast descent when the rim meets the ground a little early or late).
+    let glide = LANDING_GLIDE * dur;
     let vertical_knots = [
         (w.start, up(0.0, 0.0)),
         (ramp_end, up(0.5 * g.liftoff_speed * PUSH_OFF, g.liftoff_speed)),
         (apex, up(g.step_height, 0.0)),
+        (w.end - glide, up(to.z - from.z + g.landing_speed * glide, -g.landing_speed)),
         (w.end, up(to.z - from.z, -g.landing_speed)),
     ];
     let vertical = Path::through(&vertical_knots);
@@ -467,9 +477,13 @@ fn swing_foot_path(p: &Params, w: &SwingWindow, start: &PointMotion, to: Vector3
     let mut lift = at(w.start);
     lift.vel += Vector3::new(start.vel.x, start.vel.y, 0.0);
     lift.acc += Vector3::new(start.acc.x, start.acc.y, 0.0);
-    let mut knots: Vec<(f64, PointMotion)> = vec![(w.start, lift), (ramp_end, at(ramp_end)), (apex, at(apex)), (w.end, at(w.end))];
-    let td = knots[3].1;
-    knots.push((w.end + g.load_time, load_take_up(&td, g.load_time)));
+    let mut knots: Vec<(f64, PointMotion)> = vec![(w.start, lift), (ramp_end, at(ramp_end)), (apex, at(apex)), (w.end - glide, at(w.end - glide)), (w.end, at(w.end))];
+    let td = knots[4].1;
+    let stop = LANDING_STOP.min(g.load_time);
+    knots.push((w.end + stop, load_take_up(&td, stop)));
+    if g.load_time > stop {
+        knots.push((w.end + g.load_time, load_take_up(&td, stop)));
+    }
     Path::through(&knots)
 }
 
@@ -688,7 +702,7 @@ impl Gait {
             }
         }
         let kind = match kind {
-            Replan::Landing(..) if std::env::var_os("TRIWHEEL_NO_SWING_REPLAN").is_some() => {
+            Replan::Landing(_, j) if std::env::var_os("TRIWHEEL_NO_SWING_REPLAN").is_some() || (std::env::var_os("TRIWHEEL_AIM_ONLY").is_some() && j + 1 < LANDING_CHECKS.len()) => {
                 self.next += 1;
                 return Ok(());
             }
