@@ -449,8 +449,12 @@ fn swing_foot_path(p: &Params, w: &SwingWindow, start: &PointMotion, to: Vector3
     let from = start.pos;
     let dur = w.end - w.start;
     let horizontal = |t: f64| -> PointMotion {
-        let s = ((t - w.start) / dur).clamp(0.0, 1.0);
-        let (b, bd, bdd) = (s * s * s * (10.0 - 15.0 * s + 6.0 * s * s), 30.0 * s * s * (1.0 - s) * (1.0 - s), 60.0 * s * (1.0 - s) * (1.0 - 2.0 * s));
+        // The foot moves forward only once it is clear of the ground (after the push-off):
+        // a horizontal speed while the rim still touches drags it through the viscous law.
+        let delay: f64 = std::env::var("TRIWHEEL_HDELAY").ok().map(|v| v.parse().unwrap()).unwrap_or(2.0 * PUSH_OFF);
+        let hdur = dur - delay;
+        let s = ((t - w.start - delay) / hdur).clamp(0.0, 1.0);
+        let (b, bd, bdd) = (s * s * s * (10.0 - 15.0 * s + 6.0 * s * s), 30.0 * s * s * (1.0 - s) * (1.0 - s) * dur / hdur, 60.0 * s * (1.0 - s) * (1.0 - 2.0 * s) * (dur / hdur).powi(2));
         let d = Vector3::new(to.x - from.x, to.y - from.y, 0.0);
         PointMotion { pos: Vector3::new(from.x, from.y, from.z) + d * b, vel: d * (bd / dur), acc: d * (bdd / (dur * dur)) }
     };
@@ -477,8 +481,13 @@ fn swing_foot_path(p: &Params, w: &SwingWindow, start: &PointMotion, to: Vector3
     let mut lift = at(w.start);
     lift.vel += Vector3::new(start.vel.x, start.vel.y, 0.0);
     lift.acc += Vector3::new(start.acc.x, start.acc.y, 0.0);
-    let mut knots: Vec<(f64, PointMotion)> = vec![(w.start, lift), (ramp_end, at(ramp_end)), (apex, at(apex)), (w.end - glide, at(w.end - glide)), (w.end, at(w.end))];
-    let td = knots[4].1;
+    let delay: f64 = std::env::var("TRIWHEEL_HDELAY").ok().map(|v| v.parse().unwrap()).unwrap_or(2.0 * PUSH_OFF);
+    let mut knots: Vec<(f64, PointMotion)> = vec![(w.start, lift), (ramp_end, at(ramp_end))];
+    if w.start + delay > ramp_end + 1e-6 && w.start + delay < apex - 1e-6 {
+        knots.push((w.start + delay, at(w.start + delay)));
+    }
+    knots.extend([(apex, at(apex)), (w.end - glide, at(w.end - glide)), (w.end, at(w.end))]);
+    let td = knots.last().expect("knots").1;
     let stop = LANDING_STOP.min(g.load_time);
     knots.push((w.end + stop, load_take_up(&td, stop)));
     if g.load_time > stop {

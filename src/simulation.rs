@@ -130,6 +130,10 @@ impl Simulation {
         self.state.time
     }
 
+    pub fn model(&self) -> &crate::model::Model {
+        &self.model
+    }
+
     pub fn params(&self) -> &Params {
         &self.model.params
     }
