@@ -26,7 +26,8 @@ fn main() {
             let m = d.momentum_linear;
             let h_line = axis.dot(&(d.momentum_angular - pa.cross(&m)));
             let h_plan = axis.dot(&(dp.momentum_angular - pa.cross(&dp.momentum_linear)));
-            print!("H_plan {h_plan:+.5} diff {:+.5} ", h_line - h_plan);
+            let g_plan = axis.dot(&((dp.com - pa).cross(&nalgebra::Vector3::new(0.0, 0.0, -p.gravity * sim.model().total_mass))));
+            print!("H_plan {h_plan:+.6} g_plan {g_plan:+.4} diff {:+.5} ", h_line - h_plan);
             let grav = axis.dot(&((d.com - pa).cross(&nalgebra::Vector3::new(0.0, 0.0, -p.gravity * 50.0 / 50.0))));
             let mt: f64 = (d.com - pa).dot(&axis);
             let _ = mt;

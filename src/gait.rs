@@ -240,7 +240,7 @@ const PUSH_OFF: f64 = 0.01;
 /// Fraction of the swing at which the foot is highest.
 const APEX: f64 = 0.45;
 /// Fraction of the swing (at its end) descending at the constant landing speed.
-const LANDING_GLIDE: f64 = 0.15;
+const LANDING_GLIDE: f64 = 0.25;
 /// Time in which a landed foot's planned descent comes to rest, s.
 const LANDING_STOP: f64 = 0.02;
 /// The stance feet are re-anchored this long before liftoff, s.
@@ -612,6 +612,64 @@ impl SwingBody<'_> {
     }
 }
 
+/// Creep of loaded feet under the paper's viscous tangential law: a foot's rim pushes on the
+/// ground only by sliding, F = -C v (C = diag(c1, c2)), so a plan whose stance feet only roll
+/// asks for horizontal forces the ground cannot give; the body then lags its plan by the
+/// creep, and on two feet that lag tips the robot (0.1-0.2 deg per swing at c = 800 N s/m,
+/// against 0.02 deg with ten times the damping). The plan lets each loaded foot slide at the
+/// speed that gives its share of the horizontal ground force and yaw moment the planned
+/// motion needs (inverse dynamics of the plan, shares by weighted least norm).
+struct CreepField<'a> {
+    model: &'a Model,
+    free: &'a Model,
+    body: &'a Path,
+    feet: &'a [Path; 3],
+    /// Share weight of each foot at a time (0: carries no horizontal force).
+    weights: &'a dyn Fn(f64) -> [f64; 3],
+}
+
+impl CreepField<'_> {
+    /// Sliding velocity of each foot's rim at t (world, horizontal).
+    fn at(&self, t: f64) -> Result<[Vector3<f64>; 3]> {
+        let p = &self.model.params;
+        let body = self.body.eval(t);
+        let feet: [PointMotion; 3] = std::array::from_fn(|i| self.feet[i].eval(t));
+        let bm = BodyMotion { origin: body, ..Default::default() };
+        let mut legs = [JointMotion::default(); 3];
+        for i in 0..3 {
+            legs[i] = crate::input_stage::leg_motion(self.model, i, &bm, &feet[i], p.gait.knee, t)?;
+        }
+        let base = BaseState { pos: body.pos, rot: UnitQuaternion::identity(), twist: Motion { w: Vector3::zeros(), v: body.vel } };
+        let d = dynamics::evaluate(self.free, &base, &legs);
+        let wrench = d.composite.apply(&Motion { w: -d.base_acc.w, v: body.acc - d.base_acc.v });
+        let w = (self.weights)(t);
+        // F_i = w_i (l + mu J r_i), J r = z x r; sum F_i = F, sum (r_i x F_i).z = M.
+        let jr = |r: Vector3<f64>| Vector3::new(-r.y, r.x, 0.0);
+        let r: [Vector3<f64>; 3] = std::array::from_fn(|i| {
+            let d = feet[i].pos - body.pos;
+            Vector3::new(d.x, d.y, 0.0)
+        });
+        let (mut sw, mut swj, mut swr2) = (0.0, Vector3::zeros(), 0.0);
+        for i in 0..3 {
+            sw += w[i];
+            swj += jr(r[i]) * w[i];
+            swr2 += w[i] * r[i].norm_squared();
+        }
+        if sw <= 0.0 {
+            return Ok([Vector3::zeros(); 3]);
+        }
+        let a = nalgebra::Matrix3::new(sw, 0.0, swj.x, 0.0, sw, swj.y, swj.x, swj.y, swr2);
+        let rhs = Vector3::new(wrench.f.x, wrench.f.y, wrench.n.z);
+        let Some(x) = a.lu().solve(&rhs) else { return Ok([Vector3::zeros(); 3]) };
+        let (l, mu) = (Vector3::new(x.x, x.y, 0.0), x.z);
+        let c = &p.contact;
+        Ok(std::array::from_fn(|i| {
+            let f = (l + jr(r[i]) * mu) * w[i];
+            Vector3::new(-f.x / c.c1, -f.y / c.c2, 0.0)
+        }))
+    }
+}
+
 /// Spacing of the nodes of a rolling foot's path, s.
 const ROLLING_STEP: f64 = 0.01;
 
@@ -634,13 +692,17 @@ fn rolling_velocity(model: &Model, i: usize, body: &PointMotion, foot: &PointMot
 
 /// Knots of a stance foot that rolls from `start` (at t0) while the body follows `body`, up
 /// to t1.
-fn rolling_knots(model: &Model, i: usize, body: &Path, start: Vector3<f64>, t0: f64, t1: f64) -> Result<Vec<(f64, PointMotion)>> {
+fn rolling_knots(model: &Model, i: usize, body: &Path, start: Vector3<f64>, t0: f64, t1: f64, creep: Option<&CreepField>) -> Result<Vec<(f64, PointMotion)>> {
     let n = ((t1 - t0) / ROLLING_STEP).ceil().max(2.0) as usize;
     let dt = (t1 - t0) / n as f64;
     let vel_at = |t: f64, pos: Vector3<f64>, guess: Vector3<f64>| -> Result<Vector3<f64>> {
         let mut v = guess;
+        let slide = match creep {
+            Some(c) => c.at(t)?[i],
+            None => Vector3::zeros(),
+        };
         for _ in 0..2 {
-            v = rolling_velocity(model, i, &body.eval(t), &PointMotion { pos, vel: v, acc: Vector3::zeros() }, t)?;
+            v = rolling_velocity(model, i, &body.eval(t), &PointMotion { pos, vel: v, acc: Vector3::zeros() }, t)? + slide;
         }
         Ok(v)
     };
@@ -665,6 +727,85 @@ fn rolling_knots(model: &Model, i: usize, body: &Path, start: Vector3<f64>, t0: 
             (t0 + dt * k as f64, PointMotion { pos: pos[k], vel: vel[k], acc })
         })
         .collect())
+}
+
+/// Quintic smooth step: 0 below 0, 1 above 1, C2; with its derivative in s.
+fn smooth_step(s: f64) -> (f64, f64) {
+    let s = s.clamp(0.0, 1.0);
+    (s * s * s * (10.0 - 15.0 * s + 6.0 * s * s), 30.0 * s * s * (1.0 - s) * (1.0 - s))
+}
+
+/// Rolling of the swing foot while its rim may touch: the braked wheel turns with the leg's
+/// lower link, so a contact point held still while the rim touches would scrub it over the
+/// ground (tens of mm/s at liftoff and landing, where the leg folds or the body moves on).
+const ROLL_LIFTOFF_FADE: f64 = 0.01;
+const ROLL_BEFORE_TOUCHDOWN: f64 = 0.02;
+const ROLL_RISE: f64 = 0.02;
+/// The swing foot hands its share of the horizontal force to the stance feet over this long
+/// before liftoff (the last 20 ms without any), s.
+const CREEP_HANDOVER: f64 = 0.12;
+
+/// The swing foot's `base` path (from liftoff at `w.start` on) with the rolling velocity
+/// r (w x z) added where the rim can touch the ground: fading out over the push-off and
+/// fading in before the touchdown, then on until `end`. Returns the path and the horizontal
+/// displacement the rolling adds by the planned touchdown (the foothold is moved back by it).
+fn rolled_swing(model: &Model, leg: usize, body: &Path, base: &Path, w: &SwingWindow, end: f64) -> Result<(Path, Vector3<f64>)> {
+    let weight = |t: f64| -> (f64, f64) {
+        let (a, ad) = smooth_step((t - w.start) / ROLL_LIFTOFF_FADE);
+        let t_in = w.end - ROLL_BEFORE_TOUCHDOWN - ROLL_RISE;
+        let (b, bd) = smooth_step((t - t_in) / ROLL_RISE);
+        if t < 0.5 * (w.start + w.end) { (1.0 - a, -ad / ROLL_LIFTOFF_FADE) } else { (b, bd / ROLL_RISE) }
+    };
+    // Grid: the base path's own knots, each piece cut into steps of at most 5 ms.
+    let mut times = vec![w.start];
+    for h in &base.pieces {
+        if h.t1 <= w.start || h.t0 >= end {
+            continue;
+        }
+        let (a, b) = (h.t0.max(w.start), h.t1.min(end));
+        let n = ((b - a) / 5e-3).ceil().max(1.0) as usize;
+        for k in 1..=n {
+            times.push(a + (b - a) * k as f64 / n as f64);
+        }
+    }
+    times.dedup_by(|a, b| (*a - *b).abs() < 1e-9);
+    let n = times.len();
+    let mut vr = Vec::with_capacity(n);
+    let mut guess = Vector3::zeros();
+    for &t in &times {
+        let f = base.eval(t);
+        let mut v = guess;
+        for _ in 0..2 {
+            let probe = PointMotion { pos: f.pos, vel: f.vel + v * weight(t).0, acc: f.acc };
+            v = rolling_velocity(model, leg, &body.eval(t), &probe, t)?;
+        }
+        guess = v;
+        vr.push(v);
+    }
+    let mut knots = Vec::with_capacity(n);
+    let mut xc = Vector3::zeros();
+    let mut x_td = None;
+    for k in 0..n {
+        let t = times[k];
+        let (b, bd) = weight(t);
+        let vd = if k == 0 {
+            (vr[1] - vr[0]) / (times[1] - times[0])
+        } else if k == n - 1 {
+            (vr[k] - vr[k - 1]) / (times[k] - times[k - 1])
+        } else {
+            (vr[k + 1] - vr[k - 1]) / (times[k + 1] - times[k - 1])
+        };
+        if k > 0 {
+            let (b0, _) = weight(times[k - 1]);
+            xc += (vr[k - 1] * b0 + vr[k] * b) * (0.5 * (t - times[k - 1]));
+        }
+        if x_td.is_none() && t >= w.end {
+            x_td = Some(xc);
+        }
+        let f = base.eval(t);
+        knots.push((t, PointMotion { pos: f.pos + xc, vel: f.vel + vr[k] * b, acc: f.acc + vr[k] * bd + vd * b }));
+    }
+    Ok((Path::through(&knots), x_td.unwrap_or(xc)))
 }
 
 impl Gait {
@@ -755,7 +896,8 @@ impl Gait {
     }
 
     fn foothold(&self, p: &Params, w: &SwingWindow) -> Vector3<f64> {
-        self.home[w.leg - 1] + Vector3::new(p.gait.step_length * (w.count + 1) as f64, 0.0, 0.0)
+        let depth: f64 = std::env::var("TRIWHEEL_TD_DEPTH").ok().map(|v| v.parse().unwrap()).unwrap_or(0.0);
+        self.home[w.leg - 1] + Vector3::new(p.gait.step_length * (w.count + 1) as f64, 0.0, -depth)
     }
 
     /// Offsets that carry the old relative foot motion at t into the new plan and fade out
@@ -861,7 +1003,7 @@ impl Gait {
         for i in 0..3 {
             if i != w.leg - 1 {
                 let d = measured.feet[i] - plan.feet[i].eval(t).pos;
-                plan.feet[i] = plan.feet[i].shifted(Vector3::new(d.x, d.y, 0.0));
+                plan.feet[i] = plan.feet[i].shifted(if std::env::var_os("TRIWHEEL_ANCHOR_GROUND").is_some() { Vector3::new(d.x, d.y, 0.0) } else { d });
             }
         }
         let (nb, nf) = plan.sample_paths(t);
@@ -880,7 +1022,9 @@ impl Gait {
         let p = &model.params;
         let g = &p.gait;
         let ground = p.contact.ground_height;
-        let anchored: [Vector3<f64>; 3] = measured.feet.map(|m| Vector3::new(m.x, m.y, ground));
+        // Anchored where they are, penetration included: the plan's body then stands where the
+        // real one does, and a swing foot planned to z = ground meets the real ground.
+        let anchored: [Vector3<f64>; 3] = measured.feet.map(|m| if std::env::var_os("TRIWHEEL_ANCHOR_GROUND").is_some() { Vector3::new(m.x, m.y, ground) } else { m });
         let body_z = ground + g.body_height;
         if n >= swings(p) {
             let mut home = centroid(&anchored);
@@ -889,7 +1033,7 @@ impl Gait {
             let plan_body = Path::through(&[(t, body), (end, PointMotion::rest(home))]);
             let mut plan_feet: [Path; 3] = Default::default();
             for i in 0..3 {
-                let mut knots = rolling_knots(model, i, &plan_body, anchored[i], t, end)?;
+                let mut knots = rolling_knots(model, i, &plan_body, anchored[i], t, end, None)?;
                 let last = knots.last().expect("knots").1.pos;
                 knots.push((end + 1.0, PointMotion::rest(last)));
                 plan_feet[i] = Path::through(&knots);
@@ -929,7 +1073,9 @@ impl Gait {
         // Balance and rolling depend on each other (the rolled feet move the support by a few
         // mm; the body path turns the wheels): twice round.
         let mut plan_body = Path::default();
-        for _ in 0..2 {
+        let mut roll_td = Vector3::zeros();
+        let rounds: usize = std::env::var("TRIWHEEL_ROUNDS").ok().map(|v| v.parse().unwrap()).unwrap_or(3);
+        for round in 0..rounds {
             // Aim the platform so that the centre of mass at mid-swing is over the target.
             let t_mid = 0.5 * (w.start + w.end);
             for _ in 0..4 {
@@ -950,15 +1096,42 @@ impl Gait {
                 knots.push((end, PointMotion { pos: last.pos + last.vel * coast + last.acc * (0.5 * coast * coast), vel: last.vel + last.acc * coast, acc: last.acc }));
             }
             plan_body = Path::through(&knots);
+            let prev_feet = sb.feet.clone();
+            // The swing foot gives up its share of the horizontal force before it lifts (its
+            // viscous force would vanish at once when the rim leaves the ground).
+            let weights = |tt: f64| -> [f64; 3] {
+                std::array::from_fn(|i| {
+                    if i != leg {
+                        1.0
+                    } else if tt < w.start {
+                        1.0 - smooth_step((tt - (w.start - CREEP_HANDOVER)) / (CREEP_HANDOVER - 0.02)).0
+                    } else {
+                        0.0
+                    }
+                })
+            };
+            let creep_field = CreepField { model, free: &free, body: &plan_body, feet: &prev_feet, weights: &weights };
+            let creep = if std::env::var_os("TRIWHEEL_NO_CREEP").is_some() || round == 0 { None } else { Some(&creep_field) };
             for i in 0..3 {
                 sb.feet[i] = if i == leg {
-                    let knots = rolling_knots(model, i, &plan_body, anchored[i], t, w.start)?;
+                    let knots = rolling_knots(model, i, &plan_body, anchored[i], t, w.start, creep)?;
                     let lift = knots.last().expect("knots").1;
                     let mut path = Path::through(&knots);
-                    path.pieces.extend(swing_foot_path(p, &w, &lift, to).pieces);
+                    if std::env::var_os("TRIWHEEL_NO_SWING_ROLL").is_some() {
+                        path.pieces.extend(swing_foot_path(p, &w, &lift, to).pieces);
+                    } else {
+                        let aim = to - Vector3::new(roll_td.x, roll_td.y, 0.0);
+                        let base = swing_foot_path(p, &w, &PointMotion::rest(lift.pos), aim);
+                        let (rolled, x_td) = rolled_swing(model, i, &plan_body, &base, &w, end + 1.0)?;
+                        if std::env::var_os("TRIWHEEL_DEBUG_ROLL").is_some() {
+                            eprintln!("round {round}: rolling by touchdown {:.3?} mm", (x_td * 1e3).as_slice());
+                        }
+                        roll_td = x_td;
+                        path.pieces.extend(rolled.pieces);
+                    }
                     path
                 } else {
-                    let mut knots = rolling_knots(model, i, &plan_body, anchored[i], t, end)?;
+                    let mut knots = rolling_knots(model, i, &plan_body, anchored[i], t, end, creep)?;
                     let last = knots.last().expect("knots").1;
                     knots.push((end + 1.0, PointMotion { pos: last.pos + last.vel * 1.0, vel: last.vel, acc: Vector3::zeros() }));
                     Path::through(&knots)

@@ -161,7 +161,7 @@ pub struct GaitParams {
 }
 
 fn default_liftoff_speed() -> f64 {
-    0.008
+    0.04
 }
 fn default_landing_speed() -> f64 {
     0.02
