@@ -262,15 +262,33 @@ struct Plan {
     /// Offsets added to the feet that carry the old plan's relative foot motion at `t0` over
     /// to the new one and fade to zero.
     offsets: [Hermite; 3],
+    /// Late corrections of a landing foot's height (leg, smooth step from 0 to the correction,
+    /// held after its end).
+    aims: Vec<(usize, Hermite)>,
 }
 
 impl Plan {
     fn sample(&self, t: f64) -> (PointMotion, [PointMotion; 3]) {
-        let body = self.body.eval(t);
+        let mut body = self.body.eval(t);
+        // A landing aim lowers the body with the swing foot: the stance legs take it, and the
+        // swing leg keeps its shape (moving the foot alone would tip the body, the leg being
+        // about as heavy about the stance line as the rest of the robot).
+        if std::env::var_os("TRIWHEEL_AIM_FOOT_ONLY").is_none() {
+            for (_, h) in &self.aims {
+                if t > h.t0 {
+                    body = body + h.eval(t);
+                }
+            }
+        }
         let feet = std::array::from_fn(|i| {
             let mut f = self.feet[i].eval(t);
             if t < self.offsets[i].t1 {
                 f = f + self.offsets[i].eval(t);
+            }
+            for (leg, h) in &self.aims {
+                if *leg == i && t > h.t0 {
+                    f = f + h.eval(t);
+                }
             }
             f
         });
@@ -315,7 +333,7 @@ impl Plan {
             *o = Hermite::from_f64s(take(HERMITE_F64S)?)?;
         }
         let feet = [paths[1].clone(), paths[2].clone(), paths[3].clone()];
-        t0.is_finite().then(|| Plan { t0, body: paths.swap_remove(0), feet, offsets })
+        t0.is_finite().then(|| Plan { t0, body: paths.swap_remove(0), feet, offsets, aims: Vec::new() })
     }
 }
 
@@ -488,7 +506,7 @@ fn swing_foot_path(p: &Params, w: &SwingWindow, start: &PointMotion, to: Vector3
     }
     knots.extend([(apex, at(apex)), (w.end - glide, at(w.end - glide)), (w.end, at(w.end))]);
     let td = knots.last().expect("knots").1;
-    let stop = LANDING_STOP.min(g.load_time);
+    let stop = std::env::var("TRIWHEEL_STOP").ok().map(|v| v.parse().unwrap()).unwrap_or(LANDING_STOP).min(g.load_time);
     knots.push((w.end + stop, load_take_up(&td, stop)));
     if g.load_time > stop {
         knots.push((w.end + g.load_time, load_take_up(&td, stop)));
@@ -687,7 +705,13 @@ fn rolling_velocity(model: &Model, i: usize, body: &PointMotion, foot: &PointMot
         w += frame.fixed_view::<3, 1>(0, 2).into_owned() * jm.qd[j];
         frame *= crate::dh::row_matrix(&p.leg[i].link[j].dh, jm.q[j]);
     }
-    Ok(w.cross(&Vector3::z()) * (p.wheel_radius * if std::env::var_os("TRIWHEEL_ROLL_FLIP").is_some() { -1.0 } else { 1.0 }))
+    if std::env::var_os("TRIWHEEL_ROLL_ALL_AXES").is_some() {
+        return Ok(w.cross(&Vector3::z()) * p.wheel_radius);
+    }
+    // Only the turn about the wheel's own axle rolls it: a thin wheel that cambers or turns
+    // about the vertical pivots about the rim point it stands on, which stays where it is.
+    let axle = (frame.fixed_view::<3, 3>(0, 0) * model.legs[i].wheel_axis).normalize();
+    Ok(axle.cross(&Vector3::z()) * (p.wheel_radius * w.dot(&axle)))
 }
 
 /// Knots of a stance foot that rolls from `start` (at t0) while the body follows `body`, up
@@ -715,6 +739,11 @@ fn rolling_knots(model: &Model, i: usize, body: &Path, start: Vector3<f64>, t0: 
         pos.push(pos[k] + (vel[k] + v) * (0.5 * dt));
         vel.push(v);
     }
+    if std::env::var_os("TRIWHEEL_DEBUG_ROLLKNOTS").is_some() {
+        for k in (0..=n).step_by(10) {
+            eprintln!("roll leg {} t {:.3} pos {:.4?} vel {:.4?}", i + 1, t0 + dt * k as f64, pos[k].as_slice(), vel[k].as_slice());
+        }
+    }
     Ok((0..=n)
         .map(|k| {
             let acc = if k == 0 {
@@ -741,6 +770,15 @@ fn smooth_step(s: f64) -> (f64, f64) {
 const ROLL_LIFTOFF_FADE: f64 = 0.01;
 const ROLL_BEFORE_TOUCHDOWN: f64 = 0.02;
 const ROLL_RISE: f64 = 0.02;
+/// Landing checks from this one on aim the foot's height.
+const FIRST_AIM: usize = 3;
+/// Correction per unit of predicted height error (lowering the foot tips the body away from
+/// it, so a correction achieves only part of itself).
+const AIM_GAIN: f64 = 1.0;
+/// The body comes to rest over this long after a shift replan, s.
+const SHIFT_SETTLE: f64 = 0.3;
+/// and picks up the swing's motion over this long before liftoff, s.
+const SHIFT_LEAD_IN: f64 = 0.3;
 /// The swing foot hands its share of the horizontal force to the stance feet over this long
 /// before liftoff (the last 20 ms without any), s.
 const CREEP_HANDOVER: f64 = 0.12;
@@ -821,6 +859,7 @@ impl Gait {
             body: Path::hold(0.0, t_end, body),
             feet: feet.map(|f| Path::hold(0.0, t_end, f)),
             offsets: [Hermite::new(0.0, 1.0, &PointMotion::default(), &PointMotion::default()); 3],
+            aims: Vec::new(),
         };
         let mut gait = Gait { plan: idle, prev: None, next: 0, home: feet, schedule: model.params };
         let measured = Measured { feet, feet_vel: [Vector3::zeros(); 3], body, body_vel: Vector3::zeros(), body_omega: Vector3::zeros(), body_tilt: Vector3::zeros(), body_alpha: Vector3::zeros() };
@@ -861,6 +900,32 @@ impl Gait {
         let new = match kind {
             Replan::Shift(n) => self.shift_plan(model, n, t, body, feet, measured)?,
             Replan::Liftoff(n) => self.liftoff_plan(model, n, t, body, feet, measured)?,
+            Replan::Landing(n, j) if std::env::var_os("TRIWHEEL_OLD_LANDING").is_none() => {
+                if j < FIRST_AIM {
+                    self.next += 1;
+                    return Ok(());
+                }
+                // The rim's height error and its rate, carried on to the touchdown, and the
+                // foot lowered (or raised) by that much with a smooth step that ends at the
+                // planned touchdown: the rolling and the glide stay as planned.
+                let w = swing_window(p, n);
+                let leg = w.leg - 1;
+                let planned = feet[leg];
+                let e = measured.feet[leg].z - planned.pos.z;
+                let ed = measured.feet_vel[leg].z - planned.vel.z;
+                let lead = (w.end - t).max(0.0);
+                let gain: f64 = std::env::var("TRIWHEEL_AIM_GAIN").ok().map(|v| v.parse().unwrap()).unwrap_or(AIM_GAIN);
+                let rate: f64 = std::env::var("TRIWHEEL_AIM_RATE").ok().map(|v| v.parse().unwrap()).unwrap_or(1.0);
+                let delta = -(e + rate * ed * lead) * gain;
+                if std::env::var_os("TRIWHEEL_DEBUG_AIM").is_some() {
+                    eprintln!("aim leg {} at {t:.3}: e {:.4} mm, e' {:.4} mm/s -> {:.4} mm", leg + 1, e * 1e3, ed * 1e3, delta * 1e3);
+                }
+                let mut plan = self.plan.clone();
+                let step = PointMotion::rest(Vector3::new(0.0, 0.0, delta));
+                plan.aims.push((leg, Hermite::new(t, w.end.max(t + 1e-3), &PointMotion::default(), &step)));
+                plan.t0 = t;
+                plan
+            }
             Replan::Landing(n, j) if j + 1 < LANDING_CHECKS.len() || std::env::var_os("TRIWHEEL_NO_FOOT_AIM").is_some() => self.recapture_plan(model, n, t, measured),
             Replan::Landing(n, _) => {
                 let w = swing_window(p, n);
@@ -1040,7 +1105,7 @@ impl Gait {
             }
             let nb = plan_body.eval(t);
             let nf = std::array::from_fn(|i| plan_feet[i].eval(t));
-            return Ok(Plan { t0: t, offsets: Self::offsets(t, 0.5 * (end - t), &body, &feet, &nb, &nf), body: plan_body, feet: plan_feet });
+            return Ok(Plan { t0: t, offsets: Self::offsets(t, 0.5 * (end - t), &body, &feet, &nb, &nf), body: plan_body, feet: plan_feet, aims: Vec::new() });
         }
         let w = swing_window(p, n);
         let leg = w.leg - 1;
@@ -1085,8 +1150,26 @@ impl Gait {
                 sb.body_mid.y += target.y - com.y;
                 sb.omega = (p.gravity.max(1e-9) / (com.z - ground).max(1e-3)).sqrt();
             }
+            // The body first comes to rest from its motion at the replan, stays at rest up to
+            // a short lead-in, and only then picks up the swing's pendulum motion: one quintic
+            // over a whole shift (up to 2 s) from a moving start to a moving end overshoots by
+            // tens of cm (its terms a0 T^2 / 2 and v T).
+            let nodes = sb.nodes()?;
+            let first = nodes[0].1;
             let mut knots = vec![(t, body)];
-            knots.extend(sb.nodes()?);
+            let span = w.start - t;
+            let moving = body.vel.norm() > 1e-9 || body.acc.norm() > 1e-9;
+            let t_rest = if moving { SHIFT_SETTLE.min(0.25 * span) } else { 0.0 };
+            let t_lead = SHIFT_LEAD_IN.min(0.25 * span);
+            if std::env::var_os("TRIWHEEL_ONE_QUINTIC_SHIFT").is_none() && span > 0.2 {
+                if moving {
+                    let p1 = body.pos + body.vel * (0.5 * t_rest) + body.acc * (t_rest * t_rest / 10.0);
+                    knots.push((t + t_rest, PointMotion::rest(p1)));
+                }
+                let p_pre = first.pos - first.vel * (0.5 * t_lead);
+                knots.push((w.start - t_lead, PointMotion::rest(p_pre)));
+            }
+            knots.extend(nodes);
             let last = knots.last().expect("nodes").1;
             // After touchdown the body coasts on (constant acceleration) until the next replan.
             if std::env::var_os("TRIWHEEL_COAST_FLAT").is_some() {
@@ -1148,7 +1231,7 @@ impl Gait {
         let nb = plan_body.eval(t);
         let nf: [PointMotion; 3] = std::array::from_fn(|i| plan_feet[i].eval(t));
         let blend = (0.5 * (w.start - LIFTOFF_LEAD - t)).clamp(1e-3, 0.3);
-        Ok(Plan { t0: t, offsets: Self::offsets(t, blend, &body, &feet, &nb, &nf), body: plan_body, feet: plan_feet })
+        Ok(Plan { t0: t, offsets: Self::offsets(t, blend, &body, &feet, &nb, &nf), body: plan_body, feet: plan_feet, aims: Vec::new() })
     }
 
     pub fn sample(&self, t: f64) -> GaitSample {

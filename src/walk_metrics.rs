@@ -98,8 +98,10 @@ pub fn run(params: &Params, stop: f64, dt: f64) -> Result<WalkReport> {
         for i in 0..3 {
             let active = |r: &Vec<f64>| r[col(&format!("leg[{}].contact.active", i + 1))] > 0.5;
             if active(a) && active(b) {
-                let (fx, fy) = (col(&format!("leg[{}].foot.x", i + 1)), col(&format!("leg[{}].foot.y", i + 1)));
-                slip[c][i] += (b[fx] - a[fx]).hypot(b[fy] - a[fy]);
+                // The rim's material point, not the contact point: a braked wheel that rolls
+                // as its leg turns moves the contact point without sliding.
+                let s = col(&format!("leg[{}].contact.slip", i + 1));
+                slip[c][i] += 0.5 * (a[s] + b[s]) * (b[0] - a[0]);
             }
         }
     }
