@@ -250,6 +250,8 @@ const BALANCE_NODES: usize = 200;
 /// Corrections of the balanced path (each leaves about a fifth of the moment before it: the
 /// stance legs fold as the body moves, so the whole mass does not move with it).
 const BALANCE_ITERATIONS: usize = 6;
+/// The balanced path's knots: every this many nodes of the balance grid.
+const BALANCE_KNOT_EVERY: usize = 1;
 /// Replans per swing in the schedule (shift, liftoff, two landings).
 const REPLANS_PER_SWING: u64 = 2 + LANDING_CHECKS.len() as u64;
 
@@ -626,7 +628,17 @@ impl SwingBody<'_> {
                 dsa[k] += w2 * corr[k] + q[k];
             }
         }
-        Ok((0..=n).map(|k| (times[k], motion(k, &ds, &dsa))).collect())
+        if std::env::var_os("TRIWHEEL_FD_KNOTS").is_some() {
+            return Ok((0..=n).map(|k| (times[k], motion(k, &ds, &dsa))).collect());
+        }
+        // The correction as a spline through its velocity every BALANCE_KNOT_EVERY nodes (the
+        // pendulum path itself is exact): continuous jerk, no 1 ms knots for the integrator.
+        let every = BALANCE_KNOT_EVERY;
+        let sub: Vec<usize> = (0..=n).step_by(every).chain(if n % every != 0 { Some(n) } else { None }).collect();
+        let sub_times: Vec<f64> = sub.iter().map(|&k| times[k]).collect();
+        let corr_vel: Vec<Vector3<f64>> = sub.iter().map(|&k| motion(k, &ds, &dsa).vel - self.pendulum(times[k]).vel).collect();
+        let corr = path_from_velocity(&sub_times, self.normal * ds[0], &corr_vel);
+        Ok(corr.into_iter().map(|(t, c)| (t, self.pendulum(t) + c)).collect())
     }
 }
 
@@ -688,6 +700,57 @@ impl CreepField<'_> {
     }
 }
 
+/// A path through `x0` at `times[0]` whose velocity is the natural cubic spline through the
+/// samples `vel` at `times`: position, velocity, acceleration and jerk are continuous (the
+/// knots of a path built from sampled velocities with finite-difference accelerations carry
+/// jerk jumps at every knot, which the integrator's error control resolves with tiny steps).
+/// Each piece is the spline's quartic integral, which a quintic Hermite reproduces exactly.
+fn path_from_velocity(times: &[f64], x0: Vector3<f64>, vel: &[Vector3<f64>]) -> Vec<(f64, PointMotion)> {
+    let n = times.len();
+    if n < 3 {
+        let a = PointMotion { pos: x0, vel: vel[0], acc: Vector3::zeros() };
+        let mut out = vec![(times[0], a)];
+        if n == 2 {
+            let dt = times[1] - times[0];
+            let acc = (vel[1] - vel[0]) / dt;
+            out[0].1.acc = acc;
+            out.push((times[1], PointMotion { pos: x0 + (vel[0] + vel[1]) * (0.5 * dt), vel: vel[1], acc }));
+        }
+        return out;
+    }
+    // Second derivatives m_k of the velocity spline (natural ends), tridiagonal solve.
+    let h: Vec<f64> = (0..n - 1).map(|k| times[k + 1] - times[k]).collect();
+    let mut m = vec![Vector3::zeros(); n];
+    let mut c_prime = vec![0.0; n];
+    let mut d_prime = vec![Vector3::zeros(); n];
+    for k in 1..n - 1 {
+        let (a, b, c) = (h[k - 1], 2.0 * (h[k - 1] + h[k]), h[k]);
+        let r = ((vel[k + 1] - vel[k]) / h[k] - (vel[k] - vel[k - 1]) / h[k - 1]) * 6.0;
+        let denom = b - a * c_prime[k - 1];
+        c_prime[k] = c / denom;
+        d_prime[k] = (r - d_prime[k - 1] * a) / denom;
+    }
+    for k in (1..n - 1).rev() {
+        m[k] = d_prime[k] - m[k + 1] * c_prime[k];
+    }
+    let mut out = Vec::with_capacity(n);
+    let mut pos = x0;
+    for k in 0..n {
+        // Acceleration at knot k from the piece after it (or before, at the last knot).
+        let acc = if k + 1 < n {
+            (vel[k + 1] - vel[k]) / h[k] - (m[k] * 2.0 + m[k + 1]) * (h[k] / 6.0)
+        } else {
+            (vel[k] - vel[k - 1]) / h[k - 1] + (m[k - 1] + m[k] * 2.0) * (h[k - 1] / 6.0)
+        };
+        out.push((times[k], PointMotion { pos, vel: vel[k], acc }));
+        if k + 1 < n {
+            // Integral of the cubic over the piece: h (v_k + v_k+1) / 2 - h^3 (m_k + m_k+1) / 24.
+            pos += (vel[k] + vel[k + 1]) * (0.5 * h[k]) - (m[k] + m[k + 1]) * (h[k].powi(3) / 24.0);
+        }
+    }
+    out
+}
+
 /// Spacing of the nodes of a rolling foot's path, s.
 const ROLLING_STEP: f64 = 0.01;
 
@@ -717,7 +780,7 @@ fn rolling_velocity(model: &Model, i: usize, body: &PointMotion, foot: &PointMot
 /// Knots of a stance foot that rolls from `start` (at t0) while the body follows `body`, up
 /// to t1.
 fn rolling_knots(model: &Model, i: usize, body: &Path, start: Vector3<f64>, t0: f64, t1: f64, creep: Option<&CreepField>) -> Result<Vec<(f64, PointMotion)>> {
-    let n = ((t1 - t0) / ROLLING_STEP).ceil().max(2.0) as usize;
+    let n = ((t1 - t0) / std::env::var("TRIWHEEL_ROLLING_STEP").ok().map(|v| v.parse().unwrap()).unwrap_or(ROLLING_STEP)).ceil().max(2.0) as usize;
     let dt = (t1 - t0) / n as f64;
     let vel_at = |t: f64, pos: Vector3<f64>, guess: Vector3<f64>| -> Result<Vector3<f64>> {
         let mut v = guess;
@@ -744,18 +807,22 @@ fn rolling_knots(model: &Model, i: usize, body: &Path, start: Vector3<f64>, t0: 
             eprintln!("roll leg {} t {:.3} pos {:.4?} vel {:.4?}", i + 1, t0 + dt * k as f64, pos[k].as_slice(), vel[k].as_slice());
         }
     }
-    Ok((0..=n)
-        .map(|k| {
-            let acc = if k == 0 {
-                (vel[1] - vel[0]) / dt
-            } else if k == n {
-                (vel[n] - vel[n - 1]) / dt
-            } else {
-                (vel[k + 1] - vel[k - 1]) / (2.0 * dt)
-            };
-            (t0 + dt * k as f64, PointMotion { pos: pos[k], vel: vel[k], acc })
-        })
-        .collect())
+    let times: Vec<f64> = (0..=n).map(|k| t0 + dt * k as f64).collect();
+    if std::env::var_os("TRIWHEEL_FD_KNOTS").is_some() {
+        return Ok((0..=n)
+            .map(|k| {
+                let acc = if k == 0 {
+                    (vel[1] - vel[0]) / dt
+                } else if k == n {
+                    (vel[n] - vel[n - 1]) / dt
+                } else {
+                    (vel[k + 1] - vel[k - 1]) / (2.0 * dt)
+                };
+                (times[k], PointMotion { pos: pos[k], vel: vel[k], acc })
+            })
+            .collect());
+    }
+    Ok(path_from_velocity(&times, start, &vel))
 }
 
 /// Quintic smooth step: 0 below 0, 1 above 1, C2; with its derivative in s.
@@ -819,6 +886,13 @@ fn rolled_swing(model: &Model, leg: usize, body: &Path, base: &Path, w: &SwingWi
         }
         guess = v;
         vr.push(v);
+    }
+    if std::env::var_os("TRIWHEEL_FD_KNOTS").is_none() {
+        let vc: Vec<Vector3<f64>> = (0..n).map(|k| vr[k] * weight(times[k]).0).collect();
+        let corr = path_from_velocity(&times, Vector3::zeros(), &vc);
+        let x_td = corr.iter().find(|(t, _)| *t >= w.end).map_or(corr[n - 1].1.pos, |(_, c)| c.pos);
+        let knots: Vec<(f64, PointMotion)> = corr.into_iter().map(|(t, c)| (t, base.eval(t) + c)).collect();
+        return Ok((Path::through(&knots), x_td));
     }
     let mut knots = Vec::with_capacity(n);
     let mut xc = Vector3::zeros();
