@@ -203,13 +203,6 @@ pub struct Measured {
     pub body_alpha: Vector3<f64>,
 }
 
-impl Measured {
-    /// Rate at which a point fixed to the platform at `at` moves away from where the plan
-    /// (`planned` body motion, level and not turning) would carry it.
-    fn drift_rate(&self, planned: &PointMotion, at: &Vector3<f64>) -> Vector3<f64> {
-        self.body_vel - planned.vel + self.body_omega.cross(&(at - self.body))
-    }
-}
 
 /// One swing of the schedule.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -242,7 +235,7 @@ const APEX: f64 = 0.45;
 /// Fraction of the swing (at its end) descending at the constant landing speed.
 const LANDING_GLIDE: f64 = 0.25;
 /// Time in which a landed foot's planned descent comes to rest, s.
-const LANDING_STOP: f64 = 0.02;
+const LANDING_STOP: f64 = 0.04;
 /// The stance feet are re-anchored this long before liftoff, s.
 const LIFTOFF_LEAD: f64 = 0.1;
 /// Grid of the balance problem over a swing.
@@ -250,8 +243,6 @@ const BALANCE_NODES: usize = 200;
 /// Corrections of the balanced path (each leaves about a fifth of the moment before it: the
 /// stance legs fold as the body moves, so the whole mass does not move with it).
 const BALANCE_ITERATIONS: usize = 6;
-/// The balanced path's knots: every this many nodes of the balance grid.
-const BALANCE_KNOT_EVERY: usize = 1;
 /// Replans per swing in the schedule (shift, liftoff, two landings).
 const REPLANS_PER_SWING: u64 = 2 + LANDING_CHECKS.len() as u64;
 
@@ -264,33 +255,15 @@ struct Plan {
     /// Offsets added to the feet that carry the old plan's relative foot motion at `t0` over
     /// to the new one and fade to zero.
     offsets: [Hermite; 3],
-    /// Late corrections of a landing foot's height (leg, smooth step from 0 to the correction,
-    /// held after its end).
-    aims: Vec<(usize, Hermite)>,
 }
 
 impl Plan {
     fn sample(&self, t: f64) -> (PointMotion, [PointMotion; 3]) {
-        let mut body = self.body.eval(t);
-        // A landing aim lowers the body with the swing foot: the stance legs take it, and the
-        // swing leg keeps its shape (moving the foot alone would tip the body, the leg being
-        // about as heavy about the stance line as the rest of the robot).
-        if std::env::var_os("TRIWHEEL_AIM_FOOT_ONLY").is_none() {
-            for (_, h) in &self.aims {
-                if t > h.t0 {
-                    body = body + h.eval(t);
-                }
-            }
-        }
+        let body = self.body.eval(t);
         let feet = std::array::from_fn(|i| {
             let mut f = self.feet[i].eval(t);
             if t < self.offsets[i].t1 {
                 f = f + self.offsets[i].eval(t);
-            }
-            for (leg, h) in &self.aims {
-                if *leg == i && t > h.t0 {
-                    f = f + h.eval(t);
-                }
             }
             f
         });
@@ -335,7 +308,7 @@ impl Plan {
             *o = Hermite::from_f64s(take(HERMITE_F64S)?)?;
         }
         let feet = [paths[1].clone(), paths[2].clone(), paths[3].clone()];
-        t0.is_finite().then(|| Plan { t0, body: paths.swap_remove(0), feet, offsets, aims: Vec::new() })
+        t0.is_finite().then(|| Plan { t0, body: paths.swap_remove(0), feet, offsets })
     }
 }
 
@@ -471,7 +444,7 @@ fn swing_foot_path(p: &Params, w: &SwingWindow, start: &PointMotion, to: Vector3
     let horizontal = |t: f64| -> PointMotion {
         // The foot moves forward only once it is clear of the ground (after the push-off):
         // a horizontal speed while the rim still touches drags it through the viscous law.
-        let delay: f64 = std::env::var("TRIWHEEL_HDELAY").ok().map(|v| v.parse().unwrap()).unwrap_or(2.0 * PUSH_OFF);
+        let delay = 2.0 * PUSH_OFF;
         let hdur = dur - delay;
         let s = ((t - w.start - delay) / hdur).clamp(0.0, 1.0);
         let (b, bd, bdd) = (s * s * s * (10.0 - 15.0 * s + 6.0 * s * s), 30.0 * s * s * (1.0 - s) * (1.0 - s) * dur / hdur, 60.0 * s * (1.0 - s) * (1.0 - 2.0 * s) * (dur / hdur).powi(2));
@@ -501,14 +474,14 @@ fn swing_foot_path(p: &Params, w: &SwingWindow, start: &PointMotion, to: Vector3
     let mut lift = at(w.start);
     lift.vel += Vector3::new(start.vel.x, start.vel.y, 0.0);
     lift.acc += Vector3::new(start.acc.x, start.acc.y, 0.0);
-    let delay: f64 = std::env::var("TRIWHEEL_HDELAY").ok().map(|v| v.parse().unwrap()).unwrap_or(2.0 * PUSH_OFF);
+    let delay = 2.0 * PUSH_OFF;
     let mut knots: Vec<(f64, PointMotion)> = vec![(w.start, lift), (ramp_end, at(ramp_end))];
     if w.start + delay > ramp_end + 1e-6 && w.start + delay < apex - 1e-6 {
         knots.push((w.start + delay, at(w.start + delay)));
     }
     knots.extend([(apex, at(apex)), (w.end - glide, at(w.end - glide)), (w.end, at(w.end))]);
     let td = knots.last().expect("knots").1;
-    let stop = std::env::var("TRIWHEEL_STOP").ok().map(|v| v.parse().unwrap()).unwrap_or(LANDING_STOP).min(g.load_time);
+    let stop = LANDING_STOP.min(g.load_time);
     knots.push((w.end + stop, load_take_up(&td, stop)));
     if g.load_time > stop {
         knots.push((w.end + g.load_time, load_take_up(&td, stop)));
@@ -605,9 +578,6 @@ impl SwingBody<'_> {
                 m[k] = mk;
                 h += hk / (n + 1) as f64;
             }
-            if std::env::var_os("TRIWHEEL_DEBUG_BALANCE").is_some() {
-                eprintln!("balance leg {} iter: max |M| {:.4} N m, M {:?}", self.w.leg, m.iter().fold(0.0f64, |a, b| a.max(b.abs())), m.iter().step_by(5).map(|x| (x * 1e3).round() / 1e3).collect::<Vec<_>>());
-            }
             // sigma m (h s'' - g s) = -M on the inner nodes, s = 0 at both ends (tridiagonal).
             let w2 = g / h.max(1e-3);
             let q: Vec<f64> = m.iter().map(|mk| -mk / (sigma * mass * h.max(1e-3))).collect();
@@ -628,16 +598,11 @@ impl SwingBody<'_> {
                 dsa[k] += w2 * corr[k] + q[k];
             }
         }
-        if std::env::var_os("TRIWHEEL_FD_KNOTS").is_some() {
-            return Ok((0..=n).map(|k| (times[k], motion(k, &ds, &dsa))).collect());
-        }
-        // The correction as a spline through its velocity every BALANCE_KNOT_EVERY nodes (the
-        // pendulum path itself is exact): continuous jerk, no 1 ms knots for the integrator.
-        let every = BALANCE_KNOT_EVERY;
-        let sub: Vec<usize> = (0..=n).step_by(every).chain(if n % every != 0 { Some(n) } else { None }).collect();
-        let sub_times: Vec<f64> = sub.iter().map(|&k| times[k]).collect();
-        let corr_vel: Vec<Vector3<f64>> = sub.iter().map(|&k| motion(k, &ds, &dsa).vel - self.pendulum(times[k]).vel).collect();
-        let corr = path_from_velocity(&sub_times, self.normal * ds[0], &corr_vel);
+        // The correction as a spline through its velocity at the nodes (the pendulum path itself
+        // is exact): continuous jerk, where knots with the solved accelerations and
+        // finite-difference velocities put a jerk jump at every node.
+        let corr_vel: Vec<Vector3<f64>> = (0..=n).map(|k| motion(k, &ds, &dsa).vel - self.pendulum(times[k]).vel).collect();
+        let corr = path_from_velocity(&times, self.normal * ds[0], &corr_vel);
         Ok(corr.into_iter().map(|(t, c)| (t, self.pendulum(t) + c)).collect())
     }
 }
@@ -768,9 +733,6 @@ fn rolling_velocity(model: &Model, i: usize, body: &PointMotion, foot: &PointMot
         w += frame.fixed_view::<3, 1>(0, 2).into_owned() * jm.qd[j];
         frame *= crate::dh::row_matrix(&p.leg[i].link[j].dh, jm.q[j]);
     }
-    if std::env::var_os("TRIWHEEL_ROLL_ALL_AXES").is_some() {
-        return Ok(w.cross(&Vector3::z()) * p.wheel_radius);
-    }
     // Only the turn about the wheel's own axle rolls it: a thin wheel that cambers or turns
     // about the vertical pivots about the rim point it stands on, which stays where it is.
     let axle = (frame.fixed_view::<3, 3>(0, 0) * model.legs[i].wheel_axis).normalize();
@@ -780,7 +742,7 @@ fn rolling_velocity(model: &Model, i: usize, body: &PointMotion, foot: &PointMot
 /// Knots of a stance foot that rolls from `start` (at t0) while the body follows `body`, up
 /// to t1.
 fn rolling_knots(model: &Model, i: usize, body: &Path, start: Vector3<f64>, t0: f64, t1: f64, creep: Option<&CreepField>) -> Result<Vec<(f64, PointMotion)>> {
-    let n = ((t1 - t0) / std::env::var("TRIWHEEL_ROLLING_STEP").ok().map(|v| v.parse().unwrap()).unwrap_or(ROLLING_STEP)).ceil().max(2.0) as usize;
+    let n = ((t1 - t0) / ROLLING_STEP).ceil().max(2.0) as usize;
     let dt = (t1 - t0) / n as f64;
     let vel_at = |t: f64, pos: Vector3<f64>, guess: Vector3<f64>| -> Result<Vector3<f64>> {
         let mut v = guess;
@@ -802,26 +764,7 @@ fn rolling_knots(model: &Model, i: usize, body: &Path, start: Vector3<f64>, t0: 
         pos.push(pos[k] + (vel[k] + v) * (0.5 * dt));
         vel.push(v);
     }
-    if std::env::var_os("TRIWHEEL_DEBUG_ROLLKNOTS").is_some() {
-        for k in (0..=n).step_by(10) {
-            eprintln!("roll leg {} t {:.3} pos {:.4?} vel {:.4?}", i + 1, t0 + dt * k as f64, pos[k].as_slice(), vel[k].as_slice());
-        }
-    }
     let times: Vec<f64> = (0..=n).map(|k| t0 + dt * k as f64).collect();
-    if std::env::var_os("TRIWHEEL_FD_KNOTS").is_some() {
-        return Ok((0..=n)
-            .map(|k| {
-                let acc = if k == 0 {
-                    (vel[1] - vel[0]) / dt
-                } else if k == n {
-                    (vel[n] - vel[n - 1]) / dt
-                } else {
-                    (vel[k + 1] - vel[k - 1]) / (2.0 * dt)
-                };
-                (times[k], PointMotion { pos: pos[k], vel: vel[k], acc })
-            })
-            .collect());
-    }
     Ok(path_from_velocity(&times, start, &vel))
 }
 
@@ -837,11 +780,8 @@ fn smooth_step(s: f64) -> (f64, f64) {
 const ROLL_LIFTOFF_FADE: f64 = 0.01;
 const ROLL_BEFORE_TOUCHDOWN: f64 = 0.02;
 const ROLL_RISE: f64 = 0.02;
-/// Landing checks from this one on aim the foot's height.
-const FIRST_AIM: usize = 3;
-/// Correction per unit of predicted height error (lowering the foot tips the body away from
-/// it, so a correction achieves only part of itself).
-const AIM_GAIN: f64 = 1.0;
+/// Rounds of balance, rolling and creep, which depend on each other (the first without creep).
+const PLAN_ROUNDS: usize = 3;
 /// The body comes to rest over this long after a shift replan, s.
 const SHIFT_SETTLE: f64 = 0.3;
 /// and picks up the swing's motion over this long before liftoff, s.
@@ -887,37 +827,11 @@ fn rolled_swing(model: &Model, leg: usize, body: &Path, base: &Path, w: &SwingWi
         guess = v;
         vr.push(v);
     }
-    if std::env::var_os("TRIWHEEL_FD_KNOTS").is_none() {
-        let vc: Vec<Vector3<f64>> = (0..n).map(|k| vr[k] * weight(times[k]).0).collect();
-        let corr = path_from_velocity(&times, Vector3::zeros(), &vc);
-        let x_td = corr.iter().find(|(t, _)| *t >= w.end).map_or(corr[n - 1].1.pos, |(_, c)| c.pos);
-        let knots: Vec<(f64, PointMotion)> = corr.into_iter().map(|(t, c)| (t, base.eval(t) + c)).collect();
-        return Ok((Path::through(&knots), x_td));
-    }
-    let mut knots = Vec::with_capacity(n);
-    let mut xc = Vector3::zeros();
-    let mut x_td = None;
-    for k in 0..n {
-        let t = times[k];
-        let (b, bd) = weight(t);
-        let vd = if k == 0 {
-            (vr[1] - vr[0]) / (times[1] - times[0])
-        } else if k == n - 1 {
-            (vr[k] - vr[k - 1]) / (times[k] - times[k - 1])
-        } else {
-            (vr[k + 1] - vr[k - 1]) / (times[k + 1] - times[k - 1])
-        };
-        if k > 0 {
-            let (b0, _) = weight(times[k - 1]);
-            xc += (vr[k - 1] * b0 + vr[k] * b) * (0.5 * (t - times[k - 1]));
-        }
-        if x_td.is_none() && t >= w.end {
-            x_td = Some(xc);
-        }
-        let f = base.eval(t);
-        knots.push((t, PointMotion { pos: f.pos + xc, vel: f.vel + vr[k] * b, acc: f.acc + vr[k] * bd + vd * b }));
-    }
-    Ok((Path::through(&knots), x_td.unwrap_or(xc)))
+    let vc: Vec<Vector3<f64>> = (0..n).map(|k| vr[k] * weight(times[k]).0).collect();
+    let corr = path_from_velocity(&times, Vector3::zeros(), &vc);
+    let x_td = corr.iter().find(|(t, _)| *t >= w.end).map_or(corr[n - 1].1.pos, |(_, c)| c.pos);
+    let knots: Vec<(f64, PointMotion)> = corr.into_iter().map(|(t, c)| (t, base.eval(t) + c)).collect();
+    Ok((Path::through(&knots), x_td))
 }
 
 impl Gait {
@@ -933,7 +847,6 @@ impl Gait {
             body: Path::hold(0.0, t_end, body),
             feet: feet.map(|f| Path::hold(0.0, t_end, f)),
             offsets: [Hermite::new(0.0, 1.0, &PointMotion::default(), &PointMotion::default()); 3],
-            aims: Vec::new(),
         };
         let mut gait = Gait { plan: idle, prev: None, next: 0, home: feet, schedule: model.params };
         let measured = Measured { feet, feet_vel: [Vector3::zeros(); 3], body, body_vel: Vector3::zeros(), body_omega: Vector3::zeros(), body_tilt: Vector3::zeros(), body_alpha: Vector3::zeros() };
@@ -955,79 +868,12 @@ impl Gait {
 
     /// Rebuilds the plan at the scheduled replan time `t` from the measured feet.
     pub fn replan(&mut self, model: &Model, t: f64, measured: &Measured) -> Result<()> {
-        let p = &model.params;
         let kind = replan_kind(self.next);
         let (body, feet) = self.plan.sample(t);
-        if std::env::var_os("TRIWHEEL_DEBUG_BALANCE").is_some() {
-            eprintln!("replan {kind:?} at {t:.4}: body {:.5?}", body.pos.as_slice());
-            for i in 0..3 {
-                eprintln!("   foot {}: plan {:.6?} measured {:.6?} vel {:.5?}", i + 1, feet[i].pos.as_slice(), measured.feet[i].as_slice(), measured.feet_vel[i].as_slice());
-            }
-        }
-        let kind = match kind {
-            Replan::Landing(_, j) if std::env::var_os("TRIWHEEL_NO_SWING_REPLAN").is_some() || (std::env::var_os("TRIWHEEL_AIM_ONLY").is_some() && j + 1 < LANDING_CHECKS.len()) => {
-                self.next += 1;
-                return Ok(());
-            }
-            k => k,
-        };
         let new = match kind {
             Replan::Shift(n) => self.shift_plan(model, n, t, body, feet, measured)?,
             Replan::Liftoff(n) => self.liftoff_plan(model, n, t, body, feet, measured)?,
-            Replan::Landing(n, j) if std::env::var_os("TRIWHEEL_OLD_LANDING").is_none() => {
-                if j < FIRST_AIM {
-                    self.next += 1;
-                    return Ok(());
-                }
-                // The rim's height error and its rate, carried on to the touchdown, and the
-                // foot lowered (or raised) by that much with a smooth step that ends at the
-                // planned touchdown: the rolling and the glide stay as planned.
-                let w = swing_window(p, n);
-                let leg = w.leg - 1;
-                let planned = feet[leg];
-                let e = measured.feet[leg].z - planned.pos.z;
-                let ed = measured.feet_vel[leg].z - planned.vel.z;
-                let lead = (w.end - t).max(0.0);
-                let gain: f64 = std::env::var("TRIWHEEL_AIM_GAIN").ok().map(|v| v.parse().unwrap()).unwrap_or(AIM_GAIN);
-                let rate: f64 = std::env::var("TRIWHEEL_AIM_RATE").ok().map(|v| v.parse().unwrap()).unwrap_or(1.0);
-                let delta = -(e + rate * ed * lead) * gain;
-                if std::env::var_os("TRIWHEEL_DEBUG_AIM").is_some() {
-                    eprintln!("aim leg {} at {t:.3}: e {:.4} mm, e' {:.4} mm/s -> {:.4} mm", leg + 1, e * 1e3, ed * 1e3, delta * 1e3);
-                }
-                let mut plan = self.plan.clone();
-                let step = PointMotion::rest(Vector3::new(0.0, 0.0, delta));
-                plan.aims.push((leg, Hermite::new(t, w.end.max(t + 1e-3), &PointMotion::default(), &step)));
-                plan.t0 = t;
-                plan
-            }
-            Replan::Landing(n, j) if j + 1 < LANDING_CHECKS.len() || std::env::var_os("TRIWHEEL_NO_FOOT_AIM").is_some() => self.recapture_plan(model, n, t, measured),
-            Replan::Landing(n, _) => {
-                let w = swing_window(p, n);
-                let leg = w.leg - 1;
-                // The rim's offset from its plan and the offset's rate, assumed to go on at
-                // that rate until touchdown: aim the plan so that the rim lands on the foothold.
-                let planned = feet[leg];
-                let e = measured.feet[leg] - planned.pos;
-                // (The rim's material velocity would include the wheel's own rotation.)
-                let ed = measured.drift_rate(&body, &measured.feet[leg]);
-                let to = self.foothold(p, &w);
-                // On two feet the robot is an inverted pendulum about the stance line: the offset
-                // grows as e cosh(w s) + e' sinh(w s) / w, w = sqrt(g / h).
-                let lead = w.end - t;
-                let om = (p.gravity.max(1e-9) / p.gait.body_height.max(1e-3)).sqrt();
-                let (ch, sh) = ((om * lead).cosh(), (om * lead).sinh());
-                let e_td = if std::env::var_os("TRIWHEEL_LIPM_LANDING").is_some() { e * ch + ed * (sh / om) } else { e };
-                let ed_td = if std::env::var_os("TRIWHEEL_LIPM_LANDING").is_some() { e * (om * sh) + ed * ch } else { Vector3::zeros() };
-                let td = PointMotion { pos: to - e_td, vel: Vector3::new(0.0, 0.0, -p.gait.landing_speed) - ed_td, acc: Vector3::zeros() };
-                if std::env::var_os("TRIWHEEL_DEBUG_BALANCE").is_some() {
-                    eprintln!("   landing: e {:.6?} ed {:.5?} planned {:?} td {:?}", e.as_slice(), ed.as_slice(), planned, td);
-                }
-                let rest = Path::through(&[(t, planned), (w.end, td), (w.end + p.gait.load_time, load_take_up(&td, p.gait.load_time))]);
-                let mut plan = self.plan.clone();
-                plan.feet[leg] = plan.feet[leg].then(t, rest);
-                plan.t0 = t;
-                plan
-            }
+            Replan::Landing(n, _) => self.recapture_plan(model, n, t, measured),
         };
         self.prev = Some(std::mem::replace(&mut self.plan, new));
         self.next += 1;
@@ -1035,8 +881,7 @@ impl Gait {
     }
 
     fn foothold(&self, p: &Params, w: &SwingWindow) -> Vector3<f64> {
-        let depth: f64 = std::env::var("TRIWHEEL_TD_DEPTH").ok().map(|v| v.parse().unwrap()).unwrap_or(0.0);
-        self.home[w.leg - 1] + Vector3::new(p.gait.step_length * (w.count + 1) as f64, 0.0, -depth)
+        self.home[w.leg - 1] + Vector3::new(p.gait.step_length * (w.count + 1) as f64, 0.0, 0.0)
     }
 
     /// Offsets that carry the old relative foot motion at t into the new plan and fade out
@@ -1074,10 +919,10 @@ impl Gait {
         // What tips the robot besides gravity (the part of the swing the plan did not foresee),
         // from the measured angular acceleration, assumed to persist.
         let phidd = normal.dot(&measured.body_alpha.cross(&Vector3::z()));
-        let m_err = if std::env::var_os("TRIWHEEL_MERR").is_some() { j * phidd - m * g * h * phi } else { 0.0 };
+        let _ = phidd;
+        let m_err = 0.0;
         // Aimed a little past touchdown, so that late checks do not ask for violent shifts.
-        let aim = std::env::var("TRIWHEEL_AIM").ok().map(|v| v.parse::<f64>().unwrap()).unwrap_or(0.0);
-        let horizon = w.end - t + aim;
+        let horizon = w.end - t;
         // phi(horizon), phi'(horizon) for initial (phi, phi') and shift s(tau), by RK4.
         let respond = |phi0: f64, phid0: f64, m_err_in: f64, s: &dyn Fn(f64) -> (f64, f64)| -> (f64, f64) {
             let steps = 200;
@@ -1125,9 +970,6 @@ impl Gait {
                 (tt, PointMotion { pos: old.pos + normal * ds, vel: old.vel + normal * dsd, acc: old.acc + normal * dsdd })
             })
             .collect();
-        if std::env::var_os("TRIWHEEL_DEBUG_BALANCE").is_some() {
-            eprintln!("   recapture at {t:.3}: M_err {m_err:.4} N m phi {:.5} rad phi' {:.4} rad/s -> s = {ca:.3} tau^3 + {cb:.3} tau^4 (free end {free:?})", phi, phid);
-        }
         let mut plan = self.plan.clone();
         plan.body = plan.body.then(t, Path::through(&knots));
         plan.t0 = t;
@@ -1142,7 +984,7 @@ impl Gait {
         for i in 0..3 {
             if i != w.leg - 1 {
                 let d = measured.feet[i] - plan.feet[i].eval(t).pos;
-                plan.feet[i] = plan.feet[i].shifted(if std::env::var_os("TRIWHEEL_ANCHOR_GROUND").is_some() { Vector3::new(d.x, d.y, 0.0) } else { d });
+                plan.feet[i] = plan.feet[i].shifted(d);
             }
         }
         let (nb, nf) = plan.sample_paths(t);
@@ -1163,7 +1005,7 @@ impl Gait {
         let ground = p.contact.ground_height;
         // Anchored where they are, penetration included: the plan's body then stands where the
         // real one does, and a swing foot planned to z = ground meets the real ground.
-        let anchored: [Vector3<f64>; 3] = measured.feet.map(|m| if std::env::var_os("TRIWHEEL_ANCHOR_GROUND").is_some() { Vector3::new(m.x, m.y, ground) } else { m });
+        let anchored: [Vector3<f64>; 3] = measured.feet;
         let body_z = ground + g.body_height;
         if n >= swings(p) {
             let mut home = centroid(&anchored);
@@ -1179,7 +1021,7 @@ impl Gait {
             }
             let nb = plan_body.eval(t);
             let nf = std::array::from_fn(|i| plan_feet[i].eval(t));
-            return Ok(Plan { t0: t, offsets: Self::offsets(t, 0.5 * (end - t), &body, &feet, &nb, &nf), body: plan_body, feet: plan_feet, aims: Vec::new() });
+            return Ok(Plan { t0: t, offsets: Self::offsets(t, 0.5 * (end - t), &body, &feet, &nb, &nf), body: plan_body, feet: plan_feet });
         }
         let w = swing_window(p, n);
         let leg = w.leg - 1;
@@ -1213,8 +1055,7 @@ impl Gait {
         // mm; the body path turns the wheels): twice round.
         let mut plan_body = Path::default();
         let mut roll_td = Vector3::zeros();
-        let rounds: usize = std::env::var("TRIWHEEL_ROUNDS").ok().map(|v| v.parse().unwrap()).unwrap_or(3);
-        for round in 0..rounds {
+        for round in 0..PLAN_ROUNDS {
             // Aim the platform so that the centre of mass at mid-swing is over the target.
             let t_mid = 0.5 * (w.start + w.end);
             for _ in 0..4 {
@@ -1235,7 +1076,7 @@ impl Gait {
             let moving = body.vel.norm() > 1e-9 || body.acc.norm() > 1e-9;
             let t_rest = if moving { SHIFT_SETTLE.min(0.25 * span) } else { 0.0 };
             let t_lead = SHIFT_LEAD_IN.min(0.25 * span);
-            if std::env::var_os("TRIWHEEL_ONE_QUINTIC_SHIFT").is_none() && span > 0.2 {
+            if span > 0.2 {
                 if moving {
                     let p1 = body.pos + body.vel * (0.5 * t_rest) + body.acc * (t_rest * t_rest / 10.0);
                     knots.push((t + t_rest, PointMotion::rest(p1)));
@@ -1246,12 +1087,7 @@ impl Gait {
             knots.extend(nodes);
             let last = knots.last().expect("nodes").1;
             // After touchdown the body coasts on (constant acceleration) until the next replan.
-            if std::env::var_os("TRIWHEEL_COAST_FLAT").is_some() {
-                // After touchdown the body's acceleration fades out (three feet carry it).
-                knots.push((end, PointMotion { pos: last.pos + last.vel * coast + last.acc * (coast * coast / 6.0), vel: last.vel + last.acc * (0.5 * coast), acc: Vector3::zeros() }));
-            } else {
-                knots.push((end, PointMotion { pos: last.pos + last.vel * coast + last.acc * (0.5 * coast * coast), vel: last.vel + last.acc * coast, acc: last.acc }));
-            }
+            knots.push((end, PointMotion { pos: last.pos + last.vel * coast + last.acc * (0.5 * coast * coast), vel: last.vel + last.acc * coast, acc: last.acc }));
             plan_body = Path::through(&knots);
             let prev_feet = sb.feet.clone();
             // The swing foot gives up its share of the horizontal force before it lifts (its
@@ -1268,24 +1104,18 @@ impl Gait {
                 })
             };
             let creep_field = CreepField { model, free: &free, body: &plan_body, feet: &prev_feet, weights: &weights };
-            let creep = if std::env::var_os("TRIWHEEL_NO_CREEP").is_some() || round == 0 { None } else { Some(&creep_field) };
+            let creep = if round == 0 { None } else { Some(&creep_field) };
             for i in 0..3 {
                 sb.feet[i] = if i == leg {
                     let knots = rolling_knots(model, i, &plan_body, anchored[i], t, w.start, creep)?;
                     let lift = knots.last().expect("knots").1;
                     let mut path = Path::through(&knots);
-                    if std::env::var_os("TRIWHEEL_NO_SWING_ROLL").is_some() {
-                        path.pieces.extend(swing_foot_path(p, &w, &lift, to).pieces);
-                    } else {
-                        let aim = to - Vector3::new(roll_td.x, roll_td.y, 0.0);
-                        let base = swing_foot_path(p, &w, &PointMotion::rest(lift.pos), aim);
-                        let (rolled, x_td) = rolled_swing(model, i, &plan_body, &base, &w, end + 1.0)?;
-                        if std::env::var_os("TRIWHEEL_DEBUG_ROLL").is_some() {
-                            eprintln!("round {round}: rolling by touchdown {:.3?} mm", (x_td * 1e3).as_slice());
-                        }
-                        roll_td = x_td;
-                        path.pieces.extend(rolled.pieces);
-                    }
+                    // The foothold is moved back by what the rolling adds before touchdown.
+                    let aim = to - Vector3::new(roll_td.x, roll_td.y, 0.0);
+                    let base = swing_foot_path(p, &w, &PointMotion::rest(lift.pos), aim);
+                    let (rolled, x_td) = rolled_swing(model, i, &plan_body, &base, &w, end + 1.0)?;
+                    roll_td = x_td;
+                    path.pieces.extend(rolled.pieces);
                     path
                 } else {
                     let mut knots = rolling_knots(model, i, &plan_body, anchored[i], t, end, creep)?;
@@ -1295,17 +1125,11 @@ impl Gait {
                 };
             }
         }
-        if std::env::var_os("TRIWHEEL_DEBUG_BALANCE").is_some() {
-            let ms: Vec<f64> = (0..40).map(|k| w.start + (k as f64 + 0.5) * (w.end - w.start) / 40.0).map(|tt| sb.line_moment(tt, &plan_body.eval(tt)).map(|m| (m.0 * 1e3).round() / 1e3).unwrap_or(f64::NAN)).collect();
-            eprintln!("path moment leg {}: {:?}", w.leg, ms.iter().step_by(2).collect::<Vec<_>>());
-            let pre: Vec<f64> = (0..16).map(|k| w.start - 0.15 + 0.01 * k as f64).map(|tt| sb.line_moment(tt, &plan_body.eval(tt)).map(|m| (m.0 * 1e3).round() / 1e3).unwrap_or(f64::NAN)).collect();
-            eprintln!("shift moment before swing of leg {} (t_s-0.15 .. t_s): {:?}", w.leg, pre);
-        }
         let plan_feet = sb.feet.clone();
         let nb = plan_body.eval(t);
         let nf: [PointMotion; 3] = std::array::from_fn(|i| plan_feet[i].eval(t));
         let blend = (0.5 * (w.start - LIFTOFF_LEAD - t)).clamp(1e-3, 0.3);
-        Ok(Plan { t0: t, offsets: Self::offsets(t, blend, &body, &feet, &nb, &nf), body: plan_body, feet: plan_feet, aims: Vec::new() })
+        Ok(Plan { t0: t, offsets: Self::offsets(t, blend, &body, &feet, &nb, &nf), body: plan_body, feet: plan_feet })
     }
 
     pub fn sample(&self, t: f64) -> GaitSample {

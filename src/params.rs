@@ -164,7 +164,7 @@ fn default_liftoff_speed() -> f64 {
     0.04
 }
 fn default_landing_speed() -> f64 {
-    0.02
+    0.03
 }
 fn default_load_time() -> f64 {
     0.05
@@ -334,7 +334,7 @@ impl Default for Params {
                 body_height: 0.10,
                 stance_radius: 0.22,
                 leg_order: [2, 3, 1],
-                body_shift: 0.95,
+                body_shift: 0.9,
                 cycles: 1,
                 knee: KneeBranch::Up,
                 liftoff_speed: default_liftoff_speed(),

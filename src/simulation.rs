@@ -78,7 +78,7 @@ impl Simulation {
     pub fn with_plan_check(params: &Params, t0: f64, check_plan: bool) -> Result<Self> {
         let model = Model::new(params)?;
         let input = InputStage::new(&model, t0)?;
-        if check_plan && std::env::var_os("TRIWHEEL_NO_PLAN_CHECK").is_none() && let InputStage::Gait(_) = &input {
+        if check_plan && let InputStage::Gait(_) = &input {
             // Reachability of the nominal plan over the first cycle, on a grid fine enough to
             // see every swing (later plans are checked as the replans make them).
             let horizon = t0 + params.gait.cycle_period + 1.0;
