@@ -91,16 +91,17 @@ pub fn run(params: &Params, stop: f64, dt: f64) -> Result<WalkReport> {
     let mut progress = Vec::with_capacity(cycles);
     let (x, z, roll, pitch, yaw) = (col("body.x"), col("body.z"), col("body.roll"), col("body.pitch"), col("body.yaw"));
     // (contact.active, foot.x, foot.y) of each leg.
-    let feet: [(usize, usize, usize); 3] =
-        std::array::from_fn(|i| (col(&format!("leg[{}].contact.active", i + 1)), col(&format!("leg[{}].foot.x", i + 1)), col(&format!("leg[{}].foot.y", i + 1))));
+    let feet: [(usize, usize); 3] = std::array::from_fn(|i| (col(&format!("leg[{}].contact.active", i + 1)), col(&format!("leg[{}].contact.slip", i + 1))));
     let mut max_tilt: f64 = 0.0;
     let mut min_body_z = f64::INFINITY;
     for w in samples.windows(2) {
         let (a, b) = (&w[0], &w[1]);
         let c = ((a[0] / period) as usize).min(cycles - 1);
-        for (i, &(active, fx, fy)) in feet.iter().enumerate() {
+        for (i, &(active, slip_col)) in feet.iter().enumerate() {
             if a[active] > 0.5 && b[active] > 0.5 {
-                slip[c][i] += (b[fx] - a[fx]).hypot(b[fy] - a[fy]);
+                // The rim's material point, not the contact point: a braked wheel that rolls
+                // as its leg turns moves the contact point without sliding.
+                slip[c][i] += 0.5 * (a[slip_col] + b[slip_col]) * (b[0] - a[0]);
             }
         }
     }

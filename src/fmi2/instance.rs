@@ -67,7 +67,7 @@ pub const STEP_EVALUATIONS_MAX: u64 = 2_000_000;
 
 /// Serialized FMU state layout: magic, version, GUID, payload length, payload, FNV-1a 64.
 const STATE_MAGIC: &[u8; 8] = b"TWFMUST\0";
-const STATE_VERSION: u32 = 4;
+const STATE_VERSION: u32 = 5;
 
 fn percent_decode(s: &str) -> Result<String, String> {
     let b = s.as_bytes();
@@ -867,6 +867,19 @@ impl Instance {
                         p.push(d.step.seeds_secant as u8);
                     }
                 }
+                // The gait's plan as its replans left it (it depends on the states measured at
+                // the replan times, so it cannot be rebuilt from the parameters alone).
+                match sim.input.gait() {
+                    None => p.push(0),
+                    Some(g) => {
+                        p.push(1);
+                        let v = g.to_f64s();
+                        p.extend_from_slice(&(v.len() as u64).to_le_bytes());
+                        for x in v {
+                            put_f64(&mut p, x);
+                        }
+                    }
+                }
             }
         }
         let guid = self.table.guid.as_bytes();
@@ -976,6 +989,23 @@ impl Instance {
                 let h = r.f64()?;
                 let seeds_secant = r.flag("the secant flag")?;
                 sim.dense = Some(crate::simulation::DenseAhead { step: crate::integrator::DenseStep { y0, y1, k1, k2, k3, h, hermite, seeds_secant }, cache: None });
+            }
+            let has_gait = r.flag("the gait flag")?;
+            let params_now = sim.params().clone();
+            match (has_gait, sim.input.gait_mut()) {
+                (false, None) => {}
+                (true, Some(g)) => {
+                    let n = r.u64()? as usize;
+                    if n > (body.len() - r.at) / 8 {
+                        return Err(format!("FMU state's gait plan claims {n} numbers, more than the state holds"));
+                    }
+                    let mut v = Vec::with_capacity(n);
+                    for _ in 0..n {
+                        v.push(r.f64()?);
+                    }
+                    g.restore_f64s(&params_now, &v).ok_or("refused: the FMU state's gait plan is not a plan of this gait")?;
+                }
+                _ => return Err("FMU state's gait plan does not match input.source".into()),
             }
             Some(sim)
         } else {

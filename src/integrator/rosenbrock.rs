@@ -461,7 +461,7 @@ impl Rosenbrock {
     /// one call to the next; `before` is the step that ended at `from`, if any. The cache is a
     /// function of `from` and `before`, rebuilt when missing (an FMU state restored from
     /// bytes), so dropping it changes no bit of the result.
-    pub fn step_dense(&mut self, sys: &System, from: &State, before: Option<&DenseStep>, cache: &mut Option<StartCache>) -> Result<DenseStep> {
+    pub fn step_dense(&mut self, sys: &System, from: &State, before: Option<&DenseStep>, cache: &mut Option<StartCache>, limit: f64) -> Result<DenseStep> {
         let sp = self.params;
         let e0 = sys.evaluations.get();
         if cache.is_none()
@@ -476,7 +476,7 @@ impl Rosenbrock {
         let hint = Cell::new(None);
         let mut stepper = RosenbrockStepper { sys, sp, cache, last: None, hint: &hint };
         let mut y = *from;
-        let out = adaptive_single(&sp, 3.0, &mut self.h_next, &mut self.stats, &mut y, Some(&hint), |s, h, t1| stepper.attempt(s, h, t1));
+        let out = adaptive_single(&sp, 3.0, &mut self.h_next, &mut self.stats, &mut y, limit, Some(&hint), |s, h, t1| stepper.attempt(s, h, t1));
         self.stats.evaluations += sys.evaluations.get() - e0;
         let h = out?;
         let (k1, k2, k3, hermite) = stepper.last.expect("an accepted step made an attempt");
@@ -529,7 +529,7 @@ mod tests {
     use crate::params::Params;
 
     /// The local error of one ROS34PW2 step against Dormand–Prince at rtol 1e-11 on a smooth
-    /// flight phase (no gravity, the robot 1 m above the ground, the legs walking, the platform spinning at
+    /// flight phase (no gravity, the robot 1 m above the ground, the legs moving as in a shift, the platform spinning at
     /// about 1 rad/s): a third-order method's local error is O(h^4), so halving h divides it by
     /// ~16. Without the rotation correction of the stages (`local_rate`) it is O(h^3) on a
     /// turning platform, and the ratios drop to 10.8 and 8.5 (the triple's are ~8).
@@ -543,7 +543,9 @@ mod tests {
         let input = InputStage::new(&model, 0.0).unwrap();
         let sys = System::new(&model, &input);
         let mut s0 = crate::Simulation::new(&p).unwrap().state;
-        s0.time = 0.9;
+        // Inside one 10 ms piece of the stance feet's rolling paths (the prescribed motion is
+        // smooth there; at a knot its fourth derivative jumps, which the error's h^4 law sees).
+        s0.time = 0.301;
         s0.base.twist.w = Vector3::new(0.6, -0.4, 0.9);
         s0.base.twist.v = Vector3::new(0.05, 0.02, -0.03);
         // The plan stands the robot on the ground wherever it is; lift it clear.
