@@ -621,11 +621,15 @@ struct CreepField<'a> {
     feet: &'a [Path; 3],
     /// Share weight of each foot at a time (0: carries no horizontal force).
     weights: &'a dyn Fn(f64) -> [f64; 3],
+    /// The feet that carry load at a time.
+    on_ground: &'a dyn Fn(f64) -> [bool; 3],
 }
 
 impl CreepField<'_> {
-    /// Sliding velocity of each foot's rim at t (world, horizontal).
-    fn at(&self, t: f64) -> Result<[Vector3<f64>; 3]> {
+    /// The ground forces the planned motion needs at t, shared among the feet: horizontal by
+    /// weighted least norm (`weights`), vertical from the force and the two horizontal moments
+    /// (determinate on three feet, least squares on two).
+    fn shares(&self, t: f64) -> Result<([Vector3<f64>; 3], [f64; 3])> {
         let p = &self.model.params;
         let body = self.body.eval(t);
         let feet: [PointMotion; 3] = std::array::from_fn(|i| self.feet[i].eval(t));
@@ -640,28 +644,66 @@ impl CreepField<'_> {
         let w = (self.weights)(t);
         // F_i = w_i (l + mu J r_i), J r = z x r; sum F_i = F, sum (r_i x F_i).z = M.
         let jr = |r: Vector3<f64>| Vector3::new(-r.y, r.x, 0.0);
-        let r: [Vector3<f64>; 3] = std::array::from_fn(|i| {
-            let d = feet[i].pos - body.pos;
-            Vector3::new(d.x, d.y, 0.0)
-        });
+        let r3: [Vector3<f64>; 3] = std::array::from_fn(|i| feet[i].pos - body.pos);
+        let r: [Vector3<f64>; 3] = std::array::from_fn(|i| Vector3::new(r3[i].x, r3[i].y, 0.0));
         let (mut sw, mut swj, mut swr2) = (0.0, Vector3::zeros(), 0.0);
         for i in 0..3 {
             sw += w[i];
             swj += jr(r[i]) * w[i];
             swr2 += w[i] * r[i].norm_squared();
         }
-        if sw <= 0.0 {
-            return Ok([Vector3::zeros(); 3]);
+        let mut fh = [Vector3::zeros(); 3];
+        if sw > 0.0 {
+            let a = nalgebra::Matrix3::new(sw, 0.0, swj.x, 0.0, sw, swj.y, swj.x, swj.y, swr2);
+            let rhs = Vector3::new(wrench.f.x, wrench.f.y, wrench.n.z);
+            if let Some(x) = a.lu().solve(&rhs) {
+                let (l, mu) = (Vector3::new(x.x, x.y, 0.0), x.z);
+                fh = std::array::from_fn(|i| (l + jr(r[i]) * mu) * w[i]);
+            }
         }
-        let a = nalgebra::Matrix3::new(sw, 0.0, swj.x, 0.0, sw, swj.y, swj.x, swj.y, swr2);
-        let rhs = Vector3::new(wrench.f.x, wrench.f.y, wrench.n.z);
-        let Some(x) = a.lu().solve(&rhs) else { return Ok([Vector3::zeros(); 3]) };
-        let (l, mu) = (Vector3::new(x.x, x.y, 0.0), x.z);
-        let c = &p.contact;
+        // Vertical: sum Fz_i = f.z and sum r_i x (Fz_i z) = n - sum r_i x Fh_i (x, y parts).
+        let on = (self.on_ground)(t);
+        let mut rest = wrench.n;
+        for i in 0..3 {
+            rest -= r3[i].cross(&fh[i]);
+        }
+        let idx: Vec<usize> = (0..3).filter(|&i| on[i]).collect();
+        let mut fz = [0.0; 3];
+        if !idx.is_empty() {
+            let a = nalgebra::DMatrix::from_fn(3, idx.len(), |row, c| {
+                let ri = r3[idx[c]];
+                match row {
+                    0 => 1.0,
+                    1 => ri.y,
+                    _ => -ri.x,
+                }
+            });
+            let b = nalgebra::DVector::from_vec(vec![wrench.f.z, rest.x, rest.y]);
+            let ata = a.transpose() * &a;
+            if let Some(x) = ata.lu().solve(&(a.transpose() * b)) {
+                for (c, &i) in idx.iter().enumerate() {
+                    fz[i] = x[c];
+                }
+            }
+        }
+        Ok((fh, fz))
+    }
+
+    /// Horizontal sliding velocity of each foot's rim at t that gives the foot its share
+    /// under F = -C v.
+    fn at(&self, t: f64) -> Result<[Vector3<f64>; 3]> {
+        let c = &self.model.params.contact;
+        let (fh, _) = self.shares(t)?;
         Ok(std::array::from_fn(|i| {
-            let f = (l + jr(r[i]) * mu) * w[i];
-            Vector3::new(-f.x / c.c1, -f.y / c.c2, 0.0)
+            let vx = if c.c1 > 0.0 { -fh[i].x / c.c1 } else { 0.0 };
+            let vy = if c.c2 > 0.0 { -fh[i].y / c.c2 } else { 0.0 };
+            Vector3::new(vx, vy, 0.0)
         }))
+    }
+
+    /// Vertical load of each foot at t.
+    fn load(&self, t: f64) -> Result<[f64; 3]> {
+        Ok(self.shares(t)?.1)
     }
 }
 
@@ -763,6 +805,34 @@ fn rolling_knots(model: &Model, i: usize, body: &Path, start: Vector3<f64>, t0: 
         let v = vel_at(t, predicted, vel[k])?;
         pos.push(pos[k] + (vel[k] + v) * (0.5 * dt));
         vel.push(v);
+    }
+    // Penetration d under the planned load F(t): c1 d' + k d = F (the ground's own law, from
+    // the equilibrium at the anchor on), the foot planned that much below its anchor height.
+    // Without it the body sinks and tilts as the load moves between the feet (0.7 mm in a
+    // swing on k = 1e4 ground, which lands the swing foot early).
+    let c = &model.params.contact;
+    if let Some(cf) = creep
+        && c.k > 0.0
+        && c.c1 > 0.0
+        && std::env::var_os("TRIWHEEL_NO_SINK").is_none()
+    {
+        let loads: Vec<f64> = (0..=n).map(|k| cf.load(t0 + dt * k as f64).map(|l| l[i])).collect::<Result<_>>()?;
+        let tau = c.c1 / c.k;
+        let mut d = loads[0] / c.k;
+        let d0 = d;
+        let sub = 10;
+        let h = dt / sub as f64;
+        for k in 0..=n {
+            if k > 0 {
+                for s in 1..=sub {
+                    let f = loads[k - 1] + (loads[k] - loads[k - 1]) * (s as f64 / sub as f64);
+                    // Implicit Euler (the ground's time constant c1 / k can be far below dt).
+                    d = (d + h * f / c.c1) / (1.0 + h / tau);
+                }
+            }
+            vel[k].z = -(loads[k] - c.k * d) / c.c1;
+            let _ = d0;
+        }
     }
     let times: Vec<f64> = (0..=n).map(|k| t0 + dt * k as f64).collect();
     Ok(path_from_velocity(&times, start, &vel))
@@ -1104,7 +1174,8 @@ impl Gait {
                     }
                 })
             };
-            let creep_field = CreepField { model, free: &free, body: &plan_body, feet: &prev_feet, weights: &weights };
+            let on_ground = |tt: f64| -> [bool; 3] { std::array::from_fn(|i| i != leg || tt < w.start) };
+            let creep_field = CreepField { model, free: &free, body: &plan_body, feet: &prev_feet, weights: &weights, on_ground: &on_ground };
             let creep = if round == 0 { None } else { Some(&creep_field) };
             for i in 0..3 {
                 sb.feet[i] = if i == leg {
