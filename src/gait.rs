@@ -481,7 +481,7 @@ fn swing_foot_path(p: &Params, w: &SwingWindow, start: &PointMotion, to: Vector3
     }
     knots.extend([(apex, at(apex)), (w.end - glide, at(w.end - glide)), (w.end, at(w.end))]);
     let td = knots.last().expect("knots").1;
-    let stop = LANDING_STOP.min(g.load_time);
+    let stop = std::env::var("TRIWHEEL_STOP").ok().map(|v| v.parse().unwrap()).unwrap_or(LANDING_STOP).min(g.load_time);
     knots.push((w.end + stop, load_take_up(&td, stop)));
     if g.load_time > stop {
         knots.push((w.end + g.load_time, load_take_up(&td, stop)));
@@ -623,6 +623,9 @@ struct CreepField<'a> {
     weights: &'a dyn Fn(f64) -> [f64; 3],
     /// The feet that carry load at a time.
     on_ground: &'a dyn Fn(f64) -> [bool; 3],
+    /// The loads are held from this time on (the swing foot's touchdown: the plan does not know
+    /// how fast the landed foot takes its share, the next shift's replan measures it).
+    hold_loads_after: f64,
 }
 
 impl CreepField<'_> {
@@ -703,7 +706,7 @@ impl CreepField<'_> {
 
     /// Vertical load of each foot at t.
     fn load(&self, t: f64) -> Result<[f64; 3]> {
-        Ok(self.shares(t)?.1)
+        Ok(self.shares(t.min(self.hold_loads_after))?.1)
     }
 }
 
@@ -1174,8 +1177,8 @@ impl Gait {
                     }
                 })
             };
-            let on_ground = |tt: f64| -> [bool; 3] { std::array::from_fn(|i| i != leg || tt < w.start) };
-            let creep_field = CreepField { model, free: &free, body: &plan_body, feet: &prev_feet, weights: &weights, on_ground: &on_ground };
+            let on_ground = |tt: f64| -> [bool; 3] { std::array::from_fn(|i| i != leg || tt < w.start || (tt >= w.end && std::env::var_os("TRIWHEEL_LANDED_OUT").is_none())) };
+            let creep_field = CreepField { model, free: &free, body: &plan_body, feet: &prev_feet, weights: &weights, on_ground: &on_ground, hold_loads_after: if std::env::var_os("TRIWHEEL_HOLD").is_some() { w.end } else { f64::INFINITY } };
             let creep = if round == 0 { None } else { Some(&creep_field) };
             for i in 0..3 {
                 sb.feet[i] = if i == leg {
