@@ -853,6 +853,8 @@ fn smooth_step(s: f64) -> (f64, f64) {
 const ROLL_LIFTOFF_FADE: f64 = 0.01;
 const ROLL_BEFORE_TOUCHDOWN: f64 = 0.02;
 const ROLL_RISE: f64 = 0.02;
+/// The swing path takes over the stance path's motion at liftoff over this long, s.
+const LIFT_MATCH: f64 = 0.01;
 /// Rounds of balance, rolling and creep, which depend on each other (the first without creep).
 const PLAN_ROUNDS: usize = 3;
 /// The body comes to rest over this long after a shift replan, s.
@@ -867,7 +869,7 @@ const CREEP_HANDOVER: f64 = 0.12;
 /// r (w x z) added where the rim can touch the ground: fading out over the push-off and
 /// fading in before the touchdown, then on until `end`. Returns the path and the horizontal
 /// displacement the rolling adds by the planned touchdown (the foothold is moved back by it).
-fn rolled_swing(model: &Model, leg: usize, body: &Path, base: &Path, w: &SwingWindow, end: f64) -> Result<(Path, Vector3<f64>)> {
+fn rolled_swing(model: &Model, leg: usize, body: &Path, base: &Path, w: &SwingWindow, end: f64, lift: &PointMotion) -> Result<(Path, Vector3<f64>)> {
     let weight = |t: f64| -> (f64, f64) {
         let (a, ad) = smooth_step((t - w.start) / ROLL_LIFTOFF_FADE);
         let t_in = w.end - ROLL_BEFORE_TOUCHDOWN - ROLL_RISE;
@@ -904,6 +906,20 @@ fn rolled_swing(model: &Model, leg: usize, body: &Path, base: &Path, w: &SwingWi
     let corr = path_from_velocity(&times, Vector3::zeros(), &vc);
     let x_td = corr.iter().find(|(t, _)| *t >= w.end).map_or(corr[n - 1].1.pos, |(_, c)| c.pos);
     let knots: Vec<(f64, PointMotion)> = corr.into_iter().map(|(t, c)| (t, base.eval(t) + c)).collect();
+    // The stance path's end (the foot's rolling, sliding and unloading as it lifts) differs
+    // from this path's start by a little velocity and acceleration: a correction that fades out
+    // over the push-off keeps the joint motion C2 (a jump in q' is an impulse the actuators'
+    // work does not see: 2e-5 J per liftoff in the power balance).
+    let mut knots = knots;
+    if let Some(first) = knots.first().map(|k| k.1) {
+        let d = PointMotion { pos: lift.pos - first.pos, vel: lift.vel - first.vel, acc: lift.acc - first.acc };
+        let fade = Hermite::new(w.start, w.start + LIFT_MATCH, &d, &PointMotion::default());
+        for (t, m) in knots.iter_mut() {
+            if *t < w.start + LIFT_MATCH {
+                *m = *m + fade.eval(*t);
+            }
+        }
+    }
     Ok((Path::through(&knots), x_td))
 }
 
@@ -1188,7 +1204,7 @@ impl Gait {
                     // The foothold is moved back by what the rolling adds before touchdown.
                     let aim = to - Vector3::new(roll_td.x, roll_td.y, 0.0);
                     let base = swing_foot_path(p, &w, &PointMotion::rest(lift.pos), aim);
-                    let (rolled, x_td) = rolled_swing(model, i, &plan_body, &base, &w, end + 1.0)?;
+                    let (rolled, x_td) = rolled_swing(model, i, &plan_body, &base, &w, end + 1.0, &lift)?;
                     roll_td = x_td;
                     path.pieces.extend(rolled.pieces);
                     path
