@@ -331,8 +331,8 @@ impl Default for Params {
             contact: ContactParams { k: 1e5, c1: 800.0, c2: 800.0, no_adhesion: true, ground_height: 0.0 },
             gait: GaitParams {
                 cycle_period: 4.6,
-                swing_duration: 0.2,
-                swing_start: [0.85, 2.2, 4.4],
+                swing_duration: 0.19,
+                swing_start: [0.85, 2.205, 4.405],
                 step_length: 0.06,
                 step_height: 0.03,
                 body_height: 0.10,

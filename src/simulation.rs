@@ -242,14 +242,30 @@ impl Simulation {
         };
         let d = dynamics::evaluate(model, &s.base, &legs);
         let rot = s.base.rot;
-        let measured = crate::gait::Measured {
-            feet: d.feet.map(|f| f.point),
-            feet_vel: d.feet.map(|f| f.vel),
-            body: s.base.pos,
-            body_vel: rot * s.base.twist.v,
-            body_omega: rot * s.base.twist.w,
-            body_tilt: rot.scaled_axis(),
-            body_alpha: rot * d.base_acc.w,
+        // Only a foot on the ground is measured (a foot in the air is where its plan puts it);
+        // with no foot on the ground (a robot in flight) the plan goes on as planned.
+        let plan = g.sample(s.time);
+        let grounded = d.feet.map(|f| f.contact.active);
+        let measured = if grounded.iter().any(|&on| on) {
+            crate::gait::Measured {
+                feet: std::array::from_fn(|i| if grounded[i] { d.feet[i].point } else { plan.feet[i].pos }),
+                feet_vel: std::array::from_fn(|i| if grounded[i] { d.feet[i].vel } else { plan.feet[i].vel }),
+                body: s.base.pos,
+                body_vel: rot * s.base.twist.v,
+                body_omega: rot * s.base.twist.w,
+                body_tilt: rot.scaled_axis(),
+                body_alpha: rot * d.base_acc.w,
+            }
+        } else {
+            crate::gait::Measured {
+                feet: plan.feet.map(|f| f.pos),
+                feet_vel: plan.feet.map(|f| f.vel),
+                body: plan.body.origin.pos,
+                body_vel: plan.body.origin.vel,
+                body_omega: Vector3::zeros(),
+                body_tilt: Vector3::zeros(),
+                body_alpha: Vector3::zeros(),
+            }
         };
         g.replan(model, s.time, &measured)?;
         let until = g.next_replan(&model.params).map_or(g.end_time(), |t| t + 0.05).max(s.time);

@@ -65,12 +65,15 @@ fn unreachable_target_is_a_typed_error_naming_the_leg() {
 fn joint_rates_match_finite_differences_of_the_prescribed_angles() {
     // qd and qdd come from the Jacobian and its derivative; an independent check is the
     // central difference of q(t) (and of qd(t)) along the built-in gait.
-    let sim = Simulation::new(&Params::default()).unwrap();
+    // The gait replans from the state at its replan times, so the plan is sampled as the run
+    // reaches it.
+    let mut sim = Simulation::new(&Params::default()).unwrap();
     let h = 1e-5;
     let mut worst_v = 0.0f64;
     let mut worst_a = 0.0f64;
     for k in 1..460 {
         let t = k as f64 * 0.01 + 0.0033;
+        sim.advance_to(t).unwrap();
         let m = sim.input.evaluate(&sim.model, t).unwrap();
         let mp = sim.input.evaluate(&sim.model, t + h).unwrap();
         let mm = sim.input.evaluate(&sim.model, t - h).unwrap();
@@ -84,15 +87,18 @@ fn joint_rates_match_finite_differences_of_the_prescribed_angles() {
         }
     }
     assert!(worst_v < 1e-6, "qd vs finite difference: {worst_v:e} rad/s");
-    assert!(worst_a < 1e-4, "qdd vs finite difference: {worst_a:e} rad/s^2");
+    // (The plan's jerk jumps at its knots and replans: a difference across one is off by
+    // about jump x h / 2.)
+    assert!(worst_a < 5e-4, "qdd vs finite difference: {worst_a:e} rad/s^2");
 }
 
 #[test]
 fn joint_angles_are_continuous_over_the_cycle() {
-    let sim = Simulation::new(&Params::default()).unwrap();
+    let mut sim = Simulation::new(&Params::default()).unwrap();
     let mut prev = sim.input.evaluate(&sim.model, 0.0).unwrap();
     for k in 1..=4600 {
         let t = k as f64 * 1e-3;
+        sim.advance_to(t).unwrap();
         let m = sim.input.evaluate(&sim.model, t).unwrap();
         for i in 0..3 {
             for j in 0..3 {

@@ -24,7 +24,7 @@ fn the_contact_log_agrees_with_the_contact_outputs() {
         rows.push((sim.time(), [v[col(1)], v[col(2)], v[col(3)]]));
     }
     let log = sim.contact_trace.take().unwrap().switches;
-    assert!(log.len() > 10, "the default cycle has liftoffs and touchdowns: {} switches", log.len());
+    assert!(log.len() >= 6, "the default cycle has three liftoffs and three touchdowns: {} switches", log.len());
     let mut checked = 0;
     for leg in 1..=3 {
         let mine: Vec<_> = log.iter().filter(|s| s.leg == leg).collect();
@@ -49,7 +49,8 @@ fn the_contact_log_agrees_with_the_contact_outputs() {
 #[test]
 fn the_default_cycle_walks() {
     let p = Params::default();
-    let r = walk_metrics::run(&p, p.gait.cycle_period, 1e-3).unwrap();
+    // A little past the cycle: its last touchdown is planned at its end.
+    let r = walk_metrics::run(&p, p.gait.cycle_period + 0.1, 1e-3).unwrap();
     let report = r.describe(&p);
     assert!(r.bounces.is_empty(), "hops or micro-bounces:\n{report}");
     for (leg, lift, land) in walk_metrics::planned_swings(&p) {
@@ -72,7 +73,7 @@ fn the_default_cycle_walks() {
 fn check_walk(cycles: u32, max_switches: usize, timing: f64, progress_tol: f64) {
     let mut p = Params::default();
     p.gait.cycles = cycles;
-    let r = walk_metrics::run(&p, cycles as f64 * p.gait.cycle_period, 1e-3).unwrap();
+    let r = walk_metrics::run(&p, cycles as f64 * p.gait.cycle_period + 0.1, 1e-3).unwrap();
     let report = r.describe(&p);
     assert!(r.bounces.is_empty(), "hops or micro-bounces:\n{report}");
     let planned = walk_metrics::planned_swings(&p);
