@@ -970,7 +970,8 @@ impl Gait {
     }
 
     fn foothold(&self, p: &Params, w: &SwingWindow) -> Vector3<f64> {
-        self.home[w.leg - 1] + Vector3::new(p.gait.step_length * (w.count + 1) as f64, 0.0, 0.0)
+        let depth: f64 = std::env::var("TRIWHEEL_TD_DEPTH").ok().map(|v| v.parse().unwrap()).unwrap_or(0.0);
+        self.home[w.leg - 1] + Vector3::new(p.gait.step_length * (w.count + 1) as f64, 0.0, -depth)
     }
 
     /// Offsets that carry the old relative foot motion at t into the new plan and fade out
@@ -1032,6 +1033,8 @@ impl Gait {
             y
         };
         let free = respond(phi, phid, m_err, &|_| (0.0, 0.0));
+        let rate_td: f64 = std::env::var("TRIWHEEL_TD_RATE").ok().map(|v| v.parse().unwrap()).unwrap_or(0.0);
+        let free = (free.0, free.1 - rate_td);
         let ra = respond(0.0, 0.0, 0.0, &|tau| (tau.powi(3), 6.0 * tau));
         let rb = respond(0.0, 0.0, 0.0, &|tau| (tau.powi(4), 12.0 * tau * tau));
         let det = ra.0 * rb.1 - rb.0 * ra.1;
