@@ -481,7 +481,7 @@ fn swing_foot_path(p: &Params, w: &SwingWindow, start: &PointMotion, to: Vector3
     }
     knots.extend([(apex, at(apex)), (w.end - glide, at(w.end - glide)), (w.end, at(w.end))]);
     let td = knots.last().expect("knots").1;
-    let stop = std::env::var("TRIWHEEL_STOP").ok().map(|v| v.parse().unwrap()).unwrap_or(LANDING_STOP).min(g.load_time);
+    let stop = LANDING_STOP.min(g.load_time);
     knots.push((w.end + stop, load_take_up(&td, stop)));
     if g.load_time > stop {
         knots.push((w.end + g.load_time, load_take_up(&td, stop)));
@@ -817,7 +817,7 @@ fn rolling_knots(model: &Model, i: usize, body: &Path, start: Vector3<f64>, t0: 
     if let Some(cf) = creep
         && c.k > 0.0
         && c.c1 > 0.0
-        && std::env::var_os("TRIWHEEL_NO_SINK").is_none()
+       
     {
         let loads: Vec<f64> = (0..=n).map(|k| cf.load(t0 + dt * k as f64).map(|l| l[i])).collect::<Result<_>>()?;
         let tau = c.c1 / c.k;
@@ -853,6 +853,8 @@ fn smooth_step(s: f64) -> (f64, f64) {
 const ROLL_LIFTOFF_FADE: f64 = 0.01;
 const ROLL_BEFORE_TOUCHDOWN: f64 = 0.02;
 const ROLL_RISE: f64 = 0.02;
+/// Deceleration of the body's motion toward the swing side after touchdown, m/s^2.
+const TOUCHDOWN_BRAKE: f64 = 2.0;
 /// The swing path takes over the stance path's motion at liftoff over this long, s.
 const LIFT_MATCH: f64 = 0.01;
 /// Rounds of balance, rolling and creep, which depend on each other (the first without creep).
@@ -970,8 +972,7 @@ impl Gait {
     }
 
     fn foothold(&self, p: &Params, w: &SwingWindow) -> Vector3<f64> {
-        let depth: f64 = std::env::var("TRIWHEEL_TD_DEPTH").ok().map(|v| v.parse().unwrap()).unwrap_or(0.0);
-        self.home[w.leg - 1] + Vector3::new(p.gait.step_length * (w.count + 1) as f64, 0.0, -depth)
+        self.home[w.leg - 1] + Vector3::new(p.gait.step_length * (w.count + 1) as f64, 0.0, 0.0)
     }
 
     /// Offsets that carry the old relative foot motion at t into the new plan and fade out
@@ -1033,8 +1034,6 @@ impl Gait {
             y
         };
         let free = respond(phi, phid, m_err, &|_| (0.0, 0.0));
-        let rate_td: f64 = std::env::var("TRIWHEEL_TD_RATE").ok().map(|v| v.parse().unwrap()).unwrap_or(0.0);
-        let free = (free.0, free.1 - rate_td);
         let ra = respond(0.0, 0.0, 0.0, &|tau| (tau.powi(3), 6.0 * tau));
         let rb = respond(0.0, 0.0, 0.0, &|tau| (tau.powi(4), 12.0 * tau * tau));
         let det = ra.0 * rb.1 - rb.0 * ra.1;
@@ -1180,7 +1179,12 @@ impl Gait {
             knots.extend(nodes);
             let last = knots.last().expect("nodes").1;
             // After touchdown the body coasts on (constant acceleration) until the next replan.
-            knots.push((end, PointMotion { pos: last.pos + last.vel * coast + last.acc * (0.5 * coast * coast), vel: last.vel + last.acc * coast, acc: last.acc }));
+            // After touchdown the body stops gaining speed toward the swing side (three feet
+            // carry it): braking it tips the robot onto the landed foot and loads it, where the
+            // pendulum's acceleration kept on let the damper's impulse throw the foot up again
+            // (a 26 ms micro-hop, 4 switches, at every touchdown).
+            let extra = normal * -TOUCHDOWN_BRAKE;
+            knots.push((end, PointMotion { pos: last.pos + last.vel * coast + (last.acc + extra) * (0.5 * coast * coast), vel: last.vel + (last.acc + extra) * coast, acc: last.acc + extra }));
             plan_body = Path::through(&knots);
             let prev_feet = sb.feet.clone();
             // The swing foot gives up its share of the horizontal force before it lifts (its
@@ -1196,8 +1200,8 @@ impl Gait {
                     }
                 })
             };
-            let on_ground = |tt: f64| -> [bool; 3] { std::array::from_fn(|i| i != leg || tt < w.start || (tt >= w.end && std::env::var_os("TRIWHEEL_LANDED_OUT").is_none())) };
-            let creep_field = CreepField { model, free: &free, body: &plan_body, feet: &prev_feet, weights: &weights, on_ground: &on_ground, hold_loads_after: if std::env::var_os("TRIWHEEL_HOLD").is_some() { w.end } else { f64::INFINITY } };
+            let on_ground = |tt: f64| -> [bool; 3] { std::array::from_fn(|i| i != leg || tt < w.start || tt >= w.end) };
+            let creep_field = CreepField { model, free: &free, body: &plan_body, feet: &prev_feet, weights: &weights, on_ground: &on_ground, hold_loads_after: f64::INFINITY };
             let creep = if round == 0 { None } else { Some(&creep_field) };
             for i in 0..3 {
                 sb.feet[i] = if i == leg {
