@@ -206,8 +206,13 @@ fn legs_motion(model: &Model, body: &BodyMotion, feet: &[PointMotion; 3], knee: 
 
 impl InputStage {
     pub fn new(model: &Model, t0: f64) -> Result<Self> {
+        Self::with_gait(model, t0, Gait::new(model)?)
+    }
+
+    /// As [`new`](Self::new), with the initial plan `gait` that [`Gait::new`] made for the same
+    /// parameters (a caller's cache: planning is most of the cost of building a simulation).
+    pub fn with_gait(model: &Model, t0: f64, gait: Gait) -> Result<Self> {
         let p = &model.params;
-        let gait = Gait::new(model)?;
         let omega = 2.0 * std::f64::consts::PI * p.input.filter_frequency;
         Ok(match p.input.source {
             InputSource::Gait => InputStage::Gait(gait),

@@ -165,7 +165,7 @@ pub struct GaitParams {
 }
 
 fn default_liftoff_speed() -> f64 {
-    0.03
+    0.04
 }
 fn default_landing_speed() -> f64 {
     0.02
@@ -252,13 +252,14 @@ pub const MOUNT_AZIMUTH: [f64; 3] = [std::f64::consts::PI, std::f64::consts::PI 
 
 impl Params {
     /// Whether two parameter sets give the same gait plan and inverse kinematics: they may
-    /// differ only in the ground contact law (k, c1, c2, no-adhesion) and the solver, which
-    /// the plan does not read. (The plan does read gravity and the masses, through the body
-    /// shift, and the ground height.) Conservative: a NaN anywhere makes it false.
+    /// differ only in the solver and the no-adhesion clamp, which the plan does not read. (The
+    /// plan does read gravity and the masses, through the body shift; the ground height; and
+    /// k, c1, c2, through the planned penetration and creep of the stance feet.)
+    /// Conservative: a NaN anywhere makes it false.
     pub fn same_gait_plan(&self, other: &Params) -> bool {
         let plan_part = |p: &Params| {
             let mut q = *p;
-            q.contact = ContactParams { ground_height: p.contact.ground_height, ..Params::default().contact };
+            q.contact.no_adhesion = Params::default().contact.no_adhesion;
             q.solver = Params::default().solver;
             q
         };
@@ -332,7 +333,7 @@ impl Default for Params {
             gait: GaitParams {
                 cycle_period: 4.6,
                 swing_duration: 0.19,
-                swing_start: [0.85, 2.205, 4.405],
+                swing_start: [0.85, 2.2025, 4.405],
                 step_length: 0.06,
                 step_height: 0.03,
                 body_height: 0.10,

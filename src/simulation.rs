@@ -76,8 +76,24 @@ impl Simulation {
     /// same plan ([`Params::same_gait_plan`]). A target out of reach is then found when the
     /// run gets there, as a typed error, instead of up front.
     pub fn with_plan_check(params: &Params, t0: f64, check_plan: bool) -> Result<Self> {
+        Self::build(params, t0, check_plan, None)
+    }
+
+    /// As [`with_plan_check`](Self::with_plan_check) without the check, from the initial gait
+    /// plan `gait` that an earlier build with the same parameters made (see
+    /// [`Params::same_gait_plan`]; [`InputStage::gait`] of a fresh simulation gives it). The
+    /// FMU keeps one, so that fmi2Reset followed by a new initialisation, or restoring an FMU
+    /// state, does not plan the walk again (about 10 ms, 60 ms with the check).
+    pub fn with_initial_gait(params: &Params, t0: f64, gait: crate::gait::Gait) -> Result<Self> {
+        Self::build(params, t0, false, Some(gait))
+    }
+
+    fn build(params: &Params, t0: f64, check_plan: bool, gait: Option<crate::gait::Gait>) -> Result<Self> {
         let model = Model::new(params)?;
-        let input = InputStage::new(&model, t0)?;
+        let input = match gait {
+            Some(g) => InputStage::with_gait(&model, t0, g)?,
+            None => InputStage::new(&model, t0)?,
+        };
         if check_plan && let InputStage::Gait(_) = &input {
             // Reachability of the nominal plan over the first cycle, on a grid fine enough to
             // see every swing (later plans are checked as the replans make them).

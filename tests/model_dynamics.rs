@@ -82,17 +82,26 @@ fn free_floating_robot_conserves_momentum_while_the_legs_walk() {
     p.contact.c1 = 0.0;
     p.contact.c2 = 0.0;
     p.solver.settle = false;
+    // The drift left is the integrator's: over the cycle it is 1.0e-7, 1.8e-8 and 9.5e-10 of
+    // the angular momentum at rtol 1e-11, 1e-12 and 1e-13 (the swing legs' jerk reaches
+    // 6.6e4 rad/s^3 as the feet slow into their landings; the old gait's stayed under 1e-9 at
+    // 1e-11), and 6.9e-10 at 1e-13 with the steps stopped every millisecond, as here.
     p.solver.method = Method::Dopri5;
-    p.solver.rtol = 1e-11;
-    p.solver.atol = 1e-13;
+    p.solver.rtol = 1e-13;
+    p.solver.atol = 1e-15;
     let mut sim = Simulation::new(&p).unwrap();
     // Give the platform an initial twist so that the momenta are not zero.
     sim.state.base.twist.w = Vector3::new(0.3, -0.2, 0.5);
-    sim.state.base.twist.v = Vector3::new(0.1, 0.05, -0.02);
+    // Upward, faster than any foot moves down: no foot ever reaches the ground, which the gait
+    // would take for a stance to replan from (with no foot down the plan goes on as made).
+    sim.state.base.twist.v = Vector3::new(0.1, 0.05, 0.3);
     let (_, d0) = sim.evaluate().unwrap();
     let (l0, h0) = (d0.momentum_linear, d0.momentum_angular);
-    for k in 1..=46 {
-        sim.advance_to(0.1 * k as f64).unwrap();
+    for k in 1..=4600 {
+        sim.advance_to(1e-3 * k as f64).unwrap();
+        if k % 100 != 0 {
+            continue;
+        }
         let (_, d) = sim.evaluate().unwrap();
         // Angular momentum about the world origin: with L constant it is conserved too.
         assert!((d.momentum_linear - l0).norm() < 1e-9 * l0.norm(), "t = {}: linear momentum drift {:e}", sim.time(), (d.momentum_linear - l0).norm());
@@ -333,20 +342,28 @@ fn contact_jacobian_matches_finite_differences_in_stance() {
     }
 }
 
-/// The plan-check cache of the FMU relies on this: only the contact law and the solver may
-/// differ between two parameter sets that share a gait plan.
+/// The plan-check cache of the FMU relies on this: only the no-adhesion clamp and the solver
+/// may differ between two parameter sets that share a gait plan (the plan reads the ground's
+/// k, c1, c2 for the stance feet's penetration and creep).
 #[test]
-fn same_gait_plan_ignores_only_contact_law_and_solver() {
+fn same_gait_plan_ignores_only_the_clamp_and_the_solver() {
     let p = Params::default();
     let mut q = p;
-    q.contact.k = 3e6;
-    q.contact.c1 = 10.0;
-    q.contact.c2 = 20.0;
     q.contact.no_adhesion = false;
     q.solver.rtol = 1e-8;
+    q.solver.method = Method::Dopri5;
     assert!(p.same_gait_plan(&q));
+    // and the plans are indeed the same, to the bit.
+    let (a, b) = (triwheel::gait::OpenLoop::until(&triwheel::model::Model::new(&p).unwrap(), 4.7).unwrap(), triwheel::gait::OpenLoop::until(&triwheel::model::Model::new(&q).unwrap(), 4.7).unwrap());
+    for k in 0..=470 {
+        let t = k as f64 * 0.01;
+        assert_eq!(a.sample(t), b.sample(t), "t = {t}");
+    }
     for change in [
         (|r: &mut Params| r.contact.ground_height = 0.01) as fn(&mut Params),
+        |r| r.contact.k = 3e6,
+        |r| r.contact.c1 = 10.0,
+        |r| r.contact.c2 = 20.0,
         |r| r.gait.step_length *= 1.1,
         |r| r.leg[1].link[2].body.mass *= 1.1,
         |r| r.gravity = 9.0,
@@ -366,17 +383,19 @@ fn same_gait_plan_ignores_only_contact_law_and_solver() {
 /// hold's target vertical acceleration -(2 zdot / T + z / T^2): checked by the central
 /// difference of the rim point's vertical velocity (the natural kinematics, not the mixture the
 /// share is solved from) between states a moment before and after, moved along that rate.
+/// The default gait never grazes the ground (it pushes off and lands at a speed); this is
+/// [`grazing`], sampled where its left wheel rests (1.422..1.434 s).
 #[test]
 fn a_sliding_wheel_gets_the_vertical_acceleration_of_its_hold() {
     use triwheel::contact::ContactMode;
     use triwheel::dynamics::{self, SLIDING_HOLD_TIME};
     use triwheel::state::StateRate;
-    let mut p = Params::default();
+    let mut p = grazing();
     p.solver.sliding = true;
     let mut sim = Simulation::new(&p).unwrap();
     let mut checked = 0;
-    for k in 0..40 {
-        let t = 0.838 + k as f64 * 2.5e-4;
+    for k in 0..80 {
+        let t = 1.418 + k as f64 * 2.5e-4;
         sim.advance_to(t).unwrap();
         let (_, d) = sim.evaluate().unwrap();
         let modes = d.feet.map(|f| f.contact.mode());
@@ -398,15 +417,25 @@ fn a_sliding_wheel_gets_the_vertical_acceleration_of_its_hold() {
         assert!((fd - target).abs() < 1e-6 + 1e-4 * target.abs(), "t {t} foot {}: vertical acceleration {fd} vs the hold's {target} (lambda {lambda})", i + 1);
         checked += 1;
     }
-    assert!(checked >= 10, "only {checked} sliding states in the left liftoff's chatter window");
+    assert!(checked >= 10, "only {checked} sliding states in the left wheel's grazing window");
 }
 
-/// Sliding takes the chatter out: fewer right-hand sides per default cycle (measured 20.2k
-/// against 30.9k), and the resting wheels are on the sliding branch at some outputs.
+/// A cycle whose wheels graze the ground: the swing feet land at zero speed
+/// (`gait.landing_speed` 0) on stiff ground (k = 1e6 N/m), so the left wheel settles onto the
+/// surface with um/s and the raw law bounces it (chatter; the default gait lands at 20 mm/s).
+fn grazing() -> Params {
+    let mut p = Params::default();
+    p.gait.landing_speed = 0.0;
+    p.contact.k = 1e6;
+    p
+}
+
+/// Sliding takes the chatter out: fewer right-hand sides per grazing cycle (measured 44.0k
+/// against 77.9k), and the resting wheels are on the sliding branch at some outputs.
 #[test]
-fn sliding_wheels_take_the_chatter_out_of_the_default_cycle() {
+fn sliding_wheels_take_the_chatter_out_of_a_grazing_cycle() {
     let cost = |sliding: bool| {
-        let mut p = Params::default();
+        let mut p = grazing();
         p.solver.sliding = sliding;
         let mut sim = Simulation::new(&p).unwrap();
         let mut resting = 0;

@@ -64,23 +64,26 @@ fn unreachable_target_is_a_typed_error_naming_the_leg() {
 #[test]
 fn joint_rates_match_finite_differences_of_the_prescribed_angles() {
     // qd and qdd come from the Jacobian and its derivative; an independent check is the
-    // central difference of q(t) (and of qd(t)) along the built-in gait.
+    // fourth-order central difference of q(t) (and of qd(t)) along the built-in gait: its
+    // error is h^4 q^(5) / 30, where the second-order one's, h^2 q''' / 6, is 1e-6 rad/s already
+    // (the swing knee's jerk reaches 6.6e4 rad/s^3 where the foot slows into its landing glide).
     // The gait replans from the state at its replan times, so the plan is sampled as the run
     // reaches it.
     let mut sim = Simulation::new(&Params::default()).unwrap();
     let h = 1e-5;
     let mut worst_v = 0.0f64;
     let mut worst_a = 0.0f64;
+    // f at t - 2h, t - h, t + h, t + 2h.
+    let d4 = |f: [f64; 4]| (8.0 * (f[2] - f[1]) - (f[3] - f[0])) / (12.0 * h);
     for k in 1..460 {
         let t = k as f64 * 0.01 + 0.0033;
         sim.advance_to(t).unwrap();
         let m = sim.input.evaluate(&sim.model, t).unwrap();
-        let mp = sim.input.evaluate(&sim.model, t + h).unwrap();
-        let mm = sim.input.evaluate(&sim.model, t - h).unwrap();
+        let near = [-2.0, -1.0, 1.0, 2.0].map(|n| sim.input.evaluate(&sim.model, t + n * h).unwrap());
         for i in 0..3 {
             for j in 0..3 {
-                let fd_v = (mp.legs[i].q[j] - mm.legs[i].q[j]) / (2.0 * h);
-                let fd_a = (mp.legs[i].qd[j] - mm.legs[i].qd[j]) / (2.0 * h);
+                let fd_v = d4(near.each_ref().map(|x| x.legs[i].q[j]));
+                let fd_a = d4(near.each_ref().map(|x| x.legs[i].qd[j]));
                 worst_v = worst_v.max((fd_v - m.legs[i].qd[j]).abs());
                 worst_a = worst_a.max((fd_a - m.legs[i].qdd[j]).abs());
             }

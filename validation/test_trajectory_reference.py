@@ -1,7 +1,7 @@
 """Issue 4: the default walking cycle simulated independently (validation/trajectory_reference.py:
 Pinocchio floating-base dynamics integrated by scipy DOP853, rtol 1e-9, atol 1e-11, contact
 switches located by events), driven by the FMU's own joint motion (quintic Hermite between the
-1 ms samples), compared with the FMU's joint load torques and gait events.
+samples of a 0.25 ms run), compared with the FMU's joint load torques and gait events (1 ms).
 
 The whole cycle is integrated, COMPARE_STOP = STOP_TIME = 4.6 s, so the left (0.83 s), right
 (2.2 s) and rear (4.4-4.54 s) legs' swings are all covered (about 50 s on a 2-core machine); the
@@ -27,7 +27,12 @@ DT = 1e-3
 TOL_TAU = 1e-3  # N m
 WINDOW = 0.005  # s either side of a switch
 EVENT_TOL = 1e-3  # s
-TOL_INTERP_Q = 1e-9  # rad, quintic Hermite vs the FMU at 0.25 ms
+TOL_INTERP_Q = 1e-9  # rad, quintic Hermite vs the FMU between its samples
+# The joint motion's samples: a quintic Hermite between 1 ms samples is off by up to 8.4e-8 rad
+# (the swing knee's jerk reaches 6.6e4 rad/s^3 where a foot slows into its landing glide);
+# between 0.25 ms samples the error is 2^6 smaller in theory, measured below.
+MOTION_DT = DT / 4
+JOINT_OUTPUTS = [f"leg[{i}].joint[{j}].{w}" for i in LEGS for j in LINKS for w in ("q", "qd", "qdd")]
 REAR_SWING_FROM = 4.3  # s: start of the reported rear-swing part
 
 
@@ -40,18 +45,25 @@ def traj_run(fmu_path):
 
 
 @pytest.fixture(scope="session")
-def trajectory(fmu_path, traj_run):
+def motion_run(fmu_path):
+    """The joint motion's samples (q, qd, qdd of the nine joints) every MOTION_DT."""
+    res = simulate_fmu(fmu_path, stop_time=STOP_TIME, output_interval=MOTION_DT, output=JOINT_OUTPUTS)
+    return {n: np.asarray(res[n], dtype=float) for n in res.dtype.names}
+
+
+@pytest.fixture(scope="session")
+def trajectory(fmu_path, traj_run, motion_run):
     model = TriWheelPinocchio.from_fmu(fmu_path)
-    ref = TrajectoryReference(model, joint_motion(traj_run))
+    ref = TrajectoryReference(model, joint_motion(motion_run))
     sel = traj_run["time"] <= COMPARE_STOP + 1e-9
     sub = {k: v[sel] for k, v in traj_run.items()}
     traj = ref.simulate(sub["time"], initial_base_state(traj_run), rtol=1e-9, atol=1e-11, method="DOP853")
     return sub, traj, ref.outputs(sub, traj)
 
 
-def test_interpolated_joint_motion_matches_finer_fmu_run(fmu_path, traj_run):
-    fine = simulate_fmu(fmu_path, stop_time=STOP_TIME, output_interval=DT / 4)
-    motion = joint_motion(traj_run)
+def test_interpolated_joint_motion_matches_finer_fmu_run(fmu_path, motion_run):
+    fine = simulate_fmu(fmu_path, stop_time=STOP_TIME, output_interval=MOTION_DT / 4, output=JOINT_OUTPUTS)
+    motion = joint_motion(motion_run)
     t = np.asarray(fine["time"], float)
     worst = {"q": 0.0, "qd": 0.0, "qdd": 0.0}
     cols = {w: joint_columns({n: np.asarray(fine[n], float) for n in fine.dtype.names}, w) for w in worst}
@@ -59,7 +71,7 @@ def test_interpolated_joint_motion_matches_finer_fmu_run(fmu_path, traj_run):
         vals = motion(t[k])
         for w, v in zip(worst, vals):
             worst[w] = max(worst[w], float(np.max(np.abs(v - cols[w][k]))))
-    print(f"\nquintic Hermite vs FMU at 0.25 ms: max |err| q {worst['q']:.2e} rad, qd {worst['qd']:.2e} rad/s, "
+    print(f"\nquintic Hermite between {MOTION_DT * 1e3:g} ms samples vs FMU at {MOTION_DT / 4 * 1e3:g} ms: max |err| q {worst['q']:.2e} rad, qd {worst['qd']:.2e} rad/s, "
           f"qdd {worst['qdd']:.2e} rad/s2")
     assert worst["q"] <= TOL_INTERP_Q, f"interpolated q: max |err| {worst['q']:.3e} rad > tolerance {TOL_INTERP_Q} rad"
 

@@ -36,7 +36,7 @@ pub struct Snapshot {
 }
 
 pub struct Instance {
-    table: Table,
+    table: &'static Table,
     logger: Logger,
     mode: Mode,
     params: Params,
@@ -54,10 +54,12 @@ pub struct Instance {
     /// Addresses of the FMU states this instance handed out, so a foreign or freed pointer
     /// is refused instead of dereferenced.
     states: Vec<usize>,
-    /// Parameters and start time of the last gait plan found reachable: a study that resets
-    /// the instance and changes only the contact law or the solver skips the plan check (a
-    /// fiftieth of a default run). A cache, not FMU state: it survives fmi2Reset.
-    plan_checked: std::cell::Cell<Option<(Params, f64)>>,
+    /// Parameters and start time of the last gait plan found reachable, and that initial
+    /// plan: a host that resets the instance, or restores a state, with parameters that give
+    /// the same plan (they may differ in the solver) neither checks nor plans the walk again
+    /// (60 ms, as much as the default run itself). A cache, not FMU state: it survives
+    /// fmi2Reset.
+    plan_checked: std::cell::RefCell<Option<(Params, f64, Option<crate::gait::Gait>)>>,
 }
 
 /// The most evaluations of the dynamics one fmi2DoStep may take (a few seconds of work): a
@@ -126,7 +128,7 @@ pub fn parse_resource_location(uri: &str) -> Result<PathBuf, String> {
 impl Instance {
     /// fmi2Instantiate without the pointers. On failure the reason has been logged.
     pub fn instantiate(name: Option<&str>, co_simulation: bool, guid: Option<&str>, resource_location: Option<&str>, logger: Logger) -> Option<Instance> {
-        let table = Table::new();
+        let table = Table::shared();
         let fail = |msg: String| {
             logger.log_always(Status::Error, &format!("fmi2Instantiate: {msg}"));
         };
@@ -184,7 +186,7 @@ impl Instance {
             outputs_valid: false,
             resources,
             states: Vec::new(),
-            plan_checked: std::cell::Cell::new(None),
+            plan_checked: std::cell::RefCell::new(None),
         };
         let res = inst.resources.as_ref().map_or_else(|| "no resource directory".to_string(), |p| format!("resource directory {}", p.display()));
         inst.logger.log(Status::Ok, &format!("fmi2Instantiate: instance \"{}\" ready, {res}", name.unwrap_or("")));
@@ -274,12 +276,29 @@ impl Instance {
         Status::Ok
     }
 
+    /// A new simulation of `params` from `start_time`, its gait plan checked (when `check`)
+    /// unless the cached plan is the same plan, in which case that plan is taken as is.
+    fn simulation_for(&self, params: &Params, start_time: f64, check: bool) -> Result<Simulation, ModelError> {
+        // The plan itself is reused only for the very same parameters (it keeps a copy of
+        // them); a plan that differs only in the solver is made again but not checked again.
+        let (same_plan, gait) = match &*self.plan_checked.borrow() {
+            Some((p, t, gait)) if *t == start_time && p.same_gait_plan(params) => (true, gait.as_ref().filter(|_| p == params).cloned()),
+            _ => (false, None),
+        };
+        let sim = match gait {
+            Some(gait) => Simulation::with_initial_gait(params, start_time, gait)?,
+            None => Simulation::with_plan_check(params, start_time, check && !same_plan)?,
+        };
+        if check && !same_plan {
+            *self.plan_checked.borrow_mut() = Some((*params, start_time, sim.input.gait().cloned()));
+        }
+        Ok(sim)
+    }
+
     /// The simulation the current parameters and inputs describe, at the start time.
     fn build_sim(&self) -> Result<Simulation, ModelError> {
         self.params.validate()?;
-        let known = matches!(self.plan_checked.get(), Some((p, t)) if t == self.start_time && p.same_gait_plan(&self.params));
-        let mut sim = Simulation::with_plan_check(&self.params, self.start_time, !known)?;
-        self.plan_checked.set(Some((self.params, self.start_time)));
+        let mut sim = self.simulation_for(&self.params, self.start_time, true)?;
         let offset = match self.params.input.source {
             InputSource::Gait => None,
             InputSource::PoseTargets => Some(0),
@@ -954,7 +973,7 @@ impl Instance {
             // The plan was checked when the state's instance was initialised; a target out of
             // reach is found as a typed error when the run gets there.
             params.validate().map_err(|e| format!("refused: {e}"))?;
-            let mut sim = Simulation::with_plan_check(&params, start_time, false).map_err(|e| format!("rebuilding the simulation: {e}"))?;
+            let mut sim = self.simulation_for(&params, start_time, false).map_err(|e| format!("rebuilding the simulation: {e}"))?;
             sim.state = state;
             sim.integrator.as_dyn().set_next_step(h_next);
             let has_filter = r.flag("the filter flag")?;

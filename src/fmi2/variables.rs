@@ -188,6 +188,13 @@ fn input_dependencies(name: &str, input_vars: &[usize]) -> Vec<usize> {
 }
 
 impl Table {
+    /// The table, built once per process: its start values come from the initial gait plan
+    /// (about 10 ms), which fmi2Instantiate would otherwise pay for every instance.
+    pub fn shared() -> &'static Table {
+        static TABLE: std::sync::OnceLock<Table> = std::sync::OnceLock::new();
+        TABLE.get_or_init(Table::new)
+    }
+
     pub fn new() -> Table {
         let fields = params::fields();
         let defaults = Params::default();
