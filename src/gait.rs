@@ -947,6 +947,14 @@ impl Gait {
         Ok(gait)
     }
 
+    /// The robot's pose at t = 0 (at rest in the initial stance), which [`Gait::new`]'s plan
+    /// starts from, without planning the walk (10 ms): the FMU's start values of the external
+    /// inputs are this pose. The positions are the plan's at t = 0 to the bit (a test checks).
+    pub fn initial_sample(p: &Params) -> GaitSample {
+        let (body, feet) = initial_stance(p);
+        GaitSample { body: BodyMotion { origin: PointMotion::rest(body), ..Default::default() }, feet: feet.map(PointMotion::rest), phase: 0.0, swing_leg: 0 }
+    }
+
     /// Time of the next replan, where the integrator must stop; None when the walk is over.
     pub fn next_replan(&self, p: &Params) -> Option<f64> {
         replan_time(p, self.next)

@@ -344,7 +344,11 @@ impl InputStage {
 
 /// Start values of the pose-target channels: the gait's initial stance.
 pub fn default_pose_targets(gait: &Gait) -> [f64; POSE_CHANNELS] {
-    let s = gait.sample(0.0);
+    pose_targets_of(&gait.sample(0.0))
+}
+
+/// The pose channels (platform origin, zero angles, the three contact points) of a sample.
+pub fn pose_targets_of(s: &crate::gait::GaitSample) -> [f64; POSE_CHANNELS] {
     let b = s.body.origin.pos;
     let mut v = [0.0; POSE_CHANNELS];
     v[0..3].copy_from_slice(b.as_slice());

@@ -79,7 +79,7 @@ fn load(tag: &str) -> (Fmi2Binding, PathBuf) {
 }
 
 fn guid() -> CString {
-    CString::new(Table::shared().guid.clone()).unwrap()
+    CString::new(Table::new().guid.clone()).unwrap()
 }
 
 fn callbacks() -> fmi2CallbackFunctions {
@@ -149,7 +149,7 @@ impl<'a> Inst<'a> {
     }
     /// All outputs in output_table order (integers and booleans as whole numbers).
     fn outputs(&self) -> Vec<f64> {
-        let t = Table::shared();
+        let t = Table::new();
         let (mut rv, mut iv, mut bv) = (Vec::new(), Vec::new(), Vec::new());
         for v in t.outputs() {
             match v.base {
@@ -208,7 +208,7 @@ impl Drop for Inst<'_> {
 }
 
 fn vr_of(name: &str, base: Base) -> fmi2ValueReference {
-    let t = Table::shared();
+    let t = Table::new();
     let v = t.vars.iter().find(|v| v.name == name).unwrap_or_else(|| panic!("no variable {name}"));
     assert_eq!(v.base, base, "{name}");
     v.vr
@@ -272,7 +272,7 @@ fn model_description_is_valid_and_matches_the_binary() {
     let xml = triwheel::fmi2::model_description_xml().unwrap();
     let md = model_description::ModelDescription::from_xml(&xml).unwrap();
     assert_eq!(md.check(), Ok(()));
-    assert_eq!(md.guid, Table::shared().guid);
+    assert_eq!(md.guid, Table::new().guid);
     // Every start value in the XML is what a fresh instance reports in initialisation mode.
     let (b, dir) = load("starts");
     let inst = Inst::new(&b, &dir, "starts");
@@ -899,7 +899,7 @@ struct Layout {
 impl Layout {
     fn of(bytes: &[u8]) -> Layout {
         let glen = u32::from_le_bytes(bytes[12..16].try_into().unwrap()) as usize;
-        Layout { payload: 16 + glen + 8, n_fields: Table::shared().fields.len() }
+        Layout { payload: 16 + glen + 8, n_fields: Table::new().fields.len() }
     }
     fn mode(&self) -> usize {
         self.payload
@@ -942,7 +942,7 @@ fn get_f64(bytes: &[u8], at: usize) -> f64 {
 }
 
 fn field_index(name: &str) -> usize {
-    Table::shared().fields.iter().position(|f| f.name == name).unwrap()
+    Table::new().fields.iter().position(|f| f.name == name).unwrap()
 }
 
 impl Inst<'_> {
@@ -1223,7 +1223,7 @@ fn hostile_random_sequences_child() {
     let (b, dir) = load("hostile");
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(17);
     let (calls, refused, mut instances) = (std::cell::Cell::new(0usize), std::cell::Cell::new(0usize), 0usize);
-    let out_vrs: Vec<u32> = Table::shared().outputs().filter(|v| v.base == Base::Real).map(|v| v.vr).collect();
+    let out_vrs: Vec<u32> = Table::new().outputs().filter(|v| v.base == Base::Real).map(|v| v.vr).collect();
     while calls.get() < n {
         instances += 1;
         let name = format!("hostile-{instances}");

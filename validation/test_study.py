@@ -479,8 +479,10 @@ def weight(fmu_path):
 def test_sinking_run_is_sank_at_the_right_time(fmu_path, client, tmp_path):
     """The FMU starts from its ground law's static equilibrium, each foot m g / (3 k) deep
     (closed form). k = 1 N/m: 16.7 m deep at once, sank at t = 0 (it was "ok" and "fell at
-    0" before). k with m g / (3 k) = 8 mm: not sank at the start; when a leg lifts off, two
-    feet carry the weight and sink past 1 cm; verdict_time is the first such sample of an
+    0" before); the gait then replans from feet 16.7 m under the ground it plans footholds
+    on, finds them out of reach and the run fails, keeping the verdict "sank" at 0 and the
+    time it got to. k with m g / (3 k) = 8 mm: not sank at the start; when a leg lifts off,
+    two feet carry the weight and sink past 1 cm; verdict_time is the first such sample of an
     independent fmpy run."""
     mg = weight(fmu_path)
     k_soft = mg / (3 * 0.008)
@@ -488,8 +490,8 @@ def test_sinking_run_is_sank_at_the_right_time(fmu_path, client, tmp_path):
     df = run_study(small(fmu_path, "sink", pts, stop=1.2), scheduler=client, out=tmp_path / "sink",
                    progress=False, summary=False)
     at_once = df[df["contact.k"] == 1.0].iloc[0]
-    assert at_once["status"] == "ok" and at_once["verdict"] == "sank" and at_once["verdict_time"] == 0.0
-    assert at_once["penetration.max"] >= mg / 3 * (1 - 1e-9)
+    assert at_once["status"] == "failed" and "reach" in at_once["message"], at_once["message"]
+    assert at_once["verdict"] == "sank" and at_once["verdict_time"] == 0.0 and 0 < at_once["t_end"] < 1.2
     later = df[df["contact.k"] == k_soft].iloc[0]
     pens = [f"leg[{i}].contact.penetration" for i in (1, 2, 3)]
     res = simulate_fmu(fmu_path, stop_time=1.2, output_interval=1e-3, start_values={"contact.k": k_soft},
@@ -500,17 +502,21 @@ def test_sinking_run_is_sank_at_the_right_time(fmu_path, client, tmp_path):
     assert later["verdict"] == "sank" and 0 < later["verdict_time"] == t_sank == later["sank_time"]
 
 
+TILT_DEG = 0.02
+
+
 def test_fell_verdict_uses_the_spec_threshold(fmu_path, client, tmp_path):
-    """tilt_deg = 1 in [verdict]: the default gait tilts more than that, so the run "fell",
-    at the first sample of an independent fmpy run with hypot(roll, pitch) > 1 deg."""
+    """tilt_deg = 0.02 in [verdict]: the default gait tilts more than that (0.055 deg in its
+    first swing), so the run "fell", at the first sample of an independent fmpy run with
+    hypot(roll, pitch) > 0.02 deg."""
     s = small(fmu_path, "fell", [{"contact.k": 1e5}], stop=1.2)
-    s["verdict"] = {"tilt_deg": 1.0, "penetration": 1.0}
+    s["verdict"] = {"tilt_deg": TILT_DEG, "penetration": 1.0}
     row = run_study(s, scheduler=client, out=tmp_path / "fell", progress=False, summary=False).iloc[0]
     res = simulate_fmu(fmu_path, stop_time=1.2, output_interval=1e-3, start_values={"contact.k": 1e5},
                        output=["body.roll", "body.pitch"])
     tilt = np.hypot(res["body.roll"], res["body.pitch"])
-    assert (tilt > math.radians(1.0)).any()
-    assert row["verdict"] == "fell" and row["verdict_time"] == res["time"][np.argmax(tilt > math.radians(1.0))]
+    assert (tilt > math.radians(TILT_DEG)).any()
+    assert row["verdict"] == "fell" and row["verdict_time"] == res["time"][np.argmax(tilt > math.radians(TILT_DEG))]
     assert math.isnan(row["sank_time"])
 
 

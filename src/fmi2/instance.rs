@@ -36,7 +36,7 @@ pub struct Snapshot {
 }
 
 pub struct Instance {
-    table: &'static Table,
+    table: Table,
     logger: Logger,
     mode: Mode,
     params: Params,
@@ -128,7 +128,7 @@ pub fn parse_resource_location(uri: &str) -> Result<PathBuf, String> {
 impl Instance {
     /// fmi2Instantiate without the pointers. On failure the reason has been logged.
     pub fn instantiate(name: Option<&str>, co_simulation: bool, guid: Option<&str>, resource_location: Option<&str>, logger: Logger) -> Option<Instance> {
-        let table = Table::shared();
+        let table = Table::new();
         let fail = |msg: String| {
             logger.log_always(Status::Error, &format!("fmi2Instantiate: {msg}"));
         };

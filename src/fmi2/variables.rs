@@ -5,9 +5,9 @@
 //! `modelDescription.xml` and the GUID. Keeping them in one place is what makes a stale
 //! XML/binary pair detectable (the GUID is a hash of this table) instead of silently wrong.
 
-use crate::input_stage::{InputStage, JOINT_CHANNELS, POSE_CHANNELS, default_pose_targets};
+use crate::input_stage::{JOINT_CHANNELS, POSE_CHANNELS};
 use crate::model::Model;
-use crate::params::{self, Field, FieldKind, InputSource, Params, Value};
+use crate::params::{self, Field, FieldKind, Params, Value};
 use crate::outputs::OutputKind;
 use model_description::{Causality, Initial, Variability};
 
@@ -136,20 +136,17 @@ fn input_channels() -> Vec<(String, &'static str, String)> {
 /// The model's own start targets for default parameters, so that an FMU run whose inputs
 /// were never set is the same run as the library's.
 fn default_input_start() -> [f64; N_INPUTS] {
+    // The initial pose, without planning the walk (fmi2Instantiate builds this table).
     let mut out = [0.0; N_INPUTS];
-    let mut p = Params::default();
-    if let Ok(model) = Model::new(&p)
-        && let Ok(gait) = crate::gait::Gait::new(&model)
-    {
-        out[..POSE_CHANNELS].copy_from_slice(&default_pose_targets(&gait));
-    }
-    p.input.source = InputSource::JointAngles;
-    if let Ok(model) = Model::new(&p)
-        && let Ok(stage) = InputStage::new(&model, 0.0)
-        && let Some(f) = stage.filter()
-        && f.u.len() == JOINT_CHANNELS
-    {
-        out[POSE_CHANNELS..].copy_from_slice(&f.u);
+    let p = Params::default();
+    let s = crate::gait::Gait::initial_sample(&p);
+    out[..POSE_CHANNELS].copy_from_slice(&crate::input_stage::pose_targets_of(&s));
+    if let Ok(model) = Model::new(&p) {
+        for i in 0..3 {
+            if let Ok(m) = crate::input_stage::leg_motion(&model, i, &s.body, &s.feet[i], p.gait.knee, 0.0) {
+                out[POSE_CHANNELS + 3 * i..POSE_CHANNELS + 3 * i + 3].copy_from_slice(&m.q);
+            }
+        }
     }
     out
 }
@@ -188,13 +185,6 @@ fn input_dependencies(name: &str, input_vars: &[usize]) -> Vec<usize> {
 }
 
 impl Table {
-    /// The table, built once per process: its start values come from the initial gait plan
-    /// (about 10 ms), which fmi2Instantiate would otherwise pay for every instance.
-    pub fn shared() -> &'static Table {
-        static TABLE: std::sync::OnceLock<Table> = std::sync::OnceLock::new();
-        TABLE.get_or_init(Table::new)
-    }
-
     pub fn new() -> Table {
         let fields = params::fields();
         let defaults = Params::default();
@@ -368,6 +358,22 @@ fn guid_of(vars: &[Variable]) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::input_stage::{InputStage, default_pose_targets};
+    use crate::params::InputSource;
+
+    /// The input start values come from the initial pose without planning; they are the
+    /// planned gait's own pose and joint angles at t = 0, to the bit.
+    #[test]
+    fn input_start_values_are_the_planned_gaits_pose_at_t0() {
+        let mut p = Params::default();
+        let gait = crate::gait::Gait::new(&Model::new(&p).unwrap()).unwrap();
+        let mut want = default_pose_targets(&gait).to_vec();
+        p.input.source = InputSource::JointAngles;
+        let stage = InputStage::new(&Model::new(&p).unwrap(), 0.0).unwrap();
+        want.extend_from_slice(&stage.filter().unwrap().u);
+        let got = default_input_start();
+        assert_eq!(got.map(f64::to_bits).to_vec(), want.iter().map(|x| x.to_bits()).collect::<Vec<_>>(), "{got:?} vs {want:?}");
+    }
 
     #[test]
     fn value_references_are_dense_and_unique_per_type() {

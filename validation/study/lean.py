@@ -27,7 +27,9 @@ results are identical, not merely close:
   after every `fmi2DoStep`; on fmi2Discard fmpy asks `fmi2Terminated` and, if set, records
   one last row at `fmi2LastSuccessfulTime` and stops; if not set it records the unchanged
   time again and retries the same step (kept here, bounded only by the timeout);
-- any other status worse than fmi2Warning raises fmpy's `FMICallException`;
+- any other status worse than fmi2Warning raises fmpy's `FMICallException` (here its
+  subclass `StepFailed`, which also carries the rows recorded before the failed step, so that
+  a study can tell a run that sank or fell before the model gave up from one that failed);
 - `fmi2Terminate` at the end.
 
 The timeout (wall clock, checked between steps) is ours: fmpy's own timeout silently
@@ -50,6 +52,14 @@ from fmpy.simulation import (apply_start_values, settable_in_initialization_mode
 # so a row of the result array can be written without building a ctypes object per step.
 _GET_REAL = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.c_void_p, ctypes.c_void_p, ctypes.c_size_t,
                              ctypes.c_void_p)
+
+
+class StepFailed(FMICallException):
+    """fmi2DoStep failed (fmpy's exception); `partial` is the Result up to the last good step."""
+
+    def __init__(self, status, partial):
+        super().__init__(function="fmi2DoStep", status=status)
+        self.partial = partial
 
 
 class Timeout(Exception):
@@ -240,7 +250,7 @@ class Runner:
                 t = nxt[k]
                 k += 1
             elif st != fmi2Discard:
-                raise FMICallException(function="fmi2DoStep", status=st)
+                raise StepFailed(st, Result(buf, out.names, row))
             elif fmu.getBooleanStatus(fmi2Terminated):
                 t = fmu.getRealStatus(fmi2LastSuccessfulTime)
                 sample(row, t)

@@ -167,6 +167,13 @@ def custom_metrics(blob):
     return f
 
 
+def _limits(verdict):
+    """(tilt, penetration) limits of a chunk's verdict spec, metrics' defaults where unset."""
+    lim = verdict or {}
+    return (lim.get("tilt", math.radians(metrics.FALL_TILT_DEG)),
+            lim.get("penetration", metrics.SINK_PENETRATION))
+
+
 def run_one(sha, key, params, chunk) -> dict:
     """One point -> one result row (status and verdict ok / ... / failed / timeout), never raising.
 
@@ -203,6 +210,14 @@ def run_one(sha, key, params, chunk) -> dict:
         m = _nan_metrics(metrics.names(groups, record, custom))
         m["verdict"] = "failed"
         row.update(status="failed", message=msg, t_end=math.nan)
+        # A run that sank or fell before the model gave up (a foot out of reach, say) has that
+        # verdict, with its time: it is the physical answer, the failure its consequence.
+        partial = getattr(e, "partial", None)
+        if partial is not None and len(partial["time"]):
+            v = metrics.verdict(partial, *_limits(chunk.get("verdict")))
+            if v["verdict"] != "ok":
+                m.update(v)
+            row["t_end"] = float(partial["time"][-1])
     row["wall_time"] = time.perf_counter() - t0
     # CPU time of this thread (the FMU is single-threaded): wall_time well above it means
     # the worker was starved by other processes on its host, not that the run was slow.
