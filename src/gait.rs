@@ -642,7 +642,10 @@ impl CreepField<'_> {
             legs[i] = crate::input_stage::leg_motion(self.model, i, &bm, &feet[i], p.gait.knee, t)?;
         }
         let base = BaseState { pos: body.pos, rot: UnitQuaternion::identity(), twist: Motion { w: Vector3::zeros(), v: body.vel } };
-        let d = dynamics::evaluate(self.free, &base, &legs);
+        // Only the platform's acceleration and composite inertia are read: the rates-only
+        // sweep (the same bits as the full one; not an integrator evaluation, so outside the
+        // step's evaluation budget).
+        let d = dynamics::evaluate_in(self.free, &base, &legs, false, &[crate::contact::ContactMode::Free; 3]);
         let wrench = d.composite.apply(&Motion { w: -d.base_acc.w, v: body.acc - d.base_acc.v });
         let w = (self.weights)(t);
         // F_i = w_i (l + mu J r_i), J r = z x r; sum F_i = F, sum (r_i x F_i).z = M.

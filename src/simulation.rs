@@ -60,8 +60,8 @@ pub struct DenseAhead {
 }
 
 impl Simulation {
-    /// Validates, builds the model and the input stage, checks that the whole gait plan is
-    /// reachable, and puts the platform at its planned initial pose (settled on the ground when
+    /// Validates, builds the model and the input stage, checks that the initial gait plan is
+    /// reachable up to its first replan (each replan checks its own plan), and puts the platform at its planned initial pose (settled on the ground when
     /// `solver.settle`).
     pub fn new(params: &Params) -> Result<Self> {
         Self::with_start_time(params, 0.0)
@@ -72,7 +72,7 @@ impl Simulation {
     }
 
     /// As [`with_start_time`](Self::with_start_time); `check_plan = false` skips the
-    /// reachability check of the whole gait plan, for a caller that has already checked the
+    /// reachability check of the initial gait plan, for a caller that has already checked the
     /// same plan ([`Params::same_gait_plan`]). A target out of reach is then found when the
     /// run gets there, as a typed error, instead of up front.
     pub fn with_plan_check(params: &Params, t0: f64, check_plan: bool) -> Result<Self> {
@@ -94,18 +94,12 @@ impl Simulation {
             Some(g) => InputStage::with_gait(&model, t0, g)?,
             None => InputStage::new(&model, t0)?,
         };
-        if check_plan && let InputStage::Gait(_) = &input {
-            // Reachability of the nominal plan over the first cycle, on a grid fine enough to
-            // see every swing (later plans are checked as the replans make them).
-            let horizon = t0 + params.gait.cycle_period + 1.0;
-            let nominal = crate::gait::OpenLoop::until(&model, horizon)?;
-            let end = nominal.end_time().min(horizon).max(t0);
-            let n = ((end - t0) / 2e-3).ceil() as usize + 1;
-            for k in 0..=n {
-                let t = t0 + (end - t0) * k as f64 / n as f64;
-                let s = nominal.sample(t);
-                crate::input_stage::legs_for_plan(&model, &s.body, &s.feet, t)?;
-            }
+        if check_plan && let InputStage::Gait(g) = &input {
+            // Reachability of the initial plan up to its first replan (each replan checks the
+            // plan it makes in the same way). A check of the whole cycle's nominal plan up front
+            // cost as much as the run's own replans (40 ms) and could only guess: the plans the
+            // run makes follow the measured state, not the nominal one.
+            check_reach(&model, g, t0)?;
         }
         let pres = input.evaluate(&model, t0)?;
         let body = &pres.plan.body;
@@ -284,14 +278,7 @@ impl Simulation {
             }
         };
         g.replan(model, s.time, &measured)?;
-        let until = g.next_replan(&model.params).map_or(g.end_time(), |t| t + 0.05).max(s.time);
-        let n = ((until - s.time) / 5e-3).ceil().max(1.0) as usize;
-        for k in 0..=n {
-            let t = s.time + (until - s.time) * k as f64 / n as f64;
-            let plan = g.sample(t);
-            crate::input_stage::legs_for_plan(model, &plan.body, &plan.feet, t)?;
-        }
-        Ok(())
+        check_reach(model, g, s.time)
     }
 
     /// Prescribed motion and dynamics at the current state.
@@ -384,4 +371,19 @@ pub fn settle(model: &Model, pres: &Prescribed, planned: &BaseState) -> Result<B
         return Err(Error::Integration { time: 0.0, cause: format!("could not settle the robot on the ground (residual {:e}); check gait.body_height and the leg geometry", r.norm()) });
     }
     Ok(pose(&x))
+}
+
+/// Checks that the gait's current plan is reachable from `from` up to its next replan (and
+/// 50 ms on), every 5 ms: a target out of reach is a typed error naming the leg, the time and
+/// the parameters the plan comes from, found when the plan is made rather than when the run
+/// gets there.
+fn check_reach(model: &Model, g: &crate::gait::Gait, from: f64) -> Result<()> {
+    let until = g.next_replan(&model.params).map_or(g.end_time(), |t| t + 0.05).max(from);
+    let n = ((until - from) / 5e-3).ceil().max(1.0) as usize;
+    for k in 0..=n {
+        let t = from + (until - from) * k as f64 / n as f64;
+        let plan = g.sample(t);
+        crate::input_stage::legs_for_plan(model, &plan.body, &plan.feet, t)?;
+    }
+    Ok(())
 }
