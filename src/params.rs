@@ -165,7 +165,7 @@ pub struct GaitParams {
 }
 
 fn default_liftoff_speed() -> f64 {
-    0.04
+    0.05
 }
 fn default_landing_speed() -> f64 {
     0.02
@@ -333,7 +333,7 @@ impl Default for Params {
             gait: GaitParams {
                 cycle_period: 4.6,
                 swing_duration: 0.19,
-                swing_start: [0.85, 2.2025, 4.405],
+                swing_start: [0.85, 2.204, 4.403],
                 step_length: 0.06,
                 step_height: 0.03,
                 body_height: 0.10,

@@ -384,7 +384,7 @@ fn same_gait_plan_ignores_only_the_clamp_and_the_solver() {
 /// difference of the rim point's vertical velocity (the natural kinematics, not the mixture the
 /// share is solved from) between states a moment before and after, moved along that rate.
 /// The default gait never grazes the ground (it pushes off and lands at a speed); this is
-/// [`grazing`], sampled where its left wheel rests (1.422..1.434 s).
+/// [`grazing`], every 0.25 ms, checked wherever a wheel rests.
 #[test]
 fn a_sliding_wheel_gets_the_vertical_acceleration_of_its_hold() {
     use triwheel::contact::ContactMode;
@@ -394,8 +394,8 @@ fn a_sliding_wheel_gets_the_vertical_acceleration_of_its_hold() {
     p.solver.sliding = true;
     let mut sim = Simulation::new(&p).unwrap();
     let mut checked = 0;
-    for k in 0..80 {
-        let t = 1.418 + k as f64 * 2.5e-4;
+    for k in 1..=18400 {
+        let t = k as f64 * 2.5e-4;
         sim.advance_to(t).unwrap();
         let (_, d) = sim.evaluate().unwrap();
         let modes = d.feet.map(|f| f.contact.mode());
@@ -417,21 +417,21 @@ fn a_sliding_wheel_gets_the_vertical_acceleration_of_its_hold() {
         assert!((fd - target).abs() < 1e-6 + 1e-4 * target.abs(), "t {t} foot {}: vertical acceleration {fd} vs the hold's {target} (lambda {lambda})", i + 1);
         checked += 1;
     }
-    assert!(checked >= 10, "only {checked} sliding states in the left wheel's grazing window");
+    assert!(checked >= 10, "only {checked} sliding states in the grazing cycle");
 }
 
 /// A cycle whose wheels graze the ground: the swing feet land at zero speed
-/// (`gait.landing_speed` 0) on stiff ground (k = 1e6 N/m), so the left wheel settles onto the
-/// surface with um/s and the raw law bounces it (chatter; the default gait lands at 20 mm/s).
+/// (`gait.landing_speed` 0), so a wheel comes back to the surface with um/s after its landing
+/// (the right one at 2.65 s) and the raw law bounces it (chatter; the default gait lands at
+/// 20 mm/s and never grazes).
 fn grazing() -> Params {
     let mut p = Params::default();
     p.gait.landing_speed = 0.0;
-    p.contact.k = 1e6;
     p
 }
 
-/// Sliding takes the chatter out: fewer right-hand sides per grazing cycle (measured 44.0k
-/// against 77.9k), and the resting wheels are on the sliding branch at some outputs.
+/// Sliding takes the chatter out: fewer right-hand sides per grazing cycle (measured 37.4k
+/// against 60.6k), and the resting wheels are on the sliding branch at some outputs (14).
 #[test]
 fn sliding_wheels_take_the_chatter_out_of_a_grazing_cycle() {
     let cost = |sliding: bool| {
