@@ -11,14 +11,15 @@ the other legs'). Measured on this model (1 ms grid, windows of +-5 ms, ratios t
 over the cycle):
 
 * at the three landings the torques themselves jump: max |d tau/dt| / median |d tau/dt| is
-  44..2331 for every left-leg joint; asserted > K_RATE = 5;
-* at the liftoffs they do not jump: the gait shifts the weight off the leg before it lifts, the
-  force fades to zero continuously and |d tau/dt| stays at its usual size (ratios 0.2..9.6,
-  several below 5; the left leg's own liftoff 0.2..0.3, its jump comes 6 to 7 ms later with the
-  first re-touch). What does change abruptly there is the torque rate (a kink): max
-  |d2 tau/dt2| / median |d2 tau/dt2| is >= 142 at all six events for all three joints; asserted
-  > K_KINK = 20 at every event. The literal |d tau/dt| criterion at the liftoffs is kept as a
-  strict xfail that documents the disagreement.
+  43..791 for every left-leg joint; asserted > K_RATE = 5;
+* at the liftoffs the gait pushes off (a 10 ms ramp to gait.liftoff_speed), and the left leg's
+  torques jump there too (ratios 23..531), except one: its own hip joint[1] at its own liftoff
+  (0.5). The gait hands that foot's share of the horizontal ground force to the stance feet in
+  the 0.12 s before it lifts (a viscous rim that still pushes sideways would be dragged), so the
+  hip, whose axis is vertical, has no load to drop. The literal |d tau/dt| criterion at the
+  liftoffs stays a strict xfail that documents this one disagreement. The torque rate changes
+  abruptly (a kink) at every event: max |d2 tau/dt2| / median |d2 tau/dt2| is >= 57 at all
+  six events for all three joints; asserted > K_KINK = 20 at every event.
 
 Joint angles are continuous: no step above 0.05 rad between samples (so no wrap at +-180 deg).
 """
@@ -112,8 +113,9 @@ def test_left_leg_torque_rates_kink_at_every_event(run, events):
     check(run, all_events(events), 2, K_KINK, "|d2 tau/dt2|")
 
 
-@pytest.mark.xfail(strict=True, reason="measured: at liftoffs the weight is already shifted off the leg, "
-                   "the torques do not jump (|d tau/dt| ratios 0.2..9.6), only their rate kinks")
+@pytest.mark.xfail(strict=True, reason="measured: the left hip joint[1] does not jump at its own liftoff "
+                   "(|d tau/dt| ratio 0.5; 23..531 for the others): its foot's horizontal load is "
+                   "handed to the stance feet before it lifts")
 def test_left_leg_torques_jump_at_every_liftoff(run, events):
     liftoffs = [(label, when) for label, when in all_events(events) if label.endswith("liftoff")]
     check(run, liftoffs, 1, K_RATE, "|d tau/dt|")
