@@ -458,19 +458,24 @@ mod tests {
         p.solver.rtol = 1e-11;
         p.solver.atol = 1e-13;
         let dt = 2e-5;
-        for t in [0.5, 0.95, 2.1] {
+        // Away from the replan times (2.1 s is one: the plan's third derivative jumps there).
+        for t in [0.5, 0.95, 2.13] {
             let mut sim = Simulation::new(&p).unwrap();
             let at = |sim: &mut Simulation, t: f64| {
                 sim.advance_to(t).unwrap();
                 let pres = sim.input.evaluate(&sim.model, t).unwrap();
                 evaluate_with(&sim.model, &sim.state.base, &pres.legs, false, None, true).feet
             };
+            // Fourth-order central differences: the swing foot's jerk (hundreds of m/s^3 in
+            // its fast descent) leaves a second-order difference 1e-7 m/s off.
+            let before2 = at(&mut sim, t - 2.0 * dt);
             let before = at(&mut sim, t - dt);
             let mid = at(&mut sim, t);
             let after = at(&mut sim, t + dt);
+            let after2 = at(&mut sim, t + 2.0 * dt);
             for i in 0..3 {
-                let fd_acc = (after[i].vel.z - before[i].vel.z) / (2.0 * dt);
-                let fd_vel = (after[i].point.z - before[i].point.z) / (2.0 * dt);
+                let fd_acc = (8.0 * (after[i].vel.z - before[i].vel.z) - (after2[i].vel.z - before2[i].vel.z)) / (12.0 * dt);
+                let fd_vel = (8.0 * (after[i].point.z - before[i].point.z) - (after2[i].point.z - before2[i].point.z)) / (12.0 * dt);
                 let scale = 1.0 + mid[i].height_acc.abs();
                 assert!((fd_acc - mid[i].height_acc).abs() < 1e-5 * scale, "t {t} foot {}: h'' {} vs difference {fd_acc}", i + 1, mid[i].height_acc);
                 assert!((fd_vel - mid[i].vel.z).abs() < 1e-8, "t {t} foot {}: h' {} vs difference {fd_vel}", i + 1, mid[i].vel.z);

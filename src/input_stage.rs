@@ -152,6 +152,12 @@ fn legs_one_by_one(model: &Model, body: &BodyMotion, feet: &[PointMotion; 3], kn
     Ok(legs)
 }
 
+/// All three legs' joint motion (angles included) for a plan sample, on the configured knee
+/// branch; a leg out of reach is a typed error naming it.
+pub fn legs_for_plan(model: &Model, body: &BodyMotion, feet: &[PointMotion; 3], t: f64) -> Result<[JointMotion; 3]> {
+    legs_motion(model, body, feet, model.params.gait.knee, t, true)
+}
+
 /// All three legs for one body motion: their closed forms side by side in SIMD lanes, the
 /// same operations as leg by leg (so the same bits; a test checks it), then the angles leg by
 /// leg when asked (a right-hand side needs only their sines and cosines). A leg that fails a reach check, or has a singular
@@ -200,8 +206,13 @@ fn legs_motion(model: &Model, body: &BodyMotion, feet: &[PointMotion; 3], knee: 
 
 impl InputStage {
     pub fn new(model: &Model, t0: f64) -> Result<Self> {
+        Self::with_gait(model, t0, Gait::new(model)?)
+    }
+
+    /// As [`new`](Self::new), with the initial plan `gait` that [`Gait::new`] made for the same
+    /// parameters (a caller's cache: planning is most of the cost of building a simulation).
+    pub fn with_gait(model: &Model, t0: f64, gait: Gait) -> Result<Self> {
         let p = &model.params;
-        let gait = Gait::new(model)?;
         let omega = 2.0 * std::f64::consts::PI * p.input.filter_frequency;
         Ok(match p.input.source {
             InputSource::Gait => InputStage::Gait(gait),
@@ -293,6 +304,14 @@ impl InputStage {
         Ok(())
     }
 
+    /// The built-in gait's next replan time (where the integrator must stop), if any.
+    pub fn next_replan(&self, model: &Model) -> Option<f64> {
+        match self {
+            InputStage::Gait(g) => g.next_replan(&model.params),
+            _ => None,
+        }
+    }
+
     pub fn filter(&self) -> Option<&TargetFilter> {
         match self {
             InputStage::Gait(_) => None,
@@ -306,11 +325,30 @@ impl InputStage {
             InputStage::PoseTargets(f) | InputStage::JointAngles(f) => Some(f),
         }
     }
+
+    /// The built-in gait, whose plan is rebuilt at its replan times (part of the FMU state).
+    pub fn gait(&self) -> Option<&Gait> {
+        match self {
+            InputStage::Gait(g) => Some(g),
+            _ => None,
+        }
+    }
+
+    pub fn gait_mut(&mut self) -> Option<&mut Gait> {
+        match self {
+            InputStage::Gait(g) => Some(g),
+            _ => None,
+        }
+    }
 }
 
 /// Start values of the pose-target channels: the gait's initial stance.
 pub fn default_pose_targets(gait: &Gait) -> [f64; POSE_CHANNELS] {
-    let s = gait.sample(0.0);
+    pose_targets_of(&gait.sample(0.0))
+}
+
+/// The pose channels (platform origin, zero angles, the three contact points) of a sample.
+pub fn pose_targets_of(s: &crate::gait::GaitSample) -> [f64; POSE_CHANNELS] {
     let b = s.body.origin.pos;
     let mut v = [0.0; POSE_CHANNELS];
     v[0..3].copy_from_slice(b.as_slice());
@@ -343,7 +381,7 @@ mod tests {
             let mut p = Params::default();
             p.gait.knee = knee;
             let model = Model::new(&p).unwrap();
-            let gait = Gait::new(&model).unwrap();
+            let gait = crate::gait::OpenLoop::new(&model).unwrap();
             for k in 0..=920 {
                 let t = k as f64 * 5e-3;
                 let angles = k % 4 < 2;

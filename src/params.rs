@@ -149,6 +149,29 @@ pub struct GaitParams {
     /// Number of walking cycles; afterwards the robot stands still.
     pub cycles: u32,
     pub knee: KneeBranch,
+    /// Upward speed of the swing foot, relative to the platform, at the end of its push-off
+    /// ramp (the first 10 ms of the swing): the rim leaves the ground with about this speed
+    /// and crosses z = 0 once, m/s.
+    #[serde(default = "default_liftoff_speed")]
+    pub liftoff_speed: f64,
+    /// Downward speed of the swing foot's rim point over the ground at the planned touchdown,
+    /// m/s (its horizontal speed there is zero); the leg then takes up the load by
+    /// decelerating to rest over `gait.load_time`.
+    #[serde(default = "default_landing_speed")]
+    pub landing_speed: f64,
+    /// Time over which a landed leg takes up its load, s.
+    #[serde(default = "default_load_time")]
+    pub load_time: f64,
+}
+
+fn default_liftoff_speed() -> f64 {
+    0.05
+}
+fn default_landing_speed() -> f64 {
+    0.02
+}
+fn default_load_time() -> f64 {
+    0.05
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -229,13 +252,14 @@ pub const MOUNT_AZIMUTH: [f64; 3] = [std::f64::consts::PI, std::f64::consts::PI 
 
 impl Params {
     /// Whether two parameter sets give the same gait plan and inverse kinematics: they may
-    /// differ only in the ground contact law (k, c1, c2, no-adhesion) and the solver, which
-    /// the plan does not read. (The plan does read gravity and the masses, through the body
-    /// shift, and the ground height.) Conservative: a NaN anywhere makes it false.
+    /// differ only in the solver and the no-adhesion clamp, which the plan does not read. (The
+    /// plan does read gravity and the masses, through the body shift; the ground height; and
+    /// k, c1, c2, through the planned penetration and creep of the stance feet.)
+    /// Conservative: a NaN anywhere makes it false.
     pub fn same_gait_plan(&self, other: &Params) -> bool {
         let plan_part = |p: &Params| {
             let mut q = *p;
-            q.contact = ContactParams { ground_height: p.contact.ground_height, ..Params::default().contact };
+            q.contact.no_adhesion = Params::default().contact.no_adhesion;
             q.solver = Params::default().solver;
             q
         };
@@ -308,16 +332,19 @@ impl Default for Params {
             contact: ContactParams { k: 1e5, c1: 800.0, c2: 800.0, no_adhesion: true, ground_height: 0.0 },
             gait: GaitParams {
                 cycle_period: 4.6,
-                swing_duration: 0.2,
-                swing_start: [0.85, 2.2, 4.4],
+                swing_duration: 0.19,
+                swing_start: [0.85, 2.204, 4.403],
                 step_length: 0.06,
                 step_height: 0.03,
                 body_height: 0.10,
                 stance_radius: 0.22,
                 leg_order: [2, 3, 1],
-                body_shift: 0.95,
+                body_shift: 0.9,
                 cycles: 1,
                 knee: KneeBranch::Up,
+                liftoff_speed: default_liftoff_speed(),
+                landing_speed: default_landing_speed(),
+                load_time: default_load_time(),
             },
             input: InputParams { source: InputSource::Gait, filter_frequency: 10.0 },
             solver: SolverParams {
@@ -616,6 +643,9 @@ const RANGES: &[(&str, f64, f64, &str)] = &[
     ("gait.body_height", 1e-3, 1.0, "1 mm to 1 m"),
     ("gait.stance_radius", 1e-3, 1.0, "1 mm to 1 m"),
     ("gait.body_shift", 0.0, 1.0, "a fraction, 0 to 1 (1 = centre of mass over the stance line)"),
+    ("gait.liftoff_speed", 0.0, 0.5, "0 to 0.5 m/s"),
+    ("gait.landing_speed", 0.0, 0.5, "0 to 0.5 m/s"),
+    ("gait.load_time", 0.005, 0.5, "5 ms to 0.5 s"),
     ("input.filter_frequency", 1e-3, 1e3, "1 mHz to 1 kHz"),
     ("solver.rtol", 1e-14, 0.1, "above the rounding of doubles and at most 10 %"),
     ("solver.atol", 1e-15, 0.1, "above the rounding of doubles and at most 0.1 (m, rad, m/s, rad/s)"),
@@ -704,6 +734,9 @@ pub fn fields() -> Vec<Field> {
     };
     f.push(g("cycle_period", "s", "Period of one walking cycle", |g| g.cycle_period, |g, v| g.cycle_period = v));
     f.push(g("swing_duration", "s", "Duration of one swing, liftoff to landing", |g| g.swing_duration, |g, v| g.swing_duration = v));
+    f.push(g("liftoff_speed", "m/s", "Upward speed of the swing foot at the end of its 10 ms push-off ramp (the rim leaves the ground with about this speed)", |g| g.liftoff_speed, |g, v| g.liftoff_speed = v));
+    f.push(g("landing_speed", "m/s", "Downward speed of the swing foot's rim over the ground at the planned touchdown (horizontal speed zero)", |g| g.landing_speed, |g, v| g.landing_speed = v));
+    f.push(g("load_time", "s", "Time over which a landed leg takes up its load (decelerates from gait.landing_speed to rest)", |g| g.load_time, |g, v| g.load_time = v));
     for k in 0..3 {
         f.push(real(
             format!("gait.swing_start[{}]", k + 1),
@@ -930,6 +963,15 @@ impl Params {
         check_nonneg("gait.step_length", g.step_length.abs())?;
         check_nonneg("gait.step_height", g.step_height)?;
         check_positive("gait.body_height", g.body_height)?;
+        if !(g.liftoff_speed >= 0.0 && g.liftoff_speed <= 0.5) {
+            return Err(Error::param("gait.liftoff_speed", g.liftoff_speed, "must be in 0..=0.5 m/s"));
+        }
+        if !(g.landing_speed >= 0.0 && g.landing_speed <= 0.5) {
+            return Err(Error::param("gait.landing_speed", g.landing_speed, "must be in 0..=0.5 m/s"));
+        }
+        if !(g.load_time >= 0.005 && g.load_time <= 0.5) {
+            return Err(Error::param("gait.load_time", g.load_time, "must be in 0.005..=0.5 s"));
+        }
         check_positive("gait.stance_radius", g.stance_radius)?;
         if !g.body_shift.is_finite() || !(0.0..=1.0).contains(&g.body_shift) {
             return Err(Error::param("gait.body_shift", g.body_shift, "must be in 0..=1 (1 = centre of mass over the stance line)"));

@@ -79,7 +79,7 @@ fn load(tag: &str) -> (Fmi2Binding, PathBuf) {
 }
 
 fn guid() -> CString {
-    CString::new(Table::new().guid).unwrap()
+    CString::new(Table::new().guid.clone()).unwrap()
 }
 
 fn callbacks() -> fmi2CallbackFunctions {
