@@ -626,13 +626,30 @@ struct CreepField<'a> {
     /// The loads are held from this time on (the swing foot's touchdown: the plan does not know
     /// how fast the landed foot takes its share, the next shift's replan measures it).
     hold_loads_after: f64,
+    /// Shares already computed, by the bits of t: each stance foot's rolling path asks for the
+    /// same times, once for its sliding velocity and once for its load (an inverse dynamics of
+    /// the whole robot each).
+    memo: std::cell::RefCell<std::collections::HashMap<u64, Shares>>,
 }
 
+/// Horizontal force and vertical load of each foot.
+type Shares = ([Vector3<f64>; 3], [f64; 3]);
+
 impl CreepField<'_> {
+    /// [`shares_at`](Self::shares_at), computed once per t.
+    fn shares(&self, t: f64) -> Result<Shares> {
+        if let Some(s) = self.memo.borrow().get(&t.to_bits()) {
+            return Ok(*s);
+        }
+        let s = self.shares_at(t)?;
+        self.memo.borrow_mut().insert(t.to_bits(), s);
+        Ok(s)
+    }
+
     /// The ground forces the planned motion needs at t, shared among the feet: horizontal by
     /// weighted least norm (`weights`), vertical from the force and the two horizontal moments
     /// (determinate on three feet, least squares on two).
-    fn shares(&self, t: f64) -> Result<([Vector3<f64>; 3], [f64; 3])> {
+    fn shares_at(&self, t: f64) -> Result<Shares> {
         let p = &self.model.params;
         let body = self.body.eval(t);
         let feet: [PointMotion; 3] = std::array::from_fn(|i| self.feet[i].eval(t));
@@ -1212,7 +1229,7 @@ impl Gait {
                 })
             };
             let on_ground = |tt: f64| -> [bool; 3] { std::array::from_fn(|i| i != leg || tt < w.start || tt >= w.end) };
-            let creep_field = CreepField { model, free: &free, body: &plan_body, feet: &prev_feet, weights: &weights, on_ground: &on_ground, hold_loads_after: f64::INFINITY };
+            let creep_field = CreepField { model, free: &free, body: &plan_body, feet: &prev_feet, weights: &weights, on_ground: &on_ground, hold_loads_after: f64::INFINITY, memo: Default::default() };
             let creep = if round == 0 { None } else { Some(&creep_field) };
             for i in 0..3 {
                 sb.feet[i] = if i == leg {
