@@ -83,7 +83,7 @@ impl Simulation {
     /// plan `gait` that an earlier build with the same parameters made (see
     /// [`Params::same_gait_plan`]; [`InputStage::gait`] of a fresh simulation gives it). The
     /// FMU keeps one, so that fmi2Reset followed by a new initialisation, or restoring an FMU
-    /// state, does not plan the walk again (about 10 ms, 60 ms with the check).
+    /// state, does not plan the walk again (about 10 ms, a seventh of the default run).
     pub fn with_initial_gait(params: &Params, t0: f64, gait: crate::gait::Gait) -> Result<Self> {
         Self::build(params, t0, false, Some(gait))
     }

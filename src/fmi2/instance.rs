@@ -55,10 +55,10 @@ pub struct Instance {
     /// is refused instead of dereferenced.
     states: Vec<usize>,
     /// Parameters and start time of the last gait plan found reachable, and that initial
-    /// plan: a host that resets the instance, or restores a state, with parameters that give
-    /// the same plan (they may differ in the solver) neither checks nor plans the walk again
-    /// (60 ms, as much as the default run itself). A cache, not FMU state: it survives
-    /// fmi2Reset.
+    /// plan: a host that resets the instance, or restores a state, with the very same
+    /// parameters does not plan the walk again (about 10 ms, a seventh of the default run);
+    /// with parameters that differ only in the solver or the clamp it plans but skips the
+    /// check. A cache, not FMU state: it survives fmi2Reset.
     plan_checked: std::cell::RefCell<Option<(Params, f64, Option<crate::gait::Gait>)>>,
 }
 
