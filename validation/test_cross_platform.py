@@ -20,6 +20,7 @@ import shutil
 import signal
 import subprocess
 import sys
+import time
 import zipfile
 from pathlib import Path
 
@@ -215,23 +216,35 @@ def test_fmpy_drives_win64_through_wine_remoting(fmu_path, linux64, variables, w
         dst.write(hosts / "win64" / "bcryptprimitives.dll", "binaries/win64/bcryptprimitives.dll")
     names = variables[1]
     out = tmp_path / "remote.npy"
-    # In a child process with a time limit: when fmpy's server does not come up (seen once
-    # under heavy load), its client waits for it for ever. Up to three tries, each after
-    # wine's previous session has ended.
+    # fmpy's client creates its lock file with mode 000 and its server, under wine, exits as
+    # soon as it can open that file (the client's sign of life is that nobody can). Root can
+    # open any file, so a server started by root exits at its first check, about 1 s in, and
+    # the client then waits for ever. Run as root (CI is), the child therefore gives up the
+    # capabilities that override file permissions; it then behaves as for any other user.
+    drop_root = []
+    if os.geteuid() == 0:
+        setpriv = shutil.which("setpriv")
+        assert setpriv, "setpriv missing (util-linux): needed to run fmpy's remoting as root"
+        caps = "-dac_override,-dac_read_search"
+        drop_root = [setpriv, "--bounding-set", caps, "--inh-caps", caps]
+    # In a child process with a time limit, as a client that waits for a dead server would
+    # hang; a server that exits on its lock file is seen in the log and ends the try at once.
     errors = []
-    for attempt in range(3):
+    for attempt in range(2):
         subprocess.run(["wineserver", "-w"], env=wine_env, timeout=120, check=False)
-        # stdin an open pipe: with stdin at end of file (CI has none, nor a background job)
-        # fmpy's server_tcp.exe under wine comes up but the client then waits for ever.
         log_path = tmp_path / f"remote{attempt}.log"
         with open(log_path, "w") as log_file:
-            p = subprocess.Popen([sys.executable, "-c", REMOTE_RUN, str(fmu), str(out), *names], env=wine_env,
-                                 stdin=subprocess.PIPE, stdout=log_file, stderr=subprocess.STDOUT, start_new_session=True)
+            p = subprocess.Popen([*drop_root, sys.executable, "-c", REMOTE_RUN, str(fmu), str(out), *names],
+                                 env=wine_env, stdin=subprocess.PIPE, stdout=log_file, stderr=subprocess.STDOUT,
+                                 start_new_session=True)
+            deadline = time.monotonic() + 180
             try:
-                p.wait(timeout=180)
-            except subprocess.TimeoutExpired:
-                os.killpg(p.pid, signal.SIGKILL)
-                p.wait()
+                while p.poll() is None:
+                    if time.monotonic() > deadline or " open. Exiting." in log_path.read_text():
+                        os.killpg(p.pid, signal.SIGKILL)
+                        p.wait()
+                        break
+                    time.sleep(0.5)
             finally:
                 p.stdin.close()
         log = log_path.read_text()
