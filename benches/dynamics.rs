@@ -14,11 +14,19 @@ fn bench(c: &mut Criterion) {
     let mut sim = Simulation::new(&p).unwrap();
     sim.advance_to(0.5).unwrap();
     let pres = sim.input.evaluate(&sim.model, 0.5).unwrap();
-    c.bench_function("dynamics_evaluation", |b| b.iter(|| dynamics::evaluate(black_box(&sim.model), black_box(&sim.state.base), black_box(&pres.legs))));
-    c.bench_function("dynamics_evaluation_rates_only", |b| b.iter(|| dynamics::evaluate_rates(black_box(&sim.model), black_box(&sim.state.base), black_box(&pres.legs))));
-    c.bench_function("prescribed_motion_gait_ik", |b| b.iter(|| sim.input.evaluate(black_box(&sim.model), black_box(0.5)).unwrap()));
+    c.bench_function("dynamics_evaluation", |b| {
+        b.iter(|| dynamics::evaluate(black_box(&sim.model), black_box(&sim.state.base), black_box(&pres.legs)))
+    });
+    c.bench_function("dynamics_evaluation_rates_only", |b| {
+        b.iter(|| dynamics::evaluate_rates(black_box(&sim.model), black_box(&sim.state.base), black_box(&pres.legs)))
+    });
+    c.bench_function("prescribed_motion_gait_ik", |b| {
+        b.iter(|| sim.input.evaluate(black_box(&sim.model), black_box(0.5)).unwrap())
+    });
     // What a right-hand side asks of the input stage: no angles, the three legs' IK in lanes.
-    c.bench_function("prescribed_motion_for_rhs", |b| b.iter(|| sim.input.evaluate_rates(black_box(&sim.model), black_box(0.5)).unwrap()));
+    c.bench_function("prescribed_motion_for_rhs", |b| {
+        b.iter(|| sim.input.evaluate_rates(black_box(&sim.model), black_box(0.5)).unwrap())
+    });
     // What a host reading the outputs after a step pays: prescribed motion with angles,
     // dynamics with the bookkeeping, the output vector and its finiteness check.
     let mut out = Vec::new();

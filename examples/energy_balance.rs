@@ -18,5 +18,9 @@ fn main() {
         }
         last = *err;
     }
-    println!("end: balance error {last:+.3e} J, integral |P| {:.4} J, ratio {:.2e}", b.abs_work, last.abs() / b.abs_work);
+    println!(
+        "end: balance error {last:+.3e} J, integral |P| {:.4} J, ratio {:.2e}",
+        b.abs_work,
+        last.abs() / b.abs_work
+    );
 }

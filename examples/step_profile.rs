@@ -35,5 +35,9 @@ fn main() {
         s.advance_to(i as f64 * dt).unwrap();
     }
     let e = t.elapsed().as_secs_f64();
-    println!("output step {dt:e} s, k {k:e} N/m: wall {e:.4} s ({:.1}x real time); {:?}", 4.6 / e, s.integrator.stats());
+    println!(
+        "output step {dt:e} s, k {k:e} N/m: wall {e:.4} s ({:.1}x real time); {:?}",
+        4.6 / e,
+        s.integrator.stats()
+    );
 }

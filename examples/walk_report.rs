@@ -9,7 +9,9 @@ fn main() {
     let mut p = Params::default();
     let cycles: u32 = args.first().map(|s| s.parse().expect("cycles")).unwrap_or(1);
     p.gait.cycles = cycles;
-    if let Some(k) = args.get(1).map(|s| s.parse::<f64>().expect("k")) && k != 1e5 {
+    if let Some(k) = args.get(1).map(|s| s.parse::<f64>().expect("k"))
+        && k != 1e5
+    {
         let c = 2.0 * (k * 1.7f64).sqrt();
         (p.contact.k, p.contact.c1, p.contact.c2) = (k, c, c);
     }
@@ -17,7 +19,8 @@ fn main() {
         let (n, v) = a.split_once('=').expect("NAME=VALUE");
         p.set_by_name(n, v).expect("parameter");
     }
-    let stop = std::env::var("STOP").ok().map(|s| s.parse().expect("STOP")).unwrap_or(cycles as f64 * p.gait.cycle_period);
+    let stop =
+        std::env::var("STOP").ok().map(|s| s.parse().expect("STOP")).unwrap_or(cycles as f64 * p.gait.cycle_period);
     let t0 = std::time::Instant::now();
     let r = walk_metrics::run(&p, stop, 1e-3).expect("run");
     print!("{}", r.describe(&p));

@@ -48,8 +48,15 @@ fn main() {
         "rosenbrock" => Method::Rosenbrock,
         _ => Method::Ros34pw2,
     };
-    let methods: Vec<Method> = if args.is_empty() { vec![Method::Ros34pw2, Method::Rosenbrock, Method::Dopri5] } else { args.iter().map(|a| method(a)).collect() };
-    println!("{:<11} {:>8} {:>8} {:>9} {:>9} {:>12} {:>10}", "method", "rtol", "atol", "wall s", "rhs", "max err N m", "at t s");
+    let methods: Vec<Method> = if args.is_empty() {
+        vec![Method::Ros34pw2, Method::Rosenbrock, Method::Dopri5]
+    } else {
+        args.iter().map(|a| method(a)).collect()
+    };
+    println!(
+        "{:<11} {:>8} {:>8} {:>9} {:>9} {:>12} {:>10}",
+        "method", "rtol", "atol", "wall s", "rhs", "max err N m", "at t s"
+    );
     for m in methods {
         for (rtol, atol) in [(1e-4, 1e-6), (1e-5, 1e-7), (1e-6, 1e-8), (1e-7, 1e-9)] {
             let mut p = base;
@@ -73,7 +80,16 @@ fn main() {
                     }
                 }
             }
-            println!("{:<11} {:>8.0e} {:>8.0e} {:>9.4} {:>9} {:>12.3e} {:>10.3}", format!("{m:?}"), rtol, atol, wall, rhs, worst.0, worst.1);
+            println!(
+                "{:<11} {:>8.0e} {:>8.0e} {:>9.4} {:>9} {:>12.3e} {:>10.3}",
+                format!("{m:?}"),
+                rtol,
+                atol,
+                wall,
+                rhs,
+                worst.0,
+                worst.1
+            );
         }
     }
 }

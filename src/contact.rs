@@ -75,16 +75,29 @@ pub fn ground_force(c: &ContactParams, point: &Vector3<f64>, vel: &Vector3<f64>)
 }
 
 /// The law on its own branch (`mode = None`) or held on a given one.
-pub fn ground_force_in(c: &ContactParams, point: &Vector3<f64>, vel: &Vector3<f64>, mode: Option<ContactMode>) -> ContactForce {
+pub fn ground_force_in(
+    c: &ContactParams,
+    point: &Vector3<f64>,
+    vel: &Vector3<f64>,
+    mode: Option<ContactMode>,
+) -> ContactForce {
     let z = point.z - c.ground_height;
     if mode == Some(ContactMode::Free) || (mode.is_none() && z > 0.0) {
         return ContactForce { height: z, ..Default::default() };
     }
     let mut fz = -c.c1 * vel.z - c.k * z;
     let mut clamped = false;
-    if matches!(mode, Some(ContactMode::Clamped | ContactMode::Sliding)) || (mode.is_none() && c.no_adhesion && fz < 0.0) {
+    if matches!(mode, Some(ContactMode::Clamped | ContactMode::Sliding))
+        || (mode.is_none() && c.no_adhesion && fz < 0.0)
+    {
         fz = 0.0;
         clamped = true;
     }
-    ContactForce { force: Vector3::new(-c.c1 * vel.x, -c.c2 * vel.y, fz), height: z, active: true, clamped, sliding: None }
+    ContactForce {
+        force: Vector3::new(-c.c1 * vel.x, -c.c2 * vel.y, fz),
+        height: z,
+        active: true,
+        clamped,
+        sliding: None,
+    }
 }

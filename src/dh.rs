@@ -13,10 +13,22 @@ pub fn dh_matrix(theta: f64, d: f64, a: f64, alpha: f64) -> Matrix4<f64> {
     let (st, ct) = math::sin_cos(theta);
     let (sa, ca) = math::sin_cos(alpha);
     Matrix4::new(
-        ct, -st * ca, st * sa, a * ct, //
-        st, ct * ca, -ct * sa, a * st, //
-        0.0, sa, ca, d, //
-        0.0, 0.0, 0.0, 1.0,
+        ct,
+        -st * ca,
+        st * sa,
+        a * ct, //
+        st,
+        ct * ca,
+        -ct * sa,
+        a * st, //
+        0.0,
+        sa,
+        ca,
+        d, //
+        0.0,
+        0.0,
+        0.0,
+        1.0,
     )
 }
 
@@ -43,5 +55,8 @@ pub fn mount_matrix(leg: &LegParams) -> Matrix4<f64> {
 
 /// T_gl^i for joint angles q: the pose of the distal frame of link 3 (the wheel centre).
 pub fn foot_matrix(a_pl: &Matrix4<f64>, leg: &LegParams, q: &[f64; 3]) -> Matrix4<f64> {
-    a_pl * mount_matrix(leg) * row_matrix(&leg.link[0].dh, q[0]) * row_matrix(&leg.link[1].dh, q[1]) * row_matrix(&leg.link[2].dh, q[2])
+    a_pl * mount_matrix(leg)
+        * row_matrix(&leg.link[0].dh, q[0])
+        * row_matrix(&leg.link[1].dh, q[1])
+        * row_matrix(&leg.link[2].dh, q[2])
 }

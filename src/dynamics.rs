@@ -63,7 +63,15 @@ pub struct DynamicsResult {
 impl DynamicsResult {
     /// A result whose energy, centre-of-mass and momentum fields are NaN (the integrators'
     /// evaluations skip that bookkeeping; [`Bookkeeping::report`] fills them in).
-    pub(crate) fn without_bookkeeping(base_acc: Motion, tau: [[f64; 3]; 3], feet: [FootResult; 3], composite: RigidInertia, contact_energy: f64, power_actuators: f64, power_contact: f64) -> Self {
+    pub(crate) fn without_bookkeeping(
+        base_acc: Motion,
+        tau: [[f64; 3]; 3],
+        feet: [FootResult; 3],
+        composite: RigidInertia,
+        contact_energy: f64,
+        power_actuators: f64,
+        power_contact: f64,
+    ) -> Self {
         let nan = Vector3::repeat(f64::NAN);
         DynamicsResult {
             base_acc,
@@ -101,7 +109,12 @@ impl Bookkeeping {
         let h0 = i0.apply(v0);
         let com0 = base_world.point_to_parent(&i0.com());
         let hw = base_world.force_to_parent(&h0);
-        let mut b = Bookkeeping { kinetic: 0.5 * v0.dot(&h0), potential: -i0.mass * model.gravity.dot(&com0), mass_com: i0.mass * com0, ..Default::default() };
+        let mut b = Bookkeeping {
+            kinetic: 0.5 * v0.dot(&h0),
+            potential: -i0.mass * model.gravity.dot(&com0),
+            mass_com: i0.mass * com0,
+            ..Default::default()
+        };
         b.lin_mom += hw.f;
         b.ang_mom += hw.n;
         b
@@ -140,7 +153,12 @@ pub fn evaluate_rates(model: &Model, base: &BaseState, joints: &[JointMotion; 3]
 }
 
 /// As [`evaluate_rates`], with every foot held on the given branch of the contact law.
-pub fn evaluate_rates_in(model: &Model, base: &BaseState, joints: &[JointMotion; 3], modes: &[ContactMode; 3]) -> DynamicsResult {
+pub fn evaluate_rates_in(
+    model: &Model,
+    base: &BaseState,
+    joints: &[JointMotion; 3],
+    modes: &[ContactMode; 3],
+) -> DynamicsResult {
     within_budget(model, evaluate_in(model, base, joints, false, modes))
 }
 
@@ -155,7 +173,13 @@ fn within_budget(model: &Model, mut d: DynamicsResult) -> DynamicsResult {
 
 /// As [`evaluate`] or [`evaluate_rates`] (by `bookkeeping`), with every foot held on the given
 /// branch; feet on [`ContactMode::Sliding`] get the share lambda that keeps them on the ground.
-pub fn evaluate_in(model: &Model, base: &BaseState, joints: &[JointMotion; 3], bookkeeping: bool, modes: &[ContactMode; 3]) -> DynamicsResult {
+pub fn evaluate_in(
+    model: &Model,
+    base: &BaseState,
+    joints: &[JointMotion; 3],
+    bookkeeping: bool,
+    modes: &[ContactMode; 3],
+) -> DynamicsResult {
     if modes.contains(&ContactMode::Sliding) {
         evaluate_sliding(model, base, joints, bookkeeping, modes)
     } else {
@@ -176,7 +200,13 @@ pub const SLIDING_HOLD_TIME: f64 = 2e-3;
 /// of the evaluation r0 without those forces and the evaluations r_j with foot j's full force,
 /// and so is each sliding rim point's height acceleration. The shares solve the (at most 3x3)
 /// system that puts those accelerations on their targets. Only resting feet pay for this.
-fn evaluate_sliding(model: &Model, base: &BaseState, joints: &[JointMotion; 3], bookkeeping: bool, modes: &[ContactMode; 3]) -> DynamicsResult {
+fn evaluate_sliding(
+    model: &Model,
+    base: &BaseState,
+    joints: &[JointMotion; 3],
+    bookkeeping: bool,
+    modes: &[ContactMode; 3],
+) -> DynamicsResult {
     // The sliding feet (the first n entries), without a heap allocation per evaluation.
     let (mut slots, mut n) = ([0usize; 3], 0);
     for i in (0..3).filter(|&i| modes[i] == ContactMode::Sliding) {
@@ -252,14 +282,25 @@ pub fn holds_within_band(f: &FootResult) -> bool {
 /// hold keeps it within [`RESTING_BAND`] of the ground (see [`holds_within_band`]) and its share
 /// lambda lies in [0, 1]; where the share leaves [0, 1] the foot leaves the ground (lambda < 0:
 /// the wheel lifts off even without any force) or presses into it (lambda > 1).
-pub fn evaluate_resting(model: &Model, base: &BaseState, joints: &[JointMotion; 3], bookkeeping: bool) -> DynamicsResult {
+pub fn evaluate_resting(
+    model: &Model,
+    base: &BaseState,
+    joints: &[JointMotion; 3],
+    bookkeeping: bool,
+) -> DynamicsResult {
     let natural = evaluate_with(model, base, joints, bookkeeping, None, false);
     resting_from(model, base, joints, bookkeeping, natural)
 }
 
 /// [`evaluate_resting`] from the natural evaluation at the same state (which is returned as it
 /// is unless a foot rests).
-pub fn resting_from(model: &Model, base: &BaseState, joints: &[JointMotion; 3], bookkeeping: bool, natural: DynamicsResult) -> DynamicsResult {
+pub fn resting_from(
+    model: &Model,
+    base: &BaseState,
+    joints: &[JointMotion; 3],
+    bookkeeping: bool,
+    natural: DynamicsResult,
+) -> DynamicsResult {
     let mut modes = natural.feet.map(|f| f.contact.mode());
     for (m, f) in modes.iter_mut().zip(&natural.feet) {
         // The band is a matter of kinematics, the same on every branch: only the share needs
@@ -311,16 +352,34 @@ fn rim_height_acc(leg: &crate::model::LegModel, radius: f64, twist: &Motion, acc
     cz + radius * ((azd * azd + az * azdd) / s + az * az * azd * azd / (s * s2))
 }
 
-fn evaluate_with(model: &Model, base: &BaseState, joints: &[JointMotion; 3], bookkeeping: bool, modes: Option<&[ContactMode; 3]>, height_acc: bool) -> DynamicsResult {
+fn evaluate_with(
+    model: &Model,
+    base: &BaseState,
+    joints: &[JointMotion; 3],
+    bookkeeping: bool,
+    modes: Option<&[ContactMode; 3]>,
+    height_acc: bool,
+) -> DynamicsResult {
     if !height_acc {
-        return if bookkeeping { crate::sweep_lanes::evaluate_with_bookkeeping(model, base, joints, modes) } else { crate::sweep_lanes::evaluate_rates(model, base, joints, modes) };
+        return if bookkeeping {
+            crate::sweep_lanes::evaluate_with_bookkeeping(model, base, joints, modes)
+        } else {
+            crate::sweep_lanes::evaluate_rates(model, base, joints, modes)
+        };
     }
     evaluate_reference(model, base, joints, bookkeeping, modes, height_acc)
 }
 
 /// The sweep leg by leg: the reference that [`crate::sweep_lanes`] reproduces to the bit, and
 /// the one that does the bookkeeping and the rim points' height accelerations.
-fn evaluate_reference(model: &Model, base: &BaseState, joints: &[JointMotion; 3], bookkeeping: bool, modes: Option<&[ContactMode; 3]>, height_acc: bool) -> DynamicsResult {
+fn evaluate_reference(
+    model: &Model,
+    base: &BaseState,
+    joints: &[JointMotion; 3],
+    bookkeeping: bool,
+    modes: Option<&[ContactMode; 3]>,
+    height_acc: bool,
+) -> DynamicsResult {
     let rb = base.rot.to_rotation_matrix().into_inner();
     let base_world = Placement { rot: rb, pos: base.pos };
     let v0 = base.twist;
@@ -332,7 +391,11 @@ fn evaluate_reference(model: &Model, base: &BaseState, joints: &[JointMotion; 3]
     let mut ic0 = *i0;
     let mut tau = [[0.0; 3]; 3];
     let mut feet = [FootResult::default(); 3];
-    let blank = LinkData { x: JointTransform { ca: 1.0, sa: 0.0, c: 1.0, s: 0.0, pos: Vector3::zeros() }, f: Force::default(), ic: RigidInertia::zero() };
+    let blank = LinkData {
+        x: JointTransform { ca: 1.0, sa: 0.0, c: 1.0, s: 0.0, pos: Vector3::zeros() },
+        f: Force::default(),
+        ic: RigidInertia::zero(),
+    };
     let mut links = [[blank; 3]; 3];
     // Link 3's twist, forward-pass acceleration and world rotation, for the rim height's
     // acceleration (only when asked).
@@ -361,7 +424,8 @@ fn evaluate_reference(model: &Model, base: &BaseState, joints: &[JointMotion; 3]
             // eq. (2): a_i = X a_{i-1} + s qdd + v_i x s qd, with
             // v x (0, 0, qd; 0) = (w.y qd, -w.x qd, 0; v.y qd, -v.x qd, 0).
             // At the mount the parent's acceleration is the gravity trick's pure translation.
-            let mut a = if j == 0 { Motion { w: Vector3::zeros(), v: x.rot_t(&a_p.v) } } else { x.motion_to_child(&a_p) };
+            let mut a =
+                if j == 0 { Motion { w: Vector3::zeros(), v: x.rot_t(&a_p.v) } } else { x.motion_to_child(&a_p) };
             a.w += Vector3::new(v.w.y * qd, -v.w.x * qd, qdd);
             a.v += Vector3::new(v.v.y * qd, -v.v.x * qd, 0.0);
             let world = Placement { rot: x.right_of(&w_p.rot), pos: w_p.point_to_parent(&x.pos) };
@@ -399,12 +463,19 @@ fn evaluate_reference(model: &Model, base: &BaseState, joints: &[JointMotion; 3]
             contact_energy += 0.5 * model.params.contact.k * contact.height * contact.height;
             power_contact += contact.force.dot(&vel);
         }
-        feet[i] = FootResult { point, vel, point_in_base: rb.transpose() * (point - base.pos), contact, height_acc: f64::NAN };
+        feet[i] = FootResult {
+            point,
+            vel,
+            point_in_base: rb.transpose() * (point - base.pos),
+            contact,
+            height_acc: f64::NAN,
+        };
 
         // Backward pass, eqs. (4)–(6).
         for j in (0..3).rev() {
             tau[i][j] = links[i][j].f.n.z;
-            let (fp, icp) = (links[i][j].x.force_to_parent(&links[i][j].f), links[i][j].x.inertia_to_parent(&links[i][j].ic));
+            let (fp, icp) =
+                (links[i][j].x.force_to_parent(&links[i][j].f), links[i][j].x.inertia_to_parent(&links[i][j].ic));
             if j > 0 {
                 links[i][j - 1].f += fp;
                 links[i][j - 1].ic += icp;
@@ -434,7 +505,8 @@ fn evaluate_reference(model: &Model, base: &BaseState, joints: &[JointMotion; 3]
             feet[i].height_acc = rim_height_acc(&model.legs[i], model.params.wheel_radius, twist, &acc, &up);
         }
     }
-    let mut result = DynamicsResult::without_bookkeeping(base_acc, tau, feet, ic0, contact_energy, power_act, power_contact);
+    let mut result =
+        DynamicsResult::without_bookkeeping(base_acc, tau, feet, ic0, contact_energy, power_act, power_contact);
     if bookkeeping {
         book.report(&mut result, model.total_mass);
     }
@@ -474,11 +546,23 @@ mod tests {
             let after = at(&mut sim, t + dt);
             let after2 = at(&mut sim, t + 2.0 * dt);
             for i in 0..3 {
-                let fd_acc = (8.0 * (after[i].vel.z - before[i].vel.z) - (after2[i].vel.z - before2[i].vel.z)) / (12.0 * dt);
-                let fd_vel = (8.0 * (after[i].point.z - before[i].point.z) - (after2[i].point.z - before2[i].point.z)) / (12.0 * dt);
+                let fd_acc =
+                    (8.0 * (after[i].vel.z - before[i].vel.z) - (after2[i].vel.z - before2[i].vel.z)) / (12.0 * dt);
+                let fd_vel = (8.0 * (after[i].point.z - before[i].point.z) - (after2[i].point.z - before2[i].point.z))
+                    / (12.0 * dt);
                 let scale = 1.0 + mid[i].height_acc.abs();
-                assert!((fd_acc - mid[i].height_acc).abs() < 1e-5 * scale, "t {t} foot {}: h'' {} vs difference {fd_acc}", i + 1, mid[i].height_acc);
-                assert!((fd_vel - mid[i].vel.z).abs() < 1e-8, "t {t} foot {}: h' {} vs difference {fd_vel}", i + 1, mid[i].vel.z);
+                assert!(
+                    (fd_acc - mid[i].height_acc).abs() < 1e-5 * scale,
+                    "t {t} foot {}: h'' {} vs difference {fd_acc}",
+                    i + 1,
+                    mid[i].height_acc
+                );
+                assert!(
+                    (fd_vel - mid[i].vel.z).abs() < 1e-8,
+                    "t {t} foot {}: h' {} vs difference {fd_vel}",
+                    i + 1,
+                    mid[i].vel.z
+                );
             }
         }
     }
@@ -496,10 +580,22 @@ mod lanes_tests {
     /// compiled for the baseline) give its bits too.
     ///
     /// [`A4`]: crate::sweep_lanes::A4
-    fn lanes(model: &Model, base: &BaseState, joints: &[JointMotion; 3], modes: Option<&[ContactMode; 3]>, bookkeeping: bool) -> DynamicsResult {
-        let d = if bookkeeping { crate::sweep_lanes::evaluate_with_bookkeeping(model, base, joints, modes) } else { crate::sweep_lanes::evaluate_rates(model, base, joints, modes) };
+    fn lanes(
+        model: &Model,
+        base: &BaseState,
+        joints: &[JointMotion; 3],
+        modes: Option<&[ContactMode; 3]>,
+        bookkeeping: bool,
+    ) -> DynamicsResult {
+        let d = if bookkeeping {
+            crate::sweep_lanes::evaluate_with_bookkeeping(model, base, joints, modes)
+        } else {
+            crate::sweep_lanes::evaluate_rates(model, base, joints, modes)
+        };
         // Debug prints each f64 exactly (shortest round trip, signed zeros and NaN included).
-        for (k, e) in crate::sweep_lanes::evaluate_both_backends(model, base, joints, modes, bookkeeping).iter().enumerate() {
+        for (k, e) in
+            crate::sweep_lanes::evaluate_both_backends(model, base, joints, modes, bookkeeping).iter().enumerate()
+        {
             assert_eq!(format!("{d:?}"), format!("{e:?}"), "backend {k} differs from the dispatched sweep");
         }
         d
@@ -544,10 +640,19 @@ mod lanes_tests {
                 assert_eq!(a.base_acc, b.base_acc, "t {t}");
                 assert_eq!(a.tau, b.tau, "t {t}");
                 assert_eq!(a.composite, b.composite, "t {t}");
-                assert_eq!((a.power_actuators, a.power_contact, a.contact_energy), (b.power_actuators, b.power_contact, b.contact_energy), "t {t}");
+                assert_eq!(
+                    (a.power_actuators, a.power_contact, a.contact_energy),
+                    (b.power_actuators, b.power_contact, b.contact_energy),
+                    "t {t}"
+                );
                 for i in 0..3 {
                     let (fa, fb) = (&a.feet[i], &b.feet[i]);
-                    assert_eq!((fa.point, fa.vel, fa.point_in_base, fa.contact), (fb.point, fb.vel, fb.point_in_base, fb.contact), "t {t} foot {}", i + 1);
+                    assert_eq!(
+                        (fa.point, fa.vel, fa.point_in_base, fa.contact),
+                        (fb.point, fb.vel, fb.point_in_base, fb.contact),
+                        "t {t} foot {}",
+                        i + 1
+                    );
                 }
                 checked += 1;
             }
@@ -588,7 +693,10 @@ mod lanes_tests {
                 let b = evaluate_reference(&model, &base, &joints, book, m, false);
                 assert_same_bookkeeping(&a, &b, book, "random state");
                 assert_eq!((a.base_acc, a.tau, a.composite), (b.base_acc, b.tau, b.composite));
-                assert_eq!((a.power_actuators, a.power_contact, a.contact_energy), (b.power_actuators, b.power_contact, b.contact_energy));
+                assert_eq!(
+                    (a.power_actuators, a.power_contact, a.contact_energy),
+                    (b.power_actuators, b.power_contact, b.contact_energy)
+                );
                 assert_eq!(a.feet.map(|f| (f.point, f.vel, f.contact)), b.feet.map(|f| (f.point, f.vel, f.contact)));
             }
         }

@@ -105,7 +105,11 @@ impl Hermite {
         let p = b.pos - (c0 + c1 + c2);
         let v = b.vel * dt - (c1 + 2.0 * c2);
         let acc = b.acc * (dt * dt) - 2.0 * c2;
-        Hermite { t0, t1, c: [c0, c1, c2, 10.0 * p - 4.0 * v + 0.5 * acc, -15.0 * p + 7.0 * v - acc, 6.0 * p - 3.0 * v + 0.5 * acc] }
+        Hermite {
+            t0,
+            t1,
+            c: [c0, c1, c2, 10.0 * p - 4.0 * v + 0.5 * acc, -15.0 * p + 7.0 * v - acc, 6.0 * p - 3.0 * v + 0.5 * acc],
+        }
     }
     fn at_unit(&self, s: f64) -> PointMotion {
         let dt = self.t1 - self.t0;
@@ -136,7 +140,11 @@ impl Hermite {
         if v.len() != HERMITE_F64S || !v.iter().all(|x| x.is_finite()) || !(v[1] > v[0]) {
             return None;
         }
-        Some(Hermite { t0: v[0], t1: v[1], c: std::array::from_fn(|k| Vector3::new(v[2 + 3 * k], v[3 + 3 * k], v[4 + 3 * k])) })
+        Some(Hermite {
+            t0: v[0],
+            t1: v[1],
+            c: std::array::from_fn(|k| Vector3::new(v[2 + 3 * k], v[3 + 3 * k], v[4 + 3 * k])),
+        })
     }
 }
 
@@ -202,7 +210,6 @@ pub struct Measured {
     /// The platform's angular acceleration, world axes.
     pub body_alpha: Vector3<f64>,
 }
-
 
 /// One swing of the schedule.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -346,7 +353,19 @@ impl OpenLoop {
         while let Some(t) = g.next_replan(&model.params).filter(|&t| t <= horizon) {
             let s = g.sample(t);
             let b = s.body.origin;
-            g.replan(model, t, &Measured { feet: s.feet.map(|f| f.pos), feet_vel: s.feet.map(|f| f.vel), body: b.pos, body_vel: b.vel, body_omega: Vector3::zeros(), body_tilt: Vector3::zeros(), body_alpha: Vector3::zeros() })?;
+            g.replan(
+                model,
+                t,
+                &Measured {
+                    feet: s.feet.map(|f| f.pos),
+                    feet_vel: s.feet.map(|f| f.vel),
+                    body: b.pos,
+                    body_vel: b.vel,
+                    body_omega: Vector3::zeros(),
+                    body_tilt: Vector3::zeros(),
+                    body_alpha: Vector3::zeros(),
+                },
+            )?;
             snapshots.push(g.clone());
         }
         Ok(OpenLoop { snapshots })
@@ -405,7 +424,13 @@ fn replan_time(p: &Params, k: u64) -> Option<f64> {
 fn initial_stance(p: &Params) -> (Vector3<f64>, [Vector3<f64>; 3]) {
     let g = &p.gait;
     let ground = p.contact.ground_height;
-    let feet = std::array::from_fn(|i| Vector3::new(g.stance_radius * crate::math::cos(MOUNT_AZIMUTH[i]), g.stance_radius * crate::math::sin(MOUNT_AZIMUTH[i]), ground));
+    let feet = std::array::from_fn(|i| {
+        Vector3::new(
+            g.stance_radius * crate::math::cos(MOUNT_AZIMUTH[i]),
+            g.stance_radius * crate::math::sin(MOUNT_AZIMUTH[i]),
+            ground,
+        )
+    });
     (Vector3::new(0.0, 0.0, ground + g.body_height), feet)
 }
 
@@ -414,19 +439,33 @@ fn initial_stance(p: &Params) -> (Vector3<f64>, [Vector3<f64>; 3]) {
 pub fn check_schedule(p: &Params) -> Result<()> {
     let g = &p.gait;
     if g.swing_duration < 2.0 * PUSH_OFF {
-        return Err(Error::param("gait.swing_duration", g.swing_duration, format!("must be at least {} s (the push-off ramp is {PUSH_OFF} s)", 2.0 * PUSH_OFF)));
+        return Err(Error::param(
+            "gait.swing_duration",
+            g.swing_duration,
+            format!("must be at least {} s (the push-off ramp is {PUSH_OFF} s)", 2.0 * PUSH_OFF),
+        ));
     }
     let room = LIFTOFF_LEAD + 0.05;
     if g.swing_start[0] < room {
-        return Err(Error::param("gait.swing_start[1]", g.swing_start[0], format!("the first swing must start at least {room} s into the cycle")));
+        return Err(Error::param(
+            "gait.swing_start[1]",
+            g.swing_start[0],
+            format!("the first swing must start at least {room} s into the cycle"),
+        ));
     }
     for k in 0..3 {
-        let prev_end = if k == 0 { g.swing_start[2] + g.swing_duration - g.cycle_period } else { g.swing_start[k - 1] + g.swing_duration };
+        let prev_end = if k == 0 {
+            g.swing_start[2] + g.swing_duration - g.cycle_period
+        } else {
+            g.swing_start[k - 1] + g.swing_duration
+        };
         if (k > 0 || g.cycles > 1) && g.swing_start[k] - (prev_end + g.load_time) < room {
             return Err(Error::param(
                 format!("gait.swing_start[{}]", k + 1),
                 g.swing_start[k],
-                format!("must leave gait.load_time + {room} s after the swing before it ends (at {prev_end} s in the cycle)"),
+                format!(
+                    "must leave gait.load_time + {room} s after the swing before it ends (at {prev_end} s in the cycle)"
+                ),
             ));
         }
     }
@@ -447,11 +486,23 @@ fn swing_foot_path(p: &Params, w: &SwingWindow, start: &PointMotion, to: Vector3
         let delay = 2.0 * PUSH_OFF;
         let hdur = dur - delay;
         let s = ((t - w.start - delay) / hdur).clamp(0.0, 1.0);
-        let (b, bd, bdd) = (s * s * s * (10.0 - 15.0 * s + 6.0 * s * s), 30.0 * s * s * (1.0 - s) * (1.0 - s) * dur / hdur, 60.0 * s * (1.0 - s) * (1.0 - 2.0 * s) * (dur / hdur).powi(2));
+        let (b, bd, bdd) = (
+            s * s * s * (10.0 - 15.0 * s + 6.0 * s * s),
+            30.0 * s * s * (1.0 - s) * (1.0 - s) * dur / hdur,
+            60.0 * s * (1.0 - s) * (1.0 - 2.0 * s) * (dur / hdur).powi(2),
+        );
         let d = Vector3::new(to.x - from.x, to.y - from.y, 0.0);
-        PointMotion { pos: Vector3::new(from.x, from.y, from.z) + d * b, vel: d * (bd / dur), acc: d * (bdd / (dur * dur)) }
+        PointMotion {
+            pos: Vector3::new(from.x, from.y, from.z) + d * b,
+            vel: d * (bd / dur),
+            acc: d * (bdd / (dur * dur)),
+        }
     };
-    let up = |z: f64, vz: f64| PointMotion { pos: Vector3::new(0.0, 0.0, z), vel: Vector3::new(0.0, 0.0, vz), acc: Vector3::zeros() };
+    let up = |z: f64, vz: f64| PointMotion {
+        pos: Vector3::new(0.0, 0.0, z),
+        vel: Vector3::new(0.0, 0.0, vz),
+        acc: Vector3::zeros(),
+    };
     let ramp_end = w.start + PUSH_OFF;
     let apex = w.start + APEX * dur;
     // The last LANDING_GLIDE of the swing descends at the landing speed exactly (no speed
@@ -515,7 +566,11 @@ impl SwingBody<'_> {
         let tau = t - 0.5 * (self.w.start + self.w.end);
         let (w, d) = (self.omega, self.d_min);
         let (sh, ch) = (crate::math::sinh(w * tau), crate::math::cosh(w * tau));
-        PointMotion { pos: self.body_mid + self.normal * (d * (ch - 1.0)), vel: self.normal * (d * w * sh), acc: self.normal * (d * w * w * ch) }
+        PointMotion {
+            pos: self.body_mid + self.normal * (d * (ch - 1.0)),
+            vel: self.normal * (d * w * sh),
+            acc: self.normal * (d * w * w * ch),
+        }
     }
 
     fn feet_at(&self, t: f64) -> [PointMotion; 3] {
@@ -532,7 +587,11 @@ impl SwingBody<'_> {
         for i in 0..3 {
             legs[i] = crate::input_stage::leg_motion(self.model, i, &bm, &feet[i], knee, t)?;
         }
-        let base = BaseState { pos: body.pos, rot: UnitQuaternion::identity(), twist: Motion { w: Vector3::zeros(), v: body.vel } };
+        let base = BaseState {
+            pos: body.pos,
+            rot: UnitQuaternion::identity(),
+            twist: Motion { w: Vector3::zeros(), v: body.vel },
+        };
         // With the feet far above the ground the platform's acceleration is the free one; the
         // ground must supply I_c (a_planned - a_free) (level platform: body axes are world axes).
         let d = dynamics::evaluate(self.free, &base, &legs);
@@ -568,7 +627,11 @@ impl SwingBody<'_> {
                 (ds[k + 1] - ds[k - 1]) / (2.0 * dt)
             };
             let p = self.pendulum(times[k]);
-            PointMotion { pos: p.pos + self.normal * ds[k], vel: p.vel + self.normal * v, acc: p.acc + self.normal * dsa[k] }
+            PointMotion {
+                pos: p.pos + self.normal * ds[k],
+                vel: p.vel + self.normal * v,
+                acc: p.acc + self.normal * dsa[k],
+            }
         };
         for _ in 0..BALANCE_ITERATIONS {
             let mut m = vec![0.0; n + 1];
@@ -601,7 +664,8 @@ impl SwingBody<'_> {
         // The correction as a spline through its velocity at the nodes (the pendulum path itself
         // is exact): continuous jerk, where knots with the solved accelerations and
         // finite-difference velocities put a jerk jump at every node.
-        let corr_vel: Vec<Vector3<f64>> = (0..=n).map(|k| motion(k, &ds, &dsa).vel - self.pendulum(times[k]).vel).collect();
+        let corr_vel: Vec<Vector3<f64>> =
+            (0..=n).map(|k| motion(k, &ds, &dsa).vel - self.pendulum(times[k]).vel).collect();
         let corr = path_from_velocity(&times, self.normal * ds[0], &corr_vel);
         Ok(corr.into_iter().map(|(t, c)| (t, self.pendulum(t) + c)).collect())
     }
@@ -658,7 +722,11 @@ impl CreepField<'_> {
         for i in 0..3 {
             legs[i] = crate::input_stage::leg_motion(self.model, i, &bm, &feet[i], p.gait.knee, t)?;
         }
-        let base = BaseState { pos: body.pos, rot: UnitQuaternion::identity(), twist: Motion { w: Vector3::zeros(), v: body.vel } };
+        let base = BaseState {
+            pos: body.pos,
+            rot: UnitQuaternion::identity(),
+            twist: Motion { w: Vector3::zeros(), v: body.vel },
+        };
         // Only the platform's acceleration and composite inertia are read: the rates-only
         // sweep (the same bits as the full one; not an integrator evaluation, so outside the
         // step's evaluation budget).
@@ -806,7 +874,15 @@ fn rolling_velocity(model: &Model, i: usize, body: &PointMotion, foot: &PointMot
 
 /// Knots of a stance foot that rolls from `start` (at t0) while the body follows `body`, up
 /// to t1.
-fn rolling_knots(model: &Model, i: usize, body: &Path, start: Vector3<f64>, t0: f64, t1: f64, creep: Option<&CreepField>) -> Result<Vec<(f64, PointMotion)>> {
+fn rolling_knots(
+    model: &Model,
+    i: usize,
+    body: &Path,
+    start: Vector3<f64>,
+    t0: f64,
+    t1: f64,
+    creep: Option<&CreepField>,
+) -> Result<Vec<(f64, PointMotion)>> {
     let n = ((t1 - t0) / ROLLING_STEP).ceil().max(2.0) as usize;
     let dt = (t1 - t0) / n as f64;
     let vel_at = |t: f64, pos: Vector3<f64>, guess: Vector3<f64>| -> Result<Vector3<f64>> {
@@ -816,7 +892,8 @@ fn rolling_knots(model: &Model, i: usize, body: &Path, start: Vector3<f64>, t0: 
             None => Vector3::zeros(),
         };
         for _ in 0..2 {
-            v = rolling_velocity(model, i, &body.eval(t), &PointMotion { pos, vel: v, acc: Vector3::zeros() }, t)? + slide;
+            v = rolling_velocity(model, i, &body.eval(t), &PointMotion { pos, vel: v, acc: Vector3::zeros() }, t)?
+                + slide;
         }
         Ok(v)
     };
@@ -837,7 +914,6 @@ fn rolling_knots(model: &Model, i: usize, body: &Path, start: Vector3<f64>, t0: 
     if let Some(cf) = creep
         && c.k > 0.0
         && c.c1 > 0.0
-       
     {
         let loads: Vec<f64> = (0..=n).map(|k| cf.load(t0 + dt * k as f64).map(|l| l[i])).collect::<Result<_>>()?;
         let tau = c.c1 / c.k;
@@ -891,7 +967,15 @@ const CREEP_HANDOVER: f64 = 0.12;
 /// r (w x z) added where the rim can touch the ground: fading out over the push-off and
 /// fading in before the touchdown, then on until `end`. Returns the path and the horizontal
 /// displacement the rolling adds by the planned touchdown (the foothold is moved back by it).
-fn rolled_swing(model: &Model, leg: usize, body: &Path, base: &Path, w: &SwingWindow, end: f64, lift: &PointMotion) -> Result<(Path, Vector3<f64>)> {
+fn rolled_swing(
+    model: &Model,
+    leg: usize,
+    body: &Path,
+    base: &Path,
+    w: &SwingWindow,
+    end: f64,
+    lift: &PointMotion,
+) -> Result<(Path, Vector3<f64>)> {
     let weight = |t: f64| -> (f64, f64) {
         let (a, ad) = smooth_step((t - w.start) / ROLL_LIFTOFF_FADE);
         let t_in = w.end - ROLL_BEFORE_TOUCHDOWN - ROLL_RISE;
@@ -960,7 +1044,15 @@ impl Gait {
             offsets: [Hermite::new(0.0, 1.0, &PointMotion::default(), &PointMotion::default()); 3],
         };
         let mut gait = Gait { plan: idle, prev: None, next: 0, home: feet, schedule: model.params };
-        let measured = Measured { feet, feet_vel: [Vector3::zeros(); 3], body, body_vel: Vector3::zeros(), body_omega: Vector3::zeros(), body_tilt: Vector3::zeros(), body_alpha: Vector3::zeros() };
+        let measured = Measured {
+            feet,
+            feet_vel: [Vector3::zeros(); 3],
+            body,
+            body_vel: Vector3::zeros(),
+            body_omega: Vector3::zeros(),
+            body_tilt: Vector3::zeros(),
+            body_alpha: Vector3::zeros(),
+        };
         gait.plan = gait.shift_plan(model, 0, 0.0, rest, feet.map(PointMotion::rest), &measured)?;
         gait.prev = None;
         gait.next = 1;
@@ -972,7 +1064,12 @@ impl Gait {
     /// inputs are this pose. The positions are the plan's at t = 0 to the bit (a test checks).
     pub fn initial_sample(p: &Params) -> GaitSample {
         let (body, feet) = initial_stance(p);
-        GaitSample { body: BodyMotion { origin: PointMotion::rest(body), ..Default::default() }, feet: feet.map(PointMotion::rest), phase: 0.0, swing_leg: 0 }
+        GaitSample {
+            body: BodyMotion { origin: PointMotion::rest(body), ..Default::default() },
+            feet: feet.map(PointMotion::rest),
+            phase: 0.0,
+            swing_leg: 0,
+        }
     }
 
     /// Time of the next replan, where the integrator must stop; None when the walk is over.
@@ -1005,7 +1102,14 @@ impl Gait {
 
     /// Offsets that carry the old relative foot motion at t into the new plan and fade out
     /// over `blend`.
-    fn offsets(t: f64, blend: f64, old_body: &PointMotion, old_feet: &[PointMotion; 3], new_body: &PointMotion, new_feet: &[PointMotion; 3]) -> [Hermite; 3] {
+    fn offsets(
+        t: f64,
+        blend: f64,
+        old_body: &PointMotion,
+        old_feet: &[PointMotion; 3],
+        new_body: &PointMotion,
+        new_feet: &[PointMotion; 3],
+    ) -> [Hermite; 3] {
         std::array::from_fn(|i| {
             let d = (old_feet[i] - *old_body) - (new_feet[i] - *new_body);
             Hermite::new(t, t + blend, &d, &PointMotion::default())
@@ -1057,7 +1161,10 @@ impl Gait {
                 let k2 = f(tau + 0.5 * dt, (y.0 + 0.5 * dt * k1.0, y.1 + 0.5 * dt * k1.1));
                 let k3 = f(tau + 0.5 * dt, (y.0 + 0.5 * dt * k2.0, y.1 + 0.5 * dt * k2.1));
                 let k4 = f(tau + dt, (y.0 + dt * k3.0, y.1 + dt * k3.1));
-                y = (y.0 + dt / 6.0 * (k1.0 + 2.0 * k2.0 + 2.0 * k3.0 + k4.0), y.1 + dt / 6.0 * (k1.1 + 2.0 * k2.1 + 2.0 * k3.1 + k4.1));
+                y = (
+                    y.0 + dt / 6.0 * (k1.0 + 2.0 * k2.0 + 2.0 * k3.0 + k4.0),
+                    y.1 + dt / 6.0 * (k1.1 + 2.0 * k2.1 + 2.0 * k3.1 + k4.1),
+                );
             }
             y
         };
@@ -1065,7 +1172,11 @@ impl Gait {
         let ra = respond(0.0, 0.0, 0.0, &|tau| (tau.powi(3), 6.0 * tau));
         let rb = respond(0.0, 0.0, 0.0, &|tau| (tau.powi(4), 12.0 * tau * tau));
         let det = ra.0 * rb.1 - rb.0 * ra.1;
-        let (ca, cb) = if det.abs() > 1e-300 { ((-free.0 * rb.1 + rb.0 * free.1) / det, (-ra.0 * free.1 + free.0 * ra.1) / det) } else { (0.0, 0.0) };
+        let (ca, cb) = if det.abs() > 1e-300 {
+            ((-free.0 * rb.1 + rb.0 * free.1) / det, (-ra.0 * free.1 + free.0 * ra.1) / det)
+        } else {
+            (0.0, 0.0)
+        };
         let coast = p.gait.load_time + 0.05;
         let end = w.end + coast;
         let k_n = ((end - t) / 2e-3).ceil() as usize;
@@ -1073,7 +1184,13 @@ impl Gait {
             .map(|k| {
                 let tt = t + (end - t) * k as f64 / k_n as f64;
                 let tau = (tt - t).min(w.end - t);
-                let shift = |tau: f64| (ca * tau.powi(3) + cb * tau.powi(4), 3.0 * ca * tau * tau + 4.0 * cb * tau.powi(3), 6.0 * ca * tau + 12.0 * cb * tau * tau);
+                let shift = |tau: f64| {
+                    (
+                        ca * tau.powi(3) + cb * tau.powi(4),
+                        3.0 * ca * tau * tau + 4.0 * cb * tau.powi(3),
+                        6.0 * ca * tau + 12.0 * cb * tau * tau,
+                    )
+                };
                 let (ds, dsd, dsdd) = if tt <= w.end {
                     shift(tau)
                 } else {
@@ -1086,7 +1203,14 @@ impl Gait {
                     (m.pos.x, m.vel.x, m.acc.x)
                 };
                 let old = self.plan.body.eval(tt);
-                (tt, PointMotion { pos: old.pos + normal * ds, vel: old.vel + normal * dsd, acc: old.acc + normal * dsdd })
+                (
+                    tt,
+                    PointMotion {
+                        pos: old.pos + normal * ds,
+                        vel: old.vel + normal * dsd,
+                        acc: old.acc + normal * dsdd,
+                    },
+                )
             })
             .collect();
         let mut plan = self.plan.clone();
@@ -1096,7 +1220,15 @@ impl Gait {
     }
 
     /// Re-anchors the stance feet at their measured contact points before swing n.
-    fn liftoff_plan(&self, model: &Model, n: usize, t: f64, body: PointMotion, feet: [PointMotion; 3], measured: &Measured) -> Result<Plan> {
+    fn liftoff_plan(
+        &self,
+        model: &Model,
+        n: usize,
+        t: f64,
+        body: PointMotion,
+        feet: [PointMotion; 3],
+        measured: &Measured,
+    ) -> Result<Plan> {
         let p = &model.params;
         let w = swing_window(p, n);
         let mut plan = self.plan.clone();
@@ -1118,7 +1250,15 @@ impl Gait {
     /// The plan from the start of a body shift: all feet re-anchored at their measured contact
     /// points, then the shift to swing n's start and swing n (or, after the last swing, the
     /// return over the feet's centroid).
-    fn shift_plan(&self, model: &Model, n: usize, t: f64, body: PointMotion, feet: [PointMotion; 3], measured: &Measured) -> Result<Plan> {
+    fn shift_plan(
+        &self,
+        model: &Model,
+        n: usize,
+        t: f64,
+        body: PointMotion,
+        feet: [PointMotion; 3],
+        measured: &Measured,
+    ) -> Result<Plan> {
         let p = &model.params;
         let g = &p.gait;
         let ground = p.contact.ground_height;
@@ -1140,7 +1280,12 @@ impl Gait {
             }
             let nb = plan_body.eval(t);
             let nf = std::array::from_fn(|i| plan_feet[i].eval(t));
-            return Ok(Plan { t0: t, offsets: Self::offsets(t, 0.5 * (end - t), &body, &feet, &nb, &nf), body: plan_body, feet: plan_feet });
+            return Ok(Plan {
+                t0: t,
+                offsets: Self::offsets(t, 0.5 * (end - t), &body, &feet, &nb, &nf),
+                body: plan_body,
+                feet: plan_feet,
+            });
         }
         let w = swing_window(p, n);
         let leg = w.leg - 1;
@@ -1169,8 +1314,18 @@ impl Gait {
         let omega = (p.gravity.max(1e-9) / g.body_height.max(1e-3)).sqrt();
         let coast = g.load_time + 0.05;
         let end = w.end + coast;
-        let first_feet: [Path; 3] = std::array::from_fn(|i| if i == leg { swing_foot.clone() } else { Path::hold(t, end, anchored[i]) });
-        let mut sb = SwingBody { model, free: &free, w, feet: first_feet, body_mid: target, normal, d_min: (1.0 - g.body_shift) * d_full, omega };
+        let first_feet: [Path; 3] =
+            std::array::from_fn(|i| if i == leg { swing_foot.clone() } else { Path::hold(t, end, anchored[i]) });
+        let mut sb = SwingBody {
+            model,
+            free: &free,
+            w,
+            feet: first_feet,
+            body_mid: target,
+            normal,
+            d_min: (1.0 - g.body_shift) * d_full,
+            omega,
+        };
         // Balance and rolling depend on each other (the rolled feet move the support by a few
         // mm; the body path turns the wheels): twice round.
         let mut plan_body = Path::default();
@@ -1212,7 +1367,14 @@ impl Gait {
             // pendulum's acceleration kept on let the damper's impulse throw the foot up again
             // (a 26 ms micro-hop, 4 switches, at every touchdown).
             let extra = normal * -TOUCHDOWN_BRAKE;
-            knots.push((end, PointMotion { pos: last.pos + last.vel * coast + (last.acc + extra) * (0.5 * coast * coast), vel: last.vel + (last.acc + extra) * coast, acc: last.acc + extra }));
+            knots.push((
+                end,
+                PointMotion {
+                    pos: last.pos + last.vel * coast + (last.acc + extra) * (0.5 * coast * coast),
+                    vel: last.vel + (last.acc + extra) * coast,
+                    acc: last.acc + extra,
+                },
+            ));
             plan_body = Path::through(&knots);
             let prev_feet = sb.feet.clone();
             // The swing foot gives up its share of the horizontal force before it lifts (its
@@ -1229,7 +1391,16 @@ impl Gait {
                 })
             };
             let on_ground = |tt: f64| -> [bool; 3] { std::array::from_fn(|i| i != leg || tt < w.start || tt >= w.end) };
-            let creep_field = CreepField { model, free: &free, body: &plan_body, feet: &prev_feet, weights: &weights, on_ground: &on_ground, hold_loads_after: f64::INFINITY, memo: Default::default() };
+            let creep_field = CreepField {
+                model,
+                free: &free,
+                body: &plan_body,
+                feet: &prev_feet,
+                weights: &weights,
+                on_ground: &on_ground,
+                hold_loads_after: f64::INFINITY,
+                memo: Default::default(),
+            };
             let creep = if round == 0 { None } else { Some(&creep_field) };
             for i in 0..3 {
                 sb.feet[i] = if i == leg {
@@ -1246,7 +1417,10 @@ impl Gait {
                 } else {
                     let mut knots = rolling_knots(model, i, &plan_body, anchored[i], t, end, creep)?;
                     let last = knots.last().expect("knots").1;
-                    knots.push((end + 1.0, PointMotion { pos: last.pos + last.vel * 1.0, vel: last.vel, acc: Vector3::zeros() }));
+                    knots.push((
+                        end + 1.0,
+                        PointMotion { pos: last.pos + last.vel * 1.0, vel: last.vel, acc: Vector3::zeros() },
+                    ));
                     Path::through(&knots)
                 };
             }
@@ -1266,7 +1440,12 @@ impl Gait {
         let (body, feet) = plan.sample(t);
         let g = &self.schedule.gait;
         let phase = if (t / g.cycle_period) < g.cycles as f64 { (t / g.cycle_period).fract() } else { 0.0 };
-        GaitSample { body: BodyMotion { origin: body, ..Default::default() }, feet, phase, swing_leg: Self::swing_leg(&self.schedule, t) }
+        GaitSample {
+            body: BodyMotion { origin: body, ..Default::default() },
+            feet,
+            phase,
+            swing_leg: Self::swing_leg(&self.schedule, t),
+        }
     }
 
     /// The leg in swing at t (1..3, 0 when all stand): the schedule's windows, half-open.
@@ -1300,7 +1479,13 @@ impl Gait {
         let has_prev = *v.get(1)?;
         let mut at = 2;
         let plan = Plan::from_f64s(v, &mut at)?;
-        let prev = if has_prev == 1.0 { Some(Plan::from_f64s(v, &mut at)?) } else if has_prev == 0.0 { None } else { return None };
+        let prev = if has_prev == 1.0 {
+            Some(Plan::from_f64s(v, &mut at)?)
+        } else if has_prev == 0.0 {
+            None
+        } else {
+            return None;
+        };
         if at != v.len() {
             return None;
         }

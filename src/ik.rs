@@ -9,13 +9,13 @@
 //! the planar two-link problem. This is the paper's closed chain solved per leg: given the
 //! platform pose and each foot's world position, every joint is determined.
 
-use crate::math;
 use crate::error::{Error, Result};
+use crate::math;
 use crate::model::LegModel;
 use crate::params::KneeBranch;
 use nalgebra::Vector3;
-use std::ops::{Add, Div, Mul, Neg, Sub};
 use std::f64::consts::PI;
+use std::ops::{Add, Div, Mul, Neg, Sub};
 
 /// Joint angles, rates and accelerations of one leg.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -62,7 +62,9 @@ pub fn forward(leg: &LegModel, q: &[f64; 3]) -> Vector3<f64> {
 /// The closed form's arithmetic is written once, over this number type: `f64` for one leg, and
 /// [`crate::sweep_lanes::L`] for the three legs side by side (the right-hand sides' input
 /// stage). Both do the same IEEE operations in the same order, so the two agree to the bit.
-pub trait Arith: Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Div<Output = Self> + Neg<Output = Self> {
+pub trait Arith:
+    Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Div<Output = Self> + Neg<Output = Self>
+{
     fn splat(x: f64) -> Self;
     fn sqrt(self) -> Self;
 }
@@ -190,7 +192,13 @@ pub fn rates_core<T: Arith>(c: &LegConsts<T>, sc: [(T, T); 3], vel: [T; 3], acc:
 /// foot in front of the joint-1 axis (u > 0; behind it is the same foot with q1 + pi). q1 is
 /// returned in (-pi, pi] (continuous for any motion that keeps the leg within +-180 deg of its
 /// mount azimuth, which walking always does); the error names the leg, the target and the reach.
-pub fn solve_position(leg: &LegModel, leg_number: usize, target: &Vector3<f64>, knee: KneeBranch, time: f64) -> Result<[f64; 3]> {
+pub fn solve_position(
+    leg: &LegModel,
+    leg_number: usize,
+    target: &Vector3<f64>,
+    knee: KneeBranch,
+    time: f64,
+) -> Result<[f64; 3]> {
     solve_pose(leg, leg_number, target, knee, time, true).map(|p| p.q)
 }
 
@@ -210,7 +218,14 @@ pub struct LegPose {
 /// With `angles` false only the sines and cosines are computed and q is NaN: the right-hand
 /// sides need no angle (the dynamics reads the sines and cosines), and the two atan2 and the
 /// acos per leg were a tenth of the cycle's time.
-pub fn solve_pose(leg: &LegModel, leg_number: usize, target: &Vector3<f64>, knee: KneeBranch, time: f64, angles: bool) -> Result<LegPose> {
+pub fn solve_pose(
+    leg: &LegModel,
+    leg_number: usize,
+    target: &Vector3<f64>,
+    knee: KneeBranch,
+    time: f64,
+    angles: bool,
+) -> Result<LegPose> {
     let c = LegConsts::of(leg);
     let core = PoseCore::new(&c, [target.x, target.y, target.z], knee == KneeBranch::Up);
     check_pose(leg, leg_number, target, time, &c, &core)?;
@@ -246,7 +261,14 @@ pub const KNEE_SIN_MIN: f64 = 1e-4;
 /// finite, inside the lateral offset, on the joint-1 axis, beyond the stretched or inside the
 /// folded leg (a hair away from those two singularities, where qd would blow up) is the typed
 /// error naming the leg.
-pub fn check_pose(leg: &LegModel, leg_number: usize, target: &Vector3<f64>, time: f64, c: &LegConsts<f64>, core: &PoseCore<f64>) -> Result<()> {
+pub fn check_pose(
+    leg: &LegModel,
+    leg_number: usize,
+    target: &Vector3<f64>,
+    time: f64,
+    c: &LegConsts<f64>,
+    core: &PoseCore<f64>,
+) -> Result<()> {
     let [_, a2, a3] = leg.a;
     let (reach_min, reach_max) = ((a2 - a3).abs(), a2 + a3);
     let unreachable = |distance: f64, reason: &'static str| Error::Unreachable {
@@ -309,12 +331,22 @@ pub fn reach_fault(ph2: f64, e: f64, u: f64, cos3: f64) -> Option<Reach> {
 
 /// Joint rates and accelerations from the wheel centre's velocity and acceleration relative
 /// to the mount (platform axes): qd = J^-1 v, qdd = J^-1 (a - Jdot qd).
-pub fn solve_rates(leg: &LegModel, leg_number: usize, pose: &LegPose, vel: &Vector3<f64>, acc: &Vector3<f64>, time: f64) -> Result<JointMotion> {
+pub fn solve_rates(
+    leg: &LegModel,
+    leg_number: usize,
+    pose: &LegPose,
+    vel: &Vector3<f64>,
+    acc: &Vector3<f64>,
+    time: f64,
+) -> Result<JointMotion> {
     let q = &pose.q;
     let (qd, qdd, det) = rates_core(&LegConsts::of(leg), pose.sin_cos, [vel.x, vel.y, vel.z], [acc.x, acc.y, acc.z]);
     // The IK keeps away from the singular stretched and folded poses, so J is well conditioned.
     if det == 0.0 {
-        return Err(Error::Integration { time, cause: format!("leg {leg_number}: singular leg Jacobian at q = {q:?}") });
+        return Err(Error::Integration {
+            time,
+            cause: format!("leg {leg_number}: singular leg Jacobian at q = {q:?}"),
+        });
     }
     Ok(JointMotion { q: *q, qd, qdd, sin_cos: Some(pose.sin_cos) })
 }

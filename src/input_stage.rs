@@ -85,7 +85,14 @@ pub enum InputStage {
 
 /// Joint motion of leg `i` that puts its wheel centre on `foot` (a planned contact point) while
 /// the platform follows `body`.
-pub fn leg_motion(model: &Model, i: usize, body: &BodyMotion, foot: &PointMotion, knee: KneeBranch, t: f64) -> Result<JointMotion> {
+pub fn leg_motion(
+    model: &Model,
+    i: usize,
+    body: &BodyMotion,
+    foot: &PointMotion,
+    knee: KneeBranch,
+    t: f64,
+) -> Result<JointMotion> {
     leg_motion_in(model, i, &BodyFrame::new(body), foot, knee, t, true)
 }
 
@@ -105,8 +112,19 @@ impl<'a> BodyFrame<'a> {
         // The built-in gait keeps the platform level: skip the five sines and cosines and the
         // rotation products, whose results would be the identity and zeros.
         let a = &body.angles;
-        if a.yaw == 0.0 && a.pitch == 0.0 && a.roll == 0.0 && body.rates == Vector3::zeros() && body.accels == Vector3::zeros() {
-            return BodyFrame { body, rt: nalgebra::Matrix3::identity(), w: Vector3::zeros(), wd: Vector3::zeros(), level: true };
+        if a.yaw == 0.0
+            && a.pitch == 0.0
+            && a.roll == 0.0
+            && body.rates == Vector3::zeros()
+            && body.accels == Vector3::zeros()
+        {
+            return BodyFrame {
+                body,
+                rt: nalgebra::Matrix3::identity(),
+                w: Vector3::zeros(),
+                wd: Vector3::zeros(),
+                level: true,
+            };
         }
         let rot = body.angles.to_matrix();
         let (w, wd) = body.angles.body_rates(&body.rates, &body.accels);
@@ -116,7 +134,12 @@ impl<'a> BodyFrame<'a> {
 
 /// Leg i's wheel-centre target relative to its mount, with its velocity and acceleration, in
 /// platform axes: the closed form's input.
-fn leg_target(model: &Model, i: usize, bf: &BodyFrame, foot: &PointMotion) -> (Vector3<f64>, Vector3<f64>, Vector3<f64>) {
+fn leg_target(
+    model: &Model,
+    i: usize,
+    bf: &BodyFrame,
+    foot: &PointMotion,
+) -> (Vector3<f64>, Vector3<f64>, Vector3<f64>) {
     let leg = &model.legs[i];
     let (body, rt, w, wd) = (bf.body, &bf.rt, &bf.w, &bf.wd);
     let centre = foot.pos + Vector3::new(0.0, 0.0, model.params.wheel_radius);
@@ -135,7 +158,15 @@ fn leg_target(model: &Model, i: usize, bf: &BodyFrame, foot: &PointMotion) -> (V
     (r - leg.mount, rd, rdd)
 }
 
-fn leg_motion_in(model: &Model, i: usize, bf: &BodyFrame, foot: &PointMotion, knee: KneeBranch, t: f64, angles: bool) -> Result<JointMotion> {
+fn leg_motion_in(
+    model: &Model,
+    i: usize,
+    bf: &BodyFrame,
+    foot: &PointMotion,
+    knee: KneeBranch,
+    t: f64,
+    angles: bool,
+) -> Result<JointMotion> {
     let (target, rd, rdd) = leg_target(model, i, bf, foot);
     let pose = ik::solve_pose(&model.legs[i], i + 1, &target, knee, t, angles)?;
     ik::solve_rates(&model.legs[i], i + 1, &pose, &rd, &rdd, t)
@@ -143,7 +174,14 @@ fn leg_motion_in(model: &Model, i: usize, bf: &BodyFrame, foot: &PointMotion, kn
 
 /// All three legs leg by leg: the reference of [`legs_motion`], and the path whose errors name
 /// the leg that failed.
-fn legs_one_by_one(model: &Model, body: &BodyMotion, feet: &[PointMotion; 3], knee: KneeBranch, t: f64, angles: bool) -> Result<[JointMotion; 3]> {
+fn legs_one_by_one(
+    model: &Model,
+    body: &BodyMotion,
+    feet: &[PointMotion; 3],
+    knee: KneeBranch,
+    t: f64,
+    angles: bool,
+) -> Result<[JointMotion; 3]> {
     let bf = BodyFrame::new(body);
     let mut legs = [JointMotion::default(); 3];
     for (i, leg) in legs.iter_mut().enumerate() {
@@ -162,7 +200,14 @@ pub fn legs_for_plan(model: &Model, body: &BodyMotion, feet: &[PointMotion; 3], 
 /// same operations as leg by leg (so the same bits; a test checks it), then the angles leg by
 /// leg when asked (a right-hand side needs only their sines and cosines). A leg that fails a reach check, or has a singular
 /// Jacobian, sends the call to the leg-by-leg path, whose error names it.
-fn legs_motion(model: &Model, body: &BodyMotion, feet: &[PointMotion; 3], knee: KneeBranch, t: f64, angles: bool) -> Result<[JointMotion; 3]> {
+fn legs_motion(
+    model: &Model,
+    body: &BodyMotion,
+    feet: &[PointMotion; 3],
+    knee: KneeBranch,
+    t: f64,
+    angles: bool,
+) -> Result<[JointMotion; 3]> {
     let bf = BodyFrame::new(body);
     // By quantity (target, velocity, acceleration), component and leg.
     let mut by = [[[0.0; 3]; 3]; 3];
@@ -216,7 +261,9 @@ impl InputStage {
         let omega = 2.0 * std::f64::consts::PI * p.input.filter_frequency;
         Ok(match p.input.source {
             InputSource::Gait => InputStage::Gait(gait),
-            InputSource::PoseTargets => InputStage::PoseTargets(TargetFilter::new(omega, t0, &default_pose_targets(&gait))),
+            InputSource::PoseTargets => {
+                InputStage::PoseTargets(TargetFilter::new(omega, t0, &default_pose_targets(&gait)))
+            }
             InputSource::JointAngles => {
                 let s = gait.sample(0.0);
                 let mut init = [0.0; JOINT_CHANNELS];
@@ -258,7 +305,11 @@ impl InputStage {
                 let ch = |k: usize| f.eval(k, t);
                 let v3 = |k: usize| {
                     let (a, b, c) = (ch(k), ch(k + 1), ch(k + 2));
-                    PointMotion { pos: Vector3::new(a.0, b.0, c.0), vel: Vector3::new(a.1, b.1, c.1), acc: Vector3::new(a.2, b.2, c.2) }
+                    PointMotion {
+                        pos: Vector3::new(a.0, b.0, c.0),
+                        vel: Vector3::new(a.1, b.1, c.1),
+                        acc: Vector3::new(a.2, b.2, c.2),
+                    }
                 };
                 let o = v3(0);
                 let (roll, pitch, yaw) = (ch(3), ch(4), ch(5));
@@ -294,10 +345,18 @@ impl InputStage {
             InputStage::PoseTargets(f) | InputStage::JointAngles(f) => f,
         };
         if !value.is_finite() {
-            return Err(Error::InvalidInput { name: format!("target channel {k}"), value, rule: "must be finite".into() });
+            return Err(Error::InvalidInput {
+                name: format!("target channel {k}"),
+                value,
+                rule: "must be finite".into(),
+            });
         }
         if k >= f.u.len() {
-            return Err(Error::InvalidInput { name: format!("target channel {k}"), value, rule: format!("only {} channels", f.u.len()) });
+            return Err(Error::InvalidInput {
+                name: format!("target channel {k}"),
+                value,
+                rule: format!("only {} channels", f.u.len()),
+            });
         }
         f.advance(t);
         f.u[k] = value;
@@ -405,7 +464,12 @@ mod tests {
                         for i in 0..3 {
                             assert_eq!(bits(&a[i]), bits(&b[i]), "t {t} leg {} knee {knee:?}", i + 1);
                             if angles {
-                                assert_eq!(a[i].q.map(f64::to_bits), b[i].q.map(f64::to_bits), "t {t} leg {} angles", i + 1);
+                                assert_eq!(
+                                    a[i].q.map(f64::to_bits),
+                                    b[i].q.map(f64::to_bits),
+                                    "t {t} leg {} angles",
+                                    i + 1
+                                );
                             } else {
                                 assert!(a[i].q.iter().all(|q| q.is_nan()));
                             }
@@ -443,7 +507,10 @@ mod tests {
                 } else {
                     s.feet[leg].pos += shift;
                 }
-                let (a, b) = (legs_motion(&model, &s.body, &s.feet, knee, 1.0, false), legs_one_by_one(&model, &s.body, &s.feet, knee, 1.0, false));
+                let (a, b) = (
+                    legs_motion(&model, &s.body, &s.feet, knee, 1.0, false),
+                    legs_one_by_one(&model, &s.body, &s.feet, knee, 1.0, false),
+                );
                 let (a, b) = (a.expect_err(reason).to_string(), b.expect_err(reason).to_string());
                 assert_eq!(a, b);
                 assert!(a.contains(&format!("leg {}", leg + 1)) && a.contains(reason), "{reason}: {a}");

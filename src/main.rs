@@ -40,9 +40,13 @@ fn simulate(args: &[String]) -> ExitCode {
         let mut value = |flag: &str| it.next().cloned().ok_or_else(|| format!("{flag} needs a value\n{USAGE}"));
         let r: Result<(), String> = (|| {
             match a.as_str() {
-                "--params" => params = Params::load(std::path::Path::new(&value("--params")?)).map_err(|e| e.to_string())?,
+                "--params" => {
+                    params = Params::load(std::path::Path::new(&value("--params")?)).map_err(|e| e.to_string())?
+                }
                 "--set" => sets.push(value("--set")?),
-                "--stop" => stop = Some(value("--stop")?.parse::<f64>().map_err(|_| "--stop: not a number".to_string())?),
+                "--stop" => {
+                    stop = Some(value("--stop")?.parse::<f64>().map_err(|_| "--stop: not a number".to_string())?)
+                }
                 "--dt" => dt = value("--dt")?.parse::<f64>().map_err(|_| "--dt: not a number".to_string())?,
                 "--out" => out = Some(value("--out")?),
                 other => return Err(format!("unknown argument `{other}`\n{USAGE}")),

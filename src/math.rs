@@ -94,7 +94,12 @@ mod tests {
 
     #[test]
     fn rotation_vector_as_nalgebra() {
-        for v in [Vector3::new(0.1, -0.2, 0.3), Vector3::new(1e-9, 0.0, 2e-9), Vector3::zeros(), Vector3::new(2.0, 1.0, -3.0)] {
+        for v in [
+            Vector3::new(0.1, -0.2, 0.3),
+            Vector3::new(1e-9, 0.0, 2e-9),
+            Vector3::zeros(),
+            Vector3::new(2.0, 1.0, -3.0),
+        ] {
             let a = quat_from_scaled_axis(v);
             let b = UnitQuaternion::from_scaled_axis(v);
             assert!((a.coords - b.coords).norm() <= 4.0 * f64::EPSILON, "{v}: {a} vs {b}");

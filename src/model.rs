@@ -9,8 +9,8 @@
 //! the classic DH-dynamics bug; the Pinocchio cross-check in `validation/` is built from
 //! the raw DH table to catch it.
 
-use crate::math;
 use crate::error::Result;
+use crate::math;
 use crate::orientation::rot_x;
 use crate::params::Params;
 use crate::spatial::{Placement, RigidInertia};
@@ -115,7 +115,13 @@ impl Model {
                     let prev = &leg.link[j - 1].dh;
                     (distal_offset(prev.d, prev.a, prev.alpha), math::sin_cos(prev.alpha))
                 };
-                LinkModel { placement, twist_cos, twist_sin, theta_offset: dh.theta_offset, inertia: body_inertia(&leg.link[j].body, &distal_offset(dh.d, dh.a, dh.alpha)) }
+                LinkModel {
+                    placement,
+                    twist_cos,
+                    twist_sin,
+                    theta_offset: dh.theta_offset,
+                    inertia: body_inertia(&leg.link[j].body, &distal_offset(dh.d, dh.a, dh.alpha)),
+                }
             });
             let last = distal_offset(leg.link[2].dh.d, leg.link[2].dh.a, leg.link[2].dh.alpha);
             LegModel {
@@ -131,7 +137,11 @@ impl Model {
         Ok(Model {
             lanes,
             params: *p,
-            platform_inertia: RigidInertia::from_com(p.platform.mass, Vector3::from(p.platform.com), p.platform.inertia.matrix()),
+            platform_inertia: RigidInertia::from_com(
+                p.platform.mass,
+                Vector3::from(p.platform.com),
+                p.platform.inertia.matrix(),
+            ),
             legs,
             gravity: Vector3::new(0.0, 0.0, -p.gravity),
             total_mass: p.total_mass(),

@@ -31,7 +31,9 @@ const JOINT: [&str; 3] = ["upper (joint 1, about the platform vertical)", "middl
 
 pub fn output_table() -> Vec<OutputInfo> {
     let mut t = Vec::with_capacity(80);
-    let mut push = |name: String, unit: &'static str, description: String| t.push(OutputInfo { name, unit, description, kind: OutputKind::Real });
+    let mut push = |name: String, unit: &'static str, description: String| {
+        t.push(OutputInfo { name, unit, description, kind: OutputKind::Real })
+    };
     for i in 0..3 {
         for j in 0..3 {
             let p = format!("leg[{}].joint[{}]", i + 1, j + 1);
@@ -60,15 +62,31 @@ pub fn output_table() -> Vec<OutputInfo> {
     }
     for i in 0..3 {
         for a in ["x", "y", "z"] {
-            push(format!("leg[{}].foot.{a}", i + 1), "m", format!("Contact point (lowest wheel-rim point) of the {} leg, {a}, world", LEG[i]));
+            push(
+                format!("leg[{}].foot.{a}", i + 1),
+                "m",
+                format!("Contact point (lowest wheel-rim point) of the {} leg, {a}, world", LEG[i]),
+            );
         }
         for a in ["x", "y", "z"] {
-            push(format!("leg[{}].contact.f{a}", i + 1), "N", format!("Ground force on the {} wheel, {a}, world", LEG[i]));
+            push(
+                format!("leg[{}].contact.f{a}", i + 1),
+                "N",
+                format!("Ground force on the {} wheel, {a}, world", LEG[i]),
+            );
         }
     }
     for i in 0..3 {
-        push(format!("leg[{}].contact.penetration", i + 1), "m", format!("Depth of the {} contact point below the ground (0 when above)", LEG[i]));
-        push(format!("leg[{}].contact.slip", i + 1), "m/s", format!("Horizontal speed of the {} contact point", LEG[i]));
+        push(
+            format!("leg[{}].contact.penetration", i + 1),
+            "m",
+            format!("Depth of the {} contact point below the ground (0 when above)", LEG[i]),
+        );
+        push(
+            format!("leg[{}].contact.slip", i + 1),
+            "m/s",
+            format!("Horizontal speed of the {} contact point", LEG[i]),
+        );
     }
     push("s12".into(), "m", "Distance between the contact points of the rear and left feet".into());
     push("s13".into(), "m", "Distance between the contact points of the rear and right feet".into());
@@ -116,7 +134,14 @@ pub fn compute(state: &State, pres: &Prescribed, d: &DynamicsResult, out: &mut V
     let w = rot * b.twist.w;
     out.extend_from_slice(&[b.pos.x, b.pos.y, b.pos.z, e.roll, e.pitch, e.yaw, v.x, v.y, v.z, w.x, w.y, w.z]);
     for f in &d.feet {
-        out.extend_from_slice(&[f.point.x, f.point.y, f.point.z, f.contact.force.x, f.contact.force.y, f.contact.force.z]);
+        out.extend_from_slice(&[
+            f.point.x,
+            f.point.y,
+            f.point.z,
+            f.contact.force.x,
+            f.contact.force.y,
+            f.contact.force.z,
+        ]);
     }
     for f in &d.feet {
         let pen = if f.contact.active { -f.contact.height } else { 0.0 };
@@ -125,7 +150,13 @@ pub fn compute(state: &State, pres: &Prescribed, d: &DynamicsResult, out: &mut V
     out.push((d.feet[0].point - d.feet[1].point).norm());
     out.push((d.feet[0].point - d.feet[2].point).norm());
     out.extend_from_slice(d.com.as_slice());
-    out.extend_from_slice(&[d.kinetic_energy, d.potential_energy, d.contact_energy, d.power_actuators, d.power_contact]);
+    out.extend_from_slice(&[
+        d.kinetic_energy,
+        d.potential_energy,
+        d.contact_energy,
+        d.power_actuators,
+        d.power_contact,
+    ]);
     out.extend_from_slice(&[state.work_actuators, state.work_contact, pres.plan.phase, pres.plan.swing_leg as f64]);
     for f in &d.feet {
         out.push(if f.contact.active { 1.0 } else { 0.0 });

@@ -307,7 +307,10 @@ impl Default for Params {
                     body: MassProps { mass: m, com, inertia: Inertia::from_matrix(&inertia) },
                 }
             };
-            LegParams { mount: [mount_radius * crate::math::cos(az), mount_radius * crate::math::sin(az), 0.0], link: [link(0), link(1), link(2)] }
+            LegParams {
+                mount: [mount_radius * crate::math::cos(az), mount_radius * crate::math::sin(az), 0.0],
+                link: [link(0), link(1), link(2)],
+            }
         };
         // Equilateral triangular plate with its vertices at the mounts: side s = r sqrt(3),
         // Izz = m s^2 / 12, Ixx = Iyy = m s^2 / 24 (+ thickness 20 mm).
@@ -431,10 +434,16 @@ impl Field {
             }
             (FieldKind::Choice(c), Value::Int(x)) if x >= 0 && (x as usize) < c.len() => v,
             (FieldKind::Choice(c), Value::Int(x)) => {
-                return Err(Error::param(&self.name, x, format!("must be one of 0..{} ({})", c.len() - 1, c.join(", "))));
+                return Err(Error::param(
+                    &self.name,
+                    x,
+                    format!("must be one of 0..{} ({})", c.len() - 1, c.join(", ")),
+                ));
             }
             (FieldKind::Bool, Value::Bool(_)) => v,
-            (kind, v) => return Err(Error::param(&self.name, v, format!("wrong kind of value for a {kind:?} parameter"))),
+            (kind, v) => {
+                return Err(Error::param(&self.name, v, format!("wrong kind of value for a {kind:?} parameter")));
+            }
         };
         (self.set)(p, v);
         Ok(())
@@ -472,7 +481,14 @@ pub const SOURCE_CHOICES: &[&str] = &["gait", "pose_targets", "joint_angles"];
 pub const METHOD_CHOICES: &[&str] = &["rosenbrock", "dopri5", "rk4", "ros34pw2"];
 pub const KNEE_CHOICES: &[&str] = &["up", "down"];
 
-fn real(name: String, unit: &'static str, desc: String, tunable: bool, get: impl Fn(&Params) -> f64 + Send + Sync + 'static, set: impl Fn(&mut Params, f64) + Send + Sync + 'static) -> Field {
+fn real(
+    name: String,
+    unit: &'static str,
+    desc: String,
+    tunable: bool,
+    get: impl Fn(&Params) -> f64 + Send + Sync + 'static,
+    set: impl Fn(&mut Params, f64) + Send + Sync + 'static,
+) -> Field {
     Field {
         range: range_of(&name),
         name,
@@ -489,11 +505,20 @@ fn real(name: String, unit: &'static str, desc: String, tunable: bool, get: impl
     }
 }
 
-fn choice(name: &str, desc: &str, choices: &'static [&'static str], get: impl Fn(&Params) -> usize + Send + Sync + 'static, set: impl Fn(&mut Params, usize) + Send + Sync + 'static) -> Field {
+fn choice(
+    name: &str,
+    desc: &str,
+    choices: &'static [&'static str],
+    get: impl Fn(&Params) -> usize + Send + Sync + 'static,
+    set: impl Fn(&mut Params, usize) + Send + Sync + 'static,
+) -> Field {
     Field {
         name: name.into(),
         unit: "",
-        description: format!("{desc} ({})", choices.iter().enumerate().map(|(i, c)| format!("{i} = {c}")).collect::<Vec<_>>().join(", ")),
+        description: format!(
+            "{desc} ({})",
+            choices.iter().enumerate().map(|(i, c)| format!("{i} = {c}")).collect::<Vec<_>>().join(", ")
+        ),
         kind: FieldKind::Choice(choices),
         tunable: false,
         range: None,
@@ -506,7 +531,13 @@ fn choice(name: &str, desc: &str, choices: &'static [&'static str], get: impl Fn
     }
 }
 
-fn boolean(name: &str, desc: &str, tunable: bool, get: impl Fn(&Params) -> bool + Send + Sync + 'static, set: impl Fn(&mut Params, bool) + Send + Sync + 'static) -> Field {
+fn boolean(
+    name: &str,
+    desc: &str,
+    tunable: bool,
+    get: impl Fn(&Params) -> bool + Send + Sync + 'static,
+    set: impl Fn(&mut Params, bool) + Send + Sync + 'static,
+) -> Field {
     Field {
         name: name.into(),
         unit: "",
@@ -523,7 +554,14 @@ fn boolean(name: &str, desc: &str, tunable: bool, get: impl Fn(&Params) -> bool 
     }
 }
 
-fn int(name: &str, desc: &str, min: i64, max: i64, get: impl Fn(&Params) -> i64 + Send + Sync + 'static, set: impl Fn(&mut Params, i64) + Send + Sync + 'static) -> Field {
+fn int(
+    name: &str,
+    desc: &str,
+    min: i64,
+    max: i64,
+    get: impl Fn(&Params) -> i64 + Send + Sync + 'static,
+    set: impl Fn(&mut Params, i64) + Send + Sync + 'static,
+) -> Field {
     Field {
         name: name.into(),
         unit: "",
@@ -541,9 +579,23 @@ fn int(name: &str, desc: &str, min: i64, max: i64, get: impl Fn(&Params) -> i64 
 }
 
 /// Pushes the mass, COM and inertia fields of one body found by `body`.
-fn mass_fields(out: &mut Vec<Field>, prefix: &str, what: &str, body: fn(&mut Params, usize, usize) -> &mut MassProps, i: usize, j: usize) {
+fn mass_fields(
+    out: &mut Vec<Field>,
+    prefix: &str,
+    what: &str,
+    body: fn(&mut Params, usize, usize) -> &mut MassProps,
+    i: usize,
+    j: usize,
+) {
     let read = move |p: &Params| -> MassProps { *body(&mut p.clone(), i, j) };
-    out.push(real(format!("{prefix}.mass"), "kg", format!("Mass of the {what}"), false, move |p| read(p).mass, move |p, v| body(p, i, j).mass = v));
+    out.push(real(
+        format!("{prefix}.mass"),
+        "kg",
+        format!("Mass of the {what}"),
+        false,
+        move |p| read(p).mass,
+        move |p, v| body(p, i, j).mass = v,
+    ));
     for (k, axis) in ["x", "y", "z"].into_iter().enumerate() {
         out.push(real(
             format!("{prefix}.com.{axis}"),
@@ -631,7 +683,12 @@ const RANGES: &[(&str, f64, f64, &str)] = &[
     ("dh.a", 0.0, 1.0, "a link length of at most 1 m"),
     ("dh.alpha", -TWO_PI, TWO_PI, "an angle of at most one turn"),
     ("wheel.radius", 0.0, 0.5, "0 (point foot) to 0.5 m, and below the lower links' length"),
-    ("contact.k", 0.0, 1e8, "0 (no ground: warned at initialisation) up to 1e8 N/m, the stiffest ground the integrators are built for"),
+    (
+        "contact.k",
+        0.0,
+        1e8,
+        "0 (no ground: warned at initialisation) up to 1e8 N/m, the stiffest ground the integrators are built for",
+    ),
     ("contact.c1", 0.0, 1e5, "0 to 1e5 N.s/m, several times the critical damping of the stiffest ground"),
     ("contact.c2", 0.0, 1e5, "0 to 1e5 N.s/m, several times the critical damping of the stiffest ground"),
     ("contact.ground_height", -100.0, 100.0, "within 100 m of the world origin"),
@@ -652,7 +709,12 @@ const RANGES: &[(&str, f64, f64, &str)] = &[
     ("solver.max_step", 1e-7, 1.0, "0.1 us to 1 s"),
     ("solver.min_step", 1e-16, 1e-3, "1e-16 s to 1 ms, and below solver.max_step"),
     ("solver.switch_step", 0.0, 1.0, "0 (never) to 1 s, and at most solver.max_step"),
-    ("solver.fixed_step", FIXED_STEP_MIN, 1e-2, "0.1 us (a 1 ms communication step is then 10^4 steps) to 10 ms (far beyond RK4's stability on the default ground)"),
+    (
+        "solver.fixed_step",
+        FIXED_STEP_MIN,
+        1e-2,
+        "0.1 us (a 1 ms communication step is then 10^4 steps) to 10 ms (far beyond RK4's stability on the default ground)",
+    ),
 ];
 
 /// The fixed range of the Real parameter `name` ([`RANGES`]).
@@ -687,7 +749,14 @@ const LINK_NAMES: [&str; 3] = ["upper", "middle", "lower"];
 /// follow it).
 pub fn fields() -> Vec<Field> {
     let mut f = Vec::with_capacity(160);
-    f.push(real("gravity".into(), "m/s2", "Gravitational acceleration along -z".into(), true, |p| p.gravity, |p, v| p.gravity = v));
+    f.push(real(
+        "gravity".into(),
+        "m/s2",
+        "Gravitational acceleration along -z".into(),
+        true,
+        |p| p.gravity,
+        |p, v| p.gravity = v,
+    ));
     mass_fields(&mut f, "platform", "platform", |p, _, _| &mut p.platform, 0, 0);
     for i in 0..3 {
         for (k, axis) in ["x", "y", "z"].into_iter().enumerate() {
@@ -723,20 +792,79 @@ pub fn fields() -> Vec<Field> {
             mass_fields(&mut f, &prefix, &what, |p, i, j| &mut p.leg[i].link[j].body, i, j);
         }
     }
-    f.push(real("wheel.radius".into(), "m", "Wheel radius (contact at the lowest point of the rim; 0 = point foot)".into(), false, |p| p.wheel_radius, |p, v| p.wheel_radius = v));
-    f.push(real("contact.k".into(), "N/m", "Ground stiffness k per foot (Fz = -c1 zdot - k z)".into(), true, |p| p.contact.k, |p, v| p.contact.k = v));
-    f.push(real("contact.c1".into(), "N.s/m", "Ground damping c1 on x and z per foot".into(), true, |p| p.contact.c1, |p, v| p.contact.c1 = v));
-    f.push(real("contact.c2".into(), "N.s/m", "Ground damping c2 on y per foot".into(), true, |p| p.contact.c2, |p, v| p.contact.c2 = v));
-    f.push(boolean("contact.no_adhesion", "Clamp the normal force to Fz >= 0 (false: the paper's literal law, the ground may pull)", true, |p| p.contact.no_adhesion, |p, v| p.contact.no_adhesion = v));
-    f.push(real("contact.ground_height".into(), "m", "Height of the ground plane".into(), false, |p| p.contact.ground_height, |p, v| p.contact.ground_height = v));
+    f.push(real(
+        "wheel.radius".into(),
+        "m",
+        "Wheel radius (contact at the lowest point of the rim; 0 = point foot)".into(),
+        false,
+        |p| p.wheel_radius,
+        |p, v| p.wheel_radius = v,
+    ));
+    f.push(real(
+        "contact.k".into(),
+        "N/m",
+        "Ground stiffness k per foot (Fz = -c1 zdot - k z)".into(),
+        true,
+        |p| p.contact.k,
+        |p, v| p.contact.k = v,
+    ));
+    f.push(real(
+        "contact.c1".into(),
+        "N.s/m",
+        "Ground damping c1 on x and z per foot".into(),
+        true,
+        |p| p.contact.c1,
+        |p, v| p.contact.c1 = v,
+    ));
+    f.push(real(
+        "contact.c2".into(),
+        "N.s/m",
+        "Ground damping c2 on y per foot".into(),
+        true,
+        |p| p.contact.c2,
+        |p, v| p.contact.c2 = v,
+    ));
+    f.push(boolean(
+        "contact.no_adhesion",
+        "Clamp the normal force to Fz >= 0 (false: the paper's literal law, the ground may pull)",
+        true,
+        |p| p.contact.no_adhesion,
+        |p, v| p.contact.no_adhesion = v,
+    ));
+    f.push(real(
+        "contact.ground_height".into(),
+        "m",
+        "Height of the ground plane".into(),
+        false,
+        |p| p.contact.ground_height,
+        |p, v| p.contact.ground_height = v,
+    ));
     let g = |name: &str, unit: &'static str, desc: &str, get: fn(&GaitParams) -> f64, set: fn(&mut GaitParams, f64)| {
         real(format!("gait.{name}"), unit, desc.into(), false, move |p| get(&p.gait), move |p, v| set(&mut p.gait, v))
     };
     f.push(g("cycle_period", "s", "Period of one walking cycle", |g| g.cycle_period, |g, v| g.cycle_period = v));
-    f.push(g("swing_duration", "s", "Duration of one swing, liftoff to landing", |g| g.swing_duration, |g, v| g.swing_duration = v));
+    f.push(g(
+        "swing_duration",
+        "s",
+        "Duration of one swing, liftoff to landing",
+        |g| g.swing_duration,
+        |g, v| g.swing_duration = v,
+    ));
     f.push(g("liftoff_speed", "m/s", "Upward speed of the swing foot at the end of its 10 ms push-off ramp (the rim leaves the ground with about this speed)", |g| g.liftoff_speed, |g, v| g.liftoff_speed = v));
-    f.push(g("landing_speed", "m/s", "Downward speed of the swing foot's rim over the ground at the planned touchdown (horizontal speed zero)", |g| g.landing_speed, |g, v| g.landing_speed = v));
-    f.push(g("load_time", "s", "Time over which a landed leg takes up its load (decelerates from gait.landing_speed to rest)", |g| g.load_time, |g, v| g.load_time = v));
+    f.push(g(
+        "landing_speed",
+        "m/s",
+        "Downward speed of the swing foot's rim over the ground at the planned touchdown (horizontal speed zero)",
+        |g| g.landing_speed,
+        |g, v| g.landing_speed = v,
+    ));
+    f.push(g(
+        "load_time",
+        "s",
+        "Time over which a landed leg takes up its load (decelerates from gait.landing_speed to rest)",
+        |g| g.load_time,
+        |g, v| g.load_time = v,
+    ));
     for k in 0..3 {
         f.push(real(
             format!("gait.swing_start[{}]", k + 1),
@@ -747,10 +875,28 @@ pub fn fields() -> Vec<Field> {
             move |p, v| p.gait.swing_start[k] = v,
         ));
     }
-    f.push(g("step_length", "m", "Forward advance of each foot per swing (+x)", |g| g.step_length, |g, v| g.step_length = v));
+    f.push(g(
+        "step_length",
+        "m",
+        "Forward advance of each foot per swing (+x)",
+        |g| g.step_length,
+        |g, v| g.step_length = v,
+    ));
     f.push(g("step_height", "m", "Apex height of the swinging foot", |g| g.step_height, |g, v| g.step_height = v));
-    f.push(g("body_height", "m", "Height of the platform origin above the ground", |g| g.body_height, |g, v| g.body_height = v));
-    f.push(g("stance_radius", "m", "Distance of each foot from the platform centre in the initial stance", |g| g.stance_radius, |g, v| g.stance_radius = v));
+    f.push(g(
+        "body_height",
+        "m",
+        "Height of the platform origin above the ground",
+        |g| g.body_height,
+        |g, v| g.body_height = v,
+    ));
+    f.push(g(
+        "stance_radius",
+        "m",
+        "Distance of each foot from the platform centre in the initial stance",
+        |g| g.stance_radius,
+        |g, v| g.stance_radius = v,
+    ));
     for k in 0..3 {
         f.push(int(
             &format!("gait.leg_order[{}]", k + 1),
@@ -762,8 +908,21 @@ pub fn fields() -> Vec<Field> {
         ));
     }
     f.push(g("body_shift", "1", "Body shift before a swing, as a fraction of the way from the feet's centroid to the midpoint of the two stance feet", |g| g.body_shift, |g, v| g.body_shift = v));
-    f.push(int("gait.cycles", "Number of walking cycles; the robot stands still afterwards", 0, 1_000_000, |p| p.gait.cycles as i64, |p, v| p.gait.cycles = v as u32));
-    f.push(choice("gait.knee", "Knee branch of the closed-form IK", KNEE_CHOICES, |p| p.gait.knee as usize, |p, v| p.gait.knee = if v == 0 { KneeBranch::Up } else { KneeBranch::Down }));
+    f.push(int(
+        "gait.cycles",
+        "Number of walking cycles; the robot stands still afterwards",
+        0,
+        1_000_000,
+        |p| p.gait.cycles as i64,
+        |p, v| p.gait.cycles = v as u32,
+    ));
+    f.push(choice(
+        "gait.knee",
+        "Knee branch of the closed-form IK",
+        KNEE_CHOICES,
+        |p| p.gait.knee as usize,
+        |p, v| p.gait.knee = if v == 0 { KneeBranch::Up } else { KneeBranch::Down },
+    ));
     f.push(choice(
         "input.source",
         "Source of the prescribed joint motion",
@@ -771,7 +930,14 @@ pub fn fields() -> Vec<Field> {
         |p| p.input.source as usize,
         |p, v| p.input.source = [InputSource::Gait, InputSource::PoseTargets, InputSource::JointAngles][v.min(2)],
     ));
-    f.push(real("input.filter_frequency".into(), "Hz", "Natural frequency of the critically damped 2nd-order filter on external targets".into(), false, |p| p.input.filter_frequency, |p, v| p.input.filter_frequency = v));
+    f.push(real(
+        "input.filter_frequency".into(),
+        "Hz",
+        "Natural frequency of the critically damped 2nd-order filter on external targets".into(),
+        false,
+        |p| p.input.filter_frequency,
+        |p, v| p.input.filter_frequency = v,
+    ));
     f.push(choice(
         "solver.method",
         "Integrator",
@@ -779,13 +945,39 @@ pub fn fields() -> Vec<Field> {
         |p| p.solver.method as usize,
         |p, v| p.solver.method = [Method::Rosenbrock, Method::Dopri5, Method::Rk4, Method::Ros34pw2][v.min(3)],
     ));
-    let s = |name: &str, unit: &'static str, desc: &str, get: fn(&SolverParams) -> f64, set: fn(&mut SolverParams, f64)| {
-        real(format!("solver.{name}"), unit, desc.into(), false, move |p| get(&p.solver), move |p, v| set(&mut p.solver, v))
-    };
+    let s =
+        |name: &str, unit: &'static str, desc: &str, get: fn(&SolverParams) -> f64, set: fn(&mut SolverParams, f64)| {
+            real(
+                format!("solver.{name}"),
+                unit,
+                desc.into(),
+                false,
+                move |p| get(&p.solver),
+                move |p, v| set(&mut p.solver, v),
+            )
+        };
     f.push(s("rtol", "1", "Relative tolerance of the adaptive integrators", |s| s.rtol, |s, v| s.rtol = v));
-    f.push(s("atol", "1", "Absolute tolerance of the adaptive integrators (m, rad, m/s, rad/s)", |s| s.atol, |s, v| s.atol = v));
-    f.push(s("max_step", "s", "Largest internal step of the adaptive integrators", |s| s.max_step, |s, v| s.max_step = v));
-    f.push(s("min_step", "s", "Smallest internal step before the adaptive integrators fail", |s| s.min_step, |s, v| s.min_step = v));
+    f.push(s(
+        "atol",
+        "1",
+        "Absolute tolerance of the adaptive integrators (m, rad, m/s, rad/s)",
+        |s| s.atol,
+        |s, v| s.atol = v,
+    ));
+    f.push(s(
+        "max_step",
+        "s",
+        "Largest internal step of the adaptive integrators",
+        |s| s.max_step,
+        |s, v| s.max_step = v,
+    ));
+    f.push(s(
+        "min_step",
+        "s",
+        "Smallest internal step before the adaptive integrators fail",
+        |s| s.min_step,
+        |s, v| s.min_step = v,
+    ));
     f.push(s("switch_step", "s", "Longest step the Rosenbrock triple (also ROS34PW2's steps at grazing feet) accepts across a contact switch whatever its error estimate (0: never)", |s| s.switch_step, |s, v| s.switch_step = v));
     f.push(s("fixed_step", "s", "Step of the fixed-step RK4 integrator", |s| s.fixed_step, |s, v| s.fixed_step = v));
     f.push(boolean(
@@ -802,7 +994,13 @@ pub fn fields() -> Vec<Field> {
         |p| p.solver.sliding,
         |p, v| p.solver.sliding = v,
     ));
-    f.push(boolean("solver.settle", "Start from the static equilibrium on the ground", false, |p| p.solver.settle, |p, v| p.solver.settle = v));
+    f.push(boolean(
+        "solver.settle",
+        "Start from the static equilibrium on the ground",
+        false,
+        |p| p.solver.settle,
+        |p, v| p.solver.settle = v,
+    ));
     f
 }
 
@@ -842,15 +1040,29 @@ fn check_body(prefix: &str, b: &MassProps) -> Result<()> {
     }
     let m = b.inertia.matrix();
     if m.iter().any(|v| !v.is_finite()) {
-        return Err(Error::param(format!("{prefix}.inertia.{{xx,yy,zz,xy,xz,yz}}"), b.inertia.listed(), "must be finite"));
+        return Err(Error::param(
+            format!("{prefix}.inertia.{{xx,yy,zz,xy,xz,yz}}"),
+            b.inertia.listed(),
+            "must be finite",
+        ));
     }
     let eig = SymmetricEigen::new(m).eigenvalues;
     let (mut e0, mut e1, mut e2) = (eig[0], eig[1], eig[2]);
-    if e0 > e1 { std::mem::swap(&mut e0, &mut e1) }
-    if e1 > e2 { std::mem::swap(&mut e1, &mut e2) }
-    if e0 > e1 { std::mem::swap(&mut e0, &mut e1) }
+    if e0 > e1 {
+        std::mem::swap(&mut e0, &mut e1)
+    }
+    if e1 > e2 {
+        std::mem::swap(&mut e1, &mut e2)
+    }
+    if e0 > e1 {
+        std::mem::swap(&mut e0, &mut e1)
+    }
     if e0 <= 0.0 {
-        return Err(Error::param(format!("{prefix}.inertia.{{xx,yy,zz,xy,xz,yz}}"), b.inertia.listed(), format!("must be positive definite (smallest principal moment {e0:e})")));
+        return Err(Error::param(
+            format!("{prefix}.inertia.{{xx,yy,zz,xy,xz,yz}}"),
+            b.inertia.listed(),
+            format!("must be positive definite (smallest principal moment {e0:e})"),
+        ));
     }
     if e0 + e1 < e2 * (1.0 - 1e-9) {
         return Err(Error::param(
@@ -911,7 +1123,11 @@ impl Params {
                 // vertical, joints 2 and 3 parallel and horizontal.
                 let want = if j == 0 { FRAC_PI_2 } else { 0.0 };
                 if (link.dh.alpha - want).abs() > 1e-12 {
-                    return Err(Error::param(format!("{p}.dh.alpha"), link.dh.alpha, format!("the closed-form leg IK needs alpha = {want} rad for this link")));
+                    return Err(Error::param(
+                        format!("{p}.dh.alpha"),
+                        link.dh.alpha,
+                        format!("the closed-form leg IK needs alpha = {want} rad for this link"),
+                    ));
                 }
                 check_body(&p, &link.body)?;
                 let dist = com_distance_from_link(&link.dh, &link.body.com);
@@ -919,13 +1135,19 @@ impl Params {
                     return Err(Error::param(
                         format!("{p}.com"),
                         format!("{:?}", link.body.com),
-                        format!("is {dist:.3} m from the link (the segment from its proximal joint to its distal frame); at most {COM_DISTANCE_MAX} m"),
+                        format!(
+                            "is {dist:.3} m from the link (the segment from its proximal joint to its distal frame); at most {COM_DISTANCE_MAX} m"
+                        ),
                     ));
                 }
             }
             let a3 = leg.link[2].dh.a;
             if self.wheel_radius >= a3 {
-                return Err(Error::param("wheel.radius", self.wheel_radius, format!("must be below the lower link's length leg[{}].link[3].dh.a = {a3} m", i + 1)));
+                return Err(Error::param(
+                    "wheel.radius",
+                    self.wheel_radius,
+                    format!("must be below the lower link's length leg[{}].link[3].dh.a = {a3} m", i + 1),
+                ));
             }
         }
         check_nonneg("wheel.radius", self.wheel_radius)?;
@@ -939,18 +1161,33 @@ impl Params {
         check_positive("gait.cycle_period", g.cycle_period)?;
         check_positive("gait.swing_duration", g.swing_duration)?;
         if g.swing_duration > g.cycle_period {
-            return Err(Error::param("gait.swing_duration", g.swing_duration, format!("a swing cannot be longer than the cycle (gait.cycle_period = {})", g.cycle_period)));
+            return Err(Error::param(
+                "gait.swing_duration",
+                g.swing_duration,
+                format!("a swing cannot be longer than the cycle (gait.cycle_period = {})", g.cycle_period),
+            ));
         }
         let mut prev_end = 0.0;
         for k in 0..3 {
             let s = g.swing_start[k];
             let name = format!("gait.swing_start[{}]", k + 1);
             if !s.is_finite() || s < prev_end {
-                return Err(Error::param(name, s, format!("swings must not overlap and must start in order (previous swing ends at {prev_end} s)")));
+                return Err(Error::param(
+                    name,
+                    s,
+                    format!("swings must not overlap and must start in order (previous swing ends at {prev_end} s)"),
+                ));
             }
             prev_end = s + g.swing_duration;
             if prev_end > g.cycle_period * (1.0 + 1e-12) {
-                return Err(Error::param(name, s, format!("swing ends at {prev_end} s, after the end of the cycle (gait.cycle_period = {})", g.cycle_period)));
+                return Err(Error::param(
+                    name,
+                    s,
+                    format!(
+                        "swing ends at {prev_end} s, after the end of the cycle (gait.cycle_period = {})",
+                        g.cycle_period
+                    ),
+                ));
             }
         }
         let mut seen = [false; 3];
@@ -974,7 +1211,11 @@ impl Params {
         }
         check_positive("gait.stance_radius", g.stance_radius)?;
         if !g.body_shift.is_finite() || !(0.0..=1.0).contains(&g.body_shift) {
-            return Err(Error::param("gait.body_shift", g.body_shift, "must be in 0..=1 (1 = centre of mass over the stance line)"));
+            return Err(Error::param(
+                "gait.body_shift",
+                g.body_shift,
+                "must be in 0..=1 (1 = centre of mass over the stance line)",
+            ));
         }
         check_positive("input.filter_frequency", self.input.filter_frequency)?;
         let s = &self.solver;
@@ -984,14 +1225,26 @@ impl Params {
         check_positive("solver.min_step", s.min_step)?;
         check_positive("solver.fixed_step", s.fixed_step)?;
         if s.fixed_step < FIXED_STEP_MIN {
-            return Err(Error::param("solver.fixed_step", s.fixed_step, format!("must be at least {FIXED_STEP_MIN:e} s")));
+            return Err(Error::param(
+                "solver.fixed_step",
+                s.fixed_step,
+                format!("must be at least {FIXED_STEP_MIN:e} s"),
+            ));
         }
         check_nonneg("solver.switch_step", s.switch_step)?;
         if s.switch_step > s.max_step {
-            return Err(Error::param("solver.switch_step", s.switch_step, format!("must not exceed solver.max_step = {}", s.max_step)));
+            return Err(Error::param(
+                "solver.switch_step",
+                s.switch_step,
+                format!("must not exceed solver.max_step = {}", s.max_step),
+            ));
         }
         if s.min_step >= s.max_step {
-            return Err(Error::param("solver.min_step", s.min_step, format!("must be below solver.max_step = {}", s.max_step)));
+            return Err(Error::param(
+                "solver.min_step",
+                s.min_step,
+                format!("must be below solver.max_step = {}", s.max_step),
+            ));
         }
         Ok(())
     }
@@ -1005,7 +1258,11 @@ impl Params {
     }
 
     pub fn get_by_name(&self, name: &str) -> Result<Value> {
-        fields().iter().find(|f| f.name == name).map(|f| f.get(self)).ok_or_else(|| Error::UnknownParameter(name.into()))
+        fields()
+            .iter()
+            .find(|f| f.name == name)
+            .map(|f| f.get(self))
+            .ok_or_else(|| Error::UnknownParameter(name.into()))
     }
 
     /// Reads TOML (`.toml`) or JSON (anything else) and validates.
@@ -1073,7 +1330,17 @@ mod range_tests {
     #[test]
     fn absurd_values_are_refused_naming_the_parameter() {
         let mut p = Params::default();
-        for (name, v) in [("platform.mass", 1e-30), ("leg[2].link[1].mass", 1e30), ("contact.k", 1e12), ("platform.com.z", 1e30), ("leg[1].link[1].dh.theta_offset", 1e30), ("solver.rtol", 1.0), ("solver.max_step", 1e30), ("input.filter_frequency", 1e30), ("solver.fixed_step", 1e-9)] {
+        for (name, v) in [
+            ("platform.mass", 1e-30),
+            ("leg[2].link[1].mass", 1e30),
+            ("contact.k", 1e12),
+            ("platform.com.z", 1e30),
+            ("leg[1].link[1].dh.theta_offset", 1e30),
+            ("solver.rtol", 1.0),
+            ("solver.max_step", 1e30),
+            ("input.filter_frequency", 1e30),
+            ("solver.fixed_step", 1e-9),
+        ] {
             let f = fields().into_iter().find(|f| f.name == name).unwrap();
             let e = f.set(&mut p, Value::Real(v)).unwrap_err();
             assert!(matches!(&e, Error::InvalidParameter { name: n, .. } if n == name), "{e}");

@@ -111,7 +111,14 @@ impl Simulation {
         if params.solver.settle {
             state.base = settle(&model, &pres, &state.base)?;
         }
-        Ok(Simulation { integrator: AnyIntegrator::new(&params.solver), model, input, state, dense: None, contact_trace: None })
+        Ok(Simulation {
+            integrator: AnyIntegrator::new(&params.solver),
+            model,
+            input,
+            state,
+            dense: None,
+            contact_trace: None,
+        })
     }
 
     /// Starts the contact-switch log (diagnostics for tests and tools; see [`ContactTrace`]).
@@ -128,7 +135,14 @@ impl Simulation {
             for i in 0..3 {
                 if prev[i] != modes[i] {
                     let f = &d.feet[i];
-                    trace.switches.push(ContactSwitch { time: s.time, leg: i + 1, from: prev[i], to: modes[i], point: f.point, vel: f.vel });
+                    trace.switches.push(ContactSwitch {
+                        time: s.time,
+                        leg: i + 1,
+                        from: prev[i],
+                        to: modes[i],
+                        point: f.point,
+                        vel: f.vel,
+                    });
                 }
             }
         }
@@ -202,7 +216,8 @@ impl Simulation {
                     None => {
                         let mut cache = None;
                         let from = self.state;
-                        ros.step_dense(&sys, &from, None, &mut cache, limit).map(|step| self.dense = Some(DenseAhead { step, cache }))
+                        ros.step_dense(&sys, &from, None, &mut cache, limit)
+                            .map(|step| self.dense = Some(DenseAhead { step, cache }))
                     }
                 };
                 let outcome = match (outcome, &mut self.contact_trace, &self.dense) {
@@ -298,7 +313,10 @@ impl Simulation {
         let (pres, d) = self.evaluate()?;
         outputs::compute(&self.state, &pres, &d, out);
         if let Some(k) = out.iter().position(|v| !v.is_finite()) {
-            return Err(Error::Integration { time: self.state.time, cause: format!("output `{}` is not finite", outputs::output_table()[k].name) });
+            return Err(Error::Integration {
+                time: self.state.time,
+                cause: format!("output `{}` is not finite", outputs::output_table()[k].name),
+            });
         }
         Ok(())
     }
@@ -324,7 +342,8 @@ pub fn settle(model: &Model, pres: &Prescribed, planned: &BaseState) -> Result<B
         return Ok(*planned);
     }
     let e0 = crate::orientation::EulerZyx::from_quaternion(&planned.rot);
-    let rest: [crate::ik::JointMotion; 3] = std::array::from_fn(|i| crate::ik::JointMotion { q: pres.legs[i].q, ..Default::default() });
+    let rest: [crate::ik::JointMotion; 3] =
+        std::array::from_fn(|i| crate::ik::JointMotion { q: pres.legs[i].q, ..Default::default() });
     let pose = |x: &Vector3<f64>| BaseState {
         pos: Vector3::new(planned.pos.x, planned.pos.y, x[0]),
         rot: crate::orientation::EulerZyx::new(e0.yaw, x[2], x[1]).to_quaternion(),
@@ -368,7 +387,13 @@ pub fn settle(model: &Model, pres: &Prescribed, planned: &BaseState) -> Result<B
         }
     }
     if r.norm() > 1e-9 {
-        return Err(Error::Integration { time: 0.0, cause: format!("could not settle the robot on the ground (residual {:e}); check gait.body_height and the leg geometry", r.norm()) });
+        return Err(Error::Integration {
+            time: 0.0,
+            cause: format!(
+                "could not settle the robot on the ground (residual {:e}); check gait.body_height and the leg geometry",
+                r.norm()
+            ),
+        });
     }
     Ok(pose(&x))
 }

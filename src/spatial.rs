@@ -328,7 +328,8 @@ mod tests {
         let (sa, ca) = 1.2f64.sin_cos();
         let (s, c) = (-0.7f64).sin_cos();
         let jt = JointTransform { ca, sa, c, s, pos: Vector3::new(-0.2, 0.15, 0.07) };
-        let rot = crate::orientation::rot_x(1.2) * nalgebra::Rotation3::from_axis_angle(&Vector3::z_axis(), -0.7).into_inner();
+        let rot = crate::orientation::rot_x(1.2)
+            * nalgebra::Rotation3::from_axis_angle(&Vector3::z_axis(), -0.7).into_inner();
         let x = Placement { rot, pos: jt.pos };
         assert!((jt.placement().rot - rot).norm() < 1e-15);
         let (a, b) = (jt.inertia_to_parent(&body), body.to_parent(&x));

@@ -88,8 +88,21 @@ impl State {
         let q = self.base.rot.quaternion();
         let b = &self.base;
         [
-            b.pos.x, b.pos.y, b.pos.z, q.w, q.i, q.j, q.k, b.twist.w.x, b.twist.w.y, b.twist.w.z, b.twist.v.x, b.twist.v.y, b.twist.v.z,
-            self.work_actuators, self.work_contact,
+            b.pos.x,
+            b.pos.y,
+            b.pos.z,
+            q.w,
+            q.i,
+            q.j,
+            q.k,
+            b.twist.w.x,
+            b.twist.w.y,
+            b.twist.w.z,
+            b.twist.v.x,
+            b.twist.v.y,
+            b.twist.v.z,
+            self.work_actuators,
+            self.work_contact,
         ]
     }
 

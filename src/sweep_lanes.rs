@@ -5,10 +5,10 @@
 //! the same to the bit, which a test checks); that one stays the readable reference and does
 //! the energy, momentum and rim-acceleration bookkeeping this one leaves out.
 
-use crate::math;
 use crate::contact::{ContactMode, ground_force_in, lowest_rim_point};
 use crate::dynamics::{BaseState, Bookkeeping, DynamicsResult, FootResult};
 use crate::ik::JointMotion;
+use crate::math;
 use crate::model::Model;
 use crate::spatial::{Force, RigidInertia};
 use nalgebra::{Matrix3, Vector3};
@@ -17,7 +17,17 @@ use wide::f64x4;
 
 /// What a lane vector of the four legs' numbers (lane 3 idle) must do: IEEE 754 arithmetic lane
 /// by lane, nothing fused, so every backend gives the same bits.
-pub trait Lane: Copy + Default + PartialEq + std::fmt::Debug + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Div<Output = Self> + Neg<Output = Self> {
+pub trait Lane:
+    Copy
+    + Default
+    + PartialEq
+    + std::fmt::Debug
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Mul<Output = Self>
+    + Div<Output = Self>
+    + Neg<Output = Self>
+{
     fn splat(x: f64) -> Self;
     fn from_array(a: [f64; 4]) -> Self;
     fn to_array(self) -> [f64; 4];
@@ -179,7 +189,11 @@ impl<R: Lane> V3<R> {
     #[inline(always)]
     fn from_legs(f: impl Fn(usize) -> Vector3<f64>) -> Self {
         let (a, b, c) = (f(0), f(1), f(2));
-        V3 { x: Ln::from_legs(|i| [a.x, b.x, c.x][i]), y: Ln::from_legs(|i| [a.y, b.y, c.y][i]), z: Ln::from_legs(|i| [a.z, b.z, c.z][i]) }
+        V3 {
+            x: Ln::from_legs(|i| [a.x, b.x, c.x][i]),
+            y: Ln::from_legs(|i| [a.y, b.y, c.y][i]),
+            z: Ln::from_legs(|i| [a.z, b.z, c.z][i]),
+        }
     }
     /// The three legs' vectors (one unpacking per component).
     #[inline(always)]
@@ -228,7 +242,11 @@ impl<R: Lane> M3<R> {
     #[inline(always)]
     fn mul(&self, u: &V3<R>) -> V3<R> {
         let [c0, c1, c2] = &self.c;
-        V3 { x: c0.x * u.x + c1.x * u.y + c2.x * u.z, y: c0.y * u.x + c1.y * u.y + c2.y * u.z, z: c0.z * u.x + c1.z * u.y + c2.z * u.z }
+        V3 {
+            x: c0.x * u.x + c1.x * u.y + c2.x * u.z,
+            y: c0.y * u.x + c1.y * u.y + c2.y * u.z,
+            z: c0.z * u.x + c1.z * u.y + c2.z * u.z,
+        }
     }
     #[inline(always)]
     fn cast<S: Lane>(&self) -> M3<S> {
@@ -268,7 +286,11 @@ impl<R: Lane> LInertia<R> {
     fn from_legs(f: impl Fn(usize) -> RigidInertia) -> Self {
         let r = [f(0), f(1), f(2)];
         let col = |k: usize| V3::from_legs(|leg| r[leg].i_origin.column(k).into());
-        LInertia { mass: Ln::from_legs(|leg| r[leg].mass), h: V3::from_legs(|leg| r[leg].h), i: M3 { c: [col(0), col(1), col(2)] } }
+        LInertia {
+            mass: Ln::from_legs(|leg| r[leg].mass),
+            h: V3::from_legs(|leg| r[leg].h),
+            i: M3 { c: [col(0), col(1), col(2)] },
+        }
     }
     #[inline(always)]
     fn apply(&self, m: &LMotion<R>) -> LForce<R> {
@@ -286,7 +308,11 @@ impl<R: Lane> LInertia<R> {
     fn legs(&self) -> [RigidInertia; 3] {
         let (m, h) = (self.mass.0.to_array(), self.h.legs());
         let c = [self.i.c[0].legs(), self.i.c[1].legs(), self.i.c[2].legs()];
-        std::array::from_fn(|i| RigidInertia { mass: m[i], h: h[i], i_origin: Matrix3::from_columns(&[c[0][i], c[1][i], c[2][i]]) })
+        std::array::from_fn(|i| RigidInertia {
+            mass: m[i],
+            h: h[i],
+            i_origin: Matrix3::from_columns(&[c[0][i], c[1][i], c[2][i]]),
+        })
     }
 }
 
@@ -347,7 +373,8 @@ struct LJoint<R> {
 impl<R: Lane> LJoint<R> {
     #[inline(always)]
     fn rot_t(&self, u: &V3<R>) -> V3<R> {
-        let (y, z) = if self.plain { (u.y, u.z) } else { (self.ca * u.y + self.sa * u.z, self.ca * u.z - self.sa * u.y) };
+        let (y, z) =
+            if self.plain { (u.y, u.z) } else { (self.ca * u.y + self.sa * u.z, self.ca * u.z - self.sa * u.y) };
         V3 { x: self.c * u.x + self.s * y, y: self.c * y - self.s * u.x, z }
     }
     #[inline(always)]
@@ -371,7 +398,11 @@ impl<R: Lane> LJoint<R> {
     #[inline(always)]
     fn right_of(&self, m: &M3<R>) -> M3<R> {
         let [c0, c1, c2] = m.c;
-        let (d1, d2) = if self.plain { (c1, c2) } else { (c1.scale(self.ca) + c2.scale(self.sa), c2.scale(self.ca) - c1.scale(self.sa)) };
+        let (d1, d2) = if self.plain {
+            (c1, c2)
+        } else {
+            (c1.scale(self.ca) + c2.scale(self.sa), c2.scale(self.ca) - c1.scale(self.sa))
+        };
         M3 { c: [c0.scale(self.c) + d1.scale(self.s), d1.scale(self.c) - c0.scale(self.s), d2] }
     }
     /// As `JointTransform::inertia_to_parent` (which skips an untwisted x rotation: its
@@ -421,20 +452,35 @@ impl<R: Lane> LJoint<R> {
 /// two-register f64x4 runs out of the 16 SSE registers and spills (1,374 of the 4,091
 /// instructions of the baseline sweep move lanes to and from the stack). FMA is not enabled
 /// in the clone, and Rust never contracts a * b + c, so both give the same bits (tested).
-pub fn evaluate_rates(model: &Model, base: &BaseState, joints: &[JointMotion; 3], modes: Option<&[ContactMode; 3]>) -> DynamicsResult {
+pub fn evaluate_rates(
+    model: &Model,
+    base: &BaseState,
+    joints: &[JointMotion; 3],
+    modes: Option<&[ContactMode; 3]>,
+) -> DynamicsResult {
     dispatch::<false>(model, base, joints, modes)
 }
 
 /// The outputs' evaluation (as `dynamics::evaluate`/`evaluate_in`): with the energies, the
 /// centre of mass and the momenta, summed in the reference's order (platform, then leg by leg
 /// and link by link).
-pub fn evaluate_with_bookkeeping(model: &Model, base: &BaseState, joints: &[JointMotion; 3], modes: Option<&[ContactMode; 3]>) -> DynamicsResult {
+pub fn evaluate_with_bookkeeping(
+    model: &Model,
+    base: &BaseState,
+    joints: &[JointMotion; 3],
+    modes: Option<&[ContactMode; 3]>,
+) -> DynamicsResult {
     dispatch::<true>(model, base, joints, modes)
 }
 
 /// The sweep for this CPU: the AVX2 clone with [`A4`] lanes, or the baseline with `wide`'s.
 #[multiversion::multiversion(targets("x86_64+avx2"))]
-fn dispatch<const BOOKKEEPING: bool>(model: &Model, base: &BaseState, joints: &[JointMotion; 3], modes: Option<&[ContactMode; 3]>) -> DynamicsResult {
+fn dispatch<const BOOKKEEPING: bool>(
+    model: &Model,
+    base: &BaseState,
+    joints: &[JointMotion; 3],
+    modes: Option<&[ContactMode; 3]>,
+) -> DynamicsResult {
     if multiversion::target::target_cfg_f!(target_feature = "avx2") {
         sweep::<A4, BOOKKEEPING>(model, base, joints, modes)
     } else {
@@ -444,7 +490,13 @@ fn dispatch<const BOOKKEEPING: bool>(model: &Model, base: &BaseState, joints: &[
 
 /// Both backends, whatever the CPU (for the test that they agree to the bit).
 #[doc(hidden)]
-pub fn evaluate_both_backends(model: &Model, base: &BaseState, joints: &[JointMotion; 3], modes: Option<&[ContactMode; 3]>, bookkeeping: bool) -> [DynamicsResult; 2] {
+pub fn evaluate_both_backends(
+    model: &Model,
+    base: &BaseState,
+    joints: &[JointMotion; 3],
+    modes: Option<&[ContactMode; 3]>,
+    bookkeeping: bool,
+) -> [DynamicsResult; 2] {
     if bookkeeping {
         [sweep::<f64x4, true>(model, base, joints, modes), sweep::<A4, true>(model, base, joints, modes)]
     } else {
@@ -463,7 +515,12 @@ struct LinkTerms<R> {
 }
 
 #[inline(always)]
-fn sweep<R: Lane, const BOOKKEEPING: bool>(model: &Model, base: &BaseState, joints: &[JointMotion; 3], modes: Option<&[ContactMode; 3]>) -> DynamicsResult {
+fn sweep<R: Lane, const BOOKKEEPING: bool>(
+    model: &Model,
+    base: &BaseState,
+    joints: &[JointMotion; 3],
+    modes: Option<&[ContactMode; 3]>,
+) -> DynamicsResult {
     let rb = base.rot.to_rotation_matrix().into_inner();
     let v0 = base.twist;
     let a0v = rb.transpose() * (-model.gravity);
@@ -472,7 +529,11 @@ fn sweep<R: Lane, const BOOKKEEPING: bool>(model: &Model, base: &BaseState, join
     let mut ic0 = *i0;
     let lanes = &model.lanes;
     let g = model.gravity;
-    let mut book = if BOOKKEEPING { Bookkeeping::platform(model, &crate::spatial::Placement { rot: rb, pos: base.pos }, &v0) } else { Bookkeeping::default() };
+    let mut book = if BOOKKEEPING {
+        Bookkeeping::platform(model, &crate::spatial::Placement { rot: rb, pos: base.pos }, &v0)
+    } else {
+        Bookkeeping::default()
+    };
     let mut terms = [LinkTerms::<R>::default(); 3];
 
     // Forward pass, all legs at once.
@@ -488,7 +549,8 @@ fn sweep<R: Lane, const BOOKKEEPING: bool>(model: &Model, base: &BaseState, join
     let mut f = [LForce::<R>::default(); 3];
     let mut v_p = LMotion { w: V3::splat(&v0.w), v: V3::splat(&v0.v) };
     let mut a_p = LMotion { w: V3::default(), v: V3::splat(&a0v) };
-    let mut w_rot = M3 { c: [V3::splat(&rb.column(0).into()), V3::splat(&rb.column(1).into()), V3::splat(&rb.column(2).into())] };
+    let mut w_rot =
+        M3 { c: [V3::splat(&rb.column(0).into()), V3::splat(&rb.column(1).into()), V3::splat(&rb.column(2).into())] };
     let mut w_pos = V3::splat(&base.pos);
     for j in 0..3 {
         let lk = &lanes.links[j];
@@ -509,7 +571,8 @@ fn sweep<R: Lane, const BOOKKEEPING: bool>(model: &Model, base: &BaseState, join
         if BOOKKEEPING {
             // As the reference: 0.5 v.(I v), the centre h / m in world axes, I v in world axes.
             let dot = |a: &V3<R>, b: &V3<R>| a.x * b.x + a.y * b.y + a.z * b.z;
-            let com = V3 { x: inertia.h.x / inertia.mass, y: inertia.h.y / inertia.mass, z: inertia.h.z / inertia.mass };
+            let com =
+                V3 { x: inertia.h.x / inertia.mass, y: inertia.h.y / inertia.mass, z: inertia.h.z / inertia.mass };
             let com_w = w_pos + w_rot.mul(&com);
             let ff = w_rot.mul(&iv.f);
             terms[j] = LinkTerms {
@@ -549,14 +612,21 @@ fn sweep<R: Lane, const BOOKKEEPING: bool>(model: &Model, base: &BaseState, join
             contact_energy += 0.5 * model.params.contact.k * contact.height * contact.height;
             power_contact += contact.force.dot(&vel);
         }
-        feet[i] = FootResult { point, vel, point_in_base: rb.transpose() * (point - base.pos), contact, height_acc: f64::NAN };
+        feet[i] = FootResult {
+            point,
+            vel,
+            point_in_base: rb.transpose() * (point - base.pos),
+            contact,
+            height_acc: f64::NAN,
+        };
     }
     // Subtracting a zero wrench leaves a lane as it is, bit for bit.
     f[2] = LForce { n: f[2].n - V3::from_legs(|i| wrench[i].0), f: f[2].f - V3::from_legs(|i| wrench[i].1) };
 
     // Backward pass with the composite inertias, all legs at once.
     let mut tau = [[0.0; 3]; 3];
-    let mut ic: [LInertia<R>; 3] = [lanes.links[0].inertia.cast(), lanes.links[1].inertia.cast(), lanes.links[2].inertia.cast()];
+    let mut ic: [LInertia<R>; 3] =
+        [lanes.links[0].inertia.cast(), lanes.links[1].inertia.cast(), lanes.links[2].inertia.cast()];
     for j in (0..3).rev() {
         let nz = f[j].n.z.0.to_array();
         for (i, t) in tau.iter_mut().enumerate() {
@@ -594,11 +664,13 @@ fn sweep<R: Lane, const BOOKKEEPING: bool>(model: &Model, base: &BaseState, join
             power_act += tau[i][j] * joints[i].qd[j];
         }
     }
-    let mut result = DynamicsResult::without_bookkeeping(base_acc, tau, feet, ic0, contact_energy, power_act, power_contact);
+    let mut result =
+        DynamicsResult::without_bookkeeping(base_acc, tau, feet, ic0, contact_energy, power_act, power_contact);
     if BOOKKEEPING {
         let kinetic = terms.map(|t| t.kinetic.legs());
         let potential = terms.map(|t| t.potential.legs());
-        let (mass_com, lin_mom, ang_mom) = (terms.map(|t| t.mass_com.legs()), terms.map(|t| t.lin_mom.legs()), terms.map(|t| t.ang_mom.legs()));
+        let (mass_com, lin_mom, ang_mom) =
+            (terms.map(|t| t.mass_com.legs()), terms.map(|t| t.lin_mom.legs()), terms.map(|t| t.ang_mom.legs()));
         for i in 0..3 {
             for j in 0..3 {
                 book.kinetic += kinetic[j][i];

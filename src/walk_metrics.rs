@@ -91,7 +91,9 @@ pub fn run(params: &Params, stop: f64, dt: f64) -> Result<WalkReport> {
     let mut progress = Vec::with_capacity(cycles);
     let (x, z, roll, pitch, yaw) = (col("body.x"), col("body.z"), col("body.roll"), col("body.pitch"), col("body.yaw"));
     // (contact.active, foot.x, foot.y) of each leg.
-    let feet: [(usize, usize); 3] = std::array::from_fn(|i| (col(&format!("leg[{}].contact.active", i + 1)), col(&format!("leg[{}].contact.slip", i + 1))));
+    let feet: [(usize, usize); 3] = std::array::from_fn(|i| {
+        (col(&format!("leg[{}].contact.active", i + 1)), col(&format!("leg[{}].contact.slip", i + 1)))
+    });
     let mut max_tilt: f64 = 0.0;
     let mut min_body_z = f64::INFINITY;
     for w in samples.windows(2) {
@@ -197,7 +199,13 @@ pub fn cluster(switches: &[ContactSwitch]) -> (Vec<FootEvent>, Vec<FootEvent>) {
                 e += 1;
             }
             let (first, last) = (s[k], s[e]);
-            let ev = FootEvent { leg, touchdown: on_ground(last.to), time: first.time, switches: e - k + 1, vel: [first.vel.x, first.vel.y, first.vel.z] };
+            let ev = FootEvent {
+                leg,
+                touchdown: on_ground(last.to),
+                time: first.time,
+                switches: e - k + 1,
+                vel: [first.vel.x, first.vel.y, first.vel.z],
+            };
             if on_ground(first.from) == on_ground(last.to) {
                 bounces.push(ev);
             } else {
@@ -253,19 +261,40 @@ impl WalkReport {
         for b in &self.bounces {
             let _ = writeln!(s, "  BOUNCE leg {} at {:.4} s ({} switches)", b.leg, b.time, b.switches);
         }
-        let _ = writeln!(s, "slip per cycle (mm): {:?}", self.slip.iter().map(|c| c.map(|x| (x * 1e4).round() / 10.0)).collect::<Vec<_>>());
-        let _ = writeln!(s, "progress per cycle (mm): {:?}", self.progress.iter().map(|x| (x * 1e4).round() / 10.0).collect::<Vec<_>>());
-        let _ = writeln!(s, "max tilt {:.3} deg, final yaw {:.3} deg, min body z {:.4} m", self.max_tilt.to_degrees(), self.final_yaw.to_degrees(), self.min_body_z);
+        let _ = writeln!(
+            s,
+            "slip per cycle (mm): {:?}",
+            self.slip.iter().map(|c| c.map(|x| (x * 1e4).round() / 10.0)).collect::<Vec<_>>()
+        );
+        let _ = writeln!(
+            s,
+            "progress per cycle (mm): {:?}",
+            self.progress.iter().map(|x| (x * 1e4).round() / 10.0).collect::<Vec<_>>()
+        );
+        let _ = writeln!(
+            s,
+            "max tilt {:.3} deg, final yaw {:.3} deg, min body z {:.4} m",
+            self.max_tilt.to_degrees(),
+            self.final_yaw.to_degrees(),
+            self.min_body_z
+        );
         for i in 0..3 {
             let t = &self.torque[i];
             let _ = writeln!(
                 s,
                 "  leg {} torque peak/rms (N m): {}",
                 i + 1,
-                t.iter().map(|x| format!("{:.2}@{:.3}/{:.2}", x.peak, x.peak_time, x.rms)).collect::<Vec<_>>().join("  ")
+                t.iter()
+                    .map(|x| format!("{:.2}@{:.3}/{:.2}", x.peak, x.peak_time, x.rms))
+                    .collect::<Vec<_>>()
+                    .join("  ")
             );
         }
-        let _ = writeln!(s, "right-hand sides {}, steps {} accepted, {} rejected", self.evaluations, self.accepted, self.rejected);
+        let _ = writeln!(
+            s,
+            "right-hand sides {}, steps {} accepted, {} rejected",
+            self.evaluations, self.accepted, self.rejected
+        );
         s
     }
 }

@@ -54,7 +54,11 @@ fn built_library() -> PathBuf {
     let exe = std::env::current_exe().unwrap();
     let dir = exe.parent().and_then(Path::parent).unwrap();
     let so = dir.join("libtriwheel.so");
-    assert!(so.is_file(), "{} missing: run `cargo test --release --test fmi2_host` (it builds the cdylib)", so.display());
+    assert!(
+        so.is_file(),
+        "{} missing: run `cargo test --release --test fmi2_host` (it builds the cdylib)",
+        so.display()
+    );
     so
 }
 
@@ -107,7 +111,17 @@ impl<'a> Inst<'a> {
     fn new(b: &'a Fmi2Binding, dir: &Path, name: &str) -> Inst<'a> {
         let cb = callbacks();
         let n = CString::new(name).unwrap();
-        let c = unsafe { b.fmi2Instantiate(n.as_ptr(), fmi2Type_fmi2CoSimulation, guid().as_ptr(), resource_uri(dir).as_ptr(), &cb, 0, 0) };
+        let c = unsafe {
+            b.fmi2Instantiate(
+                n.as_ptr(),
+                fmi2Type_fmi2CoSimulation,
+                guid().as_ptr(),
+                resource_uri(dir).as_ptr(),
+                &cb,
+                0,
+                0,
+            )
+        };
         assert!(!c.is_null(), "instantiate {name}: {:?}", messages(name));
         Inst { b, c, name: name.into() }
     }
@@ -161,8 +175,18 @@ impl<'a> Inst<'a> {
         let mut r = vec![0.0; rv.len()];
         let mut i = vec![0; iv.len()];
         let mut b = vec![0; bv.len()];
-        assert_eq!(unsafe { self.b.fmi2GetReal(self.c, rv.as_ptr(), rv.len(), r.as_mut_ptr()) }, OK, "{:?}", messages(&self.name));
-        assert_eq!(unsafe { self.b.fmi2GetInteger(self.c, iv.as_ptr(), iv.len(), i.as_mut_ptr()) }, OK, "{:?}", messages(&self.name));
+        assert_eq!(
+            unsafe { self.b.fmi2GetReal(self.c, rv.as_ptr(), rv.len(), r.as_mut_ptr()) },
+            OK,
+            "{:?}",
+            messages(&self.name)
+        );
+        assert_eq!(
+            unsafe { self.b.fmi2GetInteger(self.c, iv.as_ptr(), iv.len(), i.as_mut_ptr()) },
+            OK,
+            "{:?}",
+            messages(&self.name)
+        );
         assert_eq!(unsafe { self.b.fmi2GetBoolean(self.c, bv.as_ptr(), bv.len(), b.as_mut_ptr()) }, OK);
         let (mut ri, mut ii, mut bi) = (r.into_iter(), i.into_iter(), b.into_iter());
         t.outputs()
@@ -195,7 +219,12 @@ impl<'a> Inst<'a> {
     /// Deserializes `bytes` into a new FMU state of this instance and sets it; returns the state.
     fn restore(&self, bytes: &[fmi2Byte]) -> fmi2FMUstate {
         let mut s: fmi2FMUstate = null_mut();
-        assert_eq!(unsafe { self.b.fmi2DeSerializeFMUstate(self.c, bytes.as_ptr(), bytes.len(), &mut s) }, OK, "{:?}", messages(&self.name));
+        assert_eq!(
+            unsafe { self.b.fmi2DeSerializeFMUstate(self.c, bytes.as_ptr(), bytes.len(), &mut s) },
+            OK,
+            "{:?}",
+            messages(&self.name)
+        );
         assert_eq!(unsafe { self.b.fmi2SetFMUstate(self.c, s) }, OK);
         s
     }
@@ -242,17 +271,52 @@ fn assert_bitwise(a: &[Vec<f64>], b: &[Vec<f64>]) {
 
 #[test]
 fn exports_exactly_the_fmi2_functions() {
-    let out = std::process::Command::new("nm").args(["-D", "--defined-only"]).arg(built_library()).output().expect("nm (binutils) is needed");
+    let out = std::process::Command::new("nm")
+        .args(["-D", "--defined-only"])
+        .arg(built_library())
+        .output()
+        .expect("nm (binutils) is needed");
     assert!(out.status.success());
-    let mut names: Vec<String> = String::from_utf8_lossy(&out.stdout).lines().filter_map(|l| l.split_whitespace().nth(2).map(String::from)).collect();
+    let mut names: Vec<String> = String::from_utf8_lossy(&out.stdout)
+        .lines()
+        .filter_map(|l| l.split_whitespace().nth(2).map(String::from))
+        .collect();
     names.sort();
     let mut want = vec![
-        "fmi2GetTypesPlatform", "fmi2GetVersion", "fmi2SetDebugLogging", "fmi2Instantiate", "fmi2FreeInstance", "fmi2SetupExperiment",
-        "fmi2EnterInitializationMode", "fmi2ExitInitializationMode", "fmi2Terminate", "fmi2Reset", "fmi2GetReal", "fmi2GetInteger",
-        "fmi2GetBoolean", "fmi2GetString", "fmi2SetReal", "fmi2SetInteger", "fmi2SetBoolean", "fmi2SetString", "fmi2GetFMUstate",
-        "fmi2SetFMUstate", "fmi2FreeFMUstate", "fmi2SerializedFMUstateSize", "fmi2SerializeFMUstate", "fmi2DeSerializeFMUstate",
-        "fmi2GetDirectionalDerivative", "fmi2SetRealInputDerivatives", "fmi2GetRealOutputDerivatives", "fmi2DoStep", "fmi2CancelStep",
-        "fmi2GetStatus", "fmi2GetRealStatus", "fmi2GetIntegerStatus", "fmi2GetBooleanStatus", "fmi2GetStringStatus",
+        "fmi2GetTypesPlatform",
+        "fmi2GetVersion",
+        "fmi2SetDebugLogging",
+        "fmi2Instantiate",
+        "fmi2FreeInstance",
+        "fmi2SetupExperiment",
+        "fmi2EnterInitializationMode",
+        "fmi2ExitInitializationMode",
+        "fmi2Terminate",
+        "fmi2Reset",
+        "fmi2GetReal",
+        "fmi2GetInteger",
+        "fmi2GetBoolean",
+        "fmi2GetString",
+        "fmi2SetReal",
+        "fmi2SetInteger",
+        "fmi2SetBoolean",
+        "fmi2SetString",
+        "fmi2GetFMUstate",
+        "fmi2SetFMUstate",
+        "fmi2FreeFMUstate",
+        "fmi2SerializedFMUstateSize",
+        "fmi2SerializeFMUstate",
+        "fmi2DeSerializeFMUstate",
+        "fmi2GetDirectionalDerivative",
+        "fmi2SetRealInputDerivatives",
+        "fmi2GetRealOutputDerivatives",
+        "fmi2DoStep",
+        "fmi2CancelStep",
+        "fmi2GetStatus",
+        "fmi2GetRealStatus",
+        "fmi2GetIntegerStatus",
+        "fmi2GetBooleanStatus",
+        "fmi2GetStringStatus",
     ];
     want.sort();
     assert_eq!(names, want);
@@ -336,16 +400,62 @@ fn wrong_states_are_refused_per_the_standard_table() {
         ("ExitInitializationMode", |i| i.exit(), "N"),
         ("Terminate", |i| unsafe { i.b.fmi2Terminate(i.c) }, "CF"),
         ("Reset", |i| unsafe { i.b.fmi2Reset(i.c) }, "INCFTE"),
-        ("GetReal(param)", |i| { let vr = vr_of("contact.k", Base::Real); let mut x = 0.0; unsafe { i.b.fmi2GetReal(i.c, &vr, 1, &mut x) } }, "NCFTE"),
+        (
+            "GetReal(param)",
+            |i| {
+                let vr = vr_of("contact.k", Base::Real);
+                let mut x = 0.0;
+                unsafe { i.b.fmi2GetReal(i.c, &vr, 1, &mut x) }
+            },
+            "NCFTE",
+        ),
         ("SetReal(input)", |i| i.set_real("input.body.x", 0.0), "INC"),
-        ("GetFMUstate", |i| { let mut s = null_mut(); let r = unsafe { i.b.fmi2GetFMUstate(i.c, &mut s) }; unsafe { i.b.fmi2FreeFMUstate(i.c, &mut s) }; r }, "INCFTE"),
-        ("DoStep", |i| { let t = i.get_real_or("time", 0.0); i.step(t, 1e-3) }, "C"),
+        (
+            "GetFMUstate",
+            |i| {
+                let mut s = null_mut();
+                let r = unsafe { i.b.fmi2GetFMUstate(i.c, &mut s) };
+                unsafe { i.b.fmi2FreeFMUstate(i.c, &mut s) };
+                r
+            },
+            "INCFTE",
+        ),
+        (
+            "DoStep",
+            |i| {
+                let t = i.get_real_or("time", 0.0);
+                i.step(t, 1e-3)
+            },
+            "C",
+        ),
         ("CancelStep", |i| unsafe { i.b.fmi2CancelStep(i.c) }, ""),
-        ("GetBooleanStatus", |i| { let mut x = 0; unsafe { i.b.fmi2GetBooleanStatus(i.c, fmi2StatusKind_fmi2Terminated, &mut x) } }, "CFT"),
-        ("GetRealStatus", |i| { let mut x = 0.0; unsafe { i.b.fmi2GetRealStatus(i.c, fmi2StatusKind_fmi2LastSuccessfulTime, &mut x) } }, "CFT"),
-        ("GetDirectionalDerivative", |i| unsafe { i.b.fmi2GetDirectionalDerivative(i.c, null(), 0, null(), 0, null(), null_mut()) }, ""),
+        (
+            "GetBooleanStatus",
+            |i| {
+                let mut x = 0;
+                unsafe { i.b.fmi2GetBooleanStatus(i.c, fmi2StatusKind_fmi2Terminated, &mut x) }
+            },
+            "CFT",
+        ),
+        (
+            "GetRealStatus",
+            |i| {
+                let mut x = 0.0;
+                unsafe { i.b.fmi2GetRealStatus(i.c, fmi2StatusKind_fmi2LastSuccessfulTime, &mut x) }
+            },
+            "CFT",
+        ),
+        (
+            "GetDirectionalDerivative",
+            |i| unsafe { i.b.fmi2GetDirectionalDerivative(i.c, null(), 0, null(), 0, null(), null_mut()) },
+            "",
+        ),
         ("SetRealInputDerivatives", |i| unsafe { i.b.fmi2SetRealInputDerivatives(i.c, null(), 0, null(), null()) }, ""),
-        ("GetRealOutputDerivatives", |i| unsafe { i.b.fmi2GetRealOutputDerivatives(i.c, null(), 0, null(), null_mut()) }, ""),
+        (
+            "GetRealOutputDerivatives",
+            |i| unsafe { i.b.fmi2GetRealOutputDerivatives(i.c, null(), 0, null(), null_mut()) },
+            "",
+        ),
     ];
     let (b, dir) = load("states");
     let mut n = 0;
@@ -360,7 +470,11 @@ fn wrong_states_are_refused_per_the_standard_table() {
                 assert_ne!(s, ERROR, "{name} in state {state} must be allowed: {:?}", messages(&iname));
             } else {
                 assert_eq!(s, ERROR, "{name} in state {state} must be refused");
-                assert!(messages(&iname).iter().any(|m| m.contains(&format!("fmi2{}", name.split('(').next().unwrap()))), "{name}: message names the function: {:?}", messages(&iname));
+                assert!(
+                    messages(&iname).iter().any(|m| m.contains(&format!("fmi2{}", name.split('(').next().unwrap()))),
+                    "{name}: message names the function: {:?}",
+                    messages(&iname)
+                );
             }
         }
     }
@@ -434,7 +548,11 @@ fn integration_failure_is_a_clean_discard() {
     assert_eq!(term, 1);
     assert!(last.is_finite() && last >= 0.0);
     assert!(inst.outputs().iter().all(|v| v.is_finite()), "no NaN outputs after a failure");
-    assert!(messages("discard").iter().any(|m| m.contains("fmi2DoStep") && m.contains("integration")), "{:?}", messages("discard"));
+    assert!(
+        messages("discard").iter().any(|m| m.contains("fmi2DoStep") && m.contains("integration")),
+        "{:?}",
+        messages("discard")
+    );
     assert_eq!(inst.step(last, 1e-3), ERROR, "no retry after the run ended");
     assert_eq!(unsafe { b.fmi2Reset(inst.c) }, OK);
     inst.init();
@@ -450,13 +568,20 @@ fn null_pointers_and_empty_calls() {
         assert_eq!(b.fmi2GetReal(null_mut(), null(), 0, null_mut()), ERROR);
         let cb = callbacks();
         let name = CString::new("null").unwrap();
-        assert!(b.fmi2Instantiate(name.as_ptr(), fmi2Type_fmi2CoSimulation, guid().as_ptr(), null(), null(), 0, 0).is_null());
+        assert!(
+            b.fmi2Instantiate(name.as_ptr(), fmi2Type_fmi2CoSimulation, guid().as_ptr(), null(), null(), 0, 0)
+                .is_null()
+        );
         assert!(b.fmi2Instantiate(null(), fmi2Type_fmi2CoSimulation, guid().as_ptr(), null(), &cb, 0, 0).is_null());
         assert!(b.fmi2Instantiate(name.as_ptr(), fmi2Type_fmi2CoSimulation, null(), null(), &cb, 0, 0).is_null());
         let empty = CString::new("  ").unwrap();
-        assert!(b.fmi2Instantiate(empty.as_ptr(), fmi2Type_fmi2CoSimulation, guid().as_ptr(), null(), &cb, 0, 0).is_null());
+        assert!(
+            b.fmi2Instantiate(empty.as_ptr(), fmi2Type_fmi2CoSimulation, guid().as_ptr(), null(), &cb, 0, 0).is_null()
+        );
         let me = CString::new("null-me").unwrap();
-        assert!(b.fmi2Instantiate(me.as_ptr(), fmi2Type_fmi2ModelExchange, guid().as_ptr(), null(), &cb, 0, 0).is_null());
+        assert!(
+            b.fmi2Instantiate(me.as_ptr(), fmi2Type_fmi2ModelExchange, guid().as_ptr(), null(), &cb, 0, 0).is_null()
+        );
         assert!(logged("null-me", "CoSimulation"));
         // NULL resource location is accepted.
         let c = b.fmi2Instantiate(name.as_ptr(), fmi2Type_fmi2CoSimulation, guid().as_ptr(), null(), &cb, 0, 0);
@@ -527,14 +652,25 @@ fn parameter_rules() {
     // Out of its fixed range: refused at the set, naming the variable, the value and the range.
     let inst = Inst::new(&b, &dir, "params-invalid");
     assert_eq!(inst.set_real("leg[2].link[3].mass", -1.0), ERROR);
-    assert!(logged("params-invalid", "leg[2].link[3].mass = -1.0: must be in [1e-3, 1e3]"), "{:?}", messages("params-invalid"));
+    assert!(
+        logged("params-invalid", "leg[2].link[3].mass = -1.0: must be in [1e-3, 1e3]"),
+        "{:?}",
+        messages("params-invalid")
+    );
     // In range, but breaking a rule between parameters: refused at fmi2ExitInitializationMode
     // by name.
     assert_eq!(inst.set_real("leg[2].link[3].dh.a", 0.02), OK);
     assert_eq!(inst.setup(None), OK);
     assert_eq!(inst.enter(), OK);
     assert_eq!(inst.exit(), ERROR);
-    assert!(logged("params-invalid", "wheel.radius` = 0.03: must be below the lower link's length leg[2].link[3].dh.a = 0.02 m"), "{:?}", messages("params-invalid"));
+    assert!(
+        logged(
+            "params-invalid",
+            "wheel.radius` = 0.03: must be below the lower link's length leg[2].link[3].dh.a = 0.02 m"
+        ),
+        "{:?}",
+        messages("params-invalid")
+    );
     assert_eq!(unsafe { b.fmi2Reset(inst.c) }, OK);
     inst.init();
     // Out-of-range integers are refused at the set.
@@ -581,7 +717,9 @@ fn wrong_guid_is_refused_with_a_reason() {
     let cb = callbacks();
     let name = CString::new("guid-wrong").unwrap();
     let g = CString::new("{00000000-0000-0000-0000-000000000000}").unwrap();
-    let c = unsafe { b.fmi2Instantiate(name.as_ptr(), fmi2Type_fmi2CoSimulation, g.as_ptr(), resource_uri(&dir).as_ptr(), &cb, 0, 0) };
+    let c = unsafe {
+        b.fmi2Instantiate(name.as_ptr(), fmi2Type_fmi2CoSimulation, g.as_ptr(), resource_uri(&dir).as_ptr(), &cb, 0, 0)
+    };
     assert!(c.is_null());
     assert!(logged("guid-wrong", "GUID"), "{:?}", messages("guid-wrong"));
 }
@@ -603,9 +741,15 @@ fn resource_location_forms() {
     for (k, f) in forms.iter().enumerate() {
         let name = CString::new(format!("res-{k}")).unwrap();
         let uri = CString::new(f.as_str()).unwrap();
-        let c = unsafe { b.fmi2Instantiate(name.as_ptr(), fmi2Type_fmi2CoSimulation, guid().as_ptr(), uri.as_ptr(), &cb, 0, 1) };
+        let c = unsafe {
+            b.fmi2Instantiate(name.as_ptr(), fmi2Type_fmi2CoSimulation, guid().as_ptr(), uri.as_ptr(), &cb, 0, 1)
+        };
         assert!(!c.is_null(), "{f}");
-        assert!(logged(&format!("res-{k}"), &format!("resource directory {p}")), "{f}: {:?}", messages(&format!("res-{k}")));
+        assert!(
+            logged(&format!("res-{k}"), &format!("resource directory {p}")),
+            "{f}: {:?}",
+            messages(&format!("res-{k}"))
+        );
         unsafe { b.fmi2FreeInstance(c) };
     }
 }
@@ -655,7 +799,12 @@ fn fmu_state_round_trips_are_bit_identical() {
     damaged.push(longer);
     for d in &damaged {
         let mut s3: fmi2FMUstate = null_mut();
-        assert_eq!(unsafe { b.fmi2DeSerializeFMUstate(inst.c, d.as_ptr(), d.len(), &mut s3) }, ERROR, "{} bytes", d.len());
+        assert_eq!(
+            unsafe { b.fmi2DeSerializeFMUstate(inst.c, d.as_ptr(), d.len(), &mut s3) },
+            ERROR,
+            "{} bytes",
+            d.len()
+        );
         assert!(s3.is_null());
     }
     assert!(inst.get_real("time") == t2);
@@ -833,7 +982,11 @@ fn two_instances_in_two_threads_equal_one() {
 /// Resident set size of this process, kB (Linux /proc).
 fn rss_kib() -> u64 {
     let s = std::fs::read_to_string("/proc/self/status").unwrap();
-    s.lines().find(|l| l.starts_with("VmRSS:")).and_then(|l| l.split_whitespace().nth(1)).and_then(|v| v.parse().ok()).unwrap()
+    s.lines()
+        .find(|l| l.starts_with("VmRSS:"))
+        .and_then(|l| l.split_whitespace().nth(1))
+        .and_then(|v| v.parse().ok())
+        .unwrap()
 }
 
 /// The child side of `load_unload_cycles`: only does work when spawned by it.
@@ -878,12 +1031,24 @@ fn load_unload_cycles() {
         .output()
         .unwrap();
     let stdout = String::from_utf8_lossy(&out.stdout);
-    assert!(out.status.success() && stdout.contains(&format!("CYCLES DONE {n}")), "child failed: {:?}\n{stdout}\n{}", out.status, String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success() && stdout.contains(&format!("CYCLES DONE {n}")),
+        "child failed: {:?}\n{stdout}\n{}",
+        out.status,
+        String::from_utf8_lossy(&out.stderr)
+    );
     // Resident memory after the first tenth of the cycles and at the end: flat (a leak of one
     // instance, 1 kB, per cycle would be 1.8 MB here).
     let at = stdout.find("RSS").unwrap();
-    let rss: Vec<u64> = stdout[at..].lines().next().unwrap().split_whitespace().filter_map(|w| w.parse().ok()).collect();
-    assert!(rss[1] < rss[0] + 1024, "RSS grew from {} kB to {} kB over {} load/unload cycles", rss[0], rss[1], n - n / 10);
+    let rss: Vec<u64> =
+        stdout[at..].lines().next().unwrap().split_whitespace().filter_map(|w| w.parse().ok()).collect();
+    assert!(
+        rss[1] < rss[0] + 1024,
+        "RSS grew from {} kB to {} kB over {} load/unload cycles",
+        rss[0],
+        rss[1],
+        n - n / 10
+    );
 }
 
 // ---- a hostile host (issue 17): crafted states, bounded work, calls on freed instances ----
@@ -956,7 +1121,8 @@ impl Inst<'_> {
     /// fmi2DeSerializeFMUstate + fmi2SetFMUstate; the status of the first that is not OK.
     fn try_restore(&self, bytes: &[u8]) -> fmi2Status {
         let mut s: fmi2FMUstate = null_mut();
-        let r = unsafe { self.b.fmi2DeSerializeFMUstate(self.c, bytes.as_ptr() as *const fmi2Byte, bytes.len(), &mut s) };
+        let r =
+            unsafe { self.b.fmi2DeSerializeFMUstate(self.c, bytes.as_ptr() as *const fmi2Byte, bytes.len(), &mut s) };
         if r != OK {
             assert!(s.is_null());
             return r;
@@ -1008,7 +1174,11 @@ fn crafted_states_with_a_recomputed_checksum_are_refused() {
         ("quaternion of norm 2", craft(&|c| put_f64(c, l.sim_state() + 8 * 4, 2.0)), "quaternion"),
         ("NaN work", craft(&|c| put_f64(c, l.sim_state() + 8 * 15, f64::NAN)), "not finite"),
         ("contact.k = 1e12", craft(&|c| put_f64(c, k_at, 1e12)), "contact.k"),
-        ("Boolean parameter 2", craft(&|c| c[l.param(field_index("contact.no_adhesion")) + 1] = 2), "contact.no_adhesion"),
+        (
+            "Boolean parameter 2",
+            craft(&|c| c[l.param(field_index("contact.no_adhesion")) + 1] = 2),
+            "contact.no_adhesion",
+        ),
     ];
     let reference = {
         let s = inst.state_bytes();
@@ -1076,7 +1246,11 @@ fn fixed_step_bound_and_the_cap_on_work_per_step() {
     inst.init();
     // 1 s of 1e-7 s steps is 1e7 RK4 steps, 4e7 evaluations: over the cap of 2e6.
     assert_eq!(inst.step(0.0, 1.0), DISCARD);
-    assert!(logged("cap-rk4", "needs 1e7 RK4 steps of solver.fixed_step = 1e-7 s, over the cap of 2000000"), "{:?}", messages("cap-rk4"));
+    assert!(
+        logged("cap-rk4", "needs 1e7 RK4 steps of solver.fixed_step = 1e-7 s, over the cap of 2000000"),
+        "{:?}",
+        messages("cap-rk4")
+    );
     let mut terminated = 0;
     assert_eq!(unsafe { b.fmi2GetBooleanStatus(inst.c, fmi2StatusKind_fmi2Terminated, &mut terminated) }, OK);
     assert_eq!(terminated, 1);
@@ -1091,7 +1265,11 @@ fn fixed_step_bound_and_the_cap_on_work_per_step() {
     assert_eq!(inst.set_real("solver.max_step", 1e-7), OK);
     inst.init();
     assert_eq!(inst.step(0.0, 1.0), DISCARD, "{:?}", messages("cap-dopri"));
-    assert!(logged("cap-dopri", "over the cap of 2000000 evaluations of the dynamics per fmi2DoStep"), "{:?}", messages("cap-dopri"));
+    assert!(
+        logged("cap-dopri", "over the cap of 2000000 evaluations of the dynamics per fmi2DoStep"),
+        "{:?}",
+        messages("cap-dopri")
+    );
     assert!(logged("cap-dopri", "solver.max_step = 1e-7"), "{:?}", messages("cap-dopri"));
     let t = inst.get_real("time");
     assert_eq!(t, 0.0, "the state stays at the start of the refused step");
@@ -1141,7 +1319,11 @@ fn booleans_inputs_and_init_failures_name_the_culprit() {
         t += 1e-2;
     };
     assert_eq!(status, ERROR, "{:?}", messages("culprit-input"));
-    assert!(logged("culprit-input", "cannot reach target") && logged("culprit-input", "input.body.{x,y,z,roll,pitch,yaw}"), "{:?}", messages("culprit-input"));
+    assert!(
+        logged("culprit-input", "cannot reach target") && logged("culprit-input", "input.body.{x,y,z,roll,pitch,yaw}"),
+        "{:?}",
+        messages("culprit-input")
+    );
 }
 
 /// Runs the ignored test `child` of this binary in a child process (with `env` set), so that a
@@ -1200,7 +1382,13 @@ fn legal_in(call: &str) -> &'static str {
         "ExitInitializationMode" => "N",
         "DoStep" => "C",
         "Terminate" => "CF",
-        "Reset" | "SetDebugLogging" | "GetFMUstate" | "SetFMUstate" | "FreeFMUstate" | "SerializeFMUstate" | "DeSerializeFMUstate" => "INCFTE",
+        "Reset"
+        | "SetDebugLogging"
+        | "GetFMUstate"
+        | "SetFMUstate"
+        | "FreeFMUstate"
+        | "SerializeFMUstate"
+        | "DeSerializeFMUstate" => "INCFTE",
         "GetReal" | "GetDirectionalDerivative" => "NCFTE",
         "SetReal(input or tunable)" => "INC",
         "SetReal(fixed)" | "SetInteger(fixed)" => "IN",
@@ -1335,7 +1523,12 @@ fn hostile_random_sequences_child() {
                         let bytes = inst.serialize(s);
                         calls.set(calls.get() + 2);
                         let mut s2: fmi2FMUstate = null_mut();
-                        call("DeSerializeFMUstate", unsafe { b.fmi2DeSerializeFMUstate(inst.c, bytes.as_ptr(), bytes.len(), &mut s2) }, OK, &e);
+                        call(
+                            "DeSerializeFMUstate",
+                            unsafe { b.fmi2DeSerializeFMUstate(inst.c, bytes.as_ptr(), bytes.len(), &mut s2) },
+                            OK,
+                            &e,
+                        );
                         saved.push((s2, se));
                     }
                     if call("SetFMUstate", unsafe { b.fmi2SetFMUstate(inst.c, s) }, OK, &e) {
@@ -1347,19 +1540,39 @@ fn hostile_random_sequences_child() {
                 }
                 17 => {
                     let mut x = -1;
-                    if call("GetStatus", unsafe { b.fmi2GetBooleanStatus(inst.c, fmi2StatusKind_fmi2Terminated, &mut x) }, OK, &e) {
+                    if call(
+                        "GetStatus",
+                        unsafe { b.fmi2GetBooleanStatus(inst.c, fmi2StatusKind_fmi2Terminated, &mut x) },
+                        OK,
+                        &e,
+                    ) {
                         assert_eq!(x, e.terminated as i32, "{e:?}");
                     }
                     let mut t = f64::NAN;
-                    if call("GetStatus", unsafe { b.fmi2GetRealStatus(inst.c, fmi2StatusKind_fmi2LastSuccessfulTime, &mut t) }, OK, &e) {
+                    if call(
+                        "GetStatus",
+                        unsafe { b.fmi2GetRealStatus(inst.c, fmi2StatusKind_fmi2LastSuccessfulTime, &mut t) },
+                        OK,
+                        &e,
+                    ) {
                         assert_eq!(t, e.time, "{e:?}");
                     }
                 }
                 18 => {
-                    call("SetDebugLogging", unsafe { b.fmi2SetDebugLogging(inst.c, rng.random_range(0..2), 0, null()) }, OK, &e);
+                    call(
+                        "SetDebugLogging",
+                        unsafe { b.fmi2SetDebugLogging(inst.c, rng.random_range(0..2), 0, null()) },
+                        OK,
+                        &e,
+                    );
                 }
                 _ => {
-                    call("GetDirectionalDerivative", unsafe { b.fmi2GetDirectionalDerivative(inst.c, null(), 0, null(), 0, null(), null_mut()) }, ERROR, &e);
+                    call(
+                        "GetDirectionalDerivative",
+                        unsafe { b.fmi2GetDirectionalDerivative(inst.c, null(), 0, null(), 0, null(), null_mut()) },
+                        ERROR,
+                        &e,
+                    );
                 }
             }
         }
@@ -1371,7 +1584,11 @@ fn hostile_random_sequences_child() {
 
 #[test]
 fn hostile_host_random_call_sequences() {
-    let out = run_child("hostile_random_sequences_child", ("TRIWHEEL_HOSTILE_CALLS", "20000"), std::time::Duration::from_secs(900));
+    let out = run_child(
+        "hostile_random_sequences_child",
+        ("TRIWHEEL_HOSTILE_CALLS", "20000"),
+        std::time::Duration::from_secs(900),
+    );
     let at = out.find("HOSTILE CALLS").unwrap_or_else(|| panic!("{out}"));
     let line = out[at..].lines().next().unwrap();
     let nums: Vec<usize> = line.split_whitespace().filter_map(|w| w.parse().ok()).collect();
@@ -1430,7 +1647,11 @@ fn hostile_states_child() {
         let l = Layout::of(&bytes);
         let sealed = it % 2 == 1;
         // Mostly the payload (where a crafted state does its damage), sometimes the header.
-        let pos = if rng.random_range(0..8) == 0 { rng.random_range(0..bytes.len() - 8) } else { rng.random_range(l.payload..bytes.len() - 8) };
+        let pos = if rng.random_range(0..8) == 0 {
+            rng.random_range(0..bytes.len() - 8)
+        } else {
+            rng.random_range(l.payload..bytes.len() - 8)
+        };
         let old = bytes[pos];
         let mut new = rng.random::<u8>();
         if new == old {
@@ -1449,7 +1670,8 @@ fn hostile_states_child() {
             // Whatever it is, the instance goes on: its next step returns with a status, an OK
             // step has finite outputs, and Reset brings it back.
             let mut t = f64::NAN;
-            let has_time = unsafe { b.fmi2GetRealStatus(target.c, fmi2StatusKind_fmi2LastSuccessfulTime, &mut t) } == OK;
+            let has_time =
+                unsafe { b.fmi2GetRealStatus(target.c, fmi2StatusKind_fmi2LastSuccessfulTime, &mut t) } == OK;
             if has_time {
                 let s = target.step(t, 1e-3);
                 assert!([OK, DISCARD, ERROR].contains(&s), "iteration {it}: status {s}");
@@ -1471,7 +1693,8 @@ fn hostile_states_child() {
 
 #[test]
 fn hostile_host_corrupted_and_crafted_states() {
-    let out = run_child("hostile_states_child", ("TRIWHEEL_HOSTILE_STATES", "10000"), std::time::Duration::from_secs(900));
+    let out =
+        run_child("hostile_states_child", ("TRIWHEEL_HOSTILE_STATES", "10000"), std::time::Duration::from_secs(900));
     let at = out.find("HOSTILE STATES").unwrap_or_else(|| panic!("{out}"));
     let line = out[at..].lines().next().unwrap();
     let nums: Vec<usize> = line.split_whitespace().filter_map(|w| w.parse().ok()).collect();
@@ -1499,7 +1722,12 @@ fn ranges_in_the_model_description_are_the_ones_enforced() {
         let (Some(lo), Some(hi), Some(s)) = (*min, *max, *start) else { panic!("{} has no min/max", v.name) };
         assert!(lo <= s && s <= hi, "{}: start {s} outside [{lo}, {hi}]", v.name);
         let vr = v.value_reference;
-        for (x, want) in [(hi, OK), (lo, OK), (hi + hi.abs().max(1e-300) * 1e-6 + f64::MIN_POSITIVE, ERROR), (lo - lo.abs().max(1e-300) * 1e-6 - f64::MIN_POSITIVE, ERROR)] {
+        for (x, want) in [
+            (hi, OK),
+            (lo, OK),
+            (hi + hi.abs().max(1e-300) * 1e-6 + f64::MIN_POSITIVE, ERROR),
+            (lo - lo.abs().max(1e-300) * 1e-6 - f64::MIN_POSITIVE, ERROR),
+        ] {
             assert_eq!(unsafe { b.fmi2SetReal(inst.c, &vr, 1, &x) }, want, "{} = {x:e}", v.name);
         }
         assert_eq!(unsafe { b.fmi2SetReal(inst.c, &vr, 1, &s) }, OK);

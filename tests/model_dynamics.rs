@@ -7,10 +7,10 @@
 #![allow(clippy::needless_range_loop)]
 
 use nalgebra::{Vector3, Vector4};
+use triwheel::Simulation;
 use triwheel::dh;
 use triwheel::orientation::EulerZyx;
 use triwheel::params::{Method, Params};
-use triwheel::Simulation;
 
 /// Static joint torques computed independently of the RNEA: for joint j of leg i, the subtree
 /// distal of the joint is in equilibrium under the actuator torque, the link weights and the
@@ -104,8 +104,18 @@ fn free_floating_robot_conserves_momentum_while_the_legs_walk() {
         }
         let (_, d) = sim.evaluate().unwrap();
         // Angular momentum about the world origin: with L constant it is conserved too.
-        assert!((d.momentum_linear - l0).norm() < 1e-9 * l0.norm(), "t = {}: linear momentum drift {:e}", sim.time(), (d.momentum_linear - l0).norm());
-        assert!((d.momentum_angular - h0).norm() < 1e-9 * h0.norm(), "t = {}: angular momentum drift {:e}", sim.time(), (d.momentum_angular - h0).norm());
+        assert!(
+            (d.momentum_linear - l0).norm() < 1e-9 * l0.norm(),
+            "t = {}: linear momentum drift {:e}",
+            sim.time(),
+            (d.momentum_linear - l0).norm()
+        );
+        assert!(
+            (d.momentum_angular - h0).norm() < 1e-9 * h0.norm(),
+            "t = {}: angular momentum drift {:e}",
+            sim.time(),
+            (d.momentum_angular - h0).norm()
+        );
     }
 }
 
@@ -192,7 +202,11 @@ fn assert_converges(label: &str, p: &Params, reference: &Trace, gate: f64) {
     for (leg, after) in [(1, 0.5), (2, 1.8), (0, 3.9)] {
         let a = events(fz_ref, leg, after);
         let b = events(&fz, leg, after);
-        assert!((a.0 - b.0).abs() <= 1.0001e-3 && (a.1 - b.1).abs() <= 1.0001e-3, "{label}, leg {}: reference events {a:?}, got {b:?}", leg + 1);
+        assert!(
+            (a.0 - b.0).abs() <= 1.0001e-3 && (a.1 - b.1).abs() <= 1.0001e-3,
+            "{label}, leg {}: reference events {a:?}, got {b:?}",
+            leg + 1
+        );
     }
     let mut worst = (0.0, 0.0, 0, 0);
     for k in 0..fz.len() {
@@ -209,7 +223,14 @@ fn assert_converges(label: &str, p: &Params, reference: &Trace, gate: f64) {
             }
         }
     }
-    assert!(worst.0 < gate, "{label}: torque of leg {} joint {} off by {:e} N m at t = {} s", worst.2, worst.3, worst.0, worst.1);
+    assert!(
+        worst.0 < gate,
+        "{label}: torque of leg {} joint {} off by {:e} N m at t = {} s",
+        worst.2,
+        worst.3,
+        worst.0,
+        worst.1
+    );
 
     let mut half = *p;
     half.solver.rtol *= 0.5;
@@ -219,7 +240,12 @@ fn assert_converges(label: &str, p: &Params, reference: &Trace, gate: f64) {
         for j in 0..3 {
             let peak = |t: &Vec<[[f64; 3]; 3]>| t.iter().map(|x| x[i][j].abs()).fold(0.0, f64::max);
             let (a, b) = (peak(&tau), peak(&tau_half));
-            assert!((a - b).abs() < 1e-4 * a, "{label}, leg {} joint {}: peak {a} vs {b} at half tolerance", i + 1, j + 1);
+            assert!(
+                (a - b).abs() < 1e-4 * a,
+                "{label}, leg {} joint {}: peak {a} vs {b} at half tolerance",
+                i + 1,
+                j + 1
+            );
         }
     }
 }
@@ -282,7 +308,12 @@ fn dense_output_makes_the_steps_independent_of_the_output_grid() {
         assert!((s.base.pos - s2.base.pos).norm() < 1e-12, "t = {t}: {:e}", (s.base.pos - s2.base.pos).norm());
         for i in 0..3 {
             for jj in 0..3 {
-                assert!((tau[i][jj] - tau2[i][jj]).abs() < 1e-6, "t = {t}: tau[{i}][{jj}] {} vs {}", tau[i][jj], tau2[i][jj]);
+                assert!(
+                    (tau[i][jj] - tau2[i][jj]).abs() < 1e-6,
+                    "t = {t}: tau[{i}][{jj}] {} vs {}",
+                    tau[i][jj],
+                    tau2[i][jj]
+                );
             }
         }
         compared += 1;
@@ -295,7 +326,12 @@ fn dense_output_makes_the_steps_independent_of_the_output_grid() {
     for k in 1..=1200 {
         sim.advance_to(k as f64 * 1e-3).unwrap();
     }
-    assert!(sim.integrator.stats().evaluations > a.integrator.stats().evaluations, "{:?} vs {:?}", sim.integrator.stats(), a.integrator.stats());
+    assert!(
+        sim.integrator.stats().evaluations > a.integrator.stats().evaluations,
+        "{:?} vs {:?}",
+        sim.integrator.stats(),
+        a.integrator.stats()
+    );
 }
 
 /// The Rosenbrock matrix's Jacobian against central differences of the right-hand side, with
@@ -330,7 +366,8 @@ fn contact_jacobian_matches_finite_differences_in_stance() {
         assert!(rel < 2e-2, "{name}: relative difference {rel:.2e}\nJacobian {a}\nfinite differences {b}");
     }
     // The kinematic rows are exact.
-    let rel = (jac.fixed_view::<6, 12>(0, 0) - fd.fixed_view::<6, 12>(0, 0)).norm() / fd.fixed_view::<6, 12>(0, 0).norm();
+    let rel =
+        (jac.fixed_view::<6, 12>(0, 0) - fd.fixed_view::<6, 12>(0, 0)).norm() / fd.fixed_view::<6, 12>(0, 0).norm();
     assert!(rel < 1e-6, "kinematic rows: relative difference {rel:.2e}");
 
     // The blockwise product the secant df/dt uses equals the full matrix's, bit for bit.
@@ -354,7 +391,10 @@ fn same_gait_plan_ignores_only_the_clamp_and_the_solver() {
     q.solver.method = Method::Dopri5;
     assert!(p.same_gait_plan(&q));
     // and the plans are indeed the same, to the bit.
-    let (a, b) = (triwheel::gait::OpenLoop::until(&triwheel::model::Model::new(&p).unwrap(), 4.7).unwrap(), triwheel::gait::OpenLoop::until(&triwheel::model::Model::new(&q).unwrap(), 4.7).unwrap());
+    let (a, b) = (
+        triwheel::gait::OpenLoop::until(&triwheel::model::Model::new(&p).unwrap(), 4.7).unwrap(),
+        triwheel::gait::OpenLoop::until(&triwheel::model::Model::new(&q).unwrap(), 4.7).unwrap(),
+    );
     for k in 0..=470 {
         let t = k as f64 * 0.01;
         assert_eq!(a.sample(t), b.sample(t), "t = {t}");
@@ -402,11 +442,21 @@ fn a_sliding_wheel_gets_the_vertical_acceleration_of_its_hold() {
         let Some(i) = modes.iter().position(|m| *m == ContactMode::Sliding) else { continue };
         let f = &d.feet[i];
         let lambda = f.contact.sliding.unwrap();
-        assert!((0.0..=1.0).contains(&lambda) && f.contact.height.abs() <= dynamics::RESTING_BAND, "t {t}: lambda {lambda}, height {}", f.contact.height);
+        assert!(
+            (0.0..=1.0).contains(&lambda) && f.contact.height.abs() <= dynamics::RESTING_BAND,
+            "t {t}: lambda {lambda}, height {}",
+            f.contact.height
+        );
         let target = -(2.0 * f.vel.z / SLIDING_HOLD_TIME + f.contact.height / (SLIDING_HOLD_TIME * SLIDING_HOLD_TIME));
         let s = sim.state;
         let rot = s.base.rot.to_rotation_matrix().into_inner();
-        let rate = StateRate { pos: rot * s.base.twist.v, ang: s.base.twist.w, twist: d.base_acc, power_actuators: 0.0, power_contact: 0.0 };
+        let rate = StateRate {
+            pos: rot * s.base.twist.v,
+            ang: s.base.twist.w,
+            twist: d.base_acc,
+            power_actuators: 0.0,
+            power_contact: 0.0,
+        };
         let dt = 1e-6;
         let vz = |sign: f64| {
             let y = s.retract(&rate.scaled(sign * dt), sign * dt);
@@ -414,7 +464,11 @@ fn a_sliding_wheel_gets_the_vertical_acceleration_of_its_hold() {
             dynamics::evaluate_in(&sim.model, &y.base, &pr.legs, false, &modes).feet[i].vel.z
         };
         let fd = (vz(1.0) - vz(-1.0)) / (2.0 * dt);
-        assert!((fd - target).abs() < 1e-6 + 1e-4 * target.abs(), "t {t} foot {}: vertical acceleration {fd} vs the hold's {target} (lambda {lambda})", i + 1);
+        assert!(
+            (fd - target).abs() < 1e-6 + 1e-4 * target.abs(),
+            "t {t} foot {}: vertical acceleration {fd} vs the hold's {target} (lambda {lambda})",
+            i + 1
+        );
         checked += 1;
     }
     assert!(checked >= 10, "only {checked} sliding states in the grazing cycle");

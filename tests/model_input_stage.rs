@@ -1,9 +1,9 @@
 //! The two external sources of the input stage: the filter against an independent numerical
 //! solution of its ODE, and pose targets reproducing the gait's own stance.
 
+use triwheel::Simulation;
 use triwheel::input_stage::{InputStage, TargetFilter};
 use triwheel::params::{InputSource, Params};
-use triwheel::Simulation;
 
 #[test]
 fn target_filter_matches_a_fine_rk4_solution_of_its_ode() {
@@ -56,7 +56,11 @@ fn pose_targets_at_the_stance_stand_like_the_gait_start() {
     // Held targets: after a second the robot still stands where it started.
     sim.advance_to(1.0).unwrap();
     let z0 = still.state.base.pos.z;
-    assert!((sim.state.base.pos - still.state.base.pos).norm() < 1e-9, "drifted to {} from z = {z0}", sim.state.base.pos);
+    assert!(
+        (sim.state.base.pos - still.state.base.pos).norm() < 1e-9,
+        "drifted to {} from z = {z0}",
+        sim.state.base.pos
+    );
 }
 
 #[test]

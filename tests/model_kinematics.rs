@@ -23,7 +23,11 @@ fn ik_round_trip_on_random_reachable_targets_all_legs_both_branches() {
             while n < 2000 * (2 * leg + if knee == KneeBranch::Up { 1 } else { 2 }) {
                 // Random joint angles away from the stretched/folded singularities; the FK of
                 // the paper's DH product gives a reachable target.
-                let q: [f64; 3] = [rng.random_range(-2.5..2.5), rng.random_range(-2.0..2.0), rng.random_range(0.05..3.0) * if knee == KneeBranch::Up { -1.0 } else { 1.0 }];
+                let q: [f64; 3] = [
+                    rng.random_range(-2.5..2.5),
+                    rng.random_range(-2.0..2.0),
+                    rng.random_range(0.05..3.0) * if knee == KneeBranch::Up { -1.0 } else { 1.0 },
+                ];
                 // The closed form covers feet in front of the joint-1 axis (u > 0), which is
                 // where a walking leg's foot is; behind it the same foot is reached with q1 + pi.
                 let l = &p.leg[leg].link;
@@ -36,7 +40,8 @@ fn ik_round_trip_on_random_reachable_targets_all_legs_both_branches() {
                 let target = Vector3::new(t[(0, 3)], t[(1, 3)], t[(2, 3)]) - model.legs[leg].mount;
                 let sol = ik::solve_position(&model.legs[leg], leg + 1, &target, knee, 0.0).unwrap();
                 let back = dh::foot_matrix(&a_pl, &p.leg[leg], &sol);
-                let err = (Vector3::new(back[(0, 3)], back[(1, 3)], back[(2, 3)]) - model.legs[leg].mount - target).norm();
+                let err =
+                    (Vector3::new(back[(0, 3)], back[(1, 3)], back[(2, 3)]) - model.legs[leg].mount - target).norm();
                 worst = worst.max(err);
                 n += 1;
             }
@@ -131,9 +136,17 @@ fn euler_quaternion_matrix_round_trips_including_near_gimbal_lock() {
         // Back to angles and forward again reproduces the rotation (angles themselves are not
         // unique at gimbal lock, the rotation is).
         let back = EulerZyx::from_matrix(&m);
-        assert!((back.to_matrix() - m).norm() < 1e-9 * (1.0 + (1.0 / (half_pi - pitch.abs()).max(1e-9)).min(1.0)), "round trip at {e:?}");
+        assert!(
+            (back.to_matrix() - m).norm() < 1e-9 * (1.0 + (1.0 / (half_pi - pitch.abs()).max(1e-9)).min(1.0)),
+            "round trip at {e:?}"
+        );
         if (half_pi - pitch.abs()) > 1e-3 {
-            assert!((back.yaw - e.yaw).abs() < 1e-12 && (back.pitch - e.pitch).abs() < 1e-12 && (back.roll - e.roll).abs() < 1e-12, "{e:?} -> {back:?}");
+            assert!(
+                (back.yaw - e.yaw).abs() < 1e-12
+                    && (back.pitch - e.pitch).abs() < 1e-12
+                    && (back.roll - e.roll).abs() < 1e-12,
+                "{e:?} -> {back:?}"
+            );
         }
         let orth: Matrix3<f64> = m * m.transpose();
         assert!((orth - Matrix3::identity()).norm() < 1e-14);

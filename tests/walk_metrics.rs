@@ -29,14 +29,24 @@ fn the_contact_log_agrees_with_the_contact_outputs() {
     for leg in 1..=3 {
         let mine: Vec<_> = log.iter().filter(|s| s.leg == leg).collect();
         for w in mine.windows(2) {
-            assert_eq!(w[0].to, w[1].from, "leg {leg}: switch at {} leaves {:?}, the one before entered {:?}", w[1].time, w[1].from, w[0].to);
+            assert_eq!(
+                w[0].to, w[1].from,
+                "leg {leg}: switch at {} leaves {:?}, the one before entered {:?}",
+                w[1].time, w[1].from, w[0].to
+            );
         }
         for (t, active) in &rows {
             if mine.iter().any(|s| (s.time - t).abs() < 2e-3) {
                 continue;
             }
             let mode = mine.iter().rev().find(|s| s.time <= *t).map_or(ContactMode::Pressing, |s| s.to);
-            assert_eq!(active[leg - 1] > 0.5, mode != ContactMode::Free, "leg {leg} at t = {t}: output active = {}, log {:?}", active[leg - 1], mode);
+            assert_eq!(
+                active[leg - 1] > 0.5,
+                mode != ContactMode::Free,
+                "leg {leg} at t = {t}: output active = {}, log {:?}",
+                active[leg - 1],
+                mode
+            );
             checked += 1;
         }
     }
@@ -86,8 +96,14 @@ fn check_walk(cycles: u32, max_switches: usize, timing: f64, progress_tol: f64, 
         for (k, (_, lift, land)) in swings.iter().enumerate() {
             let (off, on) = (mine[2 * k], mine[2 * k + 1]);
             assert!(!off.touchdown && on.touchdown, "leg {leg} swing {k}\n{report}");
-            assert!(off.switches <= max_switches && on.switches <= max_switches, "leg {leg} swing {k}: switches per event\n{report}");
-            assert!((off.time - lift).abs() <= timing && (on.time - land).abs() <= timing, "leg {leg} swing {k}: timing\n{report}");
+            assert!(
+                off.switches <= max_switches && on.switches <= max_switches,
+                "leg {leg} swing {k}: switches per event\n{report}"
+            );
+            assert!(
+                (off.time - lift).abs() <= timing && (on.time - land).abs() <= timing,
+                "leg {leg} swing {k}: timing\n{report}"
+            );
             assert!(-on.vel[2] <= 0.05, "leg {leg} swing {k}: touchdown speed\n{report}");
         }
     }
@@ -96,7 +112,12 @@ fn check_walk(cycles: u32, max_switches: usize, timing: f64, progress_tol: f64, 
     assert!(r.final_yaw.to_degrees().abs() <= 1.0, "heading\n{report}");
     for (c, d) in r.progress.iter().enumerate().skip(1) {
         let tol = if c == 1 { second_tol } else { progress_tol };
-        assert!((d - p.gait.step_length).abs() <= tol, "cycle {}: progress {d} m against the step {}\n{report}", c + 1, p.gait.step_length);
+        assert!(
+            (d - p.gait.step_length).abs() <= tol,
+            "cycle {}: progress {d} m against the step {}\n{report}",
+            c + 1,
+            p.gait.step_length
+        );
     }
 }
 

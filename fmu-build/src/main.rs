@@ -40,7 +40,15 @@ struct Platform {
 }
 
 const PLATFORMS: [Platform; 3] = [
-    Platform { dir: "linux64", triple: "x86_64-unknown-linux-gnu", built: "libtriwheel.so", packed: "TriWheel.so", cc: None, files: &[], exe: "triwheel-xhost" },
+    Platform {
+        dir: "linux64",
+        triple: "x86_64-unknown-linux-gnu",
+        built: "libtriwheel.so",
+        packed: "TriWheel.so",
+        cc: None,
+        files: &[],
+        exe: "triwheel-xhost",
+    },
     Platform {
         dir: "win64",
         triple: "x86_64-pc-windows-gnu",
@@ -58,7 +66,10 @@ const PLATFORMS: [Platform; 3] = [
         built: "libtriwheel.so",
         packed: "TriWheel.so",
         cc: Some(("aarch64-linux-gnu-gcc", "gcc-aarch64-linux-gnu")),
-        files: &[("/usr/aarch64-linux-gnu/include/stdio.h", "libc6-dev-arm64-cross"), ("/usr/aarch64-linux-gnu/lib/libc.so.6", "libc6-arm64-cross")],
+        files: &[
+            ("/usr/aarch64-linux-gnu/include/stdio.h", "libc6-dev-arm64-cross"),
+            ("/usr/aarch64-linux-gnu/lib/libc.so.6", "libc6-arm64-cross"),
+        ],
         exe: "triwheel-xhost",
     },
 ];
@@ -92,7 +103,11 @@ fn clang_include_dir() -> Option<PathBuf> {
         }
     }
     // The newest, as clang-sys loads the newest libclang.
-    found.sort_by_key(|p| p.components().map(|c| c.as_os_str().to_string_lossy().split('.').map(|n| format!("{n:0>8}")).collect::<String>()).collect::<Vec<_>>());
+    found.sort_by_key(|p| {
+        p.components()
+            .map(|c| c.as_os_str().to_string_lossy().split('.').map(|n| format!("{n:0>8}")).collect::<String>())
+            .collect::<Vec<_>>()
+    });
     found.pop()
 }
 
@@ -129,8 +144,12 @@ fn cross_env(cargo: &str, p: &Platform) -> Result<Vec<(String, String)>, String>
         env.push((format!("CC_{low}"), cc.to_string()));
         if p.dir == "win64" {
             match clang_include_dir() {
-                Some(inc) => env.push((format!("BINDGEN_EXTRA_CLANG_ARGS_{low}"), format!("-isystem {}", inc.display()))),
-                None => missing.push("libclang's headers /usr/lib/llvm-*/lib/clang/*/include (`apt-get install libclang-dev`)".into()),
+                Some(inc) => {
+                    env.push((format!("BINDGEN_EXTRA_CLANG_ARGS_{low}"), format!("-isystem {}", inc.display())))
+                }
+                None => missing.push(
+                    "libclang's headers /usr/lib/llvm-*/lib/clang/*/include (`apt-get install libclang-dev`)".into(),
+                ),
             }
         }
     }
@@ -162,7 +181,11 @@ fn cargo_build(root: &Path, p: &Platform, what: &[&str]) -> Result<PathBuf, Stri
     }
     cmd.envs(env);
     let st = cmd.status().map_err(|e| format!("running {cargo}: {e}"))?;
-    let line = format!("cargo build --release {}{}", what.join(" "), if native { String::new() } else { format!(" --target {}", p.triple) });
+    let line = format!(
+        "cargo build --release {}{}",
+        what.join(" "),
+        if native { String::new() } else { format!(" --target {}", p.triple) }
+    );
     if !st.success() {
         return Err(format!("{line} failed ({st})"));
     }
@@ -232,7 +255,10 @@ fn options() -> Result<Options, String> {
             return Err(format!("unknown argument {a:?}\n{USAGE}"));
         };
         for name in list.split(',').filter(|s| !s.is_empty()) {
-            let p = PLATFORMS.iter().find(|p| p.dir == name).ok_or_else(|| format!("unknown platform {name:?}\n{USAGE}"))?;
+            let p = PLATFORMS
+                .iter()
+                .find(|p| p.dir == name)
+                .ok_or_else(|| format!("unknown platform {name:?}\n{USAGE}"))?;
             if !chosen.iter().any(|c| c.dir == p.dir) {
                 chosen.push(p);
             }
@@ -242,7 +268,11 @@ fn options() -> Result<Options, String> {
         chosen = PLATFORMS.iter().collect();
     }
     if host_triple().is_none() {
-        return Err(format!("packaging on {}/{} is not supported (build on Linux x86-64 or aarch64)", std::env::consts::OS, std::env::consts::ARCH));
+        return Err(format!(
+            "packaging on {}/{} is not supported (build on Linux x86-64 or aarch64)",
+            std::env::consts::OS,
+            std::env::consts::ARCH
+        ));
     }
     Ok(Options { platforms: chosen, test_hosts })
 }
@@ -268,7 +298,10 @@ fn documentation(table: &Table) -> String {
     h.push_str(&format!("<p>GUID <code>{}</code>. Capabilities: variable communication step size, get/set and serialize FMU state; no input \
         interpolation, no output derivatives, no directional derivatives. Default experiment 0 to 4.6 s, step 1e-3 s.</p>\n", html_escape(&table.guid)));
     let section = |h: &mut String, title: &str, filter: &dyn Fn(Role) -> bool, with_start: bool| {
-        h.push_str(&format!("<h2>{title}</h2>\n<table><tr><th>Name</th><th>Type</th><th>Unit</th>{}<th>Description</th></tr>\n", if with_start { "<th>Default</th><th>Variability</th>" } else { "" }));
+        h.push_str(&format!(
+            "<h2>{title}</h2>\n<table><tr><th>Name</th><th>Type</th><th>Unit</th>{}<th>Description</th></tr>\n",
+            if with_start { "<th>Default</th><th>Variability</th>" } else { "" }
+        ));
         for v in table.vars.iter().filter(|v| filter(v.role)) {
             let ty = match v.base {
                 Base::Real => "Real",
@@ -276,7 +309,12 @@ fn documentation(table: &Table) -> String {
                 Base::Boolean => "Boolean",
                 Base::String => "String",
             };
-            let start = if with_start { format!("<td>{}</td><td>{:?}</td>", triwheel::fmi2::instance::start_text(v), v.variability).to_lowercase() } else { String::new() };
+            let start = if with_start {
+                format!("<td>{}</td><td>{:?}</td>", triwheel::fmi2::instance::start_text(v), v.variability)
+                    .to_lowercase()
+            } else {
+                String::new()
+            };
             h.push_str(&format!(
                 "<tr><td><code>{}</code></td><td>{ty}</td><td>{}</td>{start}<td>{}</td></tr>\n",
                 html_escape(&v.name),
@@ -325,7 +363,8 @@ fn run() -> Result<PathBuf, String> {
     let table = Table::new();
     let ref_csv = root.join("validation/reference/default_experiment.csv");
     let reference_csv = std::fs::read(&ref_csv).map_err(|e| format!("{}: {e}", ref_csv.display()))?;
-    let mut entries: Vec<(String, Option<Vec<u8>>)> = vec![("modelDescription.xml".into(), Some(xml.into_bytes())), ("binaries/".into(), None)];
+    let mut entries: Vec<(String, Option<Vec<u8>>)> =
+        vec![("modelDescription.xml".into(), Some(xml.into_bytes())), ("binaries/".into(), None)];
     for (dir, name, bytes) in binaries {
         entries.push((format!("binaries/{dir}/"), None));
         entries.push((format!("binaries/{dir}/{name}"), Some(bytes)));

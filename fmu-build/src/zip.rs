@@ -46,7 +46,13 @@ pub fn stored(entries: &[(String, Option<Vec<u8>>)]) -> Vec<u8> {
         out.extend_from_slice(data);
 
         let is_dir = name.ends_with('/');
-        let unix_mode: u32 = if is_dir { 0o040755 } else if name.ends_with(".so") { 0o100755 } else { 0o100644 };
+        let unix_mode: u32 = if is_dir {
+            0o040755
+        } else if name.ends_with(".so") {
+            0o100755
+        } else {
+            0o100644
+        };
         central.extend_from_slice(&0x0201_4b50u32.to_le_bytes());
         central.extend_from_slice(&((3u16 << 8) | 20).to_le_bytes()); // made by: Unix, 2.0
         central.extend_from_slice(&10u16.to_le_bytes());

@@ -8,10 +8,7 @@
 use std::cmp::Ordering;
 use std::collections::{HashMap, HashSet};
 
-use crate::{
-    Causality, DependencyKind, Initial, ModelDescription, ScalarVariable, Unknown, Variability,
-    VariableType,
-};
+use crate::{Causality, DependencyKind, Initial, ModelDescription, ScalarVariable, Unknown, Variability, VariableType};
 
 pub(crate) fn problems(md: &ModelDescription) -> Vec<String> {
     let mut p = Vec::new();
@@ -60,26 +57,22 @@ fn initial_rule(c: Causality, v: Variability) -> Result<InitialRule, &'static st
     use Variability as V;
     match (v, c) {
         (V::Constant, C::Output | C::Local) => Ok(InitialRule::ExactOnly),
-        (V::Constant, C::Parameter | C::CalculatedParameter | C::Input) => Err(
-            "parameters and inputs are set from outside, whereas a constant always has its value",
-        ),
+        (V::Constant, C::Parameter | C::CalculatedParameter | C::Input) => {
+            Err("parameters and inputs are set from outside, whereas a constant always has its value")
+        }
         (V::Fixed | V::Tunable, C::Parameter) => Ok(InitialRule::ExactOnly),
-        (V::Fixed | V::Tunable, C::CalculatedParameter | C::Local) => {
-            Ok(InitialRule::CalculatedOrApprox)
+        (V::Fixed | V::Tunable, C::CalculatedParameter | C::Local) => Ok(InitialRule::CalculatedOrApprox),
+        (V::Fixed | V::Tunable, C::Input) => {
+            Err("an input changes whenever the environment sets it, so it cannot be fixed or tunable")
         }
-        (V::Fixed | V::Tunable, C::Input) => Err(
-            "an input changes whenever the environment sets it, so it cannot be fixed or tunable",
-        ),
-        (V::Fixed | V::Tunable, C::Output) => Err(
-            "an output must be usable during simulation; a fixed or tunable result is a calculatedParameter",
-        ),
-        (V::Discrete | V::Continuous, C::Parameter | C::CalculatedParameter) => Err(
-            "parameters are constant between changes from outside, so they must be fixed or tunable",
-        ),
+        (V::Fixed | V::Tunable, C::Output) => {
+            Err("an output must be usable during simulation; a fixed or tunable result is a calculatedParameter")
+        }
+        (V::Discrete | V::Continuous, C::Parameter | C::CalculatedParameter) => {
+            Err("parameters are constant between changes from outside, so they must be fixed or tunable")
+        }
         (V::Discrete | V::Continuous, C::Input) => Ok(InitialRule::Forbidden),
-        (V::Discrete | V::Continuous, C::Output | C::Local) => {
-            Ok(InitialRule::CalculatedOrExactOrApprox)
-        }
+        (V::Discrete | V::Continuous, C::Output | C::Local) => Ok(InitialRule::CalculatedOrExactOrApprox),
         (V::Continuous, C::Independent) => Ok(InitialRule::Forbidden),
         (_, C::Independent) => Err("the independent variable (time) must be continuous"),
     }
@@ -129,18 +122,13 @@ fn initial_name(i: Initial) -> &'static str {
 
 fn is_c_identifier(s: &str) -> bool {
     let mut chars = s.chars();
-    chars
-        .next()
-        .is_some_and(|c| c == '_' || c.is_ascii_alphabetic())
+    chars.next().is_some_and(|c| c == '_' || c.is_ascii_alphabetic())
         && chars.all(|c| c == '_' || c.is_ascii_alphanumeric())
 }
 
 fn header(md: &ModelDescription, p: &mut Vec<String>) {
     if md.fmi_version != "2.0" {
-        p.push(format!(
-            "fmiVersion is \"{}\", expected \"2.0\"",
-            md.fmi_version
-        ));
+        p.push(format!("fmiVersion is \"{}\", expected \"2.0\"", md.fmi_version));
     }
     if md.model_name.trim().is_empty() {
         p.push("modelName must not be empty".to_owned());
@@ -152,9 +140,7 @@ fn header(md: &ModelDescription, p: &mut Vec<String>) {
         && c != "flat"
         && c != "structured"
     {
-        p.push(format!(
-            "variableNamingConvention \"{c}\" is neither \"flat\" nor \"structured\""
-        ));
+        p.push(format!("variableNamingConvention \"{c}\" is neither \"flat\" nor \"structured\""));
     }
     let cs = &md.co_simulation;
     if !is_c_identifier(&cs.model_identifier) {
@@ -164,10 +150,7 @@ fn header(md: &ModelDescription, p: &mut Vec<String>) {
         ));
     }
     if cs.can_serialize_fmu_state && !cs.can_get_and_set_fmu_state {
-        p.push(
-            "CoSimulation canSerializeFMUstate=\"true\" requires canGetAndSetFMUstate=\"true\""
-                .to_owned(),
-        );
+        p.push("CoSimulation canSerializeFMUstate=\"true\" requires canGetAndSetFMUstate=\"true\"".to_owned());
     }
 
     let mut seen = HashSet::new();
@@ -175,10 +158,7 @@ fn header(md: &ModelDescription, p: &mut Vec<String>) {
         if c.name.is_empty() {
             p.push("LogCategories: category with empty name".to_owned());
         } else if !seen.insert(c.name.as_str()) {
-            p.push(format!(
-                "LogCategories: category \"{}\" is defined more than once",
-                c.name
-            ));
+            p.push(format!("LogCategories: category \"{}\" is defined more than once", c.name));
         }
     }
 
@@ -186,17 +166,13 @@ fn header(md: &ModelDescription, p: &mut Vec<String>) {
         if let (Some(start), Some(stop)) = (e.start_time, e.stop_time)
             && !less(start, stop)
         {
-            p.push(format!(
-                "DefaultExperiment: stopTime {stop} must be greater than startTime {start}"
-            ));
+            p.push(format!("DefaultExperiment: stopTime {stop} must be greater than startTime {start}"));
         }
         for (name, value) in [("tolerance", e.tolerance), ("stepSize", e.step_size)] {
             if let Some(x) = value
                 && !positive_finite(x)
             {
-                p.push(format!(
-                    "DefaultExperiment: {name} {x} must be positive and finite"
-                ));
+                p.push(format!("DefaultExperiment: {name} {x} must be positive and finite"));
             }
         }
     }
@@ -213,16 +189,10 @@ fn units(md: &ModelDescription, p: &mut Vec<String>) {
         let mut displays = HashSet::new();
         for d in &u.display_units {
             if !displays.insert(d.name.as_str()) {
-                p.push(format!(
-                    "unit \"{}\": displayUnit \"{}\" is defined more than once",
-                    u.name, d.name
-                ));
+                p.push(format!("unit \"{}\": displayUnit \"{}\" is defined more than once", u.name, d.name));
             }
             if d.factor == 0.0 || !d.factor.is_finite() {
-                p.push(format!(
-                    "unit \"{}\": displayUnit \"{}\" has unusable factor {}",
-                    u.name, d.name, d.factor
-                ));
+                p.push(format!("unit \"{}\": displayUnit \"{}\" has unusable factor {}", u.name, d.name, d.factor));
             }
         }
     }
@@ -234,10 +204,7 @@ fn units(md: &ModelDescription, p: &mut Vec<String>) {
 fn variable(md: &ModelDescription, v: &ScalarVariable, p: &mut Vec<String>) {
     let who = format!("variable \"{}\"", v.name);
     if v.name.is_empty() {
-        p.push(format!(
-            "variable with valueReference {} has an empty name",
-            v.value_reference
-        ));
+        p.push(format!("variable with valueReference {} has an empty name", v.value_reference));
     }
     let (c, var) = (causality(v), variability(v));
     let is_real = matches!(v.kind, VariableType::Real { .. });
@@ -262,9 +229,7 @@ fn variable(md: &ModelDescription, v: &ScalarVariable, p: &mut Vec<String>) {
             let allowed: &[Initial] = match rule {
                 InitialRule::ExactOnly => &[Initial::Exact],
                 InitialRule::CalculatedOrApprox => &[Initial::Calculated, Initial::Approx],
-                InitialRule::CalculatedOrExactOrApprox => {
-                    &[Initial::Calculated, Initial::Exact, Initial::Approx]
-                }
+                InitialRule::CalculatedOrExactOrApprox => &[Initial::Calculated, Initial::Exact, Initial::Approx],
                 InitialRule::Forbidden => &[],
             };
             if let Some(i) = v.initial {
@@ -290,8 +255,7 @@ fn variable(md: &ModelDescription, v: &ScalarVariable, p: &mut Vec<String>) {
 
     let initial = effective_initial(v);
     let has_start = v.kind.has_start();
-    let needs_start =
-        matches!(initial, Some(Initial::Exact | Initial::Approx)) || c == Causality::Input;
+    let needs_start = matches!(initial, Some(Initial::Exact | Initial::Approx)) || c == Causality::Input;
     if needs_start && !has_start {
         let why = match initial {
             Some(i) if c != Causality::Input => format!("initial=\"{}\"", initial_name(i)),
@@ -300,26 +264,14 @@ fn variable(md: &ModelDescription, v: &ScalarVariable, p: &mut Vec<String>) {
         p.push(format!("{who}: a start value is required because of {why}"));
     }
     if has_start && initial == Some(Initial::Calculated) {
-        p.push(format!(
-            "{who}: must not have a start value because initial=\"calculated\""
-        ));
+        p.push(format!("{who}: must not have a start value because initial=\"calculated\""));
     }
     if has_start && c == Causality::Independent {
-        p.push(format!(
-            "{who}: the independent variable must not have a start value"
-        ));
+        p.push(format!("{who}: the independent variable must not have a start value"));
     }
 
     match &v.kind {
-        VariableType::Real {
-            declared_type,
-            unit,
-            display_unit,
-            start,
-            min,
-            max,
-            nominal,
-        } => {
+        VariableType::Real { declared_type, unit, display_unit, start, min, max, nominal } => {
             if let Some(t) = declared_type {
                 p.push(format!(
                     "{who}: declaredType \"{t}\" cannot be resolved because TypeDefinitions are not written by this crate"
@@ -375,37 +327,23 @@ fn bounds<T: PartialOrd + std::fmt::Display + Copy>(
     }
 }
 
-fn real_units(
-    md: &ModelDescription,
-    who: &str,
-    unit: Option<&str>,
-    display_unit: Option<&str>,
-    p: &mut Vec<String>,
-) {
+fn real_units(md: &ModelDescription, who: &str, unit: Option<&str>, display_unit: Option<&str>, p: &mut Vec<String>) {
     let defined = unit.map(|u| (u, md.unit_definitions.iter().find(|d| d.name == u)));
     if let Some((u, None)) = defined {
-        p.push(format!(
-            "{who}: unit \"{u}\" is not defined in UnitDefinitions"
-        ));
+        p.push(format!("{who}: unit \"{u}\" is not defined in UnitDefinitions"));
     }
     match (display_unit, defined) {
         (None, _) => {}
         (Some(d), None) => {
-            p.push(format!(
-                "{who}: displayUnit \"{d}\" is given without a unit"
-            ));
+            p.push(format!("{who}: displayUnit \"{d}\" is given without a unit"));
         }
         (Some(d), Some((u, Some(def)))) => {
             if !def.display_units.iter().any(|x| x.name == d) {
-                p.push(format!(
-                    "{who}: displayUnit \"{d}\" is not defined in unit \"{u}\""
-                ));
+                p.push(format!("{who}: displayUnit \"{d}\" is not defined in unit \"{u}\""));
             }
         }
         (Some(d), Some((u, None))) => {
-            p.push(format!(
-                "{who}: displayUnit \"{d}\" cannot be checked because unit \"{u}\" is undefined"
-            ));
+            p.push(format!("{who}: displayUnit \"{d}\" cannot be checked because unit \"{u}\" is undefined"));
         }
     }
 }
@@ -416,10 +354,7 @@ fn uniqueness(md: &ModelDescription, p: &mut Vec<String>) {
     let mut independent: Option<&str> = None;
     for v in &md.model_variables {
         if !names.insert(v.name.as_str()) {
-            p.push(format!(
-                "variable \"{}\": the name is used more than once",
-                v.name
-            ));
+            p.push(format!("variable \"{}\": the name is used more than once", v.name));
         }
         let key = (v.kind.type_name(), v.value_reference);
         if let Some(first) = refs.insert(key, &v.name) {
@@ -470,10 +405,7 @@ fn var_at(md: &ModelDescription, index: usize) -> Option<&ScalarVariable> {
 fn describe(md: &ModelDescription, index: usize) -> String {
     match var_at(md, index) {
         Some(v) => format!("\"{}\" (index {index})", v.name),
-        None => format!(
-            "index {index} (out of range 1..={})",
-            md.model_variables.len()
-        ),
+        None => format!("index {index} (out of range 1..={})", md.model_variables.len()),
     }
 }
 
@@ -501,26 +433,15 @@ fn is_known(md: &ModelDescription, list: List, v: &ScalarVariable) -> bool {
 
 fn model_structure(md: &ModelDescription, p: &mut Vec<String>) {
     let ms = &md.model_structure;
-    let indexed = || {
-        md.model_variables
-            .iter()
-            .enumerate()
-            .map(|(i, v)| (i + 1, v))
-    };
+    let indexed = || md.model_variables.iter().enumerate().map(|(i, v)| (i + 1, v));
 
-    let outputs: Vec<usize> = indexed()
-        .filter(|(_, v)| causality(v) == Causality::Output)
-        .map(|(i, _)| i)
-        .collect();
+    let outputs: Vec<usize> = indexed().filter(|(_, v)| causality(v) == Causality::Output).map(|(i, _)| i).collect();
     exact_list(md, List::Outputs, &ms.outputs, &outputs, |_| false, p);
 
     let derivative_set: HashSet<usize> = ms.derivatives.iter().map(|u| u.index).collect();
     let mut initial_expected: Vec<usize> = indexed()
         .filter(|&(i, v)| {
-            let computed = matches!(
-                effective_initial(v),
-                Some(Initial::Approx | Initial::Calculated)
-            );
+            let computed = matches!(effective_initial(v), Some(Initial::Approx | Initial::Calculated));
             causality(v) == Causality::CalculatedParameter
                 || (causality(v) == Causality::Output && computed)
                 || (derivative_set.contains(&i) && computed)
@@ -529,20 +450,9 @@ fn model_structure(md: &ModelDescription, p: &mut Vec<String>) {
         .collect();
     initial_expected.sort_unstable();
     let maybe_unlisted_state = |v: &ScalarVariable| {
-        maybe_state(md, v)
-            && matches!(
-                effective_initial(v),
-                Some(Initial::Approx | Initial::Calculated)
-            )
+        maybe_state(md, v) && matches!(effective_initial(v), Some(Initial::Approx | Initial::Calculated))
     };
-    exact_list(
-        md,
-        List::InitialUnknowns,
-        &ms.initial_unknowns,
-        &initial_expected,
-        maybe_unlisted_state,
-        p,
-    );
+    exact_list(md, List::InitialUnknowns, &ms.initial_unknowns, &initial_expected, maybe_unlisted_state, p);
 
     let mut seen = HashSet::new();
     for u in &ms.derivatives {
@@ -550,9 +460,7 @@ fn model_structure(md: &ModelDescription, p: &mut Vec<String>) {
         match var_at(md, u.index) {
             None => p.push(format!("{label}: Unknown {}", describe(md, u.index))),
             Some(v) => {
-                if !matches!(v.kind, VariableType::Real { .. })
-                    || variability(v) != Variability::Continuous
-                {
+                if !matches!(v.kind, VariableType::Real { .. }) || variability(v) != Variability::Continuous {
                     p.push(format!(
                         "{label}: variable \"{}\" (index {}) must be a continuous Real to be a state derivative",
                         v.name, u.index
@@ -561,10 +469,7 @@ fn model_structure(md: &ModelDescription, p: &mut Vec<String>) {
             }
         }
         if !seen.insert(u.index) {
-            p.push(format!(
-                "{label}: {} is listed more than once",
-                describe(md, u.index)
-            ));
+            p.push(format!("{label}: {} is listed more than once", describe(md, u.index)));
         }
     }
 
@@ -602,33 +507,21 @@ fn exact_list(
                     List::Outputs => "it does not have causality=\"output\"".to_owned(),
                     _ => "it is neither an output with initial approx/calculated, a calculatedParameter nor a state derivative with initial approx/calculated".to_owned(),
                 };
-                p.push(format!(
-                    "{label}: variable \"{}\" (index {}) must not be listed: {why}",
-                    v.name, u.index
-                ));
+                p.push(format!("{label}: variable \"{}\" (index {}) must not be listed: {why}", v.name, u.index));
             }
             Some(_) => {}
         }
         if !seen.insert(u.index) {
-            p.push(format!(
-                "{label}: {} is listed more than once",
-                describe(md, u.index)
-            ));
+            p.push(format!("{label}: {} is listed more than once", describe(md, u.index)));
         } else if previous.is_some_and(|prev| u.index < prev) {
-            p.push(format!(
-                "{label}: {} is out of order (Unknowns must be sorted by index)",
-                describe(md, u.index)
-            ));
+            p.push(format!("{label}: {} is out of order (Unknowns must be sorted by index)", describe(md, u.index)));
         }
         previous = Some(u.index);
     }
     for &i in expected {
         if !seen.contains(&i) {
             let v = &md.model_variables[i - 1];
-            p.push(format!(
-                "{label}: variable \"{}\" (index {i}) is missing",
-                v.name
-            ));
+            p.push(format!("{label}: variable \"{}\" (index {i}) is missing", v.name));
         }
     }
 }
@@ -638,26 +531,18 @@ fn dependencies(md: &ModelDescription, list: List, u: &Unknown, p: &mut Vec<Stri
     let deps = match (&u.dependencies, &u.dependencies_kind) {
         (None, None) => return,
         (None, Some(_)) => {
-            p.push(format!(
-                "{who}: dependenciesKind is given without dependencies"
-            ));
+            p.push(format!("{who}: dependenciesKind is given without dependencies"));
             return;
         }
         (Some(d), None) => d,
         (Some(d), Some(k)) => {
             if d.len() != k.len() {
-                p.push(format!(
-                    "{who}: dependencies has {} entries but dependenciesKind has {}",
-                    d.len(),
-                    k.len()
-                ));
+                p.push(format!("{who}: dependencies has {} entries but dependenciesKind has {}", d.len(), k.len()));
             }
             // Initialization has no "fixed/tunable/discrete" phases to
             // distinguish, so the standard only admits these two there.
             if list == List::InitialUnknowns
-                && let Some(bad) = k
-                    .iter()
-                    .find(|k| !matches!(k, DependencyKind::Dependent | DependencyKind::Constant))
+                && let Some(bad) = k.iter().find(|k| !matches!(k, DependencyKind::Dependent | DependencyKind::Constant))
             {
                 p.push(format!(
                     "{who}: dependenciesKind \"{}\" is not allowed in InitialUnknowns (only dependent, constant)",
@@ -670,10 +555,7 @@ fn dependencies(md: &ModelDescription, list: List, u: &Unknown, p: &mut Vec<Stri
     let mut seen = HashSet::new();
     for &d in deps {
         if !seen.insert(d) {
-            p.push(format!(
-                "{who}: dependency {} is listed more than once",
-                describe(md, d)
-            ));
+            p.push(format!("{who}: dependency {} is listed more than once", describe(md, d)));
         }
         if d == u.index {
             p.push(format!("{who}: depends on itself"));
@@ -683,15 +565,10 @@ fn dependencies(md: &ModelDescription, list: List, u: &Unknown, p: &mut Vec<Stri
             None => p.push(format!("{who}: dependency {}", describe(md, d))),
             Some(v) if !is_known(md, list, v) => {
                 let knowns = match list {
-                    List::InitialUnknowns => {
-                        "an input, the independent variable or a variable with initial=\"exact\""
-                    }
+                    List::InitialUnknowns => "an input, the independent variable or a variable with initial=\"exact\"",
                     _ => "an input, the independent variable or a continuous-time state",
                 };
-                p.push(format!(
-                    "{who}: dependency \"{}\" (index {d}) is not a known: it must be {knowns}",
-                    v.name
-                ));
+                p.push(format!("{who}: dependency \"{}\" (index {d}) is not a known: it must be {knowns}", v.name));
             }
             Some(_) => {}
         }

@@ -151,18 +151,7 @@ pub struct BaseUnit {
 impl Default for BaseUnit {
     /// The dimensionless identity, i.e. what an empty `<BaseUnit/>` means.
     fn default() -> Self {
-        BaseUnit {
-            kg: 0,
-            m: 0,
-            s: 0,
-            a: 0,
-            k: 0,
-            mol: 0,
-            cd: 0,
-            rad: 0,
-            factor: 1.0,
-            offset: 0.0,
-        }
+        BaseUnit { kg: 0, m: 0, s: 0, a: 0, k: 0, mol: 0, cd: 0, rad: 0, factor: 1.0, offset: 0.0 }
     }
 }
 
@@ -344,10 +333,6 @@ impl ModelDescription {
     /// variable, unit or element.
     pub fn check(&self) -> Result<(), Vec<String>> {
         let problems = check::problems(self);
-        if problems.is_empty() {
-            Ok(())
-        } else {
-            Err(problems)
-        }
+        if problems.is_empty() { Ok(()) } else { Err(problems) }
     }
 }

@@ -13,9 +13,8 @@ use serde::de::Error as _;
 use serde::{Deserialize, Deserializer, Serialize};
 
 use crate::{
-    BaseUnit, Category, Causality, CoSimulation, DefaultExperiment, DependencyKind, DisplayUnit,
-    Error, Initial, ModelDescription, ModelStructure, ScalarVariable, Unit, Unknown, Variability,
-    VariableType,
+    BaseUnit, Category, Causality, CoSimulation, DefaultExperiment, DependencyKind, DisplayUnit, Error, Initial,
+    ModelDescription, ModelStructure, ScalarVariable, Unit, Unknown, Variability, VariableType,
 };
 
 const ROOT: &str = "fmiModelDescription";
@@ -30,9 +29,7 @@ pub(crate) fn write(md: &ModelDescription) -> Result<String, Error> {
     ser.set_quote_level(QuoteLevel::Full);
     raw.serialize(ser)?;
     let body = escape_attribute_whitespace(&body)?;
-    Ok(format!(
-        "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n{body}\n"
-    ))
+    Ok(format!("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n{body}\n"))
 }
 
 pub(crate) fn read(xml: &str) -> Result<ModelDescription, Error> {
@@ -130,11 +127,7 @@ pub(crate) fn format_double(v: f64) -> String {
         if v > 0.0 { "INF" } else { "-INF" }.to_owned()
     } else {
         let a = v.abs();
-        if a == 0.0 || (1e-5..1e16).contains(&a) {
-            format!("{v}")
-        } else {
-            format!("{v:e}")
-        }
+        if a == 0.0 || (1e-5..1e16).contains(&a) { format!("{v}") } else { format!("{v:e}") }
     }
 }
 
@@ -162,9 +155,7 @@ impl Serialize for Double {
 impl<'de> Deserialize<'de> for Double {
     fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
         let s = String::deserialize(d)?;
-        parse_double(&s)
-            .map(Double)
-            .ok_or_else(|| D::Error::custom(format!("\"{s}\" is not an xs:double")))
+        parse_double(&s).map(Double).ok_or_else(|| D::Error::custom(format!("\"{s}\" is not an xs:double")))
     }
 }
 
@@ -199,9 +190,7 @@ impl<'de> Deserialize<'de> for IndexList {
         let s = String::deserialize(d)?;
         s.split_whitespace()
             .map(|item| {
-                item.parse().map_err(|_| {
-                    D::Error::custom(format!("\"{item}\" in dependencies is not an index"))
-                })
+                item.parse().map_err(|_| D::Error::custom(format!("\"{item}\" in dependencies is not an index")))
             })
             .collect::<Result<_, _>>()
             .map(IndexList)
@@ -239,9 +228,7 @@ impl<'de> Deserialize<'de> for KindList {
                 "fixed" => Ok(DependencyKind::Fixed),
                 "tunable" => Ok(DependencyKind::Tunable),
                 "discrete" => Ok(DependencyKind::Discrete),
-                other => Err(D::Error::custom(format!(
-                    "\"{other}\" is not a dependenciesKind"
-                ))),
+                other => Err(D::Error::custom(format!("\"{other}\" is not a dependenciesKind"))),
             })
             .collect::<Result<_, _>>()
             .map(KindList)
@@ -260,69 +247,33 @@ struct RawModelDescription {
     model_name: String,
     #[serde(rename = "@guid")]
     guid: String,
-    #[serde(
-        rename = "@description",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "@description", default, skip_serializing_if = "Option::is_none")]
     description: Option<String>,
     #[serde(rename = "@author", default, skip_serializing_if = "Option::is_none")]
     author: Option<String>,
     #[serde(rename = "@version", default, skip_serializing_if = "Option::is_none")]
     version: Option<String>,
-    #[serde(
-        rename = "@copyright",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "@copyright", default, skip_serializing_if = "Option::is_none")]
     copyright: Option<String>,
     #[serde(rename = "@license", default, skip_serializing_if = "Option::is_none")]
     license: Option<String>,
-    #[serde(
-        rename = "@generationTool",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "@generationTool", default, skip_serializing_if = "Option::is_none")]
     generation_tool: Option<String>,
-    #[serde(
-        rename = "@generationDateAndTime",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "@generationDateAndTime", default, skip_serializing_if = "Option::is_none")]
     generation_date_and_time: Option<String>,
-    #[serde(
-        rename = "@variableNamingConvention",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "@variableNamingConvention", default, skip_serializing_if = "Option::is_none")]
     variable_naming_convention: Option<String>,
-    #[serde(
-        rename = "@numberOfEventIndicators",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "@numberOfEventIndicators", default, skip_serializing_if = "Option::is_none")]
     number_of_event_indicators: Option<u32>,
     // Optional in the XSD, but a Co-Simulation description without it is
     // useless here, so its absence is a read error.
     #[serde(rename = "CoSimulation")]
     co_simulation: RawCoSimulation,
-    #[serde(
-        rename = "UnitDefinitions",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "UnitDefinitions", default, skip_serializing_if = "Option::is_none")]
     unit_definitions: Option<RawUnitDefinitions>,
-    #[serde(
-        rename = "LogCategories",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "LogCategories", default, skip_serializing_if = "Option::is_none")]
     log_categories: Option<RawLogCategories>,
-    #[serde(
-        rename = "DefaultExperiment",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "DefaultExperiment", default, skip_serializing_if = "Option::is_none")]
     default_experiment: Option<RawDefaultExperiment>,
     #[serde(rename = "ModelVariables")]
     model_variables: RawModelVariables,
@@ -416,29 +367,17 @@ struct RawLogCategories {
 struct RawCategory {
     #[serde(rename = "@name")]
     name: String,
-    #[serde(
-        rename = "@description",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "@description", default, skip_serializing_if = "Option::is_none")]
     description: Option<String>,
 }
 
 #[derive(Serialize, Deserialize)]
 struct RawDefaultExperiment {
-    #[serde(
-        rename = "@startTime",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "@startTime", default, skip_serializing_if = "Option::is_none")]
     start_time: Option<Double>,
     #[serde(rename = "@stopTime", default, skip_serializing_if = "Option::is_none")]
     stop_time: Option<Double>,
-    #[serde(
-        rename = "@tolerance",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "@tolerance", default, skip_serializing_if = "Option::is_none")]
     tolerance: Option<Double>,
     #[serde(rename = "@stepSize", default, skip_serializing_if = "Option::is_none")]
     step_size: Option<Double>,
@@ -459,23 +398,11 @@ struct RawScalarVariable {
     name: String,
     #[serde(rename = "@valueReference")]
     value_reference: u32,
-    #[serde(
-        rename = "@description",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "@description", default, skip_serializing_if = "Option::is_none")]
     description: Option<String>,
-    #[serde(
-        rename = "@causality",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "@causality", default, skip_serializing_if = "Option::is_none")]
     causality: Option<Causality>,
-    #[serde(
-        rename = "@variability",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "@variability", default, skip_serializing_if = "Option::is_none")]
     variability: Option<Variability>,
     #[serde(rename = "@initial", default, skip_serializing_if = "Option::is_none")]
     initial: Option<Initial>,
@@ -494,19 +421,11 @@ struct RawScalarVariable {
 
 #[derive(Serialize, Deserialize)]
 struct RawReal {
-    #[serde(
-        rename = "@declaredType",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "@declaredType", default, skip_serializing_if = "Option::is_none")]
     declared_type: Option<String>,
     #[serde(rename = "@unit", default, skip_serializing_if = "Option::is_none")]
     unit: Option<String>,
-    #[serde(
-        rename = "@displayUnit",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "@displayUnit", default, skip_serializing_if = "Option::is_none")]
     display_unit: Option<String>,
     #[serde(rename = "@min", default, skip_serializing_if = "Option::is_none")]
     min: Option<Double>,
@@ -544,17 +463,9 @@ struct RawString {
 struct RawModelStructure {
     #[serde(rename = "Outputs", default, skip_serializing_if = "Option::is_none")]
     outputs: Option<RawUnknowns>,
-    #[serde(
-        rename = "Derivatives",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "Derivatives", default, skip_serializing_if = "Option::is_none")]
     derivatives: Option<RawUnknowns>,
-    #[serde(
-        rename = "InitialUnknowns",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "InitialUnknowns", default, skip_serializing_if = "Option::is_none")]
     initial_unknowns: Option<RawUnknowns>,
 }
 
@@ -568,17 +479,9 @@ struct RawUnknowns {
 struct RawUnknown {
     #[serde(rename = "@index")]
     index: usize,
-    #[serde(
-        rename = "@dependencies",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "@dependencies", default, skip_serializing_if = "Option::is_none")]
     dependencies: Option<IndexList>,
-    #[serde(
-        rename = "@dependenciesKind",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "@dependenciesKind", default, skip_serializing_if = "Option::is_none")]
     dependencies_kind: Option<KindList>,
 }
 
@@ -610,46 +513,33 @@ impl From<&ModelDescription> for RawModelDescription {
             co_simulation: RawCoSimulation {
                 model_identifier: cs.model_identifier.clone(),
                 needs_execution_tool: cs.needs_execution_tool,
-                can_handle_variable_communication_step_size: cs
-                    .can_handle_variable_communication_step_size,
+                can_handle_variable_communication_step_size: cs.can_handle_variable_communication_step_size,
                 can_interpolate_inputs: cs.can_interpolate_inputs,
                 max_output_derivative_order: cs.max_output_derivative_order,
                 can_run_asynchronuously: cs.can_run_asynchronuously,
-                can_be_instantiated_only_once_per_process: cs
-                    .can_be_instantiated_only_once_per_process,
+                can_be_instantiated_only_once_per_process: cs.can_be_instantiated_only_once_per_process,
                 can_not_use_memory_management_functions: cs.can_not_use_memory_management_functions,
                 can_get_and_set_fmu_state: cs.can_get_and_set_fmu_state,
                 can_serialize_fmu_state: cs.can_serialize_fmu_state,
                 provides_directional_derivative: cs.provides_directional_derivative,
             },
-            unit_definitions: (!md.unit_definitions.is_empty()).then(|| RawUnitDefinitions {
-                units: md.unit_definitions.iter().map(RawUnit::from).collect(),
-            }),
+            unit_definitions: (!md.unit_definitions.is_empty())
+                .then(|| RawUnitDefinitions { units: md.unit_definitions.iter().map(RawUnit::from).collect() }),
             log_categories: (!md.log_categories.is_empty()).then(|| RawLogCategories {
                 categories: md
                     .log_categories
                     .iter()
-                    .map(|c| RawCategory {
-                        name: c.name.clone(),
-                        description: c.description.clone(),
-                    })
+                    .map(|c| RawCategory { name: c.name.clone(), description: c.description.clone() })
                     .collect(),
             }),
-            default_experiment: md
-                .default_experiment
-                .as_ref()
-                .map(|e| RawDefaultExperiment {
-                    start_time: double(e.start_time),
-                    stop_time: double(e.stop_time),
-                    tolerance: double(e.tolerance),
-                    step_size: double(e.step_size),
-                }),
+            default_experiment: md.default_experiment.as_ref().map(|e| RawDefaultExperiment {
+                start_time: double(e.start_time),
+                stop_time: double(e.stop_time),
+                tolerance: double(e.tolerance),
+                step_size: double(e.step_size),
+            }),
             model_variables: RawModelVariables {
-                variables: md
-                    .model_variables
-                    .iter()
-                    .map(RawScalarVariable::from)
-                    .collect(),
+                variables: md.model_variables.iter().map(RawScalarVariable::from).collect(),
             },
             model_structure: RawModelStructure::from(&md.model_structure),
         }
@@ -701,15 +591,7 @@ impl From<&ScalarVariable> for RawScalarVariable {
             enumeration: None,
         };
         match &v.kind {
-            VariableType::Real {
-                declared_type,
-                unit,
-                display_unit,
-                start,
-                min,
-                max,
-                nominal,
-            } => {
+            VariableType::Real { declared_type, unit, display_unit, start, min, max, nominal } => {
                 raw.real = Some(RawReal {
                     declared_type: declared_type.clone(),
                     unit: unit.clone(),
@@ -721,18 +603,10 @@ impl From<&ScalarVariable> for RawScalarVariable {
                 })
             }
             VariableType::Integer { start, min, max } => {
-                raw.integer = Some(RawInteger {
-                    min: *min,
-                    max: *max,
-                    start: *start,
-                })
+                raw.integer = Some(RawInteger { min: *min, max: *max, start: *start })
             }
             VariableType::Boolean { start } => raw.boolean = Some(RawBoolean { start: *start }),
-            VariableType::String { start } => {
-                raw.string = Some(RawString {
-                    start: start.clone(),
-                })
-            }
+            VariableType::String { start } => raw.string = Some(RawString { start: start.clone() }),
         }
         raw
     }
@@ -785,13 +659,11 @@ impl TryFrom<RawModelDescription> for ModelDescription {
             co_simulation: CoSimulation {
                 model_identifier: cs.model_identifier,
                 needs_execution_tool: cs.needs_execution_tool,
-                can_handle_variable_communication_step_size: cs
-                    .can_handle_variable_communication_step_size,
+                can_handle_variable_communication_step_size: cs.can_handle_variable_communication_step_size,
                 can_interpolate_inputs: cs.can_interpolate_inputs,
                 max_output_derivative_order: cs.max_output_derivative_order,
                 can_run_asynchronuously: cs.can_run_asynchronuously,
-                can_be_instantiated_only_once_per_process: cs
-                    .can_be_instantiated_only_once_per_process,
+                can_be_instantiated_only_once_per_process: cs.can_be_instantiated_only_once_per_process,
                 can_not_use_memory_management_functions: cs.can_not_use_memory_management_functions,
                 can_get_and_set_fmu_state: cs.can_get_and_set_fmu_state,
                 can_serialize_fmu_state: cs.can_serialize_fmu_state,
@@ -804,13 +676,7 @@ impl TryFrom<RawModelDescription> for ModelDescription {
             log_categories: raw
                 .log_categories
                 .map(|c| {
-                    c.categories
-                        .into_iter()
-                        .map(|c| Category {
-                            name: c.name,
-                            description: c.description,
-                        })
-                        .collect()
+                    c.categories.into_iter().map(|c| Category { name: c.name, description: c.description }).collect()
                 })
                 .unwrap_or_default(),
             default_experiment: raw.default_experiment.map(|e| DefaultExperiment {
@@ -880,11 +746,7 @@ impl TryFrom<RawScalarVariable> for ScalarVariable {
             });
         }
         if let Some(i) = raw.integer {
-            kinds.push(VariableType::Integer {
-                start: i.start,
-                min: i.min,
-                max: i.max,
-            });
+            kinds.push(VariableType::Integer { start: i.start, min: i.min, max: i.max });
         }
         if let Some(b) = raw.boolean {
             kinds.push(VariableType::Boolean { start: b.start });
@@ -894,9 +756,7 @@ impl TryFrom<RawScalarVariable> for ScalarVariable {
         }
         let name = raw.name;
         if raw.enumeration.is_some() {
-            return Err(Error::Structure(format!(
-                "variable \"{name}\": Enumeration variables are not supported"
-            )));
+            return Err(Error::Structure(format!("variable \"{name}\": Enumeration variables are not supported")));
         }
         let kind = match kinds.len() {
             1 => kinds.pop().expect("length checked"),
@@ -906,9 +766,7 @@ impl TryFrom<RawScalarVariable> for ScalarVariable {
                 )));
             }
             _ => {
-                return Err(Error::Structure(format!(
-                    "variable \"{name}\" has more than one type element"
-                )));
+                return Err(Error::Structure(format!("variable \"{name}\" has more than one type element")));
             }
         };
         Ok(ScalarVariable {
@@ -966,10 +824,7 @@ mod tests {
     #[test]
     fn attribute_whitespace_becomes_character_references() {
         let doc = "<a x=\"l1\nl2\tt\" y=\"z\">\n  <b/>\n</a>";
-        assert_eq!(
-            escape_attribute_whitespace(doc).unwrap(),
-            "<a x=\"l1&#10;l2&#9;t\" y=\"z\">\n  <b/>\n</a>"
-        );
+        assert_eq!(escape_attribute_whitespace(doc).unwrap(), "<a x=\"l1&#10;l2&#9;t\" y=\"z\">\n  <b/>\n</a>");
         assert!(escape_attribute_whitespace("<a x=\"\u{1}\"/>").is_err());
     }
 }

@@ -21,10 +21,7 @@ fn through_xml(value: f64) -> (String, f64) {
         .trim()
         .to_owned();
     let back = ModelDescription::from_xml(&xml).unwrap();
-    let VariableType::Real {
-        start: Some(read), ..
-    } = back.model_variables[index_of(&back, "k") - 1].kind
-    else {
+    let VariableType::Real { start: Some(read), .. } = back.model_variables[index_of(&back, "k") - 1].kind else {
         panic!("k lost its start value");
     };
     (line, read)
@@ -51,11 +48,7 @@ fn awkward_values_are_shortest_and_exact() {
     ] {
         let (line, read) = through_xml(value);
         assert_eq!(line, format!(r#"<Real start="{text}"/>"#), "for {value:e}");
-        assert_eq!(
-            read.to_bits(),
-            value.to_bits(),
-            "{value:e} read back as {read:e}"
-        );
+        assert_eq!(read.to_bits(), value.to_bits(), "{value:e} read back as {read:e}");
     }
 }
 
@@ -85,20 +78,14 @@ fn every_float_attribute_round_trips() {
     md.unit_definitions[0].base_unit.as_mut().unwrap().factor = awkward[1];
     md.unit_definitions[0].base_unit.as_mut().unwrap().offset = awkward[2];
     md.unit_definitions[0].display_units[0].offset = awkward[0];
-    if let VariableType::Real {
-        min, max, nominal, ..
-    } = &mut var_mut(&mut md, "body.angle").kind
-    {
+    if let VariableType::Real { min, max, nominal, .. } = &mut var_mut(&mut md, "body.angle").kind {
         *min = Some(-awkward[3]);
         *max = Some(awkward[3]);
         *nominal = Some(awkward[1]);
     }
     let xml = md.to_xml().unwrap();
     assert!(xml.contains(r#"<DefaultExperiment startTime="0.1" stopTime="0.3333333333333333" tolerance="1e-300" stepSize="57.29577951308232"/>"#), "{xml}");
-    assert!(
-        xml.contains(r#"<BaseUnit rad="1" factor="0.3333333333333333" offset="1e-300"/>"#),
-        "{xml}"
-    );
+    assert!(xml.contains(r#"<BaseUnit rad="1" factor="0.3333333333333333" offset="1e-300"/>"#), "{xml}");
     assert_eq!(ModelDescription::from_xml(&xml).unwrap(), md);
 }
 
@@ -110,10 +97,7 @@ fn xsd_spellings_are_read() {
   <ModelVariables/>
   <ModelStructure/>
 </fmiModelDescription>"#;
-    let e = ModelDescription::from_xml(xml)
-        .unwrap()
-        .default_experiment
-        .unwrap();
+    let e = ModelDescription::from_xml(xml).unwrap().default_experiment.unwrap();
     assert_eq!(
         e,
         DefaultExperiment {

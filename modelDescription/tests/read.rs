@@ -119,10 +119,7 @@ fn header_attributes() {
     assert_eq!(md.fmi_version, "2.0");
     assert_eq!(md.model_name, "BouncingBall");
     assert_eq!(md.guid, "{a7b3c2d1-0000-4e6f-9abc-123456789abc}");
-    assert_eq!(
-        md.description.as_deref(),
-        Some("Ball dropped from 1 m & bouncing\nuntil it rests")
-    );
+    assert_eq!(md.description.as_deref(), Some("Ball dropped from 1 m & bouncing\nuntil it rests"));
     assert_eq!(md.generation_tool.as_deref(), Some("by hand"));
     assert_eq!(md.author, None);
     assert_eq!(md.variable_naming_convention, None);
@@ -156,44 +153,19 @@ fn units_categories_experiment() {
     assert_eq!(md.unit_definitions.len(), 4);
     let acc = &md.unit_definitions[3];
     assert_eq!(acc.name, "m/s2");
-    assert_eq!(
-        acc.base_unit,
-        Some(BaseUnit {
-            m: 1,
-            s: -2,
-            ..BaseUnit::default()
-        })
-    );
+    assert_eq!(acc.base_unit, Some(BaseUnit { m: 1, s: -2, ..BaseUnit::default() }));
     assert_eq!(acc.base_unit.as_ref().unwrap().factor, 1.0);
-    assert_eq!(
-        acc.display_units,
-        vec![DisplayUnit {
-            name: "g_n".into(),
-            factor: 0.10197162129779283,
-            offset: 0.0
-        }]
-    );
+    assert_eq!(acc.display_units, vec![DisplayUnit { name: "g_n".into(), factor: 0.10197162129779283, offset: 0.0 }]);
     assert_eq!(
         md.log_categories,
         vec![
-            Category {
-                name: "logEvents".into(),
-                description: Some("Log events".into())
-            },
-            Category {
-                name: "logStatusError".into(),
-                description: Some("Log error messages".into())
-            },
+            Category { name: "logEvents".into(), description: Some("Log events".into()) },
+            Category { name: "logStatusError".into(), description: Some("Log error messages".into()) },
         ]
     );
     assert_eq!(
         md.default_experiment,
-        Some(DefaultExperiment {
-            start_time: Some(0.0),
-            stop_time: Some(3.0),
-            tolerance: None,
-            step_size: Some(0.01)
-        })
+        Some(DefaultExperiment { start_time: Some(0.0), stop_time: Some(3.0), tolerance: None, step_size: Some(0.01) })
     );
 }
 
@@ -201,12 +173,7 @@ fn units_categories_experiment() {
 fn variables() {
     let md = bouncing_ball();
     let names: Vec<&str> = md.model_variables.iter().map(|v| v.name.as_str()).collect();
-    assert_eq!(
-        names,
-        [
-            "time", "h", "der(h)", "v", "der(v)", "g", "e", "v_min", "bounces"
-        ]
-    );
+    assert_eq!(names, ["time", "h", "der(h)", "v", "der(v)", "g", "e", "v_min", "bounces"]);
 
     let h = &md.model_variables[1];
     assert_eq!(h.value_reference, 1);
@@ -228,10 +195,7 @@ fn variables() {
     );
 
     let g = &md.model_variables[5];
-    assert_eq!(
-        (g.causality, g.variability),
-        (Some(Causality::Parameter), Some(Variability::Fixed))
-    );
+    assert_eq!((g.causality, g.variability), (Some(Causality::Parameter), Some(Variability::Fixed)));
     assert!(matches!(g.kind, VariableType::Real { start: Some(s), .. } if s == -9.81));
 
     let e = &md.model_variables[6];
@@ -244,14 +208,7 @@ fn variables() {
     assert_eq!(v_min.causality, None);
     assert_eq!(v_min.variability, Some(Variability::Constant));
 
-    assert_eq!(
-        md.model_variables[8].kind,
-        VariableType::Integer {
-            start: None,
-            min: Some(0),
-            max: None
-        }
-    );
+    assert_eq!(md.model_variables[8].kind, VariableType::Integer { start: None, min: Some(0), max: None });
 }
 
 #[test]
@@ -264,16 +221,8 @@ fn model_structure() {
     assert_eq!(
         ms.derivatives,
         vec![
-            Unknown {
-                index: 3,
-                dependencies: Some(vec![4]),
-                dependencies_kind: Some(vec![DependencyKind::Dependent])
-            },
-            Unknown {
-                index: 5,
-                dependencies: Some(vec![]),
-                dependencies_kind: None
-            },
+            Unknown { index: 3, dependencies: Some(vec![4]), dependencies_kind: Some(vec![DependencyKind::Dependent]) },
+            Unknown { index: 5, dependencies: Some(vec![]), dependencies_kind: None },
         ]
     );
     assert_eq!(idx(&ms.initial_unknowns), [3, 5, 9]);
@@ -313,12 +262,8 @@ fn minimal_document_reads_with_defaults() {
 
 #[test]
 fn wrong_root_is_rejected() {
-    let err =
-        ModelDescription::from_xml(r#"<fmiModelDescriptionX fmiVersion="2.0"/>"#).unwrap_err();
-    assert!(
-        matches!(&err, Error::Structure(m) if m.contains("fmiModelDescriptionX")),
-        "{err}"
-    );
+    let err = ModelDescription::from_xml(r#"<fmiModelDescriptionX fmiVersion="2.0"/>"#).unwrap_err();
+    assert!(matches!(&err, Error::Structure(m) if m.contains("fmiModelDescriptionX")), "{err}");
 }
 
 #[test]
@@ -328,28 +273,16 @@ fn missing_co_simulation_is_rejected() {
   <ModelVariables/>
   <ModelStructure/>
 </fmiModelDescription>"#;
-    assert!(matches!(
-        ModelDescription::from_xml(xml),
-        Err(Error::Xml(_))
-    ));
+    assert!(matches!(ModelDescription::from_xml(xml), Err(Error::Xml(_))));
 }
 
 #[test]
 fn malformed_values_are_rejected() {
-    let bad_float = minimal(
-        r#"<ScalarVariable name="x" valueReference="0"><Real start="1,5"/></ScalarVariable>"#,
-    );
-    assert!(matches!(
-        ModelDescription::from_xml(&bad_float),
-        Err(Error::Xml(_))
-    ));
-    let bad_enum = minimal(
-        r#"<ScalarVariable name="x" valueReference="0" causality="sideways"><Real/></ScalarVariable>"#,
-    );
-    assert!(matches!(
-        ModelDescription::from_xml(&bad_enum),
-        Err(Error::Xml(_))
-    ));
+    let bad_float = minimal(r#"<ScalarVariable name="x" valueReference="0"><Real start="1,5"/></ScalarVariable>"#);
+    assert!(matches!(ModelDescription::from_xml(&bad_float), Err(Error::Xml(_))));
+    let bad_enum =
+        minimal(r#"<ScalarVariable name="x" valueReference="0" causality="sideways"><Real/></ScalarVariable>"#);
+    assert!(matches!(ModelDescription::from_xml(&bad_enum), Err(Error::Xml(_))));
     let unclosed = "<fmiModelDescription fmiVersion=\"2.0\"><CoSimulation";
     assert!(ModelDescription::from_xml(unclosed).is_err());
 }
@@ -357,9 +290,7 @@ fn malformed_values_are_rejected() {
 #[test]
 fn variable_without_or_with_unsupported_type_is_rejected() {
     let none = minimal(r#"<ScalarVariable name="lonely" valueReference="0"/>"#);
-    assert!(
-        matches!(ModelDescription::from_xml(&none), Err(Error::Structure(m)) if m.contains("\"lonely\""))
-    );
+    assert!(matches!(ModelDescription::from_xml(&none), Err(Error::Structure(m)) if m.contains("\"lonely\"")));
     let enumeration = minimal(
         r#"<ScalarVariable name="mode" valueReference="0"><Enumeration declaredType="T" start="1"/></ScalarVariable>"#,
     );
@@ -367,10 +298,6 @@ fn variable_without_or_with_unsupported_type_is_rejected() {
         ModelDescription::from_xml(&enumeration),
         Err(Error::Structure(m)) if m.contains("\"mode\"") && m.contains("Enumeration")
     ));
-    let two = minimal(
-        r#"<ScalarVariable name="both" valueReference="0"><Real/><Integer/></ScalarVariable>"#,
-    );
-    assert!(
-        matches!(ModelDescription::from_xml(&two), Err(Error::Structure(m)) if m.contains("\"both\""))
-    );
+    let two = minimal(r#"<ScalarVariable name="both" valueReference="0"><Real/><Integer/></ScalarVariable>"#);
+    assert!(matches!(ModelDescription::from_xml(&two), Err(Error::Structure(m)) if m.contains("\"both\"")));
 }

@@ -19,27 +19,15 @@ fn write_read_write_is_lossless_and_stable() {
     let back = ModelDescription::from_xml(&xml).unwrap();
     assert_eq!(back, md);
     assert_eq!(back.to_xml().unwrap(), xml);
-    assert_eq!(
-        md.to_xml().unwrap(),
-        xml,
-        "same input must give the same bytes"
-    );
+    assert_eq!(md.to_xml().unwrap(), xml, "same input must give the same bytes");
 }
 
 #[test]
 fn document_starts_with_declaration_and_root() {
     let xml = sample().to_xml().unwrap();
     let mut lines = xml.lines();
-    assert_eq!(
-        lines.next(),
-        Some(r#"<?xml version="1.0" encoding="UTF-8"?>"#)
-    );
-    assert!(
-        lines
-            .next()
-            .unwrap()
-            .starts_with(r#"<fmiModelDescription fmiVersion="2.0" modelName="#)
-    );
+    assert_eq!(lines.next(), Some(r#"<?xml version="1.0" encoding="UTF-8"?>"#));
+    assert!(lines.next().unwrap().starts_with(r#"<fmiModelDescription fmiVersion="2.0" modelName="#));
     assert!(xml.trim_end().ends_with("</fmiModelDescription>"));
 }
 
@@ -56,21 +44,10 @@ fn elements_follow_xsd_order() {
         "<Outputs>",
         "<InitialUnknowns>",
     ];
-    let positions: Vec<usize> = order
-        .iter()
-        .map(|tag| {
-            xml.find(tag)
-                .unwrap_or_else(|| panic!("{tag} missing in\n{xml}"))
-        })
-        .collect();
-    assert!(
-        positions.windows(2).all(|w| w[0] < w[1]),
-        "order wrong in\n{xml}"
-    );
-    assert!(
-        !xml.contains("Derivatives"),
-        "empty Derivatives must be omitted"
-    );
+    let positions: Vec<usize> =
+        order.iter().map(|tag| xml.find(tag).unwrap_or_else(|| panic!("{tag} missing in\n{xml}"))).collect();
+    assert!(positions.windows(2).all(|w| w[0] < w[1]), "order wrong in\n{xml}");
+    assert!(!xml.contains("Derivatives"), "empty Derivatives must be omitted");
     assert!(!xml.contains("TypeDefinitions"));
 }
 
@@ -109,15 +86,10 @@ fn attributes_are_spelled_as_in_the_standard() {
 #[test]
 fn special_characters_are_escaped_in_attributes() {
     let xml = sample().to_xml().unwrap();
-    assert!(xml.contains(
-        r#"modelName="Triwheel &lt;walking&gt; &amp; &quot;rolling&quot; &apos;robot&apos;""#
-    ));
+    assert!(xml.contains(r#"modelName="Triwheel &lt;walking&gt; &amp; &quot;rolling&quot; &apos;robot&apos;""#));
     assert!(xml.contains(r#"start="a&amp;b &lt;&quot;x&quot;&gt; &apos;y&apos;""#));
     // A literal line break would be normalized to a space by other parsers.
-    assert!(
-        xml.contains(r#"description="Body mass&#10;in kilograms &amp; more""#),
-        "{xml}"
-    );
+    assert!(xml.contains(r#"description="Body mass&#10;in kilograms &amp; more""#), "{xml}");
 }
 
 #[test]

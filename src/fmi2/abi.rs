@@ -35,7 +35,8 @@ pub const fmi2Terminated: fmi2StatusKind = 3;
 
 /// The logger is variadic in C; calling it through a non-variadic type is undefined
 /// behaviour on some ABIs.
-pub type fmi2CallbackLogger = Option<unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, ...)>;
+pub type fmi2CallbackLogger =
+    Option<unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, ...)>;
 pub type fmi2CallbackAllocateMemory = Option<unsafe extern "C" fn(usize, usize) -> *mut c_void>;
 pub type fmi2CallbackFreeMemory = Option<unsafe extern "C" fn(*mut c_void)>;
 pub type fmi2StepFinished = Option<unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2Status)>;
@@ -106,7 +107,15 @@ mod checks {
     const _: sys::fmi2SetDebugLoggingTYPE = Some(fmi2SetDebugLogging);
     // fmi2Instantiate takes the callback struct, which is our own type (layout checked above).
     const _: Option<
-        unsafe extern "C" fn(sys::fmi2String, sys::fmi2Type, sys::fmi2String, sys::fmi2String, *const super::fmi2CallbackFunctions, sys::fmi2Boolean, sys::fmi2Boolean) -> sys::fmi2Component,
+        unsafe extern "C" fn(
+            sys::fmi2String,
+            sys::fmi2Type,
+            sys::fmi2String,
+            sys::fmi2String,
+            *const super::fmi2CallbackFunctions,
+            sys::fmi2Boolean,
+            sys::fmi2Boolean,
+        ) -> sys::fmi2Component,
     > = Some(fmi2Instantiate);
     const _: sys::fmi2FreeInstanceTYPE = Some(fmi2FreeInstance);
     const _: sys::fmi2SetupExperimentTYPE = Some(fmi2SetupExperiment);

@@ -4,7 +4,8 @@
 use super::logger::CATEGORIES;
 use super::variables::{Base, Start, Table};
 use model_description::{
-    BaseUnit, Category, CoSimulation, DefaultExperiment, DisplayUnit, ModelDescription, ModelStructure, ScalarVariable, Unit, Unknown, VariableType,
+    BaseUnit, Category, CoSimulation, DefaultExperiment, DisplayUnit, ModelDescription, ModelStructure, ScalarVariable,
+    Unit, Unknown, VariableType,
 };
 
 pub const MODEL_IDENTIFIER: &str = "TriWheel";
@@ -53,7 +54,13 @@ fn units(table: &Table) -> Vec<Unit> {
 /// Names of units a variable uses but `UNITS` does not define (must stay empty; a test
 /// checks it so that a new model unit cannot reach the XML undefined).
 pub fn undefined_units(table: &Table) -> Vec<String> {
-    let mut v: Vec<String> = table.vars.iter().filter_map(|v| v.unit).filter(|u| !UNITS.iter().any(|(n, ..)| n == u)).map(String::from).collect();
+    let mut v: Vec<String> = table
+        .vars
+        .iter()
+        .filter_map(|v| v.unit)
+        .filter(|u| !UNITS.iter().any(|(n, ..)| n == u))
+        .map(String::from)
+        .collect();
     v.sort();
     v.dedup();
     v
@@ -106,11 +113,16 @@ pub fn model_description(table: &Table) -> ModelDescription {
         .iter()
         .enumerate()
         .filter(|(_, v)| v.causality == model_description::Causality::Output)
-        .map(|(i, v)| Unknown { index: i + 1, dependencies: v.dependencies.as_ref().map(|d| d.iter().map(|k| k + 1).collect()), dependencies_kind: None })
+        .map(|(i, v)| Unknown {
+            index: i + 1,
+            dependencies: v.dependencies.as_ref().map(|d| d.iter().map(|k| k + 1).collect()),
+            dependencies_kind: None,
+        })
         .collect();
     // At initialisation every output depends on the parameters (the robot settles on the
     // ground), so the attribute is left out: "depends on all knowns" is the true statement.
-    let initial_unknowns = outputs.iter().map(|u| Unknown { index: u.index, dependencies: None, dependencies_kind: None }).collect();
+    let initial_unknowns =
+        outputs.iter().map(|u| Unknown { index: u.index, dependencies: None, dependencies_kind: None }).collect();
     ModelDescription {
         fmi_version: "2.0".into(),
         model_name: MODEL_NAME.into(),

@@ -17,10 +17,10 @@
 #![allow(non_snake_case)]
 #![allow(clippy::missing_safety_doc)]
 
+use super::abi::*;
 use super::instance::{Instance, Snapshot};
 use super::logger::{Logger, Sink, Status};
 use super::state_machine::Call;
-use super::abi::*;
 use std::ffi::{CStr, CString, c_char};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
@@ -135,10 +135,17 @@ pub unsafe extern "C" fn fmi2GetVersion() -> *const c_char {
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetDebugLogging(c: fmi2Component, loggingOn: fmi2Boolean, nCategories: usize, categories: *const fmi2String) -> fmi2Status {
+pub unsafe extern "C" fn fmi2SetDebugLogging(
+    c: fmi2Component,
+    loggingOn: fmi2Boolean,
+    nCategories: usize,
+    categories: *const fmi2String,
+) -> fmi2Status {
     unsafe {
         with_instance(c, "fmi2SetDebugLogging", |inst| {
-            let Some(ptrs) = slice(categories, nCategories) else { return null_arg(inst, "fmi2SetDebugLogging", "categories") };
+            let Some(ptrs) = slice(categories, nCategories) else {
+                return null_arg(inst, "fmi2SetDebugLogging", "categories");
+            };
             let mut names = Vec::with_capacity(ptrs.len());
             for &p in ptrs {
                 match string(p) {
@@ -209,10 +216,21 @@ pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetupExperiment(c: fmi2Component, toleranceDefined: fmi2Boolean, tolerance: fmi2Real, startTime: fmi2Real, stopTimeDefined: fmi2Boolean, stopTime: fmi2Real) -> fmi2Status {
+pub unsafe extern "C" fn fmi2SetupExperiment(
+    c: fmi2Component,
+    toleranceDefined: fmi2Boolean,
+    tolerance: fmi2Real,
+    startTime: fmi2Real,
+    stopTimeDefined: fmi2Boolean,
+    stopTime: fmi2Real,
+) -> fmi2Status {
     unsafe {
         with_instance(c, "fmi2SetupExperiment", |inst| {
-            inst.setup_experiment((toleranceDefined != 0).then_some(tolerance), startTime, (stopTimeDefined != 0).then_some(stopTime))
+            inst.setup_experiment(
+                (toleranceDefined != 0).then_some(tolerance),
+                startTime,
+                (stopTimeDefined != 0).then_some(stopTime),
+            )
         })
     }
 }
@@ -242,7 +260,12 @@ pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
 macro_rules! getter {
     ($name:ident, $ty:ty, $method:ident) => {
         #[unsafe(no_mangle)]
-        pub unsafe extern "C" fn $name(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut $ty) -> fmi2Status {
+        pub unsafe extern "C" fn $name(
+            c: fmi2Component,
+            vr: *const fmi2ValueReference,
+            nvr: usize,
+            value: *mut $ty,
+        ) -> fmi2Status {
             unsafe {
                 with_instance(c, stringify!($name), |inst| {
                     let Some(vrs) = slice(vr, nvr) else { return null_arg(inst, stringify!($name), "vr") };
@@ -257,7 +280,12 @@ macro_rules! getter {
 macro_rules! setter {
     ($name:ident, $ty:ty, $method:ident) => {
         #[unsafe(no_mangle)]
-        pub unsafe extern "C" fn $name(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const $ty) -> fmi2Status {
+        pub unsafe extern "C" fn $name(
+            c: fmi2Component,
+            vr: *const fmi2ValueReference,
+            nvr: usize,
+            value: *const $ty,
+        ) -> fmi2Status {
             unsafe {
                 with_instance(c, stringify!($name), |inst| {
                     let Some(vrs) = slice(vr, nvr) else { return null_arg(inst, stringify!($name), "vr") };
@@ -277,7 +305,12 @@ setter!(fmi2SetInteger, fmi2Integer, set_integer);
 setter!(fmi2SetBoolean, fmi2Boolean, set_boolean);
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetString(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2String) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetString(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2String,
+) -> fmi2Status {
     unsafe {
         with_instance(c, "fmi2GetString", |inst| {
             let Some(vrs) = slice(vr, nvr) else { return null_arg(inst, "fmi2GetString", "vr") };
@@ -290,7 +323,12 @@ pub unsafe extern "C" fn fmi2GetString(c: fmi2Component, vr: *const fmi2ValueRef
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetString(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2String) -> fmi2Status {
+pub unsafe extern "C" fn fmi2SetString(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2String,
+) -> fmi2Status {
     unsafe {
         with_instance(c, "fmi2SetString", |inst| {
             let Some(vrs) = slice(vr, nvr) else { return null_arg(inst, "fmi2SetString", "vr") };
@@ -373,7 +411,8 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, FMUstate: *mut fmi2F
             }
             let addr = *FMUstate as usize;
             if !inst.unregister_state(addr) {
-                return inst.refuse_pub("fmi2FreeFMUstate: FMUstate was not created by this instance or was freed already");
+                return inst
+                    .refuse_pub("fmi2FreeFMUstate: FMUstate was not created by this instance or was freed already");
             }
             drop(Box::from_raw(addr as *mut Snapshot));
             *FMUstate = std::ptr::null_mut();
@@ -383,7 +422,11 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, FMUstate: *mut fmi2F
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: fmi2Component, FMUstate: fmi2FMUstate, size: *mut usize) -> fmi2Status {
+pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+    c: fmi2Component,
+    FMUstate: fmi2FMUstate,
+    size: *mut usize,
+) -> fmi2Status {
     unsafe {
         with_instance(c, "fmi2SerializedFMUstateSize", |inst| {
             if let Err(s) = inst.check_use_state("fmi2SerializedFMUstateSize") {
@@ -404,7 +447,12 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: fmi2Component, FMUstate: 
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SerializeFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate, serializedState: *mut fmi2Byte, size: usize) -> fmi2Status {
+pub unsafe extern "C" fn fmi2SerializeFMUstate(
+    c: fmi2Component,
+    FMUstate: fmi2FMUstate,
+    serializedState: *mut fmi2Byte,
+    size: usize,
+) -> fmi2Status {
     unsafe {
         with_instance(c, "fmi2SerializeFMUstate", |inst| {
             if let Err(s) = inst.check_use_state("fmi2SerializeFMUstate") {
@@ -416,9 +464,14 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(c: fmi2Component, FMUstate: fmi2F
             };
             let bytes = inst.serialize(snap);
             if size < bytes.len() {
-                return inst.refuse_pub(format!("fmi2SerializeFMUstate: buffer of {size} bytes, {} needed (fmi2SerializedFMUstateSize)", bytes.len()));
+                return inst.refuse_pub(format!(
+                    "fmi2SerializeFMUstate: buffer of {size} bytes, {} needed (fmi2SerializedFMUstateSize)",
+                    bytes.len()
+                ));
             }
-            let Some(out) = slice_mut(serializedState as *mut u8, bytes.len()) else { return null_arg(inst, "fmi2SerializeFMUstate", "serializedState") };
+            let Some(out) = slice_mut(serializedState as *mut u8, bytes.len()) else {
+                return null_arg(inst, "fmi2SerializeFMUstate", "serializedState");
+            };
             out.copy_from_slice(&bytes);
             Status::Ok
         })
@@ -426,7 +479,12 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(c: fmi2Component, FMUstate: fmi2F
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: fmi2Component, serializedState: *const fmi2Byte, size: usize, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
+pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+    c: fmi2Component,
+    serializedState: *const fmi2Byte,
+    size: usize,
+    FMUstate: *mut fmi2FMUstate,
+) -> fmi2Status {
     unsafe {
         with_instance(c, "fmi2DeSerializeFMUstate", |inst| {
             if let Err(s) = inst.check_use_state("fmi2DeSerializeFMUstate") {
@@ -435,7 +493,9 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: fmi2Component, serializedSta
             if FMUstate.is_null() {
                 return null_arg(inst, "fmi2DeSerializeFMUstate", "FMUstate");
             }
-            let Some(bytes) = slice(serializedState as *const u8, size) else { return null_arg(inst, "fmi2DeSerializeFMUstate", "serializedState") };
+            let Some(bytes) = slice(serializedState as *const u8, size) else {
+                return null_arg(inst, "fmi2DeSerializeFMUstate", "serializedState");
+            };
             let snap = match inst.deserialize(bytes) {
                 Ok(s) => s,
                 Err(e) => return inst.refuse_pub(format!("fmi2DeSerializeFMUstate: {e}")),
@@ -465,19 +525,47 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     _dvKnown: *const fmi2Real,
     _dvUnknown: *mut fmi2Real,
 ) -> fmi2Status {
-    unsafe { with_instance(c, "fmi2GetDirectionalDerivative", |inst| inst.unsupported(Call::GetDirectionalDerivative, "fmi2GetDirectionalDerivative", "providesDirectionalDerivative")) }
+    unsafe {
+        with_instance(c, "fmi2GetDirectionalDerivative", |inst| {
+            inst.unsupported(
+                Call::GetDirectionalDerivative,
+                "fmi2GetDirectionalDerivative",
+                "providesDirectionalDerivative",
+            )
+        })
+    }
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetRealInputDerivatives(c: fmi2Component, _vr: *const fmi2ValueReference, _nvr: usize, _order: *const fmi2Integer, _value: *const fmi2Real) -> fmi2Status {
-    unsafe { with_instance(c, "fmi2SetRealInputDerivatives", |inst| inst.unsupported(Call::SetRealInputDerivatives, "fmi2SetRealInputDerivatives", "canInterpolateInputs")) }
+pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+    c: fmi2Component,
+    _vr: *const fmi2ValueReference,
+    _nvr: usize,
+    _order: *const fmi2Integer,
+    _value: *const fmi2Real,
+) -> fmi2Status {
+    unsafe {
+        with_instance(c, "fmi2SetRealInputDerivatives", |inst| {
+            inst.unsupported(Call::SetRealInputDerivatives, "fmi2SetRealInputDerivatives", "canInterpolateInputs")
+        })
+    }
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(c: fmi2Component, _vr: *const fmi2ValueReference, _nvr: usize, _order: *const fmi2Integer, _value: *mut fmi2Real) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+    c: fmi2Component,
+    _vr: *const fmi2ValueReference,
+    _nvr: usize,
+    _order: *const fmi2Integer,
+    _value: *mut fmi2Real,
+) -> fmi2Status {
     unsafe {
         with_instance(c, "fmi2GetRealOutputDerivatives", |inst| {
-            inst.unsupported(Call::GetRealOutputDerivatives, "fmi2GetRealOutputDerivatives", "maxOutputDerivativeOrder > 0")
+            inst.unsupported(
+                Call::GetRealOutputDerivatives,
+                "fmi2GetRealOutputDerivatives",
+                "maxOutputDerivativeOrder > 0",
+            )
         })
     }
 }
@@ -485,7 +573,12 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(c: fmi2Component, _vr: *co
 // ---- stepping and status ----
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2DoStep(c: fmi2Component, currentCommunicationPoint: fmi2Real, communicationStepSize: fmi2Real, _noSetFMUStatePriorToCurrentPoint: fmi2Boolean) -> fmi2Status {
+pub unsafe extern "C" fn fmi2DoStep(
+    c: fmi2Component,
+    currentCommunicationPoint: fmi2Real,
+    communicationStepSize: fmi2Real,
+    _noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
+) -> fmi2Status {
     unsafe { with_instance(c, "fmi2DoStep", |inst| inst.do_step(currentCommunicationPoint, communicationStepSize)) }
 }
 
@@ -528,7 +621,11 @@ pub unsafe extern "C" fn fmi2GetRealStatus(c: fmi2Component, s: fmi2StatusKind, 
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetIntegerStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Integer) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetIntegerStatus(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    value: *mut fmi2Integer,
+) -> fmi2Status {
     unsafe {
         with_instance(c, "fmi2GetIntegerStatus", |inst| {
             if value.is_null() {
@@ -540,7 +637,11 @@ pub unsafe extern "C" fn fmi2GetIntegerStatus(c: fmi2Component, s: fmi2StatusKin
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetBooleanStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Boolean) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetBooleanStatus(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
     unsafe {
         with_instance(c, "fmi2GetBooleanStatus", |inst| {
             if value.is_null() {
@@ -561,7 +662,11 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(c: fmi2Component, s: fmi2StatusKin
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetStringStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2String) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetStringStatus(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    value: *mut fmi2String,
+) -> fmi2Status {
     unsafe {
         with_instance(c, "fmi2GetStringStatus", |inst| {
             if value.is_null() {

@@ -8,10 +8,10 @@
 use super::logger::{Logger, Status};
 use super::state_machine::{Call, Mode, allowed};
 use super::variables::{Base, N_INPUTS, Role, Start, Table, Variable, fnv1a_64};
+use crate::Simulation;
 use crate::error::Error as ModelError;
 use crate::input_stage::POSE_CHANNELS;
 use crate::params::{FieldKind, InputSource, Params, Value};
-use crate::Simulation;
 use std::path::PathBuf;
 
 /// Relative tolerance for comparing times given by the host with ours: masters accumulate
@@ -106,7 +106,9 @@ pub fn parse_resource_location(uri: &str) -> Result<PathBuf, String> {
             None => (after, ""),
         };
         if !(authority.is_empty() || authority.eq_ignore_ascii_case("localhost")) {
-            return Err(format!("resource location \"{uri}\" names host \"{authority}\"; only local files are supported"));
+            return Err(format!(
+                "resource location \"{uri}\" names host \"{authority}\"; only local files are supported"
+            ));
         }
         path
     } else {
@@ -127,7 +129,13 @@ pub fn parse_resource_location(uri: &str) -> Result<PathBuf, String> {
 
 impl Instance {
     /// fmi2Instantiate without the pointers. On failure the reason has been logged.
-    pub fn instantiate(name: Option<&str>, co_simulation: bool, guid: Option<&str>, resource_location: Option<&str>, logger: Logger) -> Option<Instance> {
+    pub fn instantiate(
+        name: Option<&str>,
+        co_simulation: bool,
+        guid: Option<&str>,
+        resource_location: Option<&str>,
+        logger: Logger,
+    ) -> Option<Instance> {
         let table = Table::new();
         let fail = |msg: String| {
             logger.log_always(Status::Error, &format!("fmi2Instantiate: {msg}"));
@@ -150,7 +158,10 @@ impl Instance {
         match guid {
             Some(g) if g == table.guid => {}
             Some(g) => {
-                fail(format!("fmuGUID \"{g}\" does not match this binary's \"{}\" (modelDescription.xml and binary are from different builds)", table.guid));
+                fail(format!(
+                    "fmuGUID \"{g}\" does not match this binary's \"{}\" (modelDescription.xml and binary are from different builds)",
+                    table.guid
+                ));
                 return None;
             }
             None => {
@@ -165,7 +176,8 @@ impl Instance {
                 Err(e) => {
                     // The model reads no resources, so a location we cannot parse is no
                     // reason to refuse the instance.
-                    logger.log(Status::Warning, &format!("fmi2Instantiate: {e}; ignored (the model uses no resources)"));
+                    logger
+                        .log(Status::Warning, &format!("fmi2Instantiate: {e}; ignored (the model uses no resources)"));
                     None
                 }
             },
@@ -188,7 +200,10 @@ impl Instance {
             states: Vec::new(),
             plan_checked: std::cell::RefCell::new(None),
         };
-        let res = inst.resources.as_ref().map_or_else(|| "no resource directory".to_string(), |p| format!("resource directory {}", p.display()));
+        let res = inst
+            .resources
+            .as_ref()
+            .map_or_else(|| "no resource directory".to_string(), |p| format!("resource directory {}", p.display()));
         inst.logger.log(Status::Ok, &format!("fmi2Instantiate: instance \"{}\" ready, {res}", name.unwrap_or("")));
         Some(inst)
     }
@@ -230,7 +245,8 @@ impl Instance {
     /// A panic was caught at the C boundary: nothing about the instance can be trusted now.
     pub fn poison(&mut self, fname: &str) {
         self.mode = Mode::Fatal;
-        self.logger.log(Status::Fatal, &format!("{fname}: internal error (panic); the instance cannot be used any more"));
+        self.logger
+            .log(Status::Fatal, &format!("{fname}: internal error (panic); the instance cannot be used any more"));
     }
 
     pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Status {
@@ -253,12 +269,16 @@ impl Instance {
         if let Some(stop) = stop
             && !(stop.is_finite() && stop >= start)
         {
-            return self.refuse(format!("fmi2SetupExperiment: stopTime = {stop} must be finite and >= startTime = {start}"));
+            return self
+                .refuse(format!("fmi2SetupExperiment: stopTime = {stop} must be finite and >= startTime = {start}"));
         }
         if let Some(t) = tolerance {
             // The integrator's tolerances are parameters (solver.rtol, solver.atol) so that a
             // run is reproducible from its parameters alone; the master's is only noted.
-            self.logger.log(Status::Ok, &format!("fmi2SetupExperiment: tolerance {t} ignored; set solver.rtol/solver.atol instead"));
+            self.logger.log(
+                Status::Ok,
+                &format!("fmi2SetupExperiment: tolerance {t} ignored; set solver.rtol/solver.atol instead"),
+            );
         }
         self.start_time = start;
         self.stop_time = stop;
@@ -282,7 +302,9 @@ impl Instance {
         // The plan itself is reused only for the very same parameters (it keeps a copy of
         // them); a plan that differs only in the solver is made again but not checked again.
         let (same_plan, gait) = match &*self.plan_checked.borrow() {
-            Some((p, t, gait)) if *t == start_time && p.same_gait_plan(params) => (true, gait.as_ref().filter(|_| p == params).cloned()),
+            Some((p, t, gait)) if *t == start_time && p.same_gait_plan(params) => {
+                (true, gait.as_ref().filter(|_| p == params).cloned())
+            }
             _ => (false, None),
         };
         let sim = match gait {
@@ -412,7 +434,9 @@ impl Instance {
     // ---- variables ----
 
     fn variable(&self, base: Base, vr: u32, fname: &str) -> Result<&Variable, Status> {
-        self.table.lookup(base, vr).ok_or_else(|| self.refuse(format!("{fname}: no {base:?} variable has value reference {vr}")))
+        self.table
+            .lookup(base, vr)
+            .ok_or_else(|| self.refuse(format!("{fname}: no {base:?} variable has value reference {vr}")))
     }
 
     /// Output values at the current time (computed once per time point).
@@ -449,7 +473,13 @@ impl Instance {
 
     /// Common part of the typed getters: `put` stores one value, or refuses a value of the
     /// wrong kind (a model field whose kind disagrees with the table).
-    fn get_values(&mut self, base: Base, fname: &str, vrs: &[u32], mut put: impl FnMut(usize, Value) -> bool) -> Status {
+    fn get_values(
+        &mut self,
+        base: Base,
+        fname: &str,
+        vrs: &[u32],
+        mut put: impl FnMut(usize, Value) -> bool,
+    ) -> Status {
         if let Err(s) = self.check(Call::GetVariables, fname) {
             return s;
         }
@@ -524,7 +554,9 @@ impl Instance {
         }
         match vrs.first() {
             None => Status::Ok,
-            Some(vr) => self.refuse(format!("fmi2GetString: no String variable has value reference {vr} (the FMU has none)")),
+            Some(vr) => {
+                self.refuse(format!("fmi2GetString: no String variable has value reference {vr} (the FMU has none)"))
+            }
         }
     }
 
@@ -534,7 +566,9 @@ impl Instance {
         }
         match vrs.first() {
             None => Status::Ok,
-            Some(vr) => self.refuse(format!("fmi2SetString: no String variable has value reference {vr} (the FMU has none)")),
+            Some(vr) => {
+                self.refuse(format!("fmi2SetString: no String variable has value reference {vr} (the FMU has none)"))
+            }
         }
     }
 
@@ -546,13 +580,23 @@ impl Instance {
             (Role::Input(_), _) => Ok(()),
             (Role::Param(_), Mode::Instantiated | Mode::InitializationMode) => Ok(()),
             (Role::Param(_), _) if var.tunable() => Ok(()),
-            (Role::Param(_), m) => Err(format!("{} is a fixed parameter: it can only be set before fmi2ExitInitializationMode (state is {})", var.name, m.name())),
+            (Role::Param(_), m) => Err(format!(
+                "{} is a fixed parameter: it can only be set before fmi2ExitInitializationMode (state is {})",
+                var.name,
+                m.name()
+            )),
         }
     }
 
     /// Common part of the typed setters. All values are checked on copies first and taken
     /// together, so a refused call leaves the instance exactly as it was.
-    fn set_values(&mut self, base: Base, fname: &str, vrs: &[u32], value: impl Fn(usize, &Variable) -> Result<Value, String>) -> Status {
+    fn set_values(
+        &mut self,
+        base: Base,
+        fname: &str,
+        vrs: &[u32],
+        value: impl Fn(usize, &Variable) -> Result<Value, String>,
+    ) -> Status {
         if let Err(s) = self.check(Call::SetVariables, fname) {
             return s;
         }
@@ -597,9 +641,7 @@ impl Instance {
                 Some(s) => s.clone(),
                 None => return self.refuse(format!("{fname}: no simulation")),
             };
-            if params_changed
-                && let Err(e) = params.validate().and_then(|_| sim.retune(&params))
-            {
+            if params_changed && let Err(e) = params.validate().and_then(|_| sim.retune(&params)) {
                 return self.refuse(format!("{fname}: {e}"));
             }
             let offset = match params.input.source {
@@ -611,7 +653,8 @@ impl Instance {
                 let n = sim.input.filter().map_or(0, |f| f.u.len());
                 let t = sim.time();
                 for &k in &inputs_changed {
-                    if k >= off && k < off + n
+                    if k >= off
+                        && k < off + n
                         && let Err(e) = sim.input.set_target(k - off, inputs[k], t)
                     {
                         return self.refuse(format!("{fname}: {e}"));
@@ -674,7 +717,9 @@ impl Instance {
         let mut t_end = (tc + h).max(t);
         if let Some(stop) = self.stop_time {
             if t_end > stop + time_tol(stop) {
-                return self.refuse(format!("fmi2DoStep: step to {t_end:.17} goes past the stop time {stop:.17} given to fmi2SetupExperiment"));
+                return self.refuse(format!(
+                    "fmi2DoStep: step to {t_end:.17} goes past the stop time {stop:.17} given to fmi2SetupExperiment"
+                ));
             }
             t_end = t_end.min(stop);
         }
@@ -707,7 +752,11 @@ impl Instance {
                 );
                 self.discard(t, &cause)
             }
-            Err(e @ (ModelError::Unreachable { .. } | ModelError::InvalidInput { .. } | ModelError::InvalidParameter { .. })) => {
+            Err(
+                e @ (ModelError::Unreachable { .. }
+                | ModelError::InvalidInput { .. }
+                | ModelError::InvalidParameter { .. }),
+            ) => {
                 self.last_successful_time = t;
                 self.mode = Mode::Error;
                 self.logger.log(Status::Error, &format!("fmi2DoStep: {e}{}", self.culprits(&e)));
@@ -775,7 +824,11 @@ impl Instance {
             inputs: self.inputs,
             start_time: self.start_time,
             stop_time: self.stop_time,
-            sim: if matches!(self.mode, Mode::Instantiated | Mode::InitializationMode) { None } else { self.sim.clone() },
+            sim: if matches!(self.mode, Mode::Instantiated | Mode::InitializationMode) {
+                None
+            } else {
+                self.sim.clone()
+            },
             last_successful_time: self.last_successful_time,
             terminated: self.terminated,
         })
@@ -794,7 +847,8 @@ impl Instance {
         self.last_successful_time = s.last_successful_time;
         self.terminated = s.terminated;
         self.outputs_valid = false;
-        self.logger.log(Status::Ok, &format!("fmi2SetFMUstate: state {} at t = {}", s.mode.name(), self.current_time()));
+        self.logger
+            .log(Status::Ok, &format!("fmi2SetFMUstate: state {} at t = {}", s.mode.name(), self.current_time()));
         Status::Ok
     }
 
@@ -932,7 +986,11 @@ impl Instance {
         let glen = r.u32()? as usize;
         let guid = r.take(glen)?;
         if guid != self.table.guid.as_bytes() {
-            return Err(format!("FMU state is from another build (GUID {}, this binary {})", String::from_utf8_lossy(guid), self.table.guid));
+            return Err(format!(
+                "FMU state is from another build (GUID {}, this binary {})",
+                String::from_utf8_lossy(guid),
+                self.table.guid
+            ));
         }
         let plen = r.u64()? as usize;
         if plen != body.len() - r.at {
@@ -973,7 +1031,9 @@ impl Instance {
             // The plan was checked when the state's instance was initialised; a target out of
             // reach is found as a typed error when the run gets there.
             params.validate().map_err(|e| format!("refused: {e}"))?;
-            let mut sim = self.simulation_for(&params, start_time, false).map_err(|e| format!("rebuilding the simulation: {e}"))?;
+            let mut sim = self
+                .simulation_for(&params, start_time, false)
+                .map_err(|e| format!("rebuilding the simulation: {e}"))?;
             sim.state = state;
             sim.integrator.as_dyn().set_next_step(h_next);
             let has_filter = r.flag("the filter flag")?;
@@ -982,7 +1042,10 @@ impl Instance {
                 (true, Some(f)) => {
                     let omega = r.f64()?;
                     if omega.to_bits() != f.omega.to_bits() {
-                        return Err(format!("refused: the target filter's frequency {omega} rad/s is not input.filter_frequency's {} rad/s", f.omega));
+                        return Err(format!(
+                            "refused: the target filter's frequency {omega} rad/s is not input.filter_frequency's {} rad/s",
+                            f.omega
+                        ));
                     }
                     f.t0 = r.f64()?;
                     let n = r.u32()? as usize;
@@ -1007,7 +1070,10 @@ impl Instance {
                 let hermite = r.flag("the Hermite flag")?;
                 let h = r.f64()?;
                 let seeds_secant = r.flag("the secant flag")?;
-                sim.dense = Some(crate::simulation::DenseAhead { step: crate::integrator::DenseStep { y0, y1, k1, k2, k3, h, hermite, seeds_secant }, cache: None });
+                sim.dense = Some(crate::simulation::DenseAhead {
+                    step: crate::integrator::DenseStep { y0, y1, k1, k2, k3, h, hermite, seeds_secant },
+                    cache: None,
+                });
             }
             let has_gait = r.flag("the gait flag")?;
             let params_now = sim.params().clone();
@@ -1022,7 +1088,8 @@ impl Instance {
                     for _ in 0..n {
                         v.push(r.f64()?);
                     }
-                    g.restore_f64s(&params_now, &v).ok_or("refused: the FMU state's gait plan is not a plan of this gait")?;
+                    g.restore_f64s(&params_now, &v)
+                        .ok_or("refused: the FMU state's gait plan is not a plan of this gait")?;
                 }
                 _ => return Err("FMU state's gait plan does not match input.source".into()),
             }
@@ -1036,7 +1103,16 @@ impl Instance {
         if !has_stop && stop.to_bits() != 0 {
             return Err("refused: a stop time is stored but not flagged".into());
         }
-        let snap = Snapshot { mode, params, inputs, start_time, stop_time: has_stop.then_some(stop), sim, last_successful_time, terminated };
+        let snap = Snapshot {
+            mode,
+            params,
+            inputs,
+            start_time,
+            stop_time: has_stop.then_some(stop),
+            sim,
+            last_successful_time,
+            terminated,
+        };
         super::state_checks::check_snapshot(&snap, &self.table)?;
         Ok(snap)
     }
@@ -1050,7 +1126,24 @@ fn put_f64(p: &mut Vec<u8>, x: f64) {
 fn put_state(p: &mut Vec<u8>, st: &crate::state::State) {
     let q = st.base.rot.quaternion();
     let (w, v) = (&st.base.twist.w, &st.base.twist.v);
-    for x in [st.time, st.base.pos.x, st.base.pos.y, st.base.pos.z, q.w, q.i, q.j, q.k, w.x, w.y, w.z, v.x, v.y, v.z, st.work_actuators, st.work_contact] {
+    for x in [
+        st.time,
+        st.base.pos.x,
+        st.base.pos.y,
+        st.base.pos.z,
+        q.w,
+        q.i,
+        q.j,
+        q.k,
+        w.x,
+        w.y,
+        w.z,
+        v.x,
+        v.y,
+        v.z,
+        st.work_actuators,
+        st.work_contact,
+    ] {
         put_f64(p, x);
     }
 }
@@ -1065,7 +1158,10 @@ fn read_state(r: &mut Reader) -> Result<crate::state::State, String> {
         base: crate::dynamics::BaseState {
             pos: nalgebra::Vector3::new(v[1], v[2], v[3]),
             rot: nalgebra::UnitQuaternion::new_unchecked(nalgebra::Quaternion::new(v[4], v[5], v[6], v[7])),
-            twist: crate::spatial::Motion { w: nalgebra::Vector3::new(v[8], v[9], v[10]), v: nalgebra::Vector3::new(v[11], v[12], v[13]) },
+            twist: crate::spatial::Motion {
+                w: nalgebra::Vector3::new(v[8], v[9], v[10]),
+                v: nalgebra::Vector3::new(v[11], v[12], v[13]),
+            },
         },
         work_actuators: v[14],
         work_contact: v[15],
@@ -1148,7 +1244,14 @@ mod tests {
         ] {
             assert_eq!(parse_resource_location(uri).unwrap(), PathBuf::from(want), "{uri}");
         }
-        for bad in ["http://x/y", "file://server/share", "file:relative", "file:///a%zz", "/tmp/x", "file:///tmp/a%00b/resources"] {
+        for bad in [
+            "http://x/y",
+            "file://server/share",
+            "file:relative",
+            "file:///a%zz",
+            "/tmp/x",
+            "file:///tmp/a%00b/resources",
+        ] {
             assert!(parse_resource_location(bad).is_err(), "{bad}");
         }
     }

@@ -21,7 +21,10 @@ pub enum Status {
 pub const CATEGORIES: [(&str, &str); 6] = [
     ("logEvents", "Lifecycle calls and their arguments (instantiate, initialise, terminate, reset, FMU state)"),
     ("logStatusWarning", "Calls that return fmi2Warning"),
-    ("logStatusDiscard", "Calls that return fmi2Discard (integration failures; the run ends at fmi2LastSuccessfulTime)"),
+    (
+        "logStatusDiscard",
+        "Calls that return fmi2Discard (integration failures; the run ends at fmi2LastSuccessfulTime)",
+    ),
     ("logStatusError", "Calls that return fmi2Error (wrong state, bad arguments, invalid parameters, model failures)"),
     ("logStatusFatal", "Calls that return fmi2Fatal (an internal error; the instance is unusable)"),
     ("logAll", "Everything above"),
@@ -110,7 +113,10 @@ impl Logger {
                 Some(i) => idx.push(i),
                 None => {
                     let known: Vec<&str> = CATEGORIES.iter().map(|(n, _)| *n).collect();
-                    return Err(format!("fmi2SetDebugLogging: unknown log category \"{c}\" (known: {})", known.join(", ")));
+                    return Err(format!(
+                        "fmi2SetDebugLogging: unknown log category \"{c}\" (known: {})",
+                        known.join(", ")
+                    ));
                 }
             }
         }
@@ -137,7 +143,9 @@ mod tests {
     fn collecting(on: bool) -> (Logger, Seen) {
         let seen: Seen = Rc::default();
         let s = seen.clone();
-        let sink: Sink = Box::new(move |_, st, cat, msg| s.borrow_mut().push((st, cat.to_str().unwrap().into(), msg.to_str().unwrap().into())));
+        let sink: Sink = Box::new(move |_, st, cat, msg| {
+            s.borrow_mut().push((st, cat.to_str().unwrap().into(), msg.to_str().unwrap().into()))
+        });
         (Logger::new(sink, "inst", on), seen)
     }
 

@@ -19,7 +19,8 @@ use crate::state::{State, StateRate};
 
 /// Modes an instance can be in when fmi2GetFMUstate succeeds: StepInProgress and StepCanceled
 /// never occur (fmi2DoStep is synchronous) and Fatal allows no call at all.
-const MODES: [Mode; 6] = [Mode::Instantiated, Mode::InitializationMode, Mode::StepComplete, Mode::StepFailed, Mode::Terminated, Mode::Error];
+const MODES: [Mode; 6] =
+    [Mode::Instantiated, Mode::InitializationMode, Mode::StepComplete, Mode::StepFailed, Mode::Terminated, Mode::Error];
 
 /// Largest distance of the platform from the world origin in a state, m: far beyond any walk
 /// (a million cycles of the default gait is 180 km), near enough that positions keep their
@@ -78,7 +79,12 @@ pub fn check_snapshot(s: &Snapshot, table: &Table) -> Result<(), String> {
     let no_sim = matches!(s.mode, Mode::Instantiated | Mode::InitializationMode);
     match (&s.sim, needs_sim, no_sim) {
         (None, true, _) => return err(format!("state {} has no simulation", s.mode.name())),
-        (Some(_), _, true) => return err(format!("state {} carries a simulation (it is built at fmi2ExitInitializationMode)", s.mode.name())),
+        (Some(_), _, true) => {
+            return err(format!(
+                "state {} carries a simulation (it is built at fmi2ExitInitializationMode)",
+                s.mode.name()
+            ));
+        }
         _ => {}
     }
     // fmi2Discard sets the flag and StepFailed; fmi2Terminate keeps it; nothing else sets it.
@@ -89,7 +95,12 @@ pub fn check_snapshot(s: &Snapshot, table: &Table) -> Result<(), String> {
         let t = sim.time();
         let stop = s.stop_time.unwrap_or(f64::INFINITY);
         time_between("the simulation time", t, ("the start time", s.start_time), ("the stop time", stop))?;
-        time_between("the last successful time", s.last_successful_time, ("the simulation time", t), ("the simulation time", t))?;
+        time_between(
+            "the last successful time",
+            s.last_successful_time,
+            ("the simulation time", t),
+            ("the simulation time", t),
+        )?;
         check_simulation(sim, &s.params, s.start_time)?;
     }
     Ok(())
@@ -105,7 +116,9 @@ fn check_state(what: &str, st: &State) -> Result<(), String> {
     }
     let (w, v) = (st.base.twist.w.norm(), st.base.twist.v.norm());
     if v > SPEED_MAX || w > ANGULAR_SPEED_MAX {
-        return err(format!("{what}: platform speed {v:e} m/s or angular speed {w:e} rad/s is over {SPEED_MAX:e} m/s or {ANGULAR_SPEED_MAX:e} rad/s"));
+        return err(format!(
+            "{what}: platform speed {v:e} m/s or angular speed {w:e} rad/s is over {SPEED_MAX:e} m/s or {ANGULAR_SPEED_MAX:e} rad/s"
+        ));
     }
     let n = st.base.rot.quaternion().norm();
     if (n - 1.0).abs() > QUATERNION_TOL {
@@ -144,7 +157,8 @@ fn check_simulation(sim: &Simulation, params: &Params, start_time: f64) -> Resul
         }
     }
     if let Some(d) = &sim.dense {
-        let dense_allowed = sp.dense_output && matches!(sim.integrator, AnyIntegrator::Rosenbrock(_)) && sim.input.filter().is_none();
+        let dense_allowed =
+            sp.dense_output && matches!(sim.integrator, AnyIntegrator::Rosenbrock(_)) && sim.input.filter().is_none();
         if !dense_allowed {
             return err("it holds a dense-output step, which these parameters do not use");
         }
@@ -155,11 +169,24 @@ fn check_simulation(sim: &Simulation, params: &Params, start_time: f64) -> Resul
             check_rate(&format!("the last step's {what}"), k)?;
         }
         if !(st.h.is_finite() && st.h > 0.0 && st.h <= sp.max_step) {
-            return err(format!("the last step's size {:e} s is not in (0, solver.max_step = {:e}] s", st.h, sp.max_step));
+            return err(format!(
+                "the last step's size {:e} s is not in (0, solver.max_step = {:e}] s",
+                st.h, sp.max_step
+            ));
         }
         time_between("the last step's start", st.y0.time, ("the start time", start_time), ("the simulation time", t))?;
-        time_between("the last step's end", st.y1.time, ("the simulation time", t), ("its start plus its size", st.y0.time + st.h))?;
-        time_between("the last step's end", st.y1.time, ("its start plus its size", st.y0.time + st.h), ("its start plus its size", st.y0.time + st.h))?;
+        time_between(
+            "the last step's end",
+            st.y1.time,
+            ("the simulation time", t),
+            ("its start plus its size", st.y0.time + st.h),
+        )?;
+        time_between(
+            "the last step's end",
+            st.y1.time,
+            ("its start plus its size", st.y0.time + st.h),
+            ("its start plus its size", st.y0.time + st.h),
+        )?;
     }
     Ok(())
 }

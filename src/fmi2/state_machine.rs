@@ -97,8 +97,23 @@ const fn mask(modes: &[Mode]) -> u16 {
 
 /// The standard's table, column by column (Fatal allows nothing at all).
 const TABLE: &[(Call, u16)] = &[
-    (Call::SetDebugLogging, mask(&[Instantiated, InitializationMode, StepComplete, StepInProgress, StepFailed, StepCanceled, Terminated, Error])),
-    (Call::FreeInstance, mask(&[Instantiated, InitializationMode, StepComplete, StepFailed, StepCanceled, Terminated, Error])),
+    (
+        Call::SetDebugLogging,
+        mask(&[
+            Instantiated,
+            InitializationMode,
+            StepComplete,
+            StepInProgress,
+            StepFailed,
+            StepCanceled,
+            Terminated,
+            Error,
+        ]),
+    ),
+    (
+        Call::FreeInstance,
+        mask(&[Instantiated, InitializationMode, StepComplete, StepFailed, StepCanceled, Terminated, Error]),
+    ),
     (Call::SetupExperiment, mask(&[Instantiated])),
     (Call::EnterInitializationMode, mask(&[Instantiated])),
     (Call::ExitInitializationMode, mask(&[InitializationMode])),
@@ -106,9 +121,18 @@ const TABLE: &[(Call, u16)] = &[
     (Call::Reset, mask(&[Instantiated, InitializationMode, StepComplete, StepFailed, StepCanceled, Terminated, Error])),
     (Call::GetVariables, mask(&[InitializationMode, StepComplete, StepFailed, StepCanceled, Terminated, Error])),
     (Call::SetVariables, mask(&[Instantiated, InitializationMode, StepComplete])),
-    (Call::GetFmuState, mask(&[Instantiated, InitializationMode, StepComplete, StepFailed, StepCanceled, Terminated, Error])),
-    (Call::UseFmuState, mask(&[Instantiated, InitializationMode, StepComplete, StepFailed, StepCanceled, Terminated, Error])),
-    (Call::GetDirectionalDerivative, mask(&[InitializationMode, StepComplete, StepFailed, StepCanceled, Terminated, Error])),
+    (
+        Call::GetFmuState,
+        mask(&[Instantiated, InitializationMode, StepComplete, StepFailed, StepCanceled, Terminated, Error]),
+    ),
+    (
+        Call::UseFmuState,
+        mask(&[Instantiated, InitializationMode, StepComplete, StepFailed, StepCanceled, Terminated, Error]),
+    ),
+    (
+        Call::GetDirectionalDerivative,
+        mask(&[InitializationMode, StepComplete, StepFailed, StepCanceled, Terminated, Error]),
+    ),
     (Call::SetRealInputDerivatives, mask(&[Instantiated, InitializationMode, StepComplete])),
     (Call::GetRealOutputDerivatives, mask(&[StepComplete, StepFailed, StepCanceled, Terminated, Error])),
     (Call::DoStep, mask(&[StepComplete])),

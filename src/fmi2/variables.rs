@@ -7,8 +7,8 @@
 
 use crate::input_stage::{JOINT_CHANNELS, POSE_CHANNELS};
 use crate::model::Model;
-use crate::params::{self, Field, FieldKind, Params, Value};
 use crate::outputs::OutputKind;
+use crate::params::{self, Field, FieldKind, Params, Value};
 use model_description::{Causality, Initial, Variability};
 
 /// Number of external input channels: every source's channels are always present so that the
@@ -98,8 +98,13 @@ const LEG: [&str; 3] = ["rear", "left", "right"];
 /// Ranges of the input channels: targets within 10 km of the world origin and angles of at
 /// most two turns, so that a wild value is refused at fmi2SetReal, naming the input, rather
 /// than failing the next step.
-const INPUT_POSITION: params::Range = params::Range { lo: -1e4, hi: 1e4, why: "a target within 10 km of the world origin" };
-const INPUT_ANGLE: params::Range = params::Range { lo: -4.0 * std::f64::consts::PI, hi: 4.0 * std::f64::consts::PI, why: "an angle of at most two turns" };
+const INPUT_POSITION: params::Range =
+    params::Range { lo: -1e4, hi: 1e4, why: "a target within 10 km of the world origin" };
+const INPUT_ANGLE: params::Range = params::Range {
+    lo: -4.0 * std::f64::consts::PI,
+    hi: 4.0 * std::f64::consts::PI,
+    why: "an angle of at most two turns",
+};
 
 fn input_range(unit: &str) -> params::Range {
     if unit == "rad" { INPUT_ANGLE } else { INPUT_POSITION }
@@ -122,12 +127,20 @@ fn input_channels() -> Vec<(String, &'static str, String)> {
     }
     for i in 0..3 {
         for a in ["x", "y", "z"] {
-            v.push((format!("input.foot[{}].{a}", i + 1), "m", format!("Target contact point of the {} foot, {a}, world{pose_note}", LEG[i])));
+            v.push((
+                format!("input.foot[{}].{a}", i + 1),
+                "m",
+                format!("Target contact point of the {} foot, {a}, world{pose_note}", LEG[i]),
+            ));
         }
     }
     for i in 0..3 {
         for j in 0..3 {
-            v.push((format!("input.leg[{}].q[{}]", i + 1, j + 1), "rad", format!("Target angle of joint {} of the {} leg{joint_note}", j + 1, LEG[i])));
+            v.push((
+                format!("input.leg[{}].q[{}]", i + 1, j + 1),
+                "rad",
+                format!("Target angle of joint {} of the {} leg{joint_note}", j + 1, LEG[i]),
+            ));
         }
     }
     v
@@ -219,12 +232,28 @@ impl Table {
         for (k, f) in fields.iter().enumerate() {
             let (base, start, min, max) = match (f.kind, f.get(&defaults)) {
                 (FieldKind::Real, Value::Real(x)) => (Base::Real, Start::Real(x), None, None),
-                (FieldKind::Int { min, max }, Value::Int(x)) => (Base::Integer, Start::Integer(x as i32), Some(min.clamp(i32::MIN as i64, i32::MAX as i64) as i32), Some(max.clamp(i32::MIN as i64, i32::MAX as i64) as i32)),
-                (FieldKind::Choice(c), Value::Int(x)) => (Base::Integer, Start::Integer(x as i32), Some(0), Some(c.len() as i32 - 1)),
+                (FieldKind::Int { min, max }, Value::Int(x)) => (
+                    Base::Integer,
+                    Start::Integer(x as i32),
+                    Some(min.clamp(i32::MIN as i64, i32::MAX as i64) as i32),
+                    Some(max.clamp(i32::MIN as i64, i32::MAX as i64) as i32),
+                ),
+                (FieldKind::Choice(c), Value::Int(x)) => {
+                    (Base::Integer, Start::Integer(x as i32), Some(0), Some(c.len() as i32 - 1))
+                }
                 (FieldKind::Bool, Value::Bool(b)) => (Base::Boolean, Start::Boolean(b), None, None),
                 // A field whose getter disagrees with its kind is a model bug; expose it as
                 // Real so the table stays complete and the test on start values catches it.
-                (_, v) => (Base::Real, Start::Real(match v { Value::Real(x) => x, Value::Int(i) => i as f64, Value::Bool(b) => b as u8 as f64 }), None, None),
+                (_, v) => (
+                    Base::Real,
+                    Start::Real(match v {
+                        Value::Real(x) => x,
+                        Value::Int(i) => i as f64,
+                        Value::Bool(b) => b as u8 as f64,
+                    }),
+                    None,
+                    None,
+                ),
             };
             push(
                 &mut vars,
@@ -282,7 +311,11 @@ impl Table {
                         OutputKind::Boolean => Base::Boolean,
                     },
                     causality: Causality::Output,
-                    variability: if o.kind == OutputKind::Real { Variability::Continuous } else { Variability::Discrete },
+                    variability: if o.kind == OutputKind::Real {
+                        Variability::Continuous
+                    } else {
+                        Variability::Discrete
+                    },
                     initial: Some(Initial::Calculated),
                     start: None,
                     unit: unit(o.unit),
@@ -347,7 +380,19 @@ fn guid_of(vars: &[Variable]) -> String {
     for v in vars {
         text.push_str(&format!(
             "{}|{}|{:?}|{:?}|{:?}|{:?}|{:?}|{:?}|{:?}|{:?}|{:?}|{}|{:?}\n",
-            v.name, v.vr, v.base, v.causality, v.variability, v.initial, v.start, v.unit, v.min, v.max, v.range.map(|r| (r.lo, r.hi)), v.description, v.dependencies
+            v.name,
+            v.vr,
+            v.base,
+            v.causality,
+            v.variability,
+            v.initial,
+            v.start,
+            v.unit,
+            v.min,
+            v.max,
+            v.range.map(|r| (r.lo, r.hi)),
+            v.description,
+            v.dependencies
         ));
     }
     let h = fnv1a_128(text.as_bytes());
@@ -372,7 +417,11 @@ mod tests {
         let stage = InputStage::new(&Model::new(&p).unwrap(), 0.0).unwrap();
         want.extend_from_slice(&stage.filter().unwrap().u);
         let got = default_input_start();
-        assert_eq!(got.map(f64::to_bits).to_vec(), want.iter().map(|x| x.to_bits()).collect::<Vec<_>>(), "{got:?} vs {want:?}");
+        assert_eq!(
+            got.map(f64::to_bits).to_vec(),
+            want.iter().map(|x| x.to_bits()).collect::<Vec<_>>(),
+            "{got:?} vs {want:?}"
+        );
     }
 
     #[test]
@@ -404,7 +453,12 @@ mod tests {
         assert_eq!(tau.dependencies.as_ref().unwrap().len(), N_INPUTS);
         let qdd = t.vars.iter().find(|v| v.name == "leg[2].joint[3].qdd").unwrap();
         let names: Vec<&str> = qdd.dependencies.as_ref().unwrap().iter().map(|&i| t.vars[i].name.as_str()).collect();
-        assert!(names.contains(&"input.leg[2].q[3]") && names.contains(&"input.foot[2].z") && names.contains(&"input.body.yaw"), "{names:?}");
+        assert!(
+            names.contains(&"input.leg[2].q[3]")
+                && names.contains(&"input.foot[2].z")
+                && names.contains(&"input.body.yaw"),
+            "{names:?}"
+        );
         assert!(!names.contains(&"input.foot[1].z"));
         let roll = t.vars.iter().find(|v| v.name == "body.roll").unwrap();
         assert_eq!(roll.dependencies, Some(vec![]));

@@ -29,9 +29,19 @@ pub struct ContactJacobian {
 }
 
 impl ContactJacobian {
-    pub fn new(model: &Model, s: &State, feet: &[dynamics::FootResult; 3], composite: &crate::spatial::RigidInertia) -> Self {
+    pub fn new(
+        model: &Model,
+        s: &State,
+        feet: &[dynamics::FootResult; 3],
+        composite: &crate::spatial::RigidInertia,
+    ) -> Self {
         let rot = s.base.rot.to_rotation_matrix().into_inner();
-        let mut jac = ContactJacobian { rot, rot_skew_v: -rot * skew(&s.base.twist.v), jnx: SMatrix::zeros(), jnn: SMatrix::zeros() };
+        let mut jac = ContactJacobian {
+            rot,
+            rot_skew_v: -rot * skew(&s.base.twist.v),
+            jnx: SMatrix::zeros(),
+            jnn: SMatrix::zeros(),
+        };
         if !feet.iter().any(|f| f.contact.active) || composite.mass <= 0.0 {
             return jac;
         }

@@ -109,7 +109,8 @@ impl<'a> System<'a> {
             power_actuators: d.power_actuators,
             power_contact: d.power_contact,
         };
-        if !(r.to_vec12().iter().all(|v| v.is_finite()) && r.power_actuators.is_finite() && r.power_contact.is_finite()) {
+        if !(r.to_vec12().iter().all(|v| v.is_finite()) && r.power_actuators.is_finite() && r.power_contact.is_finite())
+        {
             return Err(Error::Integration { time: s.time, cause: "non-finite platform acceleration".into() });
         }
         Ok((r, d))
@@ -210,7 +211,10 @@ fn accept_one(
     let mut rejected = false;
     loop {
         if h < sp.min_step && h < remaining {
-            return Err(Error::Integration { time: state.time, cause: format!("step size {h:e} s fell below solver.min_step = {:e} s", sp.min_step) });
+            return Err(Error::Integration {
+                time: state.time,
+                cause: format!("step size {h:e} s fell below solver.min_step = {:e} s", sp.min_step),
+            });
         }
         let t1 = if h == remaining { t_end } else { state.time + h };
         let (new, err) = judge(step(state, h, t1), state, h, sp)?;
@@ -232,8 +236,12 @@ fn accept_one(
 
 /// RMS norm of a 12-component tangent error against atol + rtol |y|.
 fn error_norm12(sp: &SolverParams, e: &SVector<f64, 12>, a: &State, b: &State) -> f64 {
-    let ya = StateRate { pos: a.base.pos, ang: nalgebra::Vector3::repeat(1.0), twist: a.base.twist, ..Default::default() }.to_vec12();
-    let yb = StateRate { pos: b.base.pos, ang: nalgebra::Vector3::repeat(1.0), twist: b.base.twist, ..Default::default() }.to_vec12();
+    let ya =
+        StateRate { pos: a.base.pos, ang: nalgebra::Vector3::repeat(1.0), twist: a.base.twist, ..Default::default() }
+            .to_vec12();
+    let yb =
+        StateRate { pos: b.base.pos, ang: nalgebra::Vector3::repeat(1.0), twist: b.base.twist, ..Default::default() }
+            .to_vec12();
     let mut sum = 0.0;
     for k in 0..12 {
         let sc = sp.atol + sp.rtol * ya[k].abs().max(yb[k].abs());
@@ -287,7 +295,9 @@ impl AnyIntegrator {
     pub fn new(sp: &SolverParams) -> Self {
         let h0 = (sp.max_step * 0.1).max(sp.min_step * 10.0).min(1e-4);
         match sp.method {
-            Method::Rosenbrock | Method::Ros34pw2 => AnyIntegrator::Rosenbrock(Rosenbrock { params: *sp, h_next: h0, stats: StepStats::default() }),
+            Method::Rosenbrock | Method::Ros34pw2 => {
+                AnyIntegrator::Rosenbrock(Rosenbrock { params: *sp, h_next: h0, stats: StepStats::default() })
+            }
             Method::Dopri5 => AnyIntegrator::Dopri5(Dopri5 { params: *sp, h_next: h0, stats: StepStats::default() }),
             Method::Rk4 => AnyIntegrator::Rk4(Rk4 { params: *sp, stats: StepStats::default() }),
         }

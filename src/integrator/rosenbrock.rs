@@ -27,7 +27,11 @@ fn switched(a: &crate::contact::ContactForce, b: &crate::contact::ContactForce) 
 /// no longer rests (`resting`: the end as the next step starts from it), any other when the
 /// law's own branch at the end (`natural`) differs. Coming to rest is not located: it is a
 /// band around the surface, not a surface, and the next step starts on the sliding branch.
-fn left_branch(a: &crate::contact::ContactForce, natural: &crate::contact::ContactForce, resting: &crate::contact::ContactForce) -> bool {
+fn left_branch(
+    a: &crate::contact::ContactForce,
+    natural: &crate::contact::ContactForce,
+    resting: &crate::contact::ContactForce,
+) -> bool {
     if a.sliding.is_some() { resting.sliding.is_none() } else { switched(a, natural) }
 }
 
@@ -133,7 +137,15 @@ impl RosenbrockStepper<'_, '_, '_, '_> {
     fn prime(&mut self, s: &State) -> Result<()> {
         if !matches!(&*self.cache, Some(c) if c.at == *s) {
             let (f0, d0) = self.start_rate(s, self.sys.rate(s)?)?;
-            *self.cache = Some(StartCache { at: *s, f0, feet0: d0.feet, composite0: d0.composite, tv: None, prev: None, attempts: 0 });
+            *self.cache = Some(StartCache {
+                at: *s,
+                f0,
+                feet0: d0.feet,
+                composite0: d0.composite,
+                tv: None,
+                prev: None,
+                attempts: 0,
+            });
         }
         Ok(())
     }
@@ -189,7 +201,8 @@ impl RosenbrockStepper<'_, '_, '_, '_> {
         let mut new = s.retract(&k2.scaled(h), h);
         new.time = t1;
         let (f2, d2) = sys.rate(&new)?;
-        let k3v = lu.solve(&(f2.to_vec12() - (k2v - f1v) * ROS23_E32 - (k1v - f0v) * 2.0 + hd_t)).ok_or_else(singular)?;
+        let k3v =
+            lu.solve(&(f2.to_vec12() - (k2v - f1v) * ROS23_E32 - (k1v - f0v) * 2.0 + hd_t)).ok_or_else(singular)?;
         let err = (k1v - 2.0 * k2v + k3v) * (h / 6.0);
         let mut e = error_norm12(&sp, &err, s, &new);
         // Across a contact switch the contact law jumps (Fz = -c1 zdot at z = 0-, the
@@ -202,9 +215,22 @@ impl RosenbrockStepper<'_, '_, '_, '_> {
         }
         self.last = Some((k1, k2, StateRate::default(), false));
         if e <= 1.0 {
-            let prev = Some(PreviousStep { f0: f0v, k2: k2v, h, seeds_secant: !switched && !retry && h >= SECANT_MIN_STEP && clear_of_switches(&d2.feet) });
+            let prev = Some(PreviousStep {
+                f0: f0v,
+                k2: k2v,
+                h,
+                seeds_secant: !switched && !retry && h >= SECANT_MIN_STEP && clear_of_switches(&d2.feet),
+            });
             let (f2, d2) = self.start_rate(&new, (f2, d2))?;
-            *self.cache = Some(StartCache { at: new, f0: f2, feet0: d2.feet, composite0: d2.composite, tv: None, prev, attempts: 0 });
+            *self.cache = Some(StartCache {
+                at: new,
+                f0: f2,
+                feet0: d2.feet,
+                composite0: d2.composite,
+                tv: None,
+                prev,
+                attempts: 0,
+            });
         }
         Ok((new, e))
     }
@@ -235,7 +261,8 @@ impl RosenbrockStepper<'_, '_, '_, '_> {
                     xi += k[j] * (h * ALPHA[i][j]);
                 }
                 let alpha: f64 = ALPHA[i].iter().sum();
-                let (fi, _) = sys.rate_in(&s.retract(&StateRate::from_vec12(&xi, 0.0, 0.0), alpha * h), Some(&modes))?;
+                let (fi, _) =
+                    sys.rate_in(&s.retract(&StateRate::from_vec12(&xi, 0.0, 0.0), alpha * h), Some(&modes))?;
                 powers[i] = (fi.power_actuators, fi.power_contact);
                 local_rate(&fi, &xi)
             };
@@ -265,7 +292,8 @@ impl RosenbrockStepper<'_, '_, '_, '_> {
         let natural_feet = natural_end.1.feet;
         let (f_end, d_end) = self.start_rate(&new, natural_end)?;
         let mut e = error_norm12(&sp, &err, s, &new);
-        let switched = (0..3).any(|i| left_branch(&d0_feet[i].contact, &natural_feet[i].contact, &d_end.feet[i].contact));
+        let switched =
+            (0..3).any(|i| left_branch(&d0_feet[i].contact, &natural_feet[i].contact, &d_end.feet[i].contact));
         // The held branch's rate at the end: the continuous extension ends on it.
         let mut f_held = f_end;
         if switched && e <= 1.0 {
@@ -281,11 +309,28 @@ impl RosenbrockStepper<'_, '_, '_, '_> {
                 e = e.max(1.0 + 1e-9);
             }
         }
-        let end_slope = StateRate::from_vec12(&local_rate(&f_held, &(mean.to_vec12() * h)), f_held.power_actuators, f_held.power_contact);
+        let end_slope = StateRate::from_vec12(
+            &local_rate(&f_held, &(mean.to_vec12() * h)),
+            f_held.power_actuators,
+            f_held.power_contact,
+        );
         self.last = Some((f0, mean, end_slope, true));
         if e <= 1.0 {
-            let prev = Some(PreviousStep { f0: f0.to_vec12(), k2: mean.to_vec12(), h, seeds_secant: !switched && !retry && h >= SECANT_MIN_STEP && clear_of_switches(&d_end.feet) });
-            *self.cache = Some(StartCache { at: new, f0: f_end, feet0: d_end.feet, composite0: d_end.composite, tv: None, prev, attempts: 0 });
+            let prev = Some(PreviousStep {
+                f0: f0.to_vec12(),
+                k2: mean.to_vec12(),
+                h,
+                seeds_secant: !switched && !retry && h >= SECANT_MIN_STEP && clear_of_switches(&d_end.feet),
+            });
+            *self.cache = Some(StartCache {
+                at: new,
+                f0: f_end,
+                feet0: d_end.feet,
+                composite0: d_end.composite,
+                tv: None,
+                prev,
+                attempts: 0,
+            });
         }
         Ok((new, e))
     }
@@ -318,8 +363,16 @@ const GRAZING_MARGIN: f64 = 1e-9;
 /// root when the foot accelerated, and the retries then crept up on it geometrically.)
 /// A sliding foot leaves its branch when its share lambda (`held`: the end evaluated on the
 /// step's branches) leaves [0, 1]; the chord of lambda - bound locates that.
-fn switch_fraction(c: &crate::params::ContactParams, before: &[dynamics::FootResult; 3], after: &[dynamics::FootResult; 3], held: &[dynamics::FootResult; 3], h: f64) -> f64 {
-    let g = |f: &dynamics::FootResult, by_height: bool| if by_height { f.contact.height } else { -c.c1 * f.vel.z - c.k * f.contact.height };
+fn switch_fraction(
+    c: &crate::params::ContactParams,
+    before: &[dynamics::FootResult; 3],
+    after: &[dynamics::FootResult; 3],
+    held: &[dynamics::FootResult; 3],
+    h: f64,
+) -> f64 {
+    let g = |f: &dynamics::FootResult, by_height: bool| {
+        if by_height { f.contact.height } else { -c.c1 * f.vel.z - c.k * f.contact.height }
+    };
     let mut theta = 1.0f64;
     for ((a, b), held) in before.iter().zip(after).zip(held) {
         if let (Some(l0), Some(l1)) = (a.contact.sliding, held.contact.sliding) {
@@ -344,8 +397,14 @@ fn switch_fraction(c: &crate::params::ContactParams, before: &[dynamics::FootRes
             let (d0, d1) = (a.vel.z * h, b.vel.z * h);
             for _ in 0..8 {
                 let (s2, s3) = (s * s, s * s * s);
-                let p = g0 * (2.0 * s3 - 3.0 * s2 + 1.0) + d0 * (s3 - 2.0 * s2 + s) + g1 * (3.0 * s2 - 2.0 * s3) + d1 * (s3 - s2);
-                let dp = g0 * (6.0 * s2 - 6.0 * s) + d0 * (3.0 * s2 - 4.0 * s + 1.0) + g1 * (6.0 * s - 6.0 * s2) + d1 * (3.0 * s2 - 2.0 * s);
+                let p = g0 * (2.0 * s3 - 3.0 * s2 + 1.0)
+                    + d0 * (s3 - 2.0 * s2 + s)
+                    + g1 * (3.0 * s2 - 2.0 * s3)
+                    + d1 * (s3 - s2);
+                let dp = g0 * (6.0 * s2 - 6.0 * s)
+                    + d0 * (3.0 * s2 - 4.0 * s + 1.0)
+                    + g1 * (6.0 * s - 6.0 * s2)
+                    + d1 * (3.0 * s2 - 2.0 * s);
                 if dp == 0.0 {
                     break;
                 }
@@ -405,7 +464,8 @@ mod ros34pw2 {
         GAMMA_DIAG + GAMMA[3][0] + GAMMA[3][1] + GAMMA[3][2],
     ];
     pub const B: [f64; 4] = [0.242_123_807_060_953_46, -1.223_250_583_904_514_7, 1.545_260_255_335_102_0, GAMMA_DIAG];
-    pub const B_EMBEDDED: [f64; 4] = [0.378_109_031_458_193_69, -0.096_042_292_212_423_178, 0.5, 0.217_933_260_754_229_5];
+    pub const B_EMBEDDED: [f64; 4] =
+        [0.378_109_031_458_193_69, -0.096_042_292_212_423_178, 0.5, 0.217_933_260_754_229_5];
 }
 
 /// One accepted step of the Rosenbrock triple with its continuous extension, for dense output:
@@ -461,7 +521,14 @@ impl Rosenbrock {
     /// one call to the next; `before` is the step that ended at `from`, if any. The cache is a
     /// function of `from` and `before`, rebuilt when missing (an FMU state restored from
     /// bytes), so dropping it changes no bit of the result.
-    pub fn step_dense(&mut self, sys: &System, from: &State, before: Option<&DenseStep>, cache: &mut Option<StartCache>, limit: f64) -> Result<DenseStep> {
+    pub fn step_dense(
+        &mut self,
+        sys: &System,
+        from: &State,
+        before: Option<&DenseStep>,
+        cache: &mut Option<StartCache>,
+        limit: f64,
+    ) -> Result<DenseStep> {
         let sp = self.params;
         let e0 = sys.evaluations.get();
         if cache.is_none()
@@ -470,13 +537,25 @@ impl Rosenbrock {
             && b.y1 == *from
         {
             let (f0, d0) = sys.rate(from)?;
-            let prev = PreviousStep { f0: sys.rate(&b.y0)?.0.to_vec12(), k2: b.k2.to_vec12(), h: b.h, seeds_secant: true };
-            *cache = Some(StartCache { at: *from, f0, feet0: d0.feet, composite0: d0.composite, tv: None, prev: Some(prev), attempts: 0 });
+            let prev =
+                PreviousStep { f0: sys.rate(&b.y0)?.0.to_vec12(), k2: b.k2.to_vec12(), h: b.h, seeds_secant: true };
+            *cache = Some(StartCache {
+                at: *from,
+                f0,
+                feet0: d0.feet,
+                composite0: d0.composite,
+                tv: None,
+                prev: Some(prev),
+                attempts: 0,
+            });
         }
         let hint = Cell::new(None);
         let mut stepper = RosenbrockStepper { sys, sp, cache, last: None, hint: &hint };
         let mut y = *from;
-        let out = adaptive_single(&sp, 3.0, &mut self.h_next, &mut self.stats, &mut y, limit, Some(&hint), |s, h, t1| stepper.attempt(s, h, t1));
+        let out =
+            adaptive_single(&sp, 3.0, &mut self.h_next, &mut self.stats, &mut y, limit, Some(&hint), |s, h, t1| {
+                stepper.attempt(s, h, t1)
+            });
         self.stats.evaluations += sys.evaluations.get() - e0;
         let h = out?;
         let (k1, k2, k3, hermite) = stepper.last.expect("an accepted step made an attempt");
@@ -508,7 +587,9 @@ impl Integrator for Rosenbrock {
         let hint = Cell::new(None);
         let mut stepper = RosenbrockStepper { sys, sp, cache: &mut cache, last: None, hint: &hint };
         let e0 = sys.evaluations.get();
-        let out = adaptive_loop(&sp, 3.0, &mut self.h_next, &mut self.stats, state, t_end, Some(&hint), |s, h, t1| stepper.attempt(s, h, t1));
+        let out = adaptive_loop(&sp, 3.0, &mut self.h_next, &mut self.stats, state, t_end, Some(&hint), |s, h, t1| {
+            stepper.attempt(s, h, t1)
+        });
         self.stats.evaluations += sys.evaluations.get() - e0;
         out
     }
@@ -556,11 +637,18 @@ mod tests {
             let hint = Cell::new(None);
             let mut stepper = RosenbrockStepper { sys: &sys, sp: p.solver, cache: &mut cache, last: None, hint: &hint };
             let (y, _) = stepper.attempt_ros34pw2(&s0, h, s0.time + h).unwrap();
-            let mut reference = Dopri5 { params: SolverParams { rtol: 1e-11, atol: 1e-13, ..p.solver }, h_next: 1e-5, stats: StepStats::default() };
+            let mut reference = Dopri5 {
+                params: SolverParams { rtol: 1e-11, atol: 1e-13, ..p.solver },
+                h_next: 1e-5,
+                stats: StepStats::default(),
+            };
             let mut r = s0;
             reference.advance(&sys, &mut r, s0.time + h).unwrap();
             let dq = (r.base.rot.inverse() * y.base.rot).angle();
-            (y.base.pos - r.base.pos).norm() + dq + (y.base.twist.w - r.base.twist.w).norm() * h + (y.base.twist.v - r.base.twist.v).norm() * h
+            (y.base.pos - r.base.pos).norm()
+                + dq
+                + (y.base.twist.w - r.base.twist.w).norm() * h
+                + (y.base.twist.v - r.base.twist.v).norm() * h
         };
         let e: Vec<f64> = [4e-3, 2e-3, 1e-3].iter().map(|&h| local_error(h)).collect();
         for w in e.windows(2) {
@@ -569,4 +657,3 @@ mod tests {
         }
     }
 }
-

@@ -40,11 +40,7 @@ pub fn var(
 }
 
 pub fn unknown(index: usize) -> Unknown {
-    Unknown {
-        index,
-        dependencies: None,
-        dependencies_kind: None,
-    }
+    Unknown { index, dependencies: None, dependencies_kind: None }
 }
 
 /// Indices (1-based): 1 time, 2 m, 3 k, 4 torque, 5 angle, 6 mass_total,
@@ -52,14 +48,7 @@ pub fn unknown(index: usize) -> Unknown {
 pub fn sample() -> ModelDescription {
     use Causality as C;
     use Variability as V;
-    let mut m = var(
-        "m",
-        1,
-        Some(C::Parameter),
-        Some(V::Fixed),
-        Some(Initial::Exact),
-        real(Some(1.5)),
-    );
+    let mut m = var("m", 1, Some(C::Parameter), Some(V::Fixed), Some(Initial::Exact), real(Some(1.5)));
     if let VariableType::Real { unit, min, .. } = &mut m.kind {
         *unit = Some("kg".into());
         *min = Some(0.0);
@@ -110,52 +99,24 @@ pub fn sample() -> ModelDescription {
         unit_definitions: vec![
             Unit {
                 name: "rad".into(),
-                base_unit: Some(BaseUnit {
-                    rad: 1,
-                    ..BaseUnit::default()
-                }),
-                display_units: vec![DisplayUnit {
-                    name: "deg".into(),
-                    factor: DEG,
-                    offset: 0.0,
-                }],
+                base_unit: Some(BaseUnit { rad: 1, ..BaseUnit::default() }),
+                display_units: vec![DisplayUnit { name: "deg".into(), factor: DEG, offset: 0.0 }],
             },
             Unit {
                 name: "kg".into(),
-                base_unit: Some(BaseUnit {
-                    kg: 1,
-                    ..BaseUnit::default()
-                }),
+                base_unit: Some(BaseUnit { kg: 1, ..BaseUnit::default() }),
                 display_units: vec![],
             },
             Unit {
                 name: "degC".into(),
-                base_unit: Some(BaseUnit {
-                    k: 1,
-                    offset: 273.15,
-                    ..BaseUnit::default()
-                }),
-                display_units: vec![DisplayUnit {
-                    name: "degF".into(),
-                    factor: 1.8,
-                    offset: 32.0,
-                }],
+                base_unit: Some(BaseUnit { k: 1, offset: 273.15, ..BaseUnit::default() }),
+                display_units: vec![DisplayUnit { name: "degF".into(), factor: 1.8, offset: 32.0 }],
             },
-            Unit {
-                name: "N.m".into(),
-                base_unit: None,
-                display_units: vec![],
-            },
+            Unit { name: "N.m".into(), base_unit: None, display_units: vec![] },
         ],
         log_categories: vec![
-            Category {
-                name: "logEvents".into(),
-                description: Some("Log events".into()),
-            },
-            Category {
-                name: "logAll".into(),
-                description: None,
-            },
+            Category { name: "logEvents".into(), description: Some("Log events".into()) },
+            Category { name: "logAll".into(), description: None },
         ],
         default_experiment: Some(DefaultExperiment {
             start_time: Some(0.0),
@@ -164,23 +125,9 @@ pub fn sample() -> ModelDescription {
             step_size: Some(1e-3),
         }),
         model_variables: vec![
-            var(
-                "time",
-                0,
-                Some(C::Independent),
-                Some(V::Continuous),
-                None,
-                real(None),
-            ),
+            var("time", 0, Some(C::Independent), Some(V::Continuous), None, real(None)),
             m,
-            var(
-                "k",
-                2,
-                Some(C::Parameter),
-                Some(V::Tunable),
-                None,
-                real(Some(0.1)),
-            ),
+            var("k", 2, Some(C::Parameter), Some(V::Tunable), None, real(Some(0.1))),
             {
                 let mut t = var("torque", 3, Some(C::Input), None, None, real(Some(0.0)));
                 if let VariableType::Real { unit, .. } = &mut t.kind {
@@ -189,34 +136,16 @@ pub fn sample() -> ModelDescription {
                 t
             },
             angle,
-            var(
-                "mass_total",
-                5,
-                Some(C::CalculatedParameter),
-                Some(V::Fixed),
-                None,
-                real(None),
-            ),
+            var("mass_total", 5, Some(C::CalculatedParameter), Some(V::Fixed), None, real(None)),
             var(
                 "n_steps",
                 0,
                 Some(C::Output),
                 Some(V::Discrete),
                 Some(Initial::Calculated),
-                VariableType::Integer {
-                    start: None,
-                    min: Some(0),
-                    max: None,
-                },
+                VariableType::Integer { start: None, min: Some(0), max: None },
             ),
-            var(
-                "enable",
-                0,
-                Some(C::Input),
-                Some(V::Discrete),
-                None,
-                VariableType::Boolean { start: Some(true) },
-            ),
+            var("enable", 0, Some(C::Input), Some(V::Discrete), None, VariableType::Boolean { start: Some(true) }),
             var(
                 "contact",
                 1,
@@ -231,9 +160,7 @@ pub fn sample() -> ModelDescription {
                 Some(C::Parameter),
                 Some(V::Fixed),
                 None,
-                VariableType::String {
-                    start: Some("a&b <\"x\"> 'y'".into()),
-                },
+                VariableType::String { start: Some("a&b <\"x\"> 'y'".into()) },
             ),
             var("g", 6, None, Some(V::Constant), None, real(Some(9.81))),
             var(
@@ -242,58 +169,29 @@ pub fn sample() -> ModelDescription {
                 Some(C::Local),
                 Some(V::Discrete),
                 None,
-                VariableType::Integer {
-                    start: None,
-                    min: None,
-                    max: None,
-                },
+                VariableType::Integer { start: None, min: None, max: None },
             ),
-            var(
-                "speed",
-                7,
-                Some(C::Output),
-                None,
-                Some(Initial::Exact),
-                real(Some(0.0)),
-            ),
+            var("speed", 7, Some(C::Output), None, Some(Initial::Exact), real(Some(0.0))),
         ],
         model_structure: ModelStructure {
             outputs: vec![
                 Unknown {
                     index: 5,
                     dependencies: Some(vec![1, 4]),
-                    dependencies_kind: Some(vec![
-                        DependencyKind::Dependent,
-                        DependencyKind::Discrete,
-                    ]),
+                    dependencies_kind: Some(vec![DependencyKind::Dependent, DependencyKind::Discrete]),
                 },
-                Unknown {
-                    index: 7,
-                    dependencies: Some(vec![]),
-                    dependencies_kind: Some(vec![]),
-                },
+                Unknown { index: 7, dependencies: Some(vec![]), dependencies_kind: Some(vec![]) },
                 unknown(9),
-                Unknown {
-                    index: 13,
-                    dependencies: Some(vec![4]),
-                    dependencies_kind: None,
-                },
+                Unknown { index: 13, dependencies: Some(vec![4]), dependencies_kind: None },
             ],
             derivatives: vec![],
             initial_unknowns: vec![
                 Unknown {
                     index: 5,
                     dependencies: Some(vec![2, 4]),
-                    dependencies_kind: Some(vec![
-                        DependencyKind::Dependent,
-                        DependencyKind::Constant,
-                    ]),
+                    dependencies_kind: Some(vec![DependencyKind::Dependent, DependencyKind::Constant]),
                 },
-                Unknown {
-                    index: 6,
-                    dependencies: Some(vec![2]),
-                    dependencies_kind: None,
-                },
+                Unknown { index: 6, dependencies: Some(vec![2]), dependencies_kind: None },
                 unknown(7),
             ],
         },
@@ -302,16 +200,9 @@ pub fn sample() -> ModelDescription {
 
 /// Index (1-based) of the variable called `name` in `md`.
 pub fn index_of(md: &ModelDescription, name: &str) -> usize {
-    md.model_variables
-        .iter()
-        .position(|v| v.name == name)
-        .expect("variable exists")
-        + 1
+    md.model_variables.iter().position(|v| v.name == name).expect("variable exists") + 1
 }
 
 pub fn var_mut<'a>(md: &'a mut ModelDescription, name: &str) -> &'a mut ScalarVariable {
-    md.model_variables
-        .iter_mut()
-        .find(|v| v.name == name)
-        .expect("variable exists")
+    md.model_variables.iter_mut().find(|v| v.name == name).expect("variable exists")
 }

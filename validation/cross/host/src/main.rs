@@ -91,7 +91,17 @@ impl Host {
         };
         let n = CString::new(name).unwrap_or_default();
         // SAFETY: every pointer is valid for the call; the FMU copies what it keeps.
-        unsafe { self.b.fmi2Instantiate(n.as_ptr(), fmi2Type_fmi2CoSimulation, guid.as_ptr(), self.uri.as_ptr(), &cb, 0, logging as fmi2Boolean) }
+        unsafe {
+            self.b.fmi2Instantiate(
+                n.as_ptr(),
+                fmi2Type_fmi2CoSimulation,
+                guid.as_ptr(),
+                self.uri.as_ptr(),
+                &cb,
+                0,
+                logging as fmi2Boolean,
+            )
+        }
     }
 
     fn initialise(&self, c: fmi2Component) -> Result<(), String> {
@@ -104,7 +114,14 @@ impl Host {
     }
 
     /// Steps `from..to` (indices of 1 ms steps), feeding every output into `h` and `out`.
-    fn run(&self, c: fmi2Component, from: usize, to: usize, h: &mut Fnv, mut out: Option<&mut Vec<u8>>) -> Result<(), String> {
+    fn run(
+        &self,
+        c: fmi2Component,
+        from: usize,
+        to: usize,
+        h: &mut Fnv,
+        mut out: Option<&mut Vec<u8>>,
+    ) -> Result<(), String> {
         let mut r = vec![0.0; self.real.len()];
         let mut i = vec![0; self.int.len()];
         let mut bo = vec![0; self.boolean.len()];
@@ -119,7 +136,10 @@ impl Host {
                     check("fmi2GetInteger", self.b.fmi2GetInteger(c, self.int.as_ptr(), i.len(), i.as_mut_ptr()))?;
                 }
                 if !bo.is_empty() {
-                    check("fmi2GetBoolean", self.b.fmi2GetBoolean(c, self.boolean.as_ptr(), bo.len(), bo.as_mut_ptr()))?;
+                    check(
+                        "fmi2GetBoolean",
+                        self.b.fmi2GetBoolean(c, self.boolean.as_ptr(), bo.len(), bo.as_mut_ptr()),
+                    )?;
                 }
             }
             let mut row = Vec::with_capacity(8 * (r.len() + i.len() + bo.len()));
@@ -203,7 +223,10 @@ fn scenario(args: &[String]) -> Result<Vec<String>, String> {
         check("fmi2GetFMUstate", host.b.fmi2GetFMUstate(c, &mut state))?;
         check("fmi2SerializedFMUstateSize", host.b.fmi2SerializedFMUstateSize(c, state, &mut size))?;
         bytes = vec![0u8; size];
-        check("fmi2SerializeFMUstate", host.b.fmi2SerializeFMUstate(c, state, bytes.as_mut_ptr() as *mut fmi2Byte, size))?;
+        check(
+            "fmi2SerializeFMUstate",
+            host.b.fmi2SerializeFMUstate(c, state, bytes.as_mut_ptr() as *mut fmi2Byte, size),
+        )?;
     }
     let mut ser = Fnv::new();
     ser.bytes(&bytes);
@@ -212,7 +235,11 @@ fn scenario(args: &[String]) -> Result<Vec<String>, String> {
     host.run(c, STATE_AT, STEPS, &mut tail, Some(&mut out))?;
     let mut whole = Fnv::new();
     whole.bytes(&out);
-    lines.push(format!("cycle steps {STEPS} outputs {} fnv {:016x}", host.real.len() + host.int.len() + host.boolean.len(), whole.0));
+    lines.push(format!(
+        "cycle steps {STEPS} outputs {} fnv {:016x}",
+        host.real.len() + host.int.len() + host.boolean.len(),
+        whole.0
+    ));
     std::fs::write(out_file, &out).map_err(|e| format!("{out_file}: {e}"))?;
 
     // Back to 2.3 s from the state, and the same rest of the cycle.
@@ -235,7 +262,10 @@ fn scenario(args: &[String]) -> Result<Vec<String>, String> {
     let mut restored: fmi2FMUstate = null_mut();
     // SAFETY: d is live; bytes has `size` bytes.
     unsafe {
-        check("fmi2DeSerializeFMUstate", host.b.fmi2DeSerializeFMUstate(d, bytes.as_ptr() as *const fmi2Byte, size, &mut restored))?;
+        check(
+            "fmi2DeSerializeFMUstate",
+            host.b.fmi2DeSerializeFMUstate(d, bytes.as_ptr() as *const fmi2Byte, size, &mut restored),
+        )?;
         check("fmi2SetFMUstate (deserialized)", host.b.fmi2SetFMUstate(d, restored))?;
         check("fmi2FreeFMUstate", host.b.fmi2FreeFMUstate(d, &mut restored))?;
     }
