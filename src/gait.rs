@@ -137,7 +137,7 @@ impl Hermite {
         }
     }
     fn from_f64s(v: &[f64]) -> Option<Self> {
-        if v.len() != HERMITE_F64S || !v.iter().all(|x| x.is_finite()) || !(v[1] > v[0]) {
+        if v.len() != HERMITE_F64S || !v.iter().all(|x| x.is_finite()) || v[1] <= v[0] {
             return None;
         }
         Some(Hermite {
@@ -301,7 +301,7 @@ impl Plan {
         let mut paths = Vec::with_capacity(4);
         for _ in 0..4 {
             let n = take(1)?[0];
-            if !(n >= 1.0 && n <= 1e4 && n.fract() == 0.0) {
+            if !((1.0..=1e4).contains(&n) && n.fract() == 0.0) {
                 return None;
             }
             let mut pieces = Vec::with_capacity(n as usize);

@@ -14,10 +14,6 @@
 //! [`outputs`]. [`simulation::Simulation`] ties them together; `src/fmi2/` exports it as an
 //! FMI 2.0 Co-Simulation FMU.
 
-// Index loops over legs i and joints j mirror the paper's equations (and index several arrays
-// at once); iterator chains would hide that.
-#![allow(clippy::needless_range_loop)]
-
 pub mod contact;
 pub mod dh;
 pub mod dynamics;

@@ -5,6 +5,10 @@
 //! Run with `cargo test --release --test fmi2_host`: building this test also builds the
 //! cdylib (`target/release/libtriwheel.so`), which is what gets loaded.
 
+// A host calls the library's C functions and reads its pointers by nature: unsafe code
+// is allowed here by name, each call under the FMI contract the test itself sets up.
+#![allow(unsafe_code, clippy::undocumented_unsafe_blocks)]
+
 use fmi_sys::fmi2::*;
 use std::ffi::{CStr, CString};
 use std::path::{Path, PathBuf};

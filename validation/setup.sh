@@ -30,6 +30,13 @@ if [ ${#need_apt[@]} -gt 0 ] || [ ${#cross_apt[@]} -gt 0 ]; then
     DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -q --no-install-recommends "${cross_apt[@]}" >/dev/null
   fi
 fi
+# The formatting and lint gates of test_all.sh (in rustup's default profile; a minimal one lacks them).
+for c in rustfmt clippy; do
+  if ! cargo "${c/rustfmt/fmt}" --version >/dev/null 2>&1; then
+    echo "setup: rustup component add $c"
+    rustup component add "$c" >/dev/null
+  fi
+done
 # The Rust standard libraries of the cross targets (rustup downloads them once).
 for t in x86_64-pc-windows-gnu aarch64-unknown-linux-gnu; do
   if [ ! -d "$(rustc --print sysroot)/lib/rustlib/$t/lib" ]; then

@@ -6,6 +6,11 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 bash validation/setup.sh
+# The gates first (seconds): one formatting, and clippy clean with warnings as errors (the
+# workspace lints in Cargo.toml: unsafe code only where allowed by name, every unsafe block
+# with its SAFETY comment).
+cargo fmt --all --check
+cargo clippy --release --workspace --all-targets -q -- -D warnings
 # The C-ABI host test loads target/release/libtriwheel.so: build it (and the CLI) first.
 cargo build --release --workspace
 cargo test --release --workspace

@@ -126,10 +126,10 @@ fn cross_env(cargo: &str, p: &Platform) -> Result<Vec<(String, String)>, String>
     if Some(p.triple) != host_triple() && !has_rust_target(cargo, p.triple) {
         missing.push(format!("the Rust standard library for {} (`rustup target add {}`)", p.triple, p.triple));
     }
-    if let Some((cc, pkg)) = p.cc {
-        if !on_path(cc) {
-            missing.push(format!("{cc} (`apt-get install {pkg}`)"));
-        }
+    if let Some((cc, pkg)) = p.cc
+        && !on_path(cc)
+    {
+        missing.push(format!("{cc} (`apt-get install {pkg}`)"));
     }
     for (f, pkg) in p.files {
         if !Path::new(f).is_file() {

@@ -15,6 +15,8 @@
 //! clippy asks for would repeat this paragraph 34 times.
 
 #![allow(non_snake_case)]
+// The one module where the workspace's `unsafe_code = "deny"` is lifted: C pointers in and out.
+#![allow(unsafe_code)]
 #![allow(clippy::missing_safety_doc)]
 
 use super::abi::*;
@@ -81,10 +83,12 @@ unsafe fn instance<'a>(c: fmi2Component) -> Option<&'a mut Instance> {
 
 /// Runs `f` on the instance with panics caught; a panic poisons the instance (fmi2Fatal).
 unsafe fn with_instance(c: fmi2Component, fname: &str, f: impl FnOnce(&mut Instance) -> Status) -> fmi2Status {
+    // SAFETY: `instance` itself checks `c` (NULL, live); the caller is an export under the FMI contract.
     let Some(inst) = (unsafe { instance(c) }) else { return fmi2Error };
     match catch_unwind(AssertUnwindSafe(|| f(inst))) {
         Ok(s) => status(s),
         Err(_) => {
+            // SAFETY: as above; the reference from before the panic is no longer used.
             if let Some(inst) = unsafe { instance(c) } {
                 let _ = catch_unwind(AssertUnwindSafe(|| inst.poison(fname)));
             }
@@ -100,6 +104,8 @@ unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
     } else if p.is_null() || n > isize::MAX as usize / std::mem::size_of::<T>().max(1) {
         None
     } else {
+        // SAFETY: p is not NULL and n elements fit in isize; that p holds n initialised elements
+        // for the call's duration is the FMI contract (arrays of nvr elements).
         Some(unsafe { std::slice::from_raw_parts(p, n) })
     }
 }
@@ -110,11 +116,13 @@ unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
     } else if p.is_null() || n > isize::MAX as usize / std::mem::size_of::<T>().max(1) {
         None
     } else {
+        // SAFETY: as for `slice`, and the host does not touch the array during the call.
         Some(unsafe { std::slice::from_raw_parts_mut(p, n) })
     }
 }
 
 unsafe fn string<'a>(p: fmi2String) -> Option<&'a str> {
+    // SAFETY: not NULL; FMI strings are NUL-terminated and live for the call.
     if p.is_null() { None } else { unsafe { CStr::from_ptr(p) }.to_str().ok() }
 }
 
@@ -141,6 +149,8 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
     nCategories: usize,
     categories: *const fmi2String,
 ) -> fmi2Status {
+    // SAFETY: the contract of every export (module docs); `with_instance` checks `c` against the
+    // live instances, and each pointer argument is NULL-checked before it is read or written.
     unsafe {
         with_instance(c, "fmi2SetDebugLogging", |inst| {
             let Some(ptrs) = slice(categories, nCategories) else {
@@ -172,6 +182,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
         if functions.is_null() {
             return std::ptr::null_mut();
         }
+        // SAFETY: not NULL (checked above), and the standard requires a valid callback struct.
         let f = unsafe { *functions };
         // Without a logger the standard's "log, then return NULL" is impossible, and every
         // later problem would be silent.
@@ -179,11 +190,16 @@ pub unsafe extern "C" fn fmi2Instantiate(
         let env = f.componentEnvironment;
         let sink: Sink = Box::new(move |name: &CString, st: Status, cat: &CString, msg: &CString| {
             // The message is already printf-safe (escaped), so it is the format itself.
+            // SAFETY: the host's logger, called with its own environment pointer and three
+            // NUL-terminated strings that outlive the call; nothing variadic is passed.
             unsafe { cb(env, name.as_ptr(), status(st), cat.as_ptr(), msg.as_ptr()) };
         });
+        // SAFETY: the standard's NUL-terminated strings (or NULL, which `string` maps to None).
         let name = unsafe { string(instanceName) };
         let logger = Logger::new(sink, name.unwrap_or("(null)"), loggingOn != 0);
+        // SAFETY: as for the instance name.
         let guid = unsafe { string(fmuGUID) };
+        // SAFETY: as for the instance name.
         let location = unsafe { string(fmuResourceLocation) };
         match Instance::instantiate(name, fmuType == fmi2CoSimulation, guid, location, logger) {
             Some(inst) => {
@@ -209,6 +225,8 @@ pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
         let mut inst = unsafe { Box::from_raw(c as *mut Instance) };
         let _ = catch_unwind(AssertUnwindSafe(|| inst.free_instance()));
         for addr in inst.take_states() {
+            // SAFETY: the instance's registered states are Boxes from fmi2GetFMUstate or
+            // fmi2DeSerializeFMUstate, taken out of its registry here and so freed once.
             drop(unsafe { Box::from_raw(addr as *mut Snapshot) });
         }
         drop(inst);
@@ -224,6 +242,8 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
     stopTimeDefined: fmi2Boolean,
     stopTime: fmi2Real,
 ) -> fmi2Status {
+    // SAFETY: the contract of every export (module docs); `with_instance` checks `c` against the
+    // live instances, and each pointer argument is NULL-checked before it is read or written.
     unsafe {
         with_instance(c, "fmi2SetupExperiment", |inst| {
             inst.setup_experiment(
@@ -237,21 +257,29 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
+    // SAFETY: the contract of every export (module docs); `with_instance` checks `c` against the
+    // live instances, and each pointer argument is NULL-checked before it is read or written.
     unsafe { with_instance(c, "fmi2EnterInitializationMode", |inst| inst.enter_initialization_mode()) }
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
+    // SAFETY: the contract of every export (module docs); `with_instance` checks `c` against the
+    // live instances, and each pointer argument is NULL-checked before it is read or written.
     unsafe { with_instance(c, "fmi2ExitInitializationMode", |inst| inst.exit_initialization_mode()) }
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
+    // SAFETY: the contract of every export (module docs); `with_instance` checks `c` against the
+    // live instances, and each pointer argument is NULL-checked before it is read or written.
     unsafe { with_instance(c, "fmi2Terminate", |inst| inst.terminate()) }
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
+    // SAFETY: the contract of every export (module docs); `with_instance` checks `c` against the
+    // live instances, and each pointer argument is NULL-checked before it is read or written.
     unsafe { with_instance(c, "fmi2Reset", |inst| inst.reset()) }
 }
 
@@ -266,6 +294,8 @@ macro_rules! getter {
             nvr: usize,
             value: *mut $ty,
         ) -> fmi2Status {
+            // SAFETY: the contract of every export (module docs); `with_instance` checks `c` against the
+            // live instances, and each pointer argument is NULL-checked before it is read or written.
             unsafe {
                 with_instance(c, stringify!($name), |inst| {
                     let Some(vrs) = slice(vr, nvr) else { return null_arg(inst, stringify!($name), "vr") };
@@ -286,6 +316,8 @@ macro_rules! setter {
             nvr: usize,
             value: *const $ty,
         ) -> fmi2Status {
+            // SAFETY: the contract of every export (module docs); `with_instance` checks `c` against the
+            // live instances, and each pointer argument is NULL-checked before it is read or written.
             unsafe {
                 with_instance(c, stringify!($name), |inst| {
                     let Some(vrs) = slice(vr, nvr) else { return null_arg(inst, stringify!($name), "vr") };
@@ -311,6 +343,8 @@ pub unsafe extern "C" fn fmi2GetString(
     nvr: usize,
     value: *mut fmi2String,
 ) -> fmi2Status {
+    // SAFETY: the contract of every export (module docs); `with_instance` checks `c` against the
+    // live instances, and each pointer argument is NULL-checked before it is read or written.
     unsafe {
         with_instance(c, "fmi2GetString", |inst| {
             let Some(vrs) = slice(vr, nvr) else { return null_arg(inst, "fmi2GetString", "vr") };
@@ -329,6 +363,8 @@ pub unsafe extern "C" fn fmi2SetString(
     nvr: usize,
     value: *const fmi2String,
 ) -> fmi2Status {
+    // SAFETY: the contract of every export (module docs); `with_instance` checks `c` against the
+    // live instances, and each pointer argument is NULL-checked before it is read or written.
     unsafe {
         with_instance(c, "fmi2SetString", |inst| {
             let Some(vrs) = slice(vr, nvr) else { return null_arg(inst, "fmi2SetString", "vr") };
@@ -344,6 +380,8 @@ pub unsafe extern "C" fn fmi2SetString(
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
+    // SAFETY: the contract of every export (module docs); `with_instance` checks `c` against the
+    // live instances, and each pointer argument is NULL-checked before it is read or written.
     unsafe {
         with_instance(c, "fmi2GetFMUstate", |inst| {
             if FMUstate.is_null() {
@@ -378,11 +416,14 @@ unsafe fn owned_state<'a>(inst: &Instance, fname: &str, s: fmi2FMUstate) -> Resu
     if !inst.owns_state(s as usize) {
         return Err(inst.refuse_pub(format!("{fname}: FMUstate was not created by this instance or was freed")));
     }
+    // SAFETY: this instance registered `s` (a live Box<Snapshot>) and has not freed it.
     Ok(unsafe { &*(s as *const Snapshot) })
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
+    // SAFETY: the contract of every export (module docs); `with_instance` checks `c` against the
+    // live instances, and each pointer argument is NULL-checked before it is read or written.
     unsafe {
         with_instance(c, "fmi2SetFMUstate", |inst| {
             if let Err(s) = inst.check_use_state("fmi2SetFMUstate") {
@@ -401,6 +442,8 @@ pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstat
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
+    // SAFETY: the contract of every export (module docs); `with_instance` checks `c` against the
+    // live instances, and each pointer argument is NULL-checked before it is read or written.
     unsafe {
         with_instance(c, "fmi2FreeFMUstate", |inst| {
             if let Err(s) = inst.check_use_state("fmi2FreeFMUstate") {
@@ -427,6 +470,8 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     FMUstate: fmi2FMUstate,
     size: *mut usize,
 ) -> fmi2Status {
+    // SAFETY: the contract of every export (module docs); `with_instance` checks `c` against the
+    // live instances, and each pointer argument is NULL-checked before it is read or written.
     unsafe {
         with_instance(c, "fmi2SerializedFMUstateSize", |inst| {
             if let Err(s) = inst.check_use_state("fmi2SerializedFMUstateSize") {
@@ -453,6 +498,8 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     serializedState: *mut fmi2Byte,
     size: usize,
 ) -> fmi2Status {
+    // SAFETY: the contract of every export (module docs); `with_instance` checks `c` against the
+    // live instances, and each pointer argument is NULL-checked before it is read or written.
     unsafe {
         with_instance(c, "fmi2SerializeFMUstate", |inst| {
             if let Err(s) = inst.check_use_state("fmi2SerializeFMUstate") {
@@ -485,6 +532,8 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     size: usize,
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
+    // SAFETY: the contract of every export (module docs); `with_instance` checks `c` against the
+    // live instances, and each pointer argument is NULL-checked before it is read or written.
     unsafe {
         with_instance(c, "fmi2DeSerializeFMUstate", |inst| {
             if let Err(s) = inst.check_use_state("fmi2DeSerializeFMUstate") {
@@ -525,6 +574,8 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     _dvKnown: *const fmi2Real,
     _dvUnknown: *mut fmi2Real,
 ) -> fmi2Status {
+    // SAFETY: the contract of every export (module docs); `with_instance` checks `c` against the
+    // live instances, and each pointer argument is NULL-checked before it is read or written.
     unsafe {
         with_instance(c, "fmi2GetDirectionalDerivative", |inst| {
             inst.unsupported(
@@ -544,6 +595,8 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
     _order: *const fmi2Integer,
     _value: *const fmi2Real,
 ) -> fmi2Status {
+    // SAFETY: the contract of every export (module docs); `with_instance` checks `c` against the
+    // live instances, and each pointer argument is NULL-checked before it is read or written.
     unsafe {
         with_instance(c, "fmi2SetRealInputDerivatives", |inst| {
             inst.unsupported(Call::SetRealInputDerivatives, "fmi2SetRealInputDerivatives", "canInterpolateInputs")
@@ -559,6 +612,8 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
     _order: *const fmi2Integer,
     _value: *mut fmi2Real,
 ) -> fmi2Status {
+    // SAFETY: the contract of every export (module docs); `with_instance` checks `c` against the
+    // live instances, and each pointer argument is NULL-checked before it is read or written.
     unsafe {
         with_instance(c, "fmi2GetRealOutputDerivatives", |inst| {
             inst.unsupported(
@@ -579,16 +634,22 @@ pub unsafe extern "C" fn fmi2DoStep(
     communicationStepSize: fmi2Real,
     _noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
 ) -> fmi2Status {
+    // SAFETY: the contract of every export (module docs); `with_instance` checks `c` against the
+    // live instances, and each pointer argument is NULL-checked before it is read or written.
     unsafe { with_instance(c, "fmi2DoStep", |inst| inst.do_step(currentCommunicationPoint, communicationStepSize)) }
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
+    // SAFETY: the contract of every export (module docs); `with_instance` checks `c` against the
+    // live instances, and each pointer argument is NULL-checked before it is read or written.
     unsafe { with_instance(c, "fmi2CancelStep", |inst| inst.cancel_step()) }
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Status) -> fmi2Status {
+    // SAFETY: the contract of every export (module docs); `with_instance` checks `c` against the
+    // live instances, and each pointer argument is NULL-checked before it is read or written.
     unsafe {
         with_instance(c, "fmi2GetStatus", |inst| {
             if value.is_null() {
@@ -601,6 +662,8 @@ pub unsafe extern "C" fn fmi2GetStatus(c: fmi2Component, s: fmi2StatusKind, valu
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetRealStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Real) -> fmi2Status {
+    // SAFETY: the contract of every export (module docs); `with_instance` checks `c` against the
+    // live instances, and each pointer argument is NULL-checked before it is read or written.
     unsafe {
         with_instance(c, "fmi2GetRealStatus", |inst| {
             if value.is_null() {
@@ -626,6 +689,8 @@ pub unsafe extern "C" fn fmi2GetIntegerStatus(
     s: fmi2StatusKind,
     value: *mut fmi2Integer,
 ) -> fmi2Status {
+    // SAFETY: the contract of every export (module docs); `with_instance` checks `c` against the
+    // live instances, and each pointer argument is NULL-checked before it is read or written.
     unsafe {
         with_instance(c, "fmi2GetIntegerStatus", |inst| {
             if value.is_null() {
@@ -642,6 +707,8 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
     s: fmi2StatusKind,
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
+    // SAFETY: the contract of every export (module docs); `with_instance` checks `c` against the
+    // live instances, and each pointer argument is NULL-checked before it is read or written.
     unsafe {
         with_instance(c, "fmi2GetBooleanStatus", |inst| {
             if value.is_null() {
@@ -667,6 +734,8 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
     s: fmi2StatusKind,
     value: *mut fmi2String,
 ) -> fmi2Status {
+    // SAFETY: the contract of every export (module docs); `with_instance` checks `c` against the
+    // live instances, and each pointer argument is NULL-checked before it is read or written.
     unsafe {
         with_instance(c, "fmi2GetStringStatus", |inst| {
             if value.is_null() {

@@ -1076,7 +1076,7 @@ impl Instance {
                 });
             }
             let has_gait = r.flag("the gait flag")?;
-            let params_now = sim.params().clone();
+            let params_now = *sim.params();
             match (has_gait, sim.input.gait_mut()) {
                 (false, None) => {}
                 (true, Some(g)) => {

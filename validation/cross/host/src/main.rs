@@ -14,6 +14,10 @@
 //! validation/test_cross_platform.py compares it and OUT_FILE with linux64's. Exit code 0
 //! only if every check inside passed.
 
+// A host calls the library's C functions and reads its pointers by nature: unsafe code
+// is allowed here by name, each call under the FMI contract the test itself sets up.
+#![allow(unsafe_code, clippy::undocumented_unsafe_blocks)]
+
 use fmi_sys::fmi2::*;
 use std::ffi::CString;
 use std::ptr::null_mut;
