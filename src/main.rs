@@ -1,92 +1,101 @@
-//! Command-line interface without FMI: `triwheel simulate ...` and `triwheel params`.
+//! Command-line interface without FMI: `triwheel simulate ...`, `triwheel params` and
+//! `triwheel list-params`; `triwheel --help`, `triwheel help SUBCOMMAND` and `--version` (clap).
+//!
+//! Exit status: 0 on success and for help and version, 2 for a usage error (clap's) and for a
+//! bad value (ours, `triwheel: ...` on stderr naming the flag, parameter or file).
 
+use clap::{Args, Parser, Subcommand};
+use std::path::PathBuf;
 use std::process::ExitCode;
 use triwheel::Params;
 
-const USAGE: &str = "usage:
-  triwheel simulate [--params FILE] [--set NAME=VALUE ...] [--stop T] [--dt H] --out FILE.csv
-  triwheel params            print the default parameters (TOML) that --params reads back
-  triwheel list-params       print every parameter name with unit and description";
+/// Walking-mode dynamics of a three-point wheel-legged robot (Antonov & Vorotnikov 2017),
+/// without FMI: simulate to CSV, print the parameters.
+#[derive(Parser)]
+#[command(name = "triwheel", version, subcommand_required = true, arg_required_else_help = true)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
 
-fn fail(msg: impl std::fmt::Display) -> ExitCode {
-    eprintln!("triwheel: {msg}");
-    ExitCode::from(2)
+#[derive(Subcommand)]
+enum Command {
+    /// Simulate and write one CSV row per output time: `time` plus every output
+    // A flag given twice takes its last value, as the hand-rolled parser did (--set adds up).
+    #[command(args_override_self = true)]
+    Simulate(SimulateArgs),
+    /// Print the default parameters (TOML) that `simulate --params` reads back
+    Params,
+    /// Print every parameter, tab-separated: name, unit, default, description
+    ListParams,
+}
+
+#[derive(Args)]
+struct SimulateArgs {
+    /// Parameter file, TOML (or JSON if it ends in .json), e.g. edited from `triwheel params`;
+    /// the defaults without it
+    #[arg(long, value_name = "FILE")]
+    params: Option<PathBuf>,
+    /// Set one parameter by name (see `triwheel list-params`), after --params; repeatable
+    #[arg(long = "set", value_name = "NAME=VALUE")]
+    sets: Vec<String>,
+    /// Stop time in seconds, >= 0 [default: gait.cycle_period × gait.cycles (at least one)]
+    #[arg(long, value_name = "T", allow_hyphen_values = true)]
+    stop: Option<f64>,
+    /// Output step in seconds, > 0: one CSV row every H seconds from time 0
+    #[arg(long, value_name = "H", default_value_t = 1e-3, allow_hyphen_values = true)]
+    dt: f64,
+    /// CSV file to write (created or truncated)
+    #[arg(long, value_name = "FILE.csv")]
+    out: PathBuf,
 }
 
 fn main() -> ExitCode {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    match args.first().map(String::as_str) {
-        Some("params") => {
+    // parse() prints help and version on stdout with status 0, usage errors on stderr with 2.
+    let result = match Cli::parse().command {
+        Command::Params => {
             print!("{}", Params::default().to_toml());
-            ExitCode::SUCCESS
+            Ok(())
         }
-        Some("list-params") => {
+        Command::ListParams => {
             for f in triwheel::params::fields() {
                 println!("{}\t{}\t{}\t{}", f.name, f.unit, f.get(&Params::default()), f.description);
             }
-            ExitCode::SUCCESS
+            Ok(())
         }
-        Some("simulate") => simulate(&args[1..]),
-        _ => fail(USAGE),
+        Command::Simulate(args) => simulate(args),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(msg) => {
+            eprintln!("triwheel: {msg}");
+            ExitCode::from(2)
+        }
     }
 }
 
-fn simulate(args: &[String]) -> ExitCode {
-    let mut params = Params::default();
-    let mut sets = Vec::new();
-    let (mut stop, mut dt, mut out) = (None, 1e-3, None);
-    let mut it = args.iter();
-    while let Some(a) = it.next() {
-        let mut value = |flag: &str| it.next().cloned().ok_or_else(|| format!("{flag} needs a value\n{USAGE}"));
-        let r: Result<(), String> = (|| {
-            match a.as_str() {
-                "--params" => {
-                    params = Params::load(std::path::Path::new(&value("--params")?)).map_err(|e| e.to_string())?
-                }
-                "--set" => sets.push(value("--set")?),
-                "--stop" => {
-                    stop = Some(value("--stop")?.parse::<f64>().map_err(|_| "--stop: not a number".to_string())?)
-                }
-                "--dt" => dt = value("--dt")?.parse::<f64>().map_err(|_| "--dt: not a number".to_string())?,
-                "--out" => out = Some(value("--out")?),
-                other => return Err(format!("unknown argument `{other}`\n{USAGE}")),
-            }
-            Ok(())
-        })();
-        if let Err(e) = r {
-            return fail(e);
-        }
+fn simulate(args: SimulateArgs) -> Result<(), String> {
+    let mut params = match &args.params {
+        Some(path) => Params::load(path).map_err(|e| e.to_string())?,
+        None => Params::default(),
+    };
+    for s in &args.sets {
+        let (name, v) = s.split_once('=').ok_or_else(|| format!("--set expects NAME=VALUE, got `{s}`"))?;
+        params.set_by_name(name.trim(), v).map_err(|e| e.to_string())?;
     }
-    for s in &sets {
-        let Some((name, v)) = s.split_once('=') else { return fail(format!("--set expects NAME=VALUE, got `{s}`")) };
-        if let Err(e) = params.set_by_name(name.trim(), v) {
-            return fail(e);
-        }
-    }
-    if let Err(e) = params.validate() {
-        return fail(e);
-    }
-    let stop = stop.unwrap_or(params.gait.cycle_period * params.gait.cycles.max(1) as f64);
+    params.validate().map_err(|e| e.to_string())?;
+    let stop = args.stop.unwrap_or(params.gait.cycle_period * params.gait.cycles.max(1) as f64);
+    let dt = args.dt;
     if !(dt.is_finite() && dt > 0.0) {
-        return fail(format!("--dt = {dt}: must be positive"));
+        return Err(format!("--dt = {dt}: must be positive"));
     }
     if !(stop.is_finite() && stop >= 0.0) {
-        return fail(format!("--stop = {stop}: must not be negative"));
+        return Err(format!("--stop = {stop}: must not be negative"));
     }
-    let Some(out) = out else { return fail(format!("--out FILE.csv is required\n{USAGE}")) };
-    let file = match std::fs::File::create(&out) {
-        Ok(f) => f,
-        Err(e) => return fail(format!("{out}: {e}")),
-    };
+    let out = &args.out;
+    let file = std::fs::File::create(out).map_err(|e| format!("{}: {e}", out.display()))?;
     let mut w = std::io::BufWriter::new(file);
-    match triwheel::simulate_to_csv(&params, stop, dt, &mut w) {
-        Ok(()) => {
-            use std::io::Write;
-            if let Err(e) = w.flush() {
-                return fail(format!("{out}: {e}"));
-            }
-            ExitCode::SUCCESS
-        }
-        Err(e) => fail(e),
-    }
+    triwheel::simulate_to_csv(&params, stop, dt, &mut w).map_err(|e| e.to_string())?;
+    use std::io::Write;
+    w.flush().map_err(|e| format!("{}: {e}", out.display()))
 }
