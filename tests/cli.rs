@@ -1,5 +1,5 @@
 //! The command-line interface: params round trip through a file, the CSV header is the output
-//! table, bad values exit with status 2 and name the culprit.
+//! table, bad values exit with status 2 and name the culprit, help and version exit 0.
 
 use std::process::Command;
 
@@ -48,4 +48,85 @@ fn bad_values_exit_2_with_the_parameter_named() {
         let err = String::from_utf8_lossy(&out.stderr);
         assert!(err.contains(needle), "{args:?}: {err}");
     }
+}
+
+fn stdout(out: &std::process::Output) -> String {
+    String::from_utf8_lossy(&out.stdout).into_owned()
+}
+
+#[test]
+fn help_and_version_exit_0() {
+    for args in [vec!["--help"], vec!["help"]] {
+        let out = triwheel().args(&args).output().unwrap();
+        assert_eq!(out.status.code(), Some(0), "{args:?}");
+        let text = stdout(&out);
+        for sub in ["Usage", "simulate", "params", "list-params"] {
+            assert!(text.contains(sub), "{args:?} lacks {sub}: {text}");
+        }
+    }
+    let out = triwheel().arg("--version").output().unwrap();
+    assert_eq!(out.status.code(), Some(0));
+    assert_eq!(stdout(&out).trim(), format!("triwheel {}", env!("CARGO_PKG_VERSION")));
+
+    for args in [vec!["simulate", "--help"], vec!["help", "simulate"]] {
+        let out = triwheel().args(&args).output().unwrap();
+        assert_eq!(out.status.code(), Some(0), "{args:?}");
+        let text = stdout(&out);
+        for flag in ["--params", "--set", "--stop", "--dt", "--out", "seconds"] {
+            assert!(text.contains(flag), "{args:?} lacks {flag}: {text}");
+        }
+    }
+}
+
+#[test]
+fn usage_errors_and_bad_values_exit_2() {
+    for (args, needle) in [
+        (vec![], "Usage"),
+        (vec!["nosuch"], "nosuch"),
+        (vec!["simulate", "--set", "contact.k", "--out", "/dev/null"], "--set expects NAME=VALUE, got `contact.k`"),
+        (vec!["simulate", "--set", "no.such.param=1", "--out", "/dev/null"], "no.such.param"),
+        (vec!["simulate", "--dt", "-1", "--out", "/dev/null"], "--dt = -1: must be positive"),
+        (vec!["simulate", "--dt", "0", "--out", "/dev/null"], "--dt = 0: must be positive"),
+        (vec!["simulate", "--stop", "-0.5", "--out", "/dev/null"], "--stop = -0.5: must not be negative"),
+        (vec!["simulate", "--dt", "fast", "--out", "/dev/null"], "--dt"),
+        (vec!["simulate", "--stop", "soon", "--out", "/dev/null"], "--stop"),
+        (vec!["simulate", "--params", "/nonexistent/p.toml", "--out", "/dev/null"], "/nonexistent/p.toml"),
+        (vec!["simulate", "--stop", "0", "--out", "/nonexistent/run.csv"], "/nonexistent/run.csv"),
+        (vec!["simulate", "--bogus", "--out", "/dev/null"], "--bogus"),
+    ] {
+        let out = triwheel().args(&args).output().unwrap();
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.contains(needle), "{args:?}: {err}");
+    }
+}
+
+#[test]
+fn short_run_writes_one_row_per_step_including_both_ends() {
+    let csv = std::env::temp_dir().join(format!("triwheel-cli-short-{}.csv", std::process::id()));
+    let out = triwheel().args(["simulate", "--stop", "0.01", "--out"]).arg(&csv).output().unwrap();
+    assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
+    let text = std::fs::read_to_string(&csv).unwrap();
+    std::fs::remove_file(&csv).unwrap();
+    let mut lines = text.lines();
+    assert!(lines.next().unwrap().starts_with("time,"));
+    // The default --dt is 1e-3: t = 0, 0.001, ..., 0.01, the stop time exactly.
+    let times: Vec<f64> = lines.map(|l| l.split(',').next().unwrap().parse().unwrap()).collect();
+    assert_eq!(times.len(), 11);
+    assert_eq!(times[0], 0.0);
+    assert_eq!(times[10], 0.01);
+}
+
+#[test]
+fn a_flag_given_twice_takes_the_last_value() {
+    let csv = std::env::temp_dir().join(format!("triwheel-cli-twice-{}.csv", std::process::id()));
+    let st = triwheel()
+        .args(["simulate", "--stop", "1", "--stop", "0.002", "--dt", "0.5", "--dt", "0.001", "--out"])
+        .arg(&csv)
+        .status()
+        .unwrap();
+    assert!(st.success());
+    let rows = std::fs::read_to_string(&csv).unwrap().lines().count();
+    std::fs::remove_file(&csv).unwrap();
+    assert_eq!(rows, 1 + 3);
 }
