@@ -6,6 +6,7 @@ the same model), so both are built here from the same sources, never taken from 
 """
 
 import csv
+import shutil
 import subprocess
 from pathlib import Path
 
@@ -26,6 +27,21 @@ def fmu_path():
     path = ROOT / "target" / "fmu" / "TriWheel.fmu"
     assert path.is_file()
     return str(path)
+
+
+@pytest.fixture(scope="module")
+def fmu_copy(tmp_path_factory):
+    """A private copy of the already built target/fmu/TriWheel.fmu, one per test module,
+    neither built nor rebuilt here. For modules that compare runs of one copy with each other
+    rather than the FMU's numbers (the study tests): the model may be changed in parallel,
+    and the copy cannot change under them when the FMU is rebuilt meanwhile. Such a module
+    overrides `fmu_path` with it."""
+    src = ROOT / "target" / "fmu" / "TriWheel.fmu"
+    if not src.is_file():
+        pytest.skip(f"{src} not built")
+    dst = tmp_path_factory.mktemp("fmu") / "TriWheel.fmu"
+    shutil.copyfile(src, dst)
+    return str(dst)
 
 
 def read_csv(path):

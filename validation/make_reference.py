@@ -39,11 +39,14 @@ import numpy as np
 import pinocchio as pin
 from fmpy import read_model_description, simulate_fmu
 
+# Sibling modules of validation/: on sys.path when this runs as a script (the script's own
+# directory comes first) and, for the tests that import this table, by pytest's `pythonpath`
+# (validation/pyproject.toml).
+from pinocchio_model import LEGS, LINKS, TriWheelPinocchio, read_parameters
+from pointwise import state_at  # the same state reconstruction as the tests
+
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parent
-sys.path.insert(0, str(HERE))
-
-from pinocchio_model import LEGS, LINKS, TriWheelPinocchio, read_parameters  # noqa: E402
 
 STOP_TIME = 4.6
 OUTPUT_INTERVAL = 1e-3
@@ -113,8 +116,6 @@ def parameters_of(fmu, start_values):
 
 
 def check_against_pinocchio(params, res, gate):
-    from test_pinocchio_pointwise import state_at  # same state reconstruction as the test
-
     model = TriWheelPinocchio(params)
     run = {n: np.asarray(res[n], dtype=float) for n in res.dtype.names}
     worst = {"foot_m": 0.0, "force_N": 0.0, "tau_Nm": 0.0}

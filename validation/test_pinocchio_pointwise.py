@@ -5,7 +5,8 @@ The default experiment (0..4.6 s, 1 ms outputs) runs once under fmpy. At every o
 state (platform pose and twist, joint q/qd/qdd) is read back from the outputs, the contact
 points and forces are recomputed with the reference ground law, and the joint load torques with
 rnea + crba (dynamics.md §1.3). Outputs are doubles, so the state is reconstructed exactly and
-the tolerances are at round-off level.
+the tolerances are at round-off level (the state reconstruction, the comparison and the
+tolerances are in pointwise.py, shared with the other Pinocchio checks).
 """
 
 from pathlib import Path
@@ -16,14 +17,11 @@ import pytest
 from fmpy import read_model_description, simulate_fmu
 
 from make_reference import load_profile
-from pinocchio_model import LEGS, LINKS, State, TriWheelPinocchio, read_parameters
+from pinocchio_model import LEGS, LINKS, TriWheelPinocchio, read_parameters
+from pointwise import AXES, TOL_FOOT, TOL_FORCE, TOL_TAU, compare, state_at
 
 STOP_TIME = 4.6
 OUTPUT_INTERVAL = 1e-3
-TOL_FOOT = 1e-9  # m
-TOL_FORCE = 1e-8  # N
-TOL_TAU = 1e-8  # N.m
-AXES = ("x", "y", "z")
 
 
 @pytest.fixture(scope="session")
@@ -40,20 +38,6 @@ def reference_model(fmu_path):
     return TriWheelPinocchio.from_fmu(fmu_path)
 
 
-def state_at(run, k):
-    g = lambda name: run[name][k]
-    per_joint = lambda what: np.array([[g(f"leg[{i}].joint[{j}].{what}") for j in LINKS] for i in LEGS])
-    return State(
-        position=np.array([g("body.x"), g("body.y"), g("body.z")]),
-        euler=np.array([g("body.roll"), g("body.pitch"), g("body.yaw")]),
-        velocity=np.array([g("body.vx"), g("body.vy"), g("body.vz")]),
-        omega=np.array([g("body.wx"), g("body.wy"), g("body.wz")]),
-        q=per_joint("q"),
-        qd=per_joint("qd"),
-        qdd=per_joint("qdd"),
-    )
-
-
 @pytest.fixture(scope="session")
 def reference_values(default_run, reference_model):
     """Reference value of every compared signal at every output time (name -> array)."""
@@ -68,25 +52,6 @@ def reference_values(default_run, reference_model):
             for b, j in enumerate(LINKS):
                 ref.setdefault(f"leg[{i}].joint[{j}].tau", np.empty(n))[k] = r.tau[a, b]
     return ref
-
-
-def compare(run, ref, names, tol, unit, what="Pinocchio reference"):
-    """Max error per signal; fails naming, for each bad signal, the worst time, the FMU value,
-    the reference and the tolerance."""
-    t = run["time"]
-    failures, report = [], []
-    for name in names:
-        err = np.abs(run[name] - ref[name])
-        k = int(np.argmax(err))
-        report.append(f"{name}: max |err| = {err[k]:.3e} {unit} at t = {t[k]:.3f} s")
-        if not err[k] <= tol:  # also catches NaN
-            failures.append(
-                f"{name} at t = {t[k]:.6f} s: FMU {float(run[name][k])!r} {unit}, {what} "
-                f"{float(ref[name][k])!r} {unit}, |err| = {err[k]:.3e} > tolerance {tol:g} {unit} "
-                f"({int(np.sum(~(err <= tol)))} of {len(t)} samples out of tolerance)"
-            )
-    print("\n" + "\n".join(report))
-    assert not failures, "\n".join(failures)
 
 
 def test_enough_states_with_and_without_contact(default_run, reference_values):

@@ -16,7 +16,7 @@ import pytest
 from fmpy import read_model_description, simulate_fmu
 
 from pinocchio_model import LEGS, LINKS, TriWheelPinocchio, read_parameters
-from test_pinocchio_pointwise import AXES, TOL_FORCE, TOL_FOOT, TOL_TAU, compare, state_at
+from pointwise import AXES, TOL_FORCE, TOL_FOOT, TOL_TAU, compare, state_at
 
 SEED = 20261212
 N_RUNS = 3

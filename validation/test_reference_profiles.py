@@ -18,7 +18,7 @@ from fmpy import read_model_description, simulate_fmu
 
 from make_reference import OUTPUT_INTERVAL, SETTINGS, STOP_TIME, load_profile
 from pinocchio_model import read_parameters
-from test_pinocchio_pointwise import compare
+from pointwise import compare
 
 REFERENCE_DIR = Path(__file__).resolve().parent / "reference"
 CONTACT_SETTINGS = ["contact_soft", "contact_stiff"]

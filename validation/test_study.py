@@ -46,19 +46,10 @@ def spec(fmu_path, name="grid"):
 
 
 @pytest.fixture(scope="module")
-def fmu_path(tmp_path_factory):
-    """A private copy of the already built target/fmu/TriWheel.fmu (overrides conftest's
-    fixture, which rebuilds it): the model is being changed in parallel, so these tests
-    neither build it nor assume its numbers - they compare runs of one copy with each other,
-    and the copy cannot change under them when the FMU is rebuilt meanwhile."""
-    import shutil
-    from pathlib import Path
-    src = Path(__file__).resolve().parent.parent / "target" / "fmu" / "TriWheel.fmu"
-    if not src.is_file():
-        pytest.skip(f"{src} not built")
-    dst = tmp_path_factory.mktemp("fmu") / "TriWheel.fmu"
-    shutil.copyfile(src, dst)
-    return str(dst)
+def fmu_path(fmu_copy):
+    """A private copy of the already built FMU (conftest's fmu_copy), overriding conftest's
+    fmu_path, which rebuilds it: these tests compare runs of one copy with each other."""
+    return fmu_copy
 
 
 @pytest.fixture(scope="module")

@@ -15,9 +15,15 @@ import pytest
 
 from study import SpecError, load_results, run_study
 from study import sensitivity, spec as spec_mod, store
-from test_study import fmu_path  # noqa: F401  (a private copy of the built FMU, not rebuilt)
 
 HERE = Path(__file__).resolve().parent
+
+
+@pytest.fixture(scope="module")
+def fmu_path(fmu_copy):
+    """A private copy of the already built FMU (conftest's fmu_copy), not rebuilt, as in
+    test_study.py."""
+    return fmu_copy
 
 
 def problems(d, fmu):
