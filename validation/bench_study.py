@@ -57,12 +57,14 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("n", nargs="?", type=int, default=60)
     ap.add_argument("--chunk", type=int, help="fixed chunk size (default adaptive)")
-    ap.add_argument("--workers", type=int, nargs="*", default=[1, 2], help="worker counts of the N-point study (none: skip it)")
+    ap.add_argument("--workers", type=int, nargs="*", default=[1, 2],
+                    help="worker counts of the N-point study (none: skip it)")
     ap.add_argument("--sobol", type=int, help="also a Sobol' study of N base samples on 2 workers")
     ap.add_argument("--skip-inprocess", action="store_true")
     a = ap.parse_args()
     import os
-    print("load average before (1, 5, 15 min): %.2f %.2f %.2f on %d cores" % (*os.getloadavg(), os.cpu_count()))
+    load = " ".join(f"{x:.2f}" for x in os.getloadavg())
+    print(f"load average before (1, 5, 15 min): {load} on {os.cpu_count()} cores")
     tmp = Path(tempfile.mkdtemp(prefix="triwheel-bench-"))
     try:
         fmu = tmp / "TriWheel.fmu"
@@ -113,7 +115,10 @@ def main():
                 walls[name].append(time.perf_counter() - w)
                 cpus[name].append(time.thread_time() - c)
         fresh_s = timed(fresh, 3)
-        ms = lambda xs: f"{statistics.median(xs) * 1e3:.0f} (min {min(xs) * 1e3:.0f})"
+
+        def ms(xs):
+            return f"{statistics.median(xs) * 1e3:.0f} (min {min(xs) * 1e3:.0f})"
+
         print("in-process, one default cycle (4.6 s at 1 ms) incl. metrics, median (min) of 6 interleaved:")
         print(f"  lean loop     {ms(walls['lean'])} ms/run wall, {ms(cpus['lean'])} ms/run CPU")
         print(f"  simulate_fmu  {ms(walls['cached'])} ms/run wall, {ms(cpus['cached'])} ms/run CPU "
@@ -128,8 +133,9 @@ def main():
 
 def studies(a, study, fmu):
     import os
-    from distributed import Client, LocalCluster
+
     import dask
+    from distributed import Client, LocalCluster
     runs = [(w, study) for w in a.workers]
     if a.sobol:
         runs.append((2, spec_mod.from_dict(sobol_spec(a.sobol, str(fmu)))))
@@ -157,7 +163,7 @@ def studies(a, study, fmu):
               f"worker-side run {df['wall_time'].mean() * 1e3:.0f} ms wall, {df['cpu_time'].mean() * 1e3:.0f} ms CPU; "
               f"Dask + driver beyond the worker-side run {(per_run - df['wall_time'].mean()) * 1e3:+.0f} ms/run; "
               f"1000 points -> {start + 1000 / rate:.0f} s")
-    print("load average after: %.2f %.2f %.2f" % os.getloadavg())
+    print("load average after: " + " ".join(f"{x:.2f}" for x in os.getloadavg()))
 
 
 if __name__ == "__main__":

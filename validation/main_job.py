@@ -74,13 +74,13 @@ def main(argv: list[str] | None = None) -> int:
     import matplotlib.pyplot as plt
 
     def mark(ax):
-        for i, ev in events.items():
+        for ev in events.values():
             for up, down in ev:
                 ax.axvline(up, color="0.6", ls="--", lw=0.8)
                 ax.axvline(down, color="0.6", ls=":", lw=0.8)
 
     fig5, axes = plt.subplots(3, 1, figsize=(8, 8), sharex=True)
-    for ax, i in zip(axes, LEGS):
+    for ax, i in zip(axes, LEGS, strict=True):
         for j in (1, 2, 3):
             ax.plot(t, np.degrees(res[f"leg[{i}].joint[{j}].q"]), label=f"q{j}")
         mark(ax)
@@ -97,7 +97,7 @@ def main(argv: list[str] | None = None) -> int:
     if ref_path.exists():
         ref = np.genfromtxt(ref_path, delimiter=",", names=True, deletechars="")
     fig6, axes = plt.subplots(3, 1, figsize=(8, 8), sharex=True)
-    for ax, j in zip(axes, (1, 2, 3)):
+    for ax, j in zip(axes, (1, 2, 3), strict=True):
         name = f"leg[2].joint[{j}].tau"
         ax.plot(t, res[name], label="TriWheel.fmu")
         if ref is not None and name in ref.dtype.names:
@@ -122,7 +122,8 @@ def main(argv: list[str] | None = None) -> int:
         for j in (1, 2, 3):
             tau = res[f"leg[{i}].joint[{j}].tau"]
             qd = res[f"leg[{i}].joint[{j}].qd"]
-            print(f"leg[{i}].joint[{j}]   {np.max(np.abs(tau)):12.4f}   {math.sqrt(np.mean(tau**2)):13.4f}   {np.max(np.abs(tau * qd)):14.4f}")
+            print(f"leg[{i}].joint[{j}]   {np.max(np.abs(tau)):12.4f}   {math.sqrt(np.mean(tau**2)):13.4f}   "
+                  f"{np.max(np.abs(tau * qd)):14.4f}")
     pen = max(float(np.max(res[f"leg[{i}].contact.penetration"])) for i in LEGS)
     slip = {}
     for i in LEGS:

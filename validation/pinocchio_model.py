@@ -75,7 +75,9 @@ def euler_zyx_to_matrix(roll, pitch, yaw):
 
 
 def inertia_tensor(p, prefix):
-    g = lambda k: p[f"{prefix}.inertia.{k}"]
+    def g(k: str) -> float:
+        return p[f"{prefix}.inertia.{k}"]
+
     return np.array(
         [
             [g("xx"), g("xy"), g("xz")],

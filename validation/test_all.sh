@@ -6,6 +6,9 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 bash validation/setup.sh
+# Lint the Python side first (seconds; ruff pinned in requirements.txt, configured with pytest's
+# options in validation/pyproject.toml).
+.venv/bin/ruff check validation
 # The C-ABI host test loads target/release/libtriwheel.so: build it (and the CLI) first.
 cargo build --release --workspace
 cargo test --release --workspace

@@ -103,7 +103,8 @@ def assert_same_bits(a, b, names, what):
 @pytest.fixture(scope="module")
 def linux64(hosts, unpacked, variables, tmp_path_factory):
     out = tmp_path_factory.mktemp("linux64") / "outputs.bin"
-    lines = run_host([], hosts / "linux64" / "triwheel-xhost", "binaries/linux64/TriWheel.so", unpacked, variables, str(out))
+    lines = run_host([], hosts / "linux64" / "triwheel-xhost", "binaries/linux64/TriWheel.so", unpacked, variables,
+                     str(out))
     return lines, read_outputs(out, variables[1])
 
 

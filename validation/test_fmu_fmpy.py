@@ -23,7 +23,9 @@ def assert_close(a, b, rtol, what, scale=None):
     a, b = np.atleast_1d(np.asarray(a, dtype=float)), np.atleast_1d(np.asarray(b, dtype=float))
     err = np.abs(a - b) / (1.0 + np.abs(b) if scale is None else scale)
     k = int(np.argmax(err)) if err.size else 0
-    assert err.size == 0 or err[k] <= rtol, f"{what}: relative error {err[k]:.3e} at index {k} ({a.flat[k]!r} vs {b.flat[k]!r})"
+    assert err.size == 0 or err[k] <= rtol, (
+        f"{what}: relative error {err[k]:.3e} at index {k} ({a.flat[k]!r} vs {b.flat[k]!r})"
+    )
 
 
 def test_validate_fmu_reports_no_problem(fmu_path):
@@ -96,7 +98,8 @@ def test_odd_step_sizes_agree(fmu_path, fmpy_1ms, h):
     for name in output_names(fmu_path):
         if not any(s in name for s in STIFF) and not name.endswith(".active"):
             scale = 1.0 + float(np.max(np.abs(fmpy_1ms[name])))
-            assert_close(a[name], b[name], VELOCITY_RTOL if name in VELOCITIES else GRID_RTOL, f"h = {h}: {name}", scale)
+            rtol = VELOCITY_RTOL if name in VELOCITIES else GRID_RTOL
+            assert_close(a[name], b[name], rtol, f"h = {h}: {name}", scale)
             worst = max(worst, float(np.max(np.abs(a[name] - b[name]))) / scale)
     print(f"h = {h}: largest difference to the 1 ms run relative to each output's range: {worst:.3e}")
 
@@ -104,8 +107,11 @@ def test_odd_step_sizes_agree(fmu_path, fmpy_1ms, h):
 def test_one_single_step(fmu_path, fmpy_1ms):
     r = columns(simulate_fmu(fmu_path, output_interval=STOP))
     assert len(r["time"]) == 2 and r["time"][-1] == pytest.approx(STOP)
-    for name in ["body.x", "body.y", "body.z", "body.roll", "body.pitch", "body.yaw", "leg[1].joint[2].q", "com.x", "work.actuators"]:
-        assert_close(r[name][-1], fmpy_1ms[name][-1], GRID_RTOL, f"single step: {name}", 1.0 + float(np.max(np.abs(fmpy_1ms[name]))))
+    names = ["body.x", "body.y", "body.z", "body.roll", "body.pitch", "body.yaw", "leg[1].joint[2].q", "com.x",
+             "work.actuators"]
+    for name in names:
+        scale = 1.0 + float(np.max(np.abs(fmpy_1ms[name])))
+        assert_close(r[name][-1], fmpy_1ms[name][-1], GRID_RTOL, f"single step: {name}", scale)
 
 
 def test_reset_loop_reuses_one_instance(fmu_path):
@@ -120,7 +126,8 @@ def test_reset_loop_reuses_one_instance(fmu_path):
         for k in [0, 1, 0, 1]:
             fmu.reset()
             start = {"contact.k": 2e5} if k else {}
-            runs.append(columns(simulate_fmu(unzipdir, model_description=md, fmu_instance=fmu, stop_time=0.3, output_interval=1e-3, start_values=start)))
+            runs.append(columns(simulate_fmu(unzipdir, model_description=md, fmu_instance=fmu, stop_time=0.3,
+                                             output_interval=1e-3, start_values=start)))
         for name in ["body.z", "leg[2].joint[3].tau", "leg[1].contact.fz"]:
             assert np.array_equal(runs[0][name], runs[2][name]), name
             assert np.array_equal(runs[1][name], runs[3][name]), name
@@ -140,7 +147,8 @@ def test_fmu_state_serialization_under_fmpy(fmu_path):
     whole = columns(simulate_fmu(unzipdir, stop_time=0.4, output_interval=1e-3))
     fmu = instantiate_fmu(unzipdir, md, fmi_type="CoSimulation")
     try:
-        first = simulate_fmu(unzipdir, model_description=md, fmu_instance=fmu, stop_time=0.2, output_interval=1e-3, terminate=False, set_stop_time=False)
+        first = simulate_fmu(unzipdir, model_description=md, fmu_instance=fmu, stop_time=0.2, output_interval=1e-3,
+                             terminate=False, set_stop_time=False)
         state = fmu.serializeFMUstate(fmu.getFMUstate())
     finally:
         fmu.freeInstance()
@@ -165,7 +173,8 @@ def fmpy_on_nanosecond_grid(fmu_path, names, every):
     md = read_model_description(fmu_path)
     vr = {v.name: v.valueReference for v in md.modelVariables}
     unzipdir = extract(fmu_path)
-    fmu = FMU2Slave(guid=md.guid, unzipDirectory=unzipdir, modelIdentifier=md.coSimulation.modelIdentifier, instanceName="grid")
+    fmu = FMU2Slave(guid=md.guid, unzipDirectory=unzipdir, modelIdentifier=md.coSimulation.modelIdentifier,
+                    instanceName="grid")
     try:
         fmu.instantiate()
         fmu.setupExperiment(startTime=0.0)
@@ -176,7 +185,7 @@ def fmpy_on_nanosecond_grid(fmu_path, names, every):
             t = (k * 1_000_000) / 1e9
             fmu.doStep(currentCommunicationPoint=t, communicationStepSize=((k + 1) * 1_000_000) / 1e9 - t)
             if (k + 1) % every == 0 or k + 1 == 4600:
-                out[k + 1] = dict(zip(names, fmu.getReal([vr[n] for n in names])))
+                out[k + 1] = dict(zip(names, fmu.getReal([vr[n] for n in names]), strict=True))
         fmu.terminate()
     finally:
         fmu.freeInstance()
@@ -208,7 +217,7 @@ def test_libcosimpy_gives_the_same_outputs(fmu_path):
         assert execution.step(), f"libcosim step {k} failed"
         if k in reference:
             values = observer.last_real_values(slave, vrs)
-            for name, v in zip(reals, values):
+            for name, v in zip(reals, values, strict=True):
                 assert_close(v, reference[k][name], 1e-12, f"libcosim t = {k} ms: {name}")
             compared += 1
     assert compared == 19

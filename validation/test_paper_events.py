@@ -99,7 +99,8 @@ def check(run, events_list, order, k, what):
     for label, when in events_list:
         r = ratios(run, order, when)
         table.append(f"{label} at {when:.3f} s: " + ", ".join(f"joint[{j}] {r[j]:.1f}" for j in r))
-        bad += [f"{label} at {when:.3f} s, leg[2].joint[{j}].tau: ratio {r[j]:.2f} <= K = {k}" for j in r if not r[j] > k]
+        bad += [f"{label} at {when:.3f} s, leg[2].joint[{j}].tau: ratio {r[j]:.2f} <= K = {k}"
+                for j in r if not r[j] > k]
     print(f"\n{what} ratios (max near event / median):\n" + "\n".join(table))
     assert not bad, f"{what}: no abrupt change\n" + "\n".join(bad) + "\nmeasured:\n" + "\n".join(table)
 

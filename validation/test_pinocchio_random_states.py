@@ -16,7 +16,7 @@ import pytest
 from fmpy import read_model_description, simulate_fmu
 
 from pinocchio_model import LEGS, LINKS, TriWheelPinocchio, read_parameters
-from pointwise import AXES, TOL_FORCE, TOL_FOOT, TOL_TAU, compare, state_at
+from pointwise import AXES, TOL_FOOT, TOL_FORCE, TOL_TAU, compare, state_at
 
 SEED = 20261212
 N_RUNS = 3
@@ -122,15 +122,15 @@ def test_runs_leave_the_gait(random_runs, gait_start, fmu_path):
 
 
 def test_contact_points(random_runs, random_references):
-    for (_, run, _), ref in zip(random_runs, random_references):
+    for (_, run, _), ref in zip(random_runs, random_references, strict=True):
         compare(run, ref, [f"leg[{i}].foot.{ax}" for i in LEGS for ax in AXES], TOL_FOOT, "m")
 
 
 def test_contact_forces(random_runs, random_references):
-    for (_, run, _), ref in zip(random_runs, random_references):
+    for (_, run, _), ref in zip(random_runs, random_references, strict=True):
         compare(run, ref, [f"leg[{i}].contact.f{ax}" for i in LEGS for ax in AXES], TOL_FORCE, "N")
 
 
 def test_joint_torques(random_runs, random_references):
-    for (_, run, _), ref in zip(random_runs, random_references):
+    for (_, run, _), ref in zip(random_runs, random_references, strict=True):
         compare(run, ref, [f"leg[{i}].joint[{j}].tau" for i in LEGS for j in LINKS], TOL_TAU, "N.m")

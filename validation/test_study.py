@@ -11,8 +11,7 @@ import numpy as np
 import pytest
 from fmpy import simulate_fmu
 
-from study import load_results, metric, run_study
-from study import metrics, spec as spec_mod
+from study import load_results, metric, metrics, run_study, spec as spec_mod
 
 GROUPS = list(spec_mod.DEFAULT_GROUPS)
 
@@ -325,6 +324,7 @@ def remote_cluster(tmp_path):
                                        "--local-directory", str(tmp_path / "worker-local")],
                                       cwd=wd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL))
         import json
+
         from distributed import Client
         address = json.loads(sched_file.read_text())["address"]
         with Client(address) as c:
@@ -344,6 +344,7 @@ def remote_cluster(tmp_path):
 def test_remote_worker_gets_package_and_fmu_shipped(fmu_path, remote_cluster, tmp_path):
     import importlib.util
     import os
+
     from distributed import Client
     with Client(remote_cluster) as c:
         assert all(v is None for v in c.run(lambda: importlib.util.find_spec("study")).values())
@@ -432,6 +433,7 @@ def test_lean_loop_follows_fmpy_through_discards(fmu_path):
     step; with it: one last row at fmi2LastSuccessfulTime. Same rows from both loops."""
     from fmpy import read_model_description
     from fmpy.simulation import simulateCS
+
     from study.lean import Runner
     md = read_model_description(fmu_path)
     names = ["body.z", "leg[2].joint[3].tau"]
@@ -566,6 +568,7 @@ def test_custom_metrics_and_recorded_outputs(fmu_path, client, tmp_path):
     # the spec, scenario, FMU identity and tool versions travel with the results
     import hashlib
     from importlib.metadata import version
+
     from fmpy import read_model_description
     with open(fmu_path, "rb") as f:
         assert meta["fmu"]["sha256"] == hashlib.sha256(f.read()).hexdigest()
@@ -619,8 +622,7 @@ def test_sobol_and_morris_known_answer_on_the_fmu(sensitivity_runs, fmu_path):
 
 
 def test_report_renders_with_units(sensitivity_runs, tmp_path):
-    from study import plot, write_report
-    from study import sensitivity as sens
+    from study import plot, sensitivity as sens, write_report
     s, _, out = sensitivity_runs["sobol"]
     df = load_results(out)
     page = write_report(df, tmp_path / "report", metrics=["z0", "leg[2].joint[3].tau.peak"])

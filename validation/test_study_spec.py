@@ -13,8 +13,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from study import SpecError, load_results, run_study
-from study import sensitivity, spec as spec_mod, store
+from study import SpecError, load_results, run_study, sensitivity, spec as spec_mod, store
 
 HERE = Path(__file__).resolve().parent
 

@@ -16,10 +16,16 @@ import numpy as np
 import pytest
 from fmpy import read_model_description, simulate_fmu
 
-from trajectory_reference import (
-    TrajectoryReference, TriWheelPinocchio, exact_events, grid_events, initial_base_state, joint_motion, joint_columns,
-)
 from pinocchio_model import LEGS, LINKS
+from trajectory_reference import (
+    TrajectoryReference,
+    TriWheelPinocchio,
+    exact_events,
+    grid_events,
+    initial_base_state,
+    joint_columns,
+    joint_motion,
+)
 
 STOP_TIME = 4.6
 COMPARE_STOP = 4.6
@@ -69,9 +75,10 @@ def test_interpolated_joint_motion_matches_finer_fmu_run(fmu_path, motion_run):
     cols = {w: joint_columns({n: np.asarray(fine[n], float) for n in fine.dtype.names}, w) for w in worst}
     for k in range(1, len(t) - 1, 7):
         vals = motion(t[k])
-        for w, v in zip(worst, vals):
+        for w, v in zip(worst, vals, strict=True):
             worst[w] = max(worst[w], float(np.max(np.abs(v - cols[w][k]))))
-    print(f"\nquintic Hermite between {MOTION_DT * 1e3:g} ms samples vs FMU at {MOTION_DT / 4 * 1e3:g} ms: max |err| q {worst['q']:.2e} rad, qd {worst['qd']:.2e} rad/s, "
+    print(f"\nquintic Hermite between {MOTION_DT * 1e3:g} ms samples vs FMU at {MOTION_DT / 4 * 1e3:g} ms: "
+          f"max |err| q {worst['q']:.2e} rad, qd {worst['qd']:.2e} rad/s, "
           f"qdd {worst['qdd']:.2e} rad/s2")
     assert worst["q"] <= TOL_INTERP_Q, f"interpolated q: max |err| {worst['q']:.3e} rad > tolerance {TOL_INTERP_Q} rad"
 

@@ -79,7 +79,9 @@ def joint_motion(run):
 
 def initial_base_state(run, k=0):
     """Free-flyer (q[:7], v[:6]) from the FMU's platform outputs at sample k."""
-    g = lambda n: float(run[n][k])
+    def g(n: str) -> float:
+        return float(run[n][k])
+
     R = euler_zyx_to_matrix(g("body.roll"), g("body.pitch"), g("body.yaw"))
     pos = np.array([g("body.x"), g("body.y"), g("body.z")])
     vel = np.array([g("body.vx"), g("body.vy"), g("body.vz")])
@@ -300,7 +302,9 @@ class TrajectoryReference:
     def state(self, run, k, yk):
         """The reference platform state yk with the FMU's joint samples k, in FMU conventions."""
         R = quat_to_matrix(yk[3:7])
-        per_joint = lambda what: np.array([[run[f"leg[{i}].joint[{j}].{what}"][k] for j in LINKS] for i in LEGS])
+        def per_joint(what: str) -> np.ndarray:
+            return np.array([[run[f"leg[{i}].joint[{j}].{what}"][k] for j in LINKS] for i in LEGS])
+
         return State(
             position=yk[:3].copy(), euler=matrix_to_euler(R), velocity=R @ yk[7:10], omega=R @ yk[10:13],
             q=per_joint("q"), qd=per_joint("qd"), qdd=per_joint("qdd"),
@@ -311,7 +315,9 @@ class TrajectoryReference:
         contact points, platform position and Euler angles)."""
         n = len(traj.t)
         ref = {}
-        put = lambda name, k, val: ref.setdefault(name, np.full(n, np.nan)).__setitem__(k, val)
+        def put(name: str, k: int, val: float) -> None:
+            ref.setdefault(name, np.full(n, np.nan))[k] = val
+
         for k in range(n):
             if np.isnan(traj.y[k, 0]):
                 continue

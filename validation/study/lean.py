@@ -45,8 +45,7 @@ from math import isclose
 import numpy as np
 from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import fmi2Discard, fmi2LastSuccessfulTime, fmi2Terminated, fmi2Warning
-from fmpy.simulation import (apply_start_values, settable_in_initialization_mode,
-                             settable_in_instantiated)
+from fmpy.simulation import apply_start_values, settable_in_initialization_mode, settable_in_instantiated
 
 # fmi2GetReal(component, const vr*, size_t n, fmi2Real* value) called with plain addresses,
 # so a row of the result array can be written without building a ctypes object per step.

@@ -52,6 +52,7 @@ LEGS = (1, 2, 3)
 JOINTS = (1, 2, 3)
 LANDING_GAP = 0.02
 FALL_TILT_DEG = 30.0
+FALL_TILT = math.radians(FALL_TILT_DEG)  # rad
 SINK_PENETRATION = 0.01
 GROUPS = ("torque", "power", "penetration", "slip", "tilt", "events", "reference")
 DEFAULT_GROUPS = GROUPS
@@ -181,7 +182,7 @@ def _first(t, bad):
     return float(t[np.argmax(bad)]) if bad.any() else math.nan
 
 
-def verdict(res, tilt_max=math.radians(FALL_TILT_DEG), penetration_max=SINK_PENETRATION) -> dict:
+def verdict(res, tilt_max=FALL_TILT, penetration_max=SINK_PENETRATION) -> dict:
     t = res["time"]
     tilt = np.hypot(res["body.roll"], res["body.pitch"])
     pen = np.max([res[n] for n in _pens()], axis=0)
@@ -232,7 +233,7 @@ def compute(res, groups, verdict_limits=None, record=(), custom=(), ref=None) ->
     if "penetration" in groups:
         per = [float(np.max(res[f"leg[{i}].contact.penetration"])) for i in LEGS]
         m["penetration.max"] = max(per)
-        for i, p in zip(LEGS, per):
+        for i, p in zip(LEGS, per, strict=True):
             m[f"leg[{i}].penetration.max"] = p
     if "slip" in groups:
         for i in LEGS:

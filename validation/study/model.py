@@ -103,8 +103,8 @@ class Preflight:
         self.slot = _Slot(str(fmu_path))  # the workers' own extract/instantiate/reset/log
 
     def check(self, start_values, stop_time=None) -> str | None:
-        from fmpy.simulation import (apply_start_values, settable_in_initialization_mode,
-                                     settable_in_instantiated)
+        from fmpy.simulation import apply_start_values, settable_in_initialization_mode, settable_in_instantiated
+
         from .lean import times
         s = self.slot
         s.log.clear()

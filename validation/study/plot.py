@@ -112,7 +112,7 @@ def small_multiples(df, metric, params, png):
     cols = min(3, n)
     rows = -(-n // cols)
     fig, axes = plt.subplots(rows, cols, figsize=(4.2 * cols, 3.4 * rows), squeeze=False)
-    for ax, p in zip(axes.flat, params):
+    for ax, p in zip(axes.flat, params, strict=False):  # the last row may have spare axes
         for v, g in ok.groupby("verdict"):
             ax.plot(g[p], g[metric], "o", ms=3.5, alpha=0.7, color=VERDICT_COLOURS.get(v, "k"), label=v)
         if _log_axis(ok[p], p, meta):
@@ -135,7 +135,7 @@ def indices(table, metric, meta, png):
     fig, ax = plt.subplots(figsize=(6.4, 4.2))
     x = np.arange(len(table))
     names = [f"{p}\n[{unit(p, meta)}{', log10' if s == 'log' else ''}]"
-             for p, s in zip(table["parameter"], table["scale"])]
+             for p, s in zip(table["parameter"], table["scale"], strict=True)]
     if "ST" in table:
         w = 0.38
         ax.bar(x - w / 2, table["S1"], w, yerr=table["S1_conf"], capsize=3, label="first order S1")

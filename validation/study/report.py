@@ -62,11 +62,13 @@ def write(df, out, metrics=None) -> Path:
     vd = meta.get("verdict", {})
     info = pd.DataFrame([
         {"item": "design", "value": f"{meta.get('design', '?')}, {len(df)} runs of {meta.get('points', '?')} points"},
-        {"item": "FMU", "value": f"{fmu.get('path', '?')} (GUID {fmu.get('guid', '?')}, sha256 {fmu.get('sha256', '?')})"},
+        {"item": "FMU",
+         "value": f"{fmu.get('path', '?')} (GUID {fmu.get('guid', '?')}, sha256 {fmu.get('sha256', '?')})"},
         {"item": "FMU generation tool", "value": fmu.get("generation_tool", "?")},
         {"item": "scenario", "value": f"stop time {sc.get('stop_time') or 'default experiment'} s, output interval "
                                        f"{sc.get('output_interval')} s, fixed {sc.get('fixed') or '{}'}"},
-        {"item": "verdict", "value": f"fell: tilt > {vd.get('tilt_deg')} deg; sank: penetration > {vd.get('penetration')} m"},
+        {"item": "verdict",
+         "value": f"fell: tilt > {vd.get('tilt_deg')} deg; sank: penetration > {vd.get('penetration')} m"},
         {"item": "tools", "value": ", ".join(f"{k} {v}" for k, v in (meta.get("tools") or {}).items() if v)},
     ])
     parts += [_table(info, meta, header_units=False)]

@@ -55,8 +55,6 @@ from .ship import ship as ship_files
 from .task import run_chunk
 from .worker import _nan_metrics
 
-
-
 RERUN_STATUSES = ("timeout",)
 IN_FLIGHT_PER_THREAD = 2
 
@@ -124,6 +122,7 @@ def _pickled_metrics(funcs) -> bytes | None:
     if not funcs:
         return None
     import sys
+
     import cloudpickle
     mods = {f.__module__ for f in funcs} - {"__main__"}
     mods = {m for m in mods if m in sys.modules and not m.split(".")[0] == __name__.split(".")[0]}
@@ -339,7 +338,8 @@ def run_study(spec_or_path, scheduler=None, out=None, workers=None, progress=Tru
                 # counted on disk: a Ctrl-C may land between a part's rename and our counters
                 on_disk = store_mod.load(out)
                 keys = {study.key(p) for p in study.points}
-                n_done = len(keys & set(on_disk.loc[~on_disk["status"].isin(RERUN_STATUSES), "key"])) if len(on_disk) else 0
+                n_done = (len(keys & set(on_disk.loc[~on_disk["status"].isin(RERUN_STATUSES), "key"]))
+                          if len(on_disk) else 0)
                 raise StudyInterrupted(n_done, len(study.points), out) from None
     st.compact()
     df = st.load()

@@ -37,7 +37,7 @@ def _salib_problem(bounds: dict) -> dict:
 
 def _to_values(problem, X):
     cols = {}
-    for k, (n, s) in enumerate(zip(problem["names"], problem["scales"])):
+    for k, (n, s) in enumerate(zip(problem["names"], problem["scales"], strict=True)):
         cols[n] = 10.0 ** X[:, k] if s == "log" else X[:, k]
     return [{n: float(cols[n][i]) for n in problem["names"]} for i in range(X.shape[0])]
 
@@ -93,7 +93,7 @@ def analyze(study, df, metric, conf_level=0.95, num_resamples=200) -> pd.DataFra
         cols = ("S1", "S1_conf", "ST", "ST_conf")
     else:
         from SALib.analyze import morris
-        X = np.array([[np.log10(pt[n]) if s == "log" else pt[n] for n, s in zip(p["names"], p["scales"])]
+        X = np.array([[np.log10(pt[n]) if s == "log" else pt[n] for n, s in zip(p["names"], p["scales"], strict=True)]
                       for pt in study.samples[:len(y)]])
         r = morris.analyze(salib, X, y, num_resamples=num_resamples, conf_level=conf_level,
                            num_levels=p["levels"], seed=p["seed"])

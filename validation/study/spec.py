@@ -593,7 +593,8 @@ def from_dict(d: dict, base: Path | None = None, custom_metrics=(), source=None)
 
     problem = None
     if design == "grid":
-        design_pts = [dict(zip(axes, combo)) for combo in itertools.product(*axes.values())] if axes else []
+        combos = itertools.product(*axes.values()) if axes else ()
+        design_pts = [dict(zip(axes, combo, strict=True)) for combo in combos]
     elif design == "lhs":
         design_pts = _lhs(bounds, sm["samples"], sm["seed"])
     else:
