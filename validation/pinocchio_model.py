@@ -25,7 +25,10 @@ Velocity index of leg i joint j: 6 + 3 (i - 1) + (j - 1).
 Usage: `model = TriWheelPinocchio.from_fmu(path)`, then `model.evaluate(state)` with a `State`.
 """
 
+import os
+from collections.abc import Mapping
 from dataclasses import dataclass
+from typing import Self
 
 import numpy as np
 import pinocchio as pin
@@ -34,8 +37,12 @@ from fmpy import read_model_description
 LEGS = (1, 2, 3)
 LINKS = (1, 2, 3)
 
+# A parameter start value as read_parameters returns it, and a set of them by name.
+Parameter = float | bool | int | str
+Parameters = Mapping[str, Parameter]
 
-def read_parameters(fmu_path):
+
+def read_parameters(fmu_path: str | os.PathLike) -> dict[str, Parameter]:
     """All parameter start values of the FMU, by name (Real -> float, Boolean -> bool,
     Integer/Enumeration -> int)."""
     md = read_model_description(fmu_path)
@@ -54,27 +61,27 @@ def read_parameters(fmu_path):
     return params
 
 
-def rot_x(a):
+def rot_x(a: float) -> np.ndarray:
     c, s = np.cos(a), np.sin(a)
     return np.array([[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]])
 
 
-def rot_y(a):
+def rot_y(a: float) -> np.ndarray:
     c, s = np.cos(a), np.sin(a)
     return np.array([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]])
 
 
-def rot_z(a):
+def rot_z(a: float) -> np.ndarray:
     c, s = np.cos(a), np.sin(a)
     return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
 
 
-def euler_zyx_to_matrix(roll, pitch, yaw):
+def euler_zyx_to_matrix(roll: float, pitch: float, yaw: float) -> np.ndarray:
     """Z-Y'-X'' intrinsic: R = Rz(yaw) Ry(pitch) Rx(roll)."""
     return rot_z(yaw) @ rot_y(pitch) @ rot_x(roll)
 
 
-def inertia_tensor(p, prefix):
+def inertia_tensor(p: Parameters, prefix: str) -> np.ndarray:
     def g(k: str) -> float:
         return p[f"{prefix}.inertia.{k}"]
 
@@ -87,11 +94,11 @@ def inertia_tensor(p, prefix):
     )
 
 
-def vec3(p, prefix):
+def vec3(p: Parameters, prefix: str) -> np.ndarray:
     return np.array([p[f"{prefix}.x"], p[f"{prefix}.y"], p[f"{prefix}.z"]])
 
 
-def dh_fixed_part(d, a, alpha):
+def dh_fixed_part(d: float, a: float, alpha: float) -> pin.SE3:
     """D = Tz(d) Tx(a) Rx(alpha) as an SE3 (the q-independent part of A = Rz(theta) D)."""
     return pin.SE3(rot_x(alpha), np.array([a, 0.0, 0.0]) + np.array([0.0, 0.0, d]))
 
@@ -118,7 +125,7 @@ class Result:
 
 
 class TriWheelPinocchio:
-    def __init__(self, params):
+    def __init__(self, params: Parameters) -> None:
         self.p = params
         p = params
         self.gravity = p["gravity"]
@@ -137,8 +144,8 @@ class TriWheelPinocchio:
             pin.Inertia(p["platform.mass"], vec3(p, "platform.com"), inertia_tensor(p, "platform")),
             pin.SE3.Identity(),
         )
-        self.joint_ids = {}
-        self.wheel_offset = {}  # D_3 of each leg: joint-3 frame -> distal frame of link 3
+        self.joint_ids: dict[tuple[int, int], int] = {}  # (leg, link) -> Pinocchio joint id
+        self.wheel_offset: dict[int, pin.SE3] = {}  # D_3 of each leg: joint-3 frame -> distal frame of link 3
         for i in LEGS:
             parent = base
             # Placement of joint 1 in the platform frame: mount (translation only) then offset.
@@ -160,13 +167,13 @@ class TriWheelPinocchio:
         assert model.nq == 7 + 9 and model.nv == 6 + 9
 
     @classmethod
-    def from_fmu(cls, fmu_path):
+    def from_fmu(cls, fmu_path: str | os.PathLike) -> Self:
         return cls(read_parameters(fmu_path))
 
-    def total_mass(self):
+    def total_mass(self) -> float:
         return sum(inertia.mass for inertia in self.model.inertias)
 
-    def configuration(self, s: State):
+    def configuration(self, s: State) -> tuple[np.ndarray, np.ndarray]:
         """(q, v) of Pinocchio from a state in FMU conventions."""
         R = euler_zyx_to_matrix(*s.euler)
         quat = pin.Quaternion(R)
@@ -175,7 +182,8 @@ class TriWheelPinocchio:
         v = np.concatenate([R.T @ s.velocity, R.T @ s.omega, np.asarray(s.qd, float).reshape(9)])
         return q, v
 
-    def ground_force(self, point, velocity):
+    def ground_force(self, point: np.ndarray, velocity: np.ndarray) -> np.ndarray:
+        """Ground force (world) on a wheel whose rim point `point` moves at `velocity`."""
         z = point[2]
         if z > self.ground:
             return np.zeros(3)

@@ -20,10 +20,12 @@ simulated again, outside the FMU, with the Pinocchio model of validation/pinocch
   q, qd, qdd at the samples, which the interpolant reproduces exactly).
 """
 
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
 import pinocchio as pin
+from numpy.typing import ArrayLike
 from scipy.integrate import solve_ivp
 
 from pinocchio_model import LEGS, LINKS, State, TriWheelPinocchio, euler_zyx_to_matrix
@@ -34,11 +36,14 @@ CHATTER_SWITCHES = 8
 CHATTER_SPAN = 2e-3  # s: ... and the next CHATTER_SPAN is integrated without events
 MODE_NAMES = {FREE: "free", CONTACT: "contact", CLAMPED: "clamped"}
 
+Run = Mapping[str, np.ndarray]  # an FMU run's outputs by name, "time" included
+Switch = tuple[float, int, int, int]  # (time, leg, old mode, new mode)
+
 
 class QuinticHermite:
     """Piecewise quintic Hermite through (t_k, y_k, y'_k, y''_k), vectorised over columns."""
 
-    def __init__(self, t, y, yd, ydd):
+    def __init__(self, t: ArrayLike, y: ArrayLike, yd: ArrayLike, ydd: ArrayLike) -> None:
         self.t = np.asarray(t, float)
         h = np.diff(self.t)[:, None]
         y, yd, ydd = (np.asarray(a, float) for a in (y, yd, ydd))
@@ -52,7 +57,7 @@ class QuinticHermite:
         self.c = np.stack([a0, a1, a2, a3, a4, a5])  # (6, n - 1, m), in s = (t - t_k) / h
         self.h = h[:, 0]
 
-    def __call__(self, t):
+    def __call__(self, t: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """(y, y', y'') at a scalar time t inside [t_0, t_n]."""
         k = min(max(int(np.searchsorted(self.t, t, side="right")) - 1, 0), len(self.h) - 1)
         h = self.h[k]
@@ -64,20 +69,21 @@ class QuinticHermite:
         return y, d1 / h, d2 / h**2
 
 
-def cross(a, b):
+def cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """3-vector cross product (np.cross costs ~10 us a call, which dominates the RHS)."""
     return np.array([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]])
 
 
-def joint_columns(run, what):
+def joint_columns(run: Run, what: str) -> np.ndarray:
+    """(samples, 9) array of the joints' `what` (q, qd or qdd), legs then links."""
     return np.column_stack([run[f"leg[{i}].joint[{j}].{what}"] for i in LEGS for j in LINKS])
 
 
-def joint_motion(run):
+def joint_motion(run: Run) -> QuinticHermite:
     return QuinticHermite(run["time"], joint_columns(run, "q"), joint_columns(run, "qd"), joint_columns(run, "qdd"))
 
 
-def initial_base_state(run, k=0):
+def initial_base_state(run: Run, k: int = 0) -> np.ndarray:
     """Free-flyer (q[:7], v[:6]) from the FMU's platform outputs at sample k."""
     def g(n: str) -> float:
         return float(run[n][k])
@@ -90,11 +96,12 @@ def initial_base_state(run, k=0):
     return np.concatenate([pos, quat, R.T @ vel, R.T @ omega])
 
 
-def quat_to_matrix(quat):
+def quat_to_matrix(quat: np.ndarray) -> np.ndarray:
+    """Rotation matrix of a quaternion given as (x, y, z, w), normalised first."""
     return pin.Quaternion(quat[3], quat[0], quat[1], quat[2]).normalized().matrix()
 
 
-def matrix_to_euler(R):
+def matrix_to_euler(R: np.ndarray) -> np.ndarray:
     """Inverse of R = Rz(yaw) Ry(pitch) Rx(roll) (pitch inside +-90 deg)."""
     roll = np.arctan2(R[2, 1], R[2, 2])
     pitch = -np.arcsin(np.clip(R[2, 0], -1.0, 1.0))
@@ -106,31 +113,32 @@ def matrix_to_euler(R):
 class Trajectory:
     t: np.ndarray  # output times
     y: np.ndarray  # (n, 13) free-flyer state: p, quat (x y z w), v_lin (body), omega (body)
-    switches: list = field(default_factory=list)  # (time, leg, old mode, new mode)
+    switches: list[Switch] = field(default_factory=list)  # (time, leg, old mode, new mode)
     nfev: int = 0
     segments: int = 0
-    chatter: list = field(default_factory=list)  # spans integrated without event location
+    chatter: list[tuple[float, float]] = field(default_factory=list)  # spans integrated without event location
 
 
 class TrajectoryReference:
-    def __init__(self, model: TriWheelPinocchio, motion: QuinticHermite):
+    def __init__(self, model: TriWheelPinocchio, motion: QuinticHermite) -> None:
         self.m = model
         self.motion = motion
         self.nfev = 0
         self._surf_cache = (None, None)
-        self.first_step = None
+        self.first_step: float | None = None
 
     # --- kinematics and forces -------------------------------------------------------------
-    def _config(self, t, y):
+    def _config(self, t: float, y: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         qj, qdj, qddj = self.motion(t)
         quat = y[3:7] / np.sqrt(y[3:7] @ y[3:7])
         q = np.concatenate([y[:3], quat, qj])
         v = np.concatenate([y[7:13], qdj])
         return q, v, qddj
 
-    def contacts(self, q, v):
+    def contacts(self, q: np.ndarray, v: np.ndarray) -> list[tuple[int, pin.SE3, np.ndarray, np.ndarray]]:
         """Per leg: lowest rim point and the material velocity there (world), as in
-        TriWheelPinocchio.evaluate. Needs nothing but forwardKinematics(q, v)."""
+        TriWheelPinocchio.evaluate, with the joint id of link 3 and its placement. Needs nothing
+        but forwardKinematics(q, v)."""
         m = self.m
         pin.forwardKinematics(m.model, m.data, q, v)
         ez = np.array([0.0, 0.0, 1.0])
@@ -146,7 +154,8 @@ class TrajectoryReference:
             out.append((jid, oMi, point, vw.linear + cross(vw.angular, point)))
         return out
 
-    def modal_force(self, mode, point, vel):
+    def modal_force(self, mode: int | None, point: np.ndarray, vel: np.ndarray) -> np.ndarray:
+        """Ground force of one wheel in a fixed mode (None: the law itself, as in chatter)."""
         m = self.m
         if mode is None:  # chatter fallback: the law with its own sign tests
             return m.ground_force(point, vel)
@@ -155,7 +164,8 @@ class TrajectoryReference:
         fz = -m.c1 * vel[2] - m.k * (point[2] - m.ground) if mode == CONTACT else 0.0
         return np.array([-m.c1 * vel[0], -m.c2 * vel[1], fz])
 
-    def rhs(self, t, y, modes):
+    def rhs(self, t: float, y: np.ndarray, modes: Sequence[int] | None) -> np.ndarray:
+        """y' of the free-flyer state with every wheel in its mode (modes None: the law itself)."""
         self.nfev += 1
         m = self.m
         q, v, qddj = self._config(t, y)
@@ -177,7 +187,7 @@ class TrajectoryReference:
         return np.concatenate([R @ y[7:10], dquat, a_b])
 
     # --- switching surfaces ----------------------------------------------------------------
-    def _surfaces(self, t, y):
+    def _surfaces(self, t: float, y: np.ndarray) -> list[tuple[float, float]]:
         """Per leg: (rim height above ground, unclamped normal force)."""
         key = (t, y.tobytes())
         if self._surf_cache[0] == key:
@@ -191,7 +201,8 @@ class TrajectoryReference:
         self._surf_cache = (key, val)
         return val
 
-    def initial_modes(self, t, y):
+    def initial_modes(self, t: float, y: np.ndarray) -> list[int]:
+        """Each wheel's mode at (t, y), from which side of its switching surfaces it is on."""
         modes = []
         for z, fz in self._surfaces(t, y):
             if z > 0:
@@ -202,7 +213,9 @@ class TrajectoryReference:
                 modes.append(CLAMPED)
         return modes
 
-    def _events(self, t0, y0, modes):
+    def _events(
+        self, t0: float, y0: np.ndarray, modes: Sequence[int]
+    ) -> tuple[list[Callable[..., float]], list[tuple[int, str]]]:
         """Terminal events for the modes valid from (t0, y0). Each surface g is shifted by
         a tiny offset so that g(t0) lies strictly on the side it leaves from (right after a
         located switch g(t0) is ~0 of either sign, and scipy only sees sign changes)."""
@@ -228,7 +241,16 @@ class TrajectoryReference:
                 meaning.append((n, kind))
         return events, meaning
 
-    def simulate(self, t_out, y0, rtol=1e-10, atol=1e-12, max_step=1e-3, method="DOP853", split_at_nodes=False):
+    def simulate(
+        self,
+        t_out: ArrayLike,
+        y0: ArrayLike,
+        rtol: float = 1e-10,
+        atol: float = 1e-12,
+        max_step: float = 1e-3,
+        method: str = "DOP853",
+        split_at_nodes: bool = False,
+    ) -> Trajectory:
         """Hybrid integration from t_out[0] to t_out[-1], restarted at every located contact
         switch. split_at_nodes also restarts at every interpolation node (the prescribed qdd
         is only C0 in time there); measured: no accuracy gain (the node kinks are
@@ -299,9 +321,10 @@ class TrajectoryReference:
         return Trajectory(t_out, ys, switches, self.nfev, segments, chatter)
 
     # --- outputs ---------------------------------------------------------------------------
-    def state(self, run, k, yk):
+    def state(self, run: Run, k: int, yk: np.ndarray) -> State:
         """The reference platform state yk with the FMU's joint samples k, in FMU conventions."""
         R = quat_to_matrix(yk[3:7])
+
         def per_joint(what: str) -> np.ndarray:
             return np.array([[run[f"leg[{i}].joint[{j}].{what}"][k] for j in LINKS] for i in LEGS])
 
@@ -310,11 +333,12 @@ class TrajectoryReference:
             q=per_joint("q"), qd=per_joint("qd"), qdd=per_joint("qdd"),
         )
 
-    def outputs(self, run, traj: Trajectory):
+    def outputs(self, run: Run, traj: Trajectory) -> dict[str, np.ndarray]:
         """name -> array of reference values at the output times (torques, contact forces,
         contact points, platform position and Euler angles)."""
         n = len(traj.t)
-        ref = {}
+        ref: dict[str, np.ndarray] = {}
+
         def put(name: str, k: int, val: float) -> None:
             ref.setdefault(name, np.full(n, np.nan))[k] = val
 
@@ -336,7 +360,7 @@ class TrajectoryReference:
         return ref
 
 
-def grid_events(t, fz, min_swing=0.020):
+def grid_events(t: np.ndarray, fz: np.ndarray, min_swing: float = 0.020) -> tuple[float | None, float | None]:
     """(liftoff, landing) as test_paper_events.py defines them on an output grid: first sample
     with fz == 0, then first sample with fz > 0 at least min_swing later."""
     contact = fz > 0
@@ -348,7 +372,9 @@ def grid_events(t, fz, min_swing=0.020):
     return lift, (float(t[on[0]]) if on.size else None)
 
 
-def exact_events(switches, leg, min_swing=0.020):
+def exact_events(
+    switches: Sequence[Switch], leg: int, min_swing: float = 0.020
+) -> tuple[float | None, float | None]:
     """(liftoff, landing) from the located mode switches: first leaving CONTACT (Fz reaches 0),
     then first entering CONTACT (Fz > 0 again) at least min_swing later."""
     lift = next((t for t, i, old, new in switches if i == leg and old == CONTACT), None)
