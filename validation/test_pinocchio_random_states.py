@@ -6,7 +6,7 @@ within +-TARGET_SPAN of their modelDescription start values, and the ground sett
 (contact.k log-uniform in K_RANGE, contact.c1 and contact.c2 uniform in C_RANGE). Each of the
 N_RUNS runs lasts STOP_TIME at OUTPUT_INTERVAL outputs; the robot moves through poses, twists,
 joint motions and contact states off the gait. Every sample is then checked exactly as
-test_pinocchio_pointwise.py checks the default run (same helpers, same tolerances), against a
+test_pinocchio_pointwise.py checks the default run (the same helpers and tolerances, pointwise.py), against a
 Pinocchio model built with that run's contact settings. A target the FMU refuses is drawn again
 with the same generator.
 """
