@@ -11,6 +11,9 @@ bash validation/setup.sh
 # with its SAFETY comment).
 cargo fmt --all --check
 cargo clippy --release --workspace --all-targets -q -- -D warnings
+# Lint the Python side first (seconds; ruff pinned in requirements.txt, configured with pytest's
+# options in validation/pyproject.toml).
+.venv/bin/ruff check validation
 # The C-ABI host test loads target/release/libtriwheel.so: build it (and the CLI) first.
 cargo build --release --workspace
 cargo test --release --workspace

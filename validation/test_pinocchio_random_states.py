@@ -6,7 +6,7 @@ within +-TARGET_SPAN of their modelDescription start values, and the ground sett
 (contact.k log-uniform in K_RANGE, contact.c1 and contact.c2 uniform in C_RANGE). Each of the
 N_RUNS runs lasts STOP_TIME at OUTPUT_INTERVAL outputs; the robot moves through poses, twists,
 joint motions and contact states off the gait. Every sample is then checked exactly as
-test_pinocchio_pointwise.py checks the default run (same helpers, same tolerances), against a
+test_pinocchio_pointwise.py checks the default run (the same helpers and tolerances, pointwise.py), against a
 Pinocchio model built with that run's contact settings. A target the FMU refuses is drawn again
 with the same generator.
 """
@@ -16,7 +16,7 @@ import pytest
 from fmpy import read_model_description, simulate_fmu
 
 from pinocchio_model import LEGS, LINKS, TriWheelPinocchio, read_parameters
-from test_pinocchio_pointwise import AXES, TOL_FORCE, TOL_FOOT, TOL_TAU, compare, state_at
+from pointwise import AXES, TOL_FOOT, TOL_FORCE, TOL_TAU, compare, state_at
 
 SEED = 20261212
 N_RUNS = 3
@@ -122,15 +122,15 @@ def test_runs_leave_the_gait(random_runs, gait_start, fmu_path):
 
 
 def test_contact_points(random_runs, random_references):
-    for (_, run, _), ref in zip(random_runs, random_references):
+    for (_, run, _), ref in zip(random_runs, random_references, strict=True):
         compare(run, ref, [f"leg[{i}].foot.{ax}" for i in LEGS for ax in AXES], TOL_FOOT, "m")
 
 
 def test_contact_forces(random_runs, random_references):
-    for (_, run, _), ref in zip(random_runs, random_references):
+    for (_, run, _), ref in zip(random_runs, random_references, strict=True):
         compare(run, ref, [f"leg[{i}].contact.f{ax}" for i in LEGS for ax in AXES], TOL_FORCE, "N")
 
 
 def test_joint_torques(random_runs, random_references):
-    for (_, run, _), ref in zip(random_runs, random_references):
+    for (_, run, _), ref in zip(random_runs, random_references, strict=True):
         compare(run, ref, [f"leg[{i}].joint[{j}].tau" for i in LEGS for j in LINKS], TOL_TAU, "N.m")
