@@ -1,0 +1,127 @@
+//! The default parameters, and the serde defaults of the fields a parameter file may leave out.
+//! Separate from the types because the values come with their derivations (rods, the wheel disc,
+//! the triangular plate) and reasons.
+
+use super::{
+    ContactParams, DhRow, GaitParams, Inertia, InputParams, InputSource, KneeBranch, LegParams, LinkParams,
+    MOUNT_AZIMUTH, MassProps, Method, Params, SolverParams,
+};
+use nalgebra::Matrix3;
+use std::f64::consts::FRAC_PI_2;
+
+impl Default for Params {
+    fn default() -> Self {
+        let mount_radius = 0.15;
+        let link_radius = 0.01;
+        let lengths = [0.05, 0.12, 0.15];
+        let masses = [0.15, 0.25, 0.30];
+        let wheel_radius = 0.03;
+        let leg = |i: usize| -> LegParams {
+            let az = MOUNT_AZIMUTH[i];
+            let link = |j: usize| -> LinkParams {
+                let (len, m) = (lengths[j], masses[j]);
+                let alpha = if j == 0 { FRAC_PI_2 } else { 0.0 };
+                let theta_offset = if j == 0 { az } else { 0.0 };
+                // Links are rods from the proximal joint (x = -a in the distal frame) to the
+                // distal frame. The lower link carries the braked wheel (0.1 kg disc at its
+                // distal end, axis z3), so its COM sits nearer the foot.
+                let (com, inertia) = if j < 2 {
+                    ([-0.5 * len, 0.0, 0.0], Inertia::rod_x(m, len, link_radius))
+                } else {
+                    let (m_rod, m_wheel) = (m - 0.1, 0.1);
+                    let c_rod = -0.5 * len;
+                    let c = (m_rod * c_rod) / m; // wheel at x = 0
+                    let mut i_rod = Inertia::rod_x(m_rod, len, link_radius);
+                    i_rod[(1, 1)] += m_rod * (c_rod - c).powi(2);
+                    i_rod[(2, 2)] += m_rod * (c_rod - c).powi(2);
+                    let r2 = wheel_radius * wheel_radius;
+                    let mut i_wheel = Matrix3::from_diagonal(&nalgebra::Vector3::new(
+                        0.25 * m_wheel * r2,
+                        0.25 * m_wheel * r2,
+                        0.5 * m_wheel * r2,
+                    ));
+                    i_wheel[(1, 1)] += m_wheel * c * c;
+                    i_wheel[(2, 2)] += m_wheel * c * c;
+                    ([c, 0.0, 0.0], i_rod + i_wheel)
+                };
+                LinkParams {
+                    dh: DhRow { theta_offset, d: 0.0, a: len, alpha },
+                    body: MassProps { mass: m, com, inertia: Inertia::from_matrix(&inertia) },
+                }
+            };
+            LegParams {
+                mount: [mount_radius * crate::math::cos(az), mount_radius * crate::math::sin(az), 0.0],
+                link: [link(0), link(1), link(2)],
+            }
+        };
+        // Equilateral triangular plate with its vertices at the mounts: side s = r sqrt(3),
+        // Izz = m s^2 / 12, Ixx = Iyy = m s^2 / 24 (+ thickness 20 mm).
+        let (m_pl, s, t) = (3.0, mount_radius * 3f64.sqrt(), 0.02);
+        let platform = MassProps {
+            mass: m_pl,
+            com: [0.0; 3],
+            inertia: Inertia {
+                xx: m_pl * s * s / 24.0 + m_pl * t * t / 12.0,
+                yy: m_pl * s * s / 24.0 + m_pl * t * t / 12.0,
+                zz: m_pl * s * s / 12.0,
+                xy: 0.0,
+                xz: 0.0,
+                yz: 0.0,
+            },
+        };
+        Params {
+            gravity: 9.81,
+            platform,
+            leg: [leg(0), leg(1), leg(2)],
+            wheel_radius,
+            contact: ContactParams { k: 1e5, c1: 800.0, c2: 800.0, no_adhesion: true, ground_height: 0.0 },
+            gait: GaitParams {
+                cycle_period: 4.6,
+                swing_duration: 0.19,
+                swing_start: [0.85, 2.204, 4.403],
+                step_length: 0.06,
+                step_height: 0.03,
+                body_height: 0.10,
+                stance_radius: 0.22,
+                leg_order: [2, 3, 1],
+                body_shift: 0.9,
+                cycles: 1,
+                knee: KneeBranch::Up,
+                liftoff_speed: default_liftoff_speed(),
+                landing_speed: default_landing_speed(),
+                load_time: default_load_time(),
+            },
+            input: InputParams { source: InputSource::Gait, filter_frequency: 10.0 },
+            solver: SolverParams {
+                method: Method::Ros34pw2,
+                rtol: 1e-6,
+                atol: 1e-8,
+                max_step: 5e-3,
+                min_step: 1e-13,
+                switch_step: default_switch_step(),
+                dense_output: default_dense_output(),
+                sliding: false,
+                fixed_step: 1e-4,
+                settle: true,
+            },
+        }
+    }
+}
+
+pub(super) fn default_liftoff_speed() -> f64 {
+    0.05
+}
+pub(super) fn default_landing_speed() -> f64 {
+    0.02
+}
+pub(super) fn default_load_time() -> f64 {
+    0.05
+}
+
+pub(super) fn default_dense_output() -> bool {
+    true
+}
+
+pub(super) fn default_switch_step() -> f64 {
+    0.0
+}

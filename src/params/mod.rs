@@ -1,0 +1,327 @@
+//! Every parameter of the model, with its unit, default and the reason for the default.
+//!
+//! The paper's geometry and masses come from an unpublished CAD model, so the defaults are
+//! representative values for a ~5 kg robot (see README, "Parameters"). Parameters are plain
+//! data (serde) and immutable once a [`crate::model::Model`] is built from them; the mutable
+//! simulation state lives elsewhere, as in Pinocchio's Model/Data split.
+//!
+//! Each scalar has a structured name (`contact.k`, `leg[2].link[3].mass`, ...). The same names
+//! are used by `--set` on the command line, by parameter files and by the FMU's variables;
+//! [`fields()`] is the one list of them.
+//!
+//! This file holds the types; one submodule each holds the defaults (`defaults.rs`), the table
+//! of names, units, descriptions and access (`fields.rs`), the fixed ranges of the Real
+//! parameters (`ranges.rs`) and the rules of [`Params::validate`] (`validation.rs`). All of
+//! them are re-exported here, so every path stays `triwheel::params::...`.
+
+use crate::error::{Error, Result};
+use nalgebra::Matrix3;
+use serde::{Deserialize, Serialize};
+
+mod defaults;
+mod fields;
+mod ranges;
+mod validation;
+
+pub use fields::{Field, FieldKind, Value, fields};
+pub use ranges::{FIXED_STEP_MIN, Range, range_of};
+pub use validation::COM_DISTANCE_MAX;
+
+/// Declares a parameter enum with its names written once: each variant's name is its serde
+/// name (parameter files, `triwheel params`), its entry in the `*_CHOICES` list that the field
+/// table parses and the FMU describes, and its place in `ALL`, which turns the FMU's integer back
+/// into the variant. An index into the list is the variant's discriminant (`variant as usize`).
+macro_rules! named_enum {
+    (
+        $(#[$attr:meta])*
+        pub enum $name:ident, names in $choices:ident {
+            $($(#[$vattr:meta])* $variant:ident = $text:literal,)+
+        }
+    ) => {
+        $(#[$attr])*
+        #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+        pub enum $name {
+            $($(#[$vattr])* #[serde(rename = $text)] $variant,)+
+        }
+
+        impl $name {
+            /// Every variant, in the order of its name list.
+            pub const ALL: &'static [$name] = &[$($name::$variant),+];
+        }
+
+        /// The variants' names, in declaration order.
+        pub const $choices: &[&str] = &[$($text),+];
+    };
+}
+
+/// Standard Denavit–Hartenberg row: A = Rz(theta) Tz(d) Tx(a) Rx(alpha), theta = q + theta_offset.
+/// Link j's frame sits at its distal end, as in the paper.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DhRow {
+    /// rad; added to the joint angle q.
+    pub theta_offset: f64,
+    /// m
+    pub d: f64,
+    /// m
+    pub a: f64,
+    /// rad
+    pub alpha: f64,
+}
+
+/// Symmetric inertia tensor about the centre of mass, kg m^2.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Inertia {
+    pub xx: f64,
+    pub yy: f64,
+    pub zz: f64,
+    pub xy: f64,
+    pub xz: f64,
+    pub yz: f64,
+}
+
+impl Inertia {
+    pub fn matrix(&self) -> Matrix3<f64> {
+        Matrix3::new(self.xx, self.xy, self.xz, self.xy, self.yy, self.yz, self.xz, self.yz, self.zz)
+    }
+    pub fn from_matrix(m: &Matrix3<f64>) -> Self {
+        Self { xx: m[(0, 0)], yy: m[(1, 1)], zz: m[(2, 2)], xy: m[(0, 1)], xz: m[(0, 2)], yz: m[(1, 2)] }
+    }
+    /// The six components as the parameters' values, for messages: `(xx, yy, zz, xy, xz, yz)`.
+    pub fn listed(&self) -> String {
+        format!("({:?}, {:?}, {:?}, {:?}, {:?}, {:?})", self.xx, self.yy, self.zz, self.xy, self.xz, self.yz)
+    }
+    /// Solid cylinder along x (a link), about its centre.
+    fn rod_x(m: f64, length: f64, radius: f64) -> Matrix3<f64> {
+        let t = m * (3.0 * radius * radius + length * length) / 12.0;
+        Matrix3::from_diagonal(&nalgebra::Vector3::new(0.5 * m * radius * radius, t, t))
+    }
+}
+
+/// Mass properties of one rigid body. COM and inertia in the body's own frame (for a link:
+/// its DH frame at the distal end, as eq. (2) uses p_Ci and J_Ci).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MassProps {
+    /// kg
+    pub mass: f64,
+    /// m, [x, y, z]
+    pub com: [f64; 3],
+    pub inertia: Inertia,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LinkParams {
+    pub dh: DhRow,
+    #[serde(flatten)]
+    pub body: MassProps,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LegParams {
+    /// O_i0 in the platform frame, m.
+    pub mount: [f64; 3],
+    pub link: [LinkParams; 3],
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ContactParams {
+    /// Ground stiffness k, N/m (paper's law: Fz = -c1 zdot - k z).
+    pub k: f64,
+    /// Damping c1 on x and z, N s/m.
+    pub c1: f64,
+    /// Damping c2 on y, N s/m.
+    pub c2: f64,
+    /// Clamp Fz >= 0 (no adhesion). Off reproduces the paper's literal law, which lets the
+    /// ground pull a foot that lifts off fast.
+    pub no_adhesion: bool,
+    /// Height of the ground plane, m.
+    pub ground_height: f64,
+}
+
+named_enum! {
+    /// Which knee solution the closed-form leg IK takes.
+    pub enum KneeBranch, names in KNEE_CHOICES {
+        /// Knee above the hip-to-foot line (spider posture), q3 < 0 with the default DH table.
+        Up = "up",
+        Down = "down",
+    }
+}
+
+named_enum! {
+    /// Where the prescribed joint motion comes from.
+    pub enum InputSource, names in SOURCE_CHOICES {
+        /// The paper's walking algorithm, built in.
+        Gait = "gait",
+        /// Body pose and foot positions from outside, through a second-order filter and the IK.
+        PoseTargets = "pose_targets",
+        /// Joint angles from outside, through a second-order filter.
+        JointAngles = "joint_angles",
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GaitParams {
+    /// s
+    pub cycle_period: f64,
+    /// Duration of one leg's swing (liftoff to landing), s.
+    pub swing_duration: f64,
+    /// Time in the cycle at which the k-th swing of `leg_order` starts, s.
+    pub swing_start: [f64; 3],
+    /// Forward (+x) advance of every foot per swing, m.
+    pub step_length: f64,
+    /// Apex height of the swinging foot, m.
+    pub step_height: f64,
+    /// Height of the platform origin above the ground, m.
+    pub body_height: f64,
+    /// Horizontal distance of each foot from the platform centre in the initial stance, m.
+    pub stance_radius: f64,
+    /// Order of the swings (legs 1 rear, 2 left, 3 right).
+    pub leg_order: [usize; 3],
+    /// Fraction of the way from the feet's centroid to the midpoint of the two stance feet to
+    /// which the body shifts before a swing (1 = the platform centre over the stance line).
+    pub body_shift: f64,
+    /// Number of walking cycles; afterwards the robot stands still.
+    pub cycles: u32,
+    pub knee: KneeBranch,
+    /// Upward speed of the swing foot, relative to the platform, at the end of its push-off
+    /// ramp (the first 10 ms of the swing): the rim leaves the ground with about this speed
+    /// and crosses z = 0 once, m/s.
+    #[serde(default = "defaults::default_liftoff_speed")]
+    pub liftoff_speed: f64,
+    /// Downward speed of the swing foot's rim point over the ground at the planned touchdown,
+    /// m/s (its horizontal speed there is zero); the leg then takes up the load by
+    /// decelerating to rest over `gait.load_time`.
+    #[serde(default = "defaults::default_landing_speed")]
+    pub landing_speed: f64,
+    /// Time over which a landed leg takes up its load, s.
+    #[serde(default = "defaults::default_load_time")]
+    pub load_time: f64,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct InputParams {
+    pub source: InputSource,
+    /// Natural frequency of the critically damped second-order filter on external targets, Hz.
+    pub filter_frequency: f64,
+}
+
+named_enum! {
+    pub enum Method, names in METHOD_CHOICES {
+        /// Adaptive modified Rosenbrock triple (ode23s formula) with the contact Jacobian on the
+        /// 6 platform DOF (the default until ROS34PW2 took over).
+        Rosenbrock = "rosenbrock",
+        /// Adaptive Dormand–Prince 5(4), the accuracy reference.
+        Dopri5 = "dopri5",
+        /// Classical Runge–Kutta 4 with fixed step `solver.fixed_step`.
+        Rk4 = "rk4",
+        /// Default. Adaptive ROS34PW2 (Rang & Angermann: order 3, L-stable, a W-method) with the
+        /// same contact Jacobian and df/dt, located contact switches, and the triple's steps while
+        /// a foot grazes a switching surface.
+        Ros34pw2 = "ros34pw2",
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SolverParams {
+    pub method: Method,
+    /// Relative tolerance of the adaptive methods.
+    pub rtol: f64,
+    /// Absolute tolerance (m, rad, m/s, rad/s alike).
+    pub atol: f64,
+    /// Largest step of the adaptive methods, s.
+    pub max_step: f64,
+    /// Smallest step before the adaptive methods give up, s.
+    pub min_step: f64,
+    /// Longest step of the triple that is accepted across a contact switch whatever its error
+    /// estimate, s (0: never); ROS34PW2 locates switches instead, but hands grazing feet to the
+    /// triple, whose steps this applies to. See `integrator::Rosenbrock`.
+    #[serde(default = "defaults::default_switch_step")]
+    pub switch_step: f64,
+    /// Step past output times and interpolate there (Rosenbrock with the built-in gait only;
+    /// external inputs may change at every communication point, so those land on it).
+    #[serde(default = "defaults::default_dense_output")]
+    pub dense_output: bool,
+    /// ROS34PW2 only: a wheel resting on the ground (within 10 nm, too slow to leave that band)
+    /// slides on it with Filippov's share of the tangential law instead of chattering across
+    /// z = 0 (see `contact::ContactMode::Sliding`). Off by default: far cheaper on stiff ground,
+    /// but it smooths out the chatter's micro-bounces, which the raw law's solution keeps.
+    #[serde(default)]
+    pub sliding: bool,
+    /// Step of RK4, s.
+    pub fixed_step: f64,
+    /// Start from the static equilibrium on the ground (platform height, roll and pitch solved).
+    pub settle: bool,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Params {
+    /// Magnitude of gravity along -z, m/s^2.
+    pub gravity: f64,
+    pub platform: MassProps,
+    /// Legs 1 rear, 2 left, 3 right.
+    pub leg: [LegParams; 3],
+    /// Wheel radius, m (0 = point foot).
+    pub wheel_radius: f64,
+    pub contact: ContactParams,
+    pub gait: GaitParams,
+    pub input: InputParams,
+    pub solver: SolverParams,
+}
+
+/// Mount azimuths of legs 1 rear, 2 left, 3 right (rad).
+pub const MOUNT_AZIMUTH: [f64; 3] = [std::f64::consts::PI, std::f64::consts::PI / 3.0, -std::f64::consts::PI / 3.0];
+
+impl Params {
+    /// Whether two parameter sets give the same gait plan and inverse kinematics: they may
+    /// differ only in the solver and the no-adhesion clamp, which the plan does not read. (The
+    /// plan does read gravity and the masses, through the body shift; the ground height; and
+    /// k, c1, c2, through the planned penetration and creep of the stance feet.)
+    /// Conservative: a NaN anywhere makes it false.
+    pub fn same_gait_plan(&self, other: &Params) -> bool {
+        let plan_part = |p: &Params| {
+            let mut q = *p;
+            q.contact.no_adhesion = Params::default().contact.no_adhesion;
+            q.solver = Params::default().solver;
+            q
+        };
+        plan_part(self) == plan_part(other)
+    }
+}
+
+impl Params {
+    /// Reads TOML (`.toml`) or JSON (anything else) and validates.
+    pub fn load(path: &std::path::Path) -> Result<Self> {
+        let text = std::fs::read_to_string(path).map_err(|e| Error::ParamFile(format!("{}: {e}", path.display())))?;
+        let p: Params = if path.extension().is_some_and(|e| e == "json") {
+            serde_json::from_str(&text).map_err(|e| Error::ParamFile(format!("{}: {e}", path.display())))?
+        } else {
+            toml::from_str(&text).map_err(|e| Error::ParamFile(format!("{}: {e}", path.display())))?
+        };
+        p.validate()?;
+        Ok(p)
+    }
+
+    pub fn to_toml(&self) -> String {
+        toml::to_string(self).expect("parameters always serialise")
+    }
+
+    pub fn total_mass(&self) -> f64 {
+        self.platform.mass + self.leg.iter().flat_map(|l| l.link.iter()).map(|l| l.body.mass).sum::<f64>()
+    }
+}
+
+impl SolverParams {
+    /// Whether resting wheels slide (Filippov) rather than chatter: `sliding` with ROS34PW2.
+    pub fn slides(&self) -> bool {
+        self.sliding && self.method == Method::Ros34pw2
+    }
+}

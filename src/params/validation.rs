@@ -1,0 +1,323 @@
+//! What a parameter set must satisfy before a model is built from it ([`Params::validate`]: the
+//! fixed ranges again, since a parameter file or an FMU state does not pass through the setters,
+//! then the physical rules and those between parameters) and what is legal but probably not
+//! meant ([`Params::warnings`]). Separate from the types and the field table because each rule
+//! comes with a message naming the parameter, its value and the rule.
+
+use super::ranges::FIXED_STEP_MIN;
+use super::{DhRow, MassProps, Params, Value, fields};
+use crate::error::{Error, Result};
+use nalgebra::SymmetricEigen;
+use std::f64::consts::FRAC_PI_2;
+
+/// Largest distance of a link's centre of mass from the link (the segment from its proximal
+/// joint to its distal frame), m: a rod, a motor or a wheel hangs on the link, not beside it.
+pub const COM_DISTANCE_MAX: f64 = 0.1;
+
+fn check_positive(name: &str, v: f64) -> Result<()> {
+    if v.is_finite() && v > 0.0 { Ok(()) } else { Err(Error::param(name, v, "must be positive")) }
+}
+
+fn check_nonneg(name: &str, v: f64) -> Result<()> {
+    if v.is_finite() && v >= 0.0 { Ok(()) } else { Err(Error::param(name, v, "must not be negative")) }
+}
+
+/// Distance of a link's centre of mass (in its distal DH frame) from the link: the segment
+/// from the distal frame's origin to the proximal joint, at Rx(-alpha) (-a, 0, -d).
+fn com_distance_from_link(dh: &DhRow, com: &[f64; 3]) -> f64 {
+    let (s, c) = crate::math::sin_cos(dh.alpha);
+    let p = nalgebra::Vector3::new(-dh.a, -dh.d * s, -dh.d * c);
+    let x = nalgebra::Vector3::from(*com);
+    let len2 = p.norm_squared();
+    let u = if len2 > 0.0 { (x.dot(&p) / len2).clamp(0.0, 1.0) } else { 0.0 };
+    (x - p * u).norm()
+}
+
+fn check_body(prefix: &str, b: &MassProps) -> Result<()> {
+    check_positive(&format!("{prefix}.mass"), b.mass)?;
+    for (k, axis) in ["x", "y", "z"].iter().enumerate() {
+        if !b.com[k].is_finite() {
+            return Err(Error::param(format!("{prefix}.com.{axis}"), b.com[k], "must be finite"));
+        }
+    }
+    let m = b.inertia.matrix();
+    if m.iter().any(|v| !v.is_finite()) {
+        return Err(Error::param(
+            format!("{prefix}.inertia.{{xx,yy,zz,xy,xz,yz}}"),
+            b.inertia.listed(),
+            "must be finite",
+        ));
+    }
+    let eig = SymmetricEigen::new(m).eigenvalues;
+    let (mut e0, mut e1, mut e2) = (eig[0], eig[1], eig[2]);
+    if e0 > e1 {
+        std::mem::swap(&mut e0, &mut e1)
+    }
+    if e1 > e2 {
+        std::mem::swap(&mut e1, &mut e2)
+    }
+    if e0 > e1 {
+        std::mem::swap(&mut e0, &mut e1)
+    }
+    if e0 <= 0.0 {
+        return Err(Error::param(
+            format!("{prefix}.inertia.{{xx,yy,zz,xy,xz,yz}}"),
+            b.inertia.listed(),
+            format!("must be positive definite (smallest principal moment {e0:e})"),
+        ));
+    }
+    if e0 + e1 < e2 * (1.0 - 1e-9) {
+        return Err(Error::param(
+            format!("{prefix}.inertia.{{xx,yy,zz,xy,xz,yz}}"),
+            b.inertia.listed(),
+            format!("principal moments {e0:e}, {e1:e}, {e2:e} break the triangle inequality I1 + I2 >= I3"),
+        ));
+    }
+    Ok(())
+}
+
+impl Params {
+    /// What is legal but probably not meant, for the host's log at initialisation.
+    pub fn warnings(&self) -> Vec<String> {
+        let mut w = Vec::new();
+        if self.contact.k == 0.0 {
+            w.push("parameter `contact.k` = 0: there is no ground force, the robot falls freely".to_string());
+        } else if self.contact.k < 1e3 {
+            w.push(format!("parameter `contact.k` = {:?}: below 1e3 N/m the feet sink by centimetres", self.contact.k));
+        }
+        w
+    }
+
+    /// Checks every rule the model relies on. The message names the parameter, the value and
+    /// the rule. Reachability of the whole gait is checked when the gait is built.
+    pub fn validate(&self) -> Result<()> {
+        // The fixed ranges first (a parameter file or an FMU state does not pass Field::set's
+        // check), then the rules between parameters.
+        for f in fields() {
+            if let (Some(r), Value::Real(x)) = (f.range, f.get(self)) {
+                if !x.is_finite() {
+                    return Err(Error::param(&f.name, x, "must be finite"));
+                }
+                r.check(&f.name, x)?;
+            }
+        }
+        check_positive("gravity", self.gravity).or_else(|e| if self.gravity == 0.0 { Ok(()) } else { Err(e) })?;
+        check_body("platform", &self.platform)?;
+        for (i, leg) in self.leg.iter().enumerate() {
+            for (k, axis) in ["x", "y", "z"].iter().enumerate() {
+                if !leg.mount[k].is_finite() {
+                    return Err(Error::param(format!("leg[{}].mount.{axis}", i + 1), leg.mount[k], "must be finite"));
+                }
+            }
+            for (j, link) in leg.link.iter().enumerate() {
+                let p = format!("leg[{}].link[{}]", i + 1, j + 1);
+                for (n, v) in [("theta_offset", link.dh.theta_offset), ("d", link.dh.d), ("alpha", link.dh.alpha)] {
+                    if !v.is_finite() {
+                        return Err(Error::param(format!("{p}.dh.{n}"), v, "must be finite"));
+                    }
+                }
+                if j > 0 {
+                    check_positive(&format!("{p}.dh.a"), link.dh.a)?;
+                } else {
+                    check_nonneg(&format!("{p}.dh.a"), link.dh.a)?;
+                }
+                // The closed-form IK needs the paper's structure: joint 1 about the platform
+                // vertical, joints 2 and 3 parallel and horizontal.
+                let want = if j == 0 { FRAC_PI_2 } else { 0.0 };
+                if (link.dh.alpha - want).abs() > 1e-12 {
+                    return Err(Error::param(
+                        format!("{p}.dh.alpha"),
+                        link.dh.alpha,
+                        format!("the closed-form leg IK needs alpha = {want} rad for this link"),
+                    ));
+                }
+                check_body(&p, &link.body)?;
+                let dist = com_distance_from_link(&link.dh, &link.body.com);
+                if dist > COM_DISTANCE_MAX {
+                    return Err(Error::param(
+                        format!("{p}.com"),
+                        format!("{:?}", link.body.com),
+                        format!(
+                            "is {dist:.3} m from the link (the segment from its proximal joint to its distal frame); at most {COM_DISTANCE_MAX} m"
+                        ),
+                    ));
+                }
+            }
+            let a3 = leg.link[2].dh.a;
+            if self.wheel_radius >= a3 {
+                return Err(Error::param(
+                    "wheel.radius",
+                    self.wheel_radius,
+                    format!("must be below the lower link's length leg[{}].link[3].dh.a = {a3} m", i + 1),
+                ));
+            }
+        }
+        check_nonneg("wheel.radius", self.wheel_radius)?;
+        check_nonneg("contact.k", self.contact.k)?;
+        check_nonneg("contact.c1", self.contact.c1)?;
+        check_nonneg("contact.c2", self.contact.c2)?;
+        if !self.contact.ground_height.is_finite() {
+            return Err(Error::param("contact.ground_height", self.contact.ground_height, "must be finite"));
+        }
+        let g = &self.gait;
+        check_positive("gait.cycle_period", g.cycle_period)?;
+        check_positive("gait.swing_duration", g.swing_duration)?;
+        if g.swing_duration > g.cycle_period {
+            return Err(Error::param(
+                "gait.swing_duration",
+                g.swing_duration,
+                format!("a swing cannot be longer than the cycle (gait.cycle_period = {})", g.cycle_period),
+            ));
+        }
+        let mut prev_end = 0.0;
+        for k in 0..3 {
+            let s = g.swing_start[k];
+            let name = format!("gait.swing_start[{}]", k + 1);
+            if !s.is_finite() || s < prev_end {
+                return Err(Error::param(
+                    name,
+                    s,
+                    format!("swings must not overlap and must start in order (previous swing ends at {prev_end} s)"),
+                ));
+            }
+            prev_end = s + g.swing_duration;
+            if prev_end > g.cycle_period * (1.0 + 1e-12) {
+                return Err(Error::param(
+                    name,
+                    s,
+                    format!(
+                        "swing ends at {prev_end} s, after the end of the cycle (gait.cycle_period = {})",
+                        g.cycle_period
+                    ),
+                ));
+            }
+        }
+        let mut seen = [false; 3];
+        for (k, &l) in g.leg_order.iter().enumerate() {
+            if !(1..=3).contains(&l) || seen[l - 1] {
+                return Err(Error::param(format!("gait.leg_order[{}]", k + 1), l, "must be a permutation of 1, 2, 3"));
+            }
+            seen[l - 1] = true;
+        }
+        check_nonneg("gait.step_length", g.step_length.abs())?;
+        check_nonneg("gait.step_height", g.step_height)?;
+        check_positive("gait.body_height", g.body_height)?;
+        if !(g.liftoff_speed >= 0.0 && g.liftoff_speed <= 0.5) {
+            return Err(Error::param("gait.liftoff_speed", g.liftoff_speed, "must be in 0..=0.5 m/s"));
+        }
+        if !(g.landing_speed >= 0.0 && g.landing_speed <= 0.5) {
+            return Err(Error::param("gait.landing_speed", g.landing_speed, "must be in 0..=0.5 m/s"));
+        }
+        if !(g.load_time >= 0.005 && g.load_time <= 0.5) {
+            return Err(Error::param("gait.load_time", g.load_time, "must be in 0.005..=0.5 s"));
+        }
+        check_positive("gait.stance_radius", g.stance_radius)?;
+        if !g.body_shift.is_finite() || !(0.0..=1.0).contains(&g.body_shift) {
+            return Err(Error::param(
+                "gait.body_shift",
+                g.body_shift,
+                "must be in 0..=1 (1 = centre of mass over the stance line)",
+            ));
+        }
+        check_positive("input.filter_frequency", self.input.filter_frequency)?;
+        let s = &self.solver;
+        check_positive("solver.rtol", s.rtol)?;
+        check_positive("solver.atol", s.atol)?;
+        check_positive("solver.max_step", s.max_step)?;
+        check_positive("solver.min_step", s.min_step)?;
+        check_positive("solver.fixed_step", s.fixed_step)?;
+        if s.fixed_step < FIXED_STEP_MIN {
+            return Err(Error::param(
+                "solver.fixed_step",
+                s.fixed_step,
+                format!("must be at least {FIXED_STEP_MIN:e} s"),
+            ));
+        }
+        check_nonneg("solver.switch_step", s.switch_step)?;
+        if s.switch_step > s.max_step {
+            return Err(Error::param(
+                "solver.switch_step",
+                s.switch_step,
+                format!("must not exceed solver.max_step = {}", s.max_step),
+            ));
+        }
+        if s.min_step >= s.max_step {
+            return Err(Error::param(
+                "solver.min_step",
+                s.min_step,
+                format!("must be below solver.max_step = {}", s.max_step),
+            ));
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod range_tests {
+    use super::*;
+    use crate::params::range_of;
+
+    #[test]
+    fn every_real_parameter_has_a_range_that_holds_its_default() {
+        let d = Params::default();
+        for f in fields() {
+            if let Value::Real(x) = f.get(&d) {
+                let r = f.range.unwrap_or_else(|| panic!("{} has no range in RANGES", f.name));
+                assert!(r.contains(x), "{} = {x} outside [{}, {}]", f.name, r.lo, r.hi);
+            } else {
+                assert!(f.range.is_none(), "{}", f.name);
+            }
+        }
+        assert!(d.validate().is_ok());
+    }
+
+    #[test]
+    fn range_patterns_match_whole_name_parts_only() {
+        assert_eq!(range_of("leg[2].link[3].mass").map(|r| r.lo), Some(1e-3));
+        assert_eq!(range_of("gait.swing_start[2]").map(|r| r.hi), Some(1e3));
+        assert!(range_of("leg[1].link[1].dh.a").is_some());
+        assert!(range_of("nomass").is_none());
+        assert!(range_of("solver.atol").is_some_and(|r| r.hi == 0.1));
+    }
+
+    fn refusal(p: &Params) -> String {
+        match p.validate() {
+            Err(Error::InvalidParameter { name, .. }) => name,
+            other => panic!("expected a refusal naming a parameter, got {other:?}"),
+        }
+    }
+
+    #[test]
+    fn absurd_values_are_refused_naming_the_parameter() {
+        let mut p = Params::default();
+        for (name, v) in [
+            ("platform.mass", 1e-30),
+            ("leg[2].link[1].mass", 1e30),
+            ("contact.k", 1e12),
+            ("platform.com.z", 1e30),
+            ("leg[1].link[1].dh.theta_offset", 1e30),
+            ("solver.rtol", 1.0),
+            ("solver.max_step", 1e30),
+            ("input.filter_frequency", 1e30),
+            ("solver.fixed_step", 1e-9),
+        ] {
+            let f = fields().into_iter().find(|f| f.name == name).unwrap();
+            let e = f.set(&mut p, Value::Real(v)).unwrap_err();
+            assert!(matches!(&e, Error::InvalidParameter { name: n, .. } if n == name), "{e}");
+        }
+        // Rules between parameters: at validation.
+        let q = Params { wheel_radius: 0.2, ..Params::default() };
+        assert_eq!(refusal(&q), "wheel.radius");
+        let mut q = Params::default();
+        q.leg[1].link[0].body.com = [0.0, 0.5, 0.0];
+        assert_eq!(refusal(&q), "leg[2].link[1].com");
+        // The distance rule by an independent value: 0.05 m beyond the middle link's proximal
+        // end (x = -a) is 0.05 m off, accepted; 0.15 m beyond is refused.
+        let mut q = Params::default();
+        let a = q.leg[0].link[1].dh.a;
+        q.leg[0].link[1].body.com = [-a - 0.05, 0.0, 0.0];
+        assert!(q.validate().is_ok());
+        q.leg[0].link[1].body.com = [-a - 0.15, 0.0, 0.0];
+        assert_eq!(refusal(&q), "leg[1].link[2].com");
+    }
+}
