@@ -3,7 +3,9 @@
 //! - [`variables`]: the one table of variables everything else is derived from.
 //! - [`state_machine`]: which call is legal in which state.
 //! - [`logger`]: messages to the host, by category.
-//! - [`instance`]: the behaviour of one instance, safe Rust; [`state_checks`]: what a
+//! - [`instance`]: the behaviour of one instance, safe Rust; [`resource_uri`]: the resource
+//!   location it is given, as a directory.
+//! - [`state_format`]: the bytes of a serialized FMU state; [`state_checks`]: what a
 //!   deserialized FMU state must satisfy before it is used.
 //! - [`description`]: modelDescription.xml from the table.
 //! - [`abi`]: the C types, checked against the standard headers; [`ffi`]: the exported C functions.
@@ -13,7 +15,9 @@ pub mod description;
 pub mod ffi;
 pub mod instance;
 pub mod logger;
+pub mod resource_uri;
 pub mod state_checks;
+pub mod state_format;
 pub mod state_machine;
 pub mod variables;
 

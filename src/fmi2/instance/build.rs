@@ -1,0 +1,91 @@
+//! The simulation an instance runs: built from its parameters and inputs at the start time
+//! (reusing the last gait plan found reachable when the parameters allow), and the parameters
+//! or inputs a failure message points to. Separate from `instance.rs` because it is the model
+//! side of the instance, used by initialisation, the outputs, fmi2DoStep and a restored FMU
+//! state alike; a child module, so it works on the instance's private fields.
+
+use super::Instance;
+use crate::Simulation;
+use crate::error::Error as ModelError;
+use crate::input_stage::POSE_CHANNELS;
+use crate::params::{InputSource, Params};
+
+impl Instance {
+    /// A new simulation of `params` from `start_time`, its gait plan checked (when `check`)
+    /// unless the cached plan is the same plan, in which case that plan is taken as is.
+    pub(super) fn simulation_for(
+        &self,
+        params: &Params,
+        start_time: f64,
+        check: bool,
+    ) -> Result<Simulation, ModelError> {
+        // The plan itself is reused only for the very same parameters (it keeps a copy of
+        // them); a plan that differs only in the solver is made again but not checked again.
+        let (same_plan, gait) = match &*self.plan_checked.borrow() {
+            Some((p, t, gait)) if *t == start_time && p.same_gait_plan(params) => {
+                (true, gait.as_ref().filter(|_| p == params).cloned())
+            }
+            _ => (false, None),
+        };
+        let sim = match gait {
+            Some(gait) => Simulation::with_initial_gait(params, start_time, gait)?,
+            None => Simulation::with_plan_check(params, start_time, check && !same_plan)?,
+        };
+        if check && !same_plan {
+            *self.plan_checked.borrow_mut() = Some((*params, start_time, sim.input.gait().cloned()));
+        }
+        Ok(sim)
+    }
+
+    /// The simulation the current parameters and inputs describe, at the start time.
+    pub(super) fn build_sim(&self) -> Result<Simulation, ModelError> {
+        self.params.validate()?;
+        let mut sim = self.simulation_for(&self.params, self.start_time, true)?;
+        let offset = match self.params.input.source {
+            InputSource::Gait => None,
+            InputSource::PoseTargets => Some(0),
+            InputSource::JointAngles => Some(POSE_CHANNELS),
+        };
+        if let Some(off) = offset {
+            let n = sim.input.filter().map_or(0, |f| f.u.len());
+            let t = sim.time();
+            for k in 0..n {
+                sim.input.set_target(k, self.inputs[off + k], t)?;
+            }
+        }
+        Ok(sim)
+    }
+
+    /// For a failure that names no parameter or input: the ones that can cause it, so that the
+    /// message a host logs says what to change.
+    pub(super) fn culprits(&self, e: &ModelError) -> String {
+        match e {
+            ModelError::Unreachable { leg, .. } => match self.params.input.source {
+                InputSource::PoseTargets => format!(
+                    "; the target comes from the inputs input.body.{{x,y,z,roll,pitch,yaw}} and input.foot[{leg}].{{x,y,z}} (after the filter, input.filter_frequency); check them against leg {leg}'s reach"
+                ),
+                _ => format!(
+                    "; the target comes from the gait plan: check gait.body_height, gait.stance_radius, gait.step_length, gait.step_height, gait.body_shift, wheel.radius and leg[{leg}].mount.*, leg[{leg}].link[*].dh.*"
+                ),
+            },
+            ModelError::Integration { .. } => {
+                let s = &self.params.solver;
+                format!(
+                    "; the integrator's settings: solver.method = {}, solver.rtol = {:e}, solver.atol = {:e}, solver.min_step = {:e}, solver.max_step = {:e}, solver.fixed_step = {:e}, solver.sliding = {}, solver.settle = {}; the ground: contact.k = {:e}, contact.c1 = {:e}, contact.c2 = {:e}",
+                    crate::params::METHOD_CHOICES[s.method as usize],
+                    s.rtol,
+                    s.atol,
+                    s.min_step,
+                    s.max_step,
+                    s.fixed_step,
+                    s.sliding,
+                    s.settle,
+                    self.params.contact.k,
+                    self.params.contact.c1,
+                    self.params.contact.c2
+                )
+            }
+            _ => String::new(),
+        }
+    }
+}
