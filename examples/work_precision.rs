@@ -35,7 +35,13 @@ fn switches(fz: &[[f64; 3]]) -> Vec<usize> {
 }
 
 fn main() {
-    let base = Params::default();
+    // K=<N/m> runs the comparison on that ground stiffness at critical damping (c1 = c2 = 2 sqrt(1.7 K)).
+    let mut base = Params::default();
+    if let Ok(k) = std::env::var("K") {
+        let k: f64 = k.parse().expect("K");
+        let c = 2.0 * (1.7 * k).sqrt();
+        (base.contact.k, base.contact.c1, base.contact.c2) = (k, c, c);
+    }
     let mut r = base;
     r.solver.method = Method::Dopri5;
     r.solver.rtol = 1e-10;
@@ -58,7 +64,18 @@ fn main() {
         "method", "rtol", "atol", "wall s", "rhs", "max err N m", "at t s"
     );
     for m in methods {
-        for (rtol, atol) in [(1e-4, 1e-6), (1e-5, 1e-7), (1e-6, 1e-8), (1e-7, 1e-9)] {
+        // PAIRS="rtol:atol,..." replaces the default grid (e.g. to scan atol at a fixed rtol).
+        let pairs: Vec<(f64, f64)> = match std::env::var("PAIRS") {
+            Ok(s) => s
+                .split(',')
+                .map(|p| {
+                    let (r, a) = p.split_once(':').expect("PAIRS: rtol:atol,...");
+                    (r.parse().expect("rtol"), a.parse().expect("atol"))
+                })
+                .collect(),
+            Err(_) => vec![(1e-4, 1e-6), (1e-5, 1e-7), (1e-6, 1e-8), (1e-7, 1e-9)],
+        };
+        for (rtol, atol) in pairs {
             let mut p = base;
             p.solver.method = m;
             p.solver.rtol = rtol;
