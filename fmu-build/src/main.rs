@@ -9,14 +9,13 @@
 //!
 //! The XML and the documentation come from the same variable table the binary is compiled
 //! from (this packager links the triwheel library), so they cannot disagree with it. The zip
-//! is written here (stored entries, fixed timestamps) so the FMU is reproducible byte for
-//! byte and the packager needs no compression crate.
+//! has stored entries and fixed timestamps, so the FMU is reproducible byte for byte.
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
 use triwheel::fmi2::variables::{Base, Role, Table};
 
-mod zip;
+mod archive;
 
 fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).parent().map(Path::to_path_buf).unwrap_or_else(|| PathBuf::from("."))
@@ -379,7 +378,7 @@ fn run() -> Result<PathBuf, String> {
         (format!("{REF_DIR}/{id}_ref.csv", id = triwheel::fmi2::MODEL_IDENTIFIER), Some(reference_csv)),
     ]);
     let root = &root;
-    let bytes = zip::stored(&entries);
+    let bytes = archive::stored(&entries)?;
     let out_dir = target_dir(root).join("fmu");
     let id = triwheel::fmi2::MODEL_IDENTIFIER;
     std::fs::create_dir_all(&out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
