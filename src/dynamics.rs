@@ -1,6 +1,6 @@
 //! Floating-base hybrid dynamics: the paper's recursive Newton–Euler (eqs. 2–6, a_{-1} = -g)
 //! with a free platform and nine motion-driven joints, in one O(n) sweep (Featherstone,
-//! RBDA Table 9.6; see `notes/dynamics.md` §1.2).
+//! RBDA Table 9.6; see `docs/dynamics.md` §1.2).
 //!
 //! 1. Forward pass: link velocities and accelerations from the prescribed (q, qd, qdd) with the
 //!    platform's acceleration provisionally set to the gravity trick a_0 = -g (eq. 2), link

@@ -1,6 +1,6 @@
 """Independent reference for TriWheel.fmu: the robot rebuilt in Pinocchio from the FMU's own
 parameter start values (modelDescription.xml), with its own contact law and the floating-base
-inverse dynamics of /work/shared/notes/dynamics.md §1.3:
+inverse dynamics of docs/dynamics.md §1.3:
 
     tau0  = rnea(q, v, [0_6, qdd_j], f_ext)
     M     = crba(q)

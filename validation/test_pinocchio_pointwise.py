@@ -4,7 +4,7 @@
 The default experiment (0..4.6 s, 1 ms outputs) runs once under fmpy. At every output time the
 state (platform pose and twist, joint q/qd/qdd) is read back from the outputs, the contact
 points and forces are recomputed with the reference ground law, and the joint load torques with
-rnea + crba (dynamics.md §1.3). Outputs are doubles, so the state is reconstructed exactly and
+rnea + crba (docs/dynamics.md §1.3). Outputs are doubles, so the state is reconstructed exactly and
 the tolerances are at round-off level (the state reconstruction, the comparison and the
 tolerances are in pointwise.py, shared with the other Pinocchio checks).
 """

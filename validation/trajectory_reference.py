@@ -6,7 +6,7 @@ simulated again, outside the FMU, with the Pinocchio model of validation/pinocch
   interpolated between samples by a piecewise quintic Hermite (q, qd, qdd matched at both ends
   of every interval, so the interpolant is C2 and exact at the samples).
 * Platform: Pinocchio free-flyer state (position, unit quaternion x y z w; body-frame linear and
-  angular velocity). Its acceleration is the floating-base one of dynamics.md 1.3:
+  angular velocity). Its acceleration is the floating-base one of docs/dynamics.md §1.3:
   tau0 = rnea(q, v, [0_6, qdd_j], f_ext), a_b = -M_bb^-1 tau0[:6]; p' = R v_lin,
   quat' = 1/2 quat (x) (0, omega).
 * Ground: the law of pinocchio_model.TriWheelPinocchio.ground_force, integrated as a hybrid

@@ -9,7 +9,7 @@ use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
 
 /// Approximate Jacobian of the 12 tangent rates (d pos, d ang, d w, d v) w.r.t. the tangent
 /// state (x = (pos, ang), nu = (w, v)): platform kinematics plus the active feet's stiffness and
-/// damping through the composite inertia (`notes/dynamics.md` §2.3), kept in its blocks:
+/// damping through the composite inertia (`docs/dynamics.md` §2.3), kept in its blocks:
 ///   `Jxx = [[0, -R [v]x], [0, 0]]`,  `Jxnu = [[0, R], [I, 0]]`,
 ///   Jnux = -M^-1 S_x,  Jnunu = -M^-1 S_nu.
 /// With C = diag(c1, c2, c1) and K = diag(0, 0, k) per foot (the z terms off while the

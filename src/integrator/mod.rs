@@ -12,7 +12,7 @@
 //!   contact stays stable for any k in 1e3..1e8 N/m without tuning.
 //! - [`Dopri5`]: adaptive Dormand–Prince 5(4), FSAL, the accuracy reference.
 //! - [`Rk4`]: classical fixed-step Runge–Kutta 4 (stable only below the limits in
-//!   `notes/dynamics.md` §2.1).
+//!   `docs/dynamics.md` §2.1).
 //!
 //! All are deterministic (no clocks, no randomness): the same inputs give bit-identical
 //! results. A failure is an [`Error::Integration`] with the time and the cause.
