@@ -1,6 +1,6 @@
 //! The walk diagnostics against the outputs they are read beside, and the walking targets of
-//! issue 13 measured from the outputs and the integrator's switch log (the 20-cycle walk is
-//! ignored for its run time: `cargo test --release --test walk_metrics -- --ignored`).
+//! issue 13 measured from the outputs and the integrator's switch log (the 20-cycle walk runs
+//! with the others, in about 3 s: `cargo test --release --test walk_metrics`).
 
 use triwheel::contact::ContactMode;
 use triwheel::{Params, outputs, walk_metrics};
