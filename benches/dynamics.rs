@@ -2,7 +2,7 @@
 //! contacts), the input stage (gait plan + closed-form IK, with angles for the outputs and
 //! without for a right-hand side), one output evaluation, one right-hand side (the input
 //! memoized at a repeated time), and the default 4.6 s walking cycle at several contact
-//! stiffnesses. Figures go to README ("Performance").
+//! stiffnesses. Figures go to docs/performance.md.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;

@@ -1,7 +1,7 @@
 //! Every parameter of the model, with its unit, default and the reason for the default.
 //!
 //! The paper's geometry and masses come from an unpublished CAD model, so the defaults are
-//! representative values for a ~5 kg robot (see README, "Parameters"). Parameters are plain
+//! representative values for a ~5 kg robot (see docs/parameters.md). Parameters are plain
 //! data (serde) and immutable once a [`crate::model::Model`] is built from them; the mutable
 //! simulation state lives elsewhere, as in Pinocchio's Model/Data split.
 //!

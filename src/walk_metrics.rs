@@ -3,7 +3,7 @@
 //! platform's tilt, progress and heading per cycle, and the peak and RMS joint torques.
 //!
 //! The figures come from the simulation's outputs and its [`ContactTrace`]; nothing here feeds
-//! back into the trajectory. Tests, the `walk_report` example and the README's tables use it.
+//! back into the trajectory. Tests, the `walk_report` example and the tables of docs/model.md use it.
 
 use crate::contact::ContactMode;
 use crate::error::Result;
