@@ -1,0 +1,1140 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="TriWheel" guid="{ad987ed2-bbec-94ce-0f8b-01cdacf5d936}" description="Walking-mode dynamics of a three-point wheel-legged robot (Antonov &amp; Vorotnikov 2017): prescribed joint motion from a built-in gait, body/foot pose targets or joint-angle targets, floating-base Newton-Euler dynamics with penalty ground contact; outputs joint load torques, platform motion, contact forces and energies." version="0.1.0" license="MIT OR Apache-2.0" generationTool="triwheel 0.1.0 (src/fmi2)" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="TriWheel" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="deg/s" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+      <DisplayUnit name="deg/s2" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="W">
+      <BaseUnit kg="1" m="2" s="-3"/>
+    </Unit>
+    <Unit name="J">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="Hz">
+      <BaseUnit s="-1"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Lifecycle calls and their arguments (instantiate, initialise, terminate, reset, FMU state)"/>
+    <Category name="logStatusWarning" description="Calls that return fmi2Warning"/>
+    <Category name="logStatusDiscard" description="Calls that return fmi2Discard (integration failures; the run ends at fmi2LastSuccessfulTime)"/>
+    <Category name="logStatusError" description="Calls that return fmi2Error (wrong state, bad arguments, invalid parameters, model failures)"/>
+    <Category name="logStatusFatal" description="Calls that return fmi2Fatal (an internal error; the instance is unusable)"/>
+    <Category name="logAll" description="Everything above"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="4.6" stepSize="0.001"/>
+  <ModelVariables>
+    <ScalarVariable name="time" valueReference="0" description="Simulation time" causality="independent" variability="continuous">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <ScalarVariable name="gravity" valueReference="1" description="Gravitational acceleration along -z" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m/s2" min="0" max="100" start="9.81"/>
+    </ScalarVariable>
+    <ScalarVariable name="platform.mass" valueReference="2" description="Mass of the platform" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0.001" max="1000" start="3"/>
+    </ScalarVariable>
+    <ScalarVariable name="platform.com.x" valueReference="3" description="Centre of mass of the platform, x in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-1" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="platform.com.y" valueReference="4" description="Centre of mass of the platform, y in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-1" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="platform.com.z" valueReference="5" description="Centre of mass of the platform, z in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-1" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="platform.inertia.xx" valueReference="6" description="Inertia tensor of the platform about its centre of mass, xx in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" max="1000" start="0.008537499999999998"/>
+    </ScalarVariable>
+    <ScalarVariable name="platform.inertia.yy" valueReference="7" description="Inertia tensor of the platform about its centre of mass, yy in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" max="1000" start="0.008537499999999998"/>
+    </ScalarVariable>
+    <ScalarVariable name="platform.inertia.zz" valueReference="8" description="Inertia tensor of the platform about its centre of mass, zz in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" max="1000" start="0.016874999999999998"/>
+    </ScalarVariable>
+    <ScalarVariable name="platform.inertia.xy" valueReference="9" description="Inertia tensor of the platform about its centre of mass, xy in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="-1000" max="1000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="platform.inertia.xz" valueReference="10" description="Inertia tensor of the platform about its centre of mass, xz in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="-1000" max="1000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="platform.inertia.yz" valueReference="11" description="Inertia tensor of the platform about its centre of mass, yz in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="-1000" max="1000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].mount.x" valueReference="12" description="Mount point O_10 of the rear leg in the platform frame, x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-1" max="1" start="-0.15"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].mount.y" valueReference="13" description="Mount point O_10 of the rear leg in the platform frame, y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-1" max="1" start="1.8369701987210297e-17"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].mount.z" valueReference="14" description="Mount point O_10 of the rear leg in the platform frame, z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-1" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].link[1].dh.theta_offset" valueReference="15" description="Standard DH parameter theta_offset of the upper link of the rear leg" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="3.141592653589793"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].link[1].dh.d" valueReference="16" description="Standard DH parameter d of the upper link of the rear leg" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-1" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].link[1].dh.a" valueReference="17" description="Standard DH parameter a of the upper link of the rear leg" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" max="1" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].link[1].dh.alpha" valueReference="18" description="Standard DH parameter alpha of the upper link of the rear leg" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="1.5707963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].link[1].mass" valueReference="19" description="Mass of the upper link of the rear leg" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0.001" max="1000" start="0.15"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].link[1].com.x" valueReference="20" description="Centre of mass of the upper link of the rear leg, x in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-1" max="1" start="-0.025"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].link[1].com.y" valueReference="21" description="Centre of mass of the upper link of the rear leg, y in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-1" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].link[1].com.z" valueReference="22" description="Centre of mass of the upper link of the rear leg, z in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-1" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].link[1].inertia.xx" valueReference="23" description="Inertia tensor of the upper link of the rear leg about its centre of mass, xx in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" max="1000" start="7.5e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].link[1].inertia.yy" valueReference="24" description="Inertia tensor of the upper link of the rear leg about its centre of mass, yy in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" max="1000" start="0.000035000000000000004"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].link[1].inertia.zz" valueReference="25" description="Inertia tensor of the upper link of the rear leg about its centre of mass, zz in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" max="1000" start="0.000035000000000000004"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].link[1].inertia.xy" valueReference="26" description="Inertia tensor of the upper link of the rear leg about its centre of mass, xy in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="-1000" max="1000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].link[1].inertia.xz" valueReference="27" description="Inertia tensor of the upper link of the rear leg about its centre of mass, xz in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="-1000" max="1000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].link[1].inertia.yz" valueReference="28" description="Inertia tensor of the upper link of the rear leg about its centre of mass, yz in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="-1000" max="1000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].link[2].dh.theta_offset" valueReference="29" description="Standard DH parameter theta_offset of the middle link of the rear leg" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].link[2].dh.d" valueReference="30" description="Standard DH parameter d of the middle link of the rear leg" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-1" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].link[2].dh.a" valueReference="31" description="Standard DH parameter a of the middle link of the rear leg" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" max="1" start="0.12"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].link[2].dh.alpha" valueReference="32" description="Standard DH parameter alpha of the middle link of the rear leg" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].link[2].mass" valueReference="33" description="Mass of the middle link of the rear leg" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0.001" max="1000" start="0.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].link[2].com.x" valueReference="34" description="Centre of mass of the middle link of the rear leg, x in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-1" max="1" start="-0.06"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].link[2].com.y" valueReference="35" description="Centre of mass of the middle link of the rear leg, y in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-1" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].link[2].com.z" valueReference="36" description="Centre of mass of the middle link of the rear leg, z in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-1" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].link[2].inertia.xx" valueReference="37" description="Inertia tensor of the middle link of the rear leg about its centre of mass, xx in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" max="1000" start="0.0000125"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].link[2].inertia.yy" valueReference="38" description="Inertia tensor of the middle link of the rear leg about its centre of mass, yy in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" max="1000" start="0.00030625"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].link[2].inertia.zz" valueReference="39" description="Inertia tensor of the middle link of the rear leg about its centre of mass, zz in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" max="1000" start="0.00030625"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].link[2].inertia.xy" valueReference="40" description="Inertia tensor of the middle link of the rear leg about its centre of mass, xy in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="-1000" max="1000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].link[2].inertia.xz" valueReference="41" description="Inertia tensor of the middle link of the rear leg about its centre of mass, xz in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="-1000" max="1000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].link[2].inertia.yz" valueReference="42" description="Inertia tensor of the middle link of the rear leg about its centre of mass, yz in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="-1000" max="1000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].link[3].dh.theta_offset" valueReference="43" description="Standard DH parameter theta_offset of the lower link of the rear leg" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].link[3].dh.d" valueReference="44" description="Standard DH parameter d of the lower link of the rear leg" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-1" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].link[3].dh.a" valueReference="45" description="Standard DH parameter a of the lower link of the rear leg" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" max="1" start="0.15"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].link[3].dh.alpha" valueReference="46" description="Standard DH parameter alpha of the lower link of the rear leg" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].link[3].mass" valueReference="47" description="Mass of the lower link of the rear leg" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0.001" max="1000" start="0.3"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].link[3].com.x" valueReference="48" description="Centre of mass of the lower link of the rear leg, x in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-1" max="1" start="-0.049999999999999996"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].link[3].com.y" valueReference="49" description="Centre of mass of the lower link of the rear leg, y in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-1" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].link[3].com.z" valueReference="50" description="Centre of mass of the lower link of the rear leg, z in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-1" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].link[3].inertia.xx" valueReference="51" description="Inertia tensor of the lower link of the rear leg about its centre of mass, xx in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" max="1000" start="0.000032500000000000004"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].link[3].inertia.yy" valueReference="52" description="Inertia tensor of the lower link of the rear leg about its centre of mass, yy in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" max="1000" start="0.0007775"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].link[3].inertia.zz" valueReference="53" description="Inertia tensor of the lower link of the rear leg about its centre of mass, zz in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" max="1000" start="0.0008"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].link[3].inertia.xy" valueReference="54" description="Inertia tensor of the lower link of the rear leg about its centre of mass, xy in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="-1000" max="1000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].link[3].inertia.xz" valueReference="55" description="Inertia tensor of the lower link of the rear leg about its centre of mass, xz in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="-1000" max="1000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].link[3].inertia.yz" valueReference="56" description="Inertia tensor of the lower link of the rear leg about its centre of mass, yz in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="-1000" max="1000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].mount.x" valueReference="57" description="Mount point O_20 of the left leg in the platform frame, x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-1" max="1" start="0.07500000000000001"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].mount.y" valueReference="58" description="Mount point O_20 of the left leg in the platform frame, y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-1" max="1" start="0.12990381056766578"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].mount.z" valueReference="59" description="Mount point O_20 of the left leg in the platform frame, z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-1" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].link[1].dh.theta_offset" valueReference="60" description="Standard DH parameter theta_offset of the upper link of the left leg" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="1.0471975511965976"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].link[1].dh.d" valueReference="61" description="Standard DH parameter d of the upper link of the left leg" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-1" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].link[1].dh.a" valueReference="62" description="Standard DH parameter a of the upper link of the left leg" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" max="1" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].link[1].dh.alpha" valueReference="63" description="Standard DH parameter alpha of the upper link of the left leg" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="1.5707963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].link[1].mass" valueReference="64" description="Mass of the upper link of the left leg" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0.001" max="1000" start="0.15"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].link[1].com.x" valueReference="65" description="Centre of mass of the upper link of the left leg, x in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-1" max="1" start="-0.025"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].link[1].com.y" valueReference="66" description="Centre of mass of the upper link of the left leg, y in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-1" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].link[1].com.z" valueReference="67" description="Centre of mass of the upper link of the left leg, z in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-1" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].link[1].inertia.xx" valueReference="68" description="Inertia tensor of the upper link of the left leg about its centre of mass, xx in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" max="1000" start="7.5e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].link[1].inertia.yy" valueReference="69" description="Inertia tensor of the upper link of the left leg about its centre of mass, yy in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" max="1000" start="0.000035000000000000004"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].link[1].inertia.zz" valueReference="70" description="Inertia tensor of the upper link of the left leg about its centre of mass, zz in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" max="1000" start="0.000035000000000000004"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].link[1].inertia.xy" valueReference="71" description="Inertia tensor of the upper link of the left leg about its centre of mass, xy in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="-1000" max="1000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].link[1].inertia.xz" valueReference="72" description="Inertia tensor of the upper link of the left leg about its centre of mass, xz in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="-1000" max="1000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].link[1].inertia.yz" valueReference="73" description="Inertia tensor of the upper link of the left leg about its centre of mass, yz in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="-1000" max="1000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].link[2].dh.theta_offset" valueReference="74" description="Standard DH parameter theta_offset of the middle link of the left leg" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].link[2].dh.d" valueReference="75" description="Standard DH parameter d of the middle link of the left leg" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-1" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].link[2].dh.a" valueReference="76" description="Standard DH parameter a of the middle link of the left leg" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" max="1" start="0.12"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].link[2].dh.alpha" valueReference="77" description="Standard DH parameter alpha of the middle link of the left leg" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].link[2].mass" valueReference="78" description="Mass of the middle link of the left leg" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0.001" max="1000" start="0.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].link[2].com.x" valueReference="79" description="Centre of mass of the middle link of the left leg, x in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-1" max="1" start="-0.06"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].link[2].com.y" valueReference="80" description="Centre of mass of the middle link of the left leg, y in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-1" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].link[2].com.z" valueReference="81" description="Centre of mass of the middle link of the left leg, z in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-1" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].link[2].inertia.xx" valueReference="82" description="Inertia tensor of the middle link of the left leg about its centre of mass, xx in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" max="1000" start="0.0000125"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].link[2].inertia.yy" valueReference="83" description="Inertia tensor of the middle link of the left leg about its centre of mass, yy in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" max="1000" start="0.00030625"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].link[2].inertia.zz" valueReference="84" description="Inertia tensor of the middle link of the left leg about its centre of mass, zz in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" max="1000" start="0.00030625"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].link[2].inertia.xy" valueReference="85" description="Inertia tensor of the middle link of the left leg about its centre of mass, xy in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="-1000" max="1000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].link[2].inertia.xz" valueReference="86" description="Inertia tensor of the middle link of the left leg about its centre of mass, xz in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="-1000" max="1000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].link[2].inertia.yz" valueReference="87" description="Inertia tensor of the middle link of the left leg about its centre of mass, yz in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="-1000" max="1000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].link[3].dh.theta_offset" valueReference="88" description="Standard DH parameter theta_offset of the lower link of the left leg" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].link[3].dh.d" valueReference="89" description="Standard DH parameter d of the lower link of the left leg" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-1" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].link[3].dh.a" valueReference="90" description="Standard DH parameter a of the lower link of the left leg" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" max="1" start="0.15"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].link[3].dh.alpha" valueReference="91" description="Standard DH parameter alpha of the lower link of the left leg" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].link[3].mass" valueReference="92" description="Mass of the lower link of the left leg" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0.001" max="1000" start="0.3"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].link[3].com.x" valueReference="93" description="Centre of mass of the lower link of the left leg, x in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-1" max="1" start="-0.049999999999999996"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].link[3].com.y" valueReference="94" description="Centre of mass of the lower link of the left leg, y in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-1" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].link[3].com.z" valueReference="95" description="Centre of mass of the lower link of the left leg, z in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-1" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].link[3].inertia.xx" valueReference="96" description="Inertia tensor of the lower link of the left leg about its centre of mass, xx in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" max="1000" start="0.000032500000000000004"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].link[3].inertia.yy" valueReference="97" description="Inertia tensor of the lower link of the left leg about its centre of mass, yy in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" max="1000" start="0.0007775"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].link[3].inertia.zz" valueReference="98" description="Inertia tensor of the lower link of the left leg about its centre of mass, zz in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" max="1000" start="0.0008"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].link[3].inertia.xy" valueReference="99" description="Inertia tensor of the lower link of the left leg about its centre of mass, xy in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="-1000" max="1000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].link[3].inertia.xz" valueReference="100" description="Inertia tensor of the lower link of the left leg about its centre of mass, xz in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="-1000" max="1000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].link[3].inertia.yz" valueReference="101" description="Inertia tensor of the lower link of the left leg about its centre of mass, yz in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="-1000" max="1000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].mount.x" valueReference="102" description="Mount point O_30 of the right leg in the platform frame, x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-1" max="1" start="0.07500000000000001"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].mount.y" valueReference="103" description="Mount point O_30 of the right leg in the platform frame, y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-1" max="1" start="-0.12990381056766578"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].mount.z" valueReference="104" description="Mount point O_30 of the right leg in the platform frame, z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-1" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].link[1].dh.theta_offset" valueReference="105" description="Standard DH parameter theta_offset of the upper link of the right leg" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="-1.0471975511965976"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].link[1].dh.d" valueReference="106" description="Standard DH parameter d of the upper link of the right leg" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-1" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].link[1].dh.a" valueReference="107" description="Standard DH parameter a of the upper link of the right leg" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" max="1" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].link[1].dh.alpha" valueReference="108" description="Standard DH parameter alpha of the upper link of the right leg" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="1.5707963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].link[1].mass" valueReference="109" description="Mass of the upper link of the right leg" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0.001" max="1000" start="0.15"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].link[1].com.x" valueReference="110" description="Centre of mass of the upper link of the right leg, x in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-1" max="1" start="-0.025"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].link[1].com.y" valueReference="111" description="Centre of mass of the upper link of the right leg, y in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-1" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].link[1].com.z" valueReference="112" description="Centre of mass of the upper link of the right leg, z in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-1" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].link[1].inertia.xx" valueReference="113" description="Inertia tensor of the upper link of the right leg about its centre of mass, xx in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" max="1000" start="7.5e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].link[1].inertia.yy" valueReference="114" description="Inertia tensor of the upper link of the right leg about its centre of mass, yy in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" max="1000" start="0.000035000000000000004"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].link[1].inertia.zz" valueReference="115" description="Inertia tensor of the upper link of the right leg about its centre of mass, zz in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" max="1000" start="0.000035000000000000004"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].link[1].inertia.xy" valueReference="116" description="Inertia tensor of the upper link of the right leg about its centre of mass, xy in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="-1000" max="1000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].link[1].inertia.xz" valueReference="117" description="Inertia tensor of the upper link of the right leg about its centre of mass, xz in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="-1000" max="1000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].link[1].inertia.yz" valueReference="118" description="Inertia tensor of the upper link of the right leg about its centre of mass, yz in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="-1000" max="1000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].link[2].dh.theta_offset" valueReference="119" description="Standard DH parameter theta_offset of the middle link of the right leg" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].link[2].dh.d" valueReference="120" description="Standard DH parameter d of the middle link of the right leg" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-1" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].link[2].dh.a" valueReference="121" description="Standard DH parameter a of the middle link of the right leg" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" max="1" start="0.12"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].link[2].dh.alpha" valueReference="122" description="Standard DH parameter alpha of the middle link of the right leg" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].link[2].mass" valueReference="123" description="Mass of the middle link of the right leg" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0.001" max="1000" start="0.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].link[2].com.x" valueReference="124" description="Centre of mass of the middle link of the right leg, x in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-1" max="1" start="-0.06"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].link[2].com.y" valueReference="125" description="Centre of mass of the middle link of the right leg, y in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-1" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].link[2].com.z" valueReference="126" description="Centre of mass of the middle link of the right leg, z in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-1" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].link[2].inertia.xx" valueReference="127" description="Inertia tensor of the middle link of the right leg about its centre of mass, xx in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" max="1000" start="0.0000125"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].link[2].inertia.yy" valueReference="128" description="Inertia tensor of the middle link of the right leg about its centre of mass, yy in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" max="1000" start="0.00030625"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].link[2].inertia.zz" valueReference="129" description="Inertia tensor of the middle link of the right leg about its centre of mass, zz in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" max="1000" start="0.00030625"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].link[2].inertia.xy" valueReference="130" description="Inertia tensor of the middle link of the right leg about its centre of mass, xy in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="-1000" max="1000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].link[2].inertia.xz" valueReference="131" description="Inertia tensor of the middle link of the right leg about its centre of mass, xz in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="-1000" max="1000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].link[2].inertia.yz" valueReference="132" description="Inertia tensor of the middle link of the right leg about its centre of mass, yz in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="-1000" max="1000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].link[3].dh.theta_offset" valueReference="133" description="Standard DH parameter theta_offset of the lower link of the right leg" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].link[3].dh.d" valueReference="134" description="Standard DH parameter d of the lower link of the right leg" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-1" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].link[3].dh.a" valueReference="135" description="Standard DH parameter a of the lower link of the right leg" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" max="1" start="0.15"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].link[3].dh.alpha" valueReference="136" description="Standard DH parameter alpha of the lower link of the right leg" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].link[3].mass" valueReference="137" description="Mass of the lower link of the right leg" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0.001" max="1000" start="0.3"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].link[3].com.x" valueReference="138" description="Centre of mass of the lower link of the right leg, x in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-1" max="1" start="-0.049999999999999996"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].link[3].com.y" valueReference="139" description="Centre of mass of the lower link of the right leg, y in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-1" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].link[3].com.z" valueReference="140" description="Centre of mass of the lower link of the right leg, z in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-1" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].link[3].inertia.xx" valueReference="141" description="Inertia tensor of the lower link of the right leg about its centre of mass, xx in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" max="1000" start="0.000032500000000000004"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].link[3].inertia.yy" valueReference="142" description="Inertia tensor of the lower link of the right leg about its centre of mass, yy in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" max="1000" start="0.0007775"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].link[3].inertia.zz" valueReference="143" description="Inertia tensor of the lower link of the right leg about its centre of mass, zz in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" max="1000" start="0.0008"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].link[3].inertia.xy" valueReference="144" description="Inertia tensor of the lower link of the right leg about its centre of mass, xy in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="-1000" max="1000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].link[3].inertia.xz" valueReference="145" description="Inertia tensor of the lower link of the right leg about its centre of mass, xz in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="-1000" max="1000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].link[3].inertia.yz" valueReference="146" description="Inertia tensor of the lower link of the right leg about its centre of mass, yz in its own frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="-1000" max="1000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel.radius" valueReference="147" description="Wheel radius (contact at the lowest point of the rim; 0 = point foot)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" max="0.5" start="0.03"/>
+    </ScalarVariable>
+    <ScalarVariable name="contact.k" valueReference="148" description="Ground stiffness k per foot (Fz = -c1 zdot - k z)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N/m" min="0" max="100000000" start="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="contact.c1" valueReference="149" description="Ground damping c1 on x and z per foot" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.s/m" min="0" max="100000" start="800"/>
+    </ScalarVariable>
+    <ScalarVariable name="contact.c2" valueReference="150" description="Ground damping c2 on y per foot" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.s/m" min="0" max="100000" start="800"/>
+    </ScalarVariable>
+    <ScalarVariable name="contact.no_adhesion" valueReference="0" description="Clamp the normal force to Fz &gt;= 0 (false: the paper&apos;s literal law, the ground may pull)" causality="parameter" variability="tunable" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="contact.ground_height" valueReference="151" description="Height of the ground plane" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-100" max="100" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="gait.cycle_period" valueReference="152" description="Period of one walking cycle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.1" max="1000" start="4.6"/>
+    </ScalarVariable>
+    <ScalarVariable name="gait.swing_duration" valueReference="153" description="Duration of one swing, liftoff to landing" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.01" max="1000" start="0.19"/>
+    </ScalarVariable>
+    <ScalarVariable name="gait.liftoff_speed" valueReference="154" description="Upward speed of the swing foot at the end of its 10 ms push-off ramp (the rim leaves the ground with about this speed)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="0" max="0.5" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="gait.landing_speed" valueReference="155" description="Downward speed of the swing foot&apos;s rim over the ground at the planned touchdown (horizontal speed zero)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="0" max="0.5" start="0.02"/>
+    </ScalarVariable>
+    <ScalarVariable name="gait.load_time" valueReference="156" description="Time over which a landed leg takes up its load (decelerates from gait.landing_speed to rest)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.005" max="0.5" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="gait.swing_start[1]" valueReference="157" description="Time in the cycle at which swing 1 of gait.leg_order starts" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0" max="1000" start="0.85"/>
+    </ScalarVariable>
+    <ScalarVariable name="gait.swing_start[2]" valueReference="158" description="Time in the cycle at which swing 2 of gait.leg_order starts" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0" max="1000" start="2.204"/>
+    </ScalarVariable>
+    <ScalarVariable name="gait.swing_start[3]" valueReference="159" description="Time in the cycle at which swing 3 of gait.leg_order starts" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0" max="1000" start="4.403"/>
+    </ScalarVariable>
+    <ScalarVariable name="gait.step_length" valueReference="160" description="Forward advance of each foot per swing (+x)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-0.5" max="0.5" start="0.06"/>
+    </ScalarVariable>
+    <ScalarVariable name="gait.step_height" valueReference="161" description="Apex height of the swinging foot" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" max="0.5" start="0.03"/>
+    </ScalarVariable>
+    <ScalarVariable name="gait.body_height" valueReference="162" description="Height of the platform origin above the ground" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.001" max="1" start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="gait.stance_radius" valueReference="163" description="Distance of each foot from the platform centre in the initial stance" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.001" max="1" start="0.22"/>
+    </ScalarVariable>
+    <ScalarVariable name="gait.leg_order[1]" valueReference="0" description="Leg that makes swing 1 of each cycle (1 rear, 2 left, 3 right)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="3" start="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="gait.leg_order[2]" valueReference="1" description="Leg that makes swing 2 of each cycle (1 rear, 2 left, 3 right)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="3" start="3"/>
+    </ScalarVariable>
+    <ScalarVariable name="gait.leg_order[3]" valueReference="2" description="Leg that makes swing 3 of each cycle (1 rear, 2 left, 3 right)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="3" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="gait.body_shift" valueReference="164" description="Body shift before a swing, as a fraction of the way from the feet&apos;s centroid to the midpoint of the two stance feet" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.9"/>
+    </ScalarVariable>
+    <ScalarVariable name="gait.cycles" valueReference="3" description="Number of walking cycles; the robot stands still afterwards" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1000000" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="gait.knee" valueReference="4" description="Knee branch of the closed-form IK (0 = up, 1 = down)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="input.source" valueReference="5" description="Source of the prescribed joint motion (0 = gait, 1 = pose_targets, 2 = joint_angles)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="input.filter_frequency" valueReference="165" description="Natural frequency of the critically damped 2nd-order filter on external targets" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Hz" min="0.001" max="1000" start="10"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.method" valueReference="6" description="Integrator (0 = rosenbrock, 1 = dopri5, 2 = rk4, 3 = ros34pw2)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="3" start="3"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.rtol" valueReference="166" description="Relative tolerance of the adaptive integrators" causality="parameter" variability="fixed" initial="exact">
+      <Real min="1e-14" max="0.1" start="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.atol" valueReference="167" description="Absolute tolerance of the adaptive integrators (m, rad, m/s, rad/s)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="1e-15" max="0.1" start="1e-8"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.max_step" valueReference="168" description="Largest internal step of the adaptive integrators" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="1e-7" max="1" start="0.005"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.min_step" valueReference="169" description="Smallest internal step before the adaptive integrators fail" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="1e-16" max="0.001" start="1e-13"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.switch_step" valueReference="170" description="Longest step the Rosenbrock triple (also ROS34PW2&apos;s steps at grazing feet) accepts across a contact switch whatever its error estimate (0: never)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.fixed_step" valueReference="171" description="Step of the fixed-step RK4 integrator" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="1e-7" max="0.01" start="0.0001"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.dense_output" valueReference="1" description="Step past output times and interpolate the outputs there (Rosenbrock with the built-in gait; false: land on every output time)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.sliding" valueReference="2" description="ROS34PW2: wheels resting on the ground slide on it (Filippov) instead of chattering across it; far cheaper on stiff ground" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.settle" valueReference="3" description="Start from the static equilibrium on the ground" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="input.body.x" valueReference="172" description="Target platform origin x, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
+      <Real unit="m" min="-10000" max="10000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="input.body.y" valueReference="173" description="Target platform origin y, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
+      <Real unit="m" min="-10000" max="10000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="input.body.z" valueReference="174" description="Target platform origin z, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
+      <Real unit="m" min="-10000" max="10000" start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="input.body.roll" valueReference="175" description="Target platform roll (Z-Y&apos;-X&apos;&apos; Euler angles); used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
+      <Real unit="rad" min="-12.566370614359172" max="12.566370614359172" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="input.body.pitch" valueReference="176" description="Target platform pitch (Z-Y&apos;-X&apos;&apos; Euler angles); used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
+      <Real unit="rad" min="-12.566370614359172" max="12.566370614359172" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="input.body.yaw" valueReference="177" description="Target platform yaw (Z-Y&apos;-X&apos;&apos; Euler angles); used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
+      <Real unit="rad" min="-12.566370614359172" max="12.566370614359172" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="input.foot[1].x" valueReference="178" description="Target contact point of the rear foot, x, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
+      <Real unit="m" min="-10000" max="10000" start="-0.22"/>
+    </ScalarVariable>
+    <ScalarVariable name="input.foot[1].y" valueReference="179" description="Target contact point of the rear foot, y, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
+      <Real unit="m" min="-10000" max="10000" start="2.694222958124177e-17"/>
+    </ScalarVariable>
+    <ScalarVariable name="input.foot[1].z" valueReference="180" description="Target contact point of the rear foot, z, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
+      <Real unit="m" min="-10000" max="10000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="input.foot[2].x" valueReference="181" description="Target contact point of the left foot, x, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
+      <Real unit="m" min="-10000" max="10000" start="0.11000000000000003"/>
+    </ScalarVariable>
+    <ScalarVariable name="input.foot[2].y" valueReference="182" description="Target contact point of the left foot, y, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
+      <Real unit="m" min="-10000" max="10000" start="0.1905255888325765"/>
+    </ScalarVariable>
+    <ScalarVariable name="input.foot[2].z" valueReference="183" description="Target contact point of the left foot, z, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
+      <Real unit="m" min="-10000" max="10000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="input.foot[3].x" valueReference="184" description="Target contact point of the right foot, x, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
+      <Real unit="m" min="-10000" max="10000" start="0.11000000000000003"/>
+    </ScalarVariable>
+    <ScalarVariable name="input.foot[3].y" valueReference="185" description="Target contact point of the right foot, y, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
+      <Real unit="m" min="-10000" max="10000" start="-0.1905255888325765"/>
+    </ScalarVariable>
+    <ScalarVariable name="input.foot[3].z" valueReference="186" description="Target contact point of the right foot, z, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
+      <Real unit="m" min="-10000" max="10000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="input.leg[1].q[1]" valueReference="187" description="Target angle of joint 1 of the rear leg; used only when input.source = 2 (joint_angles), through the target filter" causality="input" variability="continuous">
+      <Real unit="rad" min="-12.566370614359172" max="12.566370614359172" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="input.leg[1].q[2]" valueReference="188" description="Target angle of joint 2 of the rear leg; used only when input.source = 2 (joint_angles), through the target filter" causality="input" variability="continuous">
+      <Real unit="rad" min="-12.566370614359172" max="12.566370614359172" start="0.4392476234705716"/>
+    </ScalarVariable>
+    <ScalarVariable name="input.leg[1].q[3]" valueReference="189" description="Target angle of joint 3 of the rear leg; used only when input.source = 2 (joint_angles), through the target filter" causality="input" variability="continuous">
+      <Real unit="rad" min="-12.566370614359172" max="12.566370614359172" start="-2.641999992547639"/>
+    </ScalarVariable>
+    <ScalarVariable name="input.leg[2].q[1]" valueReference="190" description="Target angle of joint 1 of the left leg; used only when input.source = 2 (joint_angles), through the target filter" causality="input" variability="continuous">
+      <Real unit="rad" min="-12.566370614359172" max="12.566370614359172" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="input.leg[2].q[2]" valueReference="191" description="Target angle of joint 2 of the left leg; used only when input.source = 2 (joint_angles), through the target filter" causality="input" variability="continuous">
+      <Real unit="rad" min="-12.566370614359172" max="12.566370614359172" start="0.4392476234705718"/>
+    </ScalarVariable>
+    <ScalarVariable name="input.leg[2].q[3]" valueReference="192" description="Target angle of joint 3 of the left leg; used only when input.source = 2 (joint_angles), through the target filter" causality="input" variability="continuous">
+      <Real unit="rad" min="-12.566370614359172" max="12.566370614359172" start="-2.641999992547639"/>
+    </ScalarVariable>
+    <ScalarVariable name="input.leg[3].q[1]" valueReference="193" description="Target angle of joint 1 of the right leg; used only when input.source = 2 (joint_angles), through the target filter" causality="input" variability="continuous">
+      <Real unit="rad" min="-12.566370614359172" max="12.566370614359172" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="input.leg[3].q[2]" valueReference="194" description="Target angle of joint 2 of the right leg; used only when input.source = 2 (joint_angles), through the target filter" causality="input" variability="continuous">
+      <Real unit="rad" min="-12.566370614359172" max="12.566370614359172" start="0.4392476234705718"/>
+    </ScalarVariable>
+    <ScalarVariable name="input.leg[3].q[3]" valueReference="195" description="Target angle of joint 3 of the right leg; used only when input.source = 2 (joint_angles), through the target filter" causality="input" variability="continuous">
+      <Real unit="rad" min="-12.566370614359172" max="12.566370614359172" start="-2.641999992547639"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].joint[1].q" valueReference="196" description="Angle of the upper (joint 1, about the platform vertical) joint of the rear leg (continuous, not wrapped)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].joint[1].qd" valueReference="197" description="Angular velocity of the upper (joint 1, about the platform vertical) joint of the rear leg" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].joint[1].qdd" valueReference="198" description="Angular acceleration of the upper (joint 1, about the platform vertical) joint of the rear leg" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].joint[1].tau" valueReference="199" description="Load torque the actuator of the upper (joint 1, about the platform vertical) joint of the rear leg must provide (eq. 6)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].joint[2].q" valueReference="200" description="Angle of the middle (joint 2) joint of the rear leg (continuous, not wrapped)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].joint[2].qd" valueReference="201" description="Angular velocity of the middle (joint 2) joint of the rear leg" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].joint[2].qdd" valueReference="202" description="Angular acceleration of the middle (joint 2) joint of the rear leg" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].joint[2].tau" valueReference="203" description="Load torque the actuator of the middle (joint 2) joint of the rear leg must provide (eq. 6)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].joint[3].q" valueReference="204" description="Angle of the lower (joint 3) joint of the rear leg (continuous, not wrapped)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].joint[3].qd" valueReference="205" description="Angular velocity of the lower (joint 3) joint of the rear leg" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].joint[3].qdd" valueReference="206" description="Angular acceleration of the lower (joint 3) joint of the rear leg" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].joint[3].tau" valueReference="207" description="Load torque the actuator of the lower (joint 3) joint of the rear leg must provide (eq. 6)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].joint[1].q" valueReference="208" description="Angle of the upper (joint 1, about the platform vertical) joint of the left leg (continuous, not wrapped)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].joint[1].qd" valueReference="209" description="Angular velocity of the upper (joint 1, about the platform vertical) joint of the left leg" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].joint[1].qdd" valueReference="210" description="Angular acceleration of the upper (joint 1, about the platform vertical) joint of the left leg" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].joint[1].tau" valueReference="211" description="Load torque the actuator of the upper (joint 1, about the platform vertical) joint of the left leg must provide (eq. 6)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].joint[2].q" valueReference="212" description="Angle of the middle (joint 2) joint of the left leg (continuous, not wrapped)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].joint[2].qd" valueReference="213" description="Angular velocity of the middle (joint 2) joint of the left leg" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].joint[2].qdd" valueReference="214" description="Angular acceleration of the middle (joint 2) joint of the left leg" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].joint[2].tau" valueReference="215" description="Load torque the actuator of the middle (joint 2) joint of the left leg must provide (eq. 6)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].joint[3].q" valueReference="216" description="Angle of the lower (joint 3) joint of the left leg (continuous, not wrapped)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].joint[3].qd" valueReference="217" description="Angular velocity of the lower (joint 3) joint of the left leg" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].joint[3].qdd" valueReference="218" description="Angular acceleration of the lower (joint 3) joint of the left leg" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].joint[3].tau" valueReference="219" description="Load torque the actuator of the lower (joint 3) joint of the left leg must provide (eq. 6)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].joint[1].q" valueReference="220" description="Angle of the upper (joint 1, about the platform vertical) joint of the right leg (continuous, not wrapped)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].joint[1].qd" valueReference="221" description="Angular velocity of the upper (joint 1, about the platform vertical) joint of the right leg" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].joint[1].qdd" valueReference="222" description="Angular acceleration of the upper (joint 1, about the platform vertical) joint of the right leg" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].joint[1].tau" valueReference="223" description="Load torque the actuator of the upper (joint 1, about the platform vertical) joint of the right leg must provide (eq. 6)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].joint[2].q" valueReference="224" description="Angle of the middle (joint 2) joint of the right leg (continuous, not wrapped)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].joint[2].qd" valueReference="225" description="Angular velocity of the middle (joint 2) joint of the right leg" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].joint[2].qdd" valueReference="226" description="Angular acceleration of the middle (joint 2) joint of the right leg" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].joint[2].tau" valueReference="227" description="Load torque the actuator of the middle (joint 2) joint of the right leg must provide (eq. 6)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].joint[3].q" valueReference="228" description="Angle of the lower (joint 3) joint of the right leg (continuous, not wrapped)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].joint[3].qd" valueReference="229" description="Angular velocity of the lower (joint 3) joint of the right leg" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].joint[3].qdd" valueReference="230" description="Angular acceleration of the lower (joint 3) joint of the right leg" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].joint[3].tau" valueReference="231" description="Load torque the actuator of the lower (joint 3) joint of the right leg must provide (eq. 6)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.x" valueReference="232" description="Platform origin x, world" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.y" valueReference="233" description="Platform origin y, world" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.z" valueReference="234" description="Platform origin z, world" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.roll" valueReference="235" description="Platform roll psi (Z-Y&apos;-X&apos;&apos; Euler angles)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.pitch" valueReference="236" description="Platform pitch theta (Z-Y&apos;-X&apos;&apos; Euler angles)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.yaw" valueReference="237" description="Platform yaw phi (Z-Y&apos;-X&apos;&apos; Euler angles)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.vx" valueReference="238" description="Platform origin velocity x, world" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.vy" valueReference="239" description="Platform origin velocity y, world" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.vz" valueReference="240" description="Platform origin velocity z, world" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.wx" valueReference="241" description="Platform angular velocity x, world" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.wy" valueReference="242" description="Platform angular velocity y, world" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.wz" valueReference="243" description="Platform angular velocity z, world" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].foot.x" valueReference="244" description="Contact point (lowest wheel-rim point) of the rear leg, x, world" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].foot.y" valueReference="245" description="Contact point (lowest wheel-rim point) of the rear leg, y, world" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].foot.z" valueReference="246" description="Contact point (lowest wheel-rim point) of the rear leg, z, world" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].contact.fx" valueReference="247" description="Ground force on the rear wheel, x, world" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].contact.fy" valueReference="248" description="Ground force on the rear wheel, y, world" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].contact.fz" valueReference="249" description="Ground force on the rear wheel, z, world" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].foot.x" valueReference="250" description="Contact point (lowest wheel-rim point) of the left leg, x, world" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].foot.y" valueReference="251" description="Contact point (lowest wheel-rim point) of the left leg, y, world" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].foot.z" valueReference="252" description="Contact point (lowest wheel-rim point) of the left leg, z, world" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].contact.fx" valueReference="253" description="Ground force on the left wheel, x, world" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].contact.fy" valueReference="254" description="Ground force on the left wheel, y, world" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].contact.fz" valueReference="255" description="Ground force on the left wheel, z, world" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].foot.x" valueReference="256" description="Contact point (lowest wheel-rim point) of the right leg, x, world" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].foot.y" valueReference="257" description="Contact point (lowest wheel-rim point) of the right leg, y, world" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].foot.z" valueReference="258" description="Contact point (lowest wheel-rim point) of the right leg, z, world" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].contact.fx" valueReference="259" description="Ground force on the right wheel, x, world" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].contact.fy" valueReference="260" description="Ground force on the right wheel, y, world" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].contact.fz" valueReference="261" description="Ground force on the right wheel, z, world" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].contact.penetration" valueReference="262" description="Depth of the rear contact point below the ground (0 when above)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].contact.slip" valueReference="263" description="Horizontal speed of the rear contact point" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].contact.penetration" valueReference="264" description="Depth of the left contact point below the ground (0 when above)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].contact.slip" valueReference="265" description="Horizontal speed of the left contact point" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].contact.penetration" valueReference="266" description="Depth of the right contact point below the ground (0 when above)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].contact.slip" valueReference="267" description="Horizontal speed of the right contact point" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="s12" valueReference="268" description="Distance between the contact points of the rear and left feet" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="s13" valueReference="269" description="Distance between the contact points of the rear and right feet" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="com.x" valueReference="270" description="Centre of mass of the whole robot, x, world" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="com.y" valueReference="271" description="Centre of mass of the whole robot, y, world" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="com.z" valueReference="272" description="Centre of mass of the whole robot, z, world" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.kinetic" valueReference="273" description="Kinetic energy of the whole robot" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.potential" valueReference="274" description="Gravitational potential energy (zero at z = 0)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.contact" valueReference="275" description="Energy stored in the ground springs, sum of k z^2 / 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="power.actuators" valueReference="276" description="Sum of tau * qd over the nine joints" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="power.contact" valueReference="277" description="Sum of F . v over the contact points" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="work.actuators" valueReference="278" description="Time integral of power.actuators since the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="work.contact" valueReference="279" description="Time integral of power.contact since the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="gait.phase" valueReference="280" description="Fraction of the current walking cycle (0 after the last cycle)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="gait.swing_leg" valueReference="7" description="Leg in swing in the plan (1 rear, 2 left, 3 right; 0 when all stand)" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].contact.active" valueReference="4" description="The rear wheel touches the ground" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].contact.active" valueReference="5" description="The left wheel touches the ground" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].contact.active" valueReference="6" description="The right wheel touches the ground" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="208" dependencies=""/>
+      <Unknown index="209" dependencies=""/>
+      <Unknown index="210" dependencies="184 185 186 187 188 189 190 191 192 199"/>
+      <Unknown index="211" dependencies="184 185 186 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207"/>
+      <Unknown index="212" dependencies=""/>
+      <Unknown index="213" dependencies=""/>
+      <Unknown index="214" dependencies="184 185 186 187 188 189 190 191 192 200"/>
+      <Unknown index="215" dependencies="184 185 186 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207"/>
+      <Unknown index="216" dependencies=""/>
+      <Unknown index="217" dependencies=""/>
+      <Unknown index="218" dependencies="184 185 186 187 188 189 190 191 192 201"/>
+      <Unknown index="219" dependencies="184 185 186 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207"/>
+      <Unknown index="220" dependencies=""/>
+      <Unknown index="221" dependencies=""/>
+      <Unknown index="222" dependencies="184 185 186 187 188 189 193 194 195 202"/>
+      <Unknown index="223" dependencies="184 185 186 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207"/>
+      <Unknown index="224" dependencies=""/>
+      <Unknown index="225" dependencies=""/>
+      <Unknown index="226" dependencies="184 185 186 187 188 189 193 194 195 203"/>
+      <Unknown index="227" dependencies="184 185 186 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207"/>
+      <Unknown index="228" dependencies=""/>
+      <Unknown index="229" dependencies=""/>
+      <Unknown index="230" dependencies="184 185 186 187 188 189 193 194 195 204"/>
+      <Unknown index="231" dependencies="184 185 186 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207"/>
+      <Unknown index="232" dependencies=""/>
+      <Unknown index="233" dependencies=""/>
+      <Unknown index="234" dependencies="184 185 186 187 188 189 196 197 198 205"/>
+      <Unknown index="235" dependencies="184 185 186 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207"/>
+      <Unknown index="236" dependencies=""/>
+      <Unknown index="237" dependencies=""/>
+      <Unknown index="238" dependencies="184 185 186 187 188 189 196 197 198 206"/>
+      <Unknown index="239" dependencies="184 185 186 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207"/>
+      <Unknown index="240" dependencies=""/>
+      <Unknown index="241" dependencies=""/>
+      <Unknown index="242" dependencies="184 185 186 187 188 189 196 197 198 207"/>
+      <Unknown index="243" dependencies="184 185 186 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207"/>
+      <Unknown index="244" dependencies=""/>
+      <Unknown index="245" dependencies=""/>
+      <Unknown index="246" dependencies=""/>
+      <Unknown index="247" dependencies=""/>
+      <Unknown index="248" dependencies=""/>
+      <Unknown index="249" dependencies=""/>
+      <Unknown index="250" dependencies=""/>
+      <Unknown index="251" dependencies=""/>
+      <Unknown index="252" dependencies=""/>
+      <Unknown index="253" dependencies=""/>
+      <Unknown index="254" dependencies=""/>
+      <Unknown index="255" dependencies=""/>
+      <Unknown index="256" dependencies=""/>
+      <Unknown index="257" dependencies=""/>
+      <Unknown index="258" dependencies=""/>
+      <Unknown index="259" dependencies=""/>
+      <Unknown index="260" dependencies=""/>
+      <Unknown index="261" dependencies=""/>
+      <Unknown index="262" dependencies=""/>
+      <Unknown index="263" dependencies=""/>
+      <Unknown index="264" dependencies=""/>
+      <Unknown index="265" dependencies=""/>
+      <Unknown index="266" dependencies=""/>
+      <Unknown index="267" dependencies=""/>
+      <Unknown index="268" dependencies=""/>
+      <Unknown index="269" dependencies=""/>
+      <Unknown index="270" dependencies=""/>
+      <Unknown index="271" dependencies=""/>
+      <Unknown index="272" dependencies=""/>
+      <Unknown index="273" dependencies=""/>
+      <Unknown index="274" dependencies=""/>
+      <Unknown index="275" dependencies=""/>
+      <Unknown index="276" dependencies=""/>
+      <Unknown index="277" dependencies=""/>
+      <Unknown index="278" dependencies=""/>
+      <Unknown index="279" dependencies=""/>
+      <Unknown index="280" dependencies=""/>
+      <Unknown index="281" dependencies=""/>
+      <Unknown index="282" dependencies=""/>
+      <Unknown index="283" dependencies=""/>
+      <Unknown index="284" dependencies=""/>
+      <Unknown index="285" dependencies=""/>
+      <Unknown index="286" dependencies=""/>
+      <Unknown index="287" dependencies=""/>
+      <Unknown index="288" dependencies="184 185 186 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207"/>
+      <Unknown index="289" dependencies=""/>
+      <Unknown index="290" dependencies=""/>
+      <Unknown index="291" dependencies=""/>
+      <Unknown index="292" dependencies=""/>
+      <Unknown index="293" dependencies=""/>
+      <Unknown index="294" dependencies=""/>
+      <Unknown index="295" dependencies=""/>
+      <Unknown index="296" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="208"/>
+      <Unknown index="209"/>
+      <Unknown index="210"/>
+      <Unknown index="211"/>
+      <Unknown index="212"/>
+      <Unknown index="213"/>
+      <Unknown index="214"/>
+      <Unknown index="215"/>
+      <Unknown index="216"/>
+      <Unknown index="217"/>
+      <Unknown index="218"/>
+      <Unknown index="219"/>
+      <Unknown index="220"/>
+      <Unknown index="221"/>
+      <Unknown index="222"/>
+      <Unknown index="223"/>
+      <Unknown index="224"/>
+      <Unknown index="225"/>
+      <Unknown index="226"/>
+      <Unknown index="227"/>
+      <Unknown index="228"/>
+      <Unknown index="229"/>
+      <Unknown index="230"/>
+      <Unknown index="231"/>
+      <Unknown index="232"/>
+      <Unknown index="233"/>
+      <Unknown index="234"/>
+      <Unknown index="235"/>
+      <Unknown index="236"/>
+      <Unknown index="237"/>
+      <Unknown index="238"/>
+      <Unknown index="239"/>
+      <Unknown index="240"/>
+      <Unknown index="241"/>
+      <Unknown index="242"/>
+      <Unknown index="243"/>
+      <Unknown index="244"/>
+      <Unknown index="245"/>
+      <Unknown index="246"/>
+      <Unknown index="247"/>
+      <Unknown index="248"/>
+      <Unknown index="249"/>
+      <Unknown index="250"/>
+      <Unknown index="251"/>
+      <Unknown index="252"/>
+      <Unknown index="253"/>
+      <Unknown index="254"/>
+      <Unknown index="255"/>
+      <Unknown index="256"/>
+      <Unknown index="257"/>
+      <Unknown index="258"/>
+      <Unknown index="259"/>
+      <Unknown index="260"/>
+      <Unknown index="261"/>
+      <Unknown index="262"/>
+      <Unknown index="263"/>
+      <Unknown index="264"/>
+      <Unknown index="265"/>
+      <Unknown index="266"/>
+      <Unknown index="267"/>
+      <Unknown index="268"/>
+      <Unknown index="269"/>
+      <Unknown index="270"/>
+      <Unknown index="271"/>
+      <Unknown index="272"/>
+      <Unknown index="273"/>
+      <Unknown index="274"/>
+      <Unknown index="275"/>
+      <Unknown index="276"/>
+      <Unknown index="277"/>
+      <Unknown index="278"/>
+      <Unknown index="279"/>
+      <Unknown index="280"/>
+      <Unknown index="281"/>
+      <Unknown index="282"/>
+      <Unknown index="283"/>
+      <Unknown index="284"/>
+      <Unknown index="285"/>
+      <Unknown index="286"/>
+      <Unknown index="287"/>
+      <Unknown index="288"/>
+      <Unknown index="289"/>
+      <Unknown index="290"/>
+      <Unknown index="291"/>
+      <Unknown index="292"/>
+      <Unknown index="293"/>
+      <Unknown index="294"/>
+      <Unknown index="295"/>
+      <Unknown index="296"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>
