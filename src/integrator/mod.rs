@@ -20,17 +20,21 @@
 //!
 //! Files: this one holds the right-hand side ([`System`]), the step-size control the adaptive
 //! methods share and the configured integrator ([`AnyIntegrator`]); `rosenbrock.rs` the two
-//! Rosenbrock methods with their switch location and dense output; `contact_jacobian.rs` the
+//! Rosenbrock methods with their switch location and dense output, `tableaus.rs` their
+//! coefficients and `dense.rs` the steps' continuous extension; `contact_jacobian.rs` the
 //! approximate Jacobian and the Rosenbrock matrix built from it; `explicit.rs` Dormand–Prince
 //! and RK4.
 
 mod contact_jacobian;
+mod dense;
 mod explicit;
 mod rosenbrock;
+mod tableaus;
 
 pub use contact_jacobian::ContactJacobian;
+pub use dense::DenseStep;
 pub use explicit::{Dopri5, Rk4};
-pub use rosenbrock::{DenseStep, Rosenbrock, StartCache};
+pub use rosenbrock::{Rosenbrock, StartCache};
 
 use crate::contact::ContactMode;
 use crate::dynamics::{self, DynamicsResult};

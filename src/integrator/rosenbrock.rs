@@ -1,7 +1,10 @@
 //! The two Rosenbrock methods (ROS34PW2, the default, and the modified triple), the location
-//! of contact switches along a step, and the steps' continuous extension for dense output.
+//! of contact switches along a step, and the steps' continuous extension for dense output
+//! (its type, [`DenseStep`], in `dense.rs`; the methods' coefficients in `tableaus.rs`).
 
 use super::contact_jacobian::{ContactJacobian, RosenbrockMatrix};
+use super::dense::DenseStep;
+use super::tableaus::{ROS23_D, ROS23_E32, ros34pw2};
 use super::{Integrator, StepStats, System, adaptive_loop, adaptive_single, error_norm12};
 use crate::dynamics::{self, DynamicsResult};
 use crate::error::{Error, Result};
@@ -34,10 +37,6 @@ fn left_branch(
 ) -> bool {
     if a.sliding.is_some() { resting.sliding.is_none() } else { switched(a, natural) }
 }
-
-/// d = 1/(2 + sqrt 2) and e32 = 6 + sqrt 2 of the modified Rosenbrock triple.
-const ROS23_D: f64 = 1.0 / (2.0 + std::f64::consts::SQRT_2);
-const ROS23_E32: f64 = 6.0 + std::f64::consts::SQRT_2;
 
 /// What a Rosenbrock step can reuse at its start state: F0 and its dynamics, then df/dt and the
 /// contact Jacobian. Kept for the retries after a rejection (which then cost two right-hand
@@ -433,87 +432,6 @@ fn local_rate(f: &StateRate, xi: &SVector<f64, 12>) -> SVector<f64, 12> {
     v[4] += corr.y;
     v[5] += corr.z;
     v
-}
-
-/// ROS34PW2 of Rang & Angermann (BIT 45, 2005): four stages, order 3 with an embedded order 2,
-/// L-stable and stiffly accurate, and a W-method: the order holds for any matrix in place of
-/// the Jacobian and any df/dt, which matters here because [`ContactJacobian`] sees only the
-/// contact terms. In slope form, with Y_i = y0 ⊕ h sum_j alpha_ij k_j at t0 + alpha_i h:
-///   (I - h g J) k_i = F(Y_i) + h J sum_j g_ij k_j + g_i h T,  y1 = y0 ⊕ h sum b_i k_i,
-/// error h sum (b_i - b^_i) k_i. Rows and columns by stage; strictly lower triangular.
-#[allow(clippy::excessive_precision)] // the digits as published
-mod ros34pw2 {
-    pub const GAMMA_DIAG: f64 = 0.435_866_521_508_459;
-    pub const ALPHA: [[f64; 3]; 4] = [
-        [0.0, 0.0, 0.0],
-        [0.871_733_043_016_918_01, 0.0, 0.0],
-        [0.844_570_600_153_694_23, -0.112_990_642_364_841_85, 0.0],
-        [0.0, 0.0, 1.0],
-    ];
-    pub const GAMMA: [[f64; 3]; 4] = [
-        [0.0, 0.0, 0.0],
-        [-0.871_733_043_016_918_01, 0.0, 0.0],
-        [-0.903_380_570_130_440_82, 0.054_180_672_388_095_326, 0.0],
-        [0.242_123_807_060_953_46, -1.223_250_583_904_514_7, 0.545_260_255_335_102_14],
-    ];
-    /// g_i = g + sum_j g_ij.
-    pub const GAMMA_SUM: [f64; 4] = [
-        GAMMA_DIAG,
-        GAMMA_DIAG + GAMMA[1][0],
-        GAMMA_DIAG + GAMMA[2][0] + GAMMA[2][1],
-        GAMMA_DIAG + GAMMA[3][0] + GAMMA[3][1] + GAMMA[3][2],
-    ];
-    pub const B: [f64; 4] = [0.242_123_807_060_953_46, -1.223_250_583_904_514_7, 1.545_260_255_335_102_0, GAMMA_DIAG];
-    pub const B_EMBEDDED: [f64; 4] =
-        [0.378_109_031_458_193_69, -0.096_042_292_212_423_178, 0.5, 0.217_933_260_754_229_5];
-}
-
-/// One accepted step of the Rosenbrock triple with its continuous extension, for dense output:
-/// the integrator steps past a communication point and the outputs there are interpolated, so
-/// the steps no longer depend on the communication grid (landing on every 1 ms point cost a
-/// sixth of the right-hand sides of the default cycle).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct DenseStep {
-    pub y0: State,
-    pub y1: State,
-    /// The triple: its k1 and k2 (y1 = y0 ⊕ h k2). ROS34PW2: F0, the mean slope
-    /// (y1 = y0 ⊕ h k2) and, in `k3`, the slope at y1 in y0's tangent coordinates.
-    pub k1: StateRate,
-    pub k2: StateRate,
-    pub k3: StateRate,
-    pub h: f64,
-    /// Cubic Hermite extension from k1, k2, k3 (ROS34PW2) instead of the triple's own.
-    pub hermite: bool,
-    /// The next step may take its df/dt from this one (see `PreviousStep`).
-    pub seeds_secant: bool,
-}
-
-impl DenseStep {
-    /// The triple: Shampine & Reichelt's continuous extension (second order, equal to y0 and
-    /// y1 at the ends): y(t0 + s h) = y0 + h [s (1 - s) k1 + s (s - 2 d) k2] / (1 - 2 d).
-    /// ROS34PW2: the cubic Hermite interpolant in y0's tangent coordinates (third order, as
-    /// the scheme): xi(s) = h [s k1 + s^2 (3 k2 - 2 k1 - k3) + s^3 (k1 + k3 - 2 k2)].
-    pub fn at(&self, t: f64) -> State {
-        if t >= self.y1.time {
-            return self.y1;
-        }
-        if t <= self.y0.time {
-            return self.y0;
-        }
-        let s = (t - self.y0.time) / self.h;
-        let mut y = if self.hermite {
-            let (s2, s3) = (s * s, s * s * s);
-            let (c1, c2, c3) = (s - 2.0 * s2 + s3, 3.0 * s2 - 2.0 * s3, s3 - s2);
-            let d = self.k1.scaled(self.h * c1).add_scaled(&self.k2, self.h * c2).add_scaled(&self.k3, self.h * c3);
-            self.y0.retract(&d, 0.0)
-        } else {
-            let den = 1.0 - 2.0 * ROS23_D;
-            let (a, b) = (s * (1.0 - s) / den, s * (s - 2.0 * ROS23_D) / den);
-            self.y0.retract(&self.k1.scaled(self.h * a).add_scaled(&self.k2, self.h * b), 0.0)
-        };
-        y.time = t;
-        y
-    }
 }
 
 impl Rosenbrock {

@@ -1,0 +1,167 @@
+//! The balance of a swing: the body path that keeps the robot on its two stance feet (a
+//! linear-inverted-pendulum boundary-value problem about the stance line, legs' own dynamics
+//! included) and the planned centre of mass it is aimed with. Separate because it is the one
+//! solver of the plan: a grid, an inverse dynamics per node and a tridiagonal solve.
+
+use super::paths::{Path, path_from_velocity};
+use super::{BodyMotion, PointMotion, SwingWindow};
+use crate::dynamics::{self, BaseState};
+use crate::error::Result;
+use crate::ik::JointMotion;
+use crate::model::Model;
+use crate::orientation::EulerZyx;
+use crate::spatial::Motion;
+use nalgebra::{UnitQuaternion, Vector3};
+
+/// Grid of the balance problem over a swing.
+const BALANCE_NODES: usize = 200;
+/// Corrections of the balanced path (each leaves about a fifth of the moment before it: the
+/// stance legs fold as the body moves, so the whole mass does not move with it).
+const BALANCE_ITERATIONS: usize = 6;
+
+/// Body path of a swing: the linear-inverted-pendulum "capture" path across the stance line
+/// (distance d_min cosh(w (t - t_mid)) from it, w = sqrt(g / z_com)), corrected along the
+/// line's normal so that the moment about the stance line that the planned motion, legs
+/// included, asks of the ground vanishes at every grid node.
+pub(super) struct SwingBody<'a> {
+    pub(super) model: &'a Model,
+    pub(super) free: &'a Model,
+    pub(super) w: SwingWindow,
+    /// The feet's planned paths (the stance feet roll, the swing foot swings).
+    pub(super) feet: [Path; 3],
+    pub(super) body_mid: Vector3<f64>,
+    pub(super) normal: Vector3<f64>,
+    pub(super) d_min: f64,
+    pub(super) omega: f64,
+}
+
+impl SwingBody<'_> {
+    fn pendulum(&self, t: f64) -> PointMotion {
+        let tau = t - 0.5 * (self.w.start + self.w.end);
+        let (w, d) = (self.omega, self.d_min);
+        let (sh, ch) = (crate::math::sinh(w * tau), crate::math::cosh(w * tau));
+        PointMotion {
+            pos: self.body_mid + self.normal * (d * (ch - 1.0)),
+            vel: self.normal * (d * w * sh),
+            acc: self.normal * (d * w * w * ch),
+        }
+    }
+
+    pub(super) fn feet_at(&self, t: f64) -> [PointMotion; 3] {
+        std::array::from_fn(|i| self.feet[i].eval(t))
+    }
+
+    /// The moment about the stance line (along `along`) of the ground wrench the planned motion
+    /// needs, the centre-of-mass height above the ground and the total mass.
+    fn line_moment(&self, t: f64, body: &PointMotion) -> Result<(f64, f64)> {
+        let feet = self.feet_at(t);
+        let bm = BodyMotion { origin: *body, ..Default::default() };
+        let knee = self.model.params.gait.knee;
+        let mut legs = [JointMotion::default(); 3];
+        for i in 0..3 {
+            legs[i] = crate::input_stage::leg_motion(self.model, i, &bm, &feet[i], knee, t)?;
+        }
+        let base = BaseState {
+            pos: body.pos,
+            rot: UnitQuaternion::identity(),
+            twist: Motion { w: Vector3::zeros(), v: body.vel },
+        };
+        // With the feet far above the ground the platform's acceleration is the free one; the
+        // ground must supply I_c (a_planned - a_free) (level platform: body axes are world axes).
+        let d = dynamics::evaluate(self.free, &base, &legs);
+        let wrench = d.composite.apply(&Motion { w: -d.base_acc.w, v: body.acc - d.base_acc.v });
+        let leg = self.w.leg - 1;
+        let stance: Vec<Vector3<f64>> = (0..3).filter(|&i| i != leg).map(|i| feet[i].pos).collect();
+        let along = (stance[1] - stance[0]).normalize();
+        let about_line = wrench.n + (body.pos - stance[0]).cross(&wrench.f);
+        let ground = self.model.params.contact.ground_height;
+        Ok((along.dot(&about_line), d.com.z - ground))
+    }
+
+    /// Grid nodes (time, motion) of the balanced path.
+    pub(super) fn nodes(&self) -> Result<Vec<(f64, PointMotion)>> {
+        let n = BALANCE_NODES;
+        let (t0, t1) = (self.w.start, self.w.end);
+        let dt = (t1 - t0) / n as f64;
+        let times: Vec<f64> = (0..=n).map(|k| t0 + dt * k as f64).collect();
+        let mass = self.model.total_mass;
+        let g = self.model.params.gravity;
+        // sigma = along . (z x normal): the sign of the moment of a push along the normal.
+        let leg = self.w.leg - 1;
+        let stance: Vec<Vector3<f64>> = (0..3).filter(|&i| i != leg).map(|i| self.feet[i].eval(t0).pos).collect();
+        let sigma = (stance[1] - stance[0]).normalize().dot(&Vector3::z().cross(&self.normal));
+        let mut ds = vec![0.0; n + 1];
+        let mut dsa = vec![0.0; n + 1];
+        let motion = |k: usize, ds: &[f64], dsa: &[f64]| -> PointMotion {
+            let v = if k == 0 {
+                (-3.0 * ds[0] + 4.0 * ds[1] - ds[2]) / (2.0 * dt)
+            } else if k == n {
+                (3.0 * ds[n] - 4.0 * ds[n - 1] + ds[n - 2]) / (2.0 * dt)
+            } else {
+                (ds[k + 1] - ds[k - 1]) / (2.0 * dt)
+            };
+            let p = self.pendulum(times[k]);
+            PointMotion {
+                pos: p.pos + self.normal * ds[k],
+                vel: p.vel + self.normal * v,
+                acc: p.acc + self.normal * dsa[k],
+            }
+        };
+        for _ in 0..BALANCE_ITERATIONS {
+            let mut m = vec![0.0; n + 1];
+            let mut h = 0.0;
+            for k in 0..=n {
+                let (mk, hk) = self.line_moment(times[k], &motion(k, &ds, &dsa))?;
+                m[k] = mk;
+                h += hk / (n + 1) as f64;
+            }
+            // sigma m (h s'' - g s) = -M on the inner nodes, s = 0 at both ends (tridiagonal).
+            let w2 = g / h.max(1e-3);
+            let q: Vec<f64> = m.iter().map(|mk| -mk / (sigma * mass * h.max(1e-3))).collect();
+            let (a, b) = (1.0 / (dt * dt), -2.0 / (dt * dt) - w2);
+            let mut c_prime = vec![0.0; n + 1];
+            let mut d_prime = vec![0.0; n + 1];
+            for k in 1..n {
+                let denom = b - a * c_prime[k - 1];
+                c_prime[k] = a / denom;
+                d_prime[k] = (q[k] - a * d_prime[k - 1]) / denom;
+            }
+            let mut corr = vec![0.0; n + 1];
+            for k in (1..n).rev() {
+                corr[k] = d_prime[k] - c_prime[k] * corr[k + 1];
+            }
+            for k in 0..=n {
+                ds[k] += corr[k];
+                dsa[k] += w2 * corr[k] + q[k];
+            }
+        }
+        // The correction as a spline through its velocity at the nodes (the pendulum path itself
+        // is exact): continuous jerk, where knots with the solved accelerations and
+        // finite-difference velocities put a jerk jump at every node.
+        let corr_vel: Vec<Vector3<f64>> =
+            (0..=n).map(|k| motion(k, &ds, &dsa).vel - self.pendulum(times[k]).vel).collect();
+        let corr = path_from_velocity(&times, self.normal * ds[0], &corr_vel);
+        Ok(corr.into_iter().map(|(t, c)| (t, self.pendulum(t) + c)).collect())
+    }
+}
+
+/// Centre of mass of the whole robot with a level platform at `body` and the wheel centres
+/// over the planned contact points `feet` (closed-form IK, then the paper's DH chain).
+pub(super) fn planned_com(model: &Model, body: &Vector3<f64>, feet: &[Vector3<f64>; 3]) -> Result<Vector3<f64>> {
+    let p = &model.params;
+    let a_pl = crate::dh::platform_matrix(body, &EulerZyx::default());
+    let mut sum = p.platform.mass * (body + Vector3::from(p.platform.com));
+    for i in 0..3 {
+        let leg = &model.legs[i];
+        let target = feet[i] + Vector3::new(0.0, 0.0, p.wheel_radius) - body - leg.mount;
+        let q = crate::ik::solve_position(leg, i + 1, &target, p.gait.knee, 0.0)?;
+        let mut frame = a_pl * crate::dh::mount_matrix(&p.leg[i]);
+        for j in 0..3 {
+            let link = &p.leg[i].link[j];
+            frame *= crate::dh::row_matrix(&link.dh, q[j]);
+            let c = frame * nalgebra::Vector4::new(link.body.com[0], link.body.com[1], link.body.com[2], 1.0);
+            sum += link.body.mass * c.xyz();
+        }
+    }
+    Ok(sum / model.total_mass)
+}
