@@ -1,0 +1,279 @@
+//! Getting and setting variable values (fmi2Get*/fmi2Set* of every type): the value-reference
+//! lookup, which variables may be set in which mode, the type checks, and the outputs computed
+//! once per time point. Separate from `instance.rs`, which keeps the life cycle; a child module,
+//! so it works on the instance's private fields.
+
+use super::Instance;
+use crate::fmi2::logger::Status;
+use crate::fmi2::state_machine::{Call, Mode};
+use crate::fmi2::variables::{Base, Role, Variable};
+use crate::input_stage::POSE_CHANNELS;
+use crate::params::{InputSource, Value};
+
+impl Instance {
+    fn variable(&self, base: Base, vr: u32, fname: &str) -> Result<&Variable, Status> {
+        self.table
+            .lookup(base, vr)
+            .ok_or_else(|| self.refuse(format!("{fname}: no {base:?} variable has value reference {vr}")))
+    }
+
+    /// Output values at the current time (computed once per time point).
+    fn ensure_outputs(&mut self, fname: &str) -> Result<(), Status> {
+        if self.outputs_valid {
+            return Ok(());
+        }
+        if self.sim.is_none() {
+            match self.build_sim() {
+                Ok(s) => self.sim = Some(s),
+                Err(e) => return Err(self.refuse(format!("{fname}: outputs cannot be computed: {e}"))),
+            }
+        }
+        let mut out = std::mem::take(&mut self.outputs);
+        let r = self.sim.as_ref().map(|s| s.outputs(&mut out));
+        self.outputs = out;
+        match r {
+            Some(Ok(())) => {
+                self.outputs_valid = true;
+                Ok(())
+            }
+            Some(Err(e)) => Err(self.refuse(format!("{fname}: {e}"))),
+            None => Err(self.refuse(format!("{fname}: no simulation"))),
+        }
+    }
+
+    fn param_value(&self, k: usize) -> Value {
+        self.table.fields[k].get(&self.params)
+    }
+
+    pub(super) fn current_time(&self) -> f64 {
+        self.sim.as_ref().map_or(self.start_time, |s| s.time())
+    }
+
+    /// Common part of the typed getters: `put` stores one value, or refuses a value of the
+    /// wrong kind (a model field whose kind disagrees with the table).
+    fn get_values(
+        &mut self,
+        base: Base,
+        fname: &str,
+        vrs: &[u32],
+        mut put: impl FnMut(usize, Value) -> bool,
+    ) -> Status {
+        if let Err(s) = self.check(Call::GetVariables, fname) {
+            return s;
+        }
+        for (i, &vr) in vrs.iter().enumerate() {
+            let role = match self.variable(base, vr, fname) {
+                Ok(v) => v.role,
+                Err(s) => return s,
+            };
+            let value = match role {
+                Role::Time => Value::Real(self.current_time()),
+                Role::Param(k) => self.param_value(k),
+                Role::Input(k) => Value::Real(self.inputs[k]),
+                Role::Output(k) => {
+                    if let Err(s) = self.ensure_outputs(fname) {
+                        return s;
+                    }
+                    Value::Real(self.outputs[k])
+                }
+            };
+            if !put(i, value) {
+                let name = self.table.lookup(base, vr).map_or("?", |v| v.name.as_str());
+                return self.refuse(format!("{fname}: {name} has the value {value}, which is not of type {base:?}"));
+            }
+        }
+        Status::Ok
+    }
+
+    pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Status {
+        self.get_values(Base::Real, "fmi2GetReal", vrs, |i, v| match v {
+            Value::Real(r) => {
+                out[i] = r;
+                true
+            }
+            _ => false,
+        })
+    }
+
+    pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Status {
+        self.get_values(Base::Integer, "fmi2GetInteger", vrs, |i, v| match v {
+            Value::Int(n) => {
+                out[i] = n as i32;
+                true
+            }
+            // Integer outputs come from the model's output vector as whole numbers.
+            Value::Real(x) if x.fract() == 0.0 && x.abs() <= i32::MAX as f64 => {
+                out[i] = x as i32;
+                true
+            }
+            _ => false,
+        })
+    }
+
+    pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [i32]) -> Status {
+        self.get_values(Base::Boolean, "fmi2GetBoolean", vrs, |i, v| match v {
+            Value::Bool(b) => {
+                out[i] = b as i32;
+                true
+            }
+            // Boolean outputs come from the model's output vector as 0.0 / 1.0.
+            Value::Real(x) => {
+                out[i] = (x != 0.0) as i32;
+                true
+            }
+            Value::Int(_) => false,
+        })
+    }
+
+    /// The FMU has no String variables: only the empty request succeeds.
+    pub fn get_string(&mut self, vrs: &[u32]) -> Status {
+        if let Err(s) = self.check(Call::GetVariables, "fmi2GetString") {
+            return s;
+        }
+        match vrs.first() {
+            None => Status::Ok,
+            Some(vr) => {
+                self.refuse(format!("fmi2GetString: no String variable has value reference {vr} (the FMU has none)"))
+            }
+        }
+    }
+
+    pub fn set_string(&mut self, vrs: &[u32]) -> Status {
+        if let Err(s) = self.check(Call::SetVariables, "fmi2SetString") {
+            return s;
+        }
+        match vrs.first() {
+            None => Status::Ok,
+            Some(vr) => {
+                self.refuse(format!("fmi2SetString: no String variable has value reference {vr} (the FMU has none)"))
+            }
+        }
+    }
+
+    /// Whether `var` may be set now (standard section 4.2.4, conditions 1, 3 and 6).
+    fn settable(&self, var: &Variable) -> Result<(), String> {
+        match (var.role, self.mode) {
+            (Role::Time, _) => Err(format!("{} is the independent variable and cannot be set", var.name)),
+            (Role::Output(_), _) => Err(format!("{} is an output and cannot be set", var.name)),
+            (Role::Input(_), _) => Ok(()),
+            (Role::Param(_), Mode::Instantiated | Mode::InitializationMode) => Ok(()),
+            (Role::Param(_), _) if var.tunable() => Ok(()),
+            (Role::Param(_), m) => Err(format!(
+                "{} is a fixed parameter: it can only be set before fmi2ExitInitializationMode (state is {})",
+                var.name,
+                m.name()
+            )),
+        }
+    }
+
+    /// Common part of the typed setters. All values are checked on copies first and taken
+    /// together, so a refused call leaves the instance exactly as it was.
+    fn set_values(
+        &mut self,
+        base: Base,
+        fname: &str,
+        vrs: &[u32],
+        value: impl Fn(usize, &Variable) -> Result<Value, String>,
+    ) -> Status {
+        if let Err(s) = self.check(Call::SetVariables, fname) {
+            return s;
+        }
+        if vrs.is_empty() {
+            return Status::Ok;
+        }
+        let mut params = self.params;
+        let mut inputs = self.inputs;
+        let mut params_changed = false;
+        let mut inputs_changed: Vec<usize> = Vec::new();
+        for (i, &vr) in vrs.iter().enumerate() {
+            let var = match self.variable(base, vr, fname) {
+                Ok(v) => v.clone(),
+                Err(s) => return s,
+            };
+            if let Err(e) = self.settable(&var) {
+                return self.refuse(format!("{fname}: {e}"));
+            }
+            let v = match value(i, &var) {
+                Ok(v) => v,
+                Err(e) => return self.refuse(format!("{fname}: {} = {e}", var.name)),
+            };
+            match var.role {
+                Role::Param(k) => {
+                    if let Err(e) = self.table.fields[k].set(&mut params, v) {
+                        return self.refuse(format!("{fname}: {e}"));
+                    }
+                    params_changed = true;
+                }
+                Role::Input(k) => {
+                    let Value::Real(x) = v else { return self.refuse(format!("{fname}: {} takes a Real", var.name)) };
+                    inputs[k] = x;
+                    inputs_changed.push(k);
+                }
+                Role::Time | Role::Output(_) => return self.refuse(format!("{fname}: {} cannot be set", var.name)),
+            }
+        }
+        if self.mode == Mode::StepComplete {
+            // Mid-run: tunable parameters must form a valid set now, and targets go straight
+            // into the filter at the current time.
+            let mut sim = match &self.sim {
+                Some(s) => s.clone(),
+                None => return self.refuse(format!("{fname}: no simulation")),
+            };
+            if params_changed && let Err(e) = params.validate().and_then(|_| sim.retune(&params)) {
+                return self.refuse(format!("{fname}: {e}"));
+            }
+            let offset = match params.input.source {
+                InputSource::Gait => None,
+                InputSource::PoseTargets => Some(0),
+                InputSource::JointAngles => Some(POSE_CHANNELS),
+            };
+            if let Some(off) = offset {
+                let n = sim.input.filter().map_or(0, |f| f.u.len());
+                let t = sim.time();
+                for &k in &inputs_changed {
+                    if k >= off
+                        && k < off + n
+                        && let Err(e) = sim.input.set_target(k - off, inputs[k], t)
+                    {
+                        return self.refuse(format!("{fname}: {e}"));
+                    }
+                }
+            }
+            self.sim = Some(sim);
+        } else {
+            self.sim = None;
+        }
+        self.params = params;
+        self.inputs = inputs;
+        self.outputs_valid = false;
+        Status::Ok
+    }
+
+    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Status {
+        self.set_values(Base::Real, "fmi2SetReal", vrs, |i, var| {
+            let x = values[i];
+            match var.range {
+                _ if !x.is_finite() => Err(format!("{x}: must be finite")),
+                Some(r) if !r.contains(x) => Err(format!("{x:?}: must be in {r} ({})", r.why)),
+                _ => Ok(Value::Real(x)),
+            }
+        })
+    }
+
+    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Status {
+        self.set_values(Base::Integer, "fmi2SetInteger", vrs, |i, var| {
+            let x = values[i];
+            match (var.min, var.max) {
+                (Some(lo), Some(hi)) if !(lo..=hi).contains(&x) => Err(format!("{x}: must be in {lo}..={hi}")),
+                _ => Ok(Value::Int(x as i64)),
+            }
+        })
+    }
+
+    pub fn set_boolean(&mut self, vrs: &[u32], values: &[i32]) -> Status {
+        self.set_values(Base::Boolean, "fmi2SetBoolean", vrs, |i, _| match values[i] {
+            0 | 1 => Ok(Value::Bool(values[i] == 1)),
+            x => Err(format!("{x}: an fmi2Boolean must be 0 (fmi2False) or 1 (fmi2True)")),
+        })
+    }
+}
