@@ -1,7 +1,7 @@
 //! fmi2GetFMUstate / fmi2SetFMUstate on [`Snapshot`]s, the registry of the states this
 //! instance handed out, and the entry points of the serialized form ([`state_format`](crate::fmi2::state_format)
-//! has the layout). Separate from `instance.rs` so that the instance file keeps the life cycle and
-//! get/set; a child module, so it works on the instance's private fields.
+//! has the layout). Separate from `instance.rs` so that the instance file keeps the life cycle
+//! alone; a child module, so it works on the instance's private fields.
 
 use super::{Instance, Snapshot};
 use crate::fmi2::logger::Status;

@@ -1,6 +1,6 @@
 //! fmi2DoStep and what surrounds it: the evaluation cap, discarding a step that cannot be
 //! taken, fmi2CancelStep, the status queries and the calls behind false capability flags.
-//! Separate from `instance.rs`, which keeps the life cycle and get/set, so that each file reads
+//! Separate from `instance.rs`, which keeps the life cycle (get/set: `values.rs`), so that each file reads
 //! as one part of the standard; a child module, so it works on the instance's private fields.
 
 use super::{Instance, time_tol};
