@@ -15,9 +15,28 @@ use nalgebra::{UnitQuaternion, Vector3};
 
 /// Grid of the balance problem over a swing.
 const BALANCE_NODES: usize = 200;
-/// Corrections of the balanced path (each leaves about a fifth of the moment before it: the
-/// stance legs fold as the body moves, so the whole mass does not move with it).
-const BALANCE_ITERATIONS: usize = 6;
+/// Most corrections of the balanced path.
+const BALANCE_ITERATIONS: usize = 8;
+/// Each correction is taken this much larger than the pendulum model asks: the stance legs fold
+/// as the body moves, so not the whole mass moves with it and a plain correction leaves about a
+/// sixth of the moment (five or six corrections to 1e-3 N m); over-relaxed by 1.2, a fiftieth
+/// (three). Any response between 0 and 1.6 of the model's still converges.
+const BALANCE_RELAXATION: f64 = 1.2;
+/// The corrections stop once the largest moment about the stance line that the last one
+/// corrected is below this, N m: what is left after it is about a sixth of it, far below the
+/// 0.05 N m the swing's balance is held to.
+pub(super) const BALANCE_TOLERANCE: f64 = 2e-3;
+
+/// The correction of the pendulum path at the grid nodes (offset along the normal and its
+/// acceleration): a replan's later rounds start from the earlier round's, whose feet differ by
+/// millimetres, and need one or two corrections instead of five or six.
+#[derive(Debug, Clone, Default)]
+pub(super) struct BalanceCorrection {
+    ds: Vec<f64>,
+    dsa: Vec<f64>,
+    /// Mean centre-of-mass height over the grid above the ground, m, from the first pass.
+    height: Option<f64>,
+}
 
 /// Body path of a swing: the linear-inverted-pendulum "capture" path across the stance line
 /// (distance d_min cosh(w (t - t_mid)) from it, w = sqrt(g / z_com)), corrected along the
@@ -52,8 +71,9 @@ impl SwingBody<'_> {
     }
 
     /// The moment about the stance line (along `along`) of the ground wrench the planned motion
-    /// needs, the centre-of-mass height above the ground and the total mass.
-    fn line_moment(&self, t: f64, body: &PointMotion) -> Result<(f64, f64)> {
+    /// needs, and, with `com_height`, the centre-of-mass height above the ground (the sweep's
+    /// bookkeeping, a fifth of its cost; NaN without).
+    fn line_moment(&self, t: f64, body: &PointMotion, com_height: bool) -> Result<(f64, f64)> {
         let feet = self.feet_at(t);
         let bm = BodyMotion { origin: *body, ..Default::default() };
         let knee = self.model.params.gait.knee;
@@ -68,7 +88,12 @@ impl SwingBody<'_> {
         };
         // With the feet far above the ground the platform's acceleration is the free one; the
         // ground must supply I_c (a_planned - a_free) (level platform: body axes are world axes).
-        let d = dynamics::evaluate(self.free, &base, &legs);
+        // The rates-only sweep gives the same bits of the acceleration and composite inertia.
+        let d = if com_height {
+            dynamics::evaluate(self.free, &base, &legs)
+        } else {
+            dynamics::evaluate_in(self.free, &base, &legs, false, &[crate::contact::ContactMode::Free; 3])
+        };
         let wrench = d.composite.apply(&Motion { w: -d.base_acc.w, v: body.acc - d.base_acc.v });
         let leg = self.w.leg - 1;
         let stance: Vec<Vector3<f64>> = (0..3).filter(|&i| i != leg).map(|i| feet[i].pos).collect();
@@ -78,8 +103,10 @@ impl SwingBody<'_> {
         Ok((along.dot(&about_line), d.com.z - ground))
     }
 
-    /// Grid nodes (time, motion) of the balanced path.
-    pub(super) fn nodes(&self) -> Result<Vec<(f64, PointMotion)>> {
+    /// Grid nodes (time, motion) of the balanced path, corrected from `warm` (the correction
+    /// of an earlier round, or empty) until the moment is within `tolerance`; `warm` is left
+    /// holding the correction found.
+    pub(super) fn nodes(&self, warm: &mut BalanceCorrection, tolerance: f64) -> Result<Vec<(f64, PointMotion)>> {
         let n = BALANCE_NODES;
         let (t0, t1) = (self.w.start, self.w.end);
         let dt = (t1 - t0) / n as f64;
@@ -90,8 +117,9 @@ impl SwingBody<'_> {
         let leg = self.w.leg - 1;
         let stance: Vec<Vector3<f64>> = (0..3).filter(|&i| i != leg).map(|i| self.feet[i].eval(t0).pos).collect();
         let sigma = (stance[1] - stance[0]).normalize().dot(&Vector3::z().cross(&self.normal));
-        let mut ds = vec![0.0; n + 1];
-        let mut dsa = vec![0.0; n + 1];
+        if warm.ds.len() != n + 1 {
+            *warm = BalanceCorrection { ds: vec![0.0; n + 1], dsa: vec![0.0; n + 1], height: None };
+        }
         let motion = |k: usize, ds: &[f64], dsa: &[f64]| -> PointMotion {
             let v = if k == 0 {
                 (-3.0 * ds[0] + 4.0 * ds[1] - ds[2]) / (2.0 * dt)
@@ -109,12 +137,17 @@ impl SwingBody<'_> {
         };
         for _ in 0..BALANCE_ITERATIONS {
             let mut m = vec![0.0; n + 1];
+            // The mean centre-of-mass height sets the pendulum's rate; the corrections move the
+            // body sideways only, so it is taken once, in the first pass over the grid.
+            let first = warm.height.is_none();
             let mut h = 0.0;
             for k in 0..=n {
-                let (mk, hk) = self.line_moment(times[k], &motion(k, &ds, &dsa))?;
+                let (mk, hk) = self.line_moment(times[k], &motion(k, &warm.ds, &warm.dsa), first)?;
                 m[k] = mk;
                 h += hk / (n + 1) as f64;
             }
+            let h = *warm.height.get_or_insert(h);
+            let largest = m.iter().fold(0.0f64, |a, b| a.max(b.abs()));
             // sigma m (h s'' - g s) = -M on the inner nodes, s = 0 at both ends (tridiagonal).
             let w2 = g / h.max(1e-3);
             let q: Vec<f64> = m.iter().map(|mk| -mk / (sigma * mass * h.max(1e-3))).collect();
@@ -131,16 +164,19 @@ impl SwingBody<'_> {
                 corr[k] = d_prime[k] - c_prime[k] * corr[k + 1];
             }
             for k in 0..=n {
-                ds[k] += corr[k];
-                dsa[k] += w2 * corr[k] + q[k];
+                warm.ds[k] += BALANCE_RELAXATION * corr[k];
+                warm.dsa[k] += BALANCE_RELAXATION * (w2 * corr[k] + q[k]);
+            }
+            if largest < tolerance {
+                break;
             }
         }
         // The correction as a spline through its velocity at the nodes (the pendulum path itself
         // is exact): continuous jerk, where knots with the solved accelerations and
         // finite-difference velocities put a jerk jump at every node.
         let corr_vel: Vec<Vector3<f64>> =
-            (0..=n).map(|k| motion(k, &ds, &dsa).vel - self.pendulum(times[k]).vel).collect();
-        let corr = path_from_velocity(&times, self.normal * ds[0], &corr_vel);
+            (0..=n).map(|k| motion(k, &warm.ds, &warm.dsa).vel - self.pendulum(times[k]).vel).collect();
+        let corr = path_from_velocity(&times, self.normal * warm.ds[0], &corr_vel);
         Ok(corr.into_iter().map(|(t, c)| (t, self.pendulum(t) + c)).collect())
     }
 }

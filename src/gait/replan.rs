@@ -3,7 +3,7 @@
 //! and the offsets that keep the joint motion C2 across a replan. Separate from the public
 //! [`Gait`] API in the module root: these are its private builders.
 
-use super::balance::{SwingBody, planned_com};
+use super::balance::{BALANCE_TOLERANCE, BalanceCorrection, SwingBody, planned_com};
 use super::creep::CreepField;
 use super::paths::{Hermite, Path, smooth_step};
 use super::rolling::{rolled_swing, rolling_knots, swing_foot_path};
@@ -261,6 +261,7 @@ impl Gait {
         // mm; the body path turns the wheels): twice round.
         let mut plan_body = Path::default();
         let mut roll_td = Vector3::zeros();
+        let mut correction = BalanceCorrection::default();
         for round in 0..PLAN_ROUNDS {
             // Aim the platform so that the centre of mass at mid-swing is over the target.
             let t_mid = 0.5 * (w.start + w.end);
@@ -275,7 +276,7 @@ impl Gait {
             // a short lead-in, and only then picks up the swing's pendulum motion: one quintic
             // over a whole shift (up to 2 s) from a moving start to a moving end overshoots by
             // tens of cm (its terms a0 T^2 / 2 and v T).
-            let nodes = sb.nodes()?;
+            let nodes = sb.nodes(&mut correction, BALANCE_TOLERANCE)?;
             let first = nodes[0].1;
             let mut knots = vec![(t, body)];
             let span = w.start - t;
