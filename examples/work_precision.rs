@@ -46,6 +46,7 @@ fn main() {
     r.solver.method = Method::Dopri5;
     r.solver.rtol = 1e-10;
     r.solver.atol = 1e-12;
+    r.solver.atol_velocity = 1e-12;
     let ((fz_ref, tau_ref), _, _) = run(&r);
     let sw_ref = switches(&fz_ref);
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -80,6 +81,10 @@ fn main() {
             p.solver.method = m;
             p.solver.rtol = rtol;
             p.solver.atol = atol;
+            // VATOL=<m/s> sets solver.atol_velocity (default 0: solver.atol).
+            if let Ok(v) = std::env::var("VATOL") {
+                p.solver.atol_velocity = v.parse().expect("VATOL");
+            }
             let ((fz, tau), wall, rhs) = run(&p);
             let mut sw = switches(&fz);
             sw.extend(&sw_ref);

@@ -89,6 +89,7 @@ fn free_floating_robot_conserves_momentum_while_the_legs_walk() {
     p.solver.method = Method::Dopri5;
     p.solver.rtol = 1e-13;
     p.solver.atol = 1e-15;
+    p.solver.atol_velocity = 1e-15;
     let mut sim = Simulation::new(&p).unwrap();
     // Give the platform an initial twist so that the momenta are not zero.
     sim.state.base.twist.w = Vector3::new(0.3, -0.2, 0.5);
@@ -125,6 +126,7 @@ fn power_balance_over_the_default_cycle() {
     p.solver.method = Method::Dopri5;
     p.solver.rtol = 1e-10;
     p.solver.atol = 1e-12;
+    p.solver.atol_velocity = 1e-12;
     let b = triwheel::walk_metrics::energy_balance(&p, 4.6, 1e-3).unwrap();
     let err = *b.errors.last().unwrap();
     assert!(b.abs_work > 1.0, "the cycle must do work: {} J", b.abs_work);
@@ -235,6 +237,7 @@ fn assert_converges(label: &str, p: &Params, reference: &Trace, gate: f64) {
     let mut half = *p;
     half.solver.rtol *= 0.5;
     half.solver.atol *= 0.5;
+    half.solver.atol_velocity *= 0.5;
     let (_, tau_half) = run(&half);
     for i in 0..3 {
         for j in 0..3 {
@@ -262,6 +265,7 @@ fn default_integrator_converges_to_the_dopri5_reference() {
     reference.solver.method = Method::Dopri5;
     reference.solver.rtol = 1e-10;
     reference.solver.atol = 1e-12;
+    reference.solver.atol_velocity = 1e-12;
     let reference = run(&reference);
     assert_converges("default", &p, &reference, 1e-3);
     assert_eq!(p.solver.method, Method::Ros34pw2);
@@ -271,6 +275,34 @@ fn default_integrator_converges_to_the_dopri5_reference() {
     let mut q = p;
     q.solver.sliding = true;
     assert_converges("sliding", &q, &reference, 1e-2);
+    let mut q = p;
+    q.solver.atol_velocity = 1e-6;
+    assert_converges("velocities at 1e-6", &q, &reference, 1e-3);
+}
+
+/// `solver.atol_velocity` is the lever on the walk's cost: at 1e-6 m/s the default cycle needs
+/// under half the right-hand sides (9.0k against 28.3k; its torques are held to the gate
+/// above), and what it gives up is the power balance, which the default tolerance holds to
+/// 1e-6 of the integral of |P| (1.9e-7) and 1e-6 m/s lets drift to 2.6e-5.
+#[test]
+fn the_velocity_tolerance_trades_right_hand_sides_for_the_power_balance() {
+    let rhs = |p: &Params| {
+        let mut sim = Simulation::new(p).unwrap();
+        sim.advance_to(4.6).unwrap();
+        sim.integrator.stats().evaluations
+    };
+    let p = Params::default();
+    let mut fast = p;
+    fast.solver.atol_velocity = 1e-6;
+    let (n_default, n_fast) = (rhs(&p), rhs(&fast));
+    assert!(2 * n_fast < n_default, "right-hand sides: {n_fast} at 1e-6 m/s, {n_default} at the default");
+    let drift = |p: &Params| {
+        let b = triwheel::walk_metrics::energy_balance(p, 4.6, 1e-3).unwrap();
+        b.errors.last().unwrap().abs() / b.abs_work
+    };
+    let (d_default, d_fast) = (drift(&p), drift(&fast));
+    assert!(d_default < 1e-6, "power balance at the default tolerance: {d_default:e} of the integral of |P|");
+    assert!(d_fast < 1e-4, "power balance at 1e-6 m/s: {d_fast:e} of the integral of |P|");
 }
 
 #[test]

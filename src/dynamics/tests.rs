@@ -16,6 +16,7 @@ fn rim_height_acceleration_is_the_rate_of_the_rim_points_vertical_velocity() {
     p.solver.method = Method::Dopri5;
     p.solver.rtol = 1e-11;
     p.solver.atol = 1e-13;
+    p.solver.atol_velocity = 1e-13;
     let dt = 2e-5;
     // Away from the replan times (2.1 s is one: the plan's third derivative jumps there).
     for t in [0.5, 0.95, 2.13] {

@@ -238,8 +238,9 @@ fn accept_one(
     }
 }
 
-/// RMS norm of a 12-component tangent error against atol + rtol |y|.
-fn error_norm12(sp: &SolverParams, e: &SVector<f64, 12>, a: &State, b: &State) -> f64 {
+/// RMS norm of a 12-component tangent error against atol + rtol |y|, with the velocities'
+/// own absolute tolerance `atol_v` ([`SolverParams::velocity_atol`]).
+fn error_norm12(sp: &SolverParams, atol_v: f64, e: &SVector<f64, 12>, a: &State, b: &State) -> f64 {
     let ya =
         StateRate { pos: a.base.pos, ang: nalgebra::Vector3::repeat(1.0), twist: a.base.twist, ..Default::default() }
             .to_vec12();
@@ -248,7 +249,8 @@ fn error_norm12(sp: &SolverParams, e: &SVector<f64, 12>, a: &State, b: &State) -
             .to_vec12();
     let mut sum = 0.0;
     for k in 0..12 {
-        let sc = sp.atol + sp.rtol * ya[k].abs().max(yb[k].abs());
+        let atol = if k < 6 { sp.atol } else { atol_v };
+        let sc = atol + sp.rtol * ya[k].abs().max(yb[k].abs());
         sum += (e[k] / sc).powi(2);
     }
     (sum / 12.0).sqrt()

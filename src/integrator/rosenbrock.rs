@@ -203,7 +203,7 @@ impl RosenbrockStepper<'_, '_, '_, '_> {
         let k3v =
             lu.solve(&(f2.to_vec12() - (k2v - f1v) * ROS23_E32 - (k1v - f0v) * 2.0 + hd_t)).ok_or_else(singular)?;
         let err = (k1v - 2.0 * k2v + k3v) * (h / 6.0);
-        let mut e = error_norm12(&sp, &err, s, &new);
+        let mut e = error_norm12(&sp, sp.velocity_atol(), &err, s, &new);
         // Across a contact switch the contact law jumps (Fz = -c1 zdot at z = 0-, the
         // tangential damping on or off), so the error estimate measures the jump rather than
         // integration error and no step short enough to pass it exists: the step halves down
@@ -290,7 +290,7 @@ impl RosenbrockStepper<'_, '_, '_, '_> {
         let natural_end = sys.rate(&new)?;
         let natural_feet = natural_end.1.feet;
         let (f_end, d_end) = self.start_rate(&new, natural_end)?;
-        let mut e = error_norm12(&sp, &err, s, &new);
+        let mut e = error_norm12(&sp, sp.velocity_atol(), &err, s, &new);
         let switched =
             (0..3).any(|i| left_branch(&d0_feet[i].contact, &natural_feet[i].contact, &d_end.feet[i].contact));
         // The held branch's rate at the end: the continuous extension ends on it.
@@ -303,7 +303,7 @@ impl RosenbrockStepper<'_, '_, '_, '_> {
             // Just past the switch: a millionth of the retry's length plus 0.1 ps. A switch
             // closer than solver.min_step is stepped over as it is, rather than failing the run.
             let retry = theta * h * (1.0 + 1e-6) + 1e-13;
-            if error_norm12(&sp, &beyond, s, &new) > 0.1 && retry >= sp.min_step {
+            if error_norm12(&sp, sp.velocity_atol(), &beyond, s, &new) > 0.1 && retry >= sp.min_step {
                 self.hint.set(Some(retry));
                 e = e.max(1.0 + 1e-9);
             }
@@ -556,7 +556,7 @@ mod tests {
             let mut stepper = RosenbrockStepper { sys: &sys, sp: p.solver, cache: &mut cache, last: None, hint: &hint };
             let (y, _) = stepper.attempt_ros34pw2(&s0, h, s0.time + h).unwrap();
             let mut reference = Dopri5 {
-                params: SolverParams { rtol: 1e-11, atol: 1e-13, ..p.solver },
+                params: SolverParams { rtol: 1e-11, atol: 1e-13, atol_velocity: 1e-13, ..p.solver },
                 h_next: 1e-5,
                 stats: StepStats::default(),
             };

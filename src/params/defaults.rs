@@ -96,6 +96,7 @@ impl Default for Params {
                 method: Method::Ros34pw2,
                 rtol: 1e-6,
                 atol: 1e-8,
+                atol_velocity: 0.0,
                 max_step: 5e-3,
                 min_step: 1e-13,
                 switch_step: default_switch_step(),

@@ -485,9 +485,16 @@ pub fn fields() -> Vec<Field> {
     f.push(s(
         "atol",
         "1",
-        "Absolute tolerance of the adaptive integrators (m, rad, m/s, rad/s)",
+        "Absolute tolerance of the adaptive integrators: positions and angles (m, rad), and velocities unless solver.atol_velocity is set",
         |s| s.atol,
         |s, v| s.atol = v,
+    ));
+    f.push(s(
+        "atol_velocity",
+        "1",
+        "Absolute tolerance of the platform's velocities (m/s, rad/s); 0: solver.atol. 1e-6 takes a third of the right-hand sides on the default ground (torque error 2e-4 N m) but lets the power balance drift to 3e-5 of the integral of |P|",
+        |s| s.atol_velocity,
+        |s, v| s.atol_velocity = v,
     ));
     f.push(s(
         "max_step",

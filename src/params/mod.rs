@@ -234,8 +234,13 @@ pub struct SolverParams {
     pub method: Method,
     /// Relative tolerance of the adaptive methods.
     pub rtol: f64,
-    /// Absolute tolerance (m, rad, m/s, rad/s alike).
+    /// Absolute tolerance of the positions and angles (m, rad), and of the velocities unless
+    /// `atol_velocity` is set.
     pub atol: f64,
+    /// Absolute tolerance of the platform's velocities (m/s, rad/s); 0: `atol`
+    /// ([`SolverParams::velocity_atol`]).
+    #[serde(default)]
+    pub atol_velocity: f64,
     /// Largest step of the adaptive methods, s.
     pub max_step: f64,
     /// Smallest step before the adaptive methods give up, s.
@@ -320,6 +325,22 @@ impl Params {
 }
 
 impl SolverParams {
+    /// The absolute tolerance of the platform's velocities: `atol_velocity`, or `atol` when
+    /// that is 0 (the default).
+    ///
+    /// Why a tolerance of its own: the walk's steps are set by the velocities (about 0.01 m/s,
+    /// so atol + rtol |v| is 2e-8 where the positions get 1e-7 from rtol |x|), and a velocity
+    /// error costs torque only through the ground. At 1e-6 the default cycle takes 9.0k
+    /// right-hand sides instead of 28.3k, and its worst torque error against Dormand-Prince at
+    /// rtol 1e-10 is 2.1e-4 N m (1.3e-5 at the default; the gate is 1e-3). What it costs: the
+    /// power balance (kinetic + potential change against the integrated work) drifts to 2.6e-5
+    /// of the integral of |P| (1.9e-7 at the default, which the default is held to), and on
+    /// stiff ground the torque error grows with k (1.1e-3 N m at k = 1e6 N/m, 1e-2 at 1e7).
+    /// Figures and commands: docs/integrators.md.
+    pub fn velocity_atol(&self) -> f64 {
+        if self.atol_velocity > 0.0 { self.atol_velocity } else { self.atol }
+    }
+
     /// Whether resting wheels slide (Filippov) rather than chatter: `sliding` with ROS34PW2.
     pub fn slides(&self) -> bool {
         self.sliding && self.method == Method::Ros34pw2

@@ -223,6 +223,14 @@ impl Params {
         let s = &self.solver;
         check_positive("solver.rtol", s.rtol)?;
         check_positive("solver.atol", s.atol)?;
+        check_nonneg("solver.atol_velocity", s.atol_velocity)?;
+        if s.atol_velocity > 0.0 && s.atol_velocity < 1e-15 {
+            return Err(Error::param(
+                "solver.atol_velocity",
+                s.atol_velocity,
+                "must be 0 (solver.atol) or at least 1e-15 (above the rounding of doubles)",
+            ));
+        }
         check_positive("solver.max_step", s.max_step)?;
         check_positive("solver.min_step", s.min_step)?;
         check_positive("solver.fixed_step", s.fixed_step)?;
