@@ -10,6 +10,7 @@ Not a test (no timing assertions anywhere): prints
 
 The FMU is copied first, so a rebuild of target/fmu while this runs cannot mix two models.
 Run:  .venv/bin/python validation/bench_study.py [N_POINTS] [--chunk N] [--workers 1 2] [--sobol 1024]
+          [--set NAME=VALUE ...]   (start values of every point of the N-point study)
 The time of a study includes the FMU's pre-flight check of every point (printed apart).
 """
 
@@ -28,10 +29,10 @@ from study.ship import sha_file
 GROUPS = list(spec_mod.DEFAULT_GROUPS)
 
 
-def bench_spec(n, fmu):
+def bench_spec(n, fmu, fixed=None):
     # default k (1e5) with damping varied: the FMU's typical cost per default cycle
     return {"name": "bench", "design": "lhs", "samples": n, "seed": 7, "fmu": fmu,
-            "scenario": {"output_interval": 1e-3},
+            "scenario": {"output_interval": 1e-3, **({"fixed": fixed} if fixed else {})},
             "parameters": {"contact.c1": {"min": 400.0, "max": 1200.0},
                            "contact.c2": {"min": 400.0, "max": 1200.0}}}
 
@@ -61,6 +62,8 @@ def main():
                     help="worker counts of the N-point study (none: skip it)")
     ap.add_argument("--sobol", type=int, help="also a Sobol' study of N base samples on 2 workers")
     ap.add_argument("--skip-inprocess", action="store_true")
+    ap.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
+                    help="a start value for every point of the N-point study, e.g. solver.atol_velocity=1e-6")
     a = ap.parse_args()
     import os
     load = " ".join(f"{x:.2f}" for x in os.getloadavg())
@@ -69,9 +72,10 @@ def main():
     try:
         fmu = tmp / "TriWheel.fmu"
         shutil.copyfile(spec_mod.DEFAULT_FMU, fmu)
-        study = spec_mod.from_dict(bench_spec(a.n, str(fmu)))
+        fixed = {k: float(v) for k, v in (x.split("=", 1) for x in a.set)}
+        study = spec_mod.from_dict(bench_spec(a.n, str(fmu), fixed))
         out = metrics.outputs(GROUPS)
-        pts = study.points[:5]
+        pts = [{**study.fixed, **p} for p in study.points[:5]]
         sha = sha_file(fmu)
         worker.register_fmu(sha, fmu)
 
