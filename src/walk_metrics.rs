@@ -46,6 +46,12 @@ pub struct WalkReport {
     /// Path length of each foot's rim point along the ground while in contact, per cycle
     /// (`slip[c][leg]`), m.
     pub slip: Vec<[f64; 3]>,
+    /// Per cycle, the least total slip of the three feet that the viscous tangential law
+    /// allows for the horizontal ground force the walk needs, m: under F_i = -C v_i (C =
+    /// diag(c1, c2), world axes, the same for every foot) the feet's slip speeds sum to
+    /// sum |C^-1 F_i| >= |C^-1 sum F_i|, and sum F_i is the total mass times the centre of
+    /// mass's horizontal acceleration, which the gait's body motion sets. Zero when c1 or c2 is 0.
+    pub slip_bound: Vec<f64>,
     /// Largest |roll| and |pitch| over the run, rad.
     pub max_tilt: f64,
     /// Platform x at the end of each cycle minus at its start, m.
@@ -88,6 +94,15 @@ pub fn run(params: &Params, stop: f64, dt: f64) -> Result<WalkReport> {
     let period = params.gait.cycle_period;
     let cycles = params.gait.cycles.max(1) as usize;
     let mut slip = vec![[0.0; 3]; cycles];
+    let mut slip_bound = vec![0.0; cycles];
+    let forces: [(usize, usize); 3] = std::array::from_fn(|i| {
+        (col(&format!("leg[{}].contact.fx", i + 1)), col(&format!("leg[{}].contact.fy", i + 1)))
+    });
+    let (c1, c2) = (params.contact.c1, params.contact.c2);
+    let net_slip_speed = |r: &[f64]| -> f64 {
+        let (fx, fy) = forces.iter().fold((0.0, 0.0), |(x, y), &(cx, cy)| (x + r[cx], y + r[cy]));
+        if c1 > 0.0 && c2 > 0.0 { (fx / c1).hypot(fy / c2) } else { 0.0 }
+    };
     let mut progress = Vec::with_capacity(cycles);
     let (x, z, roll, pitch, yaw) = (col("body.x"), col("body.z"), col("body.roll"), col("body.pitch"), col("body.yaw"));
     // (contact.active, foot.x, foot.y) of each leg.
@@ -106,6 +121,7 @@ pub fn run(params: &Params, stop: f64, dt: f64) -> Result<WalkReport> {
                 slip[c][i] += 0.5 * (a[slip_col] + b[slip_col]) * (b[0] - a[0]);
             }
         }
+        slip_bound[c] += 0.5 * (net_slip_speed(a) + net_slip_speed(b)) * (b[0] - a[0]);
     }
     for r in &samples {
         max_tilt = max_tilt.max(r[roll].abs()).max(r[pitch].abs());
@@ -137,6 +153,7 @@ pub fn run(params: &Params, stop: f64, dt: f64) -> Result<WalkReport> {
         events,
         bounces,
         slip,
+        slip_bound,
         max_tilt,
         progress,
         final_yaw,
@@ -265,6 +282,11 @@ impl WalkReport {
             s,
             "slip per cycle (mm): {:?}",
             self.slip.iter().map(|c| c.map(|x| (x * 1e4).round() / 10.0)).collect::<Vec<_>>()
+        );
+        let _ = writeln!(
+            s,
+            "least total slip the viscous law allows for the walk's horizontal force, per cycle (mm): {:?}",
+            self.slip_bound.iter().map(|x| (x * 1e4).round() / 10.0).collect::<Vec<_>>()
         );
         let _ = writeln!(
             s,
