@@ -16,10 +16,14 @@ over the cycle):
   torques jump there too (ratios 23..531), except one: its own hip joint[1] at its own liftoff
   (0.5). The gait hands that foot's share of the horizontal ground force to the stance feet in
   the 0.12 s before it lifts (a viscous rim that still pushes sideways would be dragged), so the
-  hip, whose axis is vertical, has no load to drop. The literal |d tau/dt| criterion at the
-  liftoffs stays a strict xfail that documents this one disagreement. The torque rate changes
-  abruptly (a kink) at every event: max |d2 tau/dt2| / median |d2 tau/dt2| is >= 57 at all
-  six events for all three joints; asserted > K_KINK = 20 at every event.
+  hip, whose axis is vertical, has no load to drop. Without the handover (the share kept to
+  the liftoff, measured with the handover set to 0) the ratio is 2.0, still below K_RATE = 5:
+  the hip's torque there is under 1 mN.m either way, the body being nearly at rest over its
+  feet when the left foot lifts, so there is no horizontal load to drop in this walk. The
+  literal |d tau/dt| criterion at the liftoffs stays a strict xfail that documents this one
+  disagreement. The torque rate changes abruptly (a kink) at every event:
+  max |d2 tau/dt2| / median |d2 tau/dt2| is >= 57 at all six events for all three joints;
+  asserted > K_KINK = 20 at every event.
 
 Joint angles are continuous: no step above 0.05 rad between samples (so no wrap at +-180 deg).
 """
