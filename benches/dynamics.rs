@@ -6,8 +6,9 @@
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
+use triwheel::dynamics::{self, Options};
 use triwheel::integrator::System;
-use triwheel::{Params, Simulation, dynamics};
+use triwheel::{Params, Simulation};
 
 fn bench(c: &mut Criterion) {
     let p = Params::default();
@@ -15,10 +16,24 @@ fn bench(c: &mut Criterion) {
     sim.advance_to(0.5).unwrap();
     let pres = sim.input.evaluate(&sim.model, 0.5).unwrap();
     c.bench_function("dynamics_evaluation", |b| {
-        b.iter(|| dynamics::evaluate(black_box(&sim.model), black_box(&sim.state.base), black_box(&pres.legs)))
+        b.iter(|| {
+            dynamics::evaluate(
+                black_box(&sim.model),
+                black_box(&sim.state.base),
+                black_box(&pres.legs),
+                &Options::OUTPUTS,
+            )
+        })
     });
     c.bench_function("dynamics_evaluation_rates_only", |b| {
-        b.iter(|| dynamics::evaluate_rates(black_box(&sim.model), black_box(&sim.state.base), black_box(&pres.legs)))
+        b.iter(|| {
+            dynamics::evaluate(
+                black_box(&sim.model),
+                black_box(&sim.state.base),
+                black_box(&pres.legs),
+                &Options::RATES,
+            )
+        })
     });
     c.bench_function("prescribed_motion_gait_ik", |b| {
         b.iter(|| sim.input.evaluate(black_box(&sim.model), black_box(0.5)).unwrap())

@@ -8,14 +8,19 @@
 //! with th_j = q_j + theta_offset_j. q1 follows from the foot's azimuth, then (th2, th3) from
 //! the planar two-link problem. This is the paper's closed chain solved per leg: given the
 //! platform pose and each foot's world position, every joint is determined.
+//!
+//! The closed form's arithmetic ([`PoseCore`], [`rates_core`]) is written once, over
+//! [`crate::lanes::Arith`]: `f64` for one leg, and [`crate::lanes::L`] for the three legs side by
+//! side (the right-hand sides' input stage). Both do the same IEEE operations in the same order,
+//! so the two agree to the bit.
 
 use crate::error::{Error, Result};
+use crate::lanes::Arith;
 use crate::math;
-use crate::model::LegModel;
+use crate::model::{LegConsts, LegModel};
 use crate::params::KneeBranch;
 use nalgebra::Vector3;
 use std::f64::consts::PI;
-use std::ops::{Add, Div, Mul, Neg, Sub};
 
 /// Joint angles, rates and accelerations of one leg.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -57,41 +62,6 @@ pub fn forward(leg: &LegModel, q: &[f64; 3]) -> Vector3<f64> {
     let rho_y = a2 * math::sin(th[1]) + a3 * math::sin(th[1] + th[2]);
     let (s1, c1) = math::sin_cos(th[0]);
     Vector3::new(u * c1 + e * s1, u * s1 - e * c1, leg.d[0] + rho_y)
-}
-
-/// The closed form's arithmetic is written once, over this number type: `f64` for one leg, and
-/// [`crate::sweep_lanes::L`] for the three legs side by side (the right-hand sides' input
-/// stage). Both do the same IEEE operations in the same order, so the two agree to the bit.
-pub trait Arith:
-    Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Div<Output = Self> + Neg<Output = Self>
-{
-    fn splat(x: f64) -> Self;
-    fn sqrt(self) -> Self;
-}
-
-impl Arith for f64 {
-    #[inline(always)]
-    fn splat(x: f64) -> f64 {
-        x
-    }
-    #[inline(always)]
-    fn sqrt(self) -> f64 {
-        f64::sqrt(self)
-    }
-}
-
-/// What the closed form reads of a leg: a_1..a_3, d_1 and the lateral offset e = d_2 + d_3.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct LegConsts<T> {
-    pub a: [T; 3],
-    pub d1: T,
-    pub e: T,
-}
-
-impl LegConsts<f64> {
-    pub fn of(leg: &LegModel) -> Self {
-        LegConsts { a: leg.a, d1: leg.d[0], e: leg.d[1] + leg.d[2] }
-    }
 }
 
 /// The closed form's values for one wheel-centre target t (relative to the mount, platform
@@ -226,7 +196,7 @@ pub fn solve_pose(
     time: f64,
     angles: bool,
 ) -> Result<LegPose> {
-    let c = LegConsts::of(leg);
+    let c = LegConsts::of(std::slice::from_ref(leg));
     let core = PoseCore::new(&c, [target.x, target.y, target.z], knee == KneeBranch::Up);
     check_pose(leg, leg_number, target, time, &c, &core)?;
     Ok(LegPose {
@@ -340,7 +310,12 @@ pub fn solve_rates(
     time: f64,
 ) -> Result<JointMotion> {
     let q = &pose.q;
-    let (qd, qdd, det) = rates_core(&LegConsts::of(leg), pose.sin_cos, [vel.x, vel.y, vel.z], [acc.x, acc.y, acc.z]);
+    let (qd, qdd, det) = rates_core(
+        &LegConsts::of(std::slice::from_ref(leg)),
+        pose.sin_cos,
+        [vel.x, vel.y, vel.z],
+        [acc.x, acc.y, acc.z],
+    );
     // The IK keeps away from the singular stretched and folded poses, so J is well conditioned.
     if det == 0.0 {
         return Err(Error::Integration {

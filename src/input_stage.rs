@@ -13,10 +13,10 @@
 use crate::error::{Error, Result};
 use crate::gait::{BodyMotion, Gait, GaitSample, PointMotion};
 use crate::ik::{self, JointMotion};
+use crate::lanes::L;
 use crate::model::Model;
 use crate::orientation::EulerZyx;
 use crate::params::{InputSource, KneeBranch};
-use crate::sweep_lanes::L;
 use nalgebra::Vector3;
 
 /// The prescribed motion at one instant, with the planned body pose it was computed for.

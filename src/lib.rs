@@ -8,8 +8,8 @@
 //!
 //! [`params`] (validated, serde) -> [`model`] (DH table as joint placements, inertias) ->
 //! [`input_stage`] ([`gait`] plan or host targets, through the closed-form [`ik`]) -> prescribed
-//! q, qd, qdd -> [`dynamics`] (floating-base recursive Newton–Euler with [`contact`] forces;
-//! the integrators' variant runs the legs in SIMD lanes, [`sweep_lanes`]) -> platform
+//! q, qd, qdd -> [`dynamics`] (floating-base recursive Newton–Euler with [`contact`] forces,
+//! written once over the number types of [`lanes`] and run with the legs in SIMD lanes) -> platform
 //! acceleration and joint load torques -> [`integrator`] (a Rosenbrock method by default) ->
 //! [`outputs`]. [`simulation::Simulation`] ties them together; `src/fmi2/` exports it as an
 //! FMI 2.0 Co-Simulation FMU.
@@ -23,6 +23,7 @@ pub mod gait;
 pub mod ik;
 pub mod input_stage;
 pub mod integrator;
+pub mod lanes;
 pub mod math;
 pub mod model;
 pub mod orientation;
@@ -31,7 +32,6 @@ pub mod params;
 pub mod simulation;
 pub mod spatial;
 pub mod state;
-pub mod sweep_lanes;
 pub mod walk_metrics;
 
 pub use error::{Error, Result};

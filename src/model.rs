@@ -16,6 +16,10 @@ use crate::params::Params;
 use crate::spatial::{Placement, RigidInertia};
 use nalgebra::{Matrix3, Vector3};
 
+pub mod lanes;
+
+pub use lanes::{LegConsts, LegLanes, LinkConsts};
+
 #[derive(Debug, Clone)]
 pub struct LinkModel {
     /// Placement of this joint frame J_j in the parent body frame (platform or J_{j-1}),
@@ -50,8 +54,8 @@ pub struct Model {
     pub legs: [LegModel; 3],
     pub gravity: Vector3<f64>,
     pub total_mass: f64,
-    /// The legs' constants side by side, for the integrators' sweep.
-    pub lanes: crate::sweep_lanes::LegLanes,
+    /// The legs' constants side by side, for the sweep and the IK in lanes (a cache of `legs`).
+    pub lanes: LegLanes,
     /// A cap on the integrators' evaluations of the dynamics, armed by the FMU for one
     /// fmi2DoStep; unlimited otherwise. Not a parameter and not part of the FMU state.
     pub budget: EvaluationBudget,
@@ -133,7 +137,7 @@ impl Model {
                 d: std::array::from_fn(|j| leg.link[j].dh.d),
             }
         });
-        let lanes = crate::sweep_lanes::LegLanes::new(&legs);
+        let lanes = LegLanes::new(&legs);
         Ok(Model {
             lanes,
             params: *p,

@@ -149,10 +149,11 @@ pub fn compute(state: &State, pres: &Prescribed, d: &DynamicsResult, out: &mut V
     }
     out.push((d.feet[0].point - d.feet[1].point).norm());
     out.push((d.feet[0].point - d.feet[2].point).norm());
-    out.extend_from_slice(d.com.as_slice());
+    let book = d.bookkeeping.expect("the outputs are evaluated with the bookkeeping");
+    out.extend_from_slice(book.com.as_slice());
     out.extend_from_slice(&[
-        d.kinetic_energy,
-        d.potential_energy,
+        book.kinetic_energy,
+        book.potential_energy,
         d.contact_energy,
         d.power_actuators,
         d.power_contact,

@@ -4,7 +4,7 @@
 //! state, state, integrator memory), so cloning it is a complete snapshot; the FMU's
 //! get/set/serialize FMU state relies on that.
 
-use crate::dynamics::{self, BaseState, DynamicsResult};
+use crate::dynamics::{self, BaseState, Branches, DynamicsResult, Options};
 use crate::error::{Error, Result};
 use crate::input_stage::{InputStage, Prescribed};
 use crate::integrator::{AnyIntegrator, DenseStep, StartCache, System};
@@ -129,7 +129,7 @@ impl Simulation {
     /// Records the feet's branches at `s` (the end of an accepted step) into the trace.
     fn record_contacts(model: &Model, input: &InputStage, trace: &mut ContactTrace, s: &State) -> Result<()> {
         let legs = input.evaluate_rates(model, s.time)?;
-        let d = dynamics::evaluate(model, &s.base, &legs);
+        let d = dynamics::evaluate(model, &s.base, &legs, &Options::OUTPUTS);
         let modes = d.feet.map(|f| f.contact.mode());
         if let Some(prev) = trace.modes {
             for i in 0..3 {
@@ -265,7 +265,7 @@ impl Simulation {
             let plan = g.sample(s.time);
             crate::input_stage::legs_for_plan(model, &plan.body, &plan.feet, s.time)?
         };
-        let d = dynamics::evaluate(model, &s.base, &legs);
+        let d = dynamics::evaluate(model, &s.base, &legs, &Options::OUTPUTS);
         let rot = s.base.rot;
         // Only a foot on the ground is measured (a foot in the air is where its plan puts it);
         // with no foot on the ground (a robot in flight) the plan goes on as planned.
@@ -300,11 +300,9 @@ impl Simulation {
     pub fn evaluate(&self) -> Result<(Prescribed, DynamicsResult)> {
         let pres = self.input.evaluate(&self.model, self.state.time)?;
         // The outputs see the law as the integrator does (resting feet on the sliding branch).
-        let d = if self.model.params.solver.slides() {
-            dynamics::evaluate_resting(&self.model, &self.state.base, &pres.legs, true)
-        } else {
-            dynamics::evaluate(&self.model, &self.state.base, &pres.legs)
-        };
+        let branches = if self.model.params.solver.slides() { Branches::Resting } else { Branches::Natural };
+        let d =
+            dynamics::evaluate(&self.model, &self.state.base, &pres.legs, &Options { branches, ..Options::OUTPUTS });
         Ok((pres, d))
     }
 
@@ -350,12 +348,13 @@ pub fn settle(model: &Model, pres: &Prescribed, planned: &BaseState) -> Result<B
         twist: Motion::default(),
     };
     let residual = |x: &Vector3<f64>| -> Vector3<f64> {
-        let d = dynamics::evaluate(model, &pose(x), &rest);
+        let d = dynamics::evaluate(model, &pose(x), &rest, &Options::OUTPUTS);
+        let com = d.bookkeeping.expect("evaluated with the bookkeeping").com;
         let mut fz = 0.0;
         let mut moment = Vector3::zeros();
         for f in &d.feet {
             fz += f.contact.force.z;
-            moment += (f.point - d.com).cross(&f.contact.force);
+            moment += (f.point - com).cross(&f.contact.force);
         }
         let w = model.total_mass * model.params.gravity;
         Vector3::new((fz - w) / w, moment.x / w, moment.y / w)

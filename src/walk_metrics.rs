@@ -165,7 +165,11 @@ pub struct EnergyBalance {
 pub fn energy_balance(params: &Params, stop: f64, dt: f64) -> Result<EnergyBalance> {
     let mut sim = Simulation::new(params)?;
     let (_, d0) = sim.evaluate()?;
-    let e0 = d0.kinetic_energy + d0.potential_energy;
+    let energy = |d: &crate::dynamics::DynamicsResult| {
+        let b = d.bookkeeping.expect("Simulation::evaluate has the bookkeeping");
+        b.kinetic_energy + b.potential_energy
+    };
+    let e0 = energy(&d0);
     let mut prev = d0.power_actuators.abs() + d0.power_contact.abs();
     let mut b = EnergyBalance::default();
     let n = (stop / dt).round() as usize;
@@ -176,7 +180,7 @@ pub fn energy_balance(params: &Params, stop: f64, dt: f64) -> Result<EnergyBalan
         b.abs_work += 0.5 * (prev + now) * dt;
         prev = now;
         b.times.push(sim.time());
-        b.errors.push(d.kinetic_energy + d.potential_energy - e0 - sim.state.work_actuators - sim.state.work_contact);
+        b.errors.push(energy(&d) - e0 - sim.state.work_actuators - sim.state.work_contact);
     }
     Ok(b)
 }

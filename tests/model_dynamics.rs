@@ -55,7 +55,7 @@ fn settled_statics_match_a_hand_computation() {
     assert!(((fz - weight) / weight).abs() < 1e-6, "sum Fz = {fz}, m g = {weight}");
     let mut moment = Vector3::zeros();
     for f in &d.feet {
-        moment += (f.point - d.com).cross(&f.contact.force);
+        moment += (f.point - d.bookkeeping.unwrap().com).cross(&f.contact.force);
     }
     assert!(moment.xy().norm() < 1e-6 * weight * 0.2, "contact moment about the COM {moment}");
     let expect = static_torques(&p, &sim);
@@ -96,26 +96,20 @@ fn free_floating_robot_conserves_momentum_while_the_legs_walk() {
     // would take for a stance to replan from (with no foot down the plan goes on as made).
     sim.state.base.twist.v = Vector3::new(0.1, 0.05, 0.3);
     let (_, d0) = sim.evaluate().unwrap();
-    let (l0, h0) = (d0.momentum_linear, d0.momentum_angular);
+    let momenta = |d: &triwheel::dynamics::DynamicsResult| {
+        let b = d.bookkeeping.unwrap();
+        (b.momentum_linear, b.momentum_angular)
+    };
+    let (l0, h0) = momenta(&d0);
     for k in 1..=4600 {
         sim.advance_to(1e-3 * k as f64).unwrap();
         if k % 100 != 0 {
             continue;
         }
-        let (_, d) = sim.evaluate().unwrap();
+        let (l, h) = momenta(&sim.evaluate().unwrap().1);
         // Angular momentum about the world origin: with L constant it is conserved too.
-        assert!(
-            (d.momentum_linear - l0).norm() < 1e-9 * l0.norm(),
-            "t = {}: linear momentum drift {:e}",
-            sim.time(),
-            (d.momentum_linear - l0).norm()
-        );
-        assert!(
-            (d.momentum_angular - h0).norm() < 1e-9 * h0.norm(),
-            "t = {}: angular momentum drift {:e}",
-            sim.time(),
-            (d.momentum_angular - h0).norm()
-        );
+        assert!((l - l0).norm() < 1e-9 * l0.norm(), "t = {}: linear momentum drift {:e}", sim.time(), (l - l0).norm());
+        assert!((h - h0).norm() < 1e-9 * h0.norm(), "t = {}: angular momentum drift {:e}", sim.time(), (h - h0).norm());
     }
 }
 
@@ -461,7 +455,8 @@ fn a_sliding_wheel_gets_the_vertical_acceleration_of_its_hold() {
         let vz = |sign: f64| {
             let y = s.retract(&rate.scaled(sign * dt), sign * dt);
             let pr = sim.input.evaluate(&sim.model, y.time).unwrap();
-            dynamics::evaluate_in(&sim.model, &y.base, &pr.legs, false, &modes).feet[i].vel.z
+            let held = dynamics::Options { branches: dynamics::Branches::Held(modes), ..dynamics::Options::RATES };
+            dynamics::evaluate(&sim.model, &y.base, &pr.legs, &held).feet[i].vel.z
         };
         let fd = (vz(1.0) - vz(-1.0)) / (2.0 * dt);
         assert!(

@@ -1,6 +1,6 @@
-//! Unit tests of the reference sweep that need its private `evaluate_with`: the rim height's
-//! acceleration against finite differences along an accurate trajectory. In their own file so
-//! that `dynamics.rs` holds only the sweep.
+//! Unit tests that need the sweep's private instances: the rim height's acceleration against
+//! finite differences along an accurate trajectory. In their own file so that `dynamics.rs`
+//! holds only the entry point.
 
 use super::*;
 use crate::params::Method;
@@ -23,7 +23,7 @@ fn rim_height_acceleration_is_the_rate_of_the_rim_points_vertical_velocity() {
         let at = |sim: &mut Simulation, t: f64| {
             sim.advance_to(t).unwrap();
             let pres = sim.input.evaluate(&sim.model, t).unwrap();
-            evaluate_with(&sim.model, &sim.state.base, &pres.legs, false, None, true).feet
+            sweep::lanes::<false, true>(&sim.model, &sim.state.base, &pres.legs, None).feet
         };
         // Fourth-order central differences: the swing foot's jerk (hundreds of m/s^3 in
         // its fast descent) leaves a second-order difference 1e-7 m/s off.
@@ -37,12 +37,12 @@ fn rim_height_acceleration_is_the_rate_of_the_rim_points_vertical_velocity() {
                 (8.0 * (after[i].vel.z - before[i].vel.z) - (after2[i].vel.z - before2[i].vel.z)) / (12.0 * dt);
             let fd_vel =
                 (8.0 * (after[i].point.z - before[i].point.z) - (after2[i].point.z - before2[i].point.z)) / (12.0 * dt);
-            let scale = 1.0 + mid[i].height_acc.abs();
+            let height_acc = mid[i].height_acc.unwrap();
+            let scale = 1.0 + height_acc.abs();
             assert!(
-                (fd_acc - mid[i].height_acc).abs() < 1e-5 * scale,
-                "t {t} foot {}: h'' {} vs difference {fd_acc}",
+                (fd_acc - height_acc).abs() < 1e-5 * scale,
+                "t {t} foot {}: h'' {height_acc} vs difference {fd_acc}",
                 i + 1,
-                mid[i].height_acc
             );
             assert!(
                 (fd_vel - mid[i].vel.z).abs() < 1e-8,

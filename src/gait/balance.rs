@@ -68,14 +68,14 @@ impl SwingBody<'_> {
         };
         // With the feet far above the ground the platform's acceleration is the free one; the
         // ground must supply I_c (a_planned - a_free) (level platform: body axes are world axes).
-        let d = dynamics::evaluate(self.free, &base, &legs);
+        let d = dynamics::evaluate(self.free, &base, &legs, &dynamics::Options::OUTPUTS);
         let wrench = d.composite.apply(&Motion { w: -d.base_acc.w, v: body.acc - d.base_acc.v });
         let leg = self.w.leg - 1;
         let stance: Vec<Vector3<f64>> = (0..3).filter(|&i| i != leg).map(|i| feet[i].pos).collect();
         let along = (stance[1] - stance[0]).normalize();
         let about_line = wrench.n + (body.pos - stance[0]).cross(&wrench.f);
         let ground = self.model.params.contact.ground_height;
-        Ok((along.dot(&about_line), d.com.z - ground))
+        Ok((along.dot(&about_line), d.bookkeeping.expect("evaluated with the bookkeeping").com.z - ground))
     }
 
     /// Grid nodes (time, motion) of the balanced path.

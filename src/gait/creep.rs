@@ -71,7 +71,11 @@ impl CreepField<'_> {
         // Only the platform's acceleration and composite inertia are read: the rates-only
         // sweep (the same bits as the full one; not an integrator evaluation, so outside the
         // step's evaluation budget).
-        let d = dynamics::evaluate_in(self.free, &base, &legs, false, &[crate::contact::ContactMode::Free; 3]);
+        let free = dynamics::Options {
+            branches: dynamics::Branches::Held([crate::contact::ContactMode::Free; 3]),
+            ..dynamics::Options::RATES
+        };
+        let d = dynamics::evaluate(self.free, &base, &legs, &free);
         let wrench = d.composite.apply(&Motion { w: -d.base_acc.w, v: body.acc - d.base_acc.v });
         let w = (self.weights)(t);
         // F_i = w_i (l + mu J r_i), J r = z x r; sum F_i = F, sum (r_i x F_i).z = M.

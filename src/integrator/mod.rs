@@ -37,7 +37,7 @@ pub use explicit::{Dopri5, Rk4};
 pub use rosenbrock::{Rosenbrock, StartCache};
 
 use crate::contact::ContactMode;
-use crate::dynamics::{self, DynamicsResult};
+use crate::dynamics::{self, Branches, DynamicsResult, Options};
 use crate::error::{Error, Result};
 use crate::input_stage::InputStage;
 use crate::model::Model;
@@ -73,22 +73,28 @@ impl<'a> System<'a> {
     pub fn rate_in(&self, s: &State, modes: Option<&[ContactMode; 3]>) -> Result<(StateRate, DynamicsResult)> {
         self.evaluations.set(self.evaluations.get() + 1);
         let pres = self.prescribed(s.time)?;
-        let d = match modes {
-            None => dynamics::evaluate_rates(self.model, &s.base, &pres),
-            Some(m) => dynamics::evaluate_rates_in(self.model, &s.base, &pres, m),
-        };
+        let branches = modes.map_or(Branches::Natural, |m| Branches::Held(*m));
+        let mut d = dynamics::evaluate(self.model, &s.base, &pres, &Options { branches, ..Options::RATES });
+        // The integrators' evaluations count against the model's [`crate::model::EvaluationBudget`]:
+        // past it the platform acceleration is NaN, a failed evaluation.
+        if !self.model.budget.spend() {
+            d.base_acc = crate::spatial::Motion {
+                w: nalgebra::Vector3::repeat(f64::NAN),
+                v: nalgebra::Vector3::repeat(f64::NAN),
+            };
+        }
         Self::state_rate(s, d)
     }
 
     /// F at s as ROS34PW2's steps start from it: feet resting on the ground on the sliding
-    /// branch (see [`dynamics::evaluate_resting`]), from the natural `f` at s.
+    /// branch (see [`dynamics::resting_from`]), from the natural `f` at s.
     pub fn resting_from(&self, s: &State, natural: (StateRate, DynamicsResult)) -> Result<(StateRate, DynamicsResult)> {
         if !natural.1.feet.iter().any(dynamics::holds_within_band) {
             return Ok(natural);
         }
         self.evaluations.set(self.evaluations.get() + 1);
         let pres = self.prescribed(s.time)?;
-        Self::state_rate(s, dynamics::resting_from(self.model, &s.base, &pres, false, natural.1))
+        Self::state_rate(s, dynamics::resting_from(self.model, &s.base, &pres, natural.1))
     }
 
     /// The prescribed joint motion at t, remembered for the next call at the same time (only the

@@ -1,0 +1,386 @@
+//! The sweep of [`super`], written once over the number type `T` of [`crate::lanes`]: every
+//! per-link quantity holds `T::LEGS` legs, and the robot is `N` = 3 / `T::LEGS` such packs, one
+//! after the other. With `f64` that is the sweep leg by leg; with the lanes the three legs'
+//! identical arithmetic runs as one stream that the compiler issues as SIMD. Each leg's
+//! arithmetic is the same operations in the same order either way, and the platform's sums
+//! (forces, composite inertia, powers, bookkeeping) run leg by leg in both, so the two
+//! instances give the same bits (a test compares them); the evaluations run the lanes.
+//!
+//! The outputs' bookkeeping and the rim heights' acceleration (for the sliding branch) are
+//! compile-time switches: an evaluation without them does not carry their work or their
+//! branches.
+
+use super::{BaseState, Bookkeeping, DynamicsResult, FootResult};
+use crate::contact::{ContactMode, ground_force_in, lowest_rim_point};
+use crate::ik::JointMotion;
+use crate::lanes::algebra::{LForce, LInertia, LJoint, LMotion, M3, V3, per_leg};
+use crate::lanes::{A4, Lane, Legs, Ln};
+use crate::math;
+use crate::model::{LegModel, LinkConsts, Model};
+use crate::spatial::{Force, Motion, Placement, RigidInertia};
+use nalgebra::{Matrix3, Vector3};
+use wide::f64x4;
+
+/// The sweep with the three legs in lanes, as every evaluation runs it.
+///
+/// On x86-64 CPUs with AVX2 (detected at run time, once) this runs a clone of the sweep
+/// compiled for AVX2 with the [`A4`] lanes, one 256-bit register each: the baseline build's
+/// two-register f64x4 runs out of the 16 SSE registers and spills (1,374 of the 4,091
+/// instructions of the baseline sweep move lanes to and from the stack). FMA is not enabled
+/// in the clone, and Rust never contracts a * b + c, so both give the same bits (tested).
+#[multiversion::multiversion(targets("x86_64+avx2"))]
+pub(super) fn lanes<const BOOKKEEPING: bool, const HEIGHT_ACC: bool>(
+    model: &Model,
+    base: &BaseState,
+    joints: &[JointMotion; 3],
+    modes: Option<&[ContactMode; 3]>,
+) -> DynamicsResult {
+    if multiversion::target::target_cfg_f!(target_feature = "avx2") {
+        in_lanes::<A4, BOOKKEEPING, HEIGHT_ACC>(model, base, joints, modes)
+    } else {
+        in_lanes::<f64x4, BOOKKEEPING, HEIGHT_ACC>(model, base, joints, modes)
+    }
+}
+
+/// The lanes instance in the backend `R`, with the model's cached lanes constants.
+#[inline(always)]
+pub(super) fn in_lanes<R: Lane, const BOOKKEEPING: bool, const HEIGHT_ACC: bool>(
+    model: &Model,
+    base: &BaseState,
+    joints: &[JointMotion; 3],
+    modes: Option<&[ContactMode; 3]>,
+) -> DynamicsResult {
+    let links = &model.lanes.links;
+    sweep::<Ln<R>, 1, BOOKKEEPING, HEIGHT_ACC>(model, |_| links.map(|l| l.cast()), base, joints, modes)
+}
+
+/// The `f64` instance: one leg at a time, its constants read from the model's legs.
+#[cfg(test)]
+pub(super) fn leg_by_leg<const BOOKKEEPING: bool, const HEIGHT_ACC: bool>(
+    model: &Model,
+    base: &BaseState,
+    joints: &[JointMotion; 3],
+    modes: Option<&[ContactMode; 3]>,
+) -> DynamicsResult {
+    let links = |p: usize| std::array::from_fn(|j| LinkConsts::of(&model.legs[p..p + 1], j));
+    sweep::<f64, 3, BOOKKEEPING, HEIGHT_ACC>(model, links, base, joints, modes)
+}
+
+/// The outputs' bookkeeping as the sweep sums it: kinetic and potential energy, the
+/// mass-weighted centre and the world momenta, the platform's share first, then leg by leg and
+/// link by link.
+#[derive(Debug, Clone, Copy, Default)]
+struct Sums {
+    kinetic: f64,
+    potential: f64,
+    mass_com: Vector3<f64>,
+    lin_mom: Vector3<f64>,
+    ang_mom: Vector3<f64>,
+}
+
+impl Sums {
+    /// The platform's share, at its world placement and body twist.
+    fn platform(model: &Model, base_world: &Placement, v0: &Motion) -> Self {
+        let i0 = &model.platform_inertia;
+        let h0 = i0.apply(v0);
+        let com0 = base_world.point_to_parent(&i0.com());
+        let hw = base_world.force_to_parent(&h0);
+        let mut b = Sums {
+            kinetic: 0.5 * v0.dot(&h0),
+            potential: -i0.mass * model.gravity.dot(&com0),
+            mass_com: i0.mass * com0,
+            ..Default::default()
+        };
+        b.lin_mom += hw.f;
+        b.ang_mom += hw.n;
+        b
+    }
+
+    fn report(&self, total_mass: f64) -> Bookkeeping {
+        Bookkeeping {
+            kinetic_energy: self.kinetic,
+            potential_energy: self.potential,
+            com: self.mass_com / total_mass,
+            momentum_linear: self.lin_mom,
+            momentum_angular: self.ang_mom,
+        }
+    }
+}
+
+/// One link's terms of the outputs' bookkeeping per leg of a pack.
+#[derive(Debug, Clone, Copy, Default)]
+struct LinkTerms<T> {
+    kinetic: T,
+    potential: T,
+    mass_com: V3<T>,
+    lin_mom: V3<T>,
+    ang_mom: V3<T>,
+}
+
+/// What a pack's forward and backward passes leave for the torque correction, the rim heights
+/// and the bookkeeping: per link the placement in the parent, the composite inertia and the
+/// bookkeeping terms (world poses and velocities are used on the way and not kept: copying them
+/// was a twentieth of an evaluation), and link 3's twist, forward-pass acceleration (with
+/// a_0 = -g) and world rotation.
+#[derive(Debug, Clone, Copy, Default)]
+struct Pass<T> {
+    x: [LJoint<T>; 3],
+    ic: [LInertia<T>; 3],
+    terms: [LinkTerms<T>; 3],
+    end: (LMotion<T>, LMotion<T>, M3<T>),
+}
+
+/// The platform's side: its rotation and gravity-trick acceleration a_0 = -g (platform axes),
+/// and what the packs add up on it, pack by pack (so leg by leg in both instances).
+struct Platform {
+    rot: Matrix3<f64>,
+    a0v: Vector3<f64>,
+    f0: Force,
+    ic0: RigidInertia,
+    tau: [[f64; 3]; 3],
+    feet: [FootResult; 3],
+    contact_energy: f64,
+    power_contact: f64,
+}
+
+/// The whole sweep for the packs of `T` (`N` * `T::LEGS` = 3); `links(p)` gives pack p's joint
+/// constants.
+#[inline(always)]
+fn sweep<T: Legs, const N: usize, const BOOKKEEPING: bool, const HEIGHT_ACC: bool>(
+    model: &Model,
+    links: impl Fn(usize) -> [LinkConsts<T>; 3],
+    base: &BaseState,
+    joints: &[JointMotion; 3],
+    modes: Option<&[ContactMode; 3]>,
+) -> DynamicsResult {
+    const { assert!(N * T::LEGS == 3, "the packs must make up the three legs") };
+    let rb = base.rot.to_rotation_matrix().into_inner();
+    let v0 = base.twist;
+    // Gravity trick: a_{-1} = -g, expressed in platform axes.
+    let a0v = rb.transpose() * (-model.gravity);
+    let i0 = &model.platform_inertia;
+    // I0 a0 with a0 = (0, v): (h x v, m v).
+    let f0 = Force { n: i0.h.cross(&a0v), f: a0v * i0.mass } + v0.cross_force(&i0.apply(&v0));
+    let mut book =
+        if BOOKKEEPING { Sums::platform(model, &Placement { rot: rb, pos: base.pos }, &v0) } else { Sums::default() };
+    let mut platform = Platform {
+        rot: rb,
+        a0v,
+        f0,
+        ic0: *i0,
+        tau: [[0.0; 3]; 3],
+        feet: [FootResult::default(); 3],
+        contact_energy: 0.0,
+        power_contact: 0.0,
+    };
+    let mut passes = [Pass::<T>::default(); N];
+    for (p, pass) in passes.iter_mut().enumerate() {
+        *pass = forward_backward::<T, BOOKKEEPING>(model, &links(p), p * T::LEGS, base, joints, modes, &mut platform);
+    }
+
+    // Platform rows: the base has no actuator, so its total spatial force must vanish.
+    let Platform { f0, ic0, mut tau, mut feet, contact_energy, power_contact, .. } = platform;
+    let base_acc = ic0.solve(&Force { n: -f0.n, f: -f0.f });
+    let mut power_act = 0.0;
+    for (p, pass) in passes.iter().enumerate() {
+        let first = p * T::LEGS;
+        // Each torque's share of the platform's acceleration.
+        let mut da = LMotion::<T>::splat(&base_acc);
+        let mut corr = [T::default(); 3];
+        for j in 0..3 {
+            da = pass.x[j].motion_to_child(&da);
+            // (Ic da).n.z = (I_o w + h x v).z: only the joint axis row (c0.z, c1.z, c2.z).
+            let (c, h) = (&pass.ic[j].i.c, &pass.ic[j].h);
+            corr[j] = (c[0].z * da.w.x + c[1].z * da.w.y + c[2].z * da.w.z) + h.x * da.v.y - h.y * da.v.x;
+        }
+        let corr = corr.map(|c| c.lanes());
+        for k in 0..T::LEGS {
+            let i = first + k;
+            for j in 0..3 {
+                tau[i][j] += corr[j][k];
+                power_act += tau[i][j] * joints[i].qd[j];
+            }
+        }
+        if HEIGHT_ACC {
+            let (twist, a_fwd, rot, da) = (pass.end.0.legs(), pass.end.1.legs(), pass.end.2.legs(), da.legs());
+            for k in 0..T::LEGS {
+                let i = first + k;
+                // The true acceleration: the forward pass's (with a_0 = -g) plus the platform's,
+                // less the gravity trick's uniform -g.
+                let up = rot[k].row(2).transpose();
+                let acc =
+                    Motion { w: a_fwd[k].w + da[k].w, v: a_fwd[k].v + da[k].v + rot[k].transpose() * model.gravity };
+                let r = model.params.wheel_radius;
+                feet[i].height_acc = Some(rim_height_acc(&model.legs[i], r, &twist[k], &acc, &up));
+            }
+        }
+    }
+    let bookkeeping = BOOKKEEPING.then(|| {
+        for pass in &passes {
+            let t = &pass.terms;
+            let (kinetic, potential) = (t.map(|t| t.kinetic.lanes()), t.map(|t| t.potential.lanes()));
+            let (mass_com, lin_mom, ang_mom) =
+                (t.map(|t| t.mass_com.legs()), t.map(|t| t.lin_mom.legs()), t.map(|t| t.ang_mom.legs()));
+            for k in 0..T::LEGS {
+                for j in 0..3 {
+                    book.kinetic += kinetic[j][k];
+                    book.potential -= potential[j][k];
+                    book.mass_com += mass_com[j][k];
+                    book.lin_mom += lin_mom[j][k];
+                    book.ang_mom += ang_mom[j][k];
+                }
+            }
+        }
+        book.report(model.total_mass)
+    });
+    DynamicsResult {
+        base_acc,
+        tau,
+        feet,
+        composite: ic0,
+        contact_energy,
+        power_actuators: power_act,
+        power_contact,
+        bookkeeping,
+    }
+}
+
+/// The forward pass, the ground forces and the backward pass of the pack of legs
+/// `first..first + T::LEGS`, adding its forces and inertias on the platform to `platform`.
+#[inline(always)]
+fn forward_backward<T: Legs, const BOOKKEEPING: bool>(
+    model: &Model,
+    links: &[LinkConsts<T>; 3],
+    first: usize,
+    base: &BaseState,
+    joints: &[JointMotion; 3],
+    modes: Option<&[ContactMode; 3]>,
+    platform: &mut Platform,
+) -> Pass<T> {
+    let rb = platform.rot;
+    let sin_cos = |j: usize| {
+        let pair = |k: usize| {
+            let i = first + k;
+            match joints[i].sin_cos {
+                Some(sc) => sc[j],
+                None => math::sin_cos(joints[i].q[j] + model.legs[i].links[j].theta_offset),
+            }
+        };
+        let p = per_leg::<T, _>(pair);
+        (T::gather(|k| p[k].0), T::gather(|k| p[k].1))
+    };
+    let mut pass = Pass::<T>::default();
+    let mut f = [LForce::<T>::default(); 3];
+    let mut v_p = LMotion::splat(&base.twist);
+    let mut a_p = LMotion { w: V3::default(), v: V3::splat(&platform.a0v) };
+    let mut w_rot = M3::splat(&rb);
+    let mut w_pos = V3::splat(&base.pos);
+    for j in 0..3 {
+        let lk = &links[j];
+        let inertia = lk.inertia;
+        let (sn, cs) = sin_cos(j);
+        let x = LJoint { ca: lk.ca, sa: lk.sa, plain: model.lanes.plain[j], c: cs, s: sn, pos: lk.pos };
+        // The joint axis is local z: s qd = (0, 0, qd; 0, 0, 0), so adding it and v x s qd
+        // touch only a few components (the generic 6-vector forms were 40 flops per link).
+        let qd = T::gather(|k| joints[first + k].qd[j]);
+        let qdd = T::gather(|k| joints[first + k].qdd[j]);
+        let mut v = x.motion_to_child(&v_p);
+        v.w.z = v.w.z + qd;
+        // eq. (2): a_i = X a_{i-1} + s qdd + v_i x s qd, with
+        // v x (0, 0, qd; 0) = (w.y qd, -w.x qd, 0; v.y qd, -v.x qd, 0).
+        // At the mount the parent's acceleration is the gravity trick's pure translation.
+        let mut a = if j == 0 { LMotion { w: V3::default(), v: x.rot_t(&a_p.v) } } else { x.motion_to_child(&a_p) };
+        a.w = a.w + V3 { x: v.w.y * qd, y: -v.w.x * qd, z: qdd };
+        a.v = a.v + V3 { x: v.v.y * qd, y: -v.v.x * qd, z: T::splat(0.0) };
+        let pos = w_pos + w_rot.mul(&x.pos);
+        w_rot = x.right_of(&w_rot);
+        w_pos = pos;
+        let iv = inertia.apply(&v);
+        if BOOKKEEPING {
+            // 0.5 v.(I v), the centre h / m in world axes, I v in world axes.
+            let com =
+                V3 { x: inertia.h.x / inertia.mass, y: inertia.h.y / inertia.mass, z: inertia.h.z / inertia.mass };
+            let com_w = w_pos + w_rot.mul(&com);
+            let ff = w_rot.mul(&iv.f);
+            pass.terms[j] = LinkTerms {
+                kinetic: T::splat(0.5) * (v.w.dot(&iv.n) + v.v.dot(&iv.f)),
+                potential: inertia.mass * V3::splat(&model.gravity).dot(&com_w),
+                mass_com: com_w.scale(inertia.mass),
+                lin_mom: ff,
+                ang_mom: w_rot.mul(&iv.n) + w_pos.cross(&ff),
+            };
+        }
+        // eq. (3) in spatial form.
+        f[j] = inertia.apply(&a) + v.cross_force(&iv);
+        pass.x[j] = x;
+        v_p = v;
+        a_p = a;
+    }
+    pass.end = (v_p, a_p, w_rot);
+
+    // Ground force on each wheel (rigid with link 3 while braked), leg by leg in f64.
+    let (rots, positions, twists) = (w_rot.legs(), w_pos.legs(), v_p.legs());
+    let mut wrench = [(Vector3::zeros(), Vector3::zeros()); 3];
+    for k in 0..T::LEGS {
+        let (i, rot, pos, tw) = (first + k, &rots[k], positions[k], &twists[k]);
+        let leg = &model.legs[i];
+        let centre = pos + rot * leg.wheel_centre;
+        let axis = rot * leg.wheel_axis;
+        let point = lowest_rim_point(&centre, &axis, model.params.wheel_radius);
+        let r_local = rot.transpose() * (point - pos);
+        let vel = rot * (tw.v + tw.w.cross(&r_local));
+        let contact = ground_force_in(&model.params.contact, &point, &vel, modes.map(|m| m[i]));
+        if contact.active {
+            let f_local = rot.transpose() * contact.force;
+            wrench[k] = (r_local.cross(&f_local), f_local);
+            platform.contact_energy += 0.5 * model.params.contact.k * contact.height * contact.height;
+            platform.power_contact += contact.force.dot(&vel);
+        }
+        let point_in_base = rb.transpose() * (point - base.pos);
+        platform.feet[i] = FootResult { point, vel, point_in_base, contact, height_acc: None };
+    }
+    // Subtracting a zero wrench leaves a leg as it is, bit for bit.
+    f[2] = LForce { n: f[2].n - V3::gather(|k| wrench[k].0), f: f[2].f - V3::gather(|k| wrench[k].1) };
+
+    // Backward pass with the composite inertias, eqs. (4)–(6).
+    pass.ic = links.map(|l| l.inertia);
+    for j in (0..3).rev() {
+        let nz = f[j].n.z.lanes();
+        for k in 0..T::LEGS {
+            platform.tau[first + k][j] = nz[k];
+        }
+        let fp = pass.x[j].force_to_parent(&f[j]);
+        let icp = pass.x[j].inertia_to_parent(&pass.ic[j]);
+        if j > 0 {
+            f[j - 1] = f[j - 1] + fp;
+            pass.ic[j - 1] = pass.ic[j - 1].add(&icp);
+        } else {
+            let (n, ff, ics) = (fp.n.legs(), fp.f.legs(), icp.legs());
+            for k in 0..T::LEGS {
+                platform.f0 += Force { n: n[k], f: ff[k] };
+                platform.ic0 += ics[k];
+            }
+        }
+    }
+    pass
+}
+
+/// Second derivative of the height of the lowest rim point h = c_z - r sqrt(1 - a_z^2) (c the
+/// wheel centre, a its unit axis, world z), from link 3's twist (w, v) and true spatial
+/// acceleration `acc` in its own axes, and the world vertical `up` in those axes:
+///   h'' = c''_z + r ((a_z'^2 + a_z a_z'') / s + a_z^2 a_z'^2 / s^3),  s = sqrt(1 - a_z^2),
+/// with a' = w x a and a'' = w' x a + w x (w x a) (the axis is fixed in the link).
+fn rim_height_acc(leg: &LegModel, radius: f64, twist: &Motion, acc: &Motion, up: &Vector3<f64>) -> f64 {
+    let (w, v, rc, ax) = (&twist.w, &twist.v, &leg.wheel_centre, &leg.wheel_axis);
+    let centre_acc = acc.v + acc.w.cross(rc) + w.cross(&(v + w.cross(rc)));
+    let cz = up.dot(&centre_acc);
+    let wa = w.cross(ax);
+    let (az, azd, azdd) = (up.dot(ax), up.dot(&wa), up.dot(&(acc.w.cross(ax) + w.cross(&wa))));
+    let s2 = 1.0 - az * az;
+    // The same threshold as `lowest_rim_point`: a level wheel rests on its centre's projection.
+    if radius == 0.0 || s2 < 1e-24 {
+        return cz;
+    }
+    let s = s2.sqrt();
+    cz + radius * ((azd * azd + az * azdd) / s + az * az * azd * azd / (s * s2))
+}
