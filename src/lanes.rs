@@ -35,11 +35,20 @@ impl Arith for f64 {
 }
 
 /// A number for each of `LEGS` consecutive legs: what the sweep's per-leg quantities are. The
-/// sweep runs the robot as 3 / `LEGS` such packs, each leg's arithmetic the same whatever the
-/// pack, so that the packs' results are the same bits.
+/// sweep runs the robot as `PACKS` = 3 / `LEGS` such packs, each leg's arithmetic the same
+/// whatever the pack, so that the packs' results are the same bits.
 pub trait Legs: Arith + Default + PartialEq + std::fmt::Debug {
     /// How many legs one number holds: 1 for `f64`, 3 for the lanes.
     const LEGS: usize;
+    const PACKS: usize = 3 / Self::LEGS;
+    /// One `X` per pack: an array of three for `f64`, a plain `X` for the lanes (one pack, so
+    /// the sweep's state is plain locals there, which LLVM keeps out of memcpy; an array of one
+    /// was copied around with it).
+    type Packs<X: Copy>: Copy;
+    /// The packs' `f(p)`, p = 0, 1, .. in order.
+    fn packs<X: Copy>(f: impl FnMut(usize) -> X) -> Self::Packs<X>;
+    fn pack<X: Copy>(packs: &Self::Packs<X>, p: usize) -> &X;
+    fn pack_mut<X: Copy>(packs: &mut Self::Packs<X>, p: usize) -> &mut X;
     /// The number whose leg k is `f(k)`, k < `LEGS` (`f` is called for those legs only).
     fn gather(f: impl Fn(usize) -> f64) -> Self;
     /// The legs' values: the first `LEGS` entries (the rest are zero).
@@ -48,6 +57,19 @@ pub trait Legs: Arith + Default + PartialEq + std::fmt::Debug {
 
 impl Legs for f64 {
     const LEGS: usize = 1;
+    type Packs<X: Copy> = [X; 3];
+    #[inline(always)]
+    fn packs<X: Copy>(mut f: impl FnMut(usize) -> X) -> [X; 3] {
+        [f(0), f(1), f(2)]
+    }
+    #[inline(always)]
+    fn pack<X: Copy>(packs: &[X; 3], p: usize) -> &X {
+        &packs[p]
+    }
+    #[inline(always)]
+    fn pack_mut<X: Copy>(packs: &mut [X; 3], p: usize) -> &mut X {
+        &mut packs[p]
+    }
     #[inline(always)]
     fn gather(f: impl Fn(usize) -> f64) -> f64 {
         f(0)
@@ -55,6 +77,26 @@ impl Legs for f64 {
     #[inline(always)]
     fn lanes(self) -> [f64; 3] {
         [self, 0.0, 0.0]
+    }
+}
+
+/// A number type whose values convert to `T`'s, leg by leg and exactly: `f64` to itself, a lane
+/// backend to another (the model keeps its lanes in one, the AVX2 clone computes in another).
+pub trait Cast<T>: Copy {
+    fn to(self) -> T;
+}
+
+impl Cast<f64> for f64 {
+    #[inline(always)]
+    fn to(self) -> f64 {
+        self
+    }
+}
+
+impl<R: Lane, S: Lane> Cast<Ln<S>> for Ln<R> {
+    #[inline(always)]
+    fn to(self) -> Ln<S> {
+        self.cast()
     }
 }
 
@@ -218,6 +260,19 @@ impl<R: Lane> Arith for Ln<R> {
 
 impl<R: Lane> Legs for Ln<R> {
     const LEGS: usize = 3;
+    type Packs<X: Copy> = X;
+    #[inline(always)]
+    fn packs<X: Copy>(mut f: impl FnMut(usize) -> X) -> X {
+        f(0)
+    }
+    #[inline(always)]
+    fn pack<X: Copy>(packs: &X, _: usize) -> &X {
+        packs
+    }
+    #[inline(always)]
+    fn pack_mut<X: Copy>(packs: &mut X, _: usize) -> &mut X {
+        packs
+    }
     #[inline(always)]
     fn gather(f: impl Fn(usize) -> f64) -> Self {
         Ln::from_legs(f)

@@ -1,7 +1,7 @@
 //! The sweep of [`super`], written once over the number type `T` of [`crate::lanes`]: every
-//! per-link quantity holds `T::LEGS` legs, and the robot is `N` = 3 / `T::LEGS` such packs, one
-//! after the other. With `f64` that is the sweep leg by leg; with the lanes the three legs'
-//! identical arithmetic runs as one stream that the compiler issues as SIMD. Each leg's
+//! per-link quantity holds `T::LEGS` legs, and the robot is `T::PACKS` = 3 / `T::LEGS` such
+//! packs, one after the other. With `f64` that is the sweep leg by leg; with the lanes the three
+//! legs' identical arithmetic runs as one stream that the compiler issues as SIMD. Each leg's
 //! arithmetic is the same operations in the same order either way, and the platform's sums
 //! (forces, composite inertia, powers, bookkeeping) run leg by leg in both, so the two
 //! instances give the same bits (a test compares them); the evaluations run the lanes.
@@ -14,11 +14,11 @@ use super::{BaseState, Bookkeeping, DynamicsResult, FootResult};
 use crate::contact::{ContactMode, ground_force_in, lowest_rim_point};
 use crate::ik::JointMotion;
 use crate::lanes::algebra::{LForce, LInertia, LJoint, LMotion, M3, V3, per_leg};
-use crate::lanes::{A4, Lane, Legs, Ln};
+use crate::lanes::{A4, Cast, L, Lane, Legs, Ln};
 use crate::math;
 use crate::model::{LegModel, LinkConsts, Model};
-use crate::spatial::{Force, Motion, Placement, RigidInertia};
-use nalgebra::{Matrix3, Vector3};
+use crate::spatial::{Force, Motion, Placement};
+use nalgebra::Vector3;
 use wide::f64x4;
 
 /// The sweep with the three legs in lanes, as every evaluation runs it.
@@ -50,8 +50,7 @@ pub(super) fn in_lanes<R: Lane, const BOOKKEEPING: bool, const HEIGHT_ACC: bool>
     joints: &[JointMotion; 3],
     modes: Option<&[ContactMode; 3]>,
 ) -> DynamicsResult {
-    let links = &model.lanes.links;
-    sweep::<Ln<R>, 1, BOOKKEEPING, HEIGHT_ACC>(model, |_| links.map(|l| l.cast()), base, joints, modes)
+    sweep::<L, Ln<R>, BOOKKEEPING, HEIGHT_ACC>(model, &model.lanes.links, base, joints, modes)
 }
 
 /// The `f64` instance: one leg at a time, its constants read from the model's legs.
@@ -62,8 +61,8 @@ pub(super) fn leg_by_leg<const BOOKKEEPING: bool, const HEIGHT_ACC: bool>(
     joints: &[JointMotion; 3],
     modes: Option<&[ContactMode; 3]>,
 ) -> DynamicsResult {
-    let links = |p: usize| std::array::from_fn(|j| LinkConsts::of(&model.legs[p..p + 1], j));
-    sweep::<f64, 3, BOOKKEEPING, HEIGHT_ACC>(model, links, base, joints, modes)
+    let links = std::array::from_fn(|p| std::array::from_fn(|j| LinkConsts::of(&model.legs[p..p + 1], j)));
+    sweep::<f64, f64, BOOKKEEPING, HEIGHT_ACC>(model, &links, base, joints, modes)
 }
 
 /// The outputs' bookkeeping as the sweep sums it: kinetic and potential energy, the
@@ -117,81 +116,193 @@ struct LinkTerms<T> {
     ang_mom: V3<T>,
 }
 
-/// What a pack's forward and backward passes leave for the torque correction, the rim heights
-/// and the bookkeeping: per link the placement in the parent, the composite inertia and the
-/// bookkeeping terms (world poses and velocities are used on the way and not kept: copying them
-/// was a twentieth of an evaluation), and link 3's twist, forward-pass acceleration (with
-/// a_0 = -g) and world rotation.
+/// What the torque correction reads of a link's composite inertia Ic: the joint axis's row of
+/// I_o (c0.z, c1.z, c2.z) and h.x, h.y, for (Ic da).n.z = (I_o w + h x v).z.
 #[derive(Debug, Clone, Copy, Default)]
-struct Pass<T> {
-    x: [LJoint<T>; 3],
-    ic: [LInertia<T>; 3],
-    terms: [LinkTerms<T>; 3],
-    end: (LMotion<T>, LMotion<T>, M3<T>),
+struct AxisRow<T> {
+    c: [T; 3],
+    hx: T,
+    hy: T,
 }
 
-/// The platform's side: its rotation and gravity-trick acceleration a_0 = -g (platform axes),
-/// and what the packs add up on it, pack by pack (so leg by leg in both instances).
-struct Platform {
-    rot: Matrix3<f64>,
-    a0v: Vector3<f64>,
-    f0: Force,
-    ic0: RigidInertia,
-    tau: [[f64; 3]; 3],
-    feet: [FootResult; 3],
-    contact_energy: f64,
-    power_contact: f64,
+/// Runs `body` for the packs `p` = 0, 1, .. of `T` in order, a single pack without a loop: the
+/// pack index is then a constant from the start (behind a one-trip loop the lanes' state stayed
+/// in memory and was copied around with memcpy).
+macro_rules! each_pack {
+    ($t:ty, $p:ident, $body:block) => {
+        if <$t>::PACKS == 1 {
+            let $p = 0;
+            $body
+        } else {
+            for $p in 0..<$t>::PACKS $body
+        }
+    };
 }
 
-/// The whole sweep for the packs of `T` (`N` * `T::LEGS` = 3); `links(p)` gives pack p's joint
-/// constants.
+/// The whole sweep for the packs of `T`; `links` are each pack's joint constants, in the number
+/// type `S` they are kept in, converted where they are used (converted in one go and then read
+/// they were copied twice more).
 #[inline(always)]
-fn sweep<T: Legs, const N: usize, const BOOKKEEPING: bool, const HEIGHT_ACC: bool>(
+fn sweep<S: Cast<T>, T: Legs, const BOOKKEEPING: bool, const HEIGHT_ACC: bool>(
     model: &Model,
-    links: impl Fn(usize) -> [LinkConsts<T>; 3],
+    links: &T::Packs<[LinkConsts<S>; 3]>,
     base: &BaseState,
     joints: &[JointMotion; 3],
     modes: Option<&[ContactMode; 3]>,
 ) -> DynamicsResult {
-    const { assert!(N * T::LEGS == 3, "the packs must make up the three legs") };
     let rb = base.rot.to_rotation_matrix().into_inner();
     let v0 = base.twist;
     // Gravity trick: a_{-1} = -g, expressed in platform axes.
     let a0v = rb.transpose() * (-model.gravity);
     let i0 = &model.platform_inertia;
     // I0 a0 with a0 = (0, v): (h x v, m v).
-    let f0 = Force { n: i0.h.cross(&a0v), f: a0v * i0.mass } + v0.cross_force(&i0.apply(&v0));
+    let mut f0 = Force { n: i0.h.cross(&a0v), f: a0v * i0.mass } + v0.cross_force(&i0.apply(&v0));
+    let mut ic0 = *i0;
+    let g = model.gravity;
     let mut book =
         if BOOKKEEPING { Sums::platform(model, &Placement { rot: rb, pos: base.pos }, &v0) } else { Sums::default() };
-    let mut platform = Platform {
-        rot: rb,
-        a0v,
-        f0,
-        ic0: *i0,
-        tau: [[0.0; 3]; 3],
-        feet: [FootResult::default(); 3],
-        contact_energy: 0.0,
-        power_contact: 0.0,
-    };
-    let mut passes = [Pass::<T>::default(); N];
-    for (p, pass) in passes.iter_mut().enumerate() {
-        *pass = forward_backward::<T, BOOKKEEPING>(model, &links(p), p * T::LEGS, base, joints, modes, &mut platform);
-    }
+    // Per pack and link: the placement in the parent and what the torque correction reads of the
+    // composite inertia (world poses and velocities are used on the way and not kept: copying
+    // them was a twentieth of an evaluation, and so were the whole composites), the bookkeeping's
+    // terms, and link 3's twist, forward-pass acceleration (with a_0 = -g) and world rotation for
+    // the rim heights.
+    let mut xs = T::packs(|_| [LJoint::<T>::default(); 3]);
+    let mut rows = T::packs(|_| [AxisRow::<T>::default(); 3]);
+    let mut terms = T::packs(|_| [LinkTerms::<T>::default(); 3]);
+    let mut ends = T::packs(|_| (LMotion::<T>::default(), LMotion::<T>::default(), M3::<T>::default()));
+    let mut tau = [[0.0; 3]; 3];
+    let mut feet = [FootResult::default(); 3];
+    let (mut contact_energy, mut power_contact) = (0.0, 0.0);
+
+    each_pack!(T, p, {
+        let first = p * T::LEGS;
+        let (links, x, rows) = (T::pack(links, p), T::pack_mut(&mut xs, p), T::pack_mut(&mut rows, p));
+        // Forward pass, the pack's legs at once.
+        let sin_cos = |j: usize| {
+            let pair = |k: usize| {
+                let i = first + k;
+                match joints[i].sin_cos {
+                    Some(sc) => sc[j],
+                    None => math::sin_cos(joints[i].q[j] + model.legs[i].links[j].theta_offset),
+                }
+            };
+            let p = per_leg::<T, _>(pair);
+            (T::gather(|k| p[k].0), T::gather(|k| p[k].1))
+        };
+        let mut f = [LForce::<T>::default(); 3];
+        let mut v_p = LMotion::splat(&v0);
+        let mut a_p = LMotion { w: V3::default(), v: V3::splat(&a0v) };
+        let mut w_rot = M3::splat(&rb);
+        let mut w_pos = V3::splat(&base.pos);
+        for j in 0..3 {
+            let lk = &links[j];
+            let inertia: LInertia<T> = lk.inertia.to();
+            let (sn, cs) = sin_cos(j);
+            let plain = model.lanes.plain[j];
+            let xj = LJoint { ca: lk.ca.to(), sa: lk.sa.to(), plain, c: cs, s: sn, pos: lk.pos.to() };
+            // The joint axis is local z: s qd = (0, 0, qd; 0, 0, 0), so adding it and v x s qd
+            // touch only a few components (the generic 6-vector forms were 40 flops per link).
+            let qd = T::gather(|k| joints[first + k].qd[j]);
+            let qdd = T::gather(|k| joints[first + k].qdd[j]);
+            let mut v = xj.motion_to_child(&v_p);
+            v.w.z = v.w.z + qd;
+            // eq. (2): a_i = X a_{i-1} + s qdd + v_i x s qd, with
+            // v x (0, 0, qd; 0) = (w.y qd, -w.x qd, 0; v.y qd, -v.x qd, 0).
+            // At the mount the parent's acceleration is the gravity trick's pure translation.
+            let mut a =
+                if j == 0 { LMotion { w: V3::default(), v: xj.rot_t(&a_p.v) } } else { xj.motion_to_child(&a_p) };
+            a.w = a.w + V3 { x: v.w.y * qd, y: -v.w.x * qd, z: qdd };
+            a.v = a.v + V3 { x: v.v.y * qd, y: -v.v.x * qd, z: T::splat(0.0) };
+            let pos = w_pos + w_rot.mul(&xj.pos);
+            w_rot = xj.right_of(&w_rot);
+            w_pos = pos;
+            let iv = inertia.apply(&v);
+            if BOOKKEEPING {
+                // 0.5 v.(I v), the centre h / m in world axes, I v in world axes.
+                let m = inertia.mass;
+                let com = V3 { x: inertia.h.x / m, y: inertia.h.y / m, z: inertia.h.z / m };
+                let com_w = w_pos + w_rot.mul(&com);
+                let ff = w_rot.mul(&iv.f);
+                T::pack_mut(&mut terms, p)[j] = LinkTerms {
+                    kinetic: T::splat(0.5) * (v.w.dot(&iv.n) + v.v.dot(&iv.f)),
+                    potential: m * V3::splat(&g).dot(&com_w),
+                    mass_com: com_w.scale(m),
+                    lin_mom: ff,
+                    ang_mom: w_rot.mul(&iv.n) + w_pos.cross(&ff),
+                };
+            }
+            // eq. (3) in spatial form.
+            f[j] = inertia.apply(&a) + v.cross_force(&iv);
+            x[j] = xj;
+            v_p = v;
+            a_p = a;
+        }
+        if HEIGHT_ACC {
+            *T::pack_mut(&mut ends, p) = (v_p, a_p, w_rot);
+        }
+
+        // Ground force on each wheel (rigid with link 3 while braked), leg by leg in f64.
+        let (rots, positions, twists) = (w_rot.legs(), w_pos.legs(), v_p.legs());
+        let mut wrench = [(Vector3::zeros(), Vector3::zeros()); 3];
+        for k in 0..T::LEGS {
+            let (i, rot, pos, tw) = (first + k, &rots[k], positions[k], &twists[k]);
+            let leg = &model.legs[i];
+            let centre = pos + rot * leg.wheel_centre;
+            let axis = rot * leg.wheel_axis;
+            let point = lowest_rim_point(&centre, &axis, model.params.wheel_radius);
+            let r_local = rot.transpose() * (point - pos);
+            let vel = rot * (tw.v + tw.w.cross(&r_local));
+            let contact = ground_force_in(&model.params.contact, &point, &vel, modes.map(|m| m[i]));
+            if contact.active {
+                let f_local = rot.transpose() * contact.force;
+                wrench[k] = (r_local.cross(&f_local), f_local);
+                contact_energy += 0.5 * model.params.contact.k * contact.height * contact.height;
+                power_contact += contact.force.dot(&vel);
+            }
+            let point_in_base = rb.transpose() * (point - base.pos);
+            feet[i] = FootResult { point, vel, point_in_base, contact, height_acc: None };
+        }
+        // Subtracting a zero wrench leaves a leg as it is, bit for bit.
+        f[2] = LForce { n: f[2].n - V3::gather(|k| wrench[k].0), f: f[2].f - V3::gather(|k| wrench[k].1) };
+
+        // Backward pass with the composite inertias, eqs. (4)–(6): link j's composite is its own
+        // inertia plus its child's composite seen from it.
+        let mut ic: LInertia<T> = links[2].inertia.to();
+        for j in (0..3).rev() {
+            let nz = f[j].n.z.lanes();
+            for k in 0..T::LEGS {
+                tau[first + k][j] = nz[k];
+            }
+            rows[j] = AxisRow { c: [ic.i.c[0].z, ic.i.c[1].z, ic.i.c[2].z], hx: ic.h.x, hy: ic.h.y };
+            let fp = x[j].force_to_parent(&f[j]);
+            let icp = x[j].inertia_to_parent(&ic);
+            if j > 0 {
+                f[j - 1] = f[j - 1] + fp;
+                ic = links[j - 1].inertia.to().add(&icp);
+            } else {
+                let (n, ff, ics) = (fp.n.legs(), fp.f.legs(), icp.legs());
+                for k in 0..T::LEGS {
+                    f0 += Force { n: n[k], f: ff[k] };
+                    ic0 += ics[k];
+                }
+            }
+        }
+    });
 
     // Platform rows: the base has no actuator, so its total spatial force must vanish.
-    let Platform { f0, ic0, mut tau, mut feet, contact_energy, power_contact, .. } = platform;
     let base_acc = ic0.solve(&Force { n: -f0.n, f: -f0.f });
     let mut power_act = 0.0;
-    for (p, pass) in passes.iter().enumerate() {
+    each_pack!(T, p, {
         let first = p * T::LEGS;
+        let (x, rows) = (T::pack(&xs, p), T::pack(&rows, p));
         // Each torque's share of the platform's acceleration.
         let mut da = LMotion::<T>::splat(&base_acc);
         let mut corr = [T::default(); 3];
         for j in 0..3 {
-            da = pass.x[j].motion_to_child(&da);
+            da = x[j].motion_to_child(&da);
             // (Ic da).n.z = (I_o w + h x v).z: only the joint axis row (c0.z, c1.z, c2.z).
-            let (c, h) = (&pass.ic[j].i.c, &pass.ic[j].h);
-            corr[j] = (c[0].z * da.w.x + c[1].z * da.w.y + c[2].z * da.w.z) + h.x * da.v.y - h.y * da.v.x;
+            let AxisRow { c, hx, hy } = rows[j];
+            corr[j] = (c[0] * da.w.x + c[1] * da.w.y + c[2] * da.w.z) + hx * da.v.y - hy * da.v.x;
         }
         let corr = corr.map(|c| c.lanes());
         for k in 0..T::LEGS {
@@ -202,22 +313,22 @@ fn sweep<T: Legs, const N: usize, const BOOKKEEPING: bool, const HEIGHT_ACC: boo
             }
         }
         if HEIGHT_ACC {
-            let (twist, a_fwd, rot, da) = (pass.end.0.legs(), pass.end.1.legs(), pass.end.2.legs(), da.legs());
+            let end = T::pack(&ends, p);
+            let (twist, a_fwd, rot, da) = (end.0.legs(), end.1.legs(), end.2.legs(), da.legs());
             for k in 0..T::LEGS {
                 let i = first + k;
                 // The true acceleration: the forward pass's (with a_0 = -g) plus the platform's,
                 // less the gravity trick's uniform -g.
                 let up = rot[k].row(2).transpose();
-                let acc =
-                    Motion { w: a_fwd[k].w + da[k].w, v: a_fwd[k].v + da[k].v + rot[k].transpose() * model.gravity };
+                let acc = Motion { w: a_fwd[k].w + da[k].w, v: a_fwd[k].v + da[k].v + rot[k].transpose() * g };
                 let r = model.params.wheel_radius;
                 feet[i].height_acc = Some(rim_height_acc(&model.legs[i], r, &twist[k], &acc, &up));
             }
         }
-    }
+    });
     let bookkeeping = BOOKKEEPING.then(|| {
-        for pass in &passes {
-            let t = &pass.terms;
+        each_pack!(T, p, {
+            let t = T::pack(&terms, p);
             let (kinetic, potential) = (t.map(|t| t.kinetic.lanes()), t.map(|t| t.potential.lanes()));
             let (mass_com, lin_mom, ang_mom) =
                 (t.map(|t| t.mass_com.legs()), t.map(|t| t.lin_mom.legs()), t.map(|t| t.ang_mom.legs()));
@@ -230,7 +341,7 @@ fn sweep<T: Legs, const N: usize, const BOOKKEEPING: bool, const HEIGHT_ACC: boo
                     book.ang_mom += ang_mom[j][k];
                 }
             }
-        }
+        });
         book.report(model.total_mass)
     });
     DynamicsResult {
@@ -243,126 +354,6 @@ fn sweep<T: Legs, const N: usize, const BOOKKEEPING: bool, const HEIGHT_ACC: boo
         power_contact,
         bookkeeping,
     }
-}
-
-/// The forward pass, the ground forces and the backward pass of the pack of legs
-/// `first..first + T::LEGS`, adding its forces and inertias on the platform to `platform`.
-#[inline(always)]
-fn forward_backward<T: Legs, const BOOKKEEPING: bool>(
-    model: &Model,
-    links: &[LinkConsts<T>; 3],
-    first: usize,
-    base: &BaseState,
-    joints: &[JointMotion; 3],
-    modes: Option<&[ContactMode; 3]>,
-    platform: &mut Platform,
-) -> Pass<T> {
-    let rb = platform.rot;
-    let sin_cos = |j: usize| {
-        let pair = |k: usize| {
-            let i = first + k;
-            match joints[i].sin_cos {
-                Some(sc) => sc[j],
-                None => math::sin_cos(joints[i].q[j] + model.legs[i].links[j].theta_offset),
-            }
-        };
-        let p = per_leg::<T, _>(pair);
-        (T::gather(|k| p[k].0), T::gather(|k| p[k].1))
-    };
-    let mut pass = Pass::<T>::default();
-    let mut f = [LForce::<T>::default(); 3];
-    let mut v_p = LMotion::splat(&base.twist);
-    let mut a_p = LMotion { w: V3::default(), v: V3::splat(&platform.a0v) };
-    let mut w_rot = M3::splat(&rb);
-    let mut w_pos = V3::splat(&base.pos);
-    for j in 0..3 {
-        let lk = &links[j];
-        let inertia = lk.inertia;
-        let (sn, cs) = sin_cos(j);
-        let x = LJoint { ca: lk.ca, sa: lk.sa, plain: model.lanes.plain[j], c: cs, s: sn, pos: lk.pos };
-        // The joint axis is local z: s qd = (0, 0, qd; 0, 0, 0), so adding it and v x s qd
-        // touch only a few components (the generic 6-vector forms were 40 flops per link).
-        let qd = T::gather(|k| joints[first + k].qd[j]);
-        let qdd = T::gather(|k| joints[first + k].qdd[j]);
-        let mut v = x.motion_to_child(&v_p);
-        v.w.z = v.w.z + qd;
-        // eq. (2): a_i = X a_{i-1} + s qdd + v_i x s qd, with
-        // v x (0, 0, qd; 0) = (w.y qd, -w.x qd, 0; v.y qd, -v.x qd, 0).
-        // At the mount the parent's acceleration is the gravity trick's pure translation.
-        let mut a = if j == 0 { LMotion { w: V3::default(), v: x.rot_t(&a_p.v) } } else { x.motion_to_child(&a_p) };
-        a.w = a.w + V3 { x: v.w.y * qd, y: -v.w.x * qd, z: qdd };
-        a.v = a.v + V3 { x: v.v.y * qd, y: -v.v.x * qd, z: T::splat(0.0) };
-        let pos = w_pos + w_rot.mul(&x.pos);
-        w_rot = x.right_of(&w_rot);
-        w_pos = pos;
-        let iv = inertia.apply(&v);
-        if BOOKKEEPING {
-            // 0.5 v.(I v), the centre h / m in world axes, I v in world axes.
-            let com =
-                V3 { x: inertia.h.x / inertia.mass, y: inertia.h.y / inertia.mass, z: inertia.h.z / inertia.mass };
-            let com_w = w_pos + w_rot.mul(&com);
-            let ff = w_rot.mul(&iv.f);
-            pass.terms[j] = LinkTerms {
-                kinetic: T::splat(0.5) * (v.w.dot(&iv.n) + v.v.dot(&iv.f)),
-                potential: inertia.mass * V3::splat(&model.gravity).dot(&com_w),
-                mass_com: com_w.scale(inertia.mass),
-                lin_mom: ff,
-                ang_mom: w_rot.mul(&iv.n) + w_pos.cross(&ff),
-            };
-        }
-        // eq. (3) in spatial form.
-        f[j] = inertia.apply(&a) + v.cross_force(&iv);
-        pass.x[j] = x;
-        v_p = v;
-        a_p = a;
-    }
-    pass.end = (v_p, a_p, w_rot);
-
-    // Ground force on each wheel (rigid with link 3 while braked), leg by leg in f64.
-    let (rots, positions, twists) = (w_rot.legs(), w_pos.legs(), v_p.legs());
-    let mut wrench = [(Vector3::zeros(), Vector3::zeros()); 3];
-    for k in 0..T::LEGS {
-        let (i, rot, pos, tw) = (first + k, &rots[k], positions[k], &twists[k]);
-        let leg = &model.legs[i];
-        let centre = pos + rot * leg.wheel_centre;
-        let axis = rot * leg.wheel_axis;
-        let point = lowest_rim_point(&centre, &axis, model.params.wheel_radius);
-        let r_local = rot.transpose() * (point - pos);
-        let vel = rot * (tw.v + tw.w.cross(&r_local));
-        let contact = ground_force_in(&model.params.contact, &point, &vel, modes.map(|m| m[i]));
-        if contact.active {
-            let f_local = rot.transpose() * contact.force;
-            wrench[k] = (r_local.cross(&f_local), f_local);
-            platform.contact_energy += 0.5 * model.params.contact.k * contact.height * contact.height;
-            platform.power_contact += contact.force.dot(&vel);
-        }
-        let point_in_base = rb.transpose() * (point - base.pos);
-        platform.feet[i] = FootResult { point, vel, point_in_base, contact, height_acc: None };
-    }
-    // Subtracting a zero wrench leaves a leg as it is, bit for bit.
-    f[2] = LForce { n: f[2].n - V3::gather(|k| wrench[k].0), f: f[2].f - V3::gather(|k| wrench[k].1) };
-
-    // Backward pass with the composite inertias, eqs. (4)–(6).
-    pass.ic = links.map(|l| l.inertia);
-    for j in (0..3).rev() {
-        let nz = f[j].n.z.lanes();
-        for k in 0..T::LEGS {
-            platform.tau[first + k][j] = nz[k];
-        }
-        let fp = pass.x[j].force_to_parent(&f[j]);
-        let icp = pass.x[j].inertia_to_parent(&pass.ic[j]);
-        if j > 0 {
-            f[j - 1] = f[j - 1] + fp;
-            pass.ic[j - 1] = pass.ic[j - 1].add(&icp);
-        } else {
-            let (n, ff, ics) = (fp.n.legs(), fp.f.legs(), icp.legs());
-            for k in 0..T::LEGS {
-                platform.f0 += Force { n: n[k], f: ff[k] };
-                platform.ic0 += ics[k];
-            }
-        }
-    }
-    pass
 }
 
 /// Second derivative of the height of the lowest rim point h = c_z - r sqrt(1 - a_z^2) (c the

@@ -3,7 +3,7 @@
 //! their order of operations are `spatial`'s (sums as nalgebra's products form them), so that
 //! the f64 and the lanes instances of the sweep do the same arithmetic for a leg.
 
-use super::{Lane, Legs, Ln};
+use super::{Cast, Legs};
 use crate::spatial::RigidInertia;
 use nalgebra::{Matrix3, Vector3};
 use std::ops::{Add, Sub};
@@ -56,11 +56,14 @@ impl<T: Legs> V3<T> {
     }
 }
 
-impl<R: Lane> V3<Ln<R>> {
-    /// The same numbers in another lane backend.
+impl<S> V3<S> {
+    /// The same numbers in another number type (see [`Cast`]).
     #[inline(always)]
-    pub fn cast<S: Lane>(&self) -> V3<Ln<S>> {
-        V3 { x: self.x.cast(), y: self.y.cast(), z: self.z.cast() }
+    pub fn to<T>(&self) -> V3<T>
+    where
+        S: Cast<T>,
+    {
+        V3 { x: self.x.to(), y: self.y.to(), z: self.z.to() }
     }
 }
 
@@ -110,10 +113,13 @@ impl<T: Legs> M3<T> {
     }
 }
 
-impl<R: Lane> M3<Ln<R>> {
+impl<S> M3<S> {
     #[inline(always)]
-    pub fn cast<S: Lane>(&self) -> M3<Ln<S>> {
-        M3 { c: [self.c[0].cast(), self.c[1].cast(), self.c[2].cast()] }
+    pub fn to<T>(&self) -> M3<T>
+    where
+        S: Cast<T>,
+    {
+        M3 { c: [self.c[0].to(), self.c[1].to(), self.c[2].to()] }
     }
 }
 
@@ -191,10 +197,13 @@ impl<T: Legs> LInertia<T> {
     }
 }
 
-impl<R: Lane> LInertia<Ln<R>> {
+impl<S> LInertia<S> {
     #[inline(always)]
-    pub fn cast<S: Lane>(&self) -> LInertia<Ln<S>> {
-        LInertia { mass: self.mass.cast(), h: self.h.cast(), i: self.i.cast() }
+    pub fn to<T>(&self) -> LInertia<T>
+    where
+        S: Cast<T>,
+    {
+        LInertia { mass: self.mass.to(), h: self.h.to(), i: self.i.to() }
     }
 }
 

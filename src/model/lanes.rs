@@ -5,7 +5,7 @@
 
 use super::LegModel;
 use crate::lanes::algebra::{LInertia, V3};
-use crate::lanes::{L, Lane, Legs, Ln};
+use crate::lanes::{L, Legs};
 
 /// Joint j's constants for a pack of legs: the parent's DH twist (cos, sin), the joint frame's
 /// position in the parent and the link's inertia in the joint frame.
@@ -27,14 +27,6 @@ impl<T: Legs> LinkConsts<T> {
             pos: V3::gather(|i| legs[i].links[j].placement.pos),
             inertia: LInertia::gather(|i| legs[i].links[j].inertia),
         }
-    }
-}
-
-impl<R: Lane> LinkConsts<Ln<R>> {
-    /// The same numbers in another lane backend (the AVX2 clone's).
-    #[inline(always)]
-    pub fn cast<S: Lane>(&self) -> LinkConsts<Ln<S>> {
-        LinkConsts { ca: self.ca.cast(), sa: self.sa.cast(), pos: self.pos.cast(), inertia: self.inertia.cast() }
     }
 }
 
