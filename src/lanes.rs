@@ -40,6 +40,7 @@ impl Arith for f64 {
 pub trait Legs: Arith + Default + PartialEq + std::fmt::Debug {
     /// How many legs one number holds: 1 for `f64`, 3 for the lanes.
     const LEGS: usize;
+    /// How many such numbers make up the robot's three legs.
     const PACKS: usize = 3 / Self::LEGS;
     /// One `X` per pack: an array of three for `f64`, a plain `X` for the lanes (one pack, so
     /// the sweep's state is plain locals there, which LLVM keeps out of memcpy; an array of one
@@ -47,6 +48,7 @@ pub trait Legs: Arith + Default + PartialEq + std::fmt::Debug {
     type Packs<X: Copy>: Copy;
     /// The packs' `f(p)`, p = 0, 1, .. in order.
     fn packs<X: Copy>(f: impl FnMut(usize) -> X) -> Self::Packs<X>;
+    /// Pack p's `X` (p < `PACKS`).
     fn pack<X: Copy>(packs: &Self::Packs<X>, p: usize) -> &X;
     fn pack_mut<X: Copy>(packs: &mut Self::Packs<X>, p: usize) -> &mut X;
     /// The number whose leg k is `f(k)`, k < `LEGS` (`f` is called for those legs only).
