@@ -242,10 +242,15 @@ fn sweep<S: Cast<T>, T: Legs, const BOOKKEEPING: bool, const HEIGHT_ACC: bool>(
         }
 
         // Ground force on each wheel (rigid with link 3 while braked), leg by leg in f64.
-        let (rots, positions, twists) = (w_rot.legs(), w_pos.legs(), v_p.legs());
+        // (Each column unpacked once and the legs' rotations put together in the loop: unpacked
+        // as whole matrices before it, the loop's scalar code vectorized worse, 200 instructions.)
+        let cols = [w_rot.c[0].legs(), w_rot.c[1].legs(), w_rot.c[2].legs()];
+        let (positions, tw_w, tw_v) = (w_pos.legs(), v_p.w.legs(), v_p.v.legs());
         let mut wrench = [(Vector3::zeros(), Vector3::zeros()); 3];
         for k in 0..T::LEGS {
-            let (i, rot, pos, tw) = (first + k, &rots[k], positions[k], &twists[k]);
+            let (i, pos) = (first + k, positions[k]);
+            let rot = &nalgebra::Matrix3::from_columns(&[cols[0][k], cols[1][k], cols[2][k]]);
+            let tw = Motion { w: tw_w[k], v: tw_v[k] };
             let leg = &model.legs[i];
             let centre = pos + rot * leg.wheel_centre;
             let axis = rot * leg.wheel_axis;
