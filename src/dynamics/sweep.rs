@@ -243,7 +243,8 @@ fn sweep<S: Cast<T>, T: Legs, const BOOKKEEPING: bool, const HEIGHT_ACC: bool>(
 
         // Ground force on each wheel (rigid with link 3 while braked), leg by leg in f64.
         // (Each column unpacked once and the legs' rotations put together in the loop: unpacked
-        // as whole matrices before it, the loop's scalar code vectorized worse, 200 instructions.)
+        // as whole matrices before it, the loop's scalar code vectorized worse, 80 instructions
+        // an evaluation.)
         let cols = [w_rot.c[0].legs(), w_rot.c[1].legs(), w_rot.c[2].legs()];
         let (positions, tw_w, tw_v) = (w_pos.legs(), v_p.w.legs(), v_p.v.legs());
         let mut wrench = [(Vector3::zeros(), Vector3::zeros()); 3];
