@@ -89,18 +89,22 @@ impl SwingBody<'_> {
         // With the feet far above the ground the platform's acceleration is the free one; the
         // ground must supply I_c (a_planned - a_free) (level platform: body axes are world axes).
         // The rates-only sweep gives the same bits of the acceleration and composite inertia.
-        let d = if com_height {
-            dynamics::evaluate(self.free, &base, &legs)
+        let options = if com_height {
+            dynamics::Options::OUTPUTS
         } else {
-            dynamics::evaluate_in(self.free, &base, &legs, false, &[crate::contact::ContactMode::Free; 3])
+            dynamics::Options {
+                branches: dynamics::Branches::Held([crate::contact::ContactMode::Free; 3]),
+                ..dynamics::Options::RATES
+            }
         };
+        let d = dynamics::evaluate(self.free, &base, &legs, &options);
         let wrench = d.composite.apply(&Motion { w: -d.base_acc.w, v: body.acc - d.base_acc.v });
         let leg = self.w.leg - 1;
         let stance: Vec<Vector3<f64>> = (0..3).filter(|&i| i != leg).map(|i| feet[i].pos).collect();
         let along = (stance[1] - stance[0]).normalize();
         let about_line = wrench.n + (body.pos - stance[0]).cross(&wrench.f);
         let ground = self.model.params.contact.ground_height;
-        Ok((along.dot(&about_line), d.com.z - ground))
+        Ok((along.dot(&about_line), d.bookkeeping.map_or(f64::NAN, |b| b.com.z) - ground))
     }
 
     /// Grid nodes (time, motion) of the balanced path, corrected from `warm` (the correction
