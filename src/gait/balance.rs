@@ -23,13 +23,14 @@ const BALANCE_ITERATIONS: usize = 8;
 /// (three). Any response between 0 and 1.6 of the model's still converges.
 const BALANCE_RELAXATION: f64 = 1.2;
 /// The corrections stop once the largest moment about the stance line that the last one
-/// corrected is below this, N m: what is left after it is about a sixth of it, far below the
-/// 0.05 N m the swing's balance is held to.
+/// corrected is below this, N m: what is left after it is a few hundredths of it, far below
+/// the 0.05 N m the swing's balance is held to.
 pub(super) const BALANCE_TOLERANCE: f64 = 2e-3;
 
 /// The correction of the pendulum path at the grid nodes (offset along the normal and its
-/// acceleration): a replan's later rounds start from the earlier round's, whose feet differ by
-/// millimetres, and need one or two corrections instead of five or six.
+/// acceleration): a replan's later rounds start from the earlier round's (their feet differ by
+/// the rolling and creep, millimetres), about 1 N m from balance instead of 7, and need three or
+/// four corrections to the tolerance (10-11 grid passes per replan against 18 before).
 #[derive(Debug, Clone, Default)]
 pub(super) struct BalanceCorrection {
     ds: Vec<f64>,
