@@ -29,6 +29,17 @@ pub use stepping::STEP_EVALUATIONS_MAX;
 /// Relative tolerance for comparing times given by the host with ours: masters accumulate
 /// step sizes and drift by a few ulps (fmpy at 60 Hz), which must not fail a step, while a
 /// real mismatch (a skipped or repeated step) is many orders larger.
+/// Where the channels the input stage filters start among the FMU's real inputs (pose targets
+/// first, then joint angles); None for the built-in gait, which reads no input.
+fn filtered_inputs_offset(source: crate::params::InputSource) -> Option<usize> {
+    use crate::params::InputSource;
+    match source {
+        InputSource::Gait => None,
+        InputSource::PoseTargets => Some(0),
+        InputSource::JointAngles => Some(crate::input_stage::POSE_CHANNELS),
+    }
+}
+
 pub(super) fn time_tol(t: f64) -> f64 {
     1e-9 * t.abs().max(1.0)
 }

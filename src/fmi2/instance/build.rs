@@ -7,7 +7,6 @@
 use super::Instance;
 use crate::Simulation;
 use crate::error::Error as ModelError;
-use crate::input_stage::POSE_CHANNELS;
 use crate::params::{InputSource, Params};
 
 impl Instance {
@@ -41,11 +40,7 @@ impl Instance {
     pub(super) fn build_sim(&self) -> Result<Simulation, ModelError> {
         self.params.validate()?;
         let mut sim = self.simulation_for(&self.params, self.start_time, true)?;
-        let offset = match self.params.input.source {
-            InputSource::Gait => None,
-            InputSource::PoseTargets => Some(0),
-            InputSource::JointAngles => Some(POSE_CHANNELS),
-        };
+        let offset = super::filtered_inputs_offset(self.params.input.source);
         if let Some(off) = offset {
             let n = sim.input.filter().map_or(0, |f| f.u.len());
             let t = sim.time();

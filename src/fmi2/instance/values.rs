@@ -7,8 +7,7 @@ use super::Instance;
 use crate::fmi2::logger::Status;
 use crate::fmi2::state_machine::{Call, Mode};
 use crate::fmi2::variables::{Base, Role, Variable};
-use crate::input_stage::POSE_CHANNELS;
-use crate::params::{InputSource, Value};
+use crate::params::Value;
 
 impl Instance {
     fn variable(&self, base: Base, vr: u32, fname: &str) -> Result<&Variable, Status> {
@@ -222,11 +221,7 @@ impl Instance {
             if params_changed && let Err(e) = params.validate().and_then(|_| sim.retune(&params)) {
                 return self.refuse(format!("{fname}: {e}"));
             }
-            let offset = match params.input.source {
-                InputSource::Gait => None,
-                InputSource::PoseTargets => Some(0),
-                InputSource::JointAngles => Some(POSE_CHANNELS),
-            };
+            let offset = super::filtered_inputs_offset(params.input.source);
             if let Some(off) = offset {
                 let n = sim.input.filter().map_or(0, |f| f.u.len());
                 let t = sim.time();
