@@ -1,14 +1,23 @@
-//! Ground contact: the paper's viscoelastic law (after Villumsen 2010) at the lowest point of
-//! each wheel rim.
+//! Ground contact at the lowest point of each wheel rim: the paper's viscoelastic law (after
+//! Villumsen 2010) and two laws to compare it with (`contact.law`).
 //!
 //!   z > 0:  F = 0
-//!   else:   Fx = -c1 xdot,  Fy = -c2 ydot,  Fz = -c1 zdot - k z
+//!   paper:          Ft = -C v_t (C = diag(c1, c2)),  Fz = -c1 zdot - k z
+//!   paper_coulomb:  Fz as the paper's, Ft the paper's scaled back to |Ft| <= mu Fz
+//!   hunt_crossley:  Fz = k delta^n (1 + 3/2 alpha delta_dot), delta = -z;  Ft as paper_coulomb
 //!
 //! in world axes, with (xdot, ydot, zdot) the velocity of the material point of the (braked)
 //! wheel at the contact point and z its height above the ground. The no-adhesion switch (on
-//! by default) clamps Fz >= 0 and leaves the tangential terms as the paper has them.
+//! by default) clamps Fz >= 0; the paper's law leaves the tangential terms as the paper has them
+//! (so the ground drags a wheel it no longer carries), the bounded laws' vanish with Fz.
+//!
+//! Why the bound is a scaling of the viscous force and not a smoothed one (mu Fz v/sqrt(v^2 +
+//! eps^2), say): below the bound it is the paper's force to the bit, so with mu large enough to
+//! never bind `paper_coulomb` is `paper` exactly, and at the bound it is continuous in the state
+//! (a kink, not a jump: the integrator steps over it without locating it).
 
-use crate::params::ContactParams;
+use crate::params::{ContactLaw, ContactParams};
+use nalgebra::Matrix3;
 use nalgebra::Vector3;
 
 /// Lowest point of a wheel of radius r with centre `c` and unit axis `axis` (world): the rim
@@ -85,7 +94,7 @@ pub fn ground_force_in(
     if mode == Some(ContactMode::Free) || (mode.is_none() && z > 0.0) {
         return ContactForce { height: z, ..Default::default() };
     }
-    let mut fz = -c.c1 * vel.z - c.k * z;
+    let mut fz = unclamped_normal(c, z, vel.z);
     let mut clamped = false;
     if matches!(mode, Some(ContactMode::Clamped | ContactMode::Sliding))
         || (mode.is_none() && c.no_adhesion && fz < 0.0)
@@ -93,11 +102,106 @@ pub fn ground_force_in(
         fz = 0.0;
         clamped = true;
     }
-    ContactForce {
-        force: Vector3::new(-c.c1 * vel.x, -c.c2 * vel.y, fz),
-        height: z,
-        active: true,
-        clamped,
-        sliding: None,
+    let mut force = Vector3::new(-c.c1 * vel.x, -c.c2 * vel.y, fz);
+    if c.law != ContactLaw::Paper {
+        let (t, bound) = (force.x.hypot(force.y), c.mu * fz.max(0.0));
+        if t > bound {
+            let s = bound / t;
+            force.x *= s;
+            force.y *= s;
+        }
     }
+    ContactForce { force, height: z, active: true, clamped, sliding: None }
+}
+
+/// The normal force before the no-adhesion clamp, and the clamp's switching function (its
+/// zero is where the clamp engages or releases). Hunt–Crossley's extension above the ground
+/// (a foot held on the pressing branch over a step that lifts it) is zero: the law is
+/// continuous there.
+pub fn unclamped_normal(c: &ContactParams, z: f64, zdot: f64) -> f64 {
+    match c.law {
+        ContactLaw::Paper | ContactLaw::PaperCoulomb => -c.c1 * zdot - c.k * z,
+        ContactLaw::HuntCrossley => {
+            let delta = (-z).max(0.0);
+            c.k * delta.powf(c.exponent) * (1.0 - 1.5 * c.hc_damping * zdot)
+        }
+    }
+}
+
+/// Energy stored in the ground under a foot at height z (< 0 pressing): the potential of the
+/// law's elastic part, k z^2 / 2 or k delta^(n+1) / (n+1).
+pub fn stored_energy(c: &ContactParams, z: f64) -> f64 {
+    match c.law {
+        ContactLaw::Paper | ContactLaw::PaperCoulomb => 0.5 * c.k * z * z,
+        ContactLaw::HuntCrossley => {
+            let delta = (-z).max(0.0);
+            c.k * delta.powf(c.exponent + 1.0) / (c.exponent + 1.0)
+        }
+    }
+}
+
+/// The static penetration under a vertical load (k delta^n = load), m.
+pub fn static_penetration(c: &ContactParams, load: f64) -> f64 {
+    if c.k <= 0.0 || load <= 0.0 {
+        return 0.0;
+    }
+    match c.law {
+        ContactLaw::Paper | ContactLaw::PaperCoulomb => load / c.k,
+        ContactLaw::HuntCrossley => (load / c.k).powf(1.0 / c.exponent),
+    }
+}
+
+/// How the force of an active foot responds to the rim point's velocity and height, for the
+/// integrator's Jacobian: D = -dF/dv (world, 3x3) and kz = -dF/dz. The paper's law gives
+/// D = diag(c1, c2, c1) and kz = (0, 0, k), the clamp removing the z terms; the bound, where it
+/// binds, makes Ft = -mu Fz u with u = C v_t / |C v_t|, whose derivative is the bound times the
+/// projection off u (d u / dv_t = (I - u u^T) C / |C v_t|) plus mu u times Fz's own.
+/// `share` scales the tangential damping (a sliding foot's lambda).
+pub fn force_jacobian(
+    c: &ContactParams,
+    f: &ContactForce,
+    vel: &Vector3<f64>,
+    share: f64,
+) -> (Matrix3<f64>, Vector3<f64>) {
+    let zscale = if f.clamped { 0.0 } else { 1.0 };
+    let (dzz, kzz) = match c.law {
+        ContactLaw::Paper | ContactLaw::PaperCoulomb => (c.c1 * zscale, c.k * zscale),
+        ContactLaw::HuntCrossley => {
+            let delta = (-f.height).max(0.0);
+            let n = c.exponent;
+            let dn = delta.powf(n);
+            let dn1 = if n == 1.0 { 1.0 } else { delta.powf(n - 1.0) };
+            (zscale * 1.5 * c.hc_damping * c.k * dn, zscale * n * c.k * dn1 * (1.0 - 1.5 * c.hc_damping * vel.z))
+        }
+    };
+    let mut d = Matrix3::zeros();
+    let mut kz = Vector3::zeros();
+    d[(0, 0)] = c.c1 * share;
+    d[(1, 1)] = c.c2 * share;
+    d[(2, 2)] = dzz;
+    kz[2] = kzz;
+    if c.law != ContactLaw::Paper {
+        let (cx, cy) = (c.c1 * vel.x, c.c2 * vel.y);
+        let t = cx.hypot(cy);
+        let fz = f.force.z.max(0.0);
+        let bound = c.mu * fz;
+        if t > bound {
+            // Bound binding: Ft = -bound u.
+            let (ux, uy) = (cx / t, cy / t);
+            let p = [[1.0 - ux * ux, -ux * uy], [-uy * ux, 1.0 - uy * uy]];
+            let s = bound / t;
+            d[(0, 0)] = s * p[0][0] * c.c1;
+            d[(0, 1)] = s * p[0][1] * c.c2;
+            d[(1, 0)] = s * p[1][0] * c.c1;
+            d[(1, 1)] = s * p[1][1] * c.c2;
+            if fz > 0.0 {
+                // dFt/dvz = -mu u dFz/dvz = mu u dzz, so D_tz = -mu u dzz; likewise for z.
+                d[(0, 2)] = -c.mu * ux * dzz;
+                d[(1, 2)] = -c.mu * uy * dzz;
+                kz[0] = -c.mu * ux * kzz;
+                kz[1] = -c.mu * uy * kzz;
+            }
+        }
+    }
+    (d, kz)
 }

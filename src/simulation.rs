@@ -359,7 +359,14 @@ pub fn settle(model: &Model, pres: &Prescribed, planned: &BaseState) -> Result<B
         let w = model.total_mass * model.params.gravity;
         Vector3::new((fz - w) / w, moment.x / w, moment.y / w)
     };
-    let mut x = Vector3::new(planned.pos.z - model.total_mass * model.params.gravity / (3.0 * k), 0.0, 0.0);
+    let weight = model.total_mass * model.params.gravity;
+    // The Newton start: each foot's static sinkage under a third of the weight.
+    let sink = if model.params.contact.law == crate::params::ContactLaw::HuntCrossley {
+        crate::contact::static_penetration(&model.params.contact, weight / 3.0)
+    } else {
+        weight / (3.0 * k)
+    };
+    let mut x = Vector3::new(planned.pos.z - sink, 0.0, 0.0);
     let mut r = residual(&x);
     for _ in 0..50 {
         if r.norm() < 1e-14 {

@@ -1494,7 +1494,7 @@ fn hostile_random_sequences_child() {
                     let k = [1.2e5, 0.8e5][rng.random_range(0..2)];
                     call("SetReal(input or tunable)", inst.set_real("contact.k", k), OK, &e);
                     calls.set(calls.get() + 1);
-                    assert_eq!(inst.set_real("contact.k", 1e12), ERROR, "out of range in {e:?}");
+                    assert_eq!(inst.set_real("contact.k", 1e13), ERROR, "out of range in {e:?}");
                 }
                 11 => {
                     call("SetReal(fixed)", inst.set_real("platform.mass", 3.1), OK, &e);

@@ -7,7 +7,9 @@ regenerates every profile of SETTINGS below (or only the named ones):
 * default_experiment: the FMU's default start values (this is also the "default" contact
   setting, contact.k = 1e5 N/m, contact.c1 = contact.c2 = 800 N.s/m);
 * contact_soft: contact.k = 1e4 N/m, contact.c1 = contact.c2 = 261 N.s/m;
-* contact_stiff: contact.k = 1e7 N/m, contact.c1 = contact.c2 = 8246 N.s/m (about 12 s).
+* contact_stiff: contact.k = 1e7 N/m, contact.c1 = contact.c2 = 8246 N.s/m (about 12 s);
+* law_paper_coulomb, law_hunt_crossley: the other contact laws (contact.law = 1, 2) on the
+  default ground (Hunt-Crossley with the k that gives the paper's static sinkage).
 
 Each runs the FMU under fmpy (0..4.6 s, output interval 1 ms, the FMU's default start values
 plus the setting's) and writes, for NAME in SETTINGS,
@@ -57,7 +59,14 @@ SETTINGS = {
     "default_experiment": ({}, "default experiment"),
     "contact_soft": ({"contact.k": 1e4, "contact.c1": 261.0, "contact.c2": 261.0}, "soft ground"),
     "contact_stiff": ({"contact.k": 1e7, "contact.c1": 8246.0, "contact.c2": 8246.0}, "stiff ground"),
+    # The other contact laws on the default ground. Hunt-Crossley's k (N/m^1.5) gives the paper's
+    # static sinkage under the mean foot load F = m g / 3 = 16.68 N: k = 1e5^1.5 F^-0.5
+    # (docs/contact-laws.md); its default alpha gives the paper's c1 there.
+    "law_paper_coulomb": ({"contact.law": 1}, "paper_coulomb law, mu = 0.8"),
+    "law_hunt_crossley": ({"contact.law": 2, "contact.k": 7.74e6}, "hunt_crossley law, the paper's sinkage"),
 }
+# The laws' settings, for the tests that run every law.
+LAW_SETTINGS = ["law_paper_coulomb", "law_hunt_crossley"]
 # Pinocchio gate (max abs FMU - reference over every output time). The reference rebuilds the
 # state from the outputs, and the contact points it recomputes agree with the FMU's to about
 # 1e-13 m; the ground law multiplies that by k, so on the stiff ground (k = 1e7 N/m) the forces

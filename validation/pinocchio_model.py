@@ -36,6 +36,8 @@ from fmpy import read_model_description
 
 LEGS = (1, 2, 3)
 LINKS = (1, 2, 3)
+# contact.law's values, in the FMU's order (its description lists them).
+CONTACT_LAWS = ("paper", "paper_coulomb", "hunt_crossley")
 
 # A parameter start value as read_parameters returns it, and a set of them by name.
 Parameter = float | bool | int | str
@@ -135,6 +137,10 @@ class TriWheelPinocchio:
         self.c2 = p["contact.c2"]
         self.no_adhesion = bool(p["contact.no_adhesion"])
         self.ground = p["contact.ground_height"]
+        self.law = CONTACT_LAWS[int(p.get("contact.law", 0))]
+        self.mu = p.get("contact.mu", 0.8)
+        self.exponent = p.get("contact.exponent", 1.5)
+        self.hc_damping = p.get("contact.hc_damping", 0.0)
 
         model = pin.Model()
         model.gravity = pin.Motion(np.array([0.0, 0.0, -self.gravity]), np.zeros(3))
@@ -182,21 +188,35 @@ class TriWheelPinocchio:
         v = np.concatenate([R.T @ s.velocity, R.T @ s.omega, np.asarray(s.qd, float).reshape(9)])
         return q, v
 
+    def normal_force(self, height: float, zdot: float) -> float:
+        """The law's normal force before the no-adhesion clamp at a rim height (< 0: pressing)
+        and vertical speed: the paper's -c1 z' - k z, or Hunt-Crossley's
+        k d^n (1 + 3/2 alpha d') with the penetration d = -z >= 0 and d' = -z'."""
+        if self.law == "hunt_crossley":
+            depth = max(-height, 0.0)
+            return self.k * depth**self.exponent * (1.0 + 1.5 * self.hc_damping * -zdot)
+        return -self.c1 * zdot - self.k * height
+
+    def tangential_force(self, velocity: np.ndarray, fz: float) -> np.ndarray:
+        """(Fx, Fy): the paper's viscous force -C v_t; for the bounded laws shrunk onto the
+        friction cone of radius mu max(Fz, 0) when it lies outside."""
+        ft = np.array([-self.c1 * velocity[0], -self.c2 * velocity[1]])
+        if self.law != "paper":
+            radius = self.mu * max(fz, 0.0)
+            size = float(np.hypot(ft[0], ft[1]))
+            if size > radius:
+                ft = ft * (radius / size)
+        return ft
+
     def ground_force(self, point: np.ndarray, velocity: np.ndarray) -> np.ndarray:
         """Ground force (world) on a wheel whose rim point `point` moves at `velocity`."""
         z = point[2]
         if z > self.ground:
             return np.zeros(3)
-        f = np.array(
-            [
-                -self.c1 * velocity[0],
-                -self.c2 * velocity[1],
-                -self.c1 * velocity[2] - self.k * (z - self.ground),
-            ]
-        )
+        fz = self.normal_force(z - self.ground, velocity[2])
         if self.no_adhesion:
-            f[2] = max(f[2], 0.0)
-        return f
+            fz = max(fz, 0.0)
+        return np.array([*self.tangential_force(velocity, fz), fz])
 
     def evaluate(self, s: State) -> Result:
         model, data = self.model, self.data

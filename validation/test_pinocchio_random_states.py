@@ -3,7 +3,8 @@
 The FMU runs under fmpy with input.source = 2 (joint-angle targets through its critically damped
 2nd-order filter). The nine targets input.leg[i].q[j] are drawn at random (numpy default_rng)
 within +-TARGET_SPAN of their modelDescription start values, and the ground settings too
-(contact.k log-uniform in K_RANGE, contact.c1 and contact.c2 uniform in C_RANGE). Each of the
+(contact.k log-uniform in K_RANGE, contact.c1 and contact.c2 uniform in C_RANGE), and one run per
+contact law (contact.law 0, 1, 2; the bounded laws with contact.mu uniform in MU_RANGE). Each of the
 N_RUNS runs lasts STOP_TIME at OUTPUT_INTERVAL outputs; the robot moves through poses, twists,
 joint motions and contact states off the gait. Every sample is then checked exactly as
 test_pinocchio_pointwise.py checks the default run (the same helpers and tolerances, pointwise.py), against a
@@ -15,7 +16,7 @@ import numpy as np
 import pytest
 from fmpy import read_model_description, simulate_fmu
 
-from pinocchio_model import LEGS, LINKS, TriWheelPinocchio, read_parameters
+from pinocchio_model import CONTACT_LAWS, LEGS, LINKS, TriWheelPinocchio, read_parameters
 from pointwise import AXES, TOL_FOOT, TOL_FORCE, TOL_TAU, compare, state_at
 
 SEED = 20261212
@@ -25,6 +26,8 @@ OUTPUT_INTERVAL = 1e-3
 TARGET_SPAN = 0.15  # rad around the inputs' start values
 K_RANGE = (2e4, 5e5)  # N/m, log-uniform
 C_RANGE = (200.0, 1500.0)  # N s/m, uniform
+MU_RANGE = (0.05, 0.5)  # friction coefficient of the bounded laws, uniform
+MEAN_FOOT_LOAD = 16.68  # N, m g / 3 of the default robot
 MAX_DRAWS = 20
 LEAVE_Q = 0.05  # rad: the joints must move this far from the gait's start
 LEAVE_PENETRATION = 0.10  # relative change of a foot's penetration vs the default start
@@ -50,6 +53,15 @@ def random_runs(fmu_path):
         start_values["contact.k"] = float(np.exp(rng.uniform(np.log(K_RANGE[0]), np.log(K_RANGE[1]))))
         start_values["contact.c1"] = float(rng.uniform(*C_RANGE))
         start_values["contact.c2"] = float(rng.uniform(*C_RANGE))
+        # One run per contact law; the bounded laws with a friction coefficient drawn low
+        # enough that the bound binds at some states.
+        law = len(runs) % len(CONTACT_LAWS)
+        if law:
+            start_values["contact.law"] = law
+            start_values["contact.mu"] = float(rng.uniform(*MU_RANGE))
+        if CONTACT_LAWS[law] == "hunt_crossley":
+            # k in N/m^1.5 with the paper's sinkage at the drawn k (docs/contact-laws.md).
+            start_values["contact.k"] = start_values["contact.k"] ** 1.5 / np.sqrt(MEAN_FOOT_LOAD)
         try:
             res = simulate_fmu(fmu_path, stop_time=STOP_TIME, output_interval=OUTPUT_INTERVAL,
                                start_values=start_values, output=outputs)
@@ -58,7 +70,7 @@ def random_runs(fmu_path):
             continue
         run = {n: np.asarray(res[n], dtype=float) for n in res.dtype.names}
         params = read_parameters(fmu_path)
-        params.update({k: start_values[k] for k in ("contact.k", "contact.c1", "contact.c2")})
+        params.update({k: v for k, v in start_values.items() if k.startswith("contact.")})
         runs.append((start_values, run, TriWheelPinocchio(params)))
     print(f"\n{len(refused)} draws refused by the FMU" + "".join(f"\n  {r[1]}" for r in refused))
     return runs
@@ -134,3 +146,20 @@ def test_contact_forces(random_runs, random_references):
 def test_joint_torques(random_runs, random_references):
     for (_, run, _), ref in zip(random_runs, random_references, strict=True):
         compare(run, ref, [f"leg[{i}].joint[{j}].tau" for i in LEGS for j in LINKS], TOL_TAU, "N.m")
+
+
+def test_bounded_laws_reach_their_friction_bound(random_runs):
+    """The bounded laws' runs visit states where |Ft| = mu Fz with the foot loaded, so the
+    pointwise checks above cover the bound's branch and not only the paper's force below it."""
+    for start_values, run, _ in random_runs:
+        if not start_values.get("contact.law"):
+            continue
+        mu, bound_hits = start_values["contact.mu"], 0
+        for i in LEGS:
+            fx, fy, fz = (run[f"leg[{i}].contact.f{ax}"] for ax in AXES)
+            on_bound = (fz > 1e-3) & (np.hypot(fx, fy) >= mu * fz * (1 - 1e-9))
+            assert np.all(np.hypot(fx, fy) <= mu * np.maximum(fz, 0.0) * (1 + 1e-12) + 1e-12), (
+                f"law {start_values['contact.law']}, leg {i}: |Ft| above mu Fz"
+            )
+            bound_hits += int(on_bound.sum())
+        assert bound_hits > 0, f"law {start_values['contact.law']} (mu {mu}): the bound never binds in the run"

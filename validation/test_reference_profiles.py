@@ -4,6 +4,7 @@ validation/make_reference.py) and the default profile shipped inside the FMU.
 The default experiment (which is also the default contact setting, k = 1e5 N/m, c = 800 N.s/m)
 is compared with its frozen profile in test_pinocchio_pointwise.py; here the soft
 (k = 1e4 N/m, c1 = c2 = 261 N.s/m) and the stiff (k = 1e7 N/m, c1 = c2 = 8246 N.s/m) settings
+settings and the other contact laws (paper_coulomb, hunt_crossley; make_reference.SETTINGS)
 are run under fmpy with those start values and every frozen signal is compared, at every
 output time, with the tolerances recorded in the profile's sidecar.
 """
@@ -16,12 +17,12 @@ import numpy as np
 import pytest
 from fmpy import read_model_description, simulate_fmu
 
-from make_reference import OUTPUT_INTERVAL, SETTINGS, STOP_TIME, load_profile
+from make_reference import LAW_SETTINGS, OUTPUT_INTERVAL, SETTINGS, STOP_TIME, load_profile
 from pinocchio_model import read_parameters
 from pointwise import compare
 
 REFERENCE_DIR = Path(__file__).resolve().parent / "reference"
-CONTACT_SETTINGS = ["contact_soft", "contact_stiff"]
+CONTACT_SETTINGS = ["contact_soft", "contact_stiff", *LAW_SETTINGS]
 SHIPPED_REFERENCE = "extra/org.fmi-standard.fmi-ls-ref/TriWheel_ref.csv"
 
 

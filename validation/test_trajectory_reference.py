@@ -1,4 +1,4 @@
-"""Issue 4: the default walking cycle simulated independently (validation/trajectory_reference.py:
+"""Issue 4: the default walking cycle simulated independently, under each contact law (issue 15) (validation/trajectory_reference.py:
 Pinocchio floating-base dynamics integrated by scipy DOP853, rtol 1e-9, atol 1e-11, contact
 switches located by events), driven by the FMU's own joint motion (quintic Hermite between the
 samples of a 0.25 ms run), compared with the FMU's joint load torques and gait events (1 ms).
@@ -16,7 +16,8 @@ import numpy as np
 import pytest
 from fmpy import read_model_description, simulate_fmu
 
-from pinocchio_model import LEGS, LINKS
+from make_reference import LAW_SETTINGS, SETTINGS
+from pinocchio_model import LEGS, LINKS, read_parameters
 from trajectory_reference import (
     TrajectoryReference,
     TriWheelPinocchio,
@@ -42,24 +43,33 @@ JOINT_OUTPUTS = [f"leg[{i}].joint[{j}].{w}" for i in LEGS for j in LINKS for w i
 REAR_SWING_FROM = 4.3  # s: start of the reported rear-swing part
 
 
+@pytest.fixture(scope="session", params=["default_experiment", *LAW_SETTINGS])
+def law_setting(request):
+    """The default cycle under each contact law: (name, start values on top of the defaults)."""
+    return request.param, dict(SETTINGS[request.param][0])
+
+
 @pytest.fixture(scope="session")
-def traj_run(fmu_path):
+def traj_run(fmu_path, law_setting):
     md = read_model_description(fmu_path)
     outputs = [v.name for v in md.modelVariables if v.causality == "output"]
-    res = simulate_fmu(fmu_path, stop_time=STOP_TIME, output_interval=DT, output=outputs)
+    res = simulate_fmu(fmu_path, stop_time=STOP_TIME, output_interval=DT, output=outputs, start_values=law_setting[1])
     return {n: np.asarray(res[n], dtype=float) for n in res.dtype.names}
 
 
 @pytest.fixture(scope="session")
-def motion_run(fmu_path):
+def motion_run(fmu_path, law_setting):
     """The joint motion's samples (q, qd, qdd of the nine joints) every MOTION_DT."""
-    res = simulate_fmu(fmu_path, stop_time=STOP_TIME, output_interval=MOTION_DT, output=JOINT_OUTPUTS)
+    res = simulate_fmu(fmu_path, stop_time=STOP_TIME, output_interval=MOTION_DT, output=JOINT_OUTPUTS,
+                       start_values=law_setting[1])
     return {n: np.asarray(res[n], dtype=float) for n in res.dtype.names}
 
 
 @pytest.fixture(scope="session")
-def trajectory(fmu_path, traj_run, motion_run):
-    model = TriWheelPinocchio.from_fmu(fmu_path)
+def trajectory(fmu_path, traj_run, motion_run, law_setting):
+    params = read_parameters(fmu_path)
+    params.update(law_setting[1])
+    model = TriWheelPinocchio(params)
     ref = TrajectoryReference(model, joint_motion(motion_run))
     sel = traj_run["time"] <= COMPARE_STOP + 1e-9
     sub = {k: v[sel] for k, v in traj_run.items()}
@@ -67,8 +77,9 @@ def trajectory(fmu_path, traj_run, motion_run):
     return sub, traj, ref.outputs(sub, traj)
 
 
-def test_interpolated_joint_motion_matches_finer_fmu_run(fmu_path, motion_run):
-    fine = simulate_fmu(fmu_path, stop_time=STOP_TIME, output_interval=MOTION_DT / 4, output=JOINT_OUTPUTS)
+def test_interpolated_joint_motion_matches_finer_fmu_run(fmu_path, motion_run, law_setting):
+    fine = simulate_fmu(fmu_path, stop_time=STOP_TIME, output_interval=MOTION_DT / 4, output=JOINT_OUTPUTS,
+                        start_values=law_setting[1])
     motion = joint_motion(motion_run)
     t = np.asarray(fine["time"], float)
     worst = {"q": 0.0, "qd": 0.0, "qdd": 0.0}

@@ -9,9 +9,10 @@ simulated again, outside the FMU, with the Pinocchio model of validation/pinocch
   angular velocity). Its acceleration is the floating-base one of docs/dynamics.md §1.3:
   tau0 = rnea(q, v, [0_6, qdd_j], f_ext), a_b = -M_bb^-1 tau0[:6]; p' = R v_lin,
   quat' = 1/2 quat (x) (0, omega).
-* Ground: the law of pinocchio_model.TriWheelPinocchio.ground_force, integrated as a hybrid
-  system. Per wheel a mode, FREE (no force), CONTACT (the full law, Fz = -c1 z' - k (z - z_g))
-  or CLAMPED (no_adhesion: Fz = 0, tangential damping kept); the mode is constant inside an
+* Ground: the law of pinocchio_model.TriWheelPinocchio.ground_force (any of contact.law's),
+  integrated as a hybrid system. Per wheel a mode, FREE (no force), CONTACT (the full law, e.g.
+  the paper's Fz = -c1 z' - k (z - z_g)) or CLAMPED (no_adhesion: Fz = 0, the paper's tangential
+  damping kept, the bounded laws' gone with Fz); the mode is constant inside an
   integration segment and every switch (rim point crossing the ground, unclamped Fz crossing
   zero) is located by a terminal solve_ivp event, then the integration restarts. So the
   integrator never steps across a discontinuity of the right-hand side.
@@ -161,8 +162,8 @@ class TrajectoryReference:
             return m.ground_force(point, vel)
         if mode == FREE:
             return np.zeros(3)
-        fz = -m.c1 * vel[2] - m.k * (point[2] - m.ground) if mode == CONTACT else 0.0
-        return np.array([-m.c1 * vel[0], -m.c2 * vel[1], fz])
+        fz = m.normal_force(point[2] - m.ground, vel[2]) if mode == CONTACT else 0.0
+        return np.array([*m.tangential_force(vel, fz), fz])
 
     def rhs(self, t: float, y: np.ndarray, modes: Sequence[int] | None) -> np.ndarray:
         """y' of the free-flyer state with every wheel in its mode (modes None: the law itself)."""
@@ -195,7 +196,7 @@ class TrajectoryReference:
         q, v, _ = self._config(t, y)
         m = self.m
         val = [
-            (point[2] - m.ground, -m.c1 * vel[2] - m.k * (point[2] - m.ground))
+            (point[2] - m.ground, m.normal_force(point[2] - m.ground, vel[2]))
             for _, _, point, vel in self.contacts(q, v)
         ]
         self._surf_cache = (key, val)

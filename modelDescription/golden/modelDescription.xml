@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TriWheel" guid="{33b0f81f-5017-74e3-ceb1-ec7eb598a8b3}" description="Walking-mode dynamics of a three-point wheel-legged robot (Antonov &amp; Vorotnikov 2017): prescribed joint motion from a built-in gait, body/foot pose targets or joint-angle targets, floating-base Newton-Euler dynamics with penalty ground contact; outputs joint load torques, platform motion, contact forces and energies." version="0.1.0" license="MIT OR Apache-2.0" generationTool="triwheel 0.1.0 (src/fmi2)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TriWheel" guid="{36dbc41b-2351-50cc-e07f-1d2477f469b6}" description="Walking-mode dynamics of a three-point wheel-legged robot (Antonov &amp; Vorotnikov 2017): prescribed joint motion from a built-in gait, body/foot pose targets or joint-angle targets, floating-base Newton-Euler dynamics with penalty ground contact; outputs joint load torques, platform motion, contact forces and energies." version="0.1.0" license="MIT OR Apache-2.0" generationTool="triwheel 0.1.0 (src/fmi2)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TriWheel" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -43,6 +43,9 @@
     </Unit>
     <Unit name="N.s/m">
       <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="s/m">
+      <BaseUnit m="-1" s="1"/>
     </Unit>
     <Unit name="m/s">
       <BaseUnit m="1" s="-1"/>
@@ -508,8 +511,8 @@
     <ScalarVariable name="wheel.radius" valueReference="147" description="Wheel radius (contact at the lowest point of the rim; 0 = point foot)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="0.5" start="0.03"/>
     </ScalarVariable>
-    <ScalarVariable name="contact.k" valueReference="148" description="Ground stiffness k per foot (Fz = -c1 zdot - k z)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N/m" min="0" max="100000000" start="100000"/>
+    <ScalarVariable name="contact.k" valueReference="148" description="Ground stiffness k per foot (paper: Fz = -c1 zdot - k z; hunt_crossley: k delta^n, in N/m^n)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N/m" min="0" max="1000000000000" start="100000"/>
     </ScalarVariable>
     <ScalarVariable name="contact.c1" valueReference="149" description="Ground damping c1 on x and z per foot" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N.s/m" min="0" max="100000" start="800"/>
@@ -523,88 +526,100 @@
     <ScalarVariable name="contact.ground_height" valueReference="151" description="Height of the ground plane" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="gait.cycle_period" valueReference="152" description="Period of one walking cycle" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0.1" max="1000" start="4.6"/>
-    </ScalarVariable>
-    <ScalarVariable name="gait.swing_duration" valueReference="153" description="Duration of one swing, liftoff to landing" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0.01" max="1000" start="0.19"/>
-    </ScalarVariable>
-    <ScalarVariable name="gait.liftoff_speed" valueReference="154" description="Upward speed of the swing foot at the end of its 10 ms push-off ramp (the rim leaves the ground with about this speed)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" min="0" max="0.5" start="0.05"/>
-    </ScalarVariable>
-    <ScalarVariable name="gait.landing_speed" valueReference="155" description="Downward speed of the swing foot&apos;s rim over the ground at the planned touchdown (horizontal speed zero)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" min="0" max="0.5" start="0.02"/>
-    </ScalarVariable>
-    <ScalarVariable name="gait.load_time" valueReference="156" description="Time over which a landed leg takes up its load (decelerates from gait.landing_speed to rest)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0.005" max="0.5" start="0.05"/>
-    </ScalarVariable>
-    <ScalarVariable name="gait.swing_start[1]" valueReference="157" description="Time in the cycle at which swing 1 of gait.leg_order starts" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0" max="1000" start="0.85"/>
-    </ScalarVariable>
-    <ScalarVariable name="gait.swing_start[2]" valueReference="158" description="Time in the cycle at which swing 2 of gait.leg_order starts" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0" max="1000" start="2.204"/>
-    </ScalarVariable>
-    <ScalarVariable name="gait.swing_start[3]" valueReference="159" description="Time in the cycle at which swing 3 of gait.leg_order starts" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0" max="1000" start="4.403"/>
-    </ScalarVariable>
-    <ScalarVariable name="gait.step_length" valueReference="160" description="Forward advance of each foot per swing (+x)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="-0.5" max="0.5" start="0.06"/>
-    </ScalarVariable>
-    <ScalarVariable name="gait.step_height" valueReference="161" description="Apex height of the swinging foot" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0" max="0.5" start="0.03"/>
-    </ScalarVariable>
-    <ScalarVariable name="gait.body_height" valueReference="162" description="Height of the platform origin above the ground" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.001" max="1" start="0.1"/>
-    </ScalarVariable>
-    <ScalarVariable name="gait.stance_radius" valueReference="163" description="Distance of each foot from the platform centre in the initial stance" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.001" max="1" start="0.22"/>
-    </ScalarVariable>
-    <ScalarVariable name="gait.leg_order[1]" valueReference="0" description="Leg that makes swing 1 of each cycle (1 rear, 2 left, 3 right)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="1" max="3" start="2"/>
-    </ScalarVariable>
-    <ScalarVariable name="gait.leg_order[2]" valueReference="1" description="Leg that makes swing 2 of each cycle (1 rear, 2 left, 3 right)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="1" max="3" start="3"/>
-    </ScalarVariable>
-    <ScalarVariable name="gait.leg_order[3]" valueReference="2" description="Leg that makes swing 3 of each cycle (1 rear, 2 left, 3 right)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="1" max="3" start="1"/>
-    </ScalarVariable>
-    <ScalarVariable name="gait.body_shift" valueReference="164" description="Body shift before a swing, as a fraction of the way from the feet&apos;s centroid to the midpoint of the two stance feet" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" max="1" start="0.9"/>
-    </ScalarVariable>
-    <ScalarVariable name="gait.cycles" valueReference="3" description="Number of walking cycles; the robot stands still afterwards" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="1000000" start="1"/>
-    </ScalarVariable>
-    <ScalarVariable name="gait.knee" valueReference="4" description="Knee branch of the closed-form IK (0 = up, 1 = down)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="1" start="0"/>
-    </ScalarVariable>
-    <ScalarVariable name="input.source" valueReference="5" description="Source of the prescribed joint motion (0 = gait, 1 = pose_targets, 2 = joint_angles)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="contact.law" valueReference="0" description="Ground contact law (0 = paper, 1 = paper_coulomb, 2 = hunt_crossley)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="2" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="input.filter_frequency" valueReference="165" description="Natural frequency of the critically damped 2nd-order filter on external targets" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="contact.mu" valueReference="152" description="Friction coefficient of paper_coulomb and hunt_crossley: |Ft| &lt;= mu Fz" causality="parameter" variability="tunable" initial="exact">
+      <Real min="0" max="1000000" start="0.8"/>
+    </ScalarVariable>
+    <ScalarVariable name="contact.exponent" valueReference="153" description="Hunt-Crossley exponent n of Fz = k delta^n (1 + 3/2 alpha delta_dot)" causality="parameter" variability="tunable" initial="exact">
+      <Real min="1" max="3" start="1.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="contact.hc_damping" valueReference="154" description="Hunt-Crossley damping alpha of Fz = k delta^n (1 + 3/2 alpha delta_dot)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s/m" min="0" max="10000" start="31.98017229317823"/>
+    </ScalarVariable>
+    <ScalarVariable name="gait.cycle_period" valueReference="155" description="Period of one walking cycle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.1" max="1000" start="4.6"/>
+    </ScalarVariable>
+    <ScalarVariable name="gait.swing_duration" valueReference="156" description="Duration of one swing, liftoff to landing" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.01" max="1000" start="0.19"/>
+    </ScalarVariable>
+    <ScalarVariable name="gait.liftoff_speed" valueReference="157" description="Upward speed of the swing foot at the end of its 10 ms push-off ramp (the rim leaves the ground with about this speed)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="0" max="0.5" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="gait.landing_speed" valueReference="158" description="Downward speed of the swing foot&apos;s rim over the ground at the planned touchdown (horizontal speed zero)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="0" max="0.5" start="0.02"/>
+    </ScalarVariable>
+    <ScalarVariable name="gait.load_time" valueReference="159" description="Time over which a landed leg takes up its load (decelerates from gait.landing_speed to rest)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.005" max="0.5" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="gait.swing_start[1]" valueReference="160" description="Time in the cycle at which swing 1 of gait.leg_order starts" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0" max="1000" start="0.85"/>
+    </ScalarVariable>
+    <ScalarVariable name="gait.swing_start[2]" valueReference="161" description="Time in the cycle at which swing 2 of gait.leg_order starts" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0" max="1000" start="2.204"/>
+    </ScalarVariable>
+    <ScalarVariable name="gait.swing_start[3]" valueReference="162" description="Time in the cycle at which swing 3 of gait.leg_order starts" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0" max="1000" start="4.403"/>
+    </ScalarVariable>
+    <ScalarVariable name="gait.step_length" valueReference="163" description="Forward advance of each foot per swing (+x)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-0.5" max="0.5" start="0.06"/>
+    </ScalarVariable>
+    <ScalarVariable name="gait.step_height" valueReference="164" description="Apex height of the swinging foot" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" max="0.5" start="0.03"/>
+    </ScalarVariable>
+    <ScalarVariable name="gait.body_height" valueReference="165" description="Height of the platform origin above the ground" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.001" max="1" start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="gait.stance_radius" valueReference="166" description="Distance of each foot from the platform centre in the initial stance" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.001" max="1" start="0.22"/>
+    </ScalarVariable>
+    <ScalarVariable name="gait.leg_order[1]" valueReference="1" description="Leg that makes swing 1 of each cycle (1 rear, 2 left, 3 right)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="3" start="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="gait.leg_order[2]" valueReference="2" description="Leg that makes swing 2 of each cycle (1 rear, 2 left, 3 right)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="3" start="3"/>
+    </ScalarVariable>
+    <ScalarVariable name="gait.leg_order[3]" valueReference="3" description="Leg that makes swing 3 of each cycle (1 rear, 2 left, 3 right)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="3" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="gait.body_shift" valueReference="167" description="Body shift before a swing, as a fraction of the way from the feet&apos;s centroid to the midpoint of the two stance feet" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.9"/>
+    </ScalarVariable>
+    <ScalarVariable name="gait.cycles" valueReference="4" description="Number of walking cycles; the robot stands still afterwards" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1000000" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="gait.knee" valueReference="5" description="Knee branch of the closed-form IK (0 = up, 1 = down)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="input.source" valueReference="6" description="Source of the prescribed joint motion (0 = gait, 1 = pose_targets, 2 = joint_angles)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="input.filter_frequency" valueReference="168" description="Natural frequency of the critically damped 2nd-order filter on external targets" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Hz" min="0.001" max="1000" start="10"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.method" valueReference="6" description="Integrator (0 = rosenbrock, 1 = dopri5, 2 = rk4, 3 = ros34pw2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.method" valueReference="7" description="Integrator (0 = rosenbrock, 1 = dopri5, 2 = rk4, 3 = ros34pw2)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="3" start="3"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.rtol" valueReference="166" description="Relative tolerance of the adaptive integrators" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.rtol" valueReference="169" description="Relative tolerance of the adaptive integrators" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-14" max="0.1" start="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.atol" valueReference="167" description="Absolute tolerance of the adaptive integrators: positions and angles (m, rad), and velocities unless solver.atol_velocity is set" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.atol" valueReference="170" description="Absolute tolerance of the adaptive integrators: positions and angles (m, rad), and velocities unless solver.atol_velocity is set" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-15" max="0.1" start="1e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.atol_velocity" valueReference="168" description="Absolute tolerance of the platform&apos;s velocities (m/s, rad/s); 0: solver.atol. 1e-6 takes a third of the right-hand sides on the default ground (torque error 2e-4 N m) but lets the power balance drift to 3e-5 of the integral of |P|" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.atol_velocity" valueReference="171" description="Absolute tolerance of the platform&apos;s velocities (m/s, rad/s); 0: solver.atol. 1e-6 takes a third of the right-hand sides on the default ground (torque error 2e-4 N m) but lets the power balance drift to 3e-5 of the integral of |P|" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="0.1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.max_step" valueReference="169" description="Largest internal step of the adaptive integrators" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.max_step" valueReference="172" description="Largest internal step of the adaptive integrators" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="1e-7" max="1" start="0.005"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.min_step" valueReference="170" description="Smallest internal step before the adaptive integrators fail" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.min_step" valueReference="173" description="Smallest internal step before the adaptive integrators fail" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="1e-16" max="0.001" start="1e-13"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.switch_step" valueReference="171" description="Longest step the Rosenbrock triple (also ROS34PW2&apos;s steps at grazing feet) accepts across a contact switch whatever its error estimate (0: never)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.switch_step" valueReference="174" description="Longest step the Rosenbrock triple (also ROS34PW2&apos;s steps at grazing feet) accepts across a contact switch whatever its error estimate (0: never)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" max="1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.fixed_step" valueReference="172" description="Step of the fixed-step RK4 integrator" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.fixed_step" valueReference="175" description="Step of the fixed-step RK4 integrator" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="1e-7" max="0.01" start="0.0001"/>
     </ScalarVariable>
     <ScalarVariable name="solver.dense_output" valueReference="1" description="Step past output times and interpolate the outputs there (Rosenbrock with the built-in gait; false: land on every output time)" causality="parameter" variability="fixed" initial="exact">
@@ -616,334 +631,334 @@
     <ScalarVariable name="solver.settle" valueReference="3" description="Start from the static equilibrium on the ground" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="input.body.x" valueReference="173" description="Target platform origin x, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
+    <ScalarVariable name="input.body.x" valueReference="176" description="Target platform origin x, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
       <Real unit="m" min="-10000" max="10000" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="input.body.y" valueReference="174" description="Target platform origin y, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
+    <ScalarVariable name="input.body.y" valueReference="177" description="Target platform origin y, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
       <Real unit="m" min="-10000" max="10000" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="input.body.z" valueReference="175" description="Target platform origin z, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
+    <ScalarVariable name="input.body.z" valueReference="178" description="Target platform origin z, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
       <Real unit="m" min="-10000" max="10000" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="input.body.roll" valueReference="176" description="Target platform roll (Z-Y&apos;-X&apos;&apos; Euler angles); used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
+    <ScalarVariable name="input.body.roll" valueReference="179" description="Target platform roll (Z-Y&apos;-X&apos;&apos; Euler angles); used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
       <Real unit="rad" min="-12.566370614359172" max="12.566370614359172" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="input.body.pitch" valueReference="177" description="Target platform pitch (Z-Y&apos;-X&apos;&apos; Euler angles); used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
+    <ScalarVariable name="input.body.pitch" valueReference="180" description="Target platform pitch (Z-Y&apos;-X&apos;&apos; Euler angles); used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
       <Real unit="rad" min="-12.566370614359172" max="12.566370614359172" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="input.body.yaw" valueReference="178" description="Target platform yaw (Z-Y&apos;-X&apos;&apos; Euler angles); used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
+    <ScalarVariable name="input.body.yaw" valueReference="181" description="Target platform yaw (Z-Y&apos;-X&apos;&apos; Euler angles); used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
       <Real unit="rad" min="-12.566370614359172" max="12.566370614359172" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="input.foot[1].x" valueReference="179" description="Target contact point of the rear foot, x, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
+    <ScalarVariable name="input.foot[1].x" valueReference="182" description="Target contact point of the rear foot, x, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
       <Real unit="m" min="-10000" max="10000" start="-0.22"/>
     </ScalarVariable>
-    <ScalarVariable name="input.foot[1].y" valueReference="180" description="Target contact point of the rear foot, y, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
+    <ScalarVariable name="input.foot[1].y" valueReference="183" description="Target contact point of the rear foot, y, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
       <Real unit="m" min="-10000" max="10000" start="2.694222958124177e-17"/>
     </ScalarVariable>
-    <ScalarVariable name="input.foot[1].z" valueReference="181" description="Target contact point of the rear foot, z, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
+    <ScalarVariable name="input.foot[1].z" valueReference="184" description="Target contact point of the rear foot, z, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
       <Real unit="m" min="-10000" max="10000" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="input.foot[2].x" valueReference="182" description="Target contact point of the left foot, x, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
+    <ScalarVariable name="input.foot[2].x" valueReference="185" description="Target contact point of the left foot, x, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
       <Real unit="m" min="-10000" max="10000" start="0.11000000000000003"/>
     </ScalarVariable>
-    <ScalarVariable name="input.foot[2].y" valueReference="183" description="Target contact point of the left foot, y, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
+    <ScalarVariable name="input.foot[2].y" valueReference="186" description="Target contact point of the left foot, y, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
       <Real unit="m" min="-10000" max="10000" start="0.1905255888325765"/>
     </ScalarVariable>
-    <ScalarVariable name="input.foot[2].z" valueReference="184" description="Target contact point of the left foot, z, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
+    <ScalarVariable name="input.foot[2].z" valueReference="187" description="Target contact point of the left foot, z, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
       <Real unit="m" min="-10000" max="10000" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="input.foot[3].x" valueReference="185" description="Target contact point of the right foot, x, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
+    <ScalarVariable name="input.foot[3].x" valueReference="188" description="Target contact point of the right foot, x, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
       <Real unit="m" min="-10000" max="10000" start="0.11000000000000003"/>
     </ScalarVariable>
-    <ScalarVariable name="input.foot[3].y" valueReference="186" description="Target contact point of the right foot, y, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
+    <ScalarVariable name="input.foot[3].y" valueReference="189" description="Target contact point of the right foot, y, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
       <Real unit="m" min="-10000" max="10000" start="-0.1905255888325765"/>
     </ScalarVariable>
-    <ScalarVariable name="input.foot[3].z" valueReference="187" description="Target contact point of the right foot, z, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
+    <ScalarVariable name="input.foot[3].z" valueReference="190" description="Target contact point of the right foot, z, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
       <Real unit="m" min="-10000" max="10000" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="input.leg[1].q[1]" valueReference="188" description="Target angle of joint 1 of the rear leg; used only when input.source = 2 (joint_angles), through the target filter" causality="input" variability="continuous">
+    <ScalarVariable name="input.leg[1].q[1]" valueReference="191" description="Target angle of joint 1 of the rear leg; used only when input.source = 2 (joint_angles), through the target filter" causality="input" variability="continuous">
       <Real unit="rad" min="-12.566370614359172" max="12.566370614359172" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="input.leg[1].q[2]" valueReference="189" description="Target angle of joint 2 of the rear leg; used only when input.source = 2 (joint_angles), through the target filter" causality="input" variability="continuous">
+    <ScalarVariable name="input.leg[1].q[2]" valueReference="192" description="Target angle of joint 2 of the rear leg; used only when input.source = 2 (joint_angles), through the target filter" causality="input" variability="continuous">
       <Real unit="rad" min="-12.566370614359172" max="12.566370614359172" start="0.4392476234705716"/>
     </ScalarVariable>
-    <ScalarVariable name="input.leg[1].q[3]" valueReference="190" description="Target angle of joint 3 of the rear leg; used only when input.source = 2 (joint_angles), through the target filter" causality="input" variability="continuous">
+    <ScalarVariable name="input.leg[1].q[3]" valueReference="193" description="Target angle of joint 3 of the rear leg; used only when input.source = 2 (joint_angles), through the target filter" causality="input" variability="continuous">
       <Real unit="rad" min="-12.566370614359172" max="12.566370614359172" start="-2.641999992547639"/>
     </ScalarVariable>
-    <ScalarVariable name="input.leg[2].q[1]" valueReference="191" description="Target angle of joint 1 of the left leg; used only when input.source = 2 (joint_angles), through the target filter" causality="input" variability="continuous">
+    <ScalarVariable name="input.leg[2].q[1]" valueReference="194" description="Target angle of joint 1 of the left leg; used only when input.source = 2 (joint_angles), through the target filter" causality="input" variability="continuous">
       <Real unit="rad" min="-12.566370614359172" max="12.566370614359172" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="input.leg[2].q[2]" valueReference="192" description="Target angle of joint 2 of the left leg; used only when input.source = 2 (joint_angles), through the target filter" causality="input" variability="continuous">
+    <ScalarVariable name="input.leg[2].q[2]" valueReference="195" description="Target angle of joint 2 of the left leg; used only when input.source = 2 (joint_angles), through the target filter" causality="input" variability="continuous">
       <Real unit="rad" min="-12.566370614359172" max="12.566370614359172" start="0.4392476234705718"/>
     </ScalarVariable>
-    <ScalarVariable name="input.leg[2].q[3]" valueReference="193" description="Target angle of joint 3 of the left leg; used only when input.source = 2 (joint_angles), through the target filter" causality="input" variability="continuous">
+    <ScalarVariable name="input.leg[2].q[3]" valueReference="196" description="Target angle of joint 3 of the left leg; used only when input.source = 2 (joint_angles), through the target filter" causality="input" variability="continuous">
       <Real unit="rad" min="-12.566370614359172" max="12.566370614359172" start="-2.641999992547639"/>
     </ScalarVariable>
-    <ScalarVariable name="input.leg[3].q[1]" valueReference="194" description="Target angle of joint 1 of the right leg; used only when input.source = 2 (joint_angles), through the target filter" causality="input" variability="continuous">
+    <ScalarVariable name="input.leg[3].q[1]" valueReference="197" description="Target angle of joint 1 of the right leg; used only when input.source = 2 (joint_angles), through the target filter" causality="input" variability="continuous">
       <Real unit="rad" min="-12.566370614359172" max="12.566370614359172" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="input.leg[3].q[2]" valueReference="195" description="Target angle of joint 2 of the right leg; used only when input.source = 2 (joint_angles), through the target filter" causality="input" variability="continuous">
+    <ScalarVariable name="input.leg[3].q[2]" valueReference="198" description="Target angle of joint 2 of the right leg; used only when input.source = 2 (joint_angles), through the target filter" causality="input" variability="continuous">
       <Real unit="rad" min="-12.566370614359172" max="12.566370614359172" start="0.4392476234705718"/>
     </ScalarVariable>
-    <ScalarVariable name="input.leg[3].q[3]" valueReference="196" description="Target angle of joint 3 of the right leg; used only when input.source = 2 (joint_angles), through the target filter" causality="input" variability="continuous">
+    <ScalarVariable name="input.leg[3].q[3]" valueReference="199" description="Target angle of joint 3 of the right leg; used only when input.source = 2 (joint_angles), through the target filter" causality="input" variability="continuous">
       <Real unit="rad" min="-12.566370614359172" max="12.566370614359172" start="-2.641999992547639"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].joint[1].q" valueReference="197" description="Angle of the upper (joint 1, about the platform vertical) joint of the rear leg (continuous, not wrapped)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].joint[1].q" valueReference="200" description="Angle of the upper (joint 1, about the platform vertical) joint of the rear leg (continuous, not wrapped)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].joint[1].qd" valueReference="198" description="Angular velocity of the upper (joint 1, about the platform vertical) joint of the rear leg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].joint[1].qd" valueReference="201" description="Angular velocity of the upper (joint 1, about the platform vertical) joint of the rear leg" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].joint[1].qdd" valueReference="199" description="Angular acceleration of the upper (joint 1, about the platform vertical) joint of the rear leg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].joint[1].qdd" valueReference="202" description="Angular acceleration of the upper (joint 1, about the platform vertical) joint of the rear leg" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].joint[1].tau" valueReference="200" description="Load torque the actuator of the upper (joint 1, about the platform vertical) joint of the rear leg must provide (eq. 6)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].joint[1].tau" valueReference="203" description="Load torque the actuator of the upper (joint 1, about the platform vertical) joint of the rear leg must provide (eq. 6)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].joint[2].q" valueReference="201" description="Angle of the middle (joint 2) joint of the rear leg (continuous, not wrapped)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].joint[2].q" valueReference="204" description="Angle of the middle (joint 2) joint of the rear leg (continuous, not wrapped)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].joint[2].qd" valueReference="202" description="Angular velocity of the middle (joint 2) joint of the rear leg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].joint[2].qd" valueReference="205" description="Angular velocity of the middle (joint 2) joint of the rear leg" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].joint[2].qdd" valueReference="203" description="Angular acceleration of the middle (joint 2) joint of the rear leg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].joint[2].qdd" valueReference="206" description="Angular acceleration of the middle (joint 2) joint of the rear leg" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].joint[2].tau" valueReference="204" description="Load torque the actuator of the middle (joint 2) joint of the rear leg must provide (eq. 6)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].joint[2].tau" valueReference="207" description="Load torque the actuator of the middle (joint 2) joint of the rear leg must provide (eq. 6)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].joint[3].q" valueReference="205" description="Angle of the lower (joint 3) joint of the rear leg (continuous, not wrapped)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].joint[3].q" valueReference="208" description="Angle of the lower (joint 3) joint of the rear leg (continuous, not wrapped)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].joint[3].qd" valueReference="206" description="Angular velocity of the lower (joint 3) joint of the rear leg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].joint[3].qd" valueReference="209" description="Angular velocity of the lower (joint 3) joint of the rear leg" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].joint[3].qdd" valueReference="207" description="Angular acceleration of the lower (joint 3) joint of the rear leg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].joint[3].qdd" valueReference="210" description="Angular acceleration of the lower (joint 3) joint of the rear leg" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].joint[3].tau" valueReference="208" description="Load torque the actuator of the lower (joint 3) joint of the rear leg must provide (eq. 6)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].joint[3].tau" valueReference="211" description="Load torque the actuator of the lower (joint 3) joint of the rear leg must provide (eq. 6)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].joint[1].q" valueReference="209" description="Angle of the upper (joint 1, about the platform vertical) joint of the left leg (continuous, not wrapped)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].joint[1].q" valueReference="212" description="Angle of the upper (joint 1, about the platform vertical) joint of the left leg (continuous, not wrapped)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].joint[1].qd" valueReference="210" description="Angular velocity of the upper (joint 1, about the platform vertical) joint of the left leg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].joint[1].qd" valueReference="213" description="Angular velocity of the upper (joint 1, about the platform vertical) joint of the left leg" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].joint[1].qdd" valueReference="211" description="Angular acceleration of the upper (joint 1, about the platform vertical) joint of the left leg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].joint[1].qdd" valueReference="214" description="Angular acceleration of the upper (joint 1, about the platform vertical) joint of the left leg" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].joint[1].tau" valueReference="212" description="Load torque the actuator of the upper (joint 1, about the platform vertical) joint of the left leg must provide (eq. 6)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].joint[1].tau" valueReference="215" description="Load torque the actuator of the upper (joint 1, about the platform vertical) joint of the left leg must provide (eq. 6)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].joint[2].q" valueReference="213" description="Angle of the middle (joint 2) joint of the left leg (continuous, not wrapped)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].joint[2].q" valueReference="216" description="Angle of the middle (joint 2) joint of the left leg (continuous, not wrapped)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].joint[2].qd" valueReference="214" description="Angular velocity of the middle (joint 2) joint of the left leg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].joint[2].qd" valueReference="217" description="Angular velocity of the middle (joint 2) joint of the left leg" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].joint[2].qdd" valueReference="215" description="Angular acceleration of the middle (joint 2) joint of the left leg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].joint[2].qdd" valueReference="218" description="Angular acceleration of the middle (joint 2) joint of the left leg" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].joint[2].tau" valueReference="216" description="Load torque the actuator of the middle (joint 2) joint of the left leg must provide (eq. 6)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].joint[2].tau" valueReference="219" description="Load torque the actuator of the middle (joint 2) joint of the left leg must provide (eq. 6)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].joint[3].q" valueReference="217" description="Angle of the lower (joint 3) joint of the left leg (continuous, not wrapped)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].joint[3].q" valueReference="220" description="Angle of the lower (joint 3) joint of the left leg (continuous, not wrapped)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].joint[3].qd" valueReference="218" description="Angular velocity of the lower (joint 3) joint of the left leg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].joint[3].qd" valueReference="221" description="Angular velocity of the lower (joint 3) joint of the left leg" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].joint[3].qdd" valueReference="219" description="Angular acceleration of the lower (joint 3) joint of the left leg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].joint[3].qdd" valueReference="222" description="Angular acceleration of the lower (joint 3) joint of the left leg" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].joint[3].tau" valueReference="220" description="Load torque the actuator of the lower (joint 3) joint of the left leg must provide (eq. 6)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].joint[3].tau" valueReference="223" description="Load torque the actuator of the lower (joint 3) joint of the left leg must provide (eq. 6)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].joint[1].q" valueReference="221" description="Angle of the upper (joint 1, about the platform vertical) joint of the right leg (continuous, not wrapped)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].joint[1].q" valueReference="224" description="Angle of the upper (joint 1, about the platform vertical) joint of the right leg (continuous, not wrapped)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].joint[1].qd" valueReference="222" description="Angular velocity of the upper (joint 1, about the platform vertical) joint of the right leg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].joint[1].qd" valueReference="225" description="Angular velocity of the upper (joint 1, about the platform vertical) joint of the right leg" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].joint[1].qdd" valueReference="223" description="Angular acceleration of the upper (joint 1, about the platform vertical) joint of the right leg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].joint[1].qdd" valueReference="226" description="Angular acceleration of the upper (joint 1, about the platform vertical) joint of the right leg" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].joint[1].tau" valueReference="224" description="Load torque the actuator of the upper (joint 1, about the platform vertical) joint of the right leg must provide (eq. 6)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].joint[1].tau" valueReference="227" description="Load torque the actuator of the upper (joint 1, about the platform vertical) joint of the right leg must provide (eq. 6)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].joint[2].q" valueReference="225" description="Angle of the middle (joint 2) joint of the right leg (continuous, not wrapped)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].joint[2].q" valueReference="228" description="Angle of the middle (joint 2) joint of the right leg (continuous, not wrapped)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].joint[2].qd" valueReference="226" description="Angular velocity of the middle (joint 2) joint of the right leg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].joint[2].qd" valueReference="229" description="Angular velocity of the middle (joint 2) joint of the right leg" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].joint[2].qdd" valueReference="227" description="Angular acceleration of the middle (joint 2) joint of the right leg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].joint[2].qdd" valueReference="230" description="Angular acceleration of the middle (joint 2) joint of the right leg" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].joint[2].tau" valueReference="228" description="Load torque the actuator of the middle (joint 2) joint of the right leg must provide (eq. 6)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].joint[2].tau" valueReference="231" description="Load torque the actuator of the middle (joint 2) joint of the right leg must provide (eq. 6)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].joint[3].q" valueReference="229" description="Angle of the lower (joint 3) joint of the right leg (continuous, not wrapped)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].joint[3].q" valueReference="232" description="Angle of the lower (joint 3) joint of the right leg (continuous, not wrapped)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].joint[3].qd" valueReference="230" description="Angular velocity of the lower (joint 3) joint of the right leg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].joint[3].qd" valueReference="233" description="Angular velocity of the lower (joint 3) joint of the right leg" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].joint[3].qdd" valueReference="231" description="Angular acceleration of the lower (joint 3) joint of the right leg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].joint[3].qdd" valueReference="234" description="Angular acceleration of the lower (joint 3) joint of the right leg" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].joint[3].tau" valueReference="232" description="Load torque the actuator of the lower (joint 3) joint of the right leg must provide (eq. 6)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].joint[3].tau" valueReference="235" description="Load torque the actuator of the lower (joint 3) joint of the right leg must provide (eq. 6)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="body.x" valueReference="233" description="Platform origin x, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.x" valueReference="236" description="Platform origin x, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="body.y" valueReference="234" description="Platform origin y, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.y" valueReference="237" description="Platform origin y, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="body.z" valueReference="235" description="Platform origin z, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.z" valueReference="238" description="Platform origin z, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="body.roll" valueReference="236" description="Platform roll psi (Z-Y&apos;-X&apos;&apos; Euler angles)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.roll" valueReference="239" description="Platform roll psi (Z-Y&apos;-X&apos;&apos; Euler angles)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="body.pitch" valueReference="237" description="Platform pitch theta (Z-Y&apos;-X&apos;&apos; Euler angles)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.pitch" valueReference="240" description="Platform pitch theta (Z-Y&apos;-X&apos;&apos; Euler angles)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="body.yaw" valueReference="238" description="Platform yaw phi (Z-Y&apos;-X&apos;&apos; Euler angles)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.yaw" valueReference="241" description="Platform yaw phi (Z-Y&apos;-X&apos;&apos; Euler angles)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="body.vx" valueReference="239" description="Platform origin velocity x, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.vx" valueReference="242" description="Platform origin velocity x, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="body.vy" valueReference="240" description="Platform origin velocity y, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.vy" valueReference="243" description="Platform origin velocity y, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="body.vz" valueReference="241" description="Platform origin velocity z, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.vz" valueReference="244" description="Platform origin velocity z, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="body.wx" valueReference="242" description="Platform angular velocity x, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.wx" valueReference="245" description="Platform angular velocity x, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="body.wy" valueReference="243" description="Platform angular velocity y, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.wy" valueReference="246" description="Platform angular velocity y, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="body.wz" valueReference="244" description="Platform angular velocity z, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.wz" valueReference="247" description="Platform angular velocity z, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].foot.x" valueReference="245" description="Contact point (lowest wheel-rim point) of the rear leg, x, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].foot.x" valueReference="248" description="Contact point (lowest wheel-rim point) of the rear leg, x, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].foot.y" valueReference="246" description="Contact point (lowest wheel-rim point) of the rear leg, y, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].foot.y" valueReference="249" description="Contact point (lowest wheel-rim point) of the rear leg, y, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].foot.z" valueReference="247" description="Contact point (lowest wheel-rim point) of the rear leg, z, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].foot.z" valueReference="250" description="Contact point (lowest wheel-rim point) of the rear leg, z, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].contact.fx" valueReference="248" description="Ground force on the rear wheel, x, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].contact.fx" valueReference="251" description="Ground force on the rear wheel, x, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].contact.fy" valueReference="249" description="Ground force on the rear wheel, y, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].contact.fy" valueReference="252" description="Ground force on the rear wheel, y, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].contact.fz" valueReference="250" description="Ground force on the rear wheel, z, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].contact.fz" valueReference="253" description="Ground force on the rear wheel, z, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].foot.x" valueReference="251" description="Contact point (lowest wheel-rim point) of the left leg, x, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].foot.x" valueReference="254" description="Contact point (lowest wheel-rim point) of the left leg, x, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].foot.y" valueReference="252" description="Contact point (lowest wheel-rim point) of the left leg, y, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].foot.y" valueReference="255" description="Contact point (lowest wheel-rim point) of the left leg, y, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].foot.z" valueReference="253" description="Contact point (lowest wheel-rim point) of the left leg, z, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].foot.z" valueReference="256" description="Contact point (lowest wheel-rim point) of the left leg, z, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].contact.fx" valueReference="254" description="Ground force on the left wheel, x, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].contact.fx" valueReference="257" description="Ground force on the left wheel, x, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].contact.fy" valueReference="255" description="Ground force on the left wheel, y, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].contact.fy" valueReference="258" description="Ground force on the left wheel, y, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].contact.fz" valueReference="256" description="Ground force on the left wheel, z, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].contact.fz" valueReference="259" description="Ground force on the left wheel, z, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].foot.x" valueReference="257" description="Contact point (lowest wheel-rim point) of the right leg, x, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].foot.x" valueReference="260" description="Contact point (lowest wheel-rim point) of the right leg, x, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].foot.y" valueReference="258" description="Contact point (lowest wheel-rim point) of the right leg, y, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].foot.y" valueReference="261" description="Contact point (lowest wheel-rim point) of the right leg, y, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].foot.z" valueReference="259" description="Contact point (lowest wheel-rim point) of the right leg, z, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].foot.z" valueReference="262" description="Contact point (lowest wheel-rim point) of the right leg, z, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].contact.fx" valueReference="260" description="Ground force on the right wheel, x, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].contact.fx" valueReference="263" description="Ground force on the right wheel, x, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].contact.fy" valueReference="261" description="Ground force on the right wheel, y, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].contact.fy" valueReference="264" description="Ground force on the right wheel, y, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].contact.fz" valueReference="262" description="Ground force on the right wheel, z, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].contact.fz" valueReference="265" description="Ground force on the right wheel, z, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].contact.penetration" valueReference="263" description="Depth of the rear contact point below the ground (0 when above)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].contact.penetration" valueReference="266" description="Depth of the rear contact point below the ground (0 when above)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].contact.slip" valueReference="264" description="Horizontal speed of the rear contact point" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].contact.slip" valueReference="267" description="Horizontal speed of the rear contact point" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].contact.penetration" valueReference="265" description="Depth of the left contact point below the ground (0 when above)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].contact.penetration" valueReference="268" description="Depth of the left contact point below the ground (0 when above)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].contact.slip" valueReference="266" description="Horizontal speed of the left contact point" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].contact.slip" valueReference="269" description="Horizontal speed of the left contact point" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].contact.penetration" valueReference="267" description="Depth of the right contact point below the ground (0 when above)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].contact.penetration" valueReference="270" description="Depth of the right contact point below the ground (0 when above)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].contact.slip" valueReference="268" description="Horizontal speed of the right contact point" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].contact.slip" valueReference="271" description="Horizontal speed of the right contact point" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="s12" valueReference="269" description="Distance between the contact points of the rear and left feet" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="s12" valueReference="272" description="Distance between the contact points of the rear and left feet" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="s13" valueReference="270" description="Distance between the contact points of the rear and right feet" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="s13" valueReference="273" description="Distance between the contact points of the rear and right feet" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="com.x" valueReference="271" description="Centre of mass of the whole robot, x, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="com.x" valueReference="274" description="Centre of mass of the whole robot, x, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="com.y" valueReference="272" description="Centre of mass of the whole robot, y, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="com.y" valueReference="275" description="Centre of mass of the whole robot, y, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="com.z" valueReference="273" description="Centre of mass of the whole robot, z, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="com.z" valueReference="276" description="Centre of mass of the whole robot, z, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.kinetic" valueReference="274" description="Kinetic energy of the whole robot" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.kinetic" valueReference="277" description="Kinetic energy of the whole robot" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.potential" valueReference="275" description="Gravitational potential energy (zero at z = 0)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.potential" valueReference="278" description="Gravitational potential energy (zero at z = 0)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.contact" valueReference="276" description="Energy stored in the ground springs, sum of k z^2 / 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.contact" valueReference="279" description="Energy stored in the ground springs, sum of k z^2 / 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="power.actuators" valueReference="277" description="Sum of tau * qd over the nine joints" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="power.actuators" valueReference="280" description="Sum of tau * qd over the nine joints" causality="output" variability="continuous" initial="calculated">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="power.contact" valueReference="278" description="Sum of F . v over the contact points" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="power.contact" valueReference="281" description="Sum of F . v over the contact points" causality="output" variability="continuous" initial="calculated">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="work.actuators" valueReference="279" description="Time integral of power.actuators since the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="work.actuators" valueReference="282" description="Time integral of power.actuators since the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="work.contact" valueReference="280" description="Time integral of power.contact since the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="work.contact" valueReference="283" description="Time integral of power.contact since the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="gait.phase" valueReference="281" description="Fraction of the current walking cycle (0 after the last cycle)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="gait.phase" valueReference="284" description="Fraction of the current walking cycle (0 after the last cycle)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="gait.swing_leg" valueReference="7" description="Leg in swing in the plan (1 rear, 2 left, 3 right; 0 when all stand)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="gait.swing_leg" valueReference="8" description="Leg in swing in the plan (1 rear, 2 left, 3 right; 0 when all stand)" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
     <ScalarVariable name="leg[1].contact.active" valueReference="4" description="The rear wheel touches the ground" causality="output" variability="discrete" initial="calculated">
@@ -958,46 +973,42 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="209" dependencies=""/>
-      <Unknown index="210" dependencies=""/>
-      <Unknown index="211" dependencies="185 186 187 188 189 190 191 192 193 200"/>
-      <Unknown index="212" dependencies="185 186 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
       <Unknown index="213" dependencies=""/>
       <Unknown index="214" dependencies=""/>
-      <Unknown index="215" dependencies="185 186 187 188 189 190 191 192 193 201"/>
-      <Unknown index="216" dependencies="185 186 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="215" dependencies="189 190 191 192 193 194 195 196 197 204"/>
+      <Unknown index="216" dependencies="189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212"/>
       <Unknown index="217" dependencies=""/>
       <Unknown index="218" dependencies=""/>
-      <Unknown index="219" dependencies="185 186 187 188 189 190 191 192 193 202"/>
-      <Unknown index="220" dependencies="185 186 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="219" dependencies="189 190 191 192 193 194 195 196 197 205"/>
+      <Unknown index="220" dependencies="189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212"/>
       <Unknown index="221" dependencies=""/>
       <Unknown index="222" dependencies=""/>
-      <Unknown index="223" dependencies="185 186 187 188 189 190 194 195 196 203"/>
-      <Unknown index="224" dependencies="185 186 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="223" dependencies="189 190 191 192 193 194 195 196 197 206"/>
+      <Unknown index="224" dependencies="189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212"/>
       <Unknown index="225" dependencies=""/>
       <Unknown index="226" dependencies=""/>
-      <Unknown index="227" dependencies="185 186 187 188 189 190 194 195 196 204"/>
-      <Unknown index="228" dependencies="185 186 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="227" dependencies="189 190 191 192 193 194 198 199 200 207"/>
+      <Unknown index="228" dependencies="189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212"/>
       <Unknown index="229" dependencies=""/>
       <Unknown index="230" dependencies=""/>
-      <Unknown index="231" dependencies="185 186 187 188 189 190 194 195 196 205"/>
-      <Unknown index="232" dependencies="185 186 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="231" dependencies="189 190 191 192 193 194 198 199 200 208"/>
+      <Unknown index="232" dependencies="189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212"/>
       <Unknown index="233" dependencies=""/>
       <Unknown index="234" dependencies=""/>
-      <Unknown index="235" dependencies="185 186 187 188 189 190 197 198 199 206"/>
-      <Unknown index="236" dependencies="185 186 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="235" dependencies="189 190 191 192 193 194 198 199 200 209"/>
+      <Unknown index="236" dependencies="189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212"/>
       <Unknown index="237" dependencies=""/>
       <Unknown index="238" dependencies=""/>
-      <Unknown index="239" dependencies="185 186 187 188 189 190 197 198 199 207"/>
-      <Unknown index="240" dependencies="185 186 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="239" dependencies="189 190 191 192 193 194 201 202 203 210"/>
+      <Unknown index="240" dependencies="189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212"/>
       <Unknown index="241" dependencies=""/>
       <Unknown index="242" dependencies=""/>
-      <Unknown index="243" dependencies="185 186 187 188 189 190 197 198 199 208"/>
-      <Unknown index="244" dependencies="185 186 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="243" dependencies="189 190 191 192 193 194 201 202 203 211"/>
+      <Unknown index="244" dependencies="189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212"/>
       <Unknown index="245" dependencies=""/>
       <Unknown index="246" dependencies=""/>
-      <Unknown index="247" dependencies=""/>
-      <Unknown index="248" dependencies=""/>
+      <Unknown index="247" dependencies="189 190 191 192 193 194 201 202 203 212"/>
+      <Unknown index="248" dependencies="189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212"/>
       <Unknown index="249" dependencies=""/>
       <Unknown index="250" dependencies=""/>
       <Unknown index="251" dependencies=""/>
@@ -1038,21 +1049,21 @@
       <Unknown index="286" dependencies=""/>
       <Unknown index="287" dependencies=""/>
       <Unknown index="288" dependencies=""/>
-      <Unknown index="289" dependencies="185 186 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="289" dependencies=""/>
       <Unknown index="290" dependencies=""/>
       <Unknown index="291" dependencies=""/>
       <Unknown index="292" dependencies=""/>
-      <Unknown index="293" dependencies=""/>
+      <Unknown index="293" dependencies="189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212"/>
       <Unknown index="294" dependencies=""/>
       <Unknown index="295" dependencies=""/>
       <Unknown index="296" dependencies=""/>
       <Unknown index="297" dependencies=""/>
+      <Unknown index="298" dependencies=""/>
+      <Unknown index="299" dependencies=""/>
+      <Unknown index="300" dependencies=""/>
+      <Unknown index="301" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="209"/>
-      <Unknown index="210"/>
-      <Unknown index="211"/>
-      <Unknown index="212"/>
       <Unknown index="213"/>
       <Unknown index="214"/>
       <Unknown index="215"/>
@@ -1138,6 +1149,10 @@
       <Unknown index="295"/>
       <Unknown index="296"/>
       <Unknown index="297"/>
+      <Unknown index="298"/>
+      <Unknown index="299"/>
+      <Unknown index="300"/>
+      <Unknown index="301"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -11,7 +11,7 @@
 //! branches.
 
 use super::{BaseState, Bookkeeping, DynamicsResult, FootResult};
-use crate::contact::{ContactMode, ground_force_in, lowest_rim_point};
+use crate::contact::{ContactMode, ground_force_in, lowest_rim_point, stored_energy};
 use crate::ik::JointMotion;
 use crate::lanes::algebra::{LForce, LInertia, LJoint, LMotion, M3, V3, per_leg};
 use crate::lanes::{A4, Cast, L, Lane, Legs, Ln};
@@ -262,7 +262,7 @@ fn sweep<S: Cast<T>, T: Legs, const BOOKKEEPING: bool, const HEIGHT_ACC: bool>(
             if contact.active {
                 let f_local = rot.transpose() * contact.force;
                 wrench[k] = (r_local.cross(&f_local), f_local);
-                contact_energy += 0.5 * model.params.contact.k * contact.height * contact.height;
+                contact_energy += stored_energy(&model.params.contact, contact.height);
                 power_contact += contact.force.dot(&vel);
             }
             let point_in_base = rb.transpose() * (point - base.pos);

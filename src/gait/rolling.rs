@@ -161,21 +161,29 @@ pub(super) fn rolling_knots(
         && c.c1 > 0.0
     {
         let loads: Vec<f64> = (0..=n).map(|k| cf.load(t0 + dt * k as f64).map(|l| l[i])).collect::<Result<_>>()?;
-        let tau = c.c1 / c.k;
-        let mut d = loads[0] / c.k;
-        let d0 = d;
-        let sub = 10;
-        let h = dt / sub as f64;
-        for k in 0..=n {
-            if k > 0 {
-                for s in 1..=sub {
-                    let f = loads[k - 1] + (loads[k] - loads[k - 1]) * (s as f64 / sub as f64);
-                    // Implicit Euler (the ground's time constant c1 / k can be far below dt).
-                    d = (d + h * f / c.c1) / (1.0 + h / tau);
-                }
+        if c.law == crate::params::ContactLaw::HuntCrossley {
+            // Hunt–Crossley's damping vanishes with the penetration, so there is no time
+            // constant to follow: the static sinkage (k d^n = F) and its rate.
+            let d: Vec<f64> = loads.iter().map(|&f| crate::contact::static_penetration(c, f)).collect();
+            for k in 0..=n {
+                let (a, b) = (k.saturating_sub(1), (k + 1).min(n));
+                vel[k].z = if b > a { -(d[b] - d[a]) / (dt * (b - a) as f64) } else { 0.0 };
             }
-            vel[k].z = -(loads[k] - c.k * d) / c.c1;
-            let _ = d0;
+        } else {
+            let tau = c.c1 / c.k;
+            let mut d = loads[0] / c.k;
+            let sub = 10;
+            let h = dt / sub as f64;
+            for k in 0..=n {
+                if k > 0 {
+                    for s in 1..=sub {
+                        let f = loads[k - 1] + (loads[k] - loads[k - 1]) * (s as f64 / sub as f64);
+                        // Implicit Euler (the ground's time constant c1 / k can be far below dt).
+                        d = (d + h * f / c.c1) / (1.0 + h / tau);
+                    }
+                }
+                vel[k].z = -(loads[k] - c.k * d) / c.c1;
+            }
         }
     }
     let times: Vec<f64> = (0..=n).map(|k| t0 + dt * k as f64).collect();

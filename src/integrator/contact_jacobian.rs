@@ -56,23 +56,31 @@ impl ContactJacobian {
         let c = &model.params.contact;
         for foot in feet.iter().filter(|f| f.contact.active) {
             let r = &foot.point_in_base;
-            let zscale = if foot.contact.clamped { 0.0 } else { 1.0 };
             // A sliding foot feels its share of the tangential damping (lambda's own response
             // to the state is left out: ROS34PW2 keeps its order with any matrix here).
             let share = foot.contact.sliding.map_or(1.0, |l| l.clamp(0.0, 1.0));
-            let damping = [c.c1 * share, c.c2 * share, c.c1 * zscale];
-            for (axis, &cr) in damping.iter().enumerate() {
+            let (damping, stiffness) = crate::contact::force_jacobian(c, &foot.contact, &foot.vel, share);
+            // Per world axis e_r: g_r = (r x f, f) with f = R^T e_r, and u_r = M^-1 g_r.
+            let axes: [(SVector<f64, 6>, SVector<f64, 6>, Vector3<f64>); 3] = std::array::from_fn(|axis| {
                 let f: Vector3<f64> = rot.row(axis).transpose();
                 let n = r.cross(&f);
-                let u = m_inv(&n, &f);
-                let g = SVector::<f64, 6>::new(n.x, n.y, n.z, f.x, f.y, f.z);
-                if cr != 0.0 {
-                    jac.jnn -= u * (g.transpose() * cr);
+                (m_inv(&n, &f), SVector::<f64, 6>::new(n.x, n.y, n.z, f.x, f.y, f.z), n)
+            });
+            // Jp row z = (e_z for pos, r x f_z for ang): the height's response to the state.
+            let nz = axes[2].2;
+            let gp = SVector::<f64, 6>::new(0.0, 0.0, 1.0, nz.x, nz.y, nz.z);
+            // S_nu = sum_rs D_rs g_r g_s^T and S_x = sum_r kz_r g_r gp^T (the paper's law: D
+            // diagonal, kz along z only; zero terms are skipped, which keeps its sums as they were).
+            for (row, (u, _, _)) in axes.iter().enumerate() {
+                for (col, (_, g, _)) in axes.iter().enumerate() {
+                    let cr = damping[(row, col)];
+                    if cr != 0.0 {
+                        jac.jnn -= u * (g.transpose() * cr);
+                    }
                 }
-                if axis == 2 && zscale != 0.0 && c.k != 0.0 {
-                    // Jp row z = (e_z for pos, r x f_z for ang).
-                    let gp = SVector::<f64, 6>::new(0.0, 0.0, 1.0, n.x, n.y, n.z);
-                    jac.jnx -= u * (gp.transpose() * c.k);
+                let kr = stiffness[row];
+                if kr != 0.0 {
+                    jac.jnx -= u * (gp.transpose() * kr);
                 }
             }
         }

@@ -119,7 +119,7 @@ impl RosenbrockStepper<'_, '_, '_, '_> {
             let feet = &self.cache.as_ref().expect("primed").feet0;
             // A sliding foot is on its surface by design; ROS34PW2 holds it there.
             let sliding = feet.iter().any(|f| f.contact.sliding.is_some());
-            if sliding || !feet.iter().any(|f| grazing(f, c.k, c.c1)) {
+            if sliding || !feet.iter().any(|f| grazing(f, c)) {
                 return self.attempt_ros34pw2(s, h, t1);
             }
         }
@@ -337,9 +337,10 @@ impl RosenbrockStepper<'_, '_, '_, '_> {
 
 /// Whether a foot starts a step within [`GRAZING_MARGIN`] of a switching surface (its height,
 /// or its unclamped normal force over k).
-fn grazing(f: &dynamics::FootResult, k: f64, c1: f64) -> bool {
+fn grazing(f: &dynamics::FootResult, c: &crate::params::ContactParams) -> bool {
     let z = f.contact.height;
-    z.abs() < GRAZING_MARGIN || (f.contact.active && (c1 * f.vel.z + k * z).abs() < k * GRAZING_MARGIN)
+    z.abs() < GRAZING_MARGIN
+        || (f.contact.active && crate::contact::unclamped_normal(c, z, f.vel.z).abs() < c.k * GRAZING_MARGIN)
 }
 
 /// Within this distance of a switching surface ROS34PW2 hands the step to the triple.
@@ -370,7 +371,7 @@ fn switch_fraction(
     h: f64,
 ) -> f64 {
     let g = |f: &dynamics::FootResult, by_height: bool| {
-        if by_height { f.contact.height } else { -c.c1 * f.vel.z - c.k * f.contact.height }
+        if by_height { f.contact.height } else { crate::contact::unclamped_normal(c, f.contact.height, f.vel.z) }
     };
     let mut theta = 1.0f64;
     for ((a, b), held) in before.iter().zip(after).zip(held) {

@@ -3,7 +3,7 @@
 //! the triangular plate) and reasons.
 
 use super::{
-    ContactParams, DhRow, GaitParams, Inertia, InputParams, InputSource, KneeBranch, LegParams, LinkParams,
+    ContactLaw, ContactParams, DhRow, GaitParams, Inertia, InputParams, InputSource, KneeBranch, LegParams, LinkParams,
     MOUNT_AZIMUTH, MassProps, Method, Params, SolverParams,
 };
 use nalgebra::Matrix3;
@@ -74,7 +74,17 @@ impl Default for Params {
             platform,
             leg: [leg(0), leg(1), leg(2)],
             wheel_radius,
-            contact: ContactParams { k: 1e5, c1: 800.0, c2: 800.0, no_adhesion: true, ground_height: 0.0 },
+            contact: ContactParams {
+                law: ContactLaw::Paper,
+                k: 1e5,
+                c1: 800.0,
+                c2: 800.0,
+                no_adhesion: true,
+                ground_height: 0.0,
+                mu: default_mu(),
+                exponent: default_exponent(),
+                hc_damping: default_hc_damping(),
+            },
             gait: GaitParams {
                 cycle_period: 4.6,
                 swing_duration: 0.19,
@@ -109,6 +119,26 @@ impl Default for Params {
     }
 }
 
+/// A rubber tyre on dry ground.
+pub(super) fn default_mu() -> f64 {
+    0.8
+}
+
+/// Hertz's exponent for a sphere (and near it for a short cylinder).
+pub(super) fn default_exponent() -> f64 {
+    1.5
+}
+
+/// The alpha that gives Hunt–Crossley the paper's normal damping c1 = 800 N s/m at the static
+/// load: dFz/d(delta_dot) = 3/2 alpha k delta^n = 3/2 alpha F, so alpha = 2 c1 / (3 F) with F
+/// the mean foot load m g / 3 of the default robot, for any k and n (docs/contact-laws.md).
+pub(super) fn default_hc_damping() -> f64 {
+    HC_DAMPING_DEFAULT
+}
+
+/// 2 c1 / (m g) for c1 = 800 N s/m and the default robot's weight, 5.10 kg (the test below).
+pub(super) const HC_DAMPING_DEFAULT: f64 = 31.980_172_293_178_23;
+
 pub(super) fn default_liftoff_speed() -> f64 {
     0.05
 }
@@ -125,4 +155,17 @@ pub(super) fn default_dense_output() -> bool {
 
 pub(super) fn default_switch_step() -> f64 {
     0.0
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The default alpha is what its doc comment derives, from the default robot's weight.
+    #[test]
+    fn hunt_crossley_default_damping_matches_the_paper_c1_at_the_static_load() {
+        let p = Params::default();
+        let alpha = 2.0 * p.contact.c1 / (p.total_mass() * p.gravity);
+        assert!((HC_DAMPING_DEFAULT - alpha).abs() <= 1e-12 * alpha, "{HC_DAMPING_DEFAULT} against {alpha}");
+    }
 }

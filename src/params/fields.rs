@@ -4,10 +4,10 @@
 //! part that changes whenever a parameter is added.
 
 use super::ranges::{Range, range_of};
+use super::{ContactLaw, LAW_CHOICES, METHOD_CHOICES, SOURCE_CHOICES};
 use super::{
     DhRow, GaitParams, Inertia, InputSource, KNEE_CHOICES, KneeBranch, MassProps, Method, Params, SolverParams,
 };
-use super::{METHOD_CHOICES, SOURCE_CHOICES};
 use crate::error::{Error, Result};
 
 /// The value of one scalar parameter.
@@ -328,7 +328,7 @@ pub fn fields() -> Vec<Field> {
     f.push(real(
         "contact.k".into(),
         "N/m",
-        "Ground stiffness k per foot (Fz = -c1 zdot - k z)".into(),
+        "Ground stiffness k per foot (paper: Fz = -c1 zdot - k z; hunt_crossley: k delta^n, in N/m^n)".into(),
         true,
         |p| p.contact.k,
         |p, v| p.contact.k = v,
@@ -363,6 +363,37 @@ pub fn fields() -> Vec<Field> {
         false,
         |p| p.contact.ground_height,
         |p, v| p.contact.ground_height = v,
+    ));
+    f.push(choice(
+        "contact.law",
+        "Ground contact law",
+        LAW_CHOICES,
+        |p| p.contact.law as usize,
+        |p, v| p.contact.law = ContactLaw::ALL[v.min(ContactLaw::ALL.len() - 1)],
+    ));
+    f.push(real(
+        "contact.mu".into(),
+        "1",
+        "Friction coefficient of paper_coulomb and hunt_crossley: |Ft| <= mu Fz".into(),
+        true,
+        |p| p.contact.mu,
+        |p, v| p.contact.mu = v,
+    ));
+    f.push(real(
+        "contact.exponent".into(),
+        "1",
+        "Hunt-Crossley exponent n of Fz = k delta^n (1 + 3/2 alpha delta_dot)".into(),
+        true,
+        |p| p.contact.exponent,
+        |p, v| p.contact.exponent = v,
+    ));
+    f.push(real(
+        "contact.hc_damping".into(),
+        "s/m",
+        "Hunt-Crossley damping alpha of Fz = k delta^n (1 + 3/2 alpha delta_dot)".into(),
+        true,
+        |p| p.contact.hc_damping,
+        |p, v| p.contact.hc_damping = v,
     ));
     let g = |name: &str, unit: &'static str, desc: &str, get: fn(&GaitParams) -> f64, set: fn(&mut GaitParams, f64)| {
         real(format!("gait.{name}"), unit, desc.into(), false, move |p| get(&p.gait), move |p, v| set(&mut p.gait, v))

@@ -130,9 +130,15 @@ pub struct LegParams {
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ContactParams {
-    /// Ground stiffness k, N/m (paper's law: Fz = -c1 zdot - k z).
+    /// The law the ground follows at every foot (see [`ContactLaw`]). Parameter files from
+    /// before the choice existed read as the paper's law.
+    #[serde(default)]
+    pub law: ContactLaw,
+    /// Ground stiffness k: N/m for the paper's laws (Fz = -c1 zdot - k z); for Hunt–Crossley the
+    /// coefficient of k delta^n, N/m^n.
     pub k: f64,
-    /// Damping c1 on x and z, N s/m.
+    /// Damping c1 on x and z, N s/m (for Hunt–Crossley on x only: its normal damping is
+    /// `hc_damping`).
     pub c1: f64,
     /// Damping c2 on y, N s/m.
     pub c2: f64,
@@ -141,6 +147,36 @@ pub struct ContactParams {
     pub no_adhesion: bool,
     /// Height of the ground plane, m.
     pub ground_height: f64,
+    /// Friction coefficient mu of the bounded laws: |Ft| <= mu Fz.
+    #[serde(default = "defaults::default_mu")]
+    pub mu: f64,
+    /// Hunt–Crossley's exponent n (1.5: Hertz's for a sphere; 1 gives a linear spring).
+    #[serde(default = "defaults::default_exponent")]
+    pub exponent: f64,
+    /// Hunt–Crossley's damping alpha, s/m: Fz = k delta^n (1 + 3/2 alpha delta_dot).
+    #[serde(default = "defaults::default_hc_damping")]
+    pub hc_damping: f64,
+}
+
+named_enum! {
+    /// The ground's contact law. All three act at the lowest rim point, with the same outputs.
+    pub enum ContactLaw, names in LAW_CHOICES {
+        /// Default. The paper's viscoelastic law: Ft = -C v_t, Fz = -c1 zdot - k z (clamped at
+        /// 0 with `no_adhesion`). The tangential force does not depend on the normal load.
+        Paper = "paper",
+        /// The paper's normal law; the paper's viscous tangential force bounded by the friction
+        /// cone |Ft| <= mu Fz (scaled back along itself), so it vanishes with the load.
+        PaperCoulomb = "paper_coulomb",
+        /// Fz = k delta^n (1 + 3/2 alpha delta_dot), delta = -z the penetration, clamped at 0;
+        /// the tangential force as in `paper_coulomb`. Continuous at touchdown and liftoff.
+        HuntCrossley = "hunt_crossley",
+    }
+}
+
+impl Default for ContactLaw {
+    fn default() -> Self {
+        ContactLaw::Paper
+    }
 }
 
 named_enum! {

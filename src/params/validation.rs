@@ -5,7 +5,7 @@
 //! comes with a message naming the parameter, its value and the rule.
 
 use super::ranges::FIXED_STEP_MIN;
-use super::{DhRow, MassProps, Params, Value, fields};
+use super::{ContactLaw, DhRow, LAW_CHOICES, MassProps, Params, Value, fields};
 use crate::error::{Error, Result};
 use nalgebra::SymmetricEigen;
 use std::f64::consts::FRAC_PI_2;
@@ -156,6 +156,26 @@ impl Params {
         check_nonneg("contact.k", self.contact.k)?;
         check_nonneg("contact.c1", self.contact.c1)?;
         check_nonneg("contact.c2", self.contact.c2)?;
+        if self.contact.law != ContactLaw::HuntCrossley && self.contact.k > 1e8 {
+            return Err(Error::param(
+                "contact.k",
+                self.contact.k,
+                format!(
+                    "at most 1e8 N/m for contact.law = {} (the stiffest ground the integrators are built for; above 1e8 only for hunt_crossley, in N/m^n)",
+                    LAW_CHOICES[self.contact.law as usize]
+                ),
+            ));
+        }
+        if self.solver.sliding && self.contact.law != ContactLaw::Paper {
+            return Err(Error::param(
+                "solver.sliding",
+                "true",
+                format!(
+                    "applies to contact.law = paper only (the bounded laws' tangential force vanishes with the load: nothing to slide on at z = 0; here contact.law = {})",
+                    LAW_CHOICES[self.contact.law as usize]
+                ),
+            ));
+        }
         if !self.contact.ground_height.is_finite() {
             return Err(Error::param("contact.ground_height", self.contact.ground_height, "must be finite"));
         }
@@ -301,7 +321,7 @@ mod range_tests {
         for (name, v) in [
             ("platform.mass", 1e-30),
             ("leg[2].link[1].mass", 1e30),
-            ("contact.k", 1e12),
+            ("contact.k", 1e13),
             ("platform.com.z", 1e30),
             ("leg[1].link[1].dh.theta_offset", 1e30),
             ("solver.rtol", 1.0),

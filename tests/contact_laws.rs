@@ -1,0 +1,196 @@
+//! The three contact laws (`contact.law`) against values that do not come from the law's own
+//! code: the static sinkage each law's closed form gives, Hunt–Crossley's coefficient of
+//! restitution from its phase-plane integral, the paper's law reproduced bit for bit by the
+//! bounded one where the bound never binds, the power balance, and the integrator's contact
+//! Jacobian against finite differences where the friction bound binds.
+
+use triwheel::contact::{ContactForce, ground_force};
+use triwheel::params::{ContactLaw, Params};
+use triwheel::simulation::Simulation;
+
+const LAWS: [ContactLaw; 3] = [ContactLaw::Paper, ContactLaw::PaperCoulomb, ContactLaw::HuntCrossley];
+
+fn with_law(law: ContactLaw) -> Params {
+    let mut p = Params::default();
+    p.contact.law = law;
+    p
+}
+
+/// Settled on the ground, each foot carries k delta^n (n = 1 for the paper's laws) at its own
+/// penetration, and the three carry the weight.
+#[test]
+fn every_law_settles_where_its_closed_form_says() {
+    for law in LAWS {
+        let mut p = with_law(law);
+        p.solver.settle = true;
+        let sim = Simulation::new(&p).unwrap();
+        let (_, d) = sim.evaluate().unwrap();
+        let n = if law == ContactLaw::HuntCrossley { p.contact.exponent } else { 1.0 };
+        let mut total = 0.0;
+        for (i, f) in d.feet.iter().enumerate() {
+            let delta = -f.contact.height;
+            assert!(delta > 0.0 && f.contact.active, "{law:?} leg {}: not pressing ({delta} m)", i + 1);
+            let closed = p.contact.k * delta.powf(n);
+            let fz = f.contact.force.z;
+            assert!((fz - closed).abs() <= 1e-9 * closed, "{law:?} leg {}: Fz {fz} N, k delta^n {closed} N", i + 1);
+            total += fz;
+        }
+        let weight = sim.model().total_mass * p.gravity;
+        assert!((total - weight).abs() <= 1e-9 * weight, "{law:?}: the feet carry {total} N of {weight} N");
+    }
+}
+
+/// Hunt–Crossley's restitution from its phase-plane integral: with m delta'' = -k delta^n
+/// (1 + b delta'), b = 3/2 alpha, the integral of m v dv / (1 + b v) equals minus the spring's
+/// potential, which is the same at entry and exit (delta = 0), so x = b v obeys
+/// x - ln(1 + x) = const: the exit speed solves x_o - ln(1 + x_o) = x_i - ln(1 + x_i) with
+/// x_o in (-1, 0), whatever m, k and n. A point mass dropped on the law (RK4, no gravity during
+/// the impact) must leave at that speed.
+#[test]
+fn hunt_crossley_restitution_matches_its_phase_plane_integral() {
+    for (n, alpha, v_in, mass, k) in [(1.5, 0.5, 0.4, 1.7, 1e5), (1.5, 32.0, 0.05, 0.2, 3e6), (1.0, 2.0, 0.3, 5.0, 1e4)]
+    {
+        let mut p = with_law(ContactLaw::HuntCrossley);
+        p.contact.exponent = n;
+        p.contact.hc_damping = alpha;
+        p.contact.k = k;
+        p.contact.c1 = 0.0;
+        p.contact.c2 = 0.0;
+        let b = 1.5 * alpha;
+        let xi = b * v_in;
+        let g = |x: f64| x - (1.0 + x).ln();
+        // Bisection for x_o in (-1, 0): g decreases from infinity to 0 there.
+        let (mut lo, mut hi) = (-1.0 + 1e-15, 0.0);
+        for _ in 0..200 {
+            let mid = 0.5 * (lo + hi);
+            if g(mid) > g(xi) { lo = mid } else { hi = mid }
+        }
+        let e_closed = -0.5 * (lo + hi) / xi;
+
+        // The impact: height z (< 0 pressing), vertical speed w, force from the FMU's law.
+        let force = |z: f64, w: f64| -> f64 {
+            let f: ContactForce =
+                ground_force(&p.contact, &nalgebra::Vector3::new(0.0, 0.0, z), &nalgebra::Vector3::new(0.0, 0.0, w));
+            f.force.z
+        };
+        let acc = |z: f64, w: f64| if z <= 0.0 { force(z, w) / mass } else { 0.0 };
+        let (mut z, mut w) = (0.0, -v_in);
+        let period = std::f64::consts::PI * (mass / k).sqrt();
+        let h = period * 1e-5;
+        let mut t = 0.0;
+        while z <= 0.0 && t < 100.0 * period {
+            let (k1z, k1w) = (w, acc(z, w));
+            let (k2z, k2w) = (w + 0.5 * h * k1w, acc(z + 0.5 * h * k1z, w + 0.5 * h * k1w));
+            let (k3z, k3w) = (w + 0.5 * h * k2w, acc(z + 0.5 * h * k2z, w + 0.5 * h * k2w));
+            let (k4z, k4w) = (w + h * k3w, acc(z + h * k3z, w + h * k3w));
+            z += h / 6.0 * (k1z + 2.0 * k2z + 2.0 * k3z + k4z);
+            w += h / 6.0 * (k1w + 2.0 * k2w + 2.0 * k3w + k4w);
+            t += h;
+        }
+        let e = w / v_in;
+        assert!(z > 0.0, "n {n}, alpha {alpha}: the mass did not leave the ground");
+        assert!((e - e_closed).abs() < 1e-4, "n {n}, alpha {alpha}, v {v_in}: restitution {e}, closed form {e_closed}");
+    }
+}
+
+/// Below the friction bound the bounded law is the paper's to the bit: a stance with mu = 1e6
+/// (0..0.8 s, before the first liftoff) gives the same torques and platform state, and the
+/// paper's run confirms that |Ft| < mu Fz held at every sample (else the check proves nothing).
+#[test]
+fn a_bound_that_never_binds_leaves_the_papers_law_bit_for_bit() {
+    let paper = with_law(ContactLaw::Paper);
+    let mut bounded = with_law(ContactLaw::PaperCoulomb);
+    bounded.contact.mu = 1e6;
+    let (mut a, mut b) = (Simulation::new(&paper).unwrap(), Simulation::new(&bounded).unwrap());
+    for k in 0..=800 {
+        let t = k as f64 * 1e-3;
+        a.advance_to(t).unwrap();
+        b.advance_to(t).unwrap();
+        let ((_, da), (_, db)) = (a.evaluate().unwrap(), b.evaluate().unwrap());
+        for f in &da.feet {
+            let ft = f.contact.force.x.hypot(f.contact.force.y);
+            assert!(
+                ft < bounded.contact.mu * f.contact.force.z,
+                "t = {t}: the bound binds ({ft} N at Fz {} N)",
+                f.contact.force.z
+            );
+        }
+        for i in 0..3 {
+            for j in 0..3 {
+                assert_eq!(da.tau[i][j].to_bits(), db.tau[i][j].to_bits(), "t = {t}: leg {} joint {}", i + 1, j + 1);
+            }
+        }
+        assert_eq!(a.state, b.state, "t = {t}");
+    }
+}
+
+/// The power balance from the outputs (kinetic + potential change against the integrated
+/// actuator and contact work) to 1e-6 of the integral of |P| at the default tolerance, for
+/// each law over the default cycle.
+#[test]
+fn every_law_keeps_the_power_balance_at_the_default_tolerance() {
+    for law in [ContactLaw::PaperCoulomb, ContactLaw::HuntCrossley] {
+        let b = triwheel::walk_metrics::energy_balance(&with_law(law), 4.6, 1e-3).unwrap();
+        let drift = b.errors.iter().fold(0.0f64, |m, e| m.max(e.abs()));
+        assert!(b.abs_work > 1.0, "{law:?}: the cycle must do work ({} J)", b.abs_work);
+        assert!(drift < 1e-6 * b.abs_work, "{law:?}: dE - work up to {drift} J, integral |P| {} J", b.abs_work);
+    }
+}
+
+/// The integrator's contact Jacobian carries the bounded laws' terms: in a stance where the
+/// friction bound binds at every foot (mu = 0.02) and on Hunt–Crossley ground, its twist-rate
+/// rows match central differences of the right-hand side.
+#[test]
+fn contact_jacobian_carries_the_bound_and_hunt_crossley() {
+    use triwheel::integrator::{ContactJacobian, System};
+    use triwheel::state::StateRate;
+    let mut coulomb = with_law(ContactLaw::PaperCoulomb);
+    coulomb.contact.mu = 0.02;
+    for (label, p, binds) in
+        [("paper_coulomb at mu 0.02", coulomb, true), ("hunt_crossley", with_law(ContactLaw::HuntCrossley), false)]
+    {
+        let mut sim = Simulation::new(&p).unwrap();
+        sim.advance_to(0.5).unwrap();
+        let sys = System::new(&sim.model, &sim.input);
+        let (_, d0) = sys.rate(&sim.state).unwrap();
+        for f in &d0.feet {
+            assert!(f.contact.active && !f.contact.clamped, "{label}: expected three pressing feet at 0.5 s");
+            let (ft, cv) =
+                (f.contact.force.x.hypot(f.contact.force.y), (p.contact.c1 * f.vel.x).hypot(p.contact.c2 * f.vel.y));
+            assert_eq!(cv > ft * (1.0 + 1e-12), binds, "{label}: the bound binds: {binds} ({ft} N of {cv} N)");
+        }
+        let jac = ContactJacobian::new(&sim.model, &sim.state, &d0.feet, &d0.composite).matrix12();
+        let mut fd = nalgebra::SMatrix::<f64, 12, 12>::zeros();
+        for col in 0..12 {
+            let eps = if col < 6 { 1e-9 } else { 1e-7 };
+            let mut dv = nalgebra::SVector::<f64, 12>::zeros();
+            dv[col] = eps;
+            let plus = sys.rate(&sim.state.retract(&StateRate::from_vec12(&dv, 0.0, 0.0), 0.0)).unwrap().0.to_vec12();
+            let minus =
+                sys.rate(&sim.state.retract(&StateRate::from_vec12(&(-dv), 0.0, 0.0), 0.0)).unwrap().0.to_vec12();
+            fd.set_column(col, &((plus - minus) / (2.0 * eps)));
+        }
+        for (name, c0) in [("d twist rate / d pose", 0), ("d twist rate / d twist", 6)] {
+            let a = jac.fixed_view::<6, 6>(6, c0);
+            let b = fd.fixed_view::<6, 6>(6, c0);
+            let rel = (a - b).norm() / b.norm();
+            assert!(rel < 2e-2, "{label}, {name}: relative difference {rel:.2e}\nJacobian {a}\nfinite differences {b}");
+        }
+    }
+}
+
+/// `solver.sliding` is the paper's law's remedy; with a bounded law it is refused by name.
+#[test]
+fn sliding_is_refused_with_the_bounded_laws() {
+    let mut p = with_law(ContactLaw::HuntCrossley);
+    p.solver.sliding = true;
+    match p.validate() {
+        Err(triwheel::error::Error::InvalidParameter { name, .. }) => assert_eq!(name, "solver.sliding"),
+        other => panic!("expected solver.sliding refused, got {other:?}"),
+    }
+    let mut q = with_law(ContactLaw::Paper);
+    q.contact.k = 1e9;
+    assert!(matches!(q.validate(), Err(triwheel::error::Error::InvalidParameter { name, .. }) if name == "contact.k"));
+    q.contact.law = ContactLaw::HuntCrossley;
+    assert!(q.validate().is_ok(), "1e9 N/m^n is a Hunt–Crossley stiffness");
+}
