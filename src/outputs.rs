@@ -2,7 +2,7 @@
 //! [`output_table`] is the one list; [`compute`] fills the values in the same order.
 
 use crate::dynamics::DynamicsResult;
-use crate::input_stage::Prescribed;
+use crate::input_stage::{JOINT_CHANNELS, POSE_CHANNELS, Prescribed};
 use crate::orientation::EulerZyx;
 use crate::state::State;
 
@@ -17,31 +17,78 @@ pub enum OutputKind {
     Boolean,
 }
 
-/// Name, unit, description, and the kind of value.
+/// Which input channels change an output at once, without passing through an integrated
+/// state: the FMU's `<ModelStructure>` dependencies. Declared beside each output so that a
+/// new or renamed output states its own, instead of being recognised by its name. The target
+/// filter is second order, so a new target changes joint accelerations at once (and through
+/// the floating-base dynamics every joint torque and the actuator power), while angles,
+/// rates, the platform and the contacts only change after time passes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Feedthrough {
+    /// No input: only the states and time.
+    StatesOnly,
+    /// Every input channel.
+    AllInputs,
+    /// The acceleration of joint `joint` of leg `leg` (both 0-based): the body-pose channels,
+    /// that leg's foot target (both through the inverse kinematics) and that joint's target.
+    JointAccel { leg: usize, joint: usize },
+}
+
+impl Feedthrough {
+    /// The input channels it names, ascending, as indices into the instance's input array
+    /// (the pose channels, body then feet as in [`crate::input_stage::pose_targets_of`],
+    /// then the joint channels).
+    pub fn channels(self) -> Vec<usize> {
+        match self {
+            Feedthrough::StatesOnly => Vec::new(),
+            Feedthrough::AllInputs => (0..POSE_CHANNELS + JOINT_CHANNELS).collect(),
+            Feedthrough::JointAccel { leg, joint } => {
+                let mut c: Vec<usize> = (0..6).collect();
+                c.extend(6 + 3 * leg..9 + 3 * leg);
+                c.push(POSE_CHANNELS + 3 * leg + joint);
+                c
+            }
+        }
+    }
+}
+
+/// Name, unit, description, the kind of value and which inputs act on it at once.
 #[derive(Debug, Clone, PartialEq)]
 pub struct OutputInfo {
     pub name: String,
     pub unit: &'static str,
     pub description: String,
     pub kind: OutputKind,
+    pub feedthrough: Feedthrough,
 }
 
 const LEG: [&str; 3] = ["rear", "left", "right"];
 const JOINT: [&str; 3] = ["upper (joint 1, about the platform vertical)", "middle (joint 2)", "lower (joint 3)"];
 
 pub fn output_table() -> Vec<OutputInfo> {
+    use Feedthrough::{AllInputs, JointAccel, StatesOnly};
     let mut t = Vec::with_capacity(80);
-    let mut push = |name: String, unit: &'static str, description: String| {
-        t.push(OutputInfo { name, unit, description, kind: OutputKind::Real })
+    let mut push = |name: String, unit: &'static str, description: String, feedthrough: Feedthrough| {
+        t.push(OutputInfo { name, unit, description, kind: OutputKind::Real, feedthrough })
     };
     for i in 0..3 {
         for j in 0..3 {
             let p = format!("leg[{}].joint[{}]", i + 1, j + 1);
             let w = format!("{} joint of the {} leg", JOINT[j], LEG[i]);
-            push(format!("{p}.q"), "rad", format!("Angle of the {w} (continuous, not wrapped)"));
-            push(format!("{p}.qd"), "rad/s", format!("Angular velocity of the {w}"));
-            push(format!("{p}.qdd"), "rad/s2", format!("Angular acceleration of the {w}"));
-            push(format!("{p}.tau"), "N.m", format!("Load torque the actuator of the {w} must provide (eq. 6)"));
+            push(format!("{p}.q"), "rad", format!("Angle of the {w} (continuous, not wrapped)"), StatesOnly);
+            push(format!("{p}.qd"), "rad/s", format!("Angular velocity of the {w}"), StatesOnly);
+            push(
+                format!("{p}.qdd"),
+                "rad/s2",
+                format!("Angular acceleration of the {w}"),
+                JointAccel { leg: i, joint: j },
+            );
+            push(
+                format!("{p}.tau"),
+                "N.m",
+                format!("Load torque the actuator of the {w} must provide (eq. 6)"),
+                AllInputs,
+            );
         }
     }
     for (n, u, d) in [
@@ -58,7 +105,7 @@ pub fn output_table() -> Vec<OutputInfo> {
         ("wy", "rad/s", "Platform angular velocity y, world"),
         ("wz", "rad/s", "Platform angular velocity z, world"),
     ] {
-        push(format!("body.{n}"), u, d.into());
+        push(format!("body.{n}"), u, d.into(), StatesOnly);
     }
     for i in 0..3 {
         for a in ["x", "y", "z"] {
@@ -66,6 +113,7 @@ pub fn output_table() -> Vec<OutputInfo> {
                 format!("leg[{}].foot.{a}", i + 1),
                 "m",
                 format!("Contact point (lowest wheel-rim point) of the {} leg, {a}, world", LEG[i]),
+                StatesOnly,
             );
         }
         for a in ["x", "y", "z"] {
@@ -73,6 +121,7 @@ pub fn output_table() -> Vec<OutputInfo> {
                 format!("leg[{}].contact.f{a}", i + 1),
                 "N",
                 format!("Ground force on the {} wheel, {a}, world", LEG[i]),
+                StatesOnly,
             );
         }
     }
@@ -81,31 +130,34 @@ pub fn output_table() -> Vec<OutputInfo> {
             format!("leg[{}].contact.penetration", i + 1),
             "m",
             format!("Depth of the {} contact point below the ground (0 when above)", LEG[i]),
+            StatesOnly,
         );
         push(
             format!("leg[{}].contact.slip", i + 1),
             "m/s",
             format!("Horizontal speed of the {} contact point", LEG[i]),
+            StatesOnly,
         );
     }
-    push("s12".into(), "m", "Distance between the contact points of the rear and left feet".into());
-    push("s13".into(), "m", "Distance between the contact points of the rear and right feet".into());
+    push("s12".into(), "m", "Distance between the contact points of the rear and left feet".into(), StatesOnly);
+    push("s13".into(), "m", "Distance between the contact points of the rear and right feet".into(), StatesOnly);
     for a in ["x", "y", "z"] {
-        push(format!("com.{a}"), "m", format!("Centre of mass of the whole robot, {a}, world"));
+        push(format!("com.{a}"), "m", format!("Centre of mass of the whole robot, {a}, world"), StatesOnly);
     }
-    push("energy.kinetic".into(), "J", "Kinetic energy of the whole robot".into());
-    push("energy.potential".into(), "J", "Gravitational potential energy (zero at z = 0)".into());
-    push("energy.contact".into(), "J", "Energy stored in the ground springs, sum of k z^2 / 2".into());
-    push("power.actuators".into(), "W", "Sum of tau * qd over the nine joints".into());
-    push("power.contact".into(), "W", "Sum of F . v over the contact points".into());
-    push("work.actuators".into(), "J", "Time integral of power.actuators since the start".into());
-    push("work.contact".into(), "J", "Time integral of power.contact since the start".into());
-    push("gait.phase".into(), "1", "Fraction of the current walking cycle (0 after the last cycle)".into());
+    push("energy.kinetic".into(), "J", "Kinetic energy of the whole robot".into(), StatesOnly);
+    push("energy.potential".into(), "J", "Gravitational potential energy (zero at z = 0)".into(), StatesOnly);
+    push("energy.contact".into(), "J", "Energy stored in the ground springs, sum of k z^2 / 2".into(), StatesOnly);
+    push("power.actuators".into(), "W", "Sum of tau * qd over the nine joints".into(), AllInputs);
+    push("power.contact".into(), "W", "Sum of F . v over the contact points".into(), StatesOnly);
+    push("work.actuators".into(), "J", "Time integral of power.actuators since the start".into(), StatesOnly);
+    push("work.contact".into(), "J", "Time integral of power.contact since the start".into(), StatesOnly);
+    push("gait.phase".into(), "1", "Fraction of the current walking cycle (0 after the last cycle)".into(), StatesOnly);
     t.push(OutputInfo {
         name: "gait.swing_leg".into(),
         unit: "",
         description: "Leg in swing in the plan (1 rear, 2 left, 3 right; 0 when all stand)".into(),
         kind: OutputKind::Integer,
+        feedthrough: StatesOnly,
     });
     for i in 0..3 {
         t.push(OutputInfo {
@@ -113,6 +165,7 @@ pub fn output_table() -> Vec<OutputInfo> {
             unit: "",
             description: format!("The {} wheel touches the ground", LEG[i]),
             kind: OutputKind::Boolean,
+            feedthrough: StatesOnly,
         });
     }
     t

@@ -171,32 +171,6 @@ fn unit(u: &'static str) -> Option<&'static str> {
     }
 }
 
-/// Which inputs act on an output without passing through an integrated state. The target
-/// filter is second order, so a new target changes joint accelerations at once (and through
-/// the floating-base dynamics every joint torque and the actuator power), while angles,
-/// rates, the platform and the contacts only change after time passes.
-fn input_dependencies(name: &str, input_vars: &[usize]) -> Vec<usize> {
-    let pose = &input_vars[..POSE_CHANNELS];
-    let joints = &input_vars[POSE_CHANNELS..];
-    if name.ends_with(".tau") || name == "power.actuators" {
-        return input_vars.to_vec();
-    }
-    if let Some(rest) = name.strip_prefix("leg[")
-        && name.ends_with(".qdd")
-    {
-        let i = rest.as_bytes()[0].wrapping_sub(b'1') as usize;
-        let j = rest.split("joint[").nth(1).map(|s| s.as_bytes()[0].wrapping_sub(b'1') as usize).unwrap_or(99);
-        if i < 3 && j < 3 {
-            let mut d: Vec<usize> = pose[..6].to_vec();
-            d.extend_from_slice(&pose[6 + 3 * i..9 + 3 * i]);
-            d.push(joints[3 * i + j]);
-            d.sort_unstable();
-            return d;
-        }
-    }
-    Vec::new()
-}
-
 impl Table {
     pub fn new() -> Table {
         let fields = params::fields();
@@ -299,7 +273,9 @@ impl Table {
             );
         }
         for (k, o) in crate::outputs::output_table().into_iter().enumerate() {
-            let deps = input_dependencies(&o.name, &input_vars);
+            // The output's own input channels as variables; ascending, as the channels and
+            // `input_vars` are.
+            let deps = o.feedthrough.channels().into_iter().map(|c| input_vars[c]).collect();
             push(
                 &mut vars,
                 Variable {
@@ -462,5 +438,10 @@ mod tests {
         assert!(!names.contains(&"input.foot[1].z"));
         let roll = t.vars.iter().find(|v| v.name == "body.roll").unwrap();
         assert_eq!(roll.dependencies, Some(vec![]));
+        for o in t.outputs() {
+            let d = o.dependencies.as_ref().unwrap();
+            assert!(d.windows(2).all(|w| w[0] < w[1]), "{}: {d:?}", o.name);
+            assert!(d.iter().all(|&i| t.vars[i].causality == Causality::Input), "{}: {d:?}", o.name);
+        }
     }
 }
