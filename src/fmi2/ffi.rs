@@ -1,5 +1,8 @@
-//! The C ABI: every FMI 2.0 common and Co-Simulation function, and the only `unsafe` code of
-//! the crate.
+//! The C ABI: the FMI 2.0 common functions (the instance's life cycle, getting and setting
+//! values) and the pointer checks that every export shares. The FMU-state functions are in
+//! [`state`] (`ffi/state.rs`), the Co-Simulation ones in [`co_simulation`]
+//! (`ffi/co_simulation.rs`); the three files are the only `unsafe` code of the crate, the allow
+//! below covering the two submodules too.
 //!
 //! Each function turns its pointers into checked Rust values (NULL where the standard forbids
 //! it is fmi2Error; `nvr = 0` with NULL arrays is legal) and calls the safe [`Instance`]
@@ -15,9 +18,16 @@
 //! clippy asks for would repeat this paragraph 34 times.
 
 #![allow(non_snake_case)]
-// The one module where the workspace's `unsafe_code = "deny"` is lifted: C pointers in and out.
+// The one module (with its submodules) where the workspace's `unsafe_code = "deny"` is lifted:
+// C pointers in and out.
 #![allow(unsafe_code)]
 #![allow(clippy::missing_safety_doc)]
+
+pub mod co_simulation;
+pub mod state;
+// Every export under `ffi::`, as `abi.rs` checks them against the standard's function types.
+pub use co_simulation::*;
+pub use state::*;
 
 use super::abi::*;
 use super::instance::{Instance, Snapshot};
@@ -376,192 +386,6 @@ pub unsafe extern "C" fn fmi2SetString(
     }
 }
 
-// ---- FMU state ----
-
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
-    // SAFETY: the contract of every export (module docs); `with_instance` checks `c` against the
-    // live instances, and each pointer argument is NULL-checked before it is read or written.
-    unsafe {
-        with_instance(c, "fmi2GetFMUstate", |inst| {
-            if FMUstate.is_null() {
-                return null_arg(inst, "fmi2GetFMUstate", "FMUstate");
-            }
-            let snap = match inst.snapshot() {
-                Ok(s) => s,
-                Err(s) => return s,
-            };
-            let existing = *FMUstate as usize;
-            if existing != 0 {
-                if !inst.owns_state(existing) {
-                    return inst.refuse_pub("fmi2GetFMUstate: *FMUstate is not NULL and not a state of this instance");
-                }
-                // The standard asks to overwrite a state the host passes back in.
-                *(existing as *mut Snapshot) = snap;
-            } else {
-                let p = Box::into_raw(Box::new(snap));
-                inst.register_state(p as usize);
-                *FMUstate = p as fmi2FMUstate;
-            }
-            Status::Ok
-        })
-    }
-}
-
-/// The snapshot behind a state pointer this instance handed out.
-unsafe fn owned_state<'a>(inst: &Instance, fname: &str, s: fmi2FMUstate) -> Result<&'a Snapshot, Status> {
-    if s.is_null() {
-        return Err(null_arg(inst, fname, "FMUstate"));
-    }
-    if !inst.owns_state(s as usize) {
-        return Err(inst.refuse_pub(format!("{fname}: FMUstate was not created by this instance or was freed")));
-    }
-    // SAFETY: this instance registered `s` (a live Box<Snapshot>) and has not freed it.
-    Ok(unsafe { &*(s as *const Snapshot) })
-}
-
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
-    // SAFETY: the contract of every export (module docs); `with_instance` checks `c` against the
-    // live instances, and each pointer argument is NULL-checked before it is read or written.
-    unsafe {
-        with_instance(c, "fmi2SetFMUstate", |inst| {
-            if let Err(s) = inst.check_use_state("fmi2SetFMUstate") {
-                return s;
-            }
-            match owned_state(inst, "fmi2SetFMUstate", FMUstate) {
-                Ok(snap) => {
-                    let snap = snap.clone();
-                    inst.restore(&snap)
-                }
-                Err(s) => s,
-            }
-        })
-    }
-}
-
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
-    // SAFETY: the contract of every export (module docs); `with_instance` checks `c` against the
-    // live instances, and each pointer argument is NULL-checked before it is read or written.
-    unsafe {
-        with_instance(c, "fmi2FreeFMUstate", |inst| {
-            if let Err(s) = inst.check_use_state("fmi2FreeFMUstate") {
-                return s;
-            }
-            if FMUstate.is_null() || (*FMUstate).is_null() {
-                return Status::Ok;
-            }
-            let addr = *FMUstate as usize;
-            if !inst.unregister_state(addr) {
-                return inst
-                    .refuse_pub("fmi2FreeFMUstate: FMUstate was not created by this instance or was freed already");
-            }
-            drop(Box::from_raw(addr as *mut Snapshot));
-            *FMUstate = std::ptr::null_mut();
-            Status::Ok
-        })
-    }
-}
-
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
-    c: fmi2Component,
-    FMUstate: fmi2FMUstate,
-    size: *mut usize,
-) -> fmi2Status {
-    // SAFETY: the contract of every export (module docs); `with_instance` checks `c` against the
-    // live instances, and each pointer argument is NULL-checked before it is read or written.
-    unsafe {
-        with_instance(c, "fmi2SerializedFMUstateSize", |inst| {
-            if let Err(s) = inst.check_use_state("fmi2SerializedFMUstateSize") {
-                return s;
-            }
-            if size.is_null() {
-                return null_arg(inst, "fmi2SerializedFMUstateSize", "size");
-            }
-            match owned_state(inst, "fmi2SerializedFMUstateSize", FMUstate) {
-                Ok(snap) => {
-                    *size = inst.serialize(snap).len();
-                    Status::Ok
-                }
-                Err(s) => s,
-            }
-        })
-    }
-}
-
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SerializeFMUstate(
-    c: fmi2Component,
-    FMUstate: fmi2FMUstate,
-    serializedState: *mut fmi2Byte,
-    size: usize,
-) -> fmi2Status {
-    // SAFETY: the contract of every export (module docs); `with_instance` checks `c` against the
-    // live instances, and each pointer argument is NULL-checked before it is read or written.
-    unsafe {
-        with_instance(c, "fmi2SerializeFMUstate", |inst| {
-            if let Err(s) = inst.check_use_state("fmi2SerializeFMUstate") {
-                return s;
-            }
-            let snap = match owned_state(inst, "fmi2SerializeFMUstate", FMUstate) {
-                Ok(s) => s,
-                Err(s) => return s,
-            };
-            let bytes = inst.serialize(snap);
-            if size < bytes.len() {
-                return inst.refuse_pub(format!(
-                    "fmi2SerializeFMUstate: buffer of {size} bytes, {} needed (fmi2SerializedFMUstateSize)",
-                    bytes.len()
-                ));
-            }
-            let Some(out) = slice_mut(serializedState as *mut u8, bytes.len()) else {
-                return null_arg(inst, "fmi2SerializeFMUstate", "serializedState");
-            };
-            out.copy_from_slice(&bytes);
-            Status::Ok
-        })
-    }
-}
-
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
-    c: fmi2Component,
-    serializedState: *const fmi2Byte,
-    size: usize,
-    FMUstate: *mut fmi2FMUstate,
-) -> fmi2Status {
-    // SAFETY: the contract of every export (module docs); `with_instance` checks `c` against the
-    // live instances, and each pointer argument is NULL-checked before it is read or written.
-    unsafe {
-        with_instance(c, "fmi2DeSerializeFMUstate", |inst| {
-            if let Err(s) = inst.check_use_state("fmi2DeSerializeFMUstate") {
-                return s;
-            }
-            if FMUstate.is_null() {
-                return null_arg(inst, "fmi2DeSerializeFMUstate", "FMUstate");
-            }
-            let Some(bytes) = slice(serializedState as *const u8, size) else {
-                return null_arg(inst, "fmi2DeSerializeFMUstate", "serializedState");
-            };
-            let snap = match inst.deserialize(bytes) {
-                Ok(s) => s,
-                Err(e) => return inst.refuse_pub(format!("fmi2DeSerializeFMUstate: {e}")),
-            };
-            let existing = *FMUstate as usize;
-            if existing != 0 && inst.owns_state(existing) {
-                *(existing as *mut Snapshot) = snap;
-            } else {
-                let p = Box::into_raw(Box::new(snap));
-                inst.register_state(p as usize);
-                *FMUstate = p as fmi2FMUstate;
-            }
-            Status::Ok
-        })
-    }
-}
-
 // ---- capabilities this FMU does not have ----
 
 #[unsafe(no_mangle)]
@@ -583,165 +407,6 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
                 "fmi2GetDirectionalDerivative",
                 "providesDirectionalDerivative",
             )
-        })
-    }
-}
-
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
-    c: fmi2Component,
-    _vr: *const fmi2ValueReference,
-    _nvr: usize,
-    _order: *const fmi2Integer,
-    _value: *const fmi2Real,
-) -> fmi2Status {
-    // SAFETY: the contract of every export (module docs); `with_instance` checks `c` against the
-    // live instances, and each pointer argument is NULL-checked before it is read or written.
-    unsafe {
-        with_instance(c, "fmi2SetRealInputDerivatives", |inst| {
-            inst.unsupported(Call::SetRealInputDerivatives, "fmi2SetRealInputDerivatives", "canInterpolateInputs")
-        })
-    }
-}
-
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
-    c: fmi2Component,
-    _vr: *const fmi2ValueReference,
-    _nvr: usize,
-    _order: *const fmi2Integer,
-    _value: *mut fmi2Real,
-) -> fmi2Status {
-    // SAFETY: the contract of every export (module docs); `with_instance` checks `c` against the
-    // live instances, and each pointer argument is NULL-checked before it is read or written.
-    unsafe {
-        with_instance(c, "fmi2GetRealOutputDerivatives", |inst| {
-            inst.unsupported(
-                Call::GetRealOutputDerivatives,
-                "fmi2GetRealOutputDerivatives",
-                "maxOutputDerivativeOrder > 0",
-            )
-        })
-    }
-}
-
-// ---- stepping and status ----
-
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2DoStep(
-    c: fmi2Component,
-    currentCommunicationPoint: fmi2Real,
-    communicationStepSize: fmi2Real,
-    _noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
-) -> fmi2Status {
-    // SAFETY: the contract of every export (module docs); `with_instance` checks `c` against the
-    // live instances, and each pointer argument is NULL-checked before it is read or written.
-    unsafe { with_instance(c, "fmi2DoStep", |inst| inst.do_step(currentCommunicationPoint, communicationStepSize)) }
-}
-
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
-    // SAFETY: the contract of every export (module docs); `with_instance` checks `c` against the
-    // live instances, and each pointer argument is NULL-checked before it is read or written.
-    unsafe { with_instance(c, "fmi2CancelStep", |inst| inst.cancel_step()) }
-}
-
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Status) -> fmi2Status {
-    // SAFETY: the contract of every export (module docs); `with_instance` checks `c` against the
-    // live instances, and each pointer argument is NULL-checked before it is read or written.
-    unsafe {
-        with_instance(c, "fmi2GetStatus", |inst| {
-            if value.is_null() {
-                return null_arg(inst, "fmi2GetStatus", "value");
-            }
-            inst.unsupported_status("fmi2GetStatus", s)
-        })
-    }
-}
-
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetRealStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Real) -> fmi2Status {
-    // SAFETY: the contract of every export (module docs); `with_instance` checks `c` against the
-    // live instances, and each pointer argument is NULL-checked before it is read or written.
-    unsafe {
-        with_instance(c, "fmi2GetRealStatus", |inst| {
-            if value.is_null() {
-                return null_arg(inst, "fmi2GetRealStatus", "value");
-            }
-            if s != fmi2LastSuccessfulTime {
-                return inst.unsupported_status("fmi2GetRealStatus", s);
-            }
-            match inst.last_successful_time() {
-                Ok(t) => {
-                    *value = t;
-                    Status::Ok
-                }
-                Err(st) => st,
-            }
-        })
-    }
-}
-
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetIntegerStatus(
-    c: fmi2Component,
-    s: fmi2StatusKind,
-    value: *mut fmi2Integer,
-) -> fmi2Status {
-    // SAFETY: the contract of every export (module docs); `with_instance` checks `c` against the
-    // live instances, and each pointer argument is NULL-checked before it is read or written.
-    unsafe {
-        with_instance(c, "fmi2GetIntegerStatus", |inst| {
-            if value.is_null() {
-                return null_arg(inst, "fmi2GetIntegerStatus", "value");
-            }
-            inst.unsupported_status("fmi2GetIntegerStatus", s)
-        })
-    }
-}
-
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetBooleanStatus(
-    c: fmi2Component,
-    s: fmi2StatusKind,
-    value: *mut fmi2Boolean,
-) -> fmi2Status {
-    // SAFETY: the contract of every export (module docs); `with_instance` checks `c` against the
-    // live instances, and each pointer argument is NULL-checked before it is read or written.
-    unsafe {
-        with_instance(c, "fmi2GetBooleanStatus", |inst| {
-            if value.is_null() {
-                return null_arg(inst, "fmi2GetBooleanStatus", "value");
-            }
-            if s != fmi2Terminated {
-                return inst.unsupported_status("fmi2GetBooleanStatus", s);
-            }
-            match inst.terminated_flag() {
-                Ok(t) => {
-                    *value = t as fmi2Boolean;
-                    Status::Ok
-                }
-                Err(st) => st,
-            }
-        })
-    }
-}
-
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetStringStatus(
-    c: fmi2Component,
-    s: fmi2StatusKind,
-    value: *mut fmi2String,
-) -> fmi2Status {
-    // SAFETY: the contract of every export (module docs); `with_instance` checks `c` against the
-    // live instances, and each pointer argument is NULL-checked before it is read or written.
-    unsafe {
-        with_instance(c, "fmi2GetStringStatus", |inst| {
-            if value.is_null() {
-                return null_arg(inst, "fmi2GetStringStatus", "value");
-            }
-            inst.unsupported_status("fmi2GetStringStatus", s)
         })
     }
 }

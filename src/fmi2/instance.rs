@@ -1,5 +1,5 @@
-//! One FMU instance and all of its behaviour, in safe Rust. `ffi.rs` only converts pointers
-//! into the slices and strings taken here.
+//! One FMU instance and all of its behaviour, in safe Rust. The C ABI (`ffi.rs` and `ffi/`)
+//! only converts pointers into the slices and strings taken here.
 //!
 //! The instance owns its variable table, parameters, inputs and (after initialisation) a
 //! [`Simulation`]; there is no state outside it, so instances in different threads are

@@ -1,4 +1,5 @@
-//! FMI 2.0 Co-Simulation export (the only `unsafe` code of the crate lives in `ffi.rs`).
+//! FMI 2.0 Co-Simulation export (the only `unsafe` code of the crate lives in [`ffi`]:
+//! `ffi.rs` and its submodules in `ffi/`).
 //!
 //! - [`variables`]: the one table of variables everything else is derived from.
 //! - [`state_machine`]: which call is legal in which state.
@@ -8,7 +9,8 @@
 //! - [`state_format`]: the bytes of a serialized FMU state; [`state_checks`]: what a
 //!   deserialized FMU state must satisfy before it is used.
 //! - [`description`]: modelDescription.xml from the table.
-//! - [`abi`]: the C types, checked against the standard headers; [`ffi`]: the exported C functions.
+//! - [`abi`]: the C types, checked against the standard headers; [`ffi`]: the exported C functions
+//!   (the FMU-state and the Co-Simulation ones in its submodules).
 
 pub mod abi;
 pub mod description;
