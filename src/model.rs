@@ -26,7 +26,7 @@ pub struct LinkModel {
     /// before the joint rotation Rz(theta_j).
     pub placement: Placement,
     /// The same rotation, Rx(alpha_{j-1}), by its cosine and sine (1, 0 at the mount), for
-    /// [`crate::spatial::JointTransform`].
+    /// [`crate::lanes::algebra::LJoint`].
     pub twist_cos: f64,
     pub twist_sin: f64,
     pub theta_offset: f64,

@@ -52,102 +52,6 @@ impl Placement {
     }
 }
 
-/// A joint frame in its parent, as the DH chain builds it: translation `pos`, the parent's DH
-/// twist Rx(alpha), then the joint's rotation Rz(theta), so R = Rx(alpha) Rz(theta). Kept as the
-/// two planar rotations' cosines and sines: applying R or R^T is then 12 flops instead of the 15
-/// of a 3x3 product and the 18 of building it, and the inertia transform rotates a symmetric
-/// matrix in two planes instead of two full products (the sweep does all this 9 to 27 times).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct JointTransform {
-    /// cos alpha, sin alpha of the parent's twist (1, 0 at the platform mount).
-    pub ca: f64,
-    pub sa: f64,
-    /// cos theta, sin theta of the joint angle (with its DH offset).
-    pub c: f64,
-    pub s: f64,
-    pub pos: Vector3<f64>,
-}
-
-impl JointTransform {
-    /// R^T u = Rz^T (Rx^T u).
-    #[inline]
-    pub fn rot_t(&self, u: &Vector3<f64>) -> Vector3<f64> {
-        let y = self.ca * u.y + self.sa * u.z;
-        let z = self.ca * u.z - self.sa * u.y;
-        Vector3::new(self.c * u.x + self.s * y, self.c * y - self.s * u.x, z)
-    }
-    /// R u = Rx (Rz u).
-    #[inline]
-    pub fn rot(&self, u: &Vector3<f64>) -> Vector3<f64> {
-        let x = self.c * u.x - self.s * u.y;
-        let y = self.s * u.x + self.c * u.y;
-        Vector3::new(x, self.ca * y - self.sa * u.z, self.sa * y + self.ca * u.z)
-    }
-    /// Parent motion expressed in the child frame.
-    #[inline]
-    pub fn motion_to_child(&self, m: &Motion) -> Motion {
-        Motion { w: self.rot_t(&m.w), v: self.rot_t(&(m.v + m.w.cross(&self.pos))) }
-    }
-    /// Child force expressed in the parent frame (moment about the parent origin).
-    #[inline]
-    pub fn force_to_parent(&self, f: &Force) -> Force {
-        let ff = self.rot(&f.f);
-        Force { n: self.rot(&f.n) + self.pos.cross(&ff), f: ff }
-    }
-    /// M R by columns (two planar column rotations): a world rotation carried down the chain.
-    #[inline]
-    pub fn right_of(&self, m: &Matrix3<f64>) -> Matrix3<f64> {
-        let (c0, c1, c2) = (m.column(0), m.column(1), m.column(2));
-        // M Rx(alpha): columns (m0, ca m1 + sa m2, ca m2 - sa m1).
-        let (d1, d2) = (c1 * self.ca + c2 * self.sa, c2 * self.ca - c1 * self.sa);
-        // then Rz(theta): columns (c m0 + s d1, c d1 - s m0, d2).
-        Matrix3::from_columns(&[c0 * self.c + d1 * self.s, d1 * self.c - c0 * self.s, d2])
-    }
-    /// The general placement it stands for (the tests compare the two).
-    pub fn placement(&self) -> Placement {
-        Placement { rot: self.right_of(&Matrix3::identity()), pos: self.pos }
-    }
-    /// A child-frame inertia seen from the parent: as [`RigidInertia::to_parent`], with
-    /// R I R^T as a rotation about z by theta, then about x by alpha, of the symmetric I.
-    pub fn inertia_to_parent(&self, ri: &RigidInertia) -> RigidInertia {
-        let i = &ri.i_origin;
-        let (xx, xy, xz, yy, yz, zz) = (i[(0, 0)], i[(0, 1)], i[(0, 2)], i[(1, 1)], i[(1, 2)], i[(2, 2)]);
-        let planar = |c: f64, s: f64, aa: f64, ab: f64, bb: f64| {
-            // The (a, b) block of R I R^T for a rotation by (c, s) in the a-b plane.
-            let (cc, ss, cs) = (c * c, s * s, c * s);
-            let t = 2.0 * cs * ab;
-            (cc * aa + ss * bb - t, cs * (aa - bb) + (cc - ss) * ab, ss * aa + cc * bb + t)
-        };
-        let (xx, xy, yy) = planar(self.c, self.s, xx, xy, yy);
-        let (xz, yz) = (self.c * xz - self.s * yz, self.s * xz + self.c * yz);
-        // No twist at the platform mount: the x rotation is the identity (bit for bit).
-        let (yy, yz, zz, xy, xz) = if self.sa == 0.0 && self.ca == 1.0 {
-            (yy, yz, zz, xy, xz)
-        } else {
-            let (yy, yz, zz) = planar(self.ca, self.sa, yy, yz, zz);
-            (yy, yz, zz, self.ca * xy - self.sa * xz, self.sa * xy + self.ca * xz)
-        };
-        let hr = self.rot(&ri.h);
-        let p = &self.pos;
-        let hp = p * ri.mass + hr;
-        // + (p.h' + p.h_p) I - h' p^T - p h_p^T, symmetric (h_p = m p + h').
-        let d = p.dot(&hr) + p.dot(&hp);
-        let e = |a: usize, b: usize| hr[a] * p[b] + p[a] * hp[b];
-        let m = Matrix3::new(
-            xx + d - e(0, 0),
-            xy - e(0, 1),
-            xz - e(0, 2),
-            xy - e(1, 0),
-            yy + d - e(1, 1),
-            yz - e(1, 2),
-            xz - e(2, 0),
-            yz - e(2, 1),
-            zz + d - e(2, 2),
-        );
-        RigidInertia { mass: ri.mass, h: hp, i_origin: m }
-    }
-}
-
 impl Motion {
     pub fn new(w: Vector3<f64>, v: Vector3<f64>) -> Self {
         Self { w, v }
@@ -318,30 +222,6 @@ mod tests {
         let y = a.cholesky().unwrap().solve(&b);
         assert!((x - y).norm() < 1e-12 * y.norm(), "{x} vs {y}");
         assert!(cholesky3_solve(&Matrix3::new(1.0, 2.0, 0.0, 2.0, 1.0, 0.0, 0.0, 0.0, 1.0), &b).is_none());
-    }
-
-    /// The factored joint transform against the general placement it stands for.
-    #[test]
-    fn joint_transform_matches_its_placement() {
-        let i_com = Matrix3::new(0.02, 0.001, -0.002, 0.001, 0.03, 0.0015, -0.002, 0.0015, 0.025);
-        let body = RigidInertia::from_com(1.7, Vector3::new(0.03, -0.05, 0.11), i_com);
-        let (sa, ca) = 1.2f64.sin_cos();
-        let (s, c) = (-0.7f64).sin_cos();
-        let jt = JointTransform { ca, sa, c, s, pos: Vector3::new(-0.2, 0.15, 0.07) };
-        let rot = crate::orientation::rot_x(1.2)
-            * nalgebra::Rotation3::from_axis_angle(&Vector3::z_axis(), -0.7).into_inner();
-        let x = Placement { rot, pos: jt.pos };
-        assert!((jt.placement().rot - rot).norm() < 1e-15);
-        let (a, b) = (jt.inertia_to_parent(&body), body.to_parent(&x));
-        assert!((a.h - b.h).norm() < 1e-15 && (a.i_origin - b.i_origin).norm() < 1e-15, "{:?} vs {:?}", a, b);
-        let m = Motion { w: Vector3::new(0.3, -1.1, 0.4), v: Vector3::new(-0.5, 0.2, 0.9) };
-        let (u, w) = (jt.motion_to_child(&m), x.motion_to_child(&m));
-        assert!((u.w - w.w).norm() < 1e-15 && (u.v - w.v).norm() < 1e-15);
-        let f = Force { n: m.w, f: m.v };
-        let (u, w) = (jt.force_to_parent(&f), x.force_to_parent(&f));
-        assert!((u.n - w.n).norm() < 1e-15 && (u.f - w.f).norm() < 1e-15);
-        let base = nalgebra::Rotation3::from_euler_angles(0.1, 0.2, 0.3).into_inner();
-        assert!((jt.right_of(&base) - base * rot).norm() < 1e-15);
     }
 
     /// The division-free transform against the textbook route through the centre of mass.

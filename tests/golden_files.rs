@@ -6,7 +6,7 @@
 //! golden_files` rewrites them.
 
 use std::path::Path;
-use triwheel::fmi2::variables::{Base, Role, Table, Variable};
+use triwheel::fmi2::variables::{Role, Table, Variable};
 
 fn check(rel: &str, rendered: &str) {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join(rel);
@@ -34,12 +34,7 @@ fn cell(s: &str) -> String {
 }
 
 fn row(v: &Variable, with_start: bool) -> String {
-    let ty = match v.base {
-        Base::Real => "Real",
-        Base::Integer => "Integer",
-        Base::Boolean => "Boolean",
-        Base::String => "String",
-    };
+    let ty = v.base.type_name();
     let start = if with_start {
         format!(" `{}` | {} |", triwheel::fmi2::instance::start_text(v), format!("{:?}", v.variability).to_lowercase())
     } else {

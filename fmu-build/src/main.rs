@@ -13,7 +13,7 @@
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
-use triwheel::fmi2::variables::{Base, Role, Table};
+use triwheel::fmi2::variables::{Role, Table};
 
 mod archive;
 
@@ -302,12 +302,7 @@ fn documentation(table: &Table) -> String {
             if with_start { "<th>Default</th><th>Variability</th>" } else { "" }
         ));
         for v in table.vars.iter().filter(|v| filter(v.role)) {
-            let ty = match v.base {
-                Base::Real => "Real",
-                Base::Integer => "Integer",
-                Base::Boolean => "Boolean",
-                Base::String => "String",
-            };
+            let ty = v.base.type_name();
             let start = if with_start {
                 format!("<td>{}</td><td>{:?}</td>", triwheel::fmi2::instance::start_text(v), v.variability)
                     .to_lowercase()

@@ -24,6 +24,19 @@ pub enum Base {
     String,
 }
 
+impl Base {
+    /// The standard's name of the type (`Real`, `Integer`, ...), as the documentation the
+    /// packager writes and the committed variable reference both show it.
+    pub fn type_name(self) -> &'static str {
+        match self {
+            Base::Real => "Real",
+            Base::Integer => "Integer",
+            Base::Boolean => "Boolean",
+            Base::String => "String",
+        }
+    }
+}
+
 /// What a variable is bound to in the model.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Role {

@@ -207,7 +207,13 @@ impl<S> LInertia<S> {
     }
 }
 
-/// A joint transform per leg (see [`crate::spatial::JointTransform`], the same formulas).
+/// A joint frame in its parent per leg, as the DH chain builds it: translation `pos`, the
+/// parent's DH twist Rx(alpha), then the joint's rotation Rz(theta), so R = Rx(alpha) Rz(theta)
+/// (the general form is [`crate::spatial::Placement`]). Kept as the two planar rotations'
+/// cosines and sines: applying R or R^T is then 12 flops instead of the 15 of a 3x3 product and
+/// the 18 of building it, and the inertia transform rotates a symmetric matrix in two planes
+/// instead of two full products (the sweep does all this 9 to 27 times). It is the only joint
+/// transform: `LJoint<f64>` is the one-leg instance.
 #[derive(Debug, Clone, Copy, Default)]
 pub struct LJoint<T> {
     pub ca: T,
@@ -260,14 +266,17 @@ impl<T: Legs> LJoint<T> {
         };
         M3 { c: [c0.scale(self.c) + d1.scale(self.s), d1.scale(self.c) - c0.scale(self.s), d2] }
     }
-    /// As `JointTransform::inertia_to_parent` (which skips an untwisted x rotation: its
-    /// formulas with cos = 1, sin = 0 give back their inputs exactly, so a lane without twist
-    /// among twisted ones comes out the same).
+    /// A child-frame inertia seen from the parent: as [`RigidInertia::to_parent`], with
+    /// R I R^T as a rotation about z by theta, then about x by alpha, of the symmetric I (the
+    /// upper triangle, mirrored). An untwisted x rotation is skipped: its formulas with cos = 1,
+    /// sin = 0 give back their inputs exactly, so a lane without twist among twisted ones comes
+    /// out the same.
     #[inline(always)]
     pub fn inertia_to_parent(&self, ri: &LInertia<T>) -> LInertia<T> {
         let i = &ri.i;
         let (xx, xy, xz, yy, yz, zz) = (i.c[0].x, i.c[1].x, i.c[2].x, i.c[1].y, i.c[2].y, i.c[2].z);
         let planar = |c: T, s: T, aa: T, ab: T, bb: T| {
+            // The (a, b) block of R I R^T for a rotation by (c, s) in the a-b plane.
             let (cc, ss, cs) = (c * c, s * s, c * s);
             let t = T::splat(2.0) * cs * ab;
             (cc * aa + ss * bb - t, cs * (aa - bb) + (cc - ss) * ab, ss * aa + cc * bb + t)
@@ -283,6 +292,7 @@ impl<T: Legs> LJoint<T> {
         let hr = self.rot(&ri.h);
         let p = &self.pos;
         let hp = p.scale(ri.mass) + hr;
+        // + (p.h' + p.h_p) I - h' p^T - p h_p^T, symmetric (h_p = m p + h').
         let d = (p.x * hr.x + p.y * hr.y + p.z * hr.z) + (p.x * hp.x + p.y * hp.y + p.z * hp.z);
         let (hr, hp) = ([hr.x, hr.y, hr.z], [hp.x, hp.y, hp.z]);
         let pp = [p.x, p.y, p.z];
@@ -296,5 +306,42 @@ impl<T: Legs> LJoint<T> {
             ],
         };
         LInertia { mass: ri.mass, h: V3 { x: hp[0], y: hp[1], z: hp[2] }, i: m }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::spatial::{Force, Motion, Placement};
+
+    /// The one-leg joint transform against the general placement it stands for, twisted and
+    /// untwisted (the skipped x rotation).
+    #[test]
+    fn joint_transform_matches_its_placement() {
+        let i_com = Matrix3::new(0.02, 0.001, -0.002, 0.001, 0.03, 0.0015, -0.002, 0.0015, 0.025);
+        let body = RigidInertia::from_com(1.7, Vector3::new(0.03, -0.05, 0.11), i_com);
+        let pos = Vector3::new(-0.2, 0.15, 0.07);
+        let (s, c) = (-0.7f64).sin_cos();
+        for alpha in [1.2, 0.0] {
+            let (sa, ca) = f64::sin_cos(alpha);
+            let jt = LJoint::<f64> { ca, sa, plain: alpha == 0.0, c, s, pos: V3::splat(&pos) };
+            let rot = crate::orientation::rot_x(alpha)
+                * nalgebra::Rotation3::from_axis_angle(&Vector3::z_axis(), -0.7).into_inner();
+            let x = Placement { rot, pos };
+            let own_rot = jt.right_of(&M3::splat(&Matrix3::identity())).legs()[0];
+            assert!((own_rot - rot).norm() < 1e-15, "alpha {alpha}");
+            let a = jt.inertia_to_parent(&LInertia::gather(|_| body)).legs()[0];
+            let b = body.to_parent(&x);
+            assert!((a.h - b.h).norm() < 1e-15 && (a.i_origin - b.i_origin).norm() < 1e-15, "{a:?} vs {b:?}");
+            let m = Motion { w: Vector3::new(0.3, -1.1, 0.4), v: Vector3::new(-0.5, 0.2, 0.9) };
+            let (u, w) = (jt.motion_to_child(&LMotion::splat(&m)).legs()[0], x.motion_to_child(&m));
+            assert!((u.w - w.w).norm() < 1e-15 && (u.v - w.v).norm() < 1e-15, "alpha {alpha}");
+            let f = Force { n: m.w, f: m.v };
+            let u = jt.force_to_parent(&LForce { n: V3::splat(&f.n), f: V3::splat(&f.f) });
+            let w = x.force_to_parent(&f);
+            assert!((u.n.legs()[0] - w.n).norm() < 1e-15 && (u.f.legs()[0] - w.f).norm() < 1e-15, "alpha {alpha}");
+            let base = nalgebra::Rotation3::from_euler_angles(0.1, 0.2, 0.3).into_inner();
+            assert!((jt.right_of(&M3::splat(&base)).legs()[0] - base * rot).norm() < 1e-15, "alpha {alpha}");
+        }
     }
 }
