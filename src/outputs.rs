@@ -146,7 +146,7 @@ pub fn output_table() -> Vec<OutputInfo> {
     }
     push("energy.kinetic".into(), "J", "Kinetic energy of the whole robot".into(), StatesOnly);
     push("energy.potential".into(), "J", "Gravitational potential energy (zero at z = 0)".into(), StatesOnly);
-    push("energy.contact".into(), "J", "Energy stored in the ground springs, sum of k z^2 / 2".into(), StatesOnly);
+    push("energy.contact".into(), "J", "Energy stored in the ground, the law's elastic potential summed over the feet (k z^2 / 2; Hunt-Crossley k delta^(n+1) / (n+1))".into(), StatesOnly);
     push("power.actuators".into(), "W", "Sum of tau * qd over the nine joints".into(), AllInputs);
     push("power.contact".into(), "W", "Sum of F . v over the contact points".into(), StatesOnly);
     push("work.actuators".into(), "J", "Time integral of power.actuators since the start".into(), StatesOnly);

@@ -160,9 +160,11 @@ pub struct ContactParams {
 
 named_enum! {
     /// The ground's contact law. All three act at the lowest rim point, with the same outputs.
+    #[derive(Default)]
     pub enum ContactLaw, names in LAW_CHOICES {
         /// Default. The paper's viscoelastic law: Ft = -C v_t, Fz = -c1 zdot - k z (clamped at
         /// 0 with `no_adhesion`). The tangential force does not depend on the normal load.
+        #[default]
         Paper = "paper",
         /// The paper's normal law; the paper's viscous tangential force bounded by the friction
         /// cone |Ft| <= mu Fz (scaled back along itself), so it vanishes with the load.
@@ -170,12 +172,6 @@ named_enum! {
         /// Fz = k delta^n (1 + 3/2 alpha delta_dot), delta = -z the penetration, clamped at 0;
         /// the tangential force as in `paper_coulomb`. Continuous at touchdown and liftoff.
         HuntCrossley = "hunt_crossley",
-    }
-}
-
-impl Default for ContactLaw {
-    fn default() -> Self {
-        ContactLaw::Paper
     }
 }
 

@@ -1,0 +1,80 @@
+//! The default cycle's cost under each contact law over the ground stiffness (issue 15's table):
+//! right-hand sides, steps, wall time, and the worst torque error against Dormand–Prince at
+//! rtol 1e-10 outside 5 ms of the switches.
+//!
+//!     cargo run --release --example law_cost [K ...]
+//!
+//! At each k the paper's laws get critical damping for a third of the robot's mass
+//! (c1 = c2 = 2 sqrt(k m / 3)); Hunt–Crossley gets the k that gives the paper's static sinkage
+//! under the mean foot load F = m g / 3 (k_hc = k^n F^(1-n)) and the alpha that gives that c1 at
+//! the static point (alpha = 2 c1 / (3 F)), with c2 the same c.
+
+use triwheel::params::{ContactLaw, Method, Params};
+use triwheel::simulation::Simulation;
+
+/// (RHS, accepted, rejected, wall s, the nine torques every 1 ms, contact switch times).
+type Run = (u64, u64, u64, f64, Vec<[[f64; 3]; 3]>, Vec<f64>);
+
+fn run(p: &Params) -> triwheel::error::Result<Run> {
+    let t0 = std::time::Instant::now();
+    let mut sim = Simulation::new(p)?;
+    let mut tau = Vec::with_capacity(4601);
+    let mut contact = Vec::with_capacity(4601);
+    for k in 0..=4600 {
+        sim.advance_to(k as f64 * 1e-3)?;
+        let (_, d) = sim.evaluate()?;
+        tau.push(d.tau);
+        contact.push(d.feet.map(|f| f.contact.force.z > 0.0));
+    }
+    let wall = t0.elapsed().as_secs_f64();
+    let s = sim.integrator.stats();
+    let switches = (1..contact.len()).filter(|&k| contact[k] != contact[k - 1]).map(|k| k as f64 * 1e-3).collect();
+    Ok((s.evaluations, s.accepted, s.rejected, wall, tau, switches))
+}
+
+fn main() {
+    let ks: Vec<f64> = {
+        let a: Vec<f64> = std::env::args().skip(1).map(|s| s.parse().expect("k")).collect();
+        if a.is_empty() { vec![1e3, 1e4, 1e5, 1e6, 1e7, 1e8] } else { a }
+    };
+    let base = Params::default();
+    let mass = base.total_mass();
+    let load = mass * base.gravity / 3.0;
+    println!("law            k (N/m)   c (N s/m)  RHS      accepted rejected  wall (s)  worst |dtau| (N m)");
+    for &k in &ks {
+        let c = 2.0 * (k * mass / 3.0).sqrt();
+        for law in [ContactLaw::Paper, ContactLaw::PaperCoulomb, ContactLaw::HuntCrossley] {
+            let mut p = base;
+            p.contact.law = law;
+            (p.contact.k, p.contact.c1, p.contact.c2) = (k, c, c);
+            if law == ContactLaw::HuntCrossley {
+                let n = p.contact.exponent;
+                p.contact.k = k.powf(n) * load.powf(1.0 - n);
+                p.contact.hc_damping = 2.0 * c / (3.0 * load);
+            }
+            let name = triwheel::params::LAW_CHOICES[law as usize];
+            let mut r = p;
+            (r.solver.method, r.solver.rtol, r.solver.atol) = (Method::Dopri5, 1e-10, 1e-12);
+            let ((rhs, acc, rej, wall, tau, switches), (.., ref_tau, ref_switches)) = match (run(&p), run(&r)) {
+                (Ok(a), Ok(b)) => (a, b),
+                (Err(e), _) | (_, Err(e)) => {
+                    println!("{name:<14} {k:<9.0e} {c:<10.0} failed: {e}");
+                    continue;
+                }
+            };
+            let mut worst: f64 = 0.0;
+            for (n, (a, b)) in tau.iter().zip(&ref_tau).enumerate() {
+                let t = n as f64 * 1e-3;
+                if switches.iter().chain(&ref_switches).any(|s| (t - s).abs() <= 5e-3) {
+                    continue;
+                }
+                for i in 0..3 {
+                    for j in 0..3 {
+                        worst = worst.max((a[i][j] - b[i][j]).abs());
+                    }
+                }
+            }
+            println!("{name:<14} {k:<9.0e} {c:<10.0} {rhs:<8} {acc:<8} {rej:<9} {wall:<9.3} {worst:.1e}");
+        }
+    }
+}
