@@ -1,4 +1,5 @@
-"""Issue 4: the default walking cycle simulated independently, under each contact law (issue 15) (validation/trajectory_reference.py:
+"""Issue 4: the default walking cycle simulated independently, under each contact law (issue 15)
+(validation/trajectory_reference.py:
 Pinocchio floating-base dynamics integrated by scipy DOP853, rtol 1e-9, atol 1e-11, contact
 switches located by events), driven by the FMU's own joint motion (quintic Hermite between the
 samples of a 0.25 ms run), compared with the FMU's joint load torques and gait events (1 ms).
