@@ -128,6 +128,23 @@ pub fn unclamped_normal(c: &ContactParams, z: f64, zdot: f64) -> f64 {
     }
 }
 
+/// Whether an active foot's unclamped normal force is within `margin` (m) of the clamp's
+/// switching surface, measured as a penetration: |Fz| / k for the paper's laws, and for
+/// Hunt–Crossley over its stiffness scale k delta^(n-1), which is delta |1 + 3/2 alpha
+/// delta_dot| (|Fz| against k alone would call every foot under a few newtons grazing on a
+/// stiff Hunt–Crossley ground, k in N/m^1.5, and hand its steps to the lower-order method).
+pub fn near_clamp(c: &ContactParams, z: f64, zdot: f64, margin: f64) -> bool {
+    let f = unclamped_normal(c, z, zdot).abs();
+    match c.law {
+        ContactLaw::Paper | ContactLaw::PaperCoulomb => f < c.k * margin,
+        ContactLaw::HuntCrossley => {
+            let delta = (-z).max(0.0);
+            let scale = if c.exponent == 1.0 { c.k } else { c.k * delta.powf(c.exponent - 1.0) };
+            f < scale * margin
+        }
+    }
+}
+
 /// Energy stored in the ground under a foot at height z (< 0 pressing): the potential of the
 /// law's elastic part, k z^2 / 2 or k delta^(n+1) / (n+1).
 pub fn stored_energy(c: &ContactParams, z: f64) -> f64 {

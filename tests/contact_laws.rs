@@ -194,3 +194,26 @@ fn sliding_is_refused_with_the_bounded_laws() {
     q.contact.law = ContactLaw::HuntCrossley;
     assert!(q.validate().is_ok(), "1e9 N/m^n is a Hunt–Crossley stiffness");
 }
+
+/// Issue 15's cost target on Hunt–Crossley: on the like-for-like ground of the paper's
+/// k = 1e7 N/m at critical damping the default cycle takes at most twice the right-hand sides
+/// of Hunt–Crossley's default ground (measured 45.0k against 31.6k). Before the grazing test
+/// measured the clamp's distance as a penetration, every foot under k * 1e-9 = 7.7 N counted as
+/// grazing there and took the triple's short steps: 67k.
+#[test]
+fn hunt_crossley_on_stiff_ground_costs_at_most_twice_its_default() {
+    let rhs = |p: &Params| {
+        let mut sim = Simulation::new(p).unwrap();
+        sim.advance_to(4.6).unwrap();
+        sim.integrator.stats().evaluations
+    };
+    let mut base = with_law(ContactLaw::HuntCrossley);
+    base.contact.k = 7.74e6;
+    let load = Params::default().total_mass() * base.gravity / 3.0;
+    let (k, c) = (1e7f64, 2.0 * (1e7 * 3.0 * load / base.gravity / 3.0).sqrt());
+    let mut stiff = base;
+    stiff.contact.k = k.powf(1.5) / load.sqrt();
+    (stiff.contact.c1, stiff.contact.c2, stiff.contact.hc_damping) = (c, c, 2.0 * c / (3.0 * load));
+    let (n0, n1) = (rhs(&base), rhs(&stiff));
+    assert!(n1 <= 2 * n0, "right-hand sides: {n1} on the stiff ground, {n0} on the default");
+}

@@ -339,8 +339,7 @@ impl RosenbrockStepper<'_, '_, '_, '_> {
 /// or its unclamped normal force over k).
 fn grazing(f: &dynamics::FootResult, c: &crate::params::ContactParams) -> bool {
     let z = f.contact.height;
-    z.abs() < GRAZING_MARGIN
-        || (f.contact.active && crate::contact::unclamped_normal(c, z, f.vel.z).abs() < c.k * GRAZING_MARGIN)
+    z.abs() < GRAZING_MARGIN || (f.contact.active && crate::contact::near_clamp(c, z, f.vel.z, GRAZING_MARGIN))
 }
 
 /// Within this distance of a switching surface ROS34PW2 hands the step to the triple.
