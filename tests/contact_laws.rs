@@ -217,3 +217,67 @@ fn hunt_crossley_on_stiff_ground_costs_at_most_twice_its_default() {
     let (n0, n1) = (rhs(&base), rhs(&stiff));
     assert!(n1 <= 2 * n0, "right-hand sides: {n1} on the stiff ground, {n0} on the default");
 }
+
+/// A drop test of the platform on one wheel: the robot, its joints held (input.source =
+/// joint_angles at their start values), tilted 6 deg so that the right wheel is 0.5 mm above the
+/// ground and the others a centimetre or more, falls at 0.3 m/s without gravity (so that only
+/// the ground acts) on frictionless Hunt–Crossley ground (mu = 0). Over the impact (about a
+/// millisecond) the wheel point moves like a mass on the law, so it must leave at the speed of
+/// the phase-plane root above, whatever the robot's effective mass there; what the closed form
+/// leaves out (the platform's rotation during the impact, the velocity-product terms) is a
+/// few parts in ten thousand here (measured: e = 0.86987 against 0.86934).
+#[test]
+fn the_platform_dropped_on_one_wheel_rebounds_at_hunt_crossleys_restitution() {
+    use triwheel::params::InputSource;
+    let mut p = with_law(ContactLaw::HuntCrossley);
+    p.input.source = InputSource::JointAngles;
+    p.gravity = 0.0;
+    p.contact.mu = 0.0;
+    p.contact.k = 1e9;
+    p.contact.hc_damping = 0.5;
+    let v_in = 0.3;
+    let mut sim = Simulation::new(&p).unwrap();
+    // Tilt about the platform's x axis, then put the lowest wheel 0.5 mm above the ground.
+    let tilt = nalgebra::UnitQuaternion::from_euler_angles(6f64.to_radians(), 0.0, 0.0);
+    sim.state.base.rot = tilt * sim.state.base.rot;
+    let heights = |sim: &Simulation| sim.evaluate().unwrap().1.feet.map(|f| f.contact.height);
+    let h = heights(&sim);
+    let low = (0..3).min_by(|&a, &b| h[a].total_cmp(&h[b])).unwrap();
+    sim.state.base.pos.z -= h[low] - 5e-4;
+    let h = heights(&sim);
+    assert!((0..3).filter(|&i| i != low).all(|i| h[i] > 5e-3), "one wheel low: heights {h:?}");
+    let world_down = sim.state.base.rot.inverse() * nalgebra::Vector3::new(0.0, 0.0, -v_in);
+    sim.state.base.twist.v = world_down;
+    let (mut before, mut after, mut touched) = (None, None, false);
+    let dt = 2e-6;
+    for k in 1..5000 {
+        sim.advance_to(k as f64 * dt).unwrap();
+        let (_, d) = sim.evaluate().unwrap();
+        let f = d.feet[low];
+        if !touched && f.contact.active {
+            touched = true;
+        } else if !touched {
+            before = Some(f.vel.z);
+        } else if !f.contact.active {
+            after = Some(f.vel.z);
+            break;
+        }
+        assert!((0..3).filter(|&i| i != low).all(|i| !d.feet[i].contact.active), "another wheel touched");
+    }
+    let (vi, vo) = (-before.expect("fell"), after.expect("left the ground"));
+    let b = 1.5 * p.contact.hc_damping;
+    let g = |x: f64| x - (1.0 + x).ln();
+    let xi = b * vi;
+    let (mut lo, mut hi) = (-1.0 + 1e-15, 0.0);
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if g(mid) > g(xi) { lo = mid } else { hi = mid }
+    }
+    let e_closed = -0.5 * (lo + hi) / xi;
+    let e = vo / vi;
+    assert!(
+        (e - e_closed).abs() < 2e-3,
+        "leg {}: restitution {e} (in {vi} m/s, out {vo} m/s), closed form {e_closed}",
+        low + 1
+    );
+}
