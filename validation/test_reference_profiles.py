@@ -17,9 +17,9 @@ import numpy as np
 import pytest
 from fmpy import read_model_description, simulate_fmu
 
-from make_reference import LAW_SETTINGS, OUTPUT_INTERVAL, SETTINGS, STOP_TIME, load_profile
-from pinocchio_model import read_parameters
-from pointwise import compare
+from make_reference import GATE, GATE_DEFAULT, LAW_SETTINGS, OUTPUT_INTERVAL, SETTINGS, STOP_TIME, load_profile
+from pinocchio_model import LEGS, LINKS, TriWheelPinocchio, read_parameters
+from pointwise import AXES, compare, state_at
 
 REFERENCE_DIR = Path(__file__).resolve().parent / "reference"
 CONTACT_SETTINGS = ["contact_soft", "contact_stiff", *LAW_SETTINGS]
@@ -68,6 +68,34 @@ def test_run_matches_frozen_profile(setting):
     assert len(torques) == 9 and len(forces) == 9 and len(ref) == 19
     compare(run, ref, torques, tol["tau_abs_Nm"], "N.m", what=f"frozen profile {name}")
     compare(run, ref, forces, tol["force_abs_N"], "N", what=f"frozen profile {name}")
+
+
+def test_run_matches_the_pinocchio_reference_pointwise(fmu_path, setting):
+    """Each setting's run (every contact law among them) against the independent Pinocchio
+    model with the same parameters, at every output time: contact points, forces and joint
+    torques within make_reference's gate (1e-12 m, 1e-8 N, 1e-8 N.m; looser on the stiff ground,
+    where k multiplies the contact points' round-off)."""
+    name, start_values, _, _, run = setting
+    params = read_parameters(fmu_path)
+    params.update(start_values)
+    model = TriWheelPinocchio(params)
+    n = len(run["time"])
+    ref = {}
+    for k in range(n):
+        r = model.evaluate(state_at(run, k))
+        for a, i in enumerate(LEGS):
+            for c, ax in enumerate(AXES):
+                ref.setdefault(f"leg[{i}].foot.{ax}", np.empty(n))[k] = r.foot[a, c]
+                ref.setdefault(f"leg[{i}].contact.f{ax}", np.empty(n))[k] = r.force[a, c]
+            for b, j in enumerate(LINKS):
+                ref.setdefault(f"leg[{i}].joint[{j}].tau", np.empty(n))[k] = r.tau[a, b]
+    gate = GATE.get(name, GATE_DEFAULT)
+    compare(run, ref, [f"leg[{i}].foot.{ax}" for i in LEGS for ax in AXES], gate["foot_m"], "m",
+            what=f"Pinocchio ({name})")
+    compare(run, ref, [f"leg[{i}].contact.f{ax}" for i in LEGS for ax in AXES], gate["force_N"], "N",
+            what=f"Pinocchio ({name})")
+    compare(run, ref, [f"leg[{i}].joint[{j}].tau" for i in LEGS for j in LINKS], gate["tau_Nm"], "N.m",
+            what=f"Pinocchio ({name})")
 
 
 def test_fmu_ships_the_default_profile(fmu_path):
