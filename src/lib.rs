@@ -14,6 +14,7 @@
 //! [`outputs`]. [`simulation::Simulation`] ties them together; `src/fmi2/` exports it as an
 //! FMI 2.0 Co-Simulation FMU.
 
+pub mod byte_codec;
 pub mod contact;
 pub mod dh;
 pub mod dynamics;

@@ -4,6 +4,8 @@
 //! state, state, integrator memory), so cloning it is a complete snapshot; the FMU's
 //! get/set/serialize FMU state relies on that.
 
+mod saved_state;
+
 use crate::dynamics::{self, BaseState, Branches, DynamicsResult, Options};
 use crate::error::{Error, Result};
 use crate::input_stage::{InputStage, Prescribed};
