@@ -1,15 +1,16 @@
 //! Time integration of the platform's six degrees of freedom. Four methods behind one trait:
 //!
-//! - ROS34PW2 (default, `Method::Ros34pw2`, run by [`Rosenbrock`]): the Rosenbrock-W method
-//!   of Rang & Angermann (order 3, L-stable, W-method), with located contact switches (each
-//!   foot held on its branch of the law along a step, see `attempt_ros34pw2`), handing the
-//!   steps that start with a foot grazing a switching surface to the triple.
-//! - The modified Rosenbrock triple of Shampine & Reichelt (`Method::Rosenbrock`, the ode23s
-//!   formula: order 2, L-stable, third-order error estimate), adaptive, on the Lie group of
-//!   platform poses. Both Rosenbrock methods use W = I - h g J with the contact Jacobian of
-//!   the 6 platform DOF (stiffness k and damping c1, c2 of every active foot seen through the
-//!   composite inertia; it matches a finite-difference Jacobian to ~1e-3 relative), so penalty
-//!   contact stays stable for any k in 1e3..1e8 N/m without tuning.
+//! - ROS34PW2 (default, `Method::Ros34pw2`, `ros34pw2.rs`): the Rosenbrock-W method of Rang &
+//!   Angermann (order 3, L-stable, W-method), with located contact switches (each foot held on
+//!   its branch of the law along a step), handing the steps that start with a foot grazing a
+//!   switching surface to the triple.
+//! - The modified Rosenbrock triple of Shampine & Reichelt (`Method::Rosenbrock`, `ros23.rs`,
+//!   the ode23s formula: order 2, L-stable, third-order error estimate), adaptive, on the Lie
+//!   group of platform poses. Both Rosenbrock methods, run by [`Rosenbrock`], use
+//!   W = I - h g J with the contact Jacobian of the 6 platform DOF (stiffness k and damping
+//!   c1, c2 of every active foot seen through the composite inertia; it matches a
+//!   finite-difference Jacobian to ~1e-3 relative), so penalty contact stays stable for any k
+//!   in 1e3..1e8 N/m without tuning.
 //! - [`Dopri5`]: adaptive Dormand–Prince 5(4), FSAL, the accuracy reference.
 //! - [`Rk4`]: classical fixed-step Runge–Kutta 4 (stable only below the limits in
 //!   `docs/dynamics.md` §2.1).
@@ -19,16 +20,20 @@
 
 //!
 //! Files: this one holds the right-hand side ([`System`]), the step-size control the adaptive
-//! methods share and the configured integrator ([`AnyIntegrator`]); `rosenbrock.rs` the two
-//! Rosenbrock methods with their switch location and dense output, `tableaus.rs` their
-//! coefficients and `dense.rs` the steps' continuous extension; `contact_jacobian.rs` the
-//! approximate Jacobian and the Rosenbrock matrix built from it; `explicit.rs` Dormand–Prince
-//! and RK4.
+//! methods share and the configured integrator ([`AnyIntegrator`]); `rosenbrock.rs` what the
+//! two Rosenbrock methods share (start cache, df/dt, dense steps), `ros34pw2.rs` and
+//! `ros23.rs` their steps, `switches.rs` where a step meets the contact law's switching
+//! surfaces, `tableaus.rs` the methods' coefficients and `dense.rs` the steps' continuous
+//! extension; `contact_jacobian.rs` the approximate Jacobian and the Rosenbrock matrix built
+//! from it; `explicit.rs` Dormand–Prince and RK4.
 
 mod contact_jacobian;
 mod dense;
 mod explicit;
+mod ros23;
+mod ros34pw2;
 mod rosenbrock;
+mod switches;
 mod tableaus;
 
 pub use contact_jacobian::ContactJacobian;

@@ -1,6 +1,7 @@
 //! The coefficients of the two Rosenbrock methods: the modified triple's d and e32 and the
-//! ROS34PW2 tableau as published. Separate so that the steppers in `rosenbrock.rs` read as
-//! the schemes and the digits can be checked against the papers on their own.
+//! ROS34PW2 tableau as published. Separate so that the steppers in `ros23.rs` and
+//! `ros34pw2.rs` read as the schemes and the digits can be checked against the papers on
+//! their own.
 
 /// d = 1/(2 + sqrt 2) and e32 = 6 + sqrt 2 of the modified Rosenbrock triple.
 pub(super) const ROS23_D: f64 = 1.0 / (2.0 + std::f64::consts::SQRT_2);
