@@ -155,7 +155,7 @@ def test_fmu_state_serialization_under_fmpy(fmu_path):
     second = columns(simulate_fmu(unzipdir, start_time=0.2, stop_time=0.4, output_interval=1e-3, fmu_state=state))
     assert columns(first)["body.z"][-1] == second["body.z"][0]
     k = int(np.argmin(np.abs(whole["time"] - 0.2)))
-    # Bitwise continuation is proven by tests/fmi2_host.rs; here the second run's grid
+    # Bitwise continuation is proven by tests/fmi2_host/; here the second run's grid
     # 0.2 + n * 1 ms differs from n * 1 ms by ulps, which the adaptive steps see.
     for name in ["body.z", "body.x", "leg[3].joint[2].tau"]:
         assert_close(second[name], whole[name][k:], 1e-6, name, 1.0 + float(np.max(np.abs(whole[name]))))

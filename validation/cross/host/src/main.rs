@@ -1,6 +1,6 @@
 //! `triwheel-xhost LIBRARY RESOURCES_DIR GUID REAL_VRS INT_VRS BOOL_VRS OUT_FILE`
 //!
-//! The core scenario of the C-ABI host tests (tests/fmi2_host.rs), as one program that is
+//! The core scenario of the C-ABI host tests (tests/fmi2_host/), as one program that is
 //! cross-built for each platform TriWheel.fmu carries and run where that binary runs (natively,
 //! under wine, under qemu-aarch64), so the same checks reach every binary:
 //! a wrong GUID refused with a logger message; instantiate, set up, initialise; the default

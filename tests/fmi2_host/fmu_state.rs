@@ -1,0 +1,248 @@
+//! FMU states: get/set and serialize/deserialize round trips continue bit for bit (also with
+//! ROS34PW2 across the left liftoff and while a wheel slides), damaged bytes are refused, and
+//! states crafted with a recomputed checksum that no instance can be in are refused with a
+//! reason (issue 17). The layout of the serialized bytes is written out here independently of
+//! the FMU's reader; the hostile host reuses it.
+
+use crate::host::*;
+use fmi_sys::fmi2::*;
+use std::ptr::null_mut;
+use triwheel::Params;
+use triwheel::fmi2::variables::Table;
+
+#[test]
+fn fmu_state_round_trips_are_bit_identical() {
+    let (b, dir) = load("state");
+    let inst = Inst::new(&b, &dir, "state");
+    inst.init();
+    let dt = 1e-3;
+    inst.run(0.0, dt, 300);
+    let t1 = inst.get_real("time");
+    let mut s: fmi2FMUstate = null_mut();
+    assert_eq!(unsafe { b.fmi2GetFMUstate(inst.c, &mut s) }, OK);
+    let first = inst.run(t1, dt, 200);
+    // In memory, same instance.
+    assert_eq!(unsafe { b.fmi2SetFMUstate(inst.c, s) }, OK);
+    assert_bitwise(&inst.run(t1, dt, 200), &first);
+    // Serialized, into a fresh instance that never initialised, and after Terminate.
+    let bytes = inst.serialize(s);
+    let fresh = Inst::new(&b, &dir, "state-fresh");
+    let mut s2 = fresh.restore(&bytes);
+    assert_eq!(unsafe { b.fmi2FreeFMUstate(fresh.c, &mut s2) }, OK);
+    assert!(s2.is_null());
+    assert_bitwise(&fresh.run(t1, dt, 200), &first);
+    assert_eq!(unsafe { b.fmi2Terminate(inst.c) }, OK);
+    assert_eq!(unsafe { b.fmi2SetFMUstate(inst.c, s) }, OK);
+    assert_bitwise(&inst.run(t1, dt, 50), &first[..50]);
+    // GetFMUstate with a non-NULL state overwrites it.
+    let keep = s;
+    assert_eq!(unsafe { b.fmi2GetFMUstate(inst.c, &mut s) }, OK);
+    assert_eq!(s, keep);
+
+    // Damaged bytes: refused, and the instance carries on unchanged.
+    let t2 = inst.get_real("time");
+    let mut damaged = Vec::new();
+    damaged.push(bytes[..bytes.len() / 2].to_vec());
+    damaged.push(bytes[..bytes.len() - 1].to_vec());
+    damaged.push(Vec::new());
+    for pos in [0, 9, 20, bytes.len() / 2, bytes.len() - 1] {
+        let mut d = bytes.clone();
+        d[pos] ^= 0x10;
+        damaged.push(d);
+    }
+    let mut longer = bytes.clone();
+    longer.push(0);
+    damaged.push(longer);
+    for d in &damaged {
+        let mut s3: fmi2FMUstate = null_mut();
+        assert_eq!(
+            unsafe { b.fmi2DeSerializeFMUstate(inst.c, d.as_ptr(), d.len(), &mut s3) },
+            ERROR,
+            "{} bytes",
+            d.len()
+        );
+        assert!(s3.is_null());
+    }
+    assert!(inst.get_real("time") == t2);
+    let again = inst.run(t2, dt, 10);
+    assert_eq!(unsafe { b.fmi2SetFMUstate(inst.c, s) }, OK);
+    assert_bitwise(&inst.run(t2, dt, 10), &again);
+    // A pointer that is not one of ours is refused, not dereferenced.
+    let mut bogus = 0x1234usize as fmi2FMUstate;
+    assert_eq!(unsafe { b.fmi2SetFMUstate(inst.c, bogus) }, ERROR);
+    assert_eq!(unsafe { b.fmi2FreeFMUstate(inst.c, &mut bogus) }, ERROR);
+    assert_eq!(unsafe { b.fmi2FreeFMUstate(inst.c, &mut s) }, OK);
+}
+
+/// ROS34PW2's dense step (its Hermite slopes) and its located contact switches survive a
+/// serialized round trip: from 0.83 s, across the left leg's liftoff, the restored instance
+/// continues bit for bit, and the run equals the library's.
+#[test]
+fn fmu_state_round_trip_with_ros34pw2() {
+    let mut p = Params::default();
+    p.solver.method = triwheel::params::Method::Ros34pw2;
+    round_trip_after("state34", &p, |inst| assert_eq!(inst.set_int("solver.method", 3), OK), 830, 40);
+}
+
+/// The same with sliding wheels, serialized inside the left liftoff's sliding phase: the
+/// sliding branch is a function of the state, so the restored instance rebuilds it and goes on
+/// bit for bit.
+#[test]
+fn fmu_state_round_trip_while_a_wheel_slides() {
+    let mut p = Params::default();
+    p.solver.sliding = true;
+    round_trip_after("state-slide", &p, |inst| assert_eq!(inst.set_bool("solver.sliding", true), OK), 842, 20);
+}
+
+/// Runs an instance set up by `setup` for `before` 1 ms steps (equal to the library with
+/// `params`), serializes its state, runs `after` steps more, and checks that a fresh instance
+/// restored from the bytes runs those steps bit for bit.
+fn round_trip_after(name: &str, params: &Params, setup: impl Fn(&Inst), before: usize, after: usize) {
+    let (b, dir) = load(name);
+    let inst = Inst::new(&b, &dir, name);
+    setup(&inst);
+    inst.init();
+    let dt = 1e-3;
+    assert_bitwise(&inst.run(0.0, dt, before), &direct_run(params, dt, before));
+    let t1 = inst.get_real("time");
+    let mut s: fmi2FMUstate = null_mut();
+    assert_eq!(unsafe { b.fmi2GetFMUstate(inst.c, &mut s) }, OK);
+    let bytes = inst.serialize(s);
+    let first = inst.run(t1, dt, after);
+    let fresh_name = format!("{name}-fresh");
+    let fresh = Inst::new(&b, &dir, &fresh_name);
+    let mut s2 = fresh.restore(&bytes);
+    assert_bitwise(&fresh.run(t1, dt, after), &first);
+    assert_eq!(unsafe { b.fmi2FreeFMUstate(fresh.c, &mut s2) }, OK);
+    assert_eq!(unsafe { b.fmi2FreeFMUstate(inst.c, &mut s) }, OK);
+}
+
+/// Where the pieces of a serialized FMU state are, from its documented layout (magic 8,
+/// version 4, GUID length 4, GUID, payload length 8, payload, FNV-1a 64 of everything before),
+/// found here independently of the FMU's reader.
+pub(crate) struct Layout {
+    pub(crate) payload: usize,
+    n_fields: usize,
+}
+
+impl Layout {
+    pub(crate) fn of(bytes: &[u8]) -> Layout {
+        let glen = u32::from_le_bytes(bytes[12..16].try_into().unwrap()) as usize;
+        Layout { payload: 16 + glen + 8, n_fields: Table::new().fields.len() }
+    }
+    fn mode(&self) -> usize {
+        self.payload
+    }
+    fn terminated(&self) -> usize {
+        self.payload + 1 + 8 + 1 + 8 + 8
+    }
+    /// The 9-byte (tag, value) entry of parameter `k` of the table's fields.
+    fn param(&self, k: usize) -> usize {
+        self.terminated() + 1 + 8 * triwheel::fmi2::variables::N_INPUTS + 9 * k
+    }
+    /// The simulation's 16 doubles (time first), after its presence flag.
+    fn sim_state(&self) -> usize {
+        self.param(self.n_fields) + 1
+    }
+    /// With the built-in gait: no filter, then the dense step's flag, y0 and y1.
+    fn dense_y1(&self) -> usize {
+        self.sim_state() + 16 * 8 + 8 + 1 + 1 + 16 * 8
+    }
+}
+
+/// FNV-1a 64 written out from its definition (offset basis 0xcbf29ce484222325, prime
+/// 0x100000001b3), to recompute a crafted state's checksum as an attacker would.
+fn fnv1a_64(data: &[u8]) -> u64 {
+    data.iter().fold(0xcbf29ce484222325u64, |h, &b| (h ^ b as u64).wrapping_mul(0x100000001b3))
+}
+
+pub(crate) fn reseal(bytes: &mut [u8]) {
+    let n = bytes.len() - 8;
+    let sum = fnv1a_64(&bytes[..n]);
+    bytes[n..].copy_from_slice(&sum.to_le_bytes());
+}
+
+fn put_f64(bytes: &mut [u8], at: usize, x: f64) {
+    bytes[at..at + 8].copy_from_slice(&x.to_le_bytes());
+}
+
+fn get_f64(bytes: &[u8], at: usize) -> f64 {
+    f64::from_le_bytes(bytes[at..at + 8].try_into().unwrap())
+}
+
+fn field_index(name: &str) -> usize {
+    Table::new().fields.iter().position(|f| f.name == name).unwrap()
+}
+
+/// Defects 1 and 2: states with a recomputed checksum that no real instance can be in (mode
+/// StepInProgress or Fatal, the integrator's time far behind, a Boolean 2, ...) are refused
+/// with a reason, and the instance goes on exactly as before; the untouched state, resealed,
+/// and a crafted but possible one are accepted (so the offsets here are right).
+#[test]
+fn crafted_states_with_a_recomputed_checksum_are_refused() {
+    let (b, dir) = load("crafted");
+    let inst = Inst::new(&b, &dir, "crafted");
+    inst.init();
+    inst.run(0.0, 1e-3, 1);
+    let good = inst.state_bytes();
+    let l = Layout::of(&good);
+    assert_eq!(good[l.mode()], 2, "StepComplete");
+    let t = inst.get_real("time");
+    assert_eq!(get_f64(&good, l.sim_state()), t);
+    let k_at = l.param(field_index("contact.k")) + 1;
+    assert_eq!(get_f64(&good, k_at), 1e5);
+    let y1 = get_f64(&good, l.dense_y1());
+    assert!(y1 >= t && y1 < t + 5e-3, "dense step end {y1} at t = {t}");
+
+    let craft = |f: &dyn Fn(&mut Vec<u8>)| {
+        let mut c = good.clone();
+        f(&mut c);
+        reseal(&mut c);
+        c
+    };
+    let refused: Vec<(&str, Vec<u8>, &str)> = vec![
+        ("mode StepInProgress", craft(&|c| c[l.mode()] = 3), "StepInProgress"),
+        ("mode StepCanceled", craft(&|c| c[l.mode()] = 5), "StepCanceled"),
+        ("mode Fatal", craft(&|c| c[l.mode()] = 8), "Fatal"),
+        ("mode 200", craft(&|c| c[l.mode()] = 200), "state-machine"),
+        ("terminated = 2", craft(&|c| c[l.terminated()] = 2), "terminated flag"),
+        ("terminated in StepComplete", craft(&|c| c[l.terminated()] = 1), "terminated flag"),
+        ("time -65627 s", craft(&|c| put_f64(c, l.sim_state(), -65627.0)), "simulation time"),
+        ("dense step ending at -65627 s", craft(&|c| put_f64(c, l.dense_y1(), -65627.0)), "last step's end"),
+        ("dense step ending 1000 s ahead", craft(&|c| put_f64(c, l.dense_y1(), t + 1000.0)), "last step's end"),
+        ("position 1e300 m", craft(&|c| put_f64(c, l.sim_state() + 8, 1e300)), "platform position"),
+        ("speed 1e6 m/s", craft(&|c| put_f64(c, l.sim_state() + 8 * 11, 1e6)), "speed"),
+        ("quaternion of norm 2", craft(&|c| put_f64(c, l.sim_state() + 8 * 4, 2.0)), "quaternion"),
+        ("NaN work", craft(&|c| put_f64(c, l.sim_state() + 8 * 15, f64::NAN)), "not finite"),
+        ("contact.k = 1e12", craft(&|c| put_f64(c, k_at, 1e12)), "contact.k"),
+        (
+            "Boolean parameter 2",
+            craft(&|c| c[l.param(field_index("contact.no_adhesion")) + 1] = 2),
+            "contact.no_adhesion",
+        ),
+    ];
+    let reference = {
+        let s = inst.state_bytes();
+        let r = inst.run(t, 1e-3, 5);
+        assert_eq!(inst.try_restore(&s), OK);
+        r
+    };
+    for (what, bytes, needle) in &refused {
+        let before = messages("crafted").len();
+        assert_eq!(inst.try_restore(bytes), ERROR, "{what} accepted: {:?}", &messages("crafted")[before..]);
+        let new = &messages("crafted")[before..];
+        assert!(new.iter().any(|m| m.contains(needle)), "{what}: {new:?}");
+        assert_eq!(inst.get_real("time"), t, "{what}");
+    }
+    // The instance is unchanged: it steps as it did, Reset and FreeInstance work.
+    assert_bitwise(&inst.run(t, 1e-3, 5), &reference);
+    // Accepted: the same bytes resealed, and a different but possible ground stiffness.
+    let mut same = good.clone();
+    reseal(&mut same);
+    assert_eq!(same, good);
+    assert_eq!(inst.try_restore(&same), OK);
+    assert_eq!(inst.try_restore(&craft(&|c| put_f64(c, k_at, 2e5))), OK, "{:?}", messages("crafted"));
+    assert_eq!(inst.get_real("contact.k"), 2e5);
+    assert_eq!(inst.step(t, 1e-3), OK);
+    assert_eq!(unsafe { b.fmi2Reset(inst.c) }, OK);
+}
