@@ -11,7 +11,7 @@ from collections.abc import Iterable, Mapping
 
 import numpy as np
 
-from pinocchio_model import LEGS, LINKS, State
+from pinocchio_model import LEGS, LINKS, State, TriWheelPinocchio
 
 TOL_FOOT = 1e-9  # m
 TOL_FORCE = 1e-8  # N
@@ -64,3 +64,19 @@ def compare(
             )
     print("\n" + "\n".join(report))
     assert not failures, "\n".join(failures)
+
+
+def reference_signals(model: TriWheelPinocchio, run: Mapping[str, np.ndarray]) -> dict[str, np.ndarray]:
+    """The model's value of every compared signal (contact points, contact forces, joint
+    torques) at every output time of an FMU run, evaluated on the run's own states."""
+    n = len(run["time"])
+    ref: dict[str, np.ndarray] = {}
+    for k in range(n):
+        r = model.evaluate(state_at(run, k))
+        for a, i in enumerate(LEGS):
+            for c, ax in enumerate(AXES):
+                ref.setdefault(f"leg[{i}].foot.{ax}", np.empty(n))[k] = r.foot[a, c]
+                ref.setdefault(f"leg[{i}].contact.f{ax}", np.empty(n))[k] = r.force[a, c]
+            for b, j in enumerate(LINKS):
+                ref.setdefault(f"leg[{i}].joint[{j}].tau", np.empty(n))[k] = r.tau[a, b]
+    return ref

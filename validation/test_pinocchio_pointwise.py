@@ -18,7 +18,7 @@ from fmpy import read_model_description, simulate_fmu
 
 from make_reference import load_profile
 from pinocchio_model import LEGS, LINKS, TriWheelPinocchio, read_parameters
-from pointwise import AXES, TOL_FOOT, TOL_FORCE, TOL_TAU, compare, state_at
+from pointwise import AXES, TOL_FOOT, TOL_FORCE, TOL_TAU, compare, reference_signals, state_at
 
 STOP_TIME = 4.6
 OUTPUT_INTERVAL = 1e-3
@@ -41,17 +41,7 @@ def reference_model(fmu_path):
 @pytest.fixture(scope="session")
 def reference_values(default_run, reference_model):
     """Reference value of every compared signal at every output time (name -> array)."""
-    n = len(default_run["time"])
-    ref = {}
-    for k in range(n):
-        r = reference_model.evaluate(state_at(default_run, k))
-        for a, i in enumerate(LEGS):
-            for c, ax in enumerate(AXES):
-                ref.setdefault(f"leg[{i}].foot.{ax}", np.empty(n))[k] = r.foot[a, c]
-                ref.setdefault(f"leg[{i}].contact.f{ax}", np.empty(n))[k] = r.force[a, c]
-            for b, j in enumerate(LINKS):
-                ref.setdefault(f"leg[{i}].joint[{j}].tau", np.empty(n))[k] = r.tau[a, b]
-    return ref
+    return reference_signals(reference_model, default_run)
 
 
 def test_enough_states_with_and_without_contact(default_run, reference_values):

@@ -17,7 +17,7 @@ import pytest
 from fmpy import read_model_description, simulate_fmu
 
 from pinocchio_model import CONTACT_LAWS, LEGS, LINKS, TriWheelPinocchio, read_parameters
-from pointwise import AXES, TOL_FOOT, TOL_FORCE, TOL_TAU, compare, state_at
+from pointwise import AXES, TOL_FOOT, TOL_FORCE, TOL_TAU, compare, reference_signals
 
 SEED = 20261212
 N_RUNS = 3
@@ -78,20 +78,7 @@ def random_runs(fmu_path):
 
 @pytest.fixture(scope="session")
 def random_references(random_runs):
-    refs = []
-    for _, run, model in random_runs:
-        n = len(run["time"])
-        ref = {}
-        for k in range(n):
-            r = model.evaluate(state_at(run, k))
-            for a, i in enumerate(LEGS):
-                for c, ax in enumerate(AXES):
-                    ref.setdefault(f"leg[{i}].foot.{ax}", np.empty(n))[k] = r.foot[a, c]
-                    ref.setdefault(f"leg[{i}].contact.f{ax}", np.empty(n))[k] = r.force[a, c]
-                for b, j in enumerate(LINKS):
-                    ref.setdefault(f"leg[{i}].joint[{j}].tau", np.empty(n))[k] = r.tau[a, b]
-        refs.append(ref)
-    return refs
+    return [reference_signals(model, run) for _, run, model in random_runs]
 
 
 @pytest.fixture(scope="session")

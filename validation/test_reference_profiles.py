@@ -19,7 +19,7 @@ from fmpy import read_model_description, simulate_fmu
 
 from make_reference import GATE, GATE_DEFAULT, LAW_SETTINGS, OUTPUT_INTERVAL, SETTINGS, STOP_TIME, load_profile
 from pinocchio_model import LEGS, LINKS, TriWheelPinocchio, read_parameters
-from pointwise import AXES, compare, state_at
+from pointwise import AXES, compare, reference_signals
 
 REFERENCE_DIR = Path(__file__).resolve().parent / "reference"
 CONTACT_SETTINGS = ["contact_soft", "contact_stiff", *LAW_SETTINGS]
@@ -78,17 +78,7 @@ def test_run_matches_the_pinocchio_reference_pointwise(fmu_path, setting):
     name, start_values, _, _, run = setting
     params = read_parameters(fmu_path)
     params.update(start_values)
-    model = TriWheelPinocchio(params)
-    n = len(run["time"])
-    ref = {}
-    for k in range(n):
-        r = model.evaluate(state_at(run, k))
-        for a, i in enumerate(LEGS):
-            for c, ax in enumerate(AXES):
-                ref.setdefault(f"leg[{i}].foot.{ax}", np.empty(n))[k] = r.foot[a, c]
-                ref.setdefault(f"leg[{i}].contact.f{ax}", np.empty(n))[k] = r.force[a, c]
-            for b, j in enumerate(LINKS):
-                ref.setdefault(f"leg[{i}].joint[{j}].tau", np.empty(n))[k] = r.tau[a, b]
+    ref = reference_signals(TriWheelPinocchio(params), run)
     gate = GATE.get(name, GATE_DEFAULT)
     compare(run, ref, [f"leg[{i}].foot.{ax}" for i in LEGS for ax in AXES], gate["foot_m"], "m",
             what=f"Pinocchio ({name})")
