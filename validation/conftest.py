@@ -13,6 +13,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from study import run_study
+from study_testing import spec as study_spec
+
 ROOT = Path(__file__).resolve().parent.parent
 
 
@@ -35,7 +38,7 @@ def fmu_copy(tmp_path_factory):
     neither built nor rebuilt here. For modules that compare runs of one copy with each other
     rather than the FMU's numbers (the study tests): the model may be changed in parallel,
     and the copy cannot change under them when the FMU is rebuilt meanwhile. Such a module
-    overrides `fmu_path` with it."""
+    overrides `fmu_path` with it, or takes `study_fmu` below."""
     src = ROOT / "target" / "fmu" / "TriWheel.fmu"
     if not src.is_file():
         pytest.skip(f"{src} not built")
@@ -59,3 +62,32 @@ def cli_reference(fmu_path, tmp_path_factory):
     out = tmp_path_factory.mktemp("cli") / "reference.csv"
     run([str(ROOT / "target" / "release" / "triwheel"), "simulate", "--stop", "4.6", "--dt", "1e-3", "--out", str(out)])
     return read_csv(out)
+
+
+# ---- the study-runner tests (test_study.py, test_study_verdicts.py) ----
+
+@pytest.fixture(scope="module")
+def study_fmu(fmu_copy):
+    """A private copy of the already built FMU (conftest's fmu_copy), not fmu_path, which
+    rebuilds it: these tests compare runs of one copy with each other."""
+    return fmu_copy
+
+
+@pytest.fixture(scope="module")
+def client():
+    import dask
+    from distributed import Client, LocalCluster
+    # as run_study's own LocalCluster: a worker death surfaces at once, the driver retries
+    with dask.config.set({"distributed.scheduler.allowed-failures": 0}):
+        cluster = LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
+                               dashboard_address=None)
+    c = Client(cluster)
+    yield c
+    c.close()
+    cluster.close()
+
+
+@pytest.fixture(scope="module")
+def grid(study_fmu, client, tmp_path_factory):
+    out = tmp_path_factory.mktemp("study") / "grid"
+    return run_study(study_spec(study_fmu), scheduler=client, out=out, progress=False), out
