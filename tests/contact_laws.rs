@@ -46,6 +46,20 @@ fn every_law_settles_where_its_closed_form_says() {
 /// x - ln(1 + x) = const: the exit speed solves x_o - ln(1 + x_o) = x_i - ln(1 + x_i) with
 /// x_o in (-1, 0), whatever m, k and n. A point mass dropped on the law (RK4, no gravity during
 /// the impact) must leave at that speed.
+/// The restitution the phase-plane integral below gives for damping alpha and entry speed v:
+/// x_o in (-1, 0) with x_o - ln(1 + x_o) = x_i - ln(1 + x_i), x = 3/2 alpha v, found by
+/// bisection (g decreases from infinity to 0 on that interval); e = -x_o / x_i.
+fn hunt_crossley_restitution(alpha: f64, v: f64) -> f64 {
+    let xi = 1.5 * alpha * v;
+    let g = |x: f64| x - (1.0 + x).ln();
+    let (mut lo, mut hi) = (-1.0 + 1e-15, 0.0);
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if g(mid) > g(xi) { lo = mid } else { hi = mid }
+    }
+    -0.5 * (lo + hi) / xi
+}
+
 #[test]
 fn hunt_crossley_restitution_matches_its_phase_plane_integral() {
     for (n, alpha, v_in, mass, k) in [(1.5, 0.5, 0.4, 1.7, 1e5), (1.5, 32.0, 0.05, 0.2, 3e6), (1.0, 2.0, 0.3, 5.0, 1e4)]
@@ -56,16 +70,7 @@ fn hunt_crossley_restitution_matches_its_phase_plane_integral() {
         p.contact.k = k;
         p.contact.c1 = 0.0;
         p.contact.c2 = 0.0;
-        let b = 1.5 * alpha;
-        let xi = b * v_in;
-        let g = |x: f64| x - (1.0 + x).ln();
-        // Bisection for x_o in (-1, 0): g decreases from infinity to 0 there.
-        let (mut lo, mut hi) = (-1.0 + 1e-15, 0.0);
-        for _ in 0..200 {
-            let mid = 0.5 * (lo + hi);
-            if g(mid) > g(xi) { lo = mid } else { hi = mid }
-        }
-        let e_closed = -0.5 * (lo + hi) / xi;
+        let e_closed = hunt_crossley_restitution(alpha, v_in);
 
         // The impact: height z (< 0 pressing), vertical speed w, force from the FMU's law.
         let force = |z: f64, w: f64| -> f64 {
@@ -265,15 +270,7 @@ fn the_platform_dropped_on_one_wheel_rebounds_at_hunt_crossleys_restitution() {
         assert!((0..3).filter(|&i| i != low).all(|i| !d.feet[i].contact.active), "another wheel touched");
     }
     let (vi, vo) = (-before.expect("fell"), after.expect("left the ground"));
-    let b = 1.5 * p.contact.hc_damping;
-    let g = |x: f64| x - (1.0 + x).ln();
-    let xi = b * vi;
-    let (mut lo, mut hi) = (-1.0 + 1e-15, 0.0);
-    for _ in 0..200 {
-        let mid = 0.5 * (lo + hi);
-        if g(mid) > g(xi) { lo = mid } else { hi = mid }
-    }
-    let e_closed = -0.5 * (lo + hi) / xi;
+    let e_closed = hunt_crossley_restitution(p.contact.hc_damping, vi);
     let e = vo / vi;
     assert!(
         (e - e_closed).abs() < 2e-3,
