@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TriWheel" guid="{65de5efd-94f4-ada4-07bd-8708833e341c}" description="Walking-mode dynamics of a three-point wheel-legged robot (Antonov &amp; Vorotnikov 2017): prescribed joint motion from a built-in gait, body/foot pose targets or joint-angle targets, floating-base Newton-Euler dynamics with penalty ground contact; outputs joint load torques, platform motion, contact forces and energies." version="0.1.0" license="MIT OR Apache-2.0" generationTool="triwheel 0.1.0 (src/fmi2)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TriWheel" guid="{1247e35b-abae-7bde-7b6e-ba652a84d265}" description="Walking-mode dynamics of a three-point wheel-legged robot (Antonov &amp; Vorotnikov 2017): prescribed joint motion from a built-in gait, body/foot pose targets or joint-angle targets, floating-base Newton-Euler dynamics with penalty ground contact; outputs joint load torques, platform motion, contact forces and energies." version="0.1.0" license="MIT OR Apache-2.0" generationTool="triwheel 0.1.0 (src/fmi2)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TriWheel" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -610,16 +610,22 @@
     <ScalarVariable name="solver.atol_velocity" valueReference="171" description="Absolute tolerance of the platform&apos;s velocities (m/s, rad/s); 0: solver.atol. 1e-6 takes a third of the right-hand sides on the default ground (torque error 2e-4 N m) but lets the power balance drift to 3e-5 of the integral of |P|" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="0.1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.max_step" valueReference="172" description="Largest internal step of the adaptive integrators" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.atol_force" valueReference="172" description="Absolute tolerance of the platform&apos;s velocities in force units: unless solver.atol_velocity is set they are held to atol_force / c, c the larger of contact.c1 and contact.c2 (6.3e-7 m/s on the default ground); 0: solver.atol" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" min="0" max="1000" start="0.0005"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.energy_tol" valueReference="173" description="ROS34PW2: largest energy-balance defect of one step (kinetic + potential change minus the work of actuators and ground) per unit of its length; 0: not controlled" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="W" min="0" max="1000" start="0.0001"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.max_step" valueReference="174" description="Largest internal step of the adaptive integrators" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="1e-7" max="1" start="0.005"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.min_step" valueReference="173" description="Smallest internal step before the adaptive integrators fail" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.min_step" valueReference="175" description="Smallest internal step before the adaptive integrators fail" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="1e-16" max="0.001" start="1e-13"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.switch_step" valueReference="174" description="Longest step the Rosenbrock triple (also ROS34PW2&apos;s steps at grazing feet) accepts across a contact switch whatever its error estimate (0: never)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.switch_step" valueReference="176" description="Longest step the Rosenbrock triple (also ROS34PW2&apos;s steps at grazing feet) accepts across a contact switch whatever its error estimate (0: never)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" max="1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.fixed_step" valueReference="175" description="Step of the fixed-step RK4 integrator" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.fixed_step" valueReference="177" description="Step of the fixed-step RK4 integrator" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="1e-7" max="0.01" start="0.0001"/>
     </ScalarVariable>
     <ScalarVariable name="solver.dense_output" valueReference="1" description="Step past output times and interpolate the outputs there (Rosenbrock with the built-in gait; false: land on every output time)" causality="parameter" variability="fixed" initial="exact">
@@ -631,331 +637,331 @@
     <ScalarVariable name="solver.settle" valueReference="3" description="Start from the static equilibrium on the ground" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="input.body.x" valueReference="176" description="Target platform origin x, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
+    <ScalarVariable name="input.body.x" valueReference="178" description="Target platform origin x, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
       <Real unit="m" min="-10000" max="10000" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="input.body.y" valueReference="177" description="Target platform origin y, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
+    <ScalarVariable name="input.body.y" valueReference="179" description="Target platform origin y, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
       <Real unit="m" min="-10000" max="10000" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="input.body.z" valueReference="178" description="Target platform origin z, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
+    <ScalarVariable name="input.body.z" valueReference="180" description="Target platform origin z, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
       <Real unit="m" min="-10000" max="10000" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="input.body.roll" valueReference="179" description="Target platform roll (Z-Y&apos;-X&apos;&apos; Euler angles); used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
+    <ScalarVariable name="input.body.roll" valueReference="181" description="Target platform roll (Z-Y&apos;-X&apos;&apos; Euler angles); used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
       <Real unit="rad" min="-12.566370614359172" max="12.566370614359172" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="input.body.pitch" valueReference="180" description="Target platform pitch (Z-Y&apos;-X&apos;&apos; Euler angles); used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
+    <ScalarVariable name="input.body.pitch" valueReference="182" description="Target platform pitch (Z-Y&apos;-X&apos;&apos; Euler angles); used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
       <Real unit="rad" min="-12.566370614359172" max="12.566370614359172" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="input.body.yaw" valueReference="181" description="Target platform yaw (Z-Y&apos;-X&apos;&apos; Euler angles); used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
+    <ScalarVariable name="input.body.yaw" valueReference="183" description="Target platform yaw (Z-Y&apos;-X&apos;&apos; Euler angles); used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
       <Real unit="rad" min="-12.566370614359172" max="12.566370614359172" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="input.foot[1].x" valueReference="182" description="Target contact point of the rear foot, x, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
+    <ScalarVariable name="input.foot[1].x" valueReference="184" description="Target contact point of the rear foot, x, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
       <Real unit="m" min="-10000" max="10000" start="-0.22"/>
     </ScalarVariable>
-    <ScalarVariable name="input.foot[1].y" valueReference="183" description="Target contact point of the rear foot, y, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
+    <ScalarVariable name="input.foot[1].y" valueReference="185" description="Target contact point of the rear foot, y, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
       <Real unit="m" min="-10000" max="10000" start="2.694222958124177e-17"/>
     </ScalarVariable>
-    <ScalarVariable name="input.foot[1].z" valueReference="184" description="Target contact point of the rear foot, z, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
+    <ScalarVariable name="input.foot[1].z" valueReference="186" description="Target contact point of the rear foot, z, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
       <Real unit="m" min="-10000" max="10000" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="input.foot[2].x" valueReference="185" description="Target contact point of the left foot, x, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
+    <ScalarVariable name="input.foot[2].x" valueReference="187" description="Target contact point of the left foot, x, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
       <Real unit="m" min="-10000" max="10000" start="0.11000000000000003"/>
     </ScalarVariable>
-    <ScalarVariable name="input.foot[2].y" valueReference="186" description="Target contact point of the left foot, y, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
+    <ScalarVariable name="input.foot[2].y" valueReference="188" description="Target contact point of the left foot, y, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
       <Real unit="m" min="-10000" max="10000" start="0.1905255888325765"/>
     </ScalarVariable>
-    <ScalarVariable name="input.foot[2].z" valueReference="187" description="Target contact point of the left foot, z, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
+    <ScalarVariable name="input.foot[2].z" valueReference="189" description="Target contact point of the left foot, z, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
       <Real unit="m" min="-10000" max="10000" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="input.foot[3].x" valueReference="188" description="Target contact point of the right foot, x, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
+    <ScalarVariable name="input.foot[3].x" valueReference="190" description="Target contact point of the right foot, x, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
       <Real unit="m" min="-10000" max="10000" start="0.11000000000000003"/>
     </ScalarVariable>
-    <ScalarVariable name="input.foot[3].y" valueReference="189" description="Target contact point of the right foot, y, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
+    <ScalarVariable name="input.foot[3].y" valueReference="191" description="Target contact point of the right foot, y, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
       <Real unit="m" min="-10000" max="10000" start="-0.1905255888325765"/>
     </ScalarVariable>
-    <ScalarVariable name="input.foot[3].z" valueReference="190" description="Target contact point of the right foot, z, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
+    <ScalarVariable name="input.foot[3].z" valueReference="192" description="Target contact point of the right foot, z, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
       <Real unit="m" min="-10000" max="10000" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="input.leg[1].q[1]" valueReference="191" description="Target angle of joint 1 of the rear leg; used only when input.source = 2 (joint_angles), through the target filter" causality="input" variability="continuous">
+    <ScalarVariable name="input.leg[1].q[1]" valueReference="193" description="Target angle of joint 1 of the rear leg; used only when input.source = 2 (joint_angles), through the target filter" causality="input" variability="continuous">
       <Real unit="rad" min="-12.566370614359172" max="12.566370614359172" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="input.leg[1].q[2]" valueReference="192" description="Target angle of joint 2 of the rear leg; used only when input.source = 2 (joint_angles), through the target filter" causality="input" variability="continuous">
+    <ScalarVariable name="input.leg[1].q[2]" valueReference="194" description="Target angle of joint 2 of the rear leg; used only when input.source = 2 (joint_angles), through the target filter" causality="input" variability="continuous">
       <Real unit="rad" min="-12.566370614359172" max="12.566370614359172" start="0.4392476234705716"/>
     </ScalarVariable>
-    <ScalarVariable name="input.leg[1].q[3]" valueReference="193" description="Target angle of joint 3 of the rear leg; used only when input.source = 2 (joint_angles), through the target filter" causality="input" variability="continuous">
+    <ScalarVariable name="input.leg[1].q[3]" valueReference="195" description="Target angle of joint 3 of the rear leg; used only when input.source = 2 (joint_angles), through the target filter" causality="input" variability="continuous">
       <Real unit="rad" min="-12.566370614359172" max="12.566370614359172" start="-2.641999992547639"/>
     </ScalarVariable>
-    <ScalarVariable name="input.leg[2].q[1]" valueReference="194" description="Target angle of joint 1 of the left leg; used only when input.source = 2 (joint_angles), through the target filter" causality="input" variability="continuous">
+    <ScalarVariable name="input.leg[2].q[1]" valueReference="196" description="Target angle of joint 1 of the left leg; used only when input.source = 2 (joint_angles), through the target filter" causality="input" variability="continuous">
       <Real unit="rad" min="-12.566370614359172" max="12.566370614359172" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="input.leg[2].q[2]" valueReference="195" description="Target angle of joint 2 of the left leg; used only when input.source = 2 (joint_angles), through the target filter" causality="input" variability="continuous">
+    <ScalarVariable name="input.leg[2].q[2]" valueReference="197" description="Target angle of joint 2 of the left leg; used only when input.source = 2 (joint_angles), through the target filter" causality="input" variability="continuous">
       <Real unit="rad" min="-12.566370614359172" max="12.566370614359172" start="0.4392476234705718"/>
     </ScalarVariable>
-    <ScalarVariable name="input.leg[2].q[3]" valueReference="196" description="Target angle of joint 3 of the left leg; used only when input.source = 2 (joint_angles), through the target filter" causality="input" variability="continuous">
+    <ScalarVariable name="input.leg[2].q[3]" valueReference="198" description="Target angle of joint 3 of the left leg; used only when input.source = 2 (joint_angles), through the target filter" causality="input" variability="continuous">
       <Real unit="rad" min="-12.566370614359172" max="12.566370614359172" start="-2.641999992547639"/>
     </ScalarVariable>
-    <ScalarVariable name="input.leg[3].q[1]" valueReference="197" description="Target angle of joint 1 of the right leg; used only when input.source = 2 (joint_angles), through the target filter" causality="input" variability="continuous">
+    <ScalarVariable name="input.leg[3].q[1]" valueReference="199" description="Target angle of joint 1 of the right leg; used only when input.source = 2 (joint_angles), through the target filter" causality="input" variability="continuous">
       <Real unit="rad" min="-12.566370614359172" max="12.566370614359172" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="input.leg[3].q[2]" valueReference="198" description="Target angle of joint 2 of the right leg; used only when input.source = 2 (joint_angles), through the target filter" causality="input" variability="continuous">
+    <ScalarVariable name="input.leg[3].q[2]" valueReference="200" description="Target angle of joint 2 of the right leg; used only when input.source = 2 (joint_angles), through the target filter" causality="input" variability="continuous">
       <Real unit="rad" min="-12.566370614359172" max="12.566370614359172" start="0.4392476234705718"/>
     </ScalarVariable>
-    <ScalarVariable name="input.leg[3].q[3]" valueReference="199" description="Target angle of joint 3 of the right leg; used only when input.source = 2 (joint_angles), through the target filter" causality="input" variability="continuous">
+    <ScalarVariable name="input.leg[3].q[3]" valueReference="201" description="Target angle of joint 3 of the right leg; used only when input.source = 2 (joint_angles), through the target filter" causality="input" variability="continuous">
       <Real unit="rad" min="-12.566370614359172" max="12.566370614359172" start="-2.641999992547639"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].joint[1].q" valueReference="200" description="Angle of the upper (joint 1, about the platform vertical) joint of the rear leg (continuous, not wrapped)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].joint[1].q" valueReference="202" description="Angle of the upper (joint 1, about the platform vertical) joint of the rear leg (continuous, not wrapped)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].joint[1].qd" valueReference="201" description="Angular velocity of the upper (joint 1, about the platform vertical) joint of the rear leg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].joint[1].qd" valueReference="203" description="Angular velocity of the upper (joint 1, about the platform vertical) joint of the rear leg" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].joint[1].qdd" valueReference="202" description="Angular acceleration of the upper (joint 1, about the platform vertical) joint of the rear leg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].joint[1].qdd" valueReference="204" description="Angular acceleration of the upper (joint 1, about the platform vertical) joint of the rear leg" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].joint[1].tau" valueReference="203" description="Load torque the actuator of the upper (joint 1, about the platform vertical) joint of the rear leg must provide (eq. 6)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].joint[1].tau" valueReference="205" description="Load torque the actuator of the upper (joint 1, about the platform vertical) joint of the rear leg must provide (eq. 6)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].joint[2].q" valueReference="204" description="Angle of the middle (joint 2) joint of the rear leg (continuous, not wrapped)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].joint[2].q" valueReference="206" description="Angle of the middle (joint 2) joint of the rear leg (continuous, not wrapped)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].joint[2].qd" valueReference="205" description="Angular velocity of the middle (joint 2) joint of the rear leg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].joint[2].qd" valueReference="207" description="Angular velocity of the middle (joint 2) joint of the rear leg" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].joint[2].qdd" valueReference="206" description="Angular acceleration of the middle (joint 2) joint of the rear leg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].joint[2].qdd" valueReference="208" description="Angular acceleration of the middle (joint 2) joint of the rear leg" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].joint[2].tau" valueReference="207" description="Load torque the actuator of the middle (joint 2) joint of the rear leg must provide (eq. 6)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].joint[2].tau" valueReference="209" description="Load torque the actuator of the middle (joint 2) joint of the rear leg must provide (eq. 6)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].joint[3].q" valueReference="208" description="Angle of the lower (joint 3) joint of the rear leg (continuous, not wrapped)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].joint[3].q" valueReference="210" description="Angle of the lower (joint 3) joint of the rear leg (continuous, not wrapped)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].joint[3].qd" valueReference="209" description="Angular velocity of the lower (joint 3) joint of the rear leg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].joint[3].qd" valueReference="211" description="Angular velocity of the lower (joint 3) joint of the rear leg" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].joint[3].qdd" valueReference="210" description="Angular acceleration of the lower (joint 3) joint of the rear leg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].joint[3].qdd" valueReference="212" description="Angular acceleration of the lower (joint 3) joint of the rear leg" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].joint[3].tau" valueReference="211" description="Load torque the actuator of the lower (joint 3) joint of the rear leg must provide (eq. 6)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].joint[3].tau" valueReference="213" description="Load torque the actuator of the lower (joint 3) joint of the rear leg must provide (eq. 6)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].joint[1].q" valueReference="212" description="Angle of the upper (joint 1, about the platform vertical) joint of the left leg (continuous, not wrapped)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].joint[1].q" valueReference="214" description="Angle of the upper (joint 1, about the platform vertical) joint of the left leg (continuous, not wrapped)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].joint[1].qd" valueReference="213" description="Angular velocity of the upper (joint 1, about the platform vertical) joint of the left leg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].joint[1].qd" valueReference="215" description="Angular velocity of the upper (joint 1, about the platform vertical) joint of the left leg" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].joint[1].qdd" valueReference="214" description="Angular acceleration of the upper (joint 1, about the platform vertical) joint of the left leg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].joint[1].qdd" valueReference="216" description="Angular acceleration of the upper (joint 1, about the platform vertical) joint of the left leg" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].joint[1].tau" valueReference="215" description="Load torque the actuator of the upper (joint 1, about the platform vertical) joint of the left leg must provide (eq. 6)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].joint[1].tau" valueReference="217" description="Load torque the actuator of the upper (joint 1, about the platform vertical) joint of the left leg must provide (eq. 6)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].joint[2].q" valueReference="216" description="Angle of the middle (joint 2) joint of the left leg (continuous, not wrapped)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].joint[2].q" valueReference="218" description="Angle of the middle (joint 2) joint of the left leg (continuous, not wrapped)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].joint[2].qd" valueReference="217" description="Angular velocity of the middle (joint 2) joint of the left leg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].joint[2].qd" valueReference="219" description="Angular velocity of the middle (joint 2) joint of the left leg" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].joint[2].qdd" valueReference="218" description="Angular acceleration of the middle (joint 2) joint of the left leg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].joint[2].qdd" valueReference="220" description="Angular acceleration of the middle (joint 2) joint of the left leg" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].joint[2].tau" valueReference="219" description="Load torque the actuator of the middle (joint 2) joint of the left leg must provide (eq. 6)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].joint[2].tau" valueReference="221" description="Load torque the actuator of the middle (joint 2) joint of the left leg must provide (eq. 6)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].joint[3].q" valueReference="220" description="Angle of the lower (joint 3) joint of the left leg (continuous, not wrapped)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].joint[3].q" valueReference="222" description="Angle of the lower (joint 3) joint of the left leg (continuous, not wrapped)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].joint[3].qd" valueReference="221" description="Angular velocity of the lower (joint 3) joint of the left leg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].joint[3].qd" valueReference="223" description="Angular velocity of the lower (joint 3) joint of the left leg" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].joint[3].qdd" valueReference="222" description="Angular acceleration of the lower (joint 3) joint of the left leg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].joint[3].qdd" valueReference="224" description="Angular acceleration of the lower (joint 3) joint of the left leg" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].joint[3].tau" valueReference="223" description="Load torque the actuator of the lower (joint 3) joint of the left leg must provide (eq. 6)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].joint[3].tau" valueReference="225" description="Load torque the actuator of the lower (joint 3) joint of the left leg must provide (eq. 6)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].joint[1].q" valueReference="224" description="Angle of the upper (joint 1, about the platform vertical) joint of the right leg (continuous, not wrapped)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].joint[1].q" valueReference="226" description="Angle of the upper (joint 1, about the platform vertical) joint of the right leg (continuous, not wrapped)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].joint[1].qd" valueReference="225" description="Angular velocity of the upper (joint 1, about the platform vertical) joint of the right leg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].joint[1].qd" valueReference="227" description="Angular velocity of the upper (joint 1, about the platform vertical) joint of the right leg" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].joint[1].qdd" valueReference="226" description="Angular acceleration of the upper (joint 1, about the platform vertical) joint of the right leg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].joint[1].qdd" valueReference="228" description="Angular acceleration of the upper (joint 1, about the platform vertical) joint of the right leg" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].joint[1].tau" valueReference="227" description="Load torque the actuator of the upper (joint 1, about the platform vertical) joint of the right leg must provide (eq. 6)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].joint[1].tau" valueReference="229" description="Load torque the actuator of the upper (joint 1, about the platform vertical) joint of the right leg must provide (eq. 6)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].joint[2].q" valueReference="228" description="Angle of the middle (joint 2) joint of the right leg (continuous, not wrapped)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].joint[2].q" valueReference="230" description="Angle of the middle (joint 2) joint of the right leg (continuous, not wrapped)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].joint[2].qd" valueReference="229" description="Angular velocity of the middle (joint 2) joint of the right leg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].joint[2].qd" valueReference="231" description="Angular velocity of the middle (joint 2) joint of the right leg" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].joint[2].qdd" valueReference="230" description="Angular acceleration of the middle (joint 2) joint of the right leg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].joint[2].qdd" valueReference="232" description="Angular acceleration of the middle (joint 2) joint of the right leg" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].joint[2].tau" valueReference="231" description="Load torque the actuator of the middle (joint 2) joint of the right leg must provide (eq. 6)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].joint[2].tau" valueReference="233" description="Load torque the actuator of the middle (joint 2) joint of the right leg must provide (eq. 6)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].joint[3].q" valueReference="232" description="Angle of the lower (joint 3) joint of the right leg (continuous, not wrapped)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].joint[3].q" valueReference="234" description="Angle of the lower (joint 3) joint of the right leg (continuous, not wrapped)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].joint[3].qd" valueReference="233" description="Angular velocity of the lower (joint 3) joint of the right leg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].joint[3].qd" valueReference="235" description="Angular velocity of the lower (joint 3) joint of the right leg" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].joint[3].qdd" valueReference="234" description="Angular acceleration of the lower (joint 3) joint of the right leg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].joint[3].qdd" valueReference="236" description="Angular acceleration of the lower (joint 3) joint of the right leg" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].joint[3].tau" valueReference="235" description="Load torque the actuator of the lower (joint 3) joint of the right leg must provide (eq. 6)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].joint[3].tau" valueReference="237" description="Load torque the actuator of the lower (joint 3) joint of the right leg must provide (eq. 6)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="body.x" valueReference="236" description="Platform origin x, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.x" valueReference="238" description="Platform origin x, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="body.y" valueReference="237" description="Platform origin y, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.y" valueReference="239" description="Platform origin y, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="body.z" valueReference="238" description="Platform origin z, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.z" valueReference="240" description="Platform origin z, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="body.roll" valueReference="239" description="Platform roll psi (Z-Y&apos;-X&apos;&apos; Euler angles)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.roll" valueReference="241" description="Platform roll psi (Z-Y&apos;-X&apos;&apos; Euler angles)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="body.pitch" valueReference="240" description="Platform pitch theta (Z-Y&apos;-X&apos;&apos; Euler angles)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.pitch" valueReference="242" description="Platform pitch theta (Z-Y&apos;-X&apos;&apos; Euler angles)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="body.yaw" valueReference="241" description="Platform yaw phi (Z-Y&apos;-X&apos;&apos; Euler angles)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.yaw" valueReference="243" description="Platform yaw phi (Z-Y&apos;-X&apos;&apos; Euler angles)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="body.vx" valueReference="242" description="Platform origin velocity x, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.vx" valueReference="244" description="Platform origin velocity x, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="body.vy" valueReference="243" description="Platform origin velocity y, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.vy" valueReference="245" description="Platform origin velocity y, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="body.vz" valueReference="244" description="Platform origin velocity z, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.vz" valueReference="246" description="Platform origin velocity z, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="body.wx" valueReference="245" description="Platform angular velocity x, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.wx" valueReference="247" description="Platform angular velocity x, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="body.wy" valueReference="246" description="Platform angular velocity y, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.wy" valueReference="248" description="Platform angular velocity y, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="body.wz" valueReference="247" description="Platform angular velocity z, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.wz" valueReference="249" description="Platform angular velocity z, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].foot.x" valueReference="248" description="Contact point (lowest wheel-rim point) of the rear leg, x, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].foot.x" valueReference="250" description="Contact point (lowest wheel-rim point) of the rear leg, x, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].foot.y" valueReference="249" description="Contact point (lowest wheel-rim point) of the rear leg, y, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].foot.y" valueReference="251" description="Contact point (lowest wheel-rim point) of the rear leg, y, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].foot.z" valueReference="250" description="Contact point (lowest wheel-rim point) of the rear leg, z, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].foot.z" valueReference="252" description="Contact point (lowest wheel-rim point) of the rear leg, z, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].contact.fx" valueReference="251" description="Ground force on the rear wheel, x, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].contact.fx" valueReference="253" description="Ground force on the rear wheel, x, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].contact.fy" valueReference="252" description="Ground force on the rear wheel, y, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].contact.fy" valueReference="254" description="Ground force on the rear wheel, y, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].contact.fz" valueReference="253" description="Ground force on the rear wheel, z, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].contact.fz" valueReference="255" description="Ground force on the rear wheel, z, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].foot.x" valueReference="254" description="Contact point (lowest wheel-rim point) of the left leg, x, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].foot.x" valueReference="256" description="Contact point (lowest wheel-rim point) of the left leg, x, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].foot.y" valueReference="255" description="Contact point (lowest wheel-rim point) of the left leg, y, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].foot.y" valueReference="257" description="Contact point (lowest wheel-rim point) of the left leg, y, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].foot.z" valueReference="256" description="Contact point (lowest wheel-rim point) of the left leg, z, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].foot.z" valueReference="258" description="Contact point (lowest wheel-rim point) of the left leg, z, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].contact.fx" valueReference="257" description="Ground force on the left wheel, x, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].contact.fx" valueReference="259" description="Ground force on the left wheel, x, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].contact.fy" valueReference="258" description="Ground force on the left wheel, y, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].contact.fy" valueReference="260" description="Ground force on the left wheel, y, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].contact.fz" valueReference="259" description="Ground force on the left wheel, z, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].contact.fz" valueReference="261" description="Ground force on the left wheel, z, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].foot.x" valueReference="260" description="Contact point (lowest wheel-rim point) of the right leg, x, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].foot.x" valueReference="262" description="Contact point (lowest wheel-rim point) of the right leg, x, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].foot.y" valueReference="261" description="Contact point (lowest wheel-rim point) of the right leg, y, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].foot.y" valueReference="263" description="Contact point (lowest wheel-rim point) of the right leg, y, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].foot.z" valueReference="262" description="Contact point (lowest wheel-rim point) of the right leg, z, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].foot.z" valueReference="264" description="Contact point (lowest wheel-rim point) of the right leg, z, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].contact.fx" valueReference="263" description="Ground force on the right wheel, x, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].contact.fx" valueReference="265" description="Ground force on the right wheel, x, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].contact.fy" valueReference="264" description="Ground force on the right wheel, y, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].contact.fy" valueReference="266" description="Ground force on the right wheel, y, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].contact.fz" valueReference="265" description="Ground force on the right wheel, z, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].contact.fz" valueReference="267" description="Ground force on the right wheel, z, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].contact.penetration" valueReference="266" description="Depth of the rear contact point below the ground (0 when above)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].contact.penetration" valueReference="268" description="Depth of the rear contact point below the ground (0 when above)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].contact.slip" valueReference="267" description="Horizontal speed of the rear contact point" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].contact.slip" valueReference="269" description="Horizontal speed of the rear contact point" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].contact.penetration" valueReference="268" description="Depth of the left contact point below the ground (0 when above)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].contact.penetration" valueReference="270" description="Depth of the left contact point below the ground (0 when above)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].contact.slip" valueReference="269" description="Horizontal speed of the left contact point" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].contact.slip" valueReference="271" description="Horizontal speed of the left contact point" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].contact.penetration" valueReference="270" description="Depth of the right contact point below the ground (0 when above)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].contact.penetration" valueReference="272" description="Depth of the right contact point below the ground (0 when above)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].contact.slip" valueReference="271" description="Horizontal speed of the right contact point" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].contact.slip" valueReference="273" description="Horizontal speed of the right contact point" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="s12" valueReference="272" description="Distance between the contact points of the rear and left feet" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="s12" valueReference="274" description="Distance between the contact points of the rear and left feet" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="s13" valueReference="273" description="Distance between the contact points of the rear and right feet" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="s13" valueReference="275" description="Distance between the contact points of the rear and right feet" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="com.x" valueReference="274" description="Centre of mass of the whole robot, x, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="com.x" valueReference="276" description="Centre of mass of the whole robot, x, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="com.y" valueReference="275" description="Centre of mass of the whole robot, y, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="com.y" valueReference="277" description="Centre of mass of the whole robot, y, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="com.z" valueReference="276" description="Centre of mass of the whole robot, z, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="com.z" valueReference="278" description="Centre of mass of the whole robot, z, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.kinetic" valueReference="277" description="Kinetic energy of the whole robot" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.kinetic" valueReference="279" description="Kinetic energy of the whole robot" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.potential" valueReference="278" description="Gravitational potential energy (zero at z = 0)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.potential" valueReference="280" description="Gravitational potential energy (zero at z = 0)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.contact" valueReference="279" description="Energy stored in the ground, the law&apos;s elastic potential summed over the feet (k z^2 / 2; Hunt-Crossley k delta^(n+1) / (n+1))" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.contact" valueReference="281" description="Energy stored in the ground, the law&apos;s elastic potential summed over the feet (k z^2 / 2; Hunt-Crossley k delta^(n+1) / (n+1))" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="power.actuators" valueReference="280" description="Sum of tau * qd over the nine joints" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="power.actuators" valueReference="282" description="Sum of tau * qd over the nine joints" causality="output" variability="continuous" initial="calculated">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="power.contact" valueReference="281" description="Sum of F . v over the contact points" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="power.contact" valueReference="283" description="Sum of F . v over the contact points" causality="output" variability="continuous" initial="calculated">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="work.actuators" valueReference="282" description="Time integral of power.actuators since the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="work.actuators" valueReference="284" description="Time integral of power.actuators since the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="work.contact" valueReference="283" description="Time integral of power.contact since the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="work.contact" valueReference="285" description="Time integral of power.contact since the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="gait.phase" valueReference="284" description="Fraction of the current walking cycle (0 after the last cycle)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="gait.phase" valueReference="286" description="Fraction of the current walking cycle (0 after the last cycle)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
     <ScalarVariable name="gait.swing_leg" valueReference="8" description="Leg in swing in the plan (1 rear, 2 left, 3 right; 0 when all stand)" causality="output" variability="discrete" initial="calculated">
@@ -973,44 +979,42 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="213" dependencies=""/>
-      <Unknown index="214" dependencies=""/>
-      <Unknown index="215" dependencies="189 190 191 192 193 194 195 196 197 204"/>
-      <Unknown index="216" dependencies="189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212"/>
-      <Unknown index="217" dependencies=""/>
-      <Unknown index="218" dependencies=""/>
-      <Unknown index="219" dependencies="189 190 191 192 193 194 195 196 197 205"/>
-      <Unknown index="220" dependencies="189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212"/>
-      <Unknown index="221" dependencies=""/>
-      <Unknown index="222" dependencies=""/>
-      <Unknown index="223" dependencies="189 190 191 192 193 194 195 196 197 206"/>
-      <Unknown index="224" dependencies="189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212"/>
-      <Unknown index="225" dependencies=""/>
-      <Unknown index="226" dependencies=""/>
-      <Unknown index="227" dependencies="189 190 191 192 193 194 198 199 200 207"/>
-      <Unknown index="228" dependencies="189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212"/>
-      <Unknown index="229" dependencies=""/>
-      <Unknown index="230" dependencies=""/>
-      <Unknown index="231" dependencies="189 190 191 192 193 194 198 199 200 208"/>
-      <Unknown index="232" dependencies="189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212"/>
-      <Unknown index="233" dependencies=""/>
-      <Unknown index="234" dependencies=""/>
-      <Unknown index="235" dependencies="189 190 191 192 193 194 198 199 200 209"/>
-      <Unknown index="236" dependencies="189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212"/>
-      <Unknown index="237" dependencies=""/>
-      <Unknown index="238" dependencies=""/>
-      <Unknown index="239" dependencies="189 190 191 192 193 194 201 202 203 210"/>
-      <Unknown index="240" dependencies="189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212"/>
-      <Unknown index="241" dependencies=""/>
-      <Unknown index="242" dependencies=""/>
-      <Unknown index="243" dependencies="189 190 191 192 193 194 201 202 203 211"/>
-      <Unknown index="244" dependencies="189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212"/>
-      <Unknown index="245" dependencies=""/>
-      <Unknown index="246" dependencies=""/>
-      <Unknown index="247" dependencies="189 190 191 192 193 194 201 202 203 212"/>
-      <Unknown index="248" dependencies="189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212"/>
-      <Unknown index="249" dependencies=""/>
-      <Unknown index="250" dependencies=""/>
+      <Unknown index="215" dependencies=""/>
+      <Unknown index="216" dependencies=""/>
+      <Unknown index="217" dependencies="191 192 193 194 195 196 197 198 199 206"/>
+      <Unknown index="218" dependencies="191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214"/>
+      <Unknown index="219" dependencies=""/>
+      <Unknown index="220" dependencies=""/>
+      <Unknown index="221" dependencies="191 192 193 194 195 196 197 198 199 207"/>
+      <Unknown index="222" dependencies="191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214"/>
+      <Unknown index="223" dependencies=""/>
+      <Unknown index="224" dependencies=""/>
+      <Unknown index="225" dependencies="191 192 193 194 195 196 197 198 199 208"/>
+      <Unknown index="226" dependencies="191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214"/>
+      <Unknown index="227" dependencies=""/>
+      <Unknown index="228" dependencies=""/>
+      <Unknown index="229" dependencies="191 192 193 194 195 196 200 201 202 209"/>
+      <Unknown index="230" dependencies="191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214"/>
+      <Unknown index="231" dependencies=""/>
+      <Unknown index="232" dependencies=""/>
+      <Unknown index="233" dependencies="191 192 193 194 195 196 200 201 202 210"/>
+      <Unknown index="234" dependencies="191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214"/>
+      <Unknown index="235" dependencies=""/>
+      <Unknown index="236" dependencies=""/>
+      <Unknown index="237" dependencies="191 192 193 194 195 196 200 201 202 211"/>
+      <Unknown index="238" dependencies="191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214"/>
+      <Unknown index="239" dependencies=""/>
+      <Unknown index="240" dependencies=""/>
+      <Unknown index="241" dependencies="191 192 193 194 195 196 203 204 205 212"/>
+      <Unknown index="242" dependencies="191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214"/>
+      <Unknown index="243" dependencies=""/>
+      <Unknown index="244" dependencies=""/>
+      <Unknown index="245" dependencies="191 192 193 194 195 196 203 204 205 213"/>
+      <Unknown index="246" dependencies="191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214"/>
+      <Unknown index="247" dependencies=""/>
+      <Unknown index="248" dependencies=""/>
+      <Unknown index="249" dependencies="191 192 193 194 195 196 203 204 205 214"/>
+      <Unknown index="250" dependencies="191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214"/>
       <Unknown index="251" dependencies=""/>
       <Unknown index="252" dependencies=""/>
       <Unknown index="253" dependencies=""/>
@@ -1053,19 +1057,19 @@
       <Unknown index="290" dependencies=""/>
       <Unknown index="291" dependencies=""/>
       <Unknown index="292" dependencies=""/>
-      <Unknown index="293" dependencies="189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212"/>
+      <Unknown index="293" dependencies=""/>
       <Unknown index="294" dependencies=""/>
-      <Unknown index="295" dependencies=""/>
+      <Unknown index="295" dependencies="191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214"/>
       <Unknown index="296" dependencies=""/>
       <Unknown index="297" dependencies=""/>
       <Unknown index="298" dependencies=""/>
       <Unknown index="299" dependencies=""/>
       <Unknown index="300" dependencies=""/>
       <Unknown index="301" dependencies=""/>
+      <Unknown index="302" dependencies=""/>
+      <Unknown index="303" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="213"/>
-      <Unknown index="214"/>
       <Unknown index="215"/>
       <Unknown index="216"/>
       <Unknown index="217"/>
@@ -1153,6 +1157,8 @@
       <Unknown index="299"/>
       <Unknown index="300"/>
       <Unknown index="301"/>
+      <Unknown index="302"/>
+      <Unknown index="303"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -58,7 +58,7 @@ impl Integrator for Dopri5 {
             // Stage 7 is evaluated at y_{n+1} (FSAL); its error over the 13 physical components:
             let mut sum = 0.0;
             // Components 0..7 are the position and the quaternion, 7..13 the twist.
-            let atol_v = sp.velocity_atol();
+            let atol_v = sys.velocity_atol(&sp);
             for n in 0..13 {
                 let e: f64 = (0..7).map(|m| DP_E[m] * k[m][n]).sum::<f64>() * h;
                 let atol = if n < 7 { sp.atol } else { atol_v };

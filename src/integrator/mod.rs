@@ -76,10 +76,32 @@ impl<'a> System<'a> {
     /// As [`rate`](Self::rate), with every foot held on the given branch of the contact law
     /// (`None`: each on its own).
     pub fn rate_in(&self, s: &State, modes: Option<&[ContactMode; 3]>) -> Result<(StateRate, DynamicsResult)> {
+        self.rate_with(s, modes, false)
+    }
+
+    /// As [`rate`](Self::rate), with the bookkeeping (energies, momenta): ROS34PW2's energy
+    /// control reads the kinetic and potential energy at each step's end from it.
+    pub fn rate_booked(&self, s: &State) -> Result<(StateRate, DynamicsResult)> {
+        self.rate_with(s, None, true)
+    }
+
+    /// The absolute tolerance of the platform's velocities on this system's ground
+    /// ([`SolverParams::velocity_atol`]; the damping is read here because it is tunable).
+    pub fn velocity_atol(&self, sp: &SolverParams) -> f64 {
+        let c = &self.model.params.contact;
+        sp.velocity_atol(c.c1, c.c2)
+    }
+
+    fn rate_with(
+        &self,
+        s: &State,
+        modes: Option<&[ContactMode; 3]>,
+        bookkeeping: bool,
+    ) -> Result<(StateRate, DynamicsResult)> {
         self.evaluations.set(self.evaluations.get() + 1);
         let pres = self.prescribed(s.time)?;
         let branches = modes.map_or(Branches::Natural, |m| Branches::Held(*m));
-        let mut d = dynamics::evaluate(self.model, &s.base, &pres, &Options { branches, ..Options::RATES });
+        let mut d = dynamics::evaluate(self.model, &s.base, &pres, &Options { branches, bookkeeping });
         // The integrators' evaluations count against the model's [`crate::model::EvaluationBudget`]:
         // past it the platform acceleration is NaN, a failed evaluation.
         if !self.model.budget.spend() {
@@ -250,7 +272,7 @@ fn accept_one(
 }
 
 /// RMS norm of a 12-component tangent error against atol + rtol |y|, with the velocities'
-/// own absolute tolerance `atol_v` ([`SolverParams::velocity_atol`]).
+/// own absolute tolerance `atol_v` ([`System::velocity_atol`]).
 fn error_norm12(sp: &SolverParams, atol_v: f64, e: &SVector<f64, 12>, a: &State, b: &State) -> f64 {
     let ya =
         StateRate { pos: a.base.pos, ang: nalgebra::Vector3::repeat(1.0), twist: a.base.twist, ..Default::default() }

@@ -5,7 +5,7 @@
 
 use super::contact_jacobian::RosenbrockMatrix;
 use super::error_norm12;
-use super::rosenbrock::{Attempt, PreviousStep, Slopes, StepStart, Stepper};
+use super::rosenbrock::{Attempt, PreviousStep, Slopes, StepStart, Stepper, energy_balance};
 use super::switches::{left_branch, switch_fraction};
 use super::tableaus::ros34pw2::{ALPHA, B, B_EMBEDDED, GAMMA, GAMMA_DIAG, GAMMA_SUM};
 use crate::error::{Error, Result};
@@ -63,10 +63,12 @@ pub(super) fn attempt(st: &mut Stepper, s: &State, h: f64, t1: f64) -> Result<At
     let mean = StateRate::from_vec12(&mean, pa, pc);
     let mut new = s.retract(&mean.scaled(h), h);
     new.time = t1;
-    let natural_end = sys.rate(&new)?;
+    let natural_end = st.end_rate(&new)?;
     let natural_feet = natural_end.1.feet;
+    let balance = energy_balance(&new, &natural_end.1);
     let (f_end, d_end) = st.start_rate(&new, natural_end)?;
-    let mut e = error_norm12(&sp, sp.velocity_atol(), &err, s, &new);
+    let atol_v = sys.velocity_atol(&sp);
+    let mut e = error_norm12(&sp, atol_v, &err, s, &new).max(st.energy_error(balance, h));
     let switched = (0..3).any(|i| left_branch(&d0_feet[i].contact, &natural_feet[i].contact, &d_end.feet[i].contact));
     // The held branch's rate at the end: the continuous extension ends on it.
     let mut f_held = f_end;
@@ -78,7 +80,7 @@ pub(super) fn attempt(st: &mut Stepper, s: &State, h: f64, t1: f64) -> Result<At
         // Just past the switch: a millionth of the retry's length plus 0.1 ps. A switch
         // closer than solver.min_step is stepped over as it is, rather than failing the run.
         let h_retry = theta * h * (1.0 + 1e-6) + 1e-13;
-        if error_norm12(&sp, sp.velocity_atol(), &beyond, s, &new) > 0.1 && h_retry >= sp.min_step {
+        if error_norm12(&sp, atol_v, &beyond, s, &new) > 0.1 && h_retry >= sp.min_step {
             st.hint.set(Some(h_retry));
             e = e.max(1.0 + 1e-9);
         }
@@ -90,7 +92,7 @@ pub(super) fn attempt(st: &mut Stepper, s: &State, h: f64, t1: f64) -> Result<At
     );
     if e <= 1.0 {
         let prev = PreviousStep::new(f0.to_vec12(), mean.to_vec12(), h, !switched && !retry, &d_end.feet);
-        st.accept(new, f_end, &d_end, prev);
+        st.accept(new, f_end, &d_end, prev, balance);
     }
     Ok(Attempt { end: new, error: e, slopes: Slopes::hermite(f0, mean, end_slope) })
 }

@@ -42,12 +42,24 @@ pub struct StartCache {
     prev: Option<PreviousStep>,
     /// Attempts made from this start so far.
     attempts: u32,
+    /// [`energy_balance`] at the start, when the energy control is on.
+    balance0: Option<f64>,
 }
 
 impl StartCache {
-    fn new(at: State, f0: StateRate, d0: &DynamicsResult, prev: Option<PreviousStep>) -> Self {
-        StartCache { at, f0, feet0: d0.feet, composite0: d0.composite, tv: None, prev, attempts: 0 }
+    fn new(at: State, f0: StateRate, d0: &DynamicsResult, prev: Option<PreviousStep>, balance0: Option<f64>) -> Self {
+        StartCache { at, f0, feet0: d0.feet, composite0: d0.composite, tv: None, prev, attempts: 0, balance0 }
     }
+}
+
+/// Kinetic + potential energy minus the integrated work of actuators and ground at `y`, from an
+/// evaluation there with the bookkeeping (None without): constant along an exact solution, so
+/// its change over a step is that step's energy-balance defect, which `solver.energy_tol`
+/// bounds. Why a check of its own: the work integrals are not in the error norm, and with the
+/// velocities held to 5e-4 N / c the defects of the shifts' 5 ms steps added up to 2.6e-5 of
+/// the integral of |P| over the default cycle, where issue 13 holds it to 1e-6.
+pub(super) fn energy_balance(y: &State, d: &DynamicsResult) -> Option<f64> {
+    d.bookkeeping.map(|b| b.kinetic_energy + b.potential_energy - y.work_actuators - y.work_contact)
 }
 
 /// Whether every foot is clear of the contact law's switching surfaces: not held by the
@@ -181,10 +193,28 @@ impl<'s> Stepper<'s> {
     /// Makes the cache hold F0 at s.
     fn prime(&mut self, s: &State) -> Result<()> {
         if !matches!(&*self.cache, Some(c) if c.at == *s) {
-            let (f0, d0) = self.start_rate(s, self.sys.rate(s)?)?;
-            *self.cache = Some(StartCache::new(*s, f0, &d0, None));
+            let natural = self.end_rate(s)?;
+            let balance0 = energy_balance(s, &natural.1);
+            let (f0, d0) = self.start_rate(s, natural)?;
+            *self.cache = Some(StartCache::new(*s, f0, &d0, None, balance0));
         }
         Ok(())
+    }
+
+    /// The natural F at a step's end (the next one's start): with the bookkeeping when the
+    /// energy control is on.
+    pub(super) fn end_rate(&self, s: &State) -> Result<(StateRate, DynamicsResult)> {
+        if self.sp.energy_tol > 0.0 { self.sys.rate_booked(s) } else { self.sys.rate(s) }
+    }
+
+    /// The energy-balance defect of the step from the cache's start to `end` against
+    /// `solver.energy_tol` (per unit step length h): 0 when the control is off.
+    pub(super) fn energy_error(&self, end_balance: Option<f64>, h: f64) -> f64 {
+        let start = self.cache.as_ref().and_then(|c| c.balance0);
+        match (start, end_balance) {
+            (Some(b0), Some(b1)) if self.sp.energy_tol > 0.0 => (b1 - b0).abs() / (self.sp.energy_tol * h),
+            _ => 0.0,
+        }
     }
 
     /// F0, df/dt and the contact Jacobian at the start s (from the cache when it holds them),
@@ -232,8 +262,15 @@ impl<'s> Stepper<'s> {
 
     /// Makes the end of an accepted step the next one's start: F there (`f0`, `d0`, as the next
     /// step starts from it) and the step itself, for the next step's secant df/dt.
-    pub(super) fn accept(&mut self, at: State, f0: StateRate, d0: &DynamicsResult, prev: PreviousStep) {
-        *self.cache = Some(StartCache::new(at, f0, d0, Some(prev)));
+    pub(super) fn accept(
+        &mut self,
+        at: State,
+        f0: StateRate,
+        d0: &DynamicsResult,
+        prev: PreviousStep,
+        balance: Option<f64>,
+    ) {
+        *self.cache = Some(StartCache::new(at, f0, d0, Some(prev), balance));
     }
 }
 
@@ -257,10 +294,11 @@ impl Rosenbrock {
             && b.seeds_secant
             && b.y1 == *from
         {
-            let (f0, d0) = sys.rate(from)?;
+            let (f0, d0) = if sp.energy_tol > 0.0 { sys.rate_booked(from)? } else { sys.rate(from)? };
+            let balance0 = energy_balance(from, &d0);
             let prev =
                 PreviousStep { f0: sys.rate(&b.y0)?.0.to_vec12(), k2: b.k2.to_vec12(), h: b.h, seeds_secant: true };
-            *cache = Some(StartCache::new(*from, f0, &d0, Some(prev)));
+            *cache = Some(StartCache::new(*from, f0, &d0, Some(prev), balance0));
         }
         let hint = Cell::new(None);
         let mut stepper = Stepper::new(sys, sp, cache, &hint);

@@ -107,6 +107,8 @@ impl Default for Params {
                 rtol: 1e-6,
                 atol: 1e-8,
                 atol_velocity: 0.0,
+                atol_force: default_atol_force(),
+                energy_tol: default_energy_tol(),
                 max_step: 5e-3,
                 min_step: 1e-13,
                 switch_step: default_switch_step(),
@@ -155,6 +157,19 @@ pub(super) fn default_dense_output() -> bool {
 
 pub(super) fn default_switch_step() -> f64 {
     0.0
+}
+
+/// 5e-4 N: the platform's velocities to 6.3e-7 m/s on the default ground (c = 800 N s/m), the
+/// torque error under the 1e-3 N m gate from k = 1e4 to 1e8 N/m at critical damping
+/// (docs/integrators.md).
+pub(super) fn default_atol_force() -> f64 {
+    5e-4
+}
+
+/// 1e-4 W: the default cycle's power balance at 5e-7 of the integral of |P| (issue 13 holds
+/// it to 1e-6) for 13.6k right-hand sides; 28.3k held it there with every velocity to 1e-8.
+pub(super) fn default_energy_tol() -> f64 {
+    1e-4
 }
 
 #[cfg(test)]

@@ -528,6 +528,20 @@ pub fn fields() -> Vec<Field> {
         |s, v| s.atol_velocity = v,
     ));
     f.push(s(
+        "atol_force",
+        "N",
+        "Absolute tolerance of the platform's velocities in force units: unless solver.atol_velocity is set they are held to atol_force / c, c the larger of contact.c1 and contact.c2 (6.3e-7 m/s on the default ground); 0: solver.atol",
+        |s| s.atol_force,
+        |s, v| s.atol_force = v,
+    ));
+    f.push(s(
+        "energy_tol",
+        "W",
+        "ROS34PW2: largest energy-balance defect of one step (kinetic + potential change minus the work of actuators and ground) per unit of its length; 0: not controlled",
+        |s| s.energy_tol,
+        |s, v| s.energy_tol = v,
+    ));
+    f.push(s(
         "max_step",
         "s",
         "Largest internal step of the adaptive integrators",

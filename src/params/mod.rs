@@ -273,6 +273,16 @@ pub struct SolverParams {
     /// ([`SolverParams::velocity_atol`]).
     #[serde(default)]
     pub atol_velocity: f64,
+    /// The velocities' absolute tolerance in force units, N: with `atol_velocity` at 0 the
+    /// velocities are held to `atol_force / c`, c the ground's larger damping (`contact.c1`,
+    /// `contact.c2`); 0: `atol` ([`SolverParams::velocity_atol`]).
+    #[serde(default = "defaults::default_atol_force")]
+    pub atol_force: f64,
+    /// ROS34PW2: the largest energy-balance defect of one step per unit of its length, W (the
+    /// change of kinetic + potential energy minus the work of actuators and ground over the
+    /// step); 0: not controlled ([`crate::integrator`], `ros34pw2.rs`).
+    #[serde(default = "defaults::default_energy_tol")]
+    pub energy_tol: f64,
     /// Largest step of the adaptive methods, s.
     pub max_step: f64,
     /// Smallest step before the adaptive methods give up, s.
@@ -357,20 +367,28 @@ impl Params {
 }
 
 impl SolverParams {
-    /// The absolute tolerance of the platform's velocities: `atol_velocity`, or `atol` when
-    /// that is 0 (the default).
+    /// The absolute tolerance of the platform's velocities on ground with damping `c1`, `c2`
+    /// (N s/m): `atol_velocity` if set, else `atol_force / max(c1, c2)` if both are positive,
+    /// else `atol`.
     ///
-    /// Why a tolerance of its own: the walk's steps are set by the velocities (about 0.01 m/s,
-    /// so atol + rtol |v| is 2e-8 where the positions get 1e-7 from rtol |x|), and a velocity
-    /// error costs torque only through the ground. At 1e-6 the default cycle takes 9.0k
-    /// right-hand sides instead of 28.3k, and its worst torque error against Dormand-Prince at
-    /// rtol 1e-10 is 2.1e-4 N m (1.3e-5 at the default; the gate is 1e-3). What it costs: the
-    /// power balance (kinetic + potential change against the integrated work) drifts to 2.6e-5
-    /// of the integral of |P| (1.9e-7 at the default, which the default is held to), and on
-    /// stiff ground the torque error grows with k (1.1e-3 N m at k = 1e6 N/m, 1e-2 at 1e7).
-    /// Figures and commands: docs/integrators.md.
-    pub fn velocity_atol(&self) -> f64 {
-        if self.atol_velocity > 0.0 { self.atol_velocity } else { self.atol }
+    /// Why a tolerance of its own, and why in force units: the walk's steps are set by the
+    /// velocities (about 0.01 m/s, so atol + rtol |v| is 2e-8 where the positions get 1e-7
+    /// from rtol |x|), and a velocity error costs torque only through the ground, as c times
+    /// itself. A fixed velocity tolerance is either too tight on soft ground or too loose on
+    /// stiff: 1e-8 m/s took 28.3k right-hand sides on the default ground for a torque error of
+    /// 1.3e-5 N m, and still missed the 1e-3 N m gate at k = 1e8 N/m (4.0e-3); 1e-6 m/s took
+    /// 9.0k but missed the gate from k = 1e6 N/m up. Held to 5e-4 N / c (6.3e-7 m/s on the
+    /// default ground), with the energy control, every k from 1e4 to 1e8 N/m stays under the
+    /// gate. Figures and commands: docs/integrators.md.
+    pub fn velocity_atol(&self, c1: f64, c2: f64) -> f64 {
+        let c = c1.max(c2);
+        if self.atol_velocity > 0.0 {
+            self.atol_velocity
+        } else if self.atol_force > 0.0 && c > 0.0 && c1 >= 0.0 && c2 >= 0.0 {
+            self.atol_force / c
+        } else {
+            self.atol
+        }
     }
 
     /// Whether resting wheels slide (Filippov) rather than chatter: `sliding` with ROS34PW2.

@@ -88,6 +88,8 @@ const RANGES: &[(&str, f64, f64, &str)] = &[
     ("solver.rtol", 1e-14, 0.1, "above the rounding of doubles and at most 10 %"),
     ("solver.atol", 1e-15, 0.1, "above the rounding of doubles and at most 0.1 (m, rad, m/s, rad/s)"),
     ("solver.atol_velocity", 0.0, 0.1, "0 (solver.atol) or above the rounding of doubles, at most 0.1 (m/s, rad/s)"),
+    ("solver.atol_force", 0.0, 1e3, "0 (solver.atol) to 1 kN"),
+    ("solver.energy_tol", 0.0, 1e3, "0 (off) to 1 kW"),
     ("solver.max_step", 1e-7, 1.0, "0.1 us to 1 s"),
     ("solver.min_step", 1e-16, 1e-3, "1e-16 s to 1 ms, and below solver.max_step"),
     ("solver.switch_step", 0.0, 1.0, "0 (never) to 1 s, and at most solver.max_step"),

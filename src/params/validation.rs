@@ -251,6 +251,8 @@ impl Params {
                 "must be 0 (solver.atol) or at least 1e-15 (above the rounding of doubles)",
             ));
         }
+        check_nonneg("solver.atol_force", s.atol_force)?;
+        check_nonneg("solver.energy_tol", s.energy_tol)?;
         check_positive("solver.max_step", s.max_step)?;
         check_positive("solver.min_step", s.min_step)?;
         check_positive("solver.fixed_step", s.fixed_step)?;
