@@ -202,9 +202,13 @@ fn sliding_is_refused_with_the_bounded_laws() {
 
 /// Issue 15's cost target on Hunt–Crossley: on the like-for-like ground of the paper's
 /// k = 1e7 N/m at critical damping the default cycle takes at most twice the right-hand sides
-/// of Hunt–Crossley's default ground (measured 45.0k against 31.6k). Before the grazing test
-/// measured the clamp's distance as a penetration, every foot under k * 1e-9 = 7.7 N counted as
-/// grazing there and took the triple's short steps: 67k.
+/// of Hunt–Crossley's default ground, at one velocity tolerance for both (1e-8 m/s,
+/// `solver.atol_force` 0): what this checks is that the continuous law has no chatter for the
+/// integrator to resolve on stiff ground. Before the grazing test measured the clamp's distance
+/// as a penetration, every foot under k * 1e-9 = 7.7 N counted as grazing there and took the
+/// triple's short steps: 67k. The default force tolerance holds the velocities to 5e-4 N / c,
+/// tighter on the stiff ground by its damping, for the same torque accuracy: 2.6 times the
+/// right-hand sides there (docs/contact-laws.md).
 #[test]
 fn hunt_crossley_on_stiff_ground_costs_at_most_twice_its_default() {
     let rhs = |p: &Params| {
@@ -213,6 +217,7 @@ fn hunt_crossley_on_stiff_ground_costs_at_most_twice_its_default() {
         sim.integrator.stats().evaluations
     };
     let mut base = with_law(ContactLaw::HuntCrossley);
+    base.solver.atol_force = 0.0;
     base.contact.k = 7.74e6;
     let load = Params::default().total_mass() * base.gravity / 3.0;
     let (k, c) = (1e7f64, 2.0 * (1e7 * 3.0 * load / base.gravity / 3.0).sqrt());

@@ -274,29 +274,36 @@ fn default_integrator_converges_to_the_dopri5_reference() {
     assert_converges("velocities at 1e-6", &q, &reference, 1e-3);
 }
 
-/// `solver.atol_velocity` is the lever on the walk's cost: at 1e-6 m/s the default cycle needs
-/// under half the right-hand sides (9.0k against 28.3k; its torques are held to the gate
-/// above), and what it gives up is the power balance, which the default tolerance holds to
-/// 1e-6 of the integral of |P| (1.9e-7) and 1e-6 m/s lets drift to 2.6e-5.
+/// The velocities' tolerance in force units is the lever on the walk's cost, and the energy
+/// control is what keeps the power balance when it is loose. On the default cycle the default
+/// (velocities to 5e-4 N / c = 6.3e-7 m/s, each step's energy defect to 4e-5 W) takes under 70 %
+/// of the right-hand sides of every velocity to 1e-8 m/s (measured 17.8k against 28.3k) and holds
+/// the power balance to 1e-6 of the integral of |P| at every output (4.6e-7); the same velocity
+/// tolerance without the energy control takes 9.9k and lets the balance drift to 4.5e-5.
 #[test]
-fn the_velocity_tolerance_trades_right_hand_sides_for_the_power_balance() {
+fn the_force_tolerance_and_the_energy_control_trade_right_hand_sides_for_the_power_balance() {
     let rhs = |p: &Params| {
         let mut sim = Simulation::new(p).unwrap();
         sim.advance_to(4.6).unwrap();
         sim.integrator.stats().evaluations
     };
-    let p = Params::default();
-    let mut fast = p;
-    fast.solver.atol_velocity = 1e-6;
-    let (n_default, n_fast) = (rhs(&p), rhs(&fast));
-    assert!(2 * n_fast < n_default, "right-hand sides: {n_fast} at 1e-6 m/s, {n_default} at the default");
     let drift = |p: &Params| {
         let b = triwheel::walk_metrics::energy_balance(p, 4.6, 1e-3).unwrap();
-        b.errors.last().unwrap().abs() / b.abs_work
+        b.errors.iter().fold(0.0f64, |m, e| m.max(e.abs())) / b.abs_work
     };
-    let (d_default, d_fast) = (drift(&p), drift(&fast));
-    assert!(d_default < 1e-6, "power balance at the default tolerance: {d_default:e} of the integral of |P|");
-    assert!(d_fast < 1e-4, "power balance at 1e-6 m/s: {d_fast:e} of the integral of |P|");
+    let p = Params::default();
+    assert!(p.solver.atol_force > 0.0 && p.solver.energy_tol > 0.0 && p.solver.atol_velocity == 0.0);
+    let mut uncontrolled = p;
+    uncontrolled.solver.energy_tol = 0.0;
+    let mut tight = uncontrolled;
+    tight.solver.atol_force = 0.0;
+    let (n, n_uncontrolled, n_tight) = (rhs(&p), rhs(&uncontrolled), rhs(&tight));
+    assert!(10 * n < 7 * n_tight, "right-hand sides: {n} at the default, {n_tight} with every velocity to 1e-8 m/s");
+    assert!(n_uncontrolled < n, "right-hand sides: {n_uncontrolled} without the energy control, {n} with it");
+    let (d, d_uncontrolled, d_tight) = (drift(&p), drift(&uncontrolled), drift(&tight));
+    assert!(d < 1e-6, "power balance at the default tolerance: {d:e} of the integral of |P|");
+    assert!(d_tight < 1e-6, "power balance with every velocity to 1e-8 m/s: {d_tight:e}");
+    assert!(d_uncontrolled > 1e-5, "without the energy control the balance should drift: {d_uncontrolled:e}");
 }
 
 #[test]

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TriWheel" guid="{1247e35b-abae-7bde-7b6e-ba652a84d265}" description="Walking-mode dynamics of a three-point wheel-legged robot (Antonov &amp; Vorotnikov 2017): prescribed joint motion from a built-in gait, body/foot pose targets or joint-angle targets, floating-base Newton-Euler dynamics with penalty ground contact; outputs joint load torques, platform motion, contact forces and energies." version="0.1.0" license="MIT OR Apache-2.0" generationTool="triwheel 0.1.0 (src/fmi2)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TriWheel" guid="{2d0a7992-f80d-edcb-93c9-da1a42f200f0}" description="Walking-mode dynamics of a three-point wheel-legged robot (Antonov &amp; Vorotnikov 2017): prescribed joint motion from a built-in gait, body/foot pose targets or joint-angle targets, floating-base Newton-Euler dynamics with penalty ground contact; outputs joint load torques, platform motion, contact forces and energies." version="0.1.0" license="MIT OR Apache-2.0" generationTool="triwheel 0.1.0 (src/fmi2)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TriWheel" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -613,8 +613,8 @@
     <ScalarVariable name="solver.atol_force" valueReference="172" description="Absolute tolerance of the platform&apos;s velocities in force units: unless solver.atol_velocity is set they are held to atol_force / c, c the larger of contact.c1 and contact.c2 (6.3e-7 m/s on the default ground); 0: solver.atol" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="0" max="1000" start="0.0005"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.energy_tol" valueReference="173" description="ROS34PW2: largest energy-balance defect of one step (kinetic + potential change minus the work of actuators and ground) per unit of its length; 0: not controlled" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="W" min="0" max="1000" start="0.0001"/>
+    <ScalarVariable name="solver.energy_tol" valueReference="173" description="Rosenbrock methods (ROS34PW2, the triple): largest energy-balance defect of one step (kinetic + potential change minus the work of actuators and ground) per unit of its length; 0: not controlled" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="W" min="0" max="1000" start="0.00003"/>
     </ScalarVariable>
     <ScalarVariable name="solver.max_step" valueReference="174" description="Largest internal step of the adaptive integrators" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="1e-7" max="1" start="0.005"/>

@@ -33,13 +33,13 @@ pub(super) fn attempt(st: &mut Stepper, s: &State, h: f64, t1: f64) -> Result<At
     let k2 = StateRate::from_vec12(&k2v, f1.power_actuators, f1.power_contact);
     let mut new = s.retract(&k2.scaled(h), h);
     new.time = t1;
-    // At the end with the bookkeeping when the energy control is on: the triple's steps are
-    // not held to it (they take the grazing feet, microseconds), but the next ROS34PW2 step is.
+    // At the end with the bookkeeping when the energy control is on, which holds the triple's
+    // steps as it holds ROS34PW2's.
     let (f2, d2) = st.end_rate(&new)?;
     let balance = energy_balance(&new, &d2);
     let k3v = lu.solve(&(f2.to_vec12() - (k2v - f1v) * ROS23_E32 - (k1v - f0v) * 2.0 + hd_t)).ok_or_else(singular)?;
     let err = (k1v - 2.0 * k2v + k3v) * (h / 6.0);
-    let mut e = error_norm12(&sp, sys.velocity_atol(&sp), &err, s, &new);
+    let mut e = error_norm12(&sp, sys.velocity_atol(&sp), &err, s, &new).max(st.energy_error(balance, &f2, h));
     // Across a contact switch the contact law jumps (Fz = -c1 zdot at z = 0-, the
     // tangential damping on or off), so the error estimate measures the jump rather than
     // integration error and no step short enough to pass it exists: the step halves down

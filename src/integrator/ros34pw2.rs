@@ -68,7 +68,7 @@ pub(super) fn attempt(st: &mut Stepper, s: &State, h: f64, t1: f64) -> Result<At
     let balance = energy_balance(&new, &natural_end.1);
     let (f_end, d_end) = st.start_rate(&new, natural_end)?;
     let atol_v = sys.velocity_atol(&sp);
-    let mut e = error_norm12(&sp, atol_v, &err, s, &new).max(st.energy_error(balance, h));
+    let mut e = error_norm12(&sp, atol_v, &err, s, &new).max(st.energy_error(balance, &natural_end.0, h));
     let switched = (0..3).any(|i| left_branch(&d0_feet[i].contact, &natural_feet[i].contact, &d_end.feet[i].contact));
     // The held branch's rate at the end: the continuous extension ends on it.
     let mut f_held = f_end;

@@ -207,12 +207,19 @@ impl<'s> Stepper<'s> {
         if self.sp.energy_tol > 0.0 { self.sys.rate_booked(s) } else { self.sys.rate(s) }
     }
 
-    /// The energy-balance defect of the step from the cache's start to `end` against
-    /// `solver.energy_tol` (per unit step length h): 0 when the control is off.
-    pub(super) fn energy_error(&self, end_balance: Option<f64>, h: f64) -> f64 {
-        let start = self.cache.as_ref().and_then(|c| c.balance0);
-        match (start, end_balance) {
-            (Some(b0), Some(b1)) if self.sp.energy_tol > 0.0 => (b1 - b0).abs() / (self.sp.energy_tol * h),
+    /// The energy-balance defect of the step from the cache's start to its end (`end_balance`,
+    /// with the actuators' and the ground's power there, `end_rate`) against `solver.energy_tol`
+    /// plus `solver.rtol` times the mean of |P| at the ends, per unit step length h; 0 when the
+    /// control is off. The relative part keeps violent motions (a host's pose targets far out of
+    /// reach, kilowatts) from being held to the walk's milliwatts, where no step is short enough.
+    pub(super) fn energy_error(&self, end_balance: Option<f64>, end_rate: &StateRate, h: f64) -> f64 {
+        let Some(c) = self.cache.as_ref() else { return 0.0 };
+        match (c.balance0, end_balance) {
+            (Some(b0), Some(b1)) if self.sp.energy_tol > 0.0 => {
+                let power = |r: &StateRate| r.power_actuators.abs() + r.power_contact.abs();
+                let tol = self.sp.energy_tol + self.sp.rtol * 0.5 * (power(&c.f0) + power(end_rate));
+                (b1 - b0).abs() / (tol * h)
+            }
             _ => 0.0,
         }
     }

@@ -537,7 +537,7 @@ pub fn fields() -> Vec<Field> {
     f.push(s(
         "energy_tol",
         "W",
-        "ROS34PW2: largest energy-balance defect of one step (kinetic + potential change minus the work of actuators and ground) per unit of its length; 0: not controlled",
+        "Rosenbrock methods (ROS34PW2, the triple): largest energy-balance defect of one step (kinetic + potential change minus the work of actuators and ground) per unit of its length; 0: not controlled",
         |s| s.energy_tol,
         |s, v| s.energy_tol = v,
     ));

@@ -278,7 +278,7 @@ pub struct SolverParams {
     /// `contact.c2`); 0: `atol` ([`SolverParams::velocity_atol`]).
     #[serde(default = "defaults::default_atol_force")]
     pub atol_force: f64,
-    /// ROS34PW2: the largest energy-balance defect of one step per unit of its length, W (the
+    /// The Rosenbrock methods: the largest energy-balance defect of one step per unit of its length, W (the
     /// change of kinetic + potential energy minus the work of actuators and ground over the
     /// step); 0: not controlled ([`crate::integrator`], `ros34pw2.rs`).
     #[serde(default = "defaults::default_energy_tol")]

@@ -354,6 +354,20 @@ pub(crate) fn run_child(child: &str, env: (&str, &str), watchdog: std::time::Dur
         .stderr(std::process::Stdio::piped())
         .spawn()
         .unwrap();
+    // The pipes are drained while the child runs: a child that writes more than a pipe holds
+    // (a panic's message with the instance's log) would otherwise block on the write, and the
+    // watchdog would report a hang instead of the failure.
+    let drain = |r: Option<Box<dyn std::io::Read + Send>>| {
+        std::thread::spawn(move || {
+            let mut text = Vec::new();
+            if let Some(mut r) = r {
+                let _ = r.read_to_end(&mut text);
+            }
+            String::from_utf8_lossy(&text).to_string()
+        })
+    };
+    let stdout = drain(proc.stdout.take().map(|p| Box::new(p) as Box<dyn std::io::Read + Send>));
+    let stderr = drain(proc.stderr.take().map(|p| Box::new(p) as Box<dyn std::io::Read + Send>));
     let start = std::time::Instant::now();
     let status = loop {
         if let Some(s) = proc.try_wait().unwrap() {
@@ -365,8 +379,7 @@ pub(crate) fn run_child(child: &str, env: (&str, &str), watchdog: std::time::Dur
         }
         std::thread::sleep(std::time::Duration::from_millis(50));
     };
-    let out = proc.wait_with_output().unwrap();
-    let stdout = String::from_utf8_lossy(&out.stdout).to_string();
-    assert!(status.success(), "{child} failed ({status:?}):\n{stdout}\n{}", String::from_utf8_lossy(&out.stderr));
+    let (stdout, stderr) = (stdout.join().unwrap(), stderr.join().unwrap());
+    assert!(status.success(), "{child} failed ({status:?}):\n{stdout}\n{stderr}");
     stdout
 }

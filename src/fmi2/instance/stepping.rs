@@ -53,8 +53,18 @@ impl Instance {
         let r = sim.advance_to(t_end);
         let capped = sim.model.budget.disarm();
         self.outputs_valid = false;
-        match r {
+        match r.and_then(|()| {
+            // The outputs at the step's end, now rather than at the next fmi2GetReal: a step can
+            // end inside the continuous extension of one computed earlier (an FMU state carries
+            // it) without evaluating anything, so a plan that cannot be followed at t_end (a
+            // crafted state's) must fail here, not after this step has said OK.
+            let mut out = std::mem::take(&mut self.outputs);
+            let r = sim.outputs(&mut out);
+            self.outputs = out;
+            r
+        }) {
             Ok(()) => {
+                self.outputs_valid = true;
                 self.last_successful_time = t_end;
                 Status::Ok
             }
