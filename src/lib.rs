@@ -25,6 +25,7 @@ pub mod ik;
 pub mod input_stage;
 pub mod integrator;
 pub mod lanes;
+pub mod leg_motion;
 pub mod math;
 pub mod model;
 pub mod orientation;

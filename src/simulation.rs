@@ -265,7 +265,7 @@ impl Simulation {
         let model = &self.model;
         let legs = {
             let plan = g.sample(s.time);
-            crate::input_stage::legs_for_plan(model, &plan.body, &plan.feet, s.time)?
+            crate::leg_motion::legs_for_plan(model, &plan.body, &plan.feet, s.time)?
         };
         let d = dynamics::evaluate(model, &s.base, &legs, &Options::OUTPUTS);
         let rot = s.base.rot;
@@ -416,7 +416,7 @@ fn check_reach(model: &Model, g: &crate::gait::Gait, from: f64) -> Result<()> {
     for k in 0..=n {
         let t = from + (until - from) * k as f64 / n as f64;
         let plan = g.sample(t);
-        crate::input_stage::legs_for_plan(model, &plan.body, &plan.feet, t)?;
+        crate::leg_motion::legs_for_plan(model, &plan.body, &plan.feet, t)?;
     }
     Ok(())
 }

@@ -169,7 +169,7 @@ fn default_input_start() -> [f64; N_INPUTS] {
     out[..POSE_CHANNELS].copy_from_slice(&crate::input_stage::pose_targets_of(&s));
     if let Ok(model) = Model::new(&p) {
         for i in 0..3 {
-            if let Ok(m) = crate::input_stage::leg_motion(&model, i, &s.body, &s.feet[i], p.gait.knee, 0.0) {
+            if let Ok(m) = crate::leg_motion::leg_motion(&model, i, &s.body, &s.feet[i], p.gait.knee, 0.0) {
                 out[POSE_CHANNELS + 3 * i..POSE_CHANNELS + 3 * i + 3].copy_from_slice(&m.q);
             }
         }

@@ -80,7 +80,7 @@ impl SwingBody<'_> {
         let knee = self.model.params.gait.knee;
         let mut legs = [JointMotion::default(); 3];
         for i in 0..3 {
-            legs[i] = crate::input_stage::leg_motion(self.model, i, &bm, &feet[i], knee, t)?;
+            legs[i] = crate::leg_motion::leg_motion(self.model, i, &bm, &feet[i], knee, t)?;
         }
         let base = BaseState {
             pos: body.pos,

@@ -61,7 +61,7 @@ impl CreepField<'_> {
         let bm = BodyMotion { origin: body, ..Default::default() };
         let mut legs = [JointMotion::default(); 3];
         for i in 0..3 {
-            legs[i] = crate::input_stage::leg_motion(self.model, i, &bm, &feet[i], p.gait.knee, t)?;
+            legs[i] = crate::leg_motion::leg_motion(self.model, i, &bm, &feet[i], p.gait.knee, t)?;
         }
         let base = BaseState {
             pos: body.pos,

@@ -41,53 +41,16 @@ mod replan;
 mod rolling;
 mod schedule;
 
+pub use crate::leg_motion::{BodyMotion, PointMotion};
 pub use paths::{Hermite, Path};
 pub use schedule::{Replan, SwingWindow, check_schedule, swing_window};
 
 use crate::error::Result;
 use crate::model::Model;
-use crate::orientation::EulerZyx;
 use crate::params::Params;
 use nalgebra::Vector3;
 use paths::HERMITE_F64S;
 use schedule::{REPLANS_PER_SWING, initial_stance, replan_kind, replan_time, swings};
-
-/// Position, velocity and acceleration of a point (world axes).
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct PointMotion {
-    pub pos: Vector3<f64>,
-    pub vel: Vector3<f64>,
-    pub acc: Vector3<f64>,
-}
-
-impl std::ops::Add for PointMotion {
-    type Output = PointMotion;
-    fn add(self, o: PointMotion) -> PointMotion {
-        PointMotion { pos: self.pos + o.pos, vel: self.vel + o.vel, acc: self.acc + o.acc }
-    }
-}
-impl std::ops::Sub for PointMotion {
-    type Output = PointMotion;
-    fn sub(self, o: PointMotion) -> PointMotion {
-        PointMotion { pos: self.pos - o.pos, vel: self.vel - o.vel, acc: self.acc - o.acc }
-    }
-}
-
-impl PointMotion {
-    fn rest(pos: Vector3<f64>) -> Self {
-        PointMotion { pos, ..Default::default() }
-    }
-}
-
-/// Planned platform pose and its first two derivatives.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct BodyMotion {
-    pub origin: PointMotion,
-    pub angles: EulerZyx,
-    /// Euler-angle rates (yaw, pitch, roll) and their derivatives.
-    pub rates: Vector3<f64>,
-    pub accels: Vector3<f64>,
-}
 
 /// Everything the IK stage needs at one instant.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]

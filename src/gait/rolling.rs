@@ -104,7 +104,7 @@ const ROLLING_STEP: f64 = 0.01;
 fn rolling_velocity(model: &Model, i: usize, body: &PointMotion, foot: &PointMotion, t: f64) -> Result<Vector3<f64>> {
     let p = &model.params;
     let bm = BodyMotion { origin: *body, ..Default::default() };
-    let jm = crate::input_stage::leg_motion(model, i, &bm, foot, p.gait.knee, t)?;
+    let jm = crate::leg_motion::leg_motion(model, i, &bm, foot, p.gait.knee, t)?;
     let mut frame = crate::dh::platform_matrix(&body.pos, &EulerZyx::default()) * crate::dh::mount_matrix(&p.leg[i]);
     let mut w = Vector3::zeros();
     for j in 0..3 {
