@@ -1,5 +1,8 @@
 //! The immutable model built once from validated [`Params`]: the DH table turned into joint
 //! placements and the link inertias re-expressed in the frames that turn with each joint.
+//! Nothing in it changes after [`Model::new`] (no cells, no caches filled by evaluations): the
+//! run's mutable parts (the state, the integrator, the evaluation budget of an fmi2DoStep)
+//! live in [`crate::simulation::Simulation`].
 //!
 //! Standard DH puts link j's frame at its distal end, rotated by theta_j about z_{j-1}. The
 //! dynamics wants each body's frame to contain its own joint axis as local z, so we use the
@@ -54,48 +57,9 @@ pub struct Model {
     pub legs: [LegModel; 3],
     pub gravity: Vector3<f64>,
     pub total_mass: f64,
-    /// The legs' constants side by side, for the sweep and the IK in lanes (a cache of `legs`).
+    /// The legs' constants side by side, for the sweep and the IK in lanes: `legs` laid out
+    /// by quantity, built once with the rest (constants, not a cache that evaluations fill).
     pub lanes: LegLanes,
-    /// A cap on the integrators' evaluations of the dynamics, armed by the FMU for one
-    /// fmi2DoStep; unlimited otherwise. Not a parameter and not part of the FMU state.
-    pub budget: EvaluationBudget,
-}
-
-/// How many more right-hand sides the integrators may evaluate. When it runs out, every further
-/// evaluation has a NaN platform acceleration, which the integrators already treat as a
-/// failed step: they shrink the step to `solver.min_step` within a few dozen attempts and
-/// return an error, leaving the state at the start of the step. The caller then asks
-/// [`EvaluationBudget::disarm`] whether the budget was the cause.
-#[derive(Debug, Clone, Default)]
-pub struct EvaluationBudget {
-    left: std::cell::Cell<Option<u64>>,
-    exhausted: std::cell::Cell<bool>,
-}
-
-impl EvaluationBudget {
-    pub fn arm(&self, evaluations: u64) {
-        self.left.set(Some(evaluations));
-        self.exhausted.set(false);
-    }
-    /// Back to unlimited; true if the budget ran out since [`arm`](Self::arm).
-    pub fn disarm(&self) -> bool {
-        self.left.set(None);
-        self.exhausted.replace(false)
-    }
-    /// Counts one evaluation; false once the budget is spent.
-    pub fn spend(&self) -> bool {
-        match self.left.get() {
-            None => true,
-            Some(0) => {
-                self.exhausted.set(true);
-                false
-            }
-            Some(n) => {
-                self.left.set(Some(n - 1));
-                true
-            }
-        }
-    }
 }
 
 fn distal_offset(d: f64, a: f64, alpha: f64) -> Placement {
@@ -149,7 +113,6 @@ impl Model {
             legs,
             gravity: Vector3::new(0.0, 0.0, -p.gravity),
             total_mass: p.total_mass(),
-            budget: EvaluationBudget::default(),
         })
     }
 }

@@ -9,7 +9,7 @@ mod saved_state;
 use crate::dynamics::{self, BaseState, Branches, DynamicsResult, Options};
 use crate::error::{Error, Result};
 use crate::input_stage::{InputStage, Prescribed};
-use crate::integrator::{AnyIntegrator, DenseStep, StartCache, System};
+use crate::integrator::{AnyIntegrator, DenseStep, EvaluationBudget, StartCache, System};
 use crate::model::Model;
 use crate::outputs;
 use crate::params::Params;
@@ -31,6 +31,9 @@ pub struct Simulation {
     /// foot's contact branch between accepted integrator steps. Not part of the trajectory nor
     /// of the FMU state, and its evaluations are not counted as right-hand sides.
     pub contact_trace: Option<ContactTrace>,
+    /// A cap on the integrators' evaluations of the dynamics, armed by the FMU for one
+    /// fmi2DoStep; unlimited otherwise. Not a parameter and not part of the FMU state.
+    pub budget: EvaluationBudget,
 }
 
 /// One change of a foot's branch of the contact law, seen at the end of an accepted step.
@@ -120,6 +123,7 @@ impl Simulation {
             state,
             dense: None,
             contact_trace: None,
+            budget: EvaluationBudget::default(),
         })
     }
 
@@ -179,7 +183,7 @@ impl Simulation {
         loop {
             let stop = self.input.next_replan(&self.model).filter(|&t| t <= t_end);
             let to = stop.unwrap_or(t_end);
-            let sys = System::new(&self.model, &self.input);
+            let sys = System::with_budget(&self.model, &self.input, &self.budget);
             let mut s = self.state;
             self.integrator.as_dyn().advance(&sys, &mut s, to)?;
             self.state = s;
@@ -200,7 +204,7 @@ impl Simulation {
         loop {
             let stop = self.input.next_replan(&self.model);
             let AnyIntegrator::Rosenbrock(ros) = &mut self.integrator else { unreachable!("checked by advance_to") };
-            let sys = System::new(&self.model, &self.input);
+            let sys = System::with_budget(&self.model, &self.input, &self.budget);
             let limit = stop.unwrap_or(f64::INFINITY);
             let mut replan_due = false;
             loop {

@@ -51,10 +51,49 @@ use crate::state::{State, StateRate};
 use nalgebra::SVector;
 use std::cell::Cell;
 
+/// How many more right-hand sides the integrators may evaluate. When it runs out, every further
+/// evaluation has a NaN platform acceleration, which the integrators already treat as a
+/// failed step: they shrink the step to `solver.min_step` within a few dozen attempts and
+/// return an error, leaving the state at the start of the step. The caller then asks
+/// [`EvaluationBudget::disarm`] whether the budget was the cause.
+#[derive(Debug, Clone, Default)]
+pub struct EvaluationBudget {
+    left: std::cell::Cell<Option<u64>>,
+    exhausted: std::cell::Cell<bool>,
+}
+
+impl EvaluationBudget {
+    pub fn arm(&self, evaluations: u64) {
+        self.left.set(Some(evaluations));
+        self.exhausted.set(false);
+    }
+    /// Back to unlimited; true if the budget ran out since [`arm`](Self::arm).
+    pub fn disarm(&self) -> bool {
+        self.left.set(None);
+        self.exhausted.replace(false)
+    }
+    /// Counts one evaluation; false once the budget is spent.
+    pub fn spend(&self) -> bool {
+        match self.left.get() {
+            None => true,
+            Some(0) => {
+                self.exhausted.set(true);
+                false
+            }
+            Some(n) => {
+                self.left.set(Some(n - 1));
+                true
+            }
+        }
+    }
+}
+
 /// The right-hand side: state -> rate, with the full dynamics result for outputs and Jacobians.
 pub struct System<'a> {
     pub model: &'a Model,
     pub input: &'a InputStage,
+    /// The cap the evaluations count against, if any ([`System::with_budget`]).
+    budget: Option<&'a EvaluationBudget>,
     /// Right-hand sides evaluated so far (for [`StepStats`]).
     pub evaluations: std::cell::Cell<u64>,
     /// The last prescribed motion and its time: ROS34PW2's last stage and the end of its step
@@ -66,7 +105,12 @@ pub struct System<'a> {
 
 impl<'a> System<'a> {
     pub fn new(model: &'a Model, input: &'a InputStage) -> Self {
-        System { model, input, evaluations: std::cell::Cell::new(0), last_input: Cell::new(None) }
+        System { model, input, budget: None, evaluations: std::cell::Cell::new(0), last_input: Cell::new(None) }
+    }
+
+    /// As [`new`](Self::new), every evaluation counted against `budget`.
+    pub fn with_budget(model: &'a Model, input: &'a InputStage, budget: &'a EvaluationBudget) -> Self {
+        System { budget: Some(budget), ..Self::new(model, input) }
     }
 
     pub fn rate(&self, s: &State) -> Result<(StateRate, DynamicsResult)> {
@@ -102,9 +146,9 @@ impl<'a> System<'a> {
         let pres = self.prescribed(s.time)?;
         let branches = modes.map_or(Branches::Natural, |m| Branches::Held(*m));
         let mut d = dynamics::evaluate(self.model, &s.base, &pres, &Options { branches, bookkeeping });
-        // The integrators' evaluations count against the model's [`crate::model::EvaluationBudget`]:
-        // past it the platform acceleration is NaN, a failed evaluation.
-        if !self.model.budget.spend() {
+        // The integrators' evaluations count against the run's [`EvaluationBudget`]: past it
+        // the platform acceleration is NaN, a failed evaluation.
+        if self.budget.is_some_and(|b| !b.spend()) {
             d.base_acc = crate::spatial::Motion {
                 w: nalgebra::Vector3::repeat(f64::NAN),
                 v: nalgebra::Vector3::repeat(f64::NAN),

@@ -49,9 +49,9 @@ impl Instance {
             }
         }
         let Some(sim) = self.sim.as_mut() else { return Status::Error };
-        sim.model.budget.arm(STEP_EVALUATIONS_MAX);
+        sim.budget.arm(STEP_EVALUATIONS_MAX);
         let r = sim.advance_to(t_end);
-        let capped = sim.model.budget.disarm();
+        let capped = sim.budget.disarm();
         self.outputs_valid = false;
         match r.and_then(|()| {
             // The outputs at the step's end, now rather than at the next fmi2GetReal: a step can
