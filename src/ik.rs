@@ -22,16 +22,34 @@ use crate::params::KneeBranch;
 use nalgebra::Vector3;
 use std::f64::consts::PI;
 
-/// Joint angles, rates and accelerations of one leg.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+/// Joint angles, rates and accelerations of one leg. At least one of `q` and `sin_cos` is
+/// there: the dynamics reads the sines and cosines, from `q` when the IK did not hand them on.
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct JointMotion {
-    pub q: [f64; 3],
+    /// The angles; None where only their sines and cosines were computed (a right-hand side's
+    /// IK: the two atan2 and the acos per leg were a tenth of the cycle's time, for angles the
+    /// dynamics does not read).
+    pub q: Option<[f64; 3]>,
     pub qd: [f64; 3],
     pub qdd: [f64; 3],
     /// (sin, cos) of `q[j] + theta_offset[j]` when the IK has them already (the dynamics would
     /// otherwise compute the same nine sines and cosines again); None: computed from q.
     /// Whoever changes q must clear it.
     pub sin_cos: Option<[(f64, f64); 3]>,
+}
+
+impl Default for JointMotion {
+    /// At rest at the zero angles.
+    fn default() -> Self {
+        JointMotion { q: Some([0.0; 3]), qd: [0.0; 3], qdd: [0.0; 3], sin_cos: None }
+    }
+}
+
+impl JointMotion {
+    /// The angles of a motion the IK computed them for (every path but a right-hand side's).
+    pub fn angles(&self) -> [f64; 3] {
+        self.q.expect("joint angles asked of a right-hand side's IK, which computes only their sines and cosines")
+    }
 }
 
 fn wrap_pi(a: f64) -> f64 {
@@ -169,7 +187,7 @@ pub fn solve_position(
     knee: KneeBranch,
     time: f64,
 ) -> Result<[f64; 3]> {
-    solve_pose(leg, leg_number, target, knee, time, true).map(|p| p.q)
+    solve_pose(leg, leg_number, target, knee, time, true).map(|p| p.q.expect("asked for the angles"))
 }
 
 /// A leg's joint angles with the sines and cosines of th_j = q_j + theta_offset_j, which the
@@ -179,13 +197,14 @@ pub fn solve_position(
 /// of its time.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct LegPose {
-    pub q: [f64; 3],
+    /// None when the angles were not asked for.
+    pub q: Option<[f64; 3]>,
     pub sin_cos: [(f64, f64); 3],
 }
 
 /// A leg's [`LegPose`] for a wheel-centre target relative to the mount (platform axes), after
 /// the reach checks of [`check_pose`].
-/// With `angles` false only the sines and cosines are computed and q is NaN: the right-hand
+/// With `angles` false only the sines and cosines are computed and q is None: the right-hand
 /// sides need no angle (the dynamics reads the sines and cosines), and the two atan2 and the
 /// acos per leg were a tenth of the cycle's time.
 pub fn solve_pose(
@@ -200,7 +219,7 @@ pub fn solve_pose(
     let core = PoseCore::new(&c, [target.x, target.y, target.z], knee == KneeBranch::Up);
     check_pose(leg, leg_number, target, time, &c, &core)?;
     Ok(LegPose {
-        q: if angles { joint_angles(leg, core.y1, core.x1, core.y2, core.x2, core.cos3, knee) } else { [f64::NAN; 3] },
+        q: angles.then(|| joint_angles(leg, core.y1, core.x1, core.y2, core.x2, core.cos3, knee)),
         sin_cos: core.sin_cos(),
     })
 }
@@ -309,7 +328,6 @@ pub fn solve_rates(
     acc: &Vector3<f64>,
     time: f64,
 ) -> Result<JointMotion> {
-    let q = &pose.q;
     let (qd, qdd, det) = rates_core(
         &LegConsts::of(std::slice::from_ref(leg)),
         pose.sin_cos,
@@ -320,8 +338,8 @@ pub fn solve_rates(
     if det == 0.0 {
         return Err(Error::Integration {
             time,
-            cause: format!("leg {leg_number}: singular leg Jacobian at q = {q:?}"),
+            cause: format!("leg {leg_number}: singular leg Jacobian at (sin, cos) of the joints {:?}", pose.sin_cos),
         });
     }
-    Ok(JointMotion { q: *q, qd, qdd, sin_cos: Some(pose.sin_cos) })
+    Ok(JointMotion { q: pose.q, qd, qdd, sin_cos: Some(pose.sin_cos) })
 }

@@ -103,7 +103,7 @@ impl InputStage {
                 let mut init = [0.0; JOINT_CHANNELS];
                 for i in 0..3 {
                     let m = leg_motion(model, i, &s.body, &s.feet[i], p.gait.knee, 0.0)?;
-                    init[3 * i..3 * i + 3].copy_from_slice(&m.q);
+                    init[3 * i..3 * i + 3].copy_from_slice(&m.angles());
                 }
                 InputStage::JointAngles(TargetFilter::new(omega, t0, &init))
             }
@@ -115,7 +115,7 @@ impl InputStage {
     }
 
     /// As [`evaluate`](Self::evaluate) for a right-hand side: from the inverse kinematics only
-    /// the joint angles' sines and cosines, rates and accelerations (`q` is NaN), which is all
+    /// the joint angles' sines and cosines, rates and accelerations (`q` is None), which is all
     /// the dynamics reads.
     /// Only the legs are returned (the plan sample is for the outputs; copying it out was a
     /// tenth of this call).
@@ -160,12 +160,14 @@ impl InputStage {
             InputStage::JointAngles(f) => {
                 let mut legs = [JointMotion::default(); 3];
                 for (i, leg) in legs.iter_mut().enumerate() {
+                    let mut angles = [0.0; 3];
                     for j in 0..3 {
                         let (q, qd, qdd) = f.eval(3 * i + j, t);
-                        leg.q[j] = q;
+                        angles[j] = q;
                         leg.qd[j] = qd;
                         leg.qdd[j] = qdd;
                     }
+                    leg.q = Some(angles);
                 }
                 Ok(Prescribed { legs, plan: GaitSample::default() })
             }

@@ -202,11 +202,11 @@ pub(crate) fn legs_motion(
     }
     let (qd, qdd) = (qd.map(L::legs), qdd.map(L::legs));
     let sc = sc.map(|(s, c)| (s.legs(), c.legs()));
-    let q: [[f64; 3]; 3] = if angles {
+    let q: [Option<[f64; 3]>; 3] = if angles {
         let [y1, x1, y2, x2] = [core.y1, core.x1, core.y2, core.x2].map(L::legs);
-        std::array::from_fn(|i| ik::joint_angles(&model.legs[i], y1[i], x1[i], y2[i], x2[i], cos3[i], knee))
+        std::array::from_fn(|i| Some(ik::joint_angles(&model.legs[i], y1[i], x1[i], y2[i], x2[i], cos3[i], knee)))
     } else {
-        [[f64::NAN; 3]; 3]
+        [None; 3]
     };
     Ok(std::array::from_fn(|i| JointMotion {
         q: q[i],
@@ -264,13 +264,13 @@ mod tests {
                             assert_eq!(bits(&a[i]), bits(&b[i]), "t {t} leg {} knee {knee:?}", i + 1);
                             if angles {
                                 assert_eq!(
-                                    a[i].q.map(f64::to_bits),
-                                    b[i].q.map(f64::to_bits),
+                                    a[i].angles().map(f64::to_bits),
+                                    b[i].angles().map(f64::to_bits),
                                     "t {t} leg {} angles",
                                     i + 1
                                 );
                             } else {
-                                assert!(a[i].q.iter().all(|q| q.is_nan()));
+                                assert!(a[i].q.is_none() && b[i].q.is_none());
                             }
                         }
                         checked += 1;

@@ -177,7 +177,7 @@ pub fn compute(state: &State, pres: &Prescribed, d: &DynamicsResult, out: &mut V
     for i in 0..3 {
         for j in 0..3 {
             let l = &pres.legs[i];
-            out.extend_from_slice(&[l.q[j], l.qd[j], l.qdd[j], d.tau[i][j]]);
+            out.extend_from_slice(&[l.angles()[j], l.qd[j], l.qdd[j], d.tau[i][j]]);
         }
     }
     let b = &state.base;

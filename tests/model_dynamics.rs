@@ -22,7 +22,7 @@ fn static_torques(p: &Params, sim: &Simulation) -> [[f64; 3]; 3] {
     let g = Vector3::new(0.0, 0.0, -p.gravity);
     let mut out = [[0.0; 3]; 3];
     for i in 0..3 {
-        let q = pres.legs[i].q;
+        let q = pres.legs[i].angles();
         // Frames 0..3 of the leg (frame 0 = mount).
         let mut frames = vec![a_pl * dh::mount_matrix(&p.leg[i])];
         for j in 0..3 {

@@ -49,7 +49,7 @@ fn pose_targets_at_the_stance_stand_like_the_gait_start() {
     let (b, db) = sim.evaluate().unwrap();
     for i in 0..3 {
         for j in 0..3 {
-            assert!((a.legs[i].q[j] - b.legs[i].q[j]).abs() < 1e-12);
+            assert!((a.legs[i].angles()[j] - b.legs[i].angles()[j]).abs() < 1e-12);
             assert!((da.tau[i][j] - db.tau[i][j]).abs() < 1e-9);
         }
     }
@@ -75,7 +75,7 @@ fn joint_angle_targets_move_the_joint_through_the_filter() {
     let (pres, _) = sim.evaluate().unwrap();
     let w = 2.0 * std::f64::consts::PI * p.input.filter_frequency;
     let expect = q0 + 0.05 * (1.0 - (1.0 + w * 0.5) * (-w * 0.5f64).exp());
-    assert!((pres.legs[0].q[1] - expect).abs() < 1e-12, "{} vs {expect}", pres.legs[0].q[1]);
+    assert!((pres.legs[0].angles()[1] - expect).abs() < 1e-12, "{} vs {expect}", pres.legs[0].angles()[1]);
     assert!(matches!(sim.input, InputStage::JointAngles(_)));
     assert!(sim.input.set_target(1, f64::NAN, 0.5).is_err());
 }

@@ -87,7 +87,7 @@ fn joint_rates_match_finite_differences_of_the_prescribed_angles() {
         let near = [-2.0, -1.0, 1.0, 2.0].map(|n| sim.input.evaluate(&sim.model, t + n * h).unwrap());
         for i in 0..3 {
             for j in 0..3 {
-                let fd_v = d4(near.each_ref().map(|x| x.legs[i].q[j]));
+                let fd_v = d4(near.each_ref().map(|x| x.legs[i].angles()[j]));
                 let fd_a = d4(near.each_ref().map(|x| x.legs[i].qd[j]));
                 worst_v = worst_v.max((fd_v - m.legs[i].qd[j]).abs());
                 worst_a = worst_a.max((fd_a - m.legs[i].qdd[j]).abs());
@@ -110,7 +110,7 @@ fn joint_angles_are_continuous_over_the_cycle() {
         let m = sim.input.evaluate(&sim.model, t).unwrap();
         for i in 0..3 {
             for j in 0..3 {
-                let jump = (m.legs[i].q[j] - prev.legs[i].q[j]).abs();
+                let jump = (m.legs[i].angles()[j] - prev.legs[i].angles()[j]).abs();
                 assert!(jump < 0.05, "leg {} joint {} jumps by {jump} rad at t = {t}", i + 1, j + 1);
             }
         }

@@ -183,7 +183,7 @@ fn sweep<S: Cast<T>, T: Legs, const BOOKKEEPING: bool, const HEIGHT_ACC: bool>(
                 let i = first + k;
                 match joints[i].sin_cos {
                     Some(sc) => sc[j],
-                    None => math::sin_cos(joints[i].q[j] + model.legs[i].links[j].theta_offset),
+                    None => math::sin_cos(joints[i].angles()[j] + model.legs[i].links[j].theta_offset),
                 }
             };
             let p = per_leg::<T, _>(pair);

@@ -105,7 +105,7 @@ fn the_sweeps_instances_agree_with_legs_that_differ() {
     let all = [ContactMode::Free, ContactMode::Pressing, ContactMode::Clamped];
     for n in 0..200 {
         let joints: [JointMotion; 3] = std::array::from_fn(|_| JointMotion {
-            q: [rnd() * 2.0, rnd() * 2.0, rnd() * 2.0],
+            q: Some([rnd() * 2.0, rnd() * 2.0, rnd() * 2.0]),
             qd: [rnd() * 4.0, rnd() * 4.0, rnd() * 4.0],
             qdd: [rnd() * 40.0, rnd() * 40.0, rnd() * 40.0],
             sin_cos: None,

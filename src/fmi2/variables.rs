@@ -170,7 +170,7 @@ fn default_input_start() -> [f64; N_INPUTS] {
     if let Ok(model) = Model::new(&p) {
         for i in 0..3 {
             if let Ok(m) = crate::leg_motion::leg_motion(&model, i, &s.body, &s.feet[i], p.gait.knee, 0.0) {
-                out[POSE_CHANNELS + 3 * i..POSE_CHANNELS + 3 * i + 3].copy_from_slice(&m.q);
+                out[POSE_CHANNELS + 3 * i..POSE_CHANNELS + 3 * i + 3].copy_from_slice(&m.angles());
             }
         }
     }

@@ -109,7 +109,7 @@ fn rolling_velocity(model: &Model, i: usize, body: &PointMotion, foot: &PointMot
     let mut w = Vector3::zeros();
     for j in 0..3 {
         w += frame.fixed_view::<3, 1>(0, 2).into_owned() * jm.qd[j];
-        frame *= crate::dh::row_matrix(&p.leg[i].link[j].dh, jm.q[j]);
+        frame *= crate::dh::row_matrix(&p.leg[i].link[j].dh, jm.angles()[j]);
     }
     // Only the turn about the wheel's own axle rolls it: a thin wheel that cambers or turns
     // about the vertical pivots about the rim point it stands on, which stays where it is.
