@@ -123,8 +123,8 @@ impl<'a> System<'a> {
         self.rate_with(s, modes, false)
     }
 
-    /// As [`rate`](Self::rate), with the bookkeeping (energies, momenta): ROS34PW2's energy
-    /// control reads the kinetic and potential energy at each step's end from it.
+    /// As [`rate`](Self::rate), with the bookkeeping (energies, momenta): the Rosenbrock
+    /// methods' energy control reads the kinetic and potential energy at each step's end from it.
     pub fn rate_booked(&self, s: &State) -> Result<(StateRate, DynamicsResult)> {
         self.rate_with(s, None, true)
     }

@@ -56,8 +56,8 @@ impl StartCache {
 /// evaluation there with the bookkeeping (None without): constant along an exact solution, so
 /// its change over a step is that step's energy-balance defect, which `solver.energy_tol`
 /// bounds. Why a check of its own: the work integrals are not in the error norm, and with the
-/// velocities held to 5e-4 N / c the defects of the shifts' 5 ms steps added up to 2.6e-5 of
-/// the integral of |P| over the default cycle, where issue 13 holds it to 1e-6.
+/// velocities held to 5e-4 N / c alone the defects of the shifts' 5 ms steps added up to 4.5e-5
+/// of the integral of |P| over the default cycle, where issue 13 holds it to 1e-6.
 pub(super) fn energy_balance(y: &State, d: &DynamicsResult) -> Option<f64> {
     d.bookkeeping.map(|b| b.kinetic_energy + b.potential_energy - y.work_actuators - y.work_contact)
 }
