@@ -62,6 +62,13 @@ pub struct Model {
     pub lanes: LegLanes,
 }
 
+/// `Model` holds constants only, so it is `Sync` and one model can serve many threads: a `Cell`
+/// inside it again (an evaluation cache, a budget) fails this at compile time.
+const _: () = {
+    const fn constants_only<T: Sync>() {}
+    constants_only::<Model>()
+};
+
 fn distal_offset(d: f64, a: f64, alpha: f64) -> Placement {
     Placement { rot: rot_x(alpha), pos: Vector3::new(a, 0.0, d) }
 }
