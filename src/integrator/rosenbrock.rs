@@ -52,6 +52,12 @@ impl StartCache {
     }
 }
 
+/// The natural F at a step's end, which is the next step's start: with the bookkeeping when the
+/// energy control is on, so that [`energy_balance`] can be read from it.
+fn end_rate(sys: &System, sp: &SolverParams, s: &State) -> Result<(StateRate, DynamicsResult)> {
+    if sp.energy_tol > 0.0 { sys.rate_booked(s) } else { sys.rate(s) }
+}
+
 /// Kinetic + potential energy minus the integrated work of actuators and ground at `y`, from an
 /// evaluation there with the bookkeeping (None without): constant along an exact solution, so
 /// its change over a step is that step's energy-balance defect, which `solver.energy_tol`
@@ -201,10 +207,9 @@ impl<'s> Stepper<'s> {
         Ok(())
     }
 
-    /// The natural F at a step's end (the next one's start): with the bookkeeping when the
-    /// energy control is on.
+    /// The natural F at a step's end (the next one's start), see [`end_rate`].
     pub(super) fn end_rate(&self, s: &State) -> Result<(StateRate, DynamicsResult)> {
-        if self.sp.energy_tol > 0.0 { self.sys.rate_booked(s) } else { self.sys.rate(s) }
+        end_rate(self.sys, &self.sp, s)
     }
 
     /// The energy-balance defect of the step from the cache's start to its end (`end_balance`,
@@ -301,7 +306,7 @@ impl Rosenbrock {
             && b.seeds_secant
             && b.y1 == *from
         {
-            let (f0, d0) = if sp.energy_tol > 0.0 { sys.rate_booked(from)? } else { sys.rate(from)? };
+            let (f0, d0) = end_rate(sys, &sp, from)?;
             let balance0 = energy_balance(from, &d0);
             let prev =
                 PreviousStep { f0: sys.rate(&b.y0)?.0.to_vec12(), k2: b.k2.to_vec12(), h: b.h, seeds_secant: true };
