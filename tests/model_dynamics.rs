@@ -307,6 +307,57 @@ fn the_force_tolerance_and_the_energy_control_trade_right_hand_sides_for_the_pow
     assert!(d_uncontrolled > 1e-5, "without the energy control the balance should drift: {d_uncontrolled:e}");
 }
 
+/// (actuators' work, the ground's work, kinetic + potential energy) every 10 ms of the cycle.
+fn work_and_energy(p: &Params) -> Vec<(f64, f64, f64)> {
+    let mut sim = Simulation::new(p).unwrap();
+    (0..=460)
+        .map(|k| {
+            sim.advance_to(k as f64 * 1e-2).unwrap();
+            let (_, d) = sim.evaluate().unwrap();
+            let b = d.bookkeeping.expect("the outputs' evaluation keeps the books");
+            (sim.state.work_actuators, sim.state.work_contact, b.kinetic_energy + b.potential_energy)
+        })
+        .collect()
+}
+
+/// The work outputs are right, not only consistent with the energies: against Dormand–Prince at
+/// rtol 1e-10 the default tolerance keeps both work integrals within 2e-6 of the integral of |P|
+/// at every 10 ms (measured 8.3e-7 and 6.2e-7: 5.5e-6 J and 4.2e-6 J of 6.7 J), and the state's
+/// energy change within 1e-6 (1.4e-7). Without the energy control the actuators' work drifts to
+/// 3.9e-5 (2.6e-4 J), twenty times the state's energy (1.9e-6): the stage quadrature of the work
+/// is what the control holds (docs/decisions.md, "the work quadratures tried").
+#[test]
+fn the_work_outputs_match_the_dopri5_reference_at_the_default_tolerance() {
+    let p = Params::default();
+    let mut reference = p;
+    reference.solver.method = Method::Dopri5;
+    (reference.solver.rtol, reference.solver.atol, reference.solver.atol_velocity) = (1e-10, 1e-12, 1e-12);
+    let reference = work_and_energy(&reference);
+    let abs_work = triwheel::walk_metrics::energy_balance(&p, 4.6, 1e-3).unwrap().abs_work;
+    // The largest deviation from the reference of each work integral and of the energy change.
+    let worst = |p: &Params| {
+        let run = work_and_energy(p);
+        let (e0, r0) = (run[0].2, reference[0].2);
+        run.iter()
+            .zip(&reference)
+            .fold([0.0f64; 3], |m, (a, r)| {
+                [m[0].max((a.0 - r.0).abs()), m[1].max((a.1 - r.1).abs()), m[2].max(((a.2 - e0) - (r.2 - r0)).abs())]
+            })
+            .map(|x| x / abs_work)
+    };
+    let [act, ground, energy] = worst(&p);
+    assert!(act < 2e-6 && ground < 2e-6, "work off the reference by {act:e} (actuators), {ground:e} (ground)");
+    assert!(energy < 1e-6, "energy change off the reference by {energy:e}");
+    let mut uncontrolled = p;
+    uncontrolled.solver.energy_tol = 0.0;
+    let [act, _, energy] = worst(&uncontrolled);
+    assert!(act > 1e-5, "without the energy control the actuators' work should drift: {act:e}");
+    assert!(
+        act > 10.0 * energy,
+        "without the energy control the work ({act:e}), not the state's energy ({energy:e}), should drift"
+    );
+}
+
 #[test]
 fn dense_output_makes_the_steps_independent_of_the_output_grid() {
     let p = Params::default();
