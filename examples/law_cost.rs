@@ -39,7 +39,7 @@ fn main() {
     };
     let base = Params::default();
     let mass = base.total_mass();
-    let load = mass * base.gravity / 3.0;
+    let load = base.mean_foot_load();
     println!("law            k (N/m)   c (N s/m)  RHS      accepted rejected  wall (s)  worst |dtau| (N m)");
     for &k in &ks {
         let c = 2.0 * (k * mass / 3.0).sqrt();
@@ -48,9 +48,7 @@ fn main() {
             p.contact.law = law;
             (p.contact.k, p.contact.c1, p.contact.c2) = (k, c, c);
             if law == ContactLaw::HuntCrossley {
-                let n = p.contact.exponent;
-                p.contact.k = k.powf(n) * load.powf(1.0 - n);
-                p.contact.hc_damping = 2.0 * c / (3.0 * load);
+                p.contact = p.contact.hunt_crossley_like(load);
             }
             let name = triwheel::params::LAW_CHOICES[law as usize];
             let mut r = p;

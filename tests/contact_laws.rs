@@ -5,7 +5,7 @@
 //! Jacobian against finite differences where the friction bound binds.
 
 use triwheel::contact::{ContactForce, ground_force};
-use triwheel::params::{ContactLaw, Params};
+use triwheel::params::{ContactLaw, ContactParams, Params};
 use triwheel::simulation::Simulation;
 
 const LAWS: [ContactLaw; 3] = [ContactLaw::Paper, ContactLaw::PaperCoulomb, ContactLaw::HuntCrossley];
@@ -14,6 +14,43 @@ fn with_law(law: ContactLaw) -> Params {
     let mut p = Params::default();
     p.contact.law = law;
     p
+}
+
+/// `ContactParams::hunt_crossley_like` gives the ground a study compares with the paper's: read
+/// through the law's own force (not the mapping's formula), at the paper's static sinkage under
+/// the load the Hunt–Crossley ground carries that load, and both resist a sinking rim with the
+/// paper's c1 there (central differences in the rim's vertical speed).
+#[test]
+fn the_like_for_like_hunt_crossley_ground_matches_sinkage_and_damping_at_the_static_point() {
+    let load = Params::default().mean_foot_load();
+    assert!((load - 16.68).abs() < 0.01, "the default robot's mean foot load: {load} N");
+    let fz = |c: &ContactParams, z: f64, w: f64| {
+        ground_force(c, &nalgebra::Vector3::new(0.0, 0.0, z), &nalgebra::Vector3::new(0.0, 0.0, w)).force.z
+    };
+    for (k, c1, n) in [(1e5, 800.0, 1.5), (1e4, 261.0, 1.5), (1e8, 26000.0, 1.5), (3e6, 4500.0, 2.0), (2e5, 100.0, 1.0)]
+    {
+        let paper = ContactParams { k, c1, c2: c1, exponent: n, ..Params::default().contact };
+        let hc = paper.hunt_crossley_like(load);
+        assert_eq!(hc.law, ContactLaw::HuntCrossley);
+        let z = -load / k;
+        let (fp, fh) = (fz(&paper, z, 0.0), fz(&hc, z, 0.0));
+        assert!((fp - load).abs() <= 1e-12 * load && (fh - load).abs() <= 1e-10 * load, "k {k}, n {n}: {fp} N, {fh} N");
+        let dw = 1e-7;
+        let damping = |c: &ContactParams| (fz(c, z, -dw) - fz(c, z, dw)) / (2.0 * dw);
+        let (dp, dh) = (damping(&paper), damping(&hc));
+        assert!(
+            (dp - c1).abs() <= 1e-6 * c1 && (dh - c1).abs() <= 1e-6 * c1,
+            "k {k}, n {n}: {dp}, {dh} N s/m, want {c1}"
+        );
+    }
+    // At the default ground the figures the docs give: 7.74e6 N/m^1.5 and 31.98 s/m.
+    let hc = Params::default().contact.hunt_crossley_like(load);
+    assert!(
+        (hc.k - 7.743e6).abs() < 1e3 && (hc.hc_damping - 31.98).abs() < 0.01,
+        "{} N/m^1.5, {} s/m",
+        hc.k,
+        hc.hc_damping
+    );
 }
 
 /// Settled on the ground, each foot carries k delta^n (n = 1 for the paper's laws) at its own
@@ -216,14 +253,14 @@ fn hunt_crossley_on_stiff_ground_costs_at_most_twice_its_default() {
         sim.advance_to(4.6).unwrap();
         sim.integrator.stats().evaluations
     };
-    let mut base = with_law(ContactLaw::HuntCrossley);
+    let mut base = Params::default();
     base.solver.atol_force = 0.0;
-    base.contact.k = 7.74e6;
-    let load = Params::default().total_mass() * base.gravity / 3.0;
-    let (k, c) = (1e7f64, 2.0 * (1e7 * 3.0 * load / base.gravity / 3.0).sqrt());
+    let load = base.mean_foot_load();
+    base.contact = base.contact.hunt_crossley_like(load);
+    let (k, c) = (1e7f64, 2.0 * (1e7 * base.total_mass() / 3.0).sqrt());
     let mut stiff = base;
-    stiff.contact.k = k.powf(1.5) / load.sqrt();
-    (stiff.contact.c1, stiff.contact.c2, stiff.contact.hc_damping) = (c, c, 2.0 * c / (3.0 * load));
+    let paper = ContactParams { law: ContactLaw::Paper, k, c1: c, c2: c, ..base.contact };
+    stiff.contact = paper.hunt_crossley_like(load);
     let (n0, n1) = (rhs(&base), rhs(&stiff));
     assert!(n1 <= 2 * n0, "right-hand sides: {n1} on the stiff ground, {n0} on the default");
 }

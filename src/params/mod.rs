@@ -364,6 +364,29 @@ impl Params {
     pub fn total_mass(&self) -> f64 {
         self.platform.mass + self.leg.iter().flat_map(|l| l.link.iter()).map(|l| l.body.mass).sum::<f64>()
     }
+
+    /// The mean load of a foot when the robot stands on three, m g / 3, N: the load at which
+    /// [`ContactParams::hunt_crossley_like`] matches the laws.
+    pub fn mean_foot_load(&self) -> f64 {
+        self.total_mass() * self.gravity / 3.0
+    }
+}
+
+impl ContactParams {
+    /// The Hunt–Crossley ground that compares like with like with this paper's-law ground under
+    /// a foot load `load` (N): the same static sinkage, k_hc = k^n load^(1-n) with this
+    /// `exponent` n, and the same normal damping at the static point, alpha = 2 c1 / (3 load)
+    /// (there dFz/d(delta_dot) = 3/2 alpha k delta^n = 3/2 alpha load). The tangential damping,
+    /// mu and the rest are kept. Why these two: docs/contact-laws.md, "Comparing like with like".
+    pub fn hunt_crossley_like(&self, load: f64) -> ContactParams {
+        let n = self.exponent;
+        ContactParams {
+            law: ContactLaw::HuntCrossley,
+            k: self.k.powf(n) * load.powf(1.0 - n),
+            hc_damping: 2.0 * self.c1 / (3.0 * load),
+            ..*self
+        }
+    }
 }
 
 impl SolverParams {
