@@ -4,6 +4,8 @@
 //! bounded one where the bound never binds, the power balance, and the integrator's contact
 //! Jacobian against finite differences where the friction bound binds.
 
+mod common;
+
 use triwheel::contact::{ContactForce, ground_force};
 use triwheel::params::{ContactLaw, ContactParams, Params};
 use triwheel::simulation::Simulation;
@@ -185,7 +187,6 @@ fn every_law_keeps_the_power_balance_at_the_default_tolerance() {
 #[test]
 fn contact_jacobian_carries_the_bound_and_hunt_crossley() {
     use triwheel::integrator::{ContactJacobian, System};
-    use triwheel::state::StateRate;
     let mut coulomb = with_law(ContactLaw::PaperCoulomb);
     coulomb.contact.mu = 0.02;
     for (label, p, binds) in
@@ -202,22 +203,8 @@ fn contact_jacobian_carries_the_bound_and_hunt_crossley() {
             assert_eq!(cv > ft * (1.0 + 1e-12), binds, "{label}: the bound binds: {binds} ({ft} N of {cv} N)");
         }
         let jac = ContactJacobian::new(&sim.model, &sim.state, &d0.feet, &d0.composite).matrix12();
-        let mut fd = nalgebra::SMatrix::<f64, 12, 12>::zeros();
-        for col in 0..12 {
-            let eps = if col < 6 { 1e-9 } else { 1e-7 };
-            let mut dv = nalgebra::SVector::<f64, 12>::zeros();
-            dv[col] = eps;
-            let plus = sys.rate(&sim.state.retract(&StateRate::from_vec12(&dv, 0.0, 0.0), 0.0)).unwrap().0.to_vec12();
-            let minus =
-                sys.rate(&sim.state.retract(&StateRate::from_vec12(&(-dv), 0.0, 0.0), 0.0)).unwrap().0.to_vec12();
-            fd.set_column(col, &((plus - minus) / (2.0 * eps)));
-        }
-        for (name, c0) in [("d twist rate / d pose", 0), ("d twist rate / d twist", 6)] {
-            let a = jac.fixed_view::<6, 6>(6, c0);
-            let b = fd.fixed_view::<6, 6>(6, c0);
-            let rel = (a - b).norm() / b.norm();
-            assert!(rel < 2e-2, "{label}, {name}: relative difference {rel:.2e}\nJacobian {a}\nfinite differences {b}");
-        }
+        let fd = common::rhs_jacobian_by_differences(&sys, &sim.state, 1e-9, 1e-7);
+        common::assert_twist_rate_blocks_match(label, &jac, &fd, 2e-2);
     }
 }
 

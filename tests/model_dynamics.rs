@@ -6,6 +6,8 @@
 // Index loops over legs and joints mirror the equations (and index several arrays at once).
 #![allow(clippy::needless_range_loop)]
 
+mod common;
+
 use nalgebra::{Vector3, Vector4};
 use triwheel::Simulation;
 use triwheel::dh;
@@ -427,7 +429,6 @@ fn dense_output_makes_the_steps_independent_of_the_output_grid() {
 #[test]
 fn contact_jacobian_matches_finite_differences_in_stance() {
     use triwheel::integrator::{ContactJacobian, System};
-    use triwheel::state::StateRate;
     let p = Params::default();
     let mut sim = Simulation::new(&p).unwrap();
     sim.advance_to(0.5).unwrap();
@@ -435,21 +436,8 @@ fn contact_jacobian_matches_finite_differences_in_stance() {
     let (_, d0) = sys.rate(&sim.state).unwrap();
     assert!(d0.feet.iter().all(|f| f.contact.active && !f.contact.clamped), "expected three pressing feet at 0.5 s");
     let jac = ContactJacobian::new(&sim.model, &sim.state, &d0.feet, &d0.composite).matrix12();
-    let mut fd = nalgebra::SMatrix::<f64, 12, 12>::zeros();
-    for col in 0..12 {
-        let eps = if col < 6 { 1e-8 } else { 1e-6 };
-        let mut dv = nalgebra::SVector::<f64, 12>::zeros();
-        dv[col] = eps;
-        let plus = sys.rate(&sim.state.retract(&StateRate::from_vec12(&dv, 0.0, 0.0), 0.0)).unwrap().0.to_vec12();
-        let minus = sys.rate(&sim.state.retract(&StateRate::from_vec12(&(-dv), 0.0, 0.0), 0.0)).unwrap().0.to_vec12();
-        fd.set_column(col, &((plus - minus) / (2.0 * eps)));
-    }
-    for (name, c0) in [("d twist rate / d pose", 0), ("d twist rate / d twist", 6)] {
-        let a = jac.fixed_view::<6, 6>(6, c0);
-        let b = fd.fixed_view::<6, 6>(6, c0);
-        let rel = (a - b).norm() / b.norm();
-        assert!(rel < 2e-2, "{name}: relative difference {rel:.2e}\nJacobian {a}\nfinite differences {b}");
-    }
+    let fd = common::rhs_jacobian_by_differences(&sys, &sim.state, 1e-8, 1e-6);
+    common::assert_twist_rate_blocks_match("stance", &jac, &fd, 2e-2);
     // The kinematic rows are exact.
     let rel =
         (jac.fixed_view::<6, 12>(0, 0) - fd.fixed_view::<6, 12>(0, 0)).norm() / fd.fixed_view::<6, 12>(0, 0).norm();
