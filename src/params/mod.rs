@@ -10,7 +10,7 @@
 //! [`fields()`] is the one list of them.
 //!
 //! This file holds the types; one submodule each holds the defaults (`defaults.rs`), the table
-//! of names, units, descriptions and access (`fields.rs`), the fixed ranges of the Real
+//! of names, units, descriptions and access (`fields.rs`, its entries in `field_groups.rs`), the fixed ranges of the Real
 //! parameters (`ranges.rs`) and the rules of [`Params::validate`] (`validation.rs`). All of
 //! them are re-exported here, so every path stays `triwheel::params::...`.
 
@@ -19,6 +19,7 @@ use nalgebra::Matrix3;
 use serde::{Deserialize, Serialize};
 
 mod defaults;
+mod field_groups;
 mod fields;
 mod ranges;
 mod validation;
