@@ -95,7 +95,7 @@ fn simulate(args: SimulateArgs) -> Result<(), String> {
     let out = &args.out;
     let file = std::fs::File::create(out).map_err(|e| format!("{}: {e}", out.display()))?;
     let mut w = std::io::BufWriter::new(file);
-    triwheel::simulate_to_csv(&params, stop, dt, &mut w).map_err(|e| e.to_string())?;
+    triwheel::simulate_to_csv(&params, stop, dt, &mut w).map_err(|e| format!("{e}{}", params.culprits(&e)))?;
     use std::io::Write;
     w.flush().map_err(|e| format!("{}: {e}", out.display()))
 }

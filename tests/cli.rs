@@ -50,6 +50,31 @@ fn bad_values_exit_2_with_the_parameter_named() {
     }
 }
 
+/// A run that fails without naming a parameter (a target out of reach, an integration that gives
+/// up) names the parameters that can cause it, as the FMU's log does (`Params::culprits`).
+#[test]
+fn failed_runs_name_the_parameters_behind_them() {
+    for (sets, needles) in [
+        (vec!["gait.step_length=0.2"], vec!["cannot reach", "gait.step_length", "gait.body_shift"]),
+        (
+            vec!["solver.min_step=1e-3"],
+            vec!["integration failed", "solver.min_step = 1e-3", "solver.atol_force", "contact.k"],
+        ),
+    ] {
+        let mut cmd = triwheel();
+        cmd.arg("simulate");
+        for s in &sets {
+            cmd.args(["--set", s]);
+        }
+        let out = cmd.args(["--stop", "1.2", "--out", "/dev/null"]).output().unwrap();
+        assert_eq!(out.status.code(), Some(2), "{sets:?}");
+        let err = String::from_utf8_lossy(&out.stderr);
+        for n in needles {
+            assert!(err.contains(n), "{sets:?}: `{n}` not in {err}");
+        }
+    }
+}
+
 fn stdout(out: &std::process::Output) -> String {
     String::from_utf8_lossy(&out.stdout).into_owned()
 }

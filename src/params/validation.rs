@@ -5,7 +5,7 @@
 //! comes with a message naming the parameter, its value and the rule.
 
 use super::ranges::FIXED_STEP_MIN;
-use super::{ContactLaw, DhRow, LAW_CHOICES, MassProps, Params, Value, fields};
+use super::{ContactLaw, DhRow, InputSource, LAW_CHOICES, METHOD_CHOICES, MassProps, Params, Value, fields};
 use crate::error::{Error, Result};
 use nalgebra::SymmetricEigen;
 use std::f64::consts::FRAC_PI_2;
@@ -279,6 +279,48 @@ impl Params {
             ));
         }
         Ok(())
+    }
+}
+
+impl Params {
+    /// For a failure that names no parameter or input (a target out of reach, an integration
+    /// that gives up): the parameters and inputs that can cause it, with their values, as a
+    /// suffix to the error's message. The FMU's log and the CLI both append it, so the message
+    /// says what to change. Empty for errors that name their culprit already.
+    pub fn culprits(&self, e: &Error) -> String {
+        match e {
+            Error::Unreachable { leg, .. } => match self.input.source {
+                InputSource::PoseTargets => format!(
+                    "; the target comes from the inputs input.body.{{x,y,z,roll,pitch,yaw}} and input.foot[{leg}].{{x,y,z}} (after the filter, input.filter_frequency); check them against leg {leg}'s reach"
+                ),
+                _ => format!(
+                    "; the target comes from the gait plan: check gait.body_height, gait.stance_radius, gait.step_length, gait.step_height, gait.body_shift, wheel.radius and leg[{leg}].mount.*, leg[{leg}].link[*].dh.*"
+                ),
+            },
+            Error::Integration { .. } => {
+                let s = &self.solver;
+                let c = &self.contact;
+                format!(
+                    "; the integrator's settings: solver.method = {}, solver.rtol = {:e}, solver.atol = {:e}, solver.atol_velocity = {:e}, solver.atol_force = {:e}, solver.energy_tol = {:e}, solver.min_step = {:e}, solver.max_step = {:e}, solver.fixed_step = {:e}, solver.sliding = {}, solver.settle = {}; the ground: contact.law = {}, contact.k = {:e}, contact.c1 = {:e}, contact.c2 = {:e}",
+                    METHOD_CHOICES[s.method as usize],
+                    s.rtol,
+                    s.atol,
+                    s.atol_velocity,
+                    s.atol_force,
+                    s.energy_tol,
+                    s.min_step,
+                    s.max_step,
+                    s.fixed_step,
+                    s.sliding,
+                    s.settle,
+                    LAW_CHOICES[c.law as usize],
+                    c.k,
+                    c.c1,
+                    c.c2
+                )
+            }
+            _ => String::new(),
+        }
     }
 }
 

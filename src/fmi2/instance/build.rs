@@ -7,7 +7,7 @@
 use super::Instance;
 use crate::Simulation;
 use crate::error::Error as ModelError;
-use crate::params::{InputSource, Params};
+use crate::params::Params;
 
 impl Instance {
     /// A new simulation of `params` from `start_time`, its gait plan checked (when `check`)
@@ -51,36 +51,9 @@ impl Instance {
         Ok(sim)
     }
 
-    /// For a failure that names no parameter or input: the ones that can cause it, so that the
-    /// message a host logs says what to change.
+    /// For a failure that names no parameter or input: the ones that can cause it
+    /// ([`Params::culprits`]), so that the message a host logs says what to change.
     pub(super) fn culprits(&self, e: &ModelError) -> String {
-        match e {
-            ModelError::Unreachable { leg, .. } => match self.params.input.source {
-                InputSource::PoseTargets => format!(
-                    "; the target comes from the inputs input.body.{{x,y,z,roll,pitch,yaw}} and input.foot[{leg}].{{x,y,z}} (after the filter, input.filter_frequency); check them against leg {leg}'s reach"
-                ),
-                _ => format!(
-                    "; the target comes from the gait plan: check gait.body_height, gait.stance_radius, gait.step_length, gait.step_height, gait.body_shift, wheel.radius and leg[{leg}].mount.*, leg[{leg}].link[*].dh.*"
-                ),
-            },
-            ModelError::Integration { .. } => {
-                let s = &self.params.solver;
-                format!(
-                    "; the integrator's settings: solver.method = {}, solver.rtol = {:e}, solver.atol = {:e}, solver.min_step = {:e}, solver.max_step = {:e}, solver.fixed_step = {:e}, solver.sliding = {}, solver.settle = {}; the ground: contact.k = {:e}, contact.c1 = {:e}, contact.c2 = {:e}",
-                    crate::params::METHOD_CHOICES[s.method as usize],
-                    s.rtol,
-                    s.atol,
-                    s.min_step,
-                    s.max_step,
-                    s.fixed_step,
-                    s.sliding,
-                    s.settle,
-                    self.params.contact.k,
-                    self.params.contact.c1,
-                    self.params.contact.c2
-                )
-            }
-            _ => String::new(),
-        }
+        self.params.culprits(e)
     }
 }
