@@ -548,6 +548,29 @@ fn a_sliding_wheel_gets_the_vertical_acceleration_of_its_hold() {
     assert!(checked >= 10, "only {checked} sliding states in the grazing cycle");
 }
 
+/// An unloaded wheel at the surface is not resting: with `solver.settle = false` the robot starts
+/// with its wheels touching the ground and carrying nothing, where the sliding branch's hold has
+/// no force to hold them with (a singular share system). Such a wheel stays on its own branch, so
+/// with `solver.sliding` the unsettled default cycle runs (it failed at t = 0 before) and, the
+/// default gait never grazing, takes the same steps to the same state as the run without sliding,
+/// bit for bit.
+#[test]
+fn unloaded_wheels_at_the_surface_are_not_held_by_the_sliding_branch() {
+    let mut p = Params::default();
+    p.solver.settle = false;
+    let run = |p: &Params| {
+        let mut sim = Simulation::new(p).unwrap();
+        sim.advance_to(4.6).unwrap();
+        (sim.state, sim.integrator.stats())
+    };
+    let mut sliding = p;
+    sliding.solver.sliding = true;
+    let ((ya, sa), (yb, sb)) = (run(&p), run(&sliding));
+    assert_eq!(ya, yb, "unsettled start with and without solver.sliding");
+    // The same steps; the sliding run pays for its resting checks in evaluations only.
+    assert_eq!((sa.accepted, sa.rejected), (sb.accepted, sb.rejected));
+}
+
 /// A cycle whose wheels graze the ground: the swing feet land at zero speed
 /// (`gait.landing_speed` 0), so a wheel comes back to the surface with um/s after its landing
 /// (the right one at 2.65 s) and the raw law bounces it (chatter; the default gait lands at

@@ -66,8 +66,12 @@ pub(super) fn held<const BOOKKEEPING: bool>(
             a[(r, c)] = height_acc(rc, i) - height_acc(&r0, i);
         }
     }
-    // A foot whose force cannot move it (a singular system) takes no share.
-    let lambda = a.lu().solve(&b).unwrap_or_default();
+    // A foot whose force cannot move it (a singular system: an unloaded wheel at the surface,
+    // whose full force is zero) takes no share, and is marked so (`sliding` None) that
+    // `resting` puts it back on its own branch instead of holding it with nothing.
+    let solved = a.lu().solve(&b);
+    let singular = solved.is_none();
+    let lambda = solved.unwrap_or_default();
     let mut out = r0;
     for (c, rc) in full.iter().enumerate() {
         let l = lambda[c];
@@ -83,7 +87,7 @@ pub(super) fn held<const BOOKKEEPING: bool>(
         let j = sliding[c];
         let mut contact = rc.feet[j].contact;
         contact.force *= l;
-        contact.sliding = Some(l);
+        contact.sliding = if singular { None } else { Some(l) };
         out.feet[j].contact = contact;
     }
     for &i in sliding {
