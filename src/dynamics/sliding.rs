@@ -66,9 +66,10 @@ pub(super) fn held<const BOOKKEEPING: bool>(
             a[(r, c)] = height_acc(rc, i) - height_acc(&r0, i);
         }
     }
-    // A foot whose force cannot move it (a singular system: an unloaded wheel at the surface,
-    // whose full force is zero) takes no share, and is marked so (`sliding` None) that
-    // `resting` puts it back on its own branch instead of holding it with nothing.
+    // A foot whose force cannot move it (an unloaded wheel at the surface, whose full force is
+    // zero) makes the system singular. Then no foot takes a share, and every one is marked so
+    // (`sliding` None) that `resting` puts them back on their own branches instead of holding
+    // them with nothing (before, all were held at lambda = 0).
     let solved = a.lu().solve(&b);
     let singular = solved.is_none();
     let lambda = solved.unwrap_or_default();
