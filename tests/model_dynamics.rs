@@ -87,11 +87,15 @@ fn free_floating_robot_conserves_momentum_while_the_legs_walk() {
     // The drift left is the integrator's: over the cycle it is 1.0e-7, 1.8e-8 and 9.5e-10 of
     // the angular momentum at rtol 1e-11, 1e-12 and 1e-13 (the swing legs' jerk reaches
     // 6.6e4 rad/s^3 as the feet slow into their landings; the old gait's stayed under 1e-9 at
-    // 1e-11), and 6.9e-10 at 1e-13 with the steps stopped every millisecond, as here.
+    // 1e-11), and 6.9e-10 at 1e-13 with the steps stopped every millisecond, as here. That
+    // drift sits at the landings' jerk and moves with any change of the swing (2.8e-9 at 1e-13
+    // once the shifts aimed from the lifting foot's foothold), so the steps are also held to
+    // 0.2 ms: 6.5e-10 at worst, and a momentum bug would show at 1e-6 and over.
     p.solver.method = Method::Dopri5;
     p.solver.rtol = 1e-13;
     p.solver.atol = 1e-15;
     p.solver.atol_velocity = 1e-15;
+    p.solver.max_step = 2e-4;
     let mut sim = Simulation::new(&p).unwrap();
     // Give the platform an initial twist so that the momenta are not zero.
     sim.state.base.twist.w = Vector3::new(0.3, -0.2, 0.5);

@@ -79,9 +79,9 @@ fn the_default_cycle_walks() {
 /// The figures of a walk of several cycles: every swing one liftoff and one touchdown with at
 /// most `max_switches` located switches each, within `timing` of the plan, a soft touchdown; no
 /// fall (tilt within 1.5 deg, the body within 2 mm of its height), heading held to 1 deg in
-/// total, and each cycle after the second advancing the planned step within `progress_tol`
-/// (the second within `second_tol`).
-fn check_walk(cycles: u32, max_switches: usize, timing: f64, progress_tol: f64, second_tol: f64) {
+/// total, and each cycle after the first (which starts from the home pose) advancing the planned
+/// step within `progress_tol`.
+fn check_walk(cycles: u32, max_switches: usize, timing: f64, progress_tol: f64) {
     let mut p = Params::default();
     p.gait.cycles = cycles;
     let r = walk_metrics::run(&p, cycles as f64 * p.gait.cycle_period + 0.1, 1e-3).unwrap();
@@ -130,9 +130,8 @@ fn check_walk(cycles: u32, max_switches: usize, timing: f64, progress_tol: f64, 
         );
     }
     for (c, d) in r.progress.iter().enumerate().skip(1) {
-        let tol = if c == 1 { second_tol } else { progress_tol };
         assert!(
-            (d - p.gait.step_length).abs() <= tol,
+            (d - p.gait.step_length).abs() <= progress_tol,
             "cycle {}: progress {d} m against the step {}\n{report}",
             c + 1,
             p.gait.step_length
@@ -141,12 +140,10 @@ fn check_walk(cycles: u32, max_switches: usize, timing: f64, progress_tol: f64, 
 }
 
 /// Issue 13's 20-cycle walk at its thresholds: two switches per event, within 10 ms of the
-/// plan, each cycle's progress within 1 mm of the step, except the second cycle's: 57.8 mm
-/// (measured at the cycle boundaries, just after the rear touchdown). The first cycle starts from
-/// rest without creep (its feet slide 13.1-13.6 mm against 15.2-16.4 mm later), so the
-/// platform's place over its feet at the end of the first cycle differs from the walking one
-/// once; from the third cycle on the progress is 59.8-60.2 mm. About 3 s.
+/// plan, each cycle's progress within 1 mm of the step (measured at the cycle boundaries, just
+/// after the rear touchdown): 59.2 mm in the second cycle, the first after the home pose, and
+/// 59.8-60.2 mm from the third on. About 3 s.
 #[test]
 fn twenty_cycles_walk_straight_ahead() {
-    check_walk(20, 2, 0.01, 1e-3, 2.5e-3);
+    check_walk(20, 2, 0.01, 1e-3);
 }

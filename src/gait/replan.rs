@@ -31,6 +31,14 @@ impl Gait {
         self.home[w.leg - 1] + Vector3::new(p.gait.step_length * (w.count + 1) as f64, 0.0, 0.0)
     }
 
+    /// Where foot i was last put down by the plan before swing n: its home, or the foothold
+    /// of its last swing before n.
+    fn last_foothold(&self, p: &Params, n: usize, i: usize) -> Vector3<f64> {
+        let (c, k) = (n / 3, n % 3);
+        let earlier = p.gait.leg_order[..k].contains(&(i + 1));
+        self.home[i] + Vector3::new(p.gait.step_length * (c + earlier as usize) as f64, 0.0, 0.0)
+    }
+
     /// Offsets that carry the old relative foot motion at t into the new plan and fade out
     /// over `blend`.
     pub(super) fn offsets(
@@ -227,8 +235,13 @@ impl Gait {
         // The stance line and the point the centre of mass is aimed at, as before the swing.
         let stance: Vec<usize> = (0..3).filter(|&i| i != leg).collect();
         let (pa, pb) = (anchored[stance[0]], anchored[stance[1]]);
-        let _ = &stance;
-        let cen = centroid(&anchored);
+        // The lifting foot counts at its foothold (absolute, as the landing targets are), not
+        // where it has rolled to: the roll differs between the first stance (from the home
+        // pose) and every later one, and would move the body's aim, and so the cycle's end
+        // pose, by a share of that difference (the second cycle's progress was 57.8 mm).
+        let mut aimed = anchored;
+        aimed[leg] = self.last_foothold(p, n, leg);
+        let cen = centroid(&aimed);
         let mid = (pa + pb) / 2.0;
         let along = (pb - pa).normalize();
         let mut normal = Vector3::new(-along.y, along.x, 0.0);
