@@ -1,6 +1,6 @@
 //! The default cycle's cost under each contact law over the ground stiffness (issue 15's table):
 //! right-hand sides, steps, wall time, and the worst torque error against Dormand–Prince at
-//! rtol 1e-10 outside 5 ms of the switches.
+//! rtol 1e-10 (every velocity to 1e-12 m/s) outside 5 ms of the switches.
 //!
 //!     cargo run --release --example law_cost [K ...]
 //!
@@ -52,7 +52,10 @@ fn main() {
             }
             let name = triwheel::params::LAW_CHOICES[law as usize];
             let mut r = p;
-            (r.solver.method, r.solver.rtol, r.solver.atol) = (Method::Dopri5, 1e-10, 1e-12);
+            // Every velocity to 1e-12 m/s too: left to the default it would be atol_force / c,
+            // the tested run's own velocity tolerance (6e-7 m/s on the default ground).
+            (r.solver.method, r.solver.rtol, r.solver.atol, r.solver.atol_velocity) =
+                (Method::Dopri5, 1e-10, 1e-12, 1e-12);
             let ((rhs, acc, rej, wall, tau, switches), (.., ref_tau, ref_switches)) = match (run(&p), run(&r)) {
                 (Ok(a), Ok(b)) => (a, b),
                 (Err(e), _) | (_, Err(e)) => {
@@ -60,7 +63,7 @@ fn main() {
                     continue;
                 }
             };
-            let mut worst: f64 = 0.0;
+            let (mut worst, mut at) = (0.0f64, (0.0, 0, 0));
             for (n, (a, b)) in tau.iter().zip(&ref_tau).enumerate() {
                 let t = n as f64 * 1e-3;
                 if switches.iter().chain(&ref_switches).any(|s| (t - s).abs() <= 5e-3) {
@@ -68,11 +71,17 @@ fn main() {
                 }
                 for i in 0..3 {
                     for j in 0..3 {
-                        worst = worst.max((a[i][j] - b[i][j]).abs());
+                        let e = (a[i][j] - b[i][j]).abs();
+                        if e > worst {
+                            (worst, at) = (e, (t, i + 1, j + 1));
+                        }
                     }
                 }
             }
-            println!("{name:<14} {k:<9.0e} {c:<10.0} {rhs:<8} {acc:<8} {rej:<9} {wall:<9.3} {worst:.1e}");
+            let (t, i, j) = at;
+            println!(
+                "{name:<14} {k:<9.0e} {c:<10.0} {rhs:<8} {acc:<8} {rej:<9} {wall:<9.3} {worst:.1e} (leg {i} joint {j}, {t:.3} s)"
+            );
         }
     }
 }

@@ -166,9 +166,9 @@ pub(super) fn default_atol_force() -> f64 {
     5e-4
 }
 
-/// 3e-5 W (plus `solver.rtol` times |P|): the default cycle's power balance within 7.4e-7 of
+/// 3e-5 W (plus `solver.rtol` times |P|): the default cycle's power balance within 7.8e-7 of
 /// the integral of |P| at every output and for every contact law (issue 13 holds it to 1e-6),
-/// for 18.2k right-hand sides with the paper's law (28.3k with every velocity to 1e-8 m/s). The
+/// for 18.4k right-hand sides with the paper's law (28.3k with every velocity to 1e-8 m/s). The
 /// defects add up like a random walk, so the balance is not monotone in this tolerance: at
 /// 1e-4 W the cycle takes 13.6k but passes 1e-6 in the left swing (1.7e-6 at 0.96 s), at 4e-5 W
 /// 17.2k and 8.5e-7 (docs/integrators.md).
