@@ -13,13 +13,16 @@ use crate::state::{State, StateRate};
 pub struct DenseStep {
     pub y0: State,
     pub y1: State,
-    /// The triple: its k1 and k2 (y1 = y0 ⊕ h k2). ROS34PW2: F0, the mean slope
-    /// (y1 = y0 ⊕ h k2) and, in `k3`, the slope at y1 in y0's tangent coordinates.
+    /// The triple: its k1 and k2 (y1 = y0 ⊕ h k2). ROS34PW2: the cubic's slopes at the start
+    /// (`k1`) and the end (`k3`) in y0's tangent coordinates, and the mean slope
+    /// (y1 = y0 ⊕ h k2). The state's cubic is the scheme's continuous extension from its
+    /// stages; the work integrals' (the power fields) is the Hermite cubic of the powers at the
+    /// step's ends (see `ros34pw2::attempt`).
     pub k1: StateRate,
     pub k2: StateRate,
     pub k3: StateRate,
     pub h: f64,
-    /// Cubic Hermite extension from k1, k2, k3 (ROS34PW2) instead of the triple's own.
+    /// A cubic in Hermite form from k1, k2, k3 (ROS34PW2) instead of the triple's own.
     pub hermite: bool,
     /// The next step may take its df/dt from this one (see `PreviousStep`).
     pub seeds_secant: bool,
@@ -28,8 +31,9 @@ pub struct DenseStep {
 impl DenseStep {
     /// The triple: Shampine & Reichelt's continuous extension (second order, equal to y0 and
     /// y1 at the ends): y(t0 + s h) = y0 + h [s (1 - s) k1 + s (s - 2 d) k2] / (1 - 2 d).
-    /// ROS34PW2: the cubic Hermite interpolant in y0's tangent coordinates (third order, as
-    /// the scheme): xi(s) = h [s k1 + s^2 (3 k2 - 2 k1 - k3) + s^3 (k1 + k3 - 2 k2)].
+    /// ROS34PW2: the cubic in y0's tangent coordinates with end slopes k1, k3 and mean slope
+    /// k2 (third order, as the scheme):
+    /// xi(s) = h [s k1 + s^2 (3 k2 - 2 k1 - k3) + s^3 (k1 + k3 - 2 k2)].
     pub fn at(&self, t: f64) -> State {
         if t >= self.y1.time {
             return self.y1;

@@ -7,7 +7,7 @@ use super::contact_jacobian::RosenbrockMatrix;
 use super::error_norm12;
 use super::rosenbrock::{Attempt, PreviousStep, Slopes, StepStart, Stepper, energy_balance};
 use super::switches::{left_branch, switch_fraction};
-use super::tableaus::ros34pw2::{ALPHA, B, B_EMBEDDED, GAMMA, GAMMA_DIAG, GAMMA_SUM};
+use super::tableaus::ros34pw2::{ALPHA, B, B_EMBEDDED, DENSE, GAMMA, GAMMA_DIAG, GAMMA_SUM};
 use crate::error::{Error, Result};
 use crate::state::{State, StateRate};
 use nalgebra::{SVector, Vector3};
@@ -85,16 +85,27 @@ pub(super) fn attempt(st: &mut Stepper, s: &State, h: f64, t1: f64) -> Result<At
             e = e.max(1.0 + 1e-9);
         }
     }
-    let end_slope = StateRate::from_vec12(
-        &local_rate(&f_held, &(mean.to_vec12() * h)),
-        f_held.power_actuators,
-        f_held.power_contact,
-    );
     if e <= 1.0 {
         let prev = PreviousStep::new(f0.to_vec12(), mean.to_vec12(), h, !switched && !retry, &d_end.feet);
         st.accept(new, f_end, &d_end, prev, balance);
     }
-    Ok(Attempt { end: new, error: e, slopes: Slopes::hermite(f0, mean, end_slope) })
+    // The continuous extension: the state from the stages (tableaus::ros34pw2::DENSE), a cubic
+    // written in Hermite form by its end slopes c1 and c1 + 2 c2 + 3 c3. A Hermite cubic from
+    // F(y0) and F(y1) weighs F(y0) by s - 2 s^2 + s^3, and on stiff ground F(y0) carries h lambda
+    // times the fast contact mode's offset at the step's start: Hunt-Crossley at k = 1e8 N/m
+    // was 3.3e-3 N m off in the middle of a 1.7 ms step and 2e-5 at its ends; the stages are
+    // damped by the Rosenbrock matrix. The work integrals keep the Hermite cubic of the powers
+    // at the ends: the stages' own powers P(Y_i) are poor (their extension was 9.3e-5 J off the
+    // energy mid-step, against the balance's 1e-6 of the integral of |P|).
+    let mut c = [SVector::<f64, 12>::zeros(); 3];
+    for (m, cm) in c.iter_mut().enumerate() {
+        for i in 0..4 {
+            *cm += k[i] * DENSE[i][m];
+        }
+    }
+    let start = StateRate::from_vec12(&c[0], f0.power_actuators, f0.power_contact);
+    let end = StateRate::from_vec12(&(c[0] + c[1] * 2.0 + c[2] * 3.0), f_held.power_actuators, f_held.power_contact);
+    Ok(Attempt { end: new, error: e, slopes: Slopes::hermite(start, mean, end) })
 }
 
 /// The rate of a state y0 ⊕ xi expressed in the tangent coordinates xi at y0: the orientation

@@ -138,9 +138,10 @@ impl Slopes {
         Slopes { k1, k2, k3: StateRate::default(), hermite: false }
     }
 
-    /// The cubic Hermite extension from F0, the mean slope and the slope at the end.
-    pub(super) fn hermite(f0: StateRate, mean: StateRate, end: StateRate) -> Self {
-        Slopes { k1: f0, k2: mean, k3: end, hermite: true }
+    /// A cubic extension in Hermite form: its slopes at the start and the end, and the mean
+    /// slope (y1 = y0 ⊕ h mean).
+    pub(super) fn hermite(start: StateRate, mean: StateRate, end: StateRate) -> Self {
+        Slopes { k1: start, k2: mean, k3: end, hermite: true }
     }
 }
 

@@ -39,4 +39,52 @@ pub(super) mod ros34pw2 {
     pub const B: [f64; 4] = [0.242_123_807_060_953_46, -1.223_250_583_904_514_7, 1.545_260_255_335_102_0, GAMMA_DIAG];
     pub const B_EMBEDDED: [f64; 4] =
         [0.378_109_031_458_193_69, -0.096_042_292_212_423_178, 0.5, 0.217_933_260_754_229_5];
+    /// The continuous extension y(t0 + θ h) = y0 ⊕ h Σ_i b_i(θ) k_i with
+    /// b_i(θ) = Σ_m DENSE[i][m] θ^(m+1), as PETSc registers it for this scheme (TSROSWRA34PW2,
+    /// interpolation order 3). Checked in the tests below: b_i(1) = b_i, and for every θ
+    /// Σ b_i = θ, Σ b_i α_i = θ²/2, Σ b_i α_i² = θ³/3 and the W-method's Σ b_i g_i = 0; its
+    /// stiff limit 1 − Σ b_i(θ) ((A + Γ)⁻¹ 1)_i stays within [−0.72, 0] over the step, where a
+    /// cubic Hermite from F(y0) grows with h λ.
+    pub const DENSE: [[f64; 3]; 4] = [
+        [1.056_429_845_579_409_4, -1.386_488_269_975_957_3, 0.572_182_231_457_501_6],
+        [2.296_429_974_281_067, -8.262_611_700_275_677, 4.742_931_142_090_097],
+        [-1.307_599_564_525_376, 7.250_979_895_056_055, -4.398_120_075_195_578],
+        [-1.045_260_255_335_102, 2.398_120_075_195_581, -0.916_993_298_352_019_9],
+    ];
+}
+
+#[cfg(test)]
+mod tests {
+    use super::ros34pw2::*;
+
+    /// The continuous extension's weights against the conditions they are meant to satisfy, at
+    /// a few points of the step, and its stiff limit (the linear test equation as h λ → −∞:
+    /// the stages give k = −(A + Γ)⁻¹ 1 y0 / h, A + Γ lower triangular).
+    #[test]
+    fn the_continuous_extension_meets_its_order_conditions() {
+        let alpha: [f64; 4] = std::array::from_fn(|i| ALPHA[i].iter().sum());
+        let mut w = [0.0; 4];
+        for i in 0..4 {
+            let mut r = 1.0;
+            for j in 0..i {
+                r -= (ALPHA[i][j] + GAMMA[i][j]) * w[j];
+            }
+            w[i] = r / GAMMA_DIAG;
+        }
+        for &th in &[0.25f64, 0.5, 0.75, 1.0] {
+            let b: [f64; 4] = std::array::from_fn(|i| (0..3).map(|m| DENSE[i][m] * th.powi(m as i32 + 1)).sum());
+            let dot = |v: &[f64; 4]| -> f64 { (0..4).map(|i| b[i] * v[i]).sum() };
+            let a2: [f64; 4] = std::array::from_fn(|i| alpha[i] * alpha[i]);
+            assert!((dot(&[1.0; 4]) - th).abs() < 1e-14, "θ = {th}: Σ b_i");
+            assert!((dot(&alpha) - th * th / 2.0).abs() < 1e-14, "θ = {th}: Σ b_i α_i");
+            assert!((dot(&a2) - th.powi(3) / 3.0).abs() < 1e-14, "θ = {th}: Σ b_i α_i²");
+            assert!(dot(&GAMMA_SUM).abs() < 1e-14, "θ = {th}: Σ b_i g_i");
+            let stiff = 1.0 - dot(&w);
+            assert!((-0.75..=1e-12).contains(&stiff), "θ = {th}: stiff limit {stiff}");
+        }
+        for i in 0..4 {
+            let at_end: f64 = DENSE[i].iter().sum();
+            assert!((at_end - B[i]).abs() < 1e-14, "b_{i}(1) = {at_end} against {}", B[i]);
+        }
+    }
 }
