@@ -225,6 +225,7 @@ fn assert_converges(label: &str, p: &Params, reference: &Trace, gate: f64) {
             }
         }
     }
+    eprintln!("{label}: worst torque error {:e} N m at t = {} s, leg {} joint {}", worst.0, worst.1, worst.2, worst.3);
     assert!(
         worst.0 < gate,
         "{label}: torque of leg {} joint {} off by {:e} N m at t = {} s",
@@ -255,9 +256,10 @@ fn assert_converges(label: &str, p: &Params, reference: &Trace, gate: f64) {
 
 /// The default integrator (ROS34PW2 with its located contact switches), and the triple, each at
 /// the default tolerance, against Dormand–Prince at rtol 1e-10; and ROS34PW2 with sliding wheels,
-/// held to 1e-2 N m: its Filippov solution smooths out the raw law's micro-bounces after the
-/// left liftoff, which moves the platform by ~0.1 um, and the swing carries that to the landing
-/// (worst 7.2e-4 N m at the default tolerance, 4.7e-3 and 7.7e-3 at rtol 3e-7 and 2e-6).
+/// held to 1e-2 N m, the gate for a Filippov solution that smooths out a raw law's micro-bounces
+/// (the old gait's, after the left liftoff: 7.2e-4 N m). Measured at the 1 ms outputs: 1.3e-4
+/// (default), 2.1e-4 (triple), 1.3e-4 (sliding: this gait's wheels never rest at the surface
+/// long enough to slide), 1.9e-4 (velocities at 1e-6 m/s).
 #[test]
 fn default_integrator_converges_to_the_dopri5_reference() {
     let p = Params::default();
