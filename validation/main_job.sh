@@ -6,4 +6,6 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 bash validation/setup.sh
 cargo run --release -q -p fmu-build
+# The study runner's native loop helper (validation/lean-loop); studies run without it, slower.
+cargo build --release -q -p triwheel-lean-loop
 .venv/bin/python validation/main_job.py "$@"

@@ -320,11 +320,14 @@ class _FakeSlave:
             return st
 
         def get_real(comp, vr, n, value):
+            if self.calls in self.get_fails:
+                return 3  # fmi2Error
             for i in range(n):
                 value[i] = self.t * (vr[i] + 1) + 1e-3 * self.calls
             return 0
 
         self.terminating = set()
+        self.get_fails = set()  # doStep call numbers after which fmi2GetReal fails
         cd = ctypes.c_double
         self._do = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.c_void_p, cd, cd, ctypes.c_int)(do_step)
         self._get = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.c_void_p, ctypes.POINTER(ctypes.c_uint),
@@ -363,9 +366,11 @@ class _FakeSlave:
         pass
 
 
-def test_lean_loop_follows_fmpy_through_discards(study_fmu):
+@pytest.mark.parametrize("native", [True, False], ids=["native", "python"])
+def test_lean_loop_follows_fmpy_through_discards(study_fmu, native):
     """fmi2Discard without fmi2Terminated: fmpy records the unchanged time and retries the
-    step; with it: one last row at fmi2LastSuccessfulTime. Same rows from both loops."""
+    step; with it: one last row at fmi2LastSuccessfulTime. Same rows from both loops, with the
+    fast path in the native helper (it hands the first discarded step to Python) or in Python."""
     from fmpy import read_model_description
     from fmpy.simulation import simulateCS
 
@@ -380,10 +385,48 @@ def test_lean_loop_follows_fmpy_through_discards(study_fmu):
 
     ref = simulateCS(md, scripted(), 0.0, 0.1, None, {}, False, None, names, 1e-3, None, None,
                      False, False, False, True, True, True, True)
-    r = Runner(md)
+    r = Runner(md, native=native)
+    assert r.native is native
     r.bind(scripted())
     got = r.run({}, 0.1, 1e-3, names)
     # initial row, 4 good steps, 2 discarded retries (time repeated), 33 good steps, last good time
     assert len(ref) == len(got["time"]) == 41 and got["time"][-1] == got["time"][-2]
     for n in ["time"] + names:
         assert np.array_equal(ref[n], got[n]), n
+
+
+def test_native_and_python_lean_loops_give_the_same_bits(lean_slot, study_fmu):
+    """The helper library (validation/lean-loop, built with the workspace by the test command)
+    is found, and its fast path records the very rows of the Python loop on the real FMU."""
+    from study import worker
+    from study.lean import Runner
+    s = worker.slot(lean_slot)
+    assert Runner(s.md).native, "libtriwheel_lean_loop not built (cargo build --release --workspace)"
+    names = metrics.outputs(GROUPS)
+    sv = {"contact.k": 3e5, "contact.c1": 700.0}
+    runs = {}
+    keep = s.runner._native
+    try:
+        for native in (True, False):
+            s.runner._native = keep if native else None
+            runs[native] = worker.simulate(lean_slot, sv, 0.7005, 1e-3, names).array.copy()
+    finally:
+        s.runner._native = keep
+    assert runs[True].shape == runs[False].shape == (702, len(names) + 1)
+    assert np.array_equal(runs[True], runs[False])
+
+
+@pytest.mark.parametrize("native", [True, False], ids=["native", "python"])
+def test_lean_loop_failed_get_real_raises(study_fmu, native):
+    from fmpy import read_model_description
+    from fmpy.fmi1 import FMICallException
+
+    from study.lean import Runner
+    md = read_model_description(study_fmu)
+    f = _FakeSlave({})
+    f.get_fails = {7}
+    r = Runner(md, native=native)
+    r.bind(f)
+    with pytest.raises(FMICallException, match="fmi2GetReal"):
+        r.run({}, 0.1, 1e-3, ["body.z"])
+    assert f.calls == 7  # no step after the failed read

@@ -34,13 +34,23 @@ results are identical, not merely close:
 
 The timeout (wall clock, checked between steps) is ours: fmpy's own timeout silently
 returns a truncated result, which a study must not mistake for a finished run.
+
+The fast path (every step succeeds) runs in native code when the helper library
+`triwheel-lean-loop` (validation/lean-loop, built with the workspace) is found: the same
+fmi2DoStep / fmi2GetReal calls with the same arguments, without two ctypes round trips and an
+interpreter loop per communication point (about 19 ms of a default cycle's run). Without it
+(not built, or a remote Dask worker that got only this package) Python runs the same loop;
+the FMU cannot tell the two apart, so the results are the same bits (tested).
 """
 
 from __future__ import annotations
 
 import ctypes
+import os
+import sys
 import time as _time
 from math import isclose
+from pathlib import Path
 
 import numpy as np
 from fmpy.fmi1 import FMICallException
@@ -51,6 +61,43 @@ from fmpy.simulation import apply_start_values, settable_in_initialization_mode,
 # so a row of the result array can be written without building a ctypes object per step.
 _GET_REAL = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.c_void_p, ctypes.c_void_p, ctypes.c_size_t,
                              ctypes.c_void_p)
+
+
+# Outcome codes of triwheel_lean_steps (validation/lean-loop/src/lib.rs).
+_DONE, _STEP_FAILED, _GET_FAILED, _TIMED_OUT = 0, 1, 2, 3
+_NATIVE_ENV = "TRIWHEEL_LEAN_LOOP"
+
+
+def native_library():
+    """The helper library's path, or None: $TRIWHEEL_LEAN_LOOP (a path, or "python" for none),
+    else the workspace's release build next to this package (validation/study -> target/release)."""
+    env = os.environ.get(_NATIVE_ENV)
+    if env is not None:
+        return None if env in ("", "python") else env
+    name = {"win32": "triwheel_lean_loop.dll", "darwin": "libtriwheel_lean_loop.dylib"}.get(
+        sys.platform, "libtriwheel_lean_loop.so")
+    path = Path(__file__).resolve().parent.parent.parent / "target" / "release" / name
+    return str(path) if path.is_file() else None
+
+
+_NATIVE = {}
+
+
+def _native_steps(path):
+    """triwheel_lean_steps of the library at `path` (loaded once per process), or None."""
+    if path is None:
+        return None
+    if path not in _NATIVE:
+        try:
+            f = ctypes.CDLL(path).triwheel_lean_steps
+        except (OSError, AttributeError):
+            f = None  # a stale or foreign file: the Python loop, as without one
+        else:
+            vp, sz = ctypes.c_void_p, ctypes.c_size_t
+            f.argtypes = [vp, vp, vp, vp, vp, sz, vp, sz, vp, sz, ctypes.c_double, vp, vp]
+            f.restype = sz
+        _NATIVE[path] = f
+    return _NATIVE[path]
 
 
 class StepFailed(FMICallException):
@@ -148,8 +195,12 @@ class Runner:
     pointers belong to the loaded library.
     """
 
-    def __init__(self, md):
+    def __init__(self, md, native=True):
+        """native: use the helper library for the fast path when it is found (False: the
+        Python loop always; a path: that library)."""
         self.md = md
+        path = native_library() if native is True else (native or None)
+        self._native = _native_steps(path)
         self.can_vary = bool(md.coSimulation.canHandleVariableCommunicationStepSize)
         self._plans = {}
         self._outputs = {}
@@ -160,6 +211,13 @@ class Runner:
         self.fmu = fmu
         self._do_step = fmu.dll.fmi2DoStep  # argtypes/restype set by fmpy
         self._get_real = _GET_REAL(ctypes.cast(fmu.dll.fmi2GetReal, ctypes.c_void_p).value)
+        self._do_step_ptr = ctypes.cast(fmu.dll.fmi2DoStep, ctypes.c_void_p).value
+        self._get_real_ptr = ctypes.cast(fmu.dll.fmi2GetReal, ctypes.c_void_p).value
+
+    @property
+    def native(self) -> bool:
+        """Whether the fast path runs in the helper library."""
+        return self._native is not None
 
     def outputs(self, names) -> Outputs:
         key = tuple(names)
@@ -175,7 +233,8 @@ class Runner:
             if len(self._plans) > 8:
                 self._plans.clear()
             ts, hs, nxt = plan(start, stop, interval, self.can_vary)
-            p = self._plans[key] = (ts, hs, nxt, np.array(nxt, dtype=np.float64))
+            p = self._plans[key] = (ts, hs, nxt, np.array(nxt, dtype=np.float64),
+                                    np.array(ts, dtype=np.float64), np.array(hs, dtype=np.float64))
         return p
 
     def _buffer(self, rows, cols):
@@ -190,7 +249,7 @@ class Runner:
         t_wall = _time.perf_counter()
         start, stop, tol = times(md, stop_time)
         out = self.outputs(names)
-        ts, hs, nxt, nxt_arr = self._plan(start, stop, output_interval)
+        ts, hs, nxt, nxt_arr, ts_arr, hs_arr = self._plan(start, stop, output_interval)
         fmu.setupExperiment(tolerance=tol, startTime=start, stopTime=stop)
         rest = apply_start_values(fmu, md, start_values, settable=settable_in_instantiated)
         fmu.enterInitializationMode()
@@ -228,18 +287,35 @@ class Runner:
         # column is filled from the plan afterwards instead of per step.
         addr = base + row_bytes + 8
         st = 0
-        while k < n:
-            if perf() > deadline:
+        if self._native is not None and n:
+            # The same loop in the helper library (module docstring); it stops where this
+            # one would and says why.
+            outcome, status = ctypes.c_int(0), ctypes.c_int(0)
+            k = self._native(self._do_step_ptr, self._get_real_ptr, comp, ts_arr.ctypes.data,
+                             hs_arr.ctypes.data, n, vr, n_vr, addr, cols, deadline - perf(),
+                             ctypes.byref(outcome), ctypes.byref(status))
+            if outcome.value == _TIMED_OUT:
                 buf[1:k + 1, 0] = nxt_arr[:k]
                 raise Timeout(timeout, nxt[k - 1] if k else start)
-            st = do_step(comp, ts[k], hs[k], 1)
-            if st > fmi2Warning:
-                break
-            st = get_real(comp, vr, n_vr, addr)
-            if st > fmi2Warning:
-                raise FMICallException(function="fmi2GetReal", status=st)
-            addr += row_bytes
-            k += 1
+            if outcome.value == _GET_FAILED:
+                raise FMICallException(function="fmi2GetReal", status=status.value)
+            if outcome.value == _STEP_FAILED:
+                st = status.value
+            elif outcome.value != _DONE:
+                raise RuntimeError(f"triwheel_lean_steps: outcome {outcome.value}")
+        else:
+            while k < n:
+                if perf() > deadline:
+                    buf[1:k + 1, 0] = nxt_arr[:k]
+                    raise Timeout(timeout, nxt[k - 1] if k else start)
+                st = do_step(comp, ts[k], hs[k], 1)
+                if st > fmi2Warning:
+                    break
+                st = get_real(comp, vr, n_vr, addr)
+                if st > fmi2Warning:
+                    raise FMICallException(function="fmi2GetReal", status=st)
+                addr += row_bytes
+                k += 1
         buf[1:k + 1, 0] = nxt_arr[:k]
         row = k + 1
         t = nxt[k - 1] if k else start

@@ -51,7 +51,7 @@ import pandas as pd
 from tqdm.auto import tqdm
 
 from . import metrics, spec as spec_mod, store as store_mod
-from .ship import ship as ship_files
+from .ship import ship as ship_files, ship_native
 from .task import run_chunk
 from .worker import _nan_metrics
 
@@ -213,8 +213,9 @@ def run_study(spec_or_path, scheduler=None, out=None, workers=None, progress=Tru
     from .meta import study_metadata
     meta = study_metadata(study)
     if todo:
-        # The FMU checks the points still to run before any of them runs. On our own
-        # LocalCluster that check (2.5 ms a point) overlaps with the cluster's start.
+        # The FMU checks the points still to run before any of them runs, one instance per
+        # core (6-9 ms a point: it builds each point's initial plan). On our own LocalCluster
+        # that check overlaps with the cluster's start.
         checking = check and study.on_invalid == "error"
         pre = _Preflight(study, {k for k, _ in todo}) if checking else None
         try:
@@ -243,7 +244,8 @@ def run_study(spec_or_path, scheduler=None, out=None, workers=None, progress=Tru
         interrupted = False
         try:
             sha = ship_files(client, study.fmu, package=ship)
-            base = {"sha": sha, "stop_time": study.stop_time, "output_interval": study.output_interval,
+            base = {"sha": sha, "native": ship_native(client),
+                    "stop_time": study.stop_time, "output_interval": study.output_interval,
                     "groups": list(study.metrics), "fixed": dict(study.fixed),
                     "record": list(study.record), "custom": _pickled_metrics(study.custom),
                     "verdict": study.verdict(),

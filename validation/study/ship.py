@@ -11,6 +11,10 @@ Both go out as distributed's own `UploadFile` worker plugins, named by content h
   (checked against the scheduler's registered plugins), and a new FMU build or edited
   code gets a new name instead of being confused with an old one.
 
+The native helper of the lean loop (lean.native_library, when built) goes out the same way,
+as `<local_directory>/triwheel_lean_loop_<sha><suffix>`; a worker that cannot load it (another
+platform) runs the loop in Python, with the same results.
+
 The FMU lands as `<local_directory>/<sha>.fmu` on each worker (worker.fmu_file finds it),
 the package as `<local_directory>/triwheel_study_<sha>.zip`, put first on sys.path and
 imported by the plugin; study/__init__ drops stale submodules of an older copy. The
@@ -108,3 +112,27 @@ def ship(client, fmu_path, package=None) -> str:
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
     return sha
+
+
+def ship_native(client):
+    """Uploads the lean loop's native helper (if this checkout built one) to every worker
+    -> its file name there, or None (the workers then run the loop in Python)."""
+    from distributed.diagnostics.plugin import UploadFile
+
+    from .lean import native_library
+    path = native_library()
+    if path is None:
+        return None
+    sha = sha_file(path)
+    stem, suffix = os.path.splitext(os.path.basename(path))
+    fname = f"triwheel_lean_loop_{sha}{suffix}"
+    name = f"triwheel-lean-loop-{sha}"
+    if name not in _registered(client):
+        tmp = tempfile.mkdtemp(prefix="triwheel-ship-")
+        try:
+            named = os.path.join(tmp, fname)
+            shutil.copyfile(path, named)
+            client.register_plugin(UploadFile(named, load=False), name=name)
+        finally:
+            shutil.rmtree(tmp, ignore_errors=True)
+    return fname

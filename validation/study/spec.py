@@ -58,6 +58,7 @@ import importlib.util
 import itertools
 import json
 import math
+import os
 import sys
 import tomllib
 from dataclasses import dataclass, field
@@ -463,28 +464,57 @@ def _jsonable(x):
     return str(x)
 
 
-def preflight(study: Study, limit=20, keys=None) -> list:
+def preflight(study: Study, limit=20, keys=None, threads=None) -> list:
     """Asks the FMU about every point (model.Preflight), or those whose key is in `keys`
-    -> one line per rejected point (numbered as in the design)."""
+    -> one line per rejected point (numbered as in the design, in that order).
+
+    threads: FMU instances asking in parallel (None: one per core). The check builds each
+    point's initial gait plan (6-9 ms a point on the default cycle), and while it runs no point
+    may; the FMU's calls release the GIL, so the threads share the cores as the workers would.
+    Which points fail comes from the threads; their messages are asked for again one point at
+    a time, because fmpy routes every instance's log through one process-wide proxy (the
+    last instance's logger), so a message cannot be told apart by thread.
+    """
+    from concurrent.futures import ThreadPoolExecutor
+
     from .model import Preflight
-    pf = Preflight(study.fmu)
-    problems, n_bad = [], 0
+    todo = [(k, p) for k, p in enumerate(study.points) if keys is None or study.key(p) in keys]
+    n_threads = max(1, min(threads or os.cpu_count() or 1, len(todo)))
+
+    def start_values(p):
+        return {**study.fixed, **{n: v for n, v in p.items() if not n.startswith(TEST_PREFIX)}}
+
+    checkers = [Preflight(study.fmu) for _ in range(n_threads)] if todo else []
     try:
-        for k, p in enumerate(study.points):
-            if keys is not None and study.key(p) not in keys:
-                continue
-            sv = {**study.fixed, **{n: v for n, v in p.items() if not n.startswith(TEST_PREFIX)}}
-            msg = pf.check(sv, study.stop_time)
-            if msg is not None:
-                n_bad += 1
-                if len(problems) < limit:
-                    problems.append(f"point {k + 1} {_show(p)}: the FMU rejects it: {msg}")
+        def share(j):
+            return [(k, p) for k, p in todo[j::n_threads]
+                    if checkers[j].check(start_values(p), study.stop_time) is not None]
+
+        if n_threads == 1:
+            bad = share(0) if todo else []
+        else:
+            with ThreadPoolExecutor(n_threads, thread_name_prefix="triwheel-preflight") as ex:
+                bad = [b for part in ex.map(share, range(n_threads)) for b in part]
+        bad.sort(key=lambda b: b[0])
     finally:
-        pf.close()
-    if n_bad > len(problems):
-        problems.append(f"... and {n_bad - len(problems)} more points the FMU rejects "
-                        f"({n_bad} of {len(study.points)})")
-    return problems
+        for c in checkers:
+            c.close()
+    # The FMU's answer is deterministic; asking again for the message costs only the rejected
+    # points (at most `limit`), on an instance made last, so the log proxy's logger is its own.
+    problems = []
+    if bad:
+        pf = Preflight(study.fmu)
+        try:
+            for k, p in bad[:limit]:
+                msg = pf.check(start_values(p), study.stop_time)
+                problems.append((k, p, msg or "rejected in the parallel check, accepted when asked again"))
+        finally:
+            pf.close()
+    lines = [f"point {k + 1} {_show(p)}: the FMU rejects it: {msg}" for k, p, msg in problems]
+    if len(bad) > len(lines):
+        lines.append(f"... and {len(bad) - len(lines)} more points the FMU rejects "
+                     f"({len(bad)} of {len(study.points)})")
+    return lines
 
 
 def load(spec, custom_metrics=()) -> Study:

@@ -57,11 +57,28 @@ def fmu_file(sha) -> str:
     raise FileNotFoundError(f"FMU {sha} unknown in this process (call register_fmu)")
 
 
+_NATIVE = {"path": True}  # the lean loop's helper: True = lean.native_library(); a path
+
+
+def use_native(fname):
+    """Uses the helper library the driver shipped to this Dask worker as `fname` (ship.py),
+    when it is there; outside a worker (or without it) lean.native_library() decides."""
+    if not fname or os.environ.get("TRIWHEEL_LEAN_LOOP") is not None:
+        return  # nothing shipped, or the environment decides (lean.native_library)
+    try:
+        from distributed import get_worker
+        path = os.path.join(get_worker().local_directory, fname)
+    except (ImportError, ValueError):
+        return
+    if os.path.isfile(path):
+        _NATIVE["path"] = path
+
+
 class _Slot:
     def __init__(self, fmu_path):
         self.dir = extract(fmu_path, unzipdir=tempfile.mkdtemp(prefix="triwheel-study-"))
         self.md = read_model_description(self.dir)
-        self.runner = Runner(self.md)
+        self.runner = Runner(self.md, native=_NATIVE["path"])
         self.log = []
         self.inst = None
         self.dirty = False
@@ -232,4 +249,5 @@ def run_chunk(chunk: dict) -> list:
     One Dask task runs several points so the per-task overhead (scheduling, transfer,
     result handling) is paid once per chunk; rows come back together when the chunk ends.
     """
+    use_native(chunk.get("native"))
     return [run_one(chunk["sha"], key, params, chunk) for key, params in chunk["points"]]
