@@ -64,6 +64,16 @@ pub struct DenseAhead {
     pub cache: Option<StartCache>,
 }
 
+/// Where a new simulation's initial gait comes from.
+enum InitialGait {
+    /// Planned from the parameters ([`Gait::new`](crate::gait::Gait::new)).
+    Plan,
+    /// An earlier build's plan for the same parameters.
+    Given(Box<crate::gait::Gait>),
+    /// None yet: a saved plan is about to replace it.
+    Unplanned,
+}
+
 impl Simulation {
     /// Validates, builds the model and the input stage, checks that the initial gait plan is
     /// reachable up to its first replan (each replan checks its own plan), and puts the platform at its planned initial pose (settled on the ground when
@@ -81,7 +91,7 @@ impl Simulation {
     /// same plan ([`Params::same_gait_plan`]). A target out of reach is then found when the
     /// run gets there, as a typed error, instead of up front.
     pub fn with_plan_check(params: &Params, t0: f64, check_plan: bool) -> Result<Self> {
-        Self::build(params, t0, check_plan, None)
+        Self::build(params, t0, check_plan, InitialGait::Plan)
     }
 
     /// As [`with_plan_check`](Self::with_plan_check) without the check, from the initial gait
@@ -90,14 +100,23 @@ impl Simulation {
     /// FMU keeps one, so that fmi2Reset followed by a new initialisation, or restoring an FMU
     /// state, does not plan the walk again (about 10 ms, a seventh of the default run).
     pub fn with_initial_gait(params: &Params, t0: f64, gait: crate::gait::Gait) -> Result<Self> {
-        Self::build(params, t0, false, Some(gait))
+        Self::build(params, t0, false, InitialGait::Given(Box::new(gait)))
     }
 
-    fn build(params: &Params, t0: f64, check_plan: bool, gait: Option<crate::gait::Gait>) -> Result<Self> {
+    /// A simulation of `params` to put a saved run into ([`read_saved`](Self::read_saved)
+    /// replaces its state, integrator step, filter and gait plan): the gait is
+    /// [`Gait::unplanned`](crate::gait::Gait::unplanned), since the saved plan replaces the
+    /// initial one anyway, and planning it was most of the cost of restoring an FMU state.
+    pub fn for_saved_run(params: &Params, t0: f64) -> Result<Self> {
+        Self::build(params, t0, false, InitialGait::Unplanned)
+    }
+
+    fn build(params: &Params, t0: f64, check_plan: bool, gait: InitialGait) -> Result<Self> {
         let model = Model::new(params)?;
         let input = match gait {
-            Some(g) => InputStage::with_gait(&model, t0, g)?,
-            None => InputStage::new(&model, t0)?,
+            InitialGait::Given(g) => InputStage::with_gait(&model, t0, *g)?,
+            InitialGait::Unplanned => InputStage::with_gait(&model, t0, crate::gait::Gait::unplanned(&model)?)?,
+            InitialGait::Plan => InputStage::new(&model, t0)?,
         };
         if check_plan && let InputStage::Gait(g) = &input {
             // Reachability of the initial plan up to its first replan (each replan checks the

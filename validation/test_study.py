@@ -430,3 +430,27 @@ def test_lean_loop_failed_get_real_raises(study_fmu, native):
     with pytest.raises(FMICallException, match="fmi2GetReal"):
         r.run({}, 0.1, 1e-3, ["body.z"])
     assert f.calls == 7  # no step after the failed read
+
+
+def test_run_from_the_preflight_state_gives_the_same_bits(lean_slot, study_fmu):
+    """A worker that starts from the FMU state the driver's pre-flight reached (instead of
+    initializing and planning the walk itself) records the rows of a fresh simulate_fmu; a
+    state this FMU cannot restore falls back to initializing."""
+    from study import worker
+    from study.model import Preflight
+    names = metrics.outputs(GROUPS)
+    sv = {"contact.k": 2e5, "contact.c1": 900.0, "contact.c2": 500.0}
+    pf = Preflight(study_fmu)
+    try:
+        msg, state = pf.check_state(sv, 0.6)
+    finally:
+        pf.close()
+    assert msg is None and len(state) > 1000
+    worker.simulate(lean_slot, {"contact.k": 3e5}, 0.2, 1e-3, names)  # another run first
+    got = worker.simulate(lean_slot, sv, 0.6, 1e-3, names, state=state).array.copy()
+    ref = simulate_fmu(study_fmu, stop_time=0.6, output_interval=1e-3, start_values=sv, output=names)
+    assert got.shape == (len(ref), len(names) + 1)
+    for j, n in enumerate(["time"] + names):
+        assert np.array_equal(got[:, j], ref[n]), n
+    broken = worker.simulate(lean_slot, sv, 0.6, 1e-3, names, state=b"not a state").array
+    assert np.array_equal(broken, got)

@@ -213,17 +213,9 @@ impl Gait {
     /// The initial plan (robot at rest in its initial stance), replanned from then on by
     /// [`replan`](Self::replan). Cost and size do not grow with `gait.cycles`.
     pub fn new(model: &Model) -> Result<Gait> {
-        check_schedule(&model.params)?;
+        let mut gait = Self::unplanned(model)?;
         let (body, feet) = initial_stance(&model.params);
         let rest = PointMotion::rest(body);
-        let t_end = 1.0;
-        let idle = Plan {
-            t0: 0.0,
-            body: Path::hold(0.0, t_end, body),
-            feet: feet.map(|f| Path::hold(0.0, t_end, f)),
-            offsets: [Hermite::new(0.0, 1.0, &PointMotion::default(), &PointMotion::default()); 3],
-        };
-        let mut gait = Gait { plan: idle, prev: None, next: 0, home: feet, schedule: model.params };
         let measured = Measured {
             feet,
             feet_vel: [Vector3::zeros(); 3],
@@ -237,6 +229,23 @@ impl Gait {
         gait.prev = None;
         gait.next = 1;
         Ok(gait)
+    }
+
+    /// The schedule and the home stance of [`new`](Self::new) with the robot held in that
+    /// stance instead of the initial plan: what a saved plan is put into
+    /// ([`restore_f64s`](Self::restore_f64s)) when an FMU state is restored, without planning
+    /// the walk first (6 ms, as long as restoring everything else).
+    pub fn unplanned(model: &Model) -> Result<Gait> {
+        check_schedule(&model.params)?;
+        let (body, feet) = initial_stance(&model.params);
+        let t_end = 1.0;
+        let idle = Plan {
+            t0: 0.0,
+            body: Path::hold(0.0, t_end, body),
+            feet: feet.map(|f| Path::hold(0.0, t_end, f)),
+            offsets: [Hermite::new(0.0, 1.0, &PointMotion::default(), &PointMotion::default()); 3],
+        };
+        Ok(Gait { plan: idle, prev: None, next: 0, home: feet, schedule: model.params })
     }
 
     /// The robot's pose at t = 0 (at rest in the initial stance), which [`Gait::new`]'s plan

@@ -243,18 +243,38 @@ class Runner:
             b = self._buf = np.empty((rows, cols), dtype=np.float64)
         return b
 
-    def run(self, start_values, stop_time, output_interval, names, timeout=None) -> Result:
-        """One initialized-to-terminated run on the bound (fresh or reset) instance."""
+    def run(self, start_values, stop_time, output_interval, names, timeout=None, state=None) -> Result:
+        """One initialized-to-terminated run on the bound (fresh or reset) instance.
+
+        state: the FMU's serialized state right after fmi2ExitInitializationMode of these very
+        start values and stop time (model.Preflight.check_state); the run restores it
+        (fmi2DeSerializeFMUstate, fmi2SetFMUstate) instead of initializing, and goes on as
+        fmpy would from there: the FMU restores everything it computed at initialization,
+        so the rows are the same bits (tested), without planning the walk a second time.
+        """
         fmu, md = self.fmu, self.md
         t_wall = _time.perf_counter()
         start, stop, tol = times(md, stop_time)
         out = self.outputs(names)
         ts, hs, nxt, nxt_arr, ts_arr, hs_arr = self._plan(start, stop, output_interval)
-        fmu.setupExperiment(tolerance=tol, startTime=start, stopTime=stop)
-        rest = apply_start_values(fmu, md, start_values, settable=settable_in_instantiated)
-        fmu.enterInitializationMode()
-        rest = apply_start_values(fmu, md, rest, settable=settable_in_initialization_mode)
-        fmu.exitInitializationMode()
+        rest = None
+        if state is not None:
+            try:
+                fs = fmu.deSerializeFMUstate(state)
+                try:
+                    fmu.setFMUstate(fs)
+                finally:
+                    fmu.freeFMUstate(fs)
+            except FMICallException:
+                # not a state this build can restore (the FMU said why in its log): initialize
+                fmu.reset()
+                state = None
+        if state is None:
+            fmu.setupExperiment(tolerance=tol, startTime=start, stopTime=stop)
+            rest = apply_start_values(fmu, md, start_values, settable=settable_in_instantiated)
+            fmu.enterInitializationMode()
+            rest = apply_start_values(fmu, md, rest, settable=settable_in_initialization_mode)
+            fmu.exitInitializationMode()
         if rest:
             raise Exception("The start values for the following variables could not be set: "
                             + ", ".join(rest.keys()))

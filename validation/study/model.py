@@ -103,6 +103,14 @@ class Preflight:
         self.slot = _Slot(str(fmu_path))  # the workers' own extract/instantiate/reset/log
 
     def check(self, start_values, stop_time=None) -> str | None:
+        return self.check_state(start_values, stop_time, keep=False)[0]
+
+    def check_state(self, start_values, stop_time=None, keep=True):
+        """-> (message or None, the FMU's serialized state just after initialization, or None).
+
+        The state is what a worker would reach by initializing the same point itself (the
+        gait plan included): `lean.Runner.run(state=...)` starts from it instead of planning
+        the walk a second time."""
         from fmpy.simulation import apply_start_values, settable_in_initialization_mode, settable_in_instantiated
 
         from .lean import times
@@ -118,14 +126,21 @@ class Preflight:
             rest = apply_start_values(inst, s.md, rest, settable=settable_in_initialization_mode)
             inst.exitInitializationMode()
             if rest:
-                return "could not be set: " + ", ".join(rest)
+                return "could not be set: " + ", ".join(rest), None
+            state = None
+            if keep:
+                fs = inst.getFMUstate()
+                try:
+                    state = bytes(inst.serializeFMUstate(fs))
+                finally:
+                    inst.freeFMUstate(fs)
             inst.terminate()
-            return None
+            return None, state
         except Exception as e:
             s.discard()
             msgs = [m for m in s.log if m.strip()]
             # the FMU's log line is "fmi2Function: the rule"; it is the clearest part
-            return msgs[-1].split(": ", 1)[-1] if msgs else f"{type(e).__name__}: {e}"
+            return (msgs[-1].split(": ", 1)[-1] if msgs else f"{type(e).__name__}: {e}"), None
 
     def close(self):
         self.slot.close()

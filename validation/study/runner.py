@@ -56,6 +56,8 @@ from .task import run_chunk
 from .worker import _nan_metrics
 
 RERUN_STATUSES = ("timeout",)
+# Studies of up to this many points to run get the pre-flight's FMU states (run_study).
+STATES_UP_TO = 2000
 IN_FLIGHT_PER_THREAD = 2
 
 
@@ -138,10 +140,10 @@ def _pickled_metrics(funcs) -> bytes | None:
 class _Preflight:
     """spec.preflight in a thread (the FMU's calls release the GIL); result() raises SpecError."""
 
-    def __init__(self, study, keys):
+    def __init__(self, study, keys, states=None):
         from concurrent.futures import ThreadPoolExecutor
         self._ex = ThreadPoolExecutor(1, thread_name_prefix="triwheel-preflight")
-        self._fut = self._ex.submit(spec_mod.preflight, study, keys=keys)
+        self._fut = self._ex.submit(spec_mod.preflight, study, keys=keys, states=states)
 
     def result(self):
         problems = self._fut.result()
@@ -217,7 +219,11 @@ def run_study(spec_or_path, scheduler=None, out=None, workers=None, progress=Tru
         # core (6-9 ms a point: it builds each point's initial plan). On our own LocalCluster
         # that check overlaps with the cluster's start.
         checking = check and study.on_invalid == "error"
-        pre = _Preflight(study, {k for k, _ in todo}) if checking else None
+        # The check initializes every point, gait plan included; the workers start from the
+        # FMU states it reached instead of planning each walk again (about 100 kB a point, so
+        # only up to STATES_UP_TO points; beyond, the workers initialize as the check did).
+        states = {} if checking and len(todo) <= STATES_UP_TO else None
+        pre = _Preflight(study, {k for k, _ in todo}, states) if checking else None
         try:
             if pre is not None and scheduler is not None:
                 pre.result()
@@ -258,8 +264,10 @@ def run_study(spec_or_path, scheduler=None, out=None, workers=None, progress=Tru
 
             def submit(points):
                 name = f"triwheel-{points[0][0]}-n{len(points)}-{uuid.uuid4().hex[:8]}"
-                fut = client.submit(run_chunk, {**base, "points": points}, key=name, pure=False,
-                                    retries=retries)
+                chunk = {**base, "points": points}
+                if states:
+                    chunk["states"] = {k: states[k] for k, _ in points if k in states}
+                fut = client.submit(run_chunk, chunk, key=name, pure=False, retries=retries)
                 live[fut] = points
                 ac.add(fut)
 
@@ -308,6 +316,9 @@ def run_study(spec_or_path, scheduler=None, out=None, workers=None, progress=Tru
                 if not rows:
                     continue
                 st.append(rows)
+                if states:
+                    for r in rows:
+                        states.pop(r["key"], None)  # on disk: a rerun of it initializes afresh
                 for r in rows:
                     if r["status"] == "ok":
                         n_ok += 1

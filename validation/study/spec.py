@@ -464,7 +464,7 @@ def _jsonable(x):
     return str(x)
 
 
-def preflight(study: Study, limit=20, keys=None, threads=None) -> list:
+def preflight(study: Study, limit=20, keys=None, threads=None, states=None) -> list:
     """Asks the FMU about every point (model.Preflight), or those whose key is in `keys`
     -> one line per rejected point (numbered as in the design, in that order).
 
@@ -474,6 +474,8 @@ def preflight(study: Study, limit=20, keys=None, threads=None) -> list:
     Which points fail comes from the threads; their messages are asked for again one point at
     a time, because fmpy routes every instance's log through one process-wide proxy (the
     last instance's logger), so a message cannot be told apart by thread.
+    states: a dict to fill with {point key: the FMU's serialized state after initialization}
+    of the accepted points (lean.Runner.run(state=...)), or None.
     """
     from concurrent.futures import ThreadPoolExecutor
 
@@ -487,8 +489,14 @@ def preflight(study: Study, limit=20, keys=None, threads=None) -> list:
     checkers = [Preflight(study.fmu) for _ in range(n_threads)] if todo else []
     try:
         def share(j):
-            return [(k, p) for k, p in todo[j::n_threads]
-                    if checkers[j].check(start_values(p), study.stop_time) is not None]
+            bad = []
+            for k, p in todo[j::n_threads]:
+                msg, state = checkers[j].check_state(start_values(p), study.stop_time, keep=states is not None)
+                if msg is not None:
+                    bad.append((k, p))
+                elif state is not None:
+                    states[study.key(p)] = state  # one key per point (duplicates are refused)
+            return bad
 
         if n_threads == 1:
             bad = share(0) if todo else []

@@ -141,15 +141,17 @@ def slot(sha) -> _Slot:
     return s
 
 
-def simulate(sha, start_values, stop_time, output_interval, outputs, timeout=None):
+def simulate(sha, start_values, stop_time, output_interval, outputs, timeout=None, state=None):
     """One lean run on the cached (reset) instance; raises like simulate_fmu, or Timeout.
 
+    state: the FMU's serialized state just after initializing these start values (the
+    driver's pre-flight, model.Preflight.check_state), to start from instead of initializing.
     The returned columns are views into a buffer reused by the next run.
     """
     s = slot(sha)
     s.instance()
     s.dirty = True
-    return s.runner.run(start_values, stop_time, output_interval, outputs, timeout)
+    return s.runner.run(start_values, stop_time, output_interval, outputs, timeout, state=state)
 
 
 def _test_hooks(params):
@@ -207,7 +209,8 @@ def run_one(sha, key, params, chunk) -> dict:
     _test_hooks(params)
     try:
         res = simulate(sha, start_values, chunk["stop_time"], chunk["output_interval"],
-                       metrics.outputs(groups, record, custom), chunk.get("timeout"))
+                       metrics.outputs(groups, record, custom), chunk.get("timeout"),
+                       state=chunk.get("states", {}).get(key))
         res.params = start_values
         m = metrics.compute(res, groups, chunk.get("verdict"), record, custom,
                             s.reference() if "reference" in groups else None)

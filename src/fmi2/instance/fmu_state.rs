@@ -77,8 +77,9 @@ impl Instance {
     /// Inverse of [`serialize`](Self::serialize); any damage gives a message, never a
     /// half-built state.
     pub fn deserialize(&self, bytes: &[u8]) -> Result<Snapshot, String> {
+        // The saved plan replaces the initial one, so none is made (Simulation::for_saved_run).
         state_format::deserialize(&self.table, bytes, |params, start_time| {
-            self.simulation_for(params, start_time, false)
+            crate::simulation::Simulation::for_saved_run(params, start_time)
         })
     }
 }
