@@ -255,3 +255,33 @@ def test_results_written_before_issue_14_still_merge(tmp_path):
     df = load_results(tmp_path)
     assert list(df["key"]) == ["a", "b", "c"] and list(df["verdict"].fillna("-")) == ["-", "-", "ok"]
     assert df["fell"].tolist()[:2] == [False, None]
+
+
+def test_parallel_preflight_keeps_the_working_directory_and_its_messages(fmu_path):
+    """The pre-flight on two instances at once: every rejected point re-instantiates the FMU,
+    and fmpy changes the process's working directory while it loads the library, so without
+    the instantiation lock the process ended in a deleted folder (os.getcwd() failing in every
+    later test). The messages are each point's own, in design order."""
+    radii = [0.03, 0.2] * 20  # 0.2 m: bigger than the lower link, refused by the FMU's rule
+    s = spec_mod.from_dict({"fmu": fmu_path, "parameters": {"wheel.radius": {"values": radii[:2]}},
+                            "points": [{"wheel.radius": r, "contact.c1": 500.0 + i} for i, r in enumerate(radii)]})
+    cwd = os.getcwd()
+    states = {}
+    interval = sys.getswitchinterval()
+    sys.setswitchinterval(1e-6)  # the threads switch between any two bytecodes: the race shows
+    try:
+        for _ in range(3):  # without the lock, about one run of this test in three failed here
+            problems = spec_mod.preflight(s, threads=2, limit=5, states=states)
+            try:
+                now = os.getcwd()
+            except FileNotFoundError:
+                now = None
+            assert now == cwd
+    finally:
+        sys.setswitchinterval(interval)
+        os.chdir(cwd)  # the later tests must not inherit a deleted directory
+    bad = [k for k, p in enumerate(s.points) if p["wheel.radius"] == 0.2]
+    assert len(problems) == 6 and problems[-1].startswith(f"... and {len(bad) - 5} more points")
+    for line, k in zip(problems[:5], bad[:5], strict=True):
+        assert line.startswith(f"point {k + 1} {{") and "must be below the lower link's length" in line
+    assert len(states) == len(s.points) - len(bad) and all(len(v) > 1000 for v in states.values())

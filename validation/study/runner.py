@@ -72,7 +72,9 @@ def _client(scheduler, n_workers, connect_timeout="30s"):
         # Ctrl-C reaches the driver alone, which then shuts the cluster down in order.
         old = signal.signal(signal.SIGINT, signal.SIG_IGN) if _main_thread() else None
         try:
-            with dask.config.set({"distributed.scheduler.allowed-failures": 0}), warnings.catch_warnings():
+            from .worker import INSTANTIATE_LOCK  # the pre-flight thread may be loading the FMU
+            with dask.config.set({"distributed.scheduler.allowed-failures": 0}), warnings.catch_warnings(), \
+                    INSTANTIATE_LOCK:
                 # the scheduler's HTTP server (health routes) moves on if 8787 is taken
                 warnings.filterwarnings("ignore", message="Port .* is already in use")
                 cluster = LocalCluster(n_workers=n_workers or os.cpu_count() or 1, threads_per_worker=1,

@@ -22,6 +22,7 @@ import math
 import os
 import shutil
 import tempfile
+import threading
 import time
 
 import numpy as np
@@ -31,6 +32,12 @@ from . import metrics
 from .lean import Runner, Timeout
 
 _CACHE = {}  # fmu sha -> _Slot
+# fmpy's FMU constructor changes the *process's* working directory to the binaries folder while
+# it loads the library, and back: two threads doing that at once leave the process in a
+# folder that is deleted later (every os.getcwd() then fails), and a process spawned meanwhile
+# (a LocalCluster's worker) starts there. Every instantiation here, and the driver's cluster
+# start (runner._client), hold this lock.
+INSTANTIATE_LOCK = threading.Lock()
 _LOCAL = {}  # fmu sha -> path, for runs outside a Dask worker
 TEST_PREFIX = "__test__."  # point parameters that drive test-only hooks, never sent to the FMU (spec.TEST_PREFIX)
 
@@ -91,7 +98,8 @@ class _Slot:
 
     def instance(self):
         if self.inst is None:
-            self.inst = instantiate_fmu(self.dir, self.md, "CoSimulation", logger=self._logger)
+            with INSTANTIATE_LOCK:
+                self.inst = instantiate_fmu(self.dir, self.md, "CoSimulation", logger=self._logger)
             self.runner.bind(self.inst)
             self.dirty = False
         elif self.dirty:
