@@ -285,3 +285,6 @@ def test_parallel_preflight_keeps_the_working_directory_and_its_messages(fmu_pat
     for line, k in zip(problems[:5], bad[:5], strict=True):
         assert line.startswith(f"point {k + 1} {{") and "must be below the lower link's length" in line
     assert len(states) == len(s.points) - len(bad) and all(len(v) > 1000 for v in states.values())
+    few = {}
+    assert spec_mod.preflight(s, threads=2, limit=5, states=few, max_states=7) == problems
+    assert len(few) == 7 and set(few) <= set(states)

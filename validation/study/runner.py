@@ -56,7 +56,7 @@ from .task import run_chunk
 from .worker import _nan_metrics
 
 RERUN_STATUSES = ("timeout",)
-# Studies of up to this many points to run get the pre-flight's FMU states (run_study).
+# At most this many of a study's points get the pre-flight's FMU states (run_study; ~190 MB).
 STATES_UP_TO = 2000
 IN_FLIGHT_PER_THREAD = 2
 
@@ -145,7 +145,8 @@ class _Preflight:
     def __init__(self, study, keys, states=None):
         from concurrent.futures import ThreadPoolExecutor
         self._ex = ThreadPoolExecutor(1, thread_name_prefix="triwheel-preflight")
-        self._fut = self._ex.submit(spec_mod.preflight, study, keys=keys, states=states)
+        self._fut = self._ex.submit(spec_mod.preflight, study, keys=keys, states=states,
+                                    max_states=STATES_UP_TO)
 
     def result(self):
         problems = self._fut.result()
@@ -222,9 +223,9 @@ def run_study(spec_or_path, scheduler=None, out=None, workers=None, progress=Tru
         # that check overlaps with the cluster's start.
         checking = check and study.on_invalid == "error"
         # The check initializes every point, gait plan included; the workers start from the
-        # FMU states it reached instead of planning each walk again (about 100 kB a point, so
-        # only up to STATES_UP_TO points; beyond, the workers initialize as the check did).
-        states = {} if checking and len(todo) <= STATES_UP_TO else None
+        # FMU states it reached instead of planning each walk again (about 95 kB a point, so
+        # for STATES_UP_TO points at most; the others initialize on the workers as before).
+        states = {} if checking else None
         pre = _Preflight(study, {k for k, _ in todo}, states) if checking else None
         try:
             if pre is not None and scheduler is not None:

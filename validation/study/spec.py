@@ -60,6 +60,7 @@ import json
 import math
 import os
 import sys
+import threading
 import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -464,7 +465,7 @@ def _jsonable(x):
     return str(x)
 
 
-def preflight(study: Study, limit=20, keys=None, threads=None, states=None) -> list:
+def preflight(study: Study, limit=20, keys=None, threads=None, states=None, max_states=None) -> list:
     """Asks the FMU about every point (model.Preflight), or those whose key is in `keys`
     -> one line per rejected point (numbered as in the design, in that order).
 
@@ -475,7 +476,8 @@ def preflight(study: Study, limit=20, keys=None, threads=None, states=None) -> l
     a time, because fmpy routes every instance's log through one process-wide proxy (the
     last instance's logger), so a message cannot be told apart by thread.
     states: a dict to fill with {point key: the FMU's serialized state after initialization}
-    of the accepted points (lean.Runner.run(state=...)), or None.
+    of the accepted points (lean.Runner.run(state=...)), or None; at most `max_states` of
+    them (None: all), about 95 kB each on the default cycle.
     """
     from concurrent.futures import ThreadPoolExecutor
 
@@ -487,15 +489,19 @@ def preflight(study: Study, limit=20, keys=None, threads=None, states=None) -> l
         return {**study.fixed, **{n: v for n, v in p.items() if not n.startswith(TEST_PREFIX)}}
 
     checkers = [Preflight(study.fmu) for _ in range(n_threads)] if todo else []
+    kept = threading.Lock()
     try:
         def share(j):
             bad = []
             for k, p in todo[j::n_threads]:
-                msg, state = checkers[j].check_state(start_values(p), study.stop_time, keep=states is not None)
+                keep = states is not None and (max_states is None or len(states) < max_states)
+                msg, state = checkers[j].check_state(start_values(p), study.stop_time, keep=keep)
                 if msg is not None:
                     bad.append((k, p))
                 elif state is not None:
-                    states[study.key(p)] = state  # one key per point (duplicates are refused)
+                    with kept:  # the threads share the cap
+                        if max_states is None or len(states) < max_states:
+                            states[study.key(p)] = state  # one key per point (duplicates are refused)
             return bad
 
         if n_threads == 1:
