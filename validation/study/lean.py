@@ -38,7 +38,7 @@ returns a truncated result, which a study must not mistake for a finished run.
 The fast path (every step succeeds) runs in native code when the helper library
 `triwheel-lean-loop` (validation/lean-loop, built with the workspace) is found: the same
 fmi2DoStep / fmi2GetReal calls with the same arguments, without two ctypes round trips and an
-interpreter loop per communication point (about 19 ms of a default cycle's run). Without it
+interpreter loop per communication point (about 9 ms of a default cycle's run). Without it
 (not built, or a remote Dask worker that got only this package) Python runs the same loop;
 the FMU cannot tell the two apart, so the results are the same bits (tested).
 """

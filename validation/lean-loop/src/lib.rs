@@ -2,7 +2,7 @@
 //!
 //! Why: from Python every communication point costs two ctypes calls (`fmi2DoStep`, then
 //! `fmi2GetReal` into the result row), about 1.5 µs each on the 2.6 GHz Xeon hosts, plus the
-//! interpreter's loop: about 19 ms of a default cycle's 4,600 points, a fifth of a study run.
+//! interpreter's loop; here that loop costs about 9 ms less per default cycle (4,600 points).
 //! Here the same calls, with the same arguments in the same order, run in a native loop, so the
 //! FMU cannot tell the two apart and the results are bit-identical (a test checks that).
 //!
