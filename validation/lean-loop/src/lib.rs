@@ -1,10 +1,10 @@
 //! The fast path of `validation/study/lean.py`'s co-simulation loop, in one C call.
 //!
 //! Why: from Python every communication point costs two ctypes calls (`fmi2DoStep`, then
-//! `fmi2GetReal` into the result row), about 1.5 µs each on the 2.6 GHz Xeon hosts, plus the
-//! interpreter's loop; here that loop costs about 9 ms less per default cycle (4,600 points).
-//! Here the same calls, with the same arguments in the same order, run in a native loop, so the
-//! FMU cannot tell the two apart and the results are bit-identical (a test checks that).
+//! `fmi2GetReal` into the result row), about 1.5 µs each on an AMD EPYC host, plus the
+//! interpreter's loop. Here the same calls, with the same arguments in the same order, run in a
+//! native loop, about 9 ms less per default cycle (4,600 points); the FMU cannot tell the two
+//! apart and the results are bit-identical (a test checks that).
 //!
 //! Only the fast path lives here: it stops at the first step that returns worse than
 //! fmi2Warning, at a failed fmi2GetReal or when the wall-time budget is spent, and reports
