@@ -100,39 +100,41 @@ def ship(client, fmu_path, package=None) -> str:
             if name not in have and me not in client.run(os.getpid).values():
                 zpath = zpath or str(package_zip(tmp))
                 client.register_plugin(UploadFile(zpath, load=True), name=name)
-        copy = os.path.join(tmp, "copy.fmu")
-        shutil.copyfile(fmu_path, copy)
-        sha = sha_file(copy)
-        name = f"triwheel-fmu-{sha}"
-        if name not in have:
-            # UploadFile keeps the base name; naming the copy by sha makes the sha the key
-            named = os.path.join(tmp, f"{sha}.fmu")
-            os.replace(copy, named)
-            client.register_plugin(UploadFile(named, load=False), name=name)
+        sha, _ = _upload_by_sha(client, fmu_path, tmp, have, "triwheel-fmu-{sha}", "{sha}.fmu")
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
     return sha
 
 
+def _upload_by_sha(client, path, tmp, have, plugin, fname):
+    """Uploads `path` to every worker (distributed's UploadFile) as `fname` under the plugin
+    name `plugin`, both formatted with the sha of a private copy in `tmp`, which is what is
+    sent (a file rebuilt meanwhile cannot go out under another build's hash); nothing is sent
+    when the scheduler already has that plugin. -> (sha, the file name on the workers)."""
+    from distributed.diagnostics.plugin import UploadFile
+    copy = os.path.join(tmp, "copy")
+    shutil.copyfile(path, copy)
+    sha = sha_file(copy)
+    fname = fname.format(sha=sha)
+    if plugin.format(sha=sha) not in have:
+        # UploadFile keeps the base name; naming the copy by sha makes the sha the key
+        named = os.path.join(tmp, fname)
+        os.replace(copy, named)
+        client.register_plugin(UploadFile(named, load=False), name=plugin.format(sha=sha))
+    return sha, fname
+
+
 def ship_native(client):
     """Uploads the lean loop's native helper (if this checkout built one) to every worker
     -> its file name there, or None (the workers then run the loop in Python)."""
-    from distributed.diagnostics.plugin import UploadFile
-
     from .lean import native_library
     path = native_library()
     if path is None:
         return None
-    sha = sha_file(path)
-    stem, suffix = os.path.splitext(os.path.basename(path))
-    fname = f"triwheel_lean_loop_{sha}{suffix}"
-    name = f"triwheel-lean-loop-{sha}"
-    if name not in _registered(client):
-        tmp = tempfile.mkdtemp(prefix="triwheel-ship-")
-        try:
-            named = os.path.join(tmp, fname)
-            shutil.copyfile(path, named)
-            client.register_plugin(UploadFile(named, load=False), name=name)
-        finally:
-            shutil.rmtree(tmp, ignore_errors=True)
-    return fname
+    suffix = os.path.splitext(path)[1]
+    tmp = tempfile.mkdtemp(prefix="triwheel-ship-")
+    try:
+        return _upload_by_sha(client, path, tmp, _registered(client), "triwheel-lean-loop-{sha}",
+                              "triwheel_lean_loop_{sha}" + suffix)[1]
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
