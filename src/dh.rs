@@ -6,7 +6,7 @@
 use crate::math;
 use crate::orientation::EulerZyx;
 use crate::params::{DhRow, LegParams};
-use nalgebra::{Matrix4, Vector3};
+use nalgebra::{Matrix3, Matrix4, Vector3};
 
 /// A_ij(theta) = Rz(theta) Tz(d) Tx(a) Rx(alpha).
 pub fn dh_matrix(theta: f64, d: f64, a: f64, alpha: f64) -> Matrix4<f64> {
@@ -34,6 +34,13 @@ pub fn dh_matrix(theta: f64, d: f64, a: f64, alpha: f64) -> Matrix4<f64> {
 
 pub fn row_matrix(row: &DhRow, q: f64) -> Matrix4<f64> {
     dh_matrix(q + row.theta_offset, row.d, row.a, row.alpha)
+}
+
+/// The rotation block of [`row_matrix`]: the same entries, without the translation.
+pub fn row_rotation(row: &DhRow, q: f64) -> Matrix3<f64> {
+    let (st, ct) = math::sin_cos(q + row.theta_offset);
+    let (sa, ca) = math::sin_cos(row.alpha);
+    Matrix3::new(ct, -st * ca, st * sa, st, ct * ca, -ct * sa, 0.0, sa, ca)
 }
 
 /// A_pl: platform pose in the world.

@@ -7,7 +7,6 @@ use super::paths::{Path, path_from_velocity};
 use super::{BodyMotion, PointMotion, SwingWindow};
 use crate::dynamics::{self, BaseState};
 use crate::error::Result;
-use crate::ik::JointMotion;
 use crate::model::Model;
 use crate::orientation::EulerZyx;
 use crate::spatial::Motion;
@@ -26,6 +25,13 @@ const BALANCE_RELAXATION: f64 = 1.2;
 /// corrected is below this, N m: what is left after it is a few hundredths of it, far below
 /// the 0.05 N m the swing's balance is held to.
 pub(super) const BALANCE_TOLERANCE: f64 = 2e-3;
+/// The same for the rounds of a replan before its last, N m. Their body path only sets where
+/// the stance feet roll and creep to (the feet the last round balances against), and a residual
+/// moment of 0.1 N m moves that path by microns; the last round still balances to
+/// [`BALANCE_TOLERANCE`] against those feet. A corrected pass leaves about a fiftieth of the
+/// moment, so this stops the early rounds a pass or two sooner (7 grid passes per replan
+/// instead of 10-11, a third of the balance's cost).
+pub(super) const EARLY_ROUND_TOLERANCE: f64 = 0.1;
 
 /// The correction of the pendulum path at the grid nodes (offset along the normal and its
 /// acceleration): a replan's later rounds start from the earlier round's (their feet differ by
@@ -77,11 +83,8 @@ impl SwingBody<'_> {
     fn line_moment(&self, t: f64, body: &PointMotion, com_height: bool) -> Result<(f64, f64)> {
         let feet = self.feet_at(t);
         let bm = BodyMotion { origin: *body, ..Default::default() };
-        let knee = self.model.params.gait.knee;
-        let mut legs = [JointMotion::default(); 3];
-        for i in 0..3 {
-            legs[i] = crate::leg_motion::leg_motion(self.model, i, &bm, &feet[i], knee, t)?;
-        }
+        // The three legs' closed forms in lanes: the same bits as leg by leg, at half the cost.
+        let legs = crate::leg_motion::legs_motion(self.model, &bm, &feet, self.model.params.gait.knee, t, true)?;
         let base = BaseState {
             pos: body.pos,
             rot: UnitQuaternion::identity(),

@@ -7,7 +7,6 @@ use super::paths::Path;
 use super::{BodyMotion, PointMotion};
 use crate::dynamics::{self, BaseState};
 use crate::error::Result;
-use crate::ik::JointMotion;
 use crate::model::Model;
 use crate::spatial::Motion;
 use nalgebra::{UnitQuaternion, Vector3};
@@ -59,10 +58,7 @@ impl CreepField<'_> {
         let body = self.body.eval(t);
         let feet: [PointMotion; 3] = std::array::from_fn(|i| self.feet[i].eval(t));
         let bm = BodyMotion { origin: body, ..Default::default() };
-        let mut legs = [JointMotion::default(); 3];
-        for i in 0..3 {
-            legs[i] = crate::leg_motion::leg_motion(self.model, i, &bm, &feet[i], p.gait.knee, t)?;
-        }
+        let legs = crate::leg_motion::legs_motion(self.model, &bm, &feet, p.gait.knee, t, true)?;
         let base = BaseState {
             pos: body.pos,
             rot: UnitQuaternion::identity(),

@@ -3,7 +3,7 @@
 //! and the offsets that keep the joint motion C2 across a replan. Separate from the public
 //! [`Gait`] API in the module root: these are its private builders.
 
-use super::balance::{BALANCE_TOLERANCE, BalanceCorrection, SwingBody, planned_com};
+use super::balance::{BALANCE_TOLERANCE, BalanceCorrection, EARLY_ROUND_TOLERANCE, SwingBody, planned_com};
 use super::creep::CreepField;
 use super::paths::{Hermite, Path, smooth_step};
 use super::rolling::{rolled_swing, rolling_knots, swing_foot_path};
@@ -289,7 +289,8 @@ impl Gait {
             // a short lead-in, and only then picks up the swing's pendulum motion: one quintic
             // over a whole shift (up to 2 s) from a moving start to a moving end overshoots by
             // tens of cm (its terms a0 T^2 / 2 and v T).
-            let nodes = sb.nodes(&mut correction, BALANCE_TOLERANCE)?;
+            let tolerance = if round + 1 < PLAN_ROUNDS { EARLY_ROUND_TOLERANCE } else { BALANCE_TOLERANCE };
+            let nodes = sb.nodes(&mut correction, tolerance)?;
             let first = nodes[0].1;
             let mut knots = vec![(t, body)];
             let span = w.start - t;

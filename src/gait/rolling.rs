@@ -8,9 +8,8 @@ use super::paths::{Hermite, Path, path_from_velocity, smooth_step};
 use super::{BodyMotion, PointMotion, SwingWindow};
 use crate::error::Result;
 use crate::model::Model;
-use crate::orientation::EulerZyx;
 use crate::params::Params;
-use nalgebra::Vector3;
+use nalgebra::{Matrix3, Vector3};
 
 /// The push-off ramp at the start of a swing, s.
 pub(super) const PUSH_OFF: f64 = 0.01;
@@ -105,15 +104,18 @@ fn rolling_velocity(model: &Model, i: usize, body: &PointMotion, foot: &PointMot
     let p = &model.params;
     let bm = BodyMotion { origin: *body, ..Default::default() };
     let jm = crate::leg_motion::leg_motion(model, i, &bm, foot, p.gait.knee, t)?;
-    let mut frame = crate::dh::platform_matrix(&body.pos, &EulerZyx::default()) * crate::dh::mount_matrix(&p.leg[i]);
+    // The plan's platform is level and a mount only translates, so the joint frames' rotations
+    // are the DH rows' alone: the translations never enter an angular velocity (the same bits
+    // as the rotation blocks of the 4x4 chain A_pl A_i prod A_ij, for a sixth of the work).
+    let mut rot = Matrix3::identity();
     let mut w = Vector3::zeros();
     for j in 0..3 {
-        w += frame.fixed_view::<3, 1>(0, 2).into_owned() * jm.qd[j];
-        frame *= crate::dh::row_matrix(&p.leg[i].link[j].dh, jm.angles()[j]);
+        w += rot.column(2) * jm.qd[j];
+        rot *= crate::dh::row_rotation(&p.leg[i].link[j].dh, jm.angles()[j]);
     }
     // Only the turn about the wheel's own axle rolls it: a thin wheel that cambers or turns
     // about the vertical pivots about the rim point it stands on, which stays where it is.
-    let axle = (frame.fixed_view::<3, 3>(0, 0) * model.legs[i].wheel_axis).normalize();
+    let axle = (rot * model.legs[i].wheel_axis).normalize();
     Ok(axle.cross(&Vector3::z()) * (p.wheel_radius * w.dot(&axle)))
 }
 

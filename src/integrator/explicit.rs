@@ -38,36 +38,45 @@ impl Integrator for Dopri5 {
     fn advance(&mut self, sys: &System, state: &mut State, t_end: f64) -> Result<()> {
         let sp = self.params;
         let e0 = sys.evaluations.get();
-        let out = adaptive_loop(&sp, 5.0, &mut self.h_next, &mut self.stats, state, t_end, None, |s, h, t1| {
-            let y0 = s.to_flat();
-            let mut k = [[0.0; 15]; 7];
-            k[0] = flat_rate_of(sys, s.time, &y0)?;
-            let mut y = y0;
-            for st in 1..7 {
-                y = y0;
-                for (m, km) in k.iter().enumerate().take(st) {
-                    let a = DP_A[st][m];
-                    if a != 0.0 {
-                        for n in 0..15 {
-                            y[n] += h * a * km[n];
+        let out = adaptive_loop(
+            &sp,
+            super::Control::textbook(5.0),
+            &mut self.h_next,
+            &mut self.stats,
+            state,
+            t_end,
+            None,
+            |s, h, t1| {
+                let y0 = s.to_flat();
+                let mut k = [[0.0; 15]; 7];
+                k[0] = flat_rate_of(sys, s.time, &y0)?;
+                let mut y = y0;
+                for st in 1..7 {
+                    y = y0;
+                    for (m, km) in k.iter().enumerate().take(st) {
+                        let a = DP_A[st][m];
+                        if a != 0.0 {
+                            for n in 0..15 {
+                                y[n] += h * a * km[n];
+                            }
                         }
                     }
+                    k[st] = flat_rate_of(sys, s.time + DP_C[st] * h, &y)?;
                 }
-                k[st] = flat_rate_of(sys, s.time + DP_C[st] * h, &y)?;
-            }
-            // Stage 7 is evaluated at y_{n+1} (FSAL); its error over the 13 physical components:
-            let mut sum = 0.0;
-            // Components 0..7 are the position and the quaternion, 7..13 the twist.
-            let atol_v = sys.velocity_atol(&sp);
-            for n in 0..13 {
-                let e: f64 = (0..7).map(|m| DP_E[m] * k[m][n]).sum::<f64>() * h;
-                let atol = if n < 7 { sp.atol } else { atol_v };
-                let sc = atol + sp.rtol * y0[n].abs().max(y[n].abs());
-                sum += (e / sc).powi(2);
-            }
-            let err = (sum / 13.0).sqrt();
-            Ok((State::from_flat(t1, &y), err))
-        });
+                // Stage 7 is evaluated at y_{n+1} (FSAL); its error over the 13 physical components:
+                let mut sum = 0.0;
+                // Components 0..7 are the position and the quaternion, 7..13 the twist.
+                let atol_v = sys.velocity_atol(&sp);
+                for n in 0..13 {
+                    let e: f64 = (0..7).map(|m| DP_E[m] * k[m][n]).sum::<f64>() * h;
+                    let atol = if n < 7 { sp.atol } else { atol_v };
+                    let sc = atol + sp.rtol * y0[n].abs().max(y[n].abs());
+                    sum += (e / sc).powi(2);
+                }
+                let err = (sum / 13.0).sqrt();
+                Ok((State::from_flat(t1, &y), err))
+            },
+        );
         self.stats.evaluations += sys.evaluations.get() - e0;
         out
     }

@@ -216,9 +216,42 @@ pub trait Integrator {
     fn set_next_step(&mut self, h: f64);
 }
 
-/// Chooses the next step from a scaled error (order p of the lower method + 1 = k).
-fn step_factor(err: f64, k: f64) -> f64 {
-    if err == 0.0 { 4.0 } else { (0.9 * crate::math::pow(err, -1.0 / k)).clamp(0.2, 4.0) }
+/// How a method's steps follow its scaled error: `k` is the order of the embedded (lower)
+/// method plus one, the step-size exponent; the next step aims at `safety` of the tolerance
+/// (h err^(-1/k) safety), grows at most `growth` fold, and with `hold_after_reject` does not grow
+/// right after a rejection (Hairer, Norsett and Wanner, Solving ODEs I, II.4).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) struct Control {
+    pub(super) k: f64,
+    pub(super) safety: f64,
+    pub(super) growth: f64,
+    pub(super) hold_after_reject: bool,
+}
+
+impl Control {
+    /// The textbook controller (0.9, fourfold), as Dormand–Prince, the reference method, keeps it.
+    pub(super) const fn textbook(k: f64) -> Control {
+        Control { k, safety: 0.9, growth: 4.0, hold_after_reject: false }
+    }
+}
+
+/// Chooses the next step from a scaled error.
+fn step_factor(err: f64, c: Control) -> f64 {
+    if err == 0.0 { c.growth } else { (c.safety * crate::math::pow(err, -1.0 / c.k)).clamp(0.2, c.growth) }
+}
+
+/// The step to try after one of h (tried first: h_try) was accepted with scaled error err.
+/// A step shortened only to land on the limit says nothing against the longer one.
+fn next_step(sp: &SolverParams, c: Control, h: f64, h_try: f64, err: f64, landed: bool, rejected: bool) -> f64 {
+    let proposal = h * step_factor(err, c);
+    let h = if rejected && c.hold_after_reject {
+        proposal.min(h)
+    } else if landed && !rejected {
+        proposal.max(h_try)
+    } else {
+        proposal
+    };
+    h.min(sp.max_step)
 }
 
 /// Time tolerance for landing on t_end: steps that would leave less than this are stretched.
@@ -231,7 +264,7 @@ fn check_state(s: &State) -> Result<()> {
 }
 
 /// The adaptive steps shared by the Rosenbrock triple and DoPri5: cut to land on t_end, reject on error > 1.
-/// `k` is the order of the embedded (lower) method plus one, for the step-size exponent.
+/// `control` says how the steps follow the error.
 /// An attempt's outcome as (new state, scaled error): a failed stage (non-finite acceleration,
 /// say) counts as a rejected step, unless the step is already near its minimum.
 fn judge(outcome: Result<(State, f64)>, state: &State, h: f64, sp: &SolverParams) -> Result<(State, f64)> {
@@ -249,7 +282,7 @@ fn judge(outcome: Result<(State, f64)>, state: &State, h: f64, sp: &SolverParams
 #[allow(clippy::too_many_arguments)]
 fn adaptive_loop(
     sp: &SolverParams,
-    k: f64,
+    control: Control,
     h_next: &mut f64,
     stats: &mut StepStats,
     state: &mut State,
@@ -264,11 +297,8 @@ fn adaptive_loop(
         if remaining - h < 4.0 * time_eps(t_end) {
             h = remaining;
         }
-        let (h, err, rejected) = accept_one(sp, k, stats, state, h, remaining, t_end, hint, &mut step)?;
-        let landed = h == remaining;
-        let proposal = h * step_factor(err, k);
-        // A step shortened only to land on t_end says nothing against the longer one.
-        *h_next = if landed && !rejected { proposal.max(h_try) } else { proposal }.min(sp.max_step);
+        let (h, err, rejected) = accept_one(sp, control, stats, state, h, remaining, t_end, hint, &mut step)?;
+        *h_next = next_step(sp, control, h, h_try, err, h == remaining, rejected);
     }
     state.time = t_end;
     check_state(state)
@@ -280,7 +310,7 @@ fn adaptive_loop(
 #[allow(clippy::too_many_arguments)]
 fn accept_one(
     sp: &SolverParams,
-    k: f64,
+    control: Control,
     stats: &mut StepStats,
     state: &mut State,
     mut h: f64,
@@ -306,7 +336,7 @@ fn accept_one(
         }
         rejected = true;
         stats.rejected += 1;
-        let controlled = h * if err.is_finite() { step_factor(err, k).min(0.5) } else { 0.25 };
+        let controlled = h * if err.is_finite() { step_factor(err, control).min(0.5) } else { 0.25 };
         // An attempt that ended past a contact switch says where the switch is (ROS34PW2).
         h = match hint.and_then(Cell::take) {
             Some(x) if x > 0.0 && err.is_finite() => x.min(0.99 * h),
@@ -339,7 +369,7 @@ fn error_norm12(sp: &SolverParams, atol_v: f64, e: &SVector<f64, 12>, a: &State,
 #[allow(clippy::too_many_arguments)]
 fn adaptive_single(
     sp: &SolverParams,
-    k: f64,
+    control: Control,
     h_next: &mut f64,
     stats: &mut StepStats,
     state: &mut State,
@@ -358,10 +388,8 @@ fn adaptive_single(
     if h <= 0.0 {
         h = remaining;
     }
-    let (h, err, rejected) = accept_one(sp, k, stats, state, h, remaining, t_end, hint, &mut step)?;
-    let proposal = h * step_factor(err, k);
-    // A step shortened only to land on the limit says nothing against the longer one.
-    *h_next = if h == remaining && !rejected { proposal.max(h_try) } else { proposal }.min(sp.max_step);
+    let (h, err, rejected) = accept_one(sp, control, stats, state, h, remaining, t_end, hint, &mut step)?;
+    *h_next = next_step(sp, control, h, h_try, err, h == remaining, rejected);
     check_state(state)?;
     Ok(h)
 }

@@ -23,9 +23,17 @@ pub struct Rosenbrock {
     pub stats: StepStats,
 }
 
-/// The step-size controller's k (order + 1 of the error it controls): both methods estimate
+/// The step-size controller. k = 3 (order + 1 of the error it controls): both methods estimate
 /// the error of a second-order solution, so the steps of one follow on those of the other.
-const CONTROL_K: f64 = 3.0;
+/// Safety 0.8, growth at most twofold, no growth after a rejection: with the textbook 0.9 and
+/// fourfold a sixth of the default cycle's attempts were rejected (725 of 4,416; the error of
+/// a contact-driven trajectory does not follow h^k closely, so a step grown fourfold often
+/// overshoots), each wasting four right-hand sides. A scan of safety 0.6-0.95 against growth
+/// 1.5-4 on the default cycle and at k = 1e4-1e8 N/m found 0.8 and 2 best or near it
+/// everywhere: right-hand sides per cycle -8 % at the default (18,412 -> 16,927, 191
+/// rejections), -12 % at 1e6, -18 % at 1e7, +1 % at 1e4, +6 % at 1e8, -6 % over 20 cycles;
+/// the tolerance is the same, so the accuracy is (docs/integrators.md).
+const CONTROL: super::Control = super::Control { k: 3.0, safety: 0.8, growth: 2.0, hold_after_reject: true };
 
 /// What a Rosenbrock step can reuse at its start state: F0 and its dynamics, then df/dt and the
 /// contact Jacobian. Kept for the retries after a rejection (which then cost two right-hand
@@ -317,20 +325,12 @@ impl Rosenbrock {
         let mut stepper = Stepper::new(sys, sp, cache, &hint);
         let mut last = None;
         let mut y = *from;
-        let out = adaptive_single(
-            &sp,
-            CONTROL_K,
-            &mut self.h_next,
-            &mut self.stats,
-            &mut y,
-            limit,
-            Some(&hint),
-            |s, h, t1| {
+        let out =
+            adaptive_single(&sp, CONTROL, &mut self.h_next, &mut self.stats, &mut y, limit, Some(&hint), |s, h, t1| {
                 let a = stepper.attempt(s, h, t1)?;
                 last = Some(a.slopes);
                 Ok((a.end, a.error))
-            },
-        );
+            });
         self.stats.evaluations += sys.evaluations.get() - e0;
         let h = out?;
         let Slopes { k1, k2, k3, hermite } = last.expect("an accepted step made an attempt");
@@ -348,7 +348,7 @@ impl Integrator for Rosenbrock {
         let mut stepper = Stepper::new(sys, sp, &mut cache, &hint);
         let e0 = sys.evaluations.get();
         let out =
-            adaptive_loop(&sp, CONTROL_K, &mut self.h_next, &mut self.stats, state, t_end, Some(&hint), |s, h, t1| {
+            adaptive_loop(&sp, CONTROL, &mut self.h_next, &mut self.stats, state, t_end, Some(&hint), |s, h, t1| {
                 stepper.attempt(s, h, t1).map(|a| (a.end, a.error))
             });
         self.stats.evaluations += sys.evaluations.get() - e0;
