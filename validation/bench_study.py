@@ -24,6 +24,7 @@ from pathlib import Path
 from fmpy import simulate_fmu
 
 from study import metrics, run_study, spec as spec_mod, worker
+from study.runner import local_cluster
 from study.ship import sha_file
 
 GROUPS = list(spec_mod.DEFAULT_GROUPS)
@@ -62,6 +63,8 @@ def main():
                     help="worker counts of the N-point study (none: skip it)")
     ap.add_argument("--sobol", type=int, help="also a Sobol' study of N base samples on 2 workers")
     ap.add_argument("--skip-inprocess", action="store_true")
+    ap.add_argument("--dask-defaults", action="store_true",
+                    help="the studies' cluster with Dask's default timers, not runner.QUIET_CLUSTER")
     ap.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
                     help="a start value for every point of the N-point study, e.g. solver.atol_velocity=1e-6")
     a = ap.parse_args()
@@ -145,9 +148,12 @@ def studies(a, study, fmu):
         runs.append((2, spec_mod.from_dict(sobol_spec(a.sobol, str(fmu)))))
     for workers, study in runs:
         t = time.perf_counter()
-        with dask.config.set({"distributed.scheduler.allowed-failures": 0}):
-            cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                                   host="127.0.0.1", dashboard_address=None)
+        if a.dask_defaults:  # for a side-by-side figure of what QUIET_CLUSTER saves
+            with dask.config.set({"distributed.scheduler.allowed-failures": 0}):
+                cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
+                                       host="127.0.0.1", dashboard_address=None)
+        else:
+            cluster = local_cluster(workers)  # run_study's own cluster, as a user gets it
         client = Client(cluster)
         start = time.perf_counter() - t
         try:

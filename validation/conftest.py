@@ -75,12 +75,11 @@ def study_fmu(fmu_copy):
 
 @pytest.fixture(scope="module")
 def client():
-    import dask
-    from distributed import Client, LocalCluster
-    # as run_study's own LocalCluster: a worker death surfaces at once, the driver retries
-    with dask.config.set({"distributed.scheduler.allowed-failures": 0}):
-        cluster = LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
-                               dashboard_address=None)
+    from distributed import Client
+
+    from study.runner import local_cluster
+    # run_study's own LocalCluster: a worker death surfaces at once, the driver retries
+    cluster = local_cluster(2)
     c = Client(cluster)
     yield c
     c.close()

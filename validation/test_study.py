@@ -208,6 +208,19 @@ def test_timeout_recorded_then_rerun(study_fmu, client, tmp_path):
     assert_same_metrics(row, fresh_metrics(study_fmu, pts[1], 1.2))
 
 
+def test_own_cluster_workers_run_with_the_quiet_timers(client):
+    """run_study's own cluster (the fixture's) hands runner.QUIET_CLUSTER to the worker
+    processes, which read Dask's configuration at their start: the statistical profiler (a
+    sampling thread on every worker) is off and the ticks and monitors are slow."""
+    import dask
+
+    from study.runner import QUIET_CLUSTER
+    for key, want in QUIET_CLUSTER.items():
+        got = client.run(dask.config.get, key)
+        assert len(got) == 2 and set(got.values()) == {want}, (key, got)
+    assert set(client.run(dask.config.get, "distributed.scheduler.allowed-failures").values()) == {0}
+
+
 def test_worker_death_retried_then_recorded(study_fmu, client, tmp_path):
     """One chunk holds a point that kills its worker once and one that always does: the
     chunk is split, the innocent points and the once-killer finish (bit-identical), the

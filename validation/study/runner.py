@@ -61,11 +61,39 @@ STATES_UP_TO = 2000
 IN_FLIGHT_PER_THREAD = 2
 
 
+# Dask's background timers, on the cluster run_study starts itself. Their defaults suit a
+# long-lived cluster with a dashboard; on a study's own cluster they only take CPU from the runs:
+# idle, each of the driver and two workers spent 1.0-1.1 s of CPU per 20 s (5 % of a core),
+# 0.1-0.2 s with these (measured with psutil on a 2-core AMD EPYC host). The worker's
+# statistical profiler (a sampling thread, every 10 ms) is most of the workers' share; the
+# event-loop tick (every 20 ms) and the system and memory monitors the rest. Work stealing
+# stays on. An external scheduler keeps its own configuration.
+QUIET_CLUSTER = {
+    "distributed.admin.tick.interval": "1s",
+    "distributed.admin.system-monitor.interval": "5s",
+    "distributed.worker.memory.monitor-interval": "1s",
+    "distributed.worker.profile.enabled": False,
+}
+
+
+def local_cluster(n_workers=None):
+    """The LocalCluster run_study starts when given no scheduler: one single-threaded worker
+    process per core (or n_workers) on 127.0.0.1, no dashboard, Dask's retries off (the driver
+    counts a worker's death itself, see the module docstring) and QUIET_CLUSTER's timers."""
+    import dask
+    from distributed import LocalCluster
+    with dask.config.set({"distributed.scheduler.allowed-failures": 0, **QUIET_CLUSTER}), \
+            warnings.catch_warnings():
+        # the scheduler's HTTP server (health routes) moves on if 8787 is taken
+        warnings.filterwarnings("ignore", message="Port .* is already in use")
+        return LocalCluster(n_workers=n_workers or os.cpu_count() or 1, threads_per_worker=1,
+                            processes=True, host="127.0.0.1", dashboard_address=None)
+
+
 def _client(scheduler, n_workers, connect_timeout="30s"):
     """-> (client, cluster or None, whether we own the client). `scheduler` may be None,
     an address or a Client (used as is and left open)."""
-    import dask
-    from distributed import Client, LocalCluster
+    from distributed import Client
     if scheduler is None:
         # Retries after a worker death are counted by the driver (see module docstring).
         # The worker processes start with SIGINT ignored (inherited through fork/exec), so
@@ -73,12 +101,8 @@ def _client(scheduler, n_workers, connect_timeout="30s"):
         old = signal.signal(signal.SIGINT, signal.SIG_IGN) if _main_thread() else None
         try:
             from .worker import INSTANTIATE_LOCK  # the pre-flight thread may be loading the FMU
-            with dask.config.set({"distributed.scheduler.allowed-failures": 0}), warnings.catch_warnings(), \
-                    INSTANTIATE_LOCK:
-                # the scheduler's HTTP server (health routes) moves on if 8787 is taken
-                warnings.filterwarnings("ignore", message="Port .* is already in use")
-                cluster = LocalCluster(n_workers=n_workers or os.cpu_count() or 1, threads_per_worker=1,
-                                       processes=True, host="127.0.0.1", dashboard_address=None)
+            with INSTANTIATE_LOCK:
+                cluster = local_cluster(n_workers)
         finally:
             if old is not None:
                 signal.signal(signal.SIGINT, old)
