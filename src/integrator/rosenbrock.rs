@@ -25,15 +25,17 @@ pub struct Rosenbrock {
 
 /// The step-size controller. k = 3 (order + 1 of the error it controls): both methods estimate
 /// the error of a second-order solution, so the steps of one follow on those of the other.
-/// Safety 0.8, growth at most twofold, no growth after a rejection: with the textbook 0.9 and
+/// Safety 0.85, growth at most twofold, no growth after a rejection: with the textbook 0.9 and
 /// fourfold a sixth of the default cycle's attempts were rejected (725 of 4,416; the error of
 /// a contact-driven trajectory does not follow h^k closely, so a step grown fourfold often
-/// overshoots), each wasting four right-hand sides. A scan of safety 0.6-0.95 against growth
-/// 1.5-4 on the default cycle and at k = 1e4-1e8 N/m found 0.8 and 2 best or near it
-/// everywhere: right-hand sides per cycle -8 % at the default (18,412 -> 16,927, 191
-/// rejections), -12 % at 1e6, -18 % at 1e7, +1 % at 1e4, +6 % at 1e8, -6 % over 20 cycles;
-/// the tolerance is the same, so the accuracy is (docs/integrators.md).
-const CONTROL: super::Control = super::Control { k: 3.0, safety: 0.8, growth: 2.0, hold_after_reject: true };
+/// overshoots), each wasting four right-hand sides; now 358 of 4,245. Right-hand sides per
+/// cycle (critical damping, `law_cost`): 18,412 -> 17,452 at the default (-5 %), -1 % at
+/// k = 1e4, -8 % at 1e6, -14 % at 1e7, +1 % at 1e8, with the same tolerances. Safety 0.8 saved
+/// 8 % at the default, but the worst torque error, which on stiff ground moves at random with
+/// the step sequence (2.5e-4 to 1.2e-3 N m over the settings scanned), put Hunt-Crossley at
+/// 1e8 N/m over the 1e-3 N m gate (1.1e-3); at 0.85 every law stays under it from 1e4 to 1e8
+/// (worst 9.1e-4) and the power balance within 1.3e-6 of the integral of |P| (docs/integrators.md).
+const CONTROL: super::Control = super::Control { k: 3.0, safety: 0.85, growth: 2.0, hold_after_reject: true };
 
 /// What a Rosenbrock step can reuse at its start state: F0 and its dynamics, then df/dt and the
 /// contact Jacobian. Kept for the retries after a rejection (which then cost two right-hand
