@@ -285,7 +285,7 @@ fn default_integrator_converges_to_the_dopri5_reference() {
 /// The velocities' tolerance in force units is the lever on the walk's cost, and the energy
 /// control is what keeps the power balance when it is loose. On the default cycle the default
 /// (velocities to 5e-4 N / c = 6.3e-7 m/s, each step's energy defect to 3e-5 W + rtol |P|) takes
-/// under 70 % of the right-hand sides of every velocity to 1e-8 m/s (measured 18.4k against
+/// under 70 % of the right-hand sides of every velocity to 1e-8 m/s (measured 17.5k against
 /// 28.3k) and holds the power balance to 1e-6 of the integral of |P| at every output (5.6e-7);
 /// the same velocity tolerance without the energy control takes 10.0k and lets the balance drift
 /// to 4.5e-5.
