@@ -1,5 +1,5 @@
 //! Where one study run's model time goes, as a worker's run spends it: building the simulation
-//! (the initial plan), advancing 1 ms at a time, and computing every output at each point.
+//! (the initial plan), advancing 1 ms at a time, and the outputs at each point as fmi2DoStep computes them.
 //! `cargo run --release --example run_cost -- [RUNS] [NAME=VALUE ...]`
 use std::time::Instant;
 use triwheel::{Params, Simulation};
@@ -24,7 +24,8 @@ fn main() {
             let t = Instant::now();
             sim.advance_to(i as f64 * 1e-3).expect("advance");
             let t1 = Instant::now();
-            sim.outputs(&mut out).expect("outputs");
+            // As the FMU's fmi2DoStep computes them (the bookkeeping waits for a host to ask).
+            sim.outputs_without_bookkeeping(&mut out).expect("outputs");
             t_adv += (t1 - t).as_secs_f64();
             t_out += t1.elapsed().as_secs_f64();
         }

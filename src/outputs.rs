@@ -172,6 +172,14 @@ pub fn output_table() -> Vec<OutputInfo> {
 }
 
 /// Values in the order of [`output_table`] (without `time`).
+/// Where [`compute`] puts the outputs that need the evaluation's bookkeeping (`com.x`, `com.y`,
+/// `com.z`, `energy.kinetic`, `energy.potential`; a test checks the names). An FMU step leaves
+/// them out until a host asks for one: a fifth of the outputs' sweep that a study, which reads
+/// torques, forces and angles, never uses.
+pub const BOOKKEEPING_OUTPUTS: std::ops::Range<usize> = 74..79;
+
+/// The output values in the order of [`output_table`]; without `d.bookkeeping`, NaN at
+/// [`BOOKKEEPING_OUTPUTS`] (every other value has the same bits either way).
 pub fn compute(state: &State, pres: &Prescribed, d: &DynamicsResult, out: &mut Vec<f64>) {
     out.clear();
     for i in 0..3 {
@@ -202,15 +210,14 @@ pub fn compute(state: &State, pres: &Prescribed, d: &DynamicsResult, out: &mut V
     }
     out.push((d.feet[0].point - d.feet[1].point).norm());
     out.push((d.feet[0].point - d.feet[2].point).norm());
-    let book = d.bookkeeping.expect("the outputs are evaluated with the bookkeeping");
-    out.extend_from_slice(book.com.as_slice());
-    out.extend_from_slice(&[
-        book.kinetic_energy,
-        book.potential_energy,
-        d.contact_energy,
-        d.power_actuators,
-        d.power_contact,
-    ]);
+    match &d.bookkeeping {
+        Some(book) => {
+            out.extend_from_slice(book.com.as_slice());
+            out.extend_from_slice(&[book.kinetic_energy, book.potential_energy]);
+        }
+        None => out.extend_from_slice(&[f64::NAN; 5]),
+    }
+    out.extend_from_slice(&[d.contact_energy, d.power_actuators, d.power_contact]);
     out.extend_from_slice(&[state.work_actuators, state.work_contact, pres.plan.phase, pres.plan.swing_leg as f64]);
     for f in &d.feet {
         out.push(if f.contact.active { 1.0 } else { 0.0 });

@@ -323,19 +323,33 @@ impl Simulation {
 
     /// Prescribed motion and dynamics at the current state.
     pub fn evaluate(&self) -> Result<(Prescribed, DynamicsResult)> {
+        self.evaluate_with(true)
+    }
+
+    fn evaluate_with(&self, bookkeeping: bool) -> Result<(Prescribed, DynamicsResult)> {
         let pres = self.input.evaluate(&self.model, self.state.time)?;
         // The outputs see the law as the integrator does (resting feet on the sliding branch).
         let branches = if self.model.params.solver.slides() { Branches::Resting } else { Branches::Natural };
-        let d =
-            dynamics::evaluate(&self.model, &self.state.base, &pres.legs, &Options { branches, ..Options::OUTPUTS });
+        let d = dynamics::evaluate(&self.model, &self.state.base, &pres.legs, &Options { branches, bookkeeping });
         Ok((pres, d))
     }
 
     /// Output values in the order of [`outputs::output_table`].
     pub fn outputs(&self, out: &mut Vec<f64>) -> Result<()> {
-        let (pres, d) = self.evaluate()?;
+        self.outputs_with(out, true)
+    }
+
+    /// [`outputs`](Self::outputs) without the bookkeeping's (NaN at
+    /// [`outputs::BOOKKEEPING_OUTPUTS`]; every other value the same bits).
+    pub fn outputs_without_bookkeeping(&self, out: &mut Vec<f64>) -> Result<()> {
+        self.outputs_with(out, false)
+    }
+
+    fn outputs_with(&self, out: &mut Vec<f64>, bookkeeping: bool) -> Result<()> {
+        let (pres, d) = self.evaluate_with(bookkeeping)?;
         outputs::compute(&self.state, &pres, &d, out);
-        if let Some(k) = out.iter().position(|v| !v.is_finite()) {
+        let skipped = |k: usize| !bookkeeping && outputs::BOOKKEEPING_OUTPUTS.contains(&k);
+        if let Some(k) = out.iter().enumerate().position(|(k, v)| !v.is_finite() && !skipped(k)) {
             return Err(Error::Integration {
                 time: self.state.time,
                 cause: format!("output `{}` is not finite", outputs::output_table()[k].name),

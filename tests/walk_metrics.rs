@@ -147,3 +147,33 @@ fn check_walk(cycles: u32, max_switches: usize, timing: f64, progress_tol: f64) 
 fn twenty_cycles_walk_straight_ahead() {
     check_walk(20, 2, 0.01, 1e-3);
 }
+
+/// An FMU step computes the outputs without the bookkeeping (the energies and the centre of
+/// mass) until a host asks for one of those: the range it leaves out must be exactly those five
+/// outputs, and every other output must have the full evaluation's bits, along the default
+/// cycle and with resting feet on the sliding branch (another path through the dynamics).
+#[test]
+fn the_outputs_without_the_bookkeeping_are_the_full_outputs_bits() {
+    let table = outputs::output_table();
+    let names: Vec<&str> = table[outputs::BOOKKEEPING_OUTPUTS].iter().map(|o| o.name.as_str()).collect();
+    assert_eq!(names, ["com.x", "com.y", "com.z", "energy.kinetic", "energy.potential"]);
+    for sliding in [false, true] {
+        let mut p = Params::default();
+        p.solver.sliding = sliding;
+        let mut sim = triwheel::Simulation::new(&p).unwrap();
+        let (mut full, mut lean) = (Vec::new(), Vec::new());
+        for k in 0..=230 {
+            sim.advance_to(k as f64 * 0.02).unwrap();
+            sim.outputs(&mut full).unwrap();
+            sim.outputs_without_bookkeeping(&mut lean).unwrap();
+            assert_eq!(full.len(), lean.len());
+            for (i, (a, b)) in full.iter().zip(&lean).enumerate() {
+                if outputs::BOOKKEEPING_OUTPUTS.contains(&i) {
+                    assert!(b.is_nan() && a.is_finite(), "{} at t = {}: {a} / {b}", table[i].name, sim.time());
+                } else {
+                    assert_eq!(a.to_bits(), b.to_bits(), "{} at t = {}", table[i].name, sim.time());
+                }
+            }
+        }
+    }
+}

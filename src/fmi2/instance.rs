@@ -73,6 +73,9 @@ pub struct Instance {
     terminated: bool,
     outputs: Vec<f64>,
     outputs_valid: bool,
+    /// Whether `outputs` holds the bookkeeping's values too (outputs::BOOKKEEPING_OUTPUTS): a
+    /// step computes the rest, the first GetReal of one of those computes them all.
+    outputs_books: bool,
     resources: Option<PathBuf>,
     /// Addresses of the FMU states this instance handed out, so a foreign or freed pointer
     /// is refused instead of dereferenced.
@@ -154,6 +157,7 @@ impl Instance {
             terminated: false,
             outputs: Vec::new(),
             outputs_valid: false,
+            outputs_books: false,
             resources,
             states: Vec::new(),
             plan_checked: std::cell::RefCell::new(None),

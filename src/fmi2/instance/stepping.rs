@@ -58,13 +58,15 @@ impl Instance {
             // end inside the continuous extension of one computed earlier (an FMU state carries
             // it) without evaluating anything, so a plan that cannot be followed at t_end (a
             // crafted state's) must fail here, not after this step has said OK.
+            // Without the energies and centre of mass, which only a host that asks for them pays for.
             let mut out = std::mem::take(&mut self.outputs);
-            let r = sim.outputs(&mut out);
+            let r = sim.outputs_without_bookkeeping(&mut out);
             self.outputs = out;
             r
         }) {
             Ok(()) => {
                 self.outputs_valid = true;
+                self.outputs_books = false;
                 self.last_successful_time = t_end;
                 Status::Ok
             }

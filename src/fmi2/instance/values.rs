@@ -16,9 +16,10 @@ impl Instance {
             .ok_or_else(|| self.refuse(format!("{fname}: no {base:?} variable has value reference {vr}")))
     }
 
-    /// Output values at the current time (computed once per time point).
-    fn ensure_outputs(&mut self, fname: &str) -> Result<(), Status> {
-        if self.outputs_valid {
+    /// Output values at the current time (computed once per time point, the bookkeeping's when
+    /// `books` asks for one of them).
+    fn ensure_outputs(&mut self, fname: &str, books: bool) -> Result<(), Status> {
+        if self.outputs_valid && (self.outputs_books || !books) {
             return Ok(());
         }
         if self.sim.is_none() {
@@ -33,6 +34,7 @@ impl Instance {
         match r {
             Some(Ok(())) => {
                 self.outputs_valid = true;
+                self.outputs_books = true;
                 Ok(())
             }
             Some(Err(e)) => Err(self.refuse(format!("{fname}: {e}"))),
@@ -70,7 +72,7 @@ impl Instance {
                 Role::Param(k) => self.param_value(k),
                 Role::Input(k) => Value::Real(self.inputs[k]),
                 Role::Output(k) => {
-                    if let Err(s) = self.ensure_outputs(fname) {
+                    if let Err(s) = self.ensure_outputs(fname, crate::outputs::BOOKKEEPING_OUTPUTS.contains(&k)) {
                         return s;
                     }
                     Value::Real(self.outputs[k])
