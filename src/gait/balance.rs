@@ -26,11 +26,11 @@ const BALANCE_RELAXATION: f64 = 1.2;
 /// the 0.05 N m the swing's balance is held to.
 pub(super) const BALANCE_TOLERANCE: f64 = 2e-3;
 /// The same for the rounds of a replan before its last, N m. Their body path only sets where
-/// the stance feet roll and creep to (the feet the last round balances against), and a residual
-/// moment of 0.1 N m moves that path by microns; the last round still balances to
-/// [`BALANCE_TOLERANCE`] against those feet. A corrected pass leaves about a fiftieth of the
-/// moment, so this stops the early rounds a pass or two sooner (7 grid passes per replan
-/// instead of 10-11, a third of the balance's cost).
+/// the stance feet roll and creep to (the feet the last round balances against), and the last
+/// round still balances to [`BALANCE_TOLERANCE`] against those feet. A corrected pass leaves
+/// about a fiftieth of the moment, so this stops the early rounds a pass or two sooner (7 grid
+/// passes per replan instead of 10-11, a third of the balance's cost); the default cycle's
+/// events, slip, tilt and torque peaks (`walk_report`) did not move in their printed digits.
 pub(super) const EARLY_ROUND_TOLERANCE: f64 = 0.1;
 
 /// The correction of the pendulum path at the grid nodes (offset along the normal and its
