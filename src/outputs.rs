@@ -171,15 +171,15 @@ pub fn output_table() -> Vec<OutputInfo> {
     t
 }
 
-/// Values in the order of [`output_table`] (without `time`).
 /// Where [`compute`] puts the outputs that need the evaluation's bookkeeping (`com.x`, `com.y`,
 /// `com.z`, `energy.kinetic`, `energy.potential`; a test checks the names). An FMU step leaves
 /// them out until a host asks for one: a fifth of the outputs' sweep that a study, which reads
 /// torques, forces and angles, never uses.
 pub const BOOKKEEPING_OUTPUTS: std::ops::Range<usize> = 74..79;
 
-/// The output values in the order of [`output_table`]; without `d.bookkeeping`, NaN at
-/// [`BOOKKEEPING_OUTPUTS`] (every other value has the same bits either way).
+/// The output values in the order of [`output_table`] (without `time`); without
+/// `d.bookkeeping`, NaN at [`BOOKKEEPING_OUTPUTS`] (every other value has the same bits
+/// either way).
 pub fn compute(state: &State, pres: &Prescribed, d: &DynamicsResult, out: &mut Vec<f64>) {
     out.clear();
     for i in 0..3 {
