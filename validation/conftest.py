@@ -66,6 +66,7 @@ def cli_reference(fmu_path, tmp_path_factory):
 
 # ---- the study-runner tests (test_study.py, test_study_verdicts.py) ----
 
+
 @pytest.fixture(scope="module")
 def study_fmu(fmu_copy):
     """A private copy of the already built FMU (conftest's fmu_copy), not fmu_path, which
@@ -78,6 +79,7 @@ def client():
     from distributed import Client
 
     from study.runner import local_cluster
+
     # run_study's own LocalCluster: a worker death surfaces at once, the driver retries
     cluster = local_cluster(2)
     c = Client(cluster)

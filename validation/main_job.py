@@ -122,8 +122,10 @@ def main(argv: list[str] | None = None) -> int:
         for j in (1, 2, 3):
             tau = res[f"leg[{i}].joint[{j}].tau"]
             qd = res[f"leg[{i}].joint[{j}].qd"]
-            print(f"leg[{i}].joint[{j}]   {np.max(np.abs(tau)):12.4f}   {math.sqrt(np.mean(tau**2)):13.4f}   "
-                  f"{np.max(np.abs(tau * qd)):14.4f}")
+            print(
+                f"leg[{i}].joint[{j}]   {np.max(np.abs(tau)):12.4f}   {math.sqrt(np.mean(tau**2)):13.4f}   "
+                f"{np.max(np.abs(tau * qd)):14.4f}"
+            )
     pen = max(float(np.max(res[f"leg[{i}].contact.penetration"])) for i in LEGS)
     slip = {}
     for i in LEGS:

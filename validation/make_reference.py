@@ -110,8 +110,9 @@ def git(*args):
 def run_setting(fmu, start_values):
     md = read_model_description(fmu)
     outputs = [v.name for v in md.modelVariables if v.causality == "output"]
-    return md, simulate_fmu(fmu, stop_time=STOP_TIME, output_interval=OUTPUT_INTERVAL, output=outputs,
-                            start_values=dict(start_values))
+    return md, simulate_fmu(
+        fmu, stop_time=STOP_TIME, output_interval=OUTPUT_INTERVAL, output=outputs, start_values=dict(start_values)
+    )
 
 
 def parameters_of(fmu, start_values):
@@ -165,38 +166,65 @@ def freeze(name, args):
         "csv_sha256": sha256(csv_path),
         "rows": int(len(res)),
         "columns": {c: ("s" if c == "time" else "N.m" if c.endswith(".tau") else "N") for c in COLUMNS},
-        "experiment": {"start_time": 0.0, "stop_time": STOP_TIME, "output_interval": OUTPUT_INTERVAL,
-                       "start_values": dict(start_values) if start_values else "FMU defaults (none set)"},
+        "experiment": {
+            "start_time": 0.0,
+            "stop_time": STOP_TIME,
+            "output_interval": OUTPUT_INTERVAL,
+            "start_values": dict(start_values) if start_values else "FMU defaults (none set)",
+        },
         "tolerances": {"tau_abs_Nm": TOL_TAU, "force_abs_N": TOL_FORCE},
         "generator": "python validation/make_reference.py" + (" --only " + " ".join(args.only) if args.only else ""),
         **({"reason": args.reason} if args.reason else {}),
         "checked_against_pinocchio_max_abs_err": max(worst["force_N"], worst["tau_Nm"]),
         "pinocchio_check": {"max_abs_err": worst, "gate": gate},
-        "fmu": {"guid": md.guid, "sha256": sha256(args.fmu), "fmi_version": md.fmiVersion,
-                "generation_tool": md.generationTool},
-        "source": ({"git_commit": args.built_from, "clean_export": True} if args.built_from else
-                   {"git_commit": git("rev-parse", "HEAD"), "rust_sources_dirty": bool(status)}),
-        "tools": {"python": platform.python_version(), "fmpy": fmpy.__version__, "numpy": np.__version__,
-                  "pinocchio": pin.__version__, "platform": platform.platform()},
+        "fmu": {
+            "guid": md.guid,
+            "sha256": sha256(args.fmu),
+            "fmi_version": md.fmiVersion,
+            "generation_tool": md.generationTool,
+        },
+        "source": (
+            {"git_commit": args.built_from, "clean_export": True}
+            if args.built_from
+            else {"git_commit": git("rev-parse", "HEAD"), "rust_sources_dirty": bool(status)}
+        ),
+        "tools": {
+            "python": platform.python_version(),
+            "fmpy": fmpy.__version__,
+            "numpy": np.__version__,
+            "pinocchio": pin.__version__,
+            "platform": platform.platform(),
+        },
         "parameters": params,
     }
     with open(out / json_name, "w") as f:
         json.dump(sidecar, f, indent=2)
         f.write("\n")
-    print(f"wrote {csv_path} ({len(res)} rows) and {out / json_name}; Pinocchio check "
-          + ", ".join(f"{q} {worst[q]:.3e} (gate {gate[q]:g})" for q in gate))
+    print(
+        f"wrote {csv_path} ({len(res)} rows) and {out / json_name}; Pinocchio check "
+        + ", ".join(f"{q} {worst[q]:.3e} (gate {gate[q]:g})" for q in gate)
+    )
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--fmu", default=str(ROOT / "target" / "fmu" / "TriWheel.fmu"))
     ap.add_argument("--out", default=str(HERE / "reference"))
-    ap.add_argument("--only", nargs="+", choices=list(SETTINGS), metavar="NAME",
-                    help=f"regenerate only these profiles (of: {', '.join(SETTINGS)}); default all")
-    ap.add_argument("--reason", metavar="TEXT",
-                    help="why the profiles are regenerated (written into each sidecar as \"reason\")")
-    ap.add_argument("--built-from", metavar="COMMIT",
-                    help="the FMU was built from a clean export (git archive) of COMMIT, not this tree")
+    ap.add_argument(
+        "--only",
+        nargs="+",
+        choices=list(SETTINGS),
+        metavar="NAME",
+        help=f"regenerate only these profiles (of: {', '.join(SETTINGS)}); default all",
+    )
+    ap.add_argument(
+        "--reason", metavar="TEXT", help='why the profiles are regenerated (written into each sidecar as "reason")'
+    )
+    ap.add_argument(
+        "--built-from",
+        metavar="COMMIT",
+        help="the FMU was built from a clean export (git archive) of COMMIT, not this tree",
+    )
     args = ap.parse_args()
     for name in args.only or SETTINGS:
         freeze(name, args)

@@ -12,6 +12,7 @@ def reference_profile(fmu_path):
     import csv
     import io
     import zipfile
+
     with zipfile.ZipFile(fmu_path) as z:
         name = [n for n in z.namelist() if n.startswith("extra/org.fmi-standard.fmi-ls-ref/") and n.endswith(".csv")][0]
         rows = list(csv.reader(io.StringIO(z.read(name).decode())))
@@ -21,10 +22,12 @@ def reference_profile(fmu_path):
 
 def spec(fmu_path, name="grid"):
     return {
-        "name": name, "fmu": fmu_path, "design": "grid", "on_invalid": "record",
+        "name": name,
+        "fmu": fmu_path,
+        "design": "grid",
+        "on_invalid": "record",
         "scenario": {"stop_time": 1.2, "output_interval": 1e-3},
-        "parameters": {"contact.k": {"logspace": [1e4, 1e6, 3]},
-                       "contact.c1": {"linspace": [300.0, 1500.0, 3]}},
+        "parameters": {"contact.k": {"logspace": [1e4, 1e6, 3]}, "contact.c1": {"linspace": [300.0, 1500.0, 3]}},
         # Within the modelDescription's ranges, refused by the FMU's own rule between
         # parameters (a wheel larger than the lower link), so it runs and fails.
         "points": [{"wheel.radius": 0.2}],
@@ -34,6 +37,7 @@ def spec(fmu_path, name="grid"):
 def wait_for_parts(proc, out, n, seconds):
     """Until the study process `proc` has written n part files to `out` (or ended)."""
     import time
+
     deadline = time.monotonic() + seconds
     while time.monotonic() < deadline and proc.poll() is None:
         if len(list((out / "parts").glob("part-*.parquet"))) >= n:
@@ -42,5 +46,4 @@ def wait_for_parts(proc, out, n, seconds):
 
 
 def small(fmu_path, name, points, stop=0.5):
-    return {"name": name, "fmu": fmu_path, "scenario": {"stop_time": stop, "output_interval": 1e-3},
-            "points": points}
+    return {"name": name, "fmu": fmu_path, "scenario": {"stop_time": stop, "output_interval": 1e-3}, "points": points}

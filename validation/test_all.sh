@@ -11,9 +11,10 @@ bash validation/setup.sh
 # with its SAFETY comment).
 cargo fmt --all --check
 cargo clippy --release --workspace --all-targets -q -- -D warnings
-# Lint the Python side first (seconds; ruff pinned in requirements.txt, configured with pytest's
+# Lint and format-check the Python side first (seconds; ruff pinned in requirements.txt, configured with pytest's
 # options in validation/pyproject.toml).
 .venv/bin/ruff check validation
+.venv/bin/ruff format --check validation
 # The C-ABI host test loads target/release/libtriwheel.so: build it (and the CLI) first.
 cargo build --release --workspace
 cargo test --release --workspace

@@ -36,24 +36,38 @@ QEMU_SYSROOT = "/usr/aarch64-linux-gnu"
 STEPS = 4600
 # Windows system DLLs (all present on Windows 10 and later) that Rust's std and the
 # mingw-w64 C runtime may import; anything else would have to ship inside the FMU.
-SYSTEM_DLLS = {"kernel32.dll", "msvcrt.dll", "ntdll.dll", "api-ms-win-core-synch-l1-2-0.dll",
-               "bcryptprimitives.dll", "userenv.dll", "ws2_32.dll", "advapi32.dll", "bcrypt.dll"}
+SYSTEM_DLLS = {
+    "kernel32.dll",
+    "msvcrt.dll",
+    "ntdll.dll",
+    "api-ms-win-core-synch-l1-2-0.dll",
+    "bcryptprimitives.dll",
+    "userenv.dll",
+    "ws2_32.dll",
+    "advapi32.dll",
+    "bcrypt.dll",
+}
 
 
 # The FMI 2.0 Co-Simulation API (fmi2Functions.h: the common functions and the CS ones).
-FMI2_CS = {"fmi2" + n for n in (
-    "GetTypesPlatform GetVersion SetDebugLogging Instantiate FreeInstance SetupExperiment EnterInitializationMode "
-    "ExitInitializationMode Terminate Reset GetReal GetInteger GetBoolean GetString SetReal SetInteger SetBoolean "
-    "SetString GetFMUstate SetFMUstate FreeFMUstate SerializedFMUstateSize SerializeFMUstate DeSerializeFMUstate "
-    "GetDirectionalDerivative SetRealInputDerivatives GetRealOutputDerivatives DoStep CancelStep GetStatus "
-    "GetRealStatus GetIntegerStatus GetBooleanStatus GetStringStatus").split()}
+FMI2_CS = {
+    "fmi2" + n
+    for n in (
+        "GetTypesPlatform GetVersion SetDebugLogging Instantiate FreeInstance SetupExperiment EnterInitializationMode "
+        "ExitInitializationMode Terminate Reset GetReal GetInteger GetBoolean GetString SetReal SetInteger SetBoolean "
+        "SetString GetFMUstate SetFMUstate FreeFMUstate SerializedFMUstateSize SerializeFMUstate DeSerializeFMUstate "
+        "GetDirectionalDerivative SetRealInputDerivatives GetRealOutputDerivatives DoStep CancelStep GetStatus "
+        "GetRealStatus GetIntegerStatus GetBooleanStatus GetStringStatus"
+    ).split()
+}
 
 
 @pytest.fixture(scope="module")
 def hosts(fmu_path):
     """Builds the test hosts (incremental; test_all.sh has normally done it)."""
-    subprocess.run(["cargo", "run", "--quiet", "--release", "-p", "fmu-build", "--", "--test-hosts"],
-                   cwd=ROOT, check=True)
+    subprocess.run(
+        ["cargo", "run", "--quiet", "--release", "-p", "fmu-build", "--", "--test-hosts"], cwd=ROOT, check=True
+    )
     return HOSTS
 
 
@@ -78,8 +92,14 @@ def variables(fmu_path):
 
 def run_host(cmd_prefix, exe, library, unpacked, variables, out, env=None):
     guid, names, lists = variables
-    p = subprocess.run(cmd_prefix + [str(exe), library, "resources", guid, *lists, out], cwd=unpacked,
-                       capture_output=True, text=True, env=env, timeout=600)
+    p = subprocess.run(
+        cmd_prefix + [str(exe), library, "resources", guid, *lists, out],
+        cwd=unpacked,
+        capture_output=True,
+        text=True,
+        env=env,
+        timeout=600,
+    )
     assert p.returncode == 0, f"{exe} failed ({p.returncode}):\n{p.stdout}\n{p.stderr[-4000:]}"
     return p.stdout.splitlines()
 
@@ -96,24 +116,35 @@ def assert_same_bits(a, b, names, what):
     if diff.any():
         step, col = map(int, np.argwhere(diff)[0])
         n = int(diff.sum())
-        pytest.fail(f"{what}: {n} values differ from linux64's; first at t = {(step + 1) * 1e-3:.3f} s, "
-                    f"{names[col]}: {a[step, col]!r} vs linux64 {b[step, col]!r}")
+        pytest.fail(
+            f"{what}: {n} values differ from linux64's; first at t = {(step + 1) * 1e-3:.3f} s, "
+            f"{names[col]}: {a[step, col]!r} vs linux64 {b[step, col]!r}"
+        )
 
 
 @pytest.fixture(scope="module")
 def linux64(hosts, unpacked, variables, tmp_path_factory):
     out = tmp_path_factory.mktemp("linux64") / "outputs.bin"
-    lines = run_host([], hosts / "linux64" / "triwheel-xhost", "binaries/linux64/TriWheel.so", unpacked, variables,
-                     str(out))
+    lines = run_host(
+        [], hosts / "linux64" / "triwheel-xhost", "binaries/linux64/TriWheel.so", unpacked, variables, str(out)
+    )
     return lines, read_outputs(out, variables[1])
 
 
 def test_linux64_core_scenario_and_fmpy_agree(linux64, variables, fmu_path):
     lines, outputs = linux64
     guid, names, _ = variables
-    for want in ["types_platform default", "version 2.0", f"guid_computed {guid}", "wrong_guid refused_with_message",
-                 "logger called", "set_state rerun identical", "deserialized_state rerun identical",
-                 "reset rerun identical", "free ok"]:
+    for want in [
+        "types_platform default",
+        "version 2.0",
+        f"guid_computed {guid}",
+        "wrong_guid refused_with_message",
+        "logger called",
+        "set_state rerun identical",
+        "deserialized_state rerun identical",
+        "reset rerun identical",
+        "free ok",
+    ]:
         assert want in lines, f"{want!r} missing from the host's report:\n" + "\n".join(lines)
     # The same binary driven by fmpy (another host, its own loader and call sequence).
     res = simulate_fmu(fmu_path, stop_time=4.6, output_interval=1e-3, output=names)
@@ -143,8 +174,15 @@ def test_win64_under_wine_bit_identical(hosts, unpacked, variables, linux64, win
     exe_dir = tmp_path / "win64"
     shutil.copytree(hosts / "win64", exe_dir)
     out = tmp_path / "outputs.bin"
-    lines = run_host(["wine"], exe_dir / "triwheel-xhost.exe", r"binaries\win64\TriWheel.dll", unpacked, variables,
-                     "Z:" + str(out).replace("/", "\\"), env=wine_env)
+    lines = run_host(
+        ["wine"],
+        exe_dir / "triwheel-xhost.exe",
+        r"binaries\win64\TriWheel.dll",
+        unpacked,
+        variables,
+        "Z:" + str(out).replace("/", "\\"),
+        env=wine_env,
+    )
     assert lines == linux64[0], "win64 report differs from linux64's:\n" + "\n".join(lines)
     assert_same_bits(read_outputs(out, variables[1]), linux64[1], variables[1], "win64 under wine")
 
@@ -154,8 +192,14 @@ def test_aarch64_under_qemu_bit_identical(hosts, unpacked, variables, linux64, t
     if qemu is None:
         pytest.fail("qemu-aarch64 is not installed: run `bash validation/setup.sh` (apt package qemu-user)")
     out = tmp_path / "outputs.bin"
-    lines = run_host([qemu, "-L", QEMU_SYSROOT], hosts / "aarch64-linux" / "triwheel-xhost",
-                     "binaries/aarch64-linux/TriWheel.so", unpacked, variables, str(out))
+    lines = run_host(
+        [qemu, "-L", QEMU_SYSROOT],
+        hosts / "aarch64-linux" / "triwheel-xhost",
+        "binaries/aarch64-linux/TriWheel.so",
+        unpacked,
+        variables,
+        str(out),
+    )
     assert lines == linux64[0], "aarch64 report differs from linux64's:\n" + "\n".join(lines)
     assert_same_bits(read_outputs(out, variables[1]), linux64[1], variables[1], "aarch64 under qemu")
 
@@ -168,7 +212,9 @@ def test_binaries_are_of_their_platforms(unpacked):
     assert so[:4] == b"\x7fELF" and int.from_bytes(so[18:20], "little") == 62
     assert arm[:4] == b"\x7fELF" and int.from_bytes(arm[18:20], "little") == 183
     pe = int.from_bytes(dll[0x3C:0x40], "little")
-    assert dll[:2] == b"MZ" and dll[pe:pe + 4] == b"PE\0\0" and int.from_bytes(dll[pe + 4:pe + 6], "little") == 0x8664
+    assert (
+        dll[:2] == b"MZ" and dll[pe : pe + 4] == b"PE\0\0" and int.from_bytes(dll[pe + 4 : pe + 6], "little") == 0x8664
+    )
 
 
 def objdump_p(path):
@@ -185,8 +231,12 @@ def test_win64_dll_imports_only_system_dlls_and_exports_fmi2(unpacked):
     # Exports: the [Ordinal/Name Pointer] Table lines "[   n] name".
     table = dump.split("[Ordinal/Name Pointer] Table", 1)[1].split("\n\n", 1)[0]
     exports = {line.split("]", 1)[1].strip() for line in table.splitlines() if line.strip().startswith("[")}
-    nm = subprocess.run(["nm", "-D", "--defined-only", str(unpacked / "binaries/linux64/TriWheel.so")],
-                        capture_output=True, text=True, check=True).stdout
+    nm = subprocess.run(
+        ["nm", "-D", "--defined-only", str(unpacked / "binaries/linux64/TriWheel.so")],
+        capture_output=True,
+        text=True,
+        check=True,
+    ).stdout
     linux = {line.split()[-1] for line in nm.splitlines() if " T fmi2" in line}
     assert linux == FMI2_CS, f"linux64 exports: extra {sorted(linux - FMI2_CS)}, missing {sorted(FMI2_CS - linux)}"
     assert exports == FMI2_CS, f"DLL exports: extra {sorted(exports - FMI2_CS)}, missing {sorted(FMI2_CS - exports)}"
@@ -235,9 +285,14 @@ def test_fmpy_drives_win64_through_wine_remoting(fmu_path, linux64, variables, w
         subprocess.run(["wineserver", "-w"], env=wine_env, timeout=120, check=False)
         log_path = tmp_path / f"remote{attempt}.log"
         with open(log_path, "w") as log_file:
-            p = subprocess.Popen([*drop_root, sys.executable, "-c", REMOTE_RUN, str(fmu), str(out), *names],
-                                 env=wine_env, stdin=subprocess.PIPE, stdout=log_file, stderr=subprocess.STDOUT,
-                                 start_new_session=True)
+            p = subprocess.Popen(
+                [*drop_root, sys.executable, "-c", REMOTE_RUN, str(fmu), str(out), *names],
+                env=wine_env,
+                stdin=subprocess.PIPE,
+                stdout=log_file,
+                stderr=subprocess.STDOUT,
+                start_new_session=True,
+            )
             deadline = time.monotonic() + 180
             try:
                 while p.poll() is None:

@@ -107,8 +107,17 @@ def test_odd_step_sizes_agree(fmu_path, fmpy_1ms, h):
 def test_one_single_step(fmu_path, fmpy_1ms):
     r = columns(simulate_fmu(fmu_path, output_interval=STOP))
     assert len(r["time"]) == 2 and r["time"][-1] == pytest.approx(STOP)
-    names = ["body.x", "body.y", "body.z", "body.roll", "body.pitch", "body.yaw", "leg[1].joint[2].q", "com.x",
-             "work.actuators"]
+    names = [
+        "body.x",
+        "body.y",
+        "body.z",
+        "body.roll",
+        "body.pitch",
+        "body.yaw",
+        "leg[1].joint[2].q",
+        "com.x",
+        "work.actuators",
+    ]
     for name in names:
         scale = 1.0 + float(np.max(np.abs(fmpy_1ms[name])))
         assert_close(r[name][-1], fmpy_1ms[name][-1], GRID_RTOL, f"single step: {name}", scale)
@@ -126,8 +135,18 @@ def test_reset_loop_reuses_one_instance(fmu_path):
         for k in [0, 1, 0, 1]:
             fmu.reset()
             start = {"contact.k": 2e5} if k else {}
-            runs.append(columns(simulate_fmu(unzipdir, model_description=md, fmu_instance=fmu, stop_time=0.3,
-                                             output_interval=1e-3, start_values=start)))
+            runs.append(
+                columns(
+                    simulate_fmu(
+                        unzipdir,
+                        model_description=md,
+                        fmu_instance=fmu,
+                        stop_time=0.3,
+                        output_interval=1e-3,
+                        start_values=start,
+                    )
+                )
+            )
         for name in ["body.z", "leg[2].joint[3].tau", "leg[1].contact.fz"]:
             assert np.array_equal(runs[0][name], runs[2][name]), name
             assert np.array_equal(runs[1][name], runs[3][name]), name
@@ -147,8 +166,15 @@ def test_fmu_state_serialization_under_fmpy(fmu_path):
     whole = columns(simulate_fmu(unzipdir, stop_time=0.4, output_interval=1e-3))
     fmu = instantiate_fmu(unzipdir, md, fmi_type="CoSimulation")
     try:
-        first = simulate_fmu(unzipdir, model_description=md, fmu_instance=fmu, stop_time=0.2, output_interval=1e-3,
-                             terminate=False, set_stop_time=False)
+        first = simulate_fmu(
+            unzipdir,
+            model_description=md,
+            fmu_instance=fmu,
+            stop_time=0.2,
+            output_interval=1e-3,
+            terminate=False,
+            set_stop_time=False,
+        )
         state = fmu.serializeFMUstate(fmu.getFMUstate())
     finally:
         fmu.freeInstance()
@@ -173,8 +199,9 @@ def fmpy_on_nanosecond_grid(fmu_path, names, every):
     md = read_model_description(fmu_path)
     vr = {v.name: v.valueReference for v in md.modelVariables}
     unzipdir = extract(fmu_path)
-    fmu = FMU2Slave(guid=md.guid, unzipDirectory=unzipdir, modelIdentifier=md.coSimulation.modelIdentifier,
-                    instanceName="grid")
+    fmu = FMU2Slave(
+        guid=md.guid, unzipDirectory=unzipdir, modelIdentifier=md.coSimulation.modelIdentifier, instanceName="grid"
+    )
     try:
         fmu.instantiate()
         fmu.setupExperiment(startTime=0.0)

@@ -103,8 +103,9 @@ def check(run, events_list, order, k, what):
     for label, when in events_list:
         r = ratios(run, order, when)
         table.append(f"{label} at {when:.3f} s: " + ", ".join(f"joint[{j}] {r[j]:.1f}" for j in r))
-        bad += [f"{label} at {when:.3f} s, leg[2].joint[{j}].tau: ratio {r[j]:.2f} <= K = {k}"
-                for j in r if not r[j] > k]
+        bad += [
+            f"{label} at {when:.3f} s, leg[2].joint[{j}].tau: ratio {r[j]:.2f} <= K = {k}" for j in r if not r[j] > k
+        ]
     print(f"\n{what} ratios (max near event / median):\n" + "\n".join(table))
     assert not bad, f"{what}: no abrupt change\n" + "\n".join(bad) + "\nmeasured:\n" + "\n".join(table)
 
@@ -118,9 +119,12 @@ def test_left_leg_torque_rates_kink_at_every_event(run, events):
     check(run, all_events(events), 2, K_KINK, "|d2 tau/dt2|")
 
 
-@pytest.mark.xfail(strict=True, reason="measured: the left hip joint[1] does not jump at its own liftoff "
-                   "(|d tau/dt| ratio 0.5; 23..531 for the others): its foot's horizontal load is "
-                   "handed to the stance feet before it lifts")
+@pytest.mark.xfail(
+    strict=True,
+    reason="measured: the left hip joint[1] does not jump at its own liftoff "
+    "(|d tau/dt| ratio 0.5; 23..531 for the others): its foot's horizontal load is "
+    "handed to the stance feet before it lifts",
+)
 def test_left_leg_torques_jump_at_every_liftoff(run, events):
     liftoffs = [(label, when) for label, when in all_events(events) if label.endswith("liftoff")]
     check(run, liftoffs, 1, K_RATE, "|d tau/dt|")
@@ -135,7 +139,9 @@ def test_joint_angles_continuous(run):
             k = int(np.argmax(step))
             worst = max(worst, float(step[k]))
             if not step[k] <= MAX_ANGLE_STEP:
-                bad.append(f"leg[{i}].joint[{j}].q steps {step[k]:.4f} rad between {t[k]:.3f} s and {t[k + 1]:.3f} s "
-                           f"({q[k]!r} -> {q[k + 1]!r}), limit {MAX_ANGLE_STEP} rad")
+                bad.append(
+                    f"leg[{i}].joint[{j}].q steps {step[k]:.4f} rad between {t[k]:.3f} s and {t[k + 1]:.3f} s "
+                    f"({q[k]!r} -> {q[k + 1]!r}), limit {MAX_ANGLE_STEP} rad"
+                )
     assert not bad, "\n".join(bad)
     print(f"\nlargest joint-angle step: {worst:.4f} rad")

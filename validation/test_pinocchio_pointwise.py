@@ -58,8 +58,7 @@ def test_static_start_weight_carried_by_feet(default_run, reference_model):
     weight = reference_model.total_mass() * reference_model.gravity
     total = sum(default_run[f"leg[{i}].contact.fz"][0] for i in LEGS)
     assert total == pytest.approx(weight, rel=1e-6), (
-        f"sum of leg[i].contact.fz at t = 0: FMU {total!r} N, reference m g = {weight!r} N, "
-        f"tolerance 1e-6 relative"
+        f"sum of leg[i].contact.fz at t = 0: FMU {total!r} N, reference m g = {weight!r} N, tolerance 1e-6 relative"
     )
 
 

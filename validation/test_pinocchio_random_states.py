@@ -63,8 +63,13 @@ def random_runs(fmu_path):
             # k in N/m^1.5 with the paper's sinkage at the drawn k (docs/contact-laws.md).
             start_values["contact.k"] = start_values["contact.k"] ** 1.5 / np.sqrt(MEAN_FOOT_LOAD)
         try:
-            res = simulate_fmu(fmu_path, stop_time=STOP_TIME, output_interval=OUTPUT_INTERVAL,
-                               start_values=start_values, output=outputs)
+            res = simulate_fmu(
+                fmu_path,
+                stop_time=STOP_TIME,
+                output_interval=OUTPUT_INTERVAL,
+                start_values=start_values,
+                output=outputs,
+            )
         except Exception as exc:  # unreachable target: draw again with the same generator
             refused.append((start_values, repr(exc)[:200]))
             continue
@@ -97,19 +102,26 @@ def test_runs_leave_the_gait(random_runs, gait_start, fmu_path):
         n = len(run["time"])
         assert n >= int(round(STOP_TIME / OUTPUT_INTERVAL)), f"run {r}: only {n} samples"
         assert run["time"][-1] == pytest.approx(STOP_TIME)
-        dq = max(float(np.max(np.abs(run[f"leg[{i}].joint[{j}].q"] - gait_start[f"leg[{i}].joint[{j}].q"])))
-                 for i in LEGS for j in LINKS)
+        dq = max(
+            float(np.max(np.abs(run[f"leg[{i}].joint[{j}].q"] - gait_start[f"leg[{i}].joint[{j}].q"])))
+            for i in LEGS
+            for j in LINKS
+        )
         q_far |= dq > LEAVE_Q
-        line = [f"run {r}: k {sv['contact.k']:.4g} N/m, c1 {sv['contact.c1']:.4g}, c2 {sv['contact.c2']:.4g}; "
-                f"max |q - q_gait(0)| {dq:.3f} rad"]
+        line = [
+            f"run {r}: k {sv['contact.k']:.4g} N/m, c1 {sv['contact.c1']:.4g}, c2 {sv['contact.c2']:.4g}; "
+            f"max |q - q_gait(0)| {dq:.3f} rad"
+        ]
         for i in LEGS:
             free = int(np.sum(run[f"leg[{i}].contact.fz"] == 0))
             pen = ground - run[f"leg[{i}].foot.z"]
             pen0 = ground - gait_start[f"leg[{i}].foot.z"]
             rel = float(np.max(np.abs(pen - pen0)) / abs(pen0))
             contact_off |= free > 0 or rel > LEAVE_PENETRATION
-            line.append(f"leg {i}: {free} samples out of contact, penetration {pen.min():.3e}..{pen.max():.3e} m "
-                        f"(gait start {pen0:.3e} m, max rel. change {rel:.2f})")
+            line.append(
+                f"leg {i}: {free} samples out of contact, penetration {pen.min():.3e}..{pen.max():.3e} m "
+                f"(gait start {pen0:.3e} m, max rel. change {rel:.2f})"
+            )
         v = max(float(np.max(np.abs(run[f"body.v{a}"]))) for a in AXES)
         w = max(float(np.max(np.abs(run[f"body.w{a}"]))) for a in AXES)
         qdd = max(float(np.max(np.abs(run[f"leg[{i}].joint[{j}].qdd"]))) for i in LEGS for j in LINKS)

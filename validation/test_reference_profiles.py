@@ -34,8 +34,9 @@ def setting(request, fmu_path):
     sidecar, ref = load_profile(name)
     md = read_model_description(fmu_path)
     outputs = [v.name for v in md.modelVariables if v.causality == "output"]
-    res = simulate_fmu(fmu_path, stop_time=STOP_TIME, output_interval=OUTPUT_INTERVAL, output=outputs,
-                       start_values=dict(start_values))
+    res = simulate_fmu(
+        fmu_path, stop_time=STOP_TIME, output_interval=OUTPUT_INTERVAL, output=outputs, start_values=dict(start_values)
+    )
     run = {n: np.asarray(res[n], dtype=float) for n in res.dtype.names}
     return name, start_values, sidecar, ref, run
 
@@ -80,12 +81,25 @@ def test_run_matches_the_pinocchio_reference_pointwise(fmu_path, setting):
     params.update(start_values)
     ref = reference_signals(TriWheelPinocchio(params), run)
     gate = GATE.get(name, GATE_DEFAULT)
-    compare(run, ref, [f"leg[{i}].foot.{ax}" for i in LEGS for ax in AXES], gate["foot_m"], "m",
-            what=f"Pinocchio ({name})")
-    compare(run, ref, [f"leg[{i}].contact.f{ax}" for i in LEGS for ax in AXES], gate["force_N"], "N",
-            what=f"Pinocchio ({name})")
-    compare(run, ref, [f"leg[{i}].joint[{j}].tau" for i in LEGS for j in LINKS], gate["tau_Nm"], "N.m",
-            what=f"Pinocchio ({name})")
+    compare(
+        run, ref, [f"leg[{i}].foot.{ax}" for i in LEGS for ax in AXES], gate["foot_m"], "m", what=f"Pinocchio ({name})"
+    )
+    compare(
+        run,
+        ref,
+        [f"leg[{i}].contact.f{ax}" for i in LEGS for ax in AXES],
+        gate["force_N"],
+        "N",
+        what=f"Pinocchio ({name})",
+    )
+    compare(
+        run,
+        ref,
+        [f"leg[{i}].joint[{j}].tau" for i in LEGS for j in LINKS],
+        gate["tau_Nm"],
+        "N.m",
+        what=f"Pinocchio ({name})",
+    )
 
 
 def test_fmu_ships_the_default_profile(fmu_path):

@@ -49,8 +49,13 @@ def test_metrics_bit_identical_to_fresh_fmpy_run(grid, study_fmu, k, c1):
     """The cluster's reused, reset instances reproduce a fresh in-process simulate_fmu."""
     df, _ = grid
     row = df[(df["contact.k"] == k) & (df["contact.c1"] == c1)].iloc[0]
-    res = simulate_fmu(study_fmu, stop_time=1.2, output_interval=1e-3,
-                       start_values={"contact.k": k, "contact.c1": c1}, output=metrics.outputs(GROUPS))
+    res = simulate_fmu(
+        study_fmu,
+        stop_time=1.2,
+        output_interval=1e-3,
+        start_values={"contact.k": k, "contact.c1": c1},
+        output=metrics.outputs(GROUPS),
+    )
     expected = compute(res, study_fmu)
     diffs = {n: (row[n], v) for n, v in expected.items() if not same(type(v)(row[n]), v)}
     assert not diffs
@@ -95,9 +100,16 @@ def test_resume_after_interruption(study_fmu, client, tmp_path):
 
 
 def test_lhs_design_is_seeded_and_stratified(study_fmu):
-    d = {"design": "lhs", "samples": 8, "seed": 3, "fmu": study_fmu,
-         "parameters": {"contact.k": {"min": 1e4, "max": 1e6, "scale": "log"},
-                        "contact.c1": {"min": 300.0, "max": 1500.0}}}
+    d = {
+        "design": "lhs",
+        "samples": 8,
+        "seed": 3,
+        "fmu": study_fmu,
+        "parameters": {
+            "contact.k": {"min": 1e4, "max": 1e6, "scale": "log"},
+            "contact.c1": {"min": 300.0, "max": 1500.0},
+        },
+    }
     a, b = spec_mod.from_dict(d), spec_mod.from_dict(d)
     assert a.points == b.points and len(a.points) == 8
     u = np.log10([p["contact.k"] for p in a.points])
@@ -114,14 +126,20 @@ def test_resume_after_sigkill_of_the_study(study_fmu, client, tmp_path):
     from pathlib import Path
 
     toml = tmp_path / "kill.toml"
-    toml.write_text(f'name = "kill"\nfmu = "{study_fmu}"\n[scenario]\nstop_time = 1.2\n'
-                    '[parameters."contact.k"]\nlogspace = [1e4, 1e6, 3]\n'
-                    '[parameters."contact.c1"]\nlinspace = [300.0, 1500.0, 3]\n')
+    toml.write_text(
+        f'name = "kill"\nfmu = "{study_fmu}"\n[scenario]\nstop_time = 1.2\n'
+        '[parameters."contact.k"]\nlogspace = [1e4, 1e6, 3]\n'
+        '[parameters."contact.c1"]\nlinspace = [300.0, 1500.0, 3]\n'
+    )
     out = tmp_path / "kill-out"
     here = Path(__file__).resolve().parent
-    proc = subprocess.Popen([sys.executable, "-m", "study", "run", str(toml), "--out", str(out),
-                             "--workers", "1", "--no-progress"], cwd=here, start_new_session=True,
-                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "study", "run", str(toml), "--out", str(out), "--workers", "1", "--no-progress"],
+        cwd=here,
+        start_new_session=True,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+    )
     try:
         wait_for_parts(proc, out, 2, 40)
     finally:
@@ -141,25 +159,29 @@ def lean_slot(study_fmu):
     """The worker's cached slot, in this process (no Dask), for the lean loop's own tests."""
     from study import worker
     from study.ship import sha_file
+
     sha = sha_file(study_fmu)
     worker.register_fmu(sha, study_fmu)
     return sha
 
 
-@pytest.mark.parametrize("start_values, stop", [
-    ({"contact.k": 1e4, "contact.c1": 1500.0, "contact.no_adhesion": False}, 1.2),
-    ({"contact.k": 1e6, "contact.c2": 300.0}, 0.5005),  # stop off the 1 ms grid: last step shorter
-])
+@pytest.mark.parametrize(
+    "start_values, stop",
+    [
+        ({"contact.k": 1e4, "contact.c1": 1500.0, "contact.no_adhesion": False}, 1.2),
+        ({"contact.k": 1e6, "contact.c2": 300.0}, 0.5005),  # stop off the 1 ms grid: last step shorter
+    ],
+)
 def test_lean_loop_bit_identical_to_simulate_fmu(lean_slot, study_fmu, start_values, stop):
     """Every recorded row (times included) equals fmpy's simulate_fmu on a fresh instance,
     on a reused, reset instance, after another run on that instance."""
     from study import worker
+
     names = metrics.outputs(GROUPS)
     worker.simulate(lean_slot, {"contact.k": 3e5}, 0.2, 1e-3, names)  # dirty the instance first
     res = worker.simulate(lean_slot, start_values, stop, 1e-3, names)
     got = {n: np.array(res[n]) for n in ["time"] + names}
-    ref = simulate_fmu(study_fmu, stop_time=stop, output_interval=1e-3, start_values=start_values,
-                       output=names)
+    ref = simulate_fmu(study_fmu, stop_time=stop, output_interval=1e-3, start_values=start_values, output=names)
     assert len(got["time"]) == len(ref) and got["time"][-1] == ref["time"][-1]
     bad = [n for n in ["time"] + names if not np.array_equal(got[n], ref[n])]
     assert not bad
@@ -167,10 +189,10 @@ def test_lean_loop_bit_identical_to_simulate_fmu(lean_slot, study_fmu, start_val
 
 def test_lean_loop_raises_like_simulate_fmu(lean_slot, study_fmu):
     from study import worker
+
     names = metrics.outputs(GROUPS)
     with pytest.raises(Exception) as ref:
-        simulate_fmu(study_fmu, stop_time=0.1, output_interval=1e-3, start_values={"contact.k": -1.0},
-                     output=names)
+        simulate_fmu(study_fmu, stop_time=0.1, output_interval=1e-3, start_values={"contact.k": -1.0}, output=names)
     with pytest.raises(Exception) as got:
         worker.simulate(lean_slot, {"contact.k": -1.0}, 0.1, 1e-3, names)
     assert type(got.value) is type(ref.value) and str(got.value) == str(ref.value)
@@ -181,8 +203,9 @@ def test_lean_loop_raises_like_simulate_fmu(lean_slot, study_fmu):
 
 
 def fresh_metrics(study_fmu, params, stop):
-    res = simulate_fmu(study_fmu, stop_time=stop, output_interval=1e-3, start_values=params,
-                       output=metrics.outputs(GROUPS))
+    res = simulate_fmu(
+        study_fmu, stop_time=stop, output_interval=1e-3, start_values=params, output=metrics.outputs(GROUPS)
+    )
     return compute(res, study_fmu)
 
 
@@ -215,6 +238,7 @@ def test_own_cluster_workers_run_with_the_quiet_timers(client):
     import dask
 
     from study.runner import QUIET_CLUSTER
+
     for key, want in QUIET_CLUSTER.items():
         got = client.run(dask.config.get, key)
         assert len(got) == 2 and set(got.values()) == {want}, (key, got)
@@ -226,11 +250,21 @@ def test_worker_death_retried_then_recorded(study_fmu, client, tmp_path):
     chunk is split, the innocent points and the once-killer finish (bit-identical), the
     always-killer is recorded as failed after 1 + retries attempts; the study goes on."""
     flag = tmp_path / "died-once"
-    pts = [{"contact.k": 2e5, "__test__.exit_once": str(flag)},
-           {"contact.k": 3e5, "__test__.exit_worker": True},
-           {"contact.k": 4e5}, {"contact.k": 5e5}]
-    df = run_study(small(study_fmu, "deaths", pts), scheduler=client, out=tmp_path / "deaths",
-                   progress=False, summary=False, chunk=4, retries=1)
+    pts = [
+        {"contact.k": 2e5, "__test__.exit_once": str(flag)},
+        {"contact.k": 3e5, "__test__.exit_worker": True},
+        {"contact.k": 4e5},
+        {"contact.k": 5e5},
+    ]
+    df = run_study(
+        small(study_fmu, "deaths", pts),
+        scheduler=client,
+        out=tmp_path / "deaths",
+        progress=False,
+        summary=False,
+        chunk=4,
+        retries=1,
+    )
     assert len(df) == 4 and df["key"].is_unique and flag.exists()
     killer = df[df["contact.k"] == 3e5].iloc[0]
     assert killer["status"] == "failed" and killer["verdict"] == "failed"
@@ -250,30 +284,66 @@ def remote_cluster(tmp_path):
     import subprocess
     import sys
     import time
+
     dask_bin = os.path.join(os.path.dirname(sys.executable), "dask")
     hide = tmp_path / "hide-study"
     hide.mkdir()
     (hide / "sitecustomize.py").write_text(
         "import sys\nsys.meta_path[:] = [f for f in sys.meta_path\n"
-        "                 if 'triwheel_study' not in getattr(f, '__module__', '')]\n")
+        "                 if 'triwheel_study' not in getattr(f, '__module__', '')]\n"
+    )
     env = {**{k: v for k, v in os.environ.items() if k != "PYTHONPATH"}, "PYTHONPATH": str(hide)}
     wd = tmp_path / "worker-cwd"
     wd.mkdir()
     sched_file = tmp_path / "scheduler.json"
-    procs = [subprocess.Popen([dask_bin, "scheduler", "--host", "127.0.0.1", "--port", "0",
-                               "--no-dashboard", "--scheduler-file", str(sched_file)],
-                              cwd=wd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)]
+    procs = [
+        subprocess.Popen(
+            [
+                dask_bin,
+                "scheduler",
+                "--host",
+                "127.0.0.1",
+                "--port",
+                "0",
+                "--no-dashboard",
+                "--scheduler-file",
+                str(sched_file),
+            ],
+            cwd=wd,
+            env=env,
+            stdout=subprocess.DEVNULL,
+            stderr=subprocess.DEVNULL,
+        )
+    ]
     try:
         deadline = time.monotonic() + 30
         while not sched_file.exists() and time.monotonic() < deadline:
             time.sleep(0.05)
-        procs.append(subprocess.Popen([dask_bin, "worker", "--scheduler-file", str(sched_file),
-                                       "--nthreads", "1", "--nworkers", "1", "--no-dashboard",
-                                       "--local-directory", str(tmp_path / "worker-local")],
-                                      cwd=wd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL))
+        procs.append(
+            subprocess.Popen(
+                [
+                    dask_bin,
+                    "worker",
+                    "--scheduler-file",
+                    str(sched_file),
+                    "--nthreads",
+                    "1",
+                    "--nworkers",
+                    "1",
+                    "--no-dashboard",
+                    "--local-directory",
+                    str(tmp_path / "worker-local"),
+                ],
+                cwd=wd,
+                env=env,
+                stdout=subprocess.DEVNULL,
+                stderr=subprocess.DEVNULL,
+            )
+        )
         import json
 
         from distributed import Client
+
         address = json.loads(sched_file.read_text())["address"]
         with Client(address) as c:
             c.wait_for_workers(1, timeout=30)
@@ -294,11 +364,17 @@ def test_remote_worker_gets_package_and_fmu_shipped(study_fmu, remote_cluster, t
     import os
 
     from distributed import Client
+
     with Client(remote_cluster) as c:
         assert all(v is None for v in c.run(lambda: importlib.util.find_spec("study")).values())
     pts = [{"contact.k": 1e4, "contact.c1": 1500.0}, {"contact.k": 1e6, "contact.c1": 300.0}]
-    df = run_study(small(study_fmu, "remote", pts), scheduler=remote_cluster, out=tmp_path / "remote",
-                   progress=False, summary=False)
+    df = run_study(
+        small(study_fmu, "remote", pts),
+        scheduler=remote_cluster,
+        out=tmp_path / "remote",
+        progress=False,
+        summary=False,
+    )
     assert len(df) == 2 and (df["status"] == "ok").all()
     for p in pts:
         row = df[df["contact.k"] == p["contact.k"]].iloc[0]
@@ -306,6 +382,7 @@ def test_remote_worker_gets_package_and_fmu_shipped(study_fmu, remote_cluster, t
     with Client(remote_cluster) as c:
         files = list(c.run(lambda dask_worker: sorted(os.listdir(dask_worker.local_directory))).values())[0]
     from study.ship import sha_file
+
     assert f"{sha_file(study_fmu)}.fmu" in files and any(f.startswith("triwheel_study_") for f in files)
 
 
@@ -316,6 +393,7 @@ class _FakeSlave:
 
     def __init__(self, script):
         import ctypes
+
         self.script = dict(script)  # doStep call number -> status (default fmi2OK)
         self.component = None
         self.t = 0.0
@@ -343,8 +421,9 @@ class _FakeSlave:
         self.get_fails = set()  # doStep call numbers after which fmi2GetReal fails
         cd = ctypes.c_double
         self._do = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.c_void_p, cd, cd, ctypes.c_int)(do_step)
-        self._get = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.c_void_p, ctypes.POINTER(ctypes.c_uint),
-                                     ctypes.c_size_t, ctypes.POINTER(cd))(get_real)
+        self._get = ctypes.CFUNCTYPE(
+            ctypes.c_int, ctypes.c_void_p, ctypes.POINTER(ctypes.c_uint), ctypes.c_size_t, ctypes.POINTER(cd)
+        )(get_real)
         self.dll = type("Dll", (), {"fmi2DoStep": self._do, "fmi2GetReal": self._get})()
 
     # what fmpy's simulateCS calls (its wrappers raise on status > fmi2Warning)
@@ -359,12 +438,14 @@ class _FakeSlave:
 
     def doStep(self, currentCommunicationPoint, communicationStepSize, noSetFMUStatePriorToCurrentPoint=1):
         from fmpy.fmi1 import FMICallException
+
         st = self._do(None, currentCommunicationPoint, communicationStepSize, 1)
         if st > 1:
             raise FMICallException(function="fmi2DoStep", status=st)
 
     def getReal(self, vr):
         import ctypes
+
         out = (ctypes.c_double * len(vr))()
         self._get(None, (ctypes.c_uint * len(vr))(*vr), len(vr), out)
         return list(out)
@@ -388,6 +469,7 @@ def test_lean_loop_follows_fmpy_through_discards(study_fmu, native):
     from fmpy.simulation import simulateCS
 
     from study.lean import Runner
+
     md = read_model_description(study_fmu)
     names = ["body.z", "leg[2].joint[3].tau"]
 
@@ -396,8 +478,27 @@ def test_lean_loop_follows_fmpy_through_discards(study_fmu, native):
         f.terminating = {40}
         return f
 
-    ref = simulateCS(md, scripted(), 0.0, 0.1, None, {}, False, None, names, 1e-3, None, None,
-                     False, False, False, True, True, True, True)
+    ref = simulateCS(
+        md,
+        scripted(),
+        0.0,
+        0.1,
+        None,
+        {},
+        False,
+        None,
+        names,
+        1e-3,
+        None,
+        None,
+        False,
+        False,
+        False,
+        True,
+        True,
+        True,
+        True,
+    )
     r = Runner(md, native=native)
     assert r.native is native
     r.bind(scripted())
@@ -413,6 +514,7 @@ def test_native_and_python_lean_loops_give_the_same_bits(lean_slot, study_fmu):
     is found, and its fast path records the very rows of the Python loop on the real FMU."""
     from study import worker
     from study.lean import Runner
+
     s = worker.slot(lean_slot)
     assert Runner(s.md).native, "libtriwheel_lean_loop not built (cargo build --release --workspace)"
     names = metrics.outputs(GROUPS)
@@ -435,6 +537,7 @@ def test_lean_loop_failed_get_real_raises(study_fmu, native):
     from fmpy.fmi1 import FMICallException
 
     from study.lean import Runner
+
     md = read_model_description(study_fmu)
     f = _FakeSlave({})
     f.get_fails = {7}
@@ -451,6 +554,7 @@ def test_run_from_the_preflight_state_gives_the_same_bits(lean_slot, study_fmu):
     state this FMU cannot restore falls back to initializing."""
     from study import worker
     from study.model import Preflight
+
     names = metrics.outputs(GROUPS)
     sv = {"contact.k": 2e5, "contact.c1": 900.0, "contact.c2": 500.0}
     pf = Preflight(study_fmu)

@@ -15,11 +15,12 @@ from study_testing import reference_profile, small, wait_for_parts
 
 # ---- issue 14: verdicts, custom metrics, reference deviation, sensitivity, report, Ctrl-C ----
 
+
 def start_values(study_fmu):
     from fmpy import read_model_description
+
     md = read_model_description(study_fmu)
-    return {v.name: float(v.start) for v in md.modelVariables
-            if v.causality == "parameter" and v.type == "Real"}
+    return {v.name: float(v.start) for v in md.modelVariables if v.causality == "parameter" and v.type == "Real"}
 
 
 def weight(study_fmu):
@@ -39,15 +40,15 @@ def test_sinking_run_is_sank_at_the_right_time(study_fmu, client, tmp_path):
     mg = weight(study_fmu)
     k_soft = mg / (3 * 0.008)
     pts = [{"contact.k": 1.0}, {"contact.k": k_soft}]
-    df = run_study(small(study_fmu, "sink", pts, stop=1.2), scheduler=client, out=tmp_path / "sink",
-                   progress=False, summary=False)
+    df = run_study(
+        small(study_fmu, "sink", pts, stop=1.2), scheduler=client, out=tmp_path / "sink", progress=False, summary=False
+    )
     at_once = df[df["contact.k"] == 1.0].iloc[0]
     assert at_once["status"] == "failed" and "reach" in at_once["message"], at_once["message"]
     assert at_once["verdict"] == "sank" and at_once["verdict_time"] == 0.0 and 0 < at_once["t_end"] < 1.2
     later = df[df["contact.k"] == k_soft].iloc[0]
     pens = [f"leg[{i}].contact.penetration" for i in (1, 2, 3)]
-    res = simulate_fmu(study_fmu, stop_time=1.2, output_interval=1e-3, start_values={"contact.k": k_soft},
-                       output=pens)
+    res = simulate_fmu(study_fmu, stop_time=1.2, output_interval=1e-3, start_values={"contact.k": k_soft}, output=pens)
     deepest = np.max([res[p] for p in pens], axis=0)
     assert abs(deepest[0] - 0.008) < 1e-9  # the closed form of the start
     t_sank = res["time"][np.argmax(deepest > 0.01)]
@@ -64,8 +65,13 @@ def test_fell_verdict_uses_the_spec_threshold(study_fmu, client, tmp_path):
     s = small(study_fmu, "fell", [{"contact.k": 1e5}], stop=1.2)
     s["verdict"] = {"tilt_deg": TILT_DEG, "penetration": 1.0}
     row = run_study(s, scheduler=client, out=tmp_path / "fell", progress=False, summary=False).iloc[0]
-    res = simulate_fmu(study_fmu, stop_time=1.2, output_interval=1e-3, start_values={"contact.k": 1e5},
-                       output=["body.roll", "body.pitch"])
+    res = simulate_fmu(
+        study_fmu,
+        stop_time=1.2,
+        output_interval=1e-3,
+        start_values={"contact.k": 1e5},
+        output=["body.roll", "body.pitch"],
+    )
     tilt = np.hypot(res["body.roll"], res["body.pitch"])
     assert (tilt > math.radians(TILT_DEG)).any()
     assert row["verdict"] == "fell" and row["verdict_time"] == res["time"][np.argmax(tilt > math.radians(TILT_DEG))]
@@ -80,8 +86,9 @@ def test_reference_deviation_against_the_shipped_profile(grid, study_fmu):
     taus = [f"leg[{i}].joint[{j}].tau" for i in (1, 2, 3) for j in (1, 2, 3)]
     for k, c1 in [(1e5, 900.0), (1e4, 300.0)]:
         row = df[(df["contact.k"] == k) & (df["contact.c1"] == c1)].iloc[0]
-        res = simulate_fmu(study_fmu, stop_time=1.2, output_interval=1e-3,
-                           start_values={"contact.k": k, "contact.c1": c1}, output=taus)
+        res = simulate_fmu(
+            study_fmu, stop_time=1.2, output_interval=1e-3, start_values={"contact.k": k, "contact.c1": c1}, output=taus
+        )
         n = len(res)
         assert np.allclose(ref["time"][:n], res["time"], atol=1e-12)
         dev = np.max([np.abs(res[t] - ref[t][:n]) for t in taus], axis=0)
@@ -106,17 +113,31 @@ def test_custom_metrics_and_recorded_outputs(study_fmu, client, tmp_path):
         "from study import metric\n\n"
         "@metric('body.z.min_file', unit='m', outputs=['body.z'])\n"
         "def lowest(res):\n    return res['body.z'].min()\n\n"
-        "def broken(res):\n    return 1 / 0\n")
+        "def broken(res):\n    return 1 / 0\n"
+    )
     toml = tmp_path / "custom.toml"
-    toml.write_text(f'name = "custom"\nfmu = "{study_fmu}"\nrecord = ["body.x"]\n'
-                    'custom_metrics = ["my_metrics.py:lowest"]\n'
-                    '[scenario]\nstop_time = 0.3\n[parameters."contact.k"]\nvalues = [1e5, 3e5]\n')
-    df = run_study(toml, scheduler=client, out=tmp_path / "custom", progress=False, summary=False,
-                   custom_metrics=[final_x, k_times_penetration])
+    toml.write_text(
+        f'name = "custom"\nfmu = "{study_fmu}"\nrecord = ["body.x"]\n'
+        'custom_metrics = ["my_metrics.py:lowest"]\n'
+        '[scenario]\nstop_time = 0.3\n[parameters."contact.k"]\nvalues = [1e5, 3e5]\n'
+    )
+    df = run_study(
+        toml,
+        scheduler=client,
+        out=tmp_path / "custom",
+        progress=False,
+        summary=False,
+        custom_metrics=[final_x, k_times_penetration],
+    )
     assert (df["status"] == "ok").all()
     for _, row in df.iterrows():
-        res = simulate_fmu(study_fmu, stop_time=0.3, output_interval=1e-3, start_values={"contact.k": row["contact.k"]},
-                           output=["body.x", "body.z"])
+        res = simulate_fmu(
+            study_fmu,
+            stop_time=0.3,
+            output_interval=1e-3,
+            start_values={"contact.k": row["contact.k"]},
+            output=["body.x", "body.z"],
+        )
         assert row["body.x.final_api"] == res["body.x"][-1] == row["body.x.final"]
         assert row["body.x.min"] == res["body.x"].min() and row["body.x.max"] == res["body.x"].max()
         assert row["body.z.min_file"] == res["body.z"].min()
@@ -129,6 +150,7 @@ def test_custom_metrics_and_recorded_outputs(study_fmu, client, tmp_path):
     from importlib.metadata import version
 
     from fmpy import read_model_description
+
     with open(study_fmu, "rb") as f:
         assert meta["fmu"]["sha256"] == hashlib.sha256(f.read()).hexdigest()
     assert meta["fmu"]["guid"] == read_model_description(study_fmu).guid
@@ -152,12 +174,23 @@ def sensitivity_runs(study_fmu, client, tmp_path_factory):
     platform's start height, which is body_height - m g / (3 k) (the static equilibrium):
     it depends on body_height alone, with slope 1, and not at all on the dampings."""
     out = tmp_path_factory.mktemp("sens")
-    bounds = {"gait.body_height": {"min": 0.09, "max": 0.11}, "contact.c1": {"min": 400.0, "max": 1200.0},
-              "contact.c2": {"min": 400.0, "max": 1200.0, "scale": "log"}}
+    bounds = {
+        "gait.body_height": {"min": 0.09, "max": 0.11},
+        "contact.c1": {"min": 400.0, "max": 1200.0},
+        "contact.c2": {"min": 400.0, "max": 1200.0, "scale": "log"},
+    }
     runs = {}
     for design, extra in (("sobol", {"samples": 64}), ("morris", {"samples": 8, "levels": 4})):
-        d = {"name": design, "fmu": study_fmu, "design": design, "seed": 3, "metrics": ["torque"],
-             "scenario": {"stop_time": 0.002}, "parameters": bounds, **extra}
+        d = {
+            "name": design,
+            "fmu": study_fmu,
+            "design": design,
+            "seed": 3,
+            "metrics": ["torque"],
+            "scenario": {"stop_time": 0.002},
+            "parameters": bounds,
+            **extra,
+        }
         df = run_study(d, scheduler=client, out=out / design, progress=False, summary=False, custom_metrics=[z0])
         runs[design] = (spec_mod.from_dict(d, custom_metrics=[z0]), df, out / design)
     return runs
@@ -165,6 +198,7 @@ def sensitivity_runs(study_fmu, client, tmp_path_factory):
 
 def test_sobol_and_morris_known_answer_on_the_fmu(sensitivity_runs, study_fmu):
     from study import analyze
+
     s, df, _ = sensitivity_runs["sobol"]
     assert len(s.samples) == 64 * 5 and len(df) == len(s.points) and (df["status"] == "ok").all()
     mg_3k = weight(study_fmu) / (3 * start_values(study_fmu)["contact.k"])
@@ -182,21 +216,43 @@ def test_sobol_and_morris_known_answer_on_the_fmu(sensitivity_runs, study_fmu):
 
 def test_report_renders_with_units(sensitivity_runs, tmp_path):
     from study import plot, sensitivity as sens, write_report
+
     s, _, out = sensitivity_runs["sobol"]
     df = load_results(out)
     page = write_report(df, tmp_path / "report", metrics=["z0", "leg[2].joint[3].tau.peak"])
     text = page.read_text()
-    for must in ("gait.body_height", "[m]", "z0 [m]", "leg[2].joint[3].tau.peak [N.m]", "Sensitivity",
-                 "Worst runs", "Best runs", "ok", df.attrs["study"]["fmu"]["sha256"]):
+    for must in (
+        "gait.body_height",
+        "[m]",
+        "z0 [m]",
+        "leg[2].joint[3].tau.peak [N.m]",
+        "Sensitivity",
+        "Worst runs",
+        "Best runs",
+        "ok",
+        df.attrs["study"]["fmu"]["sha256"],
+    ):
         assert must in text, must
     pngs = sorted(p.name for p in (tmp_path / "report").glob("*.png"))
-    assert pngs == ["multiples_leg_2_.joint_3_.tau.peak.png", "multiples_z0.png",
-                    "sensitivity_leg_2_.joint_3_.tau.peak.png", "sensitivity_z0.png"]
+    assert pngs == [
+        "multiples_leg_2_.joint_3_.tau.peak.png",
+        "multiples_z0.png",
+        "sensitivity_leg_2_.joint_3_.tau.peak.png",
+        "sensitivity_z0.png",
+    ]
     labels = plot.small_multiples(df, "z0", ["gait.body_height", "contact.c1"], tmp_path / "m.png")
     from fmpy import read_model_description
+
     desc = {v.name: v.description for v in read_model_description(df.attrs["study"]["fmu"]["path"]).modelVariables}
-    assert labels == ["z0 [m]", desc["gait.body_height"], "gait.body_height [m]", "z0 [m]",
-                      desc["contact.c1"], "contact.c1 [N.s/m]", "z0 [m]"]
+    assert labels == [
+        "z0 [m]",
+        desc["gait.body_height"],
+        "gait.body_height [m]",
+        "z0 [m]",
+        desc["contact.c1"],
+        "contact.c1 [N.s/m]",
+        "z0 [m]",
+    ]
     labels = plot.indices(sens.analyze(s, df, "z0"), "z0", df.attrs["study"], tmp_path / "i.png")
     assert labels == ["Sobol' sensitivity of z0 [m]", "Sobol' index [-] (share of the variance)"]
     labels = plot.heatmap(sensitivity_runs["sobol"][1], "z0", "gait.body_height", "contact.c1", tmp_path / "h.png")
@@ -211,17 +267,38 @@ def test_ctrl_c_to_the_process_group_then_resume(study_fmu, client, tmp_path):
     import signal
     import subprocess
     import sys
+
     toml = tmp_path / "int.toml"
-    toml.write_text(f'name = "int"\nfmu = "{study_fmu}"\n[scenario]\nstop_time = 1.2\n'
-                    '[parameters."contact.k"]\nlogspace = [1e4, 1e6, 3]\n'
-                    '[parameters."contact.c1"]\nlinspace = [300.0, 1500.0, 3]\n')
+    toml.write_text(
+        f'name = "int"\nfmu = "{study_fmu}"\n[scenario]\nstop_time = 1.2\n'
+        '[parameters."contact.k"]\nlogspace = [1e4, 1e6, 3]\n'
+        '[parameters."contact.c1"]\nlinspace = [300.0, 1500.0, 3]\n'
+    )
     out = tmp_path / "int-out"
     # A terminal's Ctrl-C presupposes SIGINT's default disposition; a suite started in the
     # background (nohup, `&` in a script) hands its children SIGINT ignored, which exec keeps.
-    proc = subprocess.Popen([sys.executable, "-m", "study", "run", str(toml), "--out", str(out),
-                             "--workers", "1", "--no-progress", "--chunk", "1"], cwd=tmp_path,
-                            start_new_session=True, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
+    proc = subprocess.Popen(
+        [
+            sys.executable,
+            "-m",
+            "study",
+            "run",
+            str(toml),
+            "--out",
+            str(out),
+            "--workers",
+            "1",
+            "--no-progress",
+            "--chunk",
+            "1",
+        ],
+        cwd=tmp_path,
+        start_new_session=True,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL),
+    )
     try:
         wait_for_parts(proc, out, 2, 60)
         os.killpg(proc.pid, signal.SIGINT)
@@ -236,7 +313,8 @@ def test_ctrl_c_to_the_process_group_then_resume(study_fmu, client, tmp_path):
     assert stderr.strip().splitlines()[-1] == f"interrupted: {len(partial)} of 9 done; rerun to resume ({out})"
     assert 2 <= len(partial) < 9
     rerun = []
-    df = run_study(toml, scheduler=client, out=out, progress=False, summary=False,
-                   on_result=lambda r: rerun.append(r["key"]))
+    df = run_study(
+        toml, scheduler=client, out=out, progress=False, summary=False, on_result=lambda r: rerun.append(r["key"])
+    )
     assert len(df) == 9 and (df["status"] == "ok").all()
     assert len(rerun) + len(partial) == 9 and not set(rerun) & set(partial["key"])

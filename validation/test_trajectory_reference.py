@@ -61,8 +61,9 @@ def traj_run(fmu_path, law_setting):
 @pytest.fixture(scope="session")
 def motion_run(fmu_path, law_setting):
     """The joint motion's samples (q, qd, qdd of the nine joints) every MOTION_DT."""
-    res = simulate_fmu(fmu_path, stop_time=STOP_TIME, output_interval=MOTION_DT, output=JOINT_OUTPUTS,
-                       start_values=law_setting[1])
+    res = simulate_fmu(
+        fmu_path, stop_time=STOP_TIME, output_interval=MOTION_DT, output=JOINT_OUTPUTS, start_values=law_setting[1]
+    )
     return {n: np.asarray(res[n], dtype=float) for n in res.dtype.names}
 
 
@@ -79,8 +80,9 @@ def trajectory(fmu_path, traj_run, motion_run, law_setting):
 
 
 def test_interpolated_joint_motion_matches_finer_fmu_run(fmu_path, motion_run, law_setting):
-    fine = simulate_fmu(fmu_path, stop_time=STOP_TIME, output_interval=MOTION_DT / 4, output=JOINT_OUTPUTS,
-                        start_values=law_setting[1])
+    fine = simulate_fmu(
+        fmu_path, stop_time=STOP_TIME, output_interval=MOTION_DT / 4, output=JOINT_OUTPUTS, start_values=law_setting[1]
+    )
     motion = joint_motion(motion_run)
     t = np.asarray(fine["time"], float)
     worst = {"q": 0.0, "qd": 0.0, "qdd": 0.0}
@@ -89,9 +91,11 @@ def test_interpolated_joint_motion_matches_finer_fmu_run(fmu_path, motion_run, l
         vals = motion(t[k])
         for w, v in zip(worst, vals, strict=True):
             worst[w] = max(worst[w], float(np.max(np.abs(v - cols[w][k]))))
-    print(f"\nquintic Hermite between {MOTION_DT * 1e3:g} ms samples vs FMU at {MOTION_DT / 4 * 1e3:g} ms: "
-          f"max |err| q {worst['q']:.2e} rad, qd {worst['qd']:.2e} rad/s, "
-          f"qdd {worst['qdd']:.2e} rad/s2")
+    print(
+        f"\nquintic Hermite between {MOTION_DT * 1e3:g} ms samples vs FMU at {MOTION_DT / 4 * 1e3:g} ms: "
+        f"max |err| q {worst['q']:.2e} rad, qd {worst['qd']:.2e} rad/s, "
+        f"qdd {worst['qdd']:.2e} rad/s2"
+    )
     assert worst["q"] <= TOL_INTERP_Q, f"interpolated q: max |err| {worst['q']:.3e} rad > tolerance {TOL_INTERP_Q} rad"
 
 
@@ -115,11 +119,15 @@ def test_torques_match_fmu(trajectory):
             near = float(np.max(np.abs(run[name] - ref[name])[~far])) if (~far).any() else 0.0
             rear = t >= REAR_SWING_FROM - 1e-9
             kr = int(np.flatnonzero(rear)[np.argmax(err[rear])]) if rear.any() else k
-            report.append(f"{name}: max |err| {err[k]:.3e} N.m at {t[k]:.3f} s outside windows, {near:.3e} inside; "
-                          f"rear swing part (t >= {REAR_SWING_FROM} s): {err[kr]:.3e} N.m at {t[kr]:.3f} s")
+            report.append(
+                f"{name}: max |err| {err[k]:.3e} N.m at {t[k]:.3f} s outside windows, {near:.3e} inside; "
+                f"rear swing part (t >= {REAR_SWING_FROM} s): {err[kr]:.3e} N.m at {t[kr]:.3f} s"
+            )
             if not err[k] <= TOL_TAU or np.isnan(ref[name][far]).any():
-                failures.append(f"{name} at t = {t[k]:.3f} s: FMU {run[name][k]!r} N.m, trajectory reference "
-                                f"{ref[name][k]!r} N.m, |err| {err[k]:.3e} > tolerance {TOL_TAU} N.m")
+                failures.append(
+                    f"{name} at t = {t[k]:.3f} s: FMU {run[name][k]!r} N.m, trajectory reference "
+                    f"{ref[name][k]!r} N.m, |err| {err[k]:.3e} > tolerance {TOL_TAU} N.m"
+                )
     print("\n" + "\n".join(report) + f"\nnfev {traj.nfev}, segments {traj.segments}, chatter spans {len(traj.chatter)}")
     assert not failures, "\n".join(failures)
 
@@ -138,7 +146,8 @@ def test_liftoff_and_landing_times_match_fmu(trajectory):
                 continue
             for label, val in (("grid", grid[n]), ("located", exact[n])):
                 if val is None or fmu[n] is None or not abs(val - fmu[n]) <= EVENT_TOL:
-                    failures.append(f"leg[{i}] {kind}: FMU {fmu[n]} s, reference ({label}) {val} s, "
-                                    f"tolerance {EVENT_TOL} s")
+                    failures.append(
+                        f"leg[{i}] {kind}: FMU {fmu[n]} s, reference ({label}) {val} s, tolerance {EVENT_TOL} s"
+                    )
     print("\n" + "\n".join(report))
     assert not failures, "\n".join(failures)

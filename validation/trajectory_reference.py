@@ -86,6 +86,7 @@ def joint_motion(run: Run) -> QuinticHermite:
 
 def initial_base_state(run: Run, k: int = 0) -> np.ndarray:
     """Free-flyer (q[:7], v[:6]) from the FMU's platform outputs at sample k."""
+
     def g(n: str) -> float:
         return float(run[n][k])
 
@@ -276,8 +277,17 @@ class TrajectoryReference:
                     t1 = min(t + CHATTER_SPAN, stop)
                     mask = (t_out > t) & (t_out <= t1)
                     t_eval = np.union1d(t_out[mask], [t1])
-                    sol = solve_ivp(self.rhs, (t, t1), y, method="DOP853", rtol=rtol, atol=atol,
-                                    max_step=max_step, t_eval=t_eval, args=(None,))
+                    sol = solve_ivp(
+                        self.rhs,
+                        (t, t1),
+                        y,
+                        method="DOP853",
+                        rtol=rtol,
+                        atol=atol,
+                        max_step=max_step,
+                        t_eval=t_eval,
+                        args=(None,),
+                    )
                     if sol.status != 0:
                         raise RuntimeError(f"solve_ivp failed at t = {sol.t[-1]!r}: {sol.message}")
                     keep = np.isin(sol.t, t_out[mask])
@@ -294,8 +304,16 @@ class TrajectoryReference:
                 events, meaning = self._events(t, y, modes)
                 mask = (t_out > t) & (t_out <= stop)
                 sol = solve_ivp(
-                    self.rhs, (t, stop), y, method=method, rtol=rtol, atol=atol, max_step=max_step,
-                    t_eval=t_out[mask], events=events, args=(tuple(modes),),
+                    self.rhs,
+                    (t, stop),
+                    y,
+                    method=method,
+                    rtol=rtol,
+                    atol=atol,
+                    max_step=max_step,
+                    t_eval=t_out[mask],
+                    events=events,
+                    args=(tuple(modes),),
                     first_step=None if first_step is None else min(first_step, stop - t),
                 )
                 segments += 1
@@ -330,8 +348,13 @@ class TrajectoryReference:
             return np.array([[run[f"leg[{i}].joint[{j}].{what}"][k] for j in LINKS] for i in LEGS])
 
         return State(
-            position=yk[:3].copy(), euler=matrix_to_euler(R), velocity=R @ yk[7:10], omega=R @ yk[10:13],
-            q=per_joint("q"), qd=per_joint("qd"), qdd=per_joint("qdd"),
+            position=yk[:3].copy(),
+            euler=matrix_to_euler(R),
+            velocity=R @ yk[7:10],
+            omega=R @ yk[10:13],
+            q=per_joint("q"),
+            qd=per_joint("qd"),
+            qdd=per_joint("qdd"),
         )
 
     def outputs(self, run: Run, traj: Trajectory) -> dict[str, np.ndarray]:
@@ -373,9 +396,7 @@ def grid_events(t: np.ndarray, fz: np.ndarray, min_swing: float = 0.020) -> tupl
     return lift, (float(t[on[0]]) if on.size else None)
 
 
-def exact_events(
-    switches: Sequence[Switch], leg: int, min_swing: float = 0.020
-) -> tuple[float | None, float | None]:
+def exact_events(switches: Sequence[Switch], leg: int, min_swing: float = 0.020) -> tuple[float | None, float | None]:
     """(liftoff, landing) from the located mode switches: first leaving CONTACT (Fz reaches 0),
     then first entering CONTACT (Fz > 0 again) at least min_swing later."""
     lift = next((t for t, i, old, new in switches if i == leg and old == CONTACT), None)

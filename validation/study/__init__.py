@@ -43,22 +43,30 @@ def _drop_stale_submodules():
             if here and not any(f.startswith(p) for p in here):
                 del _sys.modules[name]
                 # `from . import x` returns the package attribute when there is one
-                if globals().get(name[len(__name__) + 1:]) is mod:
-                    del globals()[name[len(__name__) + 1:]]
+                if globals().get(name[len(__name__) + 1 :]) is mod:
+                    del globals()[name[len(__name__) + 1 :]]
 
 
 _drop_stale_submodules()
 
 
 # public name -> (submodule, attribute), imported on first use
-_LAZY = {"run_study": ("runner", "run_study"), "Study": ("spec", "Study"), "SpecError": ("spec", "SpecError"),
-         "load_spec": ("spec", "load"), "load_results": ("store", "load"), "metric": ("metrics", "metric"),
-         "analyze": ("sensitivity", "analyze"), "write_report": ("report", "write")}
+_LAZY = {
+    "run_study": ("runner", "run_study"),
+    "Study": ("spec", "Study"),
+    "SpecError": ("spec", "SpecError"),
+    "load_spec": ("spec", "load"),
+    "load_results": ("store", "load"),
+    "metric": ("metrics", "metric"),
+    "analyze": ("sensitivity", "analyze"),
+    "write_report": ("report", "write"),
+}
 
 
 def __getattr__(name):
     if name in _LAZY:
         import importlib
+
         mod, attr = _LAZY[name]
         return getattr(importlib.import_module(f"{__name__}.{mod}"), attr)
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

@@ -19,8 +19,7 @@ class _Parser(argparse.ArgumentParser):
 
 
 def _parser():
-    ap = _Parser(prog="python -m study", description=__doc__,
-                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap = _Parser(prog="python -m study", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = ap.add_subparsers(dest="cmd", required=True, parser_class=_Parser)
     r = sub.add_parser("run", help="run (or resume) a study described by a TOML file")
     r.add_argument("spec")
@@ -31,8 +30,11 @@ def _parser():
     r.add_argument("--task-seconds", type=float, default=1.0, help="target work per task when adaptive (s)")
     r.add_argument("--retries", type=int, default=2, help="extra attempts for a point whose worker died")
     r.add_argument("--timeout", type=float, help="wall-time limit per run, s (default: scenario.timeout, 60)")
-    r.add_argument("--dry-run", action="store_true",
-                   help="check the spec and every point with the FMU, print the design and the number of runs")
+    r.add_argument(
+        "--dry-run",
+        action="store_true",
+        help="check the spec and every point with the FMU, print the design and the number of runs",
+    )
     r.add_argument("--no-check", action="store_true", help="skip the FMU's check of every point")
     r.add_argument("--no-progress", action="store_true")
     p = sub.add_parser("plot", help="PNG plots of a results directory")
@@ -45,17 +47,20 @@ def _parser():
     s.add_argument("results")
     s.add_argument("--metric", required=True)
     s.add_argument("--png", help="bar plot of the indices (default next to the results)")
-    rep = sub.add_parser("report", help="one HTML page: design, verdicts, metrics vs parameters, "
-                                        "sensitivity, worst and best runs")
+    rep = sub.add_parser(
+        "report", help="one HTML page: design, verdicts, metrics vs parameters, sensitivity, worst and best runs"
+    )
     rep.add_argument("results")
-    rep.add_argument("--metric", action="append",
-                     help="metric(s) to show (default: a few torque, penetration and tilt columns)")
+    rep.add_argument(
+        "--metric", action="append", help="metric(s) to show (default: a few torque, penetration and tilt columns)"
+    )
     rep.add_argument("--out", help="report directory (default RESULTS/report)")
     return ap
 
 
 def _results(path):
     from . import store
+
     p = Path(path)
     if not p.exists():
         raise spec_mod.SpecError([f"{p}: no such results directory or file"])
@@ -69,6 +74,7 @@ def _columns(df, *names):
     bad = [n for n in names if n is not None and n not in df]
     if bad:
         import difflib
+
         msgs = []
         for n in bad:
             close = difflib.get_close_matches(n, list(df.columns), n=1, cutoff=0.6)
@@ -78,14 +84,24 @@ def _columns(df, *names):
 
 def _run(a):
     from .runner import StudyInterrupted, default_out, run_study
+
     study = spec_mod.load(a.spec)
     out = Path(a.out) if a.out else default_out(study)
     if a.dry_run:
         return _dry_run(study, out, check=not a.no_check)
     try:
-        run_study(study, scheduler=a.scheduler, out=out, workers=a.workers, progress=not a.no_progress,
-                  chunk=a.chunk, task_seconds=a.task_seconds, retries=a.retries, timeout=a.timeout,
-                  check=not a.no_check)
+        run_study(
+            study,
+            scheduler=a.scheduler,
+            out=out,
+            workers=a.workers,
+            progress=not a.no_progress,
+            chunk=a.chunk,
+            task_seconds=a.task_seconds,
+            retries=a.retries,
+            timeout=a.timeout,
+            check=not a.no_check,
+        )
     except StudyInterrupted as e:
         print(str(e), file=sys.stderr)
         return 130
@@ -95,6 +111,7 @@ def _run(a):
 def _dry_run(study, out, check):
     from . import store
     from .meta import label, study_metadata
+
     if check and study.on_invalid == "error":
         problems = spec_mod.preflight(study)
         if problems:
@@ -115,6 +132,7 @@ def _dry_run(study, out, check):
 def _plot(a):
     from . import plot
     from .meta import slug
+
     df, base = _results(a.results)
     if not (a.heatmap or a.line):
         raise spec_mod.SpecError(["plot: give --heatmap and/or --line"])
@@ -136,6 +154,7 @@ def _plot(a):
 def _sensitivity(a):
     from . import plot, sensitivity
     from .meta import label, slug
+
     df, base = _results(a.results)
     _columns(df, a.metric)
     study = spec_mod.from_metadata(df.attrs.get("study"))
@@ -143,8 +162,10 @@ def _sensitivity(a):
         table = sensitivity.analyze(study, df, a.metric)
     except ValueError as e:
         raise spec_mod.SpecError([str(e)]) from None
-    print(f"{study.design} indices of {label(a.metric, df.attrs.get('study'))} "
-          f"({len(study.samples)} samples, {len(df)} runs):")
+    print(
+        f"{study.design} indices of {label(a.metric, df.attrs.get('study'))} "
+        f"({len(study.samples)} samples, {len(df)} runs):"
+    )
     print(table.to_string(index=False, float_format=lambda v: f"{v:.4f}"))
     png = a.png or base / f"sensitivity_{slug(a.metric)}.png"
     plot.indices(table, a.metric, df.attrs.get("study"), png)
@@ -154,6 +175,7 @@ def _sensitivity(a):
 
 def _report(a):
     from . import report
+
     df, base = _results(a.results)
     if a.metric:
         _columns(df, *a.metric)

@@ -59,8 +59,7 @@ from fmpy.simulation import apply_start_values, settable_in_initialization_mode,
 
 # fmi2GetReal(component, const vr*, size_t n, fmi2Real* value) called with plain addresses,
 # so a row of the result array can be written without building a ctypes object per step.
-_GET_REAL = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.c_void_p, ctypes.c_void_p, ctypes.c_size_t,
-                             ctypes.c_void_p)
+_GET_REAL = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.c_void_p, ctypes.c_void_p, ctypes.c_size_t, ctypes.c_void_p)
 
 
 # Outcome codes of triwheel_lean_steps (validation/lean-loop/src/lib.rs).
@@ -75,7 +74,8 @@ def native_library():
     if env is not None:
         return None if env in ("", "python") else env
     name = {"win32": "triwheel_lean_loop.dll", "darwin": "libtriwheel_lean_loop.dylib"}.get(
-        sys.platform, "libtriwheel_lean_loop.so")
+        sys.platform, "libtriwheel_lean_loop.so"
+    )
     path = Path(__file__).resolve().parent.parent.parent / "target" / "release" / name
     return str(path) if path.is_file() else None
 
@@ -233,8 +233,14 @@ class Runner:
             if len(self._plans) > 8:
                 self._plans.clear()
             ts, hs, nxt = plan(start, stop, interval, self.can_vary)
-            p = self._plans[key] = (ts, hs, nxt, np.array(nxt, dtype=np.float64),
-                                    np.array(ts, dtype=np.float64), np.array(hs, dtype=np.float64))
+            p = self._plans[key] = (
+                ts,
+                hs,
+                nxt,
+                np.array(nxt, dtype=np.float64),
+                np.array(ts, dtype=np.float64),
+                np.array(hs, dtype=np.float64),
+            )
         return p
 
     def _buffer(self, rows, cols):
@@ -276,8 +282,7 @@ class Runner:
             rest = apply_start_values(fmu, md, rest, settable=settable_in_initialization_mode)
             fmu.exitInitializationMode()
         if rest:
-            raise Exception("The start values for the following variables could not be set: "
-                            + ", ".join(rest.keys()))
+            raise Exception("The start values for the following variables could not be set: " + ", ".join(rest.keys()))
         n_vr = len(out.names)
         cols = n_vr + 1
         buf = self._buffer(len(ts) + 2, cols)
@@ -311,11 +316,23 @@ class Runner:
             # The same loop in the helper library (module docstring); it stops where this
             # one would and says why.
             outcome, status = ctypes.c_int(0), ctypes.c_int(0)
-            k = self._native(self._do_step_ptr, self._get_real_ptr, comp, ts_arr.ctypes.data,
-                             hs_arr.ctypes.data, n, vr, n_vr, addr, cols, deadline - perf(),
-                             ctypes.byref(outcome), ctypes.byref(status))
+            k = self._native(
+                self._do_step_ptr,
+                self._get_real_ptr,
+                comp,
+                ts_arr.ctypes.data,
+                hs_arr.ctypes.data,
+                n,
+                vr,
+                n_vr,
+                addr,
+                cols,
+                deadline - perf(),
+                ctypes.byref(outcome),
+                ctypes.byref(status),
+            )
             if outcome.value == _TIMED_OUT:
-                buf[1:k + 1, 0] = nxt_arr[:k]
+                buf[1 : k + 1, 0] = nxt_arr[:k]
                 raise Timeout(timeout, nxt[k - 1] if k else start)
             if outcome.value == _GET_FAILED:
                 raise FMICallException(function="fmi2GetReal", status=status.value)
@@ -326,7 +343,7 @@ class Runner:
         else:
             while k < n:
                 if perf() > deadline:
-                    buf[1:k + 1, 0] = nxt_arr[:k]
+                    buf[1 : k + 1, 0] = nxt_arr[:k]
                     raise Timeout(timeout, nxt[k - 1] if k else start)
                 st = do_step(comp, ts[k], hs[k], 1)
                 if st > fmi2Warning:
@@ -336,7 +353,7 @@ class Runner:
                     raise FMICallException(function="fmi2GetReal", status=st)
                 addr += row_bytes
                 k += 1
-        buf[1:k + 1, 0] = nxt_arr[:k]
+        buf[1 : k + 1, 0] = nxt_arr[:k]
         row = k + 1
         t = nxt[k - 1] if k else start
         # Slow path after a step that did not succeed, exactly as fmpy goes on.

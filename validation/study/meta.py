@@ -36,6 +36,7 @@ def _dtype(var, values):
 
 def study_metadata(study) -> dict:
     from .model import model
+
     m = model(study.fmu)
     params = sorted({n for p in study.points for n in p} | set(study.fixed))
     dtypes = {n: _dtype(m.vars.get(n), [p[n] for p in study.points if n in p]) for n in params}
@@ -60,19 +61,18 @@ def study_metadata(study) -> dict:
         "metrics": list(study.metrics),
         "record": list(study.record),
         "custom_metrics": [f.metric_name for f in study.custom],
-        "fmu": {"path": study.fmu, "guid": m.guid, "sha256": m.sha256,
-                "generation_tool": m.generation_tool},
+        "fmu": {"path": study.fmu, "guid": m.guid, "sha256": m.sha256, "generation_tool": m.generation_tool},
         "dtypes": dtypes,
         "units": units,
         "descriptions": descriptions,
-        "tools": {"python": sys.version.split()[0], "platform": platform.platform(),
-                  **{t: _version(t) for t in TOOLS}},
+        "tools": {"python": sys.version.split()[0], "platform": platform.platform(), **{t: _version(t) for t in TOOLS}},
     }
 
 
 def slug(name) -> str:
     """A file-name-safe form of a column name (plots of `leg[2].joint[3].tau.peak`)."""
     import re
+
     return re.sub(r"[^A-Za-z0-9_.-]+", "_", name)
 
 

@@ -62,11 +62,13 @@ VERDICT_COLUMNS = ("verdict", "verdict_time", "fell_time", "sank_time")
 
 def metric(name=None, unit="", outputs=()):
     """Decorator: a custom metric's column name, unit and the FMU outputs it reads."""
+
     def deco(f):
         f.metric_name = name or f.__name__
         f.metric_unit = unit
         f.metric_outputs = tuple(outputs)
         return f
+
     return deco
 
 
@@ -133,8 +135,7 @@ def units(groups, record=(), custom=(), unit_of=lambda name: "") -> dict:
     """Column -> unit; `unit_of(variable)` gives the FMU's unit of an output variable."""
     tau, pen = unit_of("leg[1].joint[1].tau") or "N.m", unit_of("leg[1].contact.penetration") or "m"
     ang = unit_of("body.roll") or "rad"
-    u = {"verdict_time": "s", "fell_time": "s", "sank_time": "s", "t_end": "s", "wall_time": "s",
-         "cpu_time": "s"}
+    u = {"verdict_time": "s", "fell_time": "s", "sank_time": "s", "t_end": "s", "wall_time": "s", "cpu_time": "s"}
     for c in names(groups, record, ()):
         if c.endswith((".tau.peak", ".tau.rms", "tau.ref_deviation")):
             u[c] = tau
@@ -205,13 +206,13 @@ def reference_deviation(res, ref) -> tuple:
     if not inside.any():
         return math.nan, math.nan
     ti = t[inside]
-    same = len(ti) <= len(tr) and np.allclose(ti, tr[:len(ti)], rtol=0, atol=1e-9)
+    same = len(ti) <= len(tr) and np.allclose(ti, tr[: len(ti)], rtol=0, atol=1e-9)
     worst = np.zeros(len(ti))
     for n in _taus():
         if n not in ref:
             continue
         r = np.asarray(ref[n])
-        r = r[:len(ti)] if same else np.interp(ti, tr, r)
+        r = r[: len(ti)] if same else np.interp(ti, tr, r)
         worst = np.maximum(worst, np.abs(res[n][inside] - r))
     k = int(np.argmax(worst))
     return float(worst[k]), float(ti[k])
@@ -238,8 +239,7 @@ def compute(res, groups, verdict_limits=None, record=(), custom=(), ref=None) ->
     if "slip" in groups:
         for i in LEGS:
             c = res[f"leg[{i}].contact.fz"] > 0
-            m[f"leg[{i}].slip.max_distance"], m[f"leg[{i}].slip.total"] = _slip(
-                t, res[f"leg[{i}].contact.slip"], c)
+            m[f"leg[{i}].slip.max_distance"], m[f"leg[{i}].slip.total"] = _slip(t, res[f"leg[{i}].contact.slip"], c)
     if "tilt" in groups:
         m["tilt.max"] = float(np.max(np.hypot(res["body.roll"], res["body.pitch"])))
     if "events" in groups:
@@ -256,8 +256,7 @@ def compute(res, groups, verdict_limits=None, record=(), custom=(), ref=None) ->
         except Exception as e:
             raise MetricError(f"custom metric {f.metric_name!r}: {type(e).__name__}: {e}") from e
     lim = verdict_limits or {}
-    m.update(verdict(res, lim.get("tilt", math.radians(FALL_TILT_DEG)),
-                     lim.get("penetration", SINK_PENETRATION)))
+    m.update(verdict(res, lim.get("tilt", math.radians(FALL_TILT_DEG)), lim.get("penetration", SINK_PENETRATION)))
     return m
 
 

@@ -19,10 +19,10 @@ from pathlib import Path
 @dataclass(frozen=True)
 class Var:
     name: str
-    type: str          # Real, Integer, Boolean, String, Enumeration
+    type: str  # Real, Integer, Boolean, String, Enumeration
     causality: str
     variability: str
-    unit: str          # "" when the variable has none
+    unit: str  # "" when the variable has none
     min: float | None
     max: float | None
     start: object
@@ -39,6 +39,7 @@ class Model:
 
     def __init__(self, fmu_path):
         from fmpy import read_model_description
+
         self.path = str(fmu_path)
         md = read_model_description(self.path)
         self.md = md
@@ -47,15 +48,19 @@ class Model:
         self.vars = {}
         for v in md.modelVariables:
             unit = v.unit or (v.declaredType.unit if v.declaredType is not None else None) or ""
-            self.vars[v.name] = Var(v.name, v.type, v.causality, v.variability, unit,
-                                    _num(v.min), _num(v.max), v.start, v.description or "")
+            self.vars[v.name] = Var(
+                v.name, v.type, v.causality, v.variability, unit, _num(v.min), _num(v.max), v.start, v.description or ""
+            )
         h = hashlib.sha256()
         with open(self.path, "rb") as f:
             for chunk in iter(lambda: f.read(1 << 20), b""):
                 h.update(chunk)
         self.sha256 = h.hexdigest()
-        self.start_time = float(md.defaultExperiment.startTime) if (
-            md.defaultExperiment is not None and md.defaultExperiment.startTime is not None) else 0.0
+        self.start_time = (
+            float(md.defaultExperiment.startTime)
+            if (md.defaultExperiment is not None and md.defaultExperiment.startTime is not None)
+            else 0.0
+        )
 
     def unit(self, name) -> str:
         v = self.vars.get(name)
@@ -100,6 +105,7 @@ class Preflight:
 
     def __init__(self, fmu_path):
         from .worker import _Slot
+
         self.slot = _Slot(str(fmu_path))  # the workers' own extract/instantiate/reset/log
 
     def check(self, start_values, stop_time=None) -> str | None:
@@ -114,6 +120,7 @@ class Preflight:
         from fmpy.simulation import apply_start_values, settable_in_initialization_mode, settable_in_instantiated
 
         from .lean import times
+
         s = self.slot
         s.log.clear()
         try:

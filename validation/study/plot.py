@@ -91,8 +91,7 @@ def line(df, metric, x, png, by=None):
     fig, ax = plt.subplots(figsize=(6.4, 4.2))
     groups = ok.groupby(by) if by else [(None, ok)]
     for val, g in groups:
-        ax.plot(g[x], g[metric], "o-",
-                label=None if by is None else f"{by} = {val:.4g} {unit(by, meta)}".rstrip())
+        ax.plot(g[x], g[metric], "o-", label=None if by is None else f"{by} = {val:.4g} {unit(by, meta)}".rstrip())
     if _log_axis(ok[x], x, meta):
         ax.set_xscale("log")
     ax.set_xlabel(label(x, meta))
@@ -134,8 +133,10 @@ def indices(table, metric, meta, png):
     """Bar plot of sensitivity indices (sensitivity.analyze's table) with conf. intervals."""
     fig, ax = plt.subplots(figsize=(6.4, 4.2))
     x = np.arange(len(table))
-    names = [f"{p}\n[{unit(p, meta)}{', log10' if s == 'log' else ''}]"
-             for p, s in zip(table["parameter"], table["scale"], strict=True)]
+    names = [
+        f"{p}\n[{unit(p, meta)}{', log10' if s == 'log' else ''}]"
+        for p, s in zip(table["parameter"], table["scale"], strict=True)
+    ]
     if "ST" in table:
         w = 0.38
         ax.bar(x - w / 2, table["S1"], w, yerr=table["S1_conf"], capsize=3, label="first order S1")

@@ -41,47 +41,78 @@ def _design(df, meta, params):
     desc = meta.get("descriptions", {})
     for p in params:
         x = pd.to_numeric(df[p], errors="coerce")
-        rows.append({"parameter": p, "unit": unit(p, meta) or "-", "description": desc.get(p, ""),
-                     "min": float(x.min()), "max": float(x.max()), "distinct values": str(df[p].nunique())})
+        rows.append(
+            {
+                "parameter": p,
+                "unit": unit(p, meta) or "-",
+                "description": desc.get(p, ""),
+                "min": float(x.min()),
+                "max": float(x.max()),
+                "distinct values": str(df[p].nunique()),
+            }
+        )
     return pd.DataFrame(rows)
 
 
 def write(df, out, metrics=None) -> Path:
     from . import sensitivity, spec as spec_mod
+
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     meta = df.attrs.get("study") or {}
     params = [p for p in meta.get("swept", []) if p in df] or [
-        c for c in (meta.get("dtypes") or {}) if c in df and c not in (meta.get("scenario") or {}).get("fixed", {})]
-    metrics = list(metrics or [m for m in DEFAULT_METRICS if m in df] + [
-        m for m in meta.get("custom_metrics", []) if m in df])
+        c for c in (meta.get("dtypes") or {}) if c in df and c not in (meta.get("scenario") or {}).get("fixed", {})
+    ]
+    metrics = list(
+        metrics or [m for m in DEFAULT_METRICS if m in df] + [m for m in meta.get("custom_metrics", []) if m in df]
+    )
     ran = df[df["status"] == "ok"]
     parts = [f"<h1>Study {html.escape(str(meta.get('name', '?')))}</h1>"]
     fmu = meta.get("fmu", {})
     sc = meta.get("scenario", {})
     vd = meta.get("verdict", {})
-    info = pd.DataFrame([
-        {"item": "design", "value": f"{meta.get('design', '?')}, {len(df)} runs of {meta.get('points', '?')} points"},
-        {"item": "FMU",
-         "value": f"{fmu.get('path', '?')} (GUID {fmu.get('guid', '?')}, sha256 {fmu.get('sha256', '?')})"},
-        {"item": "FMU generation tool", "value": fmu.get("generation_tool", "?")},
-        {"item": "scenario", "value": f"stop time {sc.get('stop_time') or 'default experiment'} s, output interval "
-                                       f"{sc.get('output_interval')} s, fixed {sc.get('fixed') or '{}'}"},
-        {"item": "verdict",
-         "value": f"fell: tilt > {vd.get('tilt_deg')} deg; sank: penetration > {vd.get('penetration')} m"},
-        {"item": "tools", "value": ", ".join(f"{k} {v}" for k, v in (meta.get("tools") or {}).items() if v)},
-    ])
+    info = pd.DataFrame(
+        [
+            {
+                "item": "design",
+                "value": f"{meta.get('design', '?')}, {len(df)} runs of {meta.get('points', '?')} points",
+            },
+            {
+                "item": "FMU",
+                "value": f"{fmu.get('path', '?')} (GUID {fmu.get('guid', '?')}, sha256 {fmu.get('sha256', '?')})",
+            },
+            {"item": "FMU generation tool", "value": fmu.get("generation_tool", "?")},
+            {
+                "item": "scenario",
+                "value": f"stop time {sc.get('stop_time') or 'default experiment'} s, output interval "
+                f"{sc.get('output_interval')} s, fixed {sc.get('fixed') or '{}'}",
+            },
+            {
+                "item": "verdict",
+                "value": f"fell: tilt > {vd.get('tilt_deg')} deg; sank: penetration > {vd.get('penetration')} m",
+            },
+            {"item": "tools", "value": ", ".join(f"{k} {v}" for k, v in (meta.get("tools") or {}).items() if v)},
+        ]
+    )
     parts += [_table(info, meta, header_units=False)]
     parts += ["<h2>Design</h2>", _table(_design(df, meta, params), meta, header_units=False)]
     counts = df["verdict"].value_counts() if "verdict" in df else pd.Series(dtype=int)
-    vc = pd.DataFrame([{"verdict": v, "runs": str(int(counts.get(v, 0)))}
-                       for v in ("ok", "fell", "sank", "failed", "timeout")])
+    vc = pd.DataFrame(
+        [{"verdict": v, "runs": str(int(counts.get(v, 0)))} for v in ("ok", "fell", "sank", "failed", "timeout")]
+    )
     parts += ["<h2>Verdicts</h2>", _table(vc, meta, header_units=False)]
     summ = []
     for m in metrics:
         x = pd.to_numeric(ran[m], errors="coerce")
-        summ.append({"metric": m, "unit": unit(m, meta) or "-", "min": float(x.min()),
-                     "median": float(x.median()), "max": float(x.max())})
+        summ.append(
+            {
+                "metric": m,
+                "unit": unit(m, meta) or "-",
+                "min": float(x.min()),
+                "median": float(x.median()),
+                "max": float(x.max()),
+            }
+        )
     parts += ["<h2>Metrics (runs that ran to the end)</h2>", _table(pd.DataFrame(summ), meta, header_units=False)]
     for m in metrics:
         png = out / f"multiples_{_slug(m)}.png"
@@ -102,25 +133,34 @@ def write(df, out, metrics=None) -> Path:
                 continue
             png = out / f"sensitivity_{_slug(m)}.png"
             plot.indices(t, m, meta, png)
-            parts += [f"<h3>{html.escape(label(m, meta))}</h3>", _table(t, meta, header_units=False),
-                      f"<img src='{png.name}' alt='indices of {html.escape(m)}'>"]
+            parts += [
+                f"<h3>{html.escape(label(m, meta))}</h3>",
+                _table(t, meta, header_units=False),
+                f"<img src='{png.name}' alt='indices of {html.escape(m)}'>",
+            ]
     if metrics and len(ran):
         m = metrics[0]
         cols = ["key"] + params + [m, "verdict", "verdict_time"]
         srt = ran.sort_values(m)
-        parts += [f"<h2>Worst runs (largest {html.escape(label(m, meta))})</h2>",
-                  _table(srt.tail(N_EXTREME)[::-1][cols], meta),
-                  f"<h2>Best runs (smallest {html.escape(label(m, meta))})</h2>",
-                  _table(srt.head(N_EXTREME)[cols], meta)]
+        parts += [
+            f"<h2>Worst runs (largest {html.escape(label(m, meta))})</h2>",
+            _table(srt.tail(N_EXTREME)[::-1][cols], meta),
+            f"<h2>Best runs (smallest {html.escape(label(m, meta))})</h2>",
+            _table(srt.head(N_EXTREME)[cols], meta),
+        ]
     bad = df[df["status"] != "ok"]
     if len(bad):
-        parts += [f"<h2>Runs that did not finish ({len(bad)})</h2>",
-                  _table(bad.head(20)[["key"] + params + ["status", "message"]], meta)]
-    page = ("<!doctype html><html><head><meta charset='utf-8'><title>Study "
-            f"{html.escape(str(meta.get('name', '')))}</title><style>body{{font-family:sans-serif;max-width:72em;"
-            "margin:1em auto}table{border-collapse:collapse;margin:.5em 0}td,th{border:1px solid #bbb;"
-            "padding:2px 6px;font-size:90%}td.n{text-align:right;font-family:monospace}img{max-width:100%}"
-            "</style></head><body>" + "\n".join(parts) + "</body></html>")
+        parts += [
+            f"<h2>Runs that did not finish ({len(bad)})</h2>",
+            _table(bad.head(20)[["key"] + params + ["status", "message"]], meta),
+        ]
+    page = (
+        "<!doctype html><html><head><meta charset='utf-8'><title>Study "
+        f"{html.escape(str(meta.get('name', '')))}</title><style>body{{font-family:sans-serif;max-width:72em;"
+        "margin:1em auto}table{border-collapse:collapse;margin:.5em 0}td,th{border:1px solid #bbb;"
+        "padding:2px 6px;font-size:90%}td.n{text-align:right;font-family:monospace}img{max-width:100%}"
+        "</style></head><body>" + "\n".join(parts) + "</body></html>"
+    )
     path = out / "index.html"
     path.write_text(page)
     return path

@@ -82,18 +82,24 @@ def local_cluster(n_workers=None):
     counts a worker's death itself, see the module docstring) and QUIET_CLUSTER's timers."""
     import dask
     from distributed import LocalCluster
-    with dask.config.set({"distributed.scheduler.allowed-failures": 0, **QUIET_CLUSTER}), \
-            warnings.catch_warnings():
+
+    with dask.config.set({"distributed.scheduler.allowed-failures": 0, **QUIET_CLUSTER}), warnings.catch_warnings():
         # the scheduler's HTTP server (health routes) moves on if 8787 is taken
         warnings.filterwarnings("ignore", message="Port .* is already in use")
-        return LocalCluster(n_workers=n_workers or os.cpu_count() or 1, threads_per_worker=1,
-                            processes=True, host="127.0.0.1", dashboard_address=None)
+        return LocalCluster(
+            n_workers=n_workers or os.cpu_count() or 1,
+            threads_per_worker=1,
+            processes=True,
+            host="127.0.0.1",
+            dashboard_address=None,
+        )
 
 
 def _client(scheduler, n_workers, connect_timeout="30s"):
     """-> (client, cluster or None, whether we own the client). `scheduler` may be None,
     an address or a Client (used as is and left open)."""
     from distributed import Client
+
     if scheduler is None:
         # Retries after a worker death are counted by the driver (see module docstring).
         # The worker processes start with SIGINT ignored (inherited through fork/exec), so
@@ -101,6 +107,7 @@ def _client(scheduler, n_workers, connect_timeout="30s"):
         old = signal.signal(signal.SIGINT, signal.SIG_IGN) if _main_thread() else None
         try:
             from .worker import INSTANTIATE_LOCK  # the pre-flight thread may be loading the FMU
+
             with INSTANTIATE_LOCK:
                 cluster = local_cluster(n_workers)
         finally:
@@ -117,6 +124,7 @@ def _client(scheduler, n_workers, connect_timeout="30s"):
 
 def _main_thread():
     import threading
+
     return threading.current_thread() is threading.main_thread()
 
 
@@ -152,6 +160,7 @@ def _pickled_metrics(funcs) -> bytes | None:
     import sys
 
     import cloudpickle
+
     mods = {f.__module__ for f in funcs} - {"__main__"}
     mods = {m for m in mods if m in sys.modules and not m.split(".")[0] == __name__.split(".")[0]}
     for m in mods:
@@ -168,9 +177,9 @@ class _Preflight:
 
     def __init__(self, study, keys, states=None):
         from concurrent.futures import ThreadPoolExecutor
+
         self._ex = ThreadPoolExecutor(1, thread_name_prefix="triwheel-preflight")
-        self._fut = self._ex.submit(spec_mod.preflight, study, keys=keys, states=states,
-                                    max_states=STATES_UP_TO)
+        self._fut = self._ex.submit(spec_mod.preflight, study, keys=keys, states=states, max_states=STATES_UP_TO)
 
     def result(self):
         problems = self._fut.result()
@@ -208,9 +217,22 @@ class _Chunker:
         return min(by_time, tail)
 
 
-def run_study(spec_or_path, scheduler=None, out=None, workers=None, progress=True,
-              on_result=None, summary=True, chunk=None, task_seconds=1.0, retries=2,
-              timeout=None, ship=None, custom_metrics=(), check=True) -> pd.DataFrame:
+def run_study(
+    spec_or_path,
+    scheduler=None,
+    out=None,
+    workers=None,
+    progress=True,
+    on_result=None,
+    summary=True,
+    chunk=None,
+    task_seconds=1.0,
+    retries=2,
+    timeout=None,
+    ship=None,
+    custom_metrics=(),
+    check=True,
+) -> pd.DataFrame:
     """Runs every point not yet in `out` and returns all rows of the study's points.
 
     spec_or_path: a TOML path, a dict as parsed TOML, or a spec.Study. The spec is checked
@@ -240,6 +262,7 @@ def run_study(spec_or_path, scheduler=None, out=None, workers=None, progress=Tru
     t0 = time.perf_counter()
     n_ok = n_failed = 0
     from .meta import study_metadata
+
     meta = study_metadata(study)
     if todo:
         # The FMU checks the points still to run before any of them runs, one instance per
@@ -271,18 +294,24 @@ def run_study(spec_or_path, scheduler=None, out=None, workers=None, progress=Tru
     if todo:
         from distributed import as_completed
         from distributed.scheduler import KilledWorker
-        bar = tqdm(total=len(todo), desc=study.name, unit="run", disable=not progress,
-                   initial=0, smoothing=0.1)
+
+        bar = tqdm(total=len(todo), desc=study.name, unit="run", disable=not progress, initial=0, smoothing=0.1)
         live = {}  # future -> [(key, params)]
         interrupted = False
         try:
             sha = ship_files(client, study.fmu, package=ship)
-            base = {"sha": sha, "native": ship_native(client),
-                    "stop_time": study.stop_time, "output_interval": study.output_interval,
-                    "groups": list(study.metrics), "fixed": dict(study.fixed),
-                    "record": list(study.record), "custom": _pickled_metrics(study.custom),
-                    "verdict": study.verdict(),
-                    "timeout": study.timeout if timeout is None else timeout}
+            base = {
+                "sha": sha,
+                "native": ship_native(client),
+                "stop_time": study.stop_time,
+                "output_interval": study.output_interval,
+                "groups": list(study.metrics),
+                "fixed": dict(study.fixed),
+                "record": list(study.record),
+                "custom": _pickled_metrics(study.custom),
+                "verdict": study.verdict(),
+                "timeout": study.timeout if timeout is None else timeout,
+            }
             names = study.metric_names()
             pending, singles = deque(todo), deque()
             deaths = {}  # key -> times a worker died running it
@@ -314,11 +343,20 @@ def run_study(spec_or_path, scheduler=None, out=None, workers=None, progress=Tru
                 for key, params in points:
                     deaths[key] = deaths.get(key, 0) + 1
                     if len(points) == 1 and deaths[key] > retries:
-                        rows.append({"key": key, **params, "status": "failed",
-                                     "message": f"worker died while running this point, "
-                                                f"{deaths[key]} times: {type(exc).__name__}: {exc}",
-                                     "t_end": math.nan, "wall_time": math.nan, "cpu_time": math.nan,
-                                     **_nan_metrics(names), "verdict": "failed"})
+                        rows.append(
+                            {
+                                "key": key,
+                                **params,
+                                "status": "failed",
+                                "message": f"worker died while running this point, "
+                                f"{deaths[key]} times: {type(exc).__name__}: {exc}",
+                                "t_end": math.nan,
+                                "wall_time": math.nan,
+                                "cpu_time": math.nan,
+                                **_nan_metrics(names),
+                                "verdict": "failed",
+                            }
+                        )
                     else:
                         singles.append((key, params))
                 return rows
@@ -335,8 +373,10 @@ def run_study(spec_or_path, scheduler=None, out=None, workers=None, progress=Tru
                     else:
                         exc = fut.exception()
                         if not isinstance(exc, KilledWorker):
-                            raise RuntimeError(f"study task {fut.key} ({len(points)} points) failed "
-                                               f"after {retries} retries: {type(exc).__name__}: {exc}") from exc
+                            raise RuntimeError(
+                                f"study task {fut.key} ({len(points)} points) failed "
+                                f"after {retries} retries: {type(exc).__name__}: {exc}"
+                            ) from exc
                         rows += died(points, exc)
                     fut.release()
                 fill()
@@ -378,8 +418,9 @@ def run_study(spec_or_path, scheduler=None, out=None, workers=None, progress=Tru
                 # counted on disk: a Ctrl-C may land between a part's rename and our counters
                 on_disk = store_mod.load(out)
                 keys = {study.key(p) for p in study.points}
-                n_done = (len(keys & set(on_disk.loc[~on_disk["status"].isin(RERUN_STATUSES), "key"]))
-                          if len(on_disk) else 0)
+                n_done = (
+                    len(keys & set(on_disk.loc[~on_disk["status"].isin(RERUN_STATUSES), "key"])) if len(on_disk) else 0
+                )
                 raise StudyInterrupted(n_done, len(study.points), out) from None
     st.compact()
     df = st.load()
@@ -390,30 +431,39 @@ def run_study(spec_or_path, scheduler=None, out=None, workers=None, progress=Tru
         df = df.iloc[df["key"].map(order).argsort(kind="stable")].reset_index(drop=True)
     elapsed = time.perf_counter() - t0
     if summary:
-        print(summarize(df, study, ran=len(todo), skipped=len(study.points) - len(todo),
-                        elapsed=elapsed, out=out))
+        print(summarize(df, study, ran=len(todo), skipped=len(study.points) - len(todo), elapsed=elapsed, out=out))
     return df
 
 
 def summarize(df, study, ran, skipped, elapsed, out, meta=None) -> str:
     """The end-of-study text: counts, verdicts, then a table of the main columns with units."""
     from .meta import label, study_metadata
+
     meta = meta or study_metadata(study)
     n_bad = int((df["status"] != "ok").sum()) if len(df) else 0
-    lines = [f"study {study.name!r}: {len(study.points)} points, {ran} run now "
-             f"({ran / elapsed if elapsed > 0 and ran else 0:.2f} runs/s, {elapsed:.1f} s), "
-             f"{skipped} already done; {len(df) - n_bad} ran to the end, {n_bad} failed or timed out -> {out}"]
+    lines = [
+        f"study {study.name!r}: {len(study.points)} points, {ran} run now "
+        f"({ran / elapsed if elapsed > 0 and ran else 0:.2f} runs/s, {elapsed:.1f} s), "
+        f"{skipped} already done; {len(df) - n_bad} ran to the end, {n_bad} failed or timed out -> {out}"
+    ]
     if len(df) and "verdict" in df:
         counts = df["verdict"].value_counts()
-        lines.append("  verdicts: " + ", ".join(f"{v} {int(counts.get(v, 0))}" for v in metrics.VERDICTS)
-                     + f"  (fell: tilt > {study.tilt_deg:g} deg, sank: penetration > {study.penetration:g} m)")
+        lines.append(
+            "  verdicts: "
+            + ", ".join(f"{v} {int(counts.get(v, 0))}" for v in metrics.VERDICTS)
+            + f"  (fell: tilt > {study.tilt_deg:g} deg, sank: penetration > {study.penetration:g} m)"
+        )
     if n_bad:
         for _, r in df[df["status"] != "ok"].head(5).iterrows():
             params = ", ".join(f"{k}={r[k]}" for k in study.swept if k in r)
             lines.append(f"  {r['status']} {r['key']} ({params}): {r['message'][:200]}")
-    cols = [c for c in list(study.swept) + ["leg[2].joint[3].tau.peak", "penetration.max", "tilt.max",
-                                             "tau.ref_deviation", "verdict_time"]
-            + [f.metric_name for f in study.custom] if c in df]
+    cols = [
+        c
+        for c in list(study.swept)
+        + ["leg[2].joint[3].tau.peak", "penetration.max", "tilt.max", "tau.ref_deviation", "verdict_time"]
+        + [f.metric_name for f in study.custom]
+        if c in df
+    ]
     ok = df[df["status"] == "ok"] if len(df) else df
     cols = [c for c in cols if len(ok) and pd.to_numeric(ok[c], errors="coerce").notna().any()]
     if len(ok) and cols:

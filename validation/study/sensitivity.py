@@ -45,15 +45,18 @@ def _to_values(problem, X):
 def design(kind, bounds, samples, seed, second_order=False, levels=4):
     """-> (points in sample order, problem) for kind "sobol" or "morris"."""
     import warnings
+
     problem = _salib_problem(bounds)
     salib = {k: problem[k] for k in ("num_vars", "names", "bounds")}
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")  # SALib's advice on N is checked by spec.py already
         if kind == "sobol":
             from SALib.sample import sobol
+
             X = sobol.sample(salib, samples, calc_second_order=second_order, scramble=True, seed=seed)
         else:
             from SALib.sample import morris
+
             X = morris.sample(salib, samples, num_levels=levels, seed=seed)
     problem.update(kind=kind, samples=samples, seed=seed, second_order=second_order, levels=levels)
     return _to_values(problem, X), problem
@@ -63,12 +66,14 @@ def _values(study, df, metric):
     if metric not in df:
         raise ValueError(f"no column {metric!r} in the results")
     by_key = df.set_index("key")[metric]
-    keys = [study.key(p) for p in study.samples[:study.n_design]]
+    keys = [study.key(p) for p in study.samples[: study.n_design]]
     y = by_key.reindex(keys).to_numpy(dtype=float)
     missing = int(np.isnan(y).sum())
     if missing:
-        raise ValueError(f"{missing} of {len(y)} samples have no value of {metric!r} (failed, timed "
-                         f"out or not run yet); the {study.design} estimators need every sample")
+        raise ValueError(
+            f"{missing} of {len(y)} samples have no value of {metric!r} (failed, timed "
+            f"out or not run yet); the {study.design} estimators need every sample"
+        )
     return y
 
 
@@ -82,21 +87,35 @@ def analyze(study, df, metric, conf_level=0.95, num_resamples=200) -> pd.DataFra
     """
     p = study.problem
     if p is None:
-        raise ValueError(f"study {study.name!r} has design {study.design!r}; sensitivity indices need "
-                         f"design = \"sobol\" or \"morris\"")
+        raise ValueError(
+            f'study {study.name!r} has design {study.design!r}; sensitivity indices need design = "sobol" or "morris"'
+        )
     y = _values(study, df, metric)
     salib = {k: p[k] for k in ("num_vars", "names", "bounds")}
     if p["kind"] == "sobol":
         from SALib.analyze import sobol
-        r = sobol.analyze(salib, y, calc_second_order=p["second_order"], num_resamples=num_resamples,
-                          conf_level=conf_level, seed=p["seed"])
+
+        r = sobol.analyze(
+            salib,
+            y,
+            calc_second_order=p["second_order"],
+            num_resamples=num_resamples,
+            conf_level=conf_level,
+            seed=p["seed"],
+        )
         cols = ("S1", "S1_conf", "ST", "ST_conf")
     else:
         from SALib.analyze import morris
-        X = np.array([[np.log10(pt[n]) if s == "log" else pt[n] for n, s in zip(p["names"], p["scales"], strict=True)]
-                      for pt in study.samples[:len(y)]])
-        r = morris.analyze(salib, X, y, num_resamples=num_resamples, conf_level=conf_level,
-                           num_levels=p["levels"], seed=p["seed"])
+
+        X = np.array(
+            [
+                [np.log10(pt[n]) if s == "log" else pt[n] for n, s in zip(p["names"], p["scales"], strict=True)]
+                for pt in study.samples[: len(y)]
+            ]
+        )
+        r = morris.analyze(
+            salib, X, y, num_resamples=num_resamples, conf_level=conf_level, num_levels=p["levels"], seed=p["seed"]
+        )
         cols = ("mu_star", "mu_star_conf", "mu", "sigma")
     out = pd.DataFrame({c: np.asarray(r[c], dtype=float) for c in cols})
     out.insert(0, "parameter", p["names"])

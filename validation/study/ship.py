@@ -70,8 +70,11 @@ def package_zip(dest_dir) -> Path:
 def _registered(client) -> set:
     """Names of the worker and scheduler plugins the scheduler already has."""
     try:
-        return set(client.run_on_scheduler(
-            lambda dask_scheduler: list(dask_scheduler.worker_plugins) + list(dask_scheduler.plugins)))
+        return set(
+            client.run_on_scheduler(
+                lambda dask_scheduler: list(dask_scheduler.worker_plugins) + list(dask_scheduler.plugins)
+            )
+        )
     except Exception:
         return set()
 
@@ -86,6 +89,7 @@ def ship(client, fmu_path, package=None) -> str:
     while a study starts cannot be shipped under another build's hash.
     """
     from distributed.diagnostics.plugin import SchedulerUploadFile, UploadFile
+
     have = _registered(client)
     tmp = tempfile.mkdtemp(prefix="triwheel-ship-")
     try:
@@ -112,6 +116,7 @@ def _upload_by_sha(client, path, tmp, have, plugin, fname):
     sent (a file rebuilt meanwhile cannot go out under another build's hash); nothing is sent
     when the scheduler already has that plugin. -> (sha, the file name on the workers)."""
     from distributed.diagnostics.plugin import UploadFile
+
     copy = os.path.join(tmp, "copy")
     shutil.copyfile(path, copy)
     sha = sha_file(copy)
@@ -128,13 +133,15 @@ def ship_native(client):
     """Uploads the lean loop's native helper (if this checkout built one) to every worker
     -> its file name there, or None (the workers then run the loop in Python)."""
     from .lean import native_library
+
     path = native_library()
     if path is None:
         return None
     suffix = os.path.splitext(path)[1]
     tmp = tempfile.mkdtemp(prefix="triwheel-ship-")
     try:
-        return _upload_by_sha(client, path, tmp, _registered(client), "triwheel-lean-loop-{sha}",
-                              "triwheel_lean_loop_{sha}" + suffix)[1]
+        return _upload_by_sha(
+            client, path, tmp, _registered(client), "triwheel-lean-loop-{sha}", "triwheel_lean_loop_{sha}" + suffix
+        )[1]
     finally:
         shutil.rmtree(tmp, ignore_errors=True)

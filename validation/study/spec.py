@@ -133,12 +133,14 @@ class Study:
     raw: dict = field(default_factory=dict)  # the spec as given (stored with the results)
 
     def scenario(self) -> dict:
-        return {"stop_time": self.stop_time, "output_interval": self.output_interval,
-                "fixed": {k: _norm(v) for k, v in sorted(self.fixed.items())}}
+        return {
+            "stop_time": self.stop_time,
+            "output_interval": self.output_interval,
+            "fixed": {k: _norm(v) for k, v in sorted(self.fixed.items())},
+        }
 
     def key(self, point: dict) -> str:
-        payload = {"params": {k: _norm(v) for k, v in sorted(point.items())},
-                   "scenario": self.scenario()}
+        payload = {"params": {k: _norm(v) for k, v in sorted(point.items())}, "scenario": self.scenario()}
         text = json.dumps(payload, sort_keys=True, allow_nan=True)
         return hashlib.sha256(text.encode()).hexdigest()[:16]
 
@@ -196,13 +198,19 @@ def _outputs_problems(model, names, where, problems):
 def _fmu(d, base, problems):
     """-> (resolved path, model.Model or None)."""
     from .model import model as load_model
+
     fmu = Path(d["fmu"]) if "fmu" in d else DEFAULT_FMU
     if not fmu.is_absolute():
         fmu = (base or Path.cwd()) / fmu
     if not fmu.is_file():
-        problems.append(f"fmu: no such file {fmu}" + (
-            " (build it: cargo build --release --workspace && cargo run --release -q -p fmu-build)"
-            if "fmu" not in d else ""))
+        problems.append(
+            f"fmu: no such file {fmu}"
+            + (
+                " (build it: cargo build --release --workspace && cargo run --release -q -p fmu-build)"
+                if "fmu" not in d
+                else ""
+            )
+        )
         return fmu, None
     try:
         return fmu, load_model(fmu)
@@ -235,8 +243,11 @@ def _metric_settings(d, base, custom_metrics, model, problems):
         groups = []
     for g in groups:
         if g not in METRIC_GROUPS:
-            hint = (" (a run's fall and sinking are its verdict now, always recorded)"
-                    if g == "fell" else _mean(g, METRIC_GROUPS))
+            hint = (
+                " (a run's fall and sinking are its verdict now, always recorded)"
+                if g == "fell"
+                else _mean(g, METRIC_GROUPS)
+            )
             problems.append(f"metrics: unknown metric group {g!r}{hint}; known: {', '.join(METRIC_GROUPS)}")
     record = d.get("record", [])
     if not isinstance(record, list) or not all(isinstance(x, str) for x in record):
@@ -288,8 +299,11 @@ def _times(sc, model, problems):
     if timeout is not None and (not _is_num(timeout) or not timeout > 0):
         problems.append(f"scenario.timeout = {timeout!r}: give a wall-time limit > 0 in s")
         timeout = 60.0
-    return (None if stop_time is None else float(stop_time), float(interval),
-            None if timeout is None else float(timeout))
+    return (
+        None if stop_time is None else float(stop_time),
+        float(interval),
+        None if timeout is None else float(timeout),
+    )
 
 
 class _Names:
@@ -333,9 +347,17 @@ def _parameters(params, fixed_names, design, names, problems):
         if not isinstance(entry, dict):
             problems.append(f"{where}: give a table (values/linspace/logspace or min/max), not {entry!r}")
             continue
-        _keys(entry, allowed, where, problems,
-              hint=(TOP_KEYS, f" (a top-level key written after {where} belongs to that table in "
-                              "TOML: move it above the first [table])"))
+        _keys(
+            entry,
+            allowed,
+            where,
+            problems,
+            hint=(
+                TOP_KEYS,
+                f" (a top-level key written after {where} belongs to that table in "
+                "TOML: move it above the first [table])",
+            ),
+        )
         if v is None or design is None or any(k not in allowed for k in entry):
             continue
         if design == "grid":
@@ -362,8 +384,10 @@ def _sampling(d, design, n_params, have_model, problems) -> dict:
         out["seed"] = int(seed)
     samples = out["samples"] = _whole(d, "samples", where, {"lhs": 1, "sobol": 2, "morris": 2}[design], problems)
     if design == "sobol" and samples is not None and samples & (samples - 1):
-        problems.append(f"samples = {samples}: the sobol design wants a power of 2 (Sobol' sequence "
-                        f"balance), e.g. {1 << (samples.bit_length() - 1)} or {1 << samples.bit_length()}")
+        problems.append(
+            f"samples = {samples}: the sobol design wants a power of 2 (Sobol' sequence "
+            f"balance), e.g. {1 << (samples.bit_length() - 1)} or {1 << samples.bit_length()}"
+        )
     if design in ("sobol", "morris") and n_params < 2 and have_model:
         problems.append(f"{where}: a sensitivity design needs at least 2 parameters, not {n_params}")
     if design == "sobol":
@@ -403,7 +427,7 @@ def from_dict(d: dict, base: Path | None = None, custom_metrics=(), source=None)
     fixed = names.values(fx, lambda n: f"scenario.fixed.{n!r}")
     params = d.get("parameters", {})
     if not isinstance(params, dict):
-        problems.append("parameters: give tables [parameters.\"NAME\"]")
+        problems.append('parameters: give tables [parameters."NAME"]')
         params = {}
     axes, bounds = _parameters(params, fx, design, names, problems)
     extra = d.get("points", [])
@@ -423,16 +447,34 @@ def from_dict(d: dict, base: Path | None = None, custom_metrics=(), source=None)
         design_pts = _lhs(bounds, sm["samples"], sm["seed"])
     else:
         from . import sensitivity
-        design_pts, problem = sensitivity.design(design, bounds, sm["samples"], sm["seed"],
-                                                 second_order=sm["second_order"], levels=sm["levels"])
+
+        design_pts, problem = sensitivity.design(
+            design, bounds, sm["samples"], sm["seed"], second_order=sm["second_order"], levels=sm["levels"]
+        )
     all_pts = design_pts + explicit
     if not all_pts:
-        raise SpecError(["the design has no points: give [parameters.\"NAME\"] tables or [[points]]"], source)
-    study = Study(name=str(d.get("name", "study")), fmu=str(fmu.resolve()), points=[],
-                  stop_time=stop_time, output_interval=interval, fixed=fixed, metrics=tuple(groups),
-                  swept=tuple(params), timeout=timeout, design=design, tilt_deg=tilt_deg,
-                  penetration=pen, record=tuple(record), custom=tuple(custom), on_invalid=on_invalid,
-                  problem=problem, seed=sm["seed"], second_order=sm["second_order"], raw=_jsonable(d))
+        raise SpecError(['the design has no points: give [parameters."NAME"] tables or [[points]]'], source)
+    study = Study(
+        name=str(d.get("name", "study")),
+        fmu=str(fmu.resolve()),
+        points=[],
+        stop_time=stop_time,
+        output_interval=interval,
+        fixed=fixed,
+        metrics=tuple(groups),
+        swept=tuple(params),
+        timeout=timeout,
+        design=design,
+        tilt_deg=tilt_deg,
+        penetration=pen,
+        record=tuple(record),
+        custom=tuple(custom),
+        on_invalid=on_invalid,
+        problem=problem,
+        seed=sm["seed"],
+        second_order=sm["second_order"],
+        raw=_jsonable(d),
+    )
     seen, uniq = {}, []
     for k, p in enumerate(all_pts):
         key = study.key(p)
@@ -482,6 +524,7 @@ def preflight(study: Study, limit=20, keys=None, threads=None, states=None, max_
     from concurrent.futures import ThreadPoolExecutor
 
     from .model import Preflight
+
     todo = [(k, p) for k, p in enumerate(study.points) if keys is None or study.key(p) in keys]
     n_threads = max(1, min(threads or os.cpu_count() or 1, len(todo)))
 
@@ -491,6 +534,7 @@ def preflight(study: Study, limit=20, keys=None, threads=None, states=None, max_
     checkers = [Preflight(study.fmu) for _ in range(n_threads)] if todo else []
     kept = threading.Lock()
     try:
+
         def share(j):
             bad = []
             for k, p in todo[j::n_threads]:
@@ -526,8 +570,7 @@ def preflight(study: Study, limit=20, keys=None, threads=None, states=None, max_
             pf.close()
     lines = [f"point {k + 1} {_show(p)}: the FMU rejects it: {msg}" for k, p, msg in problems]
     if len(bad) > len(lines):
-        lines.append(f"... and {len(bad) - len(lines)} more points the FMU rejects "
-                     f"({len(bad)} of {len(study.points)})")
+        lines.append(f"... and {len(bad) - len(lines)} more points the FMU rejects ({len(bad)} of {len(study.points)})")
     return lines
 
 
@@ -535,8 +578,12 @@ def load(spec, custom_metrics=()) -> Study:
     """Accepts a Study, a dict (as parsed TOML) or a path to a TOML file; raises SpecError."""
     if isinstance(spec, Study):
         if custom_metrics:
-            raise SpecError(["custom_metrics: give them where the Study is made "
-                             "(load_spec(path, custom_metrics=...)), not with a ready Study"])
+            raise SpecError(
+                [
+                    "custom_metrics: give them where the Study is made "
+                    "(load_spec(path, custom_metrics=...)), not with a ready Study"
+                ]
+            )
         return spec
     if isinstance(spec, dict):
         return from_dict(spec, custom_metrics=custom_metrics)

@@ -14,8 +14,23 @@ import numpy as np
 
 DESIGNS = ("grid", "lhs", "sobol", "morris")
 SAMPLED = ("lhs", "sobol", "morris")
-TOP_KEYS = ("name", "fmu", "design", "samples", "seed", "levels", "second_order", "metrics",
-            "record", "custom_metrics", "on_invalid", "verdict", "scenario", "parameters", "points")
+TOP_KEYS = (
+    "name",
+    "fmu",
+    "design",
+    "samples",
+    "seed",
+    "levels",
+    "second_order",
+    "metrics",
+    "record",
+    "custom_metrics",
+    "on_invalid",
+    "verdict",
+    "scenario",
+    "parameters",
+    "points",
+)
 SCENARIO_KEYS = ("stop_time", "output_interval", "timeout", "fixed")
 VERDICT_KEYS = ("tilt_deg", "penetration")
 GRID_KEYS = ("values", "linspace", "logspace")
@@ -51,9 +66,16 @@ def _subtable(d, name, allowed, problems):
     if not isinstance(t, dict):
         problems.append(f"{name}: give a table [{name}]")
         return {}
-    _keys(t, allowed, f"[{name}]", problems,
-          hint=(TOP_KEYS, f" (a top-level key written after [{name}] belongs to [{name}] in "
-                          "TOML: move it above the first [table])"))
+    _keys(
+        t,
+        allowed,
+        f"[{name}]",
+        problems,
+        hint=(
+            TOP_KEYS,
+            f" (a top-level key written after [{name}] belongs to [{name}] in TOML: move it above the first [table])",
+        ),
+    )
     return t
 
 
@@ -63,7 +85,8 @@ def _is_num(x):
 
 def _is_int(x):
     return (isinstance(x, (int, np.integer)) and not isinstance(x, (bool, np.bool_))) or (
-        _is_num(x) and math.isfinite(x) and float(x).is_integer())
+        _is_num(x) and math.isfinite(x) and float(x).is_integer()
+    )
 
 
 def coerce(var, value, where):
@@ -105,15 +128,17 @@ def _var(model, name, where, problems):
         problems.append(f"{where}: unknown parameter {name!r}{model.suggest(name)}")
         return None
     if not v.settable:
-        problems.append(f"{where}: {name!r} is {'an' if v.causality[0] in 'aeiou' else 'a'} "
-                        f"{v.causality} of the FMU, not a parameter or input")
+        problems.append(
+            f"{where}: {name!r} is {'an' if v.causality[0] in 'aeiou' else 'a'} "
+            f"{v.causality} of the FMU, not a parameter or input"
+        )
         return None
     return v
 
 
 def _triple(spec, key, where, problems):
     """[start, stop, num] of linspace/logspace."""
-    if (not isinstance(spec, list) or len(spec) != 3 or not all(_is_num(x) for x in spec)):
+    if not isinstance(spec, list) or len(spec) != 3 or not all(_is_num(x) for x in spec):
         problems.append(f"{where}.{key} = {spec!r}: give [start, stop, num]")
         return None
     a, b, n = spec
@@ -129,8 +154,10 @@ def _triple(spec, key, where, problems):
 def _axis(var, d, where, problems):
     given = [k for k in GRID_KEYS if k in d]
     if len(given) != 1:
-        problems.append(f"{where}: give exactly one of values, linspace, logspace (grid design)"
-                        + (f", not {given}" if given else ""))
+        problems.append(
+            f"{where}: give exactly one of values, linspace, logspace (grid design)"
+            + (f", not {given}" if given else "")
+        )
         return None
     kind = given[0]
     if kind == "values":

@@ -122,9 +122,11 @@ class Store:
             meta = self.meta or df.attrs.get("study")
             _write_atomic(_table(df, meta), self.out / RESULTS)
         except Exception as e:
-            raise MergeError(f"merging {len(parts)} part files into {self.out / RESULTS} failed "
-                             f"({type(e).__name__}: {e}); the parts are kept and readable, a rerun of "
-                             f"the study merges again") from e
+            raise MergeError(
+                f"merging {len(parts)} part files into {self.out / RESULTS} failed "
+                f"({type(e).__name__}: {e}); the parts are kept and readable, a rerun of "
+                f"the study merges again"
+            ) from e
         for p in parts:
             p.unlink(missing_ok=True)
 

@@ -8,4 +8,5 @@ time, so a scheduler needs the shipped package (ship.py) but not fmpy or numpy.
 
 def run_chunk(chunk):
     from .worker import run_chunk as run
+
     return run(chunk)

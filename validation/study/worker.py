@@ -53,6 +53,7 @@ def fmu_file(sha) -> str:
         return _LOCAL[sha]
     try:
         from distributed import get_worker
+
         w = get_worker()
     except (ImportError, ValueError):
         w = None
@@ -74,6 +75,7 @@ def use_native(fname):
         return  # nothing shipped, or the environment decides (lean.native_library)
     try:
         from distributed import get_worker
+
         path = os.path.join(get_worker().local_directory, fname)
     except (ImportError, ValueError):
         return
@@ -127,6 +129,7 @@ class _Slot:
             files = sorted(f for f in os.listdir(d) if f.endswith(".csv")) if os.path.isdir(d) else []
             if files:
                 import csv
+
                 with open(os.path.join(d, files[0]), newline="") as f:
                     rows = list(csv.reader(f))
                 data = np.array(rows[1:], dtype=float)
@@ -187,6 +190,7 @@ def custom_metrics(blob):
         return ()
     import hashlib
     import pickle
+
     h = hashlib.sha256(blob).hexdigest()
     f = _CUSTOM.get(h)
     if f is None:
@@ -197,8 +201,7 @@ def custom_metrics(blob):
 def _limits(verdict):
     """(tilt, penetration) limits of a chunk's verdict spec, metrics' defaults where unset."""
     lim = verdict or {}
-    return (lim.get("tilt", math.radians(metrics.FALL_TILT_DEG)),
-            lim.get("penetration", metrics.SINK_PENETRATION))
+    return (lim.get("tilt", math.radians(metrics.FALL_TILT_DEG)), lim.get("penetration", metrics.SINK_PENETRATION))
 
 
 def run_one(sha, key, params, chunk) -> dict:
@@ -216,12 +219,19 @@ def run_one(sha, key, params, chunk) -> dict:
     s.log.clear()
     _test_hooks(params)
     try:
-        res = simulate(sha, start_values, chunk["stop_time"], chunk["output_interval"],
-                       metrics.outputs(groups, record, custom), chunk.get("timeout"),
-                       state=chunk.get("states", {}).get(key))
+        res = simulate(
+            sha,
+            start_values,
+            chunk["stop_time"],
+            chunk["output_interval"],
+            metrics.outputs(groups, record, custom),
+            chunk.get("timeout"),
+            state=chunk.get("states", {}).get(key),
+        )
         res.params = start_values
-        m = metrics.compute(res, groups, chunk.get("verdict"), record, custom,
-                            s.reference() if "reference" in groups else None)
+        m = metrics.compute(
+            res, groups, chunk.get("verdict"), record, custom, s.reference() if "reference" in groups else None
+        )
         row.update(status="ok", message="", t_end=float(res["time"][-1]))
     except Timeout as e:
         s.discard()
