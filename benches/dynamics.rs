@@ -14,11 +14,12 @@ fn bench(c: &mut Criterion) {
     let p = Params::default();
     let mut sim = Simulation::new(&p).unwrap();
     sim.advance_to(0.5).unwrap();
-    let pres = sim.input.evaluate(&sim.model, 0.5).unwrap();
+    let pres = sim.input.evaluate(&sim.scene, 0.5).unwrap();
     c.bench_function("dynamics_evaluation", |b| {
         b.iter(|| {
             dynamics::evaluate(
-                black_box(&sim.model),
+                black_box(&sim.scene.model),
+                black_box(&sim.scene.ground),
                 black_box(&sim.state.base),
                 black_box(&pres.legs),
                 &Options::OUTPUTS,
@@ -28,7 +29,8 @@ fn bench(c: &mut Criterion) {
     c.bench_function("dynamics_evaluation_rates_only", |b| {
         b.iter(|| {
             dynamics::evaluate(
-                black_box(&sim.model),
+                black_box(&sim.scene.model),
+                black_box(&sim.scene.ground),
                 black_box(&sim.state.base),
                 black_box(&pres.legs),
                 &Options::RATES,
@@ -36,17 +38,17 @@ fn bench(c: &mut Criterion) {
         })
     });
     c.bench_function("prescribed_motion_gait_ik", |b| {
-        b.iter(|| sim.input.evaluate(black_box(&sim.model), black_box(0.5)).unwrap())
+        b.iter(|| sim.input.evaluate(black_box(&sim.scene), black_box(0.5)).unwrap())
     });
     // What a right-hand side asks of the input stage: no angles, the three legs' IK in lanes.
     c.bench_function("prescribed_motion_for_rhs", |b| {
-        b.iter(|| sim.input.evaluate_rates(black_box(&sim.model), black_box(0.5)).unwrap())
+        b.iter(|| sim.input.evaluate_rates(black_box(&sim.scene), black_box(0.5)).unwrap())
     });
     // What a host reading the outputs after a step pays: prescribed motion with angles,
     // dynamics with the bookkeeping, the output vector and its finiteness check.
     let mut out = Vec::new();
     c.bench_function("outputs_evaluation", |b| b.iter(|| black_box(&sim).outputs(&mut out).unwrap()));
-    let sys = System::new(&sim.model, &sim.input);
+    let sys = System::new(&sim.scene, &sim.input);
     c.bench_function("rhs_full", |b| b.iter(|| sys.rate(black_box(&sim.state)).unwrap()));
     let mut g = c.benchmark_group("cycle");
     g.sample_size(10);

@@ -6,7 +6,7 @@
 use std::time::Instant;
 use triwheel::Params;
 use triwheel::gait::{Gait, Measured};
-use triwheel::model::Model;
+use triwheel::scene::Scene;
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -17,13 +17,13 @@ fn main() {
         p.set_by_name(n, v).expect("parameter");
     }
     let reps: usize = std::env::var("REPS").ok().map(|s| s.parse().expect("REPS")).unwrap_or(5);
-    let model = Model::new(&p).expect("model");
+    let scene = Scene::new(&p).expect("scene");
     let mut best: Vec<f64> = Vec::new();
     let mut times: Vec<f64> = Vec::new();
     let mut sum = 0u64;
     for rep in 0..reps {
         let t0 = Instant::now();
-        let mut g = Gait::new(&model).expect("gait");
+        let mut g = Gait::new(&scene).expect("gait");
         let mut lap = vec![t0.elapsed().as_secs_f64()];
         let mut at = vec![0.0];
         let mut hash = 0u64;
@@ -44,7 +44,7 @@ fn main() {
                 ..Default::default()
             };
             let t1 = Instant::now();
-            g.replan(&model, t, &m).expect("replan");
+            g.replan(&scene, t, &m).expect("replan");
             lap.push(t1.elapsed().as_secs_f64());
             at.push(t);
             mix(&g);

@@ -16,7 +16,7 @@
 //! switches; every evaluation runs its three-legs-in-lanes instance. `dynamics/sliding.rs` holds
 //! the sliding branch and the resting feet, which mix a few sweeps.
 
-use crate::contact::{ContactForce, ContactMode};
+use crate::ground::{Branch, ContactForce, Feet, Ground};
 use crate::ik::JointMotion;
 use crate::model::Model;
 use crate::spatial::{Motion, RigidInertia};
@@ -47,7 +47,7 @@ pub struct FootResult {
     pub point_in_base: Vector3<f64>,
     pub contact: ContactForce,
     /// Second time derivative of the rim point's height, m/s^2: computed only where the sliding
-    /// branch needs it (an evaluation with a foot on [`ContactMode::Sliding`]), every foot then.
+    /// branch needs it (an evaluation with a foot on [`crate::ground::Branch::Sliding`]), every foot then.
     pub height_acc: Option<f64>,
 }
 
@@ -86,56 +86,48 @@ pub struct Options {
     /// The energies, centre of mass and momenta ([`DynamicsResult::bookkeeping`]): a fifth of
     /// the sweep, read only at output times, so the integrators go without.
     pub bookkeeping: bool,
-    pub branches: Branches,
+    pub feet: Feet,
 }
 
 impl Options {
     /// What the outputs read: the bookkeeping, every foot on its natural branch.
-    pub const OUTPUTS: Options = Options { bookkeeping: true, branches: Branches::Natural };
+    pub const OUTPUTS: Options = Options { bookkeeping: true, feet: Feet::Natural };
     /// What a right-hand side reads: no bookkeeping, every foot on its natural branch.
-    pub const RATES: Options = Options { bookkeeping: false, branches: Branches::Natural };
-}
-
-/// The branch of the contact law each foot is on.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum Branches {
-    /// Each foot on the branch its height and velocity put it on.
-    #[default]
-    Natural,
-    /// Every foot held on the given branch (the integrators hold the feet on the branches a step
-    /// started on and locate the switches); feet on [`ContactMode::Sliding`] get the share
-    /// lambda of their tangential force that keeps them on the ground.
-    Held([ContactMode; 3]),
-    /// The law as a trajectory meets it: natural, except feet resting on the ground, which are
-    /// on the sliding branch (see [`resting_from`]).
-    Resting,
+    pub const RATES: Options = Options { bookkeeping: false, feet: Feet::Natural };
 }
 
 /// One evaluation of the hybrid dynamics at the given state and prescribed joint motion.
-pub fn evaluate(model: &Model, base: &BaseState, joints: &[JointMotion; 3], options: &Options) -> DynamicsResult {
+pub fn evaluate(
+    model: &Model,
+    ground: &Ground,
+    base: &BaseState,
+    joints: &[JointMotion; 3],
+    options: &Options,
+) -> DynamicsResult {
     if options.bookkeeping {
-        with::<true>(model, base, joints, options.branches)
+        with::<true>(model, ground, base, joints, options.feet)
     } else {
-        with::<false>(model, base, joints, options.branches)
+        with::<false>(model, ground, base, joints, options.feet)
     }
 }
 
 /// [`evaluate`] with the bookkeeping decided at compile time, as the sweep takes it.
 fn with<const BOOKKEEPING: bool>(
     model: &Model,
+    ground: &Ground,
     base: &BaseState,
     joints: &[JointMotion; 3],
-    branches: Branches,
+    feet: Feet,
 ) -> DynamicsResult {
-    match branches {
-        Branches::Natural => sweep::lanes::<BOOKKEEPING, false>(model, base, joints, None),
-        Branches::Held(modes) if modes.contains(&ContactMode::Sliding) => {
-            sliding::held::<BOOKKEEPING>(model, base, joints, &modes)
+    match feet {
+        Feet::Natural => sweep::lanes::<BOOKKEEPING, false>(model, ground, base, joints, None),
+        Feet::Held(branches) if branches.contains(&Branch::Sliding) => {
+            sliding::held::<BOOKKEEPING>(model, ground, base, joints, &branches)
         }
-        Branches::Held(modes) => sweep::lanes::<BOOKKEEPING, false>(model, base, joints, Some(&modes)),
-        Branches::Resting => {
-            let natural = sweep::lanes::<BOOKKEEPING, false>(model, base, joints, None);
-            sliding::resting::<BOOKKEEPING>(model, base, joints, natural)
+        Feet::Held(branches) => sweep::lanes::<BOOKKEEPING, false>(model, ground, base, joints, Some(&branches)),
+        Feet::Resting => {
+            let natural = sweep::lanes::<BOOKKEEPING, false>(model, ground, base, joints, None);
+            sliding::resting::<BOOKKEEPING>(model, ground, base, joints, natural)
         }
     }
 }

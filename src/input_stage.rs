@@ -14,9 +14,9 @@ use crate::error::{Error, Result};
 use crate::gait::{Gait, GaitSample};
 use crate::ik::JointMotion;
 use crate::leg_motion::{BodyMotion, PointMotion, leg_motion, legs_motion};
-use crate::model::Model;
 use crate::orientation::EulerZyx;
 use crate::params::InputSource;
+use crate::scene::Scene;
 use nalgebra::Vector3;
 
 /// The prescribed motion at one instant, with the planned body pose it was computed for.
@@ -84,14 +84,14 @@ pub enum InputStage {
 }
 
 impl InputStage {
-    pub fn new(model: &Model, t0: f64) -> Result<Self> {
-        Self::with_gait(model, t0, Gait::new(model)?)
+    pub fn new(scene: &Scene, t0: f64) -> Result<Self> {
+        Self::with_gait(scene, t0, Gait::new(scene)?)
     }
 
     /// As [`new`](Self::new), with the initial plan `gait` that [`Gait::new`] made for the same
     /// parameters (a caller's cache: planning is most of the cost of building a simulation).
-    pub fn with_gait(model: &Model, t0: f64, gait: Gait) -> Result<Self> {
-        let p = &model.params;
+    pub fn with_gait(scene: &Scene, t0: f64, gait: Gait) -> Result<Self> {
+        let p = &scene.params;
         let omega = 2.0 * std::f64::consts::PI * p.input.filter_frequency;
         Ok(match p.input.source {
             InputSource::Gait => InputStage::Gait(gait),
@@ -102,7 +102,7 @@ impl InputStage {
                 let s = gait.sample(0.0);
                 let mut init = [0.0; JOINT_CHANNELS];
                 for i in 0..3 {
-                    let m = leg_motion(model, i, &s.body, &s.feet[i], p.gait.knee, 0.0)?;
+                    let m = leg_motion(&scene.model, i, &s.body, &s.feet[i], p.gait.knee, 0.0)?;
                     init[3 * i..3 * i + 3].copy_from_slice(&m.angles());
                 }
                 InputStage::JointAngles(TargetFilter::new(omega, t0, &init))
@@ -110,8 +110,8 @@ impl InputStage {
         })
     }
 
-    pub fn evaluate(&self, model: &Model, t: f64) -> Result<Prescribed> {
-        self.evaluate_with(model, t, true)
+    pub fn evaluate(&self, scene: &Scene, t: f64) -> Result<Prescribed> {
+        self.evaluate_with(scene, t, true)
     }
 
     /// As [`evaluate`](Self::evaluate) for a right-hand side: from the inverse kinematics only
@@ -119,20 +119,20 @@ impl InputStage {
     /// the dynamics reads.
     /// Only the legs are returned (the plan sample is for the outputs; copying it out was a
     /// tenth of this call).
-    pub fn evaluate_rates(&self, model: &Model, t: f64) -> Result<[JointMotion; 3]> {
+    pub fn evaluate_rates(&self, scene: &Scene, t: f64) -> Result<[JointMotion; 3]> {
         if let InputStage::Gait(g) = self {
             let plan = g.sample(t);
-            return legs_motion(model, &plan.body, &plan.feet, model.params.gait.knee, t, false);
+            return legs_motion(&scene.model, &plan.body, &plan.feet, scene.params.gait.knee, t, false);
         }
-        self.evaluate_with(model, t, false).map(|p| p.legs)
+        self.evaluate_with(scene, t, false).map(|p| p.legs)
     }
 
-    fn evaluate_with(&self, model: &Model, t: f64, angles: bool) -> Result<Prescribed> {
-        let knee = model.params.gait.knee;
+    fn evaluate_with(&self, scene: &Scene, t: f64, angles: bool) -> Result<Prescribed> {
+        let knee = scene.params.gait.knee;
         match self {
             InputStage::Gait(g) => {
                 let plan = g.sample(t);
-                let legs = legs_motion(model, &plan.body, &plan.feet, knee, t, angles)?;
+                let legs = legs_motion(&scene.model, &plan.body, &plan.feet, knee, t, angles)?;
                 Ok(Prescribed { legs, plan })
             }
             InputStage::PoseTargets(f) => {
@@ -154,7 +154,7 @@ impl InputStage {
                     accels: Vector3::new(yaw.2, pitch.2, roll.2),
                 };
                 let feet = [v3(6), v3(9), v3(12)];
-                let legs = legs_motion(model, &body, &feet, knee, t, angles)?;
+                let legs = legs_motion(&scene.model, &body, &feet, knee, t, angles)?;
                 Ok(Prescribed { legs, plan: GaitSample { body, feet, phase: 0.0, swing_leg: 0 } })
             }
             InputStage::JointAngles(f) => {
@@ -200,9 +200,9 @@ impl InputStage {
     }
 
     /// The built-in gait's next replan time (where the integrator must stop), if any.
-    pub fn next_replan(&self, model: &Model) -> Option<f64> {
+    pub fn next_replan(&self, scene: &Scene) -> Option<f64> {
         match self {
-            InputStage::Gait(g) => g.next_replan(&model.params),
+            InputStage::Gait(g) => g.next_replan(&scene.params),
             _ => None,
         }
     }

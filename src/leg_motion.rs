@@ -11,6 +11,7 @@ use crate::lanes::L;
 use crate::model::Model;
 use crate::orientation::EulerZyx;
 use crate::params::KneeBranch;
+use crate::scene::Scene;
 use nalgebra::Vector3;
 
 /// Position, velocity and acceleration of a point (world axes).
@@ -109,7 +110,7 @@ fn leg_target(
 ) -> (Vector3<f64>, Vector3<f64>, Vector3<f64>) {
     let leg = &model.legs[i];
     let (body, rt, w, wd) = (bf.body, &bf.rt, &bf.w, &bf.wd);
-    let centre = foot.pos + Vector3::new(0.0, 0.0, model.params.wheel_radius);
+    let centre = foot.pos + Vector3::new(0.0, 0.0, model.wheel_radius);
     let d = centre - body.origin.pos;
     let dd = foot.vel - body.origin.vel;
     let ddd = foot.acc - body.origin.acc;
@@ -159,8 +160,8 @@ fn legs_one_by_one(
 
 /// All three legs' joint motion (angles included) for a plan sample, on the configured knee
 /// branch; a leg out of reach is a typed error naming it.
-pub fn legs_for_plan(model: &Model, body: &BodyMotion, feet: &[PointMotion; 3], t: f64) -> Result<[JointMotion; 3]> {
-    legs_motion(model, body, feet, model.params.gait.knee, t, true)
+pub fn legs_for_plan(scene: &Scene, body: &BodyMotion, feet: &[PointMotion; 3], t: f64) -> Result<[JointMotion; 3]> {
+    legs_motion(&scene.model, body, feet, scene.params.gait.knee, t, true)
 }
 
 /// All three legs for one body motion: their closed forms side by side in SIMD lanes, the
@@ -238,8 +239,9 @@ mod tests {
         for knee in [KneeBranch::Up, KneeBranch::Down] {
             let mut p = Params::default();
             p.gait.knee = knee;
-            let model = Model::new(&p).unwrap();
-            let gait = crate::gait::OpenLoop::new(&model).unwrap();
+            let scene = Scene::new(&p).unwrap();
+            let model = &scene.model;
+            let gait = crate::gait::OpenLoop::new(&scene).unwrap();
             for k in 0..=920 {
                 let t = k as f64 * 5e-3;
                 let angles = k % 4 < 2;

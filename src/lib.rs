@@ -8,19 +8,19 @@
 //!
 //! [`params`] (validated, serde) -> [`model`] (DH table as joint placements, inertias) ->
 //! [`input_stage`] ([`gait`] plan or host targets, through the closed-form [`ik`]) -> prescribed
-//! q, qd, qdd -> [`dynamics`] (floating-base recursive Newton–Euler with [`contact`] forces,
+//! q, qd, qdd -> [`dynamics`] (floating-base recursive Newton–Euler with the [`ground`]'s forces,
 //! written once over the number types of [`lanes`] and run with the legs in SIMD lanes) -> platform
 //! acceleration and joint load torques -> [`integrator`] (a Rosenbrock method by default) ->
 //! [`outputs`]. [`simulation::Simulation`] ties them together; `src/fmi2/` exports it as an
 //! FMI 2.0 Co-Simulation FMU.
 
 pub mod byte_codec;
-pub mod contact;
 pub mod dh;
 pub mod dynamics;
 pub mod error;
 pub mod fmi2;
 pub mod gait;
+pub mod ground;
 pub mod ik;
 pub mod input_stage;
 pub mod integrator;
@@ -31,6 +31,7 @@ pub mod model;
 pub mod orientation;
 pub mod outputs;
 pub mod params;
+pub mod scene;
 pub mod simulation;
 pub mod spatial;
 pub mod state;

@@ -50,13 +50,20 @@ pub struct LegModel {
     pub d: [f64; 3],
 }
 
+/// The robot and nothing else (as Pinocchio's `Model`): the tree's placements and inertias,
+/// gravity, the wheel. The ground is a [`crate::ground::Ground`] and the run's settings stay in
+/// [`Params`]; [`crate::scene::Scene`] holds the three, so a change of the ground or of the gait
+/// does not rebuild the robot.
 #[derive(Debug, Clone)]
 pub struct Model {
-    pub params: Params,
     pub platform_inertia: RigidInertia,
     pub legs: [LegModel; 3],
     pub gravity: Vector3<f64>,
+    /// The magnitude g of `gravity` (= (0, 0, -g)), m/s^2.
+    pub g: f64,
     pub total_mass: f64,
+    /// Wheel radius r_w, m (0: a point foot).
+    pub wheel_radius: f64,
     /// The legs' constants side by side, for the sweep and the IK in lanes: `legs` laid out
     /// by quantity, built once with the rest (constants, not a cache that evaluations fill).
     pub lanes: LegLanes,
@@ -111,7 +118,6 @@ impl Model {
         let lanes = LegLanes::new(&legs);
         Ok(Model {
             lanes,
-            params: *p,
             platform_inertia: RigidInertia::from_com(
                 p.platform.mass,
                 Vector3::from(p.platform.com),
@@ -119,7 +125,9 @@ impl Model {
             ),
             legs,
             gravity: Vector3::new(0.0, 0.0, -p.gravity),
+            g: p.gravity,
             total_mass: p.total_mass(),
+            wheel_radius: p.wheel_radius,
         })
     }
 }

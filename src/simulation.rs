@@ -6,20 +6,21 @@
 
 mod saved_state;
 
-use crate::dynamics::{self, BaseState, Branches, DynamicsResult, Options};
+use crate::dynamics::{self, BaseState, DynamicsResult, Options};
 use crate::error::{Error, Result};
 use crate::input_stage::{InputStage, Prescribed};
 use crate::integrator::{AnyIntegrator, DenseStep, EvaluationBudget, StartCache, System};
-use crate::model::Model;
 use crate::outputs;
 use crate::params::Params;
+use crate::scene::Scene;
 use crate::spatial::Motion;
 use crate::state::State;
 use nalgebra::{Matrix3, Vector3};
 
 #[derive(Debug, Clone)]
 pub struct Simulation {
-    pub model: Model,
+    /// The robot, its ground and the run's settings.
+    pub scene: Scene,
     pub input: InputStage,
     /// The state at the current time (interpolated when the integrator has stepped past it).
     pub state: State,
@@ -42,8 +43,8 @@ pub struct ContactSwitch {
     pub time: f64,
     /// Leg 1..3.
     pub leg: usize,
-    pub from: crate::contact::ContactMode,
-    pub to: crate::contact::ContactMode,
+    pub from: crate::ground::Branch,
+    pub to: crate::ground::Branch,
     /// Rim point and its velocity (world) at the step's end.
     pub point: Vector3<f64>,
     pub vel: Vector3<f64>,
@@ -52,7 +53,7 @@ pub struct ContactSwitch {
 /// The switch log: each foot's branch after the last accepted step and every change so far.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct ContactTrace {
-    pub modes: Option<[crate::contact::ContactMode; 3]>,
+    pub modes: Option<[crate::ground::Branch; 3]>,
     pub switches: Vec<ContactSwitch>,
 }
 
@@ -112,20 +113,20 @@ impl Simulation {
     }
 
     fn build(params: &Params, t0: f64, check_plan: bool, gait: InitialGait) -> Result<Self> {
-        let model = Model::new(params)?;
+        let scene = Scene::new(params)?;
         let input = match gait {
-            InitialGait::Given(g) => InputStage::with_gait(&model, t0, *g)?,
-            InitialGait::Unplanned => InputStage::with_gait(&model, t0, crate::gait::Gait::unplanned(&model)?)?,
-            InitialGait::Plan => InputStage::new(&model, t0)?,
+            InitialGait::Given(g) => InputStage::with_gait(&scene, t0, *g)?,
+            InitialGait::Unplanned => InputStage::with_gait(&scene, t0, crate::gait::Gait::unplanned(&scene)?)?,
+            InitialGait::Plan => InputStage::new(&scene, t0)?,
         };
         if check_plan && let InputStage::Gait(g) = &input {
             // Reachability of the initial plan up to its first replan (each replan checks the
             // plan it makes in the same way). A check of the whole cycle's nominal plan up front
             // cost as much as the run's own replans (40 ms) and could only guess: the plans the
             // run makes follow the measured state, not the nominal one.
-            check_reach(&model, g, t0)?;
+            check_reach(&scene, g, t0)?;
         }
-        let pres = input.evaluate(&model, t0)?;
+        let pres = input.evaluate(&scene, t0)?;
         let body = &pres.plan.body;
         let rot = body.angles.to_quaternion();
         let (w, _) = body.angles.body_rates(&body.rates, &body.accels);
@@ -133,11 +134,11 @@ impl Simulation {
         let base = BaseState { pos: body.origin.pos, rot, twist: Motion { w, v } };
         let mut state = State { time: t0, base, work_actuators: 0.0, work_contact: 0.0 };
         if params.solver.settle {
-            state.base = settle(&model, &pres, &state.base)?;
+            state.base = settle(&scene, &pres, &state.base)?;
         }
         Ok(Simulation {
             integrator: AnyIntegrator::new(&params.solver),
-            model,
+            scene,
             input,
             state,
             dense: None,
@@ -152,10 +153,10 @@ impl Simulation {
     }
 
     /// Records the feet's branches at `s` (the end of an accepted step) into the trace.
-    fn record_contacts(model: &Model, input: &InputStage, trace: &mut ContactTrace, s: &State) -> Result<()> {
-        let legs = input.evaluate_rates(model, s.time)?;
-        let d = dynamics::evaluate(model, &s.base, &legs, &Options::OUTPUTS);
-        let modes = d.feet.map(|f| f.contact.mode());
+    fn record_contacts(scene: &Scene, input: &InputStage, trace: &mut ContactTrace, s: &State) -> Result<()> {
+        let legs = input.evaluate_rates(scene, s.time)?;
+        let d = dynamics::evaluate(&scene.model, &scene.ground, &s.base, &legs, &Options::OUTPUTS);
+        let modes = d.feet.map(|f| f.contact.branch());
         if let Some(prev) = trace.modes {
             for i in 0..3 {
                 if prev[i] != modes[i] {
@@ -180,11 +181,11 @@ impl Simulation {
     }
 
     pub fn model(&self) -> &crate::model::Model {
-        &self.model
+        &self.scene.model
     }
 
     pub fn params(&self) -> &Params {
-        &self.model.params
+        &self.scene.params
     }
 
     /// Integrates to `t_end` (>= current time) with the configured method, stopping at the
@@ -193,16 +194,16 @@ impl Simulation {
         if !t_end.is_finite() || t_end < self.state.time {
             return Err(Error::Integration { time: self.state.time, cause: format!("cannot advance to t = {t_end}") });
         }
-        if self.model.params.solver.dense_output
+        if self.scene.params.solver.dense_output
             && matches!(self.input, InputStage::Gait(_))
             && matches!(self.integrator, AnyIntegrator::Rosenbrock(_))
         {
             return self.advance_dense(t_end);
         }
         loop {
-            let stop = self.input.next_replan(&self.model).filter(|&t| t <= t_end);
+            let stop = self.input.next_replan(&self.scene).filter(|&t| t <= t_end);
             let to = stop.unwrap_or(t_end);
-            let sys = System::with_budget(&self.model, &self.input, &self.budget);
+            let sys = System::with_budget(&self.scene, &self.input, &self.budget);
             let mut s = self.state;
             self.integrator.as_dyn().advance(&sys, &mut s, to)?;
             self.state = s;
@@ -221,9 +222,9 @@ impl Simulation {
             return Ok(());
         }
         loop {
-            let stop = self.input.next_replan(&self.model);
+            let stop = self.input.next_replan(&self.scene);
             let AnyIntegrator::Rosenbrock(ros) = &mut self.integrator else { unreachable!("checked by advance_to") };
-            let sys = System::with_budget(&self.model, &self.input, &self.budget);
+            let sys = System::with_budget(&self.scene, &self.input, &self.budget);
             let limit = stop.unwrap_or(f64::INFINITY);
             let mut replan_due = false;
             loop {
@@ -246,7 +247,7 @@ impl Simulation {
                     }
                 };
                 let outcome = match (outcome, &mut self.contact_trace, &self.dense) {
-                    (Ok(()), Some(tr), Some(d)) => Self::record_contacts(&self.model, &self.input, tr, &d.step.y1),
+                    (Ok(()), Some(tr), Some(d)) => Self::record_contacts(&self.scene, &self.input, tr, &d.step.y1),
                     (outcome, _, _) => outcome,
                 };
                 if let Err(e) = outcome {
@@ -285,12 +286,12 @@ impl Simulation {
     /// plan is reachable up to the replan after next.
     fn replan_from(&mut self, s: &State) -> Result<()> {
         let InputStage::Gait(g) = &mut self.input else { return Ok(()) };
-        let model = &self.model;
+        let scene = &self.scene;
         let legs = {
             let plan = g.sample(s.time);
-            crate::leg_motion::legs_for_plan(model, &plan.body, &plan.feet, s.time)?
+            crate::leg_motion::legs_for_plan(scene, &plan.body, &plan.feet, s.time)?
         };
-        let d = dynamics::evaluate(model, &s.base, &legs, &Options::OUTPUTS);
+        let d = dynamics::evaluate(&scene.model, &scene.ground, &s.base, &legs, &Options::OUTPUTS);
         let rot = s.base.rot;
         // Only a foot on the ground is measured (a foot in the air is where its plan puts it);
         // with no foot on the ground (a robot in flight) the plan goes on as planned.
@@ -317,8 +318,8 @@ impl Simulation {
                 body_alpha: Vector3::zeros(),
             }
         };
-        g.replan(model, s.time, &measured)?;
-        check_reach(model, g, s.time)
+        g.replan(scene, s.time, &measured)?;
+        check_reach(scene, g, s.time)
     }
 
     /// Prescribed motion and dynamics at the current state.
@@ -327,10 +328,16 @@ impl Simulation {
     }
 
     fn evaluate_with(&self, bookkeeping: bool) -> Result<(Prescribed, DynamicsResult)> {
-        let pres = self.input.evaluate(&self.model, self.state.time)?;
+        let pres = self.input.evaluate(&self.scene, self.state.time)?;
         // The outputs see the law as the integrator does (resting feet on the sliding branch).
-        let branches = if self.model.params.solver.slides() { Branches::Resting } else { Branches::Natural };
-        let d = dynamics::evaluate(&self.model, &self.state.base, &pres.legs, &Options { branches, bookkeeping });
+        let (scene, feet) = (&self.scene, self.scene.trajectory_feet);
+        let d = dynamics::evaluate(
+            &scene.model,
+            &scene.ground,
+            &self.state.base,
+            &pres.legs,
+            &Options { feet, bookkeeping },
+        );
         Ok((pres, d))
     }
 
@@ -361,8 +368,7 @@ impl Simulation {
     /// Replaces parameters that may change during a run (contact law, gravity). The caller
     /// guarantees that only such parameters differ; everything is validated again.
     pub fn retune(&mut self, params: &Params) -> Result<()> {
-        let model = Model::new(params)?;
-        self.model = model;
+        self.scene = self.scene.retuned(params)?;
         // A step taken beyond the current time used the old parameters: continue from now.
         self.dense = None;
         Ok(())
@@ -373,9 +379,9 @@ impl Simulation {
 /// height, roll and pitch so that the ground forces carry the weight with no net moment about
 /// the centre of mass (zero velocities, the prescribed joint pose at rest). Damped Newton on
 /// three unknowns with a finite-difference Jacobian.
-pub fn settle(model: &Model, pres: &Prescribed, planned: &BaseState) -> Result<BaseState> {
-    let k = model.params.contact.k;
-    if k <= 0.0 || model.params.gravity == 0.0 {
+pub fn settle(scene: &Scene, pres: &Prescribed, planned: &BaseState) -> Result<BaseState> {
+    let (model, ground) = (&scene.model, &scene.ground);
+    if ground.coefficients().k <= 0.0 || model.g == 0.0 {
         return Ok(*planned);
     }
     let e0 = crate::orientation::EulerZyx::from_quaternion(&planned.rot);
@@ -387,7 +393,7 @@ pub fn settle(model: &Model, pres: &Prescribed, planned: &BaseState) -> Result<B
         twist: Motion::default(),
     };
     let residual = |x: &Vector3<f64>| -> Vector3<f64> {
-        let d = dynamics::evaluate(model, &pose(x), &rest, &Options::OUTPUTS);
+        let d = dynamics::evaluate(model, ground, &pose(x), &rest, &Options::OUTPUTS);
         let com = d.bookkeeping.expect("evaluated with the bookkeeping").com;
         let mut fz = 0.0;
         let mut moment = Vector3::zeros();
@@ -395,16 +401,11 @@ pub fn settle(model: &Model, pres: &Prescribed, planned: &BaseState) -> Result<B
             fz += f.contact.force.z;
             moment += (f.point - com).cross(&f.contact.force);
         }
-        let w = model.total_mass * model.params.gravity;
+        let w = model.total_mass * model.g;
         Vector3::new((fz - w) / w, moment.x / w, moment.y / w)
     };
-    let weight = model.total_mass * model.params.gravity;
     // The Newton start: each foot's static sinkage under a third of the weight.
-    let sink = if model.params.contact.law == crate::params::ContactLaw::HuntCrossley {
-        crate::contact::static_penetration(&model.params.contact, weight / 3.0)
-    } else {
-        weight / (3.0 * k)
-    };
+    let sink = ground.settling_sinkage(model.total_mass * model.g);
     let mut x = Vector3::new(planned.pos.z - sink, 0.0, 0.0);
     let mut r = residual(&x);
     for _ in 0..50 {
@@ -447,13 +448,13 @@ pub fn settle(model: &Model, pres: &Prescribed, planned: &BaseState) -> Result<B
 /// 50 ms on), every 5 ms: a target out of reach is a typed error naming the leg, the time and
 /// the parameters the plan comes from, found when the plan is made rather than when the run
 /// gets there.
-fn check_reach(model: &Model, g: &crate::gait::Gait, from: f64) -> Result<()> {
-    let until = g.next_replan(&model.params).map_or(g.end_time(), |t| t + 0.05).max(from);
+fn check_reach(scene: &Scene, g: &crate::gait::Gait, from: f64) -> Result<()> {
+    let until = g.next_replan(&scene.params).map_or(g.end_time(), |t| t + 0.05).max(from);
     let n = ((until - from) / 5e-3).ceil().max(1.0) as usize;
     for k in 0..=n {
         let t = from + (until - from) * k as f64 / n as f64;
         let plan = g.sample(t);
-        crate::leg_motion::legs_for_plan(model, &plan.body, &plan.feet, t)?;
+        crate::leg_motion::legs_for_plan(scene, &plan.body, &plan.feet, t)?;
     }
     Ok(())
 }

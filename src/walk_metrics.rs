@@ -5,8 +5,8 @@
 //! The figures come from the simulation's outputs and its [`ContactTrace`]; nothing here feeds
 //! back into the trajectory. Tests, the `walk_report` example and the tables of docs/model.md use it.
 
-use crate::contact::ContactMode;
 use crate::error::Result;
+use crate::ground::Branch;
 use crate::outputs;
 use crate::params::Params;
 use crate::simulation::{ContactSwitch, Simulation};
@@ -202,8 +202,8 @@ pub fn energy_balance(params: &Params, stop: f64, dt: f64) -> Result<EnergyBalan
     Ok(b)
 }
 
-fn on_ground(m: ContactMode) -> bool {
-    m == ContactMode::Pressing
+fn on_ground(m: Branch) -> bool {
+    m == Branch::Pressing
 }
 
 /// Groups each foot's switches into events: a cluster ends where the next switch is more than
@@ -330,7 +330,7 @@ mod tests {
     use super::*;
     use nalgebra::Vector3;
 
-    fn sw(time: f64, leg: usize, from: ContactMode, to: ContactMode) -> ContactSwitch {
+    fn sw(time: f64, leg: usize, from: Branch, to: Branch) -> ContactSwitch {
         ContactSwitch { time, leg, from, to, point: Vector3::zeros(), vel: Vector3::zeros() }
     }
 
@@ -338,7 +338,7 @@ mod tests {
     /// free within the gap) and a micro-bounce train on another leg are told apart.
     #[test]
     fn switches_cluster_into_liftoffs_touchdowns_and_bounces() {
-        use ContactMode::*;
+        use Branch::*;
         let s = [
             sw(0.800, 2, Pressing, Clamped),
             sw(0.802, 2, Clamped, Free),

@@ -6,7 +6,7 @@
 
 mod common;
 
-use triwheel::contact::{ContactForce, ground_force};
+use triwheel::ground::{ContactForce, Ground};
 use triwheel::params::{ContactLaw, ContactParams, Params};
 use triwheel::simulation::Simulation;
 
@@ -27,7 +27,7 @@ fn the_like_for_like_hunt_crossley_ground_matches_sinkage_and_damping_at_the_sta
     let load = Params::default().mean_foot_load();
     assert!((load - 16.68).abs() < 0.01, "the default robot's mean foot load: {load} N");
     let fz = |c: &ContactParams, z: f64, w: f64| {
-        ground_force(c, &nalgebra::Vector3::new(0.0, 0.0, z), &nalgebra::Vector3::new(0.0, 0.0, w)).force.z
+        Ground::new(c).force(&nalgebra::Vector3::new(0.0, 0.0, z), &nalgebra::Vector3::new(0.0, 0.0, w), None).force.z
     };
     for (k, c1, n) in [(1e5, 800.0, 1.5), (1e4, 261.0, 1.5), (1e8, 26000.0, 1.5), (3e6, 4500.0, 2.0), (2e5, 100.0, 1.0)]
     {
@@ -113,8 +113,11 @@ fn hunt_crossley_restitution_matches_its_phase_plane_integral() {
 
         // The impact: height z (< 0 pressing), vertical speed w, force from the FMU's law.
         let force = |z: f64, w: f64| -> f64 {
-            let f: ContactForce =
-                ground_force(&p.contact, &nalgebra::Vector3::new(0.0, 0.0, z), &nalgebra::Vector3::new(0.0, 0.0, w));
+            let f: ContactForce = Ground::new(&p.contact).force(
+                &nalgebra::Vector3::new(0.0, 0.0, z),
+                &nalgebra::Vector3::new(0.0, 0.0, w),
+                None,
+            );
             f.force.z
         };
         let acc = |z: f64, w: f64| if z <= 0.0 { force(z, w) / mass } else { 0.0 };
@@ -194,7 +197,7 @@ fn contact_jacobian_carries_the_bound_and_hunt_crossley() {
     {
         let mut sim = Simulation::new(&p).unwrap();
         sim.advance_to(0.5).unwrap();
-        let sys = System::new(&sim.model, &sim.input);
+        let sys = System::new(&sim.scene, &sim.input);
         let (_, d0) = sys.rate(&sim.state).unwrap();
         for f in &d0.feet {
             assert!(f.contact.active && !f.contact.clamped, "{label}: expected three pressing feet at 0.5 s");
@@ -202,7 +205,7 @@ fn contact_jacobian_carries_the_bound_and_hunt_crossley() {
                 (f.contact.force.x.hypot(f.contact.force.y), (p.contact.c1 * f.vel.x).hypot(p.contact.c2 * f.vel.y));
             assert_eq!(cv > ft * (1.0 + 1e-12), binds, "{label}: the bound binds: {binds} ({ft} N of {cv} N)");
         }
-        let jac = ContactJacobian::new(&sim.model, &sim.state, &d0.feet, &d0.composite).matrix12();
+        let jac = ContactJacobian::new(&sim.scene.ground, &sim.state, &d0.feet, &d0.composite).matrix12();
         let fd = common::rhs_jacobian_by_differences(&sys, &sim.state, 1e-9, 1e-7);
         common::assert_twist_rate_blocks_match(label, &jac, &fd, 2e-2);
     }

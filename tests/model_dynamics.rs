@@ -438,10 +438,10 @@ fn contact_jacobian_matches_finite_differences_in_stance() {
     let p = Params::default();
     let mut sim = Simulation::new(&p).unwrap();
     sim.advance_to(0.5).unwrap();
-    let sys = System::new(&sim.model, &sim.input);
+    let sys = System::new(&sim.scene, &sim.input);
     let (_, d0) = sys.rate(&sim.state).unwrap();
     assert!(d0.feet.iter().all(|f| f.contact.active && !f.contact.clamped), "expected three pressing feet at 0.5 s");
-    let jac = ContactJacobian::new(&sim.model, &sim.state, &d0.feet, &d0.composite).matrix12();
+    let jac = ContactJacobian::new(&sim.scene.ground, &sim.state, &d0.feet, &d0.composite).matrix12();
     let fd = common::rhs_jacobian_by_differences(&sys, &sim.state, 1e-8, 1e-6);
     common::assert_twist_rate_blocks_match("stance", &jac, &fd, 2e-2);
     // The kinematic rows are exact.
@@ -450,7 +450,7 @@ fn contact_jacobian_matches_finite_differences_in_stance() {
     assert!(rel < 1e-6, "kinematic rows: relative difference {rel:.2e}");
 
     // The blockwise product the secant df/dt uses equals the full matrix's, bit for bit.
-    let blocks = ContactJacobian::new(&sim.model, &sim.state, &d0.feet, &d0.composite);
+    let blocks = ContactJacobian::new(&sim.scene.ground, &sim.state, &d0.feet, &d0.composite);
     let v = nalgebra::SVector::<f64, 12>::from_fn(|i, _| (i as f64 * 0.37).sin() * 10f64.powi(i as i32 % 4 - 2));
     let (a, b) = (blocks.apply(&v), jac * v);
     for i in 0..12 {
@@ -471,8 +471,8 @@ fn same_gait_plan_ignores_only_the_clamp_and_the_solver() {
     assert!(p.same_gait_plan(&q));
     // and the plans are indeed the same, to the bit.
     let (a, b) = (
-        triwheel::gait::OpenLoop::until(&triwheel::model::Model::new(&p).unwrap(), 4.7).unwrap(),
-        triwheel::gait::OpenLoop::until(&triwheel::model::Model::new(&q).unwrap(), 4.7).unwrap(),
+        triwheel::gait::OpenLoop::until(&triwheel::scene::Scene::new(&p).unwrap(), 4.7).unwrap(),
+        triwheel::gait::OpenLoop::until(&triwheel::scene::Scene::new(&q).unwrap(), 4.7).unwrap(),
     );
     for k in 0..=470 {
         let t = k as f64 * 0.01;
@@ -506,8 +506,8 @@ fn same_gait_plan_ignores_only_the_clamp_and_the_solver() {
 /// [`grazing`], every 0.25 ms, checked wherever a wheel rests.
 #[test]
 fn a_sliding_wheel_gets_the_vertical_acceleration_of_its_hold() {
-    use triwheel::contact::ContactMode;
     use triwheel::dynamics::{self, SLIDING_HOLD_TIME};
+    use triwheel::ground::{Branch, Feet};
     use triwheel::state::StateRate;
     let mut p = grazing();
     p.solver.sliding = true;
@@ -517,8 +517,8 @@ fn a_sliding_wheel_gets_the_vertical_acceleration_of_its_hold() {
         let t = k as f64 * 2.5e-4;
         sim.advance_to(t).unwrap();
         let (_, d) = sim.evaluate().unwrap();
-        let modes = d.feet.map(|f| f.contact.mode());
-        let Some(i) = modes.iter().position(|m| *m == ContactMode::Sliding) else { continue };
+        let modes = d.feet.map(|f| f.contact.branch());
+        let Some(i) = modes.iter().position(|m| *m == Branch::Sliding) else { continue };
         let f = &d.feet[i];
         let lambda = f.contact.sliding.unwrap();
         assert!(
@@ -539,9 +539,9 @@ fn a_sliding_wheel_gets_the_vertical_acceleration_of_its_hold() {
         let dt = 1e-6;
         let vz = |sign: f64| {
             let y = s.retract(&rate.scaled(sign * dt), sign * dt);
-            let pr = sim.input.evaluate(&sim.model, y.time).unwrap();
-            let held = dynamics::Options { branches: dynamics::Branches::Held(modes), ..dynamics::Options::RATES };
-            dynamics::evaluate(&sim.model, &y.base, &pr.legs, &held).feet[i].vel.z
+            let pr = sim.input.evaluate(&sim.scene, y.time).unwrap();
+            let held = dynamics::Options { feet: Feet::Held(modes), ..dynamics::Options::RATES };
+            dynamics::evaluate(&sim.scene.model, &sim.scene.ground, &y.base, &pr.legs, &held).feet[i].vel.z
         };
         let fd = (vz(1.0) - vz(-1.0)) / (2.0 * dt);
         assert!(

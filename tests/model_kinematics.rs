@@ -83,8 +83,8 @@ fn joint_rates_match_finite_differences_of_the_prescribed_angles() {
     for k in 1..460 {
         let t = k as f64 * 0.01 + 0.0033;
         sim.advance_to(t).unwrap();
-        let m = sim.input.evaluate(&sim.model, t).unwrap();
-        let near = [-2.0, -1.0, 1.0, 2.0].map(|n| sim.input.evaluate(&sim.model, t + n * h).unwrap());
+        let m = sim.input.evaluate(&sim.scene, t).unwrap();
+        let near = [-2.0, -1.0, 1.0, 2.0].map(|n| sim.input.evaluate(&sim.scene, t + n * h).unwrap());
         for i in 0..3 {
             for j in 0..3 {
                 let fd_v = d4(near.each_ref().map(|x| x.legs[i].angles()[j]));
@@ -103,11 +103,11 @@ fn joint_rates_match_finite_differences_of_the_prescribed_angles() {
 #[test]
 fn joint_angles_are_continuous_over_the_cycle() {
     let mut sim = Simulation::new(&Params::default()).unwrap();
-    let mut prev = sim.input.evaluate(&sim.model, 0.0).unwrap();
+    let mut prev = sim.input.evaluate(&sim.scene, 0.0).unwrap();
     for k in 1..=4600 {
         let t = k as f64 * 1e-3;
         sim.advance_to(t).unwrap();
-        let m = sim.input.evaluate(&sim.model, t).unwrap();
+        let m = sim.input.evaluate(&sim.scene, t).unwrap();
         for i in 0..3 {
             for j in 0..3 {
                 let jump = (m.legs[i].angles()[j] - prev.legs[i].angles()[j]).abs();

@@ -2,7 +2,7 @@
 //! issue 13 measured from the outputs and the integrator's switch log (the 20-cycle walk runs
 //! with the others, in about 3 s: `cargo test --release --test walk_metrics`).
 
-use triwheel::contact::ContactMode;
+use triwheel::ground::Branch;
 use triwheel::{Params, outputs, walk_metrics};
 
 /// The switch log and the outputs are computed apart (step ends against interpolated output
@@ -39,10 +39,10 @@ fn the_contact_log_agrees_with_the_contact_outputs() {
             if mine.iter().any(|s| (s.time - t).abs() < 2e-3) {
                 continue;
             }
-            let mode = mine.iter().rev().find(|s| s.time <= *t).map_or(ContactMode::Pressing, |s| s.to);
+            let mode = mine.iter().rev().find(|s| s.time <= *t).map_or(Branch::Pressing, |s| s.to);
             assert_eq!(
                 active[leg - 1] > 0.5,
-                mode != ContactMode::Free,
+                mode != Branch::Free,
                 "leg {leg} at t = {t}: output active = {}, log {:?}",
                 active[leg - 1],
                 mode

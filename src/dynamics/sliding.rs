@@ -1,9 +1,9 @@
-//! The sliding branch of the contact law ([`ContactMode::Sliding`]) and the feet resting on the
+//! The sliding branch of the contact law ([`Branch::Sliding`]) and the feet resting on the
 //! ground: mixtures of a few sweeps with the rim heights' acceleration, solved for the shares
 //! that hold the sliding rim points on the ground.
 
 use super::{BaseState, DynamicsResult, FootResult, sweep};
-use crate::contact::ContactMode;
+use crate::ground::{Branch, Ground};
 use crate::ik::JointMotion;
 use crate::model::Model;
 use nalgebra::Vector3;
@@ -24,7 +24,7 @@ fn height_acc(d: &DynamicsResult, i: usize) -> f64 {
     d.feet[i].height_acc.expect("the sliding branch's sweeps compute the rim heights' acceleration")
 }
 
-/// The sliding branch, with every foot held on `modes` (some on [`ContactMode::Sliding`]).
+/// The sliding branch, with every foot held on `modes` (some on [`Branch::Sliding`]).
 /// Everything is linear in the tangential forces of the sliding feet (joint motion is
 /// prescribed, the platform's acceleration solves a linear system), so the dynamics with a share
 /// lambda_j of foot j's force is the mixture r0 + sum_j lambda_j (r_j - r0) of the evaluation r0
@@ -33,27 +33,28 @@ fn height_acc(d: &DynamicsResult, i: usize) -> f64 {
 /// accelerations on their targets. Only resting feet pay for this.
 pub(super) fn held<const BOOKKEEPING: bool>(
     model: &Model,
+    ground: &Ground,
     base: &BaseState,
     joints: &[JointMotion; 3],
-    modes: &[ContactMode; 3],
+    modes: &[Branch; 3],
 ) -> DynamicsResult {
     // The sliding feet (the first n entries), without a heap allocation per evaluation.
     let (mut slots, mut n) = ([0usize; 3], 0);
-    for i in (0..3).filter(|&i| modes[i] == ContactMode::Sliding) {
+    for i in (0..3).filter(|&i| modes[i] == Branch::Sliding) {
         slots[n] = i;
         n += 1;
     }
     let sliding = &slots[..n];
     let mut free = *modes;
     for &j in sliding {
-        free[j] = ContactMode::Free;
+        free[j] = Branch::Free;
     }
-    let r0 = sweep::lanes::<BOOKKEEPING, true>(model, base, joints, Some(&free));
+    let r0 = sweep::lanes::<BOOKKEEPING, true>(model, ground, base, joints, Some(&free));
     let mut evaluations = [r0; 3];
     for (e, &j) in evaluations.iter_mut().zip(sliding) {
         let mut m = free;
-        m[j] = ContactMode::Sliding;
-        *e = sweep::lanes::<false, true>(model, base, joints, Some(&m));
+        m[j] = Branch::Sliding;
+        *e = sweep::lanes::<false, true>(model, ground, base, joints, Some(&m));
     }
     let full = &evaluations[..n];
     let mut a = nalgebra::Matrix3::<f64>::identity();
@@ -109,7 +110,7 @@ pub fn holds_within_band(f: &FootResult) -> bool {
     f.contact.height.abs() + SLIDING_HOLD_TIME * f.vel.z.abs() / std::f64::consts::E <= RESTING_BAND
 }
 
-/// The law as a trajectory meets it ([`super::Branches::Resting`]), from the natural evaluation
+/// The law as a trajectory meets it ([`crate::ground::Feet::Resting`]), from the natural evaluation
 /// at the same state, which is returned as it is unless a foot rests (ROS34PW2 has it already
 /// when it asks); with the bookkeeping if `natural` has it. Every foot is on its own branch,
 /// except feet resting on the ground, which are on the sliding branch. A foot rests when the
@@ -118,44 +119,46 @@ pub fn holds_within_band(f: &FootResult) -> bool {
 /// the wheel lifts off even without any force) or presses into it (lambda > 1).
 pub fn resting_from(
     model: &Model,
+    ground: &Ground,
     base: &BaseState,
     joints: &[JointMotion; 3],
     natural: DynamicsResult,
 ) -> DynamicsResult {
     if natural.bookkeeping.is_some() {
-        resting::<true>(model, base, joints, natural)
+        resting::<true>(model, ground, base, joints, natural)
     } else {
-        resting::<false>(model, base, joints, natural)
+        resting::<false>(model, ground, base, joints, natural)
     }
 }
 
 /// [`resting_from`] with the bookkeeping decided at compile time.
 pub(super) fn resting<const BOOKKEEPING: bool>(
     model: &Model,
+    ground: &Ground,
     base: &BaseState,
     joints: &[JointMotion; 3],
     natural: DynamicsResult,
 ) -> DynamicsResult {
-    let mut modes = natural.feet.map(|f| f.contact.mode());
+    let mut modes = natural.feet.map(|f| f.contact.branch());
     for (m, f) in modes.iter_mut().zip(&natural.feet) {
         // The band is a matter of kinematics, the same on every branch: only the share needs
         // the sliding evaluation.
         if holds_within_band(f) {
-            *m = ContactMode::Sliding;
+            *m = Branch::Sliding;
         }
     }
     for _ in 0..3 {
-        if !modes.contains(&ContactMode::Sliding) {
+        if !modes.contains(&Branch::Sliding) {
             break;
         }
-        let d = held::<BOOKKEEPING>(model, base, joints, &modes);
+        let d = held::<BOOKKEEPING>(model, ground, base, joints, &modes);
         let mut all = true;
         for i in 0..3 {
             let f = &d.feet[i];
-            if modes[i] == ContactMode::Sliding {
+            if modes[i] == Branch::Sliding {
                 let share_in_range = f.contact.sliding.is_some_and(|l| (0.0..=1.0).contains(&l));
                 if !(share_in_range && holds_within_band(f)) {
-                    modes[i] = natural.feet[i].contact.mode();
+                    modes[i] = natural.feet[i].contact.branch();
                     all = false;
                 }
             }

@@ -11,7 +11,7 @@
 //! branches.
 
 use super::{BaseState, Bookkeeping, DynamicsResult, FootResult};
-use crate::contact::{ContactMode, ground_force_in, lowest_rim_point, stored_energy};
+use crate::ground::{Branch, Ground, lowest_rim_point};
 use crate::ik::JointMotion;
 use crate::lanes::algebra::{LForce, LInertia, LJoint, LMotion, M3, V3, per_leg};
 use crate::lanes::{A4, Cast, L, Lane, Legs, Ln};
@@ -31,14 +31,15 @@ use wide::f64x4;
 #[multiversion::multiversion(targets("x86_64+avx2"))]
 pub(super) fn lanes<const BOOKKEEPING: bool, const HEIGHT_ACC: bool>(
     model: &Model,
+    ground: &Ground,
     base: &BaseState,
     joints: &[JointMotion; 3],
-    modes: Option<&[ContactMode; 3]>,
+    held: Option<&[Branch; 3]>,
 ) -> DynamicsResult {
     if multiversion::target::target_cfg_f!(target_feature = "avx2") {
-        in_lanes::<A4, BOOKKEEPING, HEIGHT_ACC>(model, base, joints, modes)
+        in_lanes::<A4, BOOKKEEPING, HEIGHT_ACC>(model, ground, base, joints, held)
     } else {
-        in_lanes::<f64x4, BOOKKEEPING, HEIGHT_ACC>(model, base, joints, modes)
+        in_lanes::<f64x4, BOOKKEEPING, HEIGHT_ACC>(model, ground, base, joints, held)
     }
 }
 
@@ -46,23 +47,25 @@ pub(super) fn lanes<const BOOKKEEPING: bool, const HEIGHT_ACC: bool>(
 #[inline(always)]
 pub(super) fn in_lanes<R: Lane, const BOOKKEEPING: bool, const HEIGHT_ACC: bool>(
     model: &Model,
+    ground: &Ground,
     base: &BaseState,
     joints: &[JointMotion; 3],
-    modes: Option<&[ContactMode; 3]>,
+    held: Option<&[Branch; 3]>,
 ) -> DynamicsResult {
-    sweep::<L, Ln<R>, BOOKKEEPING, HEIGHT_ACC>(model, &model.lanes.links, base, joints, modes)
+    sweep::<L, Ln<R>, BOOKKEEPING, HEIGHT_ACC>(model, ground, &model.lanes.links, base, joints, held)
 }
 
 /// The `f64` instance: one leg at a time, its constants read from the model's legs.
 #[cfg(test)]
 pub(super) fn leg_by_leg<const BOOKKEEPING: bool, const HEIGHT_ACC: bool>(
     model: &Model,
+    ground: &Ground,
     base: &BaseState,
     joints: &[JointMotion; 3],
-    modes: Option<&[ContactMode; 3]>,
+    held: Option<&[Branch; 3]>,
 ) -> DynamicsResult {
     let links = std::array::from_fn(|p| std::array::from_fn(|j| LinkConsts::of(&model.legs[p..p + 1], j)));
-    sweep::<f64, f64, BOOKKEEPING, HEIGHT_ACC>(model, &links, base, joints, modes)
+    sweep::<f64, f64, BOOKKEEPING, HEIGHT_ACC>(model, ground, &links, base, joints, held)
 }
 
 /// The outputs' bookkeeping as the sweep sums it: kinetic and potential energy, the
@@ -145,10 +148,11 @@ macro_rules! each_pack {
 #[inline(always)]
 fn sweep<S: Cast<T>, T: Legs, const BOOKKEEPING: bool, const HEIGHT_ACC: bool>(
     model: &Model,
+    ground: &Ground,
     links: &T::Packs<[LinkConsts<S>; 3]>,
     base: &BaseState,
     joints: &[JointMotion; 3],
-    modes: Option<&[ContactMode; 3]>,
+    held: Option<&[Branch; 3]>,
 ) -> DynamicsResult {
     let rb = base.rot.to_rotation_matrix().into_inner();
     let v0 = base.twist;
@@ -255,14 +259,14 @@ fn sweep<S: Cast<T>, T: Legs, const BOOKKEEPING: bool, const HEIGHT_ACC: bool>(
             let leg = &model.legs[i];
             let centre = pos + rot * leg.wheel_centre;
             let axis = rot * leg.wheel_axis;
-            let point = lowest_rim_point(&centre, &axis, model.params.wheel_radius);
+            let point = lowest_rim_point(&centre, &axis, model.wheel_radius);
             let r_local = rot.transpose() * (point - pos);
             let vel = rot * (tw.v + tw.w.cross(&r_local));
-            let contact = ground_force_in(&model.params.contact, &point, &vel, modes.map(|m| m[i]));
+            let contact = ground.force(&point, &vel, held.map(|m| m[i]));
             if contact.active {
                 let f_local = rot.transpose() * contact.force;
                 wrench[k] = (r_local.cross(&f_local), f_local);
-                contact_energy += stored_energy(&model.params.contact, contact.height);
+                contact_energy += ground.stored_energy(contact.height);
                 power_contact += contact.force.dot(&vel);
             }
             let point_in_base = rb.transpose() * (point - base.pos);
@@ -327,7 +331,7 @@ fn sweep<S: Cast<T>, T: Legs, const BOOKKEEPING: bool, const HEIGHT_ACC: bool>(
                 // less the gravity trick's uniform -g.
                 let up = rot[k].row(2).transpose();
                 let acc = Motion { w: a_fwd[k].w + da[k].w, v: a_fwd[k].v + da[k].v + rot[k].transpose() * g };
-                let r = model.params.wheel_radius;
+                let r = model.wheel_radius;
                 feet[i].height_acc = Some(rim_height_acc(&model.legs[i], r, &twist[k], &acc, &up));
             }
         }

@@ -17,16 +17,17 @@ use crate::test_support::uniform;
 /// dispatched one.
 fn instances<const B: bool, const H: bool>(
     model: &Model,
+    ground: &Ground,
     base: &BaseState,
     joints: &[JointMotion; 3],
-    modes: Option<&[ContactMode; 3]>,
+    modes: Option<&[Branch; 3]>,
     label: &str,
 ) -> DynamicsResult {
-    let d = lanes::<B, H>(model, base, joints, modes);
+    let d = lanes::<B, H>(model, ground, base, joints, modes);
     let others = [
-        ("f64, leg by leg", leg_by_leg::<B, H>(model, base, joints, modes)),
-        ("wide's f64x4 (the baseline)", in_lanes::<f64x4, B, H>(model, base, joints, modes)),
-        ("A4 compiled for the baseline", in_lanes::<A4, B, H>(model, base, joints, modes)),
+        ("f64, leg by leg", leg_by_leg::<B, H>(model, ground, base, joints, modes)),
+        ("wide's f64x4 (the baseline)", in_lanes::<f64x4, B, H>(model, ground, base, joints, modes)),
+        ("A4 compiled for the baseline", in_lanes::<A4, B, H>(model, ground, base, joints, modes)),
     ];
     for (name, e) in others {
         assert_eq!(format!("{d:?}"), format!("{e:?}"), "{label}: {name} differs from the dispatched sweep");
@@ -40,15 +41,16 @@ fn instances<const B: bool, const H: bool>(
 /// agree with each other where they overlap (the switches add work, they change nothing else).
 fn all_instances(
     model: &Model,
+    ground: &Ground,
     base: &BaseState,
     joints: &[JointMotion; 3],
-    modes: Option<&[ContactMode; 3]>,
+    modes: Option<&[Branch; 3]>,
     label: &str,
 ) {
-    let plain = instances::<false, false>(model, base, joints, modes, label);
-    let book = instances::<true, false>(model, base, joints, modes, label);
-    let height = instances::<false, true>(model, base, joints, modes, label);
-    let both = instances::<true, true>(model, base, joints, modes, label);
+    let plain = instances::<false, false>(model, ground, base, joints, modes, label);
+    let book = instances::<true, false>(model, ground, base, joints, modes, label);
+    let height = instances::<false, true>(model, ground, base, joints, modes, label);
+    let both = instances::<true, true>(model, ground, base, joints, modes, label);
     let without_extras = |d: &DynamicsResult| {
         let mut d = *d;
         d.bookkeeping = None;
@@ -74,14 +76,14 @@ fn the_sweeps_instances_agree_to_the_bit() {
     for k in 1..=230 {
         let t = k as f64 * 0.02;
         sim.advance_to(t).unwrap();
-        let pres = sim.input.evaluate(&sim.model, t).unwrap();
+        let pres = sim.input.evaluate(&sim.scene, t).unwrap();
         let mut base = sim.state.base;
         if k % 2 == 0 {
             base.twist.w += Vector3::new(rnd(), rnd(), rnd());
             base.twist.v += Vector3::new(rnd(), rnd(), rnd()) * 0.1;
         }
-        for modes in [None, Some(&[ContactMode::Pressing; 3])] {
-            all_instances(&sim.model, &base, &pres.legs, modes, &format!("t {t}, {modes:?}"));
+        for modes in [None, Some(&[Branch::Pressing; 3])] {
+            all_instances(&sim.scene.model, &sim.scene.ground, &base, &pres.legs, modes, &format!("t {t}, {modes:?}"));
             checked += 1;
         }
     }
@@ -102,7 +104,7 @@ fn the_sweeps_instances_agree_with_legs_that_differ() {
     model.lanes = crate::model::LegLanes::new(&model.legs);
     assert_eq!(model.lanes.plain, [true, false, false]);
     let mut rnd = uniform(0x9e37_79b9_7f4a_7c15);
-    let all = [ContactMode::Free, ContactMode::Pressing, ContactMode::Clamped];
+    let all = [Branch::Free, Branch::Pressing, Branch::Clamped];
     for n in 0..200 {
         let joints: [JointMotion; 3] = std::array::from_fn(|_| JointMotion {
             q: Some([rnd() * 2.0, rnd() * 2.0, rnd() * 2.0]),
@@ -115,9 +117,16 @@ fn the_sweeps_instances_agree_with_legs_that_differ() {
             rot: nalgebra::UnitQuaternion::from_euler_angles(rnd(), rnd(), rnd() * 6.0),
             twist: Motion { w: Vector3::new(rnd(), rnd(), rnd()), v: Vector3::new(rnd(), rnd(), rnd()) },
         };
-        let modes: [ContactMode; 3] = std::array::from_fn(|_| all[((rnd() + 0.5) * 2.999) as usize]);
+        let modes: [Branch; 3] = std::array::from_fn(|_| all[((rnd() + 0.5) * 2.999) as usize]);
         for m in [None, Some(&modes)] {
-            all_instances(&model, &base, &joints, m, &format!("random state {n}, {m:?}"));
+            all_instances(
+                &model,
+                &Ground::new(&Params::default().contact),
+                &base,
+                &joints,
+                m,
+                &format!("random state {n}, {m:?}"),
+            );
         }
     }
 }

@@ -400,10 +400,10 @@ mod tests {
     #[test]
     fn input_start_values_are_the_planned_gaits_pose_at_t0() {
         let mut p = Params::default();
-        let gait = crate::gait::Gait::new(&Model::new(&p).unwrap()).unwrap();
+        let gait = crate::gait::Gait::new(&crate::scene::Scene::new(&p).unwrap()).unwrap();
         let mut want = default_pose_targets(&gait).to_vec();
         p.input.source = InputSource::JointAngles;
-        let stage = InputStage::new(&Model::new(&p).unwrap(), 0.0).unwrap();
+        let stage = InputStage::new(&crate::scene::Scene::new(&p).unwrap(), 0.0).unwrap();
         want.extend_from_slice(&stage.filter().unwrap().u);
         let got = default_input_start();
         assert_eq!(

@@ -7,8 +7,9 @@ use super::paths::{Path, path_from_velocity};
 use super::{BodyMotion, PointMotion, SwingWindow};
 use crate::dynamics::{self, BaseState};
 use crate::error::Result;
-use crate::model::Model;
+use crate::ground::Feet;
 use crate::orientation::EulerZyx;
+use crate::scene::Scene;
 use crate::spatial::Motion;
 use nalgebra::{UnitQuaternion, Vector3};
 
@@ -50,8 +51,7 @@ pub(super) struct BalanceCorrection {
 /// line's normal so that the moment about the stance line that the planned motion, legs
 /// included, asks of the ground vanishes at every grid node.
 pub(super) struct SwingBody<'a> {
-    pub(super) model: &'a Model,
-    pub(super) free: &'a Model,
+    pub(super) scene: &'a Scene,
     pub(super) w: SwingWindow,
     /// The feet's planned paths (the stance feet roll, the swing foot swings).
     pub(super) feet: [Path; 3],
@@ -79,36 +79,30 @@ impl SwingBody<'_> {
 
     /// The moment about the stance line (along `along`) of the ground wrench the planned motion
     /// needs, and, with `com_height`, the centre-of-mass height above the ground (the sweep's
-    /// bookkeeping, a fifth of its cost; NaN without).
-    fn line_moment(&self, t: f64, body: &PointMotion, com_height: bool) -> Result<(f64, f64)> {
+    /// bookkeeping, a fifth of its cost; None without).
+    fn line_moment(&self, t: f64, body: &PointMotion, com_height: bool) -> Result<(f64, Option<f64>)> {
         let feet = self.feet_at(t);
         let bm = BodyMotion { origin: *body, ..Default::default() };
         // The three legs' closed forms in lanes: the same bits as leg by leg, at half the cost.
-        let legs = crate::leg_motion::legs_motion(self.model, &bm, &feet, self.model.params.gait.knee, t, true)?;
+        let legs = crate::leg_motion::legs_motion(&self.scene.model, &bm, &feet, self.scene.params.gait.knee, t, true)?;
         let base = BaseState {
             pos: body.pos,
             rot: UnitQuaternion::identity(),
             twist: Motion { w: Vector3::zeros(), v: body.vel },
         };
-        // With the feet far above the ground the platform's acceleration is the free one; the
+        // With every foot off the ground the platform's acceleration is the free one; the
         // ground must supply I_c (a_planned - a_free) (level platform: body axes are world axes).
-        // The rates-only sweep gives the same bits of the acceleration and composite inertia.
-        let options = if com_height {
-            dynamics::Options::OUTPUTS
-        } else {
-            dynamics::Options {
-                branches: dynamics::Branches::Held([crate::contact::ContactMode::Free; 3]),
-                ..dynamics::Options::RATES
-            }
-        };
-        let d = dynamics::evaluate(self.free, &base, &legs, &options);
+        // Without the bookkeeping the sweep gives the same bits of the acceleration and
+        // composite inertia.
+        let options = dynamics::Options { bookkeeping: com_height, feet: Feet::AIRBORNE };
+        let d = dynamics::evaluate(&self.scene.model, &self.scene.ground, &base, &legs, &options);
         let wrench = d.composite.apply(&Motion { w: -d.base_acc.w, v: body.acc - d.base_acc.v });
         let leg = self.w.leg - 1;
         let stance: Vec<Vector3<f64>> = (0..3).filter(|&i| i != leg).map(|i| feet[i].pos).collect();
         let along = (stance[1] - stance[0]).normalize();
         let about_line = wrench.n + (body.pos - stance[0]).cross(&wrench.f);
-        let ground = self.model.params.contact.ground_height;
-        Ok((along.dot(&about_line), d.bookkeeping.map_or(f64::NAN, |b| b.com.z) - ground))
+        let ground = self.scene.ground.height();
+        Ok((along.dot(&about_line), d.bookkeeping.map(|b| b.com.z - ground)))
     }
 
     /// Grid nodes (time, motion) of the balanced path, corrected from `warm` (the correction
@@ -119,8 +113,8 @@ impl SwingBody<'_> {
         let (t0, t1) = (self.w.start, self.w.end);
         let dt = (t1 - t0) / n as f64;
         let times: Vec<f64> = (0..=n).map(|k| t0 + dt * k as f64).collect();
-        let mass = self.model.total_mass;
-        let g = self.model.params.gravity;
+        let mass = self.scene.model.total_mass;
+        let g = self.scene.params.gravity;
         // sigma = along . (z x normal): the sign of the moment of a push along the normal.
         let leg = self.w.leg - 1;
         let stance: Vec<Vector3<f64>> = (0..3).filter(|&i| i != leg).map(|i| self.feet[i].eval(t0).pos).collect();
@@ -148,13 +142,15 @@ impl SwingBody<'_> {
             // The mean centre-of-mass height sets the pendulum's rate; the corrections move the
             // body sideways only, so it is taken once, in the first pass over the grid.
             let first = warm.height.is_none();
-            let mut h = 0.0;
+            let mut mean = 0.0;
             for k in 0..=n {
                 let (mk, hk) = self.line_moment(times[k], &motion(k, &warm.ds, &warm.dsa), first)?;
                 m[k] = mk;
-                h += hk / (n + 1) as f64;
+                if let Some(hk) = hk {
+                    mean += hk / (n + 1) as f64;
+                }
             }
-            let h = *warm.height.get_or_insert(h);
+            let h = *warm.height.get_or_insert(mean);
             let largest = m.iter().fold(0.0f64, |a, b| a.max(b.abs()));
             // sigma m (h s'' - g s) = -M on the inner nodes, s = 0 at both ends (tridiagonal).
             let w2 = g / h.max(1e-3);
@@ -191,12 +187,12 @@ impl SwingBody<'_> {
 
 /// Centre of mass of the whole robot with a level platform at `body` and the wheel centres
 /// over the planned contact points `feet` (closed-form IK, then the paper's DH chain).
-pub(super) fn planned_com(model: &Model, body: &Vector3<f64>, feet: &[Vector3<f64>; 3]) -> Result<Vector3<f64>> {
-    let p = &model.params;
+pub(super) fn planned_com(scene: &Scene, body: &Vector3<f64>, feet: &[Vector3<f64>; 3]) -> Result<Vector3<f64>> {
+    let p = &scene.params;
     let a_pl = crate::dh::platform_matrix(body, &EulerZyx::default());
     let mut sum = p.platform.mass * (body + Vector3::from(p.platform.com));
     for i in 0..3 {
-        let leg = &model.legs[i];
+        let leg = &scene.model.legs[i];
         let target = feet[i] + Vector3::new(0.0, 0.0, p.wheel_radius) - body - leg.mount;
         let q = crate::ik::solve_position(leg, i + 1, &target, p.gait.knee, 0.0)?;
         let mut frame = a_pl * crate::dh::mount_matrix(&p.leg[i]);
@@ -207,5 +203,5 @@ pub(super) fn planned_com(model: &Model, body: &Vector3<f64>, feet: &[Vector3<f6
             sum += link.body.mass * c.xyz();
         }
     }
-    Ok(sum / model.total_mass)
+    Ok(sum / scene.model.total_mass)
 }

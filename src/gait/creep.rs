@@ -7,7 +7,8 @@ use super::paths::Path;
 use super::{BodyMotion, PointMotion};
 use crate::dynamics::{self, BaseState};
 use crate::error::Result;
-use crate::model::Model;
+use crate::ground::Feet;
+use crate::scene::Scene;
 use crate::spatial::Motion;
 use nalgebra::{UnitQuaternion, Vector3};
 
@@ -19,8 +20,7 @@ use nalgebra::{UnitQuaternion, Vector3};
 /// speed that gives its share of the horizontal ground force and yaw moment the planned
 /// motion needs (inverse dynamics of the plan, shares by weighted least norm).
 pub(super) struct CreepField<'a> {
-    pub(super) model: &'a Model,
-    pub(super) free: &'a Model,
+    pub(super) scene: &'a Scene,
     pub(super) body: &'a Path,
     pub(super) feet: &'a [Path; 3],
     /// Share weight of each foot at a time (0: carries no horizontal force).
@@ -54,11 +54,11 @@ impl CreepField<'_> {
     /// weighted least norm (`weights`), vertical from the force and the two horizontal moments
     /// (determinate on three feet, least squares on two).
     fn shares_at(&self, t: f64) -> Result<Shares> {
-        let p = &self.model.params;
+        let p = &self.scene.params;
         let body = self.body.eval(t);
         let feet: [PointMotion; 3] = std::array::from_fn(|i| self.feet[i].eval(t));
         let bm = BodyMotion { origin: body, ..Default::default() };
-        let legs = crate::leg_motion::legs_motion(self.model, &bm, &feet, p.gait.knee, t, true)?;
+        let legs = crate::leg_motion::legs_motion(&self.scene.model, &bm, &feet, p.gait.knee, t, true)?;
         let base = BaseState {
             pos: body.pos,
             rot: UnitQuaternion::identity(),
@@ -67,11 +67,8 @@ impl CreepField<'_> {
         // Only the platform's acceleration and composite inertia are read: the rates-only
         // sweep (the same bits as the full one; not an integrator evaluation, so outside the
         // step's evaluation budget).
-        let free = dynamics::Options {
-            branches: dynamics::Branches::Held([crate::contact::ContactMode::Free; 3]),
-            ..dynamics::Options::RATES
-        };
-        let d = dynamics::evaluate(self.free, &base, &legs, &free);
+        let airborne = dynamics::Options { feet: Feet::AIRBORNE, ..dynamics::Options::RATES };
+        let d = dynamics::evaluate(&self.scene.model, &self.scene.ground, &base, &legs, &airborne);
         let wrench = d.composite.apply(&Motion { w: -d.base_acc.w, v: body.acc - d.base_acc.v });
         let w = (self.weights)(t);
         // F_i = w_i (l + mu J r_i), J r = z x r; sum F_i = F, sum (r_i x F_i).z = M.
@@ -124,7 +121,7 @@ impl CreepField<'_> {
     /// Horizontal sliding velocity of each foot's rim at t that gives the foot its share
     /// under F = -C v.
     pub(super) fn at(&self, t: f64) -> Result<[Vector3<f64>; 3]> {
-        let c = &self.model.params.contact;
+        let c = self.scene.ground.coefficients();
         let (fh, _) = self.shares(t)?;
         Ok(std::array::from_fn(|i| {
             let vx = if c.c1 > 0.0 { -fh[i].x / c.c1 } else { 0.0 };

@@ -46,8 +46,8 @@ pub use paths::{Hermite, Path};
 pub use schedule::{Replan, SwingWindow, check_schedule, swing_window};
 
 use crate::error::Result;
-use crate::model::Model;
 use crate::params::Params;
+use crate::scene::Scene;
 use nalgebra::Vector3;
 use paths::HERMITE_F64S;
 use schedule::{REPLANS_PER_SWING, initial_stance, replan_kind, replan_time, swings};
@@ -169,18 +169,18 @@ pub struct OpenLoop {
 }
 
 impl OpenLoop {
-    pub fn new(model: &Model) -> Result<Self> {
-        Self::until(model, f64::INFINITY)
+    pub fn new(scene: &Scene) -> Result<Self> {
+        Self::until(scene, f64::INFINITY)
     }
     /// The plans made up to time `horizon`.
-    pub fn until(model: &Model, horizon: f64) -> Result<Self> {
-        let mut g = Gait::new(model)?;
+    pub fn until(scene: &Scene, horizon: f64) -> Result<Self> {
+        let mut g = Gait::new(scene)?;
         let mut snapshots = vec![g.clone()];
-        while let Some(t) = g.next_replan(&model.params).filter(|&t| t <= horizon) {
+        while let Some(t) = g.next_replan(&scene.params).filter(|&t| t <= horizon) {
             let s = g.sample(t);
             let b = s.body.origin;
             g.replan(
-                model,
+                scene,
                 t,
                 &Measured {
                     feet: s.feet.map(|f| f.pos),
@@ -212,9 +212,9 @@ fn centroid(f: &[Vector3<f64>; 3]) -> Vector3<f64> {
 impl Gait {
     /// The initial plan (robot at rest in its initial stance), replanned from then on by
     /// [`replan`](Self::replan). Cost and size do not grow with `gait.cycles`.
-    pub fn new(model: &Model) -> Result<Gait> {
-        let mut gait = Self::unplanned(model)?;
-        let (body, feet) = initial_stance(&model.params);
+    pub fn new(scene: &Scene) -> Result<Gait> {
+        let mut gait = Self::unplanned(scene)?;
+        let (body, feet) = initial_stance(&scene.params);
         let rest = PointMotion::rest(body);
         let measured = Measured {
             feet,
@@ -225,7 +225,7 @@ impl Gait {
             body_tilt: Vector3::zeros(),
             body_alpha: Vector3::zeros(),
         };
-        gait.plan = gait.shift_plan(model, 0, 0.0, rest, feet.map(PointMotion::rest), &measured)?;
+        gait.plan = gait.shift_plan(scene, 0, 0.0, rest, feet.map(PointMotion::rest), &measured)?;
         gait.prev = None;
         gait.next = 1;
         Ok(gait)
@@ -235,9 +235,9 @@ impl Gait {
     /// stance instead of the initial plan: what a saved plan is put into
     /// ([`restore_f64s`](Self::restore_f64s)) when an FMU state is restored, without planning
     /// the walk first (6 ms, as long as restoring everything else).
-    pub fn unplanned(model: &Model) -> Result<Gait> {
-        check_schedule(&model.params)?;
-        let (body, feet) = initial_stance(&model.params);
+    pub fn unplanned(scene: &Scene) -> Result<Gait> {
+        check_schedule(&scene.params)?;
+        let (body, feet) = initial_stance(&scene.params);
         let t_end = 1.0;
         let idle = Plan {
             t0: 0.0,
@@ -245,7 +245,7 @@ impl Gait {
             feet: feet.map(|f| Path::hold(0.0, t_end, f)),
             offsets: [Hermite::new(0.0, 1.0, &PointMotion::default(), &PointMotion::default()); 3],
         };
-        Ok(Gait { plan: idle, prev: None, next: 0, home: feet, schedule: model.params })
+        Ok(Gait { plan: idle, prev: None, next: 0, home: feet, schedule: scene.params })
     }
 
     /// The robot's pose at t = 0 (at rest in the initial stance), which [`Gait::new`]'s plan
@@ -272,13 +272,13 @@ impl Gait {
     }
 
     /// Rebuilds the plan at the scheduled replan time `t` from the measured feet.
-    pub fn replan(&mut self, model: &Model, t: f64, measured: &Measured) -> Result<()> {
+    pub fn replan(&mut self, scene: &Scene, t: f64, measured: &Measured) -> Result<()> {
         let kind = replan_kind(self.next);
         let (body, feet) = self.plan.sample(t);
         let new = match kind {
-            Replan::Shift(n) => self.shift_plan(model, n, t, body, feet, measured)?,
-            Replan::Liftoff(n) => self.liftoff_plan(model, n, t, body, feet, measured)?,
-            Replan::Landing(n, _) => self.recapture_plan(model, n, t, measured),
+            Replan::Shift(n) => self.shift_plan(scene, n, t, body, feet, measured)?,
+            Replan::Liftoff(n) => self.liftoff_plan(scene, n, t, body, feet, measured)?,
+            Replan::Landing(n, _) => self.recapture_plan(scene, n, t, measured),
         };
         self.prev = Some(std::mem::replace(&mut self.plan, new));
         self.next += 1;

@@ -10,8 +10,8 @@ use super::rolling::{rolled_swing, rolling_knots, swing_foot_path};
 use super::schedule::{LIFTOFF_LEAD, swing_window, swings};
 use super::{Gait, Measured, Plan, PointMotion, SwingWindow, centroid};
 use crate::error::Result;
-use crate::model::Model;
 use crate::params::Params;
+use crate::scene::Scene;
 use nalgebra::Vector3;
 
 /// Deceleration of the body's motion toward the swing side after touchdown, m/s^2.
@@ -63,8 +63,8 @@ impl Gait {
     ///   J phi'' = m g h phi + m g s - m h s'',   J = m h^2 + the platform's own inertia,
     /// and s(tau) = a tau^3 + b tau^4 (C2 from the old plan) is chosen so that phi and phi'
     /// vanish at touchdown, from the measured phi and phi'.
-    pub(super) fn recapture_plan(&self, model: &Model, n: usize, t: f64, measured: &Measured) -> Plan {
-        let p = &model.params;
+    pub(super) fn recapture_plan(&self, scene: &Scene, n: usize, t: f64, measured: &Measured) -> Plan {
+        let p = &scene.params;
         let w = swing_window(p, n);
         let leg = w.leg - 1;
         let (_, feet) = self.plan.sample(t);
@@ -76,7 +76,7 @@ impl Gait {
         }
         let phi = normal.dot(&measured.body_tilt.cross(&Vector3::z()));
         let phid = normal.dot(&measured.body_omega.cross(&Vector3::z()));
-        let (m, g, h) = (model.total_mass, p.gravity, p.gait.body_height);
+        let (m, g, h) = (scene.model.total_mass, p.gravity, p.gait.body_height);
         let j = m * h * h + p.platform.inertia.xx.max(p.platform.inertia.yy);
         // What tips the robot besides gravity (the part of the swing the plan did not foresee),
         // from the measured angular acceleration, assumed to persist.
@@ -161,14 +161,14 @@ impl Gait {
     /// Re-anchors the stance feet at their measured contact points before swing n.
     pub(super) fn liftoff_plan(
         &self,
-        model: &Model,
+        scene: &Scene,
         n: usize,
         t: f64,
         body: PointMotion,
         feet: [PointMotion; 3],
         measured: &Measured,
     ) -> Result<Plan> {
-        let p = &model.params;
+        let p = &scene.params;
         let w = swing_window(p, n);
         let mut plan = self.plan.clone();
         for i in 0..3 {
@@ -191,14 +191,14 @@ impl Gait {
     /// return over the feet's centroid).
     pub(super) fn shift_plan(
         &self,
-        model: &Model,
+        scene: &Scene,
         n: usize,
         t: f64,
         body: PointMotion,
         feet: [PointMotion; 3],
         measured: &Measured,
     ) -> Result<Plan> {
-        let p = &model.params;
+        let p = &scene.params;
         let g = &p.gait;
         let ground = p.contact.ground_height;
         // Anchored where they are, penetration included: the plan's body then stands where the
@@ -212,7 +212,7 @@ impl Gait {
             let plan_body = Path::through(&[(t, body), (end, PointMotion::rest(home))]);
             let mut plan_feet: [Path; 3] = Default::default();
             for i in 0..3 {
-                let mut knots = rolling_knots(model, i, &plan_body, anchored[i], t, end, None)?;
+                let mut knots = rolling_knots(scene, i, &plan_body, anchored[i], t, end, None)?;
                 let last = knots.last().expect("knots").1.pos;
                 knots.push((end + 1.0, PointMotion::rest(last)));
                 plan_feet[i] = Path::through(&knots);
@@ -251,18 +251,13 @@ impl Gait {
         let d_full = normal.dot(&(cen - mid));
         let mut target = cen + (mid - cen) * g.body_shift;
         target.z = body_z;
-        let mut free_params = *p;
-        // Far enough below that no foot touches, within the parameter's range.
-        free_params.contact.ground_height = (ground - 50.0).max(-100.0);
-        let free = Model::new(&free_params)?;
         let omega = (p.gravity.max(1e-9) / g.body_height.max(1e-3)).sqrt();
         let coast = g.load_time + 0.05;
         let end = w.end + coast;
         let first_feet: [Path; 3] =
             std::array::from_fn(|i| if i == leg { swing_foot.clone() } else { Path::hold(t, end, anchored[i]) });
         let mut sb = SwingBody {
-            model,
-            free: &free,
+            scene,
             w,
             feet: first_feet,
             body_mid: target,
@@ -280,7 +275,7 @@ impl Gait {
             let t_mid = 0.5 * (w.start + w.end);
             for _ in 0..4 {
                 let feet_mid = sb.feet_at(t_mid).map(|f| f.pos);
-                let com = planned_com(model, &sb.body_mid, &feet_mid)?;
+                let com = planned_com(scene, &sb.body_mid, &feet_mid)?;
                 sb.body_mid.x += target.x - com.x;
                 sb.body_mid.y += target.y - com.y;
                 sb.omega = (p.gravity.max(1e-9) / (com.z - ground).max(1e-3)).sqrt();
@@ -338,8 +333,7 @@ impl Gait {
             };
             let on_ground = |tt: f64| -> [bool; 3] { std::array::from_fn(|i| i != leg || tt < w.start || tt >= w.end) };
             let creep_field = CreepField {
-                model,
-                free: &free,
+                scene,
                 body: &plan_body,
                 feet: &prev_feet,
                 weights: &weights,
@@ -350,18 +344,18 @@ impl Gait {
             let creep = if round == 0 { None } else { Some(&creep_field) };
             for i in 0..3 {
                 sb.feet[i] = if i == leg {
-                    let knots = rolling_knots(model, i, &plan_body, anchored[i], t, w.start, creep)?;
+                    let knots = rolling_knots(scene, i, &plan_body, anchored[i], t, w.start, creep)?;
                     let lift = knots.last().expect("knots").1;
                     let mut path = Path::through(&knots);
                     // The foothold is moved back by what the rolling adds before touchdown.
                     let aim = to - Vector3::new(roll_td.x, roll_td.y, 0.0);
                     let base = swing_foot_path(p, &w, &PointMotion::rest(lift.pos), aim);
-                    let (rolled, x_td) = rolled_swing(model, i, &plan_body, &base, &w, end + 1.0, &lift)?;
+                    let (rolled, x_td) = rolled_swing(scene, i, &plan_body, &base, &w, end + 1.0, &lift)?;
                     roll_td = x_td;
                     path.pieces.extend(rolled.pieces);
                     path
                 } else {
-                    let mut knots = rolling_knots(model, i, &plan_body, anchored[i], t, end, creep)?;
+                    let mut knots = rolling_knots(scene, i, &plan_body, anchored[i], t, end, creep)?;
                     let last = knots.last().expect("knots").1;
                     knots.push((
                         end + 1.0,

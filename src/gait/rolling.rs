@@ -7,8 +7,8 @@ use super::creep::CreepField;
 use super::paths::{Hermite, Path, path_from_velocity, smooth_step};
 use super::{BodyMotion, PointMotion, SwingWindow};
 use crate::error::Result;
-use crate::model::Model;
 use crate::params::Params;
+use crate::scene::Scene;
 use nalgebra::{Matrix3, Vector3};
 
 /// The push-off ramp at the start of a swing, s.
@@ -100,10 +100,10 @@ const ROLLING_STEP: f64 = 0.01;
 /// in contact is at rest, so the contact point moves with v = r (w x z), w the wheel's (link
 /// 3's) angular velocity. A plan that kept the contact point fixed while the leg's lower link
 /// turns would make the rim slide at that speed (tens of mm per cycle under the viscous law).
-fn rolling_velocity(model: &Model, i: usize, body: &PointMotion, foot: &PointMotion, t: f64) -> Result<Vector3<f64>> {
-    let p = &model.params;
+fn rolling_velocity(scene: &Scene, i: usize, body: &PointMotion, foot: &PointMotion, t: f64) -> Result<Vector3<f64>> {
+    let p = &scene.params;
     let bm = BodyMotion { origin: *body, ..Default::default() };
-    let jm = crate::leg_motion::leg_motion(model, i, &bm, foot, p.gait.knee, t)?;
+    let jm = crate::leg_motion::leg_motion(&scene.model, i, &bm, foot, p.gait.knee, t)?;
     // The plan's platform is level and a mount only translates, so the joint frames' rotations
     // are the DH rows' alone: the translations never enter an angular velocity (the same bits
     // as the rotation blocks of the 4x4 chain A_pl A_i prod A_ij, for a sixth of the work).
@@ -115,14 +115,14 @@ fn rolling_velocity(model: &Model, i: usize, body: &PointMotion, foot: &PointMot
     }
     // Only the turn about the wheel's own axle rolls it: a thin wheel that cambers or turns
     // about the vertical pivots about the rim point it stands on, which stays where it is.
-    let axle = (rot * model.legs[i].wheel_axis).normalize();
+    let axle = (rot * scene.model.legs[i].wheel_axis).normalize();
     Ok(axle.cross(&Vector3::z()) * (p.wheel_radius * w.dot(&axle)))
 }
 
 /// Knots of a stance foot that rolls from `start` (at t0) while the body follows `body`, up
 /// to t1.
 pub(super) fn rolling_knots(
-    model: &Model,
+    scene: &Scene,
     i: usize,
     body: &Path,
     start: Vector3<f64>,
@@ -139,7 +139,7 @@ pub(super) fn rolling_knots(
             None => Vector3::zeros(),
         };
         for _ in 0..2 {
-            v = rolling_velocity(model, i, &body.eval(t), &PointMotion { pos, vel: v, acc: Vector3::zeros() }, t)?
+            v = rolling_velocity(scene, i, &body.eval(t), &PointMotion { pos, vel: v, acc: Vector3::zeros() }, t)?
                 + slide;
         }
         Ok(v)
@@ -153,39 +153,14 @@ pub(super) fn rolling_knots(
         pos.push(pos[k] + (vel[k] + v) * (0.5 * dt));
         vel.push(v);
     }
-    // Penetration d under the planned load F(t): c1 d' + k d = F (the ground's own law, from
-    // the equilibrium at the anchor on), the foot planned that much below its anchor height.
-    // Without it the body sinks and tilts as the load moves between the feet (0.7 mm in a
-    // swing on k = 1e4 ground, which lands the swing foot early).
-    let c = &model.params.contact;
+    // The foot sinks under its planned load as the ground's own law has it, planned that much
+    // below its anchor height ([`crate::ground::Ground::sinking_velocities`]).
     if let Some(cf) = creep
-        && c.k > 0.0
-        && c.c1 > 0.0
+        && scene.ground.sinks()
     {
         let loads: Vec<f64> = (0..=n).map(|k| cf.load(t0 + dt * k as f64).map(|l| l[i])).collect::<Result<_>>()?;
-        if c.law == crate::params::ContactLaw::HuntCrossley {
-            // Hunt–Crossley's damping vanishes with the penetration, so there is no time
-            // constant to follow: the static sinkage (k d^n = F) and its rate.
-            let d: Vec<f64> = loads.iter().map(|&f| crate::contact::static_penetration(c, f)).collect();
-            for k in 0..=n {
-                let (a, b) = (k.saturating_sub(1), (k + 1).min(n));
-                vel[k].z = if b > a { -(d[b] - d[a]) / (dt * (b - a) as f64) } else { 0.0 };
-            }
-        } else {
-            let tau = c.c1 / c.k;
-            let mut d = loads[0] / c.k;
-            let sub = 10;
-            let h = dt / sub as f64;
-            for k in 0..=n {
-                if k > 0 {
-                    for s in 1..=sub {
-                        let f = loads[k - 1] + (loads[k] - loads[k - 1]) * (s as f64 / sub as f64);
-                        // Implicit Euler (the ground's time constant c1 / k can be far below dt).
-                        d = (d + h * f / c.c1) / (1.0 + h / tau);
-                    }
-                }
-                vel[k].z = -(loads[k] - c.k * d) / c.c1;
-            }
+        for (v, z) in vel.iter_mut().zip(scene.ground.sinking_velocities(&loads, dt)) {
+            v.z = z;
         }
     }
     let times: Vec<f64> = (0..=n).map(|k| t0 + dt * k as f64).collect();
@@ -206,7 +181,7 @@ const LIFT_MATCH: f64 = 0.01;
 /// fading in before the touchdown, then on until `end`. Returns the path and the horizontal
 /// displacement the rolling adds by the planned touchdown (the foothold is moved back by it).
 pub(super) fn rolled_swing(
-    model: &Model,
+    scene: &Scene,
     leg: usize,
     body: &Path,
     base: &Path,
@@ -241,7 +216,7 @@ pub(super) fn rolled_swing(
         let mut v = guess;
         for _ in 0..2 {
             let probe = PointMotion { pos: f.pos, vel: f.vel + v * weight(t).0, acc: f.acc };
-            v = rolling_velocity(model, leg, &body.eval(t), &probe, t)?;
+            v = rolling_velocity(scene, leg, &body.eval(t), &probe, t)?;
         }
         guess = v;
         vr.push(v);

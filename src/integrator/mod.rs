@@ -41,12 +41,12 @@ pub use dense::DenseStep;
 pub use explicit::{Dopri5, Rk4};
 pub use rosenbrock::{Rosenbrock, StartCache};
 
-use crate::contact::ContactMode;
-use crate::dynamics::{self, Branches, DynamicsResult, Options};
+use crate::dynamics::{self, DynamicsResult, Options};
 use crate::error::{Error, Result};
+use crate::ground::Feet;
 use crate::input_stage::InputStage;
-use crate::model::Model;
 use crate::params::{Method, SolverParams};
+use crate::scene::Scene;
 use crate::state::{State, StateRate};
 use nalgebra::SVector;
 use std::cell::Cell;
@@ -90,7 +90,7 @@ impl EvaluationBudget {
 
 /// The right-hand side: state -> rate, with the full dynamics result for outputs and Jacobians.
 pub struct System<'a> {
-    pub model: &'a Model,
+    pub scene: &'a Scene,
     pub input: &'a InputStage,
     /// The cap the evaluations count against, if any ([`System::with_budget`]).
     budget: Option<&'a EvaluationBudget>,
@@ -104,48 +104,43 @@ pub struct System<'a> {
 }
 
 impl<'a> System<'a> {
-    pub fn new(model: &'a Model, input: &'a InputStage) -> Self {
-        System { model, input, budget: None, evaluations: std::cell::Cell::new(0), last_input: Cell::new(None) }
+    pub fn new(scene: &'a Scene, input: &'a InputStage) -> Self {
+        System { scene, input, budget: None, evaluations: std::cell::Cell::new(0), last_input: Cell::new(None) }
     }
 
     /// As [`new`](Self::new), every evaluation counted against `budget`.
-    pub fn with_budget(model: &'a Model, input: &'a InputStage, budget: &'a EvaluationBudget) -> Self {
-        System { budget: Some(budget), ..Self::new(model, input) }
+    pub fn with_budget(scene: &'a Scene, input: &'a InputStage, budget: &'a EvaluationBudget) -> Self {
+        System { budget: Some(budget), ..Self::new(scene, input) }
     }
 
     pub fn rate(&self, s: &State) -> Result<(StateRate, DynamicsResult)> {
-        self.rate_in(s, None)
+        self.rate_in(s, Feet::Natural)
     }
 
-    /// As [`rate`](Self::rate), with every foot held on the given branch of the contact law
-    /// (`None`: each on its own).
-    pub fn rate_in(&self, s: &State, modes: Option<&[ContactMode; 3]>) -> Result<(StateRate, DynamicsResult)> {
-        self.rate_with(s, modes, false)
+    /// As [`rate`](Self::rate), with the feet on the given branches of the contact law (the
+    /// integrators hold them on a step's starting branches: [`Feet::Held`]).
+    pub fn rate_in(&self, s: &State, feet: Feet) -> Result<(StateRate, DynamicsResult)> {
+        self.rate_with(s, feet, false)
     }
 
     /// As [`rate`](Self::rate), with the bookkeeping (energies, momenta): the Rosenbrock
     /// methods' energy control reads the kinetic and potential energy at each step's end from it.
     pub fn rate_booked(&self, s: &State) -> Result<(StateRate, DynamicsResult)> {
-        self.rate_with(s, None, true)
+        self.rate_with(s, Feet::Natural, true)
     }
 
     /// The absolute tolerance of the platform's velocities on this system's ground
     /// ([`SolverParams::velocity_atol`]; the damping is read here because it is tunable).
     pub fn velocity_atol(&self, sp: &SolverParams) -> f64 {
-        let c = &self.model.params.contact;
+        let c = self.scene.ground.coefficients();
         sp.velocity_atol(c.c1, c.c2)
     }
 
-    fn rate_with(
-        &self,
-        s: &State,
-        modes: Option<&[ContactMode; 3]>,
-        bookkeeping: bool,
-    ) -> Result<(StateRate, DynamicsResult)> {
+    fn rate_with(&self, s: &State, feet: Feet, bookkeeping: bool) -> Result<(StateRate, DynamicsResult)> {
         self.evaluations.set(self.evaluations.get() + 1);
         let pres = self.prescribed(s.time)?;
-        let branches = modes.map_or(Branches::Natural, |m| Branches::Held(*m));
-        let mut d = dynamics::evaluate(self.model, &s.base, &pres, &Options { branches, bookkeeping });
+        let scene = self.scene;
+        let mut d = dynamics::evaluate(&scene.model, &scene.ground, &s.base, &pres, &Options { feet, bookkeeping });
         // The integrators' evaluations count against the run's [`EvaluationBudget`]: past it
         // the platform acceleration is NaN, a failed evaluation.
         if self.budget.is_some_and(|b| !b.spend()) {
@@ -165,7 +160,7 @@ impl<'a> System<'a> {
         }
         self.evaluations.set(self.evaluations.get() + 1);
         let pres = self.prescribed(s.time)?;
-        Self::state_rate(s, dynamics::resting_from(self.model, &s.base, &pres, natural.1))
+        Self::state_rate(s, dynamics::resting_from(&self.scene.model, &self.scene.ground, &s.base, &pres, natural.1))
     }
 
     /// The prescribed joint motion at t, remembered for the next call at the same time (only the
@@ -174,7 +169,7 @@ impl<'a> System<'a> {
         Ok(match self.last_input.get() {
             Some((at, p)) if at == t => p,
             _ => {
-                let p = self.input.evaluate_rates(self.model, t)?;
+                let p = self.input.evaluate_rates(self.scene, t)?;
                 self.last_input.set(Some((t, p)));
                 p
             }

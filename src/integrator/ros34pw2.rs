@@ -9,6 +9,7 @@ use super::rosenbrock::{Attempt, PreviousStep, Slopes, StepStart, Stepper, energ
 use super::switches::{left_branch, switch_fraction};
 use super::tableaus::ros34pw2::{ALPHA, B, B_EMBEDDED, DENSE, GAMMA, GAMMA_DIAG, GAMMA_SUM};
 use crate::error::{Error, Result};
+use crate::ground::Feet;
 use crate::state::{State, StateRate};
 use nalgebra::{SVector, Vector3};
 
@@ -23,7 +24,7 @@ use nalgebra::{SVector, Vector3};
 pub(super) fn attempt(st: &mut Stepper, s: &State, h: f64, t1: f64) -> Result<Attempt> {
     let (sys, sp) = (st.sys, st.sp);
     let StepStart { f0, tv, jac, feet0: d0_feet, retry } = st.start(s)?;
-    let modes = d0_feet.map(|f| f.contact.mode());
+    let held = Feet::Held(d0_feet.map(|f| f.contact.branch()));
     let lu = RosenbrockMatrix::new(&jac, GAMMA_DIAG * h);
     let singular = || Error::Integration { time: s.time, cause: "singular Rosenbrock matrix".into() };
     let mut k = [SVector::<f64, 12>::zeros(); 4];
@@ -37,7 +38,7 @@ pub(super) fn attempt(st: &mut Stepper, s: &State, h: f64, t1: f64) -> Result<At
                 xi += k[j] * (h * ALPHA[i][j]);
             }
             let alpha: f64 = ALPHA[i].iter().sum();
-            let (fi, _) = sys.rate_in(&s.retract(&StateRate::from_vec12(&xi, 0.0, 0.0), alpha * h), Some(&modes))?;
+            let (fi, _) = sys.rate_in(&s.retract(&StateRate::from_vec12(&xi, 0.0, 0.0), alpha * h), held)?;
             powers[i] = (fi.power_actuators, fi.power_contact);
             local_rate(&fi, &xi)
         };
@@ -73,9 +74,9 @@ pub(super) fn attempt(st: &mut Stepper, s: &State, h: f64, t1: f64) -> Result<At
     // The held branch's rate at the end: the continuous extension ends on it.
     let mut f_held = f_end;
     if switched && e <= 1.0 {
-        let (fh, dh) = sys.rate_in(&new, Some(&modes))?;
+        let (fh, dh) = sys.rate_in(&new, held)?;
         f_held = fh;
-        let theta = switch_fraction(&sys.model.params.contact, &d0_feet, &natural_feet, &dh.feet, h);
+        let theta = switch_fraction(&sys.scene.ground, &d0_feet, &natural_feet, &dh.feet, h);
         let beyond = (f_end.to_vec12() - f_held.to_vec12()) * ((1.0 - theta) * h);
         // Just past the switch: a millionth of the retry's length plus 0.1 ps. A switch
         // closer than solver.min_step is stepped over as it is, rather than failing the run.
@@ -127,8 +128,8 @@ mod tests {
     use super::*;
     use crate::input_stage::InputStage;
     use crate::integrator::{Dopri5, Integrator, StepStats, System};
-    use crate::model::Model;
     use crate::params::{Method, Params, SolverParams};
+    use crate::scene::Scene;
     use std::cell::Cell;
 
     /// The local error of one ROS34PW2 step against Dormand–Prince at rtol 1e-11 on a smooth
@@ -142,9 +143,9 @@ mod tests {
         let mut p = Params::default();
         p.gravity = 0.0;
         p.solver.method = Method::Ros34pw2;
-        let model = Model::new(&p).unwrap();
-        let input = InputStage::new(&model, 0.0).unwrap();
-        let sys = System::new(&model, &input);
+        let scene = Scene::new(&p).unwrap();
+        let input = InputStage::new(&scene, 0.0).unwrap();
+        let sys = System::new(&scene, &input);
         let mut s0 = crate::Simulation::new(&p).unwrap().state;
         // Inside one 10 ms piece of the stance feet's rolling paths (the prescribed motion is
         // smooth there; at a knot its fourth derivative jumps, which the error's h^4 law sees).

@@ -10,6 +10,7 @@ use super::switches::hands_to_triple;
 use super::{Integrator, StepStats, System, adaptive_loop, adaptive_single, ros23, ros34pw2};
 use crate::dynamics::{self, DynamicsResult};
 use crate::error::Result;
+use crate::ground::Feet;
 use crate::params::{Method, SolverParams};
 use crate::state::{State, StateRate};
 use nalgebra::SVector;
@@ -190,7 +191,7 @@ impl<'s> Stepper<'s> {
         if self.sp.method == Method::Ros34pw2 {
             self.prime(s)?;
             let feet = &self.cache.as_ref().expect("primed").feet0;
-            if !hands_to_triple(feet, &self.sys.model.params.contact) {
+            if !hands_to_triple(feet, &self.sys.scene.ground) {
                 return ros34pw2::attempt(self, s, h, t1);
             }
         }
@@ -204,7 +205,10 @@ impl<'s> Stepper<'s> {
         s: &State,
         natural: (StateRate, DynamicsResult),
     ) -> Result<(StateRate, DynamicsResult)> {
-        if self.sp.slides() { self.sys.resting_from(s, natural) } else { Ok(natural) }
+        match self.sys.scene.trajectory_feet {
+            Feet::Resting => self.sys.resting_from(s, natural),
+            Feet::Natural | Feet::Held(_) => Ok(natural),
+        }
     }
 
     /// Makes the cache hold F0 at s.
@@ -263,7 +267,7 @@ impl<'s> Stepper<'s> {
             && let Some(prev) = &c.prev
             && prev.seeds_secant
         {
-            let jac = ContactJacobian::new(sys.model, s, &c.feet0, &c.composite0);
+            let jac = ContactJacobian::new(&sys.scene.ground, s, &c.feet0, &c.composite0);
             c.tv = Some(((f0v - prev.f0) / prev.h - jac.apply(&prev.k2), jac));
         }
         if c.tv.is_none() {
@@ -273,11 +277,12 @@ impl<'s> Stepper<'s> {
             // On the start's branches when a foot slides (the natural law a moment later is
             // the other side of the surface, and its jump over dt would be taken for df/dt).
             let (ft, _) = if c.feet0.iter().any(|f| f.contact.sliding.is_some()) {
-                sys.rate_in(&st, Some(&c.feet0.map(|f| f.contact.mode())))?
+                sys.rate_in(&st, Feet::Held(c.feet0.map(|f| f.contact.branch())))?
             } else {
                 sys.rate(&st)?
             };
-            c.tv = Some(((ft.to_vec12() - f0v) / dt, ContactJacobian::new(sys.model, s, &c.feet0, &c.composite0)));
+            c.tv =
+                Some(((ft.to_vec12() - f0v) / dt, ContactJacobian::new(&sys.scene.ground, s, &c.feet0, &c.composite0)));
         }
         let (tv, jac) = c.tv.expect("set above");
         Ok(StepStart { f0, tv, jac, feet0: c.feet0, retry })

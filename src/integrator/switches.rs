@@ -3,9 +3,8 @@
 //! the step to the triple), and where along a step it crossed (ROS34PW2's retries end there).
 //! Functions of the feet's evaluations alone, so both Rosenbrock methods read them alike.
 
-use crate::contact::{ContactForce, near_clamp, unclamped_normal};
 use crate::dynamics::FootResult;
-use crate::params::ContactParams;
+use crate::ground::{ContactForce, Ground};
 
 /// Whether a foot's contact changed between two evaluations (touchdown, liftoff, the
 /// no-adhesion clamp engaging or releasing).
@@ -24,15 +23,15 @@ pub(super) fn left_branch(a: &ContactForce, natural: &ContactForce, resting: &Co
 /// Whether ROS34PW2 hands a step that starts with these feet to the triple: some foot grazes a
 /// switching surface and none slides (a sliding foot is on its surface by design; ROS34PW2
 /// holds it there).
-pub(super) fn hands_to_triple(feet: &[FootResult; 3], c: &ContactParams) -> bool {
-    !feet.iter().any(|f| f.contact.sliding.is_some()) && feet.iter().any(|f| grazing(f, c))
+pub(super) fn hands_to_triple(feet: &[FootResult; 3], ground: &Ground) -> bool {
+    !feet.iter().any(|f| f.contact.sliding.is_some()) && feet.iter().any(|f| grazing(f, ground))
 }
 
 /// Whether a foot starts a step within [`GRAZING_MARGIN`] of a switching surface (its height,
-/// or the clamp's, measured as a penetration: [`near_clamp`]).
-fn grazing(f: &FootResult, c: &ContactParams) -> bool {
+/// or the clamp's, measured as a penetration: [`Ground::near_clamp`]).
+fn grazing(f: &FootResult, ground: &Ground) -> bool {
     let z = f.contact.height;
-    z.abs() < GRAZING_MARGIN || (f.contact.active && near_clamp(c, z, f.vel.z, GRAZING_MARGIN))
+    z.abs() < GRAZING_MARGIN || (f.contact.active && ground.near_clamp(z, f.vel.z, GRAZING_MARGIN))
 }
 
 /// Within this distance of a switching surface ROS34PW2 hands the step to the triple.
@@ -54,14 +53,14 @@ const GRAZING_MARGIN: f64 = 1e-9;
 /// A sliding foot leaves its branch when its share lambda (`held`: the end evaluated on the
 /// step's branches) leaves [0, 1]; the chord of lambda - bound locates that.
 pub(super) fn switch_fraction(
-    c: &ContactParams,
+    ground: &Ground,
     before: &[FootResult; 3],
     after: &[FootResult; 3],
     held: &[FootResult; 3],
     h: f64,
 ) -> f64 {
     let g = |f: &FootResult, by_height: bool| {
-        if by_height { f.contact.height } else { unclamped_normal(c, f.contact.height, f.vel.z) }
+        if by_height { f.contact.height } else { ground.unclamped_normal(f.contact.height, f.vel.z) }
     };
     let mut theta = 1.0f64;
     for ((a, b), held) in before.iter().zip(after).zip(held) {

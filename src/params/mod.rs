@@ -299,7 +299,7 @@ pub struct SolverParams {
     pub dense_output: bool,
     /// ROS34PW2 only: a wheel resting on the ground (within 10 nm, too slow to leave that band)
     /// slides on it with Filippov's share of the tangential law instead of chattering across
-    /// z = 0 (see `contact::ContactMode::Sliding`). Off by default: far cheaper on stiff ground,
+    /// z = 0 (see `ground::Branch::Sliding`). Off by default: far cheaper on stiff ground,
     /// but it smooths out the chatter's micro-bounces, which the raw law's solution keeps.
     #[serde(default)]
     pub sliding: bool,

@@ -1,0 +1,352 @@
+//! The ground: its contact law with the law's coefficients ([`Ground`], built from
+//! `contact.*`), acting at the lowest point of each wheel rim, and the branch of the law each
+//! foot is on ([`Branch`], [`Feet`]). This is the only place that matches on the law: the
+//! dynamics, the integrators' switch location and Jacobian, the settling and the gait's
+//! sinkage plan all ask a `Ground`. It is apart from the robot's [`crate::model::Model`] so that
+//! a study (or an FMU's retune) changes a coefficient without rebuilding the robot, and so that
+//! a terrain or a wheel-axis law has one home.
+//!
+//! The paper's viscoelastic law (after Villumsen 2010) and two laws to compare it with
+//! (`contact.law`):
+//!
+//!   z > 0:  F = 0
+//!   paper:          Ft = -C v_t (C = diag(c1, c2)),  Fz = -c1 zdot - k z
+//!   paper_coulomb:  Fz as the paper's, Ft the paper's scaled back to |Ft| <= mu Fz
+//!   hunt_crossley:  Fz = k delta^n (1 + 3/2 alpha delta_dot), delta = -z;  Ft as paper_coulomb
+//!
+//! in world axes, with (xdot, ydot, zdot) the velocity of the material point of the (braked)
+//! wheel at the contact point and z its height above the ground. The no-adhesion switch (on
+//! by default) clamps Fz >= 0; the paper's law leaves the tangential terms as the paper has them
+//! (so the ground drags a wheel it no longer carries), the bounded laws' vanish with Fz.
+//!
+//! Why the bound is a scaling of the viscous force and not a smoothed one (mu Fz v/sqrt(v^2 +
+//! eps^2), say): below the bound it is the paper's force to the bit, so with mu large enough to
+//! never bind `paper_coulomb` is `paper` exactly, and at the bound it is continuous in the state
+//! (a kink, not a jump: the integrator steps over it without locating it).
+
+use crate::params::{ContactLaw, ContactParams};
+use nalgebra::Matrix3;
+use nalgebra::Vector3;
+
+/// Lowest point of a wheel of radius r with centre `c` and unit axis `axis` (world): the rim
+/// point whose in-plane direction points most downward. For a vertical axis every rim point is
+/// equally low and the centre's projection is returned.
+pub fn lowest_rim_point(c: &Vector3<f64>, axis: &Vector3<f64>, r: f64) -> Vector3<f64> {
+    let down_in_plane = Vector3::z() - axis * axis.z;
+    let n = down_in_plane.norm();
+    if r == 0.0 || n < 1e-12 { *c } else { c - down_in_plane * (r / n) }
+}
+
+/// Result of the law at one foot.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct ContactForce {
+    pub force: Vector3<f64>,
+    /// Height above the ground (negative = penetration), m.
+    pub height: f64,
+    pub active: bool,
+    /// The no-adhesion clamp removed a pulling normal force.
+    pub clamped: bool,
+    /// On the sliding branch: the share lambda of the tangential law that holds the rim point
+    /// on the ground (see [`Branch::Sliding`]).
+    pub sliding: Option<f64>,
+}
+
+/// The branch of the law a foot is on. The integrator may hold a foot on the branch it started
+/// a step on (the law's smooth extension past its switching surface) and locate the switch
+/// instead of stepping across the jump.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Branch {
+    /// Above the ground: no force.
+    #[default]
+    Free,
+    /// The full law.
+    Pressing,
+    /// Below the ground with the normal force clamped to zero (no adhesion).
+    Clamped,
+    /// Resting on the ground (height and its rate zero): Filippov's solution of the law on its
+    /// switching surface z = 0. Above it the wheel feels nothing, below it the full tangential
+    /// damping; where the first lets the rim point fall and the second lifts it, the motion
+    /// stays on z = 0 under the convex combination lambda F_t, lambda in [0, 1] chosen so that
+    /// the point's vertical acceleration vanishes. The normal force is zero there (the law's
+    /// -c1 zdot - k z at z = zdot = 0). Integrating either side instead chatters: the wheel
+    /// bounces at femtometre heights, thousands of steps per landing or liftoff.
+    /// [`Ground::force`] gives the full tangential force (lambda = 1); the dynamics scales it.
+    Sliding,
+}
+
+impl Branch {
+    /// Whether the wheel carries load on this branch (a touchdown is a switch into it).
+    pub fn carries_load(self) -> bool {
+        self == Branch::Pressing
+    }
+}
+
+/// Which branch of the law each of the three feet is on in an evaluation.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Feet {
+    /// Each foot on the branch its height and velocity put it on.
+    #[default]
+    Natural,
+    /// The law as a trajectory meets it: natural, except feet resting on the ground, which are
+    /// on the sliding branch (see [`crate::dynamics::resting_from`]).
+    Resting,
+    /// Every foot held on the given branch (the integrators hold the feet on the branches a step
+    /// started on and locate the switches); feet on [`Branch::Sliding`] get the share lambda of
+    /// their tangential force that keeps them on the ground.
+    Held([Branch; 3]),
+}
+
+impl Feet {
+    /// No foot touches, wherever it is: the planner's inverse dynamics of a motion without the
+    /// ground, whose platform acceleration is the free one.
+    pub const AIRBORNE: Feet = Feet::Held([Branch::Free; 3]);
+
+    /// How the run's trajectory meets the law: [`Feet::Resting`] when resting wheels slide
+    /// (`solver.sliding` with ROS34PW2), the plain law otherwise. The choice is made here once
+    /// per run ([`crate::scene::Scene::trajectory_feet`]); the outputs and the integrator's
+    /// step starts both read it, so they cannot disagree.
+    pub fn for_trajectory(solver: &crate::params::SolverParams) -> Feet {
+        if solver.slides() { Feet::Resting } else { Feet::Natural }
+    }
+
+    /// The branch foot i is held on, if any.
+    pub fn held(&self, i: usize) -> Option<Branch> {
+        match self {
+            Feet::Held(b) => Some(b[i]),
+            Feet::Natural | Feet::Resting => None,
+        }
+    }
+}
+
+impl ContactForce {
+    pub fn branch(&self) -> Branch {
+        if self.sliding.is_some() {
+            return Branch::Sliding;
+        }
+        match (self.active, self.clamped) {
+            (false, _) => Branch::Free,
+            (true, false) => Branch::Pressing,
+            (true, true) => Branch::Clamped,
+        }
+    }
+}
+
+/// The ground under the robot: a plane at `height` with the contact law and its coefficients
+/// (`contact.*`). Small and `Copy`, so a planner may make a variant of it (none does today).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Ground {
+    law: ContactParams,
+}
+
+impl Ground {
+    pub fn new(contact: &ContactParams) -> Ground {
+        Ground { law: *contact }
+    }
+
+    /// The coefficients, as the parameters give them (k, c1, c2, mu, ...).
+    pub fn coefficients(&self) -> &ContactParams {
+        &self.law
+    }
+
+    /// Height of the ground plane, m.
+    pub fn height(&self) -> f64 {
+        self.law.ground_height
+    }
+
+    /// The law at a rim point (world) moving with `vel`, on its own branch (`branch = None`) or
+    /// held on a given one.
+    pub fn force(&self, point: &Vector3<f64>, vel: &Vector3<f64>, branch: Option<Branch>) -> ContactForce {
+        let c = &self.law;
+        let z = point.z - c.ground_height;
+        if branch == Some(Branch::Free) || (branch.is_none() && z > 0.0) {
+            return ContactForce { height: z, ..Default::default() };
+        }
+        let mut fz = self.unclamped_normal(z, vel.z);
+        let mut clamped = false;
+        if matches!(branch, Some(Branch::Clamped | Branch::Sliding)) || (branch.is_none() && c.no_adhesion && fz < 0.0)
+        {
+            fz = 0.0;
+            clamped = true;
+        }
+        let mut force = Vector3::new(-c.c1 * vel.x, -c.c2 * vel.y, fz);
+        if self.bounded() {
+            let (t, bound) = (force.x.hypot(force.y), c.mu * fz.max(0.0));
+            if t > bound {
+                let s = bound / t;
+                force.x *= s;
+                force.y *= s;
+            }
+        }
+        ContactForce { force, height: z, active: true, clamped, sliding: None }
+    }
+
+    /// Whether the tangential force is bounded by friction (every law but the paper's own).
+    fn bounded(&self) -> bool {
+        self.law.law != ContactLaw::Paper
+    }
+
+    /// The normal force before the no-adhesion clamp, and the clamp's switching function (its
+    /// zero is where the clamp engages or releases). Hunt–Crossley's extension above the ground
+    /// (a foot held on the pressing branch over a step that lifts it) is zero: the law is
+    /// continuous there.
+    pub fn unclamped_normal(&self, z: f64, zdot: f64) -> f64 {
+        let c = &self.law;
+        match c.law {
+            ContactLaw::Paper | ContactLaw::PaperCoulomb => -c.c1 * zdot - c.k * z,
+            ContactLaw::HuntCrossley => {
+                let delta = (-z).max(0.0);
+                c.k * delta.powf(c.exponent) * (1.0 - 1.5 * c.hc_damping * zdot)
+            }
+        }
+    }
+
+    /// Whether an active foot's unclamped normal force is within `margin` (m) of the clamp's
+    /// switching surface, measured as a penetration: |Fz| / k for the paper's laws, and for
+    /// Hunt–Crossley over its stiffness scale k delta^(n-1), which is delta |1 + 3/2 alpha
+    /// delta_dot| (|Fz| against k alone would call every foot under a few newtons grazing on a
+    /// stiff Hunt–Crossley ground, k in N/m^1.5, and hand its steps to the lower-order method).
+    pub fn near_clamp(&self, z: f64, zdot: f64, margin: f64) -> bool {
+        let c = &self.law;
+        let f = self.unclamped_normal(z, zdot).abs();
+        match c.law {
+            ContactLaw::Paper | ContactLaw::PaperCoulomb => f < c.k * margin,
+            ContactLaw::HuntCrossley => {
+                let delta = (-z).max(0.0);
+                let scale = if c.exponent == 1.0 { c.k } else { c.k * delta.powf(c.exponent - 1.0) };
+                f < scale * margin
+            }
+        }
+    }
+
+    /// Energy stored in the ground under a foot at height z (< 0 pressing): the potential of the
+    /// law's elastic part, k z^2 / 2 or k delta^(n+1) / (n+1).
+    pub fn stored_energy(&self, z: f64) -> f64 {
+        let c = &self.law;
+        match c.law {
+            ContactLaw::Paper | ContactLaw::PaperCoulomb => 0.5 * c.k * z * z,
+            ContactLaw::HuntCrossley => {
+                let delta = (-z).max(0.0);
+                c.k * delta.powf(c.exponent + 1.0) / (c.exponent + 1.0)
+            }
+        }
+    }
+
+    /// The static penetration under a vertical load (k delta^n = load), m.
+    pub fn static_penetration(&self, load: f64) -> f64 {
+        let c = &self.law;
+        if c.k <= 0.0 || load <= 0.0 {
+            return 0.0;
+        }
+        match c.law {
+            ContactLaw::Paper | ContactLaw::PaperCoulomb => load / c.k,
+            ContactLaw::HuntCrossley => (load / c.k).powf(1.0 / c.exponent),
+        }
+    }
+
+    /// Each foot's sinkage under a third of `weight`: the settling's Newton start. (The paper's
+    /// laws as weight / (3 k), not via [`static_penetration`](Self::static_penetration), whose
+    /// (weight / 3) / k rounds differently and would move the settled start in its last bits.)
+    pub fn settling_sinkage(&self, weight: f64) -> f64 {
+        match self.law.law {
+            ContactLaw::HuntCrossley => self.static_penetration(weight / 3.0),
+            ContactLaw::Paper | ContactLaw::PaperCoulomb => weight / (3.0 * self.law.k),
+        }
+    }
+
+    /// The vertical velocity -d' of a foot sinking under the planned vertical loads `loads[k]`
+    /// at t0 + k dt, from the law itself, for the planner to lower the foot with it (without it the body sinks
+    /// and tilts as the load moves between the feet: 0.7 mm in a swing on k = 1e4 ground, which
+    /// lands the swing foot early). The paper's laws: c1 d' + k d = F from the equilibrium at
+    /// the first load on, integrated by implicit Euler in ten substeps per interval (the
+    /// ground's time constant c1 / k can be far below dt). Hunt–Crossley's damping vanishes with
+    /// the penetration, so there is no time constant to follow: the static sinkage (k d^n = F)
+    /// and its central-difference rate. Only where the ground [`sinks`](Self::sinks); empty for
+    /// no loads.
+    pub fn sinking_velocities(&self, loads: &[f64], dt: f64) -> Vec<f64> {
+        let c = &self.law;
+        let Some(n) = loads.len().checked_sub(1) else { return Vec::new() };
+        let mut rate = vec![0.0; n + 1];
+        match c.law {
+            ContactLaw::HuntCrossley => {
+                let d: Vec<f64> = loads.iter().map(|&f| self.static_penetration(f)).collect();
+                for k in 0..=n {
+                    let (a, b) = (k.saturating_sub(1), (k + 1).min(n));
+                    rate[k] = if b > a { -(d[b] - d[a]) / (dt * (b - a) as f64) } else { 0.0 };
+                }
+            }
+            ContactLaw::Paper | ContactLaw::PaperCoulomb => {
+                let tau = c.c1 / c.k;
+                let mut d = loads[0] / c.k;
+                let sub = 10;
+                let h = dt / sub as f64;
+                for k in 0..=n {
+                    if k > 0 {
+                        for s in 1..=sub {
+                            let f = loads[k - 1] + (loads[k] - loads[k - 1]) * (s as f64 / sub as f64);
+                            d = (d + h * f / c.c1) / (1.0 + h / tau);
+                        }
+                    }
+                    rate[k] = -(loads[k] - c.k * d) / c.c1;
+                }
+            }
+        }
+        rate
+    }
+
+    /// Whether a loaded foot sinks in over time (k and c1 both positive): otherwise the planner
+    /// keeps its feet at their anchor height.
+    pub fn sinks(&self) -> bool {
+        self.law.k > 0.0 && self.law.c1 > 0.0
+    }
+
+    /// How the force of an active foot responds to the rim point's velocity and height, for the
+    /// integrator's Jacobian: D = -dF/dv (world, 3x3) and kz = -dF/dz. The paper's law gives
+    /// D = diag(c1, c2, c1) and kz = (0, 0, k), the clamp removing the z terms; the bound, where
+    /// it binds, makes Ft = -mu Fz u with u = C v_t / |C v_t|, whose derivative is the bound
+    /// times the projection off u (d u / dv_t = (I - u u^T) C / |C v_t|) plus mu u times Fz's
+    /// own. `share` scales the tangential damping (a sliding foot's lambda).
+    pub fn force_jacobian(&self, f: &ContactForce, vel: &Vector3<f64>, share: f64) -> (Matrix3<f64>, Vector3<f64>) {
+        let c = &self.law;
+        let zscale = if f.clamped { 0.0 } else { 1.0 };
+        let (dzz, kzz) = match c.law {
+            ContactLaw::Paper | ContactLaw::PaperCoulomb => (c.c1 * zscale, c.k * zscale),
+            ContactLaw::HuntCrossley => {
+                let delta = (-f.height).max(0.0);
+                let n = c.exponent;
+                let dn = delta.powf(n);
+                let dn1 = if n == 1.0 { 1.0 } else { delta.powf(n - 1.0) };
+                (zscale * 1.5 * c.hc_damping * c.k * dn, zscale * n * c.k * dn1 * (1.0 - 1.5 * c.hc_damping * vel.z))
+            }
+        };
+        let mut d = Matrix3::zeros();
+        let mut kz = Vector3::zeros();
+        d[(0, 0)] = c.c1 * share;
+        d[(1, 1)] = c.c2 * share;
+        d[(2, 2)] = dzz;
+        kz[2] = kzz;
+        if self.bounded() {
+            let (cx, cy) = (c.c1 * vel.x, c.c2 * vel.y);
+            let t = cx.hypot(cy);
+            let fz = f.force.z.max(0.0);
+            let bound = c.mu * fz;
+            if t > bound {
+                // Bound binding: Ft = -bound u.
+                let (ux, uy) = (cx / t, cy / t);
+                let p = [[1.0 - ux * ux, -ux * uy], [-uy * ux, 1.0 - uy * uy]];
+                let s = bound / t;
+                d[(0, 0)] = s * p[0][0] * c.c1;
+                d[(0, 1)] = s * p[0][1] * c.c2;
+                d[(1, 0)] = s * p[1][0] * c.c1;
+                d[(1, 1)] = s * p[1][1] * c.c2;
+                if fz > 0.0 {
+                    // dFt/dvz = -mu u dFz/dvz = mu u dzz, so D_tz = -mu u dzz; likewise for z.
+                    d[(0, 2)] = -c.mu * ux * dzz;
+                    d[(1, 2)] = -c.mu * uy * dzz;
+                    kz[0] = -c.mu * ux * kzz;
+                    kz[1] = -c.mu * uy * kzz;
+                }
+            }
+        }
+        (d, kz)
+    }
+}

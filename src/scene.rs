@@ -1,0 +1,59 @@
+//! What one run is made of: the robot ([`Model`]), the ground under it ([`Ground`]) and the
+//! run's settings ([`Params`]: the gait, the input stage, the integrator), built together from
+//! one validated parameter set. The planner and the integrator read a `Scene`; the dynamics
+//! read only its model and ground, which is what lets a new ground law, a terrain or a fourth
+//! joint land in one place each.
+
+use crate::error::Result;
+use crate::ground::{Feet, Ground};
+use crate::model::Model;
+use crate::params::Params;
+
+#[derive(Debug, Clone)]
+pub struct Scene {
+    pub model: Model,
+    pub ground: Ground,
+    pub params: Params,
+    /// How the run's trajectory meets the contact law ([`Feet::for_trajectory`]), chosen once.
+    pub trajectory_feet: Feet,
+}
+
+impl Scene {
+    /// Validates `params` and builds the robot and the ground from them.
+    pub fn new(params: &Params) -> Result<Scene> {
+        let model = Model::new(params)?;
+        Ok(Scene::with_model(model, params))
+    }
+
+    /// The scene of new parameters for the same run: the robot is kept when `params` leave it
+    /// as it is (a study's or an FMU's change of the ground or the gait), rebuilt otherwise.
+    pub fn retuned(&self, params: &Params) -> Result<Scene> {
+        if same_robot(&self.params, params) {
+            params.validate()?;
+            Ok(Scene::with_model(self.model.clone(), params))
+        } else {
+            Scene::new(params)
+        }
+    }
+
+    fn with_model(model: Model, params: &Params) -> Scene {
+        Scene {
+            model,
+            ground: Ground::new(&params.contact),
+            params: *params,
+            trajectory_feet: Feet::for_trajectory(&params.solver),
+        }
+    }
+}
+
+/// Whether two parameter sets build the same [`Model`]: the parameters it is built from are
+/// gravity, the platform, the legs and the wheel. Conservative: a NaN makes it false.
+fn same_robot(a: &Params, b: &Params) -> bool {
+    a.gravity == b.gravity && a.platform == b.platform && a.leg == b.leg && a.wheel_radius == b.wheel_radius
+}
+
+/// `Scene` is constants only (like [`Model`]), so one can serve many threads.
+const _: () = {
+    const fn constants_only<T: Sync>() {}
+    constants_only::<Scene>()
+};
