@@ -49,13 +49,8 @@ pub(super) fn held<const BOOKKEEPING: bool>(
     for &j in sliding {
         free[j] = Branch::Free;
     }
-    let r0 = sweep::lanes::<BOOKKEEPING, true>(model, ground, base, joints, Some(&free));
-    let mut evaluations = [r0; 3];
-    for (e, &j) in evaluations.iter_mut().zip(sliding) {
-        let mut m = free;
-        m[j] = Branch::Sliding;
-        *e = sweep::lanes::<false, true>(model, ground, base, joints, Some(&m));
-    }
+    // One forward pass for them all: only the ground force differs between them.
+    let [r0, evaluations @ ..] = sweep::sliding_lanes::<BOOKKEEPING>(model, ground, base, joints, &free, sliding);
     let full = &evaluations[..n];
     let mut a = nalgebra::Matrix3::<f64>::identity();
     let mut b = Vector3::zeros();

@@ -17,7 +17,7 @@ use crate::lanes::algebra::{LForce, LInertia, LJoint, LMotion, M3, V3, per_leg};
 use crate::lanes::{A4, Cast, L, Lane, Legs, Ln};
 use crate::math;
 use crate::model::{LegModel, LinkConsts, Model};
-use crate::spatial::{Force, Motion, Placement};
+use crate::spatial::{Force, Motion, Placement, RigidInertia};
 use nalgebra::Vector3;
 use wide::f64x4;
 
@@ -40,6 +40,24 @@ pub(super) fn lanes<const BOOKKEEPING: bool, const HEIGHT_ACC: bool>(
         in_lanes::<A4, BOOKKEEPING, HEIGHT_ACC>(model, ground, base, joints, held)
     } else {
         in_lanes::<f64x4, BOOKKEEPING, HEIGHT_ACC>(model, ground, base, joints, held)
+    }
+}
+
+/// The sliding branch's sweeps in lanes (see [`sliding_sweeps`]), dispatched as [`lanes`].
+#[multiversion::multiversion(targets("x86_64+avx2"))]
+pub(super) fn sliding_lanes<const BOOKKEEPING: bool>(
+    model: &Model,
+    ground: &Ground,
+    base: &BaseState,
+    joints: &[JointMotion; 3],
+    free: &[Branch; 3],
+    sliding: &[usize],
+) -> [DynamicsResult; 4] {
+    let links = &model.lanes.links;
+    if multiversion::target::target_cfg_f!(target_feature = "avx2") {
+        sliding_sweeps::<L, Ln<A4>, BOOKKEEPING>(model, ground, links, base, joints, free, sliding)
+    } else {
+        sliding_sweeps::<L, Ln<f64x4>, BOOKKEEPING>(model, ground, links, base, joints, free, sliding)
     }
 }
 
@@ -119,6 +137,25 @@ struct LinkTerms<T> {
     ang_mom: V3<T>,
 }
 
+impl<T: Legs> LinkTerms<T> {
+    /// Link terms at velocity `v` with momentum `iv` = I v, world pose (`rot`, `pos`): 0.5 v.(I v),
+    /// the centre h / m in world axes, I v in world axes.
+    #[inline(always)]
+    fn of(inertia: &LInertia<T>, v: &LMotion<T>, iv: &LForce<T>, rot: &M3<T>, pos: &V3<T>, g: &Vector3<f64>) -> Self {
+        let m = inertia.mass;
+        let com = V3 { x: inertia.h.x / m, y: inertia.h.y / m, z: inertia.h.z / m };
+        let com_w = *pos + rot.mul(&com);
+        let ff = rot.mul(&iv.f);
+        LinkTerms {
+            kinetic: T::splat(0.5) * (v.w.dot(&iv.n) + v.v.dot(&iv.f)),
+            potential: m * V3::splat(g).dot(&com_w),
+            mass_com: com_w.scale(m),
+            lin_mom: ff,
+            ang_mom: rot.mul(&iv.n) + pos.cross(&ff),
+        }
+    }
+}
+
 /// What the torque correction reads of a link's composite inertia Ic: the joint axis's row of
 /// I_o (c0.z, c1.z, c2.z) and h.x, h.y, for (Ic da).n.z = (I_o w + h x v).z.
 #[derive(Debug, Clone, Copy, Default)]
@@ -142,9 +179,55 @@ macro_rules! each_pack {
     };
 }
 
-/// The whole sweep for the packs of `T`; `links` are each pack's joint constants, in the number
-/// type `S` they are kept in, converted where they are used (converted in one go and then read
-/// they were copied twice more).
+/// What the forward pass leaves for the other passes: the evaluation's workspace (as
+/// Pinocchio's `Data`), per pack of legs. Nothing in it depends on the ground, so the sliding
+/// branch computes it once and runs only the passes after it per mixture of ground forces.
+#[derive(Clone, Copy)]
+struct Data<T: Legs> {
+    /// The platform's world rotation.
+    rb: nalgebra::Matrix3<f64>,
+    /// The platform's own spatial force I0 a0 + v0 x* I0 v0 at the gravity trick's a0 = -g.
+    f0: Force,
+    /// Per pack and link: the joint transform and the link force of eq. (3), before the ground's.
+    xs: T::Packs<[LJoint<T>; 3]>,
+    forces: T::Packs<[LForce<T>; 3]>,
+    /// Per pack: link 3's twist, forward-pass acceleration (with a_0 = -g; only with the rim
+    /// heights' acceleration) and world pose, where the ground meets the wheel.
+    ends: T::Packs<LinkEnd<T>>,
+    /// Per pack and link: the bookkeeping's terms (only with the bookkeeping).
+    terms: T::Packs<[LinkTerms<T>; 3]>,
+}
+
+/// Link 3 of a pack of legs at the end of the forward pass.
+#[derive(Debug, Clone, Copy, Default)]
+struct LinkEnd<T> {
+    twist: LMotion<T>,
+    acc: LMotion<T>,
+    rot: M3<T>,
+    pos: V3<T>,
+}
+
+/// What the backward pass's inertia half leaves: per pack and link what the torque correction
+/// reads of the composite inertia, and the whole robot's composite at the platform. Independent
+/// of the ground, like [`Data`].
+#[derive(Clone, Copy)]
+struct Composites<T: Legs> {
+    rows: T::Packs<[AxisRow<T>; 3]>,
+    platform: RigidInertia,
+}
+
+/// What the ground pass gives: each foot's contact and, per pack, the wrench on link 3.
+#[derive(Clone, Copy)]
+struct Contacts<T: Legs> {
+    feet: [FootResult; 3],
+    wrench: T::Packs<LForce<T>>,
+    energy: f64,
+    power: f64,
+}
+
+/// The whole sweep for the packs of `T`: the passes in order. `links` are each pack's joint
+/// constants, in the number type `S` they are kept in, converted where they are used (converted
+/// in one go and then read they were copied twice more).
 #[inline(always)]
 fn sweep<S: Cast<T>, T: Legs, const BOOKKEEPING: bool, const HEIGHT_ACC: bool>(
     model: &Model,
@@ -154,34 +237,105 @@ fn sweep<S: Cast<T>, T: Legs, const BOOKKEEPING: bool, const HEIGHT_ACC: bool>(
     joints: &[JointMotion; 3],
     held: Option<&[Branch; 3]>,
 ) -> DynamicsResult {
+    let data = forward::<S, T, BOOKKEEPING, HEIGHT_ACC>(model, links, base, joints);
+    let composites = composite_inertias::<S, T>(model, links, &data);
+    let mut d = after_forward::<T, HEIGHT_ACC>(model, ground, base, joints, &data, &composites, held);
+    if BOOKKEEPING {
+        d.bookkeeping = Some(bookkeeping::<T>(model, base, &data));
+    }
+    d
+}
+
+/// The sliding branch's evaluations ([`super::sliding`]): with the feet on `free` (the sliding
+/// feet free), then each sliding foot `j` of `sliding` on its full force, every one with the rim
+/// heights' acceleration and the first with the bookkeeping if asked. One forward pass and one
+/// composite pass serve them all: only the ground, backward and correction passes see the
+/// ground force. The same bits as separate sweeps (the passes are the same functions of the
+/// same inputs).
+#[inline(always)]
+fn sliding_sweeps<S: Cast<T>, T: Legs, const BOOKKEEPING: bool>(
+    model: &Model,
+    ground: &Ground,
+    links: &T::Packs<[LinkConsts<S>; 3]>,
+    base: &BaseState,
+    joints: &[JointMotion; 3],
+    free: &[Branch; 3],
+    sliding: &[usize],
+) -> [DynamicsResult; 4] {
+    let data = forward::<S, T, BOOKKEEPING, true>(model, links, base, joints);
+    let composites = composite_inertias::<S, T>(model, links, &data);
+    let mut r0 = after_forward::<T, true>(model, ground, base, joints, &data, &composites, Some(free));
+    if BOOKKEEPING {
+        r0.bookkeeping = Some(bookkeeping::<T>(model, base, &data));
+    }
+    let mut out = [r0; 4];
+    for (e, &j) in out[1..].iter_mut().zip(sliding) {
+        let mut m = *free;
+        m[j] = Branch::Sliding;
+        *e = after_forward::<T, true>(model, ground, base, joints, &data, &composites, Some(&m));
+    }
+    out
+}
+
+/// The passes that depend on the ground force: ground, backward (forces), the platform's
+/// acceleration, the torque correction and the rim heights' acceleration.
+#[inline(always)]
+fn after_forward<T: Legs, const HEIGHT_ACC: bool>(
+    model: &Model,
+    ground: &Ground,
+    base: &BaseState,
+    joints: &[JointMotion; 3],
+    data: &Data<T>,
+    composites: &Composites<T>,
+    held: Option<&[Branch; 3]>,
+) -> DynamicsResult {
+    let contacts = ground_pass::<T>(model, ground, base, data, held);
+    let (mut tau, f0) = backward::<T>(data, &contacts);
+    // Platform rows: the base has no actuator, so its total spatial force must vanish.
+    let base_acc = composites.platform.solve(&Force { n: -f0.n, f: -f0.f });
+    let mut feet = contacts.feet;
+    let power_actuators = correction::<T, HEIGHT_ACC>(model, joints, data, composites, &base_acc, &mut tau, &mut feet);
+    DynamicsResult {
+        base_acc,
+        tau,
+        feet,
+        composite: composites.platform,
+        contact_energy: contacts.energy,
+        power_actuators,
+        power_contact: contacts.power,
+        bookkeeping: None,
+    }
+}
+
+/// Forward pass, eqs. (2)–(3): each link's velocity and acceleration from the prescribed joint
+/// motion, with the platform's acceleration provisionally the gravity trick's a_0 = -g, and its
+/// force I a + v x* I v; the bookkeeping's terms on the way.
+#[inline(always)]
+fn forward<S: Cast<T>, T: Legs, const BOOKKEEPING: bool, const HEIGHT_ACC: bool>(
+    model: &Model,
+    links: &T::Packs<[LinkConsts<S>; 3]>,
+    base: &BaseState,
+    joints: &[JointMotion; 3],
+) -> Data<T> {
     let rb = base.rot.to_rotation_matrix().into_inner();
     let v0 = base.twist;
     // Gravity trick: a_{-1} = -g, expressed in platform axes.
     let a0v = rb.transpose() * (-model.gravity);
     let i0 = &model.platform_inertia;
     // I0 a0 with a0 = (0, v): (h x v, m v).
-    let mut f0 = Force { n: i0.h.cross(&a0v), f: a0v * i0.mass } + v0.cross_force(&i0.apply(&v0));
-    let mut ic0 = *i0;
+    let f0 = Force { n: i0.h.cross(&a0v), f: a0v * i0.mass } + v0.cross_force(&i0.apply(&v0));
     let g = model.gravity;
-    let mut book =
-        if BOOKKEEPING { Sums::platform(model, &Placement { rot: rb, pos: base.pos }, &v0) } else { Sums::default() };
-    // Per pack and link: the placement in the parent and what the torque correction reads of the
-    // composite inertia (world poses and velocities are used on the way and not kept: copying
-    // them was a twentieth of an evaluation, and so were the whole composites), the bookkeeping's
-    // terms, and link 3's twist, forward-pass acceleration (with a_0 = -g) and world rotation for
-    // the rim heights.
-    let mut xs = T::packs(|_| [LJoint::<T>::default(); 3]);
-    let mut rows = T::packs(|_| [AxisRow::<T>::default(); 3]);
-    let mut terms = T::packs(|_| [LinkTerms::<T>::default(); 3]);
-    let mut ends = T::packs(|_| (LMotion::<T>::default(), LMotion::<T>::default(), M3::<T>::default()));
-    let mut tau = [[0.0; 3]; 3];
-    let mut feet = [FootResult::default(); 3];
-    let (mut contact_energy, mut power_contact) = (0.0, 0.0);
-
+    let mut data = Data {
+        rb,
+        f0,
+        xs: T::packs(|_| [LJoint::<T>::default(); 3]),
+        forces: T::packs(|_| [LForce::<T>::default(); 3]),
+        ends: T::packs(|_| LinkEnd::<T>::default()),
+        terms: T::packs(|_| [LinkTerms::<T>::default(); 3]),
+    };
     each_pack!(T, p, {
         let first = p * T::LEGS;
-        let (links, x, rows) = (T::pack(links, p), T::pack_mut(&mut xs, p), T::pack_mut(&mut rows, p));
-        // Forward pass, the pack's legs at once.
+        let links = T::pack(links, p);
         let sin_cos = |j: usize| {
             let pair = |k: usize| {
                 let i = first + k;
@@ -193,7 +347,8 @@ fn sweep<S: Cast<T>, T: Legs, const BOOKKEEPING: bool, const HEIGHT_ACC: bool>(
             let p = per_leg::<T, _>(pair);
             (T::gather(|k| p[k].0), T::gather(|k| p[k].1))
         };
-        let mut f = [LForce::<T>::default(); 3];
+        let x: &mut [LJoint<T>; 3] = T::pack_mut(&mut data.xs, p);
+        let f: &mut [LForce<T>; 3] = T::pack_mut(&mut data.forces, p);
         let mut v_p = LMotion::splat(&v0);
         let mut a_p = LMotion { w: V3::default(), v: V3::splat(&a0v) };
         let mut w_rot = M3::splat(&rb);
@@ -222,18 +377,8 @@ fn sweep<S: Cast<T>, T: Legs, const BOOKKEEPING: bool, const HEIGHT_ACC: bool>(
             w_pos = pos;
             let iv = inertia.apply(&v);
             if BOOKKEEPING {
-                // 0.5 v.(I v), the centre h / m in world axes, I v in world axes.
-                let m = inertia.mass;
-                let com = V3 { x: inertia.h.x / m, y: inertia.h.y / m, z: inertia.h.z / m };
-                let com_w = w_pos + w_rot.mul(&com);
-                let ff = w_rot.mul(&iv.f);
-                T::pack_mut(&mut terms, p)[j] = LinkTerms {
-                    kinetic: T::splat(0.5) * (v.w.dot(&iv.n) + v.v.dot(&iv.f)),
-                    potential: m * V3::splat(&g).dot(&com_w),
-                    mass_com: com_w.scale(m),
-                    lin_mom: ff,
-                    ang_mom: w_rot.mul(&iv.n) + w_pos.cross(&ff),
-                };
+                T::pack_mut::<[LinkTerms<T>; 3]>(&mut data.terms, p)[j] =
+                    LinkTerms::of(&inertia, &v, &iv, &w_rot, &w_pos, &g);
             }
             // eq. (3) in spatial form.
             f[j] = inertia.apply(&a) + v.cross_force(&iv);
@@ -241,16 +386,59 @@ fn sweep<S: Cast<T>, T: Legs, const BOOKKEEPING: bool, const HEIGHT_ACC: bool>(
             v_p = v;
             a_p = a;
         }
-        if HEIGHT_ACC {
-            *T::pack_mut(&mut ends, p) = (v_p, a_p, w_rot);
-        }
+        let acc = if HEIGHT_ACC { a_p } else { LMotion::default() };
+        *T::pack_mut(&mut data.ends, p) = LinkEnd { twist: v_p, acc, rot: w_rot, pos: w_pos };
+    });
+    data
+}
 
-        // Ground force on each wheel (rigid with link 3 while braked), leg by leg in f64.
-        // (Each column unpacked once and the legs' rotations put together in the loop: unpacked
-        // as whole matrices before it, the loop's scalar code vectorized worse, 80 instructions
-        // an evaluation.)
-        let cols = [w_rot.c[0].legs(), w_rot.c[1].legs(), w_rot.c[2].legs()];
-        let (positions, tw_w, tw_v) = (w_pos.legs(), v_p.w.legs(), v_p.v.legs());
+/// The inertia half of the backward pass: link j's composite is its own inertia plus its
+/// child's composite seen from it; the legs' composites at the mounts add to the platform's.
+#[inline(always)]
+fn composite_inertias<S: Cast<T>, T: Legs>(
+    model: &Model,
+    links: &T::Packs<[LinkConsts<S>; 3]>,
+    data: &Data<T>,
+) -> Composites<T> {
+    let mut c = Composites { rows: T::packs(|_| [AxisRow::<T>::default(); 3]), platform: model.platform_inertia };
+    each_pack!(T, p, {
+        let (links, x) = (T::pack(links, p), T::pack(&data.xs, p));
+        let rows: &mut [AxisRow<T>; 3] = T::pack_mut(&mut c.rows, p);
+        let mut ic: LInertia<T> = links[2].inertia.to();
+        for j in (0..3).rev() {
+            rows[j] = AxisRow { c: [ic.i.c[0].z, ic.i.c[1].z, ic.i.c[2].z], hx: ic.h.x, hy: ic.h.y };
+            let icp = x[j].inertia_to_parent(&ic);
+            if j > 0 {
+                ic = links[j - 1].inertia.to().add(&icp);
+            } else {
+                for ics in icp.legs().iter().take(T::LEGS) {
+                    c.platform += *ics;
+                }
+            }
+        }
+    });
+    c
+}
+
+/// Ground pass: the law at each wheel's lowest rim point (rigid with link 3 while braked), leg by
+/// leg in f64, and the wrench it puts on link 3. (Each column unpacked once and the legs'
+/// rotations put together in the loop: unpacked as whole matrices before it, the loop's scalar
+/// code vectorized worse, 80 instructions an evaluation.)
+#[inline(always)]
+fn ground_pass<T: Legs>(
+    model: &Model,
+    ground: &Ground,
+    base: &BaseState,
+    data: &Data<T>,
+    held: Option<&[Branch; 3]>,
+) -> Contacts<T> {
+    let mut c =
+        Contacts { feet: [FootResult::default(); 3], wrench: T::packs(|_| LForce::default()), energy: 0.0, power: 0.0 };
+    each_pack!(T, p, {
+        let first = p * T::LEGS;
+        let end = T::pack(&data.ends, p);
+        let cols = [end.rot.c[0].legs(), end.rot.c[1].legs(), end.rot.c[2].legs()];
+        let (positions, tw_w, tw_v) = (end.pos.legs(), end.twist.w.legs(), end.twist.v.legs());
         let mut wrench = [(Vector3::zeros(), Vector3::zeros()); 3];
         for k in 0..T::LEGS {
             let (i, pos) = (first + k, positions[k]);
@@ -266,47 +454,66 @@ fn sweep<S: Cast<T>, T: Legs, const BOOKKEEPING: bool, const HEIGHT_ACC: bool>(
             if contact.active {
                 let f_local = rot.transpose() * contact.force;
                 wrench[k] = (r_local.cross(&f_local), f_local);
-                contact_energy += ground.stored_energy(contact.height);
-                power_contact += contact.force.dot(&vel);
+                c.energy += ground.stored_energy(contact.height);
+                c.power += contact.force.dot(&vel);
             }
-            let point_in_base = rb.transpose() * (point - base.pos);
-            feet[i] = FootResult { point, vel, point_in_base, contact, height_acc: None };
+            let point_in_base = data.rb.transpose() * (point - base.pos);
+            c.feet[i] = FootResult { point, vel, point_in_base, contact, height_acc: None };
         }
-        // Subtracting a zero wrench leaves a leg as it is, bit for bit.
-        f[2] = LForce { n: f[2].n - V3::gather(|k| wrench[k].0), f: f[2].f - V3::gather(|k| wrench[k].1) };
+        *T::pack_mut(&mut c.wrench, p) = LForce { n: V3::gather(|k| wrench[k].0), f: V3::gather(|k| wrench[k].1) };
+    });
+    c
+}
 
-        // Backward pass with the composite inertias, eqs. (4)–(6): link j's composite is its own
-        // inertia plus its child's composite seen from it.
-        let mut ic: LInertia<T> = links[2].inertia.to();
+/// The force half of the backward pass, eqs. (4)–(6): each joint's force with the ground's
+/// wrench on link 3, the torques before the correction, and the platform's total force.
+#[inline(always)]
+fn backward<T: Legs>(data: &Data<T>, contacts: &Contacts<T>) -> ([[f64; 3]; 3], Force) {
+    let mut tau = [[0.0; 3]; 3];
+    let mut f0 = data.f0;
+    each_pack!(T, p, {
+        let first = p * T::LEGS;
+        let (x, w) = (T::pack(&data.xs, p), T::pack(&contacts.wrench, p));
+        let mut f = *T::pack(&data.forces, p);
+        // Subtracting a zero wrench leaves a leg as it is, bit for bit.
+        f[2] = LForce { n: f[2].n - w.n, f: f[2].f - w.f };
         for j in (0..3).rev() {
             let nz = f[j].n.z.lanes();
             for k in 0..T::LEGS {
                 tau[first + k][j] = nz[k];
             }
-            rows[j] = AxisRow { c: [ic.i.c[0].z, ic.i.c[1].z, ic.i.c[2].z], hx: ic.h.x, hy: ic.h.y };
             let fp = x[j].force_to_parent(&f[j]);
-            let icp = x[j].inertia_to_parent(&ic);
             if j > 0 {
                 f[j - 1] = f[j - 1] + fp;
-                ic = links[j - 1].inertia.to().add(&icp);
             } else {
-                let (n, ff, ics) = (fp.n.legs(), fp.f.legs(), icp.legs());
+                let (n, ff) = (fp.n.legs(), fp.f.legs());
                 for k in 0..T::LEGS {
                     f0 += Force { n: n[k], f: ff[k] };
-                    ic0 += ics[k];
                 }
             }
         }
     });
+    (tau, f0)
+}
 
-    // Platform rows: the base has no actuator, so its total spatial force must vanish.
-    let base_acc = ic0.solve(&Force { n: -f0.n, f: -f0.f });
-    let mut power_act = 0.0;
+/// Correction, eq. (6): each joint torque gains the share Ic_j X_j a_b of the platform's true
+/// acceleration; then the actuators' power, and (with `HEIGHT_ACC`) the rim heights'
+/// acceleration from link 3's true acceleration.
+#[inline(always)]
+fn correction<T: Legs, const HEIGHT_ACC: bool>(
+    model: &Model,
+    joints: &[JointMotion; 3],
+    data: &Data<T>,
+    composites: &Composites<T>,
+    base_acc: &Motion,
+    tau: &mut [[f64; 3]; 3],
+    feet: &mut [FootResult; 3],
+) -> f64 {
+    let mut power = 0.0;
     each_pack!(T, p, {
         let first = p * T::LEGS;
-        let (x, rows) = (T::pack(&xs, p), T::pack(&rows, p));
-        // Each torque's share of the platform's acceleration.
-        let mut da = LMotion::<T>::splat(&base_acc);
+        let (x, rows) = (T::pack(&data.xs, p), T::pack(&composites.rows, p));
+        let mut da = LMotion::<T>::splat(base_acc);
         let mut corr = [T::default(); 3];
         for j in 0..3 {
             da = x[j].motion_to_child(&da);
@@ -319,51 +526,46 @@ fn sweep<S: Cast<T>, T: Legs, const BOOKKEEPING: bool, const HEIGHT_ACC: bool>(
             let i = first + k;
             for j in 0..3 {
                 tau[i][j] += corr[j][k];
-                power_act += tau[i][j] * joints[i].qd[j];
+                power += tau[i][j] * joints[i].qd[j];
             }
         }
         if HEIGHT_ACC {
-            let end = T::pack(&ends, p);
-            let (twist, a_fwd, rot, da) = (end.0.legs(), end.1.legs(), end.2.legs(), da.legs());
+            let end = T::pack(&data.ends, p);
+            let (twist, a_fwd, rot, da) = (end.twist.legs(), end.acc.legs(), end.rot.legs(), da.legs());
             for k in 0..T::LEGS {
                 let i = first + k;
                 // The true acceleration: the forward pass's (with a_0 = -g) plus the platform's,
                 // less the gravity trick's uniform -g.
                 let up = rot[k].row(2).transpose();
-                let acc = Motion { w: a_fwd[k].w + da[k].w, v: a_fwd[k].v + da[k].v + rot[k].transpose() * g };
-                let r = model.wheel_radius;
-                feet[i].height_acc = Some(rim_height_acc(&model.legs[i], r, &twist[k], &acc, &up));
+                let acc =
+                    Motion { w: a_fwd[k].w + da[k].w, v: a_fwd[k].v + da[k].v + rot[k].transpose() * model.gravity };
+                feet[i].height_acc = Some(rim_height_acc(&model.legs[i], model.wheel_radius, &twist[k], &acc, &up));
             }
         }
     });
-    let bookkeeping = BOOKKEEPING.then(|| {
-        each_pack!(T, p, {
-            let t = T::pack(&terms, p);
-            let (kinetic, potential) = (t.map(|t| t.kinetic.lanes()), t.map(|t| t.potential.lanes()));
-            let (mass_com, lin_mom, ang_mom) =
-                (t.map(|t| t.mass_com.legs()), t.map(|t| t.lin_mom.legs()), t.map(|t| t.ang_mom.legs()));
-            for k in 0..T::LEGS {
-                for j in 0..3 {
-                    book.kinetic += kinetic[j][k];
-                    book.potential -= potential[j][k];
-                    book.mass_com += mass_com[j][k];
-                    book.lin_mom += lin_mom[j][k];
-                    book.ang_mom += ang_mom[j][k];
-                }
+    power
+}
+
+/// The outputs' bookkeeping: the platform's share, then leg by leg and link by link.
+#[inline(always)]
+fn bookkeeping<T: Legs>(model: &Model, base: &BaseState, data: &Data<T>) -> Bookkeeping {
+    let mut book = Sums::platform(model, &Placement { rot: data.rb, pos: base.pos }, &base.twist);
+    each_pack!(T, p, {
+        let t = T::pack(&data.terms, p);
+        let (kinetic, potential) = (t.map(|t| t.kinetic.lanes()), t.map(|t| t.potential.lanes()));
+        let (mass_com, lin_mom, ang_mom) =
+            (t.map(|t| t.mass_com.legs()), t.map(|t| t.lin_mom.legs()), t.map(|t| t.ang_mom.legs()));
+        for k in 0..T::LEGS {
+            for j in 0..3 {
+                book.kinetic += kinetic[j][k];
+                book.potential -= potential[j][k];
+                book.mass_com += mass_com[j][k];
+                book.lin_mom += lin_mom[j][k];
+                book.ang_mom += ang_mom[j][k];
             }
-        });
-        book.report(model.total_mass)
+        }
     });
-    DynamicsResult {
-        base_acc,
-        tau,
-        feet,
-        composite: ic0,
-        contact_energy,
-        power_actuators: power_act,
-        power_contact,
-        bookkeeping,
-    }
+    book.report(model.total_mass)
 }
 
 /// Second derivative of the height of the lowest rim point h = c_z - r sqrt(1 - a_z^2) (c the

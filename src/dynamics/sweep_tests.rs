@@ -130,3 +130,41 @@ fn the_sweeps_instances_agree_with_legs_that_differ() {
         }
     }
 }
+
+/// The sliding branch's sweeps share one forward and one composite pass; each of their results
+/// is the bits of a whole sweep with the same feet (the first with the sliding feet free, the
+/// others with one sliding foot on its full force), with and without the bookkeeping.
+#[test]
+fn the_sliding_sweeps_are_whole_sweeps_to_the_bit() {
+    let p = Params::default();
+    let mut sim = Simulation::new(&p).unwrap();
+    let mut rnd = uniform(0x51ed_270b_27e5_c3a9);
+    let all = [Branch::Free, Branch::Pressing, Branch::Clamped];
+    let mut checked = 0;
+    for k in 1..=40 {
+        let t = k as f64 * 0.1;
+        sim.advance_to(t).unwrap();
+        let (model, ground) = (&sim.scene.model, &sim.scene.ground);
+        let pres = sim.input.evaluate(&sim.scene, t).unwrap();
+        let mut base = sim.state.base;
+        base.twist.w += Vector3::new(rnd(), rnd(), rnd());
+        let mut free: [Branch; 3] = std::array::from_fn(|_| all[((rnd() + 0.5) * 2.999) as usize]);
+        let sliding: Vec<usize> = (0..3).filter(|_| rnd() > -0.1).collect();
+        for &j in &sliding {
+            free[j] = Branch::Free;
+        }
+        let shared = sweep::sliding_lanes::<true>(model, ground, &base, &pres.legs, &free, &sliding);
+        let whole = sweep::lanes::<true, true>(model, ground, &base, &pres.legs, Some(&free));
+        assert_eq!(format!("{:?}", shared[0]), format!("{whole:?}"), "t {t}: the sliding feet free");
+        for (c, &j) in sliding.iter().enumerate() {
+            let mut m = free;
+            m[j] = Branch::Sliding;
+            let whole = sweep::lanes::<false, true>(model, ground, &base, &pres.legs, Some(&m));
+            assert_eq!(format!("{:?}", shared[c + 1]), format!("{whole:?}"), "t {t}: foot {} on its full force", j + 1);
+            checked += 1;
+        }
+        let plain = sweep::sliding_lanes::<false>(model, ground, &base, &pres.legs, &free, &sliding);
+        assert_eq!(format!("{:?}", plain[0]), format!("{:?}", DynamicsResult { bookkeeping: None, ..shared[0] }));
+    }
+    assert!(checked > 40, "{checked} sliding feet checked");
+}
