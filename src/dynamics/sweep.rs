@@ -182,21 +182,68 @@ macro_rules! each_pack {
 /// What the forward pass leaves for the other passes: the evaluation's workspace (as
 /// Pinocchio's `Data`), per pack of legs. Nothing in it depends on the ground, so the sliding
 /// branch computes it once and runs only the passes after it per mixture of ground forces.
-#[derive(Clone, Copy)]
-struct Data<T: Legs> {
+///
+/// The arrays are the caller's locals, borrowed (see `workspace!`): one struct owning them,
+/// built and returned by value, was zeroed and copied whole (memset and memcpy of 3 kB an
+/// evaluation, a fifth of a run's instructions); separate locals are kept in registers or
+/// written once, as in a single function.
+struct Data<'w, T: Legs> {
     /// The platform's world rotation.
     rb: nalgebra::Matrix3<f64>,
     /// The platform's own spatial force I0 a0 + v0 x* I0 v0 at the gravity trick's a0 = -g.
     f0: Force,
-    /// Per pack and link: the joint transform and the link force of eq. (3), before the ground's.
-    xs: T::Packs<[LJoint<T>; 3]>,
-    forces: T::Packs<[LForce<T>; 3]>,
+    /// Per pack and link: the joint transform. (The link forces of eq. (3) are apart, in
+    /// [`LinkForces`]: the backward pass adds the ground's to them.)
+    xs: &'w mut T::Packs<[LJoint<T>; 3]>,
     /// Per pack: link 3's twist, forward-pass acceleration (with a_0 = -g; only with the rim
     /// heights' acceleration) and world pose, where the ground meets the wheel.
-    ends: T::Packs<LinkEnd<T>>,
+    ends: &'w mut T::Packs<LinkEnd<T>>,
     /// Per pack and link: the bookkeeping's terms (only with the bookkeeping).
-    terms: T::Packs<[LinkTerms<T>; 3]>,
+    terms: &'w mut T::Packs<[LinkTerms<T>; 3]>,
+    /// Per pack and link: what the torque correction reads of the composite inertia (the
+    /// backward pass's inertia half, also independent of the ground), and the whole robot's
+    /// composite at the platform.
+    rows: &'w mut T::Packs<[AxisRow<T>; 3]>,
+    composite: RigidInertia,
 }
+
+impl<'w, T: Legs> Data<'w, T> {
+    /// The platform's terms at `base`, and the arrays of the passes to come (`Default` values:
+    /// the passes write every entry before reading it).
+    #[inline(always)]
+    fn new(
+        model: &Model,
+        base: &BaseState,
+        xs: &'w mut T::Packs<[LJoint<T>; 3]>,
+        ends: &'w mut T::Packs<LinkEnd<T>>,
+        terms: &'w mut T::Packs<[LinkTerms<T>; 3]>,
+        rows: &'w mut T::Packs<[AxisRow<T>; 3]>,
+    ) -> Self {
+        let rb = base.rot.to_rotation_matrix().into_inner();
+        let v0 = base.twist;
+        // Gravity trick: a_{-1} = -g, expressed in platform axes.
+        let a0v = rb.transpose() * (-model.gravity);
+        let i0 = &model.platform_inertia;
+        // I0 a0 with a0 = (0, v): (h x v, m v).
+        let f0 = Force { n: i0.h.cross(&a0v), f: a0v * i0.mass } + v0.cross_force(&i0.apply(&v0));
+        Data { rb, f0, xs, ends, terms, rows, composite: *i0 }
+    }
+}
+
+/// Declares the locals a [`Data`] borrows, each on its own: one struct holding them all was
+/// zeroed by one memset that the passes' writes could not cancel.
+macro_rules! workspace {
+    ($t:ty, $xs:ident, $ends:ident, $terms:ident, $rows:ident) => {
+        let mut $xs = <$t>::packs(|_| [LJoint::<$t>::default(); 3]);
+        let mut $ends = <$t>::packs(|_| LinkEnd::<$t>::default());
+        let mut $terms = <$t>::packs(|_| [LinkTerms::<$t>::default(); 3]);
+        let mut $rows = <$t>::packs(|_| [AxisRow::<$t>::default(); 3]);
+    };
+}
+
+/// Per pack and link, the link force of eq. (3): the forward pass's (without the ground), which
+/// the backward pass turns into the joint forces.
+type LinkForces<T> = <T as Legs>::Packs<[LForce<T>; 3]>;
 
 /// Link 3 of a pack of legs at the end of the forward pass.
 #[derive(Debug, Clone, Copy, Default)]
@@ -205,24 +252,6 @@ struct LinkEnd<T> {
     acc: LMotion<T>,
     rot: M3<T>,
     pos: V3<T>,
-}
-
-/// What the backward pass's inertia half leaves: per pack and link what the torque correction
-/// reads of the composite inertia, and the whole robot's composite at the platform. Independent
-/// of the ground, like [`Data`].
-#[derive(Clone, Copy)]
-struct Composites<T: Legs> {
-    rows: T::Packs<[AxisRow<T>; 3]>,
-    platform: RigidInertia,
-}
-
-/// What the ground pass gives: each foot's contact and, per pack, the wrench on link 3.
-#[derive(Clone, Copy)]
-struct Contacts<T: Legs> {
-    feet: [FootResult; 3],
-    wrench: T::Packs<LForce<T>>,
-    energy: f64,
-    power: f64,
 }
 
 /// The whole sweep for the packs of `T`: the passes in order. `links` are each pack's joint
@@ -237,15 +266,16 @@ fn sweep<S: Cast<T>, T: Legs, const BOOKKEEPING: bool, const HEIGHT_ACC: bool>(
     joints: &[JointMotion; 3],
     held: Option<&[Branch; 3]>,
 ) -> DynamicsResult {
-    let data = forward::<S, T, BOOKKEEPING, HEIGHT_ACC>(model, links, base, joints);
-    let composites = composite_inertias::<S, T>(model, links, &data);
-    let mut d = after_forward::<T, HEIGHT_ACC>(model, ground, base, joints, &data, &composites, held);
+    workspace!(T, xs, ends, terms, rows);
+    let mut data = Data::new(model, base, &mut xs, &mut ends, &mut terms, &mut rows);
+    let mut forces = forward::<S, T, BOOKKEEPING, HEIGHT_ACC>(model, links, base, joints, &mut data);
+    composite_inertias::<S, T>(links, &mut data);
+    let mut d = after_forward::<T, HEIGHT_ACC>(model, ground, base, joints, &data, &mut forces, held);
     if BOOKKEEPING {
         d.bookkeeping = Some(bookkeeping::<T>(model, base, &data));
     }
     d
 }
-
 /// The sliding branch's evaluations ([`super::sliding`]): with the feet on `free` (the sliding
 /// feet free), then each sliding foot `j` of `sliding` on its full force, every one with the rim
 /// heights' acceleration and the first with the bookkeeping if asked. One forward pass and one
@@ -262,9 +292,11 @@ fn sliding_sweeps<S: Cast<T>, T: Legs, const BOOKKEEPING: bool>(
     free: &[Branch; 3],
     sliding: &[usize],
 ) -> [DynamicsResult; 4] {
-    let data = forward::<S, T, BOOKKEEPING, true>(model, links, base, joints);
-    let composites = composite_inertias::<S, T>(model, links, &data);
-    let mut r0 = after_forward::<T, true>(model, ground, base, joints, &data, &composites, Some(free));
+    workspace!(T, xs, ends, terms, rows);
+    let mut data = Data::new(model, base, &mut xs, &mut ends, &mut terms, &mut rows);
+    let forces = forward::<S, T, BOOKKEEPING, true>(model, links, base, joints, &mut data);
+    composite_inertias::<S, T>(links, &mut data);
+    let mut r0 = after_forward::<T, true>(model, ground, base, joints, &data, &mut forces.clone(), Some(free));
     if BOOKKEEPING {
         r0.bookkeeping = Some(bookkeeping::<T>(model, base, &data));
     }
@@ -272,39 +304,47 @@ fn sliding_sweeps<S: Cast<T>, T: Legs, const BOOKKEEPING: bool>(
     for (e, &j) in out[1..].iter_mut().zip(sliding) {
         let mut m = *free;
         m[j] = Branch::Sliding;
-        *e = after_forward::<T, true>(model, ground, base, joints, &data, &composites, Some(&m));
+        *e = after_forward::<T, true>(model, ground, base, joints, &data, &mut forces.clone(), Some(&m));
     }
     out
 }
 
-/// The passes that depend on the ground force: ground, backward (forces), the platform's
-/// acceleration, the torque correction and the rim heights' acceleration.
+/// The passes that depend on the ground force: ground, backward (on `forces`, the forward
+/// pass's link forces, which it uses up), the platform's acceleration, the torque correction
+/// and the rim heights' acceleration.
 #[inline(always)]
 fn after_forward<T: Legs, const HEIGHT_ACC: bool>(
     model: &Model,
     ground: &Ground,
     base: &BaseState,
     joints: &[JointMotion; 3],
-    data: &Data<T>,
-    composites: &Composites<T>,
+    data: &Data<'_, T>,
+    forces: &mut LinkForces<T>,
     held: Option<&[Branch; 3]>,
 ) -> DynamicsResult {
-    let contacts = ground_pass::<T>(model, ground, base, data, held);
-    let (mut tau, f0) = backward::<T>(data, &contacts);
+    let mut feet = [FootResult::default(); 3];
+    let contacts = ground_pass::<T>(model, ground, base, data, held, &mut feet);
+    let (mut tau, f0) = backward::<T>(data, forces, &contacts.wrench);
     // Platform rows: the base has no actuator, so its total spatial force must vanish.
-    let base_acc = composites.platform.solve(&Force { n: -f0.n, f: -f0.f });
-    let mut feet = contacts.feet;
-    let power_actuators = correction::<T, HEIGHT_ACC>(model, joints, data, composites, &base_acc, &mut tau, &mut feet);
+    let base_acc = data.composite.solve(&Force { n: -f0.n, f: -f0.f });
+    let power_actuators = correction::<T, HEIGHT_ACC>(model, joints, data, &base_acc, &mut tau, &mut feet);
     DynamicsResult {
         base_acc,
         tau,
         feet,
-        composite: composites.platform,
+        composite: data.composite,
         contact_energy: contacts.energy,
         power_actuators,
         power_contact: contacts.power,
         bookkeeping: None,
     }
+}
+
+/// What the ground pass gives besides the feet: per pack the wrench on link 3, and the sums.
+struct Contacts<T: Legs> {
+    wrench: T::Packs<LForce<T>>,
+    energy: f64,
+    power: f64,
 }
 
 /// Forward pass, eqs. (2)–(3): each link's velocity and acceleration from the prescribed joint
@@ -316,23 +356,11 @@ fn forward<S: Cast<T>, T: Legs, const BOOKKEEPING: bool, const HEIGHT_ACC: bool>
     links: &T::Packs<[LinkConsts<S>; 3]>,
     base: &BaseState,
     joints: &[JointMotion; 3],
-) -> Data<T> {
-    let rb = base.rot.to_rotation_matrix().into_inner();
-    let v0 = base.twist;
-    // Gravity trick: a_{-1} = -g, expressed in platform axes.
-    let a0v = rb.transpose() * (-model.gravity);
-    let i0 = &model.platform_inertia;
-    // I0 a0 with a0 = (0, v): (h x v, m v).
-    let f0 = Force { n: i0.h.cross(&a0v), f: a0v * i0.mass } + v0.cross_force(&i0.apply(&v0));
-    let g = model.gravity;
-    let mut data = Data {
-        rb,
-        f0,
-        xs: T::packs(|_| [LJoint::<T>::default(); 3]),
-        forces: T::packs(|_| [LForce::<T>::default(); 3]),
-        ends: T::packs(|_| LinkEnd::<T>::default()),
-        terms: T::packs(|_| [LinkTerms::<T>::default(); 3]),
-    };
+    data: &mut Data<'_, T>,
+) -> LinkForces<T> {
+    let (rb, v0, g) = (data.rb, base.twist, model.gravity);
+    let a0v = rb.transpose() * (-g);
+    let mut forces = T::packs(|_| [LForce::<T>::default(); 3]);
     each_pack!(T, p, {
         let first = p * T::LEGS;
         let links = T::pack(links, p);
@@ -347,8 +375,8 @@ fn forward<S: Cast<T>, T: Legs, const BOOKKEEPING: bool, const HEIGHT_ACC: bool>
             let p = per_leg::<T, _>(pair);
             (T::gather(|k| p[k].0), T::gather(|k| p[k].1))
         };
-        let x: &mut [LJoint<T>; 3] = T::pack_mut(&mut data.xs, p);
-        let f: &mut [LForce<T>; 3] = T::pack_mut(&mut data.forces, p);
+        let x: &mut [LJoint<T>; 3] = T::pack_mut(data.xs, p);
+        let f: &mut [LForce<T>; 3] = T::pack_mut(&mut forces, p);
         let mut v_p = LMotion::splat(&v0);
         let mut a_p = LMotion { w: V3::default(), v: V3::splat(&a0v) };
         let mut w_rot = M3::splat(&rb);
@@ -377,7 +405,7 @@ fn forward<S: Cast<T>, T: Legs, const BOOKKEEPING: bool, const HEIGHT_ACC: bool>
             w_pos = pos;
             let iv = inertia.apply(&v);
             if BOOKKEEPING {
-                T::pack_mut::<[LinkTerms<T>; 3]>(&mut data.terms, p)[j] =
+                T::pack_mut::<[LinkTerms<T>; 3]>(data.terms, p)[j] =
                     LinkTerms::of(&inertia, &v, &iv, &w_rot, &w_pos, &g);
             }
             // eq. (3) in spatial form.
@@ -387,23 +415,18 @@ fn forward<S: Cast<T>, T: Legs, const BOOKKEEPING: bool, const HEIGHT_ACC: bool>
             a_p = a;
         }
         let acc = if HEIGHT_ACC { a_p } else { LMotion::default() };
-        *T::pack_mut(&mut data.ends, p) = LinkEnd { twist: v_p, acc, rot: w_rot, pos: w_pos };
+        *T::pack_mut(data.ends, p) = LinkEnd { twist: v_p, acc, rot: w_rot, pos: w_pos };
     });
-    data
+    forces
 }
 
 /// The inertia half of the backward pass: link j's composite is its own inertia plus its
 /// child's composite seen from it; the legs' composites at the mounts add to the platform's.
 #[inline(always)]
-fn composite_inertias<S: Cast<T>, T: Legs>(
-    model: &Model,
-    links: &T::Packs<[LinkConsts<S>; 3]>,
-    data: &Data<T>,
-) -> Composites<T> {
-    let mut c = Composites { rows: T::packs(|_| [AxisRow::<T>::default(); 3]), platform: model.platform_inertia };
+fn composite_inertias<S: Cast<T>, T: Legs>(links: &T::Packs<[LinkConsts<S>; 3]>, data: &mut Data<'_, T>) {
     each_pack!(T, p, {
-        let (links, x) = (T::pack(links, p), T::pack(&data.xs, p));
-        let rows: &mut [AxisRow<T>; 3] = T::pack_mut(&mut c.rows, p);
+        let (links, x) = (T::pack(links, p), T::pack(data.xs, p));
+        let rows: &mut [AxisRow<T>; 3] = T::pack_mut(data.rows, p);
         let mut ic: LInertia<T> = links[2].inertia.to();
         for j in (0..3).rev() {
             rows[j] = AxisRow { c: [ic.i.c[0].z, ic.i.c[1].z, ic.i.c[2].z], hx: ic.h.x, hy: ic.h.y };
@@ -412,12 +435,11 @@ fn composite_inertias<S: Cast<T>, T: Legs>(
                 ic = links[j - 1].inertia.to().add(&icp);
             } else {
                 for ics in icp.legs().iter().take(T::LEGS) {
-                    c.platform += *ics;
+                    data.composite += *ics;
                 }
             }
         }
     });
-    c
 }
 
 /// Ground pass: the law at each wheel's lowest rim point (rigid with link 3 while braked), leg by
@@ -429,14 +451,14 @@ fn ground_pass<T: Legs>(
     model: &Model,
     ground: &Ground,
     base: &BaseState,
-    data: &Data<T>,
+    data: &Data<'_, T>,
     held: Option<&[Branch; 3]>,
+    feet: &mut [FootResult; 3],
 ) -> Contacts<T> {
-    let mut c =
-        Contacts { feet: [FootResult::default(); 3], wrench: T::packs(|_| LForce::default()), energy: 0.0, power: 0.0 };
+    let mut c = Contacts { wrench: T::packs(|_| LForce::default()), energy: 0.0, power: 0.0 };
     each_pack!(T, p, {
         let first = p * T::LEGS;
-        let end = T::pack(&data.ends, p);
+        let end = T::pack(data.ends, p);
         let cols = [end.rot.c[0].legs(), end.rot.c[1].legs(), end.rot.c[2].legs()];
         let (positions, tw_w, tw_v) = (end.pos.legs(), end.twist.w.legs(), end.twist.v.legs());
         let mut wrench = [(Vector3::zeros(), Vector3::zeros()); 3];
@@ -458,7 +480,7 @@ fn ground_pass<T: Legs>(
                 c.power += contact.force.dot(&vel);
             }
             let point_in_base = data.rb.transpose() * (point - base.pos);
-            c.feet[i] = FootResult { point, vel, point_in_base, contact, height_acc: None };
+            feet[i] = FootResult { point, vel, point_in_base, contact, height_acc: None };
         }
         *T::pack_mut(&mut c.wrench, p) = LForce { n: V3::gather(|k| wrench[k].0), f: V3::gather(|k| wrench[k].1) };
     });
@@ -468,13 +490,17 @@ fn ground_pass<T: Legs>(
 /// The force half of the backward pass, eqs. (4)–(6): each joint's force with the ground's
 /// wrench on link 3, the torques before the correction, and the platform's total force.
 #[inline(always)]
-fn backward<T: Legs>(data: &Data<T>, contacts: &Contacts<T>) -> ([[f64; 3]; 3], Force) {
+fn backward<T: Legs>(
+    data: &Data<'_, T>,
+    forces: &mut LinkForces<T>,
+    wrench: &T::Packs<LForce<T>>,
+) -> ([[f64; 3]; 3], Force) {
     let mut tau = [[0.0; 3]; 3];
     let mut f0 = data.f0;
     each_pack!(T, p, {
         let first = p * T::LEGS;
-        let (x, w) = (T::pack(&data.xs, p), T::pack(&contacts.wrench, p));
-        let mut f = *T::pack(&data.forces, p);
+        let (x, w) = (T::pack(data.xs, p), T::pack(wrench, p));
+        let f: &mut [LForce<T>; 3] = T::pack_mut(forces, p);
         // Subtracting a zero wrench leaves a leg as it is, bit for bit.
         f[2] = LForce { n: f[2].n - w.n, f: f[2].f - w.f };
         for j in (0..3).rev() {
@@ -503,8 +529,7 @@ fn backward<T: Legs>(data: &Data<T>, contacts: &Contacts<T>) -> ([[f64; 3]; 3], 
 fn correction<T: Legs, const HEIGHT_ACC: bool>(
     model: &Model,
     joints: &[JointMotion; 3],
-    data: &Data<T>,
-    composites: &Composites<T>,
+    data: &Data<'_, T>,
     base_acc: &Motion,
     tau: &mut [[f64; 3]; 3],
     feet: &mut [FootResult; 3],
@@ -512,7 +537,7 @@ fn correction<T: Legs, const HEIGHT_ACC: bool>(
     let mut power = 0.0;
     each_pack!(T, p, {
         let first = p * T::LEGS;
-        let (x, rows) = (T::pack(&data.xs, p), T::pack(&composites.rows, p));
+        let (x, rows) = (T::pack(data.xs, p), T::pack(data.rows, p));
         let mut da = LMotion::<T>::splat(base_acc);
         let mut corr = [T::default(); 3];
         for j in 0..3 {
@@ -530,7 +555,7 @@ fn correction<T: Legs, const HEIGHT_ACC: bool>(
             }
         }
         if HEIGHT_ACC {
-            let end = T::pack(&data.ends, p);
+            let end = T::pack(data.ends, p);
             let (twist, a_fwd, rot, da) = (end.twist.legs(), end.acc.legs(), end.rot.legs(), da.legs());
             for k in 0..T::LEGS {
                 let i = first + k;
@@ -548,10 +573,10 @@ fn correction<T: Legs, const HEIGHT_ACC: bool>(
 
 /// The outputs' bookkeeping: the platform's share, then leg by leg and link by link.
 #[inline(always)]
-fn bookkeeping<T: Legs>(model: &Model, base: &BaseState, data: &Data<T>) -> Bookkeeping {
+fn bookkeeping<T: Legs>(model: &Model, base: &BaseState, data: &Data<'_, T>) -> Bookkeeping {
     let mut book = Sums::platform(model, &Placement { rot: data.rb, pos: base.pos }, &base.twist);
     each_pack!(T, p, {
-        let t = T::pack(&data.terms, p);
+        let t = T::pack(data.terms, p);
         let (kinetic, potential) = (t.map(|t| t.kinetic.lanes()), t.map(|t| t.potential.lanes()));
         let (mass_com, lin_mom, ang_mom) =
             (t.map(|t| t.mass_com.legs()), t.map(|t| t.lin_mom.legs()), t.map(|t| t.ang_mom.legs()));
