@@ -14,10 +14,12 @@ pub enum Error {
     #[error("unknown parameter `{0}`")]
     UnknownParameter(String),
 
-    /// A foot target the leg cannot reach. Distances in metres, in the leg's mount frame.
+    /// A foot target the leg cannot reach. Distances in metres, in the leg's mount frame; no
+    /// distance for a target that is not finite.
     #[error(
         "leg {leg} cannot reach target ({x:.6}, {y:.6}, {z:.6}) m in the platform frame at t = {time:.6} s: \
-         {reason} (planar distance {distance:.6} m, reach {reach_min:.6}..{reach_max:.6} m)"
+         {reason} ({}reach {reach_min:.6}..{reach_max:.6} m)",
+        .distance.map_or(String::new(), |d| format!("planar distance {d:.6} m, "))
     )]
     Unreachable {
         leg: usize,
@@ -25,7 +27,7 @@ pub enum Error {
         x: f64,
         y: f64,
         z: f64,
-        distance: f64,
+        distance: Option<f64>,
         reach_min: f64,
         reach_max: f64,
         reason: &'static str,

@@ -22,6 +22,14 @@ use crate::params::KneeBranch;
 use nalgebra::Vector3;
 use std::f64::consts::PI;
 
+/// What the inverse kinematics computes of the joint angles: a right-hand side needs only their
+/// sines and cosines (the two atan2 and the acos per leg were a tenth of a cycle's time).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Angles {
+    Computed,
+    SinCosOnly,
+}
+
 /// Joint angles, rates and accelerations of one leg. At least one of `q` and `sin_cos` is
 /// there: the dynamics reads the sines and cosines, from `q` when the IK did not hand them on.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -187,7 +195,7 @@ pub fn solve_position(
     knee: KneeBranch,
     time: f64,
 ) -> Result<[f64; 3]> {
-    solve_pose(leg, leg_number, target, knee, time, true).map(|p| p.q.expect("asked for the angles"))
+    solve_pose(leg, leg_number, target, knee, time, Angles::Computed).map(|p| p.q.expect("asked for the angles"))
 }
 
 /// A leg's joint angles with the sines and cosines of th_j = q_j + theta_offset_j, which the
@@ -204,7 +212,7 @@ pub struct LegPose {
 
 /// A leg's [`LegPose`] for a wheel-centre target relative to the mount (platform axes), after
 /// the reach checks of [`check_pose`].
-/// With `angles` false only the sines and cosines are computed and q is None: the right-hand
+/// With [`Angles::SinCosOnly`] only the sines and cosines are computed and q is None: the right-hand
 /// sides need no angle (the dynamics reads the sines and cosines), and the two atan2 and the
 /// acos per leg were a tenth of the cycle's time.
 pub fn solve_pose(
@@ -213,13 +221,13 @@ pub fn solve_pose(
     target: &Vector3<f64>,
     knee: KneeBranch,
     time: f64,
-    angles: bool,
+    angles: Angles,
 ) -> Result<LegPose> {
     let c = LegConsts::of(std::slice::from_ref(leg));
     let core = PoseCore::new(&c, [target.x, target.y, target.z], knee == KneeBranch::Up);
     check_pose(leg, leg_number, target, time, &c, &core)?;
     Ok(LegPose {
-        q: angles.then(|| joint_angles(leg, core.y1, core.x1, core.y2, core.x2, core.cos3, knee)),
+        q: (angles == Angles::Computed).then(|| joint_angles(leg, core.y1, core.x1, core.y2, core.x2, core.cos3, knee)),
         sin_cos: core.sin_cos(),
     })
 }
@@ -260,7 +268,7 @@ pub fn check_pose(
 ) -> Result<()> {
     let [_, a2, a3] = leg.a;
     let (reach_min, reach_max) = ((a2 - a3).abs(), a2 + a3);
-    let unreachable = |distance: f64, reason: &'static str| Error::Unreachable {
+    let unreachable = |distance: Option<f64>, reason: &'static str| Error::Unreachable {
         leg: leg_number,
         time,
         x: target.x + leg.mount.x,
@@ -272,11 +280,11 @@ pub fn check_pose(
         reason,
     };
     if !target.iter().all(|v| v.is_finite()) {
-        return Err(unreachable(f64::NAN, "target is not finite"));
+        return Err(unreachable(None, "target is not finite"));
     }
     match reach_fault(core.ph2, c.e, core.u, core.cos3) {
-        Some(reason @ (Reach::InsideOffset | Reach::OnAxis)) => Err(unreachable(core.ph2.sqrt(), reason.text())),
-        Some(reason) => Err(unreachable(core.dist2.sqrt(), reason.text())),
+        Some(reason @ (Reach::InsideOffset | Reach::OnAxis)) => Err(unreachable(Some(core.ph2.sqrt()), reason.text())),
+        Some(reason) => Err(unreachable(Some(core.dist2.sqrt()), reason.text())),
         None => Ok(()),
     }
 }

@@ -12,7 +12,7 @@
 
 use crate::error::{Error, Result};
 use crate::gait::{Gait, GaitSample};
-use crate::ik::JointMotion;
+use crate::ik::{Angles, JointMotion};
 use crate::leg_motion::{BodyMotion, PointMotion, leg_motion, legs_motion};
 use crate::orientation::EulerZyx;
 use crate::params::InputSource;
@@ -111,7 +111,7 @@ impl InputStage {
     }
 
     pub fn evaluate(&self, scene: &Scene, t: f64) -> Result<Prescribed> {
-        self.evaluate_with(scene, t, true)
+        self.evaluate_with(scene, t, Angles::Computed)
     }
 
     /// As [`evaluate`](Self::evaluate) for a right-hand side: from the inverse kinematics only
@@ -122,12 +122,12 @@ impl InputStage {
     pub fn evaluate_rates(&self, scene: &Scene, t: f64) -> Result<[JointMotion; 3]> {
         if let InputStage::Gait(g) = self {
             let plan = g.sample(t);
-            return legs_motion(&scene.model, &plan.body, &plan.feet, scene.params.gait.knee, t, false);
+            return legs_motion(&scene.model, &plan.body, &plan.feet, scene.params.gait.knee, t, Angles::SinCosOnly);
         }
-        self.evaluate_with(scene, t, false).map(|p| p.legs)
+        self.evaluate_with(scene, t, Angles::SinCosOnly).map(|p| p.legs)
     }
 
-    fn evaluate_with(&self, scene: &Scene, t: f64, angles: bool) -> Result<Prescribed> {
+    fn evaluate_with(&self, scene: &Scene, t: f64, angles: Angles) -> Result<Prescribed> {
         let knee = scene.params.gait.knee;
         match self {
             InputStage::Gait(g) => {

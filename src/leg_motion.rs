@@ -6,7 +6,7 @@
 //! dynamics. Neither imports the other through it.
 
 use crate::error::Result;
-use crate::ik::{self, JointMotion};
+use crate::ik::{self, Angles, JointMotion};
 use crate::lanes::L;
 use crate::model::Model;
 use crate::orientation::EulerZyx;
@@ -61,7 +61,7 @@ pub fn leg_motion(
     knee: KneeBranch,
     t: f64,
 ) -> Result<JointMotion> {
-    leg_motion_in(model, i, &BodyFrame::new(body), foot, knee, t, true)
+    leg_motion_in(model, i, &BodyFrame::new(body), foot, knee, t, Angles::Computed)
 }
 
 /// The platform's orientation and body rates of one plan sample: shared by the three legs'
@@ -133,7 +133,7 @@ fn leg_motion_in(
     foot: &PointMotion,
     knee: KneeBranch,
     t: f64,
-    angles: bool,
+    angles: Angles,
 ) -> Result<JointMotion> {
     let (target, rd, rdd) = leg_target(model, i, bf, foot);
     let pose = ik::solve_pose(&model.legs[i], i + 1, &target, knee, t, angles)?;
@@ -148,7 +148,7 @@ fn legs_one_by_one(
     feet: &[PointMotion; 3],
     knee: KneeBranch,
     t: f64,
-    angles: bool,
+    angles: Angles,
 ) -> Result<[JointMotion; 3]> {
     let bf = BodyFrame::new(body);
     let mut legs = [JointMotion::default(); 3];
@@ -161,7 +161,7 @@ fn legs_one_by_one(
 /// All three legs' joint motion (angles included) for a plan sample, on the configured knee
 /// branch; a leg out of reach is a typed error naming it.
 pub fn legs_for_plan(scene: &Scene, body: &BodyMotion, feet: &[PointMotion; 3], t: f64) -> Result<[JointMotion; 3]> {
-    legs_motion(&scene.model, body, feet, scene.params.gait.knee, t, true)
+    legs_motion(&scene.model, body, feet, scene.params.gait.knee, t, Angles::Computed)
 }
 
 /// All three legs for one body motion: their closed forms side by side in SIMD lanes, the
@@ -174,7 +174,7 @@ pub(crate) fn legs_motion(
     feet: &[PointMotion; 3],
     knee: KneeBranch,
     t: f64,
-    angles: bool,
+    angles: Angles,
 ) -> Result<[JointMotion; 3]> {
     let bf = BodyFrame::new(body);
     // By quantity (target, velocity, acceleration), component and leg.
@@ -203,7 +203,7 @@ pub(crate) fn legs_motion(
     }
     let (qd, qdd) = (qd.map(L::legs), qdd.map(L::legs));
     let sc = sc.map(|(s, c)| (s.legs(), c.legs()));
-    let q: [Option<[f64; 3]>; 3] = if angles {
+    let q: [Option<[f64; 3]>; 3] = if angles == Angles::Computed {
         let [y1, x1, y2, x2] = [core.y1, core.x1, core.y2, core.x2].map(L::legs);
         std::array::from_fn(|i| Some(ik::joint_angles(&model.legs[i], y1[i], x1[i], y2[i], x2[i], cos3[i], knee)))
     } else {
@@ -244,7 +244,7 @@ mod tests {
             let gait = crate::gait::OpenLoop::new(&scene).unwrap();
             for k in 0..=920 {
                 let t = k as f64 * 5e-3;
-                let angles = k % 4 < 2;
+                let angles = if k % 4 < 2 { Angles::Computed } else { Angles::SinCosOnly };
                 let mut s = gait.sample(t);
                 if k % 2 == 1 {
                     let b = &mut s.body;
@@ -264,7 +264,7 @@ mod tests {
                     (Ok(a), Ok(b)) => {
                         for i in 0..3 {
                             assert_eq!(bits(&a[i]), bits(&b[i]), "t {t} leg {} knee {knee:?}", i + 1);
-                            if angles {
+                            if angles == Angles::Computed {
                                 assert_eq!(
                                     a[i].angles().map(f64::to_bits),
                                     b[i].angles().map(f64::to_bits),
@@ -309,8 +309,8 @@ mod tests {
                     s.feet[leg].pos += shift;
                 }
                 let (a, b) = (
-                    legs_motion(&model, &s.body, &s.feet, knee, 1.0, false),
-                    legs_one_by_one(&model, &s.body, &s.feet, knee, 1.0, false),
+                    legs_motion(&model, &s.body, &s.feet, knee, 1.0, Angles::SinCosOnly),
+                    legs_one_by_one(&model, &s.body, &s.feet, knee, 1.0, Angles::SinCosOnly),
                 );
                 let (a, b) = (a.expect_err(reason).to_string(), b.expect_err(reason).to_string());
                 assert_eq!(a, b);

@@ -58,7 +58,7 @@ fn unreachable_target_is_a_typed_error_naming_the_leg() {
     match ik::solve_position(&model.legs[1], 2, &far, KneeBranch::Up, 1.5) {
         Err(Error::Unreachable { leg, reach_max, distance, .. }) => {
             assert_eq!(leg, 2);
-            assert!(distance > reach_max);
+            assert!(distance.is_some_and(|d| d > reach_max), "{distance:?}");
         }
         other => panic!("expected Unreachable, got {other:?}"),
     }

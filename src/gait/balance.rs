@@ -84,7 +84,14 @@ impl SwingBody<'_> {
         let feet = self.feet_at(t);
         let bm = BodyMotion { origin: *body, ..Default::default() };
         // The three legs' closed forms in lanes: the same bits as leg by leg, at half the cost.
-        let legs = crate::leg_motion::legs_motion(&self.scene.model, &bm, &feet, self.scene.params.gait.knee, t, true)?;
+        let legs = crate::leg_motion::legs_motion(
+            &self.scene.model,
+            &bm,
+            &feet,
+            self.scene.params.gait.knee,
+            t,
+            crate::ik::Angles::Computed,
+        )?;
         let base = BaseState {
             pos: body.pos,
             rot: UnitQuaternion::identity(),

@@ -58,7 +58,8 @@ impl CreepField<'_> {
         let body = self.body.eval(t);
         let feet: [PointMotion; 3] = std::array::from_fn(|i| self.feet[i].eval(t));
         let bm = BodyMotion { origin: body, ..Default::default() };
-        let legs = crate::leg_motion::legs_motion(&self.scene.model, &bm, &feet, p.gait.knee, t, true)?;
+        let legs =
+            crate::leg_motion::legs_motion(&self.scene.model, &bm, &feet, p.gait.knee, t, crate::ik::Angles::Computed)?;
         let base = BaseState {
             pos: body.pos,
             rot: UnitQuaternion::identity(),
