@@ -258,8 +258,8 @@ mod tests {
                         f.acc = Vector3::new(rnd(), rnd(), rnd()) * 5.0;
                     }
                 }
-                let lanes = legs_motion(&model, &s.body, &s.feet, knee, t, angles);
-                let one_by_one = legs_one_by_one(&model, &s.body, &s.feet, knee, t, angles);
+                let lanes = legs_motion(model, &s.body, &s.feet, knee, t, angles);
+                let one_by_one = legs_one_by_one(model, &s.body, &s.feet, knee, t, angles);
                 match (lanes, one_by_one) {
                     (Ok(a), Ok(b)) => {
                         for i in 0..3 {
@@ -299,7 +299,7 @@ mod tests {
                     // The wheel centre on joint 2's axis (u = a1, height d1), the leg's
                     // azimuth kept: distance 0 from joint 2, inside the folded leg's reach.
                     let lm = &model.legs[leg];
-                    let (t0, _, _) = leg_target(&model, leg, &BodyFrame::new(&s.body), &s.feet[leg]);
+                    let (t0, _, _) = leg_target(model, leg, &BodyFrame::new(&s.body), &s.feet[leg]);
                     let e = lm.d[1] + lm.d[2];
                     let r = (lm.a[0] * lm.a[0] + e * e).sqrt();
                     let xy = Vector3::new(t0.x, t0.y, 0.0).normalize() * r;
@@ -309,8 +309,8 @@ mod tests {
                     s.feet[leg].pos += shift;
                 }
                 let (a, b) = (
-                    legs_motion(&model, &s.body, &s.feet, knee, 1.0, Angles::SinCosOnly),
-                    legs_one_by_one(&model, &s.body, &s.feet, knee, 1.0, Angles::SinCosOnly),
+                    legs_motion(model, &s.body, &s.feet, knee, 1.0, Angles::SinCosOnly),
+                    legs_one_by_one(model, &s.body, &s.feet, knee, 1.0, Angles::SinCosOnly),
                 );
                 let (a, b) = (a.expect_err(reason).to_string(), b.expect_err(reason).to_string());
                 assert_eq!(a, b);

@@ -66,6 +66,43 @@ fn code_only(text: &str) -> String {
     out
 }
 
+/// The paths a path's text starts with, its `{..}` lists expanded: `a::{b, c::d}` gives
+/// [a, b], [a, c, d] (each as far as it goes; a glob or `self` ends it).
+fn paths(text: &str) -> Vec<Vec<String>> {
+    let ident: String = text.chars().take_while(|c| c.is_alphanumeric() || *c == '_').collect();
+    let rest = &text[ident.len()..];
+    if ident.is_empty() {
+        if let Some(list) = rest.strip_prefix('{') {
+            // The list up to its matching brace, split at its top-level commas.
+            let (mut depth, mut start, mut out) = (0, 0, Vec::new());
+            for (k, c) in list.char_indices() {
+                match c {
+                    '{' => depth += 1,
+                    '}' if depth == 0 => {
+                        out.extend(paths(list[start..k].trim_start()));
+                        return out;
+                    }
+                    '}' => depth -= 1,
+                    ',' if depth == 0 => {
+                        out.extend(paths(list[start..k].trim_start()));
+                        start = k + 1;
+                    }
+                    _ => {}
+                }
+            }
+            return out;
+        }
+        return vec![Vec::new()];
+    }
+    match rest.strip_prefix("::") {
+        Some(tail) => paths(tail)
+            .into_iter()
+            .map(|t| std::iter::once(ident.clone()).chain(t).collect())
+            .collect(),
+        None => vec![vec![ident]],
+    }
+}
+
 /// The modules a file refers to by path (`crate::a::b`, `super::b`, `use` lists), resolved to
 /// the longest existing module; references to the module's own ancestors are left out (a child
 /// uses its parent's types by design: the parent is its interface).
@@ -84,14 +121,10 @@ fn references(module: &str, code: &str, modules: &BTreeSet<String>) -> BTreeSet<
             }
         }
     };
-    let idents = |s: &str| -> Vec<String> {
-        s.split("::")
-            .map(|p| p.chars().take_while(|c| c.is_alphanumeric() || *c == '_').collect::<String>())
-            .take_while(|p| !p.is_empty())
-            .collect()
-    };
     for (i, _) in code.match_indices("crate::") {
-        resolve(idents(&code[i + "crate::".len()..]));
+        for path in paths(&code[i + "crate::".len()..]) {
+            resolve(path);
+        }
     }
     for (i, _) in code.match_indices("super::") {
         // `super::` at the start of a path: the parent of this file's module.
@@ -99,9 +132,10 @@ fn references(module: &str, code: &str, modules: &BTreeSet<String>) -> BTreeSet<
         if before.is_some_and(|c| c.is_alphanumeric() || c == '_' || c == ':') {
             continue;
         }
-        let mut path: Vec<String> = parent[..parent.len().saturating_sub(1)].iter().map(|s| s.to_string()).collect();
-        path.extend(idents(&code[i + "super::".len()..]));
-        resolve(path);
+        let up: Vec<String> = parent[..parent.len().saturating_sub(1)].iter().map(|s| s.to_string()).collect();
+        for tail in paths(&code[i + "super::".len()..]) {
+            resolve(up.iter().cloned().chain(tail).collect());
+        }
     }
     found
 }
