@@ -20,9 +20,10 @@
 
 //!
 //! Files: this one holds the right-hand side ([`System`]), the step-size control the adaptive
-//! methods share and the configured integrator ([`AnyIntegrator`]); `rosenbrock.rs` what the
-//! two Rosenbrock methods share (start cache, df/dt, dense steps), `ros34pw2.rs` and
-//! `ros23.rs` their steps, `switches.rs` where a step meets the contact law's switching
+//! methods share and the configured integrator ([`AnyIntegrator`]); `rosenbrock.rs` the
+//! Rosenbrock integrator (the choice between its two methods, step control, dense steps),
+//! `stepper.rs` what their steps share (start cache, df/dt), `ros34pw2.rs` and `ros23.rs` their
+//! steps, `switches.rs` where a step meets the contact law's switching
 //! surfaces, `tableaus.rs` the methods' coefficients and `dense.rs` the steps' continuous
 //! extension; `contact_jacobian.rs` the approximate Jacobian and the Rosenbrock matrix built
 //! from it; `explicit.rs` Dormand–Prince and RK4.
@@ -33,13 +34,15 @@ mod explicit;
 mod ros23;
 mod ros34pw2;
 mod rosenbrock;
+mod stepper;
 mod switches;
 mod tableaus;
 
 pub use contact_jacobian::ContactJacobian;
 pub use dense::DenseStep;
 pub use explicit::{Dopri5, Rk4};
-pub use rosenbrock::{Rosenbrock, StartCache};
+pub use rosenbrock::Rosenbrock;
+pub use stepper::StartCache;
 
 use crate::dynamics::{self, DynamicsResult, Options};
 use crate::error::{Error, Result};

@@ -7,11 +7,11 @@
 //! tol^(1/3) (a first-order estimate, as ROS2's, would force tol^(1/2)). It is
 //! `Method::Rosenbrock`, and it takes the steps of ROS34PW2 that start at a grazing foot,
 //! because it copes with the jumps of the contact law best. T = df/dt and the start cache are
-//! shared with ROS34PW2 (`rosenbrock.rs`).
+//! shared with ROS34PW2 (`stepper.rs`).
 
 use super::contact_jacobian::RosenbrockMatrix;
 use super::error_norm12;
-use super::rosenbrock::{Attempt, PreviousStep, Slopes, StepStart, Stepper, energy_balance};
+use super::stepper::{Attempt, PreviousStep, Slopes, StepStart, Stepper, energy_balance};
 use super::switches::switched;
 use super::tableaus::{ROS23_D, ROS23_E32};
 use crate::error::{Error, Result};

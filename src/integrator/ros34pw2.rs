@@ -1,11 +1,12 @@
 //! ROS34PW2 of Rang & Angermann (see [`tableaus::ros34pw2`](super::tableaus::ros34pw2)), the
 //! default method, with located contact switches: every foot is held on the branch of the law
-//! it starts a step on. Its start cache, df/dt and step-size controller are shared with the
-//! triple (`rosenbrock.rs`), which takes the steps that start at a grazing foot.
+//! it starts a step on. Its start cache and df/dt are shared with the triple (`stepper.rs`), its
+//! step-size controller too (`rosenbrock.rs`, which hands the steps that start at a grazing foot
+//! to the triple).
 
 use super::contact_jacobian::RosenbrockMatrix;
 use super::error_norm12;
-use super::rosenbrock::{Attempt, PreviousStep, Slopes, StepStart, Stepper, energy_balance};
+use super::stepper::{Attempt, PreviousStep, Slopes, StepStart, Stepper, energy_balance};
 use super::switches::{left_branch, switch_fraction};
 use super::tableaus::ros34pw2::{ALPHA, B, B_EMBEDDED, DENSE, GAMMA, GAMMA_DIAG, GAMMA_SUM};
 use crate::error::{Error, Result};
