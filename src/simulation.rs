@@ -4,7 +4,16 @@
 //! state, state, integrator memory), so cloning it is a complete snapshot; the FMU's
 //! get/set/serialize FMU state relies on that.
 
+mod plan_cache;
+pub mod saved_checks;
 mod saved_state;
+mod start_targets;
+mod work;
+
+pub use plan_cache::PlanCache;
+pub use saved_checks::{Implausible, time_tol};
+pub use start_targets::StartTargets;
+pub use work::KnownWork;
 
 use crate::dynamics::{self, BaseState, DynamicsResult, Options};
 use crate::error::{Error, Result};

@@ -7,7 +7,7 @@
 //! Each function turns its pointers into checked Rust values (NULL where the standard forbids
 //! it is fmi2Error; `nvr = 0` with NULL arrays is legal) and calls the safe [`Instance`]
 //! inside `catch_unwind`, because a panic unwinding out of `extern "C"` aborts the host.
-//! `abi.rs` has the compile-time checks of every signature against the standard's headers.
+//! `ffi/abi_checks.rs` has the compile-time checks of every signature against the standard's headers.
 //!
 //! # Safety
 //!
@@ -23,15 +23,18 @@
 #![allow(unsafe_code)]
 #![allow(clippy::missing_safety_doc)]
 
+#[cfg(test)]
+mod abi_checks;
 pub mod co_simulation;
 pub mod state;
-// Every export under `ffi::`, as `abi.rs` checks them against the standard's function types.
+// Every export under `ffi::`, as `abi_checks.rs` checks them against the standard's function types.
 pub use co_simulation::*;
 pub use state::*;
 
 use super::abi::*;
-use super::instance::{Instance, Snapshot};
+use super::instance::Instance;
 use super::logger::{Logger, Sink, Status};
+use super::snapshot::Snapshot;
 use super::state_machine::Call;
 use std::ffi::{CStr, CString, c_char};
 use std::panic::{AssertUnwindSafe, catch_unwind};

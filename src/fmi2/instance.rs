@@ -14,8 +14,8 @@
 use super::logger::{Logger, Status};
 use super::state_machine::{Call, Mode, allowed};
 use super::variables::{N_INPUTS, Start, Table, Variable};
-use crate::Simulation;
 use crate::params::Params;
+use crate::simulation::{PlanCache, Simulation};
 use std::path::PathBuf;
 
 mod build;
@@ -26,9 +26,6 @@ mod values;
 pub use super::resource_uri::parse_resource_location;
 pub use stepping::STEP_EVALUATIONS_MAX;
 
-/// Relative tolerance for comparing times given by the host with ours: masters accumulate
-/// step sizes and drift by a few ulps (fmpy at 60 Hz), which must not fail a step, while a
-/// real mismatch (a skipped or repeated step) is many orders larger.
 /// Where the channels the input stage filters start among the FMU's real inputs (pose targets
 /// first, then joint angles); None for the built-in gait, which reads no input.
 fn filtered_inputs_offset(source: crate::params::InputSource) -> Option<usize> {
@@ -38,24 +35,6 @@ fn filtered_inputs_offset(source: crate::params::InputSource) -> Option<usize> {
         InputSource::PoseTargets => Some(0),
         InputSource::JointAngles => Some(crate::input_stage::POSE_CHANNELS),
     }
-}
-
-pub(super) fn time_tol(t: f64) -> f64 {
-    1e-9 * t.abs().max(1.0)
-}
-
-/// Everything the next step depends on: restoring it and stepping gives bit-identical
-/// results (the simulation itself is a complete snapshot by construction).
-#[derive(Clone)]
-pub struct Snapshot {
-    pub(super) mode: Mode,
-    pub(super) params: Params,
-    pub(super) inputs: [f64; N_INPUTS],
-    pub(super) start_time: f64,
-    pub(super) stop_time: Option<f64>,
-    pub(super) sim: Option<Simulation>,
-    pub(super) last_successful_time: f64,
-    pub(super) terminated: bool,
 }
 
 pub struct Instance {
@@ -80,12 +59,11 @@ pub struct Instance {
     /// Addresses of the FMU states this instance handed out, so a foreign or freed pointer
     /// is refused instead of dereferenced.
     states: Vec<usize>,
-    /// Parameters and start time of the last gait plan found reachable, and that initial
-    /// plan: a host that resets the instance, or restores a state, with the very same
-    /// parameters does not plan the walk again (about 10 ms, a seventh of the default run);
-    /// with parameters that differ only in the solver or the clamp it plans but skips the
-    /// check. A cache, not FMU state: it survives fmi2Reset.
-    plan_checked: std::cell::RefCell<Option<(Params, f64, Option<crate::gait::Gait>)>>,
+    /// The last initial gait plan found reachable: a host that resets the instance and
+    /// initialises it again with the very same parameters does not plan the walk again (about
+    /// 10 ms, a seventh of the default run). A cache, not FMU state: it survives fmi2Reset.
+    /// In a cell because the outputs of initialisation mode build a simulation behind `&self`.
+    plans: std::cell::RefCell<PlanCache>,
 }
 
 impl Instance {
@@ -160,7 +138,7 @@ impl Instance {
             outputs_books: false,
             resources,
             states: Vec::new(),
-            plan_checked: std::cell::RefCell::new(None),
+            plans: std::cell::RefCell::default(),
         };
         let res = inst
             .resources

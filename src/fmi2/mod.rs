@@ -6,8 +6,9 @@
 //! - [`logger`]: messages to the host, by category.
 //! - [`instance`]: the behaviour of one instance, safe Rust; [`resource_uri`]: the resource
 //!   location it is given, as a directory.
-//! - [`state_format`]: the bytes of a serialized FMU state; [`state_checks`]: what a
-//!   deserialized FMU state must satisfy before it is used.
+//! - [`snapshot`]: an FMU state in memory; [`state_format`]: its bytes; [`state_checks`]: what a
+//!   deserialized FMU state must satisfy before it is used (the simulation's part is
+//!   [`Simulation::check_saved`](crate::Simulation::check_saved)).
 //! - [`description`]: modelDescription.xml from the table.
 //! - [`abi`]: the C types, checked against the standard headers; [`ffi`]: the exported C functions
 //!   (the FMU-state and the Co-Simulation ones in its submodules).
@@ -18,6 +19,7 @@ pub mod ffi;
 pub mod instance;
 pub mod logger;
 pub mod resource_uri;
+pub mod snapshot;
 pub mod state_checks;
 pub mod state_format;
 pub mod state_machine;

@@ -9,7 +9,7 @@
 //! output, gait plan) is written and read by `Simulation` itself (`simulation/saved_state.rs`),
 //! so this file knows no integrator internals.
 
-use super::instance::Snapshot;
+use super::snapshot::Snapshot;
 use super::state_machine::Mode;
 use super::variables::{N_INPUTS, Table, fnv1a_64};
 use crate::Simulation;

@@ -5,8 +5,8 @@
 //! `modelDescription.xml` and the GUID. Keeping them in one place is what makes a stale
 //! XML/binary pair detectable (the GUID is a hash of this table) instead of silently wrong.
 
+use crate::Simulation;
 use crate::input_stage::{JOINT_CHANNELS, POSE_CHANNELS};
-use crate::model::Model;
 use crate::outputs::OutputKind;
 use crate::params::{self, Field, FieldKind, Params, Value};
 use model_description::{Causality, Initial, Variability};
@@ -162,16 +162,14 @@ fn input_channels() -> Vec<(String, &'static str, String)> {
 /// The model's own start targets for default parameters, so that an FMU run whose inputs
 /// were never set is the same run as the library's.
 fn default_input_start() -> [f64; N_INPUTS] {
-    // The initial pose, without planning the walk (fmi2Instantiate builds this table).
+    // Without planning the walk: fmi2Instantiate builds this table. A leg out of reach starts
+    // at 0 (the run itself then fails, naming the leg).
+    let s = Simulation::start_targets(&Params::default());
     let mut out = [0.0; N_INPUTS];
-    let p = Params::default();
-    let s = crate::gait::Gait::initial_sample(&p);
-    out[..POSE_CHANNELS].copy_from_slice(&crate::input_stage::pose_targets_of(&s));
-    if let Ok(model) = Model::new(&p) {
-        for i in 0..3 {
-            if let Ok(m) = crate::leg_motion::leg_motion(&model, i, &s.body, &s.feet[i], p.gait.knee, 0.0) {
-                out[POSE_CHANNELS + 3 * i..POSE_CHANNELS + 3 * i + 3].copy_from_slice(&m.angles());
-            }
+    out[..POSE_CHANNELS].copy_from_slice(&s.pose);
+    for (i, q) in s.joints.iter().enumerate() {
+        if let Some(q) = q {
+            out[POSE_CHANNELS + 3 * i..POSE_CHANNELS + 3 * i + 3].copy_from_slice(q);
         }
     }
     out
@@ -392,25 +390,31 @@ fn guid_of(vars: &[Variable]) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::input_stage::{InputStage, default_pose_targets};
-    use crate::params::InputSource;
 
-    /// The input start values come from the initial pose without planning; they are the
-    /// planned gait's own pose and joint angles at t = 0, to the bit.
+    /// The inputs start where the library's run starts (the pose channels, then each leg's
+    /// joint angles, in the order of the input variables): an FMU run whose inputs a host never
+    /// sets is then the library's run. That the start targets are the planned gait's pose to
+    /// the bit is `simulation/start_targets.rs`'s test.
     #[test]
-    fn input_start_values_are_the_planned_gaits_pose_at_t0() {
-        let mut p = Params::default();
-        let gait = crate::gait::Gait::new(&crate::scene::Scene::new(&p).unwrap()).unwrap();
-        let mut want = default_pose_targets(&gait).to_vec();
-        p.input.source = InputSource::JointAngles;
-        let stage = InputStage::new(&crate::scene::Scene::new(&p).unwrap(), 0.0).unwrap();
-        want.extend_from_slice(&stage.filter().unwrap().u);
-        let got = default_input_start();
+    fn input_start_values_are_the_simulations_start_targets() {
+        let s = Simulation::start_targets(&Params::default());
+        let mut want = s.pose.to_vec();
+        want.extend(s.joints.iter().flat_map(|q| q.unwrap()));
+        let t = Table::new();
+        let got: Vec<f64> = t
+            .vars
+            .iter()
+            .filter(|v| matches!(v.role, Role::Input(_)))
+            .map(|v| match v.start {
+                Some(Start::Real(x)) => x,
+                s => panic!("{}: start {s:?}", v.name),
+            })
+            .collect();
         assert_eq!(
-            got.map(f64::to_bits).to_vec(),
-            want.iter().map(|x| x.to_bits()).collect::<Vec<_>>(),
-            "{got:?} vs {want:?}"
+            got.iter().map(|x| x.to_bits()).collect::<Vec<_>>(),
+            want.iter().map(|x| x.to_bits()).collect::<Vec<_>>()
         );
+        assert_eq!(t.vars.iter().find(|v| v.role == Role::Input(POSE_CHANNELS)).unwrap().name, "input.leg[1].q[1]");
     }
 
     #[test]

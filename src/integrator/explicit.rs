@@ -94,6 +94,12 @@ pub struct Rk4 {
     pub stats: StepStats,
 }
 
+impl Rk4 {
+    /// Evaluations of the dynamics per step: fixed, so the work of a span is known before any
+    /// of it is done (a host's cap on one call's work can refuse the call up front).
+    pub const EVALUATIONS_PER_STEP: u64 = 4;
+}
+
 impl Integrator for Rk4 {
     fn advance(&mut self, sys: &System, state: &mut State, t_end: f64) -> Result<()> {
         let span = t_end - state.time;
@@ -123,7 +129,7 @@ impl Integrator for Rk4 {
         }
         *state = State::from_flat(t_end, &y);
         self.stats.accepted += n;
-        self.stats.evaluations += 4 * n;
+        self.stats.evaluations += Self::EVALUATIONS_PER_STEP * n;
         Ok(())
     }
     fn next_step(&self) -> f64 {

@@ -7,8 +7,9 @@
 //! contract.
 
 use super::super::abi::*;
-use super::super::instance::{Instance, Snapshot};
+use super::super::instance::Instance;
 use super::super::logger::Status;
+use super::super::snapshot::Snapshot;
 use super::{null_arg, slice, slice_mut, with_instance};
 
 #[unsafe(no_mangle)]

@@ -3,8 +3,10 @@
 //! has the layout). Separate from `instance.rs` so that the instance file keeps the life cycle
 //! alone; a child module, so it works on the instance's private fields.
 
-use super::{Instance, Snapshot};
+use super::Instance;
+use crate::Simulation;
 use crate::fmi2::logger::Status;
+use crate::fmi2::snapshot::Snapshot;
 use crate::fmi2::state_format;
 use crate::fmi2::state_machine::{Call, Mode};
 
@@ -78,8 +80,6 @@ impl Instance {
     /// half-built state.
     pub fn deserialize(&self, bytes: &[u8]) -> Result<Snapshot, String> {
         // The saved plan replaces the initial one, so none is made (Simulation::for_saved_run).
-        state_format::deserialize(&self.table, bytes, |params, start_time| {
-            crate::simulation::Simulation::for_saved_run(params, start_time)
-        })
+        state_format::deserialize(&self.table, bytes, Simulation::for_saved_run)
     }
 }

@@ -3,10 +3,11 @@
 //! Separate from `instance.rs`, which keeps the life cycle (get/set: `values.rs`), so that each file reads
 //! as one part of the standard; a child module, so it works on the instance's private fields.
 
-use super::{Instance, time_tol};
+use super::Instance;
 use crate::error::Error as ModelError;
 use crate::fmi2::logger::Status;
 use crate::fmi2::state_machine::{Call, Mode};
+use crate::simulation::time_tol;
 
 /// The most evaluations of the dynamics one fmi2DoStep may take (a few seconds of work): a
 /// step that needs more ends in fmi2Discard naming the cause, instead of not returning. The
@@ -36,19 +37,17 @@ impl Instance {
             }
             t_end = t_end.min(stop);
         }
-        let solver = self.params.solver;
-        if solver.method == crate::params::Method::Rk4 {
-            // RK4's work is known before any of it is done.
-            let steps = ((t_end - t) / solver.fixed_step).ceil();
-            if 4.0 * steps > STEP_EVALUATIONS_MAX as f64 {
-                let cause = format!(
-                    "the step from t = {t} s to {t_end} s needs {steps:e} RK4 steps of solver.fixed_step = {:e} s, over the cap of {STEP_EVALUATIONS_MAX} evaluations of the dynamics per fmi2DoStep; take shorter communication steps or a longer solver.fixed_step",
-                    solver.fixed_step
-                );
-                return self.discard(t, &cause);
-            }
-        }
         let Some(sim) = self.sim.as_mut() else { return Status::Error };
+        // A fixed-step method's work is known before any of it is done.
+        if let Some(w) = sim.known_work_to(t_end)
+            && w.evaluations > STEP_EVALUATIONS_MAX as f64
+        {
+            let cause = format!(
+                "the step from t = {t} s to {t_end} s needs {:e} {} steps of {} = {:e} s, over the cap of {STEP_EVALUATIONS_MAX} evaluations of the dynamics per fmi2DoStep; take shorter communication steps or a longer {}",
+                w.steps, w.method, w.step_parameter, w.step, w.step_parameter
+            );
+            return self.discard(t, &cause);
+        }
         sim.budget.arm(STEP_EVALUATIONS_MAX);
         let r = sim.advance_to(t_end);
         let capped = sim.budget.disarm();
