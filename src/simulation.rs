@@ -7,12 +7,12 @@
 mod plan_cache;
 pub mod saved_checks;
 mod saved_state;
-mod start_targets;
+mod targets;
 mod work;
 
 pub use plan_cache::PlanCache;
 pub use saved_checks::{Implausible, time_tol};
-pub use start_targets::StartTargets;
+pub use targets::{StartTargets, TARGET_CHANNELS};
 pub use work::KnownWork;
 
 use crate::dynamics::{self, BaseState, DynamicsResult, Options};

@@ -26,17 +26,6 @@ mod values;
 pub use super::resource_uri::parse_resource_location;
 pub use stepping::STEP_EVALUATIONS_MAX;
 
-/// Where the channels the input stage filters start among the FMU's real inputs (pose targets
-/// first, then joint angles); None for the built-in gait, which reads no input.
-fn filtered_inputs_offset(source: crate::params::InputSource) -> Option<usize> {
-    use crate::params::InputSource;
-    match source {
-        InputSource::Gait => None,
-        InputSource::PoseTargets => Some(0),
-        InputSource::JointAngles => Some(crate::input_stage::POSE_CHANNELS),
-    }
-}
-
 pub struct Instance {
     table: Table,
     logger: Logger,

@@ -5,15 +5,14 @@
 //! `modelDescription.xml` and the GUID. Keeping them in one place is what makes a stale
 //! XML/binary pair detectable (the GUID is a hash of this table) instead of silently wrong.
 
-use crate::Simulation;
-use crate::input_stage::{JOINT_CHANNELS, POSE_CHANNELS};
 use crate::outputs::OutputKind;
 use crate::params::{self, Field, FieldKind, Params, Value};
+use crate::simulation::{Simulation, TARGET_CHANNELS};
 use model_description::{Causality, Initial, Variability};
 
 /// Number of external input channels: every source's channels are always present so that the
 /// variable table (and the GUID) does not depend on a parameter value.
-pub const N_INPUTS: usize = POSE_CHANNELS + JOINT_CHANNELS;
+pub const N_INPUTS: usize = TARGET_CHANNELS;
 
 /// FMI base type; value references are unique per base type.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -43,7 +42,8 @@ pub enum Role {
     Time,
     /// Index into [`Table::fields`].
     Param(usize),
-    /// Index into the instance's input array (pose channels first, then joint channels).
+    /// Index into the instance's inputs, the simulation's list of target channels (pose
+    /// targets first, then joint angles; [`crate::simulation::TARGET_CHANNELS`]).
     Input(usize),
     /// Index into the output vector of [`crate::Simulation::outputs`].
     Output(usize),
@@ -162,17 +162,8 @@ fn input_channels() -> Vec<(String, &'static str, String)> {
 /// The model's own start targets for default parameters, so that an FMU run whose inputs
 /// were never set is the same run as the library's.
 fn default_input_start() -> [f64; N_INPUTS] {
-    // Without planning the walk: fmi2Instantiate builds this table. A leg out of reach starts
-    // at 0 (the run itself then fails, naming the leg).
-    let s = Simulation::start_targets(&Params::default());
-    let mut out = [0.0; N_INPUTS];
-    out[..POSE_CHANNELS].copy_from_slice(&s.pose);
-    for (i, q) in s.joints.iter().enumerate() {
-        if let Some(q) = q {
-            out[POSE_CHANNELS + 3 * i..POSE_CHANNELS + 3 * i + 3].copy_from_slice(q);
-        }
-    }
-    out
+    // Without planning the walk: fmi2Instantiate builds this table.
+    Simulation::start_targets(&Params::default()).channels()
 }
 
 fn unit(u: &'static str) -> Option<&'static str> {
@@ -394,7 +385,7 @@ mod tests {
     /// The inputs start where the library's run starts (the pose channels, then each leg's
     /// joint angles, in the order of the input variables): an FMU run whose inputs a host never
     /// sets is then the library's run. That the start targets are the planned gait's pose to
-    /// the bit is `simulation/start_targets.rs`'s test.
+    /// the bit is `simulation/targets.rs`'s test.
     #[test]
     fn input_start_values_are_the_simulations_start_targets() {
         let s = Simulation::start_targets(&Params::default());
@@ -414,7 +405,7 @@ mod tests {
             got.iter().map(|x| x.to_bits()).collect::<Vec<_>>(),
             want.iter().map(|x| x.to_bits()).collect::<Vec<_>>()
         );
-        assert_eq!(t.vars.iter().find(|v| v.role == Role::Input(POSE_CHANNELS)).unwrap().name, "input.leg[1].q[1]");
+        assert_eq!(t.vars.iter().find(|v| v.role == Role::Input(s.pose.len())).unwrap().name, "input.leg[1].q[1]");
     }
 
     #[test]

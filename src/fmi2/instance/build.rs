@@ -15,13 +15,9 @@ impl Instance {
     pub(super) fn build_sim(&self) -> Result<Simulation, ModelError> {
         self.params.validate()?;
         let mut sim = self.plans.borrow_mut().simulation(&self.params, self.start_time)?;
-        let offset = super::filtered_inputs_offset(self.params.input.source);
-        if let Some(off) = offset {
-            let n = sim.input.filter().map_or(0, |f| f.u.len());
-            let t = sim.time();
-            for k in 0..n {
-                sim.input.set_target(k, self.inputs[off + k], t)?;
-            }
+        // The FMU's inputs are the simulation's channel list; the source takes its own part.
+        for (k, &x) in self.inputs.iter().enumerate() {
+            sim.set_target(k, x)?;
         }
         Ok(sim)
     }

@@ -223,17 +223,9 @@ impl Instance {
             if params_changed && let Err(e) = params.validate().and_then(|_| sim.retune(&params)) {
                 return self.refuse(format!("{fname}: {e}"));
             }
-            let offset = super::filtered_inputs_offset(params.input.source);
-            if let Some(off) = offset {
-                let n = sim.input.filter().map_or(0, |f| f.u.len());
-                let t = sim.time();
-                for &k in &inputs_changed {
-                    if k >= off
-                        && k < off + n
-                        && let Err(e) = sim.input.set_target(k - off, inputs[k], t)
-                    {
-                        return self.refuse(format!("{fname}: {e}"));
-                    }
+            for &k in &inputs_changed {
+                if let Err(e) = sim.set_target(k, inputs[k]) {
+                    return self.refuse(format!("{fname}: {e}"));
                 }
             }
             self.sim = Some(sim);
