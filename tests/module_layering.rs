@@ -1,11 +1,10 @@
-//! The import structure of the FMI layer and the integrator, read from the sources (issue 30,
-//! items 5 and 6): the FMI glue knows only `Simulation` (it is to be shared with an FMI 3.0
-//! sibling, which must not have to learn integrator, gait or robot internals), its modules
-//! import only downwards (ffi -> instance -> the rest), and no two sibling modules of the
-//! checked directories import each other, directly or around a circle. A refactor that adds
+//! The import structure of the FMI layer, read from the sources (issue 30, item 5): the FMI glue
+//! knows only `Simulation` (it is to be shared with an FMI 3.0 sibling, which must not have to
+//! learn integrator, gait or robot internals), not even in a comment or a test, and its modules
+//! import only downwards (ffi -> instance -> the rest), which the crate-wide circle count of
+//! `tests/architecture.rs` does not see (a one-way arrow up is no circle). A refactor that adds
 //! such an import fails here, naming the file and the path.
 
-use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 /// Every `.rs` file under `dir`, recursively, sorted.
@@ -203,38 +202,6 @@ fn child_imports(dir: &str) -> Vec<(String, PathBuf, String, String)> {
     out
 }
 
-/// A circle among the child modules of `dir`, if there is one, as the modules around it.
-fn circle(dir: &str) -> Option<Vec<String>> {
-    let mut edges: BTreeMap<String, Vec<String>> = BTreeMap::new();
-    for (from, _, to, _) in child_imports(dir) {
-        edges.entry(from).or_default().push(to);
-    }
-    fn visit(
-        n: &str,
-        edges: &BTreeMap<String, Vec<String>>,
-        stack: &mut Vec<String>,
-        done: &mut Vec<String>,
-    ) -> Option<Vec<String>> {
-        if let Some(k) = stack.iter().position(|s| s == n) {
-            return Some(stack[k..].to_vec());
-        }
-        if done.iter().any(|d| d == n) {
-            return None;
-        }
-        stack.push(n.to_string());
-        for m in edges.get(n).into_iter().flatten() {
-            if let Some(c) = visit(m, edges, stack, done) {
-                return Some(c);
-            }
-        }
-        stack.pop();
-        done.push(n.to_string());
-        None
-    }
-    let mut done = Vec::new();
-    edges.keys().find_map(|n| visit(n, &edges, &mut Vec::new(), &mut done))
-}
-
 #[test]
 fn the_fmi_layer_imports_nothing_of_the_integrator_gait_leg_motion_or_model() {
     let mut found = Vec::new();
@@ -252,7 +219,7 @@ fn the_fmi_layer_imports_nothing_of_the_integrator_gait_leg_motion_or_model() {
 
 #[test]
 fn the_fmi_layers_modules_import_only_downwards() {
-    // ffi over instance over the rest; within the rest, the circle test below.
+    // ffi over instance over the rest; within the rest, tests/architecture.rs counts circles.
     let rank = |m: &str| match m {
         "ffi" => 2,
         "instance" => 1,
@@ -264,13 +231,6 @@ fn the_fmi_layers_modules_import_only_downwards() {
         .map(|(_, file, _, path)| format!("{}: {path}", file.display()))
         .collect();
     assert!(up.is_empty(), "imports back up the FMI layer:\n{}", up.join("\n"));
-}
-
-#[test]
-fn no_import_circles_among_the_fmi_integrator_and_simulation_modules() {
-    for dir in ["fmi2", "integrator", "simulation"] {
-        assert_eq!(circle(dir), None, "a circle of imports among the modules of src/{dir}/");
-    }
 }
 
 /// The reader above on text whose answer is known, so that a blind spot in it cannot pass the
