@@ -1,5 +1,6 @@
 //! Kinematics against independent references: the paper's DH matrix product (FK) for the
-//! closed-form IK, finite differences for the joint rates, and exact rotation identities.
+//! closed-form IK, finite differences for the joint rates, and exact rotation identities; and
+//! which parameter changes keep the gait plan (its trajectories and inverse kinematics).
 
 use nalgebra::{Matrix3, Vector3};
 use rand::{Rng, SeedableRng};
@@ -8,7 +9,7 @@ use triwheel::dh;
 use triwheel::ik;
 use triwheel::model::Model;
 use triwheel::orientation::EulerZyx;
-use triwheel::params::{KneeBranch, Params};
+use triwheel::params::{KneeBranch, Method, Params};
 use triwheel::{Error, Simulation};
 
 #[test]
@@ -188,4 +189,44 @@ fn near_stretched_knee_is_refused_naming_the_leg() {
     }
     let q = ik::solve_position(&model.legs[leg], leg + 1, &target_of(-2e-3), KneeBranch::Up, 0.0).unwrap();
     assert!((q[2] + 2e-3).abs() < 1e-6, "{q:?}");
+}
+
+/// The plan-check cache of the FMU relies on this: only the no-adhesion clamp and the solver
+/// may differ between two parameter sets that share a gait plan (the plan reads the ground's
+/// k, c1, c2 for the stance feet's penetration and creep).
+#[test]
+fn same_gait_plan_ignores_only_the_clamp_and_the_solver() {
+    let p = Params::default();
+    let mut q = p;
+    q.contact.no_adhesion = false;
+    q.solver.rtol = 1e-8;
+    q.solver.method = Method::Dopri5;
+    assert!(p.same_gait_plan(&q));
+    // and the plans are indeed the same, to the bit.
+    let (a, b) = (
+        triwheel::gait::OpenLoop::until(&triwheel::scene::Scene::new(&p).unwrap(), 4.7).unwrap(),
+        triwheel::gait::OpenLoop::until(&triwheel::scene::Scene::new(&q).unwrap(), 4.7).unwrap(),
+    );
+    for k in 0..=470 {
+        let t = k as f64 * 0.01;
+        assert_eq!(a.sample(t), b.sample(t), "t = {t}");
+    }
+    for change in [
+        (|r: &mut Params| r.contact.ground_height = 0.01) as fn(&mut Params),
+        |r| r.contact.k = 3e6,
+        |r| r.contact.c1 = 10.0,
+        |r| r.contact.c2 = 20.0,
+        |r| r.gait.step_length *= 1.1,
+        |r| r.leg[1].link[2].body.mass *= 1.1,
+        |r| r.gravity = 9.0,
+        |r| r.wheel_radius = 0.02,
+    ] {
+        let mut r = p;
+        change(&mut r);
+        assert!(!p.same_gait_plan(&r), "{r:?}");
+    }
+    // With a NaN the plans are never taken as equal.
+    let mut n = p;
+    n.gait.body_shift = f64::NAN;
+    assert!(!n.same_gait_plan(&n));
 }
