@@ -1,10 +1,12 @@
-//! The parameter table's types, its entries' constructors and the lookups by name: each scalar
-//! parameter's structured name, unit, description, kind and access. The command line, parameter
-//! files and the FMU's variables all go through it. The entries themselves, by group, are in
-//! `field_groups.rs`, the part that changes whenever a parameter is added.
+//! The parameter table as the rest of the crate reads it: [`fields`] expands the table's rows
+//! (`table.rs`, in the types of `rows.rs`) into one [`Field`] per scalar parameter, with its
+//! name, unit, description, kind, range and access. The command line, parameter files, the
+//! FMU's variables, the generated docs/variables.md and the range checks all go through it.
 
-use super::ranges::{Range, range_of};
-use super::{Inertia, MassProps, Params};
+use super::Params;
+use super::ranges::Range;
+use super::rows::{Access, At, Entry, Row};
+use super::table::TABLE;
 use crate::error::{Error, Result};
 
 /// The value of one scalar parameter.
@@ -35,9 +37,6 @@ pub enum FieldKind {
     Choice(&'static [&'static str]),
 }
 
-type Getter = Box<dyn Fn(&Params) -> Value + Send + Sync>;
-type Setter = Box<dyn Fn(&mut Params, Value) + Send + Sync>;
-
 /// One scalar parameter: structured name, unit, description, and access.
 pub struct Field {
     pub name: String,
@@ -46,15 +45,21 @@ pub struct Field {
     pub kind: FieldKind,
     /// A change between communication points makes physical sense (contact law, gravity).
     pub tunable: bool,
-    /// The fixed range of a Real parameter ([`range_of`]), checked when it is set.
+    /// The fixed range of a Real parameter, its table row's, checked when it is set.
     pub range: Option<Range>,
-    get: Getter,
-    set: Setter,
+    access: Access,
+    at: At,
 }
 
 impl Field {
     pub fn get(&self, p: &Params) -> Value {
-        (self.get)(p)
+        let mut copy = *p;
+        match self.access {
+            Access::Real { at, .. } => Value::Real(*at(&mut copy, self.at)),
+            Access::Bool(at) => Value::Bool(*at(&mut copy)),
+            Access::Int { get, .. } => Value::Int(get(p, self.at)),
+            Access::Choice { get, .. } => Value::Int(get(p) as i64),
+        }
     }
     /// Stores the value after checking its kind; the parameter set as a whole is checked by
     /// [`Params::validate`].
@@ -86,7 +91,14 @@ impl Field {
                 return Err(Error::param(&self.name, v, format!("wrong kind of value for a {kind:?} parameter")));
             }
         };
-        (self.set)(p, v);
+        match (self.access, v) {
+            (Access::Real { at, .. }, Value::Real(x)) => *at(p, self.at) = x,
+            (Access::Bool(at), Value::Bool(b)) => *at(p) = b,
+            (Access::Int { set, .. }, Value::Int(x)) => set(p, self.at, x),
+            (Access::Choice { set, .. }, Value::Int(x)) => set(p, x as usize),
+            // The kind check above matched the value to the access.
+            _ => {}
+        }
         Ok(())
     }
     /// The fixed range rule of a Real parameter, if it has one.
@@ -116,167 +128,77 @@ impl Field {
                 .ok_or_else(|| bad(&format!("must be one of {}", c.join(", ")))),
         }
     }
-}
 
-pub(super) fn real(
-    name: String,
-    unit: &'static str,
-    desc: String,
-    tunable: bool,
-    get: impl Fn(&Params) -> f64 + Send + Sync + 'static,
-    set: impl Fn(&mut Params, f64) + Send + Sync + 'static,
-) -> Field {
-    Field {
-        range: range_of(&name),
-        name,
-        unit,
-        description: desc,
-        kind: FieldKind::Real,
-        tunable,
-        get: Box::new(move |p| Value::Real(get(p))),
-        set: Box::new(move |p, v| {
-            if let Value::Real(x) = v {
-                set(p, x)
+    fn new(row: &Row, at: At) -> Field {
+        let (kind, range, description) = match row.access {
+            Access::Real { range, .. } => (FieldKind::Real, Some(range), fill(row.description, at)),
+            Access::Bool(_) => (FieldKind::Bool, None, fill(row.description, at)),
+            Access::Int { min, max, .. } => (FieldKind::Int { min, max }, None, fill(row.description, at)),
+            Access::Choice { names, .. } => {
+                let listed = names.iter().enumerate().map(|(i, c)| format!("{i} = {c}")).collect::<Vec<_>>();
+                (FieldKind::Choice(names), None, format!("{} ({})", fill(row.description, at), listed.join(", ")))
             }
-        }),
+        };
+        Field {
+            name: fill(row.name, at),
+            unit: row.unit,
+            description,
+            kind,
+            tunable: row.tunable,
+            range,
+            access: row.access,
+            at,
+        }
     }
 }
 
-pub(super) fn choice(
-    name: &str,
-    desc: &str,
-    choices: &'static [&'static str],
-    get: impl Fn(&Params) -> usize + Send + Sync + 'static,
-    set: impl Fn(&mut Params, usize) + Send + Sync + 'static,
-) -> Field {
-    Field {
-        name: name.into(),
-        unit: "",
-        description: format!(
-            "{desc} ({})",
-            choices.iter().enumerate().map(|(i, c)| format!("{i} = {c}")).collect::<Vec<_>>().join(", ")
-        ),
-        kind: FieldKind::Choice(choices),
-        tunable: false,
-        range: None,
-        get: Box::new(move |p| Value::Int(get(p) as i64)),
-        set: Box::new(move |p, v| {
-            if let Value::Int(x) = v {
-                set(p, x as usize)
-            }
-        }),
+const LEG_NAMES: [&str; 3] = ["rear", "left", "right"];
+const LINK_NAMES: [&str; 3] = ["upper", "middle", "lower"];
+
+/// A row's template with the indices of `at` written in (the placeholders: [`Row`]).
+fn fill(template: &str, at: At) -> String {
+    let mut s = template.to_string();
+    let body = match (at.leg, at.link) {
+        (Some(i), Some(j)) => [format!("leg[{}].link[{}]", i + 1, j + 1), "{link} link of the {leg} leg".to_string()],
+        _ => ["platform".to_string(), "platform".to_string()],
+    };
+    for (mark, text) in [("{body}", &body[0]), ("{what}", &body[1])] {
+        s = s.replace(mark, text);
     }
+    if let Some(i) = at.leg {
+        s = s.replace("{i}", &(i + 1).to_string()).replace("{leg}", LEG_NAMES[i]);
+    }
+    if let Some(j) = at.link {
+        s = s.replace("{j}", &(j + 1).to_string()).replace("{link}", LINK_NAMES[j]);
+    }
+    if let Some(k) = at.swing {
+        s = s.replace("{k}", &(k + 1).to_string());
+    }
+    s
 }
 
-pub(super) fn boolean(
-    name: &str,
-    desc: &str,
-    tunable: bool,
-    get: impl Fn(&Params) -> bool + Send + Sync + 'static,
-    set: impl Fn(&mut Params, bool) + Send + Sync + 'static,
-) -> Field {
-    Field {
-        name: name.into(),
-        unit: "",
-        description: desc.into(),
-        kind: FieldKind::Bool,
-        tunable,
-        range: None,
-        get: Box::new(move |p| Value::Bool(get(p))),
-        set: Box::new(move |p, v| {
-            if let Value::Bool(x) = v {
-                set(p, x)
-            }
-        }),
+fn expand(entries: &[Entry], at: At, out: &mut Vec<Field>) {
+    for e in entries {
+        match *e {
+            Entry::Rows(rows) => out.extend(rows.iter().map(|r| Field::new(r, at))),
+            Entry::EachLeg(inner) => (0..3).for_each(|i| expand(inner, At { leg: Some(i), ..at }, out)),
+            Entry::EachLink(inner) => (0..3).for_each(|j| expand(inner, At { link: Some(j), ..at }, out)),
+            Entry::EachSwing(inner) => (0..3).for_each(|k| expand(inner, At { swing: Some(k), ..at }, out)),
+        }
     }
 }
-
-pub(super) fn int(
-    name: &str,
-    desc: &str,
-    min: i64,
-    max: i64,
-    get: impl Fn(&Params) -> i64 + Send + Sync + 'static,
-    set: impl Fn(&mut Params, i64) + Send + Sync + 'static,
-) -> Field {
-    Field {
-        name: name.into(),
-        unit: "",
-        description: desc.into(),
-        kind: FieldKind::Int { min, max },
-        tunable: false,
-        range: None,
-        get: Box::new(move |p| Value::Int(get(p))),
-        set: Box::new(move |p, v| {
-            if let Value::Int(x) = v {
-                set(p, x)
-            }
-        }),
-    }
-}
-
-/// Pushes the mass, COM and inertia fields of one body found by `body`.
-pub(super) fn mass_fields(
-    out: &mut Vec<Field>,
-    prefix: &str,
-    what: &str,
-    body: fn(&mut Params, usize, usize) -> &mut MassProps,
-    i: usize,
-    j: usize,
-) {
-    let read = move |p: &Params| -> MassProps { *body(&mut p.clone(), i, j) };
-    out.push(real(
-        format!("{prefix}.mass"),
-        "kg",
-        format!("Mass of the {what}"),
-        false,
-        move |p| read(p).mass,
-        move |p, v| body(p, i, j).mass = v,
-    ));
-    for (k, axis) in ["x", "y", "z"].into_iter().enumerate() {
-        out.push(real(
-            format!("{prefix}.com.{axis}"),
-            "m",
-            format!("Centre of mass of the {what}, {axis} in its own frame"),
-            false,
-            move |p| read(p).com[k],
-            move |p, v| body(p, i, j).com[k] = v,
-        ));
-    }
-    type Acc = fn(&mut Inertia) -> &mut f64;
-    let comps: [(&str, Acc); 6] = [
-        ("xx", |m| &mut m.xx),
-        ("yy", |m| &mut m.yy),
-        ("zz", |m| &mut m.zz),
-        ("xy", |m| &mut m.xy),
-        ("xz", |m| &mut m.xz),
-        ("yz", |m| &mut m.yz),
-    ];
-    for (c, acc) in comps {
-        out.push(real(
-            format!("{prefix}.inertia.{c}"),
-            "kg.m2",
-            format!("Inertia tensor of the {what} about its centre of mass, {c} in its own frame"),
-            false,
-            move |p| *acc(&mut read(p).inertia),
-            move |p, v| *acc(&mut body(p, i, j).inertia) = v,
-        ));
-    }
-}
-
-pub(super) const LEG_NAMES: [&str; 3] = ["rear", "left", "right"];
-pub(super) const LINK_NAMES: [&str; 3] = ["upper", "middle", "lower"];
 
 /// The one list of all scalar parameters, in a stable order (the FMU's value references
 /// follow it).
 pub fn fields() -> Vec<Field> {
-    let mut f = Vec::with_capacity(160);
-    super::field_groups::robot(&mut f);
-    super::field_groups::contact(&mut f);
-    super::field_groups::gait(&mut f);
-    super::field_groups::input(&mut f);
-    super::field_groups::solver(&mut f);
+    let mut f = Vec::with_capacity(190);
+    expand(TABLE, At::default(), &mut f);
     f
+}
+
+/// The fixed range of the Real parameter `name`, from its row of the table.
+pub fn range_of(name: &str) -> Option<Range> {
+    fields().into_iter().find(|f| f.name == name).and_then(|f| f.range)
 }
 
 impl Params {
@@ -294,5 +216,44 @@ impl Params {
             .find(|f| f.name == name)
             .map(|f| f.get(self))
             .ok_or_else(|| Error::UnknownParameter(name.into()))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_template_is_filled_and_every_name_is_unique() {
+        let f = fields();
+        for x in &f {
+            assert!(
+                !(x.name.contains(['{', '}']) || x.description.contains(['{', '}'])),
+                "{}: {}",
+                x.name,
+                x.description
+            );
+        }
+        let mut names: Vec<&str> = f.iter().map(|x| x.name.as_str()).collect();
+        names.sort_unstable();
+        names.dedup();
+        assert_eq!(names.len(), f.len());
+    }
+
+    /// Each Real accessor names its own place: setting one field changes it and no other.
+    #[test]
+    fn each_real_field_reads_and_writes_its_own_place() {
+        let d = Params::default();
+        let f = fields();
+        let before: Vec<Value> = f.iter().map(|x| x.get(&d)).collect();
+        for (k, x) in f.iter().enumerate().filter(|(_, x)| x.kind == FieldKind::Real) {
+            let mut p = d;
+            let v = x.range.map_or(0.5, |r| r.lo + 0.25 * (r.hi - r.lo));
+            x.set(&mut p, Value::Real(v)).unwrap();
+            for (m, y) in f.iter().enumerate() {
+                let want = if m == k { Value::Real(v) } else { before[m] };
+                assert_eq!(y.get(&p), want, "{} after setting {}", y.name, x.name);
+            }
+        }
     }
 }

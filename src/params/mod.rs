@@ -10,22 +10,25 @@
 //! [`fields()`] is the one list of them.
 //!
 //! This file holds the types; one submodule each holds the defaults (`defaults.rs`), the table
-//! of names, units, descriptions and access (`fields.rs`, its entries in `field_groups.rs`), the fixed ranges of the Real
-//! parameters (`ranges.rs`) and the rules of [`Params::validate`] (`validation.rs`). All of
-//! them are re-exported here, so every path stays `triwheel::params::...`.
+//! of names, units, descriptions, ranges and access (`table.rs`, written in the row types of
+//! `rows.rs`), its expansion into fields and the lookups by name (`fields.rs`), the type of
+//! the fixed ranges (`ranges.rs`) and the rules of [`Params::validate`] (`validation.rs`). The
+//! imports run one way: ranges, rows, table, fields, validation. What is public is re-exported
+//! here, so every path stays `triwheel::params::...`.
 
 use crate::error::{Error, Result};
 use nalgebra::Matrix3;
 use serde::{Deserialize, Serialize};
 
 mod defaults;
-mod field_groups;
 mod fields;
 mod ranges;
+mod rows;
+mod table;
 mod validation;
 
-pub use fields::{Field, FieldKind, Value, fields};
-pub use ranges::{FIXED_STEP_MIN, Range, range_of};
+pub use fields::{Field, FieldKind, Value, fields, range_of};
+pub use ranges::{FIXED_STEP_MIN, Range};
 pub use validation::COM_DISTANCE_MAX;
 
 /// Declares a parameter enum with its names written once: each variant's name is its serde

@@ -334,7 +334,7 @@ mod range_tests {
         let d = Params::default();
         for f in fields() {
             if let Value::Real(x) = f.get(&d) {
-                let r = f.range.unwrap_or_else(|| panic!("{} has no range in RANGES", f.name));
+                let r = f.range.unwrap_or_else(|| panic!("{} has no range in its row", f.name));
                 assert!(r.contains(x), "{} = {x} outside [{}, {}]", f.name, r.lo, r.hi);
             } else {
                 assert!(f.range.is_none(), "{}", f.name);
@@ -344,7 +344,7 @@ mod range_tests {
     }
 
     #[test]
-    fn range_patterns_match_whole_name_parts_only() {
+    fn range_of_finds_a_rows_range_by_the_full_name() {
         assert_eq!(range_of("leg[2].link[3].mass").map(|r| r.lo), Some(1e-3));
         assert_eq!(range_of("gait.swing_start[2]").map(|r| r.hi), Some(1e3));
         assert!(range_of("leg[1].link[1].dh.a").is_some());
