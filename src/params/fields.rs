@@ -177,13 +177,14 @@ fn fill(template: &str, at: At) -> String {
     s
 }
 
-fn expand(entries: &[Entry], at: At, out: &mut Vec<Field>) {
+/// Every row of `entries` in order, with where it is expanded.
+fn walk(entries: &'static [Entry], at: At, f: &mut impl FnMut(&'static Row, At)) {
     for e in entries {
         match *e {
-            Entry::Rows(rows) => out.extend(rows.iter().map(|r| Field::new(r, at))),
-            Entry::EachLeg(inner) => (0..3).for_each(|i| expand(inner, At { leg: Some(i), ..at }, out)),
-            Entry::EachLink(inner) => (0..3).for_each(|j| expand(inner, At { link: Some(j), ..at }, out)),
-            Entry::EachSwing(inner) => (0..3).for_each(|k| expand(inner, At { swing: Some(k), ..at }, out)),
+            Entry::Rows(rows) => rows.iter().for_each(|r| f(r, at)),
+            Entry::EachLeg(inner) => (0..3).for_each(|i| walk(inner, At { leg: Some(i), ..at }, f)),
+            Entry::EachLink(inner) => (0..3).for_each(|j| walk(inner, At { link: Some(j), ..at }, f)),
+            Entry::EachSwing(inner) => (0..3).for_each(|k| walk(inner, At { swing: Some(k), ..at }, f)),
         }
     }
 }
@@ -192,8 +193,27 @@ fn expand(entries: &[Entry], at: At, out: &mut Vec<Field>) {
 /// follow it).
 pub fn fields() -> Vec<Field> {
     let mut f = Vec::with_capacity(190);
-    expand(TABLE, At::default(), &mut f);
+    walk(TABLE, At::default(), &mut |row, at| f.push(Field::new(row, at)));
     f
+}
+
+/// Every Real parameter of `p` finite and within its row's range, in the table's order; the
+/// first that is not is named. Reads the rows without expanding the fields: the names, which
+/// only a refusal needs, were most of the cost of a model build's validation (4 a run).
+pub(super) fn check_ranges(p: &Params) -> Result<()> {
+    let mut copy = *p;
+    let mut first = Ok(());
+    walk(TABLE, At::default(), &mut |row, at| {
+        if let (Ok(()), Access::Real { range, at: place }) = (&first, row.access) {
+            let x = *place(&mut copy, at);
+            if !x.is_finite() {
+                first = Err(Error::param(fill(row.name, at), x, "must be finite"));
+            } else if !range.contains(x) {
+                first = range.check(&fill(row.name, at), x);
+            }
+        }
+    });
+    first
 }
 
 /// The fixed range of the Real parameter `name`, from its row of the table.

@@ -4,8 +4,9 @@
 //! meant ([`Params::warnings`]). Separate from the types and the field table because each rule
 //! comes with a message naming the parameter, its value and the rule.
 
+use super::fields::check_ranges;
 use super::ranges::FIXED_STEP_MIN;
-use super::{ContactLaw, DhRow, InputSource, LAW_CHOICES, METHOD_CHOICES, MassProps, Params, Value, fields};
+use super::{ContactLaw, DhRow, InputSource, LAW_CHOICES, METHOD_CHOICES, MassProps, Params};
 use crate::error::{Error, Result};
 use nalgebra::SymmetricEigen;
 use std::f64::consts::FRAC_PI_2;
@@ -93,14 +94,7 @@ impl Params {
     pub fn validate(&self) -> Result<()> {
         // The fixed ranges first (a parameter file or an FMU state does not pass Field::set's
         // check), then the rules between parameters.
-        for f in fields() {
-            if let (Some(r), Value::Real(x)) = (f.range, f.get(self)) {
-                if !x.is_finite() {
-                    return Err(Error::param(&f.name, x, "must be finite"));
-                }
-                r.check(&f.name, x)?;
-            }
-        }
+        check_ranges(self)?;
         check_positive("gravity", self.gravity).or_else(|e| if self.gravity == 0.0 { Ok(()) } else { Err(e) })?;
         check_body("platform", &self.platform)?;
         for (i, leg) in self.leg.iter().enumerate() {
@@ -327,7 +321,7 @@ impl Params {
 #[cfg(test)]
 mod range_tests {
     use super::*;
-    use crate::params::range_of;
+    use crate::params::{Value, fields, range_of};
 
     #[test]
     fn every_real_parameter_has_a_range_that_holds_its_default() {
@@ -377,6 +371,13 @@ mod range_tests {
             let e = f.set(&mut p, Value::Real(v)).unwrap_err();
             assert!(matches!(&e, Error::InvalidParameter { name: n, .. } if n == name), "{e}");
         }
+        // The same ranges when the values come from a file or a state, not through the setter.
+        let mut q = Params::default();
+        q.leg[1].link[2].body.inertia.xz = 1e30;
+        assert_eq!(refusal(&q), "leg[2].link[3].inertia.xz");
+        q.leg[1].link[2].body.inertia.xz = 0.0;
+        q.gait.swing_start[2] = f64::NAN;
+        assert_eq!(refusal(&q), "gait.swing_start[3]");
         // Rules between parameters: at validation.
         let q = Params { wheel_radius: 0.2, ..Params::default() };
         assert_eq!(refusal(&q), "wheel.radius");
