@@ -1,7 +1,15 @@
 //! The outputs of every step, under the structured names the CSV header and the FMU share.
-//! [`output_table`] is the one list; [`compute`] fills the values in the same order.
+//! [`table`] is the one list: each row declares its name, unit, description, kind, the inputs
+//! that act on it at once, and its fill, given as an evaluation's or as the bookkeeping's
+//! (which an FMU step leaves out until a host asks for one of those outputs).
+//! [`output_table`] and [`compute`] both run through it, so a value's place is its row's by
+//! construction.
 
-use crate::dynamics::DynamicsResult;
+use std::sync::OnceLock;
+
+use nalgebra::Vector3;
+
+use crate::dynamics::{Bookkeeping, DynamicsResult};
 use crate::input_stage::{JOINT_CHANNELS, POSE_CHANNELS, Prescribed};
 use crate::orientation::EulerZyx;
 use crate::state::State;
@@ -51,8 +59,8 @@ impl Feedthrough {
         }
     }
 }
-
-/// Name, unit, description, the kind of value and which inputs act on it at once.
+/// Name, unit, description, the kind of value, which inputs act on it at once, and whether it
+/// needs the evaluation's bookkeeping.
 #[derive(Debug, Clone, PartialEq)]
 pub struct OutputInfo {
     pub name: String,
@@ -60,166 +68,362 @@ pub struct OutputInfo {
     pub description: String,
     pub kind: OutputKind,
     pub feedthrough: Feedthrough,
+    /// Filled from the bookkeeping ([`needs_bookkeeping`]).
+    pub bookkeeping: bool,
+}
+
+/// One row's declaration besides its fill. `name` and `description` are templates, `{i}` and
+/// `{j}` the 1-based leg and joint of the row's place, `{leg}` and `{joint}` their names.
+struct Row {
+    name: &'static str,
+    unit: &'static str,
+    description: &'static str,
+    kind: OutputKind,
+    feedthrough: Feedthrough,
+}
+
+const fn real(name: &'static str, unit: &'static str, description: &'static str, feedthrough: Feedthrough) -> Row {
+    Row { name, unit, description, kind: OutputKind::Real, feedthrough }
+}
+
+/// The leg and joint (0-based) a row is repeated for, `None` outside that repetition.
+#[derive(Debug, Clone, Copy, Default)]
+struct Place {
+    leg: Option<usize>,
+    joint: Option<usize>,
+}
+
+/// What the rows are filled from, with the platform's angles and world velocities worked out
+/// once per call rather than once per row that reads them.
+struct Sources<'a> {
+    state: &'a State,
+    pres: &'a Prescribed,
+    d: &'a DynamicsResult,
+    euler: EulerZyx,
+    v: Vector3<f64>,
+    w: Vector3<f64>,
+}
+
+/// What a pass over [`table`] does with each row: [`output_table`] collects the declarations,
+/// [`compute`] the values. The method a row is given to says what it needs: `evaluation` rows
+/// are filled from the state, the prescribed motion and the evaluation without its bookkeeping;
+/// `bookkeeping` rows from the bookkeeping (energies, centre of mass), a fifth of the outputs'
+/// sweep that a study, which reads torques, forces and angles, never uses. Generic, so that in
+/// `compute` every fill is inlined: a step pays no call per output.
+trait Visit {
+    fn evaluation(&mut self, place: Place, row: Row, fill: impl Fn(&Sources) -> f64);
+    fn bookkeeping(&mut self, place: Place, row: Row, fill: impl Fn(&Bookkeeping) -> f64);
 }
 
 const LEG: [&str; 3] = ["rear", "left", "right"];
 const JOINT: [&str; 3] = ["upper (joint 1, about the platform vertical)", "middle (joint 2)", "lower (joint 3)"];
 
-pub fn output_table() -> Vec<OutputInfo> {
+/// Every output once, in the order of the CSV columns and the FMU's outputs.
+fn table(v: &mut impl Visit) {
     use Feedthrough::{AllInputs, JointAccel, StatesOnly};
-    let mut t = Vec::with_capacity(80);
-    let mut push = |name: String, unit: &'static str, description: String, feedthrough: Feedthrough| {
-        t.push(OutputInfo { name, unit, description, kind: OutputKind::Real, feedthrough })
-    };
     for i in 0..3 {
         for j in 0..3 {
-            let p = format!("leg[{}].joint[{}]", i + 1, j + 1);
-            let w = format!("{} joint of the {} leg", JOINT[j], LEG[i]);
-            push(format!("{p}.q"), "rad", format!("Angle of the {w} (continuous, not wrapped)"), StatesOnly);
-            push(format!("{p}.qd"), "rad/s", format!("Angular velocity of the {w}"), StatesOnly);
-            push(
-                format!("{p}.qdd"),
-                "rad/s2",
-                format!("Angular acceleration of the {w}"),
-                JointAccel { leg: i, joint: j },
+            let at = Place { leg: Some(i), joint: Some(j) };
+            v.evaluation(
+                at,
+                real(
+                    "leg[{i}].joint[{j}].q",
+                    "rad",
+                    "Angle of the {joint} joint of the {leg} leg (continuous, not wrapped)",
+                    StatesOnly,
+                ),
+                |s| s.pres.legs[i].angles()[j],
             );
-            push(
-                format!("{p}.tau"),
-                "N.m",
-                format!("Load torque the actuator of the {w} must provide (eq. 6)"),
-                AllInputs,
+            v.evaluation(
+                at,
+                real(
+                    "leg[{i}].joint[{j}].qd",
+                    "rad/s",
+                    "Angular velocity of the {joint} joint of the {leg} leg",
+                    StatesOnly,
+                ),
+                |s| s.pres.legs[i].qd[j],
+            );
+            v.evaluation(
+                at,
+                real(
+                    "leg[{i}].joint[{j}].qdd",
+                    "rad/s2",
+                    "Angular acceleration of the {joint} joint of the {leg} leg",
+                    JointAccel { leg: i, joint: j },
+                ),
+                |s| s.pres.legs[i].qdd[j],
+            );
+            v.evaluation(
+                at,
+                real(
+                    "leg[{i}].joint[{j}].tau",
+                    "N.m",
+                    "Load torque the actuator of the {joint} joint of the {leg} leg must provide (eq. 6)",
+                    AllInputs,
+                ),
+                |s| s.d.tau[i][j],
             );
         }
     }
-    for (n, u, d) in [
-        ("x", "m", "Platform origin x, world"),
-        ("y", "m", "Platform origin y, world"),
-        ("z", "m", "Platform origin z, world"),
-        ("roll", "rad", "Platform roll psi (Z-Y'-X'' Euler angles)"),
-        ("pitch", "rad", "Platform pitch theta (Z-Y'-X'' Euler angles)"),
-        ("yaw", "rad", "Platform yaw phi (Z-Y'-X'' Euler angles)"),
-        ("vx", "m/s", "Platform origin velocity x, world"),
-        ("vy", "m/s", "Platform origin velocity y, world"),
-        ("vz", "m/s", "Platform origin velocity z, world"),
-        ("wx", "rad/s", "Platform angular velocity x, world"),
-        ("wy", "rad/s", "Platform angular velocity y, world"),
-        ("wz", "rad/s", "Platform angular velocity z, world"),
-    ] {
-        push(format!("body.{n}"), u, d.into(), StatesOnly);
-    }
+    let once = Place::default();
+    v.evaluation(once, real("body.x", "m", "Platform origin x, world", StatesOnly), |s| s.state.base.pos.x);
+    v.evaluation(once, real("body.y", "m", "Platform origin y, world", StatesOnly), |s| s.state.base.pos.y);
+    v.evaluation(once, real("body.z", "m", "Platform origin z, world", StatesOnly), |s| s.state.base.pos.z);
+    v.evaluation(once, real("body.roll", "rad", "Platform roll psi (Z-Y'-X'' Euler angles)", StatesOnly), |s| {
+        s.euler.roll
+    });
+    v.evaluation(once, real("body.pitch", "rad", "Platform pitch theta (Z-Y'-X'' Euler angles)", StatesOnly), |s| {
+        s.euler.pitch
+    });
+    v.evaluation(once, real("body.yaw", "rad", "Platform yaw phi (Z-Y'-X'' Euler angles)", StatesOnly), |s| {
+        s.euler.yaw
+    });
+    v.evaluation(once, real("body.vx", "m/s", "Platform origin velocity x, world", StatesOnly), |s| s.v.x);
+    v.evaluation(once, real("body.vy", "m/s", "Platform origin velocity y, world", StatesOnly), |s| s.v.y);
+    v.evaluation(once, real("body.vz", "m/s", "Platform origin velocity z, world", StatesOnly), |s| s.v.z);
+    v.evaluation(once, real("body.wx", "rad/s", "Platform angular velocity x, world", StatesOnly), |s| s.w.x);
+    v.evaluation(once, real("body.wy", "rad/s", "Platform angular velocity y, world", StatesOnly), |s| s.w.y);
+    v.evaluation(once, real("body.wz", "rad/s", "Platform angular velocity z, world", StatesOnly), |s| s.w.z);
     for i in 0..3 {
-        for a in ["x", "y", "z"] {
-            push(
-                format!("leg[{}].foot.{a}", i + 1),
+        let at = Place { leg: Some(i), joint: None };
+        v.evaluation(
+            at,
+            real(
+                "leg[{i}].foot.x",
                 "m",
-                format!("Contact point (lowest wheel-rim point) of the {} leg, {a}, world", LEG[i]),
+                "Contact point (lowest wheel-rim point) of the {leg} leg, x, world",
                 StatesOnly,
-            );
-        }
-        for a in ["x", "y", "z"] {
-            push(
-                format!("leg[{}].contact.f{a}", i + 1),
-                "N",
-                format!("Ground force on the {} wheel, {a}, world", LEG[i]),
+            ),
+            |s| s.d.feet[i].point.x,
+        );
+        v.evaluation(
+            at,
+            real(
+                "leg[{i}].foot.y",
+                "m",
+                "Contact point (lowest wheel-rim point) of the {leg} leg, y, world",
                 StatesOnly,
-            );
-        }
+            ),
+            |s| s.d.feet[i].point.y,
+        );
+        v.evaluation(
+            at,
+            real(
+                "leg[{i}].foot.z",
+                "m",
+                "Contact point (lowest wheel-rim point) of the {leg} leg, z, world",
+                StatesOnly,
+            ),
+            |s| s.d.feet[i].point.z,
+        );
+        v.evaluation(
+            at,
+            real("leg[{i}].contact.fx", "N", "Ground force on the {leg} wheel, x, world", StatesOnly),
+            |s| s.d.feet[i].contact.force.x,
+        );
+        v.evaluation(
+            at,
+            real("leg[{i}].contact.fy", "N", "Ground force on the {leg} wheel, y, world", StatesOnly),
+            |s| s.d.feet[i].contact.force.y,
+        );
+        v.evaluation(
+            at,
+            real("leg[{i}].contact.fz", "N", "Ground force on the {leg} wheel, z, world", StatesOnly),
+            |s| s.d.feet[i].contact.force.z,
+        );
     }
     for i in 0..3 {
-        push(
-            format!("leg[{}].contact.penetration", i + 1),
-            "m",
-            format!("Depth of the {} contact point below the ground (0 when above)", LEG[i]),
-            StatesOnly,
+        let at = Place { leg: Some(i), joint: None };
+        v.evaluation(
+            at,
+            real(
+                "leg[{i}].contact.penetration",
+                "m",
+                "Depth of the {leg} contact point below the ground (0 when above)",
+                StatesOnly,
+            ),
+            |s| {
+                let c = &s.d.feet[i].contact;
+                if c.active { -c.height } else { 0.0 }
+            },
         );
-        push(
-            format!("leg[{}].contact.slip", i + 1),
-            "m/s",
-            format!("Horizontal speed of the {} contact point", LEG[i]),
-            StatesOnly,
+        v.evaluation(
+            at,
+            real("leg[{i}].contact.slip", "m/s", "Horizontal speed of the {leg} contact point", StatesOnly),
+            |s| crate::math::hypot(s.d.feet[i].vel.x, s.d.feet[i].vel.y),
         );
     }
-    push("s12".into(), "m", "Distance between the contact points of the rear and left feet".into(), StatesOnly);
-    push("s13".into(), "m", "Distance between the contact points of the rear and right feet".into(), StatesOnly);
-    for a in ["x", "y", "z"] {
-        push(format!("com.{a}"), "m", format!("Centre of mass of the whole robot, {a}, world"), StatesOnly);
-    }
-    push("energy.kinetic".into(), "J", "Kinetic energy of the whole robot".into(), StatesOnly);
-    push("energy.potential".into(), "J", "Gravitational potential energy (zero at z = 0)".into(), StatesOnly);
-    push("energy.contact".into(), "J", "Energy stored in the ground, the law's elastic potential summed over the feet (k z^2 / 2; Hunt-Crossley k delta^(n+1) / (n+1))".into(), StatesOnly);
-    push("power.actuators".into(), "W", "Sum of tau * qd over the nine joints".into(), AllInputs);
-    push("power.contact".into(), "W", "Sum of F . v over the contact points".into(), StatesOnly);
-    push("work.actuators".into(), "J", "Time integral of power.actuators since the start".into(), StatesOnly);
-    push("work.contact".into(), "J", "Time integral of power.contact since the start".into(), StatesOnly);
-    push("gait.phase".into(), "1", "Fraction of the current walking cycle (0 after the last cycle)".into(), StatesOnly);
-    t.push(OutputInfo {
-        name: "gait.swing_leg".into(),
+    v.evaluation(
+        once,
+        real("s12", "m", "Distance between the contact points of the rear and left feet", StatesOnly),
+        |s| (s.d.feet[0].point - s.d.feet[1].point).norm(),
+    );
+    v.evaluation(
+        once,
+        real("s13", "m", "Distance between the contact points of the rear and right feet", StatesOnly),
+        |s| (s.d.feet[0].point - s.d.feet[2].point).norm(),
+    );
+    v.bookkeeping(once, real("com.x", "m", "Centre of mass of the whole robot, x, world", StatesOnly), |b| b.com.x);
+    v.bookkeeping(once, real("com.y", "m", "Centre of mass of the whole robot, y, world", StatesOnly), |b| b.com.y);
+    v.bookkeeping(once, real("com.z", "m", "Centre of mass of the whole robot, z, world", StatesOnly), |b| b.com.z);
+    v.bookkeeping(once, real("energy.kinetic", "J", "Kinetic energy of the whole robot", StatesOnly), |b| {
+        b.kinetic_energy
+    });
+    v.bookkeeping(
+        once,
+        real("energy.potential", "J", "Gravitational potential energy (zero at z = 0)", StatesOnly),
+        |b| b.potential_energy,
+    );
+    v.evaluation(
+        once,
+        real(
+            "energy.contact",
+            "J",
+            "Energy stored in the ground, the law's elastic potential summed over the feet (k z^2 / 2; Hunt-Crossley k delta^(n+1) / (n+1))",
+            StatesOnly,
+        ),
+        |s| s.d.contact_energy,
+    );
+    v.evaluation(once, real("power.actuators", "W", "Sum of tau * qd over the nine joints", AllInputs), |s| {
+        s.d.power_actuators
+    });
+    v.evaluation(once, real("power.contact", "W", "Sum of F . v over the contact points", StatesOnly), |s| {
+        s.d.power_contact
+    });
+    v.evaluation(
+        once,
+        real("work.actuators", "J", "Time integral of power.actuators since the start", StatesOnly),
+        |s| s.state.work_actuators,
+    );
+    v.evaluation(once, real("work.contact", "J", "Time integral of power.contact since the start", StatesOnly), |s| {
+        s.state.work_contact
+    });
+    v.evaluation(
+        once,
+        real("gait.phase", "1", "Fraction of the current walking cycle (0 after the last cycle)", StatesOnly),
+        |s| s.pres.plan.phase,
+    );
+    let swing_leg = Row {
+        name: "gait.swing_leg",
         unit: "",
-        description: "Leg in swing in the plan (1 rear, 2 left, 3 right; 0 when all stand)".into(),
+        description: "Leg in swing in the plan (1 rear, 2 left, 3 right; 0 when all stand)",
         kind: OutputKind::Integer,
         feedthrough: StatesOnly,
-    });
+    };
+    v.evaluation(once, swing_leg, |s| s.pres.plan.swing_leg as f64);
     for i in 0..3 {
-        t.push(OutputInfo {
-            name: format!("leg[{}].contact.active", i + 1),
+        let active = Row {
+            name: "leg[{i}].contact.active",
             unit: "",
-            description: format!("The {} wheel touches the ground", LEG[i]),
+            description: "The {leg} wheel touches the ground",
             kind: OutputKind::Boolean,
             feedthrough: StatesOnly,
-        });
+        };
+        v.evaluation(
+            Place { leg: Some(i), joint: None },
+            active,
+            |s| if s.d.feet[i].contact.active { 1.0 } else { 0.0 },
+        );
     }
-    t
 }
 
-/// Where [`compute`] puts the outputs that need the evaluation's bookkeeping (`com.x`, `com.y`,
-/// `com.z`, `energy.kinetic`, `energy.potential`; a test checks the names). An FMU step leaves
-/// them out until a host asks for one: a fifth of the outputs' sweep that a study, which reads
-/// torques, forces and angles, never uses.
-pub const BOOKKEEPING_OUTPUTS: std::ops::Range<usize> = 74..79;
+/// A row's template with the indices of `place` written in (the placeholders: [`Row`]).
+fn fill(template: &str, place: Place) -> String {
+    let mut s = template.to_string();
+    if let Some(i) = place.leg {
+        s = s.replace("{i}", &(i + 1).to_string()).replace("{leg}", LEG[i]);
+    }
+    if let Some(j) = place.joint {
+        s = s.replace("{j}", &(j + 1).to_string()).replace("{joint}", JOINT[j]);
+    }
+    s
+}
+
+/// [`table`]'s declarations.
+struct Declarations(Vec<OutputInfo>);
+
+impl Declarations {
+    fn push(&mut self, place: Place, row: Row, bookkeeping: bool) {
+        self.0.push(OutputInfo {
+            name: fill(row.name, place),
+            unit: row.unit,
+            description: fill(row.description, place),
+            kind: row.kind,
+            feedthrough: row.feedthrough,
+            bookkeeping,
+        })
+    }
+}
+
+impl Visit for Declarations {
+    fn evaluation(&mut self, place: Place, row: Row, _: impl Fn(&Sources) -> f64) {
+        self.push(place, row, false)
+    }
+    fn bookkeeping(&mut self, place: Place, row: Row, _: impl Fn(&Bookkeeping) -> f64) {
+        self.push(place, row, true)
+    }
+}
+
+pub fn output_table() -> Vec<OutputInfo> {
+    let mut d = Declarations(Vec::with_capacity(90));
+    table(&mut d);
+    d.0
+}
+
+/// Whether output `k` (an index into [`output_table`]) is filled from the evaluation's
+/// bookkeeping, which [`compute`] leaves out (NaN) when the evaluation went without it.
+pub fn needs_bookkeeping(k: usize) -> bool {
+    static NEEDS: OnceLock<Vec<bool>> = OnceLock::new();
+    NEEDS.get_or_init(|| output_table().iter().map(|o| o.bookkeeping).collect()).get(k).copied().unwrap_or(false)
+}
+
+/// [`table`]'s values.
+struct Values<'a> {
+    sources: Sources<'a>,
+    out: &'a mut Vec<f64>,
+}
+
+impl Visit for Values<'_> {
+    fn evaluation(&mut self, _: Place, _: Row, fill: impl Fn(&Sources) -> f64) {
+        self.out.push(fill(&self.sources))
+    }
+    fn bookkeeping(&mut self, _: Place, _: Row, fill: impl Fn(&Bookkeeping) -> f64) {
+        self.out.push(self.sources.d.bookkeeping.as_ref().map_or(f64::NAN, fill))
+    }
+}
 
 /// The output values in the order of [`output_table`] (without `time`); without
-/// `d.bookkeeping`, NaN at [`BOOKKEEPING_OUTPUTS`] (every other value has the same bits
+/// `d.bookkeeping`, NaN where [`needs_bookkeeping`] (every other value has the same bits
 /// either way).
 pub fn compute(state: &State, pres: &Prescribed, d: &DynamicsResult, out: &mut Vec<f64>) {
-    out.clear();
-    for i in 0..3 {
-        for j in 0..3 {
-            let l = &pres.legs[i];
-            out.extend_from_slice(&[l.angles()[j], l.qd[j], l.qdd[j], d.tau[i][j]]);
-        }
-    }
     let b = &state.base;
-    let e = EulerZyx::from_quaternion(&b.rot);
     let rot = b.rot.to_rotation_matrix().into_inner();
-    let v = rot * b.twist.v;
-    let w = rot * b.twist.w;
-    out.extend_from_slice(&[b.pos.x, b.pos.y, b.pos.z, e.roll, e.pitch, e.yaw, v.x, v.y, v.z, w.x, w.y, w.z]);
-    for f in &d.feet {
-        out.extend_from_slice(&[
-            f.point.x,
-            f.point.y,
-            f.point.z,
-            f.contact.force.x,
-            f.contact.force.y,
-            f.contact.force.z,
-        ]);
-    }
-    for f in &d.feet {
-        let pen = if f.contact.active { -f.contact.height } else { 0.0 };
-        out.extend_from_slice(&[pen, crate::math::hypot(f.vel.x, f.vel.y)]);
-    }
-    out.push((d.feet[0].point - d.feet[1].point).norm());
-    out.push((d.feet[0].point - d.feet[2].point).norm());
-    match &d.bookkeeping {
-        Some(book) => {
-            out.extend_from_slice(book.com.as_slice());
-            out.extend_from_slice(&[book.kinetic_energy, book.potential_energy]);
+    let sources =
+        Sources { state, pres, d, euler: EulerZyx::from_quaternion(&b.rot), v: rot * b.twist.v, w: rot * b.twist.w };
+    out.clear();
+    out.reserve(90);
+    table(&mut Values { sources, out });
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_template_is_filled_and_every_name_is_unique() {
+        let t = output_table();
+        for o in &t {
+            assert!(
+                !(o.name.contains(['{', '}']) || o.description.contains(['{', '}'])),
+                "{}: {}",
+                o.name,
+                o.description
+            );
         }
-        None => out.extend_from_slice(&[f64::NAN; 5]),
-    }
-    out.extend_from_slice(&[d.contact_energy, d.power_actuators, d.power_contact]);
-    out.extend_from_slice(&[state.work_actuators, state.work_contact, pres.plan.phase, pres.plan.swing_leg as f64]);
-    for f in &d.feet {
-        out.push(if f.contact.active { 1.0 } else { 0.0 });
+        let mut names: Vec<&str> = t.iter().map(|o| o.name.as_str()).collect();
+        names.sort_unstable();
+        names.dedup();
+        assert_eq!(names.len(), t.len());
     }
 }

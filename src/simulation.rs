@@ -346,8 +346,8 @@ impl Simulation {
         self.outputs_with(out, true)
     }
 
-    /// [`outputs`](Self::outputs) without the bookkeeping's (NaN at
-    /// [`outputs::BOOKKEEPING_OUTPUTS`]; every other value the same bits).
+    /// [`outputs`](Self::outputs) without the bookkeeping's (NaN where
+    /// [`outputs::needs_bookkeeping`]; every other value the same bits).
     pub fn outputs_without_bookkeeping(&self, out: &mut Vec<f64>) -> Result<()> {
         self.outputs_with(out, false)
     }
@@ -355,7 +355,7 @@ impl Simulation {
     fn outputs_with(&self, out: &mut Vec<f64>, bookkeeping: bool) -> Result<()> {
         let (pres, d) = self.evaluate_with(bookkeeping)?;
         outputs::compute(&self.state, &pres, &d, out);
-        let skipped = |k: usize| !bookkeeping && outputs::BOOKKEEPING_OUTPUTS.contains(&k);
+        let skipped = |k: usize| !bookkeeping && outputs::needs_bookkeeping(k);
         if let Some(k) = out.iter().enumerate().position(|(k, v)| !v.is_finite() && !skipped(k)) {
             return Err(Error::Integration {
                 time: self.state.time,

@@ -149,14 +149,14 @@ fn twenty_cycles_walk_straight_ahead() {
 }
 
 /// An FMU step computes the outputs without the bookkeeping (the energies and the centre of
-/// mass) until a host asks for one of those: the range it leaves out must be exactly those five
-/// outputs, and every other output must have the full evaluation's bits, along the default
+/// mass) until a host asks for one of those: the outputs it leaves out must be exactly those five, and every other output must have the full evaluation's bits, along the default
 /// cycle and with resting feet on the sliding branch (another path through the dynamics).
 #[test]
 fn the_outputs_without_the_bookkeeping_are_the_full_outputs_bits() {
     let table = outputs::output_table();
-    let names: Vec<&str> = table[outputs::BOOKKEEPING_OUTPUTS].iter().map(|o| o.name.as_str()).collect();
+    let names: Vec<&str> = table.iter().filter(|o| o.bookkeeping).map(|o| o.name.as_str()).collect();
     assert_eq!(names, ["com.x", "com.y", "com.z", "energy.kinetic", "energy.potential"]);
+    assert!((0..table.len() + 1).all(|k| outputs::needs_bookkeeping(k) == table.get(k).is_some_and(|o| o.bookkeeping)));
     for sliding in [false, true] {
         let mut p = Params::default();
         p.solver.sliding = sliding;
@@ -168,7 +168,7 @@ fn the_outputs_without_the_bookkeeping_are_the_full_outputs_bits() {
             sim.outputs_without_bookkeeping(&mut lean).unwrap();
             assert_eq!(full.len(), lean.len());
             for (i, (a, b)) in full.iter().zip(&lean).enumerate() {
-                if outputs::BOOKKEEPING_OUTPUTS.contains(&i) {
+                if table[i].bookkeeping {
                     assert!(b.is_nan() && a.is_finite(), "{} at t = {}: {a} / {b}", table[i].name, sim.time());
                 } else {
                     assert_eq!(a.to_bits(), b.to_bits(), "{} at t = {}", table[i].name, sim.time());

@@ -73,7 +73,7 @@ pub struct Instance {
     terminated: bool,
     outputs: Vec<f64>,
     outputs_valid: bool,
-    /// Whether `outputs` holds the bookkeeping's values too (outputs::BOOKKEEPING_OUTPUTS): a
+    /// Whether `outputs` holds the bookkeeping's values too (outputs::needs_bookkeeping): a
     /// step computes the rest, the first GetReal of one of those computes them all.
     outputs_books: bool,
     resources: Option<PathBuf>,

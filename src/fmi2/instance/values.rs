@@ -72,7 +72,7 @@ impl Instance {
                 Role::Param(k) => self.param_value(k),
                 Role::Input(k) => Value::Real(self.inputs[k]),
                 Role::Output(k) => {
-                    if let Err(s) = self.ensure_outputs(fname, crate::outputs::BOOKKEEPING_OUTPUTS.contains(&k)) {
+                    if let Err(s) = self.ensure_outputs(fname, crate::outputs::needs_bookkeeping(k)) {
                         return s;
                     }
                     Value::Real(self.outputs[k])
