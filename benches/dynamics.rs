@@ -47,9 +47,11 @@ fn bench(c: &mut Criterion) {
     // What a host reading the outputs after a step pays: prescribed motion with angles,
     // dynamics with the bookkeeping, the output vector and its finiteness check.
     let mut out = Vec::new();
-    c.bench_function("outputs_evaluation", |b| b.iter(|| black_box(&sim).outputs(&mut out).unwrap()));
+    c.bench_function("outputs_evaluation", |b| {
+        b.iter(|| black_box(&sim).outputs(triwheel::outputs::OutputSet::All, &mut out).unwrap())
+    });
     let sys = System::new(&sim.scene, &sim.input);
-    c.bench_function("rhs_full", |b| b.iter(|| sys.rate(black_box(&sim.state)).unwrap()));
+    c.bench_function("rhs_full", |b| b.iter(|| sys.rate(black_box(&sim.state), &Options::RATES).unwrap()));
     let mut g = c.benchmark_group("cycle");
     g.sample_size(10);
     for k in [1e3, 1e5, 1e8] {

@@ -25,7 +25,7 @@ fn main() {
             sim.advance_to(i as f64 * 1e-3).expect("advance");
             let t1 = Instant::now();
             // As the FMU's fmi2DoStep computes them (the bookkeeping waits for a host to ask).
-            sim.outputs_without_bookkeeping(&mut out).expect("outputs");
+            sim.outputs(triwheel::outputs::OutputSet::WithoutBookkeeping, &mut out).expect("outputs");
             t_adv += (t1 - t).as_secs_f64();
             t_out += t1.elapsed().as_secs_f64();
         }

@@ -16,7 +16,7 @@
 //! switches; every evaluation runs its three-legs-in-lanes instance. `dynamics/sliding.rs` holds
 //! the sliding branch and the resting feet, which mix a few sweeps.
 
-use crate::ground::{Branch, ContactForce, Feet, Ground};
+use crate::ground::{ContactForce, Feet, Ground};
 use crate::ik::JointMotion;
 use crate::model::Model;
 use crate::spatial::{Motion, RigidInertia};
@@ -25,7 +25,8 @@ use nalgebra::{UnitQuaternion, Vector3};
 mod sliding;
 mod sweep;
 
-pub use sliding::{RESTING_BAND, SLIDING_HOLD_TIME, holds_within_band, resting_from};
+pub use sliding::{RESTING_BAND, SLIDING_HOLD_TIME};
+pub(crate) use sliding::{holds_within_band, resting_from};
 
 /// The platform's state: pose in the world and body-frame twist.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -47,7 +48,7 @@ pub struct FootResult {
     pub point_in_base: Vector3<f64>,
     pub contact: ContactForce,
     /// Second time derivative of the rim point's height, m/s^2: computed only where the sliding
-    /// branch needs it (an evaluation with a foot on [`crate::ground::Branch::Sliding`]), every foot then.
+    /// branch needs it (an evaluation with a foot held on the sliding branch), every foot then.
     pub height_acc: Option<f64>,
 }
 
@@ -121,7 +122,7 @@ fn with<const BOOKKEEPING: bool>(
 ) -> DynamicsResult {
     match feet {
         Feet::Natural => sweep::lanes::<BOOKKEEPING, false>(model, ground, base, joints, None),
-        Feet::Held(branches) if branches.contains(&Branch::Sliding) => {
+        Feet::Held(branches) if feet.holds_sliding() => {
             sliding::held::<BOOKKEEPING>(model, ground, base, joints, &branches)
         }
         Feet::Held(branches) => sweep::lanes::<BOOKKEEPING, false>(model, ground, base, joints, Some(&branches)),

@@ -88,7 +88,7 @@ pub enum Feet {
     #[default]
     Natural,
     /// The law as a trajectory meets it: natural, except feet resting on the ground, which are
-    /// on the sliding branch (see [`crate::dynamics::resting_from`]).
+    /// on the sliding branch (the dynamics' resting feet, `dynamics/sliding.rs`).
     Resting,
     /// Every foot held on the given branch (the integrators hold the feet on the branches a step
     /// started on and locate the switches); feet on [`Branch::Sliding`] get the share lambda of
@@ -109,12 +109,9 @@ impl Feet {
         if solver.slides() { Feet::Resting } else { Feet::Natural }
     }
 
-    /// The branch foot i is held on, if any.
-    pub fn held(&self, i: usize) -> Option<Branch> {
-        match self {
-            Feet::Held(b) => Some(b[i]),
-            Feet::Natural | Feet::Resting => None,
-        }
+    /// Whether some foot is held on the sliding branch (the dynamics then mix evaluations).
+    pub fn holds_sliding(&self) -> bool {
+        matches!(self, Feet::Held(b) if b.contains(&Branch::Sliding))
     }
 }
 

@@ -60,11 +60,12 @@ pub fn simulate_to_csv(params: &Params, stop: f64, dt: f64, out: &mut impl std::
     for k in 0..=n {
         let t = if k == n && ((stop - t0) / dt - n as f64).abs() < 1e-9 { stop } else { t0 + k as f64 * dt };
         sim.advance_to(t)?;
-        sim.outputs(&mut values)?;
+        sim.outputs(outputs::OutputSet::All, &mut values)?;
         line.clear();
         use std::fmt::Write;
         let _ = write!(line, "{:?}", sim.time());
-        for v in &values {
+        // Every value is there with OutputSet::All.
+        for v in values.iter().flatten() {
             let _ = write!(line, ",{v:?}");
         }
         writeln!(out, "{line}").map_err(io)?;

@@ -381,22 +381,30 @@ pub fn needs_bookkeeping(k: usize) -> bool {
 /// [`table`]'s values.
 struct Values<'a> {
     sources: Sources<'a>,
-    out: &'a mut Vec<f64>,
+    out: &'a mut Vec<Option<f64>>,
 }
 
 impl Visit for Values<'_> {
     fn evaluation(&mut self, _: Place, _: Row, fill: impl Fn(&Sources) -> f64) {
-        self.out.push(fill(&self.sources))
+        self.out.push(Some(fill(&self.sources)))
     }
     fn bookkeeping(&mut self, _: Place, _: Row, fill: impl Fn(&Bookkeeping) -> f64) {
-        self.out.push(self.sources.d.bookkeeping.as_ref().map_or(f64::NAN, fill))
+        self.out.push(self.sources.d.bookkeeping.as_ref().map(fill))
     }
 }
 
+/// Which outputs an evaluation fills: all, or all but the bookkeeping's (energies, centre of
+/// mass: a fifth of the sweep, which an FMU step leaves out until a host asks for one).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum OutputSet {
+    All,
+    WithoutBookkeeping,
+}
+
 /// The output values in the order of [`output_table`] (without `time`); without
-/// `d.bookkeeping`, NaN where [`needs_bookkeeping`] (every other value has the same bits
+/// `d.bookkeeping`, None where [`needs_bookkeeping`] (every other value has the same bits
 /// either way).
-pub fn compute(state: &State, pres: &Prescribed, d: &DynamicsResult, out: &mut Vec<f64>) {
+pub fn compute(state: &State, pres: &Prescribed, d: &DynamicsResult, out: &mut Vec<Option<f64>>) {
     let b = &state.base;
     let rot = b.rot.to_rotation_matrix().into_inner();
     let sources =

@@ -20,6 +20,7 @@ use crate::error::{Error, Result};
 use crate::input_stage::{InputStage, Prescribed};
 use crate::integrator::{AnyIntegrator, DenseStep, EvaluationBudget, StartCache, System};
 use crate::outputs;
+pub use crate::outputs::OutputSet;
 use crate::params::Params;
 use crate::scene::Scene;
 use crate::spatial::Motion;
@@ -331,12 +332,13 @@ impl Simulation {
         check_reach(scene, g, s.time)
     }
 
-    /// Prescribed motion and dynamics at the current state.
+    /// Prescribed motion and dynamics at the current state, the bookkeeping included.
     pub fn evaluate(&self) -> Result<(Prescribed, DynamicsResult)> {
-        self.evaluate_with(true)
+        self.evaluate_for(OutputSet::All)
     }
 
-    fn evaluate_with(&self, bookkeeping: bool) -> Result<(Prescribed, DynamicsResult)> {
+    fn evaluate_for(&self, set: OutputSet) -> Result<(Prescribed, DynamicsResult)> {
+        let bookkeeping = set == OutputSet::All;
         let pres = self.input.evaluate(&self.scene, self.state.time)?;
         // The outputs see the law as the integrator does (resting feet on the sliding branch).
         let (scene, feet) = (&self.scene, self.scene.trajectory_feet);
@@ -350,22 +352,13 @@ impl Simulation {
         Ok((pres, d))
     }
 
-    /// Output values in the order of [`outputs::output_table`].
-    pub fn outputs(&self, out: &mut Vec<f64>) -> Result<()> {
-        self.outputs_with(out, true)
-    }
-
-    /// [`outputs`](Self::outputs) without the bookkeeping's (NaN where
-    /// [`outputs::needs_bookkeeping`]; every other value the same bits).
-    pub fn outputs_without_bookkeeping(&self, out: &mut Vec<f64>) -> Result<()> {
-        self.outputs_with(out, false)
-    }
-
-    fn outputs_with(&self, out: &mut Vec<f64>, bookkeeping: bool) -> Result<()> {
-        let (pres, d) = self.evaluate_with(bookkeeping)?;
+    /// Output values in the order of [`outputs::output_table`]: every one with
+    /// [`OutputSet::All`], None where [`outputs::needs_bookkeeping`] without the bookkeeping
+    /// (every other value has the same bits either way). A value that is not finite is an error.
+    pub fn outputs(&self, set: OutputSet, out: &mut Vec<Option<f64>>) -> Result<()> {
+        let (pres, d) = self.evaluate_for(set)?;
         outputs::compute(&self.state, &pres, &d, out);
-        let skipped = |k: usize| !bookkeeping && outputs::needs_bookkeeping(k);
-        if let Some(k) = out.iter().enumerate().position(|(k, v)| !v.is_finite() && !skipped(k)) {
+        if let Some(k) = out.iter().position(|v| v.is_some_and(|v| !v.is_finite())) {
             return Err(Error::Integration {
                 time: self.state.time,
                 cause: format!("output `{}` is not finite", outputs::output_table()[k].name),

@@ -81,10 +81,11 @@ pub fn run(params: &Params, stop: f64, dt: f64) -> Result<WalkReport> {
     let mut values = Vec::new();
     for k in 0..=n {
         sim.advance_to(if k == n { stop } else { k as f64 * dt })?;
-        sim.outputs(&mut values)?;
+        sim.outputs(crate::outputs::OutputSet::All, &mut values)?;
         let mut row = Vec::with_capacity(values.len() + 1);
         row.push(sim.time());
-        row.extend_from_slice(&values);
+        // Every value is there with OutputSet::All.
+        row.extend(values.iter().flatten());
         samples.push(row);
     }
     let stats = sim.integrator.stats();

@@ -95,10 +95,7 @@ fn paths(text: &str) -> Vec<Vec<String>> {
         return vec![Vec::new()];
     }
     match rest.strip_prefix("::") {
-        Some(tail) => paths(tail)
-            .into_iter()
-            .map(|t| std::iter::once(ident.clone()).chain(t).collect())
-            .collect(),
+        Some(tail) => paths(tail).into_iter().map(|t| std::iter::once(ident.clone()).chain(t).collect()).collect(),
         None => vec![vec![ident]],
     }
 }
@@ -247,4 +244,72 @@ fn no_pass_of_the_dynamics_over_80_lines() {
     }
     println!("longest function of the dynamics: {}::{} ({} lines)", longest.0, longest.1, longest.2);
     assert!(over.is_empty(), "passes over 80 lines: {over:?}");
+}
+
+/// The evaluation's public entry points: `dynamics::evaluate` (the one pipeline),
+/// `System::rate` (the integrators' right-hand side), `Simulation::evaluate` and
+/// `Simulation::outputs` (the state now). Options and output sets are typed arguments, not
+/// more functions or bool flags. (The input stage's `evaluate` gives prescribed motion, not
+/// dynamics, and is not counted.)
+#[test]
+fn at_most_four_public_evaluation_entry_points() {
+    let src = sources();
+    let mut found = Vec::new();
+    for m in ["dynamics", "dynamics::sweep", "dynamics::sliding", "integrator", "simulation"] {
+        for line in src[m].lines() {
+            let t = line.trim_start();
+            let Some(rest) = t.strip_prefix("pub fn ") else { continue };
+            let name: String = rest.chars().take_while(|c| c.is_alphanumeric() || *c == '_').collect();
+            if ["evaluate", "rate", "outputs", "resting"].iter().any(|p| name.starts_with(p)) {
+                found.push(format!("{m}::{name}"));
+            }
+        }
+    }
+    println!("public evaluation entry points: {found:?}");
+    assert!(found.len() <= 4, "{} public evaluation entry points: {found:?}", found.len());
+    // No helper takes a bare bool to say what to evaluate.
+    let evaluation_fn = |l: &str| {
+        let name: String =
+            l.split("fn ").nth(1).unwrap_or("").chars().take_while(|c| c.is_alphanumeric() || *c == '_').collect();
+        ["evaluate", "rate", "outputs", "legs_motion", "solve_pose", "resting"].iter().any(|n| name.starts_with(n))
+    };
+    // A parameter `name: bool`; a `const NAME: bool` is a generic's compile-time switch.
+    let runtime_bool = |l: &str| {
+        l.match_indices(": bool").any(|(i, _)| {
+            let before = &l[..i];
+            let start = before.rfind(|c: char| !(c.is_alphanumeric() || c == '_')).map_or(0, |k| k + 1);
+            !before[..start].trim_end().ends_with("const")
+        })
+    };
+    let flags: Vec<String> = src
+        .iter()
+        .flat_map(|(m, c)| {
+            c.lines()
+                .filter(|l| l.contains("fn ") && runtime_bool(l) && evaluation_fn(l))
+                .map(move |l| format!("{m}: {}", l.trim()))
+        })
+        .collect();
+    assert!(flags.is_empty(), "evaluation helpers with bool flags: {flags:?}");
+}
+
+/// The branch of the contact law (`ground::Branch`) is named in at most five files: the
+/// ground that defines it, the dynamics' sweep and sliding branch that hold feet on it, the
+/// simulation's switch log and the walk's metrics that read it.
+#[test]
+fn the_branch_type_is_named_in_at_most_five_files() {
+    let src = sources();
+    let named: Vec<&String> = src
+        .iter()
+        .filter(|(_, c)| {
+            c.match_indices("Branch").any(|(i, _)| {
+                let after = c[i + "Branch".len()..].chars().next();
+                let before = c[..i].chars().last();
+                !after.is_some_and(|a| a.is_alphanumeric() || a == '_')
+                    && !before.is_some_and(|b| b.is_alphanumeric() || b == '_')
+            })
+        })
+        .map(|(m, _)| m)
+        .collect();
+    println!("files naming ground::Branch: {named:?}");
+    assert!(named.len() <= 5, "{} files name the branch type: {named:?}", named.len());
 }

@@ -198,7 +198,7 @@ fn contact_jacobian_carries_the_bound_and_hunt_crossley() {
         let mut sim = Simulation::new(&p).unwrap();
         sim.advance_to(0.5).unwrap();
         let sys = System::new(&sim.scene, &sim.input);
-        let (_, d0) = sys.rate(&sim.state).unwrap();
+        let (_, d0) = sys.rate(&sim.state, &triwheel::dynamics::Options::RATES).unwrap();
         for f in &d0.feet {
             assert!(f.contact.active && !f.contact.clamped, "{label}: expected three pressing feet at 0.5 s");
             let (ft, cv) =

@@ -232,7 +232,7 @@ fn contact_jacobian_matches_finite_differences_in_stance() {
     let mut sim = Simulation::new(&p).unwrap();
     sim.advance_to(0.5).unwrap();
     let sys = System::new(&sim.scene, &sim.input);
-    let (_, d0) = sys.rate(&sim.state).unwrap();
+    let (_, d0) = sys.rate(&sim.state, &triwheel::dynamics::Options::RATES).unwrap();
     assert!(d0.feet.iter().all(|f| f.contact.active && !f.contact.clamped), "expected three pressing feet at 0.5 s");
     let jac = ContactJacobian::new(&sim.scene.ground, &sim.state, &d0.feet, &d0.composite).matrix12();
     let fd = common::rhs_jacobian_by_differences(&sys, &sim.state, 1e-8, 1e-6);

@@ -3,6 +3,7 @@
 //! with the others, in about 3 s: `cargo test --release --test walk_metrics`).
 
 use triwheel::ground::Branch;
+use triwheel::outputs::OutputSet;
 use triwheel::{Params, outputs, walk_metrics};
 
 /// The switch log and the outputs are computed apart (step ends against interpolated output
@@ -20,8 +21,8 @@ fn the_contact_log_agrees_with_the_contact_outputs() {
     let mut v = Vec::new();
     for k in 0..=4600 {
         sim.advance_to(k as f64 * 1e-3).unwrap();
-        sim.outputs(&mut v).unwrap();
-        rows.push((sim.time(), [v[col(1)], v[col(2)], v[col(3)]]));
+        sim.outputs(OutputSet::All, &mut v).unwrap();
+        rows.push((sim.time(), [v[col(1)].unwrap(), v[col(2)].unwrap(), v[col(3)].unwrap()]));
     }
     let log = sim.contact_trace.take().unwrap().switches;
     assert!(log.len() >= 6, "the default cycle has three liftoffs and three touchdowns: {} switches", log.len());
@@ -164,14 +165,17 @@ fn the_outputs_without_the_bookkeeping_are_the_full_outputs_bits() {
         let (mut full, mut lean) = (Vec::new(), Vec::new());
         for k in 0..=230 {
             sim.advance_to(k as f64 * 0.02).unwrap();
-            sim.outputs(&mut full).unwrap();
-            sim.outputs_without_bookkeeping(&mut lean).unwrap();
+            sim.outputs(OutputSet::All, &mut full).unwrap();
+            sim.outputs(OutputSet::WithoutBookkeeping, &mut lean).unwrap();
             assert_eq!(full.len(), lean.len());
             for (i, (a, b)) in full.iter().zip(&lean).enumerate() {
-                if table[i].bookkeeping {
-                    assert!(b.is_nan() && a.is_finite(), "{} at t = {}: {a} / {b}", table[i].name, sim.time());
-                } else {
-                    assert_eq!(a.to_bits(), b.to_bits(), "{} at t = {}", table[i].name, sim.time());
+                let a = a.expect("every output with OutputSet::All");
+                match b {
+                    None => assert!(table[i].bookkeeping, "{} left out at t = {}", table[i].name, sim.time()),
+                    Some(b) => {
+                        assert!(!table[i].bookkeeping, "{} computed without the bookkeeping", table[i].name);
+                        assert_eq!(a.to_bits(), b.to_bits(), "{} at t = {}", table[i].name, sim.time());
+                    }
                 }
             }
         }

@@ -101,7 +101,7 @@ pub(super) fn held<const BOOKKEEPING: bool>(
 /// the height's excursion from (z, zdot) is at most |z| + T |zdot| / e. A foot that the hold
 /// cannot keep there is bouncing, not resting: captured anyway, it leaves the band, drops out of
 /// the sliding branch at the next step and bounces on (and the hold's pull pumps the bounce).
-pub fn holds_within_band(f: &FootResult) -> bool {
+pub(crate) fn holds_within_band(f: &FootResult) -> bool {
     f.contact.height.abs() + SLIDING_HOLD_TIME * f.vel.z.abs() / std::f64::consts::E <= RESTING_BAND
 }
 
@@ -112,7 +112,7 @@ pub fn holds_within_band(f: &FootResult) -> bool {
 /// hold keeps it within [`RESTING_BAND`] of the ground (see [`holds_within_band`]) and its share
 /// lambda lies in [0, 1]; where the share leaves [0, 1] the foot leaves the ground (lambda < 0:
 /// the wheel lifts off even without any force) or presses into it (lambda > 1).
-pub fn resting_from(
+pub(crate) fn resting_from(
     model: &Model,
     ground: &Ground,
     base: &BaseState,

@@ -6,6 +6,7 @@
 
 use super::sweep::{in_lanes, lanes, leg_by_leg};
 use super::*;
+use crate::ground::Branch;
 use crate::lanes::A4;
 use crate::{Params, Simulation};
 use wide::f64x4;

@@ -39,11 +39,10 @@ pub struct Instance {
     sim: Option<Simulation>,
     last_successful_time: f64,
     terminated: bool,
-    outputs: Vec<f64>,
+    /// The outputs at the current time; a step computes all but the bookkeeping's (None), the
+    /// first GetReal of one of those computes them all.
+    outputs: Vec<Option<f64>>,
     outputs_valid: bool,
-    /// Whether `outputs` holds the bookkeeping's values too (outputs::needs_bookkeeping): a
-    /// step computes the rest, the first GetReal of one of those computes them all.
-    outputs_books: bool,
     resources: Option<PathBuf>,
     /// Addresses of the FMU states this instance handed out, so a foreign or freed pointer
     /// is refused instead of dereferenced.
@@ -124,7 +123,6 @@ impl Instance {
             terminated: false,
             outputs: Vec::new(),
             outputs_valid: false,
-            outputs_books: false,
             resources,
             states: Vec::new(),
             plans: std::cell::RefCell::default(),

@@ -2,6 +2,7 @@
 //! classical Runge–Kutta 4.
 
 use super::{Integrator, StepStats, System, adaptive_loop, check_state, time_eps};
+use crate::dynamics::Options;
 use crate::error::Result;
 use crate::params::SolverParams;
 use crate::state::{State, flat_rate};
@@ -30,7 +31,7 @@ const DP_E: [f64; 7] =
 
 fn flat_rate_of(sys: &System, t: f64, y: &[f64; 15]) -> Result<[f64; 15]> {
     let s = State::from_flat(t, y);
-    let (r, _) = sys.rate(&s)?;
+    let (r, _) = sys.rate(&s, &Options::RATES)?;
     Ok(flat_rate(y, &r))
 }
 

@@ -46,7 +46,6 @@ pub use stepper::StartCache;
 
 use crate::dynamics::{self, DynamicsResult, Options};
 use crate::error::{Error, Result};
-use crate::ground::Feet;
 use crate::input_stage::InputStage;
 use crate::params::{Method, SolverParams};
 use crate::scene::Scene;
@@ -55,9 +54,9 @@ use nalgebra::SVector;
 use std::cell::Cell;
 
 /// How many more right-hand sides the integrators may evaluate. When it runs out, every further
-/// evaluation has a NaN platform acceleration, which the integrators already treat as a
-/// failed step: they shrink the step to `solver.min_step` within a few dozen attempts and
-/// return an error, leaving the state at the start of the step. The caller then asks
+/// evaluation fails with an error, which the integrators treat as a failed step: they shrink
+/// the step to `solver.min_step` within a few dozen attempts and return an error, leaving the
+/// state at the start of the step. The caller then asks
 /// [`EvaluationBudget::disarm`] whether the budget was the cause.
 #[derive(Debug, Clone, Default)]
 pub struct EvaluationBudget {
@@ -116,20 +115,24 @@ impl<'a> System<'a> {
         System { budget: Some(budget), ..Self::new(scene, input) }
     }
 
-    pub fn rate(&self, s: &State) -> Result<(StateRate, DynamicsResult)> {
-        self.rate_in(s, Feet::Natural)
-    }
-
-    /// As [`rate`](Self::rate), with the feet on the given branches of the contact law (the
-    /// integrators hold them on a step's starting branches: [`Feet::Held`]).
-    pub fn rate_in(&self, s: &State, feet: Feet) -> Result<(StateRate, DynamicsResult)> {
-        self.rate_with(s, feet, false)
-    }
-
-    /// As [`rate`](Self::rate), with the bookkeeping (energies, momenta): the Rosenbrock
-    /// methods' energy control reads the kinetic and potential energy at each step's end from it.
-    pub fn rate_booked(&self, s: &State) -> Result<(StateRate, DynamicsResult)> {
-        self.rate_with(s, Feet::Natural, true)
+    /// The state's rate and the whole evaluation, with the feet and the bookkeeping as `options`
+    /// say: [`Options::RATES`] for a right-hand side, the feet [`crate::ground::Feet::Held`] on a step's
+    /// starting branches, the bookkeeping for the Rosenbrock methods' energy control (the kinetic
+    /// and potential energy at each step's end).
+    pub fn rate(&self, s: &State, options: &Options) -> Result<(StateRate, DynamicsResult)> {
+        self.evaluations.set(self.evaluations.get() + 1);
+        // The integrators' evaluations count against the run's [`EvaluationBudget`]: past it an
+        // evaluation fails, which the integrators treat as a failed step.
+        if self.budget.is_some_and(|b| !b.spend()) {
+            return Err(Error::Integration {
+                time: s.time,
+                cause: "the evaluation budget of this call is spent".into(),
+            });
+        }
+        let pres = self.prescribed(s.time)?;
+        let scene = self.scene;
+        let d = dynamics::evaluate(&scene.model, &scene.ground, &s.base, &pres, options);
+        Self::state_rate(s, d)
     }
 
     /// The absolute tolerance of the platform's velocities on this system's ground
@@ -139,25 +142,13 @@ impl<'a> System<'a> {
         sp.velocity_atol(c.c1, c.c2)
     }
 
-    fn rate_with(&self, s: &State, feet: Feet, bookkeeping: bool) -> Result<(StateRate, DynamicsResult)> {
-        self.evaluations.set(self.evaluations.get() + 1);
-        let pres = self.prescribed(s.time)?;
-        let scene = self.scene;
-        let mut d = dynamics::evaluate(&scene.model, &scene.ground, &s.base, &pres, &Options { feet, bookkeeping });
-        // The integrators' evaluations count against the run's [`EvaluationBudget`]: past it
-        // the platform acceleration is NaN, a failed evaluation.
-        if self.budget.is_some_and(|b| !b.spend()) {
-            d.base_acc = crate::spatial::Motion {
-                w: nalgebra::Vector3::repeat(f64::NAN),
-                v: nalgebra::Vector3::repeat(f64::NAN),
-            };
-        }
-        Self::state_rate(s, d)
-    }
-
     /// F at s as ROS34PW2's steps start from it: feet resting on the ground on the sliding
     /// branch (see [`dynamics::resting_from`]), from the natural `f` at s.
-    pub fn resting_from(&self, s: &State, natural: (StateRate, DynamicsResult)) -> Result<(StateRate, DynamicsResult)> {
+    pub(crate) fn resting_from(
+        &self,
+        s: &State,
+        natural: (StateRate, DynamicsResult),
+    ) -> Result<(StateRate, DynamicsResult)> {
         if !natural.1.feet.iter().any(dynamics::holds_within_band) {
             return Ok(natural);
         }

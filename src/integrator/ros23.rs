@@ -14,6 +14,7 @@ use super::error_norm12;
 use super::stepper::{Attempt, PreviousStep, Slopes, StepStart, Stepper, energy_balance};
 use super::switches::switched;
 use super::tableaus::{ROS23_D, ROS23_E32};
+use crate::dynamics::Options;
 use crate::error::{Error, Result};
 use crate::state::{State, StateRate};
 
@@ -27,7 +28,7 @@ pub(super) fn attempt(st: &mut Stepper, s: &State, h: f64, t1: f64) -> Result<At
     let hd_t = tv * (h * ROS23_D);
     let k1v = lu.solve(&(f0v + hd_t)).ok_or_else(singular)?;
     let k1 = StateRate::from_vec12(&k1v, f0.power_actuators, f0.power_contact);
-    let (f1, _) = sys.rate(&s.retract(&k1.scaled(0.5 * h), 0.5 * h))?;
+    let (f1, _) = sys.rate(&s.retract(&k1.scaled(0.5 * h), 0.5 * h), &Options::RATES)?;
     let f1v = f1.to_vec12();
     let k2v = lu.solve(&(f1v - k1v)).ok_or_else(singular)? + k1v;
     let k2 = StateRate::from_vec12(&k2v, f1.power_actuators, f1.power_contact);

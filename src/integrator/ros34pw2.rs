@@ -9,6 +9,7 @@ use super::error_norm12;
 use super::stepper::{Attempt, PreviousStep, Slopes, StepStart, Stepper, energy_balance};
 use super::switches::{left_branch, switch_fraction};
 use super::tableaus::ros34pw2::{ALPHA, B, B_EMBEDDED, DENSE, GAMMA, GAMMA_DIAG, GAMMA_SUM};
+use crate::dynamics::Options;
 use crate::error::{Error, Result};
 use crate::ground::Feet;
 use crate::state::{State, StateRate};
@@ -25,7 +26,7 @@ use nalgebra::{SVector, Vector3};
 pub(super) fn attempt(st: &mut Stepper, s: &State, h: f64, t1: f64) -> Result<Attempt> {
     let (sys, sp) = (st.sys, st.sp);
     let StepStart { f0, tv, jac, feet0: d0_feet, retry } = st.start(s)?;
-    let held = Feet::Held(d0_feet.map(|f| f.contact.branch()));
+    let held = Options { feet: Feet::Held(d0_feet.map(|f| f.contact.branch())), ..Options::RATES };
     let lu = RosenbrockMatrix::new(&jac, GAMMA_DIAG * h);
     let singular = || Error::Integration { time: s.time, cause: "singular Rosenbrock matrix".into() };
     let mut k = [SVector::<f64, 12>::zeros(); 4];
@@ -39,7 +40,7 @@ pub(super) fn attempt(st: &mut Stepper, s: &State, h: f64, t1: f64) -> Result<At
                 xi += k[j] * (h * ALPHA[i][j]);
             }
             let alpha: f64 = ALPHA[i].iter().sum();
-            let (fi, _) = sys.rate_in(&s.retract(&StateRate::from_vec12(&xi, 0.0, 0.0), alpha * h), held)?;
+            let (fi, _) = sys.rate(&s.retract(&StateRate::from_vec12(&xi, 0.0, 0.0), alpha * h), &held)?;
             powers[i] = (fi.power_actuators, fi.power_contact);
             local_rate(&fi, &xi)
         };
@@ -75,7 +76,7 @@ pub(super) fn attempt(st: &mut Stepper, s: &State, h: f64, t1: f64) -> Result<At
     // The held branch's rate at the end: the continuous extension ends on it.
     let mut f_held = f_end;
     if switched && e <= 1.0 {
-        let (fh, dh) = sys.rate_in(&new, held)?;
+        let (fh, dh) = sys.rate(&new, &held)?;
         f_held = fh;
         let theta = switch_fraction(&sys.scene.ground, &d0_feet, &natural_feet, &dh.feet, h);
         let beyond = (f_end.to_vec12() - f_held.to_vec12()) * ((1.0 - theta) * h);
@@ -155,7 +156,7 @@ mod tests {
         s0.base.twist.v = Vector3::new(0.05, 0.02, -0.03);
         // The plan stands the robot on the ground wherever it is; lift it clear.
         s0.base.pos.z += 1.0;
-        assert!(sys.rate(&s0).unwrap().1.feet.iter().all(|f| !f.contact.active));
+        assert!(sys.rate(&s0, &Options::RATES).unwrap().1.feet.iter().all(|f| !f.contact.active));
         let local_error = |h: f64| {
             let mut cache = None;
             let hint = Cell::new(None);

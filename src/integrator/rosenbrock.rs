@@ -8,6 +8,7 @@
 use super::dense::DenseStep;
 use super::stepper::{Attempt, PreviousStep, Slopes, StartCache, Stepper, end_rate, energy_balance};
 use super::{Integrator, StepStats, System, adaptive_loop, adaptive_single, ros23, ros34pw2};
+use crate::dynamics::Options;
 use crate::error::Result;
 use crate::params::{Method, SolverParams};
 use crate::state::State;
@@ -66,7 +67,7 @@ impl Rosenbrock {
         {
             let (f0, d0) = end_rate(sys, &sp, from)?;
             let balance0 = energy_balance(from, &d0);
-            let prev = PreviousStep::seeding(sys.rate(&b.y0)?.0.to_vec12(), b.k2.to_vec12(), b.h);
+            let prev = PreviousStep::seeding(sys.rate(&b.y0, &Options::RATES)?.0.to_vec12(), b.k2.to_vec12(), b.h);
             *cache = Some(StartCache::new(*from, f0, &d0, Some(prev), balance0));
         }
         let hint = Cell::new(None);

@@ -8,7 +8,7 @@
 use super::System;
 use super::contact_jacobian::ContactJacobian;
 use super::switches::hands_to_triple;
-use crate::dynamics::{self, DynamicsResult};
+use crate::dynamics::{self, DynamicsResult, Options};
 use crate::error::Result;
 use crate::ground::Feet;
 use crate::params::SolverParams;
@@ -50,7 +50,8 @@ impl StartCache {
 /// The natural F at a step's end, which is the next step's start: with the bookkeeping when the
 /// energy control is on, so that [`energy_balance`] can be read from it.
 pub(super) fn end_rate(sys: &System, sp: &SolverParams, s: &State) -> Result<(StateRate, DynamicsResult)> {
-    if sp.energy_tol > 0.0 { sys.rate_booked(s) } else { sys.rate(s) }
+    let bookkeeping = sp.energy_tol > 0.0;
+    sys.rate(s, &Options { bookkeeping, ..Options::RATES })
 }
 
 /// Kinetic + potential energy minus the integrated work of actuators and ground at `y`, from an
@@ -268,9 +269,9 @@ impl<'s> Stepper<'s> {
             // On the start's branches when a foot slides (the natural law a moment later is
             // the other side of the surface, and its jump over dt would be taken for df/dt).
             let (ft, _) = if c.feet0.iter().any(|f| f.contact.sliding.is_some()) {
-                sys.rate_in(&st, Feet::Held(c.feet0.map(|f| f.contact.branch())))?
+                sys.rate(&st, &Options { feet: Feet::Held(c.feet0.map(|f| f.contact.branch())), ..Options::RATES })?
             } else {
-                sys.rate(&st)?
+                sys.rate(&st, &Options::RATES)?
             };
             c.tv =
                 Some(((ft.to_vec12() - f0v) / dt, ContactJacobian::new(&sys.scene.ground, s, &c.feet0, &c.composite0)));

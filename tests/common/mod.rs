@@ -14,8 +14,16 @@ pub fn rhs_jacobian_by_differences(sys: &System, s: &State, eps_pose: f64, eps_t
         let eps = if col < 6 { eps_pose } else { eps_twist };
         let mut dv = SVector::<f64, 12>::zeros();
         dv[col] = eps;
-        let plus = sys.rate(&s.retract(&StateRate::from_vec12(&dv, 0.0, 0.0), 0.0)).unwrap().0.to_vec12();
-        let minus = sys.rate(&s.retract(&StateRate::from_vec12(&(-dv), 0.0, 0.0), 0.0)).unwrap().0.to_vec12();
+        let plus = sys
+            .rate(&s.retract(&StateRate::from_vec12(&dv, 0.0, 0.0), 0.0), &triwheel::dynamics::Options::RATES)
+            .unwrap()
+            .0
+            .to_vec12();
+        let minus = sys
+            .rate(&s.retract(&StateRate::from_vec12(&(-dv), 0.0, 0.0), 0.0), &triwheel::dynamics::Options::RATES)
+            .unwrap()
+            .0
+            .to_vec12();
         fd.set_column(col, &((plus - minus) / (2.0 * eps)));
     }
     fd

@@ -246,13 +246,11 @@ pub(crate) fn vr_of(name: &str, base: Base) -> fmi2ValueReference {
 pub(crate) fn direct_run(params: &Params, dt: f64, n: usize) -> Vec<Vec<f64>> {
     let mut sim = Simulation::new(params).unwrap();
     let mut t = 0.0;
-    let mut out = Vec::new();
     let mut rec = Vec::new();
     for _ in 0..n {
         t += dt;
         sim.advance_to(t).unwrap();
-        sim.outputs(&mut out).unwrap();
-        rec.push(out.clone());
+        rec.push(all_outputs(&sim));
     }
     rec
 }
@@ -382,4 +380,11 @@ pub(crate) fn run_child(child: &str, env: (&str, &str), watchdog: std::time::Dur
     let (stdout, stderr) = (stdout.join().unwrap(), stderr.join().unwrap());
     assert!(status.success(), "{child} failed ({status:?}):\n{stdout}\n{stderr}");
     stdout
+}
+
+/// Every output of the library's own simulation at its current time, as the FMU gives them.
+pub(crate) fn all_outputs(sim: &triwheel::Simulation) -> Vec<f64> {
+    let mut out = Vec::new();
+    sim.outputs(triwheel::outputs::OutputSet::All, &mut out).unwrap();
+    out.into_iter().map(|v| v.expect("every output with OutputSet::All")).collect()
 }

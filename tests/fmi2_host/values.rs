@@ -52,7 +52,7 @@ fn parameter_rules() {
     assert_eq!(inst.get_real("contact.k"), 2e5);
     let after = inst.run(0.1, 1e-3, 100);
     let fmu: Vec<Vec<f64>> = base.into_iter().chain(after).collect();
-    let mut out = Vec::new();
+    let mut out;
     // The direct library run with the same retune at the same time (the FMU's times are
     // 0.1 + k dt after the first 100 steps).
     let mut sim2 = Simulation::new(&Params::default()).unwrap();
@@ -67,7 +67,7 @@ fn parameter_rules() {
         }
         t += 1e-3;
         sim2.advance_to(t.max(sim2.time())).unwrap();
-        sim2.outputs(&mut out).unwrap();
+        out = all_outputs(&sim2);
         lib2.push(out.clone());
     }
     assert_bitwise(&fmu, &lib2);
@@ -85,7 +85,8 @@ fn pose_target_inputs_match_the_library() {
     let mut sim = Simulation::new(&p).unwrap();
     let z0 = sim.input.filter().unwrap().u[2];
     assert_eq!(inst.get_real("input.body.z"), z0);
-    let (mut t, mut out) = (0.0, Vec::new());
+    let mut t = 0.0;
+    let mut out;
     for k in 0..150 {
         if k == 20 {
             assert_eq!(inst.set_real("input.body.z", z0 + 0.01), OK);
@@ -96,7 +97,7 @@ fn pose_target_inputs_match_the_library() {
         assert_eq!(inst.step(t, dt), OK, "{:?}", messages("pose"));
         t += dt;
         sim.advance_to(t).unwrap();
-        sim.outputs(&mut out).unwrap();
+        out = all_outputs(&sim);
         assert_bitwise(&[inst.outputs()], &[out.clone()]);
     }
     // Joint-angle inputs have no effect in this source (and are still settable).
@@ -104,7 +105,7 @@ fn pose_target_inputs_match_the_library() {
     assert_eq!(inst.step(t, dt), OK);
     t += dt;
     sim.advance_to(t).unwrap();
-    sim.outputs(&mut out).unwrap();
+    out = all_outputs(&sim);
     assert_bitwise(&[inst.outputs()], &[out]);
 }
 

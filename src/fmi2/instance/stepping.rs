@@ -7,7 +7,7 @@ use super::Instance;
 use crate::error::Error as ModelError;
 use crate::fmi2::logger::Status;
 use crate::fmi2::state_machine::{Call, Mode};
-use crate::simulation::time_tol;
+use crate::simulation::{OutputSet, time_tol};
 
 /// The most evaluations of the dynamics one fmi2DoStep may take (a few seconds of work): a
 /// step that needs more ends in fmi2Discard naming the cause, instead of not returning. The
@@ -59,13 +59,12 @@ impl Instance {
             // crafted state's) must fail here, not after this step has said OK.
             // Without the energies and centre of mass, which only a host that asks for them pays for.
             let mut out = std::mem::take(&mut self.outputs);
-            let r = sim.outputs_without_bookkeeping(&mut out);
+            let r = sim.outputs(OutputSet::WithoutBookkeeping, &mut out);
             self.outputs = out;
             r
         }) {
             Ok(()) => {
                 self.outputs_valid = true;
-                self.outputs_books = false;
                 self.last_successful_time = t_end;
                 Status::Ok
             }

@@ -8,6 +8,7 @@ use crate::fmi2::logger::Status;
 use crate::fmi2::state_machine::{Call, Mode};
 use crate::fmi2::variables::{Base, Role, Variable};
 use crate::params::Value;
+use crate::simulation::OutputSet;
 
 impl Instance {
     fn variable(&self, base: Base, vr: u32, fname: &str) -> Result<&Variable, Status> {
@@ -18,9 +19,13 @@ impl Instance {
 
     /// Output values at the current time (computed once per time point, the bookkeeping's when
     /// `books` asks for one of them).
-    fn ensure_outputs(&mut self, fname: &str, books: bool) -> Result<(), Status> {
-        if self.outputs_valid && (self.outputs_books || !books) {
-            return Ok(());
+    /// Output k at the current time: computed at the last step (or now, every output, when the
+    /// step left it out or nothing is computed yet).
+    fn output(&mut self, fname: &str, k: usize) -> Result<f64, Status> {
+        if self.outputs_valid
+            && let Some(Some(v)) = self.outputs.get(k)
+        {
+            return Ok(*v);
         }
         if self.sim.is_none() {
             match self.build_sim() {
@@ -29,13 +34,15 @@ impl Instance {
             }
         }
         let mut out = std::mem::take(&mut self.outputs);
-        let r = self.sim.as_ref().map(|s| s.outputs(&mut out));
+        let r = self.sim.as_ref().map(|s| s.outputs(OutputSet::All, &mut out));
         self.outputs = out;
         match r {
             Some(Ok(())) => {
                 self.outputs_valid = true;
-                self.outputs_books = true;
-                Ok(())
+                match self.outputs.get(k) {
+                    Some(Some(v)) => Ok(*v),
+                    _ => Err(self.refuse(format!("{fname}: output {k} was not computed"))),
+                }
             }
             Some(Err(e)) => Err(self.refuse(format!("{fname}: {e}"))),
             None => Err(self.refuse(format!("{fname}: no simulation"))),
@@ -71,12 +78,10 @@ impl Instance {
                 Role::Time => Value::Real(self.current_time()),
                 Role::Param(k) => self.param_value(k),
                 Role::Input(k) => Value::Real(self.inputs[k]),
-                Role::Output(k) => {
-                    if let Err(s) = self.ensure_outputs(fname, crate::outputs::needs_bookkeeping(k)) {
-                        return s;
-                    }
-                    Value::Real(self.outputs[k])
-                }
+                Role::Output(k) => match self.output(fname, k) {
+                    Ok(v) => Value::Real(v),
+                    Err(s) => return s,
+                },
             };
             if !put(i, value) {
                 let name = self.table.lookup(base, vr).map_or("?", |v| v.name.as_str());
