@@ -2,9 +2,17 @@
 //! `triwheel list-params`; `triwheel --help`, `triwheel help SUBCOMMAND` and `--version` (clap).
 //!
 //! Exit status: 0 on success and for help and version, 2 for a usage error (clap's) and for a
-//! bad value (ours, `triwheel: ...` on stderr naming the flag, parameter or file).
+//! bad value (ours, `triwheel: ...` on stderr naming the flag, parameter or file), 141 when the
+//! reader of standard output went away (`triwheel list-params | head -3`).
+//!
+//! A closed output pipe: Rust ignores SIGPIPE, so a write to a pipe whose reader has gone fails
+//! with EPIPE, and `println!` turns that into a panic with a backtrace. Every write here goes
+//! through `Out`, which notes the EPIPE, and the CLI then stops without a word, with the status
+//! a shell shows for a tool that SIGPIPE ended (128 + 13), so a `set -o pipefail` script sees
+//! what it sees for `cat` or `grep`. The reader took what it wanted; nothing is wrong to report.
 
 use clap::{Args, Parser, Subcommand};
+use std::io::Write;
 use std::path::PathBuf;
 use std::process::ExitCode;
 use triwheel::Params;
@@ -45,36 +53,92 @@ struct SimulateArgs {
     /// Output step in seconds, > 0: one CSV row every H seconds from time 0
     #[arg(long, value_name = "H", default_value_t = 1e-3, allow_hyphen_values = true)]
     dt: f64,
-    /// CSV file to write (created or truncated)
-    #[arg(long, value_name = "FILE.csv")]
+    /// CSV file to write (created or truncated); `-` for standard output
+    #[arg(long, value_name = "FILE.csv", allow_hyphen_values = true)]
     out: PathBuf,
+}
+
+/// The shell's status for a process that SIGPIPE ended (128 + 13).
+const BROKEN_PIPE_STATUS: u8 = 141;
+
+/// A writer that remembers whether its reader went away (EPIPE), so that the error the library
+/// makes of it (a message string) can be told from a real write failure.
+struct Out<W: Write> {
+    inner: W,
+    broken_pipe: bool,
+}
+
+impl<W: Write> Out<W> {
+    fn new(inner: W) -> Self {
+        Out { inner, broken_pipe: false }
+    }
+    fn note<T>(&mut self, r: std::io::Result<T>) -> std::io::Result<T> {
+        if let Err(e) = &r {
+            self.broken_pipe |= e.kind() == std::io::ErrorKind::BrokenPipe;
+        }
+        r
+    }
+}
+
+impl<W: Write> Write for Out<W> {
+    fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
+        let r = self.inner.write(buf);
+        self.note(r)
+    }
+    fn flush(&mut self) -> std::io::Result<()> {
+        let r = self.inner.flush();
+        self.note(r)
+    }
+}
+
+/// Why a command stopped early: a message for stderr (status 2), or a closed output pipe.
+enum Stop {
+    Message(String),
+    BrokenPipe,
+}
+
+impl From<String> for Stop {
+    fn from(msg: String) -> Self {
+        Stop::Message(msg)
+    }
+}
+
+/// Writes `text` to standard output and flushes it.
+fn print_all(text: &str) -> Result<(), Stop> {
+    let mut out = Out::new(std::io::stdout().lock());
+    match out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
+        Ok(()) => Ok(()),
+        Err(_) if out.broken_pipe => Err(Stop::BrokenPipe),
+        Err(e) => Err(Stop::Message(format!("standard output: {e}"))),
+    }
 }
 
 fn main() -> ExitCode {
     // parse() prints help and version on stdout with status 0, usage errors on stderr with 2.
     let result = match Cli::parse().command {
-        Command::Params => {
-            print!("{}", Params::default().to_toml());
-            Ok(())
-        }
+        Command::Params => print_all(&Params::default().to_toml()),
         Command::ListParams => {
+            let defaults = Params::default();
+            let mut text = String::new();
             for f in triwheel::params::fields() {
-                println!("{}\t{}\t{}\t{}", f.name, f.unit, f.get(&Params::default()), f.description);
+                text += &format!("{}\t{}\t{}\t{}\n", f.name, f.unit, f.get(&defaults), f.description);
             }
-            Ok(())
+            print_all(&text)
         }
         Command::Simulate(args) => simulate(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
-        Err(msg) => {
-            eprintln!("triwheel: {msg}");
+        Err(Stop::BrokenPipe) => ExitCode::from(BROKEN_PIPE_STATUS),
+        Err(Stop::Message(msg)) => {
+            // stderr closed as well: nothing left to tell anyone
+            let _ = writeln!(std::io::stderr(), "triwheel: {msg}");
             ExitCode::from(2)
         }
     }
 }
 
-fn simulate(args: SimulateArgs) -> Result<(), String> {
+fn simulate(args: SimulateArgs) -> Result<(), Stop> {
     let mut params = match &args.params {
         Some(path) => Params::load(path).map_err(|e| e.to_string())?,
         None => Params::default(),
@@ -87,15 +151,28 @@ fn simulate(args: SimulateArgs) -> Result<(), String> {
     let stop = args.stop.unwrap_or(params.gait.cycle_period * params.gait.cycles.max(1) as f64);
     let dt = args.dt;
     if !(dt.is_finite() && dt > 0.0) {
-        return Err(format!("--dt = {dt}: must be positive"));
+        return Err(format!("--dt = {dt}: must be positive").into());
     }
     if !(stop.is_finite() && stop >= 0.0) {
-        return Err(format!("--stop = {stop}: must not be negative"));
+        return Err(format!("--stop = {stop}: must not be negative").into());
+    }
+    if args.out.as_os_str() == "-" {
+        return write_csv(&params, stop, dt, Out::new(std::io::stdout().lock()), "standard output");
     }
     let out = &args.out;
     let file = std::fs::File::create(out).map_err(|e| format!("{}: {e}", out.display()))?;
-    let mut w = std::io::BufWriter::new(file);
-    triwheel::simulate_to_csv(&params, stop, dt, &mut w).map_err(|e| format!("{e}{}", params.culprits(&e)))?;
-    use std::io::Write;
-    w.flush().map_err(|e| format!("{}: {e}", out.display()))
+    write_csv(&params, stop, dt, Out::new(file), &out.display().to_string())
+}
+
+/// The run as CSV into `w`, buffered; `what` names the destination in an error.
+fn write_csv<W: Write>(params: &Params, stop: f64, dt: f64, w: Out<W>, what: &str) -> Result<(), Stop> {
+    let mut w = std::io::BufWriter::new(w);
+    let run = triwheel::simulate_to_csv(params, stop, dt, &mut w);
+    let flushed = w.flush();
+    let broken = w.get_ref().broken_pipe;
+    if broken {
+        return Err(Stop::BrokenPipe);
+    }
+    run.map_err(|e| format!("{e}{}", params.culprits(&e)))?;
+    flushed.map_err(|e| Stop::Message(format!("{what}: {e}")))
 }

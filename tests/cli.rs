@@ -155,3 +155,51 @@ fn a_flag_given_twice_takes_the_last_value() {
     std::fs::remove_file(&csv).unwrap();
     assert_eq!(rows, 1 + 3);
 }
+
+/// `--out -` is standard output, as `-` is to Unix tools: the same bytes as the file.
+#[test]
+fn out_dash_writes_the_csv_to_standard_output() {
+    let csv = std::env::temp_dir().join(format!("triwheel-cli-dash-{}.csv", std::process::id()));
+    let args = ["simulate", "--stop", "0.02", "--dt", "0.005", "--out"];
+    let st = triwheel().args(args).arg(&csv).status().unwrap();
+    assert!(st.success());
+    let file = std::fs::read(&csv).unwrap();
+    std::fs::remove_file(&csv).unwrap();
+    let out = triwheel().args(args).arg("-").output().unwrap();
+    assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(!std::path::Path::new("-").exists(), "wrote a file named `-`");
+    assert_eq!(String::from_utf8_lossy(&out.stdout), String::from_utf8_lossy(&file));
+}
+
+/// A reader that goes away (`triwheel list-params | head -3`) ends the CLI quietly: no panic, no
+/// backtrace, nothing on stderr, and the status of a tool that SIGPIPE ended (141), or 0.
+#[test]
+fn a_closed_output_pipe_ends_quietly() {
+    use std::io::{BufRead, BufReader};
+    use std::process::Stdio;
+    fn quiet(child: std::process::Child, what: &str) {
+        let out = child.wait_with_output().unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(matches!(out.status.code(), Some(0) | Some(141)), "{what}: {:?} {err}", out.status);
+        assert!(err.is_empty(), "{what}: {err}");
+    }
+    // the reader closes before the CLI writes a byte
+    for args in [vec!["list-params"], vec!["params"], vec!["simulate", "--stop", "0.05", "--out", "-"]] {
+        let mut child = triwheel().args(&args).stdout(Stdio::piped()).stderr(Stdio::piped()).spawn().unwrap();
+        drop(child.stdout.take());
+        quiet(child, &args.join(" "));
+    }
+    // the reader takes three lines of a long run (megabytes) and goes, like `head -3`
+    let mut child = triwheel()
+        .args(["simulate", "--stop", "4.6", "--out", "-"])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut lines = BufReader::new(child.stdout.take().unwrap()).lines();
+    assert!(lines.next().unwrap().unwrap().starts_with("time,"));
+    lines.next().unwrap().unwrap();
+    lines.next().unwrap().unwrap();
+    drop(lines);
+    quiet(child, "simulate --stop 4.6 --out - | head -3");
+}
