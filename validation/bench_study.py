@@ -23,9 +23,9 @@ from pathlib import Path
 
 from fmpy import simulate_fmu
 
-from study import metrics, run_study, spec as spec_mod, worker
-from study.runner import local_cluster
-from study.ship import sha_file
+from triwheel_study import metrics, run_study, spec as spec_mod, worker
+from triwheel_study.runner import local_cluster
+from triwheel_study.ship import sha_file
 
 GROUPS = list(spec_mod.DEFAULT_GROUPS)
 

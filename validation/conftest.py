@@ -13,8 +13,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from study import run_study
 from study_testing import spec as study_spec
+from triwheel_study import run_study
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -78,7 +78,7 @@ def study_fmu(fmu_copy):
 def client():
     from distributed import Client
 
-    from study.runner import local_cluster
+    from triwheel_study.runner import local_cluster
 
     # run_study's own LocalCluster: a worker death surfaces at once, the driver retries
     cluster = local_cluster(2)

@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import argparse
 import csv
-import math
 import pathlib
 import sys
 
@@ -111,21 +110,26 @@ def main(argv: list[str] | None = None) -> int:
     fig6.tight_layout()
     fig6.savefig(out / "fig6_left_leg_torques.png", dpi=120)
 
+    # The drives' sizing figures of the cycle (peak and RMS torque, peak speed, power driving
+    # and regenerative) per joint, as tables and a torque-speed figure (triwheel_study.sizing).
+    from triwheel_study import sizing
+
+    sized = sizing.write_run(res, out / "sizing", title="the default cycle")
+
     print(f"results: {csv_path}")
     print(f"figures: {out / 'fig5_joint_angles.png'}, {out / 'fig6_left_leg_torques.png'}")
+    print(f"sizing: {', '.join(str(p) for p in sized)}")
     print(f"cycle time: {t[-1] - t[0]:.3f} s")
     for i, ev in events.items():
         txt = ", ".join(f"liftoff {u:.3f} s / landing {d:.3f} s" for u, d in ev) or "none"
         print(f"{LEGS[i]:>5} leg events: {txt}")
-    print("joint          peak |tau| [N m]   RMS tau [N m]   peak |power| [W]")
-    for i in LEGS:
-        for j in (1, 2, 3):
-            tau = res[f"leg[{i}].joint[{j}].tau"]
-            qd = res[f"leg[{i}].joint[{j}].qd"]
-            print(
-                f"leg[{i}].joint[{j}]   {np.max(np.abs(tau)):12.4f}   {math.sqrt(np.mean(tau**2)):13.4f}   "
-                f"{np.max(np.abs(tau * qd)):14.4f}"
-            )
+    print("joint           peak |tau|    RMS tau  peak |qd|  peak power: driving  regenerative")
+    print("                     [N·m]      [N·m]    [rad/s]                  [W]           [W]")
+    for _, r in sizing.run_table(res).iterrows():
+        print(
+            f"{r['joint']}  {r['tau_peak']:11.4g} {r['tau_rms']:10.4g} {r['speed_peak']:10.4g}"
+            f" {r['power_drive_peak']:20.4g} {r['power_regen_peak']:13.4g}"
+        )
     pen = max(float(np.max(res[f"leg[{i}].contact.penetration"])) for i in LEGS)
     slip = {}
     for i in LEGS:

@@ -4,7 +4,7 @@
 # win64 and aarch64-linux binaries (mingw-w64, Debian's aarch64 gcc and libc, the Rust targets),
 # wine and qemu-user to run those binaries in the tests, a Python venv in .venv with the pinned
 # packages of validation/requirements.txt, and the study package (validation/pyproject.toml)
-# installed editable, so `import study` works from any directory. Sourced by main_job.sh
+# installed editable, so `import triwheel_study` works from any directory. Sourced by main_job.sh
 # and test_all.sh.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -58,8 +58,8 @@ if [ ! -f "$stamp" ] || [ "$(cat "$stamp")" != "$want" ]; then
 fi
 # The study package, editable (pip builds it with setuptools from PyPI, as for the pins above;
 # one wheel of metadata). Re-installed only when the venv does not import it from this checkout.
-if ! .venv/bin/python -c 'import study, sys; sys.exit(0 if study.__file__.startswith(sys.argv[1]) else 1)' \
-    "$root/validation/study/" >/dev/null 2>&1 </dev/null; then
+if ! .venv/bin/python -c 'import triwheel_study as s, sys; sys.exit(0 if s.__file__.startswith(sys.argv[1]) else 1)' \
+    "$root/validation/triwheel_study/" >/dev/null 2>&1 </dev/null; then
   echo "setup: installing the study package (validation/pyproject.toml) into .venv, editable"
   (cd / && "$root/.venv/bin/pip" install -q --disable-pip-version-check --no-deps \
     -e "$root/validation")

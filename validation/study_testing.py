@@ -45,5 +45,30 @@ def wait_for_parts(proc, out, n, seconds):
         time.sleep(0.02)
 
 
+def study_run_cmd(toml, out, *extra):
+    """The command line of a one-worker study run without a progress bar."""
+    import sys
+
+    return [sys.executable, "-m", "triwheel_study", "run", str(toml), "--out", str(out), "--workers", "1",
+            "--no-progress", *extra]  # fmt: skip
+
+
+def run_cli(args, cwd, timeout=120):
+    """`python -m triwheel_study ARGS` in `cwd`, as a user runs it (no PYTHONPATH)."""
+    import os
+    import subprocess
+    import sys
+
+    env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
+    return subprocess.run(
+        [sys.executable, "-m", "triwheel_study", *args],
+        cwd=cwd,
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=timeout,
+    )
+
+
 def small(fmu_path, name, points, stop=0.5):
     return {"name": name, "fmu": fmu_path, "scenario": {"stop_time": stop, "output_interval": 1e-3}, "points": points}

@@ -11,8 +11,8 @@ import numpy as np
 import pytest
 from fmpy import simulate_fmu
 
-from study import load_results, metrics, run_study, spec as spec_mod
-from study_testing import reference_profile, small, spec, wait_for_parts
+from study_testing import reference_profile, small, spec, study_run_cmd, wait_for_parts
+from triwheel_study import load_results, metrics, run_study, spec as spec_mod
 
 GROUPS = list(spec_mod.DEFAULT_GROUPS)
 
@@ -122,7 +122,6 @@ def test_resume_after_sigkill_of_the_study(study_fmu, client, tmp_path):
     import os
     import signal
     import subprocess
-    import sys
     from pathlib import Path
 
     toml = tmp_path / "kill.toml"
@@ -134,7 +133,7 @@ def test_resume_after_sigkill_of_the_study(study_fmu, client, tmp_path):
     out = tmp_path / "kill-out"
     here = Path(__file__).resolve().parent
     proc = subprocess.Popen(
-        [sys.executable, "-m", "study", "run", str(toml), "--out", str(out), "--workers", "1", "--no-progress"],
+        study_run_cmd(toml, out),
         cwd=here,
         start_new_session=True,
         stdout=subprocess.DEVNULL,
@@ -157,8 +156,8 @@ def test_resume_after_sigkill_of_the_study(study_fmu, client, tmp_path):
 @pytest.fixture(scope="module")
 def lean_slot(study_fmu):
     """The worker's cached slot, in this process (no Dask), for the lean loop's own tests."""
-    from study import worker
-    from study.ship import sha_file
+    from triwheel_study import worker
+    from triwheel_study.ship import sha_file
 
     sha = sha_file(study_fmu)
     worker.register_fmu(sha, study_fmu)
@@ -175,7 +174,7 @@ def lean_slot(study_fmu):
 def test_lean_loop_bit_identical_to_simulate_fmu(lean_slot, study_fmu, start_values, stop):
     """Every recorded row (times included) equals fmpy's simulate_fmu on a fresh instance,
     on a reused, reset instance, after another run on that instance."""
-    from study import worker
+    from triwheel_study import worker
 
     names = metrics.outputs(GROUPS)
     worker.simulate(lean_slot, {"contact.k": 3e5}, 0.2, 1e-3, names)  # dirty the instance first
@@ -188,7 +187,7 @@ def test_lean_loop_bit_identical_to_simulate_fmu(lean_slot, study_fmu, start_val
 
 
 def test_lean_loop_raises_like_simulate_fmu(lean_slot, study_fmu):
-    from study import worker
+    from triwheel_study import worker
 
     names = metrics.outputs(GROUPS)
     with pytest.raises(Exception) as ref:
@@ -237,7 +236,7 @@ def test_own_cluster_workers_run_with_the_quiet_timers(client):
     sampling thread on every worker) is off and the ticks and monitors are slow."""
     import dask
 
-    from study.runner import QUIET_CLUSTER
+    from triwheel_study.runner import QUIET_CLUSTER
 
     for key, want in QUIET_CLUSTER.items():
         got = client.run(dask.config.get, key)
@@ -277,7 +276,7 @@ def test_worker_death_retried_then_recorded(study_fmu, client, tmp_path):
 @pytest.fixture
 def remote_cluster(tmp_path):
     """A scheduler and a worker as separate processes, the worker started in another
-    directory: it cannot import `study` nor find the FMU by itself. The venv has the package
+    directory: it cannot import `triwheel_study` nor find the FMU by itself. The venv has the package
     installed (editable), so the only PYTHONPATH entry is a sitecustomize that takes the
     editable install's finder out again, as on a machine without the package."""
     import os
@@ -366,7 +365,7 @@ def test_remote_worker_gets_package_and_fmu_shipped(study_fmu, remote_cluster, t
     from distributed import Client
 
     with Client(remote_cluster) as c:
-        assert all(v is None for v in c.run(lambda: importlib.util.find_spec("study")).values())
+        assert all(v is None for v in c.run(lambda: importlib.util.find_spec("triwheel_study")).values())
     pts = [{"contact.k": 1e4, "contact.c1": 1500.0}, {"contact.k": 1e6, "contact.c1": 300.0}]
     df = run_study(
         small(study_fmu, "remote", pts),
@@ -381,7 +380,7 @@ def test_remote_worker_gets_package_and_fmu_shipped(study_fmu, remote_cluster, t
         assert_same_metrics(row, fresh_metrics(study_fmu, p, 0.5))
     with Client(remote_cluster) as c:
         files = list(c.run(lambda dask_worker: sorted(os.listdir(dask_worker.local_directory))).values())[0]
-    from study.ship import sha_file
+    from triwheel_study.ship import sha_file
 
     assert f"{sha_file(study_fmu)}.fmu" in files and any(f.startswith("triwheel_study_") for f in files)
 
@@ -468,7 +467,7 @@ def test_lean_loop_follows_fmpy_through_discards(study_fmu, native):
     from fmpy import read_model_description
     from fmpy.simulation import simulateCS
 
-    from study.lean import Runner
+    from triwheel_study.lean import Runner
 
     md = read_model_description(study_fmu)
     names = ["body.z", "leg[2].joint[3].tau"]
@@ -512,8 +511,8 @@ def test_lean_loop_follows_fmpy_through_discards(study_fmu, native):
 def test_native_and_python_lean_loops_give_the_same_bits(lean_slot, study_fmu):
     """The helper library (validation/lean-loop, built with the workspace by the test command)
     is found, and its fast path records the very rows of the Python loop on the real FMU."""
-    from study import worker
-    from study.lean import Runner
+    from triwheel_study import worker
+    from triwheel_study.lean import Runner
 
     s = worker.slot(lean_slot)
     assert Runner(s.md).native, "libtriwheel_lean_loop not built (cargo build --release --workspace)"
@@ -536,7 +535,7 @@ def test_lean_loop_failed_get_real_raises(study_fmu, native):
     from fmpy import read_model_description
     from fmpy.fmi1 import FMICallException
 
-    from study.lean import Runner
+    from triwheel_study.lean import Runner
 
     md = read_model_description(study_fmu)
     f = _FakeSlave({})
@@ -552,8 +551,8 @@ def test_run_from_the_preflight_state_gives_the_same_bits(lean_slot, study_fmu):
     """A worker that starts from the FMU state the driver's pre-flight reached (instead of
     initializing and planning the walk itself) records the rows of a fresh simulate_fmu; a
     state this FMU cannot restore falls back to initializing."""
-    from study import worker
-    from study.model import Preflight
+    from triwheel_study import worker
+    from triwheel_study.model import Preflight
 
     names = metrics.outputs(GROUPS)
     sv = {"contact.k": 2e5, "contact.c1": 900.0, "contact.c2": 500.0}

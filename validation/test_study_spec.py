@@ -13,7 +13,8 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from study import SpecError, load_results, run_study, sensitivity, spec as spec_mod, store
+from study_testing import run_cli
+from triwheel_study import SpecError, load_results, run_study, sensitivity, spec as spec_mod, store
 
 HERE = Path(__file__).resolve().parent
 
@@ -146,13 +147,6 @@ def test_one_type_per_column(fmu_path):
     assert [type(p["gait.leg_order[1]"]) for p in s.points] == [int, int]
 
 
-def run_cli(args, cwd):
-    env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
-    return subprocess.run(
-        [sys.executable, "-m", "study", *args], cwd=cwd, env=env, capture_output=True, text=True, timeout=120
-    )
-
-
 def test_cli_bad_spec_exit_2_one_line_each_no_traceback(fmu_path, tmp_path):
     toml = tmp_path / "bad.toml"
     toml.write_text(
@@ -183,7 +177,7 @@ def test_cli_dry_run_prints_design_and_checks_with_the_fmu(fmu_path, tmp_path):
     r = run_cli(["run", str(toml), "--out", str(tmp_path / "out"), "--dry-run"], cwd=tmp_path)
     assert r.returncode == 0, r.stderr
     lines = r.stdout.splitlines()
-    assert lines[0] == "#\tcontact.k [N/m]\tcontact.c1 [N.s/m]"
+    assert lines[0] == "#\tcontact.k [N/m]\tcontact.c1 [N·s/m]"  # units for people (N·s/m), not the FMU's N.s/m
     assert lines[1:7] == [
         f"{i + 1}\t{k!r}\t{c!r}" for i, (k, c) in enumerate((k, c) for k in (1e4, 1e5, 1e6) for c in (300.0, 900.0))
     ]
@@ -213,17 +207,39 @@ def test_rejected_point_stops_the_study_before_it_runs(fmu_path, tmp_path):
 def test_package_imports_from_anywhere_one_workers_name(tmp_path):
     env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
     code = (
-        "import inspect, study; p = inspect.signature(study.run_study).parameters; "
-        "print(study.__file__); print('workers' in p, 'n_workers' in p)"
+        "import inspect, triwheel_study; p = inspect.signature(triwheel_study.run_study).parameters; "
+        "print(triwheel_study.__file__); print('workers' in p, 'n_workers' in p)"
     )
     r = subprocess.run([sys.executable, "-c", code], cwd=tmp_path, env=env, capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
-    assert r.stdout.splitlines() == [str(HERE / "study" / "__init__.py"), "True False"]
+    assert r.stdout.splitlines() == [str(HERE / "triwheel_study" / "__init__.py"), "True False"]
     assert "--workers" in run_cli(["run", "--help"], cwd=tmp_path).stdout
 
 
+def test_old_import_name_is_the_same_package_with_a_warning(tmp_path):
+    """`study` (the name before issue 35) still imports, for one release, and gives the very
+    modules of triwheel_study (one SpecError class, not two), with a DeprecationWarning;
+    `python -m study` is the same command."""
+    env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
+    code = (
+        "import warnings; warnings.simplefilter('error', DeprecationWarning)\n"
+        "try:\n    import study\nexcept DeprecationWarning as w:\n    print('warned:', 'triwheel_study' in str(w))\n"
+        "warnings.simplefilter('ignore')\n"
+        "import study, study.spec, triwheel_study, triwheel_study.spec\n"
+        "from study import SpecError\n"
+        "print(study is triwheel_study, study.spec is triwheel_study.spec, SpecError is triwheel_study.SpecError)"
+    )
+    r = subprocess.run([sys.executable, "-c", code], cwd=tmp_path, env=env, capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.splitlines() == ["warned: True", "True True True"]
+    r = subprocess.run(
+        [sys.executable, "-m", "study", "run", "--help"], cwd=tmp_path, env=env, capture_output=True, text=True
+    )
+    assert r.returncode == 0 and "--workers" in r.stdout, r.stderr
+
+
 def test_merge_failure_keeps_parts_and_a_rerun_recovers(fmu_path, tmp_path, monkeypatch):
-    from study.meta import study_metadata
+    from triwheel_study.meta import study_metadata
 
     s = spec_mod.from_dict({"fmu": fmu_path, "parameters": {"contact.k": {"values": [1e4, 2e4, 3e4]}}})
     st = store.Store(tmp_path, meta=study_metadata(s))
@@ -306,7 +322,7 @@ def test_shipped_study_files_pass_the_checks(fmu_path):
 
 
 def test_unreachable_scheduler_is_one_line():
-    from study.runner import _client
+    from triwheel_study.runner import _client
 
     with pytest.raises(SpecError) as e:
         _client("tcp://127.0.0.1:1", None, connect_timeout="1s")

@@ -10,8 +10,8 @@ import numpy as np
 import pytest
 from fmpy import simulate_fmu
 
-from study import load_results, metric, run_study, spec as spec_mod
-from study_testing import reference_profile, small, wait_for_parts
+from study_testing import reference_profile, small, study_run_cmd, wait_for_parts
+from triwheel_study import load_results, metric, run_study, spec as spec_mod
 
 # ---- issue 14: verdicts, custom metrics, reference deviation, sensitivity, report, Ctrl-C ----
 
@@ -46,6 +46,17 @@ def test_sinking_run_is_sank_at_the_right_time(study_fmu, client, tmp_path):
     at_once = df[df["contact.k"] == 1.0].iloc[0]
     assert at_once["status"] == "failed" and "reach" in at_once["message"], at_once["message"]
     assert at_once["verdict"] == "sank" and at_once["verdict_time"] == 0.0 and 0 < at_once["t_end"] < 1.2
+    # its metrics up to the failure are kept: those of an independent run to its last good time
+    pens = [f"leg[{i}].contact.penetration" for i in (1, 2, 3)]
+    upto = simulate_fmu(
+        study_fmu,
+        stop_time=at_once["t_end"],
+        output_interval=1e-3,
+        start_values={"contact.k": 1.0},
+        output=pens + ["body.roll", "body.pitch"],
+    )
+    assert at_once["penetration.max"] == max(upto[p].max() for p in pens) > 16
+    assert at_once["tilt.max"] == np.hypot(upto["body.roll"], upto["body.pitch"]).max()
     later = df[df["contact.k"] == k_soft].iloc[0]
     pens = [f"leg[{i}].contact.penetration" for i in (1, 2, 3)]
     res = simulate_fmu(study_fmu, stop_time=1.2, output_interval=1e-3, start_values={"contact.k": k_soft}, output=pens)
@@ -108,9 +119,10 @@ def k_times_penetration(res):
 
 def test_custom_metrics_and_recorded_outputs(study_fmu, client, tmp_path):
     """A metric from the API (defined in this test module, shipped by value), one from a
-    file named in the TOML, one that raises (the run is failed, naming it), and `record`."""
+    file named in the TOML, one that raises (only its column is lost: the run stays ok with its
+    other metrics, and its message names the metric), and `record`."""
     (tmp_path / "my_metrics.py").write_text(
-        "from study import metric\n\n"
+        "from triwheel_study import metric\n\n"
         "@metric('body.z.min_file', unit='m', outputs=['body.z'])\n"
         "def lowest(res):\n    return res['body.z'].min()\n\n"
         "def broken(res):\n    return 1 / 0\n"
@@ -159,8 +171,12 @@ def test_custom_metrics_and_recorded_outputs(study_fmu, client, tmp_path):
     assert meta["tools"]["fmpy"] == version("fmpy") and meta["tools"]["SALib"] == version("SALib")
     toml.write_text(toml.read_text().replace('"my_metrics.py:lowest"', '"my_metrics.py:broken"'))
     bad = run_study(toml, scheduler=client, out=tmp_path / "broken", progress=False, summary=False)
-    assert (bad["status"] == "failed").all() and (bad["verdict"] == "failed").all()
-    assert bad["message"].str.startswith("custom metric 'broken': ZeroDivisionError").all()
+    assert (bad["status"] == "ok").all() and (bad["verdict"] == "ok").all()
+    assert (bad["message"] == "custom metric 'broken': ZeroDivisionError: division by zero").all()
+    assert bad["broken"].isna().all()
+    # the other metrics are those of the run without the broken one
+    for col in ("body.x.final", "penetration.max", "tilt.max", "leg[2].joint[3].tau.peak"):
+        assert list(bad[col]) == list(df[col]), col
 
 
 @metric("z0", unit="m", outputs=["body.z"])
@@ -197,7 +213,7 @@ def sensitivity_runs(study_fmu, client, tmp_path_factory):
 
 
 def test_sobol_and_morris_known_answer_on_the_fmu(sensitivity_runs, study_fmu):
-    from study import analyze
+    from triwheel_study import analyze
 
     s, df, _ = sensitivity_runs["sobol"]
     assert len(s.samples) == 64 * 5 and len(df) == len(s.points) and (df["status"] == "ok").all()
@@ -215,7 +231,7 @@ def test_sobol_and_morris_known_answer_on_the_fmu(sensitivity_runs, study_fmu):
 
 
 def test_report_renders_with_units(sensitivity_runs, tmp_path):
-    from study import plot, sensitivity as sens, write_report
+    from triwheel_study import plot, sensitivity as sens, write_report
 
     s, _, out = sensitivity_runs["sobol"]
     df = load_results(out)
@@ -225,7 +241,7 @@ def test_report_renders_with_units(sensitivity_runs, tmp_path):
         "gait.body_height",
         "[m]",
         "z0 [m]",
-        "leg[2].joint[3].tau.peak [N.m]",
+        "leg[2].joint[3].tau.peak [N·m]",  # for people; the stored unit stays N.m
         "Sensitivity",
         "Worst runs",
         "Best runs",
@@ -250,13 +266,13 @@ def test_report_renders_with_units(sensitivity_runs, tmp_path):
         "gait.body_height [m]",
         "z0 [m]",
         desc["contact.c1"],
-        "contact.c1 [N.s/m]",
+        "contact.c1 [N·s/m]",
         "z0 [m]",
     ]
     labels = plot.indices(sens.analyze(s, df, "z0"), "z0", df.attrs["study"], tmp_path / "i.png")
     assert labels == ["Sobol' sensitivity of z0 [m]", "Sobol' index [-] (share of the variance)"]
     labels = plot.heatmap(sensitivity_runs["sobol"][1], "z0", "gait.body_height", "contact.c1", tmp_path / "h.png")
-    assert labels[1:] == ["gait.body_height [m]", "contact.c1 [N.s/m]", "z0 [m]"]
+    assert labels[1:] == ["gait.body_height [m]", "contact.c1 [N·s/m]", "z0 [m]"]
 
 
 def test_ctrl_c_to_the_process_group_then_resume(study_fmu, client, tmp_path):
@@ -266,7 +282,6 @@ def test_ctrl_c_to_the_process_group_then_resume(study_fmu, client, tmp_path):
     import os
     import signal
     import subprocess
-    import sys
 
     toml = tmp_path / "int.toml"
     toml.write_text(
@@ -278,20 +293,7 @@ def test_ctrl_c_to_the_process_group_then_resume(study_fmu, client, tmp_path):
     # A terminal's Ctrl-C presupposes SIGINT's default disposition; a suite started in the
     # background (nohup, `&` in a script) hands its children SIGINT ignored, which exec keeps.
     proc = subprocess.Popen(
-        [
-            sys.executable,
-            "-m",
-            "study",
-            "run",
-            str(toml),
-            "--out",
-            str(out),
-            "--workers",
-            "1",
-            "--no-progress",
-            "--chunk",
-            "1",
-        ],
+        study_run_cmd(toml, out, "--chunk", "1"),
         cwd=tmp_path,
         start_new_session=True,
         stdout=subprocess.PIPE,

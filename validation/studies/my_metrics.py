@@ -5,7 +5,7 @@ outputs named in `outputs` (and those the built-in metrics record), `res.params`
 start values. It returns one number; `unit` goes to plots, the report and the Parquet schema.
 """
 
-from study import metric
+from triwheel_study import metric
 
 
 @metric("body.x.progress", unit="m", outputs=["body.x"])

@@ -4,15 +4,15 @@ Installed into the project's venv by `bash validation/setup.sh` (an editable ins
 validation/pyproject.toml, distribution `triwheel-study`), so it imports from any
 directory::
 
-    python -m study run validation/studies/k_c1_grid.toml [--out DIR] [--workers N] [--dry-run]
-    python -m study plot DIR --heatmap METRIC X Y [--png FILE]
-    python -m study sensitivity DIR --metric METRIC
-    python -m study report DIR
+    python -m triwheel_study run validation/studies/k_c1_grid.toml [--out DIR] [--workers N] [--dry-run]
+    python -m triwheel_study plot DIR --heatmap METRIC X Y [--png FILE]
+    python -m triwheel_study sensitivity DIR --metric METRIC
+    python -m triwheel_study report DIR
 
 or from Python (a LocalCluster spawns worker processes that import the main module again,
 so a script needs the guard)::
 
-    from study import run_study
+    from triwheel_study import run_study
 
     if __name__ == "__main__":
         df = run_study("validation/studies/k_c1_grid.toml", out="results/studies/k_c1", workers=2)

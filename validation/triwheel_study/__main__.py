@@ -1,4 +1,4 @@
-"""`python -m study` (or `triwheel-study`): run a study, check it, plot, analyse, report.
+"""`python -m triwheel_study` (or `triwheel-study`): run a study, check it, plot, analyse, report.
 
 Exit status: 0 done, 2 a bad spec, option or results path (one line per problem, no
 traceback), 130 interrupted (Ctrl-C; the finished points are kept, a rerun resumes),
@@ -19,7 +19,9 @@ class _Parser(argparse.ArgumentParser):
 
 
 def _parser():
-    ap = _Parser(prog="python -m study", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap = _Parser(
+        prog="python -m triwheel_study", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
     sub = ap.add_subparsers(dest="cmd", required=True, parser_class=_Parser)
     r = sub.add_parser("run", help="run (or resume) a study described by a TOML file")
     r.add_argument("spec")
@@ -55,6 +57,17 @@ def _parser():
         "--metric", action="append", help="metric(s) to show (default: a few torque, penetration and tilt columns)"
     )
     rep.add_argument("--out", help="report directory (default RESULTS/report)")
+    c = sub.add_parser("columns", help="the metric and other column names of a spec or results, with units")
+    c.add_argument("source", help="a study TOML file or a results directory")
+    e = sub.add_parser("export", help="the results as CSV, one row per run")
+    e.add_argument("results")
+    e.add_argument("--csv", help="output file, - for standard output (default RESULTS/results.csv)")
+    e.add_argument("--units", action="store_true", help="a second header row with each column's unit")
+    z = sub.add_parser(
+        "sizing", help="per joint: peak and RMS torque, peak speed, power; the study's worst points (CSV, Parquet, PNG)"
+    )
+    z.add_argument("results")
+    z.add_argument("--out", help="sizing directory (default RESULTS/sizing)")
     return ap
 
 
@@ -64,7 +77,10 @@ def _results(path):
     p = Path(path)
     if not p.exists():
         raise spec_mod.SpecError([f"{p}: no such results directory or file"])
-    df = store.load(p)
+    try:
+        df = store.load(p)
+    except Exception as e:  # not Parquet, or not ours
+        raise spec_mod.SpecError([f"{p}: not a study's results ({type(e).__name__}: {e})"]) from None
     if not len(df):
         raise spec_mod.SpecError([f"{p}: no results in it"])
     return df, (p if p.is_dir() else p.parent)
@@ -83,10 +99,12 @@ def _columns(df, *names):
 
 
 def _run(a):
-    from .runner import StudyInterrupted, default_out, run_study
+    from .runner import StudyInterrupted, _check_options, check_out, default_out, run_study
 
+    _check_options(workers=a.workers, chunk=a.chunk, retries=a.retries, task_seconds=a.task_seconds, timeout=a.timeout)
     study = spec_mod.load(a.spec)
     out = Path(a.out) if a.out else default_out(study)
+    check_out(out)
     if a.dry_run:
         return _dry_run(study, out, check=not a.no_check)
     try:
@@ -166,7 +184,9 @@ def _sensitivity(a):
         f"{study.design} indices of {label(a.metric, df.attrs.get('study'))} "
         f"({len(study.samples)} samples, {len(df)} runs):"
     )
-    print(table.to_string(index=False, float_format=lambda v: f"{v:.4f}"))
+    print(sensitivity.format_table(table))
+    for w in sensitivity.too_wide(study, table):
+        print(f"warning: {w}", file=sys.stderr)
     png = a.png or base / f"sensitivity_{slug(a.metric)}.png"
     plot.indices(table, a.metric, df.attrs.get("study"), png)
     print(png)
@@ -184,10 +204,69 @@ def _report(a):
     return 0
 
 
+def _columns_cmd(a):
+    from . import metrics, store
+    from .meta import people_unit, study_metadata
+
+    src = Path(a.source)
+    if src.is_dir() or src.suffix == ".parquet":
+        df, _ = _results(src)
+        meta = df.attrs.get("study") or {}
+        names = list(df.columns)
+    else:
+        study = spec_mod.load(src)
+        meta = study_metadata(study)
+        names = store.columns(study, meta)
+    units, desc = meta.get("units") or {}, meta.get("descriptions") or {}
+    print("column\tunit\tdescription")
+    for n in names:
+        print(f"{n}\t{people_unit(units.get(n, '')) or '-'}\t{desc.get(n) or metrics.describe(n)}")
+    return 0
+
+
+def _export(a):
+    from . import store
+
+    df, base = _results(a.results)
+    dest = a.csv or str(base / "results.csv")
+    try:
+        text = store.to_csv(df, units=a.units)
+        if dest == "-":
+            sys.stdout.write(text)
+        else:
+            Path(dest).write_text(text)
+            print(dest)
+    except OSError as e:
+        raise spec_mod.SpecError([f"--csv {dest}: {e.strerror or e}"]) from None
+    return 0
+
+
+def _sizing(a):
+    from . import sizing
+
+    df, base = _results(a.results)
+    out = Path(a.out) if a.out else base / "sizing"
+    from .runner import check_out
+
+    check_out(out)
+    for path in sizing.write_study(df, out):
+        print(path)
+    return 0
+
+
 def main(argv=None):
     a = _parser().parse_args(argv)
+    commands = {
+        "run": _run,
+        "plot": _plot,
+        "sensitivity": _sensitivity,
+        "report": _report,
+        "columns": _columns_cmd,
+        "export": _export,
+        "sizing": _sizing,
+    }
     try:
-        return {"run": _run, "plot": _plot, "sensitivity": _sensitivity, "report": _report}[a.cmd](a)
+        return commands[a.cmd](a)
     except spec_mod.SpecError as e:
         for line in e.problems:
             print(f"error: {line}", file=sys.stderr)

@@ -67,17 +67,42 @@ _DONE, _STEP_FAILED, _GET_FAILED, _TIMED_OUT = 0, 1, 2, 3
 _NATIVE_ENV = "TRIWHEEL_LEAN_LOOP"
 
 
+NATIVE_NAME = {"win32": "triwheel_lean_loop.dll", "darwin": "libtriwheel_lean_loop.dylib"}.get(
+    sys.platform, "libtriwheel_lean_loop.so"
+)
+
+
 def native_library():
     """The helper library's path, or None: $TRIWHEEL_LEAN_LOOP (a path, or "python" for none),
-    else the workspace's release build next to this package (validation/study -> target/release)."""
+    else a copy packaged in the wheel (triwheel_study/native/), else the workspace's release
+    build next to this package (validation/triwheel_study -> target/release)."""
     env = os.environ.get(_NATIVE_ENV)
     if env is not None:
         return None if env in ("", "python") else env
-    name = {"win32": "triwheel_lean_loop.dll", "darwin": "libtriwheel_lean_loop.dylib"}.get(
-        sys.platform, "libtriwheel_lean_loop.so"
+    here = Path(__file__).resolve().parent
+    for path in (here / "native" / NATIVE_NAME, here.parent.parent / "target" / "release" / NATIVE_NAME):
+        if path.is_file():
+            return str(path)
+    return None
+
+
+_REPORTED = []
+
+
+def report_python_loop(file=None):
+    """Says once per process that the runs go through the Python loop because no helper was
+    found: same results, but slower, and an installed package that silently lost its fast path
+    would look like a slow machine. Quiet when $TRIWHEEL_LEAN_LOOP asked for Python."""
+    if _REPORTED or os.environ.get(_NATIVE_ENV) is not None:
+        return
+    _REPORTED.append(True)
+    print(
+        f"note: the study loop's native helper ({NATIVE_NAME}) is neither packaged nor built here; "
+        "the runs use the Python loop (the same results, about 9 ms more per 4.6 s cycle). "
+        f"Build it (cargo build --release -p triwheel-lean-loop), or {_NATIVE_ENV}=PATH names one, "
+        f"{_NATIVE_ENV}=python chooses the Python loop without this note",
+        file=file or sys.stderr,
     )
-    path = Path(__file__).resolve().parent.parent.parent / "target" / "release" / name
-    return str(path) if path.is_file() else None
 
 
 _NATIVE = {}

@@ -77,9 +77,24 @@ def slug(name) -> str:
 
 
 def unit(name, meta) -> str:
+    """The unit as stored: the FMU's machine name (`N.m`), which the Parquet metadata, the CSV
+    export's unit row and any program reading them keep."""
     return ((meta or {}).get("units") or {}).get(name, "") or ""
 
 
+_SUPERSCRIPT = str.maketrans("23", "²³")
+
+
+def people_unit(u: str) -> str:
+    """A unit as people write it: `N.m` -> `N·m`, `rad/s2` -> `rad/s²`, `kg.m2` -> `kg·m²`
+    (FMI units are ASCII, with `.` for a product and a trailing digit for a power)."""
+    import re
+
+    u = re.sub(r"(?<=[A-Za-z])\.(?=[A-Za-z])", "·", u)
+    return re.sub(r"(?<=[A-Za-z])([23])\b", lambda m: m.group(1).translate(_SUPERSCRIPT), u)
+
+
 def label(name, meta) -> str:
-    u = unit(name, meta)
+    """`name [unit]` for plots, tables and messages people read (people_unit)."""
+    u = people_unit(unit(name, meta))
     return f"{name} [{u}]" if u else name

@@ -28,7 +28,7 @@ itself (worker.py).
 
 Custom metrics: a function of the run's time series, e.g.::
 
-    from study import metric
+    from triwheel_study import metric
 
     @metric("body.x.final", unit="m", outputs=["body.x"])
     def final_x(res):
@@ -36,8 +36,10 @@ Custom metrics: a function of the run's time series, e.g.::
                                      # res.params: the point's start values
 
 given to `run_study(..., custom_metrics=[final_x])` or named in the TOML as
-`custom_metrics = ["my_metrics.py:final_x"]`. It returns one number (a float column); an
-exception makes the run `failed` with the metric's name in the message. The functions are
+`custom_metrics = ["my_metrics.py:final_x"]`. It returns one number (a float column). One
+that raises costs only its own column: NaN there, the run keeps its status, verdict and other
+metrics, and its `message` names the metric and the exception (a bug in an analysis is not a
+failed simulation). The functions are
 sent to the workers by value (cloudpickle), so remote workers need not see the file.
 `record = ["body.x"]` in the spec records NAME.min, NAME.max and NAME.final of extra outputs.
 """
@@ -48,13 +50,15 @@ import math
 
 import numpy as np
 
+from . import sizing
+
 LEGS = (1, 2, 3)
 JOINTS = (1, 2, 3)
 LANDING_GAP = 0.02
 FALL_TILT_DEG = 30.0
 FALL_TILT = math.radians(FALL_TILT_DEG)  # rad
 SINK_PENETRATION = 0.01
-GROUPS = ("torque", "power", "penetration", "slip", "tilt", "events", "reference")
+GROUPS = ("torque", "power", "sizing", "penetration", "slip", "tilt", "events", "reference")
 DEFAULT_GROUPS = GROUPS
 VERDICTS = ("ok", "fell", "sank", "failed", "timeout")
 VERDICT_COLUMNS = ("verdict", "verdict_time", "fell_time", "sank_time")
@@ -90,9 +94,9 @@ def outputs(groups, record=(), custom=()) -> list:
     names = {"body.roll", "body.pitch", *_pens()}  # the verdict's
     for i in LEGS:
         for j in JOINTS:
-            if {"torque", "power", "reference"} & set(groups):
+            if {"torque", "power", "sizing", "reference"} & set(groups):
                 names.add(f"leg[{i}].joint[{j}].tau")
-            if "power" in groups:
+            if {"power", "sizing"} & set(groups):
                 names.add(f"leg[{i}].joint[{j}].qd")
         if {"slip", "events"} & set(groups):
             names.add(f"leg[{i}].contact.fz")
@@ -113,6 +117,8 @@ def names(groups, record=(), custom=()) -> list:
                 cols += [f"leg[{i}].joint[{j}].tau.peak", f"leg[{i}].joint[{j}].tau.rms"]
             if "power" in groups:
                 cols.append(f"leg[{i}].joint[{j}].power.peak")
+            if "sizing" in groups:
+                cols += sizing.metric_names(i, j)
     if "penetration" in groups:
         cols += ["penetration.max"] + [f"leg[{i}].penetration.max" for i in LEGS]
     if "slip" in groups:
@@ -136,8 +142,11 @@ def units(groups, record=(), custom=(), unit_of=lambda name: "") -> dict:
     tau, pen = unit_of("leg[1].joint[1].tau") or "N.m", unit_of("leg[1].contact.penetration") or "m"
     ang = unit_of("body.roll") or "rad"
     u = {"verdict_time": "s", "fell_time": "s", "sank_time": "s", "t_end": "s", "wall_time": "s", "cpu_time": "s"}
+    sized = sizing.metric_units()
     for c in names(groups, record, ()):
-        if c.endswith((".tau.peak", ".tau.rms", "tau.ref_deviation")):
+        if c in sized:
+            u[c] = tau if sized[c] == "N.m" else sized[c]
+        elif c.endswith((".tau.peak", ".tau.rms", "tau.ref_deviation")):
             u[c] = tau
         elif c.endswith(".power.peak"):
             u[c] = "W"
@@ -155,6 +164,61 @@ def units(groups, record=(), custom=(), unit_of=lambda name: "") -> dict:
     for f in custom:
         u[f.metric_name] = f.metric_unit
     return u
+
+
+def verdict_rule(tilt_deg=FALL_TILT_DEG, penetration=SINK_PENETRATION) -> str:
+    """The verdict's thresholds in the units of the metrics they are compared with (tilt.max
+    is in rad), and the degrees the spec gives them in."""
+    tilt_deg = FALL_TILT_DEG if tilt_deg is None else tilt_deg
+    penetration = SINK_PENETRATION if penetration is None else penetration
+    return (
+        f"fell: tilt.max > {math.radians(tilt_deg):.4g} rad ({tilt_deg:g}°), sank: penetration.max > {penetration:g} m"
+    )
+
+
+RUN_COLUMNS = {
+    "key": "the point's key: a hash of its parameters and the scenario",
+    "status": "ok, failed or timeout: whether the run got to its stop time",
+    "message": "why it failed, or which custom metric raised",
+    "t_end": "the last time the run reached",
+    "wall_time": "wall-clock time of the run",
+    "cpu_time": "CPU time of the run's thread",
+    "verdict": "ok, fell, sank, failed or timeout",
+    "verdict_time": "the first output sample where the verdict happened",
+    "fell_time": "the first sample with the tilt above verdict.tilt_deg",
+    "sank_time": "the first sample with a contact point deeper than verdict.penetration",
+}
+_PATTERNS = (
+    (".tau.peak", "peak |tau| of the joint's load torque"),
+    (".tau.rms", "RMS of the joint's load torque"),
+    (".power.peak", "peak |tau * qd|"),
+    ("leg[", ".penetration.max", "deepest contact of the leg's foot"),
+    ("penetration.max", "deepest contact over the feet"),
+    (".slip.max_distance", "longest slide of one stance"),
+    (".slip.total", "distance slid in contact over the run"),
+    ("tilt.max", "largest hypot(roll, pitch) of the platform (the verdict compares it)"),
+    (".liftoff", "first liftoff of the leg"),
+    (".landing", "the landing after that liftoff"),
+    ("tau.ref_deviation_time", "when the largest deviation from the reference is"),
+    ("tau.ref_deviation", "largest |tau - tau_ref| over the joints against the FMU's reference profile"),
+    (".min", "smallest value of the recorded output"),
+    (".max", "largest value of the recorded output"),
+    (".final", "last value of the recorded output"),
+)
+
+
+def describe(column) -> str:
+    """Words for a result column that is not a parameter (the `columns` command), or ''."""
+    if column in RUN_COLUMNS:
+        return RUN_COLUMNS[column]
+    words = sizing.describe(column)
+    if words:
+        return words
+    for pat in _PATTERNS:
+        *parts, words = pat
+        if all(p in column for p in parts[:-1]) and column.endswith(parts[-1]):
+            return words
+    return ""
 
 
 def _events(t, c):
@@ -218,7 +282,9 @@ def reference_deviation(res, ref) -> tuple:
     return float(worst[k]), float(ti[k])
 
 
-def compute(res, groups, verdict_limits=None, record=(), custom=(), ref=None) -> dict:
+def compute(res, groups, verdict_limits=None, record=(), custom=(), ref=None, errors=None) -> dict:
+    """The metrics and verdict of one run. A custom metric that raises: with `errors` (a list)
+    its column is NaN and its message goes into `errors`; without, MetricError is raised."""
     t = res["time"]
     m = {}
     for i in LEGS:
@@ -231,6 +297,8 @@ def compute(res, groups, verdict_limits=None, record=(), custom=(), ref=None) ->
             if "power" in groups:
                 qd = res[f"leg[{i}].joint[{j}].qd"]
                 m[f"leg[{i}].joint[{j}].power.peak"] = float(np.max(np.abs(tau * qd)))
+            if "sizing" in groups:
+                m.update(sizing.metrics_of(res, i, j))
     if "penetration" in groups:
         per = [float(np.max(res[f"leg[{i}].contact.penetration"])) for i in LEGS]
         m["penetration.max"] = max(per)
@@ -254,11 +322,15 @@ def compute(res, groups, verdict_limits=None, record=(), custom=(), ref=None) ->
         try:
             m[f.metric_name] = float(f(res))
         except Exception as e:
-            raise MetricError(f"custom metric {f.metric_name!r}: {type(e).__name__}: {e}") from e
+            msg = f"custom metric {f.metric_name!r}: {type(e).__name__}: {e}"
+            if errors is None:
+                raise MetricError(msg) from e
+            m[f.metric_name] = math.nan
+            errors.append(msg)
     lim = verdict_limits or {}
     m.update(verdict(res, lim.get("tilt", math.radians(FALL_TILT_DEG)), lim.get("penetration", SINK_PENETRATION)))
     return m
 
 
 class MetricError(Exception):
-    """A custom metric raised; the run is recorded as failed with this message."""
+    """A custom metric raised (compute without an `errors` list)."""

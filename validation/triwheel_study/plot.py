@@ -67,9 +67,18 @@ def _save(fig, png, dpi=120):
     return texts
 
 
+# Above this many distinct values on an axis the design is scattered (lhs, sobol, morris), not a
+# grid: a cell per value would be a column of slivers with one overlapping tick each.
+GRID_MAX = 12
+
+
 def heatmap(df, metric, x, y, png):
+    """A grid's cells coloured by the metric; a scattered design's points coloured by it."""
     meta = _meta(df)
-    table = _ran(df).pivot_table(index=y, columns=x, values=metric, aggfunc="mean")
+    ran = _ran(df)
+    if ran[x].nunique() > GRID_MAX or ran[y].nunique() > GRID_MAX:
+        return _scatter_map(ran, metric, x, y, png, meta)
+    table = ran.pivot_table(index=y, columns=x, values=metric, aggfunc="mean")
     fig, ax = plt.subplots(figsize=(6.4, 4.8))
     im = ax.imshow(table.values.astype(float), origin="lower", aspect="auto", cmap="viridis")
     ax.set_xticks(range(len(table.columns)), [f"{v:.3g}" for v in table.columns])
@@ -81,6 +90,21 @@ def heatmap(df, metric, x, y, png):
     ax.set_ylabel(label(y, meta))
     fig.colorbar(im, ax=ax, label=label(metric, meta))
     ax.set_title(f"{label(metric, meta)}\nover {x} and {y}", fontsize=10)
+    return _save(fig, png)
+
+
+def _scatter_map(ran, metric, x, y, png, meta):
+    fig, ax = plt.subplots(figsize=(6.4, 4.8))
+    sc = ax.scatter(ran[x], ran[y], c=ran[metric].astype(float), cmap="viridis", s=28, edgecolors="none")
+    if _log_axis(ran[x], x, meta):
+        ax.set_xscale("log")
+    if _log_axis(ran[y], y, meta):
+        ax.set_yscale("log")
+    ax.set_xlabel(label(x, meta))
+    ax.set_ylabel(label(y, meta))
+    ax.grid(True, alpha=0.3)
+    fig.colorbar(sc, ax=ax, label=label(metric, meta))
+    ax.set_title(f"{label(metric, meta)}\nover {x} and {y} ({len(ran)} runs)", fontsize=10)
     return _save(fig, png)
 
 
@@ -143,6 +167,25 @@ def indices(table, metric, meta, png):
         ax.bar(x + w / 2, table["ST"], w, yerr=table["ST_conf"], capsize=3, label="total order ST")
         ax.set_ylabel("Sobol' index [-] (share of the variance)")
         kind = "Sobol'"
+        # An index is a share in [0, 1] (estimates stray a little outside); a bootstrap
+        # interval of +-57 would squash every bar flat, so the axis shows the indices, and
+        # the cut error bars are said to be cut (the warning gives the N that would do).
+        vals = np.concatenate([table["S1"].to_numpy(float), table["ST"].to_numpy(float)])
+        vals = vals[np.isfinite(vals)]
+        lo, hi = min(0.0, vals.min(initial=0.0)) - 0.1, max(1.0, vals.max(initial=1.0)) + 0.1
+        ax.set_ylim(lo, hi)
+        tops = np.concatenate([table["S1"] + table["S1_conf"], table["ST"] + table["ST_conf"]])
+        bottoms = np.concatenate([table["S1"] - table["S1_conf"], table["ST"] - table["ST_conf"]])
+        if np.nanmax(tops) > hi or np.nanmin(bottoms) < lo:
+            ax.text(
+                0.01,
+                0.99,
+                "error bars cut at the axis: intervals wider than the indices",
+                transform=ax.transAxes,
+                va="top",
+                fontsize=7,
+                color="tab:red",
+            )
     else:
         ax.bar(x, table["mu_star"], 0.6, yerr=table["mu_star_conf"], capsize=3, label="mu*")
         ax.set_ylabel(f"Morris mu* [{unit(metric, meta) or '-'}] (effect over the whole range)")

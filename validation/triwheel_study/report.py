@@ -1,4 +1,4 @@
-"""`python -m study report RESULTS`: one HTML page (index.html + PNGs in RESULTS/report/).
+"""`python -m triwheel_study report RESULTS`: one HTML page (index.html + PNGs in RESULTS/report/).
 
 Sections: the study (FMU GUID and sha256, scenario, verdict thresholds, tool versions), the
 design (each parameter with unit, description and range), verdict counts, a summary table
@@ -16,7 +16,8 @@ from pathlib import Path
 import pandas as pd
 
 from . import plot
-from .meta import label, slug as _slug, unit
+from .meta import label, people_unit, slug as _slug, unit
+from .metrics import verdict_rule
 
 DEFAULT_METRICS = ("leg[2].joint[3].tau.peak", "penetration.max", "tilt.max", "tau.ref_deviation")
 N_EXTREME = 5
@@ -36,6 +37,10 @@ def _table(df: pd.DataFrame, meta, header_units=True) -> str:
     return f"<table><tr>{head}</tr>{''.join(body)}</table>"
 
 
+def _stop(stop_time):
+    return f"{stop_time:g} s" if stop_time else "of the FMU's default experiment"
+
+
 def _design(df, meta, params):
     rows = []
     desc = meta.get("descriptions", {})
@@ -44,7 +49,7 @@ def _design(df, meta, params):
         rows.append(
             {
                 "parameter": p,
-                "unit": unit(p, meta) or "-",
+                "unit": people_unit(unit(p, meta)) or "-",
                 "description": desc.get(p, ""),
                 "min": float(x.min()),
                 "max": float(x.max()),
@@ -84,12 +89,12 @@ def write(df, out, metrics=None) -> Path:
             {"item": "FMU generation tool", "value": fmu.get("generation_tool", "?")},
             {
                 "item": "scenario",
-                "value": f"stop time {sc.get('stop_time') or 'default experiment'} s, output interval "
+                "value": f"stop time {_stop(sc.get('stop_time'))}, output interval "
                 f"{sc.get('output_interval')} s, fixed {sc.get('fixed') or '{}'}",
             },
             {
                 "item": "verdict",
-                "value": f"fell: tilt > {vd.get('tilt_deg')} deg; sank: penetration > {vd.get('penetration')} m",
+                "value": verdict_rule(vd.get("tilt_deg"), vd.get("penetration")),
             },
             {"item": "tools", "value": ", ".join(f"{k} {v}" for k, v in (meta.get("tools") or {}).items() if v)},
         ]
@@ -107,7 +112,7 @@ def write(df, out, metrics=None) -> Path:
         summ.append(
             {
                 "metric": m,
-                "unit": unit(m, meta) or "-",
+                "unit": people_unit(unit(m, meta)) or "-",
                 "min": float(x.min()),
                 "median": float(x.median()),
                 "max": float(x.max()),
@@ -136,6 +141,7 @@ def write(df, out, metrics=None) -> Path:
             parts += [
                 f"<h3>{html.escape(label(m, meta))}</h3>",
                 _table(t, meta, header_units=False),
+                *(f"<p class=warn>warning: {html.escape(w)}</p>" for w in sensitivity.too_wide(study, t)),
                 f"<img src='{png.name}' alt='indices of {html.escape(m)}'>",
             ]
     if metrics and len(ran):

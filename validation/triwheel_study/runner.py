@@ -194,6 +194,56 @@ def default_out(study) -> Path:
     return Path("results") / "studies" / study.name
 
 
+# option -> (smallest value, whole number?); the CLI's flags and run_study's arguments alike
+_OPTIONS = {
+    "workers": (1, True),
+    "chunk": (1, True),
+    "retries": (0, True),
+    "task_seconds": (None, False),
+    "timeout": (None, False),
+}
+
+
+def _check_options(**given):
+    """SpecError naming each bad option: a LocalCluster of -3 workers never starts and waits
+    for ever, and 0 workers would silently mean one per core."""
+    problems = []
+    for name, v in given.items():
+        if v is None:
+            continue
+        least, whole = _OPTIONS[name]
+        flag = "--" + name.replace("_", "-")
+        if whole and (isinstance(v, bool) or not isinstance(v, int)):
+            problems.append(f"{flag} {v!r}: give a whole number")
+        elif not isinstance(v, (int, float)) or isinstance(v, bool) or not math.isfinite(v):
+            problems.append(f"{flag} {v!r}: give a number")
+        elif least is not None and v < least:
+            problems.append(f"{flag} {v!r}: give at least {least}")
+        elif least is None and v <= 0:
+            problems.append(f"{flag} {v!r}: give a positive number of seconds")
+    if problems:
+        raise spec_mod.SpecError(problems)
+
+
+def check_out(out):
+    """SpecError when `out` cannot be a results directory, before anything runs or is written
+    (an existing file, a parent that is a file, no permission)."""
+    out = Path(out)
+    if out.exists() and not out.is_dir():
+        raise spec_mod.SpecError([f"--out {out}: is a file, not a results directory"])
+    if out.is_dir():
+        if not os.access(out, os.W_OK | os.X_OK):
+            raise spec_mod.SpecError([f"--out {out}: not writable"])
+        return
+    parent = out.parent
+    while not parent.exists() and parent != parent.parent:
+        parent = parent.parent
+    if not parent.is_dir():
+        raise spec_mod.SpecError([f"--out {out}: {parent} is a file, not a directory"])
+    if not os.access(parent, os.W_OK | os.X_OK):
+        raise spec_mod.SpecError([f"--out {out}: cannot create it, {parent} is not writable"])
+
+
 class _Chunker:
     """Chooses chunk sizes: fixed `chunk`, or adaptive from the measured cost of a run."""
 
@@ -254,8 +304,10 @@ def run_study(
     On a LocalCluster, call it under `if __name__ == "__main__":` in a script: the worker
     processes are spawned and import the script's main module again.
     """
+    _check_options(workers=workers, chunk=chunk, retries=retries, task_seconds=task_seconds, timeout=timeout)
     study = spec_mod.load(spec_or_path, custom_metrics=custom_metrics)
     out = Path(out) if out is not None else default_out(study)
+    check_out(out)
     done = store_mod.load(out) if out.exists() else pd.DataFrame()
     done_keys = set(done.loc[~done["status"].isin(RERUN_STATUSES), "key"]) if len(done) else set()
     todo = [(study.key(p), p) for p in study.points if study.key(p) not in done_keys]
@@ -435,6 +487,15 @@ def run_study(
     return df
 
 
+MESSAGE_CHARS = 200
+
+
+def cut(msg, n=MESSAGE_CHARS) -> str:
+    """`msg` on one line, at most n characters, with an ellipsis where it was cut."""
+    msg = " ".join(msg.split())
+    return msg if len(msg) <= n else msg[: n - 1].rstrip() + "…"
+
+
 def summarize(df, study, ran, skipped, elapsed, out, meta=None) -> str:
     """The end-of-study text: counts, verdicts, then a table of the main columns with units."""
     from .meta import label, study_metadata
@@ -451,12 +512,21 @@ def summarize(df, study, ran, skipped, elapsed, out, meta=None) -> str:
         lines.append(
             "  verdicts: "
             + ", ".join(f"{v} {int(counts.get(v, 0))}" for v in metrics.VERDICTS)
-            + f"  (fell: tilt > {study.tilt_deg:g} deg, sank: penetration > {study.penetration:g} m)"
+            + f"  ({metrics.verdict_rule(study.tilt_deg, study.penetration)})"
         )
     if n_bad:
-        for _, r in df[df["status"] != "ok"].head(5).iterrows():
-            params = ", ".join(f"{k}={r[k]}" for k in study.swept if k in r)
-            lines.append(f"  {r['status']} {r['key']} ({params}): {r['message'][:200]}")
+        number = {study.key(p): (k, p) for k, p in enumerate(study.points)}
+        bad = df[df["status"] != "ok"]
+        for _, r in bad.head(5).iterrows():
+            k, p = number.get(r["key"], (None, None))
+            where = f"point {k + 1} {spec_mod.show_point(p)}" if p is not None else f"key {r['key']}"
+            lines.append(f"  {r['status']} {where}: {cut(str(r['message']))}")
+        if len(bad) > 5:
+            lines.append(f"  ... and {len(bad) - 5} more (report: python -m triwheel_study report {out})")
+    metric_errors = df[(df["status"] == "ok") & (df["message"].fillna("") != "")] if len(df) else df
+    if len(metric_errors):
+        r = metric_errors.iloc[0]
+        lines.append(f"  {len(metric_errors)} runs lost a custom metric, e.g. {cut(str(r['message']))}")
     cols = [
         c
         for c in list(study.swept)

@@ -121,3 +121,46 @@ def analyze(study, df, metric, conf_level=0.95, num_resamples=200) -> pd.DataFra
     out.insert(0, "parameter", p["names"])
     out.insert(1, "scale", p["scales"])
     return out
+
+
+def format_table(table) -> str:
+    """The table as text with 4 significant digits, not 4 decimals: a metric in metres has
+    Morris effects of 1e-5, which fixed decimals print as 0.0000."""
+    return table.to_string(index=False, float_format=lambda v: f"{v:.4g}")
+
+
+# index column -> its confidence column, per design
+_CONF = {"sobol": (("S1", "S1_conf"), ("ST", "ST_conf")), "morris": (("mu_star", "mu_star_conf"),)}
+
+
+def too_wide(study, table) -> list:
+    """One line per index whose confidence interval is wider than the index itself (so its
+    sign and size are not known), with the smallest sample count that would narrow it enough.
+
+    The bootstrap interval's half-width shrinks as 1/sqrt(N) (N Sobol' base samples, r Morris
+    trajectories), so an interval c at N becomes narrower than |S| from N (c / |S|)^2 on; for
+    Sobol' that is rounded up to the power of 2 the design needs. An estimate from one study,
+    not a guarantee: the next study's indices move too.
+    """
+    p = study.problem or {}
+    kind, n = p.get("kind"), p.get("samples")
+    lines = []
+    for _, r in table.iterrows():
+        for idx, conf in _CONF.get(kind, ()):
+            s, c = float(r[idx]), float(r[conf])
+            if not (np.isfinite(s) and np.isfinite(c)) or c <= abs(s):
+                continue
+            need = n * (c / abs(s)) ** 2 if s != 0 else np.inf
+            if not np.isfinite(need):
+                more = "the index is 0, no N resolves it"
+            else:
+                need = int(np.ceil(need))
+                if kind == "sobol":
+                    need = 1 << max(0, need - 1).bit_length()
+                word = "samples = " if kind == "sobol" else "samples (trajectories) = "
+                more = f"about {word}{need} would narrow it below the index"
+            lines.append(
+                f"{r['parameter']}: {idx} = {s:.3g} ± {c:.3g}: the confidence interval is wider than the index "
+                f"at samples = {n}; {more}"
+            )
+    return lines

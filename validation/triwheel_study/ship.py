@@ -5,7 +5,7 @@ Both go out as distributed's own `UploadFile` worker plugins, named by content h
 - a plugin is stored by the scheduler and set up on every current worker *and on every
   worker that joins later* - including the one a nanny restarts after a worker died, which
   a one-off `scatter` would miss (scattered data is lost with the last worker holding it);
-- distributed's own class can be unpickled on a worker that cannot import `study` yet (a
+- distributed's own class can be unpickled on a worker that cannot import `triwheel_study` yet (a
   plugin class of ours could not: the package it would ship is the one it lives in);
 - the name carries the sha, so a second study with the same FMU or code sends nothing
   (checked against the scheduler's registered plugins), and a new FMU build or edited
@@ -17,9 +17,9 @@ platform) runs the loop in Python, with the same results.
 
 The FMU lands as `<local_directory>/<sha>.fmu` on each worker (worker.fmu_file finds it),
 the package as `<local_directory>/triwheel_study_<sha>.zip`, put first on sys.path and
-imported by the plugin; study/__init__ drops stale submodules of an older copy. The
+imported by the plugin; triwheel_study/__init__ drops stale submodules of an older copy. The
 scheduler gets the package as well (SchedulerUploadFile): recent distributed versions
-unpickle task graphs there, and tasks name study.task.run_chunk, which imports nothing.
+unpickle task graphs there, and tasks name triwheel_study.task.run_chunk, which imports nothing.
 """
 
 from __future__ import annotations
@@ -54,14 +54,14 @@ def package_sha() -> str:
 
 
 def package_zip(dest_dir) -> Path:
-    """validation/study/*.py as `study/...` in a zip named by the content hash.
+    """validation/triwheel_study/*.py as `triwheel_study/...` in a zip named by the content hash.
 
     Fixed timestamps make the zip itself deterministic; only .py files go in (no caches).
     """
     path = Path(dest_dir) / f"triwheel_study_{package_sha()}.zip"
     with zipfile.ZipFile(path, "w", zipfile.ZIP_DEFLATED) as z:
         for p in _package_files():
-            info = zipfile.ZipInfo(f"study/{p.name}", date_time=(2020, 1, 1, 0, 0, 0))
+            info = zipfile.ZipInfo(f"{PKG_DIR.name}/{p.name}", date_time=(2020, 1, 1, 0, 0, 0))
             info.compress_type = zipfile.ZIP_DEFLATED
             z.writestr(info, p.read_bytes())
     return path
@@ -83,7 +83,7 @@ def ship(client, fmu_path, package=None) -> str:
     """Makes the FMU (and this package) available on all workers -> the FMU's sha.
 
     package: None ships the package to the scheduler and workers unless they run in this
-    very process (a LocalCluster's scheduler does; re-importing `study` there would swap
+    very process (a LocalCluster's scheduler does; re-importing the package there would swap
     the driver's own modules under it); True/False force it on/off for other processes.
     The sha is taken of a private copy, and that copy is what is sent, so an FMU rebuilt
     while a study starts cannot be shipped under another build's hash.
@@ -98,7 +98,7 @@ def ship(client, fmu_path, package=None) -> str:
             me = os.getpid()
             zpath = None
             if name + "-scheduler" not in have and client.run_on_scheduler(os.getpid) != me:
-                # the scheduler unpickles task graphs, so it must import study.task too
+                # the scheduler unpickles task graphs, so it must import triwheel_study.task too
                 zpath = zpath or str(package_zip(tmp))
                 client.register_plugin(SchedulerUploadFile(zpath, load=True), name=name + "-scheduler")
             if name not in have and me not in client.run(os.getpid).values():
@@ -136,6 +136,9 @@ def ship_native(client):
 
     path = native_library()
     if path is None:
+        from .lean import report_python_loop
+
+        report_python_loop()
         return None
     suffix = os.path.splitext(path)[1]
     tmp = tempfile.mkdtemp(prefix="triwheel-ship-")

@@ -92,7 +92,26 @@ from .spec_values import (  # noqa: F401 (re-exported: the names of spec)
 )
 
 REPO = Path(__file__).resolve().parents[2]
-DEFAULT_FMU = REPO / "target" / "fmu" / "TriWheel.fmu"
+# Where a spec without `fmu` finds the FMU, in this order (default_fmu): the environment
+# variable, a copy packaged in the wheel (docs/studies.md, "Installing from a wheel"), the
+# checkout's build. An installed package has no checkout around it, so the last one alone
+# would point into site-packages.
+FMU_ENV = "TRIWHEEL_FMU"
+PACKAGED_FMU = Path(__file__).resolve().parent / "fmu" / "TriWheel.fmu"
+CHECKOUT_FMU = REPO / "target" / "fmu" / "TriWheel.fmu"
+DEFAULT_FMU = CHECKOUT_FMU  # the name before issue 35 (bench_study.py)
+
+
+def default_fmu() -> tuple[Path, str]:
+    """The FMU of a spec without `fmu` -> (path, where it came from, for messages)."""
+    env = os.environ.get(FMU_ENV)
+    if env:
+        return Path(env), f"${FMU_ENV}"
+    if PACKAGED_FMU.is_file():
+        return PACKAGED_FMU, "the copy packaged with triwheel_study"
+    return CHECKOUT_FMU, "the checkout's build"
+
+
 METRIC_GROUPS = metrics_mod.GROUPS
 DEFAULT_GROUPS = metrics_mod.DEFAULT_GROUPS
 
@@ -199,18 +218,23 @@ def _fmu(d, base, problems):
     """-> (resolved path, model.Model or None)."""
     from .model import model as load_model
 
-    fmu = Path(d["fmu"]) if "fmu" in d else DEFAULT_FMU
-    if not fmu.is_absolute():
-        fmu = (base or Path.cwd()) / fmu
+    if "fmu" in d:
+        fmu, origin = Path(d["fmu"]), None
+        if not fmu.is_absolute():
+            fmu = (base or Path.cwd()) / fmu
+    else:
+        fmu, origin = default_fmu()
     if not fmu.is_file():
-        problems.append(
-            f"fmu: no such file {fmu}"
-            + (
-                " (build it: cargo build --release --workspace && cargo run --release -q -p fmu-build)"
-                if "fmu" not in d
-                else ""
+        if origin is None:
+            hint = ""
+        elif origin.startswith("$"):
+            hint = f" (from {origin})"
+        else:
+            hint = (
+                f" (no `fmu` in the spec, no ${FMU_ENV}, none packaged: name one, or build it in the checkout: "
+                "cargo run --release -q -p fmu-build)"
             )
-        )
+        problems.append(f"fmu: no such file {fmu}{hint}")
         return fmu, None
     try:
         return fmu, load_model(fmu)
@@ -493,8 +517,12 @@ def from_dict(d: dict, base: Path | None = None, custom_metrics=(), source=None)
     return study
 
 
-def _show(p):
+def show_point(p):
+    """A point as its messages show it, in the pre-flight's lines and the summary's alike."""
     return "{" + ", ".join(f"{k} = {v!r}" for k, v in p.items()) + "}"
+
+
+_show = show_point
 
 
 def _jsonable(x):
@@ -606,5 +634,5 @@ def from_metadata(meta) -> Study:
     d = dict(meta["spec"])
     d.pop("custom_metrics", None)
     fmu = Path(meta.get("fmu", {}).get("path", ""))
-    d["fmu"] = str(fmu if fmu.is_file() else DEFAULT_FMU)
+    d["fmu"] = str(fmu if fmu.is_file() else default_fmu()[0])
     return from_dict(d, base=Path(d["fmu"]).parent)

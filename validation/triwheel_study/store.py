@@ -131,6 +131,33 @@ class Store:
             p.unlink(missing_ok=True)
 
 
+def columns(study, meta) -> list:
+    """The columns a study's results have, in the order of a row (worker.run_one)."""
+    from . import metrics
+
+    params = list(study.swept) + sorted({n for p in study.points for n in p} - set(study.swept))
+    return (
+        ["key"]
+        + params
+        + ["status", "message", "t_end", "wall_time", "cpu_time"]
+        + study.metric_names()
+        + list(metrics.VERDICT_COLUMNS)
+    )
+
+
+def to_csv(df, units=False) -> str:
+    """The results as CSV text: a header of the column names (as in the Parquet files), with
+    `units` a second row of their units (the FMU's names, e.g. N.m), numbers in the shortest
+    form that reads back to the same float, NaN as an empty field."""
+    meta = df.attrs.get("study") or {}
+    head = pd.DataFrame([{c: (meta.get("units") or {}).get(c, "") for c in df.columns}]) if units else None
+    body = df.to_csv(index=False, float_format=None, lineterminator="\n")
+    if head is None:
+        return body
+    first, rest = body.split("\n", 1)
+    return first + "\n" + head.to_csv(index=False, header=False, lineterminator="\n") + rest
+
+
 def metadata(path) -> dict | None:
     """The `triwheel.study` metadata of a results file or directory (newest file's)."""
     path = Path(path)

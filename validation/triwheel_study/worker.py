@@ -39,6 +39,15 @@ _CACHE = {}  # fmu sha -> _Slot
 # start (runner._client), hold this lock.
 INSTANTIATE_LOCK = threading.Lock()
 _LOCAL = {}  # fmu sha -> path, for runs outside a Dask worker
+# fmpy sends every instance's log messages through one C proxy that calls the logger of the
+# instance instantiated last, in the whole process - including instances created later by
+# fmpy's own simulate_fmu with its default callbacks. When that last instance is ours and is
+# freed, its ctypes callback goes with it and the next message (a warning at
+# fmi2ExitInitializationMode, say) calls freed memory: a notebook that ran a study and then
+# simulate_fmu crashed with a segmentation fault. The callbacks of the instance made last are
+# therefore kept alive here (the messages of such later instances end up in our closed slot's
+# log instead of on the console, which is lost output, not a crash).
+_LAST_CALLBACKS = [None]
 TEST_PREFIX = "__test__."  # point parameters that drive test-only hooks, never sent to the FMU (spec.TEST_PREFIX)
 
 
@@ -102,6 +111,7 @@ class _Slot:
         if self.inst is None:
             with INSTANTIATE_LOCK:
                 self.inst = instantiate_fmu(self.dir, self.md, "CoSimulation", logger=self._logger)
+                _LAST_CALLBACKS[0] = getattr(self.inst, "callbacks", None)
             self.runner.bind(self.inst)
             self.dirty = False
         elif self.dirty:
@@ -198,10 +208,20 @@ def custom_metrics(blob):
     return f
 
 
-def _limits(verdict):
-    """(tilt, penetration) limits of a chunk's verdict spec, metrics' defaults where unset."""
-    lim = verdict or {}
-    return (lim.get("tilt", math.radians(metrics.FALL_TILT_DEG)), lim.get("penetration", metrics.SINK_PENETRATION))
+_INIT_CALLS = ("fmi2EnterInitializationMode", "fmi2ExitInitializationMode", "fmi2SetupExperiment")
+
+
+def failure_message(e, log, partial=None) -> str:
+    """One line for a run that failed, worded as the driver's pre-flight words a point it
+    refuses (spec.preflight), so a point reads the same with `on_invalid = "record"` and
+    without: the FMU's own rule (the text after "fmi2Function: " of its last log line)."""
+    errors = [line for line in log if line.strip()]
+    rule = errors[-1].split(": ", 1)[-1] if errors else f"{type(e).__name__}: {e}"
+    if getattr(e, "function", None) in _INIT_CALLS or "could not be set" in str(e):
+        return f"the FMU rejects it: {rule}"
+    if partial is not None and len(partial["time"]):
+        return f"the run failed after t = {float(partial['time'][-1]):.6g} s: {rule}"
+    return f"the run failed: {rule}"
 
 
 def run_one(sha, key, params, chunk) -> dict:
@@ -212,6 +232,10 @@ def run_one(sha, key, params, chunk) -> dict:
     """
     groups, record = chunk["groups"], chunk.get("record", ())
     custom = custom_metrics(chunk.get("custom"))
+
+    def ref():
+        return s.reference() if "reference" in groups else None
+
     start_values = {**chunk["fixed"], **{k: v for k, v in params.items() if not k.startswith(TEST_PREFIX)}}
     row = {"key": key, **params}
     t0, c0 = time.perf_counter(), time.thread_time()
@@ -229,32 +253,33 @@ def run_one(sha, key, params, chunk) -> dict:
             state=chunk.get("states", {}).get(key),
         )
         res.params = start_values
-        m = metrics.compute(
-            res, groups, chunk.get("verdict"), record, custom, s.reference() if "reference" in groups else None
-        )
-        row.update(status="ok", message="", t_end=float(res["time"][-1]))
+        errors = []
+        m = metrics.compute(res, groups, chunk.get("verdict"), record, custom, ref(), errors)
+        row.update(status="ok", message="; ".join(errors), t_end=float(res["time"][-1]))
     except Timeout as e:
         s.discard()
         m = _nan_metrics(metrics.names(groups, record, custom))
         m["verdict"] = "timeout"
         row.update(status="timeout", message=str(e), t_end=e.t)
     except Exception as e:
-        if not isinstance(e, metrics.MetricError):  # after a metric's error the run itself was fine
-            s.discard()
-        errors = [line for line in s.log if line.strip()]
-        msg = str(e) if isinstance(e, metrics.MetricError) else f"{type(e).__name__}: {e}"
-        if errors:
-            msg += " | " + " | ".join(errors[-5:])
+        s.discard()
+        partial = getattr(e, "partial", None)
         m = _nan_metrics(metrics.names(groups, record, custom))
         m["verdict"] = "failed"
-        row.update(status="failed", message=msg, t_end=math.nan)
-        # A run that sank or fell before the model gave up (a foot out of reach, say) has that
-        # verdict, with its time: it is the physical answer, the failure its consequence.
-        partial = getattr(e, "partial", None)
+        row.update(status="failed", message=failure_message(e, s.log, partial), t_end=math.nan)
         if partial is not None and len(partial["time"]):
-            v = metrics.verdict(partial, *_limits(chunk.get("verdict")))
-            if v["verdict"] != "ok":
-                m.update(v)
+            # The metrics up to the failure are kept: the tilt behind a fall, the depth of a
+            # foot that sank, the peaks reached before the model gave up. A run that sank or
+            # fell before that has that verdict, with its time: it is the physical answer, the
+            # failure its consequence.
+            partial.params = start_values
+            try:
+                kept = metrics.compute(partial, groups, chunk.get("verdict"), record, custom, ref(), [])
+            except Exception:  # too short for a metric (one row): the NaNs stay
+                kept = {"verdict": "failed"}
+            if kept.get("verdict") == "ok":
+                kept.update(verdict="failed", verdict_time=math.nan)
+            m.update(kept)
             row["t_end"] = float(partial["time"][-1])
     row["wall_time"] = time.perf_counter() - t0
     # CPU time of this thread (the FMU is single-threaded): wall_time well above it means
