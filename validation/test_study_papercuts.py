@@ -190,6 +190,7 @@ def test_report_says_what_the_stop_time_is(grid, tmp_path):
     df, _ = grid
     page = write_report(df, tmp_path / "r1").read_text()
     assert "stop time 1.2 s," in page and f"tilt.max &gt; {math.radians(30):.4g} rad (30°)" in page
+    assert "Drive sizing" in page and (tmp_path / "r1" / "sizing" / "torque_speed.png").is_file()
     meta = df.attrs["study"]
     df = df.copy()  # the module's grid stays as it is
     df.attrs = {"study": {**meta, "scenario": {**meta["scenario"], "stop_time": None}}}

@@ -4,7 +4,8 @@ Sections: the study (FMU GUID and sha256, scenario, verdict thresholds, tool ver
 design (each parameter with unit, description and range), verdict counts, a summary table
 of the metrics with units, per metric small multiples against each parameter (points
 coloured by verdict), sensitivity indices with a bar plot (sobol and morris designs), the
-worst and best runs of the first metric, and the runs that failed with their messages.
+worst and best runs of the first metric, the drive sizing (sizing.py, when the study has the
+group), and the runs that failed with their messages.
 Everything is read from the results directory and its stored metadata.
 """
 
@@ -153,6 +154,19 @@ def write(df, out, metrics=None) -> Path:
             _table(srt.tail(N_EXTREME)[::-1][cols], meta),
             f"<h2>Best runs (smallest {html.escape(label(m, meta))})</h2>",
             _table(srt.head(N_EXTREME)[cols], meta),
+        ]
+    if "leg[1].joint[1].sizing.speed_peak" in df and len(ran):
+        from . import sizing
+
+        sizing.write_study(df, out / "sizing")
+        worst = sizing.study_table(df, meta)
+        worst = worst[
+            worst["figure"].isin(["tau_peak", "tau_rms", "speed_peak", "power_drive_peak", "power_regen_peak"])
+        ]
+        parts += [
+            "<h2>Drive sizing (worst run per joint; tables in sizing/)</h2>",
+            "<img src='sizing/torque_speed.png' alt='joint operating points'>",
+            _table(worst.assign(unit=worst["unit"].map(people_unit)), meta, header_units=False),
         ]
     bad = df[df["status"] != "ok"]
     if len(bad):
