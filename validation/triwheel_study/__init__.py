@@ -1,4 +1,4 @@
-"""Parameter studies of TriWheel.fmu on Dask (issues 5 and 14).
+"""Parameter studies of TriWheel.fmu on Dask (issues 5, 14 and 35), import name `triwheel_study`.
 
 Installed into the project's venv by `bash validation/setup.sh` (an editable install of
 validation/pyproject.toml, distribution `triwheel-study`), so it imports from any
@@ -8,6 +8,9 @@ directory::
     python -m triwheel_study plot DIR --heatmap METRIC X Y [--png FILE]
     python -m triwheel_study sensitivity DIR --metric METRIC
     python -m triwheel_study report DIR
+    python -m triwheel_study sizing DIR          # the drives' figures per joint (sizing.py)
+    python -m triwheel_study export DIR [--csv FILE]
+    python -m triwheel_study columns SPEC_OR_DIR  # every column with its unit
 
 or from Python (a LocalCluster spawns worker processes that import the main module again,
 so a script needs the guard)::
@@ -20,10 +23,11 @@ so a script needs the guard)::
 `--scheduler` workers need only numpy, fmpy and distributed: the driver ships this package
 and the FMU to them (ship.py). See spec.py for the TOML format and the checks, metrics.py
 for the metrics, verdicts and custom metrics, store.py for the results layout and its
-metadata, sensitivity.py for Sobol'/Morris, report.py for the report, lean.py for the
-simulation loop, runner.py for chunking, retries, timeouts and Ctrl-C.
+metadata, sensitivity.py for Sobol'/Morris, report.py for the report, sizing.py for the
+drives' figures, lean.py for the simulation loop, runner.py for chunking, retries, timeouts
+and Ctrl-C. The old import name `study` is an alias for one release (study/__init__.py).
 
-The public names are imported lazily so that a Dask worker importing `study.worker` does
+The public names are imported lazily so that a Dask worker importing `triwheel_study.worker` does
 not pay for (or need) pandas, pyarrow and tqdm.
 """
 
