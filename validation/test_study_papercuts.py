@@ -223,3 +223,24 @@ def test_heatmap_of_a_scattered_design_has_readable_ticks(tmp_path, monkeypatch)
         assert 2 <= len(boxes) <= 12
         assert not any(a.overlaps(b) for k, a in enumerate(boxes) for b in boxes[k + 1 :])
     assert ax.get_xlabel() == "contact.k [N/m]" and ax.get_ylabel() == "contact.c1 [N·s/m]"
+
+
+def test_a_closed_output_pipe_ends_quietly(grid, tmp_path):
+    """`columns DIR | head -1`: no BrokenPipeError traceback, the SIGPIPE status."""
+    import os
+    import subprocess
+    import sys
+
+    _, out = grid
+    env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
+    for args in (["columns", str(out)], ["export", str(out), "--csv", "-"]):
+        proc = subprocess.Popen(
+            [sys.executable, "-m", "triwheel_study", *args],
+            cwd=tmp_path,
+            env=env,
+            stdout=subprocess.PIPE,
+            stderr=subprocess.PIPE,
+        )
+        proc.stdout.close()  # the reader goes before the first byte (the output fits a pipe's buffer)
+        err = proc.stderr.read().decode()
+        assert (proc.wait(timeout=60), err) == (141, ""), args

@@ -2,7 +2,7 @@
 
 Exit status: 0 done, 2 a bad spec, option or results path (one line per problem, no
 traceback), 130 interrupted (Ctrl-C; the finished points are kept, a rerun resumes),
-1 anything else.
+141 the reader of standard output went away (`| head`), 1 anything else.
 """
 
 import argparse
@@ -236,6 +236,8 @@ def _export(a):
         else:
             Path(dest).write_text(text)
             print(dest)
+    except BrokenPipeError:
+        raise
     except OSError as e:
         raise spec_mod.SpecError([f"--csv {dest}: {e.strerror or e}"]) from None
     return 0
@@ -274,6 +276,14 @@ def main(argv=None):
     except KeyboardInterrupt:
         print("interrupted", file=sys.stderr)
         return 130
+    except BrokenPipeError:
+        # the reader went away (`columns DIR | head -3`): stop quietly, with the status a shell
+        # shows for a tool SIGPIPE ended, as the Rust CLI does; stdout goes to /dev/null so
+        # the interpreter's own flush at exit does not raise again
+        import os
+
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 141
 
 
 if __name__ == "__main__":
