@@ -99,9 +99,9 @@ def _columns(df, *names):
 
 
 def _run(a):
-    from .runner import StudyInterrupted, _check_options, check_out, default_out, run_study
+    from .runner import StudyInterrupted, check_options, check_out, default_out, run_study
 
-    _check_options(workers=a.workers, chunk=a.chunk, retries=a.retries, task_seconds=a.task_seconds, timeout=a.timeout)
+    check_options(workers=a.workers, chunk=a.chunk, retries=a.retries, task_seconds=a.task_seconds, timeout=a.timeout)
     study = spec_mod.load(a.spec)
     out = Path(a.out) if a.out else default_out(study)
     check_out(out)

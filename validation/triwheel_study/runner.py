@@ -204,7 +204,7 @@ _OPTIONS = {
 }
 
 
-def _check_options(**given):
+def check_options(**given):
     """SpecError naming each bad option: a LocalCluster of -3 workers never starts and waits
     for ever, and 0 workers would silently mean one per core."""
     problems = []
@@ -304,7 +304,7 @@ def run_study(
     On a LocalCluster, call it under `if __name__ == "__main__":` in a script: the worker
     processes are spawned and import the script's main module again.
     """
-    _check_options(workers=workers, chunk=chunk, retries=retries, task_seconds=task_seconds, timeout=timeout)
+    check_options(workers=workers, chunk=chunk, retries=retries, task_seconds=task_seconds, timeout=timeout)
     study = spec_mod.load(spec_or_path, custom_metrics=custom_metrics)
     out = Path(out) if out is not None else default_out(study)
     check_out(out)
