@@ -22,6 +22,7 @@ use crate::model::Model;
 use crate::spatial::{Motion, RigidInertia};
 use nalgebra::{UnitQuaternion, Vector3};
 
+mod bookkeeping;
 mod sliding;
 mod sweep;
 

@@ -10,6 +10,7 @@
 //! compile-time switches: an evaluation without them does not carry their work or their
 //! branches.
 
+use super::bookkeeping::{LinkTerms, Sums};
 use super::{BaseState, Bookkeeping, DynamicsResult, FootResult};
 use crate::ground::{Branch, Ground, lowest_rim_point};
 use crate::ik::JointMotion;
@@ -84,76 +85,6 @@ pub(super) fn leg_by_leg<const BOOKKEEPING: bool, const HEIGHT_ACC: bool>(
 ) -> DynamicsResult {
     let links = std::array::from_fn(|p| std::array::from_fn(|j| LinkConsts::of(&model.legs[p..p + 1], j)));
     sweep::<f64, f64, BOOKKEEPING, HEIGHT_ACC>(model, ground, &links, base, joints, held)
-}
-
-/// The outputs' bookkeeping as the sweep sums it: kinetic and potential energy, the
-/// mass-weighted centre and the world momenta, the platform's share first, then leg by leg and
-/// link by link.
-#[derive(Debug, Clone, Copy, Default)]
-struct Sums {
-    kinetic: f64,
-    potential: f64,
-    mass_com: Vector3<f64>,
-    lin_mom: Vector3<f64>,
-    ang_mom: Vector3<f64>,
-}
-
-impl Sums {
-    /// The platform's share, at its world placement and body twist.
-    fn platform(model: &Model, base_world: &Placement, v0: &Motion) -> Self {
-        let i0 = &model.platform_inertia;
-        let h0 = i0.apply(v0);
-        let com0 = base_world.point_to_parent(&i0.com());
-        let hw = base_world.force_to_parent(&h0);
-        let mut b = Sums {
-            kinetic: 0.5 * v0.dot(&h0),
-            potential: -i0.mass * model.gravity.dot(&com0),
-            mass_com: i0.mass * com0,
-            ..Default::default()
-        };
-        b.lin_mom += hw.f;
-        b.ang_mom += hw.n;
-        b
-    }
-
-    fn report(&self, total_mass: f64) -> Bookkeeping {
-        Bookkeeping {
-            kinetic_energy: self.kinetic,
-            potential_energy: self.potential,
-            com: self.mass_com / total_mass,
-            momentum_linear: self.lin_mom,
-            momentum_angular: self.ang_mom,
-        }
-    }
-}
-
-/// One link's terms of the outputs' bookkeeping per leg of a pack.
-#[derive(Debug, Clone, Copy, Default)]
-struct LinkTerms<T> {
-    kinetic: T,
-    potential: T,
-    mass_com: V3<T>,
-    lin_mom: V3<T>,
-    ang_mom: V3<T>,
-}
-
-impl<T: Legs> LinkTerms<T> {
-    /// Link terms at velocity `v` with momentum `iv` = I v, world pose (`rot`, `pos`): 0.5 v.(I v),
-    /// the centre h / m in world axes, I v in world axes.
-    #[inline(always)]
-    fn of(inertia: &LInertia<T>, v: &LMotion<T>, iv: &LForce<T>, rot: &M3<T>, pos: &V3<T>, g: &Vector3<f64>) -> Self {
-        let m = inertia.mass;
-        let com = V3 { x: inertia.h.x / m, y: inertia.h.y / m, z: inertia.h.z / m };
-        let com_w = *pos + rot.mul(&com);
-        let ff = rot.mul(&iv.f);
-        LinkTerms {
-            kinetic: T::splat(0.5) * (v.w.dot(&iv.n) + v.v.dot(&iv.f)),
-            potential: m * V3::splat(g).dot(&com_w),
-            mass_com: com_w.scale(m),
-            lin_mom: ff,
-            ang_mom: rot.mul(&iv.n) + pos.cross(&ff),
-        }
-    }
 }
 
 /// What the torque correction reads of a link's composite inertia Ic: the joint axis's row of

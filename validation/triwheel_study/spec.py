@@ -60,12 +60,12 @@ import json
 import math
 import os
 import sys
-import threading
 import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 
 from . import metrics as metrics_mod
+from .model import preflight  # noqa: F401 (re-exported: spec.preflight, as before)
 from .spec_values import (  # noqa: F401 (re-exported: the names of spec)
     DESIGNS,
     GRID_KEYS,
@@ -89,6 +89,7 @@ from .spec_values import (  # noqa: F401 (re-exported: the names of spec)
     _var,
     _whole,
     coerce,
+    show_point,
 )
 
 REPO = Path(__file__).resolve().parents[2]
@@ -517,11 +518,6 @@ def from_dict(d: dict, base: Path | None = None, custom_metrics=(), source=None)
     return study
 
 
-def show_point(p):
-    """A point as its messages show it, in the pre-flight's lines and the summary's alike."""
-    return "{" + ", ".join(f"{k} = {v!r}" for k, v in p.items()) + "}"
-
-
 _show = show_point
 
 
@@ -533,73 +529,6 @@ def _jsonable(x):
     if isinstance(x, (str, bool, int, float)) or x is None:
         return x
     return str(x)
-
-
-def preflight(study: Study, limit=20, keys=None, threads=None, states=None, max_states=None) -> list:
-    """Asks the FMU about every point (model.Preflight), or those whose key is in `keys`
-    -> one line per rejected point (numbered as in the design, in that order).
-
-    threads: FMU instances asking in parallel (None: one per core). The check builds each
-    point's initial gait plan (6-9 ms a point on the default cycle), and while it runs no point
-    may; the FMU's calls release the GIL, so the threads share the cores as the workers would.
-    Which points fail comes from the threads; their messages are asked for again one point at
-    a time, because fmpy routes every instance's log through one process-wide proxy (the
-    last instance's logger), so a message cannot be told apart by thread.
-    states: a dict to fill with {point key: the FMU's serialized state after initialization}
-    of the accepted points (lean.Runner.run(state=...)), or None; at most `max_states` of
-    them (None: all), about 95 kB each on the default cycle.
-    """
-    from concurrent.futures import ThreadPoolExecutor
-
-    from .model import Preflight
-
-    todo = [(k, p) for k, p in enumerate(study.points) if keys is None or study.key(p) in keys]
-    n_threads = max(1, min(threads or os.cpu_count() or 1, len(todo)))
-
-    def start_values(p):
-        return {**study.fixed, **{n: v for n, v in p.items() if not n.startswith(TEST_PREFIX)}}
-
-    checkers = [Preflight(study.fmu) for _ in range(n_threads)] if todo else []
-    kept = threading.Lock()
-    try:
-
-        def share(j):
-            bad = []
-            for k, p in todo[j::n_threads]:
-                keep = states is not None and (max_states is None or len(states) < max_states)
-                msg, state = checkers[j].check_state(start_values(p), study.stop_time, keep=keep)
-                if msg is not None:
-                    bad.append((k, p))
-                elif state is not None:
-                    with kept:  # the threads share the cap
-                        if max_states is None or len(states) < max_states:
-                            states[study.key(p)] = state  # one key per point (duplicates are refused)
-            return bad
-
-        if n_threads == 1:
-            bad = share(0) if todo else []
-        else:
-            with ThreadPoolExecutor(n_threads, thread_name_prefix="triwheel-preflight") as ex:
-                bad = [b for part in ex.map(share, range(n_threads)) for b in part]
-        bad.sort(key=lambda b: b[0])
-    finally:
-        for c in checkers:
-            c.close()
-    # The FMU's answer is deterministic; asking again for the message costs only the rejected
-    # points (at most `limit`), on an instance made last, so the log proxy's logger is its own.
-    problems = []
-    if bad:
-        pf = Preflight(study.fmu)
-        try:
-            for k, p in bad[:limit]:
-                msg = pf.check(start_values(p), study.stop_time)
-                problems.append((k, p, msg or "rejected in the parallel check, accepted when asked again"))
-        finally:
-            pf.close()
-    lines = [f"point {k + 1} {_show(p)}: the FMU rejects it: {msg}" for k, p, msg in problems]
-    if len(bad) > len(lines):
-        lines.append(f"... and {len(bad) - len(lines)} more points the FMU rejects ({len(bad)} of {len(study.points)})")
-    return lines
 
 
 def load(spec, custom_metrics=()) -> Study:

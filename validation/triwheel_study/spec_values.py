@@ -238,3 +238,8 @@ def _whole(d, key, where, lo, problems, default=None):
         problems.append(f"{where}: {key} = {v!r} must be a whole number >= {lo}")
         return None
     return int(v)
+
+
+def show_point(p):
+    """A point as its messages show it, in the pre-flight's lines and the summary's alike."""
+    return "{" + ", ".join(f"{k} = {v!r}" for k, v in p.items()) + "}"
