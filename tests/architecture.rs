@@ -313,3 +313,35 @@ fn the_branch_type_is_named_in_at_most_five_files() {
     println!("files naming ground::Branch: {named:?}");
     assert!(named.len() <= 5, "{} files name the branch type: {named:?}", named.len());
 }
+
+/// No source file over 600 lines (Rust and the Python suite): past that a file holds more than
+/// one subject, and the next change lands in the wrong one.
+#[test]
+fn no_source_file_over_600_lines() {
+    fn walk(dir: &Path, out: &mut Vec<PathBuf>) {
+        for e in std::fs::read_dir(dir).into_iter().flatten().flatten() {
+            let p = e.path();
+            let name = p.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+            if p.is_dir() && !name.starts_with('.') && name != "target" && !name.ends_with(".egg-info") {
+                walk(&p, out);
+            } else if p.extension().is_some_and(|x| x == "rs" || x == "py") {
+                out.push(p);
+            }
+        }
+    }
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let mut files = Vec::new();
+    for d in ["src", "tests", "benches", "examples", "fmu-build", "modelDescription", "validation"] {
+        walk(&root.join(d), &mut files);
+    }
+    let long: Vec<String> = files
+        .iter()
+        .filter_map(|f| {
+            let n = std::fs::read_to_string(f).ok()?.lines().count();
+            (n > 600).then(|| format!("{} ({n})", f.strip_prefix(root).unwrap().display()))
+        })
+        .collect();
+    println!("source files: {}", files.len());
+    assert!(files.len() > 100, "the walk found the tree");
+    assert!(long.is_empty(), "files over 600 lines: {long:?}");
+}
