@@ -47,10 +47,20 @@ fn sources() -> BTreeMap<String, String> {
 /// The code of a file without line comments, doc comments and its `#[cfg(test)]` module.
 fn code_only(text: &str) -> String {
     let mut out = String::new();
-    for line in text.lines() {
+    let mut lines = text.lines().peekable();
+    while let Some(line) = lines.next() {
         let t = line.trim_start();
         if t.starts_with("#[cfg(test)]") {
-            break;
+            // An inline test module ends the file's code; a test-only item or module file
+            // (`mod tests;`) is skipped by its line alone.
+            match lines.peek().map(|l| l.trim()) {
+                Some(next) if next.starts_with("mod ") && next.ends_with('{') => break,
+                Some(next) if next.starts_with("mod ") => {
+                    lines.next();
+                    continue;
+                }
+                _ => continue,
+            }
         }
         if t.starts_with("//") {
             continue;
@@ -301,11 +311,14 @@ fn the_branch_type_is_named_in_at_most_five_files() {
     let named: Vec<&String> = src
         .iter()
         .filter(|(_, c)| {
-            c.match_indices("Branch").any(|(i, _)| {
-                let after = c[i + "Branch".len()..].chars().next();
-                let before = c[..i].chars().last();
-                !after.is_some_and(|a| a.is_alphanumeric() || a == '_')
-                    && !before.is_some_and(|b| b.is_alphanumeric() || b == '_')
+            // (`ContactMode` was its name before issue 30, in 11 files.)
+            ["Branch", "ContactMode"].iter().any(|name| {
+                c.match_indices(name).any(|(i, _)| {
+                    let after = c[i + name.len()..].chars().next();
+                    let before = c[..i].chars().last();
+                    !after.is_some_and(|a| a.is_alphanumeric() || a == '_')
+                        && !before.is_some_and(|b| b.is_alphanumeric() || b == '_')
+                })
             })
         })
         .map(|(m, _)| m)
