@@ -74,13 +74,6 @@ pub enum Branch {
     Sliding,
 }
 
-impl Branch {
-    /// Whether the wheel carries load on this branch (a touchdown is a switch into it).
-    pub fn carries_load(self) -> bool {
-        self == Branch::Pressing
-    }
-}
-
 /// Which branch of the law each of the three feet is on in an evaluation.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum Feet {
