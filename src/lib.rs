@@ -64,7 +64,7 @@ pub fn simulate_to_csv(params: &Params, stop: f64, dt: f64, out: &mut impl std::
         line.clear();
         use std::fmt::Write;
         let _ = write!(line, "{:?}", sim.time());
-        // Every value is there with OutputSet::All.
+        // Every value is there with OutputSet::All (Simulation::outputs checks it).
         for v in values.iter().flatten() {
             let _ = write!(line, ",{v:?}");
         }

@@ -358,10 +358,13 @@ impl Simulation {
     pub fn outputs(&self, set: OutputSet, out: &mut Vec<Option<f64>>) -> Result<()> {
         let (pres, d) = self.evaluate_for(set)?;
         outputs::compute(&self.state, &pres, &d, out);
-        if let Some(k) = out.iter().position(|v| v.is_some_and(|v| !v.is_finite())) {
+        // Not finite, or missing from a set that promises every output (callers of
+        // OutputSet::All read the values without their Option).
+        let bad = |v: &Option<f64>| v.map_or(set == OutputSet::All, |v| !v.is_finite());
+        if let Some(k) = out.iter().position(bad) {
             return Err(Error::Integration {
                 time: self.state.time,
-                cause: format!("output `{}` is not finite", outputs::output_table()[k].name),
+                cause: format!("output `{}` is not finite or not computed", outputs::output_table()[k].name),
             });
         }
         Ok(())

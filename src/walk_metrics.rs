@@ -84,7 +84,7 @@ pub fn run(params: &Params, stop: f64, dt: f64) -> Result<WalkReport> {
         sim.outputs(crate::outputs::OutputSet::All, &mut values)?;
         let mut row = Vec::with_capacity(values.len() + 1);
         row.push(sim.time());
-        // Every value is there with OutputSet::All.
+        // Every value is there with OutputSet::All (Simulation::outputs checks it).
         row.extend(values.iter().flatten());
         samples.push(row);
     }
