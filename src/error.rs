@@ -53,3 +53,17 @@ impl Error {
         Error::InvalidParameter { name: name.into(), value: value.to_string(), rule: rule.into() }
     }
 }
+
+impl Error {
+    /// The same error with its time moved by `dt`: the simulation reports the times it counts
+    /// from its start ([`Simulation::origin`](crate::Simulation::origin)) as absolute ones.
+    pub fn shifted(self, dt: f64) -> Error {
+        match self {
+            Error::Unreachable { leg, time, x, y, z, distance, reach_min, reach_max, reason } => {
+                Error::Unreachable { leg, time: time + dt, x, y, z, distance, reach_min, reach_max, reason }
+            }
+            Error::Integration { time, cause } => Error::Integration { time: time + dt, cause },
+            other => other,
+        }
+    }
+}

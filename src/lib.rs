@@ -15,10 +15,13 @@
 //! FMI 2.0 Co-Simulation FMU.
 
 pub mod byte_codec;
+pub mod c_abi;
 pub mod dh;
 pub mod dynamics;
 pub mod error;
 pub mod fmi2;
+pub mod fmi3;
+pub mod fmu;
 pub mod gait;
 pub mod ground;
 pub mod ik;

@@ -29,8 +29,10 @@ use nalgebra::{Matrix3, Vector3};
 
 #[derive(Debug, Clone)]
 pub struct Simulation {
-    /// The robot, its ground and the run's settings.
-    pub scene: Scene,
+    /// The robot, its ground and the run's settings. Shared by clones (a retune makes a new
+    /// one): the FMI 3.0 FMU copies the simulation before every step to roll a discarded one
+    /// back, and the scene was most of that copy.
+    pub scene: std::sync::Arc<Scene>,
     pub input: InputStage,
     /// The state at the current time (interpolated when the integrator has stepped past it).
     pub state: State,
@@ -45,6 +47,12 @@ pub struct Simulation {
     /// A cap on the integrators' evaluations of the dynamics, armed by the FMU for one
     /// fmi2DoStep; unlimited otherwise. Not a parameter and not part of the FMU state.
     pub budget: EvaluationBudget,
+    /// The time the run started at. The walk, the integrator, the filter and the saved state
+    /// count time from it (every time inside is relative), so that a run started at t0 is the
+    /// run started at 0 shifted by t0, bit for bit where t0 + t is exact (a host may start an
+    /// FMU at any time; the walk used to be planned in absolute time, and a start at 1 s began
+    /// mid-step). [`time`](Self::time) and [`advance_to`](Self::advance_to) speak absolute time.
+    pub origin: f64,
 }
 
 /// One change of a foot's branch of the contact law, seen at the end of an accepted step.
@@ -122,7 +130,17 @@ impl Simulation {
         Self::build(params, t0, false, InitialGait::Unplanned)
     }
 
-    fn build(params: &Params, t0: f64, check_plan: bool, gait: InitialGait) -> Result<Self> {
+    fn build(params: &Params, origin: f64, check_plan: bool, gait: InitialGait) -> Result<Self> {
+        if !origin.is_finite() {
+            return Err(Error::Integration { time: origin, cause: "the start time is not finite".into() });
+        }
+        Self::build_from_zero(params, origin, check_plan, gait).map_err(|e| e.shifted(origin))
+    }
+
+    /// [`build`](Self::build) with everything inside counting from the start
+    /// ([`Simulation::origin`]).
+    fn build_from_zero(params: &Params, origin: f64, check_plan: bool, gait: InitialGait) -> Result<Self> {
+        let t0 = 0.0;
         let scene = Scene::new(params)?;
         let input = match gait {
             InitialGait::Given(g) => InputStage::with_gait(&scene, t0, *g)?,
@@ -148,12 +166,13 @@ impl Simulation {
         }
         Ok(Simulation {
             integrator: AnyIntegrator::new(&params.solver),
-            scene,
+            scene: scene.into(),
             input,
             state,
             dense: None,
             contact_trace: None,
             budget: EvaluationBudget::default(),
+            origin,
         })
     }
 
@@ -186,8 +205,9 @@ impl Simulation {
         Ok(())
     }
 
+    /// The current time, absolute (the start time plus the time run).
     pub fn time(&self) -> f64 {
-        self.state.time
+        self.origin + self.state.time
     }
 
     pub fn model(&self) -> &crate::model::Model {
@@ -198,9 +218,15 @@ impl Simulation {
         &self.scene.params
     }
 
-    /// Integrates to `t_end` (>= current time) with the configured method, stopping at the
-    /// gait's replan times to rebuild the plan from the state there.
+    /// Integrates to the absolute time `t_end` (>= current time) with the configured method,
+    /// stopping at the gait's replan times to rebuild the plan from the state there. Errors
+    /// name absolute times.
     pub fn advance_to(&mut self, t_end: f64) -> Result<()> {
+        let origin = self.origin;
+        self.advance_relative(t_end - origin).map_err(|e| e.shifted(origin))
+    }
+
+    fn advance_relative(&mut self, t_end: f64) -> Result<()> {
         if !t_end.is_finite() || t_end < self.state.time {
             return Err(Error::Integration { time: self.state.time, cause: format!("cannot advance to t = {t_end}") });
         }
@@ -363,7 +389,7 @@ impl Simulation {
         let bad = |v: &Option<f64>| v.map_or(set == OutputSet::All, |v| !v.is_finite());
         if let Some(k) = out.iter().position(bad) {
             return Err(Error::Integration {
-                time: self.state.time,
+                time: self.time(),
                 cause: format!("output `{}` is not finite or not computed", outputs::output_table()[k].name),
             });
         }
@@ -373,7 +399,7 @@ impl Simulation {
     /// Replaces parameters that may change during a run (contact law, gravity). The caller
     /// guarantees that only such parameters differ; everything is validated again.
     pub fn retune(&mut self, params: &Params) -> Result<()> {
-        self.scene = self.scene.retuned(params)?;
+        self.scene = std::sync::Arc::new(self.scene.retuned(params)?);
         // A step taken beyond the current time used the old parameters: continue from now.
         self.dense = None;
         Ok(())

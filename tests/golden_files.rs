@@ -6,7 +6,7 @@
 //! golden_files` rewrites them.
 
 use std::path::Path;
-use triwheel::fmi2::variables::{Role, Table, Variable};
+use triwheel::fmu::variables::{Role, Table, Variable};
 
 fn check(rel: &str, rendered: &str) {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join(rel);
@@ -24,6 +24,18 @@ fn check(rel: &str, rendered: &str) {
     }
 }
 
+/// The committed value references with the variables it does not have yet appended at their
+/// next free numbers: the file only ever grows at its end.
+#[test]
+fn committed_value_references_list_every_variable() {
+    let t = Table::new();
+    let mut text = triwheel::fmu::value_references::LIST.to_string();
+    for (vr, name) in &t.unlisted {
+        text.push_str(&format!("{vr} {name}\n"));
+    }
+    check("src/fmu/value_references.txt", &text);
+}
+
 #[test]
 fn committed_model_description_is_the_rendered_one() {
     check("modelDescription/golden/modelDescription.xml", &triwheel::fmi2::model_description_xml().unwrap());
@@ -36,7 +48,7 @@ fn cell(s: &str) -> String {
 fn row(v: &Variable, with_start: bool) -> String {
     let ty = v.base.type_name();
     let start = if with_start {
-        format!(" `{}` | {} |", triwheel::fmi2::instance::start_text(v), format!("{:?}", v.variability).to_lowercase())
+        format!(" `{}` | {} |", triwheel::fmu::instance::start_text(v), format!("{:?}", v.variability).to_lowercase())
     } else {
         String::new()
     };
@@ -45,7 +57,7 @@ fn row(v: &Variable, with_start: bool) -> String {
 
 fn variables_markdown(t: &Table) -> String {
     let mut md = String::from(
-        "# Variables of TriWheel.fmu\n\nGenerated from the variable table (`src/fmi2/variables.rs`) by \
+        "# Variables of TriWheel.fmu\n\nGenerated from the variable table (`src/fmu/variables.rs`) by \
          `tests/golden_files.rs`; do not edit by hand (`UPDATE_GOLDEN=1 cargo test --release --test golden_files`). \
          Parameters are also the CLI's `--set` names. Overview and meaning: [parameters.md](parameters.md).\n\n",
     );

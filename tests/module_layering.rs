@@ -1,4 +1,5 @@
-//! The import structure of the FMI layer, read from the sources (issue 30, item 5): the FMI glue
+//! The import structure of the FMI layer (src/fmi2, src/fmi3, the common src/fmu and src/c_abi),
+//! read from the sources (issue 30, item 5; issue 31): the FMI glue
 //! knows only `Simulation` (it is to be shared with an FMI 3.0 sibling, which must not have to
 //! learn integrator, gait or robot internals), not even in a comment or a test, and its modules
 //! import only downwards (ffi -> instance -> the rest), which the crate-wide circle count of
@@ -205,7 +206,12 @@ fn child_imports(dir: &str) -> Vec<(String, PathBuf, String, String)> {
 #[test]
 fn the_fmi_layer_imports_nothing_of_the_integrator_gait_leg_motion_or_model() {
     let mut found = Vec::new();
-    for f in rust_files(&src().join("fmi2")) {
+    let layer = ["fmi2", "fmi3", "fmu", "c_abi"].iter().flat_map(|d| {
+        let mut files = rust_files(&src().join(d));
+        files.push(src().join(format!("{d}.rs")));
+        files.into_iter().filter(|f| f.is_file())
+    });
+    for f in layer {
         let rel = f.strip_prefix(src()).unwrap().to_path_buf();
         let text = std::fs::read_to_string(&f).unwrap();
         for p in file_paths(&text, &module_of(&rel)) {
@@ -225,8 +231,9 @@ fn the_fmi_layers_modules_import_only_downwards() {
         "instance" => 1,
         _ => 0,
     };
-    let up: Vec<String> = child_imports("fmi2")
-        .into_iter()
+    let up: Vec<String> = ["fmi2", "fmi3"]
+        .iter()
+        .flat_map(|d| child_imports(d))
         .filter(|(from, _, to, _)| rank(to) > rank(from))
         .map(|(_, file, _, path)| format!("{}: {path}", file.display()))
         .collect();

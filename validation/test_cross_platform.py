@@ -10,8 +10,11 @@ checked against fmpy's run of the same binary (an independent host); the win64 a
 hosts' outputs against linux64's, bit for bit, and their report (hashes of the serialized
 state and of all outputs, the GUID the target's build computes) line for line.
 
-Also: the DLL imports only Windows system DLLs and exports exactly the fmi2 functions the
-linux64 library exports; each binary is of its platform's machine type; fmpy drives the win64
+The same scenario through the FMI 3.0 functions, on each binary of TriWheel-fmi3.fmu (the same
+library under the FMI 3.0 platform folders): every output of the cycle the FMI 2.0 run's bits.
+
+Also: the DLL imports only Windows system DLLs and exports exactly the fmi2 and fmi3 functions
+the linux64 library exports; each binary is of its platform's machine type; fmpy drives the win64
 binary from Linux through its wine remoting (remote_platform='win64').
 """
 
@@ -90,10 +93,10 @@ def variables(fmu_path):
     return md.guid, names, lists
 
 
-def run_host(cmd_prefix, exe, library, unpacked, variables, out, env=None):
+def run_host(cmd_prefix, exe, library, unpacked, variables, out, env=None, fmi3=False):
     guid, names, lists = variables
     p = subprocess.run(
-        cmd_prefix + [str(exe), library, "resources", guid, *lists, out],
+        cmd_prefix + [str(exe), *(["--fmi3"] if fmi3 else []), library, "resources", guid, *lists, out],
         cwd=unpacked,
         capture_output=True,
         text=True,
@@ -237,9 +240,13 @@ def test_win64_dll_imports_only_system_dlls_and_exports_fmi2(unpacked):
         text=True,
         check=True,
     ).stdout
-    linux = {line.split()[-1] for line in nm.splitlines() if " T fmi2" in line}
+    every = {line.split()[-1] for line in nm.splitlines() if " T fmi" in line}
+    linux = {name for name in every if name.startswith("fmi2")}
     assert linux == FMI2_CS, f"linux64 exports: extra {sorted(linux - FMI2_CS)}, missing {sorted(FMI2_CS - linux)}"
-    assert exports == FMI2_CS, f"DLL exports: extra {sorted(exports - FMI2_CS)}, missing {sorted(FMI2_CS - exports)}"
+    # The same library serves FMI 3.0 too: all 75 fmi3 functions beside the fmi2 ones
+    # (tests/exported_symbols.rs checks that set against the standard's header).
+    assert len(every - linux) == 75, f"linux64 exports {len(every - linux)} fmi3 functions"
+    assert exports == every, f"DLL exports: extra {sorted(exports - every)}, missing {sorted(every - exports)}"
 
 
 # fmpy's remoting run, in a child process (argv: FMU, output .npy, output names).
@@ -313,3 +320,89 @@ def test_fmpy_drives_win64_through_wine_remoting(fmu_path, linux64, variables, w
     assert res.shape == (201, len(names))
     got = np.ascontiguousarray(res[1:])
     assert_same_bits(got, linux64[1][:200], names, "fmpy remoting win64")
+
+
+# ---- the FMI 3.0 archive: the same library through its fmi3 functions ----
+
+
+@pytest.fixture(scope="module")
+def unpacked3(fmu_path, tmp_path_factory):
+    d = tmp_path_factory.mktemp("fmu3")
+    with zipfile.ZipFile(Path(fmu_path).with_name("TriWheel-fmi3.fmu")) as z:
+        z.extractall(d)
+    return d
+
+
+def cycle_line(lines):
+    return next(line for line in lines if line.startswith("cycle "))
+
+
+@pytest.fixture(scope="module")
+def fmi3_linux64(hosts, unpacked3, variables, tmp_path_factory):
+    out = tmp_path_factory.mktemp("fmi3-linux64") / "outputs.bin"
+    lines = run_host(
+        [],
+        hosts / "linux64" / "triwheel-xhost",
+        "binaries/x86_64-linux/TriWheel.so",
+        unpacked3,
+        variables,
+        str(out),
+        fmi3=True,
+    )
+    return lines, read_outputs(out, variables[1])
+
+
+def test_fmi3_linux64_core_scenario_has_the_fmi2_bits(fmi3_linux64, linux64, variables):
+    """The FMI 3.0 scenario (wrong token refused, state round trips, reset) on x86_64-linux,
+    with every output of the cycle the FMI 2.0 run's bits (one hash for both standards)."""
+    lines, outputs = fmi3_linux64
+    for want in [
+        "version 3.0",
+        f"token_computed {variables[0]}",
+        "wrong_token refused_with_message",
+        "resource path taken, logger called",
+        "set_state rerun identical",
+        "deserialized_state rerun identical",
+        "reset rerun identical",
+        "free ok",
+    ]:
+        assert want in lines, f"{want!r} missing from the FMI 3.0 host's report:\n" + "\n".join(lines)
+    assert cycle_line(lines) == cycle_line(linux64[0])
+    assert_same_bits(outputs, linux64[1], variables[1], "FMI 3.0 on x86_64-linux against FMI 2.0")
+
+
+def test_fmi3_win64_under_wine_bit_identical(hosts, unpacked3, variables, fmi3_linux64, wine_env, tmp_path):
+    exe_dir = tmp_path / "win64"
+    shutil.copytree(hosts / "win64", exe_dir)
+    out = tmp_path / "outputs.bin"
+    lines = run_host(
+        ["wine"],
+        exe_dir / "triwheel-xhost.exe",
+        r"binaries\x86_64-windows\TriWheel.dll",
+        unpacked3,
+        variables,
+        "Z:" + str(out).replace("/", "\\"),
+        env=wine_env,
+        fmi3=True,
+    )
+    # The resource path is the platform's own; every other line must be linux64's.
+    assert lines == fmi3_linux64[0], "FMI 3.0 win64 report differs from linux64's:\n" + "\n".join(lines)
+    assert_same_bits(read_outputs(out, variables[1]), fmi3_linux64[1], variables[1], "FMI 3.0 win64 under wine")
+
+
+def test_fmi3_aarch64_under_qemu_bit_identical(hosts, unpacked3, variables, fmi3_linux64, tmp_path):
+    qemu = shutil.which("qemu-aarch64")
+    if qemu is None:
+        pytest.fail("qemu-aarch64 is not installed: run `bash validation/setup.sh` (apt package qemu-user)")
+    out = tmp_path / "outputs.bin"
+    lines = run_host(
+        [qemu, "-L", QEMU_SYSROOT],
+        hosts / "aarch64-linux" / "triwheel-xhost",
+        "binaries/aarch64-linux/TriWheel.so",
+        unpacked3,
+        variables,
+        str(out),
+        fmi3=True,
+    )
+    assert lines == fmi3_linux64[0], "FMI 3.0 aarch64 report differs from linux64's:\n" + "\n".join(lines)
+    assert_same_bits(read_outputs(out, variables[1]), fmi3_linux64[1], variables[1], "FMI 3.0 aarch64 under qemu")

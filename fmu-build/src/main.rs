@@ -5,7 +5,10 @@
 //! binaries/win64/TriWheel.dll, binaries/aarch64-linux/TriWheel.so,
 //! documentation/index.html, resources/, and the frozen default-experiment profile
 //! validation/reference/default_experiment.csv as extra/org.fmi-standard.fmi-ls-ref/TriWheel_ref.csv,
-//! the Reference FMUs' `<modelIdentifier>_ref.csv`, with its layered-standard manifest).
+//! the Reference FMUs' `<modelIdentifier>_ref.csv`, with its layered-standard manifest), and
+//! `target/fmu/TriWheel-fmi3.fmu`, the FMI 3.0 archive with the same library under the FMI 3.0
+//! platform folders (binaries/x86_64-linux, x86_64-windows, aarch64-linux) and its FMI 3.0
+//! modelDescription.xml. Prints both paths, FMI 2.0's first.
 //!
 //! The XML and the documentation come from the same variable table the binary is compiled
 //! from (this packager links the triwheel library), so they cannot disagree with it. The zip
@@ -13,7 +16,7 @@
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
-use triwheel::fmi2::variables::{Role, Table};
+use triwheel::fmu::variables::{Role, Table};
 
 mod archive;
 
@@ -26,6 +29,8 @@ fn root() -> PathBuf {
 struct Platform {
     /// Folder under `binaries/` (FMI 2.0's names; aarch64 Linux as the FMI 3.0 platform tuple).
     dir: &'static str,
+    /// Folder under `binaries/` in the FMI 3.0 archive (the standard's `<arch>-<sys>` tuple).
+    dir3: &'static str,
     triple: &'static str,
     /// The library cargo writes and its name in the FMU.
     built: &'static str,
@@ -41,6 +46,7 @@ struct Platform {
 const PLATFORMS: [Platform; 3] = [
     Platform {
         dir: "linux64",
+        dir3: "x86_64-linux",
         triple: "x86_64-unknown-linux-gnu",
         built: "libtriwheel.so",
         packed: "TriWheel.so",
@@ -50,6 +56,7 @@ const PLATFORMS: [Platform; 3] = [
     },
     Platform {
         dir: "win64",
+        dir3: "x86_64-windows",
         triple: "x86_64-pc-windows-gnu",
         built: "triwheel.dll",
         packed: "TriWheel.dll",
@@ -61,6 +68,7 @@ const PLATFORMS: [Platform; 3] = [
     // itself has no name for it, and `linux64` is taken by the x86-64 binary.
     Platform {
         dir: "aarch64-linux",
+        dir3: "aarch64-linux",
         triple: "aarch64-unknown-linux-gnu",
         built: "libtriwheel.so",
         packed: "TriWheel.so",
@@ -304,7 +312,7 @@ fn documentation(table: &Table) -> String {
         for v in table.vars.iter().filter(|v| filter(v.role)) {
             let ty = v.base.type_name();
             let start = if with_start {
-                format!("<td>{}</td><td>{:?}</td>", triwheel::fmi2::instance::start_text(v), v.variability)
+                format!("<td>{}</td><td>{:?}</td>", triwheel::fmu::instance::start_text(v), v.variability)
                     .to_lowercase()
             } else {
                 String::new()
@@ -333,7 +341,8 @@ fmi-ls:fmi-ls-name=\"org.fmi-standard.fmi-ls-ref\" fmi-ls:fmi-ls-version=\"1.0.0
 fmi-ls:fmi-ls-description=\"Reference result of the default experiment (0 to 4.6 s, 1 ms outputs) under fmpy: \
 joint load torques and contact forces, frozen in validation/reference/default_experiment.csv\"/>\n";
 
-fn run() -> Result<PathBuf, String> {
+/// Builds the libraries and writes both archives; their paths, FMI 2.0's first.
+fn run() -> Result<Vec<PathBuf>, String> {
     let opts = options()?;
     let root = root();
     // Check every platform's tools before the first (long) build.
@@ -345,7 +354,7 @@ fn run() -> Result<PathBuf, String> {
     let mut binaries = Vec::new();
     for p in &opts.platforms {
         let lib = build_library(&root, p)?;
-        binaries.push((p.dir, p.packed, std::fs::read(&lib).map_err(|e| format!("{}: {e}", lib.display()))?));
+        binaries.push((p, std::fs::read(&lib).map_err(|e| format!("{}: {e}", lib.display()))?));
     }
     if opts.test_hosts {
         let out = target_dir(&root).join("fmu").join("test-hosts");
@@ -353,33 +362,46 @@ fn run() -> Result<PathBuf, String> {
             build_test_host(&root, p, &out)?;
         }
     }
-    let xml = triwheel::fmi2::model_description_xml()?;
     let table = Table::new();
     let ref_csv = root.join("validation/reference/default_experiment.csv");
     let reference_csv = std::fs::read(&ref_csv).map_err(|e| format!("{}: {e}", ref_csv.display()))?;
-    let mut entries: Vec<(String, Option<Vec<u8>>)> =
-        vec![("modelDescription.xml".into(), Some(xml.into_bytes())), ("binaries/".into(), None)];
-    for (dir, name, bytes) in binaries {
-        entries.push((format!("binaries/{dir}/"), None));
-        entries.push((format!("binaries/{dir}/{name}"), Some(bytes)));
-    }
-    entries.extend([
-        ("documentation/".into(), None),
-        ("documentation/index.html".into(), Some(documentation(&table).into_bytes())),
-        ("resources/".into(), None),
-        ("extra/".into(), None),
-        (format!("{REF_DIR}/"), None),
-        (format!("{REF_DIR}/fmi-ls-manifest.xml"), Some(REF_MANIFEST.as_bytes().to_vec())),
-        (format!("{REF_DIR}/{id}_ref.csv", id = triwheel::fmi2::MODEL_IDENTIFIER), Some(reference_csv)),
-    ]);
-    let root = &root;
-    let bytes = archive::stored(&entries)?;
-    let out_dir = target_dir(root).join("fmu");
+    let documentation = documentation(&table).into_bytes();
     let id = triwheel::fmi2::MODEL_IDENTIFIER;
+    // One cdylib exports both symbol sets; each archive carries it under its standard's
+    // platform folders, with its own modelDescription.xml from the same table.
+    let fmi2 = [(triwheel::fmi2::model_description_xml()?, format!("{id}.fmu"))];
+    let fmi3 = [(triwheel::fmi3::model_description_xml()?, format!("{id}-fmi3.fmu"))];
+    let mut written = Vec::new();
+    for ((xml, file), fmi3) in fmi2.into_iter().map(|x| (x, false)).chain(fmi3.into_iter().map(|x| (x, true))) {
+        let mut entries: Vec<(String, Option<Vec<u8>>)> =
+            vec![("modelDescription.xml".into(), Some(xml.into_bytes())), ("binaries/".into(), None)];
+        for (p, bytes) in &binaries {
+            let dir = if fmi3 { p.dir3 } else { p.dir };
+            entries.push((format!("binaries/{dir}/"), None));
+            entries.push((format!("binaries/{dir}/{}", p.packed), Some(bytes.clone())));
+        }
+        entries.extend([
+            ("documentation/".into(), None),
+            ("documentation/index.html".into(), Some(documentation.clone())),
+            ("resources/".into(), None),
+            ("extra/".into(), None),
+            (format!("{REF_DIR}/"), None),
+            (format!("{REF_DIR}/fmi-ls-manifest.xml"), Some(REF_MANIFEST.as_bytes().to_vec())),
+            (format!("{REF_DIR}/{id}_ref.csv"), Some(reference_csv.clone())),
+        ]);
+        written.push(write_archive(&root, &file, &entries)?);
+    }
+    Ok(written)
+}
+
+/// Writes one archive into target/fmu.
+fn write_archive(root: &Path, file: &str, entries: &[(String, Option<Vec<u8>>)]) -> Result<PathBuf, String> {
+    let bytes = archive::stored(entries)?;
+    let out_dir = target_dir(root).join("fmu");
     std::fs::create_dir_all(&out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
-    let out = out_dir.join(format!("{id}.fmu"));
+    let out = out_dir.join(file);
     // Write then rename, so a concurrently running test never sees half an FMU.
-    let tmp = out_dir.join(format!(".{id}.fmu.{}", std::process::id()));
+    let tmp = out_dir.join(format!(".{file}.{}", std::process::id()));
     std::fs::write(&tmp, &bytes).map_err(|e| format!("{}: {e}", tmp.display()))?;
     std::fs::rename(&tmp, &out).map_err(|e| format!("{}: {e}", out.display()))?;
     Ok(out)
@@ -387,8 +409,10 @@ fn run() -> Result<PathBuf, String> {
 
 fn main() -> ExitCode {
     match run() {
-        Ok(p) => {
-            println!("{}", p.display());
+        Ok(paths) => {
+            for p in paths {
+                println!("{}", p.display());
+            }
             ExitCode::SUCCESS
         }
         Err(e) => {

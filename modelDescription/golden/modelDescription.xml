@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TriWheel" guid="{2d0a7992-f80d-edcb-93c9-da1a42f200f0}" description="Walking-mode dynamics of a three-point wheel-legged robot (Antonov &amp; Vorotnikov 2017): prescribed joint motion from a built-in gait, body/foot pose targets or joint-angle targets, floating-base Newton-Euler dynamics with penalty ground contact; outputs joint load torques, platform motion, contact forces and energies." version="0.1.0" license="MIT OR Apache-2.0" generationTool="triwheel 0.1.0 (src/fmi2)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TriWheel" guid="{54dc014e-3fef-7b54-d11a-f9185890f4a4}" description="Walking-mode dynamics of a three-point wheel-legged robot (Antonov &amp; Vorotnikov 2017): prescribed joint motion from a built-in gait, body/foot pose targets or joint-angle targets, floating-base Newton-Euler dynamics with penalty ground contact; outputs joint load torques, platform motion, contact forces and energies." version="0.1.0" license="MIT OR Apache-2.0" generationTool="triwheel 0.1.0 (src/fmi2)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TriWheel" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -59,10 +59,10 @@
   </UnitDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Lifecycle calls and their arguments (instantiate, initialise, terminate, reset, FMU state)"/>
-    <Category name="logStatusWarning" description="Calls that return fmi2Warning"/>
-    <Category name="logStatusDiscard" description="Calls that return fmi2Discard (integration failures; the run ends at fmi2LastSuccessfulTime)"/>
-    <Category name="logStatusError" description="Calls that return fmi2Error (wrong state, bad arguments, invalid parameters, model failures)"/>
-    <Category name="logStatusFatal" description="Calls that return fmi2Fatal (an internal error; the instance is unusable)"/>
+    <Category name="logStatusWarning" description="Calls that return Warning"/>
+    <Category name="logStatusDiscard" description="Calls that return Discard (integration failures; the run ends at the last successful time)"/>
+    <Category name="logStatusError" description="Calls that return Error (wrong state, bad arguments, invalid parameters, model failures)"/>
+    <Category name="logStatusFatal" description="Calls that return Fatal (an internal error; the instance is unusable)"/>
     <Category name="logAll" description="Everything above"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="4.6" stepSize="0.001"/>
@@ -520,460 +520,460 @@
     <ScalarVariable name="contact.c2" valueReference="150" description="Ground damping c2 on y per foot" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N.s/m" min="0" max="100000" start="800"/>
     </ScalarVariable>
-    <ScalarVariable name="contact.no_adhesion" valueReference="0" description="Clamp the normal force to Fz &gt;= 0 (false: the paper&apos;s literal law, the ground may pull)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="contact.no_adhesion" valueReference="151" description="Clamp the normal force to Fz &gt;= 0 (false: the paper&apos;s literal law, the ground may pull)" causality="parameter" variability="tunable" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="contact.ground_height" valueReference="151" description="Height of the ground plane" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="contact.ground_height" valueReference="152" description="Height of the ground plane" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="contact.law" valueReference="0" description="Ground contact law (0 = paper, 1 = paper_coulomb, 2 = hunt_crossley)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="contact.law" valueReference="153" description="Ground contact law (0 = paper, 1 = paper_coulomb, 2 = hunt_crossley)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="2" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="contact.mu" valueReference="152" description="Friction coefficient of paper_coulomb and hunt_crossley: |Ft| &lt;= mu Fz" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="contact.mu" valueReference="154" description="Friction coefficient of paper_coulomb and hunt_crossley: |Ft| &lt;= mu Fz" causality="parameter" variability="tunable" initial="exact">
       <Real min="0" max="1000000" start="0.8"/>
     </ScalarVariable>
-    <ScalarVariable name="contact.exponent" valueReference="153" description="Hunt-Crossley exponent n of Fz = k delta^n (1 + 3/2 alpha delta_dot)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="contact.exponent" valueReference="155" description="Hunt-Crossley exponent n of Fz = k delta^n (1 + 3/2 alpha delta_dot)" causality="parameter" variability="tunable" initial="exact">
       <Real min="1" max="3" start="1.5"/>
     </ScalarVariable>
-    <ScalarVariable name="contact.hc_damping" valueReference="154" description="Hunt-Crossley damping alpha of Fz = k delta^n (1 + 3/2 alpha delta_dot)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="contact.hc_damping" valueReference="156" description="Hunt-Crossley damping alpha of Fz = k delta^n (1 + 3/2 alpha delta_dot)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="s/m" min="0" max="10000" start="31.98017229317823"/>
     </ScalarVariable>
-    <ScalarVariable name="gait.cycle_period" valueReference="155" description="Period of one walking cycle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gait.cycle_period" valueReference="157" description="Period of one walking cycle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.1" max="1000" start="4.6"/>
     </ScalarVariable>
-    <ScalarVariable name="gait.swing_duration" valueReference="156" description="Duration of one swing, liftoff to landing" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gait.swing_duration" valueReference="158" description="Duration of one swing, liftoff to landing" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.01" max="1000" start="0.19"/>
     </ScalarVariable>
-    <ScalarVariable name="gait.liftoff_speed" valueReference="157" description="Upward speed of the swing foot at the end of its 10 ms push-off ramp (the rim leaves the ground with about this speed)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gait.liftoff_speed" valueReference="159" description="Upward speed of the swing foot at the end of its 10 ms push-off ramp (the rim leaves the ground with about this speed)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="0" max="0.5" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="gait.landing_speed" valueReference="158" description="Downward speed of the swing foot&apos;s rim over the ground at the planned touchdown (horizontal speed zero)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gait.landing_speed" valueReference="160" description="Downward speed of the swing foot&apos;s rim over the ground at the planned touchdown (horizontal speed zero)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="0" max="0.5" start="0.02"/>
     </ScalarVariable>
-    <ScalarVariable name="gait.load_time" valueReference="159" description="Time over which a landed leg takes up its load (decelerates from gait.landing_speed to rest)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gait.load_time" valueReference="161" description="Time over which a landed leg takes up its load (decelerates from gait.landing_speed to rest)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.005" max="0.5" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="gait.swing_start[1]" valueReference="160" description="Time in the cycle at which swing 1 of gait.leg_order starts" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gait.swing_start[1]" valueReference="162" description="Time in the cycle at which swing 1 of gait.leg_order starts" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" max="1000" start="0.85"/>
     </ScalarVariable>
-    <ScalarVariable name="gait.swing_start[2]" valueReference="161" description="Time in the cycle at which swing 2 of gait.leg_order starts" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gait.swing_start[2]" valueReference="163" description="Time in the cycle at which swing 2 of gait.leg_order starts" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" max="1000" start="2.204"/>
     </ScalarVariable>
-    <ScalarVariable name="gait.swing_start[3]" valueReference="162" description="Time in the cycle at which swing 3 of gait.leg_order starts" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gait.swing_start[3]" valueReference="164" description="Time in the cycle at which swing 3 of gait.leg_order starts" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" max="1000" start="4.403"/>
     </ScalarVariable>
-    <ScalarVariable name="gait.step_length" valueReference="163" description="Forward advance of each foot per swing (+x)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gait.step_length" valueReference="165" description="Forward advance of each foot per swing (+x)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="-0.5" max="0.5" start="0.06"/>
     </ScalarVariable>
-    <ScalarVariable name="gait.step_height" valueReference="164" description="Apex height of the swinging foot" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gait.step_height" valueReference="166" description="Apex height of the swinging foot" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="0.5" start="0.03"/>
     </ScalarVariable>
-    <ScalarVariable name="gait.body_height" valueReference="165" description="Height of the platform origin above the ground" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gait.body_height" valueReference="167" description="Height of the platform origin above the ground" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.001" max="1" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="gait.stance_radius" valueReference="166" description="Distance of each foot from the platform centre in the initial stance" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gait.stance_radius" valueReference="168" description="Distance of each foot from the platform centre in the initial stance" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.001" max="1" start="0.22"/>
     </ScalarVariable>
-    <ScalarVariable name="gait.leg_order[1]" valueReference="1" description="Leg that makes swing 1 of each cycle (1 rear, 2 left, 3 right)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gait.leg_order[1]" valueReference="169" description="Leg that makes swing 1 of each cycle (1 rear, 2 left, 3 right)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="3" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="gait.leg_order[2]" valueReference="2" description="Leg that makes swing 2 of each cycle (1 rear, 2 left, 3 right)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gait.leg_order[2]" valueReference="170" description="Leg that makes swing 2 of each cycle (1 rear, 2 left, 3 right)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="3" start="3"/>
     </ScalarVariable>
-    <ScalarVariable name="gait.leg_order[3]" valueReference="3" description="Leg that makes swing 3 of each cycle (1 rear, 2 left, 3 right)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gait.leg_order[3]" valueReference="171" description="Leg that makes swing 3 of each cycle (1 rear, 2 left, 3 right)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="3" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="gait.body_shift" valueReference="167" description="Body shift before a swing, as a fraction of the way from the feet&apos;s centroid to the midpoint of the two stance feet" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gait.body_shift" valueReference="172" description="Body shift before a swing, as a fraction of the way from the feet&apos;s centroid to the midpoint of the two stance feet" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.9"/>
     </ScalarVariable>
-    <ScalarVariable name="gait.cycles" valueReference="4" description="Number of walking cycles; the robot stands still afterwards" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gait.cycles" valueReference="173" description="Number of walking cycles; the robot stands still afterwards" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1000000" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="gait.knee" valueReference="5" description="Knee branch of the closed-form IK (0 = up, 1 = down)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gait.knee" valueReference="174" description="Knee branch of the closed-form IK (0 = up, 1 = down)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="input.source" valueReference="6" description="Source of the prescribed joint motion (0 = gait, 1 = pose_targets, 2 = joint_angles)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="input.source" valueReference="175" description="Source of the prescribed joint motion (0 = gait, 1 = pose_targets, 2 = joint_angles)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="2" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="input.filter_frequency" valueReference="168" description="Natural frequency of the critically damped 2nd-order filter on external targets" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="input.filter_frequency" valueReference="176" description="Natural frequency of the critically damped 2nd-order filter on external targets" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Hz" min="0.001" max="1000" start="10"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.method" valueReference="7" description="Integrator (0 = rosenbrock, 1 = dopri5, 2 = rk4, 3 = ros34pw2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.method" valueReference="177" description="Integrator (0 = rosenbrock, 1 = dopri5, 2 = rk4, 3 = ros34pw2)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="3" start="3"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.rtol" valueReference="169" description="Relative tolerance of the adaptive integrators" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.rtol" valueReference="178" description="Relative tolerance of the adaptive integrators" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-14" max="0.1" start="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.atol" valueReference="170" description="Absolute tolerance of the adaptive integrators: positions and angles (m, rad), and velocities unless solver.atol_velocity is set" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.atol" valueReference="179" description="Absolute tolerance of the adaptive integrators: positions and angles (m, rad), and velocities unless solver.atol_velocity is set" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-15" max="0.1" start="1e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.atol_velocity" valueReference="171" description="Absolute tolerance of the platform&apos;s velocities (m/s, rad/s); 0: solver.atol. 1e-6 takes a third of the right-hand sides on the default ground (torque error 2e-4 N m) but lets the power balance drift to 3e-5 of the integral of |P|" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.atol_velocity" valueReference="180" description="Absolute tolerance of the platform&apos;s velocities (m/s, rad/s); 0: solver.atol. 1e-6 takes a third of the right-hand sides on the default ground (torque error 2e-4 N m) but lets the power balance drift to 3e-5 of the integral of |P|" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="0.1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.atol_force" valueReference="172" description="Absolute tolerance of the platform&apos;s velocities in force units: unless solver.atol_velocity is set they are held to atol_force / c, c the larger of contact.c1 and contact.c2 (6.3e-7 m/s on the default ground); 0: solver.atol" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.atol_force" valueReference="181" description="Absolute tolerance of the platform&apos;s velocities in force units: unless solver.atol_velocity is set they are held to atol_force / c, c the larger of contact.c1 and contact.c2 (6.3e-7 m/s on the default ground); 0: solver.atol" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="0" max="1000" start="0.0005"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.energy_tol" valueReference="173" description="Rosenbrock methods (ROS34PW2, the triple): largest energy-balance defect of one step (kinetic + potential change minus the work of actuators and ground) per unit of its length; 0: not controlled" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.energy_tol" valueReference="182" description="Rosenbrock methods (ROS34PW2, the triple): largest energy-balance defect of one step (kinetic + potential change minus the work of actuators and ground) per unit of its length; 0: not controlled" causality="parameter" variability="fixed" initial="exact">
       <Real unit="W" min="0" max="1000" start="0.00003"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.max_step" valueReference="174" description="Largest internal step of the adaptive integrators" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.max_step" valueReference="183" description="Largest internal step of the adaptive integrators" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="1e-7" max="1" start="0.005"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.min_step" valueReference="175" description="Smallest internal step before the adaptive integrators fail" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.min_step" valueReference="184" description="Smallest internal step before the adaptive integrators fail" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="1e-16" max="0.001" start="1e-13"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.switch_step" valueReference="176" description="Longest step the Rosenbrock triple (also ROS34PW2&apos;s steps at grazing feet) accepts across a contact switch whatever its error estimate (0: never)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.switch_step" valueReference="185" description="Longest step the Rosenbrock triple (also ROS34PW2&apos;s steps at grazing feet) accepts across a contact switch whatever its error estimate (0: never)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" max="1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.fixed_step" valueReference="177" description="Step of the fixed-step RK4 integrator" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.fixed_step" valueReference="186" description="Step of the fixed-step RK4 integrator" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="1e-7" max="0.01" start="0.0001"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.dense_output" valueReference="1" description="Step past output times and interpolate the outputs there (Rosenbrock with the built-in gait; false: land on every output time)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.dense_output" valueReference="187" description="Step past output times and interpolate the outputs there (Rosenbrock with the built-in gait; false: land on every output time)" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.sliding" valueReference="2" description="ROS34PW2: wheels resting on the ground slide on it (Filippov) instead of chattering across it; far cheaper on stiff ground" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.sliding" valueReference="188" description="ROS34PW2: wheels resting on the ground slide on it (Filippov) instead of chattering across it; far cheaper on stiff ground" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.settle" valueReference="3" description="Start from the static equilibrium on the ground" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.settle" valueReference="189" description="Start from the static equilibrium on the ground" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="input.body.x" valueReference="178" description="Target platform origin x, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
+    <ScalarVariable name="input.body.x" valueReference="190" description="Target platform origin x, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
       <Real unit="m" min="-10000" max="10000" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="input.body.y" valueReference="179" description="Target platform origin y, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
+    <ScalarVariable name="input.body.y" valueReference="191" description="Target platform origin y, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
       <Real unit="m" min="-10000" max="10000" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="input.body.z" valueReference="180" description="Target platform origin z, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
+    <ScalarVariable name="input.body.z" valueReference="192" description="Target platform origin z, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
       <Real unit="m" min="-10000" max="10000" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="input.body.roll" valueReference="181" description="Target platform roll (Z-Y&apos;-X&apos;&apos; Euler angles); used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
+    <ScalarVariable name="input.body.roll" valueReference="193" description="Target platform roll (Z-Y&apos;-X&apos;&apos; Euler angles); used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
       <Real unit="rad" min="-12.566370614359172" max="12.566370614359172" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="input.body.pitch" valueReference="182" description="Target platform pitch (Z-Y&apos;-X&apos;&apos; Euler angles); used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
+    <ScalarVariable name="input.body.pitch" valueReference="194" description="Target platform pitch (Z-Y&apos;-X&apos;&apos; Euler angles); used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
       <Real unit="rad" min="-12.566370614359172" max="12.566370614359172" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="input.body.yaw" valueReference="183" description="Target platform yaw (Z-Y&apos;-X&apos;&apos; Euler angles); used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
+    <ScalarVariable name="input.body.yaw" valueReference="195" description="Target platform yaw (Z-Y&apos;-X&apos;&apos; Euler angles); used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
       <Real unit="rad" min="-12.566370614359172" max="12.566370614359172" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="input.foot[1].x" valueReference="184" description="Target contact point of the rear foot, x, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
+    <ScalarVariable name="input.foot[1].x" valueReference="196" description="Target contact point of the rear foot, x, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
       <Real unit="m" min="-10000" max="10000" start="-0.22"/>
     </ScalarVariable>
-    <ScalarVariable name="input.foot[1].y" valueReference="185" description="Target contact point of the rear foot, y, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
+    <ScalarVariable name="input.foot[1].y" valueReference="197" description="Target contact point of the rear foot, y, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
       <Real unit="m" min="-10000" max="10000" start="2.694222958124177e-17"/>
     </ScalarVariable>
-    <ScalarVariable name="input.foot[1].z" valueReference="186" description="Target contact point of the rear foot, z, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
+    <ScalarVariable name="input.foot[1].z" valueReference="198" description="Target contact point of the rear foot, z, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
       <Real unit="m" min="-10000" max="10000" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="input.foot[2].x" valueReference="187" description="Target contact point of the left foot, x, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
+    <ScalarVariable name="input.foot[2].x" valueReference="199" description="Target contact point of the left foot, x, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
       <Real unit="m" min="-10000" max="10000" start="0.11000000000000003"/>
     </ScalarVariable>
-    <ScalarVariable name="input.foot[2].y" valueReference="188" description="Target contact point of the left foot, y, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
+    <ScalarVariable name="input.foot[2].y" valueReference="200" description="Target contact point of the left foot, y, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
       <Real unit="m" min="-10000" max="10000" start="0.1905255888325765"/>
     </ScalarVariable>
-    <ScalarVariable name="input.foot[2].z" valueReference="189" description="Target contact point of the left foot, z, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
+    <ScalarVariable name="input.foot[2].z" valueReference="201" description="Target contact point of the left foot, z, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
       <Real unit="m" min="-10000" max="10000" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="input.foot[3].x" valueReference="190" description="Target contact point of the right foot, x, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
+    <ScalarVariable name="input.foot[3].x" valueReference="202" description="Target contact point of the right foot, x, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
       <Real unit="m" min="-10000" max="10000" start="0.11000000000000003"/>
     </ScalarVariable>
-    <ScalarVariable name="input.foot[3].y" valueReference="191" description="Target contact point of the right foot, y, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
+    <ScalarVariable name="input.foot[3].y" valueReference="203" description="Target contact point of the right foot, y, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
       <Real unit="m" min="-10000" max="10000" start="-0.1905255888325765"/>
     </ScalarVariable>
-    <ScalarVariable name="input.foot[3].z" valueReference="192" description="Target contact point of the right foot, z, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
+    <ScalarVariable name="input.foot[3].z" valueReference="204" description="Target contact point of the right foot, z, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
       <Real unit="m" min="-10000" max="10000" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="input.leg[1].q[1]" valueReference="193" description="Target angle of joint 1 of the rear leg; used only when input.source = 2 (joint_angles), through the target filter" causality="input" variability="continuous">
+    <ScalarVariable name="input.leg[1].q[1]" valueReference="205" description="Target angle of joint 1 of the rear leg; used only when input.source = 2 (joint_angles), through the target filter" causality="input" variability="continuous">
       <Real unit="rad" min="-12.566370614359172" max="12.566370614359172" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="input.leg[1].q[2]" valueReference="194" description="Target angle of joint 2 of the rear leg; used only when input.source = 2 (joint_angles), through the target filter" causality="input" variability="continuous">
+    <ScalarVariable name="input.leg[1].q[2]" valueReference="206" description="Target angle of joint 2 of the rear leg; used only when input.source = 2 (joint_angles), through the target filter" causality="input" variability="continuous">
       <Real unit="rad" min="-12.566370614359172" max="12.566370614359172" start="0.4392476234705716"/>
     </ScalarVariable>
-    <ScalarVariable name="input.leg[1].q[3]" valueReference="195" description="Target angle of joint 3 of the rear leg; used only when input.source = 2 (joint_angles), through the target filter" causality="input" variability="continuous">
+    <ScalarVariable name="input.leg[1].q[3]" valueReference="207" description="Target angle of joint 3 of the rear leg; used only when input.source = 2 (joint_angles), through the target filter" causality="input" variability="continuous">
       <Real unit="rad" min="-12.566370614359172" max="12.566370614359172" start="-2.641999992547639"/>
     </ScalarVariable>
-    <ScalarVariable name="input.leg[2].q[1]" valueReference="196" description="Target angle of joint 1 of the left leg; used only when input.source = 2 (joint_angles), through the target filter" causality="input" variability="continuous">
+    <ScalarVariable name="input.leg[2].q[1]" valueReference="208" description="Target angle of joint 1 of the left leg; used only when input.source = 2 (joint_angles), through the target filter" causality="input" variability="continuous">
       <Real unit="rad" min="-12.566370614359172" max="12.566370614359172" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="input.leg[2].q[2]" valueReference="197" description="Target angle of joint 2 of the left leg; used only when input.source = 2 (joint_angles), through the target filter" causality="input" variability="continuous">
+    <ScalarVariable name="input.leg[2].q[2]" valueReference="209" description="Target angle of joint 2 of the left leg; used only when input.source = 2 (joint_angles), through the target filter" causality="input" variability="continuous">
       <Real unit="rad" min="-12.566370614359172" max="12.566370614359172" start="0.4392476234705718"/>
     </ScalarVariable>
-    <ScalarVariable name="input.leg[2].q[3]" valueReference="198" description="Target angle of joint 3 of the left leg; used only when input.source = 2 (joint_angles), through the target filter" causality="input" variability="continuous">
+    <ScalarVariable name="input.leg[2].q[3]" valueReference="210" description="Target angle of joint 3 of the left leg; used only when input.source = 2 (joint_angles), through the target filter" causality="input" variability="continuous">
       <Real unit="rad" min="-12.566370614359172" max="12.566370614359172" start="-2.641999992547639"/>
     </ScalarVariable>
-    <ScalarVariable name="input.leg[3].q[1]" valueReference="199" description="Target angle of joint 1 of the right leg; used only when input.source = 2 (joint_angles), through the target filter" causality="input" variability="continuous">
+    <ScalarVariable name="input.leg[3].q[1]" valueReference="211" description="Target angle of joint 1 of the right leg; used only when input.source = 2 (joint_angles), through the target filter" causality="input" variability="continuous">
       <Real unit="rad" min="-12.566370614359172" max="12.566370614359172" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="input.leg[3].q[2]" valueReference="200" description="Target angle of joint 2 of the right leg; used only when input.source = 2 (joint_angles), through the target filter" causality="input" variability="continuous">
+    <ScalarVariable name="input.leg[3].q[2]" valueReference="212" description="Target angle of joint 2 of the right leg; used only when input.source = 2 (joint_angles), through the target filter" causality="input" variability="continuous">
       <Real unit="rad" min="-12.566370614359172" max="12.566370614359172" start="0.4392476234705718"/>
     </ScalarVariable>
-    <ScalarVariable name="input.leg[3].q[3]" valueReference="201" description="Target angle of joint 3 of the right leg; used only when input.source = 2 (joint_angles), through the target filter" causality="input" variability="continuous">
+    <ScalarVariable name="input.leg[3].q[3]" valueReference="213" description="Target angle of joint 3 of the right leg; used only when input.source = 2 (joint_angles), through the target filter" causality="input" variability="continuous">
       <Real unit="rad" min="-12.566370614359172" max="12.566370614359172" start="-2.641999992547639"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].joint[1].q" valueReference="202" description="Angle of the upper (joint 1, about the platform vertical) joint of the rear leg (continuous, not wrapped)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].joint[1].q" valueReference="214" description="Angle of the upper (joint 1, about the platform vertical) joint of the rear leg (continuous, not wrapped)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].joint[1].qd" valueReference="203" description="Angular velocity of the upper (joint 1, about the platform vertical) joint of the rear leg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].joint[1].qd" valueReference="215" description="Angular velocity of the upper (joint 1, about the platform vertical) joint of the rear leg" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].joint[1].qdd" valueReference="204" description="Angular acceleration of the upper (joint 1, about the platform vertical) joint of the rear leg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].joint[1].qdd" valueReference="216" description="Angular acceleration of the upper (joint 1, about the platform vertical) joint of the rear leg" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].joint[1].tau" valueReference="205" description="Load torque the actuator of the upper (joint 1, about the platform vertical) joint of the rear leg must provide (eq. 6)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].joint[1].tau" valueReference="217" description="Load torque the actuator of the upper (joint 1, about the platform vertical) joint of the rear leg must provide (eq. 6)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].joint[2].q" valueReference="206" description="Angle of the middle (joint 2) joint of the rear leg (continuous, not wrapped)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].joint[2].q" valueReference="218" description="Angle of the middle (joint 2) joint of the rear leg (continuous, not wrapped)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].joint[2].qd" valueReference="207" description="Angular velocity of the middle (joint 2) joint of the rear leg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].joint[2].qd" valueReference="219" description="Angular velocity of the middle (joint 2) joint of the rear leg" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].joint[2].qdd" valueReference="208" description="Angular acceleration of the middle (joint 2) joint of the rear leg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].joint[2].qdd" valueReference="220" description="Angular acceleration of the middle (joint 2) joint of the rear leg" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].joint[2].tau" valueReference="209" description="Load torque the actuator of the middle (joint 2) joint of the rear leg must provide (eq. 6)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].joint[2].tau" valueReference="221" description="Load torque the actuator of the middle (joint 2) joint of the rear leg must provide (eq. 6)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].joint[3].q" valueReference="210" description="Angle of the lower (joint 3) joint of the rear leg (continuous, not wrapped)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].joint[3].q" valueReference="222" description="Angle of the lower (joint 3) joint of the rear leg (continuous, not wrapped)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].joint[3].qd" valueReference="211" description="Angular velocity of the lower (joint 3) joint of the rear leg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].joint[3].qd" valueReference="223" description="Angular velocity of the lower (joint 3) joint of the rear leg" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].joint[3].qdd" valueReference="212" description="Angular acceleration of the lower (joint 3) joint of the rear leg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].joint[3].qdd" valueReference="224" description="Angular acceleration of the lower (joint 3) joint of the rear leg" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].joint[3].tau" valueReference="213" description="Load torque the actuator of the lower (joint 3) joint of the rear leg must provide (eq. 6)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].joint[3].tau" valueReference="225" description="Load torque the actuator of the lower (joint 3) joint of the rear leg must provide (eq. 6)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].joint[1].q" valueReference="214" description="Angle of the upper (joint 1, about the platform vertical) joint of the left leg (continuous, not wrapped)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].joint[1].q" valueReference="226" description="Angle of the upper (joint 1, about the platform vertical) joint of the left leg (continuous, not wrapped)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].joint[1].qd" valueReference="215" description="Angular velocity of the upper (joint 1, about the platform vertical) joint of the left leg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].joint[1].qd" valueReference="227" description="Angular velocity of the upper (joint 1, about the platform vertical) joint of the left leg" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].joint[1].qdd" valueReference="216" description="Angular acceleration of the upper (joint 1, about the platform vertical) joint of the left leg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].joint[1].qdd" valueReference="228" description="Angular acceleration of the upper (joint 1, about the platform vertical) joint of the left leg" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].joint[1].tau" valueReference="217" description="Load torque the actuator of the upper (joint 1, about the platform vertical) joint of the left leg must provide (eq. 6)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].joint[1].tau" valueReference="229" description="Load torque the actuator of the upper (joint 1, about the platform vertical) joint of the left leg must provide (eq. 6)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].joint[2].q" valueReference="218" description="Angle of the middle (joint 2) joint of the left leg (continuous, not wrapped)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].joint[2].q" valueReference="230" description="Angle of the middle (joint 2) joint of the left leg (continuous, not wrapped)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].joint[2].qd" valueReference="219" description="Angular velocity of the middle (joint 2) joint of the left leg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].joint[2].qd" valueReference="231" description="Angular velocity of the middle (joint 2) joint of the left leg" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].joint[2].qdd" valueReference="220" description="Angular acceleration of the middle (joint 2) joint of the left leg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].joint[2].qdd" valueReference="232" description="Angular acceleration of the middle (joint 2) joint of the left leg" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].joint[2].tau" valueReference="221" description="Load torque the actuator of the middle (joint 2) joint of the left leg must provide (eq. 6)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].joint[2].tau" valueReference="233" description="Load torque the actuator of the middle (joint 2) joint of the left leg must provide (eq. 6)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].joint[3].q" valueReference="222" description="Angle of the lower (joint 3) joint of the left leg (continuous, not wrapped)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].joint[3].q" valueReference="234" description="Angle of the lower (joint 3) joint of the left leg (continuous, not wrapped)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].joint[3].qd" valueReference="223" description="Angular velocity of the lower (joint 3) joint of the left leg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].joint[3].qd" valueReference="235" description="Angular velocity of the lower (joint 3) joint of the left leg" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].joint[3].qdd" valueReference="224" description="Angular acceleration of the lower (joint 3) joint of the left leg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].joint[3].qdd" valueReference="236" description="Angular acceleration of the lower (joint 3) joint of the left leg" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].joint[3].tau" valueReference="225" description="Load torque the actuator of the lower (joint 3) joint of the left leg must provide (eq. 6)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].joint[3].tau" valueReference="237" description="Load torque the actuator of the lower (joint 3) joint of the left leg must provide (eq. 6)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].joint[1].q" valueReference="226" description="Angle of the upper (joint 1, about the platform vertical) joint of the right leg (continuous, not wrapped)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].joint[1].q" valueReference="238" description="Angle of the upper (joint 1, about the platform vertical) joint of the right leg (continuous, not wrapped)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].joint[1].qd" valueReference="227" description="Angular velocity of the upper (joint 1, about the platform vertical) joint of the right leg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].joint[1].qd" valueReference="239" description="Angular velocity of the upper (joint 1, about the platform vertical) joint of the right leg" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].joint[1].qdd" valueReference="228" description="Angular acceleration of the upper (joint 1, about the platform vertical) joint of the right leg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].joint[1].qdd" valueReference="240" description="Angular acceleration of the upper (joint 1, about the platform vertical) joint of the right leg" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].joint[1].tau" valueReference="229" description="Load torque the actuator of the upper (joint 1, about the platform vertical) joint of the right leg must provide (eq. 6)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].joint[1].tau" valueReference="241" description="Load torque the actuator of the upper (joint 1, about the platform vertical) joint of the right leg must provide (eq. 6)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].joint[2].q" valueReference="230" description="Angle of the middle (joint 2) joint of the right leg (continuous, not wrapped)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].joint[2].q" valueReference="242" description="Angle of the middle (joint 2) joint of the right leg (continuous, not wrapped)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].joint[2].qd" valueReference="231" description="Angular velocity of the middle (joint 2) joint of the right leg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].joint[2].qd" valueReference="243" description="Angular velocity of the middle (joint 2) joint of the right leg" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].joint[2].qdd" valueReference="232" description="Angular acceleration of the middle (joint 2) joint of the right leg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].joint[2].qdd" valueReference="244" description="Angular acceleration of the middle (joint 2) joint of the right leg" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].joint[2].tau" valueReference="233" description="Load torque the actuator of the middle (joint 2) joint of the right leg must provide (eq. 6)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].joint[2].tau" valueReference="245" description="Load torque the actuator of the middle (joint 2) joint of the right leg must provide (eq. 6)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].joint[3].q" valueReference="234" description="Angle of the lower (joint 3) joint of the right leg (continuous, not wrapped)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].joint[3].q" valueReference="246" description="Angle of the lower (joint 3) joint of the right leg (continuous, not wrapped)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].joint[3].qd" valueReference="235" description="Angular velocity of the lower (joint 3) joint of the right leg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].joint[3].qd" valueReference="247" description="Angular velocity of the lower (joint 3) joint of the right leg" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].joint[3].qdd" valueReference="236" description="Angular acceleration of the lower (joint 3) joint of the right leg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].joint[3].qdd" valueReference="248" description="Angular acceleration of the lower (joint 3) joint of the right leg" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].joint[3].tau" valueReference="237" description="Load torque the actuator of the lower (joint 3) joint of the right leg must provide (eq. 6)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].joint[3].tau" valueReference="249" description="Load torque the actuator of the lower (joint 3) joint of the right leg must provide (eq. 6)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="body.x" valueReference="238" description="Platform origin x, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.x" valueReference="250" description="Platform origin x, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="body.y" valueReference="239" description="Platform origin y, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.y" valueReference="251" description="Platform origin y, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="body.z" valueReference="240" description="Platform origin z, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.z" valueReference="252" description="Platform origin z, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="body.roll" valueReference="241" description="Platform roll psi (Z-Y&apos;-X&apos;&apos; Euler angles)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.roll" valueReference="253" description="Platform roll psi (Z-Y&apos;-X&apos;&apos; Euler angles)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="body.pitch" valueReference="242" description="Platform pitch theta (Z-Y&apos;-X&apos;&apos; Euler angles)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.pitch" valueReference="254" description="Platform pitch theta (Z-Y&apos;-X&apos;&apos; Euler angles)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="body.yaw" valueReference="243" description="Platform yaw phi (Z-Y&apos;-X&apos;&apos; Euler angles)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.yaw" valueReference="255" description="Platform yaw phi (Z-Y&apos;-X&apos;&apos; Euler angles)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="body.vx" valueReference="244" description="Platform origin velocity x, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.vx" valueReference="256" description="Platform origin velocity x, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="body.vy" valueReference="245" description="Platform origin velocity y, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.vy" valueReference="257" description="Platform origin velocity y, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="body.vz" valueReference="246" description="Platform origin velocity z, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.vz" valueReference="258" description="Platform origin velocity z, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="body.wx" valueReference="247" description="Platform angular velocity x, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.wx" valueReference="259" description="Platform angular velocity x, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="body.wy" valueReference="248" description="Platform angular velocity y, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.wy" valueReference="260" description="Platform angular velocity y, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="body.wz" valueReference="249" description="Platform angular velocity z, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.wz" valueReference="261" description="Platform angular velocity z, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].foot.x" valueReference="250" description="Contact point (lowest wheel-rim point) of the rear leg, x, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].foot.x" valueReference="262" description="Contact point (lowest wheel-rim point) of the rear leg, x, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].foot.y" valueReference="251" description="Contact point (lowest wheel-rim point) of the rear leg, y, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].foot.y" valueReference="263" description="Contact point (lowest wheel-rim point) of the rear leg, y, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].foot.z" valueReference="252" description="Contact point (lowest wheel-rim point) of the rear leg, z, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].foot.z" valueReference="264" description="Contact point (lowest wheel-rim point) of the rear leg, z, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].contact.fx" valueReference="253" description="Ground force on the rear wheel, x, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].contact.fx" valueReference="265" description="Ground force on the rear wheel, x, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].contact.fy" valueReference="254" description="Ground force on the rear wheel, y, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].contact.fy" valueReference="266" description="Ground force on the rear wheel, y, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].contact.fz" valueReference="255" description="Ground force on the rear wheel, z, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].contact.fz" valueReference="267" description="Ground force on the rear wheel, z, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].foot.x" valueReference="256" description="Contact point (lowest wheel-rim point) of the left leg, x, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].foot.x" valueReference="268" description="Contact point (lowest wheel-rim point) of the left leg, x, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].foot.y" valueReference="257" description="Contact point (lowest wheel-rim point) of the left leg, y, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].foot.y" valueReference="269" description="Contact point (lowest wheel-rim point) of the left leg, y, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].foot.z" valueReference="258" description="Contact point (lowest wheel-rim point) of the left leg, z, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].foot.z" valueReference="270" description="Contact point (lowest wheel-rim point) of the left leg, z, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].contact.fx" valueReference="259" description="Ground force on the left wheel, x, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].contact.fx" valueReference="271" description="Ground force on the left wheel, x, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].contact.fy" valueReference="260" description="Ground force on the left wheel, y, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].contact.fy" valueReference="272" description="Ground force on the left wheel, y, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].contact.fz" valueReference="261" description="Ground force on the left wheel, z, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].contact.fz" valueReference="273" description="Ground force on the left wheel, z, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].foot.x" valueReference="262" description="Contact point (lowest wheel-rim point) of the right leg, x, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].foot.x" valueReference="274" description="Contact point (lowest wheel-rim point) of the right leg, x, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].foot.y" valueReference="263" description="Contact point (lowest wheel-rim point) of the right leg, y, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].foot.y" valueReference="275" description="Contact point (lowest wheel-rim point) of the right leg, y, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].foot.z" valueReference="264" description="Contact point (lowest wheel-rim point) of the right leg, z, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].foot.z" valueReference="276" description="Contact point (lowest wheel-rim point) of the right leg, z, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].contact.fx" valueReference="265" description="Ground force on the right wheel, x, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].contact.fx" valueReference="277" description="Ground force on the right wheel, x, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].contact.fy" valueReference="266" description="Ground force on the right wheel, y, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].contact.fy" valueReference="278" description="Ground force on the right wheel, y, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].contact.fz" valueReference="267" description="Ground force on the right wheel, z, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].contact.fz" valueReference="279" description="Ground force on the right wheel, z, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].contact.penetration" valueReference="268" description="Depth of the rear contact point below the ground (0 when above)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].contact.penetration" valueReference="280" description="Depth of the rear contact point below the ground (0 when above)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].contact.slip" valueReference="269" description="Horizontal speed of the rear contact point" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].contact.slip" valueReference="281" description="Horizontal speed of the rear contact point" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].contact.penetration" valueReference="270" description="Depth of the left contact point below the ground (0 when above)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].contact.penetration" valueReference="282" description="Depth of the left contact point below the ground (0 when above)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].contact.slip" valueReference="271" description="Horizontal speed of the left contact point" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].contact.slip" valueReference="283" description="Horizontal speed of the left contact point" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].contact.penetration" valueReference="272" description="Depth of the right contact point below the ground (0 when above)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].contact.penetration" valueReference="284" description="Depth of the right contact point below the ground (0 when above)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].contact.slip" valueReference="273" description="Horizontal speed of the right contact point" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].contact.slip" valueReference="285" description="Horizontal speed of the right contact point" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="s12" valueReference="274" description="Distance between the contact points of the rear and left feet" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="s12" valueReference="286" description="Distance between the contact points of the rear and left feet" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="s13" valueReference="275" description="Distance between the contact points of the rear and right feet" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="s13" valueReference="287" description="Distance between the contact points of the rear and right feet" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="com.x" valueReference="276" description="Centre of mass of the whole robot, x, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="com.x" valueReference="288" description="Centre of mass of the whole robot, x, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="com.y" valueReference="277" description="Centre of mass of the whole robot, y, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="com.y" valueReference="289" description="Centre of mass of the whole robot, y, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="com.z" valueReference="278" description="Centre of mass of the whole robot, z, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="com.z" valueReference="290" description="Centre of mass of the whole robot, z, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.kinetic" valueReference="279" description="Kinetic energy of the whole robot" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.kinetic" valueReference="291" description="Kinetic energy of the whole robot" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.potential" valueReference="280" description="Gravitational potential energy (zero at z = 0)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.potential" valueReference="292" description="Gravitational potential energy (zero at z = 0)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.contact" valueReference="281" description="Energy stored in the ground, the law&apos;s elastic potential summed over the feet (k z^2 / 2; Hunt-Crossley k delta^(n+1) / (n+1))" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.contact" valueReference="293" description="Energy stored in the ground, the law&apos;s elastic potential summed over the feet (k z^2 / 2; Hunt-Crossley k delta^(n+1) / (n+1))" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="power.actuators" valueReference="282" description="Sum of tau * qd over the nine joints" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="power.actuators" valueReference="294" description="Sum of tau * qd over the nine joints" causality="output" variability="continuous" initial="calculated">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="power.contact" valueReference="283" description="Sum of F . v over the contact points" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="power.contact" valueReference="295" description="Sum of F . v over the contact points" causality="output" variability="continuous" initial="calculated">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="work.actuators" valueReference="284" description="Time integral of power.actuators since the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="work.actuators" valueReference="296" description="Time integral of power.actuators since the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="work.contact" valueReference="285" description="Time integral of power.contact since the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="work.contact" valueReference="297" description="Time integral of power.contact since the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="gait.phase" valueReference="286" description="Fraction of the current walking cycle (0 after the last cycle)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="gait.phase" valueReference="298" description="Fraction of the current walking cycle (0 after the last cycle)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="gait.swing_leg" valueReference="8" description="Leg in swing in the plan (1 rear, 2 left, 3 right; 0 when all stand)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="gait.swing_leg" valueReference="299" description="Leg in swing in the plan (1 rear, 2 left, 3 right; 0 when all stand)" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].contact.active" valueReference="4" description="The rear wheel touches the ground" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="leg[1].contact.active" valueReference="300" description="The rear wheel touches the ground" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].contact.active" valueReference="5" description="The left wheel touches the ground" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="leg[2].contact.active" valueReference="301" description="The left wheel touches the ground" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].contact.active" valueReference="6" description="The right wheel touches the ground" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="leg[3].contact.active" valueReference="302" description="The right wheel touches the ground" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
   </ModelVariables>

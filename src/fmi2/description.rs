@@ -1,39 +1,15 @@
 //! modelDescription.xml, rendered from the variable table so that it cannot drift from what
 //! the binary does (the packager writes exactly this string into the FMU).
 
-use super::logger::CATEGORIES;
-use super::variables::{Base, Start, Table};
+use crate::fmu::logger::CATEGORIES;
+use crate::fmu::units::{DEG_PER_RAD, UNITS};
+use crate::fmu::variables::{Base, Start, Table};
 use model_description::{
     BaseUnit, Category, CoSimulation, DefaultExperiment, DisplayUnit, ModelDescription, ModelStructure, ScalarVariable,
     Unit, Unknown, VariableType,
 };
 
-pub const MODEL_IDENTIFIER: &str = "TriWheel";
-pub const MODEL_NAME: &str = "TriWheel";
-
-/// SI decomposition of every unit a variable may use: (name, kg, m, s, rad).
-const UNITS: &[(&str, i32, i32, i32, i32)] = &[
-    ("m", 0, 1, 0, 0),
-    ("rad", 0, 0, 0, 1),
-    ("rad/s", 0, 0, -1, 1),
-    ("rad/s2", 0, 0, -2, 1),
-    ("N", 1, 1, -2, 0),
-    ("N.m", 1, 2, -2, 0),
-    ("W", 1, 2, -3, 0),
-    ("J", 1, 2, -2, 0),
-    ("kg", 1, 0, 0, 0),
-    ("kg.m2", 1, 2, 0, 0),
-    ("s", 0, 0, 1, 0),
-    ("N/m", 1, 0, -2, 0),
-    ("N.s/m", 1, 0, -1, 0),
-    ("s/m", 0, -1, 1, 0),
-    ("m/s", 0, 1, -1, 0),
-    ("m/s2", 0, 1, -2, 0),
-    ("Hz", 0, 0, -1, 0),
-];
-
-/// deg per rad, the display unit hosts offer for angles.
-pub const DEG_PER_RAD: f64 = 57.29577951308232;
+pub use crate::fmu::{MODEL_IDENTIFIER, MODEL_NAME};
 
 fn units(table: &Table) -> Vec<Unit> {
     UNITS
@@ -50,21 +26,6 @@ fn units(table: &Table) -> Vec<Unit> {
             },
         })
         .collect()
-}
-
-/// Names of units a variable uses but `UNITS` does not define (must stay empty; a test
-/// checks it so that a new model unit cannot reach the XML undefined).
-pub fn undefined_units(table: &Table) -> Vec<String> {
-    let mut v: Vec<String> = table
-        .vars
-        .iter()
-        .filter_map(|v| v.unit)
-        .filter(|u| !UNITS.iter().any(|(n, ..)| n == u))
-        .map(String::from)
-        .collect();
-    v.sort();
-    v.dedup();
-    v
 }
 
 pub fn model_description(table: &Table) -> ModelDescription {
@@ -128,12 +89,7 @@ pub fn model_description(table: &Table) -> ModelDescription {
         fmi_version: "2.0".into(),
         model_name: MODEL_NAME.into(),
         guid: table.guid.clone(),
-        description: Some(
-            "Walking-mode dynamics of a three-point wheel-legged robot (Antonov & Vorotnikov 2017): prescribed joint motion from a built-in gait, \
-             body/foot pose targets or joint-angle targets, floating-base Newton-Euler dynamics with penalty ground contact; outputs joint load torques, \
-             platform motion, contact forces and energies."
-                .into(),
-        ),
+        description: Some(crate::fmu::DESCRIPTION.into()),
         author: None,
         version: Some(env!("CARGO_PKG_VERSION").into()),
         copyright: None,
@@ -156,8 +112,16 @@ pub fn model_description(table: &Table) -> ModelDescription {
             provides_directional_derivative: false,
         },
         unit_definitions: units(table),
-        log_categories: CATEGORIES.iter().map(|(n, d)| Category { name: (*n).into(), description: Some((*d).into()) }).collect(),
-        default_experiment: Some(DefaultExperiment { start_time: Some(0.0), stop_time: Some(4.6), tolerance: None, step_size: Some(1e-3) }),
+        log_categories: CATEGORIES
+            .iter()
+            .map(|(n, d)| Category { name: (*n).into(), description: Some((*d).into()) })
+            .collect(),
+        default_experiment: Some(DefaultExperiment {
+            start_time: Some(0.0),
+            stop_time: Some(4.6),
+            tolerance: None,
+            step_size: Some(1e-3),
+        }),
         model_variables,
         model_structure: ModelStructure { outputs, derivatives: Vec::new(), initial_unknowns },
     }
@@ -174,6 +138,7 @@ pub fn model_description_xml() -> Result<String, String> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::fmu::units::undefined_units;
 
     #[test]
     fn description_is_valid_and_round_trips() {

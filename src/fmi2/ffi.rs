@@ -32,11 +32,13 @@ pub use co_simulation::*;
 pub use state::*;
 
 use super::abi::*;
-use super::instance::Instance;
-use super::logger::{Logger, Sink, Status};
-use super::snapshot::Snapshot;
-use super::state_machine::Call;
-use std::ffi::{CStr, CString, c_char};
+use super::resource_uri::parse_resource_location;
+use crate::c_abi::{self, null_arg, slice, slice_mut, string};
+use crate::fmu::Standard;
+use crate::fmu::instance::Instance;
+use crate::fmu::logger::{Logger, Sink, Status};
+use crate::fmu::state_machine::Call;
+use std::ffi::{CString, c_char};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
 fn status(s: Status) -> fmi2Status {
@@ -49,98 +51,10 @@ fn status(s: Status) -> fmi2Status {
     }
 }
 
-/// Addresses of the instances alive in this library: a call on a freed or foreign
-/// `fmi2Component` is refused with fmi2Error instead of dereferenced, and a second
-/// fmi2FreeInstance of the same pointer does nothing. A `Vec` (not a set) because it is empty
-/// when no instance is alive, and then holds no allocation, so unloading the library leaks
-/// nothing.
-static LIVE: std::sync::Mutex<Vec<usize>> = std::sync::Mutex::new(Vec::new());
-
-fn live() -> std::sync::MutexGuard<'static, Vec<usize>> {
-    // A panic never happens while the lock is held (push, position, swap_remove), but a
-    // poisoned lock must not make every later call fail.
-    LIVE.lock().unwrap_or_else(|e| e.into_inner())
-}
-
-fn is_live(c: fmi2Component) -> bool {
-    live().contains(&(c as usize))
-}
-
-fn register_instance(c: fmi2Component) {
-    live().push(c as usize);
-}
-
-/// Removes `c` from the live instances; false if it was not there.
-fn unregister_instance(c: fmi2Component) -> bool {
-    let mut l = live();
-    match l.iter().position(|&a| a == c as usize) {
-        Some(i) => {
-            l.swap_remove(i);
-            if l.is_empty() {
-                l.shrink_to_fit();
-            }
-            true
-        }
-        None => false,
-    }
-}
-
-/// The instance behind `c`, or None for NULL and for any pointer that is not a live instance
-/// of this library.
-unsafe fn instance<'a>(c: fmi2Component) -> Option<&'a mut Instance> {
-    // SAFETY: `c` is in LIVE, so it came from Box::into_raw in fmi2Instantiate and has not
-    // been freed; the standard forbids concurrent calls on one instance, so the reference is
-    // unique for the duration of the call.
-    if c.is_null() || !is_live(c) { None } else { Some(unsafe { &mut *(c as *mut Instance) }) }
-}
-
-/// Runs `f` on the instance with panics caught; a panic poisons the instance (fmi2Fatal).
+/// Runs `f` on the FMI 2.0 instance behind `c` ([`c_abi::with_instance`]).
 unsafe fn with_instance(c: fmi2Component, fname: &str, f: impl FnOnce(&mut Instance) -> Status) -> fmi2Status {
-    // SAFETY: `instance` itself checks `c` (NULL, live); the caller is an export under the FMI contract.
-    let Some(inst) = (unsafe { instance(c) }) else { return fmi2Error };
-    match catch_unwind(AssertUnwindSafe(|| f(inst))) {
-        Ok(s) => status(s),
-        Err(_) => {
-            // SAFETY: as above; the reference from before the panic is no longer used.
-            if let Some(inst) = unsafe { instance(c) } {
-                let _ = catch_unwind(AssertUnwindSafe(|| inst.poison(fname)));
-            }
-            fmi2Fatal
-        }
-    }
-}
-
-/// A slice from a C array; `n = 0` needs no pointer, NULL with `n > 0` is None.
-unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
-    if n == 0 {
-        Some(&[])
-    } else if p.is_null() || n > isize::MAX as usize / std::mem::size_of::<T>().max(1) {
-        None
-    } else {
-        // SAFETY: p is not NULL and n elements fit in isize; that p holds n initialised elements
-        // for the call's duration is the FMI contract (arrays of nvr elements).
-        Some(unsafe { std::slice::from_raw_parts(p, n) })
-    }
-}
-
-unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
-    if n == 0 {
-        Some(&mut [])
-    } else if p.is_null() || n > isize::MAX as usize / std::mem::size_of::<T>().max(1) {
-        None
-    } else {
-        // SAFETY: as for `slice`, and the host does not touch the array during the call.
-        Some(unsafe { std::slice::from_raw_parts_mut(p, n) })
-    }
-}
-
-unsafe fn string<'a>(p: fmi2String) -> Option<&'a str> {
-    // SAFETY: not NULL; FMI strings are NUL-terminated and live for the call.
-    if p.is_null() { None } else { unsafe { CStr::from_ptr(p) }.to_str().ok() }
-}
-
-fn null_arg(inst: &Instance, fname: &str, what: &str) -> Status {
-    inst.refuse_pub(format!("{fname}: {what} is NULL"))
+    // SAFETY: `c_abi::with_instance` checks `c` (NULL, live, an FMI 2.0 instance).
+    status(unsafe { c_abi::with_instance(c, Standard::Fmi2, fname, f) })
 }
 
 // ---- common functions ----
@@ -214,12 +128,16 @@ pub unsafe extern "C" fn fmi2Instantiate(
         let guid = unsafe { string(fmuGUID) };
         // SAFETY: as for the instance name.
         let location = unsafe { string(fmuResourceLocation) };
-        match Instance::instantiate(name, fmuType == fmi2CoSimulation, guid, location, logger) {
-            Some(inst) => {
-                let c = Box::into_raw(Box::new(inst)) as fmi2Component;
-                register_instance(c);
-                c
-            }
+        if fmuType != fmi2CoSimulation {
+            logger.log_always(
+                Status::Error,
+                "fmi2Instantiate: fmuType is not fmi2CoSimulation; this FMU implements Co-Simulation only",
+            );
+            return std::ptr::null_mut();
+        }
+        let resources = location.map(parse_resource_location).transpose();
+        match Instance::instantiate(Standard::Fmi2, name, guid, resources, logger) {
+            Some(inst) => c_abi::register(inst),
             None => std::ptr::null_mut(),
         }
     }));
@@ -228,22 +146,9 @@ pub unsafe extern "C" fn fmi2Instantiate(
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
-    // A freed, foreign or NULL pointer: nothing to free (and no logger to tell).
-    if c.is_null() || !unregister_instance(c) {
-        return;
-    }
-    let _ = catch_unwind(AssertUnwindSafe(|| {
-        // SAFETY: `c` was live (just removed from LIVE), so it is the Box from
-        // fmi2Instantiate, freed exactly once here.
-        let mut inst = unsafe { Box::from_raw(c as *mut Instance) };
-        let _ = catch_unwind(AssertUnwindSafe(|| inst.free_instance()));
-        for addr in inst.take_states() {
-            // SAFETY: the instance's registered states are Boxes from fmi2GetFMUstate or
-            // fmi2DeSerializeFMUstate, taken out of its registry here and so freed once.
-            drop(unsafe { Box::from_raw(addr as *mut Snapshot) });
-        }
-        drop(inst);
-    }));
+    // SAFETY: `c_abi::free_instance` checks `c` (NULL, live, an FMI 2.0 instance) before it
+    // frees anything.
+    unsafe { c_abi::free_instance(c, Standard::Fmi2) }
 }
 
 #[unsafe(no_mangle)]

@@ -148,10 +148,13 @@ impl Plan {
 /// The plan and where the schedule stands.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Gait {
-    plan: Plan,
+    /// Shared, not copied, by clones of the gait: a plan is never changed once made (a replan
+    /// makes a new one), and the FMI 3.0 FMU copies the simulation before every step to roll a
+    /// discarded one back, which copied the plans' grids each time (a third of a step).
+    plan: std::sync::Arc<Plan>,
     /// The plan before the last replan: the integrator may have stepped to a replan time
     /// ahead of the host, whose outputs still sample the time before it.
-    prev: Option<Plan>,
+    prev: Option<std::sync::Arc<Plan>>,
     /// Index of the next replan in the schedule.
     next: u64,
     /// Footholds of the initial stance (contact points).
@@ -225,7 +228,7 @@ impl Gait {
             body_tilt: Vector3::zeros(),
             body_alpha: Vector3::zeros(),
         };
-        gait.plan = gait.shift_plan(scene, 0, 0.0, rest, feet.map(PointMotion::rest), &measured)?;
+        gait.plan = gait.shift_plan(scene, 0, 0.0, rest, feet.map(PointMotion::rest), &measured)?.into();
         gait.prev = None;
         gait.next = 1;
         Ok(gait)
@@ -245,7 +248,7 @@ impl Gait {
             feet: feet.map(|f| Path::hold(0.0, t_end, f)),
             offsets: [Hermite::new(0.0, 1.0, &PointMotion::default(), &PointMotion::default()); 3],
         };
-        Ok(Gait { plan: idle, prev: None, next: 0, home: feet, schedule: scene.params })
+        Ok(Gait { plan: idle.into(), prev: None, next: 0, home: feet, schedule: scene.params })
     }
 
     /// The robot's pose at t = 0 (at rest in the initial stance), which [`Gait::new`]'s plan
@@ -280,7 +283,7 @@ impl Gait {
             Replan::Liftoff(n) => self.liftoff_plan(scene, n, t, body, feet, measured)?,
             Replan::Landing(n, _) => self.recapture_plan(scene, n, t, measured),
         };
-        self.prev = Some(std::mem::replace(&mut self.plan, new));
+        self.prev = Some(std::mem::replace(&mut self.plan, std::sync::Arc::new(new)));
         self.next += 1;
         Ok(())
     }
@@ -342,7 +345,7 @@ impl Gait {
         if at != v.len() {
             return None;
         }
-        (self.next, self.plan, self.prev) = (next as u64, plan, prev);
+        (self.next, self.plan, self.prev) = (next as u64, plan.into(), prev.map(std::sync::Arc::new));
         Some(())
     }
 }

@@ -152,7 +152,7 @@ impl Gait {
                 )
             })
             .collect();
-        let mut plan = self.plan.clone();
+        let mut plan = Plan::clone(&self.plan);
         plan.body = plan.body.then(t, Path::through(&knots));
         plan.t0 = t;
         plan
@@ -170,7 +170,7 @@ impl Gait {
     ) -> Result<Plan> {
         let p = &scene.params;
         let w = swing_window(p, n);
-        let mut plan = self.plan.clone();
+        let mut plan = Plan::clone(&self.plan);
         for i in 0..3 {
             if i != w.leg - 1 {
                 let d = measured.feet[i] - plan.feet[i].eval(t).pos;

@@ -12,7 +12,7 @@ use crate::params::Params;
 /// bit of any run built through it.
 #[derive(Debug, Clone, Default)]
 pub struct PlanCache {
-    last: Option<(Params, f64, Option<crate::gait::Gait>)>,
+    last: Option<(Params, Option<crate::gait::Gait>)>,
 }
 
 impl PlanCache {
@@ -20,12 +20,11 @@ impl PlanCache {
     /// plan kept is the same plan ([`Params::same_gait_plan`]): for the very same parameters
     /// that plan is taken as is (it keeps a copy of them), for parameters that differ only in
     /// what the plan does not read (the solver, the clamp) it is made again but not checked
-    /// again. A plan checked here is kept.
+    /// again. A plan checked here is kept. The start time is not part of the key: a plan counts
+    /// time from the run's start ([`Simulation::origin`]), so it is the same plan at any `t0`.
     pub fn simulation(&mut self, params: &Params, t0: f64) -> Result<Simulation> {
         let (same_plan, gait) = match &self.last {
-            Some((p, t, gait)) if *t == t0 && p.same_gait_plan(params) => {
-                (true, gait.as_ref().filter(|_| p == params).cloned())
-            }
+            Some((p, gait)) if p.same_gait_plan(params) => (true, gait.as_ref().filter(|_| p == params).cloned()),
             _ => (false, None),
         };
         let sim = match gait {
@@ -33,7 +32,7 @@ impl PlanCache {
             None => Simulation::with_plan_check(params, t0, !same_plan)?,
         };
         if !same_plan {
-            self.last = Some((*params, t0, sim.input.gait().cloned()));
+            self.last = Some((*params, sim.input.gait().cloned()));
         }
         Ok(sim)
     }

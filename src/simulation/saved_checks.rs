@@ -100,7 +100,10 @@ impl Simulation {
     /// a real run that started at `start_time` can be in. The gait plan is checked as it is
     /// read; the parameters must have passed [`Params::validate`](crate::Params::validate).
     pub fn check_saved(&self, start_time: f64) -> Result<(), Implausible> {
-        let t = self.time();
+        // The saved times count from the start ([`Simulation::origin`]), which is `start_time`
+        // for a simulation rebuilt for the saved run.
+        let t = self.state.time;
+        let start_time = start_time - self.origin;
         check_state("the platform state", &self.state)?;
         let sp = &self.params().solver;
         let h = self.integrator.next_step();

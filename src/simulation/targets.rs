@@ -68,8 +68,9 @@ impl Simulation {
         if !(first..first + n).contains(&k) {
             return Ok(());
         }
-        let t = self.time();
-        self.input.set_target(k - first, value, t)
+        // The filter counts time from the start, as everything inside does.
+        let t = self.state.time;
+        self.input.set_target(k - first, value, t).map_err(|e| e.shifted(self.origin))
     }
 }
 

@@ -7,7 +7,7 @@ use crate::host::*;
 use fmi_sys::fmi2::*;
 use std::ffi::CString;
 use std::ptr::{null, null_mut};
-use triwheel::fmi2::variables::Base;
+use triwheel::fmu::variables::Base;
 
 #[test]
 fn null_pointers_and_empty_calls() {

@@ -7,60 +7,10 @@ use crate::host::*;
 use fmi_sys::fmi2::*;
 use std::ffi::{CStr, CString};
 use std::ptr::null;
-use triwheel::fmi2::variables::{Base, Table};
+use triwheel::fmu::variables::{Base, Table};
 
-#[test]
-fn exports_exactly_the_fmi2_functions() {
-    let out = std::process::Command::new("nm")
-        .args(["-D", "--defined-only"])
-        .arg(built_library())
-        .output()
-        .expect("nm (binutils) is needed");
-    assert!(out.status.success());
-    let mut names: Vec<String> = String::from_utf8_lossy(&out.stdout)
-        .lines()
-        .filter_map(|l| l.split_whitespace().nth(2).map(String::from))
-        .collect();
-    names.sort();
-    let mut want = vec![
-        "fmi2GetTypesPlatform",
-        "fmi2GetVersion",
-        "fmi2SetDebugLogging",
-        "fmi2Instantiate",
-        "fmi2FreeInstance",
-        "fmi2SetupExperiment",
-        "fmi2EnterInitializationMode",
-        "fmi2ExitInitializationMode",
-        "fmi2Terminate",
-        "fmi2Reset",
-        "fmi2GetReal",
-        "fmi2GetInteger",
-        "fmi2GetBoolean",
-        "fmi2GetString",
-        "fmi2SetReal",
-        "fmi2SetInteger",
-        "fmi2SetBoolean",
-        "fmi2SetString",
-        "fmi2GetFMUstate",
-        "fmi2SetFMUstate",
-        "fmi2FreeFMUstate",
-        "fmi2SerializedFMUstateSize",
-        "fmi2SerializeFMUstate",
-        "fmi2DeSerializeFMUstate",
-        "fmi2GetDirectionalDerivative",
-        "fmi2SetRealInputDerivatives",
-        "fmi2GetRealOutputDerivatives",
-        "fmi2DoStep",
-        "fmi2CancelStep",
-        "fmi2GetStatus",
-        "fmi2GetRealStatus",
-        "fmi2GetIntegerStatus",
-        "fmi2GetBooleanStatus",
-        "fmi2GetStringStatus",
-    ];
-    want.sort();
-    assert_eq!(names, want);
-}
+// Which symbols the library exports (exactly FMI 2.0 Co-Simulation and all of FMI 3.0) is
+// `tests/exported_symbols.rs`, from the standards' headers.
 
 #[test]
 fn platform_and_version() {

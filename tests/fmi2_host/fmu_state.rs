@@ -8,7 +8,7 @@ use crate::host::*;
 use fmi_sys::fmi2::*;
 use std::ptr::null_mut;
 use triwheel::Params;
-use triwheel::fmi2::variables::Table;
+use triwheel::fmu::variables::Table;
 
 #[test]
 fn fmu_state_round_trips_are_bit_identical() {
@@ -138,7 +138,7 @@ impl Layout {
     }
     /// The 9-byte (tag, value) entry of parameter `k` of the table's fields.
     fn param(&self, k: usize) -> usize {
-        self.terminated() + 1 + 8 * triwheel::fmi2::variables::N_INPUTS + 9 * k
+        self.terminated() + 1 + 8 * triwheel::fmu::variables::N_INPUTS + 9 * k
     }
     /// The simulation's 16 doubles (time first), after its presence flag.
     fn sim_state(&self) -> usize {

@@ -9,7 +9,7 @@ use std::ffi::CString;
 use std::path::{Path, PathBuf};
 use std::ptr::null_mut;
 use std::sync::Mutex;
-use triwheel::fmi2::variables::{Base, Table};
+use triwheel::fmu::variables::{Base, Table};
 use triwheel::{Params, Simulation};
 
 pub(crate) const OK: fmi2Status = fmi2Status_fmi2OK;

@@ -7,7 +7,7 @@ use crate::fmu_state::{Layout, reseal};
 use crate::host::*;
 use fmi_sys::fmi2::*;
 use std::ptr::{null, null_mut};
-use triwheel::fmi2::variables::{Base, Table};
+use triwheel::fmu::variables::{Base, Table};
 
 /// The instance as the host's model sees it: the state of the standard's table and what the
 /// host has done that decides the next results.

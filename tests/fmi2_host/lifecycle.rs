@@ -8,7 +8,7 @@ use crate::host::*;
 use fmi_sys::fmi2::*;
 use std::ptr::{null, null_mut};
 use triwheel::Params;
-use triwheel::fmi2::variables::Base;
+use triwheel::fmu::variables::Base;
 
 #[test]
 fn lifecycle_matches_the_library_bit_for_bit() {

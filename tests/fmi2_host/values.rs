@@ -5,7 +5,7 @@
 
 use crate::host::*;
 use fmi_sys::fmi2::*;
-use triwheel::fmi2::variables::Base;
+use triwheel::fmu::variables::Base;
 use triwheel::{Params, Simulation};
 
 #[test]

@@ -5,9 +5,9 @@
 //! contract.
 
 use super::super::abi::*;
-use super::super::logger::Status;
-use super::super::state_machine::Call;
 use super::{null_arg, with_instance};
+use crate::fmu::logger::Status;
+use crate::fmu::state_machine::Call;
 
 // ---- capabilities this FMU does not have ----
 

@@ -1,4 +1,5 @@
 //! `triwheel-xhost LIBRARY RESOURCES_DIR GUID REAL_VRS INT_VRS BOOL_VRS OUT_FILE`
+//! (`--fmi3` first: the same scenario through the FMI 3.0 functions, `src/fmi3.rs`)
 //!
 //! The core scenario of the C-ABI host tests (tests/fmi2_host/), as one program that is
 //! cross-built for each platform TriWheel.fmu carries and run where that binary runs (natively,
@@ -17,6 +18,8 @@
 // A host calls the library's C functions and reads its pointers by nature: unsafe code
 // is allowed here by name, each call under the FMI contract the test itself sets up.
 #![allow(unsafe_code, clippy::undocumented_unsafe_blocks)]
+
+mod fmi3;
 
 use fmi_sys::fmi2::*;
 use std::ffi::CString;
@@ -190,7 +193,7 @@ fn scenario(args: &[String]) -> Result<Vec<String>, String> {
         lines.push(format!("types_platform {types}"));
         lines.push(format!("version {version}"));
     }
-    lines.push(format!("guid_computed {}", triwheel::fmi2::variables::Table::new().guid));
+    lines.push(format!("guid_computed {}", triwheel::fmu::variables::Table::new().guid));
 
     // A wrong GUID is refused, with a message through the logger.
     let wrong = CString::new(format!("{}x", host.guid.to_string_lossy())).map_err(|e| e.to_string())?;
@@ -303,7 +306,11 @@ fn scenario(args: &[String]) -> Result<Vec<String>, String> {
 
 fn main() -> std::process::ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
-    match scenario(&args) {
+    let result = match args.first().map(String::as_str) {
+        Some("--fmi3") => fmi3::scenario(&args[1..]),
+        _ => scenario(&args),
+    };
+    match result {
         Ok(lines) => {
             for l in lines {
                 println!("{l}");

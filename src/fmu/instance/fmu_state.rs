@@ -1,18 +1,18 @@
 //! fmi2GetFMUstate / fmi2SetFMUstate on [`Snapshot`]s, the registry of the states this
-//! instance handed out, and the entry points of the serialized form ([`state_format`](crate::fmi2::state_format)
+//! instance handed out, and the entry points of the serialized form ([`state_format`](crate::fmu::state_format)
 //! has the layout). Separate from `instance.rs` so that the instance file keeps the life cycle
 //! alone; a child module, so it works on the instance's private fields.
 
 use super::Instance;
 use crate::Simulation;
-use crate::fmi2::logger::Status;
-use crate::fmi2::snapshot::Snapshot;
-use crate::fmi2::state_format;
-use crate::fmi2::state_machine::{Call, Mode};
+use crate::fmu::logger::Status;
+use crate::fmu::snapshot::Snapshot;
+use crate::fmu::state_format;
+use crate::fmu::state_machine::{Call, Mode};
 
 impl Instance {
     pub fn snapshot(&self) -> Result<Snapshot, Status> {
-        self.check(Call::GetFmuState, "fmi2GetFMUstate")?;
+        self.check(Call::GetFmuState, &self.fname("fmi2GetFMUstate"))?;
         Ok(Snapshot {
             mode: self.mode,
             params: self.params,
@@ -30,7 +30,7 @@ impl Instance {
     }
 
     pub fn restore(&mut self, s: &Snapshot) -> Status {
-        if let Err(st) = self.check(Call::UseFmuState, "fmi2SetFMUstate") {
+        if let Err(st) = self.check(Call::UseFmuState, &self.fname("fmi2SetFMUstate")) {
             return st;
         }
         self.mode = s.mode;
@@ -42,8 +42,15 @@ impl Instance {
         self.last_successful_time = s.last_successful_time;
         self.terminated = s.terminated;
         self.outputs_valid = false;
-        self.logger
-            .log(Status::Ok, &format!("fmi2SetFMUstate: state {} at t = {}", s.mode.name(), self.current_time()));
+        self.logger.log(
+            Status::Ok,
+            &format!(
+                "{}: state {} at t = {}",
+                self.fname("fmi2SetFMUstate"),
+                self.standard.mode_name(s.mode),
+                self.current_time()
+            ),
+        );
         Status::Ok
     }
 

@@ -3,9 +3,9 @@
 //! (`state_format.rs`) and the checks of a decoded state (`state_checks.rs`) use it without
 //! importing the instance they are used by.
 
-use super::state_machine::Mode;
-use super::variables::N_INPUTS;
 use crate::Simulation;
+use crate::fmu::state_machine::Mode;
+use crate::fmu::variables::N_INPUTS;
 use crate::params::Params;
 
 /// Everything the next step depends on: restoring it and stepping gives bit-identical

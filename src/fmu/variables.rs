@@ -5,6 +5,7 @@
 //! `modelDescription.xml` and the GUID. Keeping them in one place is what makes a stale
 //! XML/binary pair detectable (the GUID is a hash of this table) instead of silently wrong.
 
+use crate::fmu::value_references;
 use crate::outputs::OutputKind;
 use crate::params::{self, Field, FieldKind, Params, Value};
 use crate::simulation::{Simulation, TARGET_CHANNELS};
@@ -14,7 +15,7 @@ use model_description::{Causality, Initial, Variability};
 /// variable table (and the GUID) does not depend on a parameter value.
 pub const N_INPUTS: usize = TARGET_CHANNELS;
 
-/// FMI base type; value references are unique per base type.
+/// FMI 2.0 base type (FMI 3.0 maps each to its own typed element).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Base {
     Real,
@@ -49,6 +50,18 @@ pub enum Role {
     Output(usize),
 }
 
+/// A variable's type as FMI 3.0 distinguishes it (FMI 2.0 writes both integer kinds as
+/// Integer).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Typed {
+    Float64,
+    Int32,
+    /// A parameter with named values (`input.source`, `solver.method`, ...), 0-based.
+    Enumeration,
+    Boolean,
+    String,
+}
+
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Start {
     Real(f64),
@@ -72,6 +85,8 @@ pub struct Variable {
     /// Integer bounds (`min`/`max` of an Integer).
     pub min: Option<i32>,
     pub max: Option<i32>,
+    /// The names of an enumeration's values, 0-based (`None` for every other variable).
+    pub items: Option<&'static [&'static str]>,
     /// The fixed range of a Real (its `min`/`max`), refused outside at set time.
     pub range: Option<params::Range>,
     pub description: String,
@@ -85,6 +100,16 @@ impl Variable {
     pub fn tunable(&self) -> bool {
         self.variability == Variability::Tunable
     }
+
+    pub fn typed(&self) -> Typed {
+        match (self.base, self.items) {
+            (Base::Real, _) => Typed::Float64,
+            (Base::Integer, Some(_)) => Typed::Enumeration,
+            (Base::Integer, None) => Typed::Int32,
+            (Base::Boolean, _) => Typed::Boolean,
+            (Base::String, _) => Typed::String,
+        }
+    }
 }
 
 pub struct Table {
@@ -93,17 +118,11 @@ pub struct Table {
     pub fields: Vec<Field>,
     /// Start values of the inputs (what the model itself would use with default parameters).
     pub input_start: [f64; N_INPUTS],
-    by_vr: [Vec<usize>; 4],
+    by_vr: Vec<Option<usize>>,
+    /// Variables the committed list of value references does not have yet (a test fails on
+    /// any; see [`value_references`]).
+    pub unlisted: Vec<(u32, String)>,
     pub guid: String,
-}
-
-fn base_index(b: Base) -> usize {
-    match b {
-        Base::Real => 0,
-        Base::Integer => 1,
-        Base::Boolean => 2,
-        Base::String => 3,
-    }
 }
 
 const LEG: [&str; 3] = ["rear", "left", "right"];
@@ -179,13 +198,7 @@ impl Table {
         let defaults = Params::default();
         let input_start = default_input_start();
         let mut vars = Vec::with_capacity(300);
-        let mut next_vr = [0u32; 4];
-        let mut push = |vars: &mut Vec<Variable>, mut v: Variable| {
-            let b = base_index(v.base);
-            v.vr = next_vr[b];
-            next_vr[b] += 1;
-            vars.push(v);
-        };
+        let push = |vars: &mut Vec<Variable>, v: Variable| vars.push(v);
         push(
             &mut vars,
             Variable {
@@ -199,6 +212,7 @@ impl Table {
                 unit: Some("s"),
                 min: None,
                 max: None,
+                items: None,
                 range: None,
                 description: "Simulation time".into(),
                 role: Role::Time,
@@ -206,6 +220,10 @@ impl Table {
             },
         );
         for (k, f) in fields.iter().enumerate() {
+            let items = match f.kind {
+                FieldKind::Choice(c) => Some(c),
+                _ => None,
+            };
             let (base, start, min, max) = match (f.kind, f.get(&defaults)) {
                 (FieldKind::Real, Value::Real(x)) => (Base::Real, Start::Real(x), None, None),
                 (FieldKind::Int { min, max }, Value::Int(x)) => (
@@ -244,6 +262,7 @@ impl Table {
                     unit: unit(f.unit),
                     min,
                     max,
+                    items,
                     range: f.range,
                     description: f.description.clone(),
                     role: Role::Param(k),
@@ -267,6 +286,7 @@ impl Table {
                     unit: unit(u),
                     min: None,
                     max: None,
+                    items: None,
                     range: Some(input_range(u)),
                     description,
                     role: Role::Input(k),
@@ -299,6 +319,7 @@ impl Table {
                     unit: unit(o.unit),
                     min: None,
                     max: None,
+                    items: None,
                     range: None,
                     description: o.description,
                     role: Role::Output(k),
@@ -306,17 +327,23 @@ impl Table {
                 },
             );
         }
-        let mut by_vr: [Vec<usize>; 4] = Default::default();
-        for (i, v) in vars.iter().enumerate() {
-            by_vr[base_index(v.base)].push(i);
+        let value_references::Assignment { numbers, by_vr, unlisted } =
+            value_references::assign(vars.iter().map(|v| v.name.as_str()));
+        for (v, vr) in vars.iter_mut().zip(numbers) {
+            v.vr = vr;
         }
         let guid = guid_of(&vars);
-        Table { vars, fields, input_start, by_vr, guid }
+        Table { vars, fields, input_start, by_vr, unlisted, guid }
     }
 
     /// The variable of base type `base` with value reference `vr`.
     pub fn lookup(&self, base: Base, vr: u32) -> Option<&Variable> {
-        self.by_vr[base_index(base)].get(vr as usize).map(|&i| &self.vars[i])
+        self.variable(vr).filter(|v| v.base == base)
+    }
+
+    /// The variable with value reference `vr`, of any type.
+    pub fn variable(&self, vr: u32) -> Option<&Variable> {
+        self.by_vr.get(vr as usize).copied().flatten().map(|i| &self.vars[i])
     }
 
     pub fn outputs(&self) -> impl Iterator<Item = &Variable> {
@@ -408,18 +435,22 @@ mod tests {
         assert_eq!(t.vars.iter().find(|v| v.role == Role::Input(s.pose.len())).unwrap().name, "input.leg[1].q[1]");
     }
 
+    /// Unique across types (FMI 3.0), dense apart from retired numbers, and looked up by
+    /// type as FMI 2.0's typed getters do: a Real's number is no Integer.
     #[test]
-    fn value_references_are_dense_and_unique_per_type() {
+    fn value_references_are_unique_across_types_and_every_variable_is_listed() {
         let t = Table::new();
-        for b in [Base::Real, Base::Integer, Base::Boolean] {
-            let mut n = 0;
-            while let Some(v) = t.lookup(b, n) {
-                assert_eq!(v.vr, n);
-                assert_eq!(v.base, b);
-                n += 1;
-            }
-            assert!(n > 0);
+        assert!(t.unlisted.is_empty(), "not in value_references.txt: {:?}", t.unlisted);
+        let mut seen = std::collections::HashSet::new();
+        for v in &t.vars {
+            assert!(seen.insert(v.vr), "{} shares value reference {}", v.name, v.vr);
+            assert_eq!(t.variable(v.vr).map(|w| &w.name), Some(&v.name));
+            assert_eq!(t.lookup(v.base, v.vr).map(|w| &w.name), Some(&v.name));
+            let other = if v.base == Base::Real { Base::Integer } else { Base::Real };
+            assert!(t.lookup(other, v.vr).is_none(), "{}", v.name);
         }
+        let retired = value_references::parse(value_references::LIST).unwrap().iter().filter(|e| e.retired).count();
+        assert_eq!(seen.len() + retired, *seen.iter().max().unwrap() as usize + 1);
         assert!(t.lookup(Base::String, 0).is_none());
     }
 

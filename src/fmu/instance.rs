@@ -11,9 +11,10 @@
 //! and the FMU-state calls (`instance/fmu_state.rs`). The serialized state's layout is
 //! `state_format.rs`, the resource URI `resource_uri.rs`.
 
-use super::logger::{Logger, Status};
-use super::state_machine::{Call, Mode, allowed};
-use super::variables::{N_INPUTS, Start, Table, Variable};
+use crate::fmu::Standard;
+use crate::fmu::logger::{Logger, Status};
+use crate::fmu::state_machine::{Call, Mode, allowed, exists};
+use crate::fmu::variables::{N_INPUTS, Start, Table, Variable};
 use crate::params::Params;
 use crate::simulation::{PlanCache, Simulation};
 use std::path::PathBuf;
@@ -23,10 +24,12 @@ mod fmu_state;
 mod stepping;
 mod values;
 
-pub use super::resource_uri::parse_resource_location;
-pub use stepping::STEP_EVALUATIONS_MAX;
+pub use stepping::{STEP_EVALUATIONS_MAX, StepEnd};
 
 pub struct Instance {
+    /// The standard of the C ABI this instance was made by: its functions' names, its state
+    /// table, its typed accessors.
+    standard: Standard,
     table: Table,
     logger: Logger,
     mode: Mode,
@@ -55,17 +58,25 @@ pub struct Instance {
 }
 
 impl Instance {
-    /// fmi2Instantiate without the pointers. On failure the reason has been logged.
+    /// fmi2Instantiate or fmi3InstantiateCoSimulation without the pointers: `token` is the
+    /// GUID or instantiation token, `resources` the resource directory as the C ABI found it
+    /// (a URI for FMI 2.0, a path for FMI 3.0; an error the reason it could not be used). On
+    /// failure the reason has been logged.
     pub fn instantiate(
+        standard: Standard,
         name: Option<&str>,
-        co_simulation: bool,
-        guid: Option<&str>,
-        resource_location: Option<&str>,
+        token: Option<&str>,
+        resources: Result<Option<PathBuf>, String>,
         logger: Logger,
     ) -> Option<Instance> {
         let table = Table::new();
+        let fname = standard.name("fmi2Instantiate");
+        let token_name = match standard {
+            Standard::Fmi2 => "fmuGUID",
+            Standard::Fmi3 => "instantiationToken",
+        };
         let fail = |msg: String| {
-            logger.log_always(Status::Error, &format!("fmi2Instantiate: {msg}"));
+            logger.log_always(Status::Error, &format!("{fname}: {msg}"));
         };
         match name {
             None => {
@@ -78,39 +89,32 @@ impl Instance {
             }
             _ => {}
         }
-        if !co_simulation {
-            fail("fmuType is not fmi2CoSimulation; this FMU implements Co-Simulation only".into());
-            return None;
-        }
-        match guid {
+        match token {
             Some(g) if g == table.guid => {}
             Some(g) => {
                 fail(format!(
-                    "fmuGUID \"{g}\" does not match this binary's \"{}\" (modelDescription.xml and binary are from different builds)",
+                    "{token_name} \"{g}\" does not match this binary's \"{}\" (modelDescription.xml and binary are from different builds)",
                     table.guid
                 ));
                 return None;
             }
             None => {
-                fail("fmuGUID is NULL".into());
+                fail(format!("{token_name} is NULL"));
                 return None;
             }
         }
-        let resources = match resource_location {
-            None => None,
-            Some(uri) => match parse_resource_location(uri) {
-                Ok(p) => Some(p),
-                Err(e) => {
-                    // The model reads no resources, so a location we cannot parse is no
-                    // reason to refuse the instance.
-                    logger
-                        .log(Status::Warning, &format!("fmi2Instantiate: {e}; ignored (the model uses no resources)"));
-                    None
-                }
-            },
+        let resources = match resources {
+            Ok(r) => r,
+            Err(e) => {
+                // The model reads no resources, so a location we cannot use is no reason to
+                // refuse the instance.
+                logger.log(Status::Warning, &format!("{fname}: {e}; ignored (the model uses no resources)"));
+                None
+            }
         };
         let inputs = table.input_start;
         let inst = Instance {
+            standard,
             table,
             logger,
             mode: Mode::Instantiated,
@@ -131,8 +135,17 @@ impl Instance {
             .resources
             .as_ref()
             .map_or_else(|| "no resource directory".to_string(), |p| format!("resource directory {}", p.display()));
-        inst.logger.log(Status::Ok, &format!("fmi2Instantiate: instance \"{}\" ready, {res}", name.unwrap_or("")));
+        inst.logger.log(Status::Ok, &format!("{fname}: instance \"{}\" ready, {res}", name.unwrap_or("")));
         Some(inst)
+    }
+
+    pub fn standard(&self) -> Standard {
+        self.standard
+    }
+
+    /// The name of the FMI 2.0 function `fmi2_name` in this instance's standard, for messages.
+    pub fn fname(&self, fmi2_name: &'static str) -> std::borrow::Cow<'static, str> {
+        self.standard.name(fmi2_name)
     }
 
     pub fn guid(&self) -> &str {
@@ -164,13 +177,22 @@ impl Instance {
 
     /// The state-table check every entry point starts with.
     pub fn check(&self, call: Call, fname: &str) -> Result<(), Status> {
-        if allowed(call, self.mode) {
+        if allowed(self.standard, call, self.mode) {
             Ok(())
         } else if self.mode == Mode::Fatal {
             Err(Status::Error)
+        } else if !exists(self.standard, call) {
+            Err(self.refuse(format!(
+                "{fname}: not available in this FMU (Co-Simulation without event mode, clocks or configuration)"
+            )))
         } else {
-            Err(self.refuse(format!("{fname}: not allowed in state {}", self.mode.name())))
+            Err(self.refuse(format!("{fname}: not allowed in state {}", self.mode_name())))
         }
+    }
+
+    /// The current state's name in this instance's standard.
+    pub fn mode_name(&self) -> &'static str {
+        self.standard.mode_name(self.mode)
     }
 
     /// A panic was caught at the C boundary: nothing about the instance can be trusted now.
@@ -181,35 +203,67 @@ impl Instance {
     }
 
     pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Status {
-        if let Err(s) = self.check(Call::SetDebugLogging, "fmi2SetDebugLogging") {
+        if let Err(s) = self.check(Call::SetDebugLogging, &self.fname("fmi2SetDebugLogging")) {
             return s;
         }
         match self.logger.set_debug_logging(on, categories) {
             Ok(()) => Status::Ok,
-            Err(e) => self.refuse(e),
+            Err(e) => self.refuse(format!("{}: {e}", self.fname("fmi2SetDebugLogging"))),
         }
     }
 
+    /// fmi2SetupExperiment.
     pub fn setup_experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> Status {
-        if let Err(s) = self.check(Call::SetupExperiment, "fmi2SetupExperiment") {
+        let fname = self.fname("fmi2SetupExperiment");
+        if let Err(s) = self.check(Call::SetupExperiment, &fname) {
             return s;
         }
+        self.experiment(&fname, tolerance, start, stop)
+    }
+
+    /// fmi2EnterInitializationMode.
+    pub fn enter_initialization_mode(&mut self) -> Status {
+        let fname = self.fname("fmi2EnterInitializationMode");
+        if let Err(s) = self.check(Call::EnterInitializationMode, &fname) {
+            return s;
+        }
+        self.mode = Mode::InitializationMode;
+        self.logger.log(Status::Ok, &fname);
+        Status::Ok
+    }
+
+    /// fmi3EnterInitializationMode: FMI 2.0's fmi2SetupExperiment and
+    /// fmi2EnterInitializationMode in one call.
+    pub fn enter_initialization_mode_with(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> Status {
+        let fname = self.fname("fmi2EnterInitializationMode");
+        if let Err(s) = self.check(Call::EnterInitializationMode, &fname) {
+            return s;
+        }
+        match self.experiment(&fname, tolerance, start, stop) {
+            Status::Ok => {
+                self.mode = Mode::InitializationMode;
+                self.logger.log(Status::Ok, &format!("{fname}: start time {start}"));
+                Status::Ok
+            }
+            refused => refused,
+        }
+    }
+
+    /// The experiment's times (and the tolerance, which is only noted), checked.
+    fn experiment(&mut self, fname: &str, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> Status {
         if !start.is_finite() {
-            return self.refuse(format!("fmi2SetupExperiment: startTime = {start} must be finite"));
+            return self.refuse(format!("{fname}: startTime = {start} must be finite"));
         }
         if let Some(stop) = stop
             && !(stop.is_finite() && stop >= start)
         {
-            return self
-                .refuse(format!("fmi2SetupExperiment: stopTime = {stop} must be finite and >= startTime = {start}"));
+            return self.refuse(format!("{fname}: stopTime = {stop} must be finite and >= startTime = {start}"));
         }
         if let Some(t) = tolerance {
             // The integrator's tolerances are parameters (solver.rtol, solver.atol) so that a
             // run is reproducible from its parameters alone; the master's is only noted.
-            self.logger.log(
-                Status::Ok,
-                &format!("fmi2SetupExperiment: tolerance {t} ignored; set solver.rtol/solver.atol instead"),
-            );
+            self.logger
+                .log(Status::Ok, &format!("{fname}: tolerance {t} ignored; set solver.rtol/solver.atol instead"));
         }
         self.start_time = start;
         self.stop_time = stop;
@@ -218,17 +272,8 @@ impl Instance {
         Status::Ok
     }
 
-    pub fn enter_initialization_mode(&mut self) -> Status {
-        if let Err(s) = self.check(Call::EnterInitializationMode, "fmi2EnterInitializationMode") {
-            return s;
-        }
-        self.mode = Mode::InitializationMode;
-        self.logger.log(Status::Ok, "fmi2EnterInitializationMode");
-        Status::Ok
-    }
-
     pub fn exit_initialization_mode(&mut self) -> Status {
-        if let Err(s) = self.check(Call::ExitInitializationMode, "fmi2ExitInitializationMode") {
+        if let Err(s) = self.check(Call::ExitInitializationMode, &self.fname("fmi2ExitInitializationMode")) {
             return s;
         }
         let sim = match self.sim.take() {
@@ -241,32 +286,38 @@ impl Instance {
                 self.sim = Some(s);
                 self.outputs_valid = false;
                 self.mode = Mode::StepComplete;
-                self.logger.log(Status::Ok, &format!("fmi2ExitInitializationMode: start time {}", self.start_time));
+                self.logger.log(
+                    Status::Ok,
+                    &format!("{}: start time {}", self.fname("fmi2ExitInitializationMode"), self.start_time),
+                );
                 let warnings = self.params.warnings();
                 for w in &warnings {
-                    self.logger.log(Status::Warning, &format!("fmi2ExitInitializationMode: {w}"));
+                    self.logger.log(Status::Warning, &format!("{}: {w}", self.fname("fmi2ExitInitializationMode")));
                 }
                 if warnings.is_empty() { Status::Ok } else { Status::Warning }
             }
             Err(e) => {
                 self.mode = Mode::Error;
-                self.logger.log(Status::Error, &format!("fmi2ExitInitializationMode: {e}{}", self.culprits(&e)));
+                self.logger.log(
+                    Status::Error,
+                    &format!("{}: {e}{}", self.fname("fmi2ExitInitializationMode"), self.culprits(&e)),
+                );
                 Status::Error
             }
         }
     }
 
     pub fn terminate(&mut self) -> Status {
-        if let Err(s) = self.check(Call::Terminate, "fmi2Terminate") {
+        if let Err(s) = self.check(Call::Terminate, &self.fname("fmi2Terminate")) {
             return s;
         }
         self.mode = Mode::Terminated;
-        self.logger.log(Status::Ok, "fmi2Terminate");
+        self.logger.log(Status::Ok, &self.fname("fmi2Terminate"));
         Status::Ok
     }
 
     pub fn reset(&mut self) -> Status {
-        if let Err(s) = self.check(Call::Reset, "fmi2Reset") {
+        if let Err(s) = self.check(Call::Reset, &self.fname("fmi2Reset")) {
             return s;
         }
         self.mode = Mode::Instantiated;
@@ -279,14 +330,17 @@ impl Instance {
         self.terminated = false;
         self.outputs_valid = false;
         self.logger.reset();
-        self.logger.log(Status::Ok, "fmi2Reset: back to the state after fmi2Instantiate");
+        self.logger.log(
+            Status::Ok,
+            &format!("{}: back to the state after {}", self.fname("fmi2Reset"), self.fname("fmi2Instantiate")),
+        );
         Status::Ok
     }
 
     /// Accepted in every state, Fatal and StepInProgress included (the standard's table has
     /// no FreeInstance there, but refusing leaks the instance: the host has no other way out).
     pub fn free_instance(&self) {
-        self.logger.log(Status::Ok, &format!("fmi2FreeInstance (state {})", self.mode.name()));
+        self.logger.log(Status::Ok, &format!("{} (state {})", self.fname("fmi2FreeInstance"), self.mode_name()));
     }
 }
 

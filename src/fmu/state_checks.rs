@@ -11,9 +11,9 @@
 //! (the parameters themselves pass [`crate::params::Params::validate`] before the simulation is
 //! rebuilt). A refused state never reaches the instance.
 
-use super::snapshot::Snapshot;
-use super::state_machine::Mode;
-use super::variables::{Role, Table};
+use crate::fmu::snapshot::Snapshot;
+use crate::fmu::state_machine::Mode;
+use crate::fmu::variables::{Role, Table};
 use crate::simulation::saved_checks::{self, Implausible};
 
 /// Modes an instance can be in when fmi2GetFMUstate succeeds: StepInProgress and StepCanceled

@@ -1,20 +1,58 @@
-//! Getting and setting variable values (fmi2Get*/fmi2Set* of every type): the value-reference
-//! lookup, which variables may be set in which mode, the type checks, and the outputs computed
+//! Getting and setting variable values (fmi2Get*/fmi2Set* and fmi3Get*/fmi3Set* of every
+//! type): the value-reference lookup, which variables may be set in which mode, the type checks, and the outputs computed
 //! once per time point. Separate from `instance.rs`, which keeps the life cycle; a child module,
 //! so it works on the instance's private fields.
 
 use super::Instance;
-use crate::fmi2::logger::Status;
-use crate::fmi2::state_machine::{Call, Mode};
-use crate::fmi2::variables::{Base, Role, Variable};
+use crate::fmu::logger::Status;
+use crate::fmu::standard::Access;
+use crate::fmu::state_machine::{Call, Mode};
+use crate::fmu::variables::{Role, Variable};
 use crate::params::Value;
 use crate::simulation::OutputSet;
 
 impl Instance {
-    fn variable(&self, base: Base, vr: u32, fname: &str) -> Result<&Variable, Status> {
-        self.table
-            .lookup(base, vr)
-            .ok_or_else(|| self.refuse(format!("{fname}: no {base:?} variable has value reference {vr}")))
+    fn variable(&self, access: Access, vr: u32, fname: &str) -> Result<&Variable, Status> {
+        match self.table.variable(vr) {
+            Some(v) if self.standard.accepts(access, v) => Ok(v),
+            Some(v) => Err(self.refuse(format!(
+                "{fname}: value reference {vr} is {} of type {}, not {}",
+                v.name,
+                self.standard.type_name(v.typed()),
+                self.standard.access_name(access)
+            ))),
+            None => Err(self.refuse(format!("{fname}: no variable has value reference {vr}"))),
+        }
+    }
+
+    /// The FMI 3.0 rule that `nValues` counts the values of all the value references (each of
+    /// this FMU's variables is a scalar, so it must equal their number).
+    pub fn check_n_values(&self, fname: &str, n_refs: usize, n_values: usize) -> Result<(), Status> {
+        if n_refs == n_values {
+            Ok(())
+        } else {
+            Err(self.refuse(format!(
+                "{fname}: nValues = {n_values} but {n_refs} value references were given (every variable of this FMU is a scalar)"
+            )))
+        }
+    }
+
+    /// A typed getter or setter of a type this FMU has no variable of (fmi3GetFloat32,
+    /// fmi3SetUInt8, fmi3GetBinary, ...): only the empty request succeeds, and a value
+    /// reference is refused naming what it is.
+    pub fn no_variables_of_type(&self, call: Call, fname: &str, type_name: &str, vrs: &[u32]) -> Status {
+        if let Err(s) = self.check(call, fname) {
+            return s;
+        }
+        match vrs.first().map(|&vr| (vr, self.table.variable(vr))) {
+            None => Status::Ok,
+            Some((vr, Some(v))) => self.refuse(format!(
+                "{fname}: value reference {vr} is {} of type {}, not {type_name} (the FMU has no {type_name} variables)",
+                v.name,
+                self.standard.type_name(v.typed())
+            )),
+            Some((vr, None)) => self.refuse(format!("{fname}: no variable has value reference {vr}")),
+        }
     }
 
     /// Output values at the current time (computed once per time point, the bookkeeping's when
@@ -61,7 +99,7 @@ impl Instance {
     /// wrong kind (a model field whose kind disagrees with the table).
     fn get_values(
         &mut self,
-        base: Base,
+        access: Access,
         fname: &str,
         vrs: &[u32],
         mut put: impl FnMut(usize, Value) -> bool,
@@ -70,7 +108,7 @@ impl Instance {
             return s;
         }
         for (i, &vr) in vrs.iter().enumerate() {
-            let role = match self.variable(base, vr, fname) {
+            let role = match self.variable(access, vr, fname) {
                 Ok(v) => v.role,
                 Err(s) => return s,
             };
@@ -84,15 +122,16 @@ impl Instance {
                 },
             };
             if !put(i, value) {
-                let name = self.table.lookup(base, vr).map_or("?", |v| v.name.as_str());
-                return self.refuse(format!("{fname}: {name} has the value {value}, which is not of type {base:?}"));
+                let name = self.table.variable(vr).map_or("?", |v| v.name.as_str());
+                let ty = self.standard.access_name(access);
+                return self.refuse(format!("{fname}: {name} has the value {value}, which is not of type {ty}"));
             }
         }
         Status::Ok
     }
 
     pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Status {
-        self.get_values(Base::Real, "fmi2GetReal", vrs, |i, v| match v {
+        self.get_values(Access::Real, &self.fname("fmi2GetReal"), vrs, |i, v| match v {
             Value::Real(r) => {
                 out[i] = r;
                 true
@@ -102,7 +141,7 @@ impl Instance {
     }
 
     pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Status {
-        self.get_values(Base::Integer, "fmi2GetInteger", vrs, |i, v| match v {
+        self.get_values(Access::Integer, &self.fname("fmi2GetInteger"), vrs, |i, v| match v {
             Value::Int(n) => {
                 out[i] = n as i32;
                 true
@@ -117,7 +156,7 @@ impl Instance {
     }
 
     pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [i32]) -> Status {
-        self.get_values(Base::Boolean, "fmi2GetBoolean", vrs, |i, v| match v {
+        self.get_values(Access::Boolean, &self.fname("fmi2GetBoolean"), vrs, |i, v| match v {
             Value::Bool(b) => {
                 out[i] = b as i32;
                 true
@@ -131,28 +170,41 @@ impl Instance {
         })
     }
 
+    /// fmi3GetInt64 of enumerations.
+    pub fn get_enumeration(&mut self, vrs: &[u32], out: &mut [i64]) -> Status {
+        self.get_values(Access::Enumeration, "fmi3GetInt64", vrs, |i, v| match v {
+            Value::Int(n) => {
+                out[i] = n;
+                true
+            }
+            _ => false,
+        })
+    }
+
     /// The FMU has no String variables: only the empty request succeeds.
     pub fn get_string(&mut self, vrs: &[u32]) -> Status {
-        if let Err(s) = self.check(Call::GetVariables, "fmi2GetString") {
+        if let Err(s) = self.check(Call::GetVariables, &self.fname("fmi2GetString")) {
             return s;
         }
         match vrs.first() {
             None => Status::Ok,
-            Some(vr) => {
-                self.refuse(format!("fmi2GetString: no String variable has value reference {vr} (the FMU has none)"))
-            }
+            Some(vr) => self.refuse(format!(
+                "{}: no String variable has value reference {vr} (the FMU has none)",
+                self.fname("fmi2GetString")
+            )),
         }
     }
 
     pub fn set_string(&mut self, vrs: &[u32]) -> Status {
-        if let Err(s) = self.check(Call::SetVariables, "fmi2SetString") {
+        if let Err(s) = self.check(Call::SetVariables, &self.fname("fmi2SetString")) {
             return s;
         }
         match vrs.first() {
             None => Status::Ok,
-            Some(vr) => {
-                self.refuse(format!("fmi2SetString: no String variable has value reference {vr} (the FMU has none)"))
-            }
+            Some(vr) => self.refuse(format!(
+                "{}: no String variable has value reference {vr} (the FMU has none)",
+                self.fname("fmi2SetString")
+            )),
         }
     }
 
@@ -165,9 +217,10 @@ impl Instance {
             (Role::Param(_), Mode::Instantiated | Mode::InitializationMode) => Ok(()),
             (Role::Param(_), _) if var.tunable() => Ok(()),
             (Role::Param(_), m) => Err(format!(
-                "{} is a fixed parameter: it can only be set before fmi2ExitInitializationMode (state is {})",
+                "{} is a fixed parameter: it can only be set before {} (state is {})",
                 var.name,
-                m.name()
+                self.fname("fmi2ExitInitializationMode"),
+                self.standard.mode_name(m)
             )),
         }
     }
@@ -176,7 +229,7 @@ impl Instance {
     /// together, so a refused call leaves the instance exactly as it was.
     fn set_values(
         &mut self,
-        base: Base,
+        access: Access,
         fname: &str,
         vrs: &[u32],
         value: impl Fn(usize, &Variable) -> Result<Value, String>,
@@ -192,7 +245,7 @@ impl Instance {
         let mut params_changed = false;
         let mut inputs_changed: Vec<usize> = Vec::new();
         for (i, &vr) in vrs.iter().enumerate() {
-            let var = match self.variable(base, vr, fname) {
+            let var = match self.variable(access, vr, fname) {
                 Ok(v) => v.clone(),
                 Err(s) => return s,
             };
@@ -244,7 +297,7 @@ impl Instance {
     }
 
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Status {
-        self.set_values(Base::Real, "fmi2SetReal", vrs, |i, var| {
+        self.set_values(Access::Real, &self.fname("fmi2SetReal"), vrs, |i, var| {
             let x = values[i];
             match var.range {
                 _ if !x.is_finite() => Err(format!("{x}: must be finite")),
@@ -255,7 +308,7 @@ impl Instance {
     }
 
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Status {
-        self.set_values(Base::Integer, "fmi2SetInteger", vrs, |i, var| {
+        self.set_values(Access::Integer, &self.fname("fmi2SetInteger"), vrs, |i, var| {
             let x = values[i];
             match (var.min, var.max) {
                 (Some(lo), Some(hi)) if !(lo..=hi).contains(&x) => Err(format!("{x}: must be in {lo}..={hi}")),
@@ -264,10 +317,30 @@ impl Instance {
         })
     }
 
+    /// fmi3SetInt64 of enumerations (the values are the items' 0-based indices).
+    pub fn set_enumeration(&mut self, vrs: &[u32], values: &[i64]) -> Status {
+        self.set_values(Access::Enumeration, "fmi3SetInt64", vrs, |i, var| {
+            let x = values[i];
+            let items = var.items.unwrap_or(&[]);
+            if (0..items.len() as i64).contains(&x) {
+                Ok(Value::Int(x))
+            } else {
+                let listed: Vec<String> = items.iter().enumerate().map(|(k, n)| format!("{k} = {n}")).collect();
+                Err(format!("{x}: must be one of {}", listed.join(", ")))
+            }
+        })
+    }
+
+    /// Booleans as the C ABI holds them (an int in FMI 2.0, a byte in FMI 3.0): 0 or 1, and
+    /// anything else refused rather than read as true.
     pub fn set_boolean(&mut self, vrs: &[u32], values: &[i32]) -> Status {
-        self.set_values(Base::Boolean, "fmi2SetBoolean", vrs, |i, _| match values[i] {
+        let what = match self.standard {
+            crate::fmu::Standard::Fmi2 => "an fmi2Boolean must be 0 (fmi2False) or 1 (fmi2True)",
+            crate::fmu::Standard::Fmi3 => "an fmi3Boolean must be 0 (false) or 1 (true)",
+        };
+        self.set_values(Access::Boolean, &self.fname("fmi2SetBoolean"), vrs, |i, _| match values[i] {
             0 | 1 => Ok(Value::Bool(values[i] == 1)),
-            x => Err(format!("{x}: an fmi2Boolean must be 0 (fmi2False) or 1 (fmi2True)")),
+            x => Err(format!("{x}: {what}")),
         })
     }
 }

@@ -20,13 +20,10 @@ pub enum Status {
 /// The log categories declared in modelDescription.xml, in declaration order.
 pub const CATEGORIES: [(&str, &str); 6] = [
     ("logEvents", "Lifecycle calls and their arguments (instantiate, initialise, terminate, reset, FMU state)"),
-    ("logStatusWarning", "Calls that return fmi2Warning"),
-    (
-        "logStatusDiscard",
-        "Calls that return fmi2Discard (integration failures; the run ends at fmi2LastSuccessfulTime)",
-    ),
-    ("logStatusError", "Calls that return fmi2Error (wrong state, bad arguments, invalid parameters, model failures)"),
-    ("logStatusFatal", "Calls that return fmi2Fatal (an internal error; the instance is unusable)"),
+    ("logStatusWarning", "Calls that return Warning"),
+    ("logStatusDiscard", "Calls that return Discard (integration failures; the run ends at the last successful time)"),
+    ("logStatusError", "Calls that return Error (wrong state, bad arguments, invalid parameters, model failures)"),
+    ("logStatusFatal", "Calls that return Fatal (an internal error; the instance is unusable)"),
     ("logAll", "Everything above"),
 ];
 
@@ -51,6 +48,8 @@ pub struct Logger {
     categories: Vec<CString>,
     enabled: [bool; 6],
     initial: [bool; 6],
+    /// FMI 2.0's logger takes the message as a printf format (escaped); FMI 3.0's takes text.
+    printf: bool,
 }
 
 /// What `loggingOn` at fmi2Instantiate enables. With logging off, problem reports (warning,
@@ -77,6 +76,7 @@ pub fn escape(text: &str) -> CString {
 }
 
 impl Logger {
+    /// FMI 2.0's logger: every message is escaped as a printf format.
     pub fn new(sink: Sink, instance_name: &str, logging_on: bool) -> Logger {
         let init = initial_categories(logging_on);
         Logger {
@@ -85,20 +85,34 @@ impl Logger {
             categories: CATEGORIES.iter().map(|(n, _)| CString::new(*n).unwrap_or_default()).collect(),
             enabled: init,
             initial: init,
+            printf: true,
+        }
+    }
+
+    /// FMI 3.0's logMessage: the message is text, sent as it is (without NUL bytes).
+    pub fn plain(sink: Sink, instance_name: &str, logging_on: bool) -> Logger {
+        Logger { printf: false, ..Logger::new(sink, instance_name, logging_on) }
+    }
+
+    fn text(&self, text: &str) -> CString {
+        if self.printf {
+            escape(text)
+        } else {
+            CString::new(text.trim_end_matches(['\n', '\r']).replace('\0', "\\0")).unwrap_or_default()
         }
     }
 
     pub fn log(&self, status: Status, text: &str) {
         let cat = category_of(status);
         if self.enabled[cat] || self.enabled[ALL] {
-            (self.sink)(&self.instance_name, status, &self.categories[cat], &escape(text));
+            (self.sink)(&self.instance_name, status, &self.categories[cat], &self.text(text));
         }
     }
 
     /// Logs regardless of the enabled categories: only for a failing fmi2Instantiate, which
     /// the standard requires to report through the logger before returning NULL.
     pub fn log_always(&self, status: Status, text: &str) {
-        (self.sink)(&self.instance_name, status, &self.categories[category_of(status)], &escape(text));
+        (self.sink)(&self.instance_name, status, &self.categories[category_of(status)], &self.text(text));
     }
 
     /// fmi2SetDebugLogging: no categories = all of them.
@@ -113,10 +127,7 @@ impl Logger {
                 Some(i) => idx.push(i),
                 None => {
                     let known: Vec<&str> = CATEGORIES.iter().map(|(n, _)| *n).collect();
-                    return Err(format!(
-                        "fmi2SetDebugLogging: unknown log category \"{c}\" (known: {})",
-                        known.join(", ")
-                    ));
+                    return Err(format!("unknown log category \"{c}\" (known: {})", known.join(", ")));
                 }
             }
         }

@@ -9,12 +9,12 @@
 //! output, gait plan) is written and read by `Simulation` itself (`simulation/saved_state.rs`),
 //! so this file knows no integrator internals.
 
-use super::snapshot::Snapshot;
-use super::state_machine::Mode;
-use super::variables::{N_INPUTS, Table, fnv1a_64};
 use crate::Simulation;
 use crate::byte_codec::{Reader, put_f64};
 use crate::error::Error as ModelError;
+use crate::fmu::snapshot::Snapshot;
+use crate::fmu::state_machine::Mode;
+use crate::fmu::variables::{N_INPUTS, Table, fnv1a_64};
 use crate::params::{FieldKind, Params, Value};
 
 /// Serialized FMU state layout: magic, version, GUID, payload length, payload, FNV-1a 64.
