@@ -223,14 +223,7 @@ impl Ground {
 
     /// The static penetration under a vertical load (k delta^n = load), m.
     pub fn static_penetration(&self, load: f64) -> f64 {
-        let c = &self.law;
-        if c.k <= 0.0 || load <= 0.0 {
-            return 0.0;
-        }
-        match c.law {
-            ContactLaw::Paper | ContactLaw::PaperCoulomb => load / c.k,
-            ContactLaw::HuntCrossley => (load / c.k).powf(1.0 / c.exponent),
-        }
+        if self.law.k <= 0.0 { 0.0 } else { self.law.static_sinkage(load) }
     }
 
     /// Each foot's sinkage under a third of `weight`: the settling's Newton start. (The paper's

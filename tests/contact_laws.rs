@@ -310,3 +310,96 @@ fn the_platform_dropped_on_one_wheel_rebounds_at_hunt_crossleys_restitution() {
         low + 1
     );
 }
+
+/// Issue 33 item 5: ground that cannot carry the robot is refused before the walk, naming the
+/// parameter (and, for a ground too soft, the sinkage it gives), where it was accepted and the
+/// walk failed a second later with "leg 1 cannot reach target". The threshold comes from the
+/// closed form here, not from the rule's code: on two feet each carries m g / 2, so the
+/// paper's laws sink m g / (2 k) and the softest k that keeps that within the wheel's radius is
+/// m g / (2 r); a ground 1 % softer is refused with that sinkage in the message, 1 % stiffer
+/// is accepted. Without gravity nothing needs carrying and no ground at all stays legal.
+#[test]
+fn ground_that_cannot_carry_the_robot_is_refused_naming_the_parameter() {
+    fn refused(p: &Params) -> (String, String) {
+        match p.validate() {
+            Err(e) => match &e {
+                triwheel::error::Error::InvalidParameter { name, .. } => (name.clone(), e.to_string()),
+                _ => panic!("expected a parameter refusal, got {e:?}"),
+            },
+            Ok(()) => panic!("expected a refusal, got Ok"),
+        }
+    }
+    let d = Params::default();
+    // The robot's mass summed here from its parts, not through the rule's helper.
+    let mut m = d.platform.mass;
+    for leg in &d.leg {
+        for link in &leg.link {
+            m += link.body.mass;
+        }
+    }
+    assert!((m - d.total_mass()).abs() < 1e-12 && (5.0..5.2).contains(&m), "mass {m}");
+    for law in LAWS {
+        let mut p = with_law(law);
+        p.contact.k = 0.0;
+        let (name, msg) = refused(&p);
+        assert_eq!(name, "contact.k", "{law:?}: {msg}");
+        assert!(msg.contains("cannot carry the robot") && msg.contains("falls through"), "{msg}");
+        let mut p = with_law(law);
+        p.contact.c1 = 0.0;
+        let (name, msg) = refused(&p);
+        assert_eq!(name, "contact.c1", "{law:?}: {msg}");
+        assert!(msg.contains("no damping on x"), "{msg}");
+        // The study's softest ground and the default stay legal (k = 1e3 N/m^1.5 would sink a
+        // Hunt–Crossley foot 86 mm: its like-for-like ground of 1e3 N/m is much stiffer).
+        let mut p = with_law(law);
+        p.contact.k =
+            if law == ContactLaw::HuntCrossley { 1e3_f64.powf(1.5) * (m * d.gravity / 2.0).powf(-0.5) } else { 1e3 };
+        assert!(p.validate().is_ok(), "{law:?} at k = {}", p.contact.k);
+        assert!(with_law(law).validate().is_ok(), "{law:?} default");
+    }
+    let mut p = with_law(ContactLaw::HuntCrossley);
+    p.contact.hc_damping = 0.0;
+    assert_eq!(refused(&p).0, "contact.hc_damping");
+
+    let k_min = m * d.gravity / (2.0 * d.wheel_radius);
+    for law in [ContactLaw::Paper, ContactLaw::PaperCoulomb] {
+        let mut p = with_law(law);
+        p.contact.k = 0.99 * k_min;
+        let (name, msg) = refused(&p);
+        assert_eq!(name, "contact.k", "{msg}");
+        let sinkage = m * d.gravity / (2.0 * p.contact.k);
+        assert!(msg.contains(&format!("{sinkage:.4} m")) && msg.contains("wheel.radius"), "{msg} ({sinkage})");
+        p.contact.k = 1.01 * k_min;
+        assert!(p.validate().is_ok(), "k = 1.01 m g / (2 r) = {} N/m", p.contact.k);
+    }
+    // Hunt–Crossley sinks (m g / (2 k))^(1/n): its threshold is k = m g / 2 / r^n.
+    let mut p = with_law(ContactLaw::HuntCrossley);
+    let k_hc = m * d.gravity / 2.0 / d.wheel_radius.powf(p.contact.exponent);
+    p.contact.k = 0.99 * k_hc;
+    assert_eq!(refused(&p).0, "contact.k");
+    p.contact.k = 1.01 * k_hc;
+    assert!(p.validate().is_ok());
+
+    let mut free = Params { gravity: 0.0, ..Default::default() };
+    free.contact.k = 0.0;
+    free.contact.c1 = 0.0;
+    assert!(free.validate().is_ok(), "no gravity, no ground: the free-floating checks' robot");
+}
+
+/// The same rule for a tunable change mid-run: the retune is refused by name and the run goes
+/// on, bit for bit, as if it had not been asked.
+#[test]
+fn a_retune_to_ground_that_cannot_carry_the_robot_is_refused_and_the_run_goes_on() {
+    let p = Params::default();
+    let mut a = Simulation::new(&p).unwrap();
+    let mut b = Simulation::new(&p).unwrap();
+    a.advance_to(0.2).unwrap();
+    b.advance_to(0.2).unwrap();
+    let mut soft = p;
+    soft.contact.k = 0.0;
+    let e = a.retune(&soft).expect_err("k = 0 mid-run");
+    assert!(e.to_string().contains("contact.k"), "{e}");
+    a.advance_to(0.5).unwrap();
+    b.advance_to(0.5).unwrap();
+    assert_eq!(a.state, b.state, "the refused retune changed the run");
+}

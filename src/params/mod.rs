@@ -377,6 +377,23 @@ impl Params {
 }
 
 impl ContactParams {
+    /// A foot's static sinkage under a vertical `load`, N (k d = load for the paper's laws,
+    /// k d^n = load for Hunt–Crossley), m; infinite on a ground without stiffness. The same
+    /// closed form as the Ground's, here because the parameters' own rules need it before
+    /// any Ground is built.
+    pub fn static_sinkage(&self, load: f64) -> f64 {
+        if load <= 0.0 {
+            return 0.0;
+        }
+        if self.k <= 0.0 {
+            return f64::INFINITY;
+        }
+        match self.law {
+            ContactLaw::Paper | ContactLaw::PaperCoulomb => load / self.k,
+            ContactLaw::HuntCrossley => (load / self.k).powf(1.0 / self.exponent),
+        }
+    }
+
     /// The Hunt–Crossley ground that compares like with like with this paper's-law ground under
     /// a foot load `load` (N): the same static sinkage, k_hc = k^n load^(1-n) with this
     /// `exponent` n, and the same normal damping at the static point, alpha = 2 c1 / (3 load)

@@ -82,11 +82,61 @@ impl Params {
     pub fn warnings(&self) -> Vec<String> {
         let mut w = Vec::new();
         if self.contact.k == 0.0 {
-            w.push("parameter `contact.k` = 0: there is no ground force, the robot falls freely".to_string());
+            w.push("parameter `contact.k` = 0: there is no ground force, the robot floats freely".to_string());
         } else if self.contact.k < 1e3 {
             w.push(format!("parameter `contact.k` = {:?}: below 1e3 N/m the feet sink by centimetres", self.contact.k));
         }
         w
+    }
+
+    /// Ground that cannot carry the robot is refused here, before the walk starts, naming the
+    /// parameter and the sinkage it gives: otherwise it is accepted and the walk fails a second
+    /// or more later with a reach error that names no parameter (k = 0: the robot falls through
+    /// the ground; c1 = 0: nothing damps the bounce of the paper's laws, and no law can push the
+    /// body along x). The limit is the static sinkage on two feet, the load of a swing, of at
+    /// most the wheel's radius: deeper, the rim's whole lower half is under the surface, which the
+    /// point contact no longer describes. With no gravity there is nothing to carry and any
+    /// ground, none included, is legal (the free-floating checks use it).
+    fn check_ground_carries_the_robot(&self) -> Result<()> {
+        if self.gravity == 0.0 {
+            return Ok(());
+        }
+        let c = &self.contact;
+        let why = |what: &str| {
+            format!(
+                "the ground cannot carry the robot: {what} (gravity = {} m/s^2; only a robot without gravity may have no ground)",
+                self.gravity
+            )
+        };
+        if c.k == 0.0 {
+            return Err(Error::param("contact.k", c.k, why("no stiffness, the robot falls through it")));
+        }
+        if c.c1 == 0.0 {
+            let what = match c.law {
+                ContactLaw::HuntCrossley => "no damping on x, so no foot can push the body along x",
+                _ => "no damping on x and z, so nothing damps the feet's bounce and no foot can push the body along x",
+            };
+            return Err(Error::param("contact.c1", c.c1, why(what)));
+        }
+        if c.law == ContactLaw::HuntCrossley && c.hc_damping == 0.0 {
+            return Err(Error::param(
+                "contact.hc_damping",
+                c.hc_damping,
+                why("hunt_crossley without damping, nothing damps the feet's bounce"),
+            ));
+        }
+        let sinkage = c.static_sinkage(self.total_mass() * self.gravity / 2.0);
+        if sinkage > self.wheel_radius {
+            return Err(Error::param(
+                "contact.k",
+                c.k,
+                why(&format!(
+                    "on two feet (a swing) each sinks {:.4} m statically, deeper than the wheel's radius wheel.radius = {} m",
+                    sinkage, self.wheel_radius
+                )),
+            ));
+        }
+        Ok(())
     }
 
     /// Checks every rule the model relies on. The message names the parameter, the value and
@@ -170,6 +220,7 @@ impl Params {
                 ),
             ));
         }
+        self.check_ground_carries_the_robot()?;
         if !self.contact.ground_height.is_finite() {
             return Err(Error::param("contact.ground_height", self.contact.ground_height, "must be finite"));
         }

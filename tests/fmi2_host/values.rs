@@ -124,11 +124,28 @@ fn booleans_inputs_and_init_failures_name_the_culprit() {
     assert_eq!(inst.set_real("input.body.x", 1e5), ERROR);
     assert_eq!(inst.set_real("input.leg[1].q[2]", 1e30), ERROR);
     assert!(logged("culprit", "input.leg[1].q[2] = 1e30: must be in"), "{:?}", messages("culprit"));
+    // Ground that cannot carry the robot (issue 33): refused at exit-init naming the parameter,
+    // where it was a warning and the walk failed a second later naming none; the instance can be
+    // reset and run. Mid-run the same tunable change is refused at the set and the run goes on.
     assert_eq!(inst.set_real("contact.k", 0.0), OK);
     assert_eq!(inst.setup(None), OK);
     assert_eq!(inst.enter(), OK);
+    assert_eq!(inst.exit(), ERROR);
+    assert!(logged("culprit", "contact.k` = 0: the ground cannot carry the robot"), "{:?}", messages("culprit"));
+    assert_eq!(unsafe { b.fmi2Reset(inst.c) }, OK);
+    inst.init();
+    assert_eq!(inst.step(0.0, 1e-2), OK);
+    assert_eq!(inst.set_real("contact.c1", 0.0), ERROR);
+    assert!(logged("culprit", "contact.c1` = 0: the ground cannot carry the robot"), "{:?}", messages("culprit"));
+    assert_eq!(inst.get_real("contact.c1"), 800.0);
+    assert_eq!(inst.step(1e-2, 1e-2), OK);
+    // A soft ground still carries it, with the warning about centimetres of sinkage.
+    let inst = Inst::new(&b, &dir, "culprit-soft");
+    assert_eq!(inst.set_real("contact.k", 900.0), OK);
+    assert_eq!(inst.setup(None), OK);
+    assert_eq!(inst.enter(), OK);
     assert_eq!(inst.exit(), fmi2Status_fmi2Warning);
-    assert!(logged("culprit", "contact.k` = 0: there is no ground force"), "{:?}", messages("culprit"));
+    assert!(logged("culprit-soft", "below 1e3 N/m the feet sink"), "{:?}", messages("culprit-soft"));
     // A gait the legs cannot reach: the failure names the parameters it comes from.
     let inst = Inst::new(&b, &dir, "culprit-reach");
     assert_eq!(inst.set_real("gait.stance_radius", 0.9), OK);
