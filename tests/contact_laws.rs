@@ -403,3 +403,28 @@ fn a_retune_to_ground_that_cannot_carry_the_robot_is_refused_and_the_run_goes_on
     b.advance_to(0.5).unwrap();
     assert_eq!(a.state, b.state, "the refused retune changed the run");
 }
+
+/// Issue 33 item 5, the run-time half: on soft ground (k = 1e3 N/m at critical damping) the
+/// walk still runs out of reach (until the gait adapts to the sinkage), and the failure must
+/// name the ground and its sinkage, not only the gait's parameters, because the sinkage is what
+/// moved the target. The sinkages are checked against m g / (3k) and m g / (2k).
+#[test]
+fn a_reach_failure_on_soft_ground_names_the_ground_and_its_sinkage() {
+    let mut p = Params::default();
+    p.contact.k = 1e3;
+    p.contact.c1 = 82.5;
+    p.contact.c2 = 82.5;
+    let mut sim = Simulation::new(&p).unwrap();
+    let e = sim.advance_to(p.gait.cycle_period).expect_err("the soft-ground walk runs out of reach today");
+    assert!(matches!(e, triwheel::error::Error::Unreachable { .. }), "{e}");
+    let w = p.total_mass() * p.gravity;
+    let msg = format!("{e}{}", p.culprits(&e));
+    for want in [
+        "contact.k = 1e3".to_string(),
+        "contact.c1 = 8.25e1".to_string(),
+        format!("sinks {:.4} m on three feet and {:.4} m on two", w / 3e3, w / 2e3),
+        "gait.body_height".to_string(),
+    ] {
+        assert!(msg.contains(&want), "{want:?} not in {msg}");
+    }
+}

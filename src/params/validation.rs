@@ -338,9 +338,20 @@ impl Params {
                 InputSource::PoseTargets => format!(
                     "; the target comes from the inputs input.body.{{x,y,z,roll,pitch,yaw}} and input.foot[{leg}].{{x,y,z}} (after the filter, input.filter_frequency); check them against leg {leg}'s reach"
                 ),
-                _ => format!(
-                    "; the target comes from the gait plan: check gait.body_height, gait.stance_radius, gait.step_length, gait.step_height, gait.body_shift, wheel.radius and leg[{leg}].mount.*, leg[{leg}].link[*].dh.*"
-                ),
+                _ => {
+                    // On soft ground the plan's targets are not what moves out of reach: the feet
+                    // sink and the body with them, so the ground is named with its sinkage.
+                    let c = &self.contact;
+                    let weight = self.total_mass() * self.gravity;
+                    format!(
+                        "; the target comes from the gait plan: check gait.body_height, gait.stance_radius, gait.step_length, gait.step_height, gait.body_shift, wheel.radius and leg[{leg}].mount.*, leg[{leg}].link[*].dh.*; and the ground: contact.law = {}, contact.k = {:e}, contact.c1 = {:e}, under which a foot sinks {:.4} m on three feet and {:.4} m on two (static)",
+                        LAW_CHOICES[c.law as usize],
+                        c.k,
+                        c.c1,
+                        c.static_sinkage(weight / 3.0),
+                        c.static_sinkage(weight / 2.0)
+                    )
+                }
             },
             Error::Integration { .. } => {
                 let s = &self.solver;
