@@ -43,8 +43,10 @@ pub struct BaseState {
 pub struct FootResult {
     /// Lowest rim point, world.
     pub point: Vector3<f64>,
-    /// Velocity of the wheel's material point there, world.
+    /// Velocity of the wheel's material point there (with the wheel's spin), world.
     pub vel: Vector3<f64>,
+    /// The wheel's axle (joint 4's axis), world, unit: the tangent axes of the wheel-axis law.
+    pub axle: Vector3<f64>,
     /// Contact point relative to the platform origin, platform axes (for contact Jacobians).
     pub point_in_base: Vector3<f64>,
     pub contact: ContactForce,
@@ -71,6 +73,8 @@ pub struct DynamicsResult {
     pub base_acc: Motion,
     /// Joint load torques `tau[leg][joint]`, N m (eq. 6).
     pub tau: [[f64; 3]; 3],
+    /// The wheels' load (drive) torques about their axles, joint 4, N m, from the same sweep.
+    pub tau_wheel: [f64; 3],
     pub feet: [FootResult; 3],
     /// Composite rigid-body inertia of the whole robot at the platform frame.
     pub composite: RigidInertia,

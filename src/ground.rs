@@ -24,7 +24,12 @@
 //! never bind `paper_coulomb` is `paper` exactly, and at the bound it is continuous in the state
 //! (a kink, not a jump: the integrator steps over it without locating it).
 
-use crate::params::{ContactLaw, ContactParams};
+use crate::params::{ContactLaw, ContactParams, TangentAxes};
+
+/// The speed scale eps of the rolling resistance's smooth sign v / sqrt(v^2 + eps^2), m/s:
+/// a millimetre a second, far below any rolling speed of interest (there the force is C_rr N
+/// to 5e-7 relative at 1 m/s) and far above the integrator's velocity errors.
+pub const ROLLING_EPS: f64 = 1e-3;
 use nalgebra::Matrix3;
 use nalgebra::Vector3;
 
@@ -143,9 +148,50 @@ impl Ground {
         self.law.ground_height
     }
 
-    /// The law at a rim point (world) moving with `vel`, on its own branch (`branch = None`) or
-    /// held on a given one.
-    pub fn force(&self, point: &Vector3<f64>, vel: &Vector3<f64>, branch: Option<Branch>) -> ContactForce {
+    /// The axes of the tangential law for a wheel with the (world, unit) axle `axle`: None for
+    /// the paper's world x, y; else the rolling direction on the ground (the axle x up, so that
+    /// a positive spin rolls the wheel forward) and the lateral one (the axle projected on the
+    /// ground plane). A wheel lying flat (axle within 1e-12 of vertical) has no rolling
+    /// direction and keeps the world axes.
+    pub fn tangent_frame(&self, axle: &Vector3<f64>) -> Option<(Vector3<f64>, Vector3<f64>)> {
+        if self.law.tangent_axes == TangentAxes::World {
+            return None;
+        }
+        let n = axle.x.hypot(axle.y);
+        if n < 1e-12 {
+            return None;
+        }
+        let lat = Vector3::new(axle.x / n, axle.y / n, 0.0);
+        Some((Vector3::new(lat.y, -lat.x, 0.0), lat))
+    }
+
+    /// The rolling resistance on a wheel with the (world, unit) axle `axle`, centre velocity
+    /// `hub_vel` and normal force `fz`: -C_rr max(fz, 0) e_long s(v), along the rolling
+    /// direction e_long (the axle x up on the ground plane), with v = hub_vel . e_long and
+    /// s(v) = v / sqrt(v^2 + eps^2), eps = [`ROLLING_EPS`]: the sign of v made smooth, so that
+    /// the force is continuous through a stop and the integrator's steps see no jump. Zero with
+    /// C_rr = 0 and for a wheel lying flat.
+    pub fn rolling_resistance(&self, axle: &Vector3<f64>, hub_vel: &Vector3<f64>, fz: f64) -> Vector3<f64> {
+        let crr = self.law.rolling_resistance;
+        let n = axle.x.hypot(axle.y);
+        if crr == 0.0 || fz <= 0.0 || n < 1e-12 {
+            return Vector3::zeros();
+        }
+        let e = Vector3::new(axle.y / n, -axle.x / n, 0.0);
+        let v = hub_vel.dot(&e);
+        e * (-crr * fz * v / (v * v + ROLLING_EPS * ROLLING_EPS).sqrt())
+    }
+
+    /// The law at a rim point (world) moving with `vel` (the material velocity of the rim point,
+    /// spin included), on a wheel with the (world, unit) axle `axle`, on its own branch
+    /// (`branch = None`) or held on a given one.
+    pub fn force(
+        &self,
+        point: &Vector3<f64>,
+        vel: &Vector3<f64>,
+        axle: &Vector3<f64>,
+        branch: Option<Branch>,
+    ) -> ContactForce {
         let c = &self.law;
         let z = point.z - c.ground_height;
         if branch == Some(Branch::Free) || (branch.is_none() && z > 0.0) {
@@ -158,7 +204,12 @@ impl Ground {
             fz = 0.0;
             clamped = true;
         }
-        let mut force = Vector3::new(-c.c1 * vel.x, -c.c2 * vel.y, fz);
+        let frame = self.tangent_frame(axle);
+        let (vx, vy) = match &frame {
+            None => (vel.x, vel.y),
+            Some((long, lat)) => (vel.dot(long), vel.dot(lat)),
+        };
+        let mut force = Vector3::new(-c.c1 * vx, -c.c2 * vy, fz);
         if self.bounded() {
             let (t, bound) = (force.x.hypot(force.y), c.mu * fz.max(0.0));
             if t > bound {
@@ -166,6 +217,9 @@ impl Ground {
                 force.x *= s;
                 force.y *= s;
             }
+        }
+        if let Some((long, lat)) = &frame {
+            force = Vector3::new(long.x * force.x + lat.x * force.y, long.y * force.x + lat.y * force.y, fz);
         }
         ContactForce { force, height: z, active: true, clamped, sliding: None }
     }
@@ -295,7 +349,29 @@ impl Ground {
     /// it binds, makes Ft = -mu Fz u with u = C v_t / |C v_t|, whose derivative is the bound
     /// times the projection off u (d u / dv_t = (I - u u^T) C / |C v_t|) plus mu u times Fz's
     /// own. `share` scales the tangential damping (a sliding foot's lambda).
-    pub fn force_jacobian(&self, f: &ContactForce, vel: &Vector3<f64>, share: f64) -> (Matrix3<f64>, Vector3<f64>) {
+    /// With the wheel's tangent axes the same in those axes, turned to the world's (the axes'
+    /// own turning with the wheel is left out, as a W-method allows).
+    pub fn force_jacobian(
+        &self,
+        f: &ContactForce,
+        vel: &Vector3<f64>,
+        axle: &Vector3<f64>,
+        share: f64,
+    ) -> (Matrix3<f64>, Vector3<f64>) {
+        match self.tangent_frame(axle) {
+            None => self.force_jacobian_in(f, vel, share),
+            Some((long, lat)) => {
+                let r = Matrix3::from_columns(&[long, lat, Vector3::z()]);
+                let mut local = *f;
+                local.force = r.transpose() * f.force;
+                let (d, kz) = self.force_jacobian_in(&local, &(r.transpose() * vel), share);
+                (r * d * r.transpose(), r * kz)
+            }
+        }
+    }
+
+    /// [`Self::force_jacobian`] in the law's own axes (force and velocity given in them).
+    fn force_jacobian_in(&self, f: &ContactForce, vel: &Vector3<f64>, share: f64) -> (Matrix3<f64>, Vector3<f64>) {
         let c = &self.law;
         let zscale = if f.clamped { 0.0 } else { 1.0 };
         let (dzz, kzz) = match c.law {

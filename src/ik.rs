@@ -44,12 +44,36 @@ pub struct JointMotion {
     /// otherwise compute the same nine sines and cosines again); None: computed from q.
     /// Whoever changes q must clear it.
     pub sin_cos: Option<[(f64, f64); 3]>,
+    /// Joint 4, the wheel's spin about its axle (motion-driven like joints 1-3).
+    pub wheel: WheelMotion,
+}
+
+/// The prescribed motion of a wheel about its axle (joint 4): angle, rate and acceleration
+/// relative to link 3. The default is braked, at angle 0.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct WheelMotion {
+    pub q: f64,
+    pub qd: f64,
+    pub qdd: f64,
+}
+
+impl WheelMotion {
+    /// Braked at the angle `q`: no spin rate and no spin acceleration.
+    pub fn braked(q: f64) -> Self {
+        WheelMotion { q, qd: 0.0, qdd: 0.0 }
+    }
+
+    /// Whether the wheel turns relative to link 3 or accelerates so (else the sweep skips the
+    /// spin's terms, and a braked wheel is the rigid link 3 to the bit).
+    pub fn moves(&self) -> bool {
+        self.qd != 0.0 || self.qdd != 0.0
+    }
 }
 
 impl Default for JointMotion {
     /// At rest at the zero angles.
     fn default() -> Self {
-        JointMotion { q: Some([0.0; 3]), qd: [0.0; 3], qdd: [0.0; 3], sin_cos: None }
+        JointMotion { q: Some([0.0; 3]), qd: [0.0; 3], qdd: [0.0; 3], sin_cos: None, wheel: WheelMotion::default() }
     }
 }
 
@@ -349,5 +373,5 @@ pub fn solve_rates(
             cause: format!("leg {leg_number}: singular leg Jacobian at (sin, cos) of the joints {:?}", pose.sin_cos),
         });
     }
-    Ok(JointMotion { q: pose.q, qd, qdd, sin_cos: Some(pose.sin_cos) })
+    Ok(JointMotion { q: pose.q, qd, qdd, sin_cos: Some(pose.sin_cos), wheel: WheelMotion::default() })
 }

@@ -6,13 +6,16 @@
 //!   damped second-order filter (so that velocities and accelerations exist), then the IK.
 //! - `JointAngles`: joint angles from the host, through the same filter.
 //!
+//! The wheels' spin (joint 4) comes from the scene's [`WheelPlan`] whatever the source: braked
+//! by default, as the walk has them; the hook where a drive plan or a host's wheel speeds go.
+//!
 //! External targets are held constant between communication points (zero-order hold) and the
 //! filter is solved in closed form, so the prescribed motion inside a step does not depend on
 //! the integrator's sub-steps.
 
 use crate::error::{Error, Result};
 use crate::gait::{Gait, GaitSample};
-use crate::ik::{Angles, JointMotion};
+use crate::ik::{Angles, JointMotion, WheelMotion};
 use crate::leg_motion::{BodyMotion, PointMotion, leg_motion, legs_motion};
 use crate::orientation::EulerZyx;
 use crate::params::InputSource;
@@ -111,7 +114,9 @@ impl InputStage {
     }
 
     pub fn evaluate(&self, scene: &Scene, t: f64) -> Result<Prescribed> {
-        self.evaluate_with(scene, t, Angles::Computed)
+        let mut p = self.evaluate_with(scene, t, Angles::Computed)?;
+        scene.wheels.apply(t, &mut p.legs);
+        Ok(p)
     }
 
     /// As [`evaluate`](Self::evaluate) for a right-hand side: from the inverse kinematics only
@@ -120,11 +125,14 @@ impl InputStage {
     /// Only the legs are returned (the plan sample is for the outputs; copying it out was a
     /// tenth of this call).
     pub fn evaluate_rates(&self, scene: &Scene, t: f64) -> Result<[JointMotion; 3]> {
-        if let InputStage::Gait(g) = self {
+        let mut legs = if let InputStage::Gait(g) = self {
             let plan = g.sample(t);
-            return legs_motion(&scene.model, &plan.body, &plan.feet, scene.params.gait.knee, t, Angles::SinCosOnly);
-        }
-        self.evaluate_with(scene, t, Angles::SinCosOnly).map(|p| p.legs)
+            legs_motion(&scene.model, &plan.body, &plan.feet, scene.params.gait.knee, t, Angles::SinCosOnly)?
+        } else {
+            self.evaluate_with(scene, t, Angles::SinCosOnly)?.legs
+        };
+        scene.wheels.apply(t, &mut legs);
+        Ok(legs)
     }
 
     fn evaluate_with(&self, scene: &Scene, t: f64, angles: Angles) -> Result<Prescribed> {
@@ -251,4 +259,52 @@ pub fn pose_targets_of(s: &crate::gait::GaitSample) -> [f64; POSE_CHANNELS] {
         v[6 + 3 * i..9 + 3 * i].copy_from_slice(s.feet[i].pos.as_slice());
     }
     v
+}
+
+/// The wheels' prescribed spin (joint 4) over time, the same for every input source.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub enum WheelPlan {
+    /// Every wheel braked at angle 0, as the walk has them (the default).
+    #[default]
+    Braked,
+    /// Each wheel `i` spun up from rest at `start` to the rate `rate[i]` (rad/s) over `rise`
+    /// seconds with the quintic smoothstep (rate, acceleration and jerk continuous: a C2
+    /// motion, as the leg joints'), then held at that rate.
+    SpinUp { rate: [f64; 3], start: f64, rise: f64 },
+}
+
+impl WheelPlan {
+    /// The motion of each wheel at `t`.
+    pub fn sample(&self, t: f64) -> [WheelMotion; 3] {
+        match *self {
+            WheelPlan::Braked => [WheelMotion::braked(0.0); 3],
+            WheelPlan::SpinUp { rate, start, rise } => {
+                let tau = t - start;
+                // sigma(x) = 10x^3 - 15x^4 + 6x^5, its integral and derivative, in x = tau / rise.
+                let (angle, share, slope) = if tau <= 0.0 {
+                    (0.0, 0.0, 0.0)
+                } else if tau >= rise {
+                    (tau - 0.5 * rise, 1.0, 0.0)
+                } else {
+                    let x = tau / rise;
+                    let (x2, x3) = (x * x, x * x * x);
+                    (
+                        rise * x2 * x2 * (2.5 - 3.0 * x + x2),
+                        x3 * (10.0 - 15.0 * x + 6.0 * x2),
+                        30.0 * x2 * (1.0 - x) * (1.0 - x) / rise,
+                    )
+                };
+                rate.map(|w| WheelMotion { q: w * angle, qd: w * share, qdd: w * slope })
+            }
+        }
+    }
+
+    /// Sets joint 4 of `legs` to the plan at `t` (a braked plan leaves the braked default).
+    pub fn apply(&self, t: f64, legs: &mut [JointMotion; 3]) {
+        if *self != WheelPlan::Braked {
+            for (leg, w) in legs.iter_mut().zip(self.sample(t)) {
+                leg.wheel = w;
+            }
+        }
+    }
 }

@@ -214,6 +214,7 @@ pub(crate) fn legs_motion(
         qd: qd.map(|x| x[i]),
         qdd: qdd.map(|x| x[i]),
         sin_cos: Some(sc.map(|(s, c)| (s[i], c[i]))),
+        wheel: Default::default(),
     }))
 }
 

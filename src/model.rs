@@ -42,8 +42,14 @@ pub struct LegModel {
     pub links: [LinkModel; 3],
     /// Wheel centre (distal frame of link 3) in J_3 coordinates.
     pub wheel_centre: Vector3<f64>,
-    /// Wheel axis (z of the distal frame of link 3) in J_3 coordinates.
+    /// Wheel axis (z of the distal frame of link 3) in J_3 coordinates: joint 4's axis.
     pub wheel_axis: Vector3<f64>,
+    /// The wheel disc (joint 4's body) in J_3 coordinates, a part of `links[2].inertia`, which
+    /// stays the lower link with its wheel: the sweep adds only what the spin changes, so a
+    /// braked wheel is the rigid link of before to the bit.
+    pub disc: RigidInertia,
+    /// The disc's inertia about its axle, kg m^2 (joint 4's inertia: tau4 = I_axial u . alpha).
+    pub disc_axial: f64,
     pub mount: Vector3<f64>,
     /// Link lengths (a_1, a_2, a_3), offsets d and theta offsets, for the closed-form IK.
     pub a: [f64; 3],
@@ -106,10 +112,19 @@ impl Model {
                 }
             });
             let last = distal_offset(leg.link[2].dh.d, leg.link[2].dh.a, leg.link[2].dh.alpha);
+            let w = &p.wheel;
+            let disc = RigidInertia::from_com(
+                w.mass,
+                Vector3::zeros(),
+                Matrix3::from_diagonal(&Vector3::new(w.diametral, w.diametral, w.axial)),
+            )
+            .to_parent(&last);
             LegModel {
                 links,
                 wheel_centre: last.pos,
                 wheel_axis: last.rot * Vector3::z(),
+                disc,
+                disc_axial: w.axial,
                 mount: Vector3::from(leg.mount),
                 a: std::array::from_fn(|j| leg.link[j].dh.a),
                 d: std::array::from_fn(|j| leg.link[j].dh.d),

@@ -285,9 +285,11 @@ fn table(v: &mut impl Visit) {
         ),
         |s| s.d.contact_energy,
     );
-    v.evaluation(once, real("power.actuators", "W", "Sum of tau * qd over the nine joints", AllInputs), |s| {
-        s.d.power_actuators
-    });
+    v.evaluation(
+        once,
+        real("power.actuators", "W", "Sum of tau * qd over the nine leg joints and the three wheels", AllInputs),
+        |s| s.d.power_actuators,
+    );
     v.evaluation(once, real("power.contact", "W", "Sum of F . v over the contact points", StatesOnly), |s| {
         s.d.power_contact
     });
@@ -324,6 +326,50 @@ fn table(v: &mut impl Visit) {
             Place { leg: Some(i), joint: None },
             active,
             |s| if s.d.feet[i].contact.active { 1.0 } else { 0.0 },
+        );
+    }
+    // Joint 4, the wheels' spin (after the older outputs: the CSV's columns keep their places).
+    for i in 0..3 {
+        let at = Place { leg: Some(i), joint: None };
+        v.evaluation(
+            at,
+            real(
+                "leg[{i}].wheel.q",
+                "rad",
+                "Spin angle of the {leg} wheel about its axle relative to the lower link (joint 4)",
+                StatesOnly,
+            ),
+            |s| s.pres.legs[i].wheel.q,
+        );
+        v.evaluation(
+            at,
+            real(
+                "leg[{i}].wheel.qd",
+                "rad/s",
+                "Spin rate of the {leg} wheel relative to the lower link (0: braked)",
+                StatesOnly,
+            ),
+            |s| s.pres.legs[i].wheel.qd,
+        );
+        v.evaluation(
+            at,
+            real(
+                "leg[{i}].wheel.qdd",
+                "rad/s2",
+                "Spin acceleration of the {leg} wheel relative to the lower link",
+                StatesOnly,
+            ),
+            |s| s.pres.legs[i].wheel.qdd,
+        );
+        v.evaluation(
+            at,
+            real(
+                "leg[{i}].wheel.tau",
+                "N.m",
+                "Load torque about the axle of the {leg} wheel: the drive's torque, or the brake's while braked",
+                AllInputs,
+            ),
+            |s| s.d.tau_wheel[i],
         );
     }
 }

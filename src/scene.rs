@@ -6,6 +6,7 @@
 
 use crate::error::Result;
 use crate::ground::{Feet, Ground};
+use crate::input_stage::WheelPlan;
 use crate::model::Model;
 use crate::params::Params;
 
@@ -16,6 +17,8 @@ pub struct Scene {
     pub params: Params,
     /// How the run's trajectory meets the contact law ([`Feet::for_trajectory`]), chosen once.
     pub trajectory_feet: Feet,
+    /// The wheels' spin (joint 4): braked unless a caller sets a plan (kept by a retune).
+    pub wheels: WheelPlan,
 }
 
 impl Scene {
@@ -30,9 +33,9 @@ impl Scene {
     pub fn retuned(&self, params: &Params) -> Result<Scene> {
         if same_robot(&self.params, params) {
             params.validate()?;
-            Ok(Scene::with_model(self.model.clone(), params))
+            Ok(Scene { wheels: self.wheels, ..Scene::with_model(self.model.clone(), params) })
         } else {
-            Scene::new(params)
+            Ok(Scene { wheels: self.wheels, ..Scene::new(params)? })
         }
     }
 
@@ -42,6 +45,7 @@ impl Scene {
             ground: Ground::new(&params.contact),
             params: *params,
             trajectory_feet: Feet::for_trajectory(&params.solver),
+            wheels: WheelPlan::Braked,
         }
     }
 }
@@ -49,7 +53,11 @@ impl Scene {
 /// Whether two parameter sets build the same [`Model`]: the parameters it is built from are
 /// gravity, the platform, the legs and the wheel. Conservative: a NaN makes it false.
 fn same_robot(a: &Params, b: &Params) -> bool {
-    a.gravity == b.gravity && a.platform == b.platform && a.leg == b.leg && a.wheel_radius == b.wheel_radius
+    a.gravity == b.gravity
+        && a.platform == b.platform
+        && a.leg == b.leg
+        && a.wheel_radius == b.wheel_radius
+        && a.wheel == b.wheel
 }
 
 /// `Scene` is constants only (like [`Model`]), so one can serve many threads.

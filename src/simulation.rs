@@ -218,6 +218,14 @@ impl Simulation {
         &self.scene.params
     }
 
+    /// Prescribes the wheels' spin (joint 4) from now on, its times counted from the run's start
+    /// (as the input stage's); the walk's default is [`crate::input_stage::WheelPlan::Braked`]. The hook of a drive
+    /// plan: the platform state is not touched, so a plan that starts moving before the current
+    /// time jumps the wheels' rates.
+    pub fn set_wheel_plan(&mut self, plan: crate::input_stage::WheelPlan) {
+        std::sync::Arc::make_mut(&mut self.scene).wheels = plan;
+    }
+
     /// Integrates to the absolute time `t_end` (>= current time) with the configured method,
     /// stopping at the gait's replan times to rebuild the plan from the state there. Errors
     /// name absolute times.

@@ -78,6 +78,7 @@ pub(super) fn held<const BOOKKEEPING: bool>(
             for joint in 0..3 {
                 out.tau[leg][joint] += l * (rc.tau[leg][joint] - r0.tau[leg][joint]);
             }
+            out.tau_wheel[leg] += l * (rc.tau_wheel[leg] - r0.tau_wheel[leg]);
         }
         out.power_actuators += l * (rc.power_actuators - r0.power_actuators);
         out.power_contact += l * (rc.power_contact - r0.power_contact);

@@ -126,8 +126,8 @@ struct Data<'w, T: Legs> {
     /// Per pack and link: the joint transform. (The link forces of eq. (3) are apart, in
     /// [`LinkForces`]: the backward pass adds the ground's to them.)
     xs: &'w mut T::Packs<[LJoint<T>; 3]>,
-    /// Per pack: link 3's twist, forward-pass acceleration (with a_0 = -g; only with the rim
-    /// heights' acceleration) and world pose, where the ground meets the wheel.
+    /// Per pack: link 3's twist, forward-pass acceleration (with a_0 = -g) and world pose,
+    /// where the ground meets the wheel.
     ends: &'w mut T::Packs<LinkEnd<T>>,
     /// Per pack and link: the bookkeeping's terms (only with the bookkeeping).
     terms: &'w mut T::Packs<[LinkTerms<T>; 3]>,
@@ -203,7 +203,7 @@ fn sweep<S: Cast<T>, T: Legs, const BOOKKEEPING: bool, const HEIGHT_ACC: bool>(
     composite_inertias::<S, T>(links, &mut data);
     let mut d = after_forward::<T, HEIGHT_ACC>(model, ground, base, joints, &data, &mut forces, held);
     if BOOKKEEPING {
-        d.bookkeeping = Some(bookkeeping::<T>(model, base, &data));
+        d.bookkeeping = Some(bookkeeping::<T>(model, base, joints, &data));
     }
     d
 }
@@ -229,7 +229,7 @@ fn sliding_sweeps<S: Cast<T>, T: Legs, const BOOKKEEPING: bool>(
     composite_inertias::<S, T>(links, &mut data);
     let mut r0 = after_forward::<T, true>(model, ground, base, joints, &data, &mut forces.clone(), Some(free));
     if BOOKKEEPING {
-        r0.bookkeeping = Some(bookkeeping::<T>(model, base, &data));
+        r0.bookkeeping = Some(bookkeeping::<T>(model, base, joints, &data));
     }
     let mut out = [r0; 4];
     for (e, &j) in out[1..].iter_mut().zip(sliding) {
@@ -254,14 +254,17 @@ fn after_forward<T: Legs, const HEIGHT_ACC: bool>(
     held: Option<&[Branch; 3]>,
 ) -> DynamicsResult {
     let mut feet = [FootResult::default(); 3];
-    let contacts = ground_pass::<T>(model, ground, base, data, held, &mut feet);
+    let contacts = ground_pass::<T>(model, ground, base, data, joints, held, &mut feet);
     let (mut tau, f0) = backward::<T>(data, forces, &contacts.wrench);
     // Platform rows: the base has no actuator, so its total spatial force must vanish.
     let base_acc = data.composite.solve(&Force { n: -f0.n, f: -f0.f });
-    let power_actuators = correction::<T, HEIGHT_ACC>(model, joints, data, &base_acc, &mut tau, &mut feet);
+    let mut tau_wheel = contacts.tau_wheel;
+    let power_actuators =
+        correction::<T, HEIGHT_ACC>(model, joints, data, &base_acc, &mut tau, &mut tau_wheel, &mut feet);
     DynamicsResult {
         base_acc,
         tau,
+        tau_wheel,
         feet,
         composite: data.composite,
         contact_energy: contacts.energy,
@@ -271,9 +274,12 @@ fn after_forward<T: Legs, const HEIGHT_ACC: bool>(
     }
 }
 
-/// What the ground pass gives besides the feet: per pack the wrench on link 3, and the sums.
+/// What the ground pass gives besides the feet: per pack the wrench on link 3 (the ground's,
+/// less what a spinning wheel adds to the link's force), the wheels' torques from the ground
+/// (the part of tau4 the correction does not add), and the sums.
 struct Contacts<T: Legs> {
     wrench: T::Packs<LForce<T>>,
+    tau_wheel: [f64; 3],
     energy: f64,
     power: f64,
 }
@@ -345,8 +351,8 @@ fn forward<S: Cast<T>, T: Legs, const BOOKKEEPING: bool, const HEIGHT_ACC: bool>
             v_p = v;
             a_p = a;
         }
-        let acc = if HEIGHT_ACC { a_p } else { LMotion::default() };
-        *T::pack_mut(data.ends, p) = LinkEnd { twist: v_p, acc, rot: w_rot, pos: w_pos };
+        // Link 3's acceleration: the wheel torque's inertia term reads its angular part.
+        *T::pack_mut(data.ends, p) = LinkEnd { twist: v_p, acc: a_p, rot: w_rot, pos: w_pos };
     });
     forces
 }
@@ -373,8 +379,9 @@ fn composite_inertias<S: Cast<T>, T: Legs>(links: &T::Packs<[LinkConsts<S>; 3]>,
     });
 }
 
-/// Ground pass: the law at each wheel's lowest rim point (rigid with link 3 while braked), leg by
-/// leg in f64, and the wrench it puts on link 3. (Each column unpacked once and the legs'
+/// Ground pass: the law at each wheel's lowest rim point, on the rim's material velocity (link
+/// 3's plus the spin's), leg by leg in f64, and the wrench it puts on link 3; with the rolling
+/// resistance at the wheel centre; and a spinning wheel's own terms (see [`spin_force`]). (Each column unpacked once and the legs'
 /// rotations put together in the loop: unpacked as whole matrices before it, the loop's scalar
 /// code vectorized worse, 80 instructions an evaluation.)
 #[inline(always)]
@@ -383,10 +390,12 @@ fn ground_pass<T: Legs>(
     ground: &Ground,
     base: &BaseState,
     data: &Data<'_, T>,
+    joints: &[JointMotion; 3],
     held: Option<&[Branch; 3]>,
     feet: &mut [FootResult; 3],
 ) -> Contacts<T> {
-    let mut c = Contacts { wrench: T::packs(|_| LForce::default()), energy: 0.0, power: 0.0 };
+    let mut c = Contacts { wrench: T::packs(|_| LForce::default()), tau_wheel: [0.0; 3], energy: 0.0, power: 0.0 };
+    let rolling = ground.coefficients().rolling_resistance != 0.0;
     each_pack!(T, p, {
         let first = p * T::LEGS;
         let end = T::pack(data.ends, p);
@@ -398,24 +407,59 @@ fn ground_pass<T: Legs>(
             let rot = &nalgebra::Matrix3::from_columns(&[cols[0][k], cols[1][k], cols[2][k]]);
             let tw = Motion { w: tw_w[k], v: tw_v[k] };
             let leg = &model.legs[i];
-            let centre = pos + rot * leg.wheel_centre;
-            let axis = rot * leg.wheel_axis;
+            let spin = joints[i].wheel;
+            let (rc, u) = (&leg.wheel_centre, &leg.wheel_axis);
+            let centre = pos + rot * rc;
+            let axis = rot * u;
             let point = lowest_rim_point(&centre, &axis, model.wheel_radius);
             let r_local = rot.transpose() * (point - pos);
-            let vel = rot * (tw.v + tw.w.cross(&r_local));
-            let contact = ground.force(&point, &vel, held.map(|m| m[i]));
+            let mut vel_local = tw.v + tw.w.cross(&r_local);
+            if spin.qd != 0.0 {
+                vel_local += u.cross(&(r_local - rc)) * spin.qd;
+            }
+            let vel = rot * vel_local;
+            let contact = ground.force(&point, &vel, &axis, held.map(|m| m[i]));
             if contact.active {
                 let f_local = rot.transpose() * contact.force;
                 wrench[k] = (r_local.cross(&f_local), f_local);
                 c.energy += ground.stored_energy(contact.height);
                 c.power += contact.force.dot(&vel);
+                // The rim point is on the disc: the ground's moment about the axle loads joint 4.
+                c.tau_wheel[i] = -u.dot(&(r_local - rc).cross(&f_local));
+                if rolling {
+                    let hub_vel = rot * (tw.v + tw.w.cross(rc));
+                    let f_rr = ground.rolling_resistance(&axis, &hub_vel, contact.force.z);
+                    let f_rr_local = rot.transpose() * f_rr;
+                    wrench[k].0 += rc.cross(&f_rr_local);
+                    wrench[k].1 += f_rr_local;
+                    c.power += f_rr.dot(&hub_vel);
+                }
+            }
+            if spin.moves() {
+                let df = spin_force(leg, &tw, spin.qd, spin.qdd);
+                wrench[k] = (wrench[k].0 - df.n, wrench[k].1 - df.f);
             }
             let point_in_base = data.rb.transpose() * (point - base.pos);
-            feet[i] = FootResult { point, vel, point_in_base, contact, height_acc: None };
+            feet[i] = FootResult { point, vel, axle: axis, point_in_base, contact, height_acc: None };
         }
         *T::pack_mut(&mut c.wrench, p) = LForce { n: V3::gather(|k| wrench[k].0), f: V3::gather(|k| wrench[k].1) };
     });
     c
+}
+
+/// What a wheel spinning relative to link 3 (rate `qd`, acceleration `qdd` about the axle s)
+/// adds to the force of link 3 with its disc, whose inertia the forward pass took as rigid with
+/// the link (`tw` link 3's twist, J_3 axes): the disc's I (s qdd + v x s qd) + v_d x* I v_d
+/// less the rigid v x* I v, with v_d = v + s qd. Zero for a braked wheel, which the sweep
+/// therefore skips (and keeps the rigid link's bits).
+fn spin_force(leg: &LegModel, tw: &Motion, qd: f64, qdd: f64) -> Force {
+    let (u, rc, disc) = (&leg.wheel_axis, &leg.wheel_centre, &leg.disc);
+    let s = Motion { w: *u, v: rc.cross(u) };
+    let sqd = Motion { w: s.w * qd, v: s.v * qd };
+    let sqdd = Motion { w: s.w * qdd, v: s.v * qdd };
+    disc.apply(&(sqdd + tw.cross_motion(&sqd)))
+        + tw.cross_force(&disc.apply(&sqd))
+        + sqd.cross_force(&disc.apply(&(*tw + sqd)))
 }
 
 /// The force half of the backward pass, eqs. (4)–(6): each joint's force with the ground's
@@ -454,7 +498,9 @@ fn backward<T: Legs>(
 }
 
 /// Correction, eq. (6): each joint torque gains the share Ic_j X_j a_b of the platform's true
-/// acceleration; then the actuators' power, and (with `HEIGHT_ACC`) the rim heights'
+/// acceleration; each wheel's torque its inertia term I_axial (u . alpha_3 + qdd_4) (the disc's
+/// centre is on its axle and its inertia symmetric about it, so neither the disc's weight nor
+/// its gyroscopic term loads the axle); then the actuators' power, the wheels' included, and (with `HEIGHT_ACC`) the rim heights'
 /// acceleration from link 3's true acceleration.
 #[inline(always)]
 fn correction<T: Legs, const HEIGHT_ACC: bool>(
@@ -463,6 +509,7 @@ fn correction<T: Legs, const HEIGHT_ACC: bool>(
     data: &Data<'_, T>,
     base_acc: &Motion,
     tau: &mut [[f64; 3]; 3],
+    tau_wheel: &mut [f64; 3],
     feet: &mut [FootResult; 3],
 ) -> f64 {
     let mut power = 0.0;
@@ -485,6 +532,14 @@ fn correction<T: Legs, const HEIGHT_ACC: bool>(
                 power += tau[i][j] * joints[i].qd[j];
             }
         }
+        let (end, da3) = (T::pack(data.ends, p), da.legs());
+        let alpha = end.acc.w.legs();
+        for k in 0..T::LEGS {
+            let (i, leg) = (first + k, &model.legs[first + k]);
+            let spin = joints[i].wheel;
+            tau_wheel[i] += leg.disc_axial * (leg.wheel_axis.dot(&(alpha[k] + da3[k].w)) + spin.qdd);
+            power += tau_wheel[i] * spin.qd;
+        }
         if HEIGHT_ACC {
             let end = T::pack(data.ends, p);
             let (twist, a_fwd, rot, da) = (end.twist.legs(), end.acc.legs(), end.rot.legs(), da.legs());
@@ -504,9 +559,10 @@ fn correction<T: Legs, const HEIGHT_ACC: bool>(
 
 /// The outputs' bookkeeping: the platform's share, then leg by leg and link by link.
 #[inline(always)]
-fn bookkeeping<T: Legs>(model: &Model, base: &BaseState, data: &Data<'_, T>) -> Bookkeeping {
+fn bookkeeping<T: Legs>(model: &Model, base: &BaseState, joints: &[JointMotion; 3], data: &Data<'_, T>) -> Bookkeeping {
     let mut book = Sums::platform(model, &Placement { rot: data.rb, pos: base.pos }, &base.twist);
     each_pack!(T, p, {
+        let first = p * T::LEGS;
         let t = T::pack(data.terms, p);
         let (kinetic, potential) = (t.map(|t| t.kinetic.lanes()), t.map(|t| t.potential.lanes()));
         let (mass_com, lin_mom, ang_mom) =
@@ -518,6 +574,20 @@ fn bookkeeping<T: Legs>(model: &Model, base: &BaseState, data: &Data<'_, T>) -> 
                 book.mass_com += mass_com[j][k];
                 book.lin_mom += lin_mom[j][k];
                 book.ang_mom += ang_mom[j][k];
+            }
+        }
+        // A spinning wheel's share beyond the rigid link's: with v_d = v + s qd and I s =
+        // (I_axial u, 0) (the disc's centre on its axle), 1/2 v_d.I v_d gains qd I_axial u.w +
+        // 1/2 I_axial qd^2, and the momentum the couple I_axial qd u (world axes).
+        let end = T::pack(data.ends, p);
+        let (tw, rot) = (end.twist.w.legs(), end.rot.legs());
+        for k in 0..T::LEGS {
+            let (i, leg) = (first + k, &model.legs[first + k]);
+            let qd = joints[i].wheel.qd;
+            if qd != 0.0 {
+                let h = leg.disc_axial * qd;
+                book.kinetic += h * leg.wheel_axis.dot(&tw[k]) + 0.5 * h * qd;
+                book.ang_mom += rot[k] * (leg.wheel_axis * h);
             }
         }
     });

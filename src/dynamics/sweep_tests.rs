@@ -112,6 +112,7 @@ fn the_sweeps_instances_agree_with_legs_that_differ() {
             qd: [rnd() * 4.0, rnd() * 4.0, rnd() * 4.0],
             qdd: [rnd() * 40.0, rnd() * 40.0, rnd() * 40.0],
             sin_cos: None,
+            wheel: crate::ik::WheelMotion { q: rnd(), qd: rnd() * 40.0, qdd: rnd() * 400.0 },
         });
         let base = BaseState {
             pos: Vector3::new(rnd() * 0.1, rnd() * 0.1, 0.1 + rnd() * 0.1),

@@ -4,7 +4,7 @@
 
 use super::{
     ContactLaw, ContactParams, DhRow, GaitParams, Inertia, InputParams, InputSource, KneeBranch, LegParams, LinkParams,
-    MOUNT_AZIMUTH, MassProps, Method, Params, SolverParams,
+    MOUNT_AZIMUTH, MassProps, Method, Params, SolverParams, TangentAxes, WheelParams,
 };
 use nalgebra::Matrix3;
 use std::f64::consts::FRAC_PI_2;
@@ -15,7 +15,7 @@ impl Default for Params {
         let link_radius = 0.01;
         let lengths = [0.05, 0.12, 0.15];
         let masses = [0.15, 0.25, 0.30];
-        let wheel_radius = 0.03;
+        let wheel_radius = WHEEL_RADIUS;
         let leg = |i: usize| -> LegParams {
             let az = MOUNT_AZIMUTH[i];
             let link = |j: usize| -> LinkParams {
@@ -28,7 +28,7 @@ impl Default for Params {
                 let (com, inertia) = if j < 2 {
                     ([-0.5 * len, 0.0, 0.0], Inertia::rod_x(m, len, link_radius))
                 } else {
-                    let (m_rod, m_wheel) = (m - 0.1, 0.1);
+                    let (m_rod, m_wheel) = (m - WHEEL_MASS, WHEEL_MASS);
                     let c_rod = -0.5 * len;
                     let c = (m_rod * c_rod) / m; // wheel at x = 0
                     let mut i_rod = Inertia::rod_x(m_rod, len, link_radius);
@@ -74,6 +74,7 @@ impl Default for Params {
             platform,
             leg: [leg(0), leg(1), leg(2)],
             wheel_radius,
+            wheel: default_wheel(),
             contact: ContactParams {
                 law: ContactLaw::Paper,
                 k: 1e5,
@@ -84,6 +85,8 @@ impl Default for Params {
                 mu: default_mu(),
                 exponent: default_exponent(),
                 hc_damping: default_hc_damping(),
+                tangent_axes: TangentAxes::World,
+                rolling_resistance: 0.0,
             },
             gait: GaitParams {
                 cycle_period: 4.6,
@@ -120,6 +123,17 @@ impl Default for Params {
         }
     }
 }
+
+/// The disc lumped into each default link 3 above (a uniform 0.1 kg disc of the default
+/// 0.03 m radius: m r^2 / 2 about the axle, m r^2 / 4 about a diameter), now the part that
+/// spins. Its inertias are parameters of their own and do not follow a changed `wheel.radius`.
+pub(super) fn default_wheel() -> WheelParams {
+    let r2 = WHEEL_RADIUS * WHEEL_RADIUS;
+    WheelParams { mass: WHEEL_MASS, axial: 0.5 * WHEEL_MASS * r2, diametral: 0.25 * WHEEL_MASS * r2 }
+}
+
+const WHEEL_MASS: f64 = 0.1;
+const WHEEL_RADIUS: f64 = 0.03;
 
 /// A rubber tyre on dry ground.
 pub(super) fn default_mu() -> f64 {

@@ -160,6 +160,46 @@ pub struct ContactParams {
     /// Hunt–Crossley's damping alpha, s/m: Fz = k delta^n (1 + 3/2 alpha delta_dot).
     #[serde(default = "defaults::default_hc_damping")]
     pub hc_damping: f64,
+    /// The axes of the tangential law: the paper's world x, y (walking; the default, so the walk
+    /// stays the paper's for c1 != c2) or the wheel's longitudinal and lateral axes (driving:
+    /// only those turn with a steered wheel). The two agree when c1 = c2.
+    #[serde(default)]
+    pub tangent_axes: TangentAxes,
+    /// Rolling-resistance coefficient C_rr: a force C_rr N at the wheel centre against its
+    /// rolling direction (N the normal force). 0 by default, so the energy checks stay exact.
+    #[serde(default)]
+    pub rolling_resistance: f64,
+}
+
+named_enum! {
+    /// The axes the tangential damping (c1, c2) acts along.
+    #[derive(Default)]
+    pub enum TangentAxes, names in TANGENT_AXES_CHOICES {
+        /// Default. The paper's: c1 on world x, c2 on world y.
+        #[default]
+        World = "world",
+        /// c1 along the wheel's rolling direction on the ground (longitudinal, normal to the
+        /// axle), c2 across it (lateral): the axes a turning vehicle's wheel law needs.
+        Wheel = "wheel",
+    }
+}
+
+/// The wheel's disc: the part of each link 3 that turns about the axle (joint 4, the z axis of
+/// link 3's distal frame, at its origin). Link 3's own mass properties (`leg[i].link[3].*`) stay
+/// those of the whole lower link with its wheel, as before the wheel joint, and the disc is split
+/// off them: so a braked wheel is the old rigid link 3 exactly, and a parameter file written
+/// before the joint still describes the same robot. The disc's centre of mass is on the axle at
+/// the wheel centre and it is symmetric about the axle, so its inertia in link 3's frame does not
+/// depend on the spin angle.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct WheelParams {
+    /// kg
+    pub mass: f64,
+    /// About the axle, kg m^2.
+    pub axial: f64,
+    /// About a diameter through the centre, kg m^2.
+    pub diametral: f64,
 }
 
 named_enum! {
@@ -322,6 +362,9 @@ pub struct Params {
     pub leg: [LegParams; 3],
     /// Wheel radius, m (0 = point foot).
     pub wheel_radius: f64,
+    /// The spinning disc of each wheel (the same for the three legs).
+    #[serde(default = "defaults::default_wheel")]
+    pub wheel: WheelParams,
     pub contact: ContactParams,
     pub gait: GaitParams,
     pub input: InputParams,
@@ -367,6 +410,24 @@ impl Params {
 
     pub fn total_mass(&self) -> f64 {
         self.platform.mass + self.leg.iter().flat_map(|l| l.link.iter()).map(|l| l.body.mass).sum::<f64>()
+    }
+
+    /// Link 3 of leg `i` (0-based) without its wheel disc: what stays rigid with the lower link
+    /// when the wheel spins (`leg[i].link[3].*` is the lower link with its wheel). Mass, centre
+    /// of mass and inertia about that centre, in link 3's distal frame, where the disc sits at
+    /// the origin with its axle along z. Its mass may be zero (then its centre is the link's).
+    pub fn link3_without_wheel(&self, i: usize) -> MassProps {
+        let b = self.leg[i].link[2].body;
+        let w = &self.wheel;
+        let about_origin =
+            |m: f64, c: nalgebra::Vector3<f64>| Matrix3::identity() * (m * c.norm_squared()) - c * c.transpose() * m;
+        let c = nalgebra::Vector3::from(b.com);
+        let m = b.mass - w.mass;
+        let disc = Matrix3::from_diagonal(&nalgebra::Vector3::new(w.diametral, w.diametral, w.axial));
+        let rest_at_origin = b.inertia.matrix() + about_origin(b.mass, c) - disc;
+        let com = if m > 0.0 { c * (b.mass / m) } else { c };
+        let inertia = rest_at_origin - about_origin(m.max(0.0), com);
+        MassProps { mass: m, com: com.into(), inertia: Inertia::from_matrix(&inertia) }
     }
 
     /// The mean load of a foot when the robot stands on three, m g / 3, N: the load at which

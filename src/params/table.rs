@@ -6,8 +6,8 @@
 
 use super::ranges::{FIXED_STEP_MIN, Range};
 use super::rows::{At, Entry, FIXED, Row, TUNABLE, boolean, choice, int, real};
-use super::{ContactLaw, InputSource, KneeBranch, MassProps, Method, Params};
-use super::{KNEE_CHOICES, LAW_CHOICES, METHOD_CHOICES, SOURCE_CHOICES};
+use super::{ContactLaw, InputSource, KneeBranch, MassProps, Method, Params, TangentAxes};
+use super::{KNEE_CHOICES, LAW_CHOICES, METHOD_CHOICES, SOURCE_CHOICES, TANGENT_AXES_CHOICES};
 
 pub(super) const TABLE: &[Entry] = &[
     Entry::Rows(&[real(
@@ -29,6 +29,7 @@ pub(super) const TABLE: &[Entry] = &[
         Range::new(0.0, 0.5, "0 (point foot) to 0.5 m, and below the lower links' length"),
         |p, _| &mut p.wheel_radius,
     )]),
+    Entry::Rows(WHEEL),
     Entry::Rows(CONTACT),
     Entry::Rows(GAIT_TIMES),
     Entry::EachSwing(&[Entry::Rows(&[real(
@@ -200,6 +201,35 @@ const DH: &[Row] = &[
 const DAMPING: Range =
     Range::new(0.0, 1e5, "0 to 1e5 N.s/m, several times the critical damping of the stiffest ground");
 
+/// The wheel disc (joint 4's body), split off each link 3: `leg[i].link[3].*` stay the lower
+/// link with its wheel, so the braked robot is the one before the wheel joint.
+const WHEEL: &[Row] = &[
+    real(
+        "wheel.mass",
+        "kg",
+        "Mass of each wheel disc, the part of leg[i].link[3].mass that spins about the axle (joint 4)",
+        FIXED,
+        Range::new(0.0, 1e3, "0 to 1000 kg, and at most each leg[i].link[3].mass"),
+        |p, _| &mut p.wheel.mass,
+    ),
+    real(
+        "wheel.inertia.axial",
+        "kg.m2",
+        "Inertia of each wheel disc about its axle (the spin axis, joint 4), part of leg[i].link[3].inertia",
+        FIXED,
+        Range::new(0.0, 1e3, "0 to 1000 kg.m2, and at most twice wheel.inertia.diametral"),
+        |p, _| &mut p.wheel.axial,
+    ),
+    real(
+        "wheel.inertia.diametral",
+        "kg.m2",
+        "Inertia of each wheel disc about a diameter through its centre, part of leg[i].link[3].inertia",
+        FIXED,
+        Range::new(0.0, 1e3, "0 to 1000 kg.m2"),
+        |p, _| &mut p.wheel.diametral,
+    ),
+];
+
 /// The ground: the law and its coefficients.
 const CONTACT: &[Row] = &[
     real(
@@ -260,6 +290,21 @@ const CONTACT: &[Row] = &[
         TUNABLE,
         Range::new(0.0, 1e4, "0 to 1e4 s/m"),
         |p, _| &mut p.contact.hc_damping,
+    ),
+    choice(
+        "contact.tangent_axes",
+        "Axes of the tangential law (c1, c2): world = the paper's x, y; wheel = the wheel's rolling and lateral directions on the ground",
+        TANGENT_AXES_CHOICES,
+        |p| p.contact.tangent_axes as usize,
+        |p, v| p.contact.tangent_axes = TangentAxes::ALL[v.min(TangentAxes::ALL.len() - 1)],
+    ),
+    real(
+        "contact.rolling_resistance",
+        "1",
+        "Rolling-resistance coefficient C_rr: a force C_rr Fz at the wheel centre against its rolling direction",
+        TUNABLE,
+        Range::new(0.0, 1.0, "0 (none) to 1"),
+        |p, _| &mut p.contact.rolling_resistance,
     ),
 ];
 

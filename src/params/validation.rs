@@ -23,6 +23,58 @@ fn check_nonneg(name: &str, v: f64) -> Result<()> {
     if v.is_finite() && v >= 0.0 { Ok(()) } else { Err(Error::param(name, v, "must not be negative")) }
 }
 
+impl Params {
+    /// The wheel disc split off each link 3: a physical disc (inertias not negative, the axial
+    /// at most twice the diametral, as for any body symmetric about an axis), and no more than
+    /// the link it is split from, whose rest must stay a body (mass and principal inertias not
+    /// negative, to rounding).
+    fn check_wheel(&self) -> Result<()> {
+        let w = &self.wheel;
+        check_nonneg("wheel.mass", w.mass)?;
+        check_nonneg("wheel.inertia.axial", w.axial)?;
+        check_nonneg("wheel.inertia.diametral", w.diametral)?;
+        if w.axial > 2.0 * w.diametral * (1.0 + 1e-12) {
+            return Err(Error::param(
+                "wheel.inertia.axial",
+                w.axial,
+                format!(
+                    "must be at most twice wheel.inertia.diametral = {} kg.m2 (a disc's I_axial <= 2 I_diametral)",
+                    w.diametral
+                ),
+            ));
+        }
+        for i in 0..3 {
+            let link = &self.leg[i].link[2].body;
+            if w.mass > link.mass {
+                return Err(Error::param(
+                    "wheel.mass",
+                    w.mass,
+                    format!(
+                        "must not exceed the mass of the lower link it is split from, leg[{}].link[3].mass = {} kg",
+                        i + 1,
+                        link.mass
+                    ),
+                ));
+            }
+            let rest = self.link3_without_wheel(i);
+            let m = rest.inertia.matrix();
+            let scale = link.inertia.matrix().trace().abs().max(f64::MIN_POSITIVE);
+            let smallest = SymmetricEigen::new(m).eigenvalues.min();
+            if smallest < -1e-9 * scale {
+                return Err(Error::param(
+                    "wheel.inertia.{axial,diametral}",
+                    format!("({}, {})", w.axial, w.diametral),
+                    format!(
+                        "exceed the inertia of leg[{}].link[3] they are split from: what stays of the link would have a principal inertia of {smallest:e} kg.m2",
+                        i + 1
+                    ),
+                ));
+            }
+        }
+        Ok(())
+    }
+}
+
 /// Distance of a link's centre of mass (in its distal DH frame) from the link: the segment
 /// from the distal frame's origin to the proximal joint, at Rx(-alpha) (-a, 0, -d).
 fn com_distance_from_link(dh: &DhRow, com: &[f64; 3]) -> f64 {
@@ -147,6 +199,8 @@ impl Params {
             }
         }
         check_nonneg("wheel.radius", self.wheel_radius)?;
+        self.check_wheel()?;
+        check_nonneg("contact.rolling_resistance", self.contact.rolling_resistance)?;
         check_nonneg("contact.k", self.contact.k)?;
         check_nonneg("contact.c1", self.contact.c1)?;
         check_nonneg("contact.c2", self.contact.c2)?;
