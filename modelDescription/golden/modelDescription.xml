@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TriWheel" guid="{54dc014e-3fef-7b54-d11a-f9185890f4a4}" description="Walking-mode dynamics of a three-point wheel-legged robot (Antonov &amp; Vorotnikov 2017): prescribed joint motion from a built-in gait, body/foot pose targets or joint-angle targets, floating-base Newton-Euler dynamics with penalty ground contact; outputs joint load torques, platform motion, contact forces and energies." version="0.1.0" license="MIT OR Apache-2.0" generationTool="triwheel 0.1.0 (src/fmi2)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TriWheel" guid="{9f3db505-12f4-7019-d212-7beb924afe9c}" description="Walking-mode dynamics of a three-point wheel-legged robot (Antonov &amp; Vorotnikov 2017): prescribed joint motion from a built-in gait, body/foot pose targets or joint-angle targets, floating-base Newton-Euler dynamics with penalty ground contact; outputs joint load torques, platform motion, contact forces and energies." version="0.1.0" license="MIT OR Apache-2.0" generationTool="triwheel 0.1.0 (src/fmi2)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TriWheel" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -511,6 +511,15 @@
     <ScalarVariable name="wheel.radius" valueReference="147" description="Wheel radius (contact at the lowest point of the rim; 0 = point foot)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="0.5" start="0.03"/>
     </ScalarVariable>
+    <ScalarVariable name="wheel.mass" valueReference="303" description="Mass of each wheel disc, the part of leg[i].link[3].mass that spins about the axle (joint 4)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" max="1000" start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel.inertia.axial" valueReference="304" description="Inertia of each wheel disc about its axle (the spin axis, joint 4), part of leg[i].link[3].inertia" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" max="1000" start="0.000045"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel.inertia.diametral" valueReference="305" description="Inertia of each wheel disc about a diameter through its centre, part of leg[i].link[3].inertia" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" max="1000" start="0.0000225"/>
+    </ScalarVariable>
     <ScalarVariable name="contact.k" valueReference="148" description="Ground stiffness k per foot (paper: Fz = -c1 zdot - k z; hunt_crossley: k delta^n, in N/m^n)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N/m" min="0" max="1000000000000" start="100000"/>
     </ScalarVariable>
@@ -537,6 +546,12 @@
     </ScalarVariable>
     <ScalarVariable name="contact.hc_damping" valueReference="156" description="Hunt-Crossley damping alpha of Fz = k delta^n (1 + 3/2 alpha delta_dot)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="s/m" min="0" max="10000" start="31.98017229317823"/>
+    </ScalarVariable>
+    <ScalarVariable name="contact.tangent_axes" valueReference="306" description="Axes of the tangential law (c1, c2): world = the paper&apos;s x, y; wheel = the wheel&apos;s rolling and lateral directions on the ground (0 = world, 1 = wheel)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="contact.rolling_resistance" valueReference="307" description="Rolling-resistance coefficient C_rr: a force C_rr Fz at the wheel centre against its rolling direction" causality="parameter" variability="tunable" initial="exact">
+      <Real min="0" max="1" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="gait.cycle_period" valueReference="157" description="Period of one walking cycle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.1" max="1000" start="4.6"/>
@@ -949,7 +964,7 @@
     <ScalarVariable name="energy.contact" valueReference="293" description="Energy stored in the ground, the law&apos;s elastic potential summed over the feet (k z^2 / 2; Hunt-Crossley k delta^(n+1) / (n+1))" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="power.actuators" valueReference="294" description="Sum of tau * qd over the nine joints" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="power.actuators" valueReference="294" description="Sum of tau * qd over the nine leg joints and the three wheels" causality="output" variability="continuous" initial="calculated">
       <Real unit="W"/>
     </ScalarVariable>
     <ScalarVariable name="power.contact" valueReference="295" description="Sum of F . v over the contact points" causality="output" variability="continuous" initial="calculated">
@@ -976,50 +991,81 @@
     <ScalarVariable name="leg[3].contact.active" valueReference="302" description="The right wheel touches the ground" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
+    <ScalarVariable name="leg[1].wheel.q" valueReference="308" description="Spin angle of the rear wheel about its axle relative to the lower link (joint 4)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].wheel.qd" valueReference="309" description="Spin rate of the rear wheel relative to the lower link (0: braked)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].wheel.qdd" valueReference="310" description="Spin acceleration of the rear wheel relative to the lower link" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].wheel.tau" valueReference="311" description="Load torque about the axle of the rear wheel: the drive&apos;s torque, or the brake&apos;s while braked" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].wheel.q" valueReference="312" description="Spin angle of the left wheel about its axle relative to the lower link (joint 4)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].wheel.qd" valueReference="313" description="Spin rate of the left wheel relative to the lower link (0: braked)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].wheel.qdd" valueReference="314" description="Spin acceleration of the left wheel relative to the lower link" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].wheel.tau" valueReference="315" description="Load torque about the axle of the left wheel: the drive&apos;s torque, or the brake&apos;s while braked" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].wheel.q" valueReference="316" description="Spin angle of the right wheel about its axle relative to the lower link (joint 4)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].wheel.qd" valueReference="317" description="Spin rate of the right wheel relative to the lower link (0: braked)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].wheel.qdd" valueReference="318" description="Spin acceleration of the right wheel relative to the lower link" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].wheel.tau" valueReference="319" description="Load torque about the axle of the right wheel: the drive&apos;s torque, or the brake&apos;s while braked" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="215" dependencies=""/>
-      <Unknown index="216" dependencies=""/>
-      <Unknown index="217" dependencies="191 192 193 194 195 196 197 198 199 206"/>
-      <Unknown index="218" dependencies="191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214"/>
-      <Unknown index="219" dependencies=""/>
       <Unknown index="220" dependencies=""/>
-      <Unknown index="221" dependencies="191 192 193 194 195 196 197 198 199 207"/>
-      <Unknown index="222" dependencies="191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214"/>
-      <Unknown index="223" dependencies=""/>
+      <Unknown index="221" dependencies=""/>
+      <Unknown index="222" dependencies="196 197 198 199 200 201 202 203 204 211"/>
+      <Unknown index="223" dependencies="196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219"/>
       <Unknown index="224" dependencies=""/>
-      <Unknown index="225" dependencies="191 192 193 194 195 196 197 198 199 208"/>
-      <Unknown index="226" dependencies="191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214"/>
-      <Unknown index="227" dependencies=""/>
+      <Unknown index="225" dependencies=""/>
+      <Unknown index="226" dependencies="196 197 198 199 200 201 202 203 204 212"/>
+      <Unknown index="227" dependencies="196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219"/>
       <Unknown index="228" dependencies=""/>
-      <Unknown index="229" dependencies="191 192 193 194 195 196 200 201 202 209"/>
-      <Unknown index="230" dependencies="191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214"/>
-      <Unknown index="231" dependencies=""/>
+      <Unknown index="229" dependencies=""/>
+      <Unknown index="230" dependencies="196 197 198 199 200 201 202 203 204 213"/>
+      <Unknown index="231" dependencies="196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219"/>
       <Unknown index="232" dependencies=""/>
-      <Unknown index="233" dependencies="191 192 193 194 195 196 200 201 202 210"/>
-      <Unknown index="234" dependencies="191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214"/>
-      <Unknown index="235" dependencies=""/>
+      <Unknown index="233" dependencies=""/>
+      <Unknown index="234" dependencies="196 197 198 199 200 201 205 206 207 214"/>
+      <Unknown index="235" dependencies="196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219"/>
       <Unknown index="236" dependencies=""/>
-      <Unknown index="237" dependencies="191 192 193 194 195 196 200 201 202 211"/>
-      <Unknown index="238" dependencies="191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214"/>
-      <Unknown index="239" dependencies=""/>
+      <Unknown index="237" dependencies=""/>
+      <Unknown index="238" dependencies="196 197 198 199 200 201 205 206 207 215"/>
+      <Unknown index="239" dependencies="196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219"/>
       <Unknown index="240" dependencies=""/>
-      <Unknown index="241" dependencies="191 192 193 194 195 196 203 204 205 212"/>
-      <Unknown index="242" dependencies="191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214"/>
-      <Unknown index="243" dependencies=""/>
+      <Unknown index="241" dependencies=""/>
+      <Unknown index="242" dependencies="196 197 198 199 200 201 205 206 207 216"/>
+      <Unknown index="243" dependencies="196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219"/>
       <Unknown index="244" dependencies=""/>
-      <Unknown index="245" dependencies="191 192 193 194 195 196 203 204 205 213"/>
-      <Unknown index="246" dependencies="191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214"/>
-      <Unknown index="247" dependencies=""/>
+      <Unknown index="245" dependencies=""/>
+      <Unknown index="246" dependencies="196 197 198 199 200 201 208 209 210 217"/>
+      <Unknown index="247" dependencies="196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219"/>
       <Unknown index="248" dependencies=""/>
-      <Unknown index="249" dependencies="191 192 193 194 195 196 203 204 205 214"/>
-      <Unknown index="250" dependencies="191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214"/>
-      <Unknown index="251" dependencies=""/>
+      <Unknown index="249" dependencies=""/>
+      <Unknown index="250" dependencies="196 197 198 199 200 201 208 209 210 218"/>
+      <Unknown index="251" dependencies="196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219"/>
       <Unknown index="252" dependencies=""/>
       <Unknown index="253" dependencies=""/>
-      <Unknown index="254" dependencies=""/>
-      <Unknown index="255" dependencies=""/>
+      <Unknown index="254" dependencies="196 197 198 199 200 201 208 209 210 219"/>
+      <Unknown index="255" dependencies="196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219"/>
       <Unknown index="256" dependencies=""/>
       <Unknown index="257" dependencies=""/>
       <Unknown index="258" dependencies=""/>
@@ -1059,22 +1105,34 @@
       <Unknown index="292" dependencies=""/>
       <Unknown index="293" dependencies=""/>
       <Unknown index="294" dependencies=""/>
-      <Unknown index="295" dependencies="191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214"/>
+      <Unknown index="295" dependencies=""/>
       <Unknown index="296" dependencies=""/>
       <Unknown index="297" dependencies=""/>
       <Unknown index="298" dependencies=""/>
       <Unknown index="299" dependencies=""/>
-      <Unknown index="300" dependencies=""/>
+      <Unknown index="300" dependencies="196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219"/>
       <Unknown index="301" dependencies=""/>
       <Unknown index="302" dependencies=""/>
       <Unknown index="303" dependencies=""/>
+      <Unknown index="304" dependencies=""/>
+      <Unknown index="305" dependencies=""/>
+      <Unknown index="306" dependencies=""/>
+      <Unknown index="307" dependencies=""/>
+      <Unknown index="308" dependencies=""/>
+      <Unknown index="309" dependencies=""/>
+      <Unknown index="310" dependencies=""/>
+      <Unknown index="311" dependencies=""/>
+      <Unknown index="312" dependencies="196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219"/>
+      <Unknown index="313" dependencies=""/>
+      <Unknown index="314" dependencies=""/>
+      <Unknown index="315" dependencies=""/>
+      <Unknown index="316" dependencies="196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219"/>
+      <Unknown index="317" dependencies=""/>
+      <Unknown index="318" dependencies=""/>
+      <Unknown index="319" dependencies=""/>
+      <Unknown index="320" dependencies="196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="215"/>
-      <Unknown index="216"/>
-      <Unknown index="217"/>
-      <Unknown index="218"/>
-      <Unknown index="219"/>
       <Unknown index="220"/>
       <Unknown index="221"/>
       <Unknown index="222"/>
@@ -1159,6 +1217,23 @@
       <Unknown index="301"/>
       <Unknown index="302"/>
       <Unknown index="303"/>
+      <Unknown index="304"/>
+      <Unknown index="305"/>
+      <Unknown index="306"/>
+      <Unknown index="307"/>
+      <Unknown index="308"/>
+      <Unknown index="309"/>
+      <Unknown index="310"/>
+      <Unknown index="311"/>
+      <Unknown index="312"/>
+      <Unknown index="313"/>
+      <Unknown index="314"/>
+      <Unknown index="315"/>
+      <Unknown index="316"/>
+      <Unknown index="317"/>
+      <Unknown index="318"/>
+      <Unknown index="319"/>
+      <Unknown index="320"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>
