@@ -24,6 +24,7 @@ use nalgebra::{UnitQuaternion, Vector3};
 
 mod bookkeeping;
 mod sliding;
+mod spin;
 mod sweep;
 
 pub use sliding::{RESTING_BAND, SLIDING_HOLD_TIME};

@@ -39,6 +39,7 @@ pub mod simulation;
 pub mod spatial;
 pub mod state;
 pub mod walk_metrics;
+pub mod wheel_plan;
 
 pub use error::{Error, Result};
 pub use params::Params;

@@ -6,9 +6,9 @@
 
 use crate::error::Result;
 use crate::ground::{Feet, Ground};
-use crate::input_stage::WheelPlan;
 use crate::model::Model;
 use crate::params::Params;
+use crate::wheel_plan::WheelPlan;
 
 #[derive(Debug, Clone)]
 pub struct Scene {

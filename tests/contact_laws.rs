@@ -27,7 +27,15 @@ fn the_like_for_like_hunt_crossley_ground_matches_sinkage_and_damping_at_the_sta
     let load = Params::default().mean_foot_load();
     assert!((load - 16.68).abs() < 0.01, "the default robot's mean foot load: {load} N");
     let fz = |c: &ContactParams, z: f64, w: f64| {
-        Ground::new(c).force(&nalgebra::Vector3::new(0.0, 0.0, z), &nalgebra::Vector3::new(0.0, 0.0, w), None).force.z
+        Ground::new(c)
+            .force(
+                &nalgebra::Vector3::new(0.0, 0.0, z),
+                &nalgebra::Vector3::new(0.0, 0.0, w),
+                &nalgebra::Vector3::y(),
+                None,
+            )
+            .force
+            .z
     };
     for (k, c1, n) in [(1e5, 800.0, 1.5), (1e4, 261.0, 1.5), (1e8, 26000.0, 1.5), (3e6, 4500.0, 2.0), (2e5, 100.0, 1.0)]
     {
@@ -116,6 +124,7 @@ fn hunt_crossley_restitution_matches_its_phase_plane_integral() {
             let f: ContactForce = Ground::new(&p.contact).force(
                 &nalgebra::Vector3::new(0.0, 0.0, z),
                 &nalgebra::Vector3::new(0.0, 0.0, w),
+                &nalgebra::Vector3::y(),
                 None,
             );
             f.force.z

@@ -11,6 +11,7 @@
 //! branches.
 
 use super::bookkeeping::{LinkTerms, Sums};
+use super::spin::{spin_bookkeeping, spin_force};
 use super::{BaseState, Bookkeeping, DynamicsResult, FootResult};
 use crate::ground::{Branch, Ground, lowest_rim_point};
 use crate::ik::JointMotion;
@@ -447,21 +448,6 @@ fn ground_pass<T: Legs>(
     c
 }
 
-/// What a wheel spinning relative to link 3 (rate `qd`, acceleration `qdd` about the axle s)
-/// adds to the force of link 3 with its disc, whose inertia the forward pass took as rigid with
-/// the link (`tw` link 3's twist, J_3 axes): the disc's I (s qdd + v x s qd) + v_d x* I v_d
-/// less the rigid v x* I v, with v_d = v + s qd. Zero for a braked wheel, which the sweep
-/// therefore skips (and keeps the rigid link's bits).
-fn spin_force(leg: &LegModel, tw: &Motion, qd: f64, qdd: f64) -> Force {
-    let (u, rc, disc) = (&leg.wheel_axis, &leg.wheel_centre, &leg.disc);
-    let s = Motion { w: *u, v: rc.cross(u) };
-    let sqd = Motion { w: s.w * qd, v: s.v * qd };
-    let sqdd = Motion { w: s.w * qdd, v: s.v * qdd };
-    disc.apply(&(sqdd + tw.cross_motion(&sqd)))
-        + tw.cross_force(&disc.apply(&sqd))
-        + sqd.cross_force(&disc.apply(&(*tw + sqd)))
-}
-
 /// The force half of the backward pass, eqs. (4)–(6): each joint's force with the ground's
 /// wrench on link 3, the torques before the correction, and the platform's total force.
 #[inline(always)]
@@ -576,19 +562,12 @@ fn bookkeeping<T: Legs>(model: &Model, base: &BaseState, joints: &[JointMotion; 
                 book.ang_mom += ang_mom[j][k];
             }
         }
-        // A spinning wheel's share beyond the rigid link's: with v_d = v + s qd and I s =
-        // (I_axial u, 0) (the disc's centre on its axle), 1/2 v_d.I v_d gains qd I_axial u.w +
-        // 1/2 I_axial qd^2, and the momentum the couple I_axial qd u (world axes).
+        // A spinning wheel's share beyond the rigid link's.
         let end = T::pack(data.ends, p);
         let (tw, rot) = (end.twist.w.legs(), end.rot.legs());
         for k in 0..T::LEGS {
-            let (i, leg) = (first + k, &model.legs[first + k]);
-            let qd = joints[i].wheel.qd;
-            if qd != 0.0 {
-                let h = leg.disc_axial * qd;
-                book.kinetic += h * leg.wheel_axis.dot(&tw[k]) + 0.5 * h * qd;
-                book.ang_mom += rot[k] * (leg.wheel_axis * h);
-            }
+            let i = first + k;
+            spin_bookkeeping(&model.legs[i], joints[i].wheel.qd, &tw[k], &rot[k], &mut book);
         }
     });
     book.report(model.total_mass)
