@@ -498,7 +498,8 @@ fn correction<T: Legs, const HEIGHT_ACC: bool>(
     tau_wheel: &mut [f64; 3],
     feet: &mut [FootResult; 3],
 ) -> f64 {
-    let mut power = 0.0;
+    // The wheels' power apart, added last: both instances sum each in leg order.
+    let (mut power, mut wheel_power) = (0.0, 0.0);
     each_pack!(T, p, {
         let first = p * T::LEGS;
         let (x, rows) = (T::pack(data.xs, p), T::pack(data.rows, p));
@@ -524,7 +525,7 @@ fn correction<T: Legs, const HEIGHT_ACC: bool>(
             let (i, leg) = (first + k, &model.legs[first + k]);
             let spin = joints[i].wheel;
             tau_wheel[i] += leg.disc_axial * (leg.wheel_axis.dot(&(alpha[k] + da3[k].w)) + spin.qdd);
-            power += tau_wheel[i] * spin.qd;
+            wheel_power += tau_wheel[i] * spin.qd;
         }
         if HEIGHT_ACC {
             let end = T::pack(data.ends, p);
@@ -540,13 +541,15 @@ fn correction<T: Legs, const HEIGHT_ACC: bool>(
             }
         }
     });
-    power
+    power + wheel_power
 }
 
 /// The outputs' bookkeeping: the platform's share, then leg by leg and link by link.
 #[inline(always)]
 fn bookkeeping<T: Legs>(model: &Model, base: &BaseState, joints: &[JointMotion; 3], data: &Data<'_, T>) -> Bookkeeping {
     let mut book = Sums::platform(model, &Placement { rot: data.rb, pos: base.pos }, &base.twist);
+    // The wheels' spin apart, added last: both instances sum it in leg order.
+    let mut spin = Sums::default();
     each_pack!(T, p, {
         let first = p * T::LEGS;
         let t = T::pack(data.terms, p);
@@ -567,9 +570,11 @@ fn bookkeeping<T: Legs>(model: &Model, base: &BaseState, joints: &[JointMotion; 
         let (tw, rot) = (end.twist.w.legs(), end.rot.legs());
         for k in 0..T::LEGS {
             let i = first + k;
-            spin_bookkeeping(&model.legs[i], joints[i].wheel.qd, &tw[k], &rot[k], &mut book);
+            spin_bookkeeping(&model.legs[i], joints[i].wheel.qd, &tw[k], &rot[k], &mut spin);
         }
     });
+    book.kinetic += spin.kinetic;
+    book.ang_mom += spin.ang_mom;
     book.report(model.total_mass)
 }
 
