@@ -55,7 +55,9 @@ def build(data):
     model.gravity = pin.Motion(np.array([0.0, 0.0, -data["gravity"]]), np.zeros(3))
     pl = data["platform"]
     base = model.addJoint(0, pin.JointModelFreeFlyer(), pin.SE3.Identity(), "platform")
-    model.appendBodyToJoint(base, pin.Inertia(pl["mass"], np.array(pl["com"]), matrix(pl["inertia"])), pin.SE3.Identity())
+    model.appendBodyToJoint(
+        base, pin.Inertia(pl["mass"], np.array(pl["com"]), matrix(pl["inertia"])), pin.SE3.Identity()
+    )
     w = data["wheel"]
     disc = pin.Inertia(w["mass"], np.zeros(3), np.diag([w["diametral"], w["diametral"], w["axial"]]))
     wheels = []
