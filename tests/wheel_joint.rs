@@ -296,3 +296,31 @@ fn bad_wheel_values_are_refused_naming_the_parameter() {
     p.contact.rolling_resistance = -0.01;
     assert_eq!(refusal(&p), "contact.rolling_resistance");
 }
+
+/// While the wheels are braked the split of link 3 into rod and disc does not enter: another
+/// disc (lighter, of other inertias) gives the same walk to the bit, as the walk of before the
+/// wheel joint (whose CSV the default run reproduces byte for byte, measured against 2abdd92).
+#[test]
+fn a_braked_walk_does_not_depend_on_the_split_of_link_3() {
+    let run = |p: &Params| {
+        let mut sim = Simulation::new(p).unwrap();
+        sim.advance_to(1.2).unwrap();
+        let (pres, d) = sim.evaluate().unwrap();
+        assert!(pres.legs.iter().all(|l| l.wheel == WheelMotion::default()));
+        (sim.state, d)
+    };
+    let p = Params::default();
+    let mut q = p;
+    q.wheel.mass = 0.04;
+    q.wheel.axial = 1e-5;
+    q.wheel.diametral = 0.8e-5;
+    assert!(q.validate().is_ok());
+    let (a, mut b) = (run(&p), run(&q));
+    // The brakes' torques are the ground's moment about the axle plus I_axial u . alpha3: they
+    // are the only outputs that see the disc's own inertia.
+    assert!(a.1.tau_wheel.iter().any(|t| t.abs() > 1e-3), "{:?}", a.1.tau_wheel);
+    let dt: Vec<f64> = (0..3).map(|i| b.1.tau_wheel[i] - a.1.tau_wheel[i]).collect();
+    assert!(dt.iter().all(|d| d.abs() < 1e-3) && dt.iter().any(|d| *d != 0.0), "{dt:?}");
+    b.1.tau_wheel = a.1.tau_wheel;
+    assert_eq!(format!("{a:?}"), format!("{b:?}"));
+}
