@@ -221,7 +221,8 @@ impl Simulation {
     /// Prescribes the wheels' spin (joint 4) from now on, its times counted from the run's start
     /// (as the input stage's); the walk's default is [`crate::wheel_plan::WheelPlan::Braked`]. The hook of a drive
     /// plan: the platform state is not touched, so a plan that starts moving before the current
-    /// time jumps the wheels' rates.
+    /// time jumps the wheels' rates. The plan is not part of a saved state (the FMU, which has
+    /// no wheel inputs yet, always runs braked).
     pub fn set_wheel_plan(&mut self, plan: crate::wheel_plan::WheelPlan) {
         std::sync::Arc::make_mut(&mut self.scene).wheels = plan;
     }
