@@ -6,6 +6,9 @@
 //!   damped second-order filter (so that velocities and accelerations exist), then the IK.
 //! - `JointAngles`: joint angles from the host, through the same filter.
 //!
+//! The wheels' spin (joint 4) comes from the scene's [`WheelPlan`] whatever the source: braked
+//! by default, as the walk has them; the hook where a drive plan or a host's wheel speeds go.
+//!
 //! External targets are held constant between communication points (zero-order hold) and the
 //! filter is solved in closed form, so the prescribed motion inside a step does not depend on
 //! the integrator's sub-steps.
@@ -17,6 +20,7 @@ use crate::leg_motion::{BodyMotion, PointMotion, leg_motion, legs_motion};
 use crate::orientation::EulerZyx;
 use crate::params::InputSource;
 use crate::scene::Scene;
+pub use crate::wheel_plan::WheelPlan;
 use nalgebra::Vector3;
 
 /// The prescribed motion at one instant, with the planned body pose it was computed for.
@@ -111,7 +115,9 @@ impl InputStage {
     }
 
     pub fn evaluate(&self, scene: &Scene, t: f64) -> Result<Prescribed> {
-        self.evaluate_with(scene, t, Angles::Computed)
+        let mut p = self.evaluate_with(scene, t, Angles::Computed)?;
+        scene.wheels.apply(t, &mut p.legs);
+        Ok(p)
     }
 
     /// As [`evaluate`](Self::evaluate) for a right-hand side: from the inverse kinematics only
@@ -120,11 +126,14 @@ impl InputStage {
     /// Only the legs are returned (the plan sample is for the outputs; copying it out was a
     /// tenth of this call).
     pub fn evaluate_rates(&self, scene: &Scene, t: f64) -> Result<[JointMotion; 3]> {
-        if let InputStage::Gait(g) = self {
+        let mut legs = if let InputStage::Gait(g) = self {
             let plan = g.sample(t);
-            return legs_motion(&scene.model, &plan.body, &plan.feet, scene.params.gait.knee, t, Angles::SinCosOnly);
-        }
-        self.evaluate_with(scene, t, Angles::SinCosOnly).map(|p| p.legs)
+            legs_motion(&scene.model, &plan.body, &plan.feet, scene.params.gait.knee, t, Angles::SinCosOnly)?
+        } else {
+            self.evaluate_with(scene, t, Angles::SinCosOnly)?.legs
+        };
+        scene.wheels.apply(t, &mut legs);
+        Ok(legs)
     }
 
     fn evaluate_with(&self, scene: &Scene, t: f64, angles: Angles) -> Result<Prescribed> {
