@@ -12,6 +12,7 @@ use nalgebra::Vector3;
 use crate::dynamics::{Bookkeeping, DynamicsResult};
 use crate::input_stage::{JOINT_CHANNELS, POSE_CHANNELS, Prescribed};
 use crate::orientation::EulerZyx;
+use crate::simulation::drive_log::Readout;
 use crate::state::State;
 
 /// What values an output takes (its FMI type and variability).
@@ -97,6 +98,8 @@ struct Place {
 /// once per call rather than once per row that reads them.
 struct Sources<'a> {
     state: &'a State,
+    /// The joints' drives, leg-major (joint j of leg i at 3 i + j).
+    drives: &'a [Readout; 9],
     pres: &'a Prescribed,
     d: &'a DynamicsResult,
     euler: EulerZyx,
@@ -326,6 +329,78 @@ fn table(v: &mut impl Visit) {
             |s| if s.d.feet[i].contact.active { 1.0 } else { 0.0 },
         );
     }
+    // Last, so that the earlier outputs keep their value references (append-only).
+    drive_rows(v);
+}
+
+/// The joints' drives (docs/drives.md): the motor's torque and speed, the margin to each limit
+/// (limit - value, negative over it; 0 where the limit is off) and the latched flag.
+fn drive_rows(v: &mut impl Visit) {
+    use Feedthrough::{AllInputs, StatesOnly};
+    for i in 0..3 {
+        for j in 0..3 {
+            let (at, k) = (Place { leg: Some(i), joint: Some(j) }, 3 * i + j);
+            let rows: [(&'static str, &'static str, &'static str, Feedthrough); 6] = [
+                (
+                    "leg[{i}].joint[{j}].motor.tau",
+                    "N.m",
+                    "Motor torque of the {joint} joint of the {leg} leg: tau/(N eta) driving, tau eta/N driven back, plus J_r N qdd",
+                    AllInputs,
+                ),
+                (
+                    "leg[{i}].joint[{j}].motor.speed",
+                    "rad/s",
+                    "Motor speed N qd of the {joint} joint of the {leg} leg",
+                    StatesOnly,
+                ),
+                (
+                    "leg[{i}].joint[{j}].motor.margin_peak",
+                    "N.m",
+                    "drive.j{j}.peak_torque - |motor torque| of the {joint} joint of the {leg} leg (0 when no limit)",
+                    AllInputs,
+                ),
+                (
+                    "leg[{i}].joint[{j}].motor.margin_rms",
+                    "N.m",
+                    "drive.j{j}.rms_torque - RMS motor torque over drive.j{j}.rms_window, {joint} joint of the {leg} leg (0 when no limit)",
+                    AllInputs,
+                ),
+                (
+                    "leg[{i}].joint[{j}].motor.margin_speed",
+                    "rad/s",
+                    "drive.j{j}.max_speed - |motor speed| of the {joint} joint of the {leg} leg (0 when no limit)",
+                    StatesOnly,
+                ),
+                (
+                    "leg[{i}].joint[{j}].motor.margin_line",
+                    "N.m",
+                    "Torque the torque-speed line allows at the motor speed - |motor torque|, {joint} joint of the {leg} leg (0 when no line)",
+                    AllInputs,
+                ),
+            ];
+            for (n, (name, unit, description, feedthrough)) in rows.into_iter().enumerate() {
+                v.evaluation(at, real(name, unit, description, feedthrough), move |s| {
+                    let r = &s.drives[k];
+                    match n {
+                        0 => r.motor.tau,
+                        1 => r.motor.speed,
+                        2 => r.margins.peak,
+                        3 => r.margins.rms,
+                        4 => r.margins.speed,
+                        _ => r.margins.line,
+                    }
+                });
+            }
+            let over = Row {
+                name: "leg[{i}].joint[{j}].motor.over_limit",
+                unit: "",
+                description: "A limit of the drive of the {joint} joint of the {leg} leg was exceeded at an accepted integrator step since the start (latched), or is now",
+                kind: OutputKind::Boolean,
+                feedthrough: AllInputs,
+            };
+            v.evaluation(at, over, move |s| if s.drives[k].over_limit { 1.0 } else { 0.0 });
+        }
+    }
 }
 
 /// A row's template with the indices of `place` written in (the placeholders: [`Row`]).
@@ -366,7 +441,7 @@ impl Visit for Declarations {
 }
 
 pub fn output_table() -> Vec<OutputInfo> {
-    let mut d = Declarations(Vec::with_capacity(90));
+    let mut d = Declarations(Vec::with_capacity(160));
     table(&mut d);
     d.0
 }
@@ -404,13 +479,26 @@ pub enum OutputSet {
 /// The output values in the order of [`output_table`] (without `time`); without
 /// `d.bookkeeping`, None where [`needs_bookkeeping`] (every other value has the same bits
 /// either way).
-pub fn compute(state: &State, pres: &Prescribed, d: &DynamicsResult, out: &mut Vec<Option<f64>>) {
+pub fn compute(
+    state: &State,
+    pres: &Prescribed,
+    d: &DynamicsResult,
+    drives: &[Readout; 9],
+    out: &mut Vec<Option<f64>>,
+) {
     let b = &state.base;
     let rot = b.rot.to_rotation_matrix().into_inner();
-    let sources =
-        Sources { state, pres, d, euler: EulerZyx::from_quaternion(&b.rot), v: rot * b.twist.v, w: rot * b.twist.w };
+    let sources = Sources {
+        state,
+        drives,
+        pres,
+        d,
+        euler: EulerZyx::from_quaternion(&b.rot),
+        v: rot * b.twist.v,
+        w: rot * b.twist.w,
+    };
     out.clear();
-    out.reserve(90);
+    out.reserve(160);
     table(&mut Values { sources, out });
 }
 

@@ -4,12 +4,14 @@
 //! state, state, integrator memory), so cloning it is a complete snapshot; the FMU's
 //! get/set/serialize FMU state relies on that.
 
+pub mod drive_log;
 mod plan_cache;
 pub mod saved_checks;
 mod saved_state;
 mod targets;
 mod work;
 
+pub use drive_log::DriveLog;
 pub use plan_cache::PlanCache;
 pub use saved_checks::{Implausible, time_tol};
 pub use targets::{StartTargets, TARGET_CHANNELS};
@@ -53,6 +55,8 @@ pub struct Simulation {
     /// FMU at any time; the walk used to be planned in absolute time, and a start at 1 s began
     /// mid-step). [`time`](Self::time) and [`advance_to`](Self::advance_to) speak absolute time.
     pub origin: f64,
+    /// The drives' RMS windows and latches over the accepted steps (empty without limits).
+    pub drives: DriveLog,
 }
 
 /// One change of a foot's branch of the contact law, seen at the end of an accepted step.
@@ -164,6 +168,8 @@ impl Simulation {
         if params.solver.settle {
             state.base = settle(&scene, &pres, &state.base)?;
         }
+        let mut drives = DriveLog::new(params);
+        Self::log_drives(&scene, &input, &mut drives, &state)?;
         Ok(Simulation {
             integrator: AnyIntegrator::new(&params.solver),
             scene: scene.into(),
@@ -173,6 +179,7 @@ impl Simulation {
             contact_trace: None,
             budget: EvaluationBudget::default(),
             origin,
+            drives,
         })
     }
 
@@ -202,6 +209,19 @@ impl Simulation {
             }
         }
         trace.modes = Some(modes);
+        Ok(())
+    }
+
+    /// Feeds the drives' log the motor points at `s` (the start, or the end of an accepted
+    /// step), from the same inverse dynamics as the outputs (not counted as a right-hand side).
+    fn log_drives(scene: &Scene, input: &InputStage, log: &mut DriveLog, s: &State) -> Result<()> {
+        if !log.active() {
+            return Ok(());
+        }
+        let legs = input.evaluate_rates(scene, s.time)?;
+        let options = Options { feet: scene.trajectory_feet, bookkeeping: false };
+        let d = dynamics::evaluate(&scene.model, &scene.ground, &s.base, &legs, &options);
+        log.record(&scene.params, s.time, &drive_log::motors(&scene.params, &legs, &d.tau));
         Ok(())
     }
 
@@ -241,7 +261,13 @@ impl Simulation {
             let to = stop.unwrap_or(t_end);
             let sys = System::with_budget(&self.scene, &self.input, &self.budget);
             let mut s = self.state;
-            self.integrator.as_dyn().advance(&sys, &mut s, to)?;
+            let (scene, input, log) = (&self.scene, &self.input, &mut self.drives);
+            let mut on_step = |at: &State| Self::log_drives(scene, input, log, at);
+            if let Err(e) = self.integrator.as_dyn().advance(&sys, &mut s, to, &mut on_step) {
+                // The run goes on from the current state: its log ends there.
+                self.drives.forget_after(self.state.time);
+                return Err(e);
+            }
             self.state = s;
             match stop {
                 Some(t) => self.replan_at(t)?,
@@ -286,9 +312,14 @@ impl Simulation {
                     (Ok(()), Some(tr), Some(d)) => Self::record_contacts(&self.scene, &self.input, tr, &d.step.y1),
                     (outcome, _, _) => outcome,
                 };
+                let outcome = match (outcome, &self.dense) {
+                    (Ok(()), Some(d)) => Self::log_drives(&self.scene, &self.input, &mut self.drives, &d.step.y1),
+                    (outcome, _) => outcome,
+                };
                 if let Err(e) = outcome {
                     // The state at the current time stays valid; a retry starts afresh from it.
                     self.dense = None;
+                    self.drives.forget_after(self.state.time);
                     return Err(e);
                 }
             }
@@ -383,7 +414,8 @@ impl Simulation {
     /// (every other value has the same bits either way). A value that is not finite is an error.
     pub fn outputs(&self, set: OutputSet, out: &mut Vec<Option<f64>>) -> Result<()> {
         let (pres, d) = self.evaluate_for(set)?;
-        outputs::compute(&self.state, &pres, &d, out);
+        let drives = drive_log::readouts(&self.scene.params, &self.drives, self.state.time, &pres.legs, &d.tau);
+        outputs::compute(&self.state, &pres, &d, &drives, out);
         // Not finite, or missing from a set that promises every output (callers of
         // OutputSet::All read the values without their Option).
         let bad = |v: &Option<f64>| v.map_or(set == OutputSet::All, |v| !v.is_finite());
@@ -402,6 +434,7 @@ impl Simulation {
         self.scene = std::sync::Arc::new(self.scene.retuned(params)?);
         // A step taken beyond the current time used the old parameters: continue from now.
         self.dense = None;
+        self.drives.forget_after(self.state.time);
         Ok(())
     }
 }

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TriWheel" guid="{54dc014e-3fef-7b54-d11a-f9185890f4a4}" description="Walking-mode dynamics of a three-point wheel-legged robot (Antonov &amp; Vorotnikov 2017): prescribed joint motion from a built-in gait, body/foot pose targets or joint-angle targets, floating-base Newton-Euler dynamics with penalty ground contact; outputs joint load torques, platform motion, contact forces and energies." version="0.1.0" license="MIT OR Apache-2.0" generationTool="triwheel 0.1.0 (src/fmi2)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TriWheel" guid="{ec593c8b-5c80-1c54-8617-feb36d69ae9a}" description="Walking-mode dynamics of a three-point wheel-legged robot (Antonov &amp; Vorotnikov 2017): prescribed joint motion from a built-in gait, body/foot pose targets or joint-angle targets, floating-base Newton-Euler dynamics with penalty ground contact; outputs joint load torques, platform motion, contact forces and energies." version="0.1.0" license="MIT OR Apache-2.0" generationTool="triwheel 0.1.0 (src/fmi2)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TriWheel" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -637,6 +637,87 @@
     <ScalarVariable name="solver.settle" valueReference="189" description="Start from the static equilibrium on the ground" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
+    <ScalarVariable name="drive.j1.gear_ratio" valueReference="303" description="Gear ratio N of the drives of the upper (1) joints of all legs (motor speed = N qd; 1: direct drive)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.001" max="100000" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.j1.efficiency" valueReference="304" description="Gearbox efficiency eta of the drives of joint 1: motor torque tau/(N eta) when the motor drives, tau eta/N when the load drives back" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.001" max="1" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.j1.rotor_inertia" valueReference="305" description="Rotor inertia J_r of the motors of joint 1, motor side (adds J_r N qdd to the motor torque; J_r N^2 reflected to the joint)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.j1.peak_torque" valueReference="306" description="Largest |motor torque| of the drives of joint 1; 0: no limit" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0" max="1000000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.j1.rms_torque" valueReference="307" description="Largest RMS motor torque (continuous torque) of the drives of joint 1 over drive.j1.rms_window; 0: no limit" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0" max="1000000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.j1.rms_window" valueReference="308" description="Length of the sliding window of the RMS motor torque of joint 1 (before a window has passed, the RMS is over the time run)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.001" max="10000" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.j1.max_speed" valueReference="309" description="Largest |motor speed| of the drives of joint 1; 0: no limit" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="0" max="1000000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.j1.stall_torque" valueReference="310" description="Torque-speed line of the motors of joint 1: torque available at standstill, falling linearly to 0 at drive.j1.no_load_speed; 0: no line" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0" max="1000000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.j1.no_load_speed" valueReference="311" description="Torque-speed line of the motors of joint 1: motor speed at which the torque available falls to 0 (needed when drive.j1.stall_torque is set)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="0" max="1000000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.j2.gear_ratio" valueReference="312" description="Gear ratio N of the drives of the middle (2) joints of all legs (motor speed = N qd; 1: direct drive)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.001" max="100000" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.j2.efficiency" valueReference="313" description="Gearbox efficiency eta of the drives of joint 2: motor torque tau/(N eta) when the motor drives, tau eta/N when the load drives back" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.001" max="1" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.j2.rotor_inertia" valueReference="314" description="Rotor inertia J_r of the motors of joint 2, motor side (adds J_r N qdd to the motor torque; J_r N^2 reflected to the joint)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.j2.peak_torque" valueReference="315" description="Largest |motor torque| of the drives of joint 2; 0: no limit" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0" max="1000000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.j2.rms_torque" valueReference="316" description="Largest RMS motor torque (continuous torque) of the drives of joint 2 over drive.j2.rms_window; 0: no limit" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0" max="1000000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.j2.rms_window" valueReference="317" description="Length of the sliding window of the RMS motor torque of joint 2 (before a window has passed, the RMS is over the time run)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.001" max="10000" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.j2.max_speed" valueReference="318" description="Largest |motor speed| of the drives of joint 2; 0: no limit" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="0" max="1000000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.j2.stall_torque" valueReference="319" description="Torque-speed line of the motors of joint 2: torque available at standstill, falling linearly to 0 at drive.j2.no_load_speed; 0: no line" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0" max="1000000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.j2.no_load_speed" valueReference="320" description="Torque-speed line of the motors of joint 2: motor speed at which the torque available falls to 0 (needed when drive.j2.stall_torque is set)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="0" max="1000000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.j3.gear_ratio" valueReference="321" description="Gear ratio N of the drives of the lower (3) joints of all legs (motor speed = N qd; 1: direct drive)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.001" max="100000" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.j3.efficiency" valueReference="322" description="Gearbox efficiency eta of the drives of joint 3: motor torque tau/(N eta) when the motor drives, tau eta/N when the load drives back" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.001" max="1" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.j3.rotor_inertia" valueReference="323" description="Rotor inertia J_r of the motors of joint 3, motor side (adds J_r N qdd to the motor torque; J_r N^2 reflected to the joint)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.j3.peak_torque" valueReference="324" description="Largest |motor torque| of the drives of joint 3; 0: no limit" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0" max="1000000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.j3.rms_torque" valueReference="325" description="Largest RMS motor torque (continuous torque) of the drives of joint 3 over drive.j3.rms_window; 0: no limit" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0" max="1000000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.j3.rms_window" valueReference="326" description="Length of the sliding window of the RMS motor torque of joint 3 (before a window has passed, the RMS is over the time run)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.001" max="10000" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.j3.max_speed" valueReference="327" description="Largest |motor speed| of the drives of joint 3; 0: no limit" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="0" max="1000000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.j3.stall_torque" valueReference="328" description="Torque-speed line of the motors of joint 3: torque available at standstill, falling linearly to 0 at drive.j3.no_load_speed; 0: no line" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0" max="1000000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.j3.no_load_speed" valueReference="329" description="Torque-speed line of the motors of joint 3: motor speed at which the torque available falls to 0 (needed when drive.j3.stall_torque is set)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="0" max="1000000" start="0"/>
+    </ScalarVariable>
     <ScalarVariable name="input.body.x" valueReference="190" description="Target platform origin x, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
       <Real unit="m" min="-10000" max="10000" start="0"/>
     </ScalarVariable>
@@ -976,72 +1057,234 @@
     <ScalarVariable name="leg[3].contact.active" valueReference="302" description="The right wheel touches the ground" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
+    <ScalarVariable name="leg[1].joint[1].motor.tau" valueReference="330" description="Motor torque of the upper (joint 1, about the platform vertical) joint of the rear leg: tau/(N eta) driving, tau eta/N driven back, plus J_r N qdd" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].joint[1].motor.speed" valueReference="331" description="Motor speed N qd of the upper (joint 1, about the platform vertical) joint of the rear leg" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].joint[1].motor.margin_peak" valueReference="332" description="drive.j1.peak_torque - |motor torque| of the upper (joint 1, about the platform vertical) joint of the rear leg (0 when no limit)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].joint[1].motor.margin_rms" valueReference="333" description="drive.j1.rms_torque - RMS motor torque over drive.j1.rms_window, upper (joint 1, about the platform vertical) joint of the rear leg (0 when no limit)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].joint[1].motor.margin_speed" valueReference="334" description="drive.j1.max_speed - |motor speed| of the upper (joint 1, about the platform vertical) joint of the rear leg (0 when no limit)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].joint[1].motor.margin_line" valueReference="335" description="Torque the torque-speed line allows at the motor speed - |motor torque|, upper (joint 1, about the platform vertical) joint of the rear leg (0 when no line)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].joint[1].motor.over_limit" valueReference="336" description="A limit of the drive of the upper (joint 1, about the platform vertical) joint of the rear leg was exceeded at an accepted integrator step since the start (latched), or is now" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].joint[2].motor.tau" valueReference="337" description="Motor torque of the middle (joint 2) joint of the rear leg: tau/(N eta) driving, tau eta/N driven back, plus J_r N qdd" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].joint[2].motor.speed" valueReference="338" description="Motor speed N qd of the middle (joint 2) joint of the rear leg" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].joint[2].motor.margin_peak" valueReference="339" description="drive.j2.peak_torque - |motor torque| of the middle (joint 2) joint of the rear leg (0 when no limit)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].joint[2].motor.margin_rms" valueReference="340" description="drive.j2.rms_torque - RMS motor torque over drive.j2.rms_window, middle (joint 2) joint of the rear leg (0 when no limit)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].joint[2].motor.margin_speed" valueReference="341" description="drive.j2.max_speed - |motor speed| of the middle (joint 2) joint of the rear leg (0 when no limit)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].joint[2].motor.margin_line" valueReference="342" description="Torque the torque-speed line allows at the motor speed - |motor torque|, middle (joint 2) joint of the rear leg (0 when no line)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].joint[2].motor.over_limit" valueReference="343" description="A limit of the drive of the middle (joint 2) joint of the rear leg was exceeded at an accepted integrator step since the start (latched), or is now" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].joint[3].motor.tau" valueReference="344" description="Motor torque of the lower (joint 3) joint of the rear leg: tau/(N eta) driving, tau eta/N driven back, plus J_r N qdd" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].joint[3].motor.speed" valueReference="345" description="Motor speed N qd of the lower (joint 3) joint of the rear leg" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].joint[3].motor.margin_peak" valueReference="346" description="drive.j3.peak_torque - |motor torque| of the lower (joint 3) joint of the rear leg (0 when no limit)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].joint[3].motor.margin_rms" valueReference="347" description="drive.j3.rms_torque - RMS motor torque over drive.j3.rms_window, lower (joint 3) joint of the rear leg (0 when no limit)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].joint[3].motor.margin_speed" valueReference="348" description="drive.j3.max_speed - |motor speed| of the lower (joint 3) joint of the rear leg (0 when no limit)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].joint[3].motor.margin_line" valueReference="349" description="Torque the torque-speed line allows at the motor speed - |motor torque|, lower (joint 3) joint of the rear leg (0 when no line)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].joint[3].motor.over_limit" valueReference="350" description="A limit of the drive of the lower (joint 3) joint of the rear leg was exceeded at an accepted integrator step since the start (latched), or is now" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].joint[1].motor.tau" valueReference="351" description="Motor torque of the upper (joint 1, about the platform vertical) joint of the left leg: tau/(N eta) driving, tau eta/N driven back, plus J_r N qdd" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].joint[1].motor.speed" valueReference="352" description="Motor speed N qd of the upper (joint 1, about the platform vertical) joint of the left leg" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].joint[1].motor.margin_peak" valueReference="353" description="drive.j1.peak_torque - |motor torque| of the upper (joint 1, about the platform vertical) joint of the left leg (0 when no limit)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].joint[1].motor.margin_rms" valueReference="354" description="drive.j1.rms_torque - RMS motor torque over drive.j1.rms_window, upper (joint 1, about the platform vertical) joint of the left leg (0 when no limit)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].joint[1].motor.margin_speed" valueReference="355" description="drive.j1.max_speed - |motor speed| of the upper (joint 1, about the platform vertical) joint of the left leg (0 when no limit)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].joint[1].motor.margin_line" valueReference="356" description="Torque the torque-speed line allows at the motor speed - |motor torque|, upper (joint 1, about the platform vertical) joint of the left leg (0 when no line)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].joint[1].motor.over_limit" valueReference="357" description="A limit of the drive of the upper (joint 1, about the platform vertical) joint of the left leg was exceeded at an accepted integrator step since the start (latched), or is now" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].joint[2].motor.tau" valueReference="358" description="Motor torque of the middle (joint 2) joint of the left leg: tau/(N eta) driving, tau eta/N driven back, plus J_r N qdd" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].joint[2].motor.speed" valueReference="359" description="Motor speed N qd of the middle (joint 2) joint of the left leg" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].joint[2].motor.margin_peak" valueReference="360" description="drive.j2.peak_torque - |motor torque| of the middle (joint 2) joint of the left leg (0 when no limit)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].joint[2].motor.margin_rms" valueReference="361" description="drive.j2.rms_torque - RMS motor torque over drive.j2.rms_window, middle (joint 2) joint of the left leg (0 when no limit)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].joint[2].motor.margin_speed" valueReference="362" description="drive.j2.max_speed - |motor speed| of the middle (joint 2) joint of the left leg (0 when no limit)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].joint[2].motor.margin_line" valueReference="363" description="Torque the torque-speed line allows at the motor speed - |motor torque|, middle (joint 2) joint of the left leg (0 when no line)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].joint[2].motor.over_limit" valueReference="364" description="A limit of the drive of the middle (joint 2) joint of the left leg was exceeded at an accepted integrator step since the start (latched), or is now" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].joint[3].motor.tau" valueReference="365" description="Motor torque of the lower (joint 3) joint of the left leg: tau/(N eta) driving, tau eta/N driven back, plus J_r N qdd" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].joint[3].motor.speed" valueReference="366" description="Motor speed N qd of the lower (joint 3) joint of the left leg" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].joint[3].motor.margin_peak" valueReference="367" description="drive.j3.peak_torque - |motor torque| of the lower (joint 3) joint of the left leg (0 when no limit)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].joint[3].motor.margin_rms" valueReference="368" description="drive.j3.rms_torque - RMS motor torque over drive.j3.rms_window, lower (joint 3) joint of the left leg (0 when no limit)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].joint[3].motor.margin_speed" valueReference="369" description="drive.j3.max_speed - |motor speed| of the lower (joint 3) joint of the left leg (0 when no limit)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].joint[3].motor.margin_line" valueReference="370" description="Torque the torque-speed line allows at the motor speed - |motor torque|, lower (joint 3) joint of the left leg (0 when no line)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].joint[3].motor.over_limit" valueReference="371" description="A limit of the drive of the lower (joint 3) joint of the left leg was exceeded at an accepted integrator step since the start (latched), or is now" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].joint[1].motor.tau" valueReference="372" description="Motor torque of the upper (joint 1, about the platform vertical) joint of the right leg: tau/(N eta) driving, tau eta/N driven back, plus J_r N qdd" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].joint[1].motor.speed" valueReference="373" description="Motor speed N qd of the upper (joint 1, about the platform vertical) joint of the right leg" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].joint[1].motor.margin_peak" valueReference="374" description="drive.j1.peak_torque - |motor torque| of the upper (joint 1, about the platform vertical) joint of the right leg (0 when no limit)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].joint[1].motor.margin_rms" valueReference="375" description="drive.j1.rms_torque - RMS motor torque over drive.j1.rms_window, upper (joint 1, about the platform vertical) joint of the right leg (0 when no limit)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].joint[1].motor.margin_speed" valueReference="376" description="drive.j1.max_speed - |motor speed| of the upper (joint 1, about the platform vertical) joint of the right leg (0 when no limit)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].joint[1].motor.margin_line" valueReference="377" description="Torque the torque-speed line allows at the motor speed - |motor torque|, upper (joint 1, about the platform vertical) joint of the right leg (0 when no line)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].joint[1].motor.over_limit" valueReference="378" description="A limit of the drive of the upper (joint 1, about the platform vertical) joint of the right leg was exceeded at an accepted integrator step since the start (latched), or is now" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].joint[2].motor.tau" valueReference="379" description="Motor torque of the middle (joint 2) joint of the right leg: tau/(N eta) driving, tau eta/N driven back, plus J_r N qdd" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].joint[2].motor.speed" valueReference="380" description="Motor speed N qd of the middle (joint 2) joint of the right leg" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].joint[2].motor.margin_peak" valueReference="381" description="drive.j2.peak_torque - |motor torque| of the middle (joint 2) joint of the right leg (0 when no limit)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].joint[2].motor.margin_rms" valueReference="382" description="drive.j2.rms_torque - RMS motor torque over drive.j2.rms_window, middle (joint 2) joint of the right leg (0 when no limit)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].joint[2].motor.margin_speed" valueReference="383" description="drive.j2.max_speed - |motor speed| of the middle (joint 2) joint of the right leg (0 when no limit)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].joint[2].motor.margin_line" valueReference="384" description="Torque the torque-speed line allows at the motor speed - |motor torque|, middle (joint 2) joint of the right leg (0 when no line)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].joint[2].motor.over_limit" valueReference="385" description="A limit of the drive of the middle (joint 2) joint of the right leg was exceeded at an accepted integrator step since the start (latched), or is now" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].joint[3].motor.tau" valueReference="386" description="Motor torque of the lower (joint 3) joint of the right leg: tau/(N eta) driving, tau eta/N driven back, plus J_r N qdd" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].joint[3].motor.speed" valueReference="387" description="Motor speed N qd of the lower (joint 3) joint of the right leg" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].joint[3].motor.margin_peak" valueReference="388" description="drive.j3.peak_torque - |motor torque| of the lower (joint 3) joint of the right leg (0 when no limit)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].joint[3].motor.margin_rms" valueReference="389" description="drive.j3.rms_torque - RMS motor torque over drive.j3.rms_window, lower (joint 3) joint of the right leg (0 when no limit)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].joint[3].motor.margin_speed" valueReference="390" description="drive.j3.max_speed - |motor speed| of the lower (joint 3) joint of the right leg (0 when no limit)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].joint[3].motor.margin_line" valueReference="391" description="Torque the torque-speed line allows at the motor speed - |motor torque|, lower (joint 3) joint of the right leg (0 when no line)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].joint[3].motor.over_limit" valueReference="392" description="A limit of the drive of the lower (joint 3) joint of the right leg was exceeded at an accepted integrator step since the start (latched), or is now" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="215" dependencies=""/>
-      <Unknown index="216" dependencies=""/>
-      <Unknown index="217" dependencies="191 192 193 194 195 196 197 198 199 206"/>
-      <Unknown index="218" dependencies="191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214"/>
-      <Unknown index="219" dependencies=""/>
-      <Unknown index="220" dependencies=""/>
-      <Unknown index="221" dependencies="191 192 193 194 195 196 197 198 199 207"/>
-      <Unknown index="222" dependencies="191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214"/>
-      <Unknown index="223" dependencies=""/>
-      <Unknown index="224" dependencies=""/>
-      <Unknown index="225" dependencies="191 192 193 194 195 196 197 198 199 208"/>
-      <Unknown index="226" dependencies="191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214"/>
-      <Unknown index="227" dependencies=""/>
-      <Unknown index="228" dependencies=""/>
-      <Unknown index="229" dependencies="191 192 193 194 195 196 200 201 202 209"/>
-      <Unknown index="230" dependencies="191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214"/>
-      <Unknown index="231" dependencies=""/>
-      <Unknown index="232" dependencies=""/>
-      <Unknown index="233" dependencies="191 192 193 194 195 196 200 201 202 210"/>
-      <Unknown index="234" dependencies="191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214"/>
-      <Unknown index="235" dependencies=""/>
-      <Unknown index="236" dependencies=""/>
-      <Unknown index="237" dependencies="191 192 193 194 195 196 200 201 202 211"/>
-      <Unknown index="238" dependencies="191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214"/>
-      <Unknown index="239" dependencies=""/>
-      <Unknown index="240" dependencies=""/>
-      <Unknown index="241" dependencies="191 192 193 194 195 196 203 204 205 212"/>
-      <Unknown index="242" dependencies="191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214"/>
+      <Unknown index="242" dependencies=""/>
       <Unknown index="243" dependencies=""/>
-      <Unknown index="244" dependencies=""/>
-      <Unknown index="245" dependencies="191 192 193 194 195 196 203 204 205 213"/>
-      <Unknown index="246" dependencies="191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214"/>
+      <Unknown index="244" dependencies="218 219 220 221 222 223 224 225 226 233"/>
+      <Unknown index="245" dependencies="218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241"/>
+      <Unknown index="246" dependencies=""/>
       <Unknown index="247" dependencies=""/>
-      <Unknown index="248" dependencies=""/>
-      <Unknown index="249" dependencies="191 192 193 194 195 196 203 204 205 214"/>
-      <Unknown index="250" dependencies="191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214"/>
+      <Unknown index="248" dependencies="218 219 220 221 222 223 224 225 226 234"/>
+      <Unknown index="249" dependencies="218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241"/>
+      <Unknown index="250" dependencies=""/>
       <Unknown index="251" dependencies=""/>
-      <Unknown index="252" dependencies=""/>
-      <Unknown index="253" dependencies=""/>
+      <Unknown index="252" dependencies="218 219 220 221 222 223 224 225 226 235"/>
+      <Unknown index="253" dependencies="218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241"/>
       <Unknown index="254" dependencies=""/>
       <Unknown index="255" dependencies=""/>
-      <Unknown index="256" dependencies=""/>
-      <Unknown index="257" dependencies=""/>
+      <Unknown index="256" dependencies="218 219 220 221 222 223 227 228 229 236"/>
+      <Unknown index="257" dependencies="218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241"/>
       <Unknown index="258" dependencies=""/>
       <Unknown index="259" dependencies=""/>
-      <Unknown index="260" dependencies=""/>
-      <Unknown index="261" dependencies=""/>
+      <Unknown index="260" dependencies="218 219 220 221 222 223 227 228 229 237"/>
+      <Unknown index="261" dependencies="218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241"/>
       <Unknown index="262" dependencies=""/>
       <Unknown index="263" dependencies=""/>
-      <Unknown index="264" dependencies=""/>
-      <Unknown index="265" dependencies=""/>
+      <Unknown index="264" dependencies="218 219 220 221 222 223 227 228 229 238"/>
+      <Unknown index="265" dependencies="218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241"/>
       <Unknown index="266" dependencies=""/>
       <Unknown index="267" dependencies=""/>
-      <Unknown index="268" dependencies=""/>
-      <Unknown index="269" dependencies=""/>
+      <Unknown index="268" dependencies="218 219 220 221 222 223 230 231 232 239"/>
+      <Unknown index="269" dependencies="218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241"/>
       <Unknown index="270" dependencies=""/>
       <Unknown index="271" dependencies=""/>
-      <Unknown index="272" dependencies=""/>
-      <Unknown index="273" dependencies=""/>
+      <Unknown index="272" dependencies="218 219 220 221 222 223 230 231 232 240"/>
+      <Unknown index="273" dependencies="218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241"/>
       <Unknown index="274" dependencies=""/>
       <Unknown index="275" dependencies=""/>
-      <Unknown index="276" dependencies=""/>
-      <Unknown index="277" dependencies=""/>
+      <Unknown index="276" dependencies="218 219 220 221 222 223 230 231 232 241"/>
+      <Unknown index="277" dependencies="218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241"/>
       <Unknown index="278" dependencies=""/>
       <Unknown index="279" dependencies=""/>
       <Unknown index="280" dependencies=""/>
@@ -1059,7 +1302,7 @@
       <Unknown index="292" dependencies=""/>
       <Unknown index="293" dependencies=""/>
       <Unknown index="294" dependencies=""/>
-      <Unknown index="295" dependencies="191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214"/>
+      <Unknown index="295" dependencies=""/>
       <Unknown index="296" dependencies=""/>
       <Unknown index="297" dependencies=""/>
       <Unknown index="298" dependencies=""/>
@@ -1068,35 +1311,98 @@
       <Unknown index="301" dependencies=""/>
       <Unknown index="302" dependencies=""/>
       <Unknown index="303" dependencies=""/>
+      <Unknown index="304" dependencies=""/>
+      <Unknown index="305" dependencies=""/>
+      <Unknown index="306" dependencies=""/>
+      <Unknown index="307" dependencies=""/>
+      <Unknown index="308" dependencies=""/>
+      <Unknown index="309" dependencies=""/>
+      <Unknown index="310" dependencies=""/>
+      <Unknown index="311" dependencies=""/>
+      <Unknown index="312" dependencies=""/>
+      <Unknown index="313" dependencies=""/>
+      <Unknown index="314" dependencies=""/>
+      <Unknown index="315" dependencies=""/>
+      <Unknown index="316" dependencies=""/>
+      <Unknown index="317" dependencies=""/>
+      <Unknown index="318" dependencies=""/>
+      <Unknown index="319" dependencies=""/>
+      <Unknown index="320" dependencies=""/>
+      <Unknown index="321" dependencies=""/>
+      <Unknown index="322" dependencies="218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241"/>
+      <Unknown index="323" dependencies=""/>
+      <Unknown index="324" dependencies=""/>
+      <Unknown index="325" dependencies=""/>
+      <Unknown index="326" dependencies=""/>
+      <Unknown index="327" dependencies=""/>
+      <Unknown index="328" dependencies=""/>
+      <Unknown index="329" dependencies=""/>
+      <Unknown index="330" dependencies=""/>
+      <Unknown index="331" dependencies="218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241"/>
+      <Unknown index="332" dependencies=""/>
+      <Unknown index="333" dependencies="218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241"/>
+      <Unknown index="334" dependencies="218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241"/>
+      <Unknown index="335" dependencies=""/>
+      <Unknown index="336" dependencies="218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241"/>
+      <Unknown index="337" dependencies="218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241"/>
+      <Unknown index="338" dependencies="218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241"/>
+      <Unknown index="339" dependencies=""/>
+      <Unknown index="340" dependencies="218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241"/>
+      <Unknown index="341" dependencies="218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241"/>
+      <Unknown index="342" dependencies=""/>
+      <Unknown index="343" dependencies="218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241"/>
+      <Unknown index="344" dependencies="218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241"/>
+      <Unknown index="345" dependencies="218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241"/>
+      <Unknown index="346" dependencies=""/>
+      <Unknown index="347" dependencies="218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241"/>
+      <Unknown index="348" dependencies="218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241"/>
+      <Unknown index="349" dependencies=""/>
+      <Unknown index="350" dependencies="218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241"/>
+      <Unknown index="351" dependencies="218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241"/>
+      <Unknown index="352" dependencies="218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241"/>
+      <Unknown index="353" dependencies=""/>
+      <Unknown index="354" dependencies="218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241"/>
+      <Unknown index="355" dependencies="218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241"/>
+      <Unknown index="356" dependencies=""/>
+      <Unknown index="357" dependencies="218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241"/>
+      <Unknown index="358" dependencies="218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241"/>
+      <Unknown index="359" dependencies="218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241"/>
+      <Unknown index="360" dependencies=""/>
+      <Unknown index="361" dependencies="218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241"/>
+      <Unknown index="362" dependencies="218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241"/>
+      <Unknown index="363" dependencies=""/>
+      <Unknown index="364" dependencies="218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241"/>
+      <Unknown index="365" dependencies="218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241"/>
+      <Unknown index="366" dependencies="218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241"/>
+      <Unknown index="367" dependencies=""/>
+      <Unknown index="368" dependencies="218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241"/>
+      <Unknown index="369" dependencies="218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241"/>
+      <Unknown index="370" dependencies=""/>
+      <Unknown index="371" dependencies="218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241"/>
+      <Unknown index="372" dependencies="218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241"/>
+      <Unknown index="373" dependencies="218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241"/>
+      <Unknown index="374" dependencies=""/>
+      <Unknown index="375" dependencies="218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241"/>
+      <Unknown index="376" dependencies="218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241"/>
+      <Unknown index="377" dependencies=""/>
+      <Unknown index="378" dependencies="218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241"/>
+      <Unknown index="379" dependencies="218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241"/>
+      <Unknown index="380" dependencies="218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241"/>
+      <Unknown index="381" dependencies=""/>
+      <Unknown index="382" dependencies="218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241"/>
+      <Unknown index="383" dependencies="218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241"/>
+      <Unknown index="384" dependencies=""/>
+      <Unknown index="385" dependencies="218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241"/>
+      <Unknown index="386" dependencies="218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241"/>
+      <Unknown index="387" dependencies="218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241"/>
+      <Unknown index="388" dependencies=""/>
+      <Unknown index="389" dependencies="218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241"/>
+      <Unknown index="390" dependencies="218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241"/>
+      <Unknown index="391" dependencies=""/>
+      <Unknown index="392" dependencies="218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241"/>
+      <Unknown index="393" dependencies="218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="215"/>
-      <Unknown index="216"/>
-      <Unknown index="217"/>
-      <Unknown index="218"/>
-      <Unknown index="219"/>
-      <Unknown index="220"/>
-      <Unknown index="221"/>
-      <Unknown index="222"/>
-      <Unknown index="223"/>
-      <Unknown index="224"/>
-      <Unknown index="225"/>
-      <Unknown index="226"/>
-      <Unknown index="227"/>
-      <Unknown index="228"/>
-      <Unknown index="229"/>
-      <Unknown index="230"/>
-      <Unknown index="231"/>
-      <Unknown index="232"/>
-      <Unknown index="233"/>
-      <Unknown index="234"/>
-      <Unknown index="235"/>
-      <Unknown index="236"/>
-      <Unknown index="237"/>
-      <Unknown index="238"/>
-      <Unknown index="239"/>
-      <Unknown index="240"/>
-      <Unknown index="241"/>
       <Unknown index="242"/>
       <Unknown index="243"/>
       <Unknown index="244"/>
@@ -1159,6 +1465,96 @@
       <Unknown index="301"/>
       <Unknown index="302"/>
       <Unknown index="303"/>
+      <Unknown index="304"/>
+      <Unknown index="305"/>
+      <Unknown index="306"/>
+      <Unknown index="307"/>
+      <Unknown index="308"/>
+      <Unknown index="309"/>
+      <Unknown index="310"/>
+      <Unknown index="311"/>
+      <Unknown index="312"/>
+      <Unknown index="313"/>
+      <Unknown index="314"/>
+      <Unknown index="315"/>
+      <Unknown index="316"/>
+      <Unknown index="317"/>
+      <Unknown index="318"/>
+      <Unknown index="319"/>
+      <Unknown index="320"/>
+      <Unknown index="321"/>
+      <Unknown index="322"/>
+      <Unknown index="323"/>
+      <Unknown index="324"/>
+      <Unknown index="325"/>
+      <Unknown index="326"/>
+      <Unknown index="327"/>
+      <Unknown index="328"/>
+      <Unknown index="329"/>
+      <Unknown index="330"/>
+      <Unknown index="331"/>
+      <Unknown index="332"/>
+      <Unknown index="333"/>
+      <Unknown index="334"/>
+      <Unknown index="335"/>
+      <Unknown index="336"/>
+      <Unknown index="337"/>
+      <Unknown index="338"/>
+      <Unknown index="339"/>
+      <Unknown index="340"/>
+      <Unknown index="341"/>
+      <Unknown index="342"/>
+      <Unknown index="343"/>
+      <Unknown index="344"/>
+      <Unknown index="345"/>
+      <Unknown index="346"/>
+      <Unknown index="347"/>
+      <Unknown index="348"/>
+      <Unknown index="349"/>
+      <Unknown index="350"/>
+      <Unknown index="351"/>
+      <Unknown index="352"/>
+      <Unknown index="353"/>
+      <Unknown index="354"/>
+      <Unknown index="355"/>
+      <Unknown index="356"/>
+      <Unknown index="357"/>
+      <Unknown index="358"/>
+      <Unknown index="359"/>
+      <Unknown index="360"/>
+      <Unknown index="361"/>
+      <Unknown index="362"/>
+      <Unknown index="363"/>
+      <Unknown index="364"/>
+      <Unknown index="365"/>
+      <Unknown index="366"/>
+      <Unknown index="367"/>
+      <Unknown index="368"/>
+      <Unknown index="369"/>
+      <Unknown index="370"/>
+      <Unknown index="371"/>
+      <Unknown index="372"/>
+      <Unknown index="373"/>
+      <Unknown index="374"/>
+      <Unknown index="375"/>
+      <Unknown index="376"/>
+      <Unknown index="377"/>
+      <Unknown index="378"/>
+      <Unknown index="379"/>
+      <Unknown index="380"/>
+      <Unknown index="381"/>
+      <Unknown index="382"/>
+      <Unknown index="383"/>
+      <Unknown index="384"/>
+      <Unknown index="385"/>
+      <Unknown index="386"/>
+      <Unknown index="387"/>
+      <Unknown index="388"/>
+      <Unknown index="389"/>
+      <Unknown index="390"/>
+      <Unknown index="391"/>
+      <Unknown index="392"/>
+      <Unknown index="393"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -36,7 +36,7 @@ fn flat_rate_of(sys: &System, t: f64, y: &[f64; 15]) -> Result<[f64; 15]> {
 }
 
 impl Integrator for Dopri5 {
-    fn advance(&mut self, sys: &System, state: &mut State, t_end: f64) -> Result<()> {
+    fn advance(&mut self, sys: &System, state: &mut State, t_end: f64, on_step: super::OnStep) -> Result<()> {
         let sp = self.params;
         let e0 = sys.evaluations.get();
         let out = adaptive_loop(
@@ -47,6 +47,7 @@ impl Integrator for Dopri5 {
             state,
             t_end,
             None,
+            on_step,
             |s, h, t1| {
                 let y0 = s.to_flat();
                 let mut k = [[0.0; 15]; 7];
@@ -102,7 +103,7 @@ impl Rk4 {
 }
 
 impl Integrator for Rk4 {
-    fn advance(&mut self, sys: &System, state: &mut State, t_end: f64) -> Result<()> {
+    fn advance(&mut self, sys: &System, state: &mut State, t_end: f64, on_step: super::OnStep) -> Result<()> {
         let span = t_end - state.time;
         if span <= time_eps(t_end) {
             state.time = t_end.max(state.time);
@@ -124,9 +125,10 @@ impl Integrator for Rk4 {
             for m in 0..15 {
                 y[m] += h / 6.0 * (k1[m] + 2.0 * k2[m] + 2.0 * k3[m] + k4[m]);
             }
-            let s = State::from_flat(t + h, &y);
+            let s = State::from_flat(if i + 1 == n { t_end } else { t + h }, &y);
             check_state(&s)?;
             y = s.to_flat();
+            on_step(&s)?;
         }
         *state = State::from_flat(t_end, &y);
         self.stats.accepted += n;

@@ -197,9 +197,14 @@ pub struct StepStats {
     pub evaluations: u64,
 }
 
-/// One integration method. `advance` integrates exactly to `t_end`, sub-stepping as needed.
+/// What an integrator calls with the end of every accepted step (the drives' log,
+/// `simulation/drive_log.rs`); an error from it ends the advance.
+pub type OnStep<'a> = &'a mut dyn FnMut(&State) -> Result<()>;
+
+/// One integration method. `advance` integrates exactly to `t_end`, sub-stepping as needed,
+/// and gives `on_step` the end of each accepted step.
 pub trait Integrator {
-    fn advance(&mut self, sys: &System, state: &mut State, t_end: f64) -> Result<()>;
+    fn advance(&mut self, sys: &System, state: &mut State, t_end: f64, on_step: OnStep) -> Result<()>;
     /// The step the method will try next (its only memory besides the state).
     fn next_step(&self) -> f64;
     fn set_next_step(&mut self, h: f64);
@@ -277,6 +282,7 @@ fn adaptive_loop(
     state: &mut State,
     t_end: f64,
     hint: Option<&Cell<Option<f64>>>,
+    on_step: OnStep,
     mut step: impl FnMut(&State, f64, f64) -> Result<(State, f64)>,
 ) -> Result<()> {
     while t_end - state.time > time_eps(t_end) {
@@ -288,6 +294,7 @@ fn adaptive_loop(
         }
         let (h, err, rejected) = accept_one(sp, control, stats, state, h, remaining, t_end, hint, &mut step)?;
         *h_next = next_step(sp, control, h, h_try, err, h == remaining, rejected);
+        on_step(state)?;
     }
     state.time = t_end;
     check_state(state)

@@ -168,7 +168,7 @@ mod tests {
                 stats: StepStats::default(),
             };
             let mut r = s0;
-            reference.advance(&sys, &mut r, s0.time + h).unwrap();
+            reference.advance(&sys, &mut r, s0.time + h, &mut |_| Ok(())).unwrap();
             let dq = (r.base.rot.inverse() * y.base.rot).angle();
             (y.base.pos - r.base.pos).norm()
                 + dq

@@ -90,16 +90,23 @@ impl Rosenbrock {
 
 impl Integrator for Rosenbrock {
     /// Steps of ROS34PW2 or the triple (see `ros34pw2.rs`, `ros23.rs`) to t_end.
-    fn advance(&mut self, sys: &System, state: &mut State, t_end: f64) -> Result<()> {
+    fn advance(&mut self, sys: &System, state: &mut State, t_end: f64, on_step: super::OnStep) -> Result<()> {
         let sp = self.params;
         let mut cache = None;
         let hint = Cell::new(None);
         let mut stepper = Stepper::new(sys, sp, &mut cache, &hint);
         let e0 = sys.evaluations.get();
-        let out =
-            adaptive_loop(&sp, CONTROL, &mut self.h_next, &mut self.stats, state, t_end, Some(&hint), |s, h, t1| {
-                attempt(&mut stepper, s, h, t1).map(|a| (a.end, a.error))
-            });
+        let out = adaptive_loop(
+            &sp,
+            CONTROL,
+            &mut self.h_next,
+            &mut self.stats,
+            state,
+            t_end,
+            Some(&hint),
+            on_step,
+            |s, h, t1| attempt(&mut stepper, s, h, t1).map(|a| (a.end, a.error)),
+        );
         self.stats.evaluations += sys.evaluations.get() - e0;
         out
     }

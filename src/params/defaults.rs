@@ -3,8 +3,8 @@
 //! the triangular plate) and reasons.
 
 use super::{
-    ContactLaw, ContactParams, DhRow, GaitParams, Inertia, InputParams, InputSource, KneeBranch, LegParams, LinkParams,
-    MOUNT_AZIMUTH, MassProps, Method, Params, SolverParams,
+    ContactLaw, ContactParams, DhRow, DriveParams, GaitParams, Inertia, InputParams, InputSource, KneeBranch,
+    LegParams, LinkParams, MOUNT_AZIMUTH, MassProps, Method, Params, SolverParams,
 };
 use nalgebra::Matrix3;
 use std::f64::consts::FRAC_PI_2;
@@ -117,6 +117,7 @@ impl Default for Params {
                 fixed_step: 1e-4,
                 settle: true,
             },
+            drive: [DriveParams::default(); super::DRIVES],
         }
     }
 }
@@ -149,6 +150,23 @@ pub(super) fn default_landing_speed() -> f64 {
 }
 pub(super) fn default_load_time() -> f64 {
     0.05
+}
+
+/// A direct drive: a drive whose gear ratio is not given turns with its joint.
+pub(super) fn default_gear_ratio() -> f64 {
+    1.0
+}
+
+/// An ideal gearbox: a drive whose efficiency is not given loses nothing.
+pub(super) fn default_efficiency() -> f64 {
+    1.0
+}
+
+/// One second: long against a step of the walk (0.2 s swings), short against a motor's
+/// thermal time constant, so it flags a burst the peak limit lets through; before a window has
+/// passed the RMS is over the time run (docs/drives.md).
+pub(super) fn default_rms_window() -> f64 {
+    1.0
 }
 
 pub(super) fn default_dense_output() -> bool {

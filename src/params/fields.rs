@@ -154,6 +154,7 @@ impl Field {
 
 const LEG_NAMES: [&str; 3] = ["rear", "left", "right"];
 const LINK_NAMES: [&str; 3] = ["upper", "middle", "lower"];
+const DRIVE_JOINT_NAMES: [&str; super::DRIVES] = ["upper (1)", "middle (2)", "lower (3)"];
 
 /// A row's template with the indices of `at` written in (the placeholders: [`Row`]).
 fn fill(template: &str, at: At) -> String {
@@ -174,6 +175,9 @@ fn fill(template: &str, at: At) -> String {
     if let Some(k) = at.swing {
         s = s.replace("{k}", &(k + 1).to_string());
     }
+    if let Some(d) = at.drive {
+        s = s.replace("{d}", &(d + 1).to_string()).replace("{joint}", DRIVE_JOINT_NAMES[d]);
+    }
     s
 }
 
@@ -185,6 +189,7 @@ fn walk(entries: &'static [Entry], at: At, f: &mut impl FnMut(&'static Row, At))
             Entry::EachLeg(inner) => (0..3).for_each(|i| walk(inner, At { leg: Some(i), ..at }, f)),
             Entry::EachLink(inner) => (0..3).for_each(|j| walk(inner, At { link: Some(j), ..at }, f)),
             Entry::EachSwing(inner) => (0..3).for_each(|k| walk(inner, At { swing: Some(k), ..at }, f)),
+            Entry::EachDrive(inner) => (0..super::DRIVES).for_each(|d| walk(inner, At { drive: Some(d), ..at }, f)),
         }
     }
 }
@@ -192,7 +197,7 @@ fn walk(entries: &'static [Entry], at: At, f: &mut impl FnMut(&'static Row, At))
 /// The one list of all scalar parameters, in a stable order (the FMU's value references
 /// follow it).
 pub fn fields() -> Vec<Field> {
-    let mut f = Vec::with_capacity(190);
+    let mut f = Vec::with_capacity(216);
     walk(TABLE, At::default(), &mut |row, at| f.push(Field::new(row, at)));
     f
 }

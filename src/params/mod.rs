@@ -21,6 +21,8 @@ use nalgebra::Matrix3;
 use serde::{Deserialize, Serialize};
 
 mod defaults;
+mod drive_rows;
+pub use drive_rows::DriveParams;
 mod fields;
 mod ranges;
 mod rows;
@@ -30,6 +32,11 @@ mod validation;
 pub use fields::{Field, FieldKind, Value, fields, range_of};
 pub use ranges::{FIXED_STEP_MIN, Range};
 pub use validation::COM_DISTANCE_MAX;
+
+/// Drives per leg, one per joint index (joint 1 upper, 2 middle, 3 lower); the three legs share
+/// them (`drive.j{j}.*`). A constant, not a literal 3, so that the wheel joints (a fourth per
+/// leg) add one drive each by raising it and adding their rows.
+pub const DRIVES: usize = 3;
 
 /// Declares a parameter enum with its names written once: each variant's name is its serde
 /// name (parameter files, `triwheel params`), its entry in the `*_CHOICES` list that the field
@@ -326,6 +333,10 @@ pub struct Params {
     pub gait: GaitParams,
     pub input: InputParams,
     pub solver: SolverParams,
+    /// The joints' drives, by joint index (shared by the legs); all off by default, and
+    /// parameter files from before drives existed read as all off.
+    #[serde(default)]
+    pub drive: [DriveParams; DRIVES],
 }
 
 /// Mount azimuths of legs 1 rear, 2 left, 3 right (rad).
@@ -333,7 +344,7 @@ pub const MOUNT_AZIMUTH: [f64; 3] = [std::f64::consts::PI, std::f64::consts::PI 
 
 impl Params {
     /// Whether two parameter sets give the same gait plan and inverse kinematics: they may
-    /// differ only in the solver and the no-adhesion clamp, which the plan does not read. (The
+    /// differ only in the solver, the no-adhesion clamp and the drives, which the plan does not read. (The
     /// plan does read gravity and the masses, through the body shift; the ground height; and
     /// k, c1, c2, through the planned penetration and creep of the stance feet.)
     /// Conservative: a NaN anywhere makes it false.
@@ -342,6 +353,7 @@ impl Params {
             let mut q = *p;
             q.contact.no_adhesion = Params::default().contact.no_adhesion;
             q.solver = Params::default().solver;
+            q.drive = Params::default().drive;
             q
         };
         plan_part(self) == plan_part(other)

@@ -14,6 +14,8 @@ pub(super) struct At {
     pub leg: Option<usize>,
     pub link: Option<usize>,
     pub swing: Option<usize>,
+    /// The drive (joint index of a leg, 0-based) of a row inside [`Entry::EachDrive`].
+    pub drive: Option<usize>,
 }
 
 impl At {
@@ -27,6 +29,9 @@ impl At {
     }
     pub fn swing(self) -> usize {
         self.swing.expect("a per-swing row outside Entry::EachSwing")
+    }
+    pub fn drive(self) -> usize {
+        self.drive.expect("a per-drive row outside Entry::EachDrive")
     }
 }
 
@@ -54,7 +59,8 @@ pub(super) enum Access {
 }
 
 /// One row: `name` and `description` are templates, filled in where the row is expanded:
-/// `{i}`, `{j}`, `{k}` the 1-based leg, link and swing, `{leg}` and `{link}` their names,
+/// `{i}`, `{j}`, `{k}` the 1-based leg, link and swing, `{leg}` and `{link}` their names, `{d}`
+/// and `{joint}` the 1-based joint of a drive and its name,
 /// `{body}` and `{what}` the body a mass row is inside (`platform` or `leg[i].link[j]`, and in
 /// words).
 pub(super) struct Row {
@@ -72,6 +78,8 @@ pub(super) enum Entry {
     EachLeg(&'static [Entry]),
     EachLink(&'static [Entry]),
     EachSwing(&'static [Entry]),
+    /// Once per drive, [`super::DRIVES`] of them.
+    EachDrive(&'static [Entry]),
 }
 
 pub(super) const TUNABLE: bool = true;

@@ -50,6 +50,8 @@ pub(super) const TABLE: &[Entry] = &[
     Entry::Rows(GAIT_REST),
     Entry::Rows(INPUT),
     Entry::Rows(SOLVER),
+    // Last, so that the earlier parameters keep their places (value references are append-only).
+    Entry::EachDrive(&[Entry::Rows(super::drive_rows::DRIVE)]),
 ];
 
 /// The body a mass row is inside: the link's inside a link's repetition, else the platform.

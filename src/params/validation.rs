@@ -95,6 +95,7 @@ impl Params {
         // The fixed ranges first (a parameter file or an FMU state does not pass Field::set's
         // check), then the rules between parameters.
         check_ranges(self)?;
+        super::drive_rows::check_drives(self)?;
         check_positive("gravity", self.gravity).or_else(|e| if self.gravity == 0.0 { Ok(()) } else { Err(e) })?;
         check_body("platform", &self.platform)?;
         for (i, leg) in self.leg.iter().enumerate() {

@@ -1,5 +1,5 @@
 //! The simulation's own part of a saved state: the platform state, the integrator's next step,
-//! the target filter, the dense-output step ahead and the gait's replanned plan. What makes a
+//! the target filter, the dense-output step ahead, the gait's replanned plan and the drives' log. What makes a
 //! run continue bit for bit lives here, next to [`Simulation`], so that the FMI layer only wraps
 //! it (its envelope, parameters and state machine are `fmi2/state_format.rs`).
 
@@ -52,6 +52,8 @@ impl Simulation {
                 }
             }
         }
+        // The drives' RMS window and latches (their past cannot be rebuilt from the state).
+        self.drives.write(p);
     }
 
     /// Puts a saved run into this simulation, freshly built from the saved parameters; a
@@ -115,6 +117,6 @@ impl Simulation {
             }
             _ => return Err("FMU state's gait plan does not match input.source".into()),
         }
-        Ok(())
+        self.drives.read(r)
     }
 }
