@@ -1,0 +1,276 @@
+//! The joints' drives (issue 35 item 1, docs/drives.md), checked against values the test
+//! computes itself from the joints' torque, speed and acceleration columns:
+//! - a peak limit below the default cycle's peak |tau| flags exactly the joints whose |tau|
+//!   exceeds it, from the time it first does, on a fine independent trace;
+//! - the flag is latched over the integrator's accepted steps: with outputs far apart it is set
+//!   although no output point is over the limit, on the dense path and on the stepping path;
+//! - the motor torque and speed follow the gear, efficiency and rotor law, and the RMS margin an
+//!   independent trapezoid RMS of that torque over the window;
+//! - a drive changes no other output, and the default outputs are the joint's own, bit for bit;
+//! - the log survives a saved and restored run (the FMU state) bit for bit.
+
+use triwheel::byte_codec::Reader;
+use triwheel::outputs::output_table;
+use triwheel::simulation::OutputSet;
+use triwheel::{Params, Simulation};
+
+/// The default cycle's length (gait.cycle_period × gait.cycles).
+fn stop(p: &Params) -> f64 {
+    p.gait.cycle_period * p.gait.cycles.max(1) as f64
+}
+
+struct Trace {
+    names: Vec<String>,
+    time: Vec<f64>,
+    rows: Vec<Vec<f64>>,
+}
+
+impl Trace {
+    fn col(&self, name: &str) -> Vec<f64> {
+        let k = self.names.iter().position(|n| n == name).unwrap_or_else(|| panic!("no output {name}"));
+        self.rows.iter().map(|r| r[k]).collect()
+    }
+}
+
+/// Every output at 0, dt, 2 dt, ... up to the cycle's end.
+fn run(p: &Params, dt: f64) -> Trace {
+    let mut sim = Simulation::new(p).unwrap();
+    let names = output_table().into_iter().map(|o| o.name).collect();
+    let n = (stop(p) / dt + 1e-9).floor() as usize;
+    let (mut time, mut rows) = (Vec::new(), Vec::new());
+    let mut out = Vec::new();
+    for k in 0..=n {
+        let t = k as f64 * dt;
+        sim.advance_to(t).unwrap();
+        sim.outputs(OutputSet::All, &mut out).unwrap();
+        time.push(t);
+        rows.push(out.iter().map(|v| v.unwrap()).collect());
+    }
+    Trace { names, time, rows }
+}
+
+fn joint(i: usize, j: usize, what: &str) -> String {
+    format!("leg[{i}].joint[{j}].{what}")
+}
+
+/// A peak limit on joint 2 between the legs' peaks: 5 N m against the default cycle's
+/// 4.75 (rear), 5.58 (left) and 5.33 (right) N m at the middle joints.
+const LIMIT: f64 = 5.0;
+
+#[test]
+fn a_peak_limit_flags_exactly_the_joints_and_times_over_it() {
+    let mut p = Params::default();
+    p.drive[1].peak_torque = LIMIT;
+    let fine = run(&p, 5e-5);
+    let coarse = run(&p, 1e-2);
+    let mut flagged = Vec::new();
+    for i in 1..=3 {
+        for j in 1..=3 {
+            let tau = fine.col(&joint(i, j, "tau"));
+            // Independently: the first fine sample over the limit (joint 2 only has one).
+            let first = if j == 2 { tau.iter().position(|x| x.abs() > LIMIT).map(|k| fine.time[k]) } else { None };
+            let over = coarse.col(&joint(i, j, "motor.over_limit"));
+            let margin = coarse.col(&joint(i, j, "motor.margin_peak"));
+            let coarse_tau = coarse.col(&joint(i, j, "tau"));
+            for (k, &t) in coarse.time.iter().enumerate() {
+                let expected = first.is_some_and(|t0| t0 <= t);
+                // Within one fine sample of the first crossing an accepted step may see it first.
+                if first.is_some_and(|t0| (t - t0).abs() <= 5e-5) {
+                    continue;
+                }
+                assert_eq!(over[k] == 1.0, expected, "leg {i} joint {j} at t = {t}: first over at {first:?}");
+                let want = if j == 2 { LIMIT - coarse_tau[k].abs() } else { 0.0 };
+                assert!((margin[k] - want).abs() <= 1e-12, "leg {i} joint {j} t = {t}: margin {} vs {want}", margin[k]);
+            }
+            if first.is_some() {
+                flagged.push((i, j));
+            }
+        }
+    }
+    assert_eq!(flagged, vec![(2, 2), (3, 2)], "the default cycle's peaks moved: choose LIMIT again");
+}
+
+/// The flag of a joint whose only excursion over the limit falls between two output points.
+fn latched_between_outputs(mut p: Params, dt: f64) {
+    let fine = run(&p, 5e-4);
+    let peak = fine.col(&joint(2, 2, "tau")).iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+    // Just below the peak: over it only for a moment.
+    p.drive[1].peak_torque = 0.99 * peak;
+    let coarse = run(&p, dt);
+    let margin = coarse.col(&joint(2, 2, "motor.margin_peak"));
+    let over = coarse.col(&joint(2, 2, "motor.over_limit"));
+    assert!(margin.iter().all(|&m| m > 0.0), "an output point is over the limit: take another dt");
+    assert_eq!(over.last(), Some(&1.0), "the latch missed the peak between output points (peak {peak})");
+    // Latched: once set, it stays.
+    let first = over.iter().position(|&x| x == 1.0).unwrap();
+    assert!(over[first..].iter().all(|&x| x == 1.0));
+    // And not before the fine trace is over the limit.
+    let fine_first = fine.col(&joint(2, 2, "tau")).iter().position(|x| x.abs() > 0.99 * peak).unwrap();
+    assert!(coarse.time[first] >= fine.time[fine_first] - 5e-4, "flagged at {} before the peak", coarse.time[first]);
+}
+
+#[test]
+fn the_latch_catches_a_peak_between_output_points_on_the_dense_path() {
+    latched_between_outputs(Params::default(), 0.23);
+}
+
+#[test]
+fn the_latch_catches_a_peak_between_output_points_on_the_stepping_path() {
+    let mut p = Params::default();
+    p.solver.dense_output = false;
+    latched_between_outputs(p, 0.23);
+}
+
+#[test]
+fn motor_torque_speed_and_rms_follow_the_law_and_an_independent_rms() {
+    let mut p = Params::default();
+    let (n, eta, jr, w, rms_limit) = (12.0, 0.85, 3e-5, 0.5, 1.0);
+    for d in &mut p.drive {
+        d.gear_ratio = n;
+        d.efficiency = eta;
+        d.rotor_inertia = jr;
+        d.rms_torque = rms_limit;
+        d.rms_window = w;
+    }
+    let dt = 1e-4;
+    let tr = run(&p, dt);
+    let mut worst = 0.0_f64;
+    for i in 1..=3 {
+        for j in 1..=3 {
+            let (tau, qd, qdd) = (tr.col(&joint(i, j, "tau")), tr.col(&joint(i, j, "qd")), tr.col(&joint(i, j, "qdd")));
+            let tau_m: Vec<f64> = (0..tau.len())
+                .map(|k| {
+                    let g = if tau[k] * qd[k] >= 0.0 { tau[k] / (n * eta) } else { tau[k] * eta / n };
+                    g + jr * n * qdd[k]
+                })
+                .collect();
+            let (out_tau, out_speed) = (tr.col(&joint(i, j, "motor.tau")), tr.col(&joint(i, j, "motor.speed")));
+            let margin = tr.col(&joint(i, j, "motor.margin_rms"));
+            for k in 0..tau.len() {
+                assert!((out_tau[k] - tau_m[k]).abs() <= 1e-12 * tau_m[k].abs().max(1.0), "motor.tau {i} {j} {k}");
+                assert!((out_speed[k] - n * qd[k]).abs() <= 1e-12 * (n * qd[k]).abs().max(1.0));
+            }
+            // The RMS over [t - w, t] (from 0 before a window has passed), trapezoid on the 0.1 ms
+            // output grid (the accepted steps are 1.2 ms on average), every 0.1 s.
+            for k in (1000..tau.len()).step_by(1000) {
+                let k0 = k.saturating_sub((w / dt).round() as usize);
+                let integral: f64 = (k0..k).map(|m| 0.5 * dt * (tau_m[m].powi(2) + tau_m[m + 1].powi(2))).sum();
+                let rms = (integral / (tr.time[k] - tr.time[k0])).sqrt();
+                let got = rms_limit - margin[k];
+                let rel = (got - rms).abs() / rms;
+                worst = worst.max(rel);
+                assert!(rel < 5e-3, "RMS leg {i} joint {j} at t = {}: {got} vs independent {rms}", tr.time[k]);
+            }
+        }
+    }
+    eprintln!("largest relative difference of the RMS to the independent one: {worst:e}");
+    // The RMS limit of 1 N m on the motor side is over the default cycle's: every joint whose
+    // RMS stays below it is not flagged, and the flag is consistent with the margins.
+    for i in 1..=3 {
+        for j in 1..=3 {
+            let (margin, over) = (tr.col(&joint(i, j, "motor.margin_rms")), tr.col(&joint(i, j, "motor.over_limit")));
+            let first_neg = margin.iter().position(|&m| m < 0.0);
+            let first_over = over.iter().position(|&x| x == 1.0);
+            if let Some(k) = first_neg {
+                assert!(
+                    first_over.is_some_and(|f| f <= k),
+                    "leg {i} joint {j}: margin negative at {k}, flag {first_over:?}"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn drives_change_no_other_output_and_the_default_is_the_joint_bit_for_bit() {
+    let base = run(&Params::default(), 1e-2);
+    for i in 1..=3 {
+        for j in 1..=3 {
+            for (a, b) in [("motor.tau", "tau"), ("motor.speed", "qd")] {
+                let (x, y) = (base.col(&joint(i, j, a)), base.col(&joint(i, j, b)));
+                assert!(
+                    x.iter().zip(&y).all(|(x, y)| x.to_bits() == y.to_bits()),
+                    "{a} is not {b} at leg {i} joint {j}"
+                );
+            }
+            for m in ["margin_peak", "margin_rms", "margin_speed", "margin_line", "over_limit"] {
+                assert!(
+                    base.col(&joint(i, j, &format!("motor.{m}"))).iter().all(|&x| x == 0.0),
+                    "{m} at leg {i} joint {j}"
+                );
+            }
+        }
+    }
+    let mut p = Params::default();
+    for d in &mut p.drive {
+        *d = triwheel::params::DriveParams {
+            gear_ratio: 30.0,
+            efficiency: 0.7,
+            rotor_inertia: 1e-5,
+            peak_torque: 0.1,
+            rms_torque: 0.05,
+            rms_window: 0.3,
+            max_speed: 200.0,
+            stall_torque: 0.2,
+            no_load_speed: 400.0,
+        };
+    }
+    let driven = run(&p, 1e-2);
+    for (k, name) in base.names.iter().enumerate() {
+        if name.contains(".motor.") {
+            continue;
+        }
+        for (r, (a, b)) in base.rows.iter().zip(&driven.rows).enumerate() {
+            assert_eq!(a[k].to_bits(), b[k].to_bits(), "{name} changed with drives at t = {}", base.time[r]);
+        }
+    }
+}
+
+#[test]
+fn the_log_survives_a_saved_and_restored_run_bit_for_bit() {
+    let mut p = Params::default();
+    p.drive[1].peak_torque = LIMIT;
+    p.drive[2].rms_torque = 1.0;
+    p.drive[2].rms_window = 0.4;
+    let mut sim = Simulation::new(&p).unwrap();
+    sim.advance_to(2.0).unwrap();
+    let mut bytes = Vec::new();
+    sim.write_saved(&mut bytes);
+    let mut copy = Simulation::for_saved_run(&p, 0.0).unwrap();
+    copy.read_saved(&mut Reader::new(&bytes)).unwrap();
+    assert_eq!(copy.drives, sim.drives);
+    let (mut a, mut b) = (Vec::new(), Vec::new());
+    for t in [2.0, 2.5, 3.3, stop(&p)] {
+        sim.advance_to(t).unwrap();
+        copy.advance_to(t).unwrap();
+        sim.outputs(OutputSet::All, &mut a).unwrap();
+        copy.outputs(OutputSet::All, &mut b).unwrap();
+        assert_eq!(a, b, "at t = {t}");
+    }
+    // A saved log refused by parameters that keep no RMS window.
+    let mut other = p;
+    other.drive[2].rms_torque = 0.0;
+    let mut wrong = Simulation::for_saved_run(&other, 0.0).unwrap();
+    assert!(wrong.read_saved(&mut Reader::new(&bytes)).is_err());
+}
+
+#[test]
+fn bad_drive_values_are_refused_naming_the_parameter() {
+    let cases: [(&str, fn(&mut Params)); 6] = [
+        ("drive.j1.efficiency", |p| p.drive[0].efficiency = 0.0),
+        ("drive.j2.efficiency", |p| p.drive[1].efficiency = 1.2),
+        ("drive.j3.gear_ratio", |p| p.drive[2].gear_ratio = -5.0),
+        ("drive.j1.rotor_inertia", |p| p.drive[0].rotor_inertia = -1e-6),
+        ("drive.j2.rms_window", |p| {
+            p.drive[1].rms_torque = 1.0;
+            p.drive[1].rms_window = 0.0
+        }),
+        ("drive.j3.no_load_speed", |p| p.drive[2].stall_torque = 1.0),
+    ];
+    for (name, set) in cases {
+        let mut p = Params::default();
+        set(&mut p);
+        let e = p.validate().expect_err(name).to_string();
+        assert!(e.contains(name), "{name}: {e}");
+    }
+}
