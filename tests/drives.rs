@@ -256,7 +256,8 @@ fn the_log_survives_a_saved_and_restored_run_bit_for_bit() {
 
 #[test]
 fn bad_drive_values_are_refused_naming_the_parameter() {
-    let cases: [(&str, fn(&mut Params)); 6] = [
+    type Case = (&'static str, fn(&mut Params));
+    let cases: [Case; 6] = [
         ("drive.j1.efficiency", |p| p.drive[0].efficiency = 0.0),
         ("drive.j2.efficiency", |p| p.drive[1].efficiency = 1.2),
         ("drive.j3.gear_ratio", |p| p.drive[2].gear_ratio = -5.0),
