@@ -246,3 +246,45 @@ fn crafted_states_with_a_recomputed_checksum_are_refused() {
     assert_eq!(inst.step(t, 1e-3), OK);
     assert_eq!(unsafe { b.fmi2Reset(inst.c) }, OK);
 }
+
+/// The drives' log is part of the FMU state (docs/drives.md): a state saved before the left
+/// middle joint first goes over its 5 N.m peak limit (at 2.33 s) has its flag down, the run
+/// from it raises it, and setting the state back lowers it again; in memory and serialized,
+/// with an RMS window in the state too, the continuation is bit for bit.
+#[test]
+fn fmu_state_restores_the_drives_latch_and_rms_window() {
+    let (b, dir) = load("drives-state");
+    let inst = Inst::new(&b, &dir, "drives-state");
+    assert_eq!(inst.set_real("drive.j2.peak_torque", 5.0), OK);
+    assert_eq!(inst.set_real("drive.j3.rms_torque", 1.0), OK);
+    assert_eq!(inst.set_real("drive.j3.rms_window", 0.4), OK);
+    inst.init();
+    let dt = 1e-2;
+    inst.run(0.0, dt, 200);
+    let t1 = inst.get_real("time");
+    let flag = |i: &Inst| {
+        let vr = vr_of("leg[2].joint[2].motor.over_limit", triwheel::fmu::variables::Base::Boolean);
+        let mut v: fmi2Boolean = -1;
+        assert_eq!(unsafe { b.fmi2GetBoolean(i.c, &vr, 1, &mut v) }, OK);
+        v as f64
+    };
+    let mut s: fmi2FMUstate = null_mut();
+    assert_eq!(unsafe { b.fmi2GetFMUstate(inst.c, &mut s) }, OK);
+    let first = inst.run(t1, dt, 60);
+    let k = Table::new().outputs().position(|v| v.name == "leg[2].joint[2].motor.over_limit").unwrap();
+    assert_eq!(first[0][k], 0.0);
+    // The right middle joint went over at 0.98 s, before the state was saved: a restore that
+    // lost the latch would show 0 here in the fresh instance below.
+    let k3 = Table::new().outputs().position(|v| v.name == "leg[3].joint[2].motor.over_limit").unwrap();
+    assert_eq!(first[0][k3], 1.0);
+    assert_eq!(first.last().unwrap()[k], 1.0, "the left middle joint goes over 5 N.m at 2.33 s");
+    assert_eq!(unsafe { b.fmi2SetFMUstate(inst.c, s) }, OK);
+    assert_eq!(flag(&inst), 0.0, "setting the state back lowers the latch");
+    assert_bitwise(&inst.run(t1, dt, 60), &first);
+    let bytes = inst.serialize(s);
+    let fresh = Inst::new(&b, &dir, "drives-state-fresh");
+    let mut s2 = fresh.restore(&bytes);
+    assert_eq!(unsafe { b.fmi2FreeFMUstate(fresh.c, &mut s2) }, OK);
+    assert_bitwise(&fresh.run(t1, dt, 60), &first);
+    assert_eq!(unsafe { b.fmi2FreeFMUstate(inst.c, &mut s) }, OK);
+}
