@@ -49,10 +49,16 @@ def test_profile_parameters_are_the_fmu_defaults_plus_the_setting(fmu_path, sett
     current = read_parameters(fmu_path)
     current.update(start_values)
     frozen = sidecar["parameters"]
+    # The drives (drive.*, docs/drives.md) came after the profiles and act on none of their
+    # columns (tests/drives.rs: every other output keeps its bits): a profile without them
+    # was frozen with them off, which is what an FMU default must still be.
+    unfrozen_drives = {p for p in set(current) - set(frozen) if p.startswith("drive.")}
+    drive_defaults = {"gear_ratio": 1.0, "efficiency": 1.0, "rms_window": 1.0}
     diffs = [
         f"{p}: FMU start value (setting applied) {current.get(p)!r}, frozen profile {frozen.get(p)!r}"
         for p in sorted(set(current) | set(frozen))
         if current.get(p) != frozen.get(p)
+        and not (p in unfrozen_drives and current[p] == drive_defaults.get(p.rsplit(".", 1)[1], 0.0))
     ]
     assert not diffs, f"{name} was frozen with other parameters:\n" + "\n".join(diffs)
 
