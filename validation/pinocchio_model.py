@@ -44,6 +44,25 @@ Parameter = float | bool | int | str
 Parameters = Mapping[str, Parameter]
 
 
+# The drives (drive.*, docs/drives.md) came after the frozen profiles and act on none of their
+# columns (tests/drives.rs: every other output keeps its bits); their defaults, all off.
+DRIVE_DEFAULTS = {"gear_ratio": 1.0, "efficiency": 1.0, "rms_window": 1.0}
+
+
+def frozen_parameter_diffs(current, frozen, what="FMU start value"):
+    """The parameters whose `current` value is not the `frozen` profile's, as lines. A drive
+    parameter the profile predates counts as frozen at its default (off)."""
+
+    def unfrozen_drive_off(p):
+        return p not in frozen and p.startswith("drive.") and current[p] == DRIVE_DEFAULTS.get(p.rsplit(".", 1)[1], 0.0)
+
+    return [
+        f"{p}: {what} {current.get(p)!r}, frozen profile {frozen.get(p)!r}"
+        for p in sorted(set(current) | set(frozen))
+        if current.get(p) != frozen.get(p) and not unfrozen_drive_off(p)
+    ]
+
+
 def read_parameters(fmu_path: str | os.PathLike) -> dict[str, Parameter]:
     """All parameter start values of the FMU, by name (Real -> float, Boolean -> bool,
     Integer/Enumeration -> int)."""

@@ -17,7 +17,7 @@ import pytest
 from fmpy import read_model_description, simulate_fmu
 
 from make_reference import load_profile
-from pinocchio_model import LEGS, LINKS, TriWheelPinocchio, read_parameters
+from pinocchio_model import LEGS, LINKS, TriWheelPinocchio, frozen_parameter_diffs, read_parameters
 from pointwise import AXES, TOL_FOOT, TOL_FORCE, TOL_TAU, compare, reference_signals, state_at
 
 STOP_TIME = 4.6
@@ -112,12 +112,7 @@ def frozen_profile():
 def test_frozen_profile_parameters_are_the_fmu_defaults(fmu_path, frozen_profile):
     sidecar, _ = frozen_profile
     current = read_parameters(fmu_path)
-    frozen = sidecar["parameters"]
-    diffs = [
-        f"{name}: FMU start value {current.get(name)!r}, frozen profile {frozen.get(name)!r}"
-        for name in sorted(set(current) | set(frozen))
-        if current.get(name) != frozen.get(name)
-    ]
+    diffs = frozen_parameter_diffs(current, sidecar["parameters"])
     assert not diffs, "the frozen profile was made with other parameters:\n" + "\n".join(diffs)
 
 

@@ -18,7 +18,7 @@ import pytest
 from fmpy import read_model_description, simulate_fmu
 
 from make_reference import GATE, GATE_DEFAULT, LAW_SETTINGS, OUTPUT_INTERVAL, SETTINGS, STOP_TIME, load_profile
-from pinocchio_model import LEGS, LINKS, TriWheelPinocchio, read_parameters
+from pinocchio_model import LEGS, LINKS, TriWheelPinocchio, frozen_parameter_diffs, read_parameters
 from pointwise import AXES, compare, reference_signals
 
 REFERENCE_DIR = Path(__file__).resolve().parent / "reference"
@@ -48,18 +48,7 @@ def test_profile_parameters_are_the_fmu_defaults_plus_the_setting(fmu_path, sett
     )
     current = read_parameters(fmu_path)
     current.update(start_values)
-    frozen = sidecar["parameters"]
-    # The drives (drive.*, docs/drives.md) came after the profiles and act on none of their
-    # columns (tests/drives.rs: every other output keeps its bits): a profile without them
-    # was frozen with them off, which is what an FMU default must still be.
-    unfrozen_drives = {p for p in set(current) - set(frozen) if p.startswith("drive.")}
-    drive_defaults = {"gear_ratio": 1.0, "efficiency": 1.0, "rms_window": 1.0}
-    diffs = [
-        f"{p}: FMU start value (setting applied) {current.get(p)!r}, frozen profile {frozen.get(p)!r}"
-        for p in sorted(set(current) | set(frozen))
-        if current.get(p) != frozen.get(p)
-        and not (p in unfrozen_drives and current[p] == drive_defaults.get(p.rsplit(".", 1)[1], 0.0))
-    ]
+    diffs = frozen_parameter_diffs(current, sidecar["parameters"], "FMU start value (setting applied)")
     assert not diffs, f"{name} was frozen with other parameters:\n" + "\n".join(diffs)
 
 
