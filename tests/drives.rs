@@ -275,3 +275,37 @@ fn bad_drive_values_are_refused_naming_the_parameter() {
         assert!(e.contains(name), "{name}: {e}");
     }
 }
+
+/// The CLI: `--set` takes the drive parameters and the CSV carries the motor columns, with the
+/// same flags as the library's run; a bad efficiency exits 2 naming the parameter.
+#[test]
+fn the_cli_sets_drives_and_writes_the_motor_columns() {
+    let dir = std::env::temp_dir().join(format!("triwheel-drives-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let csv = dir.join("run.csv");
+    let st = std::process::Command::new(env!("CARGO_BIN_EXE_triwheel"))
+        .args(["simulate", "--set", &format!("drive.j2.peak_torque={LIMIT}"), "--dt", "0.1", "--out"])
+        .arg(&csv)
+        .status()
+        .unwrap();
+    assert!(st.success());
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let last: Vec<f64> = lines.last().unwrap().split(',').map(|x| x.parse().unwrap()).collect();
+    for i in 1..=3 {
+        for j in 1..=3 {
+            let k = header.iter().position(|h| *h == joint(i, j, "motor.over_limit")).unwrap();
+            let want = if (i, j) == (2, 2) || (i, j) == (3, 2) { 1.0 } else { 0.0 };
+            assert_eq!(last[k], want, "CLI flag of leg {i} joint {j}");
+        }
+    }
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_triwheel"))
+        .args(["simulate", "--set", "drive.j1.efficiency=0", "--out"])
+        .arg(dir.join("bad.csv"))
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("drive.j1.efficiency"));
+    std::fs::remove_dir_all(&dir).ok();
+}
