@@ -309,3 +309,46 @@ fn the_cli_sets_drives_and_writes_the_motor_columns() {
     assert!(String::from_utf8_lossy(&out.stderr).contains("drive.j1.efficiency"));
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// A crafted log (a latch without limits, samples out of order) is refused, not turned into
+/// NaN outputs.
+#[test]
+fn a_crafted_drive_log_is_refused() {
+    let mut p = Params::default();
+    p.drive[0].rms_torque = 100.0; // never reached: no latch, so the log's layout is known
+    let mut sim = Simulation::new(&p).unwrap();
+    sim.advance_to(0.5).unwrap();
+    let mut bytes = Vec::new();
+    sim.write_saved(&mut bytes);
+    // The log is last: 9 latch flags (0, no time), the sample count, then 19 numbers a sample.
+    let mut log = Vec::new();
+    sim.drives.write(&mut log);
+    let at = bytes.len() - log.len();
+    assert!(log[..9].iter().all(|&f| f == 0));
+    let count = u64::from_le_bytes(log[9..17].try_into().unwrap()) as usize;
+    assert_eq!(log.len(), 17 + 19 * 8 * count);
+    assert!(count > 2);
+    // The second sample's time set to the first's: out of order.
+    let mut bad = bytes.clone();
+    let (t0, t1) = (at + 17, at + 17 + 19 * 8);
+    let first: [u8; 8] = bad[t0..t0 + 8].try_into().unwrap();
+    bad[t1..t1 + 8].copy_from_slice(&first);
+    let mut copy = Simulation::for_saved_run(&p, 0.0).unwrap();
+    let e = copy.read_saved(&mut Reader::new(&bad)).unwrap_err();
+    assert!(e.contains("RMS window"), "{e}");
+    // A latch in a run without limits.
+    let mut none = Simulation::new(&Params::default()).unwrap();
+    none.advance_to(0.1).unwrap();
+    let mut bytes = Vec::new();
+    none.write_saved(&mut bytes);
+    let at = bytes.len() - (9 + 8);
+    bytes[at] = 1;
+    bytes.splice(at + 1..at + 1, 0.05f64.to_le_bytes());
+    let mut copy = Simulation::for_saved_run(&Params::default(), 0.0).unwrap();
+    let e = copy.read_saved(&mut Reader::new(&bytes)).unwrap_err();
+    assert!(e.contains("latch"), "{e}");
+    // The untouched bytes are read.
+    let mut ok = Vec::new();
+    none.write_saved(&mut ok);
+    assert!(Simulation::for_saved_run(&Params::default(), 0.0).unwrap().read_saved(&mut Reader::new(&ok)).is_ok());
+}

@@ -200,6 +200,9 @@ impl DriveLog {
     pub fn read(&mut self, r: &mut Reader) -> Result<(), String> {
         for f in &mut self.first_over {
             *f = if r.flag("a drive latch flag")? { Some(r.f64()?) } else { None };
+            if f.is_some_and(|t| !t.is_finite()) || f.is_some() && !self.active {
+                return Err("refused: the FMU state's drive latch is not one these parameters can hold".into());
+            }
         }
         let n = r.u64()?;
         if n > 0 && !self.rms {
@@ -215,6 +218,12 @@ impl DriveLog {
             let mut cum = [0.0; JOINTS];
             for v in sq.iter_mut().chain(cum.iter_mut()) {
                 *v = r.f64()?;
+            }
+            // A crafted state could hold what no run makes: times out of order, negative or
+            // non-finite squares; refused rather than turned into NaN outputs.
+            let ordered = self.window.back().is_none_or(|b| t > b.t);
+            if !(t.is_finite() && ordered && sq.iter().chain(&cum).all(|v| v.is_finite() && *v >= 0.0)) {
+                return Err("refused: the FMU state's drive RMS window is not one a run makes".into());
             }
             self.window.push_back(Sample { t, sq, cum });
         }
