@@ -122,6 +122,13 @@ fn the_latch_catches_a_peak_between_output_points_on_the_stepping_path() {
 }
 
 #[test]
+fn the_latch_catches_a_peak_between_output_points_with_fixed_step_rk4() {
+    let mut p = Params::default();
+    p.solver.method = triwheel::params::Method::Rk4;
+    latched_between_outputs(p, 0.23);
+}
+
+#[test]
 fn motor_torque_speed_and_rms_follow_the_law_and_an_independent_rms() {
     let mut p = Params::default();
     let (n, eta, jr, w, rms_limit) = (12.0, 0.85, 3e-5, 0.5, 1.0);
