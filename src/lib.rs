@@ -59,6 +59,8 @@ pub fn simulate_to_csv(params: &Params, stop: f64, dt: f64, out: &mut impl std::
     writeln!(out, "{header}").map_err(io)?;
     let t0 = sim.time();
     let n = ((stop - t0) / dt + 1e-9).floor() as u64;
+    const ONE: u64 = 0x3ff0_0000_0000_0000;
+    debug_assert_eq!(ONE, 1.0f64.to_bits());
     let mut values = Vec::with_capacity(table.len());
     let mut line = String::with_capacity(32 * table.len());
     for k in 0..=n {
@@ -70,7 +72,16 @@ pub fn simulate_to_csv(params: &Params, stop: f64, dt: f64, out: &mut impl std::
         let _ = write!(line, "{:?}", sim.time());
         // Every value is there with OutputSet::All (Simulation::outputs checks it).
         for v in values.iter().flatten() {
-            let _ = write!(line, ",{v:?}");
+            // The same text as `{:?}`, without the float formatter for the values most columns
+            // of a run without drive limits hold (a margin of a limit that is off, a flag):
+            // formatting was most of the cost of the drives' 63 columns.
+            match v.to_bits() {
+                0 => line.push_str(",0.0"),
+                ONE => line.push_str(",1.0"),
+                _ => {
+                    let _ = write!(line, ",{v:?}");
+                }
+            }
         }
         writeln!(out, "{line}").map_err(io)?;
     }
