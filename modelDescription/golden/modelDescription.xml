@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TriWheel" guid="{9f3db505-12f4-7019-d212-7beb924afe9c}" description="Walking-mode dynamics of a three-point wheel-legged robot (Antonov &amp; Vorotnikov 2017): prescribed joint motion from a built-in gait, body/foot pose targets or joint-angle targets, floating-base Newton-Euler dynamics with penalty ground contact; outputs joint load torques, platform motion, contact forces and energies." version="0.1.0" license="MIT OR Apache-2.0" generationTool="triwheel 0.1.0 (src/fmi2)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TriWheel" guid="{b515d631-d50c-74fd-154c-44ce8b04df7d}" description="Walking-mode dynamics of a three-point wheel-legged robot (Antonov &amp; Vorotnikov 2017): prescribed joint motion from a built-in gait, body/foot pose targets or joint-angle targets, floating-base Newton-Euler dynamics with penalty ground contact; outputs joint load torques, platform motion, contact forces and energies." version="0.1.0" license="MIT OR Apache-2.0" generationTool="triwheel 0.1.0 (src/fmi2)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TriWheel" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -652,6 +652,87 @@
     <ScalarVariable name="solver.settle" valueReference="189" description="Start from the static equilibrium on the ground" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
+    <ScalarVariable name="drive.j1.gear_ratio" valueReference="320" description="Gear ratio N of the drives of the upper (1) joints of all legs (motor speed = N qd; 1: direct drive)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.001" max="100000" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.j1.efficiency" valueReference="321" description="Gearbox efficiency eta of the drives of joint 1: motor torque tau/(N eta) when the motor drives, tau eta/N when the load drives back" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.001" max="1" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.j1.rotor_inertia" valueReference="322" description="Rotor inertia J_r of the motors of joint 1, motor side (adds J_r N qdd to the motor torque; J_r N^2 reflected to the joint)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.j1.peak_torque" valueReference="323" description="Largest |motor torque| of the drives of joint 1; 0: no limit" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0" max="1000000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.j1.rms_torque" valueReference="324" description="Largest RMS motor torque (continuous torque) of the drives of joint 1 over drive.j1.rms_window; 0: no limit" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0" max="1000000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.j1.rms_window" valueReference="325" description="Length of the sliding window of the RMS motor torque of joint 1 (before a window has passed, the RMS is over the time run)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.001" max="10000" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.j1.max_speed" valueReference="326" description="Largest |motor speed| of the drives of joint 1; 0: no limit" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="0" max="1000000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.j1.stall_torque" valueReference="327" description="Torque-speed line of the motors of joint 1: torque available at standstill, falling linearly to 0 at drive.j1.no_load_speed; 0: no line" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0" max="1000000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.j1.no_load_speed" valueReference="328" description="Torque-speed line of the motors of joint 1: motor speed at which the torque available falls to 0 (needed when drive.j1.stall_torque is set)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="0" max="1000000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.j2.gear_ratio" valueReference="329" description="Gear ratio N of the drives of the middle (2) joints of all legs (motor speed = N qd; 1: direct drive)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.001" max="100000" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.j2.efficiency" valueReference="330" description="Gearbox efficiency eta of the drives of joint 2: motor torque tau/(N eta) when the motor drives, tau eta/N when the load drives back" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.001" max="1" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.j2.rotor_inertia" valueReference="331" description="Rotor inertia J_r of the motors of joint 2, motor side (adds J_r N qdd to the motor torque; J_r N^2 reflected to the joint)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.j2.peak_torque" valueReference="332" description="Largest |motor torque| of the drives of joint 2; 0: no limit" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0" max="1000000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.j2.rms_torque" valueReference="333" description="Largest RMS motor torque (continuous torque) of the drives of joint 2 over drive.j2.rms_window; 0: no limit" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0" max="1000000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.j2.rms_window" valueReference="334" description="Length of the sliding window of the RMS motor torque of joint 2 (before a window has passed, the RMS is over the time run)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.001" max="10000" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.j2.max_speed" valueReference="335" description="Largest |motor speed| of the drives of joint 2; 0: no limit" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="0" max="1000000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.j2.stall_torque" valueReference="336" description="Torque-speed line of the motors of joint 2: torque available at standstill, falling linearly to 0 at drive.j2.no_load_speed; 0: no line" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0" max="1000000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.j2.no_load_speed" valueReference="337" description="Torque-speed line of the motors of joint 2: motor speed at which the torque available falls to 0 (needed when drive.j2.stall_torque is set)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="0" max="1000000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.j3.gear_ratio" valueReference="338" description="Gear ratio N of the drives of the lower (3) joints of all legs (motor speed = N qd; 1: direct drive)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.001" max="100000" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.j3.efficiency" valueReference="339" description="Gearbox efficiency eta of the drives of joint 3: motor torque tau/(N eta) when the motor drives, tau eta/N when the load drives back" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.001" max="1" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.j3.rotor_inertia" valueReference="340" description="Rotor inertia J_r of the motors of joint 3, motor side (adds J_r N qdd to the motor torque; J_r N^2 reflected to the joint)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.j3.peak_torque" valueReference="341" description="Largest |motor torque| of the drives of joint 3; 0: no limit" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0" max="1000000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.j3.rms_torque" valueReference="342" description="Largest RMS motor torque (continuous torque) of the drives of joint 3 over drive.j3.rms_window; 0: no limit" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0" max="1000000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.j3.rms_window" valueReference="343" description="Length of the sliding window of the RMS motor torque of joint 3 (before a window has passed, the RMS is over the time run)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.001" max="10000" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.j3.max_speed" valueReference="344" description="Largest |motor speed| of the drives of joint 3; 0: no limit" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="0" max="1000000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.j3.stall_torque" valueReference="345" description="Torque-speed line of the motors of joint 3: torque available at standstill, falling linearly to 0 at drive.j3.no_load_speed; 0: no line" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0" max="1000000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.j3.no_load_speed" valueReference="346" description="Torque-speed line of the motors of joint 3: motor speed at which the torque available falls to 0 (needed when drive.j3.stall_torque is set)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="0" max="1000000" start="0"/>
+    </ScalarVariable>
     <ScalarVariable name="input.body.x" valueReference="190" description="Target platform origin x, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
       <Real unit="m" min="-10000" max="10000" start="0"/>
     </ScalarVariable>
@@ -1027,72 +1108,234 @@
     <ScalarVariable name="leg[3].wheel.tau" valueReference="319" description="Load torque about the axle of the right wheel: the drive&apos;s torque, or the brake&apos;s while braked" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
+    <ScalarVariable name="leg[1].joint[1].motor.tau" valueReference="347" description="Motor torque of the upper (joint 1, about the platform vertical) joint of the rear leg: tau/(N eta) driving, tau eta/N driven back, plus J_r N qdd" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].joint[1].motor.speed" valueReference="348" description="Motor speed N qd of the upper (joint 1, about the platform vertical) joint of the rear leg" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].joint[1].motor.margin_peak" valueReference="349" description="drive.j1.peak_torque - |motor torque| of the upper (joint 1, about the platform vertical) joint of the rear leg (0 when no limit)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].joint[1].motor.margin_rms" valueReference="350" description="drive.j1.rms_torque - RMS motor torque over drive.j1.rms_window, upper (joint 1, about the platform vertical) joint of the rear leg (0 when no limit)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].joint[1].motor.margin_speed" valueReference="351" description="drive.j1.max_speed - |motor speed| of the upper (joint 1, about the platform vertical) joint of the rear leg (0 when no limit)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].joint[1].motor.margin_line" valueReference="352" description="Torque the torque-speed line allows at the motor speed - |motor torque|, upper (joint 1, about the platform vertical) joint of the rear leg (0 when no line)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].joint[1].motor.over_limit" valueReference="353" description="A limit of the drive of the upper (joint 1, about the platform vertical) joint of the rear leg was exceeded at an accepted integrator step since the start (latched), or is now" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].joint[2].motor.tau" valueReference="354" description="Motor torque of the middle (joint 2) joint of the rear leg: tau/(N eta) driving, tau eta/N driven back, plus J_r N qdd" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].joint[2].motor.speed" valueReference="355" description="Motor speed N qd of the middle (joint 2) joint of the rear leg" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].joint[2].motor.margin_peak" valueReference="356" description="drive.j2.peak_torque - |motor torque| of the middle (joint 2) joint of the rear leg (0 when no limit)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].joint[2].motor.margin_rms" valueReference="357" description="drive.j2.rms_torque - RMS motor torque over drive.j2.rms_window, middle (joint 2) joint of the rear leg (0 when no limit)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].joint[2].motor.margin_speed" valueReference="358" description="drive.j2.max_speed - |motor speed| of the middle (joint 2) joint of the rear leg (0 when no limit)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].joint[2].motor.margin_line" valueReference="359" description="Torque the torque-speed line allows at the motor speed - |motor torque|, middle (joint 2) joint of the rear leg (0 when no line)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].joint[2].motor.over_limit" valueReference="360" description="A limit of the drive of the middle (joint 2) joint of the rear leg was exceeded at an accepted integrator step since the start (latched), or is now" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].joint[3].motor.tau" valueReference="361" description="Motor torque of the lower (joint 3) joint of the rear leg: tau/(N eta) driving, tau eta/N driven back, plus J_r N qdd" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].joint[3].motor.speed" valueReference="362" description="Motor speed N qd of the lower (joint 3) joint of the rear leg" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].joint[3].motor.margin_peak" valueReference="363" description="drive.j3.peak_torque - |motor torque| of the lower (joint 3) joint of the rear leg (0 when no limit)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].joint[3].motor.margin_rms" valueReference="364" description="drive.j3.rms_torque - RMS motor torque over drive.j3.rms_window, lower (joint 3) joint of the rear leg (0 when no limit)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].joint[3].motor.margin_speed" valueReference="365" description="drive.j3.max_speed - |motor speed| of the lower (joint 3) joint of the rear leg (0 when no limit)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].joint[3].motor.margin_line" valueReference="366" description="Torque the torque-speed line allows at the motor speed - |motor torque|, lower (joint 3) joint of the rear leg (0 when no line)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].joint[3].motor.over_limit" valueReference="367" description="A limit of the drive of the lower (joint 3) joint of the rear leg was exceeded at an accepted integrator step since the start (latched), or is now" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].joint[1].motor.tau" valueReference="368" description="Motor torque of the upper (joint 1, about the platform vertical) joint of the left leg: tau/(N eta) driving, tau eta/N driven back, plus J_r N qdd" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].joint[1].motor.speed" valueReference="369" description="Motor speed N qd of the upper (joint 1, about the platform vertical) joint of the left leg" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].joint[1].motor.margin_peak" valueReference="370" description="drive.j1.peak_torque - |motor torque| of the upper (joint 1, about the platform vertical) joint of the left leg (0 when no limit)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].joint[1].motor.margin_rms" valueReference="371" description="drive.j1.rms_torque - RMS motor torque over drive.j1.rms_window, upper (joint 1, about the platform vertical) joint of the left leg (0 when no limit)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].joint[1].motor.margin_speed" valueReference="372" description="drive.j1.max_speed - |motor speed| of the upper (joint 1, about the platform vertical) joint of the left leg (0 when no limit)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].joint[1].motor.margin_line" valueReference="373" description="Torque the torque-speed line allows at the motor speed - |motor torque|, upper (joint 1, about the platform vertical) joint of the left leg (0 when no line)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].joint[1].motor.over_limit" valueReference="374" description="A limit of the drive of the upper (joint 1, about the platform vertical) joint of the left leg was exceeded at an accepted integrator step since the start (latched), or is now" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].joint[2].motor.tau" valueReference="375" description="Motor torque of the middle (joint 2) joint of the left leg: tau/(N eta) driving, tau eta/N driven back, plus J_r N qdd" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].joint[2].motor.speed" valueReference="376" description="Motor speed N qd of the middle (joint 2) joint of the left leg" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].joint[2].motor.margin_peak" valueReference="377" description="drive.j2.peak_torque - |motor torque| of the middle (joint 2) joint of the left leg (0 when no limit)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].joint[2].motor.margin_rms" valueReference="378" description="drive.j2.rms_torque - RMS motor torque over drive.j2.rms_window, middle (joint 2) joint of the left leg (0 when no limit)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].joint[2].motor.margin_speed" valueReference="379" description="drive.j2.max_speed - |motor speed| of the middle (joint 2) joint of the left leg (0 when no limit)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].joint[2].motor.margin_line" valueReference="380" description="Torque the torque-speed line allows at the motor speed - |motor torque|, middle (joint 2) joint of the left leg (0 when no line)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].joint[2].motor.over_limit" valueReference="381" description="A limit of the drive of the middle (joint 2) joint of the left leg was exceeded at an accepted integrator step since the start (latched), or is now" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].joint[3].motor.tau" valueReference="382" description="Motor torque of the lower (joint 3) joint of the left leg: tau/(N eta) driving, tau eta/N driven back, plus J_r N qdd" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].joint[3].motor.speed" valueReference="383" description="Motor speed N qd of the lower (joint 3) joint of the left leg" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].joint[3].motor.margin_peak" valueReference="384" description="drive.j3.peak_torque - |motor torque| of the lower (joint 3) joint of the left leg (0 when no limit)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].joint[3].motor.margin_rms" valueReference="385" description="drive.j3.rms_torque - RMS motor torque over drive.j3.rms_window, lower (joint 3) joint of the left leg (0 when no limit)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].joint[3].motor.margin_speed" valueReference="386" description="drive.j3.max_speed - |motor speed| of the lower (joint 3) joint of the left leg (0 when no limit)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].joint[3].motor.margin_line" valueReference="387" description="Torque the torque-speed line allows at the motor speed - |motor torque|, lower (joint 3) joint of the left leg (0 when no line)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].joint[3].motor.over_limit" valueReference="388" description="A limit of the drive of the lower (joint 3) joint of the left leg was exceeded at an accepted integrator step since the start (latched), or is now" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].joint[1].motor.tau" valueReference="389" description="Motor torque of the upper (joint 1, about the platform vertical) joint of the right leg: tau/(N eta) driving, tau eta/N driven back, plus J_r N qdd" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].joint[1].motor.speed" valueReference="390" description="Motor speed N qd of the upper (joint 1, about the platform vertical) joint of the right leg" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].joint[1].motor.margin_peak" valueReference="391" description="drive.j1.peak_torque - |motor torque| of the upper (joint 1, about the platform vertical) joint of the right leg (0 when no limit)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].joint[1].motor.margin_rms" valueReference="392" description="drive.j1.rms_torque - RMS motor torque over drive.j1.rms_window, upper (joint 1, about the platform vertical) joint of the right leg (0 when no limit)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].joint[1].motor.margin_speed" valueReference="393" description="drive.j1.max_speed - |motor speed| of the upper (joint 1, about the platform vertical) joint of the right leg (0 when no limit)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].joint[1].motor.margin_line" valueReference="394" description="Torque the torque-speed line allows at the motor speed - |motor torque|, upper (joint 1, about the platform vertical) joint of the right leg (0 when no line)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].joint[1].motor.over_limit" valueReference="395" description="A limit of the drive of the upper (joint 1, about the platform vertical) joint of the right leg was exceeded at an accepted integrator step since the start (latched), or is now" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].joint[2].motor.tau" valueReference="396" description="Motor torque of the middle (joint 2) joint of the right leg: tau/(N eta) driving, tau eta/N driven back, plus J_r N qdd" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].joint[2].motor.speed" valueReference="397" description="Motor speed N qd of the middle (joint 2) joint of the right leg" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].joint[2].motor.margin_peak" valueReference="398" description="drive.j2.peak_torque - |motor torque| of the middle (joint 2) joint of the right leg (0 when no limit)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].joint[2].motor.margin_rms" valueReference="399" description="drive.j2.rms_torque - RMS motor torque over drive.j2.rms_window, middle (joint 2) joint of the right leg (0 when no limit)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].joint[2].motor.margin_speed" valueReference="400" description="drive.j2.max_speed - |motor speed| of the middle (joint 2) joint of the right leg (0 when no limit)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].joint[2].motor.margin_line" valueReference="401" description="Torque the torque-speed line allows at the motor speed - |motor torque|, middle (joint 2) joint of the right leg (0 when no line)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].joint[2].motor.over_limit" valueReference="402" description="A limit of the drive of the middle (joint 2) joint of the right leg was exceeded at an accepted integrator step since the start (latched), or is now" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].joint[3].motor.tau" valueReference="403" description="Motor torque of the lower (joint 3) joint of the right leg: tau/(N eta) driving, tau eta/N driven back, plus J_r N qdd" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].joint[3].motor.speed" valueReference="404" description="Motor speed N qd of the lower (joint 3) joint of the right leg" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].joint[3].motor.margin_peak" valueReference="405" description="drive.j3.peak_torque - |motor torque| of the lower (joint 3) joint of the right leg (0 when no limit)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].joint[3].motor.margin_rms" valueReference="406" description="drive.j3.rms_torque - RMS motor torque over drive.j3.rms_window, lower (joint 3) joint of the right leg (0 when no limit)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].joint[3].motor.margin_speed" valueReference="407" description="drive.j3.max_speed - |motor speed| of the lower (joint 3) joint of the right leg (0 when no limit)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].joint[3].motor.margin_line" valueReference="408" description="Torque the torque-speed line allows at the motor speed - |motor torque|, lower (joint 3) joint of the right leg (0 when no line)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].joint[3].motor.over_limit" valueReference="409" description="A limit of the drive of the lower (joint 3) joint of the right leg was exceeded at an accepted integrator step since the start (latched), or is now" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="220" dependencies=""/>
-      <Unknown index="221" dependencies=""/>
-      <Unknown index="222" dependencies="196 197 198 199 200 201 202 203 204 211"/>
-      <Unknown index="223" dependencies="196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219"/>
-      <Unknown index="224" dependencies=""/>
-      <Unknown index="225" dependencies=""/>
-      <Unknown index="226" dependencies="196 197 198 199 200 201 202 203 204 212"/>
-      <Unknown index="227" dependencies="196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219"/>
-      <Unknown index="228" dependencies=""/>
-      <Unknown index="229" dependencies=""/>
-      <Unknown index="230" dependencies="196 197 198 199 200 201 202 203 204 213"/>
-      <Unknown index="231" dependencies="196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219"/>
-      <Unknown index="232" dependencies=""/>
-      <Unknown index="233" dependencies=""/>
-      <Unknown index="234" dependencies="196 197 198 199 200 201 205 206 207 214"/>
-      <Unknown index="235" dependencies="196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219"/>
-      <Unknown index="236" dependencies=""/>
-      <Unknown index="237" dependencies=""/>
-      <Unknown index="238" dependencies="196 197 198 199 200 201 205 206 207 215"/>
-      <Unknown index="239" dependencies="196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219"/>
-      <Unknown index="240" dependencies=""/>
-      <Unknown index="241" dependencies=""/>
-      <Unknown index="242" dependencies="196 197 198 199 200 201 205 206 207 216"/>
-      <Unknown index="243" dependencies="196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219"/>
-      <Unknown index="244" dependencies=""/>
-      <Unknown index="245" dependencies=""/>
-      <Unknown index="246" dependencies="196 197 198 199 200 201 208 209 210 217"/>
-      <Unknown index="247" dependencies="196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219"/>
+      <Unknown index="247" dependencies=""/>
       <Unknown index="248" dependencies=""/>
-      <Unknown index="249" dependencies=""/>
-      <Unknown index="250" dependencies="196 197 198 199 200 201 208 209 210 218"/>
-      <Unknown index="251" dependencies="196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219"/>
+      <Unknown index="249" dependencies="223 224 225 226 227 228 229 230 231 238"/>
+      <Unknown index="250" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
+      <Unknown index="251" dependencies=""/>
       <Unknown index="252" dependencies=""/>
-      <Unknown index="253" dependencies=""/>
-      <Unknown index="254" dependencies="196 197 198 199 200 201 208 209 210 219"/>
-      <Unknown index="255" dependencies="196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219"/>
+      <Unknown index="253" dependencies="223 224 225 226 227 228 229 230 231 239"/>
+      <Unknown index="254" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
+      <Unknown index="255" dependencies=""/>
       <Unknown index="256" dependencies=""/>
-      <Unknown index="257" dependencies=""/>
-      <Unknown index="258" dependencies=""/>
+      <Unknown index="257" dependencies="223 224 225 226 227 228 229 230 231 240"/>
+      <Unknown index="258" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
       <Unknown index="259" dependencies=""/>
       <Unknown index="260" dependencies=""/>
-      <Unknown index="261" dependencies=""/>
-      <Unknown index="262" dependencies=""/>
+      <Unknown index="261" dependencies="223 224 225 226 227 228 232 233 234 241"/>
+      <Unknown index="262" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
       <Unknown index="263" dependencies=""/>
       <Unknown index="264" dependencies=""/>
-      <Unknown index="265" dependencies=""/>
-      <Unknown index="266" dependencies=""/>
+      <Unknown index="265" dependencies="223 224 225 226 227 228 232 233 234 242"/>
+      <Unknown index="266" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
       <Unknown index="267" dependencies=""/>
       <Unknown index="268" dependencies=""/>
-      <Unknown index="269" dependencies=""/>
-      <Unknown index="270" dependencies=""/>
+      <Unknown index="269" dependencies="223 224 225 226 227 228 232 233 234 243"/>
+      <Unknown index="270" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
       <Unknown index="271" dependencies=""/>
       <Unknown index="272" dependencies=""/>
-      <Unknown index="273" dependencies=""/>
-      <Unknown index="274" dependencies=""/>
+      <Unknown index="273" dependencies="223 224 225 226 227 228 235 236 237 244"/>
+      <Unknown index="274" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
       <Unknown index="275" dependencies=""/>
       <Unknown index="276" dependencies=""/>
-      <Unknown index="277" dependencies=""/>
-      <Unknown index="278" dependencies=""/>
+      <Unknown index="277" dependencies="223 224 225 226 227 228 235 236 237 245"/>
+      <Unknown index="278" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
       <Unknown index="279" dependencies=""/>
       <Unknown index="280" dependencies=""/>
-      <Unknown index="281" dependencies=""/>
-      <Unknown index="282" dependencies=""/>
+      <Unknown index="281" dependencies="223 224 225 226 227 228 235 236 237 246"/>
+      <Unknown index="282" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
       <Unknown index="283" dependencies=""/>
       <Unknown index="284" dependencies=""/>
       <Unknown index="285" dependencies=""/>
@@ -1110,7 +1353,7 @@
       <Unknown index="297" dependencies=""/>
       <Unknown index="298" dependencies=""/>
       <Unknown index="299" dependencies=""/>
-      <Unknown index="300" dependencies="196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219"/>
+      <Unknown index="300" dependencies=""/>
       <Unknown index="301" dependencies=""/>
       <Unknown index="302" dependencies=""/>
       <Unknown index="303" dependencies=""/>
@@ -1122,44 +1365,107 @@
       <Unknown index="309" dependencies=""/>
       <Unknown index="310" dependencies=""/>
       <Unknown index="311" dependencies=""/>
-      <Unknown index="312" dependencies="196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219"/>
+      <Unknown index="312" dependencies=""/>
       <Unknown index="313" dependencies=""/>
       <Unknown index="314" dependencies=""/>
       <Unknown index="315" dependencies=""/>
-      <Unknown index="316" dependencies="196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219"/>
+      <Unknown index="316" dependencies=""/>
       <Unknown index="317" dependencies=""/>
       <Unknown index="318" dependencies=""/>
       <Unknown index="319" dependencies=""/>
-      <Unknown index="320" dependencies="196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219"/>
+      <Unknown index="320" dependencies=""/>
+      <Unknown index="321" dependencies=""/>
+      <Unknown index="322" dependencies=""/>
+      <Unknown index="323" dependencies=""/>
+      <Unknown index="324" dependencies=""/>
+      <Unknown index="325" dependencies=""/>
+      <Unknown index="326" dependencies=""/>
+      <Unknown index="327" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
+      <Unknown index="328" dependencies=""/>
+      <Unknown index="329" dependencies=""/>
+      <Unknown index="330" dependencies=""/>
+      <Unknown index="331" dependencies=""/>
+      <Unknown index="332" dependencies=""/>
+      <Unknown index="333" dependencies=""/>
+      <Unknown index="334" dependencies=""/>
+      <Unknown index="335" dependencies=""/>
+      <Unknown index="336" dependencies=""/>
+      <Unknown index="337" dependencies=""/>
+      <Unknown index="338" dependencies=""/>
+      <Unknown index="339" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
+      <Unknown index="340" dependencies=""/>
+      <Unknown index="341" dependencies=""/>
+      <Unknown index="342" dependencies=""/>
+      <Unknown index="343" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
+      <Unknown index="344" dependencies=""/>
+      <Unknown index="345" dependencies=""/>
+      <Unknown index="346" dependencies=""/>
+      <Unknown index="347" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
+      <Unknown index="348" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
+      <Unknown index="349" dependencies=""/>
+      <Unknown index="350" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
+      <Unknown index="351" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
+      <Unknown index="352" dependencies=""/>
+      <Unknown index="353" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
+      <Unknown index="354" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
+      <Unknown index="355" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
+      <Unknown index="356" dependencies=""/>
+      <Unknown index="357" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
+      <Unknown index="358" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
+      <Unknown index="359" dependencies=""/>
+      <Unknown index="360" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
+      <Unknown index="361" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
+      <Unknown index="362" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
+      <Unknown index="363" dependencies=""/>
+      <Unknown index="364" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
+      <Unknown index="365" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
+      <Unknown index="366" dependencies=""/>
+      <Unknown index="367" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
+      <Unknown index="368" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
+      <Unknown index="369" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
+      <Unknown index="370" dependencies=""/>
+      <Unknown index="371" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
+      <Unknown index="372" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
+      <Unknown index="373" dependencies=""/>
+      <Unknown index="374" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
+      <Unknown index="375" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
+      <Unknown index="376" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
+      <Unknown index="377" dependencies=""/>
+      <Unknown index="378" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
+      <Unknown index="379" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
+      <Unknown index="380" dependencies=""/>
+      <Unknown index="381" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
+      <Unknown index="382" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
+      <Unknown index="383" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
+      <Unknown index="384" dependencies=""/>
+      <Unknown index="385" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
+      <Unknown index="386" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
+      <Unknown index="387" dependencies=""/>
+      <Unknown index="388" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
+      <Unknown index="389" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
+      <Unknown index="390" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
+      <Unknown index="391" dependencies=""/>
+      <Unknown index="392" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
+      <Unknown index="393" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
+      <Unknown index="394" dependencies=""/>
+      <Unknown index="395" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
+      <Unknown index="396" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
+      <Unknown index="397" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
+      <Unknown index="398" dependencies=""/>
+      <Unknown index="399" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
+      <Unknown index="400" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
+      <Unknown index="401" dependencies=""/>
+      <Unknown index="402" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
+      <Unknown index="403" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
+      <Unknown index="404" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
+      <Unknown index="405" dependencies=""/>
+      <Unknown index="406" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
+      <Unknown index="407" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
+      <Unknown index="408" dependencies=""/>
+      <Unknown index="409" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
+      <Unknown index="410" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="220"/>
-      <Unknown index="221"/>
-      <Unknown index="222"/>
-      <Unknown index="223"/>
-      <Unknown index="224"/>
-      <Unknown index="225"/>
-      <Unknown index="226"/>
-      <Unknown index="227"/>
-      <Unknown index="228"/>
-      <Unknown index="229"/>
-      <Unknown index="230"/>
-      <Unknown index="231"/>
-      <Unknown index="232"/>
-      <Unknown index="233"/>
-      <Unknown index="234"/>
-      <Unknown index="235"/>
-      <Unknown index="236"/>
-      <Unknown index="237"/>
-      <Unknown index="238"/>
-      <Unknown index="239"/>
-      <Unknown index="240"/>
-      <Unknown index="241"/>
-      <Unknown index="242"/>
-      <Unknown index="243"/>
-      <Unknown index="244"/>
-      <Unknown index="245"/>
-      <Unknown index="246"/>
       <Unknown index="247"/>
       <Unknown index="248"/>
       <Unknown index="249"/>
@@ -1234,6 +1540,96 @@
       <Unknown index="318"/>
       <Unknown index="319"/>
       <Unknown index="320"/>
+      <Unknown index="321"/>
+      <Unknown index="322"/>
+      <Unknown index="323"/>
+      <Unknown index="324"/>
+      <Unknown index="325"/>
+      <Unknown index="326"/>
+      <Unknown index="327"/>
+      <Unknown index="328"/>
+      <Unknown index="329"/>
+      <Unknown index="330"/>
+      <Unknown index="331"/>
+      <Unknown index="332"/>
+      <Unknown index="333"/>
+      <Unknown index="334"/>
+      <Unknown index="335"/>
+      <Unknown index="336"/>
+      <Unknown index="337"/>
+      <Unknown index="338"/>
+      <Unknown index="339"/>
+      <Unknown index="340"/>
+      <Unknown index="341"/>
+      <Unknown index="342"/>
+      <Unknown index="343"/>
+      <Unknown index="344"/>
+      <Unknown index="345"/>
+      <Unknown index="346"/>
+      <Unknown index="347"/>
+      <Unknown index="348"/>
+      <Unknown index="349"/>
+      <Unknown index="350"/>
+      <Unknown index="351"/>
+      <Unknown index="352"/>
+      <Unknown index="353"/>
+      <Unknown index="354"/>
+      <Unknown index="355"/>
+      <Unknown index="356"/>
+      <Unknown index="357"/>
+      <Unknown index="358"/>
+      <Unknown index="359"/>
+      <Unknown index="360"/>
+      <Unknown index="361"/>
+      <Unknown index="362"/>
+      <Unknown index="363"/>
+      <Unknown index="364"/>
+      <Unknown index="365"/>
+      <Unknown index="366"/>
+      <Unknown index="367"/>
+      <Unknown index="368"/>
+      <Unknown index="369"/>
+      <Unknown index="370"/>
+      <Unknown index="371"/>
+      <Unknown index="372"/>
+      <Unknown index="373"/>
+      <Unknown index="374"/>
+      <Unknown index="375"/>
+      <Unknown index="376"/>
+      <Unknown index="377"/>
+      <Unknown index="378"/>
+      <Unknown index="379"/>
+      <Unknown index="380"/>
+      <Unknown index="381"/>
+      <Unknown index="382"/>
+      <Unknown index="383"/>
+      <Unknown index="384"/>
+      <Unknown index="385"/>
+      <Unknown index="386"/>
+      <Unknown index="387"/>
+      <Unknown index="388"/>
+      <Unknown index="389"/>
+      <Unknown index="390"/>
+      <Unknown index="391"/>
+      <Unknown index="392"/>
+      <Unknown index="393"/>
+      <Unknown index="394"/>
+      <Unknown index="395"/>
+      <Unknown index="396"/>
+      <Unknown index="397"/>
+      <Unknown index="398"/>
+      <Unknown index="399"/>
+      <Unknown index="400"/>
+      <Unknown index="401"/>
+      <Unknown index="402"/>
+      <Unknown index="403"/>
+      <Unknown index="404"/>
+      <Unknown index="405"/>
+      <Unknown index="406"/>
+      <Unknown index="407"/>
+      <Unknown index="408"/>
+      <Unknown index="409"/>
+      <Unknown index="410"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>
