@@ -12,8 +12,10 @@ use nalgebra::Vector3;
 use crate::dynamics::{Bookkeeping, DynamicsResult};
 use crate::input_stage::{JOINT_CHANNELS, POSE_CHANNELS, Prescribed};
 use crate::orientation::EulerZyx;
-use crate::simulation::drive_log::Readout;
+mod drive_rows;
+use crate::simulation::drive_log::{JOINTS, Readout};
 use crate::state::State;
+use drive_rows::drive_rows;
 
 /// What values an output takes (its FMI type and variability).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -99,7 +101,7 @@ struct Place {
 struct Sources<'a> {
     state: &'a State,
     /// The joints' drives, leg-major (joint j of leg i at 3 i + j).
-    drives: &'a [Readout; 9],
+    drives: &'a [Readout; JOINTS],
     pres: &'a Prescribed,
     d: &'a DynamicsResult,
     euler: EulerZyx,
@@ -379,76 +381,6 @@ fn table(v: &mut impl Visit) {
     drive_rows(v);
 }
 
-/// The joints' drives (docs/drives.md): the motor's torque and speed, the margin to each limit
-/// (limit - value, negative over it; 0 where the limit is off) and the latched flag.
-fn drive_rows(v: &mut impl Visit) {
-    use Feedthrough::{AllInputs, StatesOnly};
-    for i in 0..3 {
-        for j in 0..3 {
-            let (at, k) = (Place { leg: Some(i), joint: Some(j) }, 3 * i + j);
-            let rows: [(&'static str, &'static str, &'static str, Feedthrough); 6] = [
-                (
-                    "leg[{i}].joint[{j}].motor.tau",
-                    "N.m",
-                    "Motor torque of the {joint} joint of the {leg} leg: tau/(N eta) driving, tau eta/N driven back, plus J_r N qdd",
-                    AllInputs,
-                ),
-                (
-                    "leg[{i}].joint[{j}].motor.speed",
-                    "rad/s",
-                    "Motor speed N qd of the {joint} joint of the {leg} leg",
-                    StatesOnly,
-                ),
-                (
-                    "leg[{i}].joint[{j}].motor.margin_peak",
-                    "N.m",
-                    "drive.j{j}.peak_torque - |motor torque| of the {joint} joint of the {leg} leg (0 when no limit)",
-                    AllInputs,
-                ),
-                (
-                    "leg[{i}].joint[{j}].motor.margin_rms",
-                    "N.m",
-                    "drive.j{j}.rms_torque - RMS motor torque over drive.j{j}.rms_window, {joint} joint of the {leg} leg (0 when no limit)",
-                    AllInputs,
-                ),
-                (
-                    "leg[{i}].joint[{j}].motor.margin_speed",
-                    "rad/s",
-                    "drive.j{j}.max_speed - |motor speed| of the {joint} joint of the {leg} leg (0 when no limit)",
-                    StatesOnly,
-                ),
-                (
-                    "leg[{i}].joint[{j}].motor.margin_line",
-                    "N.m",
-                    "Torque the torque-speed line allows at the motor speed - |motor torque|, {joint} joint of the {leg} leg (0 when no line)",
-                    AllInputs,
-                ),
-            ];
-            for (n, (name, unit, description, feedthrough)) in rows.into_iter().enumerate() {
-                v.evaluation(at, real(name, unit, description, feedthrough), move |s| {
-                    let r = &s.drives[k];
-                    match n {
-                        0 => r.motor.tau,
-                        1 => r.motor.speed,
-                        2 => r.margins.peak,
-                        3 => r.margins.rms,
-                        4 => r.margins.speed,
-                        _ => r.margins.line,
-                    }
-                });
-            }
-            let over = Row {
-                name: "leg[{i}].joint[{j}].motor.over_limit",
-                unit: "",
-                description: "A limit of the drive of the {joint} joint of the {leg} leg was exceeded at an accepted integrator step since the start (latched), or is now",
-                kind: OutputKind::Boolean,
-                feedthrough: AllInputs,
-            };
-            v.evaluation(at, over, move |s| if s.drives[k].over_limit { 1.0 } else { 0.0 });
-        }
-    }
-}
-
 /// A row's template with the indices of `place` written in (the placeholders: [`Row`]).
 fn fill(template: &str, place: Place) -> String {
     let mut s = template.to_string();
@@ -529,7 +461,7 @@ pub fn compute(
     state: &State,
     pres: &Prescribed,
     d: &DynamicsResult,
-    drives: &[Readout; 9],
+    drives: &[Readout; JOINTS],
     out: &mut Vec<Option<f64>>,
 ) {
     let b = &state.base;

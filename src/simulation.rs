@@ -221,7 +221,7 @@ impl Simulation {
         let legs = input.evaluate_rates(scene, s.time)?;
         let options = Options { feet: scene.trajectory_feet, bookkeeping: false };
         let d = dynamics::evaluate(&scene.model, &scene.ground, &s.base, &legs, &options);
-        log.record(&scene.params, s.time, &drive_log::motors(&scene.params, &legs, &d.tau));
+        log.record(&scene.params, s.time, &drive_log::motors(&scene.params, &legs, &d.tau, &d.tau_wheel));
         Ok(())
     }
 
@@ -423,7 +423,8 @@ impl Simulation {
     /// (every other value has the same bits either way). A value that is not finite is an error.
     pub fn outputs(&self, set: OutputSet, out: &mut Vec<Option<f64>>) -> Result<()> {
         let (pres, d) = self.evaluate_for(set)?;
-        let drives = drive_log::readouts(&self.scene.params, &self.drives, self.state.time, &pres.legs, &d.tau);
+        let drives =
+            drive_log::readouts(&self.scene.params, &self.drives, self.state.time, &pres.legs, &d.tau, &d.tau_wheel);
         outputs::compute(&self.state, &pres, &d, &drives, out);
         // Not finite, or missing from a set that promises every output (callers of
         // OutputSet::All read the values without their Option).

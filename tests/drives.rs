@@ -327,17 +327,18 @@ fn a_crafted_drive_log_is_refused() {
     sim.advance_to(0.5).unwrap();
     let mut bytes = Vec::new();
     sim.write_saved(&mut bytes);
-    // The log is last: 9 latch flags (0, no time), the sample count, then 19 numbers a sample.
+    // The log is last: 12 latch flags (0, no time), the sample count, then 25 numbers a sample
+    // (the time, then the twelve joints' squared torques and their integrals).
     let mut log = Vec::new();
     sim.drives.write(&mut log);
     let at = bytes.len() - log.len();
-    assert!(log[..9].iter().all(|&f| f == 0));
-    let count = u64::from_le_bytes(log[9..17].try_into().unwrap()) as usize;
-    assert_eq!(log.len(), 17 + 19 * 8 * count);
+    assert!(log[..12].iter().all(|&f| f == 0));
+    let count = u64::from_le_bytes(log[12..20].try_into().unwrap()) as usize;
+    assert_eq!(log.len(), 20 + 25 * 8 * count);
     assert!(count > 2);
     // The second sample's time set to the first's: out of order.
     let mut bad = bytes.clone();
-    let (t0, t1) = (at + 17, at + 17 + 19 * 8);
+    let (t0, t1) = (at + 20, at + 20 + 25 * 8);
     let first: [u8; 8] = bad[t0..t0 + 8].try_into().unwrap();
     bad[t1..t1 + 8].copy_from_slice(&first);
     let mut copy = Simulation::for_saved_run(&p, 0.0).unwrap();
@@ -348,7 +349,7 @@ fn a_crafted_drive_log_is_refused() {
     none.advance_to(0.1).unwrap();
     let mut bytes = Vec::new();
     none.write_saved(&mut bytes);
-    let at = bytes.len() - (9 + 8);
+    let at = bytes.len() - (12 + 8);
     bytes[at] = 1;
     bytes.splice(at + 1..at + 1, 0.05f64.to_le_bytes());
     let mut copy = Simulation::for_saved_run(&Params::default(), 0.0).unwrap();
@@ -358,4 +359,79 @@ fn a_crafted_drive_log_is_refused() {
     let mut ok = Vec::new();
     none.write_saved(&mut ok);
     assert!(Simulation::for_saved_run(&Params::default(), 0.0).unwrap().read_saved(&mut Reader::new(&ok)).is_ok());
+}
+
+/// The wheels' drives (`drive.j4`, joint 4) follow the same law on the wheel's torque, rate and
+/// acceleration columns (here spun up on the ground while the robot walks, so τ4 carries the
+/// rim's force and the spin's inertia), and a peak limit between the wheels' peaks flags
+/// exactly the wheels whose motor torque exceeds it, no earlier than an output first shows it
+/// over. The leg joints' drives stay off and unflagged.
+#[test]
+fn the_wheels_drives_follow_the_law_and_flag_exactly_the_wheels_over_a_limit() {
+    use triwheel::wheel_plan::WheelPlan;
+    let mut p = Params::default();
+    let (n, eta, jr) = (20.0, 0.9, 2e-6);
+    p.drive[3].gear_ratio = n;
+    p.drive[3].efficiency = eta;
+    p.drive[3].rotor_inertia = jr;
+    let (dt, steps) = (1e-3, 1500);
+    let trace = |p: &Params| {
+        let mut sim = Simulation::new(p).unwrap();
+        sim.set_wheel_plan(WheelPlan::SpinUp { rate: [1.0, -0.6, 0.8], start: 0.2, rise: 0.5 });
+        let names: Vec<String> = output_table().into_iter().map(|o| o.name).collect();
+        let mut rows = Vec::new();
+        let mut out = Vec::new();
+        for k in 0..=steps {
+            sim.advance_to(k as f64 * dt).unwrap();
+            sim.outputs(OutputSet::All, &mut out).unwrap();
+            rows.push(out.iter().map(|v| v.unwrap()).collect::<Vec<f64>>());
+        }
+        Trace { names, time: (0..=steps).map(|k| k as f64 * dt).collect(), rows }
+    };
+    let tr = trace(&p);
+    let wheel = |i: usize, what: &str| tr.col(&format!("leg[{i}].wheel.{what}"));
+    let mut peaks = [0.0_f64; 3];
+    for i in 1..=3 {
+        let (tau, qd, qdd) = (wheel(i, "tau"), wheel(i, "qd"), wheel(i, "qdd"));
+        let (out_tau, out_speed) = (wheel(i, "motor.tau"), wheel(i, "motor.speed"));
+        assert!(qd.iter().any(|w| w.abs() > 0.5) && tau.iter().any(|t| t.abs() > 1e-3), "wheel {i} does not work");
+        for k in 0..tau.len() {
+            let g = if tau[k] * qd[k] >= 0.0 { tau[k] / (n * eta) } else { tau[k] * eta / n };
+            let want = g + jr * n * qdd[k];
+            assert!(
+                (out_tau[k] - want).abs() <= 1e-12 * want.abs().max(1.0),
+                "wheel {i} at {}: {} vs {want}",
+                tr.time[k],
+                out_tau[k]
+            );
+            assert!((out_speed[k] - n * qd[k]).abs() <= 1e-12 * (n * qd[k]).abs().max(1.0));
+            peaks[i - 1] = peaks[i - 1].max(want.abs());
+        }
+    }
+    // A limit between the smallest and the largest wheel peak.
+    let mut sorted = peaks;
+    sorted.sort_by(f64::total_cmp);
+    let limit = 0.5 * (sorted[0] + sorted[2]);
+    let mut q = p;
+    q.drive[3].peak_torque = limit;
+    let tr2 = trace(&q);
+    for i in 1..=3 {
+        let (m, over) =
+            (tr2.col(&format!("leg[{i}].wheel.motor.tau")), tr2.col(&format!("leg[{i}].wheel.motor.over_limit")));
+        let first_over_output = m.iter().position(|t| t.abs() > limit);
+        let first_flag = over.iter().position(|&x| x == 1.0);
+        assert_eq!(first_over_output.is_some(), peaks[i - 1] > limit, "wheel {i}: peak {} limit {limit}", peaks[i - 1]);
+        match (first_over_output, first_flag) {
+            (Some(k), Some(f)) => assert!(f <= k, "wheel {i}: over at output {k}, flagged only at {f}"),
+            (None, None) => {}
+            other => panic!("wheel {i}: over at / flagged at {other:?} (peak {}, limit {limit})", peaks[i - 1]),
+        }
+        if let Some(f) = first_flag {
+            assert!(over[f..].iter().all(|&x| x == 1.0), "wheel {i}: the flag dropped after {f}");
+        }
+        for j in 1..=3 {
+            assert!(tr2.col(&joint(i, j, "motor.over_limit")).iter().all(|&x| x == 0.0), "leg {i} joint {j} flagged");
+        }
+    }
+    assert!(peaks.iter().any(|&x| x > limit) && peaks.iter().any(|&x| x < limit));
 }

@@ -49,12 +49,29 @@ Parameters = Mapping[str, Parameter]
 DRIVE_DEFAULTS = {"gear_ratio": 1.0, "efficiency": 1.0, "rms_window": 1.0}
 
 
+# The wheel joint's parameters (issue 32) came after the frozen profiles too: at these values
+# (the disc that link 3 already carries, braked; the paper's world axes; no rolling resistance)
+# a walk keeps every old output's bits (tests/wheel_joint.rs), so a profile without them is
+# frozen with them here.
+WHEEL_DEFAULTS = {
+    "wheel.mass": 0.1,
+    "wheel.inertia.axial": 4.5e-5,
+    "wheel.inertia.diametral": 2.25e-5,
+    "contact.tangent_axes": 0,
+    "contact.rolling_resistance": 0.0,
+}
+
+
 def frozen_parameter_diffs(current, frozen, what="FMU start value"):
-    """The parameters whose `current` value is not the `frozen` profile's, as lines. A drive
-    parameter the profile predates counts as frozen at its default (off)."""
+    """The parameters whose `current` value is not the `frozen` profile's, as lines. A drive or
+    wheel-joint parameter the profile predates counts as frozen at its default (off, braked)."""
 
     def unfrozen_drive_off(p):
-        return p not in frozen and p.startswith("drive.") and current[p] == DRIVE_DEFAULTS.get(p.rsplit(".", 1)[1], 0.0)
+        if p in frozen:
+            return False
+        if p in WHEEL_DEFAULTS:
+            return current[p] == WHEEL_DEFAULTS[p]
+        return p.startswith("drive.") and current[p] == DRIVE_DEFAULTS.get(p.rsplit(".", 1)[1], 0.0)
 
     return [
         f"{p}: {what} {current.get(p)!r}, frozen profile {frozen.get(p)!r}"

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TriWheel" guid="{b515d631-d50c-74fd-154c-44ce8b04df7d}" description="Walking-mode dynamics of a three-point wheel-legged robot (Antonov &amp; Vorotnikov 2017): prescribed joint motion from a built-in gait, body/foot pose targets or joint-angle targets, floating-base Newton-Euler dynamics with penalty ground contact; outputs joint load torques, platform motion, contact forces and energies." version="0.1.0" license="MIT OR Apache-2.0" generationTool="triwheel 0.1.0 (src/fmi2)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TriWheel" guid="{e438ecfc-93c0-e2d0-bad1-af582e9cdfae}" description="Walking-mode dynamics of a three-point wheel-legged robot (Antonov &amp; Vorotnikov 2017): prescribed joint motion from a built-in gait, body/foot pose targets or joint-angle targets, floating-base Newton-Euler dynamics with penalty ground contact; outputs joint load torques, platform motion, contact forces and energies." version="0.1.0" license="MIT OR Apache-2.0" generationTool="triwheel 0.1.0 (src/fmi2)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TriWheel" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -733,6 +733,33 @@
     <ScalarVariable name="drive.j3.no_load_speed" valueReference="346" description="Torque-speed line of the motors of joint 3: motor speed at which the torque available falls to 0 (needed when drive.j3.stall_torque is set)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="0" max="1000000" start="0"/>
     </ScalarVariable>
+    <ScalarVariable name="drive.j4.gear_ratio" valueReference="410" description="Gear ratio N of the drives of the wheel (4) joints of all legs (motor speed = N qd; 1: direct drive)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.001" max="100000" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.j4.efficiency" valueReference="411" description="Gearbox efficiency eta of the drives of joint 4: motor torque tau/(N eta) when the motor drives, tau eta/N when the load drives back" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.001" max="1" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.j4.rotor_inertia" valueReference="412" description="Rotor inertia J_r of the motors of joint 4, motor side (adds J_r N qdd to the motor torque; J_r N^2 reflected to the joint)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.j4.peak_torque" valueReference="413" description="Largest |motor torque| of the drives of joint 4; 0: no limit" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0" max="1000000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.j4.rms_torque" valueReference="414" description="Largest RMS motor torque (continuous torque) of the drives of joint 4 over drive.j4.rms_window; 0: no limit" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0" max="1000000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.j4.rms_window" valueReference="415" description="Length of the sliding window of the RMS motor torque of joint 4 (before a window has passed, the RMS is over the time run)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.001" max="10000" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.j4.max_speed" valueReference="416" description="Largest |motor speed| of the drives of joint 4; 0: no limit" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="0" max="1000000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.j4.stall_torque" valueReference="417" description="Torque-speed line of the motors of joint 4: torque available at standstill, falling linearly to 0 at drive.j4.no_load_speed; 0: no line" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0" max="1000000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.j4.no_load_speed" valueReference="418" description="Torque-speed line of the motors of joint 4: motor speed at which the torque available falls to 0 (needed when drive.j4.stall_torque is set)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="0" max="1000000" start="0"/>
+    </ScalarVariable>
     <ScalarVariable name="input.body.x" valueReference="190" description="Target platform origin x, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
       <Real unit="m" min="-10000" max="10000" start="0"/>
     </ScalarVariable>
@@ -1297,54 +1324,108 @@
     <ScalarVariable name="leg[3].joint[3].motor.over_limit" valueReference="409" description="A limit of the drive of the lower (joint 3) joint of the right leg was exceeded at an accepted integrator step since the start (latched), or is now" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
+    <ScalarVariable name="leg[1].wheel.motor.tau" valueReference="419" description="Motor torque of the rear wheel&apos;s drive (joint 4): tau/(N eta) driving, tau eta/N driven back, plus J_r N qdd" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].wheel.motor.speed" valueReference="420" description="Motor speed N qd of the rear wheel&apos;s drive" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].wheel.motor.margin_peak" valueReference="421" description="drive.j4.peak_torque - |motor torque| of the rear wheel&apos;s drive (0 when no limit)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].wheel.motor.margin_rms" valueReference="422" description="drive.j4.rms_torque - RMS motor torque over drive.j4.rms_window, rear wheel&apos;s drive (0 when no limit)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].wheel.motor.margin_speed" valueReference="423" description="drive.j4.max_speed - |motor speed| of the rear wheel&apos;s drive (0 when no limit)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].wheel.motor.margin_line" valueReference="424" description="Torque the torque-speed line allows at the motor speed - |motor torque|, rear wheel&apos;s drive (0 when no line)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].wheel.motor.over_limit" valueReference="425" description="A limit of the rear wheel&apos;s drive was exceeded at an accepted integrator step since the start (latched), or is now" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].wheel.motor.tau" valueReference="426" description="Motor torque of the left wheel&apos;s drive (joint 4): tau/(N eta) driving, tau eta/N driven back, plus J_r N qdd" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].wheel.motor.speed" valueReference="427" description="Motor speed N qd of the left wheel&apos;s drive" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].wheel.motor.margin_peak" valueReference="428" description="drive.j4.peak_torque - |motor torque| of the left wheel&apos;s drive (0 when no limit)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].wheel.motor.margin_rms" valueReference="429" description="drive.j4.rms_torque - RMS motor torque over drive.j4.rms_window, left wheel&apos;s drive (0 when no limit)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].wheel.motor.margin_speed" valueReference="430" description="drive.j4.max_speed - |motor speed| of the left wheel&apos;s drive (0 when no limit)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].wheel.motor.margin_line" valueReference="431" description="Torque the torque-speed line allows at the motor speed - |motor torque|, left wheel&apos;s drive (0 when no line)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].wheel.motor.over_limit" valueReference="432" description="A limit of the left wheel&apos;s drive was exceeded at an accepted integrator step since the start (latched), or is now" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].wheel.motor.tau" valueReference="433" description="Motor torque of the right wheel&apos;s drive (joint 4): tau/(N eta) driving, tau eta/N driven back, plus J_r N qdd" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].wheel.motor.speed" valueReference="434" description="Motor speed N qd of the right wheel&apos;s drive" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].wheel.motor.margin_peak" valueReference="435" description="drive.j4.peak_torque - |motor torque| of the right wheel&apos;s drive (0 when no limit)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].wheel.motor.margin_rms" valueReference="436" description="drive.j4.rms_torque - RMS motor torque over drive.j4.rms_window, right wheel&apos;s drive (0 when no limit)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].wheel.motor.margin_speed" valueReference="437" description="drive.j4.max_speed - |motor speed| of the right wheel&apos;s drive (0 when no limit)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].wheel.motor.margin_line" valueReference="438" description="Torque the torque-speed line allows at the motor speed - |motor torque|, right wheel&apos;s drive (0 when no line)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].wheel.motor.over_limit" valueReference="439" description="A limit of the right wheel&apos;s drive was exceeded at an accepted integrator step since the start (latched), or is now" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="247" dependencies=""/>
-      <Unknown index="248" dependencies=""/>
-      <Unknown index="249" dependencies="223 224 225 226 227 228 229 230 231 238"/>
-      <Unknown index="250" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
-      <Unknown index="251" dependencies=""/>
-      <Unknown index="252" dependencies=""/>
-      <Unknown index="253" dependencies="223 224 225 226 227 228 229 230 231 239"/>
-      <Unknown index="254" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
-      <Unknown index="255" dependencies=""/>
       <Unknown index="256" dependencies=""/>
-      <Unknown index="257" dependencies="223 224 225 226 227 228 229 230 231 240"/>
-      <Unknown index="258" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
-      <Unknown index="259" dependencies=""/>
+      <Unknown index="257" dependencies=""/>
+      <Unknown index="258" dependencies="232 233 234 235 236 237 238 239 240 247"/>
+      <Unknown index="259" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
       <Unknown index="260" dependencies=""/>
-      <Unknown index="261" dependencies="223 224 225 226 227 228 232 233 234 241"/>
-      <Unknown index="262" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
-      <Unknown index="263" dependencies=""/>
+      <Unknown index="261" dependencies=""/>
+      <Unknown index="262" dependencies="232 233 234 235 236 237 238 239 240 248"/>
+      <Unknown index="263" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
       <Unknown index="264" dependencies=""/>
-      <Unknown index="265" dependencies="223 224 225 226 227 228 232 233 234 242"/>
-      <Unknown index="266" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
-      <Unknown index="267" dependencies=""/>
+      <Unknown index="265" dependencies=""/>
+      <Unknown index="266" dependencies="232 233 234 235 236 237 238 239 240 249"/>
+      <Unknown index="267" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
       <Unknown index="268" dependencies=""/>
-      <Unknown index="269" dependencies="223 224 225 226 227 228 232 233 234 243"/>
-      <Unknown index="270" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
-      <Unknown index="271" dependencies=""/>
+      <Unknown index="269" dependencies=""/>
+      <Unknown index="270" dependencies="232 233 234 235 236 237 241 242 243 250"/>
+      <Unknown index="271" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
       <Unknown index="272" dependencies=""/>
-      <Unknown index="273" dependencies="223 224 225 226 227 228 235 236 237 244"/>
-      <Unknown index="274" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
-      <Unknown index="275" dependencies=""/>
+      <Unknown index="273" dependencies=""/>
+      <Unknown index="274" dependencies="232 233 234 235 236 237 241 242 243 251"/>
+      <Unknown index="275" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
       <Unknown index="276" dependencies=""/>
-      <Unknown index="277" dependencies="223 224 225 226 227 228 235 236 237 245"/>
-      <Unknown index="278" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
-      <Unknown index="279" dependencies=""/>
+      <Unknown index="277" dependencies=""/>
+      <Unknown index="278" dependencies="232 233 234 235 236 237 241 242 243 252"/>
+      <Unknown index="279" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
       <Unknown index="280" dependencies=""/>
-      <Unknown index="281" dependencies="223 224 225 226 227 228 235 236 237 246"/>
-      <Unknown index="282" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
-      <Unknown index="283" dependencies=""/>
+      <Unknown index="281" dependencies=""/>
+      <Unknown index="282" dependencies="232 233 234 235 236 237 244 245 246 253"/>
+      <Unknown index="283" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
       <Unknown index="284" dependencies=""/>
       <Unknown index="285" dependencies=""/>
-      <Unknown index="286" dependencies=""/>
-      <Unknown index="287" dependencies=""/>
+      <Unknown index="286" dependencies="232 233 234 235 236 237 244 245 246 254"/>
+      <Unknown index="287" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
       <Unknown index="288" dependencies=""/>
       <Unknown index="289" dependencies=""/>
-      <Unknown index="290" dependencies=""/>
-      <Unknown index="291" dependencies=""/>
+      <Unknown index="290" dependencies="232 233 234 235 236 237 244 245 246 255"/>
+      <Unknown index="291" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
       <Unknown index="292" dependencies=""/>
       <Unknown index="293" dependencies=""/>
       <Unknown index="294" dependencies=""/>
@@ -1380,7 +1461,7 @@
       <Unknown index="324" dependencies=""/>
       <Unknown index="325" dependencies=""/>
       <Unknown index="326" dependencies=""/>
-      <Unknown index="327" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
+      <Unknown index="327" dependencies=""/>
       <Unknown index="328" dependencies=""/>
       <Unknown index="329" dependencies=""/>
       <Unknown index="330" dependencies=""/>
@@ -1389,92 +1470,113 @@
       <Unknown index="333" dependencies=""/>
       <Unknown index="334" dependencies=""/>
       <Unknown index="335" dependencies=""/>
-      <Unknown index="336" dependencies=""/>
+      <Unknown index="336" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
       <Unknown index="337" dependencies=""/>
       <Unknown index="338" dependencies=""/>
-      <Unknown index="339" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
+      <Unknown index="339" dependencies=""/>
       <Unknown index="340" dependencies=""/>
       <Unknown index="341" dependencies=""/>
       <Unknown index="342" dependencies=""/>
-      <Unknown index="343" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
+      <Unknown index="343" dependencies=""/>
       <Unknown index="344" dependencies=""/>
       <Unknown index="345" dependencies=""/>
       <Unknown index="346" dependencies=""/>
-      <Unknown index="347" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
-      <Unknown index="348" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
+      <Unknown index="347" dependencies=""/>
+      <Unknown index="348" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
       <Unknown index="349" dependencies=""/>
-      <Unknown index="350" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
-      <Unknown index="351" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
-      <Unknown index="352" dependencies=""/>
-      <Unknown index="353" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
-      <Unknown index="354" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
-      <Unknown index="355" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
-      <Unknown index="356" dependencies=""/>
-      <Unknown index="357" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
-      <Unknown index="358" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
-      <Unknown index="359" dependencies=""/>
-      <Unknown index="360" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
-      <Unknown index="361" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
-      <Unknown index="362" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
-      <Unknown index="363" dependencies=""/>
-      <Unknown index="364" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
-      <Unknown index="365" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
-      <Unknown index="366" dependencies=""/>
-      <Unknown index="367" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
-      <Unknown index="368" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
-      <Unknown index="369" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
-      <Unknown index="370" dependencies=""/>
-      <Unknown index="371" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
-      <Unknown index="372" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
-      <Unknown index="373" dependencies=""/>
-      <Unknown index="374" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
-      <Unknown index="375" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
-      <Unknown index="376" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
-      <Unknown index="377" dependencies=""/>
-      <Unknown index="378" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
-      <Unknown index="379" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
-      <Unknown index="380" dependencies=""/>
-      <Unknown index="381" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
-      <Unknown index="382" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
-      <Unknown index="383" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
-      <Unknown index="384" dependencies=""/>
-      <Unknown index="385" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
-      <Unknown index="386" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
-      <Unknown index="387" dependencies=""/>
-      <Unknown index="388" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
-      <Unknown index="389" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
-      <Unknown index="390" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
-      <Unknown index="391" dependencies=""/>
-      <Unknown index="392" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
-      <Unknown index="393" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
-      <Unknown index="394" dependencies=""/>
-      <Unknown index="395" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
-      <Unknown index="396" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
-      <Unknown index="397" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
-      <Unknown index="398" dependencies=""/>
-      <Unknown index="399" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
-      <Unknown index="400" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
-      <Unknown index="401" dependencies=""/>
-      <Unknown index="402" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
-      <Unknown index="403" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
-      <Unknown index="404" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
-      <Unknown index="405" dependencies=""/>
-      <Unknown index="406" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
-      <Unknown index="407" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
-      <Unknown index="408" dependencies=""/>
-      <Unknown index="409" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
-      <Unknown index="410" dependencies="223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246"/>
+      <Unknown index="350" dependencies=""/>
+      <Unknown index="351" dependencies=""/>
+      <Unknown index="352" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="353" dependencies=""/>
+      <Unknown index="354" dependencies=""/>
+      <Unknown index="355" dependencies=""/>
+      <Unknown index="356" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="357" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="358" dependencies=""/>
+      <Unknown index="359" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="360" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="361" dependencies=""/>
+      <Unknown index="362" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="363" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="364" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="365" dependencies=""/>
+      <Unknown index="366" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="367" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="368" dependencies=""/>
+      <Unknown index="369" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="370" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="371" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="372" dependencies=""/>
+      <Unknown index="373" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="374" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="375" dependencies=""/>
+      <Unknown index="376" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="377" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="378" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="379" dependencies=""/>
+      <Unknown index="380" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="381" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="382" dependencies=""/>
+      <Unknown index="383" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="384" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="385" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="386" dependencies=""/>
+      <Unknown index="387" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="388" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="389" dependencies=""/>
+      <Unknown index="390" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="391" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="392" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="393" dependencies=""/>
+      <Unknown index="394" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="395" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="396" dependencies=""/>
+      <Unknown index="397" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="398" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="399" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="400" dependencies=""/>
+      <Unknown index="401" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="402" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="403" dependencies=""/>
+      <Unknown index="404" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="405" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="406" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="407" dependencies=""/>
+      <Unknown index="408" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="409" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="410" dependencies=""/>
+      <Unknown index="411" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="412" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="413" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="414" dependencies=""/>
+      <Unknown index="415" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="416" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="417" dependencies=""/>
+      <Unknown index="418" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="419" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="420" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="421" dependencies=""/>
+      <Unknown index="422" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="423" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="424" dependencies=""/>
+      <Unknown index="425" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="426" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="427" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="428" dependencies=""/>
+      <Unknown index="429" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="430" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="431" dependencies=""/>
+      <Unknown index="432" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="433" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="434" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="435" dependencies=""/>
+      <Unknown index="436" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="437" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="438" dependencies=""/>
+      <Unknown index="439" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="440" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="247"/>
-      <Unknown index="248"/>
-      <Unknown index="249"/>
-      <Unknown index="250"/>
-      <Unknown index="251"/>
-      <Unknown index="252"/>
-      <Unknown index="253"/>
-      <Unknown index="254"/>
-      <Unknown index="255"/>
       <Unknown index="256"/>
       <Unknown index="257"/>
       <Unknown index="258"/>
@@ -1630,6 +1732,36 @@
       <Unknown index="408"/>
       <Unknown index="409"/>
       <Unknown index="410"/>
+      <Unknown index="411"/>
+      <Unknown index="412"/>
+      <Unknown index="413"/>
+      <Unknown index="414"/>
+      <Unknown index="415"/>
+      <Unknown index="416"/>
+      <Unknown index="417"/>
+      <Unknown index="418"/>
+      <Unknown index="419"/>
+      <Unknown index="420"/>
+      <Unknown index="421"/>
+      <Unknown index="422"/>
+      <Unknown index="423"/>
+      <Unknown index="424"/>
+      <Unknown index="425"/>
+      <Unknown index="426"/>
+      <Unknown index="427"/>
+      <Unknown index="428"/>
+      <Unknown index="429"/>
+      <Unknown index="430"/>
+      <Unknown index="431"/>
+      <Unknown index="432"/>
+      <Unknown index="433"/>
+      <Unknown index="434"/>
+      <Unknown index="435"/>
+      <Unknown index="436"/>
+      <Unknown index="437"/>
+      <Unknown index="438"/>
+      <Unknown index="439"/>
+      <Unknown index="440"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

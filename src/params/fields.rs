@@ -154,7 +154,7 @@ impl Field {
 
 const LEG_NAMES: [&str; 3] = ["rear", "left", "right"];
 const LINK_NAMES: [&str; 3] = ["upper", "middle", "lower"];
-const DRIVE_JOINT_NAMES: [&str; super::DRIVES] = ["upper (1)", "middle (2)", "lower (3)"];
+const DRIVE_JOINT_NAMES: [&str; super::DRIVES] = ["upper (1)", "middle (2)", "lower (3)", "wheel (4)"];
 
 /// A row's template with the indices of `at` written in (the placeholders: [`Row`]).
 fn fill(template: &str, at: At) -> String {

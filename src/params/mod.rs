@@ -36,7 +36,7 @@ pub use validation::COM_DISTANCE_MAX;
 /// Drives per leg, one per joint index (joint 1 upper, 2 middle, 3 lower); the three legs share
 /// them (`drive.j{j}.*`). A constant, not a literal 3, so that the wheel joints (a fourth per
 /// leg) add one drive each by raising it and adding their rows.
-pub const DRIVES: usize = 3;
+pub const DRIVES: usize = 4;
 
 /// Declares a parameter enum with its names written once: each variant's name is its serde
 /// name (parameter files, `triwheel params`), its entry in the `*_CHOICES` list that the field

@@ -12,14 +12,24 @@ use crate::drives::{self, Margins, Motor};
 use crate::ik::JointMotion;
 use crate::params::Params;
 
-/// The nine joints, leg-major: joint `3 i + j` is joint j of leg i (0-based).
-pub const JOINTS: usize = 9;
+/// The twelve joints, leg-major: joint `4 i + j` is joint j of leg i (0-based), j = 3 the
+/// wheel's spin (joint 4), whose drive is `drive.j4`.
+pub const JOINTS: usize = 4 * 3;
 
-/// The nine joints' motor points from the joints' motion and the inverse dynamics' torques.
-pub fn motors(p: &Params, legs: &[JointMotion; 3], tau: &[[f64; 3]; 3]) -> [Motor; JOINTS] {
+/// The drive (`Params::drive` index) of joint `k` of [`JOINTS`].
+fn drive_of(k: usize) -> usize {
+    k % 4
+}
+
+/// The twelve joints' motor points from the joints' motion and the inverse dynamics' torques
+/// (`tau` of joints 1-3, `tau_wheel` of the wheels).
+pub fn motors(p: &Params, legs: &[JointMotion; 3], tau: &[[f64; 3]; 3], tau_wheel: &[f64; 3]) -> [Motor; JOINTS] {
     std::array::from_fn(|k| {
-        let (i, j) = (k / 3, k % 3);
-        drives::motor(&p.drive[j], tau[i][j], legs[i].qd[j], legs[i].qdd[j])
+        let (i, j) = (k / 4, k % 4);
+        match j {
+            3 => drives::motor(&p.drive[3], tau_wheel[i], legs[i].wheel.qd, legs[i].wheel.qdd),
+            _ => drives::motor(&p.drive[j], tau[i][j], legs[i].qd[j], legs[i].qdd[j]),
+        }
     })
 }
 
@@ -32,12 +42,19 @@ pub struct Readout {
     pub over_limit: bool,
 }
 
-/// The nine joints' readouts at the output time `t` (relative, the log's clock), leg-major.
-pub fn readouts(p: &Params, log: &DriveLog, t: f64, legs: &[JointMotion; 3], tau: &[[f64; 3]; 3]) -> [Readout; JOINTS] {
-    let motors = motors(p, legs, tau);
+/// The twelve joints' readouts at the output time `t` (relative, the log's clock), leg-major.
+pub fn readouts(
+    p: &Params,
+    log: &DriveLog,
+    t: f64,
+    legs: &[JointMotion; 3],
+    tau: &[[f64; 3]; 3],
+    tau_wheel: &[f64; 3],
+) -> [Readout; JOINTS] {
+    let motors = motors(p, legs, tau, tau_wheel);
     let rms = log.rms_at(p, t, &motors);
     std::array::from_fn(|k| {
-        let margins = drives::margins(&p.drive[k % 3], motors[k], rms[k]);
+        let margins = drives::margins(&p.drive[drive_of(k)], motors[k], rms[k]);
         Readout { motor: motors[k], margins, over_limit: margins.over || log.latched(k, t) }
     })
 }
@@ -78,7 +95,7 @@ impl DriveLog {
     }
 
     /// Feeds one accepted point at time `t` (later than every point fed so far; a point at the
-    /// same time as the last one is skipped) with the nine joints' motor points.
+    /// same time as the last one is skipped) with the twelve joints' motor points.
     pub fn record(&mut self, p: &Params, t: f64, motors: &[Motor; JOINTS]) {
         if !self.active || self.window.back().is_some_and(|s| t <= s.t) {
             return;
@@ -98,7 +115,7 @@ impl DriveLog {
             [0.0; JOINTS]
         };
         for k in 0..JOINTS {
-            if self.first_over[k].is_none() && drives::margins(&p.drive[k % 3], motors[k], rms[k]).over {
+            if self.first_over[k].is_none() && drives::margins(&p.drive[drive_of(k)], motors[k], rms[k]).over {
                 self.first_over[k] = Some(t);
             }
         }
@@ -123,7 +140,7 @@ impl DriveLog {
     /// linear between them; before a window has passed, over the time run.
     fn rms_of(&self, p: &Params, k: usize, n: usize, end: &Sample) -> f64 {
         let from_start = if n > 0 { self.window[0].t } else { end.t };
-        let start = (end.t - p.drive[k % 3].rms_window).max(from_start);
+        let start = (end.t - p.drive[drive_of(k)].rms_window).max(from_start);
         let span = end.t - start;
         if span <= 0.0 {
             return end.sq[k].sqrt();
@@ -154,7 +171,7 @@ impl DriveLog {
             }
         };
         let end = Sample { t, sq, cum };
-        std::array::from_fn(|k| if p.drive[k % 3].rms_torque > 0.0 { self.rms_of(p, k, n, &end) } else { 0.0 })
+        std::array::from_fn(|k| if p.drive[drive_of(k)].rms_torque > 0.0 { self.rms_of(p, k, n, &end) } else { 0.0 })
     }
 
     /// Whether joint `k` went over a limit at an accepted point at or before `t`.
