@@ -24,42 +24,54 @@ def start_values(study_fmu):
 
 
 def weight(study_fmu):
-    """m g from the FMU's own parameter start values (platform and the nine links)."""
+    """m g from the FMU's own parameter start values (platform and the nine links; wheel.mass
+    is the part of each lower link's mass that spins, not a mass of its own)."""
     sv = start_values(study_fmu)
-    return sum(v for n, v in sv.items() if n.endswith(".mass")) * sv["gravity"]
+    return sum(v for n, v in sv.items() if n.endswith(".mass") and n != "wheel.mass") * sv["gravity"]
 
 
 def test_sinking_run_is_sank_at_the_right_time(study_fmu, client, tmp_path):
     """The FMU starts from its ground law's static equilibrium, each foot m g / (3 k) deep
-    (closed form). k = 1 N/m: 16.7 m deep at once, sank at t = 0 (it was "ok" and "fell at
-    0" before); the gait then replans from feet 16.7 m under the ground it plans footholds
-    on, finds them out of reach and the run fails, keeping the verdict "sank" at 0 and the
-    time it got to. k with m g / (3 k) = 8 mm: not sank at the start; when a leg lifts off,
-    two feet carry the weight and sink past 1 cm; verdict_time is the first such sample of an
+    (closed form). k = 1 N/m (16.7 m deep) is ground that cannot carry the robot: the FMU
+    refuses it at initialization naming contact.k and the sinkage (issue 33), so the study's
+    pre-flight refuses the point by name before anything runs. k = 1e3 N/m at critical
+    damping: 17 mm deep at once, sank at t = 0; the gait then runs out of reach (at 1.28 s)
+    and the run fails, keeping the verdict "sank" at 0, the time it got to and its metrics up
+    to there. k with m g / (3 k) = 8 mm: not sank at the start; when a leg lifts off, two feet
+    carry the weight and sink past 1 cm; verdict_time is the first such sample of an
     independent fmpy run."""
+    with pytest.raises(spec_mod.SpecError) as e:
+        run_study(
+            small(study_fmu, "sink0", [{"contact.k": 1.0}], stop=1.2),
+            scheduler=client,
+            out=tmp_path / "sink0",
+            progress=False,
+            summary=False,
+        )
+    assert "contact.k" in str(e.value) and "cannot carry the robot" in str(e.value), str(e.value)
     mg = weight(study_fmu)
     k_soft = mg / (3 * 0.008)
-    pts = [{"contact.k": 1.0}, {"contact.k": k_soft}]
+    soft = {"contact.k": 1e3, "contact.c1": 82.5, "contact.c2": 82.5}
+    pts = [soft, {"contact.k": k_soft}]
     df = run_study(
-        small(study_fmu, "sink", pts, stop=1.2), scheduler=client, out=tmp_path / "sink", progress=False, summary=False
+        small(study_fmu, "sink", pts, stop=1.5), scheduler=client, out=tmp_path / "sink", progress=False, summary=False
     )
-    at_once = df[df["contact.k"] == 1.0].iloc[0]
+    at_once = df[df["contact.k"] == 1e3].iloc[0]
     assert at_once["status"] == "failed" and "reach" in at_once["message"], at_once["message"]
-    assert at_once["verdict"] == "sank" and at_once["verdict_time"] == 0.0 and 0 < at_once["t_end"] < 1.2
+    assert at_once["verdict"] == "sank" and at_once["verdict_time"] == 0.0 and 0 < at_once["t_end"] < 1.5
     # its metrics up to the failure are kept: those of an independent run to its last good time
     pens = [f"leg[{i}].contact.penetration" for i in (1, 2, 3)]
     upto = simulate_fmu(
         study_fmu,
         stop_time=at_once["t_end"],
         output_interval=1e-3,
-        start_values={"contact.k": 1.0},
+        start_values=soft,
         output=pens + ["body.roll", "body.pitch"],
     )
-    assert at_once["penetration.max"] == max(upto[p].max() for p in pens) > 16
+    assert at_once["penetration.max"] == max(upto[p].max() for p in pens) > mg / 3e3
     assert at_once["tilt.max"] == np.hypot(upto["body.roll"], upto["body.pitch"]).max()
     later = df[df["contact.k"] == k_soft].iloc[0]
-    pens = [f"leg[{i}].contact.penetration" for i in (1, 2, 3)]
-    res = simulate_fmu(study_fmu, stop_time=1.2, output_interval=1e-3, start_values={"contact.k": k_soft}, output=pens)
+    res = simulate_fmu(study_fmu, stop_time=1.5, output_interval=1e-3, start_values={"contact.k": k_soft}, output=pens)
     deepest = np.max([res[p] for p in pens], axis=0)
     assert abs(deepest[0] - 0.008) < 1e-9  # the closed form of the start
     t_sank = res["time"][np.argmax(deepest > 0.01)]
