@@ -46,6 +46,8 @@ pub struct FootResult {
     pub point: Vector3<f64>,
     /// Velocity of the wheel's material point there (with the wheel's spin), world.
     pub vel: Vector3<f64>,
+    /// Velocity of the wheel centre (the hub), world: the speed the wheel travels at.
+    pub hub_vel: Vector3<f64>,
     /// The wheel's axle (joint 4's axis), world, unit: the tangent axes of the wheel-axis law.
     pub axle: Vector3<f64>,
     /// Contact point relative to the platform origin, platform axes (for contact Jacobians).

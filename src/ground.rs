@@ -33,6 +33,19 @@ pub const ROLLING_EPS: f64 = 1e-3;
 use nalgebra::Matrix3;
 use nalgebra::Vector3;
 
+/// The wheel's own tangent axes for the (world, unit) axle: the rolling direction on the ground
+/// (the axle x up, so that a positive spin rolls the wheel forward) and the lateral one (the
+/// axle projected on the ground plane); None for a wheel lying flat (axle within 1e-12 of
+/// vertical), which has no rolling direction.
+pub fn wheel_frame(axle: &Vector3<f64>) -> Option<(Vector3<f64>, Vector3<f64>)> {
+    let n = axle.x.hypot(axle.y);
+    if n < 1e-12 {
+        return None;
+    }
+    let lat = Vector3::new(axle.x / n, axle.y / n, 0.0);
+    Some((Vector3::new(lat.y, -lat.x, 0.0), lat))
+}
+
 /// Lowest point of a wheel of radius r with centre `c` and unit axis `axis` (world): the rim
 /// point whose in-plane direction points most downward. For a vertical axis every rim point is
 /// equally low and the centre's projection is returned.
@@ -131,11 +144,26 @@ impl ContactForce {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Ground {
     law: ContactParams,
+    /// Per foot: the wheel rolls freely (the driving mode's passive rear wheel), so the ground
+    /// puts no force along its rolling direction: the limit of a massless wheel on a
+    /// frictionless axle, which spins at whatever rate rolls it (its spin energy is left out).
+    /// The law acts in the wheel's axes on such a foot whatever `contact.tangent_axes` says.
+    free_rolling: [bool; 3],
 }
 
 impl Ground {
     pub fn new(contact: &ContactParams) -> Ground {
-        Ground { law: *contact }
+        Ground { law: *contact, free_rolling: [false; 3] }
+    }
+
+    /// The same ground with the feet `free` rolling freely (see [`Ground::free_rolling`]).
+    pub fn with_free_rolling(self, free: [bool; 3]) -> Ground {
+        Ground { free_rolling: free, ..self }
+    }
+
+    /// Whether foot `i` (0-based) rolls freely.
+    pub fn rolls_freely(&self, i: usize) -> bool {
+        self.free_rolling[i]
     }
 
     /// The coefficients, as the parameters give them (k, c1, c2, mu, ...).
@@ -157,12 +185,12 @@ impl Ground {
         if self.law.tangent_axes == TangentAxes::World {
             return None;
         }
-        let n = axle.x.hypot(axle.y);
-        if n < 1e-12 {
-            return None;
-        }
-        let lat = Vector3::new(axle.x / n, axle.y / n, 0.0);
-        Some((Vector3::new(lat.y, -lat.x, 0.0), lat))
+        wheel_frame(axle)
+    }
+
+    /// [`Self::tangent_frame`] of foot `i`: a freely rolling wheel's law is in its own axes.
+    fn frame_of(&self, i: usize, axle: &Vector3<f64>) -> Option<(Vector3<f64>, Vector3<f64>)> {
+        if self.free_rolling[i] { wheel_frame(axle) } else { self.tangent_frame(axle) }
     }
 
     /// The rolling resistance on a wheel with the (world, unit) axle `axle`, centre velocity
@@ -192,6 +220,29 @@ impl Ground {
         axle: &Vector3<f64>,
         branch: Option<Branch>,
     ) -> ContactForce {
+        self.law_at(point, vel, axle, branch, None)
+    }
+
+    /// [`Self::force`] on foot `i` (0-based), which may roll freely.
+    pub fn force_at(
+        &self,
+        i: usize,
+        point: &Vector3<f64>,
+        vel: &Vector3<f64>,
+        axle: &Vector3<f64>,
+        branch: Option<Branch>,
+    ) -> ContactForce {
+        self.law_at(point, vel, axle, branch, Some(i))
+    }
+
+    fn law_at(
+        &self,
+        point: &Vector3<f64>,
+        vel: &Vector3<f64>,
+        axle: &Vector3<f64>,
+        branch: Option<Branch>,
+        foot: Option<usize>,
+    ) -> ContactForce {
         let c = &self.law;
         let z = point.z - c.ground_height;
         if branch == Some(Branch::Free) || (branch.is_none() && z > 0.0) {
@@ -204,12 +255,17 @@ impl Ground {
             fz = 0.0;
             clamped = true;
         }
-        let frame = self.tangent_frame(axle);
+        let free = foot.is_some_and(|i| self.free_rolling[i]);
+        let frame = match foot {
+            Some(i) => self.frame_of(i, axle),
+            None => self.tangent_frame(axle),
+        };
         let (vx, vy) = match &frame {
             None => (vel.x, vel.y),
             Some((long, lat)) => (vel.dot(long), vel.dot(lat)),
         };
-        let mut force = Vector3::new(-c.c1 * vx, -c.c2 * vy, fz);
+        let c_long = if free && frame.is_some() { 0.0 } else { c.c1 };
+        let mut force = Vector3::new(-c_long * vx, -c.c2 * vy, fz);
         if self.bounded() {
             let (t, bound) = (force.x.hypot(force.y), c.mu * fz.max(0.0));
             if t > bound {
@@ -351,20 +407,52 @@ impl Ground {
         axle: &Vector3<f64>,
         share: f64,
     ) -> (Matrix3<f64>, Vector3<f64>) {
-        match self.tangent_frame(axle) {
-            None => self.force_jacobian_in(f, vel, share),
+        self.jacobian_in_frame(self.tangent_frame(axle), self.law.c1, f, vel, share)
+    }
+
+    /// [`Self::force_jacobian`] of foot `i` (0-based), which may roll freely.
+    pub fn force_jacobian_at(
+        &self,
+        i: usize,
+        f: &ContactForce,
+        vel: &Vector3<f64>,
+        axle: &Vector3<f64>,
+        share: f64,
+    ) -> (Matrix3<f64>, Vector3<f64>) {
+        let frame = self.frame_of(i, axle);
+        let c_long = if self.free_rolling[i] && frame.is_some() { 0.0 } else { self.law.c1 };
+        self.jacobian_in_frame(frame, c_long, f, vel, share)
+    }
+
+    fn jacobian_in_frame(
+        &self,
+        frame: Option<(Vector3<f64>, Vector3<f64>)>,
+        c_long: f64,
+        f: &ContactForce,
+        vel: &Vector3<f64>,
+        share: f64,
+    ) -> (Matrix3<f64>, Vector3<f64>) {
+        match frame {
+            None => self.force_jacobian_in(f, vel, share, c_long),
             Some((long, lat)) => {
                 let r = Matrix3::from_columns(&[long, lat, Vector3::z()]);
                 let mut local = *f;
                 local.force = r.transpose() * f.force;
-                let (d, kz) = self.force_jacobian_in(&local, &(r.transpose() * vel), share);
+                let (d, kz) = self.force_jacobian_in(&local, &(r.transpose() * vel), share, c_long);
                 (r * d * r.transpose(), r * kz)
             }
         }
     }
 
-    /// [`Self::force_jacobian`] in the law's own axes (force and velocity given in them).
-    fn force_jacobian_in(&self, f: &ContactForce, vel: &Vector3<f64>, share: f64) -> (Matrix3<f64>, Vector3<f64>) {
+    /// [`Self::force_jacobian`] in the law's own axes (force and velocity given in them), with
+    /// the damping `c_long` along the first axis (c1, or 0 for a freely rolling wheel).
+    fn force_jacobian_in(
+        &self,
+        f: &ContactForce,
+        vel: &Vector3<f64>,
+        share: f64,
+        c_long: f64,
+    ) -> (Matrix3<f64>, Vector3<f64>) {
         let c = &self.law;
         let zscale = if f.clamped { 0.0 } else { 1.0 };
         let (dzz, kzz) = match c.law {
@@ -379,12 +467,12 @@ impl Ground {
         };
         let mut d = Matrix3::zeros();
         let mut kz = Vector3::zeros();
-        d[(0, 0)] = c.c1 * share;
+        d[(0, 0)] = c_long * share;
         d[(1, 1)] = c.c2 * share;
         d[(2, 2)] = dzz;
         kz[2] = kzz;
         if self.bounded() {
-            let (cx, cy) = (c.c1 * vel.x, c.c2 * vel.y);
+            let (cx, cy) = (c_long * vel.x, c.c2 * vel.y);
             let t = cx.hypot(cy);
             let fz = f.force.z.max(0.0);
             let bound = c.mu * fz;
@@ -393,9 +481,9 @@ impl Ground {
                 let (ux, uy) = (cx / t, cy / t);
                 let p = [[1.0 - ux * ux, -ux * uy], [-uy * ux, 1.0 - uy * uy]];
                 let s = bound / t;
-                d[(0, 0)] = s * p[0][0] * c.c1;
+                d[(0, 0)] = s * p[0][0] * c_long;
                 d[(0, 1)] = s * p[0][1] * c.c2;
-                d[(1, 0)] = s * p[1][0] * c.c1;
+                d[(1, 0)] = s * p[1][0] * c_long;
                 d[(1, 1)] = s * p[1][1] * c.c2;
                 if fz > 0.0 {
                     // dFt/dvz = -mu u dFz/dvz = mu u dzz, so D_tz = -mu u dzz; likewise for z.

@@ -13,12 +13,13 @@
 //! filter is solved in closed form, so the prescribed motion inside a step does not depend on
 //! the integrator's sub-steps.
 
+use crate::drive_plan::DrivePlan;
 use crate::error::{Error, Result};
 use crate::gait::{Gait, GaitSample};
 use crate::ik::{Angles, JointMotion};
 use crate::leg_motion::{BodyMotion, PointMotion, leg_motion, legs_motion};
 use crate::orientation::EulerZyx;
-use crate::params::InputSource;
+use crate::params::{InputSource, Mode};
 use crate::scene::Scene;
 pub use crate::wheel_plan::WheelPlan;
 use nalgebra::Vector3;
@@ -85,10 +86,15 @@ pub enum InputStage {
     PoseTargets(TargetFilter),
     /// Channels: leg 1 q1..q3, leg 2 q1..q3, leg 3 q1..q3.
     JointAngles(TargetFilter),
+    /// `mode = drive`: the built-in drive plan (a function of time; nothing comes in).
+    Drive(DrivePlan),
 }
 
 impl InputStage {
     pub fn new(scene: &Scene, t0: f64) -> Result<Self> {
+        if scene.params.mode == Mode::Drive {
+            return Ok(InputStage::Drive(DrivePlan::new(&scene.params, &scene.model)?));
+        }
         Self::with_gait(scene, t0, Gait::new(scene)?)
     }
 
@@ -97,6 +103,9 @@ impl InputStage {
     pub fn with_gait(scene: &Scene, t0: f64, gait: Gait) -> Result<Self> {
         let p = &scene.params;
         let omega = 2.0 * std::f64::consts::PI * p.input.filter_frequency;
+        if p.mode == Mode::Drive {
+            return Ok(InputStage::Drive(DrivePlan::new(p, &scene.model)?));
+        }
         Ok(match p.input.source {
             InputSource::Gait => InputStage::Gait(gait),
             InputSource::PoseTargets => {
@@ -180,13 +189,23 @@ impl InputStage {
                 }
                 Ok(Prescribed { legs, plan: GaitSample::default() })
             }
+            InputStage::Drive(d) => {
+                let legs = d.sample(t, angles == Angles::Computed)?.legs;
+                let (pos, yaw) = d.start_pose();
+                let body = BodyMotion {
+                    origin: PointMotion { pos, ..Default::default() },
+                    angles: EulerZyx::new(yaw, 0.0, 0.0),
+                    ..Default::default()
+                };
+                Ok(Prescribed { legs, plan: GaitSample { body, ..Default::default() } })
+            }
         }
     }
 
     /// Sets external target channel `k` at time t (filter advanced to t first).
     pub fn set_target(&mut self, k: usize, value: f64, t: f64) -> Result<()> {
         let f = match self {
-            InputStage::Gait(_) => return Ok(()),
+            InputStage::Gait(_) | InputStage::Drive(_) => return Ok(()),
             InputStage::PoseTargets(f) | InputStage::JointAngles(f) => f,
         };
         if !value.is_finite() {
@@ -218,14 +237,14 @@ impl InputStage {
 
     pub fn filter(&self) -> Option<&TargetFilter> {
         match self {
-            InputStage::Gait(_) => None,
+            InputStage::Gait(_) | InputStage::Drive(_) => None,
             InputStage::PoseTargets(f) | InputStage::JointAngles(f) => Some(f),
         }
     }
 
     pub fn filter_mut(&mut self) -> Option<&mut TargetFilter> {
         match self {
-            InputStage::Gait(_) => None,
+            InputStage::Gait(_) | InputStage::Drive(_) => None,
             InputStage::PoseTargets(f) | InputStage::JointAngles(f) => Some(f),
         }
     }

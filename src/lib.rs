@@ -17,6 +17,7 @@
 pub mod byte_codec;
 pub mod c_abi;
 pub mod dh;
+pub mod drive_plan;
 pub mod drives;
 pub mod dynamics;
 pub mod error;

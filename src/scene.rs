@@ -42,12 +42,18 @@ impl Scene {
     fn with_model(model: Model, params: &Params) -> Scene {
         Scene {
             model,
-            ground: Ground::new(&params.contact),
+            ground: Ground::new(&params.contact).with_free_rolling(free_rolling(params)),
             params: *params,
             trajectory_feet: Feet::for_trajectory(&params.solver),
             wheels: WheelPlan::Braked,
         }
     }
+}
+
+/// Which wheels roll freely: the rear one while driving, unless `driving.rear_wheel = braked`.
+fn free_rolling(p: &Params) -> [bool; 3] {
+    let rear = p.mode == crate::params::Mode::Drive && p.driving.rear_wheel == crate::params::RearWheel::Free;
+    [rear, false, false]
 }
 
 /// Whether two parameter sets build the same [`Model`]: the parameters it is built from are

@@ -260,7 +260,7 @@ impl Simulation {
             return Err(Error::Integration { time: self.state.time, cause: format!("cannot advance to t = {t_end}") });
         }
         if self.scene.params.solver.dense_output
-            && matches!(self.input, InputStage::Gait(_))
+            && matches!(self.input, InputStage::Gait(_) | InputStage::Drive(_))
             && matches!(self.integrator, AnyIntegrator::Rosenbrock(_))
         {
             return self.advance_dense(t_end);

@@ -419,7 +419,8 @@ fn ground_pass<T: Legs>(
                 vel_local += u.cross(&(r_local - rc)) * spin.qd;
             }
             let vel = rot * vel_local;
-            let contact = ground.force(&point, &vel, &axis, held.map(|m| m[i]));
+            let hub_vel = rot * (tw.v + tw.w.cross(rc));
+            let contact = ground.force_at(i, &point, &vel, &axis, held.map(|m| m[i]));
             if contact.active {
                 let f_local = rot.transpose() * contact.force;
                 wrench[k] = (r_local.cross(&f_local), f_local);
@@ -428,7 +429,6 @@ fn ground_pass<T: Legs>(
                 // The rim point is on the disc: the ground's moment about the axle loads joint 4.
                 c.tau_wheel[i] = -u.dot(&(r_local - rc).cross(&f_local));
                 if rolling {
-                    let hub_vel = rot * (tw.v + tw.w.cross(rc));
                     let f_rr = ground.rolling_resistance(&axis, &hub_vel, contact.force.z);
                     let f_rr_local = rot.transpose() * f_rr;
                     wrench[k].0 += rc.cross(&f_rr_local);
@@ -441,7 +441,7 @@ fn ground_pass<T: Legs>(
                 wrench[k] = (wrench[k].0 - df.n, wrench[k].1 - df.f);
             }
             let point_in_base = data.rb.transpose() * (point - base.pos);
-            feet[i] = FootResult { point, vel, axle: axis, point_in_base, contact, height_acc: None };
+            feet[i] = FootResult { point, vel, hub_vel, axle: axis, point_in_base, contact, height_acc: None };
         }
         *T::pack_mut(&mut c.wrench, p) = LForce { n: V3::gather(|k| wrench[k].0), f: V3::gather(|k| wrench[k].1) };
     });

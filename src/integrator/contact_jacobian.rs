@@ -53,12 +53,12 @@ impl ContactJacobian {
             let v = (f + h.cross(&w)) / m;
             SVector::<f64, 6>::new(w.x, w.y, w.z, v.x, v.y, v.z)
         };
-        for foot in feet.iter().filter(|f| f.contact.active) {
+        for (i, foot) in feet.iter().enumerate().filter(|(_, f)| f.contact.active) {
             let r = &foot.point_in_base;
             // A sliding foot feels its share of the tangential damping (lambda's own response
             // to the state is left out: ROS34PW2 keeps its order with any matrix here).
             let share = foot.contact.sliding.map_or(1.0, |l| l.clamp(0.0, 1.0));
-            let (damping, stiffness) = ground.force_jacobian(&foot.contact, &foot.vel, &foot.axle, share);
+            let (damping, stiffness) = ground.force_jacobian_at(i, &foot.contact, &foot.vel, &foot.axle, share);
             // Per world axis e_r: g_r = (r x f, f) with f = R^T e_r, and u_r = M^-1 g_r.
             let axes: [(SVector<f64, 6>, SVector<f64, 6>, Vector3<f64>); 3] = std::array::from_fn(|axis| {
                 let f: Vector3<f64> = rot.row(axis).transpose();

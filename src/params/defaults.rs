@@ -121,6 +121,8 @@ impl Default for Params {
                 settle: true,
             },
             drive: [DriveParams::default(); super::DRIVES],
+            mode: super::Mode::Walk,
+            driving: super::DrivingParams::default(),
         }
     }
 }

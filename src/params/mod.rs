@@ -359,6 +359,38 @@ pub struct SolverParams {
     pub settle: bool,
 }
 
+named_enum! {
+    /// What the robot does: walk (the paper's gait, wheels braked) or drive (the side legs
+    /// steer by joint 1, the wheels roll; `driving.*`).
+    #[derive(Default)]
+    pub enum Mode, names in MODE_CHOICES {
+        #[default]
+        Walk = "walk",
+        Drive = "drive",
+    }
+}
+
+named_enum! {
+    /// Which way the built-in drive plan turns (seen from above, driving forward).
+    pub enum TurnSide, names in TURN_SIDE_CHOICES {
+        Left = "left",
+        Right = "right",
+    }
+}
+
+named_enum! {
+    /// The rear (passive, unsteered) wheel while driving.
+    pub enum RearWheel, names in REAR_WHEEL_CHOICES {
+        /// Rolls freely: no longitudinal ground force (the massless-wheel limit).
+        Free = "free",
+        /// Braked: the full tangential law, as in the walk.
+        Braked = "braked",
+    }
+}
+
+mod driving_rows;
+pub use driving_rows::DrivingParams;
+
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Params {
@@ -380,6 +412,12 @@ pub struct Params {
     /// parameter files from before drives existed read as all off.
     #[serde(default)]
     pub drive: [DriveParams; DRIVES],
+    /// Walk or drive; files from before the driving mode read as walking.
+    #[serde(default)]
+    pub mode: Mode,
+    /// The built-in drive plan (read in `mode = drive`).
+    #[serde(default)]
+    pub driving: DrivingParams,
 }
 
 /// Mount azimuths of legs 1 rear, 2 left, 3 right (rad).

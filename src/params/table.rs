@@ -53,6 +53,7 @@ pub(super) const TABLE: &[Entry] = &[
     Entry::Rows(SOLVER),
     // Last, so that the earlier parameters keep their places (value references are append-only).
     Entry::EachDrive(&[Entry::Rows(super::drive_rows::DRIVE)]),
+    Entry::Rows(super::driving_rows::DRIVING),
 ];
 
 /// The body a mass row is inside: the link's inside a link's repetition, else the platform.
