@@ -1,6 +1,7 @@
 //! Where one study run's model time goes, as a worker's run spends it: building the simulation
 //! (the initial plan), advancing 1 ms at a time, and the outputs at each point as fmi2DoStep computes them.
-//! `cargo run --release --example run_cost -- [RUNS] [NAME=VALUE ...]`
+//! `cargo run --release --example run_cost -- [RUNS] [NAME=VALUE ...] [stop=SECONDS]` (the stop
+//! time defaults to the walk's cycles; a drive, `mode=drive`, needs one).
 use std::time::Instant;
 use triwheel::{Params, Simulation};
 
@@ -8,14 +9,20 @@ fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let runs: usize = args.first().map(|s| s.parse().expect("runs")).unwrap_or(10);
     let mut p = Params::default();
+    let mut stop = None;
     for a in args.iter().skip(1) {
         let (n, v) = a.split_once('=').expect("NAME=VALUE");
+        if n == "stop" {
+            stop = Some(v.parse::<f64>().expect("stop time"));
+            continue;
+        }
         p.set_by_name(n, v).expect("parameter");
     }
-    let stop = p.gait.cycles as f64 * p.gait.cycle_period;
+    let stop = stop.unwrap_or(p.gait.cycles as f64 * p.gait.cycle_period);
     let n = (stop / 1e-3).round() as usize;
     let (mut t_new, mut t_adv, mut t_out) = (0.0, 0.0, 0.0);
     let mut out = Vec::new();
+    let mut evaluations = 0;
     for _ in 0..runs {
         let t = Instant::now();
         let mut sim = Simulation::new(&p).expect("simulation");
@@ -29,6 +36,7 @@ fn main() {
             t_adv += (t1 - t).as_secs_f64();
             t_out += t1.elapsed().as_secs_f64();
         }
+        evaluations = sim.integrator.stats().evaluations;
     }
     let r = runs as f64 * 1e-3;
     println!(
@@ -37,5 +45,9 @@ fn main() {
         t_adv / r,
         t_out / r,
         (t_new + t_adv + t_out) / r
+    );
+    println!(
+        "right-hand sides per run: {evaluations} over {stop} s ({:.0} per simulated second)",
+        evaluations as f64 / stop
     );
 }

@@ -94,8 +94,8 @@ struct Steer {
 /// The Gauss–Legendre rule of 8 points on [-1, 1] (nodes, weights): the spin angle integrates
 /// the rolling speed over the steering ramp, a smooth function of time.
 const GAUSS8: [(f64, f64); 4] = [
-    (0.183_434_642_495_649_8, 0.362_683_783_378_362_0),
-    (0.525_532_409_916_329_0, 0.313_706_645_877_887_3),
+    (0.183_434_642_495_649_8, 0.362_683_783_378_362),
+    (0.525_532_409_916_329, 0.313_706_645_877_887_3),
     (0.796_666_477_413_626_7, 0.222_381_034_453_374_5),
     (0.960_289_856_497_536_3, 0.101_228_536_290_376_3),
 ];
@@ -218,6 +218,12 @@ impl DrivePlan {
     /// The platform's start position (world) and yaw.
     pub fn start_pose(&self) -> (Vector3<f64>, f64) {
         (self.start, self.heading)
+    }
+
+    /// The drive targets' start values ([`crate::input_stage::DRIVE_CHANNELS`]): the wheels at
+    /// rest and the steered legs straight ahead (q1 = -azimuth).
+    pub fn start_targets(&self) -> [f64; 4] {
+        [0.0, 0.0, -self.legs[1].azimuth, -self.legs[2].azimuth]
     }
 
     /// The turn radius after the turn, m (0: straight).

@@ -46,6 +46,21 @@ pub fn wheel_frame(axle: &Vector3<f64>) -> Option<(Vector3<f64>, Vector3<f64>)> 
     Some((Vector3::new(lat.y, -lat.x, 0.0), lat))
 }
 
+/// The spin rate (about the axle, positive rolling forward along [`wheel_frame`]'s rolling
+/// direction) at which a freely rolling wheel with the (world, unit) axle `axle` and radius `r`
+/// rolls without slip at its contact point: its material velocity there along the rolling
+/// direction vanishes. `vel` is that velocity without spin (a free wheel is braked in the
+/// dynamics: the massless-wheel limit), and the spin adds qd4 axle x (P - C) with
+/// P - C = -r d (d the rim's downward direction in the wheel plane), so
+/// qd4 = vel . e / (r (axle x d) . e). 0 for a wheel lying flat or a point foot.
+pub fn free_rolling_rate(axle: &Vector3<f64>, vel: &Vector3<f64>, r: f64) -> f64 {
+    let Some((long, _)) = wheel_frame(axle) else { return 0.0 };
+    let down = Vector3::z() - axle * axle.z;
+    let n = down.norm();
+    let lever = r * axle.cross(&(down / n)).dot(&long);
+    if r == 0.0 || lever.abs() < 1e-15 { 0.0 } else { vel.dot(&long) / lever }
+}
+
 /// Lowest point of a wheel of radius r with centre `c` and unit axis `axis` (world): the rim
 /// point whose in-plane direction points most downward. For a vertical axis every rim point is
 /// equally low and the centre's projection is returned.
@@ -161,9 +176,9 @@ impl Ground {
         Ground { free_rolling: free, ..self }
     }
 
-    /// Whether foot `i` (0-based) rolls freely.
-    pub fn rolls_freely(&self, i: usize) -> bool {
-        self.free_rolling[i]
+    /// Which feet roll freely.
+    pub fn free_rolling(&self) -> [bool; 3] {
+        self.free_rolling
     }
 
     /// The coefficients, as the parameters give them (k, c1, c2, mu, ...).

@@ -29,6 +29,10 @@ use nalgebra::Vector3;
 pub struct Prescribed {
     pub legs: [JointMotion; 3],
     pub plan: GaitSample,
+    /// The drive plan's platform speed (m/s) and yaw rate (rad/s): its kinematic, rolling
+    /// prediction; 0 outside the driving mode.
+    pub plan_speed: f64,
+    pub plan_yaw_rate: f64,
 }
 
 /// Critically damped second-order filter x'' = w^2 (u - x) - 2 w x' on many channels, with its
@@ -75,6 +79,9 @@ impl TargetFilter {
 /// Number of external channels per source.
 pub const POSE_CHANNELS: usize = 15;
 pub const JOINT_CHANNELS: usize = 9;
+/// The drive targets: left and right wheel spin rates (rad/s), then left and right joint-1
+/// angles (rad).
+pub const DRIVE_CHANNELS: usize = 4;
 
 // One per simulation, read on every right-hand side: the plan's few hundred bytes inline are
 // cheaper than an indirection.
@@ -88,12 +95,15 @@ pub enum InputStage {
     JointAngles(TargetFilter),
     /// `mode = drive`: the built-in drive plan (a function of time; nothing comes in).
     Drive(DrivePlan),
+    /// `mode = drive` with the host's drive targets ([`DRIVE_CHANNELS`]); the plan is kept for
+    /// the ride posture's start pose.
+    DriveTargets(TargetFilter, DrivePlan),
 }
 
 impl InputStage {
     pub fn new(scene: &Scene, t0: f64) -> Result<Self> {
         if scene.params.mode == Mode::Drive {
-            return Ok(InputStage::Drive(DrivePlan::new(&scene.params, &scene.model)?));
+            return Self::with_gait(scene, t0, Gait::unplanned(scene)?);
         }
         Self::with_gait(scene, t0, Gait::new(scene)?)
     }
@@ -104,13 +114,19 @@ impl InputStage {
         let p = &scene.params;
         let omega = 2.0 * std::f64::consts::PI * p.input.filter_frequency;
         if p.mode == Mode::Drive {
-            return Ok(InputStage::Drive(DrivePlan::new(p, &scene.model)?));
+            let plan = DrivePlan::new(p, &scene.model)?;
+            if p.input.source == InputSource::DriveTargets {
+                return Ok(InputStage::DriveTargets(TargetFilter::new(omega, t0, &plan.start_targets()), plan));
+            }
+            return Ok(InputStage::Drive(plan));
         }
         Ok(match p.input.source {
             InputSource::Gait => InputStage::Gait(gait),
             InputSource::PoseTargets => {
                 InputStage::PoseTargets(TargetFilter::new(omega, t0, &default_pose_targets(&gait)))
             }
+            // Refused by the parameters' rules outside the driving mode.
+            InputSource::DriveTargets => unreachable!("drive targets outside mode = drive"),
             InputSource::JointAngles => {
                 let s = gait.sample(0.0);
                 let mut init = [0.0; JOINT_CHANNELS];
@@ -151,7 +167,7 @@ impl InputStage {
             InputStage::Gait(g) => {
                 let plan = g.sample(t);
                 let legs = legs_motion(&scene.model, &plan.body, &plan.feet, knee, t, angles)?;
-                Ok(Prescribed { legs, plan })
+                Ok(Prescribed { legs, plan, ..Default::default() })
             }
             InputStage::PoseTargets(f) => {
                 let ch = |k: usize| f.eval(k, t);
@@ -173,7 +189,7 @@ impl InputStage {
                 };
                 let feet = [v3(6), v3(9), v3(12)];
                 let legs = legs_motion(&scene.model, &body, &feet, knee, t, angles)?;
-                Ok(Prescribed { legs, plan: GaitSample { body, feet, phase: 0.0, swing_leg: 0 } })
+                Ok(Prescribed { legs, plan: GaitSample { body, feet, phase: 0.0, swing_leg: 0 }, ..Default::default() })
             }
             InputStage::JointAngles(f) => {
                 let mut legs = [JointMotion::default(); 3];
@@ -187,17 +203,42 @@ impl InputStage {
                     }
                     leg.q = Some(angles);
                 }
-                Ok(Prescribed { legs, plan: GaitSample::default() })
+                Ok(Prescribed { legs, ..Default::default() })
             }
             InputStage::Drive(d) => {
-                let legs = d.sample(t, angles == Angles::Computed)?.legs;
+                let sample = d.sample(t, angles == Angles::Computed)?;
                 let (pos, yaw) = d.start_pose();
                 let body = BodyMotion {
                     origin: PointMotion { pos, ..Default::default() },
                     angles: EulerZyx::new(yaw, 0.0, 0.0),
                     ..Default::default()
                 };
-                Ok(Prescribed { legs, plan: GaitSample { body, ..Default::default() } })
+                Ok(Prescribed {
+                    legs: sample.legs,
+                    plan: GaitSample { body, ..Default::default() },
+                    plan_speed: sample.speed,
+                    plan_yaw_rate: sample.yaw_rate,
+                })
+            }
+            InputStage::DriveTargets(f, d) => {
+                let mut legs = d.sample(0.0, false)?.legs;
+                for (k, i) in [1, 2].into_iter().enumerate() {
+                    let (w, wd, _) = f.eval(k, t);
+                    let (q, qd, qdd) = f.eval(2 + k, t);
+                    let ride = legs[i].angles();
+                    legs[i].q = Some([q, ride[1], ride[2]]);
+                    legs[i].qd[0] = qd;
+                    legs[i].qdd[0] = qdd;
+                    // The spin angle integrates the rate: the travel log's, as for a free wheel.
+                    legs[i].wheel = crate::ik::WheelMotion { q: 0.0, qd: w, qdd: wd };
+                }
+                let (pos, yaw) = d.start_pose();
+                let body = BodyMotion {
+                    origin: PointMotion { pos, ..Default::default() },
+                    angles: EulerZyx::new(yaw, 0.0, 0.0),
+                    ..Default::default()
+                };
+                Ok(Prescribed { legs, plan: GaitSample { body, ..Default::default() }, ..Default::default() })
             }
         }
     }
@@ -206,7 +247,7 @@ impl InputStage {
     pub fn set_target(&mut self, k: usize, value: f64, t: f64) -> Result<()> {
         let f = match self {
             InputStage::Gait(_) | InputStage::Drive(_) => return Ok(()),
-            InputStage::PoseTargets(f) | InputStage::JointAngles(f) => f,
+            InputStage::PoseTargets(f) | InputStage::JointAngles(f) | InputStage::DriveTargets(f, _) => f,
         };
         if !value.is_finite() {
             return Err(Error::InvalidInput {
@@ -238,14 +279,14 @@ impl InputStage {
     pub fn filter(&self) -> Option<&TargetFilter> {
         match self {
             InputStage::Gait(_) | InputStage::Drive(_) => None,
-            InputStage::PoseTargets(f) | InputStage::JointAngles(f) => Some(f),
+            InputStage::PoseTargets(f) | InputStage::JointAngles(f) | InputStage::DriveTargets(f, _) => Some(f),
         }
     }
 
     pub fn filter_mut(&mut self) -> Option<&mut TargetFilter> {
         match self {
             InputStage::Gait(_) | InputStage::Drive(_) => None,
-            InputStage::PoseTargets(f) | InputStage::JointAngles(f) => Some(f),
+            InputStage::PoseTargets(f) | InputStage::JointAngles(f) | InputStage::DriveTargets(f, _) => Some(f),
         }
     }
 

@@ -10,12 +10,38 @@ use std::sync::OnceLock;
 use nalgebra::Vector3;
 
 use crate::dynamics::{Bookkeeping, DynamicsResult};
-use crate::input_stage::{JOINT_CHANNELS, POSE_CHANNELS, Prescribed};
+use crate::input_stage::{DRIVE_CHANNELS, JOINT_CHANNELS, POSE_CHANNELS, Prescribed};
 use crate::orientation::EulerZyx;
 mod drive_rows;
+mod travel_rows;
 use crate::simulation::drive_log::{JOINTS, Readout};
+use crate::simulation::travel_log::TravelReadout;
 use crate::state::State;
 use drive_rows::drive_rows;
+use travel_rows::travel_rows;
+
+/// What the outputs read of the run besides one instant's state and evaluation: which wheels'
+/// spin comes from the travel log (freely rolling ones, and the host-driven ones' angle), the robot's weight, the slip
+/// ratio's floor, and the travel log's integrals at the output time.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Context {
+    /// The wheels whose spin angle and rate come from the travel log ([`crate::scene::Scene::logged_spins`]).
+    pub logged: [bool; 3],
+    pub weight: f64,
+    pub slip_eps: f64,
+    pub travel: TravelReadout,
+}
+
+impl Context {
+    pub fn new(scene: &crate::scene::Scene, travel: TravelReadout) -> Context {
+        Context {
+            logged: scene.logged_spins(),
+            weight: scene.model.total_mass * scene.model.g,
+            slip_eps: scene.params.driving.slip_eps,
+            travel,
+        }
+    }
+}
 
 /// What values an output takes (its FMI type and variability).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -52,11 +78,15 @@ impl Feedthrough {
     pub fn channels(self) -> Vec<usize> {
         match self {
             Feedthrough::StatesOnly => Vec::new(),
-            Feedthrough::AllInputs => (0..POSE_CHANNELS + JOINT_CHANNELS).collect(),
+            Feedthrough::AllInputs => (0..POSE_CHANNELS + JOINT_CHANNELS + DRIVE_CHANNELS).collect(),
             Feedthrough::JointAccel { leg, joint } => {
                 let mut c: Vec<usize> = (0..6).collect();
                 c.extend(6 + 3 * leg..9 + 3 * leg);
                 c.push(POSE_CHANNELS + 3 * leg + joint);
+                // The steering angle of a steered leg (drive targets) acts on its joint 1.
+                if joint == 0 && leg > 0 {
+                    c.push(POSE_CHANNELS + JOINT_CHANNELS + 2 + (leg - 1));
+                }
                 c
             }
         }
@@ -104,9 +134,12 @@ struct Sources<'a> {
     drives: &'a [Readout; JOINTS],
     pres: &'a Prescribed,
     d: &'a DynamicsResult,
+    ctx: &'a Context,
     euler: EulerZyx,
     v: Vector3<f64>,
     w: Vector3<f64>,
+    /// The platform's x axis, world.
+    x_body: Vector3<f64>,
 }
 
 /// What a pass over [`table`] does with each row: [`output_table`] collects the declarations,
@@ -341,20 +374,20 @@ fn table(v: &mut impl Visit) {
             real(
                 "leg[{i}].wheel.q",
                 "rad",
-                "Spin angle of the {leg} wheel about its axle relative to the lower link (joint 4)",
+                "Spin angle of the {leg} wheel about its axle relative to the lower link (joint 4; a freely rolling wheel's from its rolling)",
                 StatesOnly,
             ),
-            |s| s.pres.legs[i].wheel.q,
+            |s| if s.ctx.logged[i] { s.ctx.travel.angles[i] } else { s.pres.legs[i].wheel.q },
         );
         v.evaluation(
             at,
             real(
                 "leg[{i}].wheel.qd",
                 "rad/s",
-                "Spin rate of the {leg} wheel relative to the lower link (0: braked)",
+                "Spin rate of the {leg} wheel relative to the lower link (0: braked; a freely rolling wheel's rolls it without slip)",
                 StatesOnly,
             ),
-            |s| s.pres.legs[i].wheel.qd,
+            |s| if s.ctx.logged[i] { s.ctx.travel.rates[i] } else { s.pres.legs[i].wheel.qd },
         );
         v.evaluation(
             at,
@@ -379,6 +412,7 @@ fn table(v: &mut impl Visit) {
     }
     // Last, so that the earlier outputs keep their value references (append-only).
     drive_rows(v);
+    travel_rows(v);
 }
 
 /// A row's template with the indices of `place` written in (the placeholders: [`Row`]).
@@ -462,6 +496,7 @@ pub fn compute(
     pres: &Prescribed,
     d: &DynamicsResult,
     drives: &[Readout; JOINTS],
+    ctx: &Context,
     out: &mut Vec<Option<f64>>,
 ) {
     let b = &state.base;
@@ -471,9 +506,11 @@ pub fn compute(
         drives,
         pres,
         d,
+        ctx,
         euler: EulerZyx::from_quaternion(&b.rot),
         v: rot * b.twist.v,
         w: rot * b.twist.w,
+        x_body: rot.column(0).into(),
     };
     out.clear();
     out.reserve(160);

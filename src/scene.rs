@@ -50,6 +50,20 @@ impl Scene {
     }
 }
 
+impl Scene {
+    /// Which wheels' spin angles the travel log integrates: the freely rolling ones (their
+    /// rate comes from the ground) and, with drive targets, the driven ones (their rate comes
+    /// from the host, through the filter, which gives no angle).
+    pub fn logged_spins(&self) -> [bool; 3] {
+        let mut s = self.ground.free_rolling();
+        if self.params.input.source == crate::params::InputSource::DriveTargets {
+            s[1] = true;
+            s[2] = true;
+        }
+        s
+    }
+}
+
 /// Which wheels roll freely: the rear one while driving, unless `driving.rear_wheel = braked`.
 fn free_rolling(p: &Params) -> [bool; 3] {
     let rear = p.mode == crate::params::Mode::Drive && p.driving.rear_wheel == crate::params::RearWheel::Free;

@@ -9,12 +9,14 @@ mod plan_cache;
 pub mod saved_checks;
 mod saved_state;
 mod targets;
+pub mod travel_log;
 mod work;
 
 pub use drive_log::DriveLog;
 pub use plan_cache::PlanCache;
 pub use saved_checks::{Implausible, time_tol};
 pub use targets::{StartTargets, TARGET_CHANNELS};
+pub use travel_log::TravelLog;
 pub use work::KnownWork;
 
 use crate::dynamics::{self, BaseState, DynamicsResult, Options};
@@ -57,6 +59,8 @@ pub struct Simulation {
     pub origin: f64,
     /// The drives' RMS windows and latches over the accepted steps (empty without limits).
     pub drives: DriveLog,
+    /// The path length and the free wheels' spin angles over the accepted steps.
+    pub travel: TravelLog,
 }
 
 /// One change of a foot's branch of the contact law, seen at the end of an accepted step.
@@ -169,9 +173,10 @@ impl Simulation {
             state.base = settle(&scene, &pres, &state.base)?;
         }
         let mut drives = DriveLog::new(params);
-        Self::log_drives(&scene, &input, &mut drives, &state)?;
+        let mut travel = TravelLog::default();
+        Self::log_step(&scene, &input, &mut drives, &mut travel, &state)?;
         Ok(Simulation {
-            integrator: AnyIntegrator::new(&params.solver),
+            integrator: AnyIntegrator::new(&params.run_solver()),
             scene: scene.into(),
             input,
             state,
@@ -180,6 +185,7 @@ impl Simulation {
             budget: EvaluationBudget::default(),
             origin,
             drives,
+            travel,
         })
     }
 
@@ -212,16 +218,30 @@ impl Simulation {
         Ok(())
     }
 
-    /// Feeds the drives' log the motor points at `s` (the start, or the end of an accepted
-    /// step), from the same inverse dynamics as the outputs (not counted as a right-hand side).
-    fn log_drives(scene: &Scene, input: &InputStage, log: &mut DriveLog, s: &State) -> Result<()> {
-        if !log.active() {
+    /// Feeds the logs the accepted point `s` (the start, or the end of an accepted step): the
+    /// drives' log its motor points, the travel log its speed and free wheels' spin rates, from
+    /// the same inverse dynamics as the outputs (not counted as a right-hand side), evaluated
+    /// only when a log needs it (limits set, or a wheel rolling freely).
+    fn log_step(
+        scene: &Scene,
+        input: &InputStage,
+        log: &mut DriveLog,
+        travel: &mut TravelLog,
+        s: &State,
+    ) -> Result<()> {
+        let spins = (scene.ground.free_rolling(), scene.logged_spins());
+        if !log.active() && !spins.1.contains(&true) {
+            let v = s.base.rot * s.base.twist.v;
+            travel.record(s.time, &travel_log::TravelRates { speed: v.x.hypot(v.y), rates: [0.0; 3] });
             return Ok(());
         }
         let legs = input.evaluate_rates(scene, s.time)?;
         let options = Options { feet: scene.trajectory_feet, bookkeeping: false };
         let d = dynamics::evaluate(&scene.model, &scene.ground, &s.base, &legs, &options);
-        log.record(&scene.params, s.time, &drive_log::motors(&scene.params, &legs, &d.tau, &d.tau_wheel));
+        travel.record(s.time, &travel_log::TravelRates::of(s, &d.feet, &legs, spins, scene.model.wheel_radius));
+        if log.active() {
+            log.record(&scene.params, s.time, &drive_log::motors(&scene.params, &legs, &d.tau, &d.tau_wheel));
+        }
         Ok(())
     }
 
@@ -270,14 +290,16 @@ impl Simulation {
             let to = stop.unwrap_or(t_end);
             let sys = System::with_budget(&self.scene, &self.input, &self.budget);
             let mut s = self.state;
-            let (scene, input, log) = (&self.scene, &self.input, &mut self.drives);
-            let mut on_step = |at: &State| Self::log_drives(scene, input, log, at);
+            let (scene, input, log, travel) = (&self.scene, &self.input, &mut self.drives, &mut self.travel);
+            let mut on_step = |at: &State| Self::log_step(scene, input, log, travel, at);
             if let Err(e) = self.integrator.as_dyn().advance(&sys, &mut s, to, &mut on_step) {
                 // The run goes on from the current state: its log ends there.
                 self.drives.forget_after(self.state.time);
+                self.travel.forget_after(self.state.time);
                 return Err(e);
             }
             self.state = s;
+            self.travel.prune_before(self.state.time);
             match stop {
                 Some(t) => self.replan_at(t)?,
                 None => return Ok(()),
@@ -322,13 +344,16 @@ impl Simulation {
                     (outcome, _, _) => outcome,
                 };
                 let outcome = match (outcome, &self.dense) {
-                    (Ok(()), Some(d)) => Self::log_drives(&self.scene, &self.input, &mut self.drives, &d.step.y1),
+                    (Ok(()), Some(d)) => {
+                        Self::log_step(&self.scene, &self.input, &mut self.drives, &mut self.travel, &d.step.y1)
+                    }
                     (outcome, _) => outcome,
                 };
                 if let Err(e) = outcome {
                     // The state at the current time stays valid; a retry starts afresh from it.
                     self.dense = None;
                     self.drives.forget_after(self.state.time);
+                    self.travel.forget_after(self.state.time);
                     return Err(e);
                 }
             }
@@ -348,6 +373,7 @@ impl Simulation {
         let mut s = d.step.at(t_end);
         s.time = t_end;
         self.state = s;
+        self.travel.prune_before(t_end);
         Ok(())
     }
 
@@ -425,7 +451,11 @@ impl Simulation {
         let (pres, d) = self.evaluate_for(set)?;
         let drives =
             drive_log::readouts(&self.scene.params, &self.drives, self.state.time, &pres.legs, &d.tau, &d.tau_wheel);
-        outputs::compute(&self.state, &pres, &d, &drives, out);
+        let scene = &self.scene;
+        let spins = (scene.ground.free_rolling(), scene.logged_spins());
+        let rates = travel_log::TravelRates::of(&self.state, &d.feet, &pres.legs, spins, scene.model.wheel_radius);
+        let travel = self.travel.at(self.state.time, &rates);
+        outputs::compute(&self.state, &pres, &d, &drives, &outputs::Context::new(scene, travel), out);
         // Not finite, or missing from a set that promises every output (callers of
         // OutputSet::All read the values without their Option).
         let bad = |v: &Option<f64>| v.map_or(set == OutputSet::All, |v| !v.is_finite());
@@ -445,6 +475,7 @@ impl Simulation {
         // A step taken beyond the current time used the old parameters: continue from now.
         self.dense = None;
         self.drives.forget_after(self.state.time);
+        self.travel.forget_after(self.state.time);
         Ok(())
     }
 }

@@ -327,11 +327,16 @@ fn a_crafted_drive_log_is_refused() {
     sim.advance_to(0.5).unwrap();
     let mut bytes = Vec::new();
     sim.write_saved(&mut bytes);
-    // The log is last: 12 latch flags (0, no time), the sample count, then 25 numbers a sample
-    // (the time, then the twelve joints' squared torques and their integrals).
+    // The log is last but the travel log: 12 latch flags (0, no time), the sample count, then 25
+    // numbers a sample (the time, then the twelve joints' squared torques and their integrals).
     let mut log = Vec::new();
     sim.drives.write(&mut log);
-    let at = bytes.len() - log.len();
+    let travel_len = |s: &Simulation| {
+        let mut t = Vec::new();
+        s.travel.write(&mut t);
+        t.len()
+    };
+    let at = bytes.len() - log.len() - travel_len(&sim);
     assert!(log[..12].iter().all(|&f| f == 0));
     let count = u64::from_le_bytes(log[12..20].try_into().unwrap()) as usize;
     assert_eq!(log.len(), 20 + 25 * 8 * count);
@@ -349,7 +354,7 @@ fn a_crafted_drive_log_is_refused() {
     none.advance_to(0.1).unwrap();
     let mut bytes = Vec::new();
     none.write_saved(&mut bytes);
-    let at = bytes.len() - (12 + 8);
+    let at = bytes.len() - (12 + 8) - travel_len(&none);
     bytes[at] = 1;
     bytes.splice(at + 1..at + 1, 0.05f64.to_le_bytes());
     let mut copy = Simulation::for_saved_run(&Params::default(), 0.0).unwrap();

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TriWheel" guid="{e438ecfc-93c0-e2d0-bad1-af582e9cdfae}" description="Walking-mode dynamics of a three-point wheel-legged robot (Antonov &amp; Vorotnikov 2017): prescribed joint motion from a built-in gait, body/foot pose targets or joint-angle targets, floating-base Newton-Euler dynamics with penalty ground contact; outputs joint load torques, platform motion, contact forces and energies." version="0.1.0" license="MIT OR Apache-2.0" generationTool="triwheel 0.1.0 (src/fmi2)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TriWheel" guid="{7d5a5030-afec-4eb3-9dfb-80b1a501a739}" description="Walking-mode dynamics of a three-point wheel-legged robot (Antonov &amp; Vorotnikov 2017): prescribed joint motion from a built-in gait, body/foot pose targets or joint-angle targets, floating-base Newton-Euler dynamics with penalty ground contact; outputs joint load torques, platform motion, contact forces and energies." version="0.1.0" license="MIT OR Apache-2.0" generationTool="triwheel 0.1.0 (src/fmi2)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TriWheel" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -607,8 +607,8 @@
     <ScalarVariable name="gait.knee" valueReference="174" description="Knee branch of the closed-form IK (0 = up, 1 = down)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="input.source" valueReference="175" description="Source of the prescribed joint motion (0 = gait, 1 = pose_targets, 2 = joint_angles)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="2" start="0"/>
+    <ScalarVariable name="input.source" valueReference="175" description="Source of the prescribed joint motion (0 = gait, 1 = pose_targets, 2 = joint_angles, 3 = drive_targets)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="3" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="input.filter_frequency" valueReference="176" description="Natural frequency of the critically damped 2nd-order filter on external targets" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Hz" min="0.001" max="1000" start="10"/>
@@ -760,6 +760,48 @@
     <ScalarVariable name="drive.j4.no_load_speed" valueReference="418" description="Torque-speed line of the motors of joint 4: motor speed at which the torque available falls to 0 (needed when drive.j4.stall_torque is set)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="0" max="1000000" start="0"/>
     </ScalarVariable>
+    <ScalarVariable name="mode" valueReference="440" description="What the robot does: walk (the paper&apos;s gait, wheels braked) or drive (driving.*: steering by joint 1, wheels rolling) (0 = walk, 1 = drive)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="driving.speed" valueReference="441" description="Cruise speed of the platform origin in the built-in drive plan" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="0" max="5" start="0.3"/>
+    </ScalarVariable>
+    <ScalarVariable name="driving.acceleration" valueReference="442" description="Peak acceleration of the drive plan&apos;s speed ramp (a quintic ramp of 15/8 speed/acceleration)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="0.001" max="20" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="driving.start" valueReference="443" description="Time the drive plan&apos;s speed ramp starts" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0" max="10000" start="0.2"/>
+    </ScalarVariable>
+    <ScalarVariable name="driving.turn_radius" valueReference="444" description="Radius of the platform origin&apos;s circle after the turn (0: straight); must leave the Ackermann centre outside the steered wheels" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" max="10000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="driving.turn_side" valueReference="445" description="Which way the drive plan turns (seen from above, driving forward) (0 = left, 1 = right)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="driving.turn_start" valueReference="446" description="Time the steering into the circle starts (not before the speed ramp ends)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0" max="10000" start="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="driving.steer_rate" valueReference="447" description="Largest steering rate |qd1| of the left and right legs while steering into the turn" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="0.001" max="10" start="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="driving.ride_q2" valueReference="448" description="Ride posture while driving: joint 2 angle of every leg" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-10" max="10" start="0.43924762347057134"/>
+    </ScalarVariable>
+    <ScalarVariable name="driving.ride_q3" valueReference="449" description="Ride posture while driving: joint 3 angle of every leg" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-10" max="10" start="-2.6419999925476385"/>
+    </ScalarVariable>
+    <ScalarVariable name="driving.heading" valueReference="450" description="Platform yaw at the start of a drive (its x axis is the direction of travel)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-10" max="10" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="driving.slip_eps" valueReference="451" description="Speed floor eps of the slip ratio (omega r - v) / max(|v|, eps)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="1e-6" max="10" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="driving.energy_tol" valueReference="452" description="The energy control&apos;s tolerance while driving, in place of solver.energy_tol (sized to the walk&apos;s power flow); 0: not controlled" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="W" min="0" max="1000" start="2e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="driving.rear_wheel" valueReference="453" description="The rear wheel while driving: free (rolls freely: no longitudinal ground force, the massless-wheel limit) or braked (0 = free, 1 = braked)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
+    </ScalarVariable>
     <ScalarVariable name="input.body.x" valueReference="190" description="Target platform origin x, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
       <Real unit="m" min="-10000" max="10000" start="0"/>
     </ScalarVariable>
@@ -831,6 +873,18 @@
     </ScalarVariable>
     <ScalarVariable name="input.leg[3].q[3]" valueReference="213" description="Target angle of joint 3 of the right leg; used only when input.source = 2 (joint_angles), through the target filter" causality="input" variability="continuous">
       <Real unit="rad" min="-12.566370614359172" max="12.566370614359172" start="-2.641999992547639"/>
+    </ScalarVariable>
+    <ScalarVariable name="input.leg[2].wheel.rate" valueReference="480" description="Target spin rate (joint 4) of the left wheel; used only when input.source = 3 (drive_targets, with mode = drive), through the target filter" causality="input" variability="continuous">
+      <Real unit="rad/s" min="-1000" max="1000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="input.leg[3].wheel.rate" valueReference="481" description="Target spin rate (joint 4) of the right wheel; used only when input.source = 3 (drive_targets, with mode = drive), through the target filter" causality="input" variability="continuous">
+      <Real unit="rad/s" min="-1000" max="1000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="input.leg[2].steer" valueReference="482" description="Target steering angle (joint 1, q1) of the left leg; used only when input.source = 3 (drive_targets, with mode = drive), through the target filter" causality="input" variability="continuous">
+      <Real unit="rad" min="-12.566370614359172" max="12.566370614359172" start="-1.0471975511965976"/>
+    </ScalarVariable>
+    <ScalarVariable name="input.leg[3].steer" valueReference="483" description="Target steering angle (joint 1, q1) of the right leg; used only when input.source = 3 (drive_targets, with mode = drive), through the target filter" causality="input" variability="continuous">
+      <Real unit="rad" min="-12.566370614359172" max="12.566370614359172" start="1.0471975511965976"/>
     </ScalarVariable>
     <ScalarVariable name="leg[1].joint[1].q" valueReference="214" description="Angle of the upper (joint 1, about the platform vertical) joint of the rear leg (continuous, not wrapped)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
@@ -1099,10 +1153,10 @@
     <ScalarVariable name="leg[3].contact.active" valueReference="302" description="The right wheel touches the ground" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].wheel.q" valueReference="308" description="Spin angle of the rear wheel about its axle relative to the lower link (joint 4)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].wheel.q" valueReference="308" description="Spin angle of the rear wheel about its axle relative to the lower link (joint 4; a freely rolling wheel&apos;s from its rolling)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].wheel.qd" valueReference="309" description="Spin rate of the rear wheel relative to the lower link (0: braked)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].wheel.qd" valueReference="309" description="Spin rate of the rear wheel relative to the lower link (0: braked; a freely rolling wheel&apos;s rolls it without slip)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <ScalarVariable name="leg[1].wheel.qdd" valueReference="310" description="Spin acceleration of the rear wheel relative to the lower link" causality="output" variability="continuous" initial="calculated">
@@ -1111,10 +1165,10 @@
     <ScalarVariable name="leg[1].wheel.tau" valueReference="311" description="Load torque about the axle of the rear wheel: the drive&apos;s torque, or the brake&apos;s while braked" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].wheel.q" valueReference="312" description="Spin angle of the left wheel about its axle relative to the lower link (joint 4)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].wheel.q" valueReference="312" description="Spin angle of the left wheel about its axle relative to the lower link (joint 4; a freely rolling wheel&apos;s from its rolling)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].wheel.qd" valueReference="313" description="Spin rate of the left wheel relative to the lower link (0: braked)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].wheel.qd" valueReference="313" description="Spin rate of the left wheel relative to the lower link (0: braked; a freely rolling wheel&apos;s rolls it without slip)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <ScalarVariable name="leg[2].wheel.qdd" valueReference="314" description="Spin acceleration of the left wheel relative to the lower link" causality="output" variability="continuous" initial="calculated">
@@ -1123,10 +1177,10 @@
     <ScalarVariable name="leg[2].wheel.tau" valueReference="315" description="Load torque about the axle of the left wheel: the drive&apos;s torque, or the brake&apos;s while braked" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].wheel.q" valueReference="316" description="Spin angle of the right wheel about its axle relative to the lower link (joint 4)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].wheel.q" valueReference="316" description="Spin angle of the right wheel about its axle relative to the lower link (joint 4; a freely rolling wheel&apos;s from its rolling)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].wheel.qd" valueReference="317" description="Spin rate of the right wheel relative to the lower link (0: braked)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].wheel.qd" valueReference="317" description="Spin rate of the right wheel relative to the lower link (0: braked; a freely rolling wheel&apos;s rolls it without slip)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <ScalarVariable name="leg[3].wheel.qdd" valueReference="318" description="Spin acceleration of the right wheel relative to the lower link" causality="output" variability="continuous" initial="calculated">
@@ -1387,63 +1441,123 @@
     <ScalarVariable name="leg[3].wheel.motor.over_limit" valueReference="439" description="A limit of the right wheel&apos;s drive was exceeded at an accepted integrator step since the start (latched), or is now" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
+    <ScalarVariable name="leg[1].wheel.force_long" valueReference="454" description="Ground force on the rear wheel along its rolling direction e_long (turned to the platform&apos;s +x side)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].wheel.force_lat" valueReference="455" description="Ground force on the rear wheel along e_lat = z x e_long (to the left of its rolling direction)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].wheel.force_normal" valueReference="456" description="Normal ground force on the rear wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].wheel.slip_velocity" valueReference="457" description="Velocity of the rear wheel&apos;s rim point at the contact along e_long (0 when it rolls without slip)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].wheel.slip_ratio" valueReference="458" description="Slip ratio of the rear wheel, (omega r - v) / max(|v|, driving.slip_eps) along e_long (positive driving)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].wheel.slip_angle" valueReference="459" description="Slip angle of the rear wheel: from e_long to the hub&apos;s velocity, positive to the left (atan2(v_lat, max(|v_long|, driving.slip_eps)))" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].wheel.power" valueReference="460" description="Power of the rear wheel&apos;s drive, tau4 qd4 (0 for a freely rolling wheel)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].wheel.force_long" valueReference="461" description="Ground force on the left wheel along its rolling direction e_long (turned to the platform&apos;s +x side)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].wheel.force_lat" valueReference="462" description="Ground force on the left wheel along e_lat = z x e_long (to the left of its rolling direction)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].wheel.force_normal" valueReference="463" description="Normal ground force on the left wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].wheel.slip_velocity" valueReference="464" description="Velocity of the left wheel&apos;s rim point at the contact along e_long (0 when it rolls without slip)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].wheel.slip_ratio" valueReference="465" description="Slip ratio of the left wheel, (omega r - v) / max(|v|, driving.slip_eps) along e_long (positive driving)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].wheel.slip_angle" valueReference="466" description="Slip angle of the left wheel: from e_long to the hub&apos;s velocity, positive to the left (atan2(v_lat, max(|v_long|, driving.slip_eps)))" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].wheel.power" valueReference="467" description="Power of the left wheel&apos;s drive, tau4 qd4 (0 for a freely rolling wheel)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].wheel.force_long" valueReference="468" description="Ground force on the right wheel along its rolling direction e_long (turned to the platform&apos;s +x side)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].wheel.force_lat" valueReference="469" description="Ground force on the right wheel along e_lat = z x e_long (to the left of its rolling direction)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].wheel.force_normal" valueReference="470" description="Normal ground force on the right wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].wheel.slip_velocity" valueReference="471" description="Velocity of the right wheel&apos;s rim point at the contact along e_long (0 when it rolls without slip)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].wheel.slip_ratio" valueReference="472" description="Slip ratio of the right wheel, (omega r - v) / max(|v|, driving.slip_eps) along e_long (positive driving)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].wheel.slip_angle" valueReference="473" description="Slip angle of the right wheel: from e_long to the hub&apos;s velocity, positive to the left (atan2(v_lat, max(|v_long|, driving.slip_eps)))" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].wheel.power" valueReference="474" description="Power of the right wheel&apos;s drive, tau4 qd4 (0 for a freely rolling wheel)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.speed" valueReference="475" description="Horizontal speed of the platform origin" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="plan.speed" valueReference="476" description="The drive plan&apos;s platform speed (its kinematic, rolling prediction; 0 when walking)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="plan.yaw_rate" valueReference="477" description="The drive plan&apos;s yaw rate (its kinematic, rolling prediction, to compare with body.wz; 0 when walking)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="travel.path_length" valueReference="478" description="Length of the platform origin&apos;s horizontal path since the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="travel.cost_of_transport" valueReference="479" description="Cost of transport since the start: work.actuators / (m g travel.path_length) (0 before 1 mm of travel)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="256" dependencies=""/>
-      <Unknown index="257" dependencies=""/>
-      <Unknown index="258" dependencies="232 233 234 235 236 237 238 239 240 247"/>
-      <Unknown index="259" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="260" dependencies=""/>
-      <Unknown index="261" dependencies=""/>
-      <Unknown index="262" dependencies="232 233 234 235 236 237 238 239 240 248"/>
-      <Unknown index="263" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="264" dependencies=""/>
-      <Unknown index="265" dependencies=""/>
-      <Unknown index="266" dependencies="232 233 234 235 236 237 238 239 240 249"/>
-      <Unknown index="267" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="268" dependencies=""/>
-      <Unknown index="269" dependencies=""/>
-      <Unknown index="270" dependencies="232 233 234 235 236 237 241 242 243 250"/>
-      <Unknown index="271" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="272" dependencies=""/>
-      <Unknown index="273" dependencies=""/>
-      <Unknown index="274" dependencies="232 233 234 235 236 237 241 242 243 251"/>
-      <Unknown index="275" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="276" dependencies=""/>
-      <Unknown index="277" dependencies=""/>
-      <Unknown index="278" dependencies="232 233 234 235 236 237 241 242 243 252"/>
-      <Unknown index="279" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="280" dependencies=""/>
-      <Unknown index="281" dependencies=""/>
-      <Unknown index="282" dependencies="232 233 234 235 236 237 244 245 246 253"/>
-      <Unknown index="283" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="284" dependencies=""/>
-      <Unknown index="285" dependencies=""/>
-      <Unknown index="286" dependencies="232 233 234 235 236 237 244 245 246 254"/>
-      <Unknown index="287" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="288" dependencies=""/>
-      <Unknown index="289" dependencies=""/>
-      <Unknown index="290" dependencies="232 233 234 235 236 237 244 245 246 255"/>
-      <Unknown index="291" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="292" dependencies=""/>
-      <Unknown index="293" dependencies=""/>
+      <Unknown index="274" dependencies=""/>
+      <Unknown index="275" dependencies=""/>
+      <Unknown index="276" dependencies="246 247 248 249 250 251 252 253 254 261"/>
+      <Unknown index="277" dependencies="246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
+      <Unknown index="278" dependencies=""/>
+      <Unknown index="279" dependencies=""/>
+      <Unknown index="280" dependencies="246 247 248 249 250 251 252 253 254 262"/>
+      <Unknown index="281" dependencies="246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
+      <Unknown index="282" dependencies=""/>
+      <Unknown index="283" dependencies=""/>
+      <Unknown index="284" dependencies="246 247 248 249 250 251 252 253 254 263"/>
+      <Unknown index="285" dependencies="246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
+      <Unknown index="286" dependencies=""/>
+      <Unknown index="287" dependencies=""/>
+      <Unknown index="288" dependencies="246 247 248 249 250 251 255 256 257 264 272"/>
+      <Unknown index="289" dependencies="246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
+      <Unknown index="290" dependencies=""/>
+      <Unknown index="291" dependencies=""/>
+      <Unknown index="292" dependencies="246 247 248 249 250 251 255 256 257 265"/>
+      <Unknown index="293" dependencies="246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
       <Unknown index="294" dependencies=""/>
       <Unknown index="295" dependencies=""/>
-      <Unknown index="296" dependencies=""/>
-      <Unknown index="297" dependencies=""/>
+      <Unknown index="296" dependencies="246 247 248 249 250 251 255 256 257 266"/>
+      <Unknown index="297" dependencies="246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
       <Unknown index="298" dependencies=""/>
       <Unknown index="299" dependencies=""/>
-      <Unknown index="300" dependencies=""/>
-      <Unknown index="301" dependencies=""/>
+      <Unknown index="300" dependencies="246 247 248 249 250 251 258 259 260 267 273"/>
+      <Unknown index="301" dependencies="246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
       <Unknown index="302" dependencies=""/>
       <Unknown index="303" dependencies=""/>
-      <Unknown index="304" dependencies=""/>
-      <Unknown index="305" dependencies=""/>
+      <Unknown index="304" dependencies="246 247 248 249 250 251 258 259 260 268"/>
+      <Unknown index="305" dependencies="246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
       <Unknown index="306" dependencies=""/>
       <Unknown index="307" dependencies=""/>
-      <Unknown index="308" dependencies=""/>
-      <Unknown index="309" dependencies=""/>
+      <Unknown index="308" dependencies="246 247 248 249 250 251 258 259 260 269"/>
+      <Unknown index="309" dependencies="246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
       <Unknown index="310" dependencies=""/>
       <Unknown index="311" dependencies=""/>
       <Unknown index="312" dependencies=""/>
@@ -1470,7 +1584,7 @@
       <Unknown index="333" dependencies=""/>
       <Unknown index="334" dependencies=""/>
       <Unknown index="335" dependencies=""/>
-      <Unknown index="336" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="336" dependencies=""/>
       <Unknown index="337" dependencies=""/>
       <Unknown index="338" dependencies=""/>
       <Unknown index="339" dependencies=""/>
@@ -1482,119 +1596,145 @@
       <Unknown index="345" dependencies=""/>
       <Unknown index="346" dependencies=""/>
       <Unknown index="347" dependencies=""/>
-      <Unknown index="348" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="348" dependencies=""/>
       <Unknown index="349" dependencies=""/>
       <Unknown index="350" dependencies=""/>
       <Unknown index="351" dependencies=""/>
-      <Unknown index="352" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="352" dependencies=""/>
       <Unknown index="353" dependencies=""/>
-      <Unknown index="354" dependencies=""/>
+      <Unknown index="354" dependencies="246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
       <Unknown index="355" dependencies=""/>
-      <Unknown index="356" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="357" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="356" dependencies=""/>
+      <Unknown index="357" dependencies=""/>
       <Unknown index="358" dependencies=""/>
-      <Unknown index="359" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="360" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="359" dependencies=""/>
+      <Unknown index="360" dependencies=""/>
       <Unknown index="361" dependencies=""/>
-      <Unknown index="362" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="363" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="364" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="362" dependencies=""/>
+      <Unknown index="363" dependencies=""/>
+      <Unknown index="364" dependencies=""/>
       <Unknown index="365" dependencies=""/>
-      <Unknown index="366" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="367" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="366" dependencies="246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
+      <Unknown index="367" dependencies=""/>
       <Unknown index="368" dependencies=""/>
-      <Unknown index="369" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="370" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="371" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="369" dependencies=""/>
+      <Unknown index="370" dependencies="246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
+      <Unknown index="371" dependencies=""/>
       <Unknown index="372" dependencies=""/>
-      <Unknown index="373" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="374" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="375" dependencies=""/>
-      <Unknown index="376" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="377" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="378" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="373" dependencies=""/>
+      <Unknown index="374" dependencies="246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
+      <Unknown index="375" dependencies="246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
+      <Unknown index="376" dependencies=""/>
+      <Unknown index="377" dependencies="246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
+      <Unknown index="378" dependencies="246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
       <Unknown index="379" dependencies=""/>
-      <Unknown index="380" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="381" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="382" dependencies=""/>
-      <Unknown index="383" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="384" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="385" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="380" dependencies="246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
+      <Unknown index="381" dependencies="246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
+      <Unknown index="382" dependencies="246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
+      <Unknown index="383" dependencies=""/>
+      <Unknown index="384" dependencies="246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
+      <Unknown index="385" dependencies="246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
       <Unknown index="386" dependencies=""/>
-      <Unknown index="387" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="388" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="389" dependencies=""/>
-      <Unknown index="390" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="391" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="392" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="387" dependencies="246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
+      <Unknown index="388" dependencies="246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
+      <Unknown index="389" dependencies="246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
+      <Unknown index="390" dependencies=""/>
+      <Unknown index="391" dependencies="246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
+      <Unknown index="392" dependencies="246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
       <Unknown index="393" dependencies=""/>
-      <Unknown index="394" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="395" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="396" dependencies=""/>
-      <Unknown index="397" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="398" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="399" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="394" dependencies="246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
+      <Unknown index="395" dependencies="246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
+      <Unknown index="396" dependencies="246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
+      <Unknown index="397" dependencies=""/>
+      <Unknown index="398" dependencies="246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
+      <Unknown index="399" dependencies="246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
       <Unknown index="400" dependencies=""/>
-      <Unknown index="401" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="402" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="403" dependencies=""/>
-      <Unknown index="404" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="405" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="406" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="401" dependencies="246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
+      <Unknown index="402" dependencies="246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
+      <Unknown index="403" dependencies="246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
+      <Unknown index="404" dependencies=""/>
+      <Unknown index="405" dependencies="246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
+      <Unknown index="406" dependencies="246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
       <Unknown index="407" dependencies=""/>
-      <Unknown index="408" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="409" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="410" dependencies=""/>
-      <Unknown index="411" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="412" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="413" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="408" dependencies="246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
+      <Unknown index="409" dependencies="246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
+      <Unknown index="410" dependencies="246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
+      <Unknown index="411" dependencies=""/>
+      <Unknown index="412" dependencies="246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
+      <Unknown index="413" dependencies="246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
       <Unknown index="414" dependencies=""/>
-      <Unknown index="415" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="416" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="417" dependencies=""/>
-      <Unknown index="418" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="419" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="420" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="415" dependencies="246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
+      <Unknown index="416" dependencies="246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
+      <Unknown index="417" dependencies="246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
+      <Unknown index="418" dependencies=""/>
+      <Unknown index="419" dependencies="246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
+      <Unknown index="420" dependencies="246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
       <Unknown index="421" dependencies=""/>
-      <Unknown index="422" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="423" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="424" dependencies=""/>
-      <Unknown index="425" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="426" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="427" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="422" dependencies="246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
+      <Unknown index="423" dependencies="246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
+      <Unknown index="424" dependencies="246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
+      <Unknown index="425" dependencies=""/>
+      <Unknown index="426" dependencies="246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
+      <Unknown index="427" dependencies="246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
       <Unknown index="428" dependencies=""/>
-      <Unknown index="429" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="430" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="431" dependencies=""/>
-      <Unknown index="432" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="433" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="434" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="429" dependencies="246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
+      <Unknown index="430" dependencies="246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
+      <Unknown index="431" dependencies="246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
+      <Unknown index="432" dependencies=""/>
+      <Unknown index="433" dependencies="246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
+      <Unknown index="434" dependencies="246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
       <Unknown index="435" dependencies=""/>
-      <Unknown index="436" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="437" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="438" dependencies=""/>
-      <Unknown index="439" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="440" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="436" dependencies="246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
+      <Unknown index="437" dependencies="246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
+      <Unknown index="438" dependencies="246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
+      <Unknown index="439" dependencies=""/>
+      <Unknown index="440" dependencies="246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
+      <Unknown index="441" dependencies="246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
+      <Unknown index="442" dependencies=""/>
+      <Unknown index="443" dependencies="246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
+      <Unknown index="444" dependencies="246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
+      <Unknown index="445" dependencies="246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
+      <Unknown index="446" dependencies=""/>
+      <Unknown index="447" dependencies="246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
+      <Unknown index="448" dependencies="246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
+      <Unknown index="449" dependencies=""/>
+      <Unknown index="450" dependencies="246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
+      <Unknown index="451" dependencies="246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
+      <Unknown index="452" dependencies="246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
+      <Unknown index="453" dependencies=""/>
+      <Unknown index="454" dependencies="246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
+      <Unknown index="455" dependencies="246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
+      <Unknown index="456" dependencies=""/>
+      <Unknown index="457" dependencies="246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
+      <Unknown index="458" dependencies="246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
+      <Unknown index="459" dependencies=""/>
+      <Unknown index="460" dependencies=""/>
+      <Unknown index="461" dependencies=""/>
+      <Unknown index="462" dependencies=""/>
+      <Unknown index="463" dependencies=""/>
+      <Unknown index="464" dependencies=""/>
+      <Unknown index="465" dependencies="246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
+      <Unknown index="466" dependencies=""/>
+      <Unknown index="467" dependencies=""/>
+      <Unknown index="468" dependencies=""/>
+      <Unknown index="469" dependencies=""/>
+      <Unknown index="470" dependencies=""/>
+      <Unknown index="471" dependencies=""/>
+      <Unknown index="472" dependencies="246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
+      <Unknown index="473" dependencies=""/>
+      <Unknown index="474" dependencies=""/>
+      <Unknown index="475" dependencies=""/>
+      <Unknown index="476" dependencies=""/>
+      <Unknown index="477" dependencies=""/>
+      <Unknown index="478" dependencies=""/>
+      <Unknown index="479" dependencies="246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
+      <Unknown index="480" dependencies=""/>
+      <Unknown index="481" dependencies=""/>
+      <Unknown index="482" dependencies=""/>
+      <Unknown index="483" dependencies=""/>
+      <Unknown index="484" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="256"/>
-      <Unknown index="257"/>
-      <Unknown index="258"/>
-      <Unknown index="259"/>
-      <Unknown index="260"/>
-      <Unknown index="261"/>
-      <Unknown index="262"/>
-      <Unknown index="263"/>
-      <Unknown index="264"/>
-      <Unknown index="265"/>
-      <Unknown index="266"/>
-      <Unknown index="267"/>
-      <Unknown index="268"/>
-      <Unknown index="269"/>
-      <Unknown index="270"/>
-      <Unknown index="271"/>
-      <Unknown index="272"/>
-      <Unknown index="273"/>
       <Unknown index="274"/>
       <Unknown index="275"/>
       <Unknown index="276"/>
@@ -1762,6 +1902,50 @@
       <Unknown index="438"/>
       <Unknown index="439"/>
       <Unknown index="440"/>
+      <Unknown index="441"/>
+      <Unknown index="442"/>
+      <Unknown index="443"/>
+      <Unknown index="444"/>
+      <Unknown index="445"/>
+      <Unknown index="446"/>
+      <Unknown index="447"/>
+      <Unknown index="448"/>
+      <Unknown index="449"/>
+      <Unknown index="450"/>
+      <Unknown index="451"/>
+      <Unknown index="452"/>
+      <Unknown index="453"/>
+      <Unknown index="454"/>
+      <Unknown index="455"/>
+      <Unknown index="456"/>
+      <Unknown index="457"/>
+      <Unknown index="458"/>
+      <Unknown index="459"/>
+      <Unknown index="460"/>
+      <Unknown index="461"/>
+      <Unknown index="462"/>
+      <Unknown index="463"/>
+      <Unknown index="464"/>
+      <Unknown index="465"/>
+      <Unknown index="466"/>
+      <Unknown index="467"/>
+      <Unknown index="468"/>
+      <Unknown index="469"/>
+      <Unknown index="470"/>
+      <Unknown index="471"/>
+      <Unknown index="472"/>
+      <Unknown index="473"/>
+      <Unknown index="474"/>
+      <Unknown index="475"/>
+      <Unknown index="476"/>
+      <Unknown index="477"/>
+      <Unknown index="478"/>
+      <Unknown index="479"/>
+      <Unknown index="480"/>
+      <Unknown index="481"/>
+      <Unknown index="482"/>
+      <Unknown index="483"/>
+      <Unknown index="484"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -19,7 +19,7 @@ use crate::params::{FieldKind, Params, Value};
 
 /// Serialized FMU state layout: magic, version, GUID, payload length, payload, FNV-1a 64.
 const STATE_MAGIC: &[u8; 8] = b"TWFMUST\0";
-const STATE_VERSION: u32 = 6;
+const STATE_VERSION: u32 = 7;
 
 /// `s` as bytes, for the build whose variable table is `table` (its GUID goes into the header,
 /// its parameter fields give the order of the parameter values).

@@ -138,8 +138,16 @@ const INPUT_ANGLE: params::Range = params::Range {
     why: "an angle of at most two turns",
 };
 
+/// A spin rate within what a 0.03 m wheel at 5 m/s (the drive plan's speed limit) turns at,
+/// with room: 1000 rad/s.
+const INPUT_SPIN: params::Range = params::Range { lo: -1e3, hi: 1e3, why: "a spin rate of at most 1000 rad/s" };
+
 fn input_range(unit: &str) -> params::Range {
-    if unit == "rad" { INPUT_ANGLE } else { INPUT_POSITION }
+    match unit {
+        "rad" => INPUT_ANGLE,
+        "rad/s" => INPUT_SPIN,
+        _ => INPUT_POSITION,
+    }
 }
 
 /// Names and units of the input channels, in the instance's input order.
@@ -174,6 +182,22 @@ fn input_channels() -> Vec<(String, &'static str, String)> {
                 format!("Target angle of joint {} of the {} leg{joint_note}", j + 1, LEG[i]),
             ));
         }
+    }
+    // The drive targets, after the older inputs (append-only).
+    let drive_note = "; used only when input.source = 3 (drive_targets, with mode = drive), through the target filter";
+    for i in [1, 2] {
+        v.push((
+            format!("input.leg[{}].wheel.rate", i + 1),
+            "rad/s",
+            format!("Target spin rate (joint 4) of the {} wheel{drive_note}", LEG[i]),
+        ));
+    }
+    for i in [1, 2] {
+        v.push((
+            format!("input.leg[{}].steer", i + 1),
+            "rad",
+            format!("Target steering angle (joint 1, q1) of the {} leg{drive_note}", LEG[i]),
+        ));
     }
     v
 }
@@ -410,7 +434,7 @@ mod tests {
     use super::*;
 
     /// The inputs start where the library's run starts (the pose channels, then each leg's
-    /// joint angles, in the order of the input variables): an FMU run whose inputs a host never
+    /// joint angles, then the drive targets, in the order of the input variables): an FMU run whose inputs a host never
     /// sets is then the library's run. That the start targets are the planned gait's pose to
     /// the bit is `simulation/targets.rs`'s test.
     #[test]
@@ -418,6 +442,7 @@ mod tests {
         let s = Simulation::start_targets(&Params::default());
         let mut want = s.pose.to_vec();
         want.extend(s.joints.iter().flat_map(|q| q.unwrap()));
+        want.extend(s.drive);
         let t = Table::new();
         let got: Vec<f64> = t
             .vars

@@ -40,6 +40,14 @@ pub struct DrivingParams {
     /// The slip ratio's speed floor eps, m/s: kappa = (omega r - v) / max(|v|, eps).
     pub slip_eps: f64,
     pub rear_wheel: RearWheel,
+    /// The energy control's tolerance while driving, W (in place of `solver.energy_tol`).
+    /// Why one of its own: `solver.energy_tol` (3e-5 W) is sized to the walk, whose joints lift
+    /// and lower the robot's weight; a drive turns over far less energy (0.84 J of |P| over a
+    /// 5 s drive into a 1 m circle at 0.5 m/s), so at 3e-5 W the steps' defects add up to
+    /// 6.6e-6 of the integral of |P|, over the contract's 1e-6. At 3e-6 W: 9.6e-7 for 16 % more
+    /// right-hand sides (4,757 against 4,106); at the default 2e-6 W: 6.9e-7 for 19 % more (4,905);
+    /// at 1e-6 W: 4.0e-7 for 27 % more.
+    pub energy_tol: f64,
 }
 
 /// The walk's standing posture at the defaults (`gait.stance_radius` 0.22 m, `gait.body_height`
@@ -62,6 +70,7 @@ impl Default for DrivingParams {
             heading: 0.0,
             slip_eps: 0.01,
             rear_wheel: RearWheel::Free,
+            energy_tol: 2e-6,
         }
     }
 }
@@ -154,6 +163,14 @@ pub(super) const DRIVING: &[Row] = &[
         FIXED,
         Range::new(1e-6, 10.0, "1e-6 to 10 m/s"),
         |p, _| &mut p.driving.slip_eps,
+    ),
+    real(
+        "driving.energy_tol",
+        "W",
+        "The energy control's tolerance while driving, in place of solver.energy_tol (sized to the walk's power flow); 0: not controlled",
+        FIXED,
+        Range::new(0.0, 1e3, "0 (off) to 1 kW"),
+        |p, _| &mut p.driving.energy_tol,
     ),
     choice(
         "driving.rear_wheel",

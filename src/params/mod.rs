@@ -244,6 +244,9 @@ named_enum! {
         PoseTargets = "pose_targets",
         /// Joint angles from outside, through a second-order filter.
         JointAngles = "joint_angles",
+        /// `mode = drive`: the left and right wheels' spin rates and joint-1 (steering) angles
+        /// from outside, through the same filter; the legs hold the ride posture.
+        DriveTargets = "drive_targets",
     }
 }
 
@@ -442,6 +445,15 @@ impl Params {
 }
 
 impl Params {
+    /// The integrator's settings for the run: `solver.*`, with the energy control's tolerance
+    /// `driving.energy_tol` in `mode = drive` (see [`DrivingParams`]).
+    pub fn run_solver(&self) -> SolverParams {
+        match self.mode {
+            Mode::Walk => self.solver,
+            Mode::Drive => SolverParams { energy_tol: self.driving.energy_tol, ..self.solver },
+        }
+    }
+
     /// Reads TOML (`.toml`) or JSON (anything else) and validates.
     pub fn load(path: &std::path::Path) -> Result<Self> {
         let text = std::fs::read_to_string(path).map_err(|e| Error::ParamFile(format!("{}: {e}", path.display())))?;

@@ -436,6 +436,36 @@ impl Params {
     }
 }
 
+/// The driving mode's rules between parameters (the turn radius against the robot's geometry
+/// is the drive plan's to check, `crate::drive_plan`, which solves that geometry).
+fn check_driving(p: &Params) -> Result<()> {
+    if p.mode != super::Mode::Drive {
+        if p.input.source == InputSource::DriveTargets {
+            return Err(Error::param("input.source", "drive_targets", "drive targets need mode = drive"));
+        }
+        return Ok(());
+    }
+    if !matches!(p.input.source, InputSource::Gait | InputSource::DriveTargets) {
+        return Err(Error::param(
+            "input.source",
+            super::SOURCE_CHOICES[p.input.source as usize],
+            "mode = drive takes its motion from the built-in drive plan (gait) or from the host's drive targets (drive_targets)",
+        ));
+    }
+    let d = &p.driving;
+    if d.speed > 0.0 && d.turn_radius > 0.0 && d.turn_start < d.start + d.speed_rise() {
+        return Err(Error::param(
+            "driving.turn_start",
+            d.turn_start,
+            format!(
+                "must not be before the speed ramp ends at driving.start + 15/8 driving.speed / driving.acceleration = {} s",
+                d.start + d.speed_rise()
+            ),
+        ));
+    }
+    Ok(())
+}
+
 #[cfg(test)]
 mod range_tests {
     use super::*;
@@ -511,31 +541,4 @@ mod range_tests {
         q.leg[0].link[1].body.com = [-a - 0.15, 0.0, 0.0];
         assert_eq!(refusal(&q), "leg[1].link[2].com");
     }
-}
-
-/// The driving mode's rules between parameters (the turn radius against the robot's geometry
-/// is the drive plan's to check, `crate::drive_plan`, which solves that geometry).
-fn check_driving(p: &Params) -> Result<()> {
-    if p.mode != super::Mode::Drive {
-        return Ok(());
-    }
-    if p.input.source != InputSource::Gait {
-        return Err(Error::param(
-            "input.source",
-            super::SOURCE_CHOICES[p.input.source as usize],
-            "mode = drive takes its motion from the built-in drive plan: input.source must be gait",
-        ));
-    }
-    let d = &p.driving;
-    if d.speed > 0.0 && d.turn_radius > 0.0 && d.turn_start < d.start + d.speed_rise() {
-        return Err(Error::param(
-            "driving.turn_start",
-            d.turn_start,
-            format!(
-                "must not be before the speed ramp ends at driving.start + 15/8 driving.speed / driving.acceleration = {} s",
-                d.start + d.speed_rise()
-            ),
-        ));
-    }
-    Ok(())
 }

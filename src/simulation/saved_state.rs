@@ -54,6 +54,8 @@ impl Simulation {
         }
         // The drives' RMS window and latches (their past cannot be rebuilt from the state).
         self.drives.write(p);
+        // The path length and the free wheels' spin angles (integrals of the past).
+        self.travel.write(p);
     }
 
     /// Puts a saved run into this simulation, freshly built from the saved parameters; a
@@ -117,6 +119,7 @@ impl Simulation {
             }
             _ => return Err("FMU state's gait plan does not match input.source".into()),
         }
-        self.drives.read(r)
+        self.drives.read(r)?;
+        self.travel.read(r)
     }
 }

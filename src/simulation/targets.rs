@@ -10,12 +10,13 @@
 
 use super::Simulation;
 use crate::error::Result;
-use crate::input_stage::{InputStage, JOINT_CHANNELS, POSE_CHANNELS, pose_targets_of};
+use crate::input_stage::{DRIVE_CHANNELS, InputStage, JOINT_CHANNELS, POSE_CHANNELS, pose_targets_of};
 use crate::params::Params;
 
 /// Channels of the list: [`POSE_CHANNELS`] pose targets, then [`JOINT_CHANNELS`] joint angles
-/// (leg 1 q1..q3, leg 2, leg 3).
-pub const TARGET_CHANNELS: usize = POSE_CHANNELS + JOINT_CHANNELS;
+/// (leg 1 q1..q3, leg 2, leg 3), then the [`DRIVE_CHANNELS`] drive targets (left and right
+/// wheel spin rates, left and right joint-1 angles; after the older ones, append-only).
+pub const TARGET_CHANNELS: usize = POSE_CHANNELS + JOINT_CHANNELS + DRIVE_CHANNELS;
 
 /// The external targets at t = 0 of a run of given parameters, in the channel order of
 /// [`InputStage`](crate::input_stage::InputStage)'s target filters.
@@ -26,6 +27,8 @@ pub struct StartTargets {
     /// Each leg's joint angles for that pose; None where the leg cannot reach its start
     /// foothold or the parameters build no robot (the run itself then fails, naming why).
     pub joints: [Option<[f64; 3]>; 3],
+    /// The drive targets: wheels at rest, the steered legs straight ahead (q1 = -azimuth).
+    pub drive: [f64; DRIVE_CHANNELS],
 }
 
 impl StartTargets {
@@ -39,6 +42,7 @@ impl StartTargets {
                 out[POSE_CHANNELS + 3 * i..POSE_CHANNELS + 3 * i + 3].copy_from_slice(q);
             }
         }
+        out[POSE_CHANNELS + JOINT_CHANNELS..].copy_from_slice(&self.drive);
         out
     }
 }
@@ -53,7 +57,8 @@ impl Simulation {
             let model = model.as_ref()?;
             crate::leg_motion::leg_motion(model, i, &s.body, &s.feet[i], params.gait.knee, 0.0).ok().map(|m| m.angles())
         });
-        StartTargets { pose: pose_targets_of(&s), joints }
+        let az = |i: usize| params.leg[i].link[0].dh.theta_offset;
+        StartTargets { pose: pose_targets_of(&s), joints, drive: [0.0, 0.0, -az(1), -az(2)] }
     }
 
     /// Sets channel `k` of the list to `value` from the current time on (through the target
@@ -63,6 +68,7 @@ impl Simulation {
             InputStage::Gait(_) | InputStage::Drive(_) => return Ok(()),
             InputStage::PoseTargets(_) => 0,
             InputStage::JointAngles(_) => POSE_CHANNELS,
+            InputStage::DriveTargets(..) => POSE_CHANNELS + JOINT_CHANNELS,
         };
         let n = self.input.filter().map_or(0, |f| f.u.len());
         if !(first..first + n).contains(&k) {

@@ -288,3 +288,39 @@ fn fmu_state_restores_the_drives_latch_and_rms_window() {
     assert_bitwise(&fresh.run(t1, dt, 60), &first);
     assert_eq!(unsafe { b.fmi2FreeFMUstate(inst.c, &mut s) }, OK);
 }
+
+/// A drive from the host's drive targets (input.source = 3 with mode = 1): bad target values
+/// are refused naming the input; the FMU state restores the run, the target filter and the
+/// travel log (path length, the wheels' integrated spin angles) with it, bit for bit.
+#[test]
+fn fmu_state_round_trip_of_a_host_driven_drive() {
+    let (b, dir) = load("drive-targets");
+    let inst = Inst::new(&b, &dir, "drive-targets");
+    assert_eq!(inst.set_int("mode", 1), OK);
+    assert_eq!(inst.set_int("input.source", 3), OK);
+    inst.init();
+    assert_eq!(inst.set_real("input.leg[2].wheel.rate", 1e30), ERROR);
+    assert!(logged("drive-targets", "input.leg[2].wheel.rate = 1e30: must be in"), "{:?}", messages("drive-targets"));
+    for (name, v) in [
+        ("input.leg[2].wheel.rate", -15.0),
+        ("input.leg[3].wheel.rate", -17.0),
+        ("input.leg[2].steer", -0.9),
+        ("input.leg[3].steer", 1.2),
+    ] {
+        assert_eq!(inst.set_real(name, v), OK, "{name}");
+    }
+    let dt = 1e-2;
+    inst.run(0.0, dt, 150);
+    let t1 = inst.get_real("time");
+    let mut s: fmi2FMUstate = null_mut();
+    assert_eq!(unsafe { b.fmi2GetFMUstate(inst.c, &mut s) }, OK);
+    let bytes = inst.serialize(s);
+    let first = inst.run(t1, dt, 80);
+    let k = Table::new().outputs().position(|v| v.name == "travel.path_length").unwrap();
+    assert!(first.last().unwrap()[k] > 0.5, "the robot drove {} m", first.last().unwrap()[k]);
+    let fresh = Inst::new(&b, &dir, "drive-targets-fresh");
+    let mut s2 = fresh.restore(&bytes);
+    assert_bitwise(&fresh.run(t1, dt, 80), &first);
+    assert_eq!(unsafe { b.fmi2FreeFMUstate(fresh.c, &mut s2) }, OK);
+    assert_eq!(unsafe { b.fmi2FreeFMUstate(inst.c, &mut s) }, OK);
+}

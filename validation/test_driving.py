@@ -1,0 +1,127 @@
+"""The driving mode through the FMU (issue 32, docs/driving.md), under fmpy: a straight drive
+reaches the planned speed with the wheels at v / r, the path length is the integral of the
+speed column, the cost of transport is work / (m g path), and the main job's drive into a 1 m
+circle turns at the planned yaw rate; a drive resumed from a saved FMU state goes on with the
+same outputs (the travel log is in the state).
+"""
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+from fmpy import extract, read_model_description, simulate_fmu
+from fmpy.fmi2 import FMU2Slave
+
+ROOT = Path(__file__).resolve().parent.parent
+MASS_G = None  # filled from the model description's masses
+
+
+@pytest.fixture(scope="module")
+def fmu(request):
+    """The suite's freshly built FMU (conftest's `fmu_path`), or target/fmu/TriWheel.fmu."""
+    try:
+        return request.getfixturevalue("fmu_path")
+    except pytest.FixtureLookupError:
+        path = ROOT / "target" / "fmu" / "TriWheel.fmu"
+        if not path.is_file():
+            pytest.skip(f"{path} not built")
+        return str(path)
+
+
+def run(fmu, stop, dt, **start):
+    r = simulate_fmu(fmu, stop_time=stop, output_interval=dt, start_values={"mode": 1, **start})
+    return {name: np.asarray(r[name], dtype=float) for name in r.dtype.names}
+
+
+def test_a_straight_drive_reaches_its_speed_and_integrates_its_path(fmu):
+    r = run(fmu, 3.0, 1e-3)
+    t, v = r["time"], r["body.speed"]
+    assert abs(v[-1] - 0.3) < 1e-6, v[-1]
+    # Both steered wheels roll at v / r (r = 30 mm), the rear one freely at the same rate.
+    for i in (2, 3):
+        assert abs(-r[f"leg[{i}].wheel.qd"][-1] * 0.03 - 0.3) < 1e-9
+    assert abs(r["leg[1].wheel.qd"][-1] * 0.03 - v[-1]) < 1e-6
+    # The path length is the integral of the speed column (trapezoid at 1 ms against the
+    # integrator's steps).
+    path = np.trapezoid(v, t)
+    assert abs(r["travel.path_length"][-1] - path) < 1e-6 * path + 1e-9, (r["travel.path_length"][-1], path)
+    md = read_model_description(fmu)
+    masses = [float(x.start) for x in md.modelVariables if x.name.endswith(".mass") and not x.name.startswith("wheel")]
+    weight = sum(masses) * 9.81
+    cot = r["work.actuators"][-1] / (weight * r["travel.path_length"][-1])
+    assert abs(r["travel.cost_of_transport"][-1] - cot) < 1e-12 + 1e-9 * abs(cot)
+    # Nothing moves before the ramp starts at 0.2 s: the cost of transport is 0 there.
+    assert r["travel.cost_of_transport"][t < 0.2].max() == 0.0
+
+
+def test_the_main_jobs_drive_turns_at_the_planned_yaw_rate(fmu):
+    import drive_demo
+
+    r = simulate_fmu(fmu, stop_time=8.0, output_interval=1e-2, start_values=drive_demo.DRIVE)
+    assert abs(r["plan.yaw_rate"][-1] - 0.5) < 1e-12
+    assert abs(r["body.wz"][-1] - 0.5) < 0.005, r["body.wz"][-1]
+    assert abs(r["body.speed"][-1] - 0.5) < 0.005
+
+
+def test_a_drive_resumed_from_a_saved_state_goes_on_alike(fmu, tmp_path):
+    md = read_model_description(fmu)
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    names = ["body.x", "body.y", "travel.path_length", "leg[1].wheel.q", "leg[2].wheel.q", "leg[3].joint[1].tau"]
+    unzip = extract(fmu, unzipdir=str(tmp_path / "u"))
+
+    def start():
+        s = FMU2Slave(
+            guid=md.guid,
+            unzipDirectory=unzip,
+            modelIdentifier=md.coSimulation.modelIdentifier,
+            instanceName="drive",
+        )
+        s.instantiate()
+        s.setupExperiment(startTime=0.0)
+        s.enterInitializationMode()
+        s.setInteger([vr["mode"]], [1])
+        s.setReal([vr["driving.turn_radius"], vr["driving.turn_start"]], [1.0, 2.5])
+        s.exitInitializationMode()
+        return s
+
+    a = start()
+    t, h = 0.0, 0.05
+    while t < 2.0 - 1e-12:
+        a.doStep(t, h)
+        t += h
+    state = a.serializeFMUstate(a.getFMUstate())
+    after = []
+    for _ in range(40):
+        a.doStep(t, h)
+        t += h
+        after.append(a.getReal([vr[n] for n in names]))
+    b = start()
+    b.setFMUstate(b.deSerializeFMUstate(state))
+    t = 2.0
+    for k in range(40):
+        b.doStep(t, h)
+        t += h
+        assert b.getReal([vr[n] for n in names]) == after[k], k
+    # The rear wheel rolled: its angle is the path over the radius (straight, then the circle's
+    # rear track, which is shorter than the origin's).
+    assert after[-1][3] > 0.5 * after[-1][2] / 0.03
+    for s in (a, b):
+        s.terminate()
+        s.freeInstance()
+
+
+def test_fmpy_drives_the_fmu_with_host_inputs(fmu):
+    """input.source = 3 (drive_targets): the host sets the wheels' spin rates and the steering
+    angles as inputs; straight at -10 rad/s on 30 mm wheels the platform runs at 0.3 m/s, and
+    steering both legs left turns it left."""
+    import math
+
+    straight = {"mode": 1, "input.source": 3, "input.leg[2].wheel.rate": -10.0, "input.leg[3].wheel.rate": -10.0}
+    r = simulate_fmu(fmu, stop_time=3.0, output_interval=1e-2, start_values=straight)
+    assert abs(r["body.speed"][-1] - 0.3) < 1e-5, r["body.speed"][-1]
+    assert abs(r["body.yaw"][-1]) < 1e-9
+    # The inputs' start values are the straight steering angles, q1 = -azimuth.
+    assert abs(r["leg[2].joint[1].q"][-1] + math.pi / 3) < 1e-12
+    turned = dict(straight, **{"input.leg[2].steer": -math.pi / 3 + 0.3, "input.leg[3].steer": math.pi / 3 + 0.25})
+    r = simulate_fmu(fmu, stop_time=3.0, output_interval=1e-2, start_values=turned)
+    assert r["body.wz"][-1] > 0.05 and r["body.yaw"][-1] > 0.05, (r["body.wz"][-1], r["body.yaw"][-1])
