@@ -12,8 +12,6 @@ import csv
 import pathlib
 import sys
 
-import numpy as np
-
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 LEGS = {1: "rear", 2: "left", 3: "right"}
 
@@ -32,9 +30,7 @@ def simulate(fmu: pathlib.Path, stop: float, dt: float, start_values: dict | Non
 
     md = read_model_description(str(fmu))
     outputs = [v.name for v in md.modelVariables if v.causality == "output"]
-    res = simulate_fmu(
-        str(fmu), stop_time=stop, output_interval=dt, output=outputs, start_values=start_values or DRIVE
-    )
+    res = simulate_fmu(str(fmu), stop_time=stop, output_interval=dt, output=outputs, start_values=start_values or DRIVE)
     return res, outputs
 
 
@@ -65,7 +61,7 @@ def main(argv: list[str] | None = None) -> int:
     t = res["time"]
     fig, ax = plt.subplots(figsize=(6.5, 6.5))
     ax.plot(res["body.x"], res["body.y"], "k-", lw=1.5, label="platform origin")
-    for i, c in zip(LEGS, ["tab:blue", "tab:orange", "tab:green"]):
+    for i, c in zip(LEGS, ["tab:blue", "tab:orange", "tab:green"], strict=True):
         ax.plot(res[f"leg[{i}].foot.x"], res[f"leg[{i}].foot.y"], "-", color=c, lw=0.8, label=f"{LEGS[i]} wheel track")
     ax.set_aspect("equal")
     ax.set_xlabel("x [m]")
