@@ -246,3 +246,31 @@ fn drive_targets_from_the_host_reach_the_plans_circle() {
     let dq = out(&b, "leg[2].wheel.q") - q0;
     assert!((dq - pres.legs[1].wheel.qd).abs() < 1e-9 * dq.abs(), "{dq} against {}", pres.legs[1].wheel.qd);
 }
+
+/// A drive saved and restored (the FMU state's simulation part) goes on bit for bit: the dense
+/// step ahead, the travel log and the plan (a function of the parameters) come back alike.
+#[test]
+fn a_saved_drive_resumes_bit_for_bit() {
+    let mut p = drive();
+    p.driving.turn_radius = 1.0;
+    p.driving.turn_start = 2.5;
+    let mut sim = Simulation::new(&p).unwrap();
+    let h = 0.05;
+    for k in 1..=40 {
+        sim.advance_to(k as f64 * h).unwrap();
+    }
+    let mut bytes = Vec::new();
+    sim.write_saved(&mut bytes);
+    let mut fresh = Simulation::for_saved_run(&p, 0.0).unwrap();
+    fresh.read_saved(&mut triwheel::byte_codec::Reader::new(&bytes)).unwrap();
+    let mut a = Vec::new();
+    let mut b = Vec::new();
+    for k in 41..=80 {
+        sim.advance_to(k as f64 * h).unwrap();
+        fresh.advance_to(k as f64 * h).unwrap();
+        sim.outputs(triwheel::simulation::OutputSet::All, &mut a).unwrap();
+        fresh.outputs(triwheel::simulation::OutputSet::All, &mut b).unwrap();
+        let bits = |v: &Vec<Option<f64>>| v.iter().map(|x| x.unwrap().to_bits()).collect::<Vec<_>>();
+        assert_eq!(bits(&a), bits(&b), "step {k}");
+    }
+}

@@ -90,6 +90,7 @@ def test_a_drive_resumed_from_a_saved_state_goes_on_alike(fmu, tmp_path):
         a.doStep(t, h)
         t += h
     state = a.serializeFMUstate(a.getFMUstate())
+    t_saved = t
     after = []
     for _ in range(40):
         a.doStep(t, h)
@@ -97,7 +98,7 @@ def test_a_drive_resumed_from_a_saved_state_goes_on_alike(fmu, tmp_path):
         after.append(a.getReal([vr[n] for n in names]))
     b = start()
     b.setFMUstate(b.deSerializeFMUstate(state))
-    t = 2.0
+    t = t_saved
     for k in range(40):
         b.doStep(t, h)
         t += h
@@ -111,17 +112,36 @@ def test_a_drive_resumed_from_a_saved_state_goes_on_alike(fmu, tmp_path):
 
 
 def test_fmpy_drives_the_fmu_with_host_inputs(fmu):
-    """input.source = 3 (drive_targets): the host sets the wheels' spin rates and the steering
-    angles as inputs; straight at -10 rad/s on 30 mm wheels the platform runs at 0.3 m/s, and
-    steering both legs left turns it left."""
+    """input.source = 3 (drive_targets): fmpy feeds the wheels' spin rates and the steering
+    angles as time-varying inputs. The wheels start at rest and get -10 rad/s at 0.5 s: on 30 mm
+    wheels the platform then runs at 0.3 m/s, straight while the steering inputs hold their start
+    values (q1 = -azimuth); steering both legs left from 3 s turns it left."""
     import math
 
-    straight = {"mode": 1, "input.source": 3, "input.leg[2].wheel.rate": -10.0, "input.leg[3].wheel.rate": -10.0}
-    r = simulate_fmu(fmu, stop_time=3.0, output_interval=1e-2, start_values=straight)
-    assert abs(r["body.speed"][-1] - 0.3) < 1e-5, r["body.speed"][-1]
-    assert abs(r["body.yaw"][-1]) < 1e-9
-    # The inputs' start values are the straight steering angles, q1 = -azimuth.
-    assert abs(r["leg[2].joint[1].q"][-1] + math.pi / 3) < 1e-12
-    turned = dict(straight, **{"input.leg[2].steer": -math.pi / 3 + 0.3, "input.leg[3].steer": math.pi / 3 + 0.25})
-    r = simulate_fmu(fmu, stop_time=3.0, output_interval=1e-2, start_values=turned)
+    names = ["input.leg[2].wheel.rate", "input.leg[3].wheel.rate", "input.leg[2].steer", "input.leg[3].steer"]
+    # Steps (a time repeated: fmpy interpolates inputs linearly between rows).
+    rows = [
+        (0.0, 0.0, 0.0, -math.pi / 3, math.pi / 3),
+        (0.5, 0.0, 0.0, -math.pi / 3, math.pi / 3),
+        (0.5, -10.0, -10.0, -math.pi / 3, math.pi / 3),
+        (3.0, -10.0, -10.0, -math.pi / 3, math.pi / 3),
+        (3.0, -10.0, -10.0, -math.pi / 3 + 0.3, math.pi / 3 + 0.25),
+    ]
+    signal = np.array(rows, dtype=[("time", float)] + [(n, float) for n in names])
+    r = simulate_fmu(
+        fmu,
+        stop_time=5.0,
+        output_interval=1e-2,
+        input=signal,
+        start_values={"mode": 1, "input.source": 3},
+        output=["body.speed", "body.yaw", "body.wz", "leg[2].joint[1].q", "leg[2].wheel.qd", "travel.path_length"],
+    )
+    t = r["time"]
+    # At rest until the wheels get their rate (the filter then moves them at 10 Hz).
+    assert np.abs(r["body.speed"][t < 0.5 - 1e-9]).max() < 1e-9
+    at3 = np.searchsorted(t, 2.99)
+    assert abs(r["body.speed"][at3] - 0.3) < 1e-5, r["body.speed"][at3]
+    assert abs(r["body.yaw"][at3]) < 1e-9
+    assert abs(r["leg[2].joint[1].q"][at3] + math.pi / 3) < 1e-12
+    assert abs(r["leg[2].wheel.qd"][at3] + 10.0) < 1e-6
     assert r["body.wz"][-1] > 0.05 and r["body.yaw"][-1] > 0.05, (r["body.wz"][-1], r["body.yaw"][-1])

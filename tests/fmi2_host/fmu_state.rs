@@ -97,6 +97,21 @@ fn fmu_state_round_trip_while_a_wheel_slides() {
 /// Runs an instance set up by `setup` for `before` 1 ms steps (equal to the library with
 /// `params`), serializes its state, runs `after` steps more, and checks that a fresh instance
 /// restored from the bytes runs those steps bit for bit.
+/// The built-in drive plan into a turn (mode = 1): the FMU runs the library's drive and a
+/// restored state goes on bit for bit (the dense step ahead and the travel log).
+#[test]
+fn fmu_state_round_trip_of_a_drive_into_a_turn() {
+    let mut p = Params { mode: triwheel::params::Mode::Drive, ..Params::default() };
+    p.driving.turn_radius = 1.0;
+    p.driving.turn_start = 0.8;
+    let setup = |i: &Inst| {
+        assert_eq!(i.set_int("mode", 1), OK);
+        assert_eq!(i.set_real("driving.turn_radius", 1.0), OK);
+        assert_eq!(i.set_real("driving.turn_start", 0.8), OK);
+    };
+    round_trip_after("drive-plan", &p, setup, 900, 300);
+}
+
 fn round_trip_after(name: &str, params: &Params, setup: impl Fn(&Inst), before: usize, after: usize) {
     let (b, dir) = load(name);
     let inst = Inst::new(&b, &dir, name);
