@@ -138,8 +138,8 @@ struct Sources<'a> {
     euler: EulerZyx,
     v: Vector3<f64>,
     w: Vector3<f64>,
-    /// The platform's x axis, world.
-    x_body: Vector3<f64>,
+    /// Each wheel's axes (e_long, e_lat), world ([`travel_rows::wheel_axes`]), once per call.
+    axes: [(Vector3<f64>, Vector3<f64>); 3],
 }
 
 /// What a pass over [`table`] does with each row: [`output_table`] collects the declarations,
@@ -510,7 +510,7 @@ pub fn compute(
         euler: EulerZyx::from_quaternion(&b.rot),
         v: rot * b.twist.v,
         w: rot * b.twist.w,
-        x_body: rot.column(0).into(),
+        axes: std::array::from_fn(|i| travel_rows::wheel_axes(&d.feet[i], &rot.column(0).into())),
     };
     out.clear();
     out.reserve(160);

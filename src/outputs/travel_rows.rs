@@ -25,7 +25,7 @@ pub(super) fn wheel_axes(f: &FootResult, x_body: &Vector3<f64>) -> (Vector3<f64>
 /// eps). Positive when the wheel spins faster than it travels (driving), negative braking.
 fn slip_ratio(s: &Sources, i: usize) -> f64 {
     let f = &s.d.feet[i];
-    let (e, _) = wheel_axes(f, &s.x_body);
+    let (e, _) = s.axes[i];
     -f.vel.dot(&e) / f.hub_vel.dot(&e).abs().max(s.ctx.slip_eps)
 }
 
@@ -33,7 +33,7 @@ fn slip_ratio(s: &Sources, i: usize) -> f64 {
 /// atan2(v_lat, max(|v_long|, eps)) (0 at rest rather than undefined).
 fn slip_angle(s: &Sources, i: usize) -> f64 {
     let f = &s.d.feet[i];
-    let (e, l) = wheel_axes(f, &s.x_body);
+    let (e, l) = s.axes[i];
     crate::math::atan2(f.hub_vel.dot(&l), f.hub_vel.dot(&e).abs().max(s.ctx.slip_eps))
 }
 
@@ -49,10 +49,7 @@ pub(super) fn travel_rows(v: &mut impl Visit) {
                 "Ground force on the {leg} wheel along its rolling direction e_long (turned to the platform's +x side)",
                 StatesOnly,
             ),
-            |s| {
-                let f = &s.d.feet[i];
-                f.contact.force.dot(&wheel_axes(f, &s.x_body).0)
-            },
+            |s| s.d.feet[i].contact.force.dot(&s.axes[i].0),
         );
         v.evaluation(
             at,
@@ -62,10 +59,7 @@ pub(super) fn travel_rows(v: &mut impl Visit) {
                 "Ground force on the {leg} wheel along e_lat = z x e_long (to the left of its rolling direction)",
                 StatesOnly,
             ),
-            |s| {
-                let f = &s.d.feet[i];
-                f.contact.force.dot(&wheel_axes(f, &s.x_body).1)
-            },
+            |s| s.d.feet[i].contact.force.dot(&s.axes[i].1),
         );
         v.evaluation(
             at,
@@ -80,10 +74,7 @@ pub(super) fn travel_rows(v: &mut impl Visit) {
                 "Velocity of the {leg} wheel's rim point at the contact along e_long (0 when it rolls without slip)",
                 StatesOnly,
             ),
-            |s| {
-                let f = &s.d.feet[i];
-                f.vel.dot(&wheel_axes(f, &s.x_body).0)
-            },
+            |s| s.d.feet[i].vel.dot(&s.axes[i].0),
         );
         v.evaluation(
             at,
