@@ -23,6 +23,7 @@ use crate::spatial::{Motion, RigidInertia};
 use nalgebra::{UnitQuaternion, Vector3};
 
 mod bookkeeping;
+mod rim;
 mod sliding;
 mod spin;
 mod sweep;
@@ -42,8 +43,11 @@ pub struct BaseState {
 /// Per-foot kinematics and contact.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct FootResult {
-    /// Lowest rim point, world.
+    /// The rim's contact point (on flat ground its lowest point), world.
     pub point: Vector3<f64>,
+    /// The ground's unit outward normal there, world (z on flat ground): the contact's height
+    /// is measured along it and the law acts along it.
+    pub normal: Vector3<f64>,
     /// Velocity of the wheel's material point there (with the wheel's spin), world.
     pub vel: Vector3<f64>,
     /// The wheel's axle (joint 4's axis), world, unit: the tangent axes of the wheel-axis law.
@@ -54,6 +58,16 @@ pub struct FootResult {
     /// Second time derivative of the rim point's height, m/s^2: computed only where the sliding
     /// branch needs it (an evaluation with a foot held on the sliding branch), every foot then.
     pub height_acc: Option<f64>,
+}
+
+impl FootResult {
+    /// The rate of the contact's height: the rim point's velocity along the normal (its
+    /// vertical velocity on flat ground, read as it was). The rim point moves along the rim as
+    /// the wheel turns, but at the deepest point that motion is tangent to the surface, so the
+    /// material point's normal velocity is the height's rate.
+    pub fn normal_speed(&self) -> f64 {
+        if self.normal == Vector3::z() { self.vel.z } else { self.vel.dot(&self.normal) }
+    }
 }
 
 /// The outputs' bookkeeping of one evaluation (see [`Options::bookkeeping`]).

@@ -24,7 +24,11 @@
 //! never bind `paper_coulomb` is `paper` exactly, and at the bound it is continuous in the state
 //! (a kink, not a jump: the integrator steps over it without locating it).
 
-use crate::params::{ContactLaw, ContactParams, TangentAxes};
+use crate::params::{ContactLaw, ContactParams, TangentAxes, TerrainParams};
+
+mod surface;
+mod terrain;
+pub use terrain::{NEWTON_MAX, RimContact, THETA_TOL, Terrain};
 
 /// The speed scale eps of the rolling resistance's smooth sign v / sqrt(v^2 + eps^2), m/s:
 /// a millimetre a second, far below any rolling speed of interest (there the force is C_rr N
@@ -38,6 +42,14 @@ use nalgebra::Vector3;
 /// equally low and the centre's projection is returned.
 pub fn lowest_rim_point(c: &Vector3<f64>, axis: &Vector3<f64>, r: f64) -> Vector3<f64> {
     let down_in_plane = Vector3::z() - axis * axis.z;
+    let n = down_in_plane.norm();
+    if r == 0.0 || n < 1e-12 { *c } else { c - down_in_plane * (r / n) }
+}
+
+/// [`lowest_rim_point`] with the surface's unit `normal` for the vertical: the rim point
+/// deepest into the plane with that normal. The same operations as it for normal = z.
+pub fn lowest_rim_point_along(c: &Vector3<f64>, axis: &Vector3<f64>, r: f64, normal: &Vector3<f64>) -> Vector3<f64> {
+    let down_in_plane = normal - axis * axis.dot(normal);
     let n = down_in_plane.norm();
     if r == 0.0 || n < 1e-12 { *c } else { c - down_in_plane * (r / n) }
 }
@@ -126,16 +138,35 @@ impl ContactForce {
     }
 }
 
-/// The ground under the robot: a plane at `height` with the contact law and its coefficients
-/// (`contact.*`). Small and `Copy`, so a planner may make a variant of it (none does today).
+/// The ground under the robot: its shape (the plane at `height` unless `terrain.kind` says
+/// otherwise, [`Terrain`]) with the contact law and its coefficients (`contact.*`). `Copy`, so
+/// a planner may make a variant of it (none does today).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Ground {
     law: ContactParams,
+    terrain: Terrain,
 }
 
 impl Ground {
+    /// The flat ground with this law.
     pub fn new(contact: &ContactParams) -> Ground {
-        Ground { law: *contact }
+        Ground { law: *contact, terrain: Terrain::Flat }
+    }
+
+    /// The ground with this law and shape (validated parameters).
+    pub fn with_terrain(contact: &ContactParams, terrain: &TerrainParams) -> Ground {
+        Ground { law: *contact, terrain: Terrain::new(terrain, contact.ground_height) }
+    }
+
+    /// The ground's shape.
+    pub fn terrain(&self) -> &Terrain {
+        &self.terrain
+    }
+
+    /// Whether the ground is the flat plane, on which every function keeps its code of before
+    /// the terrain (and so its bits).
+    pub fn is_flat(&self) -> bool {
+        matches!(self.terrain, Terrain::Flat)
     }
 
     /// The coefficients, as the parameters give them (k, c1, c2, mu, ...).

@@ -42,7 +42,7 @@ impl Scene {
     fn with_model(model: Model, params: &Params) -> Scene {
         Scene {
             model,
-            ground: Ground::new(&params.contact),
+            ground: Ground::with_terrain(&params.contact, &params.terrain),
             params: *params,
             trajectory_feet: Feet::for_trajectory(&params.solver),
             wheels: WheelPlan::Braked,

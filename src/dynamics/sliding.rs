@@ -57,7 +57,7 @@ pub(super) fn held<const BOOKKEEPING: bool>(
     for (r, &i) in sliding.iter().enumerate() {
         let f = &r0.feet[i];
         let t = SLIDING_HOLD_TIME;
-        b[r] = -(2.0 * f.vel.z / t + f.contact.height / (t * t)) - height_acc(&r0, i);
+        b[r] = -(2.0 * f.normal_speed() / t + f.contact.height / (t * t)) - height_acc(&r0, i);
         for (c, rc) in full.iter().enumerate() {
             a[(r, c)] = height_acc(rc, i) - height_acc(&r0, i);
         }
@@ -103,7 +103,7 @@ pub(super) fn held<const BOOKKEEPING: bool>(
 /// cannot keep there is bouncing, not resting: captured anyway, it leaves the band, drops out of
 /// the sliding branch at the next step and bounces on (and the hold's pull pumps the bounce).
 pub(crate) fn holds_within_band(f: &FootResult) -> bool {
-    f.contact.height.abs() + SLIDING_HOLD_TIME * f.vel.z.abs() / std::f64::consts::E <= RESTING_BAND
+    f.contact.height.abs() + SLIDING_HOLD_TIME * f.normal_speed().abs() / std::f64::consts::E <= RESTING_BAND
 }
 
 /// The law as a trajectory meets it ([`crate::ground::Feet::Resting`]), from the natural evaluation

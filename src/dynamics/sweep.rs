@@ -13,12 +13,12 @@
 use super::bookkeeping::{LinkTerms, Sums};
 use super::spin::{spin_bookkeeping, spin_force};
 use super::{BaseState, Bookkeeping, DynamicsResult, FootResult};
-use crate::ground::{Branch, Ground, lowest_rim_point};
+use crate::ground::{Branch, Ground};
 use crate::ik::JointMotion;
 use crate::lanes::algebra::{LForce, LInertia, LJoint, LMotion, M3, V3, per_leg};
 use crate::lanes::{A4, Cast, L, Lane, Legs, Ln};
 use crate::math;
-use crate::model::{LegModel, LinkConsts, Model};
+use crate::model::{LinkConsts, Model};
 use crate::spatial::{Force, Motion, Placement, RigidInertia};
 use nalgebra::Vector3;
 use wide::f64x4;
@@ -412,14 +412,15 @@ fn ground_pass<T: Legs>(
             let (rc, u) = (&leg.wheel_centre, &leg.wheel_axis);
             let centre = pos + rot * rc;
             let axis = rot * u;
-            let point = lowest_rim_point(&centre, &axis, model.wheel_radius);
+            let rim = ground.rim_contact(&centre, &axis, model.wheel_radius);
+            let point = rim.point;
             let r_local = rot.transpose() * (point - pos);
             let mut vel_local = tw.v + tw.w.cross(&r_local);
             if spin.qd != 0.0 {
                 vel_local += u.cross(&(r_local - rc)) * spin.qd;
             }
             let vel = rot * vel_local;
-            let contact = ground.force(&point, &vel, &axis, held.map(|m| m[i]));
+            let contact = ground.force_at(&rim, &vel, &axis, held.map(|m| m[i]));
             if contact.active {
                 let f_local = rot.transpose() * contact.force;
                 wrench[k] = (r_local.cross(&f_local), f_local);
@@ -429,7 +430,8 @@ fn ground_pass<T: Legs>(
                 c.tau_wheel[i] = -u.dot(&(r_local - rc).cross(&f_local));
                 if rolling {
                     let hub_vel = rot * (tw.v + tw.w.cross(rc));
-                    let f_rr = ground.rolling_resistance(&axis, &hub_vel, contact.force.z);
+                    let f_n = if ground.is_flat() { contact.force.z } else { contact.force.dot(&rim.normal) };
+                    let f_rr = ground.rolling_resistance_at(&rim.normal, &axis, &hub_vel, f_n);
                     let f_rr_local = rot.transpose() * f_rr;
                     wrench[k].0 += rc.cross(&f_rr_local);
                     wrench[k].1 += f_rr_local;
@@ -441,7 +443,7 @@ fn ground_pass<T: Legs>(
                 wrench[k] = (wrench[k].0 - df.n, wrench[k].1 - df.f);
             }
             let point_in_base = data.rb.transpose() * (point - base.pos);
-            feet[i] = FootResult { point, vel, axle: axis, point_in_base, contact, height_acc: None };
+            feet[i] = FootResult { point, normal: rim.normal, vel, axle: axis, point_in_base, contact, height_acc: None };
         }
         *T::pack_mut(&mut c.wrench, p) = LForce { n: V3::gather(|k| wrench[k].0), f: V3::gather(|k| wrench[k].1) };
     });
@@ -534,10 +536,10 @@ fn correction<T: Legs, const HEIGHT_ACC: bool>(
                 let i = first + k;
                 // The true acceleration: the forward pass's (with a_0 = -g) plus the platform's,
                 // less the gravity trick's uniform -g.
-                let up = rot[k].row(2).transpose();
+                let up = rot[k].transpose() * feet[i].normal;
                 let acc =
                     Motion { w: a_fwd[k].w + da[k].w, v: a_fwd[k].v + da[k].v + rot[k].transpose() * model.gravity };
-                feet[i].height_acc = Some(rim_height_acc(&model.legs[i], model.wheel_radius, &twist[k], &acc, &up));
+                feet[i].height_acc = Some(super::rim::rim_height_acc(&model.legs[i], model.wheel_radius, &twist[k], &acc, &up));
             }
         }
     });
@@ -576,24 +578,4 @@ fn bookkeeping<T: Legs>(model: &Model, base: &BaseState, joints: &[JointMotion; 
     book.kinetic += spin.kinetic;
     book.ang_mom += spin.ang_mom;
     book.report(model.total_mass)
-}
-
-/// Second derivative of the height of the lowest rim point h = c_z - r sqrt(1 - a_z^2) (c the
-/// wheel centre, a its unit axis, world z), from link 3's twist (w, v) and true spatial
-/// acceleration `acc` in its own axes, and the world vertical `up` in those axes:
-///   h'' = c''_z + r ((a_z'^2 + a_z a_z'') / s + a_z^2 a_z'^2 / s^3),  s = sqrt(1 - a_z^2),
-/// with a' = w x a and a'' = w' x a + w x (w x a) (the axis is fixed in the link).
-fn rim_height_acc(leg: &LegModel, radius: f64, twist: &Motion, acc: &Motion, up: &Vector3<f64>) -> f64 {
-    let (w, v, rc, ax) = (&twist.w, &twist.v, &leg.wheel_centre, &leg.wheel_axis);
-    let centre_acc = acc.v + acc.w.cross(rc) + w.cross(&(v + w.cross(rc)));
-    let cz = up.dot(&centre_acc);
-    let wa = w.cross(ax);
-    let (az, azd, azdd) = (up.dot(ax), up.dot(&wa), up.dot(&(acc.w.cross(ax) + w.cross(&wa))));
-    let s2 = 1.0 - az * az;
-    // The same threshold as `lowest_rim_point`: a level wheel rests on its centre's projection.
-    if radius == 0.0 || s2 < 1e-24 {
-        return cz;
-    }
-    let s = s2.sqrt();
-    cz + radius * ((azd * azd + az * azdd) / s + az * az * azd * azd / (s * s2))
 }

@@ -58,16 +58,23 @@ impl ContactJacobian {
             // A sliding foot feels its share of the tangential damping (lambda's own response
             // to the state is left out: ROS34PW2 keeps its order with any matrix here).
             let share = foot.contact.sliding.map_or(1.0, |l| l.clamp(0.0, 1.0));
-            let (damping, stiffness) = ground.force_jacobian(&foot.contact, &foot.vel, &foot.axle, share);
+            let (damping, stiffness) =
+                ground.force_jacobian_at(&foot.contact, &foot.normal, &foot.vel, &foot.axle, share);
             // Per world axis e_r: g_r = (r x f, f) with f = R^T e_r, and u_r = M^-1 g_r.
             let axes: [(SVector<f64, 6>, SVector<f64, 6>, Vector3<f64>); 3] = std::array::from_fn(|axis| {
                 let f: Vector3<f64> = rot.row(axis).transpose();
                 let n = r.cross(&f);
                 (m_inv(&n, &f), SVector::<f64, 6>::new(n.x, n.y, n.z, f.x, f.y, f.z), n)
             });
-            // Jp row z = (e_z for pos, r x f_z for ang): the height's response to the state.
-            let nz = axes[2].2;
-            let gp = SVector::<f64, 6>::new(0.0, 0.0, 1.0, nz.x, nz.y, nz.z);
+            // Jp row z = (e_z for pos, r x f_z for ang): the height's response to the state; on
+            // a terrain the height is along the normal n: (n for pos, r x R^T n for ang).
+            let gp = if ground.is_flat() {
+                let nz = axes[2].2;
+                SVector::<f64, 6>::new(0.0, 0.0, 1.0, nz.x, nz.y, nz.z)
+            } else {
+                let (n, m) = (foot.normal, r.cross(&(rot.transpose() * foot.normal)));
+                SVector::<f64, 6>::new(n.x, n.y, n.z, m.x, m.y, m.z)
+            };
             // S_nu = sum_rs D_rs g_r g_s^T and S_x = sum_r kz_r g_r gp^T (the paper's law: D
             // diagonal, kz along z only; zero terms are skipped, which keeps its sums as they were).
             for (row, (u, _, _)) in axes.iter().enumerate() {

@@ -31,7 +31,7 @@ pub(super) fn hands_to_triple(feet: &[FootResult; 3], ground: &Ground) -> bool {
 /// or the clamp's, measured as a penetration: [`Ground::near_clamp`]).
 fn grazing(f: &FootResult, ground: &Ground) -> bool {
     let z = f.contact.height;
-    z.abs() < GRAZING_MARGIN || (f.contact.active && ground.near_clamp(z, f.vel.z, GRAZING_MARGIN))
+    z.abs() < GRAZING_MARGIN || (f.contact.active && ground.near_clamp(z, f.normal_speed(), GRAZING_MARGIN))
 }
 
 /// Within this distance of a switching surface ROS34PW2 hands the step to the triple.
@@ -45,7 +45,7 @@ const GRAZING_MARGIN: f64 = 1e-9;
 
 /// Where in a step (0..1) the first foot that changed branch crossed its switching surface:
 /// the root of its switching function between the step's ends, the height for touchdown and
-/// liftoff (cubic Hermite with the rim point's vertical velocity, Newton from the chord's
+/// liftoff (cubic Hermite with the rim point's normal velocity, Newton from the chord's
 /// root), the unclamped normal force -c1 zdot - k z for the no-adhesion clamp (the chord).
 /// Both are functions of the state alone and smooth along a step held on one branch, so the
 /// estimate improves as the retries close in. (The chord alone lands short of the root when
@@ -60,7 +60,7 @@ pub(super) fn switch_fraction(
     h: f64,
 ) -> f64 {
     let g = |f: &FootResult, by_height: bool| {
-        if by_height { f.contact.height } else { ground.unclamped_normal(f.contact.height, f.vel.z) }
+        if by_height { f.contact.height } else { ground.unclamped_normal(f.contact.height, f.normal_speed()) }
     };
     let mut theta = 1.0f64;
     for ((a, b), held) in before.iter().zip(after).zip(held) {
@@ -81,7 +81,7 @@ pub(super) fn switch_fraction(
         }
         let mut s = g0 / (g0 - g1);
         if by_height {
-            s = hermite_root(g0, g1, a.vel.z * h, b.vel.z * h, s);
+            s = hermite_root(g0, g1, a.normal_speed() * h, b.normal_speed() * h, s);
         }
         theta = theta.min(s);
     }

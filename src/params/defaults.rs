@@ -121,6 +121,7 @@ impl Default for Params {
                 settle: true,
             },
             drive: [DriveParams::default(); super::DRIVES],
+            terrain: super::TerrainParams::default(),
         }
     }
 }

@@ -227,6 +227,26 @@ named_enum! {
 }
 
 named_enum! {
+    /// The ground's shape (`terrain.kind`; see [`TerrainParams`]).
+    #[derive(Default)]
+    pub enum TerrainKind, names in TERRAIN_KIND_CHOICES {
+        /// Default. The plane `contact.ground_height`, exactly as before the terrain existed.
+        #[default]
+        Flat = "flat",
+        /// A ditch with vertical walls, rounded rims and floor corners.
+        Ditch = "ditch",
+        /// A step up with a vertical riser, a rounded top edge and foot.
+        Step = "step",
+        /// An inclined plane.
+        Slope = "slope",
+    }
+}
+
+// After `named_enum!`, which it uses.
+mod terrain_rows;
+pub use terrain_rows::TerrainParams;
+
+named_enum! {
     /// Which knee solution the closed-form leg IK takes.
     pub enum KneeBranch, names in KNEE_CHOICES {
         /// Knee above the hip-to-foot line (spider posture), q3 < 0 with the default DH table.
@@ -380,6 +400,10 @@ pub struct Params {
     /// parameter files from before drives existed read as all off.
     #[serde(default)]
     pub drive: [DriveParams; DRIVES],
+    /// The ground's shape; flat by default, and parameter files from before the terrain
+    /// existed read as flat.
+    #[serde(default)]
+    pub terrain: TerrainParams,
 }
 
 /// Mount azimuths of legs 1 rear, 2 left, 3 right (rad).

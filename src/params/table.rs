@@ -53,6 +53,8 @@ pub(super) const TABLE: &[Entry] = &[
     Entry::Rows(SOLVER),
     // Last, so that the earlier parameters keep their places (value references are append-only).
     Entry::EachDrive(&[Entry::Rows(super::drive_rows::DRIVE)]),
+    // The terrain after the drives, for the same reason.
+    Entry::Rows(super::terrain_rows::TERRAIN),
 ];
 
 /// The body a mass row is inside: the link's inside a link's repetition, else the platform.

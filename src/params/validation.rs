@@ -198,6 +198,7 @@ impl Params {
         // check), then the rules between parameters.
         check_ranges(self)?;
         super::drive_rows::check_drives(self)?;
+        super::terrain_rows::check_terrain(self)?;
         check_positive("gravity", self.gravity).or_else(|e| if self.gravity == 0.0 { Ok(()) } else { Err(e) })?;
         check_body("platform", &self.platform)?;
         for (i, leg) in self.leg.iter().enumerate() {

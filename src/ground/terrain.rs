@@ -1,0 +1,264 @@
+//! The ground's shape (`terrain.*`): where each wheel's rim meets it. [`Terrain::Flat`] is the
+//! plane of before (its contact point is [`super::lowest_rim_point`] and its height `z -
+//! ground_height`, the same code and bits); a slope is a plane with a tilted normal (the same
+//! closed form with the normal for z); a ditch or a step is a profile along a horizontal
+//! direction, the same across it, made of straight pieces joined by circular arcs tangent to
+//! them (C1: the normal turns continuously, so the contact point moves continuously over an
+//! edge).
+//!
+//! The contact point of a wheel is the point of its (zero-width) rim of greatest penetration,
+//! the rim point q(theta) = c + r (cos theta e1 + sin theta e2) that minimizes the signed
+//! distance d(q) to the surface (negative inside). The height is that distance, measured along
+//! the surface normal at q's closest surface point; the law acts along that normal and its
+//! tangent plane.
+//!
+//! The minimum is found by Newton on theta from the rim point facing the surface point closest
+//! to the centre, with the analytic first and second derivatives of d along the rim (d's
+//! Hessian is zero over a straight piece and (I - n n^T) / rho' over an arc, rho' the distance
+//! to the arc's centre, negative for a concave arc), stopping when the step in theta is below
+//! [`THETA_TOL`] (at most [`NEWTON_MAX`] iterations). Over a straight piece the start is the
+//! answer (the plane's closed form) and no iteration runs. Why that start: with the wheel's plane
+//! containing the profile's normal (a wheel rolling straight across an edge) it is exact, since
+//! the rim point on the line from the centre to its closest surface point is the deepest; with a
+//! tilted wheel Newton corrects it in two or three iterations. On a concave arc d's second
+//! derivative along the rim is r (1 - r / rho') at the minimum, positive only while the arc's
+//! radius is at least the wheel's: why a tighter concave corner is refused (the rim would touch
+//! it at two points and the one contact point would jump between them).
+
+use crate::params::{TerrainKind, TerrainParams};
+use nalgebra::Vector3;
+
+/// Newton on the rim angle stops when its step is below this, rad: the rim point is then placed
+/// to r 1e-12 (3e-14 m on the default wheel), and the height, stationary there, to far less.
+pub const THETA_TOL: f64 = 1e-12;
+/// The most Newton iterations on the rim angle (two or three are the rule).
+pub const NEWTON_MAX: usize = 30;
+
+/// Where one wheel's rim meets the ground: the rim point of greatest penetration (world), the
+/// unit outward normal of the surface there, and the signed distance along it (negative
+/// pressing), m.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RimContact {
+    pub point: Vector3<f64>,
+    pub normal: Vector3<f64>,
+    pub height: f64,
+}
+
+/// The ground's shape.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Terrain {
+    /// The plane z = `contact.ground_height` (handled by the Ground's own code, as before).
+    Flat,
+    /// The plane n . x = offset.
+    Plane { normal: Vector3<f64>, offset: f64 },
+    /// A profile along a horizontal direction.
+    Profile(Profile),
+}
+
+/// A piece of a profile, in the profile's (s, z) plane.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Piece {
+    /// The points p + u t, u in [lo, hi] (infinite at the profile's ends); the solid on the
+    /// right of t (normal (-t.z, t.s)).
+    Line { p: [f64; 2], t: [f64; 2], lo: f64, hi: f64 },
+    /// The points c + rho (cos a, sin a) with a within `half` of `mid`; convex: the solid
+    /// inside the circle (normal outward from c), else outside it (normal towards c).
+    Arc { c: [f64; 2], rho: f64, mid: f64, half: f64, convex: bool },
+}
+
+/// The most pieces of a profile (the ditch's nine).
+const PIECES: usize = 9;
+
+/// A profile z(s) + `base` along the unit horizontal `dir`, with s = dir . (x, y) - `origin`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Profile {
+    dir: [f64; 2],
+    origin: f64,
+    base: f64,
+    pieces: [Piece; PIECES],
+    len: usize,
+}
+
+/// The signed distance of a point to the surface with what the rim search needs of it.
+#[derive(Debug, Clone, Copy)]
+struct Distance {
+    d: f64,
+    /// Unit normal at the closest surface point, world.
+    normal: Vector3<f64>,
+    /// The unit tangent of the profile there (normal to `normal` in the profile's plane), world.
+    tangent: Vector3<f64>,
+    /// d's Hessian is kappa tangent tangent^T: 0 on a line, +-1 / (distance to the arc's centre).
+    kappa: f64,
+    piece: usize,
+}
+
+const UP: [f64; 2] = [1.0, 0.0];
+const INF: f64 = f64::INFINITY;
+const FRAC_PI_4: f64 = std::f64::consts::FRAC_PI_4;
+
+fn line(p: [f64; 2], t: [f64; 2], lo: f64, hi: f64) -> Piece {
+    Piece::Line { p, t, lo, hi }
+}
+
+fn arc(c: [f64; 2], rho: f64, mid: f64, convex: bool) -> Piece {
+    Piece::Arc { c, rho, mid, half: FRAC_PI_4, convex }
+}
+
+impl Terrain {
+    /// The terrain the parameters describe through `base` (`contact.ground_height`). The
+    /// parameters are validated ([`crate::params::Params::validate`]): radii that fit.
+    pub fn new(t: &TerrainParams, base: f64) -> Terrain {
+        let dir = [t.direction.cos(), t.direction.sin()];
+        let (e, k) = (t.edge_radius, t.corner_radius);
+        let pieces = match t.kind {
+            TerrainKind::Flat => return Terrain::Flat,
+            TerrainKind::Slope => {
+                let (s, c) = t.slope.sin_cos();
+                let normal = Vector3::new(-s * dir[0], -s * dir[1], c);
+                let p0 = Vector3::new(t.position * dir[0], t.position * dir[1], base);
+                return Terrain::Plane { normal, offset: normal.dot(&p0) };
+            }
+            TerrainKind::Ditch => {
+                let (w, depth) = (t.width, t.depth);
+                vec![
+                    line([-e, 0.0], UP, -INF, 0.0),
+                    arc([-e, -e], e, FRAC_PI_4, true),
+                    line([0.0, -e], [0.0, -1.0], 0.0, depth - e - k),
+                    arc([k, k - depth], k, -3.0 * FRAC_PI_4, false),
+                    line([k, -depth], UP, 0.0, w - 2.0 * k),
+                    arc([w - k, k - depth], k, -FRAC_PI_4, false),
+                    line([w, k - depth], [0.0, 1.0], 0.0, depth - e - k),
+                    arc([w + e, -e], e, 3.0 * FRAC_PI_4, true),
+                    line([w + e, 0.0], UP, 0.0, INF),
+                ]
+            }
+            TerrainKind::Step => {
+                let h = t.height;
+                vec![
+                    line([-k, 0.0], UP, -INF, 0.0),
+                    arc([-k, k], k, -FRAC_PI_4, false),
+                    line([0.0, k], [0.0, 1.0], 0.0, h - e - k),
+                    arc([e, h - e], e, 3.0 * FRAC_PI_4, true),
+                    line([e, h], UP, 0.0, INF),
+                ]
+            }
+        };
+        let mut p = Profile { dir, origin: t.position, base, pieces: [pieces[0]; PIECES], len: pieces.len() };
+        p.pieces[..pieces.len()].copy_from_slice(&pieces);
+        Terrain::Profile(p)
+    }
+
+    /// Where a wheel of radius r, centre `c` and unit axle `axis` (world) meets a terrain that
+    /// is not [`Terrain::Flat`] (which the Ground handles itself). A wheel lying flat on the
+    /// surface (its axle within 1e-12 of the normal) rests on its centre, as on flat ground.
+    pub fn rim_contact(&self, c: &Vector3<f64>, axis: &Vector3<f64>, r: f64) -> RimContact {
+        match self {
+            Terrain::Flat => unreachable!("the flat ground's contact is the Ground's own"),
+            Terrain::Plane { normal, offset } => {
+                let point = super::lowest_rim_point_along(c, axis, r, normal);
+                RimContact { point, normal: *normal, height: normal.dot(&point) - offset }
+            }
+            Terrain::Profile(p) => p.rim_contact(c, axis, r),
+        }
+    }
+
+    /// The surface height and outward unit normal over the horizontal point (x, y): the
+    /// highest surface point there (a ditch's or step's walls are vertical, so over a wall the
+    /// top of it). For plots and tests; the contact uses [`Terrain::rim_contact`].
+    pub fn surface(&self, x: f64, y: f64, base: f64) -> (f64, Vector3<f64>) {
+        match self {
+            Terrain::Flat => (base, Vector3::z()),
+            Terrain::Plane { normal, offset } => ((offset - normal.x * x - normal.y * y) / normal.z, *normal),
+            Terrain::Profile(p) => {
+                // The signed distance from a point high above, less its height, is the top.
+                let top = base + 1e3;
+                let d = p.distance(&Vector3::new(x, y, top));
+                (top - d.d, d.normal)
+            }
+        }
+    }
+}
+
+impl Profile {
+    fn rim_contact(&self, c: &Vector3<f64>, axis: &Vector3<f64>, r: f64) -> RimContact {
+        let at_centre = self.distance(c);
+        let n0 = at_centre.normal;
+        let down = n0 - axis * axis.dot(&n0);
+        let m = down.norm();
+        if r == 0.0 || m < 1e-12 {
+            return RimContact { point: *c, normal: n0, height: at_centre.d };
+        }
+        let e1 = -down / m;
+        let e2 = axis.cross(&e1);
+        let rim = |theta: f64| {
+            let (s, co) = theta.sin_cos();
+            (c + (e1 * co + e2 * s) * r, (e2 * co - e1 * s) * r)
+        };
+        let start = c - down * (r / m);
+        let first = self.distance(&start);
+        if first.kappa == 0.0 && first.piece == at_centre.piece {
+            // A straight piece under the centre and the rim point facing it: the plane's closed form.
+            return RimContact { point: start, normal: first.normal, height: first.d };
+        }
+        let mut theta = 0.0;
+        let mut at = (start, first);
+        for _ in 0..NEWTON_MAX {
+            let (q, dq) = rim(theta);
+            let d = if theta == 0.0 { first } else { self.distance(&q) };
+            at = (q, d);
+            let g1 = d.normal.dot(&dq);
+            let td = d.tangent.dot(&dq);
+            let g2 = d.kappa * td * td + d.normal.dot(&(c - q));
+            let step = if g2 > 0.0 { (-g1 / g2).clamp(-0.5, 0.5) } else { -0.1 * g1.signum() };
+            if step.abs() < THETA_TOL {
+                break;
+            }
+            theta += step;
+        }
+        let (q, d) = at;
+        RimContact { point: q, normal: d.normal, height: d.d }
+    }
+
+    /// The signed distance of a world point to the profile's surface: the nearest piece's.
+    fn distance(&self, x: &Vector3<f64>) -> Distance {
+        let s = self.dir[0] * x.x + self.dir[1] * x.y - self.origin;
+        let z = x.z - self.base;
+        let mut best = (INF, [0.0, 1.0], 0.0, 0.0, 0);
+        for (i, piece) in self.pieces[..self.len].iter().enumerate() {
+            // (unsigned distance, normal, signed distance, kappa)
+            let (dist, n, d, kappa) = match *piece {
+                Piece::Line { p, t, lo, hi } => {
+                    let u = ((s - p[0]) * t[0] + (z - p[1]) * t[1]).clamp(lo, hi);
+                    let (qs, qz) = (p[0] + u * t[0], p[1] + u * t[1]);
+                    let n = [-t[1], t[0]];
+                    let (ds, dz) = (s - qs, z - qz);
+                    (ds.hypot(dz), n, ds * n[0] + dz * n[1], 0.0)
+                }
+                Piece::Arc { c, rho, mid, half, convex } => {
+                    let (vs, vz) = (s - c[0], z - c[1]);
+                    let rel = (vz * mid.cos() - vs * mid.sin()).atan2(vs * mid.cos() + vz * mid.sin());
+                    let a = mid + rel.clamp(-half, half);
+                    let (sa, ca) = a.sin_cos();
+                    let (qs, qz) = (c[0] + rho * ca, c[1] + rho * sa);
+                    let n = if convex { [ca, sa] } else { [-ca, -sa] };
+                    let (ds, dz) = (s - qs, z - qz);
+                    let radial = vs.hypot(vz).max(1e-300);
+                    let kappa = if convex { 1.0 / radial } else { -1.0 / radial };
+                    (ds.hypot(dz), n, ds * n[0] + dz * n[1], kappa)
+                }
+            };
+            if dist < best.0 {
+                best = (dist, n, d, kappa, i);
+            }
+        }
+        let (_, n, d, kappa, piece) = best;
+        let (dx, dy) = (self.dir[0], self.dir[1]);
+        Distance {
+            d,
+            normal: Vector3::new(n[0] * dx, n[0] * dy, n[1]),
+            tangent: Vector3::new(-n[1] * dx, -n[1] * dy, n[0]),
+            kappa,
+            piece,
+        }
+    }
+}

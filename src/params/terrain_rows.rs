@@ -1,0 +1,170 @@
+//! The terrain as parameters: [`TerrainParams`] (`terrain.*`), its rows of the parameter table
+//! and the rules between them. Apart from `table.rs` and `ContactParams` because the terrain
+//! is the ground's shape, not its law: a group of its own with its own rules (a concave corner
+//! no tighter than the wheel, edges that fit the depth). The geometry it describes is
+//! `crate::ground::terrain`; the why of each choice is docs/model.md, "Terrain".
+
+use super::ranges::Range;
+use super::rows::{FIXED, Row, choice, real};
+use super::{Params, TERRAIN_KIND_CHOICES, TerrainKind};
+use crate::error::{Error, Result};
+use serde::{Deserialize, Serialize};
+
+/// The shape of the ground: a profile along the horizontal direction `direction` (the angle
+/// from world x), the same across it, through `contact.ground_height` at the profile
+/// coordinate s = 0, with s = x cos(direction) + y sin(direction) - `position`. Only the
+/// fields of the chosen `kind` are read. The default is the flat plane, on which the ground
+/// is exactly the plane of before the terrain existed (the same code and bits).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct TerrainParams {
+    pub kind: TerrainKind,
+    /// Where the feature starts along `direction`, m: the ditch's near wall, the step's riser,
+    /// the line about which the slope tilts.
+    pub position: f64,
+    /// The direction the profile runs along (the ditch is crossed, the step climbed and the
+    /// slope rises along it), rad from world x.
+    pub direction: f64,
+    /// Ditch: distance between its walls, m.
+    pub width: f64,
+    /// Ditch: depth of its floor below the ground, m.
+    pub depth: f64,
+    /// Step: rise of the upper level over the lower one, m.
+    pub height: f64,
+    /// Radius of the convex edges (the ditch's rims, the step's top edge), m.
+    pub edge_radius: f64,
+    /// Radius of the concave corners (the ditch's floor corners, the step's foot), m: at least
+    /// the wheel's, so that the rim touches the corner at one point.
+    pub corner_radius: f64,
+    /// Slope: the angle of the plane's rise along `direction`, rad.
+    pub slope: f64,
+}
+
+impl Default for TerrainParams {
+    fn default() -> Self {
+        TerrainParams {
+            kind: TerrainKind::Flat,
+            position: 0.0,
+            direction: 0.0,
+            width: 0.08,
+            depth: 0.06,
+            height: 0.05,
+            edge_radius: 0.005,
+            corner_radius: 0.04,
+            slope: 0.0,
+        }
+    }
+}
+
+const LENGTH: Range = Range::new(0.0, 10.0, "0 to 10 m");
+
+pub(super) const TERRAIN: &[Row] = &[
+    choice(
+        "terrain.kind",
+        "Shape of the ground: flat (the plane contact.ground_height), ditch, step or slope, as a profile along terrain.direction",
+        TERRAIN_KIND_CHOICES,
+        |p| p.terrain.kind as usize,
+        |p, v| p.terrain.kind = TerrainKind::ALL[v.min(TerrainKind::ALL.len() - 1)],
+    ),
+    real(
+        "terrain.position",
+        "m",
+        "Where the terrain's feature starts along terrain.direction (the ditch's near wall, the step's riser, the slope's hinge line), from the world origin",
+        FIXED,
+        Range::new(-100.0, 100.0, "within 100 m of the world origin"),
+        |p, _| &mut p.terrain.position,
+    ),
+    real(
+        "terrain.direction",
+        "rad",
+        "Horizontal direction the terrain's profile runs along, from world x (the ditch is crossed, the step climbed, the slope rises along it)",
+        FIXED,
+        Range::new(-7.0, 7.0, "an angle within +-7 rad"),
+        |p, _| &mut p.terrain.direction,
+    ),
+    real("terrain.width", "m", "Ditch: distance between its walls", FIXED, LENGTH, |p, _| &mut p.terrain.width),
+    real("terrain.depth", "m", "Ditch: depth of its floor below the ground", FIXED, LENGTH, |p, _| &mut p.terrain.depth),
+    real(
+        "terrain.height",
+        "m",
+        "Step: rise of the upper level over the lower one",
+        FIXED,
+        LENGTH,
+        |p, _| &mut p.terrain.height,
+    ),
+    real(
+        "terrain.edge_radius",
+        "m",
+        "Radius of the rounded convex edges (the ditch's rims, the step's top edge); positive",
+        FIXED,
+        LENGTH,
+        |p, _| &mut p.terrain.edge_radius,
+    ),
+    real(
+        "terrain.corner_radius",
+        "m",
+        "Radius of the concave corners (the ditch's floor corners, the step's foot); at least wheel.radius",
+        FIXED,
+        LENGTH,
+        |p, _| &mut p.terrain.corner_radius,
+    ),
+    real(
+        "terrain.slope",
+        "rad",
+        "Slope: angle of the plane's rise along terrain.direction (through contact.ground_height at terrain.position)",
+        FIXED,
+        Range::new(-1.0, 1.0, "within +-1 rad (57 degrees)"),
+        |p, _| &mut p.terrain.slope,
+    ),
+];
+
+/// The rules between the terrain's fields and the wheel (their ranges are the rows'), for the
+/// chosen kind only: a positive size, convex edges rounded (so that the contact point moves
+/// continuously over them), concave corners no tighter than the wheel (a tighter one touches
+/// the rim at two points and the one contact point jumps between them), and the radii fitting
+/// the feature (edge and corner on one wall within its depth or height, two corners within the
+/// ditch's width).
+pub(super) fn check_terrain(p: &Params) -> Result<()> {
+    let t = &p.terrain;
+    let r = p.wheel_radius;
+    let positive = |name: &str, v: f64| {
+        if v > 0.0 { Ok(()) } else { Err(Error::param(name, v, "must be positive for this terrain.kind")) }
+    };
+    let (wall, wall_name) = match t.kind {
+        TerrainKind::Flat | TerrainKind::Slope => return Ok(()),
+        TerrainKind::Ditch => {
+            positive("terrain.width", t.width)?;
+            (t.depth, "terrain.depth")
+        }
+        TerrainKind::Step => (t.height, "terrain.height"),
+    };
+    positive(wall_name, wall)?;
+    positive("terrain.edge_radius", t.edge_radius)?;
+    if t.corner_radius < r {
+        return Err(Error::param(
+            "terrain.corner_radius",
+            t.corner_radius,
+            format!(
+                "must be at least the wheel's radius wheel.radius = {r} m (a tighter concave corner touches the rim at two points)"
+            ),
+        ));
+    }
+    if t.edge_radius + t.corner_radius > wall {
+        return Err(Error::param(
+            "terrain.edge_radius",
+            t.edge_radius,
+            format!(
+                "with terrain.corner_radius = {} m does not fit the wall: their sum must be at most {wall_name} = {wall} m",
+                t.corner_radius
+            ),
+        ));
+    }
+    if t.kind == TerrainKind::Ditch && 2.0 * t.corner_radius > t.width {
+        return Err(Error::param(
+            "terrain.corner_radius",
+            t.corner_radius,
+            format!("twice it must be at most the ditch's width terrain.width = {} m (two floor corners)", t.width),
+        ));
+    }
+    Ok(())
+}
