@@ -9,6 +9,7 @@ mod plan_cache;
 pub mod saved_checks;
 mod saved_state;
 mod targets;
+mod terrain_start;
 mod work;
 
 pub use drive_log::DriveLog;
@@ -481,6 +482,13 @@ pub fn settle(scene: &Scene, pres: &Prescribed, planned: &BaseState) -> Result<B
     // The Newton start: each foot's static sinkage under a third of the weight.
     let sink = ground.settling_sinkage(model.total_mass * model.g);
     let mut x = Vector3::new(planned.pos.z - sink, 0.0, 0.0);
+    if !ground.is_flat() {
+        let heights = |x: &Vector3<f64>| {
+            let d = dynamics::evaluate(model, ground, &pose(x), &rest, &Options::RATES);
+            Vector3::from_fn(|i, _| d.feet[i].contact.height)
+        };
+        x = terrain_start::feet_on_surface(heights, x, sink);
+    }
     let mut r = residual(&x);
     for _ in 0..50 {
         if r.norm() < 1e-14 {

@@ -443,7 +443,8 @@ fn ground_pass<T: Legs>(
                 wrench[k] = (wrench[k].0 - df.n, wrench[k].1 - df.f);
             }
             let point_in_base = data.rb.transpose() * (point - base.pos);
-            feet[i] = FootResult { point, normal: rim.normal, vel, axle: axis, point_in_base, contact, height_acc: None };
+            feet[i] =
+                FootResult { point, normal: rim.normal, vel, axle: axis, point_in_base, contact, height_acc: None };
         }
         *T::pack_mut(&mut c.wrench, p) = LForce { n: V3::gather(|k| wrench[k].0), f: V3::gather(|k| wrench[k].1) };
     });
@@ -539,7 +540,8 @@ fn correction<T: Legs, const HEIGHT_ACC: bool>(
                 let up = rot[k].transpose() * feet[i].normal;
                 let acc =
                     Motion { w: a_fwd[k].w + da[k].w, v: a_fwd[k].v + da[k].v + rot[k].transpose() * model.gravity };
-                feet[i].height_acc = Some(super::rim::rim_height_acc(&model.legs[i], model.wheel_radius, &twist[k], &acc, &up));
+                feet[i].height_acc =
+                    Some(super::rim::rim_height_acc(&model.legs[i], model.wheel_radius, &twist[k], &acc, &up));
             }
         }
     });

@@ -67,7 +67,7 @@ impl Ground {
         let project = |v: Vector3<f64>| v - n * n.dot(&v);
         if self.law.tangent_axes == crate::params::TangentAxes::Wheel {
             let lat = project(*axle);
-            let m = lat.norm();
+            let m = hypot3(&lat);
             if m >= 1e-12 {
                 let lat = lat / m;
                 return (lat.cross(n), lat);
@@ -123,7 +123,7 @@ impl Ground {
         }
         let crr = self.law.rolling_resistance;
         let lat = axle - n * n.dot(axle);
-        let m = lat.norm();
+        let m = hypot3(&lat);
         if crr == 0.0 || fn_ <= 0.0 || m < 1e-12 {
             return Vector3::zeros();
         }
@@ -131,4 +131,10 @@ impl Ground {
         let v = hub_vel.dot(&e);
         e * (-crr * fn_ * v / (v * v + super::ROLLING_EPS * super::ROLLING_EPS).sqrt())
     }
+}
+
+/// |v| by `hypot` (as the flat ground's wheel axes take the axle's horizontal length), so that
+/// a level surface gives the flat ground's axes to the bit.
+fn hypot3(v: &Vector3<f64>) -> f64 {
+    v.x.hypot(v.y).hypot(v.z)
 }

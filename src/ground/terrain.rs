@@ -95,6 +95,7 @@ struct Distance {
 const UP: [f64; 2] = [1.0, 0.0];
 const INF: f64 = f64::INFINITY;
 const FRAC_PI_4: f64 = std::f64::consts::FRAC_PI_4;
+const PI: f64 = std::f64::consts::PI;
 
 fn line(p: [f64; 2], t: [f64; 2], lo: f64, hi: f64) -> Piece {
     Piece::Line { p, t, lo, hi }
@@ -166,15 +167,11 @@ impl Terrain {
     /// highest surface point there (a ditch's or step's walls are vertical, so over a wall the
     /// top of it). For plots and tests; the contact uses [`Terrain::rim_contact`].
     pub fn surface(&self, x: f64, y: f64, base: f64) -> (f64, Vector3<f64>) {
+        // (`base` is the flat ground's height; the others carry their own.)
         match self {
             Terrain::Flat => (base, Vector3::z()),
             Terrain::Plane { normal, offset } => ((offset - normal.x * x - normal.y * y) / normal.z, *normal),
-            Terrain::Profile(p) => {
-                // The signed distance from a point high above, less its height, is the top.
-                let top = base + 1e3;
-                let d = p.distance(&Vector3::new(x, y, top));
-                (top - d.d, d.normal)
-            }
+            Terrain::Profile(p) => p.surface(x, y),
         }
     }
 }
@@ -217,6 +214,43 @@ impl Profile {
         }
         let (q, d) = at;
         RimContact { point: q, normal: d.normal, height: d.d }
+    }
+
+    /// The highest surface point over (x, y) and its normal: the pieces that are over s (an arc
+    /// at its one point over s within its sector; a vertical wall at none: its ends are the
+    /// arcs').
+    fn surface(&self, x: f64, y: f64) -> (f64, Vector3<f64>) {
+        let s = self.dir[0] * x + self.dir[1] * y - self.origin;
+        let mut best = (-INF, [0.0, 1.0]);
+        for piece in &self.pieces[..self.len] {
+            match *piece {
+                Piece::Line { p, t, lo, hi } if t[0].abs() > 1e-15 => {
+                    let u = (s - p[0]) / t[0];
+                    let z = p[1] + u * t[1];
+                    if (lo..=hi).contains(&u) && z > best.0 {
+                        best = (z, [-t[1], t[0]]);
+                    }
+                }
+                Piece::Line { .. } => {}
+                Piece::Arc { c, rho, mid, half, convex } => {
+                    let ds = s - c[0];
+                    if ds.abs() > rho {
+                        continue;
+                    }
+                    let dz = (rho * rho - ds * ds).sqrt();
+                    for z in [c[1] + dz, c[1] - dz] {
+                        let a = (z - c[1]).atan2(ds);
+                        let rel = (a - mid + PI).rem_euclid(2.0 * PI) - PI;
+                        if rel.abs() <= half + 1e-12 && z > best.0 {
+                            let (sa, ca) = a.sin_cos();
+                            best = (z, if convex { [ca, sa] } else { [-ca, -sa] });
+                        }
+                    }
+                }
+            }
+        }
+        let (z, n) = best;
+        (z + self.base, Vector3::new(n[0] * self.dir[0], n[0] * self.dir[1], n[1]))
     }
 
     /// The signed distance of a world point to the profile's surface: the nearest piece's.

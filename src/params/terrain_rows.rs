@@ -83,15 +83,12 @@ pub(super) const TERRAIN: &[Row] = &[
         |p, _| &mut p.terrain.direction,
     ),
     real("terrain.width", "m", "Ditch: distance between its walls", FIXED, LENGTH, |p, _| &mut p.terrain.width),
-    real("terrain.depth", "m", "Ditch: depth of its floor below the ground", FIXED, LENGTH, |p, _| &mut p.terrain.depth),
-    real(
-        "terrain.height",
-        "m",
-        "Step: rise of the upper level over the lower one",
-        FIXED,
-        LENGTH,
-        |p, _| &mut p.terrain.height,
-    ),
+    real("terrain.depth", "m", "Ditch: depth of its floor below the ground", FIXED, LENGTH, |p, _| {
+        &mut p.terrain.depth
+    }),
+    real("terrain.height", "m", "Step: rise of the upper level over the lower one", FIXED, LENGTH, |p, _| {
+        &mut p.terrain.height
+    }),
     real(
         "terrain.edge_radius",
         "m",

@@ -1,0 +1,304 @@
+//! The terrain (issue 33 items 1 and 2) against values independent of its code: the general
+//! path on a level plane against the flat ground's own code over a walk, a robot resting on a
+//! slope against the closed-form statics and creep of the viscous law, the rim's deepest point
+//! over a rounded edge against the two circles' closed form and a brute-force search along the
+//! rim, its continuity as a wheel passes over the edge, the integrator's contact Jacobian on a
+//! slope against differences of the right-hand side, and the parameters' rules by name.
+
+// Index loops over legs mirror the equations.
+#![allow(clippy::needless_range_loop)]
+
+mod common;
+
+use nalgebra::Vector3;
+use triwheel::Simulation;
+use triwheel::error::Error;
+use triwheel::ground::Ground;
+use triwheel::outputs::OutputSet;
+use triwheel::params::{Params, TangentAxes, TerrainKind};
+
+/// Every output every 10 ms of a run to `stop`.
+fn outputs(p: &Params, stop: f64) -> Vec<Vec<Option<f64>>> {
+    let mut sim = Simulation::new(p).unwrap();
+    let mut rows = Vec::new();
+    let n = (stop / 0.01).round() as usize;
+    for k in 0..=n {
+        sim.advance_to(k as f64 * 0.01).unwrap();
+        let mut out = Vec::new();
+        sim.outputs(OutputSet::All, &mut out).unwrap();
+        rows.push(out);
+    }
+    rows
+}
+
+/// The largest difference between two runs' outputs, relative to max(1, |value|).
+fn largest_difference(a: &[Vec<Option<f64>>], b: &[Vec<Option<f64>>]) -> f64 {
+    let mut worst = 0.0f64;
+    for (ra, rb) in a.iter().zip(b) {
+        assert_eq!(ra.len(), rb.len());
+        for (x, y) in ra.iter().zip(rb) {
+            if let (Some(x), Some(y)) = (x, y) {
+                worst = worst.max((x - y).abs() / x.abs().max(1.0));
+            }
+        }
+    }
+    worst
+}
+
+/// The general path (the law along the surface normal and its tangent axes, the rim search,
+/// the switches on the normal speed, the Jacobian on the normal) on a level plane (a slope of
+/// 0) and on the straight pieces of a ditch 20 m away agrees with the flat ground's own code
+/// over the default walk to 1e-12, with the paper's world axes and with the wheel's axes and
+/// rolling resistance.
+#[test]
+fn a_level_slope_and_a_distant_ditch_walk_as_the_flat_ground() {
+    let mut wheel = Params::default();
+    wheel.contact.tangent_axes = TangentAxes::Wheel;
+    wheel.contact.rolling_resistance = 0.02;
+    for (label, base, stop) in [("world axes", Params::default(), 4.6), ("wheel axes, rolling", wheel, 2.0)] {
+        let flat = outputs(&base, stop);
+        let mut slope = base;
+        slope.terrain.kind = TerrainKind::Slope;
+        let mut ditch = base;
+        ditch.terrain.kind = TerrainKind::Ditch;
+        ditch.terrain.position = 20.0;
+        for (what, p) in [("level slope", slope), ("distant ditch", ditch)] {
+            let d = largest_difference(&flat, &outputs(&p, stop));
+            println!("{label}, {what}: largest relative difference {d:.2e} over {stop} s");
+            assert!(d <= 1e-12, "{label}, {what}: {d:e}");
+        }
+    }
+}
+
+/// A robot standing on a slope of 3 degrees (legs still, gait.cycles = 0) creeps down it under
+/// the viscous tangential law, which has no static friction: once steady, the ground's forces
+/// carry the weight, their components along the normal summing to m g cos(alpha) and along the
+/// surface's x tangent to m g sin(alpha), none across the slope; and the platform slides at
+/// the closed-form creep speed m g sin(alpha) / (3 c1) (three feet, each -c1 v on that axis).
+#[test]
+fn a_robot_resting_on_a_slope_matches_the_statics_and_creep_of_the_viscous_law() {
+    let alpha = 3f64.to_radians();
+    let mut p = Params::default();
+    p.gait.cycles = 0;
+    p.terrain.kind = TerrainKind::Slope;
+    p.terrain.slope = alpha;
+    let mut sim = Simulation::new(&p).unwrap();
+    sim.advance_to(1.5).unwrap();
+    let (_, d) = sim.evaluate().unwrap();
+    let m = sim.model().total_mass;
+    let w = m * p.gravity;
+    let n = Vector3::new(-alpha.sin(), 0.0, alpha.cos());
+    let up_slope = Vector3::new(alpha.cos(), 0.0, alpha.sin());
+    let (mut normal, mut along, mut across, mut total) = (0.0, 0.0, 0.0, Vector3::zeros());
+    for f in &d.feet {
+        assert!(f.contact.active, "every foot on the slope");
+        assert!((f.normal - n).norm() < 1e-15, "the contact normal is the slope's: {}", f.normal);
+        normal += f.contact.force.dot(&n);
+        along += f.contact.force.dot(&up_slope);
+        across += f.contact.force.y;
+        total += f.contact.force;
+    }
+    println!(
+        "normal {normal} N (closed form {}), along {along} N ({}), across {across} N",
+        w * alpha.cos(),
+        w * alpha.sin()
+    );
+    assert!((normal - w * alpha.cos()).abs() < 1e-6 * w, "normal {normal} vs {}", w * alpha.cos());
+    assert!((along - w * alpha.sin()).abs() < 1e-6 * w, "along {along} vs {}", w * alpha.sin());
+    assert!(across.abs() < 1e-6 * w, "across {across}");
+    assert!((total - Vector3::new(0.0, 0.0, w)).norm() < 1e-6 * w, "the weight carried: {total}");
+    let rot = sim.state.base.rot.to_rotation_matrix().into_inner();
+    let v = rot * sim.state.base.twist.v;
+    let creep = w * alpha.sin() / (3.0 * p.contact.c1);
+    println!("creep {:.6e} m/s along the slope (closed form {creep:.6e}), {:.1e} off it", -v.dot(&up_slope), v.dot(&n));
+    assert!((-v.dot(&up_slope) - creep).abs() < 1e-6 * creep, "creep {} vs {creep}", -v.dot(&up_slope));
+    assert!(v.dot(&n).abs() < 1e-9 && v.y.abs() < 1e-9, "sliding along the slope: {v}");
+}
+
+/// A step of 50 mm with a 10 mm top edge and a 40 mm foot, climbed along +x from x = 0.
+fn step_ground() -> (Params, Ground) {
+    let mut p = Params::default();
+    p.terrain.kind = TerrainKind::Step;
+    p.terrain.height = 0.05;
+    p.terrain.edge_radius = 0.01;
+    p.terrain.corner_radius = 0.04;
+    p.validate().unwrap();
+    (p, Ground::with_terrain(&p.contact, &p.terrain))
+}
+
+/// A wheel (axle along y: its plane holds the profile's normal) moved slowly over the rounded
+/// top edge of a step at a constant centre height 1 mm below touching the top: where the
+/// centre's closest surface point is on the edge's arc, the deepest rim point is on the line
+/// between the two circles' centres, at the depth |c - a| - rho - r (closed form to 1e-12);
+/// the contact point and the normal force move continuously (their differences over 10 um of
+/// travel bounded by what the arc allows); and a cambered wheel (axle tilted 0.3 rad) finds
+/// the rim point that a dense search along the rim finds.
+#[test]
+fn the_contact_point_moves_continuously_over_a_rounded_step_edge() {
+    let (p, ground) = step_ground();
+    let (r, h, e) = (p.wheel_radius, p.terrain.height, p.terrain.edge_radius);
+    let k = p.contact.k;
+    let axle = Vector3::y();
+    let z = h + r - 1e-3;
+    let arc_centre = Vector3::new(e, 0.0, h - e);
+    let mut last: Option<(Vector3<f64>, f64)> = None;
+    let (mut closed_form_checks, mut largest_jump, mut largest_force_jump) = (0, 0.0f64, 0.0f64);
+    let ds = 1e-5;
+    let n = (0.06 / ds) as usize;
+    for i in 0..=n {
+        let c = Vector3::new(0.04 - i as f64 * ds, 0.0, z);
+        let rim = ground.rim_contact(&c, &axle, r);
+        let f = ground.force_at(&rim, &Vector3::zeros(), &axle, None);
+        let rel = c - arc_centre;
+        if rel.x < 0.0 && rel.z > 0.0 {
+            // The centre over the arc's quarter: the closed form of two circles.
+            let u = rel / rel.norm();
+            let expect = c - u * r;
+            let depth = rel.norm() - e - r;
+            assert!((rim.point - expect).norm() < 1e-12, "x {}: point {} vs {}", c.x, rim.point, expect);
+            assert!((rim.height - depth).abs() < 1e-12, "x {}: height {} vs {depth}", c.x, rim.height);
+            assert!((rim.normal - u).norm() < 1e-12);
+            closed_form_checks += 1;
+        }
+        if let Some((q, fz)) = last {
+            largest_jump = largest_jump.max((rim.point - q).norm());
+            largest_force_jump = largest_force_jump.max((f.force.norm() - fz).abs());
+        }
+        last = Some((rim.point, f.force.norm()));
+    }
+    println!(
+        "{closed_form_checks} points on the closed form; largest step of the contact point {largest_jump:.3e} m, of the force {largest_force_jump:.3e} N, over {ds} m of travel"
+    );
+    assert!(closed_form_checks > 100);
+    // Over the arc the contact point turns e / (e + r - 1 mm) as fast as the centre moves.
+    assert!(largest_jump <= 1.01 * ds * (e + r) / e, "the contact point jumps {largest_jump} m");
+    assert!(largest_force_jump <= 1.01 * k * ds, "the force jumps {largest_force_jump} N");
+    // A cambered wheel near the edge: the rim point of greatest penetration by a dense search.
+    let axle = Vector3::new(0.0, 0.3f64.cos(), 0.3f64.sin());
+    let e1 = Vector3::x().cross(&axle).normalize();
+    let e2 = axle.cross(&e1);
+    for x in [0.03, 0.01, 0.004, 0.0, -0.004, -0.01] {
+        let c = Vector3::new(x, 0.0, z);
+        let rim = ground.rim_contact(&c, &axle, r);
+        let depth = |q: &Vector3<f64>| ground.rim_contact(q, &axle, 0.0).height;
+        let (mut best, mut theta_best) = (f64::INFINITY, 0.0);
+        for j in 0..200_000 {
+            let theta = j as f64 * std::f64::consts::TAU / 200_000.0;
+            let q = c + (e1 * theta.cos() + e2 * theta.sin()) * r;
+            let d = depth(&q);
+            if d < best {
+                best = d;
+                theta_best = theta;
+            }
+        }
+        let q = c + (e1 * theta_best.cos() + e2 * theta_best.sin()) * r;
+        println!(
+            "x {x}: Newton {:.12} m, search {best:.12} m, points {:.1e} m apart",
+            rim.height,
+            (rim.point - q).norm()
+        );
+        assert!(rim.height <= best + 1e-15, "x {x}: Newton's point {} is not the deepest ({best})", rim.height);
+        assert!((rim.height - best).abs() < 1e-9 && (rim.point - q).norm() < 1e-6, "x {x}");
+    }
+}
+
+/// The height and normal over a horizontal point: a ditch's top, floor and rounded rim
+/// against the profile's closed form.
+#[test]
+fn the_ditch_surface_has_its_closed_form_height_and_normal() {
+    let mut p = Params::default();
+    p.terrain.kind = TerrainKind::Ditch;
+    p.terrain.position = 0.1;
+    p.terrain.direction = 0.5;
+    p.terrain.width = 0.08;
+    p.terrain.depth = 0.05;
+    p.terrain.edge_radius = 0.01;
+    p.terrain.corner_radius = 0.03;
+    p.contact.ground_height = 0.02;
+    p.validate().unwrap();
+    let ground = Ground::with_terrain(&p.contact, &p.terrain);
+    let dir = Vector3::new(0.5f64.cos(), 0.5f64.sin(), 0.0);
+    let across = Vector3::new(-dir.y, dir.x, 0.0);
+    let at = |s: f64| dir * (0.1 + s) + across * 0.7;
+    let surface = |s: f64| ground.terrain().surface(at(s).x, at(s).y, 0.02);
+    for (s, height) in [(-0.5, 0.02), (-0.011, 0.02), (0.04, -0.03), (0.031, -0.03), (0.095, 0.02)] {
+        let (z, n) = surface(s);
+        assert!((z - height).abs() < 1e-12 && (n - Vector3::z()).norm() < 1e-12, "s {s}: {z} {n}");
+    }
+    // On the near rim's arc, centre (-e, -e) in the profile: z = -e + sqrt(e^2 - (s + e)^2).
+    let e = 0.01;
+    for s in [-0.009, -0.005, -0.001] {
+        let (z, n) = surface(s);
+        let dz = (e * e - (s + e) * (s + e)).sqrt();
+        let expect = Vector3::new((s + e) / e, 0.0, dz / e);
+        let expect = dir * expect.x + Vector3::z() * expect.z;
+        assert!((z - (0.02 - e + dz)).abs() < 1e-12, "s {s}: z {z}");
+        assert!((n - expect).norm() < 1e-12, "s {s}: n {n} vs {expect}");
+    }
+}
+
+/// The integrator's contact Jacobian measures the height along the slope's normal and the law
+/// in its axes: on a 0.3 rad slope its twist-rate rows match central differences of the
+/// right-hand side (the flat ground's rows, on z, miss them by far more than the tolerance).
+#[test]
+fn the_contact_jacobian_follows_the_slope() {
+    use triwheel::integrator::{ContactJacobian, System};
+    let mut p = Params::default();
+    p.gait.cycles = 0;
+    p.terrain.kind = TerrainKind::Slope;
+    p.terrain.slope = 0.3;
+    let mut sim = Simulation::new(&p).unwrap();
+    sim.advance_to(0.5).unwrap();
+    let sys = System::new(&sim.scene, &sim.input);
+    let (_, d0) = sys.rate(&sim.state, &triwheel::dynamics::Options::RATES).unwrap();
+    assert!(d0.feet.iter().all(|f| f.contact.active && !f.contact.clamped));
+    let jac = ContactJacobian::new(&sim.scene.ground, &sim.state, &d0.feet, &d0.composite).matrix12();
+    let fd = common::rhs_jacobian_by_differences(&sys, &sim.state, 1e-9, 1e-7);
+    common::assert_twist_rate_blocks_match("slope 0.3 rad", &jac, &fd, 2e-2);
+    let flat = ContactJacobian::new(&Ground::new(&p.contact), &sim.state, &d0.feet, &d0.composite).matrix12();
+    let miss =
+        (flat.fixed_view::<6, 6>(6, 0) - fd.fixed_view::<6, 6>(6, 0)).norm() / fd.fixed_view::<6, 6>(6, 0).norm();
+    println!("the flat ground's Jacobian misses the slope's by {miss:.2e}");
+    assert!(miss > 0.1, "the test cannot tell the normal from z: {miss}");
+}
+
+/// The rules of the terrain's parameters, each refused by the parameter's name: a concave
+/// corner tighter than the wheel, an edge that does not fit the depth, two corners wider than
+/// the ditch, a negative width (its range), a zero edge radius.
+#[test]
+fn bad_terrain_is_refused_by_name() {
+    let ditch = {
+        let mut p = Params::default();
+        p.terrain.kind = TerrainKind::Ditch;
+        p
+    };
+    assert!(ditch.validate().is_ok(), "the default ditch is valid");
+    let refused = |f: &dyn Fn(&mut Params), name: &str| {
+        let mut p = ditch;
+        f(&mut p);
+        match p.validate() {
+            Err(Error::InvalidParameter { name: n, rule, .. }) => {
+                println!("{name}: {rule}");
+                assert_eq!(n, name);
+            }
+            other => panic!("expected {name} refused, got {other:?}"),
+        }
+    };
+    refused(&|p| p.terrain.corner_radius = 0.02, "terrain.corner_radius");
+    refused(&|p| p.terrain.edge_radius = 0.03, "terrain.edge_radius");
+    refused(&|p| p.terrain.width = 0.07, "terrain.corner_radius");
+    refused(&|p| p.terrain.width = -0.08, "terrain.width");
+    refused(&|p| p.terrain.edge_radius = 0.0, "terrain.edge_radius");
+    refused(
+        &|p| {
+            p.terrain.kind = TerrainKind::Step;
+            p.terrain.height = 0.04;
+        },
+        "terrain.edge_radius",
+    );
+    // The rules are the chosen kind's: the flat ground ignores a ditch's fields.
+    let mut flat = ditch;
+    flat.terrain.kind = TerrainKind::Flat;
+    flat.terrain.corner_radius = 0.0;
+    assert!(flat.validate().is_ok());
+}
