@@ -255,6 +255,28 @@ impl Ground {
         ContactForce { force, height: z, active: true, clamped, sliding: None }
     }
 
+    /// The law at a rim contact on the ground's surface: on flat ground [`Ground::force`] at
+    /// its point; on a terrain the same law along the contact's normal and tangent axes
+    /// ([`Ground::surface_axes`]), the height the signed distance along the normal and its rate
+    /// the velocity's normal component.
+    pub fn force_at(
+        &self,
+        rim: &RimContact,
+        vel: &Vector3<f64>,
+        axle: &Vector3<f64>,
+        branch: Option<Branch>,
+    ) -> ContactForce {
+        if self.is_flat() {
+            return self.force(&rim.point, vel, axle, branch);
+        }
+        let z = rim.height;
+        if branch == Some(Branch::Free) || (branch.is_none() && z > 0.0) {
+            return ContactForce { height: z, ..Default::default() };
+        }
+        let held_clamped = matches!(branch, Some(Branch::Clamped | Branch::Sliding));
+        self.force_on_surface(rim, vel, axle, held_clamped, branch.is_none())
+    }
+
     /// Whether the tangential force is bounded by friction (every law but the paper's own).
     fn bounded(&self) -> bool {
         self.law.law != ContactLaw::Paper

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TriWheel" guid="{e438ecfc-93c0-e2d0-bad1-af582e9cdfae}" description="Walking-mode dynamics of a three-point wheel-legged robot (Antonov &amp; Vorotnikov 2017): prescribed joint motion from a built-in gait, body/foot pose targets or joint-angle targets, floating-base Newton-Euler dynamics with penalty ground contact; outputs joint load torques, platform motion, contact forces and energies." version="0.1.0" license="MIT OR Apache-2.0" generationTool="triwheel 0.1.0 (src/fmi2)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TriWheel" guid="{11cd411c-0604-3dc1-fca8-12122e0530bc}" description="Walking-mode dynamics of a three-point wheel-legged robot (Antonov &amp; Vorotnikov 2017): prescribed joint motion from a built-in gait, body/foot pose targets or joint-angle targets, floating-base Newton-Euler dynamics with penalty ground contact; outputs joint load torques, platform motion, contact forces and energies." version="0.1.0" license="MIT OR Apache-2.0" generationTool="triwheel 0.1.0 (src/fmi2)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TriWheel" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -760,6 +760,33 @@
     <ScalarVariable name="drive.j4.no_load_speed" valueReference="418" description="Torque-speed line of the motors of joint 4: motor speed at which the torque available falls to 0 (needed when drive.j4.stall_torque is set)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="0" max="1000000" start="0"/>
     </ScalarVariable>
+    <ScalarVariable name="terrain.kind" valueReference="440" description="Shape of the ground: flat (the plane contact.ground_height), ditch, step or slope, as a profile along terrain.direction (0 = flat, 1 = ditch, 2 = step, 3 = slope)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="3" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="terrain.position" valueReference="441" description="Where the terrain&apos;s feature starts along terrain.direction (the ditch&apos;s near wall, the step&apos;s riser, the slope&apos;s hinge line), from the world origin" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-100" max="100" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="terrain.direction" valueReference="442" description="Horizontal direction the terrain&apos;s profile runs along, from world x (the ditch is crossed, the step climbed, the slope rises along it)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-7" max="7" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="terrain.width" valueReference="443" description="Ditch: distance between its walls" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" max="10" start="0.08"/>
+    </ScalarVariable>
+    <ScalarVariable name="terrain.depth" valueReference="444" description="Ditch: depth of its floor below the ground" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" max="10" start="0.06"/>
+    </ScalarVariable>
+    <ScalarVariable name="terrain.height" valueReference="445" description="Step: rise of the upper level over the lower one" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" max="10" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="terrain.edge_radius" valueReference="446" description="Radius of the rounded convex edges (the ditch&apos;s rims, the step&apos;s top edge); positive" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" max="10" start="0.005"/>
+    </ScalarVariable>
+    <ScalarVariable name="terrain.corner_radius" valueReference="447" description="Radius of the concave corners (the ditch&apos;s floor corners, the step&apos;s foot); at least wheel.radius" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" max="10" start="0.04"/>
+    </ScalarVariable>
+    <ScalarVariable name="terrain.slope" valueReference="448" description="Slope: angle of the plane&apos;s rise along terrain.direction (through contact.ground_height at terrain.position)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-1" max="1" start="0"/>
+    </ScalarVariable>
     <ScalarVariable name="input.body.x" valueReference="190" description="Target platform origin x, world; used only when input.source = 1 (pose_targets), through the target filter and the IK" causality="input" variability="continuous">
       <Real unit="m" min="-10000" max="10000" start="0"/>
     </ScalarVariable>
@@ -1390,51 +1417,42 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="256" dependencies=""/>
-      <Unknown index="257" dependencies=""/>
-      <Unknown index="258" dependencies="232 233 234 235 236 237 238 239 240 247"/>
-      <Unknown index="259" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="260" dependencies=""/>
-      <Unknown index="261" dependencies=""/>
-      <Unknown index="262" dependencies="232 233 234 235 236 237 238 239 240 248"/>
-      <Unknown index="263" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="264" dependencies=""/>
       <Unknown index="265" dependencies=""/>
-      <Unknown index="266" dependencies="232 233 234 235 236 237 238 239 240 249"/>
-      <Unknown index="267" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="268" dependencies=""/>
+      <Unknown index="266" dependencies=""/>
+      <Unknown index="267" dependencies="241 242 243 244 245 246 247 248 249 256"/>
+      <Unknown index="268" dependencies="241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264"/>
       <Unknown index="269" dependencies=""/>
-      <Unknown index="270" dependencies="232 233 234 235 236 237 241 242 243 250"/>
-      <Unknown index="271" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="272" dependencies=""/>
+      <Unknown index="270" dependencies=""/>
+      <Unknown index="271" dependencies="241 242 243 244 245 246 247 248 249 257"/>
+      <Unknown index="272" dependencies="241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264"/>
       <Unknown index="273" dependencies=""/>
-      <Unknown index="274" dependencies="232 233 234 235 236 237 241 242 243 251"/>
-      <Unknown index="275" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="276" dependencies=""/>
+      <Unknown index="274" dependencies=""/>
+      <Unknown index="275" dependencies="241 242 243 244 245 246 247 248 249 258"/>
+      <Unknown index="276" dependencies="241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264"/>
       <Unknown index="277" dependencies=""/>
-      <Unknown index="278" dependencies="232 233 234 235 236 237 241 242 243 252"/>
-      <Unknown index="279" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="280" dependencies=""/>
+      <Unknown index="278" dependencies=""/>
+      <Unknown index="279" dependencies="241 242 243 244 245 246 250 251 252 259"/>
+      <Unknown index="280" dependencies="241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264"/>
       <Unknown index="281" dependencies=""/>
-      <Unknown index="282" dependencies="232 233 234 235 236 237 244 245 246 253"/>
-      <Unknown index="283" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="284" dependencies=""/>
+      <Unknown index="282" dependencies=""/>
+      <Unknown index="283" dependencies="241 242 243 244 245 246 250 251 252 260"/>
+      <Unknown index="284" dependencies="241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264"/>
       <Unknown index="285" dependencies=""/>
-      <Unknown index="286" dependencies="232 233 234 235 236 237 244 245 246 254"/>
-      <Unknown index="287" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="288" dependencies=""/>
+      <Unknown index="286" dependencies=""/>
+      <Unknown index="287" dependencies="241 242 243 244 245 246 250 251 252 261"/>
+      <Unknown index="288" dependencies="241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264"/>
       <Unknown index="289" dependencies=""/>
-      <Unknown index="290" dependencies="232 233 234 235 236 237 244 245 246 255"/>
-      <Unknown index="291" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="292" dependencies=""/>
+      <Unknown index="290" dependencies=""/>
+      <Unknown index="291" dependencies="241 242 243 244 245 246 253 254 255 262"/>
+      <Unknown index="292" dependencies="241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264"/>
       <Unknown index="293" dependencies=""/>
       <Unknown index="294" dependencies=""/>
-      <Unknown index="295" dependencies=""/>
-      <Unknown index="296" dependencies=""/>
+      <Unknown index="295" dependencies="241 242 243 244 245 246 253 254 255 263"/>
+      <Unknown index="296" dependencies="241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264"/>
       <Unknown index="297" dependencies=""/>
       <Unknown index="298" dependencies=""/>
-      <Unknown index="299" dependencies=""/>
-      <Unknown index="300" dependencies=""/>
+      <Unknown index="299" dependencies="241 242 243 244 245 246 253 254 255 264"/>
+      <Unknown index="300" dependencies="241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264"/>
       <Unknown index="301" dependencies=""/>
       <Unknown index="302" dependencies=""/>
       <Unknown index="303" dependencies=""/>
@@ -1470,7 +1488,7 @@
       <Unknown index="333" dependencies=""/>
       <Unknown index="334" dependencies=""/>
       <Unknown index="335" dependencies=""/>
-      <Unknown index="336" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="336" dependencies=""/>
       <Unknown index="337" dependencies=""/>
       <Unknown index="338" dependencies=""/>
       <Unknown index="339" dependencies=""/>
@@ -1479,113 +1497,113 @@
       <Unknown index="342" dependencies=""/>
       <Unknown index="343" dependencies=""/>
       <Unknown index="344" dependencies=""/>
-      <Unknown index="345" dependencies=""/>
+      <Unknown index="345" dependencies="241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264"/>
       <Unknown index="346" dependencies=""/>
       <Unknown index="347" dependencies=""/>
-      <Unknown index="348" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="348" dependencies=""/>
       <Unknown index="349" dependencies=""/>
       <Unknown index="350" dependencies=""/>
       <Unknown index="351" dependencies=""/>
-      <Unknown index="352" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="352" dependencies=""/>
       <Unknown index="353" dependencies=""/>
       <Unknown index="354" dependencies=""/>
       <Unknown index="355" dependencies=""/>
-      <Unknown index="356" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="357" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="356" dependencies=""/>
+      <Unknown index="357" dependencies="241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264"/>
       <Unknown index="358" dependencies=""/>
-      <Unknown index="359" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="360" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="361" dependencies=""/>
-      <Unknown index="362" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="363" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="364" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="365" dependencies=""/>
-      <Unknown index="366" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="367" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="368" dependencies=""/>
-      <Unknown index="369" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="370" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="371" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="372" dependencies=""/>
-      <Unknown index="373" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="374" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="375" dependencies=""/>
-      <Unknown index="376" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="377" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="378" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="379" dependencies=""/>
-      <Unknown index="380" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="381" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="382" dependencies=""/>
-      <Unknown index="383" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="384" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="385" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="386" dependencies=""/>
-      <Unknown index="387" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="388" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="389" dependencies=""/>
-      <Unknown index="390" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="391" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="392" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="393" dependencies=""/>
-      <Unknown index="394" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="395" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="396" dependencies=""/>
-      <Unknown index="397" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="398" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="399" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="400" dependencies=""/>
-      <Unknown index="401" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="402" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="403" dependencies=""/>
-      <Unknown index="404" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="405" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="406" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="407" dependencies=""/>
-      <Unknown index="408" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="409" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="410" dependencies=""/>
-      <Unknown index="411" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="412" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="413" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="414" dependencies=""/>
-      <Unknown index="415" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="416" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="417" dependencies=""/>
-      <Unknown index="418" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="419" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="420" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="421" dependencies=""/>
-      <Unknown index="422" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="423" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="424" dependencies=""/>
-      <Unknown index="425" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="426" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="427" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="428" dependencies=""/>
-      <Unknown index="429" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="430" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="431" dependencies=""/>
-      <Unknown index="432" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="433" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="434" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="435" dependencies=""/>
-      <Unknown index="436" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="437" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="438" dependencies=""/>
-      <Unknown index="439" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
-      <Unknown index="440" dependencies="232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255"/>
+      <Unknown index="359" dependencies=""/>
+      <Unknown index="360" dependencies=""/>
+      <Unknown index="361" dependencies="241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264"/>
+      <Unknown index="362" dependencies=""/>
+      <Unknown index="363" dependencies=""/>
+      <Unknown index="364" dependencies=""/>
+      <Unknown index="365" dependencies="241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264"/>
+      <Unknown index="366" dependencies="241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264"/>
+      <Unknown index="367" dependencies=""/>
+      <Unknown index="368" dependencies="241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264"/>
+      <Unknown index="369" dependencies="241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264"/>
+      <Unknown index="370" dependencies=""/>
+      <Unknown index="371" dependencies="241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264"/>
+      <Unknown index="372" dependencies="241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264"/>
+      <Unknown index="373" dependencies="241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264"/>
+      <Unknown index="374" dependencies=""/>
+      <Unknown index="375" dependencies="241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264"/>
+      <Unknown index="376" dependencies="241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264"/>
+      <Unknown index="377" dependencies=""/>
+      <Unknown index="378" dependencies="241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264"/>
+      <Unknown index="379" dependencies="241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264"/>
+      <Unknown index="380" dependencies="241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264"/>
+      <Unknown index="381" dependencies=""/>
+      <Unknown index="382" dependencies="241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264"/>
+      <Unknown index="383" dependencies="241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264"/>
+      <Unknown index="384" dependencies=""/>
+      <Unknown index="385" dependencies="241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264"/>
+      <Unknown index="386" dependencies="241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264"/>
+      <Unknown index="387" dependencies="241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264"/>
+      <Unknown index="388" dependencies=""/>
+      <Unknown index="389" dependencies="241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264"/>
+      <Unknown index="390" dependencies="241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264"/>
+      <Unknown index="391" dependencies=""/>
+      <Unknown index="392" dependencies="241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264"/>
+      <Unknown index="393" dependencies="241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264"/>
+      <Unknown index="394" dependencies="241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264"/>
+      <Unknown index="395" dependencies=""/>
+      <Unknown index="396" dependencies="241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264"/>
+      <Unknown index="397" dependencies="241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264"/>
+      <Unknown index="398" dependencies=""/>
+      <Unknown index="399" dependencies="241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264"/>
+      <Unknown index="400" dependencies="241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264"/>
+      <Unknown index="401" dependencies="241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264"/>
+      <Unknown index="402" dependencies=""/>
+      <Unknown index="403" dependencies="241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264"/>
+      <Unknown index="404" dependencies="241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264"/>
+      <Unknown index="405" dependencies=""/>
+      <Unknown index="406" dependencies="241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264"/>
+      <Unknown index="407" dependencies="241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264"/>
+      <Unknown index="408" dependencies="241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264"/>
+      <Unknown index="409" dependencies=""/>
+      <Unknown index="410" dependencies="241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264"/>
+      <Unknown index="411" dependencies="241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264"/>
+      <Unknown index="412" dependencies=""/>
+      <Unknown index="413" dependencies="241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264"/>
+      <Unknown index="414" dependencies="241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264"/>
+      <Unknown index="415" dependencies="241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264"/>
+      <Unknown index="416" dependencies=""/>
+      <Unknown index="417" dependencies="241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264"/>
+      <Unknown index="418" dependencies="241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264"/>
+      <Unknown index="419" dependencies=""/>
+      <Unknown index="420" dependencies="241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264"/>
+      <Unknown index="421" dependencies="241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264"/>
+      <Unknown index="422" dependencies="241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264"/>
+      <Unknown index="423" dependencies=""/>
+      <Unknown index="424" dependencies="241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264"/>
+      <Unknown index="425" dependencies="241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264"/>
+      <Unknown index="426" dependencies=""/>
+      <Unknown index="427" dependencies="241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264"/>
+      <Unknown index="428" dependencies="241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264"/>
+      <Unknown index="429" dependencies="241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264"/>
+      <Unknown index="430" dependencies=""/>
+      <Unknown index="431" dependencies="241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264"/>
+      <Unknown index="432" dependencies="241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264"/>
+      <Unknown index="433" dependencies=""/>
+      <Unknown index="434" dependencies="241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264"/>
+      <Unknown index="435" dependencies="241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264"/>
+      <Unknown index="436" dependencies="241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264"/>
+      <Unknown index="437" dependencies=""/>
+      <Unknown index="438" dependencies="241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264"/>
+      <Unknown index="439" dependencies="241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264"/>
+      <Unknown index="440" dependencies=""/>
+      <Unknown index="441" dependencies="241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264"/>
+      <Unknown index="442" dependencies="241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264"/>
+      <Unknown index="443" dependencies="241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264"/>
+      <Unknown index="444" dependencies=""/>
+      <Unknown index="445" dependencies="241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264"/>
+      <Unknown index="446" dependencies="241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264"/>
+      <Unknown index="447" dependencies=""/>
+      <Unknown index="448" dependencies="241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264"/>
+      <Unknown index="449" dependencies="241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="256"/>
-      <Unknown index="257"/>
-      <Unknown index="258"/>
-      <Unknown index="259"/>
-      <Unknown index="260"/>
-      <Unknown index="261"/>
-      <Unknown index="262"/>
-      <Unknown index="263"/>
-      <Unknown index="264"/>
       <Unknown index="265"/>
       <Unknown index="266"/>
       <Unknown index="267"/>
@@ -1762,6 +1780,15 @@
       <Unknown index="438"/>
       <Unknown index="439"/>
       <Unknown index="440"/>
+      <Unknown index="441"/>
+      <Unknown index="442"/>
+      <Unknown index="443"/>
+      <Unknown index="444"/>
+      <Unknown index="445"/>
+      <Unknown index="446"/>
+      <Unknown index="447"/>
+      <Unknown index="448"/>
+      <Unknown index="449"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -5,7 +5,7 @@
 //! plane keeps its exact operations; on a level plane the general code gives the same forces
 //! (tested to 1e-12 on a walk in `tests/terrain.rs`).
 
-use super::{Branch, ContactForce, Ground, RimContact, lowest_rim_point};
+use super::{ContactForce, Ground, RimContact, lowest_rim_point};
 use nalgebra::{Matrix3, Vector3};
 
 impl Ground {
@@ -19,28 +19,22 @@ impl Ground {
         self.terrain.rim_contact(c, axis, r)
     }
 
-    /// The law at a rim contact (see [`Ground::force`], which is what it is on flat ground),
-    /// along the contact's normal and tangent axes: the height is the signed distance along
-    /// the normal, its rate the velocity's normal component.
-    pub fn force_at(
+    /// The law of [`Ground::force_at`] on a terrain for a foot that presses or is held on a
+    /// branch below the surface: `held_clamped` a foot held on the clamped or sliding branch,
+    /// `natural` one on its own branch (which the no-adhesion clamp may then take).
+    pub(super) fn force_on_surface(
         &self,
         rim: &RimContact,
         vel: &Vector3<f64>,
         axle: &Vector3<f64>,
-        branch: Option<Branch>,
+        held_clamped: bool,
+        natural: bool,
     ) -> ContactForce {
-        if self.is_flat() {
-            return self.force(&rim.point, vel, axle, branch);
-        }
         let c = &self.law;
         let (z, n) = (rim.height, rim.normal);
-        if branch == Some(Branch::Free) || (branch.is_none() && z > 0.0) {
-            return ContactForce { height: z, ..Default::default() };
-        }
         let mut fz = self.unclamped_normal(z, vel.dot(&n));
         let mut clamped = false;
-        if matches!(branch, Some(Branch::Clamped | Branch::Sliding)) || (branch.is_none() && c.no_adhesion && fz < 0.0)
-        {
+        if held_clamped || (natural && c.no_adhesion && fz < 0.0) {
             fz = 0.0;
             clamped = true;
         }
