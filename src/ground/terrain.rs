@@ -45,6 +45,11 @@ pub struct RimContact {
 }
 
 /// The ground's shape.
+///
+/// A profile is held inline (half a kilobyte) rather than boxed, so that the Ground stays
+/// `Copy`: there is one per scene, reached by reference from every evaluation, so the size
+/// costs nothing where it runs.
+#[allow(clippy::large_enum_variant)]
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Terrain {
     /// The plane z = `contact.ground_height` (handled by the Ground's own code, as before).
