@@ -1,6 +1,7 @@
-//! The ground: its contact law with the law's coefficients ([`Ground`], built from
-//! `contact.*`), acting at the lowest point of each wheel rim, and the branch of the law each
-//! foot is on ([`Branch`], [`Feet`]). This is the only place that matches on the law: the
+//! The ground: its shape ([`Terrain`], from `terrain.*`) and its contact law with the law's
+//! coefficients ([`Ground`], built from `contact.*`), acting at each wheel rim's contact point
+//! (the lowest rim point on flat ground, the deepest on a terrain: [`Ground::rim_contact`]), and
+//! the branch of the law each foot is on ([`Branch`], [`Feet`]). This is the only place that matches on the law: the
 //! dynamics, the integrators' switch location and Jacobian, the settling and the gait's
 //! sinkage plan all ask a `Ground`. It is apart from the robot's [`crate::model::Model`] so that
 //! a study (or an FMU's retune) changes a coefficient without rebuilding the robot, and so that
