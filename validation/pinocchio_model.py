@@ -62,15 +62,34 @@ WHEEL_DEFAULTS = {
 }
 
 
+# The terrain (issue 33, terrain.*) came after the frozen profiles as well: with terrain.kind =
+# flat the ground runs its code of before and every output keeps its bits (tests/terrain.rs,
+# docs/model.md "Terrain"), and the other fields are read only by the other kinds.
+TERRAIN_DEFAULTS = {
+    "terrain.kind": 0,
+    "terrain.position": 0.0,
+    "terrain.direction": 0.0,
+    "terrain.width": 0.08,
+    "terrain.depth": 0.06,
+    "terrain.height": 0.05,
+    "terrain.edge_radius": 0.005,
+    "terrain.corner_radius": 0.04,
+    "terrain.slope": 0.0,
+}
+
+
 def frozen_parameter_diffs(current, frozen, what="FMU start value"):
     """The parameters whose `current` value is not the `frozen` profile's, as lines. A drive or
-    wheel-joint parameter the profile predates counts as frozen at its default (off, braked)."""
+    wheel-joint or terrain parameter the profile predates counts as frozen at its default (off,
+    braked, flat)."""
 
     def unfrozen_drive_off(p):
         if p in frozen:
             return False
         if p in WHEEL_DEFAULTS:
             return current[p] == WHEEL_DEFAULTS[p]
+        if p in TERRAIN_DEFAULTS:
+            return current[p] == TERRAIN_DEFAULTS[p]
         return p.startswith("drive.") and current[p] == DRIVE_DEFAULTS.get(p.rsplit(".", 1)[1], 0.0)
 
     return [
