@@ -302,3 +302,52 @@ fn bad_terrain_is_refused_by_name() {
     flat.terrain.corner_radius = 0.0;
     assert!(flat.validate().is_ok());
 }
+
+/// The power balance on a terrain: the change of kinetic and potential energy is the work of
+/// the actuators and the ground (the ground's power F . v on the rim point's material velocity,
+/// whose normal part is the height's rate) at every output, for the robot standing on a 3
+/// degree slope (creeping) and with both front wheels on the rounded rim of a ditch (10 mm
+/// edge radius, the wheel centres 5 mm short of the wall), which push them towards the ditch so
+/// that the robot slides into it over the edge's arc. The defect is the integrator's: it falls
+/// with the tolerance (rtol 1e-6 to 1e-10, energy_tol 3e-5 to 3e-9 W), to 1e-7 of the integral
+/// of |P| at the tight one; at the default one it is within 1e-5 of it (these runs do little
+/// work: millijoules, where the walk does joules).
+#[test]
+fn the_power_balance_holds_on_a_slope_and_over_a_ditch_edge() {
+    let mut slope = Params::default();
+    slope.gait.cycles = 0;
+    slope.terrain.kind = TerrainKind::Slope;
+    slope.terrain.slope = 3f64.to_radians();
+    let mut edge = Params::default();
+    edge.gait.cycles = 0;
+    edge.terrain.kind = TerrainKind::Ditch;
+    edge.terrain.position = 0.115;
+    edge.terrain.edge_radius = 0.01;
+    for (label, p) in [("slope", slope), ("ditch edge", edge)] {
+        let mut ratios = Vec::new();
+        for (rtol, energy_tol) in [(1e-6, 3e-5), (1e-10, 3e-9)] {
+            let mut p = p;
+            p.solver.rtol = rtol;
+            p.solver.energy_tol = energy_tol;
+            let b = triwheel::walk_metrics::energy_balance(&p, 1.5, 1e-3).unwrap();
+            let worst = b.errors.iter().fold(0.0f64, |m, e| m.max(e.abs()));
+            println!(
+                "{label}, rtol {rtol:e}: largest |dE - W| {worst:.3e} J, integral |P| {:.3e} J, ratio {:.2e}",
+                b.abs_work,
+                worst / b.abs_work
+            );
+            assert!(b.abs_work > 1e-3, "{label}: the ground must do work ({} J)", b.abs_work);
+            ratios.push(worst / b.abs_work);
+        }
+        assert!(ratios[0] < 1e-5 && ratios[1] < 1e-7, "{label}: {ratios:?}");
+    }
+    // Over the edge the front contacts stay on the arc, their normals tilted towards the ditch.
+    let mut sim = Simulation::new(&edge).unwrap();
+    sim.advance_to(1.5).unwrap();
+    let (_, d) = sim.evaluate().unwrap();
+    for f in &d.feet[1..] {
+        let tilt = f.normal.x.atan2(f.normal.z);
+        println!("front contact at x {:.5} m, normal tilted {:.2} degrees", f.point.x, tilt.to_degrees());
+        assert!(f.contact.active && tilt > 0.05 && tilt < std::f64::consts::FRAC_PI_2, "tilt {tilt}");
+    }
+}
