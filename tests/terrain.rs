@@ -264,7 +264,7 @@ fn the_contact_jacobian_follows_the_slope() {
 
 /// The rules of the terrain's parameters, each refused by the parameter's name: a concave
 /// corner tighter than the wheel, an edge that does not fit the depth, two corners wider than
-/// the ditch, a negative width (its range), a zero edge radius.
+/// the ditch, a negative width (its range), a zero edge radius, a step of no height.
 #[test]
 fn bad_terrain_is_refused_by_name() {
     let ditch = {
@@ -292,9 +292,9 @@ fn bad_terrain_is_refused_by_name() {
     refused(
         &|p| {
             p.terrain.kind = TerrainKind::Step;
-            p.terrain.height = 0.04;
+            p.terrain.height = 0.0;
         },
-        "terrain.edge_radius",
+        "terrain.height",
     );
     // The rules are the chosen kind's: the flat ground ignores a ditch's fields.
     let mut flat = ditch;
@@ -350,4 +350,68 @@ fn the_power_balance_holds_on_a_slope_and_over_a_ditch_edge() {
         println!("front contact at x {:.5} m, normal tilted {:.2} degrees", f.point.x, tilt.to_degrees());
         assert!(f.contact.active && tilt > 0.05 && tilt < std::f64::consts::FRAC_PI_2, "tilt {tilt}");
     }
+}
+
+/// A step of 20 mm, lower than its 10 mm edge and 40 mm corner together, is an S of the two
+/// arcs: its height rises from 0 to 20 mm with the slope and the normal turning continuously
+/// (the height's differences over 1 um of s bounded by the steepest slope, the normal's by the
+/// tighter arc's curvature at that slope), steepest at the inflection s = 0, whose slope is the closed form
+/// sin(a) = sqrt(1 - (1 - h / (k + e))^2) of two tangent circles; a wheel rolled over it at a
+/// constant centre height sees its contact point and force move continuously.
+#[test]
+fn a_step_lower_than_its_radii_is_a_smooth_s() {
+    let mut p = Params::default();
+    p.terrain.kind = TerrainKind::Step;
+    p.terrain.height = 0.02;
+    p.terrain.edge_radius = 0.01;
+    p.terrain.corner_radius = 0.04;
+    p.validate().unwrap();
+    let ground = Ground::with_terrain(&p.contact, &p.terrain);
+    let (h, e, k) = (0.02f64, 0.01, 0.04);
+    let steepest = (1.0 - (1.0 - h / (k + e)) * (1.0 - h / (k + e))).sqrt().asin();
+    let ds = 1e-6;
+    let (mut prev, mut max_tilt, mut tilt_at) = (ground.terrain().surface(-0.05, 0.0, 0.0), 0.0f64, 0.0);
+    let (mut max_dz, mut max_dn) = (0.0f64, 0.0f64);
+    for i in 1..=100_000 {
+        let s = -0.05 + i as f64 * ds;
+        let now = ground.terrain().surface(s, 0.0, 0.0);
+        max_dz = max_dz.max((now.0 - prev.0).abs());
+        max_dn = max_dn.max((now.1 - prev.1).norm());
+        let tilt = (-now.1.x).atan2(now.1.z);
+        if tilt > max_tilt {
+            (max_tilt, tilt_at) = (tilt, s);
+        }
+        prev = now;
+    }
+    println!(
+        "steepest {:.6} rad at s = {tilt_at:.2e} m (closed form {steepest:.6}); largest steps per um: height {max_dz:.2e} m, normal {max_dn:.2e}",
+        max_tilt
+    );
+    assert!((prev.0 - h).abs() < 1e-15 && (ground.terrain().surface(-0.05, 0.0, 0.0).0).abs() < 1e-15);
+    assert!((max_tilt - steepest).abs() < 1e-6 && tilt_at.abs() < 2e-6, "steepest {max_tilt} at {tilt_at}");
+    // Over an arc of radius e the normal turns ds / (e cos(tilt)) per horizontal ds.
+    assert!(max_dz <= ds * steepest.tan() * 1.001 && max_dn <= ds / (e * steepest.cos()) * 1.001, "{max_dz} {max_dn}");
+    let r = p.wheel_radius;
+    // (Clear of the ground the deepest rim point may jump, from facing the lower level to facing
+    // the riser: where the force is zero on both sides. In contact it may not.)
+    let (mut last, mut jump, mut force_jump) = (None::<(Vector3<f64>, f64, f64)>, 0.0f64, 0.0f64);
+    let mut in_contact = 0;
+    for i in 0..=20_000 {
+        let c = Vector3::new(-0.1 + i as f64 * 1e-5, 0.0, h + r - 1e-3);
+        let rim = ground.rim_contact(&c, &Vector3::y(), r);
+        let f = ground.force_at(&rim, &Vector3::zeros(), &Vector3::y(), None).force.norm();
+        if let Some((q, f0, h0)) = last {
+            if rim.height < 0.0 || h0 < 0.0 {
+                jump = jump.max((rim.point - q).norm());
+                in_contact += 1;
+            }
+            force_jump = force_jump.max((f - f0).abs());
+        }
+        last = Some((rim.point, f, rim.height));
+    }
+    println!(
+        "rolled over the S ({in_contact} positions in contact): the contact point steps at most {jump:.2e} m, the force {force_jump:.2e} N per 10 um"
+    );
+    assert!(in_contact > 1000);
+    assert!(jump <= 1e-5 * (e + r) / e * 1.01 && force_jump <= p.contact.k * 1e-5 * 1.01, "{jump} {force_jump}");
 }

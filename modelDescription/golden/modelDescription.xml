@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TriWheel" guid="{11cd411c-0604-3dc1-fca8-12122e0530bc}" description="Walking-mode dynamics of a three-point wheel-legged robot (Antonov &amp; Vorotnikov 2017): prescribed joint motion from a built-in gait, body/foot pose targets or joint-angle targets, floating-base Newton-Euler dynamics with penalty ground contact; outputs joint load torques, platform motion, contact forces and energies." version="0.1.0" license="MIT OR Apache-2.0" generationTool="triwheel 0.1.0 (src/fmi2)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TriWheel" guid="{63606c49-1bdc-3281-b89f-49d8acfd6dd4}" description="Walking-mode dynamics of a three-point wheel-legged robot (Antonov &amp; Vorotnikov 2017): prescribed joint motion from a built-in gait, body/foot pose targets or joint-angle targets, floating-base Newton-Euler dynamics with penalty ground contact; outputs joint load torques, platform motion, contact forces and energies." version="0.1.0" license="MIT OR Apache-2.0" generationTool="triwheel 0.1.0 (src/fmi2)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TriWheel" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -775,7 +775,7 @@
     <ScalarVariable name="terrain.depth" valueReference="444" description="Ditch: depth of its floor below the ground" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="10" start="0.06"/>
     </ScalarVariable>
-    <ScalarVariable name="terrain.height" valueReference="445" description="Step: rise of the upper level over the lower one" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="terrain.height" valueReference="445" description="Step: rise of the upper level over the lower one (below terrain.edge_radius + terrain.corner_radius the riser is an S of the two arcs)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="10" start="0.05"/>
     </ScalarVariable>
     <ScalarVariable name="terrain.edge_radius" valueReference="446" description="Radius of the rounded convex edges (the ditch&apos;s rims, the step&apos;s top edge); positive" causality="parameter" variability="fixed" initial="exact">

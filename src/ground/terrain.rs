@@ -4,7 +4,7 @@
 //! closed form with the normal for z); a ditch or a step is a profile along a horizontal
 //! direction, the same across it, made of straight pieces joined by circular arcs tangent to
 //! them (C1: the normal turns continuously, so the contact point moves continuously over an
-//! edge).
+//! edge). A step lower than its edge and corner radii together is an S of the two arcs.
 //!
 //! The contact point of a wheel is the point of its (zero-width) rim of greatest penetration,
 //! the rim point q(theta) = c + r (cos theta e1 + sin theta e2) that minimizes the signed
@@ -101,6 +101,7 @@ const UP: [f64; 2] = [1.0, 0.0];
 const INF: f64 = f64::INFINITY;
 const FRAC_PI_4: f64 = std::f64::consts::FRAC_PI_4;
 const PI: f64 = std::f64::consts::PI;
+const FRAC_PI_2: f64 = std::f64::consts::FRAC_PI_2;
 
 fn line(p: [f64; 2], t: [f64; 2], lo: f64, hi: f64) -> Piece {
     Piece::Line { p, t, lo, hi }
@@ -108,6 +109,26 @@ fn line(p: [f64; 2], t: [f64; 2], lo: f64, hi: f64) -> Piece {
 
 fn arc(c: [f64; 2], rho: f64, mid: f64, convex: bool) -> Piece {
     Piece::Arc { c, rho, mid, half: FRAC_PI_4, convex }
+}
+
+/// A step lower than its two radii: no vertical riser but an S of the corner's concave arc and
+/// the edge's convex one, tangent to each other at the inflection point s = 0 (their centres
+/// k + e apart, the inflection dividing that line as k to e). At h = e + k it is the riser's
+/// profile with a riser of no length, so the shape is continuous in the height.
+fn low_step(h: f64, e: f64, k: f64) -> [Piece; 4] {
+    let big = k + e;
+    let dz = h - big;
+    let ds = (big * big - dz * dz).sqrt();
+    let (corner, edge) = ([-ds * k / big, k], [ds * e / big, h - e]);
+    // The direction from the corner's centre to the edge's, at the inflection.
+    let a = dz.atan2(ds);
+    let half = 0.5 * (a + FRAC_PI_2);
+    [
+        line([corner[0], 0.0], UP, -INF, 0.0),
+        Piece::Arc { c: corner, rho: k, mid: 0.5 * (a - FRAC_PI_2), half, convex: false },
+        Piece::Arc { c: edge, rho: e, mid: 0.5 * a + 3.0 * FRAC_PI_4, half, convex: true },
+        line([edge[0], h], UP, 0.0, INF),
+    ]
 }
 
 impl Terrain {
@@ -138,7 +159,7 @@ impl Terrain {
                     line([w + e, 0.0], UP, 0.0, INF),
                 ]
             }
-            TerrainKind::Step => {
+            TerrainKind::Step if t.height >= e + k => {
                 let h = t.height;
                 vec![
                     line([-k, 0.0], UP, -INF, 0.0),
@@ -148,6 +169,7 @@ impl Terrain {
                     line([e, h], UP, 0.0, INF),
                 ]
             }
+            TerrainKind::Step => low_step(t.height, e, k).to_vec(),
         };
         let mut p = Profile { dir, origin: t.position, base, pieces: [pieces[0]; PIECES], len: pieces.len() };
         p.pieces[..pieces.len()].copy_from_slice(&pieces);

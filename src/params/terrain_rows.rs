@@ -86,9 +86,14 @@ pub(super) const TERRAIN: &[Row] = &[
     real("terrain.depth", "m", "Ditch: depth of its floor below the ground", FIXED, LENGTH, |p, _| {
         &mut p.terrain.depth
     }),
-    real("terrain.height", "m", "Step: rise of the upper level over the lower one", FIXED, LENGTH, |p, _| {
-        &mut p.terrain.height
-    }),
+    real(
+        "terrain.height",
+        "m",
+        "Step: rise of the upper level over the lower one (below terrain.edge_radius + terrain.corner_radius the riser is an S of the two arcs)",
+        FIXED,
+        LENGTH,
+        |p, _| &mut p.terrain.height,
+    ),
     real(
         "terrain.edge_radius",
         "m",
@@ -118,24 +123,23 @@ pub(super) const TERRAIN: &[Row] = &[
 /// The rules between the terrain's fields and the wheel (their ranges are the rows'), for the
 /// chosen kind only: a positive size, convex edges rounded (so that the contact point moves
 /// continuously over them), concave corners no tighter than the wheel (a tighter one touches
-/// the rim at two points and the one contact point jumps between them), and the radii fitting
-/// the feature (edge and corner on one wall within its depth or height, two corners within the
-/// ditch's width).
+/// the rim at two points and the one contact point jumps between them), and a ditch's radii
+/// fitting it (edge and corner on one wall within its depth, two corners within its width; a
+/// step lower than its two radii is an S of them instead of a riser).
 pub(super) fn check_terrain(p: &Params) -> Result<()> {
     let t = &p.terrain;
     let r = p.wheel_radius;
     let positive = |name: &str, v: f64| {
         if v > 0.0 { Ok(()) } else { Err(Error::param(name, v, "must be positive for this terrain.kind")) }
     };
-    let (wall, wall_name) = match t.kind {
+    match t.kind {
         TerrainKind::Flat | TerrainKind::Slope => return Ok(()),
         TerrainKind::Ditch => {
             positive("terrain.width", t.width)?;
-            (t.depth, "terrain.depth")
+            positive("terrain.depth", t.depth)?;
         }
-        TerrainKind::Step => (t.height, "terrain.height"),
-    };
-    positive(wall_name, wall)?;
+        TerrainKind::Step => positive("terrain.height", t.height)?,
+    }
     positive("terrain.edge_radius", t.edge_radius)?;
     if t.corner_radius < r {
         return Err(Error::param(
@@ -146,13 +150,14 @@ pub(super) fn check_terrain(p: &Params) -> Result<()> {
             ),
         ));
     }
-    if t.edge_radius + t.corner_radius > wall {
+    // A step lower than its radii is an S of its two arcs; a ditch's walls go down to its floor.
+    if t.kind == TerrainKind::Ditch && t.edge_radius + t.corner_radius > t.depth {
         return Err(Error::param(
             "terrain.edge_radius",
             t.edge_radius,
             format!(
-                "with terrain.corner_radius = {} m does not fit the wall: their sum must be at most {wall_name} = {wall} m",
-                t.corner_radius
+                "with terrain.corner_radius = {} m does not fit the ditch's wall: their sum must be at most terrain.depth = {} m",
+                t.corner_radius, t.depth
             ),
         ));
     }
