@@ -415,3 +415,60 @@ fn a_step_lower_than_its_radii_is_a_smooth_s() {
     assert!(in_contact > 1000);
     assert!(jump <= 1e-5 * (e + r) / e * 1.01 && force_jump <= p.contact.k * 1e-5 * 1.01, "{jump} {force_jump}");
 }
+
+/// The law's axes on a tilted plane (0.2 rad, rising along 0.7 rad): with c1 = c2 the paper's
+/// axes (world x, y projected on the plane) and the wheel's (rolling lat x n, lateral lat: the
+/// axle projected) give the same force, to 1e-12; with c1 != c2 the wheel's put c1 along the
+/// rolling direction and c2 along the lateral one, the normal force -c1 vn - k h along n; and
+/// the force's Jacobian in the velocity (D = -dF/dv, what the integrator's W uses) is the
+/// central difference of the law, for both axes.
+#[test]
+fn the_wheel_axes_on_a_slope_are_consistent_with_the_world_axes() {
+    let mut p = Params::default();
+    p.terrain.kind = TerrainKind::Slope;
+    p.terrain.slope = 0.2;
+    p.terrain.direction = 0.7;
+    let n = Vector3::new(-0.2f64.sin() * 0.7f64.cos(), -0.2f64.sin() * 0.7f64.sin(), 0.2f64.cos());
+    let centre = Vector3::new(0.3, -0.1, 0.0);
+    for axle in [Vector3::new(0.1, 1.0, 0.05).normalize(), Vector3::new(-0.8, 0.5, -0.3).normalize()] {
+        for vel in [Vector3::new(0.01, -0.02, 0.003), Vector3::new(-0.3, 0.1, -0.05)] {
+            for (c1, c2) in [(800.0, 800.0), (800.0, 200.0)] {
+                let mut world = p;
+                world.contact.c1 = c1;
+                world.contact.c2 = c2;
+                let mut wheel = world;
+                wheel.contact.tangent_axes = TangentAxes::Wheel;
+                let (gw, gh) = (
+                    Ground::with_terrain(&world.contact, &world.terrain),
+                    Ground::with_terrain(&wheel.contact, &wheel.terrain),
+                );
+                // A wheel centre 1 mm closer to the plane than its radius (the plane through the origin).
+                let below = centre - n * n.dot(&centre) + n * (p.wheel_radius - 1e-3);
+                let rim = gw.rim_contact(&below, &axle, p.wheel_radius);
+                assert!((rim.normal - n).norm() < 1e-15 && rim.height < 0.0);
+                let (fw, fh) = (gw.force_at(&rim, &vel, &axle, None), gh.force_at(&rim, &vel, &axle, None));
+                let lat = (axle - n * n.dot(&axle)).normalize();
+                let long = lat.cross(&n);
+                let normal = -c1 * vel.dot(&n) - p.contact.k * rim.height;
+                assert!((fh.force.dot(&n) - normal).abs() < 1e-9 * normal.abs(), "normal force");
+                assert!((fw.force.dot(&n) - normal).abs() < 1e-9 * normal.abs(), "normal force");
+                assert!((fh.force.dot(&long) + c1 * vel.dot(&long)).abs() < 1e-12, "rolling: c1");
+                assert!((fh.force.dot(&lat) + c2 * vel.dot(&lat)).abs() < 1e-12, "lateral: c2");
+                if c1 == c2 {
+                    assert!((fw.force - fh.force).norm() < 1e-12 * fw.force.norm(), "{} vs {}", fw.force, fh.force);
+                }
+                for (g, f) in [(&gw, &fw), (&gh, &fh)] {
+                    let (d, _) = g.force_jacobian_at(f, &rim.normal, &vel, &axle, 1.0);
+                    for col in 0..3 {
+                        let mut dv = Vector3::zeros();
+                        dv[col] = 1e-7;
+                        let plus = g.force_at(&rim, &(vel + dv), &axle, None).force;
+                        let minus = g.force_at(&rim, &(vel - dv), &axle, None).force;
+                        let fd = -(plus - minus) / 2e-7;
+                        assert!((d.column(col) - fd).norm() < 1e-6 * c1, "D column {col}: {} vs {fd}", d.column(col));
+                    }
+                }
+            }
+        }
+    }
+}
