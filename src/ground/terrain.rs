@@ -66,9 +66,11 @@ enum Piece {
     /// The points p + u t, u in [lo, hi] (infinite at the profile's ends); the solid on the
     /// right of t (normal (-t.z, t.s)).
     Line { p: [f64; 2], t: [f64; 2], lo: f64, hi: f64 },
-    /// The points c + rho (cos a, sin a) with a within `half` of `mid`; convex: the solid
+    /// The points c + rho u for the unit u within the angle `half` of the unit `mid` (kept as
+    /// `cos_half` and the sector's two end directions, mid turned by -half and +half, so that
+    /// the distance needs no trigonometry); convex: the solid
     /// inside the circle (normal outward from c), else outside it (normal towards c).
-    Arc { c: [f64; 2], rho: f64, mid: f64, half: f64, convex: bool },
+    Arc { c: [f64; 2], rho: f64, mid: [f64; 2], cos_half: f64, ends: [[f64; 2]; 2], convex: bool },
 }
 
 /// The most pieces of a profile (the ditch's nine).
@@ -100,15 +102,21 @@ struct Distance {
 const UP: [f64; 2] = [1.0, 0.0];
 const INF: f64 = f64::INFINITY;
 const FRAC_PI_4: f64 = std::f64::consts::FRAC_PI_4;
-const PI: f64 = std::f64::consts::PI;
 const FRAC_PI_2: f64 = std::f64::consts::FRAC_PI_2;
 
 fn line(p: [f64; 2], t: [f64; 2], lo: f64, hi: f64) -> Piece {
     Piece::Line { p, t, lo, hi }
 }
 
+/// A quarter circle about the direction at angle `mid`.
 fn arc(c: [f64; 2], rho: f64, mid: f64, convex: bool) -> Piece {
-    Piece::Arc { c, rho, mid, half: FRAC_PI_4, convex }
+    arc_spanning(c, rho, mid, FRAC_PI_4, convex)
+}
+
+/// The arc of directions within `half` of the angle `mid`.
+fn arc_spanning(c: [f64; 2], rho: f64, mid: f64, half: f64, convex: bool) -> Piece {
+    let unit = |a: f64| [a.cos(), a.sin()];
+    Piece::Arc { c, rho, mid: unit(mid), cos_half: half.cos(), ends: [unit(mid - half), unit(mid + half)], convex }
 }
 
 /// A step lower than its two radii: no vertical riser but an S of the corner's concave arc and
@@ -125,8 +133,8 @@ fn low_step(h: f64, e: f64, k: f64) -> [Piece; 4] {
     let half = 0.5 * (a + FRAC_PI_2);
     [
         line([corner[0], 0.0], UP, -INF, 0.0),
-        Piece::Arc { c: corner, rho: k, mid: 0.5 * (a - FRAC_PI_2), half, convex: false },
-        Piece::Arc { c: edge, rho: e, mid: 0.5 * a + 3.0 * FRAC_PI_4, half, convex: true },
+        arc_spanning(corner, k, 0.5 * (a - FRAC_PI_2), half, false),
+        arc_spanning(edge, e, 0.5 * a + 3.0 * FRAC_PI_4, half, true),
         line([edge[0], h], UP, 0.0, INF),
     ]
 }
@@ -259,18 +267,17 @@ impl Profile {
                     }
                 }
                 Piece::Line { .. } => {}
-                Piece::Arc { c, rho, mid, half, convex } => {
+                Piece::Arc { c, rho, mid, cos_half, convex, .. } => {
                     let ds = s - c[0];
                     if ds.abs() > rho {
                         continue;
                     }
                     let dz = (rho * rho - ds * ds).sqrt();
-                    for z in [c[1] + dz, c[1] - dz] {
-                        let a = (z - c[1]).atan2(ds);
-                        let rel = (a - mid + PI).rem_euclid(2.0 * PI) - PI;
-                        if rel.abs() <= half + 1e-12 && z > best.0 {
-                            let (sa, ca) = a.sin_cos();
-                            best = (z, if convex { [ca, sa] } else { [-ca, -sa] });
+                    for vz in [dz, -dz] {
+                        let u = [ds / rho, vz / rho];
+                        let z = c[1] + vz;
+                        if u[0] * mid[0] + u[1] * mid[1] >= cos_half - 1e-12 && z > best.0 {
+                            best = (z, if convex { u } else { [-u[0], -u[1]] });
                         }
                     }
                 }
@@ -286,26 +293,32 @@ impl Profile {
         let z = x.z - self.base;
         let mut best = (INF, [0.0, 1.0], 0.0, 0.0, 0);
         for (i, piece) in self.pieces[..self.len].iter().enumerate() {
-            // (unsigned distance, normal, signed distance, kappa)
+            // (squared distance, normal, signed distance, kappa)
             let (dist, n, d, kappa) = match *piece {
                 Piece::Line { p, t, lo, hi } => {
                     let u = ((s - p[0]) * t[0] + (z - p[1]) * t[1]).clamp(lo, hi);
                     let (qs, qz) = (p[0] + u * t[0], p[1] + u * t[1]);
                     let n = [-t[1], t[0]];
                     let (ds, dz) = (s - qs, z - qz);
-                    (ds.hypot(dz), n, ds * n[0] + dz * n[1], 0.0)
+                    (ds * ds + dz * dz, n, ds * n[0] + dz * n[1], 0.0)
                 }
-                Piece::Arc { c, rho, mid, half, convex } => {
+                Piece::Arc { c, rho, mid, cos_half, ends, convex } => {
                     let (vs, vz) = (s - c[0], z - c[1]);
-                    let rel = (vz * mid.cos() - vs * mid.sin()).atan2(vs * mid.cos() + vz * mid.sin());
-                    let a = mid + rel.clamp(-half, half);
-                    let (sa, ca) = a.sin_cos();
-                    let (qs, qz) = (c[0] + rho * ca, c[1] + rho * sa);
-                    let n = if convex { [ca, sa] } else { [-ca, -sa] };
+                    let radial = (vs * vs + vz * vz).sqrt();
+                    let u = if radial > 0.0 { [vs / radial, vz / radial] } else { mid };
+                    // The direction of the closest arc point: u within the sector, else its nearer end.
+                    let dir = if u[0] * mid[0] + u[1] * mid[1] >= cos_half {
+                        u
+                    } else if mid[0] * u[1] - mid[1] * u[0] >= 0.0 {
+                        ends[1]
+                    } else {
+                        ends[0]
+                    };
+                    let (qs, qz) = (c[0] + rho * dir[0], c[1] + rho * dir[1]);
+                    let n = if convex { dir } else { [-dir[0], -dir[1]] };
                     let (ds, dz) = (s - qs, z - qz);
-                    let radial = vs.hypot(vz).max(1e-300);
-                    let kappa = if convex { 1.0 / radial } else { -1.0 / radial };
-                    (ds.hypot(dz), n, ds * n[0] + dz * n[1], kappa)
+                    let kappa = if convex { 1.0 } else { -1.0 } / radial.max(1e-300);
+                    (ds * ds + dz * dz, n, ds * n[0] + dz * n[1], kappa)
                 }
             };
             if dist < best.0 {
