@@ -29,7 +29,7 @@ use crate::params::{ContactLaw, ContactParams, TangentAxes, TerrainParams};
 
 mod surface;
 mod terrain;
-pub use terrain::{NEWTON_MAX, RimContact, THETA_TOL, Terrain};
+pub use terrain::{NEWTON_MAX, RIM_SAMPLES, RimContact, THETA_TOL, Terrain};
 
 /// The speed scale eps of the rolling resistance's smooth sign v / sqrt(v^2 + eps^2), m/s:
 /// a millimetre a second, far below any rolling speed of interest (there the force is C_rr N

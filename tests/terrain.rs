@@ -472,3 +472,72 @@ fn the_wheel_axes_on_a_slope_are_consistent_with_the_world_axes() {
         }
     }
 }
+
+/// Newton's rim point is the deepest one: for 400 wheels around a ditch (over its top, rims,
+/// walls, floor and floor corners; centres a random 0 to 3 mm lower than resting on the surface
+/// below them; axles tilted up to 0.5 rad at any heading), against a search along the rim (20,000
+/// samples, then golden sections on the best one's bracket) to 1e-10 m, and never higher than
+/// the search's (a local minimum that is not the deepest would be). Many cut deep into the
+/// edges' blocks (an oblique wheel beside a wall), where Newton alone cycled between a straight
+/// piece and an arc (hence its bracket) or stopped in a shallower minimum (hence the samples).
+#[test]
+fn newton_finds_the_deepest_rim_point_around_a_ditch() {
+    let mut p = Params::default();
+    p.terrain.kind = TerrainKind::Ditch;
+    p.terrain.width = 0.08;
+    p.terrain.depth = 0.05;
+    p.terrain.edge_radius = 0.008;
+    p.terrain.corner_radius = 0.035;
+    p.validate().unwrap();
+    let ground = Ground::with_terrain(&p.contact, &p.terrain);
+    let r = p.wheel_radius;
+    // A small deterministic generator (xorshift), so that a failure repeats.
+    let mut seed = 0x2545_f491_4f6c_dd1du64;
+    let mut uniform = move || {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        (seed >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let (mut worst, mut in_contact) = (0.0f64, 0);
+    for _ in 0..400 {
+        let s = -0.03 + 0.14 * uniform();
+        let (tilt, heading) = (0.5 * (2.0 * uniform() - 1.0), std::f64::consts::TAU * uniform());
+        let axle = Vector3::new(heading.cos() * tilt.cos(), heading.sin() * tilt.cos(), tilt.sin());
+        let (top, _) = ground.terrain().surface(s, 0.0, 0.0);
+        // Resting on the surface below: the centre r above it where it is level; lower by 0 to 3 mm.
+        let c = Vector3::new(s, 0.0, top + r - 3e-3 * uniform());
+        let rim = ground.rim_contact(&c, &axle, r);
+        let e1 = (Vector3::z() - axle * axle.z).normalize();
+        let e2 = axle.cross(&e1);
+        let depth =
+            |theta: f64| ground.rim_contact(&(c + (e1 * theta.cos() + e2 * theta.sin()) * r), &axle, 0.0).height;
+        let n = 20_000;
+        let step = std::f64::consts::TAU / n as f64;
+        let (mut best, mut at) = (f64::INFINITY, 0.0);
+        for j in 0..n {
+            let d = depth(j as f64 * step);
+            if d < best {
+                (best, at) = (d, j as f64 * step);
+            }
+        }
+        let (mut a, mut b) = (at - step, at + step);
+        let g = 0.5 * (5f64.sqrt() - 1.0);
+        for _ in 0..80 {
+            let (x1, x2) = (b - g * (b - a), a + g * (b - a));
+            if depth(x1) < depth(x2) { b = x2 } else { a = x1 }
+        }
+        let search = depth(0.5 * (a + b)).min(best);
+        if search < 0.0 {
+            in_contact += 1;
+        }
+        worst = worst.max((rim.height - search).abs());
+        assert!(
+            rim.height <= search + 1e-10,
+            "s {s}, axle {axle:?}, centre {c:?}: Newton {} m, search {search} m",
+            rim.height
+        );
+    }
+    println!("{in_contact} of 400 wheels pressing; largest |Newton - search| {worst:.2e} m");
+    assert!(worst < 1e-10 && in_contact > 100);
+}

@@ -31,8 +31,11 @@ use nalgebra::Vector3;
 /// Newton on the rim angle stops when its step is below this, rad: the rim point is then placed
 /// to r 1e-12 (3e-14 m on the default wheel), and the height, stationary there, to far less.
 pub const THETA_TOL: f64 = 1e-12;
-/// The most Newton iterations on the rim angle (two or three are the rule).
-pub const NEWTON_MAX: usize = 30;
+/// The most Newton iterations on the rim angle (two to five are the rule; bisections of a
+/// bracket take up to 40 more).
+pub const NEWTON_MAX: usize = 60;
+/// Rim points sampled (evenly, the start among them) for a deeper minimum than Newton's first.
+pub const RIM_SAMPLES: usize = 12;
 
 /// Where one wheel's rim meets the ground: the rim point of greatest penetration (world), the
 /// unit outward normal of the surface there, and the signed distance along it (negative
@@ -211,6 +214,22 @@ impl Terrain {
     }
 }
 
+/// The rim of a wheel: centre, radius and the unit in-plane axes its angle is measured from.
+struct Rim<'a> {
+    c: &'a Vector3<f64>,
+    r: f64,
+    e1: Vector3<f64>,
+    e2: Vector3<f64>,
+}
+
+impl Rim<'_> {
+    /// The rim point at angle theta and its derivative in theta.
+    fn at(&self, theta: f64) -> (Vector3<f64>, Vector3<f64>) {
+        let (s, co) = theta.sin_cos();
+        (self.c + (self.e1 * co + self.e2 * s) * self.r, (self.e2 * co - self.e1 * s) * self.r)
+    }
+}
+
 impl Profile {
     fn rim_contact(&self, c: &Vector3<f64>, axis: &Vector3<f64>, r: f64) -> RimContact {
         let at_centre = self.distance(c);
@@ -221,33 +240,74 @@ impl Profile {
             return RimContact { point: *c, normal: n0, height: at_centre.d };
         }
         let e1 = -down / m;
-        let e2 = axis.cross(&e1);
-        let rim = |theta: f64| {
-            let (s, co) = theta.sin_cos();
-            (c + (e1 * co + e2 * s) * r, (e2 * co - e1 * s) * r)
-        };
+        let rim = Rim { c, r, e1, e2: axis.cross(&e1) };
         let start = c - down * (r / m);
         let first = self.distance(&start);
-        if first.kappa == 0.0 && first.piece == at_centre.piece {
+        let mut best = if first.kappa == 0.0 && first.piece == at_centre.piece {
             // A straight piece under the centre and the rim point facing it: the plane's closed form.
-            return RimContact { point: start, normal: first.normal, height: first.d };
+            RimContact { point: start, normal: first.normal, height: first.d }
+        } else {
+            self.newton(&rim, 0.0, first)
+        };
+        // A wheel whose plane is oblique to the profile near a wall or corner may reach deeper
+        // elsewhere on its rim (another local minimum): samples around it, and Newton from one
+        // deeper than the minimum found. Where none is, the result is untouched (on a straight
+        // piece the closed form stays, to the bit).
+        for j in 1..RIM_SAMPLES {
+            let theta = j as f64 * (std::f64::consts::TAU / RIM_SAMPLES as f64);
+            let d = self.distance(&rim.at(theta).0);
+            if d.d < best.height {
+                let other = self.newton(&rim, theta, d);
+                if other.height < best.height {
+                    best = other;
+                }
+            }
         }
-        let mut theta = 0.0;
-        let mut at = (start, first);
+        best
+    }
+
+    /// Newton on the rim angle from `theta` (where the distance is `first`) to the nearest
+    /// minimum of the distance along the rim.
+    fn newton(&self, rim: &Rim<'_>, mut theta: f64, first: Distance) -> RimContact {
+        let start = theta;
+        let mut at = (rim.at(theta).0, first);
+        // The deepest point visited: where the minimum is on a kink of the distance (a rim cut
+        // deep through an edge's block, across the line where two faces are equally near)
+        // Newton does not settle, and its last iterate may be higher than an earlier one.
+        let mut deepest = at;
+        let (mut below, mut above) = (None, None);
         for _ in 0..NEWTON_MAX {
-            let (q, dq) = rim(theta);
-            let d = if theta == 0.0 { first } else { self.distance(&q) };
+            let (q, dq) = rim.at(theta);
+            let d = if theta == start { first } else { self.distance(&q) };
             at = (q, d);
+            if d.d < deepest.1.d {
+                deepest = at;
+            }
             let g1 = d.normal.dot(&dq);
             let td = d.tangent.dot(&dq);
-            let g2 = d.kappa * td * td + d.normal.dot(&(c - q));
-            let step = if g2 > 0.0 { (-g1 / g2).clamp(-0.5, 0.5) } else { -0.1 * g1.signum() };
+            let g2 = d.kappa * td * td + d.normal.dot(&(rim.c - q));
+            // The minimum is above an angle where g1 < 0 and below one where g1 > 0: once both
+            // are seen, a step out of that bracket is a bisection of it instead (the distance's
+            // second derivative jumps where the nearest piece changes, between a straight piece
+            // and an arc, and plain Newton can cycle across the change).
+            if g1 < 0.0 {
+                below = Some(theta);
+            } else if g1 > 0.0 {
+                above = Some(theta);
+            }
+            let mut step = if g2 > 0.0 { (-g1 / g2).clamp(-0.5, 0.5) } else { -0.1 * g1.signum() };
+            if let (Some(b), Some(a)) = (below, above) {
+                let next = theta + step;
+                if !(next > b.min(a) && next < b.max(a)) {
+                    step = 0.5 * (b + a) - theta;
+                }
+            }
             if step.abs() < THETA_TOL {
                 break;
             }
             theta += step;
         }
-        let (q, d) = at;
+        let (q, d) = if deepest.1.d < at.1.d - 1e-12 { deepest } else { at };
         RimContact { point: q, normal: d.normal, height: d.d }
     }
 
