@@ -1,6 +1,7 @@
-//! The ground: its contact law with the law's coefficients ([`Ground`], built from
-//! `contact.*`), acting at the lowest point of each wheel rim, and the branch of the law each
-//! foot is on ([`Branch`], [`Feet`]). This is the only place that matches on the law: the
+//! The ground: its shape ([`Terrain`], from `terrain.*`) and its contact law with the law's
+//! coefficients ([`Ground`], built from `contact.*`), acting at each wheel rim's contact point
+//! (the lowest rim point on flat ground, the deepest on a terrain: [`Ground::rim_contact`]), and
+//! the branch of the law each foot is on ([`Branch`], [`Feet`]). This is the only place that matches on the law: the
 //! dynamics, the integrators' switch location and Jacobian, the settling and the gait's
 //! sinkage plan all ask a `Ground`. It is apart from the robot's [`crate::model::Model`] so that
 //! a study (or an FMU's retune) changes a coefficient without rebuilding the robot, and so that
@@ -24,7 +25,11 @@
 //! never bind `paper_coulomb` is `paper` exactly, and at the bound it is continuous in the state
 //! (a kink, not a jump: the integrator steps over it without locating it).
 
-use crate::params::{ContactLaw, ContactParams, TangentAxes};
+use crate::params::{ContactLaw, ContactParams, TangentAxes, TerrainParams};
+
+mod surface;
+mod terrain;
+pub use terrain::{NEWTON_MAX, RIM_SAMPLES, RimContact, THETA_TOL, Terrain};
 
 /// The speed scale eps of the rolling resistance's smooth sign v / sqrt(v^2 + eps^2), m/s:
 /// a millimetre a second, far below any rolling speed of interest (there the force is C_rr N
@@ -66,6 +71,14 @@ pub fn free_rolling_rate(axle: &Vector3<f64>, vel: &Vector3<f64>, r: f64) -> f64
 /// equally low and the centre's projection is returned.
 pub fn lowest_rim_point(c: &Vector3<f64>, axis: &Vector3<f64>, r: f64) -> Vector3<f64> {
     let down_in_plane = Vector3::z() - axis * axis.z;
+    let n = down_in_plane.norm();
+    if r == 0.0 || n < 1e-12 { *c } else { c - down_in_plane * (r / n) }
+}
+
+/// [`lowest_rim_point`] with the surface's unit `normal` for the vertical: the rim point
+/// deepest into the plane with that normal. The same operations as it for normal = z.
+pub fn lowest_rim_point_along(c: &Vector3<f64>, axis: &Vector3<f64>, r: f64, normal: &Vector3<f64>) -> Vector3<f64> {
+    let down_in_plane = normal - axis * axis.dot(normal);
     let n = down_in_plane.norm();
     if r == 0.0 || n < 1e-12 { *c } else { c - down_in_plane * (r / n) }
 }
@@ -154,8 +167,9 @@ impl ContactForce {
     }
 }
 
-/// The ground under the robot: a plane at `height` with the contact law and its coefficients
-/// (`contact.*`). Small and `Copy`, so a planner may make a variant of it (none does today).
+/// The ground under the robot: its shape (the plane at `height` unless `terrain.kind` says
+/// otherwise, [`Terrain`]) with the contact law and its coefficients (`contact.*`). `Copy`, so
+/// a planner may make a variant of it (none does today).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Ground {
     law: ContactParams,
@@ -164,11 +178,18 @@ pub struct Ground {
     /// frictionless axle, which spins at whatever rate rolls it (its spin energy is left out).
     /// The law acts in the wheel's axes on such a foot whatever `contact.tangent_axes` says.
     free_rolling: [bool; 3],
+    terrain: Terrain,
 }
 
 impl Ground {
+    /// The flat ground with this law.
     pub fn new(contact: &ContactParams) -> Ground {
-        Ground { law: *contact, free_rolling: [false; 3] }
+        Ground { law: *contact, free_rolling: [false; 3], terrain: Terrain::Flat }
+    }
+
+    /// The ground with this law and shape (validated parameters).
+    pub fn with_terrain(contact: &ContactParams, terrain: &TerrainParams) -> Ground {
+        Ground { law: *contact, free_rolling: [false; 3], terrain: Terrain::new(terrain, contact.ground_height) }
     }
 
     /// The same ground with the feet `free` rolling freely (see [`Ground::free_rolling`]).
@@ -179,6 +200,17 @@ impl Ground {
     /// Which feet roll freely.
     pub fn free_rolling(&self) -> [bool; 3] {
         self.free_rolling
+    }
+
+    /// The ground's shape.
+    pub fn terrain(&self) -> &Terrain {
+        &self.terrain
+    }
+
+    /// Whether the ground is the flat plane, on which every function keeps its code of before
+    /// the terrain (and so its bits).
+    pub fn is_flat(&self) -> bool {
+        matches!(self.terrain, Terrain::Flat)
     }
 
     /// The coefficients, as the parameters give them (k, c1, c2, mu, ...).
@@ -201,11 +233,6 @@ impl Ground {
             return None;
         }
         wheel_frame(axle)
-    }
-
-    /// [`Self::tangent_frame`] of foot `i`: a freely rolling wheel's law is in its own axes.
-    fn frame_of(&self, i: usize, axle: &Vector3<f64>) -> Option<(Vector3<f64>, Vector3<f64>)> {
-        if self.free_rolling[i] { wheel_frame(axle) } else { self.tangent_frame(axle) }
     }
 
     /// The rolling resistance on a wheel with the (world, unit) axle `axle`, centre velocity
@@ -235,19 +262,7 @@ impl Ground {
         axle: &Vector3<f64>,
         branch: Option<Branch>,
     ) -> ContactForce {
-        self.law_at(point, vel, axle, branch, None)
-    }
-
-    /// [`Self::force`] on foot `i` (0-based), which may roll freely.
-    pub fn force_at(
-        &self,
-        i: usize,
-        point: &Vector3<f64>,
-        vel: &Vector3<f64>,
-        axle: &Vector3<f64>,
-        branch: Option<Branch>,
-    ) -> ContactForce {
-        self.law_at(point, vel, axle, branch, Some(i))
+        self.law_at(point, vel, axle, branch, false)
     }
 
     fn law_at(
@@ -256,7 +271,7 @@ impl Ground {
         vel: &Vector3<f64>,
         axle: &Vector3<f64>,
         branch: Option<Branch>,
-        foot: Option<usize>,
+        free: bool,
     ) -> ContactForce {
         let c = &self.law;
         let z = point.z - c.ground_height;
@@ -270,11 +285,7 @@ impl Ground {
             fz = 0.0;
             clamped = true;
         }
-        let free = foot.is_some_and(|i| self.free_rolling[i]);
-        let frame = match foot {
-            Some(i) => self.frame_of(i, axle),
-            None => self.tangent_frame(axle),
-        };
+        let frame = if free { wheel_frame(axle) } else { self.tangent_frame(axle) };
         let (vx, vy) = match &frame {
             None => (vel.x, vel.y),
             Some((long, lat)) => (vel.dot(long), vel.dot(lat)),
@@ -293,6 +304,52 @@ impl Ground {
             force = Vector3::new(long.x * force.x + lat.x * force.y, long.y * force.x + lat.y * force.y, fz);
         }
         ContactForce { force, height: z, active: true, clamped, sliding: None }
+    }
+
+    /// The law at a rim contact on the ground's surface: on flat ground [`Ground::force`] at
+    /// its point; on a terrain the same law along the contact's normal and tangent axes
+    /// ([`Ground::surface_axes`]), the height the signed distance along the normal and its rate
+    /// the velocity's normal component.
+    pub fn force_at(
+        &self,
+        rim: &RimContact,
+        vel: &Vector3<f64>,
+        axle: &Vector3<f64>,
+        branch: Option<Branch>,
+    ) -> ContactForce {
+        self.contact_law(rim, vel, axle, branch, false)
+    }
+
+    /// [`Self::force_at`] on foot `i` (0-based): a freely rolling wheel
+    /// ([`Ground::free_rolling`]) feels no force along its rolling direction.
+    pub fn foot_force(
+        &self,
+        i: usize,
+        rim: &RimContact,
+        vel: &Vector3<f64>,
+        axle: &Vector3<f64>,
+        branch: Option<Branch>,
+    ) -> ContactForce {
+        self.contact_law(rim, vel, axle, branch, self.free_rolling[i])
+    }
+
+    fn contact_law(
+        &self,
+        rim: &RimContact,
+        vel: &Vector3<f64>,
+        axle: &Vector3<f64>,
+        branch: Option<Branch>,
+        free: bool,
+    ) -> ContactForce {
+        if self.is_flat() {
+            return self.law_at(&rim.point, vel, axle, branch, free);
+        }
+        let z = rim.height;
+        if branch == Some(Branch::Free) || (branch.is_none() && z > 0.0) {
+            return ContactForce { height: z, ..Default::default() };
+        }
+        let held_clamped = matches!(branch, Some(Branch::Clamped | Branch::Sliding));
+        self.force_on_surface(free, rim, vel, axle, held_clamped, branch.is_none())
     }
 
     /// Whether the tangential force is bounded by friction (every law but the paper's own).
@@ -425,17 +482,20 @@ impl Ground {
         self.jacobian_in_frame(self.tangent_frame(axle), self.law.c1, f, vel, share)
     }
 
-    /// [`Self::force_jacobian`] of foot `i` (0-based), which may roll freely.
-    pub fn force_jacobian_at(
+    /// [`Self::force_jacobian`] on the flat ground for a freely rolling wheel (`free`) or not.
+    pub(super) fn flat_jacobian(
         &self,
-        i: usize,
+        free: bool,
         f: &ContactForce,
         vel: &Vector3<f64>,
         axle: &Vector3<f64>,
         share: f64,
     ) -> (Matrix3<f64>, Vector3<f64>) {
-        let frame = self.frame_of(i, axle);
-        let c_long = if self.free_rolling[i] && frame.is_some() { 0.0 } else { self.law.c1 };
+        if !free {
+            return self.force_jacobian(f, vel, axle, share);
+        }
+        let frame = wheel_frame(axle);
+        let c_long = if frame.is_some() { 0.0 } else { self.law.c1 };
         self.jacobian_in_frame(frame, c_long, f, vel, share)
     }
 
@@ -461,7 +521,7 @@ impl Ground {
 
     /// [`Self::force_jacobian`] in the law's own axes (force and velocity given in them), with
     /// the damping `c_long` along the first axis (c1, or 0 for a freely rolling wheel).
-    fn force_jacobian_in(
+    pub(super) fn force_jacobian_in(
         &self,
         f: &ContactForce,
         vel: &Vector3<f64>,

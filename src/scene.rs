@@ -42,7 +42,7 @@ impl Scene {
     fn with_model(model: Model, params: &Params) -> Scene {
         Scene {
             model,
-            ground: Ground::new(&params.contact).with_free_rolling(free_rolling(params)),
+            ground: Ground::with_terrain(&params.contact, &params.terrain).with_free_rolling(free_rolling(params)),
             params: *params,
             trajectory_feet: Feet::for_trajectory(&params.solver),
             wheels: WheelPlan::Braked,

@@ -121,6 +121,7 @@ impl Default for Params {
                 settle: true,
             },
             drive: [DriveParams::default(); super::DRIVES],
+            terrain: super::TerrainParams::default(),
             mode: super::Mode::Walk,
             driving: super::DrivingParams::default(),
         }
