@@ -253,7 +253,9 @@ impl Profile {
         // elsewhere on its rim (another local minimum): samples around it, and Newton from one
         // deeper than the minimum found. Where none is, the result is untouched (on a straight
         // piece the closed form stays, to the bit).
-        for j in 1..RIM_SAMPLES {
+        // (Only where the rim reaches two pieces or more: one piece alone has one minimum.)
+        let samples = if self.pieces_within(c, r) > 1 { RIM_SAMPLES } else { 1 };
+        for j in 1..samples {
             let theta = j as f64 * (std::f64::consts::TAU / RIM_SAMPLES as f64);
             let d = self.distance(&rim.at(theta).0);
             if d.d < best.height {
@@ -347,40 +349,21 @@ impl Profile {
         (z + self.base, Vector3::new(n[0] * self.dir[0], n[0] * self.dir[1], n[1]))
     }
 
+    /// How many pieces are within `radius` of a world point.
+    fn pieces_within(&self, x: &Vector3<f64>, radius: f64) -> usize {
+        let s = self.dir[0] * x.x + self.dir[1] * x.y - self.origin;
+        let z = x.z - self.base;
+        let r2 = radius * radius;
+        self.pieces[..self.len].iter().filter(|piece| piece_distance(piece, s, z).0 <= r2).count()
+    }
+
     /// The signed distance of a world point to the profile's surface: the nearest piece's.
     fn distance(&self, x: &Vector3<f64>) -> Distance {
         let s = self.dir[0] * x.x + self.dir[1] * x.y - self.origin;
         let z = x.z - self.base;
         let mut best = (INF, [0.0, 1.0], 0.0, 0.0, 0);
         for (i, piece) in self.pieces[..self.len].iter().enumerate() {
-            // (squared distance, normal, signed distance, kappa)
-            let (dist, n, d, kappa) = match *piece {
-                Piece::Line { p, t, lo, hi } => {
-                    let u = ((s - p[0]) * t[0] + (z - p[1]) * t[1]).clamp(lo, hi);
-                    let (qs, qz) = (p[0] + u * t[0], p[1] + u * t[1]);
-                    let n = [-t[1], t[0]];
-                    let (ds, dz) = (s - qs, z - qz);
-                    (ds * ds + dz * dz, n, ds * n[0] + dz * n[1], 0.0)
-                }
-                Piece::Arc { c, rho, mid, cos_half, ends, convex } => {
-                    let (vs, vz) = (s - c[0], z - c[1]);
-                    let radial = (vs * vs + vz * vz).sqrt();
-                    let u = if radial > 0.0 { [vs / radial, vz / radial] } else { mid };
-                    // The direction of the closest arc point: u within the sector, else its nearer end.
-                    let dir = if u[0] * mid[0] + u[1] * mid[1] >= cos_half {
-                        u
-                    } else if mid[0] * u[1] - mid[1] * u[0] >= 0.0 {
-                        ends[1]
-                    } else {
-                        ends[0]
-                    };
-                    let (qs, qz) = (c[0] + rho * dir[0], c[1] + rho * dir[1]);
-                    let n = if convex { dir } else { [-dir[0], -dir[1]] };
-                    let (ds, dz) = (s - qs, z - qz);
-                    let kappa = if convex { 1.0 } else { -1.0 } / radial.max(1e-300);
-                    (ds * ds + dz * dz, n, ds * n[0] + dz * n[1], kappa)
-                }
-            };
+            let (dist, n, d, kappa) = piece_distance(piece, s, z);
             if dist < best.0 {
                 best = (dist, n, d, kappa, i);
             }
@@ -393,6 +376,38 @@ impl Profile {
             tangent: Vector3::new(-n[1] * dx, -n[1] * dy, n[0]),
             kappa,
             piece,
+        }
+    }
+}
+
+/// One piece's squared distance to the profile point (s, z), the normal at its closest point,
+/// the signed distance along that normal and the curvature kappa of [`Distance`].
+fn piece_distance(piece: &Piece, s: f64, z: f64) -> (f64, [f64; 2], f64, f64) {
+    match *piece {
+        Piece::Line { p, t, lo, hi } => {
+            let u = ((s - p[0]) * t[0] + (z - p[1]) * t[1]).clamp(lo, hi);
+            let (qs, qz) = (p[0] + u * t[0], p[1] + u * t[1]);
+            let n = [-t[1], t[0]];
+            let (ds, dz) = (s - qs, z - qz);
+            (ds * ds + dz * dz, n, ds * n[0] + dz * n[1], 0.0)
+        }
+        Piece::Arc { c, rho, mid, cos_half, ends, convex } => {
+            let (vs, vz) = (s - c[0], z - c[1]);
+            let radial = (vs * vs + vz * vz).sqrt();
+            let u = if radial > 0.0 { [vs / radial, vz / radial] } else { mid };
+            // The direction of the closest arc point: u within the sector, else its nearer end.
+            let dir = if u[0] * mid[0] + u[1] * mid[1] >= cos_half {
+                u
+            } else if mid[0] * u[1] - mid[1] * u[0] >= 0.0 {
+                ends[1]
+            } else {
+                ends[0]
+            };
+            let (qs, qz) = (c[0] + rho * dir[0], c[1] + rho * dir[1]);
+            let n = if convex { dir } else { [-dir[0], -dir[1]] };
+            let (ds, dz) = (s - qs, z - qz);
+            let kappa = if convex { 1.0 } else { -1.0 } / radial.max(1e-300);
+            (ds * ds + dz * dz, n, ds * n[0] + dz * n[1], kappa)
         }
     }
 }
