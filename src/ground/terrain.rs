@@ -16,8 +16,10 @@
 //! to the centre, with the analytic first and second derivatives of d along the rim (d's
 //! Hessian is zero over a straight piece and (I - n n^T) / rho' over an arc, rho' the distance
 //! to the arc's centre, negative for a concave arc), stopping when the step in theta is below
-//! [`THETA_TOL`] (at most [`NEWTON_MAX`] iterations). Over a straight piece the start is the
-//! answer (the plane's closed form) and no iteration runs. Why that start: with the wheel's plane
+//! [`THETA_TOL`] (at most [`NEWTON_MAX`] iterations), bisecting its bracket of the minimum when
+//! a step leaves it, and restarted from any of [`RIM_SAMPLES`] rim points deeper than its
+//! minimum where the rim reaches two pieces (`docs/model.md`, "Terrain", says why each). Over a
+//! straight piece the start is the answer (the plane's closed form) and no iteration runs. Why that start: with the wheel's plane
 //! containing the profile's normal (a wheel rolling straight across an edge) it is exact, since
 //! the rim point on the line from the centre to its closest surface point is the deepest; with a
 //! tilted wheel Newton corrects it in two or three iterations. On a concave arc d's second
