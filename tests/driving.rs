@@ -274,3 +274,24 @@ fn a_saved_drive_resumes_bit_for_bit() {
         assert_eq!(bits(&a), bits(&b), "step {k}");
     }
 }
+
+/// Driving up a 3 degree slope (issue 33's terrain under issue 32's drive): the free rear wheel
+/// pulls nothing, so the two driven wheels' slip carries the weight's component down the slope,
+/// 2 c dv = m g sin(alpha): the platform climbs at omega r - dv (to 1 % of dv), pitched with the
+/// plane and holding its heading.
+#[test]
+fn driving_up_a_slope_slips_by_what_the_climb_needs() {
+    let alpha = 3f64.to_radians();
+    let mut p = drive();
+    p.terrain.kind = triwheel::params::TerrainKind::Slope;
+    p.terrain.slope = alpha;
+    let mut sim = Simulation::new(&p).unwrap();
+    sim.advance_to(8.0).unwrap();
+    let v = Vector3::new(out(&sim, "body.vx"), out(&sim, "body.vy"), out(&sim, "body.vz")).norm();
+    let omega_r = -out(&sim, "leg[2].wheel.qd") * p.wheel_radius;
+    let dv = sim.model().total_mass * p.gravity * alpha.sin() / (2.0 * p.contact.c1);
+    assert!((v - (omega_r - dv)).abs() < 0.01 * dv, "v = {v}, omega r - dv = {} (dv = {dv:e})", omega_r - dv);
+    assert!((out(&sim, "body.pitch") + alpha).abs() < 1e-3, "pitch {} against -{alpha}", out(&sim, "body.pitch"));
+    assert!(out(&sim, "body.yaw").abs() < 0.1f64.to_radians());
+    assert!(out(&sim, "body.vz") > 0.0, "it climbs");
+}
