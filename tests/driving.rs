@@ -295,3 +295,28 @@ fn driving_up_a_slope_slips_by_what_the_climb_needs() {
     assert!(out(&sim, "body.yaw").abs() < 0.1f64.to_radians());
     assert!(out(&sim, "body.vz") > 0.0, "it climbs");
 }
+
+/// Driving over a small irregularity, what the driving mode is for: a rounded 10 mm step across
+/// the path. Every wheel climbs it (the platform ends 10 mm higher, level), the robot keeps its
+/// heading and speed, and no wheel leaves the ground for good.
+#[test]
+fn driving_climbs_a_small_rounded_step() {
+    let mut p = drive();
+    p.terrain.kind = triwheel::params::TerrainKind::Step;
+    p.terrain.position = 0.6;
+    p.terrain.height = 0.01;
+    let mut sim = Simulation::new(&p).unwrap();
+    let z0 = out(&sim, "body.z");
+    let mut worst_tilt = 0.0f64;
+    for k in 1..=100 {
+        sim.advance_to(0.1 * k as f64).unwrap();
+        worst_tilt = worst_tilt.max(out(&sim, "body.pitch").abs()).max(out(&sim, "body.roll").abs());
+    }
+    // The rear wheel starts 0.22 m behind the origin: all three are past the step by 10 s.
+    assert!(out(&sim, "leg[1].foot.x") > 1.0, "rear wheel at {}", out(&sim, "leg[1].foot.x"));
+    assert!((out(&sim, "body.z") - z0 - 0.01).abs() < 1e-4, "rose {} m", out(&sim, "body.z") - z0);
+    assert!(out(&sim, "body.pitch").abs() < 1e-4 && out(&sim, "body.yaw").abs() < 0.1f64.to_radians());
+    assert!((out(&sim, "body.speed") - 0.3).abs() < 1e-3, "speed {}", out(&sim, "body.speed"));
+    // The tilt while climbing: a 10 mm rise under a 0.37 m wheelbase, about 1.6 degrees.
+    assert!(worst_tilt < 3f64.to_radians(), "tilted {} deg", worst_tilt.to_degrees());
+}
