@@ -8,9 +8,10 @@ and steering torques.
 from __future__ import annotations
 
 import argparse
-import csv
 import pathlib
 import sys
+
+from main_job import simulate, write_csv
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 LEGS = {1: "rear", 2: "left", 3: "right"}
@@ -25,15 +26,6 @@ DRIVE = {
 }
 
 
-def simulate(fmu: pathlib.Path, stop: float, dt: float, start_values: dict | None = None):
-    from fmpy import read_model_description, simulate_fmu
-
-    md = read_model_description(str(fmu))
-    outputs = [v.name for v in md.modelVariables if v.causality == "output"]
-    res = simulate_fmu(str(fmu), stop_time=stop, output_interval=dt, output=outputs, start_values=start_values or DRIVE)
-    return res, outputs
-
-
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--fmu", default=str(ROOT / "target/fmu/TriWheel.fmu"))
@@ -44,14 +36,9 @@ def main(argv: list[str] | None = None) -> int:
     out = pathlib.Path(a.out)
     out.mkdir(parents=True, exist_ok=True)
 
-    res, names = simulate(pathlib.Path(a.fmu), a.stop, a.dt)
-    cols = ["time"] + names
+    res, names = simulate(pathlib.Path(a.fmu), a.stop, a.dt, DRIVE)
     csv_path = out / "triwheel_drive.csv"
-    with open(csv_path, "w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(cols)
-        for row in res:
-            w.writerow([repr(float(row[c])) for c in cols])
+    write_csv(res, names, csv_path)
 
     import matplotlib
 

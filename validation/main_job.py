@@ -36,13 +36,24 @@ def contact_events(t: np.ndarray, fz: np.ndarray, min_air: float = 0.02) -> list
     return pairs
 
 
-def simulate(fmu: pathlib.Path, stop: float, dt: float):
+def simulate(fmu: pathlib.Path, stop: float, dt: float, start_values: dict | None = None):
+    """Every output of the FMU at each `dt` up to `stop`, with the parameters `start_values`."""
     from fmpy import read_model_description, simulate_fmu
 
     md = read_model_description(str(fmu))
     outputs = [v.name for v in md.modelVariables if v.causality == "output"]
-    res = simulate_fmu(str(fmu), stop_time=stop, output_interval=dt, output=outputs)
+    res = simulate_fmu(str(fmu), stop_time=stop, output_interval=dt, output=outputs, start_values=start_values or {})
     return res, outputs
+
+
+def write_csv(res, names: list[str], path: pathlib.Path) -> None:
+    """The results as CSV: time, then `names`, every value as Python's repr (round-trips)."""
+    cols = ["time"] + names
+    with open(path, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(cols)
+        for row in res:
+            w.writerow([repr(float(row[c])) for c in cols])
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -56,13 +67,8 @@ def main(argv: list[str] | None = None) -> int:
     out.mkdir(parents=True, exist_ok=True)
 
     res, names = simulate(pathlib.Path(a.fmu), a.stop, a.dt)
-    cols = ["time"] + names
     csv_path = out / "triwheel_default.csv"
-    with open(csv_path, "w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(cols)
-        for row in res:
-            w.writerow([repr(float(row[c])) for c in cols])
+    write_csv(res, names, csv_path)
 
     t = res["time"]
     events = {i: contact_events(t, res[f"leg[{i}].contact.fz"]) for i in LEGS}
