@@ -176,7 +176,7 @@ impl DrivePlan {
             // The centre must clear the steered legs' wheels: beyond |M_y| + u + |e| sideways.
             let clear =
                 STEERED.iter().map(|&i| legs[i].mount[1].abs() + legs[i].u + legs[i].e.abs()).fold(0.0, f64::max);
-            let r_min = x_rear.hypot(clear);
+            let r_min = crate::math::hypot(x_rear, clear);
             if d.turn_radius <= r_min {
                 return Err(Error::param(
                     "driving.turn_radius",
@@ -245,7 +245,7 @@ impl DrivePlan {
             0.0
         } else {
             let (a, b) = (k * dx, k * dy - 1.0);
-            let c = -k * l.u / a.hypot(b);
+            let c = -k * l.u / crate::math::hypot(a, b);
             if !(-1.0..=1.0).contains(&c) {
                 return Err(Error::param(
                     "driving.turn_radius",
@@ -275,7 +275,7 @@ impl DrivePlan {
         let pk = [(-l.u * s + l.e * c) * st.dphi, (l.u * c + l.e * s) * st.dphi];
         let g = [k * (p[0] - self.x_rear), k * p[1] - 1.0];
         let gk = [p[0] - self.x_rear + k * pk[0], p[1] + k * pk[1]];
-        let gn = g[0].hypot(g[1]);
+        let gn = crate::math::hypot(g[0], g[1]);
         let gn_k = (g[0] * gk[0] + g[1] * gk[1]) / gn;
         let x2 = self.x_rear * self.x_rear;
         let sq = (1.0 + k * k * x2).sqrt();

@@ -43,7 +43,9 @@ use nalgebra::Vector3;
 /// axle projected on the ground plane); None for a wheel lying flat (axle within 1e-12 of
 /// vertical), which has no rolling direction.
 pub fn wheel_frame(axle: &Vector3<f64>) -> Option<(Vector3<f64>, Vector3<f64>)> {
-    let n = axle.x.hypot(axle.y);
+    // libm's hypot, not the platform's: the wheel axes feed every run's outputs, which are to
+    // be the same bits on every platform.
+    let n = crate::math::hypot(axle.x, axle.y);
     if n < 1e-12 {
         return None;
     }

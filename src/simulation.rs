@@ -233,7 +233,7 @@ impl Simulation {
         let spins = (scene.ground.free_rolling(), scene.logged_spins());
         if !log.active() && !spins.1.contains(&true) {
             let v = s.base.rot * s.base.twist.v;
-            travel.record(s.time, &travel_log::TravelRates { speed: v.x.hypot(v.y), rates: [0.0; 3] });
+            travel.record(s.time, &travel_log::TravelRates { speed: crate::math::hypot(v.x, v.y), rates: [0.0; 3] });
             return Ok(());
         }
         let legs = input.evaluate_rates(scene, s.time)?;

@@ -81,7 +81,9 @@ TERRAIN_DEFAULTS = {
 def frozen_parameter_diffs(current, frozen, what="FMU start value"):
     """The parameters whose `current` value is not the `frozen` profile's, as lines. A drive or
     wheel-joint or terrain parameter the profile predates counts as frozen at its default (off,
-    braked, flat)."""
+    braked, flat); so does `mode` = 0 (walk), and while walking every `driving.*` (the driving
+    mode came after the profiles too, and a walk reads none of it: the walk's outputs keep
+    their bits, tests/driving.rs and docs/testing.md)."""
 
     def unfrozen_drive_off(p):
         if p in frozen:
@@ -90,6 +92,9 @@ def frozen_parameter_diffs(current, frozen, what="FMU start value"):
             return current[p] == WHEEL_DEFAULTS[p]
         if p in TERRAIN_DEFAULTS:
             return current[p] == TERRAIN_DEFAULTS[p]
+        walking = current.get("mode", 0) == 0
+        if p == "mode" or p.startswith("driving."):
+            return walking
         return p.startswith("drive.") and current[p] == DRIVE_DEFAULTS.get(p.rsplit(".", 1)[1], 0.0)
 
     return [

@@ -42,7 +42,7 @@ impl Ground {
         let (t1, t2, c_long) = self.axes_of(free, &n, axle);
         let mut ft = [-c_long * vel.dot(&t1), -c.c2 * vel.dot(&t2)];
         if self.bounded() {
-            let (t, bound) = (ft[0].hypot(ft[1]), c.mu * fz.max(0.0));
+            let (t, bound) = (crate::math::hypot(ft[0], ft[1]), c.mu * fz.max(0.0));
             if t > bound {
                 let s = bound / t;
                 ft = [ft[0] * s, ft[1] * s];
@@ -173,5 +173,5 @@ impl Ground {
 /// |v| by `hypot` (as the flat ground's wheel axes take the axle's horizontal length), so that
 /// a level surface gives the flat ground's axes to the bit.
 fn hypot3(v: &Vector3<f64>) -> f64 {
-    v.x.hypot(v.y).hypot(v.z)
+    crate::math::hypot(crate::math::hypot(v.x, v.y), v.z)
 }

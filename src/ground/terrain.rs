@@ -120,8 +120,15 @@ fn arc(c: [f64; 2], rho: f64, mid: f64, convex: bool) -> Piece {
 
 /// The arc of directions within `half` of the angle `mid`.
 fn arc_spanning(c: [f64; 2], rho: f64, mid: f64, half: f64, convex: bool) -> Piece {
-    let unit = |a: f64| [a.cos(), a.sin()];
-    Piece::Arc { c, rho, mid: unit(mid), cos_half: half.cos(), ends: [unit(mid - half), unit(mid + half)], convex }
+    let unit = |a: f64| [crate::math::cos(a), crate::math::sin(a)];
+    Piece::Arc {
+        c,
+        rho,
+        mid: unit(mid),
+        cos_half: crate::math::cos(half),
+        ends: [unit(mid - half), unit(mid + half)],
+        convex,
+    }
 }
 
 /// A step lower than its two radii: no vertical riser but an S of the corner's concave arc and
@@ -134,7 +141,7 @@ fn low_step(h: f64, e: f64, k: f64) -> [Piece; 4] {
     let ds = (big * big - dz * dz).sqrt();
     let (corner, edge) = ([-ds * k / big, k], [ds * e / big, h - e]);
     // The direction from the corner's centre to the edge's, at the inflection.
-    let a = dz.atan2(ds);
+    let a = crate::math::atan2(dz, ds);
     let half = 0.5 * (a + FRAC_PI_2);
     [
         line([corner[0], 0.0], UP, -INF, 0.0),
@@ -148,12 +155,12 @@ impl Terrain {
     /// The terrain the parameters describe through `base` (`contact.ground_height`). The
     /// parameters are validated ([`crate::params::Params::validate`]): radii that fit.
     pub fn new(t: &TerrainParams, base: f64) -> Terrain {
-        let dir = [t.direction.cos(), t.direction.sin()];
+        let dir = [crate::math::cos(t.direction), crate::math::sin(t.direction)];
         let (e, k) = (t.edge_radius, t.corner_radius);
         let pieces = match t.kind {
             TerrainKind::Flat => return Terrain::Flat,
             TerrainKind::Slope => {
-                let (s, c) = t.slope.sin_cos();
+                let (s, c) = crate::math::sin_cos(t.slope);
                 let normal = Vector3::new(-s * dir[0], -s * dir[1], c);
                 let p0 = Vector3::new(t.position * dir[0], t.position * dir[1], base);
                 return Terrain::Plane { normal, offset: normal.dot(&p0) };
@@ -227,7 +234,7 @@ struct Rim<'a> {
 impl Rim<'_> {
     /// The rim point at angle theta and its derivative in theta.
     fn at(&self, theta: f64) -> (Vector3<f64>, Vector3<f64>) {
-        let (s, co) = theta.sin_cos();
+        let (s, co) = crate::math::sin_cos(theta);
         (self.c + (self.e1 * co + self.e2 * s) * self.r, (self.e2 * co - self.e1 * s) * self.r)
     }
 }

@@ -109,7 +109,7 @@ pub(super) fn travel_rows(v: &mut impl Visit) {
     }
     let once = Place::default();
     v.evaluation(once, real("body.speed", "m/s", "Horizontal speed of the platform origin", StatesOnly), |s| {
-        s.v.x.hypot(s.v.y)
+        crate::math::hypot(s.v.x, s.v.y)
     });
     v.evaluation(
         once,

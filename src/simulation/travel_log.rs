@@ -46,7 +46,7 @@ impl TravelRates {
     ) -> TravelRates {
         let v = s.base.rot * s.base.twist.v;
         TravelRates {
-            speed: v.x.hypot(v.y),
+            speed: crate::math::hypot(v.x, v.y),
             rates: std::array::from_fn(|i| {
                 if free[i] {
                     crate::ground::free_rolling_rate(&feet[i].axle, &feet[i].vel, wheel_radius)
