@@ -245,7 +245,7 @@ impl Ground {
     /// C_rr = 0 and for a wheel lying flat.
     pub fn rolling_resistance(&self, axle: &Vector3<f64>, hub_vel: &Vector3<f64>, fz: f64) -> Vector3<f64> {
         let crr = self.law.rolling_resistance;
-        let n = axle.x.hypot(axle.y);
+        let n = crate::math::hypot(axle.x, axle.y);
         if crr == 0.0 || fz <= 0.0 || n < 1e-12 {
             return Vector3::zeros();
         }
@@ -295,7 +295,7 @@ impl Ground {
         let c_long = if free && frame.is_some() { 0.0 } else { c.c1 };
         let mut force = Vector3::new(-c_long * vx, -c.c2 * vy, fz);
         if self.bounded() {
-            let (t, bound) = (force.x.hypot(force.y), c.mu * fz.max(0.0));
+            let (t, bound) = (crate::math::hypot(force.x, force.y), c.mu * fz.max(0.0));
             if t > bound {
                 let s = bound / t;
                 force.x *= s;
@@ -550,7 +550,7 @@ impl Ground {
         kz[2] = kzz;
         if self.bounded() {
             let (cx, cy) = (c_long * vel.x, c.c2 * vel.y);
-            let t = cx.hypot(cy);
+            let t = crate::math::hypot(cx, cy);
             let fz = f.force.z.max(0.0);
             let bound = c.mu * fz;
             if t > bound {
