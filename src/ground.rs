@@ -295,7 +295,10 @@ impl Ground {
         let c_long = if free && frame.is_some() { 0.0 } else { c.c1 };
         let mut force = Vector3::new(-c_long * vx, -c.c2 * vy, fz);
         if self.bounded() {
-            let (t, bound) = (crate::math::hypot(force.x, force.y), c.mu * fz.max(0.0));
+            // std's hypot, as the frozen reference profiles of the bounded laws were made with (an ulp
+            // here moves a walk's torques by 1e-4 N.m); the platform's libm, so win64 and
+            // aarch64 may differ in the last bits on these laws (docs/platforms.md).
+            let (t, bound) = (force.x.hypot(force.y), c.mu * fz.max(0.0));
             if t > bound {
                 let s = bound / t;
                 force.x *= s;
@@ -550,7 +553,7 @@ impl Ground {
         kz[2] = kzz;
         if self.bounded() {
             let (cx, cy) = (c_long * vel.x, c.c2 * vel.y);
-            let t = crate::math::hypot(cx, cy);
+            let t = cx.hypot(cy);
             let fz = f.force.z.max(0.0);
             let bound = c.mu * fz;
             if t > bound {

@@ -42,7 +42,7 @@ impl Ground {
         let (t1, t2, c_long) = self.axes_of(free, &n, axle);
         let mut ft = [-c_long * vel.dot(&t1), -c.c2 * vel.dot(&t2)];
         if self.bounded() {
-            let (t, bound) = (crate::math::hypot(ft[0], ft[1]), c.mu * fz.max(0.0));
+            let (t, bound) = (ft[0].hypot(ft[1]), c.mu * fz.max(0.0));
             if t > bound {
                 let s = bound / t;
                 ft = [ft[0] * s, ft[1] * s];
