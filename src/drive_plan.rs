@@ -226,16 +226,6 @@ impl DrivePlan {
         [0.0, 0.0, -self.legs[1].azimuth, -self.legs[2].azimuth]
     }
 
-    /// The turn radius after the turn, m (0: straight).
-    pub fn turn_radius(&self) -> f64 {
-        self.radius
-    }
-
-    /// When the steering ramp ends (the circle begins), s; the speed ramp's end when straight.
-    pub fn steady_from(&self) -> f64 {
-        if self.k_final == 0.0 { self.speed_ramp.end() } else { self.steer_ramp.end() }
-    }
-
     /// Steering of leg i at the curvature k (see the module's doc).
     fn steer(&self, i: usize, k: f64) -> Result<Steer> {
         let l = &self.legs[i];
@@ -300,6 +290,15 @@ impl DrivePlan {
         Ok(sum * half)
     }
 
+    /// The legs at rest in the ride posture, the steered ones straight ahead (q1 = -azimuth)
+    /// and the rear one along its azimuth (q1 = 0: it points along -x); the wheels braked.
+    pub fn ride_legs(&self) -> [JointMotion; 3] {
+        std::array::from_fn(|i| {
+            let q1 = if STEERED.contains(&i) { -self.legs[i].azimuth } else { 0.0 };
+            JointMotion { q: Some([q1, self.ride[0], self.ride[1]]), ..Default::default() }
+        })
+    }
+
     /// The joint motion at t, with the spin angles when `angles` (a right-hand side reads only
     /// rates and accelerations: the angles' quadrature is for the outputs).
     pub fn sample(&self, t: f64, angles: bool) -> Result<DriveSample> {
@@ -308,11 +307,9 @@ impl DrivePlan {
         let (sk, sk_d, sk_dd, _) = self.steer_ramp.at(t);
         let (k, kd, kdd) = (self.k_final * sk, self.k_final * sk_d, self.k_final * sk_dd);
         let r = self.wheel_radius();
-        let mut legs = [JointMotion::default(); 3];
+        let mut legs = self.ride_legs();
         for (i, leg) in legs.iter_mut().enumerate() {
             let l = &self.legs[i];
-            // The rear leg keeps its azimuth (q1 = 0: it points along -x).
-            leg.q = Some([0.0, self.ride[0], self.ride[1]]);
             if !STEERED.contains(&i) {
                 continue;
             }

@@ -221,7 +221,7 @@ impl InputStage {
                 })
             }
             InputStage::DriveTargets(f, d) => {
-                let mut legs = d.sample(0.0, false)?.legs;
+                let mut legs = d.ride_legs();
                 for (k, i) in [1, 2].into_iter().enumerate() {
                     let (w, wd, _) = f.eval(k, t);
                     let (q, qd, qdd) = f.eval(2 + k, t);
