@@ -44,6 +44,11 @@ pub enum Error {
     /// Reading or writing a parameter file.
     #[error("parameter file: {0}")]
     ParamFile(String),
+
+    /// A file the parameters name (the height map of `terrain.file`): the message names the
+    /// file and, for a malformed one, the line.
+    #[error("{0}")]
+    DataFile(String),
 }
 
 pub type Result<T> = std::result::Result<T, Error>;

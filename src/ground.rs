@@ -27,6 +27,8 @@
 
 use crate::params::{ContactLaw, ContactParams, TangentAxes, TerrainParams};
 
+mod map_contact;
+mod rim;
 mod surface;
 mod terrain;
 pub use terrain::{NEWTON_MAX, RIM_SAMPLES, RimContact, THETA_TOL, Terrain};

@@ -26,6 +26,7 @@ pub mod fmi3;
 pub mod fmu;
 pub mod gait;
 pub mod ground;
+pub mod height_map;
 pub mod ik;
 pub mod input_stage;
 pub mod integrator;

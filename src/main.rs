@@ -44,7 +44,8 @@ struct SimulateArgs {
     /// the defaults without it
     #[arg(long, value_name = "FILE")]
     params: Option<PathBuf>,
-    /// Set one parameter by name (see `triwheel list-params`), after --params; repeatable
+    /// Set one parameter by name (see `triwheel list-params`), after --params; repeatable.
+    /// `terrain.file=MAP.csv` reads a height map, relative to the working directory
     #[arg(long = "set", value_name = "NAME=VALUE")]
     sets: Vec<String>,
     /// Stop time in seconds, >= 0 [default: gait.cycle_period × gait.cycles (at least one)]
@@ -145,6 +146,12 @@ fn simulate(args: SimulateArgs) -> Result<(), Stop> {
     };
     for s in &args.sets {
         let (name, v) = s.split_once('=').ok_or_else(|| format!("--set expects NAME=VALUE, got `{s}`"))?;
+        if name.trim() == "terrain.file" {
+            // A String parameter, not in the Copy parameters: its map is read now, the name
+            // relative to the working directory (a parameter file's to the file's directory).
+            params.use_height_map(std::path::Path::new(v.trim())).map_err(|e| e.to_string())?;
+            continue;
+        }
         params.set_by_name(name.trim(), v).map_err(|e| e.to_string())?;
     }
     params.validate().map_err(|e| e.to_string())?;

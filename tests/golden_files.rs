@@ -64,7 +64,7 @@ fn variables_markdown(t: &Table) -> String {
     md.push_str(&format!("GUID `{}`\n", t.guid));
     type Section<'a> = (&'a str, &'a dyn Fn(Role) -> bool, bool);
     let sections: [Section; 3] = [
-        ("Parameters", &|r| matches!(r, Role::Param(_)), true),
+        ("Parameters", &|r| matches!(r, Role::Param(_) | Role::TerrainFile), true),
         ("Inputs", &|r| matches!(r, Role::Input(_)), true),
         ("Outputs", &|r| matches!(r, Role::Output(_) | Role::Time), false),
     ];

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TriWheel" guid="{e787eaf9-698a-df55-80a8-84fba3fbbe4c}" description="Walking-mode dynamics of a three-point wheel-legged robot (Antonov &amp; Vorotnikov 2017): prescribed joint motion from a built-in gait, body/foot pose targets or joint-angle targets, floating-base Newton-Euler dynamics with penalty ground contact; outputs joint load torques, platform motion, contact forces and energies." version="0.1.0" license="MIT OR Apache-2.0" generationTool="triwheel 0.1.0 (src/fmi2)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TriWheel" guid="{d4d402bb-cf5c-0de7-57ab-c6e214c82cf3}" description="Walking-mode dynamics of a three-point wheel-legged robot (Antonov &amp; Vorotnikov 2017): prescribed joint motion from a built-in gait, body/foot pose targets or joint-angle targets, floating-base Newton-Euler dynamics with penalty ground contact; outputs joint load torques, platform motion, contact forces and energies." version="0.1.0" license="MIT OR Apache-2.0" generationTool="triwheel 0.1.0 (src/fmi2)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TriWheel" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -760,8 +760,8 @@
     <ScalarVariable name="drive.j4.no_load_speed" valueReference="418" description="Torque-speed line of the motors of joint 4: motor speed at which the torque available falls to 0 (needed when drive.j4.stall_torque is set)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="0" max="1000000" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="terrain.kind" valueReference="440" description="Shape of the ground: flat (the plane contact.ground_height), ditch, step or slope, as a profile along terrain.direction (0 = flat, 1 = ditch, 2 = step, 3 = slope)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="3" start="0"/>
+    <ScalarVariable name="terrain.kind" valueReference="440" description="Shape of the ground: flat (the plane contact.ground_height), ditch, step or slope, as a profile along terrain.direction, or height_map (terrain.file) (0 = flat, 1 = ditch, 2 = step, 3 = slope, 4 = height_map)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="4" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="terrain.position" valueReference="441" description="Where the terrain&apos;s feature starts along terrain.direction (the ditch&apos;s near wall, the step&apos;s riser, the slope&apos;s hinge line), from the world origin" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="-100" max="100" start="0"/>
@@ -1545,6 +1545,9 @@
     </ScalarVariable>
     <ScalarVariable name="travel.cost_of_transport" valueReference="492" description="Cost of transport since the start: work.actuators / (m g travel.path_length) (0 before 1 mm of travel)" causality="output" variability="continuous" initial="calculated">
       <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="terrain.file" valueReference="493" description="Height map file for terrain.kind = height_map (CSV: a header x0, y0, spacing in m, then rows of heights in m, row j at y = y0 + j*spacing, column i at x = x0 + i*spacing); absolute or relative to the FMU&apos;s resources directory; empty for none" causality="parameter" variability="fixed" initial="exact">
+      <String start=""/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

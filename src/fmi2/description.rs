@@ -66,7 +66,12 @@ pub fn model_description(table: &Table) -> ModelDescription {
                         _ => None,
                     },
                 },
-                Base::String => VariableType::String { start: None },
+                Base::String => VariableType::String {
+                    start: match v.start {
+                        Some(Start::String(x)) => Some(x.to_string()),
+                        _ => None,
+                    },
+                },
             },
         })
         .collect();

@@ -266,10 +266,8 @@ pub unsafe extern "C" fn fmi2GetString(
     unsafe {
         with_instance(c, "fmi2GetString", |inst| {
             let Some(vrs) = slice(vr, nvr) else { return null_arg(inst, "fmi2GetString", "vr") };
-            if slice_mut(value, nvr).is_none() {
-                return null_arg(inst, "fmi2GetString", "value");
-            }
-            inst.get_string(vrs)
+            let Some(out) = slice_mut(value, nvr) else { return null_arg(inst, "fmi2GetString", "value") };
+            inst.get_string(vrs, out)
         })
     }
 }
@@ -286,10 +284,10 @@ pub unsafe extern "C" fn fmi2SetString(
     unsafe {
         with_instance(c, "fmi2SetString", |inst| {
             let Some(vrs) = slice(vr, nvr) else { return null_arg(inst, "fmi2SetString", "vr") };
-            if slice(value, nvr).is_none() {
-                return null_arg(inst, "fmi2SetString", "value");
-            }
-            inst.set_string(vrs)
+            let Some(vals) = slice(value, nvr) else { return null_arg(inst, "fmi2SetString", "value") };
+            // SAFETY: each non-NULL fmi2String is NUL-terminated and lives for the call.
+            let vals: Vec<Option<&str>> = vals.iter().map(|&p| string(p)).collect();
+            inst.set_string(vrs, &vals)
         })
     }
 }

@@ -127,6 +127,11 @@ fn variable(v: &Variable) -> String {
         Some(Start::Boolean(b)) => {
             let _ = write!(s, " start=\"{b}\"");
         }
+        // FMI 3.0 gives a String's start as a child element.
+        Some(Start::String(t)) => {
+            let _ = write!(s, ">\n      <Start value=\"{}\"/>\n    </String>\n", attr(t));
+            return s;
+        }
         None => {}
     }
     s.push_str("/>\n");

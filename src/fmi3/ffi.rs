@@ -317,6 +317,18 @@ accessors!(
     }
 );
 
+accessors!(
+    fmi3GetString,
+    fmi3SetString,
+    fmi3String,
+    |inst: &mut Instance, vrs: &[u32], out: &mut [fmi3String]| inst.get_string(vrs, out),
+    |inst: &mut Instance, vrs: &[u32], vals: &[fmi3String]| {
+        // SAFETY: each non-NULL fmi3String is NUL-terminated and lives for the call.
+        let vals: Vec<Option<&str>> = vals.iter().map(|&p| string(p)).collect();
+        inst.set_string(vrs, &vals)
+    }
+);
+
 /// A getter and a setter of a type the instance has no variable of: only the empty request
 /// succeeds, and a value reference is refused naming the variable it is.
 macro_rules! no_variables {
@@ -342,7 +354,6 @@ no_variables!(fmi3GetInt16, fmi3SetInt16, fmi3Int16, "Int16");
 no_variables!(fmi3GetUInt16, fmi3SetUInt16, fmi3UInt16, "UInt16");
 no_variables!(fmi3GetUInt32, fmi3SetUInt32, fmi3UInt32, "UInt32");
 no_variables!(fmi3GetUInt64, fmi3SetUInt64, fmi3UInt64, "UInt64");
-no_variables!(fmi3GetString, fmi3SetString, fmi3String, "String");
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3GetBinary(

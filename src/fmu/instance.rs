@@ -22,6 +22,7 @@ use std::path::PathBuf;
 mod build;
 mod fmu_state;
 mod stepping;
+mod strings;
 mod values;
 
 pub use stepping::{STEP_EVALUATIONS_MAX, StepEnd};
@@ -47,6 +48,11 @@ pub struct Instance {
     outputs: Vec<Option<f64>>,
     outputs_valid: bool,
     resources: Option<PathBuf>,
+    /// `terrain.file` as the host set it ("" for none); `params.terrain.map` is its map's
+    /// content hash (`instance/strings.rs`).
+    terrain_file: String,
+    /// The strings the last fmi2GetString handed out, alive until the next one.
+    strings: Vec<std::ffi::CString>,
     /// Addresses of the FMU states this instance handed out, so a foreign or freed pointer
     /// is refused instead of dereferenced.
     states: Vec<usize>,
@@ -106,9 +112,12 @@ impl Instance {
         let resources = match resources {
             Ok(r) => r,
             Err(e) => {
-                // The model reads no resources, so a location we cannot use is no reason to
-                // refuse the instance.
-                logger.log(Status::Warning, &format!("{fname}: {e}; ignored (the model uses no resources)"));
+                // Only a relative terrain.file reads the resources, so a location we cannot use
+                // is no reason to refuse the instance (such a name is refused when set).
+                logger.log(
+                    Status::Warning,
+                    &format!("{fname}: {e}; ignored (a relative terrain.file cannot be resolved without it)"),
+                );
                 None
             }
         };
@@ -128,6 +137,8 @@ impl Instance {
             outputs: Vec::new(),
             outputs_valid: false,
             resources,
+            terrain_file: String::new(),
+            strings: Vec::new(),
             states: Vec::new(),
             plans: std::cell::RefCell::default(),
         };
@@ -322,6 +333,7 @@ impl Instance {
         }
         self.mode = Mode::Instantiated;
         self.params = Params::default();
+        self.terrain_file.clear();
         self.inputs = self.table.input_start;
         self.start_time = 0.0;
         self.stop_time = None;
@@ -350,6 +362,7 @@ pub fn start_text(v: &Variable) -> String {
         Some(Start::Real(x)) => format!("{x:?}"),
         Some(Start::Integer(n)) => n.to_string(),
         Some(Start::Boolean(b)) => b.to_string(),
+        Some(Start::String(t)) => format!("{t:?}"),
         None => String::new(),
     }
 }

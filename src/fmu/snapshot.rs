@@ -14,6 +14,8 @@ use crate::params::Params;
 pub struct Snapshot {
     pub(super) mode: Mode,
     pub(super) params: Params,
+    /// `terrain.file` as the host set it (its map's content hash is `params.terrain.map`).
+    pub(super) terrain_file: String,
     pub(super) inputs: [f64; N_INPUTS],
     pub(super) start_time: f64,
     pub(super) stop_time: Option<f64>,

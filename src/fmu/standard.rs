@@ -22,6 +22,8 @@ pub enum Access {
     Enumeration,
     /// fmi2Get/SetBoolean, fmi3Get/SetBoolean.
     Boolean,
+    /// fmi2Get/SetString, fmi3Get/SetString.
+    String,
 }
 
 impl Standard {
@@ -68,6 +70,7 @@ impl Standard {
             (Standard::Fmi2, Access::Enumeration) => false,
             (Standard::Fmi3, Access::Enumeration) => t == Typed::Enumeration,
             (_, Access::Boolean) => t == Typed::Boolean,
+            (_, Access::String) => t == Typed::String,
         }
     }
 
@@ -90,6 +93,7 @@ impl Standard {
             (Standard::Fmi2, Access::Real) => "Real",
             (Standard::Fmi2, Access::Integer | Access::Enumeration) => "Integer",
             (_, Access::Boolean) => "Boolean",
+            (_, Access::String) => "String",
             (Standard::Fmi3, Access::Real) => "Float64",
             (Standard::Fmi3, Access::Integer) => "Int32",
             (Standard::Fmi3, Access::Enumeration) => "Enumeration (Int64)",

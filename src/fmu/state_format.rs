@@ -8,6 +8,11 @@
 //! `state_checks.rs`. The simulation's own part (platform state, integrator, filter, dense
 //! output, gait plan) is written and read by `Simulation` itself (`simulation/saved_state.rs`),
 //! so this file knows no integrator internals.
+//!
+//! Version 8 added the height map after the parameter values: `terrain.file` (u32 length,
+//! UTF-8) and its contents' hash (u64, 0 for none). Reading a state reads the named file again
+//! and refuses the state, naming the file, when its contents are not the ones it was saved with
+//! (a run restored onto another map would not be the run that was saved).
 
 use crate::Simulation;
 use crate::byte_codec::{Reader, put_f64};
@@ -19,7 +24,7 @@ use crate::params::{FieldKind, Params, Value};
 
 /// Serialized FMU state layout: magic, version, GUID, payload length, payload, FNV-1a 64.
 const STATE_MAGIC: &[u8; 8] = b"TWFMUST\0";
-const STATE_VERSION: u32 = 7;
+const STATE_VERSION: u32 = 8;
 
 /// `s` as bytes, for the build whose variable table is `table` (its GUID goes into the header,
 /// its parameter fields give the order of the parameter values).
@@ -50,6 +55,9 @@ pub(super) fn serialize(table: &Table, s: &Snapshot) -> Vec<u8> {
             }
         }
     }
+    p.extend_from_slice(&(s.terrain_file.len() as u32).to_le_bytes());
+    p.extend_from_slice(s.terrain_file.as_bytes());
+    p.extend_from_slice(&s.params.terrain.map.to_le_bytes());
     match &s.sim {
         None => p.push(0),
         Some(sim) => {
@@ -72,10 +80,12 @@ pub(super) fn serialize(table: &Table, s: &Snapshot) -> Vec<u8> {
 
 /// Inverse of [`serialize`]; any damage gives a message, never a half-built state. `rebuild`
 /// makes the simulation of the stored parameters at the stored start time (without checking the
-/// gait plan again), which the stored integrator, filter and gait state are then put into.
+/// gait plan again), which the stored integrator, filter and gait state are then put into;
+/// `load_map` reads the named height map (stored for the process) and gives its content hash.
 pub(super) fn deserialize(
     table: &Table,
     bytes: &[u8],
+    load_map: impl FnOnce(&str) -> Result<u64, String>,
     rebuild: impl FnOnce(&Params, f64) -> Result<Simulation, ModelError>,
 ) -> Result<Snapshot, String> {
     if bytes.len() < STATE_MAGIC.len() + 8 + 8 + 8 {
@@ -132,6 +142,11 @@ pub(super) fn deserialize(
         };
         f.set(&mut params, v).map_err(|e| e.to_string())?;
     }
+    let flen = r.u32()? as usize;
+    let terrain_file =
+        String::from_utf8(r.take(flen)?.to_vec()).map_err(|_| "terrain.file in the FMU state is not UTF-8")?;
+    params.terrain.map = r.u64()?;
+    check_map(&terrain_file, params.terrain.map, load_map)?;
     let sim = if r.flag("the simulation flag")? {
         // The plan was checked when the state's instance was initialised; a target out of
         // reach is found as a typed error when the run gets there.
@@ -151,6 +166,7 @@ pub(super) fn deserialize(
     let snap = Snapshot {
         mode,
         params,
+        terrain_file,
         inputs,
         start_time,
         stop_time: has_stop.then_some(stop),
@@ -160,4 +176,23 @@ pub(super) fn deserialize(
     };
     super::state_checks::check_snapshot(&snap, table)?;
     Ok(snap)
+}
+
+/// The state's height map against the file it names: read again, its contents must be the
+/// ones the state was saved with (their hash), else the state is refused naming the file.
+fn check_map(file: &str, hash: u64, load_map: impl FnOnce(&str) -> Result<u64, String>) -> Result<(), String> {
+    match (file.is_empty(), hash) {
+        (true, 0) => Ok(()),
+        (true, _) => {
+            Err(format!("refused: the FMU state has a height map (content hash {hash:016x}) but no terrain.file"))
+        }
+        (false, 0) => Err(format!("refused: the FMU state names terrain.file \"{file}\" but has no map of it")),
+        (false, _) => match load_map(file) {
+            Ok(h) if h == hash => Ok(()),
+            Ok(h) => Err(format!(
+                "refused: the FMU state was saved with the height map terrain.file \"{file}\" of content hash {hash:016x}, but that file now holds another map (hash {h:016x})"
+            )),
+            Err(e) => Err(format!("refused: the FMU state's height map terrain.file \"{file}\": {e}")),
+        },
+    }
 }

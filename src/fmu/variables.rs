@@ -48,6 +48,10 @@ pub enum Role {
     Input(usize),
     /// Index into the output vector of [`crate::Simulation::outputs`].
     Output(usize),
+    /// `terrain.file`, the String parameter naming the height map. The instance holds the
+    /// name (and `Params` the loaded map's content hash): a String has no place in the `Copy`
+    /// parameters ([`crate::height_map`] says where the map lives).
+    TerrainFile,
 }
 
 /// A variable's type as FMI 3.0 distinguishes it (FMI 2.0 writes both integer kinds as
@@ -67,7 +71,11 @@ pub enum Start {
     Real(f64),
     Integer(i32),
     Boolean(bool),
+    String(&'static str),
 }
+
+/// The description of `terrain.file` (also the docs').
+pub const TERRAIN_FILE_DESCRIPTION: &str = "Height map file for terrain.kind = height_map (CSV: a header x0, y0, spacing in m, then rows of heights in m, row j at y = y0 + j*spacing, column i at x = x0 + i*spacing); absolute or relative to the FMU's resources directory; empty for none";
 
 #[derive(Debug, Clone, PartialEq)]
 pub struct Variable {
@@ -351,6 +359,28 @@ impl Table {
                 },
             );
         }
+        // After the outputs, so that the variables before it keep their places (the
+        // ModelStructure's indices).
+        push(
+            &mut vars,
+            Variable {
+                name: "terrain.file".into(),
+                vr: 0,
+                base: Base::String,
+                causality: Causality::Parameter,
+                variability: Variability::Fixed,
+                initial: Some(Initial::Exact),
+                start: Some(Start::String("")),
+                unit: None,
+                min: None,
+                max: None,
+                items: None,
+                range: None,
+                description: TERRAIN_FILE_DESCRIPTION.into(),
+                role: Role::TerrainFile,
+                dependencies: None,
+            },
+        );
         let value_references::Assignment { numbers, by_vr, unlisted } =
             value_references::assign(vars.iter().map(|v| v.name.as_str()));
         for (v, vr) in vars.iter_mut().zip(numbers) {
@@ -477,6 +507,8 @@ mod tests {
         let retired = value_references::parse(value_references::LIST).unwrap().iter().filter(|e| e.retired).count();
         assert_eq!(seen.len() + retired, *seen.iter().max().unwrap() as usize + 1);
         assert!(t.lookup(Base::String, 0).is_none());
+        let file = t.vars.iter().find(|v| v.role == Role::TerrainFile).unwrap();
+        assert_eq!((file.name.as_str(), file.base), ("terrain.file", Base::String));
     }
 
     #[test]

@@ -27,6 +27,8 @@
 //! radius is at least the wheel's: why a tighter concave corner is refused (the rim would touch
 //! it at two points and the one contact point would jump between them).
 
+use super::rim::Rim;
+use crate::height_map::HeightMap;
 use crate::params::{TerrainKind, TerrainParams};
 use nalgebra::Vector3;
 
@@ -63,6 +65,9 @@ pub enum Terrain {
     Plane { normal: Vector3<f64>, offset: f64 },
     /// A profile along a horizontal direction.
     Profile(Profile),
+    /// A height map, z = `base` + the map's interpolation (`ground/map_contact.rs` has its
+    /// contact); the map is interned for the process ([`crate::height_map`] says why).
+    Map { map: &'static HeightMap, base: f64 },
 }
 
 /// A piece of a profile, in the profile's (s, z) plane.
@@ -159,6 +164,11 @@ impl Terrain {
         let (e, k) = (t.edge_radius, t.corner_radius);
         let pieces = match t.kind {
             TerrainKind::Flat => return Terrain::Flat,
+            // Validation refuses a height_map whose map is not loaded; were it missing here
+            // anyway, the flat plane rather than a panic.
+            TerrainKind::HeightMap => {
+                return crate::height_map::interned(t.map).map_or(Terrain::Flat, |map| Terrain::Map { map, base });
+            }
             TerrainKind::Slope => {
                 let (s, c) = crate::math::sin_cos(t.slope);
                 let normal = Vector3::new(-s * dir[0], -s * dir[1], c);
@@ -207,6 +217,7 @@ impl Terrain {
                 RimContact { point, normal: *normal, height: normal.dot(&point) - offset }
             }
             Terrain::Profile(p) => p.rim_contact(c, axis, r),
+            Terrain::Map { map, base } => super::map_contact::rim_contact(map, *base, c, axis, r),
         }
     }
 
@@ -219,23 +230,12 @@ impl Terrain {
             Terrain::Flat => (base, Vector3::z()),
             Terrain::Plane { normal, offset } => ((offset - normal.x * x - normal.y * y) / normal.z, *normal),
             Terrain::Profile(p) => p.surface(x, y),
+            Terrain::Map { map, base } => {
+                let s = map.sample(x, y);
+                let n = Vector3::new(-s.zx, -s.zy, 1.0);
+                (base + s.z, n / n.norm())
+            }
         }
-    }
-}
-
-/// The rim of a wheel: centre, radius and the unit in-plane axes its angle is measured from.
-struct Rim<'a> {
-    c: &'a Vector3<f64>,
-    r: f64,
-    e1: Vector3<f64>,
-    e2: Vector3<f64>,
-}
-
-impl Rim<'_> {
-    /// The rim point at angle theta and its derivative in theta.
-    fn at(&self, theta: f64) -> (Vector3<f64>, Vector3<f64>) {
-        let (s, co) = crate::math::sin_cos(theta);
-        (self.c + (self.e1 * co + self.e2 * s) * self.r, (self.e2 * co - self.e1 * s) * self.r)
     }
 }
 

@@ -239,6 +239,9 @@ named_enum! {
         Step = "step",
         /// An inclined plane.
         Slope = "slope",
+        /// A height map read from `terrain.file` (after the others: their integers keep their
+        /// meaning).
+        HeightMap = "height_map",
     }
 }
 
@@ -478,14 +481,12 @@ impl Params {
         }
     }
 
-    /// Reads TOML (`.toml`) or JSON (anything else) and validates.
+    /// Reads TOML (`.toml`) or JSON (anything else) and validates. A `terrain.file` in it (a
+    /// height map) is resolved against the parameter file's directory (or taken as it is when
+    /// absolute) and read ([`Params::use_height_map`]).
     pub fn load(path: &std::path::Path) -> Result<Self> {
         let text = std::fs::read_to_string(path).map_err(|e| Error::ParamFile(format!("{}: {e}", path.display())))?;
-        let p: Params = if path.extension().is_some_and(|e| e == "json") {
-            serde_json::from_str(&text).map_err(|e| Error::ParamFile(format!("{}: {e}", path.display())))?
-        } else {
-            toml::from_str(&text).map_err(|e| Error::ParamFile(format!("{}: {e}", path.display())))?
-        };
+        let p = terrain_rows::parse_param_file(&text, path)?;
         p.validate()?;
         Ok(p)
     }

@@ -9,6 +9,7 @@ use super::rows::{FIXED, Row, choice, real};
 use super::{Params, TERRAIN_KIND_CHOICES, TerrainKind};
 use crate::error::{Error, Result};
 use serde::{Deserialize, Serialize};
+use std::path::Path;
 
 /// The shape of the ground: a profile along the horizontal direction `direction` (the angle
 /// from world x), the same across it, through `contact.ground_height` at the profile
@@ -38,6 +39,13 @@ pub struct TerrainParams {
     pub corner_radius: f64,
     /// Slope: the angle of the plane's rise along `direction`, rad.
     pub slope: f64,
+    /// Height map: the content hash of the loaded map ([`crate::height_map::content_hash`]),
+    /// 0 for none. Not the file's name and not the map: the parameters stay `Copy` and the
+    /// same bits wherever they are copied; the name is the FMU instance's or the CLI's
+    /// (`terrain.file`), the map is in [`crate::height_map`]'s store under this hash. Not in a
+    /// parameter file (a file names the map by `terrain.file`, which `Params::load` reads).
+    #[serde(skip)]
+    pub map: u64,
 }
 
 impl Default for TerrainParams {
@@ -52,6 +60,7 @@ impl Default for TerrainParams {
             edge_radius: 0.005,
             corner_radius: 0.04,
             slope: 0.0,
+            map: 0,
         }
     }
 }
@@ -61,7 +70,7 @@ const LENGTH: Range = Range::new(0.0, 10.0, "0 to 10 m");
 pub(super) const TERRAIN: &[Row] = &[
     choice(
         "terrain.kind",
-        "Shape of the ground: flat (the plane contact.ground_height), ditch, step or slope, as a profile along terrain.direction",
+        "Shape of the ground: flat (the plane contact.ground_height), ditch, step or slope, as a profile along terrain.direction, or height_map (terrain.file)",
         TERRAIN_KIND_CHOICES,
         |p| p.terrain.kind as usize,
         |p, v| p.terrain.kind = TerrainKind::ALL[v.min(TerrainKind::ALL.len() - 1)],
@@ -134,6 +143,20 @@ pub(super) fn check_terrain(p: &Params) -> Result<()> {
     };
     match t.kind {
         TerrainKind::Flat | TerrainKind::Slope => return Ok(()),
+        TerrainKind::HeightMap => {
+            return match crate::height_map::interned(t.map) {
+                Some(_) => Ok(()),
+                None if t.map == 0 => Err(Error::param(
+                    "terrain.kind",
+                    "height_map",
+                    "needs a map: set terrain.file to a height map file",
+                )),
+                None => Err(Error::DataFile(format!(
+                    "the height map of content hash {:016x} is not loaded in this process (set terrain.file)",
+                    t.map
+                ))),
+            };
+        }
         TerrainKind::Ditch => {
             positive("terrain.width", t.width)?;
             positive("terrain.depth", t.depth)?;
@@ -169,4 +192,52 @@ pub(super) fn check_terrain(p: &Params) -> Result<()> {
         ));
     }
     Ok(())
+}
+
+/// A parameter file's text (JSON if `path` ends in `.json`, else TOML) as parameters, with
+/// its `terrain.file` (a String, which `TerrainParams` has no place for) taken out and its map
+/// loaded, resolved against the file's directory.
+pub(super) fn parse_param_file(text: &str, path: &Path) -> Result<Params> {
+    let bad = |e: &dyn std::fmt::Display| Error::ParamFile(format!("{}: {e}", path.display()));
+    let json = path.extension().is_some_and(|e| e == "json");
+    // Without a terrain.file the file is read as it always was (the same messages).
+    let (mut p, file): (Params, Option<String>) = if json {
+        let mut v: serde_json::Value = serde_json::from_str(text).map_err(|e| bad(&e))?;
+        let file = v.get_mut("terrain").and_then(|t| t.as_object_mut()).and_then(|t| t.remove("file"));
+        let file = match file {
+            None => None,
+            Some(serde_json::Value::String(s)) => Some(s),
+            Some(other) => return Err(bad(&format!("terrain.file = {other}: must be a string"))),
+        };
+        (serde_json::from_value(v).map_err(|e| bad(&e))?, file)
+    } else {
+        let mut v: toml::Table = toml::from_str(text).map_err(|e| bad(&e))?;
+        let file = v.get_mut("terrain").and_then(|t| t.as_table_mut()).and_then(|t| t.remove("file"));
+        let file = match file {
+            None => None,
+            Some(toml::Value::String(s)) => Some(s),
+            Some(other) => return Err(bad(&format!("terrain.file = {other}: must be a string"))),
+        };
+        if file.is_none() {
+            (toml::from_str(text).map_err(|e| bad(&e))?, None)
+        } else {
+            (toml::Value::Table(v).try_into().map_err(|e| bad(&e))?, file)
+        }
+    };
+    if let Some(f) = file.filter(|f| !f.is_empty()) {
+        let full = path.parent().unwrap_or(Path::new("")).join(&f);
+        p.use_height_map(&full)?;
+    }
+    Ok(p)
+}
+
+impl Params {
+    /// Reads the height map at `path` (stored for the process, [`crate::height_map`]) and
+    /// makes it this parameter set's (`terrain.map`); `terrain.kind` is left as it is. A file
+    /// that cannot be read or is malformed is refused naming it and the line.
+    pub fn use_height_map(&mut self, path: &Path) -> Result<()> {
+        let map = crate::height_map::load(path, &path.display().to_string())?;
+        self.terrain.map = map.hash();
+        Ok(())
+    }
 }

@@ -155,9 +155,10 @@ impl Layout {
     fn param(&self, k: usize) -> usize {
         self.terminated() + 1 + 8 * triwheel::fmu::variables::N_INPUTS + 9 * k
     }
-    /// The simulation's 16 doubles (time first), after its presence flag.
+    /// The simulation's 16 doubles (time first), after the height map (terrain.file's u32
+    /// length, here 0, and the u64 content hash) and the simulation's presence flag.
     fn sim_state(&self) -> usize {
-        self.param(self.n_fields) + 1
+        self.param(self.n_fields) + 4 + 8 + 1
     }
     /// With the built-in gait: no filter, then the dense step's flag, y0 and y1.
     fn dense_y1(&self) -> usize {

@@ -15,6 +15,7 @@
 mod arguments;
 mod binary;
 mod fmu_state;
+mod height_map;
 mod host;
 mod hostile;
 mod lifecycle;

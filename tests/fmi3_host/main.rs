@@ -342,3 +342,39 @@ fn a_discarded_step_is_rolled_back() {
 }
 
 mod hostile;
+
+/// `terrain.file` through fmi3SetString / fmi3GetString, relative to resourcePath: a malformed
+/// map is refused at the call naming the file and the line, a good one reads back by name and
+/// the instance initialises and steps on it.
+#[test]
+fn a_height_map_is_named_by_fmi3_set_string() {
+    let f = Fmu::load();
+    let dir = std::env::temp_dir().join(format!("fmi3 host map {}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let row = "0, 0, 0, 0, 0\n";
+    std::fs::write(dir.join("level.csv"), format!("-1, -1, 0.5\n{}", row.repeat(5))).unwrap();
+    std::fs::write(dir.join("bad.csv"), "0, 0, 0.1\n0, 0\n0, x\n").unwrap();
+    let c = f.new_instance(401, &token(), false, Some(&format!("{}/", dir.display())));
+    assert!(!c.is_null());
+    let set_s: sys::fmi3SetStringTYPE = sym!(f._lib, "fmi3SetString");
+    let get_s: sys::fmi3GetStringTYPE = sym!(f._lib, "fmi3GetString");
+    let (file, kind) = (vr("terrain.file"), vr("terrain.kind"));
+    let (bad, good) = (CString::new("bad.csv").unwrap(), CString::new("level.csv").unwrap());
+    let mut p: *const c_char = null();
+    // SAFETY: a live instance and arrays of one element each.
+    unsafe {
+        assert_eq!(set_s.unwrap()(c, &file, 1, &bad.as_ptr(), 1), ERROR);
+        assert_eq!(set_s.unwrap()(c, &file, 1, &good.as_ptr(), 1), OK);
+        assert_eq!(f.set_i64.unwrap()(c, &kind, 1, &4i64, 1), OK);
+    }
+    assert!(logged(401, "bad.csv, line 3: column 2: `x` is not a number"));
+    assert_eq!(f.init(c, 0.0, None), (OK, OK));
+    // SAFETY: as above.
+    unsafe {
+        assert_eq!(get_s.unwrap()(c, &file, 1, &mut p, 1), OK);
+        assert_eq!(CStr::from_ptr(p).to_str().unwrap(), "level.csv");
+    }
+    assert_eq!(f.step(c, 0.0, 1e-3).0, OK);
+    // SAFETY: live instance, freed once.
+    unsafe { f.free.unwrap()(c) };
+}

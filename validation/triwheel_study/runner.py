@@ -50,7 +50,7 @@ from pathlib import Path
 import pandas as pd
 from tqdm.auto import tqdm
 
-from . import metrics, spec as spec_mod, store as store_mod
+from . import mapfiles, metrics, spec as spec_mod, store as store_mod
 from .ship import ship as ship_files, ship_native
 from .task import run_chunk
 from .worker import _nan_metrics
@@ -359,6 +359,7 @@ def run_study(
                 "output_interval": study.output_interval,
                 "groups": list(study.metrics),
                 "fixed": dict(study.fixed),
+                "maps": mapfiles.ship(client, mapfiles.files_of(study)),
                 "record": list(study.record),
                 "custom": _pickled_metrics(study.custom),
                 "verdict": study.verdict(),

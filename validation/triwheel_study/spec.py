@@ -64,7 +64,7 @@ import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from . import metrics as metrics_mod
+from . import mapfiles, metrics as metrics_mod
 from .model import preflight  # noqa: F401 (re-exported: spec.preflight, as before)
 from .spec_values import (  # noqa: F401 (re-exported: the names of spec)
     DESIGNS,
@@ -450,6 +450,8 @@ def from_dict(d: dict, base: Path | None = None, custom_metrics=(), source=None)
         problems.append("scenario.fixed: give a table [scenario.fixed]")
         fx = {}
     fixed = names.values(fx, lambda n: f"scenario.fixed.{n!r}")
+    # files (a height map) named relative to the spec: absolute from here on (mapfiles.py)
+    fixed = mapfiles.resolve(fixed, base, "scenario.fixed", problems)
     params = d.get("parameters", {})
     if not isinstance(params, dict):
         problems.append('parameters: give tables [parameters."NAME"]')
@@ -476,7 +478,9 @@ def from_dict(d: dict, base: Path | None = None, custom_metrics=(), source=None)
         design_pts, problem = sensitivity.design(
             design, bounds, sm["samples"], sm["seed"], second_order=sm["second_order"], levels=sm["levels"]
         )
-    all_pts = design_pts + explicit
+    all_pts = [mapfiles.resolve(p, base, f"point {k + 1}", problems) for k, p in enumerate(design_pts + explicit)]
+    if problems:
+        raise SpecError(problems, source)
     if not all_pts:
         raise SpecError(['the design has no points: give [parameters."NAME"] tables or [[points]]'], source)
     study = Study(

@@ -28,7 +28,7 @@ import time
 import numpy as np
 from fmpy import extract, instantiate_fmu, read_model_description
 
-from . import metrics
+from . import mapfiles, metrics
 from .lean import Runner, Timeout
 
 _CACHE = {}  # fmu sha -> _Slot
@@ -245,7 +245,7 @@ def run_one(sha, key, params, chunk) -> dict:
     try:
         res = simulate(
             sha,
-            start_values,
+            mapfiles.localize(start_values, chunk.get("maps")),
             chunk["stop_time"],
             chunk["output_interval"],
             metrics.outputs(groups, record, custom),

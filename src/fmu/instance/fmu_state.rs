@@ -16,6 +16,7 @@ impl Instance {
         Ok(Snapshot {
             mode: self.mode,
             params: self.params,
+            terrain_file: self.terrain_file.clone(),
             inputs: self.inputs,
             start_time: self.start_time,
             stop_time: self.stop_time,
@@ -35,6 +36,7 @@ impl Instance {
         }
         self.mode = s.mode;
         self.params = s.params;
+        self.terrain_file = s.terrain_file.clone();
         self.inputs = s.inputs;
         self.start_time = s.start_time;
         self.stop_time = s.stop_time;
@@ -87,6 +89,7 @@ impl Instance {
     /// half-built state.
     pub fn deserialize(&self, bytes: &[u8]) -> Result<Snapshot, String> {
         // The saved plan replaces the initial one, so none is made (Simulation::for_saved_run).
-        state_format::deserialize(&self.table, bytes, Simulation::for_saved_run)
+        let map = |name: &str| super::strings::load_map(self.resources.as_ref(), name);
+        state_format::deserialize(&self.table, bytes, map, Simulation::for_saved_run)
     }
 }

@@ -12,7 +12,7 @@ use crate::params::Value;
 use crate::simulation::OutputSet;
 
 impl Instance {
-    fn variable(&self, access: Access, vr: u32, fname: &str) -> Result<&Variable, Status> {
+    pub(super) fn variable(&self, access: Access, vr: u32, fname: &str) -> Result<&Variable, Status> {
         match self.table.variable(vr) {
             Some(v) if self.standard.accepts(access, v) => Ok(v),
             Some(v) => Err(self.refuse(format!(
@@ -120,6 +120,8 @@ impl Instance {
                     Ok(v) => Value::Real(v),
                     Err(s) => return s,
                 },
+                // A String: `self.variable` let no other accessor through.
+                Role::TerrainFile => return self.refuse(format!("{fname}: value reference {vr} is a String")),
             };
             if !put(i, value) {
                 let name = self.table.variable(vr).map_or("?", |v| v.name.as_str());
@@ -181,39 +183,13 @@ impl Instance {
         })
     }
 
-    /// The FMU has no String variables: only the empty request succeeds.
-    pub fn get_string(&mut self, vrs: &[u32]) -> Status {
-        if let Err(s) = self.check(Call::GetVariables, &self.fname("fmi2GetString")) {
-            return s;
-        }
-        match vrs.first() {
-            None => Status::Ok,
-            Some(vr) => self.refuse(format!(
-                "{}: no String variable has value reference {vr} (the FMU has none)",
-                self.fname("fmi2GetString")
-            )),
-        }
-    }
-
-    pub fn set_string(&mut self, vrs: &[u32]) -> Status {
-        if let Err(s) = self.check(Call::SetVariables, &self.fname("fmi2SetString")) {
-            return s;
-        }
-        match vrs.first() {
-            None => Status::Ok,
-            Some(vr) => self.refuse(format!(
-                "{}: no String variable has value reference {vr} (the FMU has none)",
-                self.fname("fmi2SetString")
-            )),
-        }
-    }
-
     /// Whether `var` may be set now (standard section 4.2.4, conditions 1, 3 and 6).
     fn settable(&self, var: &Variable) -> Result<(), String> {
         match (var.role, self.mode) {
             (Role::Time, _) => Err(format!("{} is the independent variable and cannot be set", var.name)),
             (Role::Output(_), _) => Err(format!("{} is an output and cannot be set", var.name)),
             (Role::Input(_), _) => Ok(()),
+            (Role::TerrainFile, _) => Err(format!("{} is a String, set by fmi2SetString", var.name)),
             (Role::Param(_), Mode::Instantiated | Mode::InitializationMode) => Ok(()),
             (Role::Param(_), _) if var.tunable() => Ok(()),
             (Role::Param(_), m) => Err(format!(
@@ -268,7 +244,9 @@ impl Instance {
                     inputs[k] = x;
                     inputs_changed.push(k);
                 }
-                Role::Time | Role::Output(_) => return self.refuse(format!("{fname}: {} cannot be set", var.name)),
+                Role::Time | Role::Output(_) | Role::TerrainFile => {
+                    return self.refuse(format!("{fname}: {} cannot be set", var.name));
+                }
             }
         }
         if self.mode == Mode::StepComplete {
