@@ -370,3 +370,33 @@ fn a_parameter_file_names_its_map_relative_to_itself() {
     let json = write_map("rel.json", &v.to_string());
     assert_eq!(Params::load(&json).unwrap(), p);
 }
+
+/// The CLI: `--set terrain.file=...` is relative to the working directory and runs the map (the
+/// same CSV as the parameters given the map directly); a malformed map ends it with status 2 and
+/// one line naming the file and the line.
+#[test]
+fn the_cli_sets_the_map_by_name_relative_to_the_working_directory() {
+    let path = write_map("cli-plane.csv", &map_text(-0.5, -0.5, 0.05, 21, 21, |x, _| 0.02 * x));
+    let bad = write_map("cli-bad.csv", "0, 0, 0.1\n0, 0\n0\n");
+    let dir = path.parent().unwrap();
+    let run = |file: &str| {
+        std::process::Command::new(env!("CARGO_BIN_EXE_triwheel"))
+            .current_dir(dir)
+            .args(["simulate", "--set", "terrain.kind=height_map", "--set", &format!("terrain.file={file}")])
+            .args(["--set", "gait.cycles=0", "--stop", "0.05", "--dt", "0.01", "--out", "-"])
+            .output()
+            .unwrap()
+    };
+    let ok = run("cli-plane.csv");
+    assert!(ok.status.success(), "{}", String::from_utf8_lossy(&ok.stderr));
+    let mut want = Vec::new();
+    let mut p = on_map(&path);
+    p.gait.cycles = 0;
+    triwheel::simulate_to_csv(&p, 0.05, 0.01, &mut want).unwrap();
+    assert!(ok.stdout == want, "the CLI's run on the map is not the library's");
+    let no = run("cli-bad.csv");
+    let err = String::from_utf8_lossy(&no.stderr);
+    assert_eq!(no.status.code(), Some(2));
+    assert!(err.contains("cli-bad.csv, line 3: 1 heights where the rows above have 2"), "{err}");
+    let _ = bad;
+}
