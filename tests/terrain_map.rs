@@ -400,3 +400,36 @@ fn the_cli_sets_the_map_by_name_relative_to_the_working_directory() {
     assert!(err.contains("cli-bad.csv, line 3: 1 heights where the rows above have 2"), "{err}");
     let _ = bad;
 }
+
+/// A level map (zeros) walks the default cycle as the flat ground, through the map's general
+/// path (the rim search, the law along the normal, the Jacobian on it), to 1e-12 relative, and
+/// what the map's contact costs: the right-hand sides are the flat run's, the time is printed.
+#[test]
+fn a_level_map_walks_the_default_cycle_as_the_flat_ground() {
+    let path = write_map("level.csv", &map_text(-1.0, -1.0, 0.05, 41, 41, |_, _| 0.0));
+    let run = |p: &Params| {
+        let t = std::time::Instant::now();
+        let mut sim = Simulation::new(p).unwrap();
+        let mut rows = Vec::new();
+        for k in 0..=460 {
+            sim.advance_to(k as f64 * 0.01).unwrap();
+            let mut out = Vec::new();
+            sim.outputs(triwheel::outputs::OutputSet::All, &mut out).unwrap();
+            rows.push(out);
+        }
+        (rows, t.elapsed().as_secs_f64())
+    };
+    let ((flat, t_flat), (map, t_map)) = (run(&Params::default()), run(&on_map(&path)));
+    let mut worst = 0.0f64;
+    for (a, b) in flat.iter().zip(&map) {
+        for (x, y) in a.iter().zip(b) {
+            if let (Some(x), Some(y)) = (x, y) {
+                worst = worst.max((x - y).abs() / x.abs().max(1.0));
+            }
+        }
+    }
+    println!(
+        "level map against flat over 4.6 s: largest relative difference {worst:.2e}; {t_flat:.3} s flat, {t_map:.3} s on the map"
+    );
+    assert!(worst <= 1e-12, "{worst:e}");
+}

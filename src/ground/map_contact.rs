@@ -54,12 +54,16 @@ pub(super) fn rim_contact(map: &HeightMap, base: f64, c: &Vector3<f64>, axis: &V
     }
     let e1 = -down / m;
     let rim = Rim { c, r, e1, e2: axis.cross(&e1) };
-    let mut best = newton(map, base, &rim, 0.0);
+    // The start as the plane's closed form writes it (`lowest_rim_point_along`), not as the rim
+    // at angle 0 (c + e1 r rounds otherwise): on a plane, where Newton stops at once, the map
+    // then gives the plane's bits (a level map walks as the flat ground to 1e-12).
+    let start = c - down * (r / m);
+    let mut best = newton(map, base, &rim, 0.0, Some(start));
     for j in 1..super::RIM_SAMPLES {
         let theta = j as f64 * (std::f64::consts::TAU / super::RIM_SAMPLES as f64);
         let (phi, _) = gap(map, base, &rim.at(theta).0);
         if phi < best.0 {
-            let other = newton(map, base, &rim, theta);
+            let other = newton(map, base, &rim, theta, None);
             if other.0 < best.0 {
                 best = other;
             }
@@ -69,16 +73,28 @@ pub(super) fn rim_contact(map: &HeightMap, base: f64, c: &Vector3<f64>, axis: &V
     contact(q, phi, &s)
 }
 
-/// Newton on the rim angle from `theta` to the nearest minimum of the vertical gap along the
-/// rim: the gap, the rim point and the map's sample there.
-fn newton(map: &HeightMap, base: f64, rim: &Rim<'_>, mut theta: f64) -> (f64, Vector3<f64>, Sample) {
-    let (q, _) = rim.at(theta);
+/// Newton on the rim angle from `theta` (where the rim point is `first` when given) to the
+/// nearest minimum of the vertical gap along the rim: the gap, the rim point and the map's
+/// sample there.
+fn newton(
+    map: &HeightMap,
+    base: f64,
+    rim: &Rim<'_>,
+    mut theta: f64,
+    first: Option<Vector3<f64>>,
+) -> (f64, Vector3<f64>, Sample) {
+    let start = theta;
+    let at_angle = |theta: f64| {
+        let (q, dq) = rim.at(theta);
+        (if theta == start { first.unwrap_or(q) } else { q }, dq)
+    };
+    let (q, _) = at_angle(theta);
     let (phi, s) = gap(map, base, &q);
     let mut at = (phi, q, s);
     let mut deepest = at;
     let (mut below, mut above) = (None, None);
     for _ in 0..super::NEWTON_MAX {
-        let (q, dq) = rim.at(theta);
+        let (q, dq) = at_angle(theta);
         let (phi, s) = gap(map, base, &q);
         at = (phi, q, s);
         if phi < deepest.0 {
