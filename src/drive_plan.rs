@@ -23,6 +23,7 @@
 
 use crate::dh;
 use crate::error::{Error, Result};
+use crate::gait::{Hermite, PointMotion};
 use crate::ik::{self, JointMotion, WheelMotion};
 use crate::model::Model;
 use crate::params::{Params, TurnSide};
@@ -58,6 +59,25 @@ impl Ramp {
     fn end(&self) -> f64 {
         self.start + self.rise
     }
+
+    /// d3s/dt3 at t (0 outside the ramp).
+    fn jerk(&self, t: f64) -> f64 {
+        let tau = t - self.start;
+        if tau <= 0.0 || tau >= self.rise {
+            return 0.0;
+        }
+        let x = tau / self.rise;
+        60.0 * (1.0 - 6.0 * x + 6.0 * x * x) / (self.rise * self.rise * self.rise)
+    }
+}
+
+/// A braked stop (`driving.stop_time`): from the speed, acceleration and jerk the plan has at
+/// its start to rest, a quintic in time (the joint motion stays C2), and each wheel's rolled
+/// distance at its start.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Stop {
+    speed: Hermite,
+    rolled: [f64; 3],
 }
 
 /// One leg in the ride posture, in platform axes: its joint-1 axis, the wheel centre's reach u
@@ -118,6 +138,13 @@ pub struct DrivePlan {
     start: Vector3<f64>,
     heading: f64,
     wheel_radius: f64,
+    /// The plan's time origin (world time of its t = 0): a drive resumed after a walk starts
+    /// there; 0 for a drive from the run's start.
+    t0: f64,
+    /// The braked stop, once asked for (the switch to walking).
+    stop: Option<Stop>,
+    /// Each wheel's spin angle at the plan's start (a resumed drive continues the angles).
+    spin0: [f64; 3],
 }
 
 /// What the plan gives at one instant: the joint motion, and the plan's platform speed and
@@ -171,6 +198,9 @@ impl DrivePlan {
             start: Vector3::zeros(),
             heading: d.heading,
             wheel_radius: model.wheel_radius,
+            t0: 0.0,
+            stop: None,
+            spin0: [0.0; 3],
         };
         if d.turn_radius > 0.0 {
             // The centre must clear the steered legs' wheels: beyond |M_y| + u + |e| sideways.
@@ -218,6 +248,89 @@ impl DrivePlan {
     /// The platform's start position (world) and yaw.
     pub fn start_pose(&self) -> (Vector3<f64>, f64) {
         (self.start, self.heading)
+    }
+
+    /// The same plan started at world time `t0` from the platform pose (`pos`, `yaw`) with the
+    /// wheels at the spin angles `spin0`: a drive resumed after a walk (its speed ramp starts
+    /// `driving.start` after `t0`, its turn `driving.turn_start` after it).
+    pub fn resumed(mut self, t0: f64, pos: Vector3<f64>, yaw: f64, spin0: [f64; 3]) -> DrivePlan {
+        (self.t0, self.start, self.heading, self.spin0) = (t0, pos, yaw, spin0);
+        self
+    }
+
+    /// Brakes to rest from world time `t` over `duration` seconds: the speed goes from the
+    /// plan's (with its acceleration and jerk) to zero along a quintic. A turn that has not
+    /// begun is dropped (the robot stops straight); one under way runs on (its steering ramp
+    /// is rate-limited, and may end after the stop). A second call changes nothing.
+    pub fn stop_at(&mut self, t: f64, duration: f64) -> Result<()> {
+        if self.stop.is_some() {
+            return Ok(());
+        }
+        let ts = t - self.t0;
+        if ts < self.steer_ramp.start {
+            self.k_final = 0.0;
+            self.ramp_weight = [0.0; 3];
+        }
+        let (sv, sv_d, _, sv_int) = self.speed_ramp.at(ts);
+        let mut rolled = [0.0; 3];
+        for (i, r) in rolled.iter_mut().enumerate() {
+            if STEERED.contains(&i) {
+                *r = self.distance(i, ts, sv_int)?;
+            }
+        }
+        let x = |v: f64| Vector3::new(v, 0.0, 0.0);
+        let from = PointMotion {
+            pos: x(self.speed * sv),
+            vel: x(self.speed * sv_d),
+            acc: x(self.speed * self.speed_ramp.jerk(ts)),
+        };
+        self.stop = Some(Stop { speed: Hermite::new(ts, ts + duration, &from, &PointMotion::default()), rolled });
+        Ok(())
+    }
+
+    /// When the stop asked for is over (world time), if one was.
+    pub fn stop_end(&self) -> Option<f64> {
+        self.stop.map(|s| s.speed.t1 + self.t0)
+    }
+
+    /// The plan's state beyond its parameters, for the FMU state: t0, start pose (x, y, z,
+    /// yaw), the spin angles, and whether a stop was asked for (1 or 0), its start and length.
+    pub fn to_f64s(&self) -> Vec<f64> {
+        let mut v = vec![self.t0, self.start.x, self.start.y, self.start.z, self.heading];
+        v.extend_from_slice(&self.spin0);
+        match &self.stop {
+            None => v.extend_from_slice(&[0.0, 0.0, 0.0]),
+            Some(s) => v.extend_from_slice(&[1.0, s.speed.t0 + self.t0, s.speed.t1 - s.speed.t0]),
+        }
+        v
+    }
+
+    /// The plan of the same parameters put into the state [`to_f64s`](Self::to_f64s) wrote;
+    /// None when the numbers cannot be one.
+    pub fn restored(self, v: &[f64]) -> Option<DrivePlan> {
+        if v.len() != 11 || !v.iter().all(|x| x.is_finite()) {
+            return None;
+        }
+        let mut plan = self.resumed(v[0], Vector3::new(v[1], v[2], v[3]), v[4], [v[5], v[6], v[7]]);
+        match v[8] {
+            0.0 => {}
+            1.0 if v[10] > 0.0 => plan.stop_at(v[9], v[10]).ok()?,
+            _ => return None,
+        }
+        Some(plan)
+    }
+
+    /// (speed, acceleration) at local time t, and the speed ramp's integral (for the rolled
+    /// distance before any stop).
+    fn speed_at(&self, t: f64) -> (f64, f64, f64) {
+        let (sv, sv_d, _, sv_int) = self.speed_ramp.at(t);
+        match &self.stop {
+            Some(s) if t > s.speed.t0 => {
+                let m = s.speed.eval(t.min(s.speed.t1));
+                if t >= s.speed.t1 { (0.0, 0.0, sv_int) } else { (m.pos.x, m.vel.x, sv_int) }
+            }
+            _ => (self.speed * sv, self.speed * sv_d, sv_int),
+        }
     }
 
     /// The drive targets' start values ([`crate::input_stage::DRIVE_CHANNELS`]): the wheels at
@@ -302,8 +415,8 @@ impl DrivePlan {
     /// The joint motion at t, with the spin angles when `angles` (a right-hand side reads only
     /// rates and accelerations: the angles' quadrature is for the outputs).
     pub fn sample(&self, t: f64, angles: bool) -> Result<DriveSample> {
-        let (sv, sv_d, _, sv_int) = self.speed_ramp.at(t);
-        let (v, a) = (self.speed * sv, self.speed * sv_d);
+        let t = t - self.t0;
+        let (v, a, sv_int) = self.speed_at(t);
         let (sk, sk_d, sk_dd, _) = self.steer_ramp.at(t);
         let (k, kd, kdd) = (self.k_final * sk, self.k_final * sk_d, self.k_final * sk_dd);
         let r = self.wheel_radius();
@@ -321,14 +434,35 @@ impl DrivePlan {
             let (w, w_k) = self.weight(i, k, &st);
             let rate = v * w;
             let rate_d = a * w + v * w_k * kd;
-            let q4 = if angles { self.distance(i, t, sv_int)? * l.spin_sign / r } else { 0.0 };
+            let q4 = if angles { self.rolled(i, t, sv_int)? * l.spin_sign / r + self.spin0[i] } else { 0.0 };
             leg.wheel = WheelMotion { q: q4, qd: l.spin_sign * rate / r, qdd: l.spin_sign * rate_d / r };
         }
         let x2 = self.x_rear * self.x_rear;
         Ok(DriveSample { legs, speed: v, yaw_rate: v * k / (1.0 + k * k * x2).sqrt() })
     }
 
-    /// The distance leg i's contact has rolled by t, m (`speed_int`: the speed ramp's integral).
+    /// The distance leg i's contact has rolled by local time t, m, the stop included: after its
+    /// start, the rolled distance then and the quadrature of the rolling speed (the stop's
+    /// speed, a quintic, times the contact's speed ratio, smooth in the curvature).
+    fn rolled(&self, i: usize, t: f64, speed_int: f64) -> Result<f64> {
+        let Some(s) = &self.stop else { return self.distance(i, t, speed_int) };
+        let (a, b) = (s.speed.t0, t.min(s.speed.t1));
+        if b <= a {
+            return self.distance(i, t, speed_int);
+        }
+        let (mid, half) = (0.5 * (a + b), 0.5 * (b - a));
+        let mut sum = 0.0;
+        for (x, w) in GAUSS8 {
+            for tau in [mid - half * x, mid + half * x] {
+                let k = self.k_final * self.steer_ramp.at(tau).0;
+                sum += w * s.speed.eval(tau).pos.x * self.weight(i, k, &self.steer(i, k)?).0;
+            }
+        }
+        Ok(s.rolled[i] + sum * half)
+    }
+
+    /// The distance leg i's contact has rolled by t without a stop, m (`speed_int`: the speed
+    /// ramp's integral).
     fn distance(&self, i: usize, t: f64, speed_int: f64) -> Result<f64> {
         if self.k_final == 0.0 || t <= self.steer_ramp.start {
             return Ok(self.speed * speed_int);

@@ -18,6 +18,7 @@ use crate::error::{Error, Result};
 use crate::gait::{Gait, GaitSample};
 use crate::ik::{Angles, JointMotion};
 use crate::leg_motion::{BodyMotion, PointMotion, leg_motion, legs_motion};
+use crate::leg_turn::LegTurn;
 use crate::orientation::EulerZyx;
 use crate::params::{InputSource, Mode};
 use crate::scene::Scene;
@@ -98,6 +99,9 @@ pub enum InputStage {
     /// `mode = drive` with the host's drive targets ([`DRIVE_CHANNELS`]); the plan is kept for
     /// the ride posture's start pose.
     DriveTargets(TargetFilter, DrivePlan),
+    /// Between the modes (a switch asked for by `input.mode`): the legs turned from one mode's
+    /// posture to the other's at a standstill.
+    Turn(LegTurn),
 }
 
 impl InputStage {
@@ -220,6 +224,19 @@ impl InputStage {
                     plan_yaw_rate: sample.yaw_rate,
                 })
             }
+            InputStage::Turn(turn) => {
+                let (pos, yaw) = turn.pose;
+                let body = BodyMotion {
+                    origin: PointMotion { pos, ..Default::default() },
+                    angles: EulerZyx::new(yaw, 0.0, 0.0),
+                    ..Default::default()
+                };
+                Ok(Prescribed {
+                    legs: turn.sample(t),
+                    plan: GaitSample { body, ..Default::default() },
+                    ..Default::default()
+                })
+            }
             InputStage::DriveTargets(f, d) => {
                 let mut legs = d.ride_legs();
                 for (k, i) in [1, 2].into_iter().enumerate() {
@@ -246,7 +263,7 @@ impl InputStage {
     /// Sets external target channel `k` at time t (filter advanced to t first).
     pub fn set_target(&mut self, k: usize, value: f64, t: f64) -> Result<()> {
         let f = match self {
-            InputStage::Gait(_) | InputStage::Drive(_) => return Ok(()),
+            InputStage::Gait(_) | InputStage::Drive(_) | InputStage::Turn(_) => return Ok(()),
             InputStage::PoseTargets(f) | InputStage::JointAngles(f) | InputStage::DriveTargets(f, _) => f,
         };
         if !value.is_finite() {
@@ -278,14 +295,14 @@ impl InputStage {
 
     pub fn filter(&self) -> Option<&TargetFilter> {
         match self {
-            InputStage::Gait(_) | InputStage::Drive(_) => None,
+            InputStage::Gait(_) | InputStage::Drive(_) | InputStage::Turn(_) => None,
             InputStage::PoseTargets(f) | InputStage::JointAngles(f) | InputStage::DriveTargets(f, _) => Some(f),
         }
     }
 
     pub fn filter_mut(&mut self) -> Option<&mut TargetFilter> {
         match self {
-            InputStage::Gait(_) | InputStage::Drive(_) => None,
+            InputStage::Gait(_) | InputStage::Drive(_) | InputStage::Turn(_) => None,
             InputStage::PoseTargets(f) | InputStage::JointAngles(f) | InputStage::DriveTargets(f, _) => Some(f),
         }
     }

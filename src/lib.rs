@@ -31,6 +31,7 @@ pub mod input_stage;
 pub mod integrator;
 pub mod lanes;
 pub mod leg_motion;
+pub mod leg_turn;
 pub mod math;
 pub mod model;
 pub mod orientation;

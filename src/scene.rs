@@ -39,6 +39,15 @@ impl Scene {
         }
     }
 
+    /// The scene of the same run in the other mode (a switch between walking and driving): the
+    /// parameters validated again under that mode's rules (a drive needs valid `driving.*`),
+    /// the rear wheel's free rolling set for it, the robot kept.
+    pub fn in_mode(&self, mode: crate::params::Mode) -> Result<Scene> {
+        let params = Params { mode, ..self.params };
+        params.validate()?;
+        Ok(Scene { wheels: self.wheels, ..Scene::with_model(self.model.clone(), &params) })
+    }
+
     fn with_model(model: Model, params: &Params) -> Scene {
         Scene {
             model,

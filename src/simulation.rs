@@ -5,6 +5,7 @@
 //! get/set/serialize FMU state relies on that.
 
 pub mod drive_log;
+mod mode_switch;
 mod plan_cache;
 pub mod saved_checks;
 mod saved_state;
@@ -62,6 +63,9 @@ pub struct Simulation {
     pub drives: DriveLog,
     /// The path length and the free wheels' spin angles over the accepted steps.
     pub travel: TravelLog,
+    /// The mode asked for (`mode`, then `input.mode`); the mode the robot is in is the scene's
+    /// (`scene.params.mode`), which follows it through the switch ([`Simulation::request_mode`]).
+    pub requested_mode: crate::params::Mode,
 }
 
 /// One change of a foot's branch of the contact law, seen at the end of an accepted step.
@@ -187,6 +191,7 @@ impl Simulation {
             origin,
             drives,
             travel,
+            requested_mode: params.mode,
         })
     }
 
@@ -281,13 +286,13 @@ impl Simulation {
             return Err(Error::Integration { time: self.state.time, cause: format!("cannot advance to t = {t_end}") });
         }
         if self.scene.params.solver.dense_output
-            && matches!(self.input, InputStage::Gait(_) | InputStage::Drive(_))
+            && matches!(self.input, InputStage::Gait(_) | InputStage::Drive(_) | InputStage::Turn(_))
             && matches!(self.integrator, AnyIntegrator::Rosenbrock(_))
         {
             return self.advance_dense(t_end);
         }
         loop {
-            let stop = self.input.next_replan(&self.scene).filter(|&t| t <= t_end);
+            let stop = self.next_stop().filter(|&t| t <= t_end);
             let to = stop.unwrap_or(t_end);
             let sys = System::with_budget(&self.scene, &self.input, &self.budget);
             let mut s = self.state;
@@ -316,7 +321,7 @@ impl Simulation {
             return Ok(());
         }
         loop {
-            let stop = self.input.next_replan(&self.scene);
+            let stop = self.next_stop();
             let AnyIntegrator::Rosenbrock(ros) = &mut self.integrator else { unreachable!("checked by advance_to") };
             let sys = System::with_budget(&self.scene, &self.input, &self.budget);
             let limit = stop.unwrap_or(f64::INFINITY);
@@ -388,6 +393,9 @@ impl Simulation {
     /// Rebuilds the gait's plan from the state `s` at a replan time, then checks that the new
     /// plan is reachable up to the replan after next.
     fn replan_from(&mut self, s: &State) -> Result<()> {
+        if self.next_switch() == Some(s.time) {
+            return self.switch_at(s);
+        }
         let InputStage::Gait(g) = &mut self.input else { return Ok(()) };
         let scene = &self.scene;
         let legs = {
@@ -421,7 +429,7 @@ impl Simulation {
                 body_alpha: Vector3::zeros(),
             }
         };
-        g.replan(scene, s.time, &measured)?;
+        g.replan_measured(scene, s.time, &measured, &rot)?;
         check_reach(scene, g, s.time)
     }
 
@@ -472,6 +480,8 @@ impl Simulation {
     /// Replaces parameters that may change during a run (contact law, gravity). The caller
     /// guarantees that only such parameters differ; everything is validated again.
     pub fn retune(&mut self, params: &Params) -> Result<()> {
+        // The mode is the run's own once it has switched (`params.mode` is where it started).
+        let params = &Params { mode: self.scene.params.mode, ..*params };
         self.scene = std::sync::Arc::new(self.scene.retuned(params)?);
         // A step taken beyond the current time used the old parameters: continue from now.
         self.dense = None;
@@ -561,7 +571,7 @@ pub fn settle(scene: &Scene, pres: &Prescribed, planned: &BaseState) -> Result<B
 /// 50 ms on), every 5 ms: a target out of reach is a typed error naming the leg, the time and
 /// the parameters the plan comes from, found when the plan is made rather than when the run
 /// gets there.
-fn check_reach(scene: &Scene, g: &crate::gait::Gait, from: f64) -> Result<()> {
+pub(super) fn check_reach(scene: &Scene, g: &crate::gait::Gait, from: f64) -> Result<()> {
     let until = g.next_replan(&scene.params).map_or(g.end_time(), |t| t + 0.05).max(from);
     let n = ((until - from) / 5e-3).ceil().max(1.0) as usize;
     for k in 0..=n {

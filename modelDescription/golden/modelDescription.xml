@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TriWheel" guid="{e787eaf9-698a-df55-80a8-84fba3fbbe4c}" description="Walking-mode dynamics of a three-point wheel-legged robot (Antonov &amp; Vorotnikov 2017): prescribed joint motion from a built-in gait, body/foot pose targets or joint-angle targets, floating-base Newton-Euler dynamics with penalty ground contact; outputs joint load torques, platform motion, contact forces and energies." version="0.1.0" license="MIT OR Apache-2.0" generationTool="triwheel 0.1.0 (src/fmi2)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TriWheel" guid="{b31b14c3-92dc-a7e9-03bc-1d912be98852}" description="Walking-mode dynamics of a three-point wheel-legged robot (Antonov &amp; Vorotnikov 2017): prescribed joint motion from a built-in gait, body/foot pose targets or joint-angle targets, floating-base Newton-Euler dynamics with penalty ground contact; outputs joint load torques, platform motion, contact forces and energies." version="0.1.0" license="MIT OR Apache-2.0" generationTool="triwheel 0.1.0 (src/fmi2)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TriWheel" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -826,6 +826,9 @@
     <ScalarVariable name="driving.energy_tol" valueReference="461" description="The energy control&apos;s tolerance while driving, in place of solver.energy_tol (sized to the walk&apos;s power flow); 0: not controlled" causality="parameter" variability="fixed" initial="exact">
       <Real unit="W" min="0" max="1000" start="2e-6"/>
     </ScalarVariable>
+    <ScalarVariable name="driving.stop_time" valueReference="493" description="How long the braked stop lasts when the host switches a drive to walking (input.mode)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.05" max="100" start="1"/>
+    </ScalarVariable>
     <ScalarVariable name="driving.rear_wheel" valueReference="462" description="The rear wheel while driving: free (rolls freely: no longitudinal ground force, the massless-wheel limit) or braked (0 = free, 1 = braked)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
@@ -1549,43 +1552,42 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="283" dependencies=""/>
       <Unknown index="284" dependencies=""/>
-      <Unknown index="285" dependencies="255 256 257 258 259 260 261 262 263 270"/>
-      <Unknown index="286" dependencies="255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282"/>
-      <Unknown index="287" dependencies=""/>
+      <Unknown index="285" dependencies=""/>
+      <Unknown index="286" dependencies="256 257 258 259 260 261 262 263 264 271"/>
+      <Unknown index="287" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
       <Unknown index="288" dependencies=""/>
-      <Unknown index="289" dependencies="255 256 257 258 259 260 261 262 263 271"/>
-      <Unknown index="290" dependencies="255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282"/>
-      <Unknown index="291" dependencies=""/>
+      <Unknown index="289" dependencies=""/>
+      <Unknown index="290" dependencies="256 257 258 259 260 261 262 263 264 272"/>
+      <Unknown index="291" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
       <Unknown index="292" dependencies=""/>
-      <Unknown index="293" dependencies="255 256 257 258 259 260 261 262 263 272"/>
-      <Unknown index="294" dependencies="255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282"/>
-      <Unknown index="295" dependencies=""/>
+      <Unknown index="293" dependencies=""/>
+      <Unknown index="294" dependencies="256 257 258 259 260 261 262 263 264 273"/>
+      <Unknown index="295" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
       <Unknown index="296" dependencies=""/>
-      <Unknown index="297" dependencies="255 256 257 258 259 260 264 265 266 273 281"/>
-      <Unknown index="298" dependencies="255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282"/>
-      <Unknown index="299" dependencies=""/>
+      <Unknown index="297" dependencies=""/>
+      <Unknown index="298" dependencies="256 257 258 259 260 261 265 266 267 274 282"/>
+      <Unknown index="299" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
       <Unknown index="300" dependencies=""/>
-      <Unknown index="301" dependencies="255 256 257 258 259 260 264 265 266 274"/>
-      <Unknown index="302" dependencies="255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282"/>
-      <Unknown index="303" dependencies=""/>
+      <Unknown index="301" dependencies=""/>
+      <Unknown index="302" dependencies="256 257 258 259 260 261 265 266 267 275"/>
+      <Unknown index="303" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
       <Unknown index="304" dependencies=""/>
-      <Unknown index="305" dependencies="255 256 257 258 259 260 264 265 266 275"/>
-      <Unknown index="306" dependencies="255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282"/>
-      <Unknown index="307" dependencies=""/>
+      <Unknown index="305" dependencies=""/>
+      <Unknown index="306" dependencies="256 257 258 259 260 261 265 266 267 276"/>
+      <Unknown index="307" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
       <Unknown index="308" dependencies=""/>
-      <Unknown index="309" dependencies="255 256 257 258 259 260 267 268 269 276 282"/>
-      <Unknown index="310" dependencies="255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282"/>
-      <Unknown index="311" dependencies=""/>
+      <Unknown index="309" dependencies=""/>
+      <Unknown index="310" dependencies="256 257 258 259 260 261 268 269 270 277 283"/>
+      <Unknown index="311" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
       <Unknown index="312" dependencies=""/>
-      <Unknown index="313" dependencies="255 256 257 258 259 260 267 268 269 277"/>
-      <Unknown index="314" dependencies="255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282"/>
-      <Unknown index="315" dependencies=""/>
+      <Unknown index="313" dependencies=""/>
+      <Unknown index="314" dependencies="256 257 258 259 260 261 268 269 270 278"/>
+      <Unknown index="315" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
       <Unknown index="316" dependencies=""/>
-      <Unknown index="317" dependencies="255 256 257 258 259 260 267 268 269 278"/>
-      <Unknown index="318" dependencies="255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282"/>
-      <Unknown index="319" dependencies=""/>
+      <Unknown index="317" dependencies=""/>
+      <Unknown index="318" dependencies="256 257 258 259 260 261 268 269 270 279"/>
+      <Unknown index="319" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
       <Unknown index="320" dependencies=""/>
       <Unknown index="321" dependencies=""/>
       <Unknown index="322" dependencies=""/>
@@ -1629,8 +1631,8 @@
       <Unknown index="360" dependencies=""/>
       <Unknown index="361" dependencies=""/>
       <Unknown index="362" dependencies=""/>
-      <Unknown index="363" dependencies="255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282"/>
-      <Unknown index="364" dependencies=""/>
+      <Unknown index="363" dependencies=""/>
+      <Unknown index="364" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
       <Unknown index="365" dependencies=""/>
       <Unknown index="366" dependencies=""/>
       <Unknown index="367" dependencies=""/>
@@ -1641,128 +1643,128 @@
       <Unknown index="372" dependencies=""/>
       <Unknown index="373" dependencies=""/>
       <Unknown index="374" dependencies=""/>
-      <Unknown index="375" dependencies="255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282"/>
-      <Unknown index="376" dependencies=""/>
+      <Unknown index="375" dependencies=""/>
+      <Unknown index="376" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
       <Unknown index="377" dependencies=""/>
       <Unknown index="378" dependencies=""/>
-      <Unknown index="379" dependencies="255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282"/>
-      <Unknown index="380" dependencies=""/>
+      <Unknown index="379" dependencies=""/>
+      <Unknown index="380" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
       <Unknown index="381" dependencies=""/>
       <Unknown index="382" dependencies=""/>
-      <Unknown index="383" dependencies="255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282"/>
-      <Unknown index="384" dependencies="255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282"/>
-      <Unknown index="385" dependencies=""/>
-      <Unknown index="386" dependencies="255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282"/>
-      <Unknown index="387" dependencies="255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282"/>
-      <Unknown index="388" dependencies=""/>
-      <Unknown index="389" dependencies="255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282"/>
-      <Unknown index="390" dependencies="255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282"/>
-      <Unknown index="391" dependencies="255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282"/>
-      <Unknown index="392" dependencies=""/>
-      <Unknown index="393" dependencies="255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282"/>
-      <Unknown index="394" dependencies="255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282"/>
-      <Unknown index="395" dependencies=""/>
-      <Unknown index="396" dependencies="255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282"/>
-      <Unknown index="397" dependencies="255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282"/>
-      <Unknown index="398" dependencies="255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282"/>
-      <Unknown index="399" dependencies=""/>
-      <Unknown index="400" dependencies="255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282"/>
-      <Unknown index="401" dependencies="255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282"/>
-      <Unknown index="402" dependencies=""/>
-      <Unknown index="403" dependencies="255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282"/>
-      <Unknown index="404" dependencies="255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282"/>
-      <Unknown index="405" dependencies="255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282"/>
-      <Unknown index="406" dependencies=""/>
-      <Unknown index="407" dependencies="255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282"/>
-      <Unknown index="408" dependencies="255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282"/>
-      <Unknown index="409" dependencies=""/>
-      <Unknown index="410" dependencies="255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282"/>
-      <Unknown index="411" dependencies="255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282"/>
-      <Unknown index="412" dependencies="255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282"/>
-      <Unknown index="413" dependencies=""/>
-      <Unknown index="414" dependencies="255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282"/>
-      <Unknown index="415" dependencies="255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282"/>
-      <Unknown index="416" dependencies=""/>
-      <Unknown index="417" dependencies="255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282"/>
-      <Unknown index="418" dependencies="255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282"/>
-      <Unknown index="419" dependencies="255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282"/>
-      <Unknown index="420" dependencies=""/>
-      <Unknown index="421" dependencies="255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282"/>
-      <Unknown index="422" dependencies="255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282"/>
-      <Unknown index="423" dependencies=""/>
-      <Unknown index="424" dependencies="255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282"/>
-      <Unknown index="425" dependencies="255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282"/>
-      <Unknown index="426" dependencies="255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282"/>
-      <Unknown index="427" dependencies=""/>
-      <Unknown index="428" dependencies="255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282"/>
-      <Unknown index="429" dependencies="255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282"/>
-      <Unknown index="430" dependencies=""/>
-      <Unknown index="431" dependencies="255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282"/>
-      <Unknown index="432" dependencies="255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282"/>
-      <Unknown index="433" dependencies="255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282"/>
-      <Unknown index="434" dependencies=""/>
-      <Unknown index="435" dependencies="255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282"/>
-      <Unknown index="436" dependencies="255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282"/>
-      <Unknown index="437" dependencies=""/>
-      <Unknown index="438" dependencies="255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282"/>
-      <Unknown index="439" dependencies="255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282"/>
-      <Unknown index="440" dependencies="255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282"/>
-      <Unknown index="441" dependencies=""/>
-      <Unknown index="442" dependencies="255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282"/>
-      <Unknown index="443" dependencies="255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282"/>
-      <Unknown index="444" dependencies=""/>
-      <Unknown index="445" dependencies="255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282"/>
-      <Unknown index="446" dependencies="255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282"/>
-      <Unknown index="447" dependencies="255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282"/>
-      <Unknown index="448" dependencies=""/>
-      <Unknown index="449" dependencies="255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282"/>
-      <Unknown index="450" dependencies="255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282"/>
-      <Unknown index="451" dependencies=""/>
-      <Unknown index="452" dependencies="255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282"/>
-      <Unknown index="453" dependencies="255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282"/>
-      <Unknown index="454" dependencies="255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282"/>
-      <Unknown index="455" dependencies=""/>
-      <Unknown index="456" dependencies="255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282"/>
-      <Unknown index="457" dependencies="255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282"/>
-      <Unknown index="458" dependencies=""/>
-      <Unknown index="459" dependencies="255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282"/>
-      <Unknown index="460" dependencies="255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282"/>
-      <Unknown index="461" dependencies="255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282"/>
-      <Unknown index="462" dependencies=""/>
-      <Unknown index="463" dependencies="255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282"/>
-      <Unknown index="464" dependencies="255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282"/>
-      <Unknown index="465" dependencies=""/>
-      <Unknown index="466" dependencies="255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282"/>
-      <Unknown index="467" dependencies="255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282"/>
-      <Unknown index="468" dependencies=""/>
+      <Unknown index="383" dependencies=""/>
+      <Unknown index="384" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="385" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="386" dependencies=""/>
+      <Unknown index="387" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="388" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="389" dependencies=""/>
+      <Unknown index="390" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="391" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="392" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="393" dependencies=""/>
+      <Unknown index="394" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="395" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="396" dependencies=""/>
+      <Unknown index="397" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="398" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="399" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="400" dependencies=""/>
+      <Unknown index="401" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="402" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="403" dependencies=""/>
+      <Unknown index="404" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="405" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="406" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="407" dependencies=""/>
+      <Unknown index="408" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="409" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="410" dependencies=""/>
+      <Unknown index="411" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="412" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="413" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="414" dependencies=""/>
+      <Unknown index="415" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="416" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="417" dependencies=""/>
+      <Unknown index="418" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="419" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="420" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="421" dependencies=""/>
+      <Unknown index="422" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="423" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="424" dependencies=""/>
+      <Unknown index="425" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="426" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="427" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="428" dependencies=""/>
+      <Unknown index="429" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="430" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="431" dependencies=""/>
+      <Unknown index="432" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="433" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="434" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="435" dependencies=""/>
+      <Unknown index="436" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="437" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="438" dependencies=""/>
+      <Unknown index="439" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="440" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="441" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="442" dependencies=""/>
+      <Unknown index="443" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="444" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="445" dependencies=""/>
+      <Unknown index="446" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="447" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="448" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="449" dependencies=""/>
+      <Unknown index="450" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="451" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="452" dependencies=""/>
+      <Unknown index="453" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="454" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="455" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="456" dependencies=""/>
+      <Unknown index="457" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="458" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="459" dependencies=""/>
+      <Unknown index="460" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="461" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="462" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="463" dependencies=""/>
+      <Unknown index="464" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="465" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="466" dependencies=""/>
+      <Unknown index="467" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="468" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
       <Unknown index="469" dependencies=""/>
       <Unknown index="470" dependencies=""/>
       <Unknown index="471" dependencies=""/>
       <Unknown index="472" dependencies=""/>
       <Unknown index="473" dependencies=""/>
-      <Unknown index="474" dependencies="255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282"/>
-      <Unknown index="475" dependencies=""/>
+      <Unknown index="474" dependencies=""/>
+      <Unknown index="475" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
       <Unknown index="476" dependencies=""/>
       <Unknown index="477" dependencies=""/>
       <Unknown index="478" dependencies=""/>
       <Unknown index="479" dependencies=""/>
       <Unknown index="480" dependencies=""/>
-      <Unknown index="481" dependencies="255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282"/>
-      <Unknown index="482" dependencies=""/>
+      <Unknown index="481" dependencies=""/>
+      <Unknown index="482" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
       <Unknown index="483" dependencies=""/>
       <Unknown index="484" dependencies=""/>
       <Unknown index="485" dependencies=""/>
       <Unknown index="486" dependencies=""/>
       <Unknown index="487" dependencies=""/>
-      <Unknown index="488" dependencies="255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282"/>
-      <Unknown index="489" dependencies=""/>
+      <Unknown index="488" dependencies=""/>
+      <Unknown index="489" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
       <Unknown index="490" dependencies=""/>
       <Unknown index="491" dependencies=""/>
       <Unknown index="492" dependencies=""/>
       <Unknown index="493" dependencies=""/>
+      <Unknown index="494" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="283"/>
       <Unknown index="284"/>
       <Unknown index="285"/>
       <Unknown index="286"/>
@@ -1973,6 +1975,7 @@
       <Unknown index="491"/>
       <Unknown index="492"/>
       <Unknown index="493"/>
+      <Unknown index="494"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -37,12 +37,14 @@
 mod balance;
 mod creep;
 mod paths;
+mod placement;
 mod replan;
 mod rolling;
 mod schedule;
 
 pub use crate::leg_motion::{BodyMotion, PointMotion};
 pub use paths::{Hermite, Path};
+pub use placement::Placement;
 pub use schedule::{Replan, SwingWindow, check_schedule, swing_window};
 
 use crate::error::Result;
@@ -161,6 +163,9 @@ pub struct Gait {
     home: [Vector3<f64>; 3],
     /// The parameters the schedule follows (their gait part).
     schedule: Params,
+    /// Where and when the walk is laid down, when it does not start at the origin at t = 0
+    /// (a walk after a drive): None keeps the walk's own frame and its bits.
+    placement: Option<Placement>,
 }
 
 /// The nominal plan over a whole run: the plans the replans would make if the robot followed
@@ -234,6 +239,38 @@ impl Gait {
         Ok(gait)
     }
 
+    /// The walk of [`new`](Self::new) laid down at `placement` (a walk after a drive), its
+    /// initial plan made from the robot's measured state (world axes; `rot` the platform's
+    /// orientation), as a shift replan makes it: every foot re-anchored where it stands, the
+    /// body shifted from the start stance it is in (its joint angles are the start stance's:
+    /// the legs were turned to it) to the first swing's balance.
+    pub fn placed(
+        scene: &Scene,
+        placement: Placement,
+        measured: &Measured,
+        rot: &nalgebra::UnitQuaternion<f64>,
+    ) -> Result<Gait> {
+        let mut gait = Self::unplanned(scene)?;
+        let (body, feet) = initial_stance(&scene.params);
+        let local = placement.measured_to_local(measured, rot);
+        gait.plan =
+            gait.shift_plan(scene, 0, 0.0, PointMotion::rest(body), feet.map(PointMotion::rest), &local)?.into();
+        gait.prev = None;
+        gait.next = 1;
+        gait.placement = Some(placement);
+        Ok(gait)
+    }
+
+    /// Where the walk is laid down (None: at the origin, from t = 0).
+    pub fn placement(&self) -> Option<Placement> {
+        self.placement
+    }
+
+    /// Sets where a restored walk is laid down (the FMU state keeps it beside the plan).
+    pub fn set_placement(&mut self, placement: Option<Placement>) {
+        self.placement = placement;
+    }
+
     /// The schedule and the home stance of [`new`](Self::new) with the robot held in that
     /// stance instead of the initial plan: what a saved plan is put into
     /// ([`restore_f64s`](Self::restore_f64s)) when an FMU state is restored, without planning
@@ -248,7 +285,7 @@ impl Gait {
             feet: feet.map(|f| Path::hold(0.0, t_end, f)),
             offsets: [Hermite::new(0.0, 1.0, &PointMotion::default(), &PointMotion::default()); 3],
         };
-        Ok(Gait { plan: idle.into(), prev: None, next: 0, home: feet, schedule: scene.params })
+        Ok(Gait { plan: idle.into(), prev: None, next: 0, home: feet, schedule: scene.params, placement: None })
     }
 
     /// The robot's pose at t = 0 (at rest in the initial stance), which [`Gait::new`]'s plan
@@ -266,15 +303,39 @@ impl Gait {
 
     /// Time of the next replan, where the integrator must stop; None when the walk is over.
     pub fn next_replan(&self, p: &Params) -> Option<f64> {
-        replan_time(p, self.next)
+        let t = replan_time(p, self.next)?;
+        Some(match self.placement {
+            None => t,
+            Some(pl) => t + pl.t0,
+        })
     }
 
     /// Time after which the plan is at rest.
     pub fn end_time(&self) -> f64 {
-        self.plan.body.pieces.last().map(|p| p.t1).unwrap_or(0.0)
+        let t = self.plan.body.pieces.last().map(|p| p.t1).unwrap_or(0.0);
+        match self.placement {
+            None => t,
+            Some(pl) => t + pl.t0,
+        }
     }
 
-    /// Rebuilds the plan at the scheduled replan time `t` from the measured feet.
+    /// Rebuilds the plan at the scheduled replan time `t` from the measured state (world
+    /// axes; `rot` the platform's orientation, which a placed walk reads its tilt from).
+    pub fn replan_measured(
+        &mut self,
+        scene: &Scene,
+        t: f64,
+        measured: &Measured,
+        rot: &nalgebra::UnitQuaternion<f64>,
+    ) -> Result<()> {
+        match self.placement {
+            None => self.replan(scene, t, measured),
+            Some(pl) => self.replan(scene, t - pl.t0, &pl.measured_to_local(measured, rot)),
+        }
+    }
+
+    /// Rebuilds the plan at the scheduled replan time `t` from the measured feet (the walk's
+    /// own frame and time).
     pub fn replan(&mut self, scene: &Scene, t: f64, measured: &Measured) -> Result<()> {
         let kind = replan_kind(self.next);
         let (body, feet) = self.plan.sample(t);
@@ -289,6 +350,14 @@ impl Gait {
     }
 
     pub fn sample(&self, t: f64) -> GaitSample {
+        match &self.placement {
+            None => self.sample_local(t),
+            Some(pl) => pl.sample_to_world(&self.sample_local(t - pl.t0)),
+        }
+    }
+
+    /// A sample in the walk's own frame and time.
+    fn sample_local(&self, t: f64) -> GaitSample {
         let plan = match &self.prev {
             Some(prev) if t < self.plan.t0 => prev,
             _ => &self.plan,

@@ -10,13 +10,13 @@ use nalgebra::Vector3;
 /// its interval it continues as the quintic's Taylor polynomial of degree 2 at the nearer end.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Hermite {
-    pub(super) t0: f64,
-    pub(super) t1: f64,
+    pub(crate) t0: f64,
+    pub(crate) t1: f64,
     pub(super) c: [Vector3<f64>; 6],
 }
 
 impl Hermite {
-    pub(super) fn new(t0: f64, t1: f64, a: &PointMotion, b: &PointMotion) -> Self {
+    pub(crate) fn new(t0: f64, t1: f64, a: &PointMotion, b: &PointMotion) -> Self {
         let dt = t1 - t0;
         let c0 = a.pos;
         let c1 = a.vel * dt;
@@ -38,7 +38,7 @@ impl Hermite {
         let acc = 2.0 * c[2] + s * (6.0 * c[3] + s * (12.0 * c[4] + s * 20.0 * c[5]));
         PointMotion { pos, vel: vel / dt, acc: acc / (dt * dt) }
     }
-    pub(super) fn eval(&self, t: f64) -> PointMotion {
+    pub(crate) fn eval(&self, t: f64) -> PointMotion {
         let dt = self.t1 - self.t0;
         let s = (t - self.t0) / dt;
         if (0.0..=1.0).contains(&s) {

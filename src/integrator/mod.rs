@@ -409,6 +409,16 @@ impl AnyIntegrator {
             Method::Rk4 => AnyIntegrator::Rk4(Rk4 { params: *sp, stats: StepStats::default() }),
         }
     }
+    /// New settings for the steps to come (a switch of mode changes the energy tolerance); the
+    /// next step's size and the statistics are kept.
+    pub fn set_solver(&mut self, sp: &SolverParams) {
+        match self {
+            AnyIntegrator::Rosenbrock(i) => i.params = *sp,
+            AnyIntegrator::Dopri5(i) => i.params = *sp,
+            AnyIntegrator::Rk4(i) => i.params = *sp,
+        }
+    }
+
     pub fn as_dyn(&mut self) -> &mut dyn Integrator {
         match self {
             AnyIntegrator::Rosenbrock(i) => i,

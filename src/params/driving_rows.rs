@@ -40,6 +40,9 @@ pub struct DrivingParams {
     /// The slip ratio's speed floor eps, m/s: kappa = (omega r - v) / max(|v|, eps).
     pub slip_eps: f64,
     pub rear_wheel: RearWheel,
+    /// How long a braked stop lasts, s: a switch to walking (`input.mode`) brakes the drive to
+    /// rest along a quintic in this time before the legs turn to the walk's stance.
+    pub stop_time: f64,
     /// The energy control's tolerance while driving, W (in place of `solver.energy_tol`).
     /// Why one of its own: `solver.energy_tol` (3e-5 W) is sized to the walk, whose joints lift
     /// and lower the robot's weight; a drive turns over far less energy (0.84 J of |P| over a
@@ -71,6 +74,7 @@ impl Default for DrivingParams {
             slip_eps: 0.01,
             rear_wheel: RearWheel::Free,
             energy_tol: 2e-6,
+            stop_time: 1.0,
         }
     }
 }
@@ -171,6 +175,14 @@ pub(super) const DRIVING: &[Row] = &[
         FIXED,
         Range::new(0.0, 1e3, "0 (off) to 1 kW"),
         |p, _| &mut p.driving.energy_tol,
+    ),
+    real(
+        "driving.stop_time",
+        "s",
+        "How long the braked stop lasts when the host switches a drive to walking (input.mode)",
+        FIXED,
+        Range::new(0.05, 100.0, "0.05 to 100 s"),
+        |p, _| &mut p.driving.stop_time,
     ),
     choice(
         "driving.rear_wheel",

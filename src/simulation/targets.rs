@@ -65,7 +65,7 @@ impl Simulation {
     /// filter); a channel this run's input source does not read is ignored.
     pub fn set_target(&mut self, k: usize, value: f64) -> Result<()> {
         let first = match self.input {
-            InputStage::Gait(_) | InputStage::Drive(_) => return Ok(()),
+            InputStage::Gait(_) | InputStage::Drive(_) | InputStage::Turn(_) => return Ok(()),
             InputStage::PoseTargets(_) => 0,
             InputStage::JointAngles(_) => POSE_CHANNELS,
             InputStage::DriveTargets(..) => POSE_CHANNELS + JOINT_CHANNELS,
