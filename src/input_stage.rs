@@ -34,6 +34,21 @@ pub struct Prescribed {
     /// prediction; 0 outside the driving mode.
     pub plan_speed: f64,
     pub plan_yaw_rate: f64,
+    /// What the robot is doing ([`Stage`]), for the `mode.stage` output.
+    pub stage: Stage,
+}
+
+/// What the robot is doing, as the `mode.stage` output numbers it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Stage {
+    /// Walking, or standing in the walk's stance, or following host targets.
+    #[default]
+    Walking = 0,
+    Driving = 1,
+    /// A drive braking to rest before a walk.
+    Braking = 2,
+    /// The legs turning between the modes' postures at a standstill.
+    Turning = 3,
 }
 
 /// Critically damped second-order filter x'' = w^2 (u - x) - 2 w x' on many channels, with its
@@ -222,6 +237,7 @@ impl InputStage {
                     plan: GaitSample { body, ..Default::default() },
                     plan_speed: sample.speed,
                     plan_yaw_rate: sample.yaw_rate,
+                    stage: if d.stop_end().is_some() { Stage::Braking } else { Stage::Driving },
                 })
             }
             InputStage::Turn(turn) => {
@@ -234,6 +250,7 @@ impl InputStage {
                 Ok(Prescribed {
                     legs: turn.sample(t),
                     plan: GaitSample { body, ..Default::default() },
+                    stage: Stage::Turning,
                     ..Default::default()
                 })
             }
@@ -255,7 +272,12 @@ impl InputStage {
                     angles: EulerZyx::new(yaw, 0.0, 0.0),
                     ..Default::default()
                 };
-                Ok(Prescribed { legs, plan: GaitSample { body, ..Default::default() }, ..Default::default() })
+                Ok(Prescribed {
+                    legs,
+                    plan: GaitSample { body, ..Default::default() },
+                    stage: Stage::Driving,
+                    ..Default::default()
+                })
             }
         }
     }

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TriWheel" guid="{b31b14c3-92dc-a7e9-03bc-1d912be98852}" description="Walking-mode dynamics of a three-point wheel-legged robot (Antonov &amp; Vorotnikov 2017): prescribed joint motion from a built-in gait, body/foot pose targets or joint-angle targets, floating-base Newton-Euler dynamics with penalty ground contact; outputs joint load torques, platform motion, contact forces and energies." version="0.1.0" license="MIT OR Apache-2.0" generationTool="triwheel 0.1.0 (src/fmi2)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TriWheel" guid="{655826fc-4978-2852-4e06-eb6347c5c647}" description="Walking-mode dynamics of a three-point wheel-legged robot (Antonov &amp; Vorotnikov 2017): prescribed joint motion from a built-in gait, body/foot pose targets or joint-angle targets, floating-base Newton-Euler dynamics with penalty ground contact; outputs joint load torques, platform motion, contact forces and energies." version="0.1.0" license="MIT OR Apache-2.0" generationTool="triwheel 0.1.0 (src/fmi2)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TriWheel" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -916,6 +916,9 @@
     <ScalarVariable name="input.leg[3].steer" valueReference="466" description="Target steering angle (joint 1, q1) of the right leg; used only when input.source = 3 (drive_targets, with mode = drive), through the target filter" causality="input" variability="continuous">
       <Real unit="rad" min="-12.566370614359172" max="12.566370614359172" start="1.0471975511965976"/>
     </ScalarVariable>
+    <ScalarVariable name="input.mode" valueReference="494" description="The mode asked for, honoured at communication points: 0 (as_parameter) keeps the parameter mode, 1 walk, 2 drive. A drive asked to walk brakes (driving.stop_time), turns its legs to the walk&apos;s stance and walks gait.cycles cycles; a walk asked to drive does so after its last landing; input.source = gait only" causality="input" variability="discrete">
+      <Integer min="0" max="2" start="0"/>
+    </ScalarVariable>
     <ScalarVariable name="leg[1].joint[1].q" valueReference="214" description="Angle of the upper (joint 1, about the platform vertical) joint of the rear leg (continuous, not wrapped)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
@@ -1549,46 +1552,48 @@
     <ScalarVariable name="travel.cost_of_transport" valueReference="492" description="Cost of transport since the start: work.actuators / (m g travel.path_length) (0 before 1 mm of travel)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
+    <ScalarVariable name="mode.stage" valueReference="495" description="What the robot is doing: 0 walking (or standing, or following targets), 1 driving, 2 braking to walk, 3 turning its legs between the modes (input.mode)" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="284" dependencies=""/>
       <Unknown index="285" dependencies=""/>
-      <Unknown index="286" dependencies="256 257 258 259 260 261 262 263 264 271"/>
-      <Unknown index="287" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="288" dependencies=""/>
+      <Unknown index="286" dependencies=""/>
+      <Unknown index="287" dependencies="256 257 258 259 260 261 262 263 264 271"/>
+      <Unknown index="288" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
       <Unknown index="289" dependencies=""/>
-      <Unknown index="290" dependencies="256 257 258 259 260 261 262 263 264 272"/>
-      <Unknown index="291" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="292" dependencies=""/>
+      <Unknown index="290" dependencies=""/>
+      <Unknown index="291" dependencies="256 257 258 259 260 261 262 263 264 272"/>
+      <Unknown index="292" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
       <Unknown index="293" dependencies=""/>
-      <Unknown index="294" dependencies="256 257 258 259 260 261 262 263 264 273"/>
-      <Unknown index="295" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="296" dependencies=""/>
+      <Unknown index="294" dependencies=""/>
+      <Unknown index="295" dependencies="256 257 258 259 260 261 262 263 264 273"/>
+      <Unknown index="296" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
       <Unknown index="297" dependencies=""/>
-      <Unknown index="298" dependencies="256 257 258 259 260 261 265 266 267 274 282"/>
-      <Unknown index="299" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="300" dependencies=""/>
+      <Unknown index="298" dependencies=""/>
+      <Unknown index="299" dependencies="256 257 258 259 260 261 265 266 267 274 282"/>
+      <Unknown index="300" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
       <Unknown index="301" dependencies=""/>
-      <Unknown index="302" dependencies="256 257 258 259 260 261 265 266 267 275"/>
-      <Unknown index="303" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="304" dependencies=""/>
+      <Unknown index="302" dependencies=""/>
+      <Unknown index="303" dependencies="256 257 258 259 260 261 265 266 267 275"/>
+      <Unknown index="304" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
       <Unknown index="305" dependencies=""/>
-      <Unknown index="306" dependencies="256 257 258 259 260 261 265 266 267 276"/>
-      <Unknown index="307" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="308" dependencies=""/>
+      <Unknown index="306" dependencies=""/>
+      <Unknown index="307" dependencies="256 257 258 259 260 261 265 266 267 276"/>
+      <Unknown index="308" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
       <Unknown index="309" dependencies=""/>
-      <Unknown index="310" dependencies="256 257 258 259 260 261 268 269 270 277 283"/>
-      <Unknown index="311" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="312" dependencies=""/>
+      <Unknown index="310" dependencies=""/>
+      <Unknown index="311" dependencies="256 257 258 259 260 261 268 269 270 277 283"/>
+      <Unknown index="312" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
       <Unknown index="313" dependencies=""/>
-      <Unknown index="314" dependencies="256 257 258 259 260 261 268 269 270 278"/>
-      <Unknown index="315" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="316" dependencies=""/>
+      <Unknown index="314" dependencies=""/>
+      <Unknown index="315" dependencies="256 257 258 259 260 261 268 269 270 278"/>
+      <Unknown index="316" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
       <Unknown index="317" dependencies=""/>
-      <Unknown index="318" dependencies="256 257 258 259 260 261 268 269 270 279"/>
-      <Unknown index="319" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="320" dependencies=""/>
+      <Unknown index="318" dependencies=""/>
+      <Unknown index="319" dependencies="256 257 258 259 260 261 268 269 270 279"/>
+      <Unknown index="320" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
       <Unknown index="321" dependencies=""/>
       <Unknown index="322" dependencies=""/>
       <Unknown index="323" dependencies=""/>
@@ -1632,8 +1637,8 @@
       <Unknown index="361" dependencies=""/>
       <Unknown index="362" dependencies=""/>
       <Unknown index="363" dependencies=""/>
-      <Unknown index="364" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="365" dependencies=""/>
+      <Unknown index="364" dependencies=""/>
+      <Unknown index="365" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
       <Unknown index="366" dependencies=""/>
       <Unknown index="367" dependencies=""/>
       <Unknown index="368" dependencies=""/>
@@ -1644,128 +1649,129 @@
       <Unknown index="373" dependencies=""/>
       <Unknown index="374" dependencies=""/>
       <Unknown index="375" dependencies=""/>
-      <Unknown index="376" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="377" dependencies=""/>
+      <Unknown index="376" dependencies=""/>
+      <Unknown index="377" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
       <Unknown index="378" dependencies=""/>
       <Unknown index="379" dependencies=""/>
-      <Unknown index="380" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="381" dependencies=""/>
+      <Unknown index="380" dependencies=""/>
+      <Unknown index="381" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
       <Unknown index="382" dependencies=""/>
       <Unknown index="383" dependencies=""/>
-      <Unknown index="384" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="384" dependencies=""/>
       <Unknown index="385" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="386" dependencies=""/>
-      <Unknown index="387" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="386" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="387" dependencies=""/>
       <Unknown index="388" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="389" dependencies=""/>
-      <Unknown index="390" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="389" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="390" dependencies=""/>
       <Unknown index="391" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
       <Unknown index="392" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="393" dependencies=""/>
-      <Unknown index="394" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="393" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="394" dependencies=""/>
       <Unknown index="395" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="396" dependencies=""/>
-      <Unknown index="397" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="396" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="397" dependencies=""/>
       <Unknown index="398" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
       <Unknown index="399" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="400" dependencies=""/>
-      <Unknown index="401" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="400" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="401" dependencies=""/>
       <Unknown index="402" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="403" dependencies=""/>
-      <Unknown index="404" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="403" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="404" dependencies=""/>
       <Unknown index="405" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
       <Unknown index="406" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="407" dependencies=""/>
-      <Unknown index="408" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="407" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="408" dependencies=""/>
       <Unknown index="409" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="410" dependencies=""/>
-      <Unknown index="411" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="410" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="411" dependencies=""/>
       <Unknown index="412" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
       <Unknown index="413" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="414" dependencies=""/>
-      <Unknown index="415" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="414" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="415" dependencies=""/>
       <Unknown index="416" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="417" dependencies=""/>
-      <Unknown index="418" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="417" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="418" dependencies=""/>
       <Unknown index="419" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
       <Unknown index="420" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="421" dependencies=""/>
-      <Unknown index="422" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="421" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="422" dependencies=""/>
       <Unknown index="423" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="424" dependencies=""/>
-      <Unknown index="425" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="424" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="425" dependencies=""/>
       <Unknown index="426" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
       <Unknown index="427" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="428" dependencies=""/>
-      <Unknown index="429" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="428" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="429" dependencies=""/>
       <Unknown index="430" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="431" dependencies=""/>
-      <Unknown index="432" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="431" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="432" dependencies=""/>
       <Unknown index="433" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
       <Unknown index="434" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="435" dependencies=""/>
-      <Unknown index="436" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="435" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="436" dependencies=""/>
       <Unknown index="437" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="438" dependencies=""/>
-      <Unknown index="439" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="438" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="439" dependencies=""/>
       <Unknown index="440" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
       <Unknown index="441" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="442" dependencies=""/>
-      <Unknown index="443" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="442" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="443" dependencies=""/>
       <Unknown index="444" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="445" dependencies=""/>
-      <Unknown index="446" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="445" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="446" dependencies=""/>
       <Unknown index="447" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
       <Unknown index="448" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="449" dependencies=""/>
-      <Unknown index="450" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="449" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="450" dependencies=""/>
       <Unknown index="451" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="452" dependencies=""/>
-      <Unknown index="453" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="452" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="453" dependencies=""/>
       <Unknown index="454" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
       <Unknown index="455" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="456" dependencies=""/>
-      <Unknown index="457" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="456" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="457" dependencies=""/>
       <Unknown index="458" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="459" dependencies=""/>
-      <Unknown index="460" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="459" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="460" dependencies=""/>
       <Unknown index="461" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
       <Unknown index="462" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="463" dependencies=""/>
-      <Unknown index="464" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="463" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="464" dependencies=""/>
       <Unknown index="465" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="466" dependencies=""/>
-      <Unknown index="467" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="466" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="467" dependencies=""/>
       <Unknown index="468" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="469" dependencies=""/>
+      <Unknown index="469" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
       <Unknown index="470" dependencies=""/>
       <Unknown index="471" dependencies=""/>
       <Unknown index="472" dependencies=""/>
       <Unknown index="473" dependencies=""/>
       <Unknown index="474" dependencies=""/>
-      <Unknown index="475" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="476" dependencies=""/>
+      <Unknown index="475" dependencies=""/>
+      <Unknown index="476" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
       <Unknown index="477" dependencies=""/>
       <Unknown index="478" dependencies=""/>
       <Unknown index="479" dependencies=""/>
       <Unknown index="480" dependencies=""/>
       <Unknown index="481" dependencies=""/>
-      <Unknown index="482" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="483" dependencies=""/>
+      <Unknown index="482" dependencies=""/>
+      <Unknown index="483" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
       <Unknown index="484" dependencies=""/>
       <Unknown index="485" dependencies=""/>
       <Unknown index="486" dependencies=""/>
       <Unknown index="487" dependencies=""/>
       <Unknown index="488" dependencies=""/>
-      <Unknown index="489" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="490" dependencies=""/>
+      <Unknown index="489" dependencies=""/>
+      <Unknown index="490" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
       <Unknown index="491" dependencies=""/>
       <Unknown index="492" dependencies=""/>
       <Unknown index="493" dependencies=""/>
       <Unknown index="494" dependencies=""/>
+      <Unknown index="495" dependencies=""/>
+      <Unknown index="496" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="284"/>
       <Unknown index="285"/>
       <Unknown index="286"/>
       <Unknown index="287"/>
@@ -1976,6 +1982,8 @@
       <Unknown index="492"/>
       <Unknown index="493"/>
       <Unknown index="494"/>
+      <Unknown index="495"/>
+      <Unknown index="496"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -35,6 +35,8 @@ pub struct Instance {
     mode: Mode,
     params: Params,
     inputs: [f64; N_INPUTS],
+    /// `input.mode` ([`crate::fmu::variables::MODE_INPUT_CHOICES`]).
+    mode_input: i64,
     start_time: f64,
     stop_time: Option<f64>,
     /// Present from fmi2ExitInitializationMode on; in initialisation mode a tentative one is
@@ -120,6 +122,7 @@ impl Instance {
             mode: Mode::Instantiated,
             params: Params::default(),
             inputs,
+            mode_input: 0,
             start_time: 0.0,
             stop_time: None,
             sim: None,
@@ -323,6 +326,7 @@ impl Instance {
         self.mode = Mode::Instantiated;
         self.params = Params::default();
         self.inputs = self.table.input_start;
+        self.mode_input = 0;
         self.start_time = 0.0;
         self.stop_time = None;
         self.sim = None;

@@ -15,6 +15,7 @@ pub struct Snapshot {
     pub(super) mode: Mode,
     pub(super) params: Params,
     pub(super) inputs: [f64; N_INPUTS],
+    pub(super) mode_input: i64,
     pub(super) start_time: f64,
     pub(super) stop_time: Option<f64>,
     pub(super) sim: Option<Simulation>,

@@ -19,7 +19,7 @@ use crate::params::{FieldKind, Params, Value};
 
 /// Serialized FMU state layout: magic, version, GUID, payload length, payload, FNV-1a 64.
 const STATE_MAGIC: &[u8; 8] = b"TWFMUST\0";
-const STATE_VERSION: u32 = 7;
+const STATE_VERSION: u32 = 8;
 
 /// `s` as bytes, for the build whose variable table is `table` (its GUID goes into the header,
 /// its parameter fields give the order of the parameter values).
@@ -34,6 +34,7 @@ pub(super) fn serialize(table: &Table, s: &Snapshot) -> Vec<u8> {
     for x in s.inputs {
         put_f64(&mut p, x);
     }
+    p.extend_from_slice(&s.mode_input.to_le_bytes());
     for f in &table.fields {
         match f.get(&s.params) {
             Value::Real(x) => {
@@ -116,6 +117,11 @@ pub(super) fn deserialize(
     for x in &mut inputs {
         *x = r.f64()?;
     }
+    let raw: [u8; 8] = r.take(8)?.try_into().map_err(|_| "short value")?;
+    let mode_input = i64::from_le_bytes(raw);
+    if !(0..crate::fmu::variables::MODE_INPUT_CHOICES.len() as i64).contains(&mode_input) {
+        return Err(format!("refused: input.mode is {mode_input} in the FMU state"));
+    }
     let mut params = Params::default();
     for f in &table.fields {
         let tag = r.u8()?;
@@ -152,6 +158,7 @@ pub(super) fn deserialize(
         mode,
         params,
         inputs,
+        mode_input,
         start_time,
         stop_time: has_stop.then_some(stop),
         sim,

@@ -48,6 +48,21 @@ pub enum Role {
     Input(usize),
     /// Index into the output vector of [`crate::Simulation::outputs`].
     Output(usize),
+    /// `input.mode`: the mode asked for at communication points ([`MODE_INPUT_CHOICES`]).
+    ModeInput,
+}
+
+/// The values of `input.mode`: 0 keeps the parameter `mode` (its start value, so that a host
+/// that never sets it runs the mode it configured), 1 asks for walking, 2 for driving.
+pub const MODE_INPUT_CHOICES: &[&str] = &["as_parameter", "walk", "drive"];
+
+/// The mode `input.mode = value` asks for, with the parameter `mode` for 0.
+pub fn requested_mode(value: i64, parameter: crate::params::Mode) -> crate::params::Mode {
+    match value {
+        1 => crate::params::Mode::Walk,
+        2 => crate::params::Mode::Drive,
+        _ => parameter,
+    }
 }
 
 /// A variable's type as FMI 3.0 distinguishes it (FMI 2.0 writes both integer kinds as
@@ -318,6 +333,26 @@ impl Table {
                 },
             );
         }
+        push(
+            &mut vars,
+            Variable {
+                name: "input.mode".into(),
+                vr: 0,
+                base: Base::Integer,
+                causality: Causality::Input,
+                variability: Variability::Discrete,
+                initial: None,
+                start: Some(Start::Integer(0)),
+                unit: None,
+                min: Some(0),
+                max: Some(MODE_INPUT_CHOICES.len() as i32 - 1),
+                items: Some(MODE_INPUT_CHOICES),
+                range: None,
+                description: "The mode asked for, honoured at communication points: 0 (as_parameter) keeps the parameter mode, 1 walk, 2 drive. A drive asked to walk brakes (driving.stop_time), turns its legs to the walk's stance and walks gait.cycles cycles; a walk asked to drive does so after its last landing; input.source = gait only".into(),
+                role: Role::ModeInput,
+                dependencies: None,
+            },
+        );
         for (k, o) in crate::outputs::output_table().into_iter().enumerate() {
             // The output's own input channels as variables; ascending, as the channels and
             // `input_vars` are.

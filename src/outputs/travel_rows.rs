@@ -147,4 +147,12 @@ pub(super) fn travel_rows(v: &mut impl Visit) {
         let path = s.ctx.travel.path;
         if path < 1e-3 || s.ctx.weight <= 0.0 { 0.0 } else { s.state.work_actuators / (s.ctx.weight * path) }
     });
+    let stage = Row {
+        name: "mode.stage",
+        unit: "",
+        description: "What the robot is doing: 0 walking (or standing, or following targets), 1 driving, 2 braking to walk, 3 turning its legs between the modes (input.mode)",
+        kind: OutputKind::Integer,
+        feedthrough: StatesOnly,
+    };
+    v.evaluation(once, stage, |s| s.pres.stage as u8 as f64);
 }

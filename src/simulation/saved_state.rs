@@ -5,13 +5,19 @@
 
 use super::{DenseAhead, Simulation};
 use crate::byte_codec::{Reader, put_f64, put_rate, put_state};
+use crate::drive_plan::DrivePlan;
+use crate::gait::{Gait, Placement};
+use crate::input_stage::InputStage;
 use crate::integrator::DenseStep;
+use crate::leg_turn::LegTurn;
+use crate::params::Mode;
 
 impl Simulation {
     /// Appends the run's state to `p`, in the order [`Simulation::read_saved`] reads it.
     pub fn write_saved(&self, p: &mut Vec<u8>) {
         put_state(p, &self.state);
         put_f64(p, self.integrator.next_step());
+        self.write_switch(p);
         match self.input.filter() {
             None => p.push(0),
             Some(f) => {
@@ -63,6 +69,7 @@ impl Simulation {
     pub fn read_saved(&mut self, r: &mut Reader) -> Result<(), String> {
         self.state = r.state()?;
         let h_next = r.f64()?;
+        self.read_switch(r)?;
         self.integrator.as_dyn().set_next_step(h_next);
         let has_filter = r.flag("the filter flag")?;
         match (has_filter, self.input.filter_mut()) {
@@ -121,5 +128,65 @@ impl Simulation {
         }
         self.drives.read(r)?;
         self.travel.read(r)
+    }
+
+    /// Where a switch of mode stands (`mode_switch`): the mode the robot is in, the one asked
+    /// for, and the stage a switch may have put in place of the built one, with its numbers
+    /// (the plans' parts that are not the parameters'). Before the filter and the gait parts,
+    /// which are read into the stage this puts in place.
+    fn write_switch(&self, p: &mut Vec<u8>) {
+        p.push(self.scene.params.mode as u8);
+        p.push(self.requested_mode as u8);
+        let (kind, numbers) = match &self.input {
+            InputStage::Gait(g) => match g.placement() {
+                None => (0, Vec::new()),
+                Some(pl) => (1, pl.to_f64s().to_vec()),
+            },
+            InputStage::Drive(d) => (2, d.to_f64s()),
+            InputStage::Turn(t) => (3, t.to_f64s()),
+            _ => (4, Vec::new()),
+        };
+        p.push(kind);
+        p.extend_from_slice(&(numbers.len() as u32).to_le_bytes());
+        for x in numbers {
+            put_f64(p, x);
+        }
+    }
+
+    fn read_switch(&mut self, r: &mut Reader) -> Result<(), String> {
+        let mode = |v: u8| Mode::ALL.get(v as usize).copied().ok_or(format!("FMU state's mode {v} is not a mode"));
+        let (now, asked) = (mode(r.u8()?)?, mode(r.u8()?)?);
+        let kind = r.u8()?;
+        let n = r.u32()? as usize;
+        if n > 64 {
+            return Err(format!("FMU state's switch part claims {n} numbers"));
+        }
+        let mut v = Vec::with_capacity(n);
+        for _ in 0..n {
+            v.push(r.f64()?);
+        }
+        if now != self.scene.params.mode {
+            let scene = self.scene.in_mode(now).map_err(|e| format!("refused: the FMU state's mode: {e}"))?;
+            self.integrator.set_solver(&scene.params.run_solver());
+            self.scene = std::sync::Arc::new(scene);
+        }
+        self.requested_mode = asked;
+        let bad = |what: &str| format!("refused: the FMU state's {what} is not one of these parameters");
+        let scene = &self.scene;
+        self.input = match (kind, &self.input) {
+            (0 | 4, _) if n == 0 => return Ok(()),
+            (1, _) => {
+                let mut g = Gait::unplanned(scene).map_err(|e| e.to_string())?;
+                g.set_placement(Some(Placement::from_f64s(&v).ok_or_else(|| bad("walk placement"))?));
+                InputStage::Gait(g)
+            }
+            (2, _) => {
+                let plan = DrivePlan::new(&scene.params, &scene.model).map_err(|e| e.to_string())?;
+                InputStage::Drive(plan.restored(&v).ok_or_else(|| bad("drive plan"))?)
+            }
+            (3, _) => InputStage::Turn(LegTurn::from_f64s(&v).ok_or_else(|| bad("turn of the legs"))?),
+            _ => return Err(format!("FMU state's stage kind {kind} is not one")),
+        };
+        Ok(())
     }
 }

@@ -112,6 +112,50 @@ fn fmu_state_round_trip_of_a_drive_into_a_turn() {
     round_trip_after("drive-plan", &p, setup, 900, 300);
 }
 
+/// input.mode through the FMU: a drive asked to walk at 1 s brakes, turns its legs and walks;
+/// the FMU state taken while braking, while turning and while walking (a walk laid down where
+/// the drive stopped) each continue bit for bit in a fresh instance, and `mode.stage` says
+/// where the switch stands. Asking with host targets is refused naming input.mode.
+#[test]
+fn input_mode_switches_a_drive_to_a_walk_and_its_states_round_trip() {
+    let (b, dir) = load("mode-switch");
+    let inst = Inst::new(&b, &dir, "mode-switch");
+    assert_eq!(inst.set_int("mode", 1), OK);
+    inst.init();
+    let dt = 1e-2;
+    let stage = Table::new().outputs().position(|v| v.name == "mode.stage").unwrap();
+    let first = inst.run(0.0, dt, 100);
+    assert_eq!(first.last().unwrap()[stage], 1.0, "driving");
+    assert_eq!(inst.set_int("input.mode", 1), OK, "{:?}", messages("mode-switch"));
+    let mut t = 1.0;
+    for (n, want) in [(50, 2.0), (200, 3.0), (300, 0.0)] {
+        let rec = inst.run(t, dt, n);
+        t += n as f64 * dt;
+        assert_eq!(rec.last().unwrap()[stage], want, "stage at {t} s");
+        let mut s: fmi2FMUstate = null_mut();
+        assert_eq!(unsafe { b.fmi2GetFMUstate(inst.c, &mut s) }, OK);
+        let bytes = inst.serialize(s);
+        let ahead = inst.run(t, dt, 60);
+        let fresh_name = format!("mode-switch-fresh-{n}");
+        let fresh = Inst::new(&b, &dir, &fresh_name);
+        let mut s2 = fresh.restore(&bytes);
+        assert_bitwise(&fresh.run(t, dt, 60), &ahead);
+        assert_eq!(unsafe { b.fmi2SetFMUstate(inst.c, s) }, OK);
+        assert_eq!(unsafe { b.fmi2FreeFMUstate(fresh.c, &mut s2) }, OK);
+        assert_eq!(unsafe { b.fmi2FreeFMUstate(inst.c, &mut s) }, OK);
+    }
+    // With the host's targets there is no built-in plan to switch.
+    let (b2, dir2) = load("mode-switch-targets");
+    let other = Inst::new(&b2, &dir2, "mode-switch-targets");
+    assert_eq!(other.set_int("input.source", 2), OK);
+    other.init();
+    other.run(0.0, dt, 5);
+    assert_ne!(other.set_int("input.mode", 2), OK);
+    let said = messages("mode-switch-targets").join("\n");
+    assert!(said.contains("input.mode") && said.contains("input.source = gait"), "{said}");
+    assert_eq!(other.step(0.05, dt), OK, "the refused request leaves the run going");
+}
+
 fn round_trip_after(name: &str, params: &Params, setup: impl Fn(&Inst), before: usize, after: usize) {
     let (b, dir) = load(name);
     let inst = Inst::new(&b, &dir, name);
@@ -153,15 +197,18 @@ impl Layout {
     }
     /// The 9-byte (tag, value) entry of parameter `k` of the table's fields.
     fn param(&self, k: usize) -> usize {
-        self.terminated() + 1 + 8 * triwheel::fmu::variables::N_INPUTS + 9 * k
+        // After the inputs, input.mode (an i64).
+        self.terminated() + 1 + 8 * triwheel::fmu::variables::N_INPUTS + 8 + 9 * k
     }
     /// The simulation's 16 doubles (time first), after its presence flag.
     fn sim_state(&self) -> usize {
         self.param(self.n_fields) + 1
     }
-    /// With the built-in gait: no filter, then the dense step's flag, y0 and y1.
+    /// With the built-in gait: after the next step's size, the switch part (mode, mode asked
+    /// for, stage kind, a u32 count of no numbers), no filter, then the dense step's flag, y0
+    /// and y1.
     fn dense_y1(&self) -> usize {
-        self.sim_state() + 16 * 8 + 8 + 1 + 1 + 16 * 8
+        self.sim_state() + 16 * 8 + 8 + 7 + 1 + 1 + 16 * 8
     }
 }
 

@@ -19,6 +19,7 @@ impl Instance {
         for (k, &x) in self.inputs.iter().enumerate() {
             sim.set_target(k, x)?;
         }
+        sim.request_mode(crate::fmu::variables::requested_mode(self.mode_input, self.params.mode))?;
         Ok(sim)
     }
 

@@ -17,6 +17,7 @@ impl Instance {
             mode: self.mode,
             params: self.params,
             inputs: self.inputs,
+            mode_input: self.mode_input,
             start_time: self.start_time,
             stop_time: self.stop_time,
             sim: if matches!(self.mode, Mode::Instantiated | Mode::InitializationMode) {
@@ -36,6 +37,7 @@ impl Instance {
         self.mode = s.mode;
         self.params = s.params;
         self.inputs = s.inputs;
+        self.mode_input = s.mode_input;
         self.start_time = s.start_time;
         self.stop_time = s.stop_time;
         self.sim = s.sim.clone();

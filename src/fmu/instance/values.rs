@@ -116,6 +116,7 @@ impl Instance {
                 Role::Time => Value::Real(self.current_time()),
                 Role::Param(k) => self.param_value(k),
                 Role::Input(k) => Value::Real(self.inputs[k]),
+                Role::ModeInput => Value::Int(self.mode_input),
                 Role::Output(k) => match self.output(fname, k) {
                     Ok(v) => Value::Real(v),
                     Err(s) => return s,
@@ -213,7 +214,7 @@ impl Instance {
         match (var.role, self.mode) {
             (Role::Time, _) => Err(format!("{} is the independent variable and cannot be set", var.name)),
             (Role::Output(_), _) => Err(format!("{} is an output and cannot be set", var.name)),
-            (Role::Input(_), _) => Ok(()),
+            (Role::Input(_) | Role::ModeInput, _) => Ok(()),
             (Role::Param(_), Mode::Instantiated | Mode::InitializationMode) => Ok(()),
             (Role::Param(_), _) if var.tunable() => Ok(()),
             (Role::Param(_), m) => Err(format!(
@@ -242,6 +243,7 @@ impl Instance {
         }
         let mut params = self.params;
         let mut inputs = self.inputs;
+        let mut mode_input = self.mode_input;
         let mut params_changed = false;
         let mut inputs_changed: Vec<usize> = Vec::new();
         for (i, &vr) in vrs.iter().enumerate() {
@@ -268,6 +270,12 @@ impl Instance {
                     inputs[k] = x;
                     inputs_changed.push(k);
                 }
+                Role::ModeInput => {
+                    let Value::Int(x) = v else {
+                        return self.refuse(format!("{fname}: {} takes an Integer", var.name));
+                    };
+                    mode_input = x;
+                }
                 Role::Time | Role::Output(_) => return self.refuse(format!("{fname}: {} cannot be set", var.name)),
             }
         }
@@ -286,12 +294,16 @@ impl Instance {
                     return self.refuse(format!("{fname}: {e}"));
                 }
             }
+            if let Err(e) = sim.request_mode(crate::fmu::variables::requested_mode(mode_input, params.mode)) {
+                return self.refuse(format!("{fname}: {e}"));
+            }
             self.sim = Some(sim);
         } else {
             self.sim = None;
         }
         self.params = params;
         self.inputs = inputs;
+        self.mode_input = mode_input;
         self.outputs_valid = false;
         Status::Ok
     }
