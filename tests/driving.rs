@@ -320,3 +320,44 @@ fn driving_climbs_a_small_rounded_step() {
     // The tilt while climbing: a 10 mm rise under a 0.37 m wheelbase, about 1.6 degrees.
     assert!(worst_tilt < 3f64.to_radians(), "tilted {} deg", worst_tilt.to_degrees());
 }
+
+/// The friction-bounded law while driving (`paper_coulomb`): with mu = 0.05 the two driven
+/// wheels cannot give the 1 m/s^2 of the speed ramp (m a = 5.1 N against mu (N2 + N3) = 1.6 N),
+/// so they spin faster than the platform travels, the tangential force on every wheel stays
+/// within mu N, the platform accelerates at most mu (N2 + N3) / m, and once the wheels hold a
+/// constant rate the slip dies out and the platform rolls at omega r.
+#[test]
+fn a_friction_bounded_drive_spins_its_wheels_and_catches_up() {
+    let mut p = drive();
+    p.contact.law = triwheel::params::ContactLaw::PaperCoulomb;
+    p.contact.mu = 0.05;
+    let mut sim = Simulation::new(&p).unwrap();
+    let m = sim.model().total_mass;
+    let (dt, mut peak_slip, mut prev_v) = (1e-3, 0.0f64, 0.0);
+    for k in 1..=8000 {
+        sim.advance_to(k as f64 * dt).unwrap();
+        let mut normal = 0.0;
+        for i in 1..=3 {
+            let n = out(&sim, &format!("leg[{i}].wheel.force_normal"));
+            let ft =
+                out(&sim, &format!("leg[{i}].wheel.force_long")).hypot(out(&sim, &format!("leg[{i}].wheel.force_lat")));
+            assert!(
+                ft <= p.contact.mu * n * (1.0 + 1e-9) + 1e-12,
+                "wheel {i} at {k} ms: |Ft| {ft} > mu N {}",
+                p.contact.mu * n
+            );
+            if i > 1 {
+                normal += n;
+            }
+        }
+        let v = out(&sim, "body.speed");
+        let accel = (v - prev_v) / dt;
+        assert!(accel <= p.contact.mu * normal / m * 1.01 + 1e-3, "at {k} ms the platform accelerates at {accel} m/s2");
+        prev_v = v;
+        peak_slip = peak_slip.max(out(&sim, "leg[2].wheel.slip_ratio"));
+    }
+    assert!(peak_slip > 0.5, "the driven wheels spin: peak slip ratio {peak_slip}");
+    let omega_r = -out(&sim, "leg[2].wheel.qd") * p.wheel_radius;
+    let v = out(&sim, "body.speed");
+    assert!((v - omega_r).abs() < 1e-4, "after the spin the platform rolls at omega r: {v} against {omega_r}");
+}

@@ -145,3 +145,31 @@ def test_fmpy_drives_the_fmu_with_host_inputs(fmu):
     assert abs(r["leg[2].joint[1].q"][at3] + math.pi / 3) < 1e-12
     assert abs(r["leg[2].wheel.qd"][at3] + 10.0) < 1e-6
     assert r["body.wz"][-1] > 0.05 and r["body.yaw"][-1] > 0.05, (r["body.wz"][-1], r["body.yaw"][-1])
+
+
+def test_input_mode_from_fmpy_switches_a_drive_to_a_walk(fmu):
+    """input.mode as an fmpy input signal: 0 (keep the parameter) until 1 s, then 1 (walk).
+    The stages come in order (driving, braking for driving.stop_time, turning the legs,
+    walking), the platform stops within the braking, and the walk after it lifts each leg
+    once, as a walk from rest does."""
+    signal = np.array([(0.0, 0), (1.0, 1)], dtype=[("time", np.float64), ("input.mode", np.int32)])
+    r = simulate_fmu(
+        fmu,
+        stop_time=12.0,
+        output_interval=1e-2,
+        start_values={"mode": 1},
+        input=signal,
+        output=["mode.stage", "body.speed", "body.roll", "body.pitch", "leg[1].contact.active"],
+    )
+    t, stage = r["time"], np.asarray(r["mode.stage"], dtype=int)
+    changes = [(float(t[k]), int(stage[k])) for k in range(len(t)) if k == 0 or stage[k] != stage[k - 1]]
+    assert [s for _, s in changes] == [1, 2, 3, 0], changes
+    assert abs(changes[1][0] - 1.0) < 0.015 and abs(changes[2][0] - 2.0) < 0.015, changes
+    assert np.abs(r["body.speed"][(t > 2.05) & (t < changes[3][0])]).max() < 0.02
+    tilt = np.maximum(np.abs(r["body.roll"]), np.abs(r["body.pitch"])).max()
+    assert tilt < np.radians(1.5), np.degrees(tilt)
+    # The rear foot (leg 1) lifts once during the walk and lands again.
+    rear = np.asarray(r["leg[1].contact.active"], dtype=int)
+    walk = t >= changes[3][0]
+    lifts = np.count_nonzero(np.diff(rear[walk]) < 0)
+    assert lifts == 1 and rear[-1] == 1, (lifts, rear[-1])

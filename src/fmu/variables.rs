@@ -522,7 +522,15 @@ mod tests {
     #[test]
     fn every_input_and_output_is_there() {
         let t = Table::new();
-        assert_eq!(t.vars.iter().filter(|v| v.causality == Causality::Input).count(), N_INPUTS);
+        // The target channels (Real) and input.mode.
+        assert_eq!(t.vars.iter().filter(|v| v.causality == Causality::Input && v.base == Base::Real).count(), N_INPUTS);
+        let inputs: Vec<&str> = t
+            .vars
+            .iter()
+            .filter(|v| v.causality == Causality::Input && v.base != Base::Real)
+            .map(|v| v.name.as_str())
+            .collect();
+        assert_eq!(inputs, ["input.mode"]);
         assert_eq!(t.outputs().count(), crate::outputs::output_table().len());
         let tau = t.vars.iter().find(|v| v.name == "leg[2].joint[3].tau").unwrap();
         assert_eq!(tau.dependencies.as_ref().unwrap().len(), N_INPUTS);

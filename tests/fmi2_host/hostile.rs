@@ -45,7 +45,7 @@ fn legal_in(call: &str) -> &'static str {
         | "SerializeFMUstate"
         | "DeSerializeFMUstate" => "INCFTE",
         "GetReal" | "GetDirectionalDerivative" => "NCFTE",
-        "SetReal(input or tunable)" => "INC",
+        "SetReal(input or tunable)" | "SetInteger(input)" => "INC",
         "SetReal(fixed)" | "SetInteger(fixed)" => "IN",
         "GetStatus" => "CFT",
         "CancelStep" => "",
@@ -74,7 +74,7 @@ fn hostile_random_sequences_child() {
         let mut e = Expected::fresh();
         let mut saved: Vec<(fmi2FMUstate, Expected)> = Vec::new();
         for _ in 0..rng.random_range(50..400) {
-            let action = rng.random_range(0..20);
+            let action = rng.random_range(0..21);
             let call = |name: &str, status: fmi2Status, want_if_legal: fmi2Status, e: &Expected| -> bool {
                 calls.set(calls.get() + 1);
                 let legal = legal_in(name).contains(e.mode);
@@ -220,6 +220,14 @@ fn hostile_random_sequences_child() {
                         OK,
                         &e,
                     );
+                }
+                20 => {
+                    // The discrete input input.mode: any of its three values is legal where an
+                    // input may be set (a drive asked of the walk waits for the walk's end); a
+                    // fourth is refused, in any state.
+                    call("SetInteger(input)", inst.set_int("input.mode", rng.random_range(0..3)), OK, &e);
+                    calls.set(calls.get() + 1);
+                    assert_eq!(inst.set_int("input.mode", 3), ERROR, "input.mode = 3 in {e:?}");
                 }
                 _ => {
                     call(
