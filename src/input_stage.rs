@@ -18,6 +18,7 @@ use crate::error::{Error, Result};
 use crate::gait::{Gait, GaitSample};
 use crate::ik::{Angles, JointMotion};
 use crate::leg_motion::{BodyMotion, PointMotion, leg_motion, legs_motion};
+use crate::leg_turn::LegTurn;
 use crate::orientation::EulerZyx;
 use crate::params::{InputSource, Mode};
 use crate::scene::Scene;
@@ -33,6 +34,21 @@ pub struct Prescribed {
     /// prediction; 0 outside the driving mode.
     pub plan_speed: f64,
     pub plan_yaw_rate: f64,
+    /// What the robot is doing ([`Stage`]), for the `mode.stage` output.
+    pub stage: Stage,
+}
+
+/// What the robot is doing, as the `mode.stage` output numbers it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Stage {
+    /// Walking, or standing in the walk's stance, or following host targets.
+    #[default]
+    Walking = 0,
+    Driving = 1,
+    /// A drive braking to rest before a walk.
+    Braking = 2,
+    /// The legs turning between the modes' postures at a standstill.
+    Turning = 3,
 }
 
 /// Critically damped second-order filter x'' = w^2 (u - x) - 2 w x' on many channels, with its
@@ -98,6 +114,9 @@ pub enum InputStage {
     /// `mode = drive` with the host's drive targets ([`DRIVE_CHANNELS`]); the plan is kept for
     /// the ride posture's start pose.
     DriveTargets(TargetFilter, DrivePlan),
+    /// Between the modes (a switch asked for by `input.mode`): the legs turned from one mode's
+    /// posture to the other's at a standstill.
+    Turn(LegTurn),
 }
 
 impl InputStage {
@@ -218,6 +237,21 @@ impl InputStage {
                     plan: GaitSample { body, ..Default::default() },
                     plan_speed: sample.speed,
                     plan_yaw_rate: sample.yaw_rate,
+                    stage: if d.stop_end().is_some() { Stage::Braking } else { Stage::Driving },
+                })
+            }
+            InputStage::Turn(turn) => {
+                let (pos, yaw) = turn.pose;
+                let body = BodyMotion {
+                    origin: PointMotion { pos, ..Default::default() },
+                    angles: EulerZyx::new(yaw, 0.0, 0.0),
+                    ..Default::default()
+                };
+                Ok(Prescribed {
+                    legs: turn.sample(t),
+                    plan: GaitSample { body, ..Default::default() },
+                    stage: Stage::Turning,
+                    ..Default::default()
                 })
             }
             InputStage::DriveTargets(f, d) => {
@@ -238,7 +272,12 @@ impl InputStage {
                     angles: EulerZyx::new(yaw, 0.0, 0.0),
                     ..Default::default()
                 };
-                Ok(Prescribed { legs, plan: GaitSample { body, ..Default::default() }, ..Default::default() })
+                Ok(Prescribed {
+                    legs,
+                    plan: GaitSample { body, ..Default::default() },
+                    stage: Stage::Driving,
+                    ..Default::default()
+                })
             }
         }
     }
@@ -246,7 +285,7 @@ impl InputStage {
     /// Sets external target channel `k` at time t (filter advanced to t first).
     pub fn set_target(&mut self, k: usize, value: f64, t: f64) -> Result<()> {
         let f = match self {
-            InputStage::Gait(_) | InputStage::Drive(_) => return Ok(()),
+            InputStage::Gait(_) | InputStage::Drive(_) | InputStage::Turn(_) => return Ok(()),
             InputStage::PoseTargets(f) | InputStage::JointAngles(f) | InputStage::DriveTargets(f, _) => f,
         };
         if !value.is_finite() {
@@ -278,14 +317,14 @@ impl InputStage {
 
     pub fn filter(&self) -> Option<&TargetFilter> {
         match self {
-            InputStage::Gait(_) | InputStage::Drive(_) => None,
+            InputStage::Gait(_) | InputStage::Drive(_) | InputStage::Turn(_) => None,
             InputStage::PoseTargets(f) | InputStage::JointAngles(f) | InputStage::DriveTargets(f, _) => Some(f),
         }
     }
 
     pub fn filter_mut(&mut self) -> Option<&mut TargetFilter> {
         match self {
-            InputStage::Gait(_) | InputStage::Drive(_) => None,
+            InputStage::Gait(_) | InputStage::Drive(_) | InputStage::Turn(_) => None,
             InputStage::PoseTargets(f) | InputStage::JointAngles(f) | InputStage::DriveTargets(f, _) => Some(f),
         }
     }

@@ -36,6 +36,8 @@ pub struct Instance {
     mode: Mode,
     params: Params,
     inputs: [f64; N_INPUTS],
+    /// `input.mode` ([`crate::fmu::variables::MODE_INPUT_CHOICES`]).
+    mode_input: i64,
     start_time: f64,
     stop_time: Option<f64>,
     /// Present from fmi2ExitInitializationMode on; in initialisation mode a tentative one is
@@ -129,6 +131,7 @@ impl Instance {
             mode: Mode::Instantiated,
             params: Params::default(),
             inputs,
+            mode_input: 0,
             start_time: 0.0,
             stop_time: None,
             sim: None,
@@ -335,6 +338,7 @@ impl Instance {
         self.params = Params::default();
         self.terrain_file.clear();
         self.inputs = self.table.input_start;
+        self.mode_input = 0;
         self.start_time = 0.0;
         self.stop_time = None;
         self.sim = None;

@@ -17,6 +17,7 @@ pub struct Snapshot {
     /// `terrain.file` as the host set it (its map's content hash is `params.terrain.map`).
     pub(super) terrain_file: String,
     pub(super) inputs: [f64; N_INPUTS],
+    pub(super) mode_input: i64,
     pub(super) start_time: f64,
     pub(super) stop_time: Option<f64>,
     pub(super) sim: Option<Simulation>,

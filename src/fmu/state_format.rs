@@ -9,7 +9,7 @@
 //! output, gait plan) is written and read by `Simulation` itself (`simulation/saved_state.rs`),
 //! so this file knows no integrator internals.
 //!
-//! Version 8 added the height map after the parameter values: `terrain.file` (u32 length,
+//! Version 9 added the height map after the parameter values: `terrain.file` (u32 length,
 //! UTF-8) and its contents' hash (u64, 0 for none). Reading a state reads the named file again
 //! and refuses the state, naming the file, when its contents are not the ones it was saved with
 //! (a run restored onto another map would not be the run that was saved).
@@ -24,7 +24,7 @@ use crate::params::{FieldKind, Params, Value};
 
 /// Serialized FMU state layout: magic, version, GUID, payload length, payload, FNV-1a 64.
 const STATE_MAGIC: &[u8; 8] = b"TWFMUST\0";
-const STATE_VERSION: u32 = 8;
+const STATE_VERSION: u32 = 9;
 
 /// `s` as bytes, for the build whose variable table is `table` (its GUID goes into the header,
 /// its parameter fields give the order of the parameter values).
@@ -39,6 +39,7 @@ pub(super) fn serialize(table: &Table, s: &Snapshot) -> Vec<u8> {
     for x in s.inputs {
         put_f64(&mut p, x);
     }
+    p.extend_from_slice(&s.mode_input.to_le_bytes());
     for f in &table.fields {
         match f.get(&s.params) {
             Value::Real(x) => {
@@ -126,6 +127,11 @@ pub(super) fn deserialize(
     for x in &mut inputs {
         *x = r.f64()?;
     }
+    let raw: [u8; 8] = r.take(8)?.try_into().map_err(|_| "short value")?;
+    let mode_input = i64::from_le_bytes(raw);
+    if !(0..crate::fmu::variables::MODE_INPUT_CHOICES.len() as i64).contains(&mode_input) {
+        return Err(format!("refused: input.mode is {mode_input} in the FMU state"));
+    }
     let mut params = Params::default();
     for f in &table.fields {
         let tag = r.u8()?;
@@ -168,6 +174,7 @@ pub(super) fn deserialize(
         params,
         terrain_file,
         inputs,
+        mode_input,
         start_time,
         stop_time: has_stop.then_some(stop),
         sim,

@@ -18,6 +18,7 @@ impl Instance {
             params: self.params,
             terrain_file: self.terrain_file.clone(),
             inputs: self.inputs,
+            mode_input: self.mode_input,
             start_time: self.start_time,
             stop_time: self.stop_time,
             sim: if matches!(self.mode, Mode::Instantiated | Mode::InitializationMode) {
@@ -38,6 +39,7 @@ impl Instance {
         self.params = s.params;
         self.terrain_file = s.terrain_file.clone();
         self.inputs = s.inputs;
+        self.mode_input = s.mode_input;
         self.start_time = s.start_time;
         self.stop_time = s.stop_time;
         self.sim = s.sim.clone();
