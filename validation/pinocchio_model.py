@@ -75,13 +75,14 @@ TERRAIN_DEFAULTS = {
     "terrain.edge_radius": 0.005,
     "terrain.corner_radius": 0.04,
     "terrain.slope": 0.0,
+    "terrain.file": "",
 }
 
 
 def frozen_parameter_diffs(current, frozen, what="FMU start value"):
     """The parameters whose `current` value is not the `frozen` profile's, as lines. A drive or
     wheel-joint or terrain parameter the profile predates counts as frozen at its default (off,
-    braked, flat); so does `mode` = 0 (walk), and while walking every `driving.*` (the driving
+    braked, flat, no height-map file); so does `mode` = 0 (walk), and while walking every `driving.*` (the driving
     mode came after the profiles too, and a walk reads none of it: the walk's outputs keep
     their bits, tests/driving.rs and docs/testing.md)."""
 
