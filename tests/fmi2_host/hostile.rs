@@ -222,12 +222,17 @@ fn hostile_random_sequences_child() {
                     );
                 }
                 20 => {
-                    // The discrete input input.mode: any of its three values is legal where an
-                    // input may be set (a drive asked of the walk waits for the walk's end); a
+                    // The inputs of the driving mode. The discrete input.mode: any of its three
+                    // values is legal where an input may be set (a drive asked of the walk waits for the walk's end); a
                     // fourth is refused, in any state.
                     call("SetInteger(input)", inst.set_int("input.mode", rng.random_range(0..3)), OK, &e);
                     calls.set(calls.get() + 1);
                     assert_eq!(inst.set_int("input.mode", 3), ERROR, "input.mode = 3 in {e:?}");
+                    // The drive targets likewise: a rate within its range is legal where inputs
+                    // are (a walk reads none of it), a steering angle of 100 rad never is.
+                    call("SetReal(input or tunable)", inst.set_real("input.leg[2].wheel.rate", 5.0), OK, &e);
+                    calls.set(calls.get() + 1);
+                    assert_eq!(inst.set_real("input.leg[3].steer", 100.0), ERROR, "steer = 100 rad in {e:?}");
                 }
                 _ => {
                     call(
