@@ -95,14 +95,25 @@ def variables(fmu_path):
 
 def run_host(cmd_prefix, exe, library, unpacked, variables, out, env=None, fmi3=False):
     guid, names, lists = variables
-    p = subprocess.run(
-        cmd_prefix + [str(exe), *(["--fmi3"] if fmi3 else []), library, "resources", guid, *lists, out],
-        cwd=unpacked,
-        capture_output=True,
-        text=True,
-        env=env,
-        timeout=600,
-    )
+
+    def once():
+        return subprocess.run(
+            cmd_prefix + [str(exe), *(["--fmi3"] if fmi3 else []), library, "resources", guid, *lists, out],
+            cwd=unpacked,
+            capture_output=True,
+            text=True,
+            env=env,
+            timeout=600,
+        )
+
+    p = once()
+    if cmd_prefix == ["wine"] and p.returncode != 0 and not p.stdout and not p.stderr:
+        # The host reports each of its own failures on stderr ("triwheel-xhost: ..."), so a
+        # status without a word is wine's: seen once in a clean-clone CI on a loaded machine
+        # (status 1, nothing printed; the same test passed on its rerun and in the run before).
+        # Wait for the wineserver to settle and try once more; a second failure still fails.
+        subprocess.run(["wineserver", "-w"], env=env, check=False, timeout=120)
+        p = once()
     assert p.returncode == 0, f"{exe} failed ({p.returncode}):\n{p.stdout}\n{p.stderr[-4000:]}"
     return p.stdout.splitlines()
 
