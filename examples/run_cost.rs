@@ -50,4 +50,6 @@ fn main() {
         "right-hand sides per run: {evaluations} over {stop} s ({:.0} per simulated second)",
         evaluations as f64 / stop
     );
+    // Instruction counts depend on the sweep's path (TRIWHEEL_CPU_PATH forces one).
+    println!("cpu path: {}", triwheel::dynamics::cpu_dispatch::path().name());
 }

@@ -23,6 +23,7 @@ use crate::spatial::{Motion, RigidInertia};
 use nalgebra::{UnitQuaternion, Vector3};
 
 mod bookkeeping;
+pub mod cpu_dispatch;
 mod rim;
 mod sliding;
 mod spin;
@@ -143,13 +144,13 @@ fn with<const BOOKKEEPING: bool>(
     feet: Feet,
 ) -> DynamicsResult {
     match feet {
-        Feet::Natural => sweep::lanes::<BOOKKEEPING, false>(model, ground, base, joints, None),
+        Feet::Natural => cpu_dispatch::lanes::<BOOKKEEPING, false>(model, ground, base, joints, None),
         Feet::Held(branches) if feet.holds_sliding() => {
             sliding::held::<BOOKKEEPING>(model, ground, base, joints, &branches)
         }
-        Feet::Held(branches) => sweep::lanes::<BOOKKEEPING, false>(model, ground, base, joints, Some(&branches)),
+        Feet::Held(branches) => cpu_dispatch::lanes::<BOOKKEEPING, false>(model, ground, base, joints, Some(&branches)),
         Feet::Resting => {
-            let natural = sweep::lanes::<BOOKKEEPING, false>(model, ground, base, joints, None);
+            let natural = cpu_dispatch::lanes::<BOOKKEEPING, false>(model, ground, base, joints, None);
             sliding::resting::<BOOKKEEPING>(model, ground, base, joints, natural)
         }
     }

@@ -12,6 +12,8 @@ cd "$root"
 
 need_apt=()
 dpkg -s libclang-dev >/dev/null 2>&1 || need_apt+=(libclang-dev)
+# callgrind, for the cost guard's instruction counts (validation/cost_guard.py).
+command -v valgrind >/dev/null 2>&1 || need_apt+=(valgrind)
 python3 -c 'import venv, ensurepip' >/dev/null 2>&1 || need_apt+=(python3-venv)
 # Cross builds and their test runners (no recommends: wine's would pull in fonts and more).
 cross_apt=()
@@ -28,6 +30,21 @@ if [ ${#need_apt[@]} -gt 0 ] || [ ${#cross_apt[@]} -gt 0 ]; then
   fi
   if [ ${#cross_apt[@]} -gt 0 ]; then
     DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -q --no-install-recommends "${cross_apt[@]}" >/dev/null
+  fi
+fi
+# The pinned compiler (rust-toolchain.toml). Where the machine's `stable` is that version (CI's
+# machines, which cannot download another toolchain), it is made known under the pin's name, as
+# rustup would have installed it (rustup's `toolchain link` refuses official names); otherwise
+# rustup installs it.
+pin="$(sed -n 's/^channel = "\(.*\)"$/\1/p' rust-toolchain.toml)"
+if ! rustup toolchain list | grep -q "^$pin-"; then
+  host="$(rustc +stable -vV | sed -n 's/^host: //p')"
+  if [ "$(rustc +stable --version | cut -d' ' -f2)" = "$pin" ]; then
+    echo "setup: the machine's stable is $pin: linking it as toolchain $pin-$host"
+    ln -s "$(rustc +stable --print sysroot)" "${RUSTUP_HOME:-$HOME/.rustup}/toolchains/$pin-$host"
+  else
+    echo "setup: rustup toolchain install $pin"
+    rustup toolchain install "$pin" --profile default >/dev/null
   fi
 fi
 # The formatting and lint gates of test_all.sh (in rustup's default profile; a minimal one lacks them).

@@ -18,6 +18,9 @@ cargo clippy --release --workspace --all-targets -q -- -D warnings
 # The C-ABI host test loads target/release/libtriwheel.so: build it (and the CLI) first.
 cargo build --release --workspace
 cargo test --release --workspace
+# The cost guard: one default study run's instructions under callgrind, per CPU path, within 3 %
+# of validation/cost_guard.json (deterministic, where wall times are not; seconds).
+.venv/bin/python validation/cost_guard.py
 # All three platforms, and the cross-built test hosts for them.
 cargo run --release -q -p fmu-build -- --test-hosts
 .venv/bin/python -m pytest -q validation

@@ -2,7 +2,7 @@
 //! ground: mixtures of a few sweeps with the rim heights' acceleration, solved for the shares
 //! that hold the sliding rim points on the ground.
 
-use super::{BaseState, DynamicsResult, FootResult, sweep};
+use super::{BaseState, DynamicsResult, FootResult};
 use crate::ground::{Branch, Ground};
 use crate::ik::JointMotion;
 use crate::model::Model;
@@ -50,7 +50,8 @@ pub(super) fn held<const BOOKKEEPING: bool>(
         free[j] = Branch::Free;
     }
     // One forward pass for them all: only the ground force differs between them.
-    let [r0, evaluations @ ..] = sweep::sliding_lanes::<BOOKKEEPING>(model, ground, base, joints, &free, sliding);
+    let [r0, evaluations @ ..] =
+        super::cpu_dispatch::sliding_lanes::<BOOKKEEPING>(model, ground, base, joints, &free, sliding);
     let full = &evaluations[..n];
     let mut a = nalgebra::Matrix3::<f64>::identity();
     let mut b = Vector3::zeros();

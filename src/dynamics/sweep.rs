@@ -16,38 +16,20 @@ use super::{BaseState, Bookkeeping, DynamicsResult, FootResult};
 use crate::ground::{Branch, Ground};
 use crate::ik::JointMotion;
 use crate::lanes::algebra::{LForce, LInertia, LJoint, LMotion, M3, V3, per_leg};
-use crate::lanes::{A4, Cast, L, Lane, Legs, Ln};
+use crate::lanes::{Cast, L, Lane, Legs, Ln};
 use crate::math;
 use crate::model::{LinkConsts, Model};
 use crate::spatial::{Force, Motion, Placement, RigidInertia};
 use nalgebra::Vector3;
-use wide::f64x4;
 
-/// The sweep with the three legs in lanes, as every evaluation runs it.
-///
-/// On x86-64 CPUs with AVX2 (detected at run time, once) this runs a clone of the sweep
-/// compiled for AVX2 with the [`A4`] lanes, one 256-bit register each: the baseline build's
-/// two-register f64x4 runs out of the 16 SSE registers and spills (1,374 of the 4,091
-/// instructions of the baseline sweep move lanes to and from the stack). FMA is not enabled
-/// in the clone, and Rust never contracts a * b + c, so both give the same bits (tested).
-#[multiversion::multiversion(targets("x86_64+avx2"))]
-pub(super) fn lanes<const BOOKKEEPING: bool, const HEIGHT_ACC: bool>(
-    model: &Model,
-    ground: &Ground,
-    base: &BaseState,
-    joints: &[JointMotion; 3],
-    held: Option<&[Branch; 3]>,
-) -> DynamicsResult {
-    if multiversion::target::target_cfg_f!(target_feature = "avx2") {
-        in_lanes::<A4, BOOKKEEPING, HEIGHT_ACC>(model, ground, base, joints, held)
-    } else {
-        in_lanes::<f64x4, BOOKKEEPING, HEIGHT_ACC>(model, ground, base, joints, held)
-    }
-}
+/// Each foot's branch of the contact law, where a sweep holds the feet on given branches (the
+/// dispatch passes them through without reading them).
+pub(super) type HeldBranches = [Branch; 3];
 
-/// The sliding branch's sweeps in lanes (see [`sliding_sweeps`]), dispatched as [`lanes`].
-#[multiversion::multiversion(targets("x86_64+avx2"))]
-pub(super) fn sliding_lanes<const BOOKKEEPING: bool>(
+/// The sliding branch's sweeps in lanes in the backend `R` (see [`sliding_sweeps`]); which
+/// backend, and compiled for which CPU, is `cpu_dispatch`'s choice.
+#[inline(always)]
+pub(super) fn sliding_in_lanes<R: Lane, const BOOKKEEPING: bool>(
     model: &Model,
     ground: &Ground,
     base: &BaseState,
@@ -55,12 +37,7 @@ pub(super) fn sliding_lanes<const BOOKKEEPING: bool>(
     free: &[Branch; 3],
     sliding: &[usize],
 ) -> [DynamicsResult; 4] {
-    let links = &model.lanes.links;
-    if multiversion::target::target_cfg_f!(target_feature = "avx2") {
-        sliding_sweeps::<L, Ln<A4>, BOOKKEEPING>(model, ground, links, base, joints, free, sliding)
-    } else {
-        sliding_sweeps::<L, Ln<f64x4>, BOOKKEEPING>(model, ground, links, base, joints, free, sliding)
-    }
+    sliding_sweeps::<L, Ln<R>, BOOKKEEPING>(model, ground, &model.lanes.links, base, joints, free, sliding)
 }
 
 /// The lanes instance in the backend `R`, with the model's cached lanes constants.

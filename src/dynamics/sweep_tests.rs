@@ -1,10 +1,12 @@
 //! The sweep's instances against each other, to the bit: the `f64` one (leg by leg) and the
-//! lanes one as the evaluations run it (the AVX2 clone where the CPU has it), with both lane
-//! backends outside the clone, for every combination of the compile-time switches. Along the
+//! lanes one on every path of `cpu_dispatch` this CPU can run (the baseline and the AVX2 clone
+//! where the CPU has it), with both lane backends outside the clone, for every combination of
+//! the compile-time switches. Along the
 //! default walk and at random states of a robot whose legs differ. In their own file so that
 //! `dynamics.rs` holds only the entry point.
 
-use super::sweep::{in_lanes, lanes, leg_by_leg};
+use super::cpu_dispatch::{CpuPath, lanes, lanes_on, sliding_lanes, sliding_lanes_on};
+use super::sweep::{in_lanes, leg_by_leg};
 use super::*;
 use crate::ground::Branch;
 use crate::lanes::A4;
@@ -32,6 +34,15 @@ fn instances<const B: bool, const H: bool>(
     ];
     for (name, e) in others {
         assert_eq!(format!("{d:?}"), format!("{e:?}"), "{label}: {name} differs from the dispatched sweep");
+    }
+    for on in CpuPath::all_available() {
+        let e = lanes_on::<B, H>(on, model, ground, base, joints, modes);
+        assert_eq!(
+            format!("{d:?}"),
+            format!("{e:?}"),
+            "{label}: the {} path differs from the dispatched sweep",
+            on.name()
+        );
     }
     assert_eq!(d.bookkeeping.is_some(), B, "{label}");
     assert!(d.feet.iter().all(|f| f.height_acc.is_some() == H), "{label}");
@@ -155,17 +166,21 @@ fn the_sliding_sweeps_are_whole_sweeps_to_the_bit() {
         for &j in &sliding {
             free[j] = Branch::Free;
         }
-        let shared = sweep::sliding_lanes::<true>(model, ground, &base, &pres.legs, &free, &sliding);
-        let whole = sweep::lanes::<true, true>(model, ground, &base, &pres.legs, Some(&free));
+        let shared = sliding_lanes::<true>(model, ground, &base, &pres.legs, &free, &sliding);
+        let whole = lanes::<true, true>(model, ground, &base, &pres.legs, Some(&free));
         assert_eq!(format!("{:?}", shared[0]), format!("{whole:?}"), "t {t}: the sliding feet free");
         for (c, &j) in sliding.iter().enumerate() {
             let mut m = free;
             m[j] = Branch::Sliding;
-            let whole = sweep::lanes::<false, true>(model, ground, &base, &pres.legs, Some(&m));
+            let whole = lanes::<false, true>(model, ground, &base, &pres.legs, Some(&m));
             assert_eq!(format!("{:?}", shared[c + 1]), format!("{whole:?}"), "t {t}: foot {} on its full force", j + 1);
             checked += 1;
         }
-        let plain = sweep::sliding_lanes::<false>(model, ground, &base, &pres.legs, &free, &sliding);
+        for on in CpuPath::all_available() {
+            let other = sliding_lanes_on::<true>(on, model, ground, &base, &pres.legs, &free, &sliding);
+            assert_eq!(format!("{shared:?}"), format!("{other:?}"), "t {t}: the {} path", on.name());
+        }
+        let plain = sliding_lanes::<false>(model, ground, &base, &pres.legs, &free, &sliding);
         assert_eq!(format!("{:?}", plain[0]), format!("{:?}", DynamicsResult { bookkeeping: None, ..shared[0] }));
     }
     assert!(checked > 40, "{checked} sliding feet checked");

@@ -24,7 +24,8 @@ fn rim_height_acceleration_is_the_rate_of_the_rim_points_vertical_velocity() {
         let at = |sim: &mut Simulation, t: f64| {
             sim.advance_to(t).unwrap();
             let pres = sim.input.evaluate(&sim.scene, t).unwrap();
-            sweep::lanes::<false, true>(&sim.scene.model, &sim.scene.ground, &sim.state.base, &pres.legs, None).feet
+            cpu_dispatch::lanes::<false, true>(&sim.scene.model, &sim.scene.ground, &sim.state.base, &pres.legs, None)
+                .feet
         };
         // Fourth-order central differences: the swing foot's jerk (hundreds of m/s^3 in
         // its fast descent) leaves a second-order difference 1e-7 m/s off.
