@@ -466,9 +466,16 @@ impl Simulation {
         let travel = self.travel.at(self.state.time, &rates);
         outputs::compute(&self.state, &pres, &d, &drives, &outputs::Context::new(scene, travel), out);
         // Not finite, or missing from a set that promises every output (callers of
-        // OutputSet::All read the values without their Option).
+        // OutputSet::All read the values without their Option). The common case is checked in
+        // one branch-free pass (x * 0 is 0 for every finite x, NaN for the rest; a search with
+        // a branch per value was 3 % of a study run's instructions), the culprit searched for
+        // only when there is one.
         let bad = |v: &Option<f64>| v.map_or(set == OutputSet::All, |v| !v.is_finite());
-        if let Some(k) = out.iter().position(bad) {
+        let finite = out.iter().fold(0.0, |acc, v| acc + v.map_or(0.0, |x| x * 0.0)) == 0.0;
+        let complete = set != OutputSet::All || out.iter().all(Option::is_some);
+        if (!finite || !complete)
+            && let Some(k) = out.iter().position(bad)
+        {
             return Err(Error::Integration {
                 time: self.time(),
                 cause: format!("output `{}` is not finite or not computed", outputs::output_table()[k].name),
