@@ -22,7 +22,7 @@
 //! integrator's contact Jacobian (built on the normal) assumes.
 
 use super::RimContact;
-use super::rim::Rim;
+use super::rim::{AngleBracket, Rim};
 use crate::height_map::{HeightMap, Sample};
 use nalgebra::Vector3;
 
@@ -92,7 +92,7 @@ fn newton(
     let (phi, s) = gap(map, base, &q);
     let mut at = (phi, q, s);
     let mut deepest = at;
-    let (mut below, mut above) = (None, None);
+    let mut bracket = AngleBracket::default();
     for _ in 0..super::NEWTON_MAX {
         let (q, dq) = at_angle(theta);
         let (phi, s) = gap(map, base, &q);
@@ -105,18 +105,7 @@ fn newton(
         let g1 = grad.dot(&dq);
         let hess = -(s.zxx * dq.x * dq.x + 2.0 * s.zxy * dq.x * dq.y + s.zyy * dq.y * dq.y);
         let g2 = hess + grad.dot(&(rim.c - q));
-        if g1 < 0.0 {
-            below = Some(theta);
-        } else if g1 > 0.0 {
-            above = Some(theta);
-        }
-        let mut step = if g2 > 0.0 { (-g1 / g2).clamp(-0.5, 0.5) } else { -0.1 * g1.signum() };
-        if let (Some(b), Some(a)) = (below, above) {
-            let next = theta + step;
-            if !(next > b.min(a) && next < b.max(a)) {
-                step = 0.5 * (b + a) - theta;
-            }
-        }
+        let step = bracket.step(theta, g1, g2);
         if step.abs() < super::THETA_TOL {
             break;
         }

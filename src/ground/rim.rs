@@ -19,3 +19,35 @@ impl Rim<'_> {
         (self.c + (self.e1 * co + self.e2 * s) * self.r, (self.e2 * co - self.e1 * s) * self.r)
     }
 }
+
+/// The safeguarded Newton iteration both rim searches take on the rim angle: the minimum of the
+/// distance is above an angle where its derivative g1 < 0 and below one where g1 > 0, and once
+/// both are seen a step out of that bracket is a bisection of it instead (the distance's second
+/// derivative jumps where the nearest piece of the surface changes, between a straight piece
+/// and an arc or between map cells, and plain Newton can cycle across the change).
+#[derive(Debug, Default)]
+pub(super) struct AngleBracket {
+    below: Option<f64>,
+    above: Option<f64>,
+}
+
+impl AngleBracket {
+    /// The step from theta where the distance's first and second derivatives in theta are g1
+    /// and g2: Newton's, clamped to 0.5 rad; a nudge downhill where g2 is not positive; the
+    /// bracket's midpoint where Newton would leave the bracket.
+    pub fn step(&mut self, theta: f64, g1: f64, g2: f64) -> f64 {
+        if g1 < 0.0 {
+            self.below = Some(theta);
+        } else if g1 > 0.0 {
+            self.above = Some(theta);
+        }
+        let mut step = if g2 > 0.0 { (-g1 / g2).clamp(-0.5, 0.5) } else { -0.1 * g1.signum() };
+        if let (Some(b), Some(a)) = (self.below, self.above) {
+            let next = theta + step;
+            if !(next > b.min(a) && next < b.max(a)) {
+                step = 0.5 * (b + a) - theta;
+            }
+        }
+        step
+    }
+}

@@ -27,7 +27,7 @@
 //! radius is at least the wheel's: why a tighter concave corner is refused (the rim would touch
 //! it at two points and the one contact point would jump between them).
 
-use super::rim::Rim;
+use super::rim::{AngleBracket, Rim};
 use crate::height_map::HeightMap;
 use crate::params::{TerrainKind, TerrainParams};
 use nalgebra::Vector3;
@@ -286,7 +286,7 @@ impl Profile {
         // deep through an edge's block, across the line where two faces are equally near)
         // Newton does not settle, and its last iterate may be higher than an earlier one.
         let mut deepest = at;
-        let (mut below, mut above) = (None, None);
+        let mut bracket = AngleBracket::default();
         for _ in 0..NEWTON_MAX {
             let (q, dq) = rim.at(theta);
             let d = if theta == start { first } else { self.distance(&q) };
@@ -297,22 +297,7 @@ impl Profile {
             let g1 = d.normal.dot(&dq);
             let td = d.tangent.dot(&dq);
             let g2 = d.kappa * td * td + d.normal.dot(&(rim.c - q));
-            // The minimum is above an angle where g1 < 0 and below one where g1 > 0: once both
-            // are seen, a step out of that bracket is a bisection of it instead (the distance's
-            // second derivative jumps where the nearest piece changes, between a straight piece
-            // and an arc, and plain Newton can cycle across the change).
-            if g1 < 0.0 {
-                below = Some(theta);
-            } else if g1 > 0.0 {
-                above = Some(theta);
-            }
-            let mut step = if g2 > 0.0 { (-g1 / g2).clamp(-0.5, 0.5) } else { -0.1 * g1.signum() };
-            if let (Some(b), Some(a)) = (below, above) {
-                let next = theta + step;
-                if !(next > b.min(a) && next < b.max(a)) {
-                    step = 0.5 * (b + a) - theta;
-                }
-            }
+            let step = bracket.step(theta, g1, g2);
             if step.abs() < THETA_TOL {
                 break;
             }
