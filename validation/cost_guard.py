@@ -6,7 +6,10 @@ Instruction counts are deterministic for one binary on one dispatch path, where 
 the sweep's CPU path (src/dynamics/cpu_dispatch.rs) and on the compiler: each run is counted on
 every path this CPU has (forced with TRIWHEEL_CPU_PATH; valgrind cannot run every extension, and
 the baseline runs everywhere), each against its own figure, and the toolchain is pinned
-(rust-toolchain.toml) and recorded with the figures.
+(rust-toolchain.toml) and recorded with the figures. The guarded figure is the instructions
+run in the program itself; the C library's share (memcpy, memset, malloc: about 10 %) is
+printed beside it but not held, because glibc picks its memcpy for the CPU it runs on, so that
+share moves between machines with the same binary.
 
     python validation/cost_guard.py            # check (CI runs this from test_all.sh)
     python validation/cost_guard.py --update   # after a deliberate change: commit the new
@@ -35,8 +38,20 @@ def toolchain() -> str:
     return subprocess.run(["rustc", "--version"], cwd=ROOT, check=True, capture_output=True, text=True).stdout.strip()
 
 
-def count(args: list[str], path: str) -> tuple[int, str]:
-    """Instructions of `run_cost ARGS` on a forced path, and the path it reports it ran."""
+def own_instructions(out: Path) -> int:
+    """The instructions of a callgrind profile spent in the run_cost binary itself."""
+    r = subprocess.run(["callgrind_annotate", "--threshold=100", str(out)], check=True, capture_output=True, text=True)
+    total = 0
+    for line in r.stdout.splitlines():
+        m = re.match(r"^\s*([\d,]+) .*\[(.*)\]$", line)
+        if m and Path(m.group(2)) == EXAMPLE:
+            total += int(m.group(1).replace(",", ""))
+    return total
+
+
+def count(args: list[str], path: str) -> tuple[int, int, str]:
+    """Instructions of `run_cost ARGS` on a forced path (the program's own, and all), and the
+    path it reports it ran."""
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(tmp) / "callgrind.out"
         env = dict(os.environ, TRIWHEEL_CPU_PATH=path)
@@ -52,7 +67,7 @@ def count(args: list[str], path: str) -> tuple[int, str]:
         ran = re.search(r"^cpu path: (\w+)$", r.stdout, re.M)
         if not refs or not ran:
             sys.exit(f"cost guard: no instruction count or cpu path in the output of run_cost {' '.join(args)}")
-        return int(refs.group(1).replace(",", "")), ran.group(1)
+        return own_instructions(out), int(refs.group(1).replace(",", "")), ran.group(1)
 
 
 def main() -> int:
@@ -73,19 +88,26 @@ def main() -> int:
     failures, checked = [], 0
     for run in figures["runs"]:
         for path in PATHS:
-            n, ran = count(run["args"], path)
+            n, whole, ran = count(run["args"], path)
             if ran != path:
                 print(f"{run['name']}: this CPU has no {path} path (it ran {ran}); not checked")
                 continue
             want = run["instructions"].get(path)
+            want_whole = run["with_libc"].get(path)
             if a.update:
                 run["instructions"][path] = n
-                print(f"{run['name']} [{path}]: {n:,}" + (f" (was {want:,}, {n / want:.4f}x)" if want else ""))
+                run["with_libc"][path] = whole
+                was = f" (was {want:,}, {n / want:.4f}x)" if want else ""
+                print(f"{run['name']} [{path}]: {n:,} in the program{was}, {whole:,} with the C library")
                 continue
             checked += 1
             ratio = n / want
             verdict = "ok" if abs(ratio - 1.0) <= tol else "OUT OF BOUNDS"
-            print(f"{run['name']} [{path}]: {n:,} instructions, committed {want:,}: {ratio:.4f}x  {verdict}")
+            print(
+                f"{run['name']} [{path}]: {n:,} instructions in the program, committed {want:,}: {ratio:.4f}x  "
+                f"{verdict} (with the C library {whole:,}, committed {want_whole:,}: {whole / want_whole:.4f}x, "
+                "not held)"
+            )
             if verdict != "ok":
                 failures.append(f"{run['name']} [{path}] {ratio:.4f}x")
     if a.update:
