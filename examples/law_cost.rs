@@ -2,7 +2,11 @@
 //! right-hand sides, steps, wall time, and the worst torque error against Dormand–Prince at
 //! rtol 1e-10 (every velocity to 1e-12 m/s) outside 5 ms of the switches.
 //!
-//!     cargo run --release --example law_cost [K ...]
+//!     cargo run --release --example law_cost [K ...] [NAME=VALUE ...]
+//!
+//! K defaults to 1e4 ... 1e8 N/m, the accuracy contract's range. The NAME=VALUE settings apply to the tested runs (not to the reference), after the law's
+//! ground: `solver.energy_tol=4e-5` measures another energy tolerance over the range. Each row
+//! also gives the power balance (the largest over the 1 ms outputs, of the integral of |P|).
 //!
 //! At each k the paper's laws get critical damping for a third of the robot's mass
 //! (c1 = c2 = 2 sqrt(k m / 3)); Hunt–Crossley gets the k that gives the paper's static sinkage
@@ -33,14 +37,19 @@ fn run(p: &Params) -> triwheel::error::Result<Run> {
 }
 
 fn main() {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let sets: Vec<(String, String)> =
+        args.iter().filter_map(|a| a.split_once('=').map(|(n, v)| (n.to_string(), v.to_string()))).collect();
     let ks: Vec<f64> = {
-        let a: Vec<f64> = std::env::args().skip(1).map(|s| s.parse().expect("k")).collect();
-        if a.is_empty() { vec![1e3, 1e4, 1e5, 1e6, 1e7, 1e8] } else { a }
+        let a: Vec<f64> = args.iter().filter(|a| !a.contains('=')).map(|s| s.parse().expect("k")).collect();
+        if a.is_empty() { vec![1e4, 1e5, 1e6, 1e7, 1e8] } else { a }
     };
     let base = Params::default();
     let mass = base.total_mass();
     let load = base.mean_foot_load();
-    println!("law            k (N/m)   c (N s/m)  RHS      accepted rejected  wall (s)  worst |dtau| (N m)");
+    println!(
+        "law            k (N/m)   c (N s/m)  RHS      accepted rejected  wall (s)  worst |dtau| (N m)                  power balance"
+    );
     for &k in &ks {
         let c = 2.0 * (k * mass / 3.0).sqrt();
         for law in [ContactLaw::Paper, ContactLaw::PaperCoulomb, ContactLaw::HuntCrossley] {
@@ -50,7 +59,16 @@ fn main() {
             if law == ContactLaw::HuntCrossley {
                 p.contact = p.contact.hunt_crossley_like(load);
             }
+            for (n, v) in &sets {
+                p.set_by_name(n, v).expect("parameter");
+            }
             let name = triwheel::params::LAW_CHOICES[law as usize];
+            // The power balance from the outputs: the largest |kinetic + potential change - work|
+            // at any 1 ms output over the integral of |P| (the contract's 1e-6).
+            let worst_bal = match triwheel::walk_metrics::energy_balance(&p, p.gait.cycle_period, 1e-3) {
+                Ok(b) => b.errors.iter().fold(0.0f64, |a, e| a.max(e.abs())) / b.abs_work,
+                Err(_) => f64::INFINITY,
+            };
             let mut r = p;
             // Every velocity to 1e-12 m/s too: left to the default it would be atol_force / c,
             // the tested run's own velocity tolerance (6e-7 m/s on the default ground).
@@ -80,7 +98,7 @@ fn main() {
             }
             let (t, i, j) = at;
             println!(
-                "{name:<14} {k:<9.0e} {c:<10.0} {rhs:<8} {acc:<8} {rej:<9} {wall:<9.3} {worst:.1e} (leg {i} joint {j}, {t:.3} s)"
+                "{name:<14} {k:<9.0e} {c:<10.0} {rhs:<8} {acc:<8} {rej:<9} {wall:<9.3} {worst:.1e} (leg {i} joint {j}, {t:.3} s) {worst_bal:.2e}"
             );
         }
     }
