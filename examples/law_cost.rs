@@ -4,9 +4,10 @@
 //!
 //!     cargo run --release --example law_cost [K ...] [NAME=VALUE ...]
 //!
-//! K defaults to 1e4 ... 1e8 N/m, the accuracy contract's range. The NAME=VALUE settings apply to the tested runs (not to the reference), after the law's
-//! ground: `solver.energy_tol=4e-5` measures another energy tolerance over the range. Each row
-//! also gives the power balance (the largest over the 1 ms outputs, of the integral of |P|).
+//! K defaults to 1e4 ... 1e8 N/m, the accuracy contract's range. The NAME=VALUE settings apply
+//! to the tested runs (not to the reference), after the law's ground: `solver.energy_tol=4e-5`
+//! measures another energy tolerance over the range. Each row also gives the power balance (the
+//! largest over the 1 ms outputs, of the integral of |P|).
 //!
 //! At each k the paper's laws get critical damping for a third of the robot's mass
 //! (c1 = c2 = 2 sqrt(k m / 3)); Hunt–Crossley gets the k that gives the paper's static sinkage
