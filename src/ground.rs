@@ -433,8 +433,10 @@ impl Ground {
     /// ground's time constant c1 / k can be far below dt). Hunt–Crossley's damping vanishes with
     /// the penetration, so there is no time constant to follow: the static sinkage (k d^n = F)
     /// and its central-difference rate. Only where the ground [`sinks`](Self::sinks); empty for
-    /// no loads.
-    pub fn sinking_velocities(&self, loads: &[f64], dt: f64) -> Vec<f64> {
+    /// no loads. `start`: the paper's laws' sinkage at the first load (m, > 0 pressing), where
+    /// it is known (a foot anchored where it was measured on soft ground); None: the
+    /// equilibrium under the first load.
+    pub fn sinking_velocities(&self, loads: &[f64], dt: f64, start: Option<f64>) -> Vec<f64> {
         let c = &self.law;
         let Some(n) = loads.len().checked_sub(1) else { return Vec::new() };
         let mut rate = vec![0.0; n + 1];
@@ -448,7 +450,7 @@ impl Ground {
             }
             ContactLaw::Paper | ContactLaw::PaperCoulomb => {
                 let tau = c.c1 / c.k;
-                let mut d = loads[0] / c.k;
+                let mut d = start.unwrap_or(loads[0] / c.k);
                 let sub = 10;
                 let h = dt / sub as f64;
                 for k in 0..=n {

@@ -41,11 +41,13 @@ mod placement;
 mod replan;
 mod rolling;
 mod schedule;
+mod sinkage;
 
 pub use crate::leg_motion::{BodyMotion, PointMotion};
 pub use paths::{Hermite, Path};
 pub use placement::Placement;
 pub use schedule::{Replan, SwingWindow, check_schedule, swing_window};
+pub use sinkage::{ADAPT_FROM, ADAPT_FULL, adaptation, sunk_stance, three_foot_sinkage};
 
 use crate::error::Result;
 use crate::params::Params;
@@ -223,6 +225,7 @@ impl Gait {
     pub fn new(scene: &Scene) -> Result<Gait> {
         let mut gait = Self::unplanned(scene)?;
         let (body, feet) = initial_stance(&scene.params);
+        let feet = sinkage::sunk_stance(&scene.params, feet);
         let rest = PointMotion::rest(body);
         let measured = Measured {
             feet,
@@ -293,6 +296,7 @@ impl Gait {
     /// inputs are this pose. The positions are the plan's at t = 0 to the bit (a test checks).
     pub fn initial_sample(p: &Params) -> GaitSample {
         let (body, feet) = initial_stance(p);
+        let feet = sinkage::sunk_stance(p, feet);
         GaitSample {
             body: BodyMotion { origin: PointMotion::rest(body), ..Default::default() },
             feet: feet.map(PointMotion::rest),

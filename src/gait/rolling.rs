@@ -159,7 +159,16 @@ pub(super) fn rolling_knots(
         && scene.ground.sinks()
     {
         let loads: Vec<f64> = (0..=n).map(|k| cf.load(t0 + dt * k as f64).map(|l| l[i])).collect::<Result<_>>()?;
-        for (v, z) in vel.iter_mut().zip(scene.ground.sinking_velocities(&loads, dt)) {
+        // On soft ground from the sinkage the foot was anchored at, measured from the
+        // undeformed surface: a landed foot sinks in to take its load, an unloaded one climbs
+        // out (super::sinkage).
+        let s = super::sinkage::adaptation(&scene.params);
+        let start_sinkage = (s > 0.0).then(|| {
+            let surface = scene.ground.terrain().surface(start.x, start.y, scene.ground.height()).0;
+            let equilibrium = loads[0] / scene.ground.coefficients().k;
+            (1.0 - s) * equilibrium + s * (surface - start.z)
+        });
+        for (v, z) in vel.iter_mut().zip(scene.ground.sinking_velocities(&loads, dt, start_sinkage)) {
             v.z = z;
         }
     }
