@@ -81,6 +81,16 @@ pub(super) fn swing_foot_path(p: &Params, w: &SwingWindow, start: &PointMotion, 
     knots.extend([(apex, at(apex)), (w.end - glide, at(w.end - glide)), (w.end, at(w.end))]);
     let td = knots.last().expect("knots").1;
     let stop = LANDING_STOP.min(g.load_time);
+    if super::sinkage::adaptation(p) > 0.0 {
+        // Soft ground: the foot goes on down at the landing speed through the load take-up,
+        // so that it sinks in to take its load and a rim that arrives a little late (the
+        // stance feet sank more than planned) still meets the ground at the landing speed; the
+        // shift replan at the take-up's end takes over from where it is (super::sinkage).
+        let on = PointMotion { pos: td.pos + td.vel * g.load_time, vel: td.vel, acc: Vector3::zeros() };
+        knots.push((w.end + g.load_time, on));
+        knots.push((w.end + g.load_time + stop, load_take_up(&on, stop)));
+        return Path::through(&knots);
+    }
     knots.push((w.end + stop, load_take_up(&td, stop)));
     if g.load_time > stop {
         knots.push((w.end + g.load_time, load_take_up(&td, stop)));
@@ -166,7 +176,8 @@ pub(super) fn rolling_knots(
         let start_sinkage = (s > 0.0).then(|| {
             let surface = scene.ground.terrain().surface(start.x, start.y, scene.ground.height()).0;
             let equilibrium = loads[0] / scene.ground.coefficients().k;
-            (1.0 - s) * equilibrium + s * (surface - start.z)
+            // A foot anchored above the surface (a late touchdown) starts from none.
+            (1.0 - s) * equilibrium + s * (surface - start.z).max(0.0)
         });
         for (v, z) in vel.iter_mut().zip(scene.ground.sinking_velocities(&loads, dt, start_sinkage)) {
             v.z = z;
