@@ -408,23 +408,62 @@ fn a_retune_to_ground_that_cannot_carry_the_robot_is_refused_and_the_run_goes_on
     soft.contact.k = 0.0;
     let e = a.retune(&soft).expect_err("k = 0 mid-run");
     assert!(e.to_string().contains("contact.k"), "{e}");
+    // Ground 1 % softer than the two-foot limit m g / (2 r): refused naming k and the radius.
+    soft.contact.k = 0.99 * p.total_mass() * p.gravity / (2.0 * p.wheel_radius);
+    let e = a.retune(&soft).expect_err("too soft mid-run");
+    assert!(e.to_string().contains("contact.k") && e.to_string().contains("wheel.radius"), "{e}");
     a.advance_to(0.5).unwrap();
     b.advance_to(0.5).unwrap();
     assert_eq!(a.state, b.state, "the refused retune changed the run");
 }
 
-/// Issue 33 item 5, the run-time half: on soft ground (k = 1e3 N/m at critical damping) the
-/// walk still runs out of reach (until the gait adapts to the sinkage), and the failure must
-/// name the ground and its sinkage, not only the gait's parameters, because the sinkage is what
-/// moved the target. The sinkages are checked against m g / (3k) and m g / (2k).
+/// A legal retune to soft ground at a communication point (k = 3e3 N/m at critical damping,
+/// 0.3 s into the default walk): the plans made after it adapt to the new sinkage, so the
+/// swings planned after it (legs 3 and 1, planned at the shifts after the first landing) lift
+/// and land once each, softly; the first swing (leg 2) was planned at t = 0 for the stiff
+/// ground and lands as on it (15 ms early at 0.09 m/s, four contact switches), and the walk
+/// completes with the tilt within 3 deg.
+#[test]
+fn a_retune_to_soft_ground_mid_walk_is_walked_on() {
+    let p = Params::default();
+    let mut sim = Simulation::new(&p).unwrap();
+    sim.trace_contacts();
+    sim.advance_to(0.3).unwrap();
+    let mut soft = p;
+    let c = 2.0 * (1.7f64 * 3e3).sqrt();
+    (soft.contact.k, soft.contact.c1, soft.contact.c2) = (3e3, c, c);
+    sim.retune(&soft).unwrap();
+    let mut tilt: f64 = 0.0;
+    for k in 1..=475 {
+        sim.advance_to(0.3 + k as f64 * 0.01).unwrap();
+        let e = sim.state.base.rot.euler_angles();
+        tilt = tilt.max(e.0.abs()).max(e.1.abs());
+    }
+    let (events, bounces) = triwheel::walk_metrics::cluster(&sim.contact_trace.take().unwrap().switches);
+    assert!(bounces.iter().all(|b| b.leg == 2), "{bounces:?}");
+    assert!(events.iter().any(|e| e.leg == 2 && e.touchdown), "{events:?}");
+    for leg in [3, 1] {
+        let mine: Vec<_> = events.iter().filter(|e| e.leg == leg).collect();
+        assert_eq!(mine.len(), 2, "leg {leg}: {events:?}");
+        assert!(-mine[1].vel[2] <= 0.05, "leg {leg}: {events:?}");
+    }
+    assert!(tilt.to_degrees() <= 3.0, "tilt {} deg", tilt.to_degrees());
+}
+
+/// Issue 33 item 5, the run-time half: on soft ground (k = 1e3 N/m at critical damping) a walk
+/// that runs out of reach during the run (here its steps, 0.12 m, are too long for the rear leg: the walk of
+/// the default steps completes since the gait adapts to the sinkage, tests/soft_ground.rs) must
+/// name the ground and its sinkage besides the gait's parameters, because the sinkage is what
+/// the legs reach down into. The sinkages are checked against m g / (3k) and m g / (2k).
 #[test]
 fn a_reach_failure_on_soft_ground_names_the_ground_and_its_sinkage() {
     let mut p = Params::default();
     p.contact.k = 1e3;
     p.contact.c1 = 82.5;
     p.contact.c2 = 82.5;
+    p.gait.step_length = 0.12;
     let mut sim = Simulation::new(&p).unwrap();
-    let e = sim.advance_to(p.gait.cycle_period).expect_err("the soft-ground walk runs out of reach today");
+    let e = sim.advance_to(p.gait.cycle_period).expect_err("0.12 m steps are out of the legs' reach");
     assert!(matches!(e, triwheel::error::Error::Unreachable { .. }), "{e}");
     let w = p.total_mass() * p.gravity;
     let msg = format!("{e}{}", p.culprits(&e));
