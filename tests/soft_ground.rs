@@ -91,7 +91,7 @@ fn the_walk_completes_on_ground_of_1e3() {
     assert!(r.samples.iter().all(|s| (s[z] - height).abs() <= 1e-3), "body height\n{report}");
 }
 
-/// The full goal at k = 1e3 N/m. Fails today: the first swing (leg 2) lifts with 6-8 N
+/// The full goal at k = 1e3 N/m. Fails today: the first swing (leg 2) lifts with 5-8 N
 /// still on its foot (the body's lead-in unloads it only in the last 10 ms), the soft stance
 /// rocks, and the rim touches 10 ms early, leaves again and lands at 0.12 m/s.
 #[test]
