@@ -35,10 +35,11 @@ def test_sinking_run_is_sank_at_the_right_time(study_fmu, client, tmp_path):
     (closed form). k = 1 N/m (16.7 m deep) is ground that cannot carry the robot: the FMU
     refuses it at initialization naming contact.k and the sinkage (issue 33), so the study's
     pre-flight refuses the point by name before anything runs. k = 1e3 N/m at critical
-    damping with steps of 0.15 m: 17 mm deep at once, sank at t = 0; the gait then runs out of
-    reach (at 1.02 s; with the default steps the walk adapts to the sinkage and completes) and
-    the run fails, keeping the verdict "sank" at 0, the time it got to and its metrics up to
-    there. k with m g / (3 k) = 8 mm: not sank at the start; when a leg lifts off, two feet
+    damping with steps of 0.14 m: 17 mm deep at once, sank at t = 0; the gait then runs out of
+    reach at the rear swing (4.40 s; with the default steps the walk adapts to the sinkage and
+    completes, with 0.15 m steps the initial plan's own reach check refuses the point at the
+    pre-flight) and the run fails, keeping the verdict "sank" at 0, the time it got to and its
+    metrics up to there. k with m g / (3 k) = 8 mm: not sank at the start; when a leg lifts off, two feet
     carry the weight and sink past 1 cm; verdict_time is the first such sample of an
     independent fmpy run."""
     with pytest.raises(spec_mod.SpecError) as e:
@@ -52,14 +53,14 @@ def test_sinking_run_is_sank_at_the_right_time(study_fmu, client, tmp_path):
     assert "contact.k" in str(e.value) and "cannot carry the robot" in str(e.value), str(e.value)
     mg = weight(study_fmu)
     k_soft = mg / (3 * 0.008)
-    soft = {"contact.k": 1e3, "contact.c1": 82.5, "contact.c2": 82.5, "gait.step_length": 0.15}
+    soft = {"contact.k": 1e3, "contact.c1": 82.5, "contact.c2": 82.5, "gait.step_length": 0.14}
     pts = [soft, {"contact.k": k_soft}]
     df = run_study(
-        small(study_fmu, "sink", pts, stop=1.5), scheduler=client, out=tmp_path / "sink", progress=False, summary=False
+        small(study_fmu, "sink", pts, stop=4.6), scheduler=client, out=tmp_path / "sink", progress=False, summary=False
     )
     at_once = df[df["contact.k"] == 1e3].iloc[0]
     assert at_once["status"] == "failed" and "reach" in at_once["message"], at_once["message"]
-    assert at_once["verdict"] == "sank" and at_once["verdict_time"] == 0.0 and 0 < at_once["t_end"] < 1.5
+    assert at_once["verdict"] == "sank" and at_once["verdict_time"] == 0.0 and 0 < at_once["t_end"] < 4.6
     # its metrics up to the failure are kept: those of an independent run to its last good time
     pens = [f"leg[{i}].contact.penetration" for i in (1, 2, 3)]
     upto = simulate_fmu(
