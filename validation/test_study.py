@@ -167,7 +167,10 @@ def lean_slot(study_fmu):
 @pytest.mark.parametrize(
     "start_values, stop",
     [
-        ({"contact.k": 1e4, "contact.c1": 1500.0, "contact.no_adhesion": False}, 1.2),
+        # Soft, adhesive ground damped past critical (261 N.s/m). With c1 = 600 N.s/m and more
+        # the adhesive ground holds the feet back until the left leg runs out of reach at about
+        # 1.3 s (before issue 33's soft-ground plan too, there at 1.26 s; with 1500, at 2.14 s).
+        ({"contact.k": 1e4, "contact.c1": 300.0, "contact.no_adhesion": False}, 1.2),
         ({"contact.k": 1e6, "contact.c2": 300.0}, 0.5005),  # stop off the 1 ms grid: last step shorter
     ],
 )
