@@ -5,8 +5,9 @@
 //!     cargo run --release --example law_cost [K ...] [NAME=VALUE ...]
 //!
 //! K defaults to 1e4 ... 1e8 N/m, the accuracy contract's range. The NAME=VALUE settings apply
-//! to the tested runs (not to the reference), after the law's ground: `solver.energy_tol=4e-5`
-//! measures another energy tolerance over the range. Each row also gives the power balance (the
+//! after the law's ground, to the tested run and its reference alike (the reference then takes
+//! its own method and tolerances): `solver.energy_tol=4e-5` measures another energy tolerance
+//! over the range. Each row also gives the power balance (the
 //! largest over the 1 ms outputs, of the integral of |P|).
 //!
 //! At each k the paper's laws get critical damping for a third of the robot's mass
@@ -17,24 +18,34 @@
 use triwheel::params::{ContactLaw, Method, Params};
 use triwheel::simulation::Simulation;
 
-/// (RHS, accepted, rejected, wall s, the nine torques every 1 ms, contact switch times).
-type Run = (u64, u64, u64, f64, Vec<[[f64; 3]; 3]>, Vec<f64>);
+/// (RHS, accepted, rejected, wall s, the nine torques every 1 ms, contact switch times, the
+/// largest power balance over the outputs of the integral of |P|).
+type Run = (u64, u64, u64, f64, Vec<[[f64; 3]; 3]>, Vec<f64>, f64);
 
 fn run(p: &Params) -> triwheel::error::Result<Run> {
     let t0 = std::time::Instant::now();
     let mut sim = Simulation::new(p)?;
     let mut tau = Vec::with_capacity(4601);
     let mut contact = Vec::with_capacity(4601);
+    let mut balance = None;
     for k in 0..=4600 {
         sim.advance_to(k as f64 * 1e-3)?;
         let (_, d) = sim.evaluate()?;
+        match &mut balance {
+            None => balance = Some(triwheel::walk_metrics::BalanceTracker::new(&d, 1e-3)),
+            Some(b) => b.record(&sim, &d),
+        }
         tau.push(d.tau);
         contact.push(d.feet.map(|f| f.contact.force.z > 0.0));
     }
     let wall = t0.elapsed().as_secs_f64();
     let s = sim.integrator.stats();
     let switches = (1..contact.len()).filter(|&k| contact[k] != contact[k - 1]).map(|k| k as f64 * 1e-3).collect();
-    Ok((s.evaluations, s.accepted, s.rejected, wall, tau, switches))
+    // The power balance from the outputs: the largest |kinetic + potential change - work| at any
+    // 1 ms output over the integral of |P| (the contract's 1e-6).
+    let b = balance.expect("at least the start").finish();
+    let worst_balance = b.errors.iter().fold(0.0f64, |a, e| a.max(e.abs())) / b.abs_work;
+    Ok((s.evaluations, s.accepted, s.rejected, wall, tau, switches, worst_balance))
 }
 
 fn main() {
@@ -64,24 +75,19 @@ fn main() {
                 p.set_by_name(n, v).expect("parameter");
             }
             let name = triwheel::params::LAW_CHOICES[law as usize];
-            // The power balance from the outputs: the largest |kinetic + potential change - work|
-            // at any 1 ms output over the integral of |P| (the contract's 1e-6).
-            let worst_bal = match triwheel::walk_metrics::energy_balance(&p, p.gait.cycle_period, 1e-3) {
-                Ok(b) => b.errors.iter().fold(0.0f64, |a, e| a.max(e.abs())) / b.abs_work,
-                Err(_) => f64::INFINITY,
-            };
             let mut r = p;
             // Every velocity to 1e-12 m/s too: left to the default it would be atol_force / c,
             // the tested run's own velocity tolerance (6e-7 m/s on the default ground).
             (r.solver.method, r.solver.rtol, r.solver.atol, r.solver.atol_velocity) =
                 (Method::Dopri5, 1e-10, 1e-12, 1e-12);
-            let ((rhs, acc, rej, wall, tau, switches), (.., ref_tau, ref_switches)) = match (run(&p), run(&r)) {
-                (Ok(a), Ok(b)) => (a, b),
-                (Err(e), _) | (_, Err(e)) => {
-                    println!("{name:<14} {k:<9.0e} {c:<10.0} failed: {e}");
-                    continue;
-                }
-            };
+            let ((rhs, acc, rej, wall, tau, switches, worst_bal), (_, _, _, _, ref_tau, ref_switches, _)) =
+                match (run(&p), run(&r)) {
+                    (Ok(a), Ok(b)) => (a, b),
+                    (Err(e), _) | (_, Err(e)) => {
+                        println!("{name:<14} {k:<9.0e} {c:<10.0} failed: {e}");
+                        continue;
+                    }
+                };
             let (mut worst, mut at) = (0.0f64, (0.0, 0, 0));
             for (n, (a, b)) in tau.iter().zip(&ref_tau).enumerate() {
                 let t = n as f64 * 1e-3;

@@ -183,24 +183,53 @@ pub struct EnergyBalance {
 pub fn energy_balance(params: &Params, stop: f64, dt: f64) -> Result<EnergyBalance> {
     let mut sim = Simulation::new(params)?;
     let (_, d0) = sim.evaluate()?;
-    let energy = |d: &crate::dynamics::DynamicsResult| {
-        let b = d.bookkeeping.expect("Simulation::evaluate has the bookkeeping");
-        b.kinetic_energy + b.potential_energy
-    };
-    let e0 = energy(&d0);
-    let mut prev = d0.power_actuators.abs() + d0.power_contact.abs();
-    let mut b = EnergyBalance::default();
+    let mut b = BalanceTracker::new(&d0, dt);
     let n = (stop / dt).round() as usize;
     for k in 1..=n {
         sim.advance_to(if k == n { stop } else { k as f64 * dt })?;
         let (_, d) = sim.evaluate()?;
-        let now = d.power_actuators.abs() + d.power_contact.abs();
-        b.abs_work += 0.5 * (prev + now) * dt;
-        prev = now;
-        b.times.push(sim.time());
-        b.errors.push(energy(&d) - e0 - sim.state.work_actuators - sim.state.work_contact);
+        b.record(&sim, &d);
     }
-    Ok(b)
+    Ok(b.finish())
+}
+
+/// The power balance of [`energy_balance`], fed by a loop that already evaluates the run at
+/// each output (`Simulation::evaluate`, which has the bookkeeping), so that a tool measuring
+/// something else along the same run need not run it a second time.
+pub struct BalanceTracker {
+    e0: f64,
+    prev: f64,
+    dt: f64,
+    out: EnergyBalance,
+}
+
+impl BalanceTracker {
+    /// From the evaluation at the run's start, with outputs every `dt`.
+    pub fn new(d0: &crate::dynamics::DynamicsResult, dt: f64) -> Self {
+        BalanceTracker { e0: Self::energy(d0), prev: Self::power(d0), dt, out: EnergyBalance::default() }
+    }
+
+    /// The output at the simulation's current time, `d` its evaluation there.
+    pub fn record(&mut self, sim: &Simulation, d: &crate::dynamics::DynamicsResult) {
+        let now = Self::power(d);
+        self.out.abs_work += 0.5 * (self.prev + now) * self.dt;
+        self.prev = now;
+        self.out.times.push(sim.time());
+        self.out.errors.push(Self::energy(d) - self.e0 - sim.state.work_actuators - sim.state.work_contact);
+    }
+
+    pub fn finish(self) -> EnergyBalance {
+        self.out
+    }
+
+    fn energy(d: &crate::dynamics::DynamicsResult) -> f64 {
+        let b = d.bookkeeping.expect("Simulation::evaluate has the bookkeeping");
+        b.kinetic_energy + b.potential_energy
+    }
+
+    fn power(d: &crate::dynamics::DynamicsResult) -> f64 {
+        d.power_actuators.abs() + d.power_contact.abs()
+    }
 }
 
 fn on_ground(m: Branch) -> bool {
