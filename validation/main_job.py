@@ -5,7 +5,8 @@ results CSV, the paper-style figures and a short summary.
 
 Figures: joint angles q1..q3 of the rear, left and right legs (the paper's Fig. 5, continuous
 instead of wrapped) and the load torques in the left leg's joints (Fig. 6), with the liftoff
-and landing events of every leg marked.
+and landing events of every leg marked; and the left leg's torques around its own liftoff, the
+default against the paper's liftoff under load (gait.handover = off).
 """
 
 from __future__ import annotations
@@ -54,6 +55,33 @@ def write_csv(res, names: list[str], path: pathlib.Path) -> None:
         w.writerow(cols)
         for row in res:
             w.writerow([repr(float(row[c])) for c in cols])
+
+
+def paper_liftoff_figure(fmu: pathlib.Path, res, events, out: pathlib.Path, plt) -> pathlib.Path:
+    """The left leg's torques around its own liftoff, the default (gait.handover = on: the foot
+    is unloaded before it lifts) against the paper's liftoff under load (off), which jumps in
+    all three joints as the paper's Fig. 6 does (docs/model.md)."""
+    if not events[2]:
+        return out / "(no left-leg liftoff: no liftoff figure)"
+    lift = events[2][0][0]
+    stop = min(float(res["time"][-1]), lift + 0.05)
+    paper, _ = simulate(fmu, stop, 1e-3, {"gait.handover": 1})
+    fig, axes = plt.subplots(3, 1, figsize=(8, 7), sharex=True)
+    for ax, j in zip(axes, (1, 2, 3), strict=True):
+        name = f"leg[2].joint[{j}].tau"
+        for run, label, style in ((res, "handover on (default)", "-"), (paper, "handover off (the paper's)", "--")):
+            near = np.abs(run["time"] - lift) <= 0.03
+            ax.plot(run["time"][near], 1e3 * run[name][near], style, label=label)
+        ax.axvline(lift, color="0.6", ls=":", lw=0.8)
+        ax.set_ylabel(f"M{j} [mN m]")
+        ax.grid(alpha=0.3)
+        ax.legend(loc="best", fontsize=8)
+    axes[-1].set_xlabel("time t [s]")
+    fig.suptitle(f"Left leg's torques at its liftoff ({lift:.3f} s): the paper's jump with gait.handover = off")
+    fig.tight_layout()
+    path = out / "fig6_left_liftoff_handover.png"
+    fig.savefig(path, dpi=120)
+    return path
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -115,6 +143,7 @@ def main(argv: list[str] | None = None) -> int:
     fig6.suptitle("Load torques in the left leg's joints (paper Fig. 6)")
     fig6.tight_layout()
     fig6.savefig(out / "fig6_left_leg_torques.png", dpi=120)
+    liftoff_fig = paper_liftoff_figure(pathlib.Path(a.fmu), res, events, out, plt)
 
     # The drives' sizing figures of the cycle (peak and RMS torque, peak speed, power driving
     # and regenerative) per joint, as tables and a torque-speed figure (triwheel_study.sizing).
@@ -123,7 +152,7 @@ def main(argv: list[str] | None = None) -> int:
     sized = sizing.write_run(res, out / "sizing", title="the default cycle")
 
     print(f"results: {csv_path}")
-    print(f"figures: {out / 'fig5_joint_angles.png'}, {out / 'fig6_left_leg_torques.png'}")
+    print(f"figures: {out / 'fig5_joint_angles.png'}, {out / 'fig6_left_leg_torques.png'}, {liftoff_fig}")
     print(f"sizing: {', '.join(str(p) for p in sized)}")
     print(f"cycle time: {t[-1] - t[0]:.3f} s")
     for i, ev in events.items():

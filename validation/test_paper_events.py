@@ -13,15 +13,17 @@ over the cycle):
 * at the three landings the torques themselves jump: max |d tau/dt| / median |d tau/dt| is
   43..791 for every left-leg joint; asserted > K_RATE = 5;
 * at the liftoffs the gait pushes off (a 10 ms ramp to gait.liftoff_speed), and the left leg's
-  torques jump there too (ratios 23..531), except one: its own hip joint[1] at its own liftoff
-  (0.5). The gait hands that foot's share of the horizontal ground force to the stance feet in
-  the 0.12 s before it lifts (a viscous rim that still pushes sideways would be dragged), so the
-  hip, whose axis is vertical, has no load to drop. Without the handover (the share kept to
-  the liftoff, measured with the handover set to 0) the ratio is 2.0, still below K_RATE = 5:
-  the hip's torque there is under 1 mN.m either way, the body being nearly at rest over its
-  feet when the left foot lifts, so there is no horizontal load to drop in this walk. The
-  literal |d tau/dt| criterion at the liftoffs stays a strict xfail that documents this one
-  disagreement. The torque rate changes abruptly (a kink) at every event:
+  torques jump there too (ratios 23..536), except one: its own hip joint[1] at its own liftoff
+  (0.5). The default gait (gait.handover = on) hands that foot's share of the horizontal ground
+  force to the stance feet in the 0.12 s before it lifts (a viscous rim that still pushes
+  sideways would be dragged) and carries it forward only once the rim is clear, so the hip,
+  whose axis is vertical, has no load to drop: a deliberate difference from the paper, asserted
+  below (ratio < K_RATE) so that it cannot change unnoticed. The paper's liftoff
+  (gait.handover = off: push-off, then liftoff under the foot's horizontal load, carried
+  forward at once) jumps in all three joints at every liftoff: the left hip's ratio at its own
+  liftoff is 114 (joints 2 and 3: 79, 61), asserted > K_RATE on that variant, whose walk is as
+  clean (one liftoff and one touchdown per swing, the same event times within 1 ms).
+  The torque rate changes abruptly (a kink) at every event:
   max |d2 tau/dt2| / median |d2 tau/dt2| is >= 57 at all six events for all three joints;
   asserted > K_KINK = 20 at every event.
 
@@ -44,16 +46,16 @@ K_KINK = 20.0  # every event: max |d2 tau/dt2| near the event > K_KINK * median
 MAX_ANGLE_STEP = 0.05  # rad between 1 ms samples
 
 
-@pytest.fixture(scope="module")
-def run(fmu_path):
+def simulate(fmu_path, start_values=None):
     md = read_model_description(fmu_path)
     outputs = [v.name for v in md.modelVariables if v.causality == "output"]
-    res = simulate_fmu(fmu_path, stop_time=STOP_TIME, output_interval=DT, output=outputs)
+    res = simulate_fmu(
+        fmu_path, stop_time=STOP_TIME, output_interval=DT, output=outputs, start_values=start_values or {}
+    )
     return {n: np.asarray(res[n], dtype=float) for n in res.dtype.names}
 
 
-@pytest.fixture(scope="module")
-def events(run):
+def find_events(run):
     """leg -> (liftoff time, landing time)."""
     t = run["time"]
     out = {}
@@ -67,6 +69,22 @@ def events(run):
         assert on.size, f"leg {i} ({LEGS[i]}) lifts off at {lift:.3f} s and never lands"
         out[i] = (float(lift), float(t[on[0]]))
     return out
+
+
+@pytest.fixture(scope="module")
+def run(fmu_path):
+    return simulate(fmu_path)
+
+
+@pytest.fixture(scope="module")
+def events(run):
+    return find_events(run)
+
+
+@pytest.fixture(scope="module")
+def paper_run(fmu_path):
+    """The paper's liftoff: gait.handover = off (choice 1)."""
+    return simulate(fmu_path, {"gait.handover": 1})
 
 
 def all_events(events):
@@ -119,15 +137,36 @@ def test_left_leg_torque_rates_kink_at_every_event(run, events):
     check(run, all_events(events), 2, K_KINK, "|d2 tau/dt2|")
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="measured: the left hip joint[1] does not jump at its own liftoff "
-    "(|d tau/dt| ratio 0.5; 23..531 for the others): its foot's horizontal load is "
-    "handed to the stance feet before it lifts",
-)
-def test_left_leg_torques_jump_at_every_liftoff(run, events):
-    liftoffs = [(label, when) for label, when in all_events(events) if label.endswith("liftoff")]
-    check(run, liftoffs, 1, K_RATE, "|d tau/dt|")
+def liftoffs(events):
+    return [(label, when) for label, when in all_events(events) if label.endswith("liftoff")]
+
+
+def test_default_left_hip_does_not_jump_at_its_own_liftoff(run, events):
+    """The deliberate difference from the paper (gait.handover = on), measured ratio 0.5."""
+    when = events[2][0]
+    r = ratios(run, 1, when)[1]
+    print(f"\nleft hip joint[1] |d tau/dt| ratio at its own liftoff ({when:.3f} s): {r:.2f}")
+    assert r < K_RATE, f"the default's left hip jumps at its own liftoff: ratio {r:.2f} >= {K_RATE} (docs/model.md)"
+
+
+def test_papers_liftoff_jumps_in_all_three_joints_at_every_liftoff(paper_run):
+    check(paper_run, liftoffs(find_events(paper_run)), 1, K_RATE, "gait.handover = off, |d tau/dt|")
+
+
+def test_papers_liftoff_walks_as_cleanly(run, events, paper_run):
+    """One liftoff and one touchdown per leg in the cycle, at the default's event times."""
+    paper_events = find_events(paper_run)
+    bad = []
+    for i in LEGS:
+        contact = paper_run[f"leg[{i}].contact.fz"] > 0
+        switches = int(np.count_nonzero(contact[1:] != contact[:-1]))
+        if switches != 2:
+            bad.append(f"leg {i} ({LEGS[i]}): {switches} contact switches in the cycle, want 2 (liftoff, touchdown)")
+        for n, kind in enumerate(("liftoff", "landing")):
+            d = abs(paper_events[i][n] - events[i][n])
+            if not d <= 0.005:
+                bad.append(f"leg {i} {kind}: {paper_events[i][n]:.3f} s against the default's {events[i][n]:.3f} s")
+    assert not bad, "\n".join(bad)
 
 
 def test_joint_angles_continuous(run):

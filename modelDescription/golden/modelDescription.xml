@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TriWheel" guid="{5a3e82e4-96fb-c2b6-4b7d-46c85780a01f}" description="Walking-mode dynamics of a three-point wheel-legged robot (Antonov &amp; Vorotnikov 2017): prescribed joint motion from a built-in gait, body/foot pose targets or joint-angle targets, floating-base Newton-Euler dynamics with penalty ground contact; outputs joint load torques, platform motion, contact forces and energies." version="0.1.0" license="MIT OR Apache-2.0" generationTool="triwheel 0.1.0 (src/fmi2)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TriWheel" guid="{c77c8961-5eef-b017-b701-b0bc1709cbdf}" description="Walking-mode dynamics of a three-point wheel-legged robot (Antonov &amp; Vorotnikov 2017): prescribed joint motion from a built-in gait, body/foot pose targets or joint-angle targets, floating-base Newton-Euler dynamics with penalty ground contact; outputs joint load torques, platform motion, contact forces and energies." version="0.1.0" license="MIT OR Apache-2.0" generationTool="triwheel 0.1.0 (src/fmi2)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TriWheel" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -605,6 +605,9 @@
       <Integer min="0" max="1000000" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="gait.knee" valueReference="174" description="Knee branch of the closed-form IK (0 = up, 1 = down)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="gait.handover" valueReference="497" description="Whether the swing foot hands its load to the stance feet before it lifts (on: no torque jump at the liftoff; off: the paper&apos;s liftoff under load, with the jump of its Fig. 6) (0 = on, 1 = off)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="input.source" valueReference="175" description="Source of the prescribed joint motion (0 = gait, 1 = pose_targets, 2 = joint_angles, 3 = drive_targets)" causality="parameter" variability="fixed" initial="exact">
@@ -1561,43 +1564,42 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="285" dependencies=""/>
       <Unknown index="286" dependencies=""/>
-      <Unknown index="287" dependencies="256 257 258 259 260 261 262 263 264 271"/>
-      <Unknown index="288" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="289" dependencies=""/>
+      <Unknown index="287" dependencies=""/>
+      <Unknown index="288" dependencies="257 258 259 260 261 262 263 264 265 272"/>
+      <Unknown index="289" dependencies="257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284"/>
       <Unknown index="290" dependencies=""/>
-      <Unknown index="291" dependencies="256 257 258 259 260 261 262 263 264 272"/>
-      <Unknown index="292" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="293" dependencies=""/>
+      <Unknown index="291" dependencies=""/>
+      <Unknown index="292" dependencies="257 258 259 260 261 262 263 264 265 273"/>
+      <Unknown index="293" dependencies="257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284"/>
       <Unknown index="294" dependencies=""/>
-      <Unknown index="295" dependencies="256 257 258 259 260 261 262 263 264 273"/>
-      <Unknown index="296" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="297" dependencies=""/>
+      <Unknown index="295" dependencies=""/>
+      <Unknown index="296" dependencies="257 258 259 260 261 262 263 264 265 274"/>
+      <Unknown index="297" dependencies="257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284"/>
       <Unknown index="298" dependencies=""/>
-      <Unknown index="299" dependencies="256 257 258 259 260 261 265 266 267 274 282"/>
-      <Unknown index="300" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="301" dependencies=""/>
+      <Unknown index="299" dependencies=""/>
+      <Unknown index="300" dependencies="257 258 259 260 261 262 266 267 268 275 283"/>
+      <Unknown index="301" dependencies="257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284"/>
       <Unknown index="302" dependencies=""/>
-      <Unknown index="303" dependencies="256 257 258 259 260 261 265 266 267 275"/>
-      <Unknown index="304" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="305" dependencies=""/>
+      <Unknown index="303" dependencies=""/>
+      <Unknown index="304" dependencies="257 258 259 260 261 262 266 267 268 276"/>
+      <Unknown index="305" dependencies="257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284"/>
       <Unknown index="306" dependencies=""/>
-      <Unknown index="307" dependencies="256 257 258 259 260 261 265 266 267 276"/>
-      <Unknown index="308" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="309" dependencies=""/>
+      <Unknown index="307" dependencies=""/>
+      <Unknown index="308" dependencies="257 258 259 260 261 262 266 267 268 277"/>
+      <Unknown index="309" dependencies="257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284"/>
       <Unknown index="310" dependencies=""/>
-      <Unknown index="311" dependencies="256 257 258 259 260 261 268 269 270 277 283"/>
-      <Unknown index="312" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="313" dependencies=""/>
+      <Unknown index="311" dependencies=""/>
+      <Unknown index="312" dependencies="257 258 259 260 261 262 269 270 271 278 284"/>
+      <Unknown index="313" dependencies="257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284"/>
       <Unknown index="314" dependencies=""/>
-      <Unknown index="315" dependencies="256 257 258 259 260 261 268 269 270 278"/>
-      <Unknown index="316" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="317" dependencies=""/>
+      <Unknown index="315" dependencies=""/>
+      <Unknown index="316" dependencies="257 258 259 260 261 262 269 270 271 279"/>
+      <Unknown index="317" dependencies="257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284"/>
       <Unknown index="318" dependencies=""/>
-      <Unknown index="319" dependencies="256 257 258 259 260 261 268 269 270 279"/>
-      <Unknown index="320" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="321" dependencies=""/>
+      <Unknown index="319" dependencies=""/>
+      <Unknown index="320" dependencies="257 258 259 260 261 262 269 270 271 280"/>
+      <Unknown index="321" dependencies="257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284"/>
       <Unknown index="322" dependencies=""/>
       <Unknown index="323" dependencies=""/>
       <Unknown index="324" dependencies=""/>
@@ -1641,8 +1643,8 @@
       <Unknown index="362" dependencies=""/>
       <Unknown index="363" dependencies=""/>
       <Unknown index="364" dependencies=""/>
-      <Unknown index="365" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="366" dependencies=""/>
+      <Unknown index="365" dependencies=""/>
+      <Unknown index="366" dependencies="257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284"/>
       <Unknown index="367" dependencies=""/>
       <Unknown index="368" dependencies=""/>
       <Unknown index="369" dependencies=""/>
@@ -1653,129 +1655,129 @@
       <Unknown index="374" dependencies=""/>
       <Unknown index="375" dependencies=""/>
       <Unknown index="376" dependencies=""/>
-      <Unknown index="377" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="378" dependencies=""/>
+      <Unknown index="377" dependencies=""/>
+      <Unknown index="378" dependencies="257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284"/>
       <Unknown index="379" dependencies=""/>
       <Unknown index="380" dependencies=""/>
-      <Unknown index="381" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="382" dependencies=""/>
+      <Unknown index="381" dependencies=""/>
+      <Unknown index="382" dependencies="257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284"/>
       <Unknown index="383" dependencies=""/>
       <Unknown index="384" dependencies=""/>
-      <Unknown index="385" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="386" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="387" dependencies=""/>
-      <Unknown index="388" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="389" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="390" dependencies=""/>
-      <Unknown index="391" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="392" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="393" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="394" dependencies=""/>
-      <Unknown index="395" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="396" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="397" dependencies=""/>
-      <Unknown index="398" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="399" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="400" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="401" dependencies=""/>
-      <Unknown index="402" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="403" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="404" dependencies=""/>
-      <Unknown index="405" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="406" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="407" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="408" dependencies=""/>
-      <Unknown index="409" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="410" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="411" dependencies=""/>
-      <Unknown index="412" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="413" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="414" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="415" dependencies=""/>
-      <Unknown index="416" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="417" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="418" dependencies=""/>
-      <Unknown index="419" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="420" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="421" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="422" dependencies=""/>
-      <Unknown index="423" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="424" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="425" dependencies=""/>
-      <Unknown index="426" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="427" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="428" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="429" dependencies=""/>
-      <Unknown index="430" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="431" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="432" dependencies=""/>
-      <Unknown index="433" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="434" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="435" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="436" dependencies=""/>
-      <Unknown index="437" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="438" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="439" dependencies=""/>
-      <Unknown index="440" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="441" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="442" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="443" dependencies=""/>
-      <Unknown index="444" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="445" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="446" dependencies=""/>
-      <Unknown index="447" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="448" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="449" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="450" dependencies=""/>
-      <Unknown index="451" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="452" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="453" dependencies=""/>
-      <Unknown index="454" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="455" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="456" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="457" dependencies=""/>
-      <Unknown index="458" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="459" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="460" dependencies=""/>
-      <Unknown index="461" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="462" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="463" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="464" dependencies=""/>
-      <Unknown index="465" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="466" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="467" dependencies=""/>
-      <Unknown index="468" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="469" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="470" dependencies=""/>
+      <Unknown index="385" dependencies=""/>
+      <Unknown index="386" dependencies="257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284"/>
+      <Unknown index="387" dependencies="257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284"/>
+      <Unknown index="388" dependencies=""/>
+      <Unknown index="389" dependencies="257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284"/>
+      <Unknown index="390" dependencies="257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284"/>
+      <Unknown index="391" dependencies=""/>
+      <Unknown index="392" dependencies="257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284"/>
+      <Unknown index="393" dependencies="257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284"/>
+      <Unknown index="394" dependencies="257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284"/>
+      <Unknown index="395" dependencies=""/>
+      <Unknown index="396" dependencies="257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284"/>
+      <Unknown index="397" dependencies="257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284"/>
+      <Unknown index="398" dependencies=""/>
+      <Unknown index="399" dependencies="257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284"/>
+      <Unknown index="400" dependencies="257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284"/>
+      <Unknown index="401" dependencies="257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284"/>
+      <Unknown index="402" dependencies=""/>
+      <Unknown index="403" dependencies="257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284"/>
+      <Unknown index="404" dependencies="257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284"/>
+      <Unknown index="405" dependencies=""/>
+      <Unknown index="406" dependencies="257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284"/>
+      <Unknown index="407" dependencies="257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284"/>
+      <Unknown index="408" dependencies="257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284"/>
+      <Unknown index="409" dependencies=""/>
+      <Unknown index="410" dependencies="257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284"/>
+      <Unknown index="411" dependencies="257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284"/>
+      <Unknown index="412" dependencies=""/>
+      <Unknown index="413" dependencies="257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284"/>
+      <Unknown index="414" dependencies="257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284"/>
+      <Unknown index="415" dependencies="257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284"/>
+      <Unknown index="416" dependencies=""/>
+      <Unknown index="417" dependencies="257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284"/>
+      <Unknown index="418" dependencies="257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284"/>
+      <Unknown index="419" dependencies=""/>
+      <Unknown index="420" dependencies="257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284"/>
+      <Unknown index="421" dependencies="257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284"/>
+      <Unknown index="422" dependencies="257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284"/>
+      <Unknown index="423" dependencies=""/>
+      <Unknown index="424" dependencies="257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284"/>
+      <Unknown index="425" dependencies="257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284"/>
+      <Unknown index="426" dependencies=""/>
+      <Unknown index="427" dependencies="257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284"/>
+      <Unknown index="428" dependencies="257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284"/>
+      <Unknown index="429" dependencies="257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284"/>
+      <Unknown index="430" dependencies=""/>
+      <Unknown index="431" dependencies="257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284"/>
+      <Unknown index="432" dependencies="257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284"/>
+      <Unknown index="433" dependencies=""/>
+      <Unknown index="434" dependencies="257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284"/>
+      <Unknown index="435" dependencies="257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284"/>
+      <Unknown index="436" dependencies="257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284"/>
+      <Unknown index="437" dependencies=""/>
+      <Unknown index="438" dependencies="257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284"/>
+      <Unknown index="439" dependencies="257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284"/>
+      <Unknown index="440" dependencies=""/>
+      <Unknown index="441" dependencies="257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284"/>
+      <Unknown index="442" dependencies="257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284"/>
+      <Unknown index="443" dependencies="257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284"/>
+      <Unknown index="444" dependencies=""/>
+      <Unknown index="445" dependencies="257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284"/>
+      <Unknown index="446" dependencies="257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284"/>
+      <Unknown index="447" dependencies=""/>
+      <Unknown index="448" dependencies="257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284"/>
+      <Unknown index="449" dependencies="257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284"/>
+      <Unknown index="450" dependencies="257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284"/>
+      <Unknown index="451" dependencies=""/>
+      <Unknown index="452" dependencies="257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284"/>
+      <Unknown index="453" dependencies="257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284"/>
+      <Unknown index="454" dependencies=""/>
+      <Unknown index="455" dependencies="257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284"/>
+      <Unknown index="456" dependencies="257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284"/>
+      <Unknown index="457" dependencies="257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284"/>
+      <Unknown index="458" dependencies=""/>
+      <Unknown index="459" dependencies="257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284"/>
+      <Unknown index="460" dependencies="257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284"/>
+      <Unknown index="461" dependencies=""/>
+      <Unknown index="462" dependencies="257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284"/>
+      <Unknown index="463" dependencies="257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284"/>
+      <Unknown index="464" dependencies="257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284"/>
+      <Unknown index="465" dependencies=""/>
+      <Unknown index="466" dependencies="257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284"/>
+      <Unknown index="467" dependencies="257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284"/>
+      <Unknown index="468" dependencies=""/>
+      <Unknown index="469" dependencies="257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284"/>
+      <Unknown index="470" dependencies="257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284"/>
       <Unknown index="471" dependencies=""/>
       <Unknown index="472" dependencies=""/>
       <Unknown index="473" dependencies=""/>
       <Unknown index="474" dependencies=""/>
       <Unknown index="475" dependencies=""/>
-      <Unknown index="476" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="477" dependencies=""/>
+      <Unknown index="476" dependencies=""/>
+      <Unknown index="477" dependencies="257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284"/>
       <Unknown index="478" dependencies=""/>
       <Unknown index="479" dependencies=""/>
       <Unknown index="480" dependencies=""/>
       <Unknown index="481" dependencies=""/>
       <Unknown index="482" dependencies=""/>
-      <Unknown index="483" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="484" dependencies=""/>
+      <Unknown index="483" dependencies=""/>
+      <Unknown index="484" dependencies="257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284"/>
       <Unknown index="485" dependencies=""/>
       <Unknown index="486" dependencies=""/>
       <Unknown index="487" dependencies=""/>
       <Unknown index="488" dependencies=""/>
       <Unknown index="489" dependencies=""/>
-      <Unknown index="490" dependencies="256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="491" dependencies=""/>
+      <Unknown index="490" dependencies=""/>
+      <Unknown index="491" dependencies="257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284"/>
       <Unknown index="492" dependencies=""/>
       <Unknown index="493" dependencies=""/>
       <Unknown index="494" dependencies=""/>
       <Unknown index="495" dependencies=""/>
       <Unknown index="496" dependencies=""/>
+      <Unknown index="497" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="285"/>
       <Unknown index="286"/>
       <Unknown index="287"/>
       <Unknown index="288"/>
@@ -1987,6 +1989,7 @@
       <Unknown index="494"/>
       <Unknown index="495"/>
       <Unknown index="496"/>
+      <Unknown index="497"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

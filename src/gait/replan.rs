@@ -254,6 +254,7 @@ impl Gait {
         let omega = (p.gravity.max(1e-9) / g.body_height.max(1e-3)).sqrt();
         let coast = g.load_time + 0.05;
         let end = w.end + coast;
+        let handover = g.handover == crate::params::Handover::On;
         let first_feet: [Path; 3] =
             std::array::from_fn(|i| if i == leg { swing_foot.clone() } else { Path::hold(t, end, anchored[i]) });
         let mut sb = SwingBody {
@@ -319,10 +320,11 @@ impl Gait {
             plan_body = Path::through(&knots);
             let prev_feet = sb.feet.clone();
             // The swing foot gives up its share of the horizontal force before it lifts (its
-            // viscous force would vanish at once when the rim leaves the ground).
+            // viscous force would vanish at once when the rim leaves the ground), unless the
+            // paper's liftoff under load is asked for (`gait.handover = off`).
             let weights = |tt: f64| -> [f64; 3] {
                 std::array::from_fn(|i| {
-                    if i != leg {
+                    if i != leg || (tt < w.start && !handover) {
                         1.0
                     } else if tt < w.start {
                         1.0 - smooth_step((tt - (w.start - CREEP_HANDOVER)) / (CREEP_HANDOVER - 0.02)).0

@@ -20,6 +20,14 @@ const LANDING_GLIDE: f64 = 0.25;
 /// Time in which a landed foot's planned descent comes to rest, s.
 const LANDING_STOP: f64 = 0.04;
 
+/// How long after liftoff the swing foot starts forward, s.
+fn forward_delay(p: &Params) -> f64 {
+    match p.gait.handover {
+        crate::params::Handover::On => 2.0 * PUSH_OFF,
+        crate::params::Handover::Off => 0.0,
+    }
+}
+
 /// The swing foot's path from `from` (contact point at rest) to the foothold `to`: a
 /// push-off ramp to `liftoff_speed` upward, the apex at mid-swing `step_height` up, the
 /// touchdown at `landing_speed` downward with no horizontal speed, then the load take-up
@@ -31,7 +39,9 @@ pub(super) fn swing_foot_path(p: &Params, w: &SwingWindow, start: &PointMotion, 
     let horizontal = |t: f64| -> PointMotion {
         // The foot moves forward only once it is clear of the ground (after the push-off):
         // a horizontal speed while the rim still touches drags it through the viscous law.
-        let delay = 2.0 * PUSH_OFF;
+        // The paper's liftoff (`gait.handover = off`) starts forward with the push-off, and
+        // the rim leaves the ground dragging: the jump of its Fig. 6 in all three joints.
+        let delay = forward_delay(p);
         let hdur = dur - delay;
         let s = ((t - w.start - delay) / hdur).clamp(0.0, 1.0);
         let (b, bd, bdd) = (
@@ -73,7 +83,7 @@ pub(super) fn swing_foot_path(p: &Params, w: &SwingWindow, start: &PointMotion, 
     let mut lift = at(w.start);
     lift.vel += Vector3::new(start.vel.x, start.vel.y, 0.0);
     lift.acc += Vector3::new(start.acc.x, start.acc.y, 0.0);
-    let delay = 2.0 * PUSH_OFF;
+    let delay = forward_delay(p);
     let mut knots: Vec<(f64, PointMotion)> = vec![(w.start, lift), (ramp_end, at(ramp_end))];
     if w.start + delay > ramp_end + 1e-6 && w.start + delay < apex - 1e-6 {
         knots.push((w.start + delay, at(w.start + delay)));

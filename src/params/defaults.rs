@@ -3,7 +3,7 @@
 //! the triangular plate) and reasons.
 
 use super::{
-    ContactLaw, ContactParams, DhRow, DriveParams, GaitParams, Inertia, InputParams, InputSource, KneeBranch,
+    ContactLaw, ContactParams, DhRow, DriveParams, GaitParams, Handover, Inertia, InputParams, InputSource, KneeBranch,
     LegParams, LinkParams, MOUNT_AZIMUTH, MassProps, Method, Params, SolverParams, TangentAxes, WheelParams,
 };
 use nalgebra::Matrix3;
@@ -103,6 +103,7 @@ impl Default for Params {
                 liftoff_speed: default_liftoff_speed(),
                 landing_speed: default_landing_speed(),
                 load_time: default_load_time(),
+                handover: Handover::On,
             },
             input: InputParams { source: InputSource::Gait, filter_frequency: 10.0 },
             solver: SolverParams {

@@ -258,6 +258,10 @@ named_enum! {
     }
 }
 
+// After `named_enum!`, which it uses.
+mod gait_choices;
+pub use gait_choices::{HANDOVER_CHOICES, Handover};
+
 named_enum! {
     /// Where the prescribed joint motion comes from.
     pub enum InputSource, names in SOURCE_CHOICES {
@@ -311,6 +315,9 @@ pub struct GaitParams {
     /// Time over which a landed leg takes up its load, s.
     #[serde(default = "defaults::default_load_time")]
     pub load_time: f64,
+    /// Whether the swing foot is unloaded before it lifts (see [`Handover`]).
+    #[serde(default)]
+    pub handover: Handover,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]

@@ -6,8 +6,8 @@
 
 use super::ranges::{FIXED_STEP_MIN, Range};
 use super::rows::{At, Entry, FIXED, Row, TUNABLE, boolean, choice, int, real};
-use super::{ContactLaw, InputSource, KneeBranch, MassProps, Method, Params, TangentAxes};
-use super::{KNEE_CHOICES, LAW_CHOICES, METHOD_CHOICES, SOURCE_CHOICES, TANGENT_AXES_CHOICES};
+use super::{ContactLaw, Handover, InputSource, KneeBranch, MassProps, Method, Params, TangentAxes};
+use super::{HANDOVER_CHOICES, KNEE_CHOICES, LAW_CHOICES, METHOD_CHOICES, SOURCE_CHOICES, TANGENT_AXES_CHOICES};
 
 pub(super) const TABLE: &[Entry] = &[
     Entry::Rows(&[real(
@@ -415,6 +415,13 @@ const GAIT_REST: &[Row] = &[
         KNEE_CHOICES,
         |p| p.gait.knee as usize,
         |p, v| p.gait.knee = KneeBranch::ALL[v.min(KneeBranch::ALL.len() - 1)],
+    ),
+    choice(
+        "gait.handover",
+        "Whether the swing foot hands its load to the stance feet before it lifts (on: no torque jump at the liftoff; off: the paper's liftoff under load, with the jump of its Fig. 6)",
+        HANDOVER_CHOICES,
+        |p| p.gait.handover as usize,
+        |p, v| p.gait.handover = Handover::ALL[v.min(Handover::ALL.len() - 1)],
     ),
 ];
 
