@@ -33,7 +33,29 @@ pub(super) struct CreepField<'a> {
     /// Shares already computed, by the bits of t: each stance foot's rolling path asks for the
     /// same times, once for its sliding velocity and once for its load (an inverse dynamics of
     /// the whole robot each).
-    pub(super) memo: std::cell::RefCell<std::collections::HashMap<u64, Shares>>,
+    pub(super) memo: std::cell::RefCell<Memo>,
+}
+
+/// The memo of [`CreepField`]: keyed by the bits of t, which are already well spread, so the
+/// key is hashed by one multiply instead of SipHash (a fifth of the memo's cost per lookup).
+pub(super) type Memo = std::collections::HashMap<u64, Shares, std::hash::BuildHasherDefault<TimeBitsHasher>>;
+
+/// Hasher of a time's bits: Fibonacci hashing (the golden-ratio multiply) of the one u64.
+#[derive(Default)]
+pub(super) struct TimeBitsHasher(u64);
+
+impl std::hash::Hasher for TimeBitsHasher {
+    fn finish(&self) -> u64 {
+        self.0
+    }
+    fn write(&mut self, bytes: &[u8]) {
+        for &b in bytes {
+            self.0 = (self.0.rotate_left(8) ^ b as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15);
+        }
+    }
+    fn write_u64(&mut self, v: u64) {
+        self.0 = (self.0 ^ v).wrapping_mul(0x9E37_79B9_7F4A_7C15);
+    }
 }
 
 /// Horizontal force and vertical load of each foot.
@@ -99,22 +121,35 @@ impl CreepField<'_> {
         }
         let idx: Vec<usize> = (0..3).filter(|&i| on[i]).collect();
         let mut fz = [0.0; 3];
-        if !idx.is_empty() {
-            let a = nalgebra::DMatrix::from_fn(3, idx.len(), |row, c| {
-                let ri = r3[idx[c]];
-                match row {
-                    0 => 1.0,
-                    1 => ri.y,
-                    _ => -ri.x,
-                }
-            });
-            let b = nalgebra::DVector::from_vec(vec![wrench.f.z, rest.x, rest.y]);
-            let ata = a.transpose() * &a;
-            if let Some(x) = ata.lu().solve(&(a.transpose() * b)) {
-                for (c, &i) in idx.iter().enumerate() {
-                    fz[i] = x[c];
+        // Normal equations of the 3 x n system (n feet on the ground), in fixed sizes: the
+        // same products and LU as with dynamic matrices, without their heap.
+        let col = |i: usize| Vector3::new(1.0, r3[i].y, -r3[i].x);
+        let b = Vector3::new(wrench.f.z, rest.x, rest.y);
+        match idx.len() {
+            3 => {
+                let a = nalgebra::Matrix3::from_columns(&[col(idx[0]), col(idx[1]), col(idx[2])]);
+                if let Some(x) = (a.transpose() * a).lu().solve(&(a.transpose() * b)) {
+                    for (c, &i) in idx.iter().enumerate() {
+                        fz[i] = x[c];
+                    }
                 }
             }
+            2 => {
+                let a = nalgebra::Matrix3x2::from_columns(&[col(idx[0]), col(idx[1])]);
+                if let Some(x) = (a.transpose() * a).lu().solve(&(a.transpose() * b)) {
+                    for (c, &i) in idx.iter().enumerate() {
+                        fz[i] = x[c];
+                    }
+                }
+            }
+            1 => {
+                let a = col(idx[0]);
+                let ata = nalgebra::Matrix1::new(a.dot(&a));
+                if let Some(x) = ata.lu().solve(&nalgebra::Vector1::new(a.dot(&b))) {
+                    fz[idx[0]] = x[0];
+                }
+            }
+            _ => {}
         }
         Ok((fh, fz))
     }
