@@ -38,8 +38,12 @@ pub fn row_matrix(row: &DhRow, q: f64) -> Matrix4<f64> {
 
 /// The rotation block of [`row_matrix`]: the same entries, without the translation.
 pub fn row_rotation(row: &DhRow, q: f64) -> Matrix3<f64> {
+    row_rotation_with(row, q, math::sin_cos(row.alpha))
+}
+
+/// [`row_rotation`] with the twist's (sin, cos) given (constant per row: the model keeps them).
+pub fn row_rotation_with(row: &DhRow, q: f64, (sa, ca): (f64, f64)) -> Matrix3<f64> {
     let (st, ct) = math::sin_cos(q + row.theta_offset);
-    let (sa, ca) = math::sin_cos(row.alpha);
     Matrix3::new(ct, -st * ca, st * sa, st, ct * ca, -ct * sa, 0.0, sa, ca)
 }
 

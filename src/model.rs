@@ -54,6 +54,10 @@ pub struct LegModel {
     /// Link lengths (a_1, a_2, a_3), offsets d and theta offsets, for the closed-form IK.
     pub a: [f64; 3],
     pub d: [f64; 3],
+    /// (sin, cos) of each DH row's twist alpha_j, for the rotation-only chain of the planner's
+    /// rolling feet ([`crate::dh::row_rotation_with`]), which would otherwise take them anew at
+    /// every call (a sixth of its cost).
+    pub row_twists: [(f64, f64); 3],
 }
 
 /// The robot and nothing else (as Pinocchio's `Model`): the tree's placements and inertias,
@@ -128,6 +132,7 @@ impl Model {
                 mount: Vector3::from(leg.mount),
                 a: std::array::from_fn(|j| leg.link[j].dh.a),
                 d: std::array::from_fn(|j| leg.link[j].dh.d),
+                row_twists: std::array::from_fn(|j| math::sin_cos(leg.link[j].dh.alpha)),
             }
         });
         let lanes = LegLanes::new(&legs);

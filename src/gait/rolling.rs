@@ -131,7 +131,7 @@ fn rolling_velocity(scene: &Scene, i: usize, body: &PointMotion, foot: &PointMot
     let mut w = Vector3::zeros();
     for j in 0..3 {
         w += rot.column(2) * jm.qd[j];
-        rot *= crate::dh::row_rotation(&p.leg[i].link[j].dh, jm.angles()[j]);
+        rot *= crate::dh::row_rotation_with(&p.leg[i].link[j].dh, jm.angles()[j], scene.model.legs[i].row_twists[j]);
     }
     // Only the turn about the wheel's own axle rolls it: a thin wheel that cambers or turns
     // about the vertical pivots about the rim point it stands on, which stays where it is.
