@@ -51,6 +51,11 @@ pub fn line_torque(d: &DriveParams, speed: f64) -> f64 {
 /// The margins of motor point `m` with RMS torque `rms` (over the window, see
 /// `simulation/drive_log.rs`) to the limits of `d`.
 pub fn margins(d: &DriveParams, m: Motor, rms: f64) -> Margins {
+    // A drive without limits (the default) has every margin 0 and is never over: the same
+    // values as below, without their work (twelve drives at every output point).
+    if !d.has_limits() {
+        return Margins::default();
+    }
     let margin = |limit: f64, value: f64| if limit > 0.0 { limit - value } else { 0.0 };
     let peak = margin(d.peak_torque, m.tau.abs());
     let rms = margin(d.rms_torque, rms);

@@ -465,18 +465,38 @@ pub fn needs_bookkeeping(k: usize) -> bool {
     NEEDS.get_or_init(|| output_table().iter().map(|o| o.bookkeeping).collect()).get(k).copied().unwrap_or(false)
 }
 
-/// [`table`]'s values.
+/// [`table`]'s values, written in place: the slots are [`COUNT`] long from the start, so a row
+/// is a store at its own place (a push per value, with its capacity check and length update,
+/// was a third of the outputs' table), and the values are summed as they are written, for the
+/// finite check.
 struct Values<'a> {
     sources: Sources<'a>,
-    out: &'a mut Vec<Option<f64>>,
+    slots: &'a mut [Option<f64>; COUNT],
+    next: usize,
+    sum: f64,
+}
+
+impl Values<'_> {
+    #[inline(always)]
+    fn put(&mut self, value: Option<f64>) {
+        if let Some(x) = value {
+            self.sum += x;
+        }
+        self.slots[self.next] = value;
+        self.next += 1;
+    }
 }
 
 impl Visit for Values<'_> {
+    #[inline(always)]
     fn evaluation(&mut self, _: Place, _: Row, fill: impl Fn(&Sources) -> f64) {
-        self.out.push(Some(fill(&self.sources)))
+        let x = fill(&self.sources);
+        self.put(Some(x))
     }
+    #[inline(always)]
     fn bookkeeping(&mut self, _: Place, _: Row, fill: impl Fn(&Bookkeeping) -> f64) {
-        self.out.push(self.sources.d.bookkeeping.as_ref().map(fill))
+        let x = self.sources.d.bookkeeping.as_ref().map(fill);
+        self.put(x)
     }
 }
 
@@ -488,9 +508,17 @@ pub enum OutputSet {
     WithoutBookkeeping,
 }
 
-/// The output values in the order of [`output_table`] (without `time`); without
-/// `d.bookkeeping`, None where [`needs_bookkeeping`] (every other value has the same bits
-/// either way).
+/// The number of outputs, [`output_table`]'s length (without `time`): a constant, so that
+/// [`compute`] writes each value at a place known when it is compiled. Only ever grows with
+/// the table (append-only); a test holds the two equal.
+pub const COUNT: usize = 212;
+
+/// The output values in the order of [`output_table`] (without `time`), `out` made [`COUNT`]
+/// long; without `d.bookkeeping`, None where [`needs_bookkeeping`] (every other value has the
+/// same bits either way). Returns whether every value is finite, as the sum of the values
+/// written (NaN or infinite if one is, so one branch per call instead of one per value): false
+/// can also mean finite values past 1e300 whose sum overflowed, so a false is a reason to look
+/// for the culprit, not a verdict.
 pub fn compute(
     state: &State,
     pres: &Prescribed,
@@ -498,7 +526,7 @@ pub fn compute(
     drives: &[Readout; JOINTS],
     ctx: &Context,
     out: &mut Vec<Option<f64>>,
-) {
+) -> bool {
     let b = &state.base;
     let rot = b.rot.to_rotation_matrix().into_inner();
     let sources = Sources {
@@ -507,14 +535,19 @@ pub fn compute(
         pres,
         d,
         ctx,
-        euler: EulerZyx::from_quaternion(&b.rot),
+        // The matrix is the one EulerZyx::from_quaternion would build again.
+        euler: EulerZyx::from_matrix(&rot),
         v: rot * b.twist.v,
         w: rot * b.twist.w,
         axes: std::array::from_fn(|i| travel_rows::wheel_axes(&d.feet[i], &rot.column(0).into())),
     };
-    out.clear();
-    out.reserve(160);
-    table(&mut Values { sources, out });
+    // Every slot is written below; after the first call this changes nothing.
+    out.resize(COUNT, None);
+    let Ok(slots) = <&mut [Option<f64>; COUNT]>::try_from(out.as_mut_slice()) else { unreachable!("resized to COUNT") };
+    let mut values = Values { sources, slots, next: 0, sum: 0.0 };
+    table(&mut values);
+    debug_assert_eq!(values.next, COUNT, "outputs::COUNT is the table's length");
+    values.sum.is_finite()
 }
 
 #[cfg(test)]
@@ -536,5 +569,10 @@ mod tests {
         names.sort_unstable();
         names.dedup();
         assert_eq!(names.len(), t.len());
+    }
+
+    #[test]
+    fn the_count_is_the_tables_length() {
+        assert_eq!(output_table().len(), COUNT);
     }
 }

@@ -464,15 +464,16 @@ impl Simulation {
         let spins = (scene.ground.free_rolling(), scene.logged_spins());
         let rates = travel_log::TravelRates::of(&self.state, &d.feet, &pres.legs, spins, scene.model.wheel_radius);
         let travel = self.travel.at(self.state.time, &rates);
-        outputs::compute(&self.state, &pres, &d, &drives, &outputs::Context::new(scene, travel), out);
+        let ctx = outputs::Context::new(scene, travel);
         // Not finite, or missing from a set that promises every output (callers of
-        // OutputSet::All read the values without their Option). The common case is checked in
-        // one branch-free pass (x * 0 is 0 for every finite x, NaN for the rest; a search with
-        // a branch per value was 3 % of a study run's instructions), the culprit searched for
-        // only when there is one.
+        // OutputSet::All read the values without their Option; only the bookkeeping's rows can
+        // be missing, all of them when the evaluation went without it). The common case is
+        // checked as the values are written (`compute` sums them; a pass over them afterwards
+        // was a tenth of the outputs' instructions), the culprit searched for only when there
+        // may be one.
+        let finite = outputs::compute(&self.state, &pres, &d, &drives, &ctx, out);
+        let complete = set != OutputSet::All || d.bookkeeping.is_some();
         let bad = |v: &Option<f64>| v.map_or(set == OutputSet::All, |v| !v.is_finite());
-        let finite = out.iter().fold(0.0, |acc, v| acc + v.map_or(0.0, |x| x * 0.0)) == 0.0;
-        let complete = set != OutputSet::All || out.iter().all(Option::is_some);
         if (!finite || !complete)
             && let Some(k) = out.iter().position(bad)
         {

@@ -90,24 +90,23 @@ const WHEEL_DRIVE_ROWS: DriveRowTexts = [
     ),
 ];
 
-/// The rows of drive `k` (of `drive_log::JOINTS`) at `at`.
+/// The rows of drive `k` (of `drive_log::JOINTS`) at `at`, one call per row: with the rows in
+/// a loop each value went through a match on its row number, and the values' writes could not
+/// be placed when compiled ([`super::compute`] writes each at its place).
+#[inline(always)]
 fn drive_rows_of(v: &mut impl Visit, at: Place, k: usize, texts: &DriveRowTexts) {
     use Feedthrough::{AllInputs, StatesOnly};
-    for (n, &(name, unit, description)) in texts.iter().enumerate().take(6) {
-        // The speeds are the prescribed motion's; the torques need the inputs' dynamics.
-        let feedthrough = if n == 1 || n == 4 { StatesOnly } else { AllInputs };
-        v.evaluation(at, real(name, unit, description, feedthrough), move |s| {
-            let r = &s.drives[k];
-            match n {
-                0 => r.motor.tau,
-                1 => r.motor.speed,
-                2 => r.margins.peak,
-                3 => r.margins.rms,
-                4 => r.margins.speed,
-                _ => r.margins.line,
-            }
-        });
-    }
+    // The speeds are the prescribed motion's; the torques need the inputs' dynamics.
+    let row = |n: usize, feedthrough| {
+        let (name, unit, description) = texts[n];
+        real(name, unit, description, feedthrough)
+    };
+    v.evaluation(at, row(0, AllInputs), move |s| s.drives[k].motor.tau);
+    v.evaluation(at, row(1, StatesOnly), move |s| s.drives[k].motor.speed);
+    v.evaluation(at, row(2, AllInputs), move |s| s.drives[k].margins.peak);
+    v.evaluation(at, row(3, AllInputs), move |s| s.drives[k].margins.rms);
+    v.evaluation(at, row(4, StatesOnly), move |s| s.drives[k].margins.speed);
+    v.evaluation(at, row(5, AllInputs), move |s| s.drives[k].margins.line);
     let (name, unit, description) = texts[6];
     let over = Row { name, unit, description, kind: OutputKind::Boolean, feedthrough: AllInputs };
     v.evaluation(at, over, move |s| if s.drives[k].over_limit { 1.0 } else { 0.0 });
