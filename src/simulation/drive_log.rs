@@ -22,15 +22,18 @@ fn drive_of(k: usize) -> usize {
 }
 
 /// The twelve joints' motor points from the joints' motion and the inverse dynamics' torques
-/// (`tau` of joints 1-3, `tau_wheel` of the wheels).
+/// (`tau` of joints 1-3, `tau_wheel` of the wheels). By leg and joint rather than by index:
+/// the index's division and remainder and the array built through a closure were most of this
+/// call's work at every output point.
 pub fn motors(p: &Params, legs: &[JointMotion; 3], tau: &[[f64; 3]; 3], tau_wheel: &[f64; 3]) -> [Motor; JOINTS] {
-    std::array::from_fn(|k| {
-        let (i, j) = (k / 4, k % 4);
-        match j {
-            3 => drives::motor(&p.drive[3], tau_wheel[i], legs[i].wheel.qd, legs[i].wheel.qdd),
-            _ => drives::motor(&p.drive[j], tau[i][j], legs[i].qd[j], legs[i].qdd[j]),
+    let mut m = [Motor::default(); JOINTS];
+    for i in 0..3 {
+        for j in 0..3 {
+            m[4 * i + j] = drives::motor(&p.drive[j], tau[i][j], legs[i].qd[j], legs[i].qdd[j]);
         }
-    })
+        m[4 * i + 3] = drives::motor(&p.drive[3], tau_wheel[i], legs[i].wheel.qd, legs[i].wheel.qdd);
+    }
+    m
 }
 
 /// What the outputs show of one joint's drive at an output time.
@@ -52,11 +55,21 @@ pub fn readouts(
     tau_wheel: &[f64; 3],
 ) -> [Readout; JOINTS] {
     let motors = motors(p, legs, tau, tau_wheel);
+    let mut out = [Readout::default(); JOINTS];
+    // Without a limit on any drive (the default) every margin is 0 and nothing is over: what
+    // the margins and the window's RMS would give, without their work. A latch is still read.
+    if !p.drive.iter().any(|d| d.has_limits()) {
+        for k in 0..JOINTS {
+            out[k] = Readout { motor: motors[k], over_limit: log.latched(k, t), ..Readout::default() };
+        }
+        return out;
+    }
     let rms = log.rms_at(p, t, &motors);
-    std::array::from_fn(|k| {
+    for k in 0..JOINTS {
         let margins = drives::margins(&p.drive[drive_of(k)], motors[k], rms[k]);
-        Readout { motor: motors[k], margins, over_limit: margins.over || log.latched(k, t) }
-    })
+        out[k] = Readout { motor: motors[k], margins, over_limit: margins.over || log.latched(k, t) };
+    }
+    out
 }
 
 /// One accepted point: its time, each joint's squared motor torque and the trapezoid integral
