@@ -159,9 +159,7 @@ impl InputStage {
     }
 
     pub fn evaluate(&self, scene: &Scene, t: f64) -> Result<Prescribed> {
-        let mut p = self.evaluate_with(scene, t, Angles::Computed)?;
-        scene.wheels.apply(t, &mut p.legs);
-        Ok(p)
+        self.evaluate_with(scene, t, Angles::Computed)
     }
 
     /// As [`evaluate`](Self::evaluate) for a right-hand side: from the inverse kinematics only
@@ -174,19 +172,26 @@ impl InputStage {
             let plan = g.sample(t);
             legs_motion(&scene.model, &plan.body, &plan.feet, scene.params.gait.knee, t, Angles::SinCosOnly)?
         } else {
-            self.evaluate_with(scene, t, Angles::SinCosOnly)?.legs
+            return Ok(self.evaluate_with(scene, t, Angles::SinCosOnly)?.legs);
         };
         scene.wheels.apply(t, &mut legs);
         Ok(legs)
     }
 
+    /// The prescribed motion of every source, the wheels' plan applied to the legs as each
+    /// source makes them: taking the whole sample out of its Result to apply it and putting it
+    /// back in copied the sample twice per output point.
     fn evaluate_with(&self, scene: &Scene, t: f64, angles: Angles) -> Result<Prescribed> {
         let knee = scene.params.gait.knee;
+        let wheels = |mut legs: [JointMotion; 3]| {
+            scene.wheels.apply(t, &mut legs);
+            legs
+        };
         match self {
             InputStage::Gait(g) => {
                 let plan = g.sample(t);
                 let legs = legs_motion(&scene.model, &plan.body, &plan.feet, knee, t, angles)?;
-                Ok(Prescribed { legs, plan, ..Default::default() })
+                Ok(Prescribed { legs: wheels(legs), plan, ..Default::default() })
             }
             InputStage::PoseTargets(f) => {
                 let ch = |k: usize| f.eval(k, t);
@@ -208,7 +213,11 @@ impl InputStage {
                 };
                 let feet = [v3(6), v3(9), v3(12)];
                 let legs = legs_motion(&scene.model, &body, &feet, knee, t, angles)?;
-                Ok(Prescribed { legs, plan: GaitSample { body, feet, phase: 0.0, swing_leg: 0 }, ..Default::default() })
+                Ok(Prescribed {
+                    legs: wheels(legs),
+                    plan: GaitSample { body, feet, phase: 0.0, swing_leg: 0 },
+                    ..Default::default()
+                })
             }
             InputStage::JointAngles(f) => {
                 let mut legs = [JointMotion::default(); 3];
@@ -222,7 +231,7 @@ impl InputStage {
                     }
                     leg.q = Some(angles);
                 }
-                Ok(Prescribed { legs, ..Default::default() })
+                Ok(Prescribed { legs: wheels(legs), ..Default::default() })
             }
             InputStage::Drive(d) => {
                 let sample = d.sample(t, angles == Angles::Computed)?;
@@ -233,7 +242,7 @@ impl InputStage {
                     ..Default::default()
                 };
                 Ok(Prescribed {
-                    legs: sample.legs,
+                    legs: wheels(sample.legs),
                     plan: GaitSample { body, ..Default::default() },
                     plan_speed: sample.speed,
                     plan_yaw_rate: sample.yaw_rate,
@@ -248,7 +257,7 @@ impl InputStage {
                     ..Default::default()
                 };
                 Ok(Prescribed {
-                    legs: turn.sample(t),
+                    legs: wheels(turn.sample(t)),
                     plan: GaitSample { body, ..Default::default() },
                     stage: Stage::Turning,
                     ..Default::default()
@@ -273,7 +282,7 @@ impl InputStage {
                     ..Default::default()
                 };
                 Ok(Prescribed {
-                    legs,
+                    legs: wheels(legs),
                     plan: GaitSample { body, ..Default::default() },
                     stage: Stage::Driving,
                     ..Default::default()

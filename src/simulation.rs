@@ -439,25 +439,27 @@ impl Simulation {
     }
 
     fn evaluate_for(&self, set: OutputSet) -> Result<(Prescribed, DynamicsResult)> {
-        let bookkeeping = set == OutputSet::All;
         let pres = self.input.evaluate(&self.scene, self.state.time)?;
+        let d = self.dynamics_for(&pres, set);
+        Ok((pres, d))
+    }
+
+    /// The dynamics at the current state under the prescribed motion `pres`. Apart from
+    /// [`evaluate_for`](Self::evaluate_for) so that the outputs keep both where they are made:
+    /// moving the pair through a Result copied both, a kilobyte each, five times per output.
+    fn dynamics_for(&self, pres: &Prescribed, set: OutputSet) -> DynamicsResult {
+        let bookkeeping = set == OutputSet::All;
         // The outputs see the law as the integrator does (resting feet on the sliding branch).
         let (scene, feet) = (&self.scene, self.scene.trajectory_feet);
-        let d = dynamics::evaluate(
-            &scene.model,
-            &scene.ground,
-            &self.state.base,
-            &pres.legs,
-            &Options { feet, bookkeeping },
-        );
-        Ok((pres, d))
+        dynamics::evaluate(&scene.model, &scene.ground, &self.state.base, &pres.legs, &Options { feet, bookkeeping })
     }
 
     /// Output values in the order of [`outputs::output_table`]: every one with
     /// [`OutputSet::All`], None where [`outputs::needs_bookkeeping`] without the bookkeeping
     /// (every other value has the same bits either way). A value that is not finite is an error.
     pub fn outputs(&self, set: OutputSet, out: &mut Vec<Option<f64>>) -> Result<()> {
-        let (pres, d) = self.evaluate_for(set)?;
+        let pres = self.input.evaluate(&self.scene, self.state.time)?;
+        let d = self.dynamics_for(&pres, set);
         let drives =
             drive_log::readouts(&self.scene.params, &self.drives, self.state.time, &pres.legs, &d.tau, &d.tau_wheel);
         let scene = &self.scene;
