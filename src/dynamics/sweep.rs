@@ -177,7 +177,8 @@ fn sweep<S: Cast<T>, T: Legs, const BOOKKEEPING: bool, const HEIGHT_ACC: bool>(
 ) -> DynamicsResult {
     workspace!(T, xs, ends, terms, rows);
     let mut data = Data::new(model, base, &mut xs, &mut ends, &mut terms, &mut rows);
-    let mut forces = forward::<S, T, BOOKKEEPING, HEIGHT_ACC>(model, links, base, joints, &mut data);
+    let mut forces = T::packs(|_| [LForce::<T>::default(); 3]);
+    forward::<S, T, BOOKKEEPING, HEIGHT_ACC>(model, links, base, joints, &mut data, &mut forces);
     composite_inertias::<S, T>(links, &mut data);
     let mut d = after_forward::<T, HEIGHT_ACC>(model, ground, base, joints, &data, &mut forces, held);
     if BOOKKEEPING {
@@ -203,7 +204,8 @@ fn sliding_sweeps<S: Cast<T>, T: Legs, const BOOKKEEPING: bool>(
 ) -> [DynamicsResult; 4] {
     workspace!(T, xs, ends, terms, rows);
     let mut data = Data::new(model, base, &mut xs, &mut ends, &mut terms, &mut rows);
-    let forces = forward::<S, T, BOOKKEEPING, true>(model, links, base, joints, &mut data);
+    let mut forces = T::packs(|_| [LForce::<T>::default(); 3]);
+    forward::<S, T, BOOKKEEPING, true>(model, links, base, joints, &mut data, &mut forces);
     composite_inertias::<S, T>(links, &mut data);
     let mut r0 = after_forward::<T, true>(model, ground, base, joints, &data, &mut forces.clone(), Some(free));
     if BOOKKEEPING {
@@ -264,7 +266,8 @@ struct Contacts<T: Legs> {
 
 /// Forward pass, eqs. (2)–(3): each link's velocity and acceleration from the prescribed joint
 /// motion, with the platform's acceleration provisionally the gravity trick's a_0 = -g, and its
-/// force I a + v x* I v; the bookkeeping's terms on the way.
+/// force I a + v x* I v into `forces`; the bookkeeping's terms on the way. The forces are the
+/// caller's local, written here: returned by value they were copied once more per evaluation.
 #[inline(always)]
 fn forward<S: Cast<T>, T: Legs, const BOOKKEEPING: bool, const HEIGHT_ACC: bool>(
     model: &Model,
@@ -272,10 +275,10 @@ fn forward<S: Cast<T>, T: Legs, const BOOKKEEPING: bool, const HEIGHT_ACC: bool>
     base: &BaseState,
     joints: &[JointMotion; 3],
     data: &mut Data<'_, T>,
-) -> LinkForces<T> {
+    forces: &mut LinkForces<T>,
+) {
     let (rb, v0, g) = (data.rb, base.twist, model.gravity);
     let a0v = rb.transpose() * (-g);
-    let mut forces = T::packs(|_| [LForce::<T>::default(); 3]);
     each_pack!(T, p, {
         let first = p * T::LEGS;
         let links = T::pack(links, p);
@@ -291,7 +294,7 @@ fn forward<S: Cast<T>, T: Legs, const BOOKKEEPING: bool, const HEIGHT_ACC: bool>
             (T::gather(|k| p[k].0), T::gather(|k| p[k].1))
         };
         let x: &mut [LJoint<T>; 3] = T::pack_mut(data.xs, p);
-        let f: &mut [LForce<T>; 3] = T::pack_mut(&mut forces, p);
+        let f: &mut [LForce<T>; 3] = T::pack_mut(forces, p);
         let mut v_p = LMotion::splat(&v0);
         let mut a_p = LMotion { w: V3::default(), v: V3::splat(&a0v) };
         let mut w_rot = M3::splat(&rb);
@@ -332,7 +335,6 @@ fn forward<S: Cast<T>, T: Legs, const BOOKKEEPING: bool, const HEIGHT_ACC: bool>
         // Link 3's acceleration: the wheel torque's inertia term reads its angular part.
         *T::pack_mut(data.ends, p) = LinkEnd { twist: v_p, acc: a_p, rot: w_rot, pos: w_pos };
     });
-    forces
 }
 
 /// The inertia half of the backward pass: link j's composite is its own inertia plus its
