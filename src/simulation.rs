@@ -458,8 +458,10 @@ impl Simulation {
     /// [`OutputSet::All`], None where [`outputs::needs_bookkeeping`] without the bookkeeping
     /// (every other value has the same bits either way). A value that is not finite is an error.
     pub fn outputs(&self, set: OutputSet, out: &mut Vec<Option<f64>>) -> Result<()> {
-        let pres = self.input.evaluate(&self.scene, self.state.time)?;
-        let d = self.dynamics_for(&pres, set);
+        // Read in place: `?` moved the sample (about 900 bytes) out of its Result once more.
+        let evaluated = self.input.evaluate(&self.scene, self.state.time);
+        let Ok(pres) = &evaluated else { return evaluated.map(drop) };
+        let d = self.dynamics_for(pres, set);
         let drives =
             drive_log::readouts(&self.scene.params, &self.drives, self.state.time, &pres.legs, &d.tau, &d.tau_wheel);
         let scene = &self.scene;
@@ -473,7 +475,7 @@ impl Simulation {
         // checked as the values are written (`compute` sums them; a pass over them afterwards
         // was a tenth of the outputs' instructions), the culprit searched for only when there
         // may be one.
-        let finite = outputs::compute(&self.state, &pres, &d, &drives, &ctx, out);
+        let finite = outputs::compute(&self.state, pres, &d, &drives, &ctx, out);
         let complete = set != OutputSet::All || d.bookkeeping.is_some();
         let bad = |v: &Option<f64>| v.map_or(set == OutputSet::All, |v| !v.is_finite());
         if (!finite || !complete)
