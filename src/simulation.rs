@@ -439,40 +439,45 @@ impl Simulation {
     }
 
     fn evaluate_for(&self, set: OutputSet) -> Result<(Prescribed, DynamicsResult)> {
-        let bookkeeping = set == OutputSet::All;
         let pres = self.input.evaluate(&self.scene, self.state.time)?;
+        let d = self.dynamics_for(&pres, set);
+        Ok((pres, d))
+    }
+
+    /// The dynamics at the current state under the prescribed motion `pres`. Apart from
+    /// [`evaluate_for`](Self::evaluate_for) so that the outputs keep both where they are made:
+    /// moving the pair through a Result copied both, a kilobyte each, five times per output.
+    fn dynamics_for(&self, pres: &Prescribed, set: OutputSet) -> DynamicsResult {
+        let bookkeeping = set == OutputSet::All;
         // The outputs see the law as the integrator does (resting feet on the sliding branch).
         let (scene, feet) = (&self.scene, self.scene.trajectory_feet);
-        let d = dynamics::evaluate(
-            &scene.model,
-            &scene.ground,
-            &self.state.base,
-            &pres.legs,
-            &Options { feet, bookkeeping },
-        );
-        Ok((pres, d))
+        dynamics::evaluate(&scene.model, &scene.ground, &self.state.base, &pres.legs, &Options { feet, bookkeeping })
     }
 
     /// Output values in the order of [`outputs::output_table`]: every one with
     /// [`OutputSet::All`], None where [`outputs::needs_bookkeeping`] without the bookkeeping
     /// (every other value has the same bits either way). A value that is not finite is an error.
     pub fn outputs(&self, set: OutputSet, out: &mut Vec<Option<f64>>) -> Result<()> {
-        let (pres, d) = self.evaluate_for(set)?;
+        // Read in place: `?` moved the sample (about 900 bytes) out of its Result once more.
+        let evaluated = self.input.evaluate(&self.scene, self.state.time);
+        let Ok(pres) = &evaluated else { return evaluated.map(drop) };
+        let d = self.dynamics_for(pres, set);
         let drives =
             drive_log::readouts(&self.scene.params, &self.drives, self.state.time, &pres.legs, &d.tau, &d.tau_wheel);
         let scene = &self.scene;
         let spins = (scene.ground.free_rolling(), scene.logged_spins());
         let rates = travel_log::TravelRates::of(&self.state, &d.feet, &pres.legs, spins, scene.model.wheel_radius);
         let travel = self.travel.at(self.state.time, &rates);
-        outputs::compute(&self.state, &pres, &d, &drives, &outputs::Context::new(scene, travel), out);
+        let ctx = outputs::Context::new(scene, travel);
         // Not finite, or missing from a set that promises every output (callers of
-        // OutputSet::All read the values without their Option). The common case is checked in
-        // one branch-free pass (x * 0 is 0 for every finite x, NaN for the rest; a search with
-        // a branch per value was 3 % of a study run's instructions), the culprit searched for
-        // only when there is one.
+        // OutputSet::All read the values without their Option; only the bookkeeping's rows can
+        // be missing, all of them when the evaluation went without it). The common case is
+        // checked as the values are written (`compute` sums them; a pass over them afterwards
+        // was a tenth of the outputs' instructions), the culprit searched for only when there
+        // may be one.
+        let finite = outputs::compute(&self.state, pres, &d, &drives, &ctx, out);
+        let complete = set != OutputSet::All || d.bookkeeping.is_some();
         let bad = |v: &Option<f64>| v.map_or(set == OutputSet::All, |v| !v.is_finite());
-        let finite = out.iter().fold(0.0, |acc, v| acc + v.map_or(0.0, |x| x * 0.0)) == 0.0;
-        let complete = set != OutputSet::All || out.iter().all(Option::is_some);
         if (!finite || !complete)
             && let Some(k) = out.iter().position(bad)
         {
