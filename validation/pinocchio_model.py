@@ -62,6 +62,10 @@ WHEEL_DEFAULTS = {
 }
 
 
+# Gait options the frozen profiles predate, at the values that are the gait of before them
+# (gait.handover = on: the swing foot is unloaded before it lifts).
+GAIT_OPTION_DEFAULTS = {"gait.handover": 0}
+
 # The terrain (issue 33, terrain.*) came after the frozen profiles as well: with terrain.kind =
 # flat the ground runs its code of before and every output keeps its bits (tests/terrain.rs,
 # docs/model.md "Terrain"), and the other fields are read only by the other kinds.
@@ -81,10 +85,11 @@ TERRAIN_DEFAULTS = {
 
 def frozen_parameter_diffs(current, frozen, what="FMU start value"):
     """The parameters whose `current` value is not the `frozen` profile's, as lines. A drive or
-    wheel-joint or terrain parameter the profile predates counts as frozen at its default (off,
-    braked, flat, no height-map file); so does `mode` = 0 (walk), and while walking every `driving.*` (the driving
-    mode came after the profiles too, and a walk reads none of it: the walk's outputs keep
-    their bits, tests/driving.rs and docs/testing.md)."""
+    wheel-joint, terrain or gait-option parameter the profile predates counts as frozen at its
+    default (off, braked, flat, no height-map file, the handover on); so does `mode` = 0 (walk),
+    and while walking every `driving.*` (the driving mode came after the profiles too, and a
+    walk reads none of it: the walk's outputs keep their bits, tests/driving.rs and
+    docs/testing.md)."""
 
     def unfrozen_drive_off(p):
         if p in frozen:
@@ -93,6 +98,8 @@ def frozen_parameter_diffs(current, frozen, what="FMU start value"):
             return current[p] == WHEEL_DEFAULTS[p]
         if p in TERRAIN_DEFAULTS:
             return current[p] == TERRAIN_DEFAULTS[p]
+        if p in GAIT_OPTION_DEFAULTS:
+            return current[p] == GAIT_OPTION_DEFAULTS[p]
         walking = current.get("mode", 0) == 0
         if p == "mode" or p.startswith("driving."):
             return walking
