@@ -37,7 +37,7 @@ pub(super) struct CreepField<'a> {
 }
 
 /// The memo of [`CreepField`]: keyed by the bits of t, which are already well spread, so the
-/// key is hashed by one multiply instead of SipHash (a fifth of the memo's cost per lookup).
+/// key is hashed by one multiply instead of SipHash (about 150 instructions a lookup).
 pub(super) type Memo = std::collections::HashMap<u64, Shares, std::hash::BuildHasherDefault<TimeBitsHasher>>;
 
 /// Hasher of a time's bits: Fibonacci hashing (the golden-ratio multiply) of the one u64.
