@@ -36,6 +36,7 @@
 
 mod balance;
 mod creep;
+mod footholds;
 mod paths;
 mod placement;
 mod replan;
@@ -44,6 +45,7 @@ mod schedule;
 mod sinkage;
 
 pub use crate::leg_motion::{BodyMotion, PointMotion};
+pub use footholds::check_ditch_footholds;
 pub use paths::{Hermite, Path};
 pub use placement::Placement;
 pub use schedule::{Replan, SwingWindow, check_schedule, swing_window};
@@ -280,6 +282,7 @@ impl Gait {
     /// the walk first (6 ms, as long as restoring everything else).
     pub fn unplanned(scene: &Scene) -> Result<Gait> {
         check_schedule(&scene.params)?;
+        check_ditch_footholds(&scene.params)?;
         let (body, feet) = initial_stance(&scene.params);
         let t_end = 1.0;
         let idle = Plan {
