@@ -545,11 +545,12 @@ fn newton_finds_the_deepest_rim_point_around_a_ditch() {
 /// The walk's footholds against a ditch before the walk starts (the gait does not yet place
 /// its feet around one). A side leg's rim lies in its plane at 60 deg to the walk, so along x it
 /// spans r cos 60 deg either side of the contact point, the rear leg's r: the closed forms
-/// below. The left foot's home at x = 0.22 cos 60 deg = 0.11 m is refused by a ditch whose
-/// near edge (position - edge radius) is 0.115 m, naming terrain.width, the leg and the step a
-/// crossing needs (w + 2 (e + r cos 60 deg)); the default ditch between the feet is accepted for
-/// one cycle, and refused at five, where the rear foot's fourth step lands on it
-/// (k = ceil((p - e - r + 0.22) / 0.06) = 4); a drive over the same ditch is not a walk.
+/// below. The left foot's first step, from x = 0.22 cos 60 deg = 0.11 m to 0.17 m, is refused by
+/// a ditch whose near edge (position - edge radius) is 0.115 m, naming terrain.width, the leg and
+/// the step a crossing needs (w + 2 (e + r cos 60 deg)); the default ditch between the feet is
+/// accepted for one cycle, and refused at five, where the rear foot's fourth step lands on it
+/// (k = ceil((p - e - r + 0.22) / 0.06) = 4); a drive over the same ditch is not a walk, and a
+/// robot put down on the edge and not walking (gait.cycles = 0) is not refused either.
 #[test]
 fn a_walk_whose_footholds_fall_in_a_ditch_is_refused_before_it_starts() {
     let ditch = |position: f64, cycles: u32| {
@@ -569,7 +570,8 @@ fn a_walk_whose_footholds_fall_in_a_ditch_is_refused_before_it_starts() {
     let (name, rule) = refusal(&p);
     let needed = w + 2.0 * (e + r * (std::f64::consts::PI / 3.0).cos());
     assert_eq!(name, "terrain.width");
-    assert!(rule.contains("leg 2's wheel") && rule.contains(&format!("{needed:.4} m")), "{rule}");
+    assert!(rule.contains("leg 2's wheel") && rule.contains("after swing 1"), "{rule}");
+    assert!(rule.contains(&format!("{needed:.4} m")), "{rule}");
     Simulation::new(&ditch(0.0, 1)).expect("the default ditch lies between the feet of one cycle");
     let k = ((0.0 - e - r + 0.22) / 0.06f64).ceil();
     assert_eq!(k, 4.0);
@@ -578,4 +580,5 @@ fn a_walk_whose_footholds_fall_in_a_ditch_is_refused_before_it_starts() {
     let mut drive = ditch(0.12, 1);
     drive.mode = triwheel::params::Mode::Drive;
     Simulation::new(&drive).expect("a drive is not refused for the walk's footholds");
+    Simulation::new(&ditch(0.1, 0)).expect("standing on the ditch's edge is not a walk into it");
 }

@@ -15,8 +15,9 @@ use super::schedule::initial_stance;
 use crate::error::{Error, Result};
 use crate::params::{MOUNT_AZIMUTH, Mode, Params, TerrainKind};
 
-/// The walk's feet over a `terrain.kind = ditch`: every foothold of the built-in walk from the
-/// origin (the home stance and each swing's), with its rim's extent along the ditch's
+/// The walk's feet over a `terrain.kind = ditch`: every foothold the built-in walk from the
+/// origin steps to (each swing's; the home stance is where the robot is put, and standing on a
+/// ditch's edge is a case the contact handles, tests/terrain.rs), with its rim's extent along the ditch's
 /// direction (the rim lies in the leg's vertical plane, so a side leg's wheel at 60 deg to the
 /// walk spans half its diameter along x), must stay off the ditch and its rounded edges.
 pub fn check_ditch_footholds(p: &Params) -> Result<()> {
@@ -33,13 +34,13 @@ pub fn check_ditch_footholds(p: &Params) -> Result<()> {
         // The rim's half extent along the ditch's direction (the leg's plane at its azimuth).
         let half = p.wheel_radius * along(crate::math::cos(MOUNT_AZIMUTH[i]), crate::math::sin(MOUNT_AZIMUTH[i])).abs();
         let s0 = along(foot.x, foot.y);
-        // Footholds k = 0 (home) ..= cycles move by `advance` each: only those near the band.
+        // The footholds after swings k = 1 ..= cycles, `advance` apart: only those near the band.
         let last = p.gait.cycles as f64;
         let (k_from, k_to) = if advance.abs() < 1e-12 {
-            (0.0, 0.0)
+            (1.0, last.min(1.0))
         } else {
             let (a, b) = ((lo - half - s0) / advance, (hi + half - s0) / advance);
-            (a.min(b).floor().max(0.0), a.max(b).ceil().min(last))
+            (a.min(b).floor().max(1.0), a.max(b).ceil().min(last))
         };
         let mut k = k_from;
         while k <= k_to {
