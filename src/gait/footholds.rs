@@ -46,14 +46,12 @@ pub fn check_ditch_footholds(p: &Params) -> Result<()> {
         while k <= k_to {
             let s = s0 + advance * k;
             if s + half > lo && s - half < hi {
-                let what =
-                    if k == 0.0 { "its home foothold".to_string() } else { format!("its foothold after swing {k}") };
                 let needed = t.width + 2.0 * (t.edge_radius + half);
                 return Err(Error::param(
                     "terrain.width",
                     t.width,
                     format!(
-                        "the walk would put leg {}'s wheel over the ditch: {what} is at {s:.4} m along terrain.direction, its rim \
+                        "the walk would put leg {}'s wheel over the ditch: its foothold after swing {k} is at {s:.4} m along terrain.direction, its rim \
                          spanning {:.4}..{:.4} m, and the ditch with its rounded edges spans {lo:.4}..{hi:.4} m \
                          (terrain.position = {} m, terrain.edge_radius = {} m). The gait does not yet place its feet around \
                          a ditch: steps of gait.step_length = {} m cannot span it, a crossing needs steps of at least \
